@@ -1,0 +1,63 @@
+# StringSculpt — a desktop editor for string sculptures (Qt 6 + VTK + Eigen + Bullet).
+# One library per folder, dependencies one way: sweep <- model <- {physics, input} <- views <- app.
+cmake_minimum_required(VERSION 3.22)
+# C is enabled because Debian's VTK exports VTK::mpi, which needs MPI::MPI_C (see docs/ARCHITECTURE.md).
+project(StringSculpt VERSION 0.1.0 DESCRIPTION "String sculpture editor" LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(STRINGSCULPT_WERROR "Treat warnings in project code as errors" ON)
+option(STRINGSCULPT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+  set(CMAKE_C_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+if(STRINGSCULPT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Network Test)
+find_package(MPI COMPONENTS C)
+find_package(VTK REQUIRED COMPONENTS
+  CommonCore CommonDataModel CommonExecutionModel CommonColor CommonTransforms
+  FiltersCore FiltersSources FiltersGeneral
+  RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation
+  InteractionStyle InteractionWidgets IOImage)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
+pkg_check_modules(HIDAPI REQUIRED IMPORTED_TARGET hidapi-hidraw)
+
+# Warnings for project code only (VTK and Qt headers are system headers).
+function(stringsculpt_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra)
+  if(STRINGSCULPT_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
+endfunction()
+
+set(CMAKE_AUTOMOC ON)
+set(CMAKE_AUTORCC ON)
+
+enable_testing()
+
+add_subdirectory(sweep)
+add_subdirectory(model)
+add_subdirectory(physics)
+add_subdirectory(input)
+add_subdirectory(views)
+add_subdirectory(app)
+add_subdirectory(tests)

@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# Shared by scripts/run and scripts/test: install missing Debian packages, configure, build.
+set -euo pipefail
+
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+BUILD_DIR="${BUILD_DIR:-$ROOT/build}"
+
+# Every Debian 12 package the build, the editor and the test suite need.
+PACKAGES=(
+  cmake ninja-build g++ pkg-config ccache git
+  qt6-base-dev libqt6opengl6-dev qt6-svg-dev qt6-charts-dev
+  libvtk9-dev libeigen3-dev libbullet-dev libhidapi-dev
+  xvfb xauth libgl1-mesa-dri fonts-dejavu-core fontconfig
+)
+
+ensure_packages() {
+  local missing=()
+  for p in "${PACKAGES[@]}"; do
+    if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+      missing+=("$p")
+    fi
+  done
+  if [ ${#missing[@]} -eq 0 ]; then
+    return 0
+  fi
+  echo "==> installing missing Debian packages: ${missing[*]}"
+  local SUDO=""
+  if [ "$(id -u)" -ne 0 ]; then
+    if command -v sudo >/dev/null; then SUDO="sudo"; else
+      echo "error: packages missing (${missing[*]}) and not root; install them with apt-get" >&2
+      exit 1
+    fi
+  fi
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+}
+
+configure_and_build() {
+  local extra=("$@")
+  export CCACHE_DIR="${CCACHE_DIR:-$HOME/.cache/ccache}"
+  # -j2: the project's machines have 2 cores; VTK-heavy units need memory too.
+  cmake -S "$ROOT" -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release "${extra[@]}" >/dev/null
+  cmake --build "$BUILD_DIR" -j "${JOBS:-$(nproc)}"
+}

@@ -1,0 +1,20 @@
+# Tests mirror the source folders; each folder's tests carry a ctest label of the folder's name.
+# stringsculpt_add_test(NAME LABEL SOURCES... LIBS ...)
+function(stringsculpt_add_test name label)
+  cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE Qt6::Test ${T_LIBS})
+  stringsculpt_warnings(${name})
+  add_test(NAME ${name} COMMAND ${name})
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 300)
+  endif()
+  set_tests_properties(${name} PROPERTIES LABELS ${label} TIMEOUT ${T_TIMEOUT}
+    ENVIRONMENT "QT_QPA_PLATFORM=xcb;STRINGSCULPT_SOURCE_DIR=${PROJECT_SOURCE_DIR};STRINGSCULPT_BIN_DIR=${CMAKE_BINARY_DIR}/bin")
+endfunction()
+
+foreach(dir sweep model physics input views app bench)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
