@@ -1,0 +1,76 @@
+// stringsculpt-cli: one table of subcommands, each implemented in its own file.
+#include "app/CliMain.h"
+
+#include "RenderCommand.h"
+#include "app/Version.h"
+
+#include <QCoreApplication>
+#include <QTextStream>
+
+#include <cstdio>
+#include <functional>
+
+namespace app {
+
+namespace {
+
+using SubcommandFn = std::function<int(const QStringList&, QTextStream&, QTextStream&)>;
+
+struct Subcommand {
+    const char* name;
+    const char* synopsis;
+    SubcommandFn run;
+};
+
+const std::vector<Subcommand>& subcommands() {
+    static const std::vector<Subcommand> table = {
+        {"render", "render [FILE] --out PNG [--size WxH] [--view iso|front|top|side]",
+         &cli::runRenderCommand},
+    };
+    return table;
+}
+
+void printHelp(QTextStream& out) {
+    out << "Usage: stringsculpt-cli <command> [arguments]\n"
+        << "       stringsculpt-cli --version | --help\n\n"
+        << "Commands:\n";
+    for (const Subcommand& c : subcommands())
+        out << "  " << c.synopsis << "\n";
+    out << "\nExit status: 0 success, 1 the work failed, 2 bad input or usage.\n"
+        << "Rendering needs an X display (run under xvfb-run on a headless machine).\n";
+}
+
+} // namespace
+
+int runCli(int argc, char** argv) {
+    QCoreApplication application(argc, argv);
+    QCoreApplication::setApplicationName(QStringLiteral("stringsculpt-cli"));
+    QCoreApplication::setApplicationVersion(applicationVersion());
+    QTextStream out(stdout);
+    QTextStream err(stderr);
+
+    QStringList args = QCoreApplication::arguments();
+    args.removeFirst();
+    if (args.isEmpty()) {
+        printHelp(err);
+        return 2;
+    }
+    const QString command = args.takeFirst();
+    if (command == QLatin1String("--help") || command == QLatin1String("-h") ||
+        command == QLatin1String("help")) {
+        printHelp(out);
+        return 0;
+    }
+    if (command == QLatin1String("--version") || command == QLatin1String("-v")) {
+        out << "stringsculpt-cli " << applicationVersion() << "\n";
+        return 0;
+    }
+    for (const Subcommand& c : subcommands()) {
+        if (command == QLatin1String(c.name))
+            return c.run(args, out, err);
+    }
+    err << "stringsculpt-cli: unknown command '" << command << "' (see stringsculpt-cli --help)\n";
+    return 2;
+}
+
+} // namespace app

@@ -1,0 +1,2 @@
+stringsculpt_add_test(tst_views_viewport views SOURCES tst_viewport.cpp LIBS views ${VTK_LIBRARIES})
+vtk_module_autoinit(TARGETS tst_views_viewport MODULES ${VTK_LIBRARIES})

@@ -1,0 +1,20 @@
+# views: VTK rendering of the sculpture in Qt 6 widgets (own QOpenGLWidget adapter, since Debian's
+# VTK Qt module is built for Qt 5) and offscreen rendering for the command line.
+# VTK types stay inside this folder: public headers only forward-declare them.
+add_library(views STATIC
+  include/views/CameraPreset.h
+  include/views/ViewportWidget.h
+  include/views/OffscreenRenderer.h
+  include/views/SurfaceFormat.h
+  src/SceneDecorations.h
+  src/SceneDecorations.cpp
+  src/ViewportWidget.cpp
+  src/OffscreenRenderer.cpp
+  src/SurfaceFormat.cpp
+)
+target_include_directories(views PUBLIC include PRIVATE src)
+target_link_libraries(views
+  PUBLIC model physics input Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets
+  PRIVATE ${VTK_LIBRARIES})
+stringsculpt_warnings(views)
+vtk_module_autoinit(TARGETS views MODULES ${VTK_LIBRARIES})

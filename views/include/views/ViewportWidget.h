@@ -1,0 +1,60 @@
+// ViewportWidget: a Qt 6 QOpenGLWidget that hosts a VTK render window (Debian's VTK Qt widget is
+// Qt 5 only, so this is the project's own adapter). It renders in paintGL, forwards mouse and
+// wheel input to VTK's trackball camera interaction, and offers the standard camera presets.
+#pragma once
+
+#include "views/CameraPreset.h"
+
+#include <QOpenGLWidget>
+#include <memory>
+
+class vtkRenderer;
+class vtkGenericOpenGLRenderWindow;
+
+namespace views {
+
+class ViewportWidget : public QOpenGLWidget {
+    Q_OBJECT
+public:
+    explicit ViewportWidget(QWidget* parent = nullptr);
+    ~ViewportWidget() override;
+
+    /// The renderer scene content is added to (ground grid and axes are already there).
+    vtkRenderer* renderer() const;
+    vtkGenericOpenGLRenderWindow* renderWindow() const;
+
+    void setCameraPreset(CameraPreset preset);
+    CameraPreset cameraPreset() const;
+    /// Fits the camera to the visible content, keeping the view direction.
+    void zoomToFit();
+    /// Orthographic (CAD top/front/side views) or perspective projection.
+    void setParallelProjection(bool parallel);
+    bool parallelProjection() const;
+
+    /// Multisampling samples for anti-aliasing (0 = off). Costs about 4x in software GL.
+    void setMultiSamples(int samples);
+    int multiSamples() const;
+
+    /// Number of frames rendered so far (for tests and benchmarks).
+    quint64 frameCount() const;
+
+signals:
+    void frameRendered();
+
+protected:
+    void initializeGL() override;
+    void paintGL() override;
+    void resizeGL(int w, int h) override;
+    void mousePressEvent(QMouseEvent* event) override;
+    void mouseReleaseEvent(QMouseEvent* event) override;
+    void mouseMoveEvent(QMouseEvent* event) override;
+    void wheelEvent(QWheelEvent* event) override;
+    void enterEvent(QEnterEvent* event) override;
+    void leaveEvent(QEvent* event) override;
+
+private:
+    struct Private;
+    std::unique_ptr<Private> d_;
+};
+
+} // namespace views
