@@ -6,13 +6,44 @@ add_library(stringsculpt_app STATIC
   include/app/CliMain.h
   include/app/Version.h
   src/MainWindow.cpp
+  src/DocumentFiles.h
+  src/DocumentFiles.cpp
+  src/Docks.h
+  src/Docks.cpp
+  docks/OutlinerDock.h
+  docks/OutlinerDock.cpp
+  docks/PropertiesDock.h
+  docks/PropertiesDock.cpp
+  docks/PatternEditorDock.h
+  docks/PatternEditorDock.cpp
+  docks/ShapeLibraryDock.h
+  docks/ShapeLibraryDock.cpp
+  tools/Tool.h
+  tools/ToolSupport.h
+  tools/ToolSupport.cpp
+  tools/ToolManager.h
+  tools/ToolManager.cpp
+  tools/SelectorTool.h
+  tools/SelectorTool.cpp
+  tools/PaintTool.h
+  tools/PaintTool.cpp
+  tools/TongsTool.h
+  tools/TongsTool.cpp
+  tools/RotationTool.h
+  tools/RotationTool.cpp
+  tools/EraserTool.h
+  tools/EraserTool.cpp
+  tools/HookTool.h
+  tools/HookTool.cpp
   src/GuiMain.cpp
   cli/CliMain.cpp
   cli/RenderCommand.h
   cli/RenderCommand.cpp
+  cli/ModelCli.h
+  cli/ModelCli.cpp
   ${PROJECT_SOURCE_DIR}/resources/resources.qrc
 )
-target_include_directories(stringsculpt_app PUBLIC include PRIVATE cli src)
+target_include_directories(stringsculpt_app PUBLIC include PRIVATE cli src .)
 target_compile_definitions(stringsculpt_app PUBLIC STRINGSCULPT_VERSION="${PROJECT_VERSION}")
 target_link_libraries(stringsculpt_app PUBLIC views Qt6::Widgets)
 stringsculpt_warnings(stringsculpt_app)

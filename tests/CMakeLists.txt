@@ -2,6 +2,18 @@
 # stringsculpt_add_test(NAME LABEL SOURCES... LIBS ...)
 function(stringsculpt_add_test name label)
   cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS" ${ARGN})
+  # Developer option (default OFF, never in CI): skip tests whose sources are still being written.
+  if(STRINGSCULPT_SKIP_INCOMPLETE_TESTS)
+    foreach(src ${T_SOURCES})
+      if(NOT IS_ABSOLUTE ${src})
+        set(src ${CMAKE_CURRENT_SOURCE_DIR}/${src})
+      endif()
+      if(NOT EXISTS ${src})
+        message(STATUS "skipping ${name}: ${src} does not exist yet")
+        return()
+      endif()
+    endforeach()
+  endif()
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE Qt6::Test ${T_LIBS})
   stringsculpt_warnings(${name})
@@ -9,7 +21,7 @@ function(stringsculpt_add_test name label)
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 300)
   endif()
-  set_tests_properties(${name} PROPERTIES LABELS ${label} TIMEOUT ${T_TIMEOUT}
+  set_tests_properties(${name} PROPERTIES LABELS "${label}" TIMEOUT ${T_TIMEOUT}
     ENVIRONMENT "QT_QPA_PLATFORM=xcb;STRINGSCULPT_SOURCE_DIR=${PROJECT_SOURCE_DIR};STRINGSCULPT_BIN_DIR=${CMAKE_BINARY_DIR}/bin")
 endfunction()
 

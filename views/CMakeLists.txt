@@ -3,11 +3,20 @@
 # VTK types stay inside this folder: public headers only forward-declare them.
 add_library(views STATIC
   include/views/CameraPreset.h
+  include/views/DocumentScene.h
+  include/views/PickResult.h
+  include/views/Selection.h
+  include/views/SceneView.h
+  include/views/ViewLayout.h
   include/views/ViewportWidget.h
   include/views/OffscreenRenderer.h
   include/views/SurfaceFormat.h
   src/SceneDecorations.h
   src/SceneDecorations.cpp
+  src/DocumentScene.cpp
+  src/Selection.cpp
+  src/SceneView.cpp
+  src/ViewLayout.cpp
   src/ViewportWidget.cpp
   src/OffscreenRenderer.cpp
   src/SurfaceFormat.cpp

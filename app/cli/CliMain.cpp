@@ -1,6 +1,7 @@
 // stringsculpt-cli: one table of subcommands, each implemented in its own file.
 #include "app/CliMain.h"
 
+#include "ModelCli.h"
 #include "RenderCommand.h"
 #include "app/Version.h"
 
@@ -26,6 +27,10 @@ const std::vector<Subcommand>& subcommands() {
     static const std::vector<Subcommand> table = {
         {"render", "render [FILE] --out PNG [--size WxH] [--view iso|front|top|side]",
          &cli::runRenderCommand},
+        {"info", "info FILE [--json]            counts, total string length, bounding box",
+         &runInfoCommand},
+        {"validate", "validate FILE                 exit 0 when valid, 2 with the errors",
+         &runValidateCommand},
     };
     return table;
 }

@@ -1,6 +1,7 @@
 // Offscreen rendering from the command line (see RenderCommand.h).
 #include "RenderCommand.h"
 
+#include "model/Document.h"
 #include "views/OffscreenRenderer.h"
 
 #include <QFileInfo>
@@ -59,20 +60,30 @@ int runRenderCommand(const QStringList& args, QTextStream& out, QTextStream& err
         return usage(QStringLiteral("--out PNG is required"));
     if (!output.endsWith(QLatin1String(".png"), Qt::CaseInsensitive))
         return usage(QStringLiteral("--out '%1' must end in .png").arg(output));
+    model::Document document;
     if (!file.isEmpty()) {
         const QFileInfo info(file);
         if (!info.exists())
             return usage(QStringLiteral("cannot open '%1': no such file").arg(file));
-        if (!info.isReadable())
-            return usage(QStringLiteral("cannot open '%1': permission denied").arg(file));
-        return usage(QStringLiteral("cannot open '%1': this build cannot read sculpture files yet")
-                         .arg(file));
+        if (!info.isReadable() || info.isDir())
+            return usage(QStringLiteral("cannot open '%1': not a readable file").arg(file));
+        QString problems;
+        if (!document.load(file, &problems)) {
+            const QStringList lines = problems.split(QLatin1Char('\n'), Qt::SkipEmptyParts);
+            return usage(QStringLiteral("cannot open '%1': %2%3")
+                             .arg(file, lines.value(0),
+                                  lines.size() > 1
+                                      ? QStringLiteral(" (and %1 more; see stringsculpt-cli validate)")
+                                            .arg(lines.size() - 1)
+                                      : QString()));
+        }
     }
 
     views::OffscreenRenderRequest request;
     request.outputPng = output;
     request.size = size;
     request.view = view;
+    request.document = file.isEmpty() ? nullptr : &document;
     QString error;
     if (!views::renderToPng(request, &error)) {
         err << "stringsculpt-cli render: " << error << "\n";

@@ -4,7 +4,7 @@
 #include "app/MainWindow.h"
 #include "app/Version.h"
 #include "views/SurfaceFormat.h"
-#include "views/ViewportWidget.h"
+#include "views/SceneView.h"
 
 #include <QApplication>
 #include <QCommandLineParser>

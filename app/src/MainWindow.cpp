@@ -1,21 +1,37 @@
-// The editor's main window (see MainWindow.h).
+// The editor's main window (see MainWindow.h): it creates the document, the views, the tools and
+// the dock panels and wires them together; the behaviour lives in those objects.
 #include "app/MainWindow.h"
 
+#include "DocumentFiles.h"
+#include "Docks.h"
 #include "app/Version.h"
-#include "views/ViewportWidget.h"
+#include "model/Document.h"
+#include "model/UndoMacro.h"
+#include "model/commands/HookCommands.h"
+#include "model/commands/RemoveHoopCommand.h"
+#include "model/commands/SectorCommands.h"
+#include "model/commands/StringingCommands.h"
+#include "tools/ToolManager.h"
+#include "views/DocumentScene.h"
+#include "views/SceneView.h"
+#include "views/Selection.h"
+#include "views/ViewLayout.h"
 
 #include <QAction>
 #include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
-#include <QFileDialog>
-#include <QFileInfo>
+#include <QDockWidget>
+#include <QDragEnterEvent>
+#include <QDropEvent>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QMimeData>
 #include <QSettings>
 #include <QStatusBar>
 #include <QStyle>
+#include <QTimer>
 #include <QToolBar>
 #include <QUndoStack>
 
@@ -27,46 +43,88 @@ namespace app {
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     initialiseResources();
     setObjectName(QStringLiteral("MainWindow"));
-    setWindowTitle(applicationName());
     setWindowIcon(QIcon(QStringLiteral(":/icons/stringsculpt.svg")));
     setDockNestingEnabled(true);
+    setAcceptDrops(true);
     setCorner(Qt::TopLeftCorner, Qt::LeftDockWidgetArea);
     setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
     setCorner(Qt::TopRightCorner, Qt::RightDockWidgetArea);
     setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
 
-    undoStack_ = new QUndoStack(this);
-    viewport_ = new views::ViewportWidget(this);
-    viewport_->setObjectName(QStringLiteral("PerspectiveViewport"));
-    setCentralWidget(viewport_);
+    document_ = new model::Document(this);
+    selection_ = new views::SelectionModel(this);
+    layout_ = new views::ViewLayout(*document_, selection_, this);
+    setCentralWidget(layout_);
+    // Objects that disappear (undo, eraser, load) leave the selection.
+    connect(document_, &model::Document::hoopRemoved, selection_, [this] { selection_->prune(*document_); });
+    connect(document_, &model::Document::sectorRemoved, selection_, [this] { selection_->prune(*document_); });
+    connect(document_, &model::Document::stringingRemoved, selection_, [this] { selection_->prune(*document_); });
+    connect(document_, &model::Document::hookRemoved, selection_, [this] { selection_->prune(*document_); });
+    connect(document_, &model::Document::documentReset, selection_, [this] { selection_->clear(); });
+
+    files_ = new DocumentFiles(*document_, this, this);
+    connect(files_, &DocumentFiles::currentPathChanged, this, &MainWindow::updateTitle);
+    connect(files_, &DocumentFiles::opened, this, [this] {
+        for (views::SceneView* view : layout_->views())
+            view->setCameraPreset(view->cameraPreset());
+    });
+    connect(&document_->undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);
+    connect(&document_->undoStack(), &QUndoStack::indexChanged, this, &MainWindow::updateTitle);
+    connect(document_, &model::Document::documentReset, this, &MainWindow::updateTitle);
+
+    tools_ = new ToolManager(
+        ToolContext{*document_, *selection_, *layout_,
+                    [this](const QString& message) { statusBar()->showMessage(message, 8000); }},
+        this);
+    tools_->attach();
 
     createActions();
     createMenus();
     createToolBar();
     createStatusBar();
+    docks_ = new Docks(*this, *document_, *selection_, *layout_);
+    docks_->addTo(this, viewMenu_);
+    updateTitle();
     resize(1280, 800);
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow() {
+    // The document (a child) clears its undo stack as it dies; the title must not follow it then.
+    disconnect(&document_->undoStack(), nullptr, this, nullptr);
+}
+
+QUndoStack* MainWindow::undoStack() const { return &document_->undoStack(); }
+
+views::SceneView* MainWindow::viewport() const { return layout_->activeView(); }
+
+void MainWindow::updateTitle() {
+    setWindowTitle(QStringLiteral("%1[*] — %2").arg(files_->displayName(), applicationName()));
+    setWindowModified(!document_->undoStack().isClean());
+    if (statusCounts_) {
+        statusCounts_->setText(tr("%1 hoops · %2 strings · %3 hooks")
+                                   .arg(document_->hoops().size())
+                                   .arg(document_->stringCount())
+                                   .arg(document_->hooks().size()));
+    }
+}
 
 void MainWindow::createActions() {
-    openAction_ = new QAction(style()->standardIcon(QStyle::SP_DialogOpenButton),
-                              tr("&Open…"), this);
-    openAction_->setShortcut(QKeySequence::Open);
-    openAction_->setStatusTip(tr("Open a sculpture file (.sculpt)"));
-    connect(openAction_, &QAction::triggered, this, &MainWindow::openWithDialog);
-
     quitAction_ = new QAction(tr("&Quit"), this);
     quitAction_->setShortcut(QKeySequence::Quit);
     quitAction_->setMenuRole(QAction::QuitRole);
     connect(quitAction_, &QAction::triggered, this, &QWidget::close);
 
-    undoAction_ = undoStack_->createUndoAction(this, tr("&Undo"));
+    undoAction_ = undoStack()->createUndoAction(this, tr("&Undo"));
     undoAction_->setShortcut(QKeySequence::Undo);
     undoAction_->setIcon(QIcon(QStringLiteral(":/icons/undo.svg")));
-    redoAction_ = undoStack_->createRedoAction(this, tr("&Redo"));
+    redoAction_ = undoStack()->createRedoAction(this, tr("&Redo"));
     redoAction_->setShortcuts({QKeySequence::Redo, QKeySequence(Qt::CTRL | Qt::Key_Y)});
     redoAction_->setIcon(QIcon(QStringLiteral(":/icons/redo.svg")));
+
+    deleteAction_ = new QAction(tr("&Delete Selection"), this);
+    deleteAction_->setShortcuts({QKeySequence::Delete, QKeySequence(Qt::Key_Backspace)});
+    deleteAction_->setStatusTip(tr("Delete the selected hoops, sectors, stringings and hooks"));
+    connect(deleteAction_, &QAction::triggered, this, &MainWindow::deleteSelection);
 
     struct PresetSpec {
         views::CameraPreset preset;
@@ -87,44 +145,97 @@ void MainWindow::createActions() {
     for (const PresetSpec& spec : presets) {
         auto* action = new QAction(QIcon(spec.icon), spec.text, this);
         action->setShortcut(spec.key);
-        action->setStatusTip(tr("Look at the scene from a standard direction (%1)")
+        action->setStatusTip(tr("Look at the scene from a standard direction in the active view (%1)")
                                  .arg(spec.key.toString(QKeySequence::NativeText)));
         const views::CameraPreset preset = spec.preset;
         connect(action, &QAction::triggered, this, [this, preset] {
-            viewport_->setCameraPreset(preset);
-            statusView_->setText(tr("View: %1").arg(views::cameraPresetName(preset)));
+            viewport()->setCameraPreset(preset);
+            statusView_->setText(tr("%1 view: %2").arg(viewport()->title(), views::cameraPresetName(preset)));
         });
         presetActions_.append(action);
     }
 
-    zoomFitAction_ = new QAction(QIcon(QStringLiteral(":/icons/zoom-fit.svg")), tr("Zoom to &Fit"),
-                                 this);
+    zoomFitAction_ = new QAction(QIcon(QStringLiteral(":/icons/zoom-fit.svg")), tr("Zoom to &Fit"), this);
     zoomFitAction_->setShortcut(QKeySequence(Qt::Key_F));
-    zoomFitAction_->setStatusTip(tr("Fit the whole scene into the view (F)"));
-    connect(zoomFitAction_, &QAction::triggered, viewport_, &views::ViewportWidget::zoomToFit);
+    zoomFitAction_->setStatusTip(tr("Fit the sculpture into every view (F)"));
+    connect(zoomFitAction_, &QAction::triggered, layout_, &views::ViewLayout::zoomAllToFit);
+
+    singleViewAction_ = new QAction(QIcon(QStringLiteral(":/icons/view-single.svg")), tr("Single &View"), this);
+    singleViewAction_->setCheckable(true);
+    singleViewAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Space));
+    singleViewAction_->setStatusTip(tr("Show only the active view, or all four (Ctrl+Space)"));
+    connect(singleViewAction_, &QAction::toggled, layout_, &views::ViewLayout::setSingleView);
 
     perspectiveAction_ = new QAction(tr("&Perspective Projection"), this);
     perspectiveAction_->setCheckable(true);
-    perspectiveAction_->setChecked(true);
     perspectiveAction_->setShortcut(QKeySequence(Qt::Key_5));
-    perspectiveAction_->setStatusTip(tr("Switch between perspective and orthographic projection (5)"));
-    connect(perspectiveAction_, &QAction::toggled, this,
-            [this](bool perspective) { viewport_->setParallelProjection(!perspective); });
+    perspectiveAction_->setStatusTip(tr("Perspective or orthographic projection in the active view (5)"));
+    connect(perspectiveAction_, &QAction::triggered, this,
+            [this](bool perspective) { viewport()->setParallelProjection(!perspective); });
+    connect(layout_, &views::ViewLayout::activeViewChanged, this, [this](views::SceneView* view) {
+        perspectiveAction_->setChecked(!view->parallelProjection());
+        statusView_->setText(tr("Active: %1").arg(view->title()));
+    });
+    perspectiveAction_->setChecked(!viewport()->parallelProjection());
 
     antiAliasAction_ = new QAction(tr("&Anti-aliasing"), this);
     antiAliasAction_->setCheckable(true);
-    antiAliasAction_->setStatusTip(
-        tr("Smooth edges with 8x multisampling (slow without a graphics card)"));
+    antiAliasAction_->setStatusTip(tr("Smooth edges with 8x multisampling (4x slower without a graphics card)"));
     connect(antiAliasAction_, &QAction::toggled, this, [this](bool on) {
-        viewport_->setMultiSamples(on ? 8 : 0);
+        layout_->setMultiSamples(on ? 8 : 0);
         QSettings().setValue(QStringLiteral("view/antiAliasing"), on);
     });
+
+    shadowsAction_ = new QAction(tr("&Shadows on the Ground"), this);
+    shadowsAction_->setCheckable(true);
+    shadowsAction_->setChecked(true);
+    connect(shadowsAction_, &QAction::toggled, layout_, &views::ViewLayout::setShadowsVisible);
+
+    tubesAction_ = new QAction(tr("Strings as &Tubes at Rest"), this);
+    tubesAction_->setCheckable(true);
+    tubesAction_->setChecked(true);
+    tubesAction_->setStatusTip(tr("Draw strings as tubes of their diameter when the view is still"));
+    connect(tubesAction_, &QAction::toggled, layout_, &views::ViewLayout::setTubesAtRest);
+
+    presentationAction_ = new QAction(tr("&Presentation Mode"), this);
+    presentationAction_->setCheckable(true);
+    presentationAction_->setShortcut(QKeySequence(Qt::Key_F11));
+    presentationAction_->setStatusTip(tr("Full screen, one large view, slow turntable (F11; Esc leaves)"));
+    connect(presentationAction_, &QAction::toggled, this, &MainWindow::setPresentationMode);
+    turntable_ = new QTimer(this);
+    turntable_->setInterval(40);
+    connect(turntable_, &QTimer::timeout, this, [this] { viewport()->orbit(0.4); });
+
+    stereoGroup_ = new QActionGroup(this);
+    const std::pair<views::StereoMode, QString> stereo[] = {
+        {views::StereoMode::Off, tr("Off")},
+        {views::StereoMode::Anaglyph, tr("Anaglyph (Red/Cyan)")},
+        {views::StereoMode::SideBySide, tr("Side by Side")},
+        {views::StereoMode::QuadBuffer, tr("Quad-Buffer (Shutter Glasses)")}};
+    for (const auto& [mode, text] : stereo) {
+        QAction* action = stereoGroup_->addAction(text);
+        action->setCheckable(true);
+        action->setChecked(mode == views::StereoMode::Off);
+        const views::StereoMode m = mode;
+        connect(action, &QAction::triggered, this, [this, m] {
+            QString problem;
+            if (!viewport()->setStereoMode(m, &problem)) {
+                QMessageBox::information(this, tr("Stereo"), problem);
+                stereoGroup_->actions().front()->setChecked(true);
+            }
+        });
+    }
 }
 
 void MainWindow::createMenus() {
     QMenu* file = menuBar()->addMenu(tr("&File"));
     file->setObjectName(QStringLiteral("FileMenu"));
-    file->addAction(openAction_);
+    file->addAction(files_->newAction());
+    file->addAction(files_->openAction());
+    file->addMenu(files_->recentMenu());
+    file->addSeparator();
+    file->addAction(files_->saveAction());
+    file->addAction(files_->saveAsAction());
     file->addSeparator();
     file->addAction(quitAction_);
 
@@ -132,23 +243,35 @@ void MainWindow::createMenus() {
     edit->setObjectName(QStringLiteral("EditMenu"));
     edit->addAction(undoAction_);
     edit->addAction(redoAction_);
+    edit->addSeparator();
+    edit->addAction(deleteAction_);
 
-    QMenu* view = menuBar()->addMenu(tr("&View"));
-    view->setObjectName(QStringLiteral("ViewMenu"));
+    viewMenu_ = menuBar()->addMenu(tr("&View"));
+    viewMenu_->setObjectName(QStringLiteral("ViewMenu"));
     for (QAction* action : presetActions_)
-        view->addAction(action);
-    view->addSeparator();
-    view->addAction(zoomFitAction_);
-    view->addAction(perspectiveAction_);
-    view->addAction(antiAliasAction_);
+        viewMenu_->addAction(action);
+    viewMenu_->addSeparator();
+    viewMenu_->addAction(zoomFitAction_);
+    viewMenu_->addAction(singleViewAction_);
+    viewMenu_->addAction(perspectiveAction_);
+    viewMenu_->addSeparator();
+    viewMenu_->addAction(shadowsAction_);
+    viewMenu_->addAction(tubesAction_);
+    viewMenu_->addAction(antiAliasAction_);
+    QMenu* stereo = viewMenu_->addMenu(tr("S&tereo"));
+    stereo->addActions(stereoGroup_->actions());
+    viewMenu_->addAction(presentationAction_);
+    viewMenu_->addSeparator();
 
     QMenu* tools = menuBar()->addMenu(tr("&Tools"));
     tools->setObjectName(QStringLiteral("ToolsMenu"));
+    for (QAction* action : tools_->actions())
+        tools->addAction(action);
+    tools->addSeparator();
     QAction* resetLayout = tools->addAction(tr("&Reset Window Layout"));
     resetLayout->setStatusTip(tr("Forget the saved window size and dock layout"));
     connect(resetLayout, &QAction::triggered, this, [this] {
-        QSettings settings;
-        settings.remove(QStringLiteral("window"));
+        QSettings().remove(QStringLiteral("window"));
         resize(1280, 800);
     });
 
@@ -168,7 +291,9 @@ void MainWindow::createToolBar() {
     QToolBar* bar = addToolBar(tr("Main"));
     bar->setObjectName(QStringLiteral("MainToolBar"));
     bar->setIconSize(QSize(24, 24));
-    bar->addAction(openAction_);
+    bar->addAction(files_->newAction());
+    bar->addAction(files_->openAction());
+    bar->addAction(files_->saveAction());
     bar->addSeparator();
     bar->addAction(undoAction_);
     bar->addAction(redoAction_);
@@ -176,46 +301,120 @@ void MainWindow::createToolBar() {
     for (QAction* action : presetActions_)
         bar->addAction(action);
     bar->addAction(zoomFitAction_);
+    bar->addAction(singleViewAction_);
+
+    QToolBar* toolBar = addToolBar(tr("Tools"));
+    toolBar->setObjectName(QStringLiteral("ToolsToolBar"));
+    toolBar->setIconSize(QSize(28, 28));
+    for (QAction* action : tools_->actions())
+        toolBar->addAction(action);
 }
 
 void MainWindow::createStatusBar() {
-    statusView_ = new QLabel(tr("View: iso"), this);
+    statusView_ = new QLabel(tr("Active: %1").arg(viewport()->title()), this);
+    statusCounts_ = new QLabel(this);
+    statusBar()->addPermanentWidget(statusCounts_);
     statusBar()->addPermanentWidget(new QLabel(tr("Units: mm"), this));
     statusBar()->addPermanentWidget(statusView_);
-    statusBar()->showMessage(
-        tr("Ready — drag to orbit, Shift+drag to pan, wheel to zoom"));
+    statusBar()->showMessage(tr("Ready — drag to orbit, Shift+drag to pan, wheel to zoom; "
+                                "S P T R E H pick the tools"));
 }
 
-bool MainWindow::openFile(const QString& path, QString* error) {
-    const QFileInfo info(path);
-    if (!info.exists()) {
-        *error = tr("cannot open '%1': no such file").arg(path);
-        return false;
+void MainWindow::deleteSelection() {
+    const QList<views::SelectionItem> items = selection_->items();
+    if (items.isEmpty())
+        return;
+    model::UndoMacro macro(document_->undoStack(), tr("Delete selection"));
+    // Hooks and stringings first, then sectors, then hoops, so nothing is removed twice.
+    for (auto kind : {views::SelectionItem::Kind::Hook, views::SelectionItem::Kind::Stringing,
+                      views::SelectionItem::Kind::Sector, views::SelectionItem::Kind::Hoop}) {
+        for (const views::SelectionItem& item : items) {
+            if (item.kind != kind)
+                continue;
+            switch (kind) {
+            case views::SelectionItem::Kind::Hook:
+                if (document_->hook(model::HookId(item.id)))
+                    undoStack()->push(new model::RemoveHookCommand(*document_, model::HookId(item.id)));
+                break;
+            case views::SelectionItem::Kind::Stringing:
+                if (document_->stringing(model::StringingId(item.id)))
+                    undoStack()->push(new model::RemoveStringingCommand(*document_, model::StringingId(item.id)));
+                break;
+            case views::SelectionItem::Kind::Sector:
+                if (document_->sector(model::SectorId(item.id)))
+                    undoStack()->push(new model::RemoveSectorCommand(*document_, model::SectorId(item.id)));
+                break;
+            case views::SelectionItem::Kind::Hoop:
+                if (document_->hoop(model::HoopId(item.id)))
+                    undoStack()->push(new model::RemoveHoopCommand(*document_, model::HoopId(item.id)));
+                break;
+            }
+        }
     }
-    if (!info.isReadable()) {
-        *error = tr("cannot open '%1': permission denied").arg(path);
-        return false;
-    }
-    *error = tr("cannot open '%1': this build cannot read sculpture files yet").arg(path);
-    return false;
+    selection_->prune(*document_);
 }
 
-void MainWindow::openWithDialog() {
-    const QString path = QFileDialog::getOpenFileName(this, tr("Open Sculpture"), QString(),
-                                                      tr("Sculptures (*.sculpt);;All files (*)"));
-    if (path.isEmpty())
+void MainWindow::setPresentationMode(bool on) {
+    static const QString key = QStringLiteral("presentation/state");
+    if (on) {
+        presentationState_ = saveState();
+        for (QDockWidget* dock : findChildren<QDockWidget*>())
+            dock->hide();
+        for (QToolBar* bar : findChildren<QToolBar*>())
+            bar->hide();
+        menuBar()->hide();
+        statusBar()->hide();
+        singleViewAction_->setChecked(true);
+        layout_->setActiveView(layout_->views().front());
+        layout_->setLargeLabels(true);
+        showFullScreen();
+        turntable_->start();
+    } else {
+        turntable_->stop();
+        layout_->setLargeLabels(false);
+        showNormal();
+        menuBar()->show();
+        statusBar()->show();
+        singleViewAction_->setChecked(false);
+        restoreState(presentationState_);
+        for (QToolBar* bar : findChildren<QToolBar*>())
+            bar->show();
+    }
+}
+
+void MainWindow::keyPressEvent(QKeyEvent* event) {
+    if (event->key() == Qt::Key_Escape && presentationAction_->isChecked()) {
+        presentationAction_->setChecked(false);
+        return;
+    }
+    QMainWindow::keyPressEvent(event);
+}
+
+bool MainWindow::openFile(const QString& path, QString* error) { return files_->open(path, error); }
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+    const QList<QUrl> urls = event->mimeData()->urls();
+    if (urls.size() == 1 && urls.front().isLocalFile() &&
+        urls.front().toLocalFile().endsWith(QStringLiteral(".sculpt"), Qt::CaseInsensitive))
+        event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+    const QList<QUrl> urls = event->mimeData()->urls();
+    if (urls.isEmpty() || !files_->maybeSave())
         return;
     QString error;
-    if (!openFile(path, &error))
+    if (!openFile(urls.front().toLocalFile(), &error))
         QMessageBox::warning(this, tr("Open Sculpture"), error);
+    event->acceptProposedAction();
 }
 
 void MainWindow::showAbout() {
-    QMessageBox::about(
-        this, tr("About StringSculpt"),
-        tr("<h3>StringSculpt %1</h3><p>An editor for string sculptures: rigid hoops joined by "
-           "tightened strings, hung from hooks and tested for stability.</p>")
-            .arg(applicationVersion()));
+    QMessageBox::about(this, tr("About StringSculpt"),
+                       tr("<h3>StringSculpt %1</h3><p>An editor for string sculptures: rigid hoops "
+                          "joined by tightened strings, hung from hooks and tested for "
+                          "stability.</p>")
+                           .arg(applicationVersion()));
 }
 
 void MainWindow::showShortcuts() {
@@ -245,6 +444,12 @@ void MainWindow::saveWindowState() {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
+    if (!files_->maybeSave()) {
+        event->ignore();
+        return;
+    }
+    if (presentationAction_->isChecked())
+        presentationAction_->setChecked(false);
     saveWindowState();
     event->accept();
 }

@@ -1,5 +1,8 @@
 // stringsculpt-cli as a user runs it: exit codes, one-line errors, and a real offscreen render.
+#include <QFile>
 #include <QImage>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -36,6 +39,8 @@ private slots:
     void unknownCommandIsUsageError();
     void rendersEmptySceneToPng();
     void renderViewsDiffer();
+    void rendersAnExampleFile();
+    void infoAndValidateOnExamples();
     void renderRejectsBadInput_data();
     void renderRejectsBadInput();
 
@@ -91,6 +96,58 @@ void TestCli::renderViewsDiffer() {
                  .exitCode,
              0);
     QVERIFY(QImage(top) != QImage(front));
+}
+
+void TestCli::rendersAnExampleFile() {
+    const QString example = qEnvironmentVariable("STRINGSCULPT_SOURCE_DIR") +
+                            QStringLiteral("/resources/examples/hyperboloid.sculpt");
+    const QString png = tmp_.filePath(QStringLiteral("example.png"));
+    const QString empty = tmp_.filePath(QStringLiteral("empty-front.png"));
+    const Result r = runCli({QStringLiteral("render"), example, QStringLiteral("--out"), png,
+                             QStringLiteral("--size"), QStringLiteral("320x240"),
+                             QStringLiteral("--view"), QStringLiteral("front")});
+    QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+    QCOMPARE(runCli({QStringLiteral("render"), QStringLiteral("--out"), empty, QStringLiteral("--size"),
+                     QStringLiteral("320x240"), QStringLiteral("--view"), QStringLiteral("front")})
+                 .exitCode,
+             0);
+    // The sculpture's strings (red in this example) are in the picture and not in the empty scene.
+    auto reddish = [](const QImage& image) {
+        int n = 0;
+        for (int y = 0; y < image.height(); ++y)
+            for (int x = 0; x < image.width(); ++x) {
+                const QRgb p = image.pixel(x, y);
+                if (qRed(p) > 150 && qGreen(p) < 110 && qBlue(p) < 130)
+                    ++n;
+            }
+        return n;
+    };
+    QVERIFY(reddish(QImage(png)) > 200);
+    QCOMPARE(reddish(QImage(empty)), 0);
+
+    // A file that is not a sculpture is refused with one line and exit 2.
+    const QString bad = tmp_.filePath(QStringLiteral("bad.sculpt"));
+    QFile f(bad);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write("{ not json");
+    f.close();
+    const Result b = runCli({QStringLiteral("render"), bad, QStringLiteral("--out"), png});
+    QCOMPARE(b.exitCode, 2);
+    QVERIFY(isOneLine(b.err));
+}
+
+void TestCli::infoAndValidateOnExamples() {
+    const QString dir = qEnvironmentVariable("STRINGSCULPT_SOURCE_DIR") + QStringLiteral("/resources/examples/");
+    Result r = runCli({QStringLiteral("info"), dir + QStringLiteral("hyperboloid.sculpt"), QStringLiteral("--json")});
+    QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+    const QJsonObject info = QJsonDocument::fromJson(r.out.toUtf8()).object();
+    for (const char* key : {"hoops", "sectors", "stringings", "strings", "hooks", "total_string_length_mm", "bounds_mm"})
+        QVERIFY2(info.contains(QLatin1String(key)), key);
+    QCOMPARE(info.value(QStringLiteral("hoops")).toInt(), 2);
+    r = runCli({QStringLiteral("validate"), dir + QStringLiteral("large.sculpt")});
+    QCOMPARE(r.exitCode, 0);
+    r = runCli({QStringLiteral("validate"), QStringLiteral("/nonexistent.sculpt")});
+    QCOMPARE(r.exitCode, 2);
 }
 
 void TestCli::renderRejectsBadInput_data() {

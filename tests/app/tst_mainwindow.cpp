@@ -2,7 +2,8 @@
 // its window state, and closes cleanly; `stringsculpt --screenshot` writes the whole window.
 #include "app/MainWindow.h"
 #include "views/SurfaceFormat.h"
-#include "views/ViewportWidget.h"
+#include "views/SceneView.h"
+#include "views/ViewLayout.h"
 
 #include <QAction>
 #include <QApplication>
@@ -47,7 +48,9 @@ void TestMainWindow::hasMenusToolbarAndStatusBar() {
                                   QStringLiteral("Tools"), QStringLiteral("Help")}));
     QVERIFY(window.findChild<QToolBar*>(QStringLiteral("MainToolBar")));
     QVERIFY(window.statusBar()->isVisible());
-    QVERIFY(window.centralWidget() == window.viewport());
+    QVERIFY(window.centralWidget() == &window.viewLayout());
+    QCOMPARE(window.viewLayout().views().size(), 4);
+    QVERIFY(window.viewport() == window.viewLayout().views().front());
     // Undo/Redo are wired to the undo stack: disabled while it is empty.
     bool foundUndo = false;
     for (QAction* action : window.findChildren<QAction*>()) {

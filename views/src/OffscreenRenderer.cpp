@@ -2,6 +2,10 @@
 #include "views/OffscreenRenderer.h"
 
 #include "SceneDecorations.h"
+#include "model/Document.h"
+#include "views/DocumentScene.h"
+
+#include <memory>
 
 #include <vtkImageData.h>
 #include <vtkNew.h>
@@ -46,8 +50,17 @@ bool renderToPng(const OffscreenRenderRequest& request, QString* error) {
     window->SetSize(request.size.width(), request.size.height());
     vtkNew<vtkRenderer> renderer;
     window->AddRenderer(renderer);
-    detail::addSceneDecorations(renderer);
-    detail::applyCameraPreset(renderer, request.view);
+    std::unique_ptr<DocumentScene> scene;
+    double bounds[6];
+    bool haveBounds = false;
+    if (request.document) {
+        detail::addSceneDecorations(renderer, request.document->scene().groundHeightMm);
+        scene = std::make_unique<DocumentScene>(*request.document, renderer);
+        haveBounds = scene->bounds(bounds);
+    } else {
+        detail::addSceneDecorations(renderer);
+    }
+    detail::applyCameraPreset(renderer, request.view, haveBounds ? bounds : nullptr);
     window->Render();
 
     vtkNew<vtkWindowToImageFilter> grab;

@@ -108,7 +108,23 @@ void addSceneDecorations(vtkRenderer* renderer, double groundZ) {
     renderer->SetUseFXAA(false);
 }
 
-void applyCameraPreset(vtkRenderer* renderer, CameraPreset preset) {
+void fitCamera(vtkRenderer* renderer, const double* bounds) {
+    if (bounds) {
+        // A little margin so the sculpture does not touch the border.
+        double padded[6];
+        for (int i = 0; i < 3; ++i) {
+            const double margin = 0.08 * (bounds[2 * i + 1] - bounds[2 * i]) + 1.0;
+            padded[2 * i] = bounds[2 * i] - margin;
+            padded[2 * i + 1] = bounds[2 * i + 1] + margin;
+        }
+        renderer->ResetCamera(padded);
+    } else {
+        renderer->ResetCamera();
+    }
+    renderer->ResetCameraClippingRange();
+}
+
+void applyCameraPreset(vtkRenderer* renderer, CameraPreset preset, const double* bounds) {
     vtkCamera* camera = renderer->GetActiveCamera();
     camera->SetFocalPoint(0, 0, 0);
     switch (preset) {
@@ -129,8 +145,7 @@ void applyCameraPreset(vtkRenderer* renderer, CameraPreset preset) {
         camera->SetViewUp(0, 0, 1);
         break;
     }
-    renderer->ResetCamera();
-    renderer->ResetCameraClippingRange();
+    fitCamera(renderer, bounds);
 }
 
 } // namespace detail

@@ -11,7 +11,11 @@ namespace views::detail {
 /// Adds the background gradient, the ground grid (Z = groundZ) and the world axes.
 void addSceneDecorations(vtkRenderer* renderer, double groundZ = 0.0);
 
-/// Points the active camera along the preset's direction and fits the visible props.
-void applyCameraPreset(vtkRenderer* renderer, CameraPreset preset);
+/// Points the active camera along the preset's direction and fits `bounds` (xmin,xmax,...,zmax,
+/// world mm), or all visible props when bounds is null.
+void applyCameraPreset(vtkRenderer* renderer, CameraPreset preset, const double* bounds = nullptr);
+
+/// Fits the camera to `bounds`, or to all visible props when bounds is null, keeping its direction.
+void fitCamera(vtkRenderer* renderer, const double* bounds);
 
 } // namespace views::detail

@@ -33,6 +33,8 @@ struct ViewportWidget::Private {
     vtkNew<vtkCallbackCommand> isCurrentCallback;
     vtkNew<vtkCallbackCommand> renderRequestCallback;
     CameraPreset preset = CameraPreset::Iso;
+    StereoMode stereo = StereoMode::Off;
+    FitBoundsProvider fitBounds;
     bool initialized = false;
     quint64 frames = 0;
 };
@@ -100,24 +102,30 @@ ViewportWidget::~ViewportWidget() {
 vtkRenderer* ViewportWidget::renderer() const { return d_->renderer; }
 vtkGenericOpenGLRenderWindow* ViewportWidget::renderWindow() const { return d_->renderWindow; }
 
+void ViewportWidget::setFitBoundsProvider(FitBoundsProvider provider) {
+    d_->fitBounds = std::move(provider);
+}
+
 void ViewportWidget::setCameraPreset(CameraPreset preset) {
     d_->preset = preset;
-    detail::applyCameraPreset(d_->renderer, preset);
+    double bounds[6];
+    const bool haveBounds = d_->fitBounds && d_->fitBounds(bounds);
+    detail::applyCameraPreset(d_->renderer, preset, haveBounds ? bounds : nullptr);
     update();
 }
 
 CameraPreset ViewportWidget::cameraPreset() const { return d_->preset; }
 
 void ViewportWidget::zoomToFit() {
-    d_->renderer->ResetCamera();
-    d_->renderer->ResetCameraClippingRange();
+    double bounds[6];
+    const bool haveBounds = d_->fitBounds && d_->fitBounds(bounds);
+    detail::fitCamera(d_->renderer, haveBounds ? bounds : nullptr);
     update();
 }
 
 void ViewportWidget::setParallelProjection(bool parallel) {
     d_->renderer->GetActiveCamera()->SetParallelProjection(parallel);
-    d_->renderer->ResetCamera();
-    update();
+    zoomToFit();
 }
 
 bool ViewportWidget::parallelProjection() const {
@@ -130,6 +138,48 @@ void ViewportWidget::setMultiSamples(int samples) {
 }
 
 int ViewportWidget::multiSamples() const { return d_->renderWindow->GetMultiSamples(); }
+
+void ViewportWidget::orbit(double degrees) {
+    vtkCamera* camera = d_->renderer->GetActiveCamera();
+    camera->Azimuth(degrees);
+    camera->OrthogonalizeViewUp();
+    d_->renderer->ResetCameraClippingRange();
+    update();
+}
+
+bool ViewportWidget::setStereoMode(StereoMode mode, QString* problem) {
+    vtkGenericOpenGLRenderWindow* rw = d_->renderWindow;
+    switch (mode) {
+    case StereoMode::Off:
+        rw->StereoRenderOff();
+        break;
+    case StereoMode::Anaglyph:
+        rw->SetStereoTypeToAnaglyph();
+        rw->SetAnaglyphColorMask(4, 3); // red left, cyan right
+        rw->StereoRenderOn();
+        break;
+    case StereoMode::SideBySide:
+        rw->SetStereoTypeToSplitViewportHorizontal();
+        rw->StereoRenderOn();
+        break;
+    case StereoMode::QuadBuffer:
+        if (!context() || !context()->format().stereo()) {
+            if (problem)
+                *problem = tr("Quad-buffer stereo needs a display and graphics driver with a "
+                              "stereo OpenGL visual (shutter glasses or a 3D projector); this "
+                              "display has none. Anaglyph and side-by-side work everywhere.");
+            return false;
+        }
+        rw->SetStereoTypeToCrystalEyes();
+        rw->StereoRenderOn();
+        break;
+    }
+    d_->stereo = mode;
+    update();
+    return true;
+}
+
+StereoMode ViewportWidget::stereoMode() const { return d_->stereo; }
 
 quint64 ViewportWidget::frameCount() const { return d_->frames; }
 
@@ -207,9 +257,7 @@ std::optional<VtkButtonEvents> buttonEvents(Qt::MouseButton button) {
     case Qt::MiddleButton:
         return VtkButtonEvents{vtkCommand::MiddleButtonPressEvent,
                                vtkCommand::MiddleButtonReleaseEvent};
-    case Qt::RightButton:
-        return VtkButtonEvents{vtkCommand::RightButtonPressEvent,
-                               vtkCommand::RightButtonReleaseEvent};
+    // The right button opens context menus; zoom is the wheel (or Ctrl+Shift+drag).
     default:
         return std::nullopt;
     }

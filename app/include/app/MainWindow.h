@@ -1,18 +1,32 @@
-// MainWindow: the editor's frame — the 3D viewport in the centre, menus, toolbar, status bar and
-// dock areas. It wires actions to the document and the views; it contains no editing logic.
+// MainWindow: the editor's frame — four viewports in the centre, menus, tool bars, the six tools,
+// dock panels and the status bar. It wires the document, the views and the tools together and
+// contains no editing logic of its own.
 #pragma once
 
 #include <QMainWindow>
 
-class QUndoStack;
 class QAction;
+class QActionGroup;
 class QLabel;
+class QMenu;
+class QTimer;
+class QUndoStack;
 
-namespace views {
-class ViewportWidget;
+namespace model {
+class Document;
 }
 
+namespace views {
+class SceneView;
+class SelectionModel;
+class ViewLayout;
+} // namespace views
+
 namespace app {
+
+class DocumentFiles;
+class Docks;
+class ToolManager;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -23,14 +37,27 @@ public:
     /// Opens a sculpture file; returns false and sets *error (one line) when it cannot.
     bool openFile(const QString& path, QString* error);
 
-    views::ViewportWidget* viewport() const { return viewport_; }
-    QUndoStack* undoStack() const { return undoStack_; }
+    /// The active viewport (the last one clicked).
+    views::SceneView* viewport() const;
+    views::ViewLayout& viewLayout() const { return *layout_; }
+    QUndoStack* undoStack() const;
+    model::Document& document() const { return *document_; }
+    views::SelectionModel& selection() const { return *selection_; }
+    ToolManager& tools() const { return *tools_; }
+    DocumentFiles& files() const { return *files_; }
+    Docks& docks() const { return *docks_; }
 
     /// Restores window geometry and dock layout saved by a previous session.
     void restoreWindowState();
+    /// Deletes what is selected, in one undo step.
+    void deleteSelection();
+    void setPresentationMode(bool on);
 
 protected:
     void closeEvent(QCloseEvent* event) override;
+    void keyPressEvent(QKeyEvent* event) override;
+    void dragEnterEvent(QDragEnterEvent* event) override;
+    void dropEvent(QDropEvent* event) override;
 
 private:
     void createActions();
@@ -40,19 +67,32 @@ private:
     void saveWindowState();
     void showAbout();
     void showShortcuts();
-    void openWithDialog();
+    void updateTitle();
 
-    views::ViewportWidget* viewport_ = nullptr;
-    QUndoStack* undoStack_ = nullptr;
+    model::Document* document_ = nullptr;
+    views::SelectionModel* selection_ = nullptr;
+    views::ViewLayout* layout_ = nullptr;
+    DocumentFiles* files_ = nullptr;
+    ToolManager* tools_ = nullptr;
+    Docks* docks_ = nullptr;
     QLabel* statusView_ = nullptr;
+    QLabel* statusCounts_ = nullptr;
+    QMenu* viewMenu_ = nullptr;
+    QTimer* turntable_ = nullptr;
+    QByteArray presentationState_;
 
-    QAction* openAction_ = nullptr;
     QAction* quitAction_ = nullptr;
     QAction* undoAction_ = nullptr;
     QAction* redoAction_ = nullptr;
+    QAction* deleteAction_ = nullptr;
     QAction* zoomFitAction_ = nullptr;
+    QAction* singleViewAction_ = nullptr;
     QAction* perspectiveAction_ = nullptr;
     QAction* antiAliasAction_ = nullptr;
+    QAction* shadowsAction_ = nullptr;
+    QAction* tubesAction_ = nullptr;
+    QAction* presentationAction_ = nullptr;
+    QActionGroup* stereoGroup_ = nullptr;
     QList<QAction*> presetActions_;
 };
 

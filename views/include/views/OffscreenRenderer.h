@@ -7,6 +7,10 @@
 #include <QSize>
 #include <QString>
 
+namespace model {
+class Document;
+}
+
 namespace views {
 
 struct OffscreenRenderRequest {
@@ -14,6 +18,7 @@ struct OffscreenRenderRequest {
     QSize size{1280, 800};
     CameraPreset view = CameraPreset::Iso;
     int multiSamples = 0;
+    const model::Document* document = nullptr; // nullptr: the empty scene (ground grid, axes)
 };
 
 /// Renders and writes the PNG. Returns false with a one-line reason in *error.

@@ -6,12 +6,16 @@
 #include "views/CameraPreset.h"
 
 #include <QOpenGLWidget>
+#include <functional>
 #include <memory>
 
 class vtkRenderer;
 class vtkGenericOpenGLRenderWindow;
 
 namespace views {
+
+/// Stereo viewing for projection walls and 3D displays, as the original virtual environment had.
+enum class StereoMode { Off, Anaglyph, SideBySide, QuadBuffer };
 
 class ViewportWidget : public QOpenGLWidget {
     Q_OBJECT
@@ -22,6 +26,11 @@ public:
     /// The renderer scene content is added to (ground grid and axes are already there).
     vtkRenderer* renderer() const;
     vtkGenericOpenGLRenderWindow* renderWindow() const;
+
+    /// Where "fit" should look: fills xmin,xmax,ymin,ymax,zmin,zmax (world mm) and returns true, or
+    /// returns false to fit everything visible (the ground grid included).
+    using FitBoundsProvider = std::function<bool(double bounds[6])>;
+    void setFitBoundsProvider(FitBoundsProvider provider);
 
     void setCameraPreset(CameraPreset preset);
     CameraPreset cameraPreset() const;
@@ -34,6 +43,14 @@ public:
     /// Multisampling samples for anti-aliasing (0 = off). Costs about 4x in software GL.
     void setMultiSamples(int samples);
     int multiSamples() const;
+
+    /// Turns the camera about the scene's vertical axis (degrees), e.g. for a turntable.
+    void orbit(double degrees);
+
+    /// Returns false with a reason when the display cannot show the mode (quad-buffer stereo needs
+    /// a stereo-capable OpenGL visual).
+    bool setStereoMode(StereoMode mode, QString* problem = nullptr);
+    StereoMode stereoMode() const;
 
     /// Number of frames rendered so far (for tests and benchmarks).
     quint64 frameCount() const;

@@ -1,0 +1,465 @@
+// The properties panel (see PropertiesDock.h).
+#include "PropertiesDock.h"
+
+#include "model/Document.h"
+#include "model/Patterns.h"
+#include "model/commands/HookCommands.h"
+#include "model/commands/HoopCommands.h"
+#include "model/commands/SceneCommands.h"
+#include "model/commands/SectorCommands.h"
+#include "model/commands/StringingCommands.h"
+
+#include <QColorDialog>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QScrollArea>
+#include <QSignalBlocker>
+#include <QSpinBox>
+
+#include <cmath>
+
+namespace app {
+
+namespace {
+
+void setButtonColour(QPushButton* button, const QColor& colour) {
+    button->setText(colour.name());
+    button->setStyleSheet(QStringLiteral("QPushButton { background: %1; color: %2; }")
+                              .arg(colour.name(), colour.lightness() > 128 ? QStringLiteral("black")
+                                                                           : QStringLiteral("white")));
+}
+
+Eigen::Vector3d eulerDegrees(const Eigen::Quaterniond& q) {
+    // Rotation about x, then y, then z (fixed axes): R = Rz * Ry * Rx.
+    const Eigen::Vector3d zyx = q.normalized().toRotationMatrix().eulerAngles(2, 1, 0);
+    return Eigen::Vector3d(zyx[2], zyx[1], zyx[0]) * 180.0 / M_PI;
+}
+
+Eigen::Quaterniond fromEulerDegrees(const Eigen::Vector3d& deg) {
+    const Eigen::Vector3d r = deg * M_PI / 180.0;
+    return Eigen::Quaterniond(Eigen::AngleAxisd(r.z(), Eigen::Vector3d::UnitZ()) *
+                              Eigen::AngleAxisd(r.y(), Eigen::Vector3d::UnitY()) *
+                              Eigen::AngleAxisd(r.x(), Eigen::Vector3d::UnitX()));
+}
+
+const std::pair<sweep::CurveSpec::Kind, const char*> kCurveKinds[] = {
+    {sweep::CurveSpec::Kind::Circle, "Circle"},
+    {sweep::CurveSpec::Kind::Ellipse, "Ellipse"},
+    {sweep::CurveSpec::Kind::Rectangle, "Rectangle"},
+    {sweep::CurveSpec::Kind::Triangle, "Triangle"},
+    {sweep::CurveSpec::Kind::RegularPolygon, "Regular polygon"},
+    {sweep::CurveSpec::Kind::Superellipse, "Superellipse"},
+    {sweep::CurveSpec::Kind::LineSegment, "Line segment"},
+    {sweep::CurveSpec::Kind::Polyline, "Polyline"},
+    {sweep::CurveSpec::Kind::CatmullRom, "Catmull-Rom spline"},
+    {sweep::CurveSpec::Kind::BSpline, "B-spline"},
+    {sweep::CurveSpec::Kind::Freehand, "Freehand stroke"},
+};
+
+const std::pair<sweep::ProfileSpec::Kind, const char*> kProfileKinds[] = {
+    {sweep::ProfileSpec::Kind::Circle, "Circle"},
+    {sweep::ProfileSpec::Kind::Ellipse, "Ellipse"},
+    {sweep::ProfileSpec::Kind::Rectangle, "Rectangle"},
+    {sweep::ProfileSpec::Kind::Triangle, "Triangle"},
+    {sweep::ProfileSpec::Kind::Polyline, "Polyline"},
+};
+
+} // namespace
+
+PropertiesDock::PropertiesDock(model::Document& document, views::SelectionModel& selection, QWidget* parent)
+    : QDockWidget(tr("Properties"), parent), document_(document), selection_(selection) {
+    setObjectName(QStringLiteral("PropertiesDock"));
+    auto* scroll = new QScrollArea(this);
+    scroll->setWidgetResizable(true);
+    setWidget(scroll);
+    connect(&selection_, &views::SelectionModel::changed, this, &PropertiesDock::rebuild);
+    using model::Document;
+    for (auto signal : {&Document::hoopPoseChanged, &Document::hoopGeometryChanged,
+                        &Document::hoopAppearanceChanged, &Document::hoopMaterialChanged})
+        connect(&document_, signal, this, &PropertiesDock::refresh);
+    connect(&document_, &Document::sectorChanged, this, &PropertiesDock::refresh);
+    connect(&document_, &Document::stringingChanged, this, &PropertiesDock::refresh);
+    connect(&document_, &Document::hookChanged, this, &PropertiesDock::refresh);
+    connect(&document_, &Document::sceneChanged, this, &PropertiesDock::refresh);
+    connect(&document_, &Document::documentReset, this, &PropertiesDock::rebuild);
+    rebuild();
+}
+
+QWidget* PropertiesDock::field(const QString& label) const { return fields_.value(label); }
+
+void PropertiesDock::addRow(const QString& label, QWidget* field, std::function<void()> refresher) {
+    form_->addRow(label + QLatin1Char(':'), field);
+    fields_.insert(label, field);
+    if (refresher) {
+        refresher();
+        refreshers_.push_back(std::move(refresher));
+    }
+}
+
+QDoubleSpinBox* PropertiesDock::number(const QString& label, double min, double max, int decimals,
+                                       const QString& suffix, std::function<double()> get,
+                                       std::function<void(double)> set, const QString& tip) {
+    auto* box = new QDoubleSpinBox(page_);
+    box->setRange(min, max);
+    box->setDecimals(decimals);
+    box->setSuffix(suffix);
+    box->setKeyboardTracking(false);
+    box->setAccelerated(true);
+    box->setToolTip(tip);
+    connect(box, &QDoubleSpinBox::valueChanged, this, [get, set](double value) {
+        if (std::abs(value - get()) > 1e-12)
+            set(value);
+    });
+    addRow(label, box, [box, get] {
+        if (box->hasFocus())
+            return;
+        const QSignalBlocker block(box);
+        box->setValue(get());
+    });
+    return box;
+}
+
+void PropertiesDock::rebuild() {
+    refreshers_.clear();
+    fields_.clear();
+    page_ = new QWidget;
+    form_ = new QFormLayout(page_);
+    form_->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+    const QList<views::SelectionItem>& items = selection_.items();
+    shown_.reset();
+    if (!items.isEmpty())
+        shown_ = items.front();
+    if (!shown_) {
+        buildScene();
+    } else {
+        switch (shown_->kind) {
+        case views::SelectionItem::Kind::Hoop: buildHoop(model::HoopId(shown_->id)); break;
+        case views::SelectionItem::Kind::Sector: buildSector(model::SectorId(shown_->id)); break;
+        case views::SelectionItem::Kind::Stringing: buildStringing(model::StringingId(shown_->id)); break;
+        case views::SelectionItem::Kind::Hook: buildHook(model::HookId(shown_->id)); break;
+        }
+    }
+    if (items.size() > 1)
+        form_->addRow(new QLabel(tr("<i>%1 objects selected; showing the first.</i>").arg(items.size())));
+    static_cast<QScrollArea*>(widget())->setWidget(page_);
+}
+
+void PropertiesDock::refresh() {
+    // The object may be gone (undo of its creation): the selection prunes itself and rebuilds.
+    for (const auto& refresher : refreshers_)
+        refresher();
+}
+
+void PropertiesDock::buildScene() {
+    form_->addRow(new QLabel(tr("<b>Scene</b> — select an object to edit it")));
+    auto scene = [this] { return document_.scene(); };
+    number(tr("Ground height"), -100000, 100000, 1, tr(" mm"), [scene] { return scene().groundHeightMm; },
+           [this, scene](double v) {
+               model::Scene s = scene();
+               s.groundHeightMm = v;
+               document_.undoStack().push(new model::EditSceneCommand(document_, s));
+           });
+    number(tr("Gravity"), 0, 100000, 1, tr(" mm/s²"), [scene] { return -scene().gravityMmPerS2.z(); },
+           [this, scene](double v) {
+               model::Scene s = scene();
+               s.gravityMmPerS2 = Eigen::Vector3d(0, 0, -v);
+               document_.undoStack().push(new model::EditSceneCommand(document_, s));
+           },
+           tr("Downwards (−Z); 9810 mm/s² on Earth"));
+}
+
+void PropertiesDock::buildHoop(model::HoopId id) {
+    auto hoop = [this, id]() -> const model::Hoop& {
+        static const model::Hoop none;
+        const model::Hoop* h = document_.hoop(id);
+        return h ? *h : none;
+    };
+    form_->addRow(new QLabel(tr("<b>Hoop</b>")));
+    auto* name = new QLineEdit(page_);
+    connect(name, &QLineEdit::editingFinished, this, [this, id, name, hoop] {
+        if (name->text() != hoop().name)
+            document_.undoStack().push(new model::RenameCommand(document_, id, name->text()));
+    });
+    addRow(tr("Name"), name, [name, hoop] {
+        if (!name->hasFocus())
+            name->setText(hoop().name);
+    });
+    auto* colour = new QPushButton(page_);
+    connect(colour, &QPushButton::clicked, this, [this, id, hoop] {
+        const QColor c = QColorDialog::getColor(hoop().colour, this, tr("Hoop Colour"));
+        if (c.isValid())
+            document_.undoStack().push(new model::RecolourHoopCommand(document_, id, c));
+    });
+    addRow(tr("Colour"), colour, [colour, hoop] { setButtonColour(colour, hoop().colour); });
+
+    const char* axes[] = {"X", "Y", "Z"};
+    for (int axis = 0; axis < 3; ++axis) {
+        number(QString::fromLatin1(axes[axis]), -100000, 100000, 1, tr(" mm"),
+               [hoop, axis] { return hoop().pose.position[axis]; },
+               [this, id, hoop, axis](double v) {
+                   model::Pose pose = hoop().pose;
+                   pose.position[axis] = v;
+                   document_.undoStack().push(new model::MoveHoopCommand(document_, id, pose));
+               });
+    }
+    for (int axis = 0; axis < 3; ++axis) {
+        number(tr("Rotation %1").arg(QLatin1String(axes[axis])), -360, 360, 2, tr(" °"),
+               [hoop, axis] { return eulerDegrees(hoop().pose.rotation)[axis]; },
+               [this, id, hoop, axis](double v) {
+                   Eigen::Vector3d e = eulerDegrees(hoop().pose.rotation);
+                   e[axis] = v;
+                   model::Pose pose = hoop().pose;
+                   pose.rotation = fromEulerDegrees(e);
+                   document_.undoStack().push(new model::MoveHoopCommand(document_, id, pose));
+               },
+               tr("Fixed-axis angles: about X, then Y, then Z"));
+    }
+
+    auto* shapeKind = new QComboBox(page_);
+    for (const auto& [kind, text] : kCurveKinds)
+        shapeKind->addItem(tr(text), int(kind));
+    connect(shapeKind, &QComboBox::activated, this, [this, id, hoop, shapeKind](int index) {
+        model::HoopShape shape = hoop().shape;
+        const auto kind = sweep::CurveSpec::Kind(shapeKind->itemData(index).toInt());
+        if (kind == shape.curve.kind)
+            return;
+        const bool needsPoints = kind == sweep::CurveSpec::Kind::Polyline ||
+                                 kind == sweep::CurveSpec::Kind::CatmullRom ||
+                                 kind == sweep::CurveSpec::Kind::BSpline ||
+                                 kind == sweep::CurveSpec::Kind::Freehand;
+        if (needsPoints && shape.curve.points.size() < 3) {
+            // Start from the current outline so the hoop keeps its look.
+            const auto& line = document_.solid(id).centreline();
+            const size_t step = std::max<size_t>(1, line.size() / 16);
+            shape.curve.points.clear();
+            for (size_t i = 0; i < line.size(); i += step)
+                shape.curve.points.push_back(line[i]);
+        }
+        shape.curve.kind = kind;
+        document_.undoStack().push(new model::EditHoopShapeCommand(document_, id, shape));
+    });
+    addRow(tr("Shape"), shapeKind, [shapeKind, hoop] {
+        const QSignalBlocker block(shapeKind);
+        shapeKind->setCurrentIndex(shapeKind->findData(int(hoop().shape.curve.kind)));
+    });
+    auto shapeNumber = [&](const QString& label, double min, double max, double sweep::CurveSpec::*member,
+                           const QString& suffix) {
+        number(label, min, max, 1, suffix, [hoop, member] { return hoop().shape.curve.*member; },
+               [this, id, hoop, member](double v) {
+                   model::HoopShape shape = hoop().shape;
+                   shape.curve.*member = v;
+                   document_.undoStack().push(new model::EditHoopShapeCommand(document_, id, shape));
+               });
+    };
+    shapeNumber(tr("Width"), 1, 100000, &sweep::CurveSpec::width, tr(" mm"));
+    shapeNumber(tr("Height"), 1, 100000, &sweep::CurveSpec::height, tr(" mm"));
+    shapeNumber(tr("Corner radius"), 0, 100000, &sweep::CurveSpec::cornerRadius, tr(" mm"));
+    shapeNumber(tr("Exponent"), 0.2, 100, &sweep::CurveSpec::exponent, QString());
+    auto* sides = new QSpinBox(page_);
+    sides->setRange(3, 64);
+    sides->setKeyboardTracking(false);
+    connect(sides, &QSpinBox::valueChanged, this, [this, id, hoop](int v) {
+        if (v == hoop().shape.curve.sides)
+            return;
+        model::HoopShape shape = hoop().shape;
+        shape.curve.sides = v;
+        document_.undoStack().push(new model::EditHoopShapeCommand(document_, id, shape));
+    });
+    addRow(tr("Sides"), sides, [sides, hoop] {
+        const QSignalBlocker block(sides);
+        sides->setValue(hoop().shape.curve.sides);
+    });
+
+    auto* profileKind = new QComboBox(page_);
+    for (const auto& [kind, text] : kProfileKinds)
+        profileKind->addItem(tr(text), int(kind));
+    connect(profileKind, &QComboBox::activated, this, [this, id, hoop, profileKind](int index) {
+        sweep::ProfileSpec profile = hoop().shape.profile;
+        profile.kind = sweep::ProfileSpec::Kind(profileKind->itemData(index).toInt());
+        if (profile.kind == sweep::ProfileSpec::Kind::Polyline && profile.points.size() < 3)
+            profile.points = {{-0.5 * profile.width, -0.5 * profile.height},
+                              {0.5 * profile.width, -0.5 * profile.height},
+                              {0.0, 0.5 * profile.height}};
+        document_.undoStack().push(new model::EditHoopProfileCommand(document_, id, profile));
+    });
+    addRow(tr("Profile"), profileKind, [profileKind, hoop] {
+        const QSignalBlocker block(profileKind);
+        profileKind->setCurrentIndex(profileKind->findData(int(hoop().shape.profile.kind)));
+    });
+    auto profileNumber = [&](const QString& label, double min, double max, double sweep::ProfileSpec::*member,
+                             const QString& suffix, int decimals) {
+        number(label, min, max, decimals, suffix, [hoop, member] { return hoop().shape.profile.*member; },
+               [this, id, hoop, member](double v) {
+                   sweep::ProfileSpec profile = hoop().shape.profile;
+                   profile.*member = v;
+                   document_.undoStack().push(new model::EditHoopProfileCommand(document_, id, profile));
+               });
+    };
+    profileNumber(tr("Profile width"), 0.1, 1000, &sweep::ProfileSpec::width, tr(" mm"), 2);
+    profileNumber(tr("Profile height"), 0.1, 1000, &sweep::ProfileSpec::height, tr(" mm"), 2);
+    profileNumber(tr("Twist at start"), -3600, 3600, &sweep::ProfileSpec::twistStartDeg, tr(" °"), 1);
+    profileNumber(tr("Twist at end"), -3600, 3600, &sweep::ProfileSpec::twistEndDeg, tr(" °"), 1);
+    profileNumber(tr("Scale at start"), 0.05, 20, &sweep::ProfileSpec::scaleStart, tr(" ×"), 2);
+    profileNumber(tr("Scale at end"), 0.05, 20, &sweep::ProfileSpec::scaleEnd, tr(" ×"), 2);
+    number(tr("Density"), 0.01, 30, 3, tr(" g/cm³"), [hoop] { return hoop().densityGPerCm3; },
+           [this, id](double v) {
+               document_.undoStack().push(new model::EditHoopMaterialCommand(document_, id, v));
+           },
+           tr("Wood ≈ 0.6, acrylic 1.2, aluminium 2.7, steel 7.85"));
+
+    auto* info = new QLabel(page_);
+    info->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    addRow(tr("Derived"), info, [this, id, info, hoop] {
+        const sweep::HoopSolid& solid = document_.solid(id);
+        const sweep::MassProperties mass = solid.massProperties(hoop().densityGPerCm3 / 1000.0);
+        QString text = tr("length %1 mm · mass %2 g").arg(solid.length(), 0, 'f', 1).arg(mass.mass, 0, 'f', 1);
+        const QString error = document_.solidError(id);
+        if (!error.isEmpty())
+            text += QStringLiteral("\n⚠ ") + error;
+        info->setText(text);
+    });
+}
+
+void PropertiesDock::buildSector(model::SectorId id) {
+    auto sector = [this, id]() -> const model::Sector& {
+        static const model::Sector none;
+        const model::Sector* s = document_.sector(id);
+        return s ? *s : none;
+    };
+    auto push = [this](const model::Sector& s) {
+        document_.undoStack().push(new model::EditSectorCommand(document_, s));
+    };
+    form_->addRow(new QLabel(tr("<b>Sector</b>")));
+    auto* name = new QLineEdit(page_);
+    connect(name, &QLineEdit::editingFinished, this, [this, id, name, sector] {
+        if (name->text() != sector().name)
+            document_.undoStack().push(new model::RenameCommand(document_, id, name->text()));
+    });
+    addRow(tr("Name"), name, [name, sector] {
+        if (!name->hasFocus())
+            name->setText(sector().name);
+    });
+    number(tr("Start"), 0, 100, 2, tr(" %"), [sector] { return 100.0 * sector().start; },
+           [sector, push](double v) {
+               model::Sector s = sector();
+               s.start = v / 100.0;
+               push(s);
+           },
+           tr("Where the holes begin, as a share of the hoop's length from its seam"));
+    number(tr("End"), 0, 100, 2, tr(" %"), [sector] { return 100.0 * sector().end; },
+           [sector, push](double v) {
+               model::Sector s = sector();
+               s.end = v / 100.0;
+               push(s);
+           },
+           tr("Where the holes end; less than the start wraps past the seam; equal = whole loop"));
+    auto* holes = new QSpinBox(page_);
+    holes->setRange(1, 10000);
+    holes->setKeyboardTracking(false);
+    connect(holes, &QSpinBox::valueChanged, this, [sector, push](int v) {
+        if (v == sector().anchorCount)
+            return;
+        model::Sector s = sector();
+        s.anchorCount = v;
+        push(s);
+    });
+    addRow(tr("Holes"), holes, [holes, sector] {
+        const QSignalBlocker block(holes);
+        holes->setValue(sector().anchorCount);
+    });
+    number(tr("Side"), -360, 360, 1, tr(" °"), [sector] { return sector().sideDeg; },
+           [sector, push](double v) {
+               model::Sector s = sector();
+               s.sideDeg = v;
+               push(s);
+           },
+           tr("Angle around the profile where the holes are drilled"));
+    auto* direction = new QComboBox(page_);
+    direction->addItem(tr("Forward"), int(model::SectorDirection::Forward));
+    direction->addItem(tr("Reverse"), int(model::SectorDirection::Reverse));
+    connect(direction, &QComboBox::activated, this, [sector, push, direction](int index) {
+        model::Sector s = sector();
+        s.direction = model::SectorDirection(direction->itemData(index).toInt());
+        if (s.direction != sector().direction)
+            push(s);
+    });
+    addRow(tr("Direction"), direction, [direction, sector] {
+        const QSignalBlocker block(direction);
+        direction->setCurrentIndex(direction->findData(int(sector().direction)));
+    });
+}
+
+void PropertiesDock::buildStringing(model::StringingId id) {
+    auto stringing = [this, id]() -> const model::Stringing& {
+        static const model::Stringing none;
+        const model::Stringing* s = document_.stringing(id);
+        return s ? *s : none;
+    };
+    form_->addRow(new QLabel(tr("<b>Stringing</b> — the Pattern panel shows its index pairs")));
+    auto* name = new QLineEdit(page_);
+    connect(name, &QLineEdit::editingFinished, this, [this, id, name, stringing] {
+        if (name->text() != stringing().name)
+            document_.undoStack().push(new model::RenameCommand(document_, id, name->text()));
+    });
+    addRow(tr("Name"), name, [name, stringing] {
+        if (!name->hasFocus())
+            name->setText(stringing().name);
+    });
+    auto* colour = new QPushButton(page_);
+    connect(colour, &QPushButton::clicked, this, [this, id, stringing] {
+        const QColor c = QColorDialog::getColor(stringing().colour, this, tr("String Colour"));
+        if (c.isValid())
+            document_.undoStack().push(new model::RecolourStringingCommand(document_, id, c));
+    });
+    addRow(tr("Colour"), colour, [colour, stringing] { setButtonColour(colour, stringing().colour); });
+    auto material = [this, id, stringing](auto edit) {
+        model::StringMaterial m = stringing().material;
+        edit(m);
+        document_.undoStack().push(new model::EditStringMaterialCommand(document_, id, m));
+    };
+    number(tr("Diameter"), 0.01, 50, 2, tr(" mm"), [stringing] { return stringing().material.diameterMm; },
+           [material](double v) { material([v](model::StringMaterial& m) { m.diameterMm = v; }); });
+    number(tr("Stiffness EA"), 1, 1e9, 0, tr(" N"), [stringing] { return stringing().material.stiffnessEaN; },
+           [material](double v) { material([v](model::StringMaterial& m) { m.stiffnessEaN = v; }); },
+           tr("Axial stiffness: Young's modulus times cross-section area"));
+    number(tr("Breaking load"), 0.1, 1e7, 1, tr(" N"), [stringing] { return stringing().material.breakingLoadN; },
+           [material](double v) { material([v](model::StringMaterial& m) { m.breakingLoadN = v; }); });
+    auto* info = new QLabel(page_);
+    addRow(tr("Strings"), info, [this, id, info] {
+        double total = 0;
+        for (const model::StringSegment& s : document_.strings(id))
+            total += s.length;
+        info->setText(tr("%1 strings, %2 mm of thread").arg(document_.strings(id).size()).arg(total, 0, 'f', 0));
+    });
+}
+
+void PropertiesDock::buildHook(model::HookId id) {
+    auto hook = [this, id]() -> const model::Hook& {
+        static const model::Hook none;
+        const model::Hook* h = document_.hook(id);
+        return h ? *h : none;
+    };
+    form_->addRow(new QLabel(tr("<b>Hook</b>")));
+    const char* axes[] = {"X", "Y", "Z"};
+    for (int axis = 0; axis < 3; ++axis) {
+        number(QString::fromLatin1(axes[axis]), -100000, 100000, 1, tr(" mm"),
+               [hook, axis] { return hook().position[axis]; },
+               [this, hook, axis](double v) {
+                   model::Hook h = hook();
+                   h.position[axis] = v;
+                   document_.undoStack().push(new model::EditHookCommand(document_, h));
+               });
+    }
+    number(tr("String length"), 1, 100000, 1, tr(" mm"), [hook] { return hook().lengthMm; },
+           [this, hook](double v) {
+               model::Hook h = hook();
+               h.lengthMm = v;
+               document_.undoStack().push(new model::EditHookCommand(document_, h));
+           });
+}
+
+} // namespace app

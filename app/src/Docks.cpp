@@ -1,0 +1,46 @@
+// The dock panels of the main window (see Docks.h).
+#include "Docks.h"
+
+#include "app/MainWindow.h"
+#include "docks/OutlinerDock.h"
+#include "docks/PatternEditorDock.h"
+#include "docks/PropertiesDock.h"
+#include "docks/ShapeLibraryDock.h"
+#include "model/Document.h"
+
+#include <QDockWidget>
+#include <QMenu>
+#include <QUndoView>
+
+namespace app {
+
+Docks::Docks(MainWindow& window, model::Document& document, views::SelectionModel& selection,
+             views::ViewLayout& layout) {
+    outliner_ = new OutlinerDock(document, selection, layout, &window);
+    QObject::connect(outliner_, &OutlinerDock::deleteRequested, &window, &MainWindow::deleteSelection);
+    properties_ = new PropertiesDock(document, selection, &window);
+    patterns_ = new PatternEditorDock(document, selection, &window);
+    shapes_ = new ShapeLibraryDock(document, selection, &window);
+    history_ = new QDockWidget(QObject::tr("History"), &window);
+    history_->setObjectName(QStringLiteral("HistoryDock"));
+    auto* undoView = new QUndoView(&document.undoStack(), history_);
+    undoView->setEmptyLabel(QObject::tr("<opened document>"));
+    history_->setWidget(undoView);
+}
+
+void Docks::addTo(QMainWindow* window, QMenu* viewMenu) {
+    window->addDockWidget(Qt::LeftDockWidgetArea, outliner_);
+    window->addDockWidget(Qt::LeftDockWidgetArea, shapes_);
+    window->addDockWidget(Qt::RightDockWidgetArea, properties_);
+    window->addDockWidget(Qt::RightDockWidgetArea, patterns_);
+    window->addDockWidget(Qt::RightDockWidgetArea, history_);
+    window->tabifyDockWidget(patterns_, history_);
+    patterns_->raise();
+    window->resizeDocks({outliner_, properties_}, {230, 290}, Qt::Horizontal);
+    QMenu* panels = viewMenu->addMenu(QObject::tr("P&anels"));
+    for (QDockWidget* dock : std::initializer_list<QDockWidget*>{outliner_, properties_, patterns_,
+                                                                 history_, shapes_})
+        panels->addAction(dock->toggleViewAction());
+}
+
+} // namespace app

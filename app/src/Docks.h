@@ -1,0 +1,47 @@
+// Docks: creates the editor's dock panels — Outliner, Properties, Pattern editor, History and
+// Shape library — and adds them to the main window with toggle actions in the View menu.
+#pragma once
+
+#include <QList>
+
+class QDockWidget;
+class QMainWindow;
+class QMenu;
+
+namespace model {
+class Document;
+}
+namespace views {
+class SelectionModel;
+class ViewLayout;
+} // namespace views
+
+namespace app {
+
+class MainWindow;
+class OutlinerDock;
+class PropertiesDock;
+class PatternEditorDock;
+class ShapeLibraryDock;
+
+class Docks {
+public:
+    Docks(MainWindow& window, model::Document& document, views::SelectionModel& selection,
+          views::ViewLayout& layout);
+    void addTo(QMainWindow* window, QMenu* viewMenu);
+
+    OutlinerDock* outliner() const { return outliner_; }
+    PropertiesDock* properties() const { return properties_; }
+    PatternEditorDock* patternEditor() const { return patterns_; }
+    ShapeLibraryDock* shapeLibrary() const { return shapes_; }
+    QDockWidget* history() const { return history_; }
+
+private:
+    OutlinerDock* outliner_;
+    PropertiesDock* properties_;
+    PatternEditorDock* patterns_;
+    ShapeLibraryDock* shapes_;
+    QDockWidget* history_;
+};
+
+} // namespace app

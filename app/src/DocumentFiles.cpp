@@ -1,0 +1,207 @@
+// File menu behaviour (see DocumentFiles.h).
+#include "DocumentFiles.h"
+
+#include "model/Document.h"
+
+#include <QAction>
+#include <QDir>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QMenu>
+#include <QMessageBox>
+#include <QSettings>
+#include <QStyle>
+#include <QWidget>
+
+namespace app {
+
+namespace {
+
+constexpr int kMaxRecent = 8;
+const QString kRecentKey = QStringLiteral("files/recent");
+
+// The model reports one problem per line; a status line or stderr wants one line.
+QString oneLine(const QString& problems) {
+    const QStringList lines = problems.split(QLatin1Char('\n'), Qt::SkipEmptyParts);
+    if (lines.isEmpty())
+        return QString();
+    if (lines.size() == 1)
+        return lines.front();
+    return QObject::tr("%1 (and %n more problem(s))", nullptr, int(lines.size() - 1)).arg(lines.front());
+}
+
+} // namespace
+
+DocumentFiles::DocumentFiles(model::Document& document, QWidget* dialogParent, QObject* parent)
+    : QObject(parent), document_(document), dialogParent_(dialogParent) {
+    QStyle* style = dialogParent->style();
+    newAction_ = new QAction(style->standardIcon(QStyle::SP_FileIcon), tr("&New"), this);
+    newAction_->setShortcut(QKeySequence::New);
+    newAction_->setStatusTip(tr("Start an empty sculpture"));
+    connect(newAction_, &QAction::triggered, this, &DocumentFiles::newDocument);
+
+    openAction_ = new QAction(style->standardIcon(QStyle::SP_DialogOpenButton), tr("&Open…"), this);
+    openAction_->setShortcut(QKeySequence::Open);
+    openAction_->setStatusTip(tr("Open a sculpture file (.sculpt)"));
+    connect(openAction_, &QAction::triggered, this, &DocumentFiles::openWithDialog);
+
+    saveAction_ = new QAction(style->standardIcon(QStyle::SP_DialogSaveButton), tr("&Save"), this);
+    saveAction_->setShortcut(QKeySequence::Save);
+    saveAction_->setStatusTip(tr("Save the sculpture"));
+    connect(saveAction_, &QAction::triggered, this, &DocumentFiles::save);
+
+    saveAsAction_ = new QAction(tr("Save &As…"), this);
+    saveAsAction_->setShortcut(QKeySequence::SaveAs);
+    saveAsAction_->setStatusTip(tr("Save the sculpture under a new name"));
+    connect(saveAsAction_, &QAction::triggered, this, &DocumentFiles::saveAs);
+
+    recentMenu_ = new QMenu(tr("Open &Recent"), dialogParent);
+    rebuildRecentMenu();
+}
+
+QString DocumentFiles::displayName() const {
+    return path_.isEmpty() ? tr("Untitled") : QFileInfo(path_).fileName();
+}
+
+QStringList DocumentFiles::recentFiles() const {
+    return QSettings().value(kRecentKey).toStringList();
+}
+
+bool DocumentFiles::open(const QString& path, QString* error) {
+    const QFileInfo info(path);
+    if (!info.exists()) {
+        *error = tr("cannot open '%1': no such file").arg(path);
+        return false;
+    }
+    if (!info.isReadable() || info.isDir()) {
+        *error = tr("cannot open '%1': %2")
+                     .arg(path, info.isDir() ? tr("it is a folder") : tr("permission denied"));
+        return false;
+    }
+    QString problems;
+    if (!document_.load(path, &problems)) {
+        *error = tr("cannot open '%1': %2").arg(path, oneLine(problems));
+        return false;
+    }
+    setCurrentPath(info.absoluteFilePath());
+    addRecent(info.absoluteFilePath());
+    emit opened();
+    return true;
+}
+
+bool DocumentFiles::saveTo(const QString& path, QString* error) {
+    QString problem;
+    if (!document_.save(path, &problem)) {
+        *error = tr("cannot save '%1': %2").arg(path, oneLine(problem));
+        return false;
+    }
+    setCurrentPath(QFileInfo(path).absoluteFilePath());
+    addRecent(QFileInfo(path).absoluteFilePath());
+    return true;
+}
+
+bool DocumentFiles::maybeSave() {
+    if (document_.undoStack().isClean())
+        return true;
+    const auto answer = QMessageBox::warning(
+        dialogParent_, tr("Unsaved Changes"),
+        tr("“%1” has changes that are not saved.\nSave them before going on?").arg(displayName()),
+        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+    if (answer == QMessageBox::Save)
+        return save();
+    return answer == QMessageBox::Discard;
+}
+
+void DocumentFiles::newDocument() {
+    if (!maybeSave())
+        return;
+    document_.reset(model::DocumentData{});
+    setCurrentPath(QString());
+}
+
+void DocumentFiles::openWithDialog() {
+    if (!maybeSave())
+        return;
+    const QString start = path_.isEmpty() ? QDir::homePath() : QFileInfo(path_).absolutePath();
+    const QString path = QFileDialog::getOpenFileName(dialogParent_, tr("Open Sculpture"), start,
+                                                      tr("Sculptures (*.sculpt);;All files (*)"));
+    if (path.isEmpty())
+        return;
+    QString error;
+    if (!open(path, &error))
+        QMessageBox::warning(dialogParent_, tr("Open Sculpture"), error);
+}
+
+bool DocumentFiles::save() {
+    if (path_.isEmpty())
+        return saveAs();
+    QString error;
+    if (!saveTo(path_, &error)) {
+        QMessageBox::warning(dialogParent_, tr("Save Sculpture"),
+                             error + tr("\nThe file on disk was left as it was."));
+        return false;
+    }
+    return true;
+}
+
+bool DocumentFiles::saveAs() {
+    const QString start = path_.isEmpty() ? QDir::home().filePath(QStringLiteral("untitled.sculpt"))
+                                          : path_;
+    QString path = QFileDialog::getSaveFileName(dialogParent_, tr("Save Sculpture As"), start,
+                                                tr("Sculptures (*.sculpt)"));
+    if (path.isEmpty())
+        return false;
+    if (!path.endsWith(QStringLiteral(".sculpt"), Qt::CaseInsensitive))
+        path += QStringLiteral(".sculpt");
+    QString error;
+    if (!saveTo(path, &error)) {
+        QMessageBox::warning(dialogParent_, tr("Save Sculpture"), error);
+        return false;
+    }
+    return true;
+}
+
+void DocumentFiles::addRecent(const QString& path) {
+    QSettings settings;
+    QStringList files = settings.value(kRecentKey).toStringList();
+    files.removeAll(path);
+    files.prepend(path);
+    while (files.size() > kMaxRecent)
+        files.removeLast();
+    settings.setValue(kRecentKey, files);
+    rebuildRecentMenu();
+}
+
+void DocumentFiles::rebuildRecentMenu() {
+    recentMenu_->clear();
+    const QStringList files = recentFiles();
+    for (int i = 0; i < files.size(); ++i) {
+        const QString path = files[i];
+        QAction* action = recentMenu_->addAction(
+            QStringLiteral("&%1 %2").arg(i + 1).arg(QFileInfo(path).fileName()));
+        action->setStatusTip(path);
+        connect(action, &QAction::triggered, this, [this, path] {
+            if (!maybeSave())
+                return;
+            QString error;
+            if (!open(path, &error))
+                QMessageBox::warning(dialogParent_, tr("Open Sculpture"), error);
+        });
+    }
+    if (files.isEmpty()) {
+        recentMenu_->addAction(tr("No recent files"))->setEnabled(false);
+    } else {
+        recentMenu_->addSeparator();
+        connect(recentMenu_->addAction(tr("&Clear List")), &QAction::triggered, this, [this] {
+            QSettings().remove(kRecentKey);
+            rebuildRecentMenu();
+        });
+    }
+}
+
+void DocumentFiles::setCurrentPath(const QString& path) {
+    path_ = path;
+    emit currentPathChanged(path);
+}
+
+} // namespace app

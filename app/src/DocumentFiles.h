@@ -1,0 +1,66 @@
+// DocumentFiles: the File menu's behaviour for one document — New, Open, Save, Save As, Recent
+// files, drag-and-drop opening, and the unsaved-changes prompt that guards every way of losing work.
+// The main window owns one and wires its actions; the document never knows about it.
+#pragma once
+
+#include <QObject>
+#include <QString>
+#include <QStringList>
+
+class QAction;
+class QMenu;
+class QWidget;
+
+namespace model {
+class Document;
+}
+
+namespace app {
+
+class DocumentFiles : public QObject {
+    Q_OBJECT
+public:
+    DocumentFiles(model::Document& document, QWidget* dialogParent, QObject* parent = nullptr);
+
+    QAction* newAction() const { return newAction_; }
+    QAction* openAction() const { return openAction_; }
+    QAction* saveAction() const { return saveAction_; }
+    QAction* saveAsAction() const { return saveAsAction_; }
+    QMenu* recentMenu() const { return recentMenu_; }
+
+    /// Loads `path`; on failure the document is unchanged and *error says why in one line.
+    bool open(const QString& path, QString* error);
+    /// Saves to `path` (and makes it current); false with a one-line reason on failure.
+    bool saveTo(const QString& path, QString* error);
+    /// Asks what to do with unsaved changes; true when it is fine to go on (saved or discarded).
+    bool maybeSave();
+
+    QString currentPath() const { return path_; }
+    /// "name.sculpt" or "Untitled".
+    QString displayName() const;
+    QStringList recentFiles() const;
+
+signals:
+    void currentPathChanged(const QString& path);
+    void opened();
+
+private:
+    void newDocument();
+    void openWithDialog();
+    bool save();
+    bool saveAs();
+    void addRecent(const QString& path);
+    void rebuildRecentMenu();
+    void setCurrentPath(const QString& path);
+
+    model::Document& document_;
+    QWidget* dialogParent_;
+    QString path_;
+    QAction* newAction_;
+    QAction* openAction_;
+    QAction* saveAction_;
+    QAction* saveAsAction_;
+    QMenu* recentMenu_;
+};
+
+} // namespace app

@@ -1,0 +1,42 @@
+// ToolManager: owns the six tools, their checkable actions (toolbar, Tools menu, shortcuts) and
+// routes each viewport's mouse, key and context-menu events to the active tool.
+#pragma once
+
+#include "Tool.h"
+
+#include <QList>
+#include <QObject>
+
+class QAction;
+class QActionGroup;
+
+namespace app {
+
+class ToolManager : public QObject {
+    Q_OBJECT
+public:
+    ToolManager(ToolContext context, QObject* parent = nullptr);
+
+    const QList<Tool*>& tools() const { return tools_; }
+    const QList<QAction*>& actions() const { return actions_; }
+    Tool* activeTool() const { return active_; }
+    Tool* tool(const QString& name) const;
+    void setActiveTool(Tool* tool);
+    /// Starts routing the events of the layout's viewports.
+    void attach();
+
+signals:
+    void activeToolChanged(app::Tool* tool);
+
+protected:
+    bool eventFilter(QObject* watched, QEvent* event) override;
+
+private:
+    ToolContext ctx_;
+    QList<Tool*> tools_;
+    QList<QAction*> actions_;
+    QActionGroup* group_ = nullptr;
+    Tool* active_ = nullptr;
+};
+
+} // namespace app

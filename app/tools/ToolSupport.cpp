@@ -1,0 +1,156 @@
+// Shared tool helpers (see ToolSupport.h).
+#include "ToolSupport.h"
+
+#include "model/Document.h"
+#include "model/Patterns.h"
+#include "model/commands/SectorCommands.h"
+#include "model/commands/StringingCommands.h"
+#include "views/Selection.h"
+
+#include <QActionGroup>
+#include <QColorDialog>
+#include <QInputDialog>
+#include <QMenu>
+
+#include <atomic>
+
+namespace app {
+
+void LiveEdit::push(QUndoCommand* command) {
+    QUndoStack& stack = document_.undoStack();
+    // Undo this gesture's previous step only if it is the one on top of the stack (a refused,
+    // obsolete command is deleted by push and never lands).
+    if (last_ && stack.index() > 0 && stack.command(stack.index() - 1) == last_)
+        stack.undo();
+    const int before = stack.index();
+    stack.push(command);
+    last_ = stack.index() > before ? stack.command(stack.index() - 1) : nullptr;
+}
+
+quint64 nextDragId() {
+    static std::atomic<quint64> counter{1};
+    return counter++;
+}
+
+void addStringingMenu(QMenu* menu, model::Document& document, model::StringingId id,
+                      QWidget* dialogParent) {
+    const model::Stringing* stringing = document.stringing(id);
+    if (!stringing)
+        return;
+    const QString title = stringing->name.isEmpty() ? QObject::tr("Stringing") : stringing->name;
+    QMenu* sub = menu->addMenu(title);
+    QMenu* patterns = sub->addMenu(QObject::tr("Pattern"));
+    auto* group = new QActionGroup(patterns);
+    const model::PatternRegistry& registry = model::PatternRegistry::instance();
+    for (const QString& name : registry.names()) {
+        const model::PatternDefinition* def = registry.find(name);
+        QAction* action = patterns->addAction(def->displayName);
+        action->setToolTip(def->description);
+        action->setCheckable(true);
+        action->setChecked(stringing->pattern.name == name);
+        group->addAction(action);
+        QObject::connect(action, &QAction::triggered, dialogParent, [&document, id, name] {
+            model::PatternSpec spec;
+            spec.name = name;
+            document.undoStack().push(new model::SetStringingPatternCommand(document, id, spec));
+        });
+    }
+    if (const model::PatternDefinition* def = registry.find(stringing->pattern.name)) {
+        for (const model::PatternParameter& parameter : def->parameters) {
+            QAction* action = sub->addAction(QObject::tr("%1…").arg(parameter.label));
+            QObject::connect(action, &QAction::triggered, dialogParent,
+                             [&document, id, parameter, dialogParent] {
+                                 const model::Stringing* s = document.stringing(id);
+                                 if (!s)
+                                     return;
+                                 bool ok = false;
+                                 const int current =
+                                     s->pattern.parameters.value(parameter.key, parameter.defaultValue);
+                                 const int value = QInputDialog::getInt(
+                                     dialogParent, parameter.label, parameter.label, current,
+                                     parameter.minimum, parameter.maximum, 1, &ok);
+                                 if (!ok)
+                                     return;
+                                 model::PatternSpec spec = s->pattern;
+                                 spec.parameters[parameter.key] = value;
+                                 document.undoStack().push(
+                                     new model::SetStringingPatternCommand(document, id, spec));
+                             });
+        }
+    }
+    QObject::connect(sub->addAction(QObject::tr("String Colour…")), &QAction::triggered,
+                     dialogParent, [&document, id, dialogParent] {
+                         const model::Stringing* s = document.stringing(id);
+                         if (!s)
+                             return;
+                         const QColor colour = QColorDialog::getColor(
+                             s->colour, dialogParent, QObject::tr("String Colour"));
+                         if (colour.isValid())
+                             document.undoStack().push(
+                                 new model::RecolourStringingCommand(document, id, colour));
+                     });
+    sub->addSeparator();
+    QObject::connect(sub->addAction(QObject::tr("Remove Stringing")), &QAction::triggered,
+                     dialogParent, [&document, id] {
+                         document.undoStack().push(new model::RemoveStringingCommand(document, id));
+                     });
+}
+
+void addSectorMenu(QMenu* menu, model::Document& document, views::SelectionModel& selection,
+                   model::SectorId id, QWidget* dialogParent) {
+    const model::Sector* sector = document.sector(id);
+    if (!sector)
+        return;
+    QObject::connect(menu->addAction(QObject::tr("Holes in Sector…")), &QAction::triggered,
+                     dialogParent, [&document, id, dialogParent] {
+                         const model::Sector* s = document.sector(id);
+                         if (!s)
+                             return;
+                         bool ok = false;
+                         const int n = QInputDialog::getInt(
+                             dialogParent, QObject::tr("Holes"),
+                             QObject::tr("Number of anchor holes:"), s->anchorCount, 1, 10000, 1, &ok);
+                         if (!ok)
+                             return;
+                         model::Sector edited = *s;
+                         edited.anchorCount = n;
+                         document.undoStack().push(new model::EditSectorCommand(document, edited));
+                     });
+    QObject::connect(menu->addAction(QObject::tr("Reverse Hole Order")), &QAction::triggered,
+                     dialogParent, [&document, id] {
+                         const model::Sector* s = document.sector(id);
+                         if (!s)
+                             return;
+                         model::Sector edited = *s;
+                         edited.direction = s->direction == model::SectorDirection::Forward
+                                                ? model::SectorDirection::Reverse
+                                                : model::SectorDirection::Forward;
+                         document.undoStack().push(new model::EditSectorCommand(document, edited));
+                     });
+    // Connect to the other selected sector.
+    for (const views::SelectionItem& item : selection.items()) {
+        if (item.kind != views::SelectionItem::Kind::Sector || item.id == id.value)
+            continue;
+        const model::SectorId other(item.id);
+        const model::Sector* o = document.sector(other);
+        if (!o)
+            continue;
+        QObject::connect(
+            menu->addAction(QObject::tr("String to “%1”").arg(o->name)), &QAction::triggered,
+            dialogParent, [&document, id, other] {
+                model::Stringing stringing;
+                stringing.from = other;
+                stringing.to = id;
+                document.undoStack().push(new model::AddStringingCommand(document, stringing));
+            });
+    }
+    for (model::StringingId s : document.stringingsOf(id))
+        addStringingMenu(menu, document, s, dialogParent);
+    menu->addSeparator();
+    QObject::connect(menu->addAction(QObject::tr("Delete Sector")), &QAction::triggered,
+                     dialogParent, [&document, id] {
+                         document.undoStack().push(new model::RemoveSectorCommand(document, id));
+                     });
+}
+
+} // namespace app

@@ -1,0 +1,490 @@
+// The six tools driven with synthesised mouse and key events on a real editor window: each
+// changes the document as intended and undo restores it. Also: the selection is shared by the
+// viewports, the docks follow it, and the four-view layout matches a committed reference image.
+#include "app/MainWindow.h"
+#include "docks/OutlinerDock.h"
+#include "docks/PatternEditorDock.h"
+#include "docks/PropertiesDock.h"
+#include "docks/ShapeLibraryDock.h"
+#include "model/Document.h"
+#include "model/SculptFile.h"
+#include "model/commands/HoopCommands.h"
+#include "model/commands/SectorCommands.h"
+#include "model/commands/StringingCommands.h"
+#include "src/Docks.h"
+#include "tools/PaintTool.h"
+#include "tools/ToolManager.h"
+#include "tools/TongsTool.h"
+#include "views/DocumentScene.h"
+#include "views/SceneView.h"
+#include "views/Selection.h"
+#include "views/SurfaceFormat.h"
+#include "views/ViewLayout.h"
+
+#include <QApplication>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QMenu>
+#include <QPainter>
+#include <QPushButton>
+#include <QSettings>
+#include <QTemporaryDir>
+#include <QTreeView>
+#include <QUndoStack>
+#include <QtTest>
+
+#include <cmath>
+
+namespace {
+
+QByteArray bytes(const model::Document& document) { return model::SculptFile::write(document.data()); }
+
+model::Hoop ring(double diameter, const Eigen::Vector3d& position) {
+    model::Hoop hoop;
+    hoop.name = QStringLiteral("Ring %1").arg(diameter);
+    hoop.shape.curve.kind = sweep::CurveSpec::Kind::Circle;
+    hoop.shape.curve.width = hoop.shape.curve.height = diameter;
+    hoop.shape.profile.width = hoop.shape.profile.height = 12.0;
+    hoop.pose.position = position;
+    hoop.colour = QColor(60, 110, 200);
+    return hoop;
+}
+
+model::HoopId addRing(model::Document& d, double diameter, const Eigen::Vector3d& position) {
+    auto* add = new model::AddHoopCommand(d, ring(diameter, position));
+    const model::HoopId id = add->hoopId();
+    d.undoStack().push(add);
+    return id;
+}
+
+// A point on the centreline of a hoop at a fraction of its length, in world coordinates.
+Eigen::Vector3d centrelinePoint(const model::Document& d, model::HoopId id, double fraction) {
+    const sweep::HoopSolid& solid = d.solid(id);
+    return d.hoopTransform(id) * solid.frameAt(fraction * solid.length()).origin;
+}
+
+// The outer surface point of a ring at a fraction of its length (the side the top view sees).
+Eigen::Vector3d topSurfacePoint(const model::Document& d, model::HoopId id, double fraction) {
+    const Eigen::Vector3d c = centrelinePoint(d, id, fraction);
+    return c + Eigen::Vector3d(0, 0, 6.0); // profile radius 6 mm, the top side
+}
+
+QPoint screen(views::SceneView* view, const Eigen::Vector3d& world) {
+    return view->project(world).toPoint();
+}
+
+void drag(QWidget* widget, const QList<QPoint>& path, Qt::KeyboardModifiers modifiers = Qt::NoModifier) {
+    QTest::mousePress(widget, Qt::LeftButton, modifiers, path.front());
+    for (int i = 1; i < path.size(); ++i)
+        QTest::mouseMove(widget, path[i]);
+    QTest::mouseRelease(widget, Qt::LeftButton, modifiers, path.back());
+}
+
+int countColour(const QImage& image, QRgb target, int tolerance) {
+    int n = 0;
+    for (int y = 0; y < image.height(); ++y)
+        for (int x = 0; x < image.width(); ++x) {
+            const QRgb p = image.pixel(x, y);
+            if (std::abs(qRed(p) - qRed(target)) <= tolerance && std::abs(qGreen(p) - qGreen(target)) <= tolerance &&
+                std::abs(qBlue(p) - qBlue(target)) <= tolerance)
+                ++n;
+        }
+    return n;
+}
+
+} // namespace
+
+class TestTools : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase();
+    void init();
+    void cleanup();
+
+    void selectorClickSelectsAndIsSharedByViews();
+    void selectorDragCreatesSectorAndUndoRemovesIt();
+    void selectorSecondSectorIsStrungAndContextMenuSetsPattern();
+    void paintDrawsClosedFreehandHoop();
+    void tongsDragMovesHoopAndArrowKeysNudge();
+    void rotationRingDragTurnsHoopWithSnap();
+    void eraserDeletesHoopAndUndoBringsItBack();
+    void hookClickHangsHoopDragMovesDeleteRemoves();
+    void docksFollowSelectionAndEditThroughCommands();
+    void shapeLibraryPlacesHoop();
+    void fourViewLayoutMatchesReference();
+
+private:
+    views::SceneView* topView();
+    void activate(const QString& tool);
+
+    QTemporaryDir settingsDir_;
+    app::MainWindow* window_ = nullptr;
+};
+
+void TestTools::initTestCase() {
+    QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settingsDir_.path());
+    QCoreApplication::setOrganizationName(QStringLiteral("StringSculptTest"));
+}
+
+void TestTools::init() {
+    window_ = new app::MainWindow;
+    window_->resize(1280, 800);
+    window_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(window_));
+    window_->activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(window_));
+}
+
+void TestTools::cleanup() {
+    window_->document().undoStack().setClean(); // no unsaved-changes prompt
+    delete window_;
+    window_ = nullptr;
+}
+
+views::SceneView* TestTools::topView() {
+    views::ViewLayout& layout = window_->viewLayout();
+    views::SceneView* top = layout.views()[1];
+    layout.setActiveView(top);
+    layout.setSingleView(true);
+    QApplication::processEvents();
+    top->setCameraPreset(views::CameraPreset::Top);
+    (void)top->grabFramebuffer(); // renders: camera and pickers are up to date
+    return top;
+}
+
+void TestTools::activate(const QString& name) {
+    app::ToolManager& tools = window_->tools();
+    tools.setActiveTool(tools.tool(name));
+    QCOMPARE(tools.activeTool()->name(), name);
+}
+
+void TestTools::selectorClickSelectsAndIsSharedByViews() {
+    model::Document& d = window_->document();
+    const model::HoopId hoop = addRing(d, 300, {0, 0, 300});
+    views::ViewLayout& layout = window_->viewLayout();
+    for (views::SceneView* view : layout.views())
+        view->zoomToFit();
+    QApplication::processEvents();
+    views::SceneView* front = layout.views()[2];
+    const QImage before = front->grabFramebuffer();
+    const QRgb highlight = qRgb(255, 170, 0);
+
+    views::SceneView* top = topView();
+    activate(QStringLiteral("Selector"));
+    QTest::mouseClick(top, Qt::LeftButton, Qt::NoModifier, screen(top, topSurfacePoint(d, hoop, 0.25)));
+    QVERIFY(window_->selection().contains(views::SelectionItem::hoop(hoop)));
+
+    // The front view (another viewport) highlights the same hoop.
+    layout.setSingleView(false);
+    QApplication::processEvents();
+    const QImage after = front->grabFramebuffer();
+    QVERIFY(countColour(after, highlight, 60) > countColour(before, highlight, 60) + 20);
+    // The outliner selected the row too.
+    QCOMPARE(window_->docks().outliner()->tree()->selectionModel()->selectedIndexes().size(), 1);
+
+    // A click on empty space clears the selection.
+    top = topView();
+    QTest::mouseClick(top, Qt::LeftButton, Qt::NoModifier, QPoint(8, top->height() - 8));
+    QVERIFY(window_->selection().isEmpty());
+}
+
+void TestTools::selectorDragCreatesSectorAndUndoRemovesIt() {
+    model::Document& d = window_->document();
+    const model::HoopId hoop = addRing(d, 300, {0, 0, 300});
+    views::SceneView* top = topView();
+    activate(QStringLiteral("Selector"));
+    const QByteArray initial = bytes(d);
+    QList<QPoint> path;
+    for (double f = 0.10; f <= 0.3001; f += 0.02)
+        path << screen(top, topSurfacePoint(d, hoop, f));
+    drag(top, path);
+    QCOMPARE(int(d.sectors().size()), 1);
+    const model::Sector& sector = d.sectors().front();
+    QCOMPARE(sector.hoop, hoop);
+    const double start = std::min(sector.start, sector.end);
+    const double end = std::max(sector.start, sector.end);
+    QVERIFY2(std::abs(start - 0.10) < 0.02 && std::abs(end - 0.30) < 0.02,
+             qPrintable(QStringLiteral("sector %1..%2").arg(sector.start).arg(sector.end)));
+    QVERIFY(window_->selection().contains(views::SelectionItem::sector(sector.id)));
+    d.undoStack().undo();
+    QCOMPARE(bytes(d), initial);
+    d.undoStack().redo();
+    QCOMPARE(int(d.sectors().size()), 1);
+}
+
+void TestTools::selectorSecondSectorIsStrungAndContextMenuSetsPattern() {
+    model::Document& d = window_->document();
+    const model::HoopId a = addRing(d, 300, {-200, 0, 300});
+    const model::HoopId b = addRing(d, 300, {200, 0, 300});
+    views::SceneView* top = topView();
+    top->zoomToFit();
+    (void)top->grabFramebuffer();
+    activate(QStringLiteral("Selector"));
+    auto sweepAlong = [&](model::HoopId hoop, double from, double to) {
+        QList<QPoint> path;
+        for (int i = 0; i <= 10; ++i)
+            path << screen(top, topSurfacePoint(d, hoop, from + (to - from) * i / 10.0));
+        drag(top, path);
+    };
+    sweepAlong(a, 0.05, 0.2);
+    QCOMPARE(int(d.sectors().size()), 1);
+    sweepAlong(b, 0.05, 0.2);
+    QCOMPARE(int(d.sectors().size()), 2);
+    QCOMPARE(int(d.stringings().size()), 1);
+    const model::StringingId stringing = d.stringings().front().id;
+    QCOMPARE(d.stringings().front().pattern.name, QStringLiteral("basic"));
+    QVERIFY(d.stringCount() > 0);
+    // One undo step took both the sector and its stringing.
+    d.undoStack().undo();
+    QCOMPARE(int(d.sectors().size()), 1);
+    QCOMPARE(int(d.stringings().size()), 0);
+    d.undoStack().redo();
+
+    // The sector's context menu sets the pattern.
+    const model::SectorId sector = d.sectors().back().id;
+    const QPoint onHole = screen(top, d.anchorPoints(sector)[d.anchorPoints(sector).size() / 2]);
+    QMenu menu;
+    QVERIFY(window_->tools().activeTool()->fillContextMenu(top, onHole, &menu) ||
+            window_->tools().activeTool()->fillContextMenu(top, screen(top, topSurfacePoint(d, b, 0.12)), &menu));
+    QAction* reversed = nullptr;
+    for (QAction* action : menu.findChildren<QAction*>())
+        if (action->text() == QStringLiteral("Reversed"))
+            reversed = action;
+    QVERIFY2(reversed, "the context menu has no Reversed pattern");
+    reversed->trigger();
+    QCOMPARE(d.stringing(stringing)->pattern.name, QStringLiteral("reversed"));
+    d.undoStack().undo();
+    QCOMPARE(d.stringing(stringing)->pattern.name, QStringLiteral("basic"));
+}
+
+void TestTools::paintDrawsClosedFreehandHoop() {
+    model::Document& d = window_->document();
+    views::SceneView* top = topView();
+    activate(QStringLiteral("Paint"));
+    const QPoint centre(top->width() / 2, top->height() / 2);
+    QList<QPoint> path;
+    for (int i = 0; i <= 40; ++i) {
+        const double t = 2 * M_PI * i / 40.0 * 0.97;
+        path << centre + QPoint(int(120 * std::cos(t)), int(90 * std::sin(t)));
+    }
+    drag(top, path);
+    QCOMPARE(int(d.hoops().size()), 1);
+    const model::Hoop& hoop = d.hoops().front();
+    QVERIFY(hoop.fromFreehand);
+    QVERIFY(hoop.shape.curve.closed);
+    QCOMPARE(hoop.shape.curve.kind, sweep::CurveSpec::Kind::Freehand);
+    // The hoop lies where the stroke was drawn: its centre projects to the stroke's centre.
+    const QPointF c = top->project(hoop.pose.position);
+    QVERIFY2(QLineF(c, centre).length() < 12.0, qPrintable(QStringLiteral("%1,%2").arg(c.x()).arg(c.y())));
+    QVERIFY(d.solidError(hoop.id).isEmpty());
+    d.undoStack().undo();
+    QCOMPARE(int(d.hoops().size()), 0);
+
+    // A tiny stroke is refused with a message, nothing added.
+    drag(top, {centre, centre + QPoint(2, 1), centre + QPoint(3, 2)});
+    QCOMPARE(int(d.hoops().size()), 0);
+}
+
+void TestTools::tongsDragMovesHoopAndArrowKeysNudge() {
+    model::Document& d = window_->document();
+    const model::HoopId hoop = addRing(d, 300, {0, 0, 300});
+    views::SceneView* top = topView();
+    activate(QStringLiteral("Tongs"));
+    const Eigen::Vector3d grab = topSurfacePoint(d, hoop, 0.0);
+    const QPoint from = screen(top, grab);
+    const QPoint to = from + QPoint(60, -40);
+    Eigen::Vector3d expected;
+    QVERIFY(top->pointOnPlane(to, grab, top->viewDirection(), &expected));
+    const Eigen::Vector3d start = d.hoop(hoop)->pose.position;
+    const int steps = d.undoStack().count();
+    drag(top, {from, from + QPoint(20, -10), from + QPoint(40, -25), to});
+    const Eigen::Vector3d moved = d.hoop(hoop)->pose.position;
+    QVERIFY2((moved - (start + expected - grab)).norm() < 3.0, "hoop did not follow the drag");
+    QCOMPARE(d.undoStack().count(), steps + 1); // the drag merged into one step
+
+    // Arrow keys move the selected hoop by the step.
+    auto* tongs = static_cast<app::TongsTool*>(window_->tools().activeTool());
+    tongs->setStep(10.0);
+    QTest::keyClick(top, Qt::Key_Right);
+    QTest::keyClick(top, Qt::Key_PageUp);
+    const Eigen::Vector3d nudged = d.hoop(hoop)->pose.position;
+    QVERIFY((nudged - moved - Eigen::Vector3d(10, 0, 10)).norm() < 1e-9);
+    d.undoStack().undo();
+    d.undoStack().undo();
+    d.undoStack().undo();
+    QVERIFY((d.hoop(hoop)->pose.position - start).norm() < 1e-9);
+}
+
+void TestTools::rotationRingDragTurnsHoopWithSnap() {
+    model::Document& d = window_->document();
+    const model::HoopId hoop = addRing(d, 300, {0, 0, 300});
+    views::SceneView* top = topView();
+    activate(QStringLiteral("Rotation"));
+    QVERIFY(top->scene().rotationGizmosVisible());
+    (void)top->grabFramebuffer();
+    // The local z ring lies in the hoop's plane, seen whole from the top; grab it and turn.
+    const double r = top->scene().gizmoRadius(hoop);
+    const Eigen::Vector3d c = d.hoop(hoop)->pose.position;
+    QList<QPoint> path;
+    for (int i = 0; i <= 10; ++i) {
+        // From 20° (away from where the x and y rings cross the z ring) to 65°.
+        const double t = (20.0 + 45.0 * i / 10.0) * M_PI / 180.0;
+        path << screen(top, c + Eigen::Vector3d(r * std::cos(t), r * std::sin(t), 0));
+    }
+    drag(top, path);
+    const Eigen::Quaterniond q = d.hoop(hoop)->pose.rotation.normalized();
+    const Eigen::AngleAxisd aa(q);
+    const double degrees = aa.angle() * 180.0 / M_PI;
+    QVERIFY2(std::abs(degrees - 45.0) < 5.1, qPrintable(QString::number(degrees)));
+    QVERIFY(std::abs(std::abs(aa.axis().z()) - 1.0) < 1e-6);
+    QVERIFY(std::abs(std::remainder(degrees, 5.0)) < 1e-6); // snapped to 5°
+    d.undoStack().undo();
+    QVERIFY(d.hoop(hoop)->pose.rotation.angularDistance(Eigen::Quaterniond::Identity()) < 1e-9);
+    activate(QStringLiteral("Selector"));
+    QVERIFY(!top->scene().rotationGizmosVisible());
+}
+
+void TestTools::eraserDeletesHoopAndUndoBringsItBack() {
+    model::Document& d = window_->document();
+    const model::HoopId a = addRing(d, 300, {-200, 0, 300});
+    addRing(d, 300, {200, 0, 300});
+    const QByteArray initial = bytes(d);
+    views::SceneView* top = topView();
+    top->zoomToFit();
+    (void)top->grabFramebuffer();
+    activate(QStringLiteral("Eraser"));
+    QTest::mouseClick(top, Qt::LeftButton, Qt::NoModifier, screen(top, topSurfacePoint(d, a, 0.5)));
+    QCOMPARE(int(d.hoops().size()), 1);
+    QVERIFY(!d.hoop(a));
+    d.undoStack().undo();
+    QCOMPARE(bytes(d), initial);
+}
+
+void TestTools::hookClickHangsHoopDragMovesDeleteRemoves() {
+    model::Document& d = window_->document();
+    const model::HoopId hoop = addRing(d, 300, {0, 0, 300});
+    views::SceneView* top = topView();
+    activate(QStringLiteral("Hook"));
+    const Eigen::Vector3d onHoop = topSurfacePoint(d, hoop, 0.0);
+    QTest::mouseClick(top, Qt::LeftButton, Qt::NoModifier, screen(top, onHoop));
+    QCOMPARE(int(d.hooks().size()), 1);
+    const model::Hook hook = d.hooks().front();
+    QCOMPARE(hook.hoop, hoop);
+    QVERIFY((d.hookAttachmentPoint(hook.id) - onHoop).norm() < 8.0);
+    QVERIFY(hook.position.z() > onHoop.z() + 100.0);
+    // Drag the hook's fixed point sideways (seen from the top it sits above the attachment).
+    (void)top->grabFramebuffer();
+    const QPoint at = screen(top, hook.position);
+    drag(top, {at, at + QPoint(10, 0), at + QPoint(30, 0)});
+    QVERIFY(d.hooks().front().position.x() > hook.position.x() + 5.0);
+    const int count = d.undoStack().count();
+    QCOMPARE(count, 3); // add hoop, add hook, one move
+    QTest::keyClick(top, Qt::Key_Delete);
+    QCOMPARE(int(d.hooks().size()), 0);
+    d.undoStack().undo();
+    QCOMPARE(int(d.hooks().size()), 1);
+}
+
+void TestTools::docksFollowSelectionAndEditThroughCommands() {
+    model::Document& d = window_->document();
+    const model::HoopId hoop = addRing(d, 300, {0, 0, 300});
+    window_->selection().select(views::SelectionItem::hoop(hoop));
+    auto* x = qobject_cast<QDoubleSpinBox*>(window_->docks().properties()->field(QStringLiteral("X")));
+    QVERIFY(x);
+    QCOMPARE(x->suffix(), QStringLiteral(" mm"));
+    x->setValue(125.0);
+    QCOMPARE(d.hoop(hoop)->pose.position.x(), 125.0);
+    d.undoStack().undo();
+    QCOMPARE(d.hoop(hoop)->pose.position.x(), 0.0);
+    QCOMPARE(x->value(), 0.0); // the field followed the undo
+
+    // Pattern editor: a stringing's diagram shows its index pairs; the combo sets the pattern.
+    const model::HoopId other = addRing(d, 300, {0, 0, 0});
+    model::Sector s1;
+    s1.hoop = hoop;
+    s1.anchorCount = 8;
+    auto* add1 = new model::AddSectorCommand(d, s1);
+    const model::SectorId id1 = add1->sectorId();
+    d.undoStack().push(add1);
+    model::Sector s2 = s1;
+    s2.hoop = other;
+    auto* add2 = new model::AddSectorCommand(d, s2);
+    const model::SectorId id2 = add2->sectorId();
+    d.undoStack().push(add2);
+    window_->selection().setItems({views::SelectionItem::sector(id1), views::SelectionItem::sector(id2)});
+    app::PatternEditorDock* patterns = window_->docks().patternEditor();
+    QVERIFY(!patterns->stringing());
+    const QList<QPushButton*> buttons = patterns->findChildren<QPushButton*>();
+    QCOMPARE(buttons.size(), 1);
+    QVERIFY(buttons.front()->isEnabled());
+    buttons.front()->click();
+    QCOMPARE(int(d.stringings().size()), 1);
+    QCOMPARE(patterns->stringing(), d.stringings().front().id);
+    QCOMPARE(patterns->diagram()->pairCount(), 8);
+    QComboBox* box = patterns->patternBox();
+    const int shifted = box->findData(QStringLiteral("shifted"));
+    QVERIFY(shifted >= 0);
+    box->setCurrentIndex(shifted);
+    emit box->activated(shifted);
+    QCOMPARE(d.stringings().front().pattern.name, QStringLiteral("shifted"));
+}
+
+void TestTools::shapeLibraryPlacesHoop() {
+    model::Document& d = window_->document();
+    app::ShapeLibraryDock* library = window_->docks().shapeLibrary();
+    const model::HoopId id = library->place(2); // rectangle
+    QVERIFY(id);
+    QCOMPARE(d.hoop(id)->shape.curve.kind, sweep::CurveSpec::Kind::Rectangle);
+    QVERIFY(window_->selection().contains(views::SelectionItem::hoop(id)));
+    d.undoStack().undo();
+    QCOMPARE(int(d.hoops().size()), 0);
+}
+
+void TestTools::fourViewLayoutMatchesReference() {
+    const QString source = qEnvironmentVariable("STRINGSCULPT_SOURCE_DIR");
+    QString error;
+    QVERIFY2(window_->openFile(source + QStringLiteral("/resources/examples/hyperboloid.sculpt"), &error),
+             qPrintable(error));
+    views::ViewLayout& layout = window_->viewLayout();
+    layout.setSingleView(false);
+    layout.setTubesAtRest(false);
+    layout.resize(1000, 700);
+    QApplication::processEvents();
+    for (views::SceneView* view : layout.views())
+        view->setCameraPreset(view->cameraPreset());
+    QImage shot(layout.size(), QImage::Format_RGB32);
+    shot.fill(Qt::black);
+    for (views::SceneView* view : layout.views()) {
+        QPainter painter(&shot);
+        painter.drawImage(view->geometry().topLeft(), view->grabFramebuffer());
+    }
+    const QString referencePath = source + QStringLiteral("/tests/app/reference/four_views.png");
+    const QString actualPath = QDir::temp().filePath(QStringLiteral("stringsculpt_four_views.png"));
+    shot.save(actualPath);
+    const QImage reference(referencePath);
+    QVERIFY2(!reference.isNull(), qPrintable(QStringLiteral("no reference image %1 (the actual one is %2)")
+                                                 .arg(referencePath, actualPath)));
+    QCOMPARE(reference.size(), shot.size());
+    // Tolerance: antialiasing and driver differences move a few pixels a little.
+    qint64 different = 0;
+    for (int y = 0; y < shot.height(); ++y)
+        for (int x = 0; x < shot.width(); ++x) {
+            const QRgb a = shot.pixel(x, y);
+            const QRgb b = reference.pixel(x, y);
+            if (std::abs(qRed(a) - qRed(b)) + std::abs(qGreen(a) - qGreen(b)) + std::abs(qBlue(a) - qBlue(b)) > 60)
+                ++different;
+        }
+    const double fraction = double(different) / (shot.width() * shot.height());
+    QVERIFY2(fraction < 0.01, qPrintable(QStringLiteral("%1 % of pixels differ from the reference (see %2)")
+                                             .arg(100 * fraction, 0, 'f', 2)
+                                             .arg(actualPath)));
+}
+
+int main(int argc, char** argv) {
+    views::installDefaultSurfaceFormat();
+    QApplication app(argc, argv);
+    TestTools test;
+    return QTest::qExec(&test, argc, argv);
+}
+
+#include "tst_tools.moc"

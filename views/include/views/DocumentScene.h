@@ -1,0 +1,66 @@
+// DocumentScene: the VTK picture of a model::Document — hoops as shaded swept solids, strings as
+// lines coloured per stringing, sector holes, hooks with their strings, and the sculpture's shadow
+// on the ground. It observes the document's change signals and rebuilds only what changed: a moved
+// hoop only gets a new transform, its strings new end points; a reshaped hoop a new mesh.
+#pragma once
+
+#include "model/Ids.h"
+#include "views/PickResult.h"
+
+#include <QObject>
+#include <memory>
+
+class vtkRenderer;
+
+namespace model {
+class Document;
+}
+
+namespace views {
+
+class DocumentScene : public QObject {
+    Q_OBJECT
+public:
+    /// Shows `document` in `renderer` (more renderers may be added; they share the actors).
+    DocumentScene(const model::Document& document, vtkRenderer* renderer, QObject* parent = nullptr);
+    ~DocumentScene() override;
+
+    void addRenderer(vtkRenderer* renderer);
+    /// World bounds (mm) of what is shown, as xmin,xmax,ymin,ymax,zmin,zmax; false when empty.
+    bool bounds(double out[6]) const;
+    void setShadowsVisible(bool visible);
+
+    /// Hides or shows a hoop with its shadow and holes.
+    void setHoopVisible(model::HoopId hoop, bool visible);
+
+    /// Highlights what `selection` holds, following its changes (nullptr: no highlight).
+    void setSelection(const SelectionModel* selection);
+    /// Strings as plain lines (fast, while the user drags) or as tubes of the string diameter.
+    void setStringTubes(bool tubes);
+    bool stringTubes() const;
+
+    /// The Rotation tool's rings: three per hoop, around its local x, y and z axes (the paper's
+    /// Figure 12). Picking a ring reports its hoop and axis.
+    void setRotationGizmosVisible(bool visible);
+    bool rotationGizmosVisible() const;
+    /// Radius (mm) of a hoop's rotation rings.
+    double gizmoRadius(model::HoopId hoop) const;
+
+    /// What is under display point (x, y) (VTK display coordinates: pixels, origin bottom-left)
+    /// in `renderer`, which must be one this scene was added to.
+    PickResult pick(vtkRenderer* renderer, double x, double y) const;
+
+    /// Counters for tests and benchmarks: how often hoop meshes / string sets were rebuilt.
+    quint64 hoopMeshBuilds() const;
+    quint64 stringingBuilds() const;
+
+signals:
+    /// Something visible changed; the owner re-renders.
+    void changed();
+
+private:
+    struct Private;
+    std::unique_ptr<Private> d_;
+};
+
+} // namespace views

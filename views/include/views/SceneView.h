@@ -1,0 +1,66 @@
+// SceneView: one viewport of the editor — a ViewportWidget showing the document through its own
+// DocumentScene, with a title in the corner ("Perspective", "Top", ...), the shared selection
+// highlighted, picking, and strings drawn as lines while the user interacts and as tubes at rest.
+#pragma once
+
+#include "views/PickResult.h"
+#include "views/ViewportWidget.h"
+
+#include <vector>
+
+class QTimer;
+class vtkTextActor;
+
+namespace model {
+class Document;
+}
+
+namespace views {
+
+class DocumentScene;
+class SelectionModel;
+
+class SceneView : public ViewportWidget {
+    Q_OBJECT
+public:
+    SceneView(const model::Document& document, SelectionModel* selection, const QString& title,
+              CameraPreset preset, bool orthographic, QWidget* parent = nullptr);
+    ~SceneView() override;
+
+    QString title() const { return title_; }
+    DocumentScene& scene() const { return *scene_; }
+    /// What is under a widget position (logical pixels, origin top-left).
+    PickResult pickAt(const QPoint& widgetPos) const;
+    /// The world point under a widget position on the plane through `origin` with `normal`.
+    bool pointOnPlane(const QPoint& widgetPos, const Eigen::Vector3d& origin,
+                      const Eigen::Vector3d& normal, Eigen::Vector3d* world) const;
+    /// The camera's view direction (unit, world).
+    Eigen::Vector3d viewDirection() const;
+    /// Widget position (logical pixels) of a world point.
+    QPointF project(const Eigen::Vector3d& world) const;
+
+    /// A temporary polyline drawn over the scene (e.g. the Paint tool's stroke); empty clears it.
+    void setOverlayPolyline(const std::vector<Eigen::Vector3d>& points);
+
+    /// While true strings are thin lines (fast); at rest they become tubes (when enabled).
+    void setInteracting(bool interacting);
+    void setTubesAtRest(bool enabled);
+    /// Font size of the view's title (larger in presentation mode).
+    void setLabelSize(int points);
+
+protected:
+    void mousePressEvent(QMouseEvent* event) override;
+    void mouseReleaseEvent(QMouseEvent* event) override;
+    void wheelEvent(QWheelEvent* event) override;
+
+private:
+    QString title_;
+    DocumentScene* scene_ = nullptr;
+    QTimer* restTimer_ = nullptr;
+    struct Overlay;
+    vtkTextActor* label_ = nullptr;
+    std::unique_ptr<Overlay> overlay_;
+    bool tubesAtRest_ = true;
+};
+
+} // namespace views

@@ -1,0 +1,66 @@
+// ViewLayout: the CAD layout of four viewports — perspective plus top, front and side
+// orthographic — or one of them alone. It tracks the active view (the last one clicked), which the
+// View menu's camera actions apply to.
+#pragma once
+
+#include "model/Ids.h"
+#include "views/CameraPreset.h"
+
+#include <QSet>
+
+#include <QList>
+#include <QWidget>
+
+class QGridLayout;
+
+namespace model {
+class Document;
+}
+
+namespace views {
+
+class SceneView;
+class SelectionModel;
+
+class ViewLayout : public QWidget {
+    Q_OBJECT
+public:
+    ViewLayout(const model::Document& document, SelectionModel* selection, QWidget* parent = nullptr);
+
+    const QList<SceneView*>& views() const { return views_; }
+    SceneView* activeView() const { return active_; }
+    void setActiveView(SceneView* view);
+
+    bool isSingleView() const { return single_; }
+    /// Shows only the active view (true) or all four (false).
+    void setSingleView(bool single);
+
+    /// Zoom to fit in every view.
+    void zoomAllToFit();
+    void setMultiSamples(int samples);
+    void setShadowsVisible(bool visible);
+    void setTubesAtRest(bool enabled);
+    /// Large view titles for presentations in class.
+    void setLargeLabels(bool large);
+    /// Hides or shows a hoop (with its holes) in every view; not saved, not undone.
+    void setHoopVisible(model::HoopId hoop, bool visible);
+    bool isHoopVisible(model::HoopId hoop) const;
+
+signals:
+    void activeViewChanged(views::SceneView* view);
+    void layoutChanged(bool single);
+
+protected:
+    bool eventFilter(QObject* watched, QEvent* event) override;
+
+private:
+    void relayout();
+
+    QList<SceneView*> views_;
+    SceneView* active_ = nullptr;
+    bool single_ = false;
+    QSet<quint64> hidden_;
+    QGridLayout* grid_ = nullptr;
+};
+
+} // namespace views

@@ -1,0 +1,173 @@
+// One editor viewport (see SceneView.h).
+#include "views/SceneView.h"
+
+#include "views/DocumentScene.h"
+
+#include <vtkActor.h>
+#include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkNew.h>
+#include <vtkRenderer.h>
+#include <vtkTextActor.h>
+#include <vtkTextProperty.h>
+
+#include <QMouseEvent>
+#include <QTimer>
+
+namespace views {
+
+struct SceneView::Overlay {
+    vtkNew<vtkPolyData> polyline;
+    vtkNew<vtkActor> actor;
+};
+
+SceneView::SceneView(const model::Document& document, SelectionModel* selection,
+                     const QString& title, CameraPreset preset, bool orthographic, QWidget* parent)
+    : ViewportWidget(parent), title_(title) {
+    setObjectName(title + QStringLiteral("View"));
+    scene_ = new DocumentScene(document, renderer(), this);
+    scene_->setSelection(selection);
+    connect(scene_, &DocumentScene::changed, this, qOverload<>(&QWidget::update));
+    setFitBoundsProvider([scene = scene_](double bounds[6]) { return scene->bounds(bounds); });
+
+    vtkNew<vtkTextActor> label;
+    label->SetInput(title.toUtf8().constData());
+    label->GetTextProperty()->SetFontSize(15);
+    label->GetTextProperty()->SetColor(0.2, 0.22, 0.28);
+    label->GetTextProperty()->BoldOn();
+    label->GetTextProperty()->ShadowOff();
+    label->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+    label->SetPosition(0.012, 0.95);
+    label->PickableOff();
+    renderer()->AddActor2D(label);
+    label_ = label;
+
+    renderer()->GetActiveCamera()->SetParallelProjection(orthographic);
+    setCameraPreset(preset);
+
+    overlay_ = std::make_unique<Overlay>();
+    vtkNew<vtkPolyDataMapper> overlayMapper;
+    overlayMapper->SetInputData(overlay_->polyline);
+    overlay_->actor->SetMapper(overlayMapper);
+    overlay_->actor->GetProperty()->SetColor(0.9, 0.3, 0.1);
+    overlay_->actor->GetProperty()->SetLineWidth(3.0f);
+    overlay_->actor->GetProperty()->LightingOff();
+    overlay_->actor->PickableOff();
+    overlay_->actor->SetVisibility(false);
+    renderer()->AddActor(overlay_->actor);
+
+    restTimer_ = new QTimer(this);
+    restTimer_->setSingleShot(true);
+    restTimer_->setInterval(400);
+    connect(restTimer_, &QTimer::timeout, this, [this] { setInteracting(false); });
+    scene_->setStringTubes(tubesAtRest_);
+}
+
+SceneView::~SceneView() = default;
+
+PickResult SceneView::pickAt(const QPoint& widgetPos) const {
+    const qreal dpr = devicePixelRatio();
+    const double x = widgetPos.x() * dpr;
+    const double y = (height() - 1 - widgetPos.y()) * dpr;
+    return scene_->pick(renderer(), x, y);
+}
+
+bool SceneView::pointOnPlane(const QPoint& widgetPos, const Eigen::Vector3d& origin,
+                             const Eigen::Vector3d& normal, Eigen::Vector3d* world) const {
+    vtkRenderer* r = renderer();
+    const qreal dpr = devicePixelRatio();
+    const double x = widgetPos.x() * dpr;
+    const double y = (height() - 1 - widgetPos.y()) * dpr;
+    double nearPoint[4], farPoint[4];
+    r->SetDisplayPoint(x, y, 0.0);
+    r->DisplayToWorld();
+    r->GetWorldPoint(nearPoint);
+    r->SetDisplayPoint(x, y, 1.0);
+    r->DisplayToWorld();
+    r->GetWorldPoint(farPoint);
+    if (nearPoint[3] == 0.0 || farPoint[3] == 0.0)
+        return false;
+    const Eigen::Vector3d a(nearPoint[0] / nearPoint[3], nearPoint[1] / nearPoint[3],
+                            nearPoint[2] / nearPoint[3]);
+    const Eigen::Vector3d b(farPoint[0] / farPoint[3], farPoint[1] / farPoint[3],
+                            farPoint[2] / farPoint[3]);
+    const Eigen::Vector3d dir = b - a;
+    const double denom = dir.dot(normal);
+    if (std::abs(denom) < 1e-12)
+        return false;
+    const double t = (origin - a).dot(normal) / denom;
+    *world = a + t * dir;
+    return true;
+}
+
+Eigen::Vector3d SceneView::viewDirection() const {
+    double d[3];
+    renderer()->GetActiveCamera()->GetDirectionOfProjection(d);
+    return Eigen::Vector3d(d[0], d[1], d[2]).normalized();
+}
+
+QPointF SceneView::project(const Eigen::Vector3d& world) const {
+    vtkRenderer* r = renderer();
+    r->SetWorldPoint(world.x(), world.y(), world.z(), 1.0);
+    r->WorldToDisplay();
+    double display[3];
+    r->GetDisplayPoint(display);
+    const qreal dpr = devicePixelRatio();
+    return QPointF(display[0] / dpr, height() - 1 - display[1] / dpr);
+}
+
+void SceneView::setOverlayPolyline(const std::vector<Eigen::Vector3d>& points) {
+    vtkNew<vtkPoints> vtkPoints_;
+    vtkNew<vtkCellArray> lines;
+    for (const Eigen::Vector3d& p : points)
+        vtkPoints_->InsertNextPoint(p.x(), p.y(), p.z());
+    if (points.size() >= 2) {
+        lines->InsertNextCell(static_cast<vtkIdType>(points.size()));
+        for (vtkIdType i = 0; i < static_cast<vtkIdType>(points.size()); ++i)
+            lines->InsertCellPoint(i);
+    }
+    overlay_->polyline->SetPoints(vtkPoints_);
+    overlay_->polyline->SetLines(lines);
+    overlay_->polyline->Modified();
+    overlay_->actor->SetVisibility(points.size() >= 2);
+    update();
+}
+
+void SceneView::setLabelSize(int points) {
+    label_->GetTextProperty()->SetFontSize(points);
+    label_->SetPosition(0.012, points > 20 ? 0.9 : 0.95);
+    update();
+}
+
+void SceneView::setInteracting(bool interacting) {
+    if (interacting)
+        restTimer_->stop();
+    scene_->setStringTubes(!interacting && tubesAtRest_);
+}
+
+void SceneView::setTubesAtRest(bool enabled) {
+    tubesAtRest_ = enabled;
+    scene_->setStringTubes(enabled);
+}
+
+void SceneView::mousePressEvent(QMouseEvent* event) {
+    setInteracting(true);
+    ViewportWidget::mousePressEvent(event);
+}
+
+void SceneView::mouseReleaseEvent(QMouseEvent* event) {
+    ViewportWidget::mouseReleaseEvent(event);
+    restTimer_->start();
+}
+
+void SceneView::wheelEvent(QWheelEvent* event) {
+    setInteracting(true);
+    ViewportWidget::wheelEvent(event);
+    restTimer_->start();
+}
+
+} // namespace views

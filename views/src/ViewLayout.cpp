@@ -1,0 +1,112 @@
+// Four-view layout (see ViewLayout.h).
+#include "views/ViewLayout.h"
+
+#include "views/DocumentScene.h"
+#include "views/SceneView.h"
+
+#include <QEvent>
+#include <QGridLayout>
+
+namespace views {
+
+ViewLayout::ViewLayout(const model::Document& document, SelectionModel* selection, QWidget* parent)
+    : QWidget(parent) {
+    setObjectName(QStringLiteral("ViewLayout"));
+    grid_ = new QGridLayout(this);
+    grid_->setContentsMargins(0, 0, 0, 0);
+    grid_->setSpacing(2);
+    struct Spec {
+        QString title;
+        CameraPreset preset;
+        bool ortho;
+    };
+    const Spec specs[] = {{tr("Perspective"), CameraPreset::Iso, false},
+                          {tr("Top"), CameraPreset::Top, true},
+                          {tr("Front"), CameraPreset::Front, true},
+                          {tr("Side"), CameraPreset::Side, true}};
+    for (const Spec& spec : specs) {
+        auto* view = new SceneView(document, selection, spec.title, spec.preset, spec.ortho, this);
+        view->installEventFilter(this);
+        views_.append(view);
+    }
+    active_ = views_.front();
+    relayout();
+}
+
+void ViewLayout::setActiveView(SceneView* view) {
+    if (!view || view == active_ || !views_.contains(view))
+        return;
+    active_ = view;
+    if (single_)
+        relayout();
+    emit activeViewChanged(view);
+}
+
+void ViewLayout::setSingleView(bool single) {
+    if (single_ == single)
+        return;
+    single_ = single;
+    relayout();
+    emit layoutChanged(single);
+}
+
+void ViewLayout::relayout() {
+    for (SceneView* view : views_)
+        grid_->removeWidget(view);
+    if (single_) {
+        for (SceneView* view : views_)
+            view->setVisible(view == active_);
+        grid_->addWidget(active_, 0, 0);
+    } else {
+        for (int i = 0; i < views_.size(); ++i) {
+            grid_->addWidget(views_[i], i / 2, i % 2);
+            views_[i]->setVisible(true);
+        }
+    }
+}
+
+void ViewLayout::zoomAllToFit() {
+    for (SceneView* view : views_)
+        view->zoomToFit();
+}
+
+void ViewLayout::setMultiSamples(int samples) {
+    for (SceneView* view : views_)
+        view->setMultiSamples(samples);
+}
+
+void ViewLayout::setShadowsVisible(bool visible) {
+    for (SceneView* view : views_)
+        view->scene().setShadowsVisible(visible);
+}
+
+void ViewLayout::setTubesAtRest(bool enabled) {
+    for (SceneView* view : views_)
+        view->setTubesAtRest(enabled);
+}
+
+void ViewLayout::setLargeLabels(bool large) {
+    for (SceneView* view : views_)
+        view->setLabelSize(large ? 40 : 15);
+}
+
+void ViewLayout::setHoopVisible(model::HoopId hoop, bool visible) {
+    if (visible)
+        hidden_.remove(hoop.value);
+    else
+        hidden_.insert(hoop.value);
+    for (SceneView* view : views_)
+        view->scene().setHoopVisible(hoop, visible);
+}
+
+bool ViewLayout::isHoopVisible(model::HoopId hoop) const { return !hidden_.contains(hoop.value); }
+
+bool ViewLayout::eventFilter(QObject* watched, QEvent* event) {
+    if (event->type() == QEvent::MouseButtonPress || event->type() == QEvent::FocusIn) {
+        if (auto* view = qobject_cast<SceneView*>(watched))
+            setActiveView(view);
+    }
+    return QWidget::eventFilter(watched, event);
+}
+
+} // namespace views
