@@ -29,6 +29,7 @@
 #include <QMessageBox>
 #include <QMimeData>
 #include <QSettings>
+#include <QSignalBlocker>
 #include <QStatusBar>
 #include <QStyle>
 #include <QTimer>
@@ -355,7 +356,10 @@ void MainWindow::deleteSelection() {
 }
 
 void MainWindow::setPresentationMode(bool on) {
-    static const QString key = QStringLiteral("presentation/state");
+    {
+        const QSignalBlocker block(presentationAction_);
+        presentationAction_->setChecked(on);
+    }
     if (on) {
         presentationState_ = saveState();
         for (QDockWidget* dock : findChildren<QDockWidget*>())

@@ -36,6 +36,7 @@ bool HookTool::mousePress(views::SceneView* view, QMouseEvent* event) {
                           : Eigen::Vector3d::Zero();
         ctx_.selection.select(pick.item);
         live_.finish();
+        view->beginInteraction();
         return true;
     }
     if (pick.item.kind != views::SelectionItem::Kind::Hoop)
@@ -89,10 +90,11 @@ bool HookTool::mouseMove(views::SceneView* view, QMouseEvent* event) {
     return true;
 }
 
-bool HookTool::mouseRelease(views::SceneView*, QMouseEvent* event) {
+bool HookTool::mouseRelease(views::SceneView* view, QMouseEvent* event) {
     if (event->button() != Qt::LeftButton || !dragged_)
         return false;
     dragged_ = model::HookId();
+    view->endInteraction();
     live_.finish();
     return true;
 }

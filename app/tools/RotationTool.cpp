@@ -53,6 +53,7 @@ bool RotationTool::mousePress(views::SceneView* view, QMouseEvent* event) {
     pressPos_ = event->position().toPoint();
     dragId_ = nextDragId();
     ctx_.selection.select(views::SelectionItem::hoop(hoop_));
+    view->beginInteraction();
     return true;
 }
 
@@ -81,10 +82,11 @@ bool RotationTool::mouseMove(views::SceneView* view, QMouseEvent* event) {
     return true;
 }
 
-bool RotationTool::mouseRelease(views::SceneView*, QMouseEvent* event) {
+bool RotationTool::mouseRelease(views::SceneView* view, QMouseEvent* event) {
     if (event->button() != Qt::LeftButton || axis_ < 0)
         return false;
     axis_ = -1;
+    view->endInteraction();
     return true;
 }
 

@@ -31,6 +31,7 @@ bool TongsTool::mousePress(views::SceneView* view, QMouseEvent* event) {
         if (!view->pointOnPlane(pos, centre, view->viewDirection(), &lastPoint_))
             return true;
         mode_ = Mode::MoveSculpture;
+        view->beginInteraction();
         return true;
     }
     const views::PickResult pick = view->pickAt(pos);
@@ -41,6 +42,7 @@ bool TongsTool::mousePress(views::SceneView* view, QMouseEvent* event) {
     grabPoint_ = pick.world;
     ctx_.selection.select(views::SelectionItem::hoop(hoop_));
     mode_ = (event->modifiers() & Qt::ShiftModifier) ? Mode::RotateHoop : Mode::MoveHoop;
+    view->beginInteraction();
     return true;
 }
 
@@ -86,10 +88,11 @@ bool TongsTool::mouseMove(views::SceneView* view, QMouseEvent* event) {
     return false;
 }
 
-bool TongsTool::mouseRelease(views::SceneView*, QMouseEvent* event) {
+bool TongsTool::mouseRelease(views::SceneView* view, QMouseEvent* event) {
     if (event->button() != Qt::LeftButton || mode_ == Mode::Idle)
         return false;
     mode_ = Mode::Idle;
+    view->endInteraction();
     return true;
 }
 

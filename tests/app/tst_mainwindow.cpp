@@ -24,6 +24,7 @@ private slots:
     void viewShortcutsChangeTheCamera();
     void refusesMissingFileClearly();
     void savesWindowStateOnClose();
+    void presentationModeIsFullScreenWithOneViewAndTurntable();
     void screenshotWritesTheWholeWindow();
     void screenshotRefusesBadArguments();
 
@@ -103,6 +104,26 @@ void TestMainWindow::savesWindowStateOnClose() {
     app::MainWindow restored;
     restored.restoreWindowState();
     QCOMPARE(restored.size(), QSize(900, 640));
+}
+
+void TestMainWindow::presentationModeIsFullScreenWithOneViewAndTurntable() {
+    app::MainWindow window;
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    window.setPresentationMode(true);
+    QVERIFY(window.viewLayout().isSingleView());
+    QVERIFY(window.isFullScreen() || window.windowState() & Qt::WindowFullScreen);
+    QVERIFY(!window.menuBar()->isVisible());
+    for (QToolBar* bar : window.findChildren<QToolBar*>())
+        QVERIFY(!bar->isVisible());
+    // The turntable turns the camera.
+    auto* view = window.viewLayout().views().front();
+    const QImage first = view->grabFramebuffer();
+    QTest::qWait(300);
+    QVERIFY(view->grabFramebuffer() != first);
+    QTest::keyClick(&window, Qt::Key_Escape);
+    QVERIFY(!window.viewLayout().isSingleView());
+    QVERIFY(window.menuBar()->isVisible());
 }
 
 void TestMainWindow::screenshotWritesTheWholeWindow() {

@@ -1,2 +1,3 @@
 stringsculpt_add_test(tst_views_viewport views SOURCES tst_viewport.cpp LIBS views ${VTK_LIBRARIES})
 vtk_module_autoinit(TARGETS tst_views_viewport MODULES ${VTK_LIBRARIES})
+stringsculpt_add_test(tst_views_document_scene views SOURCES tst_document_scene.cpp LIBS views)

@@ -96,10 +96,12 @@ vtkSmartPointer<vtkActor> makeActor(vtkPolyData* data) {
     return actor;
 }
 
-vtkSmartPointer<vtkActor> makeShadowActor(vtkPolyData* data, double opacity) {
+// Shadows are opaque, in a grey a little darker than the ground: translucent actors would switch
+// VTK to order-independent translucency, several extra full-window passes per frame.
+vtkSmartPointer<vtkActor> makeShadowActor(vtkPolyData* data, double darkness) {
     auto actor = makeActor(data);
-    actor->GetProperty()->SetColor(0.25, 0.27, 0.3);
-    actor->GetProperty()->SetOpacity(opacity);
+    const double g = 0.86 - 0.5 * darkness;
+    actor->GetProperty()->SetColor(g, g + 0.01, g + 0.03);
     actor->GetProperty()->LightingOff();
     actor->PickableOff();
     return actor;
@@ -135,6 +137,10 @@ void fillLines(vtkPolyData* target, const Segments& segments) {
 struct HoopActors {
     vtkSmartPointer<vtkActor> solid;
     vtkSmartPointer<vtkActor> shadow;
+    // A coarse version shown while the user drags or orbits: software GL spends most of a frame
+    // on the many small triangles of thin tubes.
+    vtkSmartPointer<vtkActor> solidLod;
+    vtkSmartPointer<vtkActor> shadowLod;
     vtkSmartPointer<vtkActor> rings[3];
     double ringRadius = 50.0;
 };
@@ -183,6 +189,7 @@ struct DocumentScene::Private {
     bool shadows = true;
     bool tubes = false;
     bool gizmos = false;
+    bool interactive = false;
     quint64 meshBuilds = 0;
     quint64 stringBuilds = 0;
 
@@ -216,6 +223,10 @@ struct DocumentScene::Private {
         vtkNew<vtkMatrix4x4> shadow;
         setMatrix(shadow, groundProjection(groundZ()) * m);
         actors.shadow->SetUserMatrix(shadow);
+        if (actors.solidLod) {
+            actors.solidLod->SetUserMatrix(matrix);
+            actors.shadowLod->SetUserMatrix(shadow);
+        }
         if (actors.rings[0]) {
             // Rings sit at the hoop's origin in its local axes, scaled to its size.
             Eigen::Matrix4d scaled = m;
@@ -265,14 +276,40 @@ struct DocumentScene::Private {
         const model::Hoop* hoop = document.hoop(id);
         if (!hoop)
             return;
-        vtkProperty* p = actors.solid->GetProperty();
-        if (selected(SelectionItem::hoop(id))) {
-            setColour(p, kHighlight);
-            p->SetAmbient(0.35);
-        } else {
-            setColour(p, hoop->colour);
-            p->SetAmbient(0.1);
+        for (vtkActor* actor : {actors.solid.Get(), actors.solidLod.Get()}) {
+            if (!actor)
+                continue;
+            vtkProperty* p = actor->GetProperty();
+            if (selected(SelectionItem::hoop(id))) {
+                setColour(p, kHighlight);
+                p->SetAmbient(0.35);
+            } else {
+                setColour(p, hoop->colour);
+                p->SetAmbient(0.1);
+            }
         }
+    }
+
+    // The coarse mesh: fewer profile sides, a looser chord tolerance; the full one when that fails.
+    vtkSmartPointer<vtkPolyData> coarseMesh(const model::Hoop& hoop, vtkPolyData* full) {
+        sweep::ProfileSpec profile = hoop.shape.profile;
+        profile.segments = std::min(profile.segments, 6);
+        sweep::SweepOptions options = hoop.shape.sweep;
+        options.chordTolerance = std::max(options.chordTolerance * 16.0, 1.5);
+        options.minSamples = std::min(options.minSamples, 16);
+        try {
+            return meshToPolyData(sweep::HoopSolid::build(hoop.shape.curve, profile, options).mesh());
+        } catch (const std::exception&) {
+            return full;
+        }
+    }
+
+    void applyDetail(model::HoopId id, HoopActors& actors) {
+        const bool hidden = hiddenHoops.contains(id.value);
+        actors.solid->SetVisibility(!hidden && !interactive);
+        actors.shadow->SetVisibility(!hidden && !interactive && shadows);
+        actors.solidLod->SetVisibility(!hidden && interactive);
+        actors.shadowLod->SetVisibility(!hidden && interactive && shadows);
     }
 
     void buildHoop(model::HoopId id) {
@@ -286,22 +323,25 @@ struct DocumentScene::Private {
         actors.solid->GetProperty()->SetSpecular(0.3);
         actors.solid->GetProperty()->SetSpecularPower(30);
         actors.shadow = makeShadowActor(poly, 0.35);
-        actors.shadow->SetVisibility(shadows);
+        auto coarse = coarseMesh(*document.hoop(id), poly);
+        actors.solidLod = makeActor(coarse);
+        actors.solidLod->GetProperty()->DeepCopy(actors.solid->GetProperty());
+        actors.solidLod->PickableOff();
+        actors.shadowLod = makeShadowActor(coarse, 0.35);
         updateHoopTransform(id, actors);
         updateHoopAppearance(id, actors);
-        addProp(actors.solid);
-        addProp(actors.shadow);
+        for (vtkActor* actor : {actors.solid.Get(), actors.shadow.Get(), actors.solidLod.Get(), actors.shadowLod.Get()})
+            addProp(actor);
         updateRings(id, actors);
-        if (hiddenHoops.contains(id.value)) {
-            actors.solid->SetVisibility(false);
-            actors.shadow->SetVisibility(false);
-        }
+        applyDetail(id, actors);
         hoops[id] = actors;
     }
 
     void removeHoopActors(HoopActors& actors) {
         removeProp(actors.solid);
         removeProp(actors.shadow);
+        removeProp(actors.solidLod);
+        removeProp(actors.shadowLod);
         for (auto& ring : actors.rings)
             removeProp(ring);
     }
@@ -320,7 +360,7 @@ struct DocumentScene::Private {
         actors.lines = vtkSmartPointer<vtkPolyData>::New();
         actors.actor = makeActor(actors.lines);
         actors.actor->GetProperty()->LightingOff();
-        actors.actor->GetProperty()->SetLineWidth(1.5);
+        actors.actor->GetProperty()->SetLineWidth(1.0f);
         addProp(actors.actor);
         if (withShadow) {
             actors.shadow = makeShadowActor(actors.lines, 0.2);
@@ -340,7 +380,7 @@ struct DocumentScene::Private {
         const bool isSelected = selected(SelectionItem::stringing(id));
         const QColor colour = isSelected ? kHighlight : stringing->colour;
         setColour(actors.actor->GetProperty(), colour);
-        actors.actor->GetProperty()->SetLineWidth(isSelected ? 3.0f : 1.5f);
+        actors.actor->GetProperty()->SetLineWidth(isSelected ? 3.0f : 1.0f);
         if (actors.tubes)
             setColour(actors.tubes->GetProperty(), colour);
     }
@@ -591,9 +631,9 @@ bool DocumentScene::bounds(double out[6]) const {
 void DocumentScene::setShadowsVisible(bool visible) {
     d_->shadows = visible;
     for (auto& [id, actors] : d_->hoops)
-        actors.shadow->SetVisibility(visible);
+        d_->applyDetail(id, actors);
     for (auto& [id, actors] : d_->stringings)
-        actors.shadow->SetVisibility(visible);
+        actors.shadow->SetVisibility(visible && !d_->interactive);
     emit changed();
 }
 
@@ -603,10 +643,8 @@ void DocumentScene::setHoopVisible(model::HoopId hoop, bool visible) {
     else
         d_->hiddenHoops.insert(hoop.value);
     auto it = d_->hoops.find(hoop);
-    if (it != d_->hoops.end()) {
-        it->second.solid->SetVisibility(visible);
-        it->second.shadow->SetVisibility(visible && d_->shadows);
-    }
+    if (it != d_->hoops.end())
+        d_->applyDetail(hoop, it->second);
     for (model::SectorId sector : d_->document.sectorsOf(hoop))
         d_->updateSector(sector);
     emit changed();
@@ -637,6 +675,21 @@ void DocumentScene::setStringTubes(bool tubes) {
 
 bool DocumentScene::stringTubes() const { return d_->tubes; }
 
+void DocumentScene::setInteractive(bool interactive) {
+    if (d_->interactive == interactive)
+        return;
+    d_->interactive = interactive;
+    for (auto& [id, actors] : d_->hoops)
+        d_->applyDetail(id, actors);
+    // The strings' shadows (as many lines again) wait until the view is at rest.
+    for (auto& [id, actors] : d_->stringings)
+        if (actors.shadow)
+            actors.shadow->SetVisibility(d_->shadows && !interactive);
+    emit changed();
+}
+
+bool DocumentScene::isInteractive() const { return d_->interactive; }
+
 void DocumentScene::setRotationGizmosVisible(bool visible) {
     if (d_->gizmos == visible)
         return;
@@ -663,7 +716,20 @@ PickResult DocumentScene::pick(vtkRenderer* renderer, double x, double y) const 
     PickResult result;
     vtkNew<vtkCellPicker> picker;
     picker->SetTolerance(0.004);
-    if (!picker->Pick(x, y, 0.0, renderer))
+    // Picking works on the full meshes, also while the coarse ones are shown.
+    const bool wasInteractive = d_->interactive;
+    if (wasInteractive) {
+        d_->interactive = false;
+        for (auto& [id, actors] : d_->hoops)
+            d_->applyDetail(id, actors);
+    }
+    const bool picked = picker->Pick(x, y, 0.0, renderer);
+    if (wasInteractive) {
+        d_->interactive = true;
+        for (auto& [id, actors] : d_->hoops)
+            d_->applyDetail(id, actors);
+    }
+    if (!picked)
         return result;
     vtkActor* actor = picker->GetActor();
     const vtkIdType cell = picker->GetCellId();

@@ -71,7 +71,6 @@ vtkSmartPointer<vtkActor> makeGroundGrid(double groundZ) {
     auto actor = vtkSmartPointer<vtkActor>::New();
     actor->SetMapper(mapper);
     actor->GetProperty()->SetColor(0.55, 0.58, 0.62);
-    actor->GetProperty()->SetOpacity(0.8);
     actor->GetProperty()->LightingOff();
     actor->PickableOff();
     return actor;
@@ -106,6 +105,8 @@ void addSceneDecorations(vtkRenderer* renderer, double groundZ) {
     renderer->AddActor(makeGroundGrid(groundZ));
     renderer->AddActor(makeAxes());
     renderer->SetUseFXAA(false);
+    // Nothing in the scene is translucent: no depth peeling passes.
+    renderer->SetUseDepthPeeling(false);
 }
 
 void fitCamera(vtkRenderer* renderer, const double* bounds) {

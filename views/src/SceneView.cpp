@@ -147,11 +147,18 @@ void SceneView::setInteracting(bool interacting) {
     if (interacting)
         restTimer_->stop();
     scene_->setStringTubes(!interacting && tubesAtRest_);
+    scene_->setInteractive(interacting);
+    if (interacting_ != interacting) {
+        interacting_ = interacting;
+        emit interactingChanged(interacting);
+    }
 }
+
+void SceneView::endInteraction() { restTimer_->start(); }
 
 void SceneView::setTubesAtRest(bool enabled) {
     tubesAtRest_ = enabled;
-    scene_->setStringTubes(enabled);
+    scene_->setStringTubes(enabled && !interacting_);
 }
 
 void SceneView::mousePressEvent(QMouseEvent* event) {

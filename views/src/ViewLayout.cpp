@@ -28,6 +28,12 @@ ViewLayout::ViewLayout(const model::Document& document, SelectionModel* selectio
         auto* view = new SceneView(document, selection, spec.title, spec.preset, spec.ortho, this);
         view->installEventFilter(this);
         views_.append(view);
+        // A drag in one view updates all four: all of them draw fast meanwhile.
+        connect(view, &SceneView::interactingChanged, this, [this, view](bool interacting) {
+            for (SceneView* other : views_)
+                if (other != view)
+                    interacting ? other->beginInteraction() : other->setInteracting(false);
+        });
     }
     active_ = views_.front();
     relayout();

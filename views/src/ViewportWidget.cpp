@@ -20,6 +20,7 @@
 #include <QMouseEvent>
 #include <QOpenGLContext>
 #include <QOpenGLExtraFunctions>
+#include <QOpenGLFunctions>
 #include <QWheelEvent>
 
 namespace views {
@@ -180,6 +181,16 @@ bool ViewportWidget::setStereoMode(StereoMode mode, QString* problem) {
 }
 
 StereoMode ViewportWidget::stereoMode() const { return d_->stereo; }
+
+void ViewportWidget::renderNow() {
+    if (!d_->initialized || !context())
+        return;
+    QOpenGLWidget::makeCurrent();
+    paintGL();
+    context()->functions()->glFinish();
+    doneCurrent();
+    update();
+}
 
 quint64 ViewportWidget::frameCount() const { return d_->frames; }
 

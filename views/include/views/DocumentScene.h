@@ -39,6 +39,11 @@ public:
     void setStringTubes(bool tubes);
     bool stringTubes() const;
 
+    /// While the user drags or orbits, hoops are drawn from a coarse mesh (software GL spends
+    /// most of a frame on the many small triangles of thin tubes); at rest, at full detail.
+    void setInteractive(bool interactive);
+    bool isInteractive() const;
+
     /// The Rotation tool's rings: three per hoop, around its local x, y and z axes (the paper's
     /// Figure 12). Picking a ring reports its hoop and axis.
     void setRotationGizmosVisible(bool visible);

@@ -42,11 +42,20 @@ public:
     /// A temporary polyline drawn over the scene (e.g. the Paint tool's stroke); empty clears it.
     void setOverlayPolyline(const std::vector<Eigen::Vector3d>& points);
 
-    /// While true strings are thin lines (fast); at rest they become tubes (when enabled).
+    /// While interacting, strings are thin lines and hoops coarse meshes (fast); at rest strings
+    /// become tubes (when enabled) and hoops full detail. endInteraction() returns to rest after a
+    /// short pause, so a drag's frames stay fast.
     void setInteracting(bool interacting);
+    void beginInteraction() { setInteracting(true); }
+    void endInteraction();
+    bool isInteracting() const { return interacting_; }
     void setTubesAtRest(bool enabled);
     /// Font size of the view's title (larger in presentation mode).
     void setLabelSize(int points);
+
+signals:
+    /// Interaction started or ended in this view (the layout makes all views follow).
+    void interactingChanged(bool interacting);
 
 protected:
     void mousePressEvent(QMouseEvent* event) override;
@@ -61,6 +70,7 @@ private:
     vtkTextActor* label_ = nullptr;
     std::unique_ptr<Overlay> overlay_;
     bool tubesAtRest_ = true;
+    bool interacting_ = false;
 };
 
 } // namespace views

@@ -52,6 +52,10 @@ public:
     bool setStereoMode(StereoMode mode, QString* problem = nullptr);
     StereoMode stereoMode() const;
 
+    /// Renders one frame now, synchronously, and waits until GL has finished it (benchmarks,
+    /// tests); the widget shows it at its next repaint.
+    void renderNow();
+
     /// Number of frames rendered so far (for tests and benchmarks).
     quint64 frameCount() const;
 

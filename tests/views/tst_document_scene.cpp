@@ -1,0 +1,177 @@
+// The VTK picture of a document: incremental updates (moving a hoop rebuilds no mesh and only the
+// strings that touch it), picking with surface coordinates, the coarse meshes while interacting,
+// and stereo modes.
+#include "model/Document.h"
+#include "model/commands/HoopCommands.h"
+#include "model/commands/SectorCommands.h"
+#include "model/commands/StringingCommands.h"
+#include "views/DocumentScene.h"
+#include "views/SceneView.h"
+#include "views/Selection.h"
+#include "views/SurfaceFormat.h"
+
+#include <QApplication>
+#include <QOpenGLContext>
+#include <QtTest>
+
+namespace {
+
+model::HoopId addRing(model::Document& d, double diameter, const Eigen::Vector3d& position) {
+    model::Hoop hoop;
+    hoop.shape.curve.kind = sweep::CurveSpec::Kind::Circle;
+    hoop.shape.curve.width = hoop.shape.curve.height = diameter;
+    hoop.shape.profile.width = hoop.shape.profile.height = 10.0;
+    hoop.pose.position = position;
+    auto* add = new model::AddHoopCommand(d, hoop);
+    const model::HoopId id = add->hoopId();
+    d.undoStack().push(add);
+    return id;
+}
+
+model::SectorId addSector(model::Document& d, model::HoopId hoop, int holes) {
+    model::Sector sector;
+    sector.hoop = hoop;
+    sector.anchorCount = holes;
+    auto* add = new model::AddSectorCommand(d, sector);
+    const model::SectorId id = add->sectorId();
+    d.undoStack().push(add);
+    return id;
+}
+
+model::StringingId string(model::Document& d, model::SectorId a, model::SectorId b) {
+    model::Stringing s;
+    s.from = a;
+    s.to = b;
+    auto* add = new model::AddStringingCommand(d, s);
+    const model::StringingId id = add->stringingId();
+    d.undoStack().push(add);
+    return id;
+}
+
+} // namespace
+
+class TestDocumentScene : public QObject {
+    Q_OBJECT
+private slots:
+    void movingAHoopRebuildsOnlyWhatChanged();
+    void pickingFindsHoopsAndStrings();
+    void interactiveDetailIsCoarserAndStillPicks();
+    void stereoModes();
+};
+
+void TestDocumentScene::movingAHoopRebuildsOnlyWhatChanged() {
+    model::Document d;
+    const model::HoopId a = addRing(d, 300, {0, 0, 500});
+    const model::HoopId b = addRing(d, 300, {0, 0, 200});
+    const model::HoopId c = addRing(d, 300, {600, 0, 200});
+    const model::SectorId sa = addSector(d, a, 16);
+    const model::SectorId sb = addSector(d, b, 16);
+    const model::SectorId sc = addSector(d, c, 16);
+    string(d, sa, sb);
+    string(d, sb, sc);
+    views::SelectionModel selection;
+    views::SceneView view(d, &selection, QStringLiteral("Front"), views::CameraPreset::Front, true);
+    views::DocumentScene& scene = view.scene();
+    QCOMPARE(scene.hoopMeshBuilds(), quint64(3));
+    const quint64 strings = scene.stringingBuilds();
+
+    model::Pose pose = d.hoop(a)->pose;
+    pose.position.x() += 40;
+    d.undoStack().push(new model::MoveHoopCommand(d, a, pose));
+    QCOMPARE(scene.hoopMeshBuilds(), quint64(3)); // moved, not re-swept
+    QCOMPARE(scene.stringingBuilds(), strings + 1); // only a-b's strings moved
+
+    model::HoopShape shape = d.hoop(c)->shape;
+    shape.curve.width = shape.curve.height = 350;
+    d.undoStack().push(new model::EditHoopShapeCommand(d, c, shape));
+    QCOMPARE(scene.hoopMeshBuilds(), quint64(4)); // c alone re-swept
+    addRing(d, 100, {0, 0, 0});
+    QCOMPARE(scene.hoopMeshBuilds(), quint64(5));
+}
+
+void TestDocumentScene::pickingFindsHoopsAndStrings() {
+    model::Document d;
+    const model::HoopId top = addRing(d, 300, {0, 0, 500});
+    const model::HoopId bottom = addRing(d, 300, {0, 0, 100});
+    const model::StringingId stringing = string(d, addSector(d, top, 12), addSector(d, bottom, 12));
+    views::SelectionModel selection;
+    views::SceneView view(d, &selection, QStringLiteral("Front"), views::CameraPreset::Front, true);
+    view.resize(500, 500);
+    view.setTubesAtRest(false);
+    view.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&view));
+    view.zoomToFit();
+    (void)view.grabFramebuffer();
+
+    // The front-most point of the top ring, on its surface.
+    const sweep::HoopSolid& solid = d.solid(top);
+    const Eigen::Vector3d p = d.hoopTransform(top) * solid.evaluate(0.75 * solid.length(), 0.0).position;
+    views::PickResult hit = view.pickAt(view.project(p).toPoint());
+    QVERIFY(hit.hit);
+    QCOMPARE(hit.item, views::SelectionItem::hoop(top));
+    QVERIFY(hit.arcLength >= 0.0 && hit.arcLength <= solid.length() + 1e-6);
+
+    // Half way down a string.
+    const model::StringSegment& s = d.strings(stringing)[3];
+    hit = view.pickAt(view.project(0.5 * (s.a + s.b)).toPoint());
+    QVERIFY(hit.hit);
+    QCOMPARE(hit.item.kind, views::SelectionItem::Kind::Stringing);
+    QVERIFY(hit.stringIndex >= 0);
+
+    // Empty space.
+    QVERIFY(!view.pickAt(QPoint(3, 3)).hit);
+}
+
+void TestDocumentScene::interactiveDetailIsCoarserAndStillPicks() {
+    model::Document d;
+    const model::HoopId hoop = addRing(d, 300, {0, 0, 300});
+    views::SelectionModel selection;
+    views::SceneView view(d, &selection, QStringLiteral("Top"), views::CameraPreset::Top, true);
+    view.resize(400, 400);
+    view.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&view));
+    const QImage rest = view.grabFramebuffer();
+    view.beginInteraction();
+    QVERIFY(view.isInteracting());
+    QVERIFY(view.scene().isInteractive());
+    const QImage moving = view.grabFramebuffer();
+    QVERIFY(rest != moving); // another mesh is drawn
+    const Eigen::Vector3d onTop = d.hoopTransform(hoop) * d.solid(hoop).evaluate(0.0, M_PI / 2).position;
+    const views::PickResult hit = view.pickAt(view.project(onTop).toPoint());
+    QVERIFY(hit.hit);
+    QCOMPARE(hit.item, views::SelectionItem::hoop(hoop));
+    view.endInteraction();
+    QTRY_VERIFY(!view.isInteracting());
+}
+
+void TestDocumentScene::stereoModes() {
+    model::Document d;
+    addRing(d, 300, {0, 0, 300});
+    views::SelectionModel selection;
+    views::SceneView view(d, &selection, QStringLiteral("Perspective"), views::CameraPreset::Iso, false);
+    view.resize(300, 300);
+    view.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&view));
+    const QImage mono = view.grabFramebuffer();
+    QVERIFY(view.setStereoMode(views::StereoMode::Anaglyph));
+    const QImage anaglyph = view.grabFramebuffer();
+    QVERIFY(mono != anaglyph);
+    QVERIFY(view.setStereoMode(views::StereoMode::SideBySide));
+    QVERIFY(view.grabFramebuffer() != mono);
+    QString problem;
+    if (!view.context()->format().stereo()) {
+        QVERIFY(!view.setStereoMode(views::StereoMode::QuadBuffer, &problem));
+        QVERIFY(problem.contains(QStringLiteral("stereo")));
+    }
+    QVERIFY(view.setStereoMode(views::StereoMode::Off));
+    QCOMPARE(view.stereoMode(), views::StereoMode::Off);
+}
+
+int main(int argc, char** argv) {
+    views::installDefaultSurfaceFormat();
+    QApplication app(argc, argv);
+    TestDocumentScene test;
+    return QTest::qExec(&test, argc, argv);
+}
+
+#include "tst_document_scene.moc"
