@@ -64,6 +64,11 @@ OutlinerDock::OutlinerDock(model::Document& document, views::SelectionModel& sel
         tree_->expandAll();
         pullSelectionFromModel();
     });
+    connect(model_, &QAbstractItemModel::rowsInserted, this, [this](const QModelIndex& parent, int first, int last) {
+        tree_->expand(parent);
+        for (int row = first; row <= last; ++row)
+            tree_->expand(model_->index(row, 0, parent));
+    });
     connect(tree_, &QWidget::customContextMenuRequested, this, &OutlinerDock::showContextMenu);
 }
 

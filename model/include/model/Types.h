@@ -1,0 +1,124 @@
+// Types: the plain data of a sculpture document — hoops, sectors, stringings, hooks and the scene
+// settings — as value types without behaviour, plus DocumentData which holds them all in order of
+// addition. The Document (Document.h) owns one DocumentData, validates edits, caches derived
+// geometry and emits change signals; the file reader builds a DocumentData before swapping it in.
+// Units: millimetres for lengths, degrees for the sector side angle, g/cm^3 for hoop density,
+// newtons for string stiffness (EA) and breaking load.
+#pragma once
+
+#include "model/Ids.h"
+
+#include <sweep/HoopSolid.h>
+
+#include <Eigen/Geometry>
+#include <QColor>
+#include <QMap>
+#include <QString>
+#include <vector>
+
+namespace model {
+
+using Vec3 = Eigen::Vector3d;
+
+/// Where a hoop is: a translation (mm) and a rotation. The rotation is kept as the quaternion
+/// stored in the file (not re-normalised) so that save -> load -> save is byte-identical.
+struct Pose {
+    Vec3 position = Vec3::Zero();
+    Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();
+
+    Eigen::Isometry3d isometry() const;
+    static Pose fromIsometry(const Eigen::Isometry3d& transform);
+    friend bool operator==(const Pose& a, const Pose& b)
+    {
+        return a.position == b.position && a.rotation.coeffs() == b.rotation.coeffs();
+    }
+};
+
+/// The swept shape of a hoop, in the hoop's local coordinates (all from the sweep library).
+struct HoopShape {
+    sweep::CurveSpec curve;
+    sweep::ProfileSpec profile;
+    sweep::SweepOptions sweep;
+};
+
+struct Hoop {
+    HoopId id;
+    QString name;
+    HoopShape shape;
+    Pose pose;
+    QColor colour = QColor(0xc0, 0x8a, 0x4b);
+    double densityGPerCm3 = 1.2; // hoop material; sweep wants g/mm^3 (divide by 1000)
+    bool fromFreehand = false;   // drawn as a freehand stroke (curve kind is then Freehand)
+};
+
+enum class SectorDirection { Forward, Reverse };
+
+/// The part of a hoop that carries anchor holes. start/end are normalised arc lengths in [0, 1];
+/// holes run forward from start to end, wrapping past the seam when end < start; start == end
+/// means the whole loop. Hole i sits in the middle of the i-th of `anchorCount` equal cells.
+struct Sector {
+    SectorId id;
+    QString name;
+    HoopId hoop;
+    double start = 0.0;
+    double end = 1.0;
+    int anchorCount = 24;
+    double sideDeg = 0.0; // profile angle of the holes (0 = frame normal, towards binormal)
+    SectorDirection direction = SectorDirection::Forward; // Reverse numbers holes from end to start
+};
+
+/// A pattern by registry name with its integer parameters (see Patterns.h, docs/PATTERNS.md).
+struct PatternSpec {
+    QString name = QStringLiteral("basic");
+    QMap<QString, int> parameters;
+    friend bool operator==(const PatternSpec&, const PatternSpec&) = default;
+};
+
+struct StringMaterial {
+    double diameterMm = 0.5;
+    double stiffnessEaN = 2000.0;   // axial stiffness E*A, newtons
+    double breakingLoadN = 100.0;
+    friend bool operator==(const StringMaterial&, const StringMaterial&) = default;
+};
+
+/// Two sectors joined by a pattern: string k joins hole pairs()[k].from of `from` to .to of `to`.
+struct Stringing {
+    StringingId id;
+    QString name;
+    SectorId from;
+    SectorId to;
+    PatternSpec pattern;
+    QColor colour = QColor(0xf0, 0xf0, 0xf0);
+    StringMaterial material;
+};
+
+/// A fixed point in the world holding a hoop by a string tied to a point given in hoop coordinates.
+struct Hook {
+    HookId id;
+    QString name;
+    Vec3 position = Vec3::Zero(); // world, mm
+    HoopId hoop;
+    Vec3 localPoint = Vec3::Zero(); // hoop-local, mm
+    double lengthMm = 100.0;
+};
+
+struct Scene {
+    Vec3 gravityMmPerS2 = Vec3(0.0, 0.0, -9810.0); // z is up
+    double groundHeightMm = 0.0;
+    friend bool operator==(const Scene& a, const Scene& b)
+    {
+        return a.gravityMmPerS2 == b.gravityMmPerS2 && a.groundHeightMm == b.groundHeightMm;
+    }
+};
+
+/// Everything a `.sculpt` file holds, each list in order of addition.
+struct DocumentData {
+    Scene scene;
+    std::vector<Hoop> hoops;
+    std::vector<Sector> sectors;
+    std::vector<Stringing> stringings;
+    std::vector<Hook> hooks;
+    quint64 nextId = 1; // next id to hand out (always greater than every id in use)
+};
+
+} // namespace model

@@ -1,0 +1,100 @@
+// HoopCommands: the undoable edits of hoops — add, move (drag steps merge), transform the whole
+// sculpture (drag steps merge), edit shape, edit profile, recolour, edit material. Removing a hoop
+// (with the eraser rule) is RemoveHoopCommand.h. Each takes the document and ids, never UI state;
+// push it onto Document::undoStack(), which calls redo().
+#pragma once
+
+#include "model/commands/ValueCommand.h"
+
+namespace model {
+
+/// QUndoCommand::id() values of the commands that merge.
+enum CommandMergeId { MoveHoopMergeId = 0x5301, TransformSculptureMergeId = 0x5302 };
+
+class AddHoopCommand : public QUndoCommand {
+public:
+    /// hoop.id is ignored: the command gives the hoop a new id (hoopId()), the same on every redo.
+    AddHoopCommand(Document& document, Hoop hoop);
+    HoopId hoopId() const { return hoop_.id; }
+    const QStringList& problems() const { return problems_; }
+    void redo() override;
+    void undo() override;
+
+private:
+    Document& document_;
+    Hoop hoop_;
+    QStringList problems_;
+};
+
+/// Sets a hoop's pose. Consecutive moves of the same hoop with the same dragId merge into one
+/// undo step; give each drag gesture its own dragId (e.g. a counter) to keep gestures apart.
+class MoveHoopCommand : public ValueCommand<Pose> {
+public:
+    MoveHoopCommand(Document& document, HoopId hoop, const Pose& newPose, quint64 dragId = 0);
+    int id() const override { return MoveHoopMergeId; }
+    bool mergeWith(const QUndoCommand* other) override;
+
+private:
+    void apply(const Pose& pose) override { document_.setHoopPose(hoop_, pose); }
+    HoopId hoop_;
+    quint64 dragId_;
+};
+
+/// Moves every hoop and hook by `delta` (world), e.g. to place or rotate the whole sculpture.
+/// Consecutive transforms with the same dragId merge into one undo step.
+class TransformSculptureCommand : public QUndoCommand {
+public:
+    TransformSculptureCommand(Document& document, const Eigen::Isometry3d& delta, quint64 dragId = 0);
+    int id() const override { return TransformSculptureMergeId; }
+    bool mergeWith(const QUndoCommand* other) override;
+    void redo() override;
+    void undo() override;
+
+private:
+    struct State {
+        std::vector<std::pair<HoopId, Pose>> hoops;
+        std::vector<std::pair<HookId, Vec3>> hooks;
+    };
+    void apply(const State& state);
+    Document& document_;
+    State before_, after_;
+    quint64 dragId_;
+};
+
+/// Replaces the curve, profile and sweep options (the hoop is swept again).
+class EditHoopShapeCommand : public ValueCommand<HoopShape> {
+public:
+    EditHoopShapeCommand(Document& document, HoopId hoop, const HoopShape& shape);
+
+protected:
+    EditHoopShapeCommand(Document& document, HoopId hoop, const QString& text);
+    void apply(const HoopShape& shape) override;
+    HoopId hoop_;
+};
+
+/// Replaces only the profile (cross-section) of a hoop.
+class EditHoopProfileCommand : public EditHoopShapeCommand {
+public:
+    EditHoopProfileCommand(Document& document, HoopId hoop, const sweep::ProfileSpec& profile);
+};
+
+class RecolourHoopCommand : public ValueCommand<QColor> {
+public:
+    RecolourHoopCommand(Document& document, HoopId hoop, const QColor& colour);
+
+private:
+    void apply(const QColor& colour) override;
+    HoopId hoop_;
+};
+
+/// Sets the hoop material's density (g/cm^3).
+class EditHoopMaterialCommand : public ValueCommand<double> {
+public:
+    EditHoopMaterialCommand(Document& document, HoopId hoop, double densityGPerCm3);
+
+private:
+    void apply(const double& density) override { document_.setHoopDensity(hoop_, density); }
+    HoopId hoop_;
+};
+
+} // namespace model

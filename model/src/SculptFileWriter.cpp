@@ -1,0 +1,157 @@
+// SculptFileWriter: DocumentData -> `.sculpt` JSON. Every field is always written (no defaults left
+// out), QJsonObject sorts keys and Qt writes doubles in their shortest round-trip form, so the
+// bytes depend only on the data: save -> load -> save is byte-identical. writeFile uses QSaveFile.
+#include "SculptFileNames.h"
+#include "model/SculptFile.h"
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QSaveFile>
+
+namespace model {
+namespace {
+
+QJsonArray vec3(const Vec3& v) { return QJsonArray{v.x(), v.y(), v.z()}; }
+
+QJsonObject curveJson(const sweep::CurveSpec& c)
+{
+    QJsonArray points;
+    for (const auto& p : c.points) points.append(vec3(p));
+    return QJsonObject{
+        {"kind", file_names::nameOf(file_names::curveKinds, c.kind)},
+        {"width", c.width},
+        {"height", c.height},
+        {"corner_radius", c.cornerRadius},
+        {"sides", c.sides},
+        {"exponent", c.exponent},
+        {"points", points},
+        {"closed", c.closed},
+        {"smoothing_iterations", c.smoothingIterations},
+    };
+}
+
+QJsonObject profileJson(const sweep::ProfileSpec& p)
+{
+    QJsonArray points;
+    for (const auto& q : p.points) points.append(QJsonArray{q.x(), q.y()});
+    return QJsonObject{
+        {"kind", file_names::nameOf(file_names::profileKinds, p.kind)},
+        {"width", p.width},
+        {"height", p.height},
+        {"points", points},
+        {"segments", p.segments},
+        {"scale_start", p.scaleStart},
+        {"scale_end", p.scaleEnd},
+        {"twist_start_deg", p.twistStartDeg},
+        {"twist_end_deg", p.twistEndDeg},
+    };
+}
+
+QJsonObject hoopJson(const Hoop& h)
+{
+    const auto& q = h.pose.rotation;
+    return QJsonObject{
+        {"id", double(h.id.value)},
+        {"name", h.name},
+        {"freehand", h.fromFreehand},
+        {"colour", h.colour.name(QColor::HexRgb)},
+        {"density_g_cm3", h.densityGPerCm3},
+        {"pose", QJsonObject{{"position", vec3(h.pose.position)},
+                             {"rotation", QJsonObject{{"w", q.w()}, {"x", q.x()}, {"y", q.y()}, {"z", q.z()}}}}},
+        {"curve", curveJson(h.shape.curve)},
+        {"profile", profileJson(h.shape.profile)},
+        {"sweep", QJsonObject{{"chord_tolerance", h.shape.sweep.chordTolerance},
+                              {"min_samples", h.shape.sweep.minSamples},
+                              {"max_samples", h.shape.sweep.maxSamples},
+                              {"caps", file_names::nameOf(file_names::capStyles, h.shape.sweep.caps)},
+                              {"up", vec3(h.shape.sweep.up)}}},
+    };
+}
+
+QJsonObject sectorJson(const Sector& s)
+{
+    return QJsonObject{
+        {"id", double(s.id.value)},
+        {"name", s.name},
+        {"hoop", double(s.hoop.value)},
+        {"start", s.start},
+        {"end", s.end},
+        {"anchors", s.anchorCount},
+        {"side_deg", s.sideDeg},
+        {"direction", file_names::nameOf(file_names::directions, s.direction)},
+    };
+}
+
+QJsonObject stringingJson(const Stringing& s)
+{
+    QJsonObject parameters;
+    for (auto it = s.pattern.parameters.begin(); it != s.pattern.parameters.end(); ++it)
+        parameters.insert(it.key(), it.value());
+    return QJsonObject{
+        {"id", double(s.id.value)},
+        {"name", s.name},
+        {"from", double(s.from.value)},
+        {"to", double(s.to.value)},
+        {"pattern", QJsonObject{{"name", s.pattern.name}, {"parameters", parameters}}},
+        {"colour", s.colour.name(QColor::HexRgb)},
+        {"material", QJsonObject{{"diameter_mm", s.material.diameterMm},
+                                 {"stiffness_ea_n", s.material.stiffnessEaN},
+                                 {"breaking_load_n", s.material.breakingLoadN}}},
+    };
+}
+
+QJsonObject hookJson(const Hook& h)
+{
+    return QJsonObject{
+        {"id", double(h.id.value)},
+        {"name", h.name},
+        {"position", vec3(h.position)},
+        {"hoop", double(h.hoop.value)},
+        {"local_point", vec3(h.localPoint)},
+        {"length_mm", h.lengthMm},
+    };
+}
+
+template <class T, class F>
+QJsonArray arrayOf(const std::vector<T>& items, F toJson)
+{
+    QJsonArray array;
+    for (const T& item : items) array.append(toJson(item));
+    return array;
+}
+
+} // namespace
+
+QByteArray SculptFile::write(const DocumentData& data)
+{
+    const QJsonObject root{
+        {"format", QString::fromLatin1(formatName)},
+        {"version", formatVersion},
+        {"scene", QJsonObject{{"units", "mm"},
+                              {"gravity_mm_s2", vec3(data.scene.gravityMmPerS2)},
+                              {"ground_height_mm", data.scene.groundHeightMm}}},
+        {"hoops", arrayOf(data.hoops, hoopJson)},
+        {"sectors", arrayOf(data.sectors, sectorJson)},
+        {"stringings", arrayOf(data.stringings, stringingJson)},
+        {"hooks", arrayOf(data.hooks, hookJson)},
+    };
+    return QJsonDocument(root).toJson(QJsonDocument::Indented);
+}
+
+bool SculptFile::writeFile(const QString& path, const DocumentData& data, QString* error)
+{
+    QSaveFile file(path);
+    if (!file.open(QIODevice::WriteOnly)) {
+        if (error) *error = QStringLiteral("%1: cannot write: %2").arg(path, file.errorString());
+        return false;
+    }
+    file.write(write(data));
+    if (!file.commit()) {
+        if (error) *error = QStringLiteral("%1: cannot write: %2").arg(path, file.errorString());
+        return false;
+    }
+    return true;
+}
+
+} // namespace model

@@ -1,0 +1,15 @@
+# Tests of the model library (label "model"): patterns, the .sculpt format and its validation,
+# every command (do/undo/redo), the eraser rule, signals and the derived-geometry cache, the
+# outliner item model, the CLI functions and the example files. make_examples regenerates
+# resources/examples/ (not a test: run build/bin/make_examples SOURCE_DIR by hand).
+stringsculpt_add_test(tst_model_patterns model SOURCES tst_patterns.cpp LIBS model)
+stringsculpt_add_test(tst_model_sculpt_file model SOURCES tst_sculpt_file.cpp TestDocuments.h LIBS model)
+stringsculpt_add_test(tst_model_commands model SOURCES tst_commands.cpp TestDocuments.h LIBS model)
+stringsculpt_add_test(tst_model_document model SOURCES tst_document.cpp TestDocuments.h LIBS model)
+add_executable(make_examples make_examples.cpp)
+target_link_libraries(make_examples PRIVATE model)
+stringsculpt_warnings(make_examples)
+stringsculpt_add_test(tst_model_examples model SOURCES tst_examples.cpp LIBS model)
+# The CLI's info/validate functions are compiled into the test from app/cli (the lead's CLI links them too).
+stringsculpt_add_test(tst_model_cli model SOURCES tst_cli.cpp ${PROJECT_SOURCE_DIR}/app/cli/ModelCli.cpp LIBS model)
+target_include_directories(tst_model_cli PRIVATE ${PROJECT_SOURCE_DIR}/app/cli)

@@ -1,0 +1,269 @@
+// make_examples: writes the example sculptures of resources/examples/ through the model's own
+// commands (so every file is valid by construction and byte-for-byte reproducible):
+// hyperboloid, gabo_s, reversible_pair, freehand, tensegrity_demo and large.
+// Usage: make_examples SOURCE_DIR   (writes SOURCE_DIR/resources/examples/*.sculpt)
+#include <model/Document.h>
+#include <model/commands/HookCommands.h>
+#include <model/commands/HoopCommands.h>
+#include <model/commands/SceneCommands.h>
+#include <model/commands/SectorCommands.h>
+#include <model/commands/StringingCommands.h>
+
+#include <QCoreApplication>
+#include <QDir>
+#include <QTextStream>
+#include <cmath>
+
+using namespace model;
+
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+template <class Command, class... Args>
+Command* push(Document& d, Args&&... args)
+{
+    auto* command = new Command(d, std::forward<Args>(args)...);
+    if (!command->problems().isEmpty()) qFatal("%s", qPrintable(command->problems().join('\n')));
+    d.undoStack().push(command);
+    return command;
+}
+
+HoopId addRing(Document& d, const QString& name, double diameter, double profileMm, const Pose& pose,
+               const QColor& colour, double density = 2.7)
+{
+    Hoop h;
+    h.name = name;
+    h.shape.curve.kind = sweep::CurveSpec::Kind::Circle;
+    h.shape.curve.width = h.shape.curve.height = diameter;
+    h.shape.profile.width = h.shape.profile.height = profileMm;
+    h.shape.profile.segments = 16;
+    h.shape.sweep.chordTolerance = 0.2;
+    h.pose = pose;
+    h.colour = colour;
+    h.densityGPerCm3 = density;
+    return push<AddHoopCommand>(d, h)->hoopId();
+}
+
+Pose at(const Vec3& position, const Eigen::Quaterniond& rotation = Eigen::Quaterniond::Identity())
+{
+    Pose p;
+    p.position = position;
+    p.rotation = rotation;
+    return p;
+}
+
+/// The side angle (degrees, multiple of 15) whose surface normal at the seam points most along
+/// `worldDirection` — e.g. holes on the underside of a ring.
+double sideFacing(const Document& d, HoopId hoop, const Vec3& worldDirection)
+{
+    const Eigen::Matrix3d rotation = d.hoopTransform(hoop).linear();
+    double best = 0.0, bestDot = -2.0;
+    for (int deg = 0; deg < 360; deg += 15) {
+        const double dot = (rotation * d.solid(hoop).evaluate(0.0, deg * kDeg).normal).dot(worldDirection);
+        if (dot > bestDot + 1e-9) {
+            bestDot = dot;
+            best = deg;
+        }
+    }
+    return best;
+}
+
+SectorId addSector(Document& d, HoopId hoop, int holes, double sideDeg, double start = 0.0, double end = 0.0,
+                   const QString& name = {})
+{
+    Sector s;
+    s.name = name;
+    s.hoop = hoop;
+    s.anchorCount = holes;
+    s.sideDeg = sideDeg;
+    s.start = start;
+    s.end = end;
+    return push<AddSectorCommand>(d, s)->sectorId();
+}
+
+StringingId string(Document& d, SectorId from, SectorId to, const PatternSpec& pattern, const QColor& colour,
+                   const QString& name = {}, double diameterMm = 0.6)
+{
+    Stringing s;
+    s.name = name;
+    s.from = from;
+    s.to = to;
+    s.pattern = pattern;
+    s.colour = colour;
+    s.material = {diameterMm, 1500.0, 120.0};
+    return push<AddStringingCommand>(d, s)->stringingId();
+}
+
+/// To 0.001 mm: keeps the files readable.
+Vec3 rounded(const Vec3& p)
+{
+    return Vec3(std::round(p.x() * 1000) / 1000, std::round(p.y() * 1000) / 1000, std::round(p.z() * 1000) / 1000);
+}
+
+/// Hooks straight above points of a hoop's centreline at the given normalised arc lengths.
+void hang(Document& d, HoopId hoop, std::initializer_list<double> at, double lengthMm)
+{
+    const sweep::HoopSolid& solid = d.solid(hoop);
+    int n = 0;
+    for (double t : at) {
+        Hook h;
+        h.name = QStringLiteral("Hook %1").arg(++n);
+        h.hoop = hoop;
+        h.localPoint = rounded(solid.frameAt(t * solid.length()).origin);
+        h.position = rounded(d.hoopTransform(hoop) * h.localPoint + Vec3(0, 0, lengthMm));
+        h.lengthMm = lengthMm;
+        push<AddHookCommand>(d, h);
+    }
+}
+
+void hyperboloid(Document& d)
+{
+    const HoopId top = addRing(d, "Top ring", 400, 8, at({0, 0, 700}), QColor("#b5893c"));
+    const HoopId bottom = addRing(d, "Bottom ring", 400, 8, at({0, 0, 300}), QColor("#b5893c"));
+    const SectorId upper = addSector(d, top, 48, sideFacing(d, top, -Vec3::UnitZ()), 0, 0, "Underside");
+    const SectorId lower = addSector(d, bottom, 48, sideFacing(d, bottom, Vec3::UnitZ()), 0, 0, "Top side");
+    string(d, upper, lower, {"shifted", {{"k", 12}}}, QColor("#d7263d"), "Hyperboloid");
+    hang(d, top, {0.0, 1.0 / 3.0, 2.0 / 3.0}, 300);
+}
+
+void gaboS(Document& d)
+{
+    // Two upright rings facing each other; their halves strung top-to-bottom / bottom-to-top.
+    const Eigen::Quaterniond upright(Eigen::AngleAxisd(90 * kDeg, Vec3::UnitX()));
+    const HoopId left = addRing(d, "Left ring", 360, 6, at({0, -120, 400}, upright), QColor("#2e4057"));
+    const HoopId right = addRing(d, "Right ring", 360, 6, at({0, 120, 400}, upright), QColor("#2e4057"));
+    const SectorId a = addSector(d, left, 30, sideFacing(d, left, Vec3::UnitY()), 0.0, 0.5, "Upper half");
+    const SectorId b = addSector(d, right, 30, sideFacing(d, right, -Vec3::UnitY()), 0.5, 1.0, "Lower half");
+    const SectorId c = addSector(d, left, 30, sideFacing(d, left, Vec3::UnitY()), 0.5, 1.0, "Lower half");
+    const SectorId e = addSector(d, right, 30, sideFacing(d, right, -Vec3::UnitY()), 0.0, 0.5, "Upper half");
+    string(d, a, b, {"s", {}}, QColor("#f4d35e"), "S, first pass");
+    string(d, c, e, {"s", {}}, QColor("#ee964b"), "S, second pass");
+    hang(d, left, {0.25}, 250);
+    hang(d, right, {0.25}, 250);
+}
+
+void reversiblePair(Document& d)
+{
+    const HoopId top = addRing(d, "Upper ring", 300, 6, at({0, 0, 650}), QColor("#5c6b73"));
+    const HoopId bottom = addRing(d, "Lower ring", 450, 8, at({0, 0, 250}), QColor("#5c6b73"));
+    const double down = sideFacing(d, top, -Vec3::UnitZ()), up = sideFacing(d, bottom, Vec3::UnitZ());
+    const SectorId a1 = addSector(d, top, 36, down - 30, 0, 0, "Inner holes");
+    const SectorId a2 = addSector(d, top, 36, down + 30, 0, 0, "Outer holes");
+    const SectorId b1 = addSector(d, bottom, 36, up + 30, 0, 0, "Inner holes");
+    const SectorId b2 = addSector(d, bottom, 36, up - 30, 0, 0, "Outer holes");
+    string(d, a1, b1, {"shifted", {{"k", 8}}}, QColor("#e63946"), "Shifted +8");
+    string(d, a2, b2, {"shifted_mirror", {{"k", 8}}}, QColor("#457b9d"), "Mirror, shifted -8");
+    hang(d, top, {0.0, 1.0 / 3.0, 2.0 / 3.0}, 250);
+}
+
+void freehand(Document& d)
+{
+    Hoop h;
+    h.name = "Freehand loop";
+    h.fromFreehand = true;
+    h.shape.curve.kind = sweep::CurveSpec::Kind::Freehand;
+    h.shape.curve.closed = true;
+    h.shape.curve.smoothingIterations = 3;
+    for (int i = 0; i < 40; ++i) { // a wobbly hand-drawn bean, rounded to 0.1 mm like a stroke
+        const double t = i * 2 * M_PI / 40;
+        const double r = 180 + 40 * std::sin(2 * t) + 12 * std::sin(5 * t + 1);
+        h.shape.curve.points.push_back(
+            {std::round(r * std::cos(t) * 10) / 10, std::round(r * 0.8 * std::sin(t) * 10) / 10, std::round(15 * std::sin(3 * t) * 10) / 10});
+    }
+    h.shape.profile.width = h.shape.profile.height = 7;
+    h.shape.sweep.chordTolerance = 0.2;
+    h.pose = at({0, 0, 650});
+    h.colour = QColor("#6a994e");
+    h.densityGPerCm3 = 0.7; // a wooden rod
+    const HoopId loop = push<AddHoopCommand>(d, h)->hoopId();
+    const HoopId ring = addRing(d, "Base ring", 260, 6, at({0, 0, 250}), QColor("#386641"));
+    const SectorId a = addSector(d, loop, 40, sideFacing(d, loop, -Vec3::UnitZ()), 0, 0, "Stroke holes");
+    const SectorId b = addSector(d, ring, 40, sideFacing(d, ring, Vec3::UnitZ()), 0, 0, "Ring holes");
+    string(d, a, b, {"self_reversible", {{"k", 5}}}, QColor("#f2e8cf"), "Lattice");
+    hang(d, loop, {0.0, 0.5}, 300);
+}
+
+void tensegrity(Document& d)
+{
+    // A three-strut tensegrity prism: struts touch nothing but strings (3 bottom, 3 top, 3 sides).
+    const double radius = 150, height = 260, twist = 150 * kDeg;
+    std::vector<SectorId> bottomEnds, topEnds;
+    for (int i = 0; i < 3; ++i) {
+        const double angle = i * 120 * kDeg;
+        const Vec3 b(radius * std::cos(angle), radius * std::sin(angle), 50);
+        const Vec3 t(radius * std::cos(angle + twist), radius * std::sin(angle + twist), 50 + height);
+        Hoop strut;
+        strut.name = QStringLiteral("Strut %1").arg(i + 1);
+        strut.shape.curve.kind = sweep::CurveSpec::Kind::LineSegment;
+        strut.shape.curve.width = std::round((t - b).norm());
+        strut.shape.profile.width = strut.shape.profile.height = 12;
+        strut.shape.profile.segments = 16;
+        const Eigen::Quaterniond rotation = Eigen::Quaterniond::FromTwoVectors(Vec3::UnitX(), (t - b).normalized());
+        strut.pose = at((b + t) / 2, rotation);
+        strut.colour = QColor("#8d5524");
+        strut.densityGPerCm3 = 0.6;
+        const HoopId id = push<AddHoopCommand>(d, strut)->hoopId();
+        bottomEnds.push_back(addSector(d, id, 1, 0, 0.0, 0.02, "Bottom end"));
+        topEnds.push_back(addSector(d, id, 1, 0, 0.98, 1.0, "Top end"));
+    }
+    const QColor cable("#1d3557");
+    for (int i = 0; i < 3; ++i) {
+        string(d, bottomEnds[i], bottomEnds[(i + 1) % 3], {"basic", {}}, cable, "Bottom cable", 1.0);
+        string(d, topEnds[i], topEnds[(i + 1) % 3], {"basic", {}}, cable, "Top cable", 1.0);
+        string(d, bottomEnds[i], topEnds[(i + 2) % 3], {"basic", {}}, QColor("#e76f51"), "Side cable", 1.0);
+    }
+    for (const Hoop& strut : std::vector<Hoop>(d.hoops())) hang(d, strut.id, {0.99}, 200);
+}
+
+void large(Document& d)
+{
+    // A twisted tower of 50 rings, each pair of neighbours joined by 103 strings (5,047 in all).
+    const int rings = 50, holes = 103;
+    std::vector<HoopId> ids;
+    for (int i = 0; i < rings; ++i) {
+        const double diameter = std::round(350 + 150 * std::sin(i * 0.25));
+        const QColor colour = QColor::fromHsv((i * 7) % 360, 120, 200);
+        const Eigen::Quaterniond spin(Eigen::AngleAxisd(i * 7.2 * kDeg, Vec3::UnitZ()));
+        ids.push_back(addRing(d, QStringLiteral("Ring %1").arg(i + 1), diameter, 4 + (i % 5), at({0, 0, 2100.0 - 40 * i}, spin),
+                              colour));
+    }
+    const double down = sideFacing(d, ids[0], -Vec3::UnitZ()), up = sideFacing(d, ids[0], Vec3::UnitZ());
+    std::vector<SectorId> lower(rings), upper(rings);
+    for (int i = 0; i < rings; ++i) {
+        if (i > 0) upper[i] = addSector(d, ids[i], holes, up, 0, 0, "Top side");
+        if (i + 1 < rings) lower[i] = addSector(d, ids[i], holes, down, 0, 0, "Underside");
+    }
+    for (int i = 0; i + 1 < rings; ++i)
+        string(d, lower[i], upper[i + 1], {"shifted", {{"k", 3 + i % 4}}}, QColor::fromHsv((200 + i * 3) % 360, 60, 250));
+    hang(d, ids[0], {0.0, 1.0 / 3.0, 2.0 / 3.0}, 300);
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    QCoreApplication app(argc, argv);
+    QTextStream err(stderr);
+    if (argc != 2) {
+        err << "usage: make_examples SOURCE_DIR\n";
+        return 2;
+    }
+    const QDir dir(QString::fromLocal8Bit(argv[1]) + "/resources/examples");
+    const std::pair<const char*, void (*)(Document&)> examples[] = {
+        {"hyperboloid", hyperboloid}, {"gabo_s", gaboS},         {"reversible_pair", reversiblePair},
+        {"freehand", freehand},       {"tensegrity_demo", tensegrity}, {"large", large},
+    };
+    for (const auto& [name, build] : examples) {
+        Document d;
+        build(d);
+        QString error;
+        const QString path = dir.filePath(QString::fromLatin1(name) + ".sculpt");
+        if (!d.save(path, &error)) {
+            err << error << "\n";
+            return 1;
+        }
+        err << path << ": " << d.hoops().size() << " hoops, " << d.stringCount() << " strings\n";
+    }
+    return 0;
+}
