@@ -1,0 +1,216 @@
+// EquilibriumMatrix.cpp — poses, cable geometry, the equilibrium matrix A, its rank, the
+// tangent stiffness of the taut cables and its inertia (signs of eigenvalues).
+#include "StaticKernels.h"
+
+#include <Eigen/Cholesky>
+#include <Eigen/SparseCholesky>
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+namespace physics::detail {
+
+Eigen::Matrix3d rotationFromVector(const Eigen::Vector3d& w)
+{
+    const double angle = w.norm();
+    if (angle < 1e-300) return Eigen::Matrix3d::Identity();
+    return Eigen::AngleAxisd(angle, w / angle).toRotationMatrix();
+}
+
+PoseState PoseState::design(const Scene& scene)
+{
+    PoseState s;
+    for (const Body& b : scene.bodies) {
+        s.com.push_back(b.com);
+        s.rotation.push_back(Eigen::Matrix3d::Identity());
+    }
+    return s;
+}
+
+Eigen::Vector3d PoseState::point(const Scene& scene, int body, const Eigen::Vector3d& designPoint) const
+{
+    if (body == kWorld) return designPoint;
+    const auto i = static_cast<size_t>(body);
+    return com[i] + rotation[i] * (designPoint - scene.bodies[i].com);
+}
+
+std::vector<CableState> evaluateCables(const Scene& scene, const PoseState& pose)
+{
+    std::vector<CableState> out(scene.cables.size());
+    for (size_t j = 0; j < scene.cables.size(); ++j) {
+        const Cable& c = scene.cables[j];
+        CableState& s = out[j];
+        s.pA = pose.point(scene, c.bodyA, c.anchorA);
+        s.pB = pose.point(scene, c.bodyB, c.anchorB);
+        const Eigen::Vector3d d = s.pB - s.pA;
+        s.length = d.norm();
+        s.n = s.length > 0.0 ? Eigen::Vector3d(d / s.length) : Eigen::Vector3d::UnitZ();
+        const double L0 = restLength(c);
+        s.stretch = s.length - L0;
+        s.stiffness = c.EA / L0;
+        s.tension = s.stretch > 0.0 ? s.stiffness * s.stretch : 0.0;
+    }
+    return out;
+}
+
+Eigen::SparseMatrix<double> equilibriumMatrix(const Scene& scene, const PoseState& pose, double Lc)
+{
+    const int rows = 6 * static_cast<int>(scene.bodies.size());
+    const int cols = static_cast<int>(scene.cables.size());
+    const std::vector<CableState> cs = evaluateCables(scene, pose);
+    Eigen::SparseMatrix<double> A(rows, cols);
+    if (rows == 0 || cols == 0) return A;
+    A.reserve(Eigen::VectorXi::Constant(cols, 12));
+    for (int j = 0; j < cols; ++j) {
+        const Cable& c = scene.cables[static_cast<size_t>(j)];
+        const CableState& s = cs[static_cast<size_t>(j)];
+        auto put = [&](int body, const Eigen::Vector3d& p, double sign) {
+            if (body == kWorld) return;
+            const Eigen::Vector3d f = sign * s.n;
+            const Eigen::Vector3d tq = (p - pose.com[static_cast<size_t>(body)]).cross(f) / Lc;
+            for (int k = 0; k < 3; ++k) {
+                A.insert(6 * body + k, j) = f[k];
+                A.insert(6 * body + 3 + k, j) = tq[k];
+            }
+        };
+        // Inserting in increasing row order keeps the column sorted.
+        if (c.bodyB != kWorld && c.bodyB < c.bodyA) {
+            put(c.bodyB, s.pB, -1.0);
+            put(c.bodyA, s.pA, +1.0);
+        } else {
+            put(c.bodyA, s.pA, +1.0);
+            put(c.bodyB, s.pB, -1.0);
+        }
+    }
+    A.makeCompressed();
+    return A;
+}
+
+Eigen::VectorXd gravityWrench(const Scene& scene)
+{
+    Eigen::VectorXd w = Eigen::VectorXd::Zero(6 * static_cast<Eigen::Index>(scene.bodies.size()));
+    for (size_t i = 0; i < scene.bodies.size(); ++i)
+        w.segment<3>(6 * static_cast<Eigen::Index>(i)) = scene.bodies[i].mass * scene.gravity;
+    return w;
+}
+
+int numericalRank(const Eigen::SparseMatrix<double>& A, double tol)
+{
+    if (A.rows() == 0 || A.cols() == 0) return 0;
+    const Eigen::MatrixXd G = Eigen::MatrixXd(A * A.transpose());
+    Eigen::LDLT<Eigen::MatrixXd> ldlt(G);
+    const Eigen::VectorXd D = ldlt.vectorD();
+    const double maxD = D.cwiseAbs().maxCoeff();
+    if (maxD <= 0.0) return 0;
+    int rank = 0;
+    for (Eigen::Index i = 0; i < D.size(); ++i)
+        if (D[i] > tol * tol * maxD) ++rank;
+    return rank;
+}
+
+Eigen::SparseMatrix<double> tangentStiffness(const Scene& scene, const std::vector<CableState>& cables,
+                                             const std::vector<char>& active, const PoseState& pose,
+                                             double Lc)
+{
+    using Matrix6d = Eigen::Matrix<double, 6, 6>;
+    using Matrix36 = Eigen::Matrix<double, 3, 6>;
+    const int nb = static_cast<int>(scene.bodies.size());
+    std::unordered_map<long long, size_t> index;
+    std::vector<Matrix6d> blocks;
+    std::vector<std::pair<int, int>> where;
+    auto block = [&](int i, int j) -> Matrix6d& {
+        const long long key = static_cast<long long>(i) * nb + j;
+        auto [it, inserted] = index.try_emplace(key, blocks.size());
+        if (inserted) {
+            blocks.push_back(Matrix6d::Zero());
+            where.emplace_back(i, j);
+        }
+        return blocks[it->second];
+    };
+    for (int i = 0; i < nb; ++i) block(i, i);
+
+    const double invLc = 1.0 / Lc;
+    for (size_t j = 0; j < cables.size(); ++j) {
+        if (!active[j]) continue;
+        const Cable& c = scene.cables[j];
+        const CableState& s = cables[j];
+        const Eigen::Matrix3d nn = s.n * s.n.transpose();
+        const Eigen::Matrix3d Kc = s.stiffness * nn + (s.tension / std::max(s.length, 1e-12)) * (Eigen::Matrix3d::Identity() - nn);
+        // Scaled anchor Jacobians: δp = δx − [r]× δθ = δx − [r/Lc]× (Lc δθ).
+        auto jacobian = [&](int body, const Eigen::Vector3d& p) {
+            Matrix36 J;
+            J.leftCols<3>().setIdentity();
+            J.rightCols<3>() = -skew((p - pose.com[static_cast<size_t>(body)]) * invLc);
+            return J;
+        };
+        const bool hasA = true, hasB = c.bodyB != kWorld;
+        Matrix36 JA = jacobian(c.bodyA, s.pA), JB;
+        if (hasB) JB = jacobian(c.bodyB, s.pB);
+        if (hasA) {
+            Matrix6d& kaa = block(c.bodyA, c.bodyA);
+            kaa += JA.transpose() * Kc * JA;
+            const Eigen::Vector3d f = s.tension * s.n;
+            const Eigen::Vector3d r = s.pA - pose.com[static_cast<size_t>(c.bodyA)];
+            kaa.bottomRightCorner<3, 3>() -= skew(f) * skew(r) * (invLc * invLc);
+        }
+        if (hasB) {
+            Matrix6d& kbb = block(c.bodyB, c.bodyB);
+            kbb += JB.transpose() * Kc * JB;
+            const Eigen::Vector3d f = -s.tension * s.n;
+            const Eigen::Vector3d r = s.pB - pose.com[static_cast<size_t>(c.bodyB)];
+            kbb.bottomRightCorner<3, 3>() -= skew(f) * skew(r) * (invLc * invLc);
+            const Matrix6d kab = -(JA.transpose() * Kc * JB);
+            block(c.bodyA, c.bodyB) += kab;
+            block(c.bodyB, c.bodyA) += kab.transpose();
+        }
+    }
+    std::vector<Eigen::Triplet<double>> triplets;
+    triplets.reserve(blocks.size() * 36);
+    for (size_t k = 0; k < blocks.size(); ++k) {
+        const auto [bi, bj] = where[k];
+        // Symmetrise: the load terms are symmetric only at equilibrium.
+        const Matrix6d m = bi == bj ? Matrix6d(0.5 * (blocks[k] + blocks[k].transpose())) : blocks[k];
+        for (int r = 0; r < 6; ++r)
+            for (int q = 0; q < 6; ++q)
+                if (m(r, q) != 0.0 || r == q) triplets.emplace_back(6 * bi + r, 6 * bj + q, m(r, q));
+    }
+    Eigen::SparseMatrix<double> K(6 * nb, 6 * nb);
+    K.setFromTriplets(triplets.begin(), triplets.end());
+    return K;
+}
+
+StabilityResult stiffnessInertia(const Eigen::SparseMatrix<double>& K, double relativeTolerance)
+{
+    StabilityResult result;
+    result.evaluated = true;
+    const Eigen::Index n = K.rows();
+    if (n == 0) {
+        result.stable = true;
+        return result;
+    }
+    double maxDiag = 0.0;
+    for (Eigen::Index i = 0; i < n; ++i) maxDiag = std::max(maxDiag, std::abs(K.coeff(i, i)));
+    const double eps = relativeTolerance * std::max(maxDiag, 1e-300);
+    Eigen::SparseMatrix<double> I(n, n);
+    I.setIdentity();
+    // Sylvester's law of inertia: the signs of D in K ± εI = L D Lᵀ count the eigenvalues below ∓ε.
+    auto negatives = [&](double shift) {
+        Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(K + shift * I);
+        if (ldlt.info() != Eigen::Success) return -1;
+        const Eigen::VectorXd D = ldlt.vectorD();
+        return static_cast<int>((D.array() < 0.0).count());
+    };
+    const int belowMinusEps = negatives(+eps);
+    const int belowPlusEps = negatives(-eps);
+    if (belowMinusEps < 0 || belowPlusEps < 0) {
+        result.evaluated = false;
+        return result;
+    }
+    result.negativeModes = belowMinusEps;
+    result.zeroModes = std::max(0, belowPlusEps - belowMinusEps);
+    result.stable = result.negativeModes == 0;
+    return result;
+}
+
+}  // namespace physics::detail

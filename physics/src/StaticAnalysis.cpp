@@ -1,0 +1,199 @@
+// StaticAnalysis.cpp — analyse(): connectivity to the hooks, NNLS equilibrium at the design pose,
+// rank counts, elastic equilibrium and stability; summarise() for people.
+#include "physics/StaticAnalysis.h"
+
+#include "physics/Nnls.h"
+#include "StaticKernels.h"
+
+#include <Eigen/Geometry>
+
+#include <chrono>
+#include <cmath>
+#include <numbers>
+#include <numeric>
+#include <sstream>
+
+namespace physics {
+
+namespace {
+
+// Bodies joined to a hook through some chain of cables.
+std::vector<char> connectedToWorld(const Scene& scene)
+{
+    const int n = static_cast<int>(scene.bodies.size());
+    std::vector<int> parent(static_cast<size_t>(n + 1));   // index n stands for the world
+    std::iota(parent.begin(), parent.end(), 0);
+    auto find = [&](int i) {
+        while (parent[static_cast<size_t>(i)] != i) {
+            parent[static_cast<size_t>(i)] = parent[static_cast<size_t>(parent[static_cast<size_t>(i)])];
+            i = parent[static_cast<size_t>(i)];
+        }
+        return i;
+    };
+    for (const Cable& c : scene.cables) {
+        const int a = find(c.bodyA), b = find(c.bodyB == kWorld ? n : c.bodyB);
+        if (a != b) parent[static_cast<size_t>(a)] = b;
+    }
+    std::vector<char> out(static_cast<size_t>(n));
+    for (int i = 0; i < n; ++i) out[static_cast<size_t>(i)] = find(i) == find(n);
+    return out;
+}
+
+}  // namespace
+
+StaticAnalysis analyse(const Scene& scene, const StaticOptions& options)
+{
+    const auto start = std::chrono::steady_clock::now();
+    StaticAnalysis out;
+    out.errors = validate(scene);
+    if (!out.errors.empty()) return out;
+
+    const int nb = static_cast<int>(scene.bodies.size());
+    const int nc = static_cast<int>(scene.cables.size());
+    const double Lc = characteristicLength(scene);
+    const double g = scene.gravity.norm();
+    out.bodies.resize(static_cast<size_t>(nb));
+    out.cables.resize(static_cast<size_t>(nc));
+
+    const std::vector<char> connected = connectedToWorld(scene);
+    for (int i = 0; i < nb; ++i) {
+        auto& b = out.bodies[static_cast<size_t>(i)];
+        b.connectedToWorld = connected[static_cast<size_t>(i)];
+        b.weight = scene.bodies[static_cast<size_t>(i)].mass * g;
+        out.totalWeight += b.weight;
+    }
+
+    // 1. Can it hang as drawn: A t = −w, t ≥ 0.
+    const detail::PoseState design = detail::PoseState::design(scene);
+    const Eigen::SparseMatrix<double> A = detail::equilibriumMatrix(scene, design, Lc);
+    const Eigen::VectorXd w = detail::gravityWrench(scene);
+    NnlsOptions nnlsOptions;
+    nnlsOptions.relativeTolerance = std::min(1e-10, 1e-3 * options.residualTolerance);
+    const NnlsResult nnls = solveNnls(A, -w, nnlsOptions);
+    out.nnlsIterations = nnls.iterations;
+    out.nnlsConverged = nnls.converged;
+    const Eigen::VectorXd r = A * nnls.x + w;
+    out.canHangAsDesigned = true;
+    for (int i = 0; i < nb; ++i) {
+        auto& b = out.bodies[static_cast<size_t>(i)];
+        b.residualForce = r.segment<3>(6 * i).norm();
+        b.residualTorque = r.segment<3>(6 * i + 3).norm() * Lc;
+        b.residualFraction = b.weight > 0.0 ? b.residualForce / b.weight : 0.0;
+        const double scale = std::max(b.weight, 1e-12 * std::max(out.totalWeight, 1.0));
+        b.hangsAsDesigned = b.connectedToWorld || g == 0.0 ? (b.residualForce <= options.residualTolerance * scale &&
+                                                             b.residualTorque <= options.residualTolerance * scale * Lc)
+                                                           : false;
+        if (!b.hangsAsDesigned) {
+            out.canHangAsDesigned = false;
+            out.unsupportedBodies.push_back(i);
+        }
+    }
+    out.residualForce = 0.0;
+    out.residualTorque = 0.0;
+    for (int i = 0; i < nb; ++i) {
+        out.residualForce += r.segment<3>(6 * i).squaredNorm();
+        out.residualTorque += r.segment<3>(6 * i + 3).squaredNorm() * Lc * Lc;
+    }
+    out.residualForce = std::sqrt(out.residualForce);
+    out.residualTorque = std::sqrt(out.residualTorque);
+    const double tensionFloor = 1e-9 * std::max(out.totalWeight, 1e-9);
+    for (int j = 0; j < nc; ++j) {
+        auto& c = out.cables[static_cast<size_t>(j)];
+        c.designTension = nnls.x[j];
+        c.slackInDesign = nnls.x[j] <= tensionFloor;
+        if (c.slackInDesign) ++out.slackCablesInDesign;
+    }
+
+    // 2. Self-stress states and mechanisms.
+    out.rank = detail::numericalRank(A, options.rankTolerance);
+    out.selfStressStates = nc - out.rank;
+    out.mechanisms = 6 * nb - out.rank;
+
+    // 3. Elastic equilibrium (only meaningful when nothing falls freely).
+    const bool everythingHeld = g == 0.0 || std::all_of(connected.begin(), connected.end(), [](char c) { return c != 0; });
+    detail::PoseState finalPose = design;
+    std::vector<detail::CableState> finalCables = detail::evaluateCables(scene, design);
+    if (options.solveElastic && everythingHeld) {
+        const detail::ElasticSolution sol = detail::solveElastic(scene, Lc, options);
+        out.elastic.solved = true;
+        out.elastic.converged = sol.converged;
+        out.elastic.iterations = sol.iterations;
+        out.elastic.residualForce = sol.residualForce;
+        finalPose = sol.pose;
+        finalCables = sol.cables;
+        for (int i = 0; i < nb; ++i) {
+            auto& b = out.bodies[static_cast<size_t>(i)];
+            const Eigen::Matrix3d& Rm = sol.pose.rotation[static_cast<size_t>(i)];
+            const Eigen::Vector3d c0 = scene.bodies[static_cast<size_t>(i)].com;
+            b.displacement = sol.pose.com[static_cast<size_t>(i)] - c0;
+            b.displacementNorm = b.displacement.norm();
+            b.rotationAngle = Eigen::AngleAxisd(Rm).angle();
+            b.pose.linear() = Rm;
+            b.pose.translation() = sol.pose.com[static_cast<size_t>(i)] - Rm * c0;
+            out.elastic.maxDisplacement = std::max(out.elastic.maxDisplacement, b.displacementNorm);
+            out.elastic.maxRotation = std::max(out.elastic.maxRotation, b.rotationAngle);
+        }
+        for (int j = 0; j < nc; ++j) {
+            auto& c = out.cables[static_cast<size_t>(j)];
+            c.elasticTension = sol.cables[static_cast<size_t>(j)].tension;
+            c.slackElastic = c.elasticTension <= 0.0;
+            if (c.slackElastic) ++out.elastic.slackCables;
+        }
+    }
+
+    // 4. Stability of that state: tangent stiffness of the taut cables.
+    {
+        std::vector<char> active(finalCables.size());
+        for (size_t j = 0; j < finalCables.size(); ++j)
+            active[j] = out.elastic.solved ? finalCables[j].tension > 0.0 : out.cables[j].designTension > tensionFloor;
+        std::vector<detail::CableState> withTension = finalCables;
+        if (!out.elastic.solved)
+            for (size_t j = 0; j < withTension.size(); ++j) withTension[j].tension = out.cables[j].designTension;
+        const Eigen::SparseMatrix<double> K = detail::tangentStiffness(scene, withTension, active, finalPose, Lc);
+        out.stability = detail::stiffnessInertia(K, options.stiffnessTolerance);
+    }
+
+    for (int j = 0; j < nc; ++j) {
+        auto& c = out.cables[static_cast<size_t>(j)];
+        const double t = out.elastic.solved ? c.elasticTension : c.designTension;
+        const double breaking = scene.cables[static_cast<size_t>(j)].breakingLoad;
+        c.utilisation = breaking > 0.0 ? t / breaking : 0.0;
+        if (t > out.peakTension) {
+            out.peakTension = t;
+            out.peakTensionCable = j;
+        }
+        if (breaking > 0.0 && t >= breaking) out.overloadedCables.push_back(j);
+    }
+    out.solveMilliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    return out;
+}
+
+std::string summarise(const StaticAnalysis& a)
+{
+    std::ostringstream s;
+    if (!a.errors.empty()) {
+        s << "invalid scene:\n";
+        for (const std::string& e : a.errors) s << "  " << e << "\n";
+        return s.str();
+    }
+    s << (a.canHangAsDesigned ? "can hang as designed" : "cannot hang as designed")
+      << " (residual " << a.residualForce << " N, " << a.residualTorque << " N·m; weight " << a.totalWeight << " N)\n";
+    s << "rank " << a.rank << ", self-stress states " << a.selfStressStates << ", mechanisms " << a.mechanisms
+      << ", slack in design " << a.slackCablesInDesign << "\n";
+    for (int i : a.unsupportedBodies) {
+        const BodyStatic& b = a.bodies[static_cast<size_t>(i)];
+        s << "  body " << i << (b.connectedToWorld ? "" : " not connected to any hook;") << " unbalanced "
+          << b.residualForce << " N (" << 100.0 * b.residualFraction << " % of its weight)\n";
+    }
+    if (a.elastic.solved)
+        s << "elastic equilibrium " << (a.elastic.converged ? "found" : "NOT converged") << " in " << a.elastic.iterations
+          << " iterations: max sag " << 1000.0 * a.elastic.maxDisplacement << " mm, max rotation "
+          << a.elastic.maxRotation * 180.0 / std::numbers::pi << " deg, slack " << a.elastic.slackCables << "\n";
+    s << "stability: " << (a.stability.evaluated ? (a.stability.stable ? "stable" : "UNSTABLE") : "not evaluated")
+      << " (negative modes " << a.stability.negativeModes << ", zero modes " << a.stability.zeroModes << ")\n";
+    s << "peak tension " << a.peakTension << " N (cable " << a.peakTensionCable << "), overloaded "
+      << a.overloadedCables.size() << "\n";
+    return s.str();
+}
+
+}  // namespace physics

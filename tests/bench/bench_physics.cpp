@@ -1,0 +1,63 @@
+// bench_physics.cpp — benchmark of the physics core. Prints key=value lines, headline last:
+//   static_*: analyse() on a stack of 50 hoops joined by 5,000 cables (target ≤ 50 ms);
+//   bodies/cables/realtime_factor: Bullet simulation of 20 hoops and 1,000 cables at 1 kHz
+//   substeps on one core, in simulated seconds per wall second (target ≥ 5).
+// --smoke: a tiny, quick run with the same keys.
+// Times are CPU time of this (single-threaded) process, i.e. the work of one core, because the
+// build machine is shared and wall time there includes waiting for a core; the wall-clock figures
+// are printed alongside (*_wall).
+#include "physics/SceneBuilders.h"
+#include "physics/Simulation.h"
+#include "physics/StaticAnalysis.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <ctime>
+#include <vector>
+
+int main(int argc, char** argv)
+{
+    const bool smoke = argc > 1 && std::strcmp(argv[1], "--smoke") == 0;
+    const int staticHoops = smoke ? 5 : 50, staticCables = smoke ? 200 : 5000;
+    const int simHoops = smoke ? 4 : 20, simCables = smoke ? 100 : 1000;
+    const double simSeconds = smoke ? 0.2 : 3.0;
+
+    // Static: best of a few runs.
+    const physics::Scene big = physics::makeHoopStack(staticHoops, staticCables);
+    physics::StaticAnalysis a;
+    double bestCpu = 1e300, bestWall = 1e300;
+    for (int run = 0; run < (smoke ? 1 : 5); ++run) {
+        const std::clock_t c0 = std::clock();
+        a = physics::analyse(big);
+        bestCpu = std::min(bestCpu, 1e3 * double(std::clock() - c0) / CLOCKS_PER_SEC);
+        bestWall = std::min(bestWall, a.solveMilliseconds);
+    }
+    std::printf("static_bodies=%zu\nstatic_cables=%zu\n", big.bodies.size(), big.cables.size());
+    std::printf("static_can_hang=%d\nstatic_nnls_iterations=%d\nstatic_elastic_converged=%d\n", a.canHangAsDesigned ? 1 : 0,
+                a.nnlsIterations, a.elastic.converged ? 1 : 0);
+    std::printf("static_max_sag_mm=%.4f\nstatic_stable=%d\n", a.elastic.maxDisplacement * 1000.0, a.stability.stable ? 1 : 0);
+    std::printf("static_solve_wall_ms=%.2f\nstatic_solve_ms=%.2f\n", bestWall, bestCpu);
+
+    // Simulation.
+    const physics::Scene scene = physics::makeHoopStack(simHoops, simCables);
+    physics::SimulationOptions options;
+    options.substepHz = 1000.0;
+    physics::Simulation sim(scene, options);
+    const auto start = std::chrono::steady_clock::now();
+    const std::clock_t c0 = std::clock();
+    const physics::StepStatus status = sim.step(simSeconds);
+    const double cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    double maxDisp = 0.0;
+    for (int i = 0; i < sim.bodyCount(); ++i) maxDisp = std::max(maxDisp, sim.displacement(i).norm());
+    std::printf("bodies=%zu\ncables=%zu\nsubstep_hz=%.0f\n", scene.bodies.size(), scene.cables.size(), options.substepHz);
+    std::printf("simulated_s=%.3f\nwall_s=%.3f\ncpu_s=%.3f\nstep_us=%.1f\n", sim.time(), wall, cpu,
+                1e6 * cpu / double(std::max<long long>(1, sim.substeps())));
+    std::printf("sim_ok=%d\nsim_max_displacement_mm=%.3f\ncontacts=%zu\n", status == physics::StepStatus::Ok ? 1 : 0,
+                maxDisp * 1000.0, sim.contactsEver().size());
+    std::printf("realtime_factor_wall=%.2f\n", sim.time() / wall);
+    std::printf("realtime_factor=%.2f\n", sim.time() / std::max(cpu, 1e-9));
+    return status == physics::StepStatus::Ok ? 0 : 1;
+}

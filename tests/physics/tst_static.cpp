@@ -1,0 +1,186 @@
+// tst_static.cpp — the static analysis against cases with known answers: one hook, the symmetric
+// V, a necessarily slack cable, unsupported bodies, the tensegrity prism's self-stress, elastic
+// sag and stability.
+#include "physics/StaticAnalysis.h"
+
+#include "PhysicsTestScenes.h"
+
+#include <QtTest>
+
+#include <numbers>
+
+using namespace physics;
+using namespace physics::testscenes;
+
+namespace {
+bool near(double a, double b, double relTol) { return std::abs(a - b) <= relTol * std::max(std::abs(b), 1e-12); }
+}  // namespace
+
+class TestStatic : public QObject {
+    Q_OBJECT
+private slots:
+    void oneHookCarriesTheWeight()
+    {
+        const double m = 0.5;
+        const StaticAnalysis a = analyse(singleHook(m));
+        QVERIFY(a.errors.empty());
+        QVERIFY(a.canHangAsDesigned);
+        QVERIFY(near(a.cables[0].designTension, m * kG, 1e-9));
+        QVERIFY(near(a.cables[0].elasticTension, m * kG, 1e-9));
+        QCOMPARE(a.rank, 1);
+        QCOMPARE(a.selfStressStates, 0);
+        QCOMPARE(a.mechanisms, 5);
+        QVERIFY(a.stability.evaluated && a.stability.stable);
+        QCOMPARE(a.stability.zeroModes, 1);   // free spin about the cable
+    }
+    void elasticSagOfOneHook()
+    {
+        // t = EA (L − L0) / L0 = m g  ⇒  sag = m g L0 / EA, straight down.
+        const double m = 0.5, L = 0.5, EA = 500.0;
+        const StaticAnalysis a = analyse(singleHook(m, L, EA));
+        QVERIFY(a.elastic.solved && a.elastic.converged);
+        const Eigen::Vector3d d = a.bodies[0].displacement;
+        QVERIFY(near(-d.z(), m * kG * L / EA, 1e-9));
+        QVERIFY(std::hypot(d.x(), d.y()) < 1e-12);
+        QVERIFY(a.bodies[0].rotationAngle < 1e-9);
+    }
+    void symmetricVTension_data()
+    {
+        QTest::addColumn<double>("degrees");
+        QTest::newRow("10") << 10.0;
+        QTest::newRow("30") << 30.0;
+        QTest::newRow("60") << 60.0;
+    }
+    void symmetricVTension()
+    {
+        QFETCH(double, degrees);
+        const double theta = degrees * std::numbers::pi / 180.0, m = 0.4;
+        const StaticAnalysis a = analyse(symmetricV(theta, m));
+        QVERIFY(a.canHangAsDesigned);
+        const double expected = m * kG / (2.0 * std::cos(theta));
+        QVERIFY2(near(a.cables[0].designTension, expected, 1e-9), qPrintable(QString::number(a.cables[0].designTension)));
+        QVERIFY(near(a.cables[1].designTension, expected, 1e-9));
+        // Stiff wires: the elastic tensions barely differ from the rigid ones (the sag steepens
+        // the cables slightly: −0.23 % at 60°).
+        QVERIFY2(near(a.cables[0].elasticTension, expected, 5e-3), qPrintable(QString::number(a.cables[0].elasticTension / expected - 1.0)));
+        QVERIFY(a.stability.stable);
+    }
+    void sidewaysCableMustBeSlack()
+    {
+        // Two vertical hooks carry the bar; a third cable pulls sideways and has nothing to
+        // oppose it: NNLS must give it exactly zero.
+        Scene s = symmetricV(0.0);
+        s.cables.push_back(makeCable(0, {0.1, 0, 0}, kWorld, {0.4, 0, 0}, 5000.0));
+        const StaticAnalysis a = analyse(s);
+        QVERIFY(a.canHangAsDesigned);
+        QCOMPARE(a.cables[2].designTension, 0.0);
+        QVERIFY(a.cables[2].slackInDesign);
+        QCOMPARE(a.slackCablesInDesign, 1);
+        QVERIFY(near(a.cables[0].designTension, 0.4 * kG / 2.0, 1e-9));
+        QVERIFY(a.elastic.converged);
+        QVERIFY(a.cables[2].elasticTension < 1e-6);
+    }
+    void disconnectedBodyIsUnsupported()
+    {
+        Scene s = singleHook(0.5);
+        s.bodies.push_back(makeRod("loose", 0.2, {0.5, 0, -0.2}, {0.5, 0, 0}, 0.004));
+        const StaticAnalysis a = analyse(s);
+        QVERIFY(!a.canHangAsDesigned);
+        QCOMPARE(a.unsupportedBodies.size(), size_t(1));
+        QCOMPARE(a.unsupportedBodies[0], 1);
+        QVERIFY(!a.bodies[1].connectedToWorld);
+        QVERIFY(a.bodies[0].hangsAsDesigned);
+        QVERIFY(near(a.bodies[1].residualForce, 0.2 * kG, 1e-9));
+        QVERIFY(near(a.bodies[1].residualFraction, 1.0, 1e-9));
+        QVERIFY(!a.elastic.solved);   // it would fall: no elastic equilibrium
+    }
+    void offCentreSingleHookCannotHangAsDrawn()
+    {
+        // A horizontal bar held at one end: the force balances but the torque cannot.
+        Scene s;
+        s.bodies.push_back(makeRod("bar", 0.4, {0, 0, 0}, {0.2, 0, 0}, 0.004));
+        s.cables.push_back(makeCable(0, {0, 0, 0}, kWorld, {0, 0, 0.3}, 5000.0));
+        const StaticAnalysis a = analyse(s);
+        QVERIFY(!a.canHangAsDesigned);
+        QCOMPARE(a.unsupportedBodies.size(), size_t(1));
+        QVERIFY(a.bodies[0].connectedToWorld);
+        QVERIFY(a.bodies[0].residualTorque > 0.01);
+        // The elastic solve finds where it really hangs: rotated until the COM is under the hook.
+        QVERIFY(a.elastic.converged);
+        QVERIFY(std::abs(a.bodies[0].rotationAngle - std::numbers::pi / 2) < 1e-6);
+    }
+    void tensegrityPrismSelfStress()
+    {
+        const StaticAnalysis at150 = analyse(tensegrityPrism(150.0 * std::numbers::pi / 180.0));
+        const StaticAnalysis at120 = analyse(tensegrityPrism(120.0 * std::numbers::pi / 180.0));
+        QVERIFY(at150.errors.empty());
+        QCOMPARE(at150.selfStressStates, 1);
+        QCOMPARE(at120.selfStressStates, 0);
+        // Maxwell's rule: cables − 6·bodies = selfStress − mechanisms.
+        QCOMPARE(9 - 18, at150.selfStressStates - at150.mechanisms);
+        QCOMPARE(9 - 18, at120.selfStressStates - at120.mechanisms);
+    }
+    void prestressedPrismIsStable()
+    {
+        // Cables cut 1 % short at the 150° twist: a prestressed equilibrium right next to the design,
+        // every cable taut, stable; zero modes = 6 rigid-body motions + 3 strut spins.
+        Scene s = tensegrityPrism(150.0 * std::numbers::pi / 180.0);
+        for (Cable& c : s.cables) c.restLength = 0.99 * designLength(c);
+        const StaticAnalysis a = analyse(s);
+        QVERIFY(a.elastic.converged);
+        QVERIFY(a.elastic.maxDisplacement < 1e-4);
+        QCOMPARE(a.elastic.slackCables, 0);
+        QVERIFY(a.stability.stable);
+        QCOMPARE(a.stability.zeroModes, 9);
+        // By symmetry: the three bottom, three top and three side cables carry equal tensions.
+        for (int k = 1; k < 3; ++k)
+            for (int type = 0; type < 3; ++type)
+                QVERIFY(near(a.cables[static_cast<size_t>(3 * k + type)].elasticTension, a.cables[static_cast<size_t>(type)].elasticTension, 1e-6));
+    }
+    void indeterminateRingSharesTheLoadEqually()
+    {
+        // Three equal hooks at 120°: by symmetry each carries a third (elastic solve); NNLS also balances.
+        const double m = 0.05;
+        const StaticAnalysis a = analyse(ringOnHooks(3, m));
+        QVERIFY(a.canHangAsDesigned);
+        for (int j = 0; j < 3; ++j) QVERIFY(near(a.cables[static_cast<size_t>(j)].elasticTension, m * kG / 3.0, 1e-6));
+        QVERIFY(a.stability.stable);
+        // Six hooks: statically indeterminate (self-stress), the elastic solve still shares equally.
+        const StaticAnalysis b = analyse(ringOnHooks(6, m));
+        QVERIFY(b.selfStressStates == 3);
+        for (int j = 0; j < 6; ++j) QVERIFY(near(b.cables[static_cast<size_t>(j)].elasticTension, m * kG / 6.0, 1e-6));
+    }
+    void hangingFromBelowTheCentreIsUnstable()
+    {
+        // The rod stands on its lower end, held by a cable from there up to a hook: it balances
+        // as drawn, but the stiffness has a negative direction (it topples).
+        Scene s;
+        s.bodies.push_back(makeRod("rod", 0.5, {0, 0, 0}, {0, 0, 0.2}, 0.004));
+        s.cables.push_back(makeCable(0, {0, 0, 0}, kWorld, {0, 0, 0.5}, 5000.0));
+        StaticOptions o;
+        o.solveElastic = false;
+        const StaticAnalysis a = analyse(s, o);
+        QVERIFY(a.canHangAsDesigned);
+        QVERIFY(a.stability.evaluated);
+        QVERIFY(!a.stability.stable);
+        QVERIFY(a.stability.negativeModes >= 1);
+    }
+    void emptySceneIsHarmless()
+    {
+        const StaticAnalysis a = analyse(Scene{});
+        QVERIFY(a.errors.empty());
+        QVERIFY(a.canHangAsDesigned);
+        QCOMPARE(a.rank, 0);
+    }
+    void invalidSceneIsReported()
+    {
+        Scene s = singleHook();
+        s.bodies[0].mass = -1.0;
+        s.cables[0].bodyB = 7;
+        const StaticAnalysis a = analyse(s);
+        QCOMPARE(a.errors.size(), size_t(2));
+    }
+};
+
+QTEST_APPLESS_MAIN(TestStatic)
+#include "tst_static.moc"
