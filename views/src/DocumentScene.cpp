@@ -5,6 +5,8 @@
 
 #include <vtkActor.h>
 #include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkUnsignedCharArray.h>
 #include <vtkCellPicker.h>
 #include <vtkFloatArray.h>
 #include <vtkIdTypeArray.h>
@@ -22,6 +24,7 @@
 #include <QPointer>
 #include <QSet>
 
+#include <array>
 #include <cmath>
 
 #include <unordered_map>
@@ -186,6 +189,7 @@ struct DocumentScene::Private {
     std::unordered_map<model::HookId, LineActors> hooks;
     QPointer<const SelectionModel> selection;
     QSet<quint64> hiddenHoops;
+    std::unordered_map<model::StringingId, std::vector<double>> tensions;
     bool shadows = true;
     bool tubes = false;
     bool gizmos = false;
@@ -421,9 +425,44 @@ struct DocumentScene::Private {
         for (const model::StringSegment& s : document.strings(id))
             segments.emplace_back(s.a, s.b);
         fillLines(it->second.lines, segments);
+        applyTensions(id, it->second);
         updateStringTubes(id, it->second);
         updateStringingAppearance(id, it->second);
         ++stringBuilds;
+    }
+
+    void applyTensions(model::StringingId id, LineActors& actors) {
+        auto t = tensions.find(id);
+        const model::Stringing* stringing = document.stringing(id);
+        const vtkIdType cells = actors.lines->GetNumberOfCells();
+        if (t == tensions.end() || !stringing || vtkIdType(t->second.size()) != cells) {
+            actors.lines->GetCellData()->SetScalars(nullptr);
+            actors.actor->GetMapper()->ScalarVisibilityOff();
+            if (actors.tubes)
+                actors.tubes->GetMapper()->ScalarVisibilityOff();
+            return;
+        }
+        vtkNew<vtkUnsignedCharArray> colours;
+        colours->SetName("Tension");
+        colours->SetNumberOfComponents(3);
+        colours->SetNumberOfTuples(cells);
+        const double breaking = std::max(1e-9, stringing->material.breakingLoadN);
+        for (vtkIdType i = 0; i < cells; ++i) {
+            const double tension = t->second[size_t(i)];
+            const QColor c = DocumentScene::tensionColour(tension / breaking, tension <= 1e-6);
+            colours->SetTypedTuple(i, std::array<unsigned char, 3>{(unsigned char)c.red(), (unsigned char)c.green(),
+                                                                   (unsigned char)c.blue()}
+                                          .data());
+        }
+        actors.lines->GetCellData()->SetScalars(colours);
+        actors.lines->Modified();
+        for (vtkActor* a : {actors.actor.Get(), actors.tubes.Get()}) {
+            if (!a)
+                continue;
+            a->GetMapper()->ScalarVisibilityOn();
+            a->GetMapper()->SetScalarModeToUseCellData();
+            a->GetMapper()->SetColorModeToDirectScalars();
+        }
     }
 
     void removeStringing(model::StringingId id) {
@@ -634,6 +673,37 @@ void DocumentScene::setShadowsVisible(bool visible) {
         d_->applyDetail(id, actors);
     for (auto& [id, actors] : d_->stringings)
         actors.shadow->SetVisibility(visible && !d_->interactive);
+    emit changed();
+}
+
+QColor DocumentScene::tensionColour(double utilisation, bool slack) {
+    if (slack)
+        return QColor(150, 150, 150);
+    const double u = std::clamp(utilisation, 0.0, 1.0);
+    // blue -> yellow -> red
+    if (u < 0.5) {
+        const double f = u / 0.5;
+        return QColor::fromRgbF(float(0.15 + 0.85 * f), float(0.35 + 0.55 * f), float(0.9 - 0.8 * f));
+    }
+    const double f = (u - 0.5) / 0.5;
+    return QColor::fromRgbF(1.0f, float(0.9 - 0.8 * f), 0.1f);
+}
+
+void DocumentScene::setStringTensions(model::StringingId stringing, const std::vector<double>& tensionsN) {
+    if (tensionsN.empty())
+        d_->tensions.erase(stringing);
+    else
+        d_->tensions[stringing] = tensionsN;
+    auto it = d_->stringings.find(stringing);
+    if (it != d_->stringings.end())
+        d_->applyTensions(stringing, it->second);
+    emit changed();
+}
+
+void DocumentScene::clearStringTensions() {
+    d_->tensions.clear();
+    for (auto& [id, actors] : d_->stringings)
+        d_->applyTensions(id, actors);
     emit changed();
 }
 

@@ -7,8 +7,10 @@
 #include "model/Ids.h"
 #include "views/PickResult.h"
 
+#include <QColor>
 #include <QObject>
 #include <memory>
+#include <vector>
 
 class vtkRenderer;
 
@@ -43,6 +45,14 @@ public:
     /// most of a frame on the many small triangles of thin tubes); at rest, at full detail.
     void setInteractive(bool interactive);
     bool isInteractive() const;
+
+    /// Colours a stringing's strings by tension (physics results): utilisation t / breaking load
+    /// from blue (0) through yellow (0.5) to red (1 and more); slack strings grey. An empty list
+    /// returns the stringing to its own colour.
+    void setStringTensions(model::StringingId stringing, const std::vector<double>& tensionsN);
+    void clearStringTensions();
+    /// The colour a string of the given utilisation gets (for legends).
+    static QColor tensionColour(double utilisation, bool slack);
 
     /// The Rotation tool's rings: three per hoop, around its local x, y and z axes (the paper's
     /// Figure 12). Picking a ring reports its hoop and axis.
