@@ -16,6 +16,8 @@ add_library(stringsculpt_app STATIC
   docks/PropertiesDock.cpp
   docks/PatternEditorDock.h
   docks/PatternEditorDock.cpp
+  docks/PhysicsDock.h
+  docks/PhysicsDock.cpp
   docks/ShapeLibraryDock.h
   docks/ShapeLibraryDock.cpp
   tools/Tool.h
@@ -45,7 +47,7 @@ add_library(stringsculpt_app STATIC
 )
 target_include_directories(stringsculpt_app PUBLIC include PRIVATE cli src .)
 target_compile_definitions(stringsculpt_app PUBLIC STRINGSCULPT_VERSION="${PROJECT_VERSION}")
-target_link_libraries(stringsculpt_app PUBLIC views Qt6::Widgets)
+target_link_libraries(stringsculpt_app PUBLIC views Qt6::Widgets Qt6::Charts)
 stringsculpt_warnings(stringsculpt_app)
 
 add_executable(stringsculpt main.cpp)

@@ -4,6 +4,7 @@
 #include "app/MainWindow.h"
 #include "docks/OutlinerDock.h"
 #include "docks/PatternEditorDock.h"
+#include "docks/PhysicsDock.h"
 #include "docks/PropertiesDock.h"
 #include "docks/ShapeLibraryDock.h"
 #include "model/Document.h"
@@ -21,6 +22,7 @@ Docks::Docks(MainWindow& window, model::Document& document, views::SelectionMode
     properties_ = new PropertiesDock(document, selection, &window);
     patterns_ = new PatternEditorDock(document, selection, &window);
     shapes_ = new ShapeLibraryDock(document, selection, &window);
+    physics_ = new PhysicsDock(document, layout, &window);
     history_ = new QDockWidget(QObject::tr("History"), &window);
     history_->setObjectName(QStringLiteral("HistoryDock"));
     auto* undoView = new QUndoView(&document.undoStack(), history_);
@@ -34,12 +36,14 @@ void Docks::addTo(QMainWindow* window, QMenu* viewMenu) {
     window->addDockWidget(Qt::RightDockWidgetArea, properties_);
     window->addDockWidget(Qt::RightDockWidgetArea, patterns_);
     window->addDockWidget(Qt::RightDockWidgetArea, history_);
+    window->addDockWidget(Qt::RightDockWidgetArea, physics_);
     window->tabifyDockWidget(patterns_, history_);
+    window->tabifyDockWidget(patterns_, physics_);
     patterns_->raise();
     window->resizeDocks({outliner_, properties_}, {230, 290}, Qt::Horizontal);
     QMenu* panels = viewMenu->addMenu(QObject::tr("P&anels"));
     for (QDockWidget* dock : std::initializer_list<QDockWidget*>{outliner_, properties_, patterns_,
-                                                                 history_, shapes_})
+                                                                 physics_, history_, shapes_})
         panels->addAction(dock->toggleViewAction());
 }
 

@@ -22,6 +22,7 @@ class MainWindow;
 class OutlinerDock;
 class PropertiesDock;
 class PatternEditorDock;
+class PhysicsDock;
 class ShapeLibraryDock;
 
 class Docks {
@@ -34,6 +35,7 @@ public:
     PropertiesDock* properties() const { return properties_; }
     PatternEditorDock* patternEditor() const { return patterns_; }
     ShapeLibraryDock* shapeLibrary() const { return shapes_; }
+    PhysicsDock* physics() const { return physics_; }
     QDockWidget* history() const { return history_; }
 
 private:
@@ -41,6 +43,7 @@ private:
     PropertiesDock* properties_;
     PatternEditorDock* patterns_;
     ShapeLibraryDock* shapes_;
+    PhysicsDock* physics_;
     QDockWidget* history_;
 };
 

@@ -1,7 +1,10 @@
 // The editor's entry: application object, command line, optional one-shot screenshot.
 #include "app/GuiMain.h"
 
+#include "Docks.h"
 #include "app/MainWindow.h"
+#include "docks/PhysicsDock.h"
+#include "model/Document.h"
 #include "app/Version.h"
 #include "views/SurfaceFormat.h"
 #include "views/SceneView.h"
@@ -28,8 +31,15 @@ void printError(const QString& message) {
 int takeScreenshot(MainWindow& window, const QString& path) {
     QElapsedTimer timer;
     timer.start();
-    while (window.viewport()->frameCount() == 0 && timer.elapsed() < 5000)
+    // The views have drawn and the background physics check (tension colours) has arrived.
+    auto ready = [&window] {
+        const PhysicsDock* physics = window.docks().physics();
+        return window.viewport()->frameCount() > 0 && physics->hasVerdict() &&
+               physics->verdict().hoops.size() == window.document().hoops().size();
+    };
+    while (!ready() && timer.elapsed() < 8000)
         QApplication::processEvents(QEventLoop::AllEvents, 50);
+    QApplication::processEvents();
     QApplication::processEvents();
     const QPixmap shot = window.grab();
     QSaveFile out(path);

@@ -4,3 +4,5 @@ stringsculpt_add_test(tst_app_mainwindow app SOURCES tst_mainwindow.cpp LIBS str
 add_dependencies(tst_app_mainwindow stringsculpt)
 stringsculpt_add_test(tst_app_tools "app;gui" SOURCES tst_tools.cpp LIBS stringsculpt_app)
 target_include_directories(tst_app_tools PRIVATE ${PROJECT_SOURCE_DIR}/app)
+stringsculpt_add_test(tst_app_physics_dock "app;gui" SOURCES tst_physics_dock.cpp LIBS stringsculpt_app)
+target_include_directories(tst_app_physics_dock PRIVATE ${PROJECT_SOURCE_DIR}/app)

@@ -190,6 +190,17 @@ struct DocumentScene::Private {
     QPointer<const SelectionModel> selection;
     QSet<quint64> hiddenHoops;
     std::unordered_map<model::StringingId, std::vector<double>> tensions;
+    // Simulated motion shown without touching the document: design -> current, world mm.
+    std::unordered_map<model::HoopId, Eigen::Isometry3d> deltas;
+
+    Eigen::Isometry3d delta(model::HoopId id) const {
+        auto it = deltas.find(id);
+        return it == deltas.end() ? Eigen::Isometry3d::Identity() : it->second;
+    }
+    model::HoopId hoopOfSector(model::SectorId id) const {
+        const model::Sector* sector = document.sector(id);
+        return sector ? sector->hoop : model::HoopId();
+    }
     bool shadows = true;
     bool tubes = false;
     bool gizmos = false;
@@ -220,7 +231,7 @@ struct DocumentScene::Private {
 
     // --- Hoops ------------------------------------------------------------------------------------
     void updateHoopTransform(model::HoopId id, HoopActors& actors) {
-        const Eigen::Matrix4d m = document.hoopTransform(id).matrix();
+        const Eigen::Matrix4d m = (delta(id) * document.hoopTransform(id)).matrix();
         vtkNew<vtkMatrix4x4> matrix;
         setMatrix(matrix, m);
         actors.solid->SetUserMatrix(matrix);
@@ -422,8 +433,11 @@ struct DocumentScene::Private {
         if (it == stringings.end())
             it = stringings.emplace(id, makeLineActors(true)).first;
         Segments segments;
+        const model::Stringing* stringing = document.stringing(id);
+        const Eigen::Isometry3d da = delta(hoopOfSector(stringing->from));
+        const Eigen::Isometry3d db = delta(hoopOfSector(stringing->to));
         for (const model::StringSegment& s : document.strings(id))
-            segments.emplace_back(s.a, s.b);
+            segments.emplace_back(da * s.a, db * s.b);
         fillLines(it->second.lines, segments);
         applyTensions(id, it->second);
         updateStringTubes(id, it->second);
@@ -477,11 +491,11 @@ struct DocumentScene::Private {
     void updateSectorAppearance(model::SectorId id, LineActors& actors) {
         const bool isSelected = selected(SelectionItem::sector(id));
         vtkProperty* p = actors.actor->GetProperty();
-        p->SetPointSize(isSelected ? 7.0f : 3.0f);
+        p->SetPointSize(isSelected ? 6.0f : 2.0f);
         if (isSelected)
             setColour(p, kHighlight);
         else
-            p->SetColor(0.12, 0.12, 0.14);
+            p->SetColor(0.32, 0.27, 0.22);
     }
 
     void updateSector(model::SectorId id) {
@@ -494,8 +508,9 @@ struct DocumentScene::Private {
             it->second.actor->GetProperty()->RenderPointsAsSpheresOff();
         }
         Segments holes;
+        const Eigen::Isometry3d d = delta(hoopOfSector(id));
         for (const model::Vec3& p : document.anchorPoints(id))
-            holes.emplace_back(p, p);
+            holes.emplace_back(d * p, d * p);
         fillLines(it->second.lines, holes);
         updateSectorAppearance(id, it->second);
         it->second.actor->SetVisibility(!hiddenHoops.contains(document.sector(id)->hoop.value));
@@ -528,7 +543,7 @@ struct DocumentScene::Private {
         if (it == hooks.end())
             it = hooks.emplace(id, makeLineActors(false)).first;
         Segments segments;
-        segments.emplace_back(hook->position, document.hookAttachmentPoint(id));
+        segments.emplace_back(hook->position, delta(hook->hoop) * document.hookAttachmentPoint(id));
         constexpr double s = 12.0; // mm
         for (int axis = 0; axis < 3; ++axis) {
             model::Vec3 d = model::Vec3::Zero();
@@ -699,6 +714,23 @@ void DocumentScene::setStringTensions(model::StringingId stringing, const std::v
         d_->applyTensions(stringing, it->second);
     emit changed();
 }
+
+void DocumentScene::setPoseOverrides(const std::vector<std::pair<model::HoopId, Eigen::Isometry3d>>& deltas) {
+    d_->deltas.clear();
+    for (const auto& [id, delta] : deltas)
+        d_->deltas[id] = delta;
+    for (auto& [id, actors] : d_->hoops)
+        d_->updateHoopTransform(id, actors);
+    for (const model::Sector& sector : d_->document.sectors())
+        d_->updateSector(sector.id);
+    for (const model::Stringing& stringing : d_->document.stringings())
+        d_->updateStringing(stringing.id);
+    for (const model::Hook& hook : d_->document.hooks())
+        d_->updateHook(hook.id);
+    emit changed();
+}
+
+bool DocumentScene::hasPoseOverrides() const { return !d_->deltas.empty(); }
 
 void DocumentScene::clearStringTensions() {
     d_->tensions.clear();

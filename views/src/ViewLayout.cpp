@@ -91,6 +91,21 @@ void ViewLayout::setTubesAtRest(bool enabled) {
         view->setTubesAtRest(enabled);
 }
 
+void ViewLayout::setStringTensions(model::StringingId stringing, const std::vector<double>& tensionsN) {
+    for (SceneView* view : views_)
+        view->scene().setStringTensions(stringing, tensionsN);
+}
+
+void ViewLayout::clearStringTensions() {
+    for (SceneView* view : views_)
+        view->scene().clearStringTensions();
+}
+
+void ViewLayout::setPoseOverrides(const std::vector<std::pair<model::HoopId, Eigen::Isometry3d>>& deltas) {
+    for (SceneView* view : views_)
+        view->scene().setPoseOverrides(deltas);
+}
+
 void ViewLayout::setLargeLabels(bool large) {
     for (SceneView* view : views_)
         view->setLabelSize(large ? 40 : 15);

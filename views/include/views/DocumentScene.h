@@ -7,6 +7,7 @@
 #include "model/Ids.h"
 #include "views/PickResult.h"
 
+#include <Eigen/Geometry>
 #include <QColor>
 #include <QObject>
 #include <memory>
@@ -53,6 +54,12 @@ public:
     void clearStringTensions();
     /// The colour a string of the given utilisation gets (for legends).
     static QColor tensionColour(double utilisation, bool slack);
+
+    /// Shows hoops moved by `deltas` (design -> current, world mm; e.g. a running simulation)
+    /// with their holes, strings and hook strings following, without changing the document.
+    /// An empty list shows the design again.
+    void setPoseOverrides(const std::vector<std::pair<model::HoopId, Eigen::Isometry3d>>& deltas);
+    bool hasPoseOverrides() const;
 
     /// The Rotation tool's rings: three per hoop, around its local x, y and z axes (the paper's
     /// Figure 12). Picking a ring reports its hoop and axis.

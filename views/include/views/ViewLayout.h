@@ -6,7 +6,9 @@
 #include "model/Ids.h"
 #include "views/CameraPreset.h"
 
+#include <Eigen/Geometry>
 #include <QSet>
+#include <vector>
 
 #include <QList>
 #include <QWidget>
@@ -42,6 +44,11 @@ public:
     void setTubesAtRest(bool enabled);
     /// Large view titles for presentations in class.
     void setLargeLabels(bool large);
+    /// Physics results shown in every view (see DocumentScene).
+    void setStringTensions(model::StringingId stringing, const std::vector<double>& tensionsN);
+    void clearStringTensions();
+    void setPoseOverrides(const std::vector<std::pair<model::HoopId, Eigen::Isometry3d>>& deltas);
+
     /// Hides or shows a hoop (with its holes) in every view; not saved, not undone.
     void setHoopVisible(model::HoopId hoop, bool visible);
     bool isHoopVisible(model::HoopId hoop) const;

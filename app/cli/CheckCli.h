@@ -1,0 +1,12 @@
+// CheckCli: the `check` subcommand of stringsculpt-cli — does the sculpture hold its shape?
+//   check FILE [--json] [--simulate SECONDS]
+// Without --simulate the verdict is the static analysis (can it hang as drawn, elastic sag,
+// stability, breaking loads); with it, the static analysis and a Bullet simulation settled for up
+// to SECONDS must both pass. Exit 0 stable, 1 unstable, 2 error (usage, missing or invalid file:
+// one line on stderr). QtCore only; the figures come from physics/DocumentPhysics.h.
+#pragma once
+
+#include <QStringList>
+#include <QTextStream>
+
+int runCheckCommand(const QStringList& args, QTextStream& out, QTextStream& err);
