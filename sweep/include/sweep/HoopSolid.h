@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <cstdint>
 #include <memory>
 #include <stdexcept>
@@ -64,10 +65,19 @@ struct ProfileSpec {
     double twistEndDeg = 0.0;
 };
 
+/// How the ends of an open hoop are closed. Round: a dome (a hemisphere for a circular profile),
+/// watertight with smooth normals. Flat: a fan over the end ring (watertight; the rim vertices
+/// keep their side normals).
+enum class CapStyle { Round, Flat };
+
 struct SweepOptions {
     double chordTolerance = 0.05; // mm: max distance of the sampled centreline from the curve
     int minSamples = 16;
     int maxSamples = 20000;
+    CapStyle caps = CapStyle::Round; // open curves only
+    /// Preferred binormal ("up") of the first frame; zero = the curve's plane normal (or a world
+    /// axis for straight curves).
+    Vec3 up = Vec3::Zero();
 };
 
 /// Indexed triangle mesh with per-vertex normals and (u = arc length mm, v = profile angle rad)
@@ -123,8 +133,15 @@ public:
     /// and profile angle v (radians, 0 = frame normal direction, counter-clockwise towards
     /// binormal).
     SurfacePoint evaluate(double s, double v) const;
-    /// Frame on the centreline at arc length s.
+    /// Rotation-minimizing frame on the centreline at arc length s (seam-corrected, no twist).
     Frame frameAt(double s) const;
+    /// frameAt(s) turned by the profile twist at s: the frame the profile is drawn in.
+    Frame sweptFrameAt(double s) const;
+    /// Profile scale at arc length s.
+    double scaleAt(double s) const;
+    /// Closed curves: the rotation-minimizing frame's closing angle (rad) that was distributed
+    /// along the curve so the solid closes without a seam. 0 for open curves.
+    double seamAngle() const;
 
     const TriangleMesh& mesh() const;
     MassProperties massProperties(double densityGPerMm3) const;
