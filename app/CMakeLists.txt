@@ -16,6 +16,8 @@ add_library(stringsculpt_app STATIC
   docks/PropertiesDock.cpp
   docks/PatternEditorDock.h
   docks/PatternEditorDock.cpp
+  docks/DevicesDock.h
+  docks/DevicesDock.cpp
   docks/PhysicsDock.h
   docks/PhysicsDock.cpp
   docks/ShapeLibraryDock.h
@@ -37,6 +39,8 @@ add_library(stringsculpt_app STATIC
   tools/EraserTool.cpp
   tools/HookTool.h
   tools/HookTool.cpp
+  tools/CursorToolDriver.h
+  tools/CursorToolDriver.cpp
   src/GuiMain.cpp
   cli/CliMain.cpp
   cli/RenderCommand.h

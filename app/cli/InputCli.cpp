@@ -220,6 +220,7 @@ int runNatnetListenCommand(const QStringList& rawArgs, QTextStream& out, QTextSt
                                   {"natnet_version", connected ? client.version().toString() : QString()},
                                   {"frames", double(client.framesDecoded())},
                                   {"dropped", double(client.packetsDropped())},
+                                  {"last_drop_reason", QString::fromLatin1(input::natnet::toString(client.lastDropReason()))},
                                   {"rigid_bodies", bodies}};
         out << QJsonDocument(summary).toJson(QJsonDocument::Compact) << "\n";
     } else {

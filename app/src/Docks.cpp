@@ -2,6 +2,7 @@
 #include "Docks.h"
 
 #include "app/MainWindow.h"
+#include "docks/DevicesDock.h"
 #include "docks/OutlinerDock.h"
 #include "docks/PatternEditorDock.h"
 #include "docks/PhysicsDock.h"
@@ -16,13 +17,14 @@
 namespace app {
 
 Docks::Docks(MainWindow& window, model::Document& document, views::SelectionModel& selection,
-             views::ViewLayout& layout) {
+             views::ViewLayout& layout, input::CursorHub& cursors) {
     outliner_ = new OutlinerDock(document, selection, layout, &window);
     QObject::connect(outliner_, &OutlinerDock::deleteRequested, &window, &MainWindow::deleteSelection);
     properties_ = new PropertiesDock(document, selection, &window);
     patterns_ = new PatternEditorDock(document, selection, &window);
     shapes_ = new ShapeLibraryDock(document, selection, &window);
     physics_ = new PhysicsDock(document, layout, &window);
+    devices_ = new DevicesDock(cursors, &window);
     history_ = new QDockWidget(QObject::tr("History"), &window);
     history_->setObjectName(QStringLiteral("HistoryDock"));
     auto* undoView = new QUndoView(&document.undoStack(), history_);
@@ -33,6 +35,9 @@ Docks::Docks(MainWindow& window, model::Document& document, views::SelectionMode
 void Docks::addTo(QMainWindow* window, QMenu* viewMenu) {
     window->addDockWidget(Qt::LeftDockWidgetArea, outliner_);
     window->addDockWidget(Qt::LeftDockWidgetArea, shapes_);
+    window->addDockWidget(Qt::LeftDockWidgetArea, devices_);
+    window->tabifyDockWidget(shapes_, devices_);
+    shapes_->raise();
     window->addDockWidget(Qt::RightDockWidgetArea, properties_);
     window->addDockWidget(Qt::RightDockWidgetArea, patterns_);
     window->addDockWidget(Qt::RightDockWidgetArea, history_);
@@ -43,7 +48,7 @@ void Docks::addTo(QMainWindow* window, QMenu* viewMenu) {
     window->resizeDocks({outliner_, properties_}, {230, 290}, Qt::Horizontal);
     QMenu* panels = viewMenu->addMenu(QObject::tr("P&anels"));
     for (QDockWidget* dock : std::initializer_list<QDockWidget*>{outliner_, properties_, patterns_,
-                                                                 physics_, history_, shapes_})
+                                                                 physics_, history_, shapes_, devices_})
         panels->addAction(dock->toggleViewAction());
 }
 

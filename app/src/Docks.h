@@ -8,6 +8,9 @@ class QDockWidget;
 class QMainWindow;
 class QMenu;
 
+namespace input {
+class CursorHub;
+}
 namespace model {
 class Document;
 }
@@ -23,12 +26,13 @@ class OutlinerDock;
 class PropertiesDock;
 class PatternEditorDock;
 class PhysicsDock;
+class DevicesDock;
 class ShapeLibraryDock;
 
 class Docks {
 public:
     Docks(MainWindow& window, model::Document& document, views::SelectionModel& selection,
-          views::ViewLayout& layout);
+          views::ViewLayout& layout, input::CursorHub& cursors);
     void addTo(QMainWindow* window, QMenu* viewMenu);
 
     OutlinerDock* outliner() const { return outliner_; }
@@ -36,6 +40,7 @@ public:
     PatternEditorDock* patternEditor() const { return patterns_; }
     ShapeLibraryDock* shapeLibrary() const { return shapes_; }
     PhysicsDock* physics() const { return physics_; }
+    DevicesDock* devices() const { return devices_; }
     QDockWidget* history() const { return history_; }
 
 private:
@@ -44,6 +49,7 @@ private:
     PatternEditorDock* patterns_;
     ShapeLibraryDock* shapes_;
     PhysicsDock* physics_;
+    DevicesDock* devices_;
     QDockWidget* history_;
 };
 

@@ -11,6 +11,10 @@
 #include "model/commands/RemoveHoopCommand.h"
 #include "model/commands/SectorCommands.h"
 #include "model/commands/StringingCommands.h"
+#include "docks/DevicesDock.h"
+#include "input/CursorHub.h"
+#include "tools/CursorToolDriver.h"
+#include "tools/PaintTool.h"
 #include "tools/ToolManager.h"
 #include "views/DocumentScene.h"
 #include "views/SceneView.h"
@@ -23,6 +27,7 @@
 #include <QCloseEvent>
 #include <QDockWidget>
 #include <QDragEnterEvent>
+#include <QFileDialog>
 #include <QDropEvent>
 #include <QLabel>
 #include <QMenuBar>
@@ -78,13 +83,18 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
                     [this](const QString& message) { statusBar()->showMessage(message, 8000); }},
         this);
     tools_->attach();
+    cursors_ = new input::CursorHub(this);
+    cursorTools_ = new CursorToolDriver(*cursors_, *document_, *selection_, *layout_,
+                                        *static_cast<PaintTool*>(tools_->tool(tr("Paint"))), this);
 
     createActions();
     createMenus();
     createToolBar();
     createStatusBar();
-    docks_ = new Docks(*this, *document_, *selection_, *layout_);
+    docks_ = new Docks(*this, *document_, *selection_, *layout_, *cursors_);
     docks_->addTo(this, viewMenu_);
+    connect(cursorTools_, &CursorToolDriver::graspStarted, docks_->devices(),
+            [this](const QString& cursor) { docks_->devices()->rumble(cursor); });
     updateTitle();
     resize(1280, 800);
 }
@@ -237,6 +247,10 @@ void MainWindow::createMenus() {
     file->addSeparator();
     file->addAction(files_->saveAction());
     file->addAction(files_->saveAsAction());
+    file->addSeparator();
+    QAction* replay = file->addAction(tr("Replay &Input…"));
+    replay->setStatusTip(tr("Play a recorded cursor stream (tracked hands) into the editor"));
+    connect(replay, &QAction::triggered, this, &MainWindow::replayInput);
     file->addSeparator();
     file->addAction(quitAction_);
 
@@ -395,6 +409,18 @@ void MainWindow::keyPressEvent(QKeyEvent* event) {
 }
 
 bool MainWindow::openFile(const QString& path, QString* error) { return files_->open(path, error); }
+
+void MainWindow::replayInput() {
+    const QString path = QFileDialog::getOpenFileName(this, tr("Replay Input"), QString(),
+                                                      tr("Cursor recordings (*.cursors.jsonl *.jsonl);;All files (*)"));
+    if (path.isEmpty())
+        return;
+    QString error;
+    if (!docks_->devices()->replay(path, 1.0, &error))
+        QMessageBox::warning(this, tr("Replay Input"), tr("Cannot replay '%1': %2").arg(path, error));
+    else
+        statusBar()->showMessage(tr("Replaying %1 — Paint draws with the primary button, Tongs grasps with the secondary").arg(path), 8000);
+}
 
 void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
     const QList<QUrl> urls = event->mimeData()->urls();

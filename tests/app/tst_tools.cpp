@@ -12,6 +12,9 @@
 #include "model/commands/SectorCommands.h"
 #include "model/commands/StringingCommands.h"
 #include "src/Docks.h"
+#include "input/CursorHub.h"
+#include "input/CursorSource.h"
+#include "tools/CursorToolDriver.h"
 #include "tools/PaintTool.h"
 #include "tools/ToolManager.h"
 #include "tools/TongsTool.h"
@@ -111,6 +114,7 @@ private slots:
     void hookClickHangsHoopDragMovesDeleteRemoves();
     void docksFollowSelectionAndEditThroughCommands();
     void shapeLibraryPlacesHoop();
+    void trackedCursorPaintsAndGrasps();
     void fourViewLayoutMatchesReference();
 
 private:
@@ -440,16 +444,59 @@ void TestTools::shapeLibraryPlacesHoop() {
     QCOMPARE(int(d.hoops().size()), 0);
 }
 
+void TestTools::trackedCursorPaintsAndGrasps() {
+    model::Document& d = window_->document();
+    auto* hand = new input::ManualCursorSource(QStringLiteral("right hand"));
+    window_->cursors().addSource(hand);
+    // Paint: hold the primary button and draw a circle of radius 150 mm around (100, 50, 400).
+    const Eigen::Vector3d centre(100, 50, 400);
+    hand->setPose(centre + Eigen::Vector3d(150, 0, 0));
+    hand->setValid(true);
+    hand->press(input::buttons::Primary);
+    QVERIFY(window_->cursorTools().isDrawing(QStringLiteral("right hand")));
+    for (int i = 1; i <= 60; ++i) {
+        const double t = 2 * M_PI * i / 60.0 * 0.98;
+        hand->setPose(centre + Eigen::Vector3d(150 * std::cos(t), 150 * std::sin(t), 5 * std::sin(3 * t)));
+    }
+    QVERIFY(window_->viewLayout().views().front()->cursorMarkerCount() == 1);
+    hand->release(input::buttons::Primary);
+    QCOMPARE(int(d.hoops().size()), 1);
+    const model::Hoop hoop = d.hoops().front();
+    QVERIFY(hoop.fromFreehand);
+    QVERIFY(hoop.shape.curve.closed);
+    QVERIFY((hoop.pose.position - centre).norm() < 10.0);
+
+    // Tongs by hand: grasp near the hoop, move the hand 50 mm along x, the hoop follows.
+    QSignalSpy grasped(&window_->cursorTools(), &app::CursorToolDriver::graspStarted);
+    hand->setPose(centre + Eigen::Vector3d(150, 0, 0));
+    hand->press(input::buttons::Secondary);
+    QCOMPARE(grasped.count(), 1);
+    hand->setPose(centre + Eigen::Vector3d(175, 0, 0));
+    hand->setPose(centre + Eigen::Vector3d(200, 0, 0));
+    hand->release(input::buttons::Secondary);
+    QVERIFY((d.hoop(hoop.id)->pose.position - (hoop.pose.position + Eigen::Vector3d(50, 0, 0))).norm() < 1e-6);
+    d.undoStack().undo(); // one undo step for the whole grasp
+    QVERIFY((d.hoop(hoop.id)->pose.position - hoop.pose.position).norm() < 1e-6);
+
+    // A device lost mid-stroke ends the stroke cleanly.
+    hand->press(input::buttons::Primary);
+    hand->setPose(centre + Eigen::Vector3d(0, 0, 100));
+    hand->setValid(false);
+    hand->release(input::buttons::Primary);
+    QVERIFY(!window_->cursorTools().isDrawing(QStringLiteral("right hand")));
+}
+
 void TestTools::fourViewLayoutMatchesReference() {
     const QString source = qEnvironmentVariable("STRINGSCULPT_SOURCE_DIR");
     QString error;
     QVERIFY2(window_->openFile(source + QStringLiteral("/resources/examples/hyperboloid.sculpt"), &error),
              qPrintable(error));
-    views::ViewLayout& layout = window_->viewLayout();
-    layout.setSingleView(false);
+    // A layout of its own, at a fixed size, so the docks' sizes do not matter.
+    views::ViewLayout layout(window_->document(), &window_->selection());
     layout.setTubesAtRest(false);
     layout.resize(1000, 700);
-    QApplication::processEvents();
+    layout.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&layout));
     for (views::SceneView* view : layout.views())
         view->setCameraPreset(view->cameraPreset());
     QImage shot(layout.size(), QImage::Format_RGB32);

@@ -23,6 +23,8 @@ namespace views {
 struct SceneView::Overlay {
     vtkNew<vtkPolyData> polyline;
     vtkNew<vtkActor> actor;
+    vtkNew<vtkPolyData> cursors;
+    vtkNew<vtkActor> cursorActor;
 };
 
 SceneView::SceneView(const model::Document& document, SelectionModel* selection,
@@ -59,6 +61,15 @@ SceneView::SceneView(const model::Document& document, SelectionModel* selection,
     overlay_->actor->PickableOff();
     overlay_->actor->SetVisibility(false);
     renderer()->AddActor(overlay_->actor);
+    vtkNew<vtkPolyDataMapper> cursorMapper;
+    cursorMapper->SetInputData(overlay_->cursors);
+    overlay_->cursorActor->SetMapper(cursorMapper);
+    overlay_->cursorActor->GetProperty()->SetColor(0.1, 0.75, 0.9);
+    overlay_->cursorActor->GetProperty()->SetPointSize(12.0f);
+    overlay_->cursorActor->GetProperty()->SetRenderPointsAsSpheres(true);
+    overlay_->cursorActor->GetProperty()->LightingOff();
+    overlay_->cursorActor->PickableOff();
+    renderer()->AddActor(overlay_->cursorActor);
 
     restTimer_ = new QTimer(this);
     restTimer_->setSingleShot(true);
@@ -118,6 +129,20 @@ QPointF SceneView::project(const Eigen::Vector3d& world) const {
     r->GetDisplayPoint(display);
     const qreal dpr = devicePixelRatio();
     return QPointF(display[0] / dpr, height() - 1 - display[1] / dpr);
+}
+
+void SceneView::setCursorMarkers(const std::vector<Eigen::Vector3d>& points) {
+    vtkNew<vtkPoints> pts;
+    vtkNew<vtkCellArray> verts;
+    for (const Eigen::Vector3d& p : points) {
+        const vtkIdType id = pts->InsertNextPoint(p.x(), p.y(), p.z());
+        verts->InsertNextCell(1, &id);
+    }
+    overlay_->cursors->SetPoints(pts);
+    overlay_->cursors->SetVerts(verts);
+    overlay_->cursors->Modified();
+    cursorMarkers_ = int(points.size());
+    update();
 }
 
 void SceneView::setOverlayPolyline(const std::vector<Eigen::Vector3d>& points) {

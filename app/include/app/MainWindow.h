@@ -12,6 +12,9 @@ class QMenu;
 class QTimer;
 class QUndoStack;
 
+namespace input {
+class CursorHub;
+}
 namespace model {
 class Document;
 }
@@ -24,6 +27,7 @@ class ViewLayout;
 
 namespace app {
 
+class CursorToolDriver;
 class DocumentFiles;
 class Docks;
 class ToolManager;
@@ -46,6 +50,8 @@ public:
     ToolManager& tools() const { return *tools_; }
     DocumentFiles& files() const { return *files_; }
     Docks& docks() const { return *docks_; }
+    input::CursorHub& cursors() const { return *cursors_; }
+    CursorToolDriver& cursorTools() const { return *cursorTools_; }
 
     /// Restores window geometry and dock layout saved by a previous session.
     void restoreWindowState();
@@ -68,6 +74,7 @@ private:
     void showAbout();
     void showShortcuts();
     void updateTitle();
+    void replayInput();
 
     model::Document* document_ = nullptr;
     views::SelectionModel* selection_ = nullptr;
@@ -75,6 +82,8 @@ private:
     DocumentFiles* files_ = nullptr;
     ToolManager* tools_ = nullptr;
     Docks* docks_ = nullptr;
+    input::CursorHub* cursors_ = nullptr;
+    CursorToolDriver* cursorTools_ = nullptr;
     QLabel* statusView_ = nullptr;
     QLabel* statusCounts_ = nullptr;
     QMenu* viewMenu_ = nullptr;

@@ -39,6 +39,10 @@ public:
     /// Widget position (logical pixels) of a world point.
     QPointF project(const Eigen::Vector3d& world) const;
 
+    /// 3D cursors (tracked hands, a 3D mouse) shown as small spheres at these world points.
+    void setCursorMarkers(const std::vector<Eigen::Vector3d>& points);
+    int cursorMarkerCount() const { return cursorMarkers_; }
+
     /// A temporary polyline drawn over the scene (e.g. the Paint tool's stroke); empty clears it.
     void setOverlayPolyline(const std::vector<Eigen::Vector3d>& points);
 
@@ -71,6 +75,7 @@ private:
     std::unique_ptr<Overlay> overlay_;
     bool tubesAtRest_ = true;
     bool interacting_ = false;
+    int cursorMarkers_ = 0;
 };
 
 } // namespace views

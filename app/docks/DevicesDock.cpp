@@ -1,0 +1,296 @@
+// The devices panel (see DevicesDock.h).
+#include "DevicesDock.h"
+
+#include "input/CursorHub.h"
+#include "input/CursorRecording.h"
+#include "input/HidTransport.h"
+#include "input/NatNetClient.h"
+#include "input/NatNetCursorSource.h"
+#include "input/WiiMoteDevice.h"
+
+#include <QCheckBox>
+#include <QDialog>
+#include <QDialogButtonBox>
+#include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QJsonDocument>
+#include <QLabel>
+#include <QLineEdit>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QSettings>
+#include <QSpinBox>
+#include <QTableWidget>
+#include <QTimer>
+#include <QVBoxLayout>
+
+namespace app {
+
+DevicesDock::DevicesDock(input::CursorHub& hub, QWidget* parent) : QDockWidget(tr("Devices"), parent), hub_(hub) {
+    setObjectName(QStringLiteral("DevicesDock"));
+    auto* page = new QWidget(this);
+    auto* column = new QVBoxLayout(page);
+
+    auto* optitrack = new QGroupBox(tr("OptiTrack (NatNet)"), page);
+    auto* form = new QFormLayout(optitrack);
+    server_ = new QLineEdit(QStringLiteral("127.0.0.1"), optitrack);
+    server_->setToolTip(tr("Address of the computer running Motive (or stringsculpt-cli natnet-sim)"));
+    port_ = new QSpinBox(optitrack);
+    port_->setRange(1, 65535);
+    port_->setValue(1510);
+    port_->setToolTip(tr("Motive's command port (1510 unless changed)"));
+    connect_ = new QPushButton(tr("Connect"), optitrack);
+    natnetStatus_ = new QLabel(tr("not connected"), optitrack);
+    natnetStatus_->setWordWrap(true);
+    form->addRow(tr("Server:"), server_);
+    form->addRow(tr("Command port:"), port_);
+    form->addRow(connect_);
+    form->addRow(natnetStatus_);
+    column->addWidget(optitrack);
+    connect(connect_, &QPushButton::clicked, this, [this] {
+        if (natnet_) {
+            disconnectNatNet();
+            return;
+        }
+        QString error;
+        if (!connectNatNet(server_->text(), quint16(port_->value()), &error))
+            QMessageBox::warning(this, tr("OptiTrack"), error);
+    });
+
+    auto* wii = new QGroupBox(tr("WiiMote"), page);
+    auto* wiiColumn = new QVBoxLayout(wii);
+    auto* find = new QPushButton(tr("Find WiiMotes"), wii);
+    find->setToolTip(tr("Looks for WiiMotes (057e:0306, 057e:0330) on hidraw; pair them over Bluetooth first"));
+    wiimoteStatus_ = new QLabel(tr("none"), wii);
+    wiimoteStatus_->setWordWrap(true);
+    wiiColumn->addWidget(find);
+    wiiColumn->addWidget(wiimoteStatus_);
+    column->addWidget(wii);
+    connect(find, &QPushButton::clicked, this, &DevicesDock::findWiiMotes);
+
+    cursors_ = new QTableWidget(0, 5, page);
+    cursors_->setObjectName(QStringLiteral("CursorTable"));
+    cursors_->setHorizontalHeaderLabels({tr("Cursor"), tr("Tracked"), tr("Position (mm)"), tr("Actions"), tr("Rate (Hz)")});
+    cursors_->verticalHeader()->hide();
+    cursors_->horizontalHeader()->setSectionResizeMode(2, QHeaderView::Stretch);
+    cursors_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    column->addWidget(cursors_, 1);
+
+    auto* buttons = new QHBoxLayout;
+    auto* calibrate = new QPushButton(tr("Calibrate…"), page);
+    calibrate->setToolTip(tr("Map tracking space (Motive: metres, Y up) to the scene (mm, Z up)"));
+    record_ = new QPushButton(tr("Record…"), page);
+    record_->setToolTip(tr("Record every cursor update to a file (File → Replay Input plays it back)"));
+    buttons->addWidget(calibrate);
+    buttons->addWidget(record_);
+    column->addLayout(buttons);
+    connect(calibrate, &QPushButton::clicked, this, &DevicesDock::calibrate);
+    connect(record_, &QPushButton::clicked, this, [this] {
+        if (recorder_ && recorder_->isRecording()) {
+            stopRecording();
+            return;
+        }
+        const QString path = QFileDialog::getSaveFileName(this, tr("Record Input"), QString(),
+                                                          tr("Cursor recordings (*.cursors.jsonl)"));
+        QString error;
+        if (!path.isEmpty() && !startRecording(path, &error))
+            QMessageBox::warning(this, tr("Record Input"), error);
+    });
+    setWidget(page);
+
+    // Saved calibrations (per cursor) come back.
+    QSettings settings;
+    const QJsonObject saved = QJsonDocument::fromJson(settings.value(QStringLiteral("input/calibrations")).toByteArray()).object();
+    for (auto it = saved.begin(); it != saved.end(); ++it) {
+        input::CursorCalibration calibration;
+        if (calibration.fromJson(it.value().toObject()))
+            hub_.setCalibration(it.key(), calibration);
+    }
+
+    refresh_ = new QTimer(this);
+    refresh_->setInterval(250);
+    connect(refresh_, &QTimer::timeout, this, &DevicesDock::refresh);
+    refresh_->start();
+}
+
+DevicesDock::~DevicesDock() = default;
+
+bool DevicesDock::connectNatNet(const QString& address, quint16 port, QString* error) {
+    QHostAddress host;
+    if (!host.setAddress(address)) {
+        *error = tr("'%1' is not an IP address (e.g. 127.0.0.1 or 192.168.1.20)").arg(address);
+        return false;
+    }
+    disconnectNatNet();
+    natnetSource_ = new input::NatNetCursorSource;
+    natnetSource_->mapRigidBodyId(1, QStringLiteral("right hand"));
+    natnetSource_->mapRigidBodyId(2, QStringLiteral("left hand"));
+    hub_.addSource(natnetSource_);
+    natnet_ = &natnetSource_->client();
+    input::NatNetClient::Options options;
+    options.server = host;
+    options.commandPort = port;
+    if (!natnet_->start(options)) {
+        *error = tr("cannot connect to %1:%2: %3").arg(address).arg(port).arg(natnet_->errorString());
+        disconnectNatNet();
+        return false;
+    }
+    connect_->setText(tr("Disconnect"));
+    refresh();
+    return true;
+}
+
+void DevicesDock::disconnectNatNet() {
+    if (natnetSource_) {
+        natnet_->stop(); // the source marks its cursors invalid: strokes in progress end cleanly
+        hub_.removeSource(natnetSource_);
+        natnetSource_ = nullptr;
+        natnet_ = nullptr;
+    }
+    connect_->setText(tr("Connect"));
+    natnetStatus_->setText(tr("not connected"));
+}
+
+bool DevicesDock::replay(const QString& path, double speed, QString* error) {
+    auto* source = new input::ReplayCursorSource;
+    if (!source->load(path, error)) {
+        delete source;
+        return false;
+    }
+    hub_.addSource(source);
+    connect(source, &input::ReplayCursorSource::finished, this, [this, source] { hub_.removeSource(source); });
+    source->start(speed);
+    return true;
+}
+
+bool DevicesDock::startRecording(const QString& path, QString* error) {
+    if (!recorder_)
+        recorder_ = new input::CursorRecorder(&hub_, this);
+    if (!recorder_->start(path, error))
+        return false;
+    record_->setText(tr("Stop Recording"));
+    return true;
+}
+
+void DevicesDock::stopRecording() {
+    if (recorder_)
+        recorder_->stop();
+    record_->setText(tr("Record…"));
+}
+
+void DevicesDock::rumble(const QString& cursorName) {
+    for (input::WiiMoteDevice* device : wiimotes_)
+        if (device->cursorName() == cursorName)
+            device->rumble(150);
+}
+
+void DevicesDock::findWiiMotes() {
+    const QStringList hands = {QStringLiteral("right hand"), QStringLiteral("left hand")};
+    int found = 0;
+    for (const QString& hand : hands) {
+        bool taken = false;
+        for (input::WiiMoteDevice* d : wiimotes_)
+            taken = taken || d->cursorName() == hand;
+        if (taken)
+            continue;
+        auto* device = new input::WiiMoteDevice(input::makeHidapiTransport(), hand);
+        if (!device->connectFirst()) {
+            delete device;
+            break;
+        }
+        device->setLeds(hand == hands.front() ? 0x10 : 0x20); // LED 1: right hand, LED 2: left
+        device->setHotPlug(true);
+        hub_.addSource(device);
+        wiimotes_.append(device);
+        ++found;
+    }
+    if (wiimotes_.isEmpty())
+        wiimoteStatus_->setText(tr("No WiiMote found. Pair it over Bluetooth (press 1+2) and make "
+                                   "/dev/hidraw* readable (see docs/INPUT.md for the udev rule)."));
+    refresh();
+}
+
+void DevicesDock::calibrate() {
+    const QStringList names = hub_.cursorNames();
+    const QString cursor = names.isEmpty() ? QStringLiteral("right hand") : names.front();
+    input::CursorCalibration c = hub_.calibration(cursor);
+    QDialog dialog(this);
+    dialog.setWindowTitle(tr("Calibrate “%1”").arg(cursor));
+    auto* form = new QFormLayout(&dialog);
+    QDoubleSpinBox* origin[3];
+    for (int i = 0; i < 3; ++i) {
+        origin[i] = new QDoubleSpinBox(&dialog);
+        origin[i]->setRange(-1e6, 1e6);
+        origin[i]->setDecimals(4);
+        origin[i]->setValue(c.origin[i]);
+        form->addRow(tr("Origin %1 (tracking units):").arg(QChar('x' + i)), origin[i]);
+    }
+    auto* scale = new QDoubleSpinBox(&dialog);
+    scale->setRange(1e-6, 1e6);
+    scale->setDecimals(4);
+    scale->setValue(c.scale);
+    scale->setSuffix(tr(" mm per unit"));
+    form->addRow(tr("Scale:"), scale);
+    auto* yUp = new QCheckBox(tr("Tracking space is Y-up (Motive's default)"), &dialog);
+    yUp->setChecked(!c.axes.isIdentity());
+    form->addRow(yUp);
+    auto* box = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel);
+    form->addRow(box);
+    connect(box, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
+    connect(box, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+    if (dialog.exec() != QDialog::Accepted)
+        return;
+    c.axes = yUp->isChecked() ? input::CursorCalibration::optiTrackYUpMetres().axes : Eigen::Matrix3d::Identity();
+    c.origin = Eigen::Vector3d(origin[0]->value(), origin[1]->value(), origin[2]->value());
+    c.scale = scale->value();
+    hub_.setCalibration(cursor, c);
+    QSettings settings;
+    QJsonObject saved = QJsonDocument::fromJson(settings.value(QStringLiteral("input/calibrations")).toByteArray()).object();
+    saved.insert(cursor, c.toJson());
+    settings.setValue(QStringLiteral("input/calibrations"), QJsonDocument(saved).toJson(QJsonDocument::Compact));
+}
+
+void DevicesDock::refresh() {
+    if (natnet_) {
+        natnetStatus_->setText(tr("%1 · NatNet %2 · %3 frames · %4 dropped")
+                                   .arg(natnet_->state() == input::NatNetClient::State::Connected ? tr("connected")
+                                                                                                  : tr("connecting…"))
+                                   .arg(natnet_->server().natnetVersion.toString())
+                                   .arg(natnet_->framesDecoded())
+                                   .arg(natnet_->packetsDropped()));
+    }
+    if (!wiimotes_.isEmpty()) {
+        QStringList lines;
+        for (input::WiiMoteDevice* d : wiimotes_)
+            lines << tr("%1: battery %2 %").arg(d->cursorName()).arg(d->batteryLevel());
+        wiimoteStatus_->setText(lines.join(QLatin1Char('\n')));
+    }
+    const QStringList names = hub_.cursorNames();
+    cursors_->setRowCount(int(names.size()));
+    for (int row = 0; row < names.size(); ++row) {
+        const auto state = hub_.state(names[row]);
+        if (!state)
+            continue;
+        const QStringList values = {names[row], state->valid ? tr("yes") : tr("no"),
+                                    QStringLiteral("%1, %2, %3")
+                                        .arg(state->position.x(), 0, 'f', 1)
+                                        .arg(state->position.y(), 0, 'f', 1)
+                                        .arg(state->position.z(), 0, 'f', 1),
+                                    hub_.heldActions(names[row]).join(QStringLiteral(", ")),
+                                    QString::number(hub_.updateRateHz(names[row]), 'f', 0)};
+        for (int col = 0; col < values.size(); ++col) {
+            QTableWidgetItem* item = cursors_->item(row, col);
+            if (!item) {
+                item = new QTableWidgetItem;
+                cursors_->setItem(row, col, item);
+            }
+            item->setText(values[col]);
+        }
+    }
+}
+
+} // namespace app

@@ -1,0 +1,65 @@
+// DevicesDock: the tracked input devices — OptiTrack over NatNet (server, connect, version,
+// frames, dropped packets), WiiMotes (find, state, battery), the live values of every 3D cursor
+// with its update rate, the calibration from tracking space to the scene, and recording and
+// replaying the cursor stream (for tests and classroom demonstrations).
+#pragma once
+
+#include <QDockWidget>
+
+class QLabel;
+class QLineEdit;
+class QPushButton;
+class QSpinBox;
+class QTableWidget;
+class QTimer;
+
+namespace input {
+class CursorHub;
+class CursorRecorder;
+class NatNetClient;
+class NatNetCursorSource;
+class ReplayCursorSource;
+class WiiMoteDevice;
+} // namespace input
+
+namespace app {
+
+class DevicesDock : public QDockWidget {
+    Q_OBJECT
+public:
+    DevicesDock(input::CursorHub& hub, QWidget* parent = nullptr);
+    ~DevicesDock() override;
+
+    /// Connects to a NatNet server (its command port); false with a reason in *error.
+    bool connectNatNet(const QString& address, quint16 port, QString* error);
+    void disconnectNatNet();
+    input::NatNetClient* natNet() const { return natnet_; }
+    /// Replays a recorded cursor stream into the hub; false with a reason.
+    bool replay(const QString& path, double speed, QString* error);
+    bool startRecording(const QString& path, QString* error);
+    void stopRecording();
+    /// Rumbles the WiiMote of that hand (grasp feedback).
+    void rumble(const QString& cursorName);
+    QTableWidget* cursorTable() const { return cursors_; }
+    void refresh();
+
+private:
+    void findWiiMotes();
+    void calibrate();
+
+    input::CursorHub& hub_;
+    input::NatNetClient* natnet_ = nullptr;
+    input::NatNetCursorSource* natnetSource_ = nullptr;
+    input::CursorRecorder* recorder_ = nullptr;
+    QList<input::WiiMoteDevice*> wiimotes_;
+    QLineEdit* server_;
+    QSpinBox* port_;
+    QPushButton* connect_;
+    QLabel* natnetStatus_;
+    QLabel* wiimoteStatus_;
+    QPushButton* record_;
+    QTableWidget* cursors_;
+    QTimer* refresh_;
+};
+
+} // namespace app
