@@ -38,6 +38,8 @@ ensure_packages() {
 configure_and_build() {
   local extra=("$@")
   export CCACHE_DIR="${CCACHE_DIR:-$HOME/.cache/ccache}"
+  # Paths relative to the checkout: a fresh clone elsewhere still hits the cache.
+  export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$ROOT}"
   # -j2: the project's machines have 2 cores; VTK-heavy units need memory too.
   cmake -S "$ROOT" -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release "${extra[@]}" >/dev/null
   cmake --build "$BUILD_DIR" -j "${JOBS:-$(nproc)}"

@@ -1,6 +1,8 @@
 // stringsculpt-cli: one table of subcommands, each implemented in its own file.
 #include "app/CliMain.h"
 
+#include "CheckCli.h"
+#include "InputCli.h"
 #include "ModelCli.h"
 #include "RenderCommand.h"
 #include "app/Version.h"
@@ -31,6 +33,12 @@ const std::vector<Subcommand>& subcommands() {
          &runInfoCommand},
         {"validate", "validate FILE                 exit 0 when valid, 2 with the errors",
          &runValidateCommand},
+        {"check", "check FILE [--json] [--simulate SECONDS]   does it hang? exit 0 stable, 1 unstable",
+         &runCheckCommand},
+        {"natnet-sim", "natnet-sim [--port P] [--rate HZ] [--version X.Y] [--script FILE] [--duration S]",
+         &runNatnetSimCommand},
+        {"natnet-listen", "natnet-listen --server ADDR [--port P] [--frames N] [--json]",
+         &runNatnetListenCommand},
     };
     return table;
 }

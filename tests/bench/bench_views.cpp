@@ -44,6 +44,28 @@ double frameMs(views::SceneView& view) {
     return t.nsecsElapsed() / 1e6;
 }
 
+// Median frame time of a bare offscreen 1280x800 VTK window orbiting `renderer`'s content.
+double medianOrbitFrameMs(vtkRenderer* renderer, int frames) {
+    vtkNew<vtkRenderWindow> window;
+    window->SetOffScreenRendering(1);
+    window->SetMultiSamples(0);
+    window->SetSize(1280, 800);
+    window->AddRenderer(renderer);
+    renderer->ResetCamera();
+    window->Render();
+    std::vector<double> times;
+    for (int i = 0; i < frames; ++i) {
+        renderer->GetActiveCamera()->Azimuth(2.0);
+        QElapsedTimer t;
+        t.start();
+        window->Render();
+        window->WaitForCompletion();
+        times.push_back(t.nsecsElapsed() / 1e6);
+    }
+    window->Finalize();
+    return median(times);
+}
+
 // The strings as plain lines in a bare offscreen render window, split over `actorCount` actors.
 double anchorPlainLines(const model::Document& document, int frames, int actorCount = 1) {
     std::vector<std::pair<model::Vec3, model::Vec3>> segments;
@@ -70,24 +92,7 @@ double anchorPlainLines(const model::Document& document, int frames, int actorCo
         actor->SetMapper(mapper);
         renderer->AddActor(actor);
     }
-    vtkNew<vtkRenderWindow> window;
-    window->SetOffScreenRendering(1);
-    window->SetMultiSamples(0);
-    window->SetSize(1280, 800);
-    window->AddRenderer(renderer);
-    renderer->ResetCamera();
-    window->Render();
-    std::vector<double> times;
-    for (int i = 0; i < frames; ++i) {
-        renderer->GetActiveCamera()->Azimuth(2.0);
-        QElapsedTimer t;
-        t.start();
-        window->Render();
-        window->WaitForCompletion();
-        times.push_back(t.nsecsElapsed() / 1e6);
-    }
-    window->Finalize();
-    return median(times);
+    return medianOrbitFrameMs(renderer, frames);
 }
 
 // The hoop meshes alone, one actor each, in a bare offscreen render window (diagnostic).
@@ -115,24 +120,7 @@ double anchorHoopMeshes(const model::Document& document, int frames) {
         actor->SetMapper(mapper);
         renderer->AddActor(actor);
     }
-    vtkNew<vtkRenderWindow> window;
-    window->SetOffScreenRendering(1);
-    window->SetMultiSamples(0);
-    window->SetSize(1280, 800);
-    window->AddRenderer(renderer);
-    renderer->ResetCamera();
-    window->Render();
-    std::vector<double> times;
-    for (int i = 0; i < frames; ++i) {
-        renderer->GetActiveCamera()->Azimuth(2.0);
-        QElapsedTimer t;
-        t.start();
-        window->Render();
-        window->WaitForCompletion();
-        times.push_back(t.nsecsElapsed() / 1e6);
-    }
-    window->Finalize();
-    return median(times);
+    return medianOrbitFrameMs(renderer, frames);
 }
 
 } // namespace
