@@ -47,6 +47,10 @@ add_library(stringsculpt_app STATIC
   cli/RenderCommand.cpp
   cli/ModelCli.h
   cli/ModelCli.cpp
+  cli/CheckCli.h
+  cli/CheckCli.cpp
+  cli/InputCli.h
+  cli/InputCli.cpp
   ${PROJECT_SOURCE_DIR}/resources/resources.qrc
 )
 target_include_directories(stringsculpt_app PUBLIC include PRIVATE cli src .)

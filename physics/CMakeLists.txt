@@ -11,6 +11,10 @@ add_library(physics STATIC
   src/CableSolver.cpp
   src/Simulation.cpp
   src/Verdict.cpp
+  src/DocumentPhysics.cpp
+  src/PhysicsRunner.cpp
+  include/physics/DocumentPhysics.h
+  include/physics/PhysicsRunner.h
 )
 target_include_directories(physics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(physics PUBLIC model Eigen3::Eigen PRIVATE PkgConfig::BULLET)

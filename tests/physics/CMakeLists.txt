@@ -3,3 +3,12 @@ stringsculpt_add_test(tst_physics_nnls physics SOURCES tst_nnls.cpp LIBS physics
 stringsculpt_add_test(tst_physics_static physics SOURCES tst_static.cpp LIBS physics)
 stringsculpt_add_test(tst_physics_simulation physics SOURCES tst_simulation.cpp LIBS physics)
 stringsculpt_add_test(tst_physics_verdict physics SOURCES tst_verdict.cpp LIBS physics)
+# The document adapter, the background runner, the `check` CLI command and the physics examples.
+stringsculpt_add_test(tst_physics_document physics SOURCES tst_document_physics.cpp LIBS physics)
+stringsculpt_add_test(tst_physics_runner physics SOURCES tst_runner.cpp LIBS physics)
+stringsculpt_add_test(tst_physics_examples physics SOURCES tst_physics_examples.cpp LIBS physics)
+stringsculpt_add_test(tst_physics_check_cli physics
+  SOURCES tst_check_cli.cpp ${PROJECT_SOURCE_DIR}/app/cli/CheckCli.cpp LIBS physics)
+if(TARGET tst_physics_check_cli)
+  target_include_directories(tst_physics_check_cli PRIVATE ${PROJECT_SOURCE_DIR}/app/cli)
+endif()

@@ -1,0 +1,133 @@
+// physics/PhysicsRunner.h — runs the physics of a document off the GUI thread:
+//  * the static analysis after each edit (requestStaticAnalysis): the Scene is built on the
+//    caller's thread (cheap), analyse() runs on a worker; requests coalesce (while one runs only
+//    the latest waiting one runs next) and results of superseded requests are dropped, so
+//    staticAnalysisReady always describes the latest request;
+//  * the simulation (startSimulation) on its own worker thread, controlled by pause / resume /
+//    step / reset / cancel; frames come at most maxFrameRate times a second, the verdict once the
+//    hoops have settled (or the time or wall-clock budget ran out, or it diverged).
+// Every signal is emitted on the thread the runner lives in (the GUI thread); no call blocks it
+// for longer than it takes to build the Scene. Uses std::thread (no QtConcurrent).
+#pragma once
+
+#include "physics/DocumentPhysics.h"
+#include "physics/Simulation.h"
+#include "physics/Verdict.h"
+
+#include <QMetaType>
+#include <QObject>
+
+#include <memory>
+#include <thread>
+#include <utility>
+#include <vector>
+
+namespace physics {
+
+/// The static analysis of one request, mapped to the document.
+struct StaticResult {
+    quint64 generation = 0;                  ///< the request's number (requestStaticAnalysis)
+    DocumentVerdict verdict;                 ///< static verdict, hoop sag, per-string tensions…
+    std::shared_ptr<const AdapterMap> map;   ///< physics indices ↔ document ids
+    double milliseconds = 0.0;               ///< wall time of analyse() on the worker
+};
+
+/// One animation frame of the simulation.
+struct SimulationFrame {
+    quint64 run = 0;                         ///< startSimulation's number
+    double time = 0.0;                       ///< simulated s since the design (or the last reset)
+    std::vector<model::HoopId> hoops;        ///< per body, AdapterMap::bodies order
+    std::vector<Eigen::Isometry3d> hoopPoses;   ///< current hoop-local → world, mm (what to draw)
+    std::vector<Eigen::Isometry3d> deltas;      ///< design → current, world, mm
+    double kineticEnergy = 0.0;              ///< J
+    double maxSpeed = 0.0;                   ///< m/s (COM + rim)
+    std::vector<double> tensions;            ///< N, per cable, AdapterMap::cables order
+    std::vector<ContactReport> contacts;     ///< pairs touching now
+    bool diverged = false;
+    std::shared_ptr<const AdapterMap> map;
+};
+
+/// The end of a simulation run.
+struct SimulationResult {
+    quint64 run = 0;
+    DocumentVerdict verdict;                 ///< static + simulation, mapped to the document
+    std::shared_ptr<const AdapterMap> map;
+};
+
+struct SimulationRunOptions {
+    VerdictOptions verdict;                  ///< simulation, settle (maxSeconds, speed/hold, total
+                                             ///< wallClockBudget) and tolerances
+    double frameSeconds = 1.0 / 30.0;        ///< simulated time per frame (and per step())
+    double maxFrameRate = 30.0;              ///< frames emitted per wall second, at most
+    bool realTime = true;                    ///< pace the simulation to the wall clock
+    double wallBudgetPerFrame = 0.25;        ///< s of wall time one frame may take, at most
+    bool startPaused = false;
+    AdapterOptions adapter;
+};
+
+class PhysicsRunner : public QObject {
+    Q_OBJECT
+public:
+    enum class SimulationState { Idle, Running, Paused, Finished };
+    Q_ENUM(SimulationState)
+
+    explicit PhysicsRunner(QObject* parent = nullptr);
+    ~PhysicsRunner() override;   ///< stops and joins the workers
+
+    void setAdapterOptions(const AdapterOptions& options) { adapterOptions_ = options; }
+    void setStaticOptions(const StaticOptions& options) { staticOptions_ = options; }
+    void setStaticVerdictOptions(const StaticVerdictOptions& options) { staticVerdictOptions_ = options; }
+
+    /// Builds the scene now and queues its analysis; returns the request's generation.
+    quint64 requestStaticAnalysis(const model::Document& document);
+    quint64 staticGeneration() const { return staticGeneration_; }   ///< the latest request
+    bool staticBusy() const;                        ///< a request is queued or running
+    int droppedStaticResults() const { return droppedStatic_; }      ///< superseded, not emitted
+
+    /// Starts (or restarts) the simulation of the document; returns the run's number.
+    quint64 startSimulation(const model::Document& document, const SimulationRunOptions& options = {});
+    void pause();
+    void resume();
+    void step();      ///< one frame (pauses first)
+    void reset();     ///< back to the designed pose at rest, time 0, paused; emits a frame
+    void cancel();    ///< stops the run; emits simulationCancelled
+    SimulationState simulationState() const { return simState_; }
+    quint64 simulationRun() const { return simRun_; }
+
+signals:
+    void staticAnalysisReady(const physics::StaticResult& result);
+    void simulationFrame(const physics::SimulationFrame& frame);
+    void simulationFinished(const physics::SimulationResult& result);
+    void simulationCancelled(quint64 run);
+    void simulationStateChanged(physics::PhysicsRunner::SimulationState state);
+
+private:
+    struct StaticJob;
+    struct StaticWorker;
+    struct SimControl;
+
+    void deliverStatic(const StaticResult& result);
+    void setSimState(SimulationState state);
+    void stopSimulationThread(bool join);
+    void joinRetired();
+
+    AdapterOptions adapterOptions_;
+    StaticOptions staticOptions_;
+    StaticVerdictOptions staticVerdictOptions_;
+    quint64 staticGeneration_ = 0;
+    int droppedStatic_ = 0;
+    std::unique_ptr<StaticWorker> staticWorker_;
+
+    quint64 simRun_ = 0;
+    SimulationState simState_ = SimulationState::Idle;
+    std::shared_ptr<SimControl> sim_;
+    std::thread simThread_;
+    /// Cancelled runs, joined once they have exited (they stop within one frame's budget).
+    std::vector<std::pair<std::shared_ptr<SimControl>, std::thread>> retired_;
+};
+
+}  // namespace physics
+
+Q_DECLARE_METATYPE(physics::StaticResult)
+Q_DECLARE_METATYPE(physics::SimulationFrame)
+Q_DECLARE_METATYPE(physics::SimulationResult)
