@@ -1,0 +1,173 @@
+// CursorHub: merging of partial cursor updates, calibration, button-to-action mapping and rates.
+#include "input/CursorHub.h"
+
+#include <QElapsedTimer>
+
+namespace input {
+
+namespace {
+const QElapsedTimer& monotonicClock()
+{
+    static const QElapsedTimer timer = [] { QElapsedTimer t; t.start(); return t; }();
+    return timer;
+}
+} // namespace
+
+CursorHub::CursorHub(QObject* parent) : QObject(parent)
+{
+    qRegisterMetaType<input::CursorState>();
+    monotonicClock();
+}
+
+CursorHub::~CursorHub()
+{
+    // Delete the sources while the hub's members are alive (their last signals must not reach it).
+    const QList<CursorSource*> sources = m_sources;
+    for (CursorSource* s : sources) {
+        disconnect(s, nullptr, this, nullptr);
+        delete s;
+    }
+}
+
+qint64 CursorHub::nowUs()
+{
+    return monotonicClock().nsecsElapsed() / 1000;
+}
+
+void CursorHub::addSource(CursorSource* source)
+{
+    if (!source || m_sources.contains(source))
+        return;
+    source->setParent(this);
+    m_sources.append(source);
+    connect(source, &CursorSource::cursorChanged, this,
+            [this, source](const CursorState& s) { submit(s, source->space()); });
+    connect(source, &QObject::destroyed, this, [this, source] { m_sources.removeAll(source); emit sourcesChanged(); });
+    emit sourcesChanged();
+}
+
+void CursorHub::removeSource(CursorSource* source)
+{
+    if (!m_sources.removeAll(source))
+        return;
+    disconnect(source, nullptr, this, nullptr);
+    source->deleteLater();
+    emit sourcesChanged();
+}
+
+void CursorHub::setCalibration(const QString& cursorName, const CursorCalibration& calibration)
+{
+    m_calibrations.insert(cursorName, calibration);
+}
+
+CursorCalibration CursorHub::calibration(const QString& cursorName) const
+{
+    return m_calibrations.value(cursorName);
+}
+
+void CursorHub::mapButton(const QString& cursorName, quint32 buttonMask, const QString& action)
+{
+    m_mappings.append({cursorName, buttonMask, action});
+}
+
+void CursorHub::clearButtonMap()
+{
+    m_mappings.clear();
+}
+
+QStringList CursorHub::heldActions(const QString& cursorName) const
+{
+    return m_entries.value(cursorName).held;
+}
+
+QStringList CursorHub::cursorNames() const
+{
+    QStringList names = m_entries.keys();
+    names.sort();
+    return names;
+}
+
+std::optional<CursorState> CursorHub::state(const QString& cursorName) const
+{
+    const auto it = m_entries.constFind(cursorName);
+    if (it == m_entries.constEnd())
+        return std::nullopt;
+    return it->state;
+}
+
+double CursorHub::updateRateHz(const QString& cursorName) const
+{
+    const auto it = m_entries.constFind(cursorName);
+    if (it == m_entries.constEnd())
+        return 0.0;
+    const qint64 cutoff = nowUs() - 1'000'000;
+    int n = 0;
+    for (qint64 t : it->recentUs)
+        n += t >= cutoff ? 1 : 0;
+    return n;
+}
+
+quint64 CursorHub::updateCount(const QString& cursorName) const
+{
+    return m_entries.value(cursorName).count;
+}
+
+QStringList CursorHub::actionsFor(const QString& cursor, quint32 buttons) const
+{
+    QStringList actions;
+    for (const Mapping& m : m_mappings)
+        if ((m.cursor == cursor || m.cursor == QLatin1String("*")) && (buttons & m.mask) && !actions.contains(m.action))
+            actions.append(m.action);
+    return actions;
+}
+
+void CursorHub::submit(const CursorState& update, CursorSource::Space space)
+{
+    if (update.name.isEmpty())
+        return;
+    Entry& e = m_entries[update.name];
+    e.state.name = update.name;
+    if (update.fields & CursorState::Pose) {
+        CursorState pose = update;
+        if (space == CursorSource::Space::Tracking) {
+            const auto cal = m_calibrations.constFind(update.name);
+            if (cal != m_calibrations.constEnd())
+                cal->apply(pose);
+        }
+        const bool finite = pose.position.allFinite() && pose.orientation.coeffs().allFinite();
+        e.poseValid = update.valid && finite;
+        if (finite && update.valid) { // an invalid update keeps the last good pose
+            e.state.position = pose.position;
+            e.state.orientation = pose.orientation;
+        }
+        e.hasPose = true;
+    }
+    if (update.fields & CursorState::Buttons) {
+        e.state.buttons = update.valid ? update.buttons : 0u;
+        e.buttonsValid = update.valid;
+    }
+    e.state.valid = (e.hasPose ? e.poseValid : true) && e.buttonsValid;
+    e.state.timestampUs = update.timestampUs ? update.timestampUs : nowUs();
+    e.state.fields = CursorState::All;
+
+    e.count += 1;
+    const qint64 now = nowUs();
+    e.recentUs.push_back(now);
+    while (!e.recentUs.empty() && e.recentUs.front() < now - 1'000'000)
+        e.recentUs.pop_front();
+
+    // Button edges -> actions. An invalid cursor holds nothing, so a lost device ends gestures.
+    const QStringList nowHeld = e.state.valid ? actionsFor(update.name, e.state.buttons) : QStringList{};
+    const QStringList before = e.held;
+    e.held = nowHeld;
+    const QString name = update.name; // `e` may move if a slot adds cursors
+    emit cursorUpdated(name);
+    for (const QString& a : before)
+        if (!nowHeld.contains(a))
+            emit actionReleased(name, a);
+    for (const QString& a : nowHeld)
+        if (!before.contains(a))
+            emit actionPressed(name, a);
+}
+
+} // namespace input

@@ -1,0 +1,107 @@
+// HidapiTransport: HidTransport over hidapi's hidraw backend (hid_enumerate, hid_open_path,
+// hid_write, hid_read_timeout). The hidapi types stay in this file.
+#include "input/HidTransport.h"
+
+#include <hidapi.h>
+
+#include <mutex>
+
+namespace input {
+
+namespace {
+
+std::mutex g_initMutex;
+int g_users = 0;
+
+QString fromWide(const wchar_t* s)
+{
+    return s ? QString::fromWCharArray(s) : QString();
+}
+
+class HidapiTransport final : public HidTransport {
+public:
+    HidapiTransport()
+    {
+        std::lock_guard lock(g_initMutex);
+        if (g_users++ == 0)
+            hid_init();
+    }
+    ~HidapiTransport() override
+    {
+        close();
+        std::lock_guard lock(g_initMutex);
+        if (--g_users == 0)
+            hid_exit();
+    }
+
+    QList<HidDeviceInfo> enumerate(quint16 vendorId, quint16 productId) override
+    {
+        QList<HidDeviceInfo> found;
+        hid_device_info* list = hid_enumerate(vendorId, productId);
+        int guard = 0;
+        for (hid_device_info* d = list; d && guard < 1024; d = d->next, ++guard)
+            found.append({QString::fromLocal8Bit(d->path), d->vendor_id, d->product_id,
+                          fromWide(d->product_string), fromWide(d->serial_number)});
+        hid_free_enumeration(list);
+        return found;
+    }
+
+    bool open(const QString& path) override
+    {
+        close();
+        m_device = hid_open_path(path.toLocal8Bit().constData());
+        if (!m_device) {
+            m_error = QStringLiteral("cannot open %1 (permissions? see docs/INPUT.md for the udev rule)").arg(path);
+            return false;
+        }
+        return true;
+    }
+
+    void close() override
+    {
+        if (m_device)
+            hid_close(m_device);
+        m_device = nullptr;
+    }
+
+    bool isOpen() const override { return m_device != nullptr; }
+
+    int write(const QByteArray& report) override
+    {
+        if (!m_device)
+            return -1;
+        const int n = hid_write(m_device, reinterpret_cast<const unsigned char*>(report.constData()), size_t(report.size()));
+        if (n < 0)
+            m_error = fromWide(hid_error(m_device));
+        return n;
+    }
+
+    int read(QByteArray& report, int timeoutMs) override
+    {
+        if (!m_device)
+            return -1;
+        unsigned char buffer[64];
+        const int n = hid_read_timeout(m_device, buffer, sizeof buffer, timeoutMs);
+        if (n < 0) {
+            m_error = fromWide(hid_error(m_device));
+            return -1;
+        }
+        report = QByteArray(reinterpret_cast<const char*>(buffer), n);
+        return n;
+    }
+
+    QString lastError() const override { return m_error; }
+
+private:
+    hid_device* m_device = nullptr;
+    QString m_error;
+};
+
+} // namespace
+
+std::unique_ptr<HidTransport> makeHidapiTransport()
+{
+    return std::make_unique<HidapiTransport>();
+}
+
+} // namespace input

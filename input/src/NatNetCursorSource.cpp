@@ -1,0 +1,117 @@
+// NatNetCursorSource: rigid body -> cursor mapping over NatNetClient frames.
+#include "input/NatNetCursorSource.h"
+
+#include "input/CursorHub.h"
+#include "input/MarkerPose.h"
+
+namespace input {
+
+NatNetCursorSource::NatNetCursorSource(QObject* parent) : CursorSource(parent), m_client(this)
+{
+    connect(&m_client, &NatNetClient::frameReceived, this, &NatNetCursorSource::onFrame);
+    connect(&m_client, &NatNetClient::stateChanged, this, [this](NatNetClient::State s) {
+        if (s != NatNetClient::State::Connected)
+            invalidateAll();
+        emit statusChanged(s == NatNetClient::State::Connected
+                               ? QStringLiteral("connected, NatNet %1").arg(m_client.version().toString())
+                               : s == NatNetClient::State::Connecting ? QStringLiteral("connecting")
+                                                                      : QStringLiteral("stopped"));
+    });
+}
+
+NatNetCursorSource::~NatNetCursorSource()
+{
+    m_client.disconnect(this); // the client's last signals must not reach half-destroyed members
+    m_client.stop();
+}
+
+void NatNetCursorSource::mapRigidBodyId(qint32 id, const QString& cursorName)
+{
+    m_byId.insert(id, cursorName);
+}
+
+void NatNetCursorSource::mapRigidBodyName(const QString& rigidBodyName, const QString& cursorName)
+{
+    m_byName.insert(rigidBodyName, cursorName);
+}
+
+void NatNetCursorSource::mapMarkerTriangle(qint32 a, qint32 b, qint32 c, const QString& cursorName)
+{
+    m_triangles.append({{a, b, c}, cursorName});
+}
+
+QString NatNetCursorSource::cursorFor(qint32 id) const
+{
+    const auto it = m_byId.constFind(id);
+    if (it != m_byId.constEnd())
+        return *it;
+    const QString name = m_client.rigidBodyName(id);
+    return name.isEmpty() ? QString() : m_byName.value(name);
+}
+
+void NatNetCursorSource::onFrame(const natnet::Frame& frame)
+{
+    const qint64 now = CursorHub::nowUs();
+    QSet<QString> seen;
+    for (const natnet::RigidBody& rb : frame.rigidBodies) {
+        const QString cursor = cursorFor(rb.id);
+        if (cursor.isEmpty() || seen.contains(cursor))
+            continue;
+        seen.insert(cursor);
+        CursorState s;
+        s.name = cursor;
+        s.position = rb.position.cast<double>();
+        s.orientation = rb.orientation.cast<double>();
+        s.valid = rb.trackingValid;
+        s.timestampUs = now;
+        s.fields = CursorState::Pose;
+        if (s.valid)
+            m_live.insert(cursor);
+        else
+            m_live.remove(cursor);
+        emit cursorChanged(s);
+    }
+    for (const Triangle& t : std::as_const(m_triangles)) {
+        if (seen.contains(t.cursor))
+            continue;
+        Eigen::Vector3d p[3];
+        int found = 0;
+        for (int k = 0; k < 3; ++k)
+            for (const natnet::LabeledMarker& m : frame.labeledMarkers)
+                if (m.id == t.ids[k]) {
+                    p[k] = m.position.cast<double>();
+                    ++found;
+                    break;
+                }
+        const auto pose = found == 3 ? poseFromThreeMarkers(p[0], p[1], p[2]) : std::nullopt;
+        if (!pose)
+            continue; // reported lost below when it was live
+        seen.insert(t.cursor);
+        m_live.insert(t.cursor);
+        CursorState s;
+        s.name = t.cursor;
+        s.position = pose->position;
+        s.orientation = pose->orientation;
+        s.valid = true;
+        s.timestampUs = now;
+        s.fields = CursorState::Pose;
+        emit cursorChanged(s);
+    }
+    const QSet<QString> lost = m_live - seen;
+    for (const QString& cursor : lost) {
+        m_live.remove(cursor);
+        CursorState s;
+        s.name = cursor;
+        s.valid = false;
+        s.timestampUs = now;
+        s.fields = CursorState::Pose;
+        emit cursorChanged(s);
+    }
+}
+
+void NatNetCursorSource::invalidateAll()
+{
+    onFrame(natnet::Frame{});
+}
+
+} // namespace input

@@ -1,0 +1,8 @@
+# bench_input: NatNet frames of 10 rigid bodies decoded per second (target >= 1,000,000; anchor:
+# memcpy of the same bytes) and datagram -> cursor update latency over real loopback UDP
+# (target <= 1,000 us). ctest runs only the --smoke variant (label bench).
+add_executable(bench_input ${CMAKE_CURRENT_LIST_DIR}/bench_input.cpp)
+target_link_libraries(bench_input PRIVATE input)
+stringsculpt_warnings(bench_input)
+add_test(NAME bench_input_smoke COMMAND bench_input --smoke)
+set_tests_properties(bench_input_smoke PROPERTIES LABELS bench TIMEOUT 120)

@@ -1,0 +1,208 @@
+// bench_input.cpp — benchmark of input/. Prints key=value lines, headlines last:
+//   memcpy_of_frame_bytes_per_s: anchor, copying the bytes of one frame over and over;
+//   natnet_decode_frames_per_s_3_1 / natnet_decode_frames_per_s: frames of 10 rigid bodies (and
+//     10 labelled markers) decoded per second, NatNet 3.1 and 4.1 (target >= 1,000,000), CPU time
+//     of this single-threaded process (the build machine is shared);
+//   cursor_latency_us: median time from a sender thread writing a FRAMEOFDATA datagram on a real
+//     loopback UDP socket (every 2 ms) to the CursorHub subscriber, idle in the event loop of the
+//     main thread, seeing the cursor update (target <= 1,000), with p99/max. This includes the
+//     receiver's wake-up. cursor_latency_same_thread_us: the same path when the datagram is
+//     written from the receiving thread just before it enters its event loop (no wake-up).
+// --smoke: a short run with the same keys.
+#include <input/CursorHub.h>
+#include <input/NatNetCursorSource.h>
+#include <input/NatNetSimulator.h>
+
+#include <QCoreApplication>
+#include <QEventLoop>
+#include <QTimer>
+
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <thread>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <ctime>
+#include <vector>
+
+using namespace input;
+
+namespace {
+
+natnet::Frame tenBodies()
+{
+    natnet::Frame f;
+    f.frameNumber = 1;
+    for (int i = 0; i < 10; ++i) {
+        natnet::RigidBody rb;
+        rb.id = i + 1;
+        rb.position = Eigen::Vector3f(0.1f * i, 1.2f, -0.05f * i);
+        rb.orientation = Eigen::Quaternionf(Eigen::AngleAxisf(0.2f * i, Eigen::Vector3f::UnitY()));
+        f.rigidBodies.push_back(rb);
+        f.labeledMarkers.push_back({i, Eigen::Vector3f(0.1f * i, 1.0f, 0.0f), 0.014f, 0, 0.0001f});
+    }
+    return f;
+}
+
+double cpuSeconds()
+{
+    return double(std::clock()) / CLOCKS_PER_SEC;
+}
+
+void clobber(void* p)
+{
+    asm volatile("" : : "g"(p) : "memory");
+}
+
+double decodeRate(const QByteArray& packet, natnet::Version v, long iterations, long& checksum)
+{
+    const auto split = natnet::splitPacket(packet);
+    natnet::Frame frame;
+    double best = 0.0;
+    for (int run = 0; run < 3; ++run) {
+        const double c0 = cpuSeconds();
+        for (long i = 0; i < iterations; ++i) {
+            if (natnet::decodeFrameInto(split->payload, v, frame) == natnet::DecodeError::None)
+                checksum += frame.rigidBodies.size();
+            clobber(&frame);
+        }
+        const double dt = std::max(cpuSeconds() - c0, 1e-9);
+        best = std::max(best, double(iterations) / dt);
+    }
+    return best;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    const bool smoke = argc > 1 && std::strcmp(argv[1], "--smoke") == 0;
+    QCoreApplication app(argc, argv);
+    const long iterations = smoke ? 20'000 : 1'000'000;
+    const int latencySamples = smoke ? 50 : 2000;
+
+    const natnet::Frame frame = tenBodies();
+    const QByteArray packet41 = natnet::encodeFrame(frame, {4, 1, 0, 0});
+    const QByteArray packet31 = natnet::encodeFrame(frame, {3, 1, 0, 0});
+
+    // Anchor: memcpy of the same bytes.
+    std::vector<char> sink(size_t(packet41.size()));
+    const long copies = iterations * 10;
+    const double m0 = cpuSeconds();
+    for (long i = 0; i < copies; ++i) {
+        std::memcpy(sink.data(), packet41.constData(), sink.size());
+        clobber(sink.data());
+    }
+    const double memcpyBytesPerS = double(copies) * double(sink.size()) / std::max(cpuSeconds() - m0, 1e-9);
+
+    long checksum = 0;
+    const double rate31 = decodeRate(packet31, {3, 1, 0, 0}, iterations, checksum);
+    const double rate41 = decodeRate(packet41, {4, 1, 0, 0}, iterations, checksum);
+
+    // Latency over real loopback UDP: simulator socket -> client socket -> hub -> subscriber.
+    NatNetSimulator sim;
+    NatNetSimulator::Options simOptions;
+    simOptions.commandPort = 0;
+    simOptions.rateHz = 0; // frames only when we send them
+    if (!sim.start(simOptions)) {
+        std::fprintf(stderr, "bench_input: cannot start the simulator\n");
+        return 1;
+    }
+    CursorHub hub;
+    auto* optitrack = new NatNetCursorSource;
+    optitrack->mapRigidBodyId(1, QStringLiteral("right hand"));
+    hub.addSource(optitrack);
+    NatNetClient::Options clientOptions;
+    clientOptions.commandPort = sim.commandPort();
+    optitrack->client().start(clientOptions);
+    {
+        QEventLoop wait;
+        QObject::connect(&optitrack->client(), &NatNetClient::connected, &wait, &QEventLoop::quit);
+        QTimer::singleShot(5000, &wait, &QEventLoop::quit);
+        wait.exec();
+    }
+    if (optitrack->client().state() != NatNetClient::State::Connected) {
+        std::fprintf(stderr, "bench_input: client did not connect\n");
+        return 1;
+    }
+    std::vector<double> latencies;
+    latencies.reserve(size_t(latencySamples));
+    std::chrono::steady_clock::time_point sentAt;
+    QEventLoop loop;
+    QObject::connect(&hub, &CursorHub::cursorUpdated, &loop, [&](const QString&) {
+        latencies.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - sentAt).count());
+        loop.quit();
+    });
+    QTimer guard;
+    guard.setSingleShot(true);
+    QObject::connect(&guard, &QTimer::timeout, &loop, &QEventLoop::quit);
+    int lost = 0;
+    for (int i = 0; i < latencySamples + 10; ++i) {
+        const size_t before = latencies.size();
+        guard.start(1000);
+        sentAt = std::chrono::steady_clock::now();
+        sim.sendRawToClients(packet41);
+        loop.exec();
+        if (latencies.size() == before)
+            ++lost;
+        if (i < 10 && latencies.size() > before)
+            latencies.pop_back(); // warm-up
+    }
+    std::sort(latencies.begin(), latencies.end());
+    const double sameThreadMedian = latencies.empty() ? -1.0 : latencies[latencies.size() / 2];
+
+    // Cross-thread: a plain POSIX sender thread, the receiver idle in its event loop.
+    latencies.clear();
+    std::atomic<qint64> sentNs{0};
+    std::atomic<bool> stopSender{false};
+    QObject::disconnect(&hub, &CursorHub::cursorUpdated, &loop, nullptr);
+    QEventLoop crossLoop;
+    QObject::connect(&hub, &CursorHub::cursorUpdated, &crossLoop, [&](const QString&) {
+        const qint64 sent = sentNs.load();
+        const qint64 now = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                               std::chrono::steady_clock::now().time_since_epoch()).count();
+        if (sent > 0)
+            latencies.push_back(double(now - sent) / 1000.0);
+        if (int(latencies.size()) >= latencySamples)
+            crossLoop.quit();
+    });
+    const quint16 clientPort = optitrack->client().localPort();
+    std::thread sender([&] {
+        const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
+        sockaddr_in to{};
+        to.sin_family = AF_INET;
+        to.sin_port = htons(clientPort);
+        to.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+        for (int i = 0; i < latencySamples * 3 && !stopSender.load(); ++i) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(2));
+            sentNs.store(std::chrono::duration_cast<std::chrono::nanoseconds>(
+                             std::chrono::steady_clock::now().time_since_epoch()).count());
+            ::sendto(fd, packet41.constData(), size_t(packet41.size()), 0, reinterpret_cast<sockaddr*>(&to), sizeof to);
+        }
+        ::close(fd);
+    });
+    QTimer::singleShot(latencySamples * 20 + 5000, &crossLoop, &QEventLoop::quit); // bounded
+    crossLoop.exec();
+    stopSender.store(true);
+    sender.join();
+    std::sort(latencies.begin(), latencies.end());
+    auto pct = [&](double p) { return latencies.empty() ? -1.0 : latencies[size_t(p * double(latencies.size() - 1))]; };
+
+    std::printf("frame_bytes=%lld\nrigid_bodies_per_frame=10\nlabeled_markers_per_frame=10\n", (long long)packet41.size());
+    std::printf("decode_iterations=%ld\ndecode_checksum=%ld\n", iterations, checksum);
+    std::printf("memcpy_of_frame_bytes_per_s=%.0f\n", memcpyBytesPerS);
+    std::printf("natnet_decode_bytes_per_s=%.0f\n", rate41 * double(packet41.size()));
+    std::printf("natnet_decode_frames_per_s_3_1=%.0f\n", rate31);
+    std::printf("cursor_latency_same_thread_us=%.1f\ncursor_latency_same_thread_lost=%d\n", sameThreadMedian, lost);
+    std::printf("cursor_latency_samples=%zu\n", latencies.size());
+    std::printf("cursor_latency_p99_us=%.1f\ncursor_latency_max_us=%.1f\n", pct(0.99), latencies.empty() ? -1.0 : latencies.back());
+    std::printf("natnet_decode_frames_per_s=%.0f\n", rate41);
+    std::printf("cursor_latency_us=%.1f\n", pct(0.5));
+    return lost > latencySamples / 10 || int(latencies.size()) < latencySamples / 2 ? 1 : 0;
+}

@@ -1,0 +1,345 @@
+// tst_natnet_decoder: the NatNet decoder against byte-by-byte fixtures for 2.9, 3.1 and 4.1;
+// truncated packets at every length, garbage, huge and negative counts, NaN/inf/absurd poses
+// (all rejected with a reason, never a crash); SERVERINFO/MODELDEF; encoder round trips.
+#include "NatNetFixtures.h"
+
+#include <input/NatNetClient.h>
+#include <input/NatNetCodec.h>
+
+#include <QRandomGenerator>
+#include <QtTest>
+
+#include <cmath>
+#include <limits>
+
+using namespace input::natnet;
+
+namespace {
+constexpr Version v29{2, 9, 0, 0}, v31{3, 1, 0, 0}, v41{4, 1, 0, 0};
+
+QByteArray withI32(QByteArray b, qsizetype at, qint32 v)
+{
+    std::memcpy(b.data() + at, &v, 4);
+    return b;
+}
+QByteArray withF32(QByteArray b, qsizetype at, float v)
+{
+    std::memcpy(b.data() + at, &v, 4);
+    return b;
+}
+} // namespace
+
+class TestNatNetDecoder : public QObject {
+    Q_OBJECT
+private slots:
+    void decodes31()
+    {
+        const auto f = decodeFrame(fixtures::frame31().payload, v31);
+        QVERIFY(f);
+        QCOMPARE(f->frameNumber, 42);
+        QCOMPARE(f->markerSets.size(), size_t(1));
+        QCOMPARE(f->markerSets[0].name, QStringLiteral("hand"));
+        QCOMPARE(f->markerSets[0].markers[0].z(), 3.0f);
+        QCOMPARE(f->rigidBodies.size(), size_t(2));
+        QCOMPARE(f->rigidBodies[0].id, 1);
+        QCOMPARE(f->rigidBodies[0].position.y(), 1.2f);
+        QVERIFY(f->rigidBodies[0].trackingValid);
+        QVERIFY(!f->rigidBodies[1].trackingValid);
+        QVERIFY(std::abs(f->rigidBodies[1].orientation.y() - 0.70710678f) < 1e-6f);
+        QCOMPARE(f->labeledMarkers.size(), size_t(1));
+        QCOMPARE(f->labeledMarkers[0].id, 0x00010003);
+        QCOMPARE(f->labeledMarkers[0].residual, 0.0002f);
+        QCOMPARE(f->timecode, 11u);
+        QCOMPARE(f->timestamp, 3.5);
+        QCOMPARE(f->transmitTimestamp, quint64(300));
+    }
+
+    void decodes29()
+    {
+        const auto f = decodeFrame(fixtures::frame29().payload, v29);
+        QVERIFY(f);
+        QCOMPARE(f->frameNumber, 7);
+        QCOMPARE(f->otherMarkers.size(), size_t(1));
+        QCOMPARE(f->rigidBodies.size(), size_t(1));
+        QCOMPARE(f->rigidBodies[0].id, 3);
+        QCOMPARE(f->rigidBodies[0].position.x(), 0.2f);
+        QCOMPARE(f->rigidBodies[0].meanError, 0.0005f);
+        QCOMPARE(f->skeletons.size(), size_t(1));
+        QCOMPARE(f->skeletons[0].id, 5);
+        QCOMPARE(f->skeletons[0].rigidBodies[0].id, 9);
+        QCOMPARE(f->labeledMarkers.size(), size_t(1));
+        QCOMPARE(f->labeledMarkers[0].id, 21);
+        QCOMPARE(f->latency, 0.004f);
+        QCOMPARE(f->timestamp, 1.25);
+        // The same bytes do not parse as 3.1 (other layout): rejected, not misread.
+        QVERIFY(!decodeFrame(fixtures::frame29().payload, v31));
+    }
+
+    void decodes41WithByteCounts()
+    {
+        const auto f = decodeFrame(fixtures::frame41().payload, v41);
+        QVERIFY(f);
+        QCOMPARE(f->frameNumber, 1000);
+        QCOMPARE(f->rigidBodies.size(), size_t(1));
+        QCOMPARE(f->rigidBodies[0].id, 4);
+        QCOMPARE(f->rigidBodies[0].position.y(), 1.5f);
+        QVERIFY(std::abs(f->rigidBodies[0].orientation.w() - 0.92387953f) < 1e-6f);
+        QCOMPARE(f->precisionTimestampSecs, 1700000000u);
+        QCOMPARE(f->precisionTimestampFraction, 123u);
+        QCOMPARE(f->params, qint16(2));
+        // A byte count beyond the packet is a bad length.
+        DecodeError e{};
+        QVERIFY(!decodeFrame(withI32(fixtures::frame41().payload, fixtures::frame41().rigidBodyCountAt + 4, 1 << 20), v41, &e));
+        QCOMPARE(e, DecodeError::BadLength);
+    }
+
+    void truncatedAtEveryLength_data()
+    {
+        QTest::addColumn<int>("which");
+        QTest::newRow("2.9") << 0;
+        QTest::newRow("3.1") << 1;
+        QTest::newRow("4.1") << 2;
+    }
+    void truncatedAtEveryLength()
+    {
+        QFETCH(int, which);
+        const fixtures::Fixture fx = which == 0 ? fixtures::frame29() : which == 1 ? fixtures::frame31() : fixtures::frame41();
+        const Version v = which == 0 ? v29 : which == 1 ? v31 : v41;
+        QVERIFY(decodeFrame(fx.payload, v));
+        for (qsizetype n = 0; n < fx.payload.size(); ++n) {
+            // A copy of exactly n bytes, so that a read past the end is a real overflow (ASan).
+            const QByteArray cut(fx.payload.constData(), n);
+            DecodeError e = DecodeError::None;
+            QVERIFY2(!decodeFrame(cut, v, &e), qPrintable(QStringLiteral("length %1 accepted").arg(n)));
+            QVERIFY(e != DecodeError::None);
+        }
+        // Whole packets cut short: the header's length no longer fits.
+        const QByteArray packet = fixtures::Bytes().i16(7).i16(qint16(fx.payload.size())).b + fx.payload;
+        for (qsizetype n = 0; n < packet.size(); ++n)
+            QVERIFY(!splitPacket(QByteArray(packet.constData(), n)));
+        QVERIFY(splitPacket(packet));
+    }
+
+    void hostileCounts()
+    {
+        const fixtures::Fixture fx = fixtures::frame31();
+        DecodeError e{};
+        QVERIFY(!decodeFrame(withI32(fx.payload, fx.rigidBodyCountAt, 0x7fffffff), v31, &e));
+        QCOMPARE(e, DecodeError::HugeCount);
+        QVERIFY(!decodeFrame(withI32(fx.payload, fx.rigidBodyCountAt, -1), v31, &e));
+        QCOMPARE(e, DecodeError::NegativeCount);
+        QVERIFY(!decodeFrame(withI32(fx.payload, fx.rigidBodyCountAt, std::numeric_limits<qint32>::min()), v31, &e));
+        QCOMPARE(e, DecodeError::NegativeCount);
+        QVERIFY(!decodeFrame(withI32(fx.payload, 4, 100000000), v31, &e)); // marker sets
+        QCOMPARE(e, DecodeError::HugeCount);
+        const fixtures::Fixture old = fixtures::frame29(); // per-body marker count in 2.x
+        QVERIFY(!decodeFrame(withI32(old.payload, old.firstBodyQxAt + 16, 0x40000000), v29, &e));
+        QCOMPARE(e, DecodeError::HugeCount);
+    }
+
+    void nonFiniteAndAbsurdPoses()
+    {
+        const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+        for (const auto& fx : {fixtures::frame29(), fixtures::frame31(), fixtures::frame41()}) {
+            const Version v = fx.payload == fixtures::frame29().payload ? v29
+                            : fx.payload == fixtures::frame31().payload ? v31 : v41;
+            DecodeError e{};
+            QVERIFY(!decodeFrame(withF32(fx.payload, fx.firstBodyXAt, nan), v, &e));
+            QCOMPARE(e, DecodeError::NonFinite);
+            QVERIFY(!decodeFrame(withF32(fx.payload, fx.firstBodyXAt + 8, -inf), v, &e));
+            QCOMPARE(e, DecodeError::NonFinite);
+            QVERIFY(!decodeFrame(withF32(fx.payload, fx.firstBodyQxAt, inf), v, &e));
+            QCOMPARE(e, DecodeError::NonFinite);
+            QVERIFY(!decodeFrame(withF32(fx.payload, fx.firstBodyXAt, 3.0e9f), v, &e));
+            QCOMPARE(e, DecodeError::AbsurdValue);
+            QVERIFY(!decodeFrame(withF32(fx.payload, fx.firstBodyQxAt, 40.0f), v, &e)); // |q| far from 1
+            QCOMPARE(e, DecodeError::AbsurdValue);
+        }
+    }
+
+    void unsupportedVersions()
+    {
+        DecodeError e{};
+        QVERIFY(!decodeFrame(fixtures::frame31().payload, Version{}, &e));
+        QCOMPARE(e, DecodeError::UnsupportedVersion);
+        QVERIFY(!decodeFrame(fixtures::frame31().payload, Version{9, 0, 0, 0}, &e));
+        QCOMPARE(e, DecodeError::UnsupportedVersion);
+    }
+
+    void garbageNeverCrashes()
+    {
+        QRandomGenerator rng(1234);
+        int accepted = 0;
+        for (int i = 0; i < 20000; ++i) {
+            QByteArray junk(int(rng.bounded(600)), Qt::Uninitialized);
+            for (char& c : junk)
+                c = char(rng.bounded(256));
+            if (i % 3 == 0 && junk.size() > 8) // plausible small counts make parsing go deeper
+                for (int k = 0; k + 4 <= junk.size(); k += 4)
+                    if (rng.bounded(2))
+                        junk[k + 1] = junk[k + 2] = junk[k + 3] = 0;
+            for (Version v : {v29, v31, v41, Version{2, 0, 0, 0}, Version{2, 6, 0, 0}, Version{4, 0, 0, 0}}) {
+                if (const auto f = decodeFrame(junk, v)) {
+                    ++accepted;
+                    for (const RigidBody& rb : f->rigidBodies) {
+                        QVERIFY(rb.position.allFinite());
+                        QVERIFY(rb.position.cwiseAbs().maxCoeff() <= kMaxAbsCoordinate);
+                        QVERIFY(std::abs(rb.orientation.norm() - 1.0f) < 1e-3f);
+                    }
+                }
+                decodeModelDef(junk, v);
+            }
+            decodeServerInfo(junk);
+            splitPacket(junk);
+        }
+        qInfo("garbage frames accepted (all finite): %d", accepted);
+    }
+
+    void mutatedFixturesNeverCrash()
+    {
+        // Flip a few bytes of valid frames: the parser goes deep, then must accept sane values only.
+        QRandomGenerator rng(99);
+        int accepted = 0, rejected = 0;
+        const std::pair<fixtures::Fixture, Version> cases[] = {
+            {fixtures::frame29(), v29}, {fixtures::frame31(), v31}, {fixtures::frame41(), v41}};
+        for (const auto& [fx, v] : cases) {
+            for (int i = 0; i < 5000; ++i) {
+                QByteArray m = fx.payload;
+                const int flips = 1 + int(rng.bounded(4));
+                for (int k = 0; k < flips; ++k)
+                    m[int(rng.bounded(int(m.size())))] = char(rng.bounded(256));
+                if (rng.bounded(4) == 0)
+                    m.truncate(int(rng.bounded(int(m.size()))));
+                const QByteArray exact(m.constData(), m.size());
+                if (const auto f = decodeFrame(exact, v)) {
+                    ++accepted;
+                    for (const RigidBody& rb : f->rigidBodies) {
+                        QVERIFY(rb.position.allFinite());
+                        QVERIFY(rb.position.cwiseAbs().maxCoeff() <= kMaxAbsCoordinate);
+                        QVERIFY(std::abs(rb.orientation.norm() - 1.0f) < 1e-3f);
+                    }
+                } else {
+                    ++rejected;
+                }
+            }
+        }
+        qInfo("mutated frames: %d accepted (sane), %d rejected", accepted, rejected);
+        QVERIFY(accepted > 0 && rejected > 0);
+    }
+
+    void clientCountsAndDropsHostilePackets()
+    {
+        input::NatNetClient client;
+        ServerDescription info;
+        info.natnetVersion = v31;
+        client.processDatagram(encodeFrame(Frame{}, v31)); // before SERVERINFO: dropped
+        QCOMPARE(client.packetsDropped(), quint64(1));
+        client.processDatagram(encodeServerInfo(info));
+        QCOMPARE(client.version(), v31);
+        QSignalSpy frames(&client, &input::NatNetClient::frameReceived);
+        const QByteArray good = encodePacket(FrameOfData, fixtures::frame31().payload);
+        client.processDatagram(good);
+        client.processDatagram(good.left(good.size() - 3));
+        client.processDatagram(QByteArray("\x07\x00\xff\xff", 4));
+        client.processDatagram(encodePacket(FrameOfData, withI32(fixtures::frame31().payload, fixtures::frame31().rigidBodyCountAt, -5)));
+        QCOMPARE(frames.count(), 1);
+        QCOMPARE(client.framesDecoded(), quint64(1));
+        QCOMPARE(client.packetsDropped(), quint64(4));
+        QCOMPARE(client.lastDropReason(), DecodeError::NegativeCount);
+    }
+
+    void serverInfoLayout()
+    {
+        fixtures::Bytes w;
+        QByteArray name("Motive");
+        name.resize(256, '\0');
+        w.b = name;
+        for (int b : {3, 1, 0, 0, 4, 1, 0, 0})
+            w.b.append(char(b));
+        w.u64(10000000).raw("\xf7\x05", 2).raw("\x01", 1).raw("\xef\xff\x2a\x63", 4); // port 1527, multicast
+        const auto info = decodeServerInfo(w.b);
+        QVERIFY(info);
+        QCOMPARE(info->appName, QStringLiteral("Motive"));
+        QCOMPARE(info->natnetVersion, v41);
+        QCOMPARE(info->dataPort, quint16(1527));
+        QVERIFY(info->isMulticast);
+        QCOMPARE(info->multicastAddress[3], quint8(99));
+        QVERIFY(!decodeServerInfo(w.b.left(200)));
+        // Round trip through the encoder.
+        const QByteArray encoded = encodeServerInfo(*info); // the packet views into it
+        const auto packet = splitPacket(encoded);
+        QVERIFY(packet && packet->messageId == ServerInfo);
+        QCOMPARE(decodeServerInfo(packet->payload)->dataPort, quint16(1527));
+    }
+
+    void connectPacketLayout()
+    {
+        const QByteArray c = encodeConnect(v41);
+        QCOMPARE(c.size(), 4 + 270);
+        QCOMPARE(c.left(4), QByteArray("\x00\x00\x0e\x01", 4));
+        QCOMPARE(c.mid(4, 4), QByteArray("Ping"));
+        QCOMPARE(quint8(c[4 + 265]), quint8(4));
+        QCOMPARE(quint8(c[4 + 266]), quint8(1));
+    }
+
+    void modelDefLayout()
+    {
+        // 3.1: one marker set and two rigid bodies, byte by byte.
+        fixtures::Bytes w;
+        w.i32(3);
+        w.i32(0).str("wand").i32(2).str("m1").str("m2");
+        w.i32(1).str("right hand").i32(1).i32(-1).f32(0).f32(0).f32(0).i32(1).f32(0).f32(0.01f).f32(0).i32(0);
+        w.i32(1).str("left hand").i32(2).i32(-1).f32(0).f32(0).f32(0).i32(0);
+        const auto defs = decodeModelDef(w.b, v31);
+        QVERIFY(defs);
+        QCOMPARE(defs->markerSetNames.size(), size_t(1));
+        QCOMPARE(defs->rigidBodies.size(), size_t(2));
+        QCOMPARE(defs->rigidBodies[0].name, QStringLiteral("right hand"));
+        QCOMPARE(defs->rigidBodies[1].id, 2);
+        for (qsizetype n = 0; n < w.size(); ++n)
+            decodeModelDef(QByteArray(w.b.constData(), n), v31); // never crashes
+        // 4.1 round trip (byte counts) through the encoder.
+        ModelDefinitions m;
+        m.rigidBodies.push_back({QStringLiteral("right hand"), 7, -1, Eigen::Vector3f::Zero()});
+        for (Version v : {v29, v31, v41}) {
+            const QByteArray encoded = encodeModelDef(m, v);
+            const auto p = splitPacket(encoded);
+            QVERIFY(p);
+            const auto back = decodeModelDef(p->payload, v);
+            QVERIFY(back);
+            QCOMPARE(back->rigidBodies.at(0).name, QStringLiteral("right hand"));
+            QCOMPARE(back->rigidBodies.at(0).id, 7);
+        }
+    }
+
+    void encoderRoundTrip()
+    {
+        Frame f;
+        f.frameNumber = 99;
+        for (int i = 0; i < 10; ++i) {
+            RigidBody rb;
+            rb.id = i + 1;
+            rb.position = Eigen::Vector3f(0.1f * i, 1.0f, -0.2f * i);
+            rb.orientation = Eigen::Quaternionf(Eigen::AngleAxisf(0.3f * i, Eigen::Vector3f::UnitY()));
+            rb.trackingValid = i % 2 == 0;
+            f.rigidBodies.push_back(rb);
+        }
+        f.labeledMarkers.push_back({5, Eigen::Vector3f(1, 2, 3), 0.01f, 0, 0.001f});
+        f.timestamp = 12.5;
+        for (Version v : {Version{2, 0, 0, 0}, Version{2, 5, 0, 0}, Version{2, 6, 0, 0}, v29, Version{2, 11, 0, 0},
+                          Version{3, 0, 0, 0}, v31, Version{4, 0, 0, 0}, v41}) {
+            const QByteArray encoded = encodeFrame(f, v);
+            const auto p = splitPacket(encoded);
+            QVERIFY(p && p->messageId == FrameOfData);
+            const auto back = decodeFrame(p->payload, v);
+            QVERIFY2(back, qPrintable(v.toString()));
+            QCOMPARE(back->rigidBodies.size(), size_t(10));
+            QCOMPARE(back->rigidBodies[3].position, f.rigidBodies[3].position);
+            QCOMPARE(back->rigidBodies[3].trackingValid, v.atLeast(2, 6) ? false : true);
+            QCOMPARE(back->labeledMarkers.size(), size_t(v.atLeast(2, 3) ? 1 : 0));
+        }
+    }
+};
+
+QTEST_GUILESS_MAIN(TestNatNetDecoder)
+#include "tst_natnet_decoder.moc"
