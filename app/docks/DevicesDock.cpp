@@ -22,6 +22,7 @@
 #include <QLineEdit>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QSettings>
 #include <QSpinBox>
 #include <QTableWidget>
@@ -100,7 +101,12 @@ DevicesDock::DevicesDock(input::CursorHub& hub, QWidget* parent) : QDockWidget(t
         if (!path.isEmpty() && !startRecording(path, &error))
             QMessageBox::warning(this, tr("Record Input"), error);
     });
-    setWidget(page);
+    // In a scroll area: a short window keeps its size and the panel scrolls.
+    auto* scroll = new QScrollArea(this);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setWidget(page);
+    setWidget(scroll);
 
     // Saved calibrations (per cursor) come back.
     QSettings settings;

@@ -10,11 +10,13 @@
 #include <QChart>
 #include <QChartView>
 #include <QCheckBox>
+#include <QGridLayout>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
 #include <QLineSeries>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QSplitter>
 #include <QTimer>
 #include <QTreeWidget>
@@ -46,7 +48,7 @@ PhysicsDock::PhysicsDock(model::Document& document, views::ViewLayout& layout, Q
     figures_->setTextInteractionFlags(Qt::TextSelectableByMouse);
     column->addWidget(figures_);
 
-    auto* options = new QHBoxLayout;
+    auto* options = new QVBoxLayout;
     live_ = new QCheckBox(tr("Check while editing"), page);
     live_->setChecked(true);
     live_->setToolTip(tr("Re-run the static equilibrium analysis in the background after every edit"));
@@ -57,7 +59,7 @@ PhysicsDock::PhysicsDock(model::Document& document, views::ViewLayout& layout, Q
     options->addWidget(colourByTension_);
     column->addLayout(options);
 
-    auto* controls = new QHBoxLayout;
+    auto* controls = new QGridLayout;
     simulate_ = new QPushButton(tr("Simulate"), page);
     simulate_->setToolTip(tr("Hang the sculpture in a Bullet simulation and watch it settle"));
     pause_ = new QPushButton(tr("Pause"), page);
@@ -65,8 +67,11 @@ PhysicsDock::PhysicsDock(model::Document& document, views::ViewLayout& layout, Q
     reset_ = new QPushButton(tr("Reset"), page);
     reset_->setToolTip(tr("Back to the designed pose"));
     cancel_ = new QPushButton(tr("Stop"), page);
-    for (QPushButton* b : {simulate_, pause_, step_, reset_, cancel_})
-        controls->addWidget(b);
+    int slot = 0;
+    for (QPushButton* b : {simulate_, pause_, step_, reset_, cancel_}) {
+        controls->addWidget(b, slot / 3, slot % 3);
+        ++slot;
+    }
     column->addLayout(controls);
     simTime_ = new QLabel(page);
     column->addWidget(simTime_);
@@ -76,6 +81,7 @@ PhysicsDock::PhysicsDock(model::Document& document, views::ViewLayout& layout, Q
     hoops_->setObjectName(QStringLiteral("PhysicsHoops"));
     hoops_->setHeaderLabels({tr("Hoop"), tr("Sag (mm)"), tr("Turn (°)"), tr("Unbalanced (N)")});
     hoops_->setRootIsDecorated(false);
+    hoops_->setMinimumHeight(60);
     hoops_->header()->setStretchLastSection(false);
     hoops_->header()->setSectionResizeMode(0, QHeaderView::Stretch);
 
@@ -94,7 +100,7 @@ PhysicsDock::PhysicsDock(model::Document& document, views::ViewLayout& layout, Q
     energy_->attachAxis(energyY_);
     auto* energyView = new QChartView(energyChart_, splitter);
     energyView->setRenderHint(QPainter::Antialiasing);
-    energyView->setMinimumHeight(140);
+    energyView->setMinimumHeight(90);
 
     auto* histogramChart = new QChart;
     histogramChart->setTitle(tr("Strings by tension / breaking load"));
@@ -114,9 +120,14 @@ PhysicsDock::PhysicsDock(model::Document& document, views::ViewLayout& layout, Q
     bars->attachAxis(categories);
     bars->attachAxis(histogramY_);
     auto* histogramView = new QChartView(histogramChart, splitter);
-    histogramView->setMinimumHeight(140);
+    histogramView->setMinimumHeight(90);
     column->addWidget(splitter, 1);
-    setWidget(page);
+    // In a scroll area: a short window keeps its size and the panel scrolls.
+    auto* scroll = new QScrollArea(this);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setWidget(page);
+    setWidget(scroll);
 
     debounce_ = new QTimer(this);
     debounce_->setSingleShot(true);

@@ -44,7 +44,7 @@ void Docks::addTo(QMainWindow* window, QMenu* viewMenu) {
     window->addDockWidget(Qt::RightDockWidgetArea, physics_);
     window->tabifyDockWidget(patterns_, history_);
     window->tabifyDockWidget(patterns_, physics_);
-    patterns_->raise();
+    physics_->raise(); // the verdict is what a newcomer wants to see first
     window->resizeDocks({outliner_, properties_}, {230, 290}, Qt::Horizontal);
     QMenu* panels = viewMenu->addMenu(QObject::tr("P&anels"));
     for (QDockWidget* dock : std::initializer_list<QDockWidget*>{outliner_, properties_, patterns_,

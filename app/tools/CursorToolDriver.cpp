@@ -5,6 +5,7 @@
 #include "ToolSupport.h"
 
 #include "input/CursorHub.h"
+#include "input/WiiMoteProtocol.h"
 #include "model/Document.h"
 #include "model/commands/HoopCommands.h"
 #include "views/SceneView.h"
@@ -29,8 +30,12 @@ CursorToolDriver::CursorToolDriver(input::CursorHub& hub, model::Document& docum
                                    views::SelectionModel& selection, views::ViewLayout& layout,
                                    PaintTool& paint, QObject* parent)
     : QObject(parent), hub_(hub), document_(document), selection_(selection), layout_(layout), paint_(paint) {
-    hub_.mapButton(QStringLiteral("*"), input::buttons::Primary, kDraw);
-    hub_.mapButton(QStringLiteral("*"), input::buttons::Secondary, kGrasp);
+    // Defaults: a hand's WiiMote A draws and B (the trigger) grasps, as in the original system;
+    // the mouse cursor's primary and secondary buttons do the same.
+    hub_.mapButton(QStringLiteral("*"), input::wiimote::A, kDraw);
+    hub_.mapButton(QStringLiteral("*"), input::wiimote::B, kGrasp);
+    hub_.mapButton(QStringLiteral("mouse"), input::buttons::Primary, kDraw);
+    hub_.mapButton(QStringLiteral("mouse"), input::buttons::Secondary, kGrasp);
     connect(&hub_, &input::CursorHub::actionPressed, this, &CursorToolDriver::onPressed);
     connect(&hub_, &input::CursorHub::actionReleased, this, &CursorToolDriver::onReleased);
     connect(&hub_, &input::CursorHub::cursorUpdated, this, &CursorToolDriver::onUpdated);

@@ -2,8 +2,8 @@
 // session). While a cursor holds the "draw" action, Paint draws a 3D stroke along it (the sweep's
 // incremental frames keep the preview live); while it holds "grasp", Tongs holds the nearest hoop
 // and it follows the hand's motion, position and rotation. Every cursor is shown in the views.
-// The button → action mapping is the CursorHub's (configurable); defaults map the primary button
-// to "draw" and the secondary to "grasp".
+// The button → action mapping is the CursorHub's (configurable); defaults map a WiiMote's A to
+// "draw" and B to "grasp" on every cursor, and the mouse cursor's primary/secondary buttons.
 #pragma once
 
 #include "model/Types.h"

@@ -5,6 +5,7 @@
 #include "docks/PhysicsDock.h"
 #include "model/Document.h"
 #include "model/commands/HoopCommands.h"
+#include "model/commands/StringingCommands.h"
 #include "src/Docks.h"
 #include "views/DocumentScene.h"
 #include "views/SceneView.h"
@@ -54,14 +55,15 @@ void TestPhysicsDock::staticCheckColoursStringsAndFollowsEdits() {
     const QImage plain = front->grabFramebuffer();
     QVERIFY(coloured != plain);
 
-    // An edit leads to a new check: lift the bottom hoop away, its strings go slack or change.
+    // The hyperboloid's two rulings cancel their twist: it hangs as drawn.
+    QVERIFY2(dock->verdict().stable, qPrintable(dock->verdictText()));
+    // An edit leads to a new check: without its strings the bottom ring falls.
     model::Document& d = window.document();
-    const model::HoopId bottom = d.hoops().back().id;
-    const int before = dock->verdict().slackStrings;
-    model::Pose pose = d.hoop(bottom)->pose;
-    pose.position.z() += 60.0;
-    d.undoStack().push(new model::MoveHoopCommand(d, bottom, pose));
-    QTRY_VERIFY_WITH_TIMEOUT(dock->verdict().slackStrings != before || dock->verdict().maxDisplacementMm > 1.0, 10000);
+    d.undoStack().push(new model::RemoveStringingCommand(d, d.stringings().front().id));
+    QTRY_VERIFY_WITH_TIMEOUT(!dock->verdict().stable, 10000);
+    QVERIFY(dock->verdictText().contains(QStringLiteral("Bottom ring")));
+    d.undoStack().undo();
+    QTRY_VERIFY_WITH_TIMEOUT(dock->verdict().stable, 10000);
     d.undoStack().setClean();
 }
 

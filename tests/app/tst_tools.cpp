@@ -2,6 +2,7 @@
 // changes the document as intended and undo restores it. Also: the selection is shared by the
 // viewports, the docks follow it, and the four-view layout matches a committed reference image.
 #include "app/MainWindow.h"
+#include "docks/DevicesDock.h"
 #include "docks/OutlinerDock.h"
 #include "docks/PatternEditorDock.h"
 #include "docks/PropertiesDock.h"
@@ -13,7 +14,11 @@
 #include "model/commands/StringingCommands.h"
 #include "src/Docks.h"
 #include "input/CursorHub.h"
+#include "input/CursorCalibration.h"
 #include "input/CursorSource.h"
+#include "input/NatNetSimScript.h"
+#include "input/NatNetSimulator.h"
+#include "input/WiiMoteProtocol.h"
 #include "tools/CursorToolDriver.h"
 #include "tools/PaintTool.h"
 #include "tools/ToolManager.h"
@@ -115,6 +120,7 @@ private slots:
     void docksFollowSelectionAndEditThroughCommands();
     void shapeLibraryPlacesHoop();
     void trackedCursorPaintsAndGrasps();
+    void natnetStreamPaintsHoopAlongScriptedPath();
     void fourViewLayoutMatchesReference();
 
 private:
@@ -448,18 +454,18 @@ void TestTools::trackedCursorPaintsAndGrasps() {
     model::Document& d = window_->document();
     auto* hand = new input::ManualCursorSource(QStringLiteral("right hand"));
     window_->cursors().addSource(hand);
-    // Paint: hold the primary button and draw a circle of radius 150 mm around (100, 50, 400).
+    // Paint: hold the WiiMote's A button and draw a circle of radius 150 mm around (100, 50, 400).
     const Eigen::Vector3d centre(100, 50, 400);
     hand->setPose(centre + Eigen::Vector3d(150, 0, 0));
     hand->setValid(true);
-    hand->press(input::buttons::Primary);
+    hand->press(input::wiimote::A);
     QVERIFY(window_->cursorTools().isDrawing(QStringLiteral("right hand")));
     for (int i = 1; i <= 60; ++i) {
         const double t = 2 * M_PI * i / 60.0 * 0.98;
         hand->setPose(centre + Eigen::Vector3d(150 * std::cos(t), 150 * std::sin(t), 5 * std::sin(3 * t)));
     }
     QVERIFY(window_->viewLayout().views().front()->cursorMarkerCount() == 1);
-    hand->release(input::buttons::Primary);
+    hand->release(input::wiimote::A);
     QCOMPARE(int(d.hoops().size()), 1);
     const model::Hoop hoop = d.hoops().front();
     QVERIFY(hoop.fromFreehand);
@@ -469,21 +475,80 @@ void TestTools::trackedCursorPaintsAndGrasps() {
     // Tongs by hand: grasp near the hoop, move the hand 50 mm along x, the hoop follows.
     QSignalSpy grasped(&window_->cursorTools(), &app::CursorToolDriver::graspStarted);
     hand->setPose(centre + Eigen::Vector3d(150, 0, 0));
-    hand->press(input::buttons::Secondary);
+    hand->press(input::wiimote::B);
     QCOMPARE(grasped.count(), 1);
     hand->setPose(centre + Eigen::Vector3d(175, 0, 0));
     hand->setPose(centre + Eigen::Vector3d(200, 0, 0));
-    hand->release(input::buttons::Secondary);
+    hand->release(input::wiimote::B);
     QVERIFY((d.hoop(hoop.id)->pose.position - (hoop.pose.position + Eigen::Vector3d(50, 0, 0))).norm() < 1e-6);
     d.undoStack().undo(); // one undo step for the whole grasp
     QVERIFY((d.hoop(hoop.id)->pose.position - hoop.pose.position).norm() < 1e-6);
 
     // A device lost mid-stroke ends the stroke cleanly.
-    hand->press(input::buttons::Primary);
+    hand->press(input::wiimote::A);
     hand->setPose(centre + Eigen::Vector3d(0, 0, 100));
     hand->setValid(false);
-    hand->release(input::buttons::Primary);
+    hand->release(input::wiimote::A);
     QVERIFY(!window_->cursorTools().isDrawing(QStringLiteral("right hand")));
+}
+
+void TestTools::natnetStreamPaintsHoopAlongScriptedPath() {
+    // A NatNet server on loopback streams the right hand going round a 0.2 m circle once a second
+    // (Motive's metres, Y up); the WiiMote's A button is held for a little more than a turn.
+    QString error;
+    const auto script = input::NatNetSimScript::fromJson(
+        R"({"rigidBodies": [{"id": 1, "name": "right hand",
+            "circle": {"center": [0, 1.2, 0], "radius": 0.2, "periodS": 1.0, "plane": "xz"}}]})", &error);
+    QVERIFY2(script, qPrintable(error));
+    input::NatNetSimulator sim;
+    input::NatNetSimulator::Options options;
+    options.commandPort = 0;
+    options.rateHz = 120;
+    options.script = *script;
+    QVERIFY2(sim.start(options, &error), qPrintable(error));
+    input::CursorHub& hub = window_->cursors();
+    hub.setCalibration(QStringLiteral("right hand"), input::CursorCalibration::optiTrackYUpMetres());
+    QVERIFY2(window_->docks().devices()->connectNatNet(QStringLiteral("127.0.0.1"), sim.commandPort(), &error),
+             qPrintable(error));
+    QTRY_VERIFY_WITH_TIMEOUT(hub.state(QStringLiteral("right hand")) && hub.state(QStringLiteral("right hand"))->valid,
+                             5000);
+    auto* wiimote = new input::ManualCursorSource(QStringLiteral("right hand"));
+    wiimote->setFields(input::CursorState::Buttons);
+    hub.addSource(wiimote);
+    wiimote->setValid(true);
+    wiimote->press(input::wiimote::A);
+    // Hold the button while the hand goes once round (the stream's pace depends on the machine).
+    double turned = 0.0;
+    double last = std::atan2(hub.state(QStringLiteral("right hand"))->position.y(),
+                             hub.state(QStringLiteral("right hand"))->position.x());
+    QElapsedTimer clock;
+    clock.start();
+    while (turned < 2 * M_PI * 1.02 && clock.elapsed() < 8000) {
+        QTest::qWait(5);
+        const Eigen::Vector3d p = hub.state(QStringLiteral("right hand"))->position;
+        const double angle = std::atan2(p.y(), p.x());
+        turned += std::abs(std::remainder(angle - last, 2 * M_PI));
+        last = angle;
+    }
+    QVERIFY(turned >= 2 * M_PI);
+    wiimote->release(input::wiimote::A);
+    model::Document& d = window_->document();
+    QCOMPARE(int(d.hoops().size()), 1);
+    const model::Hoop& hoop = d.hoops().front();
+    QVERIFY2(hoop.shape.curve.closed, qPrintable(QStringLiteral("%1 stroke points, first (%2, %3), last (%4, %5)")
+                                                     .arg(hoop.shape.curve.points.size())
+                                                     .arg(hoop.shape.curve.points.front().x())
+                                                     .arg(hoop.shape.curve.points.front().y())
+                                                     .arg(hoop.shape.curve.points.back().x())
+                                                     .arg(hoop.shape.curve.points.back().y())));
+    // The hoop follows the scripted circle: radius 200 mm around (0, 0, 1200) in the scene.
+    const Eigen::Isometry3d pose = d.hoopTransform(hoop.id);
+    for (const Eigen::Vector3d& local : d.solid(hoop.id).centreline()) {
+        const Eigen::Vector3d p = pose * local;
+        QVERIFY2(std::abs(std::hypot(p.x(), p.y()) - 200.0) < 12.0 && std::abs(p.z() - 1200.0) < 5.0,
+                 qPrintable(QStringLiteral("%1 %2 %3").arg(p.x()).arg(p.y()).arg(p.z())));
+    }
+    window_->docks().devices()->disconnectNatNet();
 }
 
 void TestTools::fourViewLayoutMatchesReference() {

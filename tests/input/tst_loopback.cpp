@@ -254,7 +254,8 @@ private slots:
         QProcess sim;
         sim.start(bin, {"natnet-sim", "--port", QString::number(port), "--rate", "100", "--duration", "8"});
         QVERIFY(sim.waitForStarted(5000));
-        QTRY_VERIFY_WITH_TIMEOUT(sim.readAllStandardOutput().contains("listening"), 5000);
+        QByteArray simOut;
+        QTRY_VERIFY_WITH_TIMEOUT((simOut += sim.readAllStandardOutput()).contains("listening"), 5000);
         QProcess listen;
         listen.start(bin, {"natnet-listen", "--server", "127.0.0.1", "--port", QString::number(port), "--frames", "10",
                            "--timeout", "5", "--json"});

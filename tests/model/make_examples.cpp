@@ -123,7 +123,9 @@ void hyperboloid(Document& d)
     const HoopId bottom = addRing(d, "Bottom ring", 400, 8, at({0, 0, 300}), QColor("#b5893c"));
     const SectorId upper = addSector(d, top, 48, sideFacing(d, top, -Vec3::UnitZ()), 0, 0, "Underside");
     const SectorId lower = addSector(d, bottom, 48, sideFacing(d, bottom, Vec3::UnitZ()), 0, 0, "Top side");
-    string(d, upper, lower, {"shifted", {{"k", 12}}}, QColor("#d7263d"), "Hyperboloid");
+    // Both rulings of the hyperboloid (shifted +12 and -12 at once): the twists cancel, so the
+    // bottom ring hangs as drawn (a single ruling would untwist it).
+    string(d, upper, lower, {"self_reversible", {{"k", 12}}}, QColor("#d7263d"), "Hyperboloid");
     hang(d, top, {0.0, 1.0 / 3.0, 2.0 / 3.0}, 300);
 }
 

@@ -31,7 +31,7 @@ private slots:
         QString out, err;
         QCOMPARE(run(runInfoCommand, {example("hyperboloid")}, &out, &err), 0);
         QVERIFY(out.contains("hoops:        2"));
-        QVERIFY(out.contains("strings:      48"));
+        QVERIFY(out.contains("strings:      96"));
         QVERIFY(out.contains("bounds:"));
         QVERIFY(err.isEmpty());
     }
