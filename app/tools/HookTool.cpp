@@ -81,12 +81,17 @@ bool HookTool::mouseMove(views::SceneView* view, QMouseEvent* event) {
     Eigen::Vector3d p;
     if (!view->pointOnPlane(event->position().toPoint(), hook->position, view->viewDirection(), &p))
         return true;
-    model::Hook moved = *hook;
-    moved.position = p + grabOffset_;
+    const Eigen::Vector3d position = p + grabOffset_;
     // The string keeps the hoop where it is: its length follows the fixed point.
-    moved.lengthMm = (moved.position - ctx_.document.hookAttachmentPoint(dragged_)).norm();
-    live_.push(new model::EditHookCommand(ctx_.document, moved));
-    ctx_.showMessage(tr("Hook string %1 mm").arg(moved.lengthMm, 0, 'f', 1));
+    const double length = (position - ctx_.document.hookAttachmentPoint(dragged_)).norm();
+    const model::HookId id = dragged_;
+    live_.push([this, id, position, length]() -> QUndoCommand* {
+        model::Hook moved = *ctx_.document.hook(id);
+        moved.position = position;
+        moved.lengthMm = length;
+        return new model::EditHookCommand(ctx_.document, moved);
+    });
+    ctx_.showMessage(tr("Hook string %1 mm").arg(length, 0, 'f', 1));
     return true;
 }
 

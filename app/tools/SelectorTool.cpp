@@ -117,12 +117,17 @@ bool SelectorTool::mouseMove(views::SceneView* view, QMouseEvent* event) {
         if (!pick.hit || pick.item.kind != views::SelectionItem::Kind::Hoop ||
             pick.item.id != sector->hoop.value)
             return true;
-        model::Sector edited = *sector;
         const double f = arcFraction(sector->hoop, pick.arcLength);
-        (draggingStart_ ? edited.start : edited.end) = f;
-        if (std::abs(edited.end - edited.start) < 1e-3)
+        const double other = draggingStart_ ? sector->end : sector->start;
+        if (std::abs(f - other) < 1e-3)
             return true; // would become the whole loop; keep the last good state
-        live_.push(new model::EditSectorCommand(ctx_.document, edited));
+        const model::SectorId id = draggedSector_;
+        const bool start = draggingStart_;
+        live_.push([this, id, start, f]() -> QUndoCommand* {
+            model::Sector edited = *ctx_.document.sector(id);
+            (start ? edited.start : edited.end) = f;
+            return new model::EditSectorCommand(ctx_.document, edited);
+        });
         return true;
     }
     }

@@ -16,14 +16,14 @@
 
 namespace app {
 
-void LiveEdit::push(QUndoCommand* command) {
+void LiveEdit::push(const std::function<QUndoCommand*()>& make) {
     QUndoStack& stack = document_.undoStack();
     // Undo this gesture's previous step only if it is the one on top of the stack (a refused,
     // obsolete command is deleted by push and never lands).
     if (last_ && stack.index() > 0 && stack.command(stack.index() - 1) == last_)
         stack.undo();
     const int before = stack.index();
-    stack.push(command);
+    stack.push(make());
     last_ = stack.index() > before ? stack.command(stack.index() - 1) : nullptr;
 }
 

@@ -7,6 +7,8 @@
 #include <QPoint>
 #include <QUndoCommand>
 
+#include <functional>
+
 class QMenu;
 class QWidget;
 
@@ -28,11 +30,12 @@ inline bool isDrag(const QPoint& from, const QPoint& to) {
 }
 
 /// For edits that have no merging command: each step of the drag undoes the previous step's
-/// command and pushes a new one, so the gesture leaves exactly one command on the stack.
+/// command and pushes a new one, so the gesture leaves exactly one command on the stack. The
+/// command is made by `make` after that undo, so it captures the state from before the gesture.
 class LiveEdit {
 public:
     explicit LiveEdit(model::Document& document) : document_(document) {}
-    void push(QUndoCommand* command);
+    void push(const std::function<QUndoCommand*()>& make);
     void finish() { last_ = nullptr; }
     bool active() const { return last_ != nullptr; }
 

@@ -112,6 +112,7 @@ private slots:
     void selectorClickSelectsAndIsSharedByViews();
     void selectorDragCreatesSectorAndUndoRemovesIt();
     void selectorSecondSectorIsStrungAndContextMenuSetsPattern();
+    void selectorDragsASectorEnd();
     void paintDrawsClosedFreehandHoop();
     void tongsDragMovesHoopAndArrowKeysNudge();
     void rotationRingDragTurnsHoopWithSnap();
@@ -267,6 +268,36 @@ void TestTools::selectorSecondSectorIsStrungAndContextMenuSetsPattern() {
     QCOMPARE(d.stringing(stringing)->pattern.name, QStringLiteral("basic"));
 }
 
+void TestTools::selectorDragsASectorEnd() {
+    model::Document& d = window_->document();
+    const model::HoopId hoop = addRing(d, 300, {0, 0, 300});
+    model::Sector sector;
+    sector.hoop = hoop;
+    sector.start = 0.10;
+    sector.end = 0.30;
+    sector.anchorCount = 10;
+    sector.sideDeg = 90.0; // holes on the top side of the profile
+    auto* add = new model::AddSectorCommand(d, sector);
+    const model::SectorId id = add->sectorId();
+    d.undoStack().push(add);
+    views::SceneView* top = topView();
+    activate(QStringLiteral("Selector"));
+    window_->selection().select(views::SelectionItem::sector(id));
+    (void)top->grabFramebuffer();
+    // Grab the last hole and pull the end along the hoop to about 40 %.
+    const QPoint from = screen(top, d.anchorPoints(id).back());
+    QList<QPoint> path{from};
+    for (double f = 0.30; f <= 0.4001; f += 0.02)
+        path << screen(top, topSurfacePoint(d, hoop, f));
+    const int steps = d.undoStack().count();
+    drag(top, path);
+    QVERIFY2(std::abs(d.sector(id)->end - 0.40) < 0.02, qPrintable(QString::number(d.sector(id)->end)));
+    QVERIFY2(std::abs(d.sector(id)->start - 0.10) < 1e-9, qPrintable(QStringLiteral("start %1 end %2 sectors %3").arg(d.sector(id)->start).arg(d.sector(id)->end).arg(d.sectors().size())));
+    QCOMPARE(d.undoStack().count(), steps + 1); // the whole drag is one step
+    d.undoStack().undo();
+    QVERIFY2(std::abs(d.sector(id)->end - 0.30) < 1e-9, qPrintable(QString::number(d.sector(id)->end, 'g', 17)));
+}
+
 void TestTools::paintDrawsClosedFreehandHoop() {
     model::Document& d = window_->document();
     views::SceneView* top = topView();
@@ -387,8 +418,18 @@ void TestTools::hookClickHangsHoopDragMovesDeleteRemoves() {
     const QPoint at = screen(top, hook.position);
     drag(top, {at, at + QPoint(10, 0), at + QPoint(30, 0)});
     QVERIFY(d.hooks().front().position.x() > hook.position.x() + 5.0);
+    d.undoStack().undo(); // the whole drag is one step, back to where the hook was
+    QVERIFY((d.hooks().front().position - hook.position).norm() < 1e-9);
+    d.undoStack().redo();
     const int count = d.undoStack().count();
     QCOMPARE(count, 3); // add hoop, add hook, one move
+    // Ctrl+click another point of the hoop re-attaches the selected hook there.
+    const Eigen::Vector3d other = topSurfacePoint(d, hoop, 0.5);
+    QTest::mouseClick(top, Qt::LeftButton, Qt::ControlModifier, screen(top, other));
+    QCOMPARE(int(d.hooks().size()), 1);
+    QVERIFY((d.hookAttachmentPoint(hook.id) - other).norm() < 8.0);
+    d.undoStack().undo();
+    QVERIFY((d.hookAttachmentPoint(hook.id) - onHoop).norm() < 8.0);
     QTest::keyClick(top, Qt::Key_Delete);
     QCOMPARE(int(d.hooks().size()), 0);
     d.undoStack().undo();
