@@ -6,9 +6,12 @@
 #include "input/HidTransport.h"
 #include "input/NatNetClient.h"
 #include "input/NatNetCursorSource.h"
+#include "input/SpaceMouse.h"
 #include "input/WiiMoteDevice.h"
+#include "input/WiiMoteProtocol.h"
 
 #include <QCheckBox>
+#include <QComboBox>
 #include <QDialog>
 #include <QDialogButtonBox>
 #include <QDoubleSpinBox>
@@ -70,8 +73,48 @@ DevicesDock::DevicesDock(input::CursorHub& hub, QWidget* parent) : QDockWidget(t
     wiimoteStatus_->setWordWrap(true);
     wiiColumn->addWidget(find);
     wiiColumn->addWidget(wiimoteStatus_);
+    // Which buttons draw (Paint) and grasp (Tongs); saved with the settings.
+    auto* mapping = new QFormLayout;
+    drawButton_ = new QComboBox(wii);
+    graspButton_ = new QComboBox(wii);
+    const std::pair<quint32, QString> wiiButtons[] = {
+        {input::wiimote::A, tr("A")},         {input::wiimote::B, tr("B (trigger)")},
+        {input::wiimote::One, tr("1")},       {input::wiimote::Two, tr("2")},
+        {input::wiimote::Plus, tr("+")},      {input::wiimote::Minus, tr("−")},
+        {input::wiimote::Home, tr("Home")}};
+    for (QComboBox* box : {drawButton_, graspButton_})
+        for (const auto& [mask, text] : wiiButtons)
+            box->addItem(text, mask);
+    mapping->addRow(tr("Draw with:"), drawButton_);
+    mapping->addRow(tr("Grasp with:"), graspButton_);
+    wiiColumn->addLayout(mapping);
+    QSettings stored;
+    setButtons(stored.value(QStringLiteral("input/drawButton"), quint32(input::wiimote::A)).toUInt(),
+               stored.value(QStringLiteral("input/graspButton"), quint32(input::wiimote::B)).toUInt());
+    for (QComboBox* box : {drawButton_, graspButton_}) {
+        connect(box, &QComboBox::activated, this, [this] {
+            QSettings().setValue(QStringLiteral("input/drawButton"), drawButton());
+            QSettings().setValue(QStringLiteral("input/graspButton"), graspButton());
+            emit buttonMappingChanged(drawButton(), graspButton());
+        });
+    }
     column->addWidget(wii);
     connect(find, &QPushButton::clicked, this, &DevicesDock::findWiiMotes);
+
+    auto* spaceMouse = new QPushButton(tr("Find 3D Mouse"), page);
+    spaceMouse->setToolTip(tr("A 3Dconnexion SpaceMouse as a 6-DOF cursor (\"spacemouse\")"));
+    column->addWidget(spaceMouse);
+    connect(spaceMouse, &QPushButton::clicked, this, [this, spaceMouse] {
+        auto* device = new input::SpaceMouseDevice(input::makeHidapiTransport());
+        if (!device->connectFirst()) {
+            delete device;
+            spaceMouse->setText(tr("Find 3D Mouse (none found)"));
+            return;
+        }
+        hub_.addSource(device);
+        spaceMouse->setText(tr("3D mouse connected"));
+        spaceMouse->setEnabled(false);
+    });
 
     cursors_ = new QTableWidget(0, 5, page);
     cursors_->setObjectName(QStringLiteral("CursorTable"));
@@ -124,6 +167,17 @@ DevicesDock::DevicesDock(input::CursorHub& hub, QWidget* parent) : QDockWidget(t
 }
 
 DevicesDock::~DevicesDock() = default;
+
+quint32 DevicesDock::drawButton() const { return drawButton_->currentData().toUInt(); }
+quint32 DevicesDock::graspButton() const { return graspButton_->currentData().toUInt(); }
+
+void DevicesDock::setButtons(quint32 draw, quint32 grasp) {
+    const int d = drawButton_->findData(draw);
+    const int g = graspButton_->findData(grasp);
+    drawButton_->setCurrentIndex(d >= 0 ? d : 0);
+    graspButton_->setCurrentIndex(g >= 0 ? g : 1);
+    emit buttonMappingChanged(drawButton(), graspButton());
+}
 
 bool DevicesDock::connectNatNet(const QString& address, quint16 port, QString* error) {
     QHostAddress host;

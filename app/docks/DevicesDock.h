@@ -6,6 +6,7 @@
 
 #include <QDockWidget>
 
+class QComboBox;
 class QLabel;
 class QLineEdit;
 class QPushButton;
@@ -41,7 +42,14 @@ public:
     /// Rumbles the WiiMote of that hand (grasp feedback).
     void rumble(const QString& cursorName);
     QTableWidget* cursorTable() const { return cursors_; }
+    /// The device buttons chosen for drawing and grasping (WiiMote button bits).
+    quint32 drawButton() const;
+    quint32 graspButton() const;
+    void setButtons(quint32 draw, quint32 grasp);
     void refresh();
+
+signals:
+    void buttonMappingChanged(quint32 drawMask, quint32 graspMask);
 
 private:
     void findWiiMotes();
@@ -58,6 +66,8 @@ private:
     QLabel* natnetStatus_;
     QLabel* wiimoteStatus_;
     QPushButton* record_;
+    QComboBox* drawButton_;
+    QComboBox* graspButton_;
     QTableWidget* cursors_;
     QTimer* refresh_;
 };

@@ -13,6 +13,7 @@
 #include "model/commands/StringingCommands.h"
 #include "docks/DevicesDock.h"
 #include "input/CursorHub.h"
+#include "input/CursorSource.h"
 #include "tools/CursorToolDriver.h"
 #include "tools/PaintTool.h"
 #include "tools/ToolManager.h"
@@ -78,12 +79,15 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     connect(&document_->undoStack(), &QUndoStack::indexChanged, this, &MainWindow::updateTitle);
     connect(document_, &model::Document::documentReset, this, &MainWindow::updateTitle);
 
+    cursors_ = new input::CursorHub(this);
+    auto* mouseCursor = new input::ManualCursorSource(QStringLiteral("mouse"));
+    cursors_->addSource(mouseCursor);
     tools_ = new ToolManager(
         ToolContext{*document_, *selection_, *layout_,
-                    [this](const QString& message) { statusBar()->showMessage(message, 8000); }},
+                    [this](const QString& message) { statusBar()->showMessage(message, 8000); },
+                    mouseCursor},
         this);
     tools_->attach();
-    cursors_ = new input::CursorHub(this);
     cursorTools_ = new CursorToolDriver(*cursors_, *document_, *selection_, *layout_,
                                         *static_cast<PaintTool*>(tools_->tool(tr("Paint"))), this);
 
@@ -95,6 +99,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     docks_->addTo(this, viewMenu_);
     connect(cursorTools_, &CursorToolDriver::graspStarted, docks_->devices(),
             [this](const QString& cursor) { docks_->devices()->rumble(cursor); });
+    connect(docks_->devices(), &DevicesDock::buttonMappingChanged, cursorTools_, &CursorToolDriver::setButtons);
+    cursorTools_->setButtons(docks_->devices()->drawButton(), docks_->devices()->graspButton());
     updateTitle();
     resize(1280, 800);
 }

@@ -32,13 +32,18 @@ CursorToolDriver::CursorToolDriver(input::CursorHub& hub, model::Document& docum
     : QObject(parent), hub_(hub), document_(document), selection_(selection), layout_(layout), paint_(paint) {
     // Defaults: a hand's WiiMote A draws and B (the trigger) grasps, as in the original system;
     // the mouse cursor's primary and secondary buttons do the same.
-    hub_.mapButton(QStringLiteral("*"), input::wiimote::A, kDraw);
-    hub_.mapButton(QStringLiteral("*"), input::wiimote::B, kGrasp);
-    hub_.mapButton(QStringLiteral("mouse"), input::buttons::Primary, kDraw);
-    hub_.mapButton(QStringLiteral("mouse"), input::buttons::Secondary, kGrasp);
+    setButtons(input::wiimote::A, input::wiimote::B);
     connect(&hub_, &input::CursorHub::actionPressed, this, &CursorToolDriver::onPressed);
     connect(&hub_, &input::CursorHub::actionReleased, this, &CursorToolDriver::onReleased);
     connect(&hub_, &input::CursorHub::cursorUpdated, this, &CursorToolDriver::onUpdated);
+}
+
+void CursorToolDriver::setButtons(quint32 drawMask, quint32 graspMask) {
+    hub_.clearButtonMap();
+    hub_.mapButton(QStringLiteral("*"), drawMask, kDraw);
+    hub_.mapButton(QStringLiteral("*"), graspMask, kGrasp);
+    hub_.mapButton(QStringLiteral("mouse"), input::buttons::Primary, kDraw);
+    hub_.mapButton(QStringLiteral("mouse"), input::buttons::Secondary, kGrasp);
 }
 
 model::HoopId CursorToolDriver::nearestHoop(const Eigen::Vector3d& point, double* distance) const {

@@ -32,6 +32,10 @@ public:
     CursorToolDriver(input::CursorHub& hub, model::Document& document, views::SelectionModel& selection,
                      views::ViewLayout& layout, PaintTool& paint, QObject* parent = nullptr);
 
+    /// Which tracked-device buttons draw and grasp (device button bits, e.g. input::wiimote::A);
+    /// the mouse cursor keeps its primary = draw, secondary = grasp.
+    void setButtons(quint32 drawMask, quint32 graspMask);
+
     /// How far (mm) from a hoop's centreline a grasp still takes it.
     void setGraspReach(double mm) { reachMm_ = mm; }
     bool isDrawing(const QString& cursor) const { return drawing_.contains(cursor); }

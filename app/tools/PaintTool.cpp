@@ -1,6 +1,7 @@
 // The Paint tool (see PaintTool.h).
 #include "PaintTool.h"
 
+#include "input/CursorSource.h"
 #include "model/Document.h"
 #include "model/commands/HoopCommands.h"
 #include "views/SceneView.h"
@@ -91,14 +92,22 @@ bool PaintTool::finishStroke() {
     return true;
 }
 
+// With the mouse cursor, the mouse only moves a 3D cursor on the working plane and holds its
+// primary button; the CursorToolDriver draws, exactly as for a tracked hand.
 bool PaintTool::mousePress(views::SceneView* view, QMouseEvent* event) {
     if (event->button() != Qt::LeftButton || (event->modifiers() & Qt::ShiftModifier))
         return false;
     Eigen::Vector3d p;
     if (!planePoint(view, event->position().toPoint(), &p))
         return true;
-    beginStroke();
     strokeView_ = view;
+    if (input::ManualCursorSource* mouse = ctx_.mouseCursor) {
+        mouse->setPose(p);
+        mouse->setValid(true);
+        mouse->press(input::buttons::Primary);
+        return true;
+    }
+    beginStroke();
     addStrokePoint(p);
     return true;
 }
@@ -108,6 +117,10 @@ bool PaintTool::mouseMove(views::SceneView* view, QMouseEvent* event) {
         return false;
     Eigen::Vector3d p;
     if (planePoint(view, event->position().toPoint(), &p)) {
+        if (ctx_.mouseCursor) {
+            ctx_.mouseCursor->setPose(p);
+            return true;
+        }
         addStrokePoint(p);
         view->setOverlayPolyline(stroke_);
     }
@@ -118,10 +131,17 @@ bool PaintTool::mouseRelease(views::SceneView* view, QMouseEvent* event) {
     if (event->button() != Qt::LeftButton || !strokeView_)
         return false;
     Eigen::Vector3d p;
-    if (planePoint(view, event->position().toPoint(), &p))
-        addStrokePoint(p);
-    strokeView_->setOverlayPolyline({});
+    const bool onPlane = planePoint(view, event->position().toPoint(), &p);
     strokeView_ = nullptr;
+    if (input::ManualCursorSource* mouse = ctx_.mouseCursor) {
+        if (onPlane)
+            mouse->setPose(p);
+        mouse->release(input::buttons::Primary);
+        return true;
+    }
+    if (onPlane)
+        addStrokePoint(p);
+    view->setOverlayPolyline({});
     finishStroke();
     return true;
 }

@@ -1,8 +1,8 @@
 // Paint: draws a freehand hoop. With the mouse the stroke lies on a working plane (the view plane
 // through the sculpture's centre in the orthographic views, a horizontal plane at the working
 // height in the perspective view); the stroke becomes a smoothed curve swept with the current
-// profile, closed when it ends near its start. (Tracked-hand strokes come through the same
-// addStrokePoint/finishStroke path from the input layer.)
+// profile, closed when it ends near its start. The mouse moves the "mouse" 3D cursor on that
+// plane and holds its button; the CursorToolDriver draws the stroke, as for tracked hands.
 #pragma once
 
 #include "Tool.h"

@@ -3,6 +3,7 @@
 
 #include "ToolSupport.h"
 
+#include "input/CursorSource.h"
 #include "model/Document.h"
 #include "model/UndoMacro.h"
 #include "model/commands/HoopCommands.h"
@@ -43,6 +44,12 @@ bool TongsTool::mousePress(views::SceneView* view, QMouseEvent* event) {
     ctx_.selection.select(views::SelectionItem::hoop(hoop_));
     mode_ = (event->modifiers() & Qt::ShiftModifier) ? Mode::RotateHoop : Mode::MoveHoop;
     view->beginInteraction();
+    if (mode_ == Mode::MoveHoop && ctx_.mouseCursor) {
+        // The mouse grasps like a tracked hand: the CursorToolDriver moves the hoop with it.
+        ctx_.mouseCursor->setPose(grabPoint_);
+        ctx_.mouseCursor->setValid(true);
+        ctx_.mouseCursor->press(input::buttons::Secondary);
+    }
     return true;
 }
 
@@ -55,6 +62,11 @@ bool TongsTool::mouseMove(views::SceneView* view, QMouseEvent* event) {
         Eigen::Vector3d p;
         if (!view->pointOnPlane(pos, grabPoint_, view->viewDirection(), &p))
             return true;
+        if (ctx_.mouseCursor) {
+            ctx_.mouseCursor->setPose(p);
+            ctx_.showMessage(tr("Moved %1 mm").arg((p - grabPoint_).norm(), 0, 'f', 1));
+            return true;
+        }
         model::Pose pose = startPose_;
         pose.position = startPose_.position + (p - grabPoint_);
         ctx_.document.undoStack().push(new model::MoveHoopCommand(ctx_.document, hoop_, pose, dragId_));
@@ -91,6 +103,8 @@ bool TongsTool::mouseMove(views::SceneView* view, QMouseEvent* event) {
 bool TongsTool::mouseRelease(views::SceneView* view, QMouseEvent* event) {
     if (event->button() != Qt::LeftButton || mode_ == Mode::Idle)
         return false;
+    if (mode_ == Mode::MoveHoop && ctx_.mouseCursor)
+        ctx_.mouseCursor->release(input::buttons::Secondary);
     mode_ = Mode::Idle;
     view->endInteraction();
     return true;

@@ -1,7 +1,8 @@
 // Tongs: moves and rotates one hoop or the whole sculpture. Drag a hoop to move it in the view
 // plane (Shift+drag rotates it about the view axis); Ctrl+drag moves the whole sculpture. The
 // arrow keys and Page Up/Down move the selected hoops (or the sculpture when nothing is selected)
-// in 3D by a selectable step, as the paper offers mouse-and-keyboard users.
+// in 3D by a selectable step, as the paper offers mouse-and-keyboard users. Moving a hoop goes
+// through the mouse's 3D cursor, the same grasp a tracked hand makes (CursorToolDriver).
 #pragma once
 
 #include "Tool.h"

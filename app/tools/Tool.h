@@ -16,6 +16,9 @@ class QKeyEvent;
 class QMouseEvent;
 class QMenu;
 
+namespace input {
+class ManualCursorSource;
+}
 namespace model {
 class Document;
 }
@@ -34,6 +37,9 @@ struct ToolContext {
     views::SelectionModel& selection;
     views::ViewLayout& layout;
     std::function<void(const QString&)> showMessage; // status bar
+    /// The mouse as a 3D cursor: tools that act where a cursor is (Paint, Tongs) feed it, and the
+    /// same CursorToolDriver code path serves the mouse and tracked hands. May be null (tests).
+    input::ManualCursorSource* mouseCursor = nullptr;
 };
 
 class Tool : public QObject {

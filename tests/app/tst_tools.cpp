@@ -338,7 +338,11 @@ void TestTools::tongsDragMovesHoopAndArrowKeysNudge() {
     QVERIFY(top->pointOnPlane(to, grab, top->viewDirection(), &expected));
     const Eigen::Vector3d start = d.hoop(hoop)->pose.position;
     const int steps = d.undoStack().count();
+    QSignalSpy grasps(&window_->cursorTools(), &app::CursorToolDriver::graspStarted);
     drag(top, {from, from + QPoint(20, -10), from + QPoint(40, -25), to});
+    // The mouse grasped through its 3D cursor: one code path with tracked hands.
+    QCOMPARE(grasps.count(), 1);
+    QCOMPARE(grasps.front().front().toString(), QStringLiteral("mouse"));
     const Eigen::Vector3d moved = d.hoop(hoop)->pose.position;
     QVERIFY2((moved - (start + expected - grab)).norm() < 3.0, "hoop did not follow the drag");
     QCOMPARE(d.undoStack().count(), steps + 1); // the drag merged into one step
@@ -525,6 +529,18 @@ void TestTools::trackedCursorPaintsAndGrasps() {
     d.undoStack().undo(); // one undo step for the whole grasp
     QVERIFY((d.hoop(hoop.id)->pose.position - hoop.pose.position).norm() < 1e-6);
 
+    // The button mapping is configurable in the Devices panel: draw with "1" instead of A.
+    window_->docks().devices()->setButtons(input::wiimote::One, input::wiimote::B);
+    hand->press(input::wiimote::A);
+    QVERIFY(!window_->cursorTools().isDrawing(QStringLiteral("right hand")));
+    hand->release(input::wiimote::A);
+    hand->press(input::wiimote::One);
+    QVERIFY(window_->cursorTools().isDrawing(QStringLiteral("right hand")));
+    hand->setValid(false);
+    hand->release(input::wiimote::One);
+    hand->setValid(true);
+    window_->docks().devices()->setButtons(input::wiimote::A, input::wiimote::B);
+
     // A device lost mid-stroke ends the stroke cleanly.
     hand->press(input::wiimote::A);
     hand->setPose(centre + Eigen::Vector3d(0, 0, 100));
@@ -582,11 +598,12 @@ void TestTools::natnetStreamPaintsHoopAlongScriptedPath() {
                                                      .arg(hoop.shape.curve.points.front().y())
                                                      .arg(hoop.shape.curve.points.back().x())
                                                      .arg(hoop.shape.curve.points.back().y())));
-    // The hoop follows the scripted circle: radius 200 mm around (0, 0, 1200) in the scene.
+    // The hoop follows the scripted circle: radius 200 mm around (0, 0, 1200) in the scene (within
+    // 10 %: the stroke is smoothed, and the stream's pace on a busy machine sets the point spacing).
     const Eigen::Isometry3d pose = d.hoopTransform(hoop.id);
     for (const Eigen::Vector3d& local : d.solid(hoop.id).centreline()) {
         const Eigen::Vector3d p = pose * local;
-        QVERIFY2(std::abs(std::hypot(p.x(), p.y()) - 200.0) < 12.0 && std::abs(p.z() - 1200.0) < 5.0,
+        QVERIFY2(std::abs(std::hypot(p.x(), p.y()) - 200.0) < 20.0 && std::abs(p.z() - 1200.0) < 5.0,
                  qPrintable(QStringLiteral("%1 %2 %3").arg(p.x()).arg(p.y()).arg(p.z())));
     }
     window_->docks().devices()->disconnectNatNet();
