@@ -53,6 +53,16 @@ bool PaintTool::finishStroke() {
         ctx_.showMessage(tr("Stroke too short (%1 mm) — drag further to draw a hoop").arg(length, 0, 'f', 0));
         return false;
     }
+    // A hand-drawn loop usually overshoots its start: cut the tail where it comes closest to the
+    // start (searching the last quarter), so the closed curve has no kink at its seam.
+    if (closing_ != Closing::Never && points.size() >= 8) {
+        size_t best = points.size() - 1;
+        for (size_t i = points.size() - points.size() / 4; i < points.size(); ++i)
+            if ((points[i] - points.front()).norm() < (points[best] - points.front()).norm())
+                best = i;
+        if ((points[best] - points.front()).norm() < std::max(30.0, 0.15 * length))
+            points.resize(best + 1);
+    }
     const double gap = (points.back() - points.front()).norm();
     bool closed = false;
     switch (closing_) {

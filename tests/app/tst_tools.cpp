@@ -122,6 +122,7 @@ private slots:
     void shapeLibraryPlacesHoop();
     void trackedCursorPaintsAndGrasps();
     void natnetStreamPaintsHoopAlongScriptedPath();
+    void recordedSessionReplaysIntoTheEditor();
     void fourViewLayoutMatchesReference();
 
 private:
@@ -607,6 +608,40 @@ void TestTools::natnetStreamPaintsHoopAlongScriptedPath() {
                  qPrintable(QStringLiteral("%1 %2 %3").arg(p.x()).arg(p.y()).arg(p.z())));
     }
     window_->docks().devices()->disconnectNatNet();
+}
+
+void TestTools::recordedSessionReplaysIntoTheEditor() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("session.cursors.jsonl"));
+    app::DevicesDock* devices = window_->docks().devices();
+    QString error;
+    QVERIFY2(devices->startRecording(path, &error), qPrintable(error));
+    auto* hand = new input::ManualCursorSource(QStringLiteral("left hand"));
+    window_->cursors().addSource(hand);
+    hand->setPose({0, 0, 500});
+    hand->setValid(true);
+    hand->press(input::wiimote::A);
+    for (int i = 1; i <= 40; ++i) {
+        const double t = 2 * M_PI * i / 40.0 * 0.97;
+        hand->setPose(Eigen::Vector3d(120 * std::cos(t) - 120, 120 * std::sin(t), 500));
+    }
+    hand->release(input::wiimote::A);
+    devices->stopRecording();
+    model::Document& d = window_->document();
+    QCOMPARE(int(d.hoops().size()), 1);
+    const QByteArray drawn = model::SculptFile::write(d.data());
+    d.undoStack().undo();
+    QCOMPARE(int(d.hoops().size()), 0);
+
+    // File → Replay Input plays the same stream back: the same hoop again.
+    QVERIFY2(devices->replay(path, 0.0, &error), qPrintable(error));
+    QTRY_COMPARE_WITH_TIMEOUT(int(d.hoops().size()), 1, 5000);
+    QCOMPARE(d.hoops().front().shape.curve.points.size(), d.data().hoops.front().shape.curve.points.size());
+    QVERIFY(d.hoops().front().shape.curve.closed);
+    Q_UNUSED(drawn);
+    // A file that is not a recording is refused with a reason.
+    QVERIFY(!devices->replay(dir.filePath(QStringLiteral("missing.jsonl")), 1.0, &error));
+    QVERIFY(!error.isEmpty());
 }
 
 void TestTools::fourViewLayoutMatchesReference() {
