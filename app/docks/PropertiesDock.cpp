@@ -454,6 +454,21 @@ void PropertiesDock::buildHook(model::HookId id) {
                    document_.undoStack().push(new model::EditHookCommand(document_, h));
                });
     }
+    auto* kind = new QComboBox(page_);
+    kind->addItem(tr("Rope (can swing)"), int(model::HookKind::Rope));
+    kind->addItem(tr("Pin (holds the point)"), int(model::HookKind::Pin));
+    kind->setToolTip(tr("A rope hangs the hoop from the fixed point; a pin holds the hoop's point "
+                        "where it is, in every direction, like a post"));
+    connect(kind, &QComboBox::activated, this, [this, hook, kind](int index) {
+        model::Hook h = hook();
+        h.kind = model::HookKind(kind->itemData(index).toInt());
+        if (h.kind != hook().kind)
+            document_.undoStack().push(new model::EditHookCommand(document_, h));
+    });
+    addRow(tr("Kind"), kind, [kind, hook] {
+        const QSignalBlocker block(kind);
+        kind->setCurrentIndex(kind->findData(int(hook().kind)));
+    });
     number(tr("String length"), 1, 100000, 1, tr(" mm"), [hook] { return hook().lengthMm; },
            [this, hook](double v) {
                model::Hook h = hook();

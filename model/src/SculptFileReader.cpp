@@ -173,6 +173,11 @@ Hook readHook(JsonErrors& errors, const QJsonValue& value, const QString& path)
     h.hoop = HoopId(o.id("hoop"));
     h.localPoint = o.vec3("local_point", h.localPoint, true);
     h.lengthMm = o.number("length_mm", h.lengthMm, true);
+    const QString kind = o.string("kind", QStringLiteral("rope"));
+    if (kind == QLatin1String("pin"))
+        h.kind = HookKind::Pin;
+    else if (kind != QLatin1String("rope"))
+        errors.add(path + ".kind", QStringLiteral("must be \"rope\" or \"pin\", not \"%1\"").arg(kind));
     return h;
 }
 

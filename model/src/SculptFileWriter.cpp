@@ -103,7 +103,7 @@ QJsonObject stringingJson(const Stringing& s)
 
 QJsonObject hookJson(const Hook& h)
 {
-    return QJsonObject{
+    QJsonObject o{
         {"id", double(h.id.value)},
         {"name", h.name},
         {"position", vec3(h.position)},
@@ -111,6 +111,8 @@ QJsonObject hookJson(const Hook& h)
         {"local_point", vec3(h.localPoint)},
         {"length_mm", h.lengthMm},
     };
+    if (h.kind == HookKind::Pin) o.insert("kind", "pin"); // absent = "rope" (files before pins)
+    return o;
 }
 
 template <class T, class F>

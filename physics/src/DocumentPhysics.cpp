@@ -164,6 +164,28 @@ Scene sceneFromDocument(const model::Document& document, const AdapterOptions& o
             continue;
         }
         const Eigen::Vector3d attachment = document.hookAttachmentPoint(hook.id) * kMetresPerMm;
+        if (hook.kind == model::HookKind::Pin) {
+            // A pin holds the point in every direction: three opposed pairs of short, very stiff
+            // tension-only cables along the axes. Whichever way the point is pushed, one cable of a
+            // pair stretches; together they act as a stiff bilateral support (static and Bullet).
+            for (int axis = 0; axis < 3; ++axis) {
+                for (double side : {-1.0, 1.0}) {
+                    Cable cable;
+                    cable.name = (name + QStringLiteral(" (pin)")).toStdString();
+                    cable.bodyA = it->second;
+                    cable.anchorA = attachment;
+                    cable.bodyB = kWorld;
+                    cable.anchorB = attachment + side * kPinArmMetres * Eigen::Vector3d::Unit(axis);
+                    cable.restLength = kPinArmMetres;
+                    cable.EA = options.pinStiffnessEaN;
+                    cable.breakingLoad = options.pinBreakingLoadN;
+                    cable.dampingRatio = options.dampingRatio;
+                    scene.cables.push_back(std::move(cable));
+                    map.cables.push_back({CableSource::Kind::Hook, model::StringingId(), -1, hook.id});
+                }
+            }
+            continue;
+        }
         const Eigen::Vector3d point = hook.position * kMetresPerMm;
         if ((attachment - point).norm() < 1e-6) {
             map.warnings << QStringLiteral("%1: tied at the hook point itself (zero length), left out").arg(name);
@@ -279,10 +301,12 @@ void fillCables(DocumentVerdict& v, const DocumentNames& names, const AdapterMap
             const auto it = hookIndex.find(src.hook.value);
             if (it == hookIndex.end()) continue;
             HookReport& r = v.hooks[it->second];
-            r.tensionN = f.tension;
-            r.peakTensionN = f.peak;
+            // A pin has six cables along ±x, ±y, ±z: of each pair at most one pulls, so the
+            // reaction's size is the root of the sum of squares (a rope hook has one cable).
+            r.tensionN = std::hypot(r.tensionN, f.tension);
+            r.peakTensionN = std::hypot(r.peakTensionN, f.peak);
             r.breakingLoadN = breaking;
-            r.slack = f.slack;
+            r.slack = r.tensionN <= 1e-9;
         }
     }
 }

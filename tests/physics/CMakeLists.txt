@@ -12,3 +12,4 @@ stringsculpt_add_test(tst_physics_check_cli physics
 if(TARGET tst_physics_check_cli)
   target_include_directories(tst_physics_check_cli PRIVATE ${PROJECT_SOURCE_DIR}/app/cli)
 endif()
+stringsculpt_add_test(tst_physics_pin_hooks physics SOURCES tst_pin_hooks.cpp LIBS physics)

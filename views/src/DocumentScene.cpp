@@ -543,12 +543,17 @@ struct DocumentScene::Private {
         if (it == hooks.end())
             it = hooks.emplace(id, makeLineActors(false)).first;
         Segments segments;
-        segments.emplace_back(hook->position, delta(hook->hoop) * document.hookAttachmentPoint(id));
-        constexpr double s = 12.0; // mm
+        const model::Vec3 attachment = delta(hook->hoop) * document.hookAttachmentPoint(id);
+        // A rope: its string and a cross at the fixed point. A pin: a larger cross where it holds.
+        const bool pin = hook->kind == model::HookKind::Pin;
+        const model::Vec3 mark = pin ? attachment : hook->position;
+        if (!pin)
+            segments.emplace_back(hook->position, attachment);
+        const double s = pin ? 20.0 : 12.0; // mm
         for (int axis = 0; axis < 3; ++axis) {
             model::Vec3 d = model::Vec3::Zero();
             d[axis] = s;
-            segments.emplace_back(hook->position - d, hook->position + d);
+            segments.emplace_back(mark - d, mark + d);
         }
         fillLines(it->second.lines, segments);
         updateHookAppearance(id, it->second);

@@ -93,6 +93,11 @@ struct Stringing {
 };
 
 /// A fixed point in the world holding a hoop by a string tied to a point given in hoop coordinates.
+/// Rope: the hoop hangs on a string from the fixed point and can swing. Pin: the hoop's point is
+/// held where it is, in every direction (a post or a ball joint); position and length then only
+/// place the glyph.
+enum class HookKind { Rope, Pin };
+
 struct Hook {
     HookId id;
     QString name;
@@ -100,6 +105,7 @@ struct Hook {
     HoopId hoop;
     Vec3 localPoint = Vec3::Zero(); // hoop-local, mm
     double lengthMm = 100.0;
+    HookKind kind = HookKind::Rope;
 };
 
 struct Scene {

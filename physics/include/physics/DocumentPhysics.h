@@ -33,6 +33,9 @@ struct AdapterOptions {
     /// Hook strings carry no material in the document; these stand in (a strong cord).
     double hookStiffnessEaN = 2000.0;
     double hookBreakingLoadN = 500.0;
+    /// Pin hooks: the stiffness and strength of their six short cables (a rigid post, in effect).
+    double pinStiffnessEaN = 2.0e5;
+    double pinBreakingLoadN = 1.0e5;
     double dampingRatio = 0.05;
 };
 
@@ -61,6 +64,9 @@ struct AdapterMap {
 /// Builds the physics scene of a document (see the file comment for the order).
 Scene sceneFromDocument(const model::Document& document, const AdapterOptions& options = {},
                         AdapterMap* map = nullptr);
+
+/// Length (m) of the six short cables that make a pin hook (see AdapterOptions).
+inline constexpr double kPinArmMetres = 0.05;
 
 /// Conversions the adapter uses (document units → SI).
 inline constexpr double kMetresPerMm = 1e-3;
