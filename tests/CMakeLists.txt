@@ -14,7 +14,5 @@ function(stringsculpt_add_test name label)
 endfunction()
 
 foreach(dir sweep model physics input views app bench)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
+  add_subdirectory(${dir})
 endforeach()
