@@ -2,8 +2,13 @@
 #include "DocumentFiles.h"
 
 #include "model/Document.h"
+#include "model/SculptFile.h"
 
 #include <QAction>
+#include <QCoreApplication>
+#include <QStandardPaths>
+#include <QTimer>
+#include <QUndoStack>
 #include <QDir>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -57,6 +62,117 @@ DocumentFiles::DocumentFiles(model::Document& document, QWidget* dialogParent, Q
 
     recentMenu_ = new QMenu(tr("Open &Recent"), dialogParent);
     rebuildRecentMenu();
+
+    // Autosave: a while after the first unsaved change, the document goes to a recovery file.
+    autosave_ = new QTimer(this);
+    autosave_->setSingleShot(true);
+    connect(autosave_, &QTimer::timeout, this, [this] { autosaveNow(); });
+    connect(&document_.undoStack(), &QUndoStack::indexChanged, this, [this] {
+        if (autosaveSeconds_ > 0 && !document_.undoStack().isClean() && !autosave_->isActive())
+            autosave_->start(autosaveSeconds_ * 1000);
+    });
+    connect(&document_.undoStack(), &QUndoStack::cleanChanged, this, [this](bool clean) {
+        if (clean) {
+            autosave_->stop();
+            discardRecovery();
+        }
+    });
+    setAutosaveInterval(QSettings().value(QStringLiteral("files/autosaveSeconds"), 60).toInt());
+}
+
+DocumentFiles::~DocumentFiles() { discardRecovery(); }
+
+void DocumentFiles::setAutosaveInterval(int seconds) {
+    autosaveSeconds_ = std::max(0, seconds);
+    if (autosaveSeconds_ == 0)
+        autosave_->stop();
+}
+
+QString DocumentFiles::recoveryFile() const {
+    const QString dir = QStandardPaths::writableLocation(QStandardPaths::AppLocalDataLocation) +
+                        QStringLiteral("/recovery");
+    return dir + QStringLiteral("/session-%1.sculpt").arg(QCoreApplication::applicationPid());
+}
+
+bool DocumentFiles::autosaveNow(QString* error) {
+    const QString path = recoveryFile();
+    if (!QDir().mkpath(QFileInfo(path).absolutePath())) {
+        if (error)
+            *error = tr("cannot create %1").arg(QFileInfo(path).absolutePath());
+        return false;
+    }
+    QString problem;
+    if (!model::SculptFile::writeFile(path, document_.data(), &problem)) {
+        if (error)
+            *error = problem;
+        return false;
+    }
+    // Beside it: which file the changes belong to, for the restore.
+    QFile origin(path + QStringLiteral(".origin"));
+    if (origin.open(QIODevice::WriteOnly | QIODevice::Truncate))
+        origin.write(path_.toUtf8());
+    return true;
+}
+
+void DocumentFiles::discardRecovery() {
+    const QString path = recoveryFile();
+    QFile::remove(path);
+    QFile::remove(path + QStringLiteral(".origin"));
+}
+
+QStringList DocumentFiles::leftoverRecoveryFiles() {
+    const QDir dir(QStandardPaths::writableLocation(QStandardPaths::AppLocalDataLocation) +
+                   QStringLiteral("/recovery"));
+    QStringList files;
+    const QString mine = QStringLiteral("session-%1.sculpt").arg(QCoreApplication::applicationPid());
+    for (const QFileInfo& info : dir.entryInfoList({QStringLiteral("session-*.sculpt")}, QDir::Files, QDir::Time)) {
+        // Skip this session's file and those of editors still running.
+        const QString pid = info.completeBaseName().mid(int(qstrlen("session-")));
+        if (info.fileName() == mine || QFileInfo::exists(QStringLiteral("/proc/") + pid))
+            continue;
+        files << info.absoluteFilePath();
+    }
+    return files;
+}
+
+bool DocumentFiles::restoreRecovery(const QString& recoveryPath, QString* error) {
+    QString problems;
+    if (!document_.load(recoveryPath, &problems)) {
+        *error = tr("cannot restore '%1': %2").arg(recoveryPath, oneLine(problems));
+        return false;
+    }
+    QFile origin(recoveryPath + QStringLiteral(".origin"));
+    const QString original = origin.open(QIODevice::ReadOnly) ? QString::fromUtf8(origin.readAll()) : QString();
+    setCurrentPath(original);
+    document_.undoStack().resetClean(); // restored changes are unsaved until the user saves
+    QFile::remove(recoveryPath);
+    QFile::remove(recoveryPath + QStringLiteral(".origin"));
+    autosaveNow(); // this session now keeps them safe
+    emit opened();
+    return true;
+}
+
+void DocumentFiles::offerRecovery() {
+    const QStringList files = leftoverRecoveryFiles();
+    if (files.isEmpty())
+        return;
+    const auto answer = QMessageBox::question(
+        dialogParent_, tr("Recover Unsaved Work"),
+        tr("StringSculpt ended without saving changes (%n recovery file(s) found).\n"
+           "Restore the latest one?", nullptr, int(files.size())),
+        QMessageBox::Yes | QMessageBox::No | QMessageBox::Discard, QMessageBox::Yes);
+    if (answer == QMessageBox::Discard) {
+        for (const QString& f : files) {
+            QFile::remove(f);
+            QFile::remove(f + QStringLiteral(".origin"));
+        }
+        return;
+    }
+    if (answer != QMessageBox::Yes)
+        return;
+    QString error;
+    if (!restoreRecovery(files.front(), &error))
+        QMessageBox::warning(dialogParent_, tr("Recover Unsaved Work"), error);
 }
 
 QString DocumentFiles::displayName() const {
@@ -90,6 +206,12 @@ bool DocumentFiles::open(const QString& path, QString* error) {
 }
 
 bool DocumentFiles::saveTo(const QString& path, QString* error) {
+    // One backup of the previous version, beside it (the save itself is atomic).
+    if (QFileInfo::exists(path)) {
+        const QString backup = path + QStringLiteral(".bak");
+        QFile::remove(backup);
+        QFile::copy(path, backup);
+    }
     QString problem;
     if (!document_.save(path, &problem)) {
         *error = tr("cannot save '%1': %2").arg(path, oneLine(problem));
@@ -109,7 +231,11 @@ bool DocumentFiles::maybeSave() {
         QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
     if (answer == QMessageBox::Save)
         return save();
-    return answer == QMessageBox::Discard;
+    if (answer == QMessageBox::Discard) {
+        discardRecovery();
+        return true;
+    }
+    return false;
 }
 
 void DocumentFiles::newDocument() {

@@ -9,6 +9,7 @@
 
 class QAction;
 class QMenu;
+class QTimer;
 class QWidget;
 
 namespace model {
@@ -21,6 +22,7 @@ class DocumentFiles : public QObject {
     Q_OBJECT
 public:
     DocumentFiles(model::Document& document, QWidget* dialogParent, QObject* parent = nullptr);
+    ~DocumentFiles() override;
 
     QAction* newAction() const { return newAction_; }
     QAction* openAction() const { return openAction_; }
@@ -36,6 +38,23 @@ public:
     bool maybeSave();
 
     QString currentPath() const { return path_; }
+
+    // --- Autosave and recovery -------------------------------------------------------------------
+    /// Seconds of unsaved changes before the document is written to a recovery file (0: off).
+    void setAutosaveInterval(int seconds);
+    int autosaveInterval() const { return autosaveSeconds_; }
+    /// Writes the recovery file now (normally the timer does); false with a reason.
+    bool autosaveNow(QString* error = nullptr);
+    /// Where this session's recovery file goes; removed after a clean save, a discard or a close.
+    QString recoveryFile() const;
+    /// Recovery files left by sessions that ended without saving (crashes), newest first.
+    static QStringList leftoverRecoveryFiles();
+    /// Loads a recovery file as unsaved changes to the document it came from.
+    bool restoreRecovery(const QString& recoveryPath, QString* error);
+    /// Offers the leftover recovery files to the user (at start-up).
+    void offerRecovery();
+    /// Removes this session's recovery file (clean save, discard, close).
+    void discardRecovery();
     /// "name.sculpt" or "Untitled".
     QString displayName() const;
     QStringList recentFiles() const;
@@ -61,6 +80,8 @@ private:
     QAction* saveAction_;
     QAction* saveAsAction_;
     QMenu* recentMenu_;
+    QTimer* autosave_;
+    int autosaveSeconds_ = 60;
 };
 
 } // namespace app

@@ -2,6 +2,7 @@
 #include "app/GuiMain.h"
 
 #include "Docks.h"
+#include "DocumentFiles.h"
 #include "app/MainWindow.h"
 #include "docks/PhysicsDock.h"
 #include "model/Document.h"
@@ -105,6 +106,8 @@ int runGui(int argc, char** argv) {
     }
 
     window.show();
+    if (!screenshotMode)
+        QTimer::singleShot(0, &window, [&window] { window.files().offerRecovery(); });
     if (screenshotMode)
         return takeScreenshot(window, screenshotPath);
     return application.exec();

@@ -6,3 +6,5 @@ stringsculpt_add_test(tst_app_tools "app;gui" SOURCES tst_tools.cpp LIBS strings
 target_include_directories(tst_app_tools PRIVATE ${PROJECT_SOURCE_DIR}/app)
 stringsculpt_add_test(tst_app_physics_dock "app;gui" SOURCES tst_physics_dock.cpp LIBS stringsculpt_app)
 target_include_directories(tst_app_physics_dock PRIVATE ${PROJECT_SOURCE_DIR}/app)
+stringsculpt_add_test(tst_app_recovery app SOURCES tst_recovery.cpp LIBS stringsculpt_app)
+target_include_directories(tst_app_recovery PRIVATE ${PROJECT_SOURCE_DIR}/app)

@@ -1,0 +1,107 @@
+// Nothing lost: unsaved changes go to a recovery file, a clean save removes it, the previous
+// version of a saved file is kept as a backup, and a recovery file left by a crashed session is
+// restored as unsaved changes to the file it came from.
+#include "app/MainWindow.h"
+#include "model/Document.h"
+#include "model/SculptFile.h"
+#include "model/commands/HoopCommands.h"
+#include "src/DocumentFiles.h"
+#include "views/SurfaceFormat.h"
+
+#include <QApplication>
+#include <QSettings>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QUndoStack>
+#include <QtTest>
+
+namespace {
+void addRing(model::Document& d, double x) {
+    model::Hoop hoop;
+    hoop.shape.curve.kind = sweep::CurveSpec::Kind::Circle;
+    hoop.shape.curve.width = hoop.shape.curve.height = 200;
+    hoop.pose.position = Eigen::Vector3d(x, 0, 300);
+    d.undoStack().push(new model::AddHoopCommand(d, hoop));
+}
+} // namespace
+
+class TestRecovery : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase() {
+        QStandardPaths::setTestModeEnabled(true);
+        QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settings_.path());
+    }
+
+    void autosaveThenCleanSaveRemovesRecoveryAndKeepsABackup() {
+        app::MainWindow window;
+        model::Document& d = window.document();
+        app::DocumentFiles& files = window.files();
+        addRing(d, 0);
+        QString error;
+        QVERIFY2(files.autosaveNow(&error), qPrintable(error));
+        const QString recovery = files.recoveryFile();
+        QVERIFY(QFileInfo::exists(recovery));
+        model::Document copy;
+        QVERIFY(copy.load(recovery));
+        QCOMPARE(copy.hoops().size(), size_t(1));
+
+        const QString path = dir_.filePath(QStringLiteral("work.sculpt"));
+        QVERIFY2(files.saveTo(path, &error), qPrintable(error));
+        QVERIFY(!QFileInfo::exists(recovery)); // saved: nothing to recover
+        const QByteArray first = [&] { QFile f(path); f.open(QIODevice::ReadOnly); return f.readAll(); }();
+        addRing(d, 400);
+        QVERIFY(files.saveTo(path, &error));
+        QFile backup(path + QStringLiteral(".bak"));
+        QVERIFY(backup.open(QIODevice::ReadOnly));
+        QCOMPARE(backup.readAll(), first);
+    }
+
+    void recoveryFromACrashedSessionIsRestoredAsUnsavedChanges() {
+        // A file a crashed session (pid that does not run) left behind.
+        const QString folder = QStandardPaths::writableLocation(QStandardPaths::AppLocalDataLocation) +
+                               QStringLiteral("/recovery");
+        QVERIFY(QDir().mkpath(folder));
+        const QString left = folder + QStringLiteral("/session-999999999.sculpt");
+        model::Document crashed;
+        addRing(crashed, 0);
+        addRing(crashed, 300);
+        QVERIFY(crashed.save(left));
+        QFile origin(left + QStringLiteral(".origin"));
+        QVERIFY(origin.open(QIODevice::WriteOnly));
+        origin.write(dir_.filePath(QStringLiteral("original.sculpt")).toUtf8());
+        origin.close();
+
+        app::MainWindow window;
+        QVERIFY(app::DocumentFiles::leftoverRecoveryFiles().contains(left));
+        QString error;
+        QVERIFY2(window.files().restoreRecovery(left, &error), qPrintable(error));
+        QCOMPARE(window.document().hoops().size(), size_t(2));
+        QVERIFY(!window.document().undoStack().isClean()); // unsaved until the user saves
+        QCOMPARE(window.files().currentPath(), dir_.filePath(QStringLiteral("original.sculpt")));
+        QVERIFY(!QFileInfo::exists(left));
+        // A broken recovery file is refused with a reason, the open document untouched.
+        QFile broken(folder + QStringLiteral("/session-999999998.sculpt"));
+        QVERIFY(broken.open(QIODevice::WriteOnly));
+        broken.write("{ not json");
+        broken.close();
+        QVERIFY(!window.files().restoreRecovery(broken.fileName(), &error));
+        QVERIFY(!error.isEmpty());
+        QCOMPARE(window.document().hoops().size(), size_t(2));
+        QFile::remove(broken.fileName());
+        window.document().undoStack().setClean();
+    }
+
+private:
+    QTemporaryDir settings_;
+    QTemporaryDir dir_;
+};
+
+int main(int argc, char** argv) {
+    views::installDefaultSurfaceFormat();
+    QApplication app(argc, argv);
+    TestRecovery test;
+    return QTest::qExec(&test, argc, argv);
+}
+
+#include "tst_recovery.moc"
