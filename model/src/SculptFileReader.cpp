@@ -28,6 +28,23 @@ Enum readEnum(JsonObjectReader& object, const QString& key, const std::pair<Enum
     return value;
 }
 
+/// The "points" array of a curve or profile: at most `limit` points of Point's dimension.
+template <class Point>
+void readPoints(JsonObjectReader& o, JsonErrors& errors, int limit, std::vector<Point>& out)
+{
+    const QJsonArray points = o.array("points");
+    if (points.size() > limit) {
+        errors.add(o.pathOf("points"), QStringLiteral("too many points (%1, at most %2)").arg(points.size()).arg(limit));
+        return;
+    }
+    for (int i = 0; i < points.size(); ++i) {
+        Point p;
+        if (readNumbers(errors, points[i], QStringLiteral("%1[%2]").arg(o.pathOf("points")).arg(i),
+                        int(Point::RowsAtCompileTime), p.data()))
+            out.push_back(p);
+    }
+}
+
 sweep::CurveSpec readCurve(JsonErrors& errors, const QJsonValue& value, const QString& path)
 {
     sweep::CurveSpec c;
@@ -41,17 +58,7 @@ sweep::CurveSpec readCurve(JsonErrors& errors, const QJsonValue& value, const QS
     c.exponent = o.number("exponent", c.exponent);
     c.closed = o.boolean("closed", c.closed);
     c.smoothingIterations = o.integer("smoothing_iterations", c.smoothingIterations);
-    const QJsonArray points = o.array("points");
-    if (points.size() > limits::maxCurvePoints) {
-        errors.add(o.pathOf("points"), QStringLiteral("too many points (%1, at most %2)")
-                                           .arg(points.size()).arg(limits::maxCurvePoints));
-        return c;
-    }
-    for (int i = 0; i < points.size(); ++i) {
-        Vec3 p;
-        if (readNumbers(errors, points[i], QStringLiteral("%1[%2]").arg(o.pathOf("points")).arg(i), 3, p.data()))
-            c.points.push_back(p);
-    }
+    readPoints(o, errors, limits::maxCurvePoints, c.points);
     return c;
 }
 
@@ -68,17 +75,7 @@ sweep::ProfileSpec readProfile(JsonErrors& errors, const QJsonValue& value, cons
     p.scaleEnd = o.number("scale_end", p.scaleEnd);
     p.twistStartDeg = o.number("twist_start_deg", p.twistStartDeg);
     p.twistEndDeg = o.number("twist_end_deg", p.twistEndDeg);
-    const QJsonArray points = o.array("points");
-    if (points.size() > limits::maxProfilePoints) {
-        errors.add(o.pathOf("points"), QStringLiteral("too many points (%1, at most %2)")
-                                           .arg(points.size()).arg(limits::maxProfilePoints));
-        return p;
-    }
-    for (int i = 0; i < points.size(); ++i) {
-        sweep::Vec2 q;
-        if (readNumbers(errors, points[i], QStringLiteral("%1[%2]").arg(o.pathOf("points")).arg(i), 2, q.data()))
-            p.points.push_back(q);
-    }
+    readPoints(o, errors, limits::maxProfilePoints, p.points);
     return p;
 }
 
