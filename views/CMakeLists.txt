@@ -4,6 +4,7 @@
 add_library(views STATIC
   include/views/CameraPreset.h
   include/views/DocumentScene.h
+  include/views/HoopMeshCache.h
   include/views/PickResult.h
   include/views/Selection.h
   include/views/SceneView.h
@@ -14,6 +15,7 @@ add_library(views STATIC
   src/SceneDecorations.h
   src/SceneDecorations.cpp
   src/DocumentScene.cpp
+  src/HoopMeshCache.cpp
   src/Selection.cpp
   src/SceneView.cpp
   src/ViewLayout.cpp

@@ -8,7 +8,9 @@
 #include "views/DocumentScene.h"
 #include "views/SceneView.h"
 #include "views/Selection.h"
+#include "views/HoopMeshCache.h"
 #include "views/SurfaceFormat.h"
+#include "views/ViewLayout.h"
 
 #include <QApplication>
 #include <QOpenGLContext>
@@ -57,7 +59,22 @@ private slots:
     void pickingFindsHoopsAndStrings();
     void interactiveDetailIsCoarserAndStillPicks();
     void stereoModes();
+    void fourViewsShareTheirHoopMeshes();
 };
+
+void TestDocumentScene::fourViewsShareTheirHoopMeshes() {
+    model::Document d;
+    const model::HoopId a = addRing(d, 300, {0, 0, 300});
+    addRing(d, 200, {0, 0, 100});
+    views::SelectionModel selection;
+    views::ViewLayout layout(d, &selection);
+    QCOMPARE(layout.views().size(), 4);
+    QCOMPARE(layout.meshes().builds(), quint64(4)); // 2 hoops x (full + coarse), not x 4 views
+    model::HoopShape shape = d.hoop(a)->shape;
+    shape.curve.width = shape.curve.height = 320;
+    d.undoStack().push(new model::EditHoopShapeCommand(d, a, shape));
+    QCOMPARE(layout.meshes().builds(), quint64(6)); // the reshaped hoop alone, once
+}
 
 void TestDocumentScene::movingAHoopRebuildsOnlyWhatChanged() {
     model::Document d;

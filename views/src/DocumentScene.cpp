@@ -2,6 +2,7 @@
 #include "views/DocumentScene.h"
 
 #include "model/Document.h"
+#include "views/HoopMeshCache.h"
 
 #include <vtkActor.h>
 #include <vtkCellArray.h>
@@ -52,39 +53,6 @@ Eigen::Matrix4d groundProjection(double groundZ) {
     p(2, 2) = 0;
     p(2, 3) = groundZ + kShadowLift;
     return p;
-}
-
-vtkSmartPointer<vtkPolyData> meshToPolyData(const sweep::TriangleMesh& mesh) {
-    auto poly = vtkSmartPointer<vtkPolyData>::New();
-    const vtkIdType n = static_cast<vtkIdType>(mesh.vertexCount());
-    vtkNew<vtkFloatArray> positions;
-    positions->SetNumberOfComponents(3);
-    positions->SetNumberOfTuples(n);
-    std::copy(mesh.positions.begin(), mesh.positions.end(), positions->GetPointer(0));
-    vtkNew<vtkPoints> points;
-    points->SetData(positions);
-    poly->SetPoints(points);
-    if (mesh.normals.size() == mesh.positions.size()) {
-        vtkNew<vtkFloatArray> normals;
-        normals->SetName("Normals");
-        normals->SetNumberOfComponents(3);
-        normals->SetNumberOfTuples(n);
-        std::copy(mesh.normals.begin(), mesh.normals.end(), normals->GetPointer(0));
-        poly->GetPointData()->SetNormals(normals);
-    }
-    const vtkIdType triangles = static_cast<vtkIdType>(mesh.triangleCount());
-    vtkNew<vtkIdTypeArray> offsets;
-    offsets->SetNumberOfTuples(triangles + 1);
-    for (vtkIdType t = 0; t <= triangles; ++t)
-        offsets->SetValue(t, 3 * t);
-    vtkNew<vtkIdTypeArray> connectivity;
-    connectivity->SetNumberOfTuples(3 * triangles);
-    for (vtkIdType i = 0; i < 3 * triangles; ++i)
-        connectivity->SetValue(i, mesh.indices[static_cast<size_t>(i)]);
-    vtkNew<vtkCellArray> polys;
-    polys->SetData(offsets, connectivity);
-    poly->SetPolys(polys);
-    return poly;
 }
 
 void setColour(vtkProperty* property, const QColor& colour) {
@@ -182,6 +150,8 @@ struct LineActors {
 
 struct DocumentScene::Private {
     const model::Document& document;
+    HoopMeshCache* meshes = nullptr; // shared by the views, or ownedMeshes
+    std::unique_ptr<HoopMeshCache> ownedMeshes;
     std::vector<vtkRenderer*> renderers;
     std::unordered_map<model::HoopId, HoopActors> hoops;
     std::unordered_map<model::StringingId, LineActors> stringings;
@@ -305,20 +275,6 @@ struct DocumentScene::Private {
         }
     }
 
-    // The coarse mesh: fewer profile sides, a looser chord tolerance; the full one when that fails.
-    vtkSmartPointer<vtkPolyData> coarseMesh(const model::Hoop& hoop, vtkPolyData* full) {
-        sweep::ProfileSpec profile = hoop.shape.profile;
-        profile.segments = std::min(profile.segments, 6);
-        sweep::SweepOptions options = hoop.shape.sweep;
-        options.chordTolerance = std::max(options.chordTolerance * 16.0, 1.5);
-        options.minSamples = std::min(options.minSamples, 16);
-        try {
-            return meshToPolyData(sweep::HoopSolid::build(hoop.shape.curve, profile, options).mesh());
-        } catch (const std::exception&) {
-            return full;
-        }
-    }
-
     void applyDetail(model::HoopId id, HoopActors& actors) {
         const bool hidden = hiddenHoops.contains(id.value);
         actors.solid->SetVisibility(!hidden && !interactive);
@@ -332,13 +288,13 @@ struct DocumentScene::Private {
         if (!document.hoop(id))
             return;
         HoopActors actors;
-        auto poly = meshToPolyData(document.solid(id).mesh());
+        vtkPolyData* poly = meshes->fullMesh(id);
         ++meshBuilds;
         actors.solid = makeActor(poly);
         actors.solid->GetProperty()->SetSpecular(0.3);
         actors.solid->GetProperty()->SetSpecularPower(30);
         actors.shadow = makeShadowActor(poly, 0.35);
-        auto coarse = coarseMesh(*document.hoop(id), poly);
+        vtkPolyData* coarse = meshes->coarseMesh(id);
         actors.solidLod = makeActor(coarse);
         actors.solidLod->GetProperty()->DeepCopy(actors.solid->GetProperty());
         actors.solidLod->PickableOff();
@@ -608,8 +564,16 @@ struct DocumentScene::Private {
     }
 };
 
-DocumentScene::DocumentScene(const model::Document& document, vtkRenderer* renderer, QObject* parent)
+DocumentScene::DocumentScene(const model::Document& document, vtkRenderer* renderer, QObject* parent,
+                             HoopMeshCache* meshes)
     : QObject(parent), d_(new Private(document)) {
+    // The cache connects to the document before this scene does, so it forgets a reshaped hoop's
+    // meshes before the scene asks for the new ones.
+    if (!meshes) {
+        d_->ownedMeshes = std::make_unique<HoopMeshCache>(document);
+        meshes = d_->ownedMeshes.get();
+    }
+    d_->meshes = meshes;
     d_->renderers.push_back(renderer);
     d_->rebuildAll();
 

@@ -28,10 +28,11 @@ struct SceneView::Overlay {
 };
 
 SceneView::SceneView(const model::Document& document, SelectionModel* selection,
-                     const QString& title, CameraPreset preset, bool orthographic, QWidget* parent)
+                     const QString& title, CameraPreset preset, bool orthographic, QWidget* parent,
+                     HoopMeshCache* meshes)
     : ViewportWidget(parent), title_(title) {
     setObjectName(title + QStringLiteral("View"));
-    scene_ = new DocumentScene(document, renderer(), this);
+    scene_ = new DocumentScene(document, renderer(), this, meshes);
     scene_->setSelection(selection);
     connect(scene_, &DocumentScene::changed, this, qOverload<>(&QWidget::update));
     setFitBoundsProvider([scene = scene_](double bounds[6]) { return scene->bounds(bounds); });

@@ -2,6 +2,7 @@
 #include "views/ViewLayout.h"
 
 #include "views/DocumentScene.h"
+#include "views/HoopMeshCache.h"
 #include "views/SceneView.h"
 
 #include <QEvent>
@@ -12,6 +13,7 @@ namespace views {
 ViewLayout::ViewLayout(const model::Document& document, SelectionModel* selection, QWidget* parent)
     : QWidget(parent) {
     setObjectName(QStringLiteral("ViewLayout"));
+    meshes_ = new HoopMeshCache(document, this); // before the views: see HoopMeshCache.h
     grid_ = new QGridLayout(this);
     grid_->setContentsMargins(0, 0, 0, 0);
     grid_->setSpacing(2);
@@ -25,7 +27,7 @@ ViewLayout::ViewLayout(const model::Document& document, SelectionModel* selectio
                           {tr("Front"), CameraPreset::Front, true},
                           {tr("Side"), CameraPreset::Side, true}};
     for (const Spec& spec : specs) {
-        auto* view = new SceneView(document, selection, spec.title, spec.preset, spec.ortho, this);
+        auto* view = new SceneView(document, selection, spec.title, spec.preset, spec.ortho, this, meshes_);
         view->installEventFilter(this);
         views_.append(view);
         // A drag in one view updates all four: all of them draw fast meanwhile.

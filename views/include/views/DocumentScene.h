@@ -21,11 +21,16 @@ class Document;
 
 namespace views {
 
+class HoopMeshCache;
+
 class DocumentScene : public QObject {
     Q_OBJECT
 public:
     /// Shows `document` in `renderer` (more renderers may be added; they share the actors).
-    DocumentScene(const model::Document& document, vtkRenderer* renderer, QObject* parent = nullptr);
+    /// `meshes`, when given, is shared with other views of the same document (it must be created
+    /// before this scene); without it the scene keeps its own.
+    DocumentScene(const model::Document& document, vtkRenderer* renderer, QObject* parent = nullptr,
+                  HoopMeshCache* meshes = nullptr);
     ~DocumentScene() override;
 
     void addRenderer(vtkRenderer* renderer);

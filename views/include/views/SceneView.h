@@ -18,13 +18,15 @@ class Document;
 namespace views {
 
 class DocumentScene;
+class HoopMeshCache;
 class SelectionModel;
 
 class SceneView : public ViewportWidget {
     Q_OBJECT
 public:
     SceneView(const model::Document& document, SelectionModel* selection, const QString& title,
-              CameraPreset preset, bool orthographic, QWidget* parent = nullptr);
+              CameraPreset preset, bool orthographic, QWidget* parent = nullptr,
+              HoopMeshCache* meshes = nullptr);
     ~SceneView() override;
 
     QString title() const { return title_; }

@@ -22,6 +22,7 @@ class Document;
 namespace views {
 
 class SceneView;
+class HoopMeshCache;
 class SelectionModel;
 
 class ViewLayout : public QWidget {
@@ -30,6 +31,8 @@ public:
     ViewLayout(const model::Document& document, SelectionModel* selection, QWidget* parent = nullptr);
 
     const QList<SceneView*>& views() const { return views_; }
+    /// The hoop meshes the four views share.
+    HoopMeshCache& meshes() const { return *meshes_; }
     SceneView* activeView() const { return active_; }
     void setActiveView(SceneView* view);
 
@@ -68,6 +71,7 @@ private:
     bool single_ = false;
     QSet<quint64> hidden_;
     QGridLayout* grid_ = nullptr;
+    HoopMeshCache* meshes_ = nullptr;
 };
 
 } // namespace views
