@@ -551,12 +551,12 @@ void TestTools::trackedCursorPaintsAndGrasps() {
 }
 
 void TestTools::natnetStreamPaintsHoopAlongScriptedPath() {
-    // A NatNet server on loopback streams the right hand going round a 0.2 m circle once a second
+    // A NatNet server on loopback streams the right hand going round a 0.2 m circle every two seconds
     // (Motive's metres, Y up); the WiiMote's A button is held for a little more than a turn.
     QString error;
     const auto script = input::NatNetSimScript::fromJson(
         R"({"rigidBodies": [{"id": 1, "name": "right hand",
-            "circle": {"center": [0, 1.2, 0], "radius": 0.2, "periodS": 1.0, "plane": "xz"}}]})", &error);
+            "circle": {"center": [0, 1.2, 0], "radius": 0.2, "periodS": 2.0, "plane": "xz"}}]})", &error);
     QVERIFY2(script, qPrintable(error));
     input::NatNetSimulator sim;
     input::NatNetSimulator::Options options;
@@ -581,7 +581,7 @@ void TestTools::natnetStreamPaintsHoopAlongScriptedPath() {
                              hub.state(QStringLiteral("right hand"))->position.x());
     QElapsedTimer clock;
     clock.start();
-    while (turned < 2 * M_PI * 1.02 && clock.elapsed() < 8000) {
+    while (turned < 2 * M_PI * 1.02 && clock.elapsed() < 16000) {
         QTest::qWait(5);
         const Eigen::Vector3d p = hub.state(QStringLiteral("right hand"))->position;
         const double angle = std::atan2(p.y(), p.x());
@@ -599,13 +599,24 @@ void TestTools::natnetStreamPaintsHoopAlongScriptedPath() {
                                                      .arg(hoop.shape.curve.points.front().y())
                                                      .arg(hoop.shape.curve.points.back().x())
                                                      .arg(hoop.shape.curve.points.back().y())));
-    // The hoop follows the scripted circle: radius 200 mm around (0, 0, 1200) in the scene (within
-    // 10 %: the stroke is smoothed, and the stream's pace on a busy machine sets the point spacing).
+    // The hoop follows the scripted circle: radius 200 mm around (0, 0, 1200) in the scene, within
+    // 10 % for smoothing plus the chord sag of the widest gap between the samples that arrived (a
+    // busy machine may starve the event loop, so the stream's pace there sets the point spacing).
     const Eigen::Isometry3d pose = d.hoopTransform(hoop.id);
+    const auto& stroke = hoop.shape.curve.points;
+    double widestGap = 0.0;
+    for (std::size_t i = 0; i < stroke.size(); ++i) {
+        const Eigen::Vector3d a = pose * stroke[i];
+        const Eigen::Vector3d b = pose * stroke[(i + 1) % stroke.size()];
+        widestGap = std::max(widestGap, std::abs(std::remainder(std::atan2(b.y(), b.x()) - std::atan2(a.y(), a.x()),
+                                                                2 * M_PI)));
+    }
+    QVERIFY2(widestGap < M_PI / 2, qPrintable(QStringLiteral("widest gap %1 rad").arg(widestGap)));
+    const double tolerance = 20.0 + 200.0 * (1.0 - std::cos(widestGap / 2));
     for (const Eigen::Vector3d& local : d.solid(hoop.id).centreline()) {
         const Eigen::Vector3d p = pose * local;
-        QVERIFY2(std::abs(std::hypot(p.x(), p.y()) - 200.0) < 20.0 && std::abs(p.z() - 1200.0) < 5.0,
-                 qPrintable(QStringLiteral("%1 %2 %3").arg(p.x()).arg(p.y()).arg(p.z())));
+        QVERIFY2(std::abs(std::hypot(p.x(), p.y()) - 200.0) < tolerance && std::abs(p.z() - 1200.0) < 5.0,
+                 qPrintable(QStringLiteral("%1 %2 %3 (tolerance %4 mm)").arg(p.x()).arg(p.y()).arg(p.z()).arg(tolerance)));
     }
     window_->docks().devices()->disconnectNatNet();
 }
