@@ -27,7 +27,8 @@ struct Subcommand {
 
 const std::vector<Subcommand>& subcommands() {
     static const std::vector<Subcommand> table = {
-        {"render", "render [FILE] --out PNG [--size WxH] [--view iso|front|top|side]",
+        {"render", "render [FILE] --out PNG [--size WxH | --width W --height H] [--view iso|front|top|side]\n"
+                   "         [--transparent] [--no-grid] [--turntable N]   images up to 8192 px a side",
          &cli::runRenderCommand},
         {"info", "info FILE [--json]            counts, total string length, bounding box",
          &runInfoCommand},

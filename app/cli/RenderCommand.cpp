@@ -7,6 +7,9 @@
 #include <QFileInfo>
 #include <QRegularExpression>
 
+#include <algorithm>
+#include <cmath>
+
 namespace app::cli {
 
 int runRenderCommand(const QStringList& args, QTextStream& out, QTextStream& err) {
@@ -18,6 +21,20 @@ int runRenderCommand(const QStringList& args, QTextStream& out, QTextStream& err
         err << "stringsculpt-cli render: " << message << "\n";
         return 2;
     };
+    int width = 0;  // from --width / --height, overriding --size's sides
+    int height = 0;
+    bool transparent = false;
+    bool grid = true;
+    int turntable = 0;
+    auto parseInt = [](const QString& text, int low, int high, int* target) {
+        bool ok = false;
+        const int v = text.toInt(&ok);
+        if (!ok || v < low || v > high)
+            return false;
+        *target = v;
+        return true;
+    };
+    const int maxSide = views::kMaxOffscreenSide;
     for (int i = 0; i < args.size(); ++i) {
         const QString& arg = args[i];
         auto value = [&](QString* target) {
@@ -38,9 +55,21 @@ int runRenderCommand(const QStringList& args, QTextStream& out, QTextStream& err
             if (!match.hasMatch())
                 return usage(QStringLiteral("--size '%1' is not WIDTHxHEIGHT, e.g. 1280x800").arg(text));
             size = QSize(match.captured(1).toInt(), match.captured(2).toInt());
-            if (size.width() < 16 || size.height() < 16 || size.width() > 8192 ||
-                size.height() > 8192)
-                return usage(QStringLiteral("--size %1 is out of range (16..8192 per side)").arg(text));
+            if (size.width() < 16 || size.height() < 16 || size.width() > maxSide || size.height() > maxSide)
+                return usage(QStringLiteral("--size %1 is out of range (16..%2 per side)").arg(text).arg(maxSide));
+        } else if (arg == QLatin1String("--width") || arg == QLatin1String("--height")) {
+            int* target = arg == QLatin1String("--width") ? &width : &height;
+            if (!value(&text) || !parseInt(text, 16, maxSide, target))
+                return usage(QStringLiteral("%1 needs a number of pixels from 16 to %2 (8K is 7680x4320)")
+                                 .arg(arg)
+                                 .arg(maxSide));
+        } else if (arg == QLatin1String("--transparent")) {
+            transparent = true;
+        } else if (arg == QLatin1String("--no-grid")) {
+            grid = false;
+        } else if (arg == QLatin1String("--turntable")) {
+            if (!value(&text) || !parseInt(text, 1, 3600, &turntable))
+                return usage(QStringLiteral("--turntable needs a number of images from 1 to 3600"));
         } else if (arg == QLatin1String("--view")) {
             if (!value(&text))
                 return usage(QStringLiteral("--view needs iso, front, top or side"));
@@ -56,6 +85,13 @@ int runRenderCommand(const QStringList& args, QTextStream& out, QTextStream& err
             return usage(QStringLiteral("only one FILE can be rendered at a time"));
         }
     }
+    // One side given: the other follows --size's aspect ratio (1280x800 unless given).
+    if (width > 0 && height == 0)
+        height = std::clamp(int(std::lround(double(width) * size.height() / size.width())), 16, maxSide);
+    else if (height > 0 && width == 0)
+        width = std::clamp(int(std::lround(double(height) * size.width() / size.height())), 16, maxSide);
+    if (width > 0)
+        size = QSize(width, height);
     if (output.isEmpty())
         return usage(QStringLiteral("--out PNG is required"));
     if (!output.endsWith(QLatin1String(".png"), Qt::CaseInsensitive))
@@ -83,14 +119,23 @@ int runRenderCommand(const QStringList& args, QTextStream& out, QTextStream& err
     request.outputPng = output;
     request.size = size;
     request.view = view;
+    request.transparentBackground = transparent;
+    request.gridAndAxes = grid;
+    request.turntableFrames = turntable;
     request.document = file.isEmpty() ? nullptr : &document;
     QString error;
     if (!views::renderToPng(request, &error)) {
         err << "stringsculpt-cli render: " << error << "\n";
         return error.startsWith(QLatin1String("cannot write")) ? 2 : 1;
     }
-    out << "wrote " << output << " (" << size.width() << "x" << size.height() << ", "
-        << views::cameraPresetName(view) << ")\n";
+    if (turntable > 0)
+        out << "wrote " << turntable << " images " << views::turntableFrameName(output, 0, turntable) << " .. "
+            << views::turntableFrameName(output, turntable - 1, turntable) << " (" << size.width() << "x"
+            << size.height() << ", " << views::cameraPresetName(view) << ", turning "
+            << QString::number(360.0 / turntable, 'g', 4) << " degrees each)\n";
+    else
+        out << "wrote " << output << " (" << size.width() << "x" << size.height() << ", "
+            << views::cameraPresetName(view) << (transparent ? ", transparent" : "") << ")\n";
     return 0;
 }
 

@@ -40,6 +40,7 @@ private slots:
     void rendersEmptySceneToPng();
     void renderViewsDiffer();
     void rendersAnExampleFile();
+    void rendersLargeTransparentAndTurntableImages();
     void infoAndValidateOnExamples();
     void renderRejectsBadInput_data();
     void renderRejectsBadInput();
@@ -136,6 +137,65 @@ void TestCli::rendersAnExampleFile() {
     QVERIFY(isOneLine(b.err));
 }
 
+void TestCli::rendersLargeTransparentAndTurntableImages() {
+    const QString example = qEnvironmentVariable("STRINGSCULPT_SOURCE_DIR") +
+                            QStringLiteral("/resources/examples/hyperboloid.sculpt");
+    // 8K UHD.
+    const QString big = tmp_.filePath(QStringLiteral("8k.png"));
+    Result r = runCli({QStringLiteral("render"), example, QStringLiteral("--out"), big, QStringLiteral("--width"),
+                       QStringLiteral("7680"), QStringLiteral("--height"), QStringLiteral("4320")});
+    QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+    QCOMPARE(QImage(big).size(), QSize(7680, 4320));
+    // One side given: the other keeps the default 16:10 aspect.
+    const QString wide = tmp_.filePath(QStringLiteral("w.png"));
+    r = runCli({QStringLiteral("render"), example, QStringLiteral("--out"), wide, QStringLiteral("--width"),
+                QStringLiteral("640")});
+    QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+    QCOMPARE(QImage(wide).size(), QSize(640, 400));
+
+    // Transparent: nothing drawn is alpha 0, the sculpture is opaque.
+    const QString clear = tmp_.filePath(QStringLiteral("clear.png"));
+    r = runCli({QStringLiteral("render"), example, QStringLiteral("--out"), clear, QStringLiteral("--size"),
+                QStringLiteral("320x240"), QStringLiteral("--transparent"), QStringLiteral("--no-grid")});
+    QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+    const QImage image = QImage(clear).convertToFormat(QImage::Format_ARGB32);
+    QVERIFY(image.hasAlphaChannel());
+    QCOMPARE(qAlpha(image.pixel(0, 0)), 0);
+    QCOMPARE(qAlpha(image.pixel(319, 239)), 0);
+    int opaque = 0, clearPixels = 0;
+    for (int y = 0; y < image.height(); ++y)
+        for (int x = 0; x < image.width(); ++x) {
+            const int a = qAlpha(image.pixel(x, y));
+            opaque += a == 255;
+            clearPixels += a == 0;
+        }
+    QVERIFY2(opaque > 500, qPrintable(QString::number(opaque)));
+    QVERIFY2(clearPixels > image.width() * image.height() / 2, qPrintable(QString::number(clearPixels)));
+
+    // Turntable: N images, turning about the vertical axis; the first is the plain view.
+    const QString turn = tmp_.filePath(QStringLiteral("turn.png"));
+    r = runCli({QStringLiteral("render"), example, QStringLiteral("--out"), turn, QStringLiteral("--size"),
+                QStringLiteral("160x120"), QStringLiteral("--turntable"), QStringLiteral("4")});
+    QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+    QList<QImage> frames;
+    for (int i = 0; i < 4; ++i) {
+        const QString name = tmp_.filePath(QStringLiteral("turn_%1.png").arg(i, 4, 10, QLatin1Char('0')));
+        QVERIFY2(QFile::exists(name), qPrintable(name));
+        frames << QImage(name);
+        QCOMPARE(frames.last().size(), QSize(160, 120));
+    }
+    QVERIFY(!QFile::exists(tmp_.filePath(QStringLiteral("turn_0004.png"))));
+    for (int i = 0; i < 4; ++i)
+        for (int j = i + 1; j < 4; ++j)
+            QVERIFY2(frames[i] != frames[j], qPrintable(QStringLiteral("frames %1 and %2 are equal").arg(i).arg(j)));
+    const QString plain = tmp_.filePath(QStringLiteral("plain.png"));
+    QCOMPARE(runCli({QStringLiteral("render"), example, QStringLiteral("--out"), plain, QStringLiteral("--size"),
+                     QStringLiteral("160x120")})
+                 .exitCode,
+             0);
+    QCOMPARE(QImage(plain).convertToFormat(QImage::Format_RGB888), frames[0].convertToFormat(QImage::Format_RGB888));
+}
+
 void TestCli::infoAndValidateOnExamples() {
     const QString dir = qEnvironmentVariable("STRINGSCULPT_SOURCE_DIR") + QStringLiteral("/resources/examples/");
     Result r = runCli({QStringLiteral("info"), dir + QStringLiteral("hyperboloid.sculpt"), QStringLiteral("--json")});
@@ -173,6 +233,15 @@ void TestCli::renderRejectsBadInput_data() {
     QTest::newRow("bad view") << QStringList{QStringLiteral("render"), QStringLiteral("--out"), ok,
                                              QStringLiteral("--view"), QStringLiteral("diagonal")}
                               << QStringLiteral("unknown view");
+    QTest::newRow("width too large") << QStringList{QStringLiteral("render"), QStringLiteral("--out"), ok,
+                                                    QStringLiteral("--width"), QStringLiteral("9000")}
+                                     << QStringLiteral("from 16 to 8192");
+    QTest::newRow("height not a number") << QStringList{QStringLiteral("render"), QStringLiteral("--out"), ok,
+                                                        QStringLiteral("--height"), QStringLiteral("tall")}
+                                         << QStringLiteral("--height needs");
+    QTest::newRow("no turntable frames") << QStringList{QStringLiteral("render"), QStringLiteral("--out"), ok,
+                                                        QStringLiteral("--turntable"), QStringLiteral("0")}
+                                         << QStringLiteral("--turntable needs");
     QTest::newRow("unknown option") << QStringList{QStringLiteral("render"), QStringLiteral("--frobnicate")}
                                     << QStringLiteral("unknown option");
 }

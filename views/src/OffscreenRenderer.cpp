@@ -1,4 +1,4 @@
-// Offscreen PNG rendering through VTK's X render window (see OffscreenRenderer.h).
+// Offscreen rendering through VTK's X render window (see OffscreenRenderer.h).
 #include "views/OffscreenRenderer.h"
 
 #include "SceneDecorations.h"
@@ -7,84 +7,200 @@
 
 #include <memory>
 
+#include <vtkCamera.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
+#include <vtkPointData.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkUnsignedCharArray.h>
-#include <vtkPointData.h>
 #include <vtkWindowToImageFilter.h>
 
-#include <QImage>
+#include <QFileInfo>
 #include <QSaveFile>
 
+#include <Eigen/Geometry>
+
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 
 namespace views {
 
-bool renderToPng(const OffscreenRenderRequest& request, QString* error) {
-    auto fail = [error](const QString& message) {
-        if (error)
-            *error = message;
-        return false;
-    };
+namespace {
+
+bool fail(QString* error, const QString& message) {
+    if (error)
+        *error = message;
+    return false;
+}
+
+// One offscreen window with the document's scene, reused for every frame of a turntable.
+class OffscreenScene {
+public:
+    explicit OffscreenScene(const OffscreenRenderRequest& request) : request_(request) {
+        window_->SetOffScreenRendering(1);
+        window_->SetMultiSamples(request.multiSamples);
+        window_->SetAlphaBitPlanes(request.transparentBackground ? 1 : 0);
+        window_->SetSize(request.size.width(), request.size.height());
+        window_->AddRenderer(renderer_);
+        const double ground = request.document ? request.document->scene().groundHeightMm : 0.0;
+        detail::addSceneDecorations(renderer_, ground, request.gridAndAxes);
+        if (request.transparentBackground) {
+            renderer_->GradientBackgroundOff();
+            renderer_->SetBackground(1.0, 1.0, 1.0);
+            renderer_->SetBackgroundAlpha(0.0);
+        }
+        if (request.document) {
+            scene_ = std::make_unique<DocumentScene>(*request.document, renderer_);
+            haveBounds_ = scene_->bounds(bounds_);
+        }
+        if (request.camera)
+            detail::applyCameraState(renderer_, *request.camera);
+        else
+            detail::applyCameraPreset(renderer_, request.view, haveBounds_ ? bounds_ : nullptr);
+        start_ = detail::cameraState(renderer_);
+    }
+    ~OffscreenScene() { window_->Finalize(); }
+
+    // Turns the starting camera by `degrees` about the vertical axis through the sculpture's
+    // centre (the focal point when the scene is empty).
+    void turn(double degrees) {
+        CameraState state = start_;
+        Eigen::Vector3d pivot = state.focalPoint;
+        if (haveBounds_)
+            pivot = Eigen::Vector3d((bounds_[0] + bounds_[1]) / 2, (bounds_[2] + bounds_[3]) / 2, pivot.z());
+        const Eigen::AngleAxisd rotation(degrees * M_PI / 180.0, Eigen::Vector3d::UnitZ());
+        state.position = pivot + rotation * (state.position - pivot);
+        state.focalPoint = pivot + rotation * (state.focalPoint - pivot);
+        state.viewUp = rotation * state.viewUp;
+        detail::applyCameraState(renderer_, state);
+    }
+
+    QImage grab(QString* error) {
+        window_->Render();
+        vtkNew<vtkWindowToImageFilter> grabber;
+        grabber->SetInput(window_);
+        if (request_.transparentBackground)
+            grabber->SetInputBufferTypeToRGBA();
+        else
+            grabber->SetInputBufferTypeToRGB();
+        grabber->ReadFrontBufferOff();
+        grabber->Update();
+        vtkImageData* image = grabber->GetOutput();
+        int dims[3];
+        image->GetDimensions(dims);
+        auto* pixels = vtkUnsignedCharArray::SafeDownCast(image->GetPointData()->GetScalars());
+        const int channels = request_.transparentBackground ? 4 : 3;
+        if (!pixels || dims[0] != request_.size.width() || dims[1] != request_.size.height() ||
+            pixels->GetNumberOfComponents() != channels) {
+            fail(error, QStringLiteral("rendering failed: the render window returned no %1x%2 image "
+                                       "(the OpenGL driver may not support that size)")
+                            .arg(request_.size.width())
+                            .arg(request_.size.height()));
+            return {};
+        }
+        QImage result(dims[0], dims[1],
+                      channels == 4 ? QImage::Format_RGBA8888 : QImage::Format_RGB888);
+        if (result.isNull()) {
+            fail(error, QStringLiteral("not enough memory for a %1x%2 image").arg(dims[0]).arg(dims[1]));
+            return {};
+        }
+        const qsizetype rowBytes = qsizetype(dims[0]) * channels;
+        for (int y = 0; y < dims[1]; ++y) // VTK's rows run bottom-up
+            std::memcpy(result.scanLine(dims[1] - 1 - y), pixels->GetPointer(y * rowBytes), rowBytes);
+        return result;
+    }
+
+private:
+    const OffscreenRenderRequest& request_;
+    vtkNew<vtkRenderWindow> window_;
+    vtkNew<vtkRenderer> renderer_;
+    std::unique_ptr<DocumentScene> scene_;
+    double bounds_[6] = {};
+    bool haveBounds_ = false;
+    CameraState start_;
+};
+
+bool checkRequest(const OffscreenRenderRequest& request, QString* error) {
     const char* display = std::getenv("DISPLAY");
     if (!display || !*display)
-        return fail(QStringLiteral("no X display to render with (DISPLAY is not set); run under "
-                                   "xvfb-run or from a desktop session"));
-    if (request.size.width() < 16 || request.size.height() < 16 || request.size.width() > 8192 ||
-        request.size.height() > 8192)
-        return fail(QStringLiteral("image size %1x%2 is out of range (16..8192 per side)")
-                        .arg(request.size.width())
-                        .arg(request.size.height()));
-
-    // Open the output first so an unwritable path fails before any rendering work.
-    QSaveFile out(request.outputPng);
-    if (!out.open(QIODevice::WriteOnly))
-        return fail(QStringLiteral("cannot write '%1': %2").arg(request.outputPng, out.errorString()));
-
-    vtkNew<vtkRenderWindow> window;
-    window->SetOffScreenRendering(1);
-    window->SetMultiSamples(request.multiSamples);
-    window->SetSize(request.size.width(), request.size.height());
-    vtkNew<vtkRenderer> renderer;
-    window->AddRenderer(renderer);
-    std::unique_ptr<DocumentScene> scene;
-    double bounds[6];
-    bool haveBounds = false;
-    if (request.document) {
-        detail::addSceneDecorations(renderer, request.document->scene().groundHeightMm);
-        scene = std::make_unique<DocumentScene>(*request.document, renderer);
-        haveBounds = scene->bounds(bounds);
-    } else {
-        detail::addSceneDecorations(renderer);
+        return fail(error, QStringLiteral("no X display to render with (DISPLAY is not set); run under "
+                                          "xvfb-run or from a desktop session"));
+    if (request.size.width() < 16 || request.size.height() < 16 ||
+        request.size.width() > kMaxOffscreenSide || request.size.height() > kMaxOffscreenSide)
+        return fail(error, QStringLiteral("image size %1x%2 is out of range (16..%3 per side)")
+                               .arg(request.size.width())
+                               .arg(request.size.height())
+                               .arg(kMaxOffscreenSide));
+    if (request.turntableFrames < 0 || request.turntableFrames > 3600)
+        return fail(error, QStringLiteral("turntable frame count %1 is out of range (1..3600)")
+                               .arg(request.turntableFrames));
+    if (request.camera) {
+        const CameraState& c = *request.camera;
+        const bool finite = c.position.allFinite() && c.focalPoint.allFinite() && c.viewUp.allFinite() &&
+                            std::isfinite(c.viewAngleDeg) && std::isfinite(c.parallelScale);
+        if (!finite || (c.position - c.focalPoint).norm() <= 0.0 || c.viewUp.norm() <= 0.0)
+            return fail(error, QStringLiteral("the camera to render with is not valid"));
     }
-    detail::applyCameraPreset(renderer, request.view, haveBounds ? bounds : nullptr);
-    window->Render();
+    return true;
+}
 
-    vtkNew<vtkWindowToImageFilter> grab;
-    grab->SetInput(window);
-    grab->SetInputBufferTypeToRGB();
-    grab->ReadFrontBufferOff();
-    grab->Update();
-    vtkImageData* image = grab->GetOutput();
-    int dims[3];
-    image->GetDimensions(dims);
-    auto* pixels = vtkUnsignedCharArray::SafeDownCast(image->GetPointData()->GetScalars());
-    if (!pixels || dims[0] != request.size.width() || dims[1] != request.size.height())
-        return fail(QStringLiteral("rendering failed: the render window returned no image"));
-
-    QImage result(dims[0], dims[1], QImage::Format_RGB888);
-    const int rowBytes = dims[0] * 3;
-    for (int y = 0; y < dims[1]; ++y) // VTK's rows run bottom-up
-        std::memcpy(result.scanLine(dims[1] - 1 - y), pixels->GetPointer(y * rowBytes), rowBytes);
-    window->Finalize();
-
-    if (!result.save(&out, "PNG"))
-        return fail(QStringLiteral("cannot encode PNG for '%1'").arg(request.outputPng));
+bool writePng(const QImage& image, const QString& path, QString* error) {
+    QSaveFile out(path);
+    if (!out.open(QIODevice::WriteOnly))
+        return fail(error, QStringLiteral("cannot write '%1': %2").arg(path, out.errorString()));
+    if (!image.save(&out, "PNG"))
+        return fail(error, QStringLiteral("cannot encode PNG for '%1'").arg(path));
     if (!out.commit())
-        return fail(QStringLiteral("cannot write '%1': %2").arg(request.outputPng, out.errorString()));
+        return fail(error, QStringLiteral("cannot write '%1': %2").arg(path, out.errorString()));
+    return true;
+}
+
+} // namespace
+
+QString turntableFrameName(const QString& outputPng, int index, int count) {
+    const int digits = std::max(4, int(QString::number(std::max(count - 1, 0)).size()));
+    QString base = outputPng;
+    if (base.endsWith(QLatin1String(".png"), Qt::CaseInsensitive))
+        base.chop(4);
+    return QStringLiteral("%1_%2.png").arg(base).arg(index, digits, 10, QLatin1Char('0'));
+}
+
+QImage renderToImage(const OffscreenRenderRequest& request, QString* error) {
+    if (!checkRequest(request, error))
+        return {};
+    OffscreenScene scene(request);
+    return scene.grab(error);
+}
+
+bool renderToPng(const OffscreenRenderRequest& request, QString* error, const RenderProgress& progress) {
+    if (!checkRequest(request, error))
+        return false;
+    const int frames = std::max(1, request.turntableFrames);
+    auto nameOf = [&](int i) {
+        return request.turntableFrames > 0 ? turntableFrameName(request.outputPng, i, frames)
+                                           : request.outputPng;
+    };
+    // Open the first output before any rendering work, so an unwritable path fails fast.
+    {
+        QSaveFile probe(nameOf(0));
+        if (!probe.open(QIODevice::WriteOnly))
+            return fail(error, QStringLiteral("cannot write '%1': %2").arg(nameOf(0), probe.errorString()));
+        probe.cancelWriting();
+    }
+    OffscreenScene scene(request);
+    for (int i = 0; i < frames; ++i) {
+        if (request.turntableFrames > 0)
+            scene.turn(360.0 * i / frames);
+        const QImage image = scene.grab(error);
+        if (image.isNull())
+            return false;
+        if (!writePng(image, nameOf(i), error))
+            return false;
+        if (progress && !progress(i + 1, frames))
+            return fail(error, QStringLiteral("cancelled after %1 of %2 images").arg(i + 1).arg(frames));
+    }
     return true;
 }
 

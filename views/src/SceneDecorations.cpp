@@ -98,15 +98,40 @@ vtkSmartPointer<vtkAxesActor> makeAxes() {
 
 } // namespace
 
-void addSceneDecorations(vtkRenderer* renderer, double groundZ) {
+void addSceneDecorations(vtkRenderer* renderer, double groundZ, bool gridAndAxes) {
     renderer->GradientBackgroundOn();
     renderer->SetBackground(0.93, 0.94, 0.96);  // bottom
     renderer->SetBackground2(0.72, 0.78, 0.86); // top
-    renderer->AddActor(makeGroundGrid(groundZ));
-    renderer->AddActor(makeAxes());
+    if (gridAndAxes) {
+        renderer->AddActor(makeGroundGrid(groundZ));
+        renderer->AddActor(makeAxes());
+    }
     renderer->SetUseFXAA(false);
     // Nothing in the scene is translucent: no depth peeling passes.
     renderer->SetUseDepthPeeling(false);
+}
+
+CameraState cameraState(vtkRenderer* renderer) {
+    vtkCamera* camera = renderer->GetActiveCamera();
+    CameraState state;
+    camera->GetPosition(state.position.data());
+    camera->GetFocalPoint(state.focalPoint.data());
+    camera->GetViewUp(state.viewUp.data());
+    state.viewAngleDeg = camera->GetViewAngle();
+    state.parallel = camera->GetParallelProjection() != 0;
+    state.parallelScale = camera->GetParallelScale();
+    return state;
+}
+
+void applyCameraState(vtkRenderer* renderer, const CameraState& state) {
+    vtkCamera* camera = renderer->GetActiveCamera();
+    camera->SetPosition(state.position.data());
+    camera->SetFocalPoint(state.focalPoint.data());
+    camera->SetViewUp(state.viewUp.data());
+    camera->SetViewAngle(state.viewAngleDeg);
+    camera->SetParallelProjection(state.parallel ? 1 : 0);
+    camera->SetParallelScale(state.parallelScale);
+    renderer->ResetCameraClippingRange();
 }
 
 void fitCamera(vtkRenderer* renderer, const double* bounds) {

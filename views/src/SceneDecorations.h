@@ -8,8 +8,13 @@ class vtkRenderer;
 
 namespace views::detail {
 
-/// Adds the background gradient, the ground grid (Z = groundZ) and the world axes.
-void addSceneDecorations(vtkRenderer* renderer, double groundZ = 0.0);
+/// Adds the background gradient, and unless gridAndAxes is false the ground grid (Z = groundZ) and
+/// the world axes.
+void addSceneDecorations(vtkRenderer* renderer, double groundZ = 0.0, bool gridAndAxes = true);
+
+/// The renderer's active camera as plain numbers, and back.
+CameraState cameraState(vtkRenderer* renderer);
+void applyCameraState(vtkRenderer* renderer, const CameraState& state);
 
 /// Points the active camera along the preset's direction and fits `bounds` (xmin,xmax,...,zmax,
 /// world mm), or all visible props when bounds is null.

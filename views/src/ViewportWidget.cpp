@@ -140,6 +140,10 @@ void ViewportWidget::setMultiSamples(int samples) {
 
 int ViewportWidget::multiSamples() const { return d_->renderWindow->GetMultiSamples(); }
 
+CameraState ViewportWidget::cameraState() const {
+    return detail::cameraState(d_->renderer);
+}
+
 void ViewportWidget::orbit(double degrees) {
     vtkCamera* camera = d_->renderer->GetActiveCamera();
     camera->Azimuth(degrees);

@@ -44,6 +44,9 @@ public:
     void setMultiSamples(int samples);
     int multiSamples() const;
 
+    /// The current camera (to export this view at another resolution).
+    CameraState cameraState() const;
+
     /// Turns the camera about the scene's vertical axis (degrees), e.g. for a turntable.
     void orbit(double degrees);
 
