@@ -10,6 +10,8 @@ add_library(stringsculpt_app STATIC
   src/DocumentFiles.cpp
   src/Docks.h
   src/Docks.cpp
+  src/ExportImageDialog.h
+  src/ExportImageDialog.cpp
   docks/OutlinerDock.h
   docks/OutlinerDock.cpp
   docks/PropertiesDock.h

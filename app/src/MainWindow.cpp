@@ -4,6 +4,7 @@
 
 #include "DocumentFiles.h"
 #include "Docks.h"
+#include "ExportImageDialog.h"
 #include "app/Version.h"
 #include "model/Document.h"
 #include "model/UndoMacro.h"
@@ -26,10 +27,12 @@
 #include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
+#include <QDir>
 #include <QDockWidget>
 #include <QDragEnterEvent>
 #include <QFileDialog>
 #include <QDropEvent>
+#include <QFileInfo>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -254,6 +257,12 @@ void MainWindow::createMenus() {
     file->addAction(files_->saveAction());
     file->addAction(files_->saveAsAction());
     file->addSeparator();
+    QAction* exportImage = file->addAction(tr("Export &Image…"));
+    exportImage->setObjectName(QStringLiteral("ExportImageAction"));
+    exportImage->setShortcut(QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_E));
+    exportImage->setStatusTip(tr("Save the active view as a PNG at any resolution up to 8192 px, "
+                                 "optionally with a transparent background"));
+    connect(exportImage, &QAction::triggered, this, &MainWindow::exportImage);
     QAction* replay = file->addAction(tr("Replay &Input…"));
     replay->setStatusTip(tr("Play a recorded cursor stream (tracked hands) into the editor"));
     connect(replay, &QAction::triggered, this, &MainWindow::replayInput);
@@ -415,6 +424,41 @@ void MainWindow::keyPressEvent(QKeyEvent* event) {
 }
 
 bool MainWindow::openFile(const QString& path, QString* error) { return files_->open(path, error); }
+
+void MainWindow::exportImage() {
+    views::SceneView* view = viewport();
+    if (!view)
+        return;
+    const QSize viewSize = view->size() * view->devicePixelRatioF();
+    const QString current = files_->currentPath();
+    const QString suggested = current.isEmpty()
+                                  ? QDir::home().filePath(QStringLiteral("sculpture.png"))
+                                  : QFileInfo(current).absolutePath() + QLatin1Char('/') +
+                                        QFileInfo(current).completeBaseName() + QStringLiteral(".png");
+    auto* dialog = new ExportImageDialog(viewSize, suggested, this);
+    dialog->setObjectName(QStringLiteral("ExportImageDialog"));
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    const views::CameraState camera = view->cameraState();
+    connect(dialog, &QDialog::accepted, this, [this, dialog, camera] {
+        const ExportImageSettings settings = dialog->settings();
+        QApplication::setOverrideCursor(Qt::WaitCursor);
+        statusBar()->showMessage(tr("Rendering %1 × %2…").arg(settings.size.width()).arg(settings.size.height()));
+        QString error;
+        const bool ok = exportViewImage(*document_, camera, settings, &error);
+        QApplication::restoreOverrideCursor();
+        if (!ok) {
+            statusBar()->clearMessage();
+            QMessageBox::warning(this, tr("Export Image"), tr("The image was not exported: %1").arg(error));
+            return;
+        }
+        statusBar()->showMessage(tr("Exported %1 (%2 × %3)")
+                                     .arg(QDir::toNativeSeparators(settings.path))
+                                     .arg(settings.size.width())
+                                     .arg(settings.size.height()),
+                                 8000);
+    });
+    dialog->open();
+}
 
 void MainWindow::replayInput() {
     const QString path = QFileDialog::getOpenFileName(this, tr("Replay Input"), QString(),

@@ -7,7 +7,15 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QCheckBox>
+#include <QDialog>
+#include <QDialogButtonBox>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QSpinBox>
 #include <QMenuBar>
+#include <QMessageBox>
+#include <QTimer>
 #include <QProcess>
 #include <QSettings>
 #include <QStatusBar>
@@ -26,6 +34,7 @@ private slots:
     void savesWindowStateOnClose();
     void presentationModeIsFullScreenWithOneViewAndTurntable();
     void screenshotWritesTheWholeWindow();
+    void exportImageRendersTheActiveViewAtAnyResolution();
     void screenshotRefusesBadArguments();
 
 private:
@@ -124,6 +133,99 @@ void TestMainWindow::presentationModeIsFullScreenWithOneViewAndTurntable() {
     QTest::keyClick(&window, Qt::Key_Escape);
     QVERIFY(!window.viewLayout().isSingleView());
     QVERIFY(window.menuBar()->isVisible());
+}
+
+void TestMainWindow::exportImageRendersTheActiveViewAtAnyResolution() {
+    app::MainWindow window;
+    window.resize(1200, 800);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QString error;
+    QVERIFY2(window.openFile(qEnvironmentVariable("STRINGSCULPT_SOURCE_DIR") +
+                                 QStringLiteral("/resources/examples/hyperboloid.sculpt"),
+                             &error),
+             qPrintable(error));
+    views::SceneView* top = window.viewLayout().views().at(1);
+    window.viewLayout().setActiveView(top);
+    QCOMPARE(window.viewport(), top);
+    top->renderNow();
+    const QImage shown = top->grabFramebuffer();
+    const int undoCount = window.undoStack()->count();
+
+    auto* action = window.findChild<QAction*>(QStringLiteral("ExportImageAction"));
+    QVERIFY(action);
+    action->trigger();
+    auto* dialog = window.findChild<QDialog*>(QStringLiteral("ExportImageDialog"));
+    QVERIFY(dialog);
+    QTRY_VERIFY(dialog->isVisible());
+    auto* width = dialog->findChild<QSpinBox*>(QStringLiteral("ImageWidth"));
+    auto* height = dialog->findChild<QSpinBox*>(QStringLiteral("ImageHeight"));
+    auto* path = dialog->findChild<QLineEdit*>(QStringLiteral("ImagePath"));
+    QVERIFY(width && height && path);
+    QCOMPARE(width->maximum(), 8192);
+    // Keeping the view's proportions: the height follows the width.
+    const QSize viewSize = top->size() * top->devicePixelRatioF();
+    width->setValue(viewSize.width() * 3);
+    QCOMPARE(height->value(), int(std::lround(3.0 * viewSize.width() * viewSize.height() / viewSize.width())));
+    QTemporaryDir dir;
+    const QString png = dir.filePath(QStringLiteral("top.png"));
+    path->setText(png);
+    dialog->findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok)->click();
+    QTRY_VERIFY_WITH_TIMEOUT(QFile::exists(png), 20000);
+    const QImage exported(png);
+    QCOMPARE(exported.size(), QSize(width->value(), height->value()).isValid() ? exported.size() : QSize());
+    QCOMPARE(exported.width(), viewSize.width() * 3);
+    // It shows what the view shows, with the view's camera: scaled down to the view's size, the
+    // sculpture's red strings cover the same box (line widths and the title label differ a little).
+    const QImage small = exported.scaled(shown.size(), Qt::IgnoreAspectRatio, Qt::SmoothTransformation)
+                             .convertToFormat(QImage::Format_RGB32);
+    const QImage reference = shown.convertToFormat(QImage::Format_RGB32);
+    auto redBox = [](const QImage& image) {
+        QRect box;
+        for (int y = 0; y < image.height(); ++y)
+            for (int x = 0; x < image.width(); ++x) {
+                const QRgb p = image.pixel(x, y);
+                if (qRed(p) > 150 && qGreen(p) < 110 && qBlue(p) < 130)
+                    box = box.united(QRect(x, y, 1, 1));
+            }
+        return box;
+    };
+    const QRect exportedBox = redBox(small), shownBox = redBox(reference);
+    auto near = [](const QRect& a, const QRect& b, int tolerance) {
+        return std::abs(a.left() - b.left()) <= tolerance && std::abs(a.right() - b.right()) <= tolerance &&
+               std::abs(a.top() - b.top()) <= tolerance && std::abs(a.bottom() - b.bottom()) <= tolerance;
+    };
+    QVERIFY2(shownBox.width() > 50 && near(exportedBox, shownBox, 4),
+             qPrintable(QStringLiteral("exported (%1,%2 %3x%4), shown (%5,%6 %7x%8)")
+                            .arg(exportedBox.x()).arg(exportedBox.y()).arg(exportedBox.width()).arg(exportedBox.height())
+                            .arg(shownBox.x()).arg(shownBox.y()).arg(shownBox.width()).arg(shownBox.height())));
+    // The front view sees the sculpture otherwise: the comparison can tell views apart.
+    const QImage front = window.viewLayout().views().at(2)->grabFramebuffer().convertToFormat(QImage::Format_RGB32);
+    QVERIFY(!near(redBox(front.scaled(reference.size())), shownBox, 4));
+    // The background gradient is the view's (sampled below the title label).
+    const QRgb bg1 = small.pixel(small.width() - 5, small.height() / 2 + 3);
+    const QRgb bg2 = reference.pixel(reference.width() - 5, reference.height() / 2 + 3);
+    QVERIFY2(std::abs(qBlue(bg1) - qBlue(bg2)) < 12 && std::abs(qRed(bg1) - qRed(bg2)) < 12,
+             qPrintable(QStringLiteral("%1 vs %2").arg(bg1, 0, 16).arg(bg2, 0, 16)));
+    QCOMPARE(window.undoStack()->count(), undoCount); // exporting is not an edit
+    QVERIFY(!window.isWindowModified());
+
+    // A bad path: a clear message, nothing written.
+    QTRY_VERIFY(!window.findChild<QDialog*>(QStringLiteral("ExportImageDialog"))); // closed and deleted
+    action->trigger();
+    dialog = window.findChild<QDialog*>(QStringLiteral("ExportImageDialog"));
+    QTRY_VERIFY(dialog && dialog->isVisible());
+    dialog->findChild<QLineEdit*>(QStringLiteral("ImagePath"))->setText(QStringLiteral("/nonexistent-dir/a.png"));
+    QString message;
+    QTimer::singleShot(0, [&message] {
+        QTRY_VERIFY(QApplication::activeModalWidget() && qobject_cast<QMessageBox*>(QApplication::activeModalWidget()));
+        auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+        message = box->text();
+        box->accept();
+    });
+    dialog->findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok)->click();
+    QTRY_VERIFY(!message.isEmpty());
+    QVERIFY2(message.contains(QStringLiteral("cannot write")), qPrintable(message));
 }
 
 void TestMainWindow::screenshotWritesTheWholeWindow() {

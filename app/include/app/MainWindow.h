@@ -75,6 +75,7 @@ private:
     void showShortcuts();
     void updateTitle();
     void replayInput();
+    void exportImage();
 
     model::Document* document_ = nullptr;
     views::SelectionModel* selection_ = nullptr;
