@@ -10,6 +10,7 @@ add_library(model STATIC
   include/model/Validation.h
   include/model/SculptFile.h
   include/model/SculptSummary.h
+  include/model/BuildSheet.h
   include/model/UndoMacro.h
   include/model/commands/ValueCommand.h
   include/model/commands/HoopCommands.h
@@ -31,6 +32,7 @@ add_library(model STATIC
   src/SculptFileReader.cpp
   src/SculptFileWriter.cpp
   src/SculptSummary.cpp
+  src/BuildSheet.cpp
   src/commands/HoopCommands.cpp
   src/commands/RemoveHoopCommand.cpp
   src/commands/SectorCommands.cpp
