@@ -8,6 +8,12 @@ add_library(stringsculpt_app STATIC
   src/MainWindow.cpp
   src/DocumentFiles.h
   src/DocumentFiles.cpp
+  src/BuildSheetWriter.h
+  src/BuildSheetWriter.cpp
+  src/DrillingTemplate.h
+  src/DrillingTemplate.cpp
+  src/BuildSheetDialog.h
+  src/BuildSheetDialog.cpp
   src/Docks.h
   src/Docks.cpp
   docks/OutlinerDock.h
@@ -49,6 +55,8 @@ add_library(stringsculpt_app STATIC
   cli/ModelCli.cpp
   cli/CheckCli.h
   cli/CheckCli.cpp
+  cli/BuildSheetCli.h
+  cli/BuildSheetCli.cpp
   cli/InputCli.h
   cli/InputCli.cpp
   ${PROJECT_SOURCE_DIR}/resources/resources.qrc

@@ -1,6 +1,7 @@
 // stringsculpt-cli: one table of subcommands, each implemented in its own file.
 #include "app/CliMain.h"
 
+#include "BuildSheetCli.h"
 #include "CheckCli.h"
 #include "InputCli.h"
 #include "ModelCli.h"
@@ -8,14 +9,25 @@
 #include "app/Version.h"
 
 #include <QCoreApplication>
+#include <QGuiApplication>
 #include <QTextStream>
 
 #include <cstdio>
 #include <functional>
+#include <memory>
 
 namespace app {
 
 namespace {
+
+QtMessageHandler previousHandler = nullptr;
+
+/// A headless QGuiApplication warns about XDG_RUNTIME_DIR on stderr; errors must stay one line.
+void quietHandler(QtMsgType type, const QMessageLogContext& context, const QString& message)
+{
+    if (message.startsWith(QLatin1String("QStandardPaths: XDG_RUNTIME_DIR"))) return;
+    if (previousHandler) previousHandler(type, context, message);
+}
 
 using SubcommandFn = std::function<int(const QStringList&, QTextStream&, QTextStream&)>;
 
@@ -35,6 +47,8 @@ const std::vector<Subcommand>& subcommands() {
          &runValidateCommand},
         {"check", "check FILE [--json] [--simulate SECONDS]   does it hang? exit 0 stable, 1 unstable",
          &runCheckCommand},
+        {"buildsheet", "buildsheet FILE --out DIR [--knot-allowance MM] [--with-physics] [--no-views]",
+         &cli::runBuildSheetCommand},
         {"natnet-sim", "natnet-sim [--port P] [--rate HZ] [--version X.Y] [--script FILE] [--duration S]",
          &runNatnetSimCommand},
         {"natnet-listen", "natnet-listen --server ADDR [--port P] [--frames N] [--json]",
@@ -56,7 +70,16 @@ void printHelp(QTextStream& out) {
 } // namespace
 
 int runCli(int argc, char** argv) {
-    QCoreApplication application(argc, argv);
+    // buildsheet paints PDFs (fonts): it needs a QGuiApplication. Qt's offscreen platform keeps it
+    // headless; the summary's views are rendered by VTK on the X display itself.
+    std::unique_ptr<QCoreApplication> application;
+    if (argc > 1 && qstrcmp(argv[1], "buildsheet") == 0) {
+        qputenv("QT_QPA_PLATFORM", "offscreen");
+        previousHandler = qInstallMessageHandler(quietHandler);
+        application = std::make_unique<QGuiApplication>(argc, argv);
+    } else {
+        application = std::make_unique<QCoreApplication>(argc, argv);
+    }
     QCoreApplication::setApplicationName(QStringLiteral("stringsculpt-cli"));
     QCoreApplication::setApplicationVersion(applicationVersion());
     QTextStream out(stdout);

@@ -2,6 +2,7 @@
 // the dock panels and wires them together; the behaviour lives in those objects.
 #include "app/MainWindow.h"
 
+#include "BuildSheetDialog.h"
 #include "DocumentFiles.h"
 #include "Docks.h"
 #include "app/Version.h"
@@ -253,6 +254,13 @@ void MainWindow::createMenus() {
     file->addSeparator();
     file->addAction(files_->saveAction());
     file->addAction(files_->saveAsAction());
+    QAction* buildSheet = file->addAction(tr("&Build Sheet…"));
+    buildSheet->setObjectName(QStringLiteral("BuildSheetAction"));
+    buildSheet->setStatusTip(tr("Write drilling templates, string lengths and the threading order for fabrication"));
+    connect(buildSheet, &QAction::triggered, this, [this] {
+        BuildSheetDialog dialog(*document_, files_->currentPath(), this);
+        dialog.exec();
+    });
     file->addSeparator();
     QAction* replay = file->addAction(tr("Replay &Input…"));
     replay->setStatusTip(tr("Play a recorded cursor stream (tracked hands) into the editor"));

@@ -1,0 +1,533 @@
+// BuildSheetWriter: the CSV files, the drilling templates and the summary page (see the header).
+#include "BuildSheetWriter.h"
+
+#include "DrillingTemplate.h"
+
+#include <model/Document.h>
+#include <physics/DocumentPhysics.h>
+#include <views/OffscreenRenderer.h>
+
+#include <QDateTime>
+#include <QDir>
+#include <QFileInfo>
+#include <QFont>
+#include <QFontMetricsF>
+#include <QImage>
+#include <QPageLayout>
+#include <QPageSize>
+#include <QPainter>
+#include <QPdfWriter>
+#include <QRegularExpression>
+#include <QSaveFile>
+#include <QTemporaryDir>
+#include <QTextStream>
+
+#include <cmath>
+
+namespace app {
+
+namespace {
+
+QString num(double v, int decimals = 3) { return QString::number(v, 'f', decimals); }
+
+QString csvField(const QString& s)
+{
+    if (!s.contains(QLatin1Char(',')) && !s.contains(QLatin1Char('"')) && !s.contains(QLatin1Char('\n')) &&
+        !s.contains(QLatin1Char('\r')))
+        return s;
+    QString q = s;
+    q.replace(QLatin1String("\""), QLatin1String("\"\""));
+    return QLatin1Char('"') + q + QLatin1Char('"');
+}
+
+/// A CSV file written atomically, one row per call.
+class Csv {
+public:
+    explicit Csv(const QString& path) : file_(path) {}
+    bool open() { return file_.open(QIODevice::WriteOnly | QIODevice::Text); }
+    void row(const QStringList& fields)
+    {
+        QStringList quoted;
+        for (const QString& f : fields) quoted << csvField(f);
+        file_.write((quoted.join(QLatin1Char(',')) + QLatin1Char('\n')).toUtf8());
+    }
+    bool commit() { return file_.commit(); }
+    QString errorString() const { return file_.errorString(); }
+
+private:
+    QSaveFile file_;
+};
+
+QString hoopNameOf(const model::BuildSheet& sheet, model::HoopId id)
+{
+    const model::BuildSheetHoop* h = sheet.hoop(id);
+    return h ? h->name : QStringLiteral("hoop %1").arg(id.value);
+}
+
+struct HoleNames {
+    QString hoop, sector;
+};
+
+HoleNames namesOf(const model::BuildSheet& sheet, const model::HoleRef& ref)
+{
+    for (const model::BuildSheetHoop& h : sheet.hoops)
+        for (const model::BuildSheetSector& s : h.sectors)
+            if (s.id == ref.sector) return {h.name, s.name};
+    return {QString(), QStringLiteral("sector %1").arg(ref.sector.value)};
+}
+
+QString colourName(const QColor& c) { return c.name(QColor::HexRgb); }
+
+QString kindName(model::HookKind kind) { return kind == model::HookKind::Pin ? "pin" : "rope"; }
+
+// --- The summary page ----------------------------------------------------------------------------
+
+struct SummaryInput {
+    const model::BuildSheet* sheet = nullptr;
+    QString source;
+    QStringList images;      ///< rendered views (may be empty)
+    QString renderProblem;   ///< why there are no views
+    QString physicsLine;     ///< what the tensions came from
+    QStringList files;
+};
+
+void paintSummary(QPainter& p, double px, const SummaryInput& in)
+{
+    const double left = 15.0, right = 195.0;
+    double y = 18.0;
+    auto text = [&](double x, double yMm, double sizeMm, const QString& s, bool bold = false,
+                    const QColor& colour = Qt::black) {
+        QFont f(QStringLiteral("DejaVu Sans"));
+        f.setPixelSize(std::max(1, int(std::lround(sizeMm * 1.4 * px))));
+        f.setBold(bold);
+        p.setFont(f);
+        p.setPen(colour);
+        p.drawText(QPointF(x * px, yMm * px), s);
+    };
+    const model::BuildSheet& sheet = *in.sheet;
+    text(left, y, 5.0, QStringLiteral("Build sheet — %1").arg(in.source), true);
+    y += 6.0;
+    text(left, y, 2.4, QStringLiteral("StringSculpt, %1. Lengths in mm unless marked m.")
+                           .arg(QDateTime::currentDateTimeUtc().toString(QStringLiteral("yyyy-MM-dd hh:mm 'UTC'"))));
+    y += 4.0;
+
+    // Views: the iso view large, front and top below it.
+    const QRectF big(left, y, right - left, 95.0);
+    const QRectF small1(left, big.bottom() + 2.0, (right - left) / 2 - 1.0, 62.0);
+    const QRectF small2(small1.right() + 2.0, small1.top(), small1.width(), small1.height());
+    const QRectF boxes[] = {big, small1, small2};
+    const char* titles[] = {"iso", "front", "top"};
+    for (int i = 0; i < 3; ++i) {
+        const QRectF box(boxes[i].x() * px, boxes[i].y() * px, boxes[i].width() * px, boxes[i].height() * px);
+        p.setPen(QPen(QColor(0x99, 0x99, 0x99), 0.2 * px));
+        p.drawRect(box);
+        const QImage image = i < in.images.size() ? QImage(in.images[i]) : QImage();
+        if (!image.isNull()) {
+            QSizeF s = image.size();
+            s.scale(box.size(), Qt::KeepAspectRatio);
+            p.drawImage(QRectF(box.center() - QPointF(s.width() / 2, s.height() / 2), s), image);
+            text(boxes[i].x() + 1.5, boxes[i].y() + 4.0, 2.4, QString::fromLatin1(titles[i]), true);
+        } else if (i == 0) {
+            text(boxes[i].x() + 4.0, boxes[i].center().y(), 2.6,
+                 QStringLiteral("Views not rendered: %1").arg(in.renderProblem.left(110)));
+        }
+    }
+    y = small1.bottom() + 7.0;
+
+    // Counts.
+    int sectors = 0;
+    for (const model::BuildSheetHoop& h : sheet.hoops) sectors += int(h.sectors.size());
+    int ropes = 0;
+    double ropeCut = 0.0;
+    for (const model::BuildSheetHookString& h : sheet.hooks)
+        if (h.kind == model::HookKind::Rope) {
+            ++ropes;
+            ropeCut += h.cutLengthMm;
+        }
+    text(left, y, 3.0, QStringLiteral("Counts"), true);
+    y += 5.0;
+    text(left, y, 2.6,
+         QStringLiteral("%1 hoops · %2 sectors · %3 holes · %4 stringings · %5 strings · %6 hooks")
+             .arg(QString::number(sheet.hoops.size()), QString::number(sectors), QString::number(sheet.holeCount()),
+                  QString::number(sheet.stringings.size()), QString::number(sheet.stringCount()),
+                  QString::number(sheet.hooks.size())));
+    y += 4.5;
+    text(left, y, 2.6,
+         QStringLiteral("Knot allowance: %1 mm per string end (2 × %1 mm per string).")
+             .arg(num(sheet.knotAllowanceMm, 1)));
+    y += 4.5;
+    text(left, y, 2.6, in.physicsLine);
+    y += 8.0;
+
+    // Thread per colour.
+    text(left, y, 3.0, QStringLiteral("Thread per colour"), true);
+    y += 5.0;
+    const double cols[] = {left, left + 28, left + 52, left + 72, left + 104, left + 124, left + 146};
+    const char* heads[] = {"colour", "stringings", "strings", "cut singly (m)", "threads", "laced (m)",
+                           "of it runs (m)"};
+    for (int c = 0; c < 7; ++c) text(cols[c] + (c == 0 ? 6 : 0), y, 2.4, QString::fromLatin1(heads[c]), true);
+    y += 4.5;
+    for (const model::ColourTotal& t : sheet.totals) {
+        if (y > 270) break;
+        p.setPen(QPen(Qt::black, 0.15 * px));
+        p.setBrush(t.colour);
+        p.drawRect(QRectF(left * px, (y - 3.0) * px, 4.0 * px, 3.5 * px));
+        p.setBrush(Qt::NoBrush);
+        text(cols[0] + 6, y, 2.4, colourName(t.colour));
+        text(cols[1], y, 2.4, QString::number(t.stringings));
+        text(cols[2], y, 2.4, QString::number(t.strings));
+        text(cols[3], y, 2.4, num(t.cutLengthMm / 1000.0, 2));
+        text(cols[4], y, 2.4, QString::number(t.threads));
+        text(cols[5], y, 2.4, num(t.threadedLengthMm / 1000.0, 2));
+        text(cols[6], y, 2.4, num(t.runLengthMm / 1000.0, 2));
+        y += 4.5;
+    }
+    if (ropes > 0) {
+        text(left, y, 2.4,
+             QStringLiteral("Hook strings: %1 ropes, %2 m cut in all (rest length + 2 knots).")
+                 .arg(QString::number(ropes), num(ropeCut / 1000.0, 2)));
+        y += 4.5;
+    }
+    y += 2.0;
+    text(left, y, 2.2, QStringLiteral("cut singly: every string cut alone and knotted at both ends (strings.csv)."));
+    y += 3.8;
+    text(left, y, 2.2, QStringLiteral("laced: the continuous threads of threading.csv, runs along the hoops and "
+                                      "2 knots per thread included."));
+    y += 6.0;
+    text(left, y, 3.0, QStringLiteral("Files"), true);
+    y += 4.5;
+    QString line;
+    for (const QString& f : in.files) {
+        const QString name = QFileInfo(f).fileName();
+        if (line.size() + name.size() > 95) {
+            if (y > 285) break;
+            text(left, y, 2.2, line);
+            y += 3.6;
+            line.clear();
+        }
+        line += (line.isEmpty() ? QString() : QStringLiteral("  ")) + name;
+    }
+    if (!line.isEmpty() && y <= 285) text(left, y, 2.2, line);
+    text(left, 290.0, 2.2,
+         QStringLiteral("Print the templates at 100 % (actual size) and check their 100 mm scale bars before drilling."));
+}
+
+bool writeSummary(const SummaryInput& in, const QString& path, QString* error)
+{
+    {
+        QFile probe(path);
+        if (!probe.open(QIODevice::WriteOnly)) {
+            *error = QStringLiteral("cannot write '%1': %2").arg(path, probe.errorString());
+            return false;
+        }
+    }
+    QPdfWriter pdf(path);
+    pdf.setResolution(300);
+    pdf.setTitle(QStringLiteral("StringSculpt build sheet: %1").arg(in.source));
+    pdf.setCreator(QStringLiteral("StringSculpt"));
+    pdf.setPageLayout(QPageLayout(QPageSize(QPageSize::A4), QPageLayout::Portrait, QMarginsF(0, 0, 0, 0),
+                                  QPageLayout::Millimeter));
+    QPainter p;
+    if (!p.begin(&pdf)) {
+        *error = QStringLiteral("cannot write '%1': the PDF could not be started").arg(path);
+        return false;
+    }
+    paintSummary(p, 300.0 / 25.4, in);
+    if (!p.end()) {
+        *error = QStringLiteral("cannot write '%1': the PDF could not be finished").arg(path);
+        return false;
+    }
+    return true;
+}
+
+} // namespace
+
+QString templateBaseName(const model::BuildSheet& sheet, model::HoopId hoop)
+{
+    auto reduce = [](const model::BuildSheetHoop& h) {
+        QString s = h.name;
+        s.replace(QRegularExpression(QStringLiteral("[^A-Za-z0-9_-]+")), QStringLiteral("_"));
+        s.remove(QRegularExpression(QStringLiteral("^_+|_+$")));
+        if (s.isEmpty()) s = QStringLiteral("hoop-%1").arg(h.id.value);
+        return s.left(60);
+    };
+    const model::BuildSheetHoop* self = sheet.hoop(hoop);
+    if (!self) return QStringLiteral("hoop-%1").arg(hoop.value);
+    const QString base = reduce(*self);
+    int same = 0;
+    for (const model::BuildSheetHoop& h : sheet.hoops)
+        if (reduce(h).compare(base, Qt::CaseInsensitive) == 0) ++same;
+    return same > 1 ? QStringLiteral("%1-%2").arg(base).arg(hoop.value) : base;
+}
+
+bool writeBuildSheet(const model::Document& document, const QString& folder, const BuildSheetWriteOptions& options,
+                     BuildSheetWriteResult* result, const BuildSheetProgress& progress)
+{
+    BuildSheetWriteResult local;
+    BuildSheetWriteResult& r = result ? *result : local;
+    r = BuildSheetWriteResult{};
+    auto fail = [&r](const QString& message, bool input = false) {
+        r.error = message;
+        r.inputError = input;
+        return false;
+    };
+    if (!std::isfinite(options.knotAllowanceMm) || options.knotAllowanceMm < 0.0)
+        return fail(QStringLiteral("the knot allowance must be a length >= 0 mm"), true);
+
+    const QFileInfo info(folder);
+    if (info.exists() && !info.isDir())
+        return fail(QStringLiteral("cannot write into '%1': it is a file, not a folder").arg(folder), true);
+    if (!QDir().mkpath(folder))
+        return fail(QStringLiteral("cannot create the folder '%1'").arg(folder), true);
+    const QDir dir(folder);
+    {
+        QFile probe(dir.filePath(QStringLiteral(".stringsculpt-write-test")));
+        if (!probe.open(QIODevice::WriteOnly))
+            return fail(QStringLiteral("cannot write into '%1': %2").arg(folder, probe.errorString()), true);
+        probe.close();
+        probe.remove();
+    }
+
+    const int totalSteps = 8 + int(document.hoops().size()) + (options.renderViews ? 3 : 0);
+    int step = 0;
+    auto report = [&](const QString& what) {
+        if (progress) progress(step, totalSteps, what);
+        ++step;
+    };
+
+    // Tensions from the static analysis, when asked for.
+    model::BuildSheetOptions sheetOptions;
+    sheetOptions.knotAllowanceMm = options.knotAllowanceMm;
+    QString physicsLine = QStringLiteral("Stretch correction: none (no tensions); cut = design length + 2 knots.");
+    if (options.withPhysics) {
+        report(QStringLiteral("static analysis"));
+        const physics::DocumentVerdict verdict = physics::analyseDocument(document);
+        if (!verdict.valid)
+            return fail(QStringLiteral("physics: %1").arg(verdict.reasons.value(0, QStringLiteral("the analysis failed"))));
+        for (const physics::StringingReport& s : verdict.stringings) sheetOptions.tensionsN.insert(s.id, s.tensionsN);
+        for (const physics::HookReport& h : verdict.hooks) sheetOptions.hookTensionsN.insert(h.id, h.tensionN);
+        physicsLine = QStringLiteral("Stretch correction: static tensions (%1, peak %2 N), cut = L/(1 + T/EA) + 2 knots.")
+                          .arg(verdict.stable ? QStringLiteral("stable") : QStringLiteral("not stable as drawn"),
+                               num(verdict.peakTensionN, 2));
+        if (!verdict.stable)
+            r.warnings << QStringLiteral("physics: the sculpture is not stable as drawn (%1); tensions are the best "
+                                         "static estimate")
+                              .arg(verdict.reasons.value(0));
+    } else {
+        ++step;
+    }
+    report(QStringLiteral("build sheet"));
+    r.sheet = model::makeBuildSheet(document, sheetOptions);
+    const model::BuildSheet& sheet = r.sheet;
+    r.holes = sheet.holeCount();
+    r.strings = sheet.stringCount();
+
+    auto openCsv = [&](Csv& csv, const QString& name) {
+        if (!csv.open()) return fail(QStringLiteral("cannot write '%1': %2").arg(dir.filePath(name), csv.errorString()));
+        return true;
+    };
+    auto commitCsv = [&](Csv& csv, const QString& name) {
+        if (!csv.commit()) return fail(QStringLiteral("cannot write '%1': %2").arg(dir.filePath(name), csv.errorString()));
+        r.files << dir.filePath(name);
+        return true;
+    };
+
+    // hoops.csv
+    report(QStringLiteral("hoops.csv"));
+    {
+        Csv csv(dir.filePath(QStringLiteral("hoops.csv")));
+        if (!openCsv(csv, QStringLiteral("hoops.csv"))) return false;
+        csv.row({"hoop_id", "hoop", "closed", "centreline_length_mm", "sectors", "holes", "datum_x_mm",
+                 "datum_y_mm", "datum_z_mm", "template_svg", "template_pdf", "template_pages",
+                 "template_width_mm"});
+        for (const model::BuildSheetHoop& h : sheet.hoops) {
+            const QString base = QStringLiteral("template-") + templateBaseName(sheet, h.id);
+            const double width = h.lengthMm + 2 * kTemplateMarginMm;
+            csv.row({QString::number(h.id.value), h.name, h.closed ? "yes" : "no", num(h.lengthMm),
+                     QString::number(h.sectors.size()), QString::number(h.holes.size()), num(h.datumWorld.x()),
+                     num(h.datumWorld.y()), num(h.datumWorld.z()), base + ".svg", base + ".pdf",
+                     QString::number(templatePageCount(width)), num(width)});
+        }
+        if (!commitCsv(csv, QStringLiteral("hoops.csv"))) return false;
+    }
+
+    // holes.csv
+    report(QStringLiteral("holes.csv"));
+    {
+        Csv csv(dir.filePath(QStringLiteral("holes.csv")));
+        if (!openCsv(csv, QStringLiteral("holes.csv"))) return false;
+        csv.row({"hoop_id", "hoop", "sector_id", "sector", "index", "arc_length_mm", "arc_fraction", "side_deg",
+                 "world_x_mm", "world_y_mm", "world_z_mm", "local_x_mm", "local_y_mm", "local_z_mm"});
+        for (const model::BuildSheetHoop& h : sheet.hoops)
+            for (const model::BuildSheetHole& hole : h.holes) {
+                const auto names = namesOf(sheet, {hole.sector, hole.index});
+                csv.row({QString::number(h.id.value), h.name, QString::number(hole.sector.value), names.sector,
+                         QString::number(hole.index), num(hole.arcLengthMm),
+                         num(h.lengthMm > 0 ? hole.arcLengthMm / h.lengthMm : 0.0, 6), num(hole.sideDeg, 2),
+                         num(hole.world.x()), num(hole.world.y()), num(hole.world.z()), num(hole.local.x()),
+                         num(hole.local.y()), num(hole.local.z())});
+            }
+        if (!commitCsv(csv, QStringLiteral("holes.csv"))) return false;
+    }
+
+    // strings.csv
+    report(QStringLiteral("strings.csv"));
+    {
+        Csv csv(dir.filePath(QStringLiteral("strings.csv")));
+        if (!openCsv(csv, QStringLiteral("strings.csv"))) return false;
+        csv.row({"stringing_id", "stringing", "colour", "pattern", "string", "a_hoop", "a_sector", "a_index",
+                 "b_hoop", "b_sector", "b_index", "design_length_mm", "tension_n", "ea_n",
+                 "unstretched_length_mm", "knot_allowance_mm", "cut_length_mm"});
+        for (const model::BuildSheetStringing& st : sheet.stringings)
+            for (const model::BuildSheetString& s : st.strings) {
+                const auto a = namesOf(sheet, s.a);
+                const auto b = namesOf(sheet, s.b);
+                csv.row({QString::number(st.id.value), st.name, colourName(st.colour), st.pattern,
+                         QString::number(s.index), a.hoop, a.sector, QString::number(s.a.index), b.hoop, b.sector,
+                         QString::number(s.b.index), num(s.designLengthMm), s.hasTension ? num(s.tensionN, 4) : "",
+                         num(st.material.stiffnessEaN, 1), num(s.unstretchedLengthMm),
+                         num(2 * sheet.knotAllowanceMm, 1), num(s.cutLengthMm)});
+            }
+        if (!commitCsv(csv, QStringLiteral("strings.csv"))) return false;
+    }
+
+    // threading.csv: one row per string passed, one per run along a hoop between trails.
+    report(QStringLiteral("threading.csv"));
+    {
+        Csv csv(dir.filePath(QStringLiteral("threading.csv")));
+        if (!openCsv(csv, QStringLiteral("threading.csv"))) return false;
+        csv.row({"stringing_id", "stringing", "colour", "thread", "step", "path", "kind", "string", "from_hoop",
+                 "from_sector", "from_index", "to_hoop", "to_sector", "to_index", "length_mm",
+                 "thread_length_mm"});
+        for (const model::BuildSheetStringing& st : sheet.stringings) {
+            const model::StringingThreading& th = st.threading;
+            for (int t = 0; t < int(th.threads.size()); ++t) {
+                const model::Thread& thread = th.threads[t];
+                int stepNo = 1;
+                auto hole = [&](const model::HoleRef& ref) {
+                    const auto n = namesOf(sheet, ref);
+                    return QStringList{n.hoop, n.sector, QString::number(ref.index)};
+                };
+                for (int k = 0; k < int(thread.paths.size()); ++k) {
+                    const model::ThreadPath& path = th.paths[thread.paths[k]];
+                    if (k > 0) {
+                        const model::HoleRef from = th.paths[thread.paths[k - 1]].steps.back().exit;
+                        const model::HoleRef to = path.steps.front().enter;
+                        csv.row(QStringList{QString::number(st.id.value), st.name, colourName(st.colour),
+                                            QString::number(t + 1), QString::number(stepNo++),
+                                            QString::number(thread.paths[k] + 1), "run", ""} +
+                                hole(from) + hole(to) +
+                                QStringList{num(thread.runsMm[k - 1]), num(thread.lengthMm)});
+                    }
+                    for (const model::ThreadStep& s : path.steps)
+                        csv.row(QStringList{QString::number(st.id.value), st.name, colourName(st.colour),
+                                            QString::number(t + 1), QString::number(stepNo++),
+                                            QString::number(thread.paths[k] + 1), "string",
+                                            QString::number(s.string)} +
+                                hole(s.enter) + hole(s.exit) +
+                                QStringList{num(st.strings[s.string].unstretchedLengthMm), num(thread.lengthMm)});
+                }
+            }
+        }
+        if (!commitCsv(csv, QStringLiteral("threading.csv"))) return false;
+    }
+
+    // hooks.csv
+    report(QStringLiteral("hooks.csv"));
+    {
+        Csv csv(dir.filePath(QStringLiteral("hooks.csv")));
+        if (!openCsv(csv, QStringLiteral("hooks.csv"))) return false;
+        csv.row({"hook_id", "hook", "kind", "hoop", "hook_x_mm", "hook_y_mm", "hook_z_mm", "attach_x_mm",
+                 "attach_y_mm", "attach_z_mm", "attach_local_x_mm", "attach_local_y_mm", "attach_local_z_mm",
+                 "length_mm", "design_distance_mm", "tension_n", "cut_length_mm"});
+        for (const model::BuildSheetHookString& h : sheet.hooks)
+            csv.row({QString::number(h.id.value), h.name, kindName(h.kind), hoopNameOf(sheet, h.hoop),
+                     num(h.hookWorld.x()), num(h.hookWorld.y()), num(h.hookWorld.z()), num(h.attachmentWorld.x()),
+                     num(h.attachmentWorld.y()), num(h.attachmentWorld.z()), num(h.attachmentLocal.x()),
+                     num(h.attachmentLocal.y()), num(h.attachmentLocal.z()), num(h.documentLengthMm),
+                     num(h.designDistanceMm), h.hasTension ? num(h.tensionN, 4) : "",
+                     h.kind == model::HookKind::Rope ? num(h.cutLengthMm) : ""});
+        if (!commitCsv(csv, QStringLiteral("hooks.csv"))) return false;
+    }
+
+    // totals.csv
+    report(QStringLiteral("totals.csv"));
+    {
+        Csv csv(dir.filePath(QStringLiteral("totals.csv")));
+        if (!openCsv(csv, QStringLiteral("totals.csv"))) return false;
+        csv.row({"colour", "stringings", "strings", "design_length_m", "cut_length_m", "paths", "threads",
+                 "run_length_m", "threaded_length_m"});
+        for (const model::ColourTotal& t : sheet.totals)
+            csv.row({colourName(t.colour), QString::number(t.stringings), QString::number(t.strings),
+                     num(t.designLengthMm / 1000.0, 4), num(t.cutLengthMm / 1000.0, 4), QString::number(t.paths),
+                     QString::number(t.threads), num(t.runLengthMm / 1000.0, 4),
+                     num(t.threadedLengthMm / 1000.0, 4)});
+        int ropes = 0;
+        double design = 0.0, cut = 0.0;
+        for (const model::BuildSheetHookString& h : sheet.hooks)
+            if (h.kind == model::HookKind::Rope) {
+                ++ropes;
+                design += h.documentLengthMm;
+                cut += h.cutLengthMm;
+            }
+        if (ropes > 0)
+            csv.row({"hooks", "0", QString::number(ropes), num(design / 1000.0, 4), num(cut / 1000.0, 4),
+                     QString::number(ropes), QString::number(ropes), num(0.0, 4), num(cut / 1000.0, 4)});
+        if (!commitCsv(csv, QStringLiteral("totals.csv"))) return false;
+    }
+
+    // Drilling templates.
+    for (const model::BuildSheetHoop& h : sheet.hoops) {
+        const QString base = QStringLiteral("template-") + templateBaseName(sheet, h.id);
+        report(base);
+        const TemplateLayout layout = layoutTemplate(h);
+        QString error;
+        if (!writeTemplateSvg(layout, dir.filePath(base + ".svg"), &error)) return fail(error);
+        r.files << dir.filePath(base + ".svg");
+        if (!writeTemplatePdf(layout, dir.filePath(base + ".pdf"), &error)) return fail(error);
+        r.files << dir.filePath(base + ".pdf");
+    }
+
+    // The summary: views first (each may fail alone: then the page says so).
+    SummaryInput summary;
+    summary.sheet = &sheet;
+    summary.source = options.sourceName.isEmpty() ? QStringLiteral("untitled") : options.sourceName;
+    summary.physicsLine = physicsLine;
+    QTemporaryDir tmp;
+    if (!options.renderViews) {
+        summary.renderProblem = QStringLiteral("not asked for");
+    } else if (!tmp.isValid()) {
+        summary.renderProblem = QStringLiteral("no temporary folder");
+    } else {
+        const views::CameraPreset presets[] = {views::CameraPreset::Iso, views::CameraPreset::Front,
+                                               views::CameraPreset::Top};
+        const QSize sizes[] = {QSize(1600, 840), QSize(900, 620), QSize(900, 620)};
+        for (int i = 0; i < 3; ++i) {
+            report(QStringLiteral("view %1").arg(views::cameraPresetName(presets[i])));
+            views::OffscreenRenderRequest request;
+            request.outputPng = tmp.filePath(QStringLiteral("view-%1.png").arg(i));
+            request.size = sizes[i];
+            request.view = presets[i];
+            request.document = &document;
+            QString error;
+            if (!views::renderToPng(request, &error)) {
+                summary.images.clear();
+                summary.renderProblem = error;
+                break;
+            }
+            summary.images << request.outputPng;
+        }
+        if (!summary.renderProblem.isEmpty())
+            r.warnings << QStringLiteral("summary.pdf without views: %1").arg(summary.renderProblem);
+    }
+    report(QStringLiteral("summary.pdf"));
+    summary.files = r.files;
+    summary.files << dir.filePath(QStringLiteral("summary.pdf"));
+    QString error;
+    if (!writeSummary(summary, dir.filePath(QStringLiteral("summary.pdf")), &error)) return fail(error);
+    r.files << dir.filePath(QStringLiteral("summary.pdf"));
+    if (progress) progress(totalSteps, totalSteps, QStringLiteral("done"));
+    return true;
+}
+
+} // namespace app
