@@ -10,3 +10,5 @@ stringsculpt_add_test(tst_app_recovery app SOURCES tst_recovery.cpp LIBS strings
 target_include_directories(tst_app_recovery PRIVATE ${PROJECT_SOURCE_DIR}/app)
 stringsculpt_add_test(tst_app_buildsheet_cli app SOURCES tst_buildsheet_cli.cpp LIBS model)
 add_dependencies(tst_app_buildsheet_cli stringsculpt-cli)
+stringsculpt_add_test(tst_app_buildsheet_dialog "app;gui" SOURCES tst_buildsheet_dialog.cpp LIBS stringsculpt_app)
+target_include_directories(tst_app_buildsheet_dialog PRIVATE ${PROJECT_SOURCE_DIR}/app)
