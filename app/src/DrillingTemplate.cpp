@@ -97,6 +97,7 @@ TemplateLayout layoutTemplate(const model::BuildSheetHoop& hoop)
             band(sector.startMm, L);
             band(0.0, sector.endMm);
         }
+        t.laneLabels.push_back({y0 + 3.6, QStringLiteral("%1 · side %2°").arg(sector.name, mm(sector.sideDeg))});
         const double shownEnd = sector.endMm > L ? sector.endMm - L : sector.endMm;
         t.texts.push_back({QPointF(x0 + sector.startMm + 1.0, y0 + 3.6), 2.0,
                            QStringLiteral("%1 · side %2° · %3 holes%4 · %5 → %6 mm")
@@ -210,6 +211,8 @@ void paintTemplatePage(QPainter& p, double px, const TemplateLayout& t, int k, i
              0, 0);
     const double stripBottom = top + t.heightMm - kScaleBandMm;
     if (k > 0) {
+        for (const auto& [y, label] : t.laneLabels)
+            drawText({QPointF(kPageMarginMm + 1.5, top + y), 2.0, label, -1, kSectorStroke, false}, 0, 0);
         drawLine({QPointF(kPageMarginMm, top), QPointF(kPageMarginMm, stripBottom), 0.3, kDatum, true}, 0, 0);
         drawText({QPointF(kPageMarginMm + 1.0, top - 1.0), 2.0,
                   QStringLiteral("◀ overlap: lay this edge on page %1's dashed line").arg(k), -1, kDatum, false},

@@ -58,6 +58,8 @@ struct TemplateLayout {
     double scaleBarMm = 100.0;  ///< length of the scale bar (shorter only for very short hoops)
     double scaleBarY = 0.0;     ///< baseline of the scale bar band (strip coordinates)
     QString title;
+    /// Per sector lane: the baseline of its short label, repeated at the left of every PDF page.
+    std::vector<std::pair<double, QString>> laneLabels;
     std::vector<Rect> rects;
     std::vector<Line> lines;
     std::vector<Circle> circles;
