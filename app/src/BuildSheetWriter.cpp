@@ -288,7 +288,7 @@ bool writeBuildSheet(const model::Document& document, const QString& folder, con
         probe.remove();
     }
 
-    const int totalSteps = 8 + int(document.hoops().size()) + (options.renderViews ? 3 : 0);
+    const int totalSteps = 9 + int(document.hoops().size()) + (options.renderViews ? 3 : 0);
     int step = 0;
     auto report = [&](const QString& what) {
         if (progress) progress(step, totalSteps, what);
@@ -495,7 +495,7 @@ bool writeBuildSheet(const model::Document& document, const QString& folder, con
     summary.physicsLine = physicsLine;
     QTemporaryDir tmp;
     if (!options.renderViews) {
-        summary.renderProblem = QStringLiteral("not asked for");
+        summary.renderProblem = QStringLiteral("left out (--no-views)");
     } else if (!tmp.isValid()) {
         summary.renderProblem = QStringLiteral("no temporary folder");
     } else {
