@@ -319,6 +319,10 @@ bool writeBuildSheet(const model::Document& document, const QString& folder, con
     report(QStringLiteral("build sheet"));
     r.sheet = model::makeBuildSheet(document, sheetOptions);
     const model::BuildSheet& sheet = r.sheet;
+    for (const model::Hoop& h : document.hoops())
+        if (!document.solidError(h.id).isEmpty())
+            r.warnings << QStringLiteral("hoop '%1' cannot be swept (%2): its holes and template come from a stand-in")
+                              .arg(h.name, document.solidError(h.id).section(QLatin1Char('\n'), 0, 0));
     r.holes = sheet.holeCount();
     r.strings = sheet.stringCount();
 

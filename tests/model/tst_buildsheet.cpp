@@ -216,6 +216,14 @@ private slots:
         }
     }
 
+    void hoopRuns()
+    {
+        QCOMPARE(hoopRunLength(10.0, 990.0, 1000.0, true), 20.0);  // the short way round the seam
+        QCOMPARE(hoopRunLength(10.0, 990.0, 1000.0, false), 980.0); // an open hoop has no way round
+        QCOMPARE(hoopRunLength(300.0, 100.0, 1000.0, true), 200.0);
+        QCOMPARE(hoopRunLength(0.0, 1000.0, 1000.0, true), 0.0);
+    }
+
     void eulerTrailsOfSmallGraphs()
     {
         // A path 0-1-2-3: one trail. A star with 4 leaves: 4 odd vertices -> 2 trails.
