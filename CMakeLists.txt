@@ -1,5 +1,6 @@
 # StringSculpt — a desktop editor for string sculptures (Qt 6 + VTK + Eigen + Bullet).
-# One library per folder, dependencies one way: sweep <- model <- {physics, input} <- views <- app.
+# One library per folder, dependencies one way: sweep <- model <- {physics, input} <- views <- app,
+# and model <- interchange <- app (mesh files through Assimp).
 cmake_minimum_required(VERSION 3.22)
 # C is enabled because Debian's VTK exports VTK::mpi, which needs MPI::MPI_C (see docs/ARCHITECTURE.md).
 project(StringSculpt VERSION 0.1.0 DESCRIPTION "String sculpture editor" LANGUAGES C CXX)
@@ -36,7 +37,8 @@ find_package(VTK REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonColor CommonTransforms
   FiltersCore FiltersSources FiltersGeneral
   RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation
-  InteractionStyle InteractionWidgets IOImage)
+  InteractionStyle InteractionWidgets IOImage
+  IOGeometry IOPLY IOImport) # the last three: tests/interchange reads exported files back with VTK
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
 pkg_check_modules(HIDAPI REQUIRED IMPORTED_TARGET hidapi-hidraw)
@@ -56,6 +58,7 @@ enable_testing()
 
 add_subdirectory(sweep)
 add_subdirectory(model)
+add_subdirectory(interchange)
 add_subdirectory(physics)
 add_subdirectory(input)
 add_subdirectory(views)

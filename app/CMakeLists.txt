@@ -51,11 +51,15 @@ add_library(stringsculpt_app STATIC
   cli/CheckCli.cpp
   cli/InputCli.h
   cli/InputCli.cpp
+  cli/InterchangeCli.h
+  cli/InterchangeCli.cpp
+  src/ExportDialog.h
+  src/ExportDialog.cpp
   ${PROJECT_SOURCE_DIR}/resources/resources.qrc
 )
 target_include_directories(stringsculpt_app PUBLIC include PRIVATE cli src .)
 target_compile_definitions(stringsculpt_app PUBLIC STRINGSCULPT_VERSION="${PROJECT_VERSION}")
-target_link_libraries(stringsculpt_app PUBLIC views Qt6::Widgets Qt6::Charts)
+target_link_libraries(stringsculpt_app PUBLIC views interchange Qt6::Widgets Qt6::Charts)
 stringsculpt_warnings(stringsculpt_app)
 
 add_executable(stringsculpt main.cpp)

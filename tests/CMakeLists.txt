@@ -13,6 +13,6 @@ function(stringsculpt_add_test name label)
     ENVIRONMENT "QT_QPA_PLATFORM=xcb;STRINGSCULPT_SOURCE_DIR=${PROJECT_SOURCE_DIR};STRINGSCULPT_BIN_DIR=${CMAKE_BINARY_DIR}/bin")
 endfunction()
 
-foreach(dir sweep model physics input views app bench)
+foreach(dir sweep model interchange physics input views app bench)
   add_subdirectory(${dir})
 endforeach()

@@ -3,6 +3,7 @@
 
 #include "CheckCli.h"
 #include "InputCli.h"
+#include "InterchangeCli.h"
 #include "ModelCli.h"
 #include "RenderCommand.h"
 #include "app/Version.h"
@@ -35,6 +36,12 @@ const std::vector<Subcommand>& subcommands() {
          &runValidateCommand},
         {"check", "check FILE [--json] [--simulate SECONDS]   does it hang? exit 0 stable, 1 unstable",
          &runCheckCommand},
+        {"export", "export FILE --out PATH [--format obj|stl|ply|ply-ascii|glb|3ds|x3d] [--strings tubes|lines|none] [--scale S]\n"
+                   "                                 mesh file of the sculpture (format from --out's extension by default;\n"
+                   "                                 millimetres, glb in metres; --scale S: file units per mm)",
+         &runExportCommand},
+        {"meshinfo", "meshinfo FILE [--units mm|cm|m|in]   triangles, closed yes/no, bounds, volume of a mesh file",
+         &runMeshInfoCommand},
         {"natnet-sim", "natnet-sim [--port P] [--rate HZ] [--version X.Y] [--script FILE] [--duration S]",
          &runNatnetSimCommand},
         {"natnet-listen", "natnet-listen --server ADDR [--port P] [--frames N] [--json]",

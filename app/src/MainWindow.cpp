@@ -4,6 +4,7 @@
 
 #include "DocumentFiles.h"
 #include "Docks.h"
+#include "ExportDialog.h"
 #include "app/Version.h"
 #include "model/Document.h"
 #include "model/UndoMacro.h"
@@ -29,6 +30,7 @@
 #include <QDockWidget>
 #include <QDragEnterEvent>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QDropEvent>
 #include <QLabel>
 #include <QMenuBar>
@@ -253,6 +255,16 @@ void MainWindow::createMenus() {
     file->addSeparator();
     file->addAction(files_->saveAction());
     file->addAction(files_->saveAsAction());
+    QAction* exportMesh = file->addAction(tr("&Export…"));
+    exportMesh->setObjectName(QStringLiteral("ExportAction"));
+    exportMesh->setStatusTip(tr("Write the sculpture as a mesh file: OBJ, STL, PLY, glTF, 3DS or X3D"));
+    connect(exportMesh, &QAction::triggered, this, [this] {
+        const QString current = files_->currentPath();
+        const QString suggested =
+            current.isEmpty() ? QString() : QFileInfo(current).absolutePath() + QLatin1Char('/') + QFileInfo(current).completeBaseName() + QStringLiteral(".obj");
+        if (ExportDialog::run(this, *document_, suggested))
+            statusBar()->showMessage(tr("Exported"), 5000);
+    });
     file->addSeparator();
     QAction* replay = file->addAction(tr("Replay &Input…"));
     replay->setStatusTip(tr("Play a recorded cursor stream (tracked hands) into the editor"));

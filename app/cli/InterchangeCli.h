@@ -1,0 +1,12 @@
+// InterchangeCli: the `export` and `meshinfo` subcommands of stringsculpt-cli (interchange library).
+//   export FILE --out PATH [--format F] [--strings tubes|lines|none] [--scale S]
+//       -> writes the sculpture as a mesh file; exit 0, 1 when writing fails, 2 on bad input
+//   meshinfo FILE [--units mm|cm|m|in]
+//       -> triangles, closed yes/no, bounds and volume of a mesh file; exit 0, or 2 when unreadable
+#pragma once
+
+#include <QStringList>
+#include <QTextStream>
+
+int runExportCommand(const QStringList& args, QTextStream& out, QTextStream& err);
+int runMeshInfoCommand(const QStringList& args, QTextStream& out, QTextStream& err);

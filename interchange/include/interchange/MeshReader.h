@@ -1,0 +1,59 @@
+// MeshReader: reads a mesh file (OBJ, 3DS, STL, PLY, glTF/GLB, COLLADA, X3D and whatever else
+// Assimp reads) into one merged sweep::TriangleMesh in millimetres, with the closedness check a
+// solid needs. Input is distrusted: size and triangle limits, non-finite vertices, malformed files
+// all give a one-line error and no result. readMeshFromMemory() is the core, also the entry point
+// for fuzzing (it never touches the file system except for files the data names, e.g. an MTL).
+#pragma once
+
+#include "interchange/MeshCheck.h"
+
+#include <sweep/HoopSolid.h>
+
+#include <QString>
+#include <QStringList>
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+
+namespace interchange {
+
+enum class LengthUnit { Millimetre, Centimetre, Metre, Inch };
+/// "mm", "cm", "m", "in" (also "inch") -> unit; nullopt otherwise.
+std::optional<LengthUnit> lengthUnitFromName(const QString& name);
+double millimetresPer(LengthUnit unit);
+
+struct ReadMeshOptions {
+    LengthUnit units = LengthUnit::Millimetre; // the file's unit
+    double scale = 0.0;          // explicit file-unit -> mm factor; 0: from `units`
+    bool allowOpen = false;      // accept meshes that are not closed (reported in the result)
+    /// glTF and X3D are y-up by convention, and Assimp hands 3DS and COLLADA over turned y-up:
+    /// turn those to z-up (ours). Other formats (OBJ, STL, PLY...) are taken as they are.
+    bool yUpToZUp = true;
+    double weldTolerance = 0.0;  // mm for the closedness check; 0: 1e-6 of the bounds diagonal
+    std::uint64_t maxFileBytes = 512ull * 1024 * 1024;
+    std::uint64_t maxTriangles = 20'000'000;
+};
+
+struct MeshReadResult {
+    sweep::TriangleMesh mesh;     // all triangles of all meshes, node transforms applied, mm
+    std::size_t triangleCount = 0;
+    std::size_t sourceMeshCount = 0; // meshes in the file that held triangles
+    QString format;               // Assimp's importer name ("Wavefront Object Importer"), or the hint
+    QString source;               // the path, or "memory"
+    MeshTopology topology;
+    bool closed = false;
+    bool consistentlyOriented = false;
+    bool flipped = false;         // closed but inside out: triangles were reversed
+    double volumeMm3 = 0.0;       // of the closed mesh (0 when open)
+    QStringList warnings;         // e.g. "material library 'a.mtl' not found"
+};
+
+/// Reads the file at path. nullopt with a one-line *error when it cannot.
+std::optional<MeshReadResult> readMesh(const QString& path, const ReadMeshOptions& options, QString* error);
+
+/// The same from memory: formatHint is the file extension ("obj", "stl", "glb"...), may be null or
+/// empty to let Assimp guess. Safe for any bytes (the fuzz entry point).
+std::optional<MeshReadResult> readMeshFromMemory(const char* data, std::size_t size, const char* formatHint,
+                                                 const ReadMeshOptions& options, QString* error);
+
+} // namespace interchange

@@ -1,0 +1,325 @@
+// MeshReader: Assimp import with limits, node transforms applied by hand, unit scale, normals
+// where missing, and the closedness check (see MeshReader.h).
+#include "interchange/MeshReader.h"
+
+#include <sweep/MassProperties.h>
+
+#include <assimp/Importer.hpp>
+#include <assimp/config.h>
+#include <assimp/importerdesc.h>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <cstring>
+#include <vector>
+
+namespace interchange {
+
+namespace {
+
+constexpr unsigned kImportFlags = aiProcess_Triangulate | aiProcess_SortByPType | aiProcess_ValidateDataStructure;
+
+struct ReadFailure {
+    QString message;
+};
+
+QString megabytes(std::uint64_t bytes) { return QString::number(bytes / (1024.0 * 1024.0), 'f', 1) + " MB"; }
+
+QString oneLine(QString text)
+{
+    text.replace(QLatin1Char('\n'), QLatin1Char(' '));
+    return text.simplified();
+}
+
+/// A binary STL is 84 bytes of header and count, then 50 bytes per triangle: refuse counts the
+/// file cannot hold before any importer reserves memory for them.
+void checkBinaryStl(const char* data, std::size_t size, std::uint64_t fileSize)
+{
+    if (size < 84) return;
+    if (std::strncmp(data, "solid", 5) == 0) {
+        // ASCII STL, unless the "solid" header is a lie of a binary exporter: trust the count when
+        // it matches the size exactly.
+        std::uint32_t count = 0;
+        std::memcpy(&count, data + 80, 4);
+        if (84ull + 50ull * count != fileSize) return;
+    }
+    std::uint32_t count = 0;
+    std::memcpy(&count, data + 80, 4); // little-endian on every platform we build for
+    const std::uint64_t needed = 84ull + 50ull * count;
+    if (needed > fileSize)
+        throw ReadFailure{QStringLiteral("binary STL claims %1 triangles (%2) but the file has only %3 bytes")
+                              .arg(count)
+                              .arg(megabytes(needed))
+                              .arg(fileSize)};
+    if (count == 0) throw ReadFailure{QStringLiteral("binary STL holds no triangles")};
+}
+
+void computeNormals(const aiMesh& mesh, std::vector<Eigen::Vector3d>& normals)
+{
+    normals.assign(mesh.mNumVertices, Eigen::Vector3d::Zero());
+    for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
+        const aiFace& face = mesh.mFaces[f];
+        if (face.mNumIndices != 3) continue;
+        const aiVector3D& a = mesh.mVertices[face.mIndices[0]];
+        const aiVector3D& b = mesh.mVertices[face.mIndices[1]];
+        const aiVector3D& c = mesh.mVertices[face.mIndices[2]];
+        const Eigen::Vector3d n = Eigen::Vector3d(b.x - a.x, b.y - a.y, b.z - a.z)
+                                      .cross(Eigen::Vector3d(c.x - a.x, c.y - a.y, c.z - a.z));
+        for (unsigned k = 0; k < 3; ++k) normals[face.mIndices[k]] += n; // area-weighted
+    }
+    for (Eigen::Vector3d& n : normals) n = n.norm() > 0.0 ? n.normalized() : Eigen::Vector3d::UnitZ();
+}
+
+QString importerName(const Assimp::Importer& importer, const QString& extension)
+{
+    if (extension.isEmpty()) return {};
+    const std::size_t index = importer.GetImporterIndex(extension.toLatin1().constData());
+    if (index == static_cast<std::size_t>(-1)) return extension.toUpper();
+    const aiImporterDesc* desc = importer.GetImporterInfo(index);
+    return desc && desc->mName ? QString::fromLatin1(desc->mName) : extension.toUpper();
+}
+
+/// Everything after Assimp has a scene: limits, merge, scale, topology.
+MeshReadResult finish(const aiScene& scene, const ReadMeshOptions& options, const QString& extension)
+{
+    MeshReadResult result;
+    std::uint64_t triangles = 0;
+    for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
+        const aiMesh* mesh = scene.mMeshes[m];
+        if (!mesh || !(mesh->mPrimitiveTypes & aiPrimitiveType_TRIANGLE)) continue;
+        for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
+            const aiVector3D& p = mesh->mVertices[v];
+            if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+                throw ReadFailure{QStringLiteral("vertex %1 of mesh %2 has a coordinate that is not a finite number")
+                                      .arg(v + 1)
+                                      .arg(m + 1)};
+        }
+    }
+
+    double scale = options.scale > 0.0 ? options.scale : millimetresPer(options.units);
+    if (!std::isfinite(scale) || scale <= 0.0) throw ReadFailure{QStringLiteral("scale must be a positive number")};
+    Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();
+    static const QStringList yUpFormats = {"glb", "gltf", "x3d", "x3db", "x3dv", "3ds", "dae", "zae"};
+    const bool yUp = options.yUpToZUp && yUpFormats.contains(extension);
+    if (yUp) axes << 1, 0, 0, 0, 0, -1, 0, 1, 0; // y-up -> z-up: (x, y, z) -> (x, -z, y)
+
+    // Walk the node tree (iteratively, depth-limited), instancing each mesh with its world transform.
+    struct Item {
+        const aiNode* node;
+        aiMatrix4x4 transform;
+        int depth;
+    };
+    std::vector<Item> stack;
+    if (scene.mRootNode) stack.push_back({scene.mRootNode, scene.mRootNode->mTransformation, 0});
+    sweep::TriangleMesh& out = result.mesh;
+    std::vector<Eigen::Vector3d> generated;
+    while (!stack.empty()) {
+        const Item item = stack.back();
+        stack.pop_back();
+        if (item.depth > 256) throw ReadFailure{QStringLiteral("node tree deeper than 256 levels")};
+        const aiMatrix4x4& t = item.transform;
+        Eigen::Matrix4d world;
+        world << t.a1, t.a2, t.a3, t.a4, t.b1, t.b2, t.b3, t.b4, t.c1, t.c2, t.c3, t.c4, t.d1, t.d2, t.d3, t.d4;
+        const Eigen::Matrix3d linear = world.topLeftCorner<3, 3>();
+        const Eigen::Vector3d offset = world.topRightCorner<3, 1>();
+        Eigen::Matrix3d normalMatrix = linear.inverse().transpose();
+        if (!normalMatrix.allFinite()) normalMatrix = Eigen::Matrix3d::Identity();
+        const bool mirrored = linear.determinant() < 0.0;
+        for (unsigned k = 0; k < item.node->mNumMeshes; ++k) {
+            const unsigned index = item.node->mMeshes[k];
+            if (index >= scene.mNumMeshes) continue;
+            const aiMesh* mesh = scene.mMeshes[index];
+            if (!mesh || !(mesh->mPrimitiveTypes & aiPrimitiveType_TRIANGLE) || mesh->mNumFaces == 0) continue;
+            triangles += mesh->mNumFaces;
+            if (triangles > options.maxTriangles)
+                throw ReadFailure{QStringLiteral("mesh has more than %1 triangles").arg(options.maxTriangles)};
+            ++result.sourceMeshCount;
+            const auto base = static_cast<std::uint32_t>(out.vertexCount());
+            if (!mesh->mNormals) computeNormals(*mesh, generated);
+            for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
+                const aiVector3D& p = mesh->mVertices[v];
+                const Eigen::Vector3d q = axes * (scale * (linear * Eigen::Vector3d(p.x, p.y, p.z) + offset));
+                if (!q.allFinite())
+                    throw ReadFailure{QStringLiteral("a vertex is not finite after the node transforms and scale")};
+                Eigen::Vector3d n = mesh->mNormals ? Eigen::Vector3d(mesh->mNormals[v].x, mesh->mNormals[v].y,
+                                                                     mesh->mNormals[v].z)
+                                                   : generated[v];
+                n = axes * (normalMatrix * n);
+                n = (n.allFinite() && n.norm() > 0.0) ? n.normalized() : Eigen::Vector3d::UnitZ();
+                for (int c = 0; c < 3; ++c) {
+                    out.positions.push_back(static_cast<float>(q[c]));
+                    out.normals.push_back(static_cast<float>(n[c]));
+                }
+                const bool hasUv = mesh->mTextureCoords[0] != nullptr;
+                out.uv.push_back(hasUv ? mesh->mTextureCoords[0][v].x : 0.0f);
+                out.uv.push_back(hasUv ? mesh->mTextureCoords[0][v].y : 0.0f);
+            }
+            for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+                const aiFace& face = mesh->mFaces[f];
+                if (face.mNumIndices != 3) continue; // SortByPType leaves only triangles here
+                for (unsigned c = 0; c < 3; ++c) {
+                    const unsigned corner = mirrored ? 2 - c : c; // keep outward orientation
+                    if (face.mIndices[corner] >= mesh->mNumVertices)
+                        throw ReadFailure{QStringLiteral("face index out of range")};
+                    out.indices.push_back(base + face.mIndices[corner]);
+                }
+            }
+        }
+        for (unsigned c = 0; c < item.node->mNumChildren; ++c)
+            if (const aiNode* child = item.node->mChildren[c])
+                stack.push_back({child, item.transform * child->mTransformation, item.depth + 1});
+    }
+    result.triangleCount = out.triangleCount();
+    if (result.triangleCount == 0) throw ReadFailure{QStringLiteral("file holds no triangles")};
+
+    result.topology = checkTopology(out, options.weldTolerance);
+    result.closed = result.topology.closed();
+    result.consistentlyOriented = result.topology.consistentlyOriented();
+    if (!result.closed && !options.allowOpen) {
+        QString message = QStringLiteral("mesh is not closed: %1 open edges").arg(result.topology.openEdges);
+        if (result.topology.nonManifoldEdges > 0)
+            message += QStringLiteral(", %1 edges shared by more than two triangles").arg(result.topology.nonManifoldEdges);
+        throw ReadFailure{message};
+    }
+    if (result.closed && !result.consistentlyOriented && !options.allowOpen)
+        throw ReadFailure{QStringLiteral("mesh is not consistently oriented: %1 edges run the same way in both "
+                                         "their triangles")
+                              .arg(result.topology.misorientedEdges)};
+    if (result.closed && result.consistentlyOriented) {
+        double volume = sweep::computeMassProperties(out, 1.0).volume;
+        if (volume < 0.0) {
+            for (std::size_t t = 0; t < out.triangleCount(); ++t) std::swap(out.indices[3 * t + 1], out.indices[3 * t + 2]);
+            for (float& n : out.normals) n = -n;
+            result.flipped = true;
+            result.warnings << QStringLiteral("mesh was inside out: triangles reversed");
+            volume = -volume;
+        }
+        result.volumeMm3 = volume;
+    }
+    return result;
+}
+
+void configure(Assimp::Importer& importer)
+{
+    // Points and lines are not surfaces: SortByPType drops them.
+    importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+    importer.SetPropertyBool(AI_CONFIG_IMPORT_NO_SKELETON_MESHES, true);
+}
+
+QStringList missingMaterialLibraries(const QString& path)
+{
+    QStringList warnings;
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly)) return warnings;
+    const QDir folder = QFileInfo(path).absoluteDir();
+    // mtllib lines sit near the top of an OBJ; look at the first 4 MB only.
+    const QByteArray head = file.read(4 * 1024 * 1024);
+    for (const QByteArray& raw : head.split('\n')) {
+        const QByteArray line = raw.trimmed();
+        if (!line.startsWith("mtllib")) continue;
+        const QString name = QString::fromUtf8(line.mid(6)).trimmed();
+        if (!name.isEmpty() && !QFileInfo::exists(folder.filePath(name)))
+            warnings << QStringLiteral("material library '%1' not found: default material used").arg(name);
+    }
+    return warnings;
+}
+
+} // namespace
+
+std::optional<LengthUnit> lengthUnitFromName(const QString& name)
+{
+    const QString n = name.trimmed().toLower();
+    if (n == QLatin1String("mm")) return LengthUnit::Millimetre;
+    if (n == QLatin1String("cm")) return LengthUnit::Centimetre;
+    if (n == QLatin1String("m")) return LengthUnit::Metre;
+    if (n == QLatin1String("in") || n == QLatin1String("inch")) return LengthUnit::Inch;
+    return std::nullopt;
+}
+
+double millimetresPer(LengthUnit unit)
+{
+    switch (unit) {
+    case LengthUnit::Millimetre: return 1.0;
+    case LengthUnit::Centimetre: return 10.0;
+    case LengthUnit::Metre: return 1000.0;
+    case LengthUnit::Inch: return 25.4;
+    }
+    return 1.0;
+}
+
+std::optional<MeshReadResult> readMeshFromMemory(const char* data, std::size_t size, const char* formatHint,
+                                                 const ReadMeshOptions& options, QString* error)
+{
+    const QString hint = formatHint ? QString::fromLatin1(formatHint).toLower() : QString();
+    try {
+        if (!data || size == 0) throw ReadFailure{QStringLiteral("file is empty")};
+        if (size > options.maxFileBytes)
+            throw ReadFailure{QStringLiteral("file is %1, over the %2 limit").arg(megabytes(size), megabytes(options.maxFileBytes))};
+        if (hint == QLatin1String("stl")) checkBinaryStl(data, size, size);
+        Assimp::Importer importer;
+        configure(importer);
+        const QByteArray hintBytes = hint.toLatin1();
+        const aiScene* scene = importer.ReadFileFromMemory(data, size, kImportFlags, hintBytes.constData());
+        if (!scene) throw ReadFailure{QStringLiteral("cannot read mesh: %1").arg(oneLine(QString::fromUtf8(importer.GetErrorString())))};
+        MeshReadResult result = finish(*scene, options, hint);
+        result.format = importerName(importer, hint);
+        result.source = QStringLiteral("memory");
+        return result;
+    } catch (const ReadFailure& failure) {
+        if (error) *error = failure.message;
+    } catch (const std::bad_alloc&) {
+        if (error) *error = QStringLiteral("out of memory reading the mesh");
+    } catch (const std::exception& e) {
+        if (error) *error = QStringLiteral("cannot read mesh: %1").arg(oneLine(QString::fromLocal8Bit(e.what())));
+    }
+    return std::nullopt;
+}
+
+std::optional<MeshReadResult> readMesh(const QString& path, const ReadMeshOptions& options, QString* error)
+{
+    auto fail = [&](const QString& message) -> std::optional<MeshReadResult> {
+        if (error) *error = QStringLiteral("%1: %2").arg(path, message);
+        return std::nullopt;
+    };
+    const QFileInfo info(path);
+    if (!info.exists()) return fail(QStringLiteral("no such file"));
+    if (info.isDir()) return fail(QStringLiteral("is a folder, not a mesh file"));
+    const auto size = static_cast<std::uint64_t>(info.size());
+    if (size == 0) return fail(QStringLiteral("file is empty"));
+    if (size > options.maxFileBytes)
+        return fail(QStringLiteral("file is %1, over the %2 limit").arg(megabytes(size), megabytes(options.maxFileBytes)));
+    const QString extension = info.suffix().toLower();
+    try {
+        QFile file(path);
+        if (!file.open(QIODevice::ReadOnly)) return fail(file.errorString());
+        if (extension == QLatin1String("stl")) {
+            const QByteArray head = file.read(84);
+            checkBinaryStl(head.constData(), static_cast<std::size_t>(head.size()), size);
+        }
+        file.close();
+        Assimp::Importer importer;
+        configure(importer);
+        const aiScene* scene = importer.ReadFile(QFile::encodeName(info.absoluteFilePath()).toStdString(), kImportFlags);
+        if (!scene)
+            return fail(QStringLiteral("cannot read mesh: %1").arg(oneLine(QString::fromUtf8(importer.GetErrorString()))));
+        MeshReadResult result = finish(*scene, options, extension);
+        result.format = importerName(importer, extension);
+        result.source = path;
+        if (extension == QLatin1String("obj")) result.warnings << missingMaterialLibraries(path);
+        return result;
+    } catch (const ReadFailure& failure) {
+        return fail(failure.message);
+    } catch (const std::bad_alloc&) {
+        return fail(QStringLiteral("out of memory reading the mesh"));
+    } catch (const std::exception& e) {
+        return fail(QStringLiteral("cannot read mesh: %1").arg(oneLine(QString::fromLocal8Bit(e.what()))));
+    }
+}
+
+} // namespace interchange

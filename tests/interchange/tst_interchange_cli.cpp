@@ -1,0 +1,188 @@
+// stringsculpt-cli export and meshinfo as a user runs them: exit codes 0 / 1 / 2, one-line errors,
+// files written, and meshinfo's figures for an exported example.
+#include "InterchangeTestSupport.h"
+
+#include <QFileInfo>
+#include <QProcess>
+#include <QRegularExpression>
+#include <QTemporaryDir>
+#include <QtTest>
+
+using namespace testsupport;
+
+namespace {
+
+struct Result {
+    int exitCode = -1;
+    QString out;
+    QString err;
+};
+
+Result runCli(const QStringList& args)
+{
+    QProcess process;
+    process.start(qEnvironmentVariable("STRINGSCULPT_BIN_DIR") + QStringLiteral("/stringsculpt-cli"), args);
+    if (!process.waitForFinished(120000)) {
+        process.kill();
+        return {};
+    }
+    return {process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -2,
+            QString::fromUtf8(process.readAllStandardOutput()), QString::fromUtf8(process.readAllStandardError())};
+}
+
+QString example(const QString& name)
+{
+    return qEnvironmentVariable("STRINGSCULPT_SOURCE_DIR") + QStringLiteral("/resources/examples/") + name;
+}
+
+/// "key: value" from meshinfo's output.
+QString field(const QString& out, const QString& key)
+{
+    const QRegularExpression re(QStringLiteral("^%1: (.*)$").arg(QRegularExpression::escape(key)),
+                                QRegularExpression::MultilineOption);
+    const auto m = re.match(out);
+    return m.hasMatch() ? m.captured(1).trimmed() : QString();
+}
+
+} // namespace
+
+class TestInterchangeCli : public QObject {
+    Q_OBJECT
+private slots:
+    void helpListsCommands();
+    void exportEachFormat_data();
+    void exportEachFormat();
+    void exportErrors_data();
+    void exportErrors();
+    void exportUnwritableIsFailure();
+    void meshinfoOfExportedStl();
+    void meshinfoUnitsAndErrors();
+
+private:
+    QTemporaryDir tmp_;
+};
+
+void TestInterchangeCli::helpListsCommands()
+{
+    const Result r = runCli({QStringLiteral("--help")});
+    QCOMPARE(r.exitCode, 0);
+    QVERIFY(r.out.contains(QStringLiteral("export FILE --out PATH")));
+    QVERIFY(r.out.contains(QStringLiteral("meshinfo FILE")));
+    const Result usage = runCli({QStringLiteral("export")});
+    QCOMPARE(usage.exitCode, 2);
+    QVERIFY(isOneLine(usage.err));
+}
+
+void TestInterchangeCli::exportEachFormat_data()
+{
+    QTest::addColumn<QString>("example");
+    QTest::addColumn<QStringList>("extra");
+    QTest::addColumn<QString>("file");
+    QTest::newRow("obj") << "hyperboloid.sculpt" << QStringList{} << "h.obj";
+    QTest::newRow("obj lines") << "gabo_s.sculpt" << QStringList{"--strings", "lines"} << "g.obj";
+    QTest::newRow("stl --format") << "tensegrity_demo.sculpt" << QStringList{"--format", "stl"} << "t.mesh";
+    QTest::newRow("ply none") << "freehand.sculpt" << QStringList{"--strings", "none"} << "f.ply";
+    QTest::newRow("glb") << "reversible_pair.sculpt" << QStringList{} << "r.glb";
+    QTest::newRow("3ds scaled") << "stable_hanging_pair.sculpt" << QStringList{"--scale", "0.1"} << "s.3ds";
+    QTest::newRow("x3d") << "cannot_hang_as_drawn.sculpt" << QStringList{"--strings", "tubes"} << "c.x3d";
+}
+
+void TestInterchangeCli::exportEachFormat()
+{
+    QFETCH(QString, example);
+    QFETCH(QStringList, extra);
+    QFETCH(QString, file);
+    const QString out = tmp_.filePath(file);
+    const Result r = runCli(QStringList{QStringLiteral("export"), ::example(example), QStringLiteral("--out"), out} + extra);
+    QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+    QVERIFY(QFileInfo(out).size() > 100);
+    if (file.endsWith(QLatin1String(".obj"))) QVERIFY(QFileInfo::exists(out.chopped(4) + QStringLiteral(".mtl")));
+    if (extra.contains(QStringLiteral("lines"))) QVERIFY(readFile(out).contains("\nl "));
+}
+
+void TestInterchangeCli::exportErrors_data()
+{
+    QTest::addColumn<QStringList>("args");
+    QTest::addColumn<QString>("message");
+    const QString sculpt = example(QStringLiteral("hyperboloid.sculpt"));
+    const QString out = tmp_.filePath(QStringLiteral("e.obj"));
+    QTest::newRow("no --out") << QStringList{"export", sculpt} << "usage";
+    QTest::newRow("unknown format") << QStringList{"export", sculpt, "--out", out, "--format", "docx"} << "unknown format 'docx'";
+    QTest::newRow("unknown extension") << QStringList{"export", sculpt, "--out", tmp_.filePath("e.docx")} << "cannot tell the format";
+    QTest::newRow("lines in stl") << QStringList{"export", sculpt, "--out", tmp_.filePath("e.stl"), "--strings", "lines"} << "cannot hold lines";
+    QTest::newRow("bad strings") << QStringList{"export", sculpt, "--out", out, "--strings", "ropes"} << "tubes, lines or none";
+    QTest::newRow("bad scale") << QStringList{"export", sculpt, "--out", out, "--scale", "-2"} << "positive number";
+    QTest::newRow("missing file") << QStringList{"export", tmp_.filePath("absent.sculpt"), "--out", out} << "absent.sculpt";
+    QTest::newRow("not a sculpture") << QStringList{"export", qEnvironmentVariable("STRINGSCULPT_SOURCE_DIR") + "/README.md", "--out", out}
+                                     << "README.md";
+}
+
+void TestInterchangeCli::exportErrors()
+{
+    QFETCH(QStringList, args);
+    QFETCH(QString, message);
+    const Result r = runCli(args);
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(isOneLine(r.err), qPrintable(r.err));
+    QVERIFY2(r.err.contains(message), qPrintable(r.err));
+    QVERIFY(!QFileInfo::exists(tmp_.filePath(QStringLiteral("e.obj"))));
+}
+
+void TestInterchangeCli::exportUnwritableIsFailure()
+{
+    const QString out = tmp_.filePath(QStringLiteral("no/such/folder/x.stl"));
+    const Result r = runCli({QStringLiteral("export"), example(QStringLiteral("hyperboloid.sculpt")), QStringLiteral("--out"), out});
+    QCOMPARE(r.exitCode, 1);
+    QVERIFY2(isOneLine(r.err), qPrintable(r.err));
+    QVERIFY(r.err.contains(QStringLiteral("does not exist")));
+}
+
+void TestInterchangeCli::meshinfoOfExportedStl()
+{
+    const QString stl = tmp_.filePath(QStringLiteral("info.stl"));
+    Result r = runCli({QStringLiteral("export"), example(QStringLiteral("hyperboloid.sculpt")), QStringLiteral("--out"), stl,
+                       QStringLiteral("--strings"), QStringLiteral("none")});
+    QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+    r = runCli({QStringLiteral("meshinfo"), stl});
+    QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+    // Two closed hoops: closed, oriented, a positive volume.
+    QVERIFY(field(r.out, QStringLiteral("triangles")).toLongLong() > 1000);
+    QCOMPARE(field(r.out, QStringLiteral("closed")), QStringLiteral("yes"));
+    QCOMPARE(field(r.out, QStringLiteral("consistently oriented")), QStringLiteral("yes"));
+    const double volume = field(r.out, QStringLiteral("volume (mm^3)")).toDouble();
+    QVERIFY(volume > 1000.0);
+    QCOMPARE(field(r.out, QStringLiteral("bounds min (mm)")).split(' ').size(), 3);
+
+    // The same file read as centimetres: 1000 times the volume.
+    const Result cm = runCli({QStringLiteral("meshinfo"), stl, QStringLiteral("--units"), QStringLiteral("cm")});
+    QCOMPARE(cm.exitCode, 0);
+    const double volumeCm = field(cm.out, QStringLiteral("volume (mm^3)")).toDouble();
+    QVERIFY2(std::abs(volumeCm / volume - 1000.0) < 0.01, qPrintable(cm.out));
+
+    // An open mesh: reported, not refused.
+    const QString open = tmp_.filePath(QStringLiteral("open.obj"));
+    QVERIFY(writeFile(open, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"));
+    const Result o = runCli({QStringLiteral("meshinfo"), open});
+    QCOMPARE(o.exitCode, 0);
+    QVERIFY2(field(o.out, QStringLiteral("closed")).startsWith(QStringLiteral("no (3 open edges")), qPrintable(o.out));
+}
+
+void TestInterchangeCli::meshinfoUnitsAndErrors()
+{
+    Result r = runCli({QStringLiteral("meshinfo"), tmp_.filePath(QStringLiteral("absent.stl"))});
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY(isOneLine(r.err));
+    QVERIFY(r.err.contains(QStringLiteral("no such file")));
+    r = runCli({QStringLiteral("meshinfo"), example(QStringLiteral("hyperboloid.sculpt"))});
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(isOneLine(r.err), qPrintable(r.err));
+    r = runCli({QStringLiteral("meshinfo"), tmp_.filePath(QStringLiteral("x.stl")), QStringLiteral("--units"), QStringLiteral("parsec")});
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY(r.err.contains(QStringLiteral("mm, cm, m or in")));
+    r = runCli({QStringLiteral("meshinfo")});
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY(r.err.contains(QStringLiteral("usage")));
+}
+
+QTEST_GUILESS_MAIN(TestInterchangeCli)
+#include "tst_interchange_cli.moc"

@@ -1,0 +1,354 @@
+// interchange::readMesh: round trips of a torus through every export format (closed, volume within
+// 1 %), open and badly oriented meshes, unit scales, and hostile files (truncated, NaN, missing
+// MTL, a binary STL claiming 2^27 triangles, empty, not a mesh, random bytes) — a clear one-line
+// error and no crash.
+#include "InterchangeTestSupport.h"
+
+#include <interchange/Export.h>
+#include <interchange/MeshCheck.h>
+#include <interchange/MeshReader.h>
+#include <sweep/MassProperties.h>
+
+#include <QRandomGenerator>
+#include <QTemporaryDir>
+#include <QtTest>
+
+using namespace testsupport;
+
+namespace {
+
+// A unit tetrahedron (counter-clockwise seen from outside), faces as OBJ lines.
+const char* kTetraVertices = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n";
+const char* kTetraFaces[4] = {"f 1 3 2\n", "f 1 2 4\n", "f 1 4 3\n", "f 2 3 4\n"};
+const char* kTetraFacesReversed[4] = {"f 1 2 3\n", "f 1 4 2\n", "f 1 3 4\n", "f 2 4 3\n"};
+
+QByteArray tetra(int faces = 4, bool reversed = false, int flipOne = -1)
+{
+    QByteArray obj = kTetraVertices;
+    for (int f = 0; f < faces; ++f) obj += (reversed != (f == flipOne)) ? kTetraFacesReversed[f] : kTetraFaces[f];
+    return obj;
+}
+
+} // namespace
+
+class TestReader : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase();
+    void roundTripTorus_data();
+    void roundTripTorus();
+    void tubeIsClosed();
+    void tetraVolumeAndUnits();
+    void openMeshIsReported();
+    void openMeshAllowed();
+    void insideOutIsFlipped();
+    void inconsistentOrientationIsReported();
+    void truncatedObj();
+    void nonFiniteVertices_data();
+    void nonFiniteVertices();
+    void objWithMissingMtlLoadsWithWarning();
+    void stlClaimingHugeTriangleCount();
+    void emptyAndMissingFiles();
+    void nonMeshFile();
+    void limits();
+    void randomBytesNeverCrash();
+
+private:
+    QTemporaryDir tmp_;
+    double torusVolume_ = 0.0;
+    model::Document torus_;
+};
+
+void TestReader::initTestCase()
+{
+    QVERIFY(tmp_.isValid());
+    model::DocumentData data;
+    const model::HoopId id = addTorus(data);
+    torus_.reset(data);
+    torusVolume_ = torus_.solid(id).massProperties(1.0).volume;
+    const double exact = M_PI * 10.0 * 10.0 * 2.0 * M_PI * 100.0; // pi r^2 * 2 pi R
+    QVERIFY2(std::abs(torusVolume_ - exact) < 0.01 * exact, qPrintable(QString::number(torusVolume_)));
+}
+
+void TestReader::roundTripTorus_data()
+{
+    QTest::addColumn<QString>("extension");
+    QTest::addColumn<QString>("units");
+    QTest::newRow("obj") << "obj" << "mm";
+    QTest::newRow("stl") << "stl" << "mm";
+    QTest::newRow("ply") << "ply" << "mm";
+    QTest::newRow("ply-ascii") << "ply-ascii" << "mm";
+    QTest::newRow("glb (metres)") << "glb" << "m";
+    QTest::newRow("3ds") << "3ds" << "mm";
+    QTest::newRow("x3d") << "x3d" << "mm";
+}
+
+void TestReader::roundTripTorus()
+{
+    QFETCH(QString, extension);
+    QFETCH(QString, units);
+    interchange::ExportOptions options;
+    options.format = interchange::formatFromName(extension);
+    if (extension == QLatin1String("ply-ascii")) extension = QStringLiteral("ply");
+    const QString path = tmp_.filePath(QStringLiteral("torus_%1.%2").arg(QString::fromLatin1(QTest::currentDataTag()).left(3), extension));
+    options.strings = interchange::StringsAs::None;
+    QString error;
+    QVERIFY2(interchange::exportDocument(torus_, options, path, &error), qPrintable(error));
+
+    interchange::ReadMeshOptions read;
+    read.units = *interchange::lengthUnitFromName(units);
+    const auto result = interchange::readMesh(path, read, &error);
+    QVERIFY2(result, qPrintable(error));
+    QVERIFY(result->closed);
+    QVERIFY(result->consistentlyOriented);
+    QVERIFY(!result->flipped);
+    QCOMPARE(result->triangleCount, torus_.solid(torus_.hoops().front().id).mesh().triangleCount());
+    QVERIFY2(std::abs(result->volumeMm3 - torusVolume_) < 0.01 * torusVolume_,
+             qPrintable(QStringLiteral("%1 vs %2").arg(result->volumeMm3).arg(torusVolume_)));
+    // World placement survives (glb: y-up in the file, z-up again after reading).
+    Eigen::AlignedBox3d box;
+    for (std::size_t v = 0; v < result->mesh.vertexCount(); ++v)
+        box.extend(Eigen::Vector3d(result->mesh.positions[3 * v], result->mesh.positions[3 * v + 1],
+                                   result->mesh.positions[3 * v + 2]));
+    const Eigen::AlignedBox3d expected = torus_.bounds();
+    QVERIFY2((box.center() - expected.center()).norm() < 1.0,
+             qPrintable(QStringLiteral("centre %1 %2 %3").arg(box.center().x()).arg(box.center().y()).arg(box.center().z())));
+    QCOMPARE(result->mesh.normals.size(), result->mesh.positions.size());
+    QCOMPARE(result->mesh.uv.size(), result->mesh.vertexCount() * 2);
+
+    // The same bytes through the memory entry point (the fuzz target's path).
+    const QByteArray bytes = readFile(path);
+    if (extension != QLatin1String("obj")) { // OBJ's MTL is a side file
+        const auto fromMemory = interchange::readMeshFromMemory(bytes.constData(), bytes.size(),
+                                                                extension.toLatin1().constData(), read, &error);
+        QVERIFY2(fromMemory, qPrintable(error));
+        QCOMPARE(fromMemory->triangleCount, result->triangleCount);
+        QVERIFY(std::abs(fromMemory->volumeMm3 - result->volumeMm3) < 1e-6 * result->volumeMm3);
+    }
+}
+
+void TestReader::tubeIsClosed()
+{
+    sweep::TriangleMesh mesh;
+    interchange::appendTube(mesh, Eigen::Vector3d(1, 2, 3), Eigen::Vector3d(11, 2, 3), 0.5, 6);
+    QCOMPARE(mesh.vertexCount(), interchange::tubeVertexCount(6));
+    QCOMPARE(mesh.triangleCount(), interchange::tubeTriangleCount(6));
+    const interchange::MeshTopology t = interchange::checkTopology(mesh);
+    QVERIFY(t.closed());
+    QVERIFY(t.consistentlyOriented());
+    QCOMPARE(t.weldedVertexCount, std::size_t(12));
+    const double hexagon = 3.0 * std::sqrt(3.0) / 2.0 * 0.25; // area of a regular hexagon of radius 0.5
+    QVERIFY(std::abs(sweep::computeMassProperties(mesh, 1.0).volume - hexagon * 10.0) < 1e-4);
+}
+
+void TestReader::tetraVolumeAndUnits()
+{
+    const QString path = tmp_.filePath(QStringLiteral("tetra.obj"));
+    QVERIFY(writeFile(path, tetra()));
+    QString error;
+    interchange::ReadMeshOptions options;
+    auto mm = interchange::readMesh(path, options, &error);
+    QVERIFY2(mm, qPrintable(error));
+    QCOMPARE(mm->triangleCount, std::size_t(4));
+    QCOMPARE(mm->topology.weldedVertexCount, std::size_t(4));
+    QVERIFY(std::abs(mm->volumeMm3 - 1.0 / 6.0) < 1e-6);
+    const std::pair<const char*, double> units[] = {{"cm", 10.0}, {"m", 1000.0}, {"in", 25.4}};
+    for (const auto& [name, factor] : units) {
+        options.units = *interchange::lengthUnitFromName(QString::fromLatin1(name));
+        auto r = interchange::readMesh(path, options, &error);
+        QVERIFY2(r, qPrintable(error));
+        QVERIFY(std::abs(r->volumeMm3 - factor * factor * factor / 6.0) < 1e-6 * factor * factor * factor);
+    }
+    options.scale = 2.0; // explicit factor wins over units
+    auto r = interchange::readMesh(path, options, &error);
+    QVERIFY(r && std::abs(r->volumeMm3 - 8.0 / 6.0) < 1e-6);
+    QVERIFY(!interchange::lengthUnitFromName(QStringLiteral("furlong")));
+}
+
+void TestReader::openMeshIsReported()
+{
+    const QString path = tmp_.filePath(QStringLiteral("open.obj"));
+    QVERIFY(writeFile(path, tetra(3)));
+    QString error;
+    QVERIFY(!interchange::readMesh(path, {}, &error));
+    QVERIFY2(error.contains(QStringLiteral("mesh is not closed: 3 open edges")), qPrintable(error));
+    QVERIFY(isOneLine(error));
+}
+
+void TestReader::openMeshAllowed()
+{
+    const QString path = tmp_.filePath(QStringLiteral("open.obj"));
+    QVERIFY(writeFile(path, tetra(3)));
+    interchange::ReadMeshOptions options;
+    options.allowOpen = true;
+    QString error;
+    const auto r = interchange::readMesh(path, options, &error);
+    QVERIFY2(r, qPrintable(error));
+    QVERIFY(!r->closed);
+    QCOMPARE(r->topology.openEdges, std::size_t(3));
+    QCOMPARE(r->volumeMm3, 0.0);
+}
+
+void TestReader::insideOutIsFlipped()
+{
+    const QString path = tmp_.filePath(QStringLiteral("inside_out.obj"));
+    QVERIFY(writeFile(path, tetra(4, true)));
+    QString error;
+    const auto r = interchange::readMesh(path, {}, &error);
+    QVERIFY2(r, qPrintable(error));
+    QVERIFY(r->flipped);
+    QVERIFY(r->warnings.join(' ').contains(QStringLiteral("inside out")));
+    QVERIFY(std::abs(r->volumeMm3 - 1.0 / 6.0) < 1e-6);
+    QVERIFY(sweep::computeMassProperties(r->mesh, 1.0).volume > 0.0);
+}
+
+void TestReader::inconsistentOrientationIsReported()
+{
+    const QString path = tmp_.filePath(QStringLiteral("mixed.obj"));
+    QVERIFY(writeFile(path, tetra(4, false, 2)));
+    QString error;
+    QVERIFY(!interchange::readMesh(path, {}, &error));
+    QVERIFY2(error.contains(QStringLiteral("not consistently oriented: 3 edges")), qPrintable(error));
+    QVERIFY(isOneLine(error));
+}
+
+void TestReader::truncatedObj()
+{
+    const QString full = tmp_.filePath(QStringLiteral("whole.obj"));
+    interchange::ExportOptions options;
+    options.strings = interchange::StringsAs::None;
+    QString error;
+    QVERIFY2(interchange::exportDocument(torus_, options, full, &error), qPrintable(error));
+    const QByteArray bytes = readFile(full);
+    for (double fraction : {0.9, 0.5, 0.1}) {
+        const QString path = tmp_.filePath(QStringLiteral("truncated.obj"));
+        QVERIFY(writeFile(path, bytes.left(static_cast<int>(bytes.size() * fraction))));
+        error.clear();
+        const auto r = interchange::readMesh(path, {}, &error);
+        QVERIFY2(!r, qPrintable(QString::number(fraction)));
+        QVERIFY2(isOneLine(error), qPrintable(error));
+        QVERIFY(error.startsWith(path));
+    }
+}
+
+void TestReader::nonFiniteVertices_data()
+{
+    QTest::addColumn<QByteArray>("obj");
+    QByteArray nan = tetra();
+    nan.replace("v 1 0 0", "v nan 0 0");
+    QTest::newRow("nan") << nan;
+    QByteArray inf = tetra();
+    inf.replace("v 0 1 0", "v 0 inf 0");
+    QTest::newRow("inf") << inf;
+    QByteArray overflow = tetra();
+    overflow.replace("v 0 0 1", "v 0 0 1e999");
+    QTest::newRow("overflow") << overflow;
+}
+
+void TestReader::nonFiniteVertices()
+{
+    QFETCH(QByteArray, obj);
+    const QString path = tmp_.filePath(QStringLiteral("nan.obj"));
+    QVERIFY(writeFile(path, obj));
+    QString error;
+    QVERIFY(!interchange::readMesh(path, {}, &error));
+    QVERIFY2(error.contains(QStringLiteral("finite")), qPrintable(error));
+    QVERIFY(isOneLine(error));
+}
+
+void TestReader::objWithMissingMtlLoadsWithWarning()
+{
+    const QString path = tmp_.filePath(QStringLiteral("with_mtl.obj"));
+    QVERIFY(writeFile(path, "mtllib nowhere.mtl\nusemtl red\n" + tetra()));
+    QString error;
+    const auto r = interchange::readMesh(path, {}, &error);
+    QVERIFY2(r, qPrintable(error));
+    QVERIFY(r->closed);
+    QVERIFY2(r->warnings.join(' ').contains(QStringLiteral("material library 'nowhere.mtl' not found")),
+             qPrintable(r->warnings.join(' ')));
+}
+
+void TestReader::stlClaimingHugeTriangleCount()
+{
+    QByteArray stl(80, 'x');
+    const quint32 count = 1u << 27; // 134 217 728 triangles: 6.4 GB of facets claimed
+    stl.append(reinterpret_cast<const char*>(&count), 4);
+    stl.append(QByteArray(100, '\0')); // two triangles' worth, no more
+    const QString path = tmp_.filePath(QStringLiteral("liar.stl"));
+    QVERIFY(writeFile(path, stl));
+    QString error;
+    QVERIFY(!interchange::readMesh(path, {}, &error));
+    QVERIFY2(error.contains(QStringLiteral("claims 134217728 triangles")), qPrintable(error));
+    QVERIFY(isOneLine(error));
+    error.clear();
+    QVERIFY(!interchange::readMeshFromMemory(stl.constData(), stl.size(), "stl", {}, &error));
+    QVERIFY2(error.contains(QStringLiteral("claims")), qPrintable(error));
+}
+
+void TestReader::emptyAndMissingFiles()
+{
+    const QString empty = tmp_.filePath(QStringLiteral("empty.obj"));
+    QVERIFY(writeFile(empty, {}));
+    QString error;
+    QVERIFY(!interchange::readMesh(empty, {}, &error));
+    QVERIFY2(error.contains(QStringLiteral("empty")), qPrintable(error));
+    QVERIFY(!interchange::readMesh(tmp_.filePath(QStringLiteral("absent.stl")), {}, &error));
+    QVERIFY2(error.contains(QStringLiteral("no such file")), qPrintable(error));
+    QVERIFY(!interchange::readMesh(tmp_.path(), {}, &error));
+    QVERIFY2(error.contains(QStringLiteral("folder")), qPrintable(error));
+    QVERIFY(!interchange::readMeshFromMemory(nullptr, 0, "obj", {}, &error));
+    QVERIFY(error.contains(QStringLiteral("empty")));
+}
+
+void TestReader::nonMeshFile()
+{
+    const QString sculpt = qEnvironmentVariable("STRINGSCULPT_SOURCE_DIR") +
+                           QStringLiteral("/resources/examples/hyperboloid.sculpt");
+    QVERIFY(QFileInfo::exists(sculpt));
+    QString error;
+    QVERIFY(!interchange::readMesh(sculpt, {}, &error));
+    QVERIFY2(isOneLine(error), qPrintable(error));
+    const QString text = tmp_.filePath(QStringLiteral("notes.obj"));
+    QVERIFY(writeFile(text, "Dear diary,\nthis is not a mesh at all.\n"));
+    error.clear();
+    QVERIFY(!interchange::readMesh(text, {}, &error));
+    QVERIFY2(isOneLine(error), qPrintable(error));
+}
+
+void TestReader::limits()
+{
+    const QString path = tmp_.filePath(QStringLiteral("tetra.obj"));
+    QVERIFY(writeFile(path, tetra()));
+    interchange::ReadMeshOptions options;
+    options.maxFileBytes = 16;
+    QString error;
+    QVERIFY(!interchange::readMesh(path, options, &error));
+    QVERIFY2(error.contains(QStringLiteral("limit")), qPrintable(error));
+    options = {};
+    options.maxTriangles = 3;
+    QVERIFY(!interchange::readMesh(path, options, &error));
+    QVERIFY2(error.contains(QStringLiteral("more than 3 triangles")), qPrintable(error));
+    const QByteArray bytes = tetra();
+    QVERIFY(!interchange::readMeshFromMemory(bytes.constData(), bytes.size(), "obj", options, &error));
+}
+
+void TestReader::randomBytesNeverCrash()
+{
+    QRandomGenerator random(8);
+    const char* hints[] = {"obj", "stl", "ply", "glb", "gltf", "3ds", "dae", "x3d", "off", ""};
+    for (int round = 0; round < 20; ++round) {
+        QByteArray bytes(64 + static_cast<int>(random.bounded(4000)), '\0');
+        for (char& c : bytes) c = static_cast<char>(random.bounded(256));
+        if (round % 4 == 1) bytes.replace(0, 5, "solid");
+        if (round % 4 == 2) bytes.replace(0, 4, "ply\n");
+        if (round % 4 == 3) bytes.replace(0, 4, "glTF");
+        for (const char* hint : hints) {
+            QString error;
+            const auto r = interchange::readMeshFromMemory(bytes.constData(), bytes.size(), hint, {}, &error);
+            QVERIFY(r || isOneLine(error));
+        }
+    }
+}
+
+QTEST_GUILESS_MAIN(TestReader)
+#include "tst_reader.moc"
