@@ -8,3 +8,5 @@ stringsculpt_add_test(tst_app_physics_dock "app;gui" SOURCES tst_physics_dock.cp
 target_include_directories(tst_app_physics_dock PRIVATE ${PROJECT_SOURCE_DIR}/app)
 stringsculpt_add_test(tst_app_recovery app SOURCES tst_recovery.cpp LIBS stringsculpt_app)
 target_include_directories(tst_app_recovery PRIVATE ${PROJECT_SOURCE_DIR}/app)
+stringsculpt_add_test(tst_app_export_dialog "app;gui" SOURCES tst_export_dialog.cpp LIBS stringsculpt_app)
+target_include_directories(tst_app_export_dialog PRIVATE ${PROJECT_SOURCE_DIR}/app)
