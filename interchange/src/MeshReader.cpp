@@ -4,6 +4,8 @@
 
 #include <sweep/MassProperties.h>
 
+#include <assimp/BaseImporter.h>
+#include <assimp/IOSystem.hpp>
 #include <assimp/Importer.hpp>
 #include <assimp/config.h>
 #include <assimp/importerdesc.h>
@@ -17,6 +19,9 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <cstring>
+#include <map>
+#include <set>
+#include <string>
 #include <vector>
 
 namespace interchange {
@@ -58,6 +63,97 @@ void checkBinaryStl(const char* data, std::size_t size, std::uint64_t fileSize)
                               .arg(megabytes(needed))
                               .arg(fileSize)};
     if (count == 0) throw ReadFailure{QStringLiteral("binary STL holds no triangles")};
+}
+
+/// Numbers after a keyword on header lines, bounded: the file is distrusted.
+std::uint64_t parseCount(const QByteArray& token, bool* ok)
+{
+    if (token.isEmpty() || token.size() > 19) {
+        *ok = false;
+        return 0;
+    }
+    return token.toULongLong(ok);
+}
+
+/// PLY and OFF declare their vertex and face counts up front, and Assimp reserves memory for them
+/// before reading any: a 200-byte file claiming a billion vertices costs gigabytes. Check each count
+/// against the least bytes it needs and against the limits first.
+void checkDeclaredCounts(const char* data, std::size_t size, std::uint64_t fileSize, const ReadMeshOptions& options)
+{
+    const QByteArray head = QByteArray::fromRawData(data, static_cast<int>(std::min<std::size_t>(size, 65536)));
+    const std::uint64_t maxVertices = 3 * options.maxTriangles;
+    auto tooMany = [&](const char* format, const char* what, std::uint64_t count) {
+        return ReadFailure{QStringLiteral("%1 header declares %2 %3, over the limit of %4")
+                               .arg(QLatin1String(format))
+                               .arg(count)
+                               .arg(QLatin1String(what))
+                               .arg(std::strcmp(what, "vertices") == 0 ? maxVertices : options.maxTriangles)};
+    };
+    if (head.startsWith("ply")) {
+        const int end = head.indexOf("end_header");
+        if (end < 0) throw ReadFailure{QStringLiteral("PLY header has no end_header in its first 64 KB")};
+        bool binary = false;
+        std::uint64_t needed = static_cast<std::uint64_t>(end) + 10;
+        std::uint64_t count = 0, perElement = 0;
+        QByteArray element;
+        auto closeElement = [&] {
+            needed += count * std::max<std::uint64_t>(perElement, 1);
+            if (element == "vertex" && count > maxVertices) throw tooMany("PLY", "vertices", count);
+            if (element == "face" && count > options.maxTriangles) throw tooMany("PLY", "faces", count);
+            count = perElement = 0;
+        };
+        static const std::map<QByteArray, int> sizes = {
+            {"char", 1},   {"uchar", 1},  {"int8", 1},   {"uint8", 1},   {"short", 2},   {"ushort", 2},
+            {"int16", 2},  {"uint16", 2}, {"int", 4},    {"uint", 4},    {"int32", 4},   {"uint32", 4},
+            {"float", 4},  {"float32", 4}, {"double", 8}, {"float64", 8}};
+        for (const QByteArray& raw : head.left(end).split('\n')) {
+            const QList<QByteArray> f = raw.simplified().split(' ');
+            if (f.isEmpty()) continue;
+            if (f[0] == "format" && f.size() > 1) binary = f[1].startsWith("binary");
+            if (f[0] == "element" && f.size() > 2) {
+                closeElement();
+                element = f[1];
+                bool ok = false;
+                count = parseCount(f[2], &ok);
+                if (!ok) throw ReadFailure{QStringLiteral("PLY header has a bad element count")};
+            }
+            if (f[0] == "property" && f.size() > 2) {
+                // Binary: the scalar's size, or a list's count field; ASCII: a digit and a blank.
+                const bool list = f[1] == "list";
+                const auto it = sizes.find(list ? f[2] : f[1]);
+                perElement += binary ? (it != sizes.end() ? it->second : 1) : 2;
+            }
+        }
+        closeElement();
+        if (needed > fileSize)
+            throw ReadFailure{QStringLiteral("PLY header declares more data (at least %1 bytes) than the file holds (%2 bytes)")
+                                  .arg(needed)
+                                  .arg(fileSize)};
+    } else if (head.startsWith("OFF") || head.startsWith("COFF") || head.startsWith("NOFF") || head.startsWith("CNOFF")) {
+        // OFF: keyword line, then "vertices faces edges" (comments start with #).
+        QList<QByteArray> numbers;
+        const QList<QByteArray> lines = head.split('\n');
+        for (int i = 0; i < lines.size() && numbers.size() < 2; ++i) {
+            QByteArray line = lines[i].simplified();
+            if (i == 0) line = line.mid(line.indexOf("OFF") + 3).trimmed();
+            if (line.isEmpty() || line.startsWith('#')) continue;
+            for (const QByteArray& token : line.split(' '))
+                if (numbers.size() < 2) numbers << token;
+        }
+        if (numbers.size() == 2) {
+            bool okV = false, okF = false;
+            const std::uint64_t vertices = parseCount(numbers[0], &okV);
+            const std::uint64_t faces = parseCount(numbers[1], &okF);
+            if (!okV || !okF) throw ReadFailure{QStringLiteral("OFF header has bad vertex or face counts")};
+            if (vertices > maxVertices) throw tooMany("OFF", "vertices", vertices);
+            if (faces > options.maxTriangles) throw tooMany("OFF", "faces", faces);
+            if (vertices * 6 + faces * 8 > fileSize) // "0 0 0\n" and "3 0 0 0\n" at the least
+                throw ReadFailure{QStringLiteral("OFF header declares %1 vertices and %2 faces, more than the file's %3 bytes hold")
+                                      .arg(vertices)
+                                      .arg(faces)
+                                      .arg(fileSize)};
+        }
+    }
 }
 
 void computeNormals(const aiMesh& mesh, std::vector<Eigen::Vector3d>& normals)
@@ -205,11 +301,50 @@ MeshReadResult finish(const aiScene& scene, const ReadMeshOptions& options, cons
     return result;
 }
 
-void configure(Assimp::Importer& importer)
+/// The formats read unless ReadMeshOptions::anyFormat: the ones the project tests. The rest of
+/// Assimp's ~50 importers (game and legacy formats) stay out of reach of untrusted files.
+const std::set<std::string>& readableExtensions()
 {
+    static const std::set<std::string> extensions = {"obj", "stl", "ply", "off", "3ds", "gltf", "glb", "dae", "x3d", "x3db"};
+    return extensions;
+}
+
+/// An IO system that opens nothing: reading from memory never touches the file system.
+class NoFiles : public Assimp::IOSystem {
+public:
+    bool Exists(const char*) const override { return false; }
+    char getOsSeparator() const override { return '/'; }
+    Assimp::IOStream* Open(const char*, const char*) override { return nullptr; }
+    void Close(Assimp::IOStream* stream) override { delete stream; }
+};
+
+void configure(Assimp::Importer& importer, const ReadMeshOptions& options)
+{
+    if (!options.anyFormat) {
+        // Unregistered importers are not deleted by the Importer: delete them here.
+        for (std::size_t i = importer.GetImporterCount(); i-- > 0;) {
+            Assimp::BaseImporter* loader = importer.GetImporter(i);
+            const aiImporterDesc* desc = importer.GetImporterInfo(i);
+            bool keep = false;
+            if (desc && desc->mFileExtensions) {
+                const QList<QByteArray> exts = QByteArray(desc->mFileExtensions).split(' ');
+                for (const QByteArray& ext : exts)
+                    if (readableExtensions().count(ext.trimmed().toLower().toStdString())) keep = true;
+            }
+            if (!keep && loader && importer.UnregisterLoader(loader) == aiReturn_SUCCESS) delete loader;
+        }
+    }
     // Points and lines are not surfaces: SortByPType drops them.
     importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
     importer.SetPropertyBool(AI_CONFIG_IMPORT_NO_SKELETON_MESHES, true);
+}
+
+void checkFormat(const QString& extension, const ReadMeshOptions& options)
+{
+    if (options.anyFormat || extension.isEmpty()) return; // no extension: the kept importers sniff the content
+    if (!readableExtensions().count(extension.toStdString()))
+        throw ReadFailure{QStringLiteral("'.%1' is not a mesh format read here (obj, stl, ply, off, 3ds, gltf, glb, dae, x3d)")
+                              .arg(extension)};
 }
 
 QStringList missingMaterialLibraries(const QString& path)
@@ -262,8 +397,11 @@ std::optional<MeshReadResult> readMeshFromMemory(const char* data, std::size_t s
         if (size > options.maxFileBytes)
             throw ReadFailure{QStringLiteral("file is %1, over the %2 limit").arg(megabytes(size), megabytes(options.maxFileBytes))};
         if (hint == QLatin1String("stl")) checkBinaryStl(data, size, size);
+        checkDeclaredCounts(data, size, size, options);
+        checkFormat(hint, options);
         Assimp::Importer importer;
-        configure(importer);
+        importer.SetIOHandler(new NoFiles); // the importer owns it
+        configure(importer, options);
         const QByteArray hintBytes = hint.toLatin1();
         const aiScene* scene = importer.ReadFileFromMemory(data, size, kImportFlags, hintBytes.constData());
         if (!scene) throw ReadFailure{QStringLiteral("cannot read mesh: %1").arg(oneLine(QString::fromUtf8(importer.GetErrorString())))};
@@ -298,13 +436,13 @@ std::optional<MeshReadResult> readMesh(const QString& path, const ReadMeshOption
     try {
         QFile file(path);
         if (!file.open(QIODevice::ReadOnly)) return fail(file.errorString());
-        if (extension == QLatin1String("stl")) {
-            const QByteArray head = file.read(84);
-            checkBinaryStl(head.constData(), static_cast<std::size_t>(head.size()), size);
-        }
+        const QByteArray head = file.read(65536);
+        if (extension == QLatin1String("stl")) checkBinaryStl(head.constData(), static_cast<std::size_t>(head.size()), size);
+        checkDeclaredCounts(head.constData(), static_cast<std::size_t>(head.size()), size, options);
+        checkFormat(extension, options);
         file.close();
         Assimp::Importer importer;
-        configure(importer);
+        configure(importer, options);
         const aiScene* scene = importer.ReadFile(QFile::encodeName(info.absoluteFilePath()).toStdString(), kImportFlags);
         if (!scene)
             return fail(QStringLiteral("cannot read mesh: %1").arg(oneLine(QString::fromUtf8(importer.GetErrorString()))));

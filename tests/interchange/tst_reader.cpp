@@ -68,6 +68,9 @@ private slots:
     void nonFiniteVertices();
     void objWithMissingMtlLoadsWithWarning();
     void stlClaimingHugeTriangleCount();
+    void headersClaimingHugeCounts_data();
+    void headersClaimingHugeCounts();
+    void onlyKnownFormatsUnlessAsked();
     void emptyAndMissingFiles();
     void nonMeshFile();
     void limits();
@@ -303,6 +306,66 @@ void TestReader::stlClaimingHugeTriangleCount()
     error.clear();
     QVERIFY(!interchange::readMeshFromMemory(stl.constData(), stl.size(), "stl", {}, &error));
     QVERIFY2(error.contains(QStringLiteral("claims")), qPrintable(error));
+}
+
+void TestReader::headersClaimingHugeCounts_data()
+{
+    // Tiny files whose headers declare a billion vertices: Assimp would reserve gigabytes for them.
+    QTest::addColumn<QByteArray>("bytes");
+    QTest::addColumn<QString>("extension");
+    QTest::addColumn<QString>("message");
+    const QByteArray plyHeader = "element vertex 1000000000\nproperty float x\nproperty float y\nproperty float z\n"
+                                 "element face 1\nproperty list uchar int vertex_index\nend_header\n";
+    QTest::newRow("binary ply") << QByteArray("ply\nformat binary_little_endian 1.0\n" + plyHeader + QByteArray(16, '\0'))
+                                << "ply" << "over the limit";
+    QByteArray small = "ply\nformat ascii 1.0\nelement vertex 5000\nproperty float x\nproperty float y\nproperty float z\n"
+                       "element face 1\nproperty list uchar int vertex_index\nend_header\n0 0 0\n";
+    QTest::newRow("ascii ply, short") << small << "ply" << "more data";
+    QTest::newRow("off") << QByteArray("OFF\n1000000000 1000000000 0\n0 0 0\n") << "off" << "over the limit";
+    QTest::newRow("off, short") << QByteArray("OFF\n# c\n400 10 0\n0 0 0\n") << "off" << "more than the file";
+}
+
+void TestReader::headersClaimingHugeCounts()
+{
+    QFETCH(QByteArray, bytes);
+    QFETCH(QString, extension);
+    QFETCH(QString, message);
+    const QString path = tmp_.filePath(QStringLiteral("claims.") + extension);
+    QVERIFY(writeFile(path, bytes));
+    QElapsedTimer timer;
+    timer.start();
+    QString error;
+    QVERIFY(!interchange::readMesh(path, {}, &error));
+    QVERIFY2(error.contains(message), qPrintable(error));
+    QVERIFY(isOneLine(error));
+    QVERIFY(!interchange::readMeshFromMemory(bytes.constData(), bytes.size(), extension.toLatin1().constData(), {}, &error));
+    QVERIFY2(error.contains(message), qPrintable(error));
+    QVERIFY(!interchange::readMeshFromMemory(bytes.constData(), bytes.size(), "", {}, &error));
+    QVERIFY(timer.elapsed() < 5000);
+}
+
+void TestReader::onlyKnownFormatsUnlessAsked()
+{
+    // An ASCII OFF tetrahedron: a format on the list, read by name and by content.
+    const QByteArray off = "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
+    QString error;
+    auto r = interchange::readMeshFromMemory(off.constData(), off.size(), "off", {}, &error);
+    QVERIFY2(r && r->closed && std::abs(r->volumeMm3 - 1.0 / 6.0) < 1e-6, qPrintable(error));
+    // The same bytes named as a format off the list: refused by default, read when asked.
+    const QString path = tmp_.filePath(QStringLiteral("tetra.nff"));
+    QVERIFY(writeFile(path, tetra()));
+    QVERIFY(!interchange::readMesh(path, {}, &error));
+    QVERIFY2(error.contains(QStringLiteral("not a mesh format read here")), qPrintable(error));
+    QVERIFY(isOneLine(error));
+    interchange::ReadMeshOptions any;
+    any.anyFormat = true;
+    error.clear();
+    if (!interchange::readMesh(path, any, &error)) // Assimp's NFF reader decides; never the list
+        QVERIFY2(!error.contains(QStringLiteral("not a mesh format read here")) && isOneLine(error), qPrintable(error));
+    const QString objNamed = tmp_.filePath(QStringLiteral("tetra_no_extension"));
+    QVERIFY(writeFile(objNamed, tetra()));
+    r = interchange::readMesh(objNamed, {}, &error); // no extension: the enabled importers sniff it
+    QVERIFY2(r && r->triangleCount == 4, qPrintable(error));
 }
 
 void TestReader::emptyAndMissingFiles()

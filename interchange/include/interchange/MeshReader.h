@@ -1,8 +1,8 @@
-// MeshReader: reads a mesh file (OBJ, 3DS, STL, PLY, glTF/GLB, COLLADA, X3D and whatever else
-// Assimp reads) into one merged sweep::TriangleMesh in millimetres, with the closedness check a
+// MeshReader: reads a mesh file (OBJ, 3DS, STL, PLY, OFF, glTF/GLB, COLLADA, X3D; on request
+// whatever else Assimp reads) into one merged sweep::TriangleMesh in millimetres, with the closedness check a
 // solid needs. Input is distrusted: size and triangle limits, non-finite vertices, malformed files
 // all give a one-line error and no result. readMeshFromMemory() is the core, also the entry point
-// for fuzzing (it never touches the file system except for files the data names, e.g. an MTL).
+// for fuzzing (it never touches the file system).
 #pragma once
 
 #include "interchange/MeshCheck.h"
@@ -30,6 +30,9 @@ struct ReadMeshOptions {
     /// turn those to z-up (ours). Other formats (OBJ, STL, PLY...) are taken as they are.
     bool yUpToZUp = true;
     double weldTolerance = 0.0;  // mm for the closedness check; 0: 1e-6 of the bounds diagonal
+    /// false: only OBJ, STL, PLY, OFF, 3DS, glTF/GLB, COLLADA and X3D are read (the rest of Assimp's
+    /// importers are disabled for untrusted files); true: whatever Assimp reads.
+    bool anyFormat = false;
     std::uint64_t maxFileBytes = 512ull * 1024 * 1024;
     std::uint64_t maxTriangles = 20'000'000;
 };
@@ -52,7 +55,8 @@ struct MeshReadResult {
 std::optional<MeshReadResult> readMesh(const QString& path, const ReadMeshOptions& options, QString* error);
 
 /// The same from memory: formatHint is the file extension ("obj", "stl", "glb"...), may be null or
-/// empty to let Assimp guess. Safe for any bytes (the fuzz entry point).
+/// empty to let the enabled importers guess from the content. Safe for any bytes (the fuzz entry
+/// point): it never opens a file, so an OBJ's MTL or a glTF's external buffer are missing.
 std::optional<MeshReadResult> readMeshFromMemory(const char* data, std::size_t size, const char* formatHint,
                                                  const ReadMeshOptions& options, QString* error);
 
