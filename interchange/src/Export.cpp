@@ -226,6 +226,9 @@ bool exportDocument(const model::Document& document, const ExportOptions& option
         std::vector<ExportPart> parts;
         for (ExportPart& part : buildExportParts(document, partOptions))
             for (ExportPart& piece : splitPart(std::move(part), vertexLimit(*format))) parts.push_back(std::move(piece));
+        if (parts.empty())
+            return fail(QStringLiteral("nothing to export: the sculpture has no hoops%1")
+                            .arg(options.strings == StringsAs::None ? QString() : QStringLiteral(", strings or hooks")));
         const std::unique_ptr<aiScene> scene = buildScene(parts, *format == ExportFormat::PlyAscii);
 
         // Export into a fresh folder beside the target, so that side files (OBJ's MTL) get their

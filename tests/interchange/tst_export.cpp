@@ -469,6 +469,12 @@ void TestExport::formatFromExtensionAndErrors()
     QVERIFY(QDir(tmp_.path()).mkpath(QStringLiteral("adir.stl")));
     QVERIFY(!interchange::exportDocument(doc_, {}, tmp_.filePath(QStringLiteral("adir.stl")), &error));
     QVERIFY2(error.contains(QStringLiteral("folder")), qPrintable(error));
+    // An empty sculpture: nothing to write, said so, no file.
+    model::Document empty;
+    const QString nothing = tmp_.filePath(QStringLiteral("empty.stl"));
+    QVERIFY(!interchange::exportDocument(empty, {}, nothing, &error));
+    QVERIFY2(error.contains(QStringLiteral("nothing to export")), qPrintable(error));
+    QVERIFY(!QFileInfo::exists(nothing));
     options = {};
     options.tubes.sides = 2;
     QVERIFY(!interchange::exportDocument(doc_, options, tmp_.filePath(QStringLiteral("y.obj")), &error));

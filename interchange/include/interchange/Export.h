@@ -28,8 +28,8 @@ struct ExportOptions {
 /// few tube sides. Returns nullopt with a one-line *error. Nothing is written.
 std::optional<ExportFormat> resolveExport(const ExportOptions& options, const QString& path, QString* error);
 
-/// Writes the document to path. Returns false with a one-line *error (bad options, Assimp's
-/// message, folder not writable...). The document is only read.
+/// Writes the document to path. Returns false with a one-line *error (bad options, nothing to
+/// export, Assimp's message, folder not writable...). The document is only read.
 bool exportDocument(const model::Document& document, const ExportOptions& options, const QString& path,
                     QString* error);
 
