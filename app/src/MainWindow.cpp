@@ -5,6 +5,7 @@
 #include "BuildSheetDialog.h"
 #include "DocumentFiles.h"
 #include "Docks.h"
+#include "ExportDialog.h"
 #include "ExportImageDialog.h"
 #include "app/Version.h"
 #include "model/Document.h"
@@ -32,6 +33,7 @@
 #include <QDockWidget>
 #include <QDragEnterEvent>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QDropEvent>
 #include <QFileInfo>
 #include <QLabel>
@@ -257,6 +259,24 @@ void MainWindow::createMenus() {
     file->addSeparator();
     file->addAction(files_->saveAction());
     file->addAction(files_->saveAsAction());
+    file->addSeparator();
+    QAction* exportMesh = file->addAction(tr("&Export…"));
+    exportMesh->setObjectName(QStringLiteral("ExportAction"));
+    exportMesh->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
+    exportMesh->setStatusTip(tr("Write the sculpture as a mesh file: OBJ, STL, PLY, glTF, 3DS or X3D"));
+    connect(exportMesh, &QAction::triggered, this, [this] {
+        const QString current = files_->currentPath();
+        const QString suggested =
+            current.isEmpty() ? QString() : QFileInfo(current).absolutePath() + QLatin1Char('/') + QFileInfo(current).completeBaseName() + QStringLiteral(".obj");
+        if (ExportDialog::run(this, *document_, suggested))
+            statusBar()->showMessage(tr("Exported"), 5000);
+    });
+    QAction* exportImage = file->addAction(tr("Export &Image…"));
+    exportImage->setObjectName(QStringLiteral("ExportImageAction"));
+    exportImage->setShortcut(QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_E));
+    exportImage->setStatusTip(tr("Save the active view as a PNG at any resolution up to 8192 px, "
+                                 "optionally with a transparent background"));
+    connect(exportImage, &QAction::triggered, this, &MainWindow::exportImage);
     QAction* buildSheet = file->addAction(tr("&Build Sheet…"));
     buildSheet->setObjectName(QStringLiteral("BuildSheetAction"));
     buildSheet->setStatusTip(tr("Write drilling templates, string lengths and the threading order for fabrication"));
@@ -265,12 +285,6 @@ void MainWindow::createMenus() {
         dialog.exec();
     });
     file->addSeparator();
-    QAction* exportImage = file->addAction(tr("Export &Image…"));
-    exportImage->setObjectName(QStringLiteral("ExportImageAction"));
-    exportImage->setShortcut(QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_E));
-    exportImage->setStatusTip(tr("Save the active view as a PNG at any resolution up to 8192 px, "
-                                 "optionally with a transparent background"));
-    connect(exportImage, &QAction::triggered, this, &MainWindow::exportImage);
     QAction* replay = file->addAction(tr("Replay &Input…"));
     replay->setStatusTip(tr("Play a recorded cursor stream (tracked hands) into the editor"));
     connect(replay, &QAction::triggered, this, &MainWindow::replayInput);
