@@ -8,6 +8,7 @@ add_library(sweep STATIC
   src/SweepMesh.cpp
   src/MassProperties.cpp
   src/HoopSolid.cpp
+  src/MeshSolid.cpp
 )
 target_include_directories(sweep PUBLIC include)
 target_link_libraries(sweep PUBLIC Eigen3::Eigen)

@@ -7,6 +7,7 @@
 
 #include "sweep/Curves.h"
 #include "sweep/MassProperties.h"
+#include "sweep/MeshSolid.h"
 #include "sweep/Profiles.h"
 #include "sweep/RotationMinimizingFrames.h"
 #include "sweep/SweepMesh.h"
@@ -15,6 +16,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 
 namespace sweep {
 
@@ -37,6 +39,12 @@ struct HoopSolid::Data {
     double scaleStart = 1.0, scaleEnd = 1.0;
     double maxMiterStretch = 1.0; // largest stretch of a ring at a sharp corner
     TriangleMesh mesh;
+    bool fromMesh = false; // an imported mesh part: no curve, no centreline
+    // A mesh part's collision cover costs a voxelisation: the last one is kept (the physics
+    // check asks again after every edit, always with the same deviation).
+    mutable std::mutex coverMutex;
+    mutable double coverAsked = -1.0, coverAchieved = 0.0;
+    mutable std::vector<Capsule> cover;
 
     double wrap(double s) const
     {
@@ -187,8 +195,27 @@ HoopSolid HoopSolid::build(const CurveSpec& curveSpec, const ProfileSpec& profil
     return hoop;
 }
 
+HoopSolid HoopSolid::fromMesh(TriangleMesh mesh)
+{
+    const std::string problem = meshProblem(mesh);
+    if (!problem.empty())
+        fail(problem);
+    if (mesh.normals.size() != mesh.positions.size())
+        mesh.normals = vertexNormals(mesh);
+    mesh.uv.clear();
+    auto d = std::make_shared<Data>(Profile::circle(1.0, 8));
+    d->fromMesh = true;
+    d->closed = true;
+    d->mesh = std::move(mesh);
+    HoopSolid solid;
+    solid.d_ = std::move(d);
+    return solid;
+}
+
 namespace {
 const char* kEmpty = "This hoop is empty: make it with HoopSolid::build().";
+const char* kNoCentreline = "An imported mesh part has no centreline: it cannot be evaluated along its length "
+                            "(it carries no holes or frames).";
 }
 
 #define SWEEP_DATA                    \
@@ -196,17 +223,24 @@ const char* kEmpty = "This hoop is empty: make it with HoopSolid::build().";
         fail(kEmpty);                 \
     const Data& d = *d_
 
+#define SWEEP_CURVE_DATA              \
+    SWEEP_DATA;                       \
+    if (d.fromMesh)                   \
+        fail(kNoCentreline)
+
+bool HoopSolid::isMesh() const { return d_ && d_->fromMesh; }
+
 double HoopSolid::length() const { SWEEP_DATA; return d.length; }
 bool HoopSolid::closed() const { SWEEP_DATA; return d.closed; }
 const std::vector<Vec3>& HoopSolid::centreline() const { SWEEP_DATA; return d.samples.points; }
 const std::vector<Frame>& HoopSolid::frames() const { SWEEP_DATA; return d.frames; }
 const TriangleMesh& HoopSolid::mesh() const { SWEEP_DATA; return d.mesh; }
 double HoopSolid::seamAngle() const { SWEEP_DATA; return d.seamAngle; }
-double HoopSolid::scaleAt(double s) const { SWEEP_DATA; return d.scale(d.wrap(s)); }
+double HoopSolid::scaleAt(double s) const { SWEEP_CURVE_DATA; return d.scale(d.wrap(s)); }
 
 Frame HoopSolid::frameAt(double sIn) const
 {
-    SWEEP_DATA;
+    SWEEP_CURVE_DATA;
     const double s = d.wrap(sIn);
     const std::vector<double>& arc = d.samples.arcLengths;
     const std::size_t n = arc.size();
@@ -223,14 +257,14 @@ Frame HoopSolid::frameAt(double sIn) const
 
 Frame HoopSolid::sweptFrameAt(double sIn) const
 {
-    SWEEP_DATA;
+    SWEEP_CURVE_DATA;
     const double s = d.wrap(sIn);
     return twisted(frameAt(s), d.twist(s));
 }
 
 SurfacePoint HoopSolid::evaluate(double sIn, double v) const
 {
-    SWEEP_DATA;
+    SWEEP_CURVE_DATA;
     if (!std::isfinite(v))
         fail("The profile angle to evaluate at is not a finite number.");
     const double s = d.wrap(sIn);
@@ -270,6 +304,16 @@ MassProperties HoopSolid::massProperties(double density) const
 std::vector<Capsule> HoopSolid::collisionApproximation(double maxDeviation, double* achievedDeviation) const
 {
     SWEEP_DATA;
+    if (d.fromMesh) {
+        std::lock_guard<std::mutex> lock(d.coverMutex);
+        if (d.coverAsked != maxDeviation) {
+            d.cover = meshCollisionApproximation(d.mesh, maxDeviation, kMaxMeshCollisionPrimitives, &d.coverAchieved);
+            d.coverAsked = maxDeviation;
+        }
+        if (achievedDeviation)
+            *achievedDeviation = d.coverAchieved;
+        return d.cover;
+    }
     if (!std::isfinite(maxDeviation) || maxDeviation <= 0.0)
         fail("The collision approximation's allowed deviation must be a positive number (mm); got " +
              number(maxDeviation) + ".");
@@ -327,6 +371,7 @@ std::vector<Capsule> HoopSolid::collisionApproximation(double maxDeviation, doub
     return capsules;
 }
 
+#undef SWEEP_CURVE_DATA
 #undef SWEEP_DATA
 
 } // namespace sweep

@@ -123,6 +123,17 @@ public:
     /// Builds the solid; throws SweepError on bad input.
     static HoopSolid build(const CurveSpec& curve, const ProfileSpec& profile,
                            const SweepOptions& options = {});
+    /// A rigid part from a given closed triangle mesh (an imported mesh part, mm, hoop-local).
+    /// Throws SweepError with sweep::meshProblem()'s sentence when the mesh is not a closed,
+    /// outward-oriented solid. Missing normals are computed (area-weighted); uv is dropped.
+    /// A mesh part has no centreline: centreline() and frames() are empty, length() is 0,
+    /// closed() is true, and evaluate(), frameAt(), sweptFrameAt() and scaleAt() throw
+    /// SweepError ("... has no centreline ..."). mesh(), massProperties() and
+    /// collisionApproximation() work as for a swept hoop.
+    static HoopSolid fromMesh(TriangleMesh mesh);
+
+    /// True for a solid made by fromMesh().
+    bool isMesh() const;
 
     double length() const;  // centreline arc length, mm
     bool closed() const;
@@ -146,7 +157,9 @@ public:
     const TriangleMesh& mesh() const;
     MassProperties massProperties(double densityGPerMm3) const;
     /// Capsules along the centreline whose union deviates from the swept solid by at most
-    /// maxDeviation mm (reported through achievedDeviation when given).
+    /// maxDeviation mm (reported through achievedDeviation when given). A mesh part gets spheres
+    /// and capsules covering its surface (sweep::meshCollisionApproximation), at most
+    /// kMaxMeshCollisionPrimitives of them; its achieved deviation may then exceed maxDeviation.
     std::vector<Capsule> collisionApproximation(double maxDeviation,
                                                 double* achievedDeviation = nullptr) const;
 
