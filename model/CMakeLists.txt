@@ -13,6 +13,7 @@ add_library(model STATIC
   include/model/UndoMacro.h
   include/model/commands/ValueCommand.h
   include/model/commands/HoopCommands.h
+  include/model/commands/ImportMeshPartCommand.h
   include/model/commands/RemoveHoopCommand.h
   include/model/commands/SectorCommands.h
   include/model/commands/StringingCommands.h
@@ -32,6 +33,7 @@ add_library(model STATIC
   src/SculptFileWriter.cpp
   src/SculptSummary.cpp
   src/commands/HoopCommands.cpp
+  src/commands/ImportMeshPartCommand.cpp
   src/commands/RemoveHoopCommand.cpp
   src/commands/SectorCommands.cpp
   src/commands/StringingCommands.cpp

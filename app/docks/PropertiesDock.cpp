@@ -218,6 +218,35 @@ void PropertiesDock::buildHoop(model::HoopId id) {
                },
                tr("Fixed-axis angles: about X, then Y, then Z"));
     }
+    if (hoop().shape.isMesh()) {
+        // An imported mesh part: no curve, profile or sweep fields; what the mesh is instead.
+        number(tr("Density"), 0.01, 30, 3, tr(" g/cm³"), [hoop] { return hoop().densityGPerCm3; },
+               [this, id](double v) {
+                   document_.undoStack().push(new model::EditHoopMaterialCommand(document_, id, v));
+               },
+               tr("Wood ≈ 0.6, acrylic 1.2, aluminium 2.7, steel 7.85"));
+        auto* meshInfo = new QLabel(page_);
+        meshInfo->setTextInteractionFlags(Qt::TextSelectableByMouse);
+        meshInfo->setWordWrap(true);
+        addRow(tr("Mesh part"), meshInfo, [this, id, meshInfo, hoop] {
+            const model::Hoop& h = hoop();
+            const sweep::HoopSolid& solid = document_.solid(id);
+            const sweep::MassProperties mass = solid.massProperties(h.densityGPerCm3 / 1000.0);
+            QString text = tr("%1 triangles · %2 vertices\nvolume %3 cm³ · mass %4 g")
+                               .arg(solid.mesh().triangleCount())
+                               .arg(solid.mesh().vertexCount())
+                               .arg(mass.volume / 1000.0, 0, 'f', 2)
+                               .arg(mass.mass, 0, 'f', 1);
+            if (!h.shape.meshSource.isEmpty())
+                text += tr("\nfrom %1 (%2)").arg(h.shape.meshSource, h.shape.meshUnits);
+            text += tr("\nimported mesh parts carry no holes");
+            const QString error = document_.solidError(id);
+            if (!error.isEmpty())
+                text += QStringLiteral("\n⚠ ") + error;
+            meshInfo->setText(text);
+        });
+        return;
+    }
 
     auto* shapeKind = new QComboBox(page_);
     for (const auto& [kind, text] : kCurveKinds)

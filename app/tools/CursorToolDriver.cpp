@@ -51,12 +51,21 @@ model::HoopId CursorToolDriver::nearestHoop(const Eigen::Vector3d& point, double
     double bestDistance = std::numeric_limits<double>::max();
     for (const model::Hoop& hoop : document_.hoops()) {
         const Eigen::Vector3d local = document_.hoopTransform(hoop.id).inverse() * point;
-        for (const Eigen::Vector3d& p : document_.solid(hoop.id).centreline()) {
+        const sweep::HoopSolid& solid = document_.solid(hoop.id);
+        auto consider = [&](const Eigen::Vector3d& p) {
             const double d = (p - local).norm();
             if (d < bestDistance) {
                 bestDistance = d;
                 best = hoop.id;
             }
+        };
+        for (const Eigen::Vector3d& p : solid.centreline())
+            consider(p);
+        if (solid.centreline().empty()) { // an imported mesh part: its vertices stand in
+            const std::vector<float>& v = solid.mesh().positions;
+            const size_t step = std::max<size_t>(1, v.size() / 3 / 4096); // at most ~4k points
+            for (size_t i = 0; i + 2 < v.size(); i += 3 * step)
+                consider(Eigen::Vector3d(v[i], v[i + 1], v[i + 2]));
         }
     }
     *distance = bestDistance;

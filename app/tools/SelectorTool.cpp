@@ -3,6 +3,7 @@
 
 #include "model/Document.h"
 #include "model/UndoMacro.h"
+#include "model/Validation.h"
 #include "model/commands/SectorCommands.h"
 #include "model/commands/StringingCommands.h"
 #include "views/SceneView.h"
@@ -101,6 +102,12 @@ bool SelectorTool::mouseMove(views::SceneView* view, QMouseEvent* event) {
         mode_ = Mode::DragSector;
         [[fallthrough]];
     case Mode::DragSector: {
+        if (const model::Hoop* h = ctx_.document.hoop(hoop_); !h || h->shape.isMesh()) {
+            // Dragging along an imported mesh part would make a sector: it has no holes.
+            mode_ = Mode::Idle;
+            ctx_.showMessage(tr("Cannot make a sector here: %1").arg(model::meshPartHasNoHolesMessage()));
+            return true;
+        }
         const views::PickResult pick = view->pickAt(pos);
         if (pick.hit && pick.item.kind == views::SelectionItem::Kind::Hoop &&
             pick.item.id == hoop_.value) {
@@ -136,6 +143,8 @@ bool SelectorTool::mouseMove(views::SceneView* view, QMouseEvent* event) {
 
 void SelectorTool::updateSectorPreview(views::SceneView* view, double toArc) {
     const sweep::HoopSolid& solid = ctx_.document.solid(hoop_);
+    if (solid.isMesh() || solid.length() <= 0.0)
+        return;
     const auto [start, end] = sectorSpan(startArc_, toArc, solid.length(), solid.closed());
     const Eigen::Isometry3d pose = ctx_.document.hoopTransform(hoop_);
     std::vector<Eigen::Vector3d> points;
@@ -155,7 +164,7 @@ void SelectorTool::updateSectorPreview(views::SceneView* view, double toArc) {
 void SelectorTool::finishNewSector(views::SceneView* view) {
     view->setOverlayPolyline({});
     const sweep::HoopSolid& solid = ctx_.document.solid(hoop_);
-    if (std::abs(endArc_ - startArc_) < 2.0) // mm: too short to be meant
+    if (std::abs(endArc_ - startArc_) < 2.0 || solid.isMesh() || solid.length() <= 0.0) // too short to be meant
         return;
     const auto [start, end] = sectorSpan(startArc_, endArc_, solid.length(), solid.closed());
     model::Sector sector;

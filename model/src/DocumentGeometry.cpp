@@ -39,7 +39,8 @@ const sweep::HoopSolid& Document::solid(HoopId id) const
         entry.error.clear();
         ++cache_->solidBuilds;
         try {
-            entry.solid = sweep::HoopSolid::build(h->shape.curve, h->shape.profile, h->shape.sweep);
+            entry.solid = h->shape.mesh ? sweep::HoopSolid::fromMesh(*h->shape.mesh)
+                                        : sweep::HoopSolid::build(h->shape.curve, h->shape.profile, h->shape.sweep);
         } catch (const std::exception& e) {
             entry.solid.reset();
             entry.error = QString::fromStdString(e.what());
@@ -71,9 +72,12 @@ const std::vector<Vec3>& Document::localAnchorPoints(SectorId id) const
     if (entry.localStale) {
         const sweep::HoopSolid& hoopSolid = solid(s->hoop);
         const double length = hoopSolid.length();
+        // A mesh part has no centreline and so no holes (validation refuses such sectors; this
+        // keeps a stray one harmless).
+        const bool noHoles = hoopSolid.isMesh() || hoopSolid.centreline().empty();
         double span = s->end - s->start;
         if (span <= 0.0) span += 1.0; // wraps past the seam; start == end is the whole loop
-        const int n = std::max(0, s->anchorCount);
+        const int n = noHoles ? 0 : std::max(0, s->anchorCount);
         const double side = s->sideDeg * M_PI / 180.0;
         entry.local.resize(n);
         for (int i = 0; i < n; ++i) {

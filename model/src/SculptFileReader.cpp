@@ -10,6 +10,11 @@
 
 #include <QFile>
 #include <QJsonDocument>
+#include <QtEndian>
+
+#include <sweep/MeshSolid.h>
+
+#include <cstring>
 
 namespace model {
 namespace {
@@ -79,6 +84,81 @@ sweep::ProfileSpec readProfile(JsonErrors& errors, const QJsonValue& value, cons
     return p;
 }
 
+/// One base64 array of `count` little-endian 4-byte values ("positions": float32, "indices":
+/// uint32). Reports bad base64 and a byte count that does not match.
+template <class T>
+bool readBinaryArray(JsonObjectReader& o, JsonErrors& errors, const QString& key, qint64 count, std::vector<T>& out)
+{
+    static_assert(sizeof(T) == 4);
+    const QJsonValue v = o.value(key, true);
+    if (v.isUndefined()) return false;
+    if (!v.isString()) {
+        errors.add(o.pathOf(key), QStringLiteral("expected a base64 string, got %1").arg(jsonTypeName(v)));
+        return false;
+    }
+    const QByteArray text = v.toString().toLatin1();
+    const qint64 expectedBytes = 4 * count;
+    // base64 is 4 characters per 3 bytes (padded): refuse a wrong length before decoding.
+    const qint64 expectedChars = (expectedBytes + 2) / 3 * 4;
+    if (text.size() != expectedChars) {
+        errors.add(o.pathOf(key), QStringLiteral("holds %1 base64 characters, but %2 values need %3 "
+                                                 "(the count does not match the data)")
+                                      .arg(text.size()).arg(count).arg(expectedChars));
+        return false;
+    }
+    const auto decoded = QByteArray::fromBase64Encoding(text, QByteArray::AbortOnBase64DecodingErrors);
+    if (!decoded) {
+        errors.add(o.pathOf(key), QStringLiteral("is not valid base64"));
+        return false;
+    }
+    if (decoded.decoded.size() != expectedBytes) {
+        errors.add(o.pathOf(key), QStringLiteral("decodes to %1 bytes, but %2 values need %3 (the count does not "
+                                                 "match the data)").arg(decoded.decoded.size()).arg(count).arg(expectedBytes));
+        return false;
+    }
+    out.resize(std::size_t(count));
+    const uchar* bytes = reinterpret_cast<const uchar*>(decoded.decoded.constData());
+    for (qint64 i = 0; i < count; ++i) {
+        const quint32 word = qFromLittleEndian<quint32>(bytes + 4 * i);
+        std::memcpy(&out[std::size_t(i)], &word, 4);
+    }
+    return true;
+}
+
+/// The "mesh" block of a mesh part: counts first (bounded, so a huge claim allocates nothing),
+/// then the two arrays. Values (finite, indices in range, closed) are checked by checkShape.
+std::shared_ptr<const sweep::TriangleMesh> readMesh(JsonErrors& errors, const QJsonValue& value, const QString& path,
+                                                    HoopShape& shape)
+{
+    JsonObjectReader o(errors, value, path);
+    if (!o.valid()) return nullptr;
+    shape.meshSource = o.string("source", {});
+    shape.meshUnits = o.string("source_units", QStringLiteral("mm"));
+    const QJsonValue vc = o.value("vertex_count", true), tc = o.value("triangle_count", true);
+    auto count = [&](const QJsonValue& v, const char* key, std::size_t limit) -> qint64 {
+        if (v.isUndefined()) return -1;
+        const double d = v.toDouble(-1.0);
+        if (!v.isDouble() || d != std::floor(d) || d < 4 || d > double(limit)) {
+            errors.add(o.pathOf(key), QStringLiteral("must be an integer in [4, %1] (got %2)")
+                                          .arg(limit).arg(v.isDouble() ? QString::number(d, 'g', 17) : jsonTypeName(v)));
+            return -1;
+        }
+        return qint64(d);
+    };
+    const qint64 vertices = count(vc, "vertex_count", sweep::kMaxMeshVertices);
+    const qint64 triangles = count(tc, "triangle_count", sweep::kMaxMeshTriangles);
+    if (vertices < 0 || triangles < 0) {
+        o.value("positions", false);
+        o.value("indices", false);
+        return nullptr;
+    }
+    auto mesh = std::make_shared<sweep::TriangleMesh>();
+    const bool positionsOk = readBinaryArray(o, errors, "positions", 3 * vertices, mesh->positions);
+    const bool indicesOk = readBinaryArray(o, errors, "indices", 3 * triangles, mesh->indices);
+    if (!positionsOk || !indicesOk) return nullptr;
+    return mesh;
+}
+
 Hoop readHoop(JsonErrors& errors, const QJsonValue& value, const QString& path)
 {
     Hoop h;
@@ -98,8 +178,14 @@ Hoop readHoop(JsonErrors& errors, const QJsonValue& value, const QString& path)
                                                  r.number("y", 0.0, true), r.number("z", 0.0, true));
         }
     }
-    h.shape.curve = readCurve(errors, o.value("curve", true), o.pathOf("curve"));
-    h.shape.profile = readProfile(errors, o.value("profile", true), o.pathOf("profile"));
+    // A mesh part (format version 2) has a "mesh" block instead of a curve and profile.
+    const QJsonValue mesh = o.value("mesh", false);
+    if (!mesh.isUndefined()) h.shape.mesh = readMesh(errors, mesh, o.pathOf("mesh"), h.shape);
+    const bool needsCurve = mesh.isUndefined();
+    if (const QJsonValue curve = o.value("curve", needsCurve); !curve.isUndefined())
+        h.shape.curve = readCurve(errors, curve, o.pathOf("curve"));
+    if (const QJsonValue profile = o.value("profile", needsCurve); !profile.isUndefined())
+        h.shape.profile = readProfile(errors, profile, o.pathOf("profile"));
     if (const QJsonValue options = o.value("sweep", false); !options.isUndefined()) {
         JsonObjectReader s(errors, options, o.pathOf("sweep"));
         h.shape.sweep.chordTolerance = s.number("chord_tolerance", h.shape.sweep.chordTolerance);

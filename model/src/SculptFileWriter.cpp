@@ -8,6 +8,10 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QSaveFile>
+#include <QtEndian>
+
+#include <algorithm>
+#include <cstring>
 
 namespace model {
 namespace {
@@ -48,9 +52,42 @@ QJsonObject profileJson(const sweep::ProfileSpec& p)
     };
 }
 
+/// Little-endian 4-byte values (float32 or uint32) as base64.
+template <class T>
+QString base64Of(const std::vector<T>& values)
+{
+    static_assert(sizeof(T) == 4);
+    QByteArray bytes(qsizetype(4 * values.size()), Qt::Uninitialized);
+    uchar* out = reinterpret_cast<uchar*>(bytes.data());
+    for (std::size_t i = 0; i < values.size(); ++i) {
+        quint32 word;
+        std::memcpy(&word, &values[i], 4);
+        qToLittleEndian<quint32>(word, out + 4 * i);
+    }
+    return QString::fromLatin1(bytes.toBase64());
+}
+
 QJsonObject hoopJson(const Hoop& h)
 {
     const auto& q = h.pose.rotation;
+    if (h.shape.mesh) {
+        const sweep::TriangleMesh& m = *h.shape.mesh;
+        return QJsonObject{
+            {"id", double(h.id.value)},
+            {"name", h.name},
+            {"freehand", h.fromFreehand},
+            {"colour", h.colour.name(QColor::HexRgb)},
+            {"density_g_cm3", h.densityGPerCm3},
+            {"pose", QJsonObject{{"position", vec3(h.pose.position)},
+                                 {"rotation", QJsonObject{{"w", q.w()}, {"x", q.x()}, {"y", q.y()}, {"z", q.z()}}}}},
+            {"mesh", QJsonObject{{"source", h.shape.meshSource},
+                                 {"source_units", h.shape.meshUnits},
+                                 {"vertex_count", double(m.vertexCount())},
+                                 {"triangle_count", double(m.triangleCount())},
+                                 {"positions", base64Of(m.positions)},
+                                 {"indices", base64Of(m.indices)}}},
+        };
+    }
     return QJsonObject{
         {"id", double(h.id.value)},
         {"name", h.name},
@@ -129,7 +166,10 @@ QByteArray SculptFile::write(const DocumentData& data)
 {
     const QJsonObject root{
         {"format", QString::fromLatin1(formatName)},
-        {"version", formatVersion},
+        // Version 2 only when a mesh part needs it: files without one stay version 1, byte for byte.
+        {"version", std::any_of(data.hoops.begin(), data.hoops.end(), [](const Hoop& h) { return h.shape.isMesh(); })
+                        ? formatVersion
+                        : 1},
         {"scene", QJsonObject{{"units", "mm"},
                               {"gravity_mm_s2", vec3(data.scene.gravityMmPerS2)},
                               {"ground_height_mm", data.scene.groundHeightMm}}},

@@ -4,6 +4,8 @@
 
 #include "model/Patterns.h"
 
+#include <sweep/MeshSolid.h>
+
 #include <QSet>
 #include <cmath>
 
@@ -41,8 +43,22 @@ bool needsPoints(sweep::CurveSpec::Kind kind)
 
 } // namespace
 
+QString meshPartHasNoHolesMessage()
+{
+    return QStringLiteral("imported mesh parts carry no holes: strings can be tied to swept hoops only");
+}
+
 void checkShape(const HoopShape& shape, const QString& path, QStringList& problems)
 {
+    if (shape.mesh) {
+        const std::string problem = sweep::meshProblem(*shape.mesh);
+        if (!problem.empty()) problems << QStringLiteral("%1.mesh: %2").arg(path, QString::fromStdString(problem));
+        if (shape.meshSource.size() > limits::maxMeshNameLength)
+            problems << QStringLiteral("%1.mesh.source: longer than %2 characters").arg(path).arg(limits::maxMeshNameLength);
+        if (shape.meshUnits.size() > limits::maxMeshNameLength)
+            problems << QStringLiteral("%1.mesh.source_units: longer than %2 characters").arg(path).arg(limits::maxMeshNameLength);
+        return;
+    }
     const sweep::CurveSpec& c = shape.curve;
     const QString curve = path + ".curve";
     if (needsPoints(c.kind)) {
@@ -92,12 +108,17 @@ void checkShape(const HoopShape& shape, const QString& path, QStringList& proble
 void checkHoop(const Hoop& hoop, const QString& path, QStringList& problems)
 {
     checkShape(hoop.shape, path, problems);
-    checkPoint(hoop.pose.position, path + ".pose.position", problems);
-    const double norm = hoop.pose.rotation.norm();
-    if (!std::isfinite(norm) || std::abs(norm - 1.0) > 1e-3)
-        problems << QStringLiteral("%1.pose.rotation: must be a unit quaternion (norm %2)").arg(path, number(norm));
+    checkPose(hoop.pose, path, problems);
     if (!hoop.colour.isValid()) problems << path + ".colour: not a colour";
     checkRange(hoop.densityGPerCm3, 0.0, 100.0, true, path + ".density_g_cm3", problems);
+}
+
+void checkPose(const Pose& pose, const QString& path, QStringList& problems)
+{
+    checkPoint(pose.position, path + ".pose.position", problems);
+    const double norm = pose.rotation.norm();
+    if (!std::isfinite(norm) || std::abs(norm - 1.0) > 1e-3)
+        problems << QStringLiteral("%1.pose.rotation: must be a unit quaternion (norm %2)").arg(path, number(norm));
 }
 
 void checkSector(const Sector& sector, const QString& path, QStringList& problems)
@@ -138,7 +159,7 @@ void checkScene(const Scene& scene, const QString& path, QStringList& problems)
 QStringList checkDocument(const DocumentData& data)
 {
     QStringList problems;
-    QSet<quint64> ids, hoopIds, sectorIds;
+    QSet<quint64> ids, hoopIds, sectorIds, meshHoopIds;
     auto claim = [&](quint64 id, const QString& path) {
         if (id == 0) problems << path + ".id: must be a positive integer";
         else if (ids.contains(id)) problems << QStringLiteral("%1.id: duplicate id %2").arg(path).arg(id);
@@ -149,6 +170,7 @@ QStringList checkDocument(const DocumentData& data)
         const QString path = QStringLiteral("hoops[%1]").arg(i);
         claim(data.hoops[i].id.value, path);
         hoopIds.insert(data.hoops[i].id.value);
+        if (data.hoops[i].shape.isMesh()) meshHoopIds.insert(data.hoops[i].id.value);
         checkHoop(data.hoops[i], path, problems);
     }
     for (size_t i = 0; i < data.sectors.size(); ++i) {
@@ -158,6 +180,8 @@ QStringList checkDocument(const DocumentData& data)
         sectorIds.insert(s.id.value);
         if (!hoopIds.contains(s.hoop.value))
             problems << QStringLiteral("%1.hoop: no hoop with id %2").arg(path).arg(s.hoop.value);
+        else if (meshHoopIds.contains(s.hoop.value))
+            problems << QStringLiteral("%1.hoop: %2").arg(path, meshPartHasNoHolesMessage());
         checkSector(s, path, problems);
     }
     for (size_t i = 0; i < data.stringings.size(); ++i) {

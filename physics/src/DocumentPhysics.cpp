@@ -85,7 +85,16 @@ Scene sceneFromDocument(const model::Document& document, const AdapterOptions& o
         body.inertiaWorld = r * mp.inertia * r.transpose() * kKgM2PerGMm2;
         body.inertiaWorld = 0.5 * (body.inertiaWorld + body.inertiaWorld.transpose());
         if (options.collisions) {
-            for (const sweep::Capsule& c : solid.collisionApproximation(options.collisionDeviationMm)) {
+            double achieved = 0.0;
+            const std::vector<sweep::Capsule> cover = solid.collisionApproximation(options.collisionDeviationMm, &achieved);
+            if (solid.isMesh() && achieved > options.collisionDeviationMm)
+                map.warnings << QStringLiteral("%1: a mesh part of %2 triangles; its collision shape (%3 spheres and "
+                                               "capsules, the most allowed) deviates up to %4 mm, more than the %5 mm asked")
+                                    .arg(fallbackName(hoop.name, "hoop", hoop.id.value))
+                                    .arg(solid.mesh().triangleCount())
+                                    .arg(cover.size())
+                                    .arg(fmt(achieved), fmt(options.collisionDeviationMm));
+            for (const sweep::Capsule& c : cover) {
                 Capsule capsule;
                 capsule.a = (t * c.a) * kMetresPerMm;
                 capsule.b = (t * c.b) * kMetresPerMm;

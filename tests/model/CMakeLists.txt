@@ -14,3 +14,4 @@ stringsculpt_add_test(tst_model_examples model SOURCES tst_examples.cpp LIBS mod
 stringsculpt_add_test(tst_model_cli model SOURCES tst_cli.cpp ${PROJECT_SOURCE_DIR}/app/cli/ModelCli.cpp LIBS model)
 target_include_directories(tst_model_cli PRIVATE ${PROJECT_SOURCE_DIR}/app/cli)
 stringsculpt_add_test(tst_model_hook_kind model SOURCES tst_hook_kind.cpp TestDocuments.h LIBS model)
+stringsculpt_add_test(tst_model_mesh_part model SOURCES tst_mesh_part.cpp TestDocuments.h LIBS model)

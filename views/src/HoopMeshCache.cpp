@@ -88,7 +88,8 @@ vtkPolyData* HoopMeshCache::coarseMesh(model::HoopId hoop) {
     Private::Entry& entry = d_->entries[hoop];
     if (!entry.coarse) {
         const model::Hoop* h = d_->document.hoop(hoop);
-        if (h) {
+        // An imported mesh part is drawn from its own mesh while interacting too (no decimation).
+        if (h && !h->shape.isMesh()) {
             sweep::ProfileSpec profile = h->shape.profile;
             profile.segments = std::min(profile.segments, 6);
             sweep::SweepOptions options = h->shape.sweep;

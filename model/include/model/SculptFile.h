@@ -1,5 +1,5 @@
-// SculptFile: reading and writing `.sculpt` files (JSON, "format": "stringsculpt", "version": 1;
-// docs/FILE_FORMAT.md describes every field). Writing is deterministic — sorted keys, shortest
+// SculptFile: reading and writing `.sculpt` files (JSON, "format": "stringsculpt", "version": 1, or 2 when
+// the file holds an imported mesh part; docs/FILE_FORMAT.md describes every field). Writing is deterministic — sorted keys, shortest
 // round-trip numbers — so save -> load -> save is byte-identical, and saving to disk is atomic
 // (QSaveFile). Reading validates everything and reports each problem with its JSON path; it builds
 // a fresh DocumentData, so a failed read never touches an open document.
@@ -15,7 +15,8 @@ namespace model {
 
 class SculptFile {
 public:
-    static constexpr int formatVersion = 1;
+    /// The newest version written and read: 2 (mesh parts). Files without mesh parts are written as 1.
+    static constexpr int formatVersion = 2;
     static constexpr const char* formatName = "stringsculpt";
 
     struct ReadResult {

@@ -14,6 +14,7 @@
 #include <QColor>
 #include <QMap>
 #include <QString>
+#include <memory>
 #include <vector>
 
 namespace model {
@@ -34,11 +35,18 @@ struct Pose {
     }
 };
 
-/// The swept shape of a hoop, in the hoop's local coordinates (all from the sweep library).
+/// The shape of a hoop, in the hoop's local coordinates (all from the sweep library): a profile
+/// swept along a curve, or — when `mesh` is set — an imported mesh part: that closed triangle
+/// mesh (mm), rigid, with no centreline; curve, profile and sweep are then unused (kept at their
+/// defaults). The mesh is immutable and shared between copies (undo states, the cache).
 struct HoopShape {
     sweep::CurveSpec curve;
     sweep::ProfileSpec profile;
     sweep::SweepOptions sweep;
+    std::shared_ptr<const sweep::TriangleMesh> mesh; // non-null: an imported mesh part
+    QString meshSource; // the file it was imported from (information only)
+    QString meshUnits;  // that file's unit before conversion to mm, e.g. "m", "inch" (information only)
+    bool isMesh() const { return mesh != nullptr; }
 };
 
 struct Hoop {

@@ -13,12 +13,19 @@ constexpr int maxAnchorsPerSector = 10000;
 constexpr int maxCurvePoints = 100000;
 constexpr int maxProfilePoints = 10000;
 constexpr double maxCoordinateMm = 1e7;
+constexpr int maxMeshNameLength = 1000; // mesh source file name and units
 } // namespace model::limits
 
 namespace model {
 
 void checkShape(const HoopShape& shape, const QString& path, QStringList& problems);
+/// A mesh part's mesh is checked in full (sweep::meshProblem: sizes, finite, indices, closed,
+/// positive volume) — O(mesh size); done when a mesh enters the document (file, import, shape edit).
 void checkHoop(const Hoop& hoop, const QString& path, QStringList& problems);
+/// Only the pose (for moves, which keep the already checked shape).
+void checkPose(const Pose& pose, const QString& path, QStringList& problems);
+/// The one-line refusal for holes on a mesh part (imported mesh parts carry no holes).
+QString meshPartHasNoHolesMessage();
 void checkSector(const Sector& sector, const QString& path, QStringList& problems);
 void checkStringing(const Stringing& stringing, const QString& path, QStringList& problems);
 void checkHook(const Hook& hook, const QString& path, QStringList& problems);

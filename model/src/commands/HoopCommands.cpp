@@ -32,10 +32,8 @@ MoveHoopCommand::MoveHoopCommand(Document& document, HoopId hoop, const Pose& ne
         refuse(missingHoop(hoop));
         return;
     }
-    Hoop moved = *h;
-    moved.pose = newPose;
     QStringList problems;
-    checkHoop(moved, "hoop", problems);
+    checkPose(newPose, "hoop", problems); // the shape was checked when it entered the document
     init(h->pose, newPose, problems);
 }
 
@@ -103,6 +101,8 @@ EditHoopShapeCommand::EditHoopShapeCommand(Document& document, HoopId hoop, cons
     }
     QStringList problems;
     checkShape(shape, "hoop", problems);
+    if (shape.isMesh() && !document.sectorsOf(hoop).empty())
+        problems << "hoop.mesh: the hoop has sectors, and " + meshPartHasNoHolesMessage() + " (remove its sectors first)";
     init(h->shape, shape, problems);
 }
 
@@ -117,6 +117,10 @@ EditHoopProfileCommand::EditHoopProfileCommand(Document& document, HoopId hoop, 
     const Hoop* h = document.hoop(hoop);
     if (!h) {
         refuse(missingHoop(hoop));
+        return;
+    }
+    if (h->shape.isMesh()) {
+        refuse(QStringLiteral("hoop.profile: an imported mesh part has no profile to edit"));
         return;
     }
     HoopShape shape = h->shape;

@@ -10,6 +10,8 @@ AddSectorCommand::AddSectorCommand(Document& document, Sector sector)
 {
     if (!document.hoop(sector_.hoop))
         problems_ << QStringLiteral("sector.hoop: no hoop with id %1").arg(sector_.hoop.value);
+    else if (document.hoop(sector_.hoop)->shape.isMesh())
+        problems_ << "sector.hoop: " + meshPartHasNoHolesMessage();
     checkSector(sector_, "sector", problems_);
     if (!problems_.isEmpty()) {
         setObsolete(true);
@@ -32,6 +34,7 @@ EditSectorCommand::EditSectorCommand(Document& document, const Sector& sector)
     }
     QStringList problems;
     if (!document.hoop(sector.hoop)) problems << QStringLiteral("sector.hoop: no hoop with id %1").arg(sector.hoop.value);
+    else if (document.hoop(sector.hoop)->shape.isMesh()) problems << "sector.hoop: " + meshPartHasNoHolesMessage();
     checkSector(sector, "sector", problems);
     init(*current, sector, problems);
 }
