@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <unordered_map>
 
 namespace sweep {
@@ -165,58 +166,284 @@ std::vector<float> vertexNormals(const TriangleMesh& m)
 
 namespace {
 
-/// Primitives for voxel size h: spheres around voxels whose centre lies within r = h*sqrt(3)/2 of
-/// the surface (so every surface point's voxel is one of them), runs along x merged into capsules.
-/// Returns false (output incomplete) as soon as more than maxPrimitives are needed.
-bool coverAtVoxelSize(const TriangleMesh& m, const Eigen::AlignedBox3d& box, double h, std::size_t maxPrimitives,
-                      std::vector<Capsule>& out, bool& anyRun)
+/// 1D squared Euclidean distance transform (Felzenszwalb & Huttenlocher) of f over n samples.
+void distanceTransform1d(const float* f, int n, float* d, std::vector<int>& v, std::vector<float>& z)
+{
+    constexpr float kInf = 1e20f;
+    v.resize(std::size_t(n));
+    z.resize(std::size_t(n) + 1);
+    int k = 0;
+    v[0] = 0;
+    z[0] = -kInf;
+    z[1] = kInf;
+    for (int q = 1; q < n; ++q) {
+        float sq = 0.0f;
+        while (true) {
+            const int p = v[std::size_t(k)];
+            sq = ((f[q] + float(q) * float(q)) - (f[p] + float(p) * float(p))) / (2.0f * float(q - p));
+            if (sq <= z[std::size_t(k)] && k > 0) { --k; continue; }
+            break;
+        }
+        if (sq <= z[std::size_t(k)]) { // k == 0 and still below: replace
+            v[0] = q;
+            z[0] = -kInf;
+            z[1] = kInf;
+            continue;
+        }
+        ++k;
+        v[std::size_t(k)] = q;
+        z[std::size_t(k)] = sq;
+        z[std::size_t(k) + 1] = kInf;
+    }
+    k = 0;
+    for (int q = 0; q < n; ++q) {
+        while (z[std::size_t(k) + 1] < float(q)) ++k;
+        const int p = v[std::size_t(k)];
+        d[q] = float(q - p) * float(q - p) + f[p];
+    }
+}
+
+/// The cover for allowed deviation delta and voxel size g (2 * 0.866 g <= delta). Spheres centred
+/// at voxel centres inside the solid (ray parity), of radius (exact distance to the surface) +
+/// delta, so every point of them is within delta of the solid; chosen greedily (lazy greedy set
+/// cover) among the ridge cells of the distance field until every element — the surface point
+/// nearest each shell voxel's centre — is covered, so every surface point is within 2 * 0.866 g
+/// of the union. Elements no interior sphere reaches (features thinner than a voxel) get a
+/// sphere of radius delta on themselves. Returns false when more than maxPrimitives are needed
+/// or the grid would be too large.
+bool coverAt(const TriangleMesh& m, const Eigen::AlignedBox3d& box, double delta, double g, std::size_t maxPrimitives,
+             std::vector<Capsule>& out)
 {
     out.clear();
-    anyRun = false;
-    const double r = 0.5 * std::sqrt(3.0) * h;
-    const Vec3 origin = box.min() - Vec3::Constant(h);
-    constexpr std::int64_t kMaxCells = (1 << 21) - 1;
-    std::vector<std::uint64_t> cells;
-    const std::size_t budget = 64 * maxPrimitives + 100000; // distinct cells before giving up
+    const double shellRadius = 0.5 * std::sqrt(3.0) * g;
+    const Vec3 origin = box.min() - Vec3::Constant(2.0 * g);
+    const Eigen::Vector3i dims = ((box.sizes() + Vec3::Constant(4.0 * g)) / g).array().ceil().cast<int>().max(1);
+    const std::size_t nx = std::size_t(dims.x()), ny = std::size_t(dims.y()), nz = std::size_t(dims.z());
+    if (double(nx) * double(ny) * double(nz) > 8.0e6)
+        return false;
+    const std::size_t cellCount = nx * ny * nz;
+    auto index = [&](std::size_t x, std::size_t y, std::size_t z) { return (z * ny + y) * nx + x; };
+    auto centre = [&](std::size_t x, std::size_t y, std::size_t z) {
+        return Vec3(origin + g * Vec3(double(x) + 0.5, double(y) + 0.5, double(z) + 0.5));
+    };
+
+    // Shell cells: centre within shellRadius of a triangle.
+    std::vector<std::uint8_t> shell(cellCount, 0);
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> near; // (shell cell key, triangle within reach)
     for (std::size_t t = 0; t < m.triangleCount(); ++t) {
         const Vec3 a = vertexAt(m, m.indices[3 * t]), b = vertexAt(m, m.indices[3 * t + 1]),
                    c = vertexAt(m, m.indices[3 * t + 2]);
-        const Vec3 lo = a.cwiseMin(b).cwiseMin(c) - Vec3::Constant(r), hi = a.cwiseMax(b).cwiseMax(c) + Vec3::Constant(r);
-        std::int64_t i0[3], i1[3];
+        const Vec3 lo = a.cwiseMin(b).cwiseMin(c) - Vec3::Constant(shellRadius);
+        const Vec3 hi = a.cwiseMax(b).cwiseMax(c) + Vec3::Constant(shellRadius);
+        std::size_t i0[3], i1[3];
         for (int k = 0; k < 3; ++k) {
-            i0[k] = std::max<std::int64_t>(0, std::int64_t(std::ceil((lo[k] - origin[k]) / h - 0.5)));
-            i1[k] = std::min<std::int64_t>(kMaxCells, std::int64_t(std::floor((hi[k] - origin[k]) / h - 0.5)));
+            i0[k] = std::size_t(std::max(0.0, std::ceil((lo[k] - origin[k]) / g - 0.5)));
+            i1[k] = std::size_t(std::max(0.0, std::min(double(dims[k] - 1), std::floor((hi[k] - origin[k]) / g - 0.5))));
         }
         Vec3 n = (b - a).cross(c - a);
         const double nn = n.norm();
         if (nn > 0.0) n /= nn;
-        for (std::int64_t z = i0[2]; z <= i1[2]; ++z)
-            for (std::int64_t y = i0[1]; y <= i1[1]; ++y)
-                for (std::int64_t x = i0[0]; x <= i1[0]; ++x) {
-                    const Vec3 p = origin + h * Vec3(double(x) + 0.5, double(y) + 0.5, double(z) + 0.5);
-                    if (nn > 0.0 && std::abs(n.dot(p - a)) > r) continue;
-                    if ((closestOnTriangle(p, a, b, c) - p).squaredNorm() > r * r) continue;
-                    cells.push_back(std::uint64_t(z) << 42 | std::uint64_t(y) << 21 | std::uint64_t(x));
+        for (std::size_t z = i0[2]; z <= i1[2]; ++z)
+            for (std::size_t y = i0[1]; y <= i1[1]; ++y)
+                for (std::size_t x = i0[0]; x <= i1[0]; ++x) {
+                    const Vec3 p = centre(x, y, z);
+                    if (nn > 0.0 && std::abs(n.dot(p - a)) > shellRadius) continue;
+                    if ((closestOnTriangle(p, a, b, c) - p).squaredNorm() > shellRadius * shellRadius) continue;
+                    shell[index(x, y, z)] = 1;
+                    near.emplace_back(std::uint64_t(z) << 42 | std::uint64_t(y) << 21 | x, std::uint32_t(t));
+                    if (near.size() > 40'000'000) return false;
                 }
-        if (cells.size() > 4 * budget) {
-            std::sort(cells.begin(), cells.end());
-            cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
-            if (cells.size() > budget) return false;
+    }
+
+    // Inside cells: parity of crossings of a ray along x through each row of centres (slightly
+    // off the centres, so that it misses edges and vertices).
+    std::vector<std::uint8_t> inside(cellCount, 0);
+    {
+        std::vector<std::pair<std::size_t, float>> crossings; // (row, x)
+        const double dy = 1.234567e-4 * g, dz = 2.345678e-4 * g;
+        for (std::size_t t = 0; t < m.triangleCount(); ++t) {
+            const Vec3 v[3] = {vertexAt(m, m.indices[3 * t]), vertexAt(m, m.indices[3 * t + 1]), vertexAt(m, m.indices[3 * t + 2])};
+            const double ylo = std::min({v[0].y(), v[1].y(), v[2].y()}), yhi = std::max({v[0].y(), v[1].y(), v[2].y()});
+            const double zlo = std::min({v[0].z(), v[1].z(), v[2].z()}), zhi = std::max({v[0].z(), v[1].z(), v[2].z()});
+            const auto j0 = std::size_t(std::max(0.0, std::ceil((ylo - dy - origin.y()) / g - 0.5)));
+            const auto j1 = std::size_t(std::max(0.0, std::min(double(ny - 1), std::floor((yhi - dy - origin.y()) / g - 0.5))));
+            const auto k0 = std::size_t(std::max(0.0, std::ceil((zlo - dz - origin.z()) / g - 0.5)));
+            const auto k1 = std::size_t(std::max(0.0, std::min(double(nz - 1), std::floor((zhi - dz - origin.z()) / g - 0.5))));
+            const Vec3 normal = (v[1] - v[0]).cross(v[2] - v[0]);
+            if (std::abs(normal.x()) < 1e-300) continue; // parallel to the ray
+            for (std::size_t k = k0; k <= k1; ++k)
+                for (std::size_t j = j0; j <= j1; ++j) {
+                    const double py = origin.y() + g * (double(j) + 0.5) + dy, pz = origin.z() + g * (double(k) + 0.5) + dz;
+                    // Point in the triangle's yz projection (edge functions of one sign).
+                    double e[3];
+                    for (int q = 0; q < 3; ++q) {
+                        const Vec3& p0 = v[q];
+                        const Vec3& p1 = v[(q + 1) % 3];
+                        e[q] = (p1.y() - p0.y()) * (pz - p0.z()) - (p1.z() - p0.z()) * (py - p0.y());
+                    }
+                    if (!((e[0] > 0 && e[1] > 0 && e[2] > 0) || (e[0] < 0 && e[1] < 0 && e[2] < 0))) continue;
+                    const double x = v[0].x() - (normal.y() * (py - v[0].y()) + normal.z() * (pz - v[0].z())) / normal.x();
+                    crossings.emplace_back(k * ny + j, float(x));
+                }
+        }
+        std::sort(crossings.begin(), crossings.end());
+        for (std::size_t i = 0; i + 1 < crossings.size();) {
+            const std::size_t row = crossings[i].first;
+            std::size_t j = i;
+            while (j < crossings.size() && crossings[j].first == row) ++j;
+            for (std::size_t q = i; q + 1 < j; q += 2) {
+                const double xin = crossings[q].second, xout = crossings[q + 1].second;
+                const auto c0 = std::size_t(std::max(0.0, std::ceil((xin - origin.x()) / g - 0.5)));
+                const double last = std::floor((xout - origin.x()) / g - 0.5);
+                for (std::size_t x = c0; double(x) <= last && x < nx; ++x) inside[row * nx + x] = 1;
+            }
+            i = j;
         }
     }
-    std::sort(cells.begin(), cells.end());
-    cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
-    auto centre = [&](std::uint64_t key) {
-        const double x = double(key & kMaxCells), y = double((key >> 21) & kMaxCells), z = double(key >> 42);
-        return Vec3(origin + h * Vec3(x + 0.5, y + 0.5, z + 0.5));
+
+    // Distance (in cells) from each cell centre to the nearest shell centre: exact EDT.
+    std::vector<float> edt(cellCount);
+    for (std::size_t i = 0; i < cellCount; ++i) edt[i] = shell[i] ? 0.0f : 1e20f;
+    {
+        std::vector<float> f, d;
+        std::vector<int> v;
+        std::vector<float> zz;
+        auto pass = [&](std::size_t n, std::size_t stride, std::size_t count, auto startOf) {
+            f.resize(n);
+            d.resize(n);
+            for (std::size_t line = 0; line < count; ++line) {
+                const std::size_t s0 = startOf(line);
+                for (std::size_t q = 0; q < n; ++q) f[q] = edt[s0 + q * stride];
+                distanceTransform1d(f.data(), int(n), d.data(), v, zz);
+                for (std::size_t q = 0; q < n; ++q) edt[s0 + q * stride] = d[q];
+            }
+        };
+        pass(nx, 1, ny * nz, [&](std::size_t line) { return line * nx; });
+        pass(ny, nx, nx * nz, [&](std::size_t line) { return (line / nx) * nx * ny + line % nx; });
+        pass(nz, nx * ny, nx * ny, [&](std::size_t line) { return line; });
+    }
+
+    // Elements: shell centres, sorted by (z, y, x) so a row's x range is one binary search.
+    std::sort(near.begin(), near.end());
+    std::vector<std::uint64_t> elements;
+    std::vector<std::size_t> nearStart; // element e's triangles: near[nearStart[e] .. nearStart[e + 1])
+    for (std::size_t i = 0; i < near.size(); ++i)
+        if (i == 0 || near[i].first != near[i - 1].first) {
+            elements.push_back(near[i].first);
+            nearStart.push_back(i);
+        }
+    nearStart.push_back(near.size());
+    constexpr std::uint64_t kMask = (1u << 21) - 1;
+    auto keyCentre = [&](std::uint64_t key) { return centre(std::size_t(key & kMask), std::size_t((key >> 21) & kMask), std::size_t(key >> 42)); };
+    // Each element stands for the surface point nearest its shell cell's centre (within
+    // shellRadius of it); every surface point is within 2 shellRadius of its cell's element.
+    std::vector<Vec3> elementPoint(elements.size());
+    for (std::size_t e = 0; e < elements.size(); ++e) {
+        const Vec3 c = keyCentre(elements[e]);
+        double best2 = std::numeric_limits<double>::infinity();
+        for (std::size_t q = nearStart[e]; q < nearStart[e + 1]; ++q) {
+            const std::size_t t = near[q].second;
+            const Vec3 p = closestOnTriangle(c, vertexAt(m, m.indices[3 * t]), vertexAt(m, m.indices[3 * t + 1]),
+                                             vertexAt(m, m.indices[3 * t + 2]));
+            if ((p - c).squaredNorm() < best2) {
+                best2 = (p - c).squaredNorm();
+                elementPoint[e] = p;
+            }
+        }
+    }
+    // Calls f(element index) for the shell cells whose centres (or, with surfacePoints, whose
+    // elements' surface points) lie within `radius` of cell (x, y, z)'s centre.
+    auto forShellNear = [&](std::size_t cx, std::size_t cy, std::size_t cz, double radius, bool surfacePoints, auto&& f) {
+        const Vec3 p = centre(cx, cy, cz);
+        const double cellRadius = surfacePoints ? radius + shellRadius : radius;
+        const auto reach = std::int64_t(std::ceil(cellRadius / g));
+        for (std::int64_t dz = -reach; dz <= reach; ++dz)
+            for (std::int64_t dy = -reach; dy <= reach; ++dy) {
+                const std::int64_t zz = std::int64_t(cz) + dz, yy = std::int64_t(cy) + dy;
+                if (zz < 0 || yy < 0 || zz >= std::int64_t(nz) || yy >= std::int64_t(ny)) continue;
+                if (g * g * double(dz * dz + dy * dy) > cellRadius * cellRadius) continue;
+                const std::uint64_t rowKey = std::uint64_t(zz) << 42 | std::uint64_t(yy) << 21;
+                const std::int64_t x0 = std::max<std::int64_t>(0, std::int64_t(cx) - reach), x1 = std::int64_t(cx) + reach;
+                auto it = std::lower_bound(elements.begin(), elements.end(), rowKey | std::uint64_t(x0));
+                for (; it != elements.end() && *it <= (rowKey | std::uint64_t(x1)); ++it) {
+                    const std::size_t e = std::size_t(it - elements.begin());
+                    const Vec3& q = surfacePoints ? elementPoint[e] : keyCentre(*it);
+                    if ((q - p).squaredNorm() <= radius * radius) f(e);
+                }
+            }
     };
-    for (std::size_t i = 0; i < cells.size();) {
-        std::size_t j = i;
-        while (j + 1 < cells.size() && cells[j + 1] == cells[j] + 1 && (cells[j + 1] >> 21) == (cells[i] >> 21)) ++j;
+    std::vector<std::uint8_t> covered(elements.size(), 0);
+    std::size_t uncovered = elements.size();
+
+    // Candidates: inside cells on a ridge of the distance (no axis neighbour farther from the shell).
+    struct Candidate { std::size_t x, y, z; double radius; };
+    std::vector<Candidate> candidates;
+    for (std::size_t z = 1; z + 1 < nz; ++z)
+        for (std::size_t y = 1; y + 1 < ny; ++y)
+            for (std::size_t x = 1; x + 1 < nx; ++x) {
+                const std::size_t i = index(x, y, z);
+                if (!inside[i]) continue;
+                const float e = edt[i];
+                if (e < edt[i - 1] || e < edt[i + 1] || e < edt[i - nx] || e < edt[i + nx] || e < edt[i - nx * ny] ||
+                    e < edt[i + nx * ny])
+                    continue;
+                // Exact distance to the surface: the nearest surface point lies in a shell cell
+                // within (distance to the nearest shell centre) + 2 shellRadius.
+                const Vec3 p = centre(x, y, z);
+                double best2 = std::numeric_limits<double>::infinity();
+                forShellNear(x, y, z, g * std::sqrt(double(e)) + 2.0 * shellRadius + 1e-9 * g, false, [&](std::size_t el) {
+                    for (std::size_t q = nearStart[el]; q < nearStart[el + 1]; ++q) {
+                        const std::size_t t = near[q].second;
+                        const Vec3 a = vertexAt(m, m.indices[3 * t]), b = vertexAt(m, m.indices[3 * t + 1]),
+                                   c = vertexAt(m, m.indices[3 * t + 2]);
+                        best2 = std::min(best2, (closestOnTriangle(p, a, b, c) - p).squaredNorm());
+                    }
+                });
+                if (!std::isfinite(best2)) continue;
+                candidates.push_back({x, y, z, std::sqrt(best2) + delta});
+            }
+    auto visit = [&](const Candidate& c, bool mark) {
+        std::size_t gain = 0;
+        forShellNear(c.x, c.y, c.z, c.radius, true, [&](std::size_t e) {
+            if (covered[e]) return;
+            ++gain;
+            if (mark) covered[e] = 1;
+        });
+        return gain;
+    };
+    std::vector<std::pair<std::size_t, std::size_t>> heap; // (gain bound, candidate)
+    heap.reserve(candidates.size());
+    for (std::size_t i = 0; i < candidates.size(); ++i) heap.emplace_back(visit(candidates[i], false), i);
+    std::make_heap(heap.begin(), heap.end());
+    while (uncovered > 0 && !heap.empty()) {
+        std::pop_heap(heap.begin(), heap.end());
+        const std::size_t i = heap.back().second;
+        heap.pop_back();
+        const std::size_t gain = visit(candidates[i], false);
+        if (gain == 0) continue;
+        if (!heap.empty() && gain < heap.front().first) { // lazy greedy: not the best any more
+            heap.emplace_back(gain, i);
+            std::push_heap(heap.begin(), heap.end());
+            continue;
+        }
         if (out.size() == maxPrimitives) return false;
-        out.push_back({centre(cells[i]), centre(cells[j]), r});
-        anyRun = anyRun || j > i;
-        i = j + 1;
+        visit(candidates[i], true);
+        uncovered -= gain;
+        const Vec3 p = centre(candidates[i].x, candidates[i].y, candidates[i].z);
+        out.push_back({p, p, candidates[i].radius});
+    }
+    // What no interior sphere reached (features thinner than a voxel): a sphere of radius delta
+    // on the surface point itself, which covers its neighbours within delta too.
+    for (std::size_t e = 0; e < elements.size() && uncovered > 0; ++e) {
+        if (covered[e]) continue;
+        if (out.size() == maxPrimitives) return false;
+        const Vec3 p = elementPoint[e];
+        out.push_back({p, p, delta});
+        for (std::size_t f = e; f < elements.size() && (elements[f] >> 42) <= (elements[e] >> 42) + 2; ++f)
+            if (!covered[f] && (elementPoint[f] - p).squaredNorm() <= delta * delta) {
+                covered[f] = 1;
+                --uncovered;
+            }
     }
     return true;
 }
@@ -241,17 +468,19 @@ std::vector<Capsule> meshCollisionApproximation(const TriangleMesh& m, double ma
         if (achievedDeviation) *achievedDeviation = 0.0;
         return {};
     }
-    // Deviation of the cover for voxel size h: spheres alone 2r = sqrt(3) h; capsules add h/2.
-    constexpr double kCapsuleFactor = 1.7320508075688772 + 0.5;
-    double h = maxDeviation / kCapsuleFactor;
-    // Do not start finer than about 8 voxels per allowed primitive over the area, nor with more
-    // than 2^21 cells along an axis.
-    h = std::max({h, std::sqrt(area / (8.0 * double(maxPrimitives))), box.sizes().maxCoeff() / 1.0e6});
+    // Voxel size 0.55 delta (so 2 * 0.866 g < delta); no finer than ~2M shell cells over the area or
+    // 8M cells in the box.
+    constexpr double kVoxelPerDelta = 0.55; // 2 * 0.866 g < delta
+    const double coarsest = std::max(std::sqrt(area / 2.0e6), std::cbrt((box.sizes() + Vec3::Constant(1e-9)).prod() / 6.0e6));
+    double delta = std::max(maxDeviation, coarsest / kVoxelPerDelta);
     std::vector<Capsule> out;
-    bool anyRun = false;
-    for (int attempt = 0; attempt < 200; ++attempt, h *= 1.2)
-        if (coverAtVoxelSize(m, box, h, maxPrimitives, out, anyRun)) break;
-    if (achievedDeviation) *achievedDeviation = (anyRun ? kCapsuleFactor : 1.7320508075688772) * h;
+    for (int attempt = 0; attempt < 60; ++attempt, delta *= 1.25) {
+        const double g = kVoxelPerDelta * delta;
+        const bool ok = coverAt(m, box, delta, g, maxPrimitives, out);
+        if (ok) break;
+        out.clear();
+    }
+    if (achievedDeviation) *achievedDeviation = delta;
     return out;
 }
 

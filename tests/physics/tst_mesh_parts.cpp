@@ -6,6 +6,7 @@
 
 #include <physics/DocumentPhysics.h>
 #include <physics/Verdict.h>
+#include <sweep/MeshSolid.h>
 
 #include <QTest>
 
@@ -74,7 +75,7 @@ private slots:
         block.id = model::HoopId(1);
         block.name = "Block";
         block.shape.mesh = std::make_shared<const sweep::TriangleMesh>(boxMesh(40, 40, 40));
-        block.pose.position = Vec3(0, 0, 500);
+        block.pose.position = model::Vec3(0, 0, 500);
         data.hoops.push_back(block);
         data.hooks.push_back(docscenes::hook(2, "Hook", model::HoopId(1), {0, 0, 820}, {0, 0, 20}, 300));
         data.nextId = 3;

@@ -55,22 +55,22 @@ HoopSolid sweptTorus(double R, double r, double tolerance = 0.05, int segments =
     return HoopSolid::build(c, p, o);
 }
 
-double distanceToBoxSurface(const Vec3& p, const Vec3& lo, const Vec3& hi)
+double distanceToBox(const Vec3& p, const Vec3& lo, const Vec3& hi)
 {
-    const Vec3 outside = (lo - p).cwiseMax(p - hi).cwiseMax(Vec3::Zero());
-    if (outside.norm() > 0.0) return outside.norm();
-    return std::min((p - lo).minCoeff(), (hi - p).minCoeff());
+    return (lo - p).cwiseMax(p - hi).cwiseMax(Vec3::Zero()).norm();
 }
 
-bool covered(const Vec3& p, const std::vector<Capsule>& caps)
+/// Distance from p to the union of the primitives (0 inside).
+double distanceToUnion(const Vec3& p, const std::vector<Capsule>& caps)
 {
+    double best = std::numeric_limits<double>::infinity();
     for (const Capsule& c : caps) {
         const Vec3 ab = c.b - c.a;
         const double l2 = ab.squaredNorm();
         const double f = l2 > 0.0 ? std::clamp((p - c.a).dot(ab) / l2, 0.0, 1.0) : 0.0;
-        if ((p - (c.a + f * ab)).norm() <= c.radius * (1 + 1e-9)) return true;
+        best = std::min(best, std::max(0.0, (p - (c.a + f * ab)).norm() - c.radius));
     }
-    return false;
+    return best;
 }
 
 /// Random points on the mesh's triangles.
@@ -90,16 +90,21 @@ std::vector<Vec3> surfaceSamples(const TriangleMesh& m, int count)
     return out;
 }
 
-/// Largest distance to the surface of any point of the union: along each axis, distance + radius.
+/// Largest distance to the solid of points on the primitives' surfaces (200 directions each).
 template <class Distance>
-double worstUnionDistance(const std::vector<Capsule>& caps, Distance surfaceDistance)
+double worstUnionDistance(const std::vector<Capsule>& caps, Distance solidDistance)
 {
+    std::vector<Vec3> directions;
+    const double golden = 3.14159265358979 * (3.0 - std::sqrt(5.0));
+    for (int i = 0; i < 200; ++i) {
+        const double z = 1.0 - 2.0 * (i + 0.5) / 200.0, r = std::sqrt(1.0 - z * z);
+        directions.emplace_back(r * std::cos(golden * i), r * std::sin(golden * i), z);
+    }
     double worst = 0.0;
     for (const Capsule& c : caps)
-        for (int k = 0; k <= 8; ++k) {
-            const Vec3 q = c.a + (c.b - c.a) * (k / 8.0);
-            worst = std::max(worst, surfaceDistance(q) + c.radius);
-        }
+        for (int k = 0; k <= 4; ++k)
+            for (const Vec3& d : directions)
+                worst = std::max(worst, solidDistance(Vec3(c.a + (c.b - c.a) * (k / 4.0) + c.radius * d)));
     return worst;
 }
 
@@ -219,11 +224,13 @@ private slots:
             QVERIFY2(achieved > 0.0 && (achieved <= allowed || caps.size() > kMaxMeshCollisionPrimitives / 2),
                      qPrintable(QString::number(achieved)));
             if (allowed == 4.0) QVERIFY(achieved <= allowed);
-            for (const Vec3& p : surfaceSamples(solid.mesh(), 2000)) QVERIFY(covered(p, caps));
-            const double worst = worstUnionDistance(caps, [&](const Vec3& q) { return distanceToBoxSurface(q, lo, lo + size); });
+            double gap = 0.0; // surface outside the union
+            for (const Vec3& p : surfaceSamples(solid.mesh(), 2000)) gap = std::max(gap, distanceToUnion(p, caps));
+            QVERIFY2(gap <= achieved, qPrintable(QStringLiteral("%1 > %2").arg(gap).arg(achieved)));
+            const double worst = worstUnionDistance(caps, [&](const Vec3& q) { return distanceToBox(q, lo, lo + size); });
             QVERIFY2(worst <= achieved + 1e-9, qPrintable(QStringLiteral("%1 > %2").arg(worst).arg(achieved)));
-            qInfo("box 40x30x20, allowed %.1f mm: %zu primitives, achieved %.3f mm, worst sampled %.3f mm", allowed,
-                  caps.size(), achieved, worst);
+            qInfo("box 40x30x20, allowed %.1f mm: %zu primitives, achieved %.3f mm, worst sampled %.3f out, %.3f in",
+                  allowed, caps.size(), achieved, worst, gap);
         }
     }
 
@@ -240,12 +247,16 @@ private slots:
         const qint64 ms = timer.elapsed();
         QVERIFY(caps.size() <= kMaxMeshCollisionPrimitives);
         QVERIFY(achieved > 0.05); // the cap bound: reported, not hidden
-        for (const Vec3& p : surfaceSamples(part.mesh(), 2000)) QVERIFY(covered(p, caps));
+        double gap = 0.0;
+        for (const Vec3& p : surfaceSamples(part.mesh(), 2000)) gap = std::max(gap, distanceToUnion(p, caps));
+        QVERIFY2(gap <= achieved, qPrintable(QStringLiteral("%1 > %2").arg(gap).arg(achieved)));
         auto torusDistance = [&](const Vec3& q) {
-            return std::abs(std::hypot(std::hypot(q.x(), q.y()) - R, q.z()) - r) + 0.002; // + mesh tolerance
+            // + 0.002: the mesh lies within its chord tolerance of the exact torus.
+            return std::max(0.0, std::hypot(std::hypot(q.x(), q.y()) - R, q.z()) - r - 0.002);
         };
         const double worst = worstUnionDistance(caps, torusDistance);
         QVERIFY2(worst <= achieved + 1e-6, qPrintable(QStringLiteral("%1 > %2").arg(worst).arg(achieved)));
+        qInfo("worst sampled %.3f out, %.3f in", worst, gap);
         qInfo("torus mesh %zu triangles, allowed 0.05 mm: %zu primitives, achieved %.3f mm, %lld ms",
               part.mesh().triangleCount(), caps.size(), achieved, ms);
     }

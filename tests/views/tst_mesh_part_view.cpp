@@ -1,0 +1,127 @@
+// A document with an imported mesh part, drawn: pixels of the part's colour appear at rest, while
+// interacting (the same mesh) and in the offscreen renderer; clicking it picks the part; its
+// shadow darkens the ground beneath it; a recolour repaints it.
+#include "model/Document.h"
+#include "model/commands/HoopCommands.h"
+#include "model/commands/ImportMeshPartCommand.h"
+#include "views/OffscreenRenderer.h"
+#include "views/SceneView.h"
+#include "views/Selection.h"
+#include "views/SurfaceFormat.h"
+
+#include <QApplication>
+#include <QTemporaryDir>
+#include <QtTest>
+
+namespace {
+
+sweep::TriangleMesh boxMesh(double a, double b, double c)
+{
+    sweep::TriangleMesh m;
+    for (int i = 0; i < 8; ++i) {
+        m.positions.push_back(float((i & 1) ? a : 0.0));
+        m.positions.push_back(float((i & 2) ? b : 0.0));
+        m.positions.push_back(float((i & 4) ? c : 0.0));
+    }
+    m.indices = {0, 2, 1, 1, 2, 3,  4, 5, 6, 5, 7, 6,  0, 1, 4, 1, 5, 4,
+                 2, 6, 3, 3, 6, 7,  0, 4, 2, 2, 4, 6,  1, 3, 5, 3, 7, 5};
+    return m;
+}
+
+/// Pixels that are clearly red (the part's colour under lighting) or clearly green.
+int countPixels(const QImage& image, bool red)
+{
+    int n = 0;
+    for (int y = 0; y < image.height(); ++y)
+        for (int x = 0; x < image.width(); ++x) {
+            const QColor c = image.pixelColor(x, y);
+            const int main = red ? c.red() : c.green(), other = red ? std::max(c.green(), c.blue()) : std::max(c.red(), c.blue());
+            if (main > 90 && main > 2 * other + 30) ++n;
+        }
+    return n;
+}
+
+model::HoopId importPart(model::Document& d)
+{
+    model::MeshPartOptions options;
+    options.name = "Block";
+    options.colour = QColor(255, 0, 0);
+    options.position = Eigen::Vector3d(0, 0, 300);
+    auto* command = new model::ImportMeshPartCommand(d, boxMesh(120, 80, 60), options);
+    const model::HoopId id = command->hoopId();
+    d.undoStack().push(command);
+    return id;
+}
+
+} // namespace
+
+class TestMeshPartView : public QObject {
+    Q_OBJECT
+private slots:
+    void drawnPickedAndShadowed()
+    {
+        model::Document d;
+        const model::HoopId id = importPart(d);
+        QVERIFY(d.hoop(id));
+        views::SelectionModel selection;
+        views::SceneView view(d, &selection, QStringLiteral("Perspective"), views::CameraPreset::Iso, false);
+        view.resize(400, 400);
+        view.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&view));
+        view.zoomToFit();
+        const QImage rest = view.grabFramebuffer();
+        const int red = countPixels(rest, true);
+        QVERIFY2(red > 2000, qPrintable(QString::number(red)));
+
+        // Picking: the part's centre projected into the view.
+        const views::PickResult hit = view.pickAt(view.project(Eigen::Vector3d(0, 0, 300)).toPoint());
+        QVERIFY(hit.hit);
+        QCOMPARE(hit.item, views::SelectionItem::hoop(id));
+
+        // Shadow: the ground straight below the part is darker than the ground beside it.
+        const QPoint below = view.project(Eigen::Vector3d(0, 0, 0)).toPoint();
+        const QPoint beside = view.project(Eigen::Vector3d(0, 400, 0)).toPoint();
+        if (rest.rect().contains(below) && rest.rect().contains(beside))
+            QVERIFY(qGray(rest.pixel(below)) < qGray(rest.pixel(beside)));
+
+        // Interacting: the same mesh, still red, still picks.
+        view.beginInteraction();
+        const QImage moving = view.grabFramebuffer();
+        QVERIFY(countPixels(moving, true) > 2000);
+        QCOMPARE(view.pickAt(view.project(Eigen::Vector3d(0, 0, 300)).toPoint()).item, views::SelectionItem::hoop(id));
+        view.endInteraction();
+        QTRY_VERIFY(!view.isInteracting());
+
+        // Recolour: green now, no red left.
+        d.undoStack().push(new model::RecolourHoopCommand(d, id, QColor(0, 255, 0)));
+        const QImage green = view.grabFramebuffer();
+        QVERIFY(countPixels(green, false) > 2000);
+        QVERIFY(countPixels(green, true) < 50);
+    }
+
+    void offscreenRenderShowsThePart()
+    {
+        model::Document d;
+        importPart(d);
+        QTemporaryDir dir;
+        views::OffscreenRenderRequest request;
+        request.outputPng = dir.filePath("part.png");
+        request.size = QSize(320, 240);
+        request.document = &d;
+        QString error;
+        QVERIFY2(views::renderToPng(request, &error), qPrintable(error));
+        const QImage image(request.outputPng);
+        QVERIFY(!image.isNull());
+        QVERIFY(countPixels(image, true) > 1000);
+    }
+};
+
+int main(int argc, char** argv)
+{
+    views::installDefaultSurfaceFormat();
+    QApplication app(argc, argv);
+    TestMeshPartView test;
+    return QTest::qExec(&test, argc, argv);
+}
+
+#include "tst_mesh_part_view.moc"
