@@ -200,9 +200,7 @@ HoopSolid HoopSolid::fromMesh(TriangleMesh mesh)
     const std::string problem = meshProblem(mesh);
     if (!problem.empty())
         fail(problem);
-    if (mesh.normals.size() != mesh.positions.size())
-        mesh.normals = vertexNormals(mesh);
-    mesh.uv.clear();
+    mesh.uv.clear(); // normals: kept as given, or none (a renderer then shades each triangle flat)
     auto d = std::make_shared<Data>(Profile::circle(1.0, 8));
     d->fromMesh = true;
     d->closed = true;

@@ -127,10 +127,17 @@ private slots:
         QVERIFY(std::abs(mp.inertia(1, 1) - m * (a * a + c * c) / 12) < 1e-9 * m * a * a);
         QVERIFY(std::abs(mp.inertia(2, 2) - m * (a * a + b * b) / 12) < 1e-9 * m * a * a);
         QVERIFY(std::abs(mp.inertia(0, 1)) < 1e-9 * m * a * a);
-        // Normals were computed: one unit normal per vertex.
-        QCOMPARE(solid.mesh().normals.size(), solid.mesh().positions.size());
-        for (std::size_t i = 0; i < solid.mesh().vertexCount(); ++i)
-            QVERIFY(std::abs(sweeptest::normal(solid.mesh(), i).norm() - 1.0) < 1e-5);
+        // No normals given: none made up (drawn flat); vertexNormals() gives smooth unit ones.
+        QVERIFY(solid.mesh().normals.empty());
+        TriangleMesh withNormals = solid.mesh();
+        withNormals.normals = vertexNormals(withNormals);
+        QCOMPARE(withNormals.normals.size(), withNormals.positions.size());
+        for (std::size_t i = 0; i < withNormals.vertexCount(); ++i)
+            QVERIFY(std::abs(sweeptest::normal(withNormals, i).norm() - 1.0) < 1e-5);
+        // Every corner's normal points out of the box.
+        const Vec3 middle = solid.massProperties(1.0).centerOfMass;
+        for (std::size_t i = 0; i < withNormals.vertexCount(); ++i)
+            QVERIFY(sweeptest::normal(withNormals, i).dot(sweeptest::vertex(withNormals, i) - middle) > 0.5 * (sweeptest::vertex(withNormals, i) - middle).norm());
     }
 
     void sweptTorusMeshGivesTheSameMassProperties()

@@ -41,12 +41,12 @@ int countPixels(const QImage& image, bool red)
     return n;
 }
 
-model::HoopId importPart(model::Document& d)
+model::HoopId importPart(model::Document& d, double height = 300)
 {
     model::MeshPartOptions options;
     options.name = "Block";
     options.colour = QColor(255, 0, 0);
-    options.position = Eigen::Vector3d(0, 0, 300);
+    options.position = Eigen::Vector3d(0, 0, height);
     auto* command = new model::ImportMeshPartCommand(d, boxMesh(120, 80, 60), options);
     const model::HoopId id = command->hoopId();
     d.undoStack().push(command);
@@ -78,11 +78,6 @@ private slots:
         QVERIFY(hit.hit);
         QCOMPARE(hit.item, views::SelectionItem::hoop(id));
 
-        // Shadow: the ground straight below the part is darker than the ground beside it.
-        const QPoint below = view.project(Eigen::Vector3d(0, 0, 0)).toPoint();
-        const QPoint beside = view.project(Eigen::Vector3d(0, 400, 0)).toPoint();
-        if (rest.rect().contains(below) && rest.rect().contains(beside))
-            QVERIFY(qGray(rest.pixel(below)) < qGray(rest.pixel(beside)));
 
         // Interacting: the same mesh, still red, still picks.
         view.beginInteraction();
@@ -97,6 +92,37 @@ private slots:
         const QImage green = view.grabFramebuffer();
         QVERIFY(countPixels(green, false) > 2000);
         QVERIFY(countPixels(green, true) < 50);
+    }
+
+    void shadowOnTheGround()
+    {
+        // A part hovering 100 mm up: its shadow (projected straight down) darkens the ground
+        // below it, and is gone once the part is moved far away.
+        model::Document d;
+        const model::HoopId id = importPart(d, 100);
+        views::SelectionModel selection;
+        views::SceneView view(d, &selection, QStringLiteral("Perspective"), views::CameraPreset::Iso, false);
+        view.resize(400, 400);
+        view.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&view));
+        view.zoomToFit();
+        const QImage withPart = view.grabFramebuffer();
+        model::Pose away;
+        away.position = Eigen::Vector3d(5000, 5000, 100);
+        d.undoStack().push(new model::MoveHoopCommand(d, id, away));
+        QCOMPARE(d.hoop(id)->pose.position, away.position);
+        const QImage without = view.grabFramebuffer();
+        // Ground points under the part's near half: darker with the part above them than without.
+        int darker = 0, seen = 0;
+        for (double x = -50; x <= 50; x += 10)
+            for (double y = -30; y <= 30; y += 10) {
+                const QPoint p = view.project(Eigen::Vector3d(x, y, 0)).toPoint();
+                if (!withPart.rect().contains(p)) continue;
+                ++seen;
+                if (qGray(withPart.pixel(p)) + 20 < qGray(without.pixel(p))) ++darker;
+            }
+        QVERIFY(seen >= 20);
+        QVERIFY2(darker >= 5, qPrintable(QStringLiteral("%1 of %2 ground points in shadow").arg(darker).arg(seen)));
     }
 
     void offscreenRenderShowsThePart()

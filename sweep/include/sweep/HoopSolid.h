@@ -125,7 +125,8 @@ public:
                            const SweepOptions& options = {});
     /// A rigid part from a given closed triangle mesh (an imported mesh part, mm, hoop-local).
     /// Throws SweepError with sweep::meshProblem()'s sentence when the mesh is not a closed,
-    /// outward-oriented solid. Missing normals are computed (area-weighted); uv is dropped.
+    /// outward-oriented solid. Normals are kept as given (none: drawn flat; sweep::vertexNormals
+    /// makes smooth ones); uv is dropped.
     /// A mesh part has no centreline: centreline() and frames() are empty, length() is 0,
     /// closed() is true, and evaluate(), frameAt(), sweptFrameAt() and scaleAt() throw
     /// SweepError ("... has no centreline ..."). mesh(), massProperties() and
