@@ -86,6 +86,13 @@ PropertiesDock::PropertiesDock(model::Document& document, views::SelectionModel&
     connect(&document_, &Document::hookChanged, this, &PropertiesDock::refresh);
     connect(&document_, &Document::sceneChanged, this, &PropertiesDock::refresh);
     connect(&document_, &Document::documentReset, this, &PropertiesDock::rebuild);
+    // A hoop that became a mesh part, or stopped being one (undo), needs other fields.
+    connect(&document_, &Document::hoopGeometryChanged, this, [this](model::HoopId id) {
+        const model::Hoop* h = document_.hoop(id);
+        if (shown_ && shown_->kind == views::SelectionItem::Kind::Hoop && shown_->id == id.value && h &&
+            h->shape.isMesh() != shownHoopIsMesh_)
+            QMetaObject::invokeMethod(this, &PropertiesDock::rebuild, Qt::QueuedConnection);
+    });
     rebuild();
 }
 
@@ -178,7 +185,8 @@ void PropertiesDock::buildHoop(model::HoopId id) {
         const model::Hoop* h = document_.hoop(id);
         return h ? *h : none;
     };
-    form_->addRow(new QLabel(tr("<b>Hoop</b>")));
+    shownHoopIsMesh_ = hoop().shape.isMesh();
+    form_->addRow(new QLabel(shownHoopIsMesh_ ? tr("<b>Mesh part</b>") : tr("<b>Hoop</b>")));
     auto* name = new QLineEdit(page_);
     connect(name, &QLineEdit::editingFinished, this, [this, id, name, hoop] {
         if (name->text() != hoop().name)

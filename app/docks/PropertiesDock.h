@@ -47,6 +47,7 @@ private:
     QWidget* page_ = nullptr;
     QFormLayout* form_ = nullptr;
     std::optional<views::SelectionItem> shown_;
+    bool shownHoopIsMesh_ = false; // the form was built for a mesh part (other fields)
     std::vector<std::function<void()>> refreshers_;
     QMap<QString, QWidget*> fields_;
 };

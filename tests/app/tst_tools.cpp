@@ -10,6 +10,7 @@
 #include "model/Document.h"
 #include "model/SculptFile.h"
 #include "model/commands/HoopCommands.h"
+#include "model/commands/ImportMeshPartCommand.h"
 #include "model/commands/SectorCommands.h"
 #include "model/commands/StringingCommands.h"
 #include "src/Docks.h"
@@ -32,10 +33,12 @@
 #include <QApplication>
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QLabel>
 #include <QMenu>
 #include <QPainter>
 #include <QPushButton>
 #include <QSettings>
+#include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTreeView>
 #include <QUndoStack>
@@ -120,6 +123,7 @@ private slots:
     void hookClickHangsHoopDragMovesDeleteRemoves();
     void docksFollowSelectionAndEditThroughCommands();
     void shapeLibraryPlacesHoop();
+    void meshPartInTheEditor();
     void trackedCursorPaintsAndGrasps();
     void natnetStreamPaintsHoopAlongScriptedPath();
     void recordedSessionReplaysIntoTheEditor();
@@ -494,6 +498,58 @@ void TestTools::shapeLibraryPlacesHoop() {
     QVERIFY(window_->selection().contains(views::SelectionItem::hoop(id)));
     d.undoStack().undo();
     QCOMPARE(int(d.hoops().size()), 0);
+}
+
+void TestTools::meshPartInTheEditor() {
+    // An imported mesh part: a 200 x 200 x 40 mm block centred at (0, 0, 300).
+    model::Document& d = window_->document();
+    sweep::TriangleMesh block;
+    for (int i = 0; i < 8; ++i)
+        for (double v : {(i & 1) ? 100.0 : -100.0, (i & 2) ? 100.0 : -100.0, (i & 4) ? 20.0 : -20.0})
+            block.positions.push_back(float(v));
+    block.indices = {0, 2, 1, 1, 2, 3, 4, 5, 6, 5, 7, 6, 0, 1, 4, 1, 5, 4,
+                     2, 6, 3, 3, 6, 7, 0, 4, 2, 2, 4, 6, 1, 3, 5, 3, 7, 5};
+    model::MeshPartOptions options;
+    options.name = QStringLiteral("Block");
+    options.position = Eigen::Vector3d(0, 0, 300);
+    auto* import = new model::ImportMeshPartCommand(d, block, options);
+    const model::HoopId id = import->hoopId();
+    d.undoStack().push(import);
+    QVERIFY(d.hoop(id));
+    const QByteArray initial = bytes(d);
+    views::SceneView* top = topView();
+    top->zoomToFit();
+    (void)top->grabFramebuffer();
+
+    // Selector: a drag across it makes no sector and says why; a click selects it.
+    activate(QStringLiteral("Selector"));
+    QList<QPoint> path;
+    for (double x = -60; x <= 60; x += 10) path << screen(top, Eigen::Vector3d(x, 0, 320));
+    drag(top, path);
+    QCOMPARE(int(d.sectors().size()), 0);
+    QCOMPARE(bytes(d), initial);
+    QVERIFY2(window_->statusBar()->currentMessage().contains(QStringLiteral("imported mesh parts carry no holes")),
+             qPrintable(window_->statusBar()->currentMessage()));
+    QTest::mouseClick(top, Qt::LeftButton, Qt::NoModifier, screen(top, Eigen::Vector3d(30, 30, 320)));
+    QVERIFY(window_->selection().contains(views::SelectionItem::hoop(id)));
+
+    // Properties: pose, density and what the mesh is; no sweep fields.
+    app::PropertiesDock* properties = window_->docks().properties();
+    QVERIFY(properties->field(QStringLiteral("X")));
+    QVERIFY(properties->field(QStringLiteral("Density")));
+    QVERIFY(!properties->field(QStringLiteral("Shape")));
+    QVERIFY(!properties->field(QStringLiteral("Profile width")));
+    auto* info = qobject_cast<QLabel*>(properties->field(QStringLiteral("Mesh part")));
+    QVERIFY(info);
+    QVERIFY2(info->text().contains(QStringLiteral("12 triangles")) && info->text().contains(QStringLiteral("1600.00 cm³")),
+             qPrintable(info->text()));
+
+    // Eraser removes it; undo brings it back.
+    activate(QStringLiteral("Eraser"));
+    QTest::mouseClick(top, Qt::LeftButton, Qt::NoModifier, screen(top, Eigen::Vector3d(30, 30, 320)));
+    QVERIFY(!d.hoop(id));
+    d.undoStack().undo();
+    QCOMPARE(bytes(d), initial);
 }
 
 void TestTools::trackedCursorPaintsAndGrasps() {
