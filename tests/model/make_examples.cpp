@@ -1,10 +1,11 @@
 // make_examples: writes the example sculptures of resources/examples/ through the model's own
 // commands (so every file is valid by construction and byte-for-byte reproducible):
-// hyperboloid, gabo_s, reversible_pair, freehand, tensegrity_demo and large.
+// hyperboloid, gabo_s, reversible_pair, freehand, tensegrity_demo, large and mesh_part.
 // Usage: make_examples SOURCE_DIR   (writes SOURCE_DIR/resources/examples/*.sculpt)
 #include <model/Document.h>
 #include <model/commands/HookCommands.h>
 #include <model/commands/HoopCommands.h>
+#include <model/commands/ImportMeshPartCommand.h>
 #include <model/commands/SceneCommands.h>
 #include <model/commands/SectorCommands.h>
 #include <model/commands/StringingCommands.h>
@@ -241,6 +242,41 @@ void large(Document& d)
     hang(d, ids[0], {0.0, 1.0 / 3.0, 2.0 / 3.0}, 300);
 }
 
+/// The hyperboloid beside an imported mesh part: a ring weight (Ø 80 mm, Ø 24 mm section, the
+/// mesh of a coarse sweep standing in for an imported file), upright, hung from its own hook at
+/// its top (mesh parts carry no holes).
+void meshPart(Document& d)
+{
+    hyperboloid(d);
+    sweep::CurveSpec curve;
+    curve.width = curve.height = 80.0;
+    sweep::ProfileSpec profile;
+    profile.width = profile.height = 24.0;
+    profile.segments = 12;
+    sweep::SweepOptions options;
+    options.chordTolerance = 0.5;
+    sweep::TriangleMesh mesh = sweep::HoopSolid::build(curve, profile, options).mesh();
+    mesh.normals.clear(); // as stored in the file
+    mesh.uv.clear();
+    MeshPartOptions part;
+    part.name = QStringLiteral("Ring weight");
+    part.source = QStringLiteral("ring_weight.stl");
+    part.colour = QColor("#5b6770");
+    part.densityGPerCm3 = 2.7;
+    part.position = Vec3(450, 0, 300);
+    const HoopId weight = push<ImportMeshPartCommand>(d, mesh, part)->hoopId();
+    Pose upright = d.hoop(weight)->pose;
+    upright.rotation = Eigen::Quaterniond(Eigen::AngleAxisd(90 * kDeg, Vec3::UnitX()));
+    push<MoveHoopCommand>(d, weight, upright);
+    Hook h;
+    h.name = QStringLiteral("Weight hook");
+    h.hoop = weight;
+    h.localPoint = Vec3(0, 52, 0); // the top of the ring once upright
+    h.position = rounded(d.hoopTransform(weight) * h.localPoint + Vec3(0, 0, 200));
+    h.lengthMm = 200;
+    push<AddHookCommand>(d, h);
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -255,6 +291,7 @@ int main(int argc, char** argv)
     const std::pair<const char*, void (*)(Document&)> examples[] = {
         {"hyperboloid", hyperboloid}, {"gabo_s", gaboS},         {"reversible_pair", reversiblePair},
         {"freehand", freehand},       {"tensegrity_demo", tensegrity}, {"large", large},
+        {"mesh_part", meshPart},
     };
     for (const auto& [name, build] : examples) {
         Document d;
