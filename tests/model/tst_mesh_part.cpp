@@ -8,7 +8,9 @@
 #include <model/commands/ImportMeshPartCommand.h>
 #include <model/commands/RemoveHoopCommand.h>
 
+#include <QRandomGenerator>
 #include <QTemporaryDir>
+#include <sweep/MeshSolid.h>
 #include <QtEndian>
 #include <QtTest/QtTest>
 
@@ -295,6 +297,35 @@ private slots:
         QVERIFY(!d.load(file.fileName(), &error));
         QVERIFY(error.contains(expected));
         QCOMPARE(testdocs::bytes(d), before);
+    }
+
+    void corruptedMeshBlocksNeverCrash()
+    {
+        // 400 random one-character changes in the base64 strings: each file either reads (the
+        // change kept the mesh closed and finite) or is refused with one-line errors.
+        Document good;
+        MeshPartOptions options;
+        options.centre = false;
+        testdocs::push<ImportMeshPartCommand>(good, boxMesh(10, 20, 30, Vec3(1, 2, 3)), options);
+        const QJsonObject block = QJsonDocument::fromJson(testdocs::bytes(good)).object()["hoops"].toArray()[0].toObject()["mesh"].toObject();
+        const QString alphabet = QStringLiteral("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/=*");
+        QRandomGenerator random(42);
+        int refused = 0;
+        for (int i = 0; i < 400; ++i) {
+            const QString field = i % 2 ? "positions" : "indices";
+            QString text = block[field].toString();
+            text[random.bounded(int(text.size()))] = alphabet[random.bounded(int(alphabet.size()))];
+            const SculptFile::ReadResult result =
+                SculptFile::read(testdocs::withValue(testdocs::bytes(good), "hoops[0].mesh." + field, text));
+            if (!result.ok) {
+                ++refused;
+                QVERIFY(!result.errors.isEmpty());
+                for (const QString& e : result.errors) QVERIFY(e.startsWith("hoops[0].mesh") && !e.contains('\n'));
+            } else {
+                QVERIFY(sweep::meshProblem(*result.data.hoops[0].shape.mesh).empty());
+            }
+        }
+        QVERIFY(refused > 100);
     }
 
     void sectorOnAMeshPartInAFileIsRefused()
