@@ -212,9 +212,10 @@ void distanceTransform1d(const float* f, int n, float* d, std::vector<int>& v, s
 /// sphere of radius delta on themselves. Returns false when more than maxPrimitives are needed
 /// or the grid would be too large.
 bool coverAt(const TriangleMesh& m, const Eigen::AlignedBox3d& box, double delta, double g, std::size_t maxPrimitives,
-             std::vector<Capsule>& out)
+             std::vector<Capsule>& out, double& coveredShare)
 {
     out.clear();
+    coveredShare = 0.0;
     const double shellRadius = 0.5 * std::sqrt(3.0) * g;
     const Vec3 origin = box.min() - Vec3::Constant(2.0 * g);
     const Eigen::Vector3i dims = ((box.sizes() + Vec3::Constant(4.0 * g)) / g).array().ceil().cast<int>().max(1);
@@ -251,7 +252,7 @@ bool coverAt(const TriangleMesh& m, const Eigen::AlignedBox3d& box, double delta
                     if ((closestOnTriangle(p, a, b, c) - p).squaredNorm() > shellRadius * shellRadius) continue;
                     shell[index(x, y, z)] = 1;
                     near.emplace_back(std::uint64_t(z) << 42 | std::uint64_t(y) << 21 | x, std::uint32_t(t));
-                    if (near.size() > 40'000'000) return false;
+                    if (near.size() > 12'000'000) return false; // ~200 MB: coarser, then
                 }
     }
 
@@ -353,7 +354,12 @@ bool coverAt(const TriangleMesh& m, const Eigen::AlignedBox3d& box, double delta
     }
     // Calls f(element index) for the shell cells whose centres (or, with surfacePoints, whose
     // elements' surface points) lie within `radius` of cell (x, y, z)'s centre.
+    // Work budget (rows searched): a grid this fine for this solid would take too long; the
+    // caller then tries a coarser one.
+    constexpr std::size_t kRowBudget = 30'000'000;
+    std::size_t rows = 0;
     auto forShellNear = [&](std::size_t cx, std::size_t cy, std::size_t cz, double radius, bool surfacePoints, auto&& f) {
+        if (rows > kRowBudget) return;
         const Vec3 p = centre(cx, cy, cz);
         const double cellRadius = surfacePoints ? radius + shellRadius : radius;
         const auto reach = std::int64_t(std::ceil(cellRadius / g));
@@ -362,6 +368,7 @@ bool coverAt(const TriangleMesh& m, const Eigen::AlignedBox3d& box, double delta
                 const std::int64_t zz = std::int64_t(cz) + dz, yy = std::int64_t(cy) + dy;
                 if (zz < 0 || yy < 0 || zz >= std::int64_t(nz) || yy >= std::int64_t(ny)) continue;
                 if (g * g * double(dz * dz + dy * dy) > cellRadius * cellRadius) continue;
+                ++rows;
                 const std::uint64_t rowKey = std::uint64_t(zz) << 42 | std::uint64_t(yy) << 21;
                 const std::int64_t x0 = std::max<std::int64_t>(0, std::int64_t(cx) - reach), x1 = std::int64_t(cx) + reach;
                 auto it = std::lower_bound(elements.begin(), elements.end(), rowKey | std::uint64_t(x0));
@@ -402,6 +409,7 @@ bool coverAt(const TriangleMesh& m, const Eigen::AlignedBox3d& box, double delta
                 if (!std::isfinite(best2)) continue;
                 candidates.push_back({x, y, z, std::sqrt(best2) + delta});
             }
+    if (rows > kRowBudget) return false;
     auto visit = [&](const Candidate& c, bool mark) {
         std::size_t gain = 0;
         forShellNear(c.x, c.y, c.z, c.radius, true, [&](std::size_t e) {
@@ -415,18 +423,23 @@ bool coverAt(const TriangleMesh& m, const Eigen::AlignedBox3d& box, double delta
     heap.reserve(candidates.size());
     for (std::size_t i = 0; i < candidates.size(); ++i) heap.emplace_back(visit(candidates[i], false), i);
     std::make_heap(heap.begin(), heap.end());
+    if (rows > kRowBudget) return false;
     while (uncovered > 0 && !heap.empty()) {
         std::pop_heap(heap.begin(), heap.end());
         const std::size_t i = heap.back().second;
         heap.pop_back();
         const std::size_t gain = visit(candidates[i], false);
+        if (rows > kRowBudget) return false;
         if (gain == 0) continue;
         if (!heap.empty() && gain < heap.front().first) { // lazy greedy: not the best any more
             heap.emplace_back(gain, i);
             std::push_heap(heap.begin(), heap.end());
             continue;
         }
-        if (out.size() == maxPrimitives) return false;
+        if (out.size() == maxPrimitives) {
+            coveredShare = 1.0 - double(uncovered) / double(elements.size());
+            return false;
+        }
         visit(candidates[i], true);
         uncovered -= gain;
         const Vec3 p = centre(candidates[i].x, candidates[i].y, candidates[i].z);
@@ -474,14 +487,23 @@ std::vector<Capsule> meshCollisionApproximation(const TriangleMesh& m, double ma
     const double coarsest = std::max(std::sqrt(area / 2.0e6), std::cbrt((box.sizes() + Vec3::Constant(1e-9)).prod() / 6.0e6));
     double delta = std::max(maxDeviation, coarsest / kVoxelPerDelta);
     std::vector<Capsule> out;
-    for (int attempt = 0; attempt < 60; ++attempt, delta *= 1.25) {
+    for (int attempt = 0; attempt < 40; ++attempt) {
         const double g = kVoxelPerDelta * delta;
-        const bool ok = coverAt(m, box, delta, g, maxPrimitives, out);
-        if (ok) break;
+        double share = 0.0;
+        if (coverAt(m, box, delta, g, maxPrimitives, out, share)) {
+            if (achievedDeviation) *achievedDeviation = delta;
+            return out;
+        }
         out.clear();
+        // The cap covered only `share` of the surface: spheres needed go as 1 / delta^2, so grow
+        // delta by about sqrt(1 / share) (at least 1.25, at most 4) rather than creeping up.
+        delta *= std::clamp(1.1 * std::sqrt(1.0 / std::max(share, 1e-3)), 1.25, 4.0);
     }
-    if (achievedDeviation) *achievedDeviation = delta;
-    return out;
+    // Nothing fitted (a mesh of millions of tiny triangles): one sphere round it all, whose points
+    // are all within its diameter of the mesh.
+    const double radius = 0.5 * box.diagonal().norm() + 1e-9;
+    if (achievedDeviation) *achievedDeviation = 2.0 * radius;
+    return {Capsule{box.center(), box.center(), radius}};
 }
 
 } // namespace sweep

@@ -241,6 +241,20 @@ private slots:
         }
     }
 
+    void coverOfATinyAllowanceIsStillSound()
+    {
+        // So fine an allowance that no grid fits: the cover still covers and says how far it is.
+        const HoopSolid solid = HoopSolid::fromMesh(box(40, 30, 20));
+        double achieved = -1.0;
+        const std::vector<Capsule> caps = meshCollisionApproximation(solid.mesh(), 1e-4, 3, &achieved);
+        QVERIFY(!caps.empty() && caps.size() <= 3);
+        double gap = 0.0;
+        for (const Vec3& p : surfaceSamples(solid.mesh(), 500)) gap = std::max(gap, distanceToUnion(p, caps));
+        QVERIFY(gap <= achieved);
+        const double worst = worstUnionDistance(caps, [&](const Vec3& q) { return distanceToBox(q, Vec3::Zero(), Vec3(40, 30, 20)); });
+        QVERIFY2(worst <= achieved, qPrintable(QStringLiteral("%1 > %2").arg(worst).arg(achieved)));
+    }
+
     void detailedMeshIsCappedAndReported()
     {
         const double R = 100, r = 4;
