@@ -14,6 +14,7 @@ add_library(model STATIC
   include/model/UndoMacro.h
   include/model/commands/ValueCommand.h
   include/model/commands/HoopCommands.h
+  include/model/commands/ImportMeshPartCommand.h
   include/model/commands/RemoveHoopCommand.h
   include/model/commands/SectorCommands.h
   include/model/commands/StringingCommands.h
@@ -34,6 +35,7 @@ add_library(model STATIC
   src/SculptSummary.cpp
   src/BuildSheet.cpp
   src/commands/HoopCommands.cpp
+  src/commands/ImportMeshPartCommand.cpp
   src/commands/RemoveHoopCommand.cpp
   src/commands/SectorCommands.cpp
   src/commands/StringingCommands.cpp

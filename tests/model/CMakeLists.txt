@@ -15,3 +15,4 @@ stringsculpt_add_test(tst_model_cli model SOURCES tst_cli.cpp ${PROJECT_SOURCE_D
 target_include_directories(tst_model_cli PRIVATE ${PROJECT_SOURCE_DIR}/app/cli)
 stringsculpt_add_test(tst_model_hook_kind model SOURCES tst_hook_kind.cpp TestDocuments.h LIBS model)
 stringsculpt_add_test(tst_model_buildsheet model SOURCES tst_buildsheet.cpp TestDocuments.h LIBS model)
+stringsculpt_add_test(tst_model_mesh_part model SOURCES tst_mesh_part.cpp TestDocuments.h LIBS model)
