@@ -17,6 +17,12 @@ add_library(stringsculpt_app STATIC
   src/Docks.h
   src/Docks.cpp
   src/ExportImageDialog.h
+  src/MeshImport.h
+  src/MeshImport.cpp
+  src/ImportMeshDialog.h
+  src/ImportMeshDialog.cpp
+  cli/ImportCli.h
+  cli/ImportCli.cpp
   src/ExportImageDialog.cpp
   docks/OutlinerDock.h
   docks/OutlinerDock.cpp

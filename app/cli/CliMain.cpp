@@ -3,6 +3,7 @@
 
 #include "BuildSheetCli.h"
 #include "CheckCli.h"
+#include "ImportCli.h"
 #include "InputCli.h"
 #include "InterchangeCli.h"
 #include "ModelCli.h"
@@ -55,6 +56,10 @@ const std::vector<Subcommand>& subcommands() {
                    "                                 mesh file of the sculpture (format from --out's extension by default;\n"
                    "                                 millimetres, glb in metres; --scale S: file units per mm)",
          &runExportCommand},
+        {"import", "import MESH --out FILE.sculpt [--into FILE.sculpt] [--units mm|cm|m|in] [--scale S]\n"
+                   "         [--name N] [--colour #RRGGBB] [--density G/CM3] [--at X,Y,Z] [--keep-position]\n"
+                   "                                 a closed mesh file as a rigid part of a sculpture",
+         &cli::runImportCommand},
         {"meshinfo", "meshinfo FILE [--units mm|cm|m|in]   triangles, closed yes/no, bounds, volume of a mesh file",
          &runMeshInfoCommand},
         {"natnet-sim", "natnet-sim [--port P] [--rate HZ] [--version X.Y] [--script FILE] [--duration S]",

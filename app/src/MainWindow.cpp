@@ -7,6 +7,7 @@
 #include "Docks.h"
 #include "ExportDialog.h"
 #include "ExportImageDialog.h"
+#include "ImportMeshDialog.h"
 #include "app/Version.h"
 #include "model/Document.h"
 #include "model/UndoMacro.h"
@@ -260,6 +261,17 @@ void MainWindow::createMenus() {
     file->addAction(files_->saveAction());
     file->addAction(files_->saveAsAction());
     file->addSeparator();
+    QAction* importMesh = file->addAction(tr("Import &Mesh…"));
+    importMesh->setObjectName(QStringLiteral("ImportMeshAction"));
+    importMesh->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_I));
+    importMesh->setStatusTip(tr("Add a closed mesh (OBJ, STL, PLY, 3DS, glTF, COLLADA, X3D) as a rigid part"));
+    connect(importMesh, &QAction::triggered, this, [this] {
+        const QString dir = files_->currentPath().isEmpty() ? QDir::homePath() : QFileInfo(files_->currentPath()).absolutePath();
+        const QString path = QFileDialog::getOpenFileName(this, tr("Import Mesh"), dir, meshFileFilter());
+        if (!path.isEmpty())
+            importMeshFile(path);
+    });
+    file->addSeparator();
     QAction* exportMesh = file->addAction(tr("&Export…"));
     exportMesh->setObjectName(QStringLiteral("ExportAction"));
     exportMesh->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
@@ -446,6 +458,24 @@ void MainWindow::keyPressEvent(QKeyEvent* event) {
 }
 
 bool MainWindow::openFile(const QString& path, QString* error) { return files_->open(path, error); }
+
+void MainWindow::importMeshFile(const QString& path) {
+    auto* dialog = new ImportMeshDialog(*document_, path, this);
+    dialog->setObjectName(QStringLiteral("ImportMeshDialog"));
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    connect(dialog, &QDialog::accepted, this, [this, dialog] {
+        const MeshImportOutcome& outcome = dialog->outcome();
+        selection_->select(views::SelectionItem::hoop(outcome.hoop));
+        QString message = tr("Imported %1 triangles (%2 cm³, %3 g)")
+                              .arg(outcome.triangles)
+                              .arg(outcome.volumeMm3 / 1000.0, 0, 'f', 1)
+                              .arg(outcome.massG, 0, 'f', 1);
+        if (!outcome.warnings.isEmpty())
+            message += QStringLiteral(" — ") + outcome.warnings.join(QStringLiteral("; "));
+        statusBar()->showMessage(message, 10000);
+    });
+    dialog->open();
+}
 
 void MainWindow::exportImage() {
     views::SceneView* view = viewport();

@@ -14,3 +14,5 @@ stringsculpt_add_test(tst_app_buildsheet_dialog "app;gui" SOURCES tst_buildsheet
 target_include_directories(tst_app_buildsheet_dialog PRIVATE ${PROJECT_SOURCE_DIR}/app)
 stringsculpt_add_test(tst_app_export_dialog "app;gui" SOURCES tst_export_dialog.cpp LIBS stringsculpt_app)
 target_include_directories(tst_app_export_dialog PRIVATE ${PROJECT_SOURCE_DIR}/app)
+stringsculpt_add_test(tst_app_import "app;gui" SOURCES tst_import.cpp LIBS stringsculpt_app)
+add_dependencies(tst_app_import stringsculpt-cli)

@@ -41,6 +41,10 @@ public:
     /// Opens a sculpture file; returns false and sets *error (one line) when it cannot.
     bool openFile(const QString& path, QString* error);
 
+    /// Asks the unit and options for a mesh file and imports it as a mesh part (File → Import Mesh…
+    /// after the file dialog).
+    void importMeshFile(const QString& path);
+
     /// The active viewport (the last one clicked).
     views::SceneView* viewport() const;
     views::ViewLayout& viewLayout() const { return *layout_; }

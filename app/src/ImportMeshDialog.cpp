@@ -1,0 +1,109 @@
+// File → Import Mesh… (see ImportMeshDialog.h).
+#include "ImportMeshDialog.h"
+
+#include "model/Document.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDialogButtonBox>
+#include <QDoubleSpinBox>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QMessageBox>
+#include <QPushButton>
+
+#include <Eigen/Geometry>
+
+namespace app {
+
+ImportMeshDialog::ImportMeshDialog(model::Document& document, const QString& path, QWidget* parent)
+    : QDialog(parent), document_(document), path_(path) {
+    setWindowTitle(tr("Import Mesh"));
+    auto* form = new QFormLayout(this);
+    form->addRow(tr("File:"), new QLabel(QFileInfo(path).fileName(), this));
+    units_ = new QComboBox(this);
+    units_->setObjectName(QStringLiteral("MeshUnits"));
+    units_->addItem(tr("millimetres (mm)"), QStringLiteral("mm"));
+    units_->addItem(tr("centimetres (cm)"), QStringLiteral("cm"));
+    units_->addItem(tr("metres (m)"), QStringLiteral("m"));
+    units_->addItem(tr("inches (in)"), QStringLiteral("in"));
+    units_->setToolTip(tr("The unit the file's coordinates are in (mesh files do not say; glTF is metres)"));
+    const QString suffix = QFileInfo(path).suffix().toLower();
+    if (suffix == QLatin1String("glb") || suffix == QLatin1String("gltf"))
+        units_->setCurrentIndex(2);
+    form->addRow(tr("File &units:"), units_);
+    size_ = new QLabel(this);
+    size_->setObjectName(QStringLiteral("MeshSize"));
+    form->addRow(tr("Size:"), size_);
+    name_ = new QLineEdit(QFileInfo(path).completeBaseName(), this);
+    form->addRow(tr("&Name:"), name_);
+    density_ = new QDoubleSpinBox(this);
+    density_->setRange(0.01, 100.0);
+    density_->setDecimals(2);
+    density_->setValue(1.2);
+    density_->setSuffix(tr(" g/cm³"));
+    density_->setToolTip(tr("Material density: with the closed mesh's volume it gives the part's mass"));
+    form->addRow(tr("&Density:"), density_);
+    centre_ = new QCheckBox(tr("&Centre on its centre of mass (rotations turn it about its centre)"), this);
+    centre_->setChecked(true);
+    form->addRow(QString(), centre_);
+    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
+    buttons->button(QDialogButtonBox::Ok)->setText(tr("&Import"));
+    form->addRow(buttons);
+    connect(buttons, &QDialogButtonBox::accepted, this, &ImportMeshDialog::accept);
+    connect(buttons, &QDialogButtonBox::rejected, this, &ImportMeshDialog::reject);
+    connect(units_, &QComboBox::currentIndexChanged, this, &ImportMeshDialog::updateSize);
+
+    interchange::ReadMeshOptions options;
+    options.allowOpen = true; // the preview describes; the import refuses
+    preview_ = interchange::readMesh(path, options, &previewError_);
+    updateSize();
+}
+
+MeshImportRequest ImportMeshDialog::request() const {
+    MeshImportRequest r;
+    r.path = path_;
+    const QString unit = units_->currentData().toString();
+    r.read.units = interchange::lengthUnitFromName(unit).value_or(interchange::LengthUnit::Millimetre);
+    r.part.sourceUnits = unit;
+    r.part.name = name_->text().trimmed();
+    r.part.densityGPerCm3 = density_->value();
+    r.part.centre = centre_->isChecked();
+    return r;
+}
+
+QString ImportMeshDialog::sizeText() const { return size_->text(); }
+
+void ImportMeshDialog::updateSize() {
+    if (!preview_) {
+        size_->setText(tr("cannot read: %1").arg(previewError_));
+        return;
+    }
+    const double mm = interchange::millimetresPer(request().read.units);
+    Eigen::AlignedBox3d box;
+    const auto& p = preview_->mesh.positions;
+    for (std::size_t i = 0; i + 2 < p.size(); i += 3)
+        box.extend(Eigen::Vector3d(p[i], p[i + 1], p[i + 2]));
+    const Eigen::Vector3d extent = box.isEmpty() ? Eigen::Vector3d::Zero() : Eigen::Vector3d(box.sizes() * mm);
+    QString text = tr("%1 × %2 × %3 mm, %4 triangles")
+                       .arg(extent.x(), 0, 'f', 1)
+                       .arg(extent.y(), 0, 'f', 1)
+                       .arg(extent.z(), 0, 'f', 1)
+                       .arg(preview_->triangleCount);
+    if (!preview_->closed)
+        text += tr(" — not closed (%1 open edges): it cannot be imported as a solid").arg(preview_->topology.openEdges);
+    size_->setText(text);
+}
+
+void ImportMeshDialog::accept() {
+    QString error;
+    if (!importMeshPart(document_, request(), &outcome_, &error)) {
+        QMessageBox::warning(this, windowTitle(), tr("The mesh was not imported: %1").arg(error));
+        return;
+    }
+    QDialog::accept();
+}
+
+} // namespace app

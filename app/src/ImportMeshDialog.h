@@ -1,0 +1,53 @@
+// ImportMeshDialog: File → Import Mesh… — asks the file's unit (or a scale), the part's name,
+// density and whether to centre it, shows the resulting size in mm, then imports it as a mesh part
+// in one undo step. A file that cannot be read or is not closed is reported; nothing changes.
+#pragma once
+
+#include "MeshImport.h"
+
+#include <QDialog>
+
+class QCheckBox;
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QLineEdit;
+
+namespace model {
+class Document;
+}
+
+namespace app {
+
+class ImportMeshDialog : public QDialog {
+    Q_OBJECT
+public:
+    ImportMeshDialog(model::Document& document, const QString& path, QWidget* parent = nullptr);
+
+    MeshImportRequest request() const;
+    /// The file's size along x, y, z in mm with the current unit, or empty when unreadable.
+    QString sizeText() const;
+    const MeshImportOutcome& outcome() const { return outcome_; }
+
+    QComboBox* unitBox() const { return units_; }
+    QDoubleSpinBox* densityBox() const { return density_; }
+    QLineEdit* nameEdit() const { return name_; }
+
+    void accept() override;
+
+private:
+    void updateSize();
+
+    model::Document& document_;
+    QString path_;
+    std::optional<interchange::MeshReadResult> preview_; // read in mm once, scaled for the label
+    QString previewError_;
+    QComboBox* units_ = nullptr;
+    QDoubleSpinBox* density_ = nullptr;
+    QLineEdit* name_ = nullptr;
+    QCheckBox* centre_ = nullptr;
+    QLabel* size_ = nullptr;
+    MeshImportOutcome outcome_;
+};
+
+} // namespace app

@@ -1,0 +1,204 @@
+// Mesh files into a sculpture: `stringsculpt-cli import` and File → Import Mesh…, each with the
+// file's unit, the part's mass from the closed mesh, one undo step, and clear refusals of meshes
+// that are not solids (the document untouched).
+#include "app/MainWindow.h"
+#include "model/Document.h"
+#include "views/Selection.h"
+#include "views/SurfaceFormat.h"
+
+#include <QApplication>
+#include <QComboBox>
+#include <QDialog>
+#include <QDialogButtonBox>
+#include <QDoubleSpinBox>
+#include <QFile>
+#include <QLabel>
+#include <QMessageBox>
+#include <QProcess>
+#include <QPushButton>
+#include <QSettings>
+#include <QTemporaryDir>
+#include <QTimer>
+#include <QUndoStack>
+#include <QtTest>
+
+namespace {
+
+// A 4 x 3 x 2 cube (in the file's unit) with outward faces, its corner at (1, 1, 1).
+QByteArray boxObj(bool open = false) {
+    QByteArray obj = "# box\n";
+    const double x = 4, y = 3, z = 2;
+    for (int i = 0; i < 8; ++i)
+        obj += QByteArray("v ") + QByteArray::number(1 + ((i & 1) ? x : 0)) + " " +
+               QByteArray::number(1 + ((i & 2) ? y : 0)) + " " + QByteArray::number(1 + ((i & 4) ? z : 0)) + "\n";
+    // Faces (1-based), counter-clockwise seen from outside.
+    const char* faces[] = {"f 1 3 4 2", "f 5 6 8 7", "f 1 2 6 5", "f 3 7 8 4", "f 1 5 7 3", "f 2 4 8 6"};
+    for (int i = 0; i < (open ? 5 : 6); ++i)
+        obj += QByteArray(faces[i]) + "\n";
+    return obj;
+}
+
+bool writeFile(const QString& path, const QByteArray& bytes) {
+    QFile f(path);
+    return f.open(QIODevice::WriteOnly) && f.write(bytes) == bytes.size();
+}
+
+struct Run {
+    int code = -1;
+    QString out, err;
+};
+
+Run cli(const QStringList& args) {
+    QProcess p;
+    p.start(qEnvironmentVariable("STRINGSCULPT_BIN_DIR") + QStringLiteral("/stringsculpt-cli"), args);
+    if (!p.waitForFinished(60000))
+        return {};
+    return {p.exitCode(), QString::fromUtf8(p.readAllStandardOutput()), QString::fromUtf8(p.readAllStandardError())};
+}
+
+} // namespace
+
+class TestImport : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase() {
+        QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settingsDir_.path());
+        QCoreApplication::setOrganizationName(QStringLiteral("StringSculptTest"));
+        QVERIFY(dir_.isValid());
+        QVERIFY(writeFile(dir_.filePath(QStringLiteral("box.obj")), boxObj()));
+        QVERIFY(writeFile(dir_.filePath(QStringLiteral("open.obj")), boxObj(true)));
+        QVERIFY(writeFile(dir_.filePath(QStringLiteral("broken.obj")), QByteArray("v 0 0 0\nv 1 nan 0\nf 1 2 3\n")));
+    }
+
+    void cliImportsWithUnitsIntoAnExistingSculpture() {
+        const QString example = qEnvironmentVariable("STRINGSCULPT_SOURCE_DIR") +
+                                QStringLiteral("/resources/examples/hyperboloid.sculpt");
+        const QString out = dir_.filePath(QStringLiteral("with-box.sculpt"));
+        const Run r = cli({QStringLiteral("import"), dir_.filePath(QStringLiteral("box.obj")), QStringLiteral("--into"),
+                           example, QStringLiteral("--out"), out, QStringLiteral("--units"), QStringLiteral("cm"),
+                           QStringLiteral("--name"), QStringLiteral("Weight"), QStringLiteral("--density"),
+                           QStringLiteral("7.8"), QStringLiteral("--at"), QStringLiteral("0,0,100")});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        // 40 x 30 x 20 mm = 24 cm³; steel 7.8 g/cm³ = 187.2 g.
+        QVERIFY2(r.out.contains(QStringLiteral("24.00 cm³")) && r.out.contains(QStringLiteral("187.2 g")), qPrintable(r.out));
+        model::Document d;
+        QString error;
+        QVERIFY2(d.load(out, &error), qPrintable(error));
+        QCOMPARE(int(d.hoops().size()), 3);
+        const model::Hoop& part = d.hoops().back();
+        QCOMPARE(part.name, QStringLiteral("Weight"));
+        QVERIFY(part.shape.isMesh());
+        QCOMPARE(part.densityGPerCm3, 7.8);
+        // Centred on its centre of mass, placed at --at.
+        QVERIFY((part.pose.position - model::Vec3(0, 0, 100)).norm() < 1e-9);
+        const auto mass = d.solid(part.id).massProperties(part.densityGPerCm3 / 1000.0);
+        QVERIFY2(std::abs(mass.volume - 24000.0) < 1e-6 * 24000.0, qPrintable(QString::number(mass.volume)));
+        QCOMPARE(int(d.stringings().size()), 1); // the sculpture itself is kept
+    }
+
+    void cliRefusesWhatIsNotASolid_data() {
+        QTest::addColumn<QStringList>("args");
+        QTest::addColumn<QString>("message");
+        const QString out = dir_.filePath(QStringLiteral("x.sculpt"));
+        QTest::newRow("open") << QStringList{QStringLiteral("import"), dir_.filePath(QStringLiteral("open.obj")),
+                                             QStringLiteral("--out"), out}
+                              << QStringLiteral("not closed");
+        QTest::newRow("nan") << QStringList{QStringLiteral("import"), dir_.filePath(QStringLiteral("broken.obj")),
+                                            QStringLiteral("--out"), out}
+                             << QStringLiteral("broken.obj");
+        QTest::newRow("missing") << QStringList{QStringLiteral("import"), dir_.filePath(QStringLiteral("none.obj")),
+                                                QStringLiteral("--out"), out}
+                                 << QStringLiteral("no such file");
+        QTest::newRow("unit") << QStringList{QStringLiteral("import"), dir_.filePath(QStringLiteral("box.obj")),
+                                             QStringLiteral("--out"), out, QStringLiteral("--units"), QStringLiteral("ft")}
+                              << QStringLiteral("--units takes");
+        QTest::newRow("no out") << QStringList{QStringLiteral("import"), dir_.filePath(QStringLiteral("box.obj"))}
+                                << QStringLiteral("--out FILE.sculpt is required");
+        QTest::newRow("bad into") << QStringList{QStringLiteral("import"), dir_.filePath(QStringLiteral("box.obj")),
+                                                 QStringLiteral("--into"), dir_.filePath(QStringLiteral("box.obj")),
+                                                 QStringLiteral("--out"), out}
+                                  << QStringLiteral("cannot open");
+    }
+
+    void cliRefusesWhatIsNotASolid() {
+        QFETCH(QStringList, args);
+        QFETCH(QString, message);
+        const Run r = cli(args);
+        QCOMPARE(r.code, 2);
+        QVERIFY2(r.err.contains(message), qPrintable(r.err));
+        QCOMPARE(r.err.trimmed().count(QLatin1Char('\n')), 0);
+        QVERIFY(!QFile::exists(dir_.filePath(QStringLiteral("x.sculpt"))));
+    }
+
+    void editorImportsAskingTheUnitAndUndoes() {
+        app::MainWindow window;
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QString error;
+        QVERIFY2(window.openFile(qEnvironmentVariable("STRINGSCULPT_SOURCE_DIR") +
+                                     QStringLiteral("/resources/examples/hyperboloid.sculpt"),
+                                 &error),
+                 qPrintable(error));
+        model::Document& d = window.document();
+        const int hoops = int(d.hoops().size());
+        window.importMeshFile(dir_.filePath(QStringLiteral("box.obj")));
+        auto* dialog = window.findChild<QDialog*>(QStringLiteral("ImportMeshDialog"));
+        QVERIFY(dialog);
+        QTRY_VERIFY(dialog->isVisible());
+        auto* units = dialog->findChild<QComboBox*>(QStringLiteral("MeshUnits"));
+        auto* size = dialog->findChild<QLabel*>(QStringLiteral("MeshSize"));
+        QVERIFY(units && size);
+        QVERIFY2(size->text().startsWith(QStringLiteral("4.0 × 3.0 × 2.0 mm")), qPrintable(size->text()));
+        units->setCurrentIndex(units->findData(QStringLiteral("cm")));
+        QVERIFY2(size->text().startsWith(QStringLiteral("40.0 × 30.0 × 20.0 mm")), qPrintable(size->text()));
+        dialog->findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok)->click();
+        QTRY_COMPARE(int(d.hoops().size()), hoops + 1);
+        const model::Hoop& part = d.hoops().back();
+        QVERIFY(part.shape.isMesh());
+        QCOMPARE(part.name, QStringLiteral("box"));
+        QCOMPARE(part.shape.meshUnits, QStringLiteral("cm"));
+        QCOMPARE(window.selection().currentHoop(), part.id);
+        const auto mass = d.solid(part.id).massProperties(part.densityGPerCm3 / 1000.0);
+        QVERIFY(std::abs(mass.volume - 24000.0) < 1e-3);
+        QVERIFY(window.isWindowModified());
+        window.undoStack()->undo(); // one step
+        QCOMPARE(int(d.hoops().size()), hoops);
+        window.undoStack()->redo();
+        QCOMPARE(int(d.hoops().size()), hoops + 1);
+
+        // An open mesh: the dialog says so, the import is refused with a message, nothing changes.
+        QTRY_VERIFY(!window.findChild<QDialog*>(QStringLiteral("ImportMeshDialog")));
+        const int steps = window.undoStack()->count();
+        window.importMeshFile(dir_.filePath(QStringLiteral("open.obj")));
+        dialog = window.findChild<QDialog*>(QStringLiteral("ImportMeshDialog"));
+        QTRY_VERIFY(dialog && dialog->isVisible());
+        QVERIFY2(dialog->findChild<QLabel*>(QStringLiteral("MeshSize"))->text().contains(QStringLiteral("not closed")),
+                 qPrintable(dialog->findChild<QLabel*>(QStringLiteral("MeshSize"))->text()));
+        QString message;
+        QTimer::singleShot(0, [&message] {
+            QTRY_VERIFY(qobject_cast<QMessageBox*>(QApplication::activeModalWidget()));
+            auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+            message = box->text();
+            box->accept();
+        });
+        dialog->findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok)->click();
+        QTRY_VERIFY(!message.isEmpty());
+        QVERIFY2(message.contains(QStringLiteral("not closed")), qPrintable(message));
+        QCOMPARE(window.undoStack()->count(), steps);
+        QCOMPARE(int(d.hoops().size()), hoops + 1);
+        dialog->reject();
+    }
+
+private:
+    QTemporaryDir settingsDir_;
+    QTemporaryDir dir_;
+};
+
+int main(int argc, char** argv) {
+    views::installDefaultSurfaceFormat();
+    QApplication app(argc, argv);
+    TestImport test;
+    return QTest::qExec(&test, argc, argv);
+}
+
+#include "tst_import.moc"
