@@ -345,6 +345,12 @@ bool writeBuildSheet(const model::Document& document, const QString& folder, con
                  "datum_y_mm", "datum_z_mm", "template_svg", "template_pdf", "template_pages",
                  "template_width_mm"});
         for (const model::BuildSheetHoop& h : sheet.hoops) {
+            if (h.meshPart) { // no centreline to unroll, no holes to drill
+                csv.row({QString::number(h.id.value), h.name, QStringLiteral("mesh part"), num(0.0), QStringLiteral("0"),
+                         QStringLiteral("0"), QString(), QString(), QString(), QString(), QString(), QStringLiteral("0"),
+                         num(0.0)});
+                continue;
+            }
             const QString base = QStringLiteral("template-") + templateBaseName(sheet, h.id);
             const double width = h.lengthMm + 2 * kTemplateMarginMm;
             csv.row({QString::number(h.id.value), h.name, h.closed ? "yes" : "no", num(h.lengthMm),
@@ -482,6 +488,8 @@ bool writeBuildSheet(const model::Document& document, const QString& folder, con
 
     // Drilling templates.
     for (const model::BuildSheetHoop& h : sheet.hoops) {
+        if (h.meshPart)
+            continue;
         const QString base = QStringLiteral("template-") + templateBaseName(sheet, h.id);
         report(base);
         const TemplateLayout layout = layoutTemplate(h);

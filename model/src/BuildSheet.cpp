@@ -299,6 +299,7 @@ BuildSheet makeBuildSheet(const Document& document, const BuildSheetOptions& opt
         hoop.name = orDefault(h.name, "hoop", h.id.value);
         hoop.lengthMm = solid.length();
         hoop.closed = solid.closed();
+        hoop.meshPart = h.shape.isMesh();
         if (!solid.centreline().empty())
             hoop.datumWorld = document.hoopTransform(h.id) * solid.centreline().front();
         for (SectorId sid : document.sectorsOf(h.id)) {

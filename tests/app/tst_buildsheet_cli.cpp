@@ -127,6 +127,12 @@ void TestBuildSheetCli::writesEverythingForEveryExample()
     for (int i = 1; i < hoops.size(); ++i) {
         const model::HoopId id(hoops[i][idCol].toULongLong());
         QVERIFY(doc.hoop(id));
+        if (doc.hoop(id)->shape.isMesh()) { // a mesh part: listed, no holes, no template
+            QCOMPARE(hoops[i][column(hoops, "closed")], QStringLiteral("mesh part"));
+            QVERIFY(hoops[i][svgCol].isEmpty() && hoops[i][pdfCol].isEmpty());
+            QVERIFY(doc.sectorsOf(id).empty());
+            continue;
+        }
         const double length = doc.solid(id).length();
         QVERIFY(std::abs(hoops[i][lenCol].toDouble() - length) < 1e-3);
 

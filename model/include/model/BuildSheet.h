@@ -63,6 +63,7 @@ struct BuildSheetHoop {
     QString name;              ///< the hoop's name, or "hoop <id>"
     double lengthMm = 0.0;     ///< true centreline length
     bool closed = false;
+    bool meshPart = false;     ///< an imported mesh part: no centreline, no holes, no template
     Vec3 datumWorld = Vec3::Zero(); ///< world position of the datum (centreline at arc length 0)
     std::vector<BuildSheetSector> sectors; ///< in order of addition
     std::vector<BuildSheetHole> holes;     ///< sector by sector, hole 0 first
