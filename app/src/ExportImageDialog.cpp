@@ -116,27 +116,20 @@ void ExportImageDialog::setImageSize(QSize size) {
     updating_ = false;
 }
 
-void ExportImageDialog::widthEdited(int width) {
-    if (updating_)
-        return;
-    presets_->setCurrentIndex(0);
-    if (!keep_->isChecked())
-        return;
-    updating_ = true;
-    height_->setValue(std::clamp(int(std::lround(double(width) * viewSize_.height() / viewSize_.width())), 16,
-                                 views::kMaxOffscreenSide));
-    updating_ = false;
-}
+void ExportImageDialog::widthEdited(int width) { sideEdited(width, height_, viewSize_.height(), viewSize_.width()); }
 
-void ExportImageDialog::heightEdited(int height) {
+void ExportImageDialog::heightEdited(int height) { sideEdited(height, width_, viewSize_.width(), viewSize_.height()); }
+
+// One side was typed: the preset becomes "Custom", and with the proportions kept the other side
+// follows (other = value * otherView / thisView).
+void ExportImageDialog::sideEdited(int value, QSpinBox* other, int otherView, int thisView) {
     if (updating_)
         return;
     presets_->setCurrentIndex(0);
     if (!keep_->isChecked())
         return;
     updating_ = true;
-    width_->setValue(std::clamp(int(std::lround(double(height) * viewSize_.width() / viewSize_.height())), 16,
-                                views::kMaxOffscreenSide));
+    other->setValue(std::clamp(int(std::lround(double(value) * otherView / thisView)), 16, views::kMaxOffscreenSide));
     updating_ = false;
 }
 

@@ -51,6 +51,7 @@ public:
 private:
     void widthEdited(int width);
     void heightEdited(int height);
+    void sideEdited(int value, QSpinBox* other, int otherView, int thisView);
     void presetChosen(int index);
     void browse();
 
