@@ -17,6 +17,9 @@ endif()
 
 option(STRINGSCULPT_WERROR "Treat warnings in project code as errors" ON)
 option(STRINGSCULPT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# libFuzzer targets (tests/fuzz, see docs/RELIABILITY.md): clang only; builds sweep, model and input
+# with -fsanitize=fuzzer-no-link,address,undefined and nothing above them. scripts/fuzz uses it.
+option(STRINGSCULPT_FUZZ "Build only the libFuzzer targets in tests/fuzz (clang)" OFF)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -29,16 +32,30 @@ if(STRINGSCULPT_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+if(STRINGSCULPT_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "STRINGSCULPT_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_C_COMPILER=clang-14")
+  endif()
+  # Undefined behaviour aborts (a finding), it is not only reported.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Network Charts Test)
+if(NOT STRINGSCULPT_FUZZ)
 find_package(MPI COMPONENTS C)
 find_package(VTK REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonColor CommonTransforms
   FiltersCore FiltersSources FiltersGeneral
   RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation
   InteractionStyle InteractionWidgets IOImage)
+endif()
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
+if(NOT STRINGSCULPT_FUZZ)
+  pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
+endif()
 pkg_check_modules(HIDAPI REQUIRED IMPORTED_TARGET hidapi-hidraw)
 
 # Warnings for project code only (VTK and Qt headers are system headers).
@@ -53,6 +70,15 @@ set(CMAKE_AUTOMOC ON)
 set(CMAKE_AUTORCC ON)
 
 enable_testing()
+
+if(STRINGSCULPT_FUZZ)
+  # The fuzz build: the libraries the fuzz targets exercise, and the targets.
+  add_subdirectory(sweep)
+  add_subdirectory(model)
+  add_subdirectory(input)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 
 add_subdirectory(sweep)
 add_subdirectory(model)

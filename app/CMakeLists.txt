@@ -8,6 +8,8 @@ add_library(stringsculpt_app STATIC
   src/MainWindow.cpp
   src/DocumentFiles.h
   src/DocumentFiles.cpp
+  src/PreferencesDialog.h
+  src/PreferencesDialog.cpp
   src/Docks.h
   src/Docks.cpp
   docks/OutlinerDock.h

@@ -13,9 +13,10 @@ PACKAGES=(
   xvfb xauth libgl1-mesa-dri fonts-dejavu-core fontconfig
 )
 
+# ensure_packages [EXTRA...]: PACKAGES plus the extra ones a script needs (scripts/fuzz: clang).
 ensure_packages() {
   local missing=()
-  for p in "${PACKAGES[@]}"; do
+  for p in "${PACKAGES[@]}" "$@"; do
     if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
       missing+=("$p")
     fi

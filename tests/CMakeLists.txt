@@ -9,10 +9,13 @@ function(stringsculpt_add_test name label)
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 300)
   endif()
+  if(STRINGSCULPT_SANITIZE) # ASan+UBSan binaries run several times slower
+    math(EXPR T_TIMEOUT "${T_TIMEOUT} * 4")
+  endif()
   set_tests_properties(${name} PROPERTIES LABELS "${label}" TIMEOUT ${T_TIMEOUT}
     ENVIRONMENT "QT_QPA_PLATFORM=xcb;STRINGSCULPT_SOURCE_DIR=${PROJECT_SOURCE_DIR};STRINGSCULPT_BIN_DIR=${CMAKE_BINARY_DIR}/bin")
 endfunction()
 
-foreach(dir sweep model physics input views app bench)
+foreach(dir sweep model physics input views app bench stress)
   add_subdirectory(${dir})
 endforeach()

@@ -257,21 +257,30 @@ void DevicesDock::findWiiMotes() {
             taken = taken || d->cursorName() == hand;
         if (taken)
             continue;
-        auto* device = new input::WiiMoteDevice(input::makeHidapiTransport(), hand);
-        if (!device->connectFirst()) {
-            delete device;
+        if (!addWiiMote(input::makeHidapiTransport(), hand))
             break;
-        }
-        device->setLeds(hand == hands.front() ? 0x10 : 0x20); // LED 1: right hand, LED 2: left
-        device->setHotPlug(true);
-        hub_.addSource(device);
-        wiimotes_.append(device);
         ++found;
     }
     if (wiimotes_.isEmpty())
         wiimoteStatus_->setText(tr("No WiiMote found. Pair it over Bluetooth (press 1+2) and make "
                                    "/dev/hidraw* readable (see docs/INPUT.md for the udev rule)."));
     refresh();
+}
+
+input::WiiMoteDevice* DevicesDock::addWiiMote(std::unique_ptr<input::HidTransport> transport, const QString& hand) {
+    auto* device = new input::WiiMoteDevice(std::move(transport), hand);
+    if (!device->connectFirst()) {
+        delete device;
+        return nullptr;
+    }
+    device->setLeds(hand == QStringLiteral("right hand") ? 0x10 : 0x20); // LED 1: right hand, LED 2: left
+    device->setHotPlug(true);
+    hub_.addSource(device);
+    wiimotes_.append(device);
+    connect(device, &input::WiiMoteDevice::disconnected, this, &DevicesDock::refresh);
+    connect(device, &input::WiiMoteDevice::connected, this, &DevicesDock::refresh);
+    refresh();
+    return device;
 }
 
 void DevicesDock::calibrate() {
@@ -314,19 +323,37 @@ void DevicesDock::calibrate() {
     settings.setValue(QStringLiteral("input/calibrations"), QJsonDocument(saved).toJson(QJsonDocument::Compact));
 }
 
+QString DevicesDock::natNetStatusText() const {
+    if (!natnet_)
+        return tr("not connected");
+    using State = input::NatNetClient::State;
+    const qint64 silentMs = natnet_->msSinceLastFrame();
+    QString state;
+    if (natnet_->state() == State::Connected && !natnet_->isStale())
+        state = tr("connected · NatNet %1 · %2 Hz")
+                    .arg(natnet_->server().natnetVersion.toString())
+                    .arg(natnet_->frameRateHz(), 0, 'f', 0);
+    else if (natnet_->state() == State::Connected || natnet_->framesDecoded() > 0)
+        // The server stopped sending frames (or went away): say so, and for how long.
+        state = tr("no data for %1 s%2")
+                    .arg(double(silentMs) / 1000.0, 0, 'f', 1)
+                    .arg(natnet_->state() == State::Connected ? QString() : tr(" · reconnecting…"));
+    else
+        state = tr("connecting…");
+    QString text = tr("%1 · %2 frames · %3 dropped").arg(state).arg(natnet_->framesDecoded()).arg(natnet_->packetsDropped());
+    if (natnet_->packetsDropped() > 0)
+        text += tr(" (last: %1)").arg(QString::fromLatin1(input::natnet::toString(natnet_->lastDropReason())));
+    return text;
+}
+
 void DevicesDock::refresh() {
-    if (natnet_) {
-        natnetStatus_->setText(tr("%1 · NatNet %2 · %3 frames · %4 dropped")
-                                   .arg(natnet_->state() == input::NatNetClient::State::Connected ? tr("connected")
-                                                                                                  : tr("connecting…"))
-                                   .arg(natnet_->server().natnetVersion.toString())
-                                   .arg(natnet_->framesDecoded())
-                                   .arg(natnet_->packetsDropped()));
-    }
+    natnetStatus_->setText(natNetStatusText());
     if (!wiimotes_.isEmpty()) {
         QStringList lines;
         for (input::WiiMoteDevice* d : wiimotes_)
-            lines << tr("%1: battery %2 %").arg(d->cursorName()).arg(d->batteryLevel());
+            lines << (d->state() == input::WiiMoteDevice::State::Connected
+                          ? tr("%1: battery %2 %").arg(d->cursorName()).arg(d->batteryLevel())
+                          : tr("%1: disconnected (waiting for it to come back)").arg(d->cursorName()));
         wiimoteStatus_->setText(lines.join(QLatin1Char('\n')));
     }
     const QStringList names = hub_.cursorNames();

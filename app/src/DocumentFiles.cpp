@@ -84,9 +84,14 @@ DocumentFiles::~DocumentFiles() { discardRecovery(); }
 
 void DocumentFiles::setAutosaveInterval(int seconds) {
     autosaveSeconds_ = std::max(0, seconds);
-    if (autosaveSeconds_ == 0)
-        autosave_->stop();
+    // Applied at once: a pending autosave is re-timed, unsaved changes get one now that it is on.
+    autosave_->stop();
+    if (autosaveSeconds_ > 0 && !document_.undoStack().isClean())
+        autosave_->start(autosaveSeconds_ * 1000);
 }
+
+bool DocumentFiles::autosavePending() const { return autosave_->isActive(); }
+int DocumentFiles::autosaveRemainingMs() const { return autosave_->isActive() ? autosave_->remainingTime() : -1; }
 
 QString DocumentFiles::recoveryFile() const {
     const QString dir = QStandardPaths::writableLocation(QStandardPaths::AppLocalDataLocation) +
@@ -206,15 +211,26 @@ bool DocumentFiles::open(const QString& path, QString* error) {
 }
 
 bool DocumentFiles::saveTo(const QString& path, QString* error) {
-    // One backup of the previous version, beside it (the save itself is atomic).
+    // One backup of the previous version, beside it (the save itself is atomic). The copy goes to
+    // a temporary name first, so a copy that fails (disk full) never costs the older backup.
     if (QFileInfo::exists(path)) {
         const QString backup = path + QStringLiteral(".bak");
-        QFile::remove(backup);
-        QFile::copy(path, backup);
+        const QString partial = backup + QStringLiteral(".part");
+        QFile::remove(partial);
+        if (QFile::copy(path, partial)) {
+            QFile::remove(backup);
+            QFile::rename(partial, backup);
+        } else {
+            QFile::remove(partial);
+        }
     }
     QString problem;
     if (!document_.save(path, &problem)) {
-        *error = tr("cannot save '%1': %2").arg(path, oneLine(problem));
+        // The model's message starts with the path; say it once.
+        problem = oneLine(problem);
+        if (problem.startsWith(path + QStringLiteral(": ")))
+            problem = problem.mid(path.size() + 2);
+        *error = tr("cannot save '%1': %2").arg(path, problem);
         return false;
     }
     setCurrentPath(QFileInfo(path).absoluteFilePath());

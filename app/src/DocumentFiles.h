@@ -43,6 +43,9 @@ public:
     /// Seconds of unsaved changes before the document is written to a recovery file (0: off).
     void setAutosaveInterval(int seconds);
     int autosaveInterval() const { return autosaveSeconds_; }
+    /// An autosave is scheduled (unsaved changes, autosave on); ms until it fires, -1 when none.
+    bool autosavePending() const;
+    int autosaveRemainingMs() const;
     /// Writes the recovery file now (normally the timer does); false with a reason.
     bool autosaveNow(QString* error = nullptr);
     /// Where this session's recovery file goes; removed after a clean save, a discard or a close.

@@ -3,6 +3,7 @@
 #include "app/MainWindow.h"
 
 #include "DocumentFiles.h"
+#include "PreferencesDialog.h"
 #include "Docks.h"
 #include "app/Version.h"
 #include "model/Document.h"
@@ -266,6 +267,16 @@ void MainWindow::createMenus() {
     edit->addAction(redoAction_);
     edit->addSeparator();
     edit->addAction(deleteAction_);
+    edit->addSeparator();
+    preferencesAction_ = edit->addAction(tr("&Preferences…"));
+    preferencesAction_->setObjectName(QStringLiteral("PreferencesAction"));
+    preferencesAction_->setShortcut(QKeySequence::Preferences);
+    preferencesAction_->setMenuRole(QAction::PreferencesRole);
+    preferencesAction_->setStatusTip(tr("Autosave interval and other settings"));
+    connect(preferencesAction_, &QAction::triggered, this, [this] {
+        PreferencesDialog dialog(*files_, this);
+        dialog.exec();
+    });
 
     viewMenu_ = menuBar()->addMenu(tr("&View"));
     viewMenu_->setObjectName(QStringLiteral("ViewMenu"));

@@ -36,6 +36,14 @@ CursorToolDriver::CursorToolDriver(input::CursorHub& hub, model::Document& docum
     connect(&hub_, &input::CursorHub::actionPressed, this, &CursorToolDriver::onPressed);
     connect(&hub_, &input::CursorHub::actionReleased, this, &CursorToolDriver::onReleased);
     connect(&hub_, &input::CursorHub::cursorUpdated, this, &CursorToolDriver::onUpdated);
+    overlayTimer_.setSingleShot(true);
+    overlayTimer_.setInterval(kOverlayIntervalMs);
+    connect(&overlayTimer_, &QTimer::timeout, this, [this] {
+        if (overlayPending_) {
+            applyOverlays();
+            overlayTimer_.start();
+        }
+    });
 }
 
 void CursorToolDriver::setButtons(quint32 drawMask, quint32 graspMask) {
@@ -103,11 +111,8 @@ void CursorToolDriver::onUpdated(const QString& cursor) {
     const auto state = hub_.state(cursor);
     if (!state)
         return;
-    if (drawing_.contains(cursor) && state->valid) {
+    if (drawing_.contains(cursor) && state->valid)
         paint_.addStrokePoint(state->position);
-        for (views::SceneView* view : layout_.views())
-            view->setOverlayPolyline(paint_.stroke());
-    }
     auto grasp = grasps_.find(cursor);
     if (grasp != grasps_.end() && state->valid && document_.hoop(grasp->hoop)) {
         // The hoop keeps its offset from the hand: new = hand_now * hand_start^-1 * hoop_start.
@@ -115,6 +120,25 @@ void CursorToolDriver::onUpdated(const QString& cursor) {
         const model::Pose pose = model::Pose::fromIsometry(motion * grasp->hoopStart.isometry());
         document_.undoStack().push(new model::MoveHoopCommand(document_, grasp->hoop, pose, grasp->dragId));
     }
+    refreshOverlays();
+}
+
+void CursorToolDriver::refreshOverlays() {
+    // At most one overlay rebuild per kOverlayIntervalMs: a tracker streaming at 1,200 Hz would
+    // otherwise rebuild the stroke preview (all its points, in every view) for each sample. The
+    // first update is shown at once, the last one when the interval is over.
+    overlayPending_ = true;
+    if (overlayTimer_.isActive())
+        return;
+    applyOverlays();
+    overlayTimer_.start();
+}
+
+void CursorToolDriver::applyOverlays() {
+    overlayPending_ = false;
+    if (!drawing_.isEmpty())
+        for (views::SceneView* view : layout_.views())
+            view->setOverlayPolyline(paint_.stroke());
     showCursors();
 }
 

@@ -10,6 +10,7 @@
 
 #include <QHash>
 #include <QObject>
+#include <QTimer>
 
 namespace input {
 class CursorHub;
@@ -50,6 +51,8 @@ private:
     void onReleased(const QString& cursor, const QString& action);
     void onUpdated(const QString& cursor);
     void showCursors();
+    void refreshOverlays(); ///< stroke preview and cursor markers, throttled
+    void applyOverlays();
     model::HoopId nearestHoop(const Eigen::Vector3d& point, double* distance) const;
 
     struct Grasp {
@@ -66,6 +69,9 @@ private:
     QHash<QString, bool> drawing_;
     QHash<QString, Grasp> grasps_;
     double reachMm_ = 150.0;
+    static constexpr int kOverlayIntervalMs = 16;
+    QTimer overlayTimer_;
+    bool overlayPending_ = false;
 };
 
 } // namespace app

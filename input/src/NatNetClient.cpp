@@ -47,6 +47,10 @@ bool NatNetClient::start(const Options& options)
     m_frame.clear();
     m_framesDecoded = m_packetsDropped = 0;
     m_lastDropReason = DecodeError::None;
+    m_lastFrameMs = m_rateWindowStartMs = nowMs();
+    m_rateWindowFrames = 0;
+    m_frameRateHz = 0.0;
+    m_stale = false;
     m_socket = new QUdpSocket(this);
     const QHostAddress local = options.server.isLoopback() ? QHostAddress(QHostAddress::LocalHost)
                                                            : QHostAddress(QHostAddress::AnyIPv4);
@@ -84,8 +88,33 @@ void NatNetClient::stop()
     m_socket = nullptr;
     delete m_multicast;
     m_multicast = nullptr;
+    m_frameRateHz = 0.0;
+    setStale(false);
     if (m_state != State::Idle)
         setState(State::Idle);
+}
+
+qint64 NatNetClient::msSinceLastFrame() const
+{
+    return m_state == State::Idle ? -1 : nowMs() - m_lastFrameMs;
+}
+
+void NatNetClient::updateRate(qint64 now)
+{
+    const qint64 window = now - m_rateWindowStartMs;
+    if (window >= 1000) {
+        m_frameRateHz = double(m_rateWindowFrames) * 1000.0 / double(window);
+        m_rateWindowFrames = 0;
+        m_rateWindowStartMs = now;
+    }
+}
+
+void NatNetClient::setStale(bool stale)
+{
+    if (stale == m_stale)
+        return;
+    m_stale = stale;
+    emit staleChanged(stale);
 }
 
 void NatNetClient::setState(State s)
@@ -112,6 +141,8 @@ void NatNetClient::sendConnect()
 void NatNetClient::onTick()
 {
     const qint64 now = nowMs();
+    updateRate(now);
+    setStale(m_state == State::Connected && now - m_lastFrameMs > m_options.staleFrameMs);
     if (m_state == State::Connecting) {
         if (now - m_lastConnectMs >= m_options.connectRetryMs)
             sendConnect();
@@ -159,13 +190,16 @@ void NatNetClient::processDatagram(QByteArrayView datagram)
     const std::optional<Packet> packet = splitPacket(datagram, &error);
     if (!packet)
         return drop(error);
-    m_lastPacketMs = nowMs();
+    // Only a packet that decodes counts as a sign of life (garbage must not keep a dead server
+    // "connected").
+    const qint64 now = nowMs();
     switch (packet->messageId) {
     case ServerInfo: {
         const auto info = decodeServerInfo(packet->payload, &error);
         if (!info)
             return drop(error);
         const bool first = m_state != State::Connected;
+        m_lastPacketMs = now;
         m_server = *info;
         setState(State::Connected);
         m_lastKeepAliveMs = m_lastPacketMs;
@@ -180,6 +214,7 @@ void NatNetClient::processDatagram(QByteArrayView datagram)
         const auto defs = decodeModelDef(packet->payload, m_server.natnetVersion, &error);
         if (!defs)
             return drop(error);
+        m_lastPacketMs = now;
         m_models = *defs;
         m_rigidBodyNames.clear();
         for (const RigidBodyDescription& d : m_models.rigidBodies)
@@ -194,13 +229,23 @@ void NatNetClient::processDatagram(QByteArrayView datagram)
         if (error != DecodeError::None)
             return drop(error);
         ++m_framesDecoded;
+        ++m_rateWindowFrames;
+        m_lastPacketMs = m_lastFrameMs = now;
+        updateRate(now);
+        setStale(false);
         if ((m_frame.params & 0x02) && m_options.requestModelDefinitions)
             sendCommand(RequestModelDef); // models changed
         emit frameReceived(m_frame);
         break;
     }
+    case Response:
+    case MessageString:
+    case KeepAlive:
+    case UnrecognizedRequest:
+        m_lastPacketMs = now; // replies and echoes: nothing to do
+        break;
     default:
-        break; // RESPONSE, MESSAGESTRING, KEEPALIVE echoes: nothing to do
+        return drop(DecodeError::WrongMessage); // no server sends these to a client
     }
 }
 

@@ -17,6 +17,12 @@ NatNetCursorSource::NatNetCursorSource(QObject* parent) : CursorSource(parent), 
                                : s == NatNetClient::State::Connecting ? QStringLiteral("connecting")
                                                                       : QStringLiteral("stopped"));
     });
+    // Frames stopped while the server is still there: the hands are lost now, not in 3 s.
+    connect(&m_client, &NatNetClient::staleChanged, this, [this](bool stale) {
+        if (stale)
+            invalidateAll();
+        emit statusChanged(stale ? QStringLiteral("no data") : QStringLiteral("connected, NatNet %1").arg(m_client.version().toString()));
+    });
 }
 
 NatNetCursorSource::~NatNetCursorSource()

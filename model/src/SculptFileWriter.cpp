@@ -7,7 +7,13 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QFileInfo>
 #include <QSaveFile>
+
+#include <cerrno>
+#include <cstring>
+
+#include <unistd.h>
 
 namespace model {
 namespace {
@@ -141,16 +147,45 @@ QByteArray SculptFile::write(const DocumentData& data)
     return QJsonDocument(root).toJson(QJsonDocument::Indented);
 }
 
+namespace {
+
+// Why a file cannot be written, in the system's words where Qt has none better ("Existing file ...
+// is not writable" on a read-only file system, "Unknown error" on a full disk).
+QString writeProblem(const QString& path, const QSaveFile& file, int savedErrno)
+{
+    const QFileInfo info(path);
+    const QByteArray target = QFile::encodeName(info.exists() ? info.absoluteFilePath() : info.absolutePath());
+    if (::access(target.constData(), W_OK) != 0)
+        return QString::fromLocal8Bit(std::strerror(errno));
+    const QString qt = file.errorString();
+    if (savedErrno != 0 && (qt.isEmpty() || qt == QLatin1String("Unknown error")))
+        return QString::fromLocal8Bit(std::strerror(savedErrno));
+    return qt;
+}
+
+} // namespace
+
 bool SculptFile::writeFile(const QString& path, const DocumentData& data, QString* error)
 {
     QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly)) {
-        if (error) *error = QStringLiteral("%1: cannot write: %2").arg(path, file.errorString());
+    // Unbuffered: a write that fails (disk full) fails here, with the system's reason.
+    errno = 0;
+    if (!file.open(QIODevice::WriteOnly | QIODevice::Unbuffered)) {
+        if (error) *error = QStringLiteral("%1: cannot write: %2").arg(path, writeProblem(path, file, errno));
         return false;
     }
-    file.write(write(data));
+    const QByteArray bytes = write(data);
+    errno = 0;
+    if (file.write(bytes) != bytes.size()) { // the old file stays as it was
+        const int e = errno;
+        if (error) *error = QStringLiteral("%1: cannot write: %2").arg(path, writeProblem(path, file, e));
+        file.cancelWriting();
+        return false;
+    }
+    errno = 0;
     if (!file.commit()) {
-        if (error) *error = QStringLiteral("%1: cannot write: %2").arg(path, file.errorString());
+        const int e = errno;
+        if (error) *error = QStringLiteral("%1: cannot write: %2").arg(path, writeProblem(path, file, e));
         return false;
     }
     return true;

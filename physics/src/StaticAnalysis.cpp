@@ -7,6 +7,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <numbers>
@@ -41,12 +42,149 @@ std::vector<char> connectedToWorld(const Scene& scene)
 
 }  // namespace
 
+namespace {
+
+// Bodies joined by cables between them (hooks do not join: the world is fixed). Component index
+// per body, and the number of components.
+std::vector<int> bodyComponents(const Scene& scene, int* count)
+{
+    const int n = static_cast<int>(scene.bodies.size());
+    std::vector<int> parent(static_cast<size_t>(n));
+    std::iota(parent.begin(), parent.end(), 0);
+    auto find = [&](int i) {
+        while (parent[static_cast<size_t>(i)] != i) {
+            parent[static_cast<size_t>(i)] = parent[static_cast<size_t>(parent[static_cast<size_t>(i)])];
+            i = parent[static_cast<size_t>(i)];
+        }
+        return i;
+    };
+    for (const Cable& c : scene.cables)
+        if (c.bodyB != kWorld) {
+            const int a = find(c.bodyA), b = find(c.bodyB);
+            if (a != b) parent[static_cast<size_t>(a)] = b;
+        }
+    std::vector<int> component(static_cast<size_t>(n), -1), label(static_cast<size_t>(n), -1);
+    *count = 0;
+    for (int i = 0; i < n; ++i) {
+        int& l = label[static_cast<size_t>(find(i))];
+        if (l < 0) l = (*count)++;
+        component[static_cast<size_t>(i)] = l;
+    }
+    return component;
+}
+
+StaticAnalysis analyseConnected(const Scene& scene, const StaticOptions& options);
+
+}  // namespace
+
+// Separate groups of bodies (joined to each other by no cable) are independent problems: the
+// equilibrium matrix and the stiffness are block-diagonal. Each is analysed on its own and the
+// results are merged, which keeps the dense rank step (cubic in 6·bodies) and the NNLS factor
+// (quadratic in the passive set) at the size of one group — a 1,000-hoop sculpture of 100 towers
+// costs 100 small analyses, not one of 6,000 unknowns.
 StaticAnalysis analyse(const Scene& scene, const StaticOptions& options)
 {
     const auto start = std::chrono::steady_clock::now();
     StaticAnalysis out;
     out.errors = validate(scene);
     if (!out.errors.empty()) return out;
+    int groups = 0;
+    const std::vector<int> component = bodyComponents(scene, &groups);
+    if (groups <= 1) return analyseConnected(scene, options);
+
+    const int nb = static_cast<int>(scene.bodies.size());
+    const int nc = static_cast<int>(scene.cables.size());
+    std::vector<Scene> parts(static_cast<size_t>(groups));
+    std::vector<std::vector<int>> bodyOf(static_cast<size_t>(groups)), cableOf(static_cast<size_t>(groups));
+    std::vector<int> localIndex(static_cast<size_t>(nb));
+    for (Scene& part : parts) {
+        part.gravity = scene.gravity;
+        part.hasGround = scene.hasGround;
+        part.groundHeight = scene.groundHeight;
+    }
+    for (int i = 0; i < nb; ++i) {
+        const size_t g = static_cast<size_t>(component[static_cast<size_t>(i)]);
+        localIndex[static_cast<size_t>(i)] = static_cast<int>(parts[g].bodies.size());
+        parts[g].bodies.push_back(scene.bodies[static_cast<size_t>(i)]);
+        bodyOf[g].push_back(i);
+    }
+    for (int j = 0; j < nc; ++j) {
+        Cable c = scene.cables[static_cast<size_t>(j)];
+        const size_t g = static_cast<size_t>(component[static_cast<size_t>(c.bodyA)]);
+        c.bodyA = localIndex[static_cast<size_t>(c.bodyA)];
+        if (c.bodyB != kWorld) c.bodyB = localIndex[static_cast<size_t>(c.bodyB)];
+        parts[g].cables.push_back(std::move(c));
+        cableOf[g].push_back(j);
+    }
+    // The whole scene skips the elastic solve when anything falls freely; so does every part.
+    StaticOptions partOptions = options;
+    if (scene.gravity.norm() != 0.0) {
+        const std::vector<char> connected = connectedToWorld(scene);
+        if (!std::all_of(connected.begin(), connected.end(), [](char c) { return c != 0; }))
+            partOptions.solveElastic = false;
+    }
+
+    out.bodies.resize(static_cast<size_t>(nb));
+    out.cables.resize(static_cast<size_t>(nc));
+    out.canHangAsDesigned = true;
+    out.nnlsConverged = true;
+    out.elastic.solved = partOptions.solveElastic;
+    out.elastic.converged = true;
+    out.stability.evaluated = true;
+    out.stability.stable = true;
+    double force2 = 0.0, torque2 = 0.0;
+    for (size_t g = 0; g < parts.size(); ++g) {
+        const StaticAnalysis a = analyseConnected(parts[g], partOptions);
+        if (!a.errors.empty()) { // cannot happen for parts of a valid scene; report it anyway
+            out = StaticAnalysis{};
+            out.errors = a.errors;
+            return out;
+        }
+        for (size_t i = 0; i < a.bodies.size(); ++i) out.bodies[static_cast<size_t>(bodyOf[g][i])] = a.bodies[i];
+        for (size_t j = 0; j < a.cables.size(); ++j) out.cables[static_cast<size_t>(cableOf[g][j])] = a.cables[j];
+        out.canHangAsDesigned = out.canHangAsDesigned && a.canHangAsDesigned;
+        force2 += a.residualForce * a.residualForce;
+        torque2 += a.residualTorque * a.residualTorque;
+        out.totalWeight += a.totalWeight;
+        out.rank += a.rank;
+        out.selfStressStates += a.selfStressStates;
+        out.mechanisms += a.mechanisms;
+        out.slackCablesInDesign += a.slackCablesInDesign;
+        out.nnlsIterations += a.nnlsIterations;
+        out.nnlsConverged = out.nnlsConverged && a.nnlsConverged;
+        for (int i : a.unsupportedBodies) out.unsupportedBodies.push_back(bodyOf[g][static_cast<size_t>(i)]);
+        out.elastic.solved = out.elastic.solved && a.elastic.solved;
+        out.elastic.converged = out.elastic.converged && a.elastic.converged;
+        out.elastic.iterations = std::max(out.elastic.iterations, a.elastic.iterations);
+        out.elastic.maxDisplacement = std::max(out.elastic.maxDisplacement, a.elastic.maxDisplacement);
+        out.elastic.maxRotation = std::max(out.elastic.maxRotation, a.elastic.maxRotation);
+        out.elastic.residualForce = std::max(out.elastic.residualForce, a.elastic.residualForce);
+        out.elastic.slackCables += a.elastic.slackCables;
+        out.stability.evaluated = out.stability.evaluated && a.stability.evaluated;
+        out.stability.stable = out.stability.stable && a.stability.stable;
+        out.stability.negativeModes += a.stability.negativeModes;
+        out.stability.zeroModes += a.stability.zeroModes;
+        if (a.peakTensionCable >= 0 && a.peakTension > out.peakTension) {
+            out.peakTension = a.peakTension;
+            out.peakTensionCable = cableOf[g][static_cast<size_t>(a.peakTensionCable)];
+        }
+        for (int j : a.overloadedCables) out.overloadedCables.push_back(cableOf[g][static_cast<size_t>(j)]);
+    }
+    if (!out.elastic.solved) out.elastic = ElasticResult{};
+    out.residualForce = std::sqrt(force2);
+    out.residualTorque = std::sqrt(torque2);
+    std::sort(out.unsupportedBodies.begin(), out.unsupportedBodies.end());
+    std::sort(out.overloadedCables.begin(), out.overloadedCables.end());
+    out.solveMilliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    return out;
+}
+
+namespace {
+
+StaticAnalysis analyseConnected(const Scene& scene, const StaticOptions& options)
+{
+    const auto start = std::chrono::steady_clock::now();
+    StaticAnalysis out;
 
     const int nb = static_cast<int>(scene.bodies.size());
     const int nc = static_cast<int>(scene.cables.size());
@@ -167,6 +305,8 @@ StaticAnalysis analyse(const Scene& scene, const StaticOptions& options)
     out.solveMilliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return out;
 }
+
+}  // namespace
 
 std::string summarise(const StaticAnalysis& a)
 {

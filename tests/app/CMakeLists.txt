@@ -8,3 +8,7 @@ stringsculpt_add_test(tst_app_physics_dock "app;gui" SOURCES tst_physics_dock.cp
 target_include_directories(tst_app_physics_dock PRIVATE ${PROJECT_SOURCE_DIR}/app)
 stringsculpt_add_test(tst_app_recovery app SOURCES tst_recovery.cpp LIBS stringsculpt_app)
 target_include_directories(tst_app_recovery PRIVATE ${PROJECT_SOURCE_DIR}/app)
+stringsculpt_add_test(tst_app_device_faults "app;gui" SOURCES tst_device_faults.cpp LIBS stringsculpt_app)
+target_include_directories(tst_app_device_faults PRIVATE ${PROJECT_SOURCE_DIR}/app)
+stringsculpt_add_test(tst_app_failed_save app SOURCES tst_failed_save.cpp LIBS stringsculpt_app)
+target_include_directories(tst_app_failed_save PRIVATE ${PROJECT_SOURCE_DIR}/app)

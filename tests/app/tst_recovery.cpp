@@ -6,9 +6,14 @@
 #include "model/SculptFile.h"
 #include "model/commands/HoopCommands.h"
 #include "src/DocumentFiles.h"
+#include "src/PreferencesDialog.h"
 #include "views/SurfaceFormat.h"
 
+#include <QAction>
 #include <QApplication>
+#include <QDialogButtonBox>
+#include <QPushButton>
+#include <QSpinBox>
 #include <QSettings>
 #include <QStandardPaths>
 #include <QTemporaryDir>
@@ -90,6 +95,65 @@ private slots:
         QCOMPARE(window.document().hoops().size(), size_t(2));
         QFile::remove(broken.fileName());
         window.document().undoStack().setClean();
+    }
+
+    void preferencesSetTheAutosaveIntervalLive() {
+        QSettings().remove(QLatin1String(app::PreferencesDialog::autosaveKey));
+        app::MainWindow window;
+        app::DocumentFiles& files = window.files();
+        QCOMPARE(files.autosaveInterval(), 60); // the default
+        QVERIFY(window.preferencesAction());
+        addRing(window.document(), 0);
+        QVERIFY(files.autosavePending());
+        QVERIFY(files.autosaveRemainingMs() > 2000);
+        QVERIFY(!QFileInfo::exists(files.recoveryFile()));
+
+        // Edit → Preferences…: type 1 s and press OK (the dialog is modal, so from a timer).
+        bool sawDialog = false;
+        QTimer::singleShot(0, this, [&] {
+            auto* dialog = qobject_cast<app::PreferencesDialog*>(QApplication::activeModalWidget());
+            if (!dialog)
+                return;
+            sawDialog = true;
+            QSpinBox* seconds = dialog->findChild<QSpinBox*>(QStringLiteral("AutosaveSeconds"));
+            QCOMPARE(seconds->value(), 60);
+            QCOMPARE(seconds->specialValueText(), QStringLiteral("off"));
+            seconds->setValue(1);
+            dialog->findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok)->click();
+        });
+        window.preferencesAction()->trigger();
+        QVERIFY(sawDialog);
+        QCOMPARE(QSettings().value(QLatin1String(app::PreferencesDialog::autosaveKey)).toInt(), 1);
+        QCOMPARE(files.autosaveInterval(), 1);
+        // Live: the pending autosave is re-timed to the new interval and happens within it.
+        QVERIFY(files.autosavePending());
+        QVERIFY(files.autosaveRemainingMs() <= 1000);
+        QTRY_VERIFY_WITH_TIMEOUT(QFileInfo::exists(files.recoveryFile()), 3000);
+        files.discardRecovery();
+
+        // 0 = off: nothing pending, and later changes are not autosaved.
+        app::PreferencesDialog dialog(files, &window);
+        QCOMPARE(dialog.autosaveSeconds()->value(), 1);
+        dialog.autosaveSeconds()->setValue(0);
+        QCOMPARE(dialog.autosaveSeconds()->text(), QStringLiteral("off"));
+        dialog.apply();
+        QCOMPARE(QSettings().value(QLatin1String(app::PreferencesDialog::autosaveKey)).toInt(), 0);
+        QVERIFY(!files.autosavePending());
+        addRing(window.document(), 400);
+        QVERIFY(!files.autosavePending());
+        QTest::qWait(1300);
+        QVERIFY(!QFileInfo::exists(files.recoveryFile()));
+        // Cancel changes nothing.
+        app::PreferencesDialog cancelled(files, &window);
+        cancelled.autosaveSeconds()->setValue(30);
+        cancelled.reject();
+        QCOMPARE(files.autosaveInterval(), 0);
+        // A new session starts with the stored interval.
+        QSettings().setValue(QLatin1String(app::PreferencesDialog::autosaveKey), 45);
+        app::MainWindow next;
+        QCOMPARE(next.files().autosaveInterval(), 45);
+        window.document().undoStack().setClean();
+        QSettings().remove(QLatin1String(app::PreferencesDialog::autosaveKey));
     }
 
 private:

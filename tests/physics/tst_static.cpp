@@ -1,6 +1,7 @@
 // tst_static.cpp — the static analysis against cases with known answers: one hook, the symmetric
 // V, a necessarily slack cable, unsupported bodies, the tensegrity prism's self-stress, elastic
 // sag and stability.
+#include "physics/SceneBuilders.h"
 #include "physics/StaticAnalysis.h"
 
 #include "PhysicsTestScenes.h"
@@ -171,6 +172,73 @@ private slots:
         QVERIFY(a.errors.empty());
         QVERIFY(a.canHangAsDesigned);
         QCOMPARE(a.rank, 0);
+    }
+    void separateGroupsAreAnalysedAsOne()
+    {
+        // Three independent sculptures in one scene (a hoop stack, a ring on hooks, an off-centre
+        // hook that cannot hang as drawn), moved apart: the merged analysis of the groups must be
+        // what each gives alone, indices mapped back.
+        std::vector<Scene> pieces = {makeHoopStack(4, 12), testscenes::ringOnHooks(), testscenes::symmetricV(0.6)};
+        Scene all;
+        std::vector<int> firstBody, firstCable;
+        for (size_t k = 0; k < pieces.size(); ++k) {
+            const Eigen::Vector3d shift(3.0 * double(k), 0, 0);
+            firstBody.push_back(int(all.bodies.size()));
+            firstCable.push_back(int(all.cables.size()));
+            for (Body b : pieces[k].bodies) {
+                b.com += shift;
+                for (Capsule& c : b.collision) { c.a += shift; c.b += shift; }
+                all.bodies.push_back(b);
+            }
+            for (Cable c : pieces[k].cables) {
+                c.anchorA += shift;
+                c.anchorB += shift;
+                c.bodyA += firstBody[k];
+                if (c.bodyB != kWorld) c.bodyB += firstBody[k];
+                all.cables.push_back(c);
+            }
+        }
+        const StaticAnalysis merged = analyse(all);
+        QVERIFY(merged.errors.empty());
+        int rank = 0, mechanisms = 0, selfStress = 0, negative = 0;
+        bool canHang = true, stable = true;
+        double weight = 0.0;
+        for (size_t k = 0; k < pieces.size(); ++k) {
+            const StaticAnalysis alone = analyse(pieces[k]);
+            rank += alone.rank;
+            mechanisms += alone.mechanisms;
+            selfStress += alone.selfStressStates;
+            negative += alone.stability.negativeModes;
+            canHang = canHang && alone.canHangAsDesigned;
+            stable = stable && alone.stability.stable;
+            weight += alone.totalWeight;
+            for (size_t j = 0; j < alone.cables.size(); ++j) {
+                const CableStatic& m = merged.cables[size_t(firstCable[k]) + j];
+                QVERIFY2(std::abs(m.designTension - alone.cables[j].designTension) <= 1e-6 * (1 + alone.cables[j].designTension),
+                         qPrintable(QStringLiteral("piece %1 cable %2: %3 vs %4").arg(k).arg(j).arg(m.designTension).arg(alone.cables[j].designTension)));
+                QVERIFY(std::abs(m.elasticTension - alone.cables[j].elasticTension) <= 1e-6 * (1 + alone.cables[j].elasticTension));
+            }
+            for (size_t i = 0; i < alone.bodies.size(); ++i)
+                QCOMPARE(merged.bodies[size_t(firstBody[k]) + i].hangsAsDesigned, alone.bodies[i].hangsAsDesigned);
+        }
+        QCOMPARE(merged.rank, rank);
+        QCOMPARE(merged.mechanisms, mechanisms);
+        QCOMPARE(merged.selfStressStates, selfStress);
+        QCOMPARE(merged.stability.negativeModes, negative);
+        QCOMPARE(merged.canHangAsDesigned, canHang);
+        QCOMPARE(merged.stability.stable, stable);
+        QVERIFY(std::abs(merged.totalWeight - weight) < 1e-9 * weight);
+        QVERIFY(merged.elastic.solved);
+        QVERIFY(merged.peakTensionCable >= 0);
+        QCOMPARE(merged.cables[size_t(merged.peakTensionCable)].elasticTension, merged.peakTension);
+        // A body that falls freely anywhere switches the elastic solve off everywhere, as before.
+        Body loose = all.bodies.front();
+        loose.com += Eigen::Vector3d(0, 5, 0);
+        all.bodies.push_back(loose);
+        const StaticAnalysis falling = analyse(all);
+        QVERIFY(!falling.elastic.solved);
+        QVERIFY(!falling.canHangAsDesigned);
+        QCOMPARE(falling.unsupportedBodies.back(), int(all.bodies.size()) - 1);
     }
     void invalidSceneIsReported()
     {

@@ -52,6 +52,7 @@ public:
     Docks& docks() const { return *docks_; }
     input::CursorHub& cursors() const { return *cursors_; }
     CursorToolDriver& cursorTools() const { return *cursorTools_; }
+    QAction* preferencesAction() const { return preferencesAction_; }
 
     /// Restores window geometry and dock layout saved by a previous session.
     void restoreWindowState();
@@ -94,6 +95,7 @@ private:
     QAction* undoAction_ = nullptr;
     QAction* redoAction_ = nullptr;
     QAction* deleteAction_ = nullptr;
+    QAction* preferencesAction_ = nullptr;
     QAction* zoomFitAction_ = nullptr;
     QAction* singleViewAction_ = nullptr;
     QAction* perspectiveAction_ = nullptr;

@@ -3,7 +3,9 @@
 // REQUEST_MODELDEF for rigid-body names, KEEPALIVE while connected, frames received unicast on the
 // same socket (and, optionally, from a joined multicast group). Malformed packets are counted and
 // dropped. A silent server (no packet for `silenceTimeoutMs`) sends the client back to Connecting,
-// where it re-sends CONNECT every `connectRetryMs`.
+// where it re-sends CONNECT every `connectRetryMs`. A connected server whose frames stop for
+// `staleFrameMs` makes the stream stale (staleChanged): the cursor source reports its cursors lost
+// at once instead of holding the last pose until the silence timeout.
 #pragma once
 
 #include "input/NatNetCodec.h"
@@ -30,6 +32,7 @@ public:
         int keepAliveMs = 1000;
         int connectRetryMs = 1000;
         int silenceTimeoutMs = 3000;
+        int staleFrameMs = 500; ///< connected, but no frame for this long: the stream is stale
         bool requestModelDefinitions = true;
     };
     enum class State { Idle, Connecting, Connected };
@@ -55,6 +58,12 @@ public:
     quint64 framesDecoded() const { return m_framesDecoded; }
     quint64 packetsDropped() const { return m_packetsDropped; }
     natnet::DecodeError lastDropReason() const { return m_lastDropReason; }
+    /// Frames decoded per second, over the last whole second (0 when none arrive).
+    double frameRateHz() const { return m_frameRateHz; }
+    /// Milliseconds since the last decoded frame (since start() when none yet); -1 when idle.
+    qint64 msSinceLastFrame() const;
+    /// Connected, but no frame for Options::staleFrameMs.
+    bool isStale() const { return m_stale; }
 
     /// One datagram as if it arrived on the socket (used by the sockets, tests and the benchmark).
     void processDatagram(QByteArrayView datagram);
@@ -65,6 +74,7 @@ signals:
     void frameReceived(const input::natnet::Frame& frame);
     void modelsReceived(const input::natnet::ModelDefinitions& models);
     void packetDropped(input::natnet::DecodeError reason);
+    void staleChanged(bool stale);
 
 private:
     void readSocket(QUdpSocket* socket);
@@ -73,6 +83,8 @@ private:
     void onTick();
     void setState(State s);
     void drop(natnet::DecodeError reason);
+    void updateRate(qint64 now);
+    void setStale(bool stale);
 
     Options m_options;
     QUdpSocket* m_socket = nullptr;
@@ -87,6 +99,10 @@ private:
     QByteArray m_buffer;
     qint64 m_lastPacketMs = 0, m_lastKeepAliveMs = 0, m_lastConnectMs = 0;
     quint64 m_framesDecoded = 0, m_packetsDropped = 0;
+    qint64 m_lastFrameMs = 0, m_rateWindowStartMs = 0;
+    quint64 m_rateWindowFrames = 0;
+    double m_frameRateHz = 0.0;
+    bool m_stale = false;
     natnet::DecodeError m_lastDropReason = natnet::DecodeError::None;
 };
 

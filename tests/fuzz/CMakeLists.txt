@@ -1,0 +1,34 @@
+# libFuzzer targets (configure with -DSTRINGSCULPT_FUZZ=ON and clang; scripts/fuzz does it all).
+# Each target is one LLVMFuzzerTestOneInput over one decoder of untrusted bytes; its seed corpus is
+# tests/fuzz/corpus/<target>/ (small real samples). A finding becomes a regression test in the
+# normal suite (tests/model, tests/input), see docs/RELIABILITY.md.
+function(stringsculpt_add_fuzzer name)
+  cmake_parse_arguments(F "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${F_SOURCES})
+  target_link_libraries(${name} PRIVATE ${F_LIBS})
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  stringsculpt_warnings(${name})
+  set_property(GLOBAL APPEND PROPERTY STRINGSCULPT_FUZZERS ${name})
+endfunction()
+
+stringsculpt_add_fuzzer(fuzz_sculpt_file SOURCES fuzz_sculpt_file.cpp LIBS model)
+stringsculpt_add_fuzzer(fuzz_natnet SOURCES fuzz_natnet.cpp LIBS input)
+stringsculpt_add_fuzzer(fuzz_wiimote SOURCES fuzz_wiimote.cpp LIBS input)
+
+# --- fuzz_mesh (mesh importer, `interchange` library) goes here --------------------------------
+# When the interchange library lands: add it to the fuzz build's libraries in the top-level
+# CMakeLists.txt (the STRINGSCULPT_FUZZ block), then
+#   stringsculpt_add_fuzzer(fuzz_mesh SOURCES fuzz_mesh.cpp LIBS interchange)
+# and commit a seed corpus under tests/fuzz/corpus/fuzz_mesh/; scripts/fuzz runs every target
+# listed in build-fuzz/fuzzers.txt, so nothing else needs to change.
+# -----------------------------------------------------------------------------------------------
+
+# The list scripts/fuzz runs.
+get_property(fuzzers GLOBAL PROPERTY STRINGSCULPT_FUZZERS)
+list(JOIN fuzzers "\n" fuzzer_lines)
+file(WRITE ${CMAKE_BINARY_DIR}/fuzzers.txt "${fuzzer_lines}\n")
+
+# Writes the seed corpora (not a fuzzer; run by hand, see make_corpus.cpp).
+add_executable(make_corpus make_corpus.cpp)
+target_link_libraries(make_corpus PRIVATE model input)
+stringsculpt_warnings(make_corpus)

@@ -1,0 +1,219 @@
+// stress_sculpt: the editor's libraries on a 1,000-hoop / 100,000-string sculpture.
+//   stress_sculpt --generate FILE [--hoops N] [--strings M]   writes the sculpture and exits
+//   stress_sculpt [FILE] [--out DIR] [--hoops N] [--strings M] [--no-analysis]
+// Without FILE the sculpture is generated into a temporary folder first. Then, each step timed:
+// load, render offscreen (views::renderToPng, needs X), move a hoop through a command, undo, save,
+// reload the saved file, and the static analysis (physics::analyseDocument). Prints key=value
+// lines (seconds, strings, peak memory from getrusage ru_maxrss) and exits 1 when a step fails.
+// The sculpture: towers of 10 rings on a square grid; in each tower the top ring hangs from three
+// hooks and every ring below hangs from the one above by vertical strings (pattern "basic"), the
+// strings spread evenly so that the total is exactly M.
+#include "model/Document.h"
+#include "model/SculptFile.h"
+#include "model/commands/HoopCommands.h"
+#include "physics/DocumentPhysics.h"
+#include "views/OffscreenRenderer.h"
+#include "views/SurfaceFormat.h"
+
+#include <QApplication>
+#include <QDir>
+#include <QElapsedTimer>
+#include <QFileInfo>
+#include <QTemporaryDir>
+#include <QUndoStack>
+
+#include <sys/resource.h>
+
+#include <cmath>
+#include <cstdio>
+
+namespace {
+
+constexpr int kRingsPerTower = 10;
+
+double peakMemoryMb()
+{
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return double(usage.ru_maxrss) / 1024.0; // Linux: kilobytes
+}
+
+void print(const char* key, double value) { std::printf("%s=%.6g\n", key, value); }
+
+model::DocumentData makeSculpture(int hoops, int strings)
+{
+    model::DocumentData data;
+    quint64 next = 1;
+    const int towers = std::max(1, hoops / kRingsPerTower);
+    const int grid = int(std::ceil(std::sqrt(double(towers))));
+    const int links = towers * (kRingsPerTower - 1);
+    std::vector<model::HoopId> ring;
+    for (int t = 0; t < towers; ++t) {
+        const double x = 600.0 * (t % grid), y = 600.0 * (t / grid);
+        model::HoopId above;
+        for (int i = 0; i < kRingsPerTower; ++i) {
+            model::Hoop h;
+            h.id = model::HoopId(next++);
+            h.name = QStringLiteral("Tower %1 ring %2").arg(t + 1).arg(i + 1);
+            h.shape.curve.kind = sweep::CurveSpec::Kind::Circle;
+            h.shape.curve.width = h.shape.curve.height = 400;
+            h.shape.profile.width = h.shape.profile.height = 5;
+            h.shape.profile.segments = 8;
+            h.pose.position = model::Vec3(x, y, 1500.0 - 80.0 * i);
+            h.colour = QColor::fromHsv((t * 37 + i * 11) % 360, 120, 200);
+            h.densityGPerCm3 = 1.2;
+            data.hoops.push_back(h);
+            if (i == 0) {
+                for (int k = 0; k < 3; ++k) {
+                    const double a = 2.0 * M_PI * k / 3.0;
+                    model::Hook hook;
+                    hook.id = model::HookId(next++);
+                    hook.hoop = h.id;
+                    hook.localPoint = model::Vec3(200.0 * std::cos(a), 200.0 * std::sin(a), 0);
+                    hook.position = h.pose.position + hook.localPoint + model::Vec3(0, 0, 300);
+                    hook.lengthMm = 300;
+                    data.hooks.push_back(hook);
+                }
+            } else {
+                // Spread `strings` over the links: the first (strings % links) get one more.
+                const int link = t * (kRingsPerTower - 1) + (i - 1);
+                const int holes = strings / links + (link < strings % links ? 1 : 0);
+                model::Sector lower, upper;
+                lower.id = model::SectorId(next++);
+                lower.hoop = above;
+                lower.anchorCount = holes;
+                lower.sideDeg = 180; // under the ring above
+                upper.id = model::SectorId(next++);
+                upper.hoop = h.id;
+                upper.anchorCount = holes;
+                upper.sideDeg = 0;
+                data.sectors.push_back(lower);
+                data.sectors.push_back(upper);
+                model::Stringing s;
+                s.id = model::StringingId(next++);
+                s.from = lower.id;
+                s.to = upper.id;
+                s.pattern.name = QStringLiteral("basic");
+                data.stringings.push_back(s);
+            }
+            above = h.id;
+        }
+    }
+    data.nextId = next;
+    return data;
+}
+
+struct Steps {
+    bool ok = true;
+    void fail(const char* step, const QString& why)
+    {
+        std::fprintf(stderr, "stress_sculpt: %s failed: %s\n", step, qPrintable(why));
+        ok = false;
+    }
+};
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    views::installDefaultSurfaceFormat();
+    QApplication app(argc, argv);
+    QStringList args = QApplication::arguments().mid(1);
+    int hoops = 1000, strings = 100000;
+    QString generate, file, outDir;
+    bool analysis = true;
+    for (int i = 0; i < args.size(); ++i) {
+        const QString a = args[i];
+        const bool hasValue = i + 1 < args.size();
+        if (a == "--generate" && hasValue) generate = args[++i];
+        else if (a == "--hoops" && hasValue) hoops = args[++i].toInt();
+        else if (a == "--strings" && hasValue) strings = args[++i].toInt();
+        else if (a == "--out" && hasValue) outDir = args[++i];
+        else if (a == "--no-analysis") analysis = false;
+        else if (!a.startsWith("--") && file.isEmpty()) file = a;
+        else {
+            std::fprintf(stderr, "usage: stress_sculpt [--generate FILE | FILE] [--hoops N] [--strings M] [--out DIR] [--no-analysis]\n");
+            return 2;
+        }
+    }
+    if (hoops < kRingsPerTower || strings < hoops) {
+        std::fprintf(stderr, "stress_sculpt: need at least %d hoops and as many strings as hoops\n", kRingsPerTower);
+        return 2;
+    }
+    QElapsedTimer clock;
+    Steps steps;
+    QTemporaryDir temp;
+    if (outDir.isEmpty()) outDir = temp.path();
+    QDir().mkpath(outDir);
+
+    if (file.isEmpty()) {
+        file = generate.isEmpty() ? outDir + "/stress.sculpt" : generate;
+        clock.start();
+        const model::DocumentData data = makeSculpture(hoops, strings);
+        QString error;
+        if (!model::SculptFile::writeFile(file, data, &error)) {
+            std::fprintf(stderr, "stress_sculpt: cannot write %s: %s\n", qPrintable(file), qPrintable(error));
+            return 1;
+        }
+        print("generate_seconds", clock.nsecsElapsed() / 1e9);
+        print("file_mb", QFileInfo(file).size() / 1048576.0);
+        if (!generate.isEmpty()) return 0;
+    }
+
+    model::Document document;
+    clock.start();
+    QString error;
+    if (!document.load(file, &error)) steps.fail("load", error);
+    print("load_seconds", clock.nsecsElapsed() / 1e9);
+    print("hoops", double(document.hoops().size()));
+    print("strings", double(document.stringCount()));
+    print("peak_rss_mb_after_load", peakMemoryMb());
+
+    clock.start();
+    views::OffscreenRenderRequest render;
+    render.outputPng = outDir + "/stress.png";
+    render.size = QSize(800, 600);
+    render.document = &document;
+    if (!views::renderToPng(render, &error)) steps.fail("render", error);
+    print("render_seconds", clock.nsecsElapsed() / 1e9);
+    print("peak_rss_mb_after_render", peakMemoryMb());
+
+    // Edit: move the top ring of the middle tower, then undo.
+    if (!document.hoops().empty()) {
+        const model::Hoop moved = document.hoops()[document.hoops().size() / 2];
+        model::Pose pose = moved.pose;
+        pose.position += model::Vec3(25, -10, 5);
+        clock.start();
+        document.undoStack().push(new model::MoveHoopCommand(document, moved.id, pose));
+        print("move_seconds", clock.nsecsElapsed() / 1e9);
+        if (document.hoop(moved.id)->pose.position != pose.position) steps.fail("move", "the hoop did not move");
+        clock.start();
+        document.undoStack().undo();
+        print("undo_seconds", clock.nsecsElapsed() / 1e9);
+        if (document.hoop(moved.id)->pose.position != moved.pose.position) steps.fail("undo", "the hoop is not back");
+    }
+
+    const QString saved = outDir + "/stress-saved.sculpt";
+    clock.start();
+    if (!document.save(saved, &error)) steps.fail("save", error);
+    print("save_seconds", clock.nsecsElapsed() / 1e9);
+    model::Document reloaded;
+    if (!reloaded.load(saved, &error) || reloaded.stringCount() != document.stringCount())
+        steps.fail("reload", error.isEmpty() ? QStringLiteral("string count differs") : error);
+
+    // --- export to meshes (interchange library) goes here: time it and check the output. ---
+
+    if (analysis) {
+        clock.start();
+        const physics::DocumentVerdict verdict = physics::analyseDocument(document);
+        print("analysis_seconds", clock.nsecsElapsed() / 1e9);
+        print("analysis_static_ms", verdict.staticMilliseconds);
+        print("analysis_strings", verdict.stringCount);
+        print("analysis_stable", verdict.stable ? 1 : 0);
+        if (verdict.stringCount != document.stringCount())
+            steps.fail("analysis", QStringLiteral("analysed %1 strings of %2").arg(verdict.stringCount).arg(document.stringCount()));
+    }
+    print("peak_rss_mb", peakMemoryMb());
+    print("stress_ok", steps.ok ? 1 : 0);
+    return steps.ok ? 0 : 1;
+}
