@@ -62,9 +62,21 @@ public:
         static_assert(std::is_trivially_copyable_v<T>);
         m_bytes.append(reinterpret_cast<const char*>(&v), sizeof(T));
     }
-    void cstring(const QString& s)
+    /// NUL-terminated UTF-8, cut (at a character boundary) to the `maxLen` bytes, terminator
+    /// included, that ByteReader::cstring accepts: a long name must not make the packet unreadable.
+    void cstring(const QString& s, qsizetype maxLen = 256)
     {
-        m_bytes.append(s.toUtf8());
+        QByteArray utf8 = s.toUtf8();
+        // Stop at an embedded NUL: the reader would end the string there.
+        if (const qsizetype nul = utf8.indexOf('\0'); nul >= 0)
+            utf8.truncate(nul);
+        if (utf8.size() > maxLen - 1) {
+            qsizetype n = maxLen - 1;
+            while (n > 0 && (quint8(utf8[n]) & 0xC0) == 0x80) // not inside a multi-byte character
+                --n;
+            utf8.truncate(n);
+        }
+        m_bytes.append(utf8);
         m_bytes.append('\0');
     }
     qsizetype size() const { return m_bytes.size(); }

@@ -312,6 +312,63 @@ private slots:
         }
     }
 
+    // Found by fuzz_natnet (tests/fuzz): a marker-set name of 255 invalid UTF-8 bytes decodes (each
+    // byte becomes U+FFFD, 3 bytes), and the encoder wrote the 765-byte name back, which no decoder
+    // accepts (names are at most 256 bytes with the NUL): the simulator could send frames and model
+    // definitions with long or non-ASCII names that every client drops. The encoder now cuts names
+    // to 255 bytes at a character boundary.
+    void fuzzFindingLongNamesStayDecodable()
+    {
+        const QByteArray input = QByteArray::fromHex(
+            "0907000f012a00000001000000ffffffffffffffffffffffffffffffffffffffffffffffffffffffffffffffffffffff"
+            "ffffffffffffffffffffffffffffffffffffffffffffffffffffffffffffffffffffffffffffffffffffffffffffffff"
+            "ffffffffffffffffffffffffffffffffffffffffffffffffffffffff77616e640002000000003b000001000000000080"
+            "3f000000000ad7233c0000803f00000000010000000000003f0000003f000000000100000001000000000000009a9999"
+            "3fcdccccbd00000000000000000000000000000000000000000000000000000000000000000000000000000002000000"
+            "00000000000000000000000000000000833f6f12033a0100feffffff3233b3b89a9999fe3fcdccccbd0000000077577d"
+            "3e00000000a50a04000000f80000000a000100000000000000");
+        // Byte 0 picks the version in fuzz_natnet's table: 9 -> 3.0.
+        const Version v30{3, 0, 0, 0};
+        QCOMPARE(int(quint8(input[0])), 9);
+        const auto packet = splitPacket(QByteArrayView(input).sliced(1));
+        QVERIFY(packet && packet->messageId == FrameOfData);
+        const auto frame = decodeFrame(packet->payload, v30);
+        QVERIFY(frame);
+        QCOMPARE(frame->markerSets.size(), size_t(1));
+        QVERIFY(frame->markerSets[0].name.toUtf8().size() > 255);
+        DecodeError error = DecodeError::None;
+        const QByteArray again = encodeFrame(*frame, v30);
+        const auto back = decodeFrame(splitPacket(again)->payload, v30, &error);
+        QVERIFY2(back, toString(error));
+        QCOMPARE(back->rigidBodies.size(), frame->rigidBodies.size());
+        QVERIFY(back->markerSets[0].name.toUtf8().size() <= 255);
+        QVERIFY(frame->markerSets[0].name.startsWith(back->markerSets[0].name));
+
+        // The same for names the simulator's script may hold: long ASCII, long multi-byte, a NUL.
+        const QString names[] = {QString(300, QLatin1Char('x')), QString(200, QChar(0x00e9)) /* é: 2 bytes */,
+                                 QStringLiteral("left") + QChar(0) + QStringLiteral("hand")};
+        for (const QString& name : names) {
+            Frame f;
+            f.markerSets.push_back({name, {Eigen::Vector3f(0, 1, 0)}});
+            ModelDefinitions m;
+            m.rigidBodies.push_back({name, 3, -1, Eigen::Vector3f::Zero()});
+            m.markerSetNames.push_back(name);
+            for (Version v : {Version{2, 9, 0, 0}, v30, Version{3, 1, 0, 0}, Version{4, 1, 0, 0}}) {
+                const auto decoded = decodeFrame(splitPacket(encodeFrame(f, v))->payload, v, &error);
+                QVERIFY2(decoded, toString(error));
+                const QString got = decoded->markerSets.at(0).name;
+                QVERIFY(got.toUtf8().size() <= 255);
+                QVERIFY(name.startsWith(got));
+                QVERIFY(!got.isEmpty());
+                QVERIFY(!got.contains(QChar(0xfffd))); // cut between characters, never inside one
+                const auto defs = decodeModelDef(splitPacket(encodeModelDef(m, v))->payload, v, &error);
+                QVERIFY2(defs, toString(error));
+                QVERIFY(name.startsWith(defs->rigidBodies.at(0).name));
+                QCOMPARE(defs->rigidBodies.at(0).id, 3);
+            }
+        }
+    }
+
     void encoderRoundTrip()
     {
         Frame f;
