@@ -1,13 +1,14 @@
 // stress_sculpt: the editor's libraries on a 1,000-hoop / 100,000-string sculpture.
 //   stress_sculpt --generate FILE [--hoops N] [--strings M]   writes the sculpture and exits
-//   stress_sculpt [FILE] [--out DIR] [--hoops N] [--strings M] [--no-analysis]
+//   stress_sculpt [FILE] [--out DIR] [--hoops N] [--strings M] [--one-piece] [--no-analysis]
 // Without FILE the sculpture is generated into a temporary folder first. Then, each step timed:
 // load, render offscreen (views::renderToPng, needs X), move a hoop through a command, undo, save,
 // reload the saved file, and the static analysis (physics::analyseDocument). Prints key=value
 // lines (seconds, strings, peak memory from getrusage ru_maxrss) and exits 1 when a step fails.
 // The sculpture: towers of 10 rings on a square grid; in each tower the top ring hangs from three
 // hooks and every ring below hangs from the one above by vertical strings (pattern "basic"), the
-// strings spread evenly so that the total is exactly M.
+// strings spread evenly so that the total is exactly M. --one-piece joins the towers' bottom rings
+// by 4 strings each, so that the physics sees one group of bodies instead of independent ones.
 #include "model/Document.h"
 #include "model/SculptFile.h"
 #include "model/commands/HoopCommands.h"
@@ -40,7 +41,7 @@ double peakMemoryMb()
 
 void print(const char* key, double value) { std::printf("%s=%.6g\n", key, value); }
 
-model::DocumentData makeSculpture(int hoops, int strings)
+model::DocumentData makeSculpture(int hoops, int strings, bool onePiece)
 {
     model::DocumentData data;
     quint64 next = 1;
@@ -98,6 +99,27 @@ model::DocumentData makeSculpture(int hoops, int strings)
             }
             above = h.id;
         }
+        ring.push_back(above); // the bottom ring of the tower
+    }
+    if (onePiece) {
+        // Join each tower's bottom ring to the next tower's by 4 strings: one piece for the physics
+        // (one group of 6·hoops unknowns instead of many small ones).
+        for (int t = 0; t + 1 < towers; ++t) {
+            model::Sector a, b;
+            a.id = model::SectorId(next++);
+            a.hoop = ring[size_t(t)];
+            a.anchorCount = 4;
+            b.id = model::SectorId(next++);
+            b.hoop = ring[size_t(t + 1)];
+            b.anchorCount = 4;
+            data.sectors.push_back(a);
+            data.sectors.push_back(b);
+            model::Stringing s;
+            s.id = model::StringingId(next++);
+            s.from = a.id;
+            s.to = b.id;
+            data.stringings.push_back(s);
+        }
     }
     data.nextId = next;
     return data;
@@ -121,7 +143,7 @@ int main(int argc, char** argv)
     QStringList args = QApplication::arguments().mid(1);
     int hoops = 1000, strings = 100000;
     QString generate, file, outDir;
-    bool analysis = true;
+    bool analysis = true, onePiece = false, render = true;
     for (int i = 0; i < args.size(); ++i) {
         const QString a = args[i];
         const bool hasValue = i + 1 < args.size();
@@ -130,9 +152,11 @@ int main(int argc, char** argv)
         else if (a == "--strings" && hasValue) strings = args[++i].toInt();
         else if (a == "--out" && hasValue) outDir = args[++i];
         else if (a == "--no-analysis") analysis = false;
+        else if (a == "--one-piece") onePiece = true;
+        else if (a == "--no-render") render = false;
         else if (!a.startsWith("--") && file.isEmpty()) file = a;
         else {
-            std::fprintf(stderr, "usage: stress_sculpt [--generate FILE | FILE] [--hoops N] [--strings M] [--out DIR] [--no-analysis]\n");
+            std::fprintf(stderr, "usage: stress_sculpt [--generate FILE | FILE] [--hoops N] [--strings M] [--one-piece] [--out DIR] [--no-render] [--no-analysis]\n");
             return 2;
         }
     }
@@ -149,7 +173,7 @@ int main(int argc, char** argv)
     if (file.isEmpty()) {
         file = generate.isEmpty() ? outDir + "/stress.sculpt" : generate;
         clock.start();
-        const model::DocumentData data = makeSculpture(hoops, strings);
+        const model::DocumentData data = makeSculpture(hoops, strings, onePiece);
         QString error;
         if (!model::SculptFile::writeFile(file, data, &error)) {
             std::fprintf(stderr, "stress_sculpt: cannot write %s: %s\n", qPrintable(file), qPrintable(error));
@@ -169,14 +193,16 @@ int main(int argc, char** argv)
     print("strings", double(document.stringCount()));
     print("peak_rss_mb_after_load", peakMemoryMb());
 
-    clock.start();
-    views::OffscreenRenderRequest render;
-    render.outputPng = outDir + "/stress.png";
-    render.size = QSize(800, 600);
-    render.document = &document;
-    if (!views::renderToPng(render, &error)) steps.fail("render", error);
-    print("render_seconds", clock.nsecsElapsed() / 1e9);
-    print("peak_rss_mb_after_render", peakMemoryMb());
+    if (render) {
+        clock.start();
+        views::OffscreenRenderRequest request;
+        request.outputPng = outDir + "/stress.png";
+        request.size = QSize(800, 600);
+        request.document = &document;
+        if (!views::renderToPng(request, &error)) steps.fail("render", error);
+        print("render_seconds", clock.nsecsElapsed() / 1e9);
+        print("peak_rss_mb_after_render", peakMemoryMb());
+    }
 
     // Edit: move the top ring of the middle tower, then undo.
     if (!document.hoops().empty()) {
