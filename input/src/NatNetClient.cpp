@@ -140,6 +140,13 @@ void NatNetClient::sendConnect()
 
 void NatNetClient::onTick()
 {
+    // Datagrams waiting in the socket are not silence: a busy event loop (a long repaint) may run
+    // this tick before readyRead; read them first so that neither the stale check nor the silence
+    // timeout fires on a stream that is still flowing.
+    if (m_socket && m_socket->hasPendingDatagrams())
+        readSocket(m_socket);
+    if (m_multicast && m_multicast->hasPendingDatagrams())
+        readSocket(m_multicast);
     const qint64 now = nowMs();
     updateRate(now);
     setStale(m_state == State::Connected && now - m_lastFrameMs > m_options.staleFrameMs);

@@ -12,3 +12,4 @@ stringsculpt_add_test(tst_app_device_faults "app;gui" SOURCES tst_device_faults.
 target_include_directories(tst_app_device_faults PRIVATE ${PROJECT_SOURCE_DIR}/app)
 stringsculpt_add_test(tst_app_failed_save app SOURCES tst_failed_save.cpp LIBS stringsculpt_app)
 target_include_directories(tst_app_failed_save PRIVATE ${PROJECT_SOURCE_DIR}/app)
+set_tests_properties(tst_app_device_faults PROPERTIES RUN_SERIAL TRUE) # timing: event-loop latency
