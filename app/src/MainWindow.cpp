@@ -109,6 +109,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 MainWindow::~MainWindow() {
     // The document (a child) clears its undo stack as it dies; the title must not follow it then.
     disconnect(&document_->undoStack(), nullptr, this, nullptr);
+    // Docks is no QObject: it only points at the dock widgets (children of the window, deleted
+    // with it), so it is deleted here — LeakSanitizer found it left behind by every window.
+    delete docks_;
+    docks_ = nullptr;
 }
 
 QUndoStack* MainWindow::undoStack() const { return &document_->undoStack(); }
