@@ -14,6 +14,8 @@ add_library(stringsculpt_app STATIC
   src/DrillingTemplate.cpp
   src/BuildSheetDialog.h
   src/BuildSheetDialog.cpp
+  src/PreferencesDialog.h
+  src/PreferencesDialog.cpp
   src/Docks.h
   src/Docks.cpp
   src/ExportImageDialog.h

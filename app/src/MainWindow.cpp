@@ -4,6 +4,7 @@
 
 #include "BuildSheetDialog.h"
 #include "DocumentFiles.h"
+#include "PreferencesDialog.h"
 #include "Docks.h"
 #include "ExportDialog.h"
 #include "ExportImageDialog.h"
@@ -115,6 +116,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 MainWindow::~MainWindow() {
     // The document (a child) clears its undo stack as it dies; the title must not follow it then.
     disconnect(&document_->undoStack(), nullptr, this, nullptr);
+    // Docks is no QObject: it only points at the dock widgets (children of the window, deleted
+    // with it), so it is deleted here — LeakSanitizer found it left behind by every window.
+    delete docks_;
+    docks_ = nullptr;
 }
 
 QUndoStack* MainWindow::undoStack() const { return &document_->undoStack(); }
@@ -309,6 +314,16 @@ void MainWindow::createMenus() {
     edit->addAction(redoAction_);
     edit->addSeparator();
     edit->addAction(deleteAction_);
+    edit->addSeparator();
+    preferencesAction_ = edit->addAction(tr("&Preferences…"));
+    preferencesAction_->setObjectName(QStringLiteral("PreferencesAction"));
+    preferencesAction_->setShortcut(QKeySequence::Preferences);
+    preferencesAction_->setMenuRole(QAction::PreferencesRole);
+    preferencesAction_->setStatusTip(tr("Autosave interval and other settings"));
+    connect(preferencesAction_, &QAction::triggered, this, [this] {
+        PreferencesDialog dialog(*files_, this);
+        dialog.exec();
+    });
 
     viewMenu_ = menuBar()->addMenu(tr("&View"));
     viewMenu_->setObjectName(QStringLiteral("ViewMenu"));

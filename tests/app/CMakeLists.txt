@@ -16,3 +16,8 @@ stringsculpt_add_test(tst_app_export_dialog "app;gui" SOURCES tst_export_dialog.
 target_include_directories(tst_app_export_dialog PRIVATE ${PROJECT_SOURCE_DIR}/app)
 stringsculpt_add_test(tst_app_import "app;gui" SOURCES tst_import.cpp LIBS stringsculpt_app)
 add_dependencies(tst_app_import stringsculpt-cli)
+stringsculpt_add_test(tst_app_device_faults "app;gui" SOURCES tst_device_faults.cpp LIBS stringsculpt_app)
+target_include_directories(tst_app_device_faults PRIVATE ${PROJECT_SOURCE_DIR}/app)
+stringsculpt_add_test(tst_app_failed_save app SOURCES tst_failed_save.cpp LIBS stringsculpt_app)
+target_include_directories(tst_app_failed_save PRIVATE ${PROJECT_SOURCE_DIR}/app)
+set_tests_properties(tst_app_device_faults PROPERTIES RUN_SERIAL TRUE) # timing: event-loop latency
