@@ -77,6 +77,7 @@ if(STRINGSCULPT_FUZZ)
   # The fuzz build: the libraries the fuzz targets exercise, and the targets.
   add_subdirectory(sweep)
   add_subdirectory(model)
+  add_subdirectory(interchange)
   add_subdirectory(input)
   add_subdirectory(tests/fuzz)
   return()

@@ -15,13 +15,8 @@ stringsculpt_add_fuzzer(fuzz_sculpt_file SOURCES fuzz_sculpt_file.cpp LIBS model
 stringsculpt_add_fuzzer(fuzz_natnet SOURCES fuzz_natnet.cpp LIBS input)
 stringsculpt_add_fuzzer(fuzz_wiimote SOURCES fuzz_wiimote.cpp LIBS input)
 
-# --- fuzz_mesh (mesh importer, `interchange` library) goes here --------------------------------
-# When the interchange library lands: add it to the fuzz build's libraries in the top-level
-# CMakeLists.txt (the STRINGSCULPT_FUZZ block), then
-#   stringsculpt_add_fuzzer(fuzz_mesh SOURCES fuzz_mesh.cpp LIBS interchange)
-# and commit a seed corpus under tests/fuzz/corpus/fuzz_mesh/; scripts/fuzz runs every target
-# listed in build-fuzz/fuzzers.txt, so nothing else needs to change.
-# -----------------------------------------------------------------------------------------------
+# The mesh importer (interchange, Assimp): the first byte of an input picks the format hint.
+stringsculpt_add_fuzzer(fuzz_mesh SOURCES fuzz_mesh.cpp LIBS interchange)
 
 # The list scripts/fuzz runs.
 get_property(fuzzers GLOBAL PROPERTY STRINGSCULPT_FUZZERS)

@@ -3,7 +3,7 @@
 # (100 hoops, 10,000 strings) so it cannot rot; ./scripts/stress runs the full 1,000 hoops /
 # 100,000 strings, which takes minutes on the 2-core machines (docs/RELIABILITY.md).
 add_executable(stress_sculpt stress_sculpt.cpp)
-target_link_libraries(stress_sculpt PRIVATE views physics model)
+target_link_libraries(stress_sculpt PRIVATE views physics interchange model)
 stringsculpt_warnings(stress_sculpt)
 add_test(NAME tst_stress_small COMMAND stress_sculpt --hoops 100 --strings 10000)
 set(stress_timeout 300)

@@ -3,12 +3,13 @@
 //   stress_sculpt [FILE] [--out DIR] [--hoops N] [--strings M] [--one-piece] [--no-analysis]
 // Without FILE the sculpture is generated into a temporary folder first. Then, each step timed:
 // load, render offscreen (views::renderToPng, needs X), move a hoop through a command, undo, save,
-// reload the saved file, and the static analysis (physics::analyseDocument). Prints key=value
+// reload the saved file, export (glb with string tubes, STL), and the static analysis (physics::analyseDocument). Prints key=value
 // lines (seconds, strings, peak memory from getrusage ru_maxrss) and exits 1 when a step fails.
 // The sculpture: towers of 10 rings on a square grid; in each tower the top ring hangs from three
 // hooks and every ring below hangs from the one above by vertical strings (pattern "basic"), the
 // strings spread evenly so that the total is exactly M. --one-piece joins the towers' bottom rings
 // by 4 strings each, so that the physics sees one group of bodies instead of independent ones.
+#include "interchange/Export.h"
 #include "model/Document.h"
 #include "model/SculptFile.h"
 #include "model/commands/HoopCommands.h"
@@ -227,7 +228,24 @@ int main(int argc, char** argv)
     if (!reloaded.load(saved, &error) || reloaded.stringCount() != document.stringCount())
         steps.fail("reload", error.isEmpty() ? QStringLiteral("string count differs") : error);
 
-    // --- export to meshes (interchange library) goes here: time it and check the output. ---
+    // Export to meshes: binary glTF with every string as a tube, and STL (hoops only).
+    for (const auto& [name, strings] : {std::pair{QStringLiteral("stress.glb"), interchange::StringsAs::Tubes},
+                                        std::pair{QStringLiteral("stress.stl"), interchange::StringsAs::None}}) {
+        interchange::ExportOptions options;
+        options.strings = strings;
+        const QString path = outDir + QLatin1Char('/') + name;
+        clock.start();
+        if (!interchange::exportDocument(document, options, path, &error)) {
+            steps.fail("export", error);
+            continue;
+        }
+        const QString key = QFileInfo(name).suffix();
+        print(qPrintable(QStringLiteral("export_%1_seconds").arg(key)), clock.nsecsElapsed() / 1e9);
+        print(qPrintable(QStringLiteral("export_%1_mb").arg(key)), QFileInfo(path).size() / 1048576.0);
+        if (QFileInfo(path).size() < 1024)
+            steps.fail("export", QStringLiteral("%1 is nearly empty").arg(name));
+    }
+    print("peak_rss_mb_after_export", peakMemoryMb());
 
     if (analysis) {
         clock.start();
