@@ -3,7 +3,7 @@
 //   stress_sculpt [FILE] [--out DIR] [--hoops N] [--strings M] [--one-piece] [--no-analysis]
 // Without FILE the sculpture is generated into a temporary folder first. Then, each step timed:
 // load, render offscreen (views::renderToPng, needs X), move a hoop through a command, undo, save,
-// reload the saved file, export (glb with string tubes, STL), and the static analysis (physics::analyseDocument). Prints key=value
+// reload the saved file, export (OBJ with string tubes, STL), and the static analysis (physics::analyseDocument). Prints key=value
 // lines (seconds, strings, peak memory from getrusage ru_maxrss) and exits 1 when a step fails.
 // The sculpture: towers of 10 rings on a square grid; in each tower the top ring hangs from three
 // hooks and every ring below hangs from the one above by vertical strings (pattern "basic"), the
@@ -228,8 +228,10 @@ int main(int argc, char** argv)
     if (!reloaded.load(saved, &error) || reloaded.stringCount() != document.stringCount())
         steps.fail("reload", error.isEmpty() ? QStringLiteral("string count differs") : error);
 
-    // Export to meshes: binary glTF with every string as a tube, and STL (hoops only).
-    for (const auto& [name, strings] : {std::pair{QStringLiteral("stress.glb"), interchange::StringsAs::Tubes},
+    // Export to meshes: OBJ with every string as a tube, and STL (hoops only). Not glb: Assimp 5.2's
+    // glTF 2 writer grows its buffer linearly, so its time is quadratic in the file's size (5 min
+    // for this sculpture; docs/INTERCHANGE.md, known limits).
+    for (const auto& [name, strings] : {std::pair{QStringLiteral("stress.obj"), interchange::StringsAs::Tubes},
                                         std::pair{QStringLiteral("stress.stl"), interchange::StringsAs::None}}) {
         interchange::ExportOptions options;
         options.strings = strings;
