@@ -75,6 +75,7 @@ private slots:
     void nonMeshFile();
     void limits();
     void randomBytesNeverCrash();
+    void fuzzSeedsReadOrFailWithAReason();
 
 private:
     QTemporaryDir tmp_;
@@ -431,6 +432,40 @@ void TestReader::randomBytesNeverCrash()
             QVERIFY(r || isOneLine(error));
         }
     }
+}
+
+void TestReader::fuzzSeedsReadOrFailWithAReason()
+{
+    // Every seed and finding of fuzz_mesh (first byte: the format hint, as in fuzz_mesh.cpp), in
+    // the normal build: each reads, or fails with a reason; the PLY leak finding among them.
+    const char* const hints[] = {"obj", "stl", "ply", "off", "3ds", "glb", "gltf", "dae", "x3d", ""};
+    const QDir dir(qEnvironmentVariable("STRINGSCULPT_SOURCE_DIR") + QStringLiteral("/tests/fuzz/corpus/fuzz_mesh"));
+    const QStringList seeds = dir.entryList(QDir::Files);
+    QVERIFY2(seeds.size() >= 10, qPrintable(dir.path()));
+    QVERIFY(seeds.contains(QStringLiteral("finding_ply_leak.seed")));
+    int closed = 0;
+    for (const QString& name : seeds) {
+        QFile f(dir.filePath(name));
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QByteArray bytes = f.readAll();
+        QVERIFY(!bytes.isEmpty());
+        const unsigned char first = static_cast<unsigned char>(bytes[0]);
+        interchange::ReadMeshOptions options;
+        options.allowOpen = (first / 10) % 2 == 1;
+        QString error;
+        const auto result = interchange::readMeshFromMemory(bytes.constData() + 1, std::size_t(bytes.size() - 1),
+                                                            hints[first % 10], options, &error);
+        if (!result) {
+            QVERIFY2(!error.isEmpty(), qPrintable(name));
+            continue;
+        }
+        for (std::uint32_t i : result->mesh.indices)
+            QVERIFY(i < result->mesh.vertexCount());
+        if (result->closed && name.startsWith(QLatin1String("cube")))
+            ++closed;
+    }
+    // The cube seeds in formats that hold everything in one file read as closed solids.
+    QVERIFY2(closed >= 8, qPrintable(QString::number(closed)));
 }
 
 QTEST_GUILESS_MAIN(TestReader)
