@@ -28,11 +28,54 @@ namespace interchange {
 
 namespace {
 
-constexpr unsigned kImportFlags = aiProcess_Triangulate | aiProcess_SortByPType | aiProcess_ValidateDataStructure;
+// Read with validation only; the faces are checked (checkFaces) before Triangulate and SortByPType
+// run, because Assimp 5.2's Triangulate dereferences garbage on a face with no indices (a fuzz_mesh
+// finding: a PLY whose header is broken in a comment reads with such faces and crashed the editor).
+constexpr unsigned kReadFlags = aiProcess_ValidateDataStructure;
+constexpr unsigned kPostFlags = aiProcess_Triangulate | aiProcess_SortByPType;
 
 struct ReadFailure {
     QString message;
 };
+
+// Every face of every mesh has 1..(a sane number of) indices, each naming a vertex of its mesh.
+void checkFaces(const aiScene& scene) {
+    if (scene.mNumMeshes > 0 && !scene.mMeshes)
+        throw ReadFailure{QStringLiteral("malformed mesh file: mesh list missing")};
+    for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
+        const aiMesh* mesh = scene.mMeshes[m];
+        if (!mesh)
+            throw ReadFailure{QStringLiteral("malformed mesh file: mesh %1 missing").arg(m)};
+        if (mesh->mNumFaces > 0 && !mesh->mFaces)
+            throw ReadFailure{QStringLiteral("malformed mesh file: mesh %1 has no face list").arg(m)};
+        for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+            const aiFace& face = mesh->mFaces[f];
+            if (face.mNumIndices == 0 || !face.mIndices || face.mNumIndices > 1'000'000)
+                throw ReadFailure{QStringLiteral("malformed mesh file: face %1 of mesh %2 has %3 corners")
+                                      .arg(f)
+                                      .arg(m)
+                                      .arg(face.mNumIndices)};
+            for (unsigned k = 0; k < face.mNumIndices; ++k)
+                if (face.mIndices[k] >= mesh->mNumVertices)
+                    throw ReadFailure{QStringLiteral("malformed mesh file: face %1 of mesh %2 names vertex %3 of %4")
+                                          .arg(f)
+                                          .arg(m)
+                                          .arg(face.mIndices[k])
+                                          .arg(mesh->mNumVertices)};
+        }
+    }
+}
+
+// Checks the faces, then triangulates and sorts by primitive type. Throws ReadFailure.
+const aiScene& postProcess(Assimp::Importer& importer, const aiScene* scene) {
+    if (!scene)
+        throw ReadFailure{QStringLiteral("cannot read mesh: %1").arg(QString::fromUtf8(importer.GetErrorString()).simplified())};
+    checkFaces(*scene);
+    const aiScene* processed = importer.ApplyPostProcessing(kPostFlags);
+    if (!processed)
+        throw ReadFailure{QStringLiteral("cannot read mesh: %1").arg(QString::fromUtf8(importer.GetErrorString()).simplified())};
+    return *processed;
+}
 
 QString megabytes(std::uint64_t bytes) { return QString::number(bytes / (1024.0 * 1024.0), 'f', 1) + " MB"; }
 
@@ -403,9 +446,9 @@ std::optional<MeshReadResult> readMeshFromMemory(const char* data, std::size_t s
         importer.SetIOHandler(new NoFiles); // the importer owns it
         configure(importer, options);
         const QByteArray hintBytes = hint.toLatin1();
-        const aiScene* scene = importer.ReadFileFromMemory(data, size, kImportFlags, hintBytes.constData());
-        if (!scene) throw ReadFailure{QStringLiteral("cannot read mesh: %1").arg(oneLine(QString::fromUtf8(importer.GetErrorString())))};
-        MeshReadResult result = finish(*scene, options, hint);
+        const aiScene& scene =
+            postProcess(importer, importer.ReadFileFromMemory(data, size, kReadFlags, hintBytes.constData()));
+        MeshReadResult result = finish(scene, options, hint);
         result.format = importerName(importer, hint);
         result.source = QStringLiteral("memory");
         return result;
@@ -443,10 +486,9 @@ std::optional<MeshReadResult> readMesh(const QString& path, const ReadMeshOption
         file.close();
         Assimp::Importer importer;
         configure(importer, options);
-        const aiScene* scene = importer.ReadFile(QFile::encodeName(info.absoluteFilePath()).toStdString(), kImportFlags);
-        if (!scene)
-            return fail(QStringLiteral("cannot read mesh: %1").arg(oneLine(QString::fromUtf8(importer.GetErrorString()))));
-        MeshReadResult result = finish(*scene, options, extension);
+        const aiScene& scene =
+            postProcess(importer, importer.ReadFile(QFile::encodeName(info.absoluteFilePath()).toStdString(), kReadFlags));
+        MeshReadResult result = finish(scene, options, extension);
         result.format = importerName(importer, extension);
         result.source = path;
         if (extension == QLatin1String("obj")) result.warnings << missingMaterialLibraries(path);
