@@ -149,9 +149,22 @@ void checkDeclaredCounts(const char* data, std::size_t size, std::uint64_t fileS
             {"char", 1},   {"uchar", 1},  {"int8", 1},   {"uint8", 1},   {"short", 2},   {"ushort", 2},
             {"int16", 2},  {"uint16", 2}, {"int", 4},    {"uint", 4},    {"int32", 4},   {"uint32", 4},
             {"float", 4},  {"float32", 4}, {"double", 8}, {"float64", 8}};
+        int lineNumber = 0;
         for (const QByteArray& raw : head.left(end).split('\n')) {
+            ++lineNumber;
             const QList<QByteArray> f = raw.simplified().split(' ');
-            if (f.isEmpty()) continue;
+            if (f.isEmpty() || f[0].isEmpty()) continue;
+            // Only the header's own keywords: Assimp 5.2's PLY reader loops without end on some
+            // headers it cannot parse (a fuzz_mesh finding: a misspelt "property" line).
+            if (lineNumber == 1 ? f[0] != "ply"
+                                : f[0] != "format" && f[0] != "comment" && f[0] != "obj_info" && f[0] != "element" &&
+                                      f[0] != "property")
+                throw ReadFailure{QStringLiteral("PLY header line %1 is not a PLY header line").arg(lineNumber)};
+            if (f[0] == "property") {
+                const bool list = f.size() > 1 && f[1] == "list";
+                if (list ? f.size() != 5 || !sizes.count(f[2]) || !sizes.count(f[3]) : f.size() != 3 || !sizes.count(f[1]))
+                    throw ReadFailure{QStringLiteral("PLY header line %1 is not a valid property").arg(lineNumber)};
+            }
             if (f[0] == "format" && f.size() > 1) binary = f[1].startsWith("binary");
             if (f[0] == "element" && f.size() > 2) {
                 closeElement();
