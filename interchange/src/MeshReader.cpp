@@ -133,8 +133,18 @@ void checkDeclaredCounts(const char* data, std::size_t size, std::uint64_t fileS
                                .arg(std::strcmp(what, "vertices") == 0 ? maxVertices : options.maxTriangles)};
     };
     if (head.startsWith("ply")) {
-        const int end = head.indexOf("end_header");
-        if (end < 0) throw ReadFailure{QStringLiteral("PLY header has no end_header in its first 64 KB")};
+        // end_header must be a line of its own (Assimp 5.2's PLY reader loops without end when it
+        // is followed by other text on its line: a fuzz_mesh finding).
+        int end = -1;
+        for (int at = head.indexOf("\nend_header"); at >= 0; at = head.indexOf("\nend_header", at + 1)) {
+            const int after = at + 11;
+            if (after >= head.size() || head[after] == '\n' || (head[after] == '\r' && after + 1 < head.size() && head[after + 1] == '\n')) {
+                end = at + 1;
+                break;
+            }
+            throw ReadFailure{QStringLiteral("PLY header's end_header line has other text on it")};
+        }
+        if (end < 0) throw ReadFailure{QStringLiteral("PLY header has no end_header line in its first 64 KB")};
         bool binary = false;
         std::uint64_t needed = static_cast<std::uint64_t>(end) + 10;
         std::uint64_t count = 0, perElement = 0;
