@@ -24,6 +24,8 @@ add_library(stringsculpt_app STATIC
   src/ImportMeshDialog.h
   src/ImportMeshDialog.cpp
   cli/ImportCli.h
+  cli/CliArguments.h
+  cli/CliArguments.cpp
   cli/ImportCli.cpp
   src/ExportImageDialog.cpp
   docks/OutlinerDock.h

@@ -1,6 +1,8 @@
 // InterchangeCli: argument handling and output of `export` and `meshinfo` (see InterchangeCli.h).
 #include "InterchangeCli.h"
 
+#include "CliArguments.h"
+
 #include <interchange/Export.h>
 #include <interchange/MeshReader.h>
 #include <model/Document.h>
@@ -18,40 +20,15 @@ const char* kExportUsage =
     "[--scale S]";
 const char* kMeshInfoUsage = "stringsculpt-cli meshinfo FILE [--units mm|cm|m|in]";
 
-/// FILE plus "--name value" options; false (usage printed) on anything else.
-bool parseArguments(const QStringList& args, const QStringList& valued, const char* usage, QString* file,
-                    QMap<QString, QString>* values, QTextStream& err)
-{
-    for (int i = 0; i < args.size(); ++i) {
-        const QString& arg = args[i];
-        if (valued.contains(arg)) {
-            if (i + 1 >= args.size() || values->contains(arg)) {
-                err << "usage: " << usage << "\n";
-                return false;
-            }
-            values->insert(arg, args[++i]);
-        } else if (arg.startsWith(QLatin1String("--")) || !file->isEmpty()) {
-            err << "usage: " << usage << "\n";
-            return false;
-        } else {
-            *file = arg;
-        }
-    }
-    if (file->isEmpty()) {
-        err << "usage: " << usage << "\n";
-        return false;
-    }
-    return true;
-}
-
 } // namespace
 
 int runExportCommand(const QStringList& args, QTextStream& out, QTextStream& err)
 {
-    QString file;
-    QMap<QString, QString> values;
-    if (!parseArguments(args, {"--out", "--format", "--strings", "--scale"}, kExportUsage, &file, &values, err))
+    app::cli::FileArguments parsed;
+    if (!app::cli::parseFileArguments(args, {}, {"--out", "--format", "--strings", "--scale"}, kExportUsage, &parsed, err))
         return kExitInvalid;
+    const QString& file = parsed.file;
+    const QMap<QString, QString>& values = parsed.values;
     if (!values.contains("--out")) {
         err << "usage: " << kExportUsage << "\n";
         return kExitInvalid;
@@ -109,9 +86,10 @@ int runExportCommand(const QStringList& args, QTextStream& out, QTextStream& err
 
 int runMeshInfoCommand(const QStringList& args, QTextStream& out, QTextStream& err)
 {
-    QString file;
-    QMap<QString, QString> values;
-    if (!parseArguments(args, {"--units"}, kMeshInfoUsage, &file, &values, err)) return kExitInvalid;
+    app::cli::FileArguments parsed;
+    if (!app::cli::parseFileArguments(args, {}, {"--units"}, kMeshInfoUsage, &parsed, err)) return kExitInvalid;
+    const QString& file = parsed.file;
+    const QMap<QString, QString>& values = parsed.values;
     interchange::ReadMeshOptions options;
     options.allowOpen = true; // report, do not refuse
     if (values.contains("--units")) {

@@ -1,6 +1,8 @@
 // ModelCli: argument handling and output of `stringsculpt-cli info` and `validate` (see ModelCli.h).
 #include "ModelCli.h"
 
+#include "CliArguments.h"
+
 #include <model/Document.h>
 #include <model/SculptFile.h>
 #include <model/SculptSummary.h>
@@ -11,35 +13,15 @@ namespace {
 
 constexpr int kExitInvalid = 2;
 
-/// The one FILE argument (plus allowed flags); prints usage and returns false otherwise.
-bool parseFileArgument(const QStringList& args, const QStringList& flags, const QString& usage, QString* file,
-                       QStringList* setFlags, QTextStream& err)
-{
-    for (const QString& arg : args) {
-        if (flags.contains(arg)) {
-            *setFlags << arg;
-        } else if (arg.startsWith("--") || !file->isEmpty()) {
-            err << "usage: " << usage << "\n";
-            return false;
-        } else {
-            *file = arg;
-        }
-    }
-    if (file->isEmpty()) {
-        err << "usage: " << usage << "\n";
-        return false;
-    }
-    return true;
-}
-
 } // namespace
 
 int runInfoCommand(const QStringList& args, QTextStream& out, QTextStream& err)
 {
-    QString file;
-    QStringList flags;
-    if (!parseFileArgument(args, {"--json"}, "stringsculpt-cli info FILE [--json]", &file, &flags, err))
+    app::cli::FileArguments parsed;
+    if (!app::cli::parseFileArguments(args, {"--json"}, {}, "stringsculpt-cli info FILE [--json]", &parsed, err))
         return kExitInvalid;
+    const QString& file = parsed.file;
+    const QStringList& flags = parsed.flags;
     model::Document document;
     QString error;
     if (!document.load(file, &error)) {
@@ -58,9 +40,9 @@ int runInfoCommand(const QStringList& args, QTextStream& out, QTextStream& err)
 
 int runValidateCommand(const QStringList& args, QTextStream& out, QTextStream& err)
 {
-    QString file;
-    QStringList flags;
-    if (!parseFileArgument(args, {}, "stringsculpt-cli validate FILE", &file, &flags, err)) return kExitInvalid;
+    app::cli::FileArguments parsed;
+    if (!app::cli::parseFileArguments(args, {}, {}, "stringsculpt-cli validate FILE", &parsed, err)) return kExitInvalid;
+    const QString& file = parsed.file;
     const model::SculptFile::ReadResult result = model::SculptFile::readFile(file);
     if (!result.ok) {
         for (const QString& problem : result.errors) err << file << ": " << problem << "\n";

@@ -1,0 +1,24 @@
+// CliArguments: the argument shape most stringsculpt-cli subcommands share — one FILE, on/off
+// flags ("--json") and options with a value ("--out PATH"), each at most once.
+#pragma once
+
+#include <QMap>
+#include <QString>
+#include <QStringList>
+#include <QTextStream>
+
+namespace app::cli {
+
+struct FileArguments {
+    QString file;
+    QStringList flags;              // the flags given, in order
+    QMap<QString, QString> values;  // option -> value
+};
+
+/// Parses args against the allowed flags and valued options. On anything else (an unknown
+/// option, a second FILE, a missing FILE or value, an option given twice) prints
+/// "usage: <usage>" to err and returns false.
+bool parseFileArguments(const QStringList& args, const QStringList& flags, const QStringList& valued,
+                        const QString& usage, FileArguments* parsed, QTextStream& err);
+
+} // namespace app::cli
