@@ -4,6 +4,7 @@ function(stringsculpt_add_test name label)
   cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE Qt6::Test ${T_LIBS})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support) # CliProcess.h
   stringsculpt_warnings(${name})
   add_test(NAME ${name} COMMAND ${name})
   if(NOT T_TIMEOUT)

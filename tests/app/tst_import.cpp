@@ -14,13 +14,14 @@
 #include <QFile>
 #include <QLabel>
 #include <QMessageBox>
-#include <QProcess>
 #include <QPushButton>
 #include <QSettings>
 #include <QTemporaryDir>
 #include <QTimer>
 #include <QUndoStack>
 #include <QtTest>
+
+#include "CliProcess.h"
 
 namespace {
 
@@ -43,18 +44,9 @@ bool writeFile(const QString& path, const QByteArray& bytes) {
     return f.open(QIODevice::WriteOnly) && f.write(bytes) == bytes.size();
 }
 
-struct Run {
-    int code = -1;
-    QString out, err;
-};
+using clitest::Result;
 
-Run cli(const QStringList& args) {
-    QProcess p;
-    p.start(qEnvironmentVariable("STRINGSCULPT_BIN_DIR") + QStringLiteral("/stringsculpt-cli"), args);
-    if (!p.waitForFinished(60000))
-        return {};
-    return {p.exitCode(), QString::fromUtf8(p.readAllStandardOutput()), QString::fromUtf8(p.readAllStandardError())};
-}
+Result cli(const QStringList& args) { return clitest::runCli(args, 60000); }
 
 } // namespace
 
@@ -74,11 +66,11 @@ private slots:
         const QString example = qEnvironmentVariable("STRINGSCULPT_SOURCE_DIR") +
                                 QStringLiteral("/resources/examples/hyperboloid.sculpt");
         const QString out = dir_.filePath(QStringLiteral("with-box.sculpt"));
-        const Run r = cli({QStringLiteral("import"), dir_.filePath(QStringLiteral("box.obj")), QStringLiteral("--into"),
+        const Result r = cli({QStringLiteral("import"), dir_.filePath(QStringLiteral("box.obj")), QStringLiteral("--into"),
                            example, QStringLiteral("--out"), out, QStringLiteral("--units"), QStringLiteral("cm"),
                            QStringLiteral("--name"), QStringLiteral("Weight"), QStringLiteral("--density"),
                            QStringLiteral("7.8"), QStringLiteral("--at"), QStringLiteral("0,0,100")});
-        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
         // 40 x 30 x 20 mm = 24 cm³; steel 7.8 g/cm³ = 187.2 g.
         QVERIFY2(r.out.contains(QStringLiteral("24.00 cm³")) && r.out.contains(QStringLiteral("187.2 g")), qPrintable(r.out));
         model::Document d;
@@ -123,8 +115,8 @@ private slots:
     void cliRefusesWhatIsNotASolid() {
         QFETCH(QStringList, args);
         QFETCH(QString, message);
-        const Run r = cli(args);
-        QCOMPARE(r.code, 2);
+        const Result r = cli(args);
+        QCOMPARE(r.exitCode, 2);
         QVERIFY2(r.err.contains(message), qPrintable(r.err));
         QCOMPARE(r.err.trimmed().count(QLatin1Char('\n')), 0);
         QVERIFY(!QFile::exists(dir_.filePath(QStringLiteral("x.sculpt"))));
