@@ -31,7 +31,18 @@ endif()
 if(STRINGSCULPT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+  # A no-op dlclose for every executable of this build, so LeakSanitizer sees unloaded plugins'
+  # memory as what it is (tests/sanitizers/keep_loaded.cpp says why).
+  add_library(stringsculpt_keep_loaded OBJECT tests/sanitizers/keep_loaded.cpp)
 endif()
+
+# stringsculpt_sanitizer_runtime(TARGET): every executable calls it; a no-op outside the sanitizer build.
+function(stringsculpt_sanitizer_runtime target)
+  if(STRINGSCULPT_SANITIZE)
+    target_link_libraries(${target} PRIVATE stringsculpt_keep_loaded)
+    target_link_options(${target} PRIVATE -Wl,--export-dynamic-symbol=dlclose)
+  endif()
+endfunction()
 
 if(STRINGSCULPT_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")

@@ -6,6 +6,7 @@ function(stringsculpt_add_test name label)
   target_link_libraries(${name} PRIVATE Qt6::Test ${T_LIBS})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support) # CliProcess.h
   stringsculpt_warnings(${name})
+  stringsculpt_sanitizer_runtime(${name})
   add_test(NAME ${name} COMMAND ${name})
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 300)

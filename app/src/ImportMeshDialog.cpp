@@ -99,7 +99,16 @@ void ImportMeshDialog::updateSize() {
 
 void ImportMeshDialog::accept() {
     QString error;
-    if (!importMeshPart(document_, request(), &outcome_, &error)) {
+    const MeshImportRequest r = request();
+    bool imported = false;
+    if (preview_) { // read once: the preview, in mm, scaled to the chosen unit
+        interchange::MeshReadResult read = *preview_;
+        interchange::scaleMeshRead(read, interchange::millimetresPer(r.read.units));
+        imported = importMeshPart(document_, std::move(read), r, &outcome_, &error);
+    } else {
+        imported = importMeshPart(document_, r, &outcome_, &error); // reports why it cannot be read
+    }
+    if (!imported) {
         QMessageBox::warning(this, windowTitle(), tr("The mesh was not imported: %1").arg(error));
         return;
     }

@@ -10,28 +10,39 @@ namespace app {
 
 bool importMeshPart(model::Document& document, const MeshImportRequest& request, MeshImportOutcome* outcome,
                     QString* error) {
+    QString readError;
+    std::optional<interchange::MeshReadResult> result = interchange::readMesh(request.path, request.read, &readError);
+    if (!result) {
+        if (error)
+            *error = readError;
+        return false;
+    }
+    return importMeshPart(document, std::move(*result), request, outcome, error);
+}
+
+bool importMeshPart(model::Document& document, interchange::MeshReadResult read, const MeshImportRequest& request,
+                    MeshImportOutcome* outcome, QString* error) {
     auto fail = [error](const QString& message) {
         if (error)
             *error = message;
         return false;
     };
-    QString readError;
-    std::optional<interchange::MeshReadResult> result = interchange::readMesh(request.path, request.read, &readError);
-    if (!result)
-        return fail(readError);
+    const QString fileName = QFileInfo(request.path).fileName();
+    if (const QString problem = interchange::solidProblem(read); !problem.isEmpty())
+        return fail(QObject::tr("cannot import '%1': %2").arg(fileName, problem));
     model::MeshPartOptions part = request.part;
     if (part.name.isEmpty())
         part.name = QFileInfo(request.path).completeBaseName();
     if (part.source.isEmpty())
-        part.source = QFileInfo(request.path).fileName();
-    const std::size_t triangles = result->triangleCount;
-    const double volume = result->volumeMm3;
-    const QStringList warnings = result->warnings;
-    auto* command = new model::ImportMeshPartCommand(document, std::move(result->mesh), part);
+        part.source = fileName;
+    const std::size_t triangles = read.triangleCount;
+    const double volume = read.volumeMm3;
+    const QStringList warnings = read.warnings;
+    auto* command = new model::ImportMeshPartCommand(document, std::move(read.mesh), part);
     if (command->isObsolete()) {
         const QString problem = command->problems().value(0, QObject::tr("the mesh is not a closed solid"));
         delete command;
-        return fail(QObject::tr("cannot import '%1': %2").arg(QFileInfo(request.path).fileName(), problem));
+        return fail(QObject::tr("cannot import '%1': %2").arg(fileName, problem));
     }
     const model::HoopId id = command->hoopId();
     document.undoStack().push(command);

@@ -36,6 +36,13 @@ struct MeshImportOutcome {
 bool importMeshPart(model::Document& document, const MeshImportRequest& request, MeshImportOutcome* outcome,
                     QString* error);
 
+/// The same for a file already read (File → Import Mesh… reads it once for its size preview):
+/// `read` is in mm, as readMesh returned it with request.read (or scaled to match with
+/// interchange::scaleMeshRead); request.path names the part and its source. It is refused, with
+/// the reason readMesh would give, unless closed and consistently oriented.
+bool importMeshPart(model::Document& document, interchange::MeshReadResult read, const MeshImportRequest& request,
+                    MeshImportOutcome* outcome, QString* error);
+
 /// The file-dialog filter for the mesh formats the reader accepts.
 QString meshFileFilter();
 

@@ -343,16 +343,10 @@ MeshReadResult finish(const aiScene& scene, const ReadMeshOptions& options, cons
     result.topology = checkTopology(out, options.weldTolerance);
     result.closed = result.topology.closed();
     result.consistentlyOriented = result.topology.consistentlyOriented();
-    if (!result.closed && !options.allowOpen) {
-        QString message = QStringLiteral("mesh is not closed: %1 open edges").arg(result.topology.openEdges);
-        if (result.topology.nonManifoldEdges > 0)
-            message += QStringLiteral(", %1 edges shared by more than two triangles").arg(result.topology.nonManifoldEdges);
-        throw ReadFailure{message};
+    if (!options.allowOpen) {
+        const QString problem = solidProblem(result);
+        if (!problem.isEmpty()) throw ReadFailure{problem};
     }
-    if (result.closed && !result.consistentlyOriented && !options.allowOpen)
-        throw ReadFailure{QStringLiteral("mesh is not consistently oriented: %1 edges run the same way in both "
-                                         "their triangles")
-                              .arg(result.topology.misorientedEdges)};
     if (result.closed && result.consistentlyOriented) {
         double volume = sweep::computeMassProperties(out, 1.0).volume;
         if (volume < 0.0) {
@@ -441,6 +435,27 @@ std::optional<LengthUnit> lengthUnitFromName(const QString& name)
     if (n == QLatin1String("m")) return LengthUnit::Metre;
     if (n == QLatin1String("in") || n == QLatin1String("inch")) return LengthUnit::Inch;
     return std::nullopt;
+}
+
+QString solidProblem(const MeshReadResult& result)
+{
+    if (!result.closed) {
+        QString message = QStringLiteral("mesh is not closed: %1 open edges").arg(result.topology.openEdges);
+        if (result.topology.nonManifoldEdges > 0)
+            message += QStringLiteral(", %1 edges shared by more than two triangles").arg(result.topology.nonManifoldEdges);
+        return message;
+    }
+    if (!result.consistentlyOriented)
+        return QStringLiteral("mesh is not consistently oriented: %1 edges run the same way in both their triangles")
+            .arg(result.topology.misorientedEdges);
+    return {};
+}
+
+void scaleMeshRead(MeshReadResult& result, double factor)
+{
+    if (!std::isfinite(factor) || factor <= 0.0 || factor == 1.0) return;
+    for (float& p : result.mesh.positions) p = static_cast<float>(p * factor);
+    result.volumeMm3 *= factor * factor * factor;
 }
 
 double millimetresPer(LengthUnit unit)

@@ -181,6 +181,32 @@ private slots:
         dialog->reject();
     }
 
+    void editorImportReadsTheFileOnce() {
+        // The dialog reads the file for its size preview; Import adds what the preview showed
+        // (a 40 MB file is not read twice), even if the file is gone by then.
+        const QString path = dir_.filePath(QStringLiteral("once.obj"));
+        QVERIFY(QFile::copy(dir_.filePath(QStringLiteral("box.obj")), path));
+        app::MainWindow window;
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        model::Document& d = window.document();
+        const int hoops = int(d.hoops().size());
+        window.importMeshFile(path);
+        auto* dialog = window.findChild<QDialog*>(QStringLiteral("ImportMeshDialog"));
+        QTRY_VERIFY(dialog && dialog->isVisible());
+        QVERIFY(QFile::remove(path));
+        auto* units = dialog->findChild<QComboBox*>(QStringLiteral("MeshUnits"));
+        units->setCurrentIndex(units->findData(QStringLiteral("in")));
+        dialog->findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok)->click();
+        QTRY_COMPARE(int(d.hoops().size()), hoops + 1);
+        const model::Hoop& part = d.hoops().back();
+        QCOMPARE(part.name, QStringLiteral("once"));
+        QCOMPARE(part.shape.meshUnits, QStringLiteral("in"));
+        const double volume = d.solid(part.id).massProperties(part.densityGPerCm3 / 1000.0).volume;
+        const double expected = 24.0 * 25.4 * 25.4 * 25.4; // the 4 x 3 x 2 box in inches
+        QVERIFY2(std::abs(volume - expected) < 1e-4 * expected, qPrintable(QString::number(volume)));
+    }
+
 private:
     QTemporaryDir settingsDir_;
     QTemporaryDir dir_;

@@ -14,6 +14,8 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <cmath>
+
 using namespace testsupport;
 
 namespace {
@@ -61,6 +63,8 @@ private slots:
     void tetraVolumeAndUnits();
     void openMeshIsReported();
     void openMeshAllowed();
+    void scaledPreviewEqualsReadInUnit();
+    void solidProblemMatchesTheRefusal();
     void insideOutIsFlipped();
     void inconsistentOrientationIsReported();
     void truncatedObj();
@@ -211,6 +215,56 @@ void TestReader::openMeshAllowed()
     QVERIFY(!r->closed);
     QCOMPARE(r->topology.openEdges, std::size_t(3));
     QCOMPARE(r->volumeMm3, 0.0);
+}
+
+void TestReader::scaledPreviewEqualsReadInUnit()
+{
+    // File -> Import Mesh... reads once in mm and scales to the unit the user picks.
+    const QString path = tmp_.filePath(QStringLiteral("tetra.obj"));
+    QVERIFY(writeFile(path, tetra()));
+    QString error;
+    interchange::ReadMeshOptions options;
+    options.allowOpen = true;
+    auto preview = interchange::readMesh(path, options, &error);
+    QVERIFY2(preview, qPrintable(error));
+    options.units = interchange::LengthUnit::Inch;
+    const auto direct = interchange::readMesh(path, options, &error);
+    QVERIFY2(direct, qPrintable(error));
+    interchange::scaleMeshRead(*preview, interchange::millimetresPer(interchange::LengthUnit::Inch));
+    QCOMPARE(preview->mesh.positions.size(), direct->mesh.positions.size());
+    for (std::size_t i = 0; i < direct->mesh.positions.size(); ++i)
+        QVERIFY(std::abs(preview->mesh.positions[i] - direct->mesh.positions[i]) <= 1e-5f * 25.4f);
+    QVERIFY(std::abs(preview->volumeMm3 - direct->volumeMm3) < 1e-6 * direct->volumeMm3); // float positions
+    QVERIFY(direct->volumeMm3 > 2000.0); // 25.4^3 / 6
+    const double before = preview->volumeMm3;
+    interchange::scaleMeshRead(*preview, -1.0); // ignored, as is NaN
+    interchange::scaleMeshRead(*preview, std::nan(""));
+    QCOMPARE(preview->volumeMm3, before);
+}
+
+void TestReader::solidProblemMatchesTheRefusal()
+{
+    struct Case {
+        QByteArray obj;
+        const char* name;
+    };
+    const Case cases[] = {{tetra(3), "open.obj"}, {tetra(4, false, 2), "mixed.obj"}, {tetra(), "tetra.obj"}};
+    for (const Case& c : cases) {
+        const QString path = tmp_.filePath(QString::fromLatin1(c.name));
+        QVERIFY(writeFile(path, c.obj));
+        interchange::ReadMeshOptions options;
+        options.allowOpen = true;
+        QString error;
+        const auto described = interchange::readMesh(path, options, &error);
+        QVERIFY2(described, qPrintable(error));
+        options.allowOpen = false;
+        QString refusal;
+        const bool read = interchange::readMesh(path, options, &refusal).has_value();
+        const QString problem = interchange::solidProblem(*described);
+        QCOMPARE(read, problem.isEmpty()); // empty exactly when it reads
+        QCOMPARE(read, refusal.isEmpty());
+        QVERIFY2(refusal == path + QStringLiteral(": ") + problem || read, qPrintable(refusal + " / " + problem));
+    }
 }
 
 void TestReader::insideOutIsFlipped()

@@ -9,6 +9,7 @@ stringsculpt_add_test(tst_model_document model SOURCES tst_document.cpp TestDocu
 add_executable(make_examples make_examples.cpp)
 target_link_libraries(make_examples PRIVATE model)
 stringsculpt_warnings(make_examples)
+stringsculpt_sanitizer_runtime(make_examples)
 stringsculpt_add_test(tst_model_examples model SOURCES tst_examples.cpp LIBS model)
 # The CLI's info/validate functions are compiled into the test from app/cli (the lead's CLI links them too).
 stringsculpt_add_test(tst_model_cli model SOURCES tst_cli.cpp ${PROJECT_SOURCE_DIR}/app/cli/ModelCli.cpp ${PROJECT_SOURCE_DIR}/app/cli/CliArguments.cpp LIBS model)

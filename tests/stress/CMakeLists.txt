@@ -5,6 +5,7 @@
 add_executable(stress_sculpt stress_sculpt.cpp)
 target_link_libraries(stress_sculpt PRIVATE views physics interchange model)
 stringsculpt_warnings(stress_sculpt)
+stringsculpt_sanitizer_runtime(stress_sculpt)
 add_test(NAME tst_stress_small COMMAND stress_sculpt --hoops 100 --strings 10000)
 set(stress_timeout 300)
 if(STRINGSCULPT_SANITIZE)

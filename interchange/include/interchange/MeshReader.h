@@ -54,6 +54,15 @@ struct MeshReadResult {
 /// Reads the file at path. nullopt with a one-line *error when it cannot.
 std::optional<MeshReadResult> readMesh(const QString& path, const ReadMeshOptions& options, QString* error);
 
+/// Empty when `result` can be imported as a solid (closed and consistently oriented); otherwise the
+/// one-line reason readMesh gives when ReadMeshOptions::allowOpen is false.
+QString solidProblem(const MeshReadResult& result);
+
+/// Scales a result in place by `factor` (a result read in mm into another unit's mm, as a preview
+/// read once and then imported in the unit the user picked): positions and volume. Topology,
+/// closedness and orientation do not change with scale. Ignores a factor that is not positive.
+void scaleMeshRead(MeshReadResult& result, double factor);
+
 /// The same from memory: formatHint is the file extension ("obj", "stl", "glb"...), may be null or
 /// empty to let the enabled importers guess from the content. Safe for any bytes (the fuzz entry
 /// point): it never opens a file, so an OBJ's MTL or a glTF's external buffer are missing.
