@@ -21,3 +21,6 @@ endfunction()
 foreach(dir sweep model interchange physics input views app bench stress)
   add_subdirectory(${dir})
 endforeach()
+if(STRINGSCULPT_SANITIZE)
+  add_subdirectory(sanitizers) # the canaries: faults the sanitizer run must catch
+endif()

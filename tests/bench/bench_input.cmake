@@ -4,5 +4,6 @@
 add_executable(bench_input ${CMAKE_CURRENT_LIST_DIR}/bench_input.cpp)
 target_link_libraries(bench_input PRIVATE input)
 stringsculpt_warnings(bench_input)
+stringsculpt_sanitizer_runtime(bench_input)
 add_test(NAME bench_input_smoke COMMAND bench_input --smoke)
 set_tests_properties(bench_input_smoke PROPERTIES LABELS bench TIMEOUT 120)

@@ -5,6 +5,7 @@ target_link_libraries(bench_views PRIVATE views ${VTK_LIBRARIES})
 target_compile_definitions(bench_views PRIVATE STRINGSCULPT_SOURCE_DIR_DEFAULT="${PROJECT_SOURCE_DIR}")
 vtk_module_autoinit(TARGETS bench_views MODULES ${VTK_LIBRARIES})
 stringsculpt_warnings(bench_views)
+stringsculpt_sanitizer_runtime(bench_views)
 add_test(NAME bench_views_smoke COMMAND bench_views --smoke)
 set_tests_properties(bench_views_smoke PROPERTIES LABELS bench TIMEOUT 180
   ENVIRONMENT "QT_QPA_PLATFORM=xcb")
