@@ -95,7 +95,7 @@ Eigen::VectorXd gravityWrench(const Scene& scene)
     return w;
 }
 
-int numericalRank(const Eigen::SparseMatrix<double>& A, double tol)
+int numericalRankDense(const Eigen::SparseMatrix<double>& A, double tol)
 {
     if (A.rows() == 0 || A.cols() == 0) return 0;
     const Eigen::MatrixXd G = Eigen::MatrixXd(A * A.transpose());
@@ -107,6 +107,42 @@ int numericalRank(const Eigen::SparseMatrix<double>& A, double tol)
     for (Eigen::Index i = 0; i < D.size(); ++i)
         if (D[i] > tol * tol * maxD) ++rank;
     return rank;
+}
+
+int numericalRankSparse(const Eigen::SparseMatrix<double>& A, double tol)
+{
+    if (A.rows() == 0 || A.cols() == 0) return 0;
+    const Eigen::Index n = A.rows();
+    Eigen::SparseMatrix<double> G = A * A.transpose();
+    Eigen::VectorXd scale(n);
+    double maxDiag = 0.0;
+    for (Eigen::Index i = 0; i < n; ++i) maxDiag = std::max(maxDiag, G.coeff(i, i));
+    if (maxDiag <= 0.0) return 0;
+    // A row of A that is zero (to rounding) has no scale: its row of S·G·S is zero, its pivot −tol².
+    for (Eigen::Index i = 0; i < n; ++i) {
+        const double d = G.coeff(i, i);
+        scale[i] = d > 1e-300 * maxDiag ? 1.0 / std::sqrt(d) : 0.0;
+    }
+    const Eigen::SparseMatrix<double> S = Eigen::SparseMatrix<double>(scale.asDiagonal());
+    Eigen::SparseMatrix<double> I(n, n);
+    I.setIdentity();
+    // Sylvester: the negative pivots of L·D·Lᵀ = S·G·S − τI count the eigenvalues of S·G·S below τ.
+    // S·G·S is positive semi-definite with unit diagonal, so its rounding errors (≈ 1e-16 times the
+    // few dozen non-zeros of a row) stay far below τ = tol² (1e-12 by default).
+    const Eigen::SparseMatrix<double> M = S * G * S - (tol * tol) * I;
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(M);
+    if (ldlt.info() != Eigen::Success) return numericalRankDense(A, tol);
+    const Eigen::VectorXd D = ldlt.vectorD();
+    if (!D.allFinite()) return numericalRankDense(A, tol);
+    return static_cast<int>(n - (D.array() < 0.0).count());
+}
+
+int numericalRank(const Eigen::SparseMatrix<double>& A, const StaticOptions& options)
+{
+    using Method = StaticOptions::RankMethod;
+    const bool dense = options.rankMethod == Method::Dense ||
+                       (options.rankMethod == Method::Automatic && A.rows() <= options.denseRankLimit);
+    return dense ? numericalRankDense(A, options.rankTolerance) : numericalRankSparse(A, options.rankTolerance);
 }
 
 Eigen::SparseMatrix<double> tangentStiffness(const Scene& scene, const std::vector<CableState>& cables,

@@ -243,7 +243,7 @@ StaticAnalysis analyseConnected(const Scene& scene, const StaticOptions& options
     }
 
     // 2. Self-stress states and mechanisms.
-    out.rank = detail::numericalRank(A, options.rankTolerance);
+    out.rank = detail::numericalRank(A, options);
     out.selfStressStates = nc - out.rank;
     out.mechanisms = 6 * nb - out.rank;
 

@@ -49,8 +49,14 @@ Eigen::SparseMatrix<double> equilibriumMatrix(const Scene& scene, const PoseStat
 /// Gravity wrench per body in the same layout.
 Eigen::VectorXd gravityWrench(const Scene& scene);
 
-/// Numerical rank of A from a pivoted LDLᵀ of A·Aᵀ: pivots above tol² · largest pivot.
-int numericalRank(const Eigen::SparseMatrix<double>& A, double tol);
+/// Numerical rank of A from a pivoted LDLᵀ of the dense A·Aᵀ: pivots above tol² · largest pivot.
+int numericalRankDense(const Eigen::SparseMatrix<double>& A, double tol);
+/// Numerical rank of A from the inertia of the sparse S·A·Aᵀ·S − tol²·I, S = diag(G)^-½ (Jacobi
+/// scaling; a zero row of A counts as dependent): rows minus the negative pivots of its LDLᵀ.
+/// Falls back to the dense method if the sparse factorisation fails.
+int numericalRankSparse(const Eigen::SparseMatrix<double>& A, double tol);
+/// The method StaticOptions asks for (Automatic: dense up to options.denseRankLimit rows).
+int numericalRank(const Eigen::SparseMatrix<double>& A, const StaticOptions& options);
 
 /// Scaled tangent stiffness K' (6N × 6N) of the cables flagged in `active`, at the given pose.
 Eigen::SparseMatrix<double> tangentStiffness(const Scene& scene, const std::vector<CableState>& cables,

@@ -1,7 +1,9 @@
 // bench_physics.cpp — benchmark of the physics core. Prints key=value lines, headline last:
 //   static_*: analyse() on a stack of 50 hoops joined by 5,000 cables (target ≤ 50 ms);
 //   bodies/cables/realtime_factor: Bullet simulation of 20 hoops and 1,000 cables at 1 kHz
-//   substeps on one core, in simulated seconds per wall second (target ≥ 5).
+//   substeps on one core, in simulated seconds per wall second (target ≥ 5);
+//   rank_*: the analysis of 400 hoops in one piece (8,000 cables) with the rank from the sparse
+//   inertia method against the dense LDLT anchor, without the elastic solve.
 // --smoke: a tiny, quick run with the same keys.
 // Times are CPU time of this (single-threaded) process, i.e. the work of one core, because the
 // build machine is shared and wall time there includes waiting for a core; the wall-clock figures
@@ -39,6 +41,27 @@ int main(int argc, char** argv)
                 a.nnlsIterations, a.elastic.converged ? 1 : 0);
     std::printf("static_max_sag_mm=%.4f\nstatic_stable=%d\n", a.elastic.maxDisplacement * 1000.0, a.stability.stable ? 1 : 0);
     std::printf("static_solve_wall_ms=%.2f\nstatic_solve_ms=%.2f\n", bestWall, bestCpu);
+
+    // Rank of one big connected group: the sparse inertia method against the dense LDLT (anchor),
+    // in analyses without the elastic solve, so that the difference is the rank computation.
+    {
+        const int rankHoops = smoke ? 40 : 400, rankCables = smoke ? 800 : 8000;
+        const physics::Scene piece = physics::makeHoopStack(rankHoops, rankCables);
+        physics::StaticOptions dense, sparse;
+        dense.solveElastic = sparse.solveElastic = false;
+        dense.rankMethod = physics::StaticOptions::RankMethod::Dense;
+        sparse.rankMethod = physics::StaticOptions::RankMethod::Sparse;
+        std::clock_t c0 = std::clock();
+        const physics::StaticAnalysis d = physics::analyse(piece, dense);
+        const double denseMs = 1e3 * double(std::clock() - c0) / CLOCKS_PER_SEC;
+        c0 = std::clock();
+        const physics::StaticAnalysis s = physics::analyse(piece, sparse);
+        const double sparseMs = 1e3 * double(std::clock() - c0) / CLOCKS_PER_SEC;
+        std::printf("rank_bodies=%zu\nrank_cables=%zu\nrank=%d\nrank_agree=%d\n", piece.bodies.size(),
+                    piece.cables.size(), s.rank, s.rank == d.rank && s.mechanisms == d.mechanisms ? 1 : 0);
+        std::printf("rank_dense_analysis_ms=%.1f\nrank_sparse_analysis_ms=%.1f\nrank_speedup=%.1f\n", denseMs, sparseMs,
+                    denseMs / std::max(sparseMs, 1e-3));
+    }
 
     // Simulation.
     const physics::Scene scene = physics::makeHoopStack(simHoops, simCables);

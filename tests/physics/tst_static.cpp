@@ -240,6 +240,56 @@ private slots:
         QVERIFY(!falling.canHangAsDesigned);
         QCOMPARE(falling.unsupportedBodies.back(), int(all.bodies.size()) - 1);
     }
+    void sparseRankAgreesWithDense()
+    {
+        // Big groups get their rank from the sparse inertia of the scaled Gram matrix instead of a
+        // dense LDLT: both must give the same rank, self-stress and mechanism counts on cases with
+        // known deficiencies (prism self-stress, indeterminate rings, free spins, a duplicated
+        // cable, a body with no cable at all, which is a zero block of A).
+        std::vector<std::pair<const char*, Scene>> cases = {
+            {"one hook", singleHook()},
+            {"V", symmetricV(0.6)},
+            {"prism 150", tensegrityPrism(150.0 * std::numbers::pi / 180.0)},
+            {"prism 120", tensegrityPrism(120.0 * std::numbers::pi / 180.0)},
+            {"ring 3", ringOnHooks(3, 0.05)},
+            {"ring 6", ringOnHooks(6, 0.05)},
+            {"stack 4", makeHoopStack(4, 12)},
+            {"stack 30", makeHoopStack(30, 600)},
+            {"stack 260", makeHoopStack(260, 5200)}, // 1,560 rows: above the dense limit
+        };
+        Scene duplicated = makeHoopStack(6, 40);
+        duplicated.cables.push_back(duplicated.cables[3]);
+        duplicated.cables.push_back(duplicated.cables[10]);
+        cases.emplace_back("duplicated cables", duplicated);
+        Scene withLoose = makeHoopStack(5, 30);
+        Body loose = withLoose.bodies.front();
+        loose.com += Eigen::Vector3d(0, 5, 0);
+        for (Capsule& c : loose.collision) { c.a += Eigen::Vector3d(0, 5, 0); c.b += Eigen::Vector3d(0, 5, 0); }
+        withLoose.bodies.push_back(loose);
+        cases.emplace_back("loose body", withLoose);
+        for (const auto& [name, scene] : cases) {
+            StaticOptions dense, sparse, automatic;
+            dense.rankMethod = StaticOptions::RankMethod::Dense;
+            sparse.rankMethod = StaticOptions::RankMethod::Sparse;
+            dense.solveElastic = sparse.solveElastic = automatic.solveElastic = false;
+            const StaticAnalysis d = analyse(scene, dense);
+            const StaticAnalysis s = analyse(scene, sparse);
+            const StaticAnalysis a = analyse(scene, automatic);
+            QVERIFY2(d.errors.empty(), name);
+            QVERIFY2(d.rank > 0, name);
+            QVERIFY2(s.rank == d.rank, qPrintable(QStringLiteral("%1: sparse rank %2, dense %3").arg(name).arg(s.rank).arg(d.rank)));
+            QCOMPARE(s.selfStressStates, d.selfStressStates);
+            QCOMPARE(s.mechanisms, d.mechanisms);
+            QCOMPARE(a.rank, d.rank);
+        }
+        // The known counts, whichever method.
+        StaticOptions sparse;
+        sparse.rankMethod = StaticOptions::RankMethod::Sparse;
+        QCOMPARE(analyse(tensegrityPrism(150.0 * std::numbers::pi / 180.0), sparse).selfStressStates, 1);
+        QCOMPARE(analyse(ringOnHooks(6, 0.05), sparse).selfStressStates, 3);
+        QCOMPARE(analyse(singleHook(), sparse).mechanisms, 5);
+        QCOMPARE(analyse(duplicated, sparse).selfStressStates, analyse(makeHoopStack(6, 40), sparse).selfStressStates + 2);
+    }
     void invalidSceneIsReported()
     {
         Scene s = singleHook();

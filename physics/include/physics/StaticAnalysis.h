@@ -20,6 +20,14 @@ struct StaticOptions {
     double residualTolerance = 1e-6;
     /// Relative singular-value tolerance for the rank of A (applied to the Gram matrix A·Aᵀ as tol²).
     double rankTolerance = 1e-6;
+    /// How the rank of A is found. Dense: a pivoted LDLᵀ of the dense Gram matrix G = A·Aᵀ (6·bodies
+    /// square), cubic in the bodies of one connected group. Sparse: Sylvester's inertia of the
+    /// sparse, Jacobi-scaled G − tol²·I (eigenvalues below tol² count as zero), near-linear for a
+    /// sculpture's sparsely joined hoops. Automatic: dense up to denseRankLimit rows of A (the same
+    /// answers as always for sculptures of up to 100 hoops in one piece), sparse above.
+    enum class RankMethod { Automatic, Dense, Sparse };
+    RankMethod rankMethod = RankMethod::Automatic;
+    int denseRankLimit = 600;
     /// Relative eigenvalue tolerance that separates zero modes from positive/negative stiffness.
     double stiffnessTolerance = 1e-9;
     bool solveElastic = true;
