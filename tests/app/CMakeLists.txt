@@ -18,6 +18,9 @@ stringsculpt_add_test(tst_app_import "app;gui" SOURCES tst_import.cpp LIBS strin
 add_dependencies(tst_app_import stringsculpt-cli)
 stringsculpt_add_test(tst_app_device_faults "app;gui" SOURCES tst_device_faults.cpp LIBS stringsculpt_app)
 target_include_directories(tst_app_device_faults PRIVATE ${PROJECT_SOURCE_DIR}/app)
+if(STRINGSCULPT_SANITIZE) # its responsiveness floor is wider there (ASan+UBSan code is 2–3× slower)
+  target_compile_definitions(tst_app_device_faults PRIVATE STRINGSCULPT_SANITIZED_BUILD=1)
+endif()
 stringsculpt_add_test(tst_app_failed_save app SOURCES tst_failed_save.cpp LIBS stringsculpt_app)
 target_include_directories(tst_app_failed_save PRIVATE ${PROJECT_SOURCE_DIR}/app)
 set_tests_properties(tst_app_device_faults PROPERTIES RUN_SERIAL TRUE) # timing: event-loop latency

@@ -263,8 +263,14 @@ void TestDeviceFaults::natnetFloodKeepsTheEditorResponsive()
           qPrintable(status));
     // Responsive: 95 % of the 10 ms ticks come within 100 ms — or, on a machine so loaded that one
     // software-GL repaint of the four views already takes longer at the usual rate, within 1.5
-    // times what they take there — and nothing hangs for a second.
-    const double bound = std::max(100.0, 1.5 * normal.p95Ms);
+    // times what they take there — and nothing hangs for a second. The sanitizer build
+    // (scripts/test --sanitize) runs the decoder and the repaints 2–3 times slower: 250 ms there.
+#ifdef STRINGSCULPT_SANITIZED_BUILD
+    constexpr double kFloorMs = 250.0;
+#else
+    constexpr double kFloorMs = 100.0;
+#endif
+    const double bound = std::max(kFloorMs, 1.5 * normal.p95Ms);
     QVERIFY2(flood.p95Ms < bound, qPrintable(QStringLiteral("p95 gap %1 ms (bound %2 ms)").arg(flood.p95Ms).arg(bound)));
     QVERIFY2(flood.longestMs < 1000.0, qPrintable(QStringLiteral("stalled for %1 ms").arg(flood.longestMs)));
     QVERIFY2(decoded > quint64(3 * floodHz / 2), qPrintable(QString::number(decoded))); // most of the flood is decoded
