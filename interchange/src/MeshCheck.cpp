@@ -3,7 +3,9 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstring>
 #include <unordered_map>
 
 namespace interchange {
@@ -30,7 +32,72 @@ double defaultTolerance(const sweep::TriangleMesh& mesh)
     return std::max(diagonal * 1e-6, 1e-12);
 }
 
+/// A vertex's bits: position, then normal and uv (zero when not compared).
+using VertexKey = std::array<std::uint32_t, 8>;
+struct VertexKeyHash {
+    std::size_t operator()(const VertexKey& k) const
+    {
+        std::uint64_t h = 1469598103934665603ull; // FNV-1a over the eight words
+        for (std::uint32_t w : k) h = (h ^ w) * 1099511628211ull;
+        return static_cast<std::size_t>(h ^ (h >> 29));
+    }
+};
+
+std::uint32_t bitsOf(float f)
+{
+    std::uint32_t u = 0;
+    std::memcpy(&u, &f, sizeof u);
+    return u;
+}
+
+/// Joins vertices with equal keys; withAttributes false compares positions only and drops normals and uv.
+void joinBy(sweep::TriangleMesh& m, bool withAttributes)
+{
+    const std::size_t n = m.vertexCount();
+    const bool normals = withAttributes && m.normals.size() == 3 * n;
+    const bool uv = withAttributes && m.uv.size() == 2 * n;
+    std::unordered_map<VertexKey, std::uint32_t, VertexKeyHash> first;
+    first.reserve(n);
+    std::vector<std::uint32_t> remap(n);
+    sweep::TriangleMesh out;
+    out.positions.reserve(m.positions.size());
+    for (std::size_t v = 0; v < n; ++v) {
+        VertexKey key{};
+        for (int c = 0; c < 3; ++c) key[static_cast<std::size_t>(c)] = bitsOf(m.positions[3 * v + static_cast<std::size_t>(c)]);
+        if (normals)
+            for (int c = 0; c < 3; ++c) key[static_cast<std::size_t>(3 + c)] = bitsOf(m.normals[3 * v + static_cast<std::size_t>(c)]);
+        if (uv)
+            for (int c = 0; c < 2; ++c) key[static_cast<std::size_t>(6 + c)] = bitsOf(m.uv[2 * v + static_cast<std::size_t>(c)]);
+        const auto [it, inserted] = first.emplace(key, static_cast<std::uint32_t>(out.vertexCount()));
+        if (inserted) {
+            out.positions.insert(out.positions.end(), m.positions.begin() + std::ptrdiff_t(3 * v),
+                                 m.positions.begin() + std::ptrdiff_t(3 * v + 3));
+            if (normals)
+                out.normals.insert(out.normals.end(), m.normals.begin() + std::ptrdiff_t(3 * v),
+                                   m.normals.begin() + std::ptrdiff_t(3 * v + 3));
+            if (uv) out.uv.insert(out.uv.end(), m.uv.begin() + std::ptrdiff_t(2 * v), m.uv.begin() + std::ptrdiff_t(2 * v + 2));
+        }
+        remap[v] = it->second;
+    }
+    out.indices = std::move(m.indices);
+    for (std::uint32_t& i : out.indices) i = i < n ? remap[i] : i; // out-of-range indices stay refused later
+    m = std::move(out);
+}
+
 } // namespace
+
+VertexJoin joinIdenticalVertices(sweep::TriangleMesh& mesh, std::size_t maxVertices)
+{
+    VertexJoin join;
+    join.before = mesh.vertexCount();
+    joinBy(mesh, true);
+    if (mesh.vertexCount() > maxVertices) {
+        joinBy(mesh, false);
+        join.attributesDropped = true;
+    }
+    join.after = mesh.vertexCount();
+    return join;
+}
 
 std::vector<std::uint32_t> weldVertices(const sweep::TriangleMesh& mesh, double tolerance)
 {

@@ -2,6 +2,8 @@
 // where missing, and the closedness check (see MeshReader.h).
 #include "interchange/MeshReader.h"
 
+#include <sweep/MeshSolid.h>
+
 #include <sweep/MassProperties.h>
 
 #include <assimp/BaseImporter.h>
@@ -339,6 +341,14 @@ MeshReadResult finish(const aiScene& scene, const ReadMeshOptions& options, cons
     }
     result.triangleCount = out.triangleCount();
     if (result.triangleCount == 0) throw ReadFailure{QStringLiteral("file holds no triangles")};
+    // One vertex per face corner (Assimp's OBJ reader, STL) would triple a mesh and meet the
+    // mesh-part vertex limit long before its triangle limit.
+    const VertexJoin join = joinIdenticalVertices(out, sweep::kMaxMeshVertices);
+    if (join.attributesDropped)
+        result.warnings << QStringLiteral("more vertices with their own normals than a mesh part holds (%1): joined by "
+                                          "position into %2, without normals, so the part is shaded flat")
+                               .arg(sweep::kMaxMeshVertices)
+                               .arg(join.after);
 
     result.topology = checkTopology(out, options.weldTolerance);
     result.closed = result.topology.closed();

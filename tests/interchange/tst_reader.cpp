@@ -65,6 +65,8 @@ private slots:
     void openMeshAllowed();
     void scaledPreviewEqualsReadInUnit();
     void solidProblemMatchesTheRefusal();
+    void sharedVerticesAreJoined();
+    void joinFallsBackToPositions();
     void insideOutIsFlipped();
     void inconsistentOrientationIsReported();
     void truncatedObj();
@@ -265,6 +267,75 @@ void TestReader::solidProblemMatchesTheRefusal()
         QCOMPARE(read, refusal.isEmpty());
         QVERIFY2(refusal == path + QStringLiteral(": ") + problem || read, qPrintable(refusal + " / " + problem));
     }
+}
+
+void TestReader::sharedVerticesAreJoined()
+{
+    // Assimp's OBJ reader hands over one vertex per face corner; corners that repeat a vertex bit
+    // for bit (position, normal, uv) are one again. A smooth tetrahedron with one normal per
+    // vertex: 4 vertices, not 12.
+    const QByteArray obj = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n"
+                           "vn -1 -1 -1\nvn 1 0 0\nvn 0 1 0\nvn 0 0 1\n"
+                           "f 1//1 3//3 2//2\nf 1//1 2//2 4//4\nf 1//1 4//4 3//3\nf 2//2 3//3 4//4\n";
+    const QString path = tmp_.filePath(QStringLiteral("smooth.obj"));
+    QVERIFY(writeFile(path, obj));
+    QString error;
+    const auto r = interchange::readMesh(path, {}, &error);
+    QVERIFY2(r, qPrintable(error));
+    QCOMPARE(r->mesh.vertexCount(), std::size_t(4));
+    QCOMPARE(r->mesh.triangleCount(), std::size_t(4));
+    QCOMPARE(r->mesh.normals.size(), std::size_t(12));
+    QVERIFY(r->warnings.isEmpty());
+    QVERIFY(std::abs(r->volumeMm3 - 1.0 / 6.0) < 1e-6);
+    // Without normals in the file each corner gets its face's normal: nothing to join, as before.
+    const QString flat = tmp_.filePath(QStringLiteral("flat.obj"));
+    QVERIFY(writeFile(flat, tetra()));
+    const auto f = interchange::readMesh(flat, {}, &error);
+    QVERIFY2(f, qPrintable(error));
+    QCOMPARE(f->mesh.vertexCount(), std::size_t(12));
+}
+
+void TestReader::joinFallsBackToPositions()
+{
+    // A soup of 2 triangles x 6 faces of a cube, each corner with its face's normal: 36 corners,
+    // 24 distinct with normals, 8 positions.
+    sweep::TriangleMesh cube;
+    const int faces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+    auto corner = [](int i) { return Eigen::Vector3f(float(i & 1), float((i >> 1) & 1), float((i >> 2) & 1)); };
+    for (const auto& q : faces) {
+        const Eigen::Vector3f n = (corner(q[1]) - corner(q[0])).cross(corner(q[2]) - corner(q[0])).normalized();
+        for (int t : {0, 1, 2, 0, 2, 3}) {
+            const Eigen::Vector3f p = corner(q[t]);
+            cube.positions.insert(cube.positions.end(), {p.x(), p.y(), p.z()});
+            cube.normals.insert(cube.normals.end(), {n.x(), n.y(), n.z()});
+            cube.uv.insert(cube.uv.end(), {0.0f, 0.0f});
+            cube.indices.push_back(std::uint32_t(cube.indices.size()));
+        }
+    }
+    const double volume = sweep::computeMassProperties(cube, 1.0).volume;
+    QVERIFY(std::abs(volume - 1.0) < 1e-6);
+
+    sweep::TriangleMesh withNormals = cube;
+    interchange::VertexJoin j = interchange::joinIdenticalVertices(withNormals, 100);
+    QCOMPARE(j.before, std::size_t(36));
+    QCOMPARE(j.after, std::size_t(24));
+    QVERIFY(!j.attributesDropped);
+    QCOMPARE(withNormals.normals.size(), std::size_t(72));
+    QCOMPARE(withNormals.uv.size(), std::size_t(48));
+
+    sweep::TriangleMesh byPosition = cube;
+    j = interchange::joinIdenticalVertices(byPosition, 20); // 24 > 20: positions only
+    QCOMPARE(j.after, std::size_t(8));
+    QVERIFY(j.attributesDropped);
+    QVERIFY(byPosition.normals.empty());
+    QVERIFY(byPosition.uv.empty());
+    QCOMPARE(byPosition.triangleCount(), std::size_t(12));
+    // Same surface: the same volume and a closed, consistently oriented mesh.
+    QVERIFY(std::abs(sweep::computeMassProperties(byPosition, 1.0).volume - volume) < 1e-9);
+    const interchange::MeshTopology t = interchange::checkTopology(byPosition);
+    QVERIFY(t.closed());
+    QVERIFY(t.consistentlyOriented());
+    for (std::uint32_t i : byPosition.indices) QVERIFY(i < 8);
 }
 
 void TestReader::insideOutIsFlipped()

@@ -28,4 +28,19 @@ MeshTopology checkTopology(const sweep::TriangleMesh& mesh, double weldTolerance
 /// Welded vertex index per vertex (the first vertex of each cluster stands for it).
 std::vector<std::uint32_t> weldVertices(const sweep::TriangleMesh& mesh, double tolerance);
 
+/// What joinIdenticalVertices did.
+struct VertexJoin {
+    std::size_t before = 0;
+    std::size_t after = 0;
+    bool attributesDropped = false; // joined by position alone: normals and uv were dropped
+};
+
+/// Vertices that repeat another bit for bit (position, normal and uv) become one, and the triangles
+/// are renumbered: importers hand over one vertex per face corner (Assimp's OBJ reader does), which
+/// triples a smooth mesh. If more than maxVertices still remain (a triangle soup whose corners all
+/// carry their face's normal, like STL or an OBJ without normals), vertices are joined by position
+/// alone and normals and uv are dropped: the part is then shaded flat, as it is after its .sculpt
+/// file is read again (which keeps positions only). Triangles and their orientation do not change.
+VertexJoin joinIdenticalVertices(sweep::TriangleMesh& mesh, std::size_t maxVertices);
+
 } // namespace interchange
