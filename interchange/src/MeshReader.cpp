@@ -346,7 +346,7 @@ MeshReadResult finish(const aiScene& scene, const ReadMeshOptions& options, cons
     const VertexJoin join = joinIdenticalVertices(out, sweep::kMaxMeshVertices);
     if (join.attributesDropped)
         result.warnings << QStringLiteral("more vertices with their own normals than a mesh part holds (%1): joined by "
-                                          "position into %2, without normals, so the part is shaded flat")
+                                          "position into %2, without the file's normals")
                                .arg(sweep::kMaxMeshVertices)
                                .arg(join.after);
 

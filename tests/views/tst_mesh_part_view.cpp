@@ -4,6 +4,7 @@
 #include "model/Document.h"
 #include "model/commands/HoopCommands.h"
 #include "model/commands/ImportMeshPartCommand.h"
+#include "views/HoopMeshCache.h"
 #include "views/OffscreenRenderer.h"
 #include "views/SceneView.h"
 #include "views/Selection.h"
@@ -12,6 +13,12 @@
 #include <QApplication>
 #include <QTemporaryDir>
 #include <QtTest>
+
+#include <vtkDataArray.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+
+#include <cmath>
 
 namespace {
 
@@ -55,9 +62,87 @@ model::HoopId importPart(model::Document& d, double height = 300)
 
 } // namespace
 
+/// A welded torus grid (major radius R, minor r), outward triangles, no normals.
+sweep::TriangleMesh torusMesh(int n, int m, double R, double r)
+{
+    sweep::TriangleMesh t;
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < m; ++j) {
+            const double u = 2 * M_PI * i / n, v = 2 * M_PI * j / m;
+            t.positions.push_back(float((R + r * std::cos(v)) * std::cos(u)));
+            t.positions.push_back(float((R + r * std::cos(v)) * std::sin(u)));
+            t.positions.push_back(float(r * std::sin(v)));
+        }
+    auto at = [n, m](int i, int j) { return std::uint32_t(((i + n) % n) * m + (j + m) % m); };
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < m; ++j) {
+            t.indices.insert(t.indices.end(), {at(i, j), at(i + 1, j), at(i + 1, j + 1)});
+            t.indices.insert(t.indices.end(), {at(i, j), at(i + 1, j + 1), at(i, j + 1)});
+        }
+    return t;
+}
+
 class TestMeshPartView : public QObject {
     Q_OBJECT
 private slots:
+    void meshPartsGetCreaseNormals()
+    {
+        // Mesh parts come without normals (a .sculpt file keeps positions and triangles): the
+        // drawn mesh gets normals split at creases — a block keeps its edges sharp (every normal
+        // along an axis, 4 points per face), a torus is smooth (no point split, normals radial
+        // from the tube's centre circle) — and the triangles keep their order for picking.
+        model::Document d;
+        const model::HoopId block = importPart(d);
+        model::MeshPartOptions options;
+        options.name = "Ring";
+        options.centre = false;
+        auto* command = new model::ImportMeshPartCommand(d, torusMesh(48, 24, 100.0, 30.0), options);
+        const model::HoopId ring = command->hoopId();
+        d.undoStack().push(command);
+        views::HoopMeshCache cache(d);
+
+        vtkPolyData* b = cache.fullMesh(block);
+        QVERIFY(b && b->GetPointData()->GetNormals());
+        QCOMPARE(b->GetNumberOfCells(), vtkIdType(12));
+        QCOMPARE(b->GetNumberOfPoints(), vtkIdType(24));
+        vtkDataArray* bn = b->GetPointData()->GetNormals();
+        for (vtkIdType p = 0; p < bn->GetNumberOfTuples(); ++p) {
+            double n[3];
+            bn->GetTuple(p, n);
+            const double largest = std::max({std::abs(n[0]), std::abs(n[1]), std::abs(n[2])});
+            QVERIFY2(std::abs(largest - 1.0) < 1e-5, qPrintable(QStringLiteral("point %1: %2 %3 %4").arg(p).arg(n[0]).arg(n[1]).arg(n[2])));
+        }
+
+        vtkPolyData* t = cache.fullMesh(ring);
+        QVERIFY(t && t->GetPointData()->GetNormals());
+        QCOMPARE(t->GetNumberOfPoints(), vtkIdType(48 * 24));
+        QCOMPARE(t->GetNumberOfCells(), vtkIdType(2 * 48 * 24));
+        const sweep::TriangleMesh& model = d.solid(ring).mesh();
+        vtkDataArray* tn = t->GetPointData()->GetNormals();
+        for (vtkIdType p = 0; p < t->GetNumberOfPoints(); ++p) {
+            double x[3], n[3];
+            t->GetPoint(p, x);
+            tn->GetTuple(p, n);
+            const Eigen::Vector3d pos(x[0], x[1], x[2]);
+            Eigen::Vector3d centre(pos.x(), pos.y(), 0.0);
+            centre = centre.normalized() * 100.0;
+            const Eigen::Vector3d radial = (pos - centre).normalized();
+            QVERIFY2(radial.dot(Eigen::Vector3d(n[0], n[1], n[2])) > 0.99, qPrintable(QString::number(p)));
+        }
+        // Cell k is still the model's triangle k (picking maps cells to the model mesh).
+        for (vtkIdType c : {vtkIdType(0), vtkIdType(777), t->GetNumberOfCells() - 1}) {
+            const vtkIdType* ids = nullptr;
+            vtkIdType count = 0;
+            t->GetCellPoints(c, count, ids);
+            QCOMPARE(count, vtkIdType(3));
+            for (int k = 0; k < 3; ++k) {
+                const std::uint32_t v = model.indices[std::size_t(3 * c + k)];
+                double x[3];
+                t->GetPoint(ids[k], x);
+                QVERIFY(std::abs(x[0] - model.positions[3 * v]) < 1e-4 && std::abs(x[2] - model.positions[3 * v + 2]) < 1e-4);
+            }
+        }
+    }
     void drawnPickedAndShadowed()
     {
         model::Document d;

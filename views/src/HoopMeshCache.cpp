@@ -8,6 +8,7 @@
 #include <vtkIdTypeArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
+#include <vtkPolyDataNormals.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
@@ -17,6 +18,28 @@
 namespace views {
 
 namespace {
+
+/// Mesh parts arrive without normals (a .sculpt file stores positions and triangles only): shaded
+/// flat, a curved part looks faceted. Normals averaged over the triangles around a vertex, split
+/// where faces meet at more than kCreaseAngleDeg, keep a block's edges sharp and a torus smooth.
+/// Points are duplicated at creases; the triangles keep their order, so a picked cell is still
+/// the model mesh's triangle. Above kMaxSmoothedTriangles a part stays flat (its facets are tiny).
+constexpr double kCreaseAngleDeg = 35.0;
+constexpr vtkIdType kMaxSmoothedTriangles = 2'000'000;
+
+vtkSmartPointer<vtkPolyData> withCreaseNormals(vtkPolyData* flat) {
+    vtkNew<vtkPolyDataNormals> normals;
+    normals->SetInputData(flat);
+    normals->SetFeatureAngle(kCreaseAngleDeg);
+    normals->SplittingOn();
+    normals->ConsistencyOff();      // the model's triangles are consistently oriented, outwards
+    normals->AutoOrientNormalsOff();
+    normals->ComputePointNormalsOn();
+    normals->ComputeCellNormalsOff();
+    normals->Update();
+    vtkSmartPointer<vtkPolyData> out = normals->GetOutput();
+    return out->GetNumberOfCells() == flat->GetNumberOfCells() ? out : vtkSmartPointer<vtkPolyData>(flat);
+}
 
 vtkSmartPointer<vtkPolyData> meshToPolyData(const sweep::TriangleMesh& mesh) {
     auto poly = vtkSmartPointer<vtkPolyData>::New();
@@ -48,6 +71,8 @@ vtkSmartPointer<vtkPolyData> meshToPolyData(const sweep::TriangleMesh& mesh) {
     vtkNew<vtkCellArray> polys;
     polys->SetData(offsets, connectivity);
     poly->SetPolys(polys);
+    if (mesh.normals.size() != mesh.positions.size() && triangles <= kMaxSmoothedTriangles)
+        return withCreaseNormals(poly);
     return poly;
 }
 

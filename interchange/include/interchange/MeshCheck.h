@@ -39,8 +39,8 @@ struct VertexJoin {
 /// are renumbered: importers hand over one vertex per face corner (Assimp's OBJ reader does), which
 /// triples a smooth mesh. If more than maxVertices still remain (a triangle soup whose corners all
 /// carry their face's normal, like STL or an OBJ without normals), vertices are joined by position
-/// alone and normals and uv are dropped: the part is then shaded flat, as it is after its .sculpt
-/// file is read again (which keeps positions only). Triangles and their orientation do not change.
+/// alone and normals and uv are dropped: the views then give it crease-split normals, as they do
+/// to every part read from a .sculpt file (which keeps positions only). Triangles and their orientation do not change.
 VertexJoin joinIdenticalVertices(sweep::TriangleMesh& mesh, std::size_t maxVertices);
 
 } // namespace interchange
