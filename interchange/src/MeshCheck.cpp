@@ -3,7 +3,6 @@
 
 #include <Eigen/Core>
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstring>
 #include <unordered_map>
@@ -32,17 +31,6 @@ double defaultTolerance(const sweep::TriangleMesh& mesh)
     return std::max(diagonal * 1e-6, 1e-12);
 }
 
-/// A vertex's bits: position, then normal and uv (zero when not compared).
-using VertexKey = std::array<std::uint32_t, 8>;
-struct VertexKeyHash {
-    std::size_t operator()(const VertexKey& k) const
-    {
-        std::uint64_t h = 1469598103934665603ull; // FNV-1a over the eight words
-        for (std::uint32_t w : k) h = (h ^ w) * 1099511628211ull;
-        return static_cast<std::size_t>(h ^ (h >> 29));
-    }
-};
-
 std::uint32_t bitsOf(float f)
 {
     std::uint32_t u = 0;
@@ -50,38 +38,71 @@ std::uint32_t bitsOf(float f)
     return u;
 }
 
-/// Joins vertices with equal keys; withAttributes false compares positions only and drops normals and uv.
+/// Joins vertices whose compared floats are equal bit for bit; withAttributes false compares
+/// positions only and drops normals and uv. One pass: vertices [0, kept) are the distinct ones
+/// found so far, compacted in place (kept never exceeds the vertex being read, so nothing unread
+/// is overwritten), and an open-addressing table of their indices (two slots per vertex) finds
+/// the one a vertex repeats. A mesh near the reader's limits costs 12 bytes a vertex more.
 void joinBy(sweep::TriangleMesh& m, bool withAttributes)
 {
     const std::size_t n = m.vertexCount();
+    if (n == 0) return;
     const bool normals = withAttributes && m.normals.size() == 3 * n;
     const bool uv = withAttributes && m.uv.size() == 2 * n;
-    std::unordered_map<VertexKey, std::uint32_t, VertexKeyHash> first;
-    first.reserve(n);
+    auto word = [&](std::size_t v, int k) -> std::uint32_t {
+        if (k < 3) return bitsOf(m.positions[3 * v + std::size_t(k)]);
+        if (k < 6) return normals ? bitsOf(m.normals[3 * v + std::size_t(k - 3)]) : 0u;
+        return uv ? bitsOf(m.uv[2 * v + std::size_t(k - 6)]) : 0u;
+    };
+    auto hash = [&](std::size_t v) {
+        std::uint64_t h = 1469598103934665603ull; // FNV-1a over the eight words
+        for (int k = 0; k < 8; ++k) h = (h ^ word(v, k)) * 1099511628211ull;
+        return static_cast<std::size_t>(h ^ (h >> 29));
+    };
+    auto same = [&](std::size_t a, std::size_t b) {
+        for (int k = 0; k < 8; ++k)
+            if (word(a, k) != word(b, k)) return false;
+        return true;
+    };
+    std::size_t capacity = 16;
+    while (capacity < 2 * n) capacity *= 2;
+    constexpr std::uint32_t kEmpty = 0xffffffffu;
+    std::vector<std::uint32_t> table(capacity, kEmpty);
     std::vector<std::uint32_t> remap(n);
-    sweep::TriangleMesh out;
-    out.positions.reserve(m.positions.size());
+    std::size_t kept = 0;
     for (std::size_t v = 0; v < n; ++v) {
-        VertexKey key{};
-        for (int c = 0; c < 3; ++c) key[static_cast<std::size_t>(c)] = bitsOf(m.positions[3 * v + static_cast<std::size_t>(c)]);
-        if (normals)
-            for (int c = 0; c < 3; ++c) key[static_cast<std::size_t>(3 + c)] = bitsOf(m.normals[3 * v + static_cast<std::size_t>(c)]);
-        if (uv)
-            for (int c = 0; c < 2; ++c) key[static_cast<std::size_t>(6 + c)] = bitsOf(m.uv[2 * v + static_cast<std::size_t>(c)]);
-        const auto [it, inserted] = first.emplace(key, static_cast<std::uint32_t>(out.vertexCount()));
-        if (inserted) {
-            out.positions.insert(out.positions.end(), m.positions.begin() + std::ptrdiff_t(3 * v),
-                                 m.positions.begin() + std::ptrdiff_t(3 * v + 3));
-            if (normals)
-                out.normals.insert(out.normals.end(), m.normals.begin() + std::ptrdiff_t(3 * v),
-                                   m.normals.begin() + std::ptrdiff_t(3 * v + 3));
-            if (uv) out.uv.insert(out.uv.end(), m.uv.begin() + std::ptrdiff_t(2 * v), m.uv.begin() + std::ptrdiff_t(2 * v + 2));
+        std::size_t slot = hash(v) & (capacity - 1);
+        while (table[slot] != kEmpty && !same(table[slot], v)) slot = (slot + 1) & (capacity - 1);
+        if (table[slot] != kEmpty) {
+            remap[v] = table[slot];
+            continue;
         }
-        remap[v] = it->second;
+        if (kept != v) { // move v down to its new index
+            for (int c = 0; c < 3; ++c) m.positions[3 * kept + std::size_t(c)] = m.positions[3 * v + std::size_t(c)];
+            if (normals)
+                for (int c = 0; c < 3; ++c) m.normals[3 * kept + std::size_t(c)] = m.normals[3 * v + std::size_t(c)];
+            if (uv)
+                for (int c = 0; c < 2; ++c) m.uv[2 * kept + std::size_t(c)] = m.uv[2 * v + std::size_t(c)];
+        }
+        table[slot] = static_cast<std::uint32_t>(kept);
+        remap[v] = static_cast<std::uint32_t>(kept);
+        ++kept;
     }
-    out.indices = std::move(m.indices);
-    for (std::uint32_t& i : out.indices) i = i < n ? remap[i] : i; // out-of-range indices stay refused later
-    m = std::move(out);
+    m.positions.resize(3 * kept);
+    m.positions.shrink_to_fit();
+    if (normals) {
+        m.normals.resize(3 * kept);
+        m.normals.shrink_to_fit();
+    } else {
+        m.normals = {};
+    }
+    if (uv) {
+        m.uv.resize(2 * kept);
+        m.uv.shrink_to_fit();
+    } else {
+        m.uv = {};
+    }
+    for (std::uint32_t& i : m.indices) i = i < n ? remap[i] : i; // out-of-range indices stay refused later
 }
 
 } // namespace
