@@ -59,18 +59,34 @@ public:
     void removeAt(int q)
     {
         const int p = static_cast<int>(cols_.size());
+        // Drop row q; rows q..p−2 then reach one column past the diagonal, and Givens rotations of
+        // the column pairs (i, i+1), i = q..p−2, make the factor triangular again. L is row-major
+        // and both steps go row by row: row k gets rotations q..k−1 (computed from the rows above)
+        // and then yields rotation k — the same operations in the same order per entry as
+        // rotating whole columns, but on contiguous memory.
         for (int i = q; i + 1 < p; ++i) L_.row(i).head(p) = L_.row(i + 1).head(p);
-        // Rows q..p−2 now reach one column past the diagonal: rotate column pairs back to triangular.
-        for (int i = q; i + 1 < p; ++i) {
-            const double a = L_(i, i), b = L_(i, i + 1);
-            const double r = std::hypot(a, b);
-            if (r == 0.0) continue;
-            const double c = a / r, s = b / r;
-            for (int k = i; k + 1 < p; ++k) {
-                const double x = L_(k, i), y = L_(k, i + 1);
-                L_(k, i) = c * x + s * y;
-                L_(k, i + 1) = -s * x + c * y;
+        const size_t pairs = static_cast<size_t>(std::max(0, p - 1));
+        rotC_.assign(pairs, 1.0);
+        rotS_.assign(pairs, 0.0);
+        rotUsed_.assign(pairs, 0);
+        for (int k = q; k + 1 < p; ++k) {
+            double* row = L_.row(k).data();
+            for (int i = q; i < k; ++i) {
+                const size_t r = static_cast<size_t>(i);
+                if (!rotUsed_[r]) continue;
+                const double x = row[i], y = row[i + 1];
+                row[i] = rotC_[r] * x + rotS_[r] * y;
+                row[i + 1] = -rotS_[r] * x + rotC_[r] * y;
             }
+            const double a = row[k], b = row[k + 1];
+            const double h = std::hypot(a, b);
+            if (h == 0.0) continue;
+            const size_t r = static_cast<size_t>(k);
+            rotUsed_[r] = 1;
+            rotC_[r] = a / h;
+            rotS_[r] = b / h;
+            row[k] = rotC_[r] * a + rotS_[r] * b;
+            row[k + 1] = -rotS_[r] * a + rotC_[r] * b;
         }
         for (int i = 0; i < p; ++i) L_(i, p - 1) = 0.0;
         cols_.erase(cols_.begin() + q);
@@ -96,16 +112,20 @@ private:
     {
         if (L_.rows() >= n) return;
         const Eigen::Index grown = std::max<Eigen::Index>(n, 2 * L_.rows() + 8);
-        Eigen::MatrixXd bigger = Eigen::MatrixXd::Zero(grown, grown);
+        RowMajorMatrix bigger = RowMajorMatrix::Zero(grown, grown);
         bigger.topLeftCorner(L_.rows(), L_.cols()) = L_;
         L_.swap(bigger);
     }
 
+    // Row-major: removeAt shifts and rotates rows, which are then contiguous.
+    using RowMajorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
     const Eigen::SparseMatrix<double>& A_;
     const Eigen::VectorXd& Atb_;
     Eigen::VectorXd work_;
-    Eigen::MatrixXd L_;
+    RowMajorMatrix L_;
     std::vector<int> cols_;
+    std::vector<double> rotC_, rotS_; // removeAt's rotations, kept to reuse their memory
+    std::vector<char> rotUsed_;
 };
 
 }  // namespace
