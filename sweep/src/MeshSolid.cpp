@@ -117,14 +117,17 @@ std::string meshProblem(const TriangleMesh& m)
     if (kept < 4)
         return "The mesh has too few non-degenerate triangles (" + std::to_string(kept) + ") to enclose a solid.";
     std::sort(edges.begin(), edges.end());
-    for (std::size_t i = 0; i < edges.size(); ++i) {
-        if (i + 1 < edges.size() && edges[i + 1] == edges[i])
+    for (std::size_t i = 0; i + 1 < edges.size(); ++i)
+        if (edges[i + 1] == edges[i])
             return "The mesh is not a closed, consistently oriented surface: an edge is used twice in the same direction "
                    "(flipped triangles or a non-manifold edge).";
-        const std::uint64_t reverse = (edges[i] << 32) | (edges[i] >> 32);
-        if (!std::binary_search(edges.begin(), edges.end(), reverse))
-            return "The mesh is not closed: it has a hole (an edge with a triangle on one side only).";
-    }
+    // No edge repeats, so every edge has its reverse exactly when the reversed edges, sorted, are
+    // the same list (one more sort and a linear pass instead of a binary search per edge).
+    std::vector<std::uint64_t> reversed(edges.size());
+    for (std::size_t i = 0; i < edges.size(); ++i) reversed[i] = (edges[i] << 32) | (edges[i] >> 32);
+    std::sort(reversed.begin(), reversed.end());
+    if (reversed != edges)
+        return "The mesh is not closed: it has a hole (an edge with a triangle on one side only).";
     // Positive enclosed volume (counter-clockwise seen from outside).
     Vec3 ref = Vec3::Zero();
     for (std::size_t i = 0; i < nv; ++i) ref += vertexAt(m, std::uint32_t(i));
