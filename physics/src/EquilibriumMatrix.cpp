@@ -109,32 +109,40 @@ int numericalRankDense(const Eigen::SparseMatrix<double>& A, double tol)
     return rank;
 }
 
+namespace {
+
+/// Sylvester's law of inertia: the negative pivots of L·D·Lᵀ = M − shift·I count the eigenvalues of
+/// the symmetric M below `shift`; −1 when the sparse factorisation fails.
+int eigenvaluesBelow(const Eigen::SparseMatrix<double>& M, double shift)
+{
+    Eigen::SparseMatrix<double> I(M.rows(), M.cols());
+    I.setIdentity();
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(M - shift * I);
+    if (ldlt.info() != Eigen::Success) return -1;
+    const Eigen::VectorXd D = ldlt.vectorD();
+    if (!D.allFinite()) return -1;
+    return static_cast<int>((D.array() < 0.0).count());
+}
+
+}  // namespace
+
 int numericalRankSparse(const Eigen::SparseMatrix<double>& A, double tol)
 {
     if (A.rows() == 0 || A.cols() == 0) return 0;
-    const Eigen::Index n = A.rows();
-    Eigen::SparseMatrix<double> G = A * A.transpose();
-    Eigen::VectorXd scale(n);
-    double maxDiag = 0.0;
-    for (Eigen::Index i = 0; i < n; ++i) maxDiag = std::max(maxDiag, G.coeff(i, i));
+    const Eigen::SparseMatrix<double> G = A * A.transpose();
+    const Eigen::VectorXd diag = G.diagonal();
+    const double maxDiag = diag.maxCoeff();
     if (maxDiag <= 0.0) return 0;
     // A row of A that is zero (to rounding) has no scale: its row of S·G·S is zero, its pivot −tol².
-    for (Eigen::Index i = 0; i < n; ++i) {
-        const double d = G.coeff(i, i);
-        scale[i] = d > 1e-300 * maxDiag ? 1.0 / std::sqrt(d) : 0.0;
-    }
+    const Eigen::VectorXd scale =
+        diag.unaryExpr([maxDiag](double d) { return d > 1e-300 * maxDiag ? 1.0 / std::sqrt(d) : 0.0; });
     const Eigen::SparseMatrix<double> S = Eigen::SparseMatrix<double>(scale.asDiagonal());
-    Eigen::SparseMatrix<double> I(n, n);
-    I.setIdentity();
-    // Sylvester: the negative pivots of L·D·Lᵀ = S·G·S − τI count the eigenvalues of S·G·S below τ.
     // S·G·S is positive semi-definite with unit diagonal, so its rounding errors (≈ 1e-16 times the
-    // few dozen non-zeros of a row) stay far below τ = tol² (1e-12 by default).
-    const Eigen::SparseMatrix<double> M = S * G * S - (tol * tol) * I;
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(M);
-    if (ldlt.info() != Eigen::Success) return numericalRankDense(A, tol);
-    const Eigen::VectorXd D = ldlt.vectorD();
-    if (!D.allFinite()) return numericalRankDense(A, tol);
-    return static_cast<int>(n - (D.array() < 0.0).count());
+    // few dozen non-zeros of a row) stay far below τ = tol² (1e-12 by default): the eigenvalues
+    // below τ are the dependent rows.
+    const int dependent = eigenvaluesBelow(S * G * S, tol * tol);
+    if (dependent < 0) return numericalRankDense(A, tol);
+    return static_cast<int>(A.rows()) - dependent;
 }
 
 int numericalRank(const Eigen::SparseMatrix<double>& A, const StaticOptions& options)
@@ -228,17 +236,8 @@ StabilityResult stiffnessInertia(const Eigen::SparseMatrix<double>& K, double re
     double maxDiag = 0.0;
     for (Eigen::Index i = 0; i < n; ++i) maxDiag = std::max(maxDiag, std::abs(K.coeff(i, i)));
     const double eps = relativeTolerance * std::max(maxDiag, 1e-300);
-    Eigen::SparseMatrix<double> I(n, n);
-    I.setIdentity();
-    // Sylvester's law of inertia: the signs of D in K ± εI = L D Lᵀ count the eigenvalues below ∓ε.
-    auto negatives = [&](double shift) {
-        Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(K + shift * I);
-        if (ldlt.info() != Eigen::Success) return -1;
-        const Eigen::VectorXd D = ldlt.vectorD();
-        return static_cast<int>((D.array() < 0.0).count());
-    };
-    const int belowMinusEps = negatives(+eps);
-    const int belowPlusEps = negatives(-eps);
+    const int belowMinusEps = eigenvaluesBelow(K, -eps);
+    const int belowPlusEps = eigenvaluesBelow(K, +eps);
     if (belowMinusEps < 0 || belowPlusEps < 0) {
         result.evaluated = false;
         return result;
