@@ -67,6 +67,8 @@ add_library(stringsculpt_app STATIC
   cli/ModelCli.cpp
   cli/CheckCli.h
   cli/CheckCli.cpp
+  cli/TensegrityCli.h
+  cli/TensegrityCli.cpp
   cli/BuildSheetCli.h
   cli/BuildSheetCli.cpp
   cli/InputCli.h

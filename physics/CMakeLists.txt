@@ -6,18 +6,30 @@ add_library(physics STATIC
   src/SceneBuilders.cpp
   src/Nnls.cpp
   src/EquilibriumMatrix.cpp
+  src/Rank.cpp
+  src/GroundSupport.cpp
   src/ElasticEquilibrium.cpp
   src/StaticAnalysis.cpp
   src/CableSolver.cpp
   src/Simulation.cpp
   src/Verdict.cpp
+  src/FormFinding.cpp
+  src/TensegrityTemplate.cpp
   src/DocumentPhysics.cpp
   src/PhysicsRunner.cpp
   include/physics/DocumentPhysics.h
   include/physics/PhysicsRunner.h
 )
 target_include_directories(physics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(physics PUBLIC model Eigen3::Eigen PRIVATE PkgConfig::BULLET)
+# SuiteSparseQR (Debian's libsuitesparse-dev, 5.12: no CMake config or pkg-config file): the sparse
+# rank-revealing QR of the equilibrium matrix (docs/PHYSICS.md, "Rank").
+find_path(SUITESPARSE_INCLUDE_DIR SuiteSparseQR.hpp PATH_SUFFIXES suitesparse REQUIRED)
+find_library(SPQR_LIBRARY spqr REQUIRED)
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+find_library(SUITESPARSECONFIG_LIBRARY suitesparseconfig REQUIRED)
+target_include_directories(physics SYSTEM PRIVATE ${SUITESPARSE_INCLUDE_DIR})
+target_link_libraries(physics PUBLIC model Eigen3::Eigen
+  PRIVATE PkgConfig::BULLET ${SPQR_LIBRARY} ${CHOLMOD_LIBRARY} ${SUITESPARSECONFIG_LIBRARY})
 # Bullet's headers warn under -Wall -Wextra: treat them as system headers.
 target_include_directories(physics SYSTEM PRIVATE ${BULLET_INCLUDE_DIRS})
 stringsculpt_warnings(physics)

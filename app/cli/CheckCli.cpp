@@ -43,6 +43,7 @@ QJsonObject toJson(const physics::DocumentVerdict& v, bool simulated)
         j["weight_n"] = finite(h.weightN);
         j["connected"] = h.connectedToWorld;
         j["hangs_as_drawn"] = h.hangsAsDesigned;
+        j["held_by_prestress"] = h.heldByPrestress;
         j["residual_n"] = finite(h.residualN);
         j["residual_fraction"] = finite(h.residualFraction);
         j["residual_torque_nm"] = finite(h.residualTorqueNm);
@@ -51,8 +52,15 @@ QJsonObject toJson(const physics::DocumentVerdict& v, bool simulated)
         j["displacement_mm"] = finite(h.displacementMm);
         j["rotation_deg"] = finite(h.rotationDeg);
         j["within_tolerance"] = h.withinTolerance;
+        j["stands_on_ground"] = h.standsOnGround;
+        if (h.standsOnGround) {
+            QJsonArray points;
+            for (const Eigen::Vector3d& p : h.groundPointsMm) points.append(QJsonArray{p.x(), p.y(), p.z()});
+            j["ground_points_mm"] = points;
+            j["ground_reaction_n"] = finite(h.groundReactionN);
+        }
         hoops.append(j);
-        if (!h.hangsAsDesigned || !h.connectedToWorld) unsupported.append(h.name);
+        if ((!h.hangsAsDesigned && !h.heldByPrestress) || !h.connectedToWorld) unsupported.append(h.name);
     }
     o["hoops"] = hoops;
     o["unsupported_hoops"] = unsupported;
@@ -104,11 +112,20 @@ QJsonObject toJson(const physics::DocumentVerdict& v, bool simulated)
     QJsonObject st;
     st["stable"] = v.staticStable;
     st["can_hang_as_drawn"] = s.canHangAsDesigned;
+    st["prestressed"] = s.prestressed;
+    st["held_as_drawn"] = s.heldAsDesigned;
     st["residual_n"] = finite(s.residualForce);
     st["total_weight_n"] = finite(s.totalWeight);
     st["rank"] = s.rank;
     st["self_stress_states"] = s.selfStressStates;
     st["mechanisms"] = s.mechanisms;
+    st["smallest_singular_value"] = finite(s.smallestSingularValue);
+    st["smallest_singular_value_exact"] = s.smallestSingularValueExact;
+    st["rank_tolerance"] = finite(s.rankToleranceUsed);
+    if (s.selfStressStates > 0 && s.tensegrityPrestressEvaluated) st["tensegrity_prestress"] = s.tensegrityPrestress;
+    else if (s.selfStressStates > 0) st["tensegrity_prestress"] = QJsonValue(QJsonValue::Null);
+    else st["tensegrity_prestress"] = false;
+    st["standing"] = QJsonArray::fromStringList(v.standing);
     st["slack_in_design"] = s.slackCablesInDesign;
     st["elastic_solved"] = s.elastic.solved;
     st["elastic_converged"] = s.elastic.converged;
@@ -156,6 +173,7 @@ void writeText(const physics::DocumentVerdict& v, bool simulated, QTextStream& o
             << " mm, rotation " << num(h.staticRotationDeg, 3) << " deg";
         if (simulated) out << "; settled " << num(h.displacementMm, 3) << " mm, rotation " << num(h.rotationDeg, 3) << " deg";
         if (!h.connectedToWorld) out << "; NOT HELD";
+        else if (h.heldByPrestress) out << "; held by its prestress";
         else if (!h.hangsAsDesigned) out << "; CANNOT HANG AS DRAWN";
         out << "\n";
     }
@@ -173,7 +191,7 @@ void writeText(const physics::DocumentVerdict& v, bool simulated, QTextStream& o
     out << "Slack strings: " << v.slackStrings << " of " << v.stringCount << "\n";
     QStringList unsupported;
     for (const physics::HoopReport& h : v.hoops)
-        if (!h.hangsAsDesigned || !h.connectedToWorld)
+        if ((!h.hangsAsDesigned && !h.heldByPrestress) || !h.connectedToWorld)
             unsupported << QStringLiteral("%1 (residual %2 N, %3 % of its weight, torque %4 N·mm)")
                                .arg(h.name, num(h.residualN, 3), num(100.0 * h.residualFraction, 1),
                                     num(1000.0 * h.residualTorqueNm, 2));
@@ -190,7 +208,14 @@ void writeText(const physics::DocumentVerdict& v, bool simulated, QTextStream& o
         << s.elastic.iterations << " iterations; stiffness "
         << (s.stability.evaluated ? (s.stability.stable ? "positive" : "NEGATIVE") : "not evaluated") << " ("
         << s.stability.negativeModes << " negative, " << s.stability.zeroModes << " zero modes); self-stress "
-        << s.selfStressStates << ", mechanisms " << s.mechanisms << "; " << num(s.solveMilliseconds, 1) << " ms\n";
+        << s.selfStressStates << ", mechanisms " << s.mechanisms << " (smallest singular value "
+        << QString::number(s.smallestSingularValue, 'g', 3) << " of the largest"
+        << (s.selfStressStates > 0 && s.tensegrityPrestressEvaluated
+                ? (s.tensegrityPrestress ? QStringLiteral("; a self-stress has every string in tension")
+                                         : QStringLiteral("; no self-stress has every string in tension"))
+                : QString())
+        << "); " << num(s.solveMilliseconds, 1) << " ms\n";
+    for (const QString& line : v.standing) out << "Standing: " << line << "\n";
     if (simulated) {
         out << "Simulation: " << (v.verdict.stable ? "stable" : "unstable") << "; "
             << (v.diverged ? QStringLiteral("diverged")

@@ -8,6 +8,7 @@
 #include "InterchangeCli.h"
 #include "ModelCli.h"
 #include "RenderCommand.h"
+#include "TensegrityCli.h"
 #include "app/Version.h"
 
 #include <QCoreApplication>
@@ -50,6 +51,13 @@ const std::vector<Subcommand>& subcommands() {
          &runValidateCommand},
         {"check", "check FILE [--json] [--simulate SECONDS]   does it hang? exit 0 stable, 1 unstable",
          &runCheckCommand},
+        {"formfind", "formfind FILE --out OUT.sculpt [--json]   moves the parts to the nearest pose where the\n"
+                     "                                 strings' prestress balances with every string taut; exit 1: none nearby",
+         &runFormFindCommand},
+        {"tensegrity", "tensegrity --struts N [--radius MM] [--height MM] [--strut-diameter MM] [--pretension N]\n"
+                       "         [--standing|--hanging] [--twist DEG] [--no-form-find] --out FILE\n"
+                       "                                 a self-stressed tensegrity prism (3-12 struts)",
+         &runTensegrityCommand},
         {"buildsheet", "buildsheet FILE --out DIR [--knot-allowance MM] [--with-physics] [--no-views]",
          &cli::runBuildSheetCommand},
         {"export", "export FILE --out PATH [--format obj|stl|ply|ply-ascii|glb|3ds|x3d] [--strings tubes|lines|none] [--scale S]\n"

@@ -177,6 +177,21 @@ void PropertiesDock::buildScene() {
                document_.undoStack().push(new model::EditSceneCommand(document_, s));
            },
            tr("Downwards (−Z); 9810 mm/s² on Earth"));
+    number(tr("Fabrication tolerance"), 0, 100, 3, tr(" mm"), [scene] { return scene().fabricationToleranceMm; },
+           [this, scene](double v) {
+               model::Scene s = scene();
+               s.fabricationToleranceMm = v;
+               document_.undoStack().push(new model::EditSceneCommand(document_, s));
+           },
+           tr("How far a hole may end up from where it is drawn: a self-stress (tensegrity) is counted "
+              "when the design is within this of one"));
+    number(tr("Ground friction"), 0, 10, 2, QString(), [scene] { return scene().groundFriction; },
+           [this, scene](double v) {
+               model::Scene s = scene();
+               s.groundFriction = v;
+               document_.undoStack().push(new model::EditSceneCommand(document_, s));
+           },
+           tr("Coulomb friction coefficient between parts standing on the ground and the ground"));
 }
 
 void PropertiesDock::buildHoop(model::HoopId id) {
@@ -465,6 +480,10 @@ void PropertiesDock::buildStringing(model::StringingId id) {
            tr("Axial stiffness: Young's modulus times cross-section area"));
     number(tr("Breaking load"), 0.1, 1e7, 1, tr(" N"), [stringing] { return stringing().material.breakingLoadN; },
            [material](double v) { material([v](model::StringMaterial& m) { m.breakingLoadN = v; }); });
+    number(tr("Pretension"), 0, 1e6, 2, tr(" N"), [stringing] { return stringing().material.pretensionN; },
+           [material](double v) { material([v](model::StringMaterial& m) { m.pretensionN = v; }); },
+           tr("Tension each string carries at the design (prestress): it is cut shorter by the stretch, "
+              "length / (1 + pretension / EA). Physics → Find Form balances the pretensions of a tensegrity."));
     auto* info = new QLabel(page_);
     addRow(tr("Strings"), info, [this, id, info] {
         double total = 0;
@@ -512,6 +531,13 @@ void PropertiesDock::buildHook(model::HookId id) {
                h.lengthMm = v;
                document_.undoStack().push(new model::EditHookCommand(document_, h));
            });
+    number(tr("Pretension"), 0, 1e6, 2, tr(" N"), [hook] { return hook().pretensionN; },
+           [this, hook](double v) {
+               model::Hook h = hook();
+               h.pretensionN = v;
+               document_.undoStack().push(new model::EditHookCommand(document_, h));
+           },
+           tr("Rope hooks: tension the hook string carries at the design (prestress)"));
 }
 
 } // namespace app

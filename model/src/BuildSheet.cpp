@@ -365,6 +365,10 @@ BuildSheet makeBuildSheet(const Document& document, const BuildSheetOptions& opt
             if (k < int(tensions.size()) && std::isfinite(tensions[k])) {
                 string.hasTension = true;
                 string.tensionN = tensions[k];
+            } else if (s.material.pretensionN > 0.0) {
+                // Prestress: the string carries its pretension at the design, so it is cut shorter.
+                string.hasTension = true;
+                string.tensionN = s.material.pretensionN;
             }
             string.unstretchedLengthMm = unstretchedLength(
                 string.designLengthMm, string.hasTension ? string.tensionN : 0.0, s.material.stiffnessEaN);
@@ -390,7 +394,14 @@ BuildSheet makeBuildSheet(const Document& document, const BuildSheetOptions& opt
             hook.hasTension = true;
             hook.tensionN = options.hookTensionsN.value(h.id);
         }
-        hook.cutLengthMm = h.kind == HookKind::Rope ? h.lengthMm + 2.0 * allowance : 0.0;
+        if (!hook.hasTension && h.pretensionN > 0.0) {
+            hook.hasTension = true;
+            hook.tensionN = h.pretensionN;
+        }
+        // A prestressed rope is cut shorter by its pretension stretch (rest length as in physics/).
+        hook.cutLengthMm = h.kind == HookKind::Rope
+                               ? unstretchedLength(h.lengthMm, h.pretensionN, kHookStringEaN) + 2.0 * allowance
+                               : 0.0;
         sheet.hooks.push_back(hook);
     }
 

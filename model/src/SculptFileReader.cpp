@@ -241,6 +241,7 @@ Stringing readStringing(JsonErrors& errors, const QJsonValue& value, const QStri
         s.material.diameterMm = m.number("diameter_mm", s.material.diameterMm);
         s.material.stiffnessEaN = m.number("stiffness_ea_n", s.material.stiffnessEaN);
         s.material.breakingLoadN = m.number("breaking_load_n", s.material.breakingLoadN);
+        s.material.pretensionN = m.number("pretension_n", s.material.pretensionN); // version 3
     }
     return s;
 }
@@ -256,6 +257,7 @@ Hook readHook(JsonErrors& errors, const QJsonValue& value, const QString& path)
     h.hoop = HoopId(o.id("hoop"));
     h.localPoint = o.vec3("local_point", h.localPoint, true);
     h.lengthMm = o.number("length_mm", h.lengthMm, true);
+    h.pretensionN = o.number("pretension_n", h.pretensionN); // version 3
     const QString kind = o.string("kind", QStringLiteral("rope"));
     if (kind == QLatin1String("pin"))
         h.kind = HookKind::Pin;
@@ -331,6 +333,9 @@ SculptFile::ReadResult SculptFile::read(const QByteArray& bytes)
             if (units != "mm") errors.add("scene.units", QStringLiteral("expected \"mm\", got \"%1\"").arg(units));
             result.data.scene.gravityMmPerS2 = s.vec3("gravity_mm_s2", result.data.scene.gravityMmPerS2);
             result.data.scene.groundHeightMm = s.number("ground_height_mm", result.data.scene.groundHeightMm);
+            result.data.scene.fabricationToleranceMm =
+                s.number("fabrication_tolerance_mm", result.data.scene.fabricationToleranceMm); // version 3
+            result.data.scene.groundFriction = s.number("ground_friction", result.data.scene.groundFriction);
         }
         result.data.hoops = readList<Hoop>(errors, root, "hoops", readHoop);
         result.data.sectors = readList<Sector>(errors, root, "sectors", readSector);

@@ -131,6 +131,10 @@ QJsonObject stringingJson(const Stringing& s)
     QJsonObject parameters;
     for (auto it = s.pattern.parameters.begin(); it != s.pattern.parameters.end(); ++it)
         parameters.insert(it.key(), it.value());
+    QJsonObject material{{"diameter_mm", s.material.diameterMm},
+                         {"stiffness_ea_n", s.material.stiffnessEaN},
+                         {"breaking_load_n", s.material.breakingLoadN}};
+    if (s.material.pretensionN != 0.0) material.insert("pretension_n", s.material.pretensionN); // version 3
     return QJsonObject{
         {"id", double(s.id.value)},
         {"name", s.name},
@@ -138,9 +142,7 @@ QJsonObject stringingJson(const Stringing& s)
         {"to", double(s.to.value)},
         {"pattern", QJsonObject{{"name", s.pattern.name}, {"parameters", parameters}}},
         {"colour", s.colour.name(QColor::HexRgb)},
-        {"material", QJsonObject{{"diameter_mm", s.material.diameterMm},
-                                 {"stiffness_ea_n", s.material.stiffnessEaN},
-                                 {"breaking_load_n", s.material.breakingLoadN}}},
+        {"material", material},
     };
 }
 
@@ -155,6 +157,7 @@ QJsonObject hookJson(const Hook& h)
         {"length_mm", h.lengthMm},
     };
     if (h.kind == HookKind::Pin) o.insert("kind", "pin"); // absent = "rope" (files before pins)
+    if (h.pretensionN != 0.0) o.insert("pretension_n", h.pretensionN); // version 3
     return o;
 }
 
@@ -168,17 +171,34 @@ QJsonArray arrayOf(const std::vector<T>& items, F toJson)
 
 } // namespace
 
+int SculptFile::requiredVersion(const DocumentData& data)
+{
+    const bool prestress =
+        std::any_of(data.stringings.begin(), data.stringings.end(),
+                    [](const Stringing& s) { return s.material.pretensionN != 0.0; }) ||
+        std::any_of(data.hooks.begin(), data.hooks.end(), [](const Hook& h) { return h.pretensionN != 0.0; }) ||
+        data.scene.fabricationToleranceMm != Scene::defaultFabricationToleranceMm ||
+        data.scene.groundFriction != Scene::defaultGroundFriction;
+    if (prestress) return 3;
+    if (std::any_of(data.hoops.begin(), data.hoops.end(), [](const Hoop& h) { return h.shape.isMesh(); })) return 2;
+    return 1;
+}
+
 QByteArray SculptFile::write(const DocumentData& data)
 {
+    QJsonObject scene{{"units", "mm"},
+                      {"gravity_mm_s2", vec3(data.scene.gravityMmPerS2)},
+                      {"ground_height_mm", data.scene.groundHeightMm}};
+    if (data.scene.fabricationToleranceMm != Scene::defaultFabricationToleranceMm)
+        scene.insert("fabrication_tolerance_mm", data.scene.fabricationToleranceMm);
+    if (data.scene.groundFriction != Scene::defaultGroundFriction)
+        scene.insert("ground_friction", data.scene.groundFriction);
     const QJsonObject root{
         {"format", QString::fromLatin1(formatName)},
-        // Version 2 only when a mesh part needs it: files without one stay version 1, byte for byte.
-        {"version", std::any_of(data.hoops.begin(), data.hoops.end(), [](const Hoop& h) { return h.shape.isMesh(); })
-                        ? formatVersion
-                        : 1},
-        {"scene", QJsonObject{{"units", "mm"},
-                              {"gravity_mm_s2", vec3(data.scene.gravityMmPerS2)},
-                              {"ground_height_mm", data.scene.groundHeightMm}}},
+        // Each version only when the file needs it: a file without a mesh part and without the
+        // prestress/scene fields of version 3 stays version 1, byte for byte.
+        {"version", requiredVersion(data)},
+        {"scene", scene},
         {"hoops", arrayOf(data.hoops, hoopJson)},
         {"sectors", arrayOf(data.sectors, sectorJson)},
         {"stringings", arrayOf(data.stringings, stringingJson)},

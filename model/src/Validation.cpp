@@ -138,6 +138,7 @@ void checkStringing(const Stringing& stringing, const QString& path, QStringList
     checkRange(stringing.material.diameterMm, 0.0, 100.0, true, path + ".material.diameter_mm", problems);
     checkRange(stringing.material.stiffnessEaN, 0.0, 1e9, true, path + ".material.stiffness_ea_n", problems);
     checkRange(stringing.material.breakingLoadN, 0.0, 1e9, true, path + ".material.breaking_load_n", problems);
+    checkRange(stringing.material.pretensionN, 0.0, 1e9, false, path + ".material.pretension_n", problems);
 }
 
 void checkHook(const Hook& hook, const QString& path, QStringList& problems)
@@ -145,6 +146,7 @@ void checkHook(const Hook& hook, const QString& path, QStringList& problems)
     checkPoint(hook.position, path + ".position", problems);
     checkPoint(hook.localPoint, path + ".local_point", problems);
     checkRange(hook.lengthMm, 0.0, 1e6, true, path + ".length_mm", problems);
+    checkRange(hook.pretensionN, 0.0, 1e9, false, path + ".pretension_n", problems);
 }
 
 void checkScene(const Scene& scene, const QString& path, QStringList& problems)
@@ -154,6 +156,8 @@ void checkScene(const Scene& scene, const QString& path, QStringList& problems)
                    QStringLiteral("%1.gravity_mm_s2[%2]").arg(path).arg(axis), problems);
     checkRange(scene.groundHeightMm, -limits::maxCoordinateMm, limits::maxCoordinateMm, false,
                path + ".ground_height_mm", problems);
+    checkRange(scene.fabricationToleranceMm, 0.0, 100.0, false, path + ".fabrication_tolerance_mm", problems);
+    checkRange(scene.groundFriction, 0.0, 10.0, false, path + ".ground_friction", problems);
 }
 
 QStringList checkDocument(const DocumentData& data)

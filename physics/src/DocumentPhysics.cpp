@@ -66,6 +66,8 @@ Scene sceneFromDocument(const model::Document& document, const AdapterOptions& o
     AdapterMap map;
     Scene scene;
     scene.gravity = document.scene().gravityMmPerS2 * kMetresPerMm;
+    scene.groundFriction = document.scene().groundFriction;
+    scene.fabricationTolerance = document.scene().fabricationToleranceMm * kMetresPerMm;
 
     std::unordered_map<quint64, int> bodyOfHoop;
     double lowest = std::numeric_limits<double>::infinity();   // along "up", over all capsules
@@ -111,7 +113,9 @@ Scene sceneFromDocument(const model::Document& document, const AdapterOptions& o
 
     if (options.ground) {
         const double ground = document.scene().groundHeightMm * kMetresPerMm;
-        if (options.collisions && lowest < ground) {
+        // Touching the ground (within the static analysis' contact distance, 0.1 mm) is standing
+        // on it; reaching further below is a design that passes through the floor.
+        if (options.collisions && lowest < ground - kGroundPenetrationMetres) {
             map.warnings << QStringLiteral("ground left out: a hoop reaches below it at the design (%1 mm)")
                                 .arg(fmt(lowest / kMetresPerMm, 1));
         } else {
@@ -154,7 +158,11 @@ Scene sceneFromDocument(const model::Document& document, const AdapterOptions& o
             cable.anchorA = s.a * kMetresPerMm;
             cable.bodyB = b;
             cable.anchorB = s.b * kMetresPerMm;
-            cable.restLength = -1.0;
+            // Prestress: the string is cut shorter, so that it carries the pretension at the design.
+            cable.restLength = stringing.material.pretensionN > 0.0
+                                   ? restLengthForTension(s.length * kMetresPerMm, stringing.material.pretensionN,
+                                                          stringing.material.stiffnessEaN)
+                                   : -1.0;
             cable.EA = stringing.material.stiffnessEaN;
             cable.breakingLoad = stringing.material.breakingLoadN;
             cable.dampingRatio = options.dampingRatio;
@@ -206,7 +214,12 @@ Scene sceneFromDocument(const model::Document& document, const AdapterOptions& o
         cable.anchorA = attachment;
         cable.bodyB = kWorld;
         cable.anchorB = point;
-        cable.restLength = options.hookRestLengthFromDocument ? hook.lengthMm * kMetresPerMm : -1.0;
+        if (options.hookRestLengthFromDocument)
+            cable.restLength = restLengthForTension(hook.lengthMm * kMetresPerMm, hook.pretensionN, options.hookStiffnessEaN);
+        else   // the design distance (−1), shortened by a pretension
+            cable.restLength = hook.pretensionN > 0.0
+                                   ? restLengthForTension((attachment - point).norm(), hook.pretensionN, options.hookStiffnessEaN)
+                                   : -1.0;
         cable.EA = options.hookStiffnessEaN;
         cable.breakingLoad = options.hookBreakingLoadN;
         cable.dampingRatio = options.dampingRatio;
@@ -351,6 +364,7 @@ DocumentVerdict reportStatic(const DocumentNames& names, const AdapterMap& map, 
         h.weightN = scene.bodies[i].mass * g;
         h.connectedToWorld = b.connectedToWorld;
         h.hangsAsDesigned = b.hangsAsDesigned;
+        h.heldByPrestress = b.heldByPrestress;
         h.residualN = b.residualForce;
         h.residualFraction = b.residualFraction;
         h.residualTorqueNm = b.residualTorque;
@@ -359,7 +373,17 @@ DocumentVerdict reportStatic(const DocumentNames& names, const AdapterMap& map, 
         h.staticDisplacementVectorMm = b.displacement / kMetresPerMm;
         h.displacementMm = h.staticDisplacementMm;
         h.rotationDeg = h.staticRotationDeg;
-        h.withinTolerance = h.hangsAsDesigned && h.displacementMm <= options.maxDisplacementMm &&
+        h.standsOnGround = !b.groundPoints.empty();
+        h.groundReactionN = b.groundReaction;
+        QStringList where;
+        for (const Eigen::Vector3d& p : b.groundPoints) {
+            h.groundPointsMm.push_back(p / kMetresPerMm);
+            where << QStringLiteral("(%1, %2)").arg(fmt(p.x() / kMetresPerMm, 1), fmt(p.y() / kMetresPerMm, 1));
+        }
+        if (h.standsOnGround)
+            v.standing << QStringLiteral("%1 stands on the ground at %2 mm (%3 N)")
+                              .arg(h.name, where.join(QStringLiteral(", ")), fmt(h.groundReactionN, 3));
+        h.withinTolerance = (h.hangsAsDesigned || h.heldByPrestress) && h.displacementMm <= options.maxDisplacementMm &&
                             h.rotationDeg <= options.maxRotationDeg;
         v.maxDisplacementMm = std::max(v.maxDisplacementMm, h.displacementMm);
         v.maxRotationDeg = std::max(v.maxRotationDeg, h.rotationDeg);
@@ -386,10 +410,10 @@ DocumentVerdict reportStatic(const DocumentNames& names, const AdapterMap& map, 
     // Reasons.
     for (const HoopReport& h : v.hoops) {
         if (!h.connectedToWorld)
-            v.reasons << QStringLiteral("%1 is not held: no string or hook leads from it to a hook "
+            v.reasons << QStringLiteral("%1 is not held: no string or hook leads from it to a hook or the ground "
                                         "(residual %2 N, %3 % of its weight)")
                              .arg(h.name, fmt(h.residualN, 3), fmt(100.0 * h.residualFraction, 1));
-        else if (!h.hangsAsDesigned)
+        else if (!h.hangsAsDesigned && !h.heldByPrestress)
             v.reasons << QStringLiteral("%1 cannot hang as drawn (residual %2 N, %3 % of its weight; torque %4 N·mm)")
                              .arg(h.name, fmt(h.residualN, 3), fmt(100.0 * h.residualFraction, 1),
                                   fmt(h.residualTorqueNm * 1000.0, 2));

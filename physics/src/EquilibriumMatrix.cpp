@@ -145,14 +145,6 @@ int numericalRankSparse(const Eigen::SparseMatrix<double>& A, double tol)
     return static_cast<int>(A.rows()) - dependent;
 }
 
-int numericalRank(const Eigen::SparseMatrix<double>& A, const StaticOptions& options)
-{
-    using Method = StaticOptions::RankMethod;
-    const bool dense = options.rankMethod == Method::Dense ||
-                       (options.rankMethod == Method::Automatic && A.rows() <= options.denseRankLimit);
-    return dense ? numericalRankDense(A, options.rankTolerance) : numericalRankSparse(A, options.rankTolerance);
-}
-
 Eigen::SparseMatrix<double> tangentStiffness(const Scene& scene, const std::vector<CableState>& cables,
                                              const std::vector<char>& active, const PoseState& pose,
                                              double Lc)

@@ -15,6 +15,12 @@ double restLength(const Cable& cable)
     return cable.restLength > 0.0 ? cable.restLength : designLength(cable);
 }
 
+double restLengthForTension(double length, double tension, double EA)
+{
+    if (!(tension > 0.0) || !(EA > 0.0)) return length;
+    return length / (1.0 + tension / EA);
+}
+
 Eigen::Vector3d upDirection(const Scene& scene)
 {
     const double g = scene.gravity.norm();
@@ -50,6 +56,9 @@ std::vector<std::string> validate(const Scene& scene)
     const int n = static_cast<int>(scene.bodies.size());
     if (!scene.gravity.allFinite()) fail("gravity is not finite");
     if (!std::isfinite(scene.groundHeight)) fail("ground height is not finite");
+    if (!std::isfinite(scene.groundFriction) || scene.groundFriction < 0.0) fail("ground friction must be >= 0");
+    if (!std::isfinite(scene.fabricationTolerance) || scene.fabricationTolerance < 0.0)
+        fail("fabrication tolerance must be >= 0");
     for (int i = 0; i < n; ++i) {
         const Body& b = scene.bodies[static_cast<size_t>(i)];
         std::ostringstream who;

@@ -154,6 +154,8 @@ void Simulation::Impl::build()
         const Eigen::Vector3d I = es.eigenvalues();
         btRigidBody::btRigidBodyConstructionInfo info(btScalar(b.mass), nullptr, compound.get(), toBt(I));
         info.m_friction = btScalar(options.friction);
+        info.m_rollingFriction = btScalar(options.rollingFriction);
+        info.m_spinningFriction = btScalar(options.rollingFriction);
         info.m_restitution = 0;
         // Bullet would damp the velocity before adding gravity (in its solver), which at rest
         // shaves the damping fraction off gravity: damping is applied in substep() instead.
@@ -177,6 +179,8 @@ void Simulation::Impl::build()
         auto plane = std::make_unique<btStaticPlaneShape>(toBt(up), btScalar(scene.groundHeight));
         btRigidBody::btRigidBodyConstructionInfo info(0, nullptr, plane.get());
         info.m_friction = btScalar(options.friction);
+        info.m_rollingFriction = btScalar(options.rollingFriction);
+        info.m_spinningFriction = btScalar(options.rollingFriction);
         ground = std::make_unique<btRigidBody>(info);
         ground->setUserIndex(kWorld);
         shapes.push_back(std::move(plane));
@@ -348,7 +352,10 @@ SettleResult Simulation::settle(const SettleOptions& options)
     const double chunk = std::max(d->h, 0.01);
     double calmSince = -1.0;
     auto elapsedWall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+    std::vector<Eigen::Isometry3d> before(static_cast<size_t>(bodyCount()));
     while (time() - t0 < options.maxSeconds) {
+        const double tBefore = time();
+        for (int i = 0; i < bodyCount(); ++i) before[static_cast<size_t>(i)] = pose(i);
         const double budgetLeft = options.wallClockBudget > 0.0 ? options.wallClockBudget - elapsedWall() : 0.0;
         if (options.wallClockBudget > 0.0 && budgetLeft <= 0.0) {
             result.budgetExceeded = true;
@@ -363,9 +370,19 @@ SettleResult Simulation::settle(const SettleOptions& options)
             result.budgetExceeded = true;
             break;
         }
+        // The speed over the chunk (its net motion divided by its length), not the velocity at its
+        // end: Bullet's single-precision poses leave a jitter of about 1e-4 m/s from step to step
+        // (6e-8 m of rounding per millisecond), which a sculpture at rest would otherwise never
+        // get below. A real drift or swing moves the pose over the chunk as much as its velocity says.
         double maxSpeed = 0.0;
-        for (int i = 0; i < bodyCount(); ++i)
-            maxSpeed = std::max(maxSpeed, linearVelocity(i).norm() + angularVelocity(i).norm() * d->bodySize[static_cast<size_t>(i)]);
+        const double dt = std::max(time() - tBefore, 1e-12);
+        for (int i = 0; i < bodyCount(); ++i) {
+            const Eigen::Isometry3d now = pose(i), was = before[static_cast<size_t>(i)];
+            const Eigen::Vector3d com = d->scene.bodies[static_cast<size_t>(i)].com;
+            const double moved = (now * com - was * com).norm();
+            const double turned = Eigen::AngleAxisd(Eigen::Quaterniond(now.linear() * was.linear().transpose()).normalized()).angle();
+            maxSpeed = std::max(maxSpeed, (moved + turned * d->bodySize[static_cast<size_t>(i)]) / dt);
+        }
         if (maxSpeed < options.speedTolerance) {
             if (calmSince < 0.0) calmSince = time();
             if (time() - calmSince >= options.holdSeconds - 1e-12) {

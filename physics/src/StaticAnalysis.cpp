@@ -101,6 +101,8 @@ StaticAnalysis analyse(const Scene& scene, const StaticOptions& options)
         part.gravity = scene.gravity;
         part.hasGround = scene.hasGround;
         part.groundHeight = scene.groundHeight;
+        part.groundFriction = scene.groundFriction;
+        part.fabricationTolerance = scene.fabricationTolerance;
     }
     for (int i = 0; i < nb; ++i) {
         const size_t g = static_cast<size_t>(component[static_cast<size_t>(i)]);
@@ -119,7 +121,9 @@ StaticAnalysis analyse(const Scene& scene, const StaticOptions& options)
     // The whole scene skips the elastic solve when anything falls freely; so does every part.
     StaticOptions partOptions = options;
     if (scene.gravity.norm() != 0.0) {
-        const std::vector<char> connected = connectedToWorld(scene);
+        Scene supported = scene;   // the ground holds what stands on it
+        for (Cable& c : detail::groundSupports(scene, options)) supported.cables.push_back(std::move(c));
+        const std::vector<char> connected = connectedToWorld(supported);
         if (!std::all_of(connected.begin(), connected.end(), [](char c) { return c != 0; }))
             partOptions.solveElastic = false;
     }
@@ -127,11 +131,13 @@ StaticAnalysis analyse(const Scene& scene, const StaticOptions& options)
     out.bodies.resize(static_cast<size_t>(nb));
     out.cables.resize(static_cast<size_t>(nc));
     out.canHangAsDesigned = true;
+    out.heldAsDesigned = true;
     out.nnlsConverged = true;
     out.elastic.solved = partOptions.solveElastic;
     out.elastic.converged = true;
     out.stability.evaluated = true;
     out.stability.stable = true;
+    out.smallestSingularValue = 1.0;
     double force2 = 0.0, torque2 = 0.0;
     for (size_t g = 0; g < parts.size(); ++g) {
         const StaticAnalysis a = analyseConnected(parts[g], partOptions);
@@ -143,12 +149,23 @@ StaticAnalysis analyse(const Scene& scene, const StaticOptions& options)
         for (size_t i = 0; i < a.bodies.size(); ++i) out.bodies[static_cast<size_t>(bodyOf[g][i])] = a.bodies[i];
         for (size_t j = 0; j < a.cables.size(); ++j) out.cables[static_cast<size_t>(cableOf[g][j])] = a.cables[j];
         out.canHangAsDesigned = out.canHangAsDesigned && a.canHangAsDesigned;
+        out.heldAsDesigned = out.heldAsDesigned && a.heldAsDesigned;
+        out.prestressed = out.prestressed || a.prestressed;
         force2 += a.residualForce * a.residualForce;
         torque2 += a.residualTorque * a.residualTorque;
         out.totalWeight += a.totalWeight;
         out.rank += a.rank;
         out.selfStressStates += a.selfStressStates;
         out.mechanisms += a.mechanisms;
+        out.smallestSingularValue = std::min(out.smallestSingularValue, a.smallestSingularValue);
+        out.smallestSingularValueExact = out.smallestSingularValueExact && a.smallestSingularValueExact;
+        out.rankToleranceUsed = std::max(out.rankToleranceUsed, a.rankToleranceUsed);
+        if (a.selfStressStates > 0) {
+            // Some group with a self-stress: a tensegrity prestress exists when one group has one.
+            out.tensegrityPrestressEvaluated = out.tensegrityPrestressEvaluated || a.tensegrityPrestressEvaluated;
+            out.tensegrityPrestress = out.tensegrityPrestress || a.tensegrityPrestress;
+        }
+        for (int i : a.standingBodies) out.standingBodies.push_back(bodyOf[g][static_cast<size_t>(i)]);
         out.slackCablesInDesign += a.slackCablesInDesign;
         out.nnlsIterations += a.nnlsIterations;
         out.nnlsConverged = out.nnlsConverged && a.nnlsConverged;
@@ -174,6 +191,7 @@ StaticAnalysis analyse(const Scene& scene, const StaticOptions& options)
     out.residualForce = std::sqrt(force2);
     out.residualTorque = std::sqrt(torque2);
     std::sort(out.unsupportedBodies.begin(), out.unsupportedBodies.end());
+    std::sort(out.standingBodies.begin(), out.standingBodies.end());
     std::sort(out.overloadedCables.begin(), out.overloadedCables.end());
     out.solveMilliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return out;
@@ -193,7 +211,20 @@ StaticAnalysis analyseConnected(const Scene& scene, const StaticOptions& options
     out.bodies.resize(static_cast<size_t>(nb));
     out.cables.resize(static_cast<size_t>(nc));
 
-    const std::vector<char> connected = connectedToWorld(scene);
+    // The scene with the ground's supports appended after the cables (cables keep their indices):
+    // used for everything that carries load; the rank and self-stress count are of the cables alone.
+    Scene full = scene;
+    const std::vector<Cable> supports = detail::groundSupports(scene, options);
+    full.cables.insert(full.cables.end(), supports.begin(), supports.end());
+    const int ns = static_cast<int>(supports.size());
+    for (const Cable& c : supports) {
+        auto& points = out.bodies[static_cast<size_t>(c.bodyA)].groundPoints;
+        if (points.empty() || (points.back() - c.anchorA).norm() > 1e-9) points.push_back(c.anchorA);
+    }
+    for (int i = 0; i < nb; ++i)
+        if (!out.bodies[static_cast<size_t>(i)].groundPoints.empty()) out.standingBodies.push_back(i);
+
+    const std::vector<char> connected = connectedToWorld(full);
     for (int i = 0; i < nb; ++i) {
         auto& b = out.bodies[static_cast<size_t>(i)];
         b.connectedToWorld = connected[static_cast<size_t>(i)];
@@ -201,16 +232,16 @@ StaticAnalysis analyseConnected(const Scene& scene, const StaticOptions& options
         out.totalWeight += b.weight;
     }
 
-    // 1. Can it hang as drawn: A t = −w, t ≥ 0.
+    // 1. Can it hang (or stand) as drawn: A t = −w, t ≥ 0 (ground reactions among the t).
     const detail::PoseState design = detail::PoseState::design(scene);
-    const Eigen::SparseMatrix<double> A = detail::equilibriumMatrix(scene, design, Lc);
+    const Eigen::SparseMatrix<double> Afull = detail::equilibriumMatrix(full, design, Lc);
     const Eigen::VectorXd w = detail::gravityWrench(scene);
     NnlsOptions nnlsOptions;
     nnlsOptions.relativeTolerance = std::min(1e-10, 1e-3 * options.residualTolerance);
-    const NnlsResult nnls = solveNnls(A, -w, nnlsOptions);
+    const NnlsResult nnls = solveNnls(Afull, -w, nnlsOptions);
     out.nnlsIterations = nnls.iterations;
     out.nnlsConverged = nnls.converged;
-    const Eigen::VectorXd r = A * nnls.x + w;
+    const Eigen::VectorXd r = Afull * nnls.x + w;
     out.canHangAsDesigned = true;
     for (int i = 0; i < nb; ++i) {
         auto& b = out.bodies[static_cast<size_t>(i)];
@@ -241,18 +272,37 @@ StaticAnalysis analyseConnected(const Scene& scene, const StaticOptions& options
         c.slackInDesign = nnls.x[j] <= tensionFloor;
         if (c.slackInDesign) ++out.slackCablesInDesign;
     }
+    // The ground's force on each body: the vector sum of its support struts' pushes.
+    auto groundReactions = [&](auto tensionOf) {
+        std::vector<Eigen::Vector3d> sum(static_cast<size_t>(nb), Eigen::Vector3d::Zero());
+        for (int k = 0; k < ns; ++k) {
+            const Cable& c = supports[static_cast<size_t>(k)];
+            sum[static_cast<size_t>(c.bodyA)] += tensionOf(nc + k) * (c.anchorB - c.anchorA).normalized();
+        }
+        for (int i = 0; i < nb; ++i) out.bodies[static_cast<size_t>(i)].groundReaction = sum[static_cast<size_t>(i)].norm();
+    };
+    groundReactions([&](int j) { return nnls.x[j]; });
 
-    // 2. Self-stress states and mechanisms.
-    out.rank = detail::numericalRank(A, options);
+    // 2. Self-stress states and mechanisms, of the cables (strings and hooks) alone.
+    const Eigen::SparseMatrix<double> A = detail::equilibriumMatrix(scene, design, Lc);
+    out.rankToleranceUsed = scene.fabricationTolerance > 0.0 ? scene.fabricationTolerance / Lc : options.rankTolerance;
+    const detail::RankInfo rank = detail::equilibriumRank(A, out.rankToleranceUsed, options);
+    out.rank = std::clamp(rank.rank, 0, std::min(nc, 6 * nb));
     out.selfStressStates = nc - out.rank;
     out.mechanisms = 6 * nb - out.rank;
+    out.smallestSingularValue = rank.smallestRelative;
+    out.smallestSingularValueExact = rank.exact;
+    if (out.selfStressStates > 0 && nc <= options.prestressCheckLimit) {
+        out.tensegrityPrestressEvaluated = true;
+        out.tensegrityPrestress = detail::hasPositiveSelfStress(scene, A, out.rankToleranceUsed * rank.largest);
+    }
 
     // 3. Elastic equilibrium (only meaningful when nothing falls freely).
     const bool everythingHeld = g == 0.0 || std::all_of(connected.begin(), connected.end(), [](char c) { return c != 0; });
     detail::PoseState finalPose = design;
-    std::vector<detail::CableState> finalCables = detail::evaluateCables(scene, design);
+    std::vector<detail::CableState> finalCables = detail::evaluateCables(full, design);
     if (options.solveElastic && everythingHeld) {
-        const detail::ElasticSolution sol = detail::solveElastic(scene, Lc, options);
+        const detail::ElasticSolution sol = detail::solveElastic(full, Lc, options);
         out.elastic.solved = true;
         out.elastic.converged = sol.converged;
         out.elastic.iterations = sol.iterations;
@@ -277,18 +327,31 @@ StaticAnalysis analyseConnected(const Scene& scene, const StaticOptions& options
             c.slackElastic = c.elasticTension <= 0.0;
             if (c.slackElastic) ++out.elastic.slackCables;
         }
+        groundReactions([&](int j) { return sol.cables[static_cast<size_t>(j)].tension; });
     }
 
-    // 4. Stability of that state: tangent stiffness of the taut cables.
+    // 4. Stability of that state: tangent stiffness of the taut cables and ground supports.
     {
         std::vector<char> active(finalCables.size());
         for (size_t j = 0; j < finalCables.size(); ++j)
-            active[j] = out.elastic.solved ? finalCables[j].tension > 0.0 : out.cables[j].designTension > tensionFloor;
+            active[j] = out.elastic.solved ? finalCables[j].tension > 0.0 : nnls.x[static_cast<Eigen::Index>(j)] > tensionFloor;
         std::vector<detail::CableState> withTension = finalCables;
         if (!out.elastic.solved)
-            for (size_t j = 0; j < withTension.size(); ++j) withTension[j].tension = out.cables[j].designTension;
-        const Eigen::SparseMatrix<double> K = detail::tangentStiffness(scene, withTension, active, finalPose, Lc);
+            for (size_t j = 0; j < withTension.size(); ++j) withTension[j].tension = nnls.x[static_cast<Eigen::Index>(j)];
+        const Eigen::SparseMatrix<double> K = detail::tangentStiffness(full, withTension, active, finalPose, Lc);
         out.stability = detail::stiffnessInertia(K, options.stiffnessTolerance);
+    }
+
+    // 5. Held by prestress: a pretensioned group that the elastic solve finds balanced and stable.
+    for (const Cable& c : scene.cables)
+        if (c.restLength > 0.0 && c.restLength < designLength(c) * (1.0 - 1e-12)) out.prestressed = true;
+    const bool prestressHolds = out.prestressed && out.elastic.solved && out.elastic.converged &&
+                                out.stability.evaluated && out.stability.stable;
+    out.heldAsDesigned = true;
+    for (int i = 0; i < nb; ++i) {
+        auto& b = out.bodies[static_cast<size_t>(i)];
+        b.heldByPrestress = !b.hangsAsDesigned && b.connectedToWorld && prestressHolds;
+        out.heldAsDesigned = out.heldAsDesigned && (b.hangsAsDesigned || b.heldByPrestress);
     }
 
     for (int j = 0; j < nc; ++j) {
@@ -319,7 +382,16 @@ std::string summarise(const StaticAnalysis& a)
     s << (a.canHangAsDesigned ? "can hang as designed" : "cannot hang as designed")
       << " (residual " << a.residualForce << " N, " << a.residualTorque << " N·m; weight " << a.totalWeight << " N)\n";
     s << "rank " << a.rank << ", self-stress states " << a.selfStressStates << ", mechanisms " << a.mechanisms
-      << ", slack in design " << a.slackCablesInDesign << "\n";
+      << ", slack in design " << a.slackCablesInDesign << "; smallest singular value " << a.smallestSingularValue
+      << " of the largest (tolerance " << a.rankToleranceUsed << ")\n";
+    if (a.tensegrityPrestressEvaluated)
+        s << (a.tensegrityPrestress ? "a self-stress has every string in tension (a tensegrity prestress)\n"
+                                    : "no self-stress has every string in tension\n");
+    for (int i : a.standingBodies) {
+        const BodyStatic& b = a.bodies[static_cast<size_t>(i)];
+        s << "  body " << i << " stands on the ground at " << b.groundPoints.size() << " points, reaction "
+          << b.groundReaction << " N\n";
+    }
     for (int i : a.unsupportedBodies) {
         const BodyStatic& b = a.bodies[static_cast<size_t>(i)];
         s << "  body " << i << (b.connectedToWorld ? "" : " not connected to any hook;") << " unbalanced "

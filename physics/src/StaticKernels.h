@@ -49,14 +49,43 @@ Eigen::SparseMatrix<double> equilibriumMatrix(const Scene& scene, const PoseStat
 /// Gravity wrench per body in the same layout.
 Eigen::VectorXd gravityWrench(const Scene& scene);
 
+/// Rank of A and how near it is to losing one more: the result of a rank-revealing factorisation
+/// of A itself.
+struct RankInfo {
+    int rank = 0;
+    double largest = 0.0;              ///< σ_max (an estimate for the sparse QR)
+    double smallestRelative = 0.0;     ///< σ_min(m,n) / σ_max
+    bool exact = true;                 ///< false: smallestRelative is the sparse QR's estimate
+};
+/// Singular values of A (BDCSVD of A, or of the R factor of a sparse QR of Aᵀ when A is wide):
+/// σ counts when σ > tol · σ_max.
+RankInfo rankBySvd(const Eigen::SparseMatrix<double>& A, double tol);
+/// SuiteSparseQR on Aᵀ with the absolute tolerance tol · σ_max (σ_max by power iteration).
+RankInfo rankBySparseQr(const Eigen::SparseMatrix<double>& A, double tol);
+/// The method StaticOptions asks for (Automatic: SVD up to options.denseRankLimit rows).
+RankInfo equilibriumRank(const Eigen::SparseMatrix<double>& A, double tol, const StaticOptions& options);
+
+/// Whether A t = 0 has a solution with every string (a cable between two bodies) in tension and
+/// every hook string ≥ 0, to within ‖A t‖ ≤ tol · ‖t‖: NNLS on t = 1_strings + z, z ≥ 0.
+bool hasPositiveSelfStress(const Scene& scene, const Eigen::SparseMatrix<double>& A, double tol);
+
+/// Ground supports of the scene at the design pose: for every point of a body's collision capsules
+/// within options.groundContactDistance of the ground, 8 stiff tension-only struts to world points
+/// along the edges of the friction cone (unit tension = a ground reaction along that edge). Empty
+/// without a ground. The cables' names are "ground".
+std::vector<Cable> groundSupports(const Scene& scene, const StaticOptions& options);
+/// Length (m) of a ground support strut.
+inline constexpr double kGroundArm = 0.05;
+inline constexpr int kFrictionEdges = 8;
+
 /// Numerical rank of A from a pivoted LDLᵀ of the dense A·Aᵀ: pivots above tol² · largest pivot.
+/// (Squares the condition number: kept for comparison only.)
 int numericalRankDense(const Eigen::SparseMatrix<double>& A, double tol);
 /// Numerical rank of A from the inertia of the sparse S·A·Aᵀ·S − tol²·I, S = diag(G)^-½ (Jacobi
 /// scaling; a zero row of A counts as dependent): rows minus the negative pivots of its LDLᵀ.
 /// Falls back to the dense method if the sparse factorisation fails.
 int numericalRankSparse(const Eigen::SparseMatrix<double>& A, double tol);
-/// The method StaticOptions asks for (Automatic: dense up to options.denseRankLimit rows).
-int numericalRank(const Eigen::SparseMatrix<double>& A, const StaticOptions& options);
+
 
 /// Scaled tangent stiffness K' (6N × 6N) of the cables flagged in `active`, at the given pose.
 Eigen::SparseMatrix<double> tangentStiffness(const Scene& scene, const std::vector<CableState>& cables,

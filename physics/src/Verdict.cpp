@@ -59,9 +59,11 @@ Verdict judge(const Scene& scene, const StaticAnalysis& statics, const Simulatio
     }
 
     auto mm = [](double m) { return std::to_string(std::lround(m * 1e4) / 10.0).substr(0, 8) + " mm"; };
-    if (!statics.canHangAsDesigned) {
+    if (!statics.heldAsDesigned) {
         std::ostringstream s;
-        s << statics.unsupportedBodies.size() << " bodies cannot hang as designed";
+        int count = 0;
+        for (const BodyStatic& b : statics.bodies) count += !b.hangsAsDesigned && !b.heldByPrestress;
+        s << count << " bodies cannot hang as designed";
         v.reasons.push_back(s.str());
     }
     if (statics.stability.evaluated && !statics.stability.stable) v.reasons.push_back("static equilibrium is unstable");

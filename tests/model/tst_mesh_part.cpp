@@ -347,9 +347,9 @@ private slots:
     {
         Document d;
         testdocs::push<ImportMeshPartCommand>(d, boxMesh(10, 10, 10), MeshPartOptions{});
-        const SculptFile::ReadResult result = SculptFile::read(testdocs::withValue(testdocs::bytes(d), "version", 3));
+        const SculptFile::ReadResult result = SculptFile::read(testdocs::withValue(testdocs::bytes(d), "version", 4));
         QVERIFY(!result.ok);
-        QVERIFY(result.errors[0].contains("reads format version 2 and older"));
+        QVERIFY(result.errors[0].contains("reads format version 3 and older"));
     }
 };
 

@@ -100,7 +100,7 @@ private slots:
         QTest::newRow("not an object") << QByteArray("[1, 2]") << "expected an object, got an array";
         QTest::newRow("wrong format") << withValue(ok, "format", "svg") << "format: expected \"stringsculpt\"";
         QTest::newRow("missing version") << withoutField(ok, "version") << "version: missing";
-        QTest::newRow("newer version") << withValue(ok, "version", 3) << "version: this file is format version 3, written by a newer StringSculpt";
+        QTest::newRow("newer version") << withValue(ok, "version", 4) << "version: this file is format version 4, written by a newer StringSculpt";
         QTest::newRow("wrong type") << withValue(ok, "hoops[2].profile.width", "wide")
                                     << "hoops[2].profile.width: expected a number, got a string";
         QTest::newRow("NaN as string") << withValue(ok, "sectors[1].start", "NaN") << "sectors[1].start: expected a number, got a string";

@@ -267,7 +267,11 @@ private slots:
         for (Capsule& c : loose.collision) { c.a += Eigen::Vector3d(0, 5, 0); c.b += Eigen::Vector3d(0, 5, 0); }
         withLoose.bodies.push_back(loose);
         cases.emplace_back("loose body", withLoose);
-        for (const auto& [name, scene] : cases) {
+        for (auto [name, scene] : cases) {
+            // Methods compared at the bare relative tolerance (1e-6): at the physical one (3e-4 here)
+            // a 260-hoop stack has singular values close to the threshold, where SuiteSparseQR's
+            // dead-column test and the SVD differ by a few (1557 and 1553 of 1560).
+            scene.fabricationTolerance = 0.0;
             StaticOptions dense, sparse, automatic;
             dense.rankMethod = StaticOptions::RankMethod::Dense;
             sparse.rankMethod = StaticOptions::RankMethod::Sparse;

@@ -77,7 +77,7 @@ struct BuildSheetString {
     double designLengthMm = 0.0; ///< distance between the holes' world positions
     bool hasTension = false;
     double tensionN = 0.0;
-    double unstretchedLengthMm = 0.0; ///< designLength / (1 + T / EA)
+    double unstretchedLengthMm = 0.0; ///< designLength / (1 + T / EA); T the physics tension, else the pretension
     double cutLengthMm = 0.0;         ///< unstretched + 2 * knot allowance
 };
 
@@ -134,7 +134,7 @@ struct BuildSheetHookString {
     double designDistanceMm = 0.0;   ///< hook point to attachment point at the design pose
     bool hasTension = false;
     double tensionN = 0.0;
-    double cutLengthMm = 0.0;        ///< rope: documentLength + 2 * allowance; pin: 0 (no string)
+    double cutLengthMm = 0.0;        ///< rope: documentLength / (1 + pretension / EA) + 2 * allowance; pin: 0
 };
 
 /// Totals of the strings of one colour (stringings with the same colour are added up).

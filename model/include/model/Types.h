@@ -86,6 +86,9 @@ struct StringMaterial {
     double diameterMm = 0.5;
     double stiffnessEaN = 2000.0;   // axial stiffness E*A, newtons
     double breakingLoadN = 100.0;
+    /// Tension (N) each string of the stringing carries at the design pose (prestress, >= 0). The
+    /// string is cut to its rest length L0 = L / (1 + pretension / EA); 0 = cut to the design length.
+    double pretensionN = 0.0;
     friend bool operator==(const StringMaterial&, const StringMaterial&) = default;
 };
 
@@ -106,6 +109,10 @@ struct Stringing {
 /// place the glyph.
 enum class HookKind { Rope, Pin };
 
+/// Hook strings carry no material of their own: a strong cord of this axial stiffness (N) stands
+/// in (physics and build sheets).
+inline constexpr double kHookStringEaN = 2000.0;
+
 struct Hook {
     HookId id;
     QString name;
@@ -114,15 +121,26 @@ struct Hook {
     Vec3 localPoint = Vec3::Zero(); // hoop-local, mm
     double lengthMm = 100.0;
     HookKind kind = HookKind::Rope;
+    /// Rope hooks: the hook string's tension (N) at the design pose (prestress, >= 0); its rest
+    /// length is then lengthMm / (1 + pretension / EA). 0 = rest length lengthMm.
+    double pretensionN = 0.0;
 };
 
 struct Scene {
     Vec3 gravityMmPerS2 = Vec3(0.0, 0.0, -9810.0); // z is up
     double groundHeightMm = 0.0;
+    /// How far (mm) a hole may be from where it is drawn once made: the static analysis counts a
+    /// self-stress (a tensegrity) when the geometry is within this of one.
+    double fabricationToleranceMm = 0.05;
+    /// Coulomb friction coefficient between the parts and the ground (static analysis).
+    double groundFriction = 0.5;
     friend bool operator==(const Scene& a, const Scene& b)
     {
-        return a.gravityMmPerS2 == b.gravityMmPerS2 && a.groundHeightMm == b.groundHeightMm;
+        return a.gravityMmPerS2 == b.gravityMmPerS2 && a.groundHeightMm == b.groundHeightMm &&
+               a.fabricationToleranceMm == b.fabricationToleranceMm && a.groundFriction == b.groundFriction;
     }
+    static constexpr double defaultFabricationToleranceMm = 0.05;
+    static constexpr double defaultGroundFriction = 0.5;
 };
 
 /// Everything a `.sculpt` file holds, each list in order of addition.

@@ -31,7 +31,7 @@ struct AdapterOptions {
     /// Hook strings: rest length = the hook's lengthMm (true) or the design distance (false).
     bool hookRestLengthFromDocument = true;
     /// Hook strings carry no material in the document; these stand in (a strong cord).
-    double hookStiffnessEaN = 2000.0;
+    double hookStiffnessEaN = model::kHookStringEaN;
     double hookBreakingLoadN = 500.0;
     /// Pin hooks: the stiffness and strength of their six short cables (a rigid post, in effect).
     double pinStiffnessEaN = 2.0e5;
@@ -67,6 +67,9 @@ Scene sceneFromDocument(const model::Document& document, const AdapterOptions& o
 
 /// Length (m) of the six short cables that make a pin hook (see AdapterOptions).
 inline constexpr double kPinArmMetres = 0.05;
+/// How far (m) a part may reach below the ground at the design and still stand on it (more: the
+/// ground is left out with a warning).
+inline constexpr double kGroundPenetrationMetres = 1e-4;
 
 /// Conversions the adapter uses (document units → SI).
 inline constexpr double kMetresPerMm = 1e-3;
@@ -88,12 +91,16 @@ struct HoopReport {
     double weightN = 0.0;
     bool connectedToWorld = false;   ///< some chain of strings leads to a hook
     bool hangsAsDesigned = false;    ///< static: balanced at the design pose with tensions ≥ 0
+    bool heldByPrestress = false;    ///< static: not balanced by rigid strings, held by the prestress
     double residualN = 0.0;          ///< static: unbalanced force at the best tensions
     double residualFraction = 0.0;   ///< residualN / weight
     double residualTorqueNm = 0.0;
     double staticDisplacementMm = 0.0;  ///< elastic equilibrium: sag of the COM
     double staticRotationDeg = 0.0;
     Eigen::Vector3d staticDisplacementVectorMm = Eigen::Vector3d::Zero();
+    bool standsOnGround = false;     ///< static: touches the ground (within 0.1 mm) at the design
+    std::vector<Eigen::Vector3d> groundPointsMm;   ///< world, where it touches the ground
+    double groundReactionN = 0.0;    ///< static: the ground's force on it
     bool simulated = false;
     double displacementMm = 0.0;     ///< settled simulation (static figures when not simulated)
     double rotationDeg = 0.0;
@@ -135,6 +142,7 @@ struct DocumentVerdict {
     bool stable = false;
     QStringList reasons;             ///< why not (empty when stable)
     QStringList warnings;            ///< from the adapter
+    QStringList standing;            ///< which parts stand on the ground and where, one line each
     bool canHangAsDesigned = false;
     bool staticStable = false;       ///< the static part of the verdict alone
     std::vector<HoopReport> hoops;

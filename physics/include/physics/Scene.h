@@ -54,7 +54,15 @@ struct Scene {
     Eigen::Vector3d gravity = Eigen::Vector3d(0.0, 0.0, -9.81);   ///< m/s²
     bool hasGround = false;
     double groundHeight = 0.0;   ///< height of the ground plane along −gravity (along +z when g = 0)
+    double groundFriction = 0.5; ///< Coulomb coefficient between bodies and the ground (statics)
+    /// How far (m) an anchor may be from where it is drawn once built; the static analysis counts
+    /// a self-stress when the geometry is within this of one (0: a bare relative 1e-6).
+    double fabricationTolerance = 5e-5;
 };
+
+/// The rest length a string must be cut to so that it carries `tension` (N) when stretched to
+/// `length` (m): L0 = L / (1 + T / EA).
+double restLengthForTension(double length, double tension, double EA);
 
 /// The length the cable has at the design pose.
 double designLength(const Cable& cable);

@@ -19,6 +19,11 @@ struct SimulationOptions {
     double angularDamping = 0.3;
     bool collideBodies = true;       ///< hoop–hoop collisions (pairs overlapping at the design are ignored)
     double friction = 0.5;
+    /// Rolling and spinning resistance of contacts (m: the lever arm of the contact patch). A
+    /// capsule end on the ground is a point contact that Bullet lets roll and spin freely, so a
+    /// prestressed strut standing on it creeps round for ever; a real strut end touches on a
+    /// patch of about a millimetre.
+    double rollingFriction = 0.001;
     double maxSpeed = 500.0;         ///< m/s; faster is reported as "diverged"
     double maxDisplacement = 1000.0; ///< m from the design; farther is reported as "diverged"
 };
