@@ -9,7 +9,7 @@ BUILD_DIR="${BUILD_DIR:-$ROOT/build}"
 PACKAGES=(
   cmake ninja-build g++ pkg-config ccache git
   qt6-base-dev libqt6opengl6-dev qt6-svg-dev qt6-charts-dev
-  libvtk9-dev libeigen3-dev libbullet-dev libhidapi-dev
+  libvtk9-dev libeigen3-dev libbullet-dev libhidapi-dev libsuitesparse-dev
   libassimp-dev assimp-utils
   xvfb xauth libgl1-mesa-dri fonts-dejavu-core fontconfig
 )

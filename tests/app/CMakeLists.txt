@@ -24,3 +24,5 @@ endif()
 stringsculpt_add_test(tst_app_failed_save app SOURCES tst_failed_save.cpp LIBS stringsculpt_app)
 target_include_directories(tst_app_failed_save PRIVATE ${PROJECT_SOURCE_DIR}/app)
 set_tests_properties(tst_app_device_faults PROPERTIES RUN_SERIAL TRUE) # timing: event-loop latency
+stringsculpt_add_test(tst_app_tensegrity_cli app SOURCES tst_tensegrity_cli.cpp LIBS model)
+add_dependencies(tst_app_tensegrity_cli stringsculpt-cli)

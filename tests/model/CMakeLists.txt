@@ -7,7 +7,7 @@ stringsculpt_add_test(tst_model_sculpt_file model SOURCES tst_sculpt_file.cpp Te
 stringsculpt_add_test(tst_model_commands model SOURCES tst_commands.cpp TestDocuments.h LIBS model)
 stringsculpt_add_test(tst_model_document model SOURCES tst_document.cpp TestDocuments.h LIBS model)
 add_executable(make_examples make_examples.cpp)
-target_link_libraries(make_examples PRIVATE model)
+target_link_libraries(make_examples PRIVATE model physics) # physics: the tensegrity template
 stringsculpt_warnings(make_examples)
 stringsculpt_sanitizer_runtime(make_examples)
 stringsculpt_add_test(tst_model_examples model SOURCES tst_examples.cpp LIBS model)

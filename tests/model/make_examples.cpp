@@ -1,6 +1,7 @@
 // make_examples: writes the example sculptures of resources/examples/ through the model's own
 // commands (so every file is valid by construction and byte-for-byte reproducible):
-// hyperboloid, gabo_s, reversible_pair, freehand, tensegrity_demo, large and mesh_part.
+// hyperboloid, gabo_s, reversible_pair, freehand, the tensegrity prisms (tensegrity_demo standing,
+// tensegrity_prism4, tensegrity_hanging), large and mesh_part.
 // Usage: make_examples SOURCE_DIR   (writes SOURCE_DIR/resources/examples/*.sculpt)
 #include <model/Document.h>
 #include <model/commands/HookCommands.h>
@@ -9,6 +10,7 @@
 #include <model/commands/SceneCommands.h>
 #include <model/commands/SectorCommands.h>
 #include <model/commands/StringingCommands.h>
+#include <physics/TensegrityTemplate.h>
 
 #include <QCoreApplication>
 #include <QDir>
@@ -187,37 +189,20 @@ void freehand(Document& d)
     hang(d, loop, {0.0, 0.5}, 300);
 }
 
-void tensegrity(Document& d)
+/// Tensegrity prisms from the template (physics/TensegrityTemplate.h): form-found, so that they are
+/// self-stressed for their real hole positions (12 mm struts, 10 N pretension).
+void prism(Document& d, int struts, bool standing)
 {
-    // A three-strut tensegrity prism: struts touch nothing but strings (3 bottom, 3 top, 3 sides).
-    const double radius = 150, height = 260, twist = 150 * kDeg;
-    std::vector<SectorId> bottomEnds, topEnds;
-    for (int i = 0; i < 3; ++i) {
-        const double angle = i * 120 * kDeg;
-        const Vec3 b(radius * std::cos(angle), radius * std::sin(angle), 50);
-        const Vec3 t(radius * std::cos(angle + twist), radius * std::sin(angle + twist), 50 + height);
-        Hoop strut;
-        strut.name = QStringLiteral("Strut %1").arg(i + 1);
-        strut.shape.curve.kind = sweep::CurveSpec::Kind::LineSegment;
-        strut.shape.curve.width = std::round((t - b).norm());
-        strut.shape.profile.width = strut.shape.profile.height = 12;
-        strut.shape.profile.segments = 16;
-        const Eigen::Quaterniond rotation = Eigen::Quaterniond::FromTwoVectors(Vec3::UnitX(), (t - b).normalized());
-        strut.pose = at((b + t) / 2, rotation);
-        strut.colour = QColor("#8d5524");
-        strut.densityGPerCm3 = 0.6;
-        const HoopId id = push<AddHoopCommand>(d, strut)->hoopId();
-        bottomEnds.push_back(addSector(d, id, 1, 0, 0.0, 0.02, "Bottom end"));
-        topEnds.push_back(addSector(d, id, 1, 0, 0.98, 1.0, "Top end"));
-    }
-    const QColor cable("#1d3557");
-    for (int i = 0; i < 3; ++i) {
-        string(d, bottomEnds[i], bottomEnds[(i + 1) % 3], {"basic", {}}, cable, "Bottom cable", 1.0);
-        string(d, topEnds[i], topEnds[(i + 1) % 3], {"basic", {}}, cable, "Top cable", 1.0);
-        string(d, bottomEnds[i], topEnds[(i + 2) % 3], {"basic", {}}, QColor("#e76f51"), "Side cable", 1.0);
-    }
-    for (const Hoop& strut : std::vector<Hoop>(d.hoops())) hang(d, strut.id, {0.99}, 200);
+    physics::PrismOptions o;
+    o.struts = struts;
+    o.standing = standing;
+    const physics::PrismResult prism = physics::makeTensegrityPrism(o);
+    if (!prism.ok) qFatal("%s", qPrintable(prism.message));
+    d.reset(prism.data);
 }
+void tensegrity(Document& d) { prism(d, 3, true); }
+void tensegrityPrism4(Document& d) { prism(d, 4, true); }
+void tensegrityHanging(Document& d) { prism(d, 3, false); }
 
 void large(Document& d)
 {
@@ -291,6 +276,7 @@ int main(int argc, char** argv)
     const std::pair<const char*, void (*)(Document&)> examples[] = {
         {"hyperboloid", hyperboloid}, {"gabo_s", gaboS},         {"reversible_pair", reversiblePair},
         {"freehand", freehand},       {"tensegrity_demo", tensegrity}, {"large", large},
+        {"tensegrity_prism4", tensegrityPrism4}, {"tensegrity_hanging", tensegrityHanging},
         {"mesh_part", meshPart},
     };
     for (const auto& [name, build] : examples) {

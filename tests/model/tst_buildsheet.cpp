@@ -216,6 +216,33 @@ private slots:
         }
     }
 
+    void pretensionShortensTheCut()
+    {
+        Document doc;
+        const testdocs::Sample sample = testdocs::buildSample(doc);
+        Stringing st = *doc.stringing(sample.stringings[0]);
+        st.material.pretensionN = 20.0;   // EA 2000 N: 1 % stretch
+        doc.undoStack().push(new EditStringMaterialCommand(doc, st.id, st.material));
+        Hook hook = *doc.hook(sample.hooks[0]);
+        hook.pretensionN = 20.0;          // hook strings: EA kHookStringEaN (2000 N)
+        doc.undoStack().push(new EditHookCommand(doc, hook));
+        const BuildSheet sheet = makeBuildSheet(doc);
+        for (const BuildSheetStringing& s : sheet.stringings) {
+            const bool prestressed = s.id == st.id;
+            for (const BuildSheetString& string : s.strings) {
+                const double expected = prestressed ? string.designLengthMm / 1.01 : string.designLengthMm;
+                QVERIFY(std::abs(string.unstretchedLengthMm - expected) < 1e-9);
+                QCOMPARE(string.hasTension, prestressed);
+                QVERIFY(std::abs(string.cutLengthMm - (expected + 2 * kDefaultKnotAllowanceMm)) < 1e-9);
+            }
+        }
+        for (const BuildSheetHookString& h : sheet.hooks) {
+            const double length = doc.hook(h.id)->lengthMm;
+            const double expected = h.id == hook.id ? length / (1.0 + 20.0 / kHookStringEaN) : length;
+            QVERIFY(std::abs(h.cutLengthMm - (expected + 2 * kDefaultKnotAllowanceMm)) < 1e-9);
+        }
+    }
+
     void hoopRuns()
     {
         QCOMPARE(hoopRunLength(10.0, 990.0, 1000.0, true), 20.0);  // the short way round the seam

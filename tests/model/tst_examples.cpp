@@ -43,7 +43,8 @@ private slots:
         Document d;
         QString error;
         QVERIFY2(d.load(path, &error), qPrintable(error));
-        QVERIFY(!d.hooks().empty());
+        // Every example hangs from hooks or stands on the ground (within 0.1 mm of it).
+        QVERIFY(!d.hooks().empty() || d.bounds().min().z() <= d.scene().groundHeightMm + 0.1);
         QVERIFY(d.stringCount() > 0);
         for (const Hoop& h : d.hoops()) {
             QVERIFY2(d.solidError(h.id).isEmpty(), qPrintable(h.name + ": " + d.solidError(h.id)));

@@ -37,6 +37,40 @@ private slots:
         QCOMPARE(root["scene"].toObject()["units"].toString(), QString("mm"));
     }
 
+    void prestressFieldsAreVersionThreeOnlyWhenUsed()
+    {
+        Document d;
+        const auto sample = testdocs::buildSample(d);
+        QCOMPARE(SculptFile::requiredVersion(d.data()), 1);
+        QVERIFY(!sampleJson().contains("pretension_n"));
+        QVERIFY(!sampleJson().contains("fabrication_tolerance_mm"));
+        DocumentData data = d.data();
+        data.stringings[0].material.pretensionN = 12.5;
+        data.hooks[0].pretensionN = 3.25;
+        data.scene.fabricationToleranceMm = 0.1;
+        data.scene.groundFriction = 0.8;
+        const QByteArray json = SculptFile::write(data);
+        const QJsonObject root = QJsonDocument::fromJson(json).object();
+        QCOMPARE(root["version"].toInt(), 3);
+        QCOMPARE(root["stringings"].toArray()[0].toObject()["material"].toObject()["pretension_n"].toDouble(), 12.5);
+        QCOMPARE(root["hooks"].toArray()[0].toObject()["pretension_n"].toDouble(), 3.25);
+        QCOMPARE(root["scene"].toObject()["fabrication_tolerance_mm"].toDouble(), 0.1);
+        QCOMPARE(root["scene"].toObject()["ground_friction"].toDouble(), 0.8);
+        const SculptFile::ReadResult read = SculptFile::read(json);
+        QVERIFY2(read.ok, qPrintable(read.errors.join('\n')));
+        QCOMPARE(read.data.stringings[0].material.pretensionN, 12.5);
+        QCOMPARE(read.data.hooks[0].pretensionN, 3.25);
+        QCOMPARE(read.data.scene.fabricationToleranceMm, 0.1);
+        QCOMPARE(read.data.scene.groundFriction, 0.8);
+        QCOMPARE(SculptFile::write(read.data), json);
+        // Negative pretension and friction are refused with their paths.
+        const QString negative = firstError(withValue(json, "stringings[0].material.pretension_n", -1));
+        QVERIFY2(negative.contains("stringings[0].material.pretension_n"), qPrintable(negative));
+        QVERIFY(firstError(withValue(json, "scene.ground_friction", -0.5)).contains("scene.ground_friction"));
+        QVERIFY(firstError(withValue(json, "hooks[0].pretension_n", -2)).contains("hooks[0].pretension_n"));
+        Q_UNUSED(sample);
+    }
+
     void saveLoadSaveIsByteIdentical()
     {
         Document d;

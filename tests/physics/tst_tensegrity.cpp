@@ -290,6 +290,43 @@ private slots:
         QVERIFY(!analyse(s, options).canHangAsDesigned);
     }
 
+    void tensegrityExamplesHold_data()
+    {
+        QTest::addColumn<QString>("file");
+        QTest::addColumn<bool>("standing");
+        QTest::newRow("tensegrity_demo") << "tensegrity_demo.sculpt" << true;
+        QTest::newRow("tensegrity_prism4") << "tensegrity_prism4.sculpt" << true;
+        QTest::newRow("tensegrity_hanging") << "tensegrity_hanging.sculpt" << false;
+    }
+    void tensegrityExamplesHold()
+    {
+        QFETCH(QString, file);
+        QFETCH(bool, standing);
+        model::Document d;
+        QString error;
+        QVERIFY2(d.load(qEnvironmentVariable("STRINGSCULPT_SOURCE_DIR") + "/resources/examples/" + file, &error),
+                 qPrintable(error));
+        const DocumentVerdict statics = analyseDocument(d);
+        QVERIFY2(statics.stable, qPrintable(statics.reasons.join("; ")));
+        QVERIFY(statics.statics.prestressed);
+        QCOMPARE(statics.slackStrings, 0);
+        if (standing) {
+            // Standing, the design is the form-found self-stress itself.
+            QCOMPARE(statics.statics.selfStressStates, 1);
+            QVERIFY(statics.statics.tensegrityPrestress);
+        } else {
+            // Hanging, the design is the pose the form-found prism hangs in: it hangs exactly as drawn.
+            QVERIFY(statics.canHangAsDesigned);
+            QVERIFY(statics.maxDisplacementMm < 1e-3);
+        }
+        QCOMPARE(statics.standing.isEmpty(), !standing);
+        VerdictOptions options;
+        options.settle.maxSeconds = 20.0;
+        const DocumentVerdict simulated = checkDocument(d, {}, options);
+        QVERIFY2(simulated.stable, qPrintable(simulated.reasons.join("; ")));
+        QVERIFY2(simulated.maxDisplacementMm <= 1.0, qPrintable(QString::number(simulated.maxDisplacementMm)));
+    }
+
     void countsStayInRangeOnRandomScenes()
     {
         QRandomGenerator rng(1234);
