@@ -38,6 +38,8 @@ add_library(stringsculpt_app STATIC
   docks/DevicesDock.cpp
   docks/PhysicsDock.h
   docks/PhysicsDock.cpp
+  docks/SelfStressPlot.h
+  docks/SelfStressPlot.cpp
   docks/ShapeLibraryDock.h
   docks/ShapeLibraryDock.cpp
   tools/Tool.h
@@ -76,6 +78,10 @@ add_library(stringsculpt_app STATIC
   cli/InterchangeCli.h
   cli/InterchangeCli.cpp
   src/ExportDialog.h
+  src/TensegrityDialog.h
+  src/TensegrityDialog.cpp
+  src/TensegrityActions.h
+  src/TensegrityActions.cpp
   src/ExportDialog.cpp
   ${PROJECT_SOURCE_DIR}/resources/resources.qrc
 )

@@ -14,6 +14,7 @@ add_library(physics STATIC
   src/Simulation.cpp
   src/Verdict.cpp
   src/FormFinding.cpp
+  src/SelfStressSweep.cpp
   src/TensegrityTemplate.cpp
   src/DocumentPhysics.cpp
   src/PhysicsRunner.cpp

@@ -1,6 +1,8 @@
 // The physics panel (see PhysicsDock.h).
 #include "PhysicsDock.h"
 
+#include "SelfStressPlot.h"
+
 #include "model/Document.h"
 #include "views/ViewLayout.h"
 
@@ -29,7 +31,8 @@ namespace {
 constexpr int kHistogramBins = 10; // utilisation t / breaking load in tenths; the last bin is >= 0.9
 }
 
-PhysicsDock::PhysicsDock(model::Document& document, views::ViewLayout& layout, QWidget* parent)
+PhysicsDock::PhysicsDock(model::Document& document, views::ViewLayout& layout, QWidget* parent,
+                         const views::SelectionModel* selection)
     : QDockWidget(tr("Physics"), parent), document_(document), layout_(layout) {
     setObjectName(QStringLiteral("PhysicsDock"));
     auto* page = new QWidget(this);
@@ -121,6 +124,7 @@ PhysicsDock::PhysicsDock(model::Document& document, views::ViewLayout& layout, Q
     bars->attachAxis(histogramY_);
     auto* histogramView = new QChartView(histogramChart, splitter);
     histogramView->setMinimumHeight(90);
+    selfStress_ = new SelfStressPlot(document_, selection, splitter);
     column->addWidget(splitter, 1);
     // In a scroll area: a short window keeps its size and the panel scrolls.
     auto* scroll = new QScrollArea(this);
@@ -239,14 +243,33 @@ void PhysicsDock::showVerdict(const physics::DocumentVerdict& verdict, bool simu
         verdictLabel_->setText(tr("Cannot check: %1").arg(verdict.reasons.join(QStringLiteral("; "))));
         verdictLabel_->setStyleSheet(QStringLiteral("color: #a05000;"));
     } else if (verdict.stable) {
-        verdictLabel_->setText(simulated ? tr("Stable (simulated)") : tr("Stable — it hangs as drawn"));
+        // Say how it holds: from hooks, on the ground, or both.
+        const bool stands = !verdict.standing.isEmpty(), hangs = !verdict.hooks.empty();
+        const QString how = stands && hangs ? tr("Stable — it holds as drawn")
+                            : stands        ? tr("Stable — it stands as drawn")
+                                            : tr("Stable — it hangs as drawn");
+        verdictLabel_->setText(simulated ? tr("Stable (simulated)") : how);
         verdictLabel_->setStyleSheet(QStringLiteral("color: #1d7a2e;"));
     } else {
         verdictLabel_->setText(tr("Unstable: %1").arg(verdict.reasons.join(QStringLiteral("; "))));
         verdictLabel_->setStyleSheet(QStringLiteral("color: #b3261e;"));
     }
     QStringList lines;
-    lines << tr("Can hang as drawn: %1").arg(verdict.canHangAsDesigned ? tr("yes") : tr("no"));
+    const physics::StaticAnalysis& statics = verdict.statics;
+    if (statics.prestressed)
+        lines << (verdict.canHangAsDesigned ? tr("Prestressed; it would also hang as drawn without the prestress")
+                                            : tr("Prestressed: the pretension holds it as drawn (slack strings alone could not)"));
+    else
+        lines << tr("Can hang as drawn: %1").arg(verdict.canHangAsDesigned ? tr("yes") : tr("no"));
+    if (statics.selfStressStates > 0)
+        lines << tr("%n self-stress state(s)%1 · smallest singular value %2", nullptr, statics.selfStressStates)
+                     .arg(statics.tensegrityPrestressEvaluated
+                              ? (statics.tensegrityPrestress ? tr(", one with every string in tension (a tensegrity)")
+                                                             : tr(", none with every string in tension"))
+                              : QString())
+                     .arg(statics.smallestSingularValue, 0, 'g', 2);
+    for (const QString& line : verdict.standing)
+        lines << line;
     lines << tr("Largest sag %1 mm, turn %2°").arg(verdict.maxDisplacementMm, 0, 'f', 1).arg(verdict.maxRotationDeg, 0, 'f', 1);
     lines << tr("Peak string tension %1 N · %2 of %3 strings slack")
                  .arg(verdict.peakTensionN, 0, 'f', 2)
@@ -274,8 +297,10 @@ void PhysicsDock::showVerdict(const physics::DocumentVerdict& verdict, bool simu
         item->setText(1, QString::number(h.displacementMm, 'f', 2));
         item->setText(2, QString::number(h.rotationDeg, 'f', 2));
         item->setText(3, QString::number(h.residualN, 'f', 3));
-        if (!h.hangsAsDesigned)
+        if (!h.hangsAsDesigned && !h.heldByPrestress)
             item->setForeground(0, QColor(0xb3, 0x26, 0x1e));
+        if (h.heldByPrestress)
+            item->setToolTip(0, tr("Held as drawn by the strings' prestress"));
         if (!h.connectedToWorld)
             item->setToolTip(0, tr("Not connected to any hook"));
     }

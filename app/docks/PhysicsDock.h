@@ -1,7 +1,8 @@
 // PhysicsDock: does it hold? The instant static check re-runs in the background after every edit
 // and colours the strings by tension; the Bullet simulation runs in a worker thread with
 // start / pause / step / reset / cancel while the views animate it. Shows the verdict with its
-// figures, each hoop's sag, a plot of kinetic energy over time and a tension histogram.
+// figures, each hoop's sag, a plot of kinetic energy over time, a tension histogram and the teaching
+// view of how near the design is to a self-stress (SelfStressPlot).
 #pragma once
 
 #include "physics/PhysicsRunner.h"
@@ -26,6 +27,7 @@ namespace model {
 class Document;
 }
 namespace views {
+class SelectionModel;
 class ViewLayout;
 }
 
@@ -34,7 +36,9 @@ namespace app {
 class PhysicsDock : public QDockWidget {
     Q_OBJECT
 public:
-    PhysicsDock(model::Document& document, views::ViewLayout& layout, QWidget* parent = nullptr);
+    /// `selection` (may be null) is what the teaching view's "selected part" parameters vary.
+    PhysicsDock(model::Document& document, views::ViewLayout& layout, QWidget* parent = nullptr,
+                const views::SelectionModel* selection = nullptr);
     ~PhysicsDock() override;
 
     physics::PhysicsRunner& runner() { return runner_; }
@@ -42,6 +46,7 @@ public:
     const physics::DocumentVerdict& verdict() const { return verdict_; }
     bool hasVerdict() const { return hasVerdict_; }
     QString verdictText() const;
+    class SelfStressPlot* selfStressPlot() const { return selfStress_; }
     int energySamples() const;
 
     void setLiveCheck(bool on);
@@ -72,6 +77,7 @@ private:
     QPushButton* reset_;
     QPushButton* cancel_;
     QTreeWidget* hoops_;
+    class SelfStressPlot* selfStress_ = nullptr;
     QChart* energyChart_;
     QLineSeries* energy_;
     QValueAxis* energyX_;

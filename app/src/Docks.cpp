@@ -23,7 +23,7 @@ Docks::Docks(MainWindow& window, model::Document& document, views::SelectionMode
     properties_ = new PropertiesDock(document, selection, &window);
     patterns_ = new PatternEditorDock(document, selection, &window);
     shapes_ = new ShapeLibraryDock(document, selection, &window);
-    physics_ = new PhysicsDock(document, layout, &window);
+    physics_ = new PhysicsDock(document, layout, &window, &selection);
     devices_ = new DevicesDock(cursors, &window);
     history_ = new QDockWidget(QObject::tr("History"), &window);
     history_->setObjectName(QStringLiteral("HistoryDock"));

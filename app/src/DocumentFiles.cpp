@@ -255,10 +255,15 @@ bool DocumentFiles::maybeSave() {
 }
 
 void DocumentFiles::newDocument() {
+    newFromData(model::DocumentData{});
+}
+
+bool DocumentFiles::newFromData(const model::DocumentData& data) {
     if (!maybeSave())
-        return;
-    document_.reset(model::DocumentData{});
+        return false;
+    document_.reset(data);
     setCurrentPath(QString());
+    return true;
 }
 
 void DocumentFiles::openWithDialog() {

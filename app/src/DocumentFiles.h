@@ -14,6 +14,7 @@ class QWidget;
 
 namespace model {
 class Document;
+struct DocumentData;
 }
 
 namespace app {
@@ -36,6 +37,9 @@ public:
     bool saveTo(const QString& path, QString* error);
     /// Asks what to do with unsaved changes; true when it is fine to go on (saved or discarded).
     bool maybeSave();
+    /// A new, untitled document holding `data` (File → New from Template); false when the user
+    /// kept the unsaved changes of the current one.
+    bool newFromData(const model::DocumentData& data);
 
     QString currentPath() const { return path_; }
 

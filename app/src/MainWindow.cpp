@@ -5,6 +5,7 @@
 #include "BuildSheetDialog.h"
 #include "DocumentFiles.h"
 #include "PreferencesDialog.h"
+#include "TensegrityActions.h"
 #include "Docks.h"
 #include "ExportDialog.h"
 #include "ExportImageDialog.h"
@@ -99,6 +100,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     cursorTools_ = new CursorToolDriver(*cursors_, *document_, *selection_, *layout_,
                                         *static_cast<PaintTool*>(tools_->tool(tr("Paint"))), this);
 
+    tensegrity_ = new TensegrityActions(*document_, *layout_, *files_, this, this);
+    connect(tensegrity_, &TensegrityActions::message, this,
+            [this](const QString& message) { statusBar()->showMessage(message, 10000); });
     createActions();
     createMenus();
     createToolBar();
@@ -260,6 +264,9 @@ void MainWindow::createMenus() {
     QMenu* file = menuBar()->addMenu(tr("&File"));
     file->setObjectName(QStringLiteral("FileMenu"));
     file->addAction(files_->newAction());
+    QMenu* templates = file->addMenu(tr("New from &Template"));
+    templates->setObjectName(QStringLiteral("NewFromTemplateMenu"));
+    templates->addAction(tensegrity_->newPrismAction());
     file->addAction(files_->openAction());
     file->addMenu(files_->recentMenu());
     file->addSeparator();
@@ -341,6 +348,10 @@ void MainWindow::createMenus() {
     stereo->addActions(stereoGroup_->actions());
     viewMenu_->addAction(presentationAction_);
     viewMenu_->addSeparator();
+
+    QMenu* physicsMenu = menuBar()->addMenu(tr("&Physics"));
+    physicsMenu->setObjectName(QStringLiteral("PhysicsMenu"));
+    physicsMenu->addAction(tensegrity_->findFormAction());
 
     QMenu* tools = menuBar()->addMenu(tr("&Tools"));
     tools->setObjectName(QStringLiteral("ToolsMenu"));

@@ -26,3 +26,5 @@ target_include_directories(tst_app_failed_save PRIVATE ${PROJECT_SOURCE_DIR}/app
 set_tests_properties(tst_app_device_faults PROPERTIES RUN_SERIAL TRUE) # timing: event-loop latency
 stringsculpt_add_test(tst_app_tensegrity_cli app SOURCES tst_tensegrity_cli.cpp LIBS model)
 add_dependencies(tst_app_tensegrity_cli stringsculpt-cli)
+stringsculpt_add_test(tst_app_tensegrity_gui "app;gui" SOURCES tst_tensegrity_gui.cpp LIBS stringsculpt_app)
+target_include_directories(tst_app_tensegrity_gui PRIVATE ${PROJECT_SOURCE_DIR}/app)

@@ -2,13 +2,17 @@
 //   static_*: analyse() on a stack of 50 hoops joined by 5,000 cables (target ≤ 50 ms);
 //   bodies/cables/realtime_factor: Bullet simulation of 20 hoops and 1,000 cables at 1 kHz
 //   substeps on one core, in simulated seconds per wall second (target ≥ 5);
-//   rank_*: the analysis of 400 hoops in one piece (8,000 cables) with the rank from the sparse
-//   inertia method against the dense LDLT anchor, without the elastic solve.
+//   rank_*: the analysis of 400 hoops in one piece (8,000 cables) with the rank from SuiteSparseQR
+//   of A (rank_qr_ms) against the sparse inertia of A·Aᵀ (rank_gram_ms, anchor), without the
+//   elastic solve; qr_vs_gram_rank_agree=1 where the Gram method is still right;
+//   formfind_*: form-finding of a 12-strut prism started 10° off its twist (formfind_prism12_ms).
 // --smoke: a tiny, quick run with the same keys.
 // Times are CPU time of this (single-threaded) process, i.e. the work of one core, because the
 // build machine is shared and wall time there includes waiting for a core; the wall-clock figures
 // are printed alongside (*_wall).
+#include "physics/FormFinding.h"
 #include "physics/SceneBuilders.h"
+#include "physics/TensegrityTemplate.h"
 #include "physics/Simulation.h"
 #include "physics/StaticAnalysis.h"
 
@@ -42,25 +46,46 @@ int main(int argc, char** argv)
     std::printf("static_max_sag_mm=%.4f\nstatic_stable=%d\n", a.elastic.maxDisplacement * 1000.0, a.stability.stable ? 1 : 0);
     std::printf("static_solve_wall_ms=%.2f\nstatic_solve_ms=%.2f\n", bestWall, bestCpu);
 
-    // Rank of one big connected group: the sparse inertia method against the dense LDLT (anchor),
-    // in analyses without the elastic solve, so that the difference is the rank computation.
+    // Rank of one big connected group: SuiteSparseQR on A itself (rank_qr) against the earlier
+    // sparse inertia of the Gram matrix A·Aᵀ (rank_gram, the anchor), in analyses without the
+    // elastic solve, so that the difference is the rank computation. Both at the bare relative
+    // tolerance 1e-6, where the Gram method is still right for a hoop stack, so that they can agree.
     {
         const int rankHoops = smoke ? 40 : 400, rankCables = smoke ? 800 : 8000;
-        const physics::Scene piece = physics::makeHoopStack(rankHoops, rankCables);
-        physics::StaticOptions dense, sparse;
-        dense.solveElastic = sparse.solveElastic = false;
-        dense.rankMethod = physics::StaticOptions::RankMethod::Dense;
-        sparse.rankMethod = physics::StaticOptions::RankMethod::Sparse;
+        physics::Scene piece = physics::makeHoopStack(rankHoops, rankCables);
+        piece.fabricationTolerance = 0.0;
+        physics::StaticOptions gram, qr;
+        gram.solveElastic = qr.solveElastic = false;
+        gram.rankMethod = physics::StaticOptions::RankMethod::GramSparse;
+        qr.rankMethod = physics::StaticOptions::RankMethod::Sparse;
         std::clock_t c0 = std::clock();
-        const physics::StaticAnalysis d = physics::analyse(piece, dense);
-        const double denseMs = 1e3 * double(std::clock() - c0) / CLOCKS_PER_SEC;
+        const physics::StaticAnalysis g = physics::analyse(piece, gram);
+        const double gramMs = 1e3 * double(std::clock() - c0) / CLOCKS_PER_SEC;
         c0 = std::clock();
-        const physics::StaticAnalysis s = physics::analyse(piece, sparse);
-        const double sparseMs = 1e3 * double(std::clock() - c0) / CLOCKS_PER_SEC;
-        std::printf("rank_bodies=%zu\nrank_cables=%zu\nrank=%d\nrank_agree=%d\n", piece.bodies.size(),
-                    piece.cables.size(), s.rank, s.rank == d.rank && s.mechanisms == d.mechanisms ? 1 : 0);
-        std::printf("rank_dense_analysis_ms=%.1f\nrank_sparse_analysis_ms=%.1f\nrank_speedup=%.1f\n", denseMs, sparseMs,
-                    denseMs / std::max(sparseMs, 1e-3));
+        const physics::StaticAnalysis q = physics::analyse(piece, qr);
+        const double qrMs = 1e3 * double(std::clock() - c0) / CLOCKS_PER_SEC;
+        std::printf("rank_bodies=%zu\nrank_cables=%zu\nrank=%d\nqr_vs_gram_rank_agree=%d\n", piece.bodies.size(),
+                    piece.cables.size(), q.rank, q.rank == g.rank && q.mechanisms == g.mechanisms ? 1 : 0);
+        std::printf("rank_gram_ms=%.1f\nrank_qr_ms=%.1f\n", gramMs, qrMs);
+    }
+
+    // Form-finding: a 12-strut prism (12 mm struts, holes on their surface) started 10° off its twist.
+    {
+        physics::PrismOptions o;
+        o.struts = smoke ? 4 : 12;
+        o.twistDeg = physics::selfStressedTwistDeg(o.struts) + 10.0;
+        o.formFind = false;
+        const physics::PrismResult prism = physics::makeTensegrityPrism(o);
+        model::Document d;
+        d.reset(prism.data);
+        const auto t0 = std::chrono::steady_clock::now();
+        const std::clock_t c0 = std::clock();
+        const physics::DocumentFormFind form = physics::findForm(d);
+        const double cpuMs = 1e3 * double(std::clock() - c0) / CLOCKS_PER_SEC;
+        const double wallMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+        std::printf("formfind_struts=%d\nformfind_found=%d\nformfind_iterations=%d\nformfind_residual=%.3g\n", o.struts,
+                    form.ok ? 1 : 0, form.iterations, form.residual);
+        std::printf("formfind_prism%d_wall_ms=%.1f\nformfind_prism12_ms=%.1f\n", o.struts, wallMs, cpuMs);
     }
 
     // Simulation.

@@ -29,6 +29,7 @@ namespace app {
 
 class CursorToolDriver;
 class DocumentFiles;
+class TensegrityActions;
 class Docks;
 class ToolManager;
 
@@ -53,6 +54,7 @@ public:
     views::SelectionModel& selection() const { return *selection_; }
     ToolManager& tools() const { return *tools_; }
     DocumentFiles& files() const { return *files_; }
+    TensegrityActions& tensegrity() const { return *tensegrity_; }
     Docks& docks() const { return *docks_; }
     input::CursorHub& cursors() const { return *cursors_; }
     CursorToolDriver& cursorTools() const { return *cursorTools_; }
@@ -86,6 +88,7 @@ private:
     views::SelectionModel* selection_ = nullptr;
     views::ViewLayout* layout_ = nullptr;
     DocumentFiles* files_ = nullptr;
+    TensegrityActions* tensegrity_ = nullptr;
     ToolManager* tools_ = nullptr;
     Docks* docks_ = nullptr;
     input::CursorHub* cursors_ = nullptr;
