@@ -2,6 +2,8 @@
 # Tests link the library, so they exercise the real code.
 add_library(stringsculpt_app STATIC
   include/app/MainWindow.h
+  include/app/EditorSession.h
+  src/EditorSession.cpp
   include/app/GuiMain.h
   include/app/CliMain.h
   include/app/Version.h
@@ -69,6 +71,8 @@ add_library(stringsculpt_app STATIC
   cli/ModelCli.cpp
   cli/CheckCli.h
   cli/CheckCli.cpp
+  cli/SuggestCli.h
+  cli/SuggestCli.cpp
   cli/TensegrityCli.h
   cli/TensegrityCli.cpp
   cli/BuildSheetCli.h
@@ -80,12 +84,14 @@ add_library(stringsculpt_app STATIC
   src/ExportDialog.h
   src/TensegrityDialog.h
   src/TensegrityDialog.cpp
-  src/TensegrityActions.h
-  src/TensegrityActions.cpp
+  actions/PhysicsActions.h
+  actions/PhysicsActions.cpp
+  actions/TemplateActions.h
+  actions/TemplateActions.cpp
   src/ExportDialog.cpp
   ${PROJECT_SOURCE_DIR}/resources/resources.qrc
 )
-target_include_directories(stringsculpt_app PUBLIC include PRIVATE cli src .)
+target_include_directories(stringsculpt_app PUBLIC include PRIVATE cli src actions .)
 target_compile_definitions(stringsculpt_app PUBLIC STRINGSCULPT_VERSION="${PROJECT_VERSION}")
 target_link_libraries(stringsculpt_app PUBLIC views interchange Qt6::Widgets Qt6::Charts)
 stringsculpt_warnings(stringsculpt_app)

@@ -17,8 +17,12 @@ add_library(physics STATIC
   src/SelfStressSweep.cpp
   src/TensegrityTemplate.cpp
   src/DocumentPhysics.cpp
+  src/Diagnosis.cpp
+  src/SuggestHooks.cpp
   src/PhysicsRunner.cpp
   include/physics/DocumentPhysics.h
+  include/physics/Diagnosis.h
+  include/physics/SuggestHooks.h
   include/physics/PhysicsRunner.h
 )
 target_include_directories(physics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

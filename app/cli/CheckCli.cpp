@@ -2,6 +2,7 @@
 #include "CheckCli.h"
 
 #include <model/Document.h>
+#include <physics/Diagnosis.h>
 #include <physics/DocumentPhysics.h>
 
 #include <QFileInfo>
@@ -25,6 +26,66 @@ QString num(double v, int decimals = 2) { return QString::number(v, 'f', decimal
 /// JSON numbers must be finite.
 double finite(double v) { return std::isfinite(v) ? v : 1e308; }
 
+QJsonArray idsAndNames(const std::vector<model::HoopId>& ids, const QStringList& names)
+{
+    QJsonArray a;
+    for (size_t i = 0; i < ids.size(); ++i)
+        a.append(QJsonObject{{"id", static_cast<qint64>(ids[i].value)},
+                             {"name", i < static_cast<size_t>(names.size()) ? names[static_cast<qsizetype>(i)] : QString()}});
+    return a;
+}
+
+QJsonObject diagnosisJson(const physics::Diagnosis& d)
+{
+    QJsonObject o;
+    o["headline"] = d.headline;
+    o["empty"] = d.empty;
+    o["elastic_figures_valid"] = d.elasticFiguresValid;
+    QJsonArray problems;
+    for (const physics::Problem& p : d.problems) {
+        QJsonObject j;
+        j["cause"] = physics::causeId(p.cause);
+        j["blocking"] = p.blocking;
+        j["summary"] = p.summary;
+        j["text"] = p.text;
+        j["suggestion"] = p.suggestion;
+        j["parts"] = idsAndNames(p.parts, p.partNames);
+        QJsonArray strings;
+        for (const physics::StringGroup& g : p.strings) {
+            QJsonArray indices;
+            for (int k : g.indices) indices.append(k);
+            strings.append(QJsonObject{{"stringing_id", static_cast<qint64>(g.stringing.value)},
+                                       {"stringing", g.name},
+                                       {"count", g.count},
+                                       {"indices", indices}});
+        }
+        j["strings"] = strings;
+        QJsonArray hooks;
+        for (size_t i = 0; i < p.hooks.size(); ++i)
+            hooks.append(QJsonObject{{"id", static_cast<qint64>(p.hooks[i].value)},
+                                     {"name", i < static_cast<size_t>(p.hookNames.size()) ? p.hookNames[static_cast<qsizetype>(i)] : QString()}});
+        j["hooks"] = hooks;
+        problems.append(j);
+    }
+    o["problems"] = problems;
+    QJsonArray parts;
+    for (const physics::PartDistance& r : d.partsByDistance) {
+        QJsonObject j;
+        j["id"] = static_cast<qint64>(r.id.value);
+        j["name"] = r.name;
+        j["status"] = r.status;
+        j["holds"] = r.holds;
+        j["residual_n"] = finite(r.residualN);
+        j["residual_fraction"] = finite(r.residualFraction);
+        j["residual_torque_nm"] = finite(r.residualTorqueNm);
+        j["displacement_mm"] = r.displacementMm ? QJsonValue(finite(*r.displacementMm)) : QJsonValue(QJsonValue::Null);
+        j["rotation_deg"] = r.rotationDeg ? QJsonValue(finite(*r.rotationDeg)) : QJsonValue(QJsonValue::Null);
+        parts.append(j);
+    }
+    o["parts_by_distance"] = parts;
+    return o;
+}
+
 QJsonObject toJson(const physics::DocumentVerdict& v, bool simulated)
 {
     QJsonObject o;
@@ -47,10 +108,13 @@ QJsonObject toJson(const physics::DocumentVerdict& v, bool simulated)
         j["residual_n"] = finite(h.residualN);
         j["residual_fraction"] = finite(h.residualFraction);
         j["residual_torque_nm"] = finite(h.residualTorqueNm);
-        j["static_displacement_mm"] = finite(h.staticDisplacementMm);
-        j["static_rotation_deg"] = finite(h.staticRotationDeg);
-        j["displacement_mm"] = finite(h.displacementMm);
-        j["rotation_deg"] = finite(h.rotationDeg);
+        // An elastic solve that did not converge gives no figures (null), not wrong ones.
+        const bool staticKnown = v.elasticConverged || !v.statics.elastic.solved;
+        const QJsonValue none(QJsonValue::Null);
+        j["static_displacement_mm"] = staticKnown ? QJsonValue(finite(h.staticDisplacementMm)) : none;
+        j["static_rotation_deg"] = staticKnown ? QJsonValue(finite(h.staticRotationDeg)) : none;
+        j["displacement_mm"] = staticKnown || h.simulated ? QJsonValue(finite(h.displacementMm)) : none;
+        j["rotation_deg"] = staticKnown || h.simulated ? QJsonValue(finite(h.rotationDeg)) : none;
         j["within_tolerance"] = h.withinTolerance;
         j["stands_on_ground"] = h.standsOnGround;
         if (h.standsOnGround) {
@@ -130,13 +194,19 @@ QJsonObject toJson(const physics::DocumentVerdict& v, bool simulated)
     st["elastic_solved"] = s.elastic.solved;
     st["elastic_converged"] = s.elastic.converged;
     st["elastic_iterations"] = s.elastic.iterations;
-    st["max_displacement_mm"] = finite(s.elastic.maxDisplacement * 1000.0);
-    st["max_rotation_deg"] = finite(s.elastic.maxRotation * 180.0 / std::numbers::pi);
+    if (s.elastic.converged || !s.elastic.solved) {
+        st["max_displacement_mm"] = finite(s.elastic.maxDisplacement * 1000.0);
+        st["max_rotation_deg"] = finite(s.elastic.maxRotation * 180.0 / std::numbers::pi);
+    } else {   // not results
+        st["max_displacement_mm"] = QJsonValue(QJsonValue::Null);
+        st["max_rotation_deg"] = QJsonValue(QJsonValue::Null);
+    }
+    st["elastic_residual_n"] = finite(s.elastic.residualForce);
     st["stability_evaluated"] = s.stability.evaluated;
     st["stability_stable"] = s.stability.stable;
     st["negative_modes"] = s.stability.negativeModes;
     st["zero_modes"] = s.stability.zeroModes;
-    st["peak_tension_n"] = finite(s.peakTension);
+    st["peak_tension_n"] = finite(s.elastic.converged || !s.elastic.solved ? s.peakTension : v.peakTensionN);
     st["solve_ms"] = finite(s.solveMilliseconds);
     o["static"] = st;
 
@@ -162,15 +232,61 @@ QJsonObject toJson(const physics::DocumentVerdict& v, bool simulated)
     return o;
 }
 
-void writeText(const physics::DocumentVerdict& v, bool simulated, QTextStream& out)
+/// The first line: "STABLE: <headline>" or "UNSTABLE: <headline>" (machine-parseable prefix).
+QString firstLine(const physics::DocumentVerdict& v, const physics::Diagnosis& d)
 {
-    if (v.stable) out << "STABLE\n";
-    else out << "UNSTABLE: " << v.reasons.join(QStringLiteral("; ")) << "\n";
+    QString rest = d.headline;
+    for (const char* prefix : {"Stable: ", "Unstable: "})
+        if (rest.startsWith(QLatin1String(prefix))) rest = rest.mid(static_cast<int>(qstrlen(prefix)));
+    return (v.stable ? QStringLiteral("STABLE: ") : QStringLiteral("UNSTABLE: ")) + rest;
+}
 
+void writeDiagnosis(const physics::Diagnosis& d, QTextStream& out)
+{
+    const int shown = std::min<int>(3, static_cast<int>(d.problems.size()));
+    if (shown > 0) {
+        out << "Problems (" << shown << " of " << d.problems.size() << ", most important first):\n";
+        for (int i = 0; i < shown; ++i) {
+            const physics::Problem& p = d.problems[static_cast<size_t>(i)];
+            out << "  " << i + 1 << ". [" << physics::causeId(p.cause) << (p.blocking ? "" : ", advice") << "] " << p.text
+                << "\n     Suggestion: " << p.suggestion << "\n";
+        }
+        for (size_t i = static_cast<size_t>(shown); i < d.problems.size(); ++i)
+            out << "  " << i + 1 << ". [" << physics::causeId(d.problems[i].cause) << "] " << d.problems[i].summary << "\n";
+    }
+    constexpr int kRows = 10;
+    out << "Parts by distance from holding (" << d.partsByDistance.size() << "):\n";
+    int row = 0;
+    for (const physics::PartDistance& r : d.partsByDistance) {
+        if (++row > kRows) {
+            out << "  ... " << d.partsByDistance.size() - kRows << " more (--json lists all)\n";
+            break;
+        }
+        out << "  " << r.name << ": " << r.status << "; residual " << num(r.residualN, 3) << " N ("
+            << num(100.0 * r.residualFraction, 1) << " % of its weight), torque " << num(1000.0 * r.residualTorqueNm, 2)
+            << " N·mm";
+        if (r.displacementMm) out << "; moves " << num(*r.displacementMm, 2) << " mm, " << num(r.rotationDeg.value_or(0.0), 2) << "°";
+        out << "\n";
+    }
+}
+
+void writeText(const physics::DocumentVerdict& v, const physics::Diagnosis& d, bool simulated, QTextStream& out)
+{
+    out << firstLine(v, d) << "\n";
+    writeDiagnosis(d, out);
+    if (!v.reasons.isEmpty()) {
+        out << "Reasons (" << v.reasons.size() << "):\n";
+        for (const QString& r : v.reasons) out << "  " << r << "\n";
+    }
+
+    const bool staticKnown = v.elasticConverged || !v.statics.elastic.solved;
     out << "Hoops (" << v.hoops.size() << "):\n";
     for (const physics::HoopReport& h : v.hoops) {
-        out << "  " << h.name << ": " << num(h.massG, 1) << " g; static sag " << num(h.staticDisplacementMm, 3)
-            << " mm, rotation " << num(h.staticRotationDeg, 3) << " deg";
+        out << "  " << h.name << ": " << num(h.massG, 1) << " g; ";
+        if (staticKnown)
+            out << "static sag " << num(h.staticDisplacementMm, 3) << " mm, rotation " << num(h.staticRotationDeg, 3) << " deg";
+        else
+            out << "static sag - (the elastic solve did not converge)";
         if (simulated) out << "; settled " << num(h.displacementMm, 3) << " mm, rotation " << num(h.rotationDeg, 3) << " deg";
         if (!h.connectedToWorld) out << "; NOT HELD";
         else if (h.heldByPrestress) out << "; held by its prestress";
@@ -276,6 +392,24 @@ int runCheckCommand(const QStringList& args, QTextStream& out, QTextStream& err)
 
     physics::AdapterMap map;
     const physics::Scene scene = physics::sceneFromDocument(document, {}, &map);
+    if (document.hoops().empty()) {
+        // Nothing to hang: neither stable nor unstable. Exit 0 (the command itself worked).
+        if (json) {
+            QJsonObject o{{"file", QFileInfo(file).fileName()},
+                          {"stable", false},
+                          {"empty", true},
+                          {"headline", QStringLiteral("Nothing to check: the scene is empty")},
+                          {"reasons", QJsonArray{QStringLiteral("nothing to check: the scene is empty")}},
+                          {"problems", QJsonArray{}},
+                          {"parts_by_distance", QJsonArray{}}};
+            out << QJsonDocument(o).toJson(QJsonDocument::Compact) << "\n";
+        } else {
+            out << "Nothing to check: the scene is empty\n";
+        }
+        out.flush();
+        return kExitStable;
+    }
+
     physics::DocumentVerdict verdict;
     if (simulate) {
         physics::VerdictOptions options;
@@ -295,12 +429,15 @@ int runCheckCommand(const QStringList& args, QTextStream& out, QTextStream& err)
         return kExitError;
     }
 
+    const physics::Diagnosis diagnosis = physics::diagnose(document, map, scene, verdict);
     if (json) {
         QJsonObject o = toJson(verdict, simulate);
         o["file"] = QFileInfo(file).fileName();
+        const QJsonObject d = diagnosisJson(diagnosis);
+        for (auto it = d.begin(); it != d.end(); ++it) o[it.key()] = it.value();
         out << QJsonDocument(o).toJson(QJsonDocument::Compact) << "\n";
     } else {
-        writeText(verdict, simulate, out);
+        writeText(verdict, diagnosis, simulate, out);
     }
     out.flush();
     return verdict.stable ? kExitStable : kExitUnstable;

@@ -8,6 +8,7 @@
 #include "InterchangeCli.h"
 #include "ModelCli.h"
 #include "RenderCommand.h"
+#include "SuggestCli.h"
 #include "TensegrityCli.h"
 #include "app/Version.h"
 
@@ -51,6 +52,10 @@ const std::vector<Subcommand>& subcommands() {
          &runValidateCommand},
         {"check", "check FILE [--json] [--simulate SECONDS]   does it hang? exit 0 stable, 1 unstable",
          &runCheckCommand},
+        {"suggest", "suggest FILE --out FIXED.sculpt [--json] [--max-new-hooks K]   changes only hooks (moves, re-ties,\n"
+                    "                                 up to K new, default 3) so that it hangs as drawn and is stable;\n"
+                    "                                 exit 1: hooks cannot do it (the cause and the fix are printed)",
+         &runSuggestCommand},
         {"formfind", "formfind FILE --out OUT.sculpt [--json]   moves the parts to the nearest pose where the\n"
                      "                                 strings' prestress balances with every string taut; exit 1: none nearby",
          &runFormFindCommand},

@@ -3,7 +3,9 @@
 
 #include "SelfStressPlot.h"
 
+#include "app/EditorSession.h"
 #include "model/Document.h"
+#include "views/Selection.h"
 #include "views/ViewLayout.h"
 
 #include <QBarCategoryAxis>
@@ -20,7 +22,8 @@
 #include <QPushButton>
 #include <QScrollArea>
 #include <QSplitter>
-#include <QTimer>
+#include <QTextDocument>
+#include <QToolButton>
 #include <QTreeWidget>
 #include <QVBoxLayout>
 #include <QValueAxis>
@@ -31,29 +34,70 @@ namespace {
 constexpr int kHistogramBins = 10; // utilisation t / breaking load in tenths; the last bin is >= 0.9
 }
 
-PhysicsDock::PhysicsDock(model::Document& document, views::ViewLayout& layout, QWidget* parent,
-                         const views::SelectionModel* selection)
-    : QDockWidget(tr("Physics"), parent), document_(document), layout_(layout) {
+PhysicsDock::PhysicsDock(EditorSession& session, views::ViewLayout& layout, QWidget* parent)
+    : QDockWidget(tr("Physics"), parent), session_(session), document_(session.document()), layout_(layout) {
     setObjectName(QStringLiteral("PhysicsDock"));
     auto* page = new QWidget(this);
     auto* column = new QVBoxLayout(page);
+    // Text wraps at the panel's width instead of widening the page: labels may shrink.
+    auto wrapping = [](QLabel* label) {
+        label->setWordWrap(true);
+        label->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+        label->setMinimumWidth(1);
+        return label;
+    };
 
-    verdictLabel_ = new QLabel(tr("Checking…"), page);
+    verdictLabel_ = wrapping(new QLabel(tr("Checking…"), page));
     verdictLabel_->setObjectName(QStringLiteral("PhysicsVerdict"));
-    verdictLabel_->setWordWrap(true);
     QFont big = verdictLabel_->font();
     big.setPointSizeF(big.pointSizeF() * 1.3);
     big.setBold(true);
     verdictLabel_->setFont(big);
     column->addWidget(verdictLabel_);
-    figures_ = new QLabel(page);
-    figures_->setWordWrap(true);
+    problems_ = wrapping(new QLabel(page));
+    problems_->setObjectName(QStringLiteral("PhysicsProblems"));
+    problems_->setTextFormat(Qt::RichText);
+    problems_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    column->addWidget(problems_);
+
+    parts_ = new QTreeWidget(page);
+    parts_->setObjectName(QStringLiteral("PhysicsHoops"));
+    parts_->setHeaderLabels({tr("Part"), tr("Status"), tr("Sag (mm)"), tr("Turn (°)"), tr("Unbalanced (N)")});
+    parts_->setRootIsDecorated(false);
+    parts_->setMinimumHeight(90);
+    parts_->setMaximumHeight(180);
+    parts_->setToolTip(tr("Parts sorted by how far each is from holding; click one to select and frame it"));
+    parts_->header()->setStretchLastSection(false);
+    parts_->header()->setSectionResizeMode(0, QHeaderView::Stretch);
+    for (int c = 1; c < 5; ++c)
+        parts_->header()->setSectionResizeMode(c, QHeaderView::ResizeToContents);
+    connect(parts_, &QTreeWidget::itemClicked, this,
+            [this](QTreeWidgetItem* item) { partActivated(item->data(0, Qt::UserRole).toULongLong()); });
+    connect(parts_, &QTreeWidget::itemActivated, this,
+            [this](QTreeWidgetItem* item) { partActivated(item->data(0, Qt::UserRole).toULongLong()); });
+    column->addWidget(parts_);
+
+    detailsButton_ = new QToolButton(page);
+    detailsButton_->setObjectName(QStringLiteral("PhysicsDetailsButton"));
+    detailsButton_->setText(tr("Details"));
+    detailsButton_->setCheckable(true);
+    detailsButton_->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+    detailsButton_->setArrowType(Qt::RightArrow);
+    detailsButton_->setToolTip(tr("Every figure and reason behind the verdict (as `stringsculpt-cli check` prints them)"));
+    column->addWidget(detailsButton_);
+    figures_ = wrapping(new QLabel(page));
+    figures_->setObjectName(QStringLiteral("PhysicsDetails"));
     figures_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    figures_->hide();
     column->addWidget(figures_);
+    connect(detailsButton_, &QToolButton::toggled, this, [this](bool on) {
+        figures_->setVisible(on);
+        detailsButton_->setArrowType(on ? Qt::DownArrow : Qt::RightArrow);
+    });
 
     auto* options = new QVBoxLayout;
     live_ = new QCheckBox(tr("Check while editing"), page);
-    live_->setChecked(true);
+    live_->setChecked(session_.liveCheck());
     live_->setToolTip(tr("Re-run the static equilibrium analysis in the background after every edit"));
     colourByTension_ = new QCheckBox(tr("Colour strings by tension"), page);
     colourByTension_->setChecked(true);
@@ -72,42 +116,47 @@ PhysicsDock::PhysicsDock(model::Document& document, views::ViewLayout& layout, Q
     cancel_ = new QPushButton(tr("Stop"), page);
     int slot = 0;
     for (QPushButton* b : {simulate_, pause_, step_, reset_, cancel_}) {
+        b->setMinimumWidth(40);
+        b->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
         controls->addWidget(b, slot / 3, slot % 3);
         ++slot;
     }
     column->addLayout(controls);
-    simTime_ = new QLabel(page);
+    simTime_ = wrapping(new QLabel(page));
     column->addWidget(simTime_);
 
     auto* splitter = new QSplitter(Qt::Vertical, page);
-    hoops_ = new QTreeWidget(splitter);
-    hoops_->setObjectName(QStringLiteral("PhysicsHoops"));
-    hoops_->setHeaderLabels({tr("Hoop"), tr("Sag (mm)"), tr("Turn (°)"), tr("Unbalanced (N)")});
-    hoops_->setRootIsDecorated(false);
-    hoops_->setMinimumHeight(60);
-    hoops_->header()->setStretchLastSection(false);
-    hoops_->header()->setSectionResizeMode(0, QHeaderView::Stretch);
-
+    // Charts in a narrow panel: small label fonts and few ticks keep the axis labels whole.
+    QFont small = font();
+    small.setPointSizeF(std::max(6.0, small.pointSizeF() * 0.8));
     energyChart_ = new QChart;
     energyChart_->setTitle(tr("Kinetic energy"));
     energyChart_->legend()->hide();
+    energyChart_->setMargins(QMargins(2, 2, 2, 2));
     energy_ = new QLineSeries(energyChart_);
     energyChart_->addSeries(energy_);
     energyX_ = new QValueAxis(energyChart_);
     energyX_->setTitleText(tr("s"));
     energyY_ = new QValueAxis(energyChart_);
     energyY_->setTitleText(tr("mJ"));
+    for (QValueAxis* axis : {energyX_, energyY_}) {
+        axis->setLabelsFont(small);
+        axis->setTitleFont(small);
+        axis->setTickCount(3);
+        axis->setLabelFormat(QStringLiteral("%.3g"));
+    }
     energyChart_->addAxis(energyX_, Qt::AlignBottom);
     energyChart_->addAxis(energyY_, Qt::AlignLeft);
     energy_->attachAxis(energyX_);
     energy_->attachAxis(energyY_);
     auto* energyView = new QChartView(energyChart_, splitter);
     energyView->setRenderHint(QPainter::Antialiasing);
-    energyView->setMinimumHeight(90);
+    energyView->setMinimumHeight(120);
 
     auto* histogramChart = new QChart;
     histogramChart->setTitle(tr("Strings by tension / breaking load"));
     histogramChart->legend()->hide();
+    histogramChart->setMargins(QMargins(2, 2, 2, 2));
     histogram_ = new QBarSet(tr("strings"));
     for (int i = 0; i < kHistogramBins; ++i)
         *histogram_ << 0;
@@ -116,101 +165,102 @@ PhysicsDock::PhysicsDock(model::Document& document, views::ViewLayout& layout, Q
     histogramChart->addSeries(bars);
     auto* categories = new QBarCategoryAxis(histogramChart);
     for (int i = 0; i < kHistogramBins; ++i)
-        categories->append(i + 1 < kHistogramBins ? QStringLiteral("%1").arg(i * 10) : QStringLiteral("≥90%"));
+        categories->append(i + 1 < kHistogramBins ? QStringLiteral("%1").arg(i * 10) : QStringLiteral("≥90"));
+    categories->setLabelsFont(small);
+    categories->setTitleText(tr("% of the breaking load"));
+    categories->setTitleFont(small);
     histogramY_ = new QValueAxis(histogramChart);
+    histogramY_->setLabelsFont(small);
+    histogramY_->setLabelFormat(QStringLiteral("%d"));
+    histogramY_->setTickCount(3);
     histogramChart->addAxis(categories, Qt::AlignBottom);
     histogramChart->addAxis(histogramY_, Qt::AlignLeft);
     bars->attachAxis(categories);
     bars->attachAxis(histogramY_);
     auto* histogramView = new QChartView(histogramChart, splitter);
-    histogramView->setMinimumHeight(90);
-    selfStress_ = new SelfStressPlot(document_, selection, splitter);
+    histogramView->setMinimumHeight(120);
+    selfStress_ = new SelfStressPlot(document_, &session_.selection(), splitter);
+    // The plots take the panel's width, whatever it is (they would otherwise widen the page).
+    splitter->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Expanding);
+    splitter->setMinimumWidth(120);
     column->addWidget(splitter, 1);
-    // In a scroll area: a short window keeps its size and the panel scrolls.
-    auto* scroll = new QScrollArea(this);
-    scroll->setWidgetResizable(true);
-    scroll->setFrameShape(QFrame::NoFrame);
-    scroll->setWidget(page);
-    setWidget(scroll);
+    // In a scroll area that scrolls only up and down: a short window keeps the panel usable, and
+    // nothing hides behind a horizontal scroll bar.
+    scroll_ = new QScrollArea(this);
+    scroll_->setWidgetResizable(true);
+    scroll_->setFrameShape(QFrame::NoFrame);
+    scroll_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    scroll_->setWidget(page);
+    setWidget(scroll_);
 
-    debounce_ = new QTimer(this);
-    debounce_->setSingleShot(true);
-    debounce_->setInterval(150);
-    connect(debounce_, &QTimer::timeout, this, [this] {
-        if (live_->isChecked())
-            runner_.requestStaticAnalysis(document_);
+    connect(&session_, &EditorSession::verdictChanged, this, &PhysicsDock::showVerdict);
+    connect(&session_, &EditorSession::simulationStarted, this, [this] {
+        energy_->clear();
+        verdictLabel_->setText(tr("Simulating…"));
+        verdictLabel_->setStyleSheet(QString());
     });
-    // Every edit schedules a check; a burst of edits (a drag) leads to one.
-    using model::Document;
-    for (auto signal : {&Document::hoopAdded, &Document::hoopRemoved, &Document::hoopGeometryChanged,
-                        &Document::hoopPoseChanged, &Document::hoopMaterialChanged})
-        connect(&document_, signal, this, &PhysicsDock::scheduleStaticCheck);
-    for (auto signal : {&Document::stringingAdded, &Document::stringingRemoved, &Document::stringingChanged})
-        connect(&document_, signal, this, &PhysicsDock::scheduleStaticCheck);
-    for (auto signal : {&Document::hookAdded, &Document::hookRemoved, &Document::hookChanged})
-        connect(&document_, signal, this, &PhysicsDock::scheduleStaticCheck);
-    connect(&document_, &Document::sceneChanged, this, &PhysicsDock::scheduleStaticCheck);
-    connect(&document_, &Document::documentReset, this, [this] {
+    // The parts table follows the document at once: an erased part leaves it before the next check.
+    connect(&document_, &model::Document::hoopRemoved, this, [this](model::HoopId id) {
+        for (int i = parts_->topLevelItemCount() - 1; i >= 0; --i)
+            if (parts_->topLevelItem(i)->data(0, Qt::UserRole).toULongLong() == id.value)
+                delete parts_->takeTopLevelItem(i);
+    });
+    connect(&document_, &model::Document::hoopAppearanceChanged, this, [this](model::HoopId id) {
+        const model::Hoop* hoop = document_.hoop(id);
+        for (int i = 0; hoop && i < parts_->topLevelItemCount(); ++i)
+            if (parts_->topLevelItem(i)->data(0, Qt::UserRole).toULongLong() == id.value && !hoop->name.isEmpty())
+                parts_->topLevelItem(i)->setText(0, hoop->name);
+    });
+    connect(&document_, &model::Document::documentReset, this, [this] {
         stopAnimation();
-        scheduleStaticCheck();
+        parts_->clear();
+        verdictLabel_->setText(tr("Checking…"));
+        verdictLabel_->setStyleSheet(QString());
+        problems_->clear();
     });
+    physics::PhysicsRunner& runner = session_.physics();
+    connect(&runner, &physics::PhysicsRunner::simulationFrame, this, &PhysicsDock::showFrame);
+    connect(&runner, &physics::PhysicsRunner::simulationStateChanged, this, &PhysicsDock::updateButtons);
+    connect(&runner, &physics::PhysicsRunner::simulationCancelled, this, [this] { stopAnimation(); });
 
-    connect(&runner_, &physics::PhysicsRunner::staticAnalysisReady, this,
-            [this](const physics::StaticResult& result) {
-                if (runner_.simulationState() == physics::PhysicsRunner::SimulationState::Idle)
-                    showVerdict(result.verdict, false);
-            });
-    connect(&runner_, &physics::PhysicsRunner::simulationFrame, this, &PhysicsDock::showFrame);
-    connect(&runner_, &physics::PhysicsRunner::simulationFinished, this,
-            [this](const physics::SimulationResult& result) { showVerdict(result.verdict, true); });
-    connect(&runner_, &physics::PhysicsRunner::simulationStateChanged, this, &PhysicsDock::updateButtons);
-    connect(&runner_, &physics::PhysicsRunner::simulationCancelled, this, [this] { stopAnimation(); });
-
-    connect(live_, &QCheckBox::toggled, this, &PhysicsDock::setLiveCheck);
+    connect(live_, &QCheckBox::toggled, this, [this](bool on) { session_.setLiveCheck(on); });
     connect(colourByTension_, &QCheckBox::toggled, this, [this](bool on) {
         if (!on)
             layout_.clearStringTensions();
-        else if (hasVerdict_)
-            showVerdict(verdict_, verdict_.simulated);
+        else if (session_.hasVerdict())
+            showVerdict();
     });
     connect(simulate_, &QPushButton::clicked, this, &PhysicsDock::startSimulation);
     connect(pause_, &QPushButton::clicked, this, [this] {
-        if (runner_.simulationState() == physics::PhysicsRunner::SimulationState::Paused)
-            runner_.resume();
+        physics::PhysicsRunner& r = session_.physics();
+        if (r.simulationState() == physics::PhysicsRunner::SimulationState::Paused)
+            r.resume();
         else
-            runner_.pause();
+            r.pause();
     });
-    connect(step_, &QPushButton::clicked, this, [this] { runner_.step(); });
+    connect(step_, &QPushButton::clicked, this, [this] { session_.physics().step(); });
     connect(reset_, &QPushButton::clicked, this, [this] {
-        runner_.reset();
+        session_.physics().reset();
         energy_->clear();
     });
-    connect(cancel_, &QPushButton::clicked, this, [this] { runner_.cancel(); });
+    connect(cancel_, &QPushButton::clicked, this, [this] { session_.physics().cancel(); });
     updateButtons();
-    scheduleStaticCheck();
+    if (session_.hasVerdict())
+        showVerdict();
 }
 
 PhysicsDock::~PhysicsDock() = default;
 
+physics::PhysicsRunner& PhysicsDock::runner() { return session_.physics(); }
+const physics::DocumentVerdict& PhysicsDock::verdict() const { return session_.verdict(); }
+bool PhysicsDock::hasVerdict() const { return session_.hasVerdict(); }
+
 void PhysicsDock::setLiveCheck(bool on) {
     live_->setChecked(on);
-    if (on)
-        scheduleStaticCheck();
+    session_.setLiveCheck(on);
 }
 
-void PhysicsDock::scheduleStaticCheck() {
-    if (live_->isChecked())
-        debounce_->start();
-}
-
-void PhysicsDock::startSimulation() {
-    energy_->clear();
-    physics::SimulationRunOptions options;
-    options.verdict.settle.maxSeconds = 20.0;
-    runner_.startSimulation(document_, options);
-    verdictLabel_->setText(tr("Simulating…"));
-    verdictLabel_->setStyleSheet(QString());
-}
+void PhysicsDock::startSimulation() { session_.startSimulation(); }
 
 void PhysicsDock::stopAnimation() {
     layout_.setPoseOverrides({});
@@ -234,32 +284,56 @@ void PhysicsDock::showFrame(const physics::SimulationFrame& frame) {
 }
 
 QString PhysicsDock::verdictText() const { return verdictLabel_->text(); }
+QString PhysicsDock::problemsText() const {
+    QTextDocument doc;
+    doc.setHtml(problems_->text());
+    return doc.toPlainText();
+}
+QString PhysicsDock::detailsText() const { return figures_->text(); }
 int PhysicsDock::energySamples() const { return energy_->count(); }
 
-void PhysicsDock::showVerdict(const physics::DocumentVerdict& verdict, bool simulated) {
-    verdict_ = verdict;
-    hasVerdict_ = true;
-    if (!verdict.valid) {
-        verdictLabel_->setText(tr("Cannot check: %1").arg(verdict.reasons.join(QStringLiteral("; "))));
-        verdictLabel_->setStyleSheet(QStringLiteral("color: #a05000;"));
-    } else if (verdict.stable) {
-        // Say how it holds: from hooks, on the ground, or both.
-        const bool stands = !verdict.standing.isEmpty(), hangs = !verdict.hooks.empty();
-        const QString how = stands && hangs ? tr("Stable — it holds as drawn")
-                            : stands        ? tr("Stable — it stands as drawn")
-                                            : tr("Stable — it hangs as drawn");
-        verdictLabel_->setText(simulated ? tr("Stable (simulated)") : how);
-        verdictLabel_->setStyleSheet(QStringLiteral("color: #1d7a2e;"));
-    } else {
-        verdictLabel_->setText(tr("Unstable: %1").arg(verdict.reasons.join(QStringLiteral("; "))));
-        verdictLabel_->setStyleSheet(QStringLiteral("color: #b3261e;"));
+void PhysicsDock::showVerdict() {
+    const physics::DocumentVerdict& verdict = session_.verdict();
+    const physics::Diagnosis& diagnosis = session_.diagnosis();
+    const bool simulated = verdict.simulated;
+    // The headline: the diagnosis' one line, or the state when the diagnosis is not of this verdict.
+    QString headline = diagnosis.headline;
+    if (headline.isEmpty())
+        headline = verdict.stable ? tr("Stable") : tr("Unstable");
+    if (simulated && !diagnosis.empty)
+        headline += tr(" (simulated)");
+    verdictLabel_->setText(headline);
+    verdictLabel_->setStyleSheet(diagnosis.empty  ? QString()
+                                 : !verdict.valid ? QStringLiteral("color: #a05000;")
+                                 : verdict.stable ? QStringLiteral("color: #1d7a2e;")
+                                                  : QStringLiteral("color: #b3261e;"));
+    // The three most important problems, each with its cause and a fix.
+    QStringList items;
+    int shown = 0;
+    for (const physics::Problem& p : diagnosis.problems) {
+        if (shown == 3)
+            break;
+        ++shown;
+        QString item = QStringLiteral("<p style='margin:0 0 6px 0'><b>%1.</b> %2").arg(shown).arg(p.text.toHtmlEscaped());
+        if (!p.suggestion.isEmpty())
+            item += QStringLiteral("<br/><i>%1</i> %2").arg(tr("Fix:"), p.suggestion.toHtmlEscaped());
+        items << item + QStringLiteral("</p>");
     }
+    if (int(diagnosis.problems.size()) > shown)
+        items << QStringLiteral("<p style='margin:0'>%1</p>")
+                     .arg(tr("… and %n more (Details)", nullptr, int(diagnosis.problems.size()) - shown).toHtmlEscaped());
+    problems_->setText(items.join(QString()));
+    problems_->setVisible(!items.isEmpty());
+
+    // Details: every figure and reason.
     QStringList lines;
     const physics::StaticAnalysis& statics = verdict.statics;
+    for (const QString& r : verdict.reasons)
+        lines << QStringLiteral("• ") + r;
     if (statics.prestressed)
         lines << (verdict.canHangAsDesigned ? tr("Prestressed; it would also hang as drawn without the prestress")
                                             : tr("Prestressed: the pretension holds it as drawn (slack strings alone could not)"));
-    else
+    else if (!diagnosis.empty)
         lines << tr("Can hang as drawn: %1").arg(verdict.canHangAsDesigned ? tr("yes") : tr("no"));
     if (statics.selfStressStates > 0)
         lines << tr("%n self-stress state(s)%1 · smallest singular value %2", nullptr, statics.selfStressStates)
@@ -270,11 +344,17 @@ void PhysicsDock::showVerdict(const physics::DocumentVerdict& verdict, bool simu
                      .arg(statics.smallestSingularValue, 0, 'g', 2);
     for (const QString& line : verdict.standing)
         lines << line;
-    lines << tr("Largest sag %1 mm, turn %2°").arg(verdict.maxDisplacementMm, 0, 'f', 1).arg(verdict.maxRotationDeg, 0, 'f', 1);
-    lines << tr("Peak string tension %1 N · %2 of %3 strings slack")
-                 .arg(verdict.peakTensionN, 0, 'f', 2)
-                 .arg(verdict.slackStrings)
-                 .arg(verdict.stringCount);
+    // No figure from a solve that did not converge is shown as a result.
+    if (diagnosis.elasticFiguresValid || simulated)
+        lines << tr("Largest sag %1 mm, turn %2°").arg(verdict.maxDisplacementMm, 0, 'f', 1).arg(verdict.maxRotationDeg, 0, 'f', 1);
+    else if (statics.elastic.solved && !statics.elastic.converged)
+        lines << tr("The elastic solve did not converge in %n iteration(s): no sag or tension figures", nullptr,
+                    statics.elastic.iterations);
+    if (diagnosis.elasticFiguresValid || simulated || !statics.elastic.solved)
+        lines << tr("Peak string tension %1 N · %2 of %3 strings slack")
+                     .arg(verdict.peakTensionN, 0, 'f', 2)
+                     .arg(verdict.slackStrings)
+                     .arg(verdict.stringCount);
     for (const physics::StringingReport& s : verdict.stringings)
         if (s.utilisation >= 0.5)
             lines << tr("“%1”: peak %2 N = %3 % of the breaking load").arg(s.name).arg(s.peakTensionN, 0, 'f', 1).arg(100 * s.utilisation, 0, 'f', 0);
@@ -284,30 +364,55 @@ void PhysicsDock::showVerdict(const physics::DocumentVerdict& verdict, bool simu
         lines << (verdict.diverged ? tr("The simulation diverged")
                                    : verdict.settled ? tr("Settled after %1 s").arg(verdict.timeToSettle, 0, 'f', 2)
                                                      : tr("Did not settle within %1 s").arg(verdict.simulatedSeconds, 0, 'f', 1));
-    else
+    else if (!diagnosis.empty)
         lines << tr("Static analysis took %1 ms").arg(verdict.staticMilliseconds, 0, 'f', 1);
     for (const QString& w : verdict.warnings)
         lines << QStringLiteral("⚠ ") + w;
     figures_->setText(lines.join(QLatin1Char('\n')));
 
-    hoops_->clear();
-    for (const physics::HoopReport& h : verdict.hoops) {
-        auto* item = new QTreeWidgetItem(hoops_);
-        item->setText(0, h.name);
-        item->setText(1, QString::number(h.displacementMm, 'f', 2));
-        item->setText(2, QString::number(h.rotationDeg, 'f', 2));
-        item->setText(3, QString::number(h.residualN, 'f', 3));
-        if (!h.hangsAsDesigned && !h.heldByPrestress)
-            item->setForeground(0, QColor(0xb3, 0x26, 0x1e));
-        if (h.heldByPrestress)
-            item->setToolTip(0, tr("Held as drawn by the strings' prestress"));
-        if (!h.connectedToWorld)
-            item->setToolTip(0, tr("Not connected to any hook"));
-    }
+    showParts();
     updateHistogram(verdict);
     if (colourByTension_->isChecked())
         for (const physics::StringingReport& s : verdict.stringings)
             layout_.setStringTensions(s.id, s.tensionsN);
+}
+
+void PhysicsDock::showParts() {
+    const physics::Diagnosis& diagnosis = session_.diagnosis();
+    parts_->clear();
+    auto figure = [](const std::optional<double>& v, int decimals) {
+        return v ? QString::number(*v, 'f', decimals) : QStringLiteral("–");
+    };
+    for (const physics::PartDistance& p : diagnosis.partsByDistance) {
+        if (!document_.hoop(p.id))
+            continue;   // erased since the check
+        auto* item = new QTreeWidgetItem(parts_);
+        item->setText(0, p.name);
+        item->setData(0, Qt::UserRole, QVariant::fromValue<qulonglong>(p.id.value));
+        item->setText(1, p.status);
+        item->setText(2, figure(p.displacementMm, 2));
+        item->setText(3, figure(p.rotationDeg, 2));
+        item->setText(4, QString::number(p.residualN, 'f', 3));
+        if (!p.holds)
+            for (int c = 0; c < 2; ++c)
+                item->setForeground(c, QColor(0xb3, 0x26, 0x1e));
+        item->setToolTip(0, p.holds ? tr("Holds as drawn") : tr("%1: %2 % of its weight unbalanced").arg(p.status).arg(100.0 * p.residualFraction, 0, 'f', 1));
+    }
+}
+
+void PhysicsDock::partActivated(quint64 hoopId) {
+    const model::HoopId id(hoopId);
+    const model::Hoop* hoop = document_.hoop(id);
+    if (!hoop)
+        return;
+    session_.selection().select(views::SelectionItem::hoop(id));
+    // Frame it: the box of its surface, in every view.
+    const sweep::TriangleMesh& mesh = document_.solid(id).mesh();
+    const Eigen::Isometry3d t = document_.hoopTransform(id);
+    Eigen::AlignedBox3d box;
+    for (size_t i = 0; i + 2 < mesh.positions.size(); i += 3)
+        box.extend(t * Eigen::Vector3d(mesh.positions[i], mesh.positions[i + 1], mesh.positions[i + 2]));
+    layout_.frameBox(box);
 }
 
 void PhysicsDock::updateHistogram(const physics::DocumentVerdict& verdict) {
@@ -327,7 +432,7 @@ void PhysicsDock::updateHistogram(const physics::DocumentVerdict& verdict) {
 
 void PhysicsDock::updateButtons() {
     using State = physics::PhysicsRunner::SimulationState;
-    const State state = runner_.simulationState();
+    const State state = session_.physics().simulationState();
     const bool active = state == State::Running || state == State::Paused;
     simulate_->setText(state == State::Idle ? tr("Simulate") : tr("Restart"));
     pause_->setEnabled(active);

@@ -1,8 +1,10 @@
-// PhysicsDock: does it hold? The instant static check re-runs in the background after every edit
-// and colours the strings by tension; the Bullet simulation runs in a worker thread with
-// start / pause / step / reset / cancel while the views animate it. Shows the verdict with its
-// figures, each hoop's sag, a plot of kinetic energy over time, a tension histogram and the teaching
-// view of how near the design is to a self-stress (SelfStressPlot).
+// PhysicsDock: does it hold? It observes the editor session's physics (the live static check after
+// every edit, the simulation) and shows the verdict as a designer can act on it: a one-line
+// headline, the three most important problems each with its cause and a suggested fix, a table of
+// the parts sorted by how far each is from holding (click a row: the part is selected and framed),
+// and the full figures behind a Details button. Below: the simulation controls (start / pause /
+// step / reset / stop, the views animate it), kinetic energy over time, a tension histogram and the
+// teaching view of how near the design is to a self-stress (SelfStressPlot). Owns no service.
 #pragma once
 
 #include "physics/PhysicsRunner.h"
@@ -12,7 +14,8 @@
 class QCheckBox;
 class QLabel;
 class QPushButton;
-class QTimer;
+class QScrollArea;
+class QToolButton;
 class QTreeWidget;
 
 QT_BEGIN_NAMESPACE
@@ -27,46 +30,54 @@ namespace model {
 class Document;
 }
 namespace views {
-class SelectionModel;
 class ViewLayout;
 }
 
 namespace app {
 
+class EditorSession;
+class SelfStressPlot;
+
 class PhysicsDock : public QDockWidget {
     Q_OBJECT
 public:
-    /// `selection` (may be null) is what the teaching view's "selected part" parameters vary.
-    PhysicsDock(model::Document& document, views::ViewLayout& layout, QWidget* parent = nullptr,
-                const views::SelectionModel* selection = nullptr);
+    PhysicsDock(EditorSession& session, views::ViewLayout& layout, QWidget* parent = nullptr);
     ~PhysicsDock() override;
 
-    physics::PhysicsRunner& runner() { return runner_; }
+    physics::PhysicsRunner& runner();
     /// The verdict last shown (static or simulated).
-    const physics::DocumentVerdict& verdict() const { return verdict_; }
-    bool hasVerdict() const { return hasVerdict_; }
+    const physics::DocumentVerdict& verdict() const;
+    bool hasVerdict() const;
+    /// The headline shown (one line of plain words).
     QString verdictText() const;
-    class SelfStressPlot* selfStressPlot() const { return selfStress_; }
+    /// The problems shown under the headline (plain text, one per line).
+    QString problemsText() const;
+    /// The full figures and reasons (what Details shows).
+    QString detailsText() const;
     int energySamples() const;
+    QTreeWidget* partsTable() const { return parts_; }
+    QScrollArea* scrollArea() const { return scroll_; }
+    SelfStressPlot* selfStressPlot() const { return selfStress_; }
 
     void setLiveCheck(bool on);
     void startSimulation();
 
 private:
-    void scheduleStaticCheck();
-    void showVerdict(const physics::DocumentVerdict& verdict, bool simulated);
+    void showVerdict();
+    void showParts();
     void showFrame(const physics::SimulationFrame& frame);
     void updateHistogram(const physics::DocumentVerdict& verdict);
     void updateButtons();
     void stopAnimation();
+    void partActivated(quint64 hoopId);
 
+    EditorSession& session_;
     model::Document& document_;
     views::ViewLayout& layout_;
-    physics::PhysicsRunner runner_;
-    physics::DocumentVerdict verdict_;
-    bool hasVerdict_ = false;
-    QTimer* debounce_;
+    QScrollArea* scroll_;
     QLabel* verdictLabel_;
+    QLabel* problems_;
+    QToolButton* detailsButton_;
     QLabel* figures_;
     QLabel* simTime_;
     QCheckBox* live_;
@@ -76,8 +87,8 @@ private:
     QPushButton* step_;
     QPushButton* reset_;
     QPushButton* cancel_;
-    QTreeWidget* hoops_;
-    class SelfStressPlot* selfStress_ = nullptr;
+    QTreeWidget* parts_;
+    SelfStressPlot* selfStress_ = nullptr;
     QChart* energyChart_;
     QLineSeries* energy_;
     QValueAxis* energyX_;

@@ -52,12 +52,15 @@ SelfStressPlot::SelfStressPlot(model::Document& document, const views::Selection
     plotButton_ = new QPushButton(tr("Plot"), this);
     plotButton_->setObjectName(QStringLiteral("SelfStressPlotButton"));
     plotButton_->setToolTip(tr("Compute the smallest singular value along the parameter"));
-    grid->addWidget(parameter_, 0, 0);
-    grid->addWidget(struts_, 0, 1);
-    grid->addWidget(plotButton_, 0, 2);
+    parameter_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
+    parameter_->setMinimumWidth(80);
+    grid->addWidget(parameter_, 0, 0, 1, 2);
+    grid->addWidget(struts_, 1, 0);
+    grid->addWidget(plotButton_, 1, 1);
     note_ = new QLabel(this);
     note_->setWordWrap(true);
-    grid->addWidget(note_, 1, 0, 1, 3);
+    note_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+    grid->addWidget(note_, 2, 0, 1, 2);
 
     chart_ = new QChart;
     chart_->setTitle(tr("How near a self-stress: σmin / σmax"));
@@ -85,7 +88,7 @@ SelfStressPlot::SelfStressPlot(model::Document& document, const views::Selection
     auto* view = new QChartView(chart_, this);
     view->setRenderHint(QPainter::Antialiasing);
     view->setMinimumHeight(150);
-    grid->addWidget(view, 2, 0, 1, 3);
+    grid->addWidget(view, 3, 0, 1, 2);
 
     connect(plotButton_, &QPushButton::clicked, this, &SelfStressPlot::plot);
     connect(parameter_, &QComboBox::currentIndexChanged, this, [this](int index) { struts_->setEnabled(index == 0); });

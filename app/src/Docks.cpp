@@ -1,6 +1,7 @@
 // The dock panels of the main window (see Docks.h).
 #include "Docks.h"
 
+#include "app/EditorSession.h"
 #include "app/MainWindow.h"
 #include "docks/DevicesDock.h"
 #include "docks/OutlinerDock.h"
@@ -16,14 +17,15 @@
 
 namespace app {
 
-Docks::Docks(MainWindow& window, model::Document& document, views::SelectionModel& selection,
-             views::ViewLayout& layout, input::CursorHub& cursors) {
+Docks::Docks(MainWindow& window, EditorSession& session, views::ViewLayout& layout, input::CursorHub& cursors) {
+    model::Document& document = session.document();
+    views::SelectionModel& selection = session.selection();
     outliner_ = new OutlinerDock(document, selection, layout, &window);
     QObject::connect(outliner_, &OutlinerDock::deleteRequested, &window, &MainWindow::deleteSelection);
     properties_ = new PropertiesDock(document, selection, &window);
     patterns_ = new PatternEditorDock(document, selection, &window);
     shapes_ = new ShapeLibraryDock(document, selection, &window);
-    physics_ = new PhysicsDock(document, layout, &window, &selection);
+    physics_ = new PhysicsDock(session, layout, &window);
     devices_ = new DevicesDock(cursors, &window);
     history_ = new QDockWidget(QObject::tr("History"), &window);
     history_->setObjectName(QStringLiteral("HistoryDock"));

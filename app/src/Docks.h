@@ -1,5 +1,5 @@
-// Docks: creates the editor's dock panels — Outliner, Properties, Pattern editor, History and
-// Shape library — and adds them to the main window with toggle actions in the View menu.
+// Docks: creates the editor's dock panels — Outliner, Properties, Pattern editor, Physics, History,
+// Shape library and Devices — and adds them to the main window with toggle actions in the View menu.
 #pragma once
 
 #include <QList>
@@ -21,6 +21,7 @@ class ViewLayout;
 
 namespace app {
 
+class EditorSession;
 class MainWindow;
 class OutlinerDock;
 class PropertiesDock;
@@ -31,8 +32,7 @@ class ShapeLibraryDock;
 
 class Docks {
 public:
-    Docks(MainWindow& window, model::Document& document, views::SelectionModel& selection,
-          views::ViewLayout& layout, input::CursorHub& cursors);
+    Docks(MainWindow& window, EditorSession& session, views::ViewLayout& layout, input::CursorHub& cursors);
     void addTo(QMainWindow* window, QMenu* viewMenu);
 
     OutlinerDock* outliner() const { return outliner_; }

@@ -5,11 +5,13 @@
 #include "BuildSheetDialog.h"
 #include "DocumentFiles.h"
 #include "PreferencesDialog.h"
-#include "TensegrityActions.h"
+#include "PhysicsActions.h"
+#include "TemplateActions.h"
 #include "Docks.h"
 #include "ExportDialog.h"
 #include "ExportImageDialog.h"
 #include "ImportMeshDialog.h"
+#include "app/EditorSession.h"
 #include "app/Version.h"
 #include "model/Document.h"
 #include "model/UndoMacro.h"
@@ -67,16 +69,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     setCorner(Qt::TopRightCorner, Qt::RightDockWidgetArea);
     setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
 
-    document_ = new model::Document(this);
-    selection_ = new views::SelectionModel(this);
+    // The session owns the document, the selection and the physics; everything here observes it.
+    session_ = new EditorSession(this);
+    document_ = &session_->document();
+    selection_ = &session_->selection();
     layout_ = new views::ViewLayout(*document_, selection_, this);
     setCentralWidget(layout_);
-    // Objects that disappear (undo, eraser, load) leave the selection.
-    connect(document_, &model::Document::hoopRemoved, selection_, [this] { selection_->prune(*document_); });
-    connect(document_, &model::Document::sectorRemoved, selection_, [this] { selection_->prune(*document_); });
-    connect(document_, &model::Document::stringingRemoved, selection_, [this] { selection_->prune(*document_); });
-    connect(document_, &model::Document::hookRemoved, selection_, [this] { selection_->prune(*document_); });
-    connect(document_, &model::Document::documentReset, selection_, [this] { selection_->clear(); });
 
     files_ = new DocumentFiles(*document_, this, this);
     connect(files_, &DocumentFiles::currentPathChanged, this, &MainWindow::updateTitle);
@@ -100,14 +98,15 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     cursorTools_ = new CursorToolDriver(*cursors_, *document_, *selection_, *layout_,
                                         *static_cast<PaintTool*>(tools_->tool(tr("Paint"))), this);
 
-    tensegrity_ = new TensegrityActions(*document_, *layout_, *files_, this, this);
-    connect(tensegrity_, &TensegrityActions::message, this,
-            [this](const QString& message) { statusBar()->showMessage(message, 10000); });
+    physicsActions_ = new PhysicsActions(*session_, *layout_, this, this);
+    templateActions_ = new TemplateActions(*files_, *layout_, this, this);
+    for (QObject* reactions : {static_cast<QObject*>(physicsActions_), static_cast<QObject*>(templateActions_)})
+        connect(reactions, SIGNAL(message(QString)), this, SLOT(showStatusMessage(QString)));
     createActions();
     createMenus();
     createToolBar();
     createStatusBar();
-    docks_ = new Docks(*this, *document_, *selection_, *layout_, *cursors_);
+    docks_ = new Docks(*this, *session_, *layout_, *cursors_);
     docks_->addTo(this, viewMenu_);
     connect(cursorTools_, &CursorToolDriver::graspStarted, docks_->devices(),
             [this](const QString& cursor) { docks_->devices()->rumble(cursor); });
@@ -129,6 +128,8 @@ MainWindow::~MainWindow() {
 QUndoStack* MainWindow::undoStack() const { return &document_->undoStack(); }
 
 views::SceneView* MainWindow::viewport() const { return layout_->activeView(); }
+
+void MainWindow::showStatusMessage(const QString& message) { statusBar()->showMessage(message, 10000); }
 
 void MainWindow::updateTitle() {
     setWindowTitle(QStringLiteral("%1[*] — %2").arg(files_->displayName(), applicationName()));
@@ -266,7 +267,7 @@ void MainWindow::createMenus() {
     file->addAction(files_->newAction());
     QMenu* templates = file->addMenu(tr("New from &Template"));
     templates->setObjectName(QStringLiteral("NewFromTemplateMenu"));
-    templates->addAction(tensegrity_->newPrismAction());
+    templates->addActions(templateActions_->actions());
     file->addAction(files_->openAction());
     file->addMenu(files_->recentMenu());
     file->addSeparator();
@@ -351,7 +352,11 @@ void MainWindow::createMenus() {
 
     QMenu* physicsMenu = menuBar()->addMenu(tr("&Physics"));
     physicsMenu->setObjectName(QStringLiteral("PhysicsMenu"));
-    physicsMenu->addAction(tensegrity_->findFormAction());
+    physicsMenu->addAction(physicsActions_->checkNowAction());
+    physicsMenu->addAction(physicsActions_->simulateAction());
+    physicsMenu->addSeparator();
+    physicsMenu->addAction(physicsActions_->findFormAction());
+    physicsMenu->addAction(physicsActions_->makeItHangAction());
 
     QMenu* tools = menuBar()->addMenu(tr("&Tools"));
     tools->setObjectName(QStringLiteral("ToolsMenu"));

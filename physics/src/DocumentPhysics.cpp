@@ -349,7 +349,17 @@ DocumentVerdict reportStatic(const DocumentNames& names, const AdapterMap& map, 
         for (const std::string& e : statics.errors) v.reasons << QString::fromStdString(e);
         return v;
     }
-    const bool elastic = statics.elastic.solved;
+    if (map.bodies.empty()) {
+        // Nothing to hang: not "stable" (an empty verdict would read as "it hangs as drawn").
+        v.empty = true;
+        v.stable = v.staticStable = v.canHangAsDesigned = false;
+        v.reasons << QStringLiteral("nothing to check: the scene is empty");
+        return v;
+    }
+    // Figures of an elastic solve that did not converge are not results: tensions then come from
+    // the NNLS solution at the drawn pose, and sag is not judged on the unconverged poses.
+    const bool elastic = statics.elastic.solved && statics.elastic.converged;
+    v.elasticConverged = elastic;
     const double g = scene.gravity.norm();
     v.canHangAsDesigned = statics.canHangAsDesigned;
 
@@ -368,9 +378,11 @@ DocumentVerdict reportStatic(const DocumentNames& names, const AdapterMap& map, 
         h.residualN = b.residualForce;
         h.residualFraction = b.residualFraction;
         h.residualTorqueNm = b.residualTorque;
-        h.staticDisplacementMm = b.displacementNorm / kMetresPerMm;
-        h.staticRotationDeg = b.rotationAngle * kDegPerRad;
-        h.staticDisplacementVectorMm = b.displacement / kMetresPerMm;
+        if (elastic || !statics.elastic.solved) {   // unconverged poses are not results: left at 0
+            h.staticDisplacementMm = b.displacementNorm / kMetresPerMm;
+            h.staticRotationDeg = b.rotationAngle * kDegPerRad;
+            h.staticDisplacementVectorMm = b.displacement / kMetresPerMm;
+        }
         h.displacementMm = h.staticDisplacementMm;
         h.rotationDeg = h.staticRotationDeg;
         h.standsOnGround = !b.groundPoints.empty();
@@ -383,8 +395,8 @@ DocumentVerdict reportStatic(const DocumentNames& names, const AdapterMap& map, 
         if (h.standsOnGround)
             v.standing << QStringLiteral("%1 stands on the ground at %2 mm (%3 N)")
                               .arg(h.name, where.join(QStringLiteral(", ")), fmt(h.groundReactionN, 3));
-        h.withinTolerance = (h.hangsAsDesigned || h.heldByPrestress) && h.displacementMm <= options.maxDisplacementMm &&
-                            h.rotationDeg <= options.maxRotationDeg;
+        h.withinTolerance = (h.hangsAsDesigned || h.heldByPrestress) && (elastic || !statics.elastic.solved) &&
+                            h.displacementMm <= options.maxDisplacementMm && h.rotationDeg <= options.maxRotationDeg;
         v.maxDisplacementMm = std::max(v.maxDisplacementMm, h.displacementMm);
         v.maxRotationDeg = std::max(v.maxRotationDeg, h.rotationDeg);
         if (elastic && (h.displacementMm > options.maxDisplacementMm || h.rotationDeg > options.maxRotationDeg))
@@ -421,7 +433,7 @@ DocumentVerdict reportStatic(const DocumentNames& names, const AdapterMap& map, 
     if (statics.stability.evaluated && !statics.stability.stable)
         v.reasons << QStringLiteral("the static equilibrium is unstable (%1 negative stiffness modes)")
                          .arg(statics.stability.negativeModes);
-    if (elastic && !statics.elastic.converged)
+    if (statics.elastic.solved && !statics.elastic.converged)
         v.reasons << QStringLiteral("the elastic equilibrium did not converge (%1 iterations)")
                          .arg(statics.elastic.iterations);
     if (!sagging.isEmpty())

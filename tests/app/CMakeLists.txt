@@ -28,3 +28,5 @@ stringsculpt_add_test(tst_app_tensegrity_cli app SOURCES tst_tensegrity_cli.cpp 
 add_dependencies(tst_app_tensegrity_cli stringsculpt-cli)
 stringsculpt_add_test(tst_app_tensegrity_gui "app;gui" SOURCES tst_tensegrity_gui.cpp LIBS stringsculpt_app)
 target_include_directories(tst_app_tensegrity_gui PRIVATE ${PROJECT_SOURCE_DIR}/app)
+stringsculpt_add_test(tst_app_verdict_panel "app;gui" SOURCES tst_verdict_panel.cpp LIBS stringsculpt_app)
+target_include_directories(tst_app_verdict_panel PRIVATE ${PROJECT_SOURCE_DIR}/app)

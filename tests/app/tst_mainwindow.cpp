@@ -55,7 +55,7 @@ void TestMainWindow::hasMenusToolbarAndStatusBar() {
     for (QAction* action : window.menuBar()->actions())
         titles << action->text().remove(QLatin1Char('&'));
     QCOMPARE(titles, (QStringList{QStringLiteral("File"), QStringLiteral("Edit"), QStringLiteral("View"),
-                                  QStringLiteral("Tools"), QStringLiteral("Help")}));
+                                  QStringLiteral("Physics"), QStringLiteral("Tools"), QStringLiteral("Help")}));
     QVERIFY(window.findChild<QToolBar*>(QStringLiteral("MainToolBar")));
     QVERIFY(window.statusBar()->isVisible());
     QVERIFY(window.centralWidget() == &window.viewLayout());

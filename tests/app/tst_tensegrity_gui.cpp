@@ -11,7 +11,8 @@
 #include "physics/TensegrityTemplate.h"
 #include "src/DocumentFiles.h"
 #include "src/Docks.h"
-#include "src/TensegrityActions.h"
+#include "actions/PhysicsActions.h"
+#include "actions/TemplateActions.h"
 #include "src/TensegrityDialog.h"
 #include "views/SceneView.h"
 #include "views/Selection.h"
@@ -68,7 +69,7 @@ private slots:
         QVERIFY(QTest::qWaitForWindowExposed(&window));
         auto* menu = window.menuBar()->findChild<QMenu*>(QStringLiteral("NewFromTemplateMenu"));
         QVERIFY(menu);
-        QVERIFY(menu->actions().contains(window.tensegrity().newPrismAction()));
+        QVERIFY(menu->actions().contains(window.templateActions().tensegrityPrismAction()));
         // Drive the dialog as a user: 4 struts typed in, then Create.
         QTimer::singleShot(0, this, [] {
             auto* dialog = qobject_cast<app::TensegrityDialog*>(QApplication::activeModalWidget());
@@ -80,7 +81,7 @@ private slots:
             QPushButton* create = dialog->findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok);
             QTest::mouseClick(create, Qt::LeftButton);
         });
-        window.tensegrity().newPrismAction()->trigger();
+        window.templateActions().tensegrityPrismAction()->trigger();
         model::Document& d = window.document();
         QCOMPARE(int(d.hoops().size()), 4);
         QCOMPARE(int(d.stringings().size()), 12);
@@ -89,7 +90,7 @@ private slots:
         app::PhysicsDock* dock = window.docks().physics();
         QTRY_VERIFY_WITH_TIMEOUT(dock->hasVerdict() && dock->verdict().hoops.size() == 4, 10000);
         QVERIFY2(dock->verdict().stable, qPrintable(dock->verdictText()));
-        QCOMPARE(dock->verdictText(), QStringLiteral("Stable — it stands as drawn"));
+        QVERIFY2(dock->verdictText().startsWith(QStringLiteral("Stable: it stands as drawn")), qPrintable(dock->verdictText()));
     }
 
     void findFormIsOneUndoStep() {
@@ -106,16 +107,16 @@ private slots:
         model::Document& d = window.document();
         QVERIFY(std::abs(twistOf(d) - 165.0) < 0.5);
         auto* physicsMenu = window.menuBar()->findChild<QMenu*>(QStringLiteral("PhysicsMenu"));
-        QVERIFY(physicsMenu && physicsMenu->actions().contains(window.tensegrity().findFormAction()));
+        QVERIFY(physicsMenu && physicsMenu->actions().contains(window.physicsActions().findFormAction()));
         // The keyboard shortcut starts it; the parts glide, then the edit lands.
         const int before = d.undoStack().count();
         window.activateWindow();
         QVERIFY(QTest::qWaitForWindowActive(&window));
         QTest::keyClick(window.viewport(), Qt::Key_F, Qt::ControlModifier | Qt::AltModifier);
-        QTRY_VERIFY2_WITH_TIMEOUT(d.undoStack().count() == before + 1, qPrintable(window.tensegrity().lastMessage()), 5000);
+        QTRY_VERIFY2_WITH_TIMEOUT(d.undoStack().count() == before + 1, qPrintable(window.physicsActions().lastMessage()), 5000);
         QCOMPARE(d.undoStack().text(d.undoStack().count() - 1), QStringLiteral("Find form"));
         QVERIFY2(std::abs(twistOf(d) - 150.0) < 0.1, qPrintable(QString::number(twistOf(d))));
-        QVERIFY(window.tensegrity().lastMessage().startsWith("Found a prestressed form"));
+        QVERIFY(window.physicsActions().lastMessage().startsWith("Found a prestressed form"));
         d.undoStack().undo();
         QVERIFY(std::abs(twistOf(d) - 165.0) < 0.5);
         d.undoStack().redo();
@@ -136,7 +137,7 @@ private slots:
             QVERIFY2(box->text().contains("Nothing was changed"), qPrintable(box->text()));
             box->accept();
         });
-        QVERIFY(!window.tensegrity().findForm(0));
+        QVERIFY(!window.physicsActions().findForm(0));
         QCOMPARE(model::SculptFile::write(window.document().data()), before);
         QCOMPARE(window.document().undoStack().count(), 0);
     }

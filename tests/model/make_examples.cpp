@@ -1,7 +1,7 @@
 // make_examples: writes the example sculptures of resources/examples/ through the model's own
 // commands (so every file is valid by construction and byte-for-byte reproducible):
 // hyperboloid, gabo_s, reversible_pair, freehand, the tensegrity prisms (tensegrity_demo standing,
-// tensegrity_prism4, tensegrity_hanging), large and mesh_part.
+// tensegrity_prism4, tensegrity_hanging), large, unstable_twisting_tower and mesh_part.
 // Usage: make_examples SOURCE_DIR   (writes SOURCE_DIR/resources/examples/*.sculpt)
 #include <model/Document.h>
 #include <model/commands/HookCommands.h>
@@ -186,7 +186,8 @@ void freehand(Document& d)
     const SectorId a = addSector(d, loop, 40, sideFacing(d, loop, -Vec3::UnitZ()), 0, 0, "Stroke holes");
     const SectorId b = addSector(d, ring, 40, sideFacing(d, ring, Vec3::UnitZ()), 0, 0, "Ring holes");
     string(d, a, b, {"self_reversible", {{"k", 5}}}, QColor("#f2e8cf"), "Lattice");
-    hang(d, loop, {0.0, 0.5}, 300);
+    // Three hooks around the loop: two would leave its uneven bean shape tipping (1.7 % residual).
+    hang(d, loop, {0.0, 1.0 / 3.0, 2.0 / 3.0}, 300);
 }
 
 /// Tensegrity prisms from the template (physics/TensegrityTemplate.h): form-found, so that they are
@@ -204,15 +205,16 @@ void tensegrity(Document& d) { prism(d, 3, true); }
 void tensegrityPrism4(Document& d) { prism(d, 4, true); }
 void tensegrityHanging(Document& d) { prism(d, 3, false); }
 
-void large(Document& d)
+/// A tower of 50 rings, ring i turned i · spinDeg about the vertical, each pair of neighbours strung
+/// through `holes` holes a side with the pattern that `pattern(i)` gives for the i-th pair.
+void tower(Document& d, int holes, double spinDeg, PatternSpec (*pattern)(int), int hooks = 3)
 {
-    // A twisted tower of 50 rings, each pair of neighbours joined by 103 strings (5,047 in all).
-    const int rings = 50, holes = 103;
+    const int rings = 50;
     std::vector<HoopId> ids;
     for (int i = 0; i < rings; ++i) {
         const double diameter = std::round(350 + 150 * std::sin(i * 0.25));
         const QColor colour = QColor::fromHsv((i * 7) % 360, 120, 200);
-        const Eigen::Quaterniond spin(Eigen::AngleAxisd(i * 7.2 * kDeg, Vec3::UnitZ()));
+        const Eigen::Quaterniond spin(Eigen::AngleAxisd(i * spinDeg * kDeg, Vec3::UnitZ()));
         ids.push_back(addRing(d, QStringLiteral("Ring %1").arg(i + 1), diameter, 4 + (i % 5), at({0, 0, 2100.0 - 40 * i}, spin),
                               colour));
     }
@@ -223,8 +225,27 @@ void large(Document& d)
         if (i + 1 < rings) lower[i] = addSector(d, ids[i], holes, down, 0, 0, "Underside");
     }
     for (int i = 0; i + 1 < rings; ++i)
-        string(d, lower[i], upper[i + 1], {"shifted", {{"k", 3 + i % 4}}}, QColor::fromHsv((200 + i * 3) % 360, 60, 250));
-    hang(d, ids[0], {0.0, 1.0 / 3.0, 2.0 / 3.0}, 300);
+        string(d, lower[i], upper[i + 1], pattern(i), QColor::fromHsv((200 + i * 3) % 360, 60, 250),
+               QStringLiteral("Rings %1-%2").arg(i + 1).arg(i + 2));
+    if (hooks == 6) hang(d, ids[0], {0.0, 1.0 / 6.0, 2.0 / 6.0, 3.0 / 6.0, 4.0 / 6.0, 5.0 / 6.0}, 300);
+    else hang(d, ids[0], {0.0, 1.0 / 3.0, 2.0 / 3.0}, 300);
+}
+
+/// The big example that really hangs: every pair of rings strung with both rulings at once
+/// (self_reversible k: shifted k and its mirror), so the twists cancel on every ring — the rings
+/// are not turned against each other, which would make one ruling lean more than the other; 52
+/// holes a side, 104 strings a pair, 5,096 in all; six hooks, so that the whole tower of 4.4 kg
+/// sags less than 5 mm.
+void large(Document& d)
+{
+    tower(d, 52, 0.0, [](int i) { return PatternSpec{"self_reversible", {{"k", 1 + i % 3}}}; }, 6);
+}
+
+/// The example of the twist cause (large.sculpt until issue 14): every pair strung `shifted` the
+/// same way (103 strings a pair, 5,047 in all), so the tower untwists and cannot hang as drawn.
+void unstableTwistingTower(Document& d)
+{
+    tower(d, 103, 7.2, [](int i) { return PatternSpec{"shifted", {{"k", 3 + i % 4}}}; });
 }
 
 /// The hyperboloid beside an imported mesh part: a ring weight (Ø 80 mm, Ø 24 mm section, the
@@ -277,7 +298,7 @@ int main(int argc, char** argv)
         {"hyperboloid", hyperboloid}, {"gabo_s", gaboS},         {"reversible_pair", reversiblePair},
         {"freehand", freehand},       {"tensegrity_demo", tensegrity}, {"large", large},
         {"tensegrity_prism4", tensegrityPrism4}, {"tensegrity_hanging", tensegrityHanging},
-        {"mesh_part", meshPart},
+        {"mesh_part", meshPart},      {"unstable_twisting_tower", unstableTwistingTower},
     };
     for (const auto& [name, build] : examples) {
         Document d;

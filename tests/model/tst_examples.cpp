@@ -1,6 +1,7 @@
 // tst_examples: every file in resources/examples/ loads, validates, sweeps without errors and
 // saves back to the very same bytes; the required examples exist with sensible sizes, hooks to
-// hang from, and large.sculpt has >= 30 hoops and >= 3,000 strings while staying well under 1 MB.
+// hang from, and large.sculpt has >= 50 hoops and >= 5,000 strings while staying well under 1 MB;
+// unstable_twisting_tower.sculpt (the twist cause) is the same tower strung `shifted` one way.
 #include <model/Document.h>
 #include <model/SculptFile.h>
 
@@ -18,7 +19,8 @@ private:
 private slots:
     void requiredExamplesExist()
     {
-        for (const char* name : {"hyperboloid", "gabo_s", "reversible_pair", "freehand", "tensegrity_demo", "large"})
+        for (const char* name : {"hyperboloid", "gabo_s", "reversible_pair", "freehand", "tensegrity_demo", "large",
+                                 "unstable_twisting_tower"})
             QVERIFY2(examples().exists(QString::fromLatin1(name) + ".sculpt"), name);
     }
 
@@ -68,9 +70,20 @@ private slots:
     {
         Document d;
         QVERIFY(d.load(examples().filePath("large.sculpt")));
-        QVERIFY(d.hoops().size() >= 30);
-        QVERIFY(d.stringCount() >= 3000);
+        QVERIFY(d.hoops().size() >= 50);
+        QVERIFY(d.stringCount() >= 5000);
         QVERIFY(QFileInfo(examples().filePath("large.sculpt")).size() < 512 * 1024);
+        // Crossed: every stringing has both rulings, so that the tower does not untwist.
+        for (const Stringing& s : d.stringings()) QCOMPARE(s.pattern.name, QString("self_reversible"));
+    }
+
+    void twistingTowerLeansOneWay()
+    {
+        Document d;
+        QVERIFY(d.load(examples().filePath("unstable_twisting_tower.sculpt")));
+        QVERIFY(d.hoops().size() >= 50);
+        QVERIFY(d.stringCount() >= 5000);
+        for (const Stringing& s : d.stringings()) QCOMPARE(s.pattern.name, QString("shifted"));
     }
 };
 

@@ -15,3 +15,12 @@ endif()
 stringsculpt_add_test(tst_physics_pin_hooks physics SOURCES tst_pin_hooks.cpp LIBS physics)
 stringsculpt_add_test(tst_physics_mesh_parts physics SOURCES tst_mesh_parts.cpp LIBS physics)
 stringsculpt_add_test(tst_physics_tensegrity physics SOURCES tst_tensegrity.cpp LIBS physics)
+# The diagnosis (causes, suggestions) and "make it hang" (SuggestHooks), with the check and suggest
+# commands compiled in.
+stringsculpt_add_test(tst_physics_diagnosis physics
+  SOURCES tst_diagnosis.cpp ${PROJECT_SOURCE_DIR}/app/cli/CheckCli.cpp ${PROJECT_SOURCE_DIR}/app/cli/SuggestCli.cpp
+          ${PROJECT_SOURCE_DIR}/app/cli/CliArguments.cpp
+  LIBS physics)
+if(TARGET tst_physics_diagnosis)
+  target_include_directories(tst_physics_diagnosis PRIVATE ${PROJECT_SOURCE_DIR}/app/cli)
+endif()

@@ -52,8 +52,9 @@ private slots:
         QVERIFY2(text.code == 0 || text.code == 1, qPrintable(text.err));
         QVERIFY(text.err.isEmpty());
         const QString first = text.out.section('\n', 0, 0);
-        QVERIFY(first == "STABLE" || first.startsWith("UNSTABLE: "));
-        QCOMPARE(first == "STABLE", text.code == 0);
+        QVERIFY(first.startsWith("STABLE: ") || first.startsWith("UNSTABLE: "));
+        QCOMPARE(first.startsWith("STABLE: "), text.code == 0);
+        QVERIFY(text.out.contains("Parts by distance from holding ("));
         for (const char* part : {"Hoops (", "Stringings (", "Slack strings:", "Unsupported hoops:", "Contacts:", "Static:"})
             QVERIFY2(text.out.contains(part), part);
         qInfo().noquote() << file << "static:" << first;
@@ -64,7 +65,8 @@ private slots:
         const QJsonObject o = QJsonDocument::fromJson(json.out.toUtf8(), &pe).object();
         QCOMPARE(pe.error, QJsonParseError::NoError);
         QCOMPARE(o["stable"].toBool(), text.code == 0);
-        for (const char* key : {"reasons", "hoops", "strings", "contacts", "static", "hooks", "unsupported_hoops"})
+        for (const char* key : {"reasons", "hoops", "strings", "contacts", "static", "hooks", "unsupported_hoops",
+                                "headline", "problems", "parts_by_distance"})
             QVERIFY2(o.contains(key), key);
         QVERIFY(!o.contains("simulation"));
         QVERIFY(o["hoops"].toArray().size() > 0);
@@ -73,7 +75,12 @@ private slots:
         QVERIFY(o["strings"].toObject().contains("peak_tension_n"));
         QVERIFY(o["strings"].toObject().contains("slack"));
 
-        if (file == "large.sculpt") return;   // 50 hoops / 5,000 strings: static only, to keep the test short
+        // Every example not named for failing hangs (statics here, --simulate below).
+        const bool meantToFail = file == "cannot_hang_as_drawn.sculpt" || file.startsWith("unstable_");
+        QVERIFY2(meantToFail || text.code == 0, qPrintable(first));
+        if (meantToFail) QCOMPARE(text.code, 1);
+        // The towers (50 hoops / 5,000 strings): static only, to keep the test short.
+        if (file == "large.sculpt" || file == "unstable_twisting_tower.sculpt") return;
         QElapsedTimer timer;
         timer.start();
         const Run sim = check({path, "--json", "--simulate", "2"});
@@ -82,6 +89,7 @@ private slots:
         QVERIFY(s.contains("simulation"));
         QVERIFY(s.contains("static"));
         if (text.code == 1) QCOMPARE(sim.code, 1);   // both must pass
+        QVERIFY2(meantToFail || sim.code == 0, qPrintable(sim.out));
         qInfo().noquote() << file << "with --simulate 2:" << (sim.code == 0 ? "STABLE" : "UNSTABLE")
                           << QJsonDocument(s["reasons"].toArray()).toJson(QJsonDocument::Compact)
                           << "settled" << s["simulation"].toObject()["settled"].toBool() << "after"
@@ -115,8 +123,21 @@ private slots:
     {
         const Run r = check({examples() + "stable_hanging_pair.sculpt", "--simulate", "5"});
         QVERIFY2(r.code == 0, qPrintable(r.out));
-        QVERIFY(r.out.startsWith("STABLE\n"));
+        QVERIFY(r.out.startsWith("STABLE: it hangs as drawn"));
         QVERIFY(r.out.contains("settled after"));
+    }
+
+    void twistingTowerNamesTheTwist()
+    {
+        const Run r = check({examples() + "unstable_twisting_tower.sculpt", "--json"});
+        QCOMPARE(r.code, 1);
+        const QJsonObject o = QJsonDocument::fromJson(r.out.toUtf8()).object();
+        QVERIFY2(o["headline"].toString().startsWith("Unstable: the tower untwists — 50 rings"),
+                 qPrintable(o["headline"].toString()));
+        const QJsonObject first = o["problems"].toArray().first().toObject();
+        QCOMPARE(first["cause"].toString(), QString("twist"));
+        QCOMPARE(first["parts"].toArray().size(), 50);
+        QVERIFY(first["suggestion"].toString().contains("self_reversible"));
     }
 
     void errors()

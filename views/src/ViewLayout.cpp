@@ -78,6 +78,14 @@ void ViewLayout::zoomAllToFit() {
         view->zoomToFit();
 }
 
+void ViewLayout::frameBox(const Eigen::AlignedBox3d& box) {
+    if (box.isEmpty())
+        return;
+    const double bounds[6] = {box.min().x(), box.max().x(), box.min().y(), box.max().y(), box.min().z(), box.max().z()};
+    for (SceneView* view : views_)
+        view->zoomToBounds(bounds);
+}
+
 void ViewLayout::setMultiSamples(int samples) {
     for (SceneView* view : views_)
         view->setMultiSamples(samples);

@@ -4,6 +4,8 @@
 // VTK's cached state), and the result is blitted into Qt's FBO with alpha forced to 1.
 #include "views/ViewportWidget.h"
 
+#include <algorithm>
+
 #include "SceneDecorations.h"
 
 #include <vtkCallbackCommand.h>
@@ -121,6 +123,13 @@ void ViewportWidget::zoomToFit() {
     double bounds[6];
     const bool haveBounds = d_->fitBounds && d_->fitBounds(bounds);
     detail::fitCamera(d_->renderer, haveBounds ? bounds : nullptr);
+    update();
+}
+
+void ViewportWidget::zoomToBounds(const double bounds[6]) {
+    double copy[6];
+    std::copy(bounds, bounds + 6, copy);
+    detail::fitCamera(d_->renderer, copy);
     update();
 }
 

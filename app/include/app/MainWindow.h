@@ -29,7 +29,9 @@ namespace app {
 
 class CursorToolDriver;
 class DocumentFiles;
-class TensegrityActions;
+class EditorSession;
+class PhysicsActions;
+class TemplateActions;
 class Docks;
 class ToolManager;
 
@@ -50,11 +52,13 @@ public:
     views::SceneView* viewport() const;
     views::ViewLayout& viewLayout() const { return *layout_; }
     QUndoStack* undoStack() const;
+    EditorSession& session() const { return *session_; }
     model::Document& document() const { return *document_; }
     views::SelectionModel& selection() const { return *selection_; }
     ToolManager& tools() const { return *tools_; }
     DocumentFiles& files() const { return *files_; }
-    TensegrityActions& tensegrity() const { return *tensegrity_; }
+    PhysicsActions& physicsActions() const { return *physicsActions_; }
+    TemplateActions& templateActions() const { return *templateActions_; }
     Docks& docks() const { return *docks_; }
     input::CursorHub& cursors() const { return *cursors_; }
     CursorToolDriver& cursorTools() const { return *cursorTools_; }
@@ -65,6 +69,9 @@ public:
     /// Deletes what is selected, in one undo step.
     void deleteSelection();
     void setPresentationMode(bool on);
+
+public slots:
+    void showStatusMessage(const QString& message);
 
 protected:
     void closeEvent(QCloseEvent* event) override;
@@ -84,11 +91,13 @@ private:
     void replayInput();
     void exportImage();
 
+    EditorSession* session_ = nullptr;
     model::Document* document_ = nullptr;
     views::SelectionModel* selection_ = nullptr;
     views::ViewLayout* layout_ = nullptr;
     DocumentFiles* files_ = nullptr;
-    TensegrityActions* tensegrity_ = nullptr;
+    PhysicsActions* physicsActions_ = nullptr;
+    TemplateActions* templateActions_ = nullptr;
     ToolManager* tools_ = nullptr;
     Docks* docks_ = nullptr;
     input::CursorHub* cursors_ = nullptr;

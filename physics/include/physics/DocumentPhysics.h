@@ -139,6 +139,12 @@ struct ContactReport {
 /// The answer for one document, by ids and names.
 struct DocumentVerdict {
     bool valid = true;               ///< false: the scene was rejected (reasons say why)
+    /// No parts: nothing to check. Not stable either (stable false, one reason saying so).
+    bool empty = false;
+    /// The elastic solve ran and converged: its sag, turn and tension figures are results. When it
+    /// did not converge the tensions reported are the NNLS ones at the drawn pose and no hoop is
+    /// reported as moving too far on the strength of the unconverged poses.
+    bool elasticConverged = false;
     bool stable = false;
     QStringList reasons;             ///< why not (empty when stable)
     QStringList warnings;            ///< from the adapter

@@ -42,6 +42,8 @@ public:
 
     /// Zoom to fit in every view.
     void zoomAllToFit();
+    /// Frame a part (or any box, world mm) in every view, keeping each view's direction.
+    void frameBox(const Eigen::AlignedBox3d& box);
     void setMultiSamples(int samples);
     void setShadowsVisible(bool visible);
     void setTubesAtRest(bool enabled);

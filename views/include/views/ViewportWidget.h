@@ -36,6 +36,8 @@ public:
     CameraPreset cameraPreset() const;
     /// Fits the camera to the visible content, keeping the view direction.
     void zoomToFit();
+    /// Fits the camera to the box xmin,xmax,ymin,ymax,zmin,zmax (world mm), keeping the direction.
+    void zoomToBounds(const double bounds[6]);
     /// Orthographic (CAD top/front/side views) or perspective projection.
     void setParallelProjection(bool parallel);
     bool parallelProjection() const;

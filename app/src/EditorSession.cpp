@@ -1,0 +1,96 @@
+// EditorSession: see app/EditorSession.h.
+#include "app/EditorSession.h"
+
+#include "model/Document.h"
+#include "views/Selection.h"
+
+#include <QTimer>
+
+namespace app {
+
+EditorSession::EditorSession(QObject* parent) : QObject(parent) {
+    document_ = new model::Document(this);
+    selection_ = new views::SelectionModel(this);
+    // Objects that disappear (undo, eraser, load) leave the selection.
+    using model::Document;
+    for (auto signal : {&Document::hoopRemoved})
+        connect(document_, signal, selection_, [this] { selection_->prune(*document_); });
+    connect(document_, &Document::sectorRemoved, selection_, [this] { selection_->prune(*document_); });
+    connect(document_, &Document::stringingRemoved, selection_, [this] { selection_->prune(*document_); });
+    connect(document_, &Document::hookRemoved, selection_, [this] { selection_->prune(*document_); });
+    connect(document_, &Document::documentReset, selection_, [this] { selection_->clear(); });
+
+    debounce_ = new QTimer(this);
+    debounce_->setSingleShot(true);
+    debounce_->setInterval(150);
+    connect(debounce_, &QTimer::timeout, this, &EditorSession::checkNow);
+    // Every edit schedules a check; a burst of edits (a drag) leads to one.
+    for (auto signal : {&Document::hoopAdded, &Document::hoopRemoved, &Document::hoopGeometryChanged,
+                        &Document::hoopPoseChanged, &Document::hoopMaterialChanged})
+        connect(document_, signal, this, &EditorSession::documentEdited);
+    for (auto signal : {&Document::stringingAdded, &Document::stringingRemoved, &Document::stringingChanged})
+        connect(document_, signal, this, &EditorSession::documentEdited);
+    for (auto signal : {&Document::hookAdded, &Document::hookRemoved, &Document::hookChanged})
+        connect(document_, signal, this, &EditorSession::documentEdited);
+    connect(document_, &Document::sceneChanged, this, &EditorSession::documentEdited);
+    connect(document_, &Document::documentReset, this, [this] {
+        if (runner_.simulationState() != physics::PhysicsRunner::SimulationState::Idle)
+            runner_.cancel();
+        documentEdited();
+    });
+
+    connect(&runner_, &physics::PhysicsRunner::staticAnalysisReady, this, [this](const physics::StaticResult& result) {
+        // While a simulation runs its verdict is the one to show.
+        if (runner_.simulationState() == physics::PhysicsRunner::SimulationState::Idle &&
+            result.generation == runner_.staticGeneration())
+            deliver(result.verdict, result.map, requestedRevision_);
+    });
+    connect(&runner_, &physics::PhysicsRunner::simulationFinished, this,
+            [this](const physics::SimulationResult& result) { deliver(result.verdict, result.map, simulatedRevision_); });
+    documentEdited();
+}
+
+EditorSession::~EditorSession() = default;
+
+void EditorSession::setLiveCheck(bool on) {
+    live_ = on;
+    if (on)
+        debounce_->start();
+}
+
+void EditorSession::documentEdited() {
+    ++revision_;
+    if (live_)
+        debounce_->start();
+}
+
+void EditorSession::checkNow() {
+    debounce_->stop();
+    requestedRevision_ = revision_;
+    runner_.requestStaticAnalysis(*document_);
+}
+
+void EditorSession::startSimulation() {
+    physics::SimulationRunOptions options;
+    options.verdict.settle.maxSeconds = 20.0;
+    simulatedRevision_ = revision_;
+    runner_.startSimulation(*document_, options);
+    emit simulationStarted();
+}
+
+void EditorSession::deliver(const physics::DocumentVerdict& verdict,
+                            const std::shared_ptr<const physics::AdapterMap>& map, quint64 revision) {
+    verdict_ = verdict;
+    hasVerdict_ = true;
+    verdictRevision_ = revision;
+    // The diagnosis reads the document (surface points for hook suggestions): only for a verdict of
+    // the document as it is; an older one keeps the figures and waits for the next check.
+    if (revision == revision_ && map) {
+        physics::AdapterOptions adapter;
+        const physics::Scene scene = physics::sceneFromDocument(*document_, adapter);
+        diagnosis_ = physics::diagnose(*document_, *map, scene, verdict_);
+    }
+    emit verdictChanged();
+}
+
+} // namespace app
