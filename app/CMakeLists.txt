@@ -93,7 +93,7 @@ add_library(stringsculpt_app STATIC
 )
 target_include_directories(stringsculpt_app PUBLIC include PRIVATE cli src actions .)
 target_compile_definitions(stringsculpt_app PUBLIC STRINGSCULPT_VERSION="${PROJECT_VERSION}")
-target_link_libraries(stringsculpt_app PUBLIC views interchange Qt6::Widgets Qt6::Charts)
+target_link_libraries(stringsculpt_app PUBLIC views physics input interchange Qt6::Widgets Qt6::Charts)
 stringsculpt_warnings(stringsculpt_app)
 
 add_executable(stringsculpt main.cpp)

@@ -38,6 +38,6 @@ add_library(input STATIC
 )
 target_include_directories(input PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(input PUBLIC model Qt6::Core Qt6::Network Eigen3::Eigen
+target_link_libraries(input PUBLIC Qt6::Core Qt6::Network Eigen3::Eigen
                             PRIVATE PkgConfig::HIDAPI)
 stringsculpt_warnings(input)

@@ -24,8 +24,9 @@ add_library(views STATIC
   src/SurfaceFormat.cpp
 )
 target_include_directories(views PUBLIC include PRIVATE src)
+# views uses only the model: no view code includes physics/ or input/ (the app wires them).
 target_link_libraries(views
-  PUBLIC model physics input Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets
+  PUBLIC model Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets
   PRIVATE ${VTK_LIBRARIES})
 stringsculpt_warnings(views)
 vtk_module_autoinit(TARGETS views MODULES ${VTK_LIBRARIES})

@@ -151,7 +151,7 @@ PhysicsDock::PhysicsDock(EditorSession& session, views::ViewLayout& layout, QWid
     energy_->attachAxis(energyY_);
     auto* energyView = new QChartView(energyChart_, splitter);
     energyView->setRenderHint(QPainter::Antialiasing);
-    energyView->setMinimumHeight(120);
+    energyView->setMinimumHeight(170);
 
     auto* histogramChart = new QChart;
     histogramChart->setTitle(tr("Strings by tension / breaking load"));
@@ -165,9 +165,9 @@ PhysicsDock::PhysicsDock(EditorSession& session, views::ViewLayout& layout, QWid
     histogramChart->addSeries(bars);
     auto* categories = new QBarCategoryAxis(histogramChart);
     for (int i = 0; i < kHistogramBins; ++i)
-        categories->append(i + 1 < kHistogramBins ? QStringLiteral("%1").arg(i * 10) : QStringLiteral("≥90"));
+        categories->append(QString::number(i));   // one character each: they fit a narrow panel
     categories->setLabelsFont(small);
-    categories->setTitleText(tr("% of the breaking load"));
+    categories->setTitleText(tr("tenths of the breaking load (9: 90 % or more)"));
     categories->setTitleFont(small);
     histogramY_ = new QValueAxis(histogramChart);
     histogramY_->setLabelsFont(small);
@@ -178,7 +178,7 @@ PhysicsDock::PhysicsDock(EditorSession& session, views::ViewLayout& layout, QWid
     bars->attachAxis(categories);
     bars->attachAxis(histogramY_);
     auto* histogramView = new QChartView(histogramChart, splitter);
-    histogramView->setMinimumHeight(120);
+    histogramView->setMinimumHeight(170);
     selfStress_ = new SelfStressPlot(document_, &session_.selection(), splitter);
     // The plots take the panel's width, whatever it is (they would otherwise widen the page).
     splitter->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Expanding);

@@ -79,6 +79,11 @@ SelfStressPlot::SelfStressPlot(model::Document& document, const views::Selection
     y_ = new QValueAxis(chart_);
     y_->setTitleText(tr("log₁₀ ratio"));
     y_->setLabelFormat(QStringLiteral("%.0f"));
+    // Until the first plot: the prism's twist range and twelve decades, with whole-number ticks.
+    x_->setRange(110.0, 190.0);
+    x_->setTickCount(5);
+    y_->setRange(-12.0, 0.0);
+    y_->setTickCount(5);
     chart_->addAxis(x_, Qt::AlignBottom);
     chart_->addAxis(y_, Qt::AlignLeft);
     for (QLineSeries* s : {series_, tolerance_}) {
@@ -87,7 +92,7 @@ SelfStressPlot::SelfStressPlot(model::Document& document, const views::Selection
     }
     auto* view = new QChartView(chart_, this);
     view->setRenderHint(QPainter::Antialiasing);
-    view->setMinimumHeight(150);
+    view->setMinimumHeight(200);
     grid->addWidget(view, 3, 0, 1, 2);
 
     connect(plotButton_, &QPushButton::clicked, this, &SelfStressPlot::plot);
@@ -139,7 +144,14 @@ void SelfStressPlot::plot() {
         tolerance_->replace({QPointF(points.front().x(), tol), QPointF(points.back().x(), tol)});
         const double bottom = std::floor(std::min(low, tol)) - 1.0;
         y_->setRange(bottom, 0.0);
-        y_->setTickCount(std::clamp(int(-bottom) + 1, 2, 7));
+        // Whole decades only: as many ticks as divide the range evenly, 2 to 7.
+        int ticks = 2;
+        for (int t = 7; t > 2; --t)
+            if (int(-bottom) % (t - 1) == 0) {
+                ticks = t;
+                break;
+            }
+        y_->setTickCount(ticks);
     } else {
         tolerance_->clear();
     }

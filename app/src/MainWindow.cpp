@@ -96,7 +96,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
         this);
     tools_->attach();
     cursorTools_ = new CursorToolDriver(*cursors_, *document_, *selection_, *layout_,
-                                        *static_cast<PaintTool*>(tools_->tool(tr("Paint"))), this);
+                                        *tools_->find<PaintTool>(), this);
 
     physicsActions_ = new PhysicsActions(*session_, *layout_, this, this);
     templateActions_ = new TemplateActions(*files_, *layout_, this, this);

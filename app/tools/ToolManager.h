@@ -12,6 +12,9 @@ class QActionGroup;
 
 namespace app {
 
+/// The tools by identity, in toolbar order (never looked up by their translated names).
+enum class ToolId { Selector, Paint, Tongs, Rotation, Eraser, Hook };
+
 class ToolManager : public QObject {
     Q_OBJECT
 public:
@@ -20,6 +23,16 @@ public:
     const QList<Tool*>& tools() const { return tools_; }
     const QList<QAction*>& actions() const { return actions_; }
     Tool* activeTool() const { return active_; }
+    Tool* tool(ToolId id) const { return tools_.value(int(id)); }
+    /// The tool of that class (e.g. find<PaintTool>()), or nullptr.
+    template <class T>
+    T* find() const {
+        for (Tool* t : tools_)
+            if (auto* typed = dynamic_cast<T*>(t))
+                return typed;
+        return nullptr;
+    }
+    /// By its (untranslated) object name, "Paint" — for scripts and tests.
     Tool* tool(const QString& name) const;
     void setActiveTool(Tool* tool);
     /// Starts routing the events of the layout's viewports.

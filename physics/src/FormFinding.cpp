@@ -371,7 +371,12 @@ DocumentFormFind findForm(const model::Document& document, const FormFindOptions
             pretensionSum += s.material.pretensionN;
             ++pretensioned;
         }
-    const double fallback = pretensioned > 0 ? pretensionSum / pretensioned : 1.0;
+    if (pretensioned == 0) {
+        out.message = QStringLiteral("No string has a pretension: Find Form balances the strings' prestress. Give the "
+                                     "stringings a pretension first (Properties → Pretension, in N). Nothing was changed.");
+        return out;
+    }
+    const double fallback = pretensionSum / pretensioned;
     Scene prestress = scene;
     prestress.cables.clear();
     TensionGroups groups;

@@ -108,7 +108,9 @@ SuggestHooksResult suggestHooks(const model::Document& document, const SuggestHo
         result.ok = true;
         result.data = document.data();
         result.after = result.before;
-        result.message = QStringLiteral("It already hangs as drawn and is stable: no hook changed");
+        result.message = original.verdict.standing.isEmpty()
+                             ? QStringLiteral("It already hangs as drawn and is stable: no hook changed")
+                             : QStringLiteral("It already holds as drawn and is stable: no hook changed");
         return result;
     }
     auto refuse = [&](const Problem& p, const QString& why) {

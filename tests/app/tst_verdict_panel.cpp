@@ -104,6 +104,38 @@ private slots:
         }
     }
 
+    void afterASimulationTextWrapsAndAxesAreReadable() {
+        app::MainWindow window;
+        window.resize(1280, 800);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QString error;
+        QVERIFY(window.openFile(example("cannot_hang_as_drawn.sculpt"), &error));
+        app::PhysicsDock* dock = window.docks().physics();
+        dock->raise();
+        QTRY_VERIFY_WITH_TIMEOUT(window.session().verdictCurrent(), 10000);
+        dock->startSimulation();
+        QTRY_VERIFY_WITH_TIMEOUT(window.session().verdictSimulated(), 60000);
+        QTest::qWait(100);
+        QVERIFY2(dock->verdictText().startsWith(QStringLiteral("Unstable")), qPrintable(dock->verdictText()));
+        QVERIFY(dock->verdictText().endsWith(QStringLiteral("(simulated)")));
+        QScrollArea* scroll = dock->scrollArea();
+        QVERIFY(!scroll->horizontalScrollBar()->isVisible());
+        QVERIFY(scroll->widget()->width() <= scroll->viewport()->width());
+        auto* label = dock->findChild<QLabel*>(QStringLiteral("PhysicsVerdict"));
+        QVERIFY(label->geometry().right() <= scroll->viewport()->width());
+        // The charts are at least as wide as the panel gives them, so their axis labels fit.
+        for (QWidget* chart : scroll->widget()->findChildren<QWidget*>())
+            if (chart->inherits("QChartView"))
+                QVERIFY(chart->width() >= 100);
+        if (const QString dir = qEnvironmentVariable("STRINGSCULPT_SCREENSHOT_DIR"); !dir.isEmpty()) {
+            scroll->verticalScrollBar()->setValue(scroll->verticalScrollBar()->maximum());
+            QTest::qWait(50);
+            window.grab().save(dir + "/verdict_after_simulation.png");
+        }
+        window.document().undoStack().setClean();
+    }
+
     void emptySceneHasNothingToCheck() {
         app::MainWindow window;
         window.show();

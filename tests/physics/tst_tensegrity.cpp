@@ -251,6 +251,16 @@ private slots:
         const DocumentFormFind form = findForm(d);
         QVERIFY(!form.ok);
         QVERIFY(form.message.contains("Nothing was changed"));
+        QVERIFY(form.parts.empty());
+
+        // A hanging sculpture without pretension: there is no prestress to balance.
+        model::Document rings;
+        QString error;
+        QVERIFY(rings.load(qEnvironmentVariable("STRINGSCULPT_SOURCE_DIR") + "/resources/examples/hyperboloid.sculpt", &error));
+        const DocumentFormFind none = findForm(rings);
+        QVERIFY(!none.ok);
+        QVERIFY2(none.message.startsWith("No string has a pretension"), qPrintable(none.message));
+        QVERIFY(none.message.contains("Properties"));
     }
 
     void groundSupportHoldsABlock()

@@ -31,7 +31,7 @@ struct FormFindOptions {
     /// "Nearby": a solution that turns a part further than this or moves it more than
     /// maxTranslation · Lc (characteristic length) is refused as not near the design.
     double maxRotation = 1.2;            ///< rad (≈ 69°)
-    double maxTranslation = 1.5;
+    double maxTranslation = 0.5;
     /// Every string taut: its tension at least this fraction of the prestress scale.
     double minTensionFraction = 1e-3;
 };
@@ -85,8 +85,8 @@ struct DocumentFormFind {
 
 /// Form-finding of a document: the balance of the strings' prestress alone (a self-stress), as a
 /// tensegrity is designed — the weight is then carried through the prestress stiffness, which the
-/// static check judges. Stringings without a pretension start at the mean of those with one (1 N
-/// when none has). The result is put back where it was: fitted rigidly to the start (the centres
+/// static check judges. Stringings without a pretension start at the mean of those with one; when
+/// none has one, there is no prestress to balance and nothing is changed. The result is put back where it was: fitted rigidly to the start (the centres
 /// of mass, by weight) and, when it stood on the ground, on the same points of the ground. Rope
 /// hooks keep their world point and get the length they then span.
 DocumentFormFind findForm(const model::Document& document, const FormFindOptions& options = {});
