@@ -20,19 +20,22 @@
 
 namespace app {
 
-PhysicsActions::PhysicsActions(EditorSession& session, views::ViewLayout& layout, QWidget* dialogParent, QObject* parent)
+PhysicsActions::PhysicsActions(EditorSession& session, views::ViewLayout& layout,
+                               QWidget* dialogParent, QObject* parent)
     : QObject(parent), session_(session), layout_(layout), dialogParent_(dialogParent) {
     findForm_ = new QAction(tr("Find &Form"), this);
     findForm_->setObjectName(QStringLiteral("FindFormAction"));
     findForm_->setShortcut(QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_F));
-    findForm_->setStatusTip(tr("Move the parts to the nearest pose where the strings' pretensions balance with every "
-                               "string taut (one undo step)"));
+    findForm_->setStatusTip(
+        tr("Move the parts to the nearest pose where the strings' pretensions balance with every "
+           "string taut (one undo step)"));
     connect(findForm_, &QAction::triggered, this, [this] { findForm(); });
     makeItHang_ = new QAction(tr("Make It &Hang…"), this);
     makeItHang_->setObjectName(QStringLiteral("MakeItHangAction"));
     makeItHang_->setShortcut(QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_H));
-    makeItHang_->setStatusTip(tr("Move, lengthen or add hooks (never a part or a string) so that the design hangs "
-                                 "exactly as drawn; shows the changes before making them"));
+    makeItHang_->setStatusTip(
+        tr("Move, lengthen or add hooks (never a part or a string) so that the design hangs "
+           "exactly as drawn; shows the changes before making them"));
     connect(makeItHang_, &QAction::triggered, this, [this] { makeItHang(); });
     simulate_ = new QAction(tr("&Simulate"), this);
     simulate_->setObjectName(QStringLiteral("SimulateAction"));
@@ -41,13 +44,14 @@ PhysicsActions::PhysicsActions(EditorSession& session, views::ViewLayout& layout
     connect(simulate_, &QAction::triggered, this, [this] { session_.startSimulation(); });
     checkNow_ = new QAction(tr("&Check Now"), this);
     checkNow_->setObjectName(QStringLiteral("CheckNowAction"));
-    checkNow_->setStatusTip(tr("Run the static check now (also when \"Check while editing\" is off)"));
+    checkNow_->setStatusTip(
+        tr("Run the static check now (also when \"Check while editing\" is off)"));
     connect(checkNow_, &QAction::triggered, this, [this] { session_.checkNow(); });
 }
 
 bool PhysicsActions::findForm(int milliseconds) {
     if (animation_)
-        return false;   // one at a time
+        return false; // one at a time
     model::Document& document = session_.document();
     const physics::DocumentFormFind form = physics::findForm(document);
     message_ = form.message;
@@ -79,17 +83,18 @@ bool PhysicsActions::findForm(int milliseconds) {
     animation_->setStartValue(0.0);
     animation_->setEndValue(1.0);
     animation_->setEasingCurve(QEasingCurve::InOutCubic);
-    connect(animation_, &QVariantAnimation::valueChanged, this, [this, motions](const QVariant& value) {
-        const double t = value.toDouble();
-        std::vector<std::pair<model::HoopId, Eigen::Isometry3d>> deltas;
-        for (const Motion& m : *motions) {
-            model::Pose now;
-            now.position = (1.0 - t) * m.from.position + t * m.to.position;
-            now.rotation = m.from.rotation.normalized().slerp(t, m.to.rotation.normalized());
-            deltas.emplace_back(m.id, now.isometry() * m.from.isometry().inverse());
-        }
-        layout_.setPoseOverrides(deltas);
-    });
+    connect(
+        animation_, &QVariantAnimation::valueChanged, this, [this, motions](const QVariant& value) {
+            const double t = value.toDouble();
+            std::vector<std::pair<model::HoopId, Eigen::Isometry3d>> deltas;
+            for (const Motion& m : *motions) {
+                model::Pose now;
+                now.position = (1.0 - t) * m.from.position + t * m.to.position;
+                now.rotation = m.from.rotation.normalized().slerp(t, m.to.rotation.normalized());
+                deltas.emplace_back(m.id, now.isometry() * m.from.isometry().inverse());
+            }
+            layout_.setPoseOverrides(deltas);
+        });
     connect(animation_, &QVariantAnimation::finished, this, [this, apply] {
         animation_->deleteLater();
         animation_ = nullptr;
@@ -124,8 +129,8 @@ bool PhysicsActions::makeItHang(bool confirm) {
         for (const physics::HookChange& c : result.changes)
             lines << QStringLiteral("• ") + c.text;
         QMessageBox box(QMessageBox::Question, tr("Make It Hang"),
-                        tr("%1\n\nThe hooks would change like this:").arg(result.message), QMessageBox::NoButton,
-                        dialogParent_);
+                        tr("%1\n\nThe hooks would change like this:").arg(result.message),
+                        QMessageBox::NoButton, dialogParent_);
         box.setObjectName(QStringLiteral("MakeItHangPreview"));
         box.setInformativeText(lines.join(QLatin1Char('\n')) + QStringLiteral("\n\n") +
                                tr("Afterwards: %1").arg(result.after.headline));

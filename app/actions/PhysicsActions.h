@@ -26,7 +26,8 @@ class EditorSession;
 class PhysicsActions : public QObject {
     Q_OBJECT
 public:
-    PhysicsActions(EditorSession& session, views::ViewLayout& layout, QWidget* dialogParent, QObject* parent = nullptr);
+    PhysicsActions(EditorSession& session, views::ViewLayout& layout, QWidget* dialogParent,
+                   QObject* parent = nullptr);
 
     QAction* findFormAction() const { return findForm_; }
     QAction* makeItHangAction() const { return makeItHang_; }

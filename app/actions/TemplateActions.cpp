@@ -9,11 +9,13 @@
 
 namespace app {
 
-TemplateActions::TemplateActions(DocumentFiles& files, views::ViewLayout& layout, QWidget* dialogParent, QObject* parent)
+TemplateActions::TemplateActions(DocumentFiles& files, views::ViewLayout& layout,
+                                 QWidget* dialogParent, QObject* parent)
     : QObject(parent), files_(files), layout_(layout), dialogParent_(dialogParent) {
     prism_ = new QAction(tr("&Tensegrity Prism…"), this);
     prism_->setObjectName(QStringLiteral("NewTensegrityPrismAction"));
-    prism_->setStatusTip(tr("A new sculpture: a self-stressed tensegrity prism of 3 to 12 struts, standing or hanging"));
+    prism_->setStatusTip(tr("A new sculpture: a self-stressed tensegrity prism of 3 to 12 struts, "
+                            "standing or hanging"));
     connect(prism_, &QAction::triggered, this, &TemplateActions::newPrism);
 }
 

@@ -6,7 +6,8 @@
 // one line on stderr). The first line is "STABLE: <headline>" or "UNSTABLE: <headline>", then the
 // three most important problems with their cause and suggested fix and the parts sorted by how far
 // each is from holding (physics/Diagnosis.h), then the figures. An empty scene prints "Nothing to
-// check: the scene is empty" and exits 0. QtCore only; the figures come from physics/DocumentPhysics.h.
+// check: the scene is empty" and exits 0. QtCore only; the figures come from
+// physics/DocumentPhysics.h.
 #pragma once
 
 #include <QStringList>

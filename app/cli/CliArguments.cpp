@@ -3,8 +3,9 @@
 
 namespace app::cli {
 
-bool parseFileArguments(const QStringList& args, const QStringList& flags, const QStringList& valued,
-                        const QString& usage, FileArguments* parsed, QTextStream& err) {
+bool parseFileArguments(const QStringList& args, const QStringList& flags,
+                        const QStringList& valued, const QString& usage, FileArguments* parsed,
+                        QTextStream& err) {
     auto refuse = [&] {
         err << "usage: " << usage << "\n";
         return false;

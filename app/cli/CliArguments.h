@@ -11,14 +11,15 @@ namespace app::cli {
 
 struct FileArguments {
     QString file;
-    QStringList flags;              // the flags given, in order
-    QMap<QString, QString> values;  // option -> value
+    QStringList flags;             // the flags given, in order
+    QMap<QString, QString> values; // option -> value
 };
 
 /// Parses args against the allowed flags and valued options. On anything else (an unknown
 /// option, a second FILE, a missing FILE or value, an option given twice) prints
 /// "usage: <usage>" to err and returns false.
-bool parseFileArguments(const QStringList& args, const QStringList& flags, const QStringList& valued,
-                        const QString& usage, FileArguments* parsed, QTextStream& err);
+bool parseFileArguments(const QStringList& args, const QStringList& flags,
+                        const QStringList& valued, const QString& usage, FileArguments* parsed,
+                        QTextStream& err);
 
 } // namespace app::cli

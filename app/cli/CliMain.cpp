@@ -27,10 +27,11 @@ namespace {
 QtMessageHandler previousHandler = nullptr;
 
 /// A headless QGuiApplication warns about XDG_RUNTIME_DIR on stderr; errors must stay one line.
-void quietHandler(QtMsgType type, const QMessageLogContext& context, const QString& message)
-{
-    if (message.startsWith(QLatin1String("QStandardPaths: XDG_RUNTIME_DIR"))) return;
-    if (previousHandler) previousHandler(type, context, message);
+void quietHandler(QtMsgType type, const QMessageLogContext& context, const QString& message) {
+    if (message.startsWith(QLatin1String("QStandardPaths: XDG_RUNTIME_DIR")))
+        return;
+    if (previousHandler)
+        previousHandler(type, context, message);
 }
 
 using SubcommandFn = std::function<int(const QStringList&, QTextStream&, QTextStream&)>;
@@ -43,39 +44,58 @@ struct Subcommand {
 
 const std::vector<Subcommand>& subcommands() {
     static const std::vector<Subcommand> table = {
-        {"render", "render [FILE] --out PNG [--size WxH | --width W --height H] [--view iso|front|top|side]\n"
-                   "         [--transparent] [--no-grid] [--turntable N]   images up to 8192 px a side",
+        {"render",
+         "render [FILE] --out PNG [--size WxH | --width W --height H] [--view iso|front|top|side]\n"
+         "         [--transparent] [--no-grid] [--turntable N]   images up to 8192 px a side",
          &cli::runRenderCommand},
         {"info", "info FILE [--json]            counts, total string length, bounding box",
          &runInfoCommand},
         {"validate", "validate FILE                 exit 0 when valid, 2 with the errors",
          &runValidateCommand},
-        {"check", "check FILE [--json] [--simulate SECONDS]   does it hang? exit 0 stable, 1 unstable",
+        {"check",
+         "check FILE [--json] [--simulate SECONDS]   does it hang? exit 0 stable, 1 unstable",
          &runCheckCommand},
-        {"suggest", "suggest FILE --out FIXED.sculpt [--json] [--max-new-hooks K]   changes only hooks (moves, re-ties,\n"
-                    "                                 up to K new, default 3) so that it hangs as drawn and is stable;\n"
-                    "                                 exit 1: hooks cannot do it (the cause and the fix are printed)",
+        {"suggest",
+         "suggest FILE --out FIXED.sculpt [--json] [--max-new-hooks K]   changes only hooks "
+         "(moves, re-ties,\n"
+         "                                 up to K new, default 3) so that it hangs as drawn and "
+         "is stable;\n"
+         "                                 exit 1: hooks cannot do it (the cause and the fix are "
+         "printed)",
          &runSuggestCommand},
-        {"formfind", "formfind FILE --out OUT.sculpt [--json]   moves the parts to the nearest pose where the\n"
-                     "                                 strings' prestress balances with every string taut; exit 1: none nearby",
+        {"formfind",
+         "formfind FILE --out OUT.sculpt [--json]   moves the parts to the nearest pose where the\n"
+         "                                 strings' prestress balances with every string taut; "
+         "exit 1: none nearby",
          &runFormFindCommand},
-        {"tensegrity", "tensegrity --struts N [--radius MM] [--height MM] [--strut-diameter MM] [--pretension N]\n"
-                       "         [--standing|--hanging] [--twist DEG] [--no-form-find] --out FILE\n"
-                       "                                 a self-stressed tensegrity prism (3-12 struts)",
+        {"tensegrity",
+         "tensegrity --struts N [--radius MM] [--height MM] [--strut-diameter MM] [--pretension "
+         "N]\n"
+         "         [--standing|--hanging] [--twist DEG] [--no-form-find] --out FILE\n"
+         "                                 a self-stressed tensegrity prism (3-12 struts)",
          &runTensegrityCommand},
-        {"buildsheet", "buildsheet FILE --out DIR [--knot-allowance MM] [--with-physics] [--no-views]",
+        {"buildsheet",
+         "buildsheet FILE --out DIR [--knot-allowance MM] [--with-physics] [--no-views]",
          &cli::runBuildSheetCommand},
-        {"export", "export FILE --out PATH [--format obj|stl|ply|ply-ascii|glb|3ds|x3d] [--strings tubes|lines|none] [--scale S]\n"
-                   "                                 mesh file of the sculpture (format from --out's extension by default;\n"
-                   "                                 millimetres, glb in metres; --scale S: file units per mm)",
+        {"export",
+         "export FILE --out PATH [--format obj|stl|ply|ply-ascii|glb|3ds|x3d] [--strings "
+         "tubes|lines|none] [--scale S]\n"
+         "                                 mesh file of the sculpture (format from --out's "
+         "extension by default;\n"
+         "                                 millimetres, glb in metres; --scale S: file units per "
+         "mm)",
          &runExportCommand},
-        {"import", "import MESH --out FILE.sculpt [--into FILE.sculpt] [--units mm|cm|m|in] [--scale S]\n"
-                   "         [--name N] [--colour #RRGGBB] [--density G/CM3] [--at X,Y,Z] [--keep-position]\n"
-                   "                                 a closed mesh file as a rigid part of a sculpture",
+        {"import",
+         "import MESH --out FILE.sculpt [--into FILE.sculpt] [--units mm|cm|m|in] [--scale S]\n"
+         "         [--name N] [--colour #RRGGBB] [--density G/CM3] [--at X,Y,Z] [--keep-position]\n"
+         "                                 a closed mesh file as a rigid part of a sculpture",
          &cli::runImportCommand},
-        {"meshinfo", "meshinfo FILE [--units mm|cm|m|in]   triangles, closed yes/no, bounds, volume of a mesh file",
+        {"meshinfo",
+         "meshinfo FILE [--units mm|cm|m|in]   triangles, closed yes/no, bounds, volume of a mesh "
+         "file",
          &runMeshInfoCommand},
-        {"natnet-sim", "natnet-sim [--port P] [--rate HZ] [--version X.Y] [--script FILE] [--duration S]",
+        {"natnet-sim",
+         "natnet-sim [--port P] [--rate HZ] [--version X.Y] [--script FILE] [--duration S]",
          &runNatnetSimCommand},
         {"natnet-listen", "natnet-listen --server ADDR [--port P] [--frames N] [--json]",
          &runNatnetListenCommand},

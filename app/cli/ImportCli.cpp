@@ -54,7 +54,8 @@ int runImportCommand(const QStringList& args, QTextStream& out, QTextStream& err
             request.part.sourceUnits = value;
         } else if (arg == QLatin1String("--scale")) {
             if (!take("factor") || !number(&request.read.scale, 0.0, 1e6))
-                return usage(QStringLiteral("--scale needs a positive factor (millimetres per file unit)"));
+                return usage(
+                    QStringLiteral("--scale needs a positive factor (millimetres per file unit)"));
         } else if (arg == QLatin1String("--name")) {
             if (!take("name") || value.trimmed().isEmpty())
                 return usage(QStringLiteral("--name needs a name"));
@@ -99,22 +100,24 @@ int runImportCommand(const QStringList& args, QTextStream& out, QTextStream& err
     model::Document document;
     QString error;
     if (!into.isEmpty() && !document.load(into, &error))
-        return usage(QStringLiteral("cannot open '%1': %2").arg(into, error.section(QLatin1Char('\n'), 0, 0)));
+        return usage(QStringLiteral("cannot open '%1': %2")
+                         .arg(into, error.section(QLatin1Char('\n'), 0, 0)));
     MeshImportOutcome outcome;
     if (!importMeshPart(document, request, &outcome, &error))
         return usage(error);
     if (!document.save(output, &error)) {
-        err << "stringsculpt-cli import: cannot save '" << output << "': " << error.section(QLatin1Char('\n'), 0, 0)
-            << "\n";
+        err << "stringsculpt-cli import: cannot save '" << output
+            << "': " << error.section(QLatin1Char('\n'), 0, 0) << "\n";
         return 1;
     }
     for (const QString& warning : outcome.warnings)
         err << "stringsculpt-cli import: warning: " << warning << "\n";
     const model::Hoop* hoop = document.hoop(outcome.hoop);
-    out << "imported " << QFileInfo(request.path).fileName() << " as '" << (hoop ? hoop->name : QString()) << "': "
-        << outcome.triangles << " triangles, " << QString::number(outcome.volumeMm3 / 1000.0, 'f', 2) << " cm³, "
-        << QString::number(outcome.massG, 'f', 1) << " g; wrote " << output << " (" << document.hoops().size()
-        << " parts)\n";
+    out << "imported " << QFileInfo(request.path).fileName() << " as '"
+        << (hoop ? hoop->name : QString()) << "': " << outcome.triangles << " triangles, "
+        << QString::number(outcome.volumeMm3 / 1000.0, 'f', 2) << " cm³, "
+        << QString::number(outcome.massG, 'f', 1) << " g; wrote " << output << " ("
+        << document.hoops().size() << " parts)\n";
     return 0;
 }
 

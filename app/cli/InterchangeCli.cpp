@@ -15,17 +15,17 @@ namespace {
 constexpr int kExitFailed = 1;
 constexpr int kExitInvalid = 2;
 
-const char* kExportUsage =
-    "stringsculpt-cli export FILE --out PATH [--format obj|stl|ply|ply-ascii|glb|3ds|x3d] [--strings tubes|lines|none] "
-    "[--scale S]";
+const char* kExportUsage = "stringsculpt-cli export FILE --out PATH [--format "
+                           "obj|stl|ply|ply-ascii|glb|3ds|x3d] [--strings tubes|lines|none] "
+                           "[--scale S]";
 const char* kMeshInfoUsage = "stringsculpt-cli meshinfo FILE [--units mm|cm|m|in]";
 
 } // namespace
 
-int runExportCommand(const QStringList& args, QTextStream& out, QTextStream& err)
-{
+int runExportCommand(const QStringList& args, QTextStream& out, QTextStream& err) {
     app::cli::FileArguments parsed;
-    if (!app::cli::parseFileArguments(args, {}, {"--out", "--format", "--strings", "--scale"}, kExportUsage, &parsed, err))
+    if (!app::cli::parseFileArguments(args, {}, {"--out", "--format", "--strings", "--scale"},
+                                      kExportUsage, &parsed, err))
         return kExitInvalid;
     const QString& file = parsed.file;
     const QMap<QString, QString>& values = parsed.values;
@@ -38,8 +38,8 @@ int runExportCommand(const QStringList& args, QTextStream& out, QTextStream& err
     if (values.contains("--format")) {
         options.format = interchange::formatFromName(values.value("--format"));
         if (!options.format) {
-            err << "stringsculpt-cli export: unknown format '" << values.value("--format") << "' (one of "
-                << interchange::formatNameList() << ")\n";
+            err << "stringsculpt-cli export: unknown format '" << values.value("--format")
+                << "' (one of " << interchange::formatNameList() << ")\n";
             return kExitInvalid;
         }
     }
@@ -52,8 +52,8 @@ int runExportCommand(const QStringList& args, QTextStream& out, QTextStream& err
         else if (s == "none")
             options.strings = interchange::StringsAs::None;
         else {
-            err << "stringsculpt-cli export: --strings takes tubes, lines or none, not '" << values.value("--strings")
-                << "'\n";
+            err << "stringsculpt-cli export: --strings takes tubes, lines or none, not '"
+                << values.value("--strings") << "'\n";
             return kExitInvalid;
         }
     }
@@ -61,7 +61,8 @@ int runExportCommand(const QStringList& args, QTextStream& out, QTextStream& err
         bool ok = false;
         options.scale = values.value("--scale").toDouble(&ok);
         if (!ok || !std::isfinite(options.scale) || options.scale <= 0.0) {
-            err << "stringsculpt-cli export: --scale takes a positive number, not '" << values.value("--scale") << "'\n";
+            err << "stringsculpt-cli export: --scale takes a positive number, not '"
+                << values.value("--scale") << "'\n";
             return kExitInvalid;
         }
     }
@@ -84,10 +85,10 @@ int runExportCommand(const QStringList& args, QTextStream& out, QTextStream& err
     return 0;
 }
 
-int runMeshInfoCommand(const QStringList& args, QTextStream& out, QTextStream& err)
-{
+int runMeshInfoCommand(const QStringList& args, QTextStream& out, QTextStream& err) {
     app::cli::FileArguments parsed;
-    if (!app::cli::parseFileArguments(args, {}, {"--units"}, kMeshInfoUsage, &parsed, err)) return kExitInvalid;
+    if (!app::cli::parseFileArguments(args, {}, {"--units"}, kMeshInfoUsage, &parsed, err))
+        return kExitInvalid;
     const QString& file = parsed.file;
     const QMap<QString, QString>& values = parsed.values;
     interchange::ReadMeshOptions options;
@@ -95,13 +96,15 @@ int runMeshInfoCommand(const QStringList& args, QTextStream& out, QTextStream& e
     if (values.contains("--units")) {
         const auto unit = interchange::lengthUnitFromName(values.value("--units"));
         if (!unit) {
-            err << "stringsculpt-cli meshinfo: --units takes mm, cm, m or in, not '" << values.value("--units") << "'\n";
+            err << "stringsculpt-cli meshinfo: --units takes mm, cm, m or in, not '"
+                << values.value("--units") << "'\n";
             return kExitInvalid;
         }
         options.units = *unit;
     }
     QString error;
-    const std::optional<interchange::MeshReadResult> result = interchange::readMesh(file, options, &error);
+    const std::optional<interchange::MeshReadResult> result =
+        interchange::readMesh(file, options, &error);
     if (!result) {
         err << error << "\n";
         return kExitInvalid;
@@ -109,7 +112,8 @@ int runMeshInfoCommand(const QStringList& args, QTextStream& out, QTextStream& e
     Eigen::AlignedBox3d box;
     const sweep::TriangleMesh& mesh = result->mesh;
     for (std::size_t v = 0; v < mesh.vertexCount(); ++v)
-        box.extend(Eigen::Vector3d(mesh.positions[3 * v], mesh.positions[3 * v + 1], mesh.positions[3 * v + 2]));
+        box.extend(Eigen::Vector3d(mesh.positions[3 * v], mesh.positions[3 * v + 1],
+                                   mesh.positions[3 * v + 2]));
     const interchange::MeshTopology& t = result->topology;
     out << "file: " << file << "\n";
     out << "format: " << result->format << "\n";
@@ -118,11 +122,15 @@ int runMeshInfoCommand(const QStringList& args, QTextStream& out, QTextStream& e
     out << "vertices: " << t.weldedVertexCount << " (welded)\n";
     out << "closed: " << (result->closed ? "yes" : "no");
     if (!result->closed)
-        out << " (" << t.openEdges << " open edges, " << t.nonManifoldEdges << " non-manifold edges)";
+        out << " (" << t.openEdges << " open edges, " << t.nonManifoldEdges
+            << " non-manifold edges)";
     out << "\n";
     out << "consistently oriented: " << (result->consistentlyOriented ? "yes" : "no") << "\n";
     auto vec = [](const Eigen::Vector3d& v) {
-        return QStringLiteral("%1 %2 %3").arg(v.x(), 0, 'f', 3).arg(v.y(), 0, 'f', 3).arg(v.z(), 0, 'f', 3);
+        return QStringLiteral("%1 %2 %3")
+            .arg(v.x(), 0, 'f', 3)
+            .arg(v.y(), 0, 'f', 3)
+            .arg(v.z(), 0, 'f', 3);
     };
     out << "bounds min (mm): " << vec(box.min()) << "\n";
     out << "bounds max (mm): " << vec(box.max()) << "\n";
@@ -130,7 +138,8 @@ int runMeshInfoCommand(const QStringList& args, QTextStream& out, QTextStream& e
         out << "volume (mm^3): " << QString::number(result->volumeMm3, 'f', 3) << "\n";
     else
         out << "volume (mm^3): n/a (not a closed, oriented mesh)\n";
-    for (const QString& warning : result->warnings) out << "warning: " << warning << "\n";
+    for (const QString& warning : result->warnings)
+        out << "warning: " << warning << "\n";
     out.flush();
     return 0;
 }

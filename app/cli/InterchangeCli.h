@@ -1,4 +1,5 @@
-// InterchangeCli: the `export` and `meshinfo` subcommands of stringsculpt-cli (interchange library).
+// InterchangeCli: the `export` and `meshinfo` subcommands of stringsculpt-cli (interchange
+// library).
 //   export FILE --out PATH [--format F] [--strings tubes|lines|none] [--scale S]
 //       -> writes the sculpture as a mesh file; exit 0, 1 when writing fails, 2 on bad input
 //   meshinfo FILE [--units mm|cm|m|in]

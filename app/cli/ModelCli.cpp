@@ -1,4 +1,5 @@
-// ModelCli: argument handling and output of `stringsculpt-cli info` and `validate` (see ModelCli.h).
+// ModelCli: argument handling and output of `stringsculpt-cli info` and `validate` (see
+// ModelCli.h).
 #include "ModelCli.h"
 
 #include "CliArguments.h"
@@ -15,17 +16,18 @@ constexpr int kExitInvalid = 2;
 
 } // namespace
 
-int runInfoCommand(const QStringList& args, QTextStream& out, QTextStream& err)
-{
+int runInfoCommand(const QStringList& args, QTextStream& out, QTextStream& err) {
     app::cli::FileArguments parsed;
-    if (!app::cli::parseFileArguments(args, {"--json"}, {}, "stringsculpt-cli info FILE [--json]", &parsed, err))
+    if (!app::cli::parseFileArguments(args, {"--json"}, {}, "stringsculpt-cli info FILE [--json]",
+                                      &parsed, err))
         return kExitInvalid;
     const QString& file = parsed.file;
     const QStringList& flags = parsed.flags;
     model::Document document;
     QString error;
     if (!document.load(file, &error)) {
-        for (const QString& problem : error.split('\n')) err << file << ": " << problem << "\n";
+        for (const QString& problem : error.split('\n'))
+            err << file << ": " << problem << "\n";
         err.flush();
         return kExitInvalid;
     }
@@ -38,19 +40,20 @@ int runInfoCommand(const QStringList& args, QTextStream& out, QTextStream& err)
     return 0;
 }
 
-int runValidateCommand(const QStringList& args, QTextStream& out, QTextStream& err)
-{
+int runValidateCommand(const QStringList& args, QTextStream& out, QTextStream& err) {
     app::cli::FileArguments parsed;
-    if (!app::cli::parseFileArguments(args, {}, {}, "stringsculpt-cli validate FILE", &parsed, err)) return kExitInvalid;
+    if (!app::cli::parseFileArguments(args, {}, {}, "stringsculpt-cli validate FILE", &parsed, err))
+        return kExitInvalid;
     const QString& file = parsed.file;
     const model::SculptFile::ReadResult result = model::SculptFile::readFile(file);
     if (!result.ok) {
-        for (const QString& problem : result.errors) err << file << ": " << problem << "\n";
+        for (const QString& problem : result.errors)
+            err << file << ": " << problem << "\n";
         err.flush();
         return kExitInvalid;
     }
-    out << file << ": valid (" << result.data.hoops.size() << " hoops, " << result.data.stringings.size()
-        << " stringings)\n";
+    out << file << ": valid (" << result.data.hoops.size() << " hoops, "
+        << result.data.stringings.size() << " stringings)\n";
     out.flush();
     return 0;
 }

@@ -21,7 +21,7 @@ int runRenderCommand(const QStringList& args, QTextStream& out, QTextStream& err
         err << "stringsculpt-cli render: " << message << "\n";
         return 2;
     };
-    int width = 0;  // from --width / --height, overriding --size's sides
+    int width = 0; // from --width / --height, overriding --size's sides
     int height = 0;
     bool transparent = false;
     bool grid = true;
@@ -53,16 +53,21 @@ int runRenderCommand(const QStringList& args, QTextStream& out, QTextStream& err
             static const QRegularExpression pattern(QStringLiteral("^(\\d{1,5})x(\\d{1,5})$"));
             const auto match = pattern.match(text);
             if (!match.hasMatch())
-                return usage(QStringLiteral("--size '%1' is not WIDTHxHEIGHT, e.g. 1280x800").arg(text));
+                return usage(
+                    QStringLiteral("--size '%1' is not WIDTHxHEIGHT, e.g. 1280x800").arg(text));
             size = QSize(match.captured(1).toInt(), match.captured(2).toInt());
-            if (size.width() < 16 || size.height() < 16 || size.width() > maxSide || size.height() > maxSide)
-                return usage(QStringLiteral("--size %1 is out of range (16..%2 per side)").arg(text).arg(maxSide));
+            if (size.width() < 16 || size.height() < 16 || size.width() > maxSide ||
+                size.height() > maxSide)
+                return usage(QStringLiteral("--size %1 is out of range (16..%2 per side)")
+                                 .arg(text)
+                                 .arg(maxSide));
         } else if (arg == QLatin1String("--width") || arg == QLatin1String("--height")) {
             int* target = arg == QLatin1String("--width") ? &width : &height;
             if (!value(&text) || !parseInt(text, 16, maxSide, target))
-                return usage(QStringLiteral("%1 needs a number of pixels from 16 to %2 (8K is 7680x4320)")
-                                 .arg(arg)
-                                 .arg(maxSide));
+                return usage(
+                    QStringLiteral("%1 needs a number of pixels from 16 to %2 (8K is 7680x4320)")
+                        .arg(arg)
+                        .arg(maxSide));
         } else if (arg == QLatin1String("--transparent")) {
             transparent = true;
         } else if (arg == QLatin1String("--no-grid")) {
@@ -75,7 +80,8 @@ int runRenderCommand(const QStringList& args, QTextStream& out, QTextStream& err
                 return usage(QStringLiteral("--view needs iso, front, top or side"));
             const auto preset = views::cameraPresetFromName(text);
             if (!preset)
-                return usage(QStringLiteral("unknown view '%1' (use iso, front, top or side)").arg(text));
+                return usage(
+                    QStringLiteral("unknown view '%1' (use iso, front, top or side)").arg(text));
             view = *preset;
         } else if (arg.startsWith(QLatin1String("--"))) {
             return usage(QStringLiteral("unknown option '%1'").arg(arg));
@@ -87,9 +93,11 @@ int runRenderCommand(const QStringList& args, QTextStream& out, QTextStream& err
     }
     // One side given: the other follows --size's aspect ratio (1280x800 unless given).
     if (width > 0 && height == 0)
-        height = std::clamp(int(std::lround(double(width) * size.height() / size.width())), 16, maxSide);
+        height =
+            std::clamp(int(std::lround(double(width) * size.height() / size.width())), 16, maxSide);
     else if (height > 0 && width == 0)
-        width = std::clamp(int(std::lround(double(height) * size.width() / size.height())), 16, maxSide);
+        width = std::clamp(int(std::lround(double(height) * size.width() / size.height())), 16,
+                           maxSide);
     if (width > 0)
         size = QSize(width, height);
     if (output.isEmpty())
@@ -106,12 +114,13 @@ int runRenderCommand(const QStringList& args, QTextStream& out, QTextStream& err
         QString problems;
         if (!document.load(file, &problems)) {
             const QStringList lines = problems.split(QLatin1Char('\n'), Qt::SkipEmptyParts);
-            return usage(QStringLiteral("cannot open '%1': %2%3")
-                             .arg(file, lines.value(0),
-                                  lines.size() > 1
-                                      ? QStringLiteral(" (and %1 more; see stringsculpt-cli validate)")
-                                            .arg(lines.size() - 1)
-                                      : QString()));
+            return usage(
+                QStringLiteral("cannot open '%1': %2%3")
+                    .arg(file, lines.value(0),
+                         lines.size() > 1
+                             ? QStringLiteral(" (and %1 more; see stringsculpt-cli validate)")
+                                   .arg(lines.size() - 1)
+                             : QString()));
         }
     }
 
@@ -129,9 +138,10 @@ int runRenderCommand(const QStringList& args, QTextStream& out, QTextStream& err
         return error.startsWith(QLatin1String("cannot write")) ? 2 : 1;
     }
     if (turntable > 0)
-        out << "wrote " << turntable << " images " << views::turntableFrameName(output, 0, turntable) << " .. "
-            << views::turntableFrameName(output, turntable - 1, turntable) << " (" << size.width() << "x"
-            << size.height() << ", " << views::cameraPresetName(view) << ", turning "
+        out << "wrote " << turntable << " images "
+            << views::turntableFrameName(output, 0, turntable) << " .. "
+            << views::turntableFrameName(output, turntable - 1, turntable) << " (" << size.width()
+            << "x" << size.height() << ", " << views::cameraPresetName(view) << ", turning "
             << QString::number(360.0 / turntable, 'g', 4) << " degrees each)\n";
     else
         out << "wrote " << output << " (" << size.width() << "x" << size.height() << ", "

@@ -21,11 +21,11 @@ constexpr int kExitFailed = 1;
 constexpr int kExitUsage = 2;
 constexpr const char* kFormFindUsage = "stringsculpt-cli formfind FILE --out OUT.sculpt [--json]";
 constexpr const char* kTensegrityUsage =
-    "stringsculpt-cli tensegrity --struts N [--radius MM] [--height MM] [--strut-diameter MM] [--pretension N] "
+    "stringsculpt-cli tensegrity --struts N [--radius MM] [--height MM] [--strut-diameter MM] "
+    "[--pretension N] "
     "[--standing|--hanging] [--twist DEG] [--no-form-find] --out FILE";
 
-QJsonObject toJson(const physics::DocumentFormFind& f)
-{
+QJsonObject toJson(const physics::DocumentFormFind& f) {
     QJsonObject o;
     o["found"] = f.ok;
     o["message"] = f.message;
@@ -42,23 +42,27 @@ QJsonObject toJson(const physics::DocumentFormFind& f)
     o["parts"] = parts;
     QJsonArray stringings;
     for (const physics::DocumentFormFind::StringingTension& s : f.stringings)
-        stringings.append(QJsonObject{{"id", static_cast<qint64>(s.id.value)}, {"name", s.name}, {"pretension_n", s.pretensionN}});
+        stringings.append(QJsonObject{{"id", static_cast<qint64>(s.id.value)},
+                                      {"name", s.name},
+                                      {"pretension_n", s.pretensionN}});
     o["stringings"] = stringings;
     QJsonArray hooks;
     for (const model::Hook& h : f.hooks)
-        hooks.append(QJsonObject{{"id", static_cast<qint64>(h.id.value)}, {"name", h.name},
-                                 {"length_mm", h.lengthMm}, {"pretension_n", h.pretensionN}});
+        hooks.append(QJsonObject{{"id", static_cast<qint64>(h.id.value)},
+                                 {"name", h.name},
+                                 {"length_mm", h.lengthMm},
+                                 {"pretension_n", h.pretensionN}});
     o["hooks"] = hooks;
     return o;
 }
 
-void writeText(const physics::DocumentFormFind& f, QTextStream& out)
-{
+void writeText(const physics::DocumentFormFind& f, QTextStream& out) {
     out << f.message << "\n";
-    if (!f.ok) return;
+    if (!f.ok)
+        return;
     for (const physics::DocumentFormFind::Part& p : f.parts)
-        out << "  " << p.name << ": moved " << QString::number(p.translationMm, 'f', 3) << " mm, turned "
-            << QString::number(p.rotationDeg, 'f', 3) << " deg\n";
+        out << "  " << p.name << ": moved " << QString::number(p.translationMm, 'f', 3)
+            << " mm, turned " << QString::number(p.rotationDeg, 'f', 3) << " deg\n";
     for (const physics::DocumentFormFind::StringingTension& s : f.stringings)
         out << "  " << s.name << ": " << QString::number(s.pretensionN, 'f', 4) << " N\n";
     for (const model::Hook& h : f.hooks)
@@ -66,8 +70,7 @@ void writeText(const physics::DocumentFormFind& f, QTextStream& out)
             << QString::number(h.lengthMm, 'f', 2) << " mm\n";
 }
 
-bool save(const model::DocumentData& data, const QString& path, QTextStream& err)
-{
+bool save(const model::DocumentData& data, const QString& path, QTextStream& err) {
     QString error;
     if (!model::SculptFile::writeFile(path, data, &error)) {
         err << path << ": cannot write: " << error << "\n";
@@ -79,10 +82,10 @@ bool save(const model::DocumentData& data, const QString& path, QTextStream& err
 
 } // namespace
 
-int runFormFindCommand(const QStringList& args, QTextStream& out, QTextStream& err)
-{
+int runFormFindCommand(const QStringList& args, QTextStream& out, QTextStream& err) {
     app::cli::FileArguments a;
-    if (!app::cli::parseFileArguments(args, {"--json"}, {"--out"}, kFormFindUsage, &a, err)) return kExitUsage;
+    if (!app::cli::parseFileArguments(args, {"--json"}, {"--out"}, kFormFindUsage, &a, err))
+        return kExitUsage;
     if (!a.values.contains("--out")) {
         err << "usage: " << kFormFindUsage << "\n";
         err.flush();
@@ -96,16 +99,18 @@ int runFormFindCommand(const QStringList& args, QTextStream& out, QTextStream& e
         return kExitUsage;
     }
     const physics::DocumentFormFind form = physics::findForm(document);
-    if (a.flags.contains("--json")) out << QJsonDocument(toJson(form)).toJson(QJsonDocument::Compact) << "\n";
-    else writeText(form, out);
+    if (a.flags.contains("--json"))
+        out << QJsonDocument(toJson(form)).toJson(QJsonDocument::Compact) << "\n";
+    else
+        writeText(form, out);
     out.flush();
-    if (!form.ok) return kExitFailed;
+    if (!form.ok)
+        return kExitFailed;
     physics::applyForm(document, form);
     return save(document.data(), a.values.value("--out"), err) ? kExitOk : kExitFailed;
 }
 
-int runTensegrityCommand(const QStringList& args, QTextStream& out, QTextStream& err)
-{
+int runTensegrityCommand(const QStringList& args, QTextStream& out, QTextStream& err) {
     // No FILE argument (parseFileArguments wants one): the options are read here.
     physics::PrismOptions o;
     QString outPath;
@@ -129,24 +134,34 @@ int runTensegrityCommand(const QStringList& args, QTextStream& out, QTextStream&
             o.formFind = false;
             continue;
         }
-        if (i + 1 >= args.size()) return usage();
+        if (i + 1 >= args.size())
+            return usage();
         const QString value = args[++i];
         bool ok = true;
-        if (arg == "--out") outPath = value;
-        else if (arg == "--struts") o.struts = value.toInt(&ok);
-        else if (arg == "--radius") o.radiusMm = value.toDouble(&ok);
-        else if (arg == "--height") o.heightMm = value.toDouble(&ok);
-        else if (arg == "--strut-diameter") o.strutDiameterMm = value.toDouble(&ok);
-        else if (arg == "--pretension") o.pretensionN = value.toDouble(&ok);
-        else if (arg == "--twist") o.twistDeg = value.toDouble(&ok);
-        else return usage();
+        if (arg == "--out")
+            outPath = value;
+        else if (arg == "--struts")
+            o.struts = value.toInt(&ok);
+        else if (arg == "--radius")
+            o.radiusMm = value.toDouble(&ok);
+        else if (arg == "--height")
+            o.heightMm = value.toDouble(&ok);
+        else if (arg == "--strut-diameter")
+            o.strutDiameterMm = value.toDouble(&ok);
+        else if (arg == "--pretension")
+            o.pretensionN = value.toDouble(&ok);
+        else if (arg == "--twist")
+            o.twistDeg = value.toDouble(&ok);
+        else
+            return usage();
         if (!ok) {
             err << "tensegrity: " << arg << " needs a number, not \"" << value << "\"\n";
             err.flush();
             return kExitUsage;
         }
     }
-    if (outPath.isEmpty() || (standingGiven && hangingGiven)) return usage();
+    if (outPath.isEmpty() || (standingGiven && hangingGiven))
+        return usage();
     o.standing = !hangingGiven;
     const QString problem = physics::checkPrismOptions(o);
     if (!problem.isEmpty()) {
@@ -157,6 +172,7 @@ int runTensegrityCommand(const QStringList& args, QTextStream& out, QTextStream&
     const physics::PrismResult prism = physics::makeTensegrityPrism(o);
     out << prism.message << "\n";
     out.flush();
-    if (!prism.ok) return kExitFailed;
+    if (!prism.ok)
+        return kExitFailed;
     return save(prism.data, outPath, err) ? kExitOk : kExitFailed;
 }

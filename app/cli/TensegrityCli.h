@@ -1,5 +1,6 @@
 // TensegrityCli: the prestress subcommands of stringsculpt-cli.
-//   formfind FILE --out OUT.sculpt [--json]   moves the parts to the nearest pose where the strings'
+//   formfind FILE --out OUT.sculpt [--json]   moves the parts to the nearest pose where the
+//   strings'
 //       prestress is in equilibrium with every string taut (physics/FormFinding.h); exit 0 found,
 //       1 no such form nearby (nothing written), 2 bad input.
 //   tensegrity --struts N [--radius MM] [--height MM] [--strut-diameter MM] [--pretension N]

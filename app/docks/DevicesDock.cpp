@@ -34,7 +34,8 @@
 
 namespace app {
 
-DevicesDock::DevicesDock(input::CursorHub& hub, QWidget* parent) : QDockWidget(tr("Devices"), parent), hub_(hub) {
+DevicesDock::DevicesDock(input::CursorHub& hub, QWidget* parent)
+    : QDockWidget(tr("Devices"), parent), hub_(hub) {
     setObjectName(QStringLiteral("DevicesDock"));
     auto* page = new QWidget(this);
     auto* column = new QVBoxLayout(page);
@@ -42,7 +43,8 @@ DevicesDock::DevicesDock(input::CursorHub& hub, QWidget* parent) : QDockWidget(t
     auto* optitrack = new QGroupBox(tr("OptiTrack (NatNet)"), page);
     auto* form = new QFormLayout(optitrack);
     server_ = new QLineEdit(QStringLiteral("127.0.0.1"), optitrack);
-    server_->setToolTip(tr("Address of the computer running Motive (or stringsculpt-cli natnet-sim)"));
+    server_->setToolTip(
+        tr("Address of the computer running Motive (or stringsculpt-cli natnet-sim)"));
     port_ = new QSpinBox(optitrack);
     port_->setRange(1, 65535);
     port_->setValue(1510);
@@ -68,7 +70,8 @@ DevicesDock::DevicesDock(input::CursorHub& hub, QWidget* parent) : QDockWidget(t
     auto* wii = new QGroupBox(tr("WiiMote"), page);
     auto* wiiColumn = new QVBoxLayout(wii);
     auto* find = new QPushButton(tr("Find WiiMotes"), wii);
-    find->setToolTip(tr("Looks for WiiMotes (057e:0306, 057e:0330) on hidraw; pair them over Bluetooth first"));
+    find->setToolTip(
+        tr("Looks for WiiMotes (057e:0306, 057e:0330) on hidraw; pair them over Bluetooth first"));
     wiimoteStatus_ = new QLabel(tr("none"), wii);
     wiimoteStatus_->setWordWrap(true);
     wiiColumn->addWidget(find);
@@ -78,9 +81,9 @@ DevicesDock::DevicesDock(input::CursorHub& hub, QWidget* parent) : QDockWidget(t
     drawButton_ = new QComboBox(wii);
     graspButton_ = new QComboBox(wii);
     const std::pair<quint32, QString> wiiButtons[] = {
-        {input::wiimote::A, tr("A")},         {input::wiimote::B, tr("B (trigger)")},
-        {input::wiimote::One, tr("1")},       {input::wiimote::Two, tr("2")},
-        {input::wiimote::Plus, tr("+")},      {input::wiimote::Minus, tr("−")},
+        {input::wiimote::A, tr("A")},      {input::wiimote::B, tr("B (trigger)")},
+        {input::wiimote::One, tr("1")},    {input::wiimote::Two, tr("2")},
+        {input::wiimote::Plus, tr("+")},   {input::wiimote::Minus, tr("−")},
         {input::wiimote::Home, tr("Home")}};
     for (QComboBox* box : {drawButton_, graspButton_})
         for (const auto& [mask, text] : wiiButtons)
@@ -89,8 +92,9 @@ DevicesDock::DevicesDock(input::CursorHub& hub, QWidget* parent) : QDockWidget(t
     mapping->addRow(tr("Grasp with:"), graspButton_);
     wiiColumn->addLayout(mapping);
     QSettings stored;
-    setButtons(stored.value(QStringLiteral("input/drawButton"), quint32(input::wiimote::A)).toUInt(),
-               stored.value(QStringLiteral("input/graspButton"), quint32(input::wiimote::B)).toUInt());
+    setButtons(
+        stored.value(QStringLiteral("input/drawButton"), quint32(input::wiimote::A)).toUInt(),
+        stored.value(QStringLiteral("input/graspButton"), quint32(input::wiimote::B)).toUInt());
     for (QComboBox* box : {drawButton_, graspButton_}) {
         connect(box, &QComboBox::activated, this, [this] {
             QSettings().setValue(QStringLiteral("input/drawButton"), drawButton());
@@ -118,7 +122,8 @@ DevicesDock::DevicesDock(input::CursorHub& hub, QWidget* parent) : QDockWidget(t
 
     cursors_ = new QTableWidget(0, 5, page);
     cursors_->setObjectName(QStringLiteral("CursorTable"));
-    cursors_->setHorizontalHeaderLabels({tr("Cursor"), tr("Tracked"), tr("Position (mm)"), tr("Actions"), tr("Rate (Hz)")});
+    cursors_->setHorizontalHeaderLabels(
+        {tr("Cursor"), tr("Tracked"), tr("Position (mm)"), tr("Actions"), tr("Rate (Hz)")});
     cursors_->verticalHeader()->hide();
     cursors_->horizontalHeader()->setSectionResizeMode(2, QHeaderView::Stretch);
     cursors_->setEditTriggers(QAbstractItemView::NoEditTriggers);
@@ -128,7 +133,8 @@ DevicesDock::DevicesDock(input::CursorHub& hub, QWidget* parent) : QDockWidget(t
     auto* calibrate = new QPushButton(tr("Calibrate…"), page);
     calibrate->setToolTip(tr("Map tracking space (Motive: metres, Y up) to the scene (mm, Z up)"));
     record_ = new QPushButton(tr("Record…"), page);
-    record_->setToolTip(tr("Record every cursor update to a file (File → Replay Input plays it back)"));
+    record_->setToolTip(
+        tr("Record every cursor update to a file (File → Replay Input plays it back)"));
     buttons->addWidget(calibrate);
     buttons->addWidget(record_);
     column->addLayout(buttons);
@@ -138,8 +144,8 @@ DevicesDock::DevicesDock(input::CursorHub& hub, QWidget* parent) : QDockWidget(t
             stopRecording();
             return;
         }
-        const QString path = QFileDialog::getSaveFileName(this, tr("Record Input"), QString(),
-                                                          tr("Cursor recordings (*.cursors.jsonl)"));
+        const QString path = QFileDialog::getSaveFileName(
+            this, tr("Record Input"), QString(), tr("Cursor recordings (*.cursors.jsonl)"));
         QString error;
         if (!path.isEmpty() && !startRecording(path, &error))
             QMessageBox::warning(this, tr("Record Input"), error);
@@ -153,7 +159,9 @@ DevicesDock::DevicesDock(input::CursorHub& hub, QWidget* parent) : QDockWidget(t
 
     // Saved calibrations (per cursor) come back.
     QSettings settings;
-    const QJsonObject saved = QJsonDocument::fromJson(settings.value(QStringLiteral("input/calibrations")).toByteArray()).object();
+    const QJsonObject saved =
+        QJsonDocument::fromJson(settings.value(QStringLiteral("input/calibrations")).toByteArray())
+            .object();
     for (auto it = saved.begin(); it != saved.end(); ++it) {
         input::CursorCalibration calibration;
         if (calibration.fromJson(it.value().toObject()))
@@ -168,8 +176,12 @@ DevicesDock::DevicesDock(input::CursorHub& hub, QWidget* parent) : QDockWidget(t
 
 DevicesDock::~DevicesDock() = default;
 
-quint32 DevicesDock::drawButton() const { return drawButton_->currentData().toUInt(); }
-quint32 DevicesDock::graspButton() const { return graspButton_->currentData().toUInt(); }
+quint32 DevicesDock::drawButton() const {
+    return drawButton_->currentData().toUInt();
+}
+quint32 DevicesDock::graspButton() const {
+    return graspButton_->currentData().toUInt();
+}
 
 void DevicesDock::setButtons(quint32 draw, quint32 grasp) {
     const int d = drawButton_->findData(draw);
@@ -195,7 +207,8 @@ bool DevicesDock::connectNatNet(const QString& address, quint16 port, QString* e
     options.server = host;
     options.commandPort = port;
     if (!natnet_->start(options)) {
-        *error = tr("cannot connect to %1:%2: %3").arg(address).arg(port).arg(natnet_->errorString());
+        *error =
+            tr("cannot connect to %1:%2: %3").arg(address).arg(port).arg(natnet_->errorString());
         disconnectNatNet();
         return false;
     }
@@ -222,7 +235,8 @@ bool DevicesDock::replay(const QString& path, double speed, QString* error) {
         return false;
     }
     hub_.addSource(source);
-    connect(source, &input::ReplayCursorSource::finished, this, [this, source] { hub_.removeSource(source); });
+    connect(source, &input::ReplayCursorSource::finished, this,
+            [this, source] { hub_.removeSource(source); });
     source->start(speed);
     return true;
 }
@@ -267,13 +281,15 @@ void DevicesDock::findWiiMotes() {
     refresh();
 }
 
-input::WiiMoteDevice* DevicesDock::addWiiMote(std::unique_ptr<input::HidTransport> transport, const QString& hand) {
+input::WiiMoteDevice* DevicesDock::addWiiMote(std::unique_ptr<input::HidTransport> transport,
+                                              const QString& hand) {
     auto* device = new input::WiiMoteDevice(std::move(transport), hand);
     if (!device->connectFirst()) {
         delete device;
         return nullptr;
     }
-    device->setLeds(hand == QStringLiteral("right hand") ? 0x10 : 0x20); // LED 1: right hand, LED 2: left
+    device->setLeds(hand == QStringLiteral("right hand") ? 0x10
+                                                         : 0x20); // LED 1: right hand, LED 2: left
     device->setHotPlug(true);
     hub_.addSource(device);
     wiimotes_.append(device);
@@ -313,14 +329,18 @@ void DevicesDock::calibrate() {
     connect(box, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
     if (dialog.exec() != QDialog::Accepted)
         return;
-    c.axes = yUp->isChecked() ? input::CursorCalibration::optiTrackYUpMetres().axes : Eigen::Matrix3d::Identity();
+    c.axes = yUp->isChecked() ? input::CursorCalibration::optiTrackYUpMetres().axes
+                              : Eigen::Matrix3d::Identity();
     c.origin = Eigen::Vector3d(origin[0]->value(), origin[1]->value(), origin[2]->value());
     c.scale = scale->value();
     hub_.setCalibration(cursor, c);
     QSettings settings;
-    QJsonObject saved = QJsonDocument::fromJson(settings.value(QStringLiteral("input/calibrations")).toByteArray()).object();
+    QJsonObject saved =
+        QJsonDocument::fromJson(settings.value(QStringLiteral("input/calibrations")).toByteArray())
+            .object();
     saved.insert(cursor, c.toJson());
-    settings.setValue(QStringLiteral("input/calibrations"), QJsonDocument(saved).toJson(QJsonDocument::Compact));
+    settings.setValue(QStringLiteral("input/calibrations"),
+                      QJsonDocument(saved).toJson(QJsonDocument::Compact));
 }
 
 QString DevicesDock::natNetStatusText() const {
@@ -340,9 +360,13 @@ QString DevicesDock::natNetStatusText() const {
                     .arg(natnet_->state() == State::Connected ? QString() : tr(" · reconnecting…"));
     else
         state = tr("connecting…");
-    QString text = tr("%1 · %2 frames · %3 dropped").arg(state).arg(natnet_->framesDecoded()).arg(natnet_->packetsDropped());
+    QString text = tr("%1 · %2 frames · %3 dropped")
+                       .arg(state)
+                       .arg(natnet_->framesDecoded())
+                       .arg(natnet_->packetsDropped());
     if (natnet_->packetsDropped() > 0)
-        text += tr(" (last: %1)").arg(QString::fromLatin1(input::natnet::toString(natnet_->lastDropReason())));
+        text += tr(" (last: %1)")
+                    .arg(QString::fromLatin1(input::natnet::toString(natnet_->lastDropReason())));
     return text;
 }
 
@@ -353,7 +377,8 @@ void DevicesDock::refresh() {
         for (input::WiiMoteDevice* d : wiimotes_)
             lines << (d->state() == input::WiiMoteDevice::State::Connected
                           ? tr("%1: battery %2 %").arg(d->cursorName()).arg(d->batteryLevel())
-                          : tr("%1: disconnected (waiting for it to come back)").arg(d->cursorName()));
+                          : tr("%1: disconnected (waiting for it to come back)")
+                                .arg(d->cursorName()));
         wiimoteStatus_->setText(lines.join(QLatin1Char('\n')));
     }
     const QStringList names = hub_.cursorNames();

@@ -50,13 +50,15 @@ public:
     quint32 graspButton() const;
     void setButtons(quint32 draw, quint32 grasp);
     void refresh();
-    /// "connected · NatNet 4.1 · 120 Hz · N frames · M dropped (last: reason)", "no data for 2.5 s …"
+    /// "connected · NatNet 4.1 · 120 Hz · N frames · M dropped (last: reason)", "no data for 2.5 s
+    /// …"
     QString natNetStatusText() const;
     QLabel* natNetStatusLabel() const { return natnetStatus_; }
     QLabel* wiiMoteStatusLabel() const { return wiimoteStatus_; }
     /// Adds a WiiMote for `hand` over `transport` (Find WiiMotes uses hidapi; tests a scripted
     /// transport); nullptr when none connects.
-    input::WiiMoteDevice* addWiiMote(std::unique_ptr<input::HidTransport> transport, const QString& hand);
+    input::WiiMoteDevice* addWiiMote(std::unique_ptr<input::HidTransport> transport,
+                                     const QString& hand);
 
 signals:
     void buttonMappingChanged(quint32 drawMask, quint32 graspMask);

@@ -32,10 +32,14 @@ std::optional<views::SelectionItem> toSelection(const model::ItemId& item) {
 
 model::ItemId toItemId(const views::SelectionItem& item) {
     switch (item.kind) {
-    case views::SelectionItem::Kind::Hoop: return model::HoopId(item.id);
-    case views::SelectionItem::Kind::Sector: return model::SectorId(item.id);
-    case views::SelectionItem::Kind::Stringing: return model::StringingId(item.id);
-    case views::SelectionItem::Kind::Hook: return model::HookId(item.id);
+    case views::SelectionItem::Kind::Hoop:
+        return model::HoopId(item.id);
+    case views::SelectionItem::Kind::Sector:
+        return model::SectorId(item.id);
+    case views::SelectionItem::Kind::Stringing:
+        return model::StringingId(item.id);
+    case views::SelectionItem::Kind::Hook:
+        return model::HookId(item.id);
     }
     return model::HoopId(item.id);
 }
@@ -44,7 +48,8 @@ model::ItemId toItemId(const views::SelectionItem& item) {
 
 OutlinerDock::OutlinerDock(model::Document& document, views::SelectionModel& selection,
                            views::ViewLayout& layout, QWidget* parent)
-    : QDockWidget(tr("Outliner"), parent), document_(document), selection_(selection), layout_(layout) {
+    : QDockWidget(tr("Outliner"), parent), document_(document), selection_(selection),
+      layout_(layout) {
     setObjectName(QStringLiteral("OutlinerDock"));
     tree_ = new QTreeView(this);
     tree_->setObjectName(QStringLiteral("OutlinerTree"));
@@ -59,16 +64,18 @@ OutlinerDock::OutlinerDock(model::Document& document, views::SelectionModel& sel
 
     connect(tree_->selectionModel(), &QItemSelectionModel::selectionChanged, this,
             &OutlinerDock::pushSelectionToModel);
-    connect(&selection_, &views::SelectionModel::changed, this, &OutlinerDock::pullSelectionFromModel);
+    connect(&selection_, &views::SelectionModel::changed, this,
+            &OutlinerDock::pullSelectionFromModel);
     connect(model_, &QAbstractItemModel::modelReset, this, [this] {
         tree_->expandAll();
         pullSelectionFromModel();
     });
-    connect(model_, &QAbstractItemModel::rowsInserted, this, [this](const QModelIndex& parent, int first, int last) {
-        tree_->expand(parent);
-        for (int row = first; row <= last; ++row)
-            tree_->expand(model_->index(row, 0, parent));
-    });
+    connect(model_, &QAbstractItemModel::rowsInserted, this,
+            [this](const QModelIndex& parent, int first, int last) {
+                tree_->expand(parent);
+                for (int row = first; row <= last; ++row)
+                    tree_->expand(model_->index(row, 0, parent));
+            });
     connect(tree_, &QWidget::customContextMenuRequested, this, &OutlinerDock::showContextMenu);
 }
 
@@ -108,7 +115,8 @@ void OutlinerDock::showContextMenu(const QPoint& pos) {
     if (!item)
         return;
     QMenu menu(this);
-    connect(menu.addAction(tr("Rename")), &QAction::triggered, this, [this, index] { tree_->edit(index); });
+    connect(menu.addAction(tr("Rename")), &QAction::triggered, this,
+            [this, index] { tree_->edit(index); });
     if (const auto* hoop = std::get_if<model::HoopId>(&*item)) {
         const model::HoopId id = *hoop;
         const bool visible = layout_.isHoopVisible(id);
@@ -116,7 +124,8 @@ void OutlinerDock::showContextMenu(const QPoint& pos) {
                 [this, id, visible] { layout_.setHoopVisible(id, !visible); });
     }
     menu.addSeparator();
-    connect(menu.addAction(tr("Delete")), &QAction::triggered, this, &OutlinerDock::deleteRequested);
+    connect(menu.addAction(tr("Delete")), &QAction::triggered, this,
+            &OutlinerDock::deleteRequested);
     menu.exec(tree_->viewport()->mapToGlobal(pos));
 }
 

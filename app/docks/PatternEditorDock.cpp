@@ -58,12 +58,14 @@ void PatternDiagram::paintEvent(QPaintEvent*) {
     for (int i = 0; i < toCount_; ++i)
         p.drawEllipse(QPointF(x(i, toCount_), bottom), 2.5, 2.5);
     p.setPen(palette().color(QPalette::Text));
-    p.drawText(QRectF(0, 0, width(), top - 6), Qt::AlignCenter, tr("first sector: %1 holes").arg(fromCount_));
+    p.drawText(QRectF(0, 0, width(), top - 6), Qt::AlignCenter,
+               tr("first sector: %1 holes").arg(fromCount_));
     p.drawText(QRectF(0, bottom + 6, width(), 18), Qt::AlignCenter,
                tr("second sector: %1 holes · %2 strings").arg(toCount_).arg(pairs_.size()));
 }
 
-PatternEditorDock::PatternEditorDock(model::Document& document, views::SelectionModel& selection, QWidget* parent)
+PatternEditorDock::PatternEditorDock(model::Document& document, views::SelectionModel& selection,
+                                     QWidget* parent)
     : QDockWidget(tr("Pattern"), parent), document_(document), selection_(selection) {
     setObjectName(QStringLiteral("PatternEditorDock"));
     auto* page = new QWidget(this);
@@ -84,7 +86,8 @@ PatternEditorDock::PatternEditorDock(model::Document& document, views::Selection
         model::PatternSpec spec;
         spec.name = pattern_->itemData(index).toString();
         if (spec.name != document_.stringing(current_)->pattern.name)
-            document_.undoStack().push(new model::SetStringingPatternCommand(document_, current_, spec));
+            document_.undoStack().push(
+                new model::SetStringingPatternCommand(document_, current_, spec));
     });
     layout->addWidget(pattern_);
     parameters_ = new QWidget(page);
@@ -153,7 +156,8 @@ void PatternEditorDock::refresh() {
         diagram_->setPairs(0, 0, {}, QColor());
         return;
     }
-    title_->setText(tr("<b>%1</b>").arg(stringing->name.isEmpty() ? tr("Stringing") : stringing->name));
+    title_->setText(
+        tr("<b>%1</b>").arg(stringing->name.isEmpty() ? tr("Stringing") : stringing->name));
     pattern_->setCurrentIndex(pattern_->findData(stringing->pattern.name));
     const model::PatternRegistry& registry = model::PatternRegistry::instance();
     if (const model::PatternDefinition* def = registry.find(stringing->pattern.name)) {
@@ -170,7 +174,8 @@ void PatternEditorDock::refresh() {
                     return;
                 model::PatternSpec spec = s->pattern;
                 spec.parameters[key] = value;
-                document_.undoStack().push(new model::SetStringingPatternCommand(document_, current_, spec));
+                document_.undoStack().push(
+                    new model::SetStringingPatternCommand(document_, current_, spec));
             });
             parameterForm_->addRow(parameter.label + QLatin1Char(':'), box);
         }
@@ -180,7 +185,8 @@ void PatternEditorDock::refresh() {
     std::vector<std::pair<int, int>> pairs;
     for (const model::AnchorPair& pair : document_.anchorPairs(current_))
         pairs.emplace_back(pair.from, pair.to);
-    diagram_->setPairs(from ? from->anchorCount : 0, to ? to->anchorCount : 0, std::move(pairs), stringing->colour);
+    diagram_->setPairs(from ? from->anchorCount : 0, to ? to->anchorCount : 0, std::move(pairs),
+                       stringing->colour);
 }
 
 void PatternEditorDock::connectSelectedSectors() {

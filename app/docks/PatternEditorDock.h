@@ -27,7 +27,8 @@ class PatternDiagram : public QWidget {
     Q_OBJECT
 public:
     explicit PatternDiagram(QWidget* parent = nullptr);
-    void setPairs(int fromCount, int toCount, std::vector<std::pair<int, int>> pairs, const QColor& colour);
+    void setPairs(int fromCount, int toCount, std::vector<std::pair<int, int>> pairs,
+                  const QColor& colour);
     int pairCount() const { return int(pairs_.size()); }
     QSize sizeHint() const override { return {260, 150}; }
 
@@ -44,7 +45,8 @@ private:
 class PatternEditorDock : public QDockWidget {
     Q_OBJECT
 public:
-    PatternEditorDock(model::Document& document, views::SelectionModel& selection, QWidget* parent = nullptr);
+    PatternEditorDock(model::Document& document, views::SelectionModel& selection,
+                      QWidget* parent = nullptr);
     model::StringingId stringing() const { return current_; }
     PatternDiagram* diagram() const { return diagram_; }
     QComboBox* patternBox() const { return pattern_; }

@@ -31,11 +31,13 @@
 namespace app {
 
 namespace {
-constexpr int kHistogramBins = 10; // utilisation t / breaking load in tenths; the last bin is >= 0.9
+constexpr int kHistogramBins =
+    10; // utilisation t / breaking load in tenths; the last bin is >= 0.9
 }
 
 PhysicsDock::PhysicsDock(EditorSession& session, views::ViewLayout& layout, QWidget* parent)
-    : QDockWidget(tr("Physics"), parent), session_(session), document_(session.document()), layout_(layout) {
+    : QDockWidget(tr("Physics"), parent), session_(session), document_(session.document()),
+      layout_(layout) {
     setObjectName(QStringLiteral("PhysicsDock"));
     auto* page = new QWidget(this);
     auto* column = new QVBoxLayout(page);
@@ -62,19 +64,23 @@ PhysicsDock::PhysicsDock(EditorSession& session, views::ViewLayout& layout, QWid
 
     parts_ = new QTreeWidget(page);
     parts_->setObjectName(QStringLiteral("PhysicsHoops"));
-    parts_->setHeaderLabels({tr("Part"), tr("Status"), tr("Sag (mm)"), tr("Turn (°)"), tr("Unbalanced (N)")});
+    parts_->setHeaderLabels(
+        {tr("Part"), tr("Status"), tr("Sag (mm)"), tr("Turn (°)"), tr("Unbalanced (N)")});
     parts_->setRootIsDecorated(false);
     parts_->setMinimumHeight(90);
     parts_->setMaximumHeight(180);
-    parts_->setToolTip(tr("Parts sorted by how far each is from holding; click one to select and frame it"));
+    parts_->setToolTip(
+        tr("Parts sorted by how far each is from holding; click one to select and frame it"));
     parts_->header()->setStretchLastSection(false);
     parts_->header()->setSectionResizeMode(0, QHeaderView::Stretch);
     for (int c = 1; c < 5; ++c)
         parts_->header()->setSectionResizeMode(c, QHeaderView::ResizeToContents);
-    connect(parts_, &QTreeWidget::itemClicked, this,
-            [this](QTreeWidgetItem* item) { partActivated(item->data(0, Qt::UserRole).toULongLong()); });
-    connect(parts_, &QTreeWidget::itemActivated, this,
-            [this](QTreeWidgetItem* item) { partActivated(item->data(0, Qt::UserRole).toULongLong()); });
+    connect(parts_, &QTreeWidget::itemClicked, this, [this](QTreeWidgetItem* item) {
+        partActivated(item->data(0, Qt::UserRole).toULongLong());
+    });
+    connect(parts_, &QTreeWidget::itemActivated, this, [this](QTreeWidgetItem* item) {
+        partActivated(item->data(0, Qt::UserRole).toULongLong());
+    });
     column->addWidget(parts_);
 
     detailsButton_ = new QToolButton(page);
@@ -83,7 +89,8 @@ PhysicsDock::PhysicsDock(EditorSession& session, views::ViewLayout& layout, QWid
     detailsButton_->setCheckable(true);
     detailsButton_->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
     detailsButton_->setArrowType(Qt::RightArrow);
-    detailsButton_->setToolTip(tr("Every figure and reason behind the verdict (as `stringsculpt-cli check` prints them)"));
+    detailsButton_->setToolTip(
+        tr("Every figure and reason behind the verdict (as `stringsculpt-cli check` prints them)"));
     column->addWidget(detailsButton_);
     figures_ = wrapping(new QLabel(page));
     figures_->setObjectName(QStringLiteral("PhysicsDetails"));
@@ -98,10 +105,12 @@ PhysicsDock::PhysicsDock(EditorSession& session, views::ViewLayout& layout, QWid
     auto* options = new QVBoxLayout;
     live_ = new QCheckBox(tr("Check while editing"), page);
     live_->setChecked(session_.liveCheck());
-    live_->setToolTip(tr("Re-run the static equilibrium analysis in the background after every edit"));
+    live_->setToolTip(
+        tr("Re-run the static equilibrium analysis in the background after every edit"));
     colourByTension_ = new QCheckBox(tr("Colour strings by tension"), page);
     colourByTension_->setChecked(true);
-    colourByTension_->setToolTip(tr("Blue: no load · yellow: half the breaking load · red: at or over it · grey: slack"));
+    colourByTension_->setToolTip(
+        tr("Blue: no load · yellow: half the breaking load · red: at or over it · grey: slack"));
     options->addWidget(live_);
     options->addWidget(colourByTension_);
     column->addLayout(options);
@@ -165,7 +174,7 @@ PhysicsDock::PhysicsDock(EditorSession& session, views::ViewLayout& layout, QWid
     histogramChart->addSeries(bars);
     auto* categories = new QBarCategoryAxis(histogramChart);
     for (int i = 0; i < kHistogramBins; ++i)
-        categories->append(QString::number(i));   // one character each: they fit a narrow panel
+        categories->append(QString::number(i)); // one character each: they fit a narrow panel
     categories->setLabelsFont(small);
     categories->setTitleText(tr("tenths of the breaking load (9: 90 % or more)"));
     categories->setTitleFont(small);
@@ -208,7 +217,8 @@ PhysicsDock::PhysicsDock(EditorSession& session, views::ViewLayout& layout, QWid
     connect(&document_, &model::Document::hoopAppearanceChanged, this, [this](model::HoopId id) {
         const model::Hoop* hoop = document_.hoop(id);
         for (int i = 0; hoop && i < parts_->topLevelItemCount(); ++i)
-            if (parts_->topLevelItem(i)->data(0, Qt::UserRole).toULongLong() == id.value && !hoop->name.isEmpty())
+            if (parts_->topLevelItem(i)->data(0, Qt::UserRole).toULongLong() == id.value &&
+                !hoop->name.isEmpty())
                 parts_->topLevelItem(i)->setText(0, hoop->name);
     });
     connect(&document_, &model::Document::documentReset, this, [this] {
@@ -220,8 +230,10 @@ PhysicsDock::PhysicsDock(EditorSession& session, views::ViewLayout& layout, QWid
     });
     physics::PhysicsRunner& runner = session_.physics();
     connect(&runner, &physics::PhysicsRunner::simulationFrame, this, &PhysicsDock::showFrame);
-    connect(&runner, &physics::PhysicsRunner::simulationStateChanged, this, &PhysicsDock::updateButtons);
-    connect(&runner, &physics::PhysicsRunner::simulationCancelled, this, [this] { stopAnimation(); });
+    connect(&runner, &physics::PhysicsRunner::simulationStateChanged, this,
+            &PhysicsDock::updateButtons);
+    connect(&runner, &physics::PhysicsRunner::simulationCancelled, this,
+            [this] { stopAnimation(); });
 
     connect(live_, &QCheckBox::toggled, this, [this](bool on) { session_.setLiveCheck(on); });
     connect(colourByTension_, &QCheckBox::toggled, this, [this](bool on) {
@@ -251,16 +263,24 @@ PhysicsDock::PhysicsDock(EditorSession& session, views::ViewLayout& layout, QWid
 
 PhysicsDock::~PhysicsDock() = default;
 
-physics::PhysicsRunner& PhysicsDock::runner() { return session_.physics(); }
-const physics::DocumentVerdict& PhysicsDock::verdict() const { return session_.verdict(); }
-bool PhysicsDock::hasVerdict() const { return session_.hasVerdict(); }
+physics::PhysicsRunner& PhysicsDock::runner() {
+    return session_.physics();
+}
+const physics::DocumentVerdict& PhysicsDock::verdict() const {
+    return session_.verdict();
+}
+bool PhysicsDock::hasVerdict() const {
+    return session_.hasVerdict();
+}
 
 void PhysicsDock::setLiveCheck(bool on) {
     live_->setChecked(on);
     session_.setLiveCheck(on);
 }
 
-void PhysicsDock::startSimulation() { session_.startSimulation(); }
+void PhysicsDock::startSimulation() {
+    session_.startSimulation();
+}
 
 void PhysicsDock::stopAnimation() {
     layout_.setPoseOverrides({});
@@ -279,24 +299,33 @@ void PhysicsDock::showFrame(const physics::SimulationFrame& frame) {
     simTime_->setText(tr("t = %1 s · kinetic energy %2 mJ%3%4")
                           .arg(frame.time, 0, 'f', 2)
                           .arg(mJ, 0, 'g', 3)
-                          .arg(frame.contacts.empty() ? QString() : tr(" · %n contact(s)", nullptr, int(frame.contacts.size())))
+                          .arg(frame.contacts.empty()
+                                   ? QString()
+                                   : tr(" · %n contact(s)", nullptr, int(frame.contacts.size())))
                           .arg(frame.diverged ? tr(" · DIVERGED") : QString()));
 }
 
-QString PhysicsDock::verdictText() const { return verdictLabel_->text(); }
+QString PhysicsDock::verdictText() const {
+    return verdictLabel_->text();
+}
 QString PhysicsDock::problemsText() const {
     QTextDocument doc;
     doc.setHtml(problems_->text());
     return doc.toPlainText();
 }
-QString PhysicsDock::detailsText() const { return figures_->text(); }
-int PhysicsDock::energySamples() const { return energy_->count(); }
+QString PhysicsDock::detailsText() const {
+    return figures_->text();
+}
+int PhysicsDock::energySamples() const {
+    return energy_->count();
+}
 
 void PhysicsDock::showVerdict() {
     const physics::DocumentVerdict& verdict = session_.verdict();
     const physics::Diagnosis& diagnosis = session_.diagnosis();
     const bool simulated = verdict.simulated;
-    // The headline: the diagnosis' one line, or the state when the diagnosis is not of this verdict.
+    // The headline: the diagnosis' one line, or the state when the diagnosis is not of this
+    // verdict.
     QString headline = diagnosis.headline;
     if (headline.isEmpty())
         headline = verdict.stable ? tr("Stable") : tr("Unstable");
@@ -314,14 +343,19 @@ void PhysicsDock::showVerdict() {
         if (shown == 3)
             break;
         ++shown;
-        QString item = QStringLiteral("<p style='margin:0 0 6px 0'><b>%1.</b> %2").arg(shown).arg(p.text.toHtmlEscaped());
+        QString item = QStringLiteral("<p style='margin:0 0 6px 0'><b>%1.</b> %2")
+                           .arg(shown)
+                           .arg(p.text.toHtmlEscaped());
         if (!p.suggestion.isEmpty())
-            item += QStringLiteral("<br/><i>%1</i> %2").arg(tr("Fix:"), p.suggestion.toHtmlEscaped());
+            item +=
+                QStringLiteral("<br/><i>%1</i> %2").arg(tr("Fix:"), p.suggestion.toHtmlEscaped());
         items << item + QStringLiteral("</p>");
     }
     if (int(diagnosis.problems.size()) > shown)
         items << QStringLiteral("<p style='margin:0'>%1</p>")
-                     .arg(tr("… and %n more (Details)", nullptr, int(diagnosis.problems.size()) - shown).toHtmlEscaped());
+                     .arg(tr("… and %n more (Details)", nullptr,
+                             int(diagnosis.problems.size()) - shown)
+                              .toHtmlEscaped());
     problems_->setText(items.join(QString()));
     problems_->setVisible(!items.isEmpty());
 
@@ -331,25 +365,32 @@ void PhysicsDock::showVerdict() {
     for (const QString& r : verdict.reasons)
         lines << QStringLiteral("• ") + r;
     if (statics.prestressed)
-        lines << (verdict.canHangAsDesigned ? tr("Prestressed; it would also hang as drawn without the prestress")
-                                            : tr("Prestressed: the pretension holds it as drawn (slack strings alone could not)"));
+        lines << (verdict.canHangAsDesigned
+                      ? tr("Prestressed; it would also hang as drawn without the prestress")
+                      : tr("Prestressed: the pretension holds it as drawn (slack strings alone "
+                           "could not)"));
     else if (!diagnosis.empty)
         lines << tr("Can hang as drawn: %1").arg(verdict.canHangAsDesigned ? tr("yes") : tr("no"));
     if (statics.selfStressStates > 0)
-        lines << tr("%n self-stress state(s)%1 · smallest singular value %2", nullptr, statics.selfStressStates)
+        lines << tr("%n self-stress state(s)%1 · smallest singular value %2", nullptr,
+                    statics.selfStressStates)
                      .arg(statics.tensegrityPrestressEvaluated
-                              ? (statics.tensegrityPrestress ? tr(", one with every string in tension (a tensegrity)")
-                                                             : tr(", none with every string in tension"))
+                              ? (statics.tensegrityPrestress
+                                     ? tr(", one with every string in tension (a tensegrity)")
+                                     : tr(", none with every string in tension"))
                               : QString())
                      .arg(statics.smallestSingularValue, 0, 'g', 2);
     for (const QString& line : verdict.standing)
         lines << line;
     // No figure from a solve that did not converge is shown as a result.
     if (diagnosis.elasticFiguresValid || simulated)
-        lines << tr("Largest sag %1 mm, turn %2°").arg(verdict.maxDisplacementMm, 0, 'f', 1).arg(verdict.maxRotationDeg, 0, 'f', 1);
+        lines << tr("Largest sag %1 mm, turn %2°")
+                     .arg(verdict.maxDisplacementMm, 0, 'f', 1)
+                     .arg(verdict.maxRotationDeg, 0, 'f', 1);
     else if (statics.elastic.solved && !statics.elastic.converged)
-        lines << tr("The elastic solve did not converge in %n iteration(s): no sag or tension figures", nullptr,
-                    statics.elastic.iterations);
+        lines << tr(
+            "The elastic solve did not converge in %n iteration(s): no sag or tension figures",
+            nullptr, statics.elastic.iterations);
     if (diagnosis.elasticFiguresValid || simulated || !statics.elastic.solved)
         lines << tr("Peak string tension %1 N · %2 of %3 strings slack")
                      .arg(verdict.peakTensionN, 0, 'f', 2)
@@ -357,13 +398,17 @@ void PhysicsDock::showVerdict() {
                      .arg(verdict.stringCount);
     for (const physics::StringingReport& s : verdict.stringings)
         if (s.utilisation >= 0.5)
-            lines << tr("“%1”: peak %2 N = %3 % of the breaking load").arg(s.name).arg(s.peakTensionN, 0, 'f', 1).arg(100 * s.utilisation, 0, 'f', 0);
+            lines << tr("“%1”: peak %2 N = %3 % of the breaking load")
+                         .arg(s.name)
+                         .arg(s.peakTensionN, 0, 'f', 1)
+                         .arg(100 * s.utilisation, 0, 'f', 0);
     if (!verdict.contacts.empty())
         lines << tr("%n hoop contact(s)", nullptr, int(verdict.contacts.size()));
     if (simulated)
         lines << (verdict.diverged ? tr("The simulation diverged")
-                                   : verdict.settled ? tr("Settled after %1 s").arg(verdict.timeToSettle, 0, 'f', 2)
-                                                     : tr("Did not settle within %1 s").arg(verdict.simulatedSeconds, 0, 'f', 1));
+                  : verdict.settled
+                      ? tr("Settled after %1 s").arg(verdict.timeToSettle, 0, 'f', 2)
+                      : tr("Did not settle within %1 s").arg(verdict.simulatedSeconds, 0, 'f', 1));
     else if (!diagnosis.empty)
         lines << tr("Static analysis took %1 ms").arg(verdict.staticMilliseconds, 0, 'f', 1);
     for (const QString& w : verdict.warnings)
@@ -385,7 +430,7 @@ void PhysicsDock::showParts() {
     };
     for (const physics::PartDistance& p : diagnosis.partsByDistance) {
         if (!document_.hoop(p.id))
-            continue;   // erased since the check
+            continue; // erased since the check
         auto* item = new QTreeWidgetItem(parts_);
         item->setText(0, p.name);
         item->setData(0, Qt::UserRole, QVariant::fromValue<qulonglong>(p.id.value));
@@ -396,7 +441,10 @@ void PhysicsDock::showParts() {
         if (!p.holds)
             for (int c = 0; c < 2; ++c)
                 item->setForeground(c, QColor(0xb3, 0x26, 0x1e));
-        item->setToolTip(0, p.holds ? tr("Holds as drawn") : tr("%1: %2 % of its weight unbalanced").arg(p.status).arg(100.0 * p.residualFraction, 0, 'f', 1));
+        item->setToolTip(0, p.holds ? tr("Holds as drawn")
+                                    : tr("%1: %2 % of its weight unbalanced")
+                                          .arg(p.status)
+                                          .arg(100.0 * p.residualFraction, 0, 'f', 1));
     }
 }
 
@@ -411,7 +459,8 @@ void PhysicsDock::partActivated(quint64 hoopId) {
     const Eigen::Isometry3d t = document_.hoopTransform(id);
     Eigen::AlignedBox3d box;
     for (size_t i = 0; i + 2 < mesh.positions.size(); i += 3)
-        box.extend(t * Eigen::Vector3d(mesh.positions[i], mesh.positions[i + 1], mesh.positions[i + 2]));
+        box.extend(
+            t * Eigen::Vector3d(mesh.positions[i], mesh.positions[i + 1], mesh.positions[i + 2]));
     layout_.frameBox(box);
 }
 

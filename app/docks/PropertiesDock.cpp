@@ -29,8 +29,9 @@ namespace {
 void setButtonColour(QPushButton* button, const QColor& colour) {
     button->setText(colour.name());
     button->setStyleSheet(QStringLiteral("QPushButton { background: %1; color: %2; }")
-                              .arg(colour.name(), colour.lightness() > 128 ? QStringLiteral("black")
-                                                                           : QStringLiteral("white")));
+                              .arg(colour.name(), colour.lightness() > 128
+                                                      ? QStringLiteral("black")
+                                                      : QStringLiteral("white")));
 }
 
 Eigen::Vector3d eulerDegrees(const Eigen::Quaterniond& q) {
@@ -70,7 +71,8 @@ const std::pair<sweep::ProfileSpec::Kind, const char*> kProfileKinds[] = {
 
 } // namespace
 
-PropertiesDock::PropertiesDock(model::Document& document, views::SelectionModel& selection, QWidget* parent)
+PropertiesDock::PropertiesDock(model::Document& document, views::SelectionModel& selection,
+                               QWidget* parent)
     : QDockWidget(tr("Properties"), parent), document_(document), selection_(selection) {
     setObjectName(QStringLiteral("PropertiesDock"));
     auto* scroll = new QScrollArea(this);
@@ -89,14 +91,16 @@ PropertiesDock::PropertiesDock(model::Document& document, views::SelectionModel&
     // A hoop that became a mesh part, or stopped being one (undo), needs other fields.
     connect(&document_, &Document::hoopGeometryChanged, this, [this](model::HoopId id) {
         const model::Hoop* h = document_.hoop(id);
-        if (shown_ && shown_->kind == views::SelectionItem::Kind::Hoop && shown_->id == id.value && h &&
-            h->shape.isMesh() != shownHoopIsMesh_)
+        if (shown_ && shown_->kind == views::SelectionItem::Kind::Hoop && shown_->id == id.value &&
+            h && h->shape.isMesh() != shownHoopIsMesh_)
             QMetaObject::invokeMethod(this, &PropertiesDock::rebuild, Qt::QueuedConnection);
     });
     rebuild();
 }
 
-QWidget* PropertiesDock::field(const QString& label) const { return fields_.value(label); }
+QWidget* PropertiesDock::field(const QString& label) const {
+    return fields_.value(label);
+}
 
 void PropertiesDock::addRow(const QString& label, QWidget* field, std::function<void()> refresher) {
     form_->addRow(label + QLatin1Char(':'), field);
@@ -144,14 +148,23 @@ void PropertiesDock::rebuild() {
         buildScene();
     } else {
         switch (shown_->kind) {
-        case views::SelectionItem::Kind::Hoop: buildHoop(model::HoopId(shown_->id)); break;
-        case views::SelectionItem::Kind::Sector: buildSector(model::SectorId(shown_->id)); break;
-        case views::SelectionItem::Kind::Stringing: buildStringing(model::StringingId(shown_->id)); break;
-        case views::SelectionItem::Kind::Hook: buildHook(model::HookId(shown_->id)); break;
+        case views::SelectionItem::Kind::Hoop:
+            buildHoop(model::HoopId(shown_->id));
+            break;
+        case views::SelectionItem::Kind::Sector:
+            buildSector(model::SectorId(shown_->id));
+            break;
+        case views::SelectionItem::Kind::Stringing:
+            buildStringing(model::StringingId(shown_->id));
+            break;
+        case views::SelectionItem::Kind::Hook:
+            buildHook(model::HookId(shown_->id));
+            break;
         }
     }
     if (items.size() > 1)
-        form_->addRow(new QLabel(tr("<i>%1 objects selected; showing the first.</i>").arg(items.size())));
+        form_->addRow(
+            new QLabel(tr("<i>%1 objects selected; showing the first.</i>").arg(items.size())));
     static_cast<QScrollArea*>(widget())->setWidget(page_);
 }
 
@@ -164,34 +177,41 @@ void PropertiesDock::refresh() {
 void PropertiesDock::buildScene() {
     form_->addRow(new QLabel(tr("<b>Scene</b> — select an object to edit it")));
     auto scene = [this] { return document_.scene(); };
-    number(tr("Ground height"), -100000, 100000, 1, tr(" mm"), [scene] { return scene().groundHeightMm; },
-           [this, scene](double v) {
-               model::Scene s = scene();
-               s.groundHeightMm = v;
-               document_.undoStack().push(new model::EditSceneCommand(document_, s));
-           });
-    number(tr("Gravity"), 0, 100000, 1, tr(" mm/s²"), [scene] { return -scene().gravityMmPerS2.z(); },
-           [this, scene](double v) {
-               model::Scene s = scene();
-               s.gravityMmPerS2 = Eigen::Vector3d(0, 0, -v);
-               document_.undoStack().push(new model::EditSceneCommand(document_, s));
-           },
-           tr("Downwards (−Z); 9810 mm/s² on Earth"));
-    number(tr("Fabrication tolerance"), 0, 100, 3, tr(" mm"), [scene] { return scene().fabricationToleranceMm; },
-           [this, scene](double v) {
-               model::Scene s = scene();
-               s.fabricationToleranceMm = v;
-               document_.undoStack().push(new model::EditSceneCommand(document_, s));
-           },
-           tr("How far a hole may end up from where it is drawn: a self-stress (tensegrity) is counted "
-              "when the design is within this of one"));
-    number(tr("Ground friction"), 0, 10, 2, QString(), [scene] { return scene().groundFriction; },
-           [this, scene](double v) {
-               model::Scene s = scene();
-               s.groundFriction = v;
-               document_.undoStack().push(new model::EditSceneCommand(document_, s));
-           },
-           tr("Coulomb friction coefficient between parts standing on the ground and the ground"));
+    number(
+        tr("Ground height"), -100000, 100000, 1, tr(" mm"),
+        [scene] { return scene().groundHeightMm; },
+        [this, scene](double v) {
+            model::Scene s = scene();
+            s.groundHeightMm = v;
+            document_.undoStack().push(new model::EditSceneCommand(document_, s));
+        });
+    number(
+        tr("Gravity"), 0, 100000, 1, tr(" mm/s²"), [scene] { return -scene().gravityMmPerS2.z(); },
+        [this, scene](double v) {
+            model::Scene s = scene();
+            s.gravityMmPerS2 = Eigen::Vector3d(0, 0, -v);
+            document_.undoStack().push(new model::EditSceneCommand(document_, s));
+        },
+        tr("Downwards (−Z); 9810 mm/s² on Earth"));
+    number(
+        tr("Fabrication tolerance"), 0, 100, 3, tr(" mm"),
+        [scene] { return scene().fabricationToleranceMm; },
+        [this, scene](double v) {
+            model::Scene s = scene();
+            s.fabricationToleranceMm = v;
+            document_.undoStack().push(new model::EditSceneCommand(document_, s));
+        },
+        tr("How far a hole may end up from where it is drawn: a self-stress (tensegrity) is "
+           "counted "
+           "when the design is within this of one"));
+    number(
+        tr("Ground friction"), 0, 10, 2, QString(), [scene] { return scene().groundFriction; },
+        [this, scene](double v) {
+            model::Scene s = scene();
+            s.groundFriction = v;
+            document_.undoStack().push(new model::EditSceneCommand(document_, s));
+        },
+        tr("Coulomb friction coefficient between parts standing on the ground and the ground"));
 }
 
 void PropertiesDock::buildHoop(model::HoopId id) {
@@ -221,33 +241,36 @@ void PropertiesDock::buildHoop(model::HoopId id) {
 
     const char* axes[] = {"X", "Y", "Z"};
     for (int axis = 0; axis < 3; ++axis) {
-        number(QString::fromLatin1(axes[axis]), -100000, 100000, 1, tr(" mm"),
-               [hoop, axis] { return hoop().pose.position[axis]; },
-               [this, id, hoop, axis](double v) {
-                   model::Pose pose = hoop().pose;
-                   pose.position[axis] = v;
-                   document_.undoStack().push(new model::MoveHoopCommand(document_, id, pose));
-               });
+        number(
+            QString::fromLatin1(axes[axis]), -100000, 100000, 1, tr(" mm"),
+            [hoop, axis] { return hoop().pose.position[axis]; },
+            [this, id, hoop, axis](double v) {
+                model::Pose pose = hoop().pose;
+                pose.position[axis] = v;
+                document_.undoStack().push(new model::MoveHoopCommand(document_, id, pose));
+            });
     }
     for (int axis = 0; axis < 3; ++axis) {
-        number(tr("Rotation %1").arg(QLatin1String(axes[axis])), -360, 360, 2, tr(" °"),
-               [hoop, axis] { return eulerDegrees(hoop().pose.rotation)[axis]; },
-               [this, id, hoop, axis](double v) {
-                   Eigen::Vector3d e = eulerDegrees(hoop().pose.rotation);
-                   e[axis] = v;
-                   model::Pose pose = hoop().pose;
-                   pose.rotation = fromEulerDegrees(e);
-                   document_.undoStack().push(new model::MoveHoopCommand(document_, id, pose));
-               },
-               tr("Fixed-axis angles: about X, then Y, then Z"));
+        number(
+            tr("Rotation %1").arg(QLatin1String(axes[axis])), -360, 360, 2, tr(" °"),
+            [hoop, axis] { return eulerDegrees(hoop().pose.rotation)[axis]; },
+            [this, id, hoop, axis](double v) {
+                Eigen::Vector3d e = eulerDegrees(hoop().pose.rotation);
+                e[axis] = v;
+                model::Pose pose = hoop().pose;
+                pose.rotation = fromEulerDegrees(e);
+                document_.undoStack().push(new model::MoveHoopCommand(document_, id, pose));
+            },
+            tr("Fixed-axis angles: about X, then Y, then Z"));
     }
     if (hoop().shape.isMesh()) {
         // An imported mesh part: no curve, profile or sweep fields; what the mesh is instead.
-        number(tr("Density"), 0.01, 30, 3, tr(" g/cm³"), [hoop] { return hoop().densityGPerCm3; },
-               [this, id](double v) {
-                   document_.undoStack().push(new model::EditHoopMaterialCommand(document_, id, v));
-               },
-               tr("Wood ≈ 0.6, acrylic 1.2, aluminium 2.7, steel 7.85"));
+        number(
+            tr("Density"), 0.01, 30, 3, tr(" g/cm³"), [hoop] { return hoop().densityGPerCm3; },
+            [this, id](double v) {
+                document_.undoStack().push(new model::EditHoopMaterialCommand(document_, id, v));
+            },
+            tr("Wood ≈ 0.6, acrylic 1.2, aluminium 2.7, steel 7.85"));
         auto* meshInfo = new QLabel(page_);
         meshInfo->setTextInteractionFlags(Qt::TextSelectableByMouse);
         meshInfo->setWordWrap(true);
@@ -298,14 +321,15 @@ void PropertiesDock::buildHoop(model::HoopId id) {
         const QSignalBlocker block(shapeKind);
         shapeKind->setCurrentIndex(shapeKind->findData(int(hoop().shape.curve.kind)));
     });
-    auto shapeNumber = [&](const QString& label, double min, double max, double sweep::CurveSpec::*member,
-                           const QString& suffix) {
-        number(label, min, max, 1, suffix, [hoop, member] { return hoop().shape.curve.*member; },
-               [this, id, hoop, member](double v) {
-                   model::HoopShape shape = hoop().shape;
-                   shape.curve.*member = v;
-                   document_.undoStack().push(new model::EditHoopShapeCommand(document_, id, shape));
-               });
+    auto shapeNumber = [&](const QString& label, double min, double max,
+                           double sweep::CurveSpec::*member, const QString& suffix) {
+        number(
+            label, min, max, 1, suffix, [hoop, member] { return hoop().shape.curve.*member; },
+            [this, id, hoop, member](double v) {
+                model::HoopShape shape = hoop().shape;
+                shape.curve.*member = v;
+                document_.undoStack().push(new model::EditHoopShapeCommand(document_, id, shape));
+            });
     };
     shapeNumber(tr("Width"), 1, 100000, &sweep::CurveSpec::width, tr(" mm"));
     shapeNumber(tr("Height"), 1, 100000, &sweep::CurveSpec::height, tr(" mm"));
@@ -342,33 +366,40 @@ void PropertiesDock::buildHoop(model::HoopId id) {
         const QSignalBlocker block(profileKind);
         profileKind->setCurrentIndex(profileKind->findData(int(hoop().shape.profile.kind)));
     });
-    auto profileNumber = [&](const QString& label, double min, double max, double sweep::ProfileSpec::*member,
-                             const QString& suffix, int decimals) {
-        number(label, min, max, decimals, suffix, [hoop, member] { return hoop().shape.profile.*member; },
-               [this, id, hoop, member](double v) {
-                   sweep::ProfileSpec profile = hoop().shape.profile;
-                   profile.*member = v;
-                   document_.undoStack().push(new model::EditHoopProfileCommand(document_, id, profile));
-               });
+    auto profileNumber = [&](const QString& label, double min, double max,
+                             double sweep::ProfileSpec::*member, const QString& suffix,
+                             int decimals) {
+        number(
+            label, min, max, decimals, suffix,
+            [hoop, member] { return hoop().shape.profile.*member; },
+            [this, id, hoop, member](double v) {
+                sweep::ProfileSpec profile = hoop().shape.profile;
+                profile.*member = v;
+                document_.undoStack().push(
+                    new model::EditHoopProfileCommand(document_, id, profile));
+            });
     };
     profileNumber(tr("Profile width"), 0.1, 1000, &sweep::ProfileSpec::width, tr(" mm"), 2);
     profileNumber(tr("Profile height"), 0.1, 1000, &sweep::ProfileSpec::height, tr(" mm"), 2);
-    profileNumber(tr("Twist at start"), -3600, 3600, &sweep::ProfileSpec::twistStartDeg, tr(" °"), 1);
+    profileNumber(tr("Twist at start"), -3600, 3600, &sweep::ProfileSpec::twistStartDeg, tr(" °"),
+                  1);
     profileNumber(tr("Twist at end"), -3600, 3600, &sweep::ProfileSpec::twistEndDeg, tr(" °"), 1);
     profileNumber(tr("Scale at start"), 0.05, 20, &sweep::ProfileSpec::scaleStart, tr(" ×"), 2);
     profileNumber(tr("Scale at end"), 0.05, 20, &sweep::ProfileSpec::scaleEnd, tr(" ×"), 2);
-    number(tr("Density"), 0.01, 30, 3, tr(" g/cm³"), [hoop] { return hoop().densityGPerCm3; },
-           [this, id](double v) {
-               document_.undoStack().push(new model::EditHoopMaterialCommand(document_, id, v));
-           },
-           tr("Wood ≈ 0.6, acrylic 1.2, aluminium 2.7, steel 7.85"));
+    number(
+        tr("Density"), 0.01, 30, 3, tr(" g/cm³"), [hoop] { return hoop().densityGPerCm3; },
+        [this, id](double v) {
+            document_.undoStack().push(new model::EditHoopMaterialCommand(document_, id, v));
+        },
+        tr("Wood ≈ 0.6, acrylic 1.2, aluminium 2.7, steel 7.85"));
 
     auto* info = new QLabel(page_);
     info->setTextInteractionFlags(Qt::TextSelectableByMouse);
     addRow(tr("Derived"), info, [this, id, info, hoop] {
         const sweep::HoopSolid& solid = document_.solid(id);
         const sweep::MassProperties mass = solid.massProperties(hoop().densityGPerCm3 / 1000.0);
-        QString text = tr("length %1 mm · mass %2 g").arg(solid.length(), 0, 'f', 1).arg(mass.mass, 0, 'f', 1);
+        QString text =
+            tr("length %1 mm · mass %2 g").arg(solid.length(), 0, 'f', 1).arg(mass.mass, 0, 'f', 1);
         const QString error = document_.solidError(id);
         if (!error.isEmpty())
             text += QStringLiteral("\n⚠ ") + error;
@@ -395,20 +426,22 @@ void PropertiesDock::buildSector(model::SectorId id) {
         if (!name->hasFocus())
             name->setText(sector().name);
     });
-    number(tr("Start"), 0, 100, 2, tr(" %"), [sector] { return 100.0 * sector().start; },
-           [sector, push](double v) {
-               model::Sector s = sector();
-               s.start = v / 100.0;
-               push(s);
-           },
-           tr("Where the holes begin, as a share of the hoop's length from its seam"));
-    number(tr("End"), 0, 100, 2, tr(" %"), [sector] { return 100.0 * sector().end; },
-           [sector, push](double v) {
-               model::Sector s = sector();
-               s.end = v / 100.0;
-               push(s);
-           },
-           tr("Where the holes end; less than the start wraps past the seam; equal = whole loop"));
+    number(
+        tr("Start"), 0, 100, 2, tr(" %"), [sector] { return 100.0 * sector().start; },
+        [sector, push](double v) {
+            model::Sector s = sector();
+            s.start = v / 100.0;
+            push(s);
+        },
+        tr("Where the holes begin, as a share of the hoop's length from its seam"));
+    number(
+        tr("End"), 0, 100, 2, tr(" %"), [sector] { return 100.0 * sector().end; },
+        [sector, push](double v) {
+            model::Sector s = sector();
+            s.end = v / 100.0;
+            push(s);
+        },
+        tr("Where the holes end; less than the start wraps past the seam; equal = whole loop"));
     auto* holes = new QSpinBox(page_);
     holes->setRange(1, 10000);
     holes->setKeyboardTracking(false);
@@ -423,13 +456,14 @@ void PropertiesDock::buildSector(model::SectorId id) {
         const QSignalBlocker block(holes);
         holes->setValue(sector().anchorCount);
     });
-    number(tr("Side"), -360, 360, 1, tr(" °"), [sector] { return sector().sideDeg; },
-           [sector, push](double v) {
-               model::Sector s = sector();
-               s.sideDeg = v;
-               push(s);
-           },
-           tr("Angle around the profile where the holes are drilled"));
+    number(
+        tr("Side"), -360, 360, 1, tr(" °"), [sector] { return sector().sideDeg; },
+        [sector, push](double v) {
+            model::Sector s = sector();
+            s.sideDeg = v;
+            push(s);
+        },
+        tr("Angle around the profile where the holes are drilled"));
     auto* direction = new QComboBox(page_);
     direction->addItem(tr("Forward"), int(model::SectorDirection::Forward));
     direction->addItem(tr("Reverse"), int(model::SectorDirection::Reverse));
@@ -467,29 +501,42 @@ void PropertiesDock::buildStringing(model::StringingId id) {
         if (c.isValid())
             document_.undoStack().push(new model::RecolourStringingCommand(document_, id, c));
     });
-    addRow(tr("Colour"), colour, [colour, stringing] { setButtonColour(colour, stringing().colour); });
+    addRow(tr("Colour"), colour,
+           [colour, stringing] { setButtonColour(colour, stringing().colour); });
     auto material = [this, id, stringing](auto edit) {
         model::StringMaterial m = stringing().material;
         edit(m);
         document_.undoStack().push(new model::EditStringMaterialCommand(document_, id, m));
     };
-    number(tr("Diameter"), 0.01, 50, 2, tr(" mm"), [stringing] { return stringing().material.diameterMm; },
-           [material](double v) { material([v](model::StringMaterial& m) { m.diameterMm = v; }); });
-    number(tr("Stiffness EA"), 1, 1e9, 0, tr(" N"), [stringing] { return stringing().material.stiffnessEaN; },
-           [material](double v) { material([v](model::StringMaterial& m) { m.stiffnessEaN = v; }); },
-           tr("Axial stiffness: Young's modulus times cross-section area"));
-    number(tr("Breaking load"), 0.1, 1e7, 1, tr(" N"), [stringing] { return stringing().material.breakingLoadN; },
-           [material](double v) { material([v](model::StringMaterial& m) { m.breakingLoadN = v; }); });
-    number(tr("Pretension"), 0, 1e6, 2, tr(" N"), [stringing] { return stringing().material.pretensionN; },
-           [material](double v) { material([v](model::StringMaterial& m) { m.pretensionN = v; }); },
-           tr("Tension each string carries at the design (prestress): it is cut shorter by the stretch, "
-              "length / (1 + pretension / EA). Physics → Find Form balances the pretensions of a tensegrity."));
+    number(
+        tr("Diameter"), 0.01, 50, 2, tr(" mm"),
+        [stringing] { return stringing().material.diameterMm; },
+        [material](double v) { material([v](model::StringMaterial& m) { m.diameterMm = v; }); });
+    number(
+        tr("Stiffness EA"), 1, 1e9, 0, tr(" N"),
+        [stringing] { return stringing().material.stiffnessEaN; },
+        [material](double v) { material([v](model::StringMaterial& m) { m.stiffnessEaN = v; }); },
+        tr("Axial stiffness: Young's modulus times cross-section area"));
+    number(
+        tr("Breaking load"), 0.1, 1e7, 1, tr(" N"),
+        [stringing] { return stringing().material.breakingLoadN; },
+        [material](double v) { material([v](model::StringMaterial& m) { m.breakingLoadN = v; }); });
+    number(
+        tr("Pretension"), 0, 1e6, 2, tr(" N"),
+        [stringing] { return stringing().material.pretensionN; },
+        [material](double v) { material([v](model::StringMaterial& m) { m.pretensionN = v; }); },
+        tr("Tension each string carries at the design (prestress): it is cut shorter by the "
+           "stretch, "
+           "length / (1 + pretension / EA). Physics → Find Form balances the pretensions of a "
+           "tensegrity."));
     auto* info = new QLabel(page_);
     addRow(tr("Strings"), info, [this, id, info] {
         double total = 0;
         for (const model::StringSegment& s : document_.strings(id))
             total += s.length;
-        info->setText(tr("%1 strings, %2 mm of thread").arg(document_.strings(id).size()).arg(total, 0, 'f', 0));
+        info->setText(tr("%1 strings, %2 mm of thread")
+                          .arg(document_.strings(id).size())
+                          .arg(total, 0, 'f', 0));
     });
 }
 
@@ -502,13 +549,14 @@ void PropertiesDock::buildHook(model::HookId id) {
     form_->addRow(new QLabel(tr("<b>Hook</b>")));
     const char* axes[] = {"X", "Y", "Z"};
     for (int axis = 0; axis < 3; ++axis) {
-        number(QString::fromLatin1(axes[axis]), -100000, 100000, 1, tr(" mm"),
-               [hook, axis] { return hook().position[axis]; },
-               [this, hook, axis](double v) {
-                   model::Hook h = hook();
-                   h.position[axis] = v;
-                   document_.undoStack().push(new model::EditHookCommand(document_, h));
-               });
+        number(
+            QString::fromLatin1(axes[axis]), -100000, 100000, 1, tr(" mm"),
+            [hook, axis] { return hook().position[axis]; },
+            [this, hook, axis](double v) {
+                model::Hook h = hook();
+                h.position[axis] = v;
+                document_.undoStack().push(new model::EditHookCommand(document_, h));
+            });
     }
     auto* kind = new QComboBox(page_);
     kind->addItem(tr("Rope (can swing)"), int(model::HookKind::Rope));
@@ -525,19 +573,21 @@ void PropertiesDock::buildHook(model::HookId id) {
         const QSignalBlocker block(kind);
         kind->setCurrentIndex(kind->findData(int(hook().kind)));
     });
-    number(tr("String length"), 1, 100000, 1, tr(" mm"), [hook] { return hook().lengthMm; },
-           [this, hook](double v) {
-               model::Hook h = hook();
-               h.lengthMm = v;
-               document_.undoStack().push(new model::EditHookCommand(document_, h));
-           });
-    number(tr("Pretension"), 0, 1e6, 2, tr(" N"), [hook] { return hook().pretensionN; },
-           [this, hook](double v) {
-               model::Hook h = hook();
-               h.pretensionN = v;
-               document_.undoStack().push(new model::EditHookCommand(document_, h));
-           },
-           tr("Rope hooks: tension the hook string carries at the design (prestress)"));
+    number(
+        tr("String length"), 1, 100000, 1, tr(" mm"), [hook] { return hook().lengthMm; },
+        [this, hook](double v) {
+            model::Hook h = hook();
+            h.lengthMm = v;
+            document_.undoStack().push(new model::EditHookCommand(document_, h));
+        });
+    number(
+        tr("Pretension"), 0, 1e6, 2, tr(" N"), [hook] { return hook().pretensionN; },
+        [this, hook](double v) {
+            model::Hook h = hook();
+            h.pretensionN = v;
+            document_.undoStack().push(new model::EditHookCommand(document_, h));
+        },
+        tr("Rope hooks: tension the hook string carries at the design (prestress)"));
 }
 
 } // namespace app

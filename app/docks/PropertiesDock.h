@@ -23,7 +23,8 @@ namespace app {
 class PropertiesDock : public QDockWidget {
     Q_OBJECT
 public:
-    PropertiesDock(model::Document& document, views::SelectionModel& selection, QWidget* parent = nullptr);
+    PropertiesDock(model::Document& document, views::SelectionModel& selection,
+                   QWidget* parent = nullptr);
 
     /// The field with this label, for tests ("X", "Holes", ...); nullptr when absent.
     QWidget* field(const QString& label) const;

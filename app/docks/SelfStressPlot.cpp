@@ -26,10 +26,11 @@ namespace app {
 
 namespace {
 constexpr int kSamples = 91;
-constexpr double kFloor = 1e-12;   // log axis: exact zeros are drawn here
+constexpr double kFloor = 1e-12; // log axis: exact zeros are drawn here
 } // namespace
 
-SelfStressPlot::SelfStressPlot(model::Document& document, const views::SelectionModel* selection, QWidget* parent)
+SelfStressPlot::SelfStressPlot(model::Document& document, const views::SelectionModel* selection,
+                               QWidget* parent)
     : QWidget(parent), document_(document), selection_(selection) {
     setObjectName(QStringLiteral("SelfStressPlot"));
     auto* grid = new QGridLayout(this);
@@ -43,12 +44,14 @@ SelfStressPlot::SelfStressPlot(model::Document& document, const views::Selection
     parameter_->addItem(tr("Selected part: move along X"));
     parameter_->addItem(tr("Selected part: move along Y"));
     parameter_->addItem(tr("Selected part: move along Z"));
-    parameter_->setToolTip(tr("What to vary: the twist of a Kenner prism (a demonstration), or the selected part's pose"));
+    parameter_->setToolTip(tr("What to vary: the twist of a Kenner prism (a demonstration), or the "
+                              "selected part's pose"));
     struts_ = new QSpinBox(this);
     struts_->setRange(3, 12);
     struts_->setValue(3);
     struts_->setSuffix(tr(" struts"));
-    struts_->setToolTip(tr("The prism's number of struts: its self-stress appears at a twist of 90° + 180°/n"));
+    struts_->setToolTip(
+        tr("The prism's number of struts: its self-stress appears at a twist of 90° + 180°/n"));
     plotButton_ = new QPushButton(tr("Plot"), this);
     plotButton_->setObjectName(QStringLiteral("SelfStressPlotButton"));
     plotButton_->setToolTip(tr("Compute the smallest singular value along the parameter"));
@@ -96,11 +99,16 @@ SelfStressPlot::SelfStressPlot(model::Document& document, const views::Selection
     grid->addWidget(view, 3, 0, 1, 2);
 
     connect(plotButton_, &QPushButton::clicked, this, &SelfStressPlot::plot);
-    connect(parameter_, &QComboBox::currentIndexChanged, this, [this](int index) { struts_->setEnabled(index == 0); });
+    connect(parameter_, &QComboBox::currentIndexChanged, this,
+            [this](int index) { struts_->setEnabled(index == 0); });
 }
 
-void SelfStressPlot::setParameter(int index) { parameter_->setCurrentIndex(index); }
-void SelfStressPlot::setStruts(int struts) { struts_->setValue(struts); }
+void SelfStressPlot::setParameter(int index) {
+    parameter_->setCurrentIndex(index);
+}
+void SelfStressPlot::setStruts(int struts) {
+    struts_->setValue(struts);
+}
 
 void SelfStressPlot::plot() {
     const int which = parameter_->currentIndex();
@@ -111,23 +119,32 @@ void SelfStressPlot::plot() {
         const double at = 90.0 + 180.0 / n;
         sweep = physics::sweepPrismTwist(n, at - 40.0, std::min(at + 40.0, 179.0), kSamples);
         x_->setTitleText(tr("twist (°)"));
-        note_->setText(tr("A prism of %1 struts has a self-stress only at a twist of %2°, where the curve dips "
-                          "below the red line.").arg(n).arg(at, 0, 'f', 1));
+        note_->setText(tr("A prism of %1 struts has a self-stress only at a twist of %2°, where "
+                          "the curve dips "
+                          "below the red line.")
+                           .arg(n)
+                           .arg(at, 0, 'f', 1));
     } else {
         const model::HoopId part = selection_ ? selection_->currentHoop() : model::HoopId();
         const bool turn = which <= 3;
-        const physics::PoseParameter parameter = std::array{physics::PoseParameter::TurnZ, physics::PoseParameter::TurnX,
-                                                            physics::PoseParameter::TurnY, physics::PoseParameter::MoveX,
-                                                            physics::PoseParameter::MoveY, physics::PoseParameter::MoveZ}[static_cast<size_t>(which - 1)];
-        if (document_.hoop(part)) sweep = physics::sweepPartPose(document_, part, parameter, turn ? -30.0 : -30.0, 30.0, kSamples);
+        const physics::PoseParameter parameter =
+            std::array{
+                physics::PoseParameter::TurnZ, physics::PoseParameter::TurnX,
+                physics::PoseParameter::TurnY, physics::PoseParameter::MoveX,
+                physics::PoseParameter::MoveY, physics::PoseParameter::MoveZ}[static_cast<size_t>(
+                which - 1)];
+        if (document_.hoop(part))
+            sweep = physics::sweepPartPose(document_, part, parameter, turn ? -30.0 : -30.0, 30.0,
+                                           kSamples);
         x_->setTitleText(turn ? tr("turn from where it is (°)") : tr("move from where it is (mm)"));
         if (!document_.hoop(part))
             note_->setText(tr("Select a part (a hoop or strut) first."));
         else if (sweep.points.empty())
             note_->setText(tr("The selected part is joined to no other part by strings."));
         else
-            note_->setText(tr("Where the curve dips below the red line the part's group has one more self-stress "
-                              "(or mechanism)."));
+            note_->setText(tr(
+                "Where the curve dips below the red line the part's group has one more self-stress "
+                "(or mechanism)."));
     }
     QApplication::restoreOverrideCursor();
     QList<QPointF> points;
@@ -157,13 +174,17 @@ void SelfStressPlot::plot() {
     }
 }
 
-QList<QPointF> SelfStressPlot::curve() const { return series_->points(); }
+QList<QPointF> SelfStressPlot::curve() const {
+    return series_->points();
+}
 
 double SelfStressPlot::minimumAt() const {
     const QList<QPointF> points = series_->points();
     if (points.isEmpty())
         return std::numeric_limits<double>::quiet_NaN();
-    return std::min_element(points.begin(), points.end(), [](const QPointF& a, const QPointF& b) { return a.y() < b.y(); })->x();
+    return std::min_element(points.begin(), points.end(),
+                            [](const QPointF& a, const QPointF& b) { return a.y() < b.y(); })
+        ->x();
 }
 
 } // namespace app

@@ -30,7 +30,8 @@ namespace app {
 class SelfStressPlot : public QWidget {
     Q_OBJECT
 public:
-    SelfStressPlot(model::Document& document, const views::SelectionModel* selection, QWidget* parent = nullptr);
+    SelfStressPlot(model::Document& document, const views::SelectionModel* selection,
+                   QWidget* parent = nullptr);
 
     /// Computes and draws the curve for the chosen parameter (the Plot button).
     void plot();
@@ -38,7 +39,7 @@ public:
     QList<QPointF> curve() const;
     /// Where the curve is lowest (degrees or mm), NaN when nothing is drawn.
     double minimumAt() const;
-    void setParameter(int index);   ///< 0: prism twist, 1–3: turn about z/x/y, 4–6: move along x/y/z
+    void setParameter(int index); ///< 0: prism twist, 1–3: turn about z/x/y, 4–6: move along x/y/z
     void setStruts(int struts);
 
 private:

@@ -14,8 +14,8 @@ namespace app {
 
 namespace {
 
-sweep::CurveSpec shape(sweep::CurveSpec::Kind kind, double w, double h, double corner = 0.0, int sides = 6,
-                       double exponent = 4.0) {
+sweep::CurveSpec shape(sweep::CurveSpec::Kind kind, double w, double h, double corner = 0.0,
+                       int sides = 6, double exponent = 4.0) {
     sweep::CurveSpec c;
     c.kind = kind;
     c.width = w;
@@ -45,10 +45,12 @@ QIcon outlineIcon(const sweep::CurveSpec& curve) {
         const double scale = 52.0 / std::max({maxX - minX, maxY - minY, 1e-9});
         QPolygonF polygon;
         for (const auto& p : line)
-            polygon << QPointF(32 + (p.x() - 0.5 * (minX + maxX)) * scale, 32 - (p.y() - 0.5 * (minY + maxY)) * scale);
+            polygon << QPointF(32 + (p.x() - 0.5 * (minX + maxX)) * scale,
+                               32 - (p.y() - 0.5 * (minY + maxY)) * scale);
         QPainter painter(&pixmap);
         painter.setRenderHint(QPainter::Antialiasing);
-        painter.setPen(QPen(QColor(0xb0, 0x6a, 0x2b), 4, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+        painter.setPen(
+            QPen(QColor(0xb0, 0x6a, 0x2b), 4, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
         if (solid.closed())
             painter.drawPolygon(polygon);
         else
@@ -60,7 +62,8 @@ QIcon outlineIcon(const sweep::CurveSpec& curve) {
 
 } // namespace
 
-ShapeLibraryDock::ShapeLibraryDock(model::Document& document, views::SelectionModel& selection, QWidget* parent)
+ShapeLibraryDock::ShapeLibraryDock(model::Document& document, views::SelectionModel& selection,
+                                   QWidget* parent)
     : QDockWidget(tr("Shape Library"), parent), document_(document), selection_(selection) {
     setObjectName(QStringLiteral("ShapeLibraryDock"));
     using K = sweep::CurveSpec::Kind;
@@ -90,7 +93,8 @@ ShapeLibraryDock::ShapeLibraryDock(model::Document& document, views::SelectionMo
     auto* place = new QPushButton(tr("Place"), page);
     layout->addWidget(place);
     setWidget(page);
-    connect(list_, &QListWidget::itemDoubleClicked, this, [this](QListWidgetItem* item) { this->place(list_->row(item)); });
+    connect(list_, &QListWidget::itemDoubleClicked, this,
+            [this](QListWidgetItem* item) { this->place(list_->row(item)); });
     connect(place, &QPushButton::clicked, this, [this] {
         if (list_->currentRow() >= 0)
             this->place(list_->currentRow());

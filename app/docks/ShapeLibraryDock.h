@@ -21,7 +21,8 @@ namespace app {
 class ShapeLibraryDock : public QDockWidget {
     Q_OBJECT
 public:
-    ShapeLibraryDock(model::Document& document, views::SelectionModel& selection, QWidget* parent = nullptr);
+    ShapeLibraryDock(model::Document& document, views::SelectionModel& selection,
+                     QWidget* parent = nullptr);
     QListWidget* list() const { return list_; }
     /// Adds the library's shape number `row` to the document; returns the new hoop.
     model::HoopId place(int row);

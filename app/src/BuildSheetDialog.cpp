@@ -23,21 +23,24 @@
 
 namespace app {
 
-BuildSheetDialog::BuildSheetDialog(const model::Document& document, const QString& documentPath, QWidget* parent)
-    : QDialog(parent), document_(document), documentPath_(documentPath)
-{
+BuildSheetDialog::BuildSheetDialog(const model::Document& document, const QString& documentPath,
+                                   QWidget* parent)
+    : QDialog(parent), document_(document), documentPath_(documentPath) {
     setWindowTitle(tr("Build Sheet"));
     setObjectName(QStringLiteral("BuildSheetDialog"));
     const QFileInfo info(documentPath);
     const QString defaultFolder =
-        documentPath.isEmpty() ? QDir::home().filePath(QStringLiteral("sculpture-buildsheet"))
-                               : info.dir().filePath(info.completeBaseName() + QStringLiteral("-buildsheet"));
+        documentPath.isEmpty()
+            ? QDir::home().filePath(QStringLiteral("sculpture-buildsheet"))
+            : info.dir().filePath(info.completeBaseName() + QStringLiteral("-buildsheet"));
     folder_ = new QLineEdit(QDir::toNativeSeparators(defaultFolder), this);
     folder_->setObjectName(QStringLiteral("BuildSheetFolder"));
     auto* browse = new QPushButton(tr("Browse…"), this);
     connect(browse, &QPushButton::clicked, this, [this] {
-        const QString dir = QFileDialog::getExistingDirectory(this, tr("Build Sheet Folder"), folder_->text());
-        if (!dir.isEmpty()) folder_->setText(QDir::toNativeSeparators(dir));
+        const QString dir =
+            QFileDialog::getExistingDirectory(this, tr("Build Sheet Folder"), folder_->text());
+        if (!dir.isEmpty())
+            folder_->setText(QDir::toNativeSeparators(dir));
     });
     auto* folderRow = new QHBoxLayout;
     folderRow->addWidget(folder_, 1);
@@ -49,8 +52,10 @@ BuildSheetDialog::BuildSheetDialog(const model::Document& document, const QStrin
     allowance_->setDecimals(1);
     allowance_->setSuffix(tr(" mm"));
     allowance_->setValue(model::kDefaultKnotAllowanceMm);
-    allowance_->setToolTip(tr("Extra thread per string end for the knot; every string is cut 2× this longer"));
-    physics_ = new QCheckBox(tr("Shorten strings for their stretch under the static tensions"), this);
+    allowance_->setToolTip(
+        tr("Extra thread per string end for the knot; every string is cut 2× this longer"));
+    physics_ =
+        new QCheckBox(tr("Shorten strings for their stretch under the static tensions"), this);
     physics_->setObjectName(QStringLiteral("WithPhysics"));
     physics_->setToolTip(tr("cut = L / (1 + T / EA) + 2 × allowance, T from the static analysis"));
     open_ = new QCheckBox(tr("Open the folder when done"), this);
@@ -70,47 +75,60 @@ BuildSheetDialog::BuildSheetDialog(const model::Document& document, const QStrin
     layout->addWidget(buttons);
 }
 
-QString BuildSheetDialog::folder() const { return QDir::fromNativeSeparators(folder_->text().trimmed()); }
-double BuildSheetDialog::knotAllowanceMm() const { return allowance_->value(); }
-bool BuildSheetDialog::withPhysics() const { return physics_->isChecked(); }
-bool BuildSheetDialog::openWhenDone() const { return open_->isChecked(); }
+QString BuildSheetDialog::folder() const {
+    return QDir::fromNativeSeparators(folder_->text().trimmed());
+}
+double BuildSheetDialog::knotAllowanceMm() const {
+    return allowance_->value();
+}
+bool BuildSheetDialog::withPhysics() const {
+    return physics_->isChecked();
+}
+bool BuildSheetDialog::openWhenDone() const {
+    return open_->isChecked();
+}
 
-bool BuildSheetDialog::writeNow(QString* error)
-{
+bool BuildSheetDialog::writeNow(QString* error) {
     BuildSheetWriteOptions options;
     options.knotAllowanceMm = knotAllowanceMm();
     options.withPhysics = withPhysics();
-    options.sourceName = documentPath_.isEmpty() ? tr("untitled") : QFileInfo(documentPath_).fileName();
+    options.sourceName =
+        documentPath_.isEmpty() ? tr("untitled") : QFileInfo(documentPath_).fileName();
     QProgressDialog progress(tr("Writing the build sheet…"), QString(), 0, 1, this);
     progress.setWindowModality(Qt::WindowModal);
     progress.setMinimumDuration(0);
     BuildSheetWriteResult result;
-    const bool ok = writeBuildSheet(document_, folder(), options, &result, [&progress](int step, int total, const QString& what) {
-        progress.setMaximum(total);
-        progress.setValue(step);
-        progress.setLabelText(tr("Writing %1…").arg(what));
-        QApplication::processEvents(QEventLoop::ExcludeUserInputEvents);
-    });
+    const bool ok =
+        writeBuildSheet(document_, folder(), options, &result,
+                        [&progress](int step, int total, const QString& what) {
+                            progress.setMaximum(total);
+                            progress.setValue(step);
+                            progress.setLabelText(tr("Writing %1…").arg(what));
+                            QApplication::processEvents(QEventLoop::ExcludeUserInputEvents);
+                        });
     progress.close();
     if (!ok) {
-        if (error) *error = result.error;
+        if (error)
+            *error = result.error;
         return false;
     }
     return true;
 }
 
-void BuildSheetDialog::accept()
-{
+void BuildSheetDialog::accept() {
     if (folder().isEmpty()) {
-        QMessageBox::warning(this, tr("Build Sheet"), tr("Choose a folder to write the build sheet into."));
+        QMessageBox::warning(this, tr("Build Sheet"),
+                             tr("Choose a folder to write the build sheet into."));
         return;
     }
     QString error;
     if (!writeNow(&error)) {
-        QMessageBox::warning(this, tr("Build Sheet"), tr("The build sheet could not be written: %1").arg(error));
+        QMessageBox::warning(this, tr("Build Sheet"),
+                             tr("The build sheet could not be written: %1").arg(error));
         return;
     }
-    if (openWhenDone()) QDesktopServices::openUrl(QUrl::fromLocalFile(folder()));
+    if (openWhenDone())
+        QDesktopServices::openUrl(QUrl::fromLocalFile(folder()));
     QDialog::accept();
 }
 

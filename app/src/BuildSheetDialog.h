@@ -19,7 +19,8 @@ class BuildSheetDialog : public QDialog {
     Q_OBJECT
 public:
     /// documentPath: the open file ("" when unsaved), for the default folder and the summary.
-    BuildSheetDialog(const model::Document& document, const QString& documentPath, QWidget* parent = nullptr);
+    BuildSheetDialog(const model::Document& document, const QString& documentPath,
+                     QWidget* parent = nullptr);
 
     QString folder() const;
     double knotAllowanceMm() const;

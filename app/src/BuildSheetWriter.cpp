@@ -28,12 +28,13 @@ namespace app {
 
 namespace {
 
-QString num(double v, int decimals = 3) { return QString::number(v, 'f', decimals); }
+QString num(double v, int decimals = 3) {
+    return QString::number(v, 'f', decimals);
+}
 
-QString csvField(const QString& s)
-{
-    if (!s.contains(QLatin1Char(',')) && !s.contains(QLatin1Char('"')) && !s.contains(QLatin1Char('\n')) &&
-        !s.contains(QLatin1Char('\r')))
+QString csvField(const QString& s) {
+    if (!s.contains(QLatin1Char(',')) && !s.contains(QLatin1Char('"')) &&
+        !s.contains(QLatin1Char('\n')) && !s.contains(QLatin1Char('\r')))
         return s;
     QString q = s;
     q.replace(QLatin1String("\""), QLatin1String("\"\""));
@@ -45,10 +46,10 @@ class Csv {
 public:
     explicit Csv(const QString& path) : file_(path) {}
     bool open() { return file_.open(QIODevice::WriteOnly | QIODevice::Text); }
-    void row(const QStringList& fields)
-    {
+    void row(const QStringList& fields) {
         QStringList quoted;
-        for (const QString& f : fields) quoted << csvField(f);
+        for (const QString& f : fields)
+            quoted << csvField(f);
         file_.write((quoted.join(QLatin1Char(',')) + QLatin1Char('\n')).toUtf8());
     }
     bool commit() { return file_.commit(); }
@@ -58,8 +59,7 @@ private:
     QSaveFile file_;
 };
 
-QString hoopNameOf(const model::BuildSheet& sheet, model::HoopId id)
-{
+QString hoopNameOf(const model::BuildSheet& sheet, model::HoopId id) {
     const model::BuildSheetHoop* h = sheet.hoop(id);
     return h ? h->name : QStringLiteral("hoop %1").arg(id.value);
 }
@@ -68,31 +68,34 @@ struct HoleNames {
     QString hoop, sector;
 };
 
-HoleNames namesOf(const model::BuildSheet& sheet, const model::HoleRef& ref)
-{
+HoleNames namesOf(const model::BuildSheet& sheet, const model::HoleRef& ref) {
     for (const model::BuildSheetHoop& h : sheet.hoops)
         for (const model::BuildSheetSector& s : h.sectors)
-            if (s.id == ref.sector) return {h.name, s.name};
+            if (s.id == ref.sector)
+                return {h.name, s.name};
     return {QString(), QStringLiteral("sector %1").arg(ref.sector.value)};
 }
 
-QString colourName(const QColor& c) { return c.name(QColor::HexRgb); }
+QString colourName(const QColor& c) {
+    return c.name(QColor::HexRgb);
+}
 
-QString kindName(model::HookKind kind) { return kind == model::HookKind::Pin ? "pin" : "rope"; }
+QString kindName(model::HookKind kind) {
+    return kind == model::HookKind::Pin ? "pin" : "rope";
+}
 
 // --- The summary page ----------------------------------------------------------------------------
 
 struct SummaryInput {
     const model::BuildSheet* sheet = nullptr;
     QString source;
-    QStringList images;      ///< rendered views (may be empty)
-    QString renderProblem;   ///< why there are no views
-    QString physicsLine;     ///< what the tensions came from
+    QStringList images;    ///< rendered views (may be empty)
+    QString renderProblem; ///< why there are no views
+    QString physicsLine;   ///< what the tensions came from
     QStringList files;
 };
 
-void paintSummary(QPainter& p, double px, const SummaryInput& in)
-{
+void paintSummary(QPainter& p, double px, const SummaryInput& in) {
     const double left = 15.0, right = 195.0;
     double y = 18.0;
     auto text = [&](double x, double yMm, double sizeMm, const QString& s, bool bold = false,
@@ -107,8 +110,10 @@ void paintSummary(QPainter& p, double px, const SummaryInput& in)
     const model::BuildSheet& sheet = *in.sheet;
     text(left, y, 5.0, QStringLiteral("Build sheet — %1").arg(in.source), true);
     y += 6.0;
-    text(left, y, 2.4, QStringLiteral("StringSculpt, %1. Lengths in mm unless marked m.")
-                           .arg(QDateTime::currentDateTimeUtc().toString(QStringLiteral("yyyy-MM-dd hh:mm 'UTC'"))));
+    text(left, y, 2.4,
+         QStringLiteral("StringSculpt, %1. Lengths in mm unless marked m.")
+             .arg(QDateTime::currentDateTimeUtc().toString(
+                 QStringLiteral("yyyy-MM-dd hh:mm 'UTC'"))));
     y += 4.0;
 
     // Views: the iso view large, front and top below it.
@@ -118,7 +123,8 @@ void paintSummary(QPainter& p, double px, const SummaryInput& in)
     const QRectF boxes[] = {big, small1, small2};
     const char* titles[] = {"iso", "front", "top"};
     for (int i = 0; i < 3; ++i) {
-        const QRectF box(boxes[i].x() * px, boxes[i].y() * px, boxes[i].width() * px, boxes[i].height() * px);
+        const QRectF box(boxes[i].x() * px, boxes[i].y() * px, boxes[i].width() * px,
+                         boxes[i].height() * px);
         p.setPen(QPen(QColor(0x99, 0x99, 0x99), 0.2 * px));
         p.drawRect(box);
         const QImage image = i < in.images.size() ? QImage(in.images[i]) : QImage();
@@ -136,7 +142,8 @@ void paintSummary(QPainter& p, double px, const SummaryInput& in)
 
     // Counts.
     int sectors = 0;
-    for (const model::BuildSheetHoop& h : sheet.hoops) sectors += int(h.sectors.size());
+    for (const model::BuildSheetHoop& h : sheet.hoops)
+        sectors += int(h.sectors.size());
     int ropes = 0;
     double ropeCut = 0.0;
     for (const model::BuildSheetHookString& h : sheet.hooks)
@@ -148,9 +155,9 @@ void paintSummary(QPainter& p, double px, const SummaryInput& in)
     y += 5.0;
     text(left, y, 2.6,
          QStringLiteral("%1 hoops · %2 sectors · %3 holes · %4 stringings · %5 strings · %6 hooks")
-             .arg(QString::number(sheet.hoops.size()), QString::number(sectors), QString::number(sheet.holeCount()),
-                  QString::number(sheet.stringings.size()), QString::number(sheet.stringCount()),
-                  QString::number(sheet.hooks.size())));
+             .arg(QString::number(sheet.hoops.size()), QString::number(sectors),
+                  QString::number(sheet.holeCount()), QString::number(sheet.stringings.size()),
+                  QString::number(sheet.stringCount()), QString::number(sheet.hooks.size())));
     y += 4.5;
     text(left, y, 2.6,
          QStringLiteral("Knot allowance: %1 mm per string end (2 × %1 mm per string).")
@@ -162,13 +169,16 @@ void paintSummary(QPainter& p, double px, const SummaryInput& in)
     // Thread per colour.
     text(left, y, 3.0, QStringLiteral("Thread per colour"), true);
     y += 5.0;
-    const double cols[] = {left, left + 28, left + 52, left + 72, left + 104, left + 124, left + 146};
-    const char* heads[] = {"colour", "stringings", "strings", "cut singly (m)", "threads", "laced (m)",
-                           "of it runs (m)"};
-    for (int c = 0; c < 7; ++c) text(cols[c] + (c == 0 ? 6 : 0), y, 2.4, QString::fromLatin1(heads[c]), true);
+    const double cols[] = {left,       left + 28,  left + 52, left + 72,
+                           left + 104, left + 124, left + 146};
+    const char* heads[] = {"colour",  "stringings", "strings",       "cut singly (m)",
+                           "threads", "laced (m)",  "of it runs (m)"};
+    for (int c = 0; c < 7; ++c)
+        text(cols[c] + (c == 0 ? 6 : 0), y, 2.4, QString::fromLatin1(heads[c]), true);
     y += 4.5;
     for (const model::ColourTotal& t : sheet.totals) {
-        if (y > 270) break;
+        if (y > 270)
+            break;
         p.setPen(QPen(Qt::black, 0.15 * px));
         p.setBrush(t.colour);
         p.drawRect(QRectF(left * px, (y - 3.0) * px, 4.0 * px, 3.5 * px));
@@ -189,10 +199,13 @@ void paintSummary(QPainter& p, double px, const SummaryInput& in)
         y += 4.5;
     }
     y += 2.0;
-    text(left, y, 2.2, QStringLiteral("cut singly: every string cut alone and knotted at both ends (strings.csv)."));
+    text(left, y, 2.2,
+         QStringLiteral(
+             "cut singly: every string cut alone and knotted at both ends (strings.csv)."));
     y += 3.8;
-    text(left, y, 2.2, QStringLiteral("laced: the continuous threads of threading.csv, runs along the hoops and "
-                                      "2 knots per thread included."));
+    text(left, y, 2.2,
+         QStringLiteral("laced: the continuous threads of threading.csv, runs along the hoops and "
+                        "2 knots per thread included."));
     y += 6.0;
     text(left, y, 3.0, QStringLiteral("Files"), true);
     y += 4.5;
@@ -200,20 +213,22 @@ void paintSummary(QPainter& p, double px, const SummaryInput& in)
     for (const QString& f : in.files) {
         const QString name = QFileInfo(f).fileName();
         if (line.size() + name.size() > 95) {
-            if (y > 285) break;
+            if (y > 285)
+                break;
             text(left, y, 2.2, line);
             y += 3.6;
             line.clear();
         }
         line += (line.isEmpty() ? QString() : QStringLiteral("  ")) + name;
     }
-    if (!line.isEmpty() && y <= 285) text(left, y, 2.2, line);
+    if (!line.isEmpty() && y <= 285)
+        text(left, y, 2.2, line);
     text(left, 290.0, 2.2,
-         QStringLiteral("Print the templates at 100 % (actual size) and check their 100 mm scale bars before drilling."));
+         QStringLiteral("Print the templates at 100 % (actual size) and check their 100 mm scale "
+                        "bars before drilling."));
 }
 
-bool writeSummary(const SummaryInput& in, const QString& path, QString* error)
-{
+bool writeSummary(const SummaryInput& in, const QString& path, QString* error) {
     {
         QFile probe(path);
         if (!probe.open(QIODevice::WriteOnly)) {
@@ -225,8 +240,8 @@ bool writeSummary(const SummaryInput& in, const QString& path, QString* error)
     pdf.setResolution(300);
     pdf.setTitle(QStringLiteral("StringSculpt build sheet: %1").arg(in.source));
     pdf.setCreator(QStringLiteral("StringSculpt"));
-    pdf.setPageLayout(QPageLayout(QPageSize(QPageSize::A4), QPageLayout::Portrait, QMarginsF(0, 0, 0, 0),
-                                  QPageLayout::Millimeter));
+    pdf.setPageLayout(QPageLayout(QPageSize(QPageSize::A4), QPageLayout::Portrait,
+                                  QMarginsF(0, 0, 0, 0), QPageLayout::Millimeter));
     QPainter p;
     if (!p.begin(&pdf)) {
         *error = QStringLiteral("cannot write '%1': the PDF could not be started").arg(path);
@@ -242,27 +257,29 @@ bool writeSummary(const SummaryInput& in, const QString& path, QString* error)
 
 } // namespace
 
-QString templateBaseName(const model::BuildSheet& sheet, model::HoopId hoop)
-{
+QString templateBaseName(const model::BuildSheet& sheet, model::HoopId hoop) {
     auto reduce = [](const model::BuildSheetHoop& h) {
         QString s = h.name;
         s.replace(QRegularExpression(QStringLiteral("[^A-Za-z0-9_-]+")), QStringLiteral("_"));
         s.remove(QRegularExpression(QStringLiteral("^_+|_+$")));
-        if (s.isEmpty()) s = QStringLiteral("hoop-%1").arg(h.id.value);
+        if (s.isEmpty())
+            s = QStringLiteral("hoop-%1").arg(h.id.value);
         return s.left(60);
     };
     const model::BuildSheetHoop* self = sheet.hoop(hoop);
-    if (!self) return QStringLiteral("hoop-%1").arg(hoop.value);
+    if (!self)
+        return QStringLiteral("hoop-%1").arg(hoop.value);
     const QString base = reduce(*self);
     int same = 0;
     for (const model::BuildSheetHoop& h : sheet.hoops)
-        if (reduce(h).compare(base, Qt::CaseInsensitive) == 0) ++same;
+        if (reduce(h).compare(base, Qt::CaseInsensitive) == 0)
+            ++same;
     return same > 1 ? QStringLiteral("%1-%2").arg(base).arg(hoop.value) : base;
 }
 
-bool writeBuildSheet(const model::Document& document, const QString& folder, const BuildSheetWriteOptions& options,
-                     BuildSheetWriteResult* result, const BuildSheetProgress& progress)
-{
+bool writeBuildSheet(const model::Document& document, const QString& folder,
+                     const BuildSheetWriteOptions& options, BuildSheetWriteResult* result,
+                     const BuildSheetProgress& progress) {
     BuildSheetWriteResult local;
     BuildSheetWriteResult& r = result ? *result : local;
     r = BuildSheetWriteResult{};
@@ -276,14 +293,17 @@ bool writeBuildSheet(const model::Document& document, const QString& folder, con
 
     const QFileInfo info(folder);
     if (info.exists() && !info.isDir())
-        return fail(QStringLiteral("cannot write into '%1': it is a file, not a folder").arg(folder), true);
+        return fail(
+            QStringLiteral("cannot write into '%1': it is a file, not a folder").arg(folder), true);
     if (!QDir().mkpath(folder))
         return fail(QStringLiteral("cannot create the folder '%1'").arg(folder), true);
     const QDir dir(folder);
     {
         QFile probe(dir.filePath(QStringLiteral(".stringsculpt-write-test")));
         if (!probe.open(QIODevice::WriteOnly))
-            return fail(QStringLiteral("cannot write into '%1': %2").arg(folder, probe.errorString()), true);
+            return fail(
+                QStringLiteral("cannot write into '%1': %2").arg(folder, probe.errorString()),
+                true);
         probe.close();
         probe.remove();
     }
@@ -291,28 +311,37 @@ bool writeBuildSheet(const model::Document& document, const QString& folder, con
     const int totalSteps = 9 + int(document.hoops().size()) + (options.renderViews ? 3 : 0);
     int step = 0;
     auto report = [&](const QString& what) {
-        if (progress) progress(step, totalSteps, what);
+        if (progress)
+            progress(step, totalSteps, what);
         ++step;
     };
 
     // Tensions from the static analysis, when asked for.
     model::BuildSheetOptions sheetOptions;
     sheetOptions.knotAllowanceMm = options.knotAllowanceMm;
-    QString physicsLine = QStringLiteral("Stretch correction: none (no tensions); cut = design length + 2 knots.");
+    QString physicsLine =
+        QStringLiteral("Stretch correction: none (no tensions); cut = design length + 2 knots.");
     if (options.withPhysics) {
         report(QStringLiteral("static analysis"));
         const physics::DocumentVerdict verdict = physics::analyseDocument(document);
         if (!verdict.valid)
-            return fail(QStringLiteral("physics: %1").arg(verdict.reasons.value(0, QStringLiteral("the analysis failed"))));
-        for (const physics::StringingReport& s : verdict.stringings) sheetOptions.tensionsN.insert(s.id, s.tensionsN);
-        for (const physics::HookReport& h : verdict.hooks) sheetOptions.hookTensionsN.insert(h.id, h.tensionN);
-        physicsLine = QStringLiteral("Stretch correction: static tensions (%1, peak %2 N), cut = L/(1 + T/EA) + 2 knots.")
-                          .arg(verdict.stable ? QStringLiteral("stable") : QStringLiteral("not stable as drawn"),
+            return fail(QStringLiteral("physics: %1")
+                            .arg(verdict.reasons.value(0, QStringLiteral("the analysis failed"))));
+        for (const physics::StringingReport& s : verdict.stringings)
+            sheetOptions.tensionsN.insert(s.id, s.tensionsN);
+        for (const physics::HookReport& h : verdict.hooks)
+            sheetOptions.hookTensionsN.insert(h.id, h.tensionN);
+        physicsLine = QStringLiteral("Stretch correction: static tensions (%1, peak %2 N), cut = "
+                                     "L/(1 + T/EA) + 2 knots.")
+                          .arg(verdict.stable ? QStringLiteral("stable")
+                                              : QStringLiteral("not stable as drawn"),
                                num(verdict.peakTensionN, 2));
         if (!verdict.stable)
-            r.warnings << QStringLiteral("physics: the sculpture is not stable as drawn (%1); tensions are the best "
-                                         "static estimate")
-                              .arg(verdict.reasons.value(0));
+            r.warnings
+                << QStringLiteral(
+                       "physics: the sculpture is not stable as drawn (%1); tensions are the best "
+                       "static estimate")
+                       .arg(verdict.reasons.value(0));
     } else {
         ++step;
     }
@@ -321,17 +350,23 @@ bool writeBuildSheet(const model::Document& document, const QString& folder, con
     const model::BuildSheet& sheet = r.sheet;
     for (const model::Hoop& h : document.hoops())
         if (!document.solidError(h.id).isEmpty())
-            r.warnings << QStringLiteral("hoop '%1' cannot be swept (%2): its holes and template come from a stand-in")
-                              .arg(h.name, document.solidError(h.id).section(QLatin1Char('\n'), 0, 0));
+            r.warnings << QStringLiteral("hoop '%1' cannot be swept (%2): its holes and template "
+                                         "come from a stand-in")
+                              .arg(h.name,
+                                   document.solidError(h.id).section(QLatin1Char('\n'), 0, 0));
     r.holes = sheet.holeCount();
     r.strings = sheet.stringCount();
 
     auto openCsv = [&](Csv& csv, const QString& name) {
-        if (!csv.open()) return fail(QStringLiteral("cannot write '%1': %2").arg(dir.filePath(name), csv.errorString()));
+        if (!csv.open())
+            return fail(
+                QStringLiteral("cannot write '%1': %2").arg(dir.filePath(name), csv.errorString()));
         return true;
     };
     auto commitCsv = [&](Csv& csv, const QString& name) {
-        if (!csv.commit()) return fail(QStringLiteral("cannot write '%1': %2").arg(dir.filePath(name), csv.errorString()));
+        if (!csv.commit())
+            return fail(
+                QStringLiteral("cannot write '%1': %2").arg(dir.filePath(name), csv.errorString()));
         r.files << dir.filePath(name);
         return true;
     };
@@ -340,75 +375,86 @@ bool writeBuildSheet(const model::Document& document, const QString& folder, con
     report(QStringLiteral("hoops.csv"));
     {
         Csv csv(dir.filePath(QStringLiteral("hoops.csv")));
-        if (!openCsv(csv, QStringLiteral("hoops.csv"))) return false;
-        csv.row({"hoop_id", "hoop", "closed", "centreline_length_mm", "sectors", "holes", "datum_x_mm",
-                 "datum_y_mm", "datum_z_mm", "template_svg", "template_pdf", "template_pages",
-                 "template_width_mm"});
+        if (!openCsv(csv, QStringLiteral("hoops.csv")))
+            return false;
+        csv.row({"hoop_id", "hoop", "closed", "centreline_length_mm", "sectors", "holes",
+                 "datum_x_mm", "datum_y_mm", "datum_z_mm", "template_svg", "template_pdf",
+                 "template_pages", "template_width_mm"});
         for (const model::BuildSheetHoop& h : sheet.hoops) {
             if (h.meshPart) { // no centreline to unroll, no holes to drill
-                csv.row({QString::number(h.id.value), h.name, QStringLiteral("mesh part"), num(0.0), QStringLiteral("0"),
-                         QStringLiteral("0"), QString(), QString(), QString(), QString(), QString(), QStringLiteral("0"),
-                         num(0.0)});
+                csv.row({QString::number(h.id.value), h.name, QStringLiteral("mesh part"), num(0.0),
+                         QStringLiteral("0"), QStringLiteral("0"), QString(), QString(), QString(),
+                         QString(), QString(), QStringLiteral("0"), num(0.0)});
                 continue;
             }
             const QString base = QStringLiteral("template-") + templateBaseName(sheet, h.id);
             const double width = h.lengthMm + 2 * kTemplateMarginMm;
             csv.row({QString::number(h.id.value), h.name, h.closed ? "yes" : "no", num(h.lengthMm),
-                     QString::number(h.sectors.size()), QString::number(h.holes.size()), num(h.datumWorld.x()),
-                     num(h.datumWorld.y()), num(h.datumWorld.z()), base + ".svg", base + ".pdf",
-                     QString::number(templatePageCount(width)), num(width)});
+                     QString::number(h.sectors.size()), QString::number(h.holes.size()),
+                     num(h.datumWorld.x()), num(h.datumWorld.y()), num(h.datumWorld.z()),
+                     base + ".svg", base + ".pdf", QString::number(templatePageCount(width)),
+                     num(width)});
         }
-        if (!commitCsv(csv, QStringLiteral("hoops.csv"))) return false;
+        if (!commitCsv(csv, QStringLiteral("hoops.csv")))
+            return false;
     }
 
     // holes.csv
     report(QStringLiteral("holes.csv"));
     {
         Csv csv(dir.filePath(QStringLiteral("holes.csv")));
-        if (!openCsv(csv, QStringLiteral("holes.csv"))) return false;
-        csv.row({"hoop_id", "hoop", "sector_id", "sector", "index", "arc_length_mm", "arc_fraction", "side_deg",
-                 "world_x_mm", "world_y_mm", "world_z_mm", "local_x_mm", "local_y_mm", "local_z_mm"});
+        if (!openCsv(csv, QStringLiteral("holes.csv")))
+            return false;
+        csv.row({"hoop_id", "hoop", "sector_id", "sector", "index", "arc_length_mm", "arc_fraction",
+                 "side_deg", "world_x_mm", "world_y_mm", "world_z_mm", "local_x_mm", "local_y_mm",
+                 "local_z_mm"});
         for (const model::BuildSheetHoop& h : sheet.hoops)
             for (const model::BuildSheetHole& hole : h.holes) {
                 const auto names = namesOf(sheet, {hole.sector, hole.index});
-                csv.row({QString::number(h.id.value), h.name, QString::number(hole.sector.value), names.sector,
-                         QString::number(hole.index), num(hole.arcLengthMm),
-                         num(h.lengthMm > 0 ? hole.arcLengthMm / h.lengthMm : 0.0, 6), num(hole.sideDeg, 2),
-                         num(hole.world.x()), num(hole.world.y()), num(hole.world.z()), num(hole.local.x()),
-                         num(hole.local.y()), num(hole.local.z())});
+                csv.row({QString::number(h.id.value), h.name, QString::number(hole.sector.value),
+                         names.sector, QString::number(hole.index), num(hole.arcLengthMm),
+                         num(h.lengthMm > 0 ? hole.arcLengthMm / h.lengthMm : 0.0, 6),
+                         num(hole.sideDeg, 2), num(hole.world.x()), num(hole.world.y()),
+                         num(hole.world.z()), num(hole.local.x()), num(hole.local.y()),
+                         num(hole.local.z())});
             }
-        if (!commitCsv(csv, QStringLiteral("holes.csv"))) return false;
+        if (!commitCsv(csv, QStringLiteral("holes.csv")))
+            return false;
     }
 
     // strings.csv
     report(QStringLiteral("strings.csv"));
     {
         Csv csv(dir.filePath(QStringLiteral("strings.csv")));
-        if (!openCsv(csv, QStringLiteral("strings.csv"))) return false;
-        csv.row({"stringing_id", "stringing", "colour", "pattern", "string", "a_hoop", "a_sector", "a_index",
-                 "b_hoop", "b_sector", "b_index", "design_length_mm", "tension_n", "ea_n",
-                 "unstretched_length_mm", "knot_allowance_mm", "cut_length_mm"});
+        if (!openCsv(csv, QStringLiteral("strings.csv")))
+            return false;
+        csv.row({"stringing_id", "stringing", "colour", "pattern", "string", "a_hoop", "a_sector",
+                 "a_index", "b_hoop", "b_sector", "b_index", "design_length_mm", "tension_n",
+                 "ea_n", "unstretched_length_mm", "knot_allowance_mm", "cut_length_mm"});
         for (const model::BuildSheetStringing& st : sheet.stringings)
             for (const model::BuildSheetString& s : st.strings) {
                 const auto a = namesOf(sheet, s.a);
                 const auto b = namesOf(sheet, s.b);
                 csv.row({QString::number(st.id.value), st.name, colourName(st.colour), st.pattern,
-                         QString::number(s.index), a.hoop, a.sector, QString::number(s.a.index), b.hoop, b.sector,
-                         QString::number(s.b.index), num(s.designLengthMm), s.hasTension ? num(s.tensionN, 4) : "",
-                         num(st.material.stiffnessEaN, 1), num(s.unstretchedLengthMm),
-                         num(2 * sheet.knotAllowanceMm, 1), num(s.cutLengthMm)});
+                         QString::number(s.index), a.hoop, a.sector, QString::number(s.a.index),
+                         b.hoop, b.sector, QString::number(s.b.index), num(s.designLengthMm),
+                         s.hasTension ? num(s.tensionN, 4) : "", num(st.material.stiffnessEaN, 1),
+                         num(s.unstretchedLengthMm), num(2 * sheet.knotAllowanceMm, 1),
+                         num(s.cutLengthMm)});
             }
-        if (!commitCsv(csv, QStringLiteral("strings.csv"))) return false;
+        if (!commitCsv(csv, QStringLiteral("strings.csv")))
+            return false;
     }
 
     // threading.csv: one row per string passed, one per run along a hoop between trails.
     report(QStringLiteral("threading.csv"));
     {
         Csv csv(dir.filePath(QStringLiteral("threading.csv")));
-        if (!openCsv(csv, QStringLiteral("threading.csv"))) return false;
-        csv.row({"stringing_id", "stringing", "colour", "thread", "step", "path", "kind", "string", "from_hoop",
-                 "from_sector", "from_index", "to_hoop", "to_sector", "to_index", "length_mm",
-                 "thread_length_mm"});
+        if (!openCsv(csv, QStringLiteral("threading.csv")))
+            return false;
+        csv.row({"stringing_id", "stringing", "colour", "thread", "step", "path", "kind", "string",
+                 "from_hoop", "from_sector", "from_index", "to_hoop", "to_sector", "to_index",
+                 "length_mm", "thread_length_mm"});
         for (const model::BuildSheetStringing& st : sheet.stringings) {
             const model::StringingThreading& th = st.threading;
             for (int t = 0; t < int(th.threads.size()); ++t) {
@@ -423,53 +469,64 @@ bool writeBuildSheet(const model::Document& document, const QString& folder, con
                     if (k > 0) {
                         const model::HoleRef from = th.paths[thread.paths[k - 1]].steps.back().exit;
                         const model::HoleRef to = path.steps.front().enter;
-                        csv.row(QStringList{QString::number(st.id.value), st.name, colourName(st.colour),
-                                            QString::number(t + 1), QString::number(stepNo++),
+                        csv.row(QStringList{QString::number(st.id.value), st.name,
+                                            colourName(st.colour), QString::number(t + 1),
+                                            QString::number(stepNo++),
                                             QString::number(thread.paths[k] + 1), "run", ""} +
                                 hole(from) + hole(to) +
                                 QStringList{num(thread.runsMm[k - 1]), num(thread.lengthMm)});
                     }
                     for (const model::ThreadStep& s : path.steps)
-                        csv.row(QStringList{QString::number(st.id.value), st.name, colourName(st.colour),
-                                            QString::number(t + 1), QString::number(stepNo++),
+                        csv.row(QStringList{QString::number(st.id.value), st.name,
+                                            colourName(st.colour), QString::number(t + 1),
+                                            QString::number(stepNo++),
                                             QString::number(thread.paths[k] + 1), "string",
                                             QString::number(s.string)} +
                                 hole(s.enter) + hole(s.exit) +
-                                QStringList{num(st.strings[s.string].unstretchedLengthMm), num(thread.lengthMm)});
+                                QStringList{num(st.strings[s.string].unstretchedLengthMm),
+                                            num(thread.lengthMm)});
                 }
             }
         }
-        if (!commitCsv(csv, QStringLiteral("threading.csv"))) return false;
+        if (!commitCsv(csv, QStringLiteral("threading.csv")))
+            return false;
     }
 
     // hooks.csv
     report(QStringLiteral("hooks.csv"));
     {
         Csv csv(dir.filePath(QStringLiteral("hooks.csv")));
-        if (!openCsv(csv, QStringLiteral("hooks.csv"))) return false;
-        csv.row({"hook_id", "hook", "kind", "hoop", "hook_x_mm", "hook_y_mm", "hook_z_mm", "attach_x_mm",
-                 "attach_y_mm", "attach_z_mm", "attach_local_x_mm", "attach_local_y_mm", "attach_local_z_mm",
-                 "length_mm", "design_distance_mm", "tension_n", "cut_length_mm"});
+        if (!openCsv(csv, QStringLiteral("hooks.csv")))
+            return false;
+        csv.row({"hook_id", "hook", "kind", "hoop", "hook_x_mm", "hook_y_mm", "hook_z_mm",
+                 "attach_x_mm", "attach_y_mm", "attach_z_mm", "attach_local_x_mm",
+                 "attach_local_y_mm", "attach_local_z_mm", "length_mm", "design_distance_mm",
+                 "tension_n", "cut_length_mm"});
         for (const model::BuildSheetHookString& h : sheet.hooks)
-            csv.row({QString::number(h.id.value), h.name, kindName(h.kind), hoopNameOf(sheet, h.hoop),
-                     num(h.hookWorld.x()), num(h.hookWorld.y()), num(h.hookWorld.z()), num(h.attachmentWorld.x()),
-                     num(h.attachmentWorld.y()), num(h.attachmentWorld.z()), num(h.attachmentLocal.x()),
-                     num(h.attachmentLocal.y()), num(h.attachmentLocal.z()), num(h.documentLengthMm),
-                     num(h.designDistanceMm), h.hasTension ? num(h.tensionN, 4) : "",
+            csv.row({QString::number(h.id.value), h.name, kindName(h.kind),
+                     hoopNameOf(sheet, h.hoop), num(h.hookWorld.x()), num(h.hookWorld.y()),
+                     num(h.hookWorld.z()), num(h.attachmentWorld.x()), num(h.attachmentWorld.y()),
+                     num(h.attachmentWorld.z()), num(h.attachmentLocal.x()),
+                     num(h.attachmentLocal.y()), num(h.attachmentLocal.z()),
+                     num(h.documentLengthMm), num(h.designDistanceMm),
+                     h.hasTension ? num(h.tensionN, 4) : "",
                      h.kind == model::HookKind::Rope ? num(h.cutLengthMm) : ""});
-        if (!commitCsv(csv, QStringLiteral("hooks.csv"))) return false;
+        if (!commitCsv(csv, QStringLiteral("hooks.csv")))
+            return false;
     }
 
     // totals.csv
     report(QStringLiteral("totals.csv"));
     {
         Csv csv(dir.filePath(QStringLiteral("totals.csv")));
-        if (!openCsv(csv, QStringLiteral("totals.csv"))) return false;
-        csv.row({"colour", "stringings", "strings", "design_length_m", "cut_length_m", "paths", "threads",
-                 "run_length_m", "threaded_length_m"});
+        if (!openCsv(csv, QStringLiteral("totals.csv")))
+            return false;
+        csv.row({"colour", "stringings", "strings", "design_length_m", "cut_length_m", "paths",
+                 "threads", "run_length_m", "threaded_length_m"});
         for (const model::ColourTotal& t : sheet.totals)
-            csv.row({colourName(t.colour), QString::number(t.stringings), QString::number(t.strings),
-                     num(t.designLengthMm / 1000.0, 4), num(t.cutLengthMm / 1000.0, 4), QString::number(t.paths),
+            csv.row({colourName(t.colour), QString::number(t.stringings),
+                     QString::number(t.strings), num(t.designLengthMm / 1000.0, 4),
+                     num(t.cutLengthMm / 1000.0, 4), QString::number(t.paths),
                      QString::number(t.threads), num(t.runLengthMm / 1000.0, 4),
                      num(t.threadedLengthMm / 1000.0, 4)});
         int ropes = 0;
@@ -481,9 +538,11 @@ bool writeBuildSheet(const model::Document& document, const QString& folder, con
                 cut += h.cutLengthMm;
             }
         if (ropes > 0)
-            csv.row({"hooks", "0", QString::number(ropes), num(design / 1000.0, 4), num(cut / 1000.0, 4),
-                     QString::number(ropes), QString::number(ropes), num(0.0, 4), num(cut / 1000.0, 4)});
-        if (!commitCsv(csv, QStringLiteral("totals.csv"))) return false;
+            csv.row({"hooks", "0", QString::number(ropes), num(design / 1000.0, 4),
+                     num(cut / 1000.0, 4), QString::number(ropes), QString::number(ropes),
+                     num(0.0, 4), num(cut / 1000.0, 4)});
+        if (!commitCsv(csv, QStringLiteral("totals.csv")))
+            return false;
     }
 
     // Drilling templates.
@@ -494,9 +553,11 @@ bool writeBuildSheet(const model::Document& document, const QString& folder, con
         report(base);
         const TemplateLayout layout = layoutTemplate(h);
         QString error;
-        if (!writeTemplateSvg(layout, dir.filePath(base + ".svg"), &error)) return fail(error);
+        if (!writeTemplateSvg(layout, dir.filePath(base + ".svg"), &error))
+            return fail(error);
         r.files << dir.filePath(base + ".svg");
-        if (!writeTemplatePdf(layout, dir.filePath(base + ".pdf"), &error)) return fail(error);
+        if (!writeTemplatePdf(layout, dir.filePath(base + ".pdf"), &error))
+            return fail(error);
         r.files << dir.filePath(base + ".pdf");
     }
 
@@ -530,15 +591,18 @@ bool writeBuildSheet(const model::Document& document, const QString& folder, con
             summary.images << request.outputPng;
         }
         if (!summary.renderProblem.isEmpty())
-            r.warnings << QStringLiteral("summary.pdf without views: %1").arg(summary.renderProblem);
+            r.warnings
+                << QStringLiteral("summary.pdf without views: %1").arg(summary.renderProblem);
     }
     report(QStringLiteral("summary.pdf"));
     summary.files = r.files;
     summary.files << dir.filePath(QStringLiteral("summary.pdf"));
     QString error;
-    if (!writeSummary(summary, dir.filePath(QStringLiteral("summary.pdf")), &error)) return fail(error);
+    if (!writeSummary(summary, dir.filePath(QStringLiteral("summary.pdf")), &error))
+        return fail(error);
     r.files << dir.filePath(QStringLiteral("summary.pdf"));
-    if (progress) progress(totalSteps, totalSteps, QStringLiteral("done"));
+    if (progress)
+        progress(totalSteps, totalSteps, QStringLiteral("done"));
     return true;
 }
 

@@ -20,16 +20,16 @@ namespace app {
 
 struct BuildSheetWriteOptions {
     double knotAllowanceMm = model::kDefaultKnotAllowanceMm;
-    bool withPhysics = false;      ///< tensions from physics::analyseDocument for the stretch correction
-    bool renderViews = true;       ///< summary.pdf with rendered views (needs an X display)
-    QString sourceName;            ///< shown on the summary (e.g. the file name)
+    bool withPhysics = false; ///< tensions from physics::analyseDocument for the stretch correction
+    bool renderViews = true;  ///< summary.pdf with rendered views (needs an X display)
+    QString sourceName;       ///< shown on the summary (e.g. the file name)
 };
 
 struct BuildSheetWriteResult {
-    QStringList files;             ///< every file written, in order
-    QStringList warnings;          ///< one line each (e.g. views not rendered)
-    QString error;                 ///< one line, when writing failed
-    bool inputError = false;       ///< the failure is bad input (the folder), not the work
+    QStringList files;       ///< every file written, in order
+    QStringList warnings;    ///< one line each (e.g. views not rendered)
+    QString error;           ///< one line, when writing failed
+    bool inputError = false; ///< the failure is bad input (the folder), not the work
     int holes = 0;
     int strings = 0;
     model::BuildSheet sheet;
@@ -39,8 +39,9 @@ struct BuildSheetWriteResult {
 using BuildSheetProgress = std::function<void(int, int, const QString&)>;
 
 /// Creates `folder` when missing and writes everything into it. False with result->error set.
-bool writeBuildSheet(const model::Document& document, const QString& folder, const BuildSheetWriteOptions& options,
-                     BuildSheetWriteResult* result, const BuildSheetProgress& progress = {});
+bool writeBuildSheet(const model::Document& document, const QString& folder,
+                     const BuildSheetWriteOptions& options, BuildSheetWriteResult* result,
+                     const BuildSheetProgress& progress = {});
 
 /// The file-name part for a hoop's template: its name reduced to [A-Za-z0-9_-], "hoop-<id>" when
 /// that leaves nothing; "-<id>" appended when two hoops would share it.

@@ -17,11 +17,13 @@
 
 namespace app {
 
-Docks::Docks(MainWindow& window, EditorSession& session, views::ViewLayout& layout, input::CursorHub& cursors) {
+Docks::Docks(MainWindow& window, EditorSession& session, views::ViewLayout& layout,
+             input::CursorHub& cursors) {
     model::Document& document = session.document();
     views::SelectionModel& selection = session.selection();
     outliner_ = new OutlinerDock(document, selection, layout, &window);
-    QObject::connect(outliner_, &OutlinerDock::deleteRequested, &window, &MainWindow::deleteSelection);
+    QObject::connect(outliner_, &OutlinerDock::deleteRequested, &window,
+                     &MainWindow::deleteSelection);
     properties_ = new PropertiesDock(document, selection, &window);
     patterns_ = new PatternEditorDock(document, selection, &window);
     shapes_ = new ShapeLibraryDock(document, selection, &window);
@@ -49,8 +51,8 @@ void Docks::addTo(QMainWindow* window, QMenu* viewMenu) {
     physics_->raise(); // the verdict is what a newcomer wants to see first
     window->resizeDocks({outliner_, properties_}, {230, 290}, Qt::Horizontal);
     QMenu* panels = viewMenu->addMenu(QObject::tr("P&anels"));
-    for (QDockWidget* dock : std::initializer_list<QDockWidget*>{outliner_, properties_, patterns_,
-                                                                 physics_, history_, shapes_, devices_})
+    for (QDockWidget* dock : std::initializer_list<QDockWidget*>{
+             outliner_, properties_, patterns_, physics_, history_, shapes_, devices_})
         panels->addAction(dock->toggleViewAction());
 }
 

@@ -1,5 +1,6 @@
 // Docks: creates the editor's dock panels — Outliner, Properties, Pattern editor, Physics, History,
-// Shape library and Devices — and adds them to the main window with toggle actions in the View menu.
+// Shape library and Devices — and adds them to the main window with toggle actions in the View
+// menu.
 #pragma once
 
 #include <QList>
@@ -32,7 +33,8 @@ class ShapeLibraryDock;
 
 class Docks {
 public:
-    Docks(MainWindow& window, EditorSession& session, views::ViewLayout& layout, input::CursorHub& cursors);
+    Docks(MainWindow& window, EditorSession& session, views::ViewLayout& layout,
+          input::CursorHub& cursors);
     void addTo(QMainWindow* window, QMenu* viewMenu);
 
     OutlinerDock* outliner() const { return outliner_; }

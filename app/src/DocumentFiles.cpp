@@ -6,16 +6,16 @@
 
 #include <QAction>
 #include <QCoreApplication>
-#include <QStandardPaths>
-#include <QTimer>
-#include <QUndoStack>
 #include <QDir>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QMenu>
 #include <QMessageBox>
 #include <QSettings>
+#include <QStandardPaths>
 #include <QStyle>
+#include <QTimer>
+#include <QUndoStack>
 #include <QWidget>
 
 namespace app {
@@ -32,7 +32,8 @@ QString oneLine(const QString& problems) {
         return QString();
     if (lines.size() == 1)
         return lines.front();
-    return QObject::tr("%1 (and %n more problem(s))", nullptr, int(lines.size() - 1)).arg(lines.front());
+    return QObject::tr("%1 (and %n more problem(s))", nullptr, int(lines.size() - 1))
+        .arg(lines.front());
 }
 
 } // namespace
@@ -80,7 +81,9 @@ DocumentFiles::DocumentFiles(model::Document& document, QWidget* dialogParent, Q
     setAutosaveInterval(QSettings().value(QStringLiteral("files/autosaveSeconds"), 60).toInt());
 }
 
-DocumentFiles::~DocumentFiles() { discardRecovery(); }
+DocumentFiles::~DocumentFiles() {
+    discardRecovery();
+}
 
 void DocumentFiles::setAutosaveInterval(int seconds) {
     autosaveSeconds_ = std::max(0, seconds);
@@ -90,8 +93,12 @@ void DocumentFiles::setAutosaveInterval(int seconds) {
         autosave_->start(autosaveSeconds_ * 1000);
 }
 
-bool DocumentFiles::autosavePending() const { return autosave_->isActive(); }
-int DocumentFiles::autosaveRemainingMs() const { return autosave_->isActive() ? autosave_->remainingTime() : -1; }
+bool DocumentFiles::autosavePending() const {
+    return autosave_->isActive();
+}
+int DocumentFiles::autosaveRemainingMs() const {
+    return autosave_->isActive() ? autosave_->remainingTime() : -1;
+}
 
 QString DocumentFiles::recoveryFile() const {
     const QString dir = QStandardPaths::writableLocation(QStandardPaths::AppLocalDataLocation) +
@@ -129,8 +136,10 @@ QStringList DocumentFiles::leftoverRecoveryFiles() {
     const QDir dir(QStandardPaths::writableLocation(QStandardPaths::AppLocalDataLocation) +
                    QStringLiteral("/recovery"));
     QStringList files;
-    const QString mine = QStringLiteral("session-%1.sculpt").arg(QCoreApplication::applicationPid());
-    for (const QFileInfo& info : dir.entryInfoList({QStringLiteral("session-*.sculpt")}, QDir::Files, QDir::Time)) {
+    const QString mine =
+        QStringLiteral("session-%1.sculpt").arg(QCoreApplication::applicationPid());
+    for (const QFileInfo& info :
+         dir.entryInfoList({QStringLiteral("session-*.sculpt")}, QDir::Files, QDir::Time)) {
         // Skip this session's file and those of editors still running.
         const QString pid = info.completeBaseName().mid(int(qstrlen("session-")));
         if (info.fileName() == mine || QFileInfo::exists(QStringLiteral("/proc/") + pid))
@@ -147,7 +156,8 @@ bool DocumentFiles::restoreRecovery(const QString& recoveryPath, QString* error)
         return false;
     }
     QFile origin(recoveryPath + QStringLiteral(".origin"));
-    const QString original = origin.open(QIODevice::ReadOnly) ? QString::fromUtf8(origin.readAll()) : QString();
+    const QString original =
+        origin.open(QIODevice::ReadOnly) ? QString::fromUtf8(origin.readAll()) : QString();
     setCurrentPath(original);
     document_.undoStack().resetClean(); // restored changes are unsaved until the user saves
     QFile::remove(recoveryPath);
@@ -164,7 +174,8 @@ void DocumentFiles::offerRecovery() {
     const auto answer = QMessageBox::question(
         dialogParent_, tr("Recover Unsaved Work"),
         tr("StringSculpt ended without saving changes (%n recovery file(s) found).\n"
-           "Restore the latest one?", nullptr, int(files.size())),
+           "Restore the latest one?",
+           nullptr, int(files.size())),
         QMessageBox::Yes | QMessageBox::No | QMessageBox::Discard, QMessageBox::Yes);
     if (answer == QMessageBox::Discard) {
         for (const QString& f : files) {
@@ -292,8 +303,8 @@ bool DocumentFiles::save() {
 }
 
 bool DocumentFiles::saveAs() {
-    const QString start = path_.isEmpty() ? QDir::home().filePath(QStringLiteral("untitled.sculpt"))
-                                          : path_;
+    const QString start =
+        path_.isEmpty() ? QDir::home().filePath(QStringLiteral("untitled.sculpt")) : path_;
     QString path = QFileDialog::getSaveFileName(dialogParent_, tr("Save Sculpture As"), start,
                                                 tr("Sculptures (*.sculpt)"));
     if (path.isEmpty())

@@ -1,6 +1,6 @@
 // DocumentFiles: the File menu's behaviour for one document — New, Open, Save, Save As, Recent
-// files, drag-and-drop opening, and the unsaved-changes prompt that guards every way of losing work.
-// The main window owns one and wires its actions; the document never knows about it.
+// files, drag-and-drop opening, and the unsaved-changes prompt that guards every way of losing
+// work. The main window owns one and wires its actions; the document never knows about it.
 #pragma once
 
 #include <QObject>
@@ -15,7 +15,7 @@ class QWidget;
 namespace model {
 class Document;
 struct DocumentData;
-}
+} // namespace model
 
 namespace app {
 

@@ -1,7 +1,7 @@
-// DrillingTemplate: the printable 1:1 drilling template of one hoop — its centreline unrolled into a
-// straight strip, the datum (arc length 0) at the left, one lane per sector with its extent and its
-// holes at their arc lengths (numbered), a millimetre ruler and a 100 mm scale bar. The layout is
-// computed once in millimetres (a small display list) and written as an SVG (one piece, width =
+// DrillingTemplate: the printable 1:1 drilling template of one hoop — its centreline unrolled into
+// a straight strip, the datum (arc length 0) at the left, one lane per sector with its extent and
+// its holes at their arc lengths (numbered), a millimetre ruler and a 100 mm scale bar. The layout
+// is computed once in millimetres (a small display list) and written as an SVG (one piece, width =
 // centreline length + 2 x kTemplateMarginMm, in mm) or as a PDF tiled over A4 landscape pages with
 // overlap marks and page numbers. See docs/BUILD_SHEETS.md.
 #pragma once
@@ -35,8 +35,8 @@ struct TemplateLayout {
     };
     struct Rect {
         QRectF rect;
-        QColor fill;            ///< invalid: no fill
-        QColor stroke;          ///< invalid: no outline
+        QColor fill;   ///< invalid: no fill
+        QColor stroke; ///< invalid: no outline
         double widthMm = 0.2;
     };
     struct Circle {
@@ -46,17 +46,17 @@ struct TemplateLayout {
         QColor colour = Qt::black;
     };
     struct Text {
-        QPointF at;             ///< baseline point
-        double sizeMm = 2.5;    ///< cap height, roughly
+        QPointF at;          ///< baseline point
+        double sizeMm = 2.5; ///< cap height, roughly
         QString text;
-        int align = 0;          ///< -1 left, 0 centre, +1 right of `at`
+        int align = 0; ///< -1 left, 0 centre, +1 right of `at`
         QColor colour = Qt::black;
         bool bold = false;
     };
-    double widthMm = 0.0;       ///< centreline length + 2 * margin
-    double heightMm = 0.0;      ///< the strip, scale bar band included
-    double scaleBarMm = 100.0;  ///< length of the scale bar (shorter only for very short hoops)
-    double scaleBarY = 0.0;     ///< baseline of the scale bar band (strip coordinates)
+    double widthMm = 0.0;      ///< centreline length + 2 * margin
+    double heightMm = 0.0;     ///< the strip, scale bar band included
+    double scaleBarMm = 100.0; ///< length of the scale bar (shorter only for very short hoops)
+    double scaleBarY = 0.0;    ///< baseline of the scale bar band (strip coordinates)
     QString title;
     /// Per sector lane: the baseline of its short label, repeated at the left of every PDF page.
     std::vector<std::pair<double, QString>> laneLabels;

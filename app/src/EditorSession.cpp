@@ -15,9 +15,12 @@ EditorSession::EditorSession(QObject* parent) : QObject(parent) {
     using model::Document;
     for (auto signal : {&Document::hoopRemoved})
         connect(document_, signal, selection_, [this] { selection_->prune(*document_); });
-    connect(document_, &Document::sectorRemoved, selection_, [this] { selection_->prune(*document_); });
-    connect(document_, &Document::stringingRemoved, selection_, [this] { selection_->prune(*document_); });
-    connect(document_, &Document::hookRemoved, selection_, [this] { selection_->prune(*document_); });
+    connect(document_, &Document::sectorRemoved, selection_,
+            [this] { selection_->prune(*document_); });
+    connect(document_, &Document::stringingRemoved, selection_,
+            [this] { selection_->prune(*document_); });
+    connect(document_, &Document::hookRemoved, selection_,
+            [this] { selection_->prune(*document_); });
     connect(document_, &Document::documentReset, selection_, [this] { selection_->clear(); });
 
     debounce_ = new QTimer(this);
@@ -25,10 +28,12 @@ EditorSession::EditorSession(QObject* parent) : QObject(parent) {
     debounce_->setInterval(150);
     connect(debounce_, &QTimer::timeout, this, &EditorSession::checkNow);
     // Every edit schedules a check; a burst of edits (a drag) leads to one.
-    for (auto signal : {&Document::hoopAdded, &Document::hoopRemoved, &Document::hoopGeometryChanged,
-                        &Document::hoopPoseChanged, &Document::hoopMaterialChanged})
+    for (auto signal :
+         {&Document::hoopAdded, &Document::hoopRemoved, &Document::hoopGeometryChanged,
+          &Document::hoopPoseChanged, &Document::hoopMaterialChanged})
         connect(document_, signal, this, &EditorSession::documentEdited);
-    for (auto signal : {&Document::stringingAdded, &Document::stringingRemoved, &Document::stringingChanged})
+    for (auto signal :
+         {&Document::stringingAdded, &Document::stringingRemoved, &Document::stringingChanged})
         connect(document_, signal, this, &EditorSession::documentEdited);
     for (auto signal : {&Document::hookAdded, &Document::hookRemoved, &Document::hookChanged})
         connect(document_, signal, this, &EditorSession::documentEdited);
@@ -39,14 +44,17 @@ EditorSession::EditorSession(QObject* parent) : QObject(parent) {
         documentEdited();
     });
 
-    connect(&runner_, &physics::PhysicsRunner::staticAnalysisReady, this, [this](const physics::StaticResult& result) {
-        // While a simulation runs its verdict is the one to show.
-        if (runner_.simulationState() == physics::PhysicsRunner::SimulationState::Idle &&
-            result.generation == runner_.staticGeneration())
-            deliver(result.verdict, result.map, requestedRevision_);
-    });
+    connect(&runner_, &physics::PhysicsRunner::staticAnalysisReady, this,
+            [this](const physics::StaticResult& result) {
+                // While a simulation runs its verdict is the one to show.
+                if (runner_.simulationState() == physics::PhysicsRunner::SimulationState::Idle &&
+                    result.generation == runner_.staticGeneration())
+                    deliver(result.verdict, result.map, requestedRevision_);
+            });
     connect(&runner_, &physics::PhysicsRunner::simulationFinished, this,
-            [this](const physics::SimulationResult& result) { deliver(result.verdict, result.map, simulatedRevision_); });
+            [this](const physics::SimulationResult& result) {
+                deliver(result.verdict, result.map, simulatedRevision_);
+            });
     documentEdited();
 }
 
@@ -79,7 +87,8 @@ void EditorSession::startSimulation() {
 }
 
 void EditorSession::deliver(const physics::DocumentVerdict& verdict,
-                            const std::shared_ptr<const physics::AdapterMap>& map, quint64 revision) {
+                            const std::shared_ptr<const physics::AdapterMap>& map,
+                            quint64 revision) {
     verdict_ = verdict;
     hasVerdict_ = true;
     verdictRevision_ = revision;

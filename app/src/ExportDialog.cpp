@@ -18,8 +18,7 @@
 
 namespace app {
 
-ExportDialog::ExportDialog(QWidget* parent, const QString& suggestedPath) : QDialog(parent)
-{
+ExportDialog::ExportDialog(QWidget* parent, const QString& suggestedPath) : QDialog(parent) {
     setWindowTitle(tr("Export Mesh"));
     setObjectName(QStringLiteral("ExportDialog"));
     auto* form = new QFormLayout(this);
@@ -36,13 +35,15 @@ ExportDialog::ExportDialog(QWidget* parent, const QString& suggestedPath) : QDia
     format_ = new QComboBox(this);
     format_->setObjectName(QStringLiteral("ExportFormat"));
     for (const interchange::ExportFormatInfo& info : interchange::exportFormats())
-        format_->addItem(QStringLiteral("%1 (*.%2)").arg(QString::fromUtf8(info.title), QLatin1String(info.extension)),
+        format_->addItem(QStringLiteral("%1 (*.%2)")
+                             .arg(QString::fromUtf8(info.title), QLatin1String(info.extension)),
                          static_cast<int>(info.format));
     form->addRow(tr("Format:"), format_);
 
     strings_ = new QComboBox(this);
     strings_->setObjectName(QStringLiteral("ExportStrings"));
-    strings_->addItem(tr("Tubes (six-sided, string diameter)"), static_cast<int>(interchange::StringsAs::Tubes));
+    strings_->addItem(tr("Tubes (six-sided, string diameter)"),
+                      static_cast<int>(interchange::StringsAs::Tubes));
     strings_->addItem(tr("Lines"), static_cast<int>(interchange::StringsAs::Lines));
     strings_->addItem(tr("Leave out"), static_cast<int>(interchange::StringsAs::None));
     form->addRow(tr("Strings:"), strings_);
@@ -61,14 +62,16 @@ ExportDialog::ExportDialog(QWidget* parent, const QString& suggestedPath) : QDia
     form->addRow(buttons);
 
     connect(format_, &QComboBox::currentIndexChanged, this, &ExportDialog::formatChanged);
-    setPath(suggestedPath.isEmpty() ? QDir::home().filePath(QStringLiteral("sculpture.obj")) : suggestedPath);
+    setPath(suggestedPath.isEmpty() ? QDir::home().filePath(QStringLiteral("sculpture.obj"))
+                                    : suggestedPath);
     formatChanged();
 }
 
-QString ExportDialog::path() const { return path_->text().trimmed(); }
+QString ExportDialog::path() const {
+    return path_->text().trimmed();
+}
 
-interchange::ExportOptions ExportDialog::options() const
-{
+interchange::ExportOptions ExportDialog::options() const {
     interchange::ExportOptions options;
     options.format = static_cast<interchange::ExportFormat>(format_->currentData().toInt());
     options.strings = static_cast<interchange::StringsAs>(strings_->currentData().toInt());
@@ -76,34 +79,35 @@ interchange::ExportOptions ExportDialog::options() const
     return options;
 }
 
-void ExportDialog::setPath(const QString& path)
-{
+void ExportDialog::setPath(const QString& path) {
     path_->setText(path);
-    if (const auto format = interchange::formatFromPath(path)) setFormat(*format);
+    if (const auto format = interchange::formatFromPath(path))
+        setFormat(*format);
 }
 
-void ExportDialog::setFormat(interchange::ExportFormat format)
-{
+void ExportDialog::setFormat(interchange::ExportFormat format) {
     const int index = format_->findData(static_cast<int>(format));
-    if (index >= 0) format_->setCurrentIndex(index);
+    if (index >= 0)
+        format_->setCurrentIndex(index);
 }
 
-void ExportDialog::setStrings(interchange::StringsAs strings)
-{
+void ExportDialog::setStrings(interchange::StringsAs strings) {
     const int index = strings_->findData(static_cast<int>(strings));
-    if (index >= 0) strings_->setCurrentIndex(index);
+    if (index >= 0)
+        strings_->setCurrentIndex(index);
 }
 
-void ExportDialog::formatChanged()
-{
+void ExportDialog::formatChanged() {
     const auto format = static_cast<interchange::ExportFormat>(format_->currentData().toInt());
     const interchange::ExportFormatInfo& info = interchange::formatInfo(format);
     scale_->setValue(info.defaultScale);
     // Lines only where the format holds them.
     if (auto* model = qobject_cast<QStandardItemModel*>(strings_->model())) {
         const int lines = strings_->findData(static_cast<int>(interchange::StringsAs::Lines));
-        if (QStandardItem* item = model->item(lines)) item->setEnabled(info.holdsLines);
-        if (!info.holdsLines && strings_->currentIndex() == lines) setStrings(interchange::StringsAs::Tubes);
+        if (QStandardItem* item = model->item(lines))
+            item->setEnabled(info.holdsLines);
+        if (!info.holdsLines && strings_->currentIndex() == lines)
+            setStrings(interchange::StringsAs::Tubes);
     }
     // The file name follows the format.
     QString p = path();
@@ -118,15 +122,16 @@ void ExportDialog::formatChanged()
     }
 }
 
-void ExportDialog::browse()
-{
+void ExportDialog::browse() {
     QStringList filters;
     for (const interchange::ExportFormatInfo& info : interchange::exportFormats())
-        filters << QStringLiteral("%1 (*.%2)").arg(QString::fromUtf8(info.title), QLatin1String(info.extension));
+        filters << QStringLiteral("%1 (*.%2)")
+                       .arg(QString::fromUtf8(info.title), QLatin1String(info.extension));
     QString selected = filters.value(format_->currentIndex());
-    const QString chosen = QFileDialog::getSaveFileName(this, tr("Export Mesh"), path(), filters.join(QStringLiteral(";;")),
-                                                        &selected);
-    if (chosen.isEmpty()) return;
+    const QString chosen = QFileDialog::getSaveFileName(
+        this, tr("Export Mesh"), path(), filters.join(QStringLiteral(";;")), &selected);
+    if (chosen.isEmpty())
+        return;
     const int index = static_cast<int>(filters.indexOf(selected));
     path_->setText(chosen);
     // The chosen filter decides when it fits the name (.ply: binary or ASCII), else the suffix.
@@ -140,17 +145,17 @@ void ExportDialog::browse()
     formatChanged();
 }
 
-bool ExportDialog::exportDocument(const model::Document& document, QString* error) const
-{
+bool ExportDialog::exportDocument(const model::Document& document, QString* error) const {
     return interchange::exportDocument(document, options(), path(), error);
 }
 
-bool ExportDialog::run(QWidget* parent, const model::Document& document, const QString& suggestedPath)
-{
+bool ExportDialog::run(QWidget* parent, const model::Document& document,
+                       const QString& suggestedPath) {
     ExportDialog dialog(parent, suggestedPath);
     while (dialog.exec() == QDialog::Accepted) {
         QString error;
-        if (dialog.exportDocument(document, &error)) return true;
+        if (dialog.exportDocument(document, &error))
+            return true;
         QMessageBox::warning(&dialog, tr("Export Mesh"), tr("Export failed: %1").arg(error));
     }
     return false;

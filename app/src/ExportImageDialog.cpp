@@ -34,19 +34,22 @@ bool exportViewImage(const model::Document& document, const views::CameraState& 
 }
 
 ExportImageDialog::ExportImageDialog(QSize viewSize, const QString& suggestedPath, QWidget* parent)
-    : QDialog(parent), viewSize_(viewSize.isValid() && !viewSize.isEmpty() ? viewSize : QSize(1600, 1000)) {
+    : QDialog(parent),
+      viewSize_(viewSize.isValid() && !viewSize.isEmpty() ? viewSize : QSize(1600, 1000)) {
     setWindowTitle(tr("Export Image"));
     auto* form = new QFormLayout(this);
 
     presets_ = new QComboBox(this);
     presets_->setObjectName(QStringLiteral("ImageSizePreset"));
     presets_->addItem(tr("Custom"), QSize());
-    presets_->addItem(tr("View size (%1 × %2)").arg(viewSize_.width()).arg(viewSize_.height()), viewSize_);
+    presets_->addItem(tr("View size (%1 × %2)").arg(viewSize_.width()).arg(viewSize_.height()),
+                      viewSize_);
     presets_->addItem(tr("Full HD (1920 × 1080)"), QSize(1920, 1080));
     presets_->addItem(tr("4K UHD (3840 × 2160)"), QSize(3840, 2160));
     presets_->addItem(tr("8K UHD (7680 × 4320)"), QSize(7680, 4320));
-    presets_->setToolTip(tr("Common image sizes; choosing one turns off \"keep the view's proportions\" "
-                            "when its proportions differ"));
+    presets_->setToolTip(
+        tr("Common image sizes; choosing one turns off \"keep the view's proportions\" "
+           "when its proportions differ"));
     form->addRow(tr("&Preset:"), presets_);
 
     auto makeSide = [this](const QString& name, const QString& tip) {
@@ -58,8 +61,10 @@ ExportImageDialog::ExportImageDialog(QSize viewSize, const QString& suggestedPat
         box->setToolTip(tip);
         return box;
     };
-    width_ = makeSide(QStringLiteral("ImageWidth"), tr("Image width in pixels (16 to %1)").arg(views::kMaxOffscreenSide));
-    height_ = makeSide(QStringLiteral("ImageHeight"), tr("Image height in pixels (16 to %1)").arg(views::kMaxOffscreenSide));
+    width_ = makeSide(QStringLiteral("ImageWidth"),
+                      tr("Image width in pixels (16 to %1)").arg(views::kMaxOffscreenSide));
+    height_ = makeSide(QStringLiteral("ImageHeight"),
+                       tr("Image height in pixels (16 to %1)").arg(views::kMaxOffscreenSide));
     form->addRow(tr("&Width:"), width_);
     form->addRow(tr("&Height:"), height_);
     keep_ = new QCheckBox(tr("&Keep the view's proportions"), this);
@@ -68,7 +73,8 @@ ExportImageDialog::ExportImageDialog(QSize viewSize, const QString& suggestedPat
                          "narrowed to the image's proportions"));
     form->addRow(QString(), keep_);
     transparent_ = new QCheckBox(tr("&Transparent background"), this);
-    transparent_->setToolTip(tr("PNG with alpha: only the sculpture, its shadow and the grid are opaque"));
+    transparent_->setToolTip(
+        tr("PNG with alpha: only the sculpture, its shadow and the grid are opaque"));
     form->addRow(QString(), transparent_);
     grid_ = new QCheckBox(tr("&Ground grid and axes"), this);
     grid_->setChecked(true);
@@ -87,8 +93,10 @@ ExportImageDialog::ExportImageDialog(QSize viewSize, const QString& suggestedPat
     form->addRow(buttons);
 
     // Default: twice the view's size, within the limit, in its proportions.
-    const double scale = std::min(2.0, double(views::kMaxOffscreenSide) / std::max(viewSize_.width(), viewSize_.height()));
-    setImageSize(QSize(int(std::lround(viewSize_.width() * scale)), int(std::lround(viewSize_.height() * scale))));
+    const double scale = std::min(2.0, double(views::kMaxOffscreenSide) /
+                                           std::max(viewSize_.width(), viewSize_.height()));
+    setImageSize(QSize(int(std::lround(viewSize_.width() * scale)),
+                       int(std::lround(viewSize_.height() * scale))));
 
     connect(width_, &QSpinBox::valueChanged, this, &ExportImageDialog::widthEdited);
     connect(height_, &QSpinBox::valueChanged, this, &ExportImageDialog::heightEdited);
@@ -116,9 +124,13 @@ void ExportImageDialog::setImageSize(QSize size) {
     updating_ = false;
 }
 
-void ExportImageDialog::widthEdited(int width) { sideEdited(width, height_, viewSize_.height(), viewSize_.width()); }
+void ExportImageDialog::widthEdited(int width) {
+    sideEdited(width, height_, viewSize_.height(), viewSize_.width());
+}
 
-void ExportImageDialog::heightEdited(int height) { sideEdited(height, width_, viewSize_.width(), viewSize_.height()); }
+void ExportImageDialog::heightEdited(int height) {
+    sideEdited(height, width_, viewSize_.width(), viewSize_.height());
+}
 
 // One side was typed: the preset becomes "Custom", and with the proportions kept the other side
 // follows (other = value * otherView / thisView).
@@ -129,7 +141,8 @@ void ExportImageDialog::sideEdited(int value, QSpinBox* other, int otherView, in
     if (!keep_->isChecked())
         return;
     updating_ = true;
-    other->setValue(std::clamp(int(std::lround(double(value) * otherView / thisView)), 16, views::kMaxOffscreenSide));
+    other->setValue(std::clamp(int(std::lround(double(value) * otherView / thisView)), 16,
+                               views::kMaxOffscreenSide));
     updating_ = false;
 }
 
@@ -138,7 +151,8 @@ void ExportImageDialog::presetChosen(int index) {
     if (!size.isValid())
         return;
     // A preset in other proportions than the view's: widen or narrow the view to it.
-    if (std::abs(double(size.width()) / size.height() - double(viewSize_.width()) / viewSize_.height()) > 0.01)
+    if (std::abs(double(size.width()) / size.height() -
+                 double(viewSize_.width()) / viewSize_.height()) > 0.01)
         keep_->setChecked(false);
     setImageSize(size);
     presets_->setCurrentIndex(index);

@@ -4,11 +4,11 @@
 #include "Docks.h"
 #include "DocumentFiles.h"
 #include "app/MainWindow.h"
+#include "app/Version.h"
 #include "docks/PhysicsDock.h"
 #include "model/Document.h"
-#include "app/Version.h"
-#include "views/SurfaceFormat.h"
 #include "views/SceneView.h"
+#include "views/SurfaceFormat.h"
 
 #include <QApplication>
 #include <QCommandLineParser>

@@ -29,7 +29,8 @@ ImportMeshDialog::ImportMeshDialog(model::Document& document, const QString& pat
     units_->addItem(tr("centimetres (cm)"), QStringLiteral("cm"));
     units_->addItem(tr("metres (m)"), QStringLiteral("m"));
     units_->addItem(tr("inches (in)"), QStringLiteral("in"));
-    units_->setToolTip(tr("The unit the file's coordinates are in (mesh files do not say; glTF is metres)"));
+    units_->setToolTip(
+        tr("The unit the file's coordinates are in (mesh files do not say; glTF is metres)"));
     const QString suffix = QFileInfo(path).suffix().toLower();
     if (suffix == QLatin1String("glb") || suffix == QLatin1String("gltf"))
         units_->setCurrentIndex(2);
@@ -44,9 +45,11 @@ ImportMeshDialog::ImportMeshDialog(model::Document& document, const QString& pat
     density_->setDecimals(2);
     density_->setValue(1.2);
     density_->setSuffix(tr(" g/cm³"));
-    density_->setToolTip(tr("Material density: with the closed mesh's volume it gives the part's mass"));
+    density_->setToolTip(
+        tr("Material density: with the closed mesh's volume it gives the part's mass"));
     form->addRow(tr("&Density:"), density_);
-    centre_ = new QCheckBox(tr("&Centre on its centre of mass (rotations turn it about its centre)"), this);
+    centre_ = new QCheckBox(
+        tr("&Centre on its centre of mass (rotations turn it about its centre)"), this);
     centre_->setChecked(true);
     form->addRow(QString(), centre_);
     auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
@@ -66,7 +69,8 @@ MeshImportRequest ImportMeshDialog::request() const {
     MeshImportRequest r;
     r.path = path_;
     const QString unit = units_->currentData().toString();
-    r.read.units = interchange::lengthUnitFromName(unit).value_or(interchange::LengthUnit::Millimetre);
+    r.read.units =
+        interchange::lengthUnitFromName(unit).value_or(interchange::LengthUnit::Millimetre);
     r.part.sourceUnits = unit;
     r.part.name = name_->text().trimmed();
     r.part.densityGPerCm3 = density_->value();
@@ -74,7 +78,9 @@ MeshImportRequest ImportMeshDialog::request() const {
     return r;
 }
 
-QString ImportMeshDialog::sizeText() const { return size_->text(); }
+QString ImportMeshDialog::sizeText() const {
+    return size_->text();
+}
 
 void ImportMeshDialog::updateSize() {
     if (!preview_) {
@@ -86,14 +92,16 @@ void ImportMeshDialog::updateSize() {
     const auto& p = preview_->mesh.positions;
     for (std::size_t i = 0; i + 2 < p.size(); i += 3)
         box.extend(Eigen::Vector3d(p[i], p[i + 1], p[i + 2]));
-    const Eigen::Vector3d extent = box.isEmpty() ? Eigen::Vector3d::Zero() : Eigen::Vector3d(box.sizes() * mm);
+    const Eigen::Vector3d extent =
+        box.isEmpty() ? Eigen::Vector3d::Zero() : Eigen::Vector3d(box.sizes() * mm);
     QString text = tr("%1 × %2 × %3 mm, %4 triangles")
                        .arg(extent.x(), 0, 'f', 1)
                        .arg(extent.y(), 0, 'f', 1)
                        .arg(extent.z(), 0, 'f', 1)
                        .arg(preview_->triangleCount);
     if (!preview_->closed)
-        text += tr(" — not closed (%1 open edges): it cannot be imported as a solid").arg(preview_->topology.openEdges);
+        text += tr(" — not closed (%1 open edges): it cannot be imported as a solid")
+                    .arg(preview_->topology.openEdges);
     size_->setText(text);
 }
 

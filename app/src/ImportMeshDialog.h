@@ -40,7 +40,8 @@ private:
 
     model::Document& document_;
     QString path_;
-    std::optional<interchange::MeshReadResult> preview_; // read in mm once: the size label and the import
+    std::optional<interchange::MeshReadResult>
+        preview_; // read in mm once: the size label and the import
     QString previewError_;
     QComboBox* units_ = nullptr;
     QDoubleSpinBox* density_ = nullptr;

@@ -3,25 +3,25 @@
 #include "app/MainWindow.h"
 
 #include "BuildSheetDialog.h"
-#include "DocumentFiles.h"
-#include "PreferencesDialog.h"
-#include "PhysicsActions.h"
-#include "TemplateActions.h"
 #include "Docks.h"
+#include "DocumentFiles.h"
 #include "ExportDialog.h"
 #include "ExportImageDialog.h"
 #include "ImportMeshDialog.h"
+#include "PhysicsActions.h"
+#include "PreferencesDialog.h"
+#include "TemplateActions.h"
 #include "app/EditorSession.h"
 #include "app/Version.h"
+#include "docks/DevicesDock.h"
+#include "input/CursorHub.h"
+#include "input/CursorSource.h"
 #include "model/Document.h"
 #include "model/UndoMacro.h"
 #include "model/commands/HookCommands.h"
 #include "model/commands/RemoveHoopCommand.h"
 #include "model/commands/SectorCommands.h"
 #include "model/commands/StringingCommands.h"
-#include "docks/DevicesDock.h"
-#include "input/CursorHub.h"
-#include "input/CursorSource.h"
 #include "tools/CursorToolDriver.h"
 #include "tools/PaintTool.h"
 #include "tools/ToolManager.h"
@@ -37,9 +37,8 @@
 #include <QDir>
 #include <QDockWidget>
 #include <QDragEnterEvent>
-#include <QFileDialog>
-#include <QFileInfo>
 #include <QDropEvent>
+#include <QFileDialog>
 #include <QFileInfo>
 #include <QLabel>
 #include <QMenuBar>
@@ -54,7 +53,9 @@
 #include <QUndoStack>
 
 // The icons are compiled into the static app library; make sure the linker keeps them.
-static void initialiseResources() { Q_INIT_RESOURCE(resources); }
+static void initialiseResources() {
+    Q_INIT_RESOURCE(resources);
+}
 
 namespace app {
 
@@ -100,7 +101,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 
     physicsActions_ = new PhysicsActions(*session_, *layout_, this, this);
     templateActions_ = new TemplateActions(*files_, *layout_, this, this);
-    for (QObject* reactions : {static_cast<QObject*>(physicsActions_), static_cast<QObject*>(templateActions_)})
+    for (QObject* reactions :
+         {static_cast<QObject*>(physicsActions_), static_cast<QObject*>(templateActions_)})
         connect(reactions, SIGNAL(message(QString)), this, SLOT(showStatusMessage(QString)));
     createActions();
     createMenus();
@@ -110,7 +112,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     docks_->addTo(this, viewMenu_);
     connect(cursorTools_, &CursorToolDriver::graspStarted, docks_->devices(),
             [this](const QString& cursor) { docks_->devices()->rumble(cursor); });
-    connect(docks_->devices(), &DevicesDock::buttonMappingChanged, cursorTools_, &CursorToolDriver::setButtons);
+    connect(docks_->devices(), &DevicesDock::buttonMappingChanged, cursorTools_,
+            &CursorToolDriver::setButtons);
     cursorTools_->setButtons(docks_->devices()->drawButton(), docks_->devices()->graspButton());
     updateTitle();
     resize(1280, 800);
@@ -125,11 +128,17 @@ MainWindow::~MainWindow() {
     docks_ = nullptr;
 }
 
-QUndoStack* MainWindow::undoStack() const { return &document_->undoStack(); }
+QUndoStack* MainWindow::undoStack() const {
+    return &document_->undoStack();
+}
 
-views::SceneView* MainWindow::viewport() const { return layout_->activeView(); }
+views::SceneView* MainWindow::viewport() const {
+    return layout_->activeView();
+}
 
-void MainWindow::showStatusMessage(const QString& message) { statusBar()->showMessage(message, 10000); }
+void MainWindow::showStatusMessage(const QString& message) {
+    statusBar()->showMessage(message, 10000);
+}
 
 void MainWindow::updateTitle() {
     setWindowTitle(QStringLiteral("%1[*] — %2").arg(files_->displayName(), applicationName()));
@@ -179,22 +188,26 @@ void MainWindow::createActions() {
     for (const PresetSpec& spec : presets) {
         auto* action = new QAction(QIcon(spec.icon), spec.text, this);
         action->setShortcut(spec.key);
-        action->setStatusTip(tr("Look at the scene from a standard direction in the active view (%1)")
-                                 .arg(spec.key.toString(QKeySequence::NativeText)));
+        action->setStatusTip(
+            tr("Look at the scene from a standard direction in the active view (%1)")
+                .arg(spec.key.toString(QKeySequence::NativeText)));
         const views::CameraPreset preset = spec.preset;
         connect(action, &QAction::triggered, this, [this, preset] {
             viewport()->setCameraPreset(preset);
-            statusView_->setText(tr("%1 view: %2").arg(viewport()->title(), views::cameraPresetName(preset)));
+            statusView_->setText(
+                tr("%1 view: %2").arg(viewport()->title(), views::cameraPresetName(preset)));
         });
         presetActions_.append(action);
     }
 
-    zoomFitAction_ = new QAction(QIcon(QStringLiteral(":/icons/zoom-fit.svg")), tr("Zoom to &Fit"), this);
+    zoomFitAction_ =
+        new QAction(QIcon(QStringLiteral(":/icons/zoom-fit.svg")), tr("Zoom to &Fit"), this);
     zoomFitAction_->setShortcut(QKeySequence(Qt::Key_F));
     zoomFitAction_->setStatusTip(tr("Fit the sculpture into every view (F)"));
     connect(zoomFitAction_, &QAction::triggered, layout_, &views::ViewLayout::zoomAllToFit);
 
-    singleViewAction_ = new QAction(QIcon(QStringLiteral(":/icons/view-single.svg")), tr("Single &View"), this);
+    singleViewAction_ =
+        new QAction(QIcon(QStringLiteral(":/icons/view-single.svg")), tr("Single &View"), this);
     singleViewAction_->setCheckable(true);
     singleViewAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Space));
     singleViewAction_->setStatusTip(tr("Show only the active view, or all four (Ctrl+Space)"));
@@ -203,7 +216,8 @@ void MainWindow::createActions() {
     perspectiveAction_ = new QAction(tr("&Perspective Projection"), this);
     perspectiveAction_->setCheckable(true);
     perspectiveAction_->setShortcut(QKeySequence(Qt::Key_5));
-    perspectiveAction_->setStatusTip(tr("Perspective or orthographic projection in the active view (5)"));
+    perspectiveAction_->setStatusTip(
+        tr("Perspective or orthographic projection in the active view (5)"));
     connect(perspectiveAction_, &QAction::triggered, this,
             [this](bool perspective) { viewport()->setParallelProjection(!perspective); });
     connect(layout_, &views::ViewLayout::activeViewChanged, this, [this](views::SceneView* view) {
@@ -214,7 +228,8 @@ void MainWindow::createActions() {
 
     antiAliasAction_ = new QAction(tr("&Anti-aliasing"), this);
     antiAliasAction_->setCheckable(true);
-    antiAliasAction_->setStatusTip(tr("Smooth edges with 8x multisampling (4x slower without a graphics card)"));
+    antiAliasAction_->setStatusTip(
+        tr("Smooth edges with 8x multisampling (4x slower without a graphics card)"));
     connect(antiAliasAction_, &QAction::toggled, this, [this](bool on) {
         layout_->setMultiSamples(on ? 8 : 0);
         QSettings().setValue(QStringLiteral("view/antiAliasing"), on);
@@ -228,13 +243,15 @@ void MainWindow::createActions() {
     tubesAction_ = new QAction(tr("Strings as &Tubes at Rest"), this);
     tubesAction_->setCheckable(true);
     tubesAction_->setChecked(true);
-    tubesAction_->setStatusTip(tr("Draw strings as tubes of their diameter when the view is still"));
+    tubesAction_->setStatusTip(
+        tr("Draw strings as tubes of their diameter when the view is still"));
     connect(tubesAction_, &QAction::toggled, layout_, &views::ViewLayout::setTubesAtRest);
 
     presentationAction_ = new QAction(tr("&Presentation Mode"), this);
     presentationAction_->setCheckable(true);
     presentationAction_->setShortcut(QKeySequence(Qt::Key_F11));
-    presentationAction_->setStatusTip(tr("Full screen, one large view, slow turntable (F11; Esc leaves)"));
+    presentationAction_->setStatusTip(
+        tr("Full screen, one large view, slow turntable (F11; Esc leaves)"));
     connect(presentationAction_, &QAction::toggled, this, &MainWindow::setPresentationMode);
     turntable_ = new QTimer(this);
     turntable_->setInterval(40);
@@ -277,10 +294,14 @@ void MainWindow::createMenus() {
     QAction* importMesh = file->addAction(tr("Import &Mesh…"));
     importMesh->setObjectName(QStringLiteral("ImportMeshAction"));
     importMesh->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_I));
-    importMesh->setStatusTip(tr("Add a closed mesh (OBJ, STL, PLY, 3DS, glTF, COLLADA, X3D) as a rigid part"));
+    importMesh->setStatusTip(
+        tr("Add a closed mesh (OBJ, STL, PLY, 3DS, glTF, COLLADA, X3D) as a rigid part"));
     connect(importMesh, &QAction::triggered, this, [this] {
-        const QString dir = files_->currentPath().isEmpty() ? QDir::homePath() : QFileInfo(files_->currentPath()).absolutePath();
-        const QString path = QFileDialog::getOpenFileName(this, tr("Import Mesh"), dir, meshFileFilter());
+        const QString dir = files_->currentPath().isEmpty()
+                                ? QDir::homePath()
+                                : QFileInfo(files_->currentPath()).absolutePath();
+        const QString path =
+            QFileDialog::getOpenFileName(this, tr("Import Mesh"), dir, meshFileFilter());
         if (!path.isEmpty())
             importMeshFile(path);
     });
@@ -288,11 +309,14 @@ void MainWindow::createMenus() {
     QAction* exportMesh = file->addAction(tr("&Export…"));
     exportMesh->setObjectName(QStringLiteral("ExportAction"));
     exportMesh->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
-    exportMesh->setStatusTip(tr("Write the sculpture as a mesh file: OBJ, STL, PLY, glTF, 3DS or X3D"));
+    exportMesh->setStatusTip(
+        tr("Write the sculpture as a mesh file: OBJ, STL, PLY, glTF, 3DS or X3D"));
     connect(exportMesh, &QAction::triggered, this, [this] {
         const QString current = files_->currentPath();
         const QString suggested =
-            current.isEmpty() ? QString() : QFileInfo(current).absolutePath() + QLatin1Char('/') + QFileInfo(current).completeBaseName() + QStringLiteral(".obj");
+            current.isEmpty() ? QString()
+                              : QFileInfo(current).absolutePath() + QLatin1Char('/') +
+                                    QFileInfo(current).completeBaseName() + QStringLiteral(".obj");
         if (ExportDialog::run(this, *document_, suggested))
             statusBar()->showMessage(tr("Exported"), 5000);
     });
@@ -304,7 +328,8 @@ void MainWindow::createMenus() {
     connect(exportImage, &QAction::triggered, this, &MainWindow::exportImage);
     QAction* buildSheet = file->addAction(tr("&Build Sheet…"));
     buildSheet->setObjectName(QStringLiteral("BuildSheetAction"));
-    buildSheet->setStatusTip(tr("Write drilling templates, string lengths and the threading order for fabrication"));
+    buildSheet->setStatusTip(
+        tr("Write drilling templates, string lengths and the threading order for fabrication"));
     connect(buildSheet, &QAction::triggered, this, [this] {
         BuildSheetDialog dialog(*document_, files_->currentPath(), this);
         dialog.exec();
@@ -429,19 +454,23 @@ void MainWindow::deleteSelection() {
             switch (kind) {
             case views::SelectionItem::Kind::Hook:
                 if (document_->hook(model::HookId(item.id)))
-                    undoStack()->push(new model::RemoveHookCommand(*document_, model::HookId(item.id)));
+                    undoStack()->push(
+                        new model::RemoveHookCommand(*document_, model::HookId(item.id)));
                 break;
             case views::SelectionItem::Kind::Stringing:
                 if (document_->stringing(model::StringingId(item.id)))
-                    undoStack()->push(new model::RemoveStringingCommand(*document_, model::StringingId(item.id)));
+                    undoStack()->push(
+                        new model::RemoveStringingCommand(*document_, model::StringingId(item.id)));
                 break;
             case views::SelectionItem::Kind::Sector:
                 if (document_->sector(model::SectorId(item.id)))
-                    undoStack()->push(new model::RemoveSectorCommand(*document_, model::SectorId(item.id)));
+                    undoStack()->push(
+                        new model::RemoveSectorCommand(*document_, model::SectorId(item.id)));
                 break;
             case views::SelectionItem::Kind::Hoop:
                 if (document_->hoop(model::HoopId(item.id)))
-                    undoStack()->push(new model::RemoveHoopCommand(*document_, model::HoopId(item.id)));
+                    undoStack()->push(
+                        new model::RemoveHoopCommand(*document_, model::HoopId(item.id)));
                 break;
             }
         }
@@ -488,7 +517,9 @@ void MainWindow::keyPressEvent(QKeyEvent* event) {
     QMainWindow::keyPressEvent(event);
 }
 
-bool MainWindow::openFile(const QString& path, QString* error) { return files_->open(path, error); }
+bool MainWindow::openFile(const QString& path, QString* error) {
+    return files_->open(path, error);
+}
 
 void MainWindow::importMeshFile(const QString& path) {
     auto* dialog = new ImportMeshDialog(*document_, path, this);
@@ -514,10 +545,10 @@ void MainWindow::exportImage() {
         return;
     const QSize viewSize = view->size() * view->devicePixelRatioF();
     const QString current = files_->currentPath();
-    const QString suggested = current.isEmpty()
-                                  ? QDir::home().filePath(QStringLiteral("sculpture.png"))
-                                  : QFileInfo(current).absolutePath() + QLatin1Char('/') +
-                                        QFileInfo(current).completeBaseName() + QStringLiteral(".png");
+    const QString suggested =
+        current.isEmpty() ? QDir::home().filePath(QStringLiteral("sculpture.png"))
+                          : QFileInfo(current).absolutePath() + QLatin1Char('/') +
+                                QFileInfo(current).completeBaseName() + QStringLiteral(".png");
     auto* dialog = new ExportImageDialog(viewSize, suggested, this);
     dialog->setObjectName(QStringLiteral("ExportImageDialog"));
     dialog->setAttribute(Qt::WA_DeleteOnClose);
@@ -525,13 +556,15 @@ void MainWindow::exportImage() {
     connect(dialog, &QDialog::accepted, this, [this, dialog, camera] {
         const ExportImageSettings settings = dialog->settings();
         QApplication::setOverrideCursor(Qt::WaitCursor);
-        statusBar()->showMessage(tr("Rendering %1 × %2…").arg(settings.size.width()).arg(settings.size.height()));
+        statusBar()->showMessage(
+            tr("Rendering %1 × %2…").arg(settings.size.width()).arg(settings.size.height()));
         QString error;
         const bool ok = exportViewImage(*document_, camera, settings, &error);
         QApplication::restoreOverrideCursor();
         if (!ok) {
             statusBar()->clearMessage();
-            QMessageBox::warning(this, tr("Export Image"), tr("The image was not exported: %1").arg(error));
+            QMessageBox::warning(this, tr("Export Image"),
+                                 tr("The image was not exported: %1").arg(error));
             return;
         }
         statusBar()->showMessage(tr("Exported %1 (%2 × %3)")
@@ -544,15 +577,20 @@ void MainWindow::exportImage() {
 }
 
 void MainWindow::replayInput() {
-    const QString path = QFileDialog::getOpenFileName(this, tr("Replay Input"), QString(),
-                                                      tr("Cursor recordings (*.cursors.jsonl *.jsonl);;All files (*)"));
+    const QString path = QFileDialog::getOpenFileName(
+        this, tr("Replay Input"), QString(),
+        tr("Cursor recordings (*.cursors.jsonl *.jsonl);;All files (*)"));
     if (path.isEmpty())
         return;
     QString error;
     if (!docks_->devices()->replay(path, 1.0, &error))
-        QMessageBox::warning(this, tr("Replay Input"), tr("Cannot replay '%1': %2").arg(path, error));
+        QMessageBox::warning(this, tr("Replay Input"),
+                             tr("Cannot replay '%1': %2").arg(path, error));
     else
-        statusBar()->showMessage(tr("Replaying %1 — Paint draws with the primary button, Tongs grasps with the secondary").arg(path), 8000);
+        statusBar()->showMessage(tr("Replaying %1 — Paint draws with the primary button, Tongs "
+                                    "grasps with the secondary")
+                                     .arg(path),
+                                 8000);
 }
 
 void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
@@ -597,7 +635,8 @@ void MainWindow::restoreWindowState() {
     QSettings settings;
     restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
     restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
-    antiAliasAction_->setChecked(settings.value(QStringLiteral("view/antiAliasing"), false).toBool());
+    antiAliasAction_->setChecked(
+        settings.value(QStringLiteral("view/antiAliasing"), false).toBool());
 }
 
 void MainWindow::saveWindowState() {

@@ -8,10 +8,11 @@
 
 namespace app {
 
-bool importMeshPart(model::Document& document, const MeshImportRequest& request, MeshImportOutcome* outcome,
-                    QString* error) {
+bool importMeshPart(model::Document& document, const MeshImportRequest& request,
+                    MeshImportOutcome* outcome, QString* error) {
     QString readError;
-    std::optional<interchange::MeshReadResult> result = interchange::readMesh(request.path, request.read, &readError);
+    std::optional<interchange::MeshReadResult> result =
+        interchange::readMesh(request.path, request.read, &readError);
     if (!result) {
         if (error)
             *error = readError;
@@ -20,8 +21,8 @@ bool importMeshPart(model::Document& document, const MeshImportRequest& request,
     return importMeshPart(document, std::move(*result), request, outcome, error);
 }
 
-bool importMeshPart(model::Document& document, interchange::MeshReadResult read, const MeshImportRequest& request,
-                    MeshImportOutcome* outcome, QString* error) {
+bool importMeshPart(model::Document& document, interchange::MeshReadResult read,
+                    const MeshImportRequest& request, MeshImportOutcome* outcome, QString* error) {
     auto fail = [error](const QString& message) {
         if (error)
             *error = message;
@@ -40,7 +41,8 @@ bool importMeshPart(model::Document& document, interchange::MeshReadResult read,
     const QStringList warnings = read.warnings;
     auto* command = new model::ImportMeshPartCommand(document, std::move(read.mesh), part);
     if (command->isObsolete()) {
-        const QString problem = command->problems().value(0, QObject::tr("the mesh is not a closed solid"));
+        const QString problem =
+            command->problems().value(0, QObject::tr("the mesh is not a closed solid"));
         delete command;
         return fail(QObject::tr("cannot import '%1': %2").arg(fileName, problem));
     }
@@ -57,7 +59,8 @@ bool importMeshPart(model::Document& document, interchange::MeshReadResult read,
 }
 
 QString meshFileFilter() {
-    return QObject::tr("Mesh files (*.obj *.stl *.ply *.off *.3ds *.gltf *.glb *.dae *.x3d);;All files (*)");
+    return QObject::tr(
+        "Mesh files (*.obj *.stl *.ply *.off *.3ds *.gltf *.glb *.dae *.x3d);;All files (*)");
 }
 
 } // namespace app

@@ -11,7 +11,8 @@
 
 namespace app {
 
-PreferencesDialog::PreferencesDialog(DocumentFiles& files, QWidget* parent) : QDialog(parent), files_(files) {
+PreferencesDialog::PreferencesDialog(DocumentFiles& files, QWidget* parent)
+    : QDialog(parent), files_(files) {
     setObjectName(QStringLiteral("PreferencesDialog"));
     setWindowTitle(tr("Preferences"));
     auto* form = new QFormLayout(this);
@@ -22,10 +23,12 @@ PreferencesDialog::PreferencesDialog(DocumentFiles& files, QWidget* parent) : QD
     autosave_->setSuffix(tr(" s"));
     autosave_->setSpecialValueText(tr("off"));
     autosave_->setValue(files.autosaveInterval());
-    autosave_->setToolTip(tr("How long after the first unsaved change the work is written to a recovery "
-                             "file (restored after a crash). 0 turns autosave off."));
+    autosave_->setToolTip(
+        tr("How long after the first unsaved change the work is written to a recovery "
+           "file (restored after a crash). 0 turns autosave off."));
     form->addRow(tr("Autosave every:"), autosave_);
-    auto* note = new QLabel(tr("0 = off. The recovery file is removed after every clean save."), this);
+    auto* note =
+        new QLabel(tr("0 = off. The recovery file is removed after every clean save."), this);
     note->setWordWrap(true);
     form->addRow(note);
     auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);

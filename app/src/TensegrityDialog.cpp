@@ -16,7 +16,8 @@
 namespace app {
 
 namespace {
-QDoubleSpinBox* field(QWidget* parent, double low, double high, int decimals, const QString& suffix, const QString& tip) {
+QDoubleSpinBox* field(QWidget* parent, double low, double high, int decimals, const QString& suffix,
+                      const QString& tip) {
     auto* box = new QDoubleSpinBox(parent);
     box->setRange(low, high);
     box->setDecimals(decimals);
@@ -31,20 +32,25 @@ TensegrityDialog::TensegrityDialog(QWidget* parent) : QDialog(parent) {
     setObjectName(QStringLiteral("TensegrityDialog"));
     setWindowTitle(tr("New Tensegrity Prism"));
     auto* column = new QVBoxLayout(this);
-    auto* intro = new QLabel(tr("A Kenner/Snelson prism: struts that touch only strings, held by the strings' "
-                                "prestress. It is form-found, so that the prestress balances for the real hole "
-                                "positions on the struts."),
-                             this);
+    auto* intro = new QLabel(
+        tr("A Kenner/Snelson prism: struts that touch only strings, held by the strings' "
+           "prestress. It is form-found, so that the prestress balances for the real hole "
+           "positions on the struts."),
+        this);
     intro->setWordWrap(true);
     column->addWidget(intro);
     auto* form = new QFormLayout;
     struts_ = new QSpinBox(this);
     struts_->setRange(3, 12);
     struts_->setToolTip(tr("Number of struts; the strings form two n-gons and n side strings"));
-    radius_ = field(this, 10, 5000, 1, tr(" mm"), tr("Radius of the circles the strut ends lie on"));
-    height_ = field(this, 10, 10000, 1, tr(" mm"), tr("Height between the two circles before form-finding"));
-    diameter_ = field(this, 0.1, 200, 1, tr(" mm"), tr("Strut diameter: the holes sit on its surface"));
-    pretension_ = field(this, 0.1, 1000, 1, tr(" N"), tr("Prestress: the geometric mean of the string tensions"));
+    radius_ =
+        field(this, 10, 5000, 1, tr(" mm"), tr("Radius of the circles the strut ends lie on"));
+    height_ = field(this, 10, 10000, 1, tr(" mm"),
+                    tr("Height between the two circles before form-finding"));
+    diameter_ =
+        field(this, 0.1, 200, 1, tr(" mm"), tr("Strut diameter: the holes sit on its surface"));
+    pretension_ = field(this, 0.1, 1000, 1, tr(" N"),
+                        tr("Prestress: the geometric mean of the string tensions"));
     form->addRow(tr("Struts"), struts_);
     form->addRow(tr("Radius"), radius_);
     form->addRow(tr("Height"), height_);

@@ -29,7 +29,8 @@ Eigen::Isometry3d poseOf(const input::CursorState& state) {
 CursorToolDriver::CursorToolDriver(input::CursorHub& hub, model::Document& document,
                                    views::SelectionModel& selection, views::ViewLayout& layout,
                                    PaintTool& paint, QObject* parent)
-    : QObject(parent), hub_(hub), document_(document), selection_(selection), layout_(layout), paint_(paint) {
+    : QObject(parent), hub_(hub), document_(document), selection_(selection), layout_(layout),
+      paint_(paint) {
     // Defaults: a hand's WiiMote A draws and B (the trigger) grasps, as in the original system;
     // the mouse cursor's primary and secondary buttons do the same.
     setButtons(input::wiimote::A, input::wiimote::B);
@@ -95,7 +96,8 @@ void CursorToolDriver::onPressed(const QString& cursor, const QString& action) {
         const model::HoopId hoop = nearestHoop(state->position, &distance);
         if (!hoop || distance > reachMm_)
             return;
-        grasps_.insert(cursor, Grasp{hoop, document_.hoop(hoop)->pose, poseOf(*state), nextDragId()});
+        grasps_.insert(cursor,
+                       Grasp{hoop, document_.hoop(hoop)->pose, poseOf(*state), nextDragId()});
         selection_.select(views::SelectionItem::hoop(hoop));
         for (views::SceneView* view : layout_.views())
             view->beginInteraction();
@@ -109,7 +111,8 @@ void CursorToolDriver::onReleased(const QString& cursor, const QString& action) 
             view->setOverlayPolyline({});
             view->endInteraction();
         }
-        paint_.finishStroke(); // a stroke cut short by a lost device still becomes a hoop if long enough
+        paint_.finishStroke(); // a stroke cut short by a lost device still becomes a hoop if long
+                               // enough
     } else if (action == kGrasp && grasps_.remove(cursor)) {
         for (views::SceneView* view : layout_.views())
             view->endInteraction();
@@ -127,7 +130,8 @@ void CursorToolDriver::onUpdated(const QString& cursor) {
         // The hoop keeps its offset from the hand: new = hand_now * hand_start^-1 * hoop_start.
         const Eigen::Isometry3d motion = poseOf(*state) * grasp->cursorStart.inverse();
         const model::Pose pose = model::Pose::fromIsometry(motion * grasp->hoopStart.isometry());
-        document_.undoStack().push(new model::MoveHoopCommand(document_, grasp->hoop, pose, grasp->dragId));
+        document_.undoStack().push(
+            new model::MoveHoopCommand(document_, grasp->hoop, pose, grasp->dragId));
     }
     refreshOverlays();
 }

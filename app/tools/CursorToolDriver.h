@@ -30,8 +30,9 @@ class PaintTool;
 class CursorToolDriver : public QObject {
     Q_OBJECT
 public:
-    CursorToolDriver(input::CursorHub& hub, model::Document& document, views::SelectionModel& selection,
-                     views::ViewLayout& layout, PaintTool& paint, QObject* parent = nullptr);
+    CursorToolDriver(input::CursorHub& hub, model::Document& document,
+                     views::SelectionModel& selection, views::ViewLayout& layout, PaintTool& paint,
+                     QObject* parent = nullptr);
 
     /// Which tracked-device buttons draw and grasp (device button bits, e.g. input::wiimote::A);
     /// the mouse cursor keeps its primary = draw, secondary = grasp.

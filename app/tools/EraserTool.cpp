@@ -27,10 +27,11 @@ bool EraserTool::mousePress(views::SceneView* view, QMouseEvent* event) {
         return true;
     }
     ctx_.selection.prune(ctx_.document);
-    ctx_.showMessage(tr("Deleted “%1”; %2 stringing(s) re-joined, %3 removed — Ctrl+Z brings it back")
-                         .arg(name)
-                         .arg(command->rejoined().size())
-                         .arg(command->removedStringings().size()));
+    ctx_.showMessage(
+        tr("Deleted “%1”; %2 stringing(s) re-joined, %3 removed — Ctrl+Z brings it back")
+            .arg(name)
+            .arg(command->rejoined().size())
+            .arg(command->removedStringings().size()));
     return true;
 }
 

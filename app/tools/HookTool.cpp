@@ -61,14 +61,16 @@ bool HookTool::mousePress(views::SceneView* view, QMouseEvent* event) {
     hook.name = tr("Hook %1").arg(ctx_.document.hooks().size() + 1);
     auto* add = new model::AddHookCommand(ctx_.document, hook);
     if (!add->problems().isEmpty()) {
-        ctx_.showMessage(tr("Cannot hang here: %1").arg(add->problems().join(QStringLiteral("; "))));
+        ctx_.showMessage(
+            tr("Cannot hang here: %1").arg(add->problems().join(QStringLiteral("; "))));
         delete add;
         return true;
     }
     const model::HookId id = add->hookId();
     ctx_.document.undoStack().push(add);
     ctx_.selection.select(views::SelectionItem::hook(id));
-    ctx_.showMessage(tr("Hook added %1 mm above the hoop — drag it to move it").arg(newHookLength_));
+    ctx_.showMessage(
+        tr("Hook added %1 mm above the hoop — drag it to move it").arg(newHookLength_));
     return true;
 }
 
@@ -124,8 +126,8 @@ bool HookTool::fillContextMenu(views::SceneView* view, const QPoint& pos, QMenu*
             if (!hook)
                 return;
             bool ok = false;
-            const double length = QInputDialog::getDouble(view, tr("Hook"), tr("String length (mm):"),
-                                                          hook->lengthMm, 1.0, 100000.0, 1, &ok);
+            const double length = QInputDialog::getDouble(
+                view, tr("Hook"), tr("String length (mm):"), hook->lengthMm, 1.0, 100000.0, 1, &ok);
             if (!ok)
                 return;
             // The hook's fixed point moves along the string so the hoop stays where it is.
@@ -142,11 +144,12 @@ bool HookTool::fillContextMenu(views::SceneView* view, const QPoint& pos, QMenu*
             ctx_.selection.prune(ctx_.document);
         });
     }
-    connect(menu->addAction(tr("New Hook Length (%1 mm)…").arg(newHookLength_)), &QAction::triggered,
-            this, [this, view] {
+    connect(menu->addAction(tr("New Hook Length (%1 mm)…").arg(newHookLength_)),
+            &QAction::triggered, this, [this, view] {
                 bool ok = false;
-                const double length = QInputDialog::getDouble(view, tr("Hook"), tr("New hook string length (mm):"),
-                                                              newHookLength_, 1.0, 100000.0, 0, &ok);
+                const double length =
+                    QInputDialog::getDouble(view, tr("Hook"), tr("New hook string length (mm):"),
+                                            newHookLength_, 1.0, 100000.0, 0, &ok);
                 if (ok)
                     newHookLength_ = length;
             });

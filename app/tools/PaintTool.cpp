@@ -18,7 +18,8 @@ constexpr double kMinSpacingMm = 2.0;
 constexpr double kMinStrokeMm = 20.0;
 } // namespace
 
-bool PaintTool::planePoint(views::SceneView* view, const QPoint& pos, Eigen::Vector3d* world) const {
+bool PaintTool::planePoint(views::SceneView* view, const QPoint& pos,
+                           Eigen::Vector3d* world) const {
     const Eigen::Vector3d dir = view->viewDirection();
     const double ground = ctx_.document.scene().groundHeightMm;
     if (view->parallelProjection()) {
@@ -33,7 +34,9 @@ bool PaintTool::planePoint(views::SceneView* view, const QPoint& pos, Eigen::Vec
                               Eigen::Vector3d::UnitZ(), world);
 }
 
-void PaintTool::beginStroke() { stroke_.clear(); }
+void PaintTool::beginStroke() {
+    stroke_.clear();
+}
 
 void PaintTool::addStrokePoint(const Eigen::Vector3d& world) {
     if (!world.allFinite())
@@ -50,7 +53,8 @@ bool PaintTool::finishStroke() {
     for (size_t i = 1; i < points.size(); ++i)
         length += (points[i] - points[i - 1]).norm();
     if (points.size() < 4 || length < kMinStrokeMm) {
-        ctx_.showMessage(tr("Stroke too short (%1 mm) — drag further to draw a hoop").arg(length, 0, 'f', 0));
+        ctx_.showMessage(
+            tr("Stroke too short (%1 mm) — drag further to draw a hoop").arg(length, 0, 'f', 0));
         return false;
     }
     // A hand-drawn loop usually overshoots its start: cut the tail where it comes closest to the
@@ -66,9 +70,15 @@ bool PaintTool::finishStroke() {
     const double gap = (points.back() - points.front()).norm();
     bool closed = false;
     switch (closing_) {
-    case Closing::Auto: closed = gap < std::max(30.0, 0.15 * length); break;
-    case Closing::Always: closed = true; break;
-    case Closing::Never: closed = false; break;
+    case Closing::Auto:
+        closed = gap < std::max(30.0, 0.15 * length);
+        break;
+    case Closing::Always:
+        closed = true;
+        break;
+    case Closing::Never:
+        closed = false;
+        break;
     }
     if (closed && gap < kMinSpacingMm)
         points.pop_back(); // the curve closes itself; no repeated point at the seam
@@ -98,7 +108,9 @@ bool PaintTool::finishStroke() {
     const model::HoopId id = command->hoopId();
     ctx_.document.undoStack().push(command);
     ctx_.selection.select(views::SelectionItem::hoop(id));
-    ctx_.showMessage(tr("%1 hoop drawn, %2 mm long").arg(closed ? tr("Closed") : tr("Open")).arg(length, 0, 'f', 0));
+    ctx_.showMessage(tr("%1 hoop drawn, %2 mm long")
+                         .arg(closed ? tr("Closed") : tr("Open"))
+                         .arg(length, 0, 'f', 0));
     return true;
 }
 
@@ -158,9 +170,10 @@ bool PaintTool::mouseRelease(views::SceneView* view, QMouseEvent* event) {
 
 bool PaintTool::fillContextMenu(views::SceneView* view, const QPoint&, QMenu* menu) {
     QMenu* closing = menu->addMenu(tr("Close Strokes"));
-    const std::pair<Closing, QString> options[] = {{Closing::Auto, tr("When Ending Near the Start")},
-                                                   {Closing::Always, tr("Always")},
-                                                   {Closing::Never, tr("Never")}};
+    const std::pair<Closing, QString> options[] = {
+        {Closing::Auto, tr("When Ending Near the Start")},
+        {Closing::Always, tr("Always")},
+        {Closing::Never, tr("Never")}};
     for (const auto& [value, text] : options) {
         QAction* action = closing->addAction(text);
         action->setCheckable(true);
@@ -179,9 +192,9 @@ bool PaintTool::fillContextMenu(views::SceneView* view, const QPoint&, QMenu* me
     connect(menu->addAction(tr("Working Height (%1 mm)…").arg(workingHeight_)), &QAction::triggered,
             this, [this, view] {
                 bool ok = false;
-                const double h = QInputDialog::getDouble(
-                    view, tr("Working Plane"), tr("Height above the ground (mm):"), workingHeight_,
-                    -10000.0, 10000.0, 0, &ok);
+                const double h = QInputDialog::getDouble(view, tr("Working Plane"),
+                                                         tr("Height above the ground (mm):"),
+                                                         workingHeight_, -10000.0, 10000.0, 0, &ok);
                 if (ok)
                     workingHeight_ = h;
             });

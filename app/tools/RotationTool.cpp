@@ -26,19 +26,25 @@ void RotationTool::showRings(bool visible) {
         view->scene().setRotationGizmosVisible(visible);
 }
 
-void RotationTool::activate() { showRings(true); }
-void RotationTool::deactivate() { showRings(false); }
+void RotationTool::activate() {
+    showRings(true);
+}
+void RotationTool::deactivate() {
+    showRings(false);
+}
 
 void RotationTool::rotateBy(model::HoopId hoop, double xDeg, double yDeg, double zDeg) {
     const model::Hoop* h = ctx_.document.hoop(hoop);
     if (!h)
         return;
     model::Pose pose = h->pose;
-    const Eigen::Quaterniond local = Eigen::AngleAxisd(zDeg * M_PI / 180.0, Eigen::Vector3d::UnitZ()) *
-                                     Eigen::AngleAxisd(yDeg * M_PI / 180.0, Eigen::Vector3d::UnitY()) *
-                                     Eigen::AngleAxisd(xDeg * M_PI / 180.0, Eigen::Vector3d::UnitX());
+    const Eigen::Quaterniond local =
+        Eigen::AngleAxisd(zDeg * M_PI / 180.0, Eigen::Vector3d::UnitZ()) *
+        Eigen::AngleAxisd(yDeg * M_PI / 180.0, Eigen::Vector3d::UnitY()) *
+        Eigen::AngleAxisd(xDeg * M_PI / 180.0, Eigen::Vector3d::UnitX());
     pose.rotation = (h->pose.rotation.normalized() * local).normalized();
-    ctx_.document.undoStack().push(new model::MoveHoopCommand(ctx_.document, hoop, pose, nextDragId()));
+    ctx_.document.undoStack().push(
+        new model::MoveHoopCommand(ctx_.document, hoop, pose, nextDragId()));
 }
 
 bool RotationTool::mousePress(views::SceneView* view, QMouseEvent* event) {
@@ -74,11 +80,13 @@ bool RotationTool::mouseMove(views::SceneView* view, QMouseEvent* event) {
         degrees = std::round(degrees / snapDeg_) * snapDeg_;
     model::Pose pose = startPose_;
     pose.rotation = (startPose_.rotation.normalized() *
-                     Eigen::Quaterniond(Eigen::AngleAxisd(degrees * M_PI / 180.0, Eigen::Vector3d::Unit(axis_))))
+                     Eigen::Quaterniond(
+                         Eigen::AngleAxisd(degrees * M_PI / 180.0, Eigen::Vector3d::Unit(axis_))))
                         .normalized();
     ctx_.document.undoStack().push(new model::MoveHoopCommand(ctx_.document, hoop_, pose, dragId_));
     static const char* names[] = {"x", "y", "z"};
-    ctx_.showMessage(tr("Turned %1° about local %2").arg(degrees, 0, 'f', 1).arg(QLatin1String(names[axis_])));
+    ctx_.showMessage(
+        tr("Turned %1° about local %2").arg(degrees, 0, 'f', 1).arg(QLatin1String(names[axis_])));
     return true;
 }
 
@@ -111,7 +119,8 @@ bool RotationTool::fillContextMenu(views::SceneView* view, const QPoint& pos, QM
                         boxes[i]->setSuffix(QStringLiteral(" °"));
                         form->addRow(labels[i], boxes[i]);
                     }
-                    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel);
+                    auto* buttons =
+                        new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel);
                     form->addRow(buttons);
                     connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
                     connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
@@ -124,7 +133,8 @@ bool RotationTool::fillContextMenu(views::SceneView* view, const QPoint& pos, QM
                 return;
             model::Pose pose = h->pose;
             pose.rotation = Eigen::Quaterniond::Identity();
-            ctx_.document.undoStack().push(new model::MoveHoopCommand(ctx_.document, hoop, pose, nextDragId()));
+            ctx_.document.undoStack().push(
+                new model::MoveHoopCommand(ctx_.document, hoop, pose, nextDragId()));
         });
     }
     QMenu* snap = menu->addMenu(tr("Snap Step"));

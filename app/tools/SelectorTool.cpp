@@ -105,7 +105,8 @@ bool SelectorTool::mouseMove(views::SceneView* view, QMouseEvent* event) {
         if (const model::Hoop* h = ctx_.document.hoop(hoop_); !h || h->shape.isMesh()) {
             // Dragging along an imported mesh part would make a sector: it has no holes.
             mode_ = Mode::Idle;
-            ctx_.showMessage(tr("Cannot make a sector here: %1").arg(model::meshPartHasNoHolesMessage()));
+            ctx_.showMessage(
+                tr("Cannot make a sector here: %1").arg(model::meshPartHasNoHolesMessage()));
             return true;
         }
         const views::PickResult pick = view->pickAt(pos);
@@ -164,7 +165,8 @@ void SelectorTool::updateSectorPreview(views::SceneView* view, double toArc) {
 void SelectorTool::finishNewSector(views::SceneView* view) {
     view->setOverlayPolyline({});
     const sweep::HoopSolid& solid = ctx_.document.solid(hoop_);
-    if (std::abs(endArc_ - startArc_) < 2.0 || solid.isMesh() || solid.length() <= 0.0) // too short to be meant
+    if (std::abs(endArc_ - startArc_) < 2.0 || solid.isMesh() ||
+        solid.length() <= 0.0) // too short to be meant
         return;
     const auto [start, end] = sectorSpan(startArc_, endArc_, solid.length(), solid.closed());
     model::Sector sector;
@@ -186,7 +188,8 @@ void SelectorTool::finishNewSector(views::SceneView* view) {
     }
     auto* add = new model::AddSectorCommand(ctx_.document, sector);
     if (!add->problems().isEmpty()) {
-        ctx_.showMessage(tr("Cannot make a sector here: %1").arg(add->problems().join(QStringLiteral("; "))));
+        ctx_.showMessage(
+            tr("Cannot make a sector here: %1").arg(add->problems().join(QStringLiteral("; "))));
         delete add;
         return;
     }

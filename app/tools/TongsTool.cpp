@@ -69,7 +69,8 @@ bool TongsTool::mouseMove(views::SceneView* view, QMouseEvent* event) {
         }
         model::Pose pose = startPose_;
         pose.position = startPose_.position + (p - grabPoint_);
-        ctx_.document.undoStack().push(new model::MoveHoopCommand(ctx_.document, hoop_, pose, dragId_));
+        ctx_.document.undoStack().push(
+            new model::MoveHoopCommand(ctx_.document, hoop_, pose, dragId_));
         ctx_.showMessage(tr("Moved %1 mm").arg((p - grabPoint_).norm(), 0, 'f', 1));
         return true;
     }
@@ -82,7 +83,8 @@ bool TongsTool::mouseMove(views::SceneView* view, QMouseEvent* event) {
         const Eigen::AngleAxisd turn(angle, view->viewDirection());
         model::Pose pose = startPose_;
         pose.rotation = Eigen::Quaterniond(turn) * startPose_.rotation;
-        ctx_.document.undoStack().push(new model::MoveHoopCommand(ctx_.document, hoop_, pose, dragId_));
+        ctx_.document.undoStack().push(
+            new model::MoveHoopCommand(ctx_.document, hoop_, pose, dragId_));
         ctx_.showMessage(tr("Rotated %1°").arg(angle * 180.0 / M_PI, 0, 'f', 1));
         return true;
     }
@@ -93,7 +95,8 @@ bool TongsTool::mouseMove(views::SceneView* view, QMouseEvent* event) {
         Eigen::Isometry3d delta = Eigen::Isometry3d::Identity();
         delta.translation() = p - lastPoint_;
         lastPoint_ = p;
-        ctx_.document.undoStack().push(new model::TransformSculptureCommand(ctx_.document, delta, dragId_));
+        ctx_.document.undoStack().push(
+            new model::TransformSculptureCommand(ctx_.document, delta, dragId_));
         return true;
     }
     }
@@ -115,7 +118,8 @@ void TongsTool::nudge(const Eigen::Vector3d& delta) {
     if (hoops.isEmpty()) {
         Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
         t.translation() = delta;
-        ctx_.document.undoStack().push(new model::TransformSculptureCommand(ctx_.document, t, nextDragId()));
+        ctx_.document.undoStack().push(
+            new model::TransformSculptureCommand(ctx_.document, t, nextDragId()));
         return;
     }
     model::UndoMacro macro(ctx_.document.undoStack(), tr("Nudge hoops"));
@@ -125,7 +129,8 @@ void TongsTool::nudge(const Eigen::Vector3d& delta) {
             continue;
         model::Pose pose = hoop->pose;
         pose.position += delta;
-        ctx_.document.undoStack().push(new model::MoveHoopCommand(ctx_.document, id, pose, nextDragId()));
+        ctx_.document.undoStack().push(
+            new model::MoveHoopCommand(ctx_.document, id, pose, nextDragId()));
     }
 }
 
@@ -137,13 +142,26 @@ bool TongsTool::keyPress(views::SceneView*, QKeyEvent* event) {
         step *= 0.1;
     Eigen::Vector3d d = Eigen::Vector3d::Zero();
     switch (event->key()) {
-    case Qt::Key_Left: d.x() = -step; break;
-    case Qt::Key_Right: d.x() = step; break;
-    case Qt::Key_Up: d.y() = step; break;
-    case Qt::Key_Down: d.y() = -step; break;
-    case Qt::Key_PageUp: d.z() = step; break;
-    case Qt::Key_PageDown: d.z() = -step; break;
-    default: return false;
+    case Qt::Key_Left:
+        d.x() = -step;
+        break;
+    case Qt::Key_Right:
+        d.x() = step;
+        break;
+    case Qt::Key_Up:
+        d.y() = step;
+        break;
+    case Qt::Key_Down:
+        d.y() = -step;
+        break;
+    case Qt::Key_PageUp:
+        d.z() = step;
+        break;
+    case Qt::Key_PageDown:
+        d.z() = -step;
+        break;
+    default:
+        return false;
     }
     nudge(d);
     ctx_.showMessage(tr("Moved by (%1, %2, %3) mm").arg(d.x()).arg(d.y()).arg(d.z()));

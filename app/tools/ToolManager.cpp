@@ -20,7 +20,7 @@ namespace app {
 
 ToolManager::ToolManager(ToolContext context, QObject* parent)
     : QObject(parent), ctx_(std::move(context)) {
-    tools_ = {new SelectorTool(ctx_, this), new PaintTool(ctx_, this), new TongsTool(ctx_, this),
+    tools_ = {new SelectorTool(ctx_, this), new PaintTool(ctx_, this),  new TongsTool(ctx_, this),
               new RotationTool(ctx_, this), new EraserTool(ctx_, this), new HookTool(ctx_, this)};
     group_ = new QActionGroup(this);
     group_->setExclusive(true);
@@ -30,7 +30,8 @@ ToolManager::ToolManager(ToolContext context, QObject* parent)
         action->setCheckable(true);
         action->setShortcut(tool->shortcut());
         action->setToolTip(QStringLiteral("%1 (%2) — %3")
-                               .arg(tool->name(), tool->shortcut().toString(QKeySequence::NativeText),
+                               .arg(tool->name(),
+                                    tool->shortcut().toString(QKeySequence::NativeText),
                                     tool->hint()));
         action->setStatusTip(tool->hint());
         group_->addAction(action);

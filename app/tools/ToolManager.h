@@ -25,8 +25,7 @@ public:
     Tool* activeTool() const { return active_; }
     Tool* tool(ToolId id) const { return tools_.value(int(id)); }
     /// The tool of that class (e.g. find<PaintTool>()), or nullptr.
-    template <class T>
-    T* find() const {
+    template <class T> T* find() const {
         for (Tool* t : tools_)
             if (auto* typed = dynamic_cast<T*>(t))
                 return typed;

@@ -64,8 +64,8 @@ void addStringingMenu(QMenu* menu, model::Document& document, model::StringingId
                                  if (!s)
                                      return;
                                  bool ok = false;
-                                 const int current =
-                                     s->pattern.parameters.value(parameter.key, parameter.defaultValue);
+                                 const int current = s->pattern.parameters.value(
+                                     parameter.key, parameter.defaultValue);
                                  const int value = QInputDialog::getInt(
                                      dialogParent, parameter.label, parameter.label, current,
                                      parameter.minimum, parameter.maximum, 1, &ok);
@@ -83,8 +83,8 @@ void addStringingMenu(QMenu* menu, model::Document& document, model::StringingId
                          const model::Stringing* s = document.stringing(id);
                          if (!s)
                              return;
-                         const QColor colour = QColorDialog::getColor(
-                             s->colour, dialogParent, QObject::tr("String Colour"));
+                         const QColor colour = QColorDialog::getColor(s->colour, dialogParent,
+                                                                      QObject::tr("String Colour"));
                          if (colour.isValid())
                              document.undoStack().push(
                                  new model::RecolourStringingCommand(document, id, colour));
@@ -107,9 +107,9 @@ void addSectorMenu(QMenu* menu, model::Document& document, views::SelectionModel
                          if (!s)
                              return;
                          bool ok = false;
-                         const int n = QInputDialog::getInt(
-                             dialogParent, QObject::tr("Holes"),
-                             QObject::tr("Number of anchor holes:"), s->anchorCount, 1, 10000, 1, &ok);
+                         const int n = QInputDialog::getInt(dialogParent, QObject::tr("Holes"),
+                                                            QObject::tr("Number of anchor holes:"),
+                                                            s->anchorCount, 1, 10000, 1, &ok);
                          if (!ok)
                              return;
                          model::Sector edited = *s;
@@ -135,14 +135,14 @@ void addSectorMenu(QMenu* menu, model::Document& document, views::SelectionModel
         const model::Sector* o = document.sector(other);
         if (!o)
             continue;
-        QObject::connect(
-            menu->addAction(QObject::tr("String to “%1”").arg(o->name)), &QAction::triggered,
-            dialogParent, [&document, id, other] {
-                model::Stringing stringing;
-                stringing.from = other;
-                stringing.to = id;
-                document.undoStack().push(new model::AddStringingCommand(document, stringing));
-            });
+        QObject::connect(menu->addAction(QObject::tr("String to “%1”").arg(o->name)),
+                         &QAction::triggered, dialogParent, [&document, id, other] {
+                             model::Stringing stringing;
+                             stringing.from = other;
+                             stringing.to = id;
+                             document.undoStack().push(
+                                 new model::AddStringingCommand(document, stringing));
+                         });
     }
     for (model::StringingId s : document.stringingsOf(id))
         addStringingMenu(menu, document, s, dialogParent);

@@ -14,9 +14,7 @@ class ByteReader {
 public:
     explicit ByteReader(QByteArrayView bytes) : m_p(bytes.data()), m_left(bytes.size()) {}
 
-    template <typename T>
-    bool read(T& out)
-    {
+    template <typename T> bool read(T& out) {
         static_assert(std::is_trivially_copyable_v<T>);
         if (m_left < qsizetype(sizeof(T)))
             return false;
@@ -25,8 +23,7 @@ public:
         m_left -= sizeof(T);
         return true;
     }
-    bool skip(qsizetype n)
-    {
+    bool skip(qsizetype n) {
         if (n < 0 || n > m_left)
             return false;
         m_p += n;
@@ -34,8 +31,7 @@ public:
         return true;
     }
     /// NUL-terminated string of at most `maxLen` bytes (terminator included).
-    bool cstring(QString& out, qsizetype maxLen = 256)
-    {
+    bool cstring(QString& out, qsizetype maxLen = 256) {
         const qsizetype limit = std::min(maxLen, m_left);
         const void* nul = std::memchr(m_p, 0, size_t(limit));
         if (!nul)
@@ -56,16 +52,13 @@ private:
 
 class ByteWriter {
 public:
-    template <typename T>
-    void write(T v)
-    {
+    template <typename T> void write(T v) {
         static_assert(std::is_trivially_copyable_v<T>);
         m_bytes.append(reinterpret_cast<const char*>(&v), sizeof(T));
     }
     /// NUL-terminated UTF-8, cut (at a character boundary) to the `maxLen` bytes, terminator
     /// included, that ByteReader::cstring accepts: a long name must not make the packet unreadable.
-    void cstring(const QString& s, qsizetype maxLen = 256)
-    {
+    void cstring(const QString& s, qsizetype maxLen = 256) {
         QByteArray utf8 = s.toUtf8();
         // Stop at an embedded NUL: the reader would end the string there.
         if (const qsizetype nul = utf8.indexOf('\0'); nul >= 0)
@@ -81,9 +74,11 @@ public:
     }
     qsizetype size() const { return m_bytes.size(); }
     /// Writes a placeholder i32 and returns its offset, for a byte count filled in by patch().
-    qsizetype placeholder() { write<qint32>(0); return m_bytes.size() - 4; }
-    void patchByteCount(qsizetype at)
-    {
+    qsizetype placeholder() {
+        write<qint32>(0);
+        return m_bytes.size() - 4;
+    }
+    void patchByteCount(qsizetype at) {
         const qint32 n = qint32(m_bytes.size() - at - 4);
         std::memcpy(m_bytes.data() + at, &n, 4);
     }

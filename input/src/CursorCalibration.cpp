@@ -10,13 +10,11 @@ namespace input {
 
 namespace {
 
-QJsonArray toArray(const Eigen::Vector3d& v)
-{
+QJsonArray toArray(const Eigen::Vector3d& v) {
     return QJsonArray{v.x(), v.y(), v.z()};
 }
 
-bool fromArray(const QJsonValue& value, Eigen::Vector3d& out)
-{
+bool fromArray(const QJsonValue& value, Eigen::Vector3d& out) {
     const QJsonArray a = value.toArray();
     if (a.size() != 3)
         return false;
@@ -28,8 +26,7 @@ bool fromArray(const QJsonValue& value, Eigen::Vector3d& out)
     return out.allFinite();
 }
 
-bool fail(QString* error, const QString& why)
-{
+bool fail(QString* error, const QString& why) {
     if (error)
         *error = why;
     return false;
@@ -37,30 +34,24 @@ bool fail(QString* error, const QString& why)
 
 } // namespace
 
-CursorCalibration CursorCalibration::optiTrackYUpMetres()
-{
+CursorCalibration CursorCalibration::optiTrackYUpMetres() {
     CursorCalibration c;
     c.scale = 1000.0;
-    c.axes << 1, 0, 0,
-              0, 0, -1,
-              0, 1, 0;
+    c.axes << 1, 0, 0, 0, 0, -1, 0, 1, 0;
     return c;
 }
 
-Eigen::Vector3d CursorCalibration::applyToPoint(const Eigen::Vector3d& trackingPoint) const
-{
+Eigen::Vector3d CursorCalibration::applyToPoint(const Eigen::Vector3d& trackingPoint) const {
     return scale * (axes * (trackingPoint - origin));
 }
 
-void CursorCalibration::apply(CursorState& state) const
-{
+void CursorCalibration::apply(CursorState& state) const {
     const Eigen::Vector3d tip = state.position + state.orientation * tipOffset;
     state.position = applyToPoint(tip);
     state.orientation = (Eigen::Quaterniond(axes) * state.orientation).normalized();
 }
 
-QJsonObject CursorCalibration::toJson() const
-{
+QJsonObject CursorCalibration::toJson() const {
     QJsonObject axesJson{{QStringLiteral("x"), toArray(axes.row(0).transpose())},
                          {QStringLiteral("y"), toArray(axes.row(1).transpose())},
                          {QStringLiteral("z"), toArray(axes.row(2).transpose())}};
@@ -70,8 +61,7 @@ QJsonObject CursorCalibration::toJson() const
                        {QStringLiteral("tipOffset"), toArray(tipOffset)}};
 }
 
-bool CursorCalibration::fromJson(const QJsonObject& json, QString* error)
-{
+bool CursorCalibration::fromJson(const QJsonObject& json, QString* error) {
     CursorCalibration c;
     if (!fromArray(json.value(QStringLiteral("origin")), c.origin))
         return fail(error, QStringLiteral("origin must be an array of 3 finite numbers"));
@@ -85,7 +75,8 @@ bool CursorCalibration::fromJson(const QJsonObject& json, QString* error)
     for (int r = 0; r < 3; ++r) {
         Eigen::Vector3d row;
         if (!fromArray(axesJson.value(QLatin1String(names[r])), row))
-            return fail(error, QStringLiteral("axes.%1 must be an array of 3 finite numbers").arg(QLatin1String(names[r])));
+            return fail(error, QStringLiteral("axes.%1 must be an array of 3 finite numbers")
+                                   .arg(QLatin1String(names[r])));
         c.axes.row(r) = row.transpose();
     }
     if ((c.axes * c.axes.transpose() - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-3 ||
@@ -94,14 +85,14 @@ bool CursorCalibration::fromJson(const QJsonObject& json, QString* error)
     // Re-orthonormalise what was written with limited precision.
     const Eigen::JacobiSVD<Eigen::Matrix3d> svd(c.axes, Eigen::ComputeFullU | Eigen::ComputeFullV);
     c.axes = svd.matrixU() * svd.matrixV().transpose();
-    if (json.contains(QStringLiteral("tipOffset")) && !fromArray(json.value(QStringLiteral("tipOffset")), c.tipOffset))
+    if (json.contains(QStringLiteral("tipOffset")) &&
+        !fromArray(json.value(QStringLiteral("tipOffset")), c.tipOffset))
         return fail(error, QStringLiteral("tipOffset must be an array of 3 finite numbers"));
     *this = c;
     return true;
 }
 
-bool CursorCalibration::operator==(const CursorCalibration& o) const
-{
+bool CursorCalibration::operator==(const CursorCalibration& o) const {
     return origin == o.origin && scale == o.scale && axes == o.axes && tipOffset == o.tipOffset;
 }
 

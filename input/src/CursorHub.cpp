@@ -6,21 +6,22 @@
 namespace input {
 
 namespace {
-const QElapsedTimer& monotonicClock()
-{
-    static const QElapsedTimer timer = [] { QElapsedTimer t; t.start(); return t; }();
+const QElapsedTimer& monotonicClock() {
+    static const QElapsedTimer timer = [] {
+        QElapsedTimer t;
+        t.start();
+        return t;
+    }();
     return timer;
 }
 } // namespace
 
-CursorHub::CursorHub(QObject* parent) : QObject(parent)
-{
+CursorHub::CursorHub(QObject* parent) : QObject(parent) {
     qRegisterMetaType<input::CursorState>();
     monotonicClock();
 }
 
-CursorHub::~CursorHub()
-{
+CursorHub::~CursorHub() {
     // Delete the sources while the hub's members are alive (their last signals must not reach it).
     const QList<CursorSource*> sources = m_sources;
     for (CursorSource* s : sources) {
@@ -29,25 +30,25 @@ CursorHub::~CursorHub()
     }
 }
 
-qint64 CursorHub::nowUs()
-{
+qint64 CursorHub::nowUs() {
     return monotonicClock().nsecsElapsed() / 1000;
 }
 
-void CursorHub::addSource(CursorSource* source)
-{
+void CursorHub::addSource(CursorSource* source) {
     if (!source || m_sources.contains(source))
         return;
     source->setParent(this);
     m_sources.append(source);
     connect(source, &CursorSource::cursorChanged, this,
             [this, source](const CursorState& s) { submit(s, source->space()); });
-    connect(source, &QObject::destroyed, this, [this, source] { m_sources.removeAll(source); emit sourcesChanged(); });
+    connect(source, &QObject::destroyed, this, [this, source] {
+        m_sources.removeAll(source);
+        emit sourcesChanged();
+    });
     emit sourcesChanged();
 }
 
-void CursorHub::removeSource(CursorSource* source)
-{
+void CursorHub::removeSource(CursorSource* source) {
     if (!m_sources.removeAll(source))
         return;
     disconnect(source, nullptr, this, nullptr);
@@ -55,48 +56,40 @@ void CursorHub::removeSource(CursorSource* source)
     emit sourcesChanged();
 }
 
-void CursorHub::setCalibration(const QString& cursorName, const CursorCalibration& calibration)
-{
+void CursorHub::setCalibration(const QString& cursorName, const CursorCalibration& calibration) {
     m_calibrations.insert(cursorName, calibration);
 }
 
-CursorCalibration CursorHub::calibration(const QString& cursorName) const
-{
+CursorCalibration CursorHub::calibration(const QString& cursorName) const {
     return m_calibrations.value(cursorName);
 }
 
-void CursorHub::mapButton(const QString& cursorName, quint32 buttonMask, const QString& action)
-{
+void CursorHub::mapButton(const QString& cursorName, quint32 buttonMask, const QString& action) {
     m_mappings.append({cursorName, buttonMask, action});
 }
 
-void CursorHub::clearButtonMap()
-{
+void CursorHub::clearButtonMap() {
     m_mappings.clear();
 }
 
-QStringList CursorHub::heldActions(const QString& cursorName) const
-{
+QStringList CursorHub::heldActions(const QString& cursorName) const {
     return m_entries.value(cursorName).held;
 }
 
-QStringList CursorHub::cursorNames() const
-{
+QStringList CursorHub::cursorNames() const {
     QStringList names = m_entries.keys();
     names.sort();
     return names;
 }
 
-std::optional<CursorState> CursorHub::state(const QString& cursorName) const
-{
+std::optional<CursorState> CursorHub::state(const QString& cursorName) const {
     const auto it = m_entries.constFind(cursorName);
     if (it == m_entries.constEnd())
         return std::nullopt;
     return it->state;
 }
 
-double CursorHub::updateRateHz(const QString& cursorName) const
-{
+double CursorHub::updateRateHz(const QString& cursorName) const {
     const auto it = m_entries.constFind(cursorName);
     if (it == m_entries.constEnd())
         return 0.0;
@@ -107,22 +100,20 @@ double CursorHub::updateRateHz(const QString& cursorName) const
     return n;
 }
 
-quint64 CursorHub::updateCount(const QString& cursorName) const
-{
+quint64 CursorHub::updateCount(const QString& cursorName) const {
     return m_entries.value(cursorName).count;
 }
 
-QStringList CursorHub::actionsFor(const QString& cursor, quint32 buttons) const
-{
+QStringList CursorHub::actionsFor(const QString& cursor, quint32 buttons) const {
     QStringList actions;
     for (const Mapping& m : m_mappings)
-        if ((m.cursor == cursor || m.cursor == QLatin1String("*")) && (buttons & m.mask) && !actions.contains(m.action))
+        if ((m.cursor == cursor || m.cursor == QLatin1String("*")) && (buttons & m.mask) &&
+            !actions.contains(m.action))
             actions.append(m.action);
     return actions;
 }
 
-void CursorHub::submit(const CursorState& update, CursorSource::Space space)
-{
+void CursorHub::submit(const CursorState& update, CursorSource::Space space) {
     if (update.name.isEmpty())
         return;
     Entry& e = m_entries[update.name];
@@ -157,7 +148,8 @@ void CursorHub::submit(const CursorState& update, CursorSource::Space space)
         e.recentUs.pop_front();
 
     // Button edges -> actions. An invalid cursor holds nothing, so a lost device ends gestures.
-    const QStringList nowHeld = e.state.valid ? actionsFor(update.name, e.state.buttons) : QStringList{};
+    const QStringList nowHeld =
+        e.state.valid ? actionsFor(update.name, e.state.buttons) : QStringList{};
     const QStringList before = e.held;
     e.held = nowHeld;
     const QString name = update.name; // `e` may move if a slot adds cursors

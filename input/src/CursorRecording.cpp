@@ -19,34 +19,36 @@ constexpr qsizetype kMaxLineBytes = 64 * 1024;
 constexpr size_t kMaxUpdates = 50'000'000;
 } // namespace
 
-QByteArray encodeRecordedUpdate(const RecordedUpdate& u)
-{
+QByteArray encodeRecordedUpdate(const RecordedUpdate& u) {
     const CursorState& s = u.state;
     const QJsonObject o{
         {QStringLiteral("t"), double(u.offsetUs)},
         {QStringLiteral("name"), s.name},
         {QStringLiteral("p"), QJsonArray{s.position.x(), s.position.y(), s.position.z()}},
-        {QStringLiteral("q"), QJsonArray{s.orientation.w(), s.orientation.x(), s.orientation.y(), s.orientation.z()}},
+        {QStringLiteral("q"),
+         QJsonArray{s.orientation.w(), s.orientation.x(), s.orientation.y(), s.orientation.z()}},
         {QStringLiteral("b"), double(s.buttons)},
         {QStringLiteral("v"), s.valid},
     };
     return QJsonDocument(o).toJson(QJsonDocument::Compact);
 }
 
-std::optional<RecordedUpdate> decodeRecordedUpdate(const QByteArray& line)
-{
+std::optional<RecordedUpdate> decodeRecordedUpdate(const QByteArray& line) {
     const QJsonDocument doc = QJsonDocument::fromJson(line);
     if (!doc.isObject())
         return std::nullopt;
     const QJsonObject o = doc.object();
-    const QJsonArray p = o.value(QStringLiteral("p")).toArray(), q = o.value(QStringLiteral("q")).toArray();
-    if (!o.value(QStringLiteral("t")).isDouble() || !o.value(QStringLiteral("name")).isString() || p.size() != 3 || q.size() != 4)
+    const QJsonArray p = o.value(QStringLiteral("p")).toArray(),
+                     q = o.value(QStringLiteral("q")).toArray();
+    if (!o.value(QStringLiteral("t")).isDouble() || !o.value(QStringLiteral("name")).isString() ||
+        p.size() != 3 || q.size() != 4)
         return std::nullopt;
     RecordedUpdate u;
     u.offsetUs = qint64(o.value(QStringLiteral("t")).toDouble());
     u.state.name = o.value(QStringLiteral("name")).toString();
     u.state.position = Eigen::Vector3d(p[0].toDouble(), p[1].toDouble(), p[2].toDouble());
-    u.state.orientation = Eigen::Quaterniond(q[0].toDouble(), q[1].toDouble(), q[2].toDouble(), q[3].toDouble());
+    u.state.orientation =
+        Eigen::Quaterniond(q[0].toDouble(), q[1].toDouble(), q[2].toDouble(), q[3].toDouble());
     u.state.buttons = quint32(o.value(QStringLiteral("b")).toDouble());
     u.state.valid = o.value(QStringLiteral("v")).toBool();
     u.state.fields = CursorState::All;
@@ -56,18 +58,15 @@ std::optional<RecordedUpdate> decodeRecordedUpdate(const QByteArray& line)
     return u;
 }
 
-CursorRecorder::CursorRecorder(CursorHub* hub, QObject* parent) : QObject(parent), m_hub(hub)
-{
+CursorRecorder::CursorRecorder(CursorHub* hub, QObject* parent) : QObject(parent), m_hub(hub) {
     connect(hub, &CursorHub::cursorUpdated, this, &CursorRecorder::record);
 }
 
-CursorRecorder::~CursorRecorder()
-{
+CursorRecorder::~CursorRecorder() {
     stop();
 }
 
-bool CursorRecorder::start(const QString& path, QString* error)
-{
+bool CursorRecorder::start(const QString& path, QString* error) {
     stop();
     m_file.setFileName(path);
     if (!m_file.open(QIODevice::WriteOnly | QIODevice::Truncate)) {
@@ -75,23 +74,22 @@ bool CursorRecorder::start(const QString& path, QString* error)
             *error = m_file.errorString();
         return false;
     }
-    const QJsonObject header{{QStringLiteral("format"), kFormat},
-                             {QStringLiteral("version"), 1},
-                             {QStringLiteral("startedUtc"), QDateTime::currentDateTimeUtc().toString(Qt::ISODate)}};
+    const QJsonObject header{
+        {QStringLiteral("format"), kFormat},
+        {QStringLiteral("version"), 1},
+        {QStringLiteral("startedUtc"), QDateTime::currentDateTimeUtc().toString(Qt::ISODate)}};
     m_file.write(QJsonDocument(header).toJson(QJsonDocument::Compact) + '\n');
     m_count = 0;
     m_clock.start();
     return true;
 }
 
-void CursorRecorder::stop()
-{
+void CursorRecorder::stop() {
     if (m_file.isOpen())
         m_file.close();
 }
 
-void CursorRecorder::record(const QString& cursorName)
-{
+void CursorRecorder::record(const QString& cursorName) {
     if (!m_file.isOpen())
         return;
     const std::optional<CursorState> s = m_hub->state(cursorName);
@@ -102,15 +100,13 @@ void CursorRecorder::record(const QString& cursorName)
         m_file.flush();
 }
 
-ReplayCursorSource::ReplayCursorSource(QObject* parent) : CursorSource(parent)
-{
+ReplayCursorSource::ReplayCursorSource(QObject* parent) : CursorSource(parent) {
     m_timer.setTimerType(Qt::PreciseTimer);
     m_timer.setSingleShot(true);
     connect(&m_timer, &QTimer::timeout, this, &ReplayCursorSource::emitDue);
 }
 
-bool ReplayCursorSource::load(const QString& path, QString* error)
-{
+bool ReplayCursorSource::load(const QString& path, QString* error) {
     QFile file(path);
     if (!file.open(QIODevice::ReadOnly)) {
         if (error)
@@ -138,30 +134,27 @@ bool ReplayCursorSource::load(const QString& path, QString* error)
     return true;
 }
 
-void ReplayCursorSource::setUpdates(std::vector<RecordedUpdate> updates)
-{
+void ReplayCursorSource::setUpdates(std::vector<RecordedUpdate> updates) {
     stop();
     m_updates = std::move(updates);
-    std::stable_sort(m_updates.begin(), m_updates.end(),
-                     [](const RecordedUpdate& a, const RecordedUpdate& b) { return a.offsetUs < b.offsetUs; });
+    std::stable_sort(
+        m_updates.begin(), m_updates.end(),
+        [](const RecordedUpdate& a, const RecordedUpdate& b) { return a.offsetUs < b.offsetUs; });
     m_next = 0;
 }
 
-void ReplayCursorSource::start(double speed)
-{
+void ReplayCursorSource::start(double speed) {
     m_speed = speed;
     m_next = 0;
     m_clock.start();
     m_timer.start(0);
 }
 
-void ReplayCursorSource::stop()
-{
+void ReplayCursorSource::stop() {
     m_timer.stop();
 }
 
-void ReplayCursorSource::emitDue()
-{
+void ReplayCursorSource::emitDue() {
     const bool fast = !(m_speed > 0.0);
     const double nowUs = double(m_clock.nsecsElapsed()) / 1000.0 * (fast ? 0.0 : m_speed);
     const qint64 base = m_updates.empty() ? 0 : m_updates.front().offsetUs;

@@ -13,29 +13,25 @@ namespace {
 std::mutex g_initMutex;
 int g_users = 0;
 
-QString fromWide(const wchar_t* s)
-{
+QString fromWide(const wchar_t* s) {
     return s ? QString::fromWCharArray(s) : QString();
 }
 
 class HidapiTransport final : public HidTransport {
 public:
-    HidapiTransport()
-    {
+    HidapiTransport() {
         std::lock_guard lock(g_initMutex);
         if (g_users++ == 0)
             hid_init();
     }
-    ~HidapiTransport() override
-    {
+    ~HidapiTransport() override {
         close();
         std::lock_guard lock(g_initMutex);
         if (--g_users == 0)
             hid_exit();
     }
 
-    QList<HidDeviceInfo> enumerate(quint16 vendorId, quint16 productId) override
-    {
+    QList<HidDeviceInfo> enumerate(quint16 vendorId, quint16 productId) override {
         QList<HidDeviceInfo> found;
         hid_device_info* list = hid_enumerate(vendorId, productId);
         int guard = 0;
@@ -46,19 +42,19 @@ public:
         return found;
     }
 
-    bool open(const QString& path) override
-    {
+    bool open(const QString& path) override {
         close();
         m_device = hid_open_path(path.toLocal8Bit().constData());
         if (!m_device) {
-            m_error = QStringLiteral("cannot open %1 (permissions? see docs/INPUT.md for the udev rule)").arg(path);
+            m_error =
+                QStringLiteral("cannot open %1 (permissions? see docs/INPUT.md for the udev rule)")
+                    .arg(path);
             return false;
         }
         return true;
     }
 
-    void close() override
-    {
+    void close() override {
         if (m_device)
             hid_close(m_device);
         m_device = nullptr;
@@ -66,18 +62,18 @@ public:
 
     bool isOpen() const override { return m_device != nullptr; }
 
-    int write(const QByteArray& report) override
-    {
+    int write(const QByteArray& report) override {
         if (!m_device)
             return -1;
-        const int n = hid_write(m_device, reinterpret_cast<const unsigned char*>(report.constData()), size_t(report.size()));
+        const int n =
+            hid_write(m_device, reinterpret_cast<const unsigned char*>(report.constData()),
+                      size_t(report.size()));
         if (n < 0)
             m_error = fromWide(hid_error(m_device));
         return n;
     }
 
-    int read(QByteArray& report, int timeoutMs) override
-    {
+    int read(QByteArray& report, int timeoutMs) override {
         if (!m_device)
             return -1;
         unsigned char buffer[64];
@@ -99,8 +95,7 @@ private:
 
 } // namespace
 
-std::unique_ptr<HidTransport> makeHidapiTransport()
-{
+std::unique_ptr<HidTransport> makeHidapiTransport() {
     return std::make_unique<HidapiTransport>();
 }
 

@@ -3,9 +3,9 @@
 
 namespace input {
 
-std::optional<MarkerTrianglePose> poseFromThreeMarkers(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                                                       const Eigen::Vector3d& c, double minEdge)
-{
+std::optional<MarkerTrianglePose> poseFromThreeMarkers(const Eigen::Vector3d& a,
+                                                       const Eigen::Vector3d& b,
+                                                       const Eigen::Vector3d& c, double minEdge) {
     if (!a.allFinite() || !b.allFinite() || !c.allFinite())
         return std::nullopt;
     const Eigen::Vector3d ab = b - a, ac = c - a;

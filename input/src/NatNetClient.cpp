@@ -11,34 +11,33 @@ namespace input {
 using namespace natnet;
 
 namespace {
-qint64 nowMs()
-{
-    static const QElapsedTimer timer = [] { QElapsedTimer t; t.start(); return t; }();
+qint64 nowMs() {
+    static const QElapsedTimer timer = [] {
+        QElapsedTimer t;
+        t.start();
+        return t;
+    }();
     return timer.elapsed();
 }
 constexpr int kMaxDatagramsPerRead = 512; // bounded work per readyRead
 } // namespace
 
-NatNetClient::NatNetClient(QObject* parent) : QObject(parent)
-{
+NatNetClient::NatNetClient(QObject* parent) : QObject(parent) {
     qRegisterMetaType<input::natnet::Frame>();
     m_tick.setInterval(100);
     connect(&m_tick, &QTimer::timeout, this, &NatNetClient::onTick);
     m_buffer.resize(70000);
 }
 
-NatNetClient::~NatNetClient()
-{
+NatNetClient::~NatNetClient() {
     stop();
 }
 
-quint16 NatNetClient::localPort() const
-{
+quint16 NatNetClient::localPort() const {
     return m_socket ? m_socket->localPort() : 0;
 }
 
-bool NatNetClient::start(const Options& options)
-{
+bool NatNetClient::start(const Options& options) {
     stop();
     m_options = options;
     m_server = {};
@@ -79,8 +78,7 @@ bool NatNetClient::start(const Options& options)
     return true;
 }
 
-void NatNetClient::stop()
-{
+void NatNetClient::stop() {
     m_tick.stop();
     if (m_socket && m_state == State::Connected)
         sendCommand(Disconnect);
@@ -94,13 +92,11 @@ void NatNetClient::stop()
         setState(State::Idle);
 }
 
-qint64 NatNetClient::msSinceLastFrame() const
-{
+qint64 NatNetClient::msSinceLastFrame() const {
     return m_state == State::Idle ? -1 : nowMs() - m_lastFrameMs;
 }
 
-void NatNetClient::updateRate(qint64 now)
-{
+void NatNetClient::updateRate(qint64 now) {
     const qint64 window = now - m_rateWindowStartMs;
     if (window >= 1000) {
         m_frameRateHz = double(m_rateWindowFrames) * 1000.0 / double(window);
@@ -109,37 +105,34 @@ void NatNetClient::updateRate(qint64 now)
     }
 }
 
-void NatNetClient::setStale(bool stale)
-{
+void NatNetClient::setStale(bool stale) {
     if (stale == m_stale)
         return;
     m_stale = stale;
     emit staleChanged(stale);
 }
 
-void NatNetClient::setState(State s)
-{
+void NatNetClient::setState(State s) {
     if (s == m_state)
         return;
     m_state = s;
     emit stateChanged(s);
 }
 
-void NatNetClient::sendCommand(quint16 messageId, QByteArrayView payload)
-{
+void NatNetClient::sendCommand(quint16 messageId, QByteArrayView payload) {
     if (m_socket)
-        m_socket->writeDatagram(encodePacket(messageId, payload), m_options.server, m_options.commandPort);
+        m_socket->writeDatagram(encodePacket(messageId, payload), m_options.server,
+                                m_options.commandPort);
 }
 
-void NatNetClient::sendConnect()
-{
+void NatNetClient::sendConnect() {
     m_lastConnectMs = nowMs();
     if (m_socket)
-        m_socket->writeDatagram(encodeConnect(m_options.requestedVersion), m_options.server, m_options.commandPort);
+        m_socket->writeDatagram(encodeConnect(m_options.requestedVersion), m_options.server,
+                                m_options.commandPort);
 }
 
-void NatNetClient::onTick()
-{
+void NatNetClient::onTick() {
     // Datagrams waiting in the socket are not silence: a busy event loop (a long repaint) may run
     // this tick before readyRead; read them first so that neither the stale check nor the silence
     // timeout fires on a stream that is still flowing.
@@ -168,15 +161,15 @@ void NatNetClient::onTick()
     }
 }
 
-void NatNetClient::readSocket(QUdpSocket* socket)
-{
+void NatNetClient::readSocket(QUdpSocket* socket) {
     for (int i = 0; i < kMaxDatagramsPerRead && socket->hasPendingDatagrams(); ++i) {
         QHostAddress sender;
         const qint64 n = socket->readDatagram(m_buffer.data(), m_buffer.size(), &sender);
         if (n < 0)
             break;
         // Unicast replies and frames come from the server's host (command or data port).
-        if (socket == m_socket && !sender.isEqual(m_options.server, QHostAddress::TolerantConversion)) {
+        if (socket == m_socket &&
+            !sender.isEqual(m_options.server, QHostAddress::TolerantConversion)) {
             drop(DecodeError::WrongMessage);
             continue;
         }
@@ -184,15 +177,13 @@ void NatNetClient::readSocket(QUdpSocket* socket)
     }
 }
 
-void NatNetClient::drop(DecodeError reason)
-{
+void NatNetClient::drop(DecodeError reason) {
     ++m_packetsDropped;
     m_lastDropReason = reason;
     emit packetDropped(reason);
 }
 
-void NatNetClient::processDatagram(QByteArrayView datagram)
-{
+void NatNetClient::processDatagram(QByteArrayView datagram) {
     DecodeError error = DecodeError::None;
     const std::optional<Packet> packet = splitPacket(datagram, &error);
     if (!packet)

@@ -6,48 +6,46 @@
 
 namespace input {
 
-NatNetCursorSource::NatNetCursorSource(QObject* parent) : CursorSource(parent), m_client(this)
-{
+NatNetCursorSource::NatNetCursorSource(QObject* parent) : CursorSource(parent), m_client(this) {
     connect(&m_client, &NatNetClient::frameReceived, this, &NatNetCursorSource::onFrame);
     connect(&m_client, &NatNetClient::stateChanged, this, [this](NatNetClient::State s) {
         if (s != NatNetClient::State::Connected)
             invalidateAll();
-        emit statusChanged(s == NatNetClient::State::Connected
-                               ? QStringLiteral("connected, NatNet %1").arg(m_client.version().toString())
-                               : s == NatNetClient::State::Connecting ? QStringLiteral("connecting")
-                                                                      : QStringLiteral("stopped"));
+        emit statusChanged(
+            s == NatNetClient::State::Connected
+                ? QStringLiteral("connected, NatNet %1").arg(m_client.version().toString())
+            : s == NatNetClient::State::Connecting ? QStringLiteral("connecting")
+                                                   : QStringLiteral("stopped"));
     });
     // Frames stopped while the server is still there: the hands are lost now, not in 3 s.
     connect(&m_client, &NatNetClient::staleChanged, this, [this](bool stale) {
         if (stale)
             invalidateAll();
-        emit statusChanged(stale ? QStringLiteral("no data") : QStringLiteral("connected, NatNet %1").arg(m_client.version().toString()));
+        emit statusChanged(
+            stale ? QStringLiteral("no data")
+                  : QStringLiteral("connected, NatNet %1").arg(m_client.version().toString()));
     });
 }
 
-NatNetCursorSource::~NatNetCursorSource()
-{
+NatNetCursorSource::~NatNetCursorSource() {
     m_client.disconnect(this); // the client's last signals must not reach half-destroyed members
     m_client.stop();
 }
 
-void NatNetCursorSource::mapRigidBodyId(qint32 id, const QString& cursorName)
-{
+void NatNetCursorSource::mapRigidBodyId(qint32 id, const QString& cursorName) {
     m_byId.insert(id, cursorName);
 }
 
-void NatNetCursorSource::mapRigidBodyName(const QString& rigidBodyName, const QString& cursorName)
-{
+void NatNetCursorSource::mapRigidBodyName(const QString& rigidBodyName, const QString& cursorName) {
     m_byName.insert(rigidBodyName, cursorName);
 }
 
-void NatNetCursorSource::mapMarkerTriangle(qint32 a, qint32 b, qint32 c, const QString& cursorName)
-{
+void NatNetCursorSource::mapMarkerTriangle(qint32 a, qint32 b, qint32 c,
+                                           const QString& cursorName) {
     m_triangles.append({{a, b, c}, cursorName});
 }
 
-QString NatNetCursorSource::cursorFor(qint32 id) const
-{
+QString NatNetCursorSource::cursorFor(qint32 id) const {
     const auto it = m_byId.constFind(id);
     if (it != m_byId.constEnd())
         return *it;
@@ -55,8 +53,7 @@ QString NatNetCursorSource::cursorFor(qint32 id) const
     return name.isEmpty() ? QString() : m_byName.value(name);
 }
 
-void NatNetCursorSource::onFrame(const natnet::Frame& frame)
-{
+void NatNetCursorSource::onFrame(const natnet::Frame& frame) {
     const qint64 now = CursorHub::nowUs();
     QSet<QString> seen;
     for (const natnet::RigidBody& rb : frame.rigidBodies) {
@@ -115,8 +112,7 @@ void NatNetCursorSource::onFrame(const natnet::Frame& frame)
     }
 }
 
-void NatNetCursorSource::invalidateAll()
-{
+void NatNetCursorSource::invalidateAll() {
     onFrame(natnet::Frame{});
 }
 

@@ -13,25 +13,33 @@ namespace input::natnet {
 
 using detail::ByteReader;
 
-const char* toString(DecodeError e)
-{
+const char* toString(DecodeError e) {
     switch (e) {
-    case DecodeError::None: return "none";
-    case DecodeError::Truncated: return "truncated";
-    case DecodeError::NegativeCount: return "negative count";
-    case DecodeError::HugeCount: return "count larger than the packet";
-    case DecodeError::NonFinite: return "non-finite value";
-    case DecodeError::AbsurdValue: return "absurd value";
-    case DecodeError::UnsupportedVersion: return "unsupported NatNet version";
-    case DecodeError::BadLength: return "bad length field";
-    case DecodeError::WrongMessage: return "wrong message id";
-    case DecodeError::BadString: return "unterminated string";
+    case DecodeError::None:
+        return "none";
+    case DecodeError::Truncated:
+        return "truncated";
+    case DecodeError::NegativeCount:
+        return "negative count";
+    case DecodeError::HugeCount:
+        return "count larger than the packet";
+    case DecodeError::NonFinite:
+        return "non-finite value";
+    case DecodeError::AbsurdValue:
+        return "absurd value";
+    case DecodeError::UnsupportedVersion:
+        return "unsupported NatNet version";
+    case DecodeError::BadLength:
+        return "bad length field";
+    case DecodeError::WrongMessage:
+        return "wrong message id";
+    case DecodeError::BadString:
+        return "unterminated string";
     }
     return "unknown";
 }
 
-Version Version::fromString(const QString& text)
-{
+Version Version::fromString(const QString& text) {
     const QStringList parts = text.split(QLatin1Char('.'));
     Version v;
     if (parts.isEmpty() || parts.size() > 4)
@@ -47,8 +55,7 @@ Version Version::fromString(const QString& text)
     return v;
 }
 
-void Frame::clear()
-{
+void Frame::clear() {
     frameNumber = 0;
     markerSets.clear();
     otherMarkers.clear();
@@ -65,22 +72,19 @@ void Frame::clear()
 
 namespace {
 
-#define NN_TRY(expr)                                                                              \
-    do {                                                                                          \
-        const DecodeError e_ = (expr);                                                            \
-        if (e_ != DecodeError::None)                                                              \
-            return e_;                                                                            \
+#define NN_TRY(expr)                                                                               \
+    do {                                                                                           \
+        const DecodeError e_ = (expr);                                                             \
+        if (e_ != DecodeError::None)                                                               \
+            return e_;                                                                             \
     } while (0)
 
-template <typename T>
-DecodeError get(ByteReader& r, T& out)
-{
+template <typename T> DecodeError get(ByteReader& r, T& out) {
     return r.read(out) ? DecodeError::None : DecodeError::Truncated;
 }
 
 /// A count followed by elements of at least `minElementBytes` each.
-DecodeError count(ByteReader& r, qint32& n, qsizetype minElementBytes)
-{
+DecodeError count(ByteReader& r, qint32& n, qsizetype minElementBytes) {
     NN_TRY(get(r, n));
     if (n < 0)
         return DecodeError::NegativeCount;
@@ -90,8 +94,7 @@ DecodeError count(ByteReader& r, qint32& n, qsizetype minElementBytes)
 }
 
 /// From 4.1 an i32 byte count follows each section's count.
-DecodeError byteCount(ByteReader& r, Version v, qint32* out = nullptr)
-{
+DecodeError byteCount(ByteReader& r, Version v, qint32* out = nullptr) {
     if (!v.atLeast(4, 1))
         return DecodeError::None;
     qint32 bc = 0;
@@ -103,8 +106,7 @@ DecodeError byteCount(ByteReader& r, Version v, qint32* out = nullptr)
     return DecodeError::None;
 }
 
-DecodeError point(ByteReader& r, Eigen::Vector3f& p)
-{
+DecodeError point(ByteReader& r, Eigen::Vector3f& p) {
     float xyz[3];
     NN_TRY(get(r, xyz));
     p = Eigen::Vector3f(xyz[0], xyz[1], xyz[2]);
@@ -115,13 +117,11 @@ DecodeError point(ByteReader& r, Eigen::Vector3f& p)
     return DecodeError::None;
 }
 
-qsizetype rigidBodyMinBytes(Version v)
-{
+qsizetype rigidBodyMinBytes(Version v) {
     return 32 + (v.atLeast(3, 0) ? 0 : 4) + (v.atLeast(2, 0) ? 4 : 0) + (v.atLeast(2, 6) ? 2 : 0);
 }
 
-DecodeError rigidBody(ByteReader& r, Version v, RigidBody& rb)
-{
+DecodeError rigidBody(ByteReader& r, Version v, RigidBody& rb) {
     NN_TRY(get(r, rb.id));
     NN_TRY(point(r, rb.position));
     float q[4]; // qx, qy, qz, qw
@@ -155,8 +155,7 @@ DecodeError rigidBody(ByteReader& r, Version v, RigidBody& rb)
     return DecodeError::None;
 }
 
-DecodeError rigidBodyList(ByteReader& r, Version v, std::vector<RigidBody>& out)
-{
+DecodeError rigidBodyList(ByteReader& r, Version v, std::vector<RigidBody>& out) {
     qint32 n = 0;
     NN_TRY(count(r, n, rigidBodyMinBytes(v)));
     out.resize(size_t(n));
@@ -166,8 +165,7 @@ DecodeError rigidBodyList(ByteReader& r, Version v, std::vector<RigidBody>& out)
 }
 
 /// Force plates and devices share a shape: i32 id; i32 nChannels; per channel i32 n; n x f32.
-DecodeError skipAnalogSection(ByteReader& r, Version v)
-{
+DecodeError skipAnalogSection(ByteReader& r, Version v) {
     qint32 n = 0;
     NN_TRY(count(r, n, 8));
     NN_TRY(byteCount(r, v));
@@ -185,8 +183,7 @@ DecodeError skipAnalogSection(ByteReader& r, Version v)
     return DecodeError::None;
 }
 
-DecodeError frameBody(ByteReader& r, Version v, Frame& f)
-{
+DecodeError frameBody(ByteReader& r, Version v, Frame& f) {
     if (!v.supported())
         return DecodeError::UnsupportedVersion;
     NN_TRY(get(r, f.frameNumber));
@@ -292,9 +289,7 @@ DecodeError frameBody(ByteReader& r, Version v, Frame& f)
     return DecodeError::None;
 }
 
-template <typename T>
-std::optional<T> fail(DecodeError* error, DecodeError e)
-{
+template <typename T> std::optional<T> fail(DecodeError* error, DecodeError e) {
     if (error)
         *error = e;
     return std::nullopt;
@@ -302,8 +297,7 @@ std::optional<T> fail(DecodeError* error, DecodeError e)
 
 } // namespace
 
-std::optional<Packet> splitPacket(QByteArrayView datagram, DecodeError* error)
-{
+std::optional<Packet> splitPacket(QByteArrayView datagram, DecodeError* error) {
     ByteReader r(datagram);
     quint16 id = 0, length = 0;
     if (!r.read(id) || !r.read(length))
@@ -315,8 +309,7 @@ std::optional<Packet> splitPacket(QByteArrayView datagram, DecodeError* error)
     return Packet{id, QByteArrayView(r.data(), length)};
 }
 
-DecodeError decodeFrameInto(QByteArrayView payload, Version version, Frame& frame)
-{
+DecodeError decodeFrameInto(QByteArrayView payload, Version version, Frame& frame) {
     frame.clear();
     ByteReader r(payload);
     const DecodeError e = frameBody(r, version, frame);
@@ -325,8 +318,7 @@ DecodeError decodeFrameInto(QByteArrayView payload, Version version, Frame& fram
     return e;
 }
 
-std::optional<Frame> decodeFrame(QByteArrayView payload, Version version, DecodeError* error)
-{
+std::optional<Frame> decodeFrame(QByteArrayView payload, Version version, DecodeError* error) {
     Frame f;
     const DecodeError e = decodeFrameInto(payload, version, f);
     if (error)
@@ -336,8 +328,7 @@ std::optional<Frame> decodeFrame(QByteArrayView payload, Version version, Decode
     return f;
 }
 
-std::optional<ServerDescription> decodeServerInfo(QByteArrayView payload, DecodeError* error)
-{
+std::optional<ServerDescription> decodeServerInfo(QByteArrayView payload, DecodeError* error) {
     ByteReader r(payload);
     ServerDescription info;
     if (r.remaining() < 256 + 8)
@@ -366,8 +357,7 @@ std::optional<ServerDescription> decodeServerInfo(QByteArrayView payload, Decode
 
 namespace {
 
-DecodeError rigidBodyDescription(ByteReader& r, Version v, RigidBodyDescription& d)
-{
+DecodeError rigidBodyDescription(ByteReader& r, Version v, RigidBodyDescription& d) {
     if (v.atLeast(2, 0) && !r.cstring(d.name))
         return DecodeError::BadString;
     NN_TRY(get(r, d.id));
@@ -388,8 +378,7 @@ DecodeError rigidBodyDescription(ByteReader& r, Version v, RigidBodyDescription&
     return DecodeError::None;
 }
 
-DecodeError modelDefBody(ByteReader& r, Version v, ModelDefinitions& defs)
-{
+DecodeError modelDefBody(ByteReader& r, Version v, ModelDefinitions& defs) {
     if (!v.supported())
         return DecodeError::UnsupportedVersion;
     qint32 n = 0;
@@ -438,8 +427,8 @@ DecodeError modelDefBody(ByteReader& r, Version v, ModelDefinitions& defs)
 
 } // namespace
 
-std::optional<ModelDefinitions> decodeModelDef(QByteArrayView payload, Version version, DecodeError* error)
-{
+std::optional<ModelDefinitions> decodeModelDef(QByteArrayView payload, Version version,
+                                               DecodeError* error) {
     ByteReader r(payload);
     ModelDefinitions defs;
     const DecodeError e = modelDefBody(r, version, defs);

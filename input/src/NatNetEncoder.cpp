@@ -11,8 +11,7 @@ namespace input::natnet {
 
 using detail::ByteWriter;
 
-QByteArray encodePacket(quint16 messageId, QByteArrayView payload)
-{
+QByteArray encodePacket(quint16 messageId, QByteArrayView payload) {
     ByteWriter w;
     w.write<quint16>(messageId);
     w.write<quint16>(quint16(std::min<qsizetype>(payload.size(), 0xFFFF)));
@@ -20,8 +19,7 @@ QByteArray encodePacket(quint16 messageId, QByteArrayView payload)
     return w.bytes();
 }
 
-QByteArray encodeConnect(Version requested)
-{
+QByteArray encodeConnect(Version requested) {
     QByteArray payload(270, '\0');
     std::memcpy(payload.data(), "Ping", 4);
     payload[265] = char(requested.major);
@@ -31,8 +29,7 @@ QByteArray encodeConnect(Version requested)
     return encodePacket(Connect, payload);
 }
 
-QByteArray encodeServerInfo(const ServerDescription& info)
-{
+QByteArray encodeServerInfo(const ServerDescription& info) {
     ByteWriter w;
     QByteArray name = info.appName.toUtf8().left(255);
     name.resize(256, '\0');
@@ -54,15 +51,13 @@ QByteArray encodeServerInfo(const ServerDescription& info)
 
 namespace {
 
-void point(ByteWriter& w, const Eigen::Vector3f& p)
-{
+void point(ByteWriter& w, const Eigen::Vector3f& p) {
     w.write(p.x());
     w.write(p.y());
     w.write(p.z());
 }
 
-void rigidBody(ByteWriter& w, Version v, const RigidBody& rb)
-{
+void rigidBody(ByteWriter& w, Version v, const RigidBody& rb) {
     w.write<qint32>(rb.id);
     point(w, rb.position);
     w.write(rb.orientation.x());
@@ -78,9 +73,7 @@ void rigidBody(ByteWriter& w, Version v, const RigidBody& rb)
 }
 
 /// `count`, then from 4.1 a byte count patched after the section is written.
-template <typename Fn>
-void section(ByteWriter& w, Version v, qint32 n, Fn&& body)
-{
+template <typename Fn> void section(ByteWriter& w, Version v, qint32 n, Fn&& body) {
     w.write<qint32>(n);
     const bool counted = v.atLeast(4, 1);
     const qsizetype at = counted ? w.placeholder() : 0;
@@ -91,10 +84,10 @@ void section(ByteWriter& w, Version v, qint32 n, Fn&& body)
 
 } // namespace
 
-QByteArray encodeFrame(const Frame& f, Version v)
-{
+QByteArray encodeFrame(const Frame& f, Version v) {
     ByteWriter w;
-    w.bytes().reserve(64 + qsizetype(f.rigidBodies.size()) * 40 + qsizetype(f.labeledMarkers.size()) * 30);
+    w.bytes().reserve(64 + qsizetype(f.rigidBodies.size()) * 40 +
+                      qsizetype(f.labeledMarkers.size()) * 30);
     w.write<qint32>(f.frameNumber);
     section(w, v, qint32(f.markerSets.size()), [&] {
         for (const MarkerSet& s : f.markerSets) {
@@ -161,8 +154,7 @@ QByteArray encodeFrame(const Frame& f, Version v)
     return encodePacket(FrameOfData, w.bytes());
 }
 
-QByteArray encodeModelDef(const ModelDefinitions& defs, Version v)
-{
+QByteArray encodeModelDef(const ModelDefinitions& defs, Version v) {
     ByteWriter w;
     w.write<qint32>(qint32(defs.rigidBodies.size()));
     for (const RigidBodyDescription& d : defs.rigidBodies) {

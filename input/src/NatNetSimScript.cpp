@@ -14,8 +14,7 @@ namespace input {
 
 namespace {
 
-bool vec(const QJsonValue& v, int n, double* out)
-{
+bool vec(const QJsonValue& v, int n, double* out) {
     const QJsonArray a = v.toArray();
     if (a.size() != n)
         return false;
@@ -27,9 +26,7 @@ bool vec(const QJsonValue& v, int n, double* out)
     return true;
 }
 
-template <typename T>
-std::optional<T> fail(QString* error, const QString& why)
-{
+template <typename T> std::optional<T> fail(QString* error, const QString& why) {
     if (error)
         *error = why;
     return std::nullopt;
@@ -37,8 +34,7 @@ std::optional<T> fail(QString* error, const QString& why)
 
 } // namespace
 
-natnet::RigidBody SimRigidBody::poseAt(double t) const
-{
+natnet::RigidBody SimRigidBody::poseAt(double t) const {
     natnet::RigidBody rb;
     rb.id = id;
     rb.trackingValid = true;
@@ -85,8 +81,7 @@ natnet::RigidBody SimRigidBody::poseAt(double t) const
     return rb;
 }
 
-NatNetSimScript NatNetSimScript::defaultCircle()
-{
+NatNetSimScript NatNetSimScript::defaultCircle() {
     NatNetSimScript s;
     SimRigidBody right;
     right.id = 1;
@@ -95,15 +90,16 @@ NatNetSimScript NatNetSimScript::defaultCircle()
     return s;
 }
 
-std::optional<NatNetSimScript> NatNetSimScript::fromJson(const QByteArray& json, QString* error)
-{
+std::optional<NatNetSimScript> NatNetSimScript::fromJson(const QByteArray& json, QString* error) {
     QJsonParseError parseError;
     const QJsonDocument doc = QJsonDocument::fromJson(json, &parseError);
     if (!doc.isObject())
-        return fail<NatNetSimScript>(error, QStringLiteral("not a JSON object: %1").arg(parseError.errorString()));
+        return fail<NatNetSimScript>(
+            error, QStringLiteral("not a JSON object: %1").arg(parseError.errorString()));
     const QJsonArray bodies = doc.object().value(QStringLiteral("rigidBodies")).toArray();
     if (bodies.isEmpty() || bodies.size() > 256)
-        return fail<NatNetSimScript>(error, QStringLiteral("\"rigidBodies\" must list 1 to 256 bodies"));
+        return fail<NatNetSimScript>(error,
+                                     QStringLiteral("\"rigidBodies\" must list 1 to 256 bodies"));
     NatNetSimScript script;
     for (const QJsonValue& value : bodies) {
         const QJsonObject o = value.toObject();
@@ -114,32 +110,43 @@ std::optional<NatNetSimScript> NatNetSimScript::fromJson(const QByteArray& json,
         if (o.contains(QStringLiteral("circle"))) {
             const QJsonObject c = o.value(QStringLiteral("circle")).toObject();
             double center[3] = {0, 0, 0};
-            if (c.contains(QStringLiteral("center")) && !vec(c.value(QStringLiteral("center")), 3, center))
-                return fail<NatNetSimScript>(error, QStringLiteral("%1: circle.center must be 3 numbers").arg(b.name));
+            if (c.contains(QStringLiteral("center")) &&
+                !vec(c.value(QStringLiteral("center")), 3, center))
+                return fail<NatNetSimScript>(
+                    error, QStringLiteral("%1: circle.center must be 3 numbers").arg(b.name));
             b.center = Eigen::Vector3d(center[0], center[1], center[2]);
             b.radius = c.value(QStringLiteral("radius")).toDouble(b.radius);
             b.periodS = c.value(QStringLiteral("periodS")).toDouble(b.periodS);
             b.plane = c.value(QStringLiteral("plane")).toString(b.plane);
             if (!(b.periodS > 0.0) || !std::isfinite(b.radius) ||
-                !QStringList{QStringLiteral("xy"), QStringLiteral("xz"), QStringLiteral("yz")}.contains(b.plane))
-                return fail<NatNetSimScript>(error, QStringLiteral("%1: bad circle (periodS > 0, plane xy|xz|yz)").arg(b.name));
+                !QStringList{QStringLiteral("xy"), QStringLiteral("xz"), QStringLiteral("yz")}
+                     .contains(b.plane))
+                return fail<NatNetSimScript>(
+                    error,
+                    QStringLiteral("%1: bad circle (periodS > 0, plane xy|xz|yz)").arg(b.name));
         } else {
             b.isCircle = false;
             const QJsonArray keys = o.value(QStringLiteral("keyframes")).toArray();
             if (keys.isEmpty() || keys.size() > 100000)
-                return fail<NatNetSimScript>(error, QStringLiteral("%1: needs \"circle\" or \"keyframes\"").arg(b.name));
+                return fail<NatNetSimScript>(
+                    error, QStringLiteral("%1: needs \"circle\" or \"keyframes\"").arg(b.name));
             for (const QJsonValue& kv : keys) {
                 const QJsonObject k = kv.toObject();
                 SimKeyframe f;
                 double p[3], q[4] = {1, 0, 0, 0};
-                if (!k.value(QStringLiteral("t")).isDouble() || !vec(k.value(QStringLiteral("position")), 3, p) ||
-                    (k.contains(QStringLiteral("orientation")) && !vec(k.value(QStringLiteral("orientation")), 4, q)))
-                    return fail<NatNetSimScript>(error, QStringLiteral("%1: keyframe needs t and position [x,y,z]").arg(b.name));
+                if (!k.value(QStringLiteral("t")).isDouble() ||
+                    !vec(k.value(QStringLiteral("position")), 3, p) ||
+                    (k.contains(QStringLiteral("orientation")) &&
+                     !vec(k.value(QStringLiteral("orientation")), 4, q)))
+                    return fail<NatNetSimScript>(
+                        error,
+                        QStringLiteral("%1: keyframe needs t and position [x,y,z]").arg(b.name));
                 f.t = k.value(QStringLiteral("t")).toDouble();
                 f.position = Eigen::Vector3d(p[0], p[1], p[2]);
                 f.orientation = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
                 if (f.orientation.norm() < 1e-9)
-                    return fail<NatNetSimScript>(error, QStringLiteral("%1: zero quaternion").arg(b.name));
+                    return fail<NatNetSimScript>(error,
+                                                 QStringLiteral("%1: zero quaternion").arg(b.name));
                 f.orientation.normalize();
                 b.keyframes.push_back(f);
             }
@@ -151,16 +158,15 @@ std::optional<NatNetSimScript> NatNetSimScript::fromJson(const QByteArray& json,
     return script;
 }
 
-std::optional<NatNetSimScript> NatNetSimScript::load(const QString& path, QString* error)
-{
+std::optional<NatNetSimScript> NatNetSimScript::load(const QString& path, QString* error) {
     QFile file(path);
     if (!file.open(QIODevice::ReadOnly))
-        return fail<NatNetSimScript>(error, QStringLiteral("cannot read %1: %2").arg(path, file.errorString()));
+        return fail<NatNetSimScript>(
+            error, QStringLiteral("cannot read %1: %2").arg(path, file.errorString()));
     return fromJson(file.read(16 * 1024 * 1024), error);
 }
 
-natnet::Frame NatNetSimScript::frameAt(double t, qint32 frameNumber) const
-{
+natnet::Frame NatNetSimScript::frameAt(double t, qint32 frameNumber) const {
     natnet::Frame f;
     f.frameNumber = frameNumber;
     f.timestamp = t;
@@ -170,8 +176,7 @@ natnet::Frame NatNetSimScript::frameAt(double t, qint32 frameNumber) const
     return f;
 }
 
-natnet::ModelDefinitions NatNetSimScript::modelDefinitions() const
-{
+natnet::ModelDefinitions NatNetSimScript::modelDefinitions() const {
     natnet::ModelDefinitions defs;
     for (const SimRigidBody& b : rigidBodies)
         defs.rigidBodies.push_back({b.name, b.id, -1, Eigen::Vector3f::Zero()});

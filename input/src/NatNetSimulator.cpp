@@ -11,8 +11,7 @@ namespace input {
 
 using namespace natnet;
 
-NatNetSimulator::NatNetSimulator(QObject* parent) : QObject(parent)
-{
+NatNetSimulator::NatNetSimulator(QObject* parent) : QObject(parent) {
     m_streamTimer.setTimerType(Qt::PreciseTimer);
     connect(&m_streamTimer, &QTimer::timeout, this, [this] {
         forgetSilentClients();
@@ -20,13 +19,11 @@ NatNetSimulator::NatNetSimulator(QObject* parent) : QObject(parent)
     });
 }
 
-NatNetSimulator::~NatNetSimulator()
-{
+NatNetSimulator::~NatNetSimulator() {
     stop();
 }
 
-bool NatNetSimulator::start(const Options& options, QString* error)
-{
+bool NatNetSimulator::start(const Options& options, QString* error) {
     stop();
     auto failed = [&](const QString& why) {
         if (error)
@@ -35,7 +32,8 @@ bool NatNetSimulator::start(const Options& options, QString* error)
         return false;
     };
     if (!options.version.supported())
-        return failed(QStringLiteral("unsupported NatNet version %1 (2.x, 3.x or 4.x)").arg(options.version.toString()));
+        return failed(QStringLiteral("unsupported NatNet version %1 (2.x, 3.x or 4.x)")
+                          .arg(options.version.toString()));
     if (!(options.rateHz >= 0.0) || options.rateHz > 10000.0)
         return failed(QStringLiteral("rate must be between 0 and 10000 Hz"));
     m_options = options;
@@ -43,10 +41,14 @@ bool NatNetSimulator::start(const Options& options, QString* error)
     m_data = new QUdpSocket(this);
     const QHostAddress loopback(QHostAddress::LocalHost); // never anything but loopback
     if (!m_command->bind(loopback, options.commandPort))
-        return failed(QStringLiteral("cannot bind 127.0.0.1:%1: %2").arg(options.commandPort).arg(m_command->errorString()));
+        return failed(QStringLiteral("cannot bind 127.0.0.1:%1: %2")
+                          .arg(options.commandPort)
+                          .arg(m_command->errorString()));
     const quint16 dataPort = options.commandPort == 0 ? 0 : quint16(options.commandPort + 1);
     if (!m_data->bind(loopback, dataPort))
-        return failed(QStringLiteral("cannot bind data port 127.0.0.1:%1: %2").arg(dataPort).arg(m_data->errorString()));
+        return failed(QStringLiteral("cannot bind data port 127.0.0.1:%1: %2")
+                          .arg(dataPort)
+                          .arg(m_data->errorString()));
     connect(m_command, &QUdpSocket::readyRead, this, &NatNetSimulator::readCommands);
     m_clock.start();
     m_frameNumber = 0;
@@ -58,8 +60,7 @@ bool NatNetSimulator::start(const Options& options, QString* error)
     return true;
 }
 
-void NatNetSimulator::stop()
-{
+void NatNetSimulator::stop() {
     m_streamTimer.stop();
     delete m_command;
     m_command = nullptr;
@@ -68,23 +69,19 @@ void NatNetSimulator::stop()
     m_clients.clear();
 }
 
-quint16 NatNetSimulator::commandPort() const
-{
+quint16 NatNetSimulator::commandPort() const {
     return m_command ? m_command->localPort() : 0;
 }
 
-quint16 NatNetSimulator::dataPort() const
-{
+quint16 NatNetSimulator::dataPort() const {
     return m_data ? m_data->localPort() : 0;
 }
 
-double NatNetSimulator::elapsedSeconds() const
-{
+double NatNetSimulator::elapsedSeconds() const {
     return m_clock.isValid() ? double(m_clock.nsecsElapsed()) * 1e-9 : 0.0;
 }
 
-void NatNetSimulator::readCommands()
-{
+void NatNetSimulator::readCommands() {
     QByteArray buffer(2048, Qt::Uninitialized);
     for (int i = 0; i < 256 && m_command && m_command->hasPendingDatagrams(); ++i) {
         QHostAddress sender;
@@ -122,7 +119,9 @@ void NatNetSimulator::readCommands()
         case RequestModelDef:
             if (client != m_clients.end()) {
                 client->lastSeenMs = now;
-                m_command->writeDatagram(encodeModelDef(m_options.script.modelDefinitions(), m_options.version), sender, port);
+                m_command->writeDatagram(
+                    encodeModelDef(m_options.script.modelDefinitions(), m_options.version), sender,
+                    port);
             }
             break;
         case KeepAlive:
@@ -146,14 +145,13 @@ void NatNetSimulator::readCommands()
     }
 }
 
-void NatNetSimulator::forgetSilentClients()
-{
+void NatNetSimulator::forgetSilentClients() {
     const qint64 now = m_clock.elapsed();
-    m_clients.removeIf([&](const Client& c) { return now - c.lastSeenMs > m_options.clientTimeoutMs; });
+    m_clients.removeIf(
+        [&](const Client& c) { return now - c.lastSeenMs > m_options.clientTimeoutMs; });
 }
 
-void NatNetSimulator::sendFrameNow()
-{
+void NatNetSimulator::sendFrameNow() {
     if (!m_data || m_clients.isEmpty())
         return;
     Frame f = m_options.script.frameAt(elapsedSeconds(), ++m_frameNumber);
@@ -164,8 +162,7 @@ void NatNetSimulator::sendFrameNow()
     ++m_framesSent;
 }
 
-void NatNetSimulator::sendRawToClients(const QByteArray& datagram)
-{
+void NatNetSimulator::sendRawToClients(const QByteArray& datagram) {
     if (!m_data)
         return;
     for (const Client& c : std::as_const(m_clients))

@@ -5,17 +5,16 @@ namespace input {
 
 HidTransport::~HidTransport() = default;
 
-QList<HidDeviceInfo> ScriptedHidTransport::enumerate(quint16 vendorId, quint16 productId)
-{
+QList<HidDeviceInfo> ScriptedHidTransport::enumerate(quint16 vendorId, quint16 productId) {
     QList<HidDeviceInfo> found;
     for (const HidDeviceInfo& d : devices)
-        if ((vendorId == 0 || d.vendorId == vendorId) && (productId == 0 || d.productId == productId))
+        if ((vendorId == 0 || d.vendorId == vendorId) &&
+            (productId == 0 || d.productId == productId))
             found.append(d);
     return found;
 }
 
-bool ScriptedHidTransport::open(const QString& path)
-{
+bool ScriptedHidTransport::open(const QString& path) {
     if (failOpen) {
         m_error = QStringLiteral("open failed (scripted)");
         return false;
@@ -26,8 +25,7 @@ bool ScriptedHidTransport::open(const QString& path)
     return true;
 }
 
-int ScriptedHidTransport::write(const QByteArray& report)
-{
+int ScriptedHidTransport::write(const QByteArray& report) {
     if (!m_open || m_unplugged) {
         m_error = QStringLiteral("device not open");
         return -1;
@@ -36,8 +34,7 @@ int ScriptedHidTransport::write(const QByteArray& report)
     return int(report.size());
 }
 
-int ScriptedHidTransport::read(QByteArray& report, int)
-{
+int ScriptedHidTransport::read(QByteArray& report, int) {
     if (!m_open || m_unplugged) {
         m_error = QStringLiteral("device disconnected");
         return -1;
@@ -54,8 +51,7 @@ int ScriptedHidTransport::read(QByteArray& report, int)
     return int(report.size());
 }
 
-void ScriptedHidTransport::unplug()
-{
+void ScriptedHidTransport::unplug() {
     m_unplugged = true;
     m_error = QStringLiteral("device disconnected");
     devices.clear();

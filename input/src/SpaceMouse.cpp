@@ -7,8 +7,7 @@
 
 namespace input {
 
-const std::vector<SpaceMouseDevice::Model>& SpaceMouseDevice::knownModels()
-{
+const std::vector<SpaceMouseDevice::Model>& SpaceMouseDevice::knownModels() {
     static const std::vector<Model> models = {
         {0x046d, 0xc626, "SpaceNavigator"},
         {0x046d, 0xc627, "SpaceExplorer"},
@@ -25,23 +24,21 @@ const std::vector<SpaceMouseDevice::Model>& SpaceMouseDevice::knownModels()
     return models;
 }
 
-bool SpaceMouseDevice::isSpaceMouse(quint16 vendorId, quint16 productId)
-{
+bool SpaceMouseDevice::isSpaceMouse(quint16 vendorId, quint16 productId) {
     for (const Model& m : knownModels())
         if (m.vendorId == vendorId && m.productId == productId)
             return true;
     return false;
 }
 
-SpaceMouseDevice::SpaceMouseDevice(std::unique_ptr<HidTransport> transport, QString cursorName, QObject* parent)
-    : CursorSource(parent), m_transport(std::move(transport)), m_cursorName(std::move(cursorName))
-{
+SpaceMouseDevice::SpaceMouseDevice(std::unique_ptr<HidTransport> transport, QString cursorName,
+                                   QObject* parent)
+    : CursorSource(parent), m_transport(std::move(transport)), m_cursorName(std::move(cursorName)) {
     m_pollTimer.setInterval(10);
     connect(&m_pollTimer, &QTimer::timeout, this, &SpaceMouseDevice::poll);
 }
 
-bool SpaceMouseDevice::connectTo(const QString& path)
-{
+bool SpaceMouseDevice::connectTo(const QString& path) {
     disconnectDevice();
     if (!m_transport->open(path)) {
         emit statusChanged(m_transport->lastError());
@@ -58,8 +55,7 @@ bool SpaceMouseDevice::connectTo(const QString& path)
     return true;
 }
 
-bool SpaceMouseDevice::connectFirst()
-{
+bool SpaceMouseDevice::connectFirst() {
     for (const Model& m : knownModels())
         for (const HidDeviceInfo& d : m_transport->enumerate(m.vendorId, m.productId))
             if (connectTo(d.path))
@@ -67,8 +63,7 @@ bool SpaceMouseDevice::connectFirst()
     return false;
 }
 
-void SpaceMouseDevice::disconnectDevice()
-{
+void SpaceMouseDevice::disconnectDevice() {
     if (!m_connected)
         return;
     m_connected = false;
@@ -81,20 +76,18 @@ void SpaceMouseDevice::disconnectDevice()
     emit statusChanged(QStringLiteral("disconnected"));
 }
 
-void SpaceMouseDevice::setSensitivity(double mmPerSecondPerCount, double radiansPerSecondPerCount)
-{
+void SpaceMouseDevice::setSensitivity(double mmPerSecondPerCount, double radiansPerSecondPerCount) {
     m_mmPerCount = mmPerSecondPerCount;
     m_radPerCount = radiansPerSecondPerCount;
 }
 
-void SpaceMouseDevice::setPose(const Eigen::Vector3d& sceneMm, const Eigen::Quaterniond& orientation)
-{
+void SpaceMouseDevice::setPose(const Eigen::Vector3d& sceneMm,
+                               const Eigen::Quaterniond& orientation) {
     m_position = sceneMm;
     m_orientation = orientation.normalized();
 }
 
-Eigen::Vector3d SpaceMouseDevice::toScene(const QByteArray& r, int offset) const
-{
+Eigen::Vector3d SpaceMouseDevice::toScene(const QByteArray& r, int offset) const {
     qint16 v[3];
     std::memcpy(v, r.constData() + offset, sizeof v);
     Eigen::Vector3d counts(v[0], -double(v[1]), -double(v[2]));
@@ -104,8 +97,7 @@ Eigen::Vector3d SpaceMouseDevice::toScene(const QByteArray& r, int offset) const
     return counts;
 }
 
-bool SpaceMouseDevice::handleReport(const QByteArray& r)
-{
+bool SpaceMouseDevice::handleReport(const QByteArray& r) {
     if (r.isEmpty())
         return false;
     switch (quint8(r[0])) {
@@ -136,21 +128,21 @@ bool SpaceMouseDevice::handleReport(const QByteArray& r)
     }
 }
 
-void SpaceMouseDevice::integrate(double dt)
-{
+void SpaceMouseDevice::integrate(double dt) {
     dt = std::clamp(dt, 0.0, 0.1);
     if (dt > 0.0) {
         m_position += m_mmPerCount * dt * m_translation;
         const Eigen::Vector3d w = m_radPerCount * m_rotation;
         const double angle = w.norm() * dt;
         if (angle > 0.0)
-            m_orientation = (Eigen::Quaterniond(Eigen::AngleAxisd(angle, w.normalized())) * m_orientation).normalized();
+            m_orientation =
+                (Eigen::Quaterniond(Eigen::AngleAxisd(angle, w.normalized())) * m_orientation)
+                    .normalized();
     }
     publish(m_connected);
 }
 
-void SpaceMouseDevice::poll()
-{
+void SpaceMouseDevice::poll() {
     QByteArray report;
     for (int i = 0; i < 64 && m_connected; ++i) {
         const int n = m_transport->read(report, 0);
@@ -168,8 +160,7 @@ void SpaceMouseDevice::poll()
         integrate(dt);
 }
 
-void SpaceMouseDevice::publish(bool valid)
-{
+void SpaceMouseDevice::publish(bool valid) {
     CursorState s;
     s.name = m_cursorName;
     s.position = m_position;

@@ -12,10 +12,10 @@ constexpr quint8 kModeButtonsAccel = 0x31;
 constexpr quint32 kCalibrationAddress = 0x0016;
 } // namespace
 
-WiiMoteDevice::WiiMoteDevice(std::unique_ptr<HidTransport> transport, QString cursorName, QObject* parent)
+WiiMoteDevice::WiiMoteDevice(std::unique_ptr<HidTransport> transport, QString cursorName,
+                             QObject* parent)
     : CursorSource(parent), m_transport(std::move(transport)), m_cursorName(std::move(cursorName)),
-      m_leds(m_cursorName.contains(QLatin1String("left"), Qt::CaseInsensitive) ? Led1 : Led2)
-{
+      m_leds(m_cursorName.contains(QLatin1String("left"), Qt::CaseInsensitive) ? Led1 : Led2) {
     connect(&m_pollTimer, &QTimer::timeout, this, &WiiMoteDevice::poll);
     connect(&m_hotPlugTimer, &QTimer::timeout, this, [this] {
         if (m_state == State::Disconnected)
@@ -29,27 +29,23 @@ WiiMoteDevice::WiiMoteDevice(std::unique_ptr<HidTransport> transport, QString cu
     m_pollTimer.setInterval(5);
 }
 
-WiiMoteDevice::~WiiMoteDevice()
-{
+WiiMoteDevice::~WiiMoteDevice() {
     if (m_transport)
         m_transport->close();
 }
 
-void WiiMoteDevice::setLeds(quint8 ledMask)
-{
+void WiiMoteDevice::setLeds(quint8 ledMask) {
     m_leds = ledMask;
     if (m_state == State::Connected)
         write(ledsReport(m_leds, m_rumbling));
 }
 
-void WiiMoteDevice::write(const QByteArray& report)
-{
+void WiiMoteDevice::write(const QByteArray& report) {
     if (m_state == State::Connected && m_transport->write(report) < 0)
         lost();
 }
 
-bool WiiMoteDevice::connectTo(const QString& path)
-{
+bool WiiMoteDevice::connectTo(const QString& path) {
     if (m_state == State::Connected)
         disconnectDevice();
     if (!m_transport->open(path)) {
@@ -70,8 +66,7 @@ bool WiiMoteDevice::connectTo(const QString& path)
     return true;
 }
 
-bool WiiMoteDevice::connectFirst()
-{
+bool WiiMoteDevice::connectFirst() {
     for (quint16 product : kProductIds) {
         const QList<HidDeviceInfo> found = m_transport->enumerate(kVendorId, product);
         for (const HidDeviceInfo& d : found)
@@ -81,8 +76,7 @@ bool WiiMoteDevice::connectFirst()
     return false;
 }
 
-void WiiMoteDevice::disconnectDevice()
-{
+void WiiMoteDevice::disconnectDevice() {
     if (m_state != State::Connected)
         return;
     m_rumbleTimer.stop();
@@ -93,16 +87,14 @@ void WiiMoteDevice::disconnectDevice()
     lost();
 }
 
-void WiiMoteDevice::setHotPlug(bool enabled, int intervalMs)
-{
+void WiiMoteDevice::setHotPlug(bool enabled, int intervalMs) {
     if (enabled)
         m_hotPlugTimer.start(std::max(100, intervalMs));
     else
         m_hotPlugTimer.stop();
 }
 
-void WiiMoteDevice::setPollInterval(int ms)
-{
+void WiiMoteDevice::setPollInterval(int ms) {
     m_pollTimer.setInterval(std::max(0, ms));
     if (ms <= 0)
         m_pollTimer.stop();
@@ -110,15 +102,13 @@ void WiiMoteDevice::setPollInterval(int ms)
         m_pollTimer.start();
 }
 
-void WiiMoteDevice::setup()
-{
+void WiiMoteDevice::setup() {
     write(ledsReport(m_leds, m_rumbling));
     write(reportingModeReport(kModeButtonsAccel, true, m_rumbling));
     write(readMemoryReport(0x00, kCalibrationAddress, 8, m_rumbling));
 }
 
-void WiiMoteDevice::rumble(int milliseconds)
-{
+void WiiMoteDevice::rumble(int milliseconds) {
     if (m_state != State::Connected || milliseconds <= 0)
         return;
     m_rumbling = true;
@@ -126,8 +116,7 @@ void WiiMoteDevice::rumble(int milliseconds)
     m_rumbleTimer.start(std::min(milliseconds, 5000));
 }
 
-void WiiMoteDevice::lost()
-{
+void WiiMoteDevice::lost() {
     if (m_state == State::Disconnected)
         return;
     m_state = State::Disconnected;
@@ -142,8 +131,7 @@ void WiiMoteDevice::lost()
     emit disconnected();
 }
 
-void WiiMoteDevice::publishButtons(bool valid)
-{
+void WiiMoteDevice::publishButtons(bool valid) {
     CursorState s;
     s.name = m_cursorName;
     s.buttons = m_buttons;
@@ -153,8 +141,7 @@ void WiiMoteDevice::publishButtons(bool valid)
     emit cursorChanged(s);
 }
 
-void WiiMoteDevice::poll()
-{
+void WiiMoteDevice::poll() {
     QByteArray report;
     for (int i = 0; i < 64 && m_state == State::Connected; ++i) {
         const int n = m_transport->read(report, 0);
@@ -168,8 +155,7 @@ void WiiMoteDevice::poll()
     }
 }
 
-void WiiMoteDevice::handleReport(const QByteArray& report)
-{
+void WiiMoteDevice::handleReport(const QByteArray& report) {
     if (report.isEmpty() || m_state != State::Connected)
         return;
     const quint8 id = quint8(report[0]);

@@ -4,23 +4,19 @@
 namespace input::wiimote {
 
 namespace {
-char rumbleBit(bool rumble)
-{
+char rumbleBit(bool rumble) {
     return rumble ? 0x01 : 0x00;
 }
-quint8 byteAt(const QByteArray& r, int i)
-{
+quint8 byteAt(const QByteArray& r, int i) {
     return quint8(r[i]);
 }
 } // namespace
 
-QByteArray ledsReport(quint8 ledMask, bool rumble)
-{
+QByteArray ledsReport(quint8 ledMask, bool rumble) {
     return QByteArray{"\x11", 1} + char((ledMask & 0xF0) | rumbleBit(rumble));
 }
 
-QByteArray reportingModeReport(quint8 mode, bool continuous, bool rumble)
-{
+QByteArray reportingModeReport(quint8 mode, bool continuous, bool rumble) {
     QByteArray r(3, '\0');
     r[0] = 0x12;
     r[1] = char((continuous ? 0x04 : 0x00) | rumbleBit(rumble));
@@ -28,13 +24,11 @@ QByteArray reportingModeReport(quint8 mode, bool continuous, bool rumble)
     return r;
 }
 
-QByteArray statusRequestReport(bool rumble)
-{
+QByteArray statusRequestReport(bool rumble) {
     return QByteArray{"\x15", 1} + rumbleBit(rumble);
 }
 
-QByteArray readMemoryReport(quint8 space, quint32 address, quint16 length, bool rumble)
-{
+QByteArray readMemoryReport(quint8 space, quint32 address, quint16 length, bool rumble) {
     QByteArray r(7, '\0');
     r[0] = 0x17;
     r[1] = char((space & 0xFE) | rumbleBit(rumble));
@@ -46,24 +40,22 @@ QByteArray readMemoryReport(quint8 space, quint32 address, quint16 length, bool 
     return r;
 }
 
-QByteArray rumbleReport(bool rumble)
-{
+QByteArray rumbleReport(bool rumble) {
     return QByteArray{"\x10", 1} + rumbleBit(rumble);
 }
 
-std::optional<quint32> buttons(const QByteArray& report)
-{
+std::optional<quint32> buttons(const QByteArray& report) {
     if (report.size() < 3)
         return std::nullopt;
     const quint8 id = byteAt(report, 0);
-    const bool carries = (id >= 0x20 && id <= 0x22) || (id >= 0x30 && id <= 0x37) || id == 0x3e || id == 0x3f;
+    const bool carries =
+        (id >= 0x20 && id <= 0x22) || (id >= 0x30 && id <= 0x37) || id == 0x3e || id == 0x3f;
     if (!carries)
         return std::nullopt;
     return (quint32(byteAt(report, 2)) << 8 | byteAt(report, 1)) & kButtonMask;
 }
 
-std::optional<Eigen::Vector3i> rawAcceleration(const QByteArray& report)
-{
+std::optional<Eigen::Vector3i> rawAcceleration(const QByteArray& report) {
     if (report.size() < 6)
         return std::nullopt;
     const quint8 id = byteAt(report, 0);
@@ -75,8 +67,7 @@ std::optional<Eigen::Vector3i> rawAcceleration(const QByteArray& report)
                            byteAt(report, 5) << 2 | ((b1 >> 5) & 0x2));
 }
 
-Eigen::Vector3d AccelCalibration::toG(const Eigen::Vector3i& raw) const
-{
+Eigen::Vector3d AccelCalibration::toG(const Eigen::Vector3i& raw) const {
     Eigen::Vector3d g;
     for (int i = 0; i < 3; ++i) {
         const int span = one[i] - zero[i];
@@ -85,8 +76,7 @@ Eigen::Vector3d AccelCalibration::toG(const Eigen::Vector3i& raw) const
     return g;
 }
 
-std::optional<AccelCalibration> AccelCalibration::fromEeprom(const QByteArray& b)
-{
+std::optional<AccelCalibration> AccelCalibration::fromEeprom(const QByteArray& b) {
     if (b.size() < 8)
         return std::nullopt;
     AccelCalibration c;
@@ -101,8 +91,7 @@ std::optional<AccelCalibration> AccelCalibration::fromEeprom(const QByteArray& b
     return c;
 }
 
-std::optional<MemoryReply> memoryReply(const QByteArray& report)
-{
+std::optional<MemoryReply> memoryReply(const QByteArray& report) {
     if (report.size() < 22 || byteAt(report, 0) != 0x21)
         return std::nullopt;
     MemoryReply m;
@@ -114,8 +103,7 @@ std::optional<MemoryReply> memoryReply(const QByteArray& report)
     return m;
 }
 
-std::optional<Status> status(const QByteArray& report)
-{
+std::optional<Status> status(const QByteArray& report) {
     if (report.size() < 7 || byteAt(report, 0) != 0x20)
         return std::nullopt;
     Status s;

@@ -20,27 +20,34 @@ namespace interchange {
 
 namespace {
 
-const char* assimpFormatId(ExportFormat format)
-{
+const char* assimpFormatId(ExportFormat format) {
     switch (format) {
-    case ExportFormat::Obj: return "obj";
-    case ExportFormat::Stl: return "stlb";
-    case ExportFormat::Ply: return "plyb";
-    case ExportFormat::PlyAscii: return "ply";
-    case ExportFormat::Glb: return "glb2";
-    case ExportFormat::ThreeDs: return "3ds";
-    case ExportFormat::X3d: return "x3d";
+    case ExportFormat::Obj:
+        return "obj";
+    case ExportFormat::Stl:
+        return "stlb";
+    case ExportFormat::Ply:
+        return "plyb";
+    case ExportFormat::PlyAscii:
+        return "ply";
+    case ExportFormat::Glb:
+        return "glb2";
+    case ExportFormat::ThreeDs:
+        return "3ds";
+    case ExportFormat::X3d:
+        return "x3d";
     }
     return "obj";
 }
 
 /// 3DS indexes vertices and faces with 16 bits.
-std::size_t vertexLimit(ExportFormat format) { return format == ExportFormat::ThreeDs ? 65535 : 0; }
+std::size_t vertexLimit(ExportFormat format) {
+    return format == ExportFormat::ThreeDs ? 65535 : 0;
+}
 
 /// One part split into pieces of at most `limit` vertices and triangles (whole triangles, indices
 /// remapped); limit 0 = no split.
-std::vector<ExportPart> splitPart(ExportPart part, std::size_t limit)
-{
+std::vector<ExportPart> splitPart(ExportPart part, std::size_t limit) {
     if (limit == 0 || (part.mesh.vertexCount() <= limit && part.mesh.triangleCount() <= limit))
         return {std::move(part)};
     std::vector<ExportPart> pieces;
@@ -48,7 +55,8 @@ std::vector<ExportPart> splitPart(ExportPart part, std::size_t limit)
     ExportPart piece;
     std::map<std::uint32_t, std::uint32_t> remap;
     auto flush = [&] {
-        if (piece.mesh.indices.empty()) return;
+        if (piece.mesh.indices.empty())
+            return;
         piece.kind = part.kind;
         piece.colour = part.colour;
         piece.name = part.name + QStringLiteral("_%1").arg(pieces.size() + 1);
@@ -58,14 +66,17 @@ std::vector<ExportPart> splitPart(ExportPart part, std::size_t limit)
         remap.clear();
     };
     for (std::size_t t = 0; t < m.triangleCount(); ++t) {
-        if (piece.mesh.vertexCount() + 3 > limit || piece.mesh.triangleCount() + 1 > limit) flush();
+        if (piece.mesh.vertexCount() + 3 > limit || piece.mesh.triangleCount() + 1 > limit)
+            flush();
         for (int c = 0; c < 3; ++c) {
             const std::uint32_t old = m.indices[3 * t + c];
-            auto [it, inserted] = remap.emplace(old, static_cast<std::uint32_t>(piece.mesh.vertexCount()));
+            auto [it, inserted] =
+                remap.emplace(old, static_cast<std::uint32_t>(piece.mesh.vertexCount()));
             if (inserted) {
                 for (int k = 0; k < 3; ++k) {
                     piece.mesh.positions.push_back(m.positions[3 * old + k]);
-                    piece.mesh.normals.push_back(m.normals.size() > 3 * old + k ? m.normals[3 * old + k] : 0.0f);
+                    piece.mesh.normals.push_back(
+                        m.normals.size() > 3 * old + k ? m.normals[3 * old + k] : 0.0f);
                 }
             }
             piece.mesh.indices.push_back(it->second);
@@ -75,8 +86,7 @@ std::vector<ExportPart> splitPart(ExportPart part, std::size_t limit)
     return pieces;
 }
 
-aiMesh* toAiMesh(const ExportPart& part, unsigned materialIndex, bool vertexColours)
-{
+aiMesh* toAiMesh(const ExportPart& part, unsigned materialIndex, bool vertexColours) {
     auto mesh = std::make_unique<aiMesh>();
     mesh->mName = aiString(part.name.toStdString());
     mesh->mMaterialIndex = materialIndex;
@@ -84,14 +94,16 @@ aiMesh* toAiMesh(const ExportPart& part, unsigned materialIndex, bool vertexColo
     mesh->mNumVertices = static_cast<unsigned>(n);
     mesh->mVertices = new aiVector3D[n];
     const bool lines = !part.lines.empty();
-    if (!lines) mesh->mNormals = new aiVector3D[n];
+    if (!lines)
+        mesh->mNormals = new aiVector3D[n];
     for (std::size_t v = 0; v < n; ++v) {
         mesh->mVertices[v] = aiVector3D(part.mesh.positions[3 * v], part.mesh.positions[3 * v + 1],
                                         part.mesh.positions[3 * v + 2]);
         if (!lines) {
             if (part.mesh.normals.size() >= 3 * v + 3)
-                mesh->mNormals[v] = aiVector3D(part.mesh.normals[3 * v], part.mesh.normals[3 * v + 1],
-                                               part.mesh.normals[3 * v + 2]);
+                mesh->mNormals[v] =
+                    aiVector3D(part.mesh.normals[3 * v], part.mesh.normals[3 * v + 1],
+                               part.mesh.normals[3 * v + 2]);
             else
                 mesh->mNormals[v] = aiVector3D(0, 0, 1);
         }
@@ -99,7 +111,8 @@ aiMesh* toAiMesh(const ExportPart& part, unsigned materialIndex, bool vertexColo
     if (vertexColours) {
         mesh->mColors[0] = new aiColor4D[n];
         const aiColor4D c(part.colour.redF(), part.colour.greenF(), part.colour.blueF(), 1.0f);
-        for (std::size_t v = 0; v < n; ++v) mesh->mColors[0][v] = c;
+        for (std::size_t v = 0; v < n; ++v)
+            mesh->mColors[0][v] = c;
     }
     const unsigned corners = lines ? 2 : 3;
     const std::vector<std::uint32_t>& indices = lines ? part.lines : part.mesh.indices;
@@ -111,13 +124,13 @@ aiMesh* toAiMesh(const ExportPart& part, unsigned materialIndex, bool vertexColo
         aiFace& face = mesh->mFaces[f];
         face.mNumIndices = corners;
         face.mIndices = new unsigned[corners];
-        for (unsigned c = 0; c < corners; ++c) face.mIndices[c] = indices[corners * f + c];
+        for (unsigned c = 0; c < corners; ++c)
+            face.mIndices[c] = indices[corners * f + c];
     }
     return mesh.release();
 }
 
-aiMaterial* toAiMaterial(const QString& name, const QColor& colour)
-{
+aiMaterial* toAiMaterial(const QString& name, const QColor& colour) {
     auto* material = new aiMaterial();
     const aiString aiName(name.toStdString());
     material->AddProperty(&aiName, AI_MATKEY_NAME);
@@ -134,8 +147,7 @@ aiMaterial* toAiMaterial(const QString& name, const QColor& colour)
 
 /// One mesh, one material and one child node of the root per part (nodes carry identity
 /// transforms: the parts are in world coordinates already).
-std::unique_ptr<aiScene> buildScene(const std::vector<ExportPart>& parts, bool vertexColours)
-{
+std::unique_ptr<aiScene> buildScene(const std::vector<ExportPart>& parts, bool vertexColours) {
     auto scene = std::make_unique<aiScene>();
     scene->mRootNode = new aiNode("StringSculpt");
     const auto count = static_cast<unsigned>(parts.size());
@@ -151,7 +163,8 @@ std::unique_ptr<aiScene> buildScene(const std::vector<ExportPart>& parts, bool v
         scene->mRootNode->mChildren = new aiNode*[count]();
     }
     for (unsigned i = 0; i < count; ++i) {
-        scene->mMaterials[i] = toAiMaterial(parts[i].name + QStringLiteral("_material"), parts[i].colour);
+        scene->mMaterials[i] =
+            toAiMaterial(parts[i].name + QStringLiteral("_material"), parts[i].colour);
         scene->mNumMaterials = i + 1;
         scene->mMeshes[i] = toAiMesh(parts[i], i, vertexColours);
         scene->mNumMeshes = i + 1;
@@ -165,21 +178,22 @@ std::unique_ptr<aiScene> buildScene(const std::vector<ExportPart>& parts, bool v
     return scene;
 }
 
-QString oneLine(QString text)
-{
+QString oneLine(QString text) {
     text.replace(QLatin1Char('\n'), QLatin1Char(' '));
     return text.simplified();
 }
 
 } // namespace
 
-std::optional<ExportFormat> resolveExport(const ExportOptions& options, const QString& path, QString* error)
-{
+std::optional<ExportFormat> resolveExport(const ExportOptions& options, const QString& path,
+                                          QString* error) {
     auto fail = [&](const QString& message) -> std::optional<ExportFormat> {
-        if (error) *error = message;
+        if (error)
+            *error = message;
         return std::nullopt;
     };
-    if (path.trimmed().isEmpty()) return fail(QStringLiteral("no output file given"));
+    if (path.trimmed().isEmpty())
+        return fail(QStringLiteral("no output file given"));
     std::optional<ExportFormat> format = options.format ? options.format : formatFromPath(path);
     if (!format)
         return fail(QStringLiteral("cannot tell the format from '%1': give one of %2")
@@ -188,31 +202,36 @@ std::optional<ExportFormat> resolveExport(const ExportOptions& options, const QS
     if (options.strings == StringsAs::Lines && !info.holdsLines)
         return fail(QStringLiteral("%1 files cannot hold lines: export strings as tubes or none")
                         .arg(QString::fromLatin1(info.name).toUpper()));
-    if (!std::isfinite(options.scale) || options.scale < 0.0 || (options.scale > 0.0 && options.scale < 1e-9) ||
-        options.scale > 1e9)
+    if (!std::isfinite(options.scale) || options.scale < 0.0 ||
+        (options.scale > 0.0 && options.scale < 1e-9) || options.scale > 1e9)
         return fail(QStringLiteral("scale must be a positive number, not %1").arg(options.scale));
     if (options.tubes.sides < 3 || options.tubes.sides > 64)
         return fail(QStringLiteral("tubes need 3 to 64 sides, not %1").arg(options.tubes.sides));
-    if (!(options.tubes.hookStringDiameterMm > 0.0) || !std::isfinite(options.tubes.hookStringDiameterMm))
+    if (!(options.tubes.hookStringDiameterMm > 0.0) ||
+        !std::isfinite(options.tubes.hookStringDiameterMm))
         return fail(QStringLiteral("hook string diameter must be positive"));
     return format;
 }
 
-bool exportDocument(const model::Document& document, const ExportOptions& options, const QString& path,
-                    QString* error)
-{
+bool exportDocument(const model::Document& document, const ExportOptions& options,
+                    const QString& path, QString* error) {
     auto fail = [&](const QString& message) {
-        if (error) *error = oneLine(message);
+        if (error)
+            *error = oneLine(message);
         return false;
     };
     const std::optional<ExportFormat> format = resolveExport(options, path, error);
-    if (!format) return false;
+    if (!format)
+        return false;
     const ExportFormatInfo& info = formatInfo(*format);
 
     const QFileInfo target(path);
     const QDir folder = target.absoluteDir();
-    if (!folder.exists()) return fail(QStringLiteral("cannot write '%1': folder '%2' does not exist").arg(path, folder.path()));
-    if (target.exists() && target.isDir()) return fail(QStringLiteral("cannot write '%1': it is a folder").arg(path));
+    if (!folder.exists())
+        return fail(QStringLiteral("cannot write '%1': folder '%2' does not exist")
+                        .arg(path, folder.path()));
+    if (target.exists() && target.isDir())
+        return fail(QStringLiteral("cannot write '%1': it is a folder").arg(path));
 
     try {
         PartOptions partOptions;
@@ -225,24 +244,29 @@ bool exportDocument(const model::Document& document, const ExportOptions& option
         }
         std::vector<ExportPart> parts;
         for (ExportPart& part : buildExportParts(document, partOptions))
-            for (ExportPart& piece : splitPart(std::move(part), vertexLimit(*format))) parts.push_back(std::move(piece));
+            for (ExportPart& piece : splitPart(std::move(part), vertexLimit(*format)))
+                parts.push_back(std::move(piece));
         if (parts.empty())
             return fail(QStringLiteral("nothing to export: the sculpture has no hoops%1")
-                            .arg(options.strings == StringsAs::None ? QString() : QStringLiteral(", strings or hooks")));
+                            .arg(options.strings == StringsAs::None
+                                     ? QString()
+                                     : QStringLiteral(", strings or hooks")));
         const std::unique_ptr<aiScene> scene = buildScene(parts, *format == ExportFormat::PlyAscii);
 
         // Export into a fresh folder beside the target, so that side files (OBJ's MTL) get their
         // final names and nothing half-written ever has the target's name; then rename into place.
         QTemporaryDir staging(folder.filePath(QStringLiteral(".stringsculpt-export-XXXXXX")));
         if (!staging.isValid())
-            return fail(QStringLiteral("cannot write to folder '%1': %2").arg(folder.path(), staging.errorString()));
+            return fail(QStringLiteral("cannot write to folder '%1': %2")
+                            .arg(folder.path(), staging.errorString()));
         const QString stagedPath = staging.filePath(target.fileName());
         Assimp::Exporter exporter;
-        const aiReturn result =
-            exporter.Export(scene.get(), assimpFormatId(*format), QFile::encodeName(stagedPath).toStdString());
+        const aiReturn result = exporter.Export(scene.get(), assimpFormatId(*format),
+                                                QFile::encodeName(stagedPath).toStdString());
         if (result != aiReturn_SUCCESS) {
             const QString why = QString::fromUtf8(exporter.GetErrorString());
-            return fail(QStringLiteral("cannot export '%1': %2").arg(path, why.isEmpty() ? QStringLiteral("Assimp failed") : why));
+            return fail(QStringLiteral("cannot export '%1': %2")
+                            .arg(path, why.isEmpty() ? QStringLiteral("Assimp failed") : why));
         }
         if (!QFileInfo::exists(stagedPath))
             return fail(QStringLiteral("cannot export '%1': the exporter wrote no file").arg(path));
@@ -255,11 +279,13 @@ bool exportDocument(const model::Document& document, const ExportOptions& option
             std::filesystem::rename(QFile::encodeName(staging.filePath(name)).toStdString(),
                                     QFile::encodeName(folder.filePath(name)).toStdString(), ec);
             if (ec)
-                return fail(QStringLiteral("cannot write '%1': %2")
-                                .arg(folder.filePath(name), QString::fromLocal8Bit(ec.message().c_str())));
+                return fail(
+                    QStringLiteral("cannot write '%1': %2")
+                        .arg(folder.filePath(name), QString::fromLocal8Bit(ec.message().c_str())));
         }
     } catch (const std::exception& e) {
-        return fail(QStringLiteral("cannot export '%1': %2").arg(path, QString::fromLocal8Bit(e.what())));
+        return fail(
+            QStringLiteral("cannot export '%1': %2").arg(path, QString::fromLocal8Bit(e.what())));
     }
     return true;
 }

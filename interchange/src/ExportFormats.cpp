@@ -5,15 +5,15 @@
 
 namespace interchange {
 
-const std::vector<ExportFormatInfo>& exportFormats()
-{
+const std::vector<ExportFormatInfo>& exportFormats() {
     static const std::vector<ExportFormatInfo> table = {
         {ExportFormat::Obj, "obj", "obj", "Wavefront OBJ + MTL", true, true, 1.0, false},
         {ExportFormat::Stl, "stl", "stl", "STL (binary)", false, false, 1.0, false},
         // Assimp 5.2's binary PLY writer declares uchar colours but writes floats: binary PLY goes
         // without colours, the ASCII variant keeps them as vertex colours.
         {ExportFormat::Ply, "ply", "ply", "PLY (binary, no colours)", false, false, 1.0, false},
-        {ExportFormat::PlyAscii, "ply-ascii", "ply", "PLY (ASCII, vertex colours)", false, true, 1.0, false},
+        {ExportFormat::PlyAscii, "ply-ascii", "ply", "PLY (ASCII, vertex colours)", false, true,
+         1.0, false},
         {ExportFormat::Glb, "glb", "glb", "glTF 2.0 binary (metres)", true, true, 0.001, true},
         {ExportFormat::ThreeDs, "3ds", "3ds", "3D Studio", false, true, 1.0, false},
         {ExportFormat::X3d, "x3d", "x3d", "X3D (VRML successor, y-up)", false, true, 1.0, true},
@@ -21,34 +21,35 @@ const std::vector<ExportFormatInfo>& exportFormats()
     return table;
 }
 
-const ExportFormatInfo& formatInfo(ExportFormat format)
-{
+const ExportFormatInfo& formatInfo(ExportFormat format) {
     for (const ExportFormatInfo& info : exportFormats())
-        if (info.format == format) return info;
+        if (info.format == format)
+            return info;
     return exportFormats().front();
 }
 
-std::optional<ExportFormat> formatFromName(const QString& name)
-{
+std::optional<ExportFormat> formatFromName(const QString& name) {
     const QString n = name.trimmed().toLower();
-    if (n == QLatin1String("gltf") || n == QLatin1String("gltf2")) return ExportFormat::Glb;
+    if (n == QLatin1String("gltf") || n == QLatin1String("gltf2"))
+        return ExportFormat::Glb;
     for (const ExportFormatInfo& info : exportFormats())
-        if (n == QLatin1String(info.name)) return info.format;
+        if (n == QLatin1String(info.name))
+            return info.format;
     return std::nullopt;
 }
 
-std::optional<ExportFormat> formatFromPath(const QString& path)
-{
+std::optional<ExportFormat> formatFromPath(const QString& path) {
     const QString suffix = QFileInfo(path).suffix().toLower();
     for (const ExportFormatInfo& info : exportFormats())
-        if (suffix == QLatin1String(info.extension)) return info.format;
+        if (suffix == QLatin1String(info.extension))
+            return info.format;
     return std::nullopt;
 }
 
-QString formatNameList()
-{
+QString formatNameList() {
     QStringList names;
-    for (const ExportFormatInfo& info : exportFormats()) names << QLatin1String(info.name);
+    for (const ExportFormatInfo& info : exportFormats())
+        names << QLatin1String(info.name);
     return names.join(QStringLiteral(", "));
 }
 

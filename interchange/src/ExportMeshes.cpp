@@ -10,22 +10,20 @@ namespace {
 
 using Vec3 = Eigen::Vector3d;
 
-void pushVec(std::vector<float>& v, const Vec3& p)
-{
+void pushVec(std::vector<float>& v, const Vec3& p) {
     v.push_back(static_cast<float>(p.x()));
     v.push_back(static_cast<float>(p.y()));
     v.push_back(static_cast<float>(p.z()));
 }
 
-QString safeName(QString text)
-{
+QString safeName(QString text) {
     for (QChar& c : text)
-        if (!c.isLetterOrNumber() && c != QLatin1Char('_') && c != QLatin1Char('-')) c = QLatin1Char('_');
+        if (!c.isLetterOrNumber() && c != QLatin1Char('_') && c != QLatin1Char('-'))
+            c = QLatin1Char('_');
     return text.left(40);
 }
 
-void appendLine(ExportPart& part, const Vec3& a, const Vec3& b)
-{
+void appendLine(ExportPart& part, const Vec3& a, const Vec3& b) {
     const auto base = static_cast<std::uint32_t>(part.mesh.vertexCount());
     pushVec(part.mesh.positions, a);
     pushVec(part.mesh.positions, b);
@@ -38,11 +36,14 @@ void appendLine(ExportPart& part, const Vec3& a, const Vec3& b)
 
 } // namespace
 
-std::size_t tubeVertexCount(int sides) { return static_cast<std::size_t>(sides) * 4; }
-std::size_t tubeTriangleCount(int sides) { return static_cast<std::size_t>(sides) * 2 + (sides - 2) * 2; }
+std::size_t tubeVertexCount(int sides) {
+    return static_cast<std::size_t>(sides) * 4;
+}
+std::size_t tubeTriangleCount(int sides) {
+    return static_cast<std::size_t>(sides) * 2 + (sides - 2) * 2;
+}
 
-void appendTube(sweep::TriangleMesh& mesh, const Vec3& a, const Vec3& b, double radius, int sides)
-{
+void appendTube(sweep::TriangleMesh& mesh, const Vec3& a, const Vec3& b, double radius, int sides) {
     const Vec3 axis = (b - a).normalized();
     // Any unit vector perpendicular to the axis, then a right-handed (u, w, axis) frame.
     const Vec3 helper = std::abs(axis.z()) < 0.9 ? Vec3::UnitZ() : Vec3::UnitX();
@@ -86,8 +87,8 @@ void appendTube(sweep::TriangleMesh& mesh, const Vec3& a, const Vec3& b, double 
     }
 }
 
-std::vector<ExportPart> buildExportParts(const model::Document& document, const PartOptions& options)
-{
+std::vector<ExportPart> buildExportParts(const model::Document& document,
+                                         const PartOptions& options) {
     std::vector<ExportPart> parts;
     const Eigen::Matrix3d linear = options.axes * options.scale;
     const Eigen::Matrix3d rotation = options.axes; // for normals (axes is a rotation)
@@ -97,7 +98,8 @@ std::vector<ExportPart> buildExportParts(const model::Document& document, const 
         ExportPart part;
         part.kind = ExportPart::Kind::Hoop;
         part.name = QStringLiteral("hoop_%1").arg(hoop.id.value);
-        if (!hoop.name.isEmpty()) part.name += QLatin1Char('_') + safeName(hoop.name);
+        if (!hoop.name.isEmpty())
+            part.name += QLatin1Char('_') + safeName(hoop.name);
         part.colour = hoop.colour;
         const sweep::TriangleMesh& local = document.solid(hoop.id).mesh();
         const Eigen::Isometry3d pose = document.hoopTransform(hoop.id);
@@ -105,7 +107,8 @@ std::vector<ExportPart> buildExportParts(const model::Document& document, const 
         part.mesh.positions.reserve(local.positions.size());
         part.mesh.normals.reserve(local.positions.size());
         for (std::size_t v = 0; v < local.vertexCount(); ++v) {
-            const Vec3 p(local.positions[3 * v], local.positions[3 * v + 1], local.positions[3 * v + 2]);
+            const Vec3 p(local.positions[3 * v], local.positions[3 * v + 1],
+                         local.positions[3 * v + 2]);
             pushVec(part.mesh.positions, place(pose * p));
             Vec3 n = Vec3::UnitZ();
             if (local.normals.size() >= 3 * v + 3)
@@ -116,24 +119,28 @@ std::vector<ExportPart> buildExportParts(const model::Document& document, const 
         part.mesh.indices = local.indices;
         parts.push_back(std::move(part));
     }
-    if (options.strings == StringsAs::None) return parts;
+    if (options.strings == StringsAs::None)
+        return parts;
 
     const bool tubes = options.strings == StringsAs::Tubes;
     for (const model::Stringing& stringing : document.stringings()) {
         ExportPart part;
         part.kind = ExportPart::Kind::Stringing;
         part.name = QStringLiteral("stringing_%1").arg(stringing.id.value);
-        if (!stringing.name.isEmpty()) part.name += QLatin1Char('_') + safeName(stringing.name);
+        if (!stringing.name.isEmpty())
+            part.name += QLatin1Char('_') + safeName(stringing.name);
         part.colour = stringing.colour;
         const double radius = 0.5 * stringing.material.diameterMm * options.scale;
         for (const model::StringSegment& s : document.strings(stringing.id)) {
-            if ((s.b - s.a).norm() < 1e-9) continue;
+            if ((s.b - s.a).norm() < 1e-9)
+                continue;
             if (tubes)
                 appendTube(part.mesh, place(s.a), place(s.b), radius, options.tubes.sides);
             else
                 appendLine(part, place(s.a), place(s.b));
         }
-        if (part.mesh.vertexCount() > 0) parts.push_back(std::move(part));
+        if (part.mesh.vertexCount() > 0)
+            parts.push_back(std::move(part));
     }
 
     ExportPart hooks;
@@ -141,17 +148,21 @@ std::vector<ExportPart> buildExportParts(const model::Document& document, const 
     hooks.name = QStringLiteral("hook_strings");
     hooks.colour = QColor::fromRgbF(0.35f, 0.2f, 0.1f);
     for (const model::Hook& hook : document.hooks()) {
-        if (hook.kind != model::HookKind::Rope) continue;
+        if (hook.kind != model::HookKind::Rope)
+            continue;
         const Vec3 a = hook.position;
         const Vec3 b = document.hookAttachmentPoint(hook.id);
-        if ((b - a).norm() < 1e-9) continue;
+        if ((b - a).norm() < 1e-9)
+            continue;
         if (tubes)
-            appendTube(hooks.mesh, place(a), place(b), 0.5 * options.tubes.hookStringDiameterMm * options.scale,
+            appendTube(hooks.mesh, place(a), place(b),
+                       0.5 * options.tubes.hookStringDiameterMm * options.scale,
                        options.tubes.sides);
         else
             appendLine(hooks, place(a), place(b));
     }
-    if (hooks.mesh.vertexCount() > 0) parts.push_back(std::move(hooks));
+    if (hooks.mesh.vertexCount() > 0)
+        parts.push_back(std::move(hooks));
     return parts;
 }
 

@@ -12,9 +12,9 @@ namespace interchange {
 namespace {
 
 struct CellHash {
-    std::size_t operator()(const Eigen::Vector3i& c) const
-    {
-        return (static_cast<std::size_t>(c.x()) * 73856093u) ^ (static_cast<std::size_t>(c.y()) * 19349663u) ^
+    std::size_t operator()(const Eigen::Vector3i& c) const {
+        return (static_cast<std::size_t>(c.x()) * 73856093u) ^
+               (static_cast<std::size_t>(c.y()) * 19349663u) ^
                (static_cast<std::size_t>(c.z()) * 83492791u);
     }
 };
@@ -22,17 +22,16 @@ struct CellEqual {
     bool operator()(const Eigen::Vector3i& a, const Eigen::Vector3i& b) const { return a == b; }
 };
 
-double defaultTolerance(const sweep::TriangleMesh& mesh)
-{
+double defaultTolerance(const sweep::TriangleMesh& mesh) {
     Eigen::AlignedBox3d box;
     for (std::size_t v = 0; v < mesh.vertexCount(); ++v)
-        box.extend(Eigen::Vector3d(mesh.positions[3 * v], mesh.positions[3 * v + 1], mesh.positions[3 * v + 2]));
+        box.extend(Eigen::Vector3d(mesh.positions[3 * v], mesh.positions[3 * v + 1],
+                                   mesh.positions[3 * v + 2]));
     const double diagonal = box.isEmpty() ? 0.0 : box.diagonal().norm();
     return std::max(diagonal * 1e-6, 1e-12);
 }
 
-std::uint32_t bitsOf(float f)
-{
+std::uint32_t bitsOf(float f) {
     std::uint32_t u = 0;
     std::memcpy(&u, &f, sizeof u);
     return u;
@@ -43,46 +42,55 @@ std::uint32_t bitsOf(float f)
 /// found so far, compacted in place (kept never exceeds the vertex being read, so nothing unread
 /// is overwritten), and an open-addressing table of their indices (two slots per vertex) finds
 /// the one a vertex repeats. A mesh near the reader's limits costs 12 bytes a vertex more.
-void joinBy(sweep::TriangleMesh& m, bool withAttributes)
-{
+void joinBy(sweep::TriangleMesh& m, bool withAttributes) {
     const std::size_t n = m.vertexCount();
-    if (n == 0) return;
+    if (n == 0)
+        return;
     const bool normals = withAttributes && m.normals.size() == 3 * n;
     const bool uv = withAttributes && m.uv.size() == 2 * n;
     auto word = [&](std::size_t v, int k) -> std::uint32_t {
-        if (k < 3) return bitsOf(m.positions[3 * v + std::size_t(k)]);
-        if (k < 6) return normals ? bitsOf(m.normals[3 * v + std::size_t(k - 3)]) : 0u;
+        if (k < 3)
+            return bitsOf(m.positions[3 * v + std::size_t(k)]);
+        if (k < 6)
+            return normals ? bitsOf(m.normals[3 * v + std::size_t(k - 3)]) : 0u;
         return uv ? bitsOf(m.uv[2 * v + std::size_t(k - 6)]) : 0u;
     };
     auto hash = [&](std::size_t v) {
         std::uint64_t h = 1469598103934665603ull; // FNV-1a over the eight words
-        for (int k = 0; k < 8; ++k) h = (h ^ word(v, k)) * 1099511628211ull;
+        for (int k = 0; k < 8; ++k)
+            h = (h ^ word(v, k)) * 1099511628211ull;
         return static_cast<std::size_t>(h ^ (h >> 29));
     };
     auto same = [&](std::size_t a, std::size_t b) {
         for (int k = 0; k < 8; ++k)
-            if (word(a, k) != word(b, k)) return false;
+            if (word(a, k) != word(b, k))
+                return false;
         return true;
     };
     std::size_t capacity = 16;
-    while (capacity < 2 * n) capacity *= 2;
+    while (capacity < 2 * n)
+        capacity *= 2;
     constexpr std::uint32_t kEmpty = 0xffffffffu;
     std::vector<std::uint32_t> table(capacity, kEmpty);
     std::vector<std::uint32_t> remap(n);
     std::size_t kept = 0;
     for (std::size_t v = 0; v < n; ++v) {
         std::size_t slot = hash(v) & (capacity - 1);
-        while (table[slot] != kEmpty && !same(table[slot], v)) slot = (slot + 1) & (capacity - 1);
+        while (table[slot] != kEmpty && !same(table[slot], v))
+            slot = (slot + 1) & (capacity - 1);
         if (table[slot] != kEmpty) {
             remap[v] = table[slot];
             continue;
         }
         if (kept != v) { // move v down to its new index
-            for (int c = 0; c < 3; ++c) m.positions[3 * kept + std::size_t(c)] = m.positions[3 * v + std::size_t(c)];
+            for (int c = 0; c < 3; ++c)
+                m.positions[3 * kept + std::size_t(c)] = m.positions[3 * v + std::size_t(c)];
             if (normals)
-                for (int c = 0; c < 3; ++c) m.normals[3 * kept + std::size_t(c)] = m.normals[3 * v + std::size_t(c)];
+                for (int c = 0; c < 3; ++c)
+                    m.normals[3 * kept + std::size_t(c)] = m.normals[3 * v + std::size_t(c)];
             if (uv)
-                for (int c = 0; c < 2; ++c) m.uv[2 * kept + std::size_t(c)] = m.uv[2 * v + std::size_t(c)];
+                for (int c = 0; c < 2; ++c)
+                    m.uv[2 * kept + std::size_t(c)] = m.uv[2 * v + std::size_t(c)];
         }
         table[slot] = static_cast<std::uint32_t>(kept);
         remap[v] = static_cast<std::uint32_t>(kept);
@@ -102,13 +110,13 @@ void joinBy(sweep::TriangleMesh& m, bool withAttributes)
     } else {
         m.uv = {};
     }
-    for (std::uint32_t& i : m.indices) i = i < n ? remap[i] : i; // out-of-range indices stay refused later
+    for (std::uint32_t& i : m.indices)
+        i = i < n ? remap[i] : i; // out-of-range indices stay refused later
 }
 
 } // namespace
 
-VertexJoin joinIdenticalVertices(sweep::TriangleMesh& mesh, std::size_t maxVertices)
-{
+VertexJoin joinIdenticalVertices(sweep::TriangleMesh& mesh, std::size_t maxVertices) {
     VertexJoin join;
     join.before = mesh.vertexCount();
     joinBy(mesh, true);
@@ -120,9 +128,9 @@ VertexJoin joinIdenticalVertices(sweep::TriangleMesh& mesh, std::size_t maxVerti
     return join;
 }
 
-std::vector<std::uint32_t> weldVertices(const sweep::TriangleMesh& mesh, double tolerance)
-{
-    if (!(tolerance > 0.0)) tolerance = defaultTolerance(mesh);
+std::vector<std::uint32_t> weldVertices(const sweep::TriangleMesh& mesh, double tolerance) {
+    if (!(tolerance > 0.0))
+        tolerance = defaultTolerance(mesh);
     const std::size_t n = mesh.vertexCount();
     std::vector<std::uint32_t> rep(n);
     // Cells of the tolerance's size: a vertex's partner lies in its own cell or a neighbour.
@@ -130,7 +138,8 @@ std::vector<std::uint32_t> weldVertices(const sweep::TriangleMesh& mesh, double 
     grid.reserve(n);
     const double tol2 = tolerance * tolerance;
     auto at = [&](std::size_t v) {
-        return Eigen::Vector3d(mesh.positions[3 * v], mesh.positions[3 * v + 1], mesh.positions[3 * v + 2]);
+        return Eigen::Vector3d(mesh.positions[3 * v], mesh.positions[3 * v + 1],
+                               mesh.positions[3 * v + 2]);
     };
     for (std::size_t v = 0; v < n; ++v) {
         const Eigen::Vector3d p = at(v);
@@ -140,7 +149,8 @@ std::vector<std::uint32_t> weldVertices(const sweep::TriangleMesh& mesh, double 
         const bool griddable = scaled.cwiseAbs().maxCoeff() < 1e9;
         Eigen::Vector3i cell = Eigen::Vector3i::Zero();
         if (griddable)
-            cell = Eigen::Vector3i(static_cast<int>(std::floor(scaled.x())), static_cast<int>(std::floor(scaled.y())),
+            cell = Eigen::Vector3i(static_cast<int>(std::floor(scaled.x())),
+                                   static_cast<int>(std::floor(scaled.y())),
                                    static_cast<int>(std::floor(scaled.z())));
         std::uint32_t found = static_cast<std::uint32_t>(v);
         if (griddable) {
@@ -148,7 +158,8 @@ std::vector<std::uint32_t> weldVertices(const sweep::TriangleMesh& mesh, double 
                 for (int dy = -1; dy <= 1 && found == v; ++dy)
                     for (int dz = -1; dz <= 1 && found == v; ++dz) {
                         auto it = grid.find(cell + Eigen::Vector3i(dx, dy, dz));
-                        if (it == grid.end()) continue;
+                        if (it == grid.end())
+                            continue;
                         for (std::uint32_t other : it->second)
                             if ((at(other) - p).squaredNorm() <= tol2) {
                                 found = other;
@@ -157,18 +168,19 @@ std::vector<std::uint32_t> weldVertices(const sweep::TriangleMesh& mesh, double 
                     }
         }
         rep[v] = found;
-        if (found == v && griddable) grid[cell].push_back(static_cast<std::uint32_t>(v));
+        if (found == v && griddable)
+            grid[cell].push_back(static_cast<std::uint32_t>(v));
     }
     return rep;
 }
 
-MeshTopology checkTopology(const sweep::TriangleMesh& mesh, double weldTolerance)
-{
+MeshTopology checkTopology(const sweep::TriangleMesh& mesh, double weldTolerance) {
     MeshTopology topology;
     const std::vector<std::uint32_t> rep = weldVertices(mesh, weldTolerance);
     std::size_t distinct = 0;
     for (std::size_t v = 0; v < rep.size(); ++v)
-        if (rep[v] == v) ++distinct;
+        if (rep[v] == v)
+            ++distinct;
     topology.weldedVertexCount = distinct;
 
     // Each directed edge as (min << 32 | max) * 2 + (direction: 0 when min -> max).

@@ -49,21 +49,25 @@ void checkFaces(const aiScene& scene) {
         if (!mesh)
             throw ReadFailure{QStringLiteral("malformed mesh file: mesh %1 missing").arg(m)};
         if (mesh->mNumFaces > 0 && !mesh->mFaces)
-            throw ReadFailure{QStringLiteral("malformed mesh file: mesh %1 has no face list").arg(m)};
+            throw ReadFailure{
+                QStringLiteral("malformed mesh file: mesh %1 has no face list").arg(m)};
         for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
             const aiFace& face = mesh->mFaces[f];
             if (face.mNumIndices == 0 || !face.mIndices || face.mNumIndices > 1'000'000)
-                throw ReadFailure{QStringLiteral("malformed mesh file: face %1 of mesh %2 has %3 corners")
-                                      .arg(f)
-                                      .arg(m)
-                                      .arg(face.mNumIndices)};
+                throw ReadFailure{
+                    QStringLiteral("malformed mesh file: face %1 of mesh %2 has %3 corners")
+                        .arg(f)
+                        .arg(m)
+                        .arg(face.mNumIndices)};
             for (unsigned k = 0; k < face.mNumIndices; ++k)
                 if (face.mIndices[k] >= mesh->mNumVertices)
-                    throw ReadFailure{QStringLiteral("malformed mesh file: face %1 of mesh %2 names vertex %3 of %4")
-                                          .arg(f)
-                                          .arg(m)
-                                          .arg(face.mIndices[k])
-                                          .arg(mesh->mNumVertices)};
+                    throw ReadFailure{
+                        QStringLiteral(
+                            "malformed mesh file: face %1 of mesh %2 names vertex %3 of %4")
+                            .arg(f)
+                            .arg(m)
+                            .arg(face.mIndices[k])
+                            .arg(mesh->mNumVertices)};
         }
     }
 }
@@ -71,48 +75,53 @@ void checkFaces(const aiScene& scene) {
 // Checks the faces, then triangulates and sorts by primitive type. Throws ReadFailure.
 const aiScene& postProcess(Assimp::Importer& importer, const aiScene* scene) {
     if (!scene)
-        throw ReadFailure{QStringLiteral("cannot read mesh: %1").arg(QString::fromUtf8(importer.GetErrorString()).simplified())};
+        throw ReadFailure{QStringLiteral("cannot read mesh: %1")
+                              .arg(QString::fromUtf8(importer.GetErrorString()).simplified())};
     checkFaces(*scene);
     const aiScene* processed = importer.ApplyPostProcessing(kPostFlags);
     if (!processed)
-        throw ReadFailure{QStringLiteral("cannot read mesh: %1").arg(QString::fromUtf8(importer.GetErrorString()).simplified())};
+        throw ReadFailure{QStringLiteral("cannot read mesh: %1")
+                              .arg(QString::fromUtf8(importer.GetErrorString()).simplified())};
     return *processed;
 }
 
-QString megabytes(std::uint64_t bytes) { return QString::number(bytes / (1024.0 * 1024.0), 'f', 1) + " MB"; }
+QString megabytes(std::uint64_t bytes) {
+    return QString::number(bytes / (1024.0 * 1024.0), 'f', 1) + " MB";
+}
 
-QString oneLine(QString text)
-{
+QString oneLine(QString text) {
     text.replace(QLatin1Char('\n'), QLatin1Char(' '));
     return text.simplified();
 }
 
 /// A binary STL is 84 bytes of header and count, then 50 bytes per triangle: refuse counts the
 /// file cannot hold before any importer reserves memory for them.
-void checkBinaryStl(const char* data, std::size_t size, std::uint64_t fileSize)
-{
-    if (size < 84) return;
+void checkBinaryStl(const char* data, std::size_t size, std::uint64_t fileSize) {
+    if (size < 84)
+        return;
     if (std::strncmp(data, "solid", 5) == 0) {
         // ASCII STL, unless the "solid" header is a lie of a binary exporter: trust the count when
         // it matches the size exactly.
         std::uint32_t count = 0;
         std::memcpy(&count, data + 80, 4);
-        if (84ull + 50ull * count != fileSize) return;
+        if (84ull + 50ull * count != fileSize)
+            return;
     }
     std::uint32_t count = 0;
     std::memcpy(&count, data + 80, 4); // little-endian on every platform we build for
     const std::uint64_t needed = 84ull + 50ull * count;
     if (needed > fileSize)
-        throw ReadFailure{QStringLiteral("binary STL claims %1 triangles (%2) but the file has only %3 bytes")
-                              .arg(count)
-                              .arg(megabytes(needed))
-                              .arg(fileSize)};
-    if (count == 0) throw ReadFailure{QStringLiteral("binary STL holds no triangles")};
+        throw ReadFailure{
+            QStringLiteral("binary STL claims %1 triangles (%2) but the file has only %3 bytes")
+                .arg(count)
+                .arg(megabytes(needed))
+                .arg(fileSize)};
+    if (count == 0)
+        throw ReadFailure{QStringLiteral("binary STL holds no triangles")};
 }
 
 /// Numbers after a keyword on header lines, bounded: the file is distrusted.
-std::uint64_t parseCount(const QByteArray& token, bool* ok)
-{
+std::uint64_t parseCount(const QByteArray& token, bool* ok) {
     if (token.isEmpty() || token.size() > 19) {
         *ok = false;
         return 0;
@@ -121,69 +130,83 @@ std::uint64_t parseCount(const QByteArray& token, bool* ok)
 }
 
 /// PLY and OFF declare their vertex and face counts up front, and Assimp reserves memory for them
-/// before reading any: a 200-byte file claiming a billion vertices costs gigabytes. Check each count
-/// against the least bytes it needs and against the limits first.
-void checkDeclaredCounts(const char* data, std::size_t size, std::uint64_t fileSize, const ReadMeshOptions& options)
-{
-    const QByteArray head = QByteArray::fromRawData(data, static_cast<int>(std::min<std::size_t>(size, 65536)));
+/// before reading any: a 200-byte file claiming a billion vertices costs gigabytes. Check each
+/// count against the least bytes it needs and against the limits first.
+void checkDeclaredCounts(const char* data, std::size_t size, std::uint64_t fileSize,
+                         const ReadMeshOptions& options) {
+    const QByteArray head =
+        QByteArray::fromRawData(data, static_cast<int>(std::min<std::size_t>(size, 65536)));
     const std::uint64_t maxVertices = 3 * options.maxTriangles;
     auto tooMany = [&](const char* format, const char* what, std::uint64_t count) {
-        return ReadFailure{QStringLiteral("%1 header declares %2 %3, over the limit of %4")
-                               .arg(QLatin1String(format))
-                               .arg(count)
-                               .arg(QLatin1String(what))
-                               .arg(std::strcmp(what, "vertices") == 0 ? maxVertices : options.maxTriangles)};
+        return ReadFailure{
+            QStringLiteral("%1 header declares %2 %3, over the limit of %4")
+                .arg(QLatin1String(format))
+                .arg(count)
+                .arg(QLatin1String(what))
+                .arg(std::strcmp(what, "vertices") == 0 ? maxVertices : options.maxTriangles)};
     };
     if (head.startsWith("ply")) {
         // end_header must be a line of its own (Assimp 5.2's PLY reader loops without end when it
         // is followed by other text on its line: a fuzz_mesh finding).
         int end = -1;
-        for (int at = head.indexOf("\nend_header"); at >= 0; at = head.indexOf("\nend_header", at + 1)) {
+        for (int at = head.indexOf("\nend_header"); at >= 0;
+             at = head.indexOf("\nend_header", at + 1)) {
             const int after = at + 11;
-            if (after >= head.size() || head[after] == '\n' || (head[after] == '\r' && after + 1 < head.size() && head[after + 1] == '\n')) {
+            if (after >= head.size() || head[after] == '\n' ||
+                (head[after] == '\r' && after + 1 < head.size() && head[after + 1] == '\n')) {
                 end = at + 1;
                 break;
             }
             throw ReadFailure{QStringLiteral("PLY header's end_header line has other text on it")};
         }
-        if (end < 0) throw ReadFailure{QStringLiteral("PLY header has no end_header line in its first 64 KB")};
+        if (end < 0)
+            throw ReadFailure{
+                QStringLiteral("PLY header has no end_header line in its first 64 KB")};
         bool binary = false;
         std::uint64_t needed = static_cast<std::uint64_t>(end) + 10;
         std::uint64_t count = 0, perElement = 0;
         QByteArray element;
         auto closeElement = [&] {
             needed += count * std::max<std::uint64_t>(perElement, 1);
-            if (element == "vertex" && count > maxVertices) throw tooMany("PLY", "vertices", count);
-            if (element == "face" && count > options.maxTriangles) throw tooMany("PLY", "faces", count);
+            if (element == "vertex" && count > maxVertices)
+                throw tooMany("PLY", "vertices", count);
+            if (element == "face" && count > options.maxTriangles)
+                throw tooMany("PLY", "faces", count);
             count = perElement = 0;
         };
         static const std::map<QByteArray, int> sizes = {
-            {"char", 1},   {"uchar", 1},  {"int8", 1},   {"uint8", 1},   {"short", 2},   {"ushort", 2},
-            {"int16", 2},  {"uint16", 2}, {"int", 4},    {"uint", 4},    {"int32", 4},   {"uint32", 4},
-            {"float", 4},  {"float32", 4}, {"double", 8}, {"float64", 8}};
+            {"char", 1},  {"uchar", 1},   {"int8", 1},   {"uint8", 1},  {"short", 2}, {"ushort", 2},
+            {"int16", 2}, {"uint16", 2},  {"int", 4},    {"uint", 4},   {"int32", 4}, {"uint32", 4},
+            {"float", 4}, {"float32", 4}, {"double", 8}, {"float64", 8}};
         int lineNumber = 0;
         for (const QByteArray& raw : head.left(end).split('\n')) {
             ++lineNumber;
             const QList<QByteArray> f = raw.simplified().split(' ');
-            if (f.isEmpty() || f[0].isEmpty()) continue;
+            if (f.isEmpty() || f[0].isEmpty())
+                continue;
             // Only the header's own keywords: Assimp 5.2's PLY reader loops without end on some
             // headers it cannot parse (a fuzz_mesh finding: a misspelt "property" line).
             if (lineNumber == 1 ? f[0] != "ply"
-                                : f[0] != "format" && f[0] != "comment" && f[0] != "obj_info" && f[0] != "element" &&
-                                      f[0] != "property")
-                throw ReadFailure{QStringLiteral("PLY header line %1 is not a PLY header line").arg(lineNumber)};
+                                : f[0] != "format" && f[0] != "comment" && f[0] != "obj_info" &&
+                                      f[0] != "element" && f[0] != "property")
+                throw ReadFailure{
+                    QStringLiteral("PLY header line %1 is not a PLY header line").arg(lineNumber)};
             if (f[0] == "property") {
                 const bool list = f.size() > 1 && f[1] == "list";
-                if (list ? f.size() != 5 || !sizes.count(f[2]) || !sizes.count(f[3]) : f.size() != 3 || !sizes.count(f[1]))
-                    throw ReadFailure{QStringLiteral("PLY header line %1 is not a valid property").arg(lineNumber)};
+                if (list ? f.size() != 5 || !sizes.count(f[2]) || !sizes.count(f[3])
+                         : f.size() != 3 || !sizes.count(f[1]))
+                    throw ReadFailure{QStringLiteral("PLY header line %1 is not a valid property")
+                                          .arg(lineNumber)};
             }
-            if (f[0] == "format" && f.size() > 1) binary = f[1].startsWith("binary");
+            if (f[0] == "format" && f.size() > 1)
+                binary = f[1].startsWith("binary");
             if (f[0] == "element" && f.size() > 2) {
                 closeElement();
                 element = f[1];
                 bool ok = false;
                 count = parseCount(f[2], &ok);
-                if (!ok) throw ReadFailure{QStringLiteral("PLY header has a bad element count")};
+                if (!ok)
+                    throw ReadFailure{QStringLiteral("PLY header has a bad element count")};
             }
             if (f[0] == "property" && f.size() > 2) {
                 // Binary: the scalar's size, or a list's count field; ASCII: a digit and a blank.
@@ -194,29 +217,38 @@ void checkDeclaredCounts(const char* data, std::size_t size, std::uint64_t fileS
         }
         closeElement();
         if (needed > fileSize)
-            throw ReadFailure{QStringLiteral("PLY header declares more data (at least %1 bytes) than the file holds (%2 bytes)")
+            throw ReadFailure{QStringLiteral("PLY header declares more data (at least %1 bytes) "
+                                             "than the file holds (%2 bytes)")
                                   .arg(needed)
                                   .arg(fileSize)};
-    } else if (head.startsWith("OFF") || head.startsWith("COFF") || head.startsWith("NOFF") || head.startsWith("CNOFF")) {
+    } else if (head.startsWith("OFF") || head.startsWith("COFF") || head.startsWith("NOFF") ||
+               head.startsWith("CNOFF")) {
         // OFF: keyword line, then "vertices faces edges" (comments start with #).
         QList<QByteArray> numbers;
         const QList<QByteArray> lines = head.split('\n');
         for (int i = 0; i < lines.size() && numbers.size() < 2; ++i) {
             QByteArray line = lines[i].simplified();
-            if (i == 0) line = line.mid(line.indexOf("OFF") + 3).trimmed();
-            if (line.isEmpty() || line.startsWith('#')) continue;
+            if (i == 0)
+                line = line.mid(line.indexOf("OFF") + 3).trimmed();
+            if (line.isEmpty() || line.startsWith('#'))
+                continue;
             for (const QByteArray& token : line.split(' '))
-                if (numbers.size() < 2) numbers << token;
+                if (numbers.size() < 2)
+                    numbers << token;
         }
         if (numbers.size() == 2) {
             bool okV = false, okF = false;
             const std::uint64_t vertices = parseCount(numbers[0], &okV);
             const std::uint64_t faces = parseCount(numbers[1], &okF);
-            if (!okV || !okF) throw ReadFailure{QStringLiteral("OFF header has bad vertex or face counts")};
-            if (vertices > maxVertices) throw tooMany("OFF", "vertices", vertices);
-            if (faces > options.maxTriangles) throw tooMany("OFF", "faces", faces);
+            if (!okV || !okF)
+                throw ReadFailure{QStringLiteral("OFF header has bad vertex or face counts")};
+            if (vertices > maxVertices)
+                throw tooMany("OFF", "vertices", vertices);
+            if (faces > options.maxTriangles)
+                throw tooMany("OFF", "faces", faces);
             if (vertices * 6 + faces * 8 > fileSize) // "0 0 0\n" and "3 0 0 0\n" at the least
-                throw ReadFailure{QStringLiteral("OFF header declares %1 vertices and %2 faces, more than the file's %3 bytes hold")
+                throw ReadFailure{QStringLiteral("OFF header declares %1 vertices and %2 faces, "
+                                                 "more than the file's %3 bytes hold")
                                       .arg(vertices)
                                       .arg(faces)
                                       .arg(fileSize)};
@@ -224,96 +256,118 @@ void checkDeclaredCounts(const char* data, std::size_t size, std::uint64_t fileS
     }
 }
 
-void computeNormals(const aiMesh& mesh, std::vector<Eigen::Vector3d>& normals)
-{
+void computeNormals(const aiMesh& mesh, std::vector<Eigen::Vector3d>& normals) {
     normals.assign(mesh.mNumVertices, Eigen::Vector3d::Zero());
     for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
         const aiFace& face = mesh.mFaces[f];
-        if (face.mNumIndices != 3) continue;
+        if (face.mNumIndices != 3)
+            continue;
         const aiVector3D& a = mesh.mVertices[face.mIndices[0]];
         const aiVector3D& b = mesh.mVertices[face.mIndices[1]];
         const aiVector3D& c = mesh.mVertices[face.mIndices[2]];
         const Eigen::Vector3d n = Eigen::Vector3d(b.x - a.x, b.y - a.y, b.z - a.z)
                                       .cross(Eigen::Vector3d(c.x - a.x, c.y - a.y, c.z - a.z));
-        for (unsigned k = 0; k < 3; ++k) normals[face.mIndices[k]] += n; // area-weighted
+        for (unsigned k = 0; k < 3; ++k)
+            normals[face.mIndices[k]] += n; // area-weighted
     }
-    for (Eigen::Vector3d& n : normals) n = n.norm() > 0.0 ? n.normalized() : Eigen::Vector3d::UnitZ();
+    for (Eigen::Vector3d& n : normals)
+        n = n.norm() > 0.0 ? n.normalized() : Eigen::Vector3d::UnitZ();
 }
 
-QString importerName(const Assimp::Importer& importer, const QString& extension)
-{
-    if (extension.isEmpty()) return {};
+QString importerName(const Assimp::Importer& importer, const QString& extension) {
+    if (extension.isEmpty())
+        return {};
     const std::size_t index = importer.GetImporterIndex(extension.toLatin1().constData());
-    if (index == static_cast<std::size_t>(-1)) return extension.toUpper();
+    if (index == static_cast<std::size_t>(-1))
+        return extension.toUpper();
     const aiImporterDesc* desc = importer.GetImporterInfo(index);
     return desc && desc->mName ? QString::fromLatin1(desc->mName) : extension.toUpper();
 }
 
 /// Everything after Assimp has a scene: limits, merge, scale, topology.
-MeshReadResult finish(const aiScene& scene, const ReadMeshOptions& options, const QString& extension)
-{
+MeshReadResult finish(const aiScene& scene, const ReadMeshOptions& options,
+                      const QString& extension) {
     MeshReadResult result;
     std::uint64_t triangles = 0;
     for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
         const aiMesh* mesh = scene.mMeshes[m];
-        if (!mesh || !(mesh->mPrimitiveTypes & aiPrimitiveType_TRIANGLE)) continue;
+        if (!mesh || !(mesh->mPrimitiveTypes & aiPrimitiveType_TRIANGLE))
+            continue;
         for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
             const aiVector3D& p = mesh->mVertices[v];
             if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
-                throw ReadFailure{QStringLiteral("vertex %1 of mesh %2 has a coordinate that is not a finite number")
-                                      .arg(v + 1)
-                                      .arg(m + 1)};
+                throw ReadFailure{
+                    QStringLiteral(
+                        "vertex %1 of mesh %2 has a coordinate that is not a finite number")
+                        .arg(v + 1)
+                        .arg(m + 1)};
         }
     }
 
     double scale = options.scale > 0.0 ? options.scale : millimetresPer(options.units);
-    if (!std::isfinite(scale) || scale <= 0.0) throw ReadFailure{QStringLiteral("scale must be a positive number")};
+    if (!std::isfinite(scale) || scale <= 0.0)
+        throw ReadFailure{QStringLiteral("scale must be a positive number")};
     Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();
-    static const QStringList yUpFormats = {"glb", "gltf", "x3d", "x3db", "x3dv", "3ds", "dae", "zae"};
+    static const QStringList yUpFormats = {"glb",  "gltf", "x3d", "x3db",
+                                           "x3dv", "3ds",  "dae", "zae"};
     const bool yUp = options.yUpToZUp && yUpFormats.contains(extension);
-    if (yUp) axes << 1, 0, 0, 0, 0, -1, 0, 1, 0; // y-up -> z-up: (x, y, z) -> (x, -z, y)
+    if (yUp)
+        axes << 1, 0, 0, 0, 0, -1, 0, 1, 0; // y-up -> z-up: (x, y, z) -> (x, -z, y)
 
-    // Walk the node tree (iteratively, depth-limited), instancing each mesh with its world transform.
+    // Walk the node tree (iteratively, depth-limited), instancing each mesh with its world
+    // transform.
     struct Item {
         const aiNode* node;
         aiMatrix4x4 transform;
         int depth;
     };
     std::vector<Item> stack;
-    if (scene.mRootNode) stack.push_back({scene.mRootNode, scene.mRootNode->mTransformation, 0});
+    if (scene.mRootNode)
+        stack.push_back({scene.mRootNode, scene.mRootNode->mTransformation, 0});
     sweep::TriangleMesh& out = result.mesh;
     std::vector<Eigen::Vector3d> generated;
     while (!stack.empty()) {
         const Item item = stack.back();
         stack.pop_back();
-        if (item.depth > 256) throw ReadFailure{QStringLiteral("node tree deeper than 256 levels")};
+        if (item.depth > 256)
+            throw ReadFailure{QStringLiteral("node tree deeper than 256 levels")};
         const aiMatrix4x4& t = item.transform;
         Eigen::Matrix4d world;
-        world << t.a1, t.a2, t.a3, t.a4, t.b1, t.b2, t.b3, t.b4, t.c1, t.c2, t.c3, t.c4, t.d1, t.d2, t.d3, t.d4;
+        world << t.a1, t.a2, t.a3, t.a4, t.b1, t.b2, t.b3, t.b4, t.c1, t.c2, t.c3, t.c4, t.d1, t.d2,
+            t.d3, t.d4;
         const Eigen::Matrix3d linear = world.topLeftCorner<3, 3>();
         const Eigen::Vector3d offset = world.topRightCorner<3, 1>();
         Eigen::Matrix3d normalMatrix = linear.inverse().transpose();
-        if (!normalMatrix.allFinite()) normalMatrix = Eigen::Matrix3d::Identity();
+        if (!normalMatrix.allFinite())
+            normalMatrix = Eigen::Matrix3d::Identity();
         const bool mirrored = linear.determinant() < 0.0;
         for (unsigned k = 0; k < item.node->mNumMeshes; ++k) {
             const unsigned index = item.node->mMeshes[k];
-            if (index >= scene.mNumMeshes) continue;
+            if (index >= scene.mNumMeshes)
+                continue;
             const aiMesh* mesh = scene.mMeshes[index];
-            if (!mesh || !(mesh->mPrimitiveTypes & aiPrimitiveType_TRIANGLE) || mesh->mNumFaces == 0) continue;
+            if (!mesh || !(mesh->mPrimitiveTypes & aiPrimitiveType_TRIANGLE) ||
+                mesh->mNumFaces == 0)
+                continue;
             triangles += mesh->mNumFaces;
             if (triangles > options.maxTriangles)
-                throw ReadFailure{QStringLiteral("mesh has more than %1 triangles").arg(options.maxTriangles)};
+                throw ReadFailure{
+                    QStringLiteral("mesh has more than %1 triangles").arg(options.maxTriangles)};
             ++result.sourceMeshCount;
             const auto base = static_cast<std::uint32_t>(out.vertexCount());
-            if (!mesh->mNormals) computeNormals(*mesh, generated);
+            if (!mesh->mNormals)
+                computeNormals(*mesh, generated);
             for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
                 const aiVector3D& p = mesh->mVertices[v];
-                const Eigen::Vector3d q = axes * (scale * (linear * Eigen::Vector3d(p.x, p.y, p.z) + offset));
+                const Eigen::Vector3d q =
+                    axes * (scale * (linear * Eigen::Vector3d(p.x, p.y, p.z) + offset));
                 if (!q.allFinite())
-                    throw ReadFailure{QStringLiteral("a vertex is not finite after the node transforms and scale")};
-                Eigen::Vector3d n = mesh->mNormals ? Eigen::Vector3d(mesh->mNormals[v].x, mesh->mNormals[v].y,
-                                                                     mesh->mNormals[v].z)
-                                                   : generated[v];
+                    throw ReadFailure{QStringLiteral(
+                        "a vertex is not finite after the node transforms and scale")};
+                Eigen::Vector3d n = mesh->mNormals
+                                        ? Eigen::Vector3d(mesh->mNormals[v].x, mesh->mNormals[v].y,
+                                                          mesh->mNormals[v].z)
+                                        : generated[v];
                 n = axes * (normalMatrix * n);
                 n = (n.allFinite() && n.norm() > 0.0) ? n.normalized() : Eigen::Vector3d::UnitZ();
                 for (int c = 0; c < 3; ++c) {
@@ -326,7 +380,8 @@ MeshReadResult finish(const aiScene& scene, const ReadMeshOptions& options, cons
             }
             for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
                 const aiFace& face = mesh->mFaces[f];
-                if (face.mNumIndices != 3) continue; // SortByPType leaves only triangles here
+                if (face.mNumIndices != 3)
+                    continue; // SortByPType leaves only triangles here
                 for (unsigned c = 0; c < 3; ++c) {
                     const unsigned corner = mirrored ? 2 - c : c; // keep outward orientation
                     if (face.mIndices[corner] >= mesh->mNumVertices)
@@ -340,28 +395,34 @@ MeshReadResult finish(const aiScene& scene, const ReadMeshOptions& options, cons
                 stack.push_back({child, item.transform * child->mTransformation, item.depth + 1});
     }
     result.triangleCount = out.triangleCount();
-    if (result.triangleCount == 0) throw ReadFailure{QStringLiteral("file holds no triangles")};
+    if (result.triangleCount == 0)
+        throw ReadFailure{QStringLiteral("file holds no triangles")};
     // One vertex per face corner (Assimp's OBJ reader, STL) would triple a mesh and meet the
     // mesh-part vertex limit long before its triangle limit.
     const VertexJoin join = joinIdenticalVertices(out, sweep::kMaxMeshVertices);
     if (join.attributesDropped)
-        result.warnings << QStringLiteral("more vertices with their own normals than a mesh part holds (%1): joined by "
-                                          "position into %2, without the file's normals")
-                               .arg(sweep::kMaxMeshVertices)
-                               .arg(join.after);
+        result.warnings
+            << QStringLiteral(
+                   "more vertices with their own normals than a mesh part holds (%1): joined by "
+                   "position into %2, without the file's normals")
+                   .arg(sweep::kMaxMeshVertices)
+                   .arg(join.after);
 
     result.topology = checkTopology(out, options.weldTolerance);
     result.closed = result.topology.closed();
     result.consistentlyOriented = result.topology.consistentlyOriented();
     if (!options.allowOpen) {
         const QString problem = solidProblem(result);
-        if (!problem.isEmpty()) throw ReadFailure{problem};
+        if (!problem.isEmpty())
+            throw ReadFailure{problem};
     }
     if (result.closed && result.consistentlyOriented) {
         double volume = sweep::computeMassProperties(out, 1.0).volume;
         if (volume < 0.0) {
-            for (std::size_t t = 0; t < out.triangleCount(); ++t) std::swap(out.indices[3 * t + 1], out.indices[3 * t + 2]);
-            for (float& n : out.normals) n = -n;
+            for (std::size_t t = 0; t < out.triangleCount(); ++t)
+                std::swap(out.indices[3 * t + 1], out.indices[3 * t + 2]);
+            for (float& n : out.normals)
+                n = -n;
             result.flipped = true;
             result.warnings << QStringLiteral("mesh was inside out: triangles reversed");
             volume = -volume;
@@ -373,9 +434,9 @@ MeshReadResult finish(const aiScene& scene, const ReadMeshOptions& options, cons
 
 /// The formats read unless ReadMeshOptions::anyFormat: the ones the project tests. The rest of
 /// Assimp's ~50 importers (game and legacy formats) stay out of reach of untrusted files.
-const std::set<std::string>& readableExtensions()
-{
-    static const std::set<std::string> extensions = {"obj", "stl", "ply", "off", "3ds", "gltf", "glb", "dae", "x3d", "x3db"};
+const std::set<std::string>& readableExtensions() {
+    static const std::set<std::string> extensions = {"obj",  "stl", "ply", "off", "3ds",
+                                                     "gltf", "glb", "dae", "x3d", "x3db"};
     return extensions;
 }
 
@@ -388,8 +449,7 @@ public:
     void Close(Assimp::IOStream* stream) override { delete stream; }
 };
 
-void configure(Assimp::Importer& importer, const ReadMeshOptions& options)
-{
+void configure(Assimp::Importer& importer, const ReadMeshOptions& options) {
     if (!options.anyFormat) {
         // Unregistered importers are not deleted by the Importer: delete them here.
         for (std::size_t i = importer.GetImporterCount(); i-- > 0;) {
@@ -399,154 +459,186 @@ void configure(Assimp::Importer& importer, const ReadMeshOptions& options)
             if (desc && desc->mFileExtensions) {
                 const QList<QByteArray> exts = QByteArray(desc->mFileExtensions).split(' ');
                 for (const QByteArray& ext : exts)
-                    if (readableExtensions().count(ext.trimmed().toLower().toStdString())) keep = true;
+                    if (readableExtensions().count(ext.trimmed().toLower().toStdString()))
+                        keep = true;
             }
-            if (!keep && loader && importer.UnregisterLoader(loader) == aiReturn_SUCCESS) delete loader;
+            if (!keep && loader && importer.UnregisterLoader(loader) == aiReturn_SUCCESS)
+                delete loader;
         }
     }
     // Points and lines are not surfaces: SortByPType drops them.
-    importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+    importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
+                                aiPrimitiveType_POINT | aiPrimitiveType_LINE);
     importer.SetPropertyBool(AI_CONFIG_IMPORT_NO_SKELETON_MESHES, true);
 }
 
-void checkFormat(const QString& extension, const ReadMeshOptions& options)
-{
-    if (options.anyFormat || extension.isEmpty()) return; // no extension: the kept importers sniff the content
+void checkFormat(const QString& extension, const ReadMeshOptions& options) {
+    if (options.anyFormat || extension.isEmpty())
+        return; // no extension: the kept importers sniff the content
     if (!readableExtensions().count(extension.toStdString()))
-        throw ReadFailure{QStringLiteral("'.%1' is not a mesh format read here (obj, stl, ply, off, 3ds, gltf, glb, dae, x3d)")
+        throw ReadFailure{QStringLiteral("'.%1' is not a mesh format read here (obj, stl, ply, "
+                                         "off, 3ds, gltf, glb, dae, x3d)")
                               .arg(extension)};
 }
 
-QStringList missingMaterialLibraries(const QString& path)
-{
+QStringList missingMaterialLibraries(const QString& path) {
     QStringList warnings;
     QFile file(path);
-    if (!file.open(QIODevice::ReadOnly)) return warnings;
+    if (!file.open(QIODevice::ReadOnly))
+        return warnings;
     const QDir folder = QFileInfo(path).absoluteDir();
     // mtllib lines sit near the top of an OBJ; look at the first 4 MB only.
     const QByteArray head = file.read(4 * 1024 * 1024);
     for (const QByteArray& raw : head.split('\n')) {
         const QByteArray line = raw.trimmed();
-        if (!line.startsWith("mtllib")) continue;
+        if (!line.startsWith("mtllib"))
+            continue;
         const QString name = QString::fromUtf8(line.mid(6)).trimmed();
         if (!name.isEmpty() && !QFileInfo::exists(folder.filePath(name)))
-            warnings << QStringLiteral("material library '%1' not found: default material used").arg(name);
+            warnings << QStringLiteral("material library '%1' not found: default material used")
+                            .arg(name);
     }
     return warnings;
 }
 
 } // namespace
 
-std::optional<LengthUnit> lengthUnitFromName(const QString& name)
-{
+std::optional<LengthUnit> lengthUnitFromName(const QString& name) {
     const QString n = name.trimmed().toLower();
-    if (n == QLatin1String("mm")) return LengthUnit::Millimetre;
-    if (n == QLatin1String("cm")) return LengthUnit::Centimetre;
-    if (n == QLatin1String("m")) return LengthUnit::Metre;
-    if (n == QLatin1String("in") || n == QLatin1String("inch")) return LengthUnit::Inch;
+    if (n == QLatin1String("mm"))
+        return LengthUnit::Millimetre;
+    if (n == QLatin1String("cm"))
+        return LengthUnit::Centimetre;
+    if (n == QLatin1String("m"))
+        return LengthUnit::Metre;
+    if (n == QLatin1String("in") || n == QLatin1String("inch"))
+        return LengthUnit::Inch;
     return std::nullopt;
 }
 
-QString solidProblem(const MeshReadResult& result)
-{
+QString solidProblem(const MeshReadResult& result) {
     if (!result.closed) {
-        QString message = QStringLiteral("mesh is not closed: %1 open edges").arg(result.topology.openEdges);
+        QString message =
+            QStringLiteral("mesh is not closed: %1 open edges").arg(result.topology.openEdges);
         if (result.topology.nonManifoldEdges > 0)
-            message += QStringLiteral(", %1 edges shared by more than two triangles").arg(result.topology.nonManifoldEdges);
+            message += QStringLiteral(", %1 edges shared by more than two triangles")
+                           .arg(result.topology.nonManifoldEdges);
         return message;
     }
     if (!result.consistentlyOriented)
-        return QStringLiteral("mesh is not consistently oriented: %1 edges run the same way in both their triangles")
+        return QStringLiteral("mesh is not consistently oriented: %1 edges run the same way in "
+                              "both their triangles")
             .arg(result.topology.misorientedEdges);
     return {};
 }
 
-void scaleMeshRead(MeshReadResult& result, double factor)
-{
-    if (!std::isfinite(factor) || factor <= 0.0 || factor == 1.0) return;
-    for (float& p : result.mesh.positions) p = static_cast<float>(p * factor);
+void scaleMeshRead(MeshReadResult& result, double factor) {
+    if (!std::isfinite(factor) || factor <= 0.0 || factor == 1.0)
+        return;
+    for (float& p : result.mesh.positions)
+        p = static_cast<float>(p * factor);
     result.volumeMm3 *= factor * factor * factor;
 }
 
-double millimetresPer(LengthUnit unit)
-{
+double millimetresPer(LengthUnit unit) {
     switch (unit) {
-    case LengthUnit::Millimetre: return 1.0;
-    case LengthUnit::Centimetre: return 10.0;
-    case LengthUnit::Metre: return 1000.0;
-    case LengthUnit::Inch: return 25.4;
+    case LengthUnit::Millimetre:
+        return 1.0;
+    case LengthUnit::Centimetre:
+        return 10.0;
+    case LengthUnit::Metre:
+        return 1000.0;
+    case LengthUnit::Inch:
+        return 25.4;
     }
     return 1.0;
 }
 
-std::optional<MeshReadResult> readMeshFromMemory(const char* data, std::size_t size, const char* formatHint,
-                                                 const ReadMeshOptions& options, QString* error)
-{
+std::optional<MeshReadResult> readMeshFromMemory(const char* data, std::size_t size,
+                                                 const char* formatHint,
+                                                 const ReadMeshOptions& options, QString* error) {
     const QString hint = formatHint ? QString::fromLatin1(formatHint).toLower() : QString();
     try {
-        if (!data || size == 0) throw ReadFailure{QStringLiteral("file is empty")};
+        if (!data || size == 0)
+            throw ReadFailure{QStringLiteral("file is empty")};
         if (size > options.maxFileBytes)
-            throw ReadFailure{QStringLiteral("file is %1, over the %2 limit").arg(megabytes(size), megabytes(options.maxFileBytes))};
-        if (hint == QLatin1String("stl")) checkBinaryStl(data, size, size);
+            throw ReadFailure{QStringLiteral("file is %1, over the %2 limit")
+                                  .arg(megabytes(size), megabytes(options.maxFileBytes))};
+        if (hint == QLatin1String("stl"))
+            checkBinaryStl(data, size, size);
         checkDeclaredCounts(data, size, size, options);
         checkFormat(hint, options);
         Assimp::Importer importer;
         importer.SetIOHandler(new NoFiles); // the importer owns it
         configure(importer, options);
         const QByteArray hintBytes = hint.toLatin1();
-        const aiScene& scene =
-            postProcess(importer, importer.ReadFileFromMemory(data, size, kReadFlags, hintBytes.constData()));
+        const aiScene& scene = postProcess(
+            importer, importer.ReadFileFromMemory(data, size, kReadFlags, hintBytes.constData()));
         MeshReadResult result = finish(scene, options, hint);
         result.format = importerName(importer, hint);
         result.source = QStringLiteral("memory");
         return result;
     } catch (const ReadFailure& failure) {
-        if (error) *error = failure.message;
+        if (error)
+            *error = failure.message;
     } catch (const std::bad_alloc&) {
-        if (error) *error = QStringLiteral("out of memory reading the mesh");
+        if (error)
+            *error = QStringLiteral("out of memory reading the mesh");
     } catch (const std::exception& e) {
-        if (error) *error = QStringLiteral("cannot read mesh: %1").arg(oneLine(QString::fromLocal8Bit(e.what())));
+        if (error)
+            *error = QStringLiteral("cannot read mesh: %1")
+                         .arg(oneLine(QString::fromLocal8Bit(e.what())));
     }
     return std::nullopt;
 }
 
-std::optional<MeshReadResult> readMesh(const QString& path, const ReadMeshOptions& options, QString* error)
-{
+std::optional<MeshReadResult> readMesh(const QString& path, const ReadMeshOptions& options,
+                                       QString* error) {
     auto fail = [&](const QString& message) -> std::optional<MeshReadResult> {
-        if (error) *error = QStringLiteral("%1: %2").arg(path, message);
+        if (error)
+            *error = QStringLiteral("%1: %2").arg(path, message);
         return std::nullopt;
     };
     const QFileInfo info(path);
-    if (!info.exists()) return fail(QStringLiteral("no such file"));
-    if (info.isDir()) return fail(QStringLiteral("is a folder, not a mesh file"));
+    if (!info.exists())
+        return fail(QStringLiteral("no such file"));
+    if (info.isDir())
+        return fail(QStringLiteral("is a folder, not a mesh file"));
     const auto size = static_cast<std::uint64_t>(info.size());
-    if (size == 0) return fail(QStringLiteral("file is empty"));
+    if (size == 0)
+        return fail(QStringLiteral("file is empty"));
     if (size > options.maxFileBytes)
-        return fail(QStringLiteral("file is %1, over the %2 limit").arg(megabytes(size), megabytes(options.maxFileBytes)));
+        return fail(QStringLiteral("file is %1, over the %2 limit")
+                        .arg(megabytes(size), megabytes(options.maxFileBytes)));
     const QString extension = info.suffix().toLower();
     try {
         QFile file(path);
-        if (!file.open(QIODevice::ReadOnly)) return fail(file.errorString());
+        if (!file.open(QIODevice::ReadOnly))
+            return fail(file.errorString());
         const QByteArray head = file.read(65536);
-        if (extension == QLatin1String("stl")) checkBinaryStl(head.constData(), static_cast<std::size_t>(head.size()), size);
+        if (extension == QLatin1String("stl"))
+            checkBinaryStl(head.constData(), static_cast<std::size_t>(head.size()), size);
         checkDeclaredCounts(head.constData(), static_cast<std::size_t>(head.size()), size, options);
         checkFormat(extension, options);
         file.close();
         Assimp::Importer importer;
         configure(importer, options);
-        const aiScene& scene =
-            postProcess(importer, importer.ReadFile(QFile::encodeName(info.absoluteFilePath()).toStdString(), kReadFlags));
+        const aiScene& scene = postProcess(
+            importer, importer.ReadFile(QFile::encodeName(info.absoluteFilePath()).toStdString(),
+                                        kReadFlags));
         MeshReadResult result = finish(scene, options, extension);
         result.format = importerName(importer, extension);
         result.source = path;
-        if (extension == QLatin1String("obj")) result.warnings << missingMaterialLibraries(path);
+        if (extension == QLatin1String("obj"))
+            result.warnings << missingMaterialLibraries(path);
         return result;
     } catch (const ReadFailure& failure) {
         return fail(failure.message);
     } catch (const std::bad_alloc&) {
         return fail(QStringLiteral("out of memory reading the mesh"));
     } catch (const std::exception& e) {
-        return fail(QStringLiteral("cannot read mesh: %1").arg(oneLine(QString::fromLocal8Bit(e.what()))));
+        return fail(
+            QStringLiteral("cannot read mesh: %1").arg(oneLine(QString::fromLocal8Bit(e.what()))));
     }
 }
 

@@ -1,7 +1,7 @@
-// DerivedCache: the Document's private bookkeeping — id -> position lookups, who-is-attached-to-whom
-// lists (rebuilt lazily after structural edits), and the derived geometry entries with their
-// staleness flags: the swept solid per hoop (local coordinates), holes per sector (local and
-// world), hole pairs and world strings per stringing. Not part of the public API.
+// DerivedCache: the Document's private bookkeeping — id -> position lookups,
+// who-is-attached-to-whom lists (rebuilt lazily after structural edits), and the derived geometry
+// entries with their staleness flags: the swept solid per hoop (local coordinates), holes per
+// sector (local and world), hole pairs and world strings per stringing. Not part of the public API.
 #pragma once
 
 #include "model/Document.h"

@@ -61,6 +61,7 @@ private:
 };
 
 /// Reads [x, y, z] (or [u, v] when size is 2) at `path` into out; reports problems.
-bool readNumbers(JsonErrors& errors, const QJsonValue& value, const QString& path, int size, double* out);
+bool readNumbers(JsonErrors& errors, const QJsonValue& value, const QString& path, int size,
+                 double* out);
 
 } // namespace model

@@ -42,16 +42,15 @@ inline const std::pair<SectorDirection, const char*> directions[] = {
 };
 
 template <class Enum, size_t N>
-QString nameOf(const std::pair<Enum, const char*> (&table)[N], Enum value)
-{
+QString nameOf(const std::pair<Enum, const char*> (&table)[N], Enum value) {
     for (const auto& entry : table)
-        if (entry.first == value) return QString::fromLatin1(entry.second);
+        if (entry.first == value)
+            return QString::fromLatin1(entry.second);
     return {};
 }
 
 template <class Enum, size_t N>
-bool valueOf(const std::pair<Enum, const char*> (&table)[N], const QString& name, Enum* value)
-{
+bool valueOf(const std::pair<Enum, const char*> (&table)[N], const QString& name, Enum* value) {
     for (const auto& entry : table)
         if (name == QLatin1String(entry.second)) {
             *value = entry.first;
@@ -60,11 +59,10 @@ bool valueOf(const std::pair<Enum, const char*> (&table)[N], const QString& name
     return false;
 }
 
-template <class Enum, size_t N>
-QString allNames(const std::pair<Enum, const char*> (&table)[N])
-{
+template <class Enum, size_t N> QString allNames(const std::pair<Enum, const char*> (&table)[N]) {
     QStringList names;
-    for (const auto& entry : table) names << QString::fromLatin1(entry.second);
+    for (const auto& entry : table)
+        names << QString::fromLatin1(entry.second);
     return names.join(", ");
 }
 

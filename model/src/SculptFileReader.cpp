@@ -20,26 +20,29 @@ namespace model {
 namespace {
 
 template <class Enum, size_t N>
-Enum readEnum(JsonObjectReader& object, const QString& key, const std::pair<Enum, const char*> (&table)[N],
-              Enum fallback, bool required, JsonErrors& errors)
-{
+Enum readEnum(JsonObjectReader& object, const QString& key,
+              const std::pair<Enum, const char*> (&table)[N], Enum fallback, bool required,
+              JsonErrors& errors) {
     const QJsonValue v = object.value(key, required);
-    if (v.isUndefined()) return fallback;
+    if (v.isUndefined())
+        return fallback;
     Enum value = fallback;
     if (!v.isString() || !file_names::valueOf(table, v.toString(), &value))
-        errors.add(object.pathOf(key), QStringLiteral("expected one of %1, got %2")
-                                           .arg(file_names::allNames(table),
-                                                v.isString() ? "\"" + v.toString() + "\"" : jsonTypeName(v)));
+        errors.add(object.pathOf(key),
+                   QStringLiteral("expected one of %1, got %2")
+                       .arg(file_names::allNames(table),
+                            v.isString() ? "\"" + v.toString() + "\"" : jsonTypeName(v)));
     return value;
 }
 
 /// The "points" array of a curve or profile: at most `limit` points of Point's dimension.
 template <class Point>
-void readPoints(JsonObjectReader& o, JsonErrors& errors, int limit, std::vector<Point>& out)
-{
+void readPoints(JsonObjectReader& o, JsonErrors& errors, int limit, std::vector<Point>& out) {
     const QJsonArray points = o.array("points");
     if (points.size() > limit) {
-        errors.add(o.pathOf("points"), QStringLiteral("too many points (%1, at most %2)").arg(points.size()).arg(limit));
+        errors.add(
+            o.pathOf("points"),
+            QStringLiteral("too many points (%1, at most %2)").arg(points.size()).arg(limit));
         return;
     }
     for (int i = 0; i < points.size(); ++i) {
@@ -50,11 +53,11 @@ void readPoints(JsonObjectReader& o, JsonErrors& errors, int limit, std::vector<
     }
 }
 
-sweep::CurveSpec readCurve(JsonErrors& errors, const QJsonValue& value, const QString& path)
-{
+sweep::CurveSpec readCurve(JsonErrors& errors, const QJsonValue& value, const QString& path) {
     sweep::CurveSpec c;
     JsonObjectReader o(errors, value, path);
-    if (!o.valid()) return c;
+    if (!o.valid())
+        return c;
     c.kind = readEnum(o, "kind", file_names::curveKinds, c.kind, true, errors);
     c.width = o.number("width", c.width);
     c.height = o.number("height", c.height);
@@ -67,11 +70,11 @@ sweep::CurveSpec readCurve(JsonErrors& errors, const QJsonValue& value, const QS
     return c;
 }
 
-sweep::ProfileSpec readProfile(JsonErrors& errors, const QJsonValue& value, const QString& path)
-{
+sweep::ProfileSpec readProfile(JsonErrors& errors, const QJsonValue& value, const QString& path) {
     sweep::ProfileSpec p;
     JsonObjectReader o(errors, value, path);
-    if (!o.valid()) return p;
+    if (!o.valid())
+        return p;
     p.kind = readEnum(o, "kind", file_names::profileKinds, p.kind, true, errors);
     p.width = o.number("width", p.width);
     p.height = o.number("height", p.height);
@@ -87,13 +90,15 @@ sweep::ProfileSpec readProfile(JsonErrors& errors, const QJsonValue& value, cons
 /// One base64 array of `count` little-endian 4-byte values ("positions": float32, "indices":
 /// uint32). Reports bad base64 and a byte count that does not match.
 template <class T>
-bool readBinaryArray(JsonObjectReader& o, JsonErrors& errors, const QString& key, qint64 count, std::vector<T>& out)
-{
+bool readBinaryArray(JsonObjectReader& o, JsonErrors& errors, const QString& key, qint64 count,
+                     std::vector<T>& out) {
     static_assert(sizeof(T) == 4);
     const QJsonValue v = o.value(key, true);
-    if (v.isUndefined()) return false;
+    if (v.isUndefined())
+        return false;
     if (!v.isString()) {
-        errors.add(o.pathOf(key), QStringLiteral("expected a base64 string, got %1").arg(jsonTypeName(v)));
+        errors.add(o.pathOf(key),
+                   QStringLiteral("expected a base64 string, got %1").arg(jsonTypeName(v)));
         return false;
     }
     const QByteArray text = v.toString().toLatin1();
@@ -101,19 +106,27 @@ bool readBinaryArray(JsonObjectReader& o, JsonErrors& errors, const QString& key
     // base64 is 4 characters per 3 bytes (padded): refuse a wrong length before decoding.
     const qint64 expectedChars = (expectedBytes + 2) / 3 * 4;
     if (text.size() != expectedChars) {
-        errors.add(o.pathOf(key), QStringLiteral("holds %1 base64 characters, but %2 values need %3 "
-                                                 "(the count does not match the data)")
-                                      .arg(text.size()).arg(count).arg(expectedChars));
+        errors.add(o.pathOf(key),
+                   QStringLiteral("holds %1 base64 characters, but %2 values need %3 "
+                                  "(the count does not match the data)")
+                       .arg(text.size())
+                       .arg(count)
+                       .arg(expectedChars));
         return false;
     }
-    const auto decoded = QByteArray::fromBase64Encoding(text, QByteArray::AbortOnBase64DecodingErrors);
+    const auto decoded =
+        QByteArray::fromBase64Encoding(text, QByteArray::AbortOnBase64DecodingErrors);
     if (!decoded) {
         errors.add(o.pathOf(key), QStringLiteral("is not valid base64"));
         return false;
     }
     if (decoded.decoded.size() != expectedBytes) {
-        errors.add(o.pathOf(key), QStringLiteral("decodes to %1 bytes, but %2 values need %3 (the count does not "
-                                                 "match the data)").arg(decoded.decoded.size()).arg(count).arg(expectedBytes));
+        errors.add(o.pathOf(key),
+                   QStringLiteral("decodes to %1 bytes, but %2 values need %3 (the count does not "
+                                  "match the data)")
+                       .arg(decoded.decoded.size())
+                       .arg(count)
+                       .arg(expectedBytes));
         return false;
     }
     out.resize(std::size_t(count));
@@ -127,20 +140,23 @@ bool readBinaryArray(JsonObjectReader& o, JsonErrors& errors, const QString& key
 
 /// The "mesh" block of a mesh part: counts first (bounded, so a huge claim allocates nothing),
 /// then the two arrays. Values (finite, indices in range, closed) are checked by checkShape.
-std::shared_ptr<const sweep::TriangleMesh> readMesh(JsonErrors& errors, const QJsonValue& value, const QString& path,
-                                                    HoopShape& shape)
-{
+std::shared_ptr<const sweep::TriangleMesh> readMesh(JsonErrors& errors, const QJsonValue& value,
+                                                    const QString& path, HoopShape& shape) {
     JsonObjectReader o(errors, value, path);
-    if (!o.valid()) return nullptr;
+    if (!o.valid())
+        return nullptr;
     shape.meshSource = o.string("source", {});
     shape.meshUnits = o.string("source_units", QStringLiteral("mm"));
     const QJsonValue vc = o.value("vertex_count", true), tc = o.value("triangle_count", true);
     auto count = [&](const QJsonValue& v, const char* key, std::size_t limit) -> qint64 {
-        if (v.isUndefined()) return -1;
+        if (v.isUndefined())
+            return -1;
         const double d = v.toDouble(-1.0);
         if (!v.isDouble() || d != std::floor(d) || d < 4 || d > double(limit)) {
-            errors.add(o.pathOf(key), QStringLiteral("must be an integer in [4, %1] (got %2)")
-                                          .arg(limit).arg(v.isDouble() ? QString::number(d, 'g', 17) : jsonTypeName(v)));
+            errors.add(o.pathOf(key),
+                       QStringLiteral("must be an integer in [4, %1] (got %2)")
+                           .arg(limit)
+                           .arg(v.isDouble() ? QString::number(d, 'g', 17) : jsonTypeName(v)));
             return -1;
         }
         return qint64(d);
@@ -155,15 +171,16 @@ std::shared_ptr<const sweep::TriangleMesh> readMesh(JsonErrors& errors, const QJ
     auto mesh = std::make_shared<sweep::TriangleMesh>();
     const bool positionsOk = readBinaryArray(o, errors, "positions", 3 * vertices, mesh->positions);
     const bool indicesOk = readBinaryArray(o, errors, "indices", 3 * triangles, mesh->indices);
-    if (!positionsOk || !indicesOk) return nullptr;
+    if (!positionsOk || !indicesOk)
+        return nullptr;
     return mesh;
 }
 
-Hoop readHoop(JsonErrors& errors, const QJsonValue& value, const QString& path)
-{
+Hoop readHoop(JsonErrors& errors, const QJsonValue& value, const QString& path) {
     Hoop h;
     JsonObjectReader o(errors, value, path);
-    if (!o.valid()) return h;
+    if (!o.valid())
+        return h;
     h.id = HoopId(o.id("id"));
     h.name = o.string("name", {});
     h.fromFreehand = o.boolean("freehand", false);
@@ -174,13 +191,15 @@ Hoop readHoop(JsonErrors& errors, const QJsonValue& value, const QString& path)
         h.pose.position = p.vec3("position", Vec3::Zero());
         if (const QJsonValue rotation = p.value("rotation", false); !rotation.isUndefined()) {
             JsonObjectReader r(errors, rotation, p.pathOf("rotation"));
-            h.pose.rotation = Eigen::Quaterniond(r.number("w", 1.0, true), r.number("x", 0.0, true),
-                                                 r.number("y", 0.0, true), r.number("z", 0.0, true));
+            h.pose.rotation =
+                Eigen::Quaterniond(r.number("w", 1.0, true), r.number("x", 0.0, true),
+                                   r.number("y", 0.0, true), r.number("z", 0.0, true));
         }
     }
     // A mesh part (format version 2) has a "mesh" block instead of a curve and profile.
     const QJsonValue mesh = o.value("mesh", false);
-    if (!mesh.isUndefined()) h.shape.mesh = readMesh(errors, mesh, o.pathOf("mesh"), h.shape);
+    if (!mesh.isUndefined())
+        h.shape.mesh = readMesh(errors, mesh, o.pathOf("mesh"), h.shape);
     const bool needsCurve = mesh.isUndefined();
     if (const QJsonValue curve = o.value("curve", needsCurve); !curve.isUndefined())
         h.shape.curve = readCurve(errors, curve, o.pathOf("curve"));
@@ -191,17 +210,18 @@ Hoop readHoop(JsonErrors& errors, const QJsonValue& value, const QString& path)
         h.shape.sweep.chordTolerance = s.number("chord_tolerance", h.shape.sweep.chordTolerance);
         h.shape.sweep.minSamples = s.integer("min_samples", h.shape.sweep.minSamples);
         h.shape.sweep.maxSamples = s.integer("max_samples", h.shape.sweep.maxSamples);
-        h.shape.sweep.caps = readEnum(s, "caps", file_names::capStyles, h.shape.sweep.caps, false, errors);
+        h.shape.sweep.caps =
+            readEnum(s, "caps", file_names::capStyles, h.shape.sweep.caps, false, errors);
         h.shape.sweep.up = s.vec3("up", h.shape.sweep.up);
     }
     return h;
 }
 
-Sector readSector(JsonErrors& errors, const QJsonValue& value, const QString& path)
-{
+Sector readSector(JsonErrors& errors, const QJsonValue& value, const QString& path) {
     Sector s;
     JsonObjectReader o(errors, value, path);
-    if (!o.valid()) return s;
+    if (!o.valid())
+        return s;
     s.id = SectorId(o.id("id"));
     s.name = o.string("name", {});
     s.hoop = HoopId(o.id("hoop"));
@@ -213,11 +233,11 @@ Sector readSector(JsonErrors& errors, const QJsonValue& value, const QString& pa
     return s;
 }
 
-Stringing readStringing(JsonErrors& errors, const QJsonValue& value, const QString& path)
-{
+Stringing readStringing(JsonErrors& errors, const QJsonValue& value, const QString& path) {
     Stringing s;
     JsonObjectReader o(errors, value, path);
-    if (!o.valid()) return s;
+    if (!o.valid())
+        return s;
     s.id = StringingId(o.id("id"));
     s.name = o.string("name", {});
     s.from = SectorId(o.id("from"));
@@ -246,11 +266,11 @@ Stringing readStringing(JsonErrors& errors, const QJsonValue& value, const QStri
     return s;
 }
 
-Hook readHook(JsonErrors& errors, const QJsonValue& value, const QString& path)
-{
+Hook readHook(JsonErrors& errors, const QJsonValue& value, const QString& path) {
     Hook h;
     JsonObjectReader o(errors, value, path);
-    if (!o.valid()) return h;
+    if (!o.valid())
+        return h;
     h.id = HookId(o.id("id"));
     h.name = o.string("name", {});
     h.position = o.vec3("position", h.position, true);
@@ -262,13 +282,14 @@ Hook readHook(JsonErrors& errors, const QJsonValue& value, const QString& path)
     if (kind == QLatin1String("pin"))
         h.kind = HookKind::Pin;
     else if (kind != QLatin1String("rope"))
-        errors.add(path + ".kind", QStringLiteral("must be \"rope\" or \"pin\", not \"%1\"").arg(kind));
+        errors.add(path + ".kind",
+                   QStringLiteral("must be \"rope\" or \"pin\", not \"%1\"").arg(kind));
     return h;
 }
 
 template <class T, class F>
-std::vector<T> readList(JsonErrors& errors, JsonObjectReader& root, const QString& key, F readItem)
-{
+std::vector<T> readList(JsonErrors& errors, JsonObjectReader& root, const QString& key,
+                        F readItem) {
     std::vector<T> items;
     const QJsonArray array = root.array(key);
     items.reserve(array.size());
@@ -277,8 +298,7 @@ std::vector<T> readList(JsonErrors& errors, JsonObjectReader& root, const QStrin
     return items;
 }
 
-QString lineAndColumn(const QByteArray& bytes, int offset)
-{
+QString lineAndColumn(const QByteArray& bytes, int offset) {
     int line = 1, column = 1;
     for (int i = 0; i < offset && i < bytes.size(); ++i) {
         if (bytes[i] == '\n') {
@@ -293,49 +313,62 @@ QString lineAndColumn(const QByteArray& bytes, int offset)
 
 } // namespace
 
-SculptFile::ReadResult SculptFile::read(const QByteArray& bytes)
-{
+SculptFile::ReadResult SculptFile::read(const QByteArray& bytes) {
     ReadResult result;
     QJsonParseError parseError;
     const QJsonDocument json = QJsonDocument::fromJson(bytes, &parseError);
     if (parseError.error != QJsonParseError::NoError) {
         result.errors << QStringLiteral("malformed JSON at %1: %2")
-                             .arg(lineAndColumn(bytes, parseError.offset), parseError.errorString());
+                             .arg(lineAndColumn(bytes, parseError.offset),
+                                  parseError.errorString());
         return result;
     }
     JsonErrors errors(maxErrors);
     {
-        JsonObjectReader root(errors, json.isObject() ? QJsonValue(json.object()) : QJsonValue(json.array()), "");
+        JsonObjectReader root(
+            errors, json.isObject() ? QJsonValue(json.object()) : QJsonValue(json.array()), "");
         if (!root.valid()) {
             result.errors = errors.list();
             return result;
         }
         const QString format = root.string("format", {}, true);
         if (errors.empty() && format != QLatin1String(formatName))
-            errors.add("format", QStringLiteral("expected \"%1\", got \"%2\" (not a StringSculpt file)")
-                                     .arg(formatName, format));
+            errors.add("format",
+                       QStringLiteral("expected \"%1\", got \"%2\" (not a StringSculpt file)")
+                           .arg(formatName, format));
         const QJsonValue version = root.value("version", true);
-        if (errors.empty() && (!version.isDouble() || version.toDouble() != std::floor(version.toDouble()) ||
-                               version.toDouble() < 1))
-            errors.add("version", QStringLiteral("expected a positive integer, got %1").arg(jsonTypeName(version)));
+        if (errors.empty() &&
+            (!version.isDouble() || version.toDouble() != std::floor(version.toDouble()) ||
+             version.toDouble() < 1))
+            errors.add(
+                "version",
+                QStringLiteral("expected a positive integer, got %1").arg(jsonTypeName(version)));
         if (errors.empty() && version.toDouble() > formatVersion)
-            errors.add("version", QStringLiteral("this file is format version %1, written by a newer StringSculpt; "
-                                                 "this version reads format version %2 and older — please update")
-                                      .arg(version.toDouble()).arg(formatVersion));
+            errors.add(
+                "version",
+                QStringLiteral("this file is format version %1, written by a newer StringSculpt; "
+                               "this version reads format version %2 and older — please update")
+                    .arg(version.toDouble())
+                    .arg(formatVersion));
         if (!errors.empty()) {
             root.finish();
-            result.errors = errors.list().mid(0, 1); // the envelope is wrong: the rest means nothing
+            result.errors =
+                errors.list().mid(0, 1); // the envelope is wrong: the rest means nothing
             return result;
         }
         if (const QJsonValue scene = root.value("scene", false); !scene.isUndefined()) {
             JsonObjectReader s(errors, scene, "scene");
             const QString units = s.string("units", "mm");
-            if (units != "mm") errors.add("scene.units", QStringLiteral("expected \"mm\", got \"%1\"").arg(units));
-            result.data.scene.gravityMmPerS2 = s.vec3("gravity_mm_s2", result.data.scene.gravityMmPerS2);
-            result.data.scene.groundHeightMm = s.number("ground_height_mm", result.data.scene.groundHeightMm);
-            result.data.scene.fabricationToleranceMm =
-                s.number("fabrication_tolerance_mm", result.data.scene.fabricationToleranceMm); // version 3
-            result.data.scene.groundFriction = s.number("ground_friction", result.data.scene.groundFriction);
+            if (units != "mm")
+                errors.add("scene.units", QStringLiteral("expected \"mm\", got \"%1\"").arg(units));
+            result.data.scene.gravityMmPerS2 =
+                s.vec3("gravity_mm_s2", result.data.scene.gravityMmPerS2);
+            result.data.scene.groundHeightMm =
+                s.number("ground_height_mm", result.data.scene.groundHeightMm);
+            result.data.scene.fabricationToleranceMm = s.number(
+                "fabrication_tolerance_mm", result.data.scene.fabricationToleranceMm); // version 3
+            result.data.scene.groundFriction =
+                s.number("ground_friction", result.data.scene.groundFriction);
         }
         result.data.hoops = readList<Hoop>(errors, root, "hoops", readHoop);
         result.data.sectors = readList<Sector>(errors, root, "sectors", readSector);
@@ -343,15 +376,16 @@ SculptFile::ReadResult SculptFile::read(const QByteArray& bytes)
         result.data.hooks = readList<Hook>(errors, root, "hooks", readHook);
     }
     QStringList problems = errors.list();
-    if (problems.isEmpty()) problems = checkDocument(result.data).mid(0, maxErrors);
+    if (problems.isEmpty())
+        problems = checkDocument(result.data).mid(0, maxErrors);
     result.errors = problems;
     result.ok = problems.isEmpty();
-    if (!result.ok) result.data = {};
+    if (!result.ok)
+        result.data = {};
     return result;
 }
 
-SculptFile::ReadResult SculptFile::readFile(const QString& path)
-{
+SculptFile::ReadResult SculptFile::readFile(const QString& path) {
     QFile file(path);
     if (!file.open(QIODevice::ReadOnly)) {
         ReadResult result;

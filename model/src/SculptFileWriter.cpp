@@ -4,10 +4,10 @@
 #include "SculptFileNames.h"
 #include "model/SculptFile.h"
 
+#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QFileInfo>
 #include <QSaveFile>
 #include <QtEndian>
 
@@ -22,12 +22,14 @@
 namespace model {
 namespace {
 
-QJsonArray vec3(const Vec3& v) { return QJsonArray{v.x(), v.y(), v.z()}; }
+QJsonArray vec3(const Vec3& v) {
+    return QJsonArray{v.x(), v.y(), v.z()};
+}
 
-QJsonObject curveJson(const sweep::CurveSpec& c)
-{
+QJsonObject curveJson(const sweep::CurveSpec& c) {
     QJsonArray points;
-    for (const auto& p : c.points) points.append(vec3(p));
+    for (const auto& p : c.points)
+        points.append(vec3(p));
     return QJsonObject{
         {"kind", file_names::nameOf(file_names::curveKinds, c.kind)},
         {"width", c.width},
@@ -41,10 +43,10 @@ QJsonObject curveJson(const sweep::CurveSpec& c)
     };
 }
 
-QJsonObject profileJson(const sweep::ProfileSpec& p)
-{
+QJsonObject profileJson(const sweep::ProfileSpec& p) {
     QJsonArray points;
-    for (const auto& q : p.points) points.append(QJsonArray{q.x(), q.y()});
+    for (const auto& q : p.points)
+        points.append(QJsonArray{q.x(), q.y()});
     return QJsonObject{
         {"kind", file_names::nameOf(file_names::profileKinds, p.kind)},
         {"width", p.width},
@@ -59,9 +61,7 @@ QJsonObject profileJson(const sweep::ProfileSpec& p)
 }
 
 /// Little-endian 4-byte values (float32 or uint32) as base64.
-template <class T>
-QString base64Of(const std::vector<T>& values)
-{
+template <class T> QString base64Of(const std::vector<T>& values) {
     static_assert(sizeof(T) == 4);
     QByteArray bytes(qsizetype(4 * values.size()), Qt::Uninitialized);
     uchar* out = reinterpret_cast<uchar*>(bytes.data());
@@ -73,8 +73,7 @@ QString base64Of(const std::vector<T>& values)
     return QString::fromLatin1(bytes.toBase64());
 }
 
-QJsonObject hoopJson(const Hoop& h)
-{
+QJsonObject hoopJson(const Hoop& h) {
     const auto& q = h.pose.rotation;
     if (h.shape.mesh) {
         const sweep::TriangleMesh& m = *h.shape.mesh;
@@ -84,8 +83,10 @@ QJsonObject hoopJson(const Hoop& h)
             {"freehand", h.fromFreehand},
             {"colour", h.colour.name(QColor::HexRgb)},
             {"density_g_cm3", h.densityGPerCm3},
-            {"pose", QJsonObject{{"position", vec3(h.pose.position)},
-                                 {"rotation", QJsonObject{{"w", q.w()}, {"x", q.x()}, {"y", q.y()}, {"z", q.z()}}}}},
+            {"pose",
+             QJsonObject{{"position", vec3(h.pose.position)},
+                         {"rotation",
+                          QJsonObject{{"w", q.w()}, {"x", q.x()}, {"y", q.y()}, {"z", q.z()}}}}},
             {"mesh", QJsonObject{{"source", h.shape.meshSource},
                                  {"source_units", h.shape.meshUnits},
                                  {"vertex_count", double(m.vertexCount())},
@@ -100,20 +101,22 @@ QJsonObject hoopJson(const Hoop& h)
         {"freehand", h.fromFreehand},
         {"colour", h.colour.name(QColor::HexRgb)},
         {"density_g_cm3", h.densityGPerCm3},
-        {"pose", QJsonObject{{"position", vec3(h.pose.position)},
-                             {"rotation", QJsonObject{{"w", q.w()}, {"x", q.x()}, {"y", q.y()}, {"z", q.z()}}}}},
+        {"pose",
+         QJsonObject{
+             {"position", vec3(h.pose.position)},
+             {"rotation", QJsonObject{{"w", q.w()}, {"x", q.x()}, {"y", q.y()}, {"z", q.z()}}}}},
         {"curve", curveJson(h.shape.curve)},
         {"profile", profileJson(h.shape.profile)},
-        {"sweep", QJsonObject{{"chord_tolerance", h.shape.sweep.chordTolerance},
-                              {"min_samples", h.shape.sweep.minSamples},
-                              {"max_samples", h.shape.sweep.maxSamples},
-                              {"caps", file_names::nameOf(file_names::capStyles, h.shape.sweep.caps)},
-                              {"up", vec3(h.shape.sweep.up)}}},
+        {"sweep",
+         QJsonObject{{"chord_tolerance", h.shape.sweep.chordTolerance},
+                     {"min_samples", h.shape.sweep.minSamples},
+                     {"max_samples", h.shape.sweep.maxSamples},
+                     {"caps", file_names::nameOf(file_names::capStyles, h.shape.sweep.caps)},
+                     {"up", vec3(h.shape.sweep.up)}}},
     };
 }
 
-QJsonObject sectorJson(const Sector& s)
-{
+QJsonObject sectorJson(const Sector& s) {
     return QJsonObject{
         {"id", double(s.id.value)},
         {"name", s.name},
@@ -126,15 +129,15 @@ QJsonObject sectorJson(const Sector& s)
     };
 }
 
-QJsonObject stringingJson(const Stringing& s)
-{
+QJsonObject stringingJson(const Stringing& s) {
     QJsonObject parameters;
     for (auto it = s.pattern.parameters.begin(); it != s.pattern.parameters.end(); ++it)
         parameters.insert(it.key(), it.value());
     QJsonObject material{{"diameter_mm", s.material.diameterMm},
                          {"stiffness_ea_n", s.material.stiffnessEaN},
                          {"breaking_load_n", s.material.breakingLoadN}};
-    if (s.material.pretensionN != 0.0) material.insert("pretension_n", s.material.pretensionN); // version 3
+    if (s.material.pretensionN != 0.0)
+        material.insert("pretension_n", s.material.pretensionN); // version 3
     return QJsonObject{
         {"id", double(s.id.value)},
         {"name", s.name},
@@ -146,46 +149,45 @@ QJsonObject stringingJson(const Stringing& s)
     };
 }
 
-QJsonObject hookJson(const Hook& h)
-{
+QJsonObject hookJson(const Hook& h) {
     QJsonObject o{
-        {"id", double(h.id.value)},
-        {"name", h.name},
-        {"position", vec3(h.position)},
-        {"hoop", double(h.hoop.value)},
-        {"local_point", vec3(h.localPoint)},
-        {"length_mm", h.lengthMm},
+        {"id", double(h.id.value)},          {"name", h.name},
+        {"position", vec3(h.position)},      {"hoop", double(h.hoop.value)},
+        {"local_point", vec3(h.localPoint)}, {"length_mm", h.lengthMm},
     };
-    if (h.kind == HookKind::Pin) o.insert("kind", "pin"); // absent = "rope" (files before pins)
-    if (h.pretensionN != 0.0) o.insert("pretension_n", h.pretensionN); // version 3
+    if (h.kind == HookKind::Pin)
+        o.insert("kind", "pin"); // absent = "rope" (files before pins)
+    if (h.pretensionN != 0.0)
+        o.insert("pretension_n", h.pretensionN); // version 3
     return o;
 }
 
-template <class T, class F>
-QJsonArray arrayOf(const std::vector<T>& items, F toJson)
-{
+template <class T, class F> QJsonArray arrayOf(const std::vector<T>& items, F toJson) {
     QJsonArray array;
-    for (const T& item : items) array.append(toJson(item));
+    for (const T& item : items)
+        array.append(toJson(item));
     return array;
 }
 
 } // namespace
 
-int SculptFile::requiredVersion(const DocumentData& data)
-{
+int SculptFile::requiredVersion(const DocumentData& data) {
     const bool prestress =
         std::any_of(data.stringings.begin(), data.stringings.end(),
                     [](const Stringing& s) { return s.material.pretensionN != 0.0; }) ||
-        std::any_of(data.hooks.begin(), data.hooks.end(), [](const Hook& h) { return h.pretensionN != 0.0; }) ||
+        std::any_of(data.hooks.begin(), data.hooks.end(),
+                    [](const Hook& h) { return h.pretensionN != 0.0; }) ||
         data.scene.fabricationToleranceMm != Scene::defaultFabricationToleranceMm ||
         data.scene.groundFriction != Scene::defaultGroundFriction;
-    if (prestress) return 3;
-    if (std::any_of(data.hoops.begin(), data.hoops.end(), [](const Hoop& h) { return h.shape.isMesh(); })) return 2;
+    if (prestress)
+        return 3;
+    if (std::any_of(data.hoops.begin(), data.hoops.end(),
+                    [](const Hoop& h) { return h.shape.isMesh(); }))
+        return 2;
     return 1;
 }
 
-QByteArray SculptFile::write(const DocumentData& data)
-{
+QByteArray SculptFile::write(const DocumentData& data) {
     QJsonObject scene{{"units", "mm"},
                       {"gravity_mm_s2", vec3(data.scene.gravityMmPerS2)},
                       {"ground_height_mm", data.scene.groundHeightMm}};
@@ -211,10 +213,10 @@ namespace {
 
 // Why a file cannot be written, in the system's words where Qt has none better ("Existing file ...
 // is not writable" on a read-only file system, "Unknown error" on a full disk).
-QString writeProblem(const QString& path, const QSaveFile& file, int savedErrno)
-{
+QString writeProblem(const QString& path, const QSaveFile& file, int savedErrno) {
     const QFileInfo info(path);
-    const QByteArray target = QFile::encodeName(info.exists() ? info.absoluteFilePath() : info.absolutePath());
+    const QByteArray target =
+        QFile::encodeName(info.exists() ? info.absoluteFilePath() : info.absolutePath());
     if (::access(target.constData(), W_OK) != 0)
         return QString::fromLocal8Bit(std::strerror(errno));
     const QString qt = file.errorString();
@@ -225,27 +227,30 @@ QString writeProblem(const QString& path, const QSaveFile& file, int savedErrno)
 
 } // namespace
 
-bool SculptFile::writeFile(const QString& path, const DocumentData& data, QString* error)
-{
+bool SculptFile::writeFile(const QString& path, const DocumentData& data, QString* error) {
     QSaveFile file(path);
     // Unbuffered: a write that fails (disk full) fails here, with the system's reason.
     errno = 0;
     if (!file.open(QIODevice::WriteOnly | QIODevice::Unbuffered)) {
-        if (error) *error = QStringLiteral("%1: cannot write: %2").arg(path, writeProblem(path, file, errno));
+        if (error)
+            *error =
+                QStringLiteral("%1: cannot write: %2").arg(path, writeProblem(path, file, errno));
         return false;
     }
     const QByteArray bytes = write(data);
     errno = 0;
     if (file.write(bytes) != bytes.size()) { // the old file stays as it was
         const int e = errno;
-        if (error) *error = QStringLiteral("%1: cannot write: %2").arg(path, writeProblem(path, file, e));
+        if (error)
+            *error = QStringLiteral("%1: cannot write: %2").arg(path, writeProblem(path, file, e));
         file.cancelWriting();
         return false;
     }
     errno = 0;
     if (!file.commit()) {
         const int e = errno;
-        if (error) *error = QStringLiteral("%1: cannot write: %2").arg(path, writeProblem(path, file, e));
+        if (error)
+            *error = QStringLiteral("%1: cannot write: %2").arg(path, writeProblem(path, file, e));
         return false;
     }
     return true;

@@ -5,8 +5,7 @@
 
 namespace model {
 
-SculptSummary SculptSummary::of(const Document& document)
-{
+SculptSummary SculptSummary::of(const Document& document) {
     SculptSummary s;
     s.hoops = int(document.hoops().size());
     s.sectors = int(document.sectors().size());
@@ -18,27 +17,27 @@ SculptSummary SculptSummary::of(const Document& document)
     return s;
 }
 
-QJsonObject SculptSummary::toJson() const
-{
+QJsonObject SculptSummary::toJson() const {
     auto vec = [](const Vec3& v) { return QJsonArray{v.x(), v.y(), v.z()}; };
     QJsonValue bounds = QJsonValue::Null;
     if (!boundsMm.isEmpty())
-        bounds = QJsonObject{{"min", vec(boundsMm.min())}, {"max", vec(boundsMm.max())}, {"size", vec(boundsMm.sizes())}};
+        bounds = QJsonObject{{"min", vec(boundsMm.min())},
+                             {"max", vec(boundsMm.max())},
+                             {"size", vec(boundsMm.sizes())}};
     return QJsonObject{
-        {"hoops", hoops},
-        {"sectors", sectors},
-        {"stringings", stringings},
-        {"strings", strings},
-        {"hooks", hooks},
-        {"total_string_length_mm", totalStringLengthMm},
+        {"hoops", hoops},           {"sectors", sectors},
+        {"stringings", stringings}, {"strings", strings},
+        {"hooks", hooks},           {"total_string_length_mm", totalStringLengthMm},
         {"bounds_mm", bounds},
     };
 }
 
-QString SculptSummary::toText() const
-{
+QString SculptSummary::toText() const {
     auto vec = [](const Vec3& v) {
-        return QStringLiteral("(%1, %2, %3)").arg(v.x(), 0, 'f', 1).arg(v.y(), 0, 'f', 1).arg(v.z(), 0, 'f', 1);
+        return QStringLiteral("(%1, %2, %3)")
+            .arg(v.x(), 0, 'f', 1)
+            .arg(v.y(), 0, 'f', 1)
+            .arg(v.z(), 0, 'f', 1);
     };
     QString text;
     text += QStringLiteral("hoops:        %1\n").arg(hoops);

@@ -5,17 +5,16 @@
 
 namespace model {
 
-Eigen::Isometry3d Pose::isometry() const
-{
+Eigen::Isometry3d Pose::isometry() const {
     Eigen::Isometry3d transform = Eigen::Isometry3d::Identity();
     const double norm = rotation.norm();
-    if (norm > 0.0 && std::isfinite(norm)) transform.linear() = rotation.normalized().toRotationMatrix();
+    if (norm > 0.0 && std::isfinite(norm))
+        transform.linear() = rotation.normalized().toRotationMatrix();
     transform.translation() = position;
     return transform;
 }
 
-Pose Pose::fromIsometry(const Eigen::Isometry3d& transform)
-{
+Pose Pose::fromIsometry(const Eigen::Isometry3d& transform) {
     Pose pose;
     pose.position = transform.translation();
     pose.rotation = Eigen::Quaterniond(transform.rotation()).normalized();

@@ -20,7 +20,7 @@
 namespace physics::detail {
 
 struct SolverBody {
-    Eigen::Vector3d position = Eigen::Vector3d::Zero();       ///< COM, world
+    Eigen::Vector3d position = Eigen::Vector3d::Zero();        ///< COM, world
     Eigen::Matrix3d orientation = Eigen::Matrix3d::Identity(); ///< body frame → world
     Eigen::Vector3d linearVelocity = Eigen::Vector3d::Zero();
     Eigen::Vector3d angularVelocity = Eigen::Vector3d::Zero();
@@ -32,16 +32,16 @@ struct SolverBody {
 
 struct SolverCable {
     int bodyA = 0;
-    int bodyB = -1;                  ///< −1: fixed world point
-    Eigen::Vector3d localA = Eigen::Vector3d::Zero();   ///< body frame of A
-    Eigen::Vector3d localB = Eigen::Vector3d::Zero();   ///< body frame of B, or world point
-    double stiffness = 0.0;          ///< k = EA / L0, N/m
-    double restLength = 0.0;         ///< m
+    int bodyB = -1;                                   ///< −1: fixed world point
+    Eigen::Vector3d localA = Eigen::Vector3d::Zero(); ///< body frame of A
+    Eigen::Vector3d localB = Eigen::Vector3d::Zero(); ///< body frame of B, or world point
+    double stiffness = 0.0;                           ///< k = EA / L0, N/m
+    double restLength = 0.0;                          ///< m
     double dampingRatio = 0.0;
     // Results of the last substep:
-    bool taut = false;               ///< carried a tension (also the first guess for the next substep)
-    double tension = 0.0;            ///< N
-    double length = 0.0;             ///< m, at the start of the substep
+    bool taut = false;    ///< carried a tension (also the first guess for the next substep)
+    double tension = 0.0; ///< N
+    double length = 0.0;  ///< m, at the start of the substep
 };
 
 class CableSolver {
@@ -56,22 +56,22 @@ private:
     using Matrix6d = Eigen::Matrix<double, 6, 6>;
     using Vector6d = Eigen::Matrix<double, 6, 1>;
     struct Row {
-        Vector6d jA, jB;             // J for body A and B (d length / dt = jA·vA + jB·vB)
-        double weight = 0.0;         // h (h k + c)
-        double bias = 0.0;           // h k C
+        Vector6d jA, jB;     // J for body A and B (d length / dt = jA·vA + jB·vB)
+        double weight = 0.0; // h (h k + c)
+        double bias = 0.0;   // h k C
         int blockAA = -1, blockBB = -1, blockAB = -1;
-        bool bIsLower = false;       // the off-diagonal block is (B, A) rather than (A, B)
+        bool bIsLower = false; // the off-diagonal block is (B, A) rather than (A, B)
     };
     int blockIndex(int i, int j) const;
 
     int bodies_ = 0;
     std::vector<Row> rows_;
-    std::vector<std::pair<int, int>> blockOf_;   // (row body, column body), row ≥ column
+    std::vector<std::pair<int, int>> blockOf_; // (row body, column body), row ≥ column
     std::vector<Matrix6d> blocks_;
-    std::vector<int> valueIndex_;                // 36 per block: index into H's values (−1: upper)
+    std::vector<int> valueIndex_; // 36 per block: index into H's values (−1: upper)
     Eigen::SparseMatrix<double> H_;
     Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower> llt_;
     bool analysed_ = false;
 };
 
-}  // namespace physics::detail
+} // namespace physics::detail

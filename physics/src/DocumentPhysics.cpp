@@ -17,23 +17,22 @@ namespace {
 
 constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
-QString fallbackName(const QString& name, const char* kind, quint64 id)
-{
+QString fallbackName(const QString& name, const char* kind, quint64 id) {
     return name.isEmpty() ? QStringLiteral("%1 %2").arg(QLatin1String(kind)).arg(id) : name;
 }
 
-QString fmt(double value, int decimals = 2) { return QString::number(value, 'f', decimals); }
+QString fmt(double value, int decimals = 2) {
+    return QString::number(value, 'f', decimals);
+}
 
-}  // namespace
+} // namespace
 
-int AdapterMap::bodyOf(model::HoopId id) const
-{
+int AdapterMap::bodyOf(model::HoopId id) const {
     const auto it = std::find(bodies.begin(), bodies.end(), id);
     return it == bodies.end() ? -1 : static_cast<int>(it - bodies.begin());
 }
 
-int AdapterMap::cableOf(model::StringingId id, int stringIndex) const
-{
+int AdapterMap::cableOf(model::StringingId id, int stringIndex) const {
     for (size_t j = 0; j < cables.size(); ++j)
         if (cables[j].kind == CableSource::Kind::String && cables[j].stringing == id &&
             cables[j].stringIndex == stringIndex)
@@ -41,28 +40,26 @@ int AdapterMap::cableOf(model::StringingId id, int stringIndex) const
     return -1;
 }
 
-int AdapterMap::cableOf(model::HookId id) const
-{
+int AdapterMap::cableOf(model::HookId id) const {
     for (size_t j = 0; j < cables.size(); ++j)
-        if (cables[j].kind == CableSource::Kind::Hook && cables[j].hook == id) return static_cast<int>(j);
+        if (cables[j].kind == CableSource::Kind::Hook && cables[j].hook == id)
+            return static_cast<int>(j);
     return -1;
 }
 
-Eigen::Isometry3d deltaToMillimetres(const Eigen::Isometry3d& deltaMetres)
-{
+Eigen::Isometry3d deltaToMillimetres(const Eigen::Isometry3d& deltaMetres) {
     Eigen::Isometry3d mm = deltaMetres;
     mm.translation() = deltaMetres.translation() / kMetresPerMm;
     return mm;
 }
 
 Eigen::Isometry3d currentHoopTransform(const Eigen::Isometry3d& designTransformMm,
-                                       const Eigen::Isometry3d& deltaMetres)
-{
+                                       const Eigen::Isometry3d& deltaMetres) {
     return deltaToMillimetres(deltaMetres) * designTransformMm;
 }
 
-Scene sceneFromDocument(const model::Document& document, const AdapterOptions& options, AdapterMap* mapOut)
-{
+Scene sceneFromDocument(const model::Document& document, const AdapterOptions& options,
+                        AdapterMap* mapOut) {
     AdapterMap map;
     Scene scene;
     scene.gravity = document.scene().gravityMmPerS2 * kMetresPerMm;
@@ -70,13 +67,16 @@ Scene sceneFromDocument(const model::Document& document, const AdapterOptions& o
     scene.fabricationTolerance = document.scene().fabricationToleranceMm * kMetresPerMm;
 
     std::unordered_map<quint64, int> bodyOfHoop;
-    double lowest = std::numeric_limits<double>::infinity();   // along "up", over all capsules
+    double lowest = std::numeric_limits<double>::infinity(); // along "up", over all capsules
     const Eigen::Vector3d up = upDirection(scene);
     for (const model::Hoop& hoop : document.hoops()) {
         const sweep::HoopSolid& solid = document.solid(hoop.id);
         if (!document.solidError(hoop.id).isEmpty())
-            map.warnings << QStringLiteral("%1: its shape cannot be swept (%2); a small stand-in solid is used")
-                                .arg(fallbackName(hoop.name, "hoop", hoop.id.value), document.solidError(hoop.id));
+            map.warnings
+                << QStringLiteral(
+                       "%1: its shape cannot be swept (%2); a small stand-in solid is used")
+                       .arg(fallbackName(hoop.name, "hoop", hoop.id.value),
+                            document.solidError(hoop.id));
         const Eigen::Isometry3d t = document.hoopTransform(hoop.id);
         const Eigen::Matrix3d r = t.linear();
         const sweep::MassProperties mp = solid.massProperties(hoop.densityGPerCm3 / 1000.0);
@@ -88,20 +88,25 @@ Scene sceneFromDocument(const model::Document& document, const AdapterOptions& o
         body.inertiaWorld = 0.5 * (body.inertiaWorld + body.inertiaWorld.transpose());
         if (options.collisions) {
             double achieved = 0.0;
-            const std::vector<sweep::Capsule> cover = solid.collisionApproximation(options.collisionDeviationMm, &achieved);
+            const std::vector<sweep::Capsule> cover =
+                solid.collisionApproximation(options.collisionDeviationMm, &achieved);
             if (solid.isMesh() && achieved > options.collisionDeviationMm)
-                map.warnings << QStringLiteral("%1: a mesh part of %2 triangles; its collision shape (%3 spheres and "
-                                               "capsules, the most allowed) deviates up to %4 mm, more than the %5 mm asked")
-                                    .arg(fallbackName(hoop.name, "hoop", hoop.id.value))
-                                    .arg(solid.mesh().triangleCount())
-                                    .arg(cover.size())
-                                    .arg(fmt(achieved), fmt(options.collisionDeviationMm));
+                map.warnings
+                    << QStringLiteral(
+                           "%1: a mesh part of %2 triangles; its collision shape (%3 spheres and "
+                           "capsules, the most allowed) deviates up to %4 mm, more than the %5 mm "
+                           "asked")
+                           .arg(fallbackName(hoop.name, "hoop", hoop.id.value))
+                           .arg(solid.mesh().triangleCount())
+                           .arg(cover.size())
+                           .arg(fmt(achieved), fmt(options.collisionDeviationMm));
             for (const sweep::Capsule& c : cover) {
                 Capsule capsule;
                 capsule.a = (t * c.a) * kMetresPerMm;
                 capsule.b = (t * c.b) * kMetresPerMm;
                 capsule.radius = c.radius * kMetresPerMm;
-                lowest = std::min({lowest, up.dot(capsule.a) - capsule.radius, up.dot(capsule.b) - capsule.radius});
+                lowest = std::min({lowest, up.dot(capsule.a) - capsule.radius,
+                                   up.dot(capsule.b) - capsule.radius});
                 body.collision.push_back(capsule);
             }
         }
@@ -116,7 +121,8 @@ Scene sceneFromDocument(const model::Document& document, const AdapterOptions& o
         // Touching the ground (within the static analysis' contact distance, 0.1 mm) is standing
         // on it; reaching further below is a design that passes through the floor.
         if (options.collisions && lowest < ground - kGroundPenetrationMetres) {
-            map.warnings << QStringLiteral("ground left out: a hoop reaches below it at the design (%1 mm)")
+            map.warnings << QStringLiteral(
+                                "ground left out: a hoop reaches below it at the design (%1 mm)")
                                 .arg(fmt(lowest / kMetresPerMm, 1));
         } else {
             scene.hasGround = true;
@@ -126,7 +132,8 @@ Scene sceneFromDocument(const model::Document& document, const AdapterOptions& o
 
     auto bodyFor = [&](model::SectorId sectorId) -> int {
         const model::Sector* sector = document.sector(sectorId);
-        if (!sector) return -2;
+        if (!sector)
+            return -2;
         const auto it = bodyOfHoop.find(sector->hoop.value);
         return it == bodyOfHoop.end() ? -2 : it->second;
     };
@@ -140,8 +147,10 @@ Scene sceneFromDocument(const model::Document& document, const AdapterOptions& o
             continue;
         }
         if (a == b) {
-            map.warnings << QStringLiteral("%1: both ends on the same hoop, left out (it cannot hold anything)")
-                                .arg(name);
+            map.warnings
+                << QStringLiteral(
+                       "%1: both ends on the same hoop, left out (it cannot hold anything)")
+                       .arg(name);
             continue;
         }
         const std::vector<model::StringSegment>& strings = document.strings(stringing.id);
@@ -158,19 +167,23 @@ Scene sceneFromDocument(const model::Document& document, const AdapterOptions& o
             cable.anchorA = s.a * kMetresPerMm;
             cable.bodyB = b;
             cable.anchorB = s.b * kMetresPerMm;
-            // Prestress: the string is cut shorter, so that it carries the pretension at the design.
-            cable.restLength = stringing.material.pretensionN > 0.0
-                                   ? restLengthForTension(s.length * kMetresPerMm, stringing.material.pretensionN,
-                                                          stringing.material.stiffnessEaN)
-                                   : -1.0;
+            // Prestress: the string is cut shorter, so that it carries the pretension at the
+            // design.
+            cable.restLength =
+                stringing.material.pretensionN > 0.0
+                    ? restLengthForTension(s.length * kMetresPerMm, stringing.material.pretensionN,
+                                           stringing.material.stiffnessEaN)
+                    : -1.0;
             cable.EA = stringing.material.stiffnessEaN;
             cable.breakingLoad = stringing.material.breakingLoadN;
             cable.dampingRatio = options.dampingRatio;
             scene.cables.push_back(std::move(cable));
-            map.cables.push_back({CableSource::Kind::String, stringing.id, static_cast<int>(k), model::HookId()});
+            map.cables.push_back(
+                {CableSource::Kind::String, stringing.id, static_cast<int>(k), model::HookId()});
         }
         if (zeroLength > 0)
-            map.warnings << QStringLiteral("%1: %2 zero-length strings left out").arg(name).arg(zeroLength);
+            map.warnings
+                << QStringLiteral("%1: %2 zero-length strings left out").arg(name).arg(zeroLength);
     }
 
     for (const model::Hook& hook : document.hooks()) {
@@ -198,14 +211,17 @@ Scene sceneFromDocument(const model::Document& document, const AdapterOptions& o
                     cable.breakingLoad = options.pinBreakingLoadN;
                     cable.dampingRatio = options.dampingRatio;
                     scene.cables.push_back(std::move(cable));
-                    map.cables.push_back({CableSource::Kind::Hook, model::StringingId(), -1, hook.id});
+                    map.cables.push_back(
+                        {CableSource::Kind::Hook, model::StringingId(), -1, hook.id});
                 }
             }
             continue;
         }
         const Eigen::Vector3d point = hook.position * kMetresPerMm;
         if ((attachment - point).norm() < 1e-6) {
-            map.warnings << QStringLiteral("%1: tied at the hook point itself (zero length), left out").arg(name);
+            map.warnings << QStringLiteral(
+                                "%1: tied at the hook point itself (zero length), left out")
+                                .arg(name);
             continue;
         }
         Cable cable;
@@ -215,11 +231,14 @@ Scene sceneFromDocument(const model::Document& document, const AdapterOptions& o
         cable.bodyB = kWorld;
         cable.anchorB = point;
         if (options.hookRestLengthFromDocument)
-            cable.restLength = restLengthForTension(hook.lengthMm * kMetresPerMm, hook.pretensionN, options.hookStiffnessEaN);
-        else   // the design distance (−1), shortened by a pretension
-            cable.restLength = hook.pretensionN > 0.0
-                                   ? restLengthForTension((attachment - point).norm(), hook.pretensionN, options.hookStiffnessEaN)
-                                   : -1.0;
+            cable.restLength = restLengthForTension(hook.lengthMm * kMetresPerMm, hook.pretensionN,
+                                                    options.hookStiffnessEaN);
+        else // the design distance (−1), shortened by a pretension
+            cable.restLength =
+                hook.pretensionN > 0.0
+                    ? restLengthForTension((attachment - point).norm(), hook.pretensionN,
+                                           options.hookStiffnessEaN)
+                    : -1.0;
         cable.EA = options.hookStiffnessEaN;
         cable.breakingLoad = options.hookBreakingLoadN;
         cable.dampingRatio = options.dampingRatio;
@@ -227,14 +246,14 @@ Scene sceneFromDocument(const model::Document& document, const AdapterOptions& o
         map.cables.push_back({CableSource::Kind::Hook, model::StringingId(), -1, hook.id});
     }
 
-    if (mapOut) *mapOut = std::move(map);
+    if (mapOut)
+        *mapOut = std::move(map);
     return scene;
 }
 
 // --- Names --------------------------------------------------------------------------------------
 
-DocumentNames DocumentNames::of(const model::Document& document)
-{
+DocumentNames DocumentNames::of(const model::Document& document) {
     DocumentNames n;
     for (const model::Hoop& h : document.hoops())
         n.hoops.push_back({h.id, fallbackName(h.name, "hoop", h.id.value)});
@@ -246,10 +265,10 @@ DocumentNames DocumentNames::of(const model::Document& document)
     return n;
 }
 
-QString DocumentNames::hoopName(model::HoopId id) const
-{
+QString DocumentNames::hoopName(model::HoopId id) const {
     for (const HoopName& h : hoops)
-        if (h.id == id) return h.name;
+        if (h.id == id)
+            return h.name;
     return QStringLiteral("hoop %1").arg(id.value);
 }
 
@@ -265,9 +284,8 @@ struct CableFigures {
     bool overloaded = false;
 };
 
-void fillCables(DocumentVerdict& v, const DocumentNames& names, const AdapterMap& map, const Scene& scene,
-                const std::vector<CableFigures>& figures)
-{
+void fillCables(DocumentVerdict& v, const DocumentNames& names, const AdapterMap& map,
+                const Scene& scene, const std::vector<CableFigures>& figures) {
     v.stringings.clear();
     v.hooks.clear();
     std::unordered_map<quint64, size_t> stringingIndex;
@@ -299,7 +317,8 @@ void fillCables(DocumentVerdict& v, const DocumentNames& names, const AdapterMap
         v.peakTensionN = std::max(v.peakTensionN, f.peak);
         if (src.kind == CableSource::Kind::String) {
             const auto it = stringingIndex.find(src.stringing.value);
-            if (it == stringingIndex.end()) continue;
+            if (it == stringingIndex.end())
+                continue;
             StringingReport& r = v.stringings[it->second];
             ++r.stringCount;
             ++v.stringCount;
@@ -307,7 +326,8 @@ void fillCables(DocumentVerdict& v, const DocumentNames& names, const AdapterMap
                 ++r.slackCount;
                 ++v.slackStrings;
             }
-            if (f.overloaded) ++r.overloadedCount;
+            if (f.overloaded)
+                ++r.overloadedCount;
             r.breakingLoadN = breaking;
             if (src.stringIndex >= 0) {
                 if (static_cast<size_t>(src.stringIndex) >= r.tensionsN.size())
@@ -321,7 +341,8 @@ void fillCables(DocumentVerdict& v, const DocumentNames& names, const AdapterMap
             r.utilisation = r.breakingLoadN > 0.0 ? r.peakTensionN / r.breakingLoadN : 0.0;
         } else {
             const auto it = hookIndex.find(src.hook.value);
-            if (it == hookIndex.end()) continue;
+            if (it == hookIndex.end())
+                continue;
             HookReport& r = v.hooks[it->second];
             // A pin has six cables along ±x, ±y, ±z: of each pair at most one pulls, so the
             // reaction's size is the root of the sum of squares (a rope hook has one cable).
@@ -333,11 +354,10 @@ void fillCables(DocumentVerdict& v, const DocumentNames& names, const AdapterMap
     }
 }
 
-}  // namespace
+} // namespace
 
 DocumentVerdict reportStatic(const DocumentNames& names, const AdapterMap& map, const Scene& scene,
-                             const StaticAnalysis& statics, const StaticVerdictOptions& options)
-{
+                             const StaticAnalysis& statics, const StaticVerdictOptions& options) {
     DocumentVerdict v;
     v.statics = statics;
     v.warnings = map.warnings;
@@ -346,7 +366,8 @@ DocumentVerdict reportStatic(const DocumentNames& names, const AdapterMap& map, 
         v.valid = false;
         v.stable = false;
         v.reasons << QStringLiteral("invalid scene");
-        for (const std::string& e : statics.errors) v.reasons << QString::fromStdString(e);
+        for (const std::string& e : statics.errors)
+            v.reasons << QString::fromStdString(e);
         return v;
     }
     if (map.bodies.empty()) {
@@ -378,7 +399,7 @@ DocumentVerdict reportStatic(const DocumentNames& names, const AdapterMap& map, 
         h.residualN = b.residualForce;
         h.residualFraction = b.residualFraction;
         h.residualTorqueNm = b.residualTorque;
-        if (elastic || !statics.elastic.solved) {   // unconverged poses are not results: left at 0
+        if (elastic || !statics.elastic.solved) { // unconverged poses are not results: left at 0
             h.staticDisplacementMm = b.displacementNorm / kMetresPerMm;
             h.staticRotationDeg = b.rotationAngle * kDegPerRad;
             h.staticDisplacementVectorMm = b.displacement / kMetresPerMm;
@@ -390,17 +411,23 @@ DocumentVerdict reportStatic(const DocumentNames& names, const AdapterMap& map, 
         QStringList where;
         for (const Eigen::Vector3d& p : b.groundPoints) {
             h.groundPointsMm.push_back(p / kMetresPerMm);
-            where << QStringLiteral("(%1, %2)").arg(fmt(p.x() / kMetresPerMm, 1), fmt(p.y() / kMetresPerMm, 1));
+            where << QStringLiteral("(%1, %2)")
+                         .arg(fmt(p.x() / kMetresPerMm, 1), fmt(p.y() / kMetresPerMm, 1));
         }
         if (h.standsOnGround)
             v.standing << QStringLiteral("%1 stands on the ground at %2 mm (%3 N)")
-                              .arg(h.name, where.join(QStringLiteral(", ")), fmt(h.groundReactionN, 3));
-        h.withinTolerance = (h.hangsAsDesigned || h.heldByPrestress) && (elastic || !statics.elastic.solved) &&
-                            h.displacementMm <= options.maxDisplacementMm && h.rotationDeg <= options.maxRotationDeg;
+                              .arg(h.name, where.join(QStringLiteral(", ")),
+                                   fmt(h.groundReactionN, 3));
+        h.withinTolerance = (h.hangsAsDesigned || h.heldByPrestress) &&
+                            (elastic || !statics.elastic.solved) &&
+                            h.displacementMm <= options.maxDisplacementMm &&
+                            h.rotationDeg <= options.maxRotationDeg;
         v.maxDisplacementMm = std::max(v.maxDisplacementMm, h.displacementMm);
         v.maxRotationDeg = std::max(v.maxRotationDeg, h.rotationDeg);
-        if (elastic && (h.displacementMm > options.maxDisplacementMm || h.rotationDeg > options.maxRotationDeg))
-            sagging << QStringLiteral("%1 (%2 mm, %3°)").arg(h.name, fmt(h.displacementMm), fmt(h.rotationDeg));
+        if (elastic && (h.displacementMm > options.maxDisplacementMm ||
+                        h.rotationDeg > options.maxRotationDeg))
+            sagging << QStringLiteral("%1 (%2 mm, %3°)")
+                           .arg(h.name, fmt(h.displacementMm), fmt(h.rotationDeg));
         v.hoops.push_back(std::move(h));
     }
 
@@ -415,23 +442,28 @@ DocumentVerdict reportStatic(const DocumentNames& names, const AdapterMap& map, 
         f.slack = elastic ? c.slackElastic : c.slackInDesign;
         const double breaking = scene.cables[j].breakingLoad;
         f.overloaded = breaking > 0.0 && f.tension * options.safetyFactor >= breaking;
-        if (f.overloaded) ++overloaded;
+        if (f.overloaded)
+            ++overloaded;
     }
     fillCables(v, names, map, scene, figures);
 
     // Reasons.
     for (const HoopReport& h : v.hoops) {
         if (!h.connectedToWorld)
-            v.reasons << QStringLiteral("%1 is not held: no string or hook leads from it to a hook or the ground "
-                                        "(residual %2 N, %3 % of its weight)")
-                             .arg(h.name, fmt(h.residualN, 3), fmt(100.0 * h.residualFraction, 1));
+            v.reasons
+                << QStringLiteral(
+                       "%1 is not held: no string or hook leads from it to a hook or the ground "
+                       "(residual %2 N, %3 % of its weight)")
+                       .arg(h.name, fmt(h.residualN, 3), fmt(100.0 * h.residualFraction, 1));
         else if (!h.hangsAsDesigned && !h.heldByPrestress)
-            v.reasons << QStringLiteral("%1 cannot hang as drawn (residual %2 N, %3 % of its weight; torque %4 N·mm)")
+            v.reasons << QStringLiteral("%1 cannot hang as drawn (residual %2 N, %3 % of its "
+                                        "weight; torque %4 N·mm)")
                              .arg(h.name, fmt(h.residualN, 3), fmt(100.0 * h.residualFraction, 1),
                                   fmt(h.residualTorqueNm * 1000.0, 2));
     }
     if (statics.stability.evaluated && !statics.stability.stable)
-        v.reasons << QStringLiteral("the static equilibrium is unstable (%1 negative stiffness modes)")
+        v.reasons << QStringLiteral(
+                         "the static equilibrium is unstable (%1 negative stiffness modes)")
                          .arg(statics.stability.negativeModes);
     if (statics.elastic.solved && !statics.elastic.converged)
         v.reasons << QStringLiteral("the elastic equilibrium did not converge (%1 iterations)")
@@ -443,9 +475,11 @@ DocumentVerdict reportStatic(const DocumentNames& names, const AdapterMap& map, 
     if (overloaded > 0) {
         QStringList which;
         for (const StringingReport& s : v.stringings)
-            if (s.overloadedCount > 0) which << s.name;
+            if (s.overloadedCount > 0)
+                which << s.name;
         for (const HookReport& h : v.hooks)
-            if (h.breakingLoadN > 0.0 && h.tensionN * options.safetyFactor >= h.breakingLoadN) which << h.name;
+            if (h.breakingLoadN > 0.0 && h.tensionN * options.safetyFactor >= h.breakingLoadN)
+                which << h.name;
         v.reasons << QStringLiteral("%1 strings reach their breaking load (%2)")
                          .arg(overloaded)
                          .arg(which.join(QStringLiteral(", ")));
@@ -456,12 +490,12 @@ DocumentVerdict reportStatic(const DocumentNames& names, const AdapterMap& map, 
 }
 
 DocumentVerdict reportVerdict(const DocumentNames& names, const AdapterMap& map, const Scene& scene,
-                              const Verdict& verdict)
-{
+                              const Verdict& verdict) {
     StaticVerdictOptions so;
     DocumentVerdict v = reportStatic(names, map, scene, verdict.statics, so);
     v.verdict = verdict;
-    if (!v.valid) return v;
+    if (!v.valid)
+        return v;
     v.simulated = true;
     v.settled = verdict.settled;
     v.diverged = verdict.diverged;
@@ -482,70 +516,75 @@ DocumentVerdict reportVerdict(const DocumentNames& names, const AdapterMap& map,
         v.maxDisplacementMm = std::max(v.maxDisplacementMm, h.displacementMm);
         v.maxRotationDeg = std::max(v.maxRotationDeg, h.rotationDeg);
         if (!b.withinTolerance)
-            moved << QStringLiteral("%1 (%2 mm, %3°)").arg(h.name, fmt(h.displacementMm), fmt(h.rotationDeg));
+            moved << QStringLiteral("%1 (%2 mm, %3°)")
+                         .arg(h.name, fmt(h.displacementMm), fmt(h.rotationDeg));
     }
     std::vector<CableFigures> figures(verdict.cables.size());
     int overloaded = 0;
     for (size_t j = 0; j < verdict.cables.size(); ++j) {
         const CableVerdict& c = verdict.cables[j];
         figures[j] = {c.tension, c.peakTension, c.slack, c.overloaded};
-        if (c.overloaded) ++overloaded;
+        if (c.overloaded)
+            ++overloaded;
     }
     fillCables(v, names, map, scene, figures);
     v.contacts.clear();
     for (const Contact& c : verdict.contacts) {
         ContactReport r;
-        if (c.bodyA >= 0 && static_cast<size_t>(c.bodyA) < map.bodies.size()) r.a = map.bodies[static_cast<size_t>(c.bodyA)];
-        if (c.bodyB >= 0 && static_cast<size_t>(c.bodyB) < map.bodies.size()) r.b = map.bodies[static_cast<size_t>(c.bodyB)];
+        if (c.bodyA >= 0 && static_cast<size_t>(c.bodyA) < map.bodies.size())
+            r.a = map.bodies[static_cast<size_t>(c.bodyA)];
+        if (c.bodyB >= 0 && static_cast<size_t>(c.bodyB) < map.bodies.size())
+            r.b = map.bodies[static_cast<size_t>(c.bodyB)];
         r.aName = names.hoopName(r.a);
         r.bName = c.bodyB == kWorld ? QStringLiteral("ground") : names.hoopName(r.b);
         v.contacts.push_back(r);
     }
 
     if (verdict.diverged)
-        v.reasons << QString::fromStdString(verdict.settle.reason.empty() ? std::string("simulation diverged")
-                                                                          : verdict.settle.reason);
+        v.reasons << QString::fromStdString(verdict.settle.reason.empty()
+                                                ? std::string("simulation diverged")
+                                                : verdict.settle.reason);
     else if (!verdict.settled) {
         QString why = QString::fromStdString(verdict.settle.reason);
-        why.replace(QRegularExpression(QStringLiteral("(\\d+\\.\\d*?)0+( s)")), QStringLiteral("\\1\\2"));   // 2.000000 s → 2. s
-        why.replace(QRegularExpression(QStringLiteral("(\\d+)\\.( s)")), QStringLiteral("\\1\\2"));             // → 2 s
+        why.replace(QRegularExpression(QStringLiteral("(\\d+\\.\\d*?)0+( s)")),
+                    QStringLiteral("\\1\\2")); // 2.000000 s → 2. s
+        why.replace(QRegularExpression(QStringLiteral("(\\d+)\\.( s)")),
+                    QStringLiteral("\\1\\2")); // → 2 s
         v.reasons << QStringLiteral("the simulation did not settle: %1").arg(why);
     }
     if (!moved.isEmpty())
         v.reasons << QStringLiteral("in the simulation, moves too far from the design: %1")
                          .arg(moved.join(QStringLiteral(", ")));
     if (overloaded > 0)
-        v.reasons << QStringLiteral("in the simulation, %1 strings reach their breaking load").arg(overloaded);
+        v.reasons << QStringLiteral("in the simulation, %1 strings reach their breaking load")
+                         .arg(overloaded);
     v.stable = v.reasons.isEmpty();
     return v;
 }
 
-DocumentVerdict reportStatic(const model::Document& document, const AdapterMap& map, const Scene& scene,
-                             const StaticAnalysis& statics, const StaticVerdictOptions& options)
-{
+DocumentVerdict reportStatic(const model::Document& document, const AdapterMap& map,
+                             const Scene& scene, const StaticAnalysis& statics,
+                             const StaticVerdictOptions& options) {
     return reportStatic(DocumentNames::of(document), map, scene, statics, options);
 }
 
-DocumentVerdict reportVerdict(const model::Document& document, const AdapterMap& map, const Scene& scene,
-                              const Verdict& verdict)
-{
+DocumentVerdict reportVerdict(const model::Document& document, const AdapterMap& map,
+                              const Scene& scene, const Verdict& verdict) {
     return reportVerdict(DocumentNames::of(document), map, scene, verdict);
 }
 
 DocumentVerdict analyseDocument(const model::Document& document, const AdapterOptions& adapter,
-                                const StaticOptions& statics, const StaticVerdictOptions& verdict)
-{
+                                const StaticOptions& statics, const StaticVerdictOptions& verdict) {
     AdapterMap map;
     const Scene scene = sceneFromDocument(document, adapter, &map);
     return reportStatic(document, map, scene, analyse(scene, statics), verdict);
 }
 
 DocumentVerdict checkDocument(const model::Document& document, const AdapterOptions& adapter,
-                              const VerdictOptions& options)
-{
+                              const VerdictOptions& options) {
     AdapterMap map;
     const Scene scene = sceneFromDocument(document, adapter, &map);
     return reportVerdict(document, map, scene, checkStability(scene, options));
 }
 
-}  // namespace physics
+} // namespace physics

@@ -11,15 +11,14 @@
 
 namespace physics::detail {
 
-Eigen::Matrix3d rotationFromVector(const Eigen::Vector3d& w)
-{
+Eigen::Matrix3d rotationFromVector(const Eigen::Vector3d& w) {
     const double angle = w.norm();
-    if (angle < 1e-300) return Eigen::Matrix3d::Identity();
+    if (angle < 1e-300)
+        return Eigen::Matrix3d::Identity();
     return Eigen::AngleAxisd(angle, w / angle).toRotationMatrix();
 }
 
-PoseState PoseState::design(const Scene& scene)
-{
+PoseState PoseState::design(const Scene& scene) {
     PoseState s;
     for (const Body& b : scene.bodies) {
         s.com.push_back(b.com);
@@ -28,15 +27,15 @@ PoseState PoseState::design(const Scene& scene)
     return s;
 }
 
-Eigen::Vector3d PoseState::point(const Scene& scene, int body, const Eigen::Vector3d& designPoint) const
-{
-    if (body == kWorld) return designPoint;
+Eigen::Vector3d PoseState::point(const Scene& scene, int body,
+                                 const Eigen::Vector3d& designPoint) const {
+    if (body == kWorld)
+        return designPoint;
     const auto i = static_cast<size_t>(body);
     return com[i] + rotation[i] * (designPoint - scene.bodies[i].com);
 }
 
-std::vector<CableState> evaluateCables(const Scene& scene, const PoseState& pose)
-{
+std::vector<CableState> evaluateCables(const Scene& scene, const PoseState& pose) {
     std::vector<CableState> out(scene.cables.size());
     for (size_t j = 0; j < scene.cables.size(); ++j) {
         const Cable& c = scene.cables[j];
@@ -54,19 +53,21 @@ std::vector<CableState> evaluateCables(const Scene& scene, const PoseState& pose
     return out;
 }
 
-Eigen::SparseMatrix<double> equilibriumMatrix(const Scene& scene, const PoseState& pose, double Lc)
-{
+Eigen::SparseMatrix<double> equilibriumMatrix(const Scene& scene, const PoseState& pose,
+                                              double Lc) {
     const int rows = 6 * static_cast<int>(scene.bodies.size());
     const int cols = static_cast<int>(scene.cables.size());
     const std::vector<CableState> cs = evaluateCables(scene, pose);
     Eigen::SparseMatrix<double> A(rows, cols);
-    if (rows == 0 || cols == 0) return A;
+    if (rows == 0 || cols == 0)
+        return A;
     A.reserve(Eigen::VectorXi::Constant(cols, 12));
     for (int j = 0; j < cols; ++j) {
         const Cable& c = scene.cables[static_cast<size_t>(j)];
         const CableState& s = cs[static_cast<size_t>(j)];
         auto put = [&](int body, const Eigen::Vector3d& p, double sign) {
-            if (body == kWorld) return;
+            if (body == kWorld)
+                return;
             const Eigen::Vector3d f = sign * s.n;
             const Eigen::Vector3d tq = (p - pose.com[static_cast<size_t>(body)]).cross(f) / Lc;
             for (int k = 0; k < 3; ++k) {
@@ -87,25 +88,26 @@ Eigen::SparseMatrix<double> equilibriumMatrix(const Scene& scene, const PoseStat
     return A;
 }
 
-Eigen::VectorXd gravityWrench(const Scene& scene)
-{
+Eigen::VectorXd gravityWrench(const Scene& scene) {
     Eigen::VectorXd w = Eigen::VectorXd::Zero(6 * static_cast<Eigen::Index>(scene.bodies.size()));
     for (size_t i = 0; i < scene.bodies.size(); ++i)
         w.segment<3>(6 * static_cast<Eigen::Index>(i)) = scene.bodies[i].mass * scene.gravity;
     return w;
 }
 
-int numericalRankDense(const Eigen::SparseMatrix<double>& A, double tol)
-{
-    if (A.rows() == 0 || A.cols() == 0) return 0;
+int numericalRankDense(const Eigen::SparseMatrix<double>& A, double tol) {
+    if (A.rows() == 0 || A.cols() == 0)
+        return 0;
     const Eigen::MatrixXd G = Eigen::MatrixXd(A * A.transpose());
     Eigen::LDLT<Eigen::MatrixXd> ldlt(G);
     const Eigen::VectorXd D = ldlt.vectorD();
     const double maxD = D.cwiseAbs().maxCoeff();
-    if (maxD <= 0.0) return 0;
+    if (maxD <= 0.0)
+        return 0;
     int rank = 0;
     for (Eigen::Index i = 0; i < D.size(); ++i)
-        if (D[i] > tol * tol * maxD) ++rank;
+        if (D[i] > tol * tol * maxD)
+            ++rank;
     return rank;
 }
 
@@ -113,42 +115,46 @@ namespace {
 
 /// Sylvester's law of inertia: the negative pivots of L·D·Lᵀ = M − shift·I count the eigenvalues of
 /// the symmetric M below `shift`; −1 when the sparse factorisation fails.
-int eigenvaluesBelow(const Eigen::SparseMatrix<double>& M, double shift)
-{
+int eigenvaluesBelow(const Eigen::SparseMatrix<double>& M, double shift) {
     Eigen::SparseMatrix<double> I(M.rows(), M.cols());
     I.setIdentity();
     Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(M - shift * I);
-    if (ldlt.info() != Eigen::Success) return -1;
+    if (ldlt.info() != Eigen::Success)
+        return -1;
     const Eigen::VectorXd D = ldlt.vectorD();
-    if (!D.allFinite()) return -1;
+    if (!D.allFinite())
+        return -1;
     return static_cast<int>((D.array() < 0.0).count());
 }
 
-}  // namespace
+} // namespace
 
-int numericalRankSparse(const Eigen::SparseMatrix<double>& A, double tol)
-{
-    if (A.rows() == 0 || A.cols() == 0) return 0;
+int numericalRankSparse(const Eigen::SparseMatrix<double>& A, double tol) {
+    if (A.rows() == 0 || A.cols() == 0)
+        return 0;
     const Eigen::SparseMatrix<double> G = A * A.transpose();
     const Eigen::VectorXd diag = G.diagonal();
     const double maxDiag = diag.maxCoeff();
-    if (maxDiag <= 0.0) return 0;
-    // A row of A that is zero (to rounding) has no scale: its row of S·G·S is zero, its pivot −tol².
-    const Eigen::VectorXd scale =
-        diag.unaryExpr([maxDiag](double d) { return d > 1e-300 * maxDiag ? 1.0 / std::sqrt(d) : 0.0; });
+    if (maxDiag <= 0.0)
+        return 0;
+    // A row of A that is zero (to rounding) has no scale: its row of S·G·S is zero, its pivot
+    // −tol².
+    const Eigen::VectorXd scale = diag.unaryExpr(
+        [maxDiag](double d) { return d > 1e-300 * maxDiag ? 1.0 / std::sqrt(d) : 0.0; });
     const Eigen::SparseMatrix<double> S = Eigen::SparseMatrix<double>(scale.asDiagonal());
     // S·G·S is positive semi-definite with unit diagonal, so its rounding errors (≈ 1e-16 times the
     // few dozen non-zeros of a row) stay far below τ = tol² (1e-12 by default): the eigenvalues
     // below τ are the dependent rows.
     const int dependent = eigenvaluesBelow(S * G * S, tol * tol);
-    if (dependent < 0) return numericalRankDense(A, tol);
+    if (dependent < 0)
+        return numericalRankDense(A, tol);
     return static_cast<int>(A.rows()) - dependent;
 }
 
-Eigen::SparseMatrix<double> tangentStiffness(const Scene& scene, const std::vector<CableState>& cables,
+Eigen::SparseMatrix<double> tangentStiffness(const Scene& scene,
+                                             const std::vector<CableState>& cables,
                                              const std::vector<char>& active, const PoseState& pose,
-                                             double Lc)
-{
+                                             double Lc) {
     using Matrix6d = Eigen::Matrix<double, 6, 6>;
     using Matrix36 = Eigen::Matrix<double, 3, 6>;
     const int nb = static_cast<int>(scene.bodies.size());
@@ -164,15 +170,18 @@ Eigen::SparseMatrix<double> tangentStiffness(const Scene& scene, const std::vect
         }
         return blocks[it->second];
     };
-    for (int i = 0; i < nb; ++i) block(i, i);
+    for (int i = 0; i < nb; ++i)
+        block(i, i);
 
     const double invLc = 1.0 / Lc;
     for (size_t j = 0; j < cables.size(); ++j) {
-        if (!active[j]) continue;
+        if (!active[j])
+            continue;
         const Cable& c = scene.cables[j];
         const CableState& s = cables[j];
         const Eigen::Matrix3d nn = s.n * s.n.transpose();
-        const Eigen::Matrix3d Kc = s.stiffness * nn + (s.tension / std::max(s.length, 1e-12)) * (Eigen::Matrix3d::Identity() - nn);
+        const Eigen::Matrix3d Kc = s.stiffness * nn + (s.tension / std::max(s.length, 1e-12)) *
+                                                          (Eigen::Matrix3d::Identity() - nn);
         // Scaled anchor Jacobians: δp = δx − [r]× δθ = δx − [r/Lc]× (Lc δθ).
         auto jacobian = [&](int body, const Eigen::Vector3d& p) {
             Matrix36 J;
@@ -182,7 +191,8 @@ Eigen::SparseMatrix<double> tangentStiffness(const Scene& scene, const std::vect
         };
         const bool hasA = true, hasB = c.bodyB != kWorld;
         Matrix36 JA = jacobian(c.bodyA, s.pA), JB;
-        if (hasB) JB = jacobian(c.bodyB, s.pB);
+        if (hasB)
+            JB = jacobian(c.bodyB, s.pB);
         if (hasA) {
             Matrix6d& kaa = block(c.bodyA, c.bodyA);
             kaa += JA.transpose() * Kc * JA;
@@ -206,18 +216,19 @@ Eigen::SparseMatrix<double> tangentStiffness(const Scene& scene, const std::vect
     for (size_t k = 0; k < blocks.size(); ++k) {
         const auto [bi, bj] = where[k];
         // Symmetrise: the load terms are symmetric only at equilibrium.
-        const Matrix6d m = bi == bj ? Matrix6d(0.5 * (blocks[k] + blocks[k].transpose())) : blocks[k];
+        const Matrix6d m =
+            bi == bj ? Matrix6d(0.5 * (blocks[k] + blocks[k].transpose())) : blocks[k];
         for (int r = 0; r < 6; ++r)
             for (int q = 0; q < 6; ++q)
-                if (m(r, q) != 0.0 || r == q) triplets.emplace_back(6 * bi + r, 6 * bj + q, m(r, q));
+                if (m(r, q) != 0.0 || r == q)
+                    triplets.emplace_back(6 * bi + r, 6 * bj + q, m(r, q));
     }
     Eigen::SparseMatrix<double> K(6 * nb, 6 * nb);
     K.setFromTriplets(triplets.begin(), triplets.end());
     return K;
 }
 
-StabilityResult stiffnessInertia(const Eigen::SparseMatrix<double>& K, double relativeTolerance)
-{
+StabilityResult stiffnessInertia(const Eigen::SparseMatrix<double>& K, double relativeTolerance) {
     StabilityResult result;
     result.evaluated = true;
     const Eigen::Index n = K.rows();
@@ -226,7 +237,8 @@ StabilityResult stiffnessInertia(const Eigen::SparseMatrix<double>& K, double re
         return result;
     }
     double maxDiag = 0.0;
-    for (Eigen::Index i = 0; i < n; ++i) maxDiag = std::max(maxDiag, std::abs(K.coeff(i, i)));
+    for (Eigen::Index i = 0; i < n; ++i)
+        maxDiag = std::max(maxDiag, std::abs(K.coeff(i, i)));
     const double eps = relativeTolerance * std::max(maxDiag, 1e-300);
     const int belowMinusEps = eigenvaluesBelow(K, -eps);
     const int belowPlusEps = eigenvaluesBelow(K, +eps);
@@ -240,4 +252,4 @@ StabilityResult stiffnessInertia(const Eigen::SparseMatrix<double>& K, double re
     return result;
 }
 
-}  // namespace physics::detail
+} // namespace physics::detail

@@ -11,10 +11,10 @@
 
 namespace physics::detail {
 
-std::vector<Cable> groundSupports(const Scene& scene, const StaticOptions& options)
-{
+std::vector<Cable> groundSupports(const Scene& scene, const StaticOptions& options) {
     std::vector<Cable> out;
-    if (!scene.hasGround) return out;
+    if (!scene.hasGround)
+        return out;
     const Eigen::Vector3d up = upDirection(scene);
     const Eigen::Vector3d t1 = up.unitOrthogonal();
     const Eigen::Vector3d t2 = up.cross(t1);
@@ -24,18 +24,22 @@ std::vector<Cable> groundSupports(const Scene& scene, const StaticOptions& optio
         for (const Capsule& c : scene.bodies[i].collision)
             for (const Eigen::Vector3d& end : {c.a, c.b}) {
                 const double height = up.dot(end) - c.radius - scene.groundHeight;
-                if (height > options.groundContactDistance) continue;
+                if (height > options.groundContactDistance)
+                    continue;
                 const Eigen::Vector3d p = end - c.radius * up;
                 bool seen = false;
-                for (const Eigen::Vector3d& q : points) seen = seen || (q - p).norm() < 1e-6;
-                if (!seen) points.push_back(p);
+                for (const Eigen::Vector3d& q : points)
+                    seen = seen || (q - p).norm() < 1e-6;
+                if (!seen)
+                    points.push_back(p);
             }
         for (const Eigen::Vector3d& p : points) {
             const int edges = mu > 0.0 ? kFrictionEdges : 1;
             for (int k = 0; k < edges; ++k) {
                 const double phi = 2.0 * std::numbers::pi * k / edges;
                 const Eigen::Vector3d edge =
-                    (up + (mu > 0.0 ? mu : 0.0) * (std::cos(phi) * t1 + std::sin(phi) * t2)).normalized();
+                    (up + (mu > 0.0 ? mu : 0.0) * (std::cos(phi) * t1 + std::sin(phi) * t2))
+                        .normalized();
                 Cable cable;
                 cable.name = "ground";
                 cable.bodyA = static_cast<int>(i);
@@ -44,7 +48,7 @@ std::vector<Cable> groundSupports(const Scene& scene, const StaticOptions& optio
                 cable.anchorB = p + kGroundArm * edge;
                 cable.restLength = kGroundArm;
                 cable.EA = options.groundStiffnessEaN;
-                cable.breakingLoad = 0.0;   // the ground does not break
+                cable.breakingLoad = 0.0; // the ground does not break
                 out.push_back(cable);
             }
         }
@@ -52,4 +56,4 @@ std::vector<Cable> groundSupports(const Scene& scene, const StaticOptions& optio
     return out;
 }
 
-}  // namespace physics::detail
+} // namespace physics::detail

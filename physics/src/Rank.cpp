@@ -17,54 +17,58 @@ namespace physics::detail {
 
 namespace {
 
-RankInfo fromSingularValues(const Eigen::VectorXd& sv, double tol)
-{
+RankInfo fromSingularValues(const Eigen::VectorXd& sv, double tol) {
     RankInfo info;
-    if (sv.size() == 0) return info;
+    if (sv.size() == 0)
+        return info;
     info.largest = sv.maxCoeff();
-    if (!(info.largest > 0.0)) return info;
+    if (!(info.largest > 0.0))
+        return info;
     for (Eigen::Index i = 0; i < sv.size(); ++i)
-        if (sv[i] > tol * info.largest) ++info.rank;
+        if (sv[i] > tol * info.largest)
+            ++info.rank;
     info.smallestRelative = sv.minCoeff() / info.largest;
     return info;
 }
 
 // σ_max of A by power iteration on AᵀA (sparse products only), to a few per cent.
-double largestSingularValue(const Eigen::SparseMatrix<double>& A)
-{
+double largestSingularValue(const Eigen::SparseMatrix<double>& A) {
     Eigen::VectorXd x = Eigen::VectorXd::Ones(A.cols());
     double sigma = 0.0;
     for (int it = 0; it < 40; ++it) {
         const double n = x.norm();
-        if (!(n > 0.0)) return 0.0;
+        if (!(n > 0.0))
+            return 0.0;
         x /= n;
         const Eigen::VectorXd y = A * x;
         const double next = y.norm();
         x = A.transpose() * y;
-        if (it > 5 && std::abs(next - sigma) <= 1e-6 * next) return next;
+        if (it > 5 && std::abs(next - sigma) <= 1e-6 * next)
+            return next;
         sigma = next;
     }
     return sigma;
 }
 
-}  // namespace
+} // namespace
 
-RankInfo rankBySvd(const Eigen::SparseMatrix<double>& A, double tol)
-{
-    if (A.rows() == 0 || A.cols() == 0) return {};
-    // A wide A (more cables than body unknowns, as in any heavily strung sculpture) is first reduced
-    // to its R factor (rows × rows): QR is orthogonal, so the singular values are A's own, and the
-    // dense SVD is then of rows × rows instead of rows × cables.
+RankInfo rankBySvd(const Eigen::SparseMatrix<double>& A, double tol) {
+    if (A.rows() == 0 || A.cols() == 0)
+        return {};
+    // A wide A (more cables than body unknowns, as in any heavily strung sculpture) is first
+    // reduced to its R factor (rows × rows): QR is orthogonal, so the singular values are A's own,
+    // and the dense SVD is then of rows × rows instead of rows × cables.
     if (A.cols() > 2 * A.rows()) {
         const Eigen::SparseMatrix<double> At = A.transpose();
         Eigen::SPQR<Eigen::SparseMatrix<double>> qr;
-        qr.setPivotThreshold(0.0);   // drop nothing: all singular values are wanted
+        qr.setPivotThreshold(0.0); // drop nothing: all singular values are wanted
         qr.compute(At);
         if (qr.info() == Eigen::Success) {
             const Eigen::MatrixXd R = Eigen::MatrixXd(qr.matrixR());
             Eigen::BDCSVD<Eigen::MatrixXd> svd(R);
             Eigen::VectorXd sv = svd.singularValues();
-            // R has min(cables, rows) rows; A has min(rows, cables) singular values: the same count.
+            // R has min(cables, rows) rows; A has min(rows, cables) singular values: the same
+            // count.
             return fromSingularValues(sv, tol);
         }
     }
@@ -72,36 +76,42 @@ RankInfo rankBySvd(const Eigen::SparseMatrix<double>& A, double tol)
     return fromSingularValues(svd.singularValues(), tol);
 }
 
-RankInfo rankBySparseQr(const Eigen::SparseMatrix<double>& A, double tol)
-{
+RankInfo rankBySparseQr(const Eigen::SparseMatrix<double>& A, double tol) {
     RankInfo info;
     info.exact = false;
-    if (A.rows() == 0 || A.cols() == 0) return info;
+    if (A.rows() == 0 || A.cols() == 0)
+        return info;
     info.largest = largestSingularValue(A);
-    if (!(info.largest > 0.0)) return info;
+    if (!(info.largest > 0.0))
+        return info;
     const Eigen::SparseMatrix<double> At = A.transpose();
     Eigen::SPQR<Eigen::SparseMatrix<double>> qr;
     qr.setPivotThreshold(tol * info.largest);
     qr.compute(At);
-    if (qr.info() != Eigen::Success) return rankBySvd(A, tol);
+    if (qr.info() != Eigen::Success)
+        return rankBySvd(A, tol);
     info.rank = static_cast<int>(qr.rank());
     // An estimate of the smallest singular value: the smallest |R_ii| of the factor (exact for a
     // diagonal R; within a modest factor for the well-separated gaps of real designs).
     const Eigen::SparseMatrix<double> R = qr.matrixR();
     const Eigen::Index k = std::min(R.rows(), R.cols());
     double smallest = info.largest;
-    for (Eigen::Index i = 0; i < k; ++i) smallest = std::min(smallest, std::abs(R.coeff(i, i)));
-    if (k < std::min(A.rows(), A.cols())) smallest = 0.0;
+    for (Eigen::Index i = 0; i < k; ++i)
+        smallest = std::min(smallest, std::abs(R.coeff(i, i)));
+    if (k < std::min(A.rows(), A.cols()))
+        smallest = 0.0;
     info.smallestRelative = smallest / info.largest;
     return info;
 }
 
-RankInfo equilibriumRank(const Eigen::SparseMatrix<double>& A, double tol, const StaticOptions& options)
-{
+RankInfo equilibriumRank(const Eigen::SparseMatrix<double>& A, double tol,
+                         const StaticOptions& options) {
     using Method = StaticOptions::RankMethod;
     switch (options.rankMethod) {
-    case Method::Dense: return rankBySvd(A, tol);
-    case Method::Sparse: return rankBySparseQr(A, tol);
+    case Method::Dense:
+        return rankBySvd(A, tol);
+    case Method::Sparse:
+        return rankBySparseQr(A, tol);
     case Method::GramDense: {
         RankInfo info = rankBySvd(A, tol);
         info.rank = numericalRankDense(A, tol);
@@ -113,17 +123,19 @@ RankInfo equilibriumRank(const Eigen::SparseMatrix<double>& A, double tol, const
         info.rank = numericalRankSparse(A, tol);
         return info;
     }
-    case Method::Automatic: break;
+    case Method::Automatic:
+        break;
     }
     return A.rows() <= options.denseRankLimit ? rankBySvd(A, tol) : rankBySparseQr(A, tol);
 }
 
-bool hasPositiveSelfStress(const Scene& scene, const Eigen::SparseMatrix<double>& A, double tol)
-{
+bool hasPositiveSelfStress(const Scene& scene, const Eigen::SparseMatrix<double>& A, double tol) {
     Eigen::VectorXd strings = Eigen::VectorXd::Zero(A.cols());
     for (Eigen::Index j = 0; j < A.cols(); ++j)
-        if (scene.cables[static_cast<size_t>(j)].bodyB != kWorld) strings[j] = 1.0;
-    if (strings.sum() == 0.0) return false;
+        if (scene.cables[static_cast<size_t>(j)].bodyB != kWorld)
+            strings[j] = 1.0;
+    if (strings.sum() == 0.0)
+        return false;
     NnlsOptions options;
     options.relativeTolerance = 1e-12;
     const NnlsResult z = solveNnls(A, -(A * strings), options);
@@ -131,4 +143,4 @@ bool hasPositiveSelfStress(const Scene& scene, const Eigen::SparseMatrix<double>
     return (A * t).norm() <= tol * t.norm();
 }
 
-}  // namespace physics::detail
+} // namespace physics::detail

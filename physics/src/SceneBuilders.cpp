@@ -8,26 +8,24 @@ namespace physics {
 
 namespace {
 // Two unit vectors spanning the plane perpendicular to `axis` (a fixed, deterministic choice).
-void planeBasis(const Eigen::Vector3d& axis, Eigen::Vector3d& u, Eigen::Vector3d& v)
-{
+void planeBasis(const Eigen::Vector3d& axis, Eigen::Vector3d& u, Eigen::Vector3d& v) {
     const Eigen::Vector3d n = axis.normalized();
-    const Eigen::Vector3d helper = std::abs(n.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+    const Eigen::Vector3d helper =
+        std::abs(n.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
     u = (helper - helper.dot(n) * n).normalized();
     v = n.cross(u);
 }
-}  // namespace
+} // namespace
 
 Eigen::Vector3d ringPoint(const Eigen::Vector3d& centre, const Eigen::Vector3d& axis,
-                          double majorRadius, double angle)
-{
+                          double majorRadius, double angle) {
     Eigen::Vector3d u, v;
     planeBasis(axis, u, v);
     return centre + majorRadius * (std::cos(angle) * u + std::sin(angle) * v);
 }
 
 Body makeRing(const std::string& name, double mass, const Eigen::Vector3d& centre,
-              const Eigen::Vector3d& axis, double majorRadius, double tubeRadius, int segments)
-{
+              const Eigen::Vector3d& axis, double majorRadius, double tubeRadius, int segments) {
     Body body;
     body.name = name;
     body.mass = mass;
@@ -36,7 +34,8 @@ Body makeRing(const std::string& name, double mass, const Eigen::Vector3d& centr
     const double R2 = majorRadius * majorRadius, a2 = tubeRadius * tubeRadius;
     const double iAxis = mass * (R2 + 0.75 * a2);
     const double iDiameter = mass * (0.5 * R2 + 0.625 * a2);
-    body.inertiaWorld = iDiameter * Eigen::Matrix3d::Identity() + (iAxis - iDiameter) * n * n.transpose();
+    body.inertiaWorld =
+        iDiameter * Eigen::Matrix3d::Identity() + (iAxis - iDiameter) * n * n.transpose();
     segments = std::max(segments, 3);
     for (int i = 0; i < segments; ++i) {
         const double t0 = 2.0 * std::numbers::pi * i / segments;
@@ -48,8 +47,7 @@ Body makeRing(const std::string& name, double mass, const Eigen::Vector3d& centr
 }
 
 Body makeRod(const std::string& name, double mass, const Eigen::Vector3d& a,
-             const Eigen::Vector3d& b, double radius)
-{
+             const Eigen::Vector3d& b, double radius) {
     Body body;
     body.name = name;
     body.mass = mass;
@@ -65,8 +63,7 @@ Body makeRod(const std::string& name, double mass, const Eigen::Vector3d& a,
 }
 
 Cable makeCable(int bodyA, const Eigen::Vector3d& anchorA, int bodyB,
-                const Eigen::Vector3d& anchorB, double EA, double breakingLoad)
-{
+                const Eigen::Vector3d& anchorB, double EA, double breakingLoad) {
     Cable c;
     c.bodyA = bodyA;
     c.anchorA = anchorA;
@@ -77,19 +74,20 @@ Cable makeCable(int bodyA, const Eigen::Vector3d& anchorA, int bodyB,
     return c;
 }
 
-
-Scene makeHoopStack(int hoops, int cables, double EA)
-{
+Scene makeHoopStack(int hoops, int cables, double EA) {
     Scene s;
     const double R = 0.15, spacing = 0.08, hookLength = 0.3;
     const Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
     auto centre = [&](int i) { return Eigen::Vector3d(0.0, 0.0, -spacing * i); };
     for (int i = 0; i < hoops; ++i)
-        s.bodies.push_back(makeRing("hoop " + std::to_string(i), 0.05, centre(i), axis, R, 0.002, 24));
+        s.bodies.push_back(
+            makeRing("hoop " + std::to_string(i), 0.05, centre(i), axis, R, 0.002, 24));
     constexpr int kHooks = 6;
     for (int k = 0; k < kHooks; ++k) {
-        const Eigen::Vector3d p = ringPoint(centre(0), axis, R, 2.0 * std::numbers::pi * k / kHooks);
-        s.cables.push_back(makeCable(0, p, kWorld, p + Eigen::Vector3d(0, 0, hookLength), EA, 100.0));
+        const Eigen::Vector3d p =
+            ringPoint(centre(0), axis, R, 2.0 * std::numbers::pi * k / kHooks);
+        s.cables.push_back(
+            makeCable(0, p, kWorld, p + Eigen::Vector3d(0, 0, hookLength), EA, 100.0));
     }
     if (hoops > 1) {
         const int perPair = std::max(1, (cables - kHooks + hoops - 2) / (hoops - 1));
@@ -105,4 +103,4 @@ Scene makeHoopStack(int hoops, int cables, double EA)
     return s;
 }
 
-}  // namespace physics
+} // namespace physics

@@ -21,27 +21,31 @@ namespace physics {
 
 namespace {
 
-btVector3 toBt(const Eigen::Vector3d& v) { return btVector3(btScalar(v.x()), btScalar(v.y()), btScalar(v.z())); }
-Eigen::Vector3d toEigen(const btVector3& v) { return Eigen::Vector3d(v.x(), v.y(), v.z()); }
-
-btMatrix3x3 toBtMatrix(const Eigen::Matrix3d& m)
-{
-    return btMatrix3x3(btScalar(m(0, 0)), btScalar(m(0, 1)), btScalar(m(0, 2)), btScalar(m(1, 0)), btScalar(m(1, 1)),
-                       btScalar(m(1, 2)), btScalar(m(2, 0)), btScalar(m(2, 1)), btScalar(m(2, 2)));
+btVector3 toBt(const Eigen::Vector3d& v) {
+    return btVector3(btScalar(v.x()), btScalar(v.y()), btScalar(v.z()));
 }
-Eigen::Matrix3d toEigen(const btMatrix3x3& m)
-{
+Eigen::Vector3d toEigen(const btVector3& v) {
+    return Eigen::Vector3d(v.x(), v.y(), v.z());
+}
+
+btMatrix3x3 toBtMatrix(const Eigen::Matrix3d& m) {
+    return btMatrix3x3(btScalar(m(0, 0)), btScalar(m(0, 1)), btScalar(m(0, 2)), btScalar(m(1, 0)),
+                       btScalar(m(1, 1)), btScalar(m(1, 2)), btScalar(m(2, 0)), btScalar(m(2, 1)),
+                       btScalar(m(2, 2)));
+}
+Eigen::Matrix3d toEigen(const btMatrix3x3& m) {
     Eigen::Matrix3d r;
     for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j) r(i, j) = m[i][j];
+        for (int j = 0; j < 3; ++j)
+            r(i, j) = m[i][j];
     return r;
 }
 
 constexpr int kGroupBody = 1;
 constexpr int kGroupGround = 2;
-constexpr double kTouchDistance = 1e-4;   // m: closer than this counts as a contact
+constexpr double kTouchDistance = 1e-4; // m: closer than this counts as a contact
 
-}  // namespace
+} // namespace
 
 struct Simulation::Impl {
     Scene scene;
@@ -80,11 +84,12 @@ struct Simulation::Impl {
     void findDesignOverlaps();
 };
 
-void Simulation::Impl::teardown()
-{
+void Simulation::Impl::teardown() {
     if (world) {
-        for (auto& b : bodies) world->removeRigidBody(b.get());
-        if (ground) world->removeRigidBody(ground.get());
+        for (auto& b : bodies)
+            world->removeRigidBody(b.get());
+        if (ground)
+            world->removeRigidBody(ground.get());
     }
     world.reset();
     bodies.clear();
@@ -96,8 +101,7 @@ void Simulation::Impl::teardown()
     configuration.reset();
 }
 
-void Simulation::Impl::build()
-{
+void Simulation::Impl::build() {
     teardown();
     time = 0.0;
     substeps = 0;
@@ -111,8 +115,8 @@ void Simulation::Impl::build()
     dispatcher = std::make_unique<btCollisionDispatcher>(configuration.get());
     broadphase = std::make_unique<btDbvtBroadphase>();
     constraintSolver = std::make_unique<btSequentialImpulseConstraintSolver>();
-    world = std::make_unique<btDiscreteDynamicsWorld>(dispatcher.get(), broadphase.get(), constraintSolver.get(),
-                                                      configuration.get());
+    world = std::make_unique<btDiscreteDynamicsWorld>(dispatcher.get(), broadphase.get(),
+                                                      constraintSolver.get(), configuration.get());
     world->setGravity(toBt(scene.gravity));
 
     const size_t nb = scene.bodies.size();
@@ -122,15 +126,18 @@ void Simulation::Impl::build()
     solverBodies.assign(nb, {});
     for (size_t i = 0; i < nb; ++i) {
         const Body& b = scene.bodies[i];
-        Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(0.5 * (b.inertiaWorld + b.inertiaWorld.transpose()));
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(
+            0.5 * (b.inertiaWorld + b.inertiaWorld.transpose()));
         Eigen::Matrix3d R0 = es.eigenvectors();
-        if (R0.determinant() < 0.0) R0.col(2) = -R0.col(2);
+        if (R0.determinant() < 0.0)
+            R0.col(2) = -R0.col(2);
         principalFrame[i] = R0;
         principalInertia[i] = es.eigenvalues().asDiagonal();
 
         auto compound = std::make_unique<btCompoundShape>();
         for (const Capsule& c : b.collision) {
-            const Eigen::Vector3d a = R0.transpose() * (c.a - b.com), e = R0.transpose() * (c.b - b.com);
+            const Eigen::Vector3d a = R0.transpose() * (c.a - b.com),
+                                  e = R0.transpose() * (c.b - b.com);
             bodySize[i] = std::max({bodySize[i], a.norm() + c.radius, e.norm() + c.radius});
             const double len = (e - a).norm();
             btTransform child;
@@ -140,19 +147,25 @@ void Simulation::Impl::build()
             if (len < 1e-9) {
                 shape = std::make_unique<btSphereShape>(btScalar(c.radius));
             } else {
-                shape = std::make_unique<btCapsuleShape>(btScalar(c.radius), btScalar(len));   // along local Y
-                const Eigen::Quaterniond q = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitY(), (e - a) / len);
-                child.setRotation(btQuaternion(btScalar(q.x()), btScalar(q.y()), btScalar(q.z()), btScalar(q.w())));
+                shape = std::make_unique<btCapsuleShape>(btScalar(c.radius),
+                                                         btScalar(len)); // along local Y
+                const Eigen::Quaterniond q =
+                    Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitY(), (e - a) / len);
+                child.setRotation(btQuaternion(btScalar(q.x()), btScalar(q.y()), btScalar(q.z()),
+                                               btScalar(q.w())));
             }
             compound->addChildShape(child, shape.get());
             shapes.push_back(std::move(shape));
         }
         for (const Cable& c : scene.cables) {
-            if (c.bodyA == static_cast<int>(i)) bodySize[i] = std::max(bodySize[i], (c.anchorA - b.com).norm());
-            if (c.bodyB == static_cast<int>(i)) bodySize[i] = std::max(bodySize[i], (c.anchorB - b.com).norm());
+            if (c.bodyA == static_cast<int>(i))
+                bodySize[i] = std::max(bodySize[i], (c.anchorA - b.com).norm());
+            if (c.bodyB == static_cast<int>(i))
+                bodySize[i] = std::max(bodySize[i], (c.anchorB - b.com).norm());
         }
         const Eigen::Vector3d I = es.eigenvalues();
-        btRigidBody::btRigidBodyConstructionInfo info(btScalar(b.mass), nullptr, compound.get(), toBt(I));
+        btRigidBody::btRigidBodyConstructionInfo info(btScalar(b.mass), nullptr, compound.get(),
+                                                      toBt(I));
         info.m_friction = btScalar(options.friction);
         info.m_rollingFriction = btScalar(options.rollingFriction);
         info.m_spinningFriction = btScalar(options.rollingFriction);
@@ -171,7 +184,8 @@ void Simulation::Impl::build()
         body->setUserIndex(static_cast<int>(i));
         body->setSleepingThresholds(0, 0);
         shapes.push_back(std::move(compound));
-        world->addRigidBody(body.get(), kGroupBody, options.collideBodies ? (kGroupBody | kGroupGround) : kGroupGround);
+        world->addRigidBody(body.get(), kGroupBody,
+                            options.collideBodies ? (kGroupBody | kGroupGround) : kGroupGround);
         bodies.push_back(std::move(body));
     }
     if (scene.hasGround) {
@@ -200,7 +214,8 @@ void Simulation::Impl::build()
             s.localB = c.anchorB;
         } else {
             const Body& B = scene.bodies[static_cast<size_t>(c.bodyB)];
-            s.localB = principalFrame[static_cast<size_t>(c.bodyB)].transpose() * (c.anchorB - B.com);
+            s.localB =
+                principalFrame[static_cast<size_t>(c.bodyB)].transpose() * (c.anchorB - B.com);
         }
         s.restLength = restLength(c);
         s.stiffness = c.EA / s.restLength;
@@ -211,26 +226,27 @@ void Simulation::Impl::build()
     findDesignOverlaps();
 }
 
-void Simulation::Impl::findDesignOverlaps()
-{
-    if (!options.collideBodies || bodies.size() < 2) return;
+void Simulation::Impl::findDesignOverlaps() {
+    if (!options.collideBodies || bodies.size() < 2)
+        return;
     world->performDiscreteCollisionDetection();
     std::vector<std::pair<btRigidBody*, btRigidBody*>> ignore;
     for (const Contact& c : currentContacts()) {
-        if (c.bodyB == kWorld) continue;
+        if (c.bodyB == kWorld)
+            continue;
         overlapsAtDesign.push_back(c);
-        ignore.emplace_back(bodies[static_cast<size_t>(c.bodyA)].get(), bodies[static_cast<size_t>(c.bodyB)].get());
+        ignore.emplace_back(bodies[static_cast<size_t>(c.bodyA)].get(),
+                            bodies[static_cast<size_t>(c.bodyB)].get());
     }
     for (auto [a, b] : ignore) {
         a->setIgnoreCollisionCheck(b, true);
         b->setIgnoreCollisionCheck(a, true);
-        world->getBroadphase()->getOverlappingPairCache()->removeOverlappingPair(a->getBroadphaseHandle(),
-                                                                                b->getBroadphaseHandle(), dispatcher.get());
+        world->getBroadphase()->getOverlappingPairCache()->removeOverlappingPair(
+            a->getBroadphaseHandle(), b->getBroadphaseHandle(), dispatcher.get());
     }
 }
 
-std::vector<Contact> Simulation::Impl::currentContacts() const
-{
+std::vector<Contact> Simulation::Impl::currentContacts() const {
     std::vector<Contact> out;
     const int nm = dispatcher->getNumManifolds();
     for (int m = 0; m < nm; ++m) {
@@ -238,20 +254,24 @@ std::vector<Contact> Simulation::Impl::currentContacts() const
         double minDistance = 1e30;
         for (int p = 0; p < manifold->getNumContacts(); ++p)
             minDistance = std::min(minDistance, double(manifold->getContactPoint(p).getDistance()));
-        if (manifold->getNumContacts() == 0 || minDistance > kTouchDistance) continue;
+        if (manifold->getNumContacts() == 0 || minDistance > kTouchDistance)
+            continue;
         int a = manifold->getBody0()->getUserIndex(), b = manifold->getBody1()->getUserIndex();
-        if (a == kWorld) std::swap(a, b);
-        if (b != kWorld && b < a) std::swap(a, b);
+        if (a == kWorld)
+            std::swap(a, b);
+        if (b != kWorld && b < a)
+            std::swap(a, b);
         Contact c{a, b, std::max(0.0, -minDistance)};
         auto same = std::find(out.begin(), out.end(), c);
-        if (same == out.end()) out.push_back(c);
-        else same->depth = std::max(same->depth, c.depth);
+        if (same == out.end())
+            out.push_back(c);
+        else
+            same->depth = std::max(same->depth, c.depth);
     }
     return out;
 }
 
-bool Simulation::Impl::substep()
-{
+bool Simulation::Impl::substep() {
     const Eigen::Vector3d gh = scene.gravity * h;
     for (size_t i = 0; i < bodies.size(); ++i) {
         const btRigidBody& rb = *bodies[i];
@@ -263,7 +283,8 @@ bool Simulation::Impl::substep()
         s.mass = scene.bodies[i].mass;
         s.inverseMass = 1.0 / s.mass;
         s.inertiaWorld = s.orientation * principalInertia[i] * s.orientation.transpose();
-        s.inverseInertiaWorld = s.orientation * principalInertia[i].inverse() * s.orientation.transpose();
+        s.inverseInertiaWorld =
+            s.orientation * principalInertia[i].inverse() * s.orientation.transpose();
     }
     cableSolver.solve(solverBodies, cables, h);
     // Air drag as in Bullet (v ← v·(1 − d)^h), on the velocity after the substep.
@@ -277,19 +298,22 @@ bool Simulation::Impl::substep()
     world->stepSimulation(btScalar(h), 0, btScalar(h));
     time += h;
     ++substeps;
-    for (size_t j = 0; j < cables.size(); ++j) peak[j] = std::max(peak[j], cables[j].tension);
+    for (size_t j = 0; j < cables.size(); ++j)
+        peak[j] = std::max(peak[j], cables[j].tension);
 
     for (size_t i = 0; i < bodies.size(); ++i) {
         const btRigidBody& rb = *bodies[i];
         const Eigen::Vector3d x = toEigen(rb.getWorldTransform().getOrigin());
-        const Eigen::Vector3d v = toEigen(rb.getLinearVelocity()), w = toEigen(rb.getAngularVelocity());
+        const Eigen::Vector3d v = toEigen(rb.getLinearVelocity()),
+                              w = toEigen(rb.getAngularVelocity());
         const std::string who = "body " + std::to_string(i);
         if (!x.allFinite() || !v.allFinite() || !w.allFinite()) {
             divergenceReason = who + ": position or velocity is not a number";
         } else if (v.norm() + w.norm() * bodySize[i] > options.maxSpeed) {
             divergenceReason = who + ": speed beyond " + std::to_string(options.maxSpeed) + " m/s";
         } else if ((x - scene.bodies[i].com).norm() > options.maxDisplacement) {
-            divergenceReason = who + ": moved farther than " + std::to_string(options.maxDisplacement) + " m";
+            divergenceReason =
+                who + ": moved farther than " + std::to_string(options.maxDisplacement) + " m";
         }
         if (!divergenceReason.empty()) {
             diverged = true;
@@ -297,51 +321,60 @@ bool Simulation::Impl::substep()
             return false;
         }
     }
-    for (const Contact& c : currentContacts()) touchedEver.insert({c.bodyA, c.bodyB});
+    for (const Contact& c : currentContacts())
+        touchedEver.insert({c.bodyA, c.bodyB});
     return true;
 }
 
-Simulation::Simulation(const Scene& scene, const SimulationOptions& options) : d(std::make_unique<Impl>())
-{
+Simulation::Simulation(const Scene& scene, const SimulationOptions& options)
+    : d(std::make_unique<Impl>()) {
     d->scene = scene;
     d->options = options;
     d->errors = validate(scene);
-    if (!(options.substepHz > 0.0) || !std::isfinite(options.substepHz)) d->errors.push_back("substep rate must be positive");
-    if (d->errors.empty()) d->build();
+    if (!(options.substepHz > 0.0) || !std::isfinite(options.substepHz))
+        d->errors.push_back("substep rate must be positive");
+    if (d->errors.empty())
+        d->build();
 }
 
-Simulation::~Simulation()
-{
-    if (d) d->teardown();
+Simulation::~Simulation() {
+    if (d)
+        d->teardown();
 }
 Simulation::Simulation(Simulation&&) noexcept = default;
 Simulation& Simulation::operator=(Simulation&&) noexcept = default;
 
-bool Simulation::isValid() const { return d->errors.empty(); }
-const std::vector<std::string>& Simulation::errors() const { return d->errors; }
+bool Simulation::isValid() const {
+    return d->errors.empty();
+}
+const std::vector<std::string>& Simulation::errors() const {
+    return d->errors;
+}
 
-StepStatus Simulation::step(double seconds, double wallClockBudget)
-{
-    if (!isValid()) return StepStatus::Invalid;
-    if (d->diverged) return StepStatus::Diverged;
+StepStatus Simulation::step(double seconds, double wallClockBudget) {
+    if (!isValid())
+        return StepStatus::Invalid;
+    if (d->diverged)
+        return StepStatus::Diverged;
     const auto start = std::chrono::steady_clock::now();
     const long long n = std::llround(seconds / d->h);
     for (long long k = 0; k < n; ++k) {
-        if (!d->substep()) return StepStatus::Diverged;
+        if (!d->substep())
+            return StepStatus::Diverged;
         if (wallClockBudget > 0.0 && (k & 15) == 15 &&
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > wallClockBudget)
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >
+                wallClockBudget)
             return StepStatus::BudgetExceeded;
     }
     return StepStatus::Ok;
 }
 
-void Simulation::reset()
-{
-    if (isValid()) d->build();
+void Simulation::reset() {
+    if (isValid())
+        d->build();
 }
 
-SettleResult Simulation::settle(const SettleOptions& options)
-{
+SettleResult Simulation::settle(const SettleOptions& options) {
     SettleResult result;
     if (!isValid()) {
         result.reason = "invalid scene";
@@ -351,12 +384,16 @@ SettleResult Simulation::settle(const SettleOptions& options)
     const double t0 = time();
     const double chunk = std::max(d->h, 0.01);
     double calmSince = -1.0;
-    auto elapsedWall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+    auto elapsedWall = [&] {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    };
     std::vector<Eigen::Isometry3d> before(static_cast<size_t>(bodyCount()));
     while (time() - t0 < options.maxSeconds) {
         const double tBefore = time();
-        for (int i = 0; i < bodyCount(); ++i) before[static_cast<size_t>(i)] = pose(i);
-        const double budgetLeft = options.wallClockBudget > 0.0 ? options.wallClockBudget - elapsedWall() : 0.0;
+        for (int i = 0; i < bodyCount(); ++i)
+            before[static_cast<size_t>(i)] = pose(i);
+        const double budgetLeft =
+            options.wallClockBudget > 0.0 ? options.wallClockBudget - elapsedWall() : 0.0;
         if (options.wallClockBudget > 0.0 && budgetLeft <= 0.0) {
             result.budgetExceeded = true;
             break;
@@ -373,18 +410,24 @@ SettleResult Simulation::settle(const SettleOptions& options)
         // The speed over the chunk (its net motion divided by its length), not the velocity at its
         // end: Bullet's single-precision poses leave a jitter of about 1e-4 m/s from step to step
         // (6e-8 m of rounding per millisecond), which a sculpture at rest would otherwise never
-        // get below. A real drift or swing moves the pose over the chunk as much as its velocity says.
+        // get below. A real drift or swing moves the pose over the chunk as much as its velocity
+        // says.
         double maxSpeed = 0.0;
         const double dt = std::max(time() - tBefore, 1e-12);
         for (int i = 0; i < bodyCount(); ++i) {
             const Eigen::Isometry3d now = pose(i), was = before[static_cast<size_t>(i)];
             const Eigen::Vector3d com = d->scene.bodies[static_cast<size_t>(i)].com;
             const double moved = (now * com - was * com).norm();
-            const double turned = Eigen::AngleAxisd(Eigen::Quaterniond(now.linear() * was.linear().transpose()).normalized()).angle();
-            maxSpeed = std::max(maxSpeed, (moved + turned * d->bodySize[static_cast<size_t>(i)]) / dt);
+            const double turned =
+                Eigen::AngleAxisd(
+                    Eigen::Quaterniond(now.linear() * was.linear().transpose()).normalized())
+                    .angle();
+            maxSpeed =
+                std::max(maxSpeed, (moved + turned * d->bodySize[static_cast<size_t>(i)]) / dt);
         }
         if (maxSpeed < options.speedTolerance) {
-            if (calmSince < 0.0) calmSince = time();
+            if (calmSince < 0.0)
+                calmSince = time();
             if (time() - calmSince >= options.holdSeconds - 1e-12) {
                 result.settled = true;
                 result.timeToSettle = calmSince - t0;
@@ -399,26 +442,42 @@ SettleResult Simulation::settle(const SettleOptions& options)
     for (int i = 0; i < bodyCount(); ++i) {
         result.maxDisplacement = std::max(result.maxDisplacement, displacement(i).norm());
         result.maxRotation = std::max(result.maxRotation, rotationAngle(i));
-        result.maxSpeed = std::max(result.maxSpeed, linearVelocity(i).norm() + angularVelocity(i).norm() * d->bodySize[static_cast<size_t>(i)]);
+        result.maxSpeed = std::max(result.maxSpeed, linearVelocity(i).norm() +
+                                                        angularVelocity(i).norm() *
+                                                            d->bodySize[static_cast<size_t>(i)]);
     }
     result.kineticEnergy = kineticEnergy();
     // A diverged state may hold infinities or NaN: report "infinite", never NaN.
-    for (double* v : {&result.maxDisplacement, &result.maxRotation, &result.maxSpeed, &result.kineticEnergy})
-        if (!std::isfinite(*v)) *v = std::numeric_limits<double>::infinity();
-    if (result.diverged) result.reason = d->divergenceReason;
-    else if (result.budgetExceeded) result.reason = "wall-clock budget exceeded before settling";
-    else if (!result.settled) result.reason = "still moving after " + std::to_string(options.maxSeconds) + " s";
+    for (double* v :
+         {&result.maxDisplacement, &result.maxRotation, &result.maxSpeed, &result.kineticEnergy})
+        if (!std::isfinite(*v))
+            *v = std::numeric_limits<double>::infinity();
+    if (result.diverged)
+        result.reason = d->divergenceReason;
+    else if (result.budgetExceeded)
+        result.reason = "wall-clock budget exceeded before settling";
+    else if (!result.settled)
+        result.reason = "still moving after " + std::to_string(options.maxSeconds) + " s";
     return result;
 }
 
-double Simulation::time() const { return d->time; }
-long long Simulation::substeps() const { return d->substeps; }
-double Simulation::substepSeconds() const { return d->h; }
-int Simulation::bodyCount() const { return static_cast<int>(d->bodies.size()); }
-int Simulation::cableCount() const { return static_cast<int>(d->cables.size()); }
+double Simulation::time() const {
+    return d->time;
+}
+long long Simulation::substeps() const {
+    return d->substeps;
+}
+double Simulation::substepSeconds() const {
+    return d->h;
+}
+int Simulation::bodyCount() const {
+    return static_cast<int>(d->bodies.size());
+}
+int Simulation::cableCount() const {
+    return static_cast<int>(d->cables.size());
+}
 
-Eigen::Isometry3d Simulation::pose(int body) const
-{
+Eigen::Isometry3d Simulation::pose(int body) const {
     const auto i = static_cast<size_t>(body);
     const btTransform& t = d->bodies[i]->getWorldTransform();
     Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
@@ -427,87 +486,96 @@ Eigen::Isometry3d Simulation::pose(int body) const
     return T;
 }
 
-Eigen::Vector3d Simulation::comPosition(int body) const
-{
+Eigen::Vector3d Simulation::comPosition(int body) const {
     return toEigen(d->bodies[static_cast<size_t>(body)]->getWorldTransform().getOrigin());
 }
 
-Eigen::Vector3d Simulation::displacement(int body) const
-{
+Eigen::Vector3d Simulation::displacement(int body) const {
     return comPosition(body) - d->scene.bodies[static_cast<size_t>(body)].com;
 }
 
-double Simulation::rotationAngle(int body) const
-{
+double Simulation::rotationAngle(int body) const {
     Eigen::Matrix3d R = pose(body).linear();
     return Eigen::AngleAxisd(Eigen::Quaterniond(R).normalized()).angle();
 }
 
-Eigen::Vector3d Simulation::linearVelocity(int body) const
-{
+Eigen::Vector3d Simulation::linearVelocity(int body) const {
     return toEigen(d->bodies[static_cast<size_t>(body)]->getLinearVelocity());
 }
 
-Eigen::Vector3d Simulation::angularVelocity(int body) const
-{
+Eigen::Vector3d Simulation::angularVelocity(int body) const {
     return toEigen(d->bodies[static_cast<size_t>(body)]->getAngularVelocity());
 }
 
-void Simulation::setVelocity(int body, const Eigen::Vector3d& linear, const Eigen::Vector3d& angular)
-{
+void Simulation::setVelocity(int body, const Eigen::Vector3d& linear,
+                             const Eigen::Vector3d& angular) {
     d->bodies[static_cast<size_t>(body)]->setLinearVelocity(toBt(linear));
     d->bodies[static_cast<size_t>(body)]->setAngularVelocity(toBt(angular));
 }
 
-double Simulation::kineticEnergy() const { return energy().kinetic; }
+double Simulation::kineticEnergy() const {
+    return energy().kinetic;
+}
 
-Energy Simulation::energy() const
-{
+Energy Simulation::energy() const {
     Energy e;
     for (size_t i = 0; i < d->bodies.size(); ++i) {
         const btRigidBody& rb = *d->bodies[i];
         const Body& b = d->scene.bodies[i];
-        const Eigen::Vector3d v = toEigen(rb.getLinearVelocity()), w = toEigen(rb.getAngularVelocity());
+        const Eigen::Vector3d v = toEigen(rb.getLinearVelocity()),
+                              w = toEigen(rb.getAngularVelocity());
         const Eigen::Matrix3d R = toEigen(rb.getWorldTransform().getBasis());
         const Eigen::Vector3d wBody = R.transpose() * w;
-        e.kinetic += 0.5 * b.mass * v.squaredNorm() + 0.5 * wBody.dot(d->principalInertia[i] * wBody);
-        e.gravitational -= b.mass * d->scene.gravity.dot(toEigen(rb.getWorldTransform().getOrigin()) - b.com);
+        e.kinetic +=
+            0.5 * b.mass * v.squaredNorm() + 0.5 * wBody.dot(d->principalInertia[i] * wBody);
+        e.gravitational -=
+            b.mass * d->scene.gravity.dot(toEigen(rb.getWorldTransform().getOrigin()) - b.com);
     }
     for (size_t j = 0; j < d->cables.size(); ++j) {
         const double stretch = cableLength(static_cast<int>(j)) - d->cables[j].restLength;
-        if (stretch > 0.0) e.elastic += 0.5 * d->cables[j].stiffness * stretch * stretch;
+        if (stretch > 0.0)
+            e.elastic += 0.5 * d->cables[j].stiffness * stretch * stretch;
     }
     return e;
 }
 
-double Simulation::tension(int cable) const { return d->cables[static_cast<size_t>(cable)].tension; }
-double Simulation::peakTension(int cable) const { return d->peak[static_cast<size_t>(cable)]; }
+double Simulation::tension(int cable) const {
+    return d->cables[static_cast<size_t>(cable)].tension;
+}
+double Simulation::peakTension(int cable) const {
+    return d->peak[static_cast<size_t>(cable)];
+}
 
-double Simulation::cableLength(int cable) const
-{
+double Simulation::cableLength(int cable) const {
     const detail::SolverCable& c = d->cables[static_cast<size_t>(cable)];
     auto point = [&](int body, const Eigen::Vector3d& local) -> Eigen::Vector3d {
-        if (body < 0) return local;
+        if (body < 0)
+            return local;
         const btTransform& t = d->bodies[static_cast<size_t>(body)]->getWorldTransform();
         return toEigen(t.getOrigin()) + toEigen(t.getBasis()) * local;
     };
     return (point(c.bodyB, c.localB) - point(c.bodyA, c.localA)).norm();
 }
 
-std::vector<Contact> Simulation::contacts() const
-{
+std::vector<Contact> Simulation::contacts() const {
     return isValid() ? d->currentContacts() : std::vector<Contact>{};
 }
 
-std::vector<Contact> Simulation::contactsEver() const
-{
+std::vector<Contact> Simulation::contactsEver() const {
     std::vector<Contact> out;
-    for (auto [a, b] : d->touchedEver) out.push_back({a, b, 0.0});
+    for (auto [a, b] : d->touchedEver)
+        out.push_back({a, b, 0.0});
     return out;
 }
 
-std::vector<Contact> Simulation::designOverlaps() const { return d->overlapsAtDesign; }
-bool Simulation::diverged() const { return d->diverged; }
-std::string Simulation::divergenceReason() const { return d->divergenceReason; }
+std::vector<Contact> Simulation::designOverlaps() const {
+    return d->overlapsAtDesign;
+}
+bool Simulation::diverged() const {
+    return d->diverged;
+}
+std::string Simulation::divergenceReason() const {
+    return d->divergenceReason;
+}
 
-}  // namespace physics
+} // namespace physics

@@ -2,8 +2,8 @@
 // rank counts, elastic equilibrium and stability; summarise() for people.
 #include "physics/StaticAnalysis.h"
 
-#include "physics/Nnls.h"
 #include "StaticKernels.h"
+#include "physics/Nnls.h"
 
 #include <Eigen/Geometry>
 
@@ -19,41 +19,43 @@ namespace physics {
 namespace {
 
 // Bodies joined to a hook through some chain of cables.
-std::vector<char> connectedToWorld(const Scene& scene)
-{
+std::vector<char> connectedToWorld(const Scene& scene) {
     const int n = static_cast<int>(scene.bodies.size());
-    std::vector<int> parent(static_cast<size_t>(n + 1));   // index n stands for the world
+    std::vector<int> parent(static_cast<size_t>(n + 1)); // index n stands for the world
     std::iota(parent.begin(), parent.end(), 0);
     auto find = [&](int i) {
         while (parent[static_cast<size_t>(i)] != i) {
-            parent[static_cast<size_t>(i)] = parent[static_cast<size_t>(parent[static_cast<size_t>(i)])];
+            parent[static_cast<size_t>(i)] =
+                parent[static_cast<size_t>(parent[static_cast<size_t>(i)])];
             i = parent[static_cast<size_t>(i)];
         }
         return i;
     };
     for (const Cable& c : scene.cables) {
         const int a = find(c.bodyA), b = find(c.bodyB == kWorld ? n : c.bodyB);
-        if (a != b) parent[static_cast<size_t>(a)] = b;
+        if (a != b)
+            parent[static_cast<size_t>(a)] = b;
     }
     std::vector<char> out(static_cast<size_t>(n));
-    for (int i = 0; i < n; ++i) out[static_cast<size_t>(i)] = find(i) == find(n);
+    for (int i = 0; i < n; ++i)
+        out[static_cast<size_t>(i)] = find(i) == find(n);
     return out;
 }
 
-}  // namespace
+} // namespace
 
 namespace {
 
 // Bodies joined by cables between them (hooks do not join: the world is fixed). Component index
 // per body, and the number of components.
-std::vector<int> bodyComponents(const Scene& scene, int* count)
-{
+std::vector<int> bodyComponents(const Scene& scene, int* count) {
     const int n = static_cast<int>(scene.bodies.size());
     std::vector<int> parent(static_cast<size_t>(n));
     std::iota(parent.begin(), parent.end(), 0);
     auto find = [&](int i) {
         while (parent[static_cast<size_t>(i)] != i) {
-            parent[static_cast<size_t>(i)] = parent[static_cast<size_t>(parent[static_cast<size_t>(i)])];
+            parent[static_cast<size_t>(i)] =
+                parent[static_cast<size_t>(parent[static_cast<size_t>(i)])];
             i = parent[static_cast<size_t>(i)];
         }
         return i;
@@ -61,13 +63,15 @@ std::vector<int> bodyComponents(const Scene& scene, int* count)
     for (const Cable& c : scene.cables)
         if (c.bodyB != kWorld) {
             const int a = find(c.bodyA), b = find(c.bodyB);
-            if (a != b) parent[static_cast<size_t>(a)] = b;
+            if (a != b)
+                parent[static_cast<size_t>(a)] = b;
         }
     std::vector<int> component(static_cast<size_t>(n), -1), label(static_cast<size_t>(n), -1);
     *count = 0;
     for (int i = 0; i < n; ++i) {
         int& l = label[static_cast<size_t>(find(i))];
-        if (l < 0) l = (*count)++;
+        if (l < 0)
+            l = (*count)++;
         component[static_cast<size_t>(i)] = l;
     }
     return component;
@@ -75,27 +79,29 @@ std::vector<int> bodyComponents(const Scene& scene, int* count)
 
 StaticAnalysis analyseConnected(const Scene& scene, const StaticOptions& options);
 
-}  // namespace
+} // namespace
 
 // Separate groups of bodies (joined to each other by no cable) are independent problems: the
 // equilibrium matrix and the stiffness are block-diagonal. Each is analysed on its own and the
 // results are merged, which keeps the dense rank step (cubic in 6·bodies) and the NNLS factor
 // (quadratic in the passive set) at the size of one group — a 1,000-hoop sculpture of 100 towers
 // costs 100 small analyses, not one of 6,000 unknowns.
-StaticAnalysis analyse(const Scene& scene, const StaticOptions& options)
-{
+StaticAnalysis analyse(const Scene& scene, const StaticOptions& options) {
     const auto start = std::chrono::steady_clock::now();
     StaticAnalysis out;
     out.errors = validate(scene);
-    if (!out.errors.empty()) return out;
+    if (!out.errors.empty())
+        return out;
     int groups = 0;
     const std::vector<int> component = bodyComponents(scene, &groups);
-    if (groups <= 1) return analyseConnected(scene, options);
+    if (groups <= 1)
+        return analyseConnected(scene, options);
 
     const int nb = static_cast<int>(scene.bodies.size());
     const int nc = static_cast<int>(scene.cables.size());
     std::vector<Scene> parts(static_cast<size_t>(groups));
-    std::vector<std::vector<int>> bodyOf(static_cast<size_t>(groups)), cableOf(static_cast<size_t>(groups));
+    std::vector<std::vector<int>> bodyOf(static_cast<size_t>(groups)),
+        cableOf(static_cast<size_t>(groups));
     std::vector<int> localIndex(static_cast<size_t>(nb));
     for (Scene& part : parts) {
         part.gravity = scene.gravity;
@@ -114,15 +120,17 @@ StaticAnalysis analyse(const Scene& scene, const StaticOptions& options)
         Cable c = scene.cables[static_cast<size_t>(j)];
         const size_t g = static_cast<size_t>(component[static_cast<size_t>(c.bodyA)]);
         c.bodyA = localIndex[static_cast<size_t>(c.bodyA)];
-        if (c.bodyB != kWorld) c.bodyB = localIndex[static_cast<size_t>(c.bodyB)];
+        if (c.bodyB != kWorld)
+            c.bodyB = localIndex[static_cast<size_t>(c.bodyB)];
         parts[g].cables.push_back(std::move(c));
         cableOf[g].push_back(j);
     }
     // The whole scene skips the elastic solve when anything falls freely; so does every part.
     StaticOptions partOptions = options;
     if (scene.gravity.norm() != 0.0) {
-        Scene supported = scene;   // the ground holds what stands on it
-        for (Cable& c : detail::groundSupports(scene, options)) supported.cables.push_back(std::move(c));
+        Scene supported = scene; // the ground holds what stands on it
+        for (Cable& c : detail::groundSupports(scene, options))
+            supported.cables.push_back(std::move(c));
         const std::vector<char> connected = connectedToWorld(supported);
         if (!std::all_of(connected.begin(), connected.end(), [](char c) { return c != 0; }))
             partOptions.solveElastic = false;
@@ -146,8 +154,10 @@ StaticAnalysis analyse(const Scene& scene, const StaticOptions& options)
             out.errors = a.errors;
             return out;
         }
-        for (size_t i = 0; i < a.bodies.size(); ++i) out.bodies[static_cast<size_t>(bodyOf[g][i])] = a.bodies[i];
-        for (size_t j = 0; j < a.cables.size(); ++j) out.cables[static_cast<size_t>(cableOf[g][j])] = a.cables[j];
+        for (size_t i = 0; i < a.bodies.size(); ++i)
+            out.bodies[static_cast<size_t>(bodyOf[g][i])] = a.bodies[i];
+        for (size_t j = 0; j < a.cables.size(); ++j)
+            out.cables[static_cast<size_t>(cableOf[g][j])] = a.cables[j];
         out.canHangAsDesigned = out.canHangAsDesigned && a.canHangAsDesigned;
         out.heldAsDesigned = out.heldAsDesigned && a.heldAsDesigned;
         out.prestressed = out.prestressed || a.prestressed;
@@ -158,22 +168,27 @@ StaticAnalysis analyse(const Scene& scene, const StaticOptions& options)
         out.selfStressStates += a.selfStressStates;
         out.mechanisms += a.mechanisms;
         out.smallestSingularValue = std::min(out.smallestSingularValue, a.smallestSingularValue);
-        out.smallestSingularValueExact = out.smallestSingularValueExact && a.smallestSingularValueExact;
+        out.smallestSingularValueExact =
+            out.smallestSingularValueExact && a.smallestSingularValueExact;
         out.rankToleranceUsed = std::max(out.rankToleranceUsed, a.rankToleranceUsed);
         if (a.selfStressStates > 0) {
             // Some group with a self-stress: a tensegrity prestress exists when one group has one.
-            out.tensegrityPrestressEvaluated = out.tensegrityPrestressEvaluated || a.tensegrityPrestressEvaluated;
+            out.tensegrityPrestressEvaluated =
+                out.tensegrityPrestressEvaluated || a.tensegrityPrestressEvaluated;
             out.tensegrityPrestress = out.tensegrityPrestress || a.tensegrityPrestress;
         }
-        for (int i : a.standingBodies) out.standingBodies.push_back(bodyOf[g][static_cast<size_t>(i)]);
+        for (int i : a.standingBodies)
+            out.standingBodies.push_back(bodyOf[g][static_cast<size_t>(i)]);
         out.slackCablesInDesign += a.slackCablesInDesign;
         out.nnlsIterations += a.nnlsIterations;
         out.nnlsConverged = out.nnlsConverged && a.nnlsConverged;
-        for (int i : a.unsupportedBodies) out.unsupportedBodies.push_back(bodyOf[g][static_cast<size_t>(i)]);
+        for (int i : a.unsupportedBodies)
+            out.unsupportedBodies.push_back(bodyOf[g][static_cast<size_t>(i)]);
         out.elastic.solved = out.elastic.solved && a.elastic.solved;
         out.elastic.converged = out.elastic.converged && a.elastic.converged;
         out.elastic.iterations = std::max(out.elastic.iterations, a.elastic.iterations);
-        out.elastic.maxDisplacement = std::max(out.elastic.maxDisplacement, a.elastic.maxDisplacement);
+        out.elastic.maxDisplacement =
+            std::max(out.elastic.maxDisplacement, a.elastic.maxDisplacement);
         out.elastic.maxRotation = std::max(out.elastic.maxRotation, a.elastic.maxRotation);
         out.elastic.residualForce = std::max(out.elastic.residualForce, a.elastic.residualForce);
         out.elastic.slackCables += a.elastic.slackCables;
@@ -185,22 +200,24 @@ StaticAnalysis analyse(const Scene& scene, const StaticOptions& options)
             out.peakTension = a.peakTension;
             out.peakTensionCable = cableOf[g][static_cast<size_t>(a.peakTensionCable)];
         }
-        for (int j : a.overloadedCables) out.overloadedCables.push_back(cableOf[g][static_cast<size_t>(j)]);
+        for (int j : a.overloadedCables)
+            out.overloadedCables.push_back(cableOf[g][static_cast<size_t>(j)]);
     }
-    if (!out.elastic.solved) out.elastic = ElasticResult{};
+    if (!out.elastic.solved)
+        out.elastic = ElasticResult{};
     out.residualForce = std::sqrt(force2);
     out.residualTorque = std::sqrt(torque2);
     std::sort(out.unsupportedBodies.begin(), out.unsupportedBodies.end());
     std::sort(out.standingBodies.begin(), out.standingBodies.end());
     std::sort(out.overloadedCables.begin(), out.overloadedCables.end());
-    out.solveMilliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    out.solveMilliseconds =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return out;
 }
 
 namespace {
 
-StaticAnalysis analyseConnected(const Scene& scene, const StaticOptions& options)
-{
+StaticAnalysis analyseConnected(const Scene& scene, const StaticOptions& options) {
     const auto start = std::chrono::steady_clock::now();
     StaticAnalysis out;
 
@@ -212,17 +229,20 @@ StaticAnalysis analyseConnected(const Scene& scene, const StaticOptions& options
     out.cables.resize(static_cast<size_t>(nc));
 
     // The scene with the ground's supports appended after the cables (cables keep their indices):
-    // used for everything that carries load; the rank and self-stress count are of the cables alone.
+    // used for everything that carries load; the rank and self-stress count are of the cables
+    // alone.
     Scene full = scene;
     const std::vector<Cable> supports = detail::groundSupports(scene, options);
     full.cables.insert(full.cables.end(), supports.begin(), supports.end());
     const int ns = static_cast<int>(supports.size());
     for (const Cable& c : supports) {
         auto& points = out.bodies[static_cast<size_t>(c.bodyA)].groundPoints;
-        if (points.empty() || (points.back() - c.anchorA).norm() > 1e-9) points.push_back(c.anchorA);
+        if (points.empty() || (points.back() - c.anchorA).norm() > 1e-9)
+            points.push_back(c.anchorA);
     }
     for (int i = 0; i < nb; ++i)
-        if (!out.bodies[static_cast<size_t>(i)].groundPoints.empty()) out.standingBodies.push_back(i);
+        if (!out.bodies[static_cast<size_t>(i)].groundPoints.empty())
+            out.standingBodies.push_back(i);
 
     const std::vector<char> connected = connectedToWorld(full);
     for (int i = 0; i < nb; ++i) {
@@ -249,9 +269,10 @@ StaticAnalysis analyseConnected(const Scene& scene, const StaticOptions& options
         b.residualTorque = r.segment<3>(6 * i + 3).norm() * Lc;
         b.residualFraction = b.weight > 0.0 ? b.residualForce / b.weight : 0.0;
         const double scale = std::max(b.weight, 1e-12 * std::max(out.totalWeight, 1.0));
-        b.hangsAsDesigned = b.connectedToWorld || g == 0.0 ? (b.residualForce <= options.residualTolerance * scale &&
-                                                             b.residualTorque <= options.residualTolerance * scale * Lc)
-                                                           : false;
+        b.hangsAsDesigned = b.connectedToWorld || g == 0.0
+                                ? (b.residualForce <= options.residualTolerance * scale &&
+                                   b.residualTorque <= options.residualTolerance * scale * Lc)
+                                : false;
         if (!b.hangsAsDesigned) {
             out.canHangAsDesigned = false;
             out.unsupportedBodies.push_back(i);
@@ -270,22 +291,26 @@ StaticAnalysis analyseConnected(const Scene& scene, const StaticOptions& options
         auto& c = out.cables[static_cast<size_t>(j)];
         c.designTension = nnls.x[j];
         c.slackInDesign = nnls.x[j] <= tensionFloor;
-        if (c.slackInDesign) ++out.slackCablesInDesign;
+        if (c.slackInDesign)
+            ++out.slackCablesInDesign;
     }
     // The ground's force on each body: the vector sum of its support struts' pushes.
     auto groundReactions = [&](auto tensionOf) {
         std::vector<Eigen::Vector3d> sum(static_cast<size_t>(nb), Eigen::Vector3d::Zero());
         for (int k = 0; k < ns; ++k) {
             const Cable& c = supports[static_cast<size_t>(k)];
-            sum[static_cast<size_t>(c.bodyA)] += tensionOf(nc + k) * (c.anchorB - c.anchorA).normalized();
+            sum[static_cast<size_t>(c.bodyA)] +=
+                tensionOf(nc + k) * (c.anchorB - c.anchorA).normalized();
         }
-        for (int i = 0; i < nb; ++i) out.bodies[static_cast<size_t>(i)].groundReaction = sum[static_cast<size_t>(i)].norm();
+        for (int i = 0; i < nb; ++i)
+            out.bodies[static_cast<size_t>(i)].groundReaction = sum[static_cast<size_t>(i)].norm();
     };
     groundReactions([&](int j) { return nnls.x[j]; });
 
     // 2. Self-stress states and mechanisms, of the cables (strings and hooks) alone.
     const Eigen::SparseMatrix<double> A = detail::equilibriumMatrix(scene, design, Lc);
-    out.rankToleranceUsed = scene.fabricationTolerance > 0.0 ? scene.fabricationTolerance / Lc : options.rankTolerance;
+    out.rankToleranceUsed =
+        scene.fabricationTolerance > 0.0 ? scene.fabricationTolerance / Lc : options.rankTolerance;
     const detail::RankInfo rank = detail::equilibriumRank(A, out.rankToleranceUsed, options);
     out.rank = std::clamp(rank.rank, 0, std::min(nc, 6 * nb));
     out.selfStressStates = nc - out.rank;
@@ -294,11 +319,13 @@ StaticAnalysis analyseConnected(const Scene& scene, const StaticOptions& options
     out.smallestSingularValueExact = rank.exact;
     if (out.selfStressStates > 0 && nc <= options.prestressCheckLimit) {
         out.tensegrityPrestressEvaluated = true;
-        out.tensegrityPrestress = detail::hasPositiveSelfStress(scene, A, out.rankToleranceUsed * rank.largest);
+        out.tensegrityPrestress =
+            detail::hasPositiveSelfStress(scene, A, out.rankToleranceUsed * rank.largest);
     }
 
     // 3. Elastic equilibrium (only meaningful when nothing falls freely).
-    const bool everythingHeld = g == 0.0 || std::all_of(connected.begin(), connected.end(), [](char c) { return c != 0; });
+    const bool everythingHeld =
+        g == 0.0 || std::all_of(connected.begin(), connected.end(), [](char c) { return c != 0; });
     detail::PoseState finalPose = design;
     std::vector<detail::CableState> finalCables = detail::evaluateCables(full, design);
     if (options.solveElastic && everythingHeld) {
@@ -325,7 +352,8 @@ StaticAnalysis analyseConnected(const Scene& scene, const StaticOptions& options
             auto& c = out.cables[static_cast<size_t>(j)];
             c.elasticTension = sol.cables[static_cast<size_t>(j)].tension;
             c.slackElastic = c.elasticTension <= 0.0;
-            if (c.slackElastic) ++out.elastic.slackCables;
+            if (c.slackElastic)
+                ++out.elastic.slackCables;
         }
         groundReactions([&](int j) { return sol.cables[static_cast<size_t>(j)].tension; });
     }
@@ -334,17 +362,21 @@ StaticAnalysis analyseConnected(const Scene& scene, const StaticOptions& options
     {
         std::vector<char> active(finalCables.size());
         for (size_t j = 0; j < finalCables.size(); ++j)
-            active[j] = out.elastic.solved ? finalCables[j].tension > 0.0 : nnls.x[static_cast<Eigen::Index>(j)] > tensionFloor;
+            active[j] = out.elastic.solved ? finalCables[j].tension > 0.0
+                                           : nnls.x[static_cast<Eigen::Index>(j)] > tensionFloor;
         std::vector<detail::CableState> withTension = finalCables;
         if (!out.elastic.solved)
-            for (size_t j = 0; j < withTension.size(); ++j) withTension[j].tension = nnls.x[static_cast<Eigen::Index>(j)];
-        const Eigen::SparseMatrix<double> K = detail::tangentStiffness(full, withTension, active, finalPose, Lc);
+            for (size_t j = 0; j < withTension.size(); ++j)
+                withTension[j].tension = nnls.x[static_cast<Eigen::Index>(j)];
+        const Eigen::SparseMatrix<double> K =
+            detail::tangentStiffness(full, withTension, active, finalPose, Lc);
         out.stability = detail::stiffnessInertia(K, options.stiffnessTolerance);
     }
 
     // 5. Held by prestress: a pretensioned group that the elastic solve finds balanced and stable.
     for (const Cable& c : scene.cables)
-        if (c.restLength > 0.0 && c.restLength < designLength(c) * (1.0 - 1e-12)) out.prestressed = true;
+        if (c.restLength > 0.0 && c.restLength < designLength(c) * (1.0 - 1e-12))
+            out.prestressed = true;
     const bool prestressHolds = out.prestressed && out.elastic.solved && out.elastic.converged &&
                                 out.stability.evaluated && out.stability.stable;
     out.heldAsDesigned = true;
@@ -363,49 +395,58 @@ StaticAnalysis analyseConnected(const Scene& scene, const StaticOptions& options
             out.peakTension = t;
             out.peakTensionCable = j;
         }
-        if (breaking > 0.0 && t >= breaking) out.overloadedCables.push_back(j);
+        if (breaking > 0.0 && t >= breaking)
+            out.overloadedCables.push_back(j);
     }
-    out.solveMilliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    out.solveMilliseconds =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return out;
 }
 
-}  // namespace
+} // namespace
 
-std::string summarise(const StaticAnalysis& a)
-{
+std::string summarise(const StaticAnalysis& a) {
     std::ostringstream s;
     if (!a.errors.empty()) {
         s << "invalid scene:\n";
-        for (const std::string& e : a.errors) s << "  " << e << "\n";
+        for (const std::string& e : a.errors)
+            s << "  " << e << "\n";
         return s.str();
     }
-    s << (a.canHangAsDesigned ? "can hang as designed" : "cannot hang as designed")
-      << " (residual " << a.residualForce << " N, " << a.residualTorque << " N·m; weight " << a.totalWeight << " N)\n";
-    s << "rank " << a.rank << ", self-stress states " << a.selfStressStates << ", mechanisms " << a.mechanisms
-      << ", slack in design " << a.slackCablesInDesign << "; smallest singular value " << a.smallestSingularValue
-      << " of the largest (tolerance " << a.rankToleranceUsed << ")\n";
+    s << (a.canHangAsDesigned ? "can hang as designed" : "cannot hang as designed") << " (residual "
+      << a.residualForce << " N, " << a.residualTorque << " N·m; weight " << a.totalWeight
+      << " N)\n";
+    s << "rank " << a.rank << ", self-stress states " << a.selfStressStates << ", mechanisms "
+      << a.mechanisms << ", slack in design " << a.slackCablesInDesign
+      << "; smallest singular value " << a.smallestSingularValue << " of the largest (tolerance "
+      << a.rankToleranceUsed << ")\n";
     if (a.tensegrityPrestressEvaluated)
-        s << (a.tensegrityPrestress ? "a self-stress has every string in tension (a tensegrity prestress)\n"
-                                    : "no self-stress has every string in tension\n");
+        s << (a.tensegrityPrestress
+                  ? "a self-stress has every string in tension (a tensegrity prestress)\n"
+                  : "no self-stress has every string in tension\n");
     for (int i : a.standingBodies) {
         const BodyStatic& b = a.bodies[static_cast<size_t>(i)];
-        s << "  body " << i << " stands on the ground at " << b.groundPoints.size() << " points, reaction "
-          << b.groundReaction << " N\n";
+        s << "  body " << i << " stands on the ground at " << b.groundPoints.size()
+          << " points, reaction " << b.groundReaction << " N\n";
     }
     for (int i : a.unsupportedBodies) {
         const BodyStatic& b = a.bodies[static_cast<size_t>(i)];
-        s << "  body " << i << (b.connectedToWorld ? "" : " not connected to any hook;") << " unbalanced "
-          << b.residualForce << " N (" << 100.0 * b.residualFraction << " % of its weight)\n";
+        s << "  body " << i << (b.connectedToWorld ? "" : " not connected to any hook;")
+          << " unbalanced " << b.residualForce << " N (" << 100.0 * b.residualFraction
+          << " % of its weight)\n";
     }
     if (a.elastic.solved)
-        s << "elastic equilibrium " << (a.elastic.converged ? "found" : "NOT converged") << " in " << a.elastic.iterations
-          << " iterations: max sag " << 1000.0 * a.elastic.maxDisplacement << " mm, max rotation "
-          << a.elastic.maxRotation * 180.0 / std::numbers::pi << " deg, slack " << a.elastic.slackCables << "\n";
-    s << "stability: " << (a.stability.evaluated ? (a.stability.stable ? "stable" : "UNSTABLE") : "not evaluated")
-      << " (negative modes " << a.stability.negativeModes << ", zero modes " << a.stability.zeroModes << ")\n";
+        s << "elastic equilibrium " << (a.elastic.converged ? "found" : "NOT converged") << " in "
+          << a.elastic.iterations << " iterations: max sag " << 1000.0 * a.elastic.maxDisplacement
+          << " mm, max rotation " << a.elastic.maxRotation * 180.0 / std::numbers::pi
+          << " deg, slack " << a.elastic.slackCables << "\n";
+    s << "stability: "
+      << (a.stability.evaluated ? (a.stability.stable ? "stable" : "UNSTABLE") : "not evaluated")
+      << " (negative modes " << a.stability.negativeModes << ", zero modes "
+      << a.stability.zeroModes << ")\n";
     s << "peak tension " << a.peakTension << " N (cable " << a.peakTensionCable << "), overloaded "
       << a.overloadedCables.size() << "\n";
     return s.str();
 }
 
-}  // namespace physics
+} // namespace physics

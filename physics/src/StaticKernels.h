@@ -13,8 +13,7 @@
 
 namespace physics::detail {
 
-inline Eigen::Matrix3d skew(const Eigen::Vector3d& v)
-{
+inline Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
     Eigen::Matrix3d m;
     m << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;
     return m;
@@ -34,12 +33,12 @@ struct PoseState {
 
 /// Geometry and force of one cable at a pose.
 struct CableState {
-    Eigen::Vector3d pA, pB;   ///< anchors
-    Eigen::Vector3d n;        ///< unit vector from A towards B
+    Eigen::Vector3d pA, pB; ///< anchors
+    Eigen::Vector3d n;      ///< unit vector from A towards B
     double length = 0.0;
-    double stretch = 0.0;     ///< length − rest length
-    double stiffness = 0.0;   ///< EA / rest length
-    double tension = 0.0;     ///< ≥ 0
+    double stretch = 0.0;   ///< length − rest length
+    double stiffness = 0.0; ///< EA / rest length
+    double tension = 0.0;   ///< ≥ 0
 };
 std::vector<CableState> evaluateCables(const Scene& scene, const PoseState& pose);
 
@@ -53,9 +52,9 @@ Eigen::VectorXd gravityWrench(const Scene& scene);
 /// of A itself.
 struct RankInfo {
     int rank = 0;
-    double largest = 0.0;              ///< σ_max (an estimate for the sparse QR)
-    double smallestRelative = 0.0;     ///< σ_min(m,n) / σ_max
-    bool exact = true;                 ///< false: smallestRelative is the sparse QR's estimate
+    double largest = 0.0;          ///< σ_max (an estimate for the sparse QR)
+    double smallestRelative = 0.0; ///< σ_min(m,n) / σ_max
+    bool exact = true;             ///< false: smallestRelative is the sparse QR's estimate
 };
 /// Singular values of A (BDCSVD of A, or of the R factor of a sparse QR of Aᵀ when A is wide):
 /// σ counts when σ > tol · σ_max.
@@ -63,7 +62,8 @@ RankInfo rankBySvd(const Eigen::SparseMatrix<double>& A, double tol);
 /// SuiteSparseQR on Aᵀ with the absolute tolerance tol · σ_max (σ_max by power iteration).
 RankInfo rankBySparseQr(const Eigen::SparseMatrix<double>& A, double tol);
 /// The method StaticOptions asks for (Automatic: SVD up to options.denseRankLimit rows).
-RankInfo equilibriumRank(const Eigen::SparseMatrix<double>& A, double tol, const StaticOptions& options);
+RankInfo equilibriumRank(const Eigen::SparseMatrix<double>& A, double tol,
+                         const StaticOptions& options);
 
 /// Whether A t = 0 has a solution with every string (a cable between two bodies) in tension and
 /// every hook string ≥ 0, to within ‖A t‖ ≤ tol · ‖t‖: NNLS on t = 1_strings + z, z ≥ 0.
@@ -86,9 +86,9 @@ int numericalRankDense(const Eigen::SparseMatrix<double>& A, double tol);
 /// Falls back to the dense method if the sparse factorisation fails.
 int numericalRankSparse(const Eigen::SparseMatrix<double>& A, double tol);
 
-
 /// Scaled tangent stiffness K' (6N × 6N) of the cables flagged in `active`, at the given pose.
-Eigen::SparseMatrix<double> tangentStiffness(const Scene& scene, const std::vector<CableState>& cables,
+Eigen::SparseMatrix<double> tangentStiffness(const Scene& scene,
+                                             const std::vector<CableState>& cables,
                                              const std::vector<char>& active, const PoseState& pose,
                                              double Lc);
 
@@ -100,8 +100,8 @@ struct ElasticSolution {
     std::vector<CableState> cables;
     bool converged = false;
     int iterations = 0;
-    double residualForce = 0.0;   ///< N, largest body force imbalance
+    double residualForce = 0.0; ///< N, largest body force imbalance
 };
 ElasticSolution solveElastic(const Scene& scene, double Lc, const StaticOptions& options);
 
-}  // namespace physics::detail
+} // namespace physics::detail

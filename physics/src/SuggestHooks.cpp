@@ -13,10 +13,11 @@ namespace physics {
 
 namespace {
 
-QString fmt(double value, int decimals = 1) { return QString::number(value, 'f', decimals); }
+QString fmt(double value, int decimals = 1) {
+    return QString::number(value, 'f', decimals);
+}
 
-QString point(const Eigen::Vector3d& p)
-{
+QString point(const Eigen::Vector3d& p) {
     // Rounded first, then + 0.0: no "-0.0" for a coordinate that is 0 to the shown precision.
     const auto r = [](double v) { return std::round(v * 10.0) / 10.0 + 0.0; };
     const Eigen::Vector3d q(r(p.x()), r(p.y()), r(p.z()));
@@ -29,8 +30,7 @@ struct Analysis {
     DocumentVerdict verdict;
 };
 
-Analysis analyseFull(const model::Document& document, const StaticOptions& options = {})
-{
+Analysis analyseFull(const model::Document& document, const StaticOptions& options = {}) {
     Analysis a;
     a.scene = sceneFromDocument(document, {}, &a.map);
     a.verdict = reportStatic(document, a.map, a.scene, analyse(a.scene, options));
@@ -38,23 +38,20 @@ Analysis analyseFull(const model::Document& document, const StaticOptions& optio
 }
 
 /// Only what the search needs: NNLS tensions and residuals (no elastic solve, no prestress search).
-StaticOptions searchOptions()
-{
+StaticOptions searchOptions() {
     StaticOptions o;
     o.solveElastic = false;
     o.prestressCheckLimit = 0;
     return o;
 }
 
-bool everyPartHolds(const DocumentVerdict& v)
-{
+bool everyPartHolds(const DocumentVerdict& v) {
     return std::all_of(v.hoops.begin(), v.hoops.end(), [](const HoopReport& h) {
         return h.connectedToWorld && (h.hangsAsDesigned || h.heldByPrestress);
     });
 }
 
-double hookTension(const Analysis& a, model::HookId id)
-{
+double hookTension(const Analysis& a, model::HookId id) {
     double t = 0.0;
     for (size_t j = 0; j < a.map.cables.size() && j < a.verdict.statics.cables.size(); ++j)
         if (a.map.cables[j].kind == CableSource::Kind::Hook && a.map.cables[j].hook == id)
@@ -62,9 +59,9 @@ double hookTension(const Analysis& a, model::HookId id)
     return t;
 }
 
-model::Hook verticalHook(const model::Document& document, model::HoopId hoop, const Eigen::Vector3d& tieWorld,
-                         const Eigen::Vector3d& up, double hookHeightMm)
-{
+model::Hook verticalHook(const model::Document& document, model::HoopId hoop,
+                         const Eigen::Vector3d& tieWorld, const Eigen::Vector3d& up,
+                         double hookHeightMm) {
     model::Hook h;
     h.hoop = hoop;
     h.localPoint = document.hoopTransform(hoop).inverse() * tieWorld;
@@ -76,19 +73,19 @@ model::Hook verticalHook(const model::Document& document, model::HoopId hoop, co
     return h;
 }
 
-QString describe(const model::Document& document, const model::Hook& h)
-{
+QString describe(const model::Document& document, const model::Hook& h) {
     const Eigen::Vector3d tie = document.hoopTransform(h.hoop) * h.localPoint;
     const model::Hoop* hoop = document.hoop(h.hoop);
-    const QString part = hoop && !hoop->name.isEmpty() ? hoop->name : QStringLiteral("hoop %1").arg(h.hoop.value);
+    const QString part =
+        hoop && !hoop->name.isEmpty() ? hoop->name : QStringLiteral("hoop %1").arg(h.hoop.value);
     return QStringLiteral("%1 on %2: hook at %3, tied at %4, %5 mm string")
         .arg(h.name, part, point(h.position), point(tie), fmt(h.lengthMm));
 }
 
-}  // namespace
+} // namespace
 
-SuggestHooksResult suggestHooks(const model::Document& document, const SuggestHooksOptions& options)
-{
+SuggestHooksResult suggestHooks(const model::Document& document,
+                                const SuggestHooksOptions& options) {
     SuggestHooksResult result;
     const Analysis original = analyseFull(document);
     result.before = diagnose(document, original.map, original.scene, original.verdict);
@@ -101,16 +98,18 @@ SuggestHooksResult suggestHooks(const model::Document& document, const SuggestHo
     }
     if (!original.verdict.valid) {
         result.cause = ProblemCause::Other;
-        result.message = QStringLiteral("Cannot analyse the design: %1").arg(original.verdict.reasons.join("; "));
+        result.message = QStringLiteral("Cannot analyse the design: %1")
+                             .arg(original.verdict.reasons.join("; "));
         return result;
     }
     if (original.verdict.staticStable) {
         result.ok = true;
         result.data = document.data();
         result.after = result.before;
-        result.message = original.verdict.standing.isEmpty()
-                             ? QStringLiteral("It already hangs as drawn and is stable: no hook changed")
-                             : QStringLiteral("It already holds as drawn and is stable: no hook changed");
+        result.message =
+            original.verdict.standing.isEmpty()
+                ? QStringLiteral("It already hangs as drawn and is stable: no hook changed")
+                : QStringLiteral("It already holds as drawn and is stable: no hook changed");
         return result;
     }
     auto refuse = [&](const Problem& p, const QString& why) {
@@ -121,8 +120,9 @@ SuggestHooksResult suggestHooks(const model::Document& document, const SuggestHo
     };
     for (const Problem& p : result.before.problems) {
         if (p.cause == ProblemCause::Twist) {
-            refuse(p, QStringLiteral("Hooks cannot make it hang: %1 (cause: twist). Only a stringing change "
-                                     "can cancel it.")
+            refuse(p, QStringLiteral(
+                          "Hooks cannot make it hang: %1 (cause: twist). Only a stringing change "
+                          "can cancel it.")
                           .arg(p.summary));
             result.after = result.before;
             return result;
@@ -134,15 +134,20 @@ SuggestHooksResult suggestHooks(const model::Document& document, const SuggestHo
     work.reset(document.data());
     const Eigen::Vector3d up = upDirection(original.scene);
     const Eigen::AlignedBox3d bounds = document.bounds();
-    double hookHeight = (bounds.isEmpty() ? 0.0 : std::max(bounds.min().dot(up), bounds.max().dot(up))) + options.hookClearanceMm;
+    double hookHeight =
+        (bounds.isEmpty() ? 0.0 : std::max(bounds.min().dot(up), bounds.max().dot(up))) +
+        options.hookClearanceMm;
     for (const model::Hook& h : document.hooks())
-        if (h.kind == model::HookKind::Rope) hookHeight = std::max(hookHeight, h.position.dot(up));
+        if (h.kind == model::HookKind::Rope)
+            hookHeight = std::max(hookHeight, h.position.dot(up));
 
     // 1. Rope hooks at their design distance.
     for (const model::Hook& h : document.hooks()) {
-        if (h.kind != model::HookKind::Rope || h.pretensionN > 0.0) continue;
+        if (h.kind != model::HookKind::Rope || h.pretensionN > 0.0)
+            continue;
         const double distance = (h.position - document.hookAttachmentPoint(h.id)).norm();
-        if (std::abs(distance - h.lengthMm) <= 1e-9) continue;
+        if (std::abs(distance - h.lengthMm) <= 1e-9)
+            continue;
         model::Hook after = h;
         after.lengthMm = distance;
         work.replaceHook(after);
@@ -151,28 +156,35 @@ SuggestHooksResult suggestHooks(const model::Document& document, const SuggestHo
     // 2. Candidates on the parts that do not hold and on their direct neighbours.
     std::set<quint64> failing;
     for (const HoopReport& h : original.verdict.hoops)
-        if (!h.connectedToWorld || !(h.hangsAsDesigned || h.heldByPrestress)) failing.insert(h.id.value);
+        if (!h.connectedToWorld || !(h.hangsAsDesigned || h.heldByPrestress))
+            failing.insert(h.id.value);
     std::set<quint64> targets = failing;
     for (const model::Stringing& s : document.stringings()) {
         const model::Sector* a = document.sector(s.from);
         const model::Sector* b = document.sector(s.to);
-        if (!a || !b) continue;
-        if (failing.count(a->hoop.value)) targets.insert(b->hoop.value);
-        if (failing.count(b->hoop.value)) targets.insert(a->hoop.value);
+        if (!a || !b)
+            continue;
+        if (failing.count(a->hoop.value))
+            targets.insert(b->hoop.value);
+        if (failing.count(b->hoop.value))
+            targets.insert(a->hoop.value);
     }
     std::vector<model::HookId> candidates;
     int serial = 0;
     auto addCandidate = [&](model::HoopId hoop, const Eigen::Vector3d& tie) {
         model::Hook h = verticalHook(work, hoop, tie, up, hookHeight);
-        for (const model::Hook& other : work.hooks())   // the same tie point twice adds nothing
-            if (other.hoop == hoop && (other.localPoint - h.localPoint).norm() < 1e-6) return;
+        for (const model::Hook& other : work.hooks()) // the same tie point twice adds nothing
+            if (other.hoop == hoop && (other.localPoint - h.localPoint).norm() < 1e-6)
+                return;
         h.id = model::HookId(work.allocateId());
         h.name = QStringLiteral("Suggested hook %1").arg(++serial);
         work.insertHook(static_cast<int>(work.hooks().size()), h);
         candidates.push_back(h.id);
     };
     auto comOf = [&](model::HoopId hoop) {
-        return Eigen::Vector3d(original.scene.bodies[static_cast<size_t>(original.map.bodyOf(hoop))].com / kMetresPerMm);
+        return Eigen::Vector3d(
+            original.scene.bodies[static_cast<size_t>(original.map.bodyOf(hoop))].com /
+            kMetresPerMm);
     };
     const StaticOptions search = searchOptions();
     // First the plainest answer: one vertical hook straight above each failing part's centre of
@@ -182,9 +194,11 @@ SuggestHooksResult suggestHooks(const model::Document& document, const SuggestHo
             addCandidate(hoop.id, surfacePointNearestVertical(work, hoop.id, comOf(hoop.id), up));
     const bool plainWorks = everyPartHolds(analyseFull(work, search).verdict);
     for (const model::Hoop& hoop : document.hoops()) {
-        if (plainWorks || !targets.count(hoop.id.value)) continue;
+        if (plainWorks || !targets.count(hoop.id.value))
+            continue;
         const int body = original.map.bodyOf(hoop.id);
-        if (body < 0) continue;
+        if (body < 0)
+            continue;
         const Eigen::Vector3d com = comOf(hoop.id);
         addCandidate(hoop.id, surfacePointNearestVertical(work, hoop.id, com, up));
         const sweep::TriangleMesh& mesh = work.solid(hoop.id).mesh();
@@ -196,7 +210,9 @@ SuggestHooksResult suggestHooks(const model::Document& document, const SuggestHo
             double best = -std::numeric_limits<double>::infinity();
             Eigen::Vector3d tie = com;
             for (size_t v = 0; v < mesh.vertexCount(); ++v) {
-                const Eigen::Vector3d p = t * Eigen::Vector3d(mesh.positions[3 * v], mesh.positions[3 * v + 1], mesh.positions[3 * v + 2]);
+                const Eigen::Vector3d p =
+                    t * Eigen::Vector3d(mesh.positions[3 * v], mesh.positions[3 * v + 1],
+                                        mesh.positions[3 * v + 2]);
                 const double score = d.dot(p - com) + 0.05 * up.dot(p - com);
                 if (score > best) {
                     best = score;
@@ -213,10 +229,13 @@ SuggestHooksResult suggestHooks(const model::Document& document, const SuggestHo
         const Diagnosis d = diagnose(work, a.map, a.scene, a.verdict);
         result.after = d;
         const Problem& p = d.problems.empty() ? result.before.problems.front() : d.problems.front();
-        refuse(p, QStringLiteral("Hooks cannot make it hang as drawn: even with %1 vertical hooks on %2 parts, %3")
-                      .arg(candidates.size())
-                      .arg(targets.size())
-                      .arg(p.summary));
+        refuse(
+            p,
+            QStringLiteral(
+                "Hooks cannot make it hang as drawn: even with %1 vertical hooks on %2 parts, %3")
+                .arg(candidates.size())
+                .arg(targets.size())
+                .arg(p.summary));
         return result;
     }
     auto erase = [&](model::HookId id) {
@@ -224,19 +243,23 @@ SuggestHooksResult suggestHooks(const model::Document& document, const SuggestHo
         candidates.erase(std::remove(candidates.begin(), candidates.end(), id), candidates.end());
     };
     for (const model::HookId id : std::vector<model::HookId>(candidates))
-        if (hookTension(a, id) <= 1e-9) erase(id);
+        if (hookTension(a, id) <= 1e-9)
+            erase(id);
     for (bool removed = true; removed;) {
         removed = false;
         a = analyseFull(work, search);
         std::vector<std::pair<double, model::HookId>> byTension;
-        for (const model::HookId id : candidates) byTension.emplace_back(hookTension(a, id), id);
-        std::sort(byTension.begin(), byTension.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+        for (const model::HookId id : candidates)
+            byTension.emplace_back(hookTension(a, id), id);
+        std::sort(byTension.begin(), byTension.end(),
+                  [](const auto& x, const auto& y) { return x.first < y.first; });
         for (const auto& [tension, id] : byTension) {
             const model::Hook kept = *work.hook(id);
             const int index = work.indexOf(id);
             work.eraseHook(id);
             if (everyPartHolds(analyseFull(work, search).verdict)) {
-                candidates.erase(std::remove(candidates.begin(), candidates.end(), id), candidates.end());
+                candidates.erase(std::remove(candidates.begin(), candidates.end(), id),
+                                 candidates.end());
                 removed = true;
                 break;
             }
@@ -247,10 +270,13 @@ SuggestHooksResult suggestHooks(const model::Document& document, const SuggestHo
     // 4. Existing hooks left slack on the same part take a suggested place instead of a new hook.
     a = analyseFull(work, search);
     for (const model::Hook& existing : document.hooks()) {
-        if (existing.kind != model::HookKind::Rope || hookTension(a, existing.id) > 1e-9) continue;
-        const auto it = std::find_if(candidates.begin(), candidates.end(),
-                                     [&](model::HookId id) { return work.hook(id)->hoop == existing.hoop; });
-        if (it == candidates.end()) continue;
+        if (existing.kind != model::HookKind::Rope || hookTension(a, existing.id) > 1e-9)
+            continue;
+        const auto it = std::find_if(candidates.begin(), candidates.end(), [&](model::HookId id) {
+            return work.hook(id)->hoop == existing.hoop;
+        });
+        if (it == candidates.end())
+            continue;
         model::Hook moved = *work.hook(*it);
         moved.id = existing.id;
         moved.name = existing.name;
@@ -271,19 +297,23 @@ SuggestHooksResult suggestHooks(const model::Document& document, const SuggestHo
     result.after = diagnose(work, fixed.map, fixed.scene, fixed.verdict);
     if (static_cast<int>(candidates.size()) > options.maxNewHooks) {
         Problem p = result.before.problems.front();
-        refuse(p, QStringLiteral("Hooks could make it hang, but it needs %1 new hooks, more than the %2 allowed "
-                                 "(--max-new-hooks)")
-                      .arg(candidates.size())
-                      .arg(options.maxNewHooks));
+        refuse(p,
+               QStringLiteral(
+                   "Hooks could make it hang, but it needs %1 new hooks, more than the %2 allowed "
+                   "(--max-new-hooks)")
+                   .arg(candidates.size())
+                   .arg(options.maxNewHooks));
         result.suggestion = QStringLiteral("Allow more new hooks (--max-new-hooks %1), or: %2")
                                 .arg(candidates.size())
                                 .arg(p.suggestion);
         return result;
     }
     if (!fixed.verdict.staticStable || !everyPartHolds(fixed.verdict)) {
-        const Problem p = result.after.problems.empty() ? result.before.problems.front() : result.after.problems.front();
-        refuse(p, QStringLiteral("With suggested hooks every part hangs as drawn, but the design is still not "
-                                 "stable: %1")
+        const Problem p = result.after.problems.empty() ? result.before.problems.front()
+                                                        : result.after.problems.front();
+        refuse(p, QStringLiteral(
+                      "With suggested hooks every part hangs as drawn, but the design is still not "
+                      "stable: %1")
                       .arg(p.summary));
         return result;
     }
@@ -297,7 +327,8 @@ SuggestHooksResult suggestHooks(const model::Document& document, const SuggestHo
             c.kind = HookChange::Kind::Added;
             c.text = QStringLiteral("added %1").arg(describe(work, after));
             ++result.newHooks;
-        } else if (before->position != after.position || before->localPoint != after.localPoint || before->hoop != after.hoop) {
+        } else if (before->position != after.position || before->localPoint != after.localPoint ||
+                   before->hoop != after.hoop) {
             c.kind = HookChange::Kind::Moved;
             c.before = *before;
             c.text = QStringLiteral("moved %1").arg(describe(work, after));
@@ -318,9 +349,11 @@ SuggestHooksResult suggestHooks(const model::Document& document, const SuggestHo
     result.message = QStringLiteral("It hangs as drawn and is stable with %1 new %2%3")
                          .arg(result.newHooks)
                          .arg(result.newHooks == 1 ? "hook" : "hooks")
-                         .arg(changedHooks > 0 ? QStringLiteral(" and %1 hook%2 changed").arg(changedHooks).arg(changedHooks == 1 ? "" : "s")
+                         .arg(changedHooks > 0 ? QStringLiteral(" and %1 hook%2 changed")
+                                                     .arg(changedHooks)
+                                                     .arg(changedHooks == 1 ? "" : "s")
                                                : QString());
     return result;
 }
 
-}  // namespace physics
+} // namespace physics

@@ -17,8 +17,7 @@ using detail::fail;
 using detail::kPi;
 using detail::number;
 
-Vec3 Curve::unitTangent(double t) const
-{
+Vec3 Curve::unitTangent(double t) const {
     const double end = parameterEnd();
     auto unit = [](const Vec3& d, bool& ok) {
         const double n = d.norm();
@@ -35,8 +34,10 @@ Vec3 Curve::unitTangent(double t) const
             return sum.normalized();
         return right; // a cusp: follow the outgoing piece
     }
-    if (okRight) return right;
-    if (okLeft) return left;
+    if (okRight)
+        return right;
+    if (okLeft)
+        return left;
     // Derivative vanishes (a stationary point): use a short chord around t.
     for (double h = 1e-6 * end; h < end; h *= 10.0) {
         const double a = closed() ? t - h : std::max(0.0, t - h);
@@ -53,20 +54,16 @@ namespace detail {
 // ---------- PiecewiseCurve: lines and circular arcs, one piece per unit of parameter ----------
 
 PiecewiseCurve::PiecewiseCurve(std::vector<Piece> pieces, bool closed)
-    : pieces_(std::move(pieces)), closed_(closed)
-{
-}
+    : pieces_(std::move(pieces)), closed_(closed) {}
 
-std::size_t PiecewiseCurve::pieceIndex(double t, bool fromLeft) const
-{
+std::size_t PiecewiseCurve::pieceIndex(double t, bool fromLeft) const {
     const double n = double(pieces_.size());
     double k = fromLeft ? std::ceil(t) - 1.0 : std::floor(t);
     k = std::clamp(k, 0.0, n - 1.0);
     return std::size_t(k);
 }
 
-Vec3 PiecewiseCurve::point(double t) const
-{
+Vec3 PiecewiseCurve::point(double t) const {
     const std::size_t k = pieceIndex(t, false);
     const Piece& p = pieces_[k];
     const double local = std::clamp(t - double(k), 0.0, 1.0);
@@ -76,8 +73,7 @@ Vec3 PiecewiseCurve::point(double t) const
     return p.centre + p.radius * (std::cos(phi) * p.e1 + std::sin(phi) * p.e2);
 }
 
-Vec3 PiecewiseCurve::derivative(double t, bool fromLeft) const
-{
+Vec3 PiecewiseCurve::derivative(double t, bool fromLeft) const {
     const std::size_t k = pieceIndex(t, fromLeft);
     const Piece& p = pieces_[k];
     if (!p.arc)
@@ -86,8 +82,7 @@ Vec3 PiecewiseCurve::derivative(double t, bool fromLeft) const
     return p.radius * p.angle * (-std::sin(phi) * p.e1 + std::cos(phi) * p.e2);
 }
 
-std::vector<double> PiecewiseCurve::breakpoints() const
-{
+std::vector<double> PiecewiseCurve::breakpoints() const {
     std::vector<double> b(pieces_.size() + 1);
     for (std::size_t i = 0; i < b.size(); ++i)
         b[i] = double(i);
@@ -97,12 +92,9 @@ std::vector<double> PiecewiseCurve::breakpoints() const
 // ---------- CubicCurve: one cubic polynomial per unit of parameter ----------
 
 CubicCurve::CubicCurve(std::vector<std::array<Vec3, 4>> coefficients, bool closed)
-    : c_(std::move(coefficients)), closed_(closed)
-{
-}
+    : c_(std::move(coefficients)), closed_(closed) {}
 
-std::size_t CubicCurve::segment(double t, bool fromLeft, double& local) const
-{
+std::size_t CubicCurve::segment(double t, bool fromLeft, double& local) const {
     const double n = double(c_.size());
     double k = fromLeft ? std::ceil(t) - 1.0 : std::floor(t);
     k = std::clamp(k, 0.0, n - 1.0);
@@ -110,22 +102,19 @@ std::size_t CubicCurve::segment(double t, bool fromLeft, double& local) const
     return std::size_t(k);
 }
 
-Vec3 CubicCurve::point(double t) const
-{
+Vec3 CubicCurve::point(double t) const {
     double u = 0.0;
     const auto& c = c_[segment(t, false, u)];
     return ((c[3] * u + c[2]) * u + c[1]) * u + c[0];
 }
 
-Vec3 CubicCurve::derivative(double t, bool fromLeft) const
-{
+Vec3 CubicCurve::derivative(double t, bool fromLeft) const {
     double u = 0.0;
     const auto& c = c_[segment(t, fromLeft, u)];
     return (3.0 * c[3] * u + 2.0 * c[2]) * u + c[1];
 }
 
-std::vector<double> CubicCurve::breakpoints() const
-{
+std::vector<double> CubicCurve::breakpoints() const {
     std::vector<double> b(c_.size() + 1);
     for (std::size_t i = 0; i < b.size(); ++i)
         b[i] = double(i);
@@ -136,9 +125,8 @@ std::vector<double> CubicCurve::breakpoints() const
 
 // ---------- construction ----------
 
-std::vector<Vec3> cleanCurvePoints(const std::vector<Vec3>& points, bool closed, std::size_t minimumCount,
-                                   const char* what)
-{
+std::vector<Vec3> cleanCurvePoints(const std::vector<Vec3>& points, bool closed,
+                                   std::size_t minimumCount, const char* what) {
     double extent = 0.0;
     for (std::size_t i = 0; i < points.size(); ++i) {
         if (!detail::isFinite(points[i]))
@@ -147,8 +135,8 @@ std::vector<Vec3> cleanCurvePoints(const std::vector<Vec3>& points, bool closed,
         extent = std::max(extent, points[i].cwiseAbs().maxCoeff());
     }
     if (extent > detail::kMaxSize)
-        fail(std::string("The ") + what + " reaches " + number(extent) + " mm from the origin; the limit is " +
-             number(detail::kMaxSize) + " mm.");
+        fail(std::string("The ") + what + " reaches " + number(extent) +
+             " mm from the origin; the limit is " + number(detail::kMaxSize) + " mm.");
     const double eps = 1e-9 * std::max(1.0, extent);
     std::vector<Vec3> out;
     out.reserve(points.size());
@@ -166,17 +154,17 @@ std::vector<Vec3> cleanCurvePoints(const std::vector<Vec3>& points, bool closed,
     return out;
 }
 
-CurvePtr makePolylineCurve(const std::vector<Vec3>& input, bool closed, double cornerRadius)
-{
+CurvePtr makePolylineCurve(const std::vector<Vec3>& input, bool closed, double cornerRadius) {
     if (!std::isfinite(cornerRadius) || cornerRadius < 0.0)
-        fail("The corner radius must be zero or a positive number (mm); got " + number(cornerRadius) + ".");
+        fail("The corner radius must be zero or a positive number (mm); got " +
+             number(cornerRadius) + ".");
     const std::vector<Vec3> p = cleanCurvePoints(input, closed, closed ? 3 : 2, "polyline");
     const std::size_t n = p.size();
     using detail::Piece;
 
     struct Corner {
         bool filleted = false;
-        Vec3 a, b;      // tangent points (a on the incoming, b on the outgoing segment)
+        Vec3 a, b; // tangent points (a on the incoming, b on the outgoing segment)
         Piece arc;
     };
     std::vector<Corner> corners(n);
@@ -246,28 +234,30 @@ CurvePtr makePolylineCurve(const std::vector<Vec3>& input, bool closed, double c
 
 namespace {
 
-std::array<Vec3, 4> hermite(const Vec3& p1, const Vec3& p2, const Vec3& m1, const Vec3& m2)
-{
+std::array<Vec3, 4> hermite(const Vec3& p1, const Vec3& p2, const Vec3& m1, const Vec3& m2) {
     return {p1, m1, -3.0 * p1 + 3.0 * p2 - 2.0 * m1 - m2, 2.0 * p1 - 2.0 * p2 + m1 + m2};
 }
 
 } // namespace
 
-CurvePtr makeCatmullRomCurve(const std::vector<Vec3>& input, bool closed)
-{
-    const std::vector<Vec3> p = cleanCurvePoints(input, closed, closed ? 3 : 2, "Catmull-Rom curve");
+CurvePtr makeCatmullRomCurve(const std::vector<Vec3>& input, bool closed) {
+    const std::vector<Vec3> p =
+        cleanCurvePoints(input, closed, closed ? 3 : 2, "Catmull-Rom curve");
     const std::size_t n = p.size();
     auto at = [&](long i) -> Vec3 {
         if (closed)
             return p[std::size_t(((i % long(n)) + long(n)) % long(n))];
-        if (i < 0) return 2.0 * p[0] - p[1];
-        if (i >= long(n)) return 2.0 * p[n - 1] - p[n - 2];
+        if (i < 0)
+            return 2.0 * p[0] - p[1];
+        if (i >= long(n))
+            return 2.0 * p[n - 1] - p[n - 2];
         return p[std::size_t(i)];
     };
     const std::size_t segments = closed ? n : n - 1;
     std::vector<std::array<Vec3, 4>> c(segments);
     for (std::size_t k = 0; k < segments; ++k) {
-        const Vec3 p0 = at(long(k) - 1), p1 = at(long(k)), p2 = at(long(k) + 1), p3 = at(long(k) + 2);
+        const Vec3 p0 = at(long(k) - 1), p1 = at(long(k)), p2 = at(long(k) + 1),
+                   p3 = at(long(k) + 2);
         // Centripetal knot intervals (alpha = 1/2); cleaned points keep them positive.
         const double d0 = std::sqrt((p1 - p0).norm()), d1 = std::sqrt((p2 - p1).norm()),
                      d2 = std::sqrt((p3 - p2).norm());
@@ -280,29 +270,30 @@ CurvePtr makeCatmullRomCurve(const std::vector<Vec3>& input, bool closed)
     return std::make_shared<detail::CubicCurve>(std::move(c), closed);
 }
 
-CurvePtr makeBSplineCurve(const std::vector<Vec3>& input, bool closed)
-{
+CurvePtr makeBSplineCurve(const std::vector<Vec3>& input, bool closed) {
     const std::vector<Vec3> q = cleanCurvePoints(input, closed, closed ? 3 : 2, "B-spline");
     const std::size_t n = q.size();
     auto at = [&](long i) -> Vec3 {
         if (closed)
             return q[std::size_t(((i % long(n)) + long(n)) % long(n))];
-        if (i < 0) return 2.0 * q[0] - q[1]; // phantom points make the spline end on the ends
-        if (i >= long(n)) return 2.0 * q[n - 1] - q[n - 2];
+        if (i < 0)
+            return 2.0 * q[0] - q[1]; // phantom points make the spline end on the ends
+        if (i >= long(n))
+            return 2.0 * q[n - 1] - q[n - 2];
         return q[std::size_t(i)];
     };
     const std::size_t segments = closed ? n : n - 1;
     std::vector<std::array<Vec3, 4>> c(segments);
     for (std::size_t k = 0; k < segments; ++k) {
-        const Vec3 p0 = at(long(k) - 1), p1 = at(long(k)), p2 = at(long(k) + 1), p3 = at(long(k) + 2);
+        const Vec3 p0 = at(long(k) - 1), p1 = at(long(k)), p2 = at(long(k) + 1),
+                   p3 = at(long(k) + 2);
         c[k] = {(p0 + 4.0 * p1 + p2) / 6.0, (p2 - p0) / 2.0, (p0 - 2.0 * p1 + p2) / 2.0,
                 (-p0 + 3.0 * p1 - 3.0 * p2 + p3) / 6.0};
     }
     return std::make_shared<detail::CubicCurve>(std::move(c), closed);
 }
 
-std::vector<Vec3> smoothStroke(const std::vector<Vec3>& input, bool closed, int iterations)
-{
+std::vector<Vec3> smoothStroke(const std::vector<Vec3>& input, bool closed, int iterations) {
     std::vector<Vec3> p = input;
     const std::size_t n = p.size();
     if (n < 3 || iterations <= 0)
@@ -327,25 +318,35 @@ std::vector<Vec3> smoothStroke(const std::vector<Vec3>& input, bool closed, int 
     return p;
 }
 
-CurvePtr makeCurve(const CurveSpec& s)
-{
+CurvePtr makeCurve(const CurveSpec& s) {
     using K = CurveSpec::Kind;
     switch (s.kind) {
-    case K::Circle: return makeCircleCurve(s.width);
-    case K::Ellipse: return makeEllipseCurve(s.width, s.height);
-    case K::Rectangle: return makeRectangleCurve(s.width, s.height, s.cornerRadius);
-    case K::Triangle: return makeTriangleCurve(s.width, s.height, s.cornerRadius);
-    case K::RegularPolygon: return makeRegularPolygonCurve(s.sides, s.width, s.cornerRadius);
-    case K::Superellipse: return makeSuperellipseCurve(s.width, s.height, s.exponent);
-    case K::LineSegment: return makeLineSegmentCurve(s.width);
-    case K::Polyline: return makePolylineCurve(s.points, s.closed, s.cornerRadius);
-    case K::CatmullRom: return makeCatmullRomCurve(s.points, s.closed);
-    case K::BSpline: return makeBSplineCurve(s.points, s.closed);
+    case K::Circle:
+        return makeCircleCurve(s.width);
+    case K::Ellipse:
+        return makeEllipseCurve(s.width, s.height);
+    case K::Rectangle:
+        return makeRectangleCurve(s.width, s.height, s.cornerRadius);
+    case K::Triangle:
+        return makeTriangleCurve(s.width, s.height, s.cornerRadius);
+    case K::RegularPolygon:
+        return makeRegularPolygonCurve(s.sides, s.width, s.cornerRadius);
+    case K::Superellipse:
+        return makeSuperellipseCurve(s.width, s.height, s.exponent);
+    case K::LineSegment:
+        return makeLineSegmentCurve(s.width);
+    case K::Polyline:
+        return makePolylineCurve(s.points, s.closed, s.cornerRadius);
+    case K::CatmullRom:
+        return makeCatmullRomCurve(s.points, s.closed);
+    case K::BSpline:
+        return makeBSplineCurve(s.points, s.closed);
     case K::Freehand: {
         if (s.smoothingIterations < 0 || s.smoothingIterations > 1000)
             fail("Freehand smoothing iterations must be between 0 and 1000; got " +
                  std::to_string(s.smoothingIterations) + ".");
-        const std::vector<Vec3> cleaned = cleanCurvePoints(s.points, s.closed, s.closed ? 3 : 2, "freehand stroke");
+        const std::vector<Vec3> cleaned =
+            cleanCurvePoints(s.points, s.closed, s.closed ? 3 : 2, "freehand stroke");
         // A hand held still leaves clusters of jittery points: keep one per kFreehandSpacing so
         // they cannot tie the spline into little loops.
         constexpr double kFreehandSpacing = 0.25; // mm
@@ -359,7 +360,8 @@ CurvePtr makeCurve(const CurveSpec& s)
             else
                 spaced.push_back(cleaned.back());
         }
-        if (s.closed && spaced.size() > 3 && (spaced.back() - spaced.front()).norm() < kFreehandSpacing)
+        if (s.closed && spaced.size() > 3 &&
+            (spaced.back() - spaced.front()).norm() < kFreehandSpacing)
             spaced.pop_back();
         if (spaced.size() < (s.closed ? 3u : 2u))
             spaced = cleaned; // a tiny stroke: use what there is
@@ -374,12 +376,12 @@ CurvePtr makeCurve(const CurveSpec& s)
 namespace {
 
 // 5-point Gauss-Legendre on [a, b] of |P'(t)|.
-double gaussLength(const Curve& c, double a, double b)
-{
+double gaussLength(const Curve& c, double a, double b) {
     static constexpr std::array<double, 5> x = {0.0, -0.5384693101056831, 0.5384693101056831,
                                                 -0.9061798459386640, 0.9061798459386640};
-    static constexpr std::array<double, 5> w = {0.5688888888888889, 0.4786286704993665, 0.4786286704993665,
-                                                0.2369268850561891, 0.2369268850561891};
+    static constexpr std::array<double, 5> w = {0.5688888888888889, 0.4786286704993665,
+                                                0.4786286704993665, 0.2369268850561891,
+                                                0.2369268850561891};
     const double h = 0.5 * (b - a), m = 0.5 * (a + b);
     double sum = 0.0;
     for (int i = 0; i < 5; ++i)
@@ -389,12 +391,14 @@ double gaussLength(const Curve& c, double a, double b)
 
 } // namespace
 
-ArcLengthTable::ArcLengthTable(const Curve& curve) : curve_(&curve)
-{
+ArcLengthTable::ArcLengthTable(const Curve& curve) : curve_(&curve) {
     const std::vector<double> bps = curve.breakpoints();
     t_.push_back(bps.front());
     s_.push_back(0.0);
-    struct Interval { double a, b, length; int depth; };
+    struct Interval {
+        double a, b, length;
+        int depth;
+    };
     std::vector<Interval> stack;
     for (std::size_t k = 0; k + 1 < bps.size(); ++k) {
         const double a0 = bps[k], b0 = bps[k + 1];
@@ -410,7 +414,8 @@ ArcLengthTable::ArcLengthTable(const Curve& curve) : curve_(&curve)
             stack.pop_back();
             const double m = 0.5 * (iv.a + iv.b);
             const double left = gaussLength(curve, iv.a, m), right = gaussLength(curve, m, iv.b);
-            if (std::abs(left + right - iv.length) > 1e-13 * std::max(1.0, iv.length) + 1e-14 && iv.depth < 24) {
+            if (std::abs(left + right - iv.length) > 1e-13 * std::max(1.0, iv.length) + 1e-14 &&
+                iv.depth < 24) {
                 stack.push_back({m, iv.b, right, iv.depth + 1});
                 stack.push_back({iv.a, m, left, iv.depth + 1});
                 continue;
@@ -421,21 +426,24 @@ ArcLengthTable::ArcLengthTable(const Curve& curve) : curve_(&curve)
     }
 }
 
-double ArcLengthTable::arcLengthAt(double t) const
-{
-    if (t <= t_.front()) return 0.0;
-    if (t >= t_.back()) return s_.back();
+double ArcLengthTable::arcLengthAt(double t) const {
+    if (t <= t_.front())
+        return 0.0;
+    if (t >= t_.back())
+        return s_.back();
     const std::size_t k = std::size_t(std::upper_bound(t_.begin(), t_.end(), t) - t_.begin()) - 1;
     return s_[k] + gaussLength(*curve_, t_[k], t);
 }
 
-double ArcLengthTable::parameterAt(double s) const
-{
-    if (s <= 0.0) return t_.front();
-    if (s >= s_.back()) return t_.back();
+double ArcLengthTable::parameterAt(double s) const {
+    if (s <= 0.0)
+        return t_.front();
+    if (s >= s_.back())
+        return t_.back();
     const std::size_t k = std::size_t(std::upper_bound(s_.begin(), s_.end(), s) - s_.begin()) - 1;
     const double ta = t_[k], tb = t_[k + 1], sa = s_[k], sb = s_[k + 1];
-    if (!(sb > sa)) return ta;
+    if (!(sb > sa))
+        return ta;
     double lo = ta, hi = tb;
     double t = ta + (tb - ta) * (s - sa) / (sb - sa);
     for (int it = 0; it < 30; ++it) {
@@ -456,8 +464,7 @@ double ArcLengthTable::parameterAt(double s) const
 
 namespace {
 
-double distanceToSegment(const Vec3& p, const Vec3& a, const Vec3& b)
-{
+double distanceToSegment(const Vec3& p, const Vec3& a, const Vec3& b) {
     const Vec3 ab = b - a;
     const double len2 = ab.squaredNorm();
     const double f = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
@@ -471,8 +478,7 @@ struct Subdivider {
     std::size_t budget; // stop refining past this many samples (the caller falls back)
     std::vector<double>& out;
 
-    void run(double a, const Vec3& pa, double b, const Vec3& pb, int depth)
-    {
+    void run(double a, const Vec3& pa, double b, const Vec3& pb, int depth) {
         if (out.size() > budget) {
             out.push_back(a);
             return;
@@ -497,8 +503,8 @@ struct Subdivider {
     }
 };
 
-CurveSamples samplesAt(const Curve& curve, const ArcLengthTable& table, const std::vector<double>& params)
-{
+CurveSamples samplesAt(const Curve& curve, const ArcLengthTable& table,
+                       const std::vector<double>& params) {
     CurveSamples s;
     s.closed = curve.closed();
     s.length = table.length();
@@ -517,23 +523,24 @@ CurveSamples samplesAt(const Curve& curve, const ArcLengthTable& table, const st
 
 } // namespace
 
-CurveSamples sampleByCount(const Curve& curve, const ArcLengthTable& table, int count)
-{
+CurveSamples sampleByCount(const Curve& curve, const ArcLengthTable& table, int count) {
     const bool closed = curve.closed();
     count = std::max(count, closed ? 3 : 2);
     std::vector<double> params(static_cast<std::size_t>(count));
     const double L = table.length();
     const double step = L / (closed ? count : count - 1);
     for (int i = 0; i < count; ++i)
-        params[std::size_t(i)] = (!closed && i == count - 1) ? curve.parameterEnd() : table.parameterAt(step * i);
+        params[std::size_t(i)] =
+            (!closed && i == count - 1) ? curve.parameterEnd() : table.parameterAt(step * i);
     return samplesAt(curve, table, params);
 }
 
-CurveSamples sampleByTolerance(const Curve& curve, const ArcLengthTable& table, double chordTolerance,
-                               int minSamples, int maxSamples, double maxSpacing)
-{
+CurveSamples sampleByTolerance(const Curve& curve, const ArcLengthTable& table,
+                               double chordTolerance, int minSamples, int maxSamples,
+                               double maxSpacing) {
     if (!std::isfinite(chordTolerance) || chordTolerance <= 0.0)
-        fail("The chord tolerance must be a positive number (mm); got " + number(chordTolerance) + ".");
+        fail("The chord tolerance must be a positive number (mm); got " + number(chordTolerance) +
+             ".");
     if (!(maxSpacing > 0.0))
         maxSpacing = std::numeric_limits<double>::infinity();
     const bool closed = curve.closed();
@@ -583,33 +590,31 @@ CurveSamples sampleByTolerance(const Curve& curve, const ArcLengthTable& table, 
 
 namespace {
 
-void requirePointCurve(const CurveSpec& spec)
-{
+void requirePointCurve(const CurveSpec& spec) {
     using K = CurveSpec::Kind;
-    if (spec.kind != K::Polyline && spec.kind != K::CatmullRom && spec.kind != K::BSpline && spec.kind != K::Freehand)
-        fail("This curve is a predefined shape; only polylines, splines and freehand strokes have control points to edit.");
+    if (spec.kind != K::Polyline && spec.kind != K::CatmullRom && spec.kind != K::BSpline &&
+        spec.kind != K::Freehand)
+        fail("This curve is a predefined shape; only polylines, splines and freehand strokes have "
+             "control points to edit.");
 }
 
-void requireFinitePoint(const Vec3& p)
-{
+void requireFinitePoint(const Vec3& p) {
     if (!detail::isFinite(p))
         fail("The control point is not a finite number (NaN or infinity); it was not applied.");
 }
 
 } // namespace
 
-void insertControlPoint(CurveSpec& spec, std::size_t index, const Vec3& point)
-{
+void insertControlPoint(CurveSpec& spec, std::size_t index, const Vec3& point) {
     requirePointCurve(spec);
     requireFinitePoint(point);
     if (index > spec.points.size())
-        fail("Cannot insert a control point at position " + std::to_string(index) + "; the curve has " +
-             std::to_string(spec.points.size()) + " points.");
+        fail("Cannot insert a control point at position " + std::to_string(index) +
+             "; the curve has " + std::to_string(spec.points.size()) + " points.");
     spec.points.insert(spec.points.begin() + long(index), point);
 }
 
-std::size_t insertControlPointNear(CurveSpec& spec, const Vec3& point)
-{
+std::size_t insertControlPointNear(CurveSpec& spec, const Vec3& point) {
     requirePointCurve(spec);
     requireFinitePoint(point);
     const std::size_t n = spec.points.size();
@@ -633,7 +638,8 @@ std::size_t insertControlPointNear(CurveSpec& spec, const Vec3& point)
             spec.points.insert(spec.points.begin(), point);
             return 0;
         }
-        if (best + 1 == spans && (spec.points[n - 1] - spec.points[n - 2]).dot(point - spec.points[n - 1]) > 0.0) {
+        if (best + 1 == spans &&
+            (spec.points[n - 1] - spec.points[n - 2]).dot(point - spec.points[n - 1]) > 0.0) {
             spec.points.push_back(point);
             return n;
         }
@@ -642,8 +648,7 @@ std::size_t insertControlPointNear(CurveSpec& spec, const Vec3& point)
     return best + 1;
 }
 
-void moveControlPoint(CurveSpec& spec, std::size_t index, const Vec3& point)
-{
+void moveControlPoint(CurveSpec& spec, std::size_t index, const Vec3& point) {
     requirePointCurve(spec);
     requireFinitePoint(point);
     if (index >= spec.points.size())
@@ -652,16 +657,15 @@ void moveControlPoint(CurveSpec& spec, std::size_t index, const Vec3& point)
     spec.points[index] = point;
 }
 
-void deleteControlPoint(CurveSpec& spec, std::size_t index)
-{
+void deleteControlPoint(CurveSpec& spec, std::size_t index) {
     requirePointCurve(spec);
     if (index >= spec.points.size())
         fail("There is no control point " + std::to_string(index) + "; the curve has " +
              std::to_string(spec.points.size()) + " points.");
     const std::size_t minimum = spec.closed ? 3 : 2;
     if (spec.points.size() <= minimum)
-        fail(std::string("Cannot delete the point: a") + (spec.closed ? " closed" : "n open") + " curve needs at least " +
-             std::to_string(minimum) + " points.");
+        fail(std::string("Cannot delete the point: a") + (spec.closed ? " closed" : "n open") +
+             " curve needs at least " + std::to_string(minimum) + " points.");
     spec.points.erase(spec.points.begin() + long(index));
 }
 

@@ -46,14 +46,15 @@ struct HoopSolid::Data {
     mutable double coverAsked = -1.0, coverAchieved = 0.0;
     mutable std::vector<Capsule> cover;
 
-    double wrap(double s) const
-    {
+    double wrap(double s) const {
         if (!std::isfinite(s))
             fail("The arc length to evaluate at is not a finite number.");
         if (closed) {
             s = std::fmod(s, length);
-            if (s < 0.0) s += length;
-            if (s >= length) s = 0.0;
+            if (s < 0.0)
+                s += length;
+            if (s >= length)
+                s = 0.0;
             return s;
         }
         return std::clamp(s, 0.0, length);
@@ -64,16 +65,14 @@ struct HoopSolid::Data {
 
 namespace {
 
-double distanceToSegment(const Vec3& p, const Vec3& a, const Vec3& b)
-{
+double distanceToSegment(const Vec3& p, const Vec3& a, const Vec3& b) {
     const Vec3 ab = b - a;
     const double len2 = ab.squaredNorm();
     const double f = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
     return (p - (a + f * ab)).norm();
 }
 
-Frame twisted(const Frame& f, double angle)
-{
+Frame twisted(const Frame& f, double angle) {
     if (angle == 0.0)
         return f;
     Frame g = f;
@@ -83,25 +82,29 @@ Frame twisted(const Frame& f, double angle)
     return g;
 }
 
-void requireFiniteMesh(const TriangleMesh& m)
-{
+void requireFiniteMesh(const TriangleMesh& m) {
     for (float x : m.positions)
         if (!std::isfinite(x))
-            fail("The hoop could not be swept: the curve folds back on itself too sharply. Smooth or simplify it.");
+            fail("The hoop could not be swept: the curve folds back on itself too sharply. Smooth "
+                 "or simplify it.");
     for (float x : m.normals)
         if (!std::isfinite(x))
-            fail("The hoop could not be swept: the curve folds back on itself too sharply. Smooth or simplify it.");
+            fail("The hoop could not be swept: the curve folds back on itself too sharply. Smooth "
+                 "or simplify it.");
 }
 
 } // namespace
 
-HoopSolid HoopSolid::build(const CurveSpec& curveSpec, const ProfileSpec& profileSpec, const SweepOptions& options)
-{
+HoopSolid HoopSolid::build(const CurveSpec& curveSpec, const ProfileSpec& profileSpec,
+                           const SweepOptions& options) {
     if (!std::isfinite(options.chordTolerance) || options.chordTolerance <= 0.0)
-        fail("The chord tolerance must be a positive number (mm); got " + number(options.chordTolerance) + ".");
-    if (options.minSamples < 2 || options.maxSamples < options.minSamples || options.maxSamples > 10000000)
+        fail("The chord tolerance must be a positive number (mm); got " +
+             number(options.chordTolerance) + ".");
+    if (options.minSamples < 2 || options.maxSamples < options.minSamples ||
+        options.maxSamples > 10000000)
         fail("The sample limits must satisfy 2 <= minSamples <= maxSamples <= 10000000; got " +
-             std::to_string(options.minSamples) + " and " + std::to_string(options.maxSamples) + ".");
+             std::to_string(options.minSamples) + " and " + std::to_string(options.maxSamples) +
+             ".");
     if (!detail::isFinite(options.up))
         fail("The up direction must be finite (or zero for automatic).");
     detail::requirePositive(profileSpec.scaleStart, "The profile scale at the start", "factor");
@@ -129,8 +132,10 @@ HoopSolid HoopSolid::build(const CurveSpec& curveSpec, const ProfileSpec& profil
     const double twistRate = std::abs(d->twistEnd - d->twistStart) / d->length;
     if (twistRate > 0.0) {
         const double scale = std::max(d->scaleStart, d->scaleEnd);
-        const double radius = d->profile.maxRadius() * scale, edge = d->profile.maxEdgeLength() * scale;
-        const double maxStep = std::min(std::sqrt(8.0 * options.chordTolerance / radius), 4.0 * options.chordTolerance / edge);
+        const double radius = d->profile.maxRadius() * scale,
+                     edge = d->profile.maxEdgeLength() * scale;
+        const double maxStep = std::min(std::sqrt(8.0 * options.chordTolerance / radius),
+                                        4.0 * options.chordTolerance / edge);
         maxSpacing = maxStep / twistRate;
     }
     d->samples = sampleByTolerance(*d->curve, *d->table, options.chordTolerance, options.minSamples,
@@ -138,7 +143,8 @@ HoopSolid HoopSolid::build(const CurveSpec& curveSpec, const ProfileSpec& profil
     const CurveSamples& s = d->samples;
     const std::size_t n = s.size();
 
-    const Vec3 up = options.up.norm() > 0.0 ? options.up : automaticUp(s.points.data(), n, s.tangents[0]);
+    const Vec3 up =
+        options.up.norm() > 0.0 ? options.up : automaticUp(s.points.data(), n, s.tangents[0]);
     RotationMinimizingFrames rmf(up);
     rmf.reserve(n);
     for (std::size_t i = 0; i < n; ++i)
@@ -186,8 +192,9 @@ HoopSolid HoopSolid::build(const CurveSpec& curveSpec, const ProfileSpec& profil
     mesh.normals.resize(3 * size.vertexCount);
     mesh.uv.resize(2 * size.vertexCount);
     mesh.indices.resize(3 * size.triangleCount);
-    writeSweptMesh(rings.data(), n, d->closed, d->profile, options.caps,
-                   {mesh.positions.data(), mesh.normals.data(), mesh.uv.data(), mesh.indices.data()});
+    writeSweptMesh(
+        rings.data(), n, d->closed, d->profile, options.caps,
+        {mesh.positions.data(), mesh.normals.data(), mesh.uv.data(), mesh.indices.data()});
     requireFiniteMesh(mesh);
 
     HoopSolid hoop;
@@ -195,8 +202,7 @@ HoopSolid HoopSolid::build(const CurveSpec& curveSpec, const ProfileSpec& profil
     return hoop;
 }
 
-HoopSolid HoopSolid::fromMesh(TriangleMesh mesh)
-{
+HoopSolid HoopSolid::fromMesh(TriangleMesh mesh) {
     const std::string problem = meshProblem(mesh);
     if (!problem.empty())
         fail(problem);
@@ -212,32 +218,55 @@ HoopSolid HoopSolid::fromMesh(TriangleMesh mesh)
 
 namespace {
 const char* kEmpty = "This hoop is empty: make it with HoopSolid::build().";
-const char* kNoCentreline = "An imported mesh part has no centreline: it cannot be evaluated along its length "
-                            "(it carries no holes or frames).";
-}
+const char* kNoCentreline =
+    "An imported mesh part has no centreline: it cannot be evaluated along its length "
+    "(it carries no holes or frames).";
+} // namespace
 
-#define SWEEP_DATA                    \
-    if (!d_)                          \
-        fail(kEmpty);                 \
+#define SWEEP_DATA                                                                                 \
+    if (!d_)                                                                                       \
+        fail(kEmpty);                                                                              \
     const Data& d = *d_
 
-#define SWEEP_CURVE_DATA              \
-    SWEEP_DATA;                       \
-    if (d.fromMesh)                   \
-        fail(kNoCentreline)
+#define SWEEP_CURVE_DATA                                                                           \
+    SWEEP_DATA;                                                                                    \
+    if (d.fromMesh)                                                                                \
+    fail(kNoCentreline)
 
-bool HoopSolid::isMesh() const { return d_ && d_->fromMesh; }
+bool HoopSolid::isMesh() const {
+    return d_ && d_->fromMesh;
+}
 
-double HoopSolid::length() const { SWEEP_DATA; return d.length; }
-bool HoopSolid::closed() const { SWEEP_DATA; return d.closed; }
-const std::vector<Vec3>& HoopSolid::centreline() const { SWEEP_DATA; return d.samples.points; }
-const std::vector<Frame>& HoopSolid::frames() const { SWEEP_DATA; return d.frames; }
-const TriangleMesh& HoopSolid::mesh() const { SWEEP_DATA; return d.mesh; }
-double HoopSolid::seamAngle() const { SWEEP_DATA; return d.seamAngle; }
-double HoopSolid::scaleAt(double s) const { SWEEP_CURVE_DATA; return d.scale(d.wrap(s)); }
+double HoopSolid::length() const {
+    SWEEP_DATA;
+    return d.length;
+}
+bool HoopSolid::closed() const {
+    SWEEP_DATA;
+    return d.closed;
+}
+const std::vector<Vec3>& HoopSolid::centreline() const {
+    SWEEP_DATA;
+    return d.samples.points;
+}
+const std::vector<Frame>& HoopSolid::frames() const {
+    SWEEP_DATA;
+    return d.frames;
+}
+const TriangleMesh& HoopSolid::mesh() const {
+    SWEEP_DATA;
+    return d.mesh;
+}
+double HoopSolid::seamAngle() const {
+    SWEEP_DATA;
+    return d.seamAngle;
+}
+double HoopSolid::scaleAt(double s) const {
+    SWEEP_CURVE_DATA;
+    return d.scale(d.wrap(s));
+}
 
-Frame HoopSolid::frameAt(double sIn) const
-{
+Frame HoopSolid::frameAt(double sIn) const {
     SWEEP_CURVE_DATA;
     const double s = d.wrap(sIn);
     const std::vector<double>& arc = d.samples.arcLengths;
@@ -247,21 +276,20 @@ Frame HoopSolid::frameAt(double sIn) const
     if (!d.closed && i == n - 1)
         return d.frames[n - 1];
     const double t = d.table->parameterAt(s);
-    Frame f = RotationMinimizingFrames::step(d.frames[i], d.curve->point(t), d.curve->unitTangent(t));
+    Frame f =
+        RotationMinimizingFrames::step(d.frames[i], d.curve->point(t), d.curve->unitTangent(t));
     if (d.closed && d.seamAngle != 0.0)
         f = twisted(f, d.seamAngle * (s - arc[i]) / d.length);
     return f;
 }
 
-Frame HoopSolid::sweptFrameAt(double sIn) const
-{
+Frame HoopSolid::sweptFrameAt(double sIn) const {
     SWEEP_CURVE_DATA;
     const double s = d.wrap(sIn);
     return twisted(frameAt(s), d.twist(s));
 }
 
-SurfacePoint HoopSolid::evaluate(double sIn, double v) const
-{
+SurfacePoint HoopSolid::evaluate(double sIn, double v) const {
     SWEEP_CURVE_DATA;
     if (!std::isfinite(v))
         fail("The profile angle to evaluate at is not a finite number.");
@@ -269,8 +297,10 @@ SurfacePoint HoopSolid::evaluate(double sIn, double v) const
     const ProfilePoint q = d.profile.boundaryAt(v);
     auto position = [&](double at, Frame* frameOut) {
         const Frame f = sweptFrameAt(at);
-        if (frameOut) *frameOut = f;
-        return Vec3(f.origin + d.scale(d.wrap(at)) * (q.point.x() * f.normal + q.point.y() * f.binormal));
+        if (frameOut)
+            *frameOut = f;
+        return Vec3(f.origin +
+                    d.scale(d.wrap(at)) * (q.point.x() * f.normal + q.point.y() * f.binormal));
     };
     SurfacePoint out;
     out.position = position(s, &out.frame);
@@ -291,21 +321,22 @@ SurfacePoint HoopSolid::evaluate(double sIn, double v) const
     return out;
 }
 
-MassProperties HoopSolid::massProperties(double density) const
-{
+MassProperties HoopSolid::massProperties(double density) const {
     SWEEP_DATA;
     if (!std::isfinite(density) || density < 0.0)
-        fail("The density must be zero or a positive number (g/mm^3); got " + number(density) + ".");
+        fail("The density must be zero or a positive number (g/mm^3); got " + number(density) +
+             ".");
     return computeMassProperties(d.mesh, density);
 }
 
-std::vector<Capsule> HoopSolid::collisionApproximation(double maxDeviation, double* achievedDeviation) const
-{
+std::vector<Capsule> HoopSolid::collisionApproximation(double maxDeviation,
+                                                       double* achievedDeviation) const {
     SWEEP_DATA;
     if (d.fromMesh) {
         std::lock_guard<std::mutex> lock(d.coverMutex);
         if (d.coverAsked != maxDeviation) {
-            d.cover = meshCollisionApproximation(d.mesh, maxDeviation, kMaxMeshCollisionPrimitives, &d.coverAchieved);
+            d.cover = meshCollisionApproximation(d.mesh, maxDeviation, kMaxMeshCollisionPrimitives,
+                                                 &d.coverAchieved);
             d.coverAsked = maxDeviation;
         }
         if (achievedDeviation)
@@ -313,8 +344,9 @@ std::vector<Capsule> HoopSolid::collisionApproximation(double maxDeviation, doub
         return d.cover;
     }
     if (!std::isfinite(maxDeviation) || maxDeviation <= 0.0)
-        fail("The collision approximation's allowed deviation must be a positive number (mm); got " +
-             number(maxDeviation) + ".");
+        fail(
+            "The collision approximation's allowed deviation must be a positive number (mm); got " +
+            number(maxDeviation) + ".");
     const std::vector<Vec3>& c = d.samples.points;
     const std::vector<double>& arc = d.samples.arcLengths;
     const std::size_t n = c.size();
@@ -324,7 +356,9 @@ std::vector<Capsule> HoopSolid::collisionApproximation(double maxDeviation, doub
     const double rMax = d.profile.maxRadius(), rMin = d.profile.minRadius();
     const double tol = d.options.chordTolerance;
 
-    struct Span { double radius, deviation; };
+    struct Span {
+        double radius, deviation;
+    };
     auto evaluateSpan = [&](std::size_t i, std::size_t j) {
         double delta = 0.0;
         for (std::size_t k = i + 1; k < j; ++k)
@@ -353,14 +387,16 @@ std::vector<Capsule> HoopSolid::collisionApproximation(double maxDeviation, doub
         i = j;
     }
     // A mitered sharp corner reaches (stretch - 1) r beyond the capsules' round joint.
-    worst = std::max(worst, (d.maxMiterStretch - 1.0) * rMax * std::max(d.scaleStart, d.scaleEnd) + tol);
+    worst = std::max(worst,
+                     (d.maxMiterStretch - 1.0) * rMax * std::max(d.scaleStart, d.scaleEnd) + tol);
     if (!d.closed) {
         // Capsule ends are hemispheres of the capsule radius; the solid ends in its caps.
         for (std::size_t k : {std::size_t(0), n - 1}) {
             const double sigma = d.scale(arc[k]);
             const double radius = sigma * rMax;
-            const double excess = d.options.caps == CapStyle::Flat ? radius
-                                                                    : std::max(0.0, sigma * d.profile.capHeight() - radius);
+            const double excess = d.options.caps == CapStyle::Flat
+                                      ? radius
+                                      : std::max(0.0, sigma * d.profile.capHeight() - radius);
             worst = std::max(worst, excess + sigma * (rMax - rMin) + tol);
         }
     }

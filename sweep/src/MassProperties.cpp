@@ -10,9 +10,8 @@ namespace sweep {
 
 namespace {
 
-void subexpressions(double w0, double w1, double w2, double& f1, double& f2, double& f3, double& g0, double& g1,
-                    double& g2)
-{
+void subexpressions(double w0, double w1, double w2, double& f1, double& f2, double& f3, double& g0,
+                    double& g1, double& g2) {
     const double temp0 = w0 + w1;
     f1 = temp0 + w2;
     const double temp1 = w0 * w0;
@@ -26,8 +25,7 @@ void subexpressions(double w0, double w1, double w2, double& f1, double& f2, dou
 
 } // namespace
 
-MassProperties computeMassProperties(const TriangleMesh& mesh, double density)
-{
+MassProperties computeMassProperties(const TriangleMesh& mesh, double density) {
     MassProperties out;
     const std::size_t nv = mesh.vertexCount();
     if (nv == 0 || mesh.triangleCount() == 0)
@@ -46,7 +44,8 @@ MassProperties computeMassProperties(const TriangleMesh& mesh, double density)
         const Vec3 p0 = vertex(mesh.indices[3 * t]), p1 = vertex(mesh.indices[3 * t + 1]),
                    p2 = vertex(mesh.indices[3 * t + 2]);
         const Vec3 d = (p1 - p0).cross(p2 - p0);
-        double f1x, f2x, f3x, g0x, g1x, g2x, f1y, f2y, f3y, g0y, g1y, g2y, f1z, f2z, f3z, g0z, g1z, g2z;
+        double f1x, f2x, f3x, g0x, g1x, g2x, f1y, f2y, f3y, g0y, g1y, g2y, f1z, f2z, f3z, g0z, g1z,
+            g2z;
         subexpressions(p0.x(), p1.x(), p2.x(), f1x, f2x, f3x, g0x, g1x, g2x);
         subexpressions(p0.y(), p1.y(), p2.y(), f1y, f2y, f3y, g0y, g1y, g2y);
         subexpressions(p0.z(), p1.z(), p2.z(), f1z, f2z, f3z, g0z, g1z, g2z);
@@ -61,8 +60,9 @@ MassProperties computeMassProperties(const TriangleMesh& mesh, double density)
         intg[8] += d.y() * (p0.z() * g0y + p1.z() * g1y + p2.z() * g2y);
         intg[9] += d.z() * (p0.x() * g0z + p1.x() * g1z + p2.x() * g2z);
     }
-    static constexpr std::array<double, 10> mult = {1.0 / 6,   1.0 / 24,  1.0 / 24,  1.0 / 24,  1.0 / 60,
-                                                    1.0 / 60,  1.0 / 60,  1.0 / 120, 1.0 / 120, 1.0 / 120};
+    static constexpr std::array<double, 10> mult = {1.0 / 6,   1.0 / 24, 1.0 / 24, 1.0 / 24,
+                                                    1.0 / 60,  1.0 / 60, 1.0 / 60, 1.0 / 120,
+                                                    1.0 / 120, 1.0 / 120};
     for (std::size_t i = 0; i < 10; ++i)
         intg[i] *= mult[i];
     const double volume = intg[0];

@@ -19,16 +19,16 @@ using detail::requirePositive;
 
 namespace {
 
-double wrapAngle(double a)
-{
+double wrapAngle(double a) {
     a = std::fmod(a, 2.0 * kPi);
-    if (a < 0.0) a += 2.0 * kPi;
-    if (a >= 2.0 * kPi) a = 0.0;
+    if (a < 0.0)
+        a += 2.0 * kPi;
+    if (a >= 2.0 * kPi)
+        a = 0.0;
     return a;
 }
 
-double signedArea(const std::vector<Vec2>& p)
-{
+double signedArea(const std::vector<Vec2>& p) {
     double area = 0.0;
     for (std::size_t i = 0; i < p.size(); ++i) {
         const Vec2& a = p[i];
@@ -38,29 +38,26 @@ double signedArea(const std::vector<Vec2>& p)
     return 0.5 * area;
 }
 
-Vec2 edgeNormal(const Vec2& a, const Vec2& b)
-{
+Vec2 edgeNormal(const Vec2& a, const Vec2& b) {
     const Vec2 e = b - a;
     return Vec2(e.y(), -e.x()).normalized(); // outward for a counter-clockwise polygon
 }
 
-void requireSegments(int segments)
-{
+void requireSegments(int segments) {
     if (segments < 3 || segments > 4096)
-        fail("A round profile needs between 3 and 4096 segments; got " + std::to_string(segments) + ".");
+        fail("A round profile needs between 3 and 4096 segments; got " + std::to_string(segments) +
+             ".");
 }
 
 } // namespace
 
-Profile Profile::circle(double diameter, int segments)
-{
+Profile Profile::circle(double diameter, int segments) {
     requirePositive(diameter, "The profile's diameter (width)");
     requireSegments(segments);
     return ellipse(diameter, diameter, segments);
 }
 
-Profile Profile::ellipse(double width, double height, int segments)
-{
+Profile Profile::ellipse(double width, double height, int segments) {
     requirePositive(width, "The profile's width");
     requirePositive(height, "The profile's height");
     requireSegments(segments);
@@ -83,29 +80,27 @@ Profile Profile::ellipse(double width, double height, int segments)
     return p;
 }
 
-Profile Profile::rectangle(double width, double height)
-{
+Profile Profile::rectangle(double width, double height) {
     requirePositive(width, "The profile's width");
     requirePositive(height, "The profile's height");
     const double x = 0.5 * width, y = 0.5 * height;
     return polygon({{x, y}, {-x, y}, {-x, -y}, {x, -y}});
 }
 
-Profile Profile::triangle(double width, double height)
-{
+Profile Profile::triangle(double width, double height) {
     requirePositive(width, "The profile's width");
     requirePositive(height, "The profile's height");
     const double x = 0.5 * width;
     return polygon({{-x, -height / 3.0}, {x, -height / 3.0}, {0.0, 2.0 * height / 3.0}});
 }
 
-Profile Profile::polygon(const std::vector<Vec2>& input)
-{
+Profile Profile::polygon(const std::vector<Vec2>& input) {
     std::vector<Vec2> pts;
     double extent = 0.0;
     for (std::size_t i = 0; i < input.size(); ++i) {
         if (!detail::isFinite(input[i]))
-            fail("Profile point " + std::to_string(i + 1) + " is not a finite number (NaN or infinity); fix or delete it.");
+            fail("Profile point " + std::to_string(i + 1) +
+                 " is not a finite number (NaN or infinity); fix or delete it.");
         extent = std::max(extent, input[i].cwiseAbs().maxCoeff());
     }
     const double eps = 1e-9 * std::max(1.0, extent);
@@ -115,10 +110,12 @@ Profile Profile::polygon(const std::vector<Vec2>& input)
     while (pts.size() > 1 && (pts.back() - pts.front()).norm() <= eps)
         pts.pop_back();
     if (pts.size() < 3)
-        fail("A polyline profile needs at least 3 distinct points; it has " + std::to_string(pts.size()) + ".");
+        fail("A polyline profile needs at least 3 distinct points; it has " +
+             std::to_string(pts.size()) + ".");
     const double area = signedArea(pts);
     if (std::abs(area) <= 1e-12 * std::max(1.0, extent * extent))
-        fail("The polyline profile encloses no area (its points are on one line); spread them out.");
+        fail(
+            "The polyline profile encloses no area (its points are on one line); spread them out.");
     if (area < 0.0)
         std::reverse(pts.begin(), pts.end());
     Profile p;
@@ -146,21 +143,24 @@ Profile Profile::polygon(const std::vector<Vec2>& input)
     return p;
 }
 
-Profile Profile::fromSpec(const ProfileSpec& s)
-{
+Profile Profile::fromSpec(const ProfileSpec& s) {
     using K = ProfileSpec::Kind;
     switch (s.kind) {
-    case K::Circle: return circle(s.width, s.segments);
-    case K::Ellipse: return ellipse(s.width, s.height, s.segments);
-    case K::Rectangle: return rectangle(s.width, s.height);
-    case K::Triangle: return triangle(s.width, s.height);
-    case K::Polyline: return polygon(s.points);
+    case K::Circle:
+        return circle(s.width, s.segments);
+    case K::Ellipse:
+        return ellipse(s.width, s.height, s.segments);
+    case K::Rectangle:
+        return rectangle(s.width, s.height);
+    case K::Triangle:
+        return triangle(s.width, s.height);
+    case K::Polyline:
+        return polygon(s.points);
     }
     fail("Unknown profile kind.");
 }
 
-void Profile::finish()
-{
+void Profile::finish() {
     const std::size_t n = points_.size();
     double radiusSum = 0.0;
     for (std::size_t j = 0; j < n; ++j) {
@@ -178,7 +178,8 @@ void Profile::finish()
         }
         fv2_.push_back(0.0f);
         fv2_.push_back(fv_.back());
-        const std::uint32_t a = std::uint32_t(j), a1 = std::uint32_t((j + 1) % n), m = std::uint32_t(n);
+        const std::uint32_t a = std::uint32_t(j), a1 = std::uint32_t((j + 1) % n),
+                            m = std::uint32_t(n);
         for (std::uint32_t index : {a, a1, m + a, a1, m + a1, m + a})
             strip_.push_back(index);
         radiusSum += points_[j].norm();
@@ -187,13 +188,11 @@ void Profile::finish()
     capHeight_ = radiusSum / double(n);
 }
 
-double Profile::area() const
-{
+double Profile::area() const {
     return round_ ? kPi * a_ * b_ : signedArea(outline_);
 }
 
-ProfilePoint Profile::boundaryAt(double v) const
-{
+ProfilePoint Profile::boundaryAt(double v) const {
     const Vec2 d(std::cos(v), std::sin(v));
     ProfilePoint out;
     if (round_) {

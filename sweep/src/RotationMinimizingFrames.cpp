@@ -11,14 +11,12 @@
 
 namespace sweep {
 
-Vec3 rotateAbout(const Vec3& v, const Vec3& axis, double angle)
-{
+Vec3 rotateAbout(const Vec3& v, const Vec3& axis, double angle) {
     const double c = std::cos(angle), s = std::sin(angle);
     return c * v + s * axis.cross(v) + (1.0 - c) * axis.dot(v) * axis;
 }
 
-Frame RotationMinimizingFrames::initial(const Vec3& point, const Vec3& t, const Vec3& up)
-{
+Frame RotationMinimizingFrames::initial(const Vec3& point, const Vec3& t, const Vec3& up) {
     Vec3 b = up - up.dot(t) * t;
     if (!(b.norm() > 1e-6 * std::max(1.0, up.norm())))
         b = detail::anyPerpendicular(t).cross(t);
@@ -31,10 +29,11 @@ Frame RotationMinimizingFrames::initial(const Vec3& point, const Vec3& t, const 
     return f;
 }
 
-const Frame& RotationMinimizingFrames::append(const Vec3& point, const Vec3& unitTangent)
-{
+const Frame& RotationMinimizingFrames::append(const Vec3& point, const Vec3& unitTangent) {
     if (frames_.empty()) {
-        const Vec3 up = up_.norm() > 0.0 ? up_ : Vec3(std::abs(unitTangent.z()) < 0.9 ? Vec3::UnitZ() : Vec3::UnitY());
+        const Vec3 up = up_.norm() > 0.0
+                            ? up_
+                            : Vec3(std::abs(unitTangent.z()) < 0.9 ? Vec3::UnitZ() : Vec3::UnitY());
         frames_.push_back(initial(point, unitTangent, up));
     } else {
         frames_.push_back(step(frames_.back(), point, unitTangent));
@@ -42,17 +41,17 @@ const Frame& RotationMinimizingFrames::append(const Vec3& point, const Vec3& uni
     return frames_.back();
 }
 
-double RotationMinimizingFrames::closingAngle() const
-{
+double RotationMinimizingFrames::closingAngle() const {
     if (frames_.size() < 2)
         return 0.0;
     const Frame& first = frames_.front();
     const Frame back = step(frames_.back(), first.origin, first.tangent);
-    return std::atan2(back.normal.cross(first.normal).dot(first.tangent), back.normal.dot(first.normal));
+    return std::atan2(back.normal.cross(first.normal).dot(first.tangent),
+                      back.normal.dot(first.normal));
 }
 
-double RotationMinimizingFrames::closeLoop(const std::vector<double>& arcLengths, double totalLength)
-{
+double RotationMinimizingFrames::closeLoop(const std::vector<double>& arcLengths,
+                                           double totalLength) {
     const double angle = closingAngle();
     if (angle == 0.0 || !(totalLength > 0.0))
         return angle;
@@ -65,8 +64,7 @@ double RotationMinimizingFrames::closeLoop(const std::vector<double>& arcLengths
     return angle;
 }
 
-Vec3 automaticUp(const Vec3* points, std::size_t count, const Vec3& firstTangent)
-{
+Vec3 automaticUp(const Vec3* points, std::size_t count, const Vec3& firstTangent) {
     Vec3 centre = Vec3::Zero();
     for (std::size_t i = 0; i < count; ++i)
         centre += points[i];
@@ -87,12 +85,13 @@ Vec3 automaticUp(const Vec3* points, std::size_t count, const Vec3& firstTangent
     return std::abs(firstTangent.z()) < 0.9 ? Vec3::UnitZ() : Vec3::UnitY();
 }
 
-std::vector<Frame> RotationMinimizingFrames::compute(const std::vector<Vec3>& points, const std::vector<Vec3>& tangents,
-                                                     bool closed, const std::vector<double>* arcLengths,
-                                                     const Vec3& up, double* seamAngle)
-{
+std::vector<Frame> RotationMinimizingFrames::compute(const std::vector<Vec3>& points,
+                                                     const std::vector<Vec3>& tangents, bool closed,
+                                                     const std::vector<double>* arcLengths,
+                                                     const Vec3& up, double* seamAngle) {
     const std::size_t n = points.size();
-    if (seamAngle) *seamAngle = 0.0;
+    if (seamAngle)
+        *seamAngle = 0.0;
     if (n == 0)
         return {};
     RotationMinimizingFrames rmf(up.norm() > 0.0 ? up : automaticUp(points.data(), n, tangents[0]));
@@ -113,13 +112,13 @@ std::vector<Frame> RotationMinimizingFrames::compute(const std::vector<Vec3>& po
             total = arcLengths->back() + (points.front() - points.back()).norm();
         }
         const double angle = rmf.closeLoop(*arcLengths, total);
-        if (seamAngle) *seamAngle = angle;
+        if (seamAngle)
+            *seamAngle = angle;
     }
     return std::move(rmf.frames_);
 }
 
-void estimateTangents(const Vec3* p, std::size_t n, bool closed, Vec3* t)
-{
+void estimateTangents(const Vec3* p, std::size_t n, bool closed, Vec3* t) {
     if (n == 0)
         return;
     if (n == 1) {

@@ -14,13 +14,11 @@ namespace sweep {
 using detail::fail;
 using detail::kPi;
 
-int roundCapRings(std::size_t profileSize)
-{
+int roundCapRings(std::size_t profileSize) {
     return int(std::clamp<std::size_t>(profileSize / 4, 2, 16));
 }
 
-SweepSize sweptMeshSize(std::size_t ringCount, bool closed, std::size_t m, CapStyle caps)
-{
+SweepSize sweptMeshSize(std::size_t ringCount, bool closed, std::size_t m, CapStyle caps) {
     SweepSize s;
     if (ringCount < 2 || m < 3)
         return s;
@@ -46,8 +44,7 @@ namespace {
 /// contiguous run: the ring's vectors are laid out as a 12-float pattern (4 vertices) and the
 /// profile's coordinates come pre-interleaved, so the loops vectorize without gathers.
 void writeRing(const SweepRing& r, const Profile& p, float* __restrict pos, float* __restrict nrm,
-               float* __restrict uv)
-{
+               float* __restrict uv) {
     const std::size_t m = p.size();
     const std::size_t total = 3 * m;
     const float* __restrict x3 = p.fx3().data();
@@ -78,14 +75,16 @@ void writeRing(const SweepRing& r, const Profile& p, float* __restrict pos, floa
     std::size_t k = 0;
     for (; k + 12 <= total; k += 12)
         for (int c = 0; c < 12; ++c)
-            pos[k + std::size_t(c)] = O[c] + x3[k + std::size_t(c)] * SN[c] + y3[k + std::size_t(c)] * SB[c];
+            pos[k + std::size_t(c)] =
+                O[c] + x3[k + std::size_t(c)] * SN[c] + y3[k + std::size_t(c)] * SB[c];
     for (int c = 0; k < total; ++k, ++c)
         pos[k] = O[c] + x3[k] * SN[c] + y3[k] * SB[c];
     if (r.scaleRate == 0.0) {
         k = 0;
         for (; k + 12 <= total; k += 12)
             for (int c = 0; c < 12; ++c)
-                nrm[k + std::size_t(c)] = nx3[k + std::size_t(c)] * N[c] + ny3[k + std::size_t(c)] * B[c];
+                nrm[k + std::size_t(c)] =
+                    nx3[k + std::size_t(c)] * N[c] + ny3[k + std::size_t(c)] * B[c];
         for (int c = 0; k < total; ++k, ++c)
             nrm[k] = nx3[k] * N[c] + ny3[k] * B[c];
     } else {
@@ -119,8 +118,7 @@ void writeRing(const SweepRing& r, const Profile& p, float* __restrict pos, floa
 
 /// The strip between consecutive rings whose first vertices are a and a + m: the profile's
 /// template plus a, one contiguous vectorizable loop.
-std::uint32_t* writeNextStrip(std::uint32_t a, const Profile& p, std::uint32_t* __restrict out)
-{
+std::uint32_t* writeNextStrip(std::uint32_t a, const Profile& p, std::uint32_t* __restrict out) {
     const std::uint32_t* __restrict t = p.stripTemplate().data();
     const std::size_t count = p.stripTemplate().size();
     for (std::size_t k = 0; k < count; ++k)
@@ -129,8 +127,7 @@ std::uint32_t* writeNextStrip(std::uint32_t a, const Profile& p, std::uint32_t* 
 }
 
 /// Two triangles per profile edge between ring a (behind) and ring b (ahead, outward side).
-std::uint32_t* writeStrip(std::uint32_t a, std::uint32_t b, std::uint32_t m, std::uint32_t* out)
-{
+std::uint32_t* writeStrip(std::uint32_t a, std::uint32_t b, std::uint32_t m, std::uint32_t* out) {
     for (std::uint32_t j = 0; j + 1 < m; ++j) {
         out[0] = a + j;
         out[1] = a + j + 1;
@@ -152,16 +149,20 @@ std::uint32_t* writeStrip(std::uint32_t a, std::uint32_t b, std::uint32_t m, std
 
 /// A cap over the ring whose vertices start at rimBase. Writes its own vertices from vertexBase.
 /// end: the cap closes the far end (outward direction +tangent). Returns the new index pointer.
-std::uint32_t* writeCap(const SweepRing& rim, std::uint32_t rimBase, bool end, const Profile& p, CapStyle caps,
-                        std::uint32_t vertexBase, float* pos, float* nrm, float* uv, std::uint32_t* out)
-{
+std::uint32_t* writeCap(const SweepRing& rim, std::uint32_t rimBase, bool end, const Profile& p,
+                        CapStyle caps, std::uint32_t vertexBase, float* pos, float* nrm, float* uv,
+                        std::uint32_t* out) {
     const std::uint32_t m = std::uint32_t(p.size());
     const Vec3 e = end ? Vec3(rim.tangent) : Vec3(-rim.tangent);
     auto put = [&](std::uint32_t vertex, const Vec3& x, const Vec3& n, double v) {
         float* P = pos + 3 * std::size_t(vertex - vertexBase);
         float* N = nrm + 3 * std::size_t(vertex - vertexBase);
-        P[0] = float(x.x()); P[1] = float(x.y()); P[2] = float(x.z());
-        N[0] = float(n.x()); N[1] = float(n.y()); N[2] = float(n.z());
+        P[0] = float(x.x());
+        P[1] = float(x.y());
+        P[2] = float(x.z());
+        N[0] = float(n.x());
+        N[1] = float(n.y());
+        N[2] = float(n.z());
         if (uv) {
             float* U = uv + 2 * std::size_t(vertex - vertexBase);
             U[0] = float(rim.u);
@@ -218,16 +219,14 @@ std::uint32_t* writeCap(const SweepRing& rim, std::uint32_t rimBase, bool end, c
     return out;
 }
 
-std::uint32_t capVertexCount(std::size_t m, CapStyle caps)
-{
+std::uint32_t capVertexCount(std::size_t m, CapStyle caps) {
     return caps == CapStyle::Flat ? 1u : std::uint32_t(std::size_t(roundCapRings(m)) * m + 1);
 }
 
 } // namespace
 
-SweepSize writeSweptMesh(const SweepRing* rings, std::size_t n, bool closed, const Profile& profile, CapStyle caps,
-                         const SweepBuffers& out)
-{
+SweepSize writeSweptMesh(const SweepRing* rings, std::size_t n, bool closed, const Profile& profile,
+                         CapStyle caps, const SweepBuffers& out) {
     const SweepSize size = sweptMeshSize(n, closed, profile.size(), caps);
     if (size.vertexCount == 0)
         return size;
@@ -247,23 +246,27 @@ SweepSize writeSweptMesh(const SweepRing* rings, std::size_t n, bool closed, con
     }
     std::uint32_t vertex = std::uint32_t(n * m);
     const std::uint32_t capVertices = capVertexCount(m, caps);
-    auto at = [&](float* base, int stride) { return base ? base + std::size_t(stride) * vertex : nullptr; };
-    idx = writeCap(rings[0], 0, false, profile, caps, vertex, at(out.positions, 3), at(out.normals, 3), at(out.uv, 2), idx);
+    auto at = [&](float* base, int stride) {
+        return base ? base + std::size_t(stride) * vertex : nullptr;
+    };
+    idx = writeCap(rings[0], 0, false, profile, caps, vertex, at(out.positions, 3),
+                   at(out.normals, 3), at(out.uv, 2), idx);
     vertex += capVertices;
-    writeCap(rings[n - 1], std::uint32_t((n - 1) * m), true, profile, caps, vertex, at(out.positions, 3),
-             at(out.normals, 3), at(out.uv, 2), idx);
+    writeCap(rings[n - 1], std::uint32_t((n - 1) * m), true, profile, caps, vertex,
+             at(out.positions, 3), at(out.normals, 3), at(out.uv, 2), idx);
     return size;
 }
 
 SweepSize sweepPolyline(const Vec3* points, std::size_t count, bool closed, const Profile& profile,
-                        const SweepBuffers& out, CapStyle caps, SweepScratch* scratch, const Vec3& up)
-{
+                        const SweepBuffers& out, CapStyle caps, SweepScratch* scratch,
+                        const Vec3& up) {
     if (count < (closed ? 3u : 2u))
-        fail(std::string("A ") + (closed ? "closed" : "open") + " sweep needs at least " + (closed ? "3" : "2") +
-             " points; got " + std::to_string(count) + ".");
+        fail(std::string("A ") + (closed ? "closed" : "open") + " sweep needs at least " +
+             (closed ? "3" : "2") + " points; got " + std::to_string(count) + ".");
     for (std::size_t i = 0; i < count; ++i)
         if (!detail::isFinite(points[i]))
-            fail("Point " + std::to_string(i + 1) + " of the swept polyline is not a finite number (NaN or infinity).");
+            fail("Point " + std::to_string(i + 1) +
+                 " of the swept polyline is not a finite number (NaN or infinity).");
     if (!detail::isFinite(up))
         fail("The up direction must be finite (or zero for automatic).");
     SweepScratch local;
@@ -294,7 +297,8 @@ SweepSize sweepPolyline(const Vec3* points, std::size_t count, bool closed, cons
             } else {
                 Vec3 v;
                 if (hPrev > 1e-300 && h > 1e-300)
-                    v = (h / hPrev) * dPrev + (hPrev / h) * d; // derivative of the chord-length quadratic
+                    v = (h / hPrev) * dPrev +
+                        (hPrev / h) * d; // derivative of the chord-length quadratic
                 else
                     v = hPrev > 1e-300 ? dPrev : d;
                 const double len = v.norm();
@@ -313,8 +317,10 @@ SweepSize sweepPolyline(const Vec3* points, std::size_t count, bool closed, cons
     Vec3 firstUp = up;
     if (!(up.norm() > 0.0)) {
         const double nn = newell.norm();
-        const bool planeOk = nn > 1e-9 * extent2 && nn > 0.0 && (newell / nn).cross(t[0]).norm() > 0.1;
-        firstUp = planeOk ? Vec3(newell / nn) : Vec3(std::abs(t[0].z()) < 0.9 ? Vec3::UnitZ() : Vec3::UnitY());
+        const bool planeOk =
+            nn > 1e-9 * extent2 && nn > 0.0 && (newell / nn).cross(t[0]).norm() > 0.1;
+        firstUp = planeOk ? Vec3(newell / nn)
+                          : Vec3(std::abs(t[0].z()) < 0.9 ? Vec3::UnitZ() : Vec3::UnitY());
     }
     // Pass 1: rotation-minimizing frames straight into the rings.
     {
@@ -340,13 +346,16 @@ SweepSize sweepPolyline(const Vec3* points, std::size_t count, bool closed, cons
         const Vec3 v2 = t[i] - tL;
         const double c2 = v2.squaredNorm();
         const double k2 = c2 > 1e-300 ? 2.0 / c2 : 0.0;
-        Eigen::Matrix3d M = Eigen::Matrix3d::Identity() - k1 * v1 * v1.transpose() - k2 * v2 * v2.transpose() +
-                            (k1 * k2 * v2.dot(v1)) * v2 * v1.transpose();
+        Eigen::Matrix3d M = Eigen::Matrix3d::Identity() - k1 * v1 * v1.transpose() -
+                            k2 * v2 * v2.transpose() + (k1 * k2 * v2.dot(v1)) * v2 * v1.transpose();
         n = M * n;
         if ((i & 15u) == 0 || i + 1 == count) {
             n -= n.dot(t[i]) * t[i];
             const double len = n.norm();
-            n = len > 1e-12 ? Vec3(n / len) : RotationMinimizingFrames::initial(points[i], t[i], s.rings[i - 1].binormal).normal;
+            n = len > 1e-12
+                    ? Vec3(n / len)
+                    : RotationMinimizingFrames::initial(points[i], t[i], s.rings[i - 1].binormal)
+                          .normal;
         }
         SweepRing& r = s.rings[i];
         r.origin = points[i];
@@ -362,8 +371,10 @@ SweepSize sweepPolyline(const Vec3* points, std::size_t count, bool closed, cons
     if (closed) {
         const SweepRing& last = s.rings[count - 1];
         const SweepRing& first = s.rings[0];
-        const Vec3 back = reflectNormal(last.origin, last.tangent, last.normal, first.origin, first.tangent);
-        const double closingAngle = std::atan2(back.cross(first.normal).dot(first.tangent), back.dot(first.normal));
+        const Vec3 back =
+            reflectNormal(last.origin, last.tangent, last.normal, first.origin, first.tangent);
+        const double closingAngle =
+            std::atan2(back.cross(first.normal).dot(first.tangent), back.dot(first.normal));
         const double total = s.arcLengths[count - 1] + (points[0] - points[count - 1]).norm();
         if (closingAngle != 0.0 && total > 0.0) {
             double cosA = 1.0, sinA = 0.0, previousAngle = 0.0;
@@ -392,23 +403,22 @@ SweepSize sweepPolyline(const Vec3* points, std::size_t count, bool closed, cons
     return writeSweptMesh(s.rings.data(), count, closed, profile, caps, out);
 }
 
-void sweepPolyline(const std::vector<Vec3>& points, bool closed, const Profile& profile, TriangleMesh& mesh,
-                   CapStyle caps, const Vec3& up)
-{
+void sweepPolyline(const std::vector<Vec3>& points, bool closed, const Profile& profile,
+                   TriangleMesh& mesh, CapStyle caps, const Vec3& up) {
     const SweepSize size = sweptMeshSize(points.size(), closed, profile.size(), caps);
     mesh.positions.resize(3 * size.vertexCount);
     mesh.normals.resize(3 * size.vertexCount);
     mesh.uv.resize(2 * size.vertexCount);
     mesh.indices.resize(3 * size.triangleCount);
     sweepPolyline(points.data(), points.size(), closed, profile,
-                  {mesh.positions.data(), mesh.normals.data(), mesh.uv.data(), mesh.indices.data()}, caps, nullptr, up);
+                  {mesh.positions.data(), mesh.normals.data(), mesh.uv.data(), mesh.indices.data()},
+                  caps, nullptr, up);
 }
 
 // ---------- IncrementalStrokeSweeper ----------
 
 IncrementalStrokeSweeper::IncrementalStrokeSweeper(Profile profile, const StrokeOptions& options)
-    : profile_(std::move(profile)), options_(options)
-{
+    : profile_(std::move(profile)), options_(options) {
     if (!std::isfinite(options_.minSpacing) || options_.minSpacing < 0.0)
         fail("The stroke's minimum point spacing must be zero or a positive number (mm).");
     if (!std::isfinite(options_.smoothing) || options_.smoothing < 0.0 || options_.smoothing >= 1.0)
@@ -418,8 +428,7 @@ IncrementalStrokeSweeper::IncrementalStrokeSweeper(Profile profile, const Stroke
     state_.frames = RotationMinimizingFrames(options_.up);
 }
 
-void IncrementalStrokeSweeper::reserve(std::size_t n)
-{
+void IncrementalStrokeSweeper::reserve(std::size_t n) {
     const std::size_t m = profile_.size();
     points_.reserve(n);
     state_.frames.reserve(n);
@@ -441,8 +450,7 @@ void IncrementalStrokeSweeper::reserve(std::size_t n)
     prefault(state_.mesh.indices);
 }
 
-void IncrementalStrokeSweeper::emitRing(std::size_t index, const Vec3& tangent, State& st) const
-{
+void IncrementalStrokeSweeper::emitRing(std::size_t index, const Vec3& tangent, State& st) const {
     const Vec3& point = points_[index];
     const Frame& f = st.frames.append(point, tangent);
     if (index > 0)
@@ -471,23 +479,26 @@ void IncrementalStrokeSweeper::emitRing(std::size_t index, const Vec3& tangent, 
     if (first || last) {
         const std::uint32_t capBase = std::uint32_t(mesh.vertexCount());
         const std::uint32_t capVertices = capVertexCount(m, options_.caps);
-        const std::size_t capTriangles = options_.caps == CapStyle::Flat ? m : 2 * std::size_t(roundCapRings(m)) * m + m;
+        const std::size_t capTriangles =
+            options_.caps == CapStyle::Flat ? m : 2 * std::size_t(roundCapRings(m)) * m + m;
         mesh.positions.resize(mesh.positions.size() + 3 * capVertices);
         mesh.normals.resize(mesh.normals.size() + 3 * capVertices);
         mesh.uv.resize(mesh.uv.size() + 2 * capVertices);
         const std::size_t old = mesh.indices.size();
         mesh.indices.resize(old + 3 * capTriangles);
-        writeCap(ring, base, !first, profile_, options_.caps, capBase, mesh.positions.data() + 3 * std::size_t(capBase),
-                 mesh.normals.data() + 3 * std::size_t(capBase), mesh.uv.data() + 2 * std::size_t(capBase),
-                 mesh.indices.data() + old);
+        writeCap(ring, base, !first, profile_, options_.caps, capBase,
+                 mesh.positions.data() + 3 * std::size_t(capBase),
+                 mesh.normals.data() + 3 * std::size_t(capBase),
+                 mesh.uv.data() + 2 * std::size_t(capBase), mesh.indices.data() + old);
     }
 }
 
-bool IncrementalStrokeSweeper::append(const Vec3& input)
-{
+bool IncrementalStrokeSweeper::append(const Vec3& input) {
     if (!detail::isFinite(input))
         return false;
-    smoothed_ = points_.empty() ? input : Vec3(smoothed_ + (1.0 - options_.smoothing) * (input - smoothed_));
+    smoothed_ = points_.empty()
+                    ? input
+                    : Vec3(smoothed_ + (1.0 - options_.smoothing) * (input - smoothed_));
     const Vec3 p = smoothed_;
     if (!points_.empty() && (p - points_.back()).norm() <= std::max(options_.minSpacing, 1e-9))
         return false;
@@ -503,8 +514,7 @@ bool IncrementalStrokeSweeper::append(const Vec3& input)
     return true;
 }
 
-TriangleMesh IncrementalStrokeSweeper::closedMesh() const
-{
+TriangleMesh IncrementalStrokeSweeper::closedMesh() const {
     const std::size_t n = points_.size();
     if (n < 2)
         return {};

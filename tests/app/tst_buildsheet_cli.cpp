@@ -19,13 +19,15 @@ namespace {
 using clitest::Result;
 using clitest::runCli;
 
-bool isOneLine(const QString& text) { return !text.trimmed().isEmpty() && text.trimmed().count('\n') == 0; }
+bool isOneLine(const QString& text) {
+    return !text.trimmed().isEmpty() && text.trimmed().count('\n') == 0;
+}
 
 /// A CSV file as rows of fields (RFC 4180 quoting), header first.
-QList<QStringList> readCsv(const QString& path)
-{
+QList<QStringList> readCsv(const QString& path) {
     QFile file(path);
-    if (!file.open(QIODevice::ReadOnly | QIODevice::Text)) return {};
+    if (!file.open(QIODevice::ReadOnly | QIODevice::Text))
+        return {};
     const QString text = QString::fromUtf8(file.readAll());
     QList<QStringList> rows;
     QStringList row;
@@ -56,17 +58,24 @@ QList<QStringList> readCsv(const QString& path)
             field += c;
         }
     }
-    if (!field.isEmpty() || !row.isEmpty()) rows << (row << field);
+    if (!field.isEmpty() || !row.isEmpty())
+        rows << (row << field);
     return rows;
 }
 
-int column(const QList<QStringList>& csv, const QString& name) { return csv.isEmpty() ? -1 : csv[0].indexOf(name); }
+int column(const QList<QStringList>& csv, const QString& name) {
+    return csv.isEmpty() ? -1 : csv[0].indexOf(name);
+}
 
-QString examplesDir() { return qEnvironmentVariable("STRINGSCULPT_SOURCE_DIR") + "/resources/examples"; }
+QString examplesDir() {
+    return qEnvironmentVariable("STRINGSCULPT_SOURCE_DIR") + "/resources/examples";
+}
 
 /// Pages of a template strip of `widthMm` tiled over A4 landscape (docs/BUILD_SHEETS.md):
 /// 277 mm usable per page, neighbours overlapping by 10 mm.
-int expectedPages(double widthMm) { return widthMm <= 277.0 ? 1 : 1 + int(std::ceil((widthMm - 277.0) / 267.0 - 1e-9)); }
+int expectedPages(double widthMm) {
+    return widthMm <= 277.0 ? 1 : 1 + int(std::ceil((widthMm - 277.0) / 267.0 - 1e-9));
+}
 
 } // namespace
 
@@ -84,15 +93,13 @@ private:
     QTemporaryDir tmp_;
 };
 
-void TestBuildSheetCli::writesEverythingForEveryExample_data()
-{
+void TestBuildSheetCli::writesEverythingForEveryExample_data() {
     QTest::addColumn<QString>("file");
     for (const QString& f : QDir(examplesDir()).entryList({"*.sculpt"}, QDir::Files, QDir::Name))
         QTest::newRow(qPrintable(f)) << QDir(examplesDir()).filePath(f);
 }
 
-void TestBuildSheetCli::writesEverythingForEveryExample()
-{
+void TestBuildSheetCli::writesEverythingForEveryExample() {
     QFETCH(QString, file);
     const QString out = tmp_.filePath(QFileInfo(file).completeBaseName());
     const Result r = runCli({"buildsheet", file, "--out", out, "--no-views"});
@@ -101,8 +108,8 @@ void TestBuildSheetCli::writesEverythingForEveryExample()
 
     model::Document doc;
     QVERIFY(doc.load(file));
-    for (const char* name : {"hoops.csv", "holes.csv", "strings.csv", "threading.csv", "hooks.csv", "totals.csv",
-                             "summary.pdf"})
+    for (const char* name : {"hoops.csv", "holes.csv", "strings.csv", "threading.csv", "hooks.csv",
+                             "totals.csv", "summary.pdf"})
         QVERIFY2(QFileInfo(QDir(out).filePath(name)).size() > 0, name);
 
     // hoops.csv: one row per hoop, naming its templates.
@@ -127,12 +134,14 @@ void TestBuildSheetCli::writesEverythingForEveryExample()
         QFile svg(QDir(out).filePath(hoops[i][svgCol]));
         QVERIFY2(svg.open(QIODevice::ReadOnly), qPrintable(svg.fileName()));
         const QString head = QString::fromUtf8(svg.read(2000));
-        const auto m = QRegularExpression(
-            R"re(<svg [^>]*width="([0-9.]+)mm" height="([0-9.]+)mm" viewBox="0 0 ([0-9.]+) ([0-9.]+)")re")
-                           .match(head);
+        const auto m =
+            QRegularExpression(
+                R"re(<svg [^>]*width="([0-9.]+)mm" height="([0-9.]+)mm" viewBox="0 0 ([0-9.]+) ([0-9.]+)")re")
+                .match(head);
         QVERIFY2(m.hasMatch(), qPrintable(head.left(300)));
         const double width = m.captured(1).toDouble();
-        QVERIFY2(std::abs(width - (length + 30.0)) < 1e-3, qPrintable(QString("%1 vs %2").arg(width).arg(length)));
+        QVERIFY2(std::abs(width - (length + 30.0)) < 1e-3,
+                 qPrintable(QString("%1 vs %2").arg(width).arg(length)));
         QCOMPARE(m.captured(3).toDouble(), width);
         QCOMPARE(m.captured(4).toDouble(), m.captured(2).toDouble());
         const QString body = head + QString::fromUtf8(svg.readAll());
@@ -140,10 +149,12 @@ void TestBuildSheetCli::writesEverythingForEveryExample()
         QVERIFY(body.contains("100 mm scale bar"));
         // One hole mark (circle) per hole of the hoop.
         int holes = 0;
-        for (model::SectorId s : doc.sectorsOf(id)) holes += int(doc.localAnchorPoints(s).size());
+        for (model::SectorId s : doc.sectorsOf(id))
+            holes += int(doc.localAnchorPoints(s).size());
         QCOMPARE(int(body.count("<circle ")), holes);
 
-        // The PDF: A4 landscape tiles (297 x 210 mm = 841.89 x 595.28 pt), as many as the strip needs.
+        // The PDF: A4 landscape tiles (297 x 210 mm = 841.89 x 595.28 pt), as many as the strip
+        // needs.
         QFile pdf(QDir(out).filePath(hoops[i][pdfCol]));
         QVERIFY(pdf.open(QIODevice::ReadOnly));
         const QByteArray bytes = pdf.readAll();
@@ -160,16 +171,19 @@ void TestBuildSheetCli::writesEverythingForEveryExample()
 
     // holes.csv: one row per hole; strings.csv one per string; hooks.csv one per hook.
     int holes = 0;
-    for (const model::Sector& s : doc.sectors()) holes += s.anchorCount;
+    for (const model::Sector& s : doc.sectors())
+        holes += s.anchorCount;
     QCOMPARE(readCsv(QDir(out).filePath("holes.csv")).size() - 1, holes);
     const auto strings = readCsv(QDir(out).filePath("strings.csv"));
     QCOMPARE(strings.size() - 1, doc.stringCount());
     QCOMPARE(readCsv(QDir(out).filePath("hooks.csv")).size() - 1, int(doc.hooks().size()));
-    for (const auto& row : strings) QCOMPARE(row.size(), strings[0].size());
+    for (const auto& row : strings)
+        QCOMPARE(row.size(), strings[0].size());
 
     // threading.csv: every string exactly once (plus runs between trails).
     const auto threading = readCsv(QDir(out).filePath("threading.csv"));
-    const int kind = column(threading, "kind"), sid = column(threading, "stringing_id"), str = column(threading, "string");
+    const int kind = column(threading, "kind"), sid = column(threading, "stringing_id"),
+              str = column(threading, "string");
     QSet<QString> seen;
     int stringRows = 0;
     for (int i = 1; i < threading.size(); ++i)
@@ -187,16 +201,17 @@ void TestBuildSheetCli::writesEverythingForEveryExample()
     int n = 0;
     double designM = 0.0;
     for (int i = 1; i < totals.size(); ++i) {
-        if (totals[i][0] == "hooks") continue;
+        if (totals[i][0] == "hooks")
+            continue;
         n += totals[i][column(totals, "strings")].toInt();
         designM += totals[i][column(totals, "design_length_m")].toDouble();
     }
     QCOMPARE(n, doc.stringCount());
-    QVERIFY(std::abs(designM - doc.totalStringLength() / 1000.0) < 1e-3 * std::max<int>(1, int(totals.size())));
+    QVERIFY(std::abs(designM - doc.totalStringLength() / 1000.0) <
+            1e-3 * std::max<int>(1, int(totals.size())));
 }
 
-void TestBuildSheetCli::summaryHasViewsUnderX()
-{
+void TestBuildSheetCli::summaryHasViewsUnderX() {
     const QString out = tmp_.filePath("with-views");
     const Result r = runCli({"buildsheet", examplesDir() + "/hyperboloid.sculpt", "--out", out});
     QVERIFY2(r.exitCode == 0, qPrintable(r.err));
@@ -213,8 +228,7 @@ void TestBuildSheetCli::summaryHasViewsUnderX()
     }
 }
 
-void TestBuildSheetCli::knotAllowanceAndPhysics()
-{
+void TestBuildSheetCli::knotAllowanceAndPhysics() {
     const QString file = examplesDir() + "/hyperboloid.sculpt";
     const QString plain = tmp_.filePath("allowance");
     Result r = runCli({"buildsheet", file, "--out", plain, "--no-views", "--knot-allowance", "50"});
@@ -225,7 +239,8 @@ void TestBuildSheetCli::knotAllowanceAndPhysics()
     QVERIFY(design >= 0 && cut >= 0 && tension >= 0 && ea >= 0);
     for (int i = 1; i < strings.size(); ++i) {
         QVERIFY(strings[i][tension].isEmpty());
-        QVERIFY(std::abs(strings[i][cut].toDouble() - (strings[i][design].toDouble() + 100.0)) < 2e-3);
+        QVERIFY(std::abs(strings[i][cut].toDouble() - (strings[i][design].toDouble() + 100.0)) <
+                2e-3);
     }
 
     const QString physics = tmp_.filePath("physics");
@@ -237,15 +252,17 @@ void TestBuildSheetCli::knotAllowanceAndPhysics()
     for (int i = 1; i < strings.size(); ++i) {
         QVERIFY(!strings[i][tension].isEmpty());
         const double t = strings[i][tension].toDouble();
-        const double expected = strings[i][design].toDouble() / (1.0 + std::max(0.0, t) / strings[i][ea].toDouble()) + 60.0;
+        const double expected =
+            strings[i][design].toDouble() / (1.0 + std::max(0.0, t) / strings[i][ea].toDouble()) +
+            60.0;
         QVERIFY(std::abs(strings[i][cut].toDouble() - expected) < 2e-3);
-        if (t > 0) ++tensioned;
+        if (t > 0)
+            ++tensioned;
     }
     QVERIFY(tensioned > 0);
 }
 
-void TestBuildSheetCli::badInput_data()
-{
+void TestBuildSheetCli::badInput_data() {
     QTest::addColumn<QStringList>("args");
     QTest::addColumn<int>("exitCode");
     QTest::addColumn<QString>("message");
@@ -261,24 +278,27 @@ void TestBuildSheetCli::badInput_data()
     plainFile.close();
     QTest::newRow("no file") << QStringList{"buildsheet", "--out", out} << 2 << "FILE is required";
     QTest::newRow("no out") << QStringList{"buildsheet", good} << 2 << "--out DIR is required";
-    QTest::newRow("missing file") << QStringList{"buildsheet", tmp_.filePath("nope.sculpt"), "--out", out} << 2
-                                  << "no such file";
+    QTest::newRow("missing file") << QStringList{"buildsheet", tmp_.filePath("nope.sculpt"),
+                                                 "--out", out}
+                                  << 2 << "no such file";
     QTest::newRow("malformed") << QStringList{"buildsheet", malformed.fileName(), "--out", out} << 2
                                << "cannot open";
-    QTest::newRow("out is a file") << QStringList{"buildsheet", good, "--out", plainFile.fileName()} << 2
-                                   << "not a folder";
-    QTest::newRow("out under a file") << QStringList{"buildsheet", good, "--out", plainFile.fileName() + "/sub"}
-                                      << 2 << "cannot create";
-    QTest::newRow("bad allowance") << QStringList{"buildsheet", good, "--out", out, "--knot-allowance", "-3"} << 2
-                                   << "--knot-allowance";
-    QTest::newRow("allowance text") << QStringList{"buildsheet", good, "--out", out, "--knot-allowance", "lots"}
-                                    << 2 << "--knot-allowance";
-    QTest::newRow("unknown option") << QStringList{"buildsheet", good, "--out", out, "--frobnicate"} << 2
-                                    << "unknown option";
+    QTest::newRow("out is a file")
+        << QStringList{"buildsheet", good, "--out", plainFile.fileName()} << 2 << "not a folder";
+    QTest::newRow("out under a file")
+        << QStringList{"buildsheet", good, "--out", plainFile.fileName() + "/sub"} << 2
+        << "cannot create";
+    QTest::newRow("bad allowance")
+        << QStringList{"buildsheet", good, "--out", out, "--knot-allowance", "-3"} << 2
+        << "--knot-allowance";
+    QTest::newRow("allowance text")
+        << QStringList{"buildsheet", good, "--out", out, "--knot-allowance", "lots"} << 2
+        << "--knot-allowance";
+    QTest::newRow("unknown option")
+        << QStringList{"buildsheet", good, "--out", out, "--frobnicate"} << 2 << "unknown option";
 }
 
-void TestBuildSheetCli::badInput()
-{
+void TestBuildSheetCli::badInput() {
     QFETCH(QStringList, args);
     QFETCH(int, exitCode);
     QFETCH(QString, message);

@@ -1,5 +1,6 @@
-// File → Build Sheet…: the main window's action opens the dialog, whose defaults (folder next to the
-// file, 30 mm knot allowance) and writeNow() write the whole build sheet (views included under X).
+// File → Build Sheet…: the main window's action opens the dialog, whose defaults (folder next to
+// the file, 30 mm knot allowance) and writeNow() write the whole build sheet (views included under
+// X).
 #include "app/MainWindow.h"
 #include "model/Document.h"
 #include "src/BuildSheetDialog.h"
@@ -21,14 +22,12 @@
 class TestBuildSheetDialog : public QObject {
     Q_OBJECT
 private slots:
-    void initTestCase()
-    {
+    void initTestCase() {
         QStandardPaths::setTestModeEnabled(true);
         QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settings_.path());
     }
 
-    void fileMenuHasTheAction()
-    {
+    void fileMenuHasTheAction() {
         app::MainWindow window;
         auto* action = window.findChild<QAction*>(QStringLiteral("BuildSheetAction"));
         QVERIFY(action);
@@ -46,9 +45,9 @@ private slots:
         QVERIFY(seen);
     }
 
-    void writesTheBuildSheet()
-    {
-        const QString file = qEnvironmentVariable("STRINGSCULPT_SOURCE_DIR") + "/resources/examples/gabo_s.sculpt";
+    void writesTheBuildSheet() {
+        const QString file =
+            qEnvironmentVariable("STRINGSCULPT_SOURCE_DIR") + "/resources/examples/gabo_s.sculpt";
         model::Document doc;
         QVERIFY(doc.load(file));
         app::BuildSheetDialog dialog(doc, file);
@@ -63,13 +62,16 @@ private slots:
         physics->setChecked(true);
         QString error;
         QVERIFY2(dialog.writeNow(&error), qPrintable(error));
-        for (const char* name : {"holes.csv", "strings.csv", "threading.csv", "totals.csv", "summary.pdf",
-                                 "template-Left_ring.svg", "template-Left_ring.pdf"})
-            QVERIFY2(QFileInfo::exists(QDir(dir_.filePath(QStringLiteral("out"))).filePath(name)), name);
-        QFile strings(QDir(dir_.filePath(QStringLiteral("out"))).filePath(QStringLiteral("strings.csv")));
+        for (const char* name : {"holes.csv", "strings.csv", "threading.csv", "totals.csv",
+                                 "summary.pdf", "template-Left_ring.svg", "template-Left_ring.pdf"})
+            QVERIFY2(QFileInfo::exists(QDir(dir_.filePath(QStringLiteral("out"))).filePath(name)),
+                     name);
+        QFile strings(
+            QDir(dir_.filePath(QStringLiteral("out"))).filePath(QStringLiteral("strings.csv")));
         QVERIFY(strings.open(QIODevice::ReadOnly));
         strings.readLine();
-        QVERIFY(strings.readLine().trimmed().split(',').contains("80.0")); // 2 x 40 mm knot allowance
+        QVERIFY(
+            strings.readLine().trimmed().split(',').contains("80.0")); // 2 x 40 mm knot allowance
 
         // A folder that cannot be made: a clear error, nothing thrown.
         QFile plain(dir_.filePath(QStringLiteral("plain")));
@@ -85,8 +87,7 @@ private:
     QTemporaryDir dir_;
 };
 
-int main(int argc, char** argv)
-{
+int main(int argc, char** argv) {
     views::installDefaultSurfaceFormat();
     QApplication app(argc, argv);
     TestBuildSheetDialog test;

@@ -48,25 +48,22 @@ const QString kHand = QStringLiteral("right hand");
 class UdpSender {
 public:
     UdpSender() : fd_(::socket(AF_INET, SOCK_DGRAM, 0)) {}
-    ~UdpSender()
-    {
+    ~UdpSender() {
         stop();
         if (fd_ >= 0)
             ::close(fd_);
     }
     bool ok() const { return fd_ >= 0; }
-    bool send(quint16 port, const QByteArray& bytes) const
-    {
+    bool send(quint16 port, const QByteArray& bytes) const {
         sockaddr_in to{};
         to.sin_family = AF_INET;
         to.sin_port = htons(port);
         to.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-        return ::sendto(fd_, bytes.constData(), size_t(bytes.size()), 0, reinterpret_cast<sockaddr*>(&to),
-                        sizeof to) == bytes.size();
+        return ::sendto(fd_, bytes.constData(), size_t(bytes.size()), 0,
+                        reinterpret_cast<sockaddr*>(&to), sizeof to) == bytes.size();
     }
     /// Streams frames of one rigid body (id 1) going round a circle at `hz`, until stop().
-    void stream(quint16 port, input::natnet::Version version, double hz)
-    {
+    void stream(quint16 port, input::natnet::Version version, double hz) {
         running_ = true;
         thread_ = std::thread([this, port, version, hz] {
             const auto start = std::chrono::steady_clock::now();
@@ -76,7 +73,8 @@ public:
                 input::natnet::RigidBody rb;
                 rb.id = 1;
                 const double t = n / hz;
-                rb.position = Eigen::Vector3f(float(0.2 * std::cos(t)), 1.2f, float(0.2 * std::sin(t)));
+                rb.position =
+                    Eigen::Vector3f(float(0.2 * std::cos(t)), 1.2f, float(0.2 * std::sin(t)));
                 f.rigidBodies.push_back(rb);
                 if (send(port, input::natnet::encodeFrame(f, version)))
                     ++sent_;
@@ -84,8 +82,7 @@ public:
             }
         });
     }
-    void stop()
-    {
+    void stop() {
         running_ = false;
         if (thread_.joinable())
             thread_.join();
@@ -107,9 +104,7 @@ struct EventLoopGaps {
     double p95Ms = 0.0;
 };
 
-template <class Work>
-EventLoopGaps eventLoopGaps(Work work)
-{
+template <class Work> EventLoopGaps eventLoopGaps(Work work) {
     QElapsedTimer clock;
     clock.start();
     qint64 last = clock.elapsed();
@@ -139,20 +134,17 @@ EventLoopGaps eventLoopGaps(Work work)
 class TestDeviceFaults : public QObject {
     Q_OBJECT
 private slots:
-    void initTestCase()
-    {
+    void initTestCase() {
         QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settingsDir_.path());
         QCoreApplication::setOrganizationName(QStringLiteral("StringSculptTest"));
     }
-    void init()
-    {
+    void init() {
         window_ = new app::MainWindow;
         window_->resize(1280, 800);
         window_->show();
         QVERIFY(QTest::qWaitForWindowExposed(window_));
     }
-    void cleanup()
-    {
+    void cleanup() {
         window_->docks().devices()->disconnectNatNet();
         window_->document().undoStack().setClean();
         delete window_;
@@ -172,8 +164,7 @@ private:
     app::MainWindow* window_ = nullptr;
 };
 
-bool TestDeviceFaults::connectToSilentServer(input::NatNetSimulator& sim)
-{
+bool TestDeviceFaults::connectToSilentServer(input::NatNetSimulator& sim) {
     input::NatNetSimulator::Options options;
     options.commandPort = 0;
     options.rateHz = 0; // frames come from the test's own sender
@@ -184,16 +175,20 @@ bool TestDeviceFaults::connectToSilentServer(input::NatNetSimulator& sim)
         return false;
     }
     window_->cursors().setCalibration(kHand, input::CursorCalibration::optiTrackYUpMetres());
-    if (!window_->docks().devices()->connectNatNet(QStringLiteral("127.0.0.1"), sim.commandPort(), &error)) {
+    if (!window_->docks().devices()->connectNatNet(QStringLiteral("127.0.0.1"), sim.commandPort(),
+                                                   &error)) {
         qWarning("connect: %s", qPrintable(error));
         return false;
     }
-    return QTest::qWaitFor([&] { return window_->docks().devices()->natNet()->state() ==
-                                        input::NatNetClient::State::Connected; }, 5000);
+    return QTest::qWaitFor(
+        [&] {
+            return window_->docks().devices()->natNet()->state() ==
+                   input::NatNetClient::State::Connected;
+        },
+        5000);
 }
 
-void TestDeviceFaults::natnetStreamStoppingShowsNoDataAndEndsTheStroke()
-{
+void TestDeviceFaults::natnetStreamStoppingShowsNoDataAndEndsTheStroke() {
     input::NatNetSimulator sim;
     QVERIFY(connectToSilentServer(sim));
     app::DevicesDock* dock = window_->docks().devices();
@@ -201,7 +196,8 @@ void TestDeviceFaults::natnetStreamStoppingShowsNoDataAndEndsTheStroke()
     UdpSender sender;
     QVERIFY(sender.ok());
     sender.stream(client->localPort(), client->version(), 120);
-    QTRY_VERIFY_WITH_TIMEOUT(window_->cursors().state(kHand) && window_->cursors().state(kHand)->valid, 5000);
+    QTRY_VERIFY_WITH_TIMEOUT(
+        window_->cursors().state(kHand) && window_->cursors().state(kHand)->valid, 5000);
     // Draw with the hand: the WiiMote half of it holds A.
     auto* buttons = new input::ManualCursorSource(kHand);
     buttons->setFields(input::CursorState::Buttons);
@@ -209,7 +205,8 @@ void TestDeviceFaults::natnetStreamStoppingShowsNoDataAndEndsTheStroke()
     buttons->setValid(true);
     buttons->press(input::wiimote::A);
     QVERIFY(window_->cursorTools().isDrawing(kHand));
-    QTRY_VERIFY_WITH_TIMEOUT(dock->natNetStatusLabel()->text().startsWith(QStringLiteral("connected")), 3000);
+    QTRY_VERIFY_WITH_TIMEOUT(
+        dock->natNetStatusLabel()->text().startsWith(QStringLiteral("connected")), 3000);
 
     // The stream stops; the server is still there. Within the stale time (0.5 s) plus a refresh,
     // the hand is lost, the stroke is over and the panel says there is no data.
@@ -219,13 +216,15 @@ void TestDeviceFaults::natnetStreamStoppingShowsNoDataAndEndsTheStroke()
     QTRY_VERIFY_WITH_TIMEOUT(!window_->cursorTools().isDrawing(kHand), 2000);
     QVERIFY2(clock.elapsed() < 1500, qPrintable(QString::number(clock.elapsed())));
     QVERIFY(!window_->cursors().state(kHand)->valid);
-    QTRY_VERIFY_WITH_TIMEOUT(dock->natNetStatusLabel()->text().startsWith(QStringLiteral("no data for")), 2000);
+    QTRY_VERIFY_WITH_TIMEOUT(
+        dock->natNetStatusLabel()->text().startsWith(QStringLiteral("no data for")), 2000);
     QVERIFY(client->isStale());
     // The server goes too: after the silence timeout the client goes back to connecting and the
     // panel keeps saying why.
     sim.stop();
     QTRY_VERIFY_WITH_TIMEOUT(client->state() == input::NatNetClient::State::Connecting, 6000);
-    QTRY_VERIFY_WITH_TIMEOUT(dock->natNetStatusLabel()->text().contains(QStringLiteral("reconnecting")), 2000);
+    QTRY_VERIFY_WITH_TIMEOUT(
+        dock->natNetStatusLabel()->text().contains(QStringLiteral("reconnecting")), 2000);
     QVERIFY(dock->natNetStatusLabel()->text().startsWith(QStringLiteral("no data for")));
     buttons->release(input::wiimote::A);
     // The stroke that was cut off left no broken hoop behind (too short, or a valid one).
@@ -233,8 +232,7 @@ void TestDeviceFaults::natnetStreamStoppingShowsNoDataAndEndsTheStroke()
         QVERIFY(h.shape.curve.points.size() >= 3);
 }
 
-void TestDeviceFaults::natnetFloodKeepsTheEditorResponsive()
-{
+void TestDeviceFaults::natnetFloodKeepsTheEditorResponsive() {
     input::NatNetSimulator sim;
     QVERIFY(connectToSilentServer(sim));
     app::DevicesDock* dock = window_->docks().devices();
@@ -243,12 +241,14 @@ void TestDeviceFaults::natnetFloodKeepsTheEditorResponsive()
     QVERIFY(sender.ok());
     // First the usual 120 Hz, for the baseline of this machine at this moment.
     sender.stream(client->localPort(), client->version(), 120);
-    QTRY_VERIFY_WITH_TIMEOUT(window_->cursors().state(kHand) && window_->cursors().state(kHand)->valid, 5000);
+    QTRY_VERIFY_WITH_TIMEOUT(
+        window_->cursors().state(kHand) && window_->cursors().state(kHand)->valid, 5000);
     QTest::qWait(500);
     const EventLoopGaps normal = eventLoopGaps([] { QTest::qWait(2000); });
     sender.stop();
     // Then 1,200 frames per second: ten times Motive's usual rate (FLOOD_HZ=… for other rates).
-    const int floodHz = qEnvironmentVariableIntValue("FLOOD_HZ") ? qEnvironmentVariableIntValue("FLOOD_HZ") : 1200;
+    const int floodHz =
+        qEnvironmentVariableIntValue("FLOOD_HZ") ? qEnvironmentVariableIntValue("FLOOD_HZ") : 1200;
     sender.stream(client->localPort(), client->version(), floodHz);
     QTest::qWait(1200); // a whole rate window
     const quint64 before = client->framesDecoded();
@@ -257,10 +257,11 @@ void TestDeviceFaults::natnetFloodKeepsTheEditorResponsive()
     const double rate = client->frameRateHz();
     const QString status = dock->natNetStatusLabel()->text();
     sender.stop();
-    qInfo("120 Hz: event-loop gaps p95 %.0f ms, longest %.0f ms; %d Hz: sent %llu, decoded %llu in 3 s, "
+    qInfo("120 Hz: event-loop gaps p95 %.0f ms, longest %.0f ms; %d Hz: sent %llu, decoded %llu in "
+          "3 s, "
           "client rate %.0f Hz, gaps p95 %.0f ms, longest %.0f ms; status \"%s\"",
-          normal.p95Ms, normal.longestMs, floodHz, sender.sent(), decoded, rate, flood.p95Ms, flood.longestMs,
-          qPrintable(status));
+          normal.p95Ms, normal.longestMs, floodHz, sender.sent(), decoded, rate, flood.p95Ms,
+          flood.longestMs, qPrintable(status));
     // Responsive: 95 % of the 10 ms ticks come within 100 ms — or, on a machine so loaded that one
     // software-GL repaint of the four views already takes longer at the usual rate, within 1.5
     // times what they take there — and nothing hangs for a second. The sanitizer build
@@ -271,9 +272,12 @@ void TestDeviceFaults::natnetFloodKeepsTheEditorResponsive()
     constexpr double kFloorMs = 100.0;
 #endif
     const double bound = std::max(kFloorMs, 1.5 * normal.p95Ms);
-    QVERIFY2(flood.p95Ms < bound, qPrintable(QStringLiteral("p95 gap %1 ms (bound %2 ms)").arg(flood.p95Ms).arg(bound)));
-    QVERIFY2(flood.longestMs < 1000.0, qPrintable(QStringLiteral("stalled for %1 ms").arg(flood.longestMs)));
-    QVERIFY2(decoded > quint64(3 * floodHz / 2), qPrintable(QString::number(decoded))); // most of the flood is decoded
+    QVERIFY2(flood.p95Ms < bound,
+             qPrintable(QStringLiteral("p95 gap %1 ms (bound %2 ms)").arg(flood.p95Ms).arg(bound)));
+    QVERIFY2(flood.longestMs < 1000.0,
+             qPrintable(QStringLiteral("stalled for %1 ms").arg(flood.longestMs)));
+    QVERIFY2(decoded > quint64(3 * floodHz / 2),
+             qPrintable(QString::number(decoded))); // most of the flood is decoded
     QVERIFY2(rate > floodHz / 2, qPrintable(QString::number(rate)));
     // The panel shows the rate it measured.
     const QRegularExpression hz(QStringLiteral("(\\d+) Hz"));
@@ -282,8 +286,7 @@ void TestDeviceFaults::natnetFloodKeepsTheEditorResponsive()
     QVERIFY2(match.captured(1).toInt() > floodHz / 2, qPrintable(status));
 }
 
-void TestDeviceFaults::garbageDatagramsAreCountedAsDropped()
-{
+void TestDeviceFaults::garbageDatagramsAreCountedAsDropped() {
     input::NatNetSimulator sim;
     QVERIFY(connectToSilentServer(sim));
     app::DevicesDock* dock = window_->docks().devices();
@@ -316,13 +319,14 @@ void TestDeviceFaults::garbageDatagramsAreCountedAsDropped()
     QVERIFY(sender.send(client->localPort(), input::natnet::encodeFrame(good, client->version())));
     QTRY_COMPARE_WITH_TIMEOUT(client->packetsDropped() - droppedBefore, quint64(kGarbage), 5000);
     QTRY_VERIFY_WITH_TIMEOUT(client->framesDecoded() >= 1, 2000);
-    QTRY_VERIFY_WITH_TIMEOUT(dock->natNetStatusLabel()->text().contains(
-                                 QStringLiteral("%1 dropped (last: ").arg(client->packetsDropped())), 2000);
+    QTRY_VERIFY_WITH_TIMEOUT(
+        dock->natNetStatusLabel()->text().contains(
+            QStringLiteral("%1 dropped (last: ").arg(client->packetsDropped())),
+        2000);
     QCOMPARE(client->state(), input::NatNetClient::State::Connected);
 }
 
-void TestDeviceFaults::wiimoteUnpluggedMidStrokeEndsIt()
-{
+void TestDeviceFaults::wiimoteUnpluggedMidStrokeEndsIt() {
     // The hand's pose from tracking, its buttons from a WiiMote on a scripted HID transport.
     auto* pose = new input::ManualCursorSource(kHand);
     pose->setFields(input::CursorState::Pose);
@@ -331,7 +335,8 @@ void TestDeviceFaults::wiimoteUnpluggedMidStrokeEndsIt()
     pose->setValid(true);
     auto transport = std::make_unique<input::ScriptedHidTransport>();
     input::ScriptedHidTransport* hid = transport.get();
-    hid->devices.append({QStringLiteral("/dev/hidraw-test0"), 0x057e, 0x0306, QStringLiteral("Nintendo RVL-CNT-01"), QString()});
+    hid->devices.append({QStringLiteral("/dev/hidraw-test0"), 0x057e, 0x0306,
+                         QStringLiteral("Nintendo RVL-CNT-01"), QString()});
     app::DevicesDock* dock = window_->docks().devices();
     input::WiiMoteDevice* wiimote = dock->addWiiMote(std::move(transport), kHand);
     QVERIFY(wiimote);
@@ -350,7 +355,8 @@ void TestDeviceFaults::wiimoteUnpluggedMidStrokeEndsIt()
     QCOMPARE(wiimote->state(), input::WiiMoteDevice::State::Disconnected);
     QVERIFY(!window_->cursors().state(kHand)->valid);
     QVERIFY(window_->cursors().heldActions(kHand).isEmpty());
-    QTRY_VERIFY_WITH_TIMEOUT(dock->wiiMoteStatusLabel()->text().contains(QStringLiteral("disconnected")), 2000);
+    QTRY_VERIFY_WITH_TIMEOUT(
+        dock->wiiMoteStatusLabel()->text().contains(QStringLiteral("disconnected")), 2000);
     // The stroke ended as if released: at most one hoop, a whole one, undoable in one step.
     const auto& hoops = window_->document().hoops();
     QVERIFY(hoops.size() <= 1);
@@ -364,8 +370,7 @@ void TestDeviceFaults::wiimoteUnpluggedMidStrokeEndsIt()
     QVERIFY(!window_->cursorTools().isDrawing(kHand));
 }
 
-int main(int argc, char** argv)
-{
+int main(int argc, char** argv) {
     views::installDefaultSurfaceFormat();
     QApplication app(argc, argv);
     TestDeviceFaults test;

@@ -26,21 +26,20 @@
 
 namespace {
 
-QString example(const QString& name)
-{
-    return qEnvironmentVariable("STRINGSCULPT_SOURCE_DIR") + QStringLiteral("/resources/examples/") + name;
+QString example(const QString& name) {
+    return qEnvironmentVariable("STRINGSCULPT_SOURCE_DIR") +
+           QStringLiteral("/resources/examples/") + name;
 }
 
-bool linesEnabled(app::ExportDialog& dialog)
-{
+bool linesEnabled(app::ExportDialog& dialog) {
     auto* combo = dialog.findChild<QComboBox*>(QStringLiteral("ExportStrings"));
     auto* model = qobject_cast<QStandardItemModel*>(combo->model());
-    return model->item(combo->findData(static_cast<int>(interchange::StringsAs::Lines)))->isEnabled();
+    return model->item(combo->findData(static_cast<int>(interchange::StringsAs::Lines)))
+        ->isEnabled();
 }
 
 /// Runs `step` on the modal widgets as they appear, until it returns true or time runs out.
-void whenModal(std::function<bool(QWidget*)> step)
-{
+void whenModal(std::function<bool(QWidget*)> step) {
     auto* timer = new QTimer;
     timer->setInterval(50);
     auto deadline = std::make_shared<QElapsedTimer>();
@@ -71,15 +70,13 @@ private:
     QTemporaryDir settingsDir_;
 };
 
-void TestExportDialog::initTestCase()
-{
+void TestExportDialog::initTestCase() {
     QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settingsDir_.path());
     QCoreApplication::setOrganizationName(QStringLiteral("StringSculptTest"));
     QCoreApplication::setApplicationName(QStringLiteral("StringSculptExportTest"));
 }
 
-void TestExportDialog::formatDrivesExtensionScaleAndLines()
-{
+void TestExportDialog::formatDrivesExtensionScaleAndLines() {
     app::ExportDialog dialog(nullptr, tmp_.filePath(QStringLiteral("piece.obj")));
     QCOMPARE(dialog.options().format, std::optional(interchange::ExportFormat::Obj));
     QCOMPARE(dialog.options().scale, 1.0);
@@ -97,8 +94,7 @@ void TestExportDialog::formatDrivesExtensionScaleAndLines()
     QCOMPARE(dialog.options().format, std::optional(interchange::ExportFormat::ThreeDs));
 }
 
-void TestExportDialog::exportsWithTheChosenOptions()
-{
+void TestExportDialog::exportsWithTheChosenOptions() {
     model::Document document;
     QString error;
     QVERIFY2(document.load(example(QStringLiteral("gabo_s.sculpt")), &error), qPrintable(error));
@@ -111,11 +107,11 @@ void TestExportDialog::exportsWithTheChosenOptions()
     QVERIFY(error.contains(QStringLiteral("does not exist")));
 }
 
-void TestExportDialog::mainWindowExportsThroughTheFileMenu()
-{
+void TestExportDialog::mainWindowExportsThroughTheFileMenu() {
     app::MainWindow window;
     QString error;
-    QVERIFY2(window.openFile(example(QStringLiteral("hyperboloid.sculpt")), &error), qPrintable(error));
+    QVERIFY2(window.openFile(example(QStringLiteral("hyperboloid.sculpt")), &error),
+             qPrintable(error));
     QMenu* file = window.menuBar()->findChild<QMenu*>(QStringLiteral("FileMenu"));
     QVERIFY(file);
     QAction* action = window.findChild<QAction*>(QStringLiteral("ExportAction"));
@@ -126,12 +122,14 @@ void TestExportDialog::mainWindowExportsThroughTheFileMenu()
     bool sawDialog = false;
     whenModal([&](QWidget* modal) {
         auto* dialog = qobject_cast<app::ExportDialog*>(modal);
-        if (!dialog) return false;
+        if (!dialog)
+            return false;
         sawDialog = true;
         // The suggestion is the sculpture's name with .obj.
         const bool suggested = dialog->path().endsWith(QStringLiteral("hyperboloid.obj"));
         dialog->setPath(out);
-        dialog->setStrings(suggested ? interchange::StringsAs::Lines : interchange::StringsAs::None);
+        dialog->setStrings(suggested ? interchange::StringsAs::Lines
+                                     : interchange::StringsAs::None);
         dialog->accept();
         return true;
     });
@@ -144,8 +142,7 @@ void TestExportDialog::mainWindowExportsThroughTheFileMenu()
     QVERIFY(obj.readAll().contains("\nl ")); // the suggested path was right: strings went as lines
 }
 
-void TestExportDialog::mainWindowShowsFailureAndKeepsTheDocument()
-{
+void TestExportDialog::mainWindowShowsFailureAndKeepsTheDocument() {
     app::MainWindow window;
     QString error;
     QVERIFY2(window.openFile(example(QStringLiteral("gabo_s.sculpt")), &error), qPrintable(error));
@@ -156,7 +153,8 @@ void TestExportDialog::mainWindowShowsFailureAndKeepsTheDocument()
     whenModal([&](QWidget* modal) {
         if (stage == 0) {
             auto* dialog = qobject_cast<app::ExportDialog*>(modal);
-            if (!dialog) return false;
+            if (!dialog)
+                return false;
             dialog->setPath(tmp_.filePath(QStringLiteral("no/such/folder/x.stl")));
             stage = 1;
             dialog->accept();
@@ -164,7 +162,8 @@ void TestExportDialog::mainWindowShowsFailureAndKeepsTheDocument()
         }
         if (stage == 1) {
             auto* box = qobject_cast<QMessageBox*>(modal);
-            if (!box) return false;
+            if (!box)
+                return false;
             message = box->text();
             stage = 2;
             box->accept();
@@ -172,7 +171,8 @@ void TestExportDialog::mainWindowShowsFailureAndKeepsTheDocument()
         }
         // The dialog stays open after a failure: cancel it.
         auto* dialog = qobject_cast<app::ExportDialog*>(modal);
-        if (!dialog) return false;
+        if (!dialog)
+            return false;
         dialog->reject();
         return true;
     });
@@ -184,8 +184,7 @@ void TestExportDialog::mainWindowShowsFailureAndKeepsTheDocument()
     QCOMPARE(window.document().hoops().size(), hoops);
 }
 
-int main(int argc, char** argv)
-{
+int main(int argc, char** argv) {
     views::installDefaultSurfaceFormat();
     QApplication app(argc, argv);
     TestExportDialog test;

@@ -20,16 +20,15 @@
 
 namespace {
 
-void addRing(model::Document& d, double x, int points = 0)
-{
+void addRing(model::Document& d, double x, int points = 0) {
     model::Hoop hoop;
     if (points > 0) { // a freehand stroke: many points make a big file
         hoop.shape.curve.kind = sweep::CurveSpec::Kind::Freehand;
         hoop.shape.curve.closed = true;
         for (int i = 0; i < points; ++i) {
             const double t = 2 * M_PI * i / points;
-            hoop.shape.curve.points.push_back(Eigen::Vector3d(100 * std::cos(t) + 0.123456789 * i,
-                                                              100 * std::sin(t), 0.000987654321 * i));
+            hoop.shape.curve.points.push_back(Eigen::Vector3d(
+                100 * std::cos(t) + 0.123456789 * i, 100 * std::sin(t), 0.000987654321 * i));
         }
         hoop.fromFreehand = true;
     } else {
@@ -40,15 +39,13 @@ void addRing(model::Document& d, double x, int points = 0)
     d.undoStack().push(new model::AddHoopCommand(d, hoop));
 }
 
-QByteArray contents(const QString& path)
-{
+QByteArray contents(const QString& path) {
     QFile f(path);
     return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
 }
 
 /// Runs mount/umount; false with its output when it fails (not root, no tmpfs in a container).
-bool run(const QStringList& args, QString* output = nullptr)
-{
+bool run(const QStringList& args, QString* output = nullptr) {
     QProcess p;
     p.setProcessChannelMode(QProcess::MergedChannels);
     p.start(args.front(), args.mid(1));
@@ -61,23 +58,23 @@ bool run(const QStringList& args, QString* output = nullptr)
 /// A tiny tmpfs at `dir` for the life of the object.
 class TinyTmpfs {
 public:
-    TinyTmpfs(const QString& dir, const QString& size) : dir_(dir)
-    {
+    TinyTmpfs(const QString& dir, const QString& size) : dir_(dir) {
         QDir().mkpath(dir);
-        mounted_ = run({QStringLiteral("mount"), QStringLiteral("-t"), QStringLiteral("tmpfs"), QStringLiteral("-o"),
-                        QStringLiteral("size=") + size, QStringLiteral("tmpfs"), dir},
+        mounted_ = run({QStringLiteral("mount"), QStringLiteral("-t"), QStringLiteral("tmpfs"),
+                        QStringLiteral("-o"), QStringLiteral("size=") + size,
+                        QStringLiteral("tmpfs"), dir},
                        &why_);
     }
-    ~TinyTmpfs()
-    {
+    ~TinyTmpfs() {
         if (mounted_)
             run({QStringLiteral("umount"), QStringLiteral("-l"), dir_});
     }
     bool mounted() const { return mounted_; }
     QString why() const { return why_; }
-    bool remountReadOnly(QString* why)
-    {
-        return run({QStringLiteral("mount"), QStringLiteral("-o"), QStringLiteral("remount,ro"), dir_}, why);
+    bool remountReadOnly(QString* why) {
+        return run(
+            {QStringLiteral("mount"), QStringLiteral("-o"), QStringLiteral("remount,ro"), dir_},
+            why);
     }
 
 private:
@@ -91,14 +88,12 @@ private:
 class TestFailedSave : public QObject {
     Q_OBJECT
 private slots:
-    void initTestCase()
-    {
+    void initTestCase() {
         QStandardPaths::setTestModeEnabled(true);
         QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settings_.path());
     }
 
-    void folderThatVanishedFailsAndKeepsTheDocumentModified()
-    {
+    void folderThatVanishedFailsAndKeepsTheDocumentModified() {
         app::MainWindow window;
         model::Document& d = window.document();
         const QString folder = dir_.filePath(QStringLiteral("project"));
@@ -111,10 +106,12 @@ private slots:
         addRing(d, 400);
         QVERIFY(QDir(folder).removeRecursively()); // another program, a USB stick pulled out
         QVERIFY(!window.files().saveTo(path, &error));
-        QVERIFY2(error.startsWith(QStringLiteral("cannot save '%1': ").arg(path)), qPrintable(error));
+        QVERIFY2(error.startsWith(QStringLiteral("cannot save '%1': ").arg(path)),
+                 qPrintable(error));
         QVERIFY2(!error.contains(QLatin1Char('\n')), qPrintable(error));
         QVERIFY2(error.count(path) == 1, qPrintable(error)); // the path once, then the reason
-        QVERIFY2(error.contains(QStringLiteral("No such file or directory"), Qt::CaseInsensitive), qPrintable(error));
+        QVERIFY2(error.contains(QStringLiteral("No such file or directory"), Qt::CaseInsensitive),
+                 qPrintable(error));
         QVERIFY(!d.undoStack().isClean());
         QCOMPARE(window.files().currentPath(), QFileInfo(path).absoluteFilePath());
         QCOMPARE(d.hoops().size(), size_t(2));
@@ -125,12 +122,12 @@ private slots:
         QVERIFY(d.undoStack().isClean());
     }
 
-    void fullDiskLeavesThePreviousFileIntact()
-    {
+    void fullDiskLeavesThePreviousFileIntact() {
         const QString mountPoint = dir_.filePath(QStringLiteral("full"));
         TinyTmpfs disk(mountPoint, QStringLiteral("64k"));
         if (!disk.mounted())
-            QSKIP(qPrintable(QStringLiteral("cannot mount a 64 KiB tmpfs (needs root): %1").arg(disk.why())));
+            QSKIP(qPrintable(
+                QStringLiteral("cannot mount a 64 KiB tmpfs (needs root): %1").arg(disk.why())));
         app::MainWindow window;
         model::Document& d = window.document();
         const QString path = mountPoint + QStringLiteral("/work.sculpt");
@@ -140,7 +137,8 @@ private slots:
         const QByteArray before = contents(path);
         QVERIFY(!before.isEmpty());
         addRing(d, 400);
-        QVERIFY2(window.files().saveTo(path, &error), qPrintable(error)); // a .bak of the first version too
+        QVERIFY2(window.files().saveTo(path, &error),
+                 qPrintable(error)); // a .bak of the first version too
         const QByteArray second = contents(path);
         QCOMPARE(contents(path + QStringLiteral(".bak")), before);
         // Now far more than 64 KiB.
@@ -148,26 +146,31 @@ private slots:
             addRing(d, 800 + 400 * i, 400);
         QVERIFY(model::SculptFile::write(d.data()).size() > 100 * 1024);
         QVERIFY(!window.files().saveTo(path, &error));
-        QVERIFY2(error.startsWith(QStringLiteral("cannot save '%1': ").arg(path)), qPrintable(error));
-        QVERIFY2(error.contains(QStringLiteral("No space left on device"), Qt::CaseInsensitive), qPrintable(error));
+        QVERIFY2(error.startsWith(QStringLiteral("cannot save '%1': ").arg(path)),
+                 qPrintable(error));
+        QVERIFY2(error.contains(QStringLiteral("No space left on device"), Qt::CaseInsensitive),
+                 qPrintable(error));
         QVERIFY2(!error.contains(QLatin1Char('\n')), qPrintable(error));
-        QCOMPARE(contents(path), second);                            // the previous file, untouched
-        QCOMPARE(contents(path + QStringLiteral(".bak")).isEmpty(), false); // a backup is still there
+        QCOMPARE(contents(path), second); // the previous file, untouched
+        QCOMPARE(contents(path + QStringLiteral(".bak")).isEmpty(),
+                 false); // a backup is still there
         QVERIFY(!d.undoStack().isClean());
         QCOMPARE(d.hoops().size(), size_t(10));
         // No temporary file left behind to fill the disk further.
         const QStringList left = QDir(mountPoint).entryList(QDir::Files | QDir::Hidden);
         for (const QString& name : left)
-            QVERIFY2(name == QStringLiteral("work.sculpt") || name == QStringLiteral("work.sculpt.bak"), qPrintable(name));
+            QVERIFY2(name == QStringLiteral("work.sculpt") ||
+                         name == QStringLiteral("work.sculpt.bak"),
+                     qPrintable(name));
         d.undoStack().setClean();
     }
 
-    void readOnlyFileSystemLeavesThePreviousFileIntact()
-    {
+    void readOnlyFileSystemLeavesThePreviousFileIntact() {
         const QString mountPoint = dir_.filePath(QStringLiteral("ro"));
         TinyTmpfs disk(mountPoint, QStringLiteral("1m"));
         if (!disk.mounted())
-            QSKIP(qPrintable(QStringLiteral("cannot mount a tmpfs (needs root): %1").arg(disk.why())));
+            QSKIP(qPrintable(
+                QStringLiteral("cannot mount a tmpfs (needs root): %1").arg(disk.why())));
         app::MainWindow window;
         model::Document& d = window.document();
         const QString path = mountPoint + QStringLiteral("/work.sculpt");
@@ -180,8 +183,10 @@ private slots:
             QSKIP(qPrintable(QStringLiteral("cannot remount the tmpfs read-only: %1").arg(why)));
         addRing(d, 400);
         QVERIFY(!window.files().saveTo(path, &error));
-        QVERIFY2(error.startsWith(QStringLiteral("cannot save '%1': ").arg(path)), qPrintable(error));
-        QVERIFY2(error.contains(QStringLiteral("Read-only file system"), Qt::CaseInsensitive), qPrintable(error));
+        QVERIFY2(error.startsWith(QStringLiteral("cannot save '%1': ").arg(path)),
+                 qPrintable(error));
+        QVERIFY2(error.contains(QStringLiteral("Read-only file system"), Qt::CaseInsensitive),
+                 qPrintable(error));
         QCOMPARE(contents(path), before);
         QVERIFY(!d.undoStack().isClean());
         QCOMPARE(d.hoops().size(), size_t(2));
@@ -197,8 +202,7 @@ private:
     QTemporaryDir dir_;
 };
 
-int main(int argc, char** argv)
-{
+int main(int argc, char** argv) {
     views::installDefaultSurfaceFormat();
     QApplication app(argc, argv);
     TestFailedSave test;

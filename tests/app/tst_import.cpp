@@ -31,9 +31,11 @@ QByteArray boxObj(bool open = false) {
     const double x = 4, y = 3, z = 2;
     for (int i = 0; i < 8; ++i)
         obj += QByteArray("v ") + QByteArray::number(1 + ((i & 1) ? x : 0)) + " " +
-               QByteArray::number(1 + ((i & 2) ? y : 0)) + " " + QByteArray::number(1 + ((i & 4) ? z : 0)) + "\n";
+               QByteArray::number(1 + ((i & 2) ? y : 0)) + " " +
+               QByteArray::number(1 + ((i & 4) ? z : 0)) + "\n";
     // Faces (1-based), counter-clockwise seen from outside.
-    const char* faces[] = {"f 1 3 4 2", "f 5 6 8 7", "f 1 2 6 5", "f 3 7 8 4", "f 1 5 7 3", "f 2 4 8 6"};
+    const char* faces[] = {"f 1 3 4 2", "f 5 6 8 7", "f 1 2 6 5",
+                           "f 3 7 8 4", "f 1 5 7 3", "f 2 4 8 6"};
     for (int i = 0; i < (open ? 5 : 6); ++i)
         obj += QByteArray(faces[i]) + "\n";
     return obj;
@@ -46,7 +48,9 @@ bool writeFile(const QString& path, const QByteArray& bytes) {
 
 using clitest::Result;
 
-Result cli(const QStringList& args) { return clitest::runCli(args, 60000); }
+Result cli(const QStringList& args) {
+    return clitest::runCli(args, 60000);
+}
 
 } // namespace
 
@@ -59,20 +63,25 @@ private slots:
         QVERIFY(dir_.isValid());
         QVERIFY(writeFile(dir_.filePath(QStringLiteral("box.obj")), boxObj()));
         QVERIFY(writeFile(dir_.filePath(QStringLiteral("open.obj")), boxObj(true)));
-        QVERIFY(writeFile(dir_.filePath(QStringLiteral("broken.obj")), QByteArray("v 0 0 0\nv 1 nan 0\nf 1 2 3\n")));
+        QVERIFY(writeFile(dir_.filePath(QStringLiteral("broken.obj")),
+                          QByteArray("v 0 0 0\nv 1 nan 0\nf 1 2 3\n")));
     }
 
     void cliImportsWithUnitsIntoAnExistingSculpture() {
         const QString example = qEnvironmentVariable("STRINGSCULPT_SOURCE_DIR") +
                                 QStringLiteral("/resources/examples/hyperboloid.sculpt");
         const QString out = dir_.filePath(QStringLiteral("with-box.sculpt"));
-        const Result r = cli({QStringLiteral("import"), dir_.filePath(QStringLiteral("box.obj")), QStringLiteral("--into"),
-                           example, QStringLiteral("--out"), out, QStringLiteral("--units"), QStringLiteral("cm"),
-                           QStringLiteral("--name"), QStringLiteral("Weight"), QStringLiteral("--density"),
-                           QStringLiteral("7.8"), QStringLiteral("--at"), QStringLiteral("0,0,100")});
+        const Result r =
+            cli({QStringLiteral("import"), dir_.filePath(QStringLiteral("box.obj")),
+                 QStringLiteral("--into"), example, QStringLiteral("--out"), out,
+                 QStringLiteral("--units"), QStringLiteral("cm"), QStringLiteral("--name"),
+                 QStringLiteral("Weight"), QStringLiteral("--density"), QStringLiteral("7.8"),
+                 QStringLiteral("--at"), QStringLiteral("0,0,100")});
         QVERIFY2(r.exitCode == 0, qPrintable(r.err));
         // 40 x 30 x 20 mm = 24 cm³; steel 7.8 g/cm³ = 187.2 g.
-        QVERIFY2(r.out.contains(QStringLiteral("24.00 cm³")) && r.out.contains(QStringLiteral("187.2 g")), qPrintable(r.out));
+        QVERIFY2(r.out.contains(QStringLiteral("24.00 cm³")) &&
+                     r.out.contains(QStringLiteral("187.2 g")),
+                 qPrintable(r.out));
         model::Document d;
         QString error;
         QVERIFY2(d.load(out, &error), qPrintable(error));
@@ -84,7 +93,8 @@ private slots:
         // Centred on its centre of mass, placed at --at.
         QVERIFY((part.pose.position - model::Vec3(0, 0, 100)).norm() < 1e-9);
         const auto mass = d.solid(part.id).massProperties(part.densityGPerCm3 / 1000.0);
-        QVERIFY2(std::abs(mass.volume - 24000.0) < 1e-6 * 24000.0, qPrintable(QString::number(mass.volume)));
+        QVERIFY2(std::abs(mass.volume - 24000.0) < 1e-6 * 24000.0,
+                 qPrintable(QString::number(mass.volume)));
         QCOMPARE(int(d.stringings().size()), 1); // the sculpture itself is kept
     }
 
@@ -92,23 +102,34 @@ private slots:
         QTest::addColumn<QStringList>("args");
         QTest::addColumn<QString>("message");
         const QString out = dir_.filePath(QStringLiteral("x.sculpt"));
-        QTest::newRow("open") << QStringList{QStringLiteral("import"), dir_.filePath(QStringLiteral("open.obj")),
+        QTest::newRow("open") << QStringList{QStringLiteral("import"),
+                                             dir_.filePath(QStringLiteral("open.obj")),
                                              QStringLiteral("--out"), out}
                               << QStringLiteral("not closed");
-        QTest::newRow("nan") << QStringList{QStringLiteral("import"), dir_.filePath(QStringLiteral("broken.obj")),
+        QTest::newRow("nan") << QStringList{QStringLiteral("import"),
+                                            dir_.filePath(QStringLiteral("broken.obj")),
                                             QStringLiteral("--out"), out}
                              << QStringLiteral("broken.obj");
-        QTest::newRow("missing") << QStringList{QStringLiteral("import"), dir_.filePath(QStringLiteral("none.obj")),
+        QTest::newRow("missing") << QStringList{QStringLiteral("import"),
+                                                dir_.filePath(QStringLiteral("none.obj")),
                                                 QStringLiteral("--out"), out}
                                  << QStringLiteral("no such file");
-        QTest::newRow("unit") << QStringList{QStringLiteral("import"), dir_.filePath(QStringLiteral("box.obj")),
-                                             QStringLiteral("--out"), out, QStringLiteral("--units"), QStringLiteral("ft")}
+        QTest::newRow("unit") << QStringList{QStringLiteral("import"),
+                                             dir_.filePath(QStringLiteral("box.obj")),
+                                             QStringLiteral("--out"),
+                                             out,
+                                             QStringLiteral("--units"),
+                                             QStringLiteral("ft")}
                               << QStringLiteral("--units takes");
-        QTest::newRow("no out") << QStringList{QStringLiteral("import"), dir_.filePath(QStringLiteral("box.obj"))}
+        QTest::newRow("no out") << QStringList{QStringLiteral("import"),
+                                               dir_.filePath(QStringLiteral("box.obj"))}
                                 << QStringLiteral("--out FILE.sculpt is required");
-        QTest::newRow("bad into") << QStringList{QStringLiteral("import"), dir_.filePath(QStringLiteral("box.obj")),
-                                                 QStringLiteral("--into"), dir_.filePath(QStringLiteral("box.obj")),
-                                                 QStringLiteral("--out"), out}
+        QTest::newRow("bad into") << QStringList{QStringLiteral("import"),
+                                                 dir_.filePath(QStringLiteral("box.obj")),
+                                                 QStringLiteral("--into"),
+                                                 dir_.filePath(QStringLiteral("box.obj")),
+                                                 QStringLiteral("--out"),
+                                                 out}
                                   << QStringLiteral("cannot open");
     }
 
@@ -140,9 +161,11 @@ private slots:
         auto* units = dialog->findChild<QComboBox*>(QStringLiteral("MeshUnits"));
         auto* size = dialog->findChild<QLabel*>(QStringLiteral("MeshSize"));
         QVERIFY(units && size);
-        QVERIFY2(size->text().startsWith(QStringLiteral("4.0 × 3.0 × 2.0 mm")), qPrintable(size->text()));
+        QVERIFY2(size->text().startsWith(QStringLiteral("4.0 × 3.0 × 2.0 mm")),
+                 qPrintable(size->text()));
         units->setCurrentIndex(units->findData(QStringLiteral("cm")));
-        QVERIFY2(size->text().startsWith(QStringLiteral("40.0 × 30.0 × 20.0 mm")), qPrintable(size->text()));
+        QVERIFY2(size->text().startsWith(QStringLiteral("40.0 × 30.0 × 20.0 mm")),
+                 qPrintable(size->text()));
         dialog->findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok)->click();
         QTRY_COMPARE(int(d.hoops().size()), hoops + 1);
         const model::Hoop& part = d.hoops().back();
@@ -164,7 +187,9 @@ private slots:
         window.importMeshFile(dir_.filePath(QStringLiteral("open.obj")));
         dialog = window.findChild<QDialog*>(QStringLiteral("ImportMeshDialog"));
         QTRY_VERIFY(dialog && dialog->isVisible());
-        QVERIFY2(dialog->findChild<QLabel*>(QStringLiteral("MeshSize"))->text().contains(QStringLiteral("not closed")),
+        QVERIFY2(dialog->findChild<QLabel*>(QStringLiteral("MeshSize"))
+                     ->text()
+                     .contains(QStringLiteral("not closed")),
                  qPrintable(dialog->findChild<QLabel*>(QStringLiteral("MeshSize"))->text()));
         QString message;
         QTimer::singleShot(0, [&message] {
@@ -204,7 +229,8 @@ private slots:
         QCOMPARE(part.shape.meshUnits, QStringLiteral("in"));
         const double volume = d.solid(part.id).massProperties(part.densityGPerCm3 / 1000.0).volume;
         const double expected = 24.0 * 25.4 * 25.4 * 25.4; // the 4 x 3 x 2 box in inches
-        QVERIFY2(std::abs(volume - expected) < 1e-4 * expected, qPrintable(QString::number(volume)));
+        QVERIFY2(std::abs(volume - expected) < 1e-4 * expected,
+                 qPrintable(QString::number(volume)));
     }
 
 private:

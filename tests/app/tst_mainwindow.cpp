@@ -1,8 +1,8 @@
 // The editor window starts, shows its menus, toolbar and viewport, answers its shortcuts, saves
 // its window state, and closes cleanly; `stringsculpt --screenshot` writes the whole window.
 #include "app/MainWindow.h"
-#include "views/SurfaceFormat.h"
 #include "views/SceneView.h"
+#include "views/SurfaceFormat.h"
 #include "views/ViewLayout.h"
 
 #include <QAction>
@@ -11,15 +11,15 @@
 #include <QDialog>
 #include <QDialogButtonBox>
 #include <QLineEdit>
-#include <QPushButton>
-#include <QSpinBox>
 #include <QMenuBar>
 #include <QMessageBox>
-#include <QTimer>
 #include <QProcess>
+#include <QPushButton>
 #include <QSettings>
+#include <QSpinBox>
 #include <QStatusBar>
 #include <QTemporaryDir>
+#include <QTimer>
 #include <QToolBar>
 #include <QUndoStack>
 #include <QtTest>
@@ -54,8 +54,9 @@ void TestMainWindow::hasMenusToolbarAndStatusBar() {
     QStringList titles;
     for (QAction* action : window.menuBar()->actions())
         titles << action->text().remove(QLatin1Char('&'));
-    QCOMPARE(titles, (QStringList{QStringLiteral("File"), QStringLiteral("Edit"), QStringLiteral("View"),
-                                  QStringLiteral("Physics"), QStringLiteral("Tools"), QStringLiteral("Help")}));
+    QCOMPARE(titles, (QStringList{QStringLiteral("File"), QStringLiteral("Edit"),
+                                  QStringLiteral("View"), QStringLiteral("Physics"),
+                                  QStringLiteral("Tools"), QStringLiteral("Help")}));
     QVERIFY(window.findChild<QToolBar*>(QStringLiteral("MainToolBar")));
     QVERIFY(window.statusBar()->isVisible());
     QVERIFY(window.centralWidget() == &window.viewLayout());
@@ -166,19 +167,22 @@ void TestMainWindow::exportImageRendersTheActiveViewAtAnyResolution() {
     // Keeping the view's proportions: the height follows the width.
     const QSize viewSize = top->size() * top->devicePixelRatioF();
     width->setValue(viewSize.width() * 3);
-    QCOMPARE(height->value(), int(std::lround(3.0 * viewSize.width() * viewSize.height() / viewSize.width())));
+    QCOMPARE(height->value(),
+             int(std::lround(3.0 * viewSize.width() * viewSize.height() / viewSize.width())));
     QTemporaryDir dir;
     const QString png = dir.filePath(QStringLiteral("top.png"));
     path->setText(png);
     dialog->findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok)->click();
     QTRY_VERIFY_WITH_TIMEOUT(QFile::exists(png), 20000);
     const QImage exported(png);
-    QCOMPARE(exported.size(), QSize(width->value(), height->value()).isValid() ? exported.size() : QSize());
+    QCOMPARE(exported.size(),
+             QSize(width->value(), height->value()).isValid() ? exported.size() : QSize());
     QCOMPARE(exported.width(), viewSize.width() * 3);
     // It shows what the view shows, with the view's camera: scaled down to the view's size, the
     // sculpture's red strings cover the same box (line widths and the title label differ a little).
-    const QImage small = exported.scaled(shown.size(), Qt::IgnoreAspectRatio, Qt::SmoothTransformation)
-                             .convertToFormat(QImage::Format_RGB32);
+    const QImage small =
+        exported.scaled(shown.size(), Qt::IgnoreAspectRatio, Qt::SmoothTransformation)
+            .convertToFormat(QImage::Format_RGB32);
     const QImage reference = shown.convertToFormat(QImage::Format_RGB32);
     auto redBox = [](const QImage& image) {
         QRect box;
@@ -192,15 +196,24 @@ void TestMainWindow::exportImageRendersTheActiveViewAtAnyResolution() {
     };
     const QRect exportedBox = redBox(small), shownBox = redBox(reference);
     auto near = [](const QRect& a, const QRect& b, int tolerance) {
-        return std::abs(a.left() - b.left()) <= tolerance && std::abs(a.right() - b.right()) <= tolerance &&
-               std::abs(a.top() - b.top()) <= tolerance && std::abs(a.bottom() - b.bottom()) <= tolerance;
+        return std::abs(a.left() - b.left()) <= tolerance &&
+               std::abs(a.right() - b.right()) <= tolerance &&
+               std::abs(a.top() - b.top()) <= tolerance &&
+               std::abs(a.bottom() - b.bottom()) <= tolerance;
     };
     QVERIFY2(shownBox.width() > 50 && near(exportedBox, shownBox, 4),
              qPrintable(QStringLiteral("exported (%1,%2 %3x%4), shown (%5,%6 %7x%8)")
-                            .arg(exportedBox.x()).arg(exportedBox.y()).arg(exportedBox.width()).arg(exportedBox.height())
-                            .arg(shownBox.x()).arg(shownBox.y()).arg(shownBox.width()).arg(shownBox.height())));
+                            .arg(exportedBox.x())
+                            .arg(exportedBox.y())
+                            .arg(exportedBox.width())
+                            .arg(exportedBox.height())
+                            .arg(shownBox.x())
+                            .arg(shownBox.y())
+                            .arg(shownBox.width())
+                            .arg(shownBox.height())));
     // The front view sees the sculpture otherwise: the comparison can tell views apart.
-    const QImage front = window.viewLayout().views().at(2)->grabFramebuffer().convertToFormat(QImage::Format_RGB32);
+    const QImage front =
+        window.viewLayout().views().at(2)->grabFramebuffer().convertToFormat(QImage::Format_RGB32);
     QVERIFY(!near(redBox(front.scaled(reference.size())), shownBox, 4));
     // The background gradient is the view's (sampled below the title label).
     const QRgb bg1 = small.pixel(small.width() - 5, small.height() / 2 + 3);
@@ -211,14 +224,17 @@ void TestMainWindow::exportImageRendersTheActiveViewAtAnyResolution() {
     QVERIFY(!window.isWindowModified());
 
     // A bad path: a clear message, nothing written.
-    QTRY_VERIFY(!window.findChild<QDialog*>(QStringLiteral("ExportImageDialog"))); // closed and deleted
+    QTRY_VERIFY(
+        !window.findChild<QDialog*>(QStringLiteral("ExportImageDialog"))); // closed and deleted
     action->trigger();
     dialog = window.findChild<QDialog*>(QStringLiteral("ExportImageDialog"));
     QTRY_VERIFY(dialog && dialog->isVisible());
-    dialog->findChild<QLineEdit*>(QStringLiteral("ImagePath"))->setText(QStringLiteral("/nonexistent-dir/a.png"));
+    dialog->findChild<QLineEdit*>(QStringLiteral("ImagePath"))
+        ->setText(QStringLiteral("/nonexistent-dir/a.png"));
     QString message;
     QTimer::singleShot(0, [&message] {
-        QTRY_VERIFY(QApplication::activeModalWidget() && qobject_cast<QMessageBox*>(QApplication::activeModalWidget()));
+        QTRY_VERIFY(QApplication::activeModalWidget() &&
+                    qobject_cast<QMessageBox*>(QApplication::activeModalWidget()));
         auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
         message = box->text();
         box->accept();
@@ -250,7 +266,8 @@ void TestMainWindow::screenshotWritesTheWholeWindow() {
 
 void TestMainWindow::screenshotRefusesBadArguments() {
     QProcess process;
-    const QString bin = qEnvironmentVariable("STRINGSCULPT_BIN_DIR") + QStringLiteral("/stringsculpt");
+    const QString bin =
+        qEnvironmentVariable("STRINGSCULPT_BIN_DIR") + QStringLiteral("/stringsculpt");
     process.start(bin, {QStringLiteral("--screenshot"), QStringLiteral("/tmp/shot.jpg")});
     QVERIFY(process.waitForFinished(60000));
     QCOMPARE(process.exitCode(), 2);

@@ -83,9 +83,11 @@ void TestPhysicsDock::simulationAnimatesAndStops() {
     QElapsedTimer t;
     t.start();
     QApplication::processEvents();
-    QVERIFY2(t.elapsed() < 1500, qPrintable(QStringLiteral("%1 ms").arg(t.elapsed()))); // generous: CI machines are busy
+    QVERIFY2(t.elapsed() < 1500, qPrintable(QStringLiteral("%1 ms").arg(
+                                     t.elapsed()))); // generous: CI machines are busy
     dock->runner().cancel();
-    QTRY_VERIFY_WITH_TIMEOUT(!window.viewLayout().views().front()->scene().hasPoseOverrides(), 5000);
+    QTRY_VERIFY_WITH_TIMEOUT(!window.viewLayout().views().front()->scene().hasPoseOverrides(),
+                             5000);
     QCOMPARE(dock->runner().simulationState(), physics::PhysicsRunner::SimulationState::Idle);
 }
 

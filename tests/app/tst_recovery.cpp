@@ -13,8 +13,8 @@
 #include <QApplication>
 #include <QDialogButtonBox>
 #include <QPushButton>
-#include <QSpinBox>
 #include <QSettings>
+#include <QSpinBox>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QUndoStack>
@@ -54,7 +54,11 @@ private slots:
         const QString path = dir_.filePath(QStringLiteral("work.sculpt"));
         QVERIFY2(files.saveTo(path, &error), qPrintable(error));
         QVERIFY(!QFileInfo::exists(recovery)); // saved: nothing to recover
-        const QByteArray first = [&] { QFile f(path); f.open(QIODevice::ReadOnly); return f.readAll(); }();
+        const QByteArray first = [&] {
+            QFile f(path);
+            f.open(QIODevice::ReadOnly);
+            return f.readAll();
+        }();
         addRing(d, 400);
         QVERIFY(files.saveTo(path, &error));
         QFile backup(path + QStringLiteral(".bak"));
@@ -64,8 +68,9 @@ private slots:
 
     void recoveryFromACrashedSessionIsRestoredAsUnsavedChanges() {
         // A file a crashed session (pid that does not run) left behind.
-        const QString folder = QStandardPaths::writableLocation(QStandardPaths::AppLocalDataLocation) +
-                               QStringLiteral("/recovery");
+        const QString folder =
+            QStandardPaths::writableLocation(QStandardPaths::AppLocalDataLocation) +
+            QStringLiteral("/recovery");
         QVERIFY(QDir().mkpath(folder));
         const QString left = folder + QStringLiteral("/session-999999999.sculpt");
         model::Document crashed;
@@ -127,7 +132,8 @@ private slots:
         QCOMPARE(files.autosaveInterval(), 1);
         // Live: the pending autosave is re-timed to the new interval and happens within it.
         QVERIFY(files.autosavePending());
-        QVERIFY2(files.autosaveRemainingMs() <= 1100, qPrintable(QString::number(files.autosaveRemainingMs()))); // coarse timer: +5 %
+        QVERIFY2(files.autosaveRemainingMs() <= 1100,
+                 qPrintable(QString::number(files.autosaveRemainingMs()))); // coarse timer: +5 %
         QTRY_VERIFY_WITH_TIMEOUT(QFileInfo::exists(files.recoveryFile()), 3000);
         files.discardRecovery();
 

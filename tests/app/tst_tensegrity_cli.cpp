@@ -18,22 +18,25 @@ class TestTensegrityCli : public QObject {
 private:
     QTemporaryDir dir_;
     QString path(const QString& name) const { return dir_.filePath(name); }
-    static QJsonObject json(const QString& text) { return QJsonDocument::fromJson(text.toUtf8()).object(); }
+    static QJsonObject json(const QString& text) {
+        return QJsonDocument::fromJson(text.toUtf8()).object();
+    }
 
 private slots:
-    void makesEveryPrismItChecks_data()
-    {
+    void makesEveryPrismItChecks_data() {
         QTest::addColumn<QStringList>("options");
         QTest::newRow("3 struts standing") << QStringList{"--struts", "3"};
-        QTest::newRow("5 struts") << QStringList{"--struts", "5", "--radius", "120", "--height", "200"};
+        QTest::newRow("5 struts") << QStringList{"--struts", "5",        "--radius",
+                                                 "120",      "--height", "200"};
         QTest::newRow("3 hanging") << QStringList{"--struts", "3", "--hanging"};
-        QTest::newRow("thin, strong") << QStringList{"--struts", "4", "--strut-diameter", "6", "--pretension", "25"};
+        QTest::newRow("thin, strong")
+            << QStringList{"--struts", "4", "--strut-diameter", "6", "--pretension", "25"};
     }
-    void makesEveryPrismItChecks()
-    {
+    void makesEveryPrismItChecks() {
         QFETCH(QStringList, options);
         const QString file = path("prism.sculpt");
-        const clitest::Result made = clitest::runCli(QStringList{"tensegrity"} + options + QStringList{"--out", file});
+        const clitest::Result made =
+            clitest::runCli(QStringList{"tensegrity"} + options + QStringList{"--out", file});
         QVERIFY2(made.exitCode == 0, qPrintable(made.out + made.err));
         QVERIFY(made.out.startsWith("Found a prestressed form"));
         const clitest::Result checked = clitest::runCli({"check", file, "--json"});
@@ -41,7 +44,8 @@ private slots:
         const QJsonObject st = json(checked.out)["static"].toObject();
         QCOMPARE(st["prestressed"].toBool(), true);
         const bool hanging = options.contains("--hanging");
-        if (!hanging) {   // hanging, the design is the pose it hangs in, off the self-stress by its sag
+        if (!hanging) { // hanging, the design is the pose it hangs in, off the self-stress by its
+                        // sag
             QCOMPARE(st["self_stress_states"].toInt(), 1);
             QCOMPARE(st["tensegrity_prestress"].toBool(), true);
             QVERIFY(st["smallest_singular_value"].toDouble() < st["rank_tolerance"].toDouble());
@@ -51,10 +55,12 @@ private slots:
             QCOMPARE(h.toObject()["stands_on_ground"].toBool(), !hanging);
     }
 
-    void formFindMovesAPrismBackToItsTwist()
-    {
+    void formFindMovesAPrismBackToItsTwist() {
         const QString off = path("off.sculpt"), found = path("found.sculpt");
-        QCOMPARE(clitest::runCli({"tensegrity", "--struts", "3", "--twist", "140", "--no-form-find", "--out", off}).exitCode, 0);
+        QCOMPARE(clitest::runCli({"tensegrity", "--struts", "3", "--twist", "140", "--no-form-find",
+                                  "--out", off})
+                     .exitCode,
+                 0);
         const clitest::Result before = clitest::runCli({"check", off, "--json"});
         QCOMPARE(json(before.out)["static"].toObject()["self_stress_states"].toInt(), 0);
         const clitest::Result r = clitest::runCli({"formfind", off, "--out", found, "--json"});
@@ -64,9 +70,11 @@ private slots:
         QVERIFY(o["residual"].toDouble() <= 1e-9);
         QCOMPARE(o["parts"].toArray().size(), 3);
         QCOMPARE(o["stringings"].toArray().size(), 9);
-        for (const QJsonValue& s : o["stringings"].toArray()) QVERIFY(s.toObject()["pretension_n"].toDouble() > 0.0);
+        for (const QJsonValue& s : o["stringings"].toArray())
+            QVERIFY(s.toObject()["pretension_n"].toDouble() > 0.0);
         double moved = 0.0;
-        for (const QJsonValue& p : o["parts"].toArray()) moved = std::max(moved, p.toObject()["rotation_deg"].toDouble());
+        for (const QJsonValue& p : o["parts"].toArray())
+            moved = std::max(moved, p.toObject()["rotation_deg"].toDouble());
         QVERIFY(moved > 1.0);
         const clitest::Result after = clitest::runCli({"check", found, "--json"});
         QCOMPARE(after.exitCode, 0);
@@ -76,20 +84,21 @@ private slots:
         QVERIFY(text.out.contains("Strut 1: moved"));
     }
 
-    void formFindRefusesWhatHasNoFormAndWritesNothing()
-    {
-        const QString examples = qEnvironmentVariable("STRINGSCULPT_SOURCE_DIR") + "/resources/examples/";
+    void formFindRefusesWhatHasNoFormAndWritesNothing() {
+        const QString examples =
+            qEnvironmentVariable("STRINGSCULPT_SOURCE_DIR") + "/resources/examples/";
         const QString out = path("none.sculpt");
         // Two rings joined by parallel strings: no self-stress with every string taut is near.
-        const clitest::Result r = clitest::runCli({"formfind", examples + "stable_hanging_pair.sculpt", "--out", out});
+        const clitest::Result r =
+            clitest::runCli({"formfind", examples + "stable_hanging_pair.sculpt", "--out", out});
         QCOMPARE(r.exitCode, 1);
         QVERIFY2(r.out.contains("Nothing was changed"), qPrintable(r.out));
         QVERIFY(!QFile::exists(out));
     }
 
-    void badInputIsExplained()
-    {
-        clitest::Result r = clitest::runCli({"tensegrity", "--struts", "2", "--out", path("x.sculpt")});
+    void badInputIsExplained() {
+        clitest::Result r =
+            clitest::runCli({"tensegrity", "--struts", "2", "--out", path("x.sculpt")});
         QCOMPARE(r.exitCode, 2);
         QVERIFY(r.err.contains("3 to 12 struts"));
         r = clitest::runCli({"tensegrity", "--struts", "three", "--out", path("x.sculpt")});
@@ -109,8 +118,7 @@ private slots:
         QVERIFY(!QFile::exists(path("x.sculpt")));
     }
 
-    void helpListsTheCommands()
-    {
+    void helpListsTheCommands() {
         const clitest::Result r = clitest::runCli({"--help"});
         QCOMPARE(r.exitCode, 0);
         QVERIFY(r.out.contains("formfind FILE --out OUT.sculpt [--json]"));

@@ -7,6 +7,12 @@
 #include "docks/PatternEditorDock.h"
 #include "docks/PropertiesDock.h"
 #include "docks/ShapeLibraryDock.h"
+#include "input/CursorCalibration.h"
+#include "input/CursorHub.h"
+#include "input/CursorSource.h"
+#include "input/NatNetSimScript.h"
+#include "input/NatNetSimulator.h"
+#include "input/WiiMoteProtocol.h"
 #include "model/Document.h"
 #include "model/SculptFile.h"
 #include "model/commands/HoopCommands.h"
@@ -14,16 +20,10 @@
 #include "model/commands/SectorCommands.h"
 #include "model/commands/StringingCommands.h"
 #include "src/Docks.h"
-#include "input/CursorHub.h"
-#include "input/CursorCalibration.h"
-#include "input/CursorSource.h"
-#include "input/NatNetSimScript.h"
-#include "input/NatNetSimulator.h"
-#include "input/WiiMoteProtocol.h"
 #include "tools/CursorToolDriver.h"
 #include "tools/PaintTool.h"
-#include "tools/ToolManager.h"
 #include "tools/TongsTool.h"
+#include "tools/ToolManager.h"
 #include "views/DocumentScene.h"
 #include "views/SceneView.h"
 #include "views/Selection.h"
@@ -48,7 +48,9 @@
 
 namespace {
 
-QByteArray bytes(const model::Document& document) { return model::SculptFile::write(document.data()); }
+QByteArray bytes(const model::Document& document) {
+    return model::SculptFile::write(document.data());
+}
 
 model::Hoop ring(double diameter, const Eigen::Vector3d& position) {
     model::Hoop hoop;
@@ -84,7 +86,8 @@ QPoint screen(views::SceneView* view, const Eigen::Vector3d& world) {
     return view->project(world).toPoint();
 }
 
-void drag(QWidget* widget, const QList<QPoint>& path, Qt::KeyboardModifiers modifiers = Qt::NoModifier) {
+void drag(QWidget* widget, const QList<QPoint>& path,
+          Qt::KeyboardModifiers modifiers = Qt::NoModifier) {
     QTest::mousePress(widget, Qt::LeftButton, modifiers, path.front());
     for (int i = 1; i < path.size(); ++i)
         QTest::mouseMove(widget, path[i]);
@@ -96,7 +99,8 @@ int countColour(const QImage& image, QRgb target, int tolerance) {
     for (int y = 0; y < image.height(); ++y)
         for (int x = 0; x < image.width(); ++x) {
             const QRgb p = image.pixel(x, y);
-            if (std::abs(qRed(p) - qRed(target)) <= tolerance && std::abs(qGreen(p) - qGreen(target)) <= tolerance &&
+            if (std::abs(qRed(p) - qRed(target)) <= tolerance &&
+                std::abs(qGreen(p) - qGreen(target)) <= tolerance &&
                 std::abs(qBlue(p) - qBlue(target)) <= tolerance)
                 ++n;
         }
@@ -187,7 +191,8 @@ void TestTools::selectorClickSelectsAndIsSharedByViews() {
 
     views::SceneView* top = topView();
     activate(QStringLiteral("Selector"));
-    QTest::mouseClick(top, Qt::LeftButton, Qt::NoModifier, screen(top, topSurfacePoint(d, hoop, 0.25)));
+    QTest::mouseClick(top, Qt::LeftButton, Qt::NoModifier,
+                      screen(top, topSurfacePoint(d, hoop, 0.25)));
     QVERIFY(window_->selection().contains(views::SelectionItem::hoop(hoop)));
 
     // The front view (another viewport) highlights the same hoop.
@@ -261,7 +266,8 @@ void TestTools::selectorSecondSectorIsStrungAndContextMenuSetsPattern() {
     const QPoint onHole = screen(top, d.anchorPoints(sector)[d.anchorPoints(sector).size() / 2]);
     QMenu menu;
     QVERIFY(window_->tools().activeTool()->fillContextMenu(top, onHole, &menu) ||
-            window_->tools().activeTool()->fillContextMenu(top, screen(top, topSurfacePoint(d, b, 0.12)), &menu));
+            window_->tools().activeTool()->fillContextMenu(
+                top, screen(top, topSurfacePoint(d, b, 0.12)), &menu));
     QAction* reversed = nullptr;
     for (QAction* action : menu.findChildren<QAction*>())
         if (action->text() == QStringLiteral("Reversed"))
@@ -296,11 +302,17 @@ void TestTools::selectorDragsASectorEnd() {
         path << screen(top, topSurfacePoint(d, hoop, f));
     const int steps = d.undoStack().count();
     drag(top, path);
-    QVERIFY2(std::abs(d.sector(id)->end - 0.40) < 0.02, qPrintable(QString::number(d.sector(id)->end)));
-    QVERIFY2(std::abs(d.sector(id)->start - 0.10) < 1e-9, qPrintable(QStringLiteral("start %1 end %2 sectors %3").arg(d.sector(id)->start).arg(d.sector(id)->end).arg(d.sectors().size())));
+    QVERIFY2(std::abs(d.sector(id)->end - 0.40) < 0.02,
+             qPrintable(QString::number(d.sector(id)->end)));
+    QVERIFY2(std::abs(d.sector(id)->start - 0.10) < 1e-9,
+             qPrintable(QStringLiteral("start %1 end %2 sectors %3")
+                            .arg(d.sector(id)->start)
+                            .arg(d.sector(id)->end)
+                            .arg(d.sectors().size())));
     QCOMPARE(d.undoStack().count(), steps + 1); // the whole drag is one step
     d.undoStack().undo();
-    QVERIFY2(std::abs(d.sector(id)->end - 0.30) < 1e-9, qPrintable(QString::number(d.sector(id)->end, 'g', 17)));
+    QVERIFY2(std::abs(d.sector(id)->end - 0.30) < 1e-9,
+             qPrintable(QString::number(d.sector(id)->end, 'g', 17)));
 }
 
 void TestTools::paintDrawsClosedFreehandHoop() {
@@ -321,7 +333,8 @@ void TestTools::paintDrawsClosedFreehandHoop() {
     QCOMPARE(hoop.shape.curve.kind, sweep::CurveSpec::Kind::Freehand);
     // The hoop lies where the stroke was drawn: its centre projects to the stroke's centre.
     const QPointF c = top->project(hoop.pose.position);
-    QVERIFY2(QLineF(c, centre).length() < 12.0, qPrintable(QStringLiteral("%1,%2").arg(c.x()).arg(c.y())));
+    QVERIFY2(QLineF(c, centre).length() < 12.0,
+             qPrintable(QStringLiteral("%1,%2").arg(c.x()).arg(c.y())));
     QVERIFY(d.solidError(hoop.id).isEmpty());
     d.undoStack().undo();
     QCOMPARE(int(d.hoops().size()), 0);
@@ -449,7 +462,8 @@ void TestTools::docksFollowSelectionAndEditThroughCommands() {
     model::Document& d = window_->document();
     const model::HoopId hoop = addRing(d, 300, {0, 0, 300});
     window_->selection().select(views::SelectionItem::hoop(hoop));
-    auto* x = qobject_cast<QDoubleSpinBox*>(window_->docks().properties()->field(QStringLiteral("X")));
+    auto* x =
+        qobject_cast<QDoubleSpinBox*>(window_->docks().properties()->field(QStringLiteral("X")));
     QVERIFY(x);
     QCOMPARE(x->suffix(), QStringLiteral(" mm"));
     x->setValue(125.0);
@@ -471,7 +485,8 @@ void TestTools::docksFollowSelectionAndEditThroughCommands() {
     auto* add2 = new model::AddSectorCommand(d, s2);
     const model::SectorId id2 = add2->sectorId();
     d.undoStack().push(add2);
-    window_->selection().setItems({views::SelectionItem::sector(id1), views::SelectionItem::sector(id2)});
+    window_->selection().setItems(
+        {views::SelectionItem::sector(id1), views::SelectionItem::sector(id2)});
     app::PatternEditorDock* patterns = window_->docks().patternEditor();
     QVERIFY(!patterns->stringing());
     const QList<QPushButton*> buttons = patterns->findChildren<QPushButton*>();
@@ -505,7 +520,8 @@ void TestTools::meshPartInTheEditor() {
     model::Document& d = window_->document();
     sweep::TriangleMesh block;
     for (int i = 0; i < 8; ++i)
-        for (double v : {(i & 1) ? 100.0 : -100.0, (i & 2) ? 100.0 : -100.0, (i & 4) ? 20.0 : -20.0})
+        for (double v :
+             {(i & 1) ? 100.0 : -100.0, (i & 2) ? 100.0 : -100.0, (i & 4) ? 20.0 : -20.0})
             block.positions.push_back(float(v));
     block.indices = {0, 2, 1, 1, 2, 3, 4, 5, 6, 5, 7, 6, 0, 1, 4, 1, 5, 4,
                      2, 6, 3, 3, 6, 7, 0, 4, 2, 2, 4, 6, 1, 3, 5, 3, 7, 5};
@@ -524,13 +540,16 @@ void TestTools::meshPartInTheEditor() {
     // Selector: a drag across it makes no sector and says why; a click selects it.
     activate(QStringLiteral("Selector"));
     QList<QPoint> path;
-    for (double x = -60; x <= 60; x += 10) path << screen(top, Eigen::Vector3d(x, 0, 320));
+    for (double x = -60; x <= 60; x += 10)
+        path << screen(top, Eigen::Vector3d(x, 0, 320));
     drag(top, path);
     QCOMPARE(int(d.sectors().size()), 0);
     QCOMPARE(bytes(d), initial);
-    QVERIFY2(window_->statusBar()->currentMessage().contains(QStringLiteral("imported mesh parts carry no holes")),
+    QVERIFY2(window_->statusBar()->currentMessage().contains(
+                 QStringLiteral("imported mesh parts carry no holes")),
              qPrintable(window_->statusBar()->currentMessage()));
-    QTest::mouseClick(top, Qt::LeftButton, Qt::NoModifier, screen(top, Eigen::Vector3d(30, 30, 320)));
+    QTest::mouseClick(top, Qt::LeftButton, Qt::NoModifier,
+                      screen(top, Eigen::Vector3d(30, 30, 320)));
     QVERIFY(window_->selection().contains(views::SelectionItem::hoop(id)));
 
     // Properties: pose, density and what the mesh is; no sweep fields.
@@ -541,12 +560,14 @@ void TestTools::meshPartInTheEditor() {
     QVERIFY(!properties->field(QStringLiteral("Profile width")));
     auto* info = qobject_cast<QLabel*>(properties->field(QStringLiteral("Mesh part")));
     QVERIFY(info);
-    QVERIFY2(info->text().contains(QStringLiteral("12 triangles")) && info->text().contains(QStringLiteral("1600.00 cm³")),
+    QVERIFY2(info->text().contains(QStringLiteral("12 triangles")) &&
+                 info->text().contains(QStringLiteral("1600.00 cm³")),
              qPrintable(info->text()));
 
     // Eraser removes it; undo brings it back.
     activate(QStringLiteral("Eraser"));
-    QTest::mouseClick(top, Qt::LeftButton, Qt::NoModifier, screen(top, Eigen::Vector3d(30, 30, 320)));
+    QTest::mouseClick(top, Qt::LeftButton, Qt::NoModifier,
+                      screen(top, Eigen::Vector3d(30, 30, 320)));
     QVERIFY(!d.hoop(id));
     d.undoStack().undo();
     QCOMPARE(bytes(d), initial);
@@ -564,7 +585,8 @@ void TestTools::trackedCursorPaintsAndGrasps() {
     QVERIFY(window_->cursorTools().isDrawing(QStringLiteral("right hand")));
     for (int i = 1; i <= 60; ++i) {
         const double t = 2 * M_PI * i / 60.0 * 0.98;
-        hand->setPose(centre + Eigen::Vector3d(150 * std::cos(t), 150 * std::sin(t), 5 * std::sin(3 * t)));
+        hand->setPose(centre +
+                      Eigen::Vector3d(150 * std::cos(t), 150 * std::sin(t), 5 * std::sin(3 * t)));
     }
     QVERIFY(window_->viewLayout().views().front()->cursorMarkerCount() == 1);
     hand->release(input::wiimote::A);
@@ -582,7 +604,9 @@ void TestTools::trackedCursorPaintsAndGrasps() {
     hand->setPose(centre + Eigen::Vector3d(175, 0, 0));
     hand->setPose(centre + Eigen::Vector3d(200, 0, 0));
     hand->release(input::wiimote::B);
-    QVERIFY((d.hoop(hoop.id)->pose.position - (hoop.pose.position + Eigen::Vector3d(50, 0, 0))).norm() < 1e-6);
+    QVERIFY(
+        (d.hoop(hoop.id)->pose.position - (hoop.pose.position + Eigen::Vector3d(50, 0, 0))).norm() <
+        1e-6);
     d.undoStack().undo(); // one undo step for the whole grasp
     QVERIFY((d.hoop(hoop.id)->pose.position - hoop.pose.position).norm() < 1e-6);
 
@@ -607,12 +631,14 @@ void TestTools::trackedCursorPaintsAndGrasps() {
 }
 
 void TestTools::natnetStreamPaintsHoopAlongScriptedPath() {
-    // A NatNet server on loopback streams the right hand going round a 0.2 m circle every two seconds
-    // (Motive's metres, Y up); the WiiMote's A button is held for a little more than a turn.
+    // A NatNet server on loopback streams the right hand going round a 0.2 m circle every two
+    // seconds (Motive's metres, Y up); the WiiMote's A button is held for a little more than a
+    // turn.
     QString error;
     const auto script = input::NatNetSimScript::fromJson(
         R"({"rigidBodies": [{"id": 1, "name": "right hand",
-            "circle": {"center": [0, 1.2, 0], "radius": 0.2, "periodS": 2.0, "plane": "xz"}}]})", &error);
+            "circle": {"center": [0, 1.2, 0], "radius": 0.2, "periodS": 2.0, "plane": "xz"}}]})",
+        &error);
     QVERIFY2(script, qPrintable(error));
     input::NatNetSimulator sim;
     input::NatNetSimulator::Options options;
@@ -621,10 +647,13 @@ void TestTools::natnetStreamPaintsHoopAlongScriptedPath() {
     options.script = *script;
     QVERIFY2(sim.start(options, &error), qPrintable(error));
     input::CursorHub& hub = window_->cursors();
-    hub.setCalibration(QStringLiteral("right hand"), input::CursorCalibration::optiTrackYUpMetres());
-    QVERIFY2(window_->docks().devices()->connectNatNet(QStringLiteral("127.0.0.1"), sim.commandPort(), &error),
+    hub.setCalibration(QStringLiteral("right hand"),
+                       input::CursorCalibration::optiTrackYUpMetres());
+    QVERIFY2(window_->docks().devices()->connectNatNet(QStringLiteral("127.0.0.1"),
+                                                       sim.commandPort(), &error),
              qPrintable(error));
-    QTRY_VERIFY_WITH_TIMEOUT(hub.state(QStringLiteral("right hand")) && hub.state(QStringLiteral("right hand"))->valid,
+    QTRY_VERIFY_WITH_TIMEOUT(hub.state(QStringLiteral("right hand")) &&
+                                 hub.state(QStringLiteral("right hand"))->valid,
                              5000);
     auto* wiimote = new input::ManualCursorSource(QStringLiteral("right hand"));
     wiimote->setFields(input::CursorState::Buttons);
@@ -649,12 +678,13 @@ void TestTools::natnetStreamPaintsHoopAlongScriptedPath() {
     model::Document& d = window_->document();
     QCOMPARE(int(d.hoops().size()), 1);
     const model::Hoop& hoop = d.hoops().front();
-    QVERIFY2(hoop.shape.curve.closed, qPrintable(QStringLiteral("%1 stroke points, first (%2, %3), last (%4, %5)")
-                                                     .arg(hoop.shape.curve.points.size())
-                                                     .arg(hoop.shape.curve.points.front().x())
-                                                     .arg(hoop.shape.curve.points.front().y())
-                                                     .arg(hoop.shape.curve.points.back().x())
-                                                     .arg(hoop.shape.curve.points.back().y())));
+    QVERIFY2(hoop.shape.curve.closed,
+             qPrintable(QStringLiteral("%1 stroke points, first (%2, %3), last (%4, %5)")
+                            .arg(hoop.shape.curve.points.size())
+                            .arg(hoop.shape.curve.points.front().x())
+                            .arg(hoop.shape.curve.points.front().y())
+                            .arg(hoop.shape.curve.points.back().x())
+                            .arg(hoop.shape.curve.points.back().y())));
     // The hoop follows the scripted circle: radius 200 mm around (0, 0, 1200) in the scene, within
     // 10 % for smoothing plus the chord sag of the widest gap between the samples that arrived (a
     // busy machine may starve the event loop, so the stream's pace there sets the point spacing).
@@ -664,15 +694,21 @@ void TestTools::natnetStreamPaintsHoopAlongScriptedPath() {
     for (std::size_t i = 0; i < stroke.size(); ++i) {
         const Eigen::Vector3d a = pose * stroke[i];
         const Eigen::Vector3d b = pose * stroke[(i + 1) % stroke.size()];
-        widestGap = std::max(widestGap, std::abs(std::remainder(std::atan2(b.y(), b.x()) - std::atan2(a.y(), a.x()),
-                                                                2 * M_PI)));
+        widestGap = std::max(
+            widestGap, std::abs(std::remainder(std::atan2(b.y(), b.x()) - std::atan2(a.y(), a.x()),
+                                               2 * M_PI)));
     }
     QVERIFY2(widestGap < M_PI / 2, qPrintable(QStringLiteral("widest gap %1 rad").arg(widestGap)));
     const double tolerance = 20.0 + 200.0 * (1.0 - std::cos(widestGap / 2));
     for (const Eigen::Vector3d& local : d.solid(hoop.id).centreline()) {
         const Eigen::Vector3d p = pose * local;
-        QVERIFY2(std::abs(std::hypot(p.x(), p.y()) - 200.0) < tolerance && std::abs(p.z() - 1200.0) < 5.0,
-                 qPrintable(QStringLiteral("%1 %2 %3 (tolerance %4 mm)").arg(p.x()).arg(p.y()).arg(p.z()).arg(tolerance)));
+        QVERIFY2(std::abs(std::hypot(p.x(), p.y()) - 200.0) < tolerance &&
+                     std::abs(p.z() - 1200.0) < 5.0,
+                 qPrintable(QStringLiteral("%1 %2 %3 (tolerance %4 mm)")
+                                .arg(p.x())
+                                .arg(p.y())
+                                .arg(p.z())
+                                .arg(tolerance)));
     }
     window_->docks().devices()->disconnectNatNet();
 }
@@ -703,7 +739,8 @@ void TestTools::recordedSessionReplaysIntoTheEditor() {
     // File → Replay Input plays the same stream back: the same hoop again.
     QVERIFY2(devices->replay(path, 0.0, &error), qPrintable(error));
     QTRY_COMPARE_WITH_TIMEOUT(int(d.hoops().size()), 1, 5000);
-    QCOMPARE(d.hoops().front().shape.curve.points.size(), d.data().hoops.front().shape.curve.points.size());
+    QCOMPARE(d.hoops().front().shape.curve.points.size(),
+             d.data().hoops.front().shape.curve.points.size());
     QVERIFY(d.hoops().front().shape.curve.closed);
     Q_UNUSED(drawn);
     // A file that is not a recording is refused with a reason.
@@ -714,7 +751,8 @@ void TestTools::recordedSessionReplaysIntoTheEditor() {
 void TestTools::fourViewLayoutMatchesReference() {
     const QString source = qEnvironmentVariable("STRINGSCULPT_SOURCE_DIR");
     QString error;
-    QVERIFY2(window_->openFile(source + QStringLiteral("/resources/examples/hyperboloid.sculpt"), &error),
+    QVERIFY2(window_->openFile(source + QStringLiteral("/resources/examples/hyperboloid.sculpt"),
+                               &error),
              qPrintable(error));
     // A layout of its own, at a fixed size, so the docks' sizes do not matter.
     views::ViewLayout layout(window_->document(), &window_->selection());
@@ -734,8 +772,9 @@ void TestTools::fourViewLayoutMatchesReference() {
     const QString actualPath = QDir::temp().filePath(QStringLiteral("stringsculpt_four_views.png"));
     shot.save(actualPath);
     const QImage reference(referencePath);
-    QVERIFY2(!reference.isNull(), qPrintable(QStringLiteral("no reference image %1 (the actual one is %2)")
-                                                 .arg(referencePath, actualPath)));
+    QVERIFY2(!reference.isNull(),
+             qPrintable(QStringLiteral("no reference image %1 (the actual one is %2)")
+                            .arg(referencePath, actualPath)));
     QCOMPARE(reference.size(), shot.size());
     // Tolerance: antialiasing and driver differences move a few pixels a little.
     qint64 different = 0;
@@ -743,13 +782,16 @@ void TestTools::fourViewLayoutMatchesReference() {
         for (int x = 0; x < shot.width(); ++x) {
             const QRgb a = shot.pixel(x, y);
             const QRgb b = reference.pixel(x, y);
-            if (std::abs(qRed(a) - qRed(b)) + std::abs(qGreen(a) - qGreen(b)) + std::abs(qBlue(a) - qBlue(b)) > 60)
+            if (std::abs(qRed(a) - qRed(b)) + std::abs(qGreen(a) - qGreen(b)) +
+                    std::abs(qBlue(a) - qBlue(b)) >
+                60)
                 ++different;
         }
     const double fraction = double(different) / (shot.width() * shot.height());
-    QVERIFY2(fraction < 0.01, qPrintable(QStringLiteral("%1 % of pixels differ from the reference (see %2)")
-                                             .arg(100 * fraction, 0, 'f', 2)
-                                             .arg(actualPath)));
+    QVERIFY2(fraction < 0.01,
+             qPrintable(QStringLiteral("%1 % of pixels differ from the reference (see %2)")
+                            .arg(100 * fraction, 0, 'f', 2)
+                            .arg(actualPath)));
 }
 
 int main(int argc, char** argv) {

@@ -10,8 +10,8 @@
 #include "model/Document.h"
 #include "model/commands/RemoveHoopCommand.h"
 #include "physics/TensegrityTemplate.h"
-#include "src/DocumentFiles.h"
 #include "src/Docks.h"
+#include "src/DocumentFiles.h"
 #include "views/Selection.h"
 #include "views/SurfaceFormat.h"
 
@@ -31,7 +31,8 @@
 namespace {
 
 QString example(const char* name) {
-    return qEnvironmentVariable("STRINGSCULPT_SOURCE_DIR") + QStringLiteral("/resources/examples/") + QLatin1String(name);
+    return qEnvironmentVariable("STRINGSCULPT_SOURCE_DIR") +
+           QStringLiteral("/resources/examples/") + QLatin1String(name);
 }
 
 } // namespace
@@ -39,7 +40,9 @@ QString example(const char* name) {
 class TestVerdictPanel : public QObject {
     Q_OBJECT
 private slots:
-    void initTestCase() { QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settings_.path()); }
+    void initTestCase() {
+        QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settings_.path());
+    }
 
     void headlineProblemsAndPartsTable() {
         app::MainWindow window;
@@ -50,11 +53,17 @@ private slots:
         QVERIFY(window.openFile(example("cannot_hang_as_drawn.sculpt"), &error));
         app::PhysicsDock* dock = window.docks().physics();
         dock->raise();
-        QTRY_VERIFY_WITH_TIMEOUT(window.session().verdictCurrent() && dock->partsTable()->topLevelItemCount() == 2, 10000);
+        QTRY_VERIFY_WITH_TIMEOUT(window.session().verdictCurrent() &&
+                                     dock->partsTable()->topLevelItemCount() == 2,
+                                 10000);
         // One line of plain words, then the problems with a fix each.
-        QVERIFY2(dock->verdictText().startsWith(QStringLiteral("Unstable: Side ring must swing or tip")), qPrintable(dock->verdictText()));
+        QVERIFY2(
+            dock->verdictText().startsWith(QStringLiteral("Unstable: Side ring must swing or tip")),
+            qPrintable(dock->verdictText()));
         QVERIFY(!dock->verdictText().contains(QLatin1Char('\n')));
-        QVERIFY2(dock->problemsText().startsWith(QStringLiteral("1. Side ring cannot hang as drawn")), qPrintable(dock->problemsText()));
+        QVERIFY2(
+            dock->problemsText().startsWith(QStringLiteral("1. Side ring cannot hang as drawn")),
+            qPrintable(dock->problemsText()));
         QVERIFY(dock->problemsText().contains(QStringLiteral("Fix:")));
         // The part farthest from holding comes first; a click selects it.
         QTreeWidget* table = dock->partsTable();
@@ -74,7 +83,8 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT(window.session().verdictCurrent(), 10000);
         QCOMPARE(table->topLevelItemCount(), 1);
         window.document().undoStack().undo();
-        QTRY_VERIFY_WITH_TIMEOUT(window.session().verdictCurrent() && table->topLevelItemCount() == 2, 10000);
+        QTRY_VERIFY_WITH_TIMEOUT(
+            window.session().verdictCurrent() && table->topLevelItemCount() == 2, 10000);
         window.document().undoStack().setClean();
     }
 
@@ -117,7 +127,8 @@ private slots:
         dock->startSimulation();
         QTRY_VERIFY_WITH_TIMEOUT(window.session().verdictSimulated(), 60000);
         QTest::qWait(100);
-        QVERIFY2(dock->verdictText().startsWith(QStringLiteral("Unstable")), qPrintable(dock->verdictText()));
+        QVERIFY2(dock->verdictText().startsWith(QStringLiteral("Unstable")),
+                 qPrintable(dock->verdictText()));
         QVERIFY(dock->verdictText().endsWith(QStringLiteral("(simulated)")));
         QScrollArea* scroll = dock->scrollArea();
         QVERIFY(!scroll->horizontalScrollBar()->isVisible());
@@ -128,7 +139,8 @@ private slots:
         for (QWidget* chart : scroll->widget()->findChildren<QWidget*>())
             if (chart->inherits("QChartView"))
                 QVERIFY(chart->width() >= 100);
-        if (const QString dir = qEnvironmentVariable("STRINGSCULPT_SCREENSHOT_DIR"); !dir.isEmpty()) {
+        if (const QString dir = qEnvironmentVariable("STRINGSCULPT_SCREENSHOT_DIR");
+            !dir.isEmpty()) {
             scroll->verticalScrollBar()->setValue(scroll->verticalScrollBar()->maximum());
             QTest::qWait(50);
             window.grab().save(dir + "/verdict_after_simulation.png");
@@ -142,7 +154,8 @@ private slots:
         QVERIFY(QTest::qWaitForWindowExposed(&window));
         app::PhysicsDock* dock = window.docks().physics();
         QTRY_VERIFY_WITH_TIMEOUT(window.session().verdictCurrent(), 10000);
-        QVERIFY2(dock->verdictText().startsWith(QStringLiteral("Nothing to check")), qPrintable(dock->verdictText()));
+        QVERIFY2(dock->verdictText().startsWith(QStringLiteral("Nothing to check")),
+                 qPrintable(dock->verdictText()));
         QVERIFY(!dock->verdictText().contains(QStringLiteral("Stable")));
         QCOMPARE(dock->partsTable()->topLevelItemCount(), 0);
     }
@@ -158,10 +171,13 @@ private slots:
         const physics::PrismResult prism = physics::makeTensegrityPrism(o);
         QVERIFY(window.files().newFromData(prism.data));
         app::PhysicsDock* dock = window.docks().physics();
-        QTRY_VERIFY_WITH_TIMEOUT(window.session().verdictCurrent() && dock->partsTable()->topLevelItemCount() == 3, 10000);
+        QTRY_VERIFY_WITH_TIMEOUT(window.session().verdictCurrent() &&
+                                     dock->partsTable()->topLevelItemCount() == 3,
+                                 10000);
         QVERIFY(window.session().verdict().statics.elastic.solved);
         QVERIFY(!window.session().verdict().statics.elastic.converged);
-        QVERIFY2(dock->detailsText().contains(QStringLiteral("did not converge")), qPrintable(dock->detailsText()));
+        QVERIFY2(dock->detailsText().contains(QStringLiteral("did not converge")),
+                 qPrintable(dock->detailsText()));
         QVERIFY(!dock->detailsText().contains(QStringLiteral("Largest sag")));
         QCOMPARE(dock->partsTable()->topLevelItem(0)->text(2), QStringLiteral("–"));
     }
@@ -179,7 +195,8 @@ private slots:
             auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
             QVERIFY(box);
             QCOMPARE(box->objectName(), QStringLiteral("MakeItHangPreview"));
-            QVERIFY2(box->informativeText().contains(QStringLiteral("Afterwards: Stable")), qPrintable(box->informativeText()));
+            QVERIFY2(box->informativeText().contains(QStringLiteral("Afterwards: Stable")),
+                     qPrintable(box->informativeText()));
             box->button(QMessageBox::Cancel)->click();
         });
         QVERIFY(!window.physicsActions().makeItHang());
@@ -198,7 +215,8 @@ private slots:
         QCOMPARE(d.undoStack().text(0), QStringLiteral("Make it hang"));
         QVERIFY(d.hooks().size() > hooksBefore);
         QTRY_VERIFY_WITH_TIMEOUT(window.session().verdictCurrent(), 10000);
-        QVERIFY2(window.session().verdict().stable, qPrintable(window.docks().physics()->verdictText()));
+        QVERIFY2(window.session().verdict().stable,
+                 qPrintable(window.docks().physics()->verdictText()));
         d.undoStack().undo();
         QCOMPARE(d.hooks().size(), hooksBefore);
         d.undoStack().setClean();

@@ -24,19 +24,18 @@
 
 #include <algorithm>
 #include <atomic>
-#include <thread>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <ctime>
+#include <thread>
 #include <vector>
 
 using namespace input;
 
 namespace {
 
-natnet::Frame tenBodies()
-{
+natnet::Frame tenBodies() {
     natnet::Frame f;
     f.frameNumber = 1;
     for (int i = 0; i < 10; ++i) {
@@ -50,18 +49,15 @@ natnet::Frame tenBodies()
     return f;
 }
 
-double cpuSeconds()
-{
+double cpuSeconds() {
     return double(std::clock()) / CLOCKS_PER_SEC;
 }
 
-void clobber(void* p)
-{
+void clobber(void* p) {
     asm volatile("" : : "g"(p) : "memory");
 }
 
-double decodeRate(const QByteArray& packet, natnet::Version v, long iterations, long& checksum)
-{
+double decodeRate(const QByteArray& packet, natnet::Version v, long iterations, long& checksum) {
     const auto split = natnet::splitPacket(packet);
     natnet::Frame frame;
     double best = 0.0;
@@ -80,8 +76,7 @@ double decodeRate(const QByteArray& packet, natnet::Version v, long iterations, 
 
 } // namespace
 
-int main(int argc, char** argv)
-{
+int main(int argc, char** argv) {
     const bool smoke = argc > 1 && std::strcmp(argv[1], "--smoke") == 0;
     QCoreApplication app(argc, argv);
     const long iterations = smoke ? 20'000 : 1'000'000;
@@ -99,7 +94,8 @@ int main(int argc, char** argv)
         std::memcpy(sink.data(), packet41.constData(), sink.size());
         clobber(sink.data());
     }
-    const double memcpyBytesPerS = double(copies) * double(sink.size()) / std::max(cpuSeconds() - m0, 1e-9);
+    const double memcpyBytesPerS =
+        double(copies) * double(sink.size()) / std::max(cpuSeconds() - m0, 1e-9);
 
     long checksum = 0;
     const double rate31 = decodeRate(packet31, {3, 1, 0, 0}, iterations, checksum);
@@ -136,7 +132,9 @@ int main(int argc, char** argv)
     std::chrono::steady_clock::time_point sentAt;
     QEventLoop loop;
     QObject::connect(&hub, &CursorHub::cursorUpdated, &loop, [&](const QString&) {
-        latencies.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - sentAt).count());
+        latencies.push_back(
+            std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - sentAt)
+                .count());
         loop.quit();
     });
     QTimer guard;
@@ -166,7 +164,8 @@ int main(int argc, char** argv)
     QObject::connect(&hub, &CursorHub::cursorUpdated, &crossLoop, [&](const QString&) {
         const qint64 sent = sentNs.load();
         const qint64 now = std::chrono::duration_cast<std::chrono::nanoseconds>(
-                               std::chrono::steady_clock::now().time_since_epoch()).count();
+                               std::chrono::steady_clock::now().time_since_epoch())
+                               .count();
         if (sent > 0)
             latencies.push_back(double(now - sent) / 1000.0);
         if (int(latencies.size()) >= latencySamples)
@@ -182,8 +181,10 @@ int main(int argc, char** argv)
         for (int i = 0; i < latencySamples * 3 && !stopSender.load(); ++i) {
             std::this_thread::sleep_for(std::chrono::milliseconds(2));
             sentNs.store(std::chrono::duration_cast<std::chrono::nanoseconds>(
-                             std::chrono::steady_clock::now().time_since_epoch()).count());
-            ::sendto(fd, packet41.constData(), size_t(packet41.size()), 0, reinterpret_cast<sockaddr*>(&to), sizeof to);
+                             std::chrono::steady_clock::now().time_since_epoch())
+                             .count());
+            ::sendto(fd, packet41.constData(), size_t(packet41.size()), 0,
+                     reinterpret_cast<sockaddr*>(&to), sizeof to);
         }
         ::close(fd);
     });
@@ -192,16 +193,21 @@ int main(int argc, char** argv)
     stopSender.store(true);
     sender.join();
     std::sort(latencies.begin(), latencies.end());
-    auto pct = [&](double p) { return latencies.empty() ? -1.0 : latencies[size_t(p * double(latencies.size() - 1))]; };
+    auto pct = [&](double p) {
+        return latencies.empty() ? -1.0 : latencies[size_t(p * double(latencies.size() - 1))];
+    };
 
-    std::printf("frame_bytes=%lld\nrigid_bodies_per_frame=10\nlabeled_markers_per_frame=10\n", (long long)packet41.size());
+    std::printf("frame_bytes=%lld\nrigid_bodies_per_frame=10\nlabeled_markers_per_frame=10\n",
+                (long long)packet41.size());
     std::printf("decode_iterations=%ld\ndecode_checksum=%ld\n", iterations, checksum);
     std::printf("memcpy_of_frame_bytes_per_s=%.0f\n", memcpyBytesPerS);
     std::printf("natnet_decode_bytes_per_s=%.0f\n", rate41 * double(packet41.size()));
     std::printf("natnet_decode_frames_per_s_3_1=%.0f\n", rate31);
-    std::printf("cursor_latency_same_thread_us=%.1f\ncursor_latency_same_thread_lost=%d\n", sameThreadMedian, lost);
+    std::printf("cursor_latency_same_thread_us=%.1f\ncursor_latency_same_thread_lost=%d\n",
+                sameThreadMedian, lost);
     std::printf("cursor_latency_samples=%zu\n", latencies.size());
-    std::printf("cursor_latency_p99_us=%.1f\ncursor_latency_max_us=%.1f\n", pct(0.99), latencies.empty() ? -1.0 : latencies.back());
+    std::printf("cursor_latency_p99_us=%.1f\ncursor_latency_max_us=%.1f\n", pct(0.99),
+                latencies.empty() ? -1.0 : latencies.back());
     std::printf("natnet_decode_frames_per_s=%.0f\n", rate41);
     std::printf("cursor_latency_us=%.1f\n", pct(0.5));
     return lost > latencySamples / 10 || int(latencies.size()) < latencySamples / 2 ? 1 : 0;

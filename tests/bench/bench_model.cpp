@@ -15,32 +15,34 @@
 
 namespace {
 
-double median(std::vector<double> values)
-{
+double median(std::vector<double> values) {
     std::sort(values.begin(), values.end());
     return values.empty() ? 0.0 : values[values.size() / 2];
 }
 
-double percentile(std::vector<double> values, double p)
-{
+double percentile(std::vector<double> values, double p) {
     std::sort(values.begin(), values.end());
-    return values.empty() ? 0.0 : values[std::min(values.size() - 1, size_t(p * double(values.size())))];
+    return values.empty() ? 0.0
+                          : values[std::min(values.size() - 1, size_t(p * double(values.size())))];
 }
 
-double msSince(const QElapsedTimer& timer) { return double(timer.nsecsElapsed()) / 1e6; }
+double msSince(const QElapsedTimer& timer) {
+    return double(timer.nsecsElapsed()) / 1e6;
+}
 
 } // namespace
 
-int main(int argc, char** argv)
-{
+int main(int argc, char** argv) {
     QCoreApplication app(argc, argv);
     QTextStream out(stdout), err(stderr);
     const QStringList args = app.arguments();
     const bool smoke = args.contains("--smoke");
-    QString path = QStringLiteral(STRINGSCULPT_SOURCE_DIR_DEFAULT "/resources/examples/large.sculpt");
+    QString path =
+        QStringLiteral(STRINGSCULPT_SOURCE_DIR_DEFAULT "/resources/examples/large.sculpt");
     if (qEnvironmentVariableIsSet("STRINGSCULPT_SOURCE_DIR"))
         path = qEnvironmentVariable("STRINGSCULPT_SOURCE_DIR") + "/resources/examples/large.sculpt";
-    if (const int i = int(args.indexOf("--file")); i >= 0 && i + 1 < args.size()) path = args[i + 1];
+    if (const int i = int(args.indexOf("--file")); i >= 0 && i + 1 < args.size())
+        path = args[i + 1];
 
     const int loads = smoke ? 1 : 10;
     const int moves = smoke ? 1 : 2000;

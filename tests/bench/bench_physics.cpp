@@ -12,9 +12,9 @@
 // are printed alongside (*_wall).
 #include "physics/FormFinding.h"
 #include "physics/SceneBuilders.h"
-#include "physics/TensegrityTemplate.h"
 #include "physics/Simulation.h"
 #include "physics/StaticAnalysis.h"
+#include "physics/TensegrityTemplate.h"
 
 #include <algorithm>
 #include <chrono>
@@ -23,8 +23,7 @@
 #include <ctime>
 #include <vector>
 
-int main(int argc, char** argv)
-{
+int main(int argc, char** argv) {
     const bool smoke = argc > 1 && std::strcmp(argv[1], "--smoke") == 0;
     const int staticHoops = smoke ? 5 : 50, staticCables = smoke ? 200 : 5000;
     const int simHoops = smoke ? 4 : 20, simCables = smoke ? 100 : 1000;
@@ -41,15 +40,17 @@ int main(int argc, char** argv)
         bestWall = std::min(bestWall, a.solveMilliseconds);
     }
     std::printf("static_bodies=%zu\nstatic_cables=%zu\n", big.bodies.size(), big.cables.size());
-    std::printf("static_can_hang=%d\nstatic_nnls_iterations=%d\nstatic_elastic_converged=%d\n", a.canHangAsDesigned ? 1 : 0,
-                a.nnlsIterations, a.elastic.converged ? 1 : 0);
-    std::printf("static_max_sag_mm=%.4f\nstatic_stable=%d\n", a.elastic.maxDisplacement * 1000.0, a.stability.stable ? 1 : 0);
+    std::printf("static_can_hang=%d\nstatic_nnls_iterations=%d\nstatic_elastic_converged=%d\n",
+                a.canHangAsDesigned ? 1 : 0, a.nnlsIterations, a.elastic.converged ? 1 : 0);
+    std::printf("static_max_sag_mm=%.4f\nstatic_stable=%d\n", a.elastic.maxDisplacement * 1000.0,
+                a.stability.stable ? 1 : 0);
     std::printf("static_solve_wall_ms=%.2f\nstatic_solve_ms=%.2f\n", bestWall, bestCpu);
 
     // Rank of one big connected group: SuiteSparseQR on A itself (rank_qr) against the earlier
     // sparse inertia of the Gram matrix A·Aᵀ (rank_gram, the anchor), in analyses without the
     // elastic solve, so that the difference is the rank computation. Both at the bare relative
-    // tolerance 1e-6, where the Gram method is still right for a hoop stack, so that they can agree.
+    // tolerance 1e-6, where the Gram method is still right for a hoop stack, so that they can
+    // agree.
     {
         const int rankHoops = smoke ? 40 : 400, rankCables = smoke ? 800 : 8000;
         physics::Scene piece = physics::makeHoopStack(rankHoops, rankCables);
@@ -64,12 +65,14 @@ int main(int argc, char** argv)
         c0 = std::clock();
         const physics::StaticAnalysis q = physics::analyse(piece, qr);
         const double qrMs = 1e3 * double(std::clock() - c0) / CLOCKS_PER_SEC;
-        std::printf("rank_bodies=%zu\nrank_cables=%zu\nrank=%d\nqr_vs_gram_rank_agree=%d\n", piece.bodies.size(),
-                    piece.cables.size(), q.rank, q.rank == g.rank && q.mechanisms == g.mechanisms ? 1 : 0);
+        std::printf("rank_bodies=%zu\nrank_cables=%zu\nrank=%d\nqr_vs_gram_rank_agree=%d\n",
+                    piece.bodies.size(), piece.cables.size(), q.rank,
+                    q.rank == g.rank && q.mechanisms == g.mechanisms ? 1 : 0);
         std::printf("rank_gram_ms=%.1f\nrank_qr_ms=%.1f\n", gramMs, qrMs);
     }
 
-    // Form-finding: a 12-strut prism (12 mm struts, holes on their surface) started 10° off its twist.
+    // Form-finding: a 12-strut prism (12 mm struts, holes on their surface) started 10° off its
+    // twist.
     {
         physics::PrismOptions o;
         o.struts = smoke ? 4 : 12;
@@ -82,10 +85,14 @@ int main(int argc, char** argv)
         const std::clock_t c0 = std::clock();
         const physics::DocumentFormFind form = physics::findForm(d);
         const double cpuMs = 1e3 * double(std::clock() - c0) / CLOCKS_PER_SEC;
-        const double wallMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-        std::printf("formfind_struts=%d\nformfind_found=%d\nformfind_iterations=%d\nformfind_residual=%.3g\n", o.struts,
-                    form.ok ? 1 : 0, form.iterations, form.residual);
-        std::printf("formfind_prism%d_wall_ms=%.1f\nformfind_prism12_ms=%.1f\n", o.struts, wallMs, cpuMs);
+        const double wallMs =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+                .count();
+        std::printf("formfind_struts=%d\nformfind_found=%d\nformfind_iterations=%d\nformfind_"
+                    "residual=%.3g\n",
+                    o.struts, form.ok ? 1 : 0, form.iterations, form.residual);
+        std::printf("formfind_prism%d_wall_ms=%.1f\nformfind_prism12_ms=%.1f\n", o.struts, wallMs,
+                    cpuMs);
     }
 
     // Simulation.
@@ -97,14 +104,18 @@ int main(int argc, char** argv)
     const std::clock_t c0 = std::clock();
     const physics::StepStatus status = sim.step(simSeconds);
     const double cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     double maxDisp = 0.0;
-    for (int i = 0; i < sim.bodyCount(); ++i) maxDisp = std::max(maxDisp, sim.displacement(i).norm());
-    std::printf("bodies=%zu\ncables=%zu\nsubstep_hz=%.0f\n", scene.bodies.size(), scene.cables.size(), options.substepHz);
+    for (int i = 0; i < sim.bodyCount(); ++i)
+        maxDisp = std::max(maxDisp, sim.displacement(i).norm());
+    std::printf("bodies=%zu\ncables=%zu\nsubstep_hz=%.0f\n", scene.bodies.size(),
+                scene.cables.size(), options.substepHz);
     std::printf("simulated_s=%.3f\nwall_s=%.3f\ncpu_s=%.3f\nstep_us=%.1f\n", sim.time(), wall, cpu,
                 1e6 * cpu / double(std::max<long long>(1, sim.substeps())));
-    std::printf("sim_ok=%d\nsim_max_displacement_mm=%.3f\ncontacts=%zu\n", status == physics::StepStatus::Ok ? 1 : 0,
-                maxDisp * 1000.0, sim.contactsEver().size());
+    std::printf("sim_ok=%d\nsim_max_displacement_mm=%.3f\ncontacts=%zu\n",
+                status == physics::StepStatus::Ok ? 1 : 0, maxDisp * 1000.0,
+                sim.contactsEver().size());
     std::printf("realtime_factor_wall=%.2f\n", sim.time() / wall);
     std::printf("realtime_factor=%.2f\n", sim.time() / std::max(cpu, 1e-9));
     return status == physics::StepStatus::Ok ? 0 : 1;

@@ -28,16 +28,14 @@ namespace {
 using Clock = std::chrono::steady_clock;
 constexpr double kPi = 3.14159265358979323846;
 
-double elapsedMs(const std::function<void()>& work)
-{
+double elapsedMs(const std::function<void()>& work) {
     const auto t0 = Clock::now();
     work();
     return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
 // Best of `runs` back-to-back runs (after one warm-up run), as each would run in a loop.
-double bestMs(int runs, const std::function<void()>& job)
-{
+double bestMs(int runs, const std::function<void()>& job) {
     job();
     double best = 1e300;
     for (int r = 0; r < runs; ++r)
@@ -46,8 +44,7 @@ double bestMs(int runs, const std::function<void()>& job)
 }
 
 // A (3, 2) torus knot around a 100 mm radius, the kind of closed 3D curve a hoop follows.
-std::vector<sweep::Vec3> knot(int n)
-{
+std::vector<sweep::Vec3> knot(int n) {
     std::vector<sweep::Vec3> p;
     p.reserve(std::size_t(n));
     for (int i = 0; i < n; ++i) {
@@ -59,8 +56,7 @@ std::vector<sweep::Vec3> knot(int n)
 }
 
 // Mean cost (us) of appending points [n - window, n) to a stroke.
-double appendMicroseconds(const sweep::Profile& profile, int n, int window, int runs)
-{
+double appendMicroseconds(const sweep::Profile& profile, int n, int window, int runs) {
     double best = 1e300;
     sweep::StrokeOptions options;
     options.minSpacing = 0.0;
@@ -76,7 +72,8 @@ double appendMicroseconds(const sweep::Profile& profile, int n, int window, int 
         const auto t0 = Clock::now();
         for (int i = n - window; i < n; ++i)
             sweeper.append(point(i));
-        const double us = std::chrono::duration<double, std::micro>(Clock::now() - t0).count() / window;
+        const double us =
+            std::chrono::duration<double, std::micro>(Clock::now() - t0).count() / window;
         best = std::min(best, us);
     }
     return best;
@@ -84,8 +81,7 @@ double appendMicroseconds(const sweep::Profile& profile, int n, int window, int 
 
 } // namespace
 
-int main(int argc, char** argv)
-{
+int main(int argc, char** argv) {
     const bool smoke = argc > 1 && std::string(argv[1]) == "--smoke";
     const int samples = smoke ? 500 : 10000;
     const int runs = smoke ? 1 : 20;
@@ -96,18 +92,24 @@ int main(int argc, char** argv)
     const sweep::Profile profile = sweep::Profile::circle(2 * radius, sides);
 
     // Ours: preallocated output, reused scratch.
-    const sweep::SweepSize size = sweep::sweptMeshSize(points.size(), true, profile.size(), sweep::CapStyle::Round);
-    std::vector<float> positions(3 * size.vertexCount), normals(3 * size.vertexCount), uv(2 * size.vertexCount);
+    const sweep::SweepSize size =
+        sweep::sweptMeshSize(points.size(), true, profile.size(), sweep::CapStyle::Round);
+    std::vector<float> positions(3 * size.vertexCount), normals(3 * size.vertexCount),
+        uv(2 * size.vertexCount);
     std::vector<std::uint32_t> indices(3 * size.triangleCount);
     sweep::SweepScratch scratch;
     const sweep::SweepBuffers buffers{positions.data(), normals.data(), nullptr, indices.data()};
-    const sweep::SweepBuffers buffersWithUv{positions.data(), normals.data(), uv.data(), indices.data()};
-    sweep::sweepPolyline(points.data(), points.size(), true, profile, buffersWithUv, sweep::CapStyle::Round, &scratch);
+    const sweep::SweepBuffers buffersWithUv{positions.data(), normals.data(), uv.data(),
+                                            indices.data()};
+    sweep::sweepPolyline(points.data(), points.size(), true, profile, buffersWithUv,
+                         sweep::CapStyle::Round, &scratch);
     auto ours = [&] {
-        sweep::sweepPolyline(points.data(), points.size(), true, profile, buffers, sweep::CapStyle::Round, &scratch);
+        sweep::sweepPolyline(points.data(), points.size(), true, profile, buffers,
+                             sweep::CapStyle::Round, &scratch);
     };
     auto oursWithUv = [&] {
-        sweep::sweepPolyline(points.data(), points.size(), true, profile, buffersWithUv, sweep::CapStyle::Round, &scratch);
+        sweep::sweepPolyline(points.data(), points.size(), true, profile, buffersWithUv,
+                             sweep::CapStyle::Round, &scratch);
     };
 
     // VTK: the same points as one closed polyline.
@@ -134,7 +136,8 @@ int main(int argc, char** argv)
     };
 
     // memcpy of our output's bytes.
-    const std::size_t bytes = sizeof(float) * (positions.size() + normals.size()) + sizeof(std::uint32_t) * indices.size();
+    const std::size_t bytes = sizeof(float) * (positions.size() + normals.size()) +
+                              sizeof(std::uint32_t) * indices.size();
     std::vector<unsigned char> source(bytes, 1), target(bytes, 0);
     auto copy = [&] {
         std::memcpy(target.data(), source.data(), bytes);
@@ -150,13 +153,16 @@ int main(int argc, char** argv)
     const double append1k = appendMicroseconds(profile, atSmall, window, smoke ? 1 : 7);
     const double append10k = appendMicroseconds(profile, atLarge, window, smoke ? 1 : 7);
 
-    std::printf("samples=%d\nsides=%d\nvertices=%zu\ntriangles=%zu\noutput_bytes=%zu\nvtk_tube_points=%lld\n", samples,
-                sides, size.vertexCount, size.triangleCount, bytes, static_cast<long long>(vtkTubePoints));
-    std::printf("ours_ms=%.3f\nours_with_uv_ms=%.3f\nvtk_tube_ms=%.3f\nmemcpy_ms=%.3f\n", oursMs, oursWithUvMs, vtkMs,
-                memcpyMs);
+    std::printf("samples=%d\nsides=%d\nvertices=%zu\ntriangles=%zu\noutput_bytes=%zu\nvtk_tube_"
+                "points=%lld\n",
+                samples, sides, size.vertexCount, size.triangleCount, bytes,
+                static_cast<long long>(vtkTubePoints));
+    std::printf("ours_ms=%.3f\nours_with_uv_ms=%.3f\nvtk_tube_ms=%.3f\nmemcpy_ms=%.3f\n", oursMs,
+                oursWithUvMs, vtkMs, memcpyMs);
     std::printf("ours_vs_memcpy=%.2f\n", oursMs / memcpyMs);
-    std::printf("incremental_append_us_per_point_at_1k=%.3f\nincremental_append_us_per_point_at_10k=%.3f\n", append1k,
-                append10k);
+    std::printf(
+        "incremental_append_us_per_point_at_1k=%.3f\nincremental_append_us_per_point_at_10k=%.3f\n",
+        append1k, append10k);
     std::printf("speedup_vs_vtkTubeFilter=%.1f\n", vtkMs / oursMs);
     return 0;
 }

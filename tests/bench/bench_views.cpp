@@ -103,13 +103,15 @@ double anchorHoopMeshes(const model::Document& document, int frames) {
         const Eigen::Isometry3d pose = document.hoopTransform(hoop.id);
         vtkNew<vtkPoints> points;
         for (size_t i = 0; i < mesh.vertexCount(); ++i) {
-            const Eigen::Vector3d p = pose * Eigen::Vector3d(mesh.positions[3 * i], mesh.positions[3 * i + 1],
-                                                             mesh.positions[3 * i + 2]);
+            const Eigen::Vector3d p =
+                pose * Eigen::Vector3d(mesh.positions[3 * i], mesh.positions[3 * i + 1],
+                                       mesh.positions[3 * i + 2]);
             points->InsertNextPoint(p.data());
         }
         vtkNew<vtkCellArray> polys;
         for (size_t t = 0; t < mesh.triangleCount(); ++t)
-            polys->InsertNextCell({vtkIdType(mesh.indices[3 * t]), vtkIdType(mesh.indices[3 * t + 1]),
+            polys->InsertNextCell({vtkIdType(mesh.indices[3 * t]),
+                                   vtkIdType(mesh.indices[3 * t + 1]),
                                    vtkIdType(mesh.indices[3 * t + 2])});
         vtkNew<vtkPolyData> poly;
         poly->SetPoints(points);
@@ -130,7 +132,8 @@ int main(int argc, char** argv) {
     QApplication app(argc, argv);
     const bool smoke = app.arguments().contains(QStringLiteral("--smoke"));
     const int frames = smoke ? 3 : 60;
-    QString file = QStringLiteral(STRINGSCULPT_SOURCE_DIR_DEFAULT) + QStringLiteral("/resources/examples/large.sculpt");
+    QString file = QStringLiteral(STRINGSCULPT_SOURCE_DIR_DEFAULT) +
+                   QStringLiteral("/resources/examples/large.sculpt");
     for (const QString& arg : app.arguments().mid(1))
         if (!arg.startsWith(QLatin1String("--")))
             file = arg;
@@ -138,11 +141,13 @@ int main(int argc, char** argv) {
     model::Document document;
     QString error;
     if (!document.load(file, &error)) {
-        std::fprintf(stderr, "bench_views: cannot load %s: %s\n", qPrintable(file), qPrintable(error));
+        std::fprintf(stderr, "bench_views: cannot load %s: %s\n", qPrintable(file),
+                     qPrintable(error));
         return 2;
     }
     views::SelectionModel selection;
-    views::SceneView view(document, &selection, QStringLiteral("Perspective"), views::CameraPreset::Iso, false);
+    views::SceneView view(document, &selection, QStringLiteral("Perspective"),
+                          views::CameraPreset::Iso, false);
     view.setTubesAtRest(false); // strings as lines, as while the user orbits
     if (app.arguments().contains(QStringLiteral("--no-hoops")))
         for (const model::Hoop& h : document.hoops())
@@ -190,9 +195,11 @@ int main(int argc, char** argv) {
     std::printf("size=1280x800\nmultisamples=0\n");
     std::printf("anchor_plain_vtk_lines_frame_ms=%.2f\n", anchor);
     if (app.arguments().contains(QStringLiteral("--diagnose")))
-        std::printf("diagnostic_bare_vtk_hoop_meshes_ms=%.2f\n", anchorHoopMeshes(document, frames));
+        std::printf("diagnostic_bare_vtk_hoop_meshes_ms=%.2f\n",
+                    anchorHoopMeshes(document, frames));
     if (app.arguments().contains(QStringLiteral("--actor-cost")))
-        std::printf("experiment_200_actors_same_lines_ms=%.2f\n", anchorPlainLines(document, frames, 200));
+        std::printf("experiment_200_actors_same_lines_ms=%.2f\n",
+                    anchorPlainLines(document, frames, 200));
     std::printf("rest_frame_full_detail_ms=%.2f\n", median(rest));
     std::printf("move_hoop_to_frame_ms=%.2f\n", median(moves));
     std::printf("frames_rendered=%llu\n", static_cast<unsigned long long>(view.frameCount()));

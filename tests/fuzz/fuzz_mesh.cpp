@@ -23,12 +23,13 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         return 0;
     const char* hint = kHints[data[0] % kHintCount];
     interchange::ReadMeshOptions options;
-    options.allowOpen = (data[0] / kHintCount) % 2 == 1; // reach the topology report with open meshes too
+    options.allowOpen =
+        (data[0] / kHintCount) % 2 == 1; // reach the topology report with open meshes too
     options.maxFileBytes = 1 << 20;
     options.maxTriangles = 200'000;
     QString error;
-    const auto result = interchange::readMeshFromMemory(reinterpret_cast<const char*>(data + 1), size - 1, hint,
-                                                        options, &error);
+    const auto result = interchange::readMeshFromMemory(reinterpret_cast<const char*>(data + 1),
+                                                        size - 1, hint, options, &error);
     if (!result) {
         if (error.isEmpty())
             fail("a mesh that does not read must say why");
@@ -37,7 +38,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const sweep::TriangleMesh& mesh = result->mesh;
     if (mesh.positions.size() % 3 != 0 || mesh.indices.size() % 3 != 0)
         fail("array sizes are not whole vertices and triangles");
-    if (mesh.triangleCount() > options.maxTriangles || result->triangleCount != mesh.triangleCount())
+    if (mesh.triangleCount() > options.maxTriangles ||
+        result->triangleCount != mesh.triangleCount())
         fail("triangle count over the limit or misreported");
     for (float v : mesh.positions)
         if (!std::isfinite(v))

@@ -17,34 +17,30 @@ using namespace input::natnet;
 namespace {
 
 const Version kVersions[] = {
-    {2, 0, 0, 0}, {2, 1, 0, 0}, {2, 3, 0, 0}, {2, 5, 0, 0}, {2, 6, 0, 0}, {2, 7, 0, 0},
+    {2, 0, 0, 0}, {2, 1, 0, 0},  {2, 3, 0, 0},  {2, 5, 0, 0}, {2, 6, 0, 0}, {2, 7, 0, 0},
     {2, 9, 0, 0}, {2, 10, 0, 0}, {2, 11, 0, 0}, {3, 0, 0, 0}, {3, 1, 0, 0}, {4, 0, 0, 0},
-    {4, 1, 0, 0}, {4, 2, 0, 0}, {1, 0, 0, 0}, {5, 0, 0, 0},
+    {4, 1, 0, 0}, {4, 2, 0, 0},  {1, 0, 0, 0},  {5, 0, 0, 0},
 };
 
-[[noreturn]] void fail(const char* what)
-{
+[[noreturn]] void fail(const char* what) {
     std::fprintf(stderr, "fuzz_natnet: %s\n", what);
     std::abort();
 }
 
-void checkPoint(const Eigen::Vector3f& p)
-{
+void checkPoint(const Eigen::Vector3f& p) {
     for (int i = 0; i < 3; ++i)
         if (!std::isfinite(p[i]) || std::fabs(p[i]) > kMaxAbsCoordinate)
             fail("decoded position is not finite or out of range");
 }
 
-void checkBody(const RigidBody& rb)
-{
+void checkBody(const RigidBody& rb) {
     checkPoint(rb.position);
     const float n = rb.orientation.coeffs().norm();
     if (!std::isfinite(n) || std::fabs(n - 1.0f) > 1e-3f)
         fail("decoded orientation is not a unit quaternion");
 }
 
-void checkFrame(const Frame& f)
-{
+void checkFrame(const Frame& f) {
     for (const RigidBody& rb : f.rigidBodies)
         checkBody(rb);
     for (const Skeleton& s : f.skeletons)
@@ -59,20 +55,20 @@ void checkFrame(const Frame& f)
         checkPoint(m.position);
 }
 
-bool sameBodies(const Frame& a, const Frame& b)
-{
+bool sameBodies(const Frame& a, const Frame& b) {
     if (a.frameNumber != b.frameNumber || a.rigidBodies.size() != b.rigidBodies.size() ||
-        a.labeledMarkers.size() != b.labeledMarkers.size() || a.skeletons.size() != b.skeletons.size() ||
-        a.markerSets.size() != b.markerSets.size() || a.otherMarkers.size() != b.otherMarkers.size())
+        a.labeledMarkers.size() != b.labeledMarkers.size() ||
+        a.skeletons.size() != b.skeletons.size() || a.markerSets.size() != b.markerSets.size() ||
+        a.otherMarkers.size() != b.otherMarkers.size())
         return false;
     for (size_t i = 0; i < a.rigidBodies.size(); ++i)
-        if (a.rigidBodies[i].id != b.rigidBodies[i].id || a.rigidBodies[i].position != b.rigidBodies[i].position)
+        if (a.rigidBodies[i].id != b.rigidBodies[i].id ||
+            a.rigidBodies[i].position != b.rigidBodies[i].position)
             return false;
     return true;
 }
 
-void decodeAsFrame(QByteArrayView payload, Version v)
-{
+void decodeAsFrame(QByteArrayView payload, Version v) {
     DecodeError error = DecodeError::None;
     const std::optional<Frame> frame = decodeFrame(payload, v, &error);
     // The client's path: one Frame reused across packets, so leftovers of a bigger one stay behind.
@@ -97,7 +93,8 @@ void decodeAsFrame(QByteArrayView payload, Version v)
         fail("encoded frame does not split");
     const std::optional<Frame> back = decodeFrame(packet->payload, v, &error);
     if (!back) {
-        std::fprintf(stderr, "fuzz_natnet: re-encoded frame fails to decode: %s\n", toString(error));
+        std::fprintf(stderr, "fuzz_natnet: re-encoded frame fails to decode: %s\n",
+                     toString(error));
         std::abort();
     }
     if (!sameBodies(*frame, *back))
@@ -106,8 +103,7 @@ void decodeAsFrame(QByteArrayView payload, Version v)
 
 } // namespace
 
-extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
-{
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     if (size < 1)
         return 0;
     const Version v = kVersions[data[0] % std::size(kVersions)];
@@ -118,7 +114,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
         if (packet->payload.size() > datagram.size() - 4)
             fail("payload larger than the datagram");
         switch (packet->messageId) {
-        case FrameOfData: decodeAsFrame(packet->payload, v); break;
+        case FrameOfData:
+            decodeAsFrame(packet->payload, v);
+            break;
         case ServerInfo: {
             if (const auto info = decodeServerInfo(packet->payload, &error))
                 (void)info->appName.size();

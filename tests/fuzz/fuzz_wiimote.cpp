@@ -17,20 +17,17 @@ using namespace input;
 
 namespace {
 
-[[noreturn]] void fail(const char* what)
-{
+[[noreturn]] void fail(const char* what) {
     std::fprintf(stderr, "fuzz_wiimote: %s\n", what);
     std::abort();
 }
 
-void checkG(const Eigen::Vector3d& g)
-{
+void checkG(const Eigen::Vector3d& g) {
     if (!g.allFinite())
         fail("acceleration in g is not finite");
 }
 
-void decodeOne(const QByteArray& report)
-{
+void decodeOne(const QByteArray& report) {
     namespace wm = input::wiimote;
     if (const auto b = wm::buttons(report); b && (*b & ~wm::kButtonMask))
         fail("buttons outside kButtonMask");
@@ -55,17 +52,16 @@ void decodeOne(const QByteArray& report)
 
 } // namespace
 
-extern "C" int LLVMFuzzerInitialize(int* argc, char*** argv)
-{
+extern "C" int LLVMFuzzerInitialize(int* argc, char*** argv) {
     static QCoreApplication app(*argc, *argv); // WiiMoteDevice owns QTimers
     return 0;
 }
 
-extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
-{
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     auto transport = std::make_unique<ScriptedHidTransport>();
-    transport->devices.append({QStringLiteral("/dev/hidraw-fuzz"), wiimote::kVendorId, wiimote::kProductIds[0],
-                               QStringLiteral("Nintendo RVL-CNT-01"), QString()});
+    transport->devices.append({QStringLiteral("/dev/hidraw-fuzz"), wiimote::kVendorId,
+                               wiimote::kProductIds[0], QStringLiteral("Nintendo RVL-CNT-01"),
+                               QString()});
     ScriptedHidTransport* hid = transport.get();
     WiiMoteDevice device(std::move(transport), QStringLiteral("right hand"));
     device.setPollInterval(0);

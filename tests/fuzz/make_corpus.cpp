@@ -16,8 +16,7 @@ using namespace input::natnet;
 
 namespace {
 
-bool put(const QString& dir, const QString& name, const QByteArray& bytes)
-{
+bool put(const QString& dir, const QString& name, const QByteArray& bytes) {
     QDir().mkpath(dir);
     QFile f(dir + QLatin1Char('/') + name);
     if (!f.open(QIODevice::WriteOnly | QIODevice::Truncate) || f.write(bytes) != bytes.size()) {
@@ -27,16 +26,14 @@ bool put(const QString& dir, const QString& name, const QByteArray& bytes)
     return true;
 }
 
-QByteArray bytes(std::initializer_list<int> values)
-{
+QByteArray bytes(std::initializer_list<int> values) {
     QByteArray b;
     for (int v : values)
         b.append(char(v));
     return b;
 }
 
-QByteArray lengthPrefixed(std::initializer_list<QByteArray> reports)
-{
+QByteArray lengthPrefixed(std::initializer_list<QByteArray> reports) {
     QByteArray out;
     for (const QByteArray& r : reports)
         out.append(char(r.size())).append(r);
@@ -45,8 +42,7 @@ QByteArray lengthPrefixed(std::initializer_list<QByteArray> reports)
 
 } // namespace
 
-int main(int argc, char** argv)
-{
+int main(int argc, char** argv) {
     if (argc != 3) {
         std::fprintf(stderr, "usage: make_corpus CORPUS_DIR EXAMPLES_DIR\n");
         return 2;
@@ -55,9 +51,10 @@ int main(int argc, char** argv)
     bool ok = true;
 
     // NatNet: byte 0 is the index into fuzz_natnet's version table, then one datagram.
-    const Version versions[] = {{2, 0, 0, 0}, {2, 1, 0, 0}, {2, 3, 0, 0}, {2, 5, 0, 0}, {2, 6, 0, 0}, {2, 7, 0, 0},
-                                {2, 9, 0, 0}, {2, 10, 0, 0}, {2, 11, 0, 0}, {3, 0, 0, 0}, {3, 1, 0, 0},
-                                {4, 0, 0, 0}, {4, 1, 0, 0}};
+    const Version versions[] = {{2, 0, 0, 0},  {2, 1, 0, 0}, {2, 3, 0, 0}, {2, 5, 0, 0},
+                                {2, 6, 0, 0},  {2, 7, 0, 0}, {2, 9, 0, 0}, {2, 10, 0, 0},
+                                {2, 11, 0, 0}, {3, 0, 0, 0}, {3, 1, 0, 0}, {4, 0, 0, 0},
+                                {4, 1, 0, 0}};
     Frame f;
     f.frameNumber = 42;
     for (int i = 0; i < 2; ++i) {
@@ -69,7 +66,8 @@ int main(int argc, char** argv)
         rb.trackingValid = i == 0;
         f.rigidBodies.push_back(rb);
     }
-    f.markerSets.push_back({QStringLiteral("wand"), {Eigen::Vector3f(0, 1, 0), Eigen::Vector3f(0.01f, 1, 0)}});
+    f.markerSets.push_back(
+        {QStringLiteral("wand"), {Eigen::Vector3f(0, 1, 0), Eigen::Vector3f(0.01f, 1, 0)}});
     f.otherMarkers.push_back(Eigen::Vector3f(0.5f, 0.5f, 0.5f));
     Skeleton s;
     s.id = 9;
@@ -93,17 +91,20 @@ int main(int argc, char** argv)
         info.dataPort = 1511;
         ok &= put(root + "/fuzz_natnet", "serverinfo_" + tag, prefix + encodeServerInfo(info));
     }
-    ok &= put(root + "/fuzz_natnet", "frame_empty_4_1", QByteArray(1, char(12)) + encodeFrame(Frame{}, versions[12]));
+    ok &= put(root + "/fuzz_natnet", "frame_empty_4_1",
+              QByteArray(1, char(12)) + encodeFrame(Frame{}, versions[12]));
 
     // WiiMote: length-prefixed report sequences.
-    QByteArray calibration = bytes({0x21, 0x00, 0x00, (8 - 1) << 4, 0x00, 0x16, 125, 126, 127, 0x00, 150, 152, 154, 0x00});
+    QByteArray calibration = bytes(
+        {0x21, 0x00, 0x00, (8 - 1) << 4, 0x00, 0x16, 125, 126, 127, 0x00, 150, 152, 154, 0x00});
     calibration.resize(22, '\0');
     const QByteArray accel = bytes({0x31, 0x00 | (2 << 5), 0x08 | (1 << 5), 125, 126, 127});
     const QByteArray accelA = bytes({0x31, 0x00, 0x08, 150, 126, 127});
     const QByteArray status = bytes({0x20, 0x00, 0x00, 0x10, 0x00, 0x00, 0x00, 0xc8});
     const QByteArray buttons = bytes({0x30, 0x00, 0x04});
     const QByteArray ack = bytes({0x22, 0x00, 0x00, 0x12, 0x00});
-    ok &= put(root + "/fuzz_wiimote", "calibration_then_accel", lengthPrefixed({calibration, accel, accelA}));
+    ok &= put(root + "/fuzz_wiimote", "calibration_then_accel",
+              lengthPrefixed({calibration, accel, accelA}));
     ok &= put(root + "/fuzz_wiimote", "status_buttons_ack", lengthPrefixed({status, buttons, ack}));
     ok &= put(root + "/fuzz_wiimote", "accel_only", lengthPrefixed({accel}));
     QByteArray blank = calibration;
@@ -113,7 +114,8 @@ int main(int argc, char** argv)
 
     // .sculpt: the examples (but the large one), compacted.
     const QDir examples(QString::fromLocal8Bit(argv[2]));
-    for (const QFileInfo& info : examples.entryInfoList({QStringLiteral("*.sculpt")}, QDir::Files)) {
+    for (const QFileInfo& info :
+         examples.entryInfoList({QStringLiteral("*.sculpt")}, QDir::Files)) {
         if (info.size() > 20000)
             continue;
         QFile in(info.absoluteFilePath());

@@ -18,9 +18,11 @@ struct Bytes {
     Bytes& u64(quint64 v) { return raw(&v, 8); }
     Bytes& f32(float v) { return raw(&v, 4); }
     Bytes& f64(double v) { return raw(&v, 8); }
-    Bytes& str(const char* s) { b.append(s, qsizetype(std::strlen(s)) + 1); return *this; }
-    Bytes& raw(const void* p, int n)
-    {
+    Bytes& str(const char* s) {
+        b.append(s, qsizetype(std::strlen(s)) + 1);
+        return *this;
+    }
+    Bytes& raw(const void* p, int n) {
         // Little-endian by construction: write byte by byte from the value's numeric bits.
         quint64 bits = 0;
         std::memcpy(&bits, p, size_t(n));
@@ -40,8 +42,7 @@ struct Fixture {
 
 /// NatNet 3.1: 1 marker set (1 marker), 2 rigid bodies (2nd untracked), 1 labelled marker,
 /// 1 force plate (2 channels), 0 devices, 3.x suffix.
-inline Fixture frame31()
-{
+inline Fixture frame31() {
     Bytes w;
     Fixture f;
     w.i32(42);
@@ -52,11 +53,20 @@ inline Fixture frame31()
     f.firstBodyXAt = w.size() + 4;
     f.firstBodyQxAt = w.size() + 16;
     w.i32(1).f32(0.1f).f32(1.2f).f32(0.3f).f32(0).f32(0).f32(0).f32(1).f32(0.001f).i16(1);
-    w.i32(2).f32(-0.5f).f32(1.0f).f32(0.25f).f32(0).f32(0.70710678f).f32(0).f32(0.70710678f).f32(0.002f).i16(0);
-    w.i32(0);                                                      // skeletons
+    w.i32(2)
+        .f32(-0.5f)
+        .f32(1.0f)
+        .f32(0.25f)
+        .f32(0)
+        .f32(0.70710678f)
+        .f32(0)
+        .f32(0.70710678f)
+        .f32(0.002f)
+        .i16(0);
+    w.i32(0);                                                                      // skeletons
     w.i32(1).i32(0x00010003).f32(1).f32(1).f32(1).f32(0.014f).i16(0).f32(0.0002f); // labelled
-    w.i32(1).i32(7).i32(2).i32(1).f32(5.0f).i32(0);                // force plates
-    w.i32(0);                                                      // devices
+    w.i32(1).i32(7).i32(2).i32(1).f32(5.0f).i32(0);                                // force plates
+    w.i32(0);                                                                      // devices
     w.u32(11).u32(12).f64(3.5).u64(100).u64(200).u64(300).i16(0).i32(0);
     f.payload = w.b;
     return f;
@@ -64,8 +74,7 @@ inline Fixture frame31()
 
 /// NatNet 2.9: 1 unlabelled marker, 1 rigid body with 2 markers (ids, sizes), 1 skeleton with one
 /// body, 1 labelled marker (params, no residual), 0 force plates, no devices (< 2.11), latency.
-inline Fixture frame29()
-{
+inline Fixture frame29() {
     Bytes w;
     Fixture f;
     w.i32(7);
@@ -78,34 +87,42 @@ inline Fixture frame29()
     w.i32(3).f32(0.2f).f32(1.1f).f32(-0.1f).f32(0).f32(0).f32(0).f32(1);
     w.i32(2).f32(0).f32(0).f32(0).f32(1).f32(1).f32(1).i32(10).i32(11).f32(0.01f).f32(0.01f);
     w.f32(0.0005f).i16(1);
-    w.i32(1).i32(5).i32(1);                                        // skeleton 5, one body
+    w.i32(1).i32(5).i32(1); // skeleton 5, one body
     w.i32(9).f32(0).f32(1).f32(0).f32(0).f32(0).f32(0).f32(1).i32(0).f32(0.0f).i16(1);
     w.i32(1).i32(21).f32(0.1f).f32(0.2f).f32(0.3f).f32(0.012f).i16(0); // labelled
-    w.i32(0);                                                      // force plates
-    w.f32(0.004f);                                                 // latency
+    w.i32(0);                                                          // force plates
+    w.f32(0.004f);                                                     // latency
     w.u32(1).u32(2).f64(1.25).i16(0).i32(0);
     f.payload = w.b;
     return f;
 }
 
 /// NatNet 4.1: byte counts after every section count; one rigid body; one asset section skipped.
-inline Fixture frame41()
-{
+inline Fixture frame41() {
     Bytes w;
     Fixture f;
     w.i32(1000);
-    w.i32(0).i32(0);  // marker sets, bytes
-    w.i32(0).i32(0);  // other markers, bytes
+    w.i32(0).i32(0); // marker sets, bytes
+    w.i32(0).i32(0); // other markers, bytes
     f.rigidBodyCountAt = w.size();
     w.i32(1).i32(38);
     f.firstBodyXAt = w.size() + 4;
     f.firstBodyQxAt = w.size() + 16;
-    w.i32(4).f32(0.0f).f32(1.5f).f32(0.0f).f32(0).f32(0).f32(0.38268343f).f32(0.92387953f).f32(0.0003f).i16(1);
-    w.i32(0).i32(0);  // skeletons
+    w.i32(4)
+        .f32(0.0f)
+        .f32(1.5f)
+        .f32(0.0f)
+        .f32(0)
+        .f32(0)
+        .f32(0.38268343f)
+        .f32(0.92387953f)
+        .f32(0.0003f)
+        .i16(1);
+    w.i32(0).i32(0);                        // skeletons
     w.i32(1).i32(12).i32(77).i32(0).i32(0); // one asset: id, 0 bodies, 0 markers (12 bytes)
-    w.i32(0).i32(0);  // labelled markers
-    w.i32(0).i32(0);  // force plates
-    w.i32(0).i32(0);  // devices
+    w.i32(0).i32(0);                        // labelled markers
+    w.i32(0).i32(0);                        // force plates
+    w.i32(0).i32(0);                        // devices
     w.u32(5).u32(6).f64(10.0).u64(1).u64(2).u64(3).u32(1700000000).u32(123).i16(2).i32(0);
     f.payload = w.b;
     return f;

@@ -22,8 +22,7 @@ public:
     void send(const CursorState& s) { emit cursorChanged(s); }
 };
 
-CursorState pose(const QString& name, Eigen::Vector3d p, bool valid = true)
-{
+CursorState pose(const QString& name, Eigen::Vector3d p, bool valid = true) {
     CursorState s;
     s.name = name;
     s.position = p;
@@ -31,8 +30,7 @@ CursorState pose(const QString& name, Eigen::Vector3d p, bool valid = true)
     s.fields = CursorState::Pose;
     return s;
 }
-CursorState buttonsOf(const QString& name, quint32 b, bool valid = true)
-{
+CursorState buttonsOf(const QString& name, quint32 b, bool valid = true) {
     CursorState s;
     s.name = name;
     s.buttons = b;
@@ -45,8 +43,7 @@ CursorState buttonsOf(const QString& name, quint32 b, bool valid = true)
 class TestCursor : public QObject {
     Q_OBJECT
 private slots:
-    void calibrationJsonRoundTrip()
-    {
+    void calibrationJsonRoundTrip() {
         CursorCalibration c = CursorCalibration::optiTrackYUpMetres();
         c.origin = Eigen::Vector3d(0.1, 0.9, -0.2);
         c.tipOffset = Eigen::Vector3d(0, 0, -0.12);
@@ -64,32 +61,37 @@ private slots:
         QVERIFY(!back.fromJson(bad, &error));
         QVERIFY(error.contains("scale"));
         bad = c.toJson();
-        bad.insert("axes", QJsonObject{{"x", QJsonArray{1, 0, 0}}, {"y", QJsonArray{1, 0, 0}}, {"z", QJsonArray{0, 0, 1}}});
+        bad.insert("axes", QJsonObject{{"x", QJsonArray{1, 0, 0}},
+                                       {"y", QJsonArray{1, 0, 0}},
+                                       {"z", QJsonArray{0, 0, 1}}});
         QVERIFY(!back.fromJson(bad, &error));
-        bad.insert("axes", QJsonObject{{"x", QJsonArray{-1, 0, 0}}, {"y", QJsonArray{0, 1, 0}}, {"z", QJsonArray{0, 0, 1}}});
+        bad.insert("axes", QJsonObject{{"x", QJsonArray{-1, 0, 0}},
+                                       {"y", QJsonArray{0, 1, 0}},
+                                       {"z", QJsonArray{0, 0, 1}}});
         QVERIFY(!back.fromJson(bad, &error)); // left-handed
         QVERIFY(!back.fromJson(QJsonObject{}, &error));
     }
 
-    void calibrationApplies()
-    {
+    void calibrationApplies() {
         CursorCalibration c = CursorCalibration::optiTrackYUpMetres();
         c.origin = Eigen::Vector3d(1.0, 0.0, 0.0);
         // Tracking (1, 1.2, -0.5) m, Y up  ->  scene (0, 500, 1200) mm, Z up.
-        QVERIFY(c.applyToPoint(Eigen::Vector3d(1.0, 1.2, -0.5)).isApprox(Eigen::Vector3d(0, 500, 1200)));
+        QVERIFY(c.applyToPoint(Eigen::Vector3d(1.0, 1.2, -0.5))
+                    .isApprox(Eigen::Vector3d(0, 500, 1200)));
         // Tip offset 0.1 m along the body's x, body turned 90 deg about tracking Y.
         c.tipOffset = Eigen::Vector3d(0.1, 0, 0);
         CursorState s = pose("right hand", Eigen::Vector3d(1.0, 0.0, 0.0));
         s.orientation = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY());
         c.apply(s);
         // body x -> tracking -z -> scene +y
-        QVERIFY2(s.position.isApprox(Eigen::Vector3d(0, 100, 0), 1e-9), qPrintable(QString::number(s.position.y())));
+        QVERIFY2(s.position.isApprox(Eigen::Vector3d(0, 100, 0), 1e-9),
+                 qPrintable(QString::number(s.position.y())));
         // The scene orientation maps scene vectors consistently: body x ends up along scene +y.
-        QVERIFY((s.orientation * Eigen::Vector3d::UnitX()).isApprox(Eigen::Vector3d::UnitY(), 1e-9));
+        QVERIFY(
+            (s.orientation * Eigen::Vector3d::UnitX()).isApprox(Eigen::Vector3d::UnitY(), 1e-9));
     }
 
-    void hubJoinsPoseAndButtonsByName()
-    {
+    void hubJoinsPoseAndButtonsByName() {
         CursorHub hub;
         auto* tracker = new TrackingSource;
         auto* buttonsSource = new TrackingSource;
@@ -97,8 +99,8 @@ private slots:
         hub.addSource(buttonsSource);
         QCOMPARE(hub.sources().size(), 2);
         hub.setCalibration("right hand", CursorCalibration::optiTrackYUpMetres());
-        hub.mapButton("right hand", 0x0800, "draw");  // WiiMote A
-        hub.mapButton("*", 0x0400, "grasp");          // WiiMote B, any hand
+        hub.mapButton("right hand", 0x0800, "draw"); // WiiMote A
+        hub.mapButton("*", 0x0400, "grasp");         // WiiMote B, any hand
         QSignalSpy updated(&hub, &CursorHub::cursorUpdated);
         QSignalSpy pressed(&hub, &CursorHub::actionPressed);
         QSignalSpy released(&hub, &CursorHub::actionReleased);
@@ -143,8 +145,7 @@ private slots:
         QCOMPARE(hub.sources().size(), 1);
     }
 
-    void nonFinitePoseIsNotAWildCursor()
-    {
+    void nonFinitePoseIsNotAWildCursor() {
         CursorHub hub;
         auto* tracker = new TrackingSource;
         hub.addSource(tracker);
@@ -154,12 +155,12 @@ private slots:
         QCOMPARE(hub.state("left hand")->position, Eigen::Vector3d(1, 2, 3));
     }
 
-    void manualSourceIsOneMoreCursor()
-    {
+    void manualSourceIsOneMoreCursor() {
         CursorHub hub;
         auto* mouse = new ManualCursorSource("mouse");
         hub.addSource(mouse);
-        hub.setCalibration("mouse", CursorCalibration::optiTrackYUpMetres()); // ignored: scene space
+        hub.setCalibration("mouse",
+                           CursorCalibration::optiTrackYUpMetres()); // ignored: scene space
         hub.mapButton("mouse", buttons::Primary, "draw");
         QSignalSpy pressed(&hub, &CursorHub::actionPressed);
         QSignalSpy released(&hub, &CursorHub::actionReleased);
@@ -171,8 +172,7 @@ private slots:
         QCOMPARE(hub.state("mouse")->position, Eigen::Vector3d(10, 20, 30));
     }
 
-    void threeMarkerPose()
-    {
+    void threeMarkerPose() {
         const Eigen::Quaterniond q(Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()));
         const Eigen::Vector3d t(5, -1, 2);
         const Eigen::Vector3d a(0, 0, 0), b(0.1, 0, 0), c(0.03, 0.05, 0);
@@ -182,14 +182,15 @@ private slots:
         QVERIFY(local->orientation.isApprox(Eigen::Quaterniond::Identity(), 1e-9) ||
                 local->orientation.isApprox(Eigen::Quaterniond(-1, 0, 0, 0), 1e-9));
         QVERIFY(moved->position.isApprox(q * local->position + t, 1e-9));
-        QVERIFY((moved->orientation * local->orientation.inverse()).toRotationMatrix().isApprox(q.toRotationMatrix(), 1e-9));
-        QVERIFY(!poseFromThreeMarkers(a, b, Eigen::Vector3d(0.2, 0, 0)));  // collinear
+        QVERIFY((moved->orientation * local->orientation.inverse())
+                    .toRotationMatrix()
+                    .isApprox(q.toRotationMatrix(), 1e-9));
+        QVERIFY(!poseFromThreeMarkers(a, b, Eigen::Vector3d(0.2, 0, 0))); // collinear
         QVERIFY(!poseFromThreeMarkers(a, a, c));                          // coincident
         QVERIFY(!poseFromThreeMarkers(a, b, Eigen::Vector3d(std::nan(""), 0, 0)));
     }
 
-    void natnetFramesBecomeCursors()
-    {
+    void natnetFramesBecomeCursors() {
         // Fed datagrams directly (the sockets are covered by tst_input_loopback).
         CursorHub hub;
         auto* optitrack = new NatNetCursorSource;
@@ -211,7 +212,8 @@ private slots:
         QVERIFY(hub.state("right hand") && hub.state("right hand")->valid);
         QVERIFY(hub.state("right hand")->position.isApprox(Eigen::Vector3d(0.5, 1.0, 0.0), 1e-6));
         QVERIFY(hub.state("left hand") && hub.state("left hand")->valid);
-        QVERIFY(hub.state("left hand")->position.isApprox(Eigen::Vector3d(0.1 / 3, 0.1 / 3, 0), 1e-6));
+        QVERIFY(
+            hub.state("left hand")->position.isApprox(Eigen::Vector3d(0.1 / 3, 0.1 / 3, 0), 1e-6));
         // Body and markers gone from the next frame: both cursors invalid, poses kept.
         natnet::Frame empty;
         optitrack->client().processDatagram(natnet::encodeFrame(empty, info.natnetVersion));
@@ -220,8 +222,7 @@ private slots:
         QVERIFY(hub.state("right hand")->position.isApprox(Eigen::Vector3d(0.5, 1.0, 0.0), 1e-6));
     }
 
-    void recordThenReplayGivesTheSameStream()
-    {
+    void recordThenReplayGivesTheSameStream() {
         QTemporaryDir dir;
         const QString path = dir.filePath("session.jsonl");
         std::vector<CursorState> original;
@@ -233,10 +234,12 @@ private slots:
             hub.addSource(left);
             CursorRecorder recorder(&hub);
             QVERIFY(recorder.start(path));
-            connect(&hub, &CursorHub::cursorUpdated, this, [&](const QString& n) { original.push_back(*hub.state(n)); });
+            connect(&hub, &CursorHub::cursorUpdated, this,
+                    [&](const QString& n) { original.push_back(*hub.state(n)); });
             for (int i = 0; i < 50; ++i) {
-                right->setPose(Eigen::Vector3d(i * 1.1, 0.1 / (i + 1), 1e-7 * i),
-                               Eigen::Quaterniond(Eigen::AngleAxisd(0.01 * i, Eigen::Vector3d::UnitZ())));
+                right->setPose(
+                    Eigen::Vector3d(i * 1.1, 0.1 / (i + 1), 1e-7 * i),
+                    Eigen::Quaterniond(Eigen::AngleAxisd(0.01 * i, Eigen::Vector3d::UnitZ())));
                 if (i % 10 == 0)
                     left->setButtons(quint32(i));
                 if (i == 25)
@@ -250,13 +253,15 @@ private slots:
         QVERIFY(replay->load(path));
         QCOMPARE(replay->skippedLines(), 0);
         QCOMPARE(replay->updates().size(), original.size());
-        const qint64 recordedSpanUs = replay->updates().back().offsetUs - replay->updates().front().offsetUs;
+        const qint64 recordedSpanUs =
+            replay->updates().back().offsetUs - replay->updates().front().offsetUs;
         QVERIFY(recordedSpanUs > 40'000);
 
         CursorHub hub;
         hub.addSource(replay);
         std::vector<CursorState> replayed;
-        connect(&hub, &CursorHub::cursorUpdated, this, [&](const QString& n) { replayed.push_back(*hub.state(n)); });
+        connect(&hub, &CursorHub::cursorUpdated, this,
+                [&](const QString& n) { replayed.push_back(*hub.state(n)); });
         QSignalSpy finished(replay, &ReplayCursorSource::finished);
         QElapsedTimer t;
         t.start();
@@ -279,8 +284,7 @@ private slots:
         QCOMPARE(replayed.back().position, original.back().position);
     }
 
-    void replayRejectsBadFiles()
-    {
+    void replayRejectsBadFiles() {
         QTemporaryDir dir;
         QFile f(dir.filePath("bad.jsonl"));
         QVERIFY(f.open(QIODevice::WriteOnly));

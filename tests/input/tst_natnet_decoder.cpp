@@ -17,13 +17,11 @@ using namespace input::natnet;
 namespace {
 constexpr Version v29{2, 9, 0, 0}, v31{3, 1, 0, 0}, v41{4, 1, 0, 0};
 
-QByteArray withI32(QByteArray b, qsizetype at, qint32 v)
-{
+QByteArray withI32(QByteArray b, qsizetype at, qint32 v) {
     std::memcpy(b.data() + at, &v, 4);
     return b;
 }
-QByteArray withF32(QByteArray b, qsizetype at, float v)
-{
+QByteArray withF32(QByteArray b, qsizetype at, float v) {
     std::memcpy(b.data() + at, &v, 4);
     return b;
 }
@@ -32,8 +30,7 @@ QByteArray withF32(QByteArray b, qsizetype at, float v)
 class TestNatNetDecoder : public QObject {
     Q_OBJECT
 private slots:
-    void decodes31()
-    {
+    void decodes31() {
         const auto f = decodeFrame(fixtures::frame31().payload, v31);
         QVERIFY(f);
         QCOMPARE(f->frameNumber, 42);
@@ -54,8 +51,7 @@ private slots:
         QCOMPARE(f->transmitTimestamp, quint64(300));
     }
 
-    void decodes29()
-    {
+    void decodes29() {
         const auto f = decodeFrame(fixtures::frame29().payload, v29);
         QVERIFY(f);
         QCOMPARE(f->frameNumber, 7);
@@ -75,8 +71,7 @@ private slots:
         QVERIFY(!decodeFrame(fixtures::frame29().payload, v31));
     }
 
-    void decodes41WithByteCounts()
-    {
+    void decodes41WithByteCounts() {
         const auto f = decodeFrame(fixtures::frame41().payload, v41);
         QVERIFY(f);
         QCOMPARE(f->frameNumber, 1000);
@@ -89,46 +84,50 @@ private slots:
         QCOMPARE(f->params, qint16(2));
         // A byte count beyond the packet is a bad length.
         DecodeError e{};
-        QVERIFY(!decodeFrame(withI32(fixtures::frame41().payload, fixtures::frame41().rigidBodyCountAt + 4, 1 << 20), v41, &e));
+        QVERIFY(!decodeFrame(
+            withI32(fixtures::frame41().payload, fixtures::frame41().rigidBodyCountAt + 4, 1 << 20),
+            v41, &e));
         QCOMPARE(e, DecodeError::BadLength);
     }
 
-    void truncatedAtEveryLength_data()
-    {
+    void truncatedAtEveryLength_data() {
         QTest::addColumn<int>("which");
         QTest::newRow("2.9") << 0;
         QTest::newRow("3.1") << 1;
         QTest::newRow("4.1") << 2;
     }
-    void truncatedAtEveryLength()
-    {
+    void truncatedAtEveryLength() {
         QFETCH(int, which);
-        const fixtures::Fixture fx = which == 0 ? fixtures::frame29() : which == 1 ? fixtures::frame31() : fixtures::frame41();
+        const fixtures::Fixture fx = which == 0   ? fixtures::frame29()
+                                     : which == 1 ? fixtures::frame31()
+                                                  : fixtures::frame41();
         const Version v = which == 0 ? v29 : which == 1 ? v31 : v41;
         QVERIFY(decodeFrame(fx.payload, v));
         for (qsizetype n = 0; n < fx.payload.size(); ++n) {
             // A copy of exactly n bytes, so that a read past the end is a real overflow (ASan).
             const QByteArray cut(fx.payload.constData(), n);
             DecodeError e = DecodeError::None;
-            QVERIFY2(!decodeFrame(cut, v, &e), qPrintable(QStringLiteral("length %1 accepted").arg(n)));
+            QVERIFY2(!decodeFrame(cut, v, &e),
+                     qPrintable(QStringLiteral("length %1 accepted").arg(n)));
             QVERIFY(e != DecodeError::None);
         }
         // Whole packets cut short: the header's length no longer fits.
-        const QByteArray packet = fixtures::Bytes().i16(7).i16(qint16(fx.payload.size())).b + fx.payload;
+        const QByteArray packet =
+            fixtures::Bytes().i16(7).i16(qint16(fx.payload.size())).b + fx.payload;
         for (qsizetype n = 0; n < packet.size(); ++n)
             QVERIFY(!splitPacket(QByteArray(packet.constData(), n)));
         QVERIFY(splitPacket(packet));
     }
 
-    void hostileCounts()
-    {
+    void hostileCounts() {
         const fixtures::Fixture fx = fixtures::frame31();
         DecodeError e{};
         QVERIFY(!decodeFrame(withI32(fx.payload, fx.rigidBodyCountAt, 0x7fffffff), v31, &e));
         QCOMPARE(e, DecodeError::HugeCount);
         QVERIFY(!decodeFrame(withI32(fx.payload, fx.rigidBodyCountAt, -1), v31, &e));
         QCOMPARE(e, DecodeError::NegativeCount);
-        QVERIFY(!decodeFrame(withI32(fx.payload, fx.rigidBodyCountAt, std::numeric_limits<qint32>::min()), v31, &e));
+        QVERIFY(!decodeFrame(
+            withI32(fx.payload, fx.rigidBodyCountAt, std::numeric_limits<qint32>::min()), v31, &e));
         QCOMPARE(e, DecodeError::NegativeCount);
         QVERIFY(!decodeFrame(withI32(fx.payload, 4, 100000000), v31, &e)); // marker sets
         QCOMPARE(e, DecodeError::HugeCount);
@@ -137,12 +136,13 @@ private slots:
         QCOMPARE(e, DecodeError::HugeCount);
     }
 
-    void nonFiniteAndAbsurdPoses()
-    {
-        const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+    void nonFiniteAndAbsurdPoses() {
+        const float nan = std::numeric_limits<float>::quiet_NaN(),
+                    inf = std::numeric_limits<float>::infinity();
         for (const auto& fx : {fixtures::frame29(), fixtures::frame31(), fixtures::frame41()}) {
-            const Version v = fx.payload == fixtures::frame29().payload ? v29
-                            : fx.payload == fixtures::frame31().payload ? v31 : v41;
+            const Version v = fx.payload == fixtures::frame29().payload   ? v29
+                              : fx.payload == fixtures::frame31().payload ? v31
+                                                                          : v41;
             DecodeError e{};
             QVERIFY(!decodeFrame(withF32(fx.payload, fx.firstBodyXAt, nan), v, &e));
             QCOMPARE(e, DecodeError::NonFinite);
@@ -152,13 +152,13 @@ private slots:
             QCOMPARE(e, DecodeError::NonFinite);
             QVERIFY(!decodeFrame(withF32(fx.payload, fx.firstBodyXAt, 3.0e9f), v, &e));
             QCOMPARE(e, DecodeError::AbsurdValue);
-            QVERIFY(!decodeFrame(withF32(fx.payload, fx.firstBodyQxAt, 40.0f), v, &e)); // |q| far from 1
+            QVERIFY(!decodeFrame(withF32(fx.payload, fx.firstBodyQxAt, 40.0f), v,
+                                 &e)); // |q| far from 1
             QCOMPARE(e, DecodeError::AbsurdValue);
         }
     }
 
-    void unsupportedVersions()
-    {
+    void unsupportedVersions() {
         DecodeError e{};
         QVERIFY(!decodeFrame(fixtures::frame31().payload, Version{}, &e));
         QCOMPARE(e, DecodeError::UnsupportedVersion);
@@ -166,8 +166,7 @@ private slots:
         QCOMPARE(e, DecodeError::UnsupportedVersion);
     }
 
-    void garbageNeverCrashes()
-    {
+    void garbageNeverCrashes() {
         QRandomGenerator rng(1234);
         int accepted = 0;
         for (int i = 0; i < 20000; ++i) {
@@ -178,7 +177,8 @@ private slots:
                 for (int k = 0; k + 4 <= junk.size(); k += 4)
                     if (rng.bounded(2))
                         junk[k + 1] = junk[k + 2] = junk[k + 3] = 0;
-            for (Version v : {v29, v31, v41, Version{2, 0, 0, 0}, Version{2, 6, 0, 0}, Version{4, 0, 0, 0}}) {
+            for (Version v :
+                 {v29, v31, v41, Version{2, 0, 0, 0}, Version{2, 6, 0, 0}, Version{4, 0, 0, 0}}) {
                 if (const auto f = decodeFrame(junk, v)) {
                     ++accepted;
                     for (const RigidBody& rb : f->rigidBodies) {
@@ -195,9 +195,9 @@ private slots:
         qInfo("garbage frames accepted (all finite): %d", accepted);
     }
 
-    void mutatedFixturesNeverCrash()
-    {
-        // Flip a few bytes of valid frames: the parser goes deep, then must accept sane values only.
+    void mutatedFixturesNeverCrash() {
+        // Flip a few bytes of valid frames: the parser goes deep, then must accept sane values
+        // only.
         QRandomGenerator rng(99);
         int accepted = 0, rejected = 0;
         const std::pair<fixtures::Fixture, Version> cases[] = {
@@ -227,8 +227,7 @@ private slots:
         QVERIFY(accepted > 0 && rejected > 0);
     }
 
-    void clientCountsAndDropsHostilePackets()
-    {
+    void clientCountsAndDropsHostilePackets() {
         input::NatNetClient client;
         ServerDescription info;
         info.natnetVersion = v31;
@@ -241,22 +240,26 @@ private slots:
         client.processDatagram(good);
         client.processDatagram(good.left(good.size() - 3));
         client.processDatagram(QByteArray("\x07\x00\xff\xff", 4));
-        client.processDatagram(encodePacket(FrameOfData, withI32(fixtures::frame31().payload, fixtures::frame31().rigidBodyCountAt, -5)));
+        client.processDatagram(
+            encodePacket(FrameOfData, withI32(fixtures::frame31().payload,
+                                              fixtures::frame31().rigidBodyCountAt, -5)));
         QCOMPARE(frames.count(), 1);
         QCOMPARE(client.framesDecoded(), quint64(1));
         QCOMPARE(client.packetsDropped(), quint64(4));
         QCOMPARE(client.lastDropReason(), DecodeError::NegativeCount);
     }
 
-    void serverInfoLayout()
-    {
+    void serverInfoLayout() {
         fixtures::Bytes w;
         QByteArray name("Motive");
         name.resize(256, '\0');
         w.b = name;
         for (int b : {3, 1, 0, 0, 4, 1, 0, 0})
             w.b.append(char(b));
-        w.u64(10000000).raw("\xf7\x05", 2).raw("\x01", 1).raw("\xef\xff\x2a\x63", 4); // port 1527, multicast
+        w.u64(10000000)
+            .raw("\xf7\x05", 2)
+            .raw("\x01", 1)
+            .raw("\xef\xff\x2a\x63", 4); // port 1527, multicast
         const auto info = decodeServerInfo(w.b);
         QVERIFY(info);
         QCOMPARE(info->appName, QStringLiteral("Motive"));
@@ -272,8 +275,7 @@ private slots:
         QCOMPARE(decodeServerInfo(packet->payload)->dataPort, quint16(1527));
     }
 
-    void connectPacketLayout()
-    {
+    void connectPacketLayout() {
         const QByteArray c = encodeConnect(v41);
         QCOMPARE(c.size(), 4 + 270);
         QCOMPARE(c.left(4), QByteArray("\x00\x00\x0e\x01", 4));
@@ -282,13 +284,23 @@ private slots:
         QCOMPARE(quint8(c[4 + 266]), quint8(1));
     }
 
-    void modelDefLayout()
-    {
+    void modelDefLayout() {
         // 3.1: one marker set and two rigid bodies, byte by byte.
         fixtures::Bytes w;
         w.i32(3);
         w.i32(0).str("wand").i32(2).str("m1").str("m2");
-        w.i32(1).str("right hand").i32(1).i32(-1).f32(0).f32(0).f32(0).i32(1).f32(0).f32(0.01f).f32(0).i32(0);
+        w.i32(1)
+            .str("right hand")
+            .i32(1)
+            .i32(-1)
+            .f32(0)
+            .f32(0)
+            .f32(0)
+            .i32(1)
+            .f32(0)
+            .f32(0.01f)
+            .f32(0)
+            .i32(0);
         w.i32(1).str("left hand").i32(2).i32(-1).f32(0).f32(0).f32(0).i32(0);
         const auto defs = decodeModelDef(w.b, v31);
         QVERIFY(defs);
@@ -317,16 +329,21 @@ private slots:
     // accepts (names are at most 256 bytes with the NUL): the simulator could send frames and model
     // definitions with long or non-ASCII names that every client drops. The encoder now cuts names
     // to 255 bytes at a character boundary.
-    void fuzzFindingLongNamesStayDecodable()
-    {
-        const QByteArray input = QByteArray::fromHex(
-            "0907000f012a00000001000000ffffffffffffffffffffffffffffffffffffffffffffffffffffffffffffffffffffff"
-            "ffffffffffffffffffffffffffffffffffffffffffffffffffffffffffffffffffffffffffffffffffffffffffffffff"
-            "ffffffffffffffffffffffffffffffffffffffffffffffffffffffff77616e640002000000003b000001000000000080"
-            "3f000000000ad7233c0000803f00000000010000000000003f0000003f000000000100000001000000000000009a9999"
-            "3fcdccccbd00000000000000000000000000000000000000000000000000000000000000000000000000000002000000"
-            "00000000000000000000000000000000833f6f12033a0100feffffff3233b3b89a9999fe3fcdccccbd0000000077577d"
-            "3e00000000a50a04000000f80000000a000100000000000000");
+    void fuzzFindingLongNamesStayDecodable() {
+        const QByteArray input =
+            QByteArray::fromHex("0907000f012a00000001000000ffffffffffffffffffffffffffffffffffffffff"
+                                "ffffffffffffffffffffffffffffff"
+                                "ffffffffffffffffffffffffffffffffffffffffffffffffffffffffffffffffff"
+                                "ffffffffffffffffffffffffffffff"
+                                "ffffffffffffffffffffffffffffffffffffffffffffffffffffffff77616e6400"
+                                "02000000003b000001000000000080"
+                                "3f000000000ad7233c0000803f00000000010000000000003f0000003f00000000"
+                                "0100000001000000000000009a9999"
+                                "3fcdccccbd00000000000000000000000000000000000000000000000000000000"
+                                "000000000000000000000002000000"
+                                "00000000000000000000000000000000833f6f12033a0100feffffff3233b3b89a"
+                                "9999fe3fcdccccbd0000000077577d"
+                                "3e00000000a50a04000000f80000000a000100000000000000");
         // Byte 0 picks the version in fuzz_natnet's table: 9 -> 3.0.
         const Version v30{3, 0, 0, 0};
         QCOMPARE(int(quint8(input[0])), 9);
@@ -345,7 +362,8 @@ private slots:
         QVERIFY(frame->markerSets[0].name.startsWith(back->markerSets[0].name));
 
         // The same for names the simulator's script may hold: long ASCII, long multi-byte, a NUL.
-        const QString names[] = {QString(300, QLatin1Char('x')), QString(200, QChar(0x00e9)) /* é: 2 bytes */,
+        const QString names[] = {QString(300, QLatin1Char('x')),
+                                 QString(200, QChar(0x00e9)) /* é: 2 bytes */,
                                  QStringLiteral("left") + QChar(0) + QStringLiteral("hand")};
         for (const QString& name : names) {
             Frame f;
@@ -354,14 +372,16 @@ private slots:
             m.rigidBodies.push_back({name, 3, -1, Eigen::Vector3f::Zero()});
             m.markerSetNames.push_back(name);
             for (Version v : {Version{2, 9, 0, 0}, v30, Version{3, 1, 0, 0}, Version{4, 1, 0, 0}}) {
-                const auto decoded = decodeFrame(splitPacket(encodeFrame(f, v))->payload, v, &error);
+                const auto decoded =
+                    decodeFrame(splitPacket(encodeFrame(f, v))->payload, v, &error);
                 QVERIFY2(decoded, toString(error));
                 const QString got = decoded->markerSets.at(0).name;
                 QVERIFY(got.toUtf8().size() <= 255);
                 QVERIFY(name.startsWith(got));
                 QVERIFY(!got.isEmpty());
                 QVERIFY(!got.contains(QChar(0xfffd))); // cut between characters, never inside one
-                const auto defs = decodeModelDef(splitPacket(encodeModelDef(m, v))->payload, v, &error);
+                const auto defs =
+                    decodeModelDef(splitPacket(encodeModelDef(m, v))->payload, v, &error);
                 QVERIFY2(defs, toString(error));
                 QVERIFY(name.startsWith(defs->rigidBodies.at(0).name));
                 QCOMPARE(defs->rigidBodies.at(0).id, 3);
@@ -369,22 +389,23 @@ private slots:
         }
     }
 
-    void encoderRoundTrip()
-    {
+    void encoderRoundTrip() {
         Frame f;
         f.frameNumber = 99;
         for (int i = 0; i < 10; ++i) {
             RigidBody rb;
             rb.id = i + 1;
             rb.position = Eigen::Vector3f(0.1f * i, 1.0f, -0.2f * i);
-            rb.orientation = Eigen::Quaternionf(Eigen::AngleAxisf(0.3f * i, Eigen::Vector3f::UnitY()));
+            rb.orientation =
+                Eigen::Quaternionf(Eigen::AngleAxisf(0.3f * i, Eigen::Vector3f::UnitY()));
             rb.trackingValid = i % 2 == 0;
             f.rigidBodies.push_back(rb);
         }
         f.labeledMarkers.push_back({5, Eigen::Vector3f(1, 2, 3), 0.01f, 0, 0.001f});
         f.timestamp = 12.5;
-        for (Version v : {Version{2, 0, 0, 0}, Version{2, 5, 0, 0}, Version{2, 6, 0, 0}, v29, Version{2, 11, 0, 0},
-                          Version{3, 0, 0, 0}, v31, Version{4, 0, 0, 0}, v41}) {
+        for (Version v :
+             {Version{2, 0, 0, 0}, Version{2, 5, 0, 0}, Version{2, 6, 0, 0}, v29,
+              Version{2, 11, 0, 0}, Version{3, 0, 0, 0}, v31, Version{4, 0, 0, 0}, v41}) {
             const QByteArray encoded = encodeFrame(f, v);
             const auto p = splitPacket(encoded);
             QVERIFY(p && p->messageId == FrameOfData);

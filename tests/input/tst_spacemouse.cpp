@@ -9,8 +9,7 @@
 using namespace input;
 
 namespace {
-QByteArray axes(quint8 id, qint16 a, qint16 b, qint16 c)
-{
+QByteArray axes(quint8 id, qint16 a, qint16 b, qint16 c) {
     QByteArray r(1, char(id));
     for (qint16 v : {a, b, c}) {
         r.append(char(v & 0xFF));
@@ -23,8 +22,7 @@ QByteArray axes(quint8 id, qint16 a, qint16 b, qint16 c)
 class TestSpaceMouse : public QObject {
     Q_OBJECT
 private slots:
-    void knownModels()
-    {
+    void knownModels() {
         QVERIFY(SpaceMouseDevice::isSpaceMouse(0x046d, 0xc626));
         QVERIFY(SpaceMouseDevice::isSpaceMouse(0x046d, 0xc62b));
         QVERIFY(SpaceMouseDevice::isSpaceMouse(0x256f, 0xc635));
@@ -32,8 +30,7 @@ private slots:
         QVERIFY(!SpaceMouseDevice::isSpaceMouse(0x057e, 0x0306));
     }
 
-    void decodesReports()
-    {
+    void decodesReports() {
         SpaceMouseDevice mouse(std::make_unique<ScriptedHidTransport>());
         QVERIFY(mouse.handleReport(axes(1, 100, -200, 300)));
         // HID: x right, y toward the user, z down -> scene: x right, y away, z up.
@@ -46,7 +43,7 @@ private slots:
         QVERIFY(mouse.handleReport(six));
         QCOMPARE(mouse.translationCounts(), Eigen::Vector3d(1, -2, -3));
         QCOMPARE(mouse.rotationCounts(), Eigen::Vector3d(4, -5, -6));
-        QVERIFY(!mouse.handleReport(QByteArray("\x01\x00", 2)));  // short
+        QVERIFY(!mouse.handleReport(QByteArray("\x01\x00", 2))); // short
         QVERIFY(!mouse.handleReport(QByteArray("\x17\x00\x00\x00\x00\x00\x00", 7)));
         QVERIFY(!mouse.handleReport(QByteArray()));
         mouse.setDeadzone(10);
@@ -54,8 +51,7 @@ private slots:
         QCOMPARE(mouse.translationCounts(), Eigen::Vector3d(0, 0, -11));
     }
 
-    void integratesVelocity()
-    {
+    void integratesVelocity() {
         auto transport = std::make_unique<ScriptedHidTransport>();
         ScriptedHidTransport* hid = transport.get();
         hid->devices.append({"/dev/hidraw-sm", 0x256f, 0xc635, "SpaceMouse Compact", ""});

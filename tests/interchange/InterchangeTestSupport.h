@@ -7,19 +7,20 @@
 
 namespace testsupport {
 
-inline bool writeFile(const QString& path, const QByteArray& bytes)
-{
+inline bool writeFile(const QString& path, const QByteArray& bytes) {
     QFile file(path);
-    if (!file.open(QIODevice::WriteOnly | QIODevice::Truncate)) return false;
+    if (!file.open(QIODevice::WriteOnly | QIODevice::Truncate))
+        return false;
     return file.write(bytes) == bytes.size();
 }
 
-inline QByteArray readFile(const QString& path)
-{
+inline QByteArray readFile(const QString& path) {
     QFile file(path);
     return file.open(QIODevice::ReadOnly) ? file.readAll() : QByteArray();
 }
 
-inline bool isOneLine(const QString& text) { return !text.trimmed().isEmpty() && !text.trimmed().contains(QLatin1Char('\n')); }
+inline bool isOneLine(const QString& text) {
+    return !text.trimmed().isEmpty() && !text.trimmed().contains(QLatin1Char('\n'));
+}
 
 } // namespace testsupport

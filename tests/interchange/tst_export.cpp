@@ -44,9 +44,9 @@ struct Counts {
     std::vector<QColor> colours; // per mesh where the reader gives them
 };
 
-void add(Counts& c, vtkPolyData* data)
-{
-    if (!data) return;
+void add(Counts& c, vtkPolyData* data) {
+    if (!data)
+        return;
     c.points += data->GetNumberOfPoints();
     c.polys += data->GetNumberOfPolys();
     c.lines += data->GetNumberOfLines();
@@ -58,9 +58,7 @@ void add(Counts& c, vtkPolyData* data)
     }
 }
 
-template <class Reader>
-Counts readSimple(const QString& path)
-{
+template <class Reader> Counts readSimple(const QString& path) {
     vtkNew<Reader> reader;
     reader->SetFileName(QFile::encodeName(path).constData());
     reader->Update();
@@ -69,8 +67,7 @@ Counts readSimple(const QString& path)
     return c;
 }
 
-Counts readStl(const QString& path)
-{
+Counts readStl(const QString& path) {
     vtkNew<vtkSTLReader> reader;
     reader->SetFileName(QFile::encodeName(path).constData());
     reader->MergingOff();
@@ -80,8 +77,7 @@ Counts readStl(const QString& path)
     return c;
 }
 
-Counts readPly(const QString& path)
-{
+Counts readPly(const QString& path) {
     vtkNew<vtkPLYReader> reader;
     reader->SetFileName(QFile::encodeName(path).constData());
     reader->Update();
@@ -97,8 +93,7 @@ Counts readPly(const QString& path)
     return c;
 }
 
-Counts readGlb(const QString& path)
-{
+Counts readGlb(const QString& path) {
     vtkNew<vtkGLTFReader> reader;
     reader->SetFileName(QFile::encodeName(path).constData());
     reader->Update();
@@ -111,8 +106,7 @@ Counts readGlb(const QString& path)
     return c;
 }
 
-Counts read3ds(const QString& path)
-{
+Counts read3ds(const QString& path) {
     vtkNew<vtk3DSImporter> importer;
     vtkNew<vtkRenderWindow> window;
     window->SetOffScreenRendering(1);
@@ -126,7 +120,8 @@ Counts read3ds(const QString& path)
         // The importer feeds each mesh through a vtkStripper: count the triangles it is given.
         auto* mapper = vtkPolyDataMapper::SafeDownCast(actor->GetMapper());
         vtkAlgorithm* stripper = mapper ? mapper->GetInputAlgorithm() : nullptr;
-        if (!stripper) continue;
+        if (!stripper)
+            continue;
         add(c, vtkPolyData::SafeDownCast(stripper->GetInputDataObject(0, 0)));
         double* d = actor->GetProperty()->GetDiffuseColor();
         c.colours.push_back(QColor::fromRgbF(float(d[0]), float(d[1]), float(d[2])));
@@ -136,76 +131,93 @@ Counts read3ds(const QString& path)
 
 /// X3D: every IndexedFaceSet's coordIndex (faces end with -1) and Coordinate points, and each
 /// Material's diffuseColor.
-Counts readX3d(const QString& path)
-{
+Counts readX3d(const QString& path) {
     QFile file(path);
     Counts c;
-    if (!file.open(QIODevice::ReadOnly)) return c;
+    if (!file.open(QIODevice::ReadOnly))
+        return c;
     QXmlStreamReader xml(&file);
     while (!xml.atEnd()) {
-        if (xml.readNext() != QXmlStreamReader::StartElement) continue;
+        if (xml.readNext() != QXmlStreamReader::StartElement)
+            continue;
         const auto attributes = xml.attributes();
         if (xml.name() == QLatin1String("IndexedFaceSet")) {
-            const QStringList indices = attributes.value(QLatin1String("coordIndex")).toString().split(QLatin1Char(' '), Qt::SkipEmptyParts);
+            const QStringList indices = attributes.value(QLatin1String("coordIndex"))
+                                            .toString()
+                                            .split(QLatin1Char(' '), Qt::SkipEmptyParts);
             qint64 corners = 0;
             for (const QString& index : indices) {
                 if (index == QLatin1String("-1")) {
-                    if (corners == 3) ++c.polys;
-                    if (corners == 2) ++c.lines;
+                    if (corners == 3)
+                        ++c.polys;
+                    if (corners == 2)
+                        ++c.lines;
                     corners = 0;
                 } else {
                     ++corners;
                 }
             }
         } else if (xml.name() == QLatin1String("Coordinate")) {
-            const QStringList values = attributes.value(QLatin1String("point")).toString().split(QLatin1Char(' '), Qt::SkipEmptyParts);
+            const QStringList values = attributes.value(QLatin1String("point"))
+                                           .toString()
+                                           .split(QLatin1Char(' '), Qt::SkipEmptyParts);
             c.points += values.size() / 3;
             for (int i = 0; i + 2 < values.size(); i += 3)
-                c.bounds.extend(Eigen::Vector3d(values[i].toDouble(), values[i + 1].toDouble(), values[i + 2].toDouble()));
+                c.bounds.extend(Eigen::Vector3d(values[i].toDouble(), values[i + 1].toDouble(),
+                                                values[i + 2].toDouble()));
         } else if (xml.name() == QLatin1String("Material")) {
-            const QStringList rgb = attributes.value(QLatin1String("diffuseColor")).toString().split(QLatin1Char(' '), Qt::SkipEmptyParts);
+            const QStringList rgb = attributes.value(QLatin1String("diffuseColor"))
+                                        .toString()
+                                        .split(QLatin1Char(' '), Qt::SkipEmptyParts);
             if (rgb.size() == 3)
-                c.colours.push_back(QColor::fromRgbF(rgb[0].toFloat(), rgb[1].toFloat(), rgb[2].toFloat()));
+                c.colours.push_back(
+                    QColor::fromRgbF(rgb[0].toFloat(), rgb[1].toFloat(), rgb[2].toFloat()));
         }
     }
-    if (xml.hasError()) c.polys = -1;
+    if (xml.hasError())
+        c.polys = -1;
     return c;
 }
 
-Counts readBack(const QString& extension, const QString& path)
-{
-    if (extension == QLatin1String("obj")) return readSimple<vtkOBJReader>(path);
-    if (extension == QLatin1String("stl")) return readStl(path);
-    if (extension == QLatin1String("ply")) return readPly(path);
-    if (extension == QLatin1String("glb")) return readGlb(path);
-    if (extension == QLatin1String("3ds")) return read3ds(path);
+Counts readBack(const QString& extension, const QString& path) {
+    if (extension == QLatin1String("obj"))
+        return readSimple<vtkOBJReader>(path);
+    if (extension == QLatin1String("stl"))
+        return readStl(path);
+    if (extension == QLatin1String("ply"))
+        return readPly(path);
+    if (extension == QLatin1String("glb"))
+        return readGlb(path);
+    if (extension == QLatin1String("3ds"))
+        return read3ds(path);
     return readX3d(path);
 }
 
 /// The document's world box as a file holds it: scaled, and turned y-up where the format is.
-Eigen::AlignedBox3d inFile(const Eigen::AlignedBox3d& world, bool yUp, double scale = 1.0)
-{
-    if (!yUp) return Eigen::AlignedBox3d(world.min() * scale, world.max() * scale);
-    return Eigen::AlignedBox3d(Eigen::Vector3d(world.min().x(), world.min().z(), -world.max().y()) * scale,
-                               Eigen::Vector3d(world.max().x(), world.max().z(), -world.min().y()) * scale);
+Eigen::AlignedBox3d inFile(const Eigen::AlignedBox3d& world, bool yUp, double scale = 1.0) {
+    if (!yUp)
+        return Eigen::AlignedBox3d(world.min() * scale, world.max() * scale);
+    return Eigen::AlignedBox3d(
+        Eigen::Vector3d(world.min().x(), world.min().z(), -world.max().y()) * scale,
+        Eigen::Vector3d(world.max().x(), world.max().z(), -world.min().y()) * scale);
 }
 
 /// World box of the hoops' meshes alone (Document::bounds() also holds strings and hooks).
-Eigen::AlignedBox3d hoopBounds(const model::Document& doc)
-{
+Eigen::AlignedBox3d hoopBounds(const model::Document& doc) {
     Eigen::AlignedBox3d box;
     for (const model::Hoop& hoop : doc.hoops()) {
         const sweep::TriangleMesh& m = doc.solid(hoop.id).mesh();
         const Eigen::Isometry3d pose = doc.hoopTransform(hoop.id);
         for (std::size_t v = 0; v < m.vertexCount(); ++v)
-            box.extend(pose * Eigen::Vector3d(m.positions[3 * v], m.positions[3 * v + 1], m.positions[3 * v + 2]));
+            box.extend(pose * Eigen::Vector3d(m.positions[3 * v], m.positions[3 * v + 1],
+                                              m.positions[3 * v + 2]));
     }
     return box;
 }
 
-bool sameColour(const QColor& a, const QColor& b, int tolerance = 2)
-{
-    return std::abs(a.red() - b.red()) <= tolerance && std::abs(a.green() - b.green()) <= tolerance &&
+bool sameColour(const QColor& a, const QColor& b, int tolerance = 2) {
+    return std::abs(a.red() - b.red()) <= tolerance &&
+           std::abs(a.green() - b.green()) <= tolerance &&
            std::abs(a.blue() - b.blue()) <= tolerance;
 }
 
@@ -228,9 +240,9 @@ private slots:
     void documentIsUntouched();
 
 private:
-    QString example(const QString& name) const
-    {
-        return qEnvironmentVariable("STRINGSCULPT_SOURCE_DIR") + QStringLiteral("/resources/examples/") + name;
+    QString example(const QString& name) const {
+        return qEnvironmentVariable("STRINGSCULPT_SOURCE_DIR") +
+               QStringLiteral("/resources/examples/") + name;
     }
 
     QTemporaryDir tmp_;
@@ -241,8 +253,7 @@ private:
     qint64 ropes_ = 0;
 };
 
-void TestExport::initTestCase()
-{
+void TestExport::initTestCase() {
     QVERIFY(tmp_.isValid());
     QString error;
     QVERIFY2(doc_.load(example(QStringLiteral("hyperboloid.sculpt")), &error), qPrintable(error));
@@ -250,29 +261,32 @@ void TestExport::initTestCase()
         hoopVertices_ += doc_.solid(hoop.id).mesh().vertexCount();
         hoopTriangles_ += doc_.solid(hoop.id).mesh().triangleCount();
     }
-    for (const model::Stringing& s : doc_.stringings()) strings_ += doc_.strings(s.id).size();
-    for (const model::Hook& hook : doc_.hooks()) ropes_ += hook.kind == model::HookKind::Rope ? 1 : 0;
+    for (const model::Stringing& s : doc_.stringings())
+        strings_ += doc_.strings(s.id).size();
+    for (const model::Hook& hook : doc_.hooks())
+        ropes_ += hook.kind == model::HookKind::Rope ? 1 : 0;
     QVERIFY(hoopTriangles_ > 1000);
     QVERIFY(strings_ > 10);
     QVERIFY(ropes_ > 0);
 }
 
-void TestExport::formats_data()
-{
+void TestExport::formats_data() {
     QTest::addColumn<QString>("format");
     QTest::addColumn<bool>("tubes");
     for (const char* format : {"obj", "stl", "ply", "ply-ascii", "glb", "3ds", "x3d"}) {
-        QTest::newRow(qPrintable(QStringLiteral("%1 hoops only").arg(format))) << QString::fromLatin1(format) << false;
-        QTest::newRow(qPrintable(QStringLiteral("%1 with tubes").arg(format))) << QString::fromLatin1(format) << true;
+        QTest::newRow(qPrintable(QStringLiteral("%1 hoops only").arg(format)))
+            << QString::fromLatin1(format) << false;
+        QTest::newRow(qPrintable(QStringLiteral("%1 with tubes").arg(format)))
+            << QString::fromLatin1(format) << true;
     }
 }
 
-void TestExport::formats()
-{
+void TestExport::formats() {
     QFETCH(QString, format);
     QFETCH(bool, tubes);
     const QString extension = format == QLatin1String("ply-ascii") ? QStringLiteral("ply") : format;
-    const QString path = tmp_.filePath(QStringLiteral("%1_%2.%3").arg(tubes ? "tubes" : "hoops", format, extension));
+    const QString path =
+        tmp_.filePath(QStringLiteral("%1_%2.%3").arg(tubes ? "tubes" : "hoops", format, extension));
     interchange::ExportOptions options;
     options.format = interchange::formatFromName(format);
     QVERIFY(options.format);
@@ -308,25 +322,32 @@ void TestExport::formats()
         QCOMPARE(c.colours.size(), parts);
         for (std::size_t h = 0; h < doc_.hoops().size(); ++h)
             QVERIFY2(std::any_of(c.colours.begin(), c.colours.end(),
-                                 [&](const QColor& col) { return sameColour(col, doc_.hoops()[h].colour); }),
+                                 [&](const QColor& col) {
+                                     return sameColour(col, doc_.hoops()[h].colour);
+                                 }),
                      qPrintable(doc_.hoops()[h].colour.name()));
         if (tubes) {
             const QColor stringColour = doc_.stringings().front().colour;
-            QVERIFY(std::any_of(c.colours.begin(), c.colours.end(), [&](const QColor& col) { return sameColour(col, stringColour); }));
+            QVERIFY(std::any_of(c.colours.begin(), c.colours.end(),
+                                [&](const QColor& col) { return sameColour(col, stringColour); }));
         }
     }
     // World coordinates: the file's bounds are the document's (glTF: metres; glTF, X3D: y-up).
     {
         const interchange::ExportFormatInfo& info = interchange::formatInfo(*options.format);
-        const Eigen::AlignedBox3d expected = inFile(tubes ? doc_.bounds() : hoopBounds(doc_), info.yUp, info.defaultScale);
+        const Eigen::AlignedBox3d expected =
+            inFile(tubes ? doc_.bounds() : hoopBounds(doc_), info.yUp, info.defaultScale);
         const double tolerance = 0.5 * info.defaultScale;
-        QVERIFY2((c.bounds.min() - expected.min()).norm() < tolerance && (c.bounds.max() - expected.max()).norm() < tolerance,
-                 qPrintable(QStringLiteral("%1 %2 %3").arg(c.bounds.min().x()).arg(c.bounds.min().y()).arg(c.bounds.min().z())));
+        QVERIFY2((c.bounds.min() - expected.min()).norm() < tolerance &&
+                     (c.bounds.max() - expected.max()).norm() < tolerance,
+                 qPrintable(QStringLiteral("%1 %2 %3")
+                                .arg(c.bounds.min().x())
+                                .arg(c.bounds.min().y())
+                                .arg(c.bounds.min().z())));
     }
 }
 
-void TestExport::objMaterialColours()
-{
+void TestExport::objMaterialColours() {
     const QString path = tmp_.filePath(QStringLiteral("colours.obj"));
     QString error;
     QVERIFY2(interchange::exportDocument(doc_, {}, path, &error), qPrintable(error));
@@ -340,27 +361,32 @@ void TestExport::objMaterialColours()
     QString current;
     for (const QString& raw : mtl.split(QLatin1Char('\n'))) {
         const QStringList f = raw.trimmed().split(QLatin1Char(' '), Qt::SkipEmptyParts);
-        if (f.size() >= 2 && f[0] == QLatin1String("newmtl")) current = f[1];
+        if (f.size() >= 2 && f[0] == QLatin1String("newmtl"))
+            current = f[1];
         if (f.size() >= 4 && f[0] == QLatin1String("Kd"))
             kd[current] = QColor::fromRgbF(f[1].toFloat(), f[2].toFloat(), f[3].toFloat());
     }
     for (const model::Hoop& hoop : doc_.hoops()) {
         const QString prefix = QStringLiteral("hoop_%1").arg(hoop.id.value);
-        auto it = std::find_if(kd.keyValueBegin(), kd.keyValueEnd(), [&](const auto& kv) { return kv.first.startsWith(prefix + QLatin1Char('_')) || kv.first == prefix + QStringLiteral("_material"); });
+        auto it = std::find_if(kd.keyValueBegin(), kd.keyValueEnd(), [&](const auto& kv) {
+            return kv.first.startsWith(prefix + QLatin1Char('_')) ||
+                   kv.first == prefix + QStringLiteral("_material");
+        });
         QVERIFY2(it != kd.keyValueEnd(), qPrintable(prefix));
-        QVERIFY2(sameColour((*it).second, hoop.colour), qPrintable((*it).second.name() + " vs " + hoop.colour.name()));
+        QVERIFY2(sameColour((*it).second, hoop.colour),
+                 qPrintable((*it).second.name() + " vs " + hoop.colour.name()));
         QVERIFY(obj.contains(QStringLiteral("usemtl ") + (*it).first));
     }
     for (const model::Stringing& s : doc_.stringings()) {
         const QString prefix = QStringLiteral("stringing_%1").arg(s.id.value);
-        auto it = std::find_if(kd.keyValueBegin(), kd.keyValueEnd(), [&](const auto& kv) { return kv.first.startsWith(prefix); });
+        auto it = std::find_if(kd.keyValueBegin(), kd.keyValueEnd(),
+                               [&](const auto& kv) { return kv.first.startsWith(prefix); });
         QVERIFY2(it != kd.keyValueEnd(), qPrintable(prefix));
         QVERIFY(sameColour((*it).second, s.colour));
     }
 }
 
-void TestExport::linesInObjAndGlb()
-{
+void TestExport::linesInObjAndGlb() {
     interchange::ExportOptions options;
     options.strings = interchange::StringsAs::Lines;
     QString error;
@@ -374,14 +400,15 @@ void TestExport::linesInObjAndGlb()
         } else {
             // vtkOBJReader drops "l" records once faces carry normals: count them in the text.
             const QList<QByteArray> records = readFile(path).split('\n');
-            const auto lines = std::count_if(records.begin(), records.end(), [](const QByteArray& r) { return r.startsWith("l "); });
+            const auto lines =
+                std::count_if(records.begin(), records.end(),
+                              [](const QByteArray& r) { return r.startsWith("l "); });
             QCOMPARE(qint64(lines), strings_ + ropes_);
         }
     }
 }
 
-void TestExport::linesRefusedWhereUnsupported()
-{
+void TestExport::linesRefusedWhereUnsupported() {
     interchange::ExportOptions options;
     options.strings = interchange::StringsAs::Lines;
     for (const char* ext : {"stl", "ply", "3ds", "x3d"}) { // (ply-ascii has no lines either)
@@ -394,8 +421,7 @@ void TestExport::linesRefusedWhereUnsupported()
     }
 }
 
-void TestExport::glbIsInMetresAndYUp()
-{
+void TestExport::glbIsInMetresAndYUp() {
     const QString path = tmp_.filePath(QStringLiteral("metres.glb"));
     interchange::ExportOptions options;
     options.strings = interchange::StringsAs::None;
@@ -406,12 +432,12 @@ void TestExport::glbIsInMetresAndYUp()
     // glTF: metres, y up: (x, y, z)_file = (x, z, -y)_document / 1000.
     const Eigen::Vector3d expectedMin(doc.min().x(), doc.min().z(), -doc.max().y());
     const Eigen::Vector3d expectedMax(doc.max().x(), doc.max().z(), -doc.min().y());
-    QVERIFY2((c.bounds.min() * 1000.0 - expectedMin).norm() < 0.5, qPrintable(QString::number(c.bounds.min().y())));
+    QVERIFY2((c.bounds.min() * 1000.0 - expectedMin).norm() < 0.5,
+             qPrintable(QString::number(c.bounds.min().y())));
     QVERIFY((c.bounds.max() * 1000.0 - expectedMax).norm() < 0.5);
 }
 
-void TestExport::scaleOption()
-{
+void TestExport::scaleOption() {
     const QString path = tmp_.filePath(QStringLiteral("scaled.stl"));
     interchange::ExportOptions options;
     options.strings = interchange::StringsAs::None;
@@ -425,31 +451,35 @@ void TestExport::scaleOption()
     QVERIFY2(error.contains(QStringLiteral("scale")), qPrintable(error));
 }
 
-void TestExport::large3dsIsSplit()
-{
+void TestExport::large3dsIsSplit() {
     // 3DS counts vertices with 16 bits: a part with more is split into several meshes.
     model::Document big;
     QString error;
     QVERIFY2(big.load(example(QStringLiteral("large.sculpt")), &error), qPrintable(error));
     qint64 triangles = 0;
-    for (const model::Hoop& hoop : big.hoops()) triangles += big.solid(hoop.id).mesh().triangleCount();
+    for (const model::Hoop& hoop : big.hoops())
+        triangles += big.solid(hoop.id).mesh().triangleCount();
     qint64 strings = 0;
-    for (const model::Stringing& s : big.stringings()) strings += big.strings(s.id).size();
+    for (const model::Stringing& s : big.stringings())
+        strings += big.strings(s.id).size();
     qint64 ropes = 0;
-    for (const model::Hook& hook : big.hooks()) ropes += hook.kind == model::HookKind::Rope ? 1 : 0;
+    for (const model::Hook& hook : big.hooks())
+        ropes += hook.kind == model::HookKind::Rope ? 1 : 0;
     const QString path = tmp_.filePath(QStringLiteral("large.3ds"));
     QVERIFY2(interchange::exportDocument(big, {}, path, &error), qPrintable(error));
     const Counts c = read3ds(path);
     QCOMPARE(c.polys, triangles + (strings + ropes) * qint64(interchange::tubeTriangleCount(6)));
 }
 
-void TestExport::formatFromExtensionAndErrors()
-{
-    QCOMPARE(interchange::formatFromPath(QStringLiteral("/a/b.OBJ")), std::optional(interchange::ExportFormat::Obj));
-    QCOMPARE(interchange::formatFromName(QStringLiteral("gltf")), std::optional(interchange::ExportFormat::Glb));
+void TestExport::formatFromExtensionAndErrors() {
+    QCOMPARE(interchange::formatFromPath(QStringLiteral("/a/b.OBJ")),
+             std::optional(interchange::ExportFormat::Obj));
+    QCOMPARE(interchange::formatFromName(QStringLiteral("gltf")),
+             std::optional(interchange::ExportFormat::Glb));
     QVERIFY(!interchange::formatFromPath(QStringLiteral("/a/b.docx")));
     QString error;
-    QVERIFY(!interchange::exportDocument(doc_, {}, tmp_.filePath(QStringLiteral("x.docx")), &error));
+    QVERIFY(
+        !interchange::exportDocument(doc_, {}, tmp_.filePath(QStringLiteral("x.docx")), &error));
     QVERIFY2(error.contains(QStringLiteral("cannot tell the format")), qPrintable(error));
     QVERIFY(isOneLine(error));
     // A format option overrides the extension.
@@ -467,7 +497,8 @@ void TestExport::formatFromExtensionAndErrors()
     QVERIFY(!interchange::exportDocument(doc_, {}, odd + QStringLiteral("/x.obj"), &error));
     QVERIFY(isOneLine(error));
     QVERIFY(QDir(tmp_.path()).mkpath(QStringLiteral("adir.stl")));
-    QVERIFY(!interchange::exportDocument(doc_, {}, tmp_.filePath(QStringLiteral("adir.stl")), &error));
+    QVERIFY(
+        !interchange::exportDocument(doc_, {}, tmp_.filePath(QStringLiteral("adir.stl")), &error));
     QVERIFY2(error.contains(QStringLiteral("folder")), qPrintable(error));
     // An empty sculpture: nothing to write, said so, no file.
     model::Document empty;
@@ -477,12 +508,12 @@ void TestExport::formatFromExtensionAndErrors()
     QVERIFY(!QFileInfo::exists(nothing));
     options = {};
     options.tubes.sides = 2;
-    QVERIFY(!interchange::exportDocument(doc_, options, tmp_.filePath(QStringLiteral("y.obj")), &error));
+    QVERIFY(!interchange::exportDocument(doc_, options, tmp_.filePath(QStringLiteral("y.obj")),
+                                         &error));
     QVERIFY2(error.contains(QStringLiteral("sides")), qPrintable(error));
 }
 
-void TestExport::overwritesAtomicallyAndLeavesNoTemporaries()
-{
+void TestExport::overwritesAtomicallyAndLeavesNoTemporaries() {
     QTemporaryDir dir;
     const QString path = dir.filePath(QStringLiteral("over.ply"));
     QVERIFY(writeFile(path, "old contents"));
@@ -500,8 +531,7 @@ void TestExport::overwritesAtomicallyAndLeavesNoTemporaries()
     QCOMPARE(readFile(path), before);
 }
 
-void TestExport::documentIsUntouched()
-{
+void TestExport::documentIsUntouched() {
     model::Document doc;
     QString error;
     QVERIFY(doc.load(example(QStringLiteral("gabo_s.sculpt")), &error));
@@ -511,9 +541,12 @@ void TestExport::documentIsUntouched()
     QSignalSpy changed(&doc, &model::Document::hoopGeometryChanged);
     QSignalSpy reset(&doc, &model::Document::documentReset);
     for (const char* ext : {"obj", "stl", "ply", "glb", "3ds", "x3d"})
-        QVERIFY2(interchange::exportDocument(doc, {}, tmp_.filePath(QStringLiteral("untouched.") + QLatin1String(ext)), &error),
-                 qPrintable(error));
-    QVERIFY(!interchange::exportDocument(doc, {}, tmp_.filePath(QStringLiteral("nowhere/x.obj")), &error));
+        QVERIFY2(
+            interchange::exportDocument(
+                doc, {}, tmp_.filePath(QStringLiteral("untouched.") + QLatin1String(ext)), &error),
+            qPrintable(error));
+    QVERIFY(!interchange::exportDocument(doc, {}, tmp_.filePath(QStringLiteral("nowhere/x.obj")),
+                                         &error));
     QCOMPARE(changed.count(), 0);
     QCOMPARE(reset.count(), 0);
     QCOMPARE(doc.undoStack().count(), 0);

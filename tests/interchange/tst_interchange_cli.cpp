@@ -17,14 +17,13 @@ namespace {
 using clitest::Result;
 using clitest::runCli;
 
-QString example(const QString& name)
-{
-    return qEnvironmentVariable("STRINGSCULPT_SOURCE_DIR") + QStringLiteral("/resources/examples/") + name;
+QString example(const QString& name) {
+    return qEnvironmentVariable("STRINGSCULPT_SOURCE_DIR") +
+           QStringLiteral("/resources/examples/") + name;
 }
 
 /// "key: value" from meshinfo's output.
-QString field(const QString& out, const QString& key)
-{
+QString field(const QString& out, const QString& key) {
     const QRegularExpression re(QStringLiteral("^%1: (.*)$").arg(QRegularExpression::escape(key)),
                                 QRegularExpression::MultilineOption);
     const auto m = re.match(out);
@@ -49,8 +48,7 @@ private:
     QTemporaryDir tmp_;
 };
 
-void TestInterchangeCli::helpListsCommands()
-{
+void TestInterchangeCli::helpListsCommands() {
     const Result r = runCli({QStringLiteral("--help")});
     QCOMPARE(r.exitCode, 0);
     QVERIFY(r.out.contains(QStringLiteral("export FILE --out PATH")));
@@ -60,52 +58,69 @@ void TestInterchangeCli::helpListsCommands()
     QVERIFY(isOneLine(usage.err));
 }
 
-void TestInterchangeCli::exportEachFormat_data()
-{
+void TestInterchangeCli::exportEachFormat_data() {
     QTest::addColumn<QString>("example");
     QTest::addColumn<QStringList>("extra");
     QTest::addColumn<QString>("file");
     QTest::newRow("obj") << "hyperboloid.sculpt" << QStringList{} << "h.obj";
     QTest::newRow("obj lines") << "gabo_s.sculpt" << QStringList{"--strings", "lines"} << "g.obj";
-    QTest::newRow("stl --format") << "tensegrity_demo.sculpt" << QStringList{"--format", "stl"} << "t.mesh";
+    QTest::newRow("stl --format") << "tensegrity_demo.sculpt" << QStringList{"--format", "stl"}
+                                  << "t.mesh";
     QTest::newRow("ply none") << "freehand.sculpt" << QStringList{"--strings", "none"} << "f.ply";
     QTest::newRow("glb") << "reversible_pair.sculpt" << QStringList{} << "r.glb";
-    QTest::newRow("3ds scaled") << "stable_hanging_pair.sculpt" << QStringList{"--scale", "0.1"} << "s.3ds";
-    QTest::newRow("x3d") << "cannot_hang_as_drawn.sculpt" << QStringList{"--strings", "tubes"} << "c.x3d";
+    QTest::newRow("3ds scaled") << "stable_hanging_pair.sculpt" << QStringList{"--scale", "0.1"}
+                                << "s.3ds";
+    QTest::newRow("x3d") << "cannot_hang_as_drawn.sculpt" << QStringList{"--strings", "tubes"}
+                         << "c.x3d";
 }
 
-void TestInterchangeCli::exportEachFormat()
-{
+void TestInterchangeCli::exportEachFormat() {
     QFETCH(QString, example);
     QFETCH(QStringList, extra);
     QFETCH(QString, file);
     const QString out = tmp_.filePath(file);
-    const Result r = runCli(QStringList{QStringLiteral("export"), ::example(example), QStringLiteral("--out"), out} + extra);
+    const Result r = runCli(
+        QStringList{QStringLiteral("export"), ::example(example), QStringLiteral("--out"), out} +
+        extra);
     QVERIFY2(r.exitCode == 0, qPrintable(r.err));
     QVERIFY(QFileInfo(out).size() > 100);
-    if (file.endsWith(QLatin1String(".obj"))) QVERIFY(QFileInfo::exists(out.chopped(4) + QStringLiteral(".mtl")));
-    if (extra.contains(QStringLiteral("lines"))) QVERIFY(readFile(out).contains("\nl "));
+    if (file.endsWith(QLatin1String(".obj")))
+        QVERIFY(QFileInfo::exists(out.chopped(4) + QStringLiteral(".mtl")));
+    if (extra.contains(QStringLiteral("lines")))
+        QVERIFY(readFile(out).contains("\nl "));
 }
 
-void TestInterchangeCli::exportErrors_data()
-{
+void TestInterchangeCli::exportErrors_data() {
     QTest::addColumn<QStringList>("args");
     QTest::addColumn<QString>("message");
     const QString sculpt = example(QStringLiteral("hyperboloid.sculpt"));
     const QString out = tmp_.filePath(QStringLiteral("e.obj"));
     QTest::newRow("no --out") << QStringList{"export", sculpt} << "usage";
-    QTest::newRow("unknown format") << QStringList{"export", sculpt, "--out", out, "--format", "docx"} << "unknown format 'docx'";
-    QTest::newRow("unknown extension") << QStringList{"export", sculpt, "--out", tmp_.filePath("e.docx")} << "cannot tell the format";
-    QTest::newRow("lines in stl") << QStringList{"export", sculpt, "--out", tmp_.filePath("e.stl"), "--strings", "lines"} << "cannot hold lines";
-    QTest::newRow("bad strings") << QStringList{"export", sculpt, "--out", out, "--strings", "ropes"} << "tubes, lines or none";
-    QTest::newRow("bad scale") << QStringList{"export", sculpt, "--out", out, "--scale", "-2"} << "positive number";
-    QTest::newRow("missing file") << QStringList{"export", tmp_.filePath("absent.sculpt"), "--out", out} << "absent.sculpt";
-    QTest::newRow("not a sculpture") << QStringList{"export", qEnvironmentVariable("STRINGSCULPT_SOURCE_DIR") + "/README.md", "--out", out}
-                                     << "README.md";
+    QTest::newRow("unknown format")
+        << QStringList{"export", sculpt, "--out", out, "--format", "docx"}
+        << "unknown format 'docx'";
+    QTest::newRow("unknown extension")
+        << QStringList{"export", sculpt, "--out", tmp_.filePath("e.docx")}
+        << "cannot tell the format";
+    QTest::newRow("lines in stl") << QStringList{"export",    sculpt,
+                                                 "--out",     tmp_.filePath("e.stl"),
+                                                 "--strings", "lines"}
+                                  << "cannot hold lines";
+    QTest::newRow("bad strings") << QStringList{"export", sculpt,      "--out",
+                                                out,      "--strings", "ropes"}
+                                 << "tubes, lines or none";
+    QTest::newRow("bad scale") << QStringList{"export", sculpt, "--out", out, "--scale", "-2"}
+                               << "positive number";
+    QTest::newRow("missing file") << QStringList{"export", tmp_.filePath("absent.sculpt"), "--out",
+                                                 out}
+                                  << "absent.sculpt";
+    QTest::newRow("not a sculpture")
+        << QStringList{"export", qEnvironmentVariable("STRINGSCULPT_SOURCE_DIR") + "/README.md",
+                       "--out", out}
+        << "README.md";
 }
 
-void TestInterchangeCli::exportErrors()
-{
+void TestInterchangeCli::exportErrors() {
     QFETCH(QStringList, args);
     QFETCH(QString, message);
     const Result r = runCli(args);
@@ -115,20 +130,21 @@ void TestInterchangeCli::exportErrors()
     QVERIFY(!QFileInfo::exists(tmp_.filePath(QStringLiteral("e.obj"))));
 }
 
-void TestInterchangeCli::exportUnwritableIsFailure()
-{
+void TestInterchangeCli::exportUnwritableIsFailure() {
     const QString out = tmp_.filePath(QStringLiteral("no/such/folder/x.stl"));
-    const Result r = runCli({QStringLiteral("export"), example(QStringLiteral("hyperboloid.sculpt")), QStringLiteral("--out"), out});
+    const Result r =
+        runCli({QStringLiteral("export"), example(QStringLiteral("hyperboloid.sculpt")),
+                QStringLiteral("--out"), out});
     QCOMPARE(r.exitCode, 1);
     QVERIFY2(isOneLine(r.err), qPrintable(r.err));
     QVERIFY(r.err.contains(QStringLiteral("does not exist")));
 }
 
-void TestInterchangeCli::meshinfoOfExportedStl()
-{
+void TestInterchangeCli::meshinfoOfExportedStl() {
     const QString stl = tmp_.filePath(QStringLiteral("info.stl"));
-    Result r = runCli({QStringLiteral("export"), example(QStringLiteral("hyperboloid.sculpt")), QStringLiteral("--out"), stl,
-                       QStringLiteral("--strings"), QStringLiteral("none")});
+    Result r =
+        runCli({QStringLiteral("export"), example(QStringLiteral("hyperboloid.sculpt")),
+                QStringLiteral("--out"), stl, QStringLiteral("--strings"), QStringLiteral("none")});
     QVERIFY2(r.exitCode == 0, qPrintable(r.err));
     r = runCli({QStringLiteral("meshinfo"), stl});
     QVERIFY2(r.exitCode == 0, qPrintable(r.err));
@@ -141,7 +157,8 @@ void TestInterchangeCli::meshinfoOfExportedStl()
     QCOMPARE(field(r.out, QStringLiteral("bounds min (mm)")).split(' ').size(), 3);
 
     // The same file read as centimetres: 1000 times the volume.
-    const Result cm = runCli({QStringLiteral("meshinfo"), stl, QStringLiteral("--units"), QStringLiteral("cm")});
+    const Result cm =
+        runCli({QStringLiteral("meshinfo"), stl, QStringLiteral("--units"), QStringLiteral("cm")});
     QCOMPARE(cm.exitCode, 0);
     const double volumeCm = field(cm.out, QStringLiteral("volume (mm^3)")).toDouble();
     QVERIFY2(std::abs(volumeCm / volume - 1000.0) < 0.01, qPrintable(cm.out));
@@ -151,11 +168,11 @@ void TestInterchangeCli::meshinfoOfExportedStl()
     QVERIFY(writeFile(open, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"));
     const Result o = runCli({QStringLiteral("meshinfo"), open});
     QCOMPARE(o.exitCode, 0);
-    QVERIFY2(field(o.out, QStringLiteral("closed")).startsWith(QStringLiteral("no (3 open edges")), qPrintable(o.out));
+    QVERIFY2(field(o.out, QStringLiteral("closed")).startsWith(QStringLiteral("no (3 open edges")),
+             qPrintable(o.out));
 }
 
-void TestInterchangeCli::meshinfoUnitsAndErrors()
-{
+void TestInterchangeCli::meshinfoUnitsAndErrors() {
     Result r = runCli({QStringLiteral("meshinfo"), tmp_.filePath(QStringLiteral("absent.stl"))});
     QCOMPARE(r.exitCode, 2);
     QVERIFY(isOneLine(r.err));
@@ -163,7 +180,8 @@ void TestInterchangeCli::meshinfoUnitsAndErrors()
     r = runCli({QStringLiteral("meshinfo"), example(QStringLiteral("hyperboloid.sculpt"))});
     QCOMPARE(r.exitCode, 2);
     QVERIFY2(isOneLine(r.err), qPrintable(r.err));
-    r = runCli({QStringLiteral("meshinfo"), tmp_.filePath(QStringLiteral("x.stl")), QStringLiteral("--units"), QStringLiteral("parsec")});
+    r = runCli({QStringLiteral("meshinfo"), tmp_.filePath(QStringLiteral("x.stl")),
+                QStringLiteral("--units"), QStringLiteral("parsec")});
     QCOMPARE(r.exitCode, 2);
     QVERIFY(r.err.contains(QStringLiteral("mm, cm, m or in")));
     r = runCli({QStringLiteral("meshinfo")});

@@ -21,8 +21,8 @@ using namespace testsupport;
 namespace {
 
 /// One torus (200 mm circle swept with a 20 mm round profile), moved off the origin.
-model::HoopId addTorus(model::DocumentData& data, const model::Vec3& position = model::Vec3(30, -20, 150))
-{
+model::HoopId addTorus(model::DocumentData& data,
+                       const model::Vec3& position = model::Vec3(30, -20, 150)) {
     model::Hoop hoop;
     hoop.id = model::HoopId(data.nextId++);
     hoop.name = QStringLiteral("Torus");
@@ -33,7 +33,8 @@ model::HoopId addTorus(model::DocumentData& data, const model::Vec3& position = 
     hoop.shape.profile.segments = 16;
     hoop.shape.sweep.chordTolerance = 0.5;
     hoop.pose.position = position;
-    hoop.pose.rotation = Eigen::Quaterniond(Eigen::AngleAxisd(0.4, model::Vec3(1, 0.5, 0).normalized()));
+    hoop.pose.rotation =
+        Eigen::Quaterniond(Eigen::AngleAxisd(0.4, model::Vec3(1, 0.5, 0).normalized()));
     hoop.colour = QColor(200, 40, 30);
     data.hoops.push_back(hoop);
     return hoop.id;
@@ -44,10 +45,10 @@ const char* kTetraVertices = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n";
 const char* kTetraFaces[4] = {"f 1 3 2\n", "f 1 2 4\n", "f 1 4 3\n", "f 2 3 4\n"};
 const char* kTetraFacesReversed[4] = {"f 1 2 3\n", "f 1 4 2\n", "f 1 3 4\n", "f 2 4 3\n"};
 
-QByteArray tetra(int faces = 4, bool reversed = false, int flipOne = -1)
-{
+QByteArray tetra(int faces = 4, bool reversed = false, int flipOne = -1) {
     QByteArray obj = kTetraVertices;
-    for (int f = 0; f < faces; ++f) obj += (reversed != (f == flipOne)) ? kTetraFacesReversed[f] : kTetraFaces[f];
+    for (int f = 0; f < faces; ++f)
+        obj += (reversed != (f == flipOne)) ? kTetraFacesReversed[f] : kTetraFaces[f];
     return obj;
 }
 
@@ -89,38 +90,46 @@ private:
     model::Document torus_;
 };
 
-void TestReader::initTestCase()
-{
+void TestReader::initTestCase() {
     QVERIFY(tmp_.isValid());
     model::DocumentData data;
     const model::HoopId id = addTorus(data);
     torus_.reset(data);
     torusVolume_ = torus_.solid(id).massProperties(1.0).volume;
     const double exact = M_PI * 10.0 * 10.0 * 2.0 * M_PI * 100.0; // pi r^2 * 2 pi R
-    QVERIFY2(std::abs(torusVolume_ - exact) < 0.01 * exact, qPrintable(QString::number(torusVolume_)));
+    QVERIFY2(std::abs(torusVolume_ - exact) < 0.01 * exact,
+             qPrintable(QString::number(torusVolume_)));
 }
 
-void TestReader::roundTripTorus_data()
-{
+void TestReader::roundTripTorus_data() {
     QTest::addColumn<QString>("extension");
     QTest::addColumn<QString>("units");
-    QTest::newRow("obj") << "obj" << "mm";
-    QTest::newRow("stl") << "stl" << "mm";
-    QTest::newRow("ply") << "ply" << "mm";
-    QTest::newRow("ply-ascii") << "ply-ascii" << "mm";
-    QTest::newRow("glb (metres)") << "glb" << "m";
-    QTest::newRow("3ds") << "3ds" << "mm";
-    QTest::newRow("x3d") << "x3d" << "mm";
+    QTest::newRow("obj") << "obj"
+                         << "mm";
+    QTest::newRow("stl") << "stl"
+                         << "mm";
+    QTest::newRow("ply") << "ply"
+                         << "mm";
+    QTest::newRow("ply-ascii") << "ply-ascii"
+                               << "mm";
+    QTest::newRow("glb (metres)") << "glb"
+                                  << "m";
+    QTest::newRow("3ds") << "3ds"
+                         << "mm";
+    QTest::newRow("x3d") << "x3d"
+                         << "mm";
 }
 
-void TestReader::roundTripTorus()
-{
+void TestReader::roundTripTorus() {
     QFETCH(QString, extension);
     QFETCH(QString, units);
     interchange::ExportOptions options;
     options.format = interchange::formatFromName(extension);
-    if (extension == QLatin1String("ply-ascii")) extension = QStringLiteral("ply");
-    const QString path = tmp_.filePath(QStringLiteral("torus_%1.%2").arg(QString::fromLatin1(QTest::currentDataTag()).left(3), extension));
+    if (extension == QLatin1String("ply-ascii"))
+        extension = QStringLiteral("ply");
+    const QString path =
+        tmp_.filePath(QStringLiteral("torus_%1.%2")
+                          .arg(QString::fromLatin1(QTest::currentDataTag()).left(3), extension));
     options.strings = interchange::StringsAs::None;
     QString error;
     QVERIFY2(interchange::exportDocument(torus_, options, path, &error), qPrintable(error));
@@ -142,23 +151,25 @@ void TestReader::roundTripTorus()
                                    result->mesh.positions[3 * v + 2]));
     const Eigen::AlignedBox3d expected = torus_.bounds();
     QVERIFY2((box.center() - expected.center()).norm() < 1.0,
-             qPrintable(QStringLiteral("centre %1 %2 %3").arg(box.center().x()).arg(box.center().y()).arg(box.center().z())));
+             qPrintable(QStringLiteral("centre %1 %2 %3")
+                            .arg(box.center().x())
+                            .arg(box.center().y())
+                            .arg(box.center().z())));
     QCOMPARE(result->mesh.normals.size(), result->mesh.positions.size());
     QCOMPARE(result->mesh.uv.size(), result->mesh.vertexCount() * 2);
 
     // The same bytes through the memory entry point (the fuzz target's path).
     const QByteArray bytes = readFile(path);
     if (extension != QLatin1String("obj")) { // OBJ's MTL is a side file
-        const auto fromMemory = interchange::readMeshFromMemory(bytes.constData(), bytes.size(),
-                                                                extension.toLatin1().constData(), read, &error);
+        const auto fromMemory = interchange::readMeshFromMemory(
+            bytes.constData(), bytes.size(), extension.toLatin1().constData(), read, &error);
         QVERIFY2(fromMemory, qPrintable(error));
         QCOMPARE(fromMemory->triangleCount, result->triangleCount);
         QVERIFY(std::abs(fromMemory->volumeMm3 - result->volumeMm3) < 1e-6 * result->volumeMm3);
     }
 }
 
-void TestReader::tubeIsClosed()
-{
+void TestReader::tubeIsClosed() {
     sweep::TriangleMesh mesh;
     interchange::appendTube(mesh, Eigen::Vector3d(1, 2, 3), Eigen::Vector3d(11, 2, 3), 0.5, 6);
     QCOMPARE(mesh.vertexCount(), interchange::tubeVertexCount(6));
@@ -167,12 +178,12 @@ void TestReader::tubeIsClosed()
     QVERIFY(t.closed());
     QVERIFY(t.consistentlyOriented());
     QCOMPARE(t.weldedVertexCount, std::size_t(12));
-    const double hexagon = 3.0 * std::sqrt(3.0) / 2.0 * 0.25; // area of a regular hexagon of radius 0.5
+    const double hexagon =
+        3.0 * std::sqrt(3.0) / 2.0 * 0.25; // area of a regular hexagon of radius 0.5
     QVERIFY(std::abs(sweep::computeMassProperties(mesh, 1.0).volume - hexagon * 10.0) < 1e-4);
 }
 
-void TestReader::tetraVolumeAndUnits()
-{
+void TestReader::tetraVolumeAndUnits() {
     const QString path = tmp_.filePath(QStringLiteral("tetra.obj"));
     QVERIFY(writeFile(path, tetra()));
     QString error;
@@ -187,7 +198,8 @@ void TestReader::tetraVolumeAndUnits()
         options.units = *interchange::lengthUnitFromName(QString::fromLatin1(name));
         auto r = interchange::readMesh(path, options, &error);
         QVERIFY2(r, qPrintable(error));
-        QVERIFY(std::abs(r->volumeMm3 - factor * factor * factor / 6.0) < 1e-6 * factor * factor * factor);
+        QVERIFY(std::abs(r->volumeMm3 - factor * factor * factor / 6.0) <
+                1e-6 * factor * factor * factor);
     }
     options.scale = 2.0; // explicit factor wins over units
     auto r = interchange::readMesh(path, options, &error);
@@ -195,8 +207,7 @@ void TestReader::tetraVolumeAndUnits()
     QVERIFY(!interchange::lengthUnitFromName(QStringLiteral("furlong")));
 }
 
-void TestReader::openMeshIsReported()
-{
+void TestReader::openMeshIsReported() {
     const QString path = tmp_.filePath(QStringLiteral("open.obj"));
     QVERIFY(writeFile(path, tetra(3)));
     QString error;
@@ -205,8 +216,7 @@ void TestReader::openMeshIsReported()
     QVERIFY(isOneLine(error));
 }
 
-void TestReader::openMeshAllowed()
-{
+void TestReader::openMeshAllowed() {
     const QString path = tmp_.filePath(QStringLiteral("open.obj"));
     QVERIFY(writeFile(path, tetra(3)));
     interchange::ReadMeshOptions options;
@@ -219,8 +229,7 @@ void TestReader::openMeshAllowed()
     QCOMPARE(r->volumeMm3, 0.0);
 }
 
-void TestReader::scaledPreviewEqualsReadInUnit()
-{
+void TestReader::scaledPreviewEqualsReadInUnit() {
     // File -> Import Mesh... reads once in mm and scales to the unit the user picks.
     const QString path = tmp_.filePath(QStringLiteral("tetra.obj"));
     QVERIFY(writeFile(path, tetra()));
@@ -232,11 +241,13 @@ void TestReader::scaledPreviewEqualsReadInUnit()
     options.units = interchange::LengthUnit::Inch;
     const auto direct = interchange::readMesh(path, options, &error);
     QVERIFY2(direct, qPrintable(error));
-    interchange::scaleMeshRead(*preview, interchange::millimetresPer(interchange::LengthUnit::Inch));
+    interchange::scaleMeshRead(*preview,
+                               interchange::millimetresPer(interchange::LengthUnit::Inch));
     QCOMPARE(preview->mesh.positions.size(), direct->mesh.positions.size());
     for (std::size_t i = 0; i < direct->mesh.positions.size(); ++i)
         QVERIFY(std::abs(preview->mesh.positions[i] - direct->mesh.positions[i]) <= 1e-5f * 25.4f);
-    QVERIFY(std::abs(preview->volumeMm3 - direct->volumeMm3) < 1e-6 * direct->volumeMm3); // float positions
+    QVERIFY(std::abs(preview->volumeMm3 - direct->volumeMm3) <
+            1e-6 * direct->volumeMm3);   // float positions
     QVERIFY(direct->volumeMm3 > 2000.0); // 25.4^3 / 6
     const double before = preview->volumeMm3;
     interchange::scaleMeshRead(*preview, -1.0); // ignored, as is NaN
@@ -244,13 +255,13 @@ void TestReader::scaledPreviewEqualsReadInUnit()
     QCOMPARE(preview->volumeMm3, before);
 }
 
-void TestReader::solidProblemMatchesTheRefusal()
-{
+void TestReader::solidProblemMatchesTheRefusal() {
     struct Case {
         QByteArray obj;
         const char* name;
     };
-    const Case cases[] = {{tetra(3), "open.obj"}, {tetra(4, false, 2), "mixed.obj"}, {tetra(), "tetra.obj"}};
+    const Case cases[] = {
+        {tetra(3), "open.obj"}, {tetra(4, false, 2), "mixed.obj"}, {tetra(), "tetra.obj"}};
     for (const Case& c : cases) {
         const QString path = tmp_.filePath(QString::fromLatin1(c.name));
         QVERIFY(writeFile(path, c.obj));
@@ -265,18 +276,19 @@ void TestReader::solidProblemMatchesTheRefusal()
         const QString problem = interchange::solidProblem(*described);
         QCOMPARE(read, problem.isEmpty()); // empty exactly when it reads
         QCOMPARE(read, refusal.isEmpty());
-        QVERIFY2(refusal == path + QStringLiteral(": ") + problem || read, qPrintable(refusal + " / " + problem));
+        QVERIFY2(refusal == path + QStringLiteral(": ") + problem || read,
+                 qPrintable(refusal + " / " + problem));
     }
 }
 
-void TestReader::sharedVerticesAreJoined()
-{
+void TestReader::sharedVerticesAreJoined() {
     // Assimp's OBJ reader hands over one vertex per face corner; corners that repeat a vertex bit
     // for bit (position, normal, uv) are one again. A smooth tetrahedron with one normal per
     // vertex: 4 vertices, not 12.
-    const QByteArray obj = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n"
-                           "vn -1 -1 -1\nvn 1 0 0\nvn 0 1 0\nvn 0 0 1\n"
-                           "f 1//1 3//3 2//2\nf 1//1 2//2 4//4\nf 1//1 4//4 3//3\nf 2//2 3//3 4//4\n";
+    const QByteArray obj =
+        "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n"
+        "vn -1 -1 -1\nvn 1 0 0\nvn 0 1 0\nvn 0 0 1\n"
+        "f 1//1 3//3 2//2\nf 1//1 2//2 4//4\nf 1//1 4//4 3//3\nf 2//2 3//3 4//4\n";
     const QString path = tmp_.filePath(QStringLiteral("smooth.obj"));
     QVERIFY(writeFile(path, obj));
     QString error;
@@ -295,15 +307,18 @@ void TestReader::sharedVerticesAreJoined()
     QCOMPARE(f->mesh.vertexCount(), std::size_t(12));
 }
 
-void TestReader::joinFallsBackToPositions()
-{
+void TestReader::joinFallsBackToPositions() {
     // A soup of 2 triangles x 6 faces of a cube, each corner with its face's normal: 36 corners,
     // 24 distinct with normals, 8 positions.
     sweep::TriangleMesh cube;
-    const int faces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-    auto corner = [](int i) { return Eigen::Vector3f(float(i & 1), float((i >> 1) & 1), float((i >> 2) & 1)); };
+    const int faces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                             {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+    auto corner = [](int i) {
+        return Eigen::Vector3f(float(i & 1), float((i >> 1) & 1), float((i >> 2) & 1));
+    };
     for (const auto& q : faces) {
-        const Eigen::Vector3f n = (corner(q[1]) - corner(q[0])).cross(corner(q[2]) - corner(q[0])).normalized();
+        const Eigen::Vector3f n =
+            (corner(q[1]) - corner(q[0])).cross(corner(q[2]) - corner(q[0])).normalized();
         for (int t : {0, 1, 2, 0, 2, 3}) {
             const Eigen::Vector3f p = corner(q[t]);
             cube.positions.insert(cube.positions.end(), {p.x(), p.y(), p.z()});
@@ -335,11 +350,11 @@ void TestReader::joinFallsBackToPositions()
     const interchange::MeshTopology t = interchange::checkTopology(byPosition);
     QVERIFY(t.closed());
     QVERIFY(t.consistentlyOriented());
-    for (std::uint32_t i : byPosition.indices) QVERIFY(i < 8);
+    for (std::uint32_t i : byPosition.indices)
+        QVERIFY(i < 8);
 }
 
-void TestReader::insideOutIsFlipped()
-{
+void TestReader::insideOutIsFlipped() {
     const QString path = tmp_.filePath(QStringLiteral("inside_out.obj"));
     QVERIFY(writeFile(path, tetra(4, true)));
     QString error;
@@ -351,18 +366,17 @@ void TestReader::insideOutIsFlipped()
     QVERIFY(sweep::computeMassProperties(r->mesh, 1.0).volume > 0.0);
 }
 
-void TestReader::inconsistentOrientationIsReported()
-{
+void TestReader::inconsistentOrientationIsReported() {
     const QString path = tmp_.filePath(QStringLiteral("mixed.obj"));
     QVERIFY(writeFile(path, tetra(4, false, 2)));
     QString error;
     QVERIFY(!interchange::readMesh(path, {}, &error));
-    QVERIFY2(error.contains(QStringLiteral("not consistently oriented: 3 edges")), qPrintable(error));
+    QVERIFY2(error.contains(QStringLiteral("not consistently oriented: 3 edges")),
+             qPrintable(error));
     QVERIFY(isOneLine(error));
 }
 
-void TestReader::truncatedObj()
-{
+void TestReader::truncatedObj() {
     const QString full = tmp_.filePath(QStringLiteral("whole.obj"));
     interchange::ExportOptions options;
     options.strings = interchange::StringsAs::None;
@@ -380,8 +394,7 @@ void TestReader::truncatedObj()
     }
 }
 
-void TestReader::nonFiniteVertices_data()
-{
+void TestReader::nonFiniteVertices_data() {
     QTest::addColumn<QByteArray>("obj");
     QByteArray nan = tetra();
     nan.replace("v 1 0 0", "v nan 0 0");
@@ -394,8 +407,7 @@ void TestReader::nonFiniteVertices_data()
     QTest::newRow("overflow") << overflow;
 }
 
-void TestReader::nonFiniteVertices()
-{
+void TestReader::nonFiniteVertices() {
     QFETCH(QByteArray, obj);
     const QString path = tmp_.filePath(QStringLiteral("nan.obj"));
     QVERIFY(writeFile(path, obj));
@@ -405,20 +417,19 @@ void TestReader::nonFiniteVertices()
     QVERIFY(isOneLine(error));
 }
 
-void TestReader::objWithMissingMtlLoadsWithWarning()
-{
+void TestReader::objWithMissingMtlLoadsWithWarning() {
     const QString path = tmp_.filePath(QStringLiteral("with_mtl.obj"));
     QVERIFY(writeFile(path, "mtllib nowhere.mtl\nusemtl red\n" + tetra()));
     QString error;
     const auto r = interchange::readMesh(path, {}, &error);
     QVERIFY2(r, qPrintable(error));
     QVERIFY(r->closed);
-    QVERIFY2(r->warnings.join(' ').contains(QStringLiteral("material library 'nowhere.mtl' not found")),
-             qPrintable(r->warnings.join(' ')));
+    QVERIFY2(
+        r->warnings.join(' ').contains(QStringLiteral("material library 'nowhere.mtl' not found")),
+        qPrintable(r->warnings.join(' ')));
 }
 
-void TestReader::stlClaimingHugeTriangleCount()
-{
+void TestReader::stlClaimingHugeTriangleCount() {
     QByteArray stl(80, 'x');
     const quint32 count = 1u << 27; // 134 217 728 triangles: 6.4 GB of facets claimed
     stl.append(reinterpret_cast<const char*>(&count), 4);
@@ -434,25 +445,30 @@ void TestReader::stlClaimingHugeTriangleCount()
     QVERIFY2(error.contains(QStringLiteral("claims")), qPrintable(error));
 }
 
-void TestReader::headersClaimingHugeCounts_data()
-{
+void TestReader::headersClaimingHugeCounts_data() {
     // Tiny files whose headers declare a billion vertices: Assimp would reserve gigabytes for them.
     QTest::addColumn<QByteArray>("bytes");
     QTest::addColumn<QString>("extension");
     QTest::addColumn<QString>("message");
-    const QByteArray plyHeader = "element vertex 1000000000\nproperty float x\nproperty float y\nproperty float z\n"
-                                 "element face 1\nproperty list uchar int vertex_index\nend_header\n";
-    QTest::newRow("binary ply") << QByteArray("ply\nformat binary_little_endian 1.0\n" + plyHeader + QByteArray(16, '\0'))
-                                << "ply" << "over the limit";
-    QByteArray small = "ply\nformat ascii 1.0\nelement vertex 5000\nproperty float x\nproperty float y\nproperty float z\n"
+    const QByteArray plyHeader =
+        "element vertex 1000000000\nproperty float x\nproperty float y\nproperty float z\n"
+        "element face 1\nproperty list uchar int vertex_index\nend_header\n";
+    QTest::newRow("binary ply") << QByteArray("ply\nformat binary_little_endian 1.0\n" + plyHeader +
+                                              QByteArray(16, '\0'))
+                                << "ply"
+                                << "over the limit";
+    QByteArray small = "ply\nformat ascii 1.0\nelement vertex 5000\nproperty float x\nproperty "
+                       "float y\nproperty float z\n"
                        "element face 1\nproperty list uchar int vertex_index\nend_header\n0 0 0\n";
-    QTest::newRow("ascii ply, short") << small << "ply" << "more data";
-    QTest::newRow("off") << QByteArray("OFF\n1000000000 1000000000 0\n0 0 0\n") << "off" << "over the limit";
-    QTest::newRow("off, short") << QByteArray("OFF\n# c\n400 10 0\n0 0 0\n") << "off" << "more than the file";
+    QTest::newRow("ascii ply, short") << small << "ply"
+                                      << "more data";
+    QTest::newRow("off") << QByteArray("OFF\n1000000000 1000000000 0\n0 0 0\n") << "off"
+                         << "over the limit";
+    QTest::newRow("off, short") << QByteArray("OFF\n# c\n400 10 0\n0 0 0\n") << "off"
+                                << "more than the file";
 }
 
-void TestReader::headersClaimingHugeCounts()
-{
+void TestReader::headersClaimingHugeCounts() {
     QFETCH(QByteArray, bytes);
     QFETCH(QString, extension);
     QFETCH(QString, message);
@@ -464,16 +480,17 @@ void TestReader::headersClaimingHugeCounts()
     QVERIFY(!interchange::readMesh(path, {}, &error));
     QVERIFY2(error.contains(message), qPrintable(error));
     QVERIFY(isOneLine(error));
-    QVERIFY(!interchange::readMeshFromMemory(bytes.constData(), bytes.size(), extension.toLatin1().constData(), {}, &error));
+    QVERIFY(!interchange::readMeshFromMemory(bytes.constData(), bytes.size(),
+                                             extension.toLatin1().constData(), {}, &error));
     QVERIFY2(error.contains(message), qPrintable(error));
     QVERIFY(!interchange::readMeshFromMemory(bytes.constData(), bytes.size(), "", {}, &error));
     QVERIFY(timer.elapsed() < 5000);
 }
 
-void TestReader::onlyKnownFormatsUnlessAsked()
-{
+void TestReader::onlyKnownFormatsUnlessAsked() {
     // An ASCII OFF tetrahedron: a format on the list, read by name and by content.
-    const QByteArray off = "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
+    const QByteArray off =
+        "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
     QString error;
     auto r = interchange::readMeshFromMemory(off.constData(), off.size(), "off", {}, &error);
     QVERIFY2(r && r->closed && std::abs(r->volumeMm3 - 1.0 / 6.0) < 1e-6, qPrintable(error));
@@ -487,15 +504,15 @@ void TestReader::onlyKnownFormatsUnlessAsked()
     any.anyFormat = true;
     error.clear();
     if (!interchange::readMesh(path, any, &error)) // Assimp's NFF reader decides; never the list
-        QVERIFY2(!error.contains(QStringLiteral("not a mesh format read here")) && isOneLine(error), qPrintable(error));
+        QVERIFY2(!error.contains(QStringLiteral("not a mesh format read here")) && isOneLine(error),
+                 qPrintable(error));
     const QString objNamed = tmp_.filePath(QStringLiteral("tetra_no_extension"));
     QVERIFY(writeFile(objNamed, tetra()));
     r = interchange::readMesh(objNamed, {}, &error); // no extension: the enabled importers sniff it
     QVERIFY2(r && r->triangleCount == 4, qPrintable(error));
 }
 
-void TestReader::emptyAndMissingFiles()
-{
+void TestReader::emptyAndMissingFiles() {
     const QString empty = tmp_.filePath(QStringLiteral("empty.obj"));
     QVERIFY(writeFile(empty, {}));
     QString error;
@@ -509,8 +526,7 @@ void TestReader::emptyAndMissingFiles()
     QVERIFY(error.contains(QStringLiteral("empty")));
 }
 
-void TestReader::nonMeshFile()
-{
+void TestReader::nonMeshFile() {
     const QString sculpt = qEnvironmentVariable("STRINGSCULPT_SOURCE_DIR") +
                            QStringLiteral("/resources/examples/hyperboloid.sculpt");
     QVERIFY(QFileInfo::exists(sculpt));
@@ -524,8 +540,7 @@ void TestReader::nonMeshFile()
     QVERIFY2(isOneLine(error), qPrintable(error));
 }
 
-void TestReader::limits()
-{
+void TestReader::limits() {
     const QString path = tmp_.filePath(QStringLiteral("tetra.obj"));
     QVERIFY(writeFile(path, tetra()));
     interchange::ReadMeshOptions options;
@@ -538,33 +553,39 @@ void TestReader::limits()
     QVERIFY(!interchange::readMesh(path, options, &error));
     QVERIFY2(error.contains(QStringLiteral("more than 3 triangles")), qPrintable(error));
     const QByteArray bytes = tetra();
-    QVERIFY(!interchange::readMeshFromMemory(bytes.constData(), bytes.size(), "obj", options, &error));
+    QVERIFY(
+        !interchange::readMeshFromMemory(bytes.constData(), bytes.size(), "obj", options, &error));
 }
 
-void TestReader::randomBytesNeverCrash()
-{
+void TestReader::randomBytesNeverCrash() {
     QRandomGenerator random(8);
     const char* hints[] = {"obj", "stl", "ply", "glb", "gltf", "3ds", "dae", "x3d", "off", ""};
     for (int round = 0; round < 20; ++round) {
         QByteArray bytes(64 + static_cast<int>(random.bounded(4000)), '\0');
-        for (char& c : bytes) c = static_cast<char>(random.bounded(256));
-        if (round % 4 == 1) bytes.replace(0, 5, "solid");
-        if (round % 4 == 2) bytes.replace(0, 4, "ply\n");
-        if (round % 4 == 3) bytes.replace(0, 4, "glTF");
+        for (char& c : bytes)
+            c = static_cast<char>(random.bounded(256));
+        if (round % 4 == 1)
+            bytes.replace(0, 5, "solid");
+        if (round % 4 == 2)
+            bytes.replace(0, 4, "ply\n");
+        if (round % 4 == 3)
+            bytes.replace(0, 4, "glTF");
         for (const char* hint : hints) {
             QString error;
-            const auto r = interchange::readMeshFromMemory(bytes.constData(), bytes.size(), hint, {}, &error);
+            const auto r =
+                interchange::readMeshFromMemory(bytes.constData(), bytes.size(), hint, {}, &error);
             QVERIFY(r || isOneLine(error));
         }
     }
 }
 
-void TestReader::fuzzSeedsReadOrFailWithAReason()
-{
+void TestReader::fuzzSeedsReadOrFailWithAReason() {
     // Every seed and finding of fuzz_mesh (first byte: the format hint, as in fuzz_mesh.cpp), in
     // the normal build: each reads, or fails with a reason; the PLY leak finding among them.
-    const char* const hints[] = {"obj", "stl", "ply", "off", "3ds", "glb", "gltf", "dae", "x3d", ""};
-    const QDir dir(qEnvironmentVariable("STRINGSCULPT_SOURCE_DIR") + QStringLiteral("/tests/fuzz/corpus/fuzz_mesh"));
+    const char* const hints[] = {"obj", "stl",  "ply", "off", "3ds",
+                                 "glb", "gltf", "dae", "x3d", ""};
+    const QDir dir(qEnvironmentVariable("STRINGSCULPT_SOURCE_DIR") +
+                   QStringLiteral("/tests/fuzz/corpus/fuzz_mesh"));
     const QStringList seeds = dir.entryList(QDir::Files);
     QVERIFY2(seeds.size() >= 10, qPrintable(dir.path()));
     QVERIFY(seeds.contains(QStringLiteral("finding_ply_leak.seed")));
@@ -578,8 +599,9 @@ void TestReader::fuzzSeedsReadOrFailWithAReason()
         interchange::ReadMeshOptions options;
         options.allowOpen = (first / 10) % 2 == 1;
         QString error;
-        const auto result = interchange::readMeshFromMemory(bytes.constData() + 1, std::size_t(bytes.size() - 1),
-                                                            hints[first % 10], options, &error);
+        const auto result =
+            interchange::readMeshFromMemory(bytes.constData() + 1, std::size_t(bytes.size() - 1),
+                                            hints[first % 10], options, &error);
         if (!result) {
             QVERIFY2(!error.isEmpty(), qPrintable(name));
             continue;

@@ -17,10 +17,12 @@
 
 namespace testdocs {
 
-inline QByteArray bytes(const model::Document& document) { return model::SculptFile::write(document.data()); }
+inline QByteArray bytes(const model::Document& document) {
+    return model::SculptFile::write(document.data());
+}
 
-inline model::Hoop circleHoop(double diameter, const model::Vec3& position, const QColor& colour = QColor("#3366cc"))
-{
+inline model::Hoop circleHoop(double diameter, const model::Vec3& position,
+                              const QColor& colour = QColor("#3366cc")) {
     model::Hoop hoop;
     hoop.name = QStringLiteral("Ring %1").arg(diameter);
     hoop.shape.curve.kind = sweep::CurveSpec::Kind::Circle;
@@ -40,17 +42,14 @@ struct Sample {
     std::vector<model::HookId> hooks;
 };
 
-template <class Command, class... Args>
-Command* push(model::Document& document, Args&&... args)
-{
+template <class Command, class... Args> Command* push(model::Document& document, Args&&... args) {
     auto* command = new Command(document, std::forward<Args>(args)...);
     document.undoStack().push(command);
     return command;
 }
 
-inline model::SectorId addSector(model::Document& d, model::HoopId hoop, int holes, double start = 0.0,
-                                 double end = 0.0)
-{
+inline model::SectorId addSector(model::Document& d, model::HoopId hoop, int holes,
+                                 double start = 0.0, double end = 0.0) {
     model::Sector sector;
     sector.hoop = hoop;
     sector.anchorCount = holes;
@@ -60,8 +59,8 @@ inline model::SectorId addSector(model::Document& d, model::HoopId hoop, int hol
 }
 
 inline model::StringingId addStringing(model::Document& d, model::SectorId from, model::SectorId to,
-                                       const QString& pattern = "basic", QMap<QString, int> parameters = {})
-{
+                                       const QString& pattern = "basic",
+                                       QMap<QString, int> parameters = {}) {
     model::Stringing s;
     s.from = from;
     s.to = to;
@@ -70,12 +69,14 @@ inline model::StringingId addStringing(model::Document& d, model::SectorId from,
 }
 
 /// Three stacked rings (A, B, C in order of addition), A-B and B-C strung, A hung from two hooks.
-inline Sample buildSample(model::Document& d)
-{
+inline Sample buildSample(model::Document& d) {
     Sample s;
-    s.hoops.push_back(push<model::AddHoopCommand>(d, circleHoop(300, {0, 0, 600}, QColor("#cc3333")))->hoopId());
-    s.hoops.push_back(push<model::AddHoopCommand>(d, circleHoop(200, {0, 0, 400}, QColor("#33cc33")))->hoopId());
-    s.hoops.push_back(push<model::AddHoopCommand>(d, circleHoop(250, {0, 0, 200}, QColor("#3333cc")))->hoopId());
+    s.hoops.push_back(
+        push<model::AddHoopCommand>(d, circleHoop(300, {0, 0, 600}, QColor("#cc3333")))->hoopId());
+    s.hoops.push_back(
+        push<model::AddHoopCommand>(d, circleHoop(200, {0, 0, 400}, QColor("#33cc33")))->hoopId());
+    s.hoops.push_back(
+        push<model::AddHoopCommand>(d, circleHoop(250, {0, 0, 200}, QColor("#3333cc")))->hoopId());
     s.sectors.push_back(addSector(d, s.hoops[0], 12));
     s.sectors.push_back(addSector(d, s.hoops[1], 12));
     s.sectors.push_back(addSector(d, s.hoops[1], 8, 0.25, 0.75));
@@ -94,28 +95,30 @@ inline Sample buildSample(model::Document& d)
 }
 
 /// Splits "hoops[2].profile.width" into {"hoops", 2, "profile", "width"} (ints as strings).
-inline QStringList pathParts(const QString& path)
-{
+inline QStringList pathParts(const QString& path) {
     QStringList parts;
     for (const QString& piece : path.split('.')) {
-        const QRegularExpressionMatch m = QRegularExpression(R"(^([^\[]+)((\[\d+\])*)$)").match(piece);
+        const QRegularExpressionMatch m =
+            QRegularExpression(R"(^([^\[]+)((\[\d+\])*)$)").match(piece);
         parts << m.captured(1);
-        for (const QRegularExpressionMatch& index : QRegularExpression(R"(\[(\d+)\])").globalMatch(m.captured(2)))
+        for (const QRegularExpressionMatch& index :
+             QRegularExpression(R"(\[(\d+)\])").globalMatch(m.captured(2)))
             parts << "#" + index.captured(1);
     }
     return parts;
 }
 
 /// Sets (or, with an undefined value, removes) the value at `parts` inside `root`.
-inline QJsonValue edited(const QJsonValue& root, QStringList parts, const QJsonValue& value)
-{
+inline QJsonValue edited(const QJsonValue& root, QStringList parts, const QJsonValue& value) {
     const QString head = parts.takeFirst();
     if (head.startsWith('#')) {
         QJsonArray array = root.toArray();
         const int i = head.mid(1).toInt();
         if (parts.isEmpty()) {
-            if (value.isUndefined()) array.removeAt(i);
-            else array[i] = value;
+            if (value.isUndefined())
+                array.removeAt(i);
+            else
+                array[i] = value;
         } else {
             array[i] = edited(array[i], parts, value);
         }
@@ -123,22 +126,22 @@ inline QJsonValue edited(const QJsonValue& root, QStringList parts, const QJsonV
     }
     QJsonObject object = root.toObject();
     if (parts.isEmpty()) {
-        if (value.isUndefined()) object.remove(head);
-        else object[head] = value;
+        if (value.isUndefined())
+            object.remove(head);
+        else
+            object[head] = value;
     } else {
         object[head] = edited(object[head], parts, value);
     }
     return object;
 }
 
-inline QByteArray withValue(const QByteArray& json, const QString& path, const QJsonValue& value)
-{
+inline QByteArray withValue(const QByteArray& json, const QString& path, const QJsonValue& value) {
     const QJsonValue root = QJsonDocument::fromJson(json).object();
     return QJsonDocument(edited(root, pathParts(path), value).toObject()).toJson();
 }
 
-inline QByteArray withoutField(const QByteArray& json, const QString& path)
-{
+inline QByteArray withoutField(const QByteArray& json, const QString& path) {
     return withValue(json, path, QJsonValue(QJsonValue::Undefined));
 }
 

@@ -23,18 +23,16 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
-template <class Command, class... Args>
-Command* push(Document& d, Args&&... args)
-{
+template <class Command, class... Args> Command* push(Document& d, Args&&... args) {
     auto* command = new Command(d, std::forward<Args>(args)...);
-    if (!command->problems().isEmpty()) qFatal("%s", qPrintable(command->problems().join('\n')));
+    if (!command->problems().isEmpty())
+        qFatal("%s", qPrintable(command->problems().join('\n')));
     d.undoStack().push(command);
     return command;
 }
 
-HoopId addRing(Document& d, const QString& name, double diameter, double profileMm, const Pose& pose,
-               const QColor& colour, double density = 2.7)
-{
+HoopId addRing(Document& d, const QString& name, double diameter, double profileMm,
+               const Pose& pose, const QColor& colour, double density = 2.7) {
     Hoop h;
     h.name = name;
     h.shape.curve.kind = sweep::CurveSpec::Kind::Circle;
@@ -48,8 +46,7 @@ HoopId addRing(Document& d, const QString& name, double diameter, double profile
     return push<AddHoopCommand>(d, h)->hoopId();
 }
 
-Pose at(const Vec3& position, const Eigen::Quaterniond& rotation = Eigen::Quaterniond::Identity())
-{
+Pose at(const Vec3& position, const Eigen::Quaterniond& rotation = Eigen::Quaterniond::Identity()) {
     Pose p;
     p.position = position;
     p.rotation = rotation;
@@ -58,12 +55,12 @@ Pose at(const Vec3& position, const Eigen::Quaterniond& rotation = Eigen::Quater
 
 /// The side angle (degrees, multiple of 15) whose surface normal at the seam points most along
 /// `worldDirection` — e.g. holes on the underside of a ring.
-double sideFacing(const Document& d, HoopId hoop, const Vec3& worldDirection)
-{
+double sideFacing(const Document& d, HoopId hoop, const Vec3& worldDirection) {
     const Eigen::Matrix3d rotation = d.hoopTransform(hoop).linear();
     double best = 0.0, bestDot = -2.0;
     for (int deg = 0; deg < 360; deg += 15) {
-        const double dot = (rotation * d.solid(hoop).evaluate(0.0, deg * kDeg).normal).dot(worldDirection);
+        const double dot =
+            (rotation * d.solid(hoop).evaluate(0.0, deg * kDeg).normal).dot(worldDirection);
         if (dot > bestDot + 1e-9) {
             bestDot = dot;
             best = deg;
@@ -72,9 +69,8 @@ double sideFacing(const Document& d, HoopId hoop, const Vec3& worldDirection)
     return best;
 }
 
-SectorId addSector(Document& d, HoopId hoop, int holes, double sideDeg, double start = 0.0, double end = 0.0,
-                   const QString& name = {})
-{
+SectorId addSector(Document& d, HoopId hoop, int holes, double sideDeg, double start = 0.0,
+                   double end = 0.0, const QString& name = {}) {
     Sector s;
     s.name = name;
     s.hoop = hoop;
@@ -85,9 +81,8 @@ SectorId addSector(Document& d, HoopId hoop, int holes, double sideDeg, double s
     return push<AddSectorCommand>(d, s)->sectorId();
 }
 
-StringingId string(Document& d, SectorId from, SectorId to, const PatternSpec& pattern, const QColor& colour,
-                   const QString& name = {}, double diameterMm = 0.6)
-{
+StringingId string(Document& d, SectorId from, SectorId to, const PatternSpec& pattern,
+                   const QColor& colour, const QString& name = {}, double diameterMm = 0.6) {
     Stringing s;
     s.name = name;
     s.from = from;
@@ -99,14 +94,13 @@ StringingId string(Document& d, SectorId from, SectorId to, const PatternSpec& p
 }
 
 /// To 0.001 mm: keeps the files readable.
-Vec3 rounded(const Vec3& p)
-{
-    return Vec3(std::round(p.x() * 1000) / 1000, std::round(p.y() * 1000) / 1000, std::round(p.z() * 1000) / 1000);
+Vec3 rounded(const Vec3& p) {
+    return Vec3(std::round(p.x() * 1000) / 1000, std::round(p.y() * 1000) / 1000,
+                std::round(p.z() * 1000) / 1000);
 }
 
 /// Hooks straight above points of a hoop's centreline at the given normalised arc lengths.
-void hang(Document& d, HoopId hoop, std::initializer_list<double> at, double lengthMm)
-{
+void hang(Document& d, HoopId hoop, std::initializer_list<double> at, double lengthMm) {
     const sweep::HoopSolid& solid = d.solid(hoop);
     int n = 0;
     for (double t : at) {
@@ -120,39 +114,45 @@ void hang(Document& d, HoopId hoop, std::initializer_list<double> at, double len
     }
 }
 
-void hyperboloid(Document& d)
-{
+void hyperboloid(Document& d) {
     const HoopId top = addRing(d, "Top ring", 400, 8, at({0, 0, 700}), QColor("#b5893c"));
     const HoopId bottom = addRing(d, "Bottom ring", 400, 8, at({0, 0, 300}), QColor("#b5893c"));
-    const SectorId upper = addSector(d, top, 48, sideFacing(d, top, -Vec3::UnitZ()), 0, 0, "Underside");
-    const SectorId lower = addSector(d, bottom, 48, sideFacing(d, bottom, Vec3::UnitZ()), 0, 0, "Top side");
+    const SectorId upper =
+        addSector(d, top, 48, sideFacing(d, top, -Vec3::UnitZ()), 0, 0, "Underside");
+    const SectorId lower =
+        addSector(d, bottom, 48, sideFacing(d, bottom, Vec3::UnitZ()), 0, 0, "Top side");
     // Both rulings of the hyperboloid (shifted +12 and -12 at once): the twists cancel, so the
     // bottom ring hangs as drawn (a single ruling would untwist it).
     string(d, upper, lower, {"self_reversible", {{"k", 12}}}, QColor("#d7263d"), "Hyperboloid");
     hang(d, top, {0.0, 1.0 / 3.0, 2.0 / 3.0}, 300);
 }
 
-void gaboS(Document& d)
-{
+void gaboS(Document& d) {
     // Two upright rings facing each other; their halves strung top-to-bottom / bottom-to-top.
     const Eigen::Quaterniond upright(Eigen::AngleAxisd(90 * kDeg, Vec3::UnitX()));
-    const HoopId left = addRing(d, "Left ring", 360, 6, at({0, -120, 400}, upright), QColor("#2e4057"));
-    const HoopId right = addRing(d, "Right ring", 360, 6, at({0, 120, 400}, upright), QColor("#2e4057"));
-    const SectorId a = addSector(d, left, 30, sideFacing(d, left, Vec3::UnitY()), 0.0, 0.5, "Upper half");
-    const SectorId b = addSector(d, right, 30, sideFacing(d, right, -Vec3::UnitY()), 0.5, 1.0, "Lower half");
-    const SectorId c = addSector(d, left, 30, sideFacing(d, left, Vec3::UnitY()), 0.5, 1.0, "Lower half");
-    const SectorId e = addSector(d, right, 30, sideFacing(d, right, -Vec3::UnitY()), 0.0, 0.5, "Upper half");
+    const HoopId left =
+        addRing(d, "Left ring", 360, 6, at({0, -120, 400}, upright), QColor("#2e4057"));
+    const HoopId right =
+        addRing(d, "Right ring", 360, 6, at({0, 120, 400}, upright), QColor("#2e4057"));
+    const SectorId a =
+        addSector(d, left, 30, sideFacing(d, left, Vec3::UnitY()), 0.0, 0.5, "Upper half");
+    const SectorId b =
+        addSector(d, right, 30, sideFacing(d, right, -Vec3::UnitY()), 0.5, 1.0, "Lower half");
+    const SectorId c =
+        addSector(d, left, 30, sideFacing(d, left, Vec3::UnitY()), 0.5, 1.0, "Lower half");
+    const SectorId e =
+        addSector(d, right, 30, sideFacing(d, right, -Vec3::UnitY()), 0.0, 0.5, "Upper half");
     string(d, a, b, {"s", {}}, QColor("#f4d35e"), "S, first pass");
     string(d, c, e, {"s", {}}, QColor("#ee964b"), "S, second pass");
     hang(d, left, {0.25}, 250);
     hang(d, right, {0.25}, 250);
 }
 
-void reversiblePair(Document& d)
-{
+void reversiblePair(Document& d) {
     const HoopId top = addRing(d, "Upper ring", 300, 6, at({0, 0, 650}), QColor("#5c6b73"));
     const HoopId bottom = addRing(d, "Lower ring", 450, 8, at({0, 0, 250}), QColor("#5c6b73"));
-    const double down = sideFacing(d, top, -Vec3::UnitZ()), up = sideFacing(d, bottom, Vec3::UnitZ());
+    const double down = sideFacing(d, top, -Vec3::UnitZ()),
+                 up = sideFacing(d, bottom, Vec3::UnitZ());
     const SectorId a1 = addSector(d, top, 36, down - 30, 0, 0, "Inner holes");
     const SectorId a2 = addSector(d, top, 36, down + 30, 0, 0, "Outer holes");
     const SectorId b1 = addSector(d, bottom, 36, up + 30, 0, 0, "Inner holes");
@@ -162,8 +162,7 @@ void reversiblePair(Document& d)
     hang(d, top, {0.0, 1.0 / 3.0, 2.0 / 3.0}, 250);
 }
 
-void freehand(Document& d)
-{
+void freehand(Document& d) {
     Hoop h;
     h.name = "Freehand loop";
     h.fromFreehand = true;
@@ -173,8 +172,9 @@ void freehand(Document& d)
     for (int i = 0; i < 40; ++i) { // a wobbly hand-drawn bean, rounded to 0.1 mm like a stroke
         const double t = i * 2 * M_PI / 40;
         const double r = 180 + 40 * std::sin(2 * t) + 12 * std::sin(5 * t + 1);
-        h.shape.curve.points.push_back(
-            {std::round(r * std::cos(t) * 10) / 10, std::round(r * 0.8 * std::sin(t) * 10) / 10, std::round(15 * std::sin(3 * t) * 10) / 10});
+        h.shape.curve.points.push_back({std::round(r * std::cos(t) * 10) / 10,
+                                        std::round(r * 0.8 * std::sin(t) * 10) / 10,
+                                        std::round(15 * std::sin(3 * t) * 10) / 10});
     }
     h.shape.profile.width = h.shape.profile.height = 7;
     h.shape.sweep.chordTolerance = 0.2;
@@ -183,8 +183,10 @@ void freehand(Document& d)
     h.densityGPerCm3 = 0.7; // a wooden rod
     const HoopId loop = push<AddHoopCommand>(d, h)->hoopId();
     const HoopId ring = addRing(d, "Base ring", 260, 6, at({0, 0, 250}), QColor("#386641"));
-    const SectorId a = addSector(d, loop, 40, sideFacing(d, loop, -Vec3::UnitZ()), 0, 0, "Stroke holes");
-    const SectorId b = addSector(d, ring, 40, sideFacing(d, ring, Vec3::UnitZ()), 0, 0, "Ring holes");
+    const SectorId a =
+        addSector(d, loop, 40, sideFacing(d, loop, -Vec3::UnitZ()), 0, 0, "Stroke holes");
+    const SectorId b =
+        addSector(d, ring, 40, sideFacing(d, ring, Vec3::UnitZ()), 0, 0, "Ring holes");
     string(d, a, b, {"self_reversible", {{"k", 5}}}, QColor("#f2e8cf"), "Lattice");
     // Three hooks around the loop: two would leave its uneven bean shape tipping (1.7 % residual).
     hang(d, loop, {0.0, 1.0 / 3.0, 2.0 / 3.0}, 300);
@@ -192,43 +194,53 @@ void freehand(Document& d)
 
 /// Tensegrity prisms from the template (physics/TensegrityTemplate.h): form-found, so that they are
 /// self-stressed for their real hole positions (12 mm struts, 10 N pretension).
-void prism(Document& d, int struts, bool standing)
-{
+void prism(Document& d, int struts, bool standing) {
     physics::PrismOptions o;
     o.struts = struts;
     o.standing = standing;
     const physics::PrismResult prism = physics::makeTensegrityPrism(o);
-    if (!prism.ok) qFatal("%s", qPrintable(prism.message));
+    if (!prism.ok)
+        qFatal("%s", qPrintable(prism.message));
     d.reset(prism.data);
 }
-void tensegrity(Document& d) { prism(d, 3, true); }
-void tensegrityPrism4(Document& d) { prism(d, 4, true); }
-void tensegrityHanging(Document& d) { prism(d, 3, false); }
+void tensegrity(Document& d) {
+    prism(d, 3, true);
+}
+void tensegrityPrism4(Document& d) {
+    prism(d, 4, true);
+}
+void tensegrityHanging(Document& d) {
+    prism(d, 3, false);
+}
 
-/// A tower of 50 rings, ring i turned i · spinDeg about the vertical, each pair of neighbours strung
-/// through `holes` holes a side with the pattern that `pattern(i)` gives for the i-th pair.
-void tower(Document& d, int holes, double spinDeg, PatternSpec (*pattern)(int), int hooks = 3)
-{
+/// A tower of 50 rings, ring i turned i · spinDeg about the vertical, each pair of neighbours
+/// strung through `holes` holes a side with the pattern that `pattern(i)` gives for the i-th pair.
+void tower(Document& d, int holes, double spinDeg, PatternSpec (*pattern)(int), int hooks = 3) {
     const int rings = 50;
     std::vector<HoopId> ids;
     for (int i = 0; i < rings; ++i) {
         const double diameter = std::round(350 + 150 * std::sin(i * 0.25));
         const QColor colour = QColor::fromHsv((i * 7) % 360, 120, 200);
         const Eigen::Quaterniond spin(Eigen::AngleAxisd(i * spinDeg * kDeg, Vec3::UnitZ()));
-        ids.push_back(addRing(d, QStringLiteral("Ring %1").arg(i + 1), diameter, 4 + (i % 5), at({0, 0, 2100.0 - 40 * i}, spin),
-                              colour));
+        ids.push_back(addRing(d, QStringLiteral("Ring %1").arg(i + 1), diameter, 4 + (i % 5),
+                              at({0, 0, 2100.0 - 40 * i}, spin), colour));
     }
-    const double down = sideFacing(d, ids[0], -Vec3::UnitZ()), up = sideFacing(d, ids[0], Vec3::UnitZ());
+    const double down = sideFacing(d, ids[0], -Vec3::UnitZ()),
+                 up = sideFacing(d, ids[0], Vec3::UnitZ());
     std::vector<SectorId> lower(rings), upper(rings);
     for (int i = 0; i < rings; ++i) {
-        if (i > 0) upper[i] = addSector(d, ids[i], holes, up, 0, 0, "Top side");
-        if (i + 1 < rings) lower[i] = addSector(d, ids[i], holes, down, 0, 0, "Underside");
+        if (i > 0)
+            upper[i] = addSector(d, ids[i], holes, up, 0, 0, "Top side");
+        if (i + 1 < rings)
+            lower[i] = addSector(d, ids[i], holes, down, 0, 0, "Underside");
     }
     for (int i = 0; i + 1 < rings; ++i)
         string(d, lower[i], upper[i + 1], pattern(i), QColor::fromHsv((200 + i * 3) % 360, 60, 250),
                QStringLiteral("Rings %1-%2").arg(i + 1).arg(i + 2));
-    if (hooks == 6) hang(d, ids[0], {0.0, 1.0 / 6.0, 2.0 / 6.0, 3.0 / 6.0, 4.0 / 6.0, 5.0 / 6.0}, 300);
-    else hang(d, ids[0], {0.0, 1.0 / 3.0, 2.0 / 3.0}, 300);
+    if (hooks == 6)
+        hang(d, ids[0], {0.0, 1.0 / 6.0, 2.0 / 6.0, 3.0 / 6.0, 4.0 / 6.0, 5.0 / 6.0}, 300);
+    else
+        hang(d, ids[0], {0.0, 1.0 / 3.0, 2.0 / 3.0}, 300);
 }
 
 /// The big example that really hangs: every pair of rings strung with both rulings at once
@@ -236,23 +248,25 @@ void tower(Document& d, int holes, double spinDeg, PatternSpec (*pattern)(int), 
 /// are not turned against each other, which would make one ruling lean more than the other; 52
 /// holes a side, 104 strings a pair, 5,096 in all; six hooks, so that the whole tower of 4.4 kg
 /// sags less than 5 mm.
-void large(Document& d)
-{
-    tower(d, 52, 0.0, [](int i) { return PatternSpec{"self_reversible", {{"k", 1 + i % 3}}}; }, 6);
+void large(Document& d) {
+    tower(
+        d, 52, 0.0,
+        [](int i) {
+            return PatternSpec{"self_reversible", {{"k", 1 + i % 3}}};
+        },
+        6);
 }
 
 /// The example of the twist cause (large.sculpt until issue 14): every pair strung `shifted` the
 /// same way (103 strings a pair, 5,047 in all), so the tower untwists and cannot hang as drawn.
-void unstableTwistingTower(Document& d)
-{
+void unstableTwistingTower(Document& d) {
     tower(d, 103, 7.2, [](int i) { return PatternSpec{"shifted", {{"k", 3 + i % 4}}}; });
 }
 
 /// The hyperboloid beside an imported mesh part: a ring weight (Ø 80 mm, Ø 24 mm section, the
 /// mesh of a coarse sweep standing in for an imported file), upright, hung from its own hook at
 /// its top (mesh parts carry no holes).
-void meshPart(Document& d)
-{
+void meshPart(Document& d) {
     hyperboloid(d);
     sweep::CurveSpec curve;
     curve.width = curve.height = 80.0;
@@ -285,8 +299,7 @@ void meshPart(Document& d)
 
 } // namespace
 
-int main(int argc, char** argv)
-{
+int main(int argc, char** argv) {
     QCoreApplication app(argc, argv);
     QTextStream err(stderr);
     if (argc != 2) {
@@ -295,10 +308,16 @@ int main(int argc, char** argv)
     }
     const QDir dir(QString::fromLocal8Bit(argv[1]) + "/resources/examples");
     const std::pair<const char*, void (*)(Document&)> examples[] = {
-        {"hyperboloid", hyperboloid}, {"gabo_s", gaboS},         {"reversible_pair", reversiblePair},
-        {"freehand", freehand},       {"tensegrity_demo", tensegrity}, {"large", large},
-        {"tensegrity_prism4", tensegrityPrism4}, {"tensegrity_hanging", tensegrityHanging},
-        {"mesh_part", meshPart},      {"unstable_twisting_tower", unstableTwistingTower},
+        {"hyperboloid", hyperboloid},
+        {"gabo_s", gaboS},
+        {"reversible_pair", reversiblePair},
+        {"freehand", freehand},
+        {"tensegrity_demo", tensegrity},
+        {"large", large},
+        {"tensegrity_prism4", tensegrityPrism4},
+        {"tensegrity_hanging", tensegrityHanging},
+        {"mesh_part", meshPart},
+        {"unstable_twisting_tower", unstableTwistingTower},
     };
     for (const auto& [name, build] : examples) {
         Document d;

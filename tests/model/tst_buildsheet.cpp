@@ -16,8 +16,7 @@ namespace {
 
 /// Checks the threading of one stringing: every string exactly once, consecutive strings of a trail
 /// share the hole, each step is its string walked one way or the other, runs join on one hoop.
-void checkThreading(const Document& doc, const BuildSheet& sheet, const BuildSheetStringing& st)
-{
+void checkThreading(const Document& doc, const BuildSheet& sheet, const BuildSheetStringing& st) {
     const StringingThreading& th = st.threading;
     std::vector<int> visits(st.strings.size(), 0);
     for (const ThreadPath& p : th.paths) {
@@ -27,19 +26,24 @@ void checkThreading(const Document& doc, const BuildSheet& sheet, const BuildShe
             QVERIFY(step.string >= 0 && step.string < int(st.strings.size()));
             ++visits[step.string];
             const BuildSheetString& s = st.strings[step.string];
-            QVERIFY((step.enter == s.a && step.exit == s.b) || (step.enter == s.b && step.exit == s.a));
-            if (k > 0) QVERIFY(p.steps[k - 1].exit == step.enter);
+            QVERIFY((step.enter == s.a && step.exit == s.b) ||
+                    (step.enter == s.b && step.exit == s.a));
+            if (k > 0)
+                QVERIFY(p.steps[k - 1].exit == step.enter);
         }
     }
-    for (int v : visits) QCOMPARE(v, 1);
+    for (int v : visits)
+        QCOMPARE(v, 1);
 
     // Fewest trails: per connected component max(1, odd-degree holes / 2).
     std::map<std::pair<quint64, int>, int> degree;
     std::map<std::pair<quint64, int>, std::pair<quint64, int>> parent;
-    std::function<std::pair<quint64, int>(std::pair<quint64, int>)> find = [&](std::pair<quint64, int> v) {
-        if (!parent.count(v)) parent[v] = v;
-        return parent[v] == v ? v : parent[v] = find(parent[v]);
-    };
+    std::function<std::pair<quint64, int>(std::pair<quint64, int>)> find =
+        [&](std::pair<quint64, int> v) {
+            if (!parent.count(v))
+                parent[v] = v;
+            return parent[v] == v ? v : parent[v] = find(parent[v]);
+        };
     for (const BuildSheetString& s : st.strings) {
         const auto a = std::make_pair(s.a.sector.value, s.a.index);
         const auto b = std::make_pair(s.b.sector.value, s.b.index);
@@ -51,10 +55,12 @@ void checkThreading(const Document& doc, const BuildSheet& sheet, const BuildShe
     std::set<std::pair<quint64, int>> components;
     for (const auto& [v, d] : degree) {
         components.insert(find(v));
-        if (d % 2) ++odd[find(v)];
+        if (d % 2)
+            ++odd[find(v)];
     }
     int expected = 0;
-    for (const auto& c : components) expected += std::max(1, odd[c] / 2);
+    for (const auto& c : components)
+        expected += std::max(1, odd[c] / 2);
     QCOMPARE(int(th.paths.size()), expected);
 
     // Threads use every trail once; each run joins two holes of one hoop, with the right length.
@@ -74,8 +80,8 @@ void checkThreading(const Document& doc, const BuildSheet& sheet, const BuildShe
                 QVERIFY(a && b);
                 QCOMPARE(a->hoop, b->hoop);
                 const BuildSheetHoop* hoop = sheet.hoop(a->hoop);
-                QVERIFY(std::abs(t.runsMm[k] - hoopRunLength(a->arcLengthMm, b->arcLengthMm, hoop->lengthMm,
-                                                              hoop->closed)) < 1e-9);
+                QVERIFY(std::abs(t.runsMm[k] - hoopRunLength(a->arcLengthMm, b->arcLengthMm,
+                                                             hoop->lengthMm, hoop->closed)) < 1e-9);
                 runs += t.runsMm[k];
             }
         }
@@ -83,7 +89,8 @@ void checkThreading(const Document& doc, const BuildSheet& sheet, const BuildShe
         QVERIFY(std::abs(t.runMm - runs) < 1e-6);
         QVERIFY(std::abs(t.lengthMm - (strings + runs + 2 * sheet.knotAllowanceMm)) < 1e-6);
     }
-    for (int u : used) QCOMPARE(u, 1);
+    for (int u : used)
+        QCOMPARE(u, 1);
     Q_UNUSED(doc);
 }
 
@@ -92,13 +99,13 @@ void checkThreading(const Document& doc, const BuildSheet& sheet, const BuildShe
 class TestBuildSheet : public QObject {
     Q_OBJECT
 private slots:
-    void holesMatchSectors()
-    {
+    void holesMatchSectors() {
         Document doc;
         testdocs::buildSample(doc);
         const BuildSheet sheet = makeBuildSheet(doc);
         int expected = 0;
-        for (const Sector& s : doc.sectors()) expected += s.anchorCount;
+        for (const Sector& s : doc.sectors())
+            expected += s.anchorCount;
         QCOMPARE(sheet.holeCount(), expected);
         QCOMPARE(int(sheet.hoops.size()), int(doc.hoops().size()));
         for (const BuildSheetHoop& h : sheet.hoops) {
@@ -112,16 +119,19 @@ private slots:
                 QVERIFY((hole.local - local[hole.index]).norm() < 1e-12);
                 QCOMPARE(hole.sideDeg, doc.sector(hole.sector)->sideDeg);
                 // The arc length names the hole: the solid at (s, side) is the hole.
-                const Vec3 p = doc.solid(h.id).evaluate(hole.arcLengthMm, hole.sideDeg * M_PI / 180.0).position;
-                QVERIFY2((p - hole.local).norm() < 1e-6, qPrintable(QString::number((p - hole.local).norm())));
+                const Vec3 p = doc.solid(h.id)
+                                   .evaluate(hole.arcLengthMm, hole.sideDeg * M_PI / 180.0)
+                                   .position;
+                QVERIFY2((p - hole.local).norm() < 1e-6,
+                         qPrintable(QString::number((p - hole.local).norm())));
             }
         }
     }
 
-    void reverseAndWrappingSectors()
-    {
+    void reverseAndWrappingSectors() {
         Document doc;
-        const HoopId a = testdocs::push<AddHoopCommand>(doc, testdocs::circleHoop(300, {0, 0, 0}))->hoopId();
+        const HoopId a =
+            testdocs::push<AddHoopCommand>(doc, testdocs::circleHoop(300, {0, 0, 0}))->hoopId();
         Sector s;
         s.hoop = a;
         s.anchorCount = 10;
@@ -144,8 +154,7 @@ private slots:
         }
     }
 
-    void designLengthIsHoleDistance()
-    {
+    void designLengthIsHoleDistance() {
         Document doc;
         testdocs::buildSample(doc);
         const BuildSheet sheet = makeBuildSheet(doc);
@@ -159,13 +168,13 @@ private slots:
                 QVERIFY(std::abs(s.designLengthMm - doc.strings(st.id)[s.index].length) < 1e-9);
                 QVERIFY(!s.hasTension);
                 QCOMPARE(s.unstretchedLengthMm, s.designLengthMm);
-                QVERIFY(std::abs(s.cutLengthMm - (s.designLengthMm + 2 * kDefaultKnotAllowanceMm)) < 1e-9);
+                QVERIFY(std::abs(s.cutLengthMm - (s.designLengthMm + 2 * kDefaultKnotAllowanceMm)) <
+                        1e-9);
             }
         }
     }
 
-    void stretchCorrection()
-    {
+    void stretchCorrection() {
         // L / (1 + T / EA): 1000 mm under 20 N with EA = 2000 N is cut from 1000 / 1.01.
         QVERIFY(std::abs(unstretchedLength(1000.0, 20.0, 2000.0) - 1000.0 / 1.01) < 1e-12);
         QCOMPARE(unstretchedLength(1000.0, 0.0, 2000.0), 1000.0);
@@ -179,7 +188,8 @@ private slots:
         options.knotAllowanceMm = 25.0;
         const StringingId id = sample.stringings[0];
         std::vector<double> tensions(doc.strings(id).size());
-        for (size_t k = 0; k < tensions.size(); ++k) tensions[k] = 2.0 * k;
+        for (size_t k = 0; k < tensions.size(); ++k)
+            tensions[k] = 2.0 * k;
         options.tensionsN.insert(id, tensions);
         options.hookTensionsN.insert(sample.hooks[0], 7.5);
         const BuildSheet sheet = makeBuildSheet(doc, options);
@@ -191,9 +201,11 @@ private slots:
             QCOMPARE(s.tensionN, tensions[s.index]);
             const double expected = s.designLengthMm / (1.0 + s.tensionN / ea) + 2 * 25.0;
             QVERIFY(std::abs(s.cutLengthMm - expected) < 1e-9);
-            if (s.index > 0) QVERIFY(s.cutLengthMm < s.designLengthMm + 50.0);
+            if (s.index > 0)
+                QVERIFY(s.cutLengthMm < s.designLengthMm + 50.0);
         }
-        for (const BuildSheetString& s : sheet.stringings[1].strings) QVERIFY(!s.hasTension);
+        for (const BuildSheetString& s : sheet.stringings[1].strings)
+            QVERIFY(!s.hasTension);
         QVERIFY(sheet.hooks[0].hasTension);
         QCOMPARE(sheet.hooks[0].tensionN, 7.5);
         QVERIFY(!sheet.hooks[1].hasTension);
@@ -202,8 +214,7 @@ private slots:
         QCOMPARE(makeBuildSheet(doc, options).knotAllowanceMm, 0.0);
     }
 
-    void hookStrings()
-    {
+    void hookStrings() {
         Document doc;
         const testdocs::Sample sample = testdocs::buildSample(doc);
         const BuildSheet sheet = makeBuildSheet(doc);
@@ -211,48 +222,49 @@ private slots:
         for (const BuildSheetHookString& h : sheet.hooks) {
             const Hook* hook = doc.hook(h.id);
             QCOMPARE(h.documentLengthMm, hook->lengthMm);
-            QVERIFY(std::abs(h.designDistanceMm - (hook->position - doc.hookAttachmentPoint(h.id)).norm()) < 1e-9);
+            QVERIFY(std::abs(h.designDistanceMm -
+                             (hook->position - doc.hookAttachmentPoint(h.id)).norm()) < 1e-9);
             QCOMPARE(h.cutLengthMm, hook->lengthMm + 2 * kDefaultKnotAllowanceMm);
         }
     }
 
-    void pretensionShortensTheCut()
-    {
+    void pretensionShortensTheCut() {
         Document doc;
         const testdocs::Sample sample = testdocs::buildSample(doc);
         Stringing st = *doc.stringing(sample.stringings[0]);
-        st.material.pretensionN = 20.0;   // EA 2000 N: 1 % stretch
+        st.material.pretensionN = 20.0; // EA 2000 N: 1 % stretch
         doc.undoStack().push(new EditStringMaterialCommand(doc, st.id, st.material));
         Hook hook = *doc.hook(sample.hooks[0]);
-        hook.pretensionN = 20.0;          // hook strings: EA kHookStringEaN (2000 N)
+        hook.pretensionN = 20.0; // hook strings: EA kHookStringEaN (2000 N)
         doc.undoStack().push(new EditHookCommand(doc, hook));
         const BuildSheet sheet = makeBuildSheet(doc);
         for (const BuildSheetStringing& s : sheet.stringings) {
             const bool prestressed = s.id == st.id;
             for (const BuildSheetString& string : s.strings) {
-                const double expected = prestressed ? string.designLengthMm / 1.01 : string.designLengthMm;
+                const double expected =
+                    prestressed ? string.designLengthMm / 1.01 : string.designLengthMm;
                 QVERIFY(std::abs(string.unstretchedLengthMm - expected) < 1e-9);
                 QCOMPARE(string.hasTension, prestressed);
-                QVERIFY(std::abs(string.cutLengthMm - (expected + 2 * kDefaultKnotAllowanceMm)) < 1e-9);
+                QVERIFY(std::abs(string.cutLengthMm - (expected + 2 * kDefaultKnotAllowanceMm)) <
+                        1e-9);
             }
         }
         for (const BuildSheetHookString& h : sheet.hooks) {
             const double length = doc.hook(h.id)->lengthMm;
-            const double expected = h.id == hook.id ? length / (1.0 + 20.0 / kHookStringEaN) : length;
+            const double expected =
+                h.id == hook.id ? length / (1.0 + 20.0 / kHookStringEaN) : length;
             QVERIFY(std::abs(h.cutLengthMm - (expected + 2 * kDefaultKnotAllowanceMm)) < 1e-9);
         }
     }
 
-    void hoopRuns()
-    {
-        QCOMPARE(hoopRunLength(10.0, 990.0, 1000.0, true), 20.0);  // the short way round the seam
+    void hoopRuns() {
+        QCOMPARE(hoopRunLength(10.0, 990.0, 1000.0, true), 20.0);   // the short way round the seam
         QCOMPARE(hoopRunLength(10.0, 990.0, 1000.0, false), 980.0); // an open hoop has no way round
         QCOMPARE(hoopRunLength(300.0, 100.0, 1000.0, true), 200.0);
         QCOMPARE(hoopRunLength(0.0, 1000.0, 1000.0, true), 0.0);
     }
 
-    void eulerTrailsOfSmallGraphs()
-    {
+    void eulerTrailsOfSmallGraphs() {
         // A path 0-1-2-3: one trail. A star with 4 leaves: 4 odd vertices -> 2 trails.
         // Two separate edges: 2 trails. A triangle: one closed trail.
         QCOMPARE(eulerTrails(4, {{0, 1}, {1, 2}, {2, 3}}).size(), size_t(1));
@@ -265,24 +277,26 @@ private slots:
         QVERIFY(eulerTrails(2, {{0, 5}}).empty()); // bad vertex: nothing, no crash
     }
 
-    void threadingEveryPattern_data()
-    {
+    void threadingEveryPattern_data() {
         QTest::addColumn<QString>("pattern");
         QTest::addColumn<int>("fromCount");
         QTest::addColumn<int>("toCount");
         for (const QString& name : PatternRegistry::instance().names())
-            for (auto [n, m] : {std::pair{12, 12}, std::pair{7, 7}, std::pair{8, 5}, std::pair{3, 9}})
-                QTest::newRow(qPrintable(QStringLiteral("%1 %2x%3").arg(name).arg(n).arg(m))) << name << n << m;
+            for (auto [n, m] :
+                 {std::pair{12, 12}, std::pair{7, 7}, std::pair{8, 5}, std::pair{3, 9}})
+                QTest::newRow(qPrintable(QStringLiteral("%1 %2x%3").arg(name).arg(n).arg(m)))
+                    << name << n << m;
     }
 
-    void threadingEveryPattern()
-    {
+    void threadingEveryPattern() {
         QFETCH(QString, pattern);
         QFETCH(int, fromCount);
         QFETCH(int, toCount);
         Document doc;
-        const HoopId a = testdocs::push<AddHoopCommand>(doc, testdocs::circleHoop(300, {0, 0, 500}))->hoopId();
-        const HoopId b = testdocs::push<AddHoopCommand>(doc, testdocs::circleHoop(200, {0, 0, 200}))->hoopId();
+        const HoopId a =
+            testdocs::push<AddHoopCommand>(doc, testdocs::circleHoop(300, {0, 0, 500}))->hoopId();
+        const HoopId b =
+            testdocs::push<AddHoopCommand>(doc, testdocs::circleHoop(200, {0, 0, 200}))->hoopId();
         const SectorId sa = testdocs::addSector(doc, a, fromCount);
         const SectorId sb = testdocs::addSector(doc, b, toCount, 0.1, 0.6);
         testdocs::addStringing(doc, sa, sb, pattern);
@@ -294,50 +308,58 @@ private slots:
         QCOMPARE(sheet.stringings[0].threading.threads.size(), size_t(1));
     }
 
-    void zigzagIsOneTrail()
-    {
+    void zigzagIsOneTrail() {
         Document doc;
-        const HoopId a = testdocs::push<AddHoopCommand>(doc, testdocs::circleHoop(300, {0, 0, 500}))->hoopId();
-        const HoopId b = testdocs::push<AddHoopCommand>(doc, testdocs::circleHoop(300, {0, 0, 200}))->hoopId();
-        testdocs::addStringing(doc, testdocs::addSector(doc, a, 10), testdocs::addSector(doc, b, 10), "zigzag");
+        const HoopId a =
+            testdocs::push<AddHoopCommand>(doc, testdocs::circleHoop(300, {0, 0, 500}))->hoopId();
+        const HoopId b =
+            testdocs::push<AddHoopCommand>(doc, testdocs::circleHoop(300, {0, 0, 200}))->hoopId();
+        testdocs::addStringing(doc, testdocs::addSector(doc, a, 10),
+                               testdocs::addSector(doc, b, 10), "zigzag");
         const BuildSheet sheet = makeBuildSheet(doc);
         QCOMPARE(sheet.stringings[0].threading.paths.size(), size_t(1));
         QCOMPARE(sheet.stringings[0].threading.paths[0].steps.size(), size_t(19));
         QCOMPARE(sheet.stringings[0].threading.threads[0].runMm, 0.0);
         // basic: N separate strings -> N trails, joined by N-1 runs of one hole spacing each.
         Document basic;
-        const HoopId c = testdocs::push<AddHoopCommand>(basic, testdocs::circleHoop(300, {0, 0, 500}))->hoopId();
-        const HoopId d = testdocs::push<AddHoopCommand>(basic, testdocs::circleHoop(300, {0, 0, 200}))->hoopId();
-        testdocs::addStringing(basic, testdocs::addSector(basic, c, 10), testdocs::addSector(basic, d, 10), "basic");
+        const HoopId c =
+            testdocs::push<AddHoopCommand>(basic, testdocs::circleHoop(300, {0, 0, 500}))->hoopId();
+        const HoopId d =
+            testdocs::push<AddHoopCommand>(basic, testdocs::circleHoop(300, {0, 0, 200}))->hoopId();
+        testdocs::addStringing(basic, testdocs::addSector(basic, c, 10),
+                               testdocs::addSector(basic, d, 10), "basic");
         const BuildSheet b2 = makeBuildSheet(basic);
         const StringingThreading& th = b2.stringings[0].threading;
         QCOMPARE(th.paths.size(), size_t(10));
         QCOMPARE(th.threads.size(), size_t(1));
         const double spacing = b2.hoops[0].lengthMm / 10;
-        for (double run : th.threads[0].runsMm) QVERIFY(std::abs(run - spacing) < 1e-6);
+        for (double run : th.threads[0].runsMm)
+            QVERIFY(std::abs(run - spacing) < 1e-6);
         checkThreading(basic, b2, b2.stringings[0]);
     }
 
-    void sampleAndExamplesThreading()
-    {
+    void sampleAndExamplesThreading() {
         QStringList files{QString()};
-        const QDir examples(qEnvironmentVariable("STRINGSCULPT_SOURCE_DIR") + "/resources/examples");
+        const QDir examples(qEnvironmentVariable("STRINGSCULPT_SOURCE_DIR") +
+                            "/resources/examples");
         for (const QString& f : examples.entryList({"*.sculpt"}, QDir::Files, QDir::Name))
             files << examples.filePath(f);
         for (const QString& file : files) {
             Document doc;
-            if (file.isEmpty()) testdocs::buildSample(doc);
-            else QVERIFY2(doc.load(file), qPrintable(file));
+            if (file.isEmpty())
+                testdocs::buildSample(doc);
+            else
+                QVERIFY2(doc.load(file), qPrintable(file));
             const BuildSheet sheet = makeBuildSheet(doc);
             for (const BuildSheetStringing& st : sheet.stringings) {
                 checkThreading(doc, sheet, st);
-                if (QTest::currentTestFailed()) qWarning() << "in" << file << st.name;
+                if (QTest::currentTestFailed())
+                    qWarning() << "in" << file << st.name;
             }
         }
     }
 
-    void totalsAddUp()
-    {
+    void totalsAddUp() {
         Document doc;
         const testdocs::Sample sample = testdocs::buildSample(doc);
         // Give the second stringing the first one's colour, and add a third in another colour.
@@ -361,9 +383,11 @@ private slots:
             double c = 0.0, thr = 0.0, run = 0.0;
             int n = 0, paths = 0, threads = 0;
             for (const BuildSheetStringing& st : sheet.stringings) {
-                if (st.colour != t.colour) continue;
+                if (st.colour != t.colour)
+                    continue;
                 n += int(st.strings.size());
-                for (const BuildSheetString& s : st.strings) c += s.cutLengthMm;
+                for (const BuildSheetString& s : st.strings)
+                    c += s.cutLengthMm;
                 paths += int(st.threading.paths.size());
                 threads += int(st.threading.threads.size());
                 for (const Thread& th : st.threading.threads) {
@@ -378,7 +402,8 @@ private slots:
             QCOMPARE(t.paths, paths);
             QCOMPARE(t.threads, threads);
             // Every string cut alone: its design length plus two knots.
-            QVERIFY(std::abs(t.cutLengthMm - (t.designLengthMm + t.strings * 2 * sheet.knotAllowanceMm)) < 1e-6);
+            QVERIFY(std::abs(t.cutLengthMm -
+                             (t.designLengthMm + t.strings * 2 * sheet.knotAllowanceMm)) < 1e-6);
         }
         QCOMPARE(sheet.totals[0].stringings, 2);
         QCOMPARE(strings, doc.stringCount());
@@ -387,8 +412,7 @@ private slots:
         QVERIFY(threaded > 0.0);
     }
 
-    void emptyDocument()
-    {
+    void emptyDocument() {
         Document doc;
         const BuildSheet sheet = makeBuildSheet(doc);
         QCOMPARE(sheet.holeCount(), 0);

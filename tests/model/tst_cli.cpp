@@ -11,13 +11,12 @@
 class TestCli : public QObject {
     Q_OBJECT
 private:
-    QString example(const char* name)
-    {
-        return qEnvironmentVariable("STRINGSCULPT_SOURCE_DIR") + "/resources/examples/" + name + ".sculpt";
+    QString example(const char* name) {
+        return qEnvironmentVariable("STRINGSCULPT_SOURCE_DIR") + "/resources/examples/" + name +
+               ".sculpt";
     }
-    int run(int (*command)(const QStringList&, QTextStream&, QTextStream&), const QStringList& args, QString* out,
-            QString* err)
-    {
+    int run(int (*command)(const QStringList&, QTextStream&, QTextStream&), const QStringList& args,
+            QString* out, QString* err) {
         QTextStream o(out), e(err);
         const int rc = command(args, o, e);
         o.flush();
@@ -26,8 +25,7 @@ private:
     }
 
 private slots:
-    void infoText()
-    {
+    void infoText() {
         QString out, err;
         QCOMPARE(run(runInfoCommand, {example("hyperboloid")}, &out, &err), 0);
         QVERIFY(out.contains("hoops:        2"));
@@ -36,13 +34,13 @@ private slots:
         QVERIFY(err.isEmpty());
     }
 
-    void infoJson()
-    {
+    void infoJson() {
         QString out, err;
         QCOMPARE(run(runInfoCommand, {example("large"), "--json"}, &out, &err), 0);
         QCOMPARE(out.count('\n'), 1);
         const QJsonObject info = QJsonDocument::fromJson(out.toUtf8()).object();
-        for (const char* key : {"hoops", "sectors", "stringings", "strings", "hooks", "total_string_length_mm", "bounds_mm"})
+        for (const char* key : {"hoops", "sectors", "stringings", "strings", "hooks",
+                                "total_string_length_mm", "bounds_mm"})
             QVERIFY2(info.contains(key), key);
         QCOMPARE(info["hoops"].toInt(), 50);
         QVERIFY(info["strings"].toInt() >= 3000);
@@ -52,8 +50,7 @@ private slots:
         QVERIFY(bounds["max"].toArray()[2].toDouble() > bounds["min"].toArray()[2].toDouble());
     }
 
-    void validateGoodAndBad()
-    {
+    void validateGoodAndBad() {
         QString out, err;
         QCOMPARE(run(runValidateCommand, {example("gabo_s")}, &out, &err), 0);
         QVERIFY(out.contains("valid"));
@@ -77,8 +74,7 @@ private slots:
         QVERIFY(err.contains("sectors[0].anchors"));
     }
 
-    void missingFileIsOneLine()
-    {
+    void missingFileIsOneLine() {
         QString out, err;
         QCOMPARE(run(runValidateCommand, {"/no/such/file.sculpt"}, &out, &err), 2);
         QCOMPARE(err.count('\n'), 1);
@@ -88,8 +84,7 @@ private slots:
         QCOMPARE(err.count('\n'), 1);
     }
 
-    void usageErrors()
-    {
+    void usageErrors() {
         QString out, err;
         QCOMPARE(run(runValidateCommand, {}, &out, &err), 2);
         QVERIFY(err.startsWith("usage:"));

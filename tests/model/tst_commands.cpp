@@ -24,8 +24,7 @@ private:
     testdocs::Sample s;
 
     /// Pushes the command and checks: it changed the document, undo restores it, redo redoes it.
-    void checkDoUndoRedo(QUndoCommand* command)
-    {
+    void checkDoUndoRedo(QUndoCommand* command) {
         const QByteArray before = bytes(d);
         const int count = d.undoStack().count();
         d.undoStack().push(command);
@@ -43,38 +42,33 @@ private:
     }
 
 private slots:
-    void init()
-    {
+    void init() {
         d.reset({});
         s = testdocs::buildSample(d);
     }
 
     void addHoop() { checkDoUndoRedo(new AddHoopCommand(d, testdocs::circleHoop(150, {1, 2, 3}))); }
     void removeHoop() { checkDoUndoRedo(new RemoveHoopCommand(d, s.hoops[1])); }
-    void moveHoop()
-    {
+    void moveHoop() {
         Pose pose;
         pose.position = {10, 20, 30};
         pose.rotation = Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Vec3::UnitZ()));
         checkDoUndoRedo(new MoveHoopCommand(d, s.hoops[2], pose));
     }
-    void transformSculpture()
-    {
+    void transformSculpture() {
         Eigen::Isometry3d delta = Eigen::Isometry3d::Identity();
         delta.rotate(Eigen::AngleAxisd(0.5, Vec3::UnitZ()));
         delta.pretranslate(Vec3(5, 0, 0));
         checkDoUndoRedo(new TransformSculptureCommand(d, delta));
         QCOMPARE(d.hook(s.hooks[0])->position.x(), 5 + std::cos(0.5) * -150.0);
     }
-    void editHoopShape()
-    {
+    void editHoopShape() {
         HoopShape shape = d.hoop(s.hoops[0])->shape;
         shape.curve.kind = sweep::CurveSpec::Kind::RegularPolygon;
         shape.curve.sides = 5;
         checkDoUndoRedo(new EditHoopShapeCommand(d, s.hoops[0], shape));
     }
-    void editHoopProfile()
-    {
+    void editHoopProfile() {
         sweep::ProfileSpec profile;
         profile.kind = sweep::ProfileSpec::Kind::Rectangle;
         profile.width = 10;
@@ -82,30 +76,28 @@ private slots:
         checkDoUndoRedo(new EditHoopProfileCommand(d, s.hoops[0], profile));
         QCOMPARE(d.hoop(s.hoops[0])->shape.curve.width, 300.0);
     }
-    void recolourHoop() { checkDoUndoRedo(new RecolourHoopCommand(d, s.hoops[0], QColor("#abcdef"))); }
+    void recolourHoop() {
+        checkDoUndoRedo(new RecolourHoopCommand(d, s.hoops[0], QColor("#abcdef")));
+    }
     void editHoopMaterial() { checkDoUndoRedo(new EditHoopMaterialCommand(d, s.hoops[0], 2.7)); }
-    void addSector()
-    {
+    void addSector() {
         Sector sector;
         sector.hoop = s.hoops[2];
         sector.anchorCount = 5;
         checkDoUndoRedo(new AddSectorCommand(d, sector));
     }
-    void editSector()
-    {
+    void editSector() {
         Sector sector = *d.sector(s.sectors[1]);
         sector.anchorCount = 30;
         sector.sideDeg = 90;
         sector.direction = SectorDirection::Reverse;
         checkDoUndoRedo(new EditSectorCommand(d, sector));
     }
-    void removeSector()
-    {
+    void removeSector() {
         checkDoUndoRedo(new RemoveSectorCommand(d, s.sectors[1]));
         QVERIFY(!d.stringing(s.stringings[0])); // its stringing went with it
     }
-    void addStringing()
-    {
+    void addStringing() {
         Stringing stringing;
         stringing.from = s.sectors[0];
         stringing.to = s.sectors[3];
@@ -113,50 +105,47 @@ private slots:
         checkDoUndoRedo(new AddStringingCommand(d, stringing));
     }
     void removeStringing() { checkDoUndoRedo(new RemoveStringingCommand(d, s.stringings[0])); }
-    void editStringing()
-    {
+    void editStringing() {
         Stringing stringing = *d.stringing(s.stringings[0]);
         stringing.to = s.sectors[3];
         checkDoUndoRedo(new EditStringingCommand(d, stringing));
     }
-    void setStringingPattern()
-    {
+    void setStringingPattern() {
         checkDoUndoRedo(new SetStringingPatternCommand(d, s.stringings[0], {"step", {{"s", 5}}}));
         QCOMPARE(d.stringing(s.stringings[0])->pattern.parameters.value("s"), 5);
     }
-    void recolourStringing() { checkDoUndoRedo(new RecolourStringingCommand(d, s.stringings[1], QColor("#102030"))); }
-    void editStringMaterial() { checkDoUndoRedo(new EditStringMaterialCommand(d, s.stringings[1], {1.0, 5000, 300})); }
-    void addHook()
-    {
+    void recolourStringing() {
+        checkDoUndoRedo(new RecolourStringingCommand(d, s.stringings[1], QColor("#102030")));
+    }
+    void editStringMaterial() {
+        checkDoUndoRedo(new EditStringMaterialCommand(d, s.stringings[1], {1.0, 5000, 300}));
+    }
+    void addHook() {
         Hook hook;
         hook.hoop = s.hoops[2];
         hook.position = {0, 0, 1000};
         checkDoUndoRedo(new AddHookCommand(d, hook));
     }
-    void editHook()
-    {
+    void editHook() {
         Hook hook = *d.hook(s.hooks[0]);
         hook.lengthMm = 123;
         checkDoUndoRedo(new EditHookCommand(d, hook));
     }
     void removeHook() { checkDoUndoRedo(new RemoveHookCommand(d, s.hooks[0])); }
-    void editScene()
-    {
+    void editScene() {
         Scene scene;
         scene.groundHeightMm = -50;
         scene.gravityMmPerS2 = {0, 0, -1000};
         checkDoUndoRedo(new EditSceneCommand(d, scene));
     }
-    void rename()
-    {
+    void rename() {
         checkDoUndoRedo(new RenameCommand(d, s.hoops[0], "Top"));
         checkDoUndoRedo(new RenameCommand(d, s.sectors[0], "Rim"));
         checkDoUndoRedo(new RenameCommand(d, s.stringings[0], "Waist"));
         checkDoUndoRedo(new RenameCommand(d, s.hooks[0], "Left hook"));
     }
 
-    void dragStepsMerge()
-    {
+    void dragStepsMerge() {
         const QByteArray before = bytes(d);
         const int count = d.undoStack().count();
         Pose pose = d.hoop(s.hoops[1])->pose;
@@ -176,20 +165,21 @@ private slots:
 
         Eigen::Isometry3d delta = Eigen::Isometry3d::Identity();
         delta.translate(Vec3(0, 1, 0));
-        for (int step = 0; step < 5; ++step) push<TransformSculptureCommand>(d, delta, 3);
+        for (int step = 0; step < 5; ++step)
+            push<TransformSculptureCommand>(d, delta, 3);
         QCOMPARE(d.undoStack().count(), count + 1);
         QCOMPARE(d.hook(s.hooks[1])->position.y(), 5.0);
         d.undoStack().undo();
         QCOMPARE(bytes(d), before);
     }
 
-    void macroIsOneStep()
-    {
+    void macroIsOneStep() {
         const QByteArray before = bytes(d);
         const int count = d.undoStack().count();
         {
             UndoMacro macro(d.undoStack(), "Add ring with holes");
-            const HoopId hoop = push<AddHoopCommand>(d, testdocs::circleHoop(120, {0, 0, 0}))->hoopId();
+            const HoopId hoop =
+                push<AddHoopCommand>(d, testdocs::circleHoop(120, {0, 0, 0}))->hoopId();
             const SectorId sector = testdocs::addSector(d, hoop, 6);
             testdocs::addStringing(d, s.sectors[0], sector);
         }
@@ -201,8 +191,7 @@ private slots:
         QCOMPARE(bytes(d), after);
     }
 
-    void invalidEditsAreRefused()
-    {
+    void invalidEditsAreRefused() {
         const QByteArray before = bytes(d);
         const int count = d.undoStack().count();
         Sector sector;
@@ -225,11 +214,11 @@ private slots:
         QCOMPARE(bytes(d), before);
     }
 
-    void eraserRejoinsInOrderOfAddition()
-    {
+    void eraserRejoinsInOrderOfAddition() {
         // Sample: A (s0), B (s1, s2), C (s3); stringings s0-s1 and s2-s3.
         const QByteArray before = bytes(d);
-        const StringingId inner = testdocs::addStringing(d, s.sectors[1], s.sectors[2]); // both on B
+        const StringingId inner =
+            testdocs::addStringing(d, s.sectors[1], s.sectors[2]); // both on B
         auto* remove = new RemoveHoopCommand(d, s.hoops[1]);
         d.undoStack().push(remove);
         // s0 lost s1: the next remaining hoop after B is C, its first sector s3 -> s0-s3.
@@ -239,7 +228,8 @@ private slots:
         QCOMPARE(survivor.from, s.sectors[0]);
         QCOMPARE(survivor.to, s.sectors[3]);
         QCOMPARE(survivor.pattern.name, QString("shifted")); // pattern, colour, material kept
-        // s3 lost s2: next after B skipping C (its own hoop) is A -> s3-s0, already strung: removed.
+        // s3 lost s2: next after B skipping C (its own hoop) is A -> s3-s0, already strung:
+        // removed.
         QCOMPARE(remove->rejoined().size(), size_t(1));
         QCOMPARE(remove->removedStringings(), (std::vector<StringingId>{s.stringings[1], inner}));
         QVERIFY(!d.sector(s.sectors[1]) && !d.sector(s.sectors[2]));
@@ -249,8 +239,7 @@ private slots:
         QCOMPARE(bytes(d), before);
     }
 
-    void eraserRemovesHooksAndWrapsAround()
-    {
+    void eraserRemovesHooksAndWrapsAround() {
         // Delete A (first hoop): s0-s1 keeps s1 on B; next after A skipping B is C -> s1-s3.
         const QByteArray before = bytes(d);
         d.undoStack().push(new RemoveHoopCommand(d, s.hoops[0]));
@@ -258,7 +247,8 @@ private slots:
         QCOMPARE(d.stringings().size(), size_t(2));
         QCOMPARE(d.stringing(s.stringings[0])->from, s.sectors[3]);
         QCOMPARE(d.stringing(s.stringings[0])->to, s.sectors[1]);
-        // Delete C (last hoop): s1-s3 keeps s1 on B; after C wrapping, skipping B: nothing -> removed.
+        // Delete C (last hoop): s1-s3 keeps s1 on B; after C wrapping, skipping B: nothing ->
+        // removed.
         d.undoStack().push(new RemoveHoopCommand(d, s.hoops[2]));
         QCOMPARE(d.stringings().size(), size_t(0));
         d.undoStack().undo();
@@ -266,25 +256,28 @@ private slots:
         QCOMPARE(bytes(d), before);
     }
 
-    void thousandRandomCommandsUndoAndRedoExactly()
-    {
+    void thousandRandomCommandsUndoAndRedoExactly() {
         QRandomGenerator random(20240611);
         const QByteArray initial = bytes(d);
         DocumentItemModel outline(&d); // follows every step row by row; the tester checks it
-        QAbstractItemModelTester tester(&outline, QAbstractItemModelTester::FailureReportingMode::QtTest);
+        QAbstractItemModelTester tester(&outline,
+                                        QAbstractItemModelTester::FailureReportingMode::QtTest);
         auto pick = [&](const auto& list) { return list[random.bounded(int(list.size()))].id; };
         for (int step = 0; step < 1000; ++step) {
             const int kind = random.bounded(20);
             const bool haveHoops = !d.hoops().empty(), haveSectors = d.sectors().size() >= 2;
             QUndoCommand* command = nullptr;
             if (kind == 0 || !haveHoops) {
-                command = new AddHoopCommand(d, testdocs::circleHoop(100 + random.bounded(400), {random.bounded(500.0), 0, 300}));
+                command =
+                    new AddHoopCommand(d, testdocs::circleHoop(100 + random.bounded(400),
+                                                               {random.bounded(500.0), 0, 300}));
             } else if (kind == 1 && d.hoops().size() > 2) {
                 command = new RemoveHoopCommand(d, pick(d.hoops()));
             } else if (kind == 2 || kind == 3) {
                 Pose pose = d.hoop(pick(d.hoops()))->pose;
                 pose.position += Vec3(random.bounded(10.0), random.bounded(10.0), 0.1);
-                pose.rotation = pose.rotation * Eigen::Quaterniond(Eigen::AngleAxisd(0.1, Vec3::UnitX()));
+                pose.rotation =
+                    pose.rotation * Eigen::Quaterniond(Eigen::AngleAxisd(0.1, Vec3::UnitX()));
                 command = new MoveHoopCommand(d, pick(d.hoops()), pose, random.bounded(3));
             } else if (kind == 4) {
                 Eigen::Isometry3d delta = Eigen::Isometry3d::Identity();
@@ -296,9 +289,11 @@ private slots:
                 shape.curve.width = 50 + random.bounded(300.0);
                 command = new EditHoopShapeCommand(d, h->id, shape);
             } else if (kind == 6) {
-                command = new RecolourHoopCommand(d, pick(d.hoops()), QColor::fromRgb(random.generate() & 0xffffff));
+                command = new RecolourHoopCommand(d, pick(d.hoops()),
+                                                  QColor::fromRgb(random.generate() & 0xffffff));
             } else if (kind == 7) {
-                command = new EditHoopMaterialCommand(d, pick(d.hoops()), 0.5 + random.bounded(5.0));
+                command =
+                    new EditHoopMaterialCommand(d, pick(d.hoops()), 0.5 + random.bounded(5.0));
             } else if (kind == 8 || kind == 9) {
                 Sector sector;
                 sector.hoop = pick(d.hoops());
@@ -320,7 +315,8 @@ private slots:
                 stringing.pattern.name = names[random.bounded(int(names.size()))];
                 command = new AddStringingCommand(d, stringing);
             } else if (kind == 14 && !d.stringings().empty()) {
-                command = new SetStringingPatternCommand(d, pick(d.stringings()), {"shifted", {{"k", random.bounded(9)}}});
+                command = new SetStringingPatternCommand(d, pick(d.stringings()),
+                                                         {"shifted", {{"k", random.bounded(9)}}});
             } else if (kind == 15 && !d.stringings().empty()) {
                 command = new RemoveStringingCommand(d, pick(d.stringings()));
             } else if (kind == 16) {
@@ -329,12 +325,14 @@ private slots:
                 hook.position = {random.bounded(100.0), 0, 900};
                 command = new AddHookCommand(d, hook);
             } else if (kind == 17 && !d.hooks().empty()) {
-                command = random.bounded(2) ? static_cast<QUndoCommand*>(new RemoveHookCommand(d, pick(d.hooks())))
-                                            : new EditHookCommand(d, [&] {
-                                                  Hook h = *d.hook(pick(d.hooks()));
-                                                  h.lengthMm = 10 + random.bounded(100.0);
-                                                  return h;
-                                              }());
+                command =
+                    random.bounded(2)
+                        ? static_cast<QUndoCommand*>(new RemoveHookCommand(d, pick(d.hooks())))
+                        : new EditHookCommand(d, [&] {
+                              Hook h = *d.hook(pick(d.hooks()));
+                              h.lengthMm = 10 + random.bounded(100.0);
+                              return h;
+                          }());
             } else if (kind == 18) {
                 Scene scene = d.scene();
                 scene.groundHeightMm = random.bounded(100.0);
@@ -348,14 +346,19 @@ private slots:
         QVERIFY(final != initial);
         QVERIFY(d.undoStack().count() > 500);
         // The sample itself was built by commands: undo those too, then redo everything.
-        const int sampleSteps = int(s.hoops.size() + s.sectors.size() + s.stringings.size() + s.hooks.size());
+        const int sampleSteps =
+            int(s.hoops.size() + s.sectors.size() + s.stringings.size() + s.hooks.size());
         const int total = d.undoStack().count();
-        while (d.undoStack().index() > sampleSteps) d.undoStack().undo();
+        while (d.undoStack().index() > sampleSteps)
+            d.undoStack().undo();
         QCOMPARE(bytes(d), initial);
-        while (d.undoStack().index() < total) d.undoStack().redo();
+        while (d.undoStack().index() < total)
+            d.undoStack().redo();
         QCOMPARE(bytes(d), final);
-        QCOMPARE(outline.rowCount(outline.index(DocumentItemModel::HoopsGroup, 0)), int(d.hoops().size()));
-        QCOMPARE(outline.rowCount(outline.index(DocumentItemModel::StringingsGroup, 0)), int(d.stringings().size()));
+        QCOMPARE(outline.rowCount(outline.index(DocumentItemModel::HoopsGroup, 0)),
+                 int(d.hoops().size()));
+        QCOMPARE(outline.rowCount(outline.index(DocumentItemModel::StringingsGroup, 0)),
+                 int(d.stringings().size()));
     }
 };
 

@@ -15,11 +15,10 @@ using namespace model;
 using testdocs::push;
 
 namespace {
-template <class Id>
-QList<quint64> idsIn(const QSignalSpy& spy)
-{
+template <class Id> QList<quint64> idsIn(const QSignalSpy& spy) {
     QList<quint64> ids;
-    for (const QList<QVariant>& call : spy) ids << call.at(0).value<Id>().value;
+    for (const QList<QVariant>& call : spy)
+        ids << call.at(0).value<Id>().value;
     return ids;
 }
 } // namespace
@@ -27,8 +26,7 @@ QList<quint64> idsIn(const QSignalSpy& spy)
 class TestDocument : public QObject {
     Q_OBJECT
 private slots:
-    void anchorsLieOnTheHoop()
-    {
+    void anchorsLieOnTheHoop() {
         Document d;
         const auto s = testdocs::buildSample(d);
         const std::vector<Vec3>& holes = d.anchorPoints(s.sectors[0]); // A: 300 mm at z = 600
@@ -39,19 +37,20 @@ private slots:
             QVERIFY(std::abs(p.z() - 600.0) <= 3.01);
         }
         // Hole i is in the middle of cell i: 15 degrees, then every 30 degrees.
-        const Vec3 a = d.localAnchorPoints(s.sectors[0])[0], b = d.localAnchorPoints(s.sectors[0])[1];
+        const Vec3 a = d.localAnchorPoints(s.sectors[0])[0],
+                   b = d.localAnchorPoints(s.sectors[0])[1];
         QVERIFY(std::abs(std::atan2(a.y(), a.x()) - M_PI / 12) < 1e-3);
         QVERIFY(std::abs(std::atan2(b.y(), b.x()) - 3 * M_PI / 12) < 1e-3);
         // Reverse direction numbers from the other end.
         Sector reversed = *d.sector(s.sectors[0]);
         reversed.direction = SectorDirection::Reverse;
         push<EditSectorCommand>(d, reversed);
-        QVERIFY((d.localAnchorPoints(s.sectors[0])[0] - d.localAnchorPoints(s.sectors[0]).back()).norm() > 1);
+        QVERIFY((d.localAnchorPoints(s.sectors[0])[0] - d.localAnchorPoints(s.sectors[0]).back())
+                    .norm() > 1);
         QVERIFY((d.localAnchorPoints(s.sectors[0]).back() - a).norm() < 1e-9);
     }
 
-    void stringsJoinTheRightHoles()
-    {
+    void stringsJoinTheRightHoles() {
         Document d;
         const auto s = testdocs::buildSample(d);
         const std::vector<StringSegment>& strings = d.strings(s.stringings[0]); // shifted k = 3
@@ -67,8 +66,7 @@ private slots:
         QCOMPARE(d.hookAttachmentPoint(s.hooks[0]), Vec3(-150, 0, 600));
     }
 
-    void movingAHoopDoesNotSweepItAgain()
-    {
+    void movingAHoopDoesNotSweepItAgain() {
         Document d;
         const auto s = testdocs::buildSample(d);
         d.updateDerived();
@@ -95,8 +93,7 @@ private slots:
         QVERIFY(d.solidError(s.hoops[1]).isEmpty());
     }
 
-    void unsweepableShapeReportsAnError()
-    {
+    void unsweepableShapeReportsAnError() {
         Document d;
         Hoop hoop = testdocs::circleHoop(100, {0, 0, 0});
         hoop.shape.curve.kind = sweep::CurveSpec::Kind::Polyline;
@@ -107,24 +104,26 @@ private slots:
         QVERIFY(d.solid(id).length() > 0); // a stand-in solid, never a crash
     }
 
-    void signalsNameTheIds()
-    {
+    void signalsNameTheIds() {
         Document d;
         const auto s = testdocs::buildSample(d);
-        QSignalSpy pose(&d, &Document::hoopPoseChanged), geometry(&d, &Document::hoopGeometryChanged),
-            appearance(&d, &Document::hoopAppearanceChanged), material(&d, &Document::hoopMaterialChanged),
-            sector(&d, &Document::sectorChanged), stringing(&d, &Document::stringingChanged),
-            hook(&d, &Document::hookChanged), hoopAdded(&d, &Document::hoopAdded),
-            hoopRemoved(&d, &Document::hoopRemoved), sectorRemoved(&d, &Document::sectorRemoved),
-            stringingRemoved(&d, &Document::stringingRemoved), hookRemoved(&d, &Document::hookRemoved),
-            scene(&d, &Document::sceneChanged), reset(&d, &Document::documentReset),
-            sectorAdded(&d, &Document::sectorAdded), stringingAdded(&d, &Document::stringingAdded),
-            hookAdded(&d, &Document::hookAdded);
+        QSignalSpy pose(&d, &Document::hoopPoseChanged),
+            geometry(&d, &Document::hoopGeometryChanged),
+            appearance(&d, &Document::hoopAppearanceChanged),
+            material(&d, &Document::hoopMaterialChanged), sector(&d, &Document::sectorChanged),
+            stringing(&d, &Document::stringingChanged), hook(&d, &Document::hookChanged),
+            hoopAdded(&d, &Document::hoopAdded), hoopRemoved(&d, &Document::hoopRemoved),
+            sectorRemoved(&d, &Document::sectorRemoved),
+            stringingRemoved(&d, &Document::stringingRemoved),
+            hookRemoved(&d, &Document::hookRemoved), scene(&d, &Document::sceneChanged),
+            reset(&d, &Document::documentReset), sectorAdded(&d, &Document::sectorAdded),
+            stringingAdded(&d, &Document::stringingAdded), hookAdded(&d, &Document::hookAdded);
 
         push<MoveHoopCommand>(d, s.hoops[1], Pose{});
         QCOMPARE(idsIn<HoopId>(pose), QList<quint64>{s.hoops[1].value});
         QCOMPARE(idsIn<SectorId>(sector), (QList<quint64>{s.sectors[1].value, s.sectors[2].value}));
-        QCOMPARE(idsIn<StringingId>(stringing), (QList<quint64>{s.stringings[0].value, s.stringings[1].value}));
+        QCOMPARE(idsIn<StringingId>(stringing),
+                 (QList<quint64>{s.stringings[0].value, s.stringings[1].value}));
         QVERIFY(geometry.isEmpty() && hook.isEmpty());
         pose.clear();
         sector.clear();
@@ -170,8 +169,7 @@ private slots:
         Q_UNUSED(stringingRemoved);
     }
 
-    void boundsCoverHoopsStringsAndHooks()
-    {
+    void boundsCoverHoopsStringsAndHooks() {
         Document d;
         testdocs::buildSample(d);
         const Eigen::AlignedBox3d box = d.bounds();
@@ -182,18 +180,19 @@ private slots:
         QVERIFY(Document().bounds().isEmpty());
     }
 
-    void itemModelShowsTheTreeAndRenames()
-    {
+    void itemModelShowsTheTreeAndRenames() {
         Document d;
         DocumentItemModel model(&d);
-        QAbstractItemModelTester tester(&model, QAbstractItemModelTester::FailureReportingMode::QtTest);
+        QAbstractItemModelTester tester(&model,
+                                        QAbstractItemModelTester::FailureReportingMode::QtTest);
         const auto s = testdocs::buildSample(d);
         QCOMPARE(model.rowCount(), 3);
         const QModelIndex hoops = model.index(DocumentItemModel::HoopsGroup, 0);
         QCOMPARE(model.rowCount(hoops), 3);
         const QModelIndex b = model.index(1, 0, hoops);
         QCOMPARE(model.rowCount(b), 2); // B's two sectors
-        QCOMPARE(model.data(model.index(1, 0, b), DocumentItemModel::IdRole).toULongLong(), s.sectors[2].value);
+        QCOMPARE(model.data(model.index(1, 0, b), DocumentItemModel::IdRole).toULongLong(),
+                 s.sectors[2].value);
         QCOMPARE(model.parent(model.index(1, 0, b)), b);
         QCOMPARE(model.rowCount(model.index(DocumentItemModel::StringingsGroup, 0)), 2);
         QCOMPARE(model.rowCount(model.index(DocumentItemModel::HooksGroup, 0)), 2);
@@ -230,7 +229,8 @@ private slots:
         QCOMPARE(model.rowCount(model.index(0, 0, hoops)), 2);
         QCOMPARE(model.rowCount(model.index(1, 0, hoops)), 1);
         QCOMPARE(model.parent(model.indexOf(ItemId(s.sectors[2]))), model.index(0, 0, hoops));
-        while (d.undoStack().canUndo()) d.undoStack().undo(); // the tester checks every step
+        while (d.undoStack().canUndo())
+            d.undoStack().undo(); // the tester checks every step
         QCOMPARE(model.rowCount(hoops), 0);
         QCOMPARE(resets.count(), 0);
         d.reset({});

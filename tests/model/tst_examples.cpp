@@ -14,26 +14,26 @@ using namespace model;
 class TestExamples : public QObject {
     Q_OBJECT
 private:
-    QDir examples() const { return QDir(qEnvironmentVariable("STRINGSCULPT_SOURCE_DIR") + "/resources/examples"); }
+    QDir examples() const {
+        return QDir(qEnvironmentVariable("STRINGSCULPT_SOURCE_DIR") + "/resources/examples");
+    }
 
 private slots:
-    void requiredExamplesExist()
-    {
-        for (const char* name : {"hyperboloid", "gabo_s", "reversible_pair", "freehand", "tensegrity_demo", "large",
-                                 "unstable_twisting_tower"})
+    void requiredExamplesExist() {
+        for (const char* name : {"hyperboloid", "gabo_s", "reversible_pair", "freehand",
+                                 "tensegrity_demo", "large", "unstable_twisting_tower"})
             QVERIFY2(examples().exists(QString::fromLatin1(name) + ".sculpt"), name);
     }
 
-    void everyExampleLoadsValidatesAndRoundTrips_data()
-    {
+    void everyExampleLoadsValidatesAndRoundTrips_data() {
         QTest::addColumn<QString>("path");
         const QStringList files = examples().entryList({"*.sculpt"}, QDir::Files, QDir::Name);
         QVERIFY(files.size() >= 6);
-        for (const QString& file : files) QTest::newRow(qPrintable(file)) << examples().filePath(file);
+        for (const QString& file : files)
+            QTest::newRow(qPrintable(file)) << examples().filePath(file);
     }
 
-    void everyExampleLoadsValidatesAndRoundTrips()
-    {
+    void everyExampleLoadsValidatesAndRoundTrips() {
         QFETCH(QString, path);
         QFile file(path);
         QVERIFY(file.open(QIODevice::ReadOnly));
@@ -55,35 +55,35 @@ private slots:
             QVERIFY(h.shape.profile.width >= 4 && h.shape.profile.width <= 12);
         }
         for (const Stringing& s : d.stringings())
-            for (const StringSegment& string : d.strings(s.id)) QVERIFY(string.length > 1.0);
+            for (const StringSegment& string : d.strings(s.id))
+                QVERIFY(string.length > 1.0);
     }
 
-    void hyperboloidIsTwoHoops()
-    {
+    void hyperboloidIsTwoHoops() {
         Document d;
         QVERIFY(d.load(examples().filePath("hyperboloid.sculpt")));
         QCOMPARE(d.hoops().size(), size_t(2));
         QCOMPARE(d.stringings().size(), size_t(1));
     }
 
-    void largeIsLargeButSmallOnDisk()
-    {
+    void largeIsLargeButSmallOnDisk() {
         Document d;
         QVERIFY(d.load(examples().filePath("large.sculpt")));
         QVERIFY(d.hoops().size() >= 50);
         QVERIFY(d.stringCount() >= 5000);
         QVERIFY(QFileInfo(examples().filePath("large.sculpt")).size() < 512 * 1024);
         // Crossed: every stringing has both rulings, so that the tower does not untwist.
-        for (const Stringing& s : d.stringings()) QCOMPARE(s.pattern.name, QString("self_reversible"));
+        for (const Stringing& s : d.stringings())
+            QCOMPARE(s.pattern.name, QString("self_reversible"));
     }
 
-    void twistingTowerLeansOneWay()
-    {
+    void twistingTowerLeansOneWay() {
         Document d;
         QVERIFY(d.load(examples().filePath("unstable_twisting_tower.sculpt")));
         QVERIFY(d.hoops().size() >= 50);
         QVERIFY(d.stringCount() >= 5000);
-        for (const Stringing& s : d.stringings()) QCOMPARE(s.pattern.name, QString("shifted"));
+        for (const Stringing& s : d.stringings())
+            QCOMPARE(s.pattern.name, QString("shifted"));
     }
 };
 

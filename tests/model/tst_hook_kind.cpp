@@ -7,8 +7,7 @@
 class TestHookKind : public QObject {
     Q_OBJECT
 private slots:
-    void pinRoundTripsAndRopeIsTheDefault()
-    {
+    void pinRoundTripsAndRopeIsTheDefault() {
         model::Document d;
         const testdocs::Sample sample = testdocs::buildSample(d);
         model::Hook hook = *d.hook(sample.hooks.front());
@@ -27,15 +26,15 @@ private slots:
         QCOMPARE(testdocs::bytes(d), ropes);
     }
 
-    void unknownKindIsAnError()
-    {
+    void unknownKindIsAnError() {
         model::Document d;
         testdocs::buildSample(d);
         QByteArray bytes = testdocs::bytes(d);
         bytes.replace("\"length_mm\":", "\"kind\": \"nail\", \"length_mm\":");
         const auto read = model::SculptFile::read(bytes);
         QVERIFY(!read.ok);
-        QVERIFY2(read.errors.join(QLatin1Char('\n')).contains(QStringLiteral("hooks[0].kind")), qPrintable(read.errors.join(QLatin1Char('\n'))));
+        QVERIFY2(read.errors.join(QLatin1Char('\n')).contains(QStringLiteral("hooks[0].kind")),
+                 qPrintable(read.errors.join(QLatin1Char('\n'))));
     }
 };
 

@@ -10,9 +10,9 @@
 
 #include <QRandomGenerator>
 #include <QTemporaryDir>
-#include <sweep/MeshSolid.h>
 #include <QtEndian>
 #include <QtTest/QtTest>
+#include <sweep/MeshSolid.h>
 
 #include <cmath>
 #include <cstring>
@@ -22,22 +22,19 @@ using namespace model;
 namespace {
 
 /// Box [0,a]x[0,b]x[0,c] shifted by o: 8 vertices, 12 outward triangles.
-sweep::TriangleMesh boxMesh(double a, double b, double c, const Vec3& o = Vec3::Zero())
-{
+sweep::TriangleMesh boxMesh(double a, double b, double c, const Vec3& o = Vec3::Zero()) {
     sweep::TriangleMesh m;
     for (int i = 0; i < 8; ++i) {
         m.positions.push_back(float(o.x() + ((i & 1) ? a : 0.0)));
         m.positions.push_back(float(o.y() + ((i & 2) ? b : 0.0)));
         m.positions.push_back(float(o.z() + ((i & 4) ? c : 0.0)));
     }
-    m.indices = {0, 2, 1, 1, 2, 3,  4, 5, 6, 5, 7, 6,  0, 1, 4, 1, 5, 4,
-                 2, 6, 3, 3, 6, 7,  0, 4, 2, 2, 4, 6,  1, 3, 5, 3, 7, 5};
+    m.indices = {0, 2, 1, 1, 2, 3, 4, 5, 6, 5, 7, 6, 0, 1, 4, 1, 5, 4,
+                 2, 6, 3, 3, 6, 7, 0, 4, 2, 2, 4, 6, 1, 3, 5, 3, 7, 5};
     return m;
 }
 
-template <class T>
-QString base64(const std::vector<T>& values)
-{
+template <class T> QString base64(const std::vector<T>& values) {
     QByteArray bytes(qsizetype(4 * values.size()), Qt::Uninitialized);
     for (std::size_t i = 0; i < values.size(); ++i) {
         quint32 w;
@@ -47,14 +44,14 @@ QString base64(const std::vector<T>& values)
     return QString::fromLatin1(bytes.toBase64());
 }
 
-HoopId importBox(Document& d, const Vec3& at = Vec3(0, 0, 500))
-{
+HoopId importBox(Document& d, const Vec3& at = Vec3(0, 0, 500)) {
     MeshPartOptions options;
     options.name = "Block";
     options.source = "block.stl";
     options.sourceUnits = "m";
     options.position = at;
-    auto* command = testdocs::push<ImportMeshPartCommand>(d, boxMesh(40, 30, 20, Vec3(1000, 0, 0)), options);
+    auto* command =
+        testdocs::push<ImportMeshPartCommand>(d, boxMesh(40, 30, 20, Vec3(1000, 0, 0)), options);
     return command->hoopId();
 }
 
@@ -64,8 +61,7 @@ class TestMeshPart : public QObject {
     Q_OBJECT
 
 private slots:
-    void importCentredWithUndoRedo()
-    {
+    void importCentredWithUndoRedo() {
         Document d;
         const HoopId id = importBox(d);
         QVERIFY(d.hoop(id));
@@ -96,18 +92,21 @@ private slots:
         // Not centred and no position: as given, identity pose.
         MeshPartOptions asIs;
         asIs.centre = false;
-        const HoopId raw = testdocs::push<ImportMeshPartCommand>(d, boxMesh(10, 10, 10, Vec3(5, 5, 5)), asIs)->hoopId();
+        const HoopId raw =
+            testdocs::push<ImportMeshPartCommand>(d, boxMesh(10, 10, 10, Vec3(5, 5, 5)), asIs)
+                ->hoopId();
         QCOMPARE(d.hoop(raw)->pose.position, Vec3::Zero());
         QVERIFY((d.solid(raw).massProperties(1.0).centerOfMass - Vec3(10, 10, 10)).norm() < 1e-9);
         // Centred with no position: stays where it was in the world.
         MeshPartOptions inPlace;
-        const HoopId placed = testdocs::push<ImportMeshPartCommand>(d, boxMesh(10, 10, 10, Vec3(5, 5, 5)), inPlace)->hoopId();
+        const HoopId placed =
+            testdocs::push<ImportMeshPartCommand>(d, boxMesh(10, 10, 10, Vec3(5, 5, 5)), inPlace)
+                ->hoopId();
         QVERIFY((d.hoop(placed)->pose.position - Vec3(10, 10, 10)).norm() < 1e-6);
         QCOMPARE(d.hoop(placed)->name, QString("Mesh part"));
     }
 
-    void badMeshIsRefusedAndDocumentUntouched()
-    {
+    void badMeshIsRefusedAndDocumentUntouched() {
         Document d;
         testdocs::buildSample(d);
         const QByteArray before = testdocs::bytes(d);
@@ -117,15 +116,15 @@ private slots:
         auto* command = new ImportMeshPartCommand(d, open);
         QVERIFY(command->isObsolete());
         QCOMPARE(command->problems().size(), 1);
-        QVERIFY2(command->problems()[0].startsWith("hoop.mesh: ") && command->problems()[0].contains("hole"),
+        QVERIFY2(command->problems()[0].startsWith("hoop.mesh: ") &&
+                     command->problems()[0].contains("hole"),
                  qPrintable(command->problems()[0]));
         d.undoStack().push(command);
         QCOMPARE(testdocs::bytes(d), before);
         QCOMPARE(d.undoStack().count(), steps);
     }
 
-    void behavesLikeAHoop()
-    {
+    void behavesLikeAHoop() {
         Document d;
         const auto sample = testdocs::buildSample(d);
         const QByteArray start = testdocs::bytes(d);
@@ -149,13 +148,13 @@ private slots:
         QVERIFY(!d.hoop(id) && !d.hook(hookId));
         d.undoStack().undo();
         QCOMPARE(testdocs::bytes(d), hung);
-        for (int i = 0; i < 4; ++i) d.undoStack().undo(); // hook, recolour, move, import
+        for (int i = 0; i < 4; ++i)
+            d.undoStack().undo(); // hook, recolour, move, import
         QCOMPARE(testdocs::bytes(d), start);
         Q_UNUSED(sample);
     }
 
-    void holesAreRefused()
-    {
+    void holesAreRefused() {
         Document d;
         const auto sample = testdocs::buildSample(d);
         const HoopId id = importBox(d);
@@ -187,15 +186,15 @@ private slots:
         // A stray sector (not through validation) gets no holes rather than a crash.
         QVERIFY(d.localAnchorPoints(SectorId(999999)).empty());
         // A hoop without sectors may become a mesh part, and back (undo).
-        const HoopId plain = testdocs::push<AddHoopCommand>(d, testdocs::circleHoop(100, {0, 0, 0}))->hoopId();
+        const HoopId plain =
+            testdocs::push<AddHoopCommand>(d, testdocs::circleHoop(100, {0, 0, 0}))->hoopId();
         testdocs::push<EditHoopShapeCommand>(d, plain, meshShape);
         QVERIFY(d.solid(plain).isMesh());
         d.undoStack().undo();
         QVERIFY(!d.solid(plain).isMesh());
     }
 
-    void fileRoundTripIsBitExact()
-    {
+    void fileRoundTripIsBitExact() {
         Document d;
         testdocs::buildSample(d);
         QCOMPARE(QJsonDocument::fromJson(testdocs::bytes(d)).object()["version"].toInt(), 1);
@@ -223,15 +222,15 @@ private slots:
         const Hoop& h = *loaded.hoop(id);
         QVERIFY(h.shape.isMesh());
         QCOMPARE(h.shape.mesh->positions.size(), m.positions.size());
-        QVERIFY(std::memcmp(h.shape.mesh->positions.data(), m.positions.data(), 4 * m.positions.size()) == 0);
+        QVERIFY(std::memcmp(h.shape.mesh->positions.data(), m.positions.data(),
+                            4 * m.positions.size()) == 0);
         QCOMPARE(h.shape.mesh->indices, m.indices);
         QCOMPARE(h.shape.meshSource, options.source);
         QCOMPARE(testdocs::bytes(loaded), first);
         QVERIFY(loaded.solid(id).isMesh());
     }
 
-    void malformedMeshBlocks_data()
-    {
+    void malformedMeshBlocks_data() {
         QTest::addColumn<QString>("field");
         QTest::addColumn<QJsonValue>("value");
         QTest::addColumn<QString>("expected");
@@ -243,32 +242,45 @@ private slots:
         std::vector<std::uint32_t> open(m.indices.begin(), m.indices.end() - 3);
         std::vector<std::uint32_t> flipped = m.indices;
         std::swap(flipped[0], flipped[1]);
-        QTest::newRow("bad base64") << "mesh.positions" << QJsonValue(QString(base64(m.positions)).replace(4, 1, "*"))
-                                    << "hoops[0].mesh.positions: is not valid base64";
-        QTest::newRow("index out of range") << "mesh.indices" << QJsonValue(base64(outOfRange))
-                                            << "hoops[0].mesh: Triangle 2 of the mesh refers to vertex 8";
-        QTest::newRow("NaN") << "mesh.positions" << QJsonValue(base64(nan))
-                             << "hoops[0].mesh: Vertex 1 of the mesh has a coordinate that is not a finite number";
-        QTest::newRow("count mismatch") << "mesh.vertex_count" << QJsonValue(9)
-                                        << "hoops[0].mesh.positions: holds 128 base64 characters, but 27 values need 144";
+        QTest::newRow("bad base64")
+            << "mesh.positions" << QJsonValue(QString(base64(m.positions)).replace(4, 1, "*"))
+            << "hoops[0].mesh.positions: is not valid base64";
+        QTest::newRow("index out of range")
+            << "mesh.indices" << QJsonValue(base64(outOfRange))
+            << "hoops[0].mesh: Triangle 2 of the mesh refers to vertex 8";
+        QTest::newRow("NaN")
+            << "mesh.positions" << QJsonValue(base64(nan))
+            << "hoops[0].mesh: Vertex 1 of the mesh has a coordinate that is not a finite number";
+        QTest::newRow("count mismatch")
+            << "mesh.vertex_count" << QJsonValue(9)
+            << "hoops[0].mesh.positions: holds 128 base64 characters, but 27 values need 144";
         QTest::newRow("huge count claim") << "mesh.triangle_count" << QJsonValue(1e12)
-                                          << "hoops[0].mesh.triangle_count: must be an integer in [4, 4000000] (got 1000000000000)";
-        QTest::newRow("fractional count") << "mesh.vertex_count" << QJsonValue(8.5)
-                                          << "hoops[0].mesh.vertex_count: must be an integer in [4, 2000000]";
+                                          << "hoops[0].mesh.triangle_count: must be an integer in "
+                                             "[4, 4000000] (got 1000000000000)";
+        QTest::newRow("fractional count")
+            << "mesh.vertex_count" << QJsonValue(8.5)
+            << "hoops[0].mesh.vertex_count: must be an integer in [4, 2000000]";
         QTest::newRow("missing indices") << "mesh.indices" << QJsonValue(QJsonValue::Undefined)
                                          << "hoops[0].mesh.indices: missing";
-        QTest::newRow("not a string") << "mesh.positions" << QJsonValue(QJsonArray{1, 2, 3})
-                                      << "hoops[0].mesh.positions: expected a base64 string, got an array";
-        QTest::newRow("open") << "mesh.indices" << QJsonValue(base64(open)) << "hoops[0].mesh.indices: holds";
-        QTest::newRow("open, counts right") << "mesh" << QJsonValue(QJsonObject{
-            {"vertex_count", 8}, {"triangle_count", 11}, {"positions", base64(m.positions)}, {"indices", base64(open)}})
-                                            << "hoops[0].mesh: The mesh is not closed";
-        QTest::newRow("flipped triangle") << "mesh.indices" << QJsonValue(base64(flipped))
-                                          << "hoops[0].mesh: The mesh is not a closed, consistently oriented surface";
-        QTest::newRow("unknown field") << "mesh.normals" << QJsonValue("AAAA") << "hoops[0].mesh.normals: unknown field";
+        QTest::newRow("not a string")
+            << "mesh.positions" << QJsonValue(QJsonArray{1, 2, 3})
+            << "hoops[0].mesh.positions: expected a base64 string, got an array";
+        QTest::newRow("open") << "mesh.indices" << QJsonValue(base64(open))
+                              << "hoops[0].mesh.indices: holds";
+        QTest::newRow("open, counts right")
+            << "mesh"
+            << QJsonValue(QJsonObject{{"vertex_count", 8},
+                                      {"triangle_count", 11},
+                                      {"positions", base64(m.positions)},
+                                      {"indices", base64(open)}})
+            << "hoops[0].mesh: The mesh is not closed";
+        QTest::newRow("flipped triangle")
+            << "mesh.indices" << QJsonValue(base64(flipped))
+            << "hoops[0].mesh: The mesh is not a closed, consistently oriented surface";
+        QTest::newRow("unknown field")
+            << "mesh.normals" << QJsonValue("AAAA") << "hoops[0].mesh.normals: unknown field";
     }
-    void malformedMeshBlocks()
-    {
+    void malformedMeshBlocks() {
         QFETCH(QString, field);
         QFETCH(QJsonValue, value);
         QFETCH(QString, expected);
@@ -281,7 +293,8 @@ private slots:
         const QByteArray bad = testdocs::withValue(valid, "hoops[0]." + field, value);
         const SculptFile::ReadResult result = SculptFile::read(bad);
         QVERIFY(!result.ok);
-        QVERIFY2(result.errors.size() == 1 && result.errors[0].startsWith(expected), qPrintable(result.errors.join('\n')));
+        QVERIFY2(result.errors.size() == 1 && result.errors[0].startsWith(expected),
+                 qPrintable(result.errors.join('\n')));
         QVERIFY(!result.errors[0].contains('\n'));
 
         // Loading it leaves an open document untouched.
@@ -299,28 +312,33 @@ private slots:
         QCOMPARE(testdocs::bytes(d), before);
     }
 
-    void corruptedMeshBlocksNeverCrash()
-    {
+    void corruptedMeshBlocksNeverCrash() {
         // 400 random one-character changes in the base64 strings: each file either reads (the
         // change kept the mesh closed and finite) or is refused with one-line errors.
         Document good;
         MeshPartOptions options;
         options.centre = false;
         testdocs::push<ImportMeshPartCommand>(good, boxMesh(10, 20, 30, Vec3(1, 2, 3)), options);
-        const QJsonObject block = QJsonDocument::fromJson(testdocs::bytes(good)).object()["hoops"].toArray()[0].toObject()["mesh"].toObject();
-        const QString alphabet = QStringLiteral("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/=*");
+        const QJsonObject block = QJsonDocument::fromJson(testdocs::bytes(good))
+                                      .object()["hoops"]
+                                      .toArray()[0]
+                                      .toObject()["mesh"]
+                                      .toObject();
+        const QString alphabet =
+            QStringLiteral("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/=*");
         QRandomGenerator random(42);
         int refused = 0;
         for (int i = 0; i < 400; ++i) {
             const QString field = i % 2 ? "positions" : "indices";
             QString text = block[field].toString();
             text[random.bounded(int(text.size()))] = alphabet[random.bounded(int(alphabet.size()))];
-            const SculptFile::ReadResult result =
-                SculptFile::read(testdocs::withValue(testdocs::bytes(good), "hoops[0].mesh." + field, text));
+            const SculptFile::ReadResult result = SculptFile::read(
+                testdocs::withValue(testdocs::bytes(good), "hoops[0].mesh." + field, text));
             if (!result.ok) {
                 ++refused;
                 QVERIFY(!result.errors.isEmpty());
-                for (const QString& e : result.errors) QVERIFY(e.startsWith("hoops[0].mesh") && !e.contains('\n'));
+                for (const QString& e : result.errors)
+                    QVERIFY(e.startsWith("hoops[0].mesh") && !e.contains('\n'));
             } else {
                 QVERIFY(sweep::meshProblem(*result.data.hoops[0].shape.mesh).empty());
             }
@@ -328,14 +346,14 @@ private slots:
         QVERIFY(refused > 100);
     }
 
-    void sectorOnAMeshPartInAFileIsRefused()
-    {
+    void sectorOnAMeshPartInAFileIsRefused() {
         Document d;
         MeshPartOptions options;
         testdocs::push<ImportMeshPartCommand>(d, boxMesh(10, 10, 10), options);
         QByteArray json = testdocs::bytes(d);
         QJsonObject root = QJsonDocument::fromJson(json).object();
-        root["sectors"] = QJsonArray{QJsonObject{{"id", 50}, {"hoop", 1}, {"start", 0}, {"end", 0}, {"anchors", 8}}};
+        root["sectors"] = QJsonArray{
+            QJsonObject{{"id", 50}, {"hoop", 1}, {"start", 0}, {"end", 0}, {"anchors", 8}}};
         const SculptFile::ReadResult result = SculptFile::read(QJsonDocument(root).toJson());
         QVERIFY(!result.ok);
         QCOMPARE(result.errors.size(), 1);
@@ -343,11 +361,11 @@ private slots:
                  qPrintable(result.errors[0]));
     }
 
-    void newerVersionIsRefused()
-    {
+    void newerVersionIsRefused() {
         Document d;
         testdocs::push<ImportMeshPartCommand>(d, boxMesh(10, 10, 10), MeshPartOptions{});
-        const SculptFile::ReadResult result = SculptFile::read(testdocs::withValue(testdocs::bytes(d), "version", 4));
+        const SculptFile::ReadResult result =
+            SculptFile::read(testdocs::withValue(testdocs::bytes(d), "version", 4));
         QVERIFY(!result.ok);
         QVERIFY(result.errors[0].contains("reads format version 3 and older"));
     }

@@ -1,8 +1,8 @@
 // Tests of physics/Diagnosis.h and physics/SuggestHooks.h, and of the `check` and `suggest`
 // commands that print them (app/cli/CheckCli.cpp, SuggestCli.cpp, compiled in): every cause on a
 // small constructed design with its suggestion, the empty scene, an elastic solve that did not
-// converge (no figure shown as a result), `suggest` on cannot_hang_as_drawn and on a ring held by one
-// hook at its rim (stable afterwards, parts untouched to 1e-9 mm), and `suggest` refusing the
+// converge (no figure shown as a result), `suggest` on cannot_hang_as_drawn and on a ring held by
+// one hook at its rim (stable afterwards, parts untouched to 1e-9 mm), and `suggest` refusing the
 // twisting tower with the twist cause.
 #include "CheckCli.h"
 #include "DocumentScenes.h"
@@ -33,8 +33,7 @@ struct Run {
     QString err;
 };
 
-Run cli(int (*command)(const QStringList&, QTextStream&, QTextStream&), const QStringList& args)
-{
+Run cli(int (*command)(const QStringList&, QTextStream&, QTextStream&), const QStringList& args) {
     Run r;
     QTextStream out(&r.out), err(&r.err);
     r.code = command(args, out, err);
@@ -43,8 +42,7 @@ Run cli(int (*command)(const QStringList&, QTextStream&, QTextStream&), const QS
     return r;
 }
 
-std::unique_ptr<model::Document> documentOf(model::DocumentData data)
-{
+std::unique_ptr<model::Document> documentOf(model::DocumentData data) {
     auto d = std::make_unique<model::Document>();
     d->reset(std::move(data));
     return d;
@@ -57,8 +55,7 @@ struct Diagnosed {
     physics::Diagnosis diagnosis;
 };
 
-Diagnosed diagnoseStatic(const model::Document& d)
-{
+Diagnosed diagnoseStatic(const model::Document& d) {
     Diagnosed r;
     r.scene = physics::sceneFromDocument(d, {}, &r.map);
     r.verdict = physics::reportStatic(d, r.map, r.scene, physics::analyse(r.scene));
@@ -66,24 +63,25 @@ Diagnosed diagnoseStatic(const model::Document& d)
     return r;
 }
 
-const physics::Problem* find(const physics::Diagnosis& d, ProblemCause cause)
-{
-    const auto it = std::find_if(d.problems.begin(), d.problems.end(), [&](const physics::Problem& p) { return p.cause == cause; });
+const physics::Problem* find(const physics::Diagnosis& d, ProblemCause cause) {
+    const auto it = std::find_if(d.problems.begin(), d.problems.end(),
+                                 [&](const physics::Problem& p) { return p.cause == cause; });
     return it == d.problems.end() ? nullptr : &*it;
 }
 
-QString describe(const physics::Diagnosis& d)
-{
+QString describe(const physics::Diagnosis& d) {
     QStringList s{d.headline};
-    for (const physics::Problem& p : d.problems) s << physics::causeId(p.cause) + ": " + p.text;
+    for (const physics::Problem& p : d.problems)
+        s << physics::causeId(p.cause) + ": " + p.text;
     return s.join('\n');
 }
 
-QString example(const QString& name) { return sourceDir() + "/resources/examples/" + name; }
+QString example(const QString& name) {
+    return sourceDir() + "/resources/examples/" + name;
+}
 
 /// A horizontal ring (Ø 300 mm at z 600) held by one vertical hook tied at its rim: it tips.
-model::DocumentData ringOnOneRimHook()
-{
+model::DocumentData ringOnOneRimHook() {
     model::DocumentData d;
     d.hoops.push_back(ring(1, "Tipping ring", 300, 6, {0, 0, 600}));
     d.hooks.push_back(hook(2, "Rim hook", model::HoopId(1), {150, 0, 900}, {150, 0, 0}, 300));
@@ -92,16 +90,14 @@ model::DocumentData ringOnOneRimHook()
 }
 
 /// The two rings of twoRings() strung `shifted 3`: every string leans the same way.
-model::DocumentData twistingPair()
-{
+model::DocumentData twistingPair() {
     model::DocumentData d = twoRings(12);
     d.stringings[0].pattern = {"shifted", {{"k", 3}}};
     return d;
 }
 
 /// Every part's pose, sector, stringing identical to 1e-9 mm (suggest changes hooks only).
-void comparePartsAndStrings(const model::Document& before, const model::Document& after)
-{
+void comparePartsAndStrings(const model::Document& before, const model::Document& after) {
     QCOMPARE(after.hoops().size(), before.hoops().size());
     for (size_t i = 0; i < before.hoops().size(); ++i) {
         const model::Hoop& a = before.hoops()[i];
@@ -109,7 +105,8 @@ void comparePartsAndStrings(const model::Document& before, const model::Document
         QCOMPARE(b.id, a.id);
         QVERIFY((b.pose.position - a.pose.position).norm() <= 1e-9);
         QVERIFY((b.pose.rotation.coeffs() - a.pose.rotation.coeffs()).norm() <= 1e-12);
-        QVERIFY((after.hoopTransform(b.id).matrix() - before.hoopTransform(a.id).matrix()).norm() <= 1e-9);
+        QVERIFY((after.hoopTransform(b.id).matrix() - before.hoopTransform(a.id).matrix()).norm() <=
+                1e-9);
     }
     QCOMPARE(after.sectors().size(), before.sectors().size());
     QCOMPARE(after.stringings().size(), before.stringings().size());
@@ -129,24 +126,24 @@ void comparePartsAndStrings(const model::Document& before, const model::Document
 class TestDiagnosis : public QObject {
     Q_OBJECT
 private slots:
-    void causeIdsAreStable()
-    {
+    void causeIdsAreStable() {
         QCOMPARE(physics::causeId(ProblemCause::NotHeld), QString("not_held"));
         QCOMPARE(physics::causeId(ProblemCause::Twist), QString("twist"));
         QCOMPARE(physics::causeId(ProblemCause::MustTurn), QString("must_turn"));
         QCOMPARE(physics::causeId(ProblemCause::Overloaded), QString("overloaded"));
         QCOMPARE(physics::causeId(ProblemCause::SlackStrings), QString("slack_strings"));
         QCOMPARE(physics::causeId(ProblemCause::Touching), QString("touching"));
-        QCOMPARE(physics::causeId(ProblemCause::ElasticNotConverged), QString("elastic_not_converged"));
+        QCOMPARE(physics::causeId(ProblemCause::ElasticNotConverged),
+                 QString("elastic_not_converged"));
         QCOMPARE(physics::causeId(ProblemCause::EmptyScene), QString("empty_scene"));
     }
 
-    void stableDesignHasAStableHeadline()
-    {
+    void stableDesignHasAStableHeadline() {
         const auto d = documentOf(stableHangingPair());
         const Diagnosed r = diagnoseStatic(*d);
         QVERIFY(r.diagnosis.stable);
-        QVERIFY2(r.diagnosis.headline.startsWith("Stable: it hangs as drawn — 2 parts"), qPrintable(r.diagnosis.headline));
+        QVERIFY2(r.diagnosis.headline.startsWith("Stable: it hangs as drawn — 2 parts"),
+                 qPrintable(r.diagnosis.headline));
         QVERIFY(r.diagnosis.headline.contains(" mm"));
         QVERIFY(std::none_of(r.diagnosis.problems.begin(), r.diagnosis.problems.end(),
                              [](const physics::Problem& p) { return p.blocking; }));
@@ -157,8 +154,7 @@ private slots:
         }
     }
 
-    void notHeld()
-    {
+    void notHeld() {
         const auto d = documentOf(twoRings(12, false));
         const Diagnosed r = diagnoseStatic(*d);
         QVERIFY(!r.diagnosis.stable);
@@ -167,19 +163,21 @@ private slots:
         QVERIFY(p.blocking);
         QCOMPARE(p.partNames, QStringList{"Bottom ring"});
         QCOMPARE(p.parts.front(), model::HoopId(2));
-        QVERIFY2(p.text.contains("no string or hook leads from it") && p.text.contains(" N)"), qPrintable(p.text));
+        QVERIFY2(p.text.contains("no string or hook leads from it") && p.text.contains(" N)"),
+                 qPrintable(p.text));
         // A ring's centre of mass is in its opening: hooks around it, not one above it.
-        QVERIFY2(p.suggestion.contains("Hang Bottom ring from points around the vertical"), qPrintable(p.suggestion));
+        QVERIFY2(p.suggestion.contains("Hang Bottom ring from points around the vertical"),
+                 qPrintable(p.suggestion));
         QVERIFY(p.suggestion.contains("stringsculpt-cli suggest"));
-        QVERIFY2(r.diagnosis.headline == "Unstable: Bottom ring is not held by anything", qPrintable(r.diagnosis.headline));
+        QVERIFY2(r.diagnosis.headline == "Unstable: Bottom ring is not held by anything",
+                 qPrintable(r.diagnosis.headline));
         // Farthest from holding first.
         QCOMPARE(r.diagnosis.partsByDistance.front().name, QString("Bottom ring"));
         QCOMPARE(r.diagnosis.partsByDistance.front().status, QString("not held"));
         QCOMPARE(r.diagnosis.partsByDistance.back().status, QString("holds"));
     }
 
-    void twist()
-    {
+    void twist() {
         const auto d = documentOf(twistingPair());
         const Diagnosed r = diagnoseStatic(*d);
         QVERIFY(!r.diagnosis.stable);
@@ -190,7 +188,8 @@ private slots:
         QCOMPARE(p->strings.size(), size_t(1));
         QCOMPARE(p->strings.front().name, QString("Drop"));
         QCOMPARE(p->strings.front().count, 12);
-        QVERIFY2(p->suggestion.contains("shifted 3 → self_reversible 3") && p->suggestion.contains("shifted_mirror 3"),
+        QVERIFY2(p->suggestion.contains("shifted 3 → self_reversible 3") &&
+                     p->suggestion.contains("shifted_mirror 3"),
                  qPrintable(p->suggestion));
         QVERIFY2(r.diagnosis.headline.contains("untwists"), qPrintable(r.diagnosis.headline));
         QVERIFY(std::abs(physics::stringingLean(r.map, r.scene, model::StringingId(5))) > 0.99);
@@ -203,10 +202,9 @@ private slots:
         QVERIFY(std::abs(physics::stringingLean(rc.map, rc.scene, model::StringingId(5))) < 1e-6);
     }
 
-    void mustTurnSuggestsAHookAboveTheCentreOfMass()
-    {
+    void mustTurnSuggestsAHookAboveTheCentreOfMass() {
         model::DocumentData data = oneHook();
-        data.hooks[0].localPoint = Vec3(100, 0, 0);   // tied at the side (world (100, 0, 500))
+        data.hooks[0].localPoint = Vec3(100, 0, 0); // tied at the side (world (100, 0, 500))
         data.hooks[0].position = Vec3(100, 0, 800);
         const auto d = documentOf(data);
         const Diagnosed r = diagnoseStatic(*d);
@@ -214,19 +212,22 @@ private slots:
         QCOMPARE(p.cause, ProblemCause::MustTurn);
         QCOMPARE(p.partNames, QStringList{"Pendant"});
         QCOMPARE(p.hookNames, QStringList{"Hook"});
-        QVERIFY2(p.text.contains("cannot hang as drawn") && p.text.contains("% of its weight"), qPrintable(p.text));
+        QVERIFY2(p.text.contains("cannot hang as drawn") && p.text.contains("% of its weight"),
+                 qPrintable(p.text));
         // The upright ring's top lies on the vertical through its centre of mass (0, 0, 500).
-        QVERIFY2(p.suggestion.contains("straight above its centre of mass (0.0, 0.0, 500.0) mm"), qPrintable(p.suggestion));
+        QVERIFY2(p.suggestion.contains("straight above its centre of mass (0.0, 0.0, 500.0) mm"),
+                 qPrintable(p.suggestion));
         QVERIFY2(p.suggestion.contains("a vertical hook at (0.0, 0.0, "), qPrintable(p.suggestion));
         double off = -1.0;
-        const Eigen::Vector3d tie = physics::surfacePointNearestVertical(*d, model::HoopId(1), {0, 0, 500}, Vec3::UnitZ(), &off);
+        const Eigen::Vector3d tie = physics::surfacePointNearestVertical(
+            *d, model::HoopId(1), {0, 0, 500}, Vec3::UnitZ(), &off);
         QVERIFY(off < 1.0);
-        QVERIFY(tie.z() > 600.0);   // the top of the tube, above the centreline
-        QVERIFY2(r.diagnosis.headline.startsWith("Unstable: Pendant must swing or tip to hang"), qPrintable(r.diagnosis.headline));
+        QVERIFY(tie.z() > 600.0); // the top of the tube, above the centreline
+        QVERIFY2(r.diagnosis.headline.startsWith("Unstable: Pendant must swing or tip to hang"),
+                 qPrintable(r.diagnosis.headline));
     }
 
-    void overloaded()
-    {
+    void overloaded() {
         model::DocumentData data = stableHangingPair();
         data.stringings[0].material.breakingLoadN = 0.01;
         const auto d = documentOf(data);
@@ -236,12 +237,12 @@ private slots:
         QCOMPARE(p->strings.front().name, QString("Vertical strings"));
         QCOMPARE(p->strings.front().count, 24);
         QCOMPARE(p->strings.front().indices.size(), size_t(24));
-        QVERIFY2(p->text.contains("reach their breaking load") && p->text.contains("0.0 N"), qPrintable(p->text));
+        QVERIFY2(p->text.contains("reach their breaking load") && p->text.contains("0.0 N"),
+                 qPrintable(p->text));
         QVERIFY2(p->suggestion.contains("rated for at least"), qPrintable(p->suggestion));
     }
 
-    void slackStringsAreAdvice()
-    {
+    void slackStringsAreAdvice() {
         const auto d = documentOf(cannotHangAsDrawn());
         const Diagnosed r = diagnoseStatic(*d);
         const physics::Problem* p = find(r.diagnosis, ProblemCause::SlackStrings);
@@ -256,14 +257,14 @@ private slots:
         QCOMPARE(r.diagnosis.problems.front().cause, ProblemCause::MustTurn);
     }
 
-    void touchingFromTheSimulation()
-    {
-        const auto d = documentOf(twoRings(12, false));   // the bottom ring falls to the ground
+    void touchingFromTheSimulation() {
+        const auto d = documentOf(twoRings(12, false)); // the bottom ring falls to the ground
         physics::VerdictOptions options;
         options.settle.maxSeconds = 2.0;
         physics::AdapterMap map;
         const physics::Scene scene = physics::sceneFromDocument(*d, {}, &map);
-        const physics::DocumentVerdict v = physics::reportVerdict(*d, map, scene, physics::checkStability(scene, options));
+        const physics::DocumentVerdict v =
+            physics::reportVerdict(*d, map, scene, physics::checkStability(scene, options));
         const physics::Diagnosis diagnosis = physics::diagnose(*d, map, scene, v);
         const physics::Problem* p = find(diagnosis, ProblemCause::Touching);
         QVERIFY2(p, qPrintable(describe(diagnosis)));
@@ -274,8 +275,7 @@ private slots:
         QCOMPARE(diagnosis.problems.front().cause, ProblemCause::NotHeld);
     }
 
-    void emptyScene()
-    {
+    void emptyScene() {
         model::Document empty;
         const physics::DocumentVerdict v = physics::analyseDocument(empty);
         QVERIFY(v.empty);
@@ -304,8 +304,7 @@ private slots:
         QVERIFY(!QFile::exists(dir.filePath("out.sculpt")));
     }
 
-    void unconvergedElasticIsNotShownAsAResult()
-    {
+    void unconvergedElasticIsNotShownAsAResult() {
         model::Document tower;
         QVERIFY(tower.load(example("unstable_twisting_tower.sculpt")));
         const Diagnosed r = diagnoseStatic(tower);
@@ -316,61 +315,73 @@ private slots:
         const physics::Problem* p = find(r.diagnosis, ProblemCause::ElasticNotConverged);
         QVERIFY(p);
         QVERIFY2(p->text.contains("did not converge") && p->text.contains("Newton iteration") &&
-                     p->text.contains(QString("after %1 iterations").arg(r.verdict.statics.elastic.iterations)),
+                     p->text.contains(
+                         QString("after %1 iterations").arg(r.verdict.statics.elastic.iterations)),
                  qPrintable(p->text));
         for (const physics::PartDistance& d : r.diagnosis.partsByDistance) {
             QVERIFY(!d.displacementMm.has_value());
             QVERIFY(!d.rotationDeg.has_value());
         }
         double peakDesign = 0.0;
-        for (const physics::CableStatic& c : r.verdict.statics.cables) peakDesign = std::max(peakDesign, c.designTension);
-        QVERIFY(std::abs(r.verdict.peakTensionN - peakDesign) <= 1e-12);   // the NNLS tensions, not the unconverged ones
-        for (const physics::HoopReport& h : r.verdict.hoops) QCOMPARE(h.staticDisplacementMm, 0.0);
-        QVERIFY(!r.diagnosis.headline.contains("°"));   // no turn figure from the unconverged poses
+        for (const physics::CableStatic& c : r.verdict.statics.cables)
+            peakDesign = std::max(peakDesign, c.designTension);
+        QVERIFY(std::abs(r.verdict.peakTensionN - peakDesign) <=
+                1e-12); // the NNLS tensions, not the unconverged ones
+        for (const physics::HoopReport& h : r.verdict.hoops)
+            QCOMPARE(h.staticDisplacementMm, 0.0);
+        QVERIFY(!r.diagnosis.headline.contains("°")); // no turn figure from the unconverged poses
 
         const Run text = cli(runCheckCommand, {example("unstable_twisting_tower.sculpt")});
         QCOMPARE(text.code, 1);
         QVERIFY(text.out.contains("static sag - (the elastic solve did not converge)"));
         QVERIFY(!text.out.contains(QRegularExpression("static sag [0-9]")));
-        const Run json = cli(runCheckCommand, {example("unstable_twisting_tower.sculpt"), "--json"});
+        const Run json =
+            cli(runCheckCommand, {example("unstable_twisting_tower.sculpt"), "--json"});
         const QJsonObject o = QJsonDocument::fromJson(json.out.toUtf8()).object();
         QVERIFY(o["hoops"].toArray().first().toObject()["static_displacement_mm"].isNull());
         QVERIFY(o["static"].toObject()["max_displacement_mm"].isNull());
         QCOMPARE(o["elastic_figures_valid"].toBool(), false);
     }
 
-    void checkTextAndJson()
-    {
+    void checkTextAndJson() {
         const Run text = cli(runCheckCommand, {example("cannot_hang_as_drawn.sculpt")});
         QCOMPARE(text.code, 1);
         const QStringList lines = text.out.split('\n');
-        QVERIFY2(lines[0].startsWith("UNSTABLE: Side ring must swing or tip to hang"), qPrintable(lines[0]));
+        QVERIFY2(lines[0].startsWith("UNSTABLE: Side ring must swing or tip to hang"),
+                 qPrintable(lines[0]));
         QVERIFY(lines[1].startsWith("Problems ("));
         QVERIFY2(lines[2].contains("1. [must_turn]"), qPrintable(lines[2]));
         QVERIFY(lines[3].contains("Suggestion: "));
-        QVERIFY(text.out.contains("Parts by distance from holding (2):\n  Side ring: cannot hang as drawn"));
+        QVERIFY(text.out.contains(
+            "Parts by distance from holding (2):\n  Side ring: cannot hang as drawn"));
 
         const Run json = cli(runCheckCommand, {example("cannot_hang_as_drawn.sculpt"), "--json"});
         const QJsonObject o = QJsonDocument::fromJson(json.out.toUtf8()).object();
-        QCOMPARE(o["headline"].toString(), QString("Unstable: Side ring must swing or tip to hang (residual 100.0 % of its weight)"));
+        QCOMPARE(
+            o["headline"].toString(),
+            QString(
+                "Unstable: Side ring must swing or tip to hang (residual 100.0 % of its weight)"));
         const QJsonArray problems = o["problems"].toArray();
         QVERIFY(!problems.isEmpty());
         const QJsonObject first = problems.first().toObject();
-        for (const char* key : {"cause", "text", "parts", "strings", "hooks", "suggestion"}) QVERIFY2(first.contains(key), key);
+        for (const char* key : {"cause", "text", "parts", "strings", "hooks", "suggestion"})
+            QVERIFY2(first.contains(key), key);
         QCOMPARE(first["cause"].toString(), QString("must_turn"));
-        QCOMPARE(first["parts"].toArray().first().toObject()["name"].toString(), QString("Side ring"));
+        QCOMPARE(first["parts"].toArray().first().toObject()["name"].toString(),
+                 QString("Side ring"));
         const QJsonArray parts = o["parts_by_distance"].toArray();
         QCOMPARE(parts.size(), 2);
         QCOMPARE(parts.first().toObject()["name"].toString(), QString("Side ring"));
         QVERIFY(parts.first().toObject()["residual_fraction"].toDouble() > 0.99);
-        QVERIFY(o.contains("reasons") && o.contains("hoops") && o.contains("static"));   // the old keys stay
+        QVERIFY(o.contains("reasons") && o.contains("hoops") &&
+                o.contains("static")); // the old keys stay
     }
 
-    void suggestFixesCannotHangAsDrawn()
-    {
+    void suggestFixesCannotHangAsDrawn() {
         QTemporaryDir dir;
         const QString out = dir.filePath("fixed.sculpt");
-        const Run r = cli(runSuggestCommand, {example("cannot_hang_as_drawn.sculpt"), "--out", out, "--json"});
+        const Run r = cli(runSuggestCommand,
+                          {example("cannot_hang_as_drawn.sculpt"), "--out", out, "--json"});
         QVERIFY2(r.code == 0, qPrintable(r.out + r.err));
         const QJsonObject o = QJsonDocument::fromJson(r.out.toUtf8()).object();
         QCOMPARE(o["ok"].toBool(), true);
@@ -383,10 +394,12 @@ private slots:
         QVERIFY(after.load(out));
         comparePartsAndStrings(before, after);
         const physics::DocumentVerdict v = physics::analyseDocument(after);
-        for (const physics::HoopReport& h : v.hoops) QVERIFY2(h.residualFraction <= 1e-6, qPrintable(h.name));
+        for (const physics::HoopReport& h : v.hoops)
+            QVERIFY2(h.residualFraction <= 1e-6, qPrintable(h.name));
         // The new hooks hang straight down from above the sculpture.
         for (const model::Hook& h : after.hooks()) {
-            if (before.hook(h.id)) continue;
+            if (before.hook(h.id))
+                continue;
             const Vec3 tie = after.hookAttachmentPoint(h.id);
             QVERIFY((h.position - tie).head<2>().norm() <= 1e-9);
             QVERIFY(h.position.z() >= before.bounds().max().z());
@@ -394,8 +407,7 @@ private slots:
         }
     }
 
-    void suggestFixesARingOnOneRimHook()
-    {
+    void suggestFixesARingOnOneRimHook() {
         const auto d = documentOf(ringOnOneRimHook());
         QVERIFY(!physics::analyseDocument(*d).staticStable);
         const physics::SuggestHooksResult s = physics::suggestHooks(*d);
@@ -423,8 +435,7 @@ private slots:
         QVERIFY2(refused.out.contains("--max-new-hooks"), qPrintable(refused.out));
     }
 
-    void suggestMovesASlackHookRatherThanAddingOne()
-    {
+    void suggestMovesASlackHookRatherThanAddingOne() {
         model::DocumentData data = oneHook();
         data.hooks[0].localPoint = Vec3(100, 0, 0);
         data.hooks[0].position = Vec3(100, 0, 800);
@@ -435,21 +446,22 @@ private slots:
         QCOMPARE(s.changes.size(), size_t(1));
         QCOMPARE(s.changes.front().kind, physics::HookChange::Kind::Moved);
         QCOMPARE(s.changes.front().after.id, model::HookId(2));
-        QVERIFY(std::abs(s.changes.front().after.position.x()) < 1e-6);   // above the centre of mass
+        QVERIFY(std::abs(s.changes.front().after.position.x()) < 1e-6); // above the centre of mass
     }
 
-    void suggestRefusesTheTwistingTower()
-    {
+    void suggestRefusesTheTwistingTower() {
         QTemporaryDir dir;
         const QString out = dir.filePath("tower.sculpt");
-        const Run r = cli(runSuggestCommand, {example("unstable_twisting_tower.sculpt"), "--out", out});
+        const Run r =
+            cli(runSuggestCommand, {example("unstable_twisting_tower.sculpt"), "--out", out});
         QCOMPARE(r.code, 1);
         QVERIFY(!QFile::exists(out));
         QVERIFY2(r.out.startsWith("CANNOT FIX WITH HOOKS: "), qPrintable(r.out));
         QVERIFY(r.out.contains("Cause: twist\n"));
         QVERIFY(r.out.contains("self_reversible"));
         QVERIFY(r.out.contains("was not written"));
-        const Run j = cli(runSuggestCommand, {example("unstable_twisting_tower.sculpt"), "--out", out, "--json"});
+        const Run j = cli(runSuggestCommand,
+                          {example("unstable_twisting_tower.sculpt"), "--out", out, "--json"});
         QCOMPARE(j.code, 1);
         const QJsonObject o = QJsonDocument::fromJson(j.out.toUtf8()).object();
         QCOMPARE(o["cause"].toString(), QString("twist"));
@@ -462,8 +474,7 @@ private slots:
         QCOMPARE(s.cause, std::optional<ProblemCause>(ProblemCause::Twist));
     }
 
-    void suggestLeavesAStableDesignAlone()
-    {
+    void suggestLeavesAStableDesignAlone() {
         QTemporaryDir dir;
         const QString out = dir.filePath("same.sculpt");
         const Run r = cli(runSuggestCommand, {example("stable_hanging_pair.sculpt"), "--out", out});
@@ -474,14 +485,15 @@ private slots:
         QCOMPARE(b.readAll(), a.readAll());
     }
 
-    void suggestUsage()
-    {
+    void suggestUsage() {
         QCOMPARE(cli(runSuggestCommand, {example("stable_hanging_pair.sculpt")}).code, 2);
         QCOMPARE(cli(runSuggestCommand, {}).code, 2);
-        const Run bad = cli(runSuggestCommand, {example("stable_hanging_pair.sculpt"), "--out", "x.sculpt", "--max-new-hooks", "-1"});
+        const Run bad = cli(runSuggestCommand, {example("stable_hanging_pair.sculpt"), "--out",
+                                                "x.sculpt", "--max-new-hooks", "-1"});
         QCOMPARE(bad.code, 2);
         QCOMPARE(bad.err.count('\n'), 1);
-        const Run missing = cli(runSuggestCommand, {example("no_such.sculpt"), "--out", "x.sculpt"});
+        const Run missing =
+            cli(runSuggestCommand, {example("no_such.sculpt"), "--out", "x.sculpt"});
         QCOMPARE(missing.code, 2);
         QCOMPARE(missing.err.count('\n'), 1);
     }

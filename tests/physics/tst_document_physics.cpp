@@ -1,7 +1,7 @@
 // Tests of the document adapter (physics/DocumentPhysics.h): unit conversion and mass properties
 // from the swept solid, known tensions through the document (one hook: m·g; two hooks at ±θ:
-// m·g / (2 cos θ); vertical strings: equal shares), unsupported hoops by name, and the map back from
-// physics cables to stringing + string index and hooks.
+// m·g / (2 cos θ); vertical strings: equal shares), unsupported hoops by name, and the map back
+// from physics cables to stringing + string index and hooks.
 #include "DocumentScenes.h"
 
 #include <physics/DocumentPhysics.h>
@@ -12,8 +12,7 @@ using namespace physics;
 
 namespace {
 
-bool near(double a, double b, double rel, double abs = 0.0)
-{
+bool near(double a, double b, double rel, double abs = 0.0) {
     return std::abs(a - b) <= std::max(abs, rel * std::max(std::abs(a), std::abs(b)));
 }
 
@@ -22,8 +21,7 @@ bool near(double a, double b, double rel, double abs = 0.0)
 class TestDocumentPhysics : public QObject {
     Q_OBJECT
 private slots:
-    void massAndInertiaFromTheSweptSolid()
-    {
+    void massAndInertiaFromTheSweptSolid() {
         model::Document doc;
         doc.reset(docscenes::oneHook());
         AdapterMap map;
@@ -44,10 +42,11 @@ private slots:
         QVERIFY((b.inertiaWorld - expected).norm() <= 1e-9 * expected.norm());
         // Upright ring in the xz plane: its axis is y, I_axis = m(R² + ¾a²).
         const double iAxis = b.mass * (0.1 * 0.1 + 0.75 * 0.003 * 0.003);
-        QVERIFY2(near(b.inertiaWorld(1, 1), iAxis, 0.01), qPrintable(QString::number(b.inertiaWorld(1, 1))));
+        QVERIFY2(near(b.inertiaWorld(1, 1), iAxis, 0.01),
+                 qPrintable(QString::number(b.inertiaWorld(1, 1))));
         QVERIFY(!b.collision.empty());
         for (const Capsule& c : b.collision) {
-            QVERIFY(near(c.radius, 0.003, 0.4));   // about the tube radius, in metres
+            QVERIFY(near(c.radius, 0.003, 0.4)); // about the tube radius, in metres
             QVERIFY(std::abs((c.a - Eigen::Vector3d(0, 0, 0.5)).norm() - 0.1) < 0.005);
         }
         QVERIFY(scene.gravity.isApprox(Eigen::Vector3d(0, 0, -9.81)));
@@ -56,8 +55,7 @@ private slots:
         QVERIFY(validate(scene).empty());
     }
 
-    void oneHookCarriesTheWeight()
-    {
+    void oneHookCarriesTheWeight() {
         model::Document doc;
         doc.reset(docscenes::oneHook());
         AdapterMap map;
@@ -86,37 +84,36 @@ private slots:
         QVERIFY(near(v.hoops[0].staticDisplacementMm, weight * 300.0 / 2000.0, 0.01));
     }
 
-    void twoSymmetricHooks_data()
-    {
+    void twoSymmetricHooks_data() {
         QTest::addColumn<double>("theta");
         QTest::newRow("10") << 10.0;
         QTest::newRow("30") << 30.0;
         QTest::newRow("60") << 60.0;
     }
 
-    void twoSymmetricHooks()
-    {
+    void twoSymmetricHooks() {
         QFETCH(double, theta);
         model::Document doc;
         doc.reset(docscenes::vHooks(theta));
         AdapterMap map;
         const Scene scene = sceneFromDocument(doc, {}, &map);
         QCOMPARE(scene.cables.size(), size_t(2));
-        const double weight = doc.solid(model::HoopId(1)).massProperties(1.2e-3).mass / 1000.0 * 9.81;
+        const double weight =
+            doc.solid(model::HoopId(1)).massProperties(1.2e-3).mass / 1000.0 * 9.81;
         const StaticAnalysis a = analyse(scene);
         QVERIFY(a.canHangAsDesigned);
         const double expected = weight / (2.0 * std::cos(theta * docscenes::kDeg));
         for (int j = 0; j < 2; ++j)
             QVERIFY2(near(a.cables[size_t(j)].designTension, expected, 1e-9),
-                     qPrintable(QString("%1 vs %2").arg(a.cables[size_t(j)].designTension).arg(expected)));
+                     qPrintable(
+                         QString("%1 vs %2").arg(a.cables[size_t(j)].designTension).arg(expected)));
         const DocumentVerdict v = reportStatic(doc, map, scene, a);
         QCOMPARE(v.hooks[0].name, QString("Left hook"));
         QCOMPARE(v.hooks[1].name, QString("Right hook"));
         QVERIFY(near(v.hooks[0].tensionN, expected, 0.01));
     }
 
-    void unsupportedHoopIsNamed()
-    {
+    void unsupportedHoopIsNamed() {
         model::Document doc;
         doc.reset(docscenes::twoRings(12, false));
         AdapterMap map;
@@ -134,14 +131,13 @@ private slots:
         QVERIFY(v.reasons.join(" ").contains("Bottom ring"));
     }
 
-    void sidewaysStringsCannotHold()
-    {
+    void sidewaysStringsCannotHold() {
         model::Document doc;
         doc.reset(docscenes::cannotHangAsDrawn());
         AdapterMap map;
         const Scene scene = sceneFromDocument(doc, {}, &map);
         QCOMPARE(scene.cables.size(), size_t(8 + 3));
-        for (int k = 0; k < 8; ++k) {   // the strings are horizontal
+        for (int k = 0; k < 8; ++k) { // the strings are horizontal
             const Cable& c = scene.cables[size_t(map.cableOf(model::StringingId(5), k))];
             QVERIFY(std::abs(c.anchorA.z() - c.anchorB.z()) < 1e-9);
         }
@@ -155,15 +151,13 @@ private slots:
         QVERIFY(v.reasons.first().contains("cannot hang as drawn"));
     }
 
-    void mapBackToStringsAndHooks_data()
-    {
+    void mapBackToStringsAndHooks_data() {
         QTest::addColumn<bool>("reverse");
         QTest::newRow("top to bottom") << false;
         QTest::newRow("bottom to top") << true;
     }
 
-    void mapBackToStringsAndHooks()
-    {
+    void mapBackToStringsAndHooks() {
         QFETCH(bool, reverse);
         const int n = 12;
         model::Document doc;
@@ -188,7 +182,8 @@ private slots:
             QCOMPARE(c.EA, 2000.0);
             QCOMPARE(c.breakingLoad, 100.0);
         }
-        for (quint64 h = 6; h <= 8; ++h) QCOMPARE(map.cables[size_t(map.cableOf(model::HookId(h)))].hook, model::HookId(h));
+        for (quint64 h = 6; h <= 8; ++h)
+            QCOMPARE(map.cables[size_t(map.cableOf(model::HookId(h)))].hook, model::HookId(h));
 
         const StaticAnalysis a = analyse(scene);
         const DocumentVerdict v = reportStatic(doc, map, scene, a);
@@ -213,16 +208,18 @@ private slots:
         QVERIFY(s.peakStringIndex >= 0 && s.peakStringIndex < n);
         QVERIFY(near(s.utilisation, s.peakTensionN / 100.0, 1e-12));
         QCOMPARE(v.hooks.size(), size_t(3));
-        for (const HookReport& h : v.hooks) QVERIFY(near(h.tensionN, (m1 + m2) * g / 3, 1e-3));
+        for (const HookReport& h : v.hooks)
+            QVERIFY(near(h.tensionN, (m1 + m2) * g / 3, 1e-3));
         QCOMPARE(v.hoops[1].id, model::HoopId(2));
-        QVERIFY(v.hoops[1].staticDisplacementMm > v.hoops[0].staticDisplacementMm);   // the sag adds up
+        QVERIFY(v.hoops[1].staticDisplacementMm >
+                v.hoops[0].staticDisplacementMm); // the sag adds up
     }
 
-    void stringsThatCannotBeModelledAreLeftOut()
-    {
+    void stringsThatCannotBeModelledAreLeftOut() {
         model::DocumentData d = docscenes::twoRings(12);
         d.sectors.push_back(docscenes::sector(9, "Other half", model::HoopId(1), 6, 0.0, 0.5));
-        d.stringings.push_back(docscenes::stringing(10, "Internal", model::SectorId(3), model::SectorId(9)));
+        d.stringings.push_back(
+            docscenes::stringing(10, "Internal", model::SectorId(3), model::SectorId(9)));
         d.nextId = 11;
         model::Document doc;
         doc.reset(d);
@@ -237,28 +234,26 @@ private slots:
         QVERIFY(v.warnings.join(" ").contains("Internal"));
     }
 
-    void hookRestLength()
-    {
+    void hookRestLength() {
         model::Document doc;
         doc.reset(docscenes::oneHook(300.0));
         model::Hook h = doc.hooks()[0];
-        h.lengthMm = 290.0;   // 10 mm shorter than drawn: it lifts the hoop
+        h.lengthMm = 290.0; // 10 mm shorter than drawn: it lifts the hoop
         doc.replaceHook(h);
         Scene scene = sceneFromDocument(doc);
         QVERIFY(near(scene.cables[0].restLength, 0.29, 1e-12));
         const StaticAnalysis a = analyse(scene);
-        QVERIFY(a.bodies[0].displacement.z() > 0.009);   // pulled up by about 10 mm (less the sag)
+        QVERIFY(a.bodies[0].displacement.z() > 0.009); // pulled up by about 10 mm (less the sag)
         AdapterOptions o;
         o.hookRestLengthFromDocument = false;
         scene = sceneFromDocument(doc, o);
         QVERIFY(scene.cables[0].restLength <= 0.0);
     }
 
-    void groundAndGravityFromTheScene()
-    {
+    void groundAndGravityFromTheScene() {
         model::DocumentData d = docscenes::oneHook();
         d.scene.gravityMmPerS2 = Vec3Of(0, 0, -1000);
-        d.scene.groundHeightMm = 450.0;   // cuts through the ring: left out
+        d.scene.groundHeightMm = 450.0; // cuts through the ring: left out
         model::Document doc;
         doc.reset(d);
         AdapterMap map;
@@ -273,8 +268,7 @@ private slots:
         QVERIFY(near(scene.groundHeight, 0.1, 1e-12));
     }
 
-    void posesInMillimetres()
-    {
+    void posesInMillimetres() {
         Eigen::Isometry3d delta = Eigen::Isometry3d::Identity();
         delta.rotate(Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitZ()));
         delta.pretranslate(Eigen::Vector3d(0.001, 0.002, -0.003));
@@ -284,7 +278,8 @@ private slots:
         const Eigen::Vector3d worldMm = currentHoopTransform(design, delta) * local;
         const Eigen::Vector3d expected = (delta * ((design * local) / 1000.0)) * 1000.0;
         QVERIFY((worldMm - expected).norm() < 1e-9);
-        QVERIFY((deltaToMillimetres(delta).translation() - Eigen::Vector3d(1, 2, -3)).norm() < 1e-12);
+        QVERIFY((deltaToMillimetres(delta).translation() - Eigen::Vector3d(1, 2, -3)).norm() <
+                1e-12);
     }
 
 private:

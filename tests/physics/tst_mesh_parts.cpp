@@ -14,19 +14,20 @@ using namespace physics;
 
 namespace {
 
-bool near(double a, double b, double rel) { return std::abs(a - b) <= rel * std::max(std::abs(a), std::abs(b)); }
+bool near(double a, double b, double rel) {
+    return std::abs(a - b) <= rel * std::max(std::abs(a), std::abs(b));
+}
 
 /// Box of size a x b x c centred on the origin, 12 outward triangles.
-sweep::TriangleMesh boxMesh(double a, double b, double c)
-{
+sweep::TriangleMesh boxMesh(double a, double b, double c) {
     sweep::TriangleMesh m;
     for (int i = 0; i < 8; ++i) {
         m.positions.push_back(float((i & 1) ? a / 2 : -a / 2));
         m.positions.push_back(float((i & 2) ? b / 2 : -b / 2));
         m.positions.push_back(float((i & 4) ? c / 2 : -c / 2));
     }
-    m.indices = {0, 2, 1, 1, 2, 3,  4, 5, 6, 5, 7, 6,  0, 1, 4, 1, 5, 4,
-                 2, 6, 3, 3, 6, 7,  0, 4, 2, 2, 4, 6,  1, 3, 5, 3, 7, 5};
+    m.indices = {0, 2, 1, 1, 2, 3, 4, 5, 6, 5, 7, 6, 0, 1, 4, 1, 5, 4,
+                 2, 6, 3, 3, 6, 7, 0, 4, 2, 2, 4, 6, 1, 3, 5, 3, 7, 5};
     return m;
 }
 
@@ -35,12 +36,12 @@ sweep::TriangleMesh boxMesh(double a, double b, double c)
 class TestMeshParts : public QObject {
     Q_OBJECT
 private slots:
-    void meshOfASweptRingHangsLikeTheRing()
-    {
+    void meshOfASweptRingHangsLikeTheRing() {
         model::Document swept;
         swept.reset(docscenes::oneHook());
         model::DocumentData data = docscenes::oneHook();
-        data.hoops[0].shape.mesh = std::make_shared<const sweep::TriangleMesh>(swept.solid(model::HoopId(1)).mesh());
+        data.hoops[0].shape.mesh =
+            std::make_shared<const sweep::TriangleMesh>(swept.solid(model::HoopId(1)).mesh());
         model::Document meshed;
         meshed.reset(data);
         QVERIFY(meshed.solid(model::HoopId(1)).isMesh());
@@ -66,8 +67,7 @@ private slots:
         QVERIFY(near(vb.hoops[0].staticDisplacementMm, va.hoops[0].staticDisplacementMm, 1e-9));
     }
 
-    void meshBlockOnAHook()
-    {
+    void meshBlockOnAHook() {
         // A 40 x 40 x 40 mm block at 1.2 g/cm^3 (76.8 g), centre at z 500, hung from its top
         // face's centre by a 300 mm hook.
         model::DocumentData data;
@@ -77,7 +77,8 @@ private slots:
         block.shape.mesh = std::make_shared<const sweep::TriangleMesh>(boxMesh(40, 40, 40));
         block.pose.position = model::Vec3(0, 0, 500);
         data.hoops.push_back(block);
-        data.hooks.push_back(docscenes::hook(2, "Hook", model::HoopId(1), {0, 0, 820}, {0, 0, 20}, 300));
+        data.hooks.push_back(
+            docscenes::hook(2, "Hook", model::HoopId(1), {0, 0, 820}, {0, 0, 20}, 300));
         data.nextId = 3;
         model::Document doc;
         doc.reset(data);
@@ -87,7 +88,8 @@ private slots:
         QVERIFY(near(body.mass, 0.0768, 1e-6));
         QVERIFY((body.com - Eigen::Vector3d(0, 0, 0.5)).norm() < 1e-9);
         const double iBox = body.mass * (0.04 * 0.04 + 0.04 * 0.04) / 12;
-        QVERIFY(near(body.inertiaWorld(0, 0), iBox, 1e-6) && near(body.inertiaWorld(2, 2), iBox, 1e-6));
+        QVERIFY(near(body.inertiaWorld(0, 0), iBox, 1e-6) &&
+                near(body.inertiaWorld(2, 2), iBox, 1e-6));
         QVERIFY(scene.hasGround);
 
         const DocumentVerdict v = analyseDocument(doc);
@@ -101,8 +103,7 @@ private slots:
         QVERIFY(settled.simulated);
     }
 
-    void detailedMeshCoverIsCappedWithAWarning()
-    {
+    void detailedMeshCoverIsCappedWithAWarning() {
         sweep::CurveSpec c;
         c.width = 200;
         sweep::ProfileSpec p;
@@ -111,7 +112,8 @@ private slots:
         sweep::SweepOptions o;
         o.chordTolerance = 0.01;
         model::DocumentData data = docscenes::oneHook();
-        data.hoops[0].shape.mesh = std::make_shared<const sweep::TriangleMesh>(sweep::HoopSolid::build(c, p, o).mesh());
+        data.hoops[0].shape.mesh =
+            std::make_shared<const sweep::TriangleMesh>(sweep::HoopSolid::build(c, p, o).mesh());
         model::Document doc;
         doc.reset(data);
         AdapterOptions fine;
@@ -120,7 +122,8 @@ private slots:
         const Scene scene = sceneFromDocument(doc, fine, &map);
         QVERIFY(scene.bodies[0].collision.size() <= sweep::kMaxMeshCollisionPrimitives);
         QCOMPARE(map.warnings.size(), 1);
-        QVERIFY2(map.warnings[0].startsWith("Pendant: a mesh part of") && map.warnings[0].contains("more than the 0.05 mm asked"),
+        QVERIFY2(map.warnings[0].startsWith("Pendant: a mesh part of") &&
+                     map.warnings[0].contains("more than the 0.05 mm asked"),
                  qPrintable(map.warnings[0]));
     }
 };

@@ -9,19 +9,18 @@
 class TestPhysicsExamples : public QObject {
     Q_OBJECT
 private slots:
-    void examples_data()
-    {
+    void examples_data() {
         QTest::addColumn<QString>("file");
         QTest::addColumn<int>("which");
         QTest::newRow("cannot_hang_as_drawn") << QString("cannot_hang_as_drawn.sculpt") << 0;
         QTest::newRow("stable_hanging_pair") << QString("stable_hanging_pair.sculpt") << 1;
     }
 
-    void examples()
-    {
+    void examples() {
         QFETCH(QString, file);
         QFETCH(int, which);
-        const model::DocumentData data = which == 0 ? docscenes::cannotHangAsDrawn() : docscenes::stableHangingPair();
+        const model::DocumentData data =
+            which == 0 ? docscenes::cannotHangAsDrawn() : docscenes::stableHangingPair();
         const QString path = docscenes::sourceDir() + "/resources/examples/" + file;
         if (qEnvironmentVariableIntValue("STRINGSCULPT_WRITE_EXAMPLES") == 1) {
             QString error;
@@ -34,7 +33,8 @@ private slots:
         // What tests/model/tst_examples asks of every example file.
         QFile f(path);
         QVERIFY(f.open(QIODevice::ReadOnly));
-        QCOMPARE(model::SculptFile::write(model::SculptFile::read(f.readAll()).data), model::SculptFile::write(data));
+        QCOMPARE(model::SculptFile::write(model::SculptFile::read(f.readAll()).data),
+                 model::SculptFile::write(data));
         QVERIFY(!document.hooks().empty());
         QVERIFY(document.stringCount() > 0);
         for (const model::Hoop& h : document.hoops()) {
@@ -43,10 +43,11 @@ private slots:
             QVERIFY(h.shape.profile.width >= 4 && h.shape.profile.width <= 12);
         }
         for (const model::Stringing& s : document.stringings())
-            for (const model::StringSegment& string : document.strings(s.id)) QVERIFY(string.length > 1.0);
+            for (const model::StringSegment& string : document.strings(s.id))
+                QVERIFY(string.length > 1.0);
         QFile again(path);
         QVERIFY(again.open(QIODevice::ReadOnly));
-        QCOMPARE(again.readAll(), model::SculptFile::write(data));   // byte-identical round trip
+        QCOMPARE(again.readAll(), model::SculptFile::write(data)); // byte-identical round trip
     }
 };
 

@@ -59,17 +59,22 @@ private slots:
         QVERIFY2(verdict.canHangAsDesigned, qPrintable(verdict.reasons.join(QStringLiteral("; "))));
         QVERIFY2(verdict.stable, qPrintable(verdict.reasons.join(QStringLiteral("; "))));
         // The pin carries the ring's weight.
-        const double mass = pin.document.solid(pin.hoop).massProperties(pin.document.hoop(pin.hoop)->densityGPerCm3 / 1000.0).mass;
+        const double mass =
+            pin.document.solid(pin.hoop)
+                .massProperties(pin.document.hoop(pin.hoop)->densityGPerCm3 / 1000.0)
+                .mass;
         const double weight = mass * 1e-3 * 9.81;
         QCOMPARE(int(verdict.hooks.size()), 1);
-        QVERIFY2(std::abs(verdict.hooks.front().tensionN - weight) < 1e-3 * weight + 1e-6,
-                 qPrintable(QStringLiteral("%1 vs %2").arg(verdict.hooks.front().tensionN).arg(weight)));
+        QVERIFY2(
+            std::abs(verdict.hooks.front().tensionN - weight) < 1e-3 * weight + 1e-6,
+            qPrintable(QStringLiteral("%1 vs %2").arg(verdict.hooks.front().tensionN).arg(weight)));
         QVERIFY(verdict.maxDisplacementMm < 0.1);
 
         // The Bullet simulation agrees: it stands still on the pin (and falls from the rope).
         physics::VerdictOptions options;
         options.settle.maxSeconds = 1.0;
-        const physics::DocumentVerdict simulated = physics::checkDocument(pin.document, {}, options);
+        const physics::DocumentVerdict simulated =
+            physics::checkDocument(pin.document, {}, options);
         QVERIFY2(simulated.stable, qPrintable(simulated.reasons.join(QStringLiteral("; "))));
         QVERIFY(!simulated.diverged);
         QVERIFY(simulated.maxDisplacementMm < 1.0);

@@ -15,8 +15,7 @@ using namespace physics;
 namespace {
 
 /// A soft hook (EA 100 N on 300 mm) so that the sag is visible: about 0.6 mm for the 21 g ring.
-SimulationRunOptions softFast()
-{
+SimulationRunOptions softFast() {
     SimulationRunOptions o;
     o.adapter.hookStiffnessEaN = 100.0;
     o.realTime = false;
@@ -25,8 +24,7 @@ SimulationRunOptions softFast()
 }
 
 /// Keeps running: never at rest by the speed criterion, long time limit.
-SimulationRunOptions endless()
-{
+SimulationRunOptions endless() {
     SimulationRunOptions o = softFast();
     o.realTime = true;
     o.verdict.settle.speedTolerance = 0.0;
@@ -34,15 +32,17 @@ SimulationRunOptions endless()
     return o;
 }
 
-SimulationFrame lastFrame(const QSignalSpy& spy) { return spy.last().first().value<SimulationFrame>(); }
+SimulationFrame lastFrame(const QSignalSpy& spy) {
+    return spy.last().first().value<SimulationFrame>();
+}
 
 /// Waits (up to 10 s) until no signal has arrived for 300 ms: robust on a loaded machine.
-void waitForQuiet(QSignalSpy& spy)
-{
+void waitForQuiet(QSignalSpy& spy) {
     for (int i = 0; i < 33; ++i) {
         const int before = spy.count();
         QTest::qWait(300);
-        if (spy.count() == before) return;
+        if (spy.count() == before)
+            return;
     }
 }
 
@@ -51,15 +51,14 @@ void waitForQuiet(QSignalSpy& spy)
 class TestRunner : public QObject {
     Q_OBJECT
 private slots:
-    void staticResultArrivesAsynchronously()
-    {
+    void staticResultArrivesAsynchronously() {
         model::Document doc;
         doc.reset(docscenes::twoRings(12));
         PhysicsRunner runner;
         QSignalSpy spy(&runner, &PhysicsRunner::staticAnalysisReady);
         const quint64 gen = runner.requestStaticAnalysis(doc);
         QCOMPARE(gen, quint64(1));
-        QCOMPARE(spy.count(), 0);   // not synchronous: it comes through the event loop
+        QCOMPARE(spy.count(), 0); // not synchronous: it comes through the event loop
         QTRY_COMPARE(spy.count(), 1);
         const StaticResult r = spy.first().first().value<StaticResult>();
         QCOMPARE(r.generation, gen);
@@ -71,8 +70,7 @@ private slots:
         QVERIFY(!runner.staticBusy());
     }
 
-    void staleRequestsAreDropped()
-    {
+    void staleRequestsAreDropped() {
         model::Document doc;
         doc.reset(docscenes::twoRings(12));
         PhysicsRunner runner;
@@ -80,17 +78,17 @@ private slots:
         quint64 last = 0;
         for (int i = 0; i < 5; ++i) {
             model::Hoop h = doc.hoops()[1];
-            doc.setHoopDensity(h.id, 1.0 + i);   // an edit, then a request, as after each edit
+            doc.setHoopDensity(h.id, 1.0 + i); // an edit, then a request, as after each edit
             last = runner.requestStaticAnalysis(doc);
         }
         QCOMPARE(last, quint64(5));
         QTRY_VERIFY(!runner.staticBusy() && spy.count() >= 1);
         QTRY_COMPARE(runner.droppedStaticResults(), 4);
-        QCOMPARE(spy.count(), 1);   // only the latest
+        QCOMPARE(spy.count(), 1); // only the latest
         const StaticResult r = spy.first().first().value<StaticResult>();
         QCOMPARE(r.generation, quint64(5));
         const double m2 = doc.solid(model::HoopId(2)).massProperties(5.0e-3).mass;
-        QVERIFY(std::abs(r.verdict.hoops[1].massG - m2) < 1e-9 * m2);   // density 5: the last edit
+        QVERIFY(std::abs(r.verdict.hoops[1].massG - m2) < 1e-9 * m2); // density 5: the last edit
 
         // A request after an unsupported edit reports the hoop.
         doc.reset(docscenes::twoRings(12, false));
@@ -101,8 +99,7 @@ private slots:
         QVERIFY(u.verdict.reasons.join(" ").contains("Bottom ring"));
     }
 
-    void settledPoseOfTwoRingsAgreesWithStatics()
-    {
+    void settledPoseOfTwoRingsAgreesWithStatics() {
         model::Document doc;
         doc.reset(docscenes::twoRings(12));
         SimulationRunOptions o = softFast();
@@ -124,19 +121,25 @@ private slots:
             const double staticMm = statics.bodies[i].displacement.z() * 1000.0;
             const double simMm = f.deltas[i].translation().z();
             QVERIFY2(std::abs(simMm - staticMm) < 0.005 + 0.02 * std::abs(staticMm),
-                     qPrintable(QString("hoop %1: simulated %2 mm, static %3 mm").arg(i).arg(simMm).arg(staticMm)));
+                     qPrintable(QString("hoop %1: simulated %2 mm, static %3 mm")
+                                    .arg(i)
+                                    .arg(simMm)
+                                    .arg(staticMm)));
         }
         // Per-string tensions of the settled state against the static ones, through the map.
         const StringingReport& s = r.verdict.stringings[0];
         for (int k = 0; k < 12; ++k) {
-            const double expected = statics.cables[size_t(map.cableOf(model::StringingId(5), k))].elasticTension;
+            const double expected =
+                statics.cables[size_t(map.cableOf(model::StringingId(5), k))].elasticTension;
             QVERIFY2(std::abs(s.tensionsN[size_t(k)] - expected) < 0.02 * expected,
-                     qPrintable(QString("string %1: %2 N vs %3 N").arg(k).arg(s.tensionsN[size_t(k)]).arg(expected)));
+                     qPrintable(QString("string %1: %2 N vs %3 N")
+                                    .arg(k)
+                                    .arg(s.tensionsN[size_t(k)])
+                                    .arg(expected)));
         }
     }
 
-    void settledPoseAgreesWithStatics()
-    {
+    void settledPoseAgreesWithStatics() {
         model::Document doc;
         doc.reset(docscenes::oneHook());
         const SimulationRunOptions o = softFast();
@@ -145,7 +148,7 @@ private slots:
         const StaticAnalysis statics = analyse(scene);
         QVERIFY(statics.elastic.converged);
         const double sagMm = statics.bodies[0].displacement.z() * 1000.0;
-        QVERIFY(sagMm < -0.3);   // visibly down
+        QVERIFY(sagMm < -0.3); // visibly down
 
         PhysicsRunner runner;
         QSignalSpy frames(&runner, &PhysicsRunner::simulationFrame);
@@ -175,15 +178,15 @@ private slots:
         const double weight = scene.bodies[0].mass * 9.81;
         QVERIFY(std::abs(f.tensions[0] - weight) < 0.02 * weight);
         QVERIFY(std::abs(r.verdict.hooks[0].tensionN - weight) < 0.02 * weight);
-        QVERIFY(std::abs(r.verdict.hoops[0].displacementMm - std::abs(sagMm)) < 0.01 + 0.02 * std::abs(sagMm));
+        QVERIFY(std::abs(r.verdict.hoops[0].displacementMm - std::abs(sagMm)) <
+                0.01 + 0.02 * std::abs(sagMm));
     }
 
-    void framesAreRateLimited()
-    {
+    void framesAreRateLimited() {
         model::Document doc;
         doc.reset(docscenes::oneHook());
         SimulationRunOptions o = endless();
-        o.realTime = false;   // as fast as it goes, but at most 30 frames a second
+        o.realTime = false; // as fast as it goes, but at most 30 frames a second
         PhysicsRunner runner;
         QSignalSpy frames(&runner, &PhysicsRunner::simulationFrame);
         runner.startSimulation(doc, o);
@@ -199,8 +202,7 @@ private slots:
         QVERIFY(lastFrame(frames).time > 0.0);
     }
 
-    void pauseResumeStepResetCancel()
-    {
+    void pauseResumeStepResetCancel() {
         model::Document doc;
         doc.reset(docscenes::oneHook());
         const SimulationRunOptions o = endless();
@@ -215,7 +217,7 @@ private slots:
 
         runner.pause();
         QCOMPARE(runner.simulationState(), PhysicsRunner::SimulationState::Paused);
-        waitForQuiet(frames);   // the frame that shows where it stopped may still be on its way
+        waitForQuiet(frames); // the frame that shows where it stopped may still be on its way
         const int pausedCount = frames.count();
         const double pausedTime = lastFrame(frames).time;
         QTest::qWait(300);
@@ -223,10 +225,11 @@ private slots:
 
         runner.step();
         QTRY_COMPARE(frames.count(), pausedCount + 1);
-        QVERIFY2(std::abs(lastFrame(frames).time - (pausedTime + o.frameSeconds)) < 1.5e-3,   // whole 1 ms substeps
+        QVERIFY2(std::abs(lastFrame(frames).time - (pausedTime + o.frameSeconds)) <
+                     1.5e-3, // whole 1 ms substeps
                  qPrintable(QString("%1 after %2").arg(lastFrame(frames).time).arg(pausedTime)));
         QTest::qWait(200);
-        QCOMPARE(frames.count(), pausedCount + 1);   // one frame only
+        QCOMPARE(frames.count(), pausedCount + 1); // one frame only
 
         runner.resume();
         QCOMPARE(runner.simulationState(), PhysicsRunner::SimulationState::Running);
@@ -242,7 +245,7 @@ private slots:
         waitForQuiet(frames);
         const int afterReset = frames.count();
         QTest::qWait(200);
-        QCOMPARE(frames.count(), afterReset);   // reset leaves it paused
+        QCOMPARE(frames.count(), afterReset); // reset leaves it paused
         runner.resume();
         QTRY_VERIFY(frames.count() >= afterReset + 3);
 
@@ -252,17 +255,16 @@ private slots:
         QCOMPARE(cancelled.first().first().toULongLong(), run);
         const int atCancel = frames.count();
         QTest::qWait(300);
-        QCOMPARE(frames.count(), atCancel);   // nothing from the cancelled run
+        QCOMPARE(frames.count(), atCancel); // nothing from the cancelled run
         QCOMPARE(finished.count(), 0);
         QVERIFY(states.count() >= 5);
     }
 
-    void divergenceIsReported()
-    {
+    void divergenceIsReported() {
         model::Document doc;
         doc.reset(docscenes::oneHook());
         SimulationRunOptions o = softFast();
-        o.verdict.simulation.maxSpeed = 1e-4;   // any motion at all counts as "diverged"
+        o.verdict.simulation.maxSpeed = 1e-4; // any motion at all counts as "diverged"
         PhysicsRunner runner;
         QSignalSpy finished(&runner, &PhysicsRunner::simulationFinished);
         runner.startSimulation(doc, o);
@@ -270,11 +272,11 @@ private slots:
         const SimulationResult r = finished.first().first().value<SimulationResult>();
         QVERIFY(r.verdict.diverged);
         QVERIFY(!r.verdict.stable);
-        QVERIFY2(r.verdict.reasons.join(" ").contains("simulation diverged"), qPrintable(r.verdict.reasons.join("; ")));
+        QVERIFY2(r.verdict.reasons.join(" ").contains("simulation diverged"),
+                 qPrintable(r.verdict.reasons.join("; ")));
     }
 
-    void unsupportedHoopFalls()
-    {
+    void unsupportedHoopFalls() {
         model::Document doc;
         doc.reset(docscenes::cannotHangAsDrawn());
         SimulationRunOptions o;
@@ -290,15 +292,14 @@ private slots:
         QVERIFY(r.verdict.hoops[1].displacementMm > 5.0);
     }
 
-    void destroyingARunningRunnerIsSafe()
-    {
+    void destroyingARunningRunnerIsSafe() {
         model::Document doc;
         doc.reset(docscenes::twoRings(12));
         auto* runner = new PhysicsRunner;
         runner->requestStaticAnalysis(doc);
         runner->startSimulation(doc, endless());
         QTest::qWait(100);
-        delete runner;   // joins its workers; pending results are discarded
+        delete runner; // joins its workers; pending results are discarded
         QTest::qWait(100);
     }
 };

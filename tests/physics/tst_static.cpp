@@ -14,14 +14,15 @@ using namespace physics;
 using namespace physics::testscenes;
 
 namespace {
-bool near(double a, double b, double relTol) { return std::abs(a - b) <= relTol * std::max(std::abs(b), 1e-12); }
-}  // namespace
+bool near(double a, double b, double relTol) {
+    return std::abs(a - b) <= relTol * std::max(std::abs(b), 1e-12);
+}
+} // namespace
 
 class TestStatic : public QObject {
     Q_OBJECT
 private slots:
-    void oneHookCarriesTheWeight()
-    {
+    void oneHookCarriesTheWeight() {
         const double m = 0.5;
         const StaticAnalysis a = analyse(singleHook(m));
         QVERIFY(a.errors.empty());
@@ -32,10 +33,9 @@ private slots:
         QCOMPARE(a.selfStressStates, 0);
         QCOMPARE(a.mechanisms, 5);
         QVERIFY(a.stability.evaluated && a.stability.stable);
-        QCOMPARE(a.stability.zeroModes, 1);   // free spin about the cable
+        QCOMPARE(a.stability.zeroModes, 1); // free spin about the cable
     }
-    void elasticSagOfOneHook()
-    {
+    void elasticSagOfOneHook() {
         // t = EA (L − L0) / L0 = m g  ⇒  sag = m g L0 / EA, straight down.
         const double m = 0.5, L = 0.5, EA = 500.0;
         const StaticAnalysis a = analyse(singleHook(m, L, EA));
@@ -45,29 +45,28 @@ private slots:
         QVERIFY(std::hypot(d.x(), d.y()) < 1e-12);
         QVERIFY(a.bodies[0].rotationAngle < 1e-9);
     }
-    void symmetricVTension_data()
-    {
+    void symmetricVTension_data() {
         QTest::addColumn<double>("degrees");
         QTest::newRow("10") << 10.0;
         QTest::newRow("30") << 30.0;
         QTest::newRow("60") << 60.0;
     }
-    void symmetricVTension()
-    {
+    void symmetricVTension() {
         QFETCH(double, degrees);
         const double theta = degrees * std::numbers::pi / 180.0, m = 0.4;
         const StaticAnalysis a = analyse(symmetricV(theta, m));
         QVERIFY(a.canHangAsDesigned);
         const double expected = m * kG / (2.0 * std::cos(theta));
-        QVERIFY2(near(a.cables[0].designTension, expected, 1e-9), qPrintable(QString::number(a.cables[0].designTension)));
+        QVERIFY2(near(a.cables[0].designTension, expected, 1e-9),
+                 qPrintable(QString::number(a.cables[0].designTension)));
         QVERIFY(near(a.cables[1].designTension, expected, 1e-9));
         // Stiff wires: the elastic tensions barely differ from the rigid ones (the sag steepens
         // the cables slightly: −0.23 % at 60°).
-        QVERIFY2(near(a.cables[0].elasticTension, expected, 5e-3), qPrintable(QString::number(a.cables[0].elasticTension / expected - 1.0)));
+        QVERIFY2(near(a.cables[0].elasticTension, expected, 5e-3),
+                 qPrintable(QString::number(a.cables[0].elasticTension / expected - 1.0)));
         QVERIFY(a.stability.stable);
     }
-    void sidewaysCableMustBeSlack()
-    {
+    void sidewaysCableMustBeSlack() {
         // Two vertical hooks carry the bar; a third cable pulls sideways and has nothing to
         // oppose it: NNLS must give it exactly zero.
         Scene s = symmetricV(0.0);
@@ -81,8 +80,7 @@ private slots:
         QVERIFY(a.elastic.converged);
         QVERIFY(a.cables[2].elasticTension < 1e-6);
     }
-    void disconnectedBodyIsUnsupported()
-    {
+    void disconnectedBodyIsUnsupported() {
         Scene s = singleHook(0.5);
         s.bodies.push_back(makeRod("loose", 0.2, {0.5, 0, -0.2}, {0.5, 0, 0}, 0.004));
         const StaticAnalysis a = analyse(s);
@@ -93,10 +91,9 @@ private slots:
         QVERIFY(a.bodies[0].hangsAsDesigned);
         QVERIFY(near(a.bodies[1].residualForce, 0.2 * kG, 1e-9));
         QVERIFY(near(a.bodies[1].residualFraction, 1.0, 1e-9));
-        QVERIFY(!a.elastic.solved);   // it would fall: no elastic equilibrium
+        QVERIFY(!a.elastic.solved); // it would fall: no elastic equilibrium
     }
-    void offCentreSingleHookCannotHangAsDrawn()
-    {
+    void offCentreSingleHookCannotHangAsDrawn() {
         // A horizontal bar held at one end: the force balances but the torque cannot.
         Scene s;
         s.bodies.push_back(makeRod("bar", 0.4, {0, 0, 0}, {0.2, 0, 0}, 0.004));
@@ -110,8 +107,7 @@ private slots:
         QVERIFY(a.elastic.converged);
         QVERIFY(std::abs(a.bodies[0].rotationAngle - std::numbers::pi / 2) < 1e-6);
     }
-    void tensegrityPrismSelfStress()
-    {
+    void tensegrityPrismSelfStress() {
         const StaticAnalysis at150 = analyse(tensegrityPrism(150.0 * std::numbers::pi / 180.0));
         const StaticAnalysis at120 = analyse(tensegrityPrism(120.0 * std::numbers::pi / 180.0));
         QVERIFY(at150.errors.empty());
@@ -121,12 +117,12 @@ private slots:
         QCOMPARE(9 - 18, at150.selfStressStates - at150.mechanisms);
         QCOMPARE(9 - 18, at120.selfStressStates - at120.mechanisms);
     }
-    void prestressedPrismIsStable()
-    {
-        // Cables cut 1 % short at the 150° twist: a prestressed equilibrium right next to the design,
-        // every cable taut, stable; zero modes = 6 rigid-body motions + 3 strut spins.
+    void prestressedPrismIsStable() {
+        // Cables cut 1 % short at the 150° twist: a prestressed equilibrium right next to the
+        // design, every cable taut, stable; zero modes = 6 rigid-body motions + 3 strut spins.
         Scene s = tensegrityPrism(150.0 * std::numbers::pi / 180.0);
-        for (Cable& c : s.cables) c.restLength = 0.99 * designLength(c);
+        for (Cable& c : s.cables)
+            c.restLength = 0.99 * designLength(c);
         const StaticAnalysis a = analyse(s);
         QVERIFY(a.elastic.converged);
         QVERIFY(a.elastic.maxDisplacement < 1e-4);
@@ -136,23 +132,26 @@ private slots:
         // By symmetry: the three bottom, three top and three side cables carry equal tensions.
         for (int k = 1; k < 3; ++k)
             for (int type = 0; type < 3; ++type)
-                QVERIFY(near(a.cables[static_cast<size_t>(3 * k + type)].elasticTension, a.cables[static_cast<size_t>(type)].elasticTension, 1e-6));
+                QVERIFY(near(a.cables[static_cast<size_t>(3 * k + type)].elasticTension,
+                             a.cables[static_cast<size_t>(type)].elasticTension, 1e-6));
     }
-    void indeterminateRingSharesTheLoadEqually()
-    {
-        // Three equal hooks at 120°: by symmetry each carries a third (elastic solve); NNLS also balances.
+    void indeterminateRingSharesTheLoadEqually() {
+        // Three equal hooks at 120°: by symmetry each carries a third (elastic solve); NNLS also
+        // balances.
         const double m = 0.05;
         const StaticAnalysis a = analyse(ringOnHooks(3, m));
         QVERIFY(a.canHangAsDesigned);
-        for (int j = 0; j < 3; ++j) QVERIFY(near(a.cables[static_cast<size_t>(j)].elasticTension, m * kG / 3.0, 1e-6));
+        for (int j = 0; j < 3; ++j)
+            QVERIFY(near(a.cables[static_cast<size_t>(j)].elasticTension, m * kG / 3.0, 1e-6));
         QVERIFY(a.stability.stable);
-        // Six hooks: statically indeterminate (self-stress), the elastic solve still shares equally.
+        // Six hooks: statically indeterminate (self-stress), the elastic solve still shares
+        // equally.
         const StaticAnalysis b = analyse(ringOnHooks(6, m));
         QVERIFY(b.selfStressStates == 3);
-        for (int j = 0; j < 6; ++j) QVERIFY(near(b.cables[static_cast<size_t>(j)].elasticTension, m * kG / 6.0, 1e-6));
+        for (int j = 0; j < 6; ++j)
+            QVERIFY(near(b.cables[static_cast<size_t>(j)].elasticTension, m * kG / 6.0, 1e-6));
     }
-    void hangingFromBelowTheCentreIsUnstable()
-    {
+    void hangingFromBelowTheCentreIsUnstable() {
         // The rod stands on its lower end, held by a cable from there up to a hook: it balances
         // as drawn, but the stiffness has a negative direction (it topples).
         Scene s;
@@ -166,19 +165,18 @@ private slots:
         QVERIFY(!a.stability.stable);
         QVERIFY(a.stability.negativeModes >= 1);
     }
-    void emptySceneIsHarmless()
-    {
+    void emptySceneIsHarmless() {
         const StaticAnalysis a = analyse(Scene{});
         QVERIFY(a.errors.empty());
         QVERIFY(a.canHangAsDesigned);
         QCOMPARE(a.rank, 0);
     }
-    void separateGroupsAreAnalysedAsOne()
-    {
+    void separateGroupsAreAnalysedAsOne() {
         // Three independent sculptures in one scene (a hoop stack, a ring on hooks, an off-centre
         // hook that cannot hang as drawn), moved apart: the merged analysis of the groups must be
         // what each gives alone, indices mapped back.
-        std::vector<Scene> pieces = {makeHoopStack(4, 12), testscenes::ringOnHooks(), testscenes::symmetricV(0.6)};
+        std::vector<Scene> pieces = {makeHoopStack(4, 12), testscenes::ringOnHooks(),
+                                     testscenes::symmetricV(0.6)};
         Scene all;
         std::vector<int> firstBody, firstCable;
         for (size_t k = 0; k < pieces.size(); ++k) {
@@ -187,14 +185,18 @@ private slots:
             firstCable.push_back(int(all.cables.size()));
             for (Body b : pieces[k].bodies) {
                 b.com += shift;
-                for (Capsule& c : b.collision) { c.a += shift; c.b += shift; }
+                for (Capsule& c : b.collision) {
+                    c.a += shift;
+                    c.b += shift;
+                }
                 all.bodies.push_back(b);
             }
             for (Cable c : pieces[k].cables) {
                 c.anchorA += shift;
                 c.anchorB += shift;
                 c.bodyA += firstBody[k];
-                if (c.bodyB != kWorld) c.bodyB += firstBody[k];
+                if (c.bodyB != kWorld)
+                    c.bodyB += firstBody[k];
                 all.cables.push_back(c);
             }
         }
@@ -214,12 +216,19 @@ private slots:
             weight += alone.totalWeight;
             for (size_t j = 0; j < alone.cables.size(); ++j) {
                 const CableStatic& m = merged.cables[size_t(firstCable[k]) + j];
-                QVERIFY2(std::abs(m.designTension - alone.cables[j].designTension) <= 1e-6 * (1 + alone.cables[j].designTension),
-                         qPrintable(QStringLiteral("piece %1 cable %2: %3 vs %4").arg(k).arg(j).arg(m.designTension).arg(alone.cables[j].designTension)));
-                QVERIFY(std::abs(m.elasticTension - alone.cables[j].elasticTension) <= 1e-6 * (1 + alone.cables[j].elasticTension));
+                QVERIFY2(std::abs(m.designTension - alone.cables[j].designTension) <=
+                             1e-6 * (1 + alone.cables[j].designTension),
+                         qPrintable(QStringLiteral("piece %1 cable %2: %3 vs %4")
+                                        .arg(k)
+                                        .arg(j)
+                                        .arg(m.designTension)
+                                        .arg(alone.cables[j].designTension)));
+                QVERIFY(std::abs(m.elasticTension - alone.cables[j].elasticTension) <=
+                        1e-6 * (1 + alone.cables[j].elasticTension));
             }
             for (size_t i = 0; i < alone.bodies.size(); ++i)
-                QCOMPARE(merged.bodies[size_t(firstBody[k]) + i].hangsAsDesigned, alone.bodies[i].hangsAsDesigned);
+                QCOMPARE(merged.bodies[size_t(firstBody[k]) + i].hangsAsDesigned,
+                         alone.bodies[i].hangsAsDesigned);
         }
         QCOMPARE(merged.rank, rank);
         QCOMPARE(merged.mechanisms, mechanisms);
@@ -240,8 +249,7 @@ private slots:
         QVERIFY(!falling.canHangAsDesigned);
         QCOMPARE(falling.unsupportedBodies.back(), int(all.bodies.size()) - 1);
     }
-    void sparseRankAgreesWithDense()
-    {
+    void sparseRankAgreesWithDense() {
         // Big groups get their rank from the sparse inertia of the scaled Gram matrix instead of a
         // dense LDLT: both must give the same rank, self-stress and mechanism counts on cases with
         // known deficiencies (prism self-stress, indeterminate rings, free spins, a duplicated
@@ -264,13 +272,16 @@ private slots:
         Scene withLoose = makeHoopStack(5, 30);
         Body loose = withLoose.bodies.front();
         loose.com += Eigen::Vector3d(0, 5, 0);
-        for (Capsule& c : loose.collision) { c.a += Eigen::Vector3d(0, 5, 0); c.b += Eigen::Vector3d(0, 5, 0); }
+        for (Capsule& c : loose.collision) {
+            c.a += Eigen::Vector3d(0, 5, 0);
+            c.b += Eigen::Vector3d(0, 5, 0);
+        }
         withLoose.bodies.push_back(loose);
         cases.emplace_back("loose body", withLoose);
         for (auto [name, scene] : cases) {
-            // Methods compared at the bare relative tolerance (1e-6): at the physical one (3e-4 here)
-            // a 260-hoop stack has singular values close to the threshold, where SuiteSparseQR's
-            // dead-column test and the SVD differ by a few (1557 and 1553 of 1560).
+            // Methods compared at the bare relative tolerance (1e-6): at the physical one (3e-4
+            // here) a 260-hoop stack has singular values close to the threshold, where
+            // SuiteSparseQR's dead-column test and the SVD differ by a few (1557 and 1553 of 1560).
             scene.fabricationTolerance = 0.0;
             StaticOptions dense, sparse, automatic;
             dense.rankMethod = StaticOptions::RankMethod::Dense;
@@ -281,7 +292,10 @@ private slots:
             const StaticAnalysis a = analyse(scene, automatic);
             QVERIFY2(d.errors.empty(), name);
             QVERIFY2(d.rank > 0, name);
-            QVERIFY2(s.rank == d.rank, qPrintable(QStringLiteral("%1: sparse rank %2, dense %3").arg(name).arg(s.rank).arg(d.rank)));
+            QVERIFY2(s.rank == d.rank, qPrintable(QStringLiteral("%1: sparse rank %2, dense %3")
+                                                      .arg(name)
+                                                      .arg(s.rank)
+                                                      .arg(d.rank)));
             QCOMPARE(s.selfStressStates, d.selfStressStates);
             QCOMPARE(s.mechanisms, d.mechanisms);
             QCOMPARE(a.rank, d.rank);
@@ -289,13 +303,14 @@ private slots:
         // The known counts, whichever method.
         StaticOptions sparse;
         sparse.rankMethod = StaticOptions::RankMethod::Sparse;
-        QCOMPARE(analyse(tensegrityPrism(150.0 * std::numbers::pi / 180.0), sparse).selfStressStates, 1);
+        QCOMPARE(
+            analyse(tensegrityPrism(150.0 * std::numbers::pi / 180.0), sparse).selfStressStates, 1);
         QCOMPARE(analyse(ringOnHooks(6, 0.05), sparse).selfStressStates, 3);
         QCOMPARE(analyse(singleHook(), sparse).mechanisms, 5);
-        QCOMPARE(analyse(duplicated, sparse).selfStressStates, analyse(makeHoopStack(6, 40), sparse).selfStressStates + 2);
+        QCOMPARE(analyse(duplicated, sparse).selfStressStates,
+                 analyse(makeHoopStack(6, 40), sparse).selfStressStates + 2);
     }
-    void invalidSceneIsReported()
-    {
+    void invalidSceneIsReported() {
         Scene s = singleHook();
         s.bodies[0].mass = -1.0;
         s.cables[0].bodyB = 7;

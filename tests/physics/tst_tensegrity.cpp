@@ -20,18 +20,16 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-PrismOptions thinPrism(int struts, double twistDeg = 0.0, bool formFind = true)
-{
+PrismOptions thinPrism(int struts, double twistDeg = 0.0, bool formFind = true) {
     PrismOptions o;
     o.struts = struts;
-    o.strutDiameterMm = 0.01;   // holes 0.005 mm off the nodes, as in the issue
+    o.strutDiameterMm = 0.01; // holes 0.005 mm off the nodes, as in the issue
     o.twistDeg = twistDeg;
     o.formFind = formFind;
     return o;
 }
 
-std::unique_ptr<model::Document> documentOf(const PrismResult& prism)
-{
+std::unique_ptr<model::Document> documentOf(const PrismResult& prism) {
     auto d = std::make_unique<model::Document>();
     d->reset(prism.data);
     return d;
@@ -39,8 +37,7 @@ std::unique_ptr<model::Document> documentOf(const PrismResult& prism)
 
 /// The twist of a prism document: the mean angle, about the axis through the centres of the bottom
 /// and top node polygons, from each strut's bottom hole to its top hole.
-double twistOf(const model::Document& d)
-{
+double twistOf(const model::Document& d) {
     std::vector<Eigen::Vector3d> bottom, top;
     for (const model::Sector& s : d.sectors())
         (s.name == QLatin1String("Top end") ? top : bottom).push_back(d.anchorPoints(s.id).front());
@@ -60,28 +57,26 @@ double twistOf(const model::Document& d)
     return sum / bottom.size() / kDeg;
 }
 
-StaticAnalysis staticsOf(const model::Document& d)
-{
+StaticAnalysis staticsOf(const model::Document& d) {
     return analyseDocument(d).statics;
 }
 
-}  // namespace
+} // namespace
 
 class TensegrityTest : public QObject {
     Q_OBJECT
 private slots:
-    void formFindingReachesTheTwist_data()
-    {
+    void formFindingReachesTheTwist_data() {
         QTest::addColumn<int>("struts");
         QTest::addColumn<double>("offsetDeg");
-        for (int n = 3; n <= 8; ++n) QTest::newRow(qPrintable(QStringLiteral("%1 struts +15").arg(n))) << n << 15.0;
+        for (int n = 3; n <= 8; ++n)
+            QTest::newRow(qPrintable(QStringLiteral("%1 struts +15").arg(n))) << n << 15.0;
         QTest::newRow("3 struts -20") << 3 << -20.0;
         QTest::newRow("3 struts +20") << 3 << 20.0;
         QTest::newRow("4 struts -20") << 4 << -20.0;
         QTest::newRow("4 struts +20") << 4 << 20.0;
     }
-    void formFindingReachesTheTwist()
-    {
+    void formFindingReachesTheTwist() {
         QFETCH(int, struts);
         QFETCH(double, offsetDeg);
         const double expected = selfStressedTwistDeg(struts);
@@ -92,17 +87,17 @@ private slots:
         const DocumentFormFind form = findForm(*d);
         QVERIFY2(form.ok, qPrintable(form.message));
         applyForm(*d, form);
-        QVERIFY2(std::abs(twistOf(*d) - expected) < 0.1,
-                 qPrintable(QStringLiteral("twist %1, expected %2").arg(twistOf(*d)).arg(expected)));
+        QVERIFY2(
+            std::abs(twistOf(*d) - expected) < 0.1,
+            qPrintable(QStringLiteral("twist %1, expected %2").arg(twistOf(*d)).arg(expected)));
         QVERIFY(form.residual <= 1e-9);
         // One undo step puts it back.
         d->undoStack().undo();
         QVERIFY(std::abs(twistOf(*d) - (expected + offsetDeg)) < 0.5);
     }
 
-    void realStrutsBalanceToPrecision()
-    {
-        PrismOptions o;   // 12 mm struts, holes on their surface
+    void realStrutsBalanceToPrecision() {
+        PrismOptions o; // 12 mm struts, holes on their surface
         o.struts = 3;
         o.twistDeg = selfStressedTwistDeg(3) + 10.0;
         o.formFind = false;
@@ -121,13 +116,13 @@ private slots:
         d->reset(data);
         const StaticAnalysis a = staticsOf(*d);
         QVERIFY(a.elastic.converged);
-        QVERIFY2(a.elastic.maxDisplacement < 1e-6, qPrintable(QString::number(a.elastic.maxDisplacement)));
+        QVERIFY2(a.elastic.maxDisplacement < 1e-6,
+                 qPrintable(QString::number(a.elastic.maxDisplacement)));
         QCOMPARE(a.selfStressStates, 1);
         QVERIFY(a.tensegrityPrestress);
     }
 
-    void selfStressOnlyAtTheTwist_data()
-    {
+    void selfStressOnlyAtTheTwist_data() {
         QTest::addColumn<int>("struts");
         QTest::addColumn<double>("twistDeg");
         QTest::addColumn<int>("selfStress");
@@ -135,13 +130,12 @@ private slots:
         QTest::newRow("3 at 135") << 3 << 135.0 << 0;
         QTest::newRow("3 at 160") << 3 << 160.0 << 0;
         QTest::newRow("4 at 135") << 4 << 135.0 << 1;
-        QTest::newRow("4 at 150") << 4 << 150.0 << 0;   // once −1 (rank from the Gram matrix)
+        QTest::newRow("4 at 150") << 4 << 150.0 << 0; // once −1 (rank from the Gram matrix)
         QTest::newRow("4 at 120") << 4 << 120.0 << 0;
         QTest::newRow("6 at 120") << 6 << 120.0 << 1;
         QTest::newRow("6 at 110") << 6 << 110.0 << 0;
     }
-    void selfStressOnlyAtTheTwist()
-    {
+    void selfStressOnlyAtTheTwist() {
         QFETCH(int, struts);
         QFETCH(double, twistDeg);
         QFETCH(int, selfStress);
@@ -160,8 +154,7 @@ private slots:
         }
     }
 
-    void sparseAndDenseRankAgree()
-    {
+    void sparseAndDenseRankAgree() {
         for (double twist : {150.0, 135.0}) {
             const Scene s = testscenes::tensegrityPrism(twist * kDeg);
             StaticOptions dense, sparse;
@@ -171,8 +164,7 @@ private slots:
         }
     }
 
-    void doublingThePretensionDoublesTheTensions()
-    {
+    void doublingThePretensionDoublesTheTensions() {
         const PrismResult prism = makeTensegrityPrism(PrismOptions{});
         QVERIFY2(prism.ok, qPrintable(prism.message));
         model::DocumentData data = prism.data;
@@ -180,7 +172,8 @@ private slots:
         model::Document d;
         d.reset(data);
         const StaticAnalysis once = staticsOf(d);
-        for (model::Stringing& s : data.stringings) s.material.pretensionN *= 2.0;
+        for (model::Stringing& s : data.stringings)
+            s.material.pretensionN *= 2.0;
         d.reset(data);
         const StaticAnalysis twice = staticsOf(d);
         QVERIFY(once.elastic.converged && twice.elastic.converged);
@@ -188,13 +181,13 @@ private slots:
         QCOMPARE(once.cables.size(), twice.cables.size());
         for (size_t j = 0; j < once.cables.size(); ++j) {
             QVERIFY(once.cables[j].elasticTension > 1.0);
-            QVERIFY(std::abs(twice.cables[j].elasticTension - 2.0 * once.cables[j].elasticTension) <=
-                    1e-6 * once.cables[j].elasticTension);
+            QVERIFY(
+                std::abs(twice.cables[j].elasticTension - 2.0 * once.cables[j].elasticTension) <=
+                1e-6 * once.cables[j].elasticTension);
         }
     }
 
-    void standingPrismHoldsOnlyWithPrestress()
-    {
+    void standingPrismHoldsOnlyWithPrestress() {
         const PrismResult prism = makeTensegrityPrism(PrismOptions{});
         QVERIFY(prism.ok);
         auto d = documentOf(prism);
@@ -208,7 +201,8 @@ private slots:
             reaction += h.groundReactionN;
             weight += h.weightN;
         }
-        QVERIFY(std::abs(reaction - weight) < 1e-3 * weight + 1e-6);   // the ground carries the weight
+        QVERIFY(std::abs(reaction - weight) <
+                1e-3 * weight + 1e-6); // the ground carries the weight
 
         // The simulation agrees: it settles within 1 mm of the design.
         VerdictOptions options;
@@ -220,13 +214,13 @@ private slots:
 
         // Without the prestress it does not stand.
         model::DocumentData loose = prism.data;
-        for (model::Stringing& s : loose.stringings) s.material.pretensionN = 0.0;
+        for (model::Stringing& s : loose.stringings)
+            s.material.pretensionN = 0.0;
         d->reset(loose);
         QVERIFY(!analyseDocument(*d).stable);
     }
 
-    void hangingPrismHangsAsDrawn()
-    {
+    void hangingPrismHangsAsDrawn() {
         PrismOptions o;
         o.standing = false;
         const PrismResult prism = makeTensegrityPrism(o);
@@ -239,14 +233,13 @@ private slots:
         QVERIFY(v.statics.standingBodies.empty());
     }
 
-    void noFormNearbyChangesNothing()
-    {
+    void noFormNearbyChangesNothing() {
         // Two rings joined by one string: no prestressed balance exists.
         model::DocumentData data;
         model::Document d;
         const PrismResult prism = makeTensegrityPrism(thinPrism(3));
         data = prism.data;
-        data.stringings.resize(1);   // one string left: nothing can balance it
+        data.stringings.resize(1); // one string left: nothing can balance it
         d.reset(data);
         const DocumentFormFind form = findForm(d);
         QVERIFY(!form.ok);
@@ -256,15 +249,16 @@ private slots:
         // A hanging sculpture without pretension: there is no prestress to balance.
         model::Document rings;
         QString error;
-        QVERIFY(rings.load(qEnvironmentVariable("STRINGSCULPT_SOURCE_DIR") + "/resources/examples/hyperboloid.sculpt", &error));
+        QVERIFY(rings.load(qEnvironmentVariable("STRINGSCULPT_SOURCE_DIR") +
+                               "/resources/examples/hyperboloid.sculpt",
+                           &error));
         const DocumentFormFind none = findForm(rings);
         QVERIFY(!none.ok);
         QVERIFY2(none.message.startsWith("No string has a pretension"), qPrintable(none.message));
         QVERIFY(none.message.contains("Properties"));
     }
 
-    void groundSupportHoldsABlock()
-    {
+    void groundSupportHoldsABlock() {
         // A horizontal rod lying on the ground stands; lifted 1 mm it falls.
         Scene s;
         s.hasGround = true;
@@ -280,8 +274,7 @@ private slots:
         QVERIFY(a.standingBodies.empty());
     }
 
-    void frictionLimitsALeaningRod()
-    {
+    void frictionLimitsALeaningRod() {
         // A rod leaning at 45°, its foot on the ground, its top held by a string 10° off the
         // vertical: the ground must push back sideways with about 0.27 of its normal force.
         Scene s;
@@ -289,7 +282,9 @@ private slots:
         const double r = 0.004;
         const Eigen::Vector3d foot(0, 0, r), top(0.2, 0, 0.2 + r);
         s.bodies.push_back(makeRod("rod", 0.2, foot, top, r));
-        s.cables.push_back(makeCable(0, top, kWorld, top + 0.3 * Eigen::Vector3d(std::sin(10 * kDeg), 0, std::cos(10 * kDeg)), 2000.0));
+        s.cables.push_back(makeCable(
+            0, top, kWorld,
+            top + 0.3 * Eigen::Vector3d(std::sin(10 * kDeg), 0, std::cos(10 * kDeg)), 2000.0));
         StaticOptions options;
         options.solveElastic = false;
         s.groundFriction = 1.0;
@@ -300,22 +295,22 @@ private slots:
         QVERIFY(!analyse(s, options).canHangAsDesigned);
     }
 
-    void tensegrityExamplesHold_data()
-    {
+    void tensegrityExamplesHold_data() {
         QTest::addColumn<QString>("file");
         QTest::addColumn<bool>("standing");
         QTest::newRow("tensegrity_demo") << "tensegrity_demo.sculpt" << true;
         QTest::newRow("tensegrity_prism4") << "tensegrity_prism4.sculpt" << true;
         QTest::newRow("tensegrity_hanging") << "tensegrity_hanging.sculpt" << false;
     }
-    void tensegrityExamplesHold()
-    {
+    void tensegrityExamplesHold() {
         QFETCH(QString, file);
         QFETCH(bool, standing);
         model::Document d;
         QString error;
-        QVERIFY2(d.load(qEnvironmentVariable("STRINGSCULPT_SOURCE_DIR") + "/resources/examples/" + file, &error),
-                 qPrintable(error));
+        QVERIFY2(
+            d.load(qEnvironmentVariable("STRINGSCULPT_SOURCE_DIR") + "/resources/examples/" + file,
+                   &error),
+            qPrintable(error));
         const DocumentVerdict statics = analyseDocument(d);
         QVERIFY2(statics.stable, qPrintable(statics.reasons.join("; ")));
         QVERIFY(statics.statics.prestressed);
@@ -325,7 +320,8 @@ private slots:
             QCOMPARE(statics.statics.selfStressStates, 1);
             QVERIFY(statics.statics.tensegrityPrestress);
         } else {
-            // Hanging, the design is the pose the form-found prism hangs in: it hangs exactly as drawn.
+            // Hanging, the design is the pose the form-found prism hangs in: it hangs exactly as
+            // drawn.
             QVERIFY(statics.canHangAsDesigned);
             QVERIFY(statics.maxDisplacementMm < 1e-3);
         }
@@ -334,11 +330,11 @@ private slots:
         options.settle.maxSeconds = 20.0;
         const DocumentVerdict simulated = checkDocument(d, {}, options);
         QVERIFY2(simulated.stable, qPrintable(simulated.reasons.join("; ")));
-        QVERIFY2(simulated.maxDisplacementMm <= 1.0, qPrintable(QString::number(simulated.maxDisplacementMm)));
+        QVERIFY2(simulated.maxDisplacementMm <= 1.0,
+                 qPrintable(QString::number(simulated.maxDisplacementMm)));
     }
 
-    void countsStayInRangeOnRandomScenes()
-    {
+    void countsStayInRangeOnRandomScenes() {
         QRandomGenerator rng(1234);
         auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * rng.generateDouble(); };
         int evaluated = 0;
@@ -349,31 +345,46 @@ private slots:
             const int nb = 1 + static_cast<int>(rng.bounded(4));
             for (int i = 0; i < nb; ++i) {
                 const Eigen::Vector3d a(uniform(-0.2, 0.2), uniform(-0.2, 0.2), uniform(0, 0.3));
-                const Eigen::Vector3d b = a + Eigen::Vector3d(uniform(-0.2, 0.2), uniform(-0.2, 0.2), uniform(-0.2, 0.2));
+                const Eigen::Vector3d b =
+                    a + Eigen::Vector3d(uniform(-0.2, 0.2), uniform(-0.2, 0.2), uniform(-0.2, 0.2));
                 s.bodies.push_back(makeRod("r", uniform(0.01, 1.0), a, b, 0.003));
             }
             const int nc = static_cast<int>(rng.bounded(20));
             for (int j = 0; j < nc; ++j) {
                 const int A = static_cast<int>(rng.bounded(nb));
                 int B = static_cast<int>(rng.bounded(nb + 1)) - 1;
-                if (B == A) B = kWorld;
-                const Eigen::Vector3d pa = s.bodies[A].com + Eigen::Vector3d(uniform(-0.1, 0.1), uniform(-0.1, 0.1), uniform(-0.1, 0.1));
+                if (B == A)
+                    B = kWorld;
+                const Eigen::Vector3d pa =
+                    s.bodies[A].com +
+                    Eigen::Vector3d(uniform(-0.1, 0.1), uniform(-0.1, 0.1), uniform(-0.1, 0.1));
                 // Some anchors repeat exactly, to make dependent columns.
-                const Eigen::Vector3d pb = B == kWorld ? Eigen::Vector3d(uniform(-0.3, 0.3), uniform(-0.3, 0.3), 0.6)
-                                                       : Eigen::Vector3d(s.bodies[B].com + Eigen::Vector3d(uniform(-0.1, 0.1), uniform(-0.1, 0.1), 0.05));
+                const Eigen::Vector3d pb =
+                    B == kWorld ? Eigen::Vector3d(uniform(-0.3, 0.3), uniform(-0.3, 0.3), 0.6)
+                                : Eigen::Vector3d(s.bodies[B].com +
+                                                  Eigen::Vector3d(uniform(-0.1, 0.1),
+                                                                  uniform(-0.1, 0.1), 0.05));
                 s.cables.push_back(makeCable(A, pa, B, pb, 1000.0));
-                if (rng.bounded(4) == 0) s.cables.push_back(s.cables.back());
+                if (rng.bounded(4) == 0)
+                    s.cables.push_back(s.cables.back());
             }
             StaticOptions options;
             options.solveElastic = false;
-            options.rankMethod = trial % 2 ? StaticOptions::RankMethod::Sparse : StaticOptions::RankMethod::Dense;
+            options.rankMethod =
+                trial % 2 ? StaticOptions::RankMethod::Sparse : StaticOptions::RankMethod::Dense;
             const StaticAnalysis a = analyse(s, options);
             QVERIFY(a.errors.empty());
             const int cables = static_cast<int>(s.cables.size());
             QVERIFY2(a.selfStressStates >= 0 && a.selfStressStates <= cables,
-                     qPrintable(QStringLiteral("trial %1: %2 self-stress states for %3 cables").arg(trial).arg(a.selfStressStates).arg(cables)));
+                     qPrintable(QStringLiteral("trial %1: %2 self-stress states for %3 cables")
+                                    .arg(trial)
+                                    .arg(a.selfStressStates)
+                                    .arg(cables)));
             QVERIFY2(a.mechanisms >= 0 && a.mechanisms <= 6 * nb,
-                     qPrintable(QStringLiteral("trial %1: %2 mechanisms for %3 bodies").arg(trial).arg(a.mechanisms).arg(nb)));
+                     qPrintable(QStringLiteral("trial %1: %2 mechanisms for %3 bodies")
+                                    .arg(trial)
+                                    .arg(a.mechanisms)
+                                    .arg(nb)));
             QCOMPARE(a.rank + a.selfStressStates, cables);
             ++evaluated;
         }

@@ -12,8 +12,7 @@
 // it in the dynamic symbol table (see stringsculpt_sanitizer_runtime in CMakeLists.txt).
 extern "C" int dlclose(void* handle);
 
-extern "C" int dlclose(void* handle)
-{
+extern "C" int dlclose(void* handle) {
     (void)handle;
     return 0; // success, as dlclose reports it
 }

@@ -17,32 +17,31 @@
 
 namespace {
 
-[[gnu::noipa]] void leakOneBlock()
-{
+[[gnu::noipa]] void leakOneBlock() {
     char* volatile block = static_cast<char*>(std::malloc(4096));
     block[0] = 1; // never freed, and no pointer to it survives this frame
 }
 
-[[gnu::noipa]] void scrubStack()
-{
+[[gnu::noipa]] void scrubStack() {
     volatile char scratch[16384];
-    for (char& c : const_cast<char(&)[16384]>(scratch)) c = 0;
+    for (char& c : const_cast<char(&)[16384]>(scratch))
+        c = 0;
 }
 
-[[gnu::noipa]] int readPastTheEnd(int index)
-{
+[[gnu::noipa]] int readPastTheEnd(int index) {
     int* volatile numbers = new int[8];
     const int value = numbers[index];
     delete[] numbers;
     return value;
 }
 
-[[gnu::noipa]] int addOne(int x) { return x + 1; }
+[[gnu::noipa]] int addOne(int x) {
+    return x + 1;
+}
 
 } // namespace
 
-int expect(int argc, char** argv)
-{
+int expect(int argc, char** argv) {
     QCoreApplication app(argc, argv);
     QProcess child;
     child.setProcessChannelMode(QProcess::MergedChannels);
@@ -53,13 +52,14 @@ int expect(int argc, char** argv)
     const bool cleanExit = child.exitStatus() == QProcess::NormalExit && child.exitCode() == 0;
     const bool reported = output.contains(argv[3]);
     std::printf("\ncanary %s: %s\n", argv[2],
-                !finished ? "did not finish" : cleanExit ? "ended cleanly: the fault went unreported"
-                                                         : reported ? "caught" : "failed without the expected report");
+                !finished   ? "did not finish"
+                : cleanExit ? "ended cleanly: the fault went unreported"
+                : reported  ? "caught"
+                            : "failed without the expected report");
     return finished && !cleanExit && reported ? 0 : 1;
 }
 
-int main(int argc, char** argv)
-{
+int main(int argc, char** argv) {
     if (argc == 4 && std::strcmp(argv[1], "--expect") == 0)
         return expect(argc, argv);
     const char* mode = argc > 1 ? argv[1] : "";

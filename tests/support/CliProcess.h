@@ -16,13 +16,15 @@ struct Result {
 
 inline Result runCli(const QStringList& args, int timeoutMs = 240000) {
     QProcess process;
-    process.start(qEnvironmentVariable("STRINGSCULPT_BIN_DIR") + QStringLiteral("/stringsculpt-cli"), args);
+    process.start(
+        qEnvironmentVariable("STRINGSCULPT_BIN_DIR") + QStringLiteral("/stringsculpt-cli"), args);
     if (!process.waitForFinished(timeoutMs)) {
         process.kill();
         return {};
     }
     return {process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -2,
-            QString::fromUtf8(process.readAllStandardOutput()), QString::fromUtf8(process.readAllStandardError())};
+            QString::fromUtf8(process.readAllStandardOutput()),
+            QString::fromUtf8(process.readAllStandardError())};
 }
 
 } // namespace clitest

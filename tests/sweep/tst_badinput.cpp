@@ -22,8 +22,7 @@ namespace {
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // Runs f, expects a SweepError whose message mentions `mention`; returns the message.
-QString expectError(const std::function<void()>& f, const char* mention)
-{
+QString expectError(const std::function<void()>& f, const char* mention) {
     try {
         f();
     } catch (const SweepError& e) {
@@ -37,8 +36,7 @@ QString expectError(const std::function<void()>& f, const char* mention)
     return QStringLiteral("no error thrown");
 }
 
-CurveSpec points(CurveSpec::Kind kind, std::vector<Vec3> p, bool closed)
-{
+CurveSpec points(CurveSpec::Kind kind, std::vector<Vec3> p, bool closed) {
     CurveSpec c;
     c.kind = kind;
     c.points = std::move(p);
@@ -48,37 +46,43 @@ CurveSpec points(CurveSpec::Kind kind, std::vector<Vec3> p, bool closed)
 
 } // namespace
 
-#define EXPECT_SWEEP_ERROR(expr, mention)                                          \
-    do {                                                                           \
-        const QString problem = expectError([&] { (void)(expr); }, mention);       \
-        QVERIFY2(problem.isEmpty(), qPrintable(problem));                          \
+#define EXPECT_SWEEP_ERROR(expr, mention)                                                          \
+    do {                                                                                           \
+        const QString problem = expectError([&] { (void)(expr); }, mention);                       \
+        QVERIFY2(problem.isEmpty(), qPrintable(problem));                                          \
     } while (0)
 
 class TestBadInput : public QObject {
     Q_OBJECT
 private slots:
-    void tooFewPoints()
-    {
+    void tooFewPoints() {
         using K = CurveSpec::Kind;
         for (K k : {K::Polyline, K::CatmullRom, K::BSpline, K::Freehand}) {
             EXPECT_SWEEP_ERROR(HoopSolid::build(points(k, {}, false), ProfileSpec{}), "at least 2");
-            EXPECT_SWEEP_ERROR(HoopSolid::build(points(k, {{1, 2, 3}}, false), ProfileSpec{}), "at least 2");
-            EXPECT_SWEEP_ERROR(HoopSolid::build(points(k, {{1, 2, 3}, {1, 2, 3}, {1, 2, 3}}, false), ProfileSpec{}),
+            EXPECT_SWEEP_ERROR(HoopSolid::build(points(k, {{1, 2, 3}}, false), ProfileSpec{}),
+                               "at least 2");
+            EXPECT_SWEEP_ERROR(HoopSolid::build(points(k, {{1, 2, 3}, {1, 2, 3}, {1, 2, 3}}, false),
+                                                ProfileSpec{}),
                                "distinct");
-            EXPECT_SWEEP_ERROR(HoopSolid::build(points(k, {{0, 0, 0}, {10, 0, 0}}, true), ProfileSpec{}), "at least 3");
+            EXPECT_SWEEP_ERROR(
+                HoopSolid::build(points(k, {{0, 0, 0}, {10, 0, 0}}, true), ProfileSpec{}),
+                "at least 3");
         }
         const Profile profile = Profile::circle(4, 8);
         TriangleMesh m;
-        EXPECT_SWEEP_ERROR(sweepPolyline(std::vector<Vec3>{{0, 0, 0}}, false, profile, m), "at least 2");
+        EXPECT_SWEEP_ERROR(sweepPolyline(std::vector<Vec3>{{0, 0, 0}}, false, profile, m),
+                           "at least 2");
     }
 
-    void nanAndInfinity()
-    {
+    void nanAndInfinity() {
         using K = CurveSpec::Kind;
         for (K k : {K::Polyline, K::CatmullRom, K::BSpline, K::Freehand})
-            EXPECT_SWEEP_ERROR(HoopSolid::build(points(k, {{0, 0, 0}, {kNaN, 1, 0}, {5, 5, 0}}, false), ProfileSpec{}),
-                               "point 2");
-        CurveSpec inf = points(K::Polyline, {{0, 0, 0}, {std::numeric_limits<double>::infinity(), 1, 0}}, false);
+            EXPECT_SWEEP_ERROR(
+                HoopSolid::build(points(k, {{0, 0, 0}, {kNaN, 1, 0}, {5, 5, 0}}, false),
+                                 ProfileSpec{}),
+                "point 2");
+        CurveSpec inf = points(K::Polyline,
+                               {{0, 0, 0}, {std::numeric_limits<double>::infinity(), 1, 0}}, false);
         EXPECT_SWEEP_ERROR(HoopSolid::build(inf, ProfileSpec{}), "not a finite");
         CurveSpec circle;
         circle.width = kNaN;
@@ -91,7 +95,9 @@ private slots:
         EXPECT_SWEEP_ERROR(HoopSolid::build(CurveSpec{}, tw), "twist");
         const Profile profile = Profile::circle(4, 8);
         TriangleMesh m;
-        EXPECT_SWEEP_ERROR(sweepPolyline(std::vector<Vec3>{{0, 0, 0}, {kNaN, 0, 0}}, false, profile, m), "not a finite");
+        EXPECT_SWEEP_ERROR(
+            sweepPolyline(std::vector<Vec3>{{0, 0, 0}, {kNaN, 0, 0}}, false, profile, m),
+            "not a finite");
         const HoopSolid h = HoopSolid::build(CurveSpec{}, ProfileSpec{});
         EXPECT_SWEEP_ERROR(h.evaluate(kNaN, 0), "not a finite");
         EXPECT_SWEEP_ERROR(h.evaluate(0, kNaN), "not a finite");
@@ -99,10 +105,10 @@ private slots:
         EXPECT_SWEEP_ERROR(h.collisionApproximation(0), "deviation");
     }
 
-    void badSizes()
-    {
+    void badSizes() {
         using K = CurveSpec::Kind;
-        for (K k : {K::Circle, K::Ellipse, K::Rectangle, K::Triangle, K::RegularPolygon, K::Superellipse, K::LineSegment}) {
+        for (K k : {K::Circle, K::Ellipse, K::Rectangle, K::Triangle, K::RegularPolygon,
+                    K::Superellipse, K::LineSegment}) {
             CurveSpec c;
             c.kind = k;
             c.width = 0;
@@ -143,22 +149,22 @@ private slots:
         CurveSpec huge;
         huge.width = 1e300;
         EXPECT_SWEEP_ERROR(HoopSolid::build(huge, ProfileSpec{}), "too large");
-        EXPECT_SWEEP_ERROR(HoopSolid::build(points(K::Polyline, {{0, 0, 0}, {1e12, 0, 0}}, false), ProfileSpec{}),
-                           "limit");
+        EXPECT_SWEEP_ERROR(
+            HoopSolid::build(points(K::Polyline, {{0, 0, 0}, {1e12, 0, 0}}, false), ProfileSpec{}),
+            "limit");
         const HoopSolid empty;
         EXPECT_SWEEP_ERROR(empty.length(), "empty");
         EXPECT_SWEEP_ERROR(empty.mesh(), "empty");
     }
 
-    void definedResultsForDegenerateButUsableInput()
-    {
+    void definedResultsForDegenerateButUsableInput() {
         using K = CurveSpec::Kind;
         const std::vector<std::vector<Vec3>> cases = {
-            {{0, 0, 0}, {0, 0, 0}, {10, 0, 0}, {10, 0, 0}, {10, 10, 0}},   // repeated points
-            {{0, 0, 0}, {10, 0, 0}, {0, 0, 0}},                             // reversal
-            {{0, 0, 0}, {10, 0, 0}, {20, 0, 0}, {30, 0, 0}},                // collinear
-            {{0, 0, 0}, {1e-12, 0, 0}, {10, 0, 0}},                         // near-zero segment
-            {{0, 0, 0}, {0, 0, 10}, {0, 0, 20}},                            // along the up axis
+            {{0, 0, 0}, {0, 0, 0}, {10, 0, 0}, {10, 0, 0}, {10, 10, 0}}, // repeated points
+            {{0, 0, 0}, {10, 0, 0}, {0, 0, 0}},                          // reversal
+            {{0, 0, 0}, {10, 0, 0}, {20, 0, 0}, {30, 0, 0}},             // collinear
+            {{0, 0, 0}, {1e-12, 0, 0}, {10, 0, 0}},                      // near-zero segment
+            {{0, 0, 0}, {0, 0, 10}, {0, 0, 20}},                         // along the up axis
         };
         for (K k : {K::Polyline, K::CatmullRom, K::BSpline, K::Freehand}) {
             for (const auto& pts : cases) {
@@ -177,11 +183,13 @@ private slots:
         }
         // Closed curve with a repeated closing point and duplicates.
         const HoopSolid closed = HoopSolid::build(
-            points(K::Polyline, {{0, 0, 0}, {10, 0, 0}, {10, 0, 0}, {10, 10, 0}, {0, 0, 0}}, true), ProfileSpec{});
+            points(K::Polyline, {{0, 0, 0}, {10, 0, 0}, {10, 0, 0}, {10, 10, 0}, {0, 0, 0}}, true),
+            ProfileSpec{});
         QVERIFY(sweeptest::isWatertight(closed.mesh()));
         // Raw sweep with repeated points: finite output.
         TriangleMesh m;
-        sweepPolyline({{0, 0, 0}, {0, 0, 0}, {5, 0, 0}, {5, 0, 0}, {5, 5, 0}}, false, Profile::circle(2, 8), m);
+        sweepPolyline({{0, 0, 0}, {0, 0, 0}, {5, 0, 0}, {5, 0, 0}, {5, 5, 0}}, false,
+                      Profile::circle(2, 8), m);
         QVERIFY(sweeptest::allFinite(m));
         // Huge radius fillet and tolerance that asks for too many samples: clamped, not failed.
         CurveSpec rect;

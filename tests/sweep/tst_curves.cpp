@@ -20,8 +20,7 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 // Largest distance of the curve from the sample polyline, checked densely between samples.
-double chordError(const Curve& c, const CurveSamples& s)
-{
+double chordError(const Curve& c, const CurveSamples& s) {
     double worst = 0.0;
     const std::size_t spans = s.closed ? s.size() : s.size() - 1;
     for (std::size_t i = 0; i < spans; ++i) {
@@ -29,7 +28,8 @@ double chordError(const Curve& c, const CurveSamples& s)
         const double b = i + 1 < s.size() ? s.parameters[i + 1] : c.parameterEnd();
         const Vec3 pa = s.points[i], pb = s.points[(i + 1) % s.size()];
         for (int k = 1; k < 16; ++k)
-            worst = std::max(worst, sweeptest::distanceToSegment(c.point(a + (b - a) * k / 16.0), pa, pb));
+            worst = std::max(worst,
+                             sweeptest::distanceToSegment(c.point(a + (b - a) * k / 16.0), pa, pb));
     }
     return worst;
 }
@@ -39,8 +39,7 @@ double chordError(const Curve& c, const CurveSamples& s)
 class TestCurves : public QObject {
     Q_OBJECT
 private slots:
-    void filletRadiusAndTangency()
-    {
+    void filletRadiusAndTangency() {
         const double r = 10.0;
         const CurvePtr c = makePolylineCurve({{0, 0, 0}, {100, 0, 0}, {100, 100, 0}}, false, r);
         // Pieces: line, arc, line. The arc is centred at (90, 10) with radius 10.
@@ -54,13 +53,16 @@ private slots:
         QVERIFY((c->point(2.0) - Vec3(100, 10, 0)).norm() < 1e-12);
         // Tangency: one-sided tangents agree where the arc meets the lines.
         for (double t : {1.0, 2.0}) {
-            const Vec3 left = c->derivative(t, true).normalized(), right = c->derivative(t, false).normalized();
+            const Vec3 left = c->derivative(t, true).normalized(),
+                       right = c->derivative(t, false).normalized();
             QVERIFY((left - right).norm() < 1e-12);
         }
         // A radius too big for short segments shrinks, keeps tangency, never fails.
-        const CurvePtr tight = makePolylineCurve({{0, 0, 0}, {4, 0, 0}, {4, 4, 0}, {0, 4, 0}}, true, 50.0);
+        const CurvePtr tight =
+            makePolylineCurve({{0, 0, 0}, {4, 0, 0}, {4, 4, 0}, {0, 4, 0}}, true, 50.0);
         for (double t : tight->breakpoints()) {
-            const Vec3 left = tight->derivative(t, true).normalized(), right = tight->derivative(t, false).normalized();
+            const Vec3 left = tight->derivative(t, true).normalized(),
+                       right = tight->derivative(t, false).normalized();
             QVERIFY((left - right).norm() < 1e-9);
         }
         // Filleted shape: rectangle corners
@@ -70,9 +72,9 @@ private slots:
         QVERIFY(std::abs(table.length() - expected) < 1e-9);
     }
 
-    void splinesInterpolateAndEnd()
-    {
-        const std::vector<Vec3> pts = {{0, 0, 0}, {30, 10, 0}, {60, -5, 20}, {90, 40, 10}, {120, 0, 0}};
+    void splinesInterpolateAndEnd() {
+        const std::vector<Vec3> pts = {
+            {0, 0, 0}, {30, 10, 0}, {60, -5, 20}, {90, 40, 10}, {120, 0, 0}};
         const CurvePtr cr = makeCatmullRomCurve(pts, false);
         for (std::size_t i = 0; i < pts.size(); ++i)
             QVERIFY((cr->point(double(i)) - pts[i]).norm() < 1e-12);
@@ -85,14 +87,15 @@ private slots:
         QVERIFY((bsClosed->point(0) - bsClosed->point(bsClosed->parameterEnd())).norm() < 1e-12);
         // Tangent-continuous across segment joints.
         for (double t = 1; t < 4; ++t)
-            QVERIFY((cr->derivative(t, true).normalized() - cr->derivative(t, false).normalized()).norm() < 1e-9);
+            QVERIFY((cr->derivative(t, true).normalized() - cr->derivative(t, false).normalized())
+                        .norm() < 1e-9);
     }
 
-    void everyShapeAndProfileBuilds()
-    {
+    void everyShapeAndProfileBuilds() {
         using K = CurveSpec::Kind;
         std::vector<CurveSpec> curves;
-        for (K k : {K::Circle, K::Ellipse, K::Rectangle, K::Triangle, K::RegularPolygon, K::Superellipse, K::LineSegment}) {
+        for (K k : {K::Circle, K::Ellipse, K::Rectangle, K::Triangle, K::RegularPolygon,
+                    K::Superellipse, K::LineSegment}) {
             CurveSpec s;
             s.kind = k;
             s.width = 200;
@@ -155,23 +158,25 @@ private slots:
         QVERIFY(std::abs(ArcLengthTable(*makeEllipseCurve(200, 120)).length() - ramanujan) < 1e-3);
         QVERIFY(std::abs(ArcLengthTable(*makeRegularPolygonCurve(6, 100)).length() - 300) < 1e-9);
         QVERIFY(std::abs(ArcLengthTable(*makeLineSegmentCurve(80)).length() - 80) < 1e-12);
-        QVERIFY(std::abs(ArcLengthTable(*makeTriangleCurve(60, 40)).length() - (60 + 2 * std::hypot(30, 40))) < 1e-9);
+        QVERIFY(std::abs(ArcLengthTable(*makeTriangleCurve(60, 40)).length() -
+                         (60 + 2 * std::hypot(30, 40))) < 1e-9);
         const Profile circle = Profile::circle(8, 24);
         QVERIFY(std::abs(circle.area() - kPi * 16) < 1e-12);
         QCOMPARE(int(circle.size()), 24);
         QCOMPARE(int(Profile::rectangle(4, 2).size()), 4);
     }
 
-    void samplingMeetsToleranceAndCount()
-    {
-        const std::vector<CurvePtr> curves = {makeEllipseCurve(300, 100), makeSuperellipseCurve(200, 100, 5),
-                                              makeRectangleCurve(100, 50, 5),
-                                              makeCatmullRomCurve({{0, 0, 0}, {40, 30, 5}, {80, -20, 0}, {120, 10, 30}}, false)};
+    void samplingMeetsToleranceAndCount() {
+        const std::vector<CurvePtr> curves = {
+            makeEllipseCurve(300, 100), makeSuperellipseCurve(200, 100, 5),
+            makeRectangleCurve(100, 50, 5),
+            makeCatmullRomCurve({{0, 0, 0}, {40, 30, 5}, {80, -20, 0}, {120, 10, 30}}, false)};
         for (const CurvePtr& c : curves) {
             const ArcLengthTable table(*c);
             for (double tol : {0.5, 0.05, 0.005}) {
                 const CurveSamples s = sampleByTolerance(*c, table, tol);
-                QVERIFY2(chordError(*c, s) <= tol * 1.0001, qPrintable(QString("chord %1 > %2").arg(chordError(*c, s)).arg(tol)));
+                QVERIFY2(chordError(*c, s) <= tol * 1.0001,
+                         qPrintable(QString("chord %1 > %2").arg(chordError(*c, s)).arg(tol)));
                 for (std::size_t i = 0; i < s.size(); ++i)
                     QVERIFY(std::abs(s.tangents[i].norm() - 1) < 1e-12);
             }
@@ -193,8 +198,7 @@ private slots:
             QVERIFY(std::abs(et.arcLengthAt(et.parameterAt(s)) - s) < 1e-9);
     }
 
-    void smoothingReducesJitter()
-    {
+    void smoothingReducesJitter() {
         std::mt19937 rng(7);
         std::normal_distribution<double> noise(0.0, 1.0);
         std::vector<Vec3> clean, noisy;
@@ -222,8 +226,7 @@ private slots:
         QVERIFY(sweeptest::isWatertight(h.mesh()));
     }
 
-    void editControlPoints()
-    {
+    void editControlPoints() {
         CurveSpec spec;
         spec.kind = CurveSpec::Kind::CatmullRom;
         spec.closed = false;
@@ -234,7 +237,7 @@ private slots:
         const std::size_t at = insertControlPointNear(spec, {101, 50, 0});
         QCOMPARE(int(at), 3);
         QVERIFY((spec.points[3] - Vec3(101, 50, 0)).norm() == 0);
-        QCOMPARE(int(insertControlPointNear(spec, {-20, 0, 0})), 0);         // extends the start
+        QCOMPARE(int(insertControlPointNear(spec, {-20, 0, 0})), 0);           // extends the start
         const std::size_t atEnd = insertControlPointNear(spec, {100, 130, 0}); // extends the end
         QCOMPARE(atEnd, spec.points.size() - 1);
         moveControlPoint(spec, 2, {50, -20, 0});

@@ -20,8 +20,7 @@ constexpr double kPi = 3.14159265358979323846;
 
 // Helix (a cos t, a sin t, b t) over three turns with exact tangents; returns the error of the
 // RMF angle (against the Frenet frame) at the final sample.
-double helixError(int samples, double a, double b)
-{
+double helixError(int samples, double a, double b) {
     const double c = std::sqrt(a * a + b * b);
     const double tEnd = 6.0 * kPi;
     std::vector<Vec3> p(static_cast<std::size_t>(samples)), t(static_cast<std::size_t>(samples));
@@ -51,8 +50,7 @@ double helixError(int samples, double a, double b)
 class TestFrames : public QObject {
     Q_OBJECT
 private slots:
-    void circleFramesAreExact()
-    {
+    void circleFramesAreExact() {
         const double R = 100.0;
         const int n = 500;
         std::vector<Vec3> p, t;
@@ -62,20 +60,21 @@ private slots:
             t.push_back({-std::sin(a), std::cos(a), 0.0});
         }
         double seam = 1.0;
-        const std::vector<Frame> f = RotationMinimizingFrames::compute(p, t, true, nullptr, Vec3::UnitZ(), &seam);
+        const std::vector<Frame> f =
+            RotationMinimizingFrames::compute(p, t, true, nullptr, Vec3::UnitZ(), &seam);
         double worst = 0.0;
         for (int i = 0; i < n; ++i) {
             const double a = 2.0 * kPi * i / n;
             const Vec3 inward(-std::cos(a), -std::sin(a), 0.0);
-            worst = std::max(worst, std::abs(angleAbout(inward, f[std::size_t(i)].normal, t[std::size_t(i)])));
+            worst = std::max(
+                worst, std::abs(angleAbout(inward, f[std::size_t(i)].normal, t[std::size_t(i)])));
         }
         qInfo("circle RMF twist vs exact frame: %.3g rad, closing angle %.3g rad", worst, seam);
         QVERIFY2(worst <= 1e-9, qPrintable(QString("circle RMF twist %1 rad").arg(worst)));
         QVERIFY(std::abs(seam) <= 1e-9);
     }
 
-    void planarSplineFramesStayInPlane()
-    {
+    void planarSplineFramesStayInPlane() {
         // An open planar Catmull-Rom curve, tilted out of the coordinate planes.
         const Vec3 e1 = Vec3(1, 1, 0).normalized(), e2 = Vec3(-1, 1, 2).normalized();
         CurveSpec spec;
@@ -94,19 +93,17 @@ private slots:
         QVERIFY2(worst <= 1e-9, qPrintable(QString("planar RMF twist %1 rad").arg(worst)));
     }
 
-    void helixFourthOrder()
-    {
+    void helixFourthOrder() {
         const double a = 2.0, b = 1.0;
         const double e1000 = helixError(1000, a, b);
         const double e2000 = helixError(1999, a, b); // same end points, half the step
-        qInfo("helix RMF angle error: %.3g rad at 1000 samples, %.3g at 2000, ratio %.1f", e1000, e2000,
-              e1000 / e2000);
+        qInfo("helix RMF angle error: %.3g rad at 1000 samples, %.3g at 2000, ratio %.1f", e1000,
+              e2000, e1000 / e2000);
         QVERIFY2(e1000 <= 1e-8, qPrintable(QString("error %1").arg(e1000)));
         QVERIFY2(e1000 / e2000 >= 12.0, qPrintable(QString("ratio %1").arg(e1000 / e2000)));
     }
 
-    void closedCurveSeamIsSeamless()
-    {
+    void closedCurveSeamIsSeamless() {
         // A closed non-planar curve whose RMF does not return to its start.
         CurveSpec spec;
         spec.kind = CurveSpec::Kind::CatmullRom;
@@ -117,25 +114,27 @@ private slots:
             spec.points.push_back({r * std::cos(2 * a), r * std::sin(2 * a), 25 * std::sin(3 * a)});
         }
         const HoopSolid hoop = HoopSolid::build(spec, ProfileSpec{});
-        QVERIFY2(std::abs(hoop.seamAngle()) > 0.05, "test curve should have a closing angle to correct");
+        QVERIFY2(std::abs(hoop.seamAngle()) > 0.05,
+                 "test curve should have a closing angle to correct");
         const double L = hoop.length();
         const Frame start = hoop.frameAt(0.0);
         const Frame end = hoop.frameAt(L - 1e-9);
         const double gap = std::abs(angleAbout(start.normal, end.normal, start.tangent));
-        qInfo("closed curve: closing angle %.4f rad distributed, seam gap %.3g rad", hoop.seamAngle(), gap);
+        qInfo("closed curve: closing angle %.4f rad distributed, seam gap %.3g rad",
+              hoop.seamAngle(), gap);
         QVERIFY2(gap <= 1e-9, qPrintable(QString("seam gap %1 rad").arg(gap)));
         QVERIFY((start.origin - end.origin).norm() < 1e-6);
         // The stored first frame is the frame at s = 0.
         QVERIFY((hoop.frames().front().normal - start.normal).norm() < 1e-12);
         // Frames stay orthonormal and right-handed.
         for (const Frame& f : hoop.frames()) {
-            QVERIFY(std::abs(f.normal.norm() - 1) < 1e-12 && std::abs(f.tangent.dot(f.normal)) < 1e-12);
+            QVERIFY(std::abs(f.normal.norm() - 1) < 1e-12 &&
+                    std::abs(f.tangent.dot(f.normal)) < 1e-12);
             QVERIFY((f.tangent.cross(f.normal) - f.binormal).norm() < 1e-12);
         }
     }
 
-    void incrementalEqualsBatch()
-    {
+    void incrementalEqualsBatch() {
         std::vector<Vec3> p, t;
         for (int i = 0; i < 300; ++i) {
             const double u = 0.05 * i;
@@ -144,7 +143,8 @@ private slots:
         t.resize(p.size());
         estimateTangents(p.data(), p.size(), false, t.data());
         const Vec3 up(0.2, 0.1, 1.0);
-        const std::vector<Frame> batch = RotationMinimizingFrames::compute(p, t, false, nullptr, up);
+        const std::vector<Frame> batch =
+            RotationMinimizingFrames::compute(p, t, false, nullptr, up);
         RotationMinimizingFrames incremental(up);
         for (std::size_t i = 0; i < p.size(); ++i) {
             const std::size_t before = incremental.size();
@@ -160,14 +160,13 @@ private slots:
         }
     }
 
-    void closeLoopDistributesAngleLinearly()
-    {
+    void closeLoopDistributesAngleLinearly() {
         std::vector<Vec3> p, t;
         const int n = 400;
         for (int i = 0; i < n; ++i) {
             const double u = 2 * kPi * i / n;
-            p.push_back({(80 + 25 * std::cos(3 * u)) * std::cos(2 * u), (80 + 25 * std::cos(3 * u)) * std::sin(2 * u),
-                         25 * std::sin(3 * u)});
+            p.push_back({(80 + 25 * std::cos(3 * u)) * std::cos(2 * u),
+                         (80 + 25 * std::cos(3 * u)) * std::sin(2 * u), 25 * std::sin(3 * u)});
         }
         t.resize(p.size());
         estimateTangents(p.data(), p.size(), true, t.data());
@@ -177,15 +176,18 @@ private slots:
         const RotationMinimizingFrames raw = rmf;
         std::vector<double> arc(std::size_t(n), 0.0);
         for (int i = 1; i < n; ++i)
-            arc[std::size_t(i)] = arc[std::size_t(i) - 1] + (p[std::size_t(i)] - p[std::size_t(i) - 1]).norm();
+            arc[std::size_t(i)] =
+                arc[std::size_t(i) - 1] + (p[std::size_t(i)] - p[std::size_t(i) - 1]).norm();
         const double total = arc.back() + (p.front() - p.back()).norm();
         const double angle = rmf.closeLoop(arc, total);
         QVERIFY(std::abs(angle) > 1e-3);
         // What is left for the closing span is its share of the angle: the field closes up.
         QVERIFY(std::abs(rmf.closingAngle() - angle * (total - arc.back()) / total) < 1e-9);
         for (int i = 0; i < n; i += 37) {
-            const double turned = angleAbout(raw[std::size_t(i)].normal, rmf[std::size_t(i)].normal, t[std::size_t(i)]);
-            QVERIFY(std::abs(std::remainder(turned - angle * arc[std::size_t(i)] / total, 2 * kPi)) < 1e-12);
+            const double turned = angleAbout(raw[std::size_t(i)].normal, rmf[std::size_t(i)].normal,
+                                             t[std::size_t(i)]);
+            QVERIFY(std::abs(std::remainder(turned - angle * arc[std::size_t(i)] / total,
+                                            2 * kPi)) < 1e-12);
         }
     }
 };

@@ -19,8 +19,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-HoopSolid torus(double R, double r)
-{
+HoopSolid torus(double R, double r) {
     CurveSpec c;
     c.kind = CurveSpec::Kind::Circle;
     c.width = 2 * R;
@@ -30,21 +29,19 @@ HoopSolid torus(double R, double r)
     return HoopSolid::build(c, p);
 }
 
-CurveSpec knot()
-{
+CurveSpec knot() {
     CurveSpec c;
     c.kind = CurveSpec::Kind::CatmullRom;
     c.closed = true;
     for (int i = 0; i < 12; ++i) {
         const double t = 2 * kPi * i / 12;
-        c.points.push_back({(80 + 25 * std::cos(3 * t)) * std::cos(2 * t), (80 + 25 * std::cos(3 * t)) * std::sin(2 * t),
-                            25 * std::sin(3 * t)});
+        c.points.push_back({(80 + 25 * std::cos(3 * t)) * std::cos(2 * t),
+                            (80 + 25 * std::cos(3 * t)) * std::sin(2 * t), 25 * std::sin(3 * t)});
     }
     return c;
 }
 
-CurveSpec openStroke()
-{
+CurveSpec openStroke() {
     CurveSpec c;
     c.kind = CurveSpec::Kind::BSpline;
     c.closed = false;
@@ -53,8 +50,7 @@ CurveSpec openStroke()
 }
 
 // Each vertex normal points away from the centreline ring it belongs to.
-bool normalsPointOutward(const HoopSolid& h)
-{
+bool normalsPointOutward(const HoopSolid& h) {
     const TriangleMesh& m = h.mesh();
     const std::size_t rings = h.centreline().size();
     // Closed meshes are rings only: ring i owns vertices [i*k, (i+1)*k).
@@ -73,8 +69,7 @@ bool normalsPointOutward(const HoopSolid& h)
 class TestMesh : public QObject {
     Q_OBJECT
 private slots:
-    void closedHoopIsWatertightTorus()
-    {
+    void closedHoopIsWatertightTorus() {
         for (const HoopSolid& h : {torus(100, 4), HoopSolid::build(knot(), ProfileSpec{})}) {
             QVERIFY(h.closed());
             QVERIFY(isWatertight(h.mesh()));
@@ -85,12 +80,12 @@ private slots:
         }
     }
 
-    void openStrokeIsCappedAndWatertight()
-    {
+    void openStrokeIsCappedAndWatertight() {
         for (CapStyle caps : {CapStyle::Round, CapStyle::Flat}) {
             SweepOptions o;
             o.caps = caps;
-            for (ProfileSpec::Kind k : {ProfileSpec::Kind::Circle, ProfileSpec::Kind::Rectangle, ProfileSpec::Kind::Triangle}) {
+            for (ProfileSpec::Kind k : {ProfileSpec::Kind::Circle, ProfileSpec::Kind::Rectangle,
+                                        ProfileSpec::Kind::Triangle}) {
                 ProfileSpec p;
                 p.kind = k;
                 const HoopSolid h = HoopSolid::build(openStroke(), p, o);
@@ -103,10 +98,13 @@ private slots:
                 // Side vertices outward.
                 const TriangleMesh& m = h.mesh();
                 const std::size_t k2 = p.kind == ProfileSpec::Kind::Circle ? std::size_t(p.segments)
-                                       : p.kind == ProfileSpec::Kind::Rectangle ? 4 : 3;
+                                       : p.kind == ProfileSpec::Kind::Rectangle ? 4
+                                                                                : 3;
                 for (std::size_t i = 0; i < h.centreline().size(); ++i)
                     for (std::size_t j = 0; j < k2; ++j)
-                        QVERIFY((vertex(m, i * k2 + j) - h.centreline()[i]).dot(normal(m, i * k2 + j)) > 0);
+                        QVERIFY(
+                            (vertex(m, i * k2 + j) - h.centreline()[i]).dot(normal(m, i * k2 + j)) >
+                            0);
             }
         }
         // A round-capped tube of radius r: volume = pi r^2 L + (4/3) pi r^3.
@@ -124,21 +122,21 @@ private slots:
         QVERIFY(std::abs(v / exact - 1) < 0.01);
     }
 
-    void torusMassProperties()
-    {
+    void torusMassProperties() {
         const double R = 100, r = 4, density = 0.00124; // PLA-ish, g/mm^3
         const HoopSolid h = torus(R, r);
         const MassProperties mp = h.massProperties(density);
         const double exactVolume = 2 * kPi * kPi * R * r * r;
         const double volumeError = std::abs(mp.volume / exactVolume - 1);
-        qInfo("torus volume %.4f mm^3 vs %.4f: error %.4f %% (%zu triangles)", mp.volume, exactVolume, 100 * volumeError,
-              h.mesh().triangleCount());
+        qInfo("torus volume %.4f mm^3 vs %.4f: error %.4f %% (%zu triangles)", mp.volume,
+              exactVolume, 100 * volumeError, h.mesh().triangleCount());
         QVERIFY(volumeError < 1e-3);
         QVERIFY(std::abs(mp.mass - density * mp.volume) < 1e-12);
         QVERIFY(mp.centerOfMass.norm() < 1e-3);
         const double M = density * exactVolume;
         const double Izz = M * (R * R + 0.75 * r * r), Ixx = M * (0.5 * R * R + 0.625 * r * r);
-        qInfo("torus inertia: Ixx %.6g (exact %.6g), Izz %.6g (exact %.6g)", mp.inertia(0, 0), Ixx, mp.inertia(2, 2), Izz);
+        qInfo("torus inertia: Ixx %.6g (exact %.6g), Izz %.6g (exact %.6g)", mp.inertia(0, 0), Ixx,
+              mp.inertia(2, 2), Izz);
         QVERIFY(std::abs(mp.inertia(2, 2) / Izz - 1) < 2e-3);
         QVERIFY(std::abs(mp.inertia(0, 0) / Ixx - 1) < 2e-3);
         QVERIFY(std::abs(mp.inertia(1, 1) / Ixx - 1) < 2e-3);
@@ -150,7 +148,8 @@ private slots:
         CurveSpec c;
         c.kind = CurveSpec::Kind::Polyline; // exercise another path: a fine polygon circle, offset
         for (int i = 0; i < 720; ++i)
-            c.points.push_back({500 + R * std::cos(2 * kPi * i / 720), -300 + R * std::sin(2 * kPi * i / 720), 250});
+            c.points.push_back({500 + R * std::cos(2 * kPi * i / 720),
+                                -300 + R * std::sin(2 * kPi * i / 720), 250});
         ProfileSpec p;
         p.width = 2 * r;
         const MassProperties shifted = HoopSolid::build(c, p).massProperties(density);
@@ -158,8 +157,7 @@ private slots:
         QVERIFY(std::abs(shifted.inertia(2, 2) / Izz - 1) < 2e-3);
     }
 
-    void evaluateLandsOnSurface()
-    {
+    void evaluateLandsOnSurface() {
         // Circle profile on a 3D curve: exactly at radius r from the curve, normal radial.
         const HoopSolid knotHoop = HoopSolid::build(knot(), ProfileSpec{});
         const double r = 4.0;
@@ -196,11 +194,12 @@ private slots:
         const SurfacePoint sp0 = tw.evaluate(10.0, 0.0);
         QVERIFY((sp0.position - sp0.frame.origin).normalized().dot(sp0.frame.normal) > 1 - 1e-9);
         // Wrapping on closed curves.
-        QVERIFY((knotHoop.evaluate(5.0, 1.0).position - knotHoop.evaluate(5.0 + knotHoop.length(), 1.0).position).norm() < 1e-6);
+        QVERIFY((knotHoop.evaluate(5.0, 1.0).position -
+                 knotHoop.evaluate(5.0 + knotHoop.length(), 1.0).position)
+                    .norm() < 1e-6);
     }
 
-    void sharpCornersAreMitered()
-    {
+    void sharpCornersAreMitered() {
         // Straight tubes meeting at a sharp corner join on the bisector plane, so the volume is
         // the profile area times the centreline length (Pappus holds for mitered polygons).
         CurveSpec rect;
@@ -219,7 +218,8 @@ private slots:
             const double area = p.kind == ProfileSpec::Kind::Circle ? kPi * 16 : 64;
             const double exact = area * 640;
             const double v = h.massProperties(1).volume;
-            qInfo("mitered rectangle hoop volume %.3f vs %.3f (%.4f %%)", v, exact, 100 * (v / exact - 1));
+            qInfo("mitered rectangle hoop volume %.3f vs %.3f (%.4f %%)", v, exact,
+                  100 * (v / exact - 1));
             QVERIFY(std::abs(v / exact - 1) < 1e-4);
         }
         // A triangle's 120-degree turns too.
@@ -232,8 +232,7 @@ private slots:
         QVERIFY(std::abs(v / (64 * perimeter) - 1) < 1e-4);
     }
 
-    void uvCoordinatesAreKept()
-    {
+    void uvCoordinatesAreKept() {
         const HoopSolid h = torus(100, 4);
         const TriangleMesh& m = h.mesh();
         QCOMPARE(m.uv.size(), 2 * m.vertexCount());
@@ -249,8 +248,7 @@ private slots:
             }
     }
 
-    void collisionBoundHolds()
-    {
+    void collisionBoundHolds() {
         std::vector<HoopSolid> hoops = {torus(100, 4), HoopSolid::build(knot(), ProfileSpec{}),
                                         HoopSolid::build(openStroke(), ProfileSpec{})};
         for (const HoopSolid& h : hoops) {
@@ -259,22 +257,27 @@ private slots:
                 const std::vector<Capsule> caps = h.collisionApproximation(maxDev, &achieved);
                 QVERIFY(!caps.empty());
                 QVERIFY(achieved >= 0);
-                QVERIFY2(achieved <= maxDev, qPrintable(QString("achieved %1 > %2").arg(achieved).arg(maxDev)));
+                QVERIFY2(achieved <= maxDev,
+                         qPrintable(QString("achieved %1 > %2").arg(achieved).arg(maxDev)));
                 // Surface points lie within the bound of the capsule union...
                 double worstOut = 0;
                 for (int k = 0; k < 400; ++k) {
                     const SurfacePoint sp = h.evaluate(h.length() * k / 400.0, 2 * kPi * k / 17.0);
                     worstOut = std::max(worstOut, distanceToCapsules(caps, sp.position));
                 }
-                QVERIFY2(worstOut <= achieved + 1e-9, qPrintable(QString("out %1 > %2").arg(worstOut).arg(achieved)));
+                QVERIFY2(worstOut <= achieved + 1e-9,
+                         qPrintable(QString("out %1 > %2").arg(worstOut).arg(achieved)));
                 // ...and capsule surface points within the bound of the solid (a tube of radius 4).
                 std::vector<Vec3> dense;
                 for (double s = 0; s <= h.length(); s += 0.02)
                     dense.push_back(h.frameAt(s).origin);
                 double worstIn = 0;
-                for (std::size_t c = 0; c < caps.size(); c += std::max<std::size_t>(1, caps.size() / 25)) {
+                for (std::size_t c = 0; c < caps.size();
+                     c += std::max<std::size_t>(1, caps.size() / 25)) {
                     const Capsule& cap = caps[c];
-                    const Vec3 axis = (cap.b - cap.a).norm() > 0 ? Vec3((cap.b - cap.a).normalized()) : Vec3::UnitX();
+                    const Vec3 axis = (cap.b - cap.a).norm() > 0
+                                          ? Vec3((cap.b - cap.a).normalized())
+                                          : Vec3::UnitX();
                     const Vec3 side = axis.unitOrthogonal();
                     for (int k = 0; k < 8; ++k) {
                         const Vec3 dir = rotateAboutAxis(side, axis, 2 * kPi * k / 8);
@@ -285,13 +288,13 @@ private slots:
                         worstIn = std::max(worstIn, d - 4.0);
                     }
                 }
-                QVERIFY2(worstIn <= achieved + 1e-6, qPrintable(QString("in %1 > %2").arg(worstIn).arg(achieved)));
+                QVERIFY2(worstIn <= achieved + 1e-6,
+                         qPrintable(QString("in %1 > %2").arg(worstIn).arg(achieved)));
             }
         }
     }
 
-    void incrementalStrokeMatchesBatch()
-    {
+    void incrementalStrokeMatchesBatch() {
         std::vector<Vec3> pts;
         for (int i = 0; i < 200; ++i) {
             const double u = 0.04 * i;
@@ -336,21 +339,22 @@ private slots:
         QVERIFY(!s2.append(Vec3(std::nan(""), 0, 0)));
     }
 
-    void rawSweepClosedPolyline()
-    {
+    void rawSweepClosedPolyline() {
         std::vector<Vec3> pts;
         for (int i = 0; i < 1000; ++i) {
             const double t = 2 * kPi * i / 1000;
-            pts.push_back({(80 + 20 * std::cos(3 * t)) * std::cos(2 * t), (80 + 20 * std::cos(3 * t)) * std::sin(2 * t),
-                           20 * std::sin(3 * t)});
+            pts.push_back({(80 + 20 * std::cos(3 * t)) * std::cos(2 * t),
+                           (80 + 20 * std::cos(3 * t)) * std::sin(2 * t), 20 * std::sin(3 * t)});
         }
         const Profile profile = Profile::circle(8, 32);
         const SweepSize size = sweptMeshSize(pts.size(), true, profile.size(), CapStyle::Round);
-        std::vector<float> pos(3 * size.vertexCount), nrm(3 * size.vertexCount), uv(2 * size.vertexCount);
+        std::vector<float> pos(3 * size.vertexCount), nrm(3 * size.vertexCount),
+            uv(2 * size.vertexCount);
         std::vector<std::uint32_t> idx(3 * size.triangleCount);
         SweepScratch scratch;
         const SweepSize written = sweepPolyline(pts.data(), pts.size(), true, profile,
-                                                {pos.data(), nrm.data(), uv.data(), idx.data()}, CapStyle::Round, &scratch);
+                                                {pos.data(), nrm.data(), uv.data(), idx.data()},
+                                                CapStyle::Round, &scratch);
         QCOMPARE(written.vertexCount, size.vertexCount);
         TriangleMesh m;
         m.positions = pos;
@@ -363,9 +367,12 @@ private slots:
         // Seam: the last ring's frame carried one step on misses the first ring's frame by just
         // the closing span's share of the raw closing angle; the ring field is seamless.
         const std::vector<Frame> raw = RotationMinimizingFrames::compute(
-            pts, scratch.tangents, false, nullptr, automaticUp(pts.data(), pts.size(), scratch.tangents.front()));
-        const Frame rawCarried = RotationMinimizingFrames::step(raw.back(), pts.front(), scratch.tangents.front());
-        const double phi = angleAbout(rawCarried.normal, raw.front().normal, scratch.tangents.front());
+            pts, scratch.tangents, false, nullptr,
+            automaticUp(pts.data(), pts.size(), scratch.tangents.front()));
+        const Frame rawCarried =
+            RotationMinimizingFrames::step(raw.back(), pts.front(), scratch.tangents.front());
+        const double phi =
+            angleAbout(rawCarried.normal, raw.front().normal, scratch.tangents.front());
         const double span = (pts.front() - pts.back()).norm();
         const double total = scratch.arcLengths.back() + span;
         Frame f;
@@ -373,16 +380,19 @@ private slots:
         f.tangent = scratch.rings.back().tangent;
         f.normal = scratch.rings.back().normal;
         f.binormal = scratch.rings.back().binormal;
-        const Frame carried = RotationMinimizingFrames::step(f, pts.front(), scratch.tangents.front());
-        const double gap = angleAbout(carried.normal, scratch.rings.front().normal, scratch.tangents.front());
+        const Frame carried =
+            RotationMinimizingFrames::step(f, pts.front(), scratch.tangents.front());
+        const double gap =
+            angleAbout(carried.normal, scratch.rings.front().normal, scratch.tangents.front());
         QVERIFY(std::abs(phi) > 1e-3);
-        QVERIFY2(std::abs(gap - phi * span / total) < 1e-9, qPrintable(QString("gap %1 expected %2").arg(gap).arg(phi * span / total)));
+        QVERIFY2(std::abs(gap - phi * span / total) < 1e-9,
+                 qPrintable(QString("gap %1 expected %2").arg(gap).arg(phi * span / total)));
     }
 
 private:
-    static Vec3 rotateAboutAxis(const Vec3& v, const Vec3& axis, double a)
-    {
-        return std::cos(a) * v + std::sin(a) * axis.cross(v) + (1 - std::cos(a)) * axis.dot(v) * axis;
+    static Vec3 rotateAboutAxis(const Vec3& v, const Vec3& axis, double a) {
+        return std::cos(a) * v + std::sin(a) * axis.cross(v) +
+               (1 - std::cos(a)) * axis.dot(v) * axis;
     }
 };
 

@@ -6,9 +6,9 @@
 #include "model/commands/SectorCommands.h"
 #include "model/commands/StringingCommands.h"
 #include "views/DocumentScene.h"
+#include "views/HoopMeshCache.h"
 #include "views/SceneView.h"
 #include "views/Selection.h"
-#include "views/HoopMeshCache.h"
 #include "views/SurfaceFormat.h"
 #include "views/ViewLayout.h"
 
@@ -95,7 +95,7 @@ void TestDocumentScene::movingAHoopRebuildsOnlyWhatChanged() {
     model::Pose pose = d.hoop(a)->pose;
     pose.position.x() += 40;
     d.undoStack().push(new model::MoveHoopCommand(d, a, pose));
-    QCOMPARE(scene.hoopMeshBuilds(), quint64(3)); // moved, not re-swept
+    QCOMPARE(scene.hoopMeshBuilds(), quint64(3));   // moved, not re-swept
     QCOMPARE(scene.stringingBuilds(), strings + 1); // only a-b's strings moved
 
     model::HoopShape shape = d.hoop(c)->shape;
@@ -122,7 +122,8 @@ void TestDocumentScene::pickingFindsHoopsAndStrings() {
 
     // The front-most point of the top ring, on its surface.
     const sweep::HoopSolid& solid = d.solid(top);
-    const Eigen::Vector3d p = d.hoopTransform(top) * solid.evaluate(0.75 * solid.length(), 0.0).position;
+    const Eigen::Vector3d p =
+        d.hoopTransform(top) * solid.evaluate(0.75 * solid.length(), 0.0).position;
     views::PickResult hit = view.pickAt(view.project(p).toPoint());
     QVERIFY(hit.hit);
     QCOMPARE(hit.item, views::SelectionItem::hoop(top));
@@ -153,7 +154,8 @@ void TestDocumentScene::interactiveDetailIsCoarserAndStillPicks() {
     QVERIFY(view.scene().isInteractive());
     const QImage moving = view.grabFramebuffer();
     QVERIFY(rest != moving); // another mesh is drawn
-    const Eigen::Vector3d onTop = d.hoopTransform(hoop) * d.solid(hoop).evaluate(0.0, M_PI / 2).position;
+    const Eigen::Vector3d onTop =
+        d.hoopTransform(hoop) * d.solid(hoop).evaluate(0.0, M_PI / 2).position;
     const views::PickResult hit = view.pickAt(view.project(onTop).toPoint());
     QVERIFY(hit.hit);
     QCOMPARE(hit.item, views::SelectionItem::hoop(hoop));
@@ -165,7 +167,8 @@ void TestDocumentScene::stereoModes() {
     model::Document d;
     addRing(d, 300, {0, 0, 300});
     views::SelectionModel selection;
-    views::SceneView view(d, &selection, QStringLiteral("Perspective"), views::CameraPreset::Iso, false);
+    views::SceneView view(d, &selection, QStringLiteral("Perspective"), views::CameraPreset::Iso,
+                          false);
     view.resize(300, 300);
     view.show();
     QVERIFY(QTest::qWaitForWindowExposed(&view));

@@ -104,9 +104,9 @@ void TestViewport::cameraPresetsLookAlongTheirAxes() {
         views::CameraPreset preset;
         double dx, dy, dz;
     };
-    for (const Expect& e : {Expect{views::CameraPreset::Top, 0, 0, -1},
-                            Expect{views::CameraPreset::Front, 0, 1, 0},
-                            Expect{views::CameraPreset::Side, -1, 0, 0}}) {
+    for (const Expect& e :
+         {Expect{views::CameraPreset::Top, 0, 0, -1}, Expect{views::CameraPreset::Front, 0, 1, 0},
+          Expect{views::CameraPreset::Side, -1, 0, 0}}) {
         widget.setCameraPreset(e.preset);
         double dop[3];
         widget.renderer()->GetActiveCamera()->GetDirectionOfProjection(dop);

@@ -7,7 +7,6 @@
 #include <vtkActor.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
-#include <vtkUnsignedCharArray.h>
 #include <vtkCellPicker.h>
 #include <vtkFloatArray.h>
 #include <vtkIdTypeArray.h>
@@ -21,6 +20,7 @@
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 #include <vtkTubeFilter.h>
+#include <vtkUnsignedCharArray.h>
 
 #include <QPointer>
 #include <QSet>
@@ -197,9 +197,12 @@ struct DocumentScene::Private {
     }
 
     double groundZ() const { return document.scene().groundHeightMm; }
-    bool selected(const SelectionItem& item) const { return selection && selection->contains(item); }
+    bool selected(const SelectionItem& item) const {
+        return selection && selection->contains(item);
+    }
 
-    // --- Hoops ------------------------------------------------------------------------------------
+    // --- Hoops
+    // ------------------------------------------------------------------------------------
     void updateHoopTransform(model::HoopId id, HoopActors& actors) {
         const Eigen::Matrix4d m = (delta(id) * document.hoopTransform(id)).matrix();
         vtkNew<vtkMatrix4x4> matrix;
@@ -301,7 +304,8 @@ struct DocumentScene::Private {
         actors.shadowLod = makeShadowActor(coarse, 0.35);
         updateHoopTransform(id, actors);
         updateHoopAppearance(id, actors);
-        for (vtkActor* actor : {actors.solid.Get(), actors.shadow.Get(), actors.solidLod.Get(), actors.shadowLod.Get()})
+        for (vtkActor* actor : {actors.solid.Get(), actors.shadow.Get(), actors.solidLod.Get(),
+                                actors.shadowLod.Get()})
             addProp(actor);
         updateRings(id, actors);
         applyDetail(id, actors);
@@ -325,7 +329,8 @@ struct DocumentScene::Private {
         hoops.erase(it);
     }
 
-    // --- Strings ----------------------------------------------------------------------------------
+    // --- Strings
+    // ----------------------------------------------------------------------------------
     LineActors makeLineActors(bool withShadow) {
         LineActors actors;
         actors.lines = vtkSmartPointer<vtkPolyData>::New();
@@ -420,7 +425,8 @@ struct DocumentScene::Private {
         for (vtkIdType i = 0; i < cells; ++i) {
             const double tension = t->second[size_t(i)];
             const QColor c = DocumentScene::tensionColour(tension / breaking, tension <= 1e-6);
-            colours->SetTypedTuple(i, std::array<unsigned char, 3>{(unsigned char)c.red(), (unsigned char)c.green(),
+            colours->SetTypedTuple(i, std::array<unsigned char, 3>{(unsigned char)c.red(),
+                                                                   (unsigned char)c.green(),
                                                                    (unsigned char)c.blue()}
                                           .data());
         }
@@ -480,7 +486,8 @@ struct DocumentScene::Private {
         sectors.erase(it);
     }
 
-    // --- Hooks: the string to the fixed point and a cross marking it ------------------------------
+    // --- Hooks: the string to the fixed point and a cross marking it
+    // ------------------------------
     void updateHookAppearance(model::HookId id, LineActors& actors) {
         const bool isSelected = selected(SelectionItem::hook(id));
         vtkProperty* p = actors.actor->GetProperty();
@@ -564,8 +571,8 @@ struct DocumentScene::Private {
     }
 };
 
-DocumentScene::DocumentScene(const model::Document& document, vtkRenderer* renderer, QObject* parent,
-                             HoopMeshCache* meshes)
+DocumentScene::DocumentScene(const model::Document& document, vtkRenderer* renderer,
+                             QObject* parent, HoopMeshCache* meshes)
     : QObject(parent), d_(new Private(document)) {
     // The cache connects to the document before this scene does, so it forgets a reshaped hoop's
     // meshes before the scene asks for the new ones.
@@ -667,13 +674,15 @@ QColor DocumentScene::tensionColour(double utilisation, bool slack) {
     // blue -> yellow -> red
     if (u < 0.5) {
         const double f = u / 0.5;
-        return QColor::fromRgbF(float(0.15 + 0.85 * f), float(0.35 + 0.55 * f), float(0.9 - 0.8 * f));
+        return QColor::fromRgbF(float(0.15 + 0.85 * f), float(0.35 + 0.55 * f),
+                                float(0.9 - 0.8 * f));
     }
     const double f = (u - 0.5) / 0.5;
     return QColor::fromRgbF(1.0f, float(0.9 - 0.8 * f), 0.1f);
 }
 
-void DocumentScene::setStringTensions(model::StringingId stringing, const std::vector<double>& tensionsN) {
+void DocumentScene::setStringTensions(model::StringingId stringing,
+                                      const std::vector<double>& tensionsN) {
     if (tensionsN.empty())
         d_->tensions.erase(stringing);
     else
@@ -684,7 +693,8 @@ void DocumentScene::setStringTensions(model::StringingId stringing, const std::v
     emit changed();
 }
 
-void DocumentScene::setPoseOverrides(const std::vector<std::pair<model::HoopId, Eigen::Isometry3d>>& deltas) {
+void DocumentScene::setPoseOverrides(
+    const std::vector<std::pair<model::HoopId, Eigen::Isometry3d>>& deltas) {
     d_->deltas.clear();
     for (const auto& [id, delta] : deltas)
         d_->deltas[id] = delta;
@@ -699,7 +709,9 @@ void DocumentScene::setPoseOverrides(const std::vector<std::pair<model::HoopId, 
     emit changed();
 }
 
-bool DocumentScene::hasPoseOverrides() const { return !d_->deltas.empty(); }
+bool DocumentScene::hasPoseOverrides() const {
+    return !d_->deltas.empty();
+}
 
 void DocumentScene::clearStringTensions() {
     d_->tensions.clear();
@@ -744,7 +756,9 @@ void DocumentScene::setStringTubes(bool tubes) {
     emit changed();
 }
 
-bool DocumentScene::stringTubes() const { return d_->tubes; }
+bool DocumentScene::stringTubes() const {
+    return d_->tubes;
+}
 
 void DocumentScene::setInteractive(bool interactive) {
     if (d_->interactive == interactive)
@@ -759,7 +773,9 @@ void DocumentScene::setInteractive(bool interactive) {
     emit changed();
 }
 
-bool DocumentScene::isInteractive() const { return d_->interactive; }
+bool DocumentScene::isInteractive() const {
+    return d_->interactive;
+}
 
 void DocumentScene::setRotationGizmosVisible(bool visible) {
     if (d_->gizmos == visible)
@@ -770,7 +786,9 @@ void DocumentScene::setRotationGizmosVisible(bool visible) {
     emit changed();
 }
 
-bool DocumentScene::rotationGizmosVisible() const { return d_->gizmos; }
+bool DocumentScene::rotationGizmosVisible() const {
+    return d_->gizmos;
+}
 
 double DocumentScene::gizmoRadius(model::HoopId hoop) const {
     auto it = d_->hoops.find(hoop);
@@ -866,7 +884,11 @@ PickResult DocumentScene::pick(vtkRenderer* renderer, double x, double y) const 
     return result;
 }
 
-quint64 DocumentScene::hoopMeshBuilds() const { return d_->meshBuilds; }
-quint64 DocumentScene::stringingBuilds() const { return d_->stringBuilds; }
+quint64 DocumentScene::hoopMeshBuilds() const {
+    return d_->meshBuilds;
+}
+quint64 DocumentScene::stringingBuilds() const {
+    return d_->stringBuilds;
+}
 
 } // namespace views

@@ -8,9 +8,9 @@
 #include <vtkIdTypeArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
-#include <vtkPolyDataNormals.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkPolyDataNormals.h>
 #include <vtkSmartPointer.h>
 
 #include <unordered_map>
@@ -32,13 +32,14 @@ vtkSmartPointer<vtkPolyData> withCreaseNormals(vtkPolyData* flat) {
     normals->SetInputData(flat);
     normals->SetFeatureAngle(kCreaseAngleDeg);
     normals->SplittingOn();
-    normals->ConsistencyOff();      // the model's triangles are consistently oriented, outwards
+    normals->ConsistencyOff(); // the model's triangles are consistently oriented, outwards
     normals->AutoOrientNormalsOff();
     normals->ComputePointNormalsOn();
     normals->ComputeCellNormalsOff();
     normals->Update();
     vtkSmartPointer<vtkPolyData> out = normals->GetOutput();
-    return out->GetNumberOfCells() == flat->GetNumberOfCells() ? out : vtkSmartPointer<vtkPolyData>(flat);
+    return out->GetNumberOfCells() == flat->GetNumberOfCells() ? out
+                                                               : vtkSmartPointer<vtkPolyData>(flat);
 }
 
 vtkSmartPointer<vtkPolyData> meshToPolyData(const sweep::TriangleMesh& mesh) {
@@ -121,7 +122,8 @@ vtkPolyData* HoopMeshCache::coarseMesh(model::HoopId hoop) {
             options.chordTolerance = std::max(options.chordTolerance * 16.0, 1.5);
             options.minSamples = std::min(options.minSamples, 16);
             try {
-                entry.coarse = meshToPolyData(sweep::HoopSolid::build(h->shape.curve, profile, options).mesh());
+                entry.coarse = meshToPolyData(
+                    sweep::HoopSolid::build(h->shape.curve, profile, options).mesh());
                 ++d_->builds;
             } catch (const std::exception&) {
             }
@@ -132,6 +134,8 @@ vtkPolyData* HoopMeshCache::coarseMesh(model::HoopId hoop) {
     return entry.coarse;
 }
 
-quint64 HoopMeshCache::builds() const { return d_->builds; }
+quint64 HoopMeshCache::builds() const {
+    return d_->builds;
+}
 
 } // namespace views

@@ -69,7 +69,8 @@ public:
         CameraState state = start_;
         Eigen::Vector3d pivot = state.focalPoint;
         if (haveBounds_)
-            pivot = Eigen::Vector3d((bounds_[0] + bounds_[1]) / 2, (bounds_[2] + bounds_[3]) / 2, pivot.z());
+            pivot = Eigen::Vector3d((bounds_[0] + bounds_[1]) / 2, (bounds_[2] + bounds_[3]) / 2,
+                                    pivot.z());
         const Eigen::AngleAxisd rotation(degrees * M_PI / 180.0, Eigen::Vector3d::UnitZ());
         state.position = pivot + rotation * (state.position - pivot);
         state.focalPoint = pivot + rotation * (state.focalPoint - pivot);
@@ -94,21 +95,24 @@ public:
         const int channels = request_.transparentBackground ? 4 : 3;
         if (!pixels || dims[0] != request_.size.width() || dims[1] != request_.size.height() ||
             pixels->GetNumberOfComponents() != channels) {
-            fail(error, QStringLiteral("rendering failed: the render window returned no %1x%2 image "
-                                       "(the OpenGL driver may not support that size)")
-                            .arg(request_.size.width())
-                            .arg(request_.size.height()));
+            fail(error,
+                 QStringLiteral("rendering failed: the render window returned no %1x%2 image "
+                                "(the OpenGL driver may not support that size)")
+                     .arg(request_.size.width())
+                     .arg(request_.size.height()));
             return {};
         }
         QImage result(dims[0], dims[1],
                       channels == 4 ? QImage::Format_RGBA8888 : QImage::Format_RGB888);
         if (result.isNull()) {
-            fail(error, QStringLiteral("not enough memory for a %1x%2 image").arg(dims[0]).arg(dims[1]));
+            fail(error,
+                 QStringLiteral("not enough memory for a %1x%2 image").arg(dims[0]).arg(dims[1]));
             return {};
         }
         const qsizetype rowBytes = qsizetype(dims[0]) * channels;
         for (int y = 0; y < dims[1]; ++y) // VTK's rows run bottom-up
-            std::memcpy(result.scanLine(dims[1] - 1 - y), pixels->GetPointer(y * rowBytes), rowBytes);
+            std::memcpy(result.scanLine(dims[1] - 1 - y), pixels->GetPointer(y * rowBytes),
+                        rowBytes);
         return result;
     }
 
@@ -125,8 +129,9 @@ private:
 bool checkRequest(const OffscreenRenderRequest& request, QString* error) {
     const char* display = std::getenv("DISPLAY");
     if (!display || !*display)
-        return fail(error, QStringLiteral("no X display to render with (DISPLAY is not set); run under "
-                                          "xvfb-run or from a desktop session"));
+        return fail(error,
+                    QStringLiteral("no X display to render with (DISPLAY is not set); run under "
+                                   "xvfb-run or from a desktop session"));
     if (request.size.width() < 16 || request.size.height() < 16 ||
         request.size.width() > kMaxOffscreenSide || request.size.height() > kMaxOffscreenSide)
         return fail(error, QStringLiteral("image size %1x%2 is out of range (16..%3 per side)")
@@ -138,8 +143,9 @@ bool checkRequest(const OffscreenRenderRequest& request, QString* error) {
                                .arg(request.turntableFrames));
     if (request.camera) {
         const CameraState& c = *request.camera;
-        const bool finite = c.position.allFinite() && c.focalPoint.allFinite() && c.viewUp.allFinite() &&
-                            std::isfinite(c.viewAngleDeg) && std::isfinite(c.parallelScale);
+        const bool finite = c.position.allFinite() && c.focalPoint.allFinite() &&
+                            c.viewUp.allFinite() && std::isfinite(c.viewAngleDeg) &&
+                            std::isfinite(c.parallelScale);
         if (!finite || (c.position - c.focalPoint).norm() <= 0.0 || c.viewUp.norm() <= 0.0)
             return fail(error, QStringLiteral("the camera to render with is not valid"));
     }
@@ -174,7 +180,8 @@ QImage renderToImage(const OffscreenRenderRequest& request, QString* error) {
     return scene.grab(error);
 }
 
-bool renderToPng(const OffscreenRenderRequest& request, QString* error, const RenderProgress& progress) {
+bool renderToPng(const OffscreenRenderRequest& request, QString* error,
+                 const RenderProgress& progress) {
     if (!checkRequest(request, error))
         return false;
     const int frames = std::max(1, request.turntableFrames);
@@ -186,7 +193,8 @@ bool renderToPng(const OffscreenRenderRequest& request, QString* error, const Re
     {
         QSaveFile probe(nameOf(0));
         if (!probe.open(QIODevice::WriteOnly))
-            return fail(error, QStringLiteral("cannot write '%1': %2").arg(nameOf(0), probe.errorString()));
+            return fail(
+                error, QStringLiteral("cannot write '%1': %2").arg(nameOf(0), probe.errorString()));
         probe.cancelWriting();
     }
     OffscreenScene scene(request);
@@ -199,7 +207,8 @@ bool renderToPng(const OffscreenRenderRequest& request, QString* error, const Re
         if (!writePng(image, nameOf(i), error))
             return false;
         if (progress && !progress(i + 1, frames))
-            return fail(error, QStringLiteral("cancelled after %1 of %2 images").arg(i + 1).arg(frames));
+            return fail(error,
+                        QStringLiteral("cancelled after %1 of %2 images").arg(i + 1).arg(frames));
     }
     return true;
 }

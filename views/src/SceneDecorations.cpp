@@ -21,10 +21,14 @@ namespace views {
 
 QString cameraPresetName(CameraPreset preset) {
     switch (preset) {
-    case CameraPreset::Iso: return QStringLiteral("iso");
-    case CameraPreset::Front: return QStringLiteral("front");
-    case CameraPreset::Top: return QStringLiteral("top");
-    case CameraPreset::Side: return QStringLiteral("side");
+    case CameraPreset::Iso:
+        return QStringLiteral("iso");
+    case CameraPreset::Front:
+        return QStringLiteral("front");
+    case CameraPreset::Top:
+        return QStringLiteral("top");
+    case CameraPreset::Side:
+        return QStringLiteral("side");
     }
     return QStringLiteral("iso");
 }

@@ -6,11 +6,11 @@
 #include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
+#include <vtkNew.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
-#include <vtkNew.h>
 #include <vtkRenderer.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
@@ -180,7 +180,9 @@ void SceneView::setInteracting(bool interacting) {
     }
 }
 
-void SceneView::endInteraction() { restTimer_->start(); }
+void SceneView::endInteraction() {
+    restTimer_->start();
+}
 
 void SceneView::setTubesAtRest(bool enabled) {
     tubesAtRest_ = enabled;

@@ -45,12 +45,18 @@ void SelectionModel::prune(const model::Document& document) {
     for (const SelectionItem& item : items_) {
         bool exists = false;
         switch (item.kind) {
-        case SelectionItem::Kind::Hoop: exists = document.hoop(model::HoopId(item.id)); break;
-        case SelectionItem::Kind::Sector: exists = document.sector(model::SectorId(item.id)); break;
+        case SelectionItem::Kind::Hoop:
+            exists = document.hoop(model::HoopId(item.id));
+            break;
+        case SelectionItem::Kind::Sector:
+            exists = document.sector(model::SectorId(item.id));
+            break;
         case SelectionItem::Kind::Stringing:
             exists = document.stringing(model::StringingId(item.id));
             break;
-        case SelectionItem::Kind::Hook: exists = document.hook(model::HookId(item.id)); break;
+        case SelectionItem::Kind::Hook:
+            exists = document.hook(model::HookId(item.id));
+            break;
         }
         if (exists)
             kept.append(item);

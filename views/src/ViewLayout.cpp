@@ -27,7 +27,8 @@ ViewLayout::ViewLayout(const model::Document& document, SelectionModel* selectio
                           {tr("Front"), CameraPreset::Front, true},
                           {tr("Side"), CameraPreset::Side, true}};
     for (const Spec& spec : specs) {
-        auto* view = new SceneView(document, selection, spec.title, spec.preset, spec.ortho, this, meshes_);
+        auto* view =
+            new SceneView(document, selection, spec.title, spec.preset, spec.ortho, this, meshes_);
         view->installEventFilter(this);
         views_.append(view);
         // A drag in one view updates all four: all of them draw fast meanwhile.
@@ -81,7 +82,8 @@ void ViewLayout::zoomAllToFit() {
 void ViewLayout::frameBox(const Eigen::AlignedBox3d& box) {
     if (box.isEmpty())
         return;
-    const double bounds[6] = {box.min().x(), box.max().x(), box.min().y(), box.max().y(), box.min().z(), box.max().z()};
+    const double bounds[6] = {box.min().x(), box.max().x(), box.min().y(),
+                              box.max().y(), box.min().z(), box.max().z()};
     for (SceneView* view : views_)
         view->zoomToBounds(bounds);
 }
@@ -101,7 +103,8 @@ void ViewLayout::setTubesAtRest(bool enabled) {
         view->setTubesAtRest(enabled);
 }
 
-void ViewLayout::setStringTensions(model::StringingId stringing, const std::vector<double>& tensionsN) {
+void ViewLayout::setStringTensions(model::StringingId stringing,
+                                   const std::vector<double>& tensionsN) {
     for (SceneView* view : views_)
         view->scene().setStringTensions(stringing, tensionsN);
 }
@@ -111,7 +114,8 @@ void ViewLayout::clearStringTensions() {
         view->scene().clearStringTensions();
 }
 
-void ViewLayout::setPoseOverrides(const std::vector<std::pair<model::HoopId, Eigen::Isometry3d>>& deltas) {
+void ViewLayout::setPoseOverrides(
+    const std::vector<std::pair<model::HoopId, Eigen::Isometry3d>>& deltas) {
     for (SceneView* view : views_)
         view->scene().setPoseOverrides(deltas);
 }
@@ -130,7 +134,9 @@ void ViewLayout::setHoopVisible(model::HoopId hoop, bool visible) {
         view->scene().setHoopVisible(hoop, visible);
 }
 
-bool ViewLayout::isHoopVisible(model::HoopId hoop) const { return !hidden_.contains(hoop.value); }
+bool ViewLayout::isHoopVisible(model::HoopId hoop) const {
+    return !hidden_.contains(hoop.value);
+}
 
 bool ViewLayout::eventFilter(QObject* watched, QEvent* event) {
     if (event->type() == QEvent::MouseButtonPress || event->type() == QEvent::FocusIn) {

@@ -102,8 +102,12 @@ ViewportWidget::~ViewportWidget() {
     d_->interactor->RemoveObserver(d_->renderRequestCallback);
 }
 
-vtkRenderer* ViewportWidget::renderer() const { return d_->renderer; }
-vtkGenericOpenGLRenderWindow* ViewportWidget::renderWindow() const { return d_->renderWindow; }
+vtkRenderer* ViewportWidget::renderer() const {
+    return d_->renderer;
+}
+vtkGenericOpenGLRenderWindow* ViewportWidget::renderWindow() const {
+    return d_->renderWindow;
+}
 
 void ViewportWidget::setFitBoundsProvider(FitBoundsProvider provider) {
     d_->fitBounds = std::move(provider);
@@ -117,7 +121,9 @@ void ViewportWidget::setCameraPreset(CameraPreset preset) {
     update();
 }
 
-CameraPreset ViewportWidget::cameraPreset() const { return d_->preset; }
+CameraPreset ViewportWidget::cameraPreset() const {
+    return d_->preset;
+}
 
 void ViewportWidget::zoomToFit() {
     double bounds[6];
@@ -147,7 +153,9 @@ void ViewportWidget::setMultiSamples(int samples) {
     update();
 }
 
-int ViewportWidget::multiSamples() const { return d_->renderWindow->GetMultiSamples(); }
+int ViewportWidget::multiSamples() const {
+    return d_->renderWindow->GetMultiSamples();
+}
 
 CameraState ViewportWidget::cameraState() const {
     return detail::cameraState(d_->renderer);
@@ -193,7 +201,9 @@ bool ViewportWidget::setStereoMode(StereoMode mode, QString* problem) {
     return true;
 }
 
-StereoMode ViewportWidget::stereoMode() const { return d_->stereo; }
+StereoMode ViewportWidget::stereoMode() const {
+    return d_->stereo;
+}
 
 void ViewportWidget::renderNow() {
     if (!d_->initialized || !context())
@@ -205,7 +215,9 @@ void ViewportWidget::renderNow() {
     update();
 }
 
-quint64 ViewportWidget::frameCount() const { return d_->frames; }
+quint64 ViewportWidget::frameCount() const {
+    return d_->frames;
+}
 
 void ViewportWidget::initializeGL() {
     vtkGenericOpenGLRenderWindow* rw = d_->renderWindow;
@@ -277,7 +289,8 @@ struct VtkButtonEvents {
 std::optional<VtkButtonEvents> buttonEvents(Qt::MouseButton button) {
     switch (button) {
     case Qt::LeftButton:
-        return VtkButtonEvents{vtkCommand::LeftButtonPressEvent, vtkCommand::LeftButtonReleaseEvent};
+        return VtkButtonEvents{vtkCommand::LeftButtonPressEvent,
+                               vtkCommand::LeftButtonReleaseEvent};
     case Qt::MiddleButton:
         return VtkButtonEvents{vtkCommand::MiddleButtonPressEvent,
                                vtkCommand::MiddleButtonReleaseEvent};

@@ -59,8 +59,8 @@ signals:
 
 private:
     void documentEdited();
-    void deliver(const physics::DocumentVerdict& verdict, const std::shared_ptr<const physics::AdapterMap>& map,
-                 quint64 revision);
+    void deliver(const physics::DocumentVerdict& verdict,
+                 const std::shared_ptr<const physics::AdapterMap>& map, quint64 revision);
 
     model::Document* document_;
     views::SelectionModel* selection_;

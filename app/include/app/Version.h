@@ -5,7 +5,11 @@
 
 namespace app {
 
-inline QString applicationName() { return QStringLiteral("StringSculpt"); }
-inline QString applicationVersion() { return QStringLiteral(STRINGSCULPT_VERSION); }
+inline QString applicationName() {
+    return QStringLiteral("StringSculpt");
+}
+inline QString applicationVersion() {
+    return QStringLiteral(STRINGSCULPT_VERSION);
+}
 
 } // namespace app

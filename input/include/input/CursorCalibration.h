@@ -16,9 +16,10 @@ namespace input {
 
 struct CursorCalibration {
     Eigen::Vector3d origin = Eigen::Vector3d::Zero();   ///< tracking point that becomes scene 0
-    double scale = 1.0;                                  ///< scene mm per tracking unit
-    Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();  ///< rows: scene axes in tracking space
-    Eigen::Vector3d tipOffset = Eigen::Vector3d::Zero(); ///< tool tip in the body frame (tracking units)
+    double scale = 1.0;                                 ///< scene mm per tracking unit
+    Eigen::Matrix3d axes = Eigen::Matrix3d::Identity(); ///< rows: scene axes in tracking space
+    Eigen::Vector3d tipOffset =
+        Eigen::Vector3d::Zero(); ///< tool tip in the body frame (tracking units)
 
     /// Motive's default: metres, Y up. Scene: millimetres, Z up (x -> x, -z -> y, y -> z).
     static CursorCalibration optiTrackYUpMetres();

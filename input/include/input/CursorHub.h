@@ -59,7 +59,11 @@ signals:
     void sourcesChanged();
 
 private:
-    struct Mapping { QString cursor; quint32 mask; QString action; };
+    struct Mapping {
+        QString cursor;
+        quint32 mask;
+        QString action;
+    };
     struct Entry {
         CursorState state;
         bool poseValid = false;

@@ -30,14 +30,16 @@ signals:
 class ManualCursorSource : public CursorSource {
     Q_OBJECT
 public:
-    explicit ManualCursorSource(QString cursorName = QStringLiteral("mouse"), QObject* parent = nullptr);
+    explicit ManualCursorSource(QString cursorName = QStringLiteral("mouse"),
+                                QObject* parent = nullptr);
 
     QString sourceName() const override { return QStringLiteral("manual"); }
     Space space() const override { return Space::Scene; }
     QString cursorName() const { return m_state.name; }
     const CursorState& state() const { return m_state; }
 
-    void setPose(const Eigen::Vector3d& sceneMm, const Eigen::Quaterniond& orientation = Eigen::Quaterniond::Identity());
+    void setPose(const Eigen::Vector3d& sceneMm,
+                 const Eigen::Quaterniond& orientation = Eigen::Quaterniond::Identity());
     void setButtons(quint32 buttons);
     void press(quint32 button) { setButtons(m_state.buttons | button); }
     void release(quint32 button) { setButtons(m_state.buttons & ~button); }

@@ -16,12 +16,13 @@ struct CursorState {
     enum Field : quint8 { Pose = 0x1, Buttons = 0x2, All = 0x3 };
 
     QString name;
-    Eigen::Vector3d position = Eigen::Vector3d::Zero(); ///< scene mm (tracking units before calibration)
+    Eigen::Vector3d position =
+        Eigen::Vector3d::Zero(); ///< scene mm (tracking units before calibration)
     Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
-    quint32 buttons = 0;      ///< device button bits (see CursorHub's button mapping)
-    bool valid = false;       ///< pose tracked / device connected
-    qint64 timestampUs = 0;   ///< monotonic microseconds (CursorHub::nowUs())
-    quint8 fields = All;      ///< Field bits present in this update
+    quint32 buttons = 0;    ///< device button bits (see CursorHub's button mapping)
+    bool valid = false;     ///< pose tracked / device connected
+    qint64 timestampUs = 0; ///< monotonic microseconds (CursorHub::nowUs())
+    quint8 fields = All;    ///< Field bits present in this update
 };
 
 /// Buttons of the built-in sources (ManualCursorSource uses them for the mouse).

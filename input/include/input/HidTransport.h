@@ -41,10 +41,10 @@ std::unique_ptr<HidTransport> makeHidapiTransport();
 
 class ScriptedHidTransport : public HidTransport {
 public:
-    QList<HidDeviceInfo> devices;           ///< what enumerate() finds (filtered by ids)
-    std::deque<QByteArray> inputReports;    ///< read() pops these, then times out
-    QList<QByteArray> outputReports;        ///< every write(), in order
-    bool disconnectWhenDrained = false;     ///< read() fails once inputReports is empty
+    QList<HidDeviceInfo> devices;        ///< what enumerate() finds (filtered by ids)
+    std::deque<QByteArray> inputReports; ///< read() pops these, then times out
+    QList<QByteArray> outputReports;     ///< every write(), in order
+    bool disconnectWhenDrained = false;  ///< read() fails once inputReports is empty
     bool failOpen = false;
 
     QList<HidDeviceInfo> enumerate(quint16 vendorId, quint16 productId) override;

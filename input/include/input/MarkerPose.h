@@ -15,7 +15,9 @@ struct MarkerTrianglePose {
     Eigen::Quaterniond orientation;
 };
 
-std::optional<MarkerTrianglePose> poseFromThreeMarkers(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                                                       const Eigen::Vector3d& c, double minEdge = 1e-6);
+std::optional<MarkerTrianglePose> poseFromThreeMarkers(const Eigen::Vector3d& a,
+                                                       const Eigen::Vector3d& b,
+                                                       const Eigen::Vector3d& c,
+                                                       double minEdge = 1e-6);
 
 } // namespace input

@@ -27,7 +27,8 @@ public:
         quint16 commandPort = natnet::kDefaultCommandPort;
         natnet::Version requestedVersion{4, 1, 0, 0};
         bool joinMulticast = false; ///< optional; unicast always works
-        QHostAddress multicastGroup = QHostAddress(QString::fromLatin1(natnet::kDefaultMulticastGroup));
+        QHostAddress multicastGroup =
+            QHostAddress(QString::fromLatin1(natnet::kDefaultMulticastGroup));
         quint16 multicastDataPort = natnet::kDefaultDataPort;
         int keepAliveMs = 1000;
         int connectRetryMs = 1000;

@@ -24,8 +24,10 @@ public:
 
     void mapRigidBodyId(qint32 id, const QString& cursorName);
     void mapRigidBodyName(const QString& rigidBodyName, const QString& cursorName);
-    /// A cursor posed by three labelled markers (e.g. glued on a WiiMote), via poseFromThreeMarkers.
-    void mapMarkerTriangle(qint32 markerA, qint32 markerB, qint32 markerC, const QString& cursorName);
+    /// A cursor posed by three labelled markers (e.g. glued on a WiiMote), via
+    /// poseFromThreeMarkers.
+    void mapMarkerTriangle(qint32 markerA, qint32 markerB, qint32 markerC,
+                           const QString& cursorName);
     /// Cursor for a rigid body, or empty when it is not mapped.
     QString cursorFor(qint32 id) const;
 
@@ -36,7 +38,10 @@ private:
     NatNetClient m_client;
     QHash<qint32, QString> m_byId;
     QHash<QString, QString> m_byName;
-    struct Triangle { qint32 ids[3]; QString cursor; };
+    struct Triangle {
+        qint32 ids[3];
+        QString cursor;
+    };
     QList<Triangle> m_triangles;
     QSet<QString> m_live; ///< cursors currently reported valid
 };

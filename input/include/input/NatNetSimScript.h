@@ -45,7 +45,8 @@ struct NatNetSimScript {
 
     /// "right hand" (id 1) on a 0.2 m circle around (0, 1.2, 0) in the xz plane, 4 s a turn.
     static NatNetSimScript defaultCircle();
-    static std::optional<NatNetSimScript> fromJson(const QByteArray& json, QString* error = nullptr);
+    static std::optional<NatNetSimScript> fromJson(const QByteArray& json,
+                                                   QString* error = nullptr);
     static std::optional<NatNetSimScript> load(const QString& path, QString* error = nullptr);
 
     natnet::Frame frameAt(double t, qint32 frameNumber) const;

@@ -52,7 +52,11 @@ signals:
     void clientConnected(const QHostAddress& address, quint16 port);
 
 private:
-    struct Client { QHostAddress address; quint16 port; qint64 lastSeenMs; };
+    struct Client {
+        QHostAddress address;
+        quint16 port;
+        qint64 lastSeenMs;
+    };
     void readCommands();
     void forgetSilentClients();
 

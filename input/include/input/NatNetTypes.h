@@ -12,8 +12,17 @@
 namespace input::natnet {
 
 enum MessageId : quint16 {
-    Connect = 0, ServerInfo = 1, Request = 2, Response = 3, RequestModelDef = 4, ModelDef = 5,
-    RequestFrameOfData = 6, FrameOfData = 7, MessageString = 8, Disconnect = 9, KeepAlive = 10,
+    Connect = 0,
+    ServerInfo = 1,
+    Request = 2,
+    Response = 3,
+    RequestModelDef = 4,
+    ModelDef = 5,
+    RequestFrameOfData = 6,
+    FrameOfData = 7,
+    MessageString = 8,
+    Disconnect = 9,
+    KeepAlive = 10,
     UnrecognizedRequest = 100,
 };
 
@@ -25,7 +34,9 @@ constexpr float kMaxAbsCoordinate = 1.0e5f;
 
 struct Version {
     quint8 major = 0, minor = 0, build = 0, revision = 0;
-    constexpr bool atLeast(int ma, int mi) const { return major > ma || (major == ma && minor >= mi); }
+    constexpr bool atLeast(int ma, int mi) const {
+        return major > ma || (major == ma && minor >= mi);
+    }
     constexpr bool supported() const { return major >= 2 && major <= 4; }
     QString toString() const { return QStringLiteral("%1.%2").arg(major).arg(minor); }
     /// "3.1" or "4.1.0.0"; returns an unsupported (0.0) version on bad text.

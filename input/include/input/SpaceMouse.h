@@ -18,12 +18,16 @@ namespace input {
 class SpaceMouseDevice : public CursorSource {
     Q_OBJECT
 public:
-    struct Model { quint16 vendorId; quint16 productId; const char* name; };
+    struct Model {
+        quint16 vendorId;
+        quint16 productId;
+        const char* name;
+    };
     static const std::vector<Model>& knownModels();
     static bool isSpaceMouse(quint16 vendorId, quint16 productId);
 
-    SpaceMouseDevice(std::unique_ptr<HidTransport> transport, QString cursorName = QStringLiteral("spacemouse"),
-                     QObject* parent = nullptr);
+    SpaceMouseDevice(std::unique_ptr<HidTransport> transport,
+                     QString cursorName = QStringLiteral("spacemouse"), QObject* parent = nullptr);
 
     QString sourceName() const override { return QStringLiteral("SpaceMouse"); }
     Space space() const override { return Space::Scene; }
@@ -41,7 +45,8 @@ public:
 
     /// Decodes one input report; false when it is none of reports 1, 2, 3.
     bool handleReport(const QByteArray& report);
-    /// Advances the pose by the current velocities over `dtSeconds` (clamped to 0.1 s) and publishes.
+    /// Advances the pose by the current velocities over `dtSeconds` (clamped to 0.1 s) and
+    /// publishes.
     void integrate(double dtSeconds);
     /// Reads pending reports, then integrates over the time since the last poll.
     void poll();

@@ -25,7 +25,8 @@ public:
     enum class State { Disconnected, Connected };
     Q_ENUM(State)
 
-    WiiMoteDevice(std::unique_ptr<HidTransport> transport, QString cursorName, QObject* parent = nullptr);
+    WiiMoteDevice(std::unique_ptr<HidTransport> transport, QString cursorName,
+                  QObject* parent = nullptr);
     ~WiiMoteDevice() override;
 
     QString sourceName() const override { return QStringLiteral("WiiMote"); }

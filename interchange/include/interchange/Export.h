@@ -26,11 +26,12 @@ struct ExportOptions {
 /// Resolves the format (option or extension) and checks the options against it: unknown
 /// extension, strings as lines in a format without lines, a non-positive or non-finite scale, too
 /// few tube sides. Returns nullopt with a one-line *error. Nothing is written.
-std::optional<ExportFormat> resolveExport(const ExportOptions& options, const QString& path, QString* error);
+std::optional<ExportFormat> resolveExport(const ExportOptions& options, const QString& path,
+                                          QString* error);
 
 /// Writes the document to path. Returns false with a one-line *error (bad options, nothing to
 /// export, Assimp's message, folder not writable...). The document is only read.
-bool exportDocument(const model::Document& document, const ExportOptions& options, const QString& path,
-                    QString* error);
+bool exportDocument(const model::Document& document, const ExportOptions& options,
+                    const QString& path, QString* error);
 
 } // namespace interchange

@@ -22,34 +22,36 @@ struct TubeStyle {
     int sides = 6;
     double hookStringDiameterMm = 1.0; // hooks carry no material; their ropes get this diameter
 };
-/// Vertices and triangles of one exported string tube (sides * 4 vertices, sides * 2 + (sides-2) * 2
-/// triangles): 24 and 20 for six sides.
+/// Vertices and triangles of one exported string tube (sides * 4 vertices, sides * 2 + (sides-2) *
+/// 2 triangles): 24 and 20 for six sides.
 std::size_t tubeVertexCount(int sides);
 std::size_t tubeTriangleCount(int sides);
 
 struct ExportPart {
     enum class Kind { Hoop, Stringing, HookStrings };
     Kind kind = Kind::Hoop;
-    QString name;           // unique, file-safe: "hoop_3_Ring", "stringing_7", "hook_strings"
+    QString name; // unique, file-safe: "hoop_3_Ring", "stringing_7", "hook_strings"
     QColor colour;
-    sweep::TriangleMesh mesh;           // triangles (may be empty for line parts)
-    std::vector<std::uint32_t> lines;   // 2 indices per line segment into mesh.positions
+    sweep::TriangleMesh mesh;         // triangles (may be empty for line parts)
+    std::vector<std::uint32_t> lines; // 2 indices per line segment into mesh.positions
     std::size_t lineCount() const { return lines.size() / 2; }
 };
 
 struct PartOptions {
     StringsAs strings = StringsAs::Tubes;
     TubeStyle tubes;
-    double scale = 1.0;                                  // mm -> output units
-    Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();  // applied after the scale (e.g. z-up -> y-up)
+    double scale = 1.0; // mm -> output units
+    Eigen::Matrix3d axes =
+        Eigen::Matrix3d::Identity(); // applied after the scale (e.g. z-up -> y-up)
 };
 
 /// Hoops first (order of addition), then stringings, then the hook strings (rope hooks only).
 /// Strings shorter than 1e-9 mm are skipped (no direction for a tube).
-std::vector<ExportPart> buildExportParts(const model::Document& document, const PartOptions& options);
+std::vector<ExportPart> buildExportParts(const model::Document& document,
+                                         const PartOptions& options);
 
 /// Appends a capped prism tube from a to b (world, already scaled) to mesh.
-void appendTube(sweep::TriangleMesh& mesh, const Eigen::Vector3d& a, const Eigen::Vector3d& b, double radius,
-                int sides);
+void appendTube(sweep::TriangleMesh& mesh, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                double radius, int sides);
 
 } // namespace interchange

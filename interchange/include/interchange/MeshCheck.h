@@ -13,11 +13,11 @@ namespace interchange {
 
 struct MeshTopology {
     std::size_t weldedVertexCount = 0;
-    std::size_t degenerateTriangles = 0;  // two corners welded together: ignored for edges
-    std::size_t edgeCount = 0;            // undirected, after welding
-    std::size_t openEdges = 0;            // used by one triangle
-    std::size_t nonManifoldEdges = 0;     // used by more than two
-    std::size_t misorientedEdges = 0;     // used twice in the same direction
+    std::size_t degenerateTriangles = 0; // two corners welded together: ignored for edges
+    std::size_t edgeCount = 0;           // undirected, after welding
+    std::size_t openEdges = 0;           // used by one triangle
+    std::size_t nonManifoldEdges = 0;    // used by more than two
+    std::size_t misorientedEdges = 0;    // used twice in the same direction
     bool closed() const { return openEdges == 0 && nonManifoldEdges == 0 && edgeCount > 0; }
     bool consistentlyOriented() const { return misorientedEdges == 0; }
 };
@@ -40,7 +40,8 @@ struct VertexJoin {
 /// triples a smooth mesh. If more than maxVertices still remain (a triangle soup whose corners all
 /// carry their face's normal, like STL or an OBJ without normals), vertices are joined by position
 /// alone and normals and uv are dropped: the views then give it crease-split normals, as they do
-/// to every part read from a .sculpt file (which keeps positions only). Triangles and their orientation do not change.
+/// to every part read from a .sculpt file (which keeps positions only). Triangles and their
+/// orientation do not change.
 VertexJoin joinIdenticalVertices(sweep::TriangleMesh& mesh, std::size_t maxVertices);
 
 } // namespace interchange

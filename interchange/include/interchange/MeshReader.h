@@ -1,8 +1,8 @@
 // MeshReader: reads a mesh file (OBJ, 3DS, STL, PLY, OFF, glTF/GLB, COLLADA, X3D; on request
-// whatever else Assimp reads) into one merged sweep::TriangleMesh in millimetres, with the closedness check a
-// solid needs. Input is distrusted: size and triangle limits, non-finite vertices, malformed files
-// all give a one-line error and no result. readMeshFromMemory() is the core, also the entry point
-// for fuzzing (it never touches the file system).
+// whatever else Assimp reads) into one merged sweep::TriangleMesh in millimetres, with the
+// closedness check a solid needs. Input is distrusted: size and triangle limits, non-finite
+// vertices, malformed files all give a one-line error and no result. readMeshFromMemory() is the
+// core, also the entry point for fuzzing (it never touches the file system).
 #pragma once
 
 #include "interchange/MeshCheck.h"
@@ -24,35 +24,36 @@ double millimetresPer(LengthUnit unit);
 
 struct ReadMeshOptions {
     LengthUnit units = LengthUnit::Millimetre; // the file's unit
-    double scale = 0.0;          // explicit file-unit -> mm factor; 0: from `units`
-    bool allowOpen = false;      // accept meshes that are not closed (reported in the result)
+    double scale = 0.0;                        // explicit file-unit -> mm factor; 0: from `units`
+    bool allowOpen = false; // accept meshes that are not closed (reported in the result)
     /// glTF and X3D are y-up by convention, and Assimp hands 3DS and COLLADA over turned y-up:
     /// turn those to z-up (ours). Other formats (OBJ, STL, PLY...) are taken as they are.
     bool yUpToZUp = true;
-    double weldTolerance = 0.0;  // mm for the closedness check; 0: 1e-6 of the bounds diagonal
-    /// false: only OBJ, STL, PLY, OFF, 3DS, glTF/GLB, COLLADA and X3D are read (the rest of Assimp's
-    /// importers are disabled for untrusted files); true: whatever Assimp reads.
+    double weldTolerance = 0.0; // mm for the closedness check; 0: 1e-6 of the bounds diagonal
+    /// false: only OBJ, STL, PLY, OFF, 3DS, glTF/GLB, COLLADA and X3D are read (the rest of
+    /// Assimp's importers are disabled for untrusted files); true: whatever Assimp reads.
     bool anyFormat = false;
     std::uint64_t maxFileBytes = 512ull * 1024 * 1024;
     std::uint64_t maxTriangles = 20'000'000;
 };
 
 struct MeshReadResult {
-    sweep::TriangleMesh mesh;     // all triangles of all meshes, node transforms applied, mm
+    sweep::TriangleMesh mesh; // all triangles of all meshes, node transforms applied, mm
     std::size_t triangleCount = 0;
     std::size_t sourceMeshCount = 0; // meshes in the file that held triangles
-    QString format;               // Assimp's importer name ("Wavefront Object Importer"), or the hint
-    QString source;               // the path, or "memory"
+    QString format; // Assimp's importer name ("Wavefront Object Importer"), or the hint
+    QString source; // the path, or "memory"
     MeshTopology topology;
     bool closed = false;
     bool consistentlyOriented = false;
-    bool flipped = false;         // closed but inside out: triangles were reversed
-    double volumeMm3 = 0.0;       // of the closed mesh (0 when open)
-    QStringList warnings;         // e.g. "material library 'a.mtl' not found"
+    bool flipped = false;   // closed but inside out: triangles were reversed
+    double volumeMm3 = 0.0; // of the closed mesh (0 when open)
+    QStringList warnings;   // e.g. "material library 'a.mtl' not found"
 };
 
 /// Reads the file at path. nullopt with a one-line *error when it cannot.
-std::optional<MeshReadResult> readMesh(const QString& path, const ReadMeshOptions& options, QString* error);
+std::optional<MeshReadResult> readMesh(const QString& path, const ReadMeshOptions& options,
+                                       QString* error);
 
 /// Empty when `result` can be imported as a solid (closed and consistently oriented); otherwise the
 /// one-line reason readMesh gives when ReadMeshOptions::allowOpen is false.
@@ -66,7 +67,8 @@ void scaleMeshRead(MeshReadResult& result, double factor);
 /// The same from memory: formatHint is the file extension ("obj", "stl", "glb"...), may be null or
 /// empty to let the enabled importers guess from the content. Safe for any bytes (the fuzz entry
 /// point): it never opens a file, so an OBJ's MTL or a glTF's external buffer are missing.
-std::optional<MeshReadResult> readMeshFromMemory(const char* data, std::size_t size, const char* formatHint,
+std::optional<MeshReadResult> readMeshFromMemory(const char* data, std::size_t size,
+                                                 const char* formatHint,
                                                  const ReadMeshOptions& options, QString* error);
 
 } // namespace interchange

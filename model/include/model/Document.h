@@ -1,9 +1,9 @@
-// Document: the sculpture being edited. It owns the DocumentData (hoops, sectors, stringings, hooks,
-// scene — each in order of addition), the QUndoStack every edit goes through, and a cache of the
-// derived geometry (swept solids in hoop-local coordinates, anchor holes, strings) recomputed only
-// for what changed. Views read it through the const accessors and listen to its signals; tools edit
-// it only by pushing commands (model/commands/*.h) onto undoStack(). The "raw edits" below are the
-// primitives those commands use: they keep the cache and the signals right but check nothing.
+// Document: the sculpture being edited. It owns the DocumentData (hoops, sectors, stringings,
+// hooks, scene — each in order of addition), the QUndoStack every edit goes through, and a cache of
+// the derived geometry (swept solids in hoop-local coordinates, anchor holes, strings) recomputed
+// only for what changed. Views read it through the const accessors and listen to its signals; tools
+// edit it only by pushing commands (model/commands/*.h) onto undoStack(). The "raw edits" below are
+// the primitives those commands use: they keep the cache and the signals right but check nothing.
 #pragma once
 
 #include "model/Patterns.h"
@@ -122,18 +122,18 @@ signals:
     void hoopMaterialChanged(model::HoopId id);   // density
     void sectorAdded(model::SectorId id);
     void sectorRemoved(model::SectorId id);
-    void sectorChanged(model::SectorId id);       // its fields, or its holes moved with the hoop
+    void sectorChanged(model::SectorId id); // its fields, or its holes moved with the hoop
     void stringingAdded(model::StringingId id);
     void stringingRemoved(model::StringingId id);
     void stringingChanged(model::StringingId id); // its fields, or its strings moved
     void hookAdded(model::HookId id);
     void hookRemoved(model::HookId id);
-    void hookChanged(model::HookId id);           // its fields, or its hoop moved
+    void hookChanged(model::HookId id); // its fields, or its hoop moved
     void sceneChanged();
-    void documentReset();                         // everything replaced (load, reset)
+    void documentReset(); // everything replaced (load, reset)
 
 private:
-    void hoopMoved(HoopId id);         // signals + cache for a pose change
+    void hoopMoved(HoopId id); // signals + cache for a pose change
     void sectorHolesMoved(SectorId id, bool shapeChanged);
     void structureChanged();
 

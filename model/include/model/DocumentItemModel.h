@@ -41,7 +41,9 @@ public:
 private:
     static quint64 pack(Kind kind, quint64 value) { return (quint64(kind) << 56) | value; }
     static Kind kindOf(const QModelIndex& index) { return Kind(index.internalId() >> 56); }
-    static quint64 valueOf(const QModelIndex& index) { return index.internalId() & ((quint64(1) << 56) - 1); }
+    static quint64 valueOf(const QModelIndex& index) {
+        return index.internalId() & ((quint64(1) << 56) - 1);
+    }
     void refresh(const ItemId& item);
     void resetAll();
     void rebuildTree();
@@ -53,7 +55,9 @@ private:
     template <class Id> void onTopLevelAdded(Group group, std::vector<Id>& rows, Id id);
     template <class Id> void onTopLevelRemoved(Group group, std::vector<Id>& rows, Id id);
     int hoopRow(HoopId id) const;
-    QModelIndex groupIndex(Group group) const { return createIndex(group, 0, pack(Kind::Group, group)); }
+    QModelIndex groupIndex(Group group) const {
+        return createIndex(group, 0, pack(Kind::Group, group));
+    }
 
     Document* document_;
     // The tree as the views last saw it (the document may be a step ahead inside a signal).

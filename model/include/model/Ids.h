@@ -12,18 +12,17 @@
 
 namespace model {
 
-#define STRINGSCULPT_DEFINE_ID(Name)                                                         \
-    struct Name {                                                                            \
-        quint64 value = 0;                                                                   \
-        constexpr Name() = default;                                                          \
-        constexpr explicit Name(quint64 v) : value(v) {}                                     \
-        constexpr bool isValid() const { return value != 0; }                                \
-        constexpr explicit operator bool() const { return value != 0; }                      \
-        friend constexpr auto operator<=>(const Name&, const Name&) = default;               \
-        friend inline size_t qHash(const Name& id, size_t seed = 0) noexcept                 \
-        {                                                                                    \
-            return ::qHash(id.value, seed);                                                  \
-        }                                                                                    \
+#define STRINGSCULPT_DEFINE_ID(Name)                                                               \
+    struct Name {                                                                                  \
+        quint64 value = 0;                                                                         \
+        constexpr Name() = default;                                                                \
+        constexpr explicit Name(quint64 v) : value(v) {}                                           \
+        constexpr bool isValid() const { return value != 0; }                                      \
+        constexpr explicit operator bool() const { return value != 0; }                            \
+        friend constexpr auto operator<=>(const Name&, const Name&) = default;                     \
+        friend inline size_t qHash(const Name& id, size_t seed = 0) noexcept {                     \
+            return ::qHash(id.value, seed);                                                        \
+        }                                                                                          \
     };
 
 STRINGSCULPT_DEFINE_ID(HoopId)
@@ -36,16 +35,24 @@ STRINGSCULPT_DEFINE_ID(HookId)
 } // namespace model
 
 template <> struct std::hash<model::HoopId> {
-    size_t operator()(const model::HoopId& id) const noexcept { return std::hash<quint64>{}(id.value); }
+    size_t operator()(const model::HoopId& id) const noexcept {
+        return std::hash<quint64>{}(id.value);
+    }
 };
 template <> struct std::hash<model::SectorId> {
-    size_t operator()(const model::SectorId& id) const noexcept { return std::hash<quint64>{}(id.value); }
+    size_t operator()(const model::SectorId& id) const noexcept {
+        return std::hash<quint64>{}(id.value);
+    }
 };
 template <> struct std::hash<model::StringingId> {
-    size_t operator()(const model::StringingId& id) const noexcept { return std::hash<quint64>{}(id.value); }
+    size_t operator()(const model::StringingId& id) const noexcept {
+        return std::hash<quint64>{}(id.value);
+    }
 };
 template <> struct std::hash<model::HookId> {
-    size_t operator()(const model::HookId& id) const noexcept { return std::hash<quint64>{}(id.value); }
+    size_t operator()(const model::HookId& id) const noexcept {
+        return std::hash<quint64>{}(id.value);
+    }
 };
 
 Q_DECLARE_METATYPE(model::HoopId)

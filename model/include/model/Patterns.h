@@ -23,8 +23,8 @@ struct AnchorPair {
 };
 
 struct PatternParameter {
-    QString key;          // as saved in the file, e.g. "k"
-    QString label;        // for the UI, e.g. "Shift"
+    QString key;   // as saved in the file, e.g. "k"
+    QString label; // for the UI, e.g. "Shift"
     int defaultValue = 0;
     int minimum = -100000;
     int maximum = 100000;

@@ -1,8 +1,9 @@
-// SculptFile: reading and writing `.sculpt` files (JSON, "format": "stringsculpt", "version": 1, 2 when
-// the file holds an imported mesh part, 3 when it uses prestress; docs/FILE_FORMAT.md describes every field). Writing is deterministic — sorted keys, shortest
-// round-trip numbers — so save -> load -> save is byte-identical, and saving to disk is atomic
-// (QSaveFile). Reading validates everything and reports each problem with its JSON path; it builds
-// a fresh DocumentData, so a failed read never touches an open document.
+// SculptFile: reading and writing `.sculpt` files (JSON, "format": "stringsculpt", "version": 1, 2
+// when the file holds an imported mesh part, 3 when it uses prestress; docs/FILE_FORMAT.md
+// describes every field). Writing is deterministic — sorted keys, shortest round-trip numbers — so
+// save -> load -> save is byte-identical, and saving to disk is atomic (QSaveFile). Reading
+// validates everything and reports each problem with its JSON path; it builds a fresh DocumentData,
+// so a failed read never touches an open document.
 #pragma once
 
 #include "model/Types.h"
@@ -16,8 +17,9 @@ namespace model {
 class SculptFile {
 public:
     /// The newest version written and read: 3 (prestress: material.pretension_n, hook pretension_n,
-    /// scene fabrication_tolerance_mm and ground_friction). 2: mesh parts. A file is written with the
-    /// lowest version that holds what it uses (requiredVersion), so older files stay byte-identical.
+    /// scene fabrication_tolerance_mm and ground_friction). 2: mesh parts. A file is written with
+    /// the lowest version that holds what it uses (requiredVersion), so older files stay
+    /// byte-identical.
     static constexpr int formatVersion = 3;
     static int requiredVersion(const DocumentData& data);
     static constexpr const char* formatName = "stringsculpt";

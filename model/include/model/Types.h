@@ -29,8 +29,7 @@ struct Pose {
 
     Eigen::Isometry3d isometry() const;
     static Pose fromIsometry(const Eigen::Isometry3d& transform);
-    friend bool operator==(const Pose& a, const Pose& b)
-    {
+    friend bool operator==(const Pose& a, const Pose& b) {
         return a.position == b.position && a.rotation.coeffs() == b.rotation.coeffs();
     }
 };
@@ -45,7 +44,8 @@ struct HoopShape {
     sweep::SweepOptions sweep;
     std::shared_ptr<const sweep::TriangleMesh> mesh; // non-null: an imported mesh part
     QString meshSource; // the file it was imported from (information only)
-    QString meshUnits;  // that file's unit before conversion to mm, e.g. "m", "inch" (information only)
+    QString
+        meshUnits; // that file's unit before conversion to mm, e.g. "m", "inch" (information only)
     bool isMesh() const { return mesh != nullptr; }
 };
 
@@ -84,10 +84,11 @@ struct PatternSpec {
 
 struct StringMaterial {
     double diameterMm = 0.5;
-    double stiffnessEaN = 2000.0;   // axial stiffness E*A, newtons
+    double stiffnessEaN = 2000.0; // axial stiffness E*A, newtons
     double breakingLoadN = 100.0;
     /// Tension (N) each string of the stringing carries at the design pose (prestress, >= 0). The
-    /// string is cut to its rest length L0 = L / (1 + pretension / EA); 0 = cut to the design length.
+    /// string is cut to its rest length L0 = L / (1 + pretension / EA); 0 = cut to the design
+    /// length.
     double pretensionN = 0.0;
     friend bool operator==(const StringMaterial&, const StringMaterial&) = default;
 };
@@ -134,10 +135,10 @@ struct Scene {
     double fabricationToleranceMm = 0.05;
     /// Coulomb friction coefficient between the parts and the ground (static analysis).
     double groundFriction = 0.5;
-    friend bool operator==(const Scene& a, const Scene& b)
-    {
+    friend bool operator==(const Scene& a, const Scene& b) {
         return a.gravityMmPerS2 == b.gravityMmPerS2 && a.groundHeightMm == b.groundHeightMm &&
-               a.fabricationToleranceMm == b.fabricationToleranceMm && a.groundFriction == b.groundFriction;
+               a.fabricationToleranceMm == b.fabricationToleranceMm &&
+               a.groundFriction == b.groundFriction;
     }
     static constexpr double defaultFabricationToleranceMm = 0.05;
     static constexpr double defaultGroundFriction = 0.5;

@@ -20,7 +20,8 @@ namespace model {
 
 void checkShape(const HoopShape& shape, const QString& path, QStringList& problems);
 /// A mesh part's mesh is checked in full (sweep::meshProblem: sizes, finite, indices, closed,
-/// positive volume) — O(mesh size); done when a mesh enters the document (file, import, shape edit).
+/// positive volume) — O(mesh size); done when a mesh enters the document (file, import, shape
+/// edit).
 void checkHoop(const Hoop& hoop, const QString& path, QStringList& problems);
 /// Only the pose (for moves, which keep the already checked shape).
 void checkPose(const Pose& pose, const QString& path, QStringList& problems);

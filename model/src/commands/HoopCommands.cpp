@@ -6,12 +6,13 @@
 namespace model {
 
 namespace {
-QString missingHoop(HoopId id) { return QStringLiteral("no hoop with id %1").arg(id.value); }
+QString missingHoop(HoopId id) {
+    return QStringLiteral("no hoop with id %1").arg(id.value);
+}
 } // namespace
 
 AddHoopCommand::AddHoopCommand(Document& document, Hoop hoop)
-    : QUndoCommand(QObject::tr("Add hoop")), document_(document), hoop_(std::move(hoop))
-{
+    : QUndoCommand(QObject::tr("Add hoop")), document_(document), hoop_(std::move(hoop)) {
     checkHoop(hoop_, "hoop", problems_);
     if (!problems_.isEmpty()) {
         setObsolete(true);
@@ -20,13 +21,17 @@ AddHoopCommand::AddHoopCommand(Document& document, Hoop hoop)
     hoop_.id = HoopId(document_.allocateId());
 }
 
-void AddHoopCommand::redo() { document_.insertHoop(int(document_.hoops().size()), hoop_); }
+void AddHoopCommand::redo() {
+    document_.insertHoop(int(document_.hoops().size()), hoop_);
+}
 
-void AddHoopCommand::undo() { document_.eraseHoop(hoop_.id); }
+void AddHoopCommand::undo() {
+    document_.eraseHoop(hoop_.id);
+}
 
-MoveHoopCommand::MoveHoopCommand(Document& document, HoopId hoop, const Pose& newPose, quint64 dragId)
-    : ValueCommand(document, QObject::tr("Move hoop")), hoop_(hoop), dragId_(dragId)
-{
+MoveHoopCommand::MoveHoopCommand(Document& document, HoopId hoop, const Pose& newPose,
+                                 quint64 dragId)
+    : ValueCommand(document, QObject::tr("Move hoop")), hoop_(hoop), dragId_(dragId) {
     const Hoop* h = document.hoop(hoop);
     if (!h) {
         refuse(missingHoop(hoop));
@@ -37,19 +42,19 @@ MoveHoopCommand::MoveHoopCommand(Document& document, HoopId hoop, const Pose& ne
     init(h->pose, newPose, problems);
 }
 
-bool MoveHoopCommand::mergeWith(const QUndoCommand* other)
-{
+bool MoveHoopCommand::mergeWith(const QUndoCommand* other) {
     const auto* move = static_cast<const MoveHoopCommand*>(other);
-    if (move->hoop_ != hoop_ || move->dragId_ != dragId_) return false;
+    if (move->hoop_ != hoop_ || move->dragId_ != dragId_)
+        return false;
     after_ = move->after_;
-    if (after_ == before_) setObsolete(true); // dragged back to where it started: no undo step
+    if (after_ == before_)
+        setObsolete(true); // dragged back to where it started: no undo step
     return true;
 }
 
-TransformSculptureCommand::TransformSculptureCommand(Document& document, const Eigen::Isometry3d& delta,
-                                                     quint64 dragId)
-    : QUndoCommand(QObject::tr("Transform sculpture")), document_(document), dragId_(dragId)
-{
+TransformSculptureCommand::TransformSculptureCommand(Document& document,
+                                                     const Eigen::Isometry3d& delta, quint64 dragId)
+    : QUndoCommand(QObject::tr("Transform sculpture")), document_(document), dragId_(dragId) {
     for (const Hoop& h : document.hoops()) {
         before_.hoops.emplace_back(h.id, h.pose);
         after_.hoops.emplace_back(h.id, Pose::fromIsometry(delta * h.pose.isometry()));
@@ -60,8 +65,7 @@ TransformSculptureCommand::TransformSculptureCommand(Document& document, const E
     }
 }
 
-bool TransformSculptureCommand::mergeWith(const QUndoCommand* other)
-{
+bool TransformSculptureCommand::mergeWith(const QUndoCommand* other) {
     const auto* transform = static_cast<const TransformSculptureCommand*>(other);
     if (transform->dragId_ != dragId_ || transform->before_.hoops.size() != after_.hoops.size() ||
         transform->before_.hooks.size() != after_.hooks.size())
@@ -70,9 +74,9 @@ bool TransformSculptureCommand::mergeWith(const QUndoCommand* other)
     return true;
 }
 
-void TransformSculptureCommand::apply(const State& state)
-{
-    for (const auto& [id, pose] : state.hoops) document_.setHoopPose(id, pose);
+void TransformSculptureCommand::apply(const State& state) {
+    for (const auto& [id, pose] : state.hoops)
+        document_.setHoopPose(id, pose);
     for (const auto& [id, position] : state.hooks) {
         if (const Hook* h = document_.hook(id)) {
             Hook moved = *h;
@@ -82,18 +86,19 @@ void TransformSculptureCommand::apply(const State& state)
     }
 }
 
-void TransformSculptureCommand::redo() { apply(after_); }
-
-void TransformSculptureCommand::undo() { apply(before_); }
-
-EditHoopShapeCommand::EditHoopShapeCommand(Document& document, HoopId hoop, const QString& text)
-    : ValueCommand(document, text), hoop_(hoop)
-{
+void TransformSculptureCommand::redo() {
+    apply(after_);
 }
 
+void TransformSculptureCommand::undo() {
+    apply(before_);
+}
+
+EditHoopShapeCommand::EditHoopShapeCommand(Document& document, HoopId hoop, const QString& text)
+    : ValueCommand(document, text), hoop_(hoop) {}
+
 EditHoopShapeCommand::EditHoopShapeCommand(Document& document, HoopId hoop, const HoopShape& shape)
-    : EditHoopShapeCommand(document, hoop, QObject::tr("Edit hoop shape"))
-{
+    : EditHoopShapeCommand(document, hoop, QObject::tr("Edit hoop shape")) {
     const Hoop* h = document.hoop(hoop);
     if (!h) {
         refuse(missingHoop(hoop));
@@ -102,18 +107,19 @@ EditHoopShapeCommand::EditHoopShapeCommand(Document& document, HoopId hoop, cons
     QStringList problems;
     checkShape(shape, "hoop", problems);
     if (shape.isMesh() && !document.sectorsOf(hoop).empty())
-        problems << "hoop.mesh: the hoop has sectors, and " + meshPartHasNoHolesMessage() + " (remove its sectors first)";
+        problems << "hoop.mesh: the hoop has sectors, and " + meshPartHasNoHolesMessage() +
+                        " (remove its sectors first)";
     init(h->shape, shape, problems);
 }
 
-void EditHoopShapeCommand::apply(const HoopShape& shape)
-{
-    if (const Hoop* h = document_.hoop(hoop_)) document_.setHoopShape(hoop_, shape, h->fromFreehand);
+void EditHoopShapeCommand::apply(const HoopShape& shape) {
+    if (const Hoop* h = document_.hoop(hoop_))
+        document_.setHoopShape(hoop_, shape, h->fromFreehand);
 }
 
-EditHoopProfileCommand::EditHoopProfileCommand(Document& document, HoopId hoop, const sweep::ProfileSpec& profile)
-    : EditHoopShapeCommand(document, hoop, QObject::tr("Edit hoop profile"))
-{
+EditHoopProfileCommand::EditHoopProfileCommand(Document& document, HoopId hoop,
+                                               const sweep::ProfileSpec& profile)
+    : EditHoopShapeCommand(document, hoop, QObject::tr("Edit hoop profile")) {
     const Hoop* h = document.hoop(hoop);
     if (!h) {
         refuse(missingHoop(hoop));
@@ -131,8 +137,7 @@ EditHoopProfileCommand::EditHoopProfileCommand(Document& document, HoopId hoop, 
 }
 
 RecolourHoopCommand::RecolourHoopCommand(Document& document, HoopId hoop, const QColor& colour)
-    : ValueCommand(document, QObject::tr("Recolour hoop")), hoop_(hoop)
-{
+    : ValueCommand(document, QObject::tr("Recolour hoop")), hoop_(hoop) {
     const Hoop* h = document.hoop(hoop);
     if (!h) {
         refuse(missingHoop(hoop));
@@ -141,14 +146,14 @@ RecolourHoopCommand::RecolourHoopCommand(Document& document, HoopId hoop, const 
     init(h->colour, colour, colour.isValid() ? QStringList{} : QStringList{"colour: not a colour"});
 }
 
-void RecolourHoopCommand::apply(const QColor& colour)
-{
-    if (const Hoop* h = document_.hoop(hoop_)) document_.setHoopAppearance(hoop_, h->name, colour);
+void RecolourHoopCommand::apply(const QColor& colour) {
+    if (const Hoop* h = document_.hoop(hoop_))
+        document_.setHoopAppearance(hoop_, h->name, colour);
 }
 
-EditHoopMaterialCommand::EditHoopMaterialCommand(Document& document, HoopId hoop, double densityGPerCm3)
-    : ValueCommand(document, QObject::tr("Edit hoop material")), hoop_(hoop)
-{
+EditHoopMaterialCommand::EditHoopMaterialCommand(Document& document, HoopId hoop,
+                                                 double densityGPerCm3)
+    : ValueCommand(document, QObject::tr("Edit hoop material")), hoop_(hoop) {
     const Hoop* h = document.hoop(hoop);
     if (!h) {
         refuse(missingHoop(hoop));

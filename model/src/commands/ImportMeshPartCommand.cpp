@@ -6,8 +6,7 @@
 
 namespace model {
 
-Hoop ImportMeshPartCommand::meshPartHoop(sweep::TriangleMesh mesh, const MeshPartOptions& options)
-{
+Hoop ImportMeshPartCommand::meshPartHoop(sweep::TriangleMesh mesh, const MeshPartOptions& options) {
     Hoop hoop;
     hoop.name = options.name.isEmpty() ? QObject::tr("Mesh part") : options.name;
     hoop.colour = options.colour;
@@ -27,8 +26,7 @@ Hoop ImportMeshPartCommand::meshPartHoop(sweep::TriangleMesh mesh, const MeshPar
 
 ImportMeshPartCommand::ImportMeshPartCommand(Document& document, sweep::TriangleMesh mesh,
                                              const MeshPartOptions& options)
-    : AddHoopCommand(document, meshPartHoop(std::move(mesh), options))
-{
+    : AddHoopCommand(document, meshPartHoop(std::move(mesh), options)) {
     setText(QObject::tr("Import mesh part"));
 }
 

@@ -10,22 +10,22 @@ namespace {
 
 using SectorPair = QPair<quint64, quint64>; // unordered: smaller id first
 
-SectorPair pairKey(SectorId a, SectorId b)
-{
+SectorPair pairKey(SectorId a, SectorId b) {
     return {std::min(a.value, b.value), std::max(a.value, b.value)};
 }
 
 /// First sector of the first remaining hoop after `removed` (wrapping), skipping `survivor`.
-SectorId nextRemainingSector(const Document& document, HoopId removed, HoopId survivor)
-{
+SectorId nextRemainingSector(const Document& document, HoopId removed, HoopId survivor) {
     const auto& hoops = document.hoops();
     const int start = document.indexOf(removed);
     const int count = int(hoops.size());
     for (int step = 1; step < count; ++step) {
         const Hoop& candidate = hoops[(start + step) % count];
-        if (candidate.id == survivor) continue;
+        if (candidate.id == survivor)
+            continue;
         const std::vector<SectorId> sectors = document.sectorsOf(candidate.id);
-        if (!sectors.empty()) return sectors.front();
+        if (!sectors.empty())
+            return sectors.front();
     }
     return {};
 }
@@ -33,8 +33,7 @@ SectorId nextRemainingSector(const Document& document, HoopId removed, HoopId su
 } // namespace
 
 RemoveHoopCommand::RemoveHoopCommand(Document& document, HoopId hoop)
-    : QUndoCommand(QObject::tr("Remove hoop")), document_(document)
-{
+    : QUndoCommand(QObject::tr("Remove hoop")), document_(document) {
     const Hoop* h = document.hoop(hoop);
     if (!h) {
         setObsolete(true);
@@ -46,7 +45,8 @@ RemoveHoopCommand::RemoveHoopCommand(Document& document, HoopId hoop)
         doomedSectors.insert(s.value);
         sectors_.push_back({document.indexOf(s), *document.sector(s)});
     }
-    for (HookId k : document.hooksOf(hoop)) hooks_.push_back({document.indexOf(k), *document.hook(k)});
+    for (HookId k : document.hooksOf(hoop))
+        hooks_.push_back({document.indexOf(k), *document.hook(k)});
 
     QSet<SectorPair> strung; // sector pairs already joined by a stringing that stays as it is
     for (const Stringing& s : document.stringings())
@@ -58,12 +58,14 @@ RemoveHoopCommand::RemoveHoopCommand(Document& document, HoopId hoop)
         const Stringing& s = all[i];
         const bool fromLost = doomedSectors.contains(s.from.value);
         const bool toLost = doomedSectors.contains(s.to.value);
-        if (!fromLost && !toLost) continue;
+        if (!fromLost && !toLost)
+            continue;
         SectorId replacement;
         if (fromLost != toLost) {
             const SectorId survivor = fromLost ? s.to : s.from;
             replacement = nextRemainingSector(document, hoop, document.sector(survivor)->hoop);
-            if (replacement && strung.contains(pairKey(survivor, replacement))) replacement = {};
+            if (replacement && strung.contains(pairKey(survivor, replacement)))
+                replacement = {};
         }
         if (!replacement) {
             stringings_.push_back({i, s});
@@ -76,30 +78,36 @@ RemoveHoopCommand::RemoveHoopCommand(Document& document, HoopId hoop)
     }
 }
 
-std::vector<StringingId> RemoveHoopCommand::removedStringings() const
-{
+std::vector<StringingId> RemoveHoopCommand::removedStringings() const {
     std::vector<StringingId> ids;
-    for (const auto& placed : stringings_) ids.push_back(placed.item.id);
+    for (const auto& placed : stringings_)
+        ids.push_back(placed.item.id);
     return ids;
 }
 
-void RemoveHoopCommand::redo()
-{
-    for (const Rejoin& r : rejoined_) document_.replaceStringing(r.after);
-    for (const auto& placed : stringings_) document_.eraseStringing(placed.item.id);
-    for (const auto& placed : hooks_) document_.eraseHook(placed.item.id);
-    for (const auto& placed : sectors_) document_.eraseSector(placed.item.id);
+void RemoveHoopCommand::redo() {
+    for (const Rejoin& r : rejoined_)
+        document_.replaceStringing(r.after);
+    for (const auto& placed : stringings_)
+        document_.eraseStringing(placed.item.id);
+    for (const auto& placed : hooks_)
+        document_.eraseHook(placed.item.id);
+    for (const auto& placed : sectors_)
+        document_.eraseSector(placed.item.id);
     document_.eraseHoop(hoop_.item.id);
 }
 
-void RemoveHoopCommand::undo()
-{
+void RemoveHoopCommand::undo() {
     // Ascending original indices: each insert lands exactly where the object was.
     document_.insertHoop(hoop_.index, hoop_.item);
-    for (const auto& placed : sectors_) document_.insertSector(placed.index, placed.item);
-    for (const auto& placed : hooks_) document_.insertHook(placed.index, placed.item);
-    for (const auto& placed : stringings_) document_.insertStringing(placed.index, placed.item);
-    for (const Rejoin& r : rejoined_) document_.replaceStringing(r.before);
+    for (const auto& placed : sectors_)
+        document_.insertSector(placed.index, placed.item);
+    for (const auto& placed : hooks_)
+        document_.insertHook(placed.index, placed.item);
+    for (const auto& placed : stringings_)
+        document_.insertStringing(placed.index, placed.item);
+    for (const Rejoin& r : rejoined_)
+        document_.replaceStringing(r.before);
 }
 
 } // namespace model

@@ -6,8 +6,7 @@
 namespace model {
 
 AddSectorCommand::AddSectorCommand(Document& document, Sector sector)
-    : QUndoCommand(QObject::tr("Add sector")), document_(document), sector_(std::move(sector))
-{
+    : QUndoCommand(QObject::tr("Add sector")), document_(document), sector_(std::move(sector)) {
     if (!document.hoop(sector_.hoop))
         problems_ << QStringLiteral("sector.hoop: no hoop with id %1").arg(sector_.hoop.value);
     else if (document.hoop(sector_.hoop)->shape.isMesh())
@@ -20,28 +19,32 @@ AddSectorCommand::AddSectorCommand(Document& document, Sector sector)
     sector_.id = SectorId(document_.allocateId());
 }
 
-void AddSectorCommand::redo() { document_.insertSector(int(document_.sectors().size()), sector_); }
+void AddSectorCommand::redo() {
+    document_.insertSector(int(document_.sectors().size()), sector_);
+}
 
-void AddSectorCommand::undo() { document_.eraseSector(sector_.id); }
+void AddSectorCommand::undo() {
+    document_.eraseSector(sector_.id);
+}
 
 EditSectorCommand::EditSectorCommand(Document& document, const Sector& sector)
-    : ValueCommand(document, QObject::tr("Edit sector"))
-{
+    : ValueCommand(document, QObject::tr("Edit sector")) {
     const Sector* current = document.sector(sector.id);
     if (!current) {
         refuse(QStringLiteral("no sector with id %1").arg(sector.id.value));
         return;
     }
     QStringList problems;
-    if (!document.hoop(sector.hoop)) problems << QStringLiteral("sector.hoop: no hoop with id %1").arg(sector.hoop.value);
-    else if (document.hoop(sector.hoop)->shape.isMesh()) problems << "sector.hoop: " + meshPartHasNoHolesMessage();
+    if (!document.hoop(sector.hoop))
+        problems << QStringLiteral("sector.hoop: no hoop with id %1").arg(sector.hoop.value);
+    else if (document.hoop(sector.hoop)->shape.isMesh())
+        problems << "sector.hoop: " + meshPartHasNoHolesMessage();
     checkSector(sector, "sector", problems);
     init(*current, sector, problems);
 }
 
 RemoveSectorCommand::RemoveSectorCommand(Document& document, SectorId sector)
-    : QUndoCommand(QObject::tr("Remove sector")), document_(document)
-{
+    : QUndoCommand(QObject::tr("Remove sector")), document_(document) {
     const Sector* s = document.sector(sector);
     if (!s) {
         setObsolete(true);
@@ -53,16 +56,16 @@ RemoveSectorCommand::RemoveSectorCommand(Document& document, SectorId sector)
         stringings_.emplace_back(document.indexOf(id), *document.stringing(id));
 }
 
-void RemoveSectorCommand::redo()
-{
-    for (const auto& [index, stringing] : stringings_) document_.eraseStringing(stringing.id);
+void RemoveSectorCommand::redo() {
+    for (const auto& [index, stringing] : stringings_)
+        document_.eraseStringing(stringing.id);
     document_.eraseSector(sector_.id);
 }
 
-void RemoveSectorCommand::undo()
-{
+void RemoveSectorCommand::undo() {
     document_.insertSector(index_, sector_);
-    for (const auto& [index, stringing] : stringings_) document_.insertStringing(index, stringing);
+    for (const auto& [index, stringing] : stringings_)
+        document_.insertStringing(index, stringing);
 }
 
 } // namespace model

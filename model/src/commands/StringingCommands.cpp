@@ -6,26 +6,27 @@
 namespace model {
 namespace {
 
-QStringList problemsOf(const Document& document, const Stringing& s)
-{
+QStringList problemsOf(const Document& document, const Stringing& s) {
     QStringList problems;
-    if (!document.sector(s.from)) problems << QStringLiteral("stringing.from: no sector with id %1").arg(s.from.value);
-    if (!document.sector(s.to)) problems << QStringLiteral("stringing.to: no sector with id %1").arg(s.to.value);
+    if (!document.sector(s.from))
+        problems << QStringLiteral("stringing.from: no sector with id %1").arg(s.from.value);
+    if (!document.sector(s.to))
+        problems << QStringLiteral("stringing.to: no sector with id %1").arg(s.to.value);
     checkStringing(s, "stringing", problems);
     return problems;
 }
 
-PatternSpec completed(const PatternSpec& pattern)
-{
-    return PatternRegistry::instance().find(pattern.name) ? PatternRegistry::instance().withDefaults(pattern)
-                                                           : pattern;
+PatternSpec completed(const PatternSpec& pattern) {
+    return PatternRegistry::instance().find(pattern.name)
+               ? PatternRegistry::instance().withDefaults(pattern)
+               : pattern;
 }
 
 } // namespace
 
 AddStringingCommand::AddStringingCommand(Document& document, Stringing stringing)
-    : QUndoCommand(QObject::tr("Add stringing")), document_(document), stringing_(std::move(stringing))
-{
+    : QUndoCommand(QObject::tr("Add stringing")), document_(document),
+      stringing_(std::move(stringing)) {
     stringing_.pattern = completed(stringing_.pattern);
     problems_ = problemsOf(document, stringing_);
     if (!problems_.isEmpty()) {
@@ -35,13 +36,16 @@ AddStringingCommand::AddStringingCommand(Document& document, Stringing stringing
     stringing_.id = StringingId(document_.allocateId());
 }
 
-void AddStringingCommand::redo() { document_.insertStringing(int(document_.stringings().size()), stringing_); }
+void AddStringingCommand::redo() {
+    document_.insertStringing(int(document_.stringings().size()), stringing_);
+}
 
-void AddStringingCommand::undo() { document_.eraseStringing(stringing_.id); }
+void AddStringingCommand::undo() {
+    document_.eraseStringing(stringing_.id);
+}
 
 RemoveStringingCommand::RemoveStringingCommand(Document& document, StringingId stringing)
-    : QUndoCommand(QObject::tr("Remove stringing")), document_(document)
-{
+    : QUndoCommand(QObject::tr("Remove stringing")), document_(document) {
     const Stringing* s = document.stringing(stringing);
     if (!s) {
         setObsolete(true);
@@ -51,23 +55,23 @@ RemoveStringingCommand::RemoveStringingCommand(Document& document, StringingId s
     stringing_ = *s;
 }
 
-void RemoveStringingCommand::redo() { document_.eraseStringing(stringing_.id); }
-
-void RemoveStringingCommand::undo() { document_.insertStringing(index_, stringing_); }
-
-EditStringingCommand::EditStringingCommand(Document& document, StringingId, const QString& text)
-    : ValueCommand(document, text)
-{
+void RemoveStringingCommand::redo() {
+    document_.eraseStringing(stringing_.id);
 }
 
+void RemoveStringingCommand::undo() {
+    document_.insertStringing(index_, stringing_);
+}
+
+EditStringingCommand::EditStringingCommand(Document& document, StringingId, const QString& text)
+    : ValueCommand(document, text) {}
+
 EditStringingCommand::EditStringingCommand(Document& document, const Stringing& stringing)
-    : ValueCommand(document, QObject::tr("Edit stringing"))
-{
+    : ValueCommand(document, QObject::tr("Edit stringing")) {
     prepare(stringing.id, [&](Stringing& s) { s = stringing; });
 }
 
-void EditStringingCommand::prepare(StringingId id, const std::function<void(Stringing&)>& edit)
-{
+void EditStringingCommand::prepare(StringingId id, const std::function<void(Stringing&)>& edit) {
     const Stringing* current = document_.stringing(id);
     if (!current) {
         refuse(QStringLiteral("no stringing with id %1").arg(id.value));
@@ -82,21 +86,19 @@ void EditStringingCommand::prepare(StringingId id, const std::function<void(Stri
 
 SetStringingPatternCommand::SetStringingPatternCommand(Document& document, StringingId stringing,
                                                        const PatternSpec& pattern)
-    : EditStringingCommand(document, stringing, QObject::tr("Set stringing pattern"))
-{
+    : EditStringingCommand(document, stringing, QObject::tr("Set stringing pattern")) {
     prepare(stringing, [&](Stringing& s) { s.pattern = pattern; });
 }
 
-RecolourStringingCommand::RecolourStringingCommand(Document& document, StringingId stringing, const QColor& colour)
-    : EditStringingCommand(document, stringing, QObject::tr("Recolour strings"))
-{
+RecolourStringingCommand::RecolourStringingCommand(Document& document, StringingId stringing,
+                                                   const QColor& colour)
+    : EditStringingCommand(document, stringing, QObject::tr("Recolour strings")) {
     prepare(stringing, [&](Stringing& s) { s.colour = colour; });
 }
 
 EditStringMaterialCommand::EditStringMaterialCommand(Document& document, StringingId stringing,
                                                      const StringMaterial& material)
-    : EditStringingCommand(document, stringing, QObject::tr("Edit string material"))
-{
+    : EditStringingCommand(document, stringing, QObject::tr("Edit string material")) {
     prepare(stringing, [&](Stringing& s) { s.material = material; });
 }
 

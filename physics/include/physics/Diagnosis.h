@@ -8,11 +8,12 @@
 // Causes recognised: nothing to check (empty scene); a part not held (no chain of strings to a hook
 // or the ground); twist (a part that would hang as drawn if only the torque about the gravity axis
 // did not have to balance — the NNLS again without those rows — typically stringings that all lean
-// one way; the suggestion names the crossing pattern for each leaning stringing); a part that must turn or tip to hang (its centre of mass is off the line
-// its strings and hooks can balance — the suggestion says where a hook above it would hold it);
-// strings or hooks at or over their breaking load; an unstable balance (negative stiffness); parts
-// that sag or turn past the tolerance; an elastic solve that did not converge; a simulation that
-// did not settle or diverged; parts touching (simulation contacts); strings that go slack.
+// one way; the suggestion names the crossing pattern for each leaning stringing); a part that must
+// turn or tip to hang (its centre of mass is off the line its strings and hooks can balance — the
+// suggestion says where a hook above it would hold it); strings or hooks at or over their breaking
+// load; an unstable balance (negative stiffness); parts that sag or turn past the tolerance; an
+// elastic solve that did not converge; a simulation that did not settle or diverged; parts touching
+// (simulation contacts); strings that go slack.
 #pragma once
 
 #include "physics/DocumentPhysics.h"
@@ -39,7 +40,7 @@ enum class ProblemCause {
     ElasticNotConverged,
     Touching,
     SlackStrings,
-    Other,                           ///< a reason of the verdict none of the above explains
+    Other, ///< a reason of the verdict none of the above explains
 };
 
 /// Stable ids for files and scripts: "empty_scene", "not_held", "twist", "must_turn",
@@ -51,8 +52,8 @@ QString causeId(ProblemCause cause);
 struct StringGroup {
     model::StringingId stringing;
     QString name;
-    int count = 0;                   ///< how many strings of it are involved
-    std::vector<int> indices;        ///< the first kMaxListedStrings of them
+    int count = 0;            ///< how many strings of it are involved
+    std::vector<int> indices; ///< the first kMaxListedStrings of them
 };
 inline constexpr int kMaxListedStrings = 50;
 
@@ -60,39 +61,39 @@ struct Problem {
     ProblemCause cause = ProblemCause::NotHeld;
     /// true: this is why the design is judged unstable; false: advice (the design may still hold).
     bool blocking = true;
-    QString summary;                 ///< short, for the headline ("the tower untwists — …")
-    QString text;                    ///< the problem in plain words, with its figures (N, mm, °)
-    QString suggestion;              ///< what to change
+    QString summary;    ///< short, for the headline ("the tower untwists — …")
+    QString text;       ///< the problem in plain words, with its figures (N, mm, °)
+    QString suggestion; ///< what to change
     std::vector<model::HoopId> parts;
     QStringList partNames;
-    std::vector<StringGroup> strings;   ///< strings (and so stringings) involved
+    std::vector<StringGroup> strings; ///< strings (and so stringings) involved
     std::vector<model::HookId> hooks;
     QStringList hookNames;
-    double weight = 0.0;             ///< orders problems of the same cause (larger first)
+    double weight = 0.0; ///< orders problems of the same cause (larger first)
 };
 
 /// One row of the parts table: how far a part is from holding as drawn.
 struct PartDistance {
     model::HoopId id;
     QString name;
-    bool holds = false;              ///< hangs (or stands) as drawn, or held by its prestress
+    bool holds = false; ///< hangs (or stands) as drawn, or held by its prestress
     bool connected = false;
-    double residualN = 0.0;          ///< NNLS force residual at the drawn pose
-    double residualFraction = 0.0;   ///< of its weight
+    double residualN = 0.0;        ///< NNLS force residual at the drawn pose
+    double residualFraction = 0.0; ///< of its weight
     double residualTorqueNm = 0.0;
     /// Sag and turn (mm, °): from the simulation when simulated, else from the elastic solve —
     /// and only when that converged (std::nullopt otherwise: no figure is better than a wrong one).
     std::optional<double> displacementMm;
     std::optional<double> rotationDeg;
-    QString status;                  ///< "holds", "not held", "cannot hang as drawn", "moves too far"
+    QString status; ///< "holds", "not held", "cannot hang as drawn", "moves too far"
 };
 
 struct Diagnosis {
-    bool empty = false;              ///< no parts: nothing to check
-    bool stable = false;             ///< the verdict's answer (false when empty)
-    QString headline;                ///< one line: "Stable: …", "Unstable: …", "Nothing to check: …"
-    std::vector<Problem> problems;   ///< blocking problems first, then advice, by importance
-    std::vector<PartDistance> partsByDistance;   ///< farthest from holding first
+    bool empty = false;  ///< no parts: nothing to check
+    bool stable = false; ///< the verdict's answer (false when empty)
+    QString headline;    ///< one line: "Stable: …", "Unstable: …", "Nothing to check: …"
+    std::vector<Problem> problems; ///< blocking problems first, then advice, by importance
+    std::vector<PartDistance> partsByDistance; ///< farthest from holding first
     /// Whether the elastic (static sag, tension) figures are results: solved and converged.
     bool elasticFiguresValid = false;
 };
@@ -123,4 +124,4 @@ Eigen::Vector3d surfacePointNearestVertical(const model::Document& document, mod
 /// leans the same way; about 0: crossing strings cancel). 0 when it has no modelled string.
 double stringingLean(const AdapterMap& map, const Scene& scene, model::StringingId stringing);
 
-}  // namespace physics
+} // namespace physics

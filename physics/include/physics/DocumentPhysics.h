@@ -24,7 +24,7 @@ namespace physics {
 struct AdapterOptions {
     /// Largest distance (mm) of the capsule chain from the swept solid.
     double collisionDeviationMm = 1.0;
-    bool collisions = true;          ///< false: bodies get no capsules
+    bool collisions = true; ///< false: bodies get no capsules
     /// Ground plane at scene().groundHeightMm. It is left out (with a warning) when a hoop already
     /// reaches below it at the design.
     bool ground = true;
@@ -43,22 +43,22 @@ struct AdapterOptions {
 struct CableSource {
     enum class Kind { String, Hook };
     Kind kind = Kind::String;
-    model::StringingId stringing;    ///< Kind::String
-    int stringIndex = -1;            ///< index into Document::strings(stringing)
-    model::HookId hook;              ///< Kind::Hook
+    model::StringingId stringing; ///< Kind::String
+    int stringIndex = -1;         ///< index into Document::strings(stringing)
+    model::HookId hook;           ///< Kind::Hook
 };
 
 struct AdapterMap {
-    std::vector<model::HoopId> bodies;   ///< physics body i ↔ hoop bodies[i]
-    std::vector<CableSource> cables;     ///< physics cable j ↔ its source
+    std::vector<model::HoopId> bodies; ///< physics body i ↔ hoop bodies[i]
+    std::vector<CableSource> cables;   ///< physics cable j ↔ its source
     /// The design pose (hoop-local mm → world mm) of every body, for turning simulated poses into
     /// hoop poses.
     std::vector<Eigen::Isometry3d> designTransforms;
-    QStringList warnings;                ///< what the adapter had to leave out, and why
+    QStringList warnings; ///< what the adapter had to leave out, and why
 
-    int bodyOf(model::HoopId id) const;                              ///< -1 when absent
-    int cableOf(model::StringingId id, int stringIndex) const;       ///< -1 when absent
-    int cableOf(model::HookId id) const;                             ///< -1 when absent
+    int bodyOf(model::HoopId id) const;                        ///< -1 when absent
+    int cableOf(model::StringingId id, int stringIndex) const; ///< -1 when absent
+    int cableOf(model::HookId id) const;                       ///< -1 when absent
 };
 
 /// Builds the physics scene of a document (see the file comment for the order).
@@ -86,38 +86,38 @@ Eigen::Isometry3d currentHoopTransform(const Eigen::Isometry3d& designTransformM
 
 struct HoopReport {
     model::HoopId id;
-    QString name;                    ///< the hoop's name, or "hoop <id>" when it has none
+    QString name; ///< the hoop's name, or "hoop <id>" when it has none
     double massG = 0.0;
     double weightN = 0.0;
-    bool connectedToWorld = false;   ///< some chain of strings leads to a hook
-    bool hangsAsDesigned = false;    ///< static: balanced at the design pose with tensions ≥ 0
-    bool heldByPrestress = false;    ///< static: not balanced by rigid strings, held by the prestress
-    double residualN = 0.0;          ///< static: unbalanced force at the best tensions
-    double residualFraction = 0.0;   ///< residualN / weight
+    bool connectedToWorld = false; ///< some chain of strings leads to a hook
+    bool hangsAsDesigned = false;  ///< static: balanced at the design pose with tensions ≥ 0
+    bool heldByPrestress = false;  ///< static: not balanced by rigid strings, held by the prestress
+    double residualN = 0.0;        ///< static: unbalanced force at the best tensions
+    double residualFraction = 0.0; ///< residualN / weight
     double residualTorqueNm = 0.0;
-    double staticDisplacementMm = 0.0;  ///< elastic equilibrium: sag of the COM
+    double staticDisplacementMm = 0.0; ///< elastic equilibrium: sag of the COM
     double staticRotationDeg = 0.0;
     Eigen::Vector3d staticDisplacementVectorMm = Eigen::Vector3d::Zero();
-    bool standsOnGround = false;     ///< static: touches the ground (within 0.1 mm) at the design
-    std::vector<Eigen::Vector3d> groundPointsMm;   ///< world, where it touches the ground
-    double groundReactionN = 0.0;    ///< static: the ground's force on it
+    bool standsOnGround = false; ///< static: touches the ground (within 0.1 mm) at the design
+    std::vector<Eigen::Vector3d> groundPointsMm; ///< world, where it touches the ground
+    double groundReactionN = 0.0;                ///< static: the ground's force on it
     bool simulated = false;
-    double displacementMm = 0.0;     ///< settled simulation (static figures when not simulated)
+    double displacementMm = 0.0; ///< settled simulation (static figures when not simulated)
     double rotationDeg = 0.0;
     bool withinTolerance = false;
 };
 
 struct StringingReport {
     model::StringingId id;
-    QString name;                    ///< the stringing's name, or "stringing <id>"
-    int stringCount = 0;             ///< strings in the physics scene
+    QString name;        ///< the stringing's name, or "stringing <id>"
+    int stringCount = 0; ///< strings in the physics scene
     int slackCount = 0;
     double peakTensionN = 0.0;
-    int peakStringIndex = -1;        ///< index into Document::strings(id)
+    int peakStringIndex = -1; ///< index into Document::strings(id)
     double breakingLoadN = 0.0;
-    double utilisation = 0.0;        ///< peak / breaking load
+    double utilisation = 0.0; ///< peak / breaking load
     int overloadedCount = 0;
-    std::vector<double> tensionsN;   ///< per string index (Document::strings order), for colouring
+    std::vector<double> tensionsN; ///< per string index (Document::strings order), for colouring
 };
 
 struct HookReport {
@@ -132,13 +132,13 @@ struct HookReport {
 
 struct ContactReport {
     model::HoopId a;
-    model::HoopId b;                 ///< invalid (0): the ground
-    QString aName, bName;            ///< bName "ground" for the ground
+    model::HoopId b;      ///< invalid (0): the ground
+    QString aName, bName; ///< bName "ground" for the ground
 };
 
 /// The answer for one document, by ids and names.
 struct DocumentVerdict {
-    bool valid = true;               ///< false: the scene was rejected (reasons say why)
+    bool valid = true; ///< false: the scene was rejected (reasons say why)
     /// No parts: nothing to check. Not stable either (stable false, one reason saying so).
     bool empty = false;
     /// The elastic solve ran and converged: its sag, turn and tension figures are results. When it
@@ -146,11 +146,11 @@ struct DocumentVerdict {
     /// reported as moving too far on the strength of the unconverged poses.
     bool elasticConverged = false;
     bool stable = false;
-    QStringList reasons;             ///< why not (empty when stable)
-    QStringList warnings;            ///< from the adapter
-    QStringList standing;            ///< which parts stand on the ground and where, one line each
+    QStringList reasons;  ///< why not (empty when stable)
+    QStringList warnings; ///< from the adapter
+    QStringList standing; ///< which parts stand on the ground and where, one line each
     bool canHangAsDesigned = false;
-    bool staticStable = false;       ///< the static part of the verdict alone
+    bool staticStable = false; ///< the static part of the verdict alone
     std::vector<HoopReport> hoops;
     std::vector<StringingReport> stringings;
     std::vector<HookReport> hooks;
@@ -164,13 +164,13 @@ struct DocumentVerdict {
     bool simulated = false;
     bool settled = false;
     bool diverged = false;
-    double timeToSettle = 0.0;       ///< s
+    double timeToSettle = 0.0; ///< s
     double simulatedSeconds = 0.0;
     double wallSeconds = 0.0;
     double staticMilliseconds = 0.0;
     // The raw results (physics indices; map them with AdapterMap):
     StaticAnalysis statics;
-    Verdict verdict;                 ///< set when simulated
+    Verdict verdict; ///< set when simulated
 };
 
 /// The tolerances of the static verdict (same defaults as physics::VerdictOptions).
@@ -193,19 +193,31 @@ DocumentVerdict reportVerdict(const model::Document& document, const AdapterMap&
 /// A snapshot of the names of a document, so that results computed later (on another thread, after
 /// more edits) can still be labelled. Cheap to copy.
 struct DocumentNames {
-    struct HoopName { model::HoopId id; QString name; };
-    struct StringingName { model::StringingId id; QString name; int stringCount = 0; };
-    struct HookName { model::HookId id; QString name; model::HoopId hoop; };
+    struct HoopName {
+        model::HoopId id;
+        QString name;
+    };
+    struct StringingName {
+        model::StringingId id;
+        QString name;
+        int stringCount = 0;
+    };
+    struct HookName {
+        model::HookId id;
+        QString name;
+        model::HoopId hoop;
+    };
     std::vector<HoopName> hoops;
     std::vector<StringingName> stringings;
     std::vector<HookName> hooks;
     static DocumentNames of(const model::Document& document);
-    QString hoopName(model::HoopId id) const;   ///< "hoop <id>" when unnamed or unknown
+    QString hoopName(model::HoopId id) const; ///< "hoop <id>" when unnamed or unknown
 };
 
 /// The same two reports from a names snapshot (what the runner uses off the GUI thread).
 DocumentVerdict reportStatic(const DocumentNames& names, const AdapterMap& map, const Scene& scene,
-                             const StaticAnalysis& statics, const StaticVerdictOptions& options = {});
+                             const StaticAnalysis& statics,
+                             const StaticVerdictOptions& options = {});
 DocumentVerdict reportVerdict(const DocumentNames& names, const AdapterMap& map, const Scene& scene,
                               const Verdict& verdict);
 
@@ -218,4 +230,4 @@ DocumentVerdict analyseDocument(const model::Document& document, const AdapterOp
 DocumentVerdict checkDocument(const model::Document& document, const AdapterOptions& adapter = {},
                               const VerdictOptions& options = {});
 
-}  // namespace physics
+} // namespace physics

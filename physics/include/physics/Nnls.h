@@ -10,18 +10,18 @@
 namespace physics {
 
 struct NnlsOptions {
-    int maxIterations = -1;          ///< outer iterations; < 0: 3 × columns + 30
-    double relativeTolerance = 1e-10;///< stop when ‖A x − b‖ ≤ tol·‖b‖ or max gradient ≤ tol·‖Aᵀb‖
+    int maxIterations = -1; ///< outer iterations; < 0: 3 × columns + 30
+    double relativeTolerance = 1e-10; ///< stop when ‖A x − b‖ ≤ tol·‖b‖ or max gradient ≤ tol·‖Aᵀb‖
 };
 
 struct NnlsResult {
-    Eigen::VectorXd x;               ///< the solution, every entry ≥ 0
-    double residualNorm = 0.0;       ///< ‖A x − b‖
+    Eigen::VectorXd x;         ///< the solution, every entry ≥ 0
+    double residualNorm = 0.0; ///< ‖A x − b‖
     int iterations = 0;
-    bool converged = false;          ///< false: hit the iteration cap (x is still feasible)
+    bool converged = false; ///< false: hit the iteration cap (x is still feasible)
 };
 
 NnlsResult solveNnls(const Eigen::SparseMatrix<double>& A, const Eigen::VectorXd& b,
                      const NnlsOptions& options = {});
 
-}  // namespace physics
+} // namespace physics

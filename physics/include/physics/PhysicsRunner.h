@@ -26,23 +26,23 @@ namespace physics {
 
 /// The static analysis of one request, mapped to the document.
 struct StaticResult {
-    quint64 generation = 0;                  ///< the request's number (requestStaticAnalysis)
-    DocumentVerdict verdict;                 ///< static verdict, hoop sag, per-string tensions…
-    std::shared_ptr<const AdapterMap> map;   ///< physics indices ↔ document ids
-    double milliseconds = 0.0;               ///< wall time of analyse() on the worker
+    quint64 generation = 0;                ///< the request's number (requestStaticAnalysis)
+    DocumentVerdict verdict;               ///< static verdict, hoop sag, per-string tensions…
+    std::shared_ptr<const AdapterMap> map; ///< physics indices ↔ document ids
+    double milliseconds = 0.0;             ///< wall time of analyse() on the worker
 };
 
 /// One animation frame of the simulation.
 struct SimulationFrame {
-    quint64 run = 0;                         ///< startSimulation's number
-    double time = 0.0;                       ///< simulated s since the design (or the last reset)
-    std::vector<model::HoopId> hoops;        ///< per body, AdapterMap::bodies order
-    std::vector<Eigen::Isometry3d> hoopPoses;   ///< current hoop-local → world, mm (what to draw)
-    std::vector<Eigen::Isometry3d> deltas;      ///< design → current, world, mm
-    double kineticEnergy = 0.0;              ///< J
-    double maxSpeed = 0.0;                   ///< m/s (COM + rim)
-    std::vector<double> tensions;            ///< N, per cable, AdapterMap::cables order
-    std::vector<ContactReport> contacts;     ///< pairs touching now
+    quint64 run = 0;                          ///< startSimulation's number
+    double time = 0.0;                        ///< simulated s since the design (or the last reset)
+    std::vector<model::HoopId> hoops;         ///< per body, AdapterMap::bodies order
+    std::vector<Eigen::Isometry3d> hoopPoses; ///< current hoop-local → world, mm (what to draw)
+    std::vector<Eigen::Isometry3d> deltas;    ///< design → current, world, mm
+    double kineticEnergy = 0.0;               ///< J
+    double maxSpeed = 0.0;                    ///< m/s (COM + rim)
+    std::vector<double> tensions;             ///< N, per cable, AdapterMap::cables order
+    std::vector<ContactReport> contacts;      ///< pairs touching now
     bool diverged = false;
     std::shared_ptr<const AdapterMap> map;
 };
@@ -50,17 +50,17 @@ struct SimulationFrame {
 /// The end of a simulation run.
 struct SimulationResult {
     quint64 run = 0;
-    DocumentVerdict verdict;                 ///< static + simulation, mapped to the document
+    DocumentVerdict verdict; ///< static + simulation, mapped to the document
     std::shared_ptr<const AdapterMap> map;
 };
 
 struct SimulationRunOptions {
-    VerdictOptions verdict;                  ///< simulation, settle (maxSeconds, speed/hold, total
-                                             ///< wallClockBudget) and tolerances
-    double frameSeconds = 1.0 / 30.0;        ///< simulated time per frame (and per step())
-    double maxFrameRate = 30.0;              ///< frames emitted per wall second, at most
-    bool realTime = true;                    ///< pace the simulation to the wall clock
-    double wallBudgetPerFrame = 0.25;        ///< s of wall time one frame may take, at most
+    VerdictOptions verdict;           ///< simulation, settle (maxSeconds, speed/hold, total
+                                      ///< wallClockBudget) and tolerances
+    double frameSeconds = 1.0 / 30.0; ///< simulated time per frame (and per step())
+    double maxFrameRate = 30.0;       ///< frames emitted per wall second, at most
+    bool realTime = true;             ///< pace the simulation to the wall clock
+    double wallBudgetPerFrame = 0.25; ///< s of wall time one frame may take, at most
     bool startPaused = false;
     AdapterOptions adapter;
 };
@@ -72,25 +72,28 @@ public:
     Q_ENUM(SimulationState)
 
     explicit PhysicsRunner(QObject* parent = nullptr);
-    ~PhysicsRunner() override;   ///< stops and joins the workers
+    ~PhysicsRunner() override; ///< stops and joins the workers
 
     void setAdapterOptions(const AdapterOptions& options) { adapterOptions_ = options; }
     void setStaticOptions(const StaticOptions& options) { staticOptions_ = options; }
-    void setStaticVerdictOptions(const StaticVerdictOptions& options) { staticVerdictOptions_ = options; }
+    void setStaticVerdictOptions(const StaticVerdictOptions& options) {
+        staticVerdictOptions_ = options;
+    }
 
     /// Builds the scene now and queues its analysis; returns the request's generation.
     quint64 requestStaticAnalysis(const model::Document& document);
-    quint64 staticGeneration() const { return staticGeneration_; }   ///< the latest request
-    bool staticBusy() const;                        ///< a request is queued or running
-    int droppedStaticResults() const { return droppedStatic_; }      ///< superseded, not emitted
+    quint64 staticGeneration() const { return staticGeneration_; } ///< the latest request
+    bool staticBusy() const;                                    ///< a request is queued or running
+    int droppedStaticResults() const { return droppedStatic_; } ///< superseded, not emitted
 
     /// Starts (or restarts) the simulation of the document; returns the run's number.
-    quint64 startSimulation(const model::Document& document, const SimulationRunOptions& options = {});
+    quint64 startSimulation(const model::Document& document,
+                            const SimulationRunOptions& options = {});
     void pause();
     void resume();
-    void step();      ///< one frame (pauses first)
-    void reset();     ///< back to the designed pose at rest, time 0, paused; emits a frame
-    void cancel();    ///< stops the run; emits simulationCancelled
+    void step();   ///< one frame (pauses first)
+    void reset();  ///< back to the designed pose at rest, time 0, paused; emits a frame
+    void cancel(); ///< stops the run; emits simulationCancelled
     SimulationState simulationState() const { return simState_; }
     quint64 simulationRun() const { return simRun_; }
 
@@ -126,7 +129,7 @@ private:
     std::vector<std::pair<std::shared_ptr<SimControl>, std::thread>> retired_;
 };
 
-}  // namespace physics
+} // namespace physics
 
 Q_DECLARE_METATYPE(physics::StaticResult)
 Q_DECLARE_METATYPE(physics::SimulationFrame)

@@ -24,10 +24,10 @@ struct Capsule {
 /// A rigid body at its design pose. All quantities are in the world frame at that pose.
 struct Body {
     std::string name;
-    double mass = 0.0;                                            ///< kg, > 0
-    Eigen::Vector3d com = Eigen::Vector3d::Zero();                ///< centre of mass, m
-    Eigen::Matrix3d inertiaWorld = Eigen::Matrix3d::Identity();   ///< about the COM, kg·m²
-    std::vector<Capsule> collision;                               ///< empty: no collisions
+    double mass = 0.0;                                          ///< kg, > 0
+    Eigen::Vector3d com = Eigen::Vector3d::Zero();              ///< centre of mass, m
+    Eigen::Matrix3d inertiaWorld = Eigen::Matrix3d::Identity(); ///< about the COM, kg·m²
+    std::vector<Capsule> collision;                             ///< empty: no collisions
 };
 
 /// Marks the world (a fixed hook point) as the other end of a cable.
@@ -39,21 +39,21 @@ inline constexpr int kWorld = -1;
 struct Cable {
     std::string name;
     int bodyA = 0;
-    Eigen::Vector3d anchorA = Eigen::Vector3d::Zero();   ///< world, design pose
+    Eigen::Vector3d anchorA = Eigen::Vector3d::Zero(); ///< world, design pose
     int bodyB = kWorld;
-    Eigen::Vector3d anchorB = Eigen::Vector3d::Zero();   ///< world, design pose
+    Eigen::Vector3d anchorB = Eigen::Vector3d::Zero(); ///< world, design pose
     double restLength = -1.0;    ///< m; <= 0: the design distance (zero strain at the design)
     double EA = 1000.0;          ///< axial stiffness E·A, N (k = EA / restLength)
     double breakingLoad = 100.0; ///< N
-    double dampingRatio = 0.05;  ///< axial damping ratio ζ (c = 2ζ·sqrt(k·m_eff)), simulation only
+    double dampingRatio = 0.05; ///< axial damping ratio ζ (c = 2ζ·sqrt(k·m_eff)), simulation only
 };
 
 struct Scene {
     std::vector<Body> bodies;
     std::vector<Cable> cables;
-    Eigen::Vector3d gravity = Eigen::Vector3d(0.0, 0.0, -9.81);   ///< m/s²
+    Eigen::Vector3d gravity = Eigen::Vector3d(0.0, 0.0, -9.81); ///< m/s²
     bool hasGround = false;
-    double groundHeight = 0.0;   ///< height of the ground plane along −gravity (along +z when g = 0)
+    double groundHeight = 0.0; ///< height of the ground plane along −gravity (along +z when g = 0)
     double groundFriction = 0.5; ///< Coulomb coefficient between bodies and the ground (statics)
     /// How far (m) an anchor may be from where it is drawn once built; the static analysis counts
     /// a self-stress when the geometry is within this of one (0: a bare relative 1e-6).
@@ -78,4 +78,4 @@ double characteristicLength(const Scene& scene);
 /// non-positive masses, non-finite numbers, non-positive-definite inertia, zero-length cables).
 std::vector<std::string> validate(const Scene& scene);
 
-}  // namespace physics
+} // namespace physics

@@ -40,27 +40,28 @@ struct SuggestHooksOptions {
 struct HookChange {
     enum class Kind { Added, Moved, Lengthened };
     Kind kind = Kind::Added;
-    model::Hook before;              ///< Moved / Lengthened: the hook as it was
-    model::Hook after;               ///< the hook as suggested
-    QString text;                    ///< in words, with positions in mm
+    model::Hook before; ///< Moved / Lengthened: the hook as it was
+    model::Hook after;  ///< the hook as suggested
+    QString text;       ///< in words, with positions in mm
 };
 
 struct SuggestHooksResult {
-    bool ok = false;                 ///< the suggested design hangs as drawn and is stable
-    bool changed = false;            ///< ok and some hook differs (false: it already held)
+    bool ok = false;      ///< the suggested design hangs as drawn and is stable
+    bool changed = false; ///< ok and some hook differs (false: it already held)
     /// ok: the document with the suggested hooks (parts, sectors, stringings untouched).
     model::DocumentData data;
     std::vector<HookChange> changes;
     int newHooks = 0;
-    QString message;                 ///< one line: what was done, or why it cannot be done
+    QString message; ///< one line: what was done, or why it cannot be done
     /// Not ok: the cause that hooks cannot fix, its text and the change that would fix it.
     std::optional<ProblemCause> cause;
     QString causeText;
     QString suggestion;
-    Diagnosis before;                ///< of the document as given
-    Diagnosis after;                 ///< of the suggested design (ok), or of the best attempt
+    Diagnosis before; ///< of the document as given
+    Diagnosis after;  ///< of the suggested design (ok), or of the best attempt
 };
 
-SuggestHooksResult suggestHooks(const model::Document& document, const SuggestHooksOptions& options = {});
+SuggestHooksResult suggestHooks(const model::Document& document,
+                                const SuggestHooksOptions& options = {});
 
-}  // namespace physics
+} // namespace physics

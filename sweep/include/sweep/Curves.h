@@ -81,8 +81,8 @@ struct CurveSamples {
 /// Samples whose polyline stays within chordTolerance of the curve (curvature-adaptive, corners
 /// always sampled), no two samples farther apart than maxSpacing. Falls back to sampleByCount
 /// (maxSamples) when the tolerance needs more samples than maxSamples.
-CurveSamples sampleByTolerance(const Curve& curve, const ArcLengthTable& table, double chordTolerance,
-                               int minSamples = 2, int maxSamples = 1 << 20,
+CurveSamples sampleByTolerance(const Curve& curve, const ArcLengthTable& table,
+                               double chordTolerance, int minSamples = 2, int maxSamples = 1 << 20,
                                double maxSpacing = std::numeric_limits<double>::infinity());
 /// count samples evenly spaced in arc length.
 CurveSamples sampleByCount(const Curve& curve, const ArcLengthTable& table, int count);

@@ -46,8 +46,8 @@ struct CurveSpec {
     double cornerRadius = 0.0;
     int sides = 6;
     double exponent = 4.0;
-    std::vector<Vec3> points; // for Polyline / CatmullRom / BSpline / Freehand
-    bool closed = true;       // ignored by predefined shapes (all closed except LineSegment)
+    std::vector<Vec3> points;    // for Polyline / CatmullRom / BSpline / Freehand
+    bool closed = true;          // ignored by predefined shapes (all closed except LineSegment)
     int smoothingIterations = 3; // Freehand only
 };
 
@@ -55,7 +55,7 @@ struct CurveSpec {
 struct ProfileSpec {
     enum class Kind { Circle, Ellipse, Rectangle, Triangle, Polyline };
     Kind kind = Kind::Circle;
-    double width = 8.0;  // diameter for Circle
+    double width = 8.0; // diameter for Circle
     double height = 8.0;
     std::vector<Vec2> points; // closed polyline for Kind::Polyline (counter-clockwise)
     int segments = 24;        // sides of a round profile
@@ -83,9 +83,9 @@ struct SweepOptions {
 /// Indexed triangle mesh with per-vertex normals and (u = arc length mm, v = profile angle rad)
 /// kept per vertex. Triangles are counter-clockwise seen from outside.
 struct TriangleMesh {
-    std::vector<float> positions; // xyz per vertex
-    std::vector<float> normals;   // xyz per vertex
-    std::vector<float> uv;        // (u, v) per vertex
+    std::vector<float> positions;       // xyz per vertex
+    std::vector<float> normals;         // xyz per vertex
+    std::vector<float> uv;              // (u, v) per vertex
     std::vector<std::uint32_t> indices; // 3 per triangle
     std::size_t vertexCount() const { return positions.size() / 3; }
     std::size_t triangleCount() const { return indices.size() / 3; }
@@ -105,10 +105,10 @@ struct SurfacePoint {
 };
 
 struct MassProperties {
-    double volume = 0.0;          // mm^3
-    double mass = 0.0;            // g (density in g/mm^3)
+    double volume = 0.0; // mm^3
+    double mass = 0.0;   // g (density in g/mm^3)
     Vec3 centerOfMass = Vec3::Zero();
-    Mat3 inertia = Mat3::Zero();  // g*mm^2 about the centre of mass, in local axes
+    Mat3 inertia = Mat3::Zero(); // g*mm^2 about the centre of mass, in local axes
 };
 
 /// A collision primitive: a capsule from a to b of radius r (a sphere when a == b).
@@ -136,7 +136,7 @@ public:
     /// True for a solid made by fromMesh().
     bool isMesh() const;
 
-    double length() const;  // centreline arc length, mm
+    double length() const; // centreline arc length, mm
     bool closed() const;
     const std::vector<Vec3>& centreline() const; // sampled points (closed: last != first)
     const std::vector<Frame>& frames() const;    // one per centreline sample, seam-corrected

@@ -34,6 +34,7 @@ std::vector<float> vertexNormals(const TriangleMesh& mesh);
 /// large, detailed mesh — it is reported through achievedDeviation. The interior is left hollow
 /// (contacts come from outside).
 std::vector<Capsule> meshCollisionApproximation(const TriangleMesh& mesh, double maxDeviation,
-                                                std::size_t maxPrimitives, double* achievedDeviation);
+                                                std::size_t maxPrimitives,
+                                                double* achievedDeviation);
 
 } // namespace sweep

@@ -40,10 +40,10 @@ public:
     /// Exact outline where the ray from the origin at angle v meets it (outermost crossing).
     ProfilePoint boundaryAt(double v) const;
     bool round() const { return round_; }
-    double area() const;       // of the exact outline, mm^2
-    double maxRadius() const { return maxRadius_; } // of the exact outline from the origin
-    double minRadius() const { return minRadius_; } // distance from origin to the outline
-    double capHeight() const { return capHeight_; } // dome height of round caps
+    double area() const;                                    // of the exact outline, mm^2
+    double maxRadius() const { return maxRadius_; }         // of the exact outline from the origin
+    double minRadius() const { return minRadius_; }         // distance from origin to the outline
+    double capHeight() const { return capHeight_; }         // dome height of round caps
     double maxEdgeLength() const { return maxEdgeLength_; } // longest mesh polygon edge
 
     /// Single-precision copies for the mesh writer: x, y, normal x, normal y, v, point.normal.
@@ -68,8 +68,8 @@ private:
     void finish();
 
     bool round_ = false;
-    double a_ = 0.0, b_ = 0.0;      // semi-axes of a round profile
-    std::vector<Vec2> outline_;     // exact outline of a polygon profile (CCW)
+    double a_ = 0.0, b_ = 0.0;  // semi-axes of a round profile
+    std::vector<Vec2> outline_; // exact outline of a polygon profile (CCW)
     std::vector<Vec2> points_, normals_;
     std::vector<double> angles_;
     double maxRadius_ = 0.0, minRadius_ = 0.0, capHeight_ = 0.0, maxEdgeLength_ = 0.0;

@@ -37,8 +37,9 @@ public:
     static Frame initial(const Vec3& point, const Vec3& unitTangent, const Vec3& up);
     /// Frames for a whole sampled curve; closed curves are seam-corrected with the arc lengths
     /// (chord lengths when none are given). up zero: the curve's plane normal (Newell).
-    static std::vector<Frame> compute(const std::vector<Vec3>& points, const std::vector<Vec3>& tangents,
-                                      bool closed, const std::vector<double>* arcLengths = nullptr,
+    static std::vector<Frame> compute(const std::vector<Vec3>& points,
+                                      const std::vector<Vec3>& tangents, bool closed,
+                                      const std::vector<double>* arcLengths = nullptr,
                                       const Vec3& up = Vec3::Zero(), double* seamAngle = nullptr);
 
 private:
@@ -49,8 +50,8 @@ private:
 /// The double-reflection step on the normal alone: the normal at (x1, t1) carried from
 /// (x0, t0, r0), made exactly perpendicular to t1; not normalized (length 1 up to round-off,
 /// 0 only for degenerate input). Inline: the sweep hot path takes one step per ring.
-inline Vec3 reflectNormal(const Vec3& x0, const Vec3& t0, const Vec3& r0, const Vec3& x1, const Vec3& t1)
-{
+inline Vec3 reflectNormal(const Vec3& x0, const Vec3& t0, const Vec3& r0, const Vec3& x1,
+                          const Vec3& t1) {
     const Vec3 v1 = x1 - x0;
     const double c1 = v1.squaredNorm();
     Vec3 r = r0, t = t0;
@@ -67,8 +68,7 @@ inline Vec3 reflectNormal(const Vec3& x0, const Vec3& t0, const Vec3& r0, const 
     return r;
 }
 
-inline Frame RotationMinimizingFrames::step(const Frame& from, const Vec3& point, const Vec3& t1)
-{
+inline Frame RotationMinimizingFrames::step(const Frame& from, const Vec3& point, const Vec3& t1) {
     const Vec3 r = reflectNormal(from.origin, from.tangent, from.normal, point, t1);
     const double rn = r.norm();
     Frame f;

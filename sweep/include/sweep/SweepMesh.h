@@ -68,13 +68,14 @@ SweepSize sweepPolyline(const Vec3* points, std::size_t count, bool closed, cons
                         SweepScratch* scratch = nullptr, const Vec3& up = Vec3::Zero());
 /// Convenience: the same into a TriangleMesh (resized as needed).
 void sweepPolyline(const std::vector<Vec3>& points, bool closed, const Profile& profile,
-                   TriangleMesh& mesh, CapStyle caps = CapStyle::Round, const Vec3& up = Vec3::Zero());
+                   TriangleMesh& mesh, CapStyle caps = CapStyle::Round,
+                   const Vec3& up = Vec3::Zero());
 
 struct StrokeOptions {
-    double minSpacing = 0.25;  // mm: points closer than this to the last kept point are dropped
-    double smoothing = 0.0;    // 0..1: exponential smoothing of incoming points (hand jitter)
+    double minSpacing = 0.25; // mm: points closer than this to the last kept point are dropped
+    double smoothing = 0.0;   // 0..1: exponential smoothing of incoming points (hand jitter)
     CapStyle caps = CapStyle::Round;
-    Vec3 up = Vec3::Zero();    // preferred binormal of the first frame
+    Vec3 up = Vec3::Zero(); // preferred binormal of the first frame
 };
 
 /// Sweeps a stroke while it is being drawn. Each accepted point fixes the tangent of the point

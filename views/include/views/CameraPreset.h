@@ -16,9 +16,9 @@ struct CameraState {
     Eigen::Vector3d position{1.0, -1.4, 0.9};
     Eigen::Vector3d focalPoint{0.0, 0.0, 0.0};
     Eigen::Vector3d viewUp{0.0, 0.0, 1.0};
-    double viewAngleDeg = 30.0;  // perspective: vertical field of view
-    bool parallel = false;       // orthographic projection
-    double parallelScale = 1.0;  // orthographic: half the view's height, mm
+    double viewAngleDeg = 30.0; // perspective: vertical field of view
+    bool parallel = false;      // orthographic projection
+    double parallelScale = 1.0; // orthographic: half the view's height, mm
 };
 
 QString cameraPresetName(CameraPreset preset);

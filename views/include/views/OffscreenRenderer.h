@@ -22,7 +22,8 @@ namespace views {
 constexpr int kMaxOffscreenSide = 8192;
 
 struct OffscreenRenderRequest {
-    QString outputPng; // renderToPng: the file (with turntableFrames, the name the frames derive from)
+    QString
+        outputPng; // renderToPng: the file (with turntableFrames, the name the frames derive from)
     QSize size{1280, 800};
     CameraPreset view = CameraPreset::Iso;
     /// A given camera (e.g. the current view's) instead of the preset fitted to the sculpture.

@@ -11,7 +11,7 @@ namespace views {
 
 struct PickResult {
     bool hit = false;
-    SelectionItem item;                          // valid when hit
+    SelectionItem item;                              // valid when hit
     Eigen::Vector3d world = Eigen::Vector3d::Zero(); // mm
     double arcLength = 0.0;    // hoops: mm along the centreline of the hit point
     double profileAngle = 0.0; // hoops: radians around the profile

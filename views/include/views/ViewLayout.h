@@ -28,7 +28,8 @@ class SelectionModel;
 class ViewLayout : public QWidget {
     Q_OBJECT
 public:
-    ViewLayout(const model::Document& document, SelectionModel* selection, QWidget* parent = nullptr);
+    ViewLayout(const model::Document& document, SelectionModel* selection,
+               QWidget* parent = nullptr);
 
     const QList<SceneView*>& views() const { return views_; }
     /// The hoop meshes the four views share.

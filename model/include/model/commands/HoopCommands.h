@@ -44,7 +44,8 @@ private:
 /// Consecutive transforms with the same dragId merge into one undo step.
 class TransformSculptureCommand : public QUndoCommand {
 public:
-    TransformSculptureCommand(Document& document, const Eigen::Isometry3d& delta, quint64 dragId = 0);
+    TransformSculptureCommand(Document& document, const Eigen::Isometry3d& delta,
+                              quint64 dragId = 0);
     int id() const override { return TransformSculptureMergeId; }
     bool mergeWith(const QUndoCommand* other) override;
     void redo() override;

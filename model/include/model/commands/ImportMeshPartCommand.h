@@ -26,7 +26,8 @@ struct MeshPartOptions {
 class ImportMeshPartCommand : public AddHoopCommand {
 public:
     /// Obsolete (problems() says why, nothing pushed) when the mesh is not a closed solid.
-    ImportMeshPartCommand(Document& document, sweep::TriangleMesh mesh, const MeshPartOptions& options = {});
+    ImportMeshPartCommand(Document& document, sweep::TriangleMesh mesh,
+                          const MeshPartOptions& options = {});
     /// The hoop the command adds (mesh shifted when centred), for callers that want to inspect it.
     static Hoop meshPartHoop(sweep::TriangleMesh mesh, const MeshPartOptions& options);
 };

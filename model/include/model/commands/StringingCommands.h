@@ -52,7 +52,8 @@ protected:
 /// Sets the pattern and its parameters (missing parameters take their defaults).
 class SetStringingPatternCommand : public EditStringingCommand {
 public:
-    SetStringingPatternCommand(Document& document, StringingId stringing, const PatternSpec& pattern);
+    SetStringingPatternCommand(Document& document, StringingId stringing,
+                               const PatternSpec& pattern);
 };
 
 class RecolourStringingCommand : public EditStringingCommand {
@@ -62,7 +63,8 @@ public:
 
 class EditStringMaterialCommand : public EditStringingCommand {
 public:
-    EditStringMaterialCommand(Document& document, StringingId stringing, const StringMaterial& material);
+    EditStringMaterialCommand(Document& document, StringingId stringing,
+                              const StringMaterial& material);
 };
 
 } // namespace model

@@ -11,25 +11,24 @@
 
 namespace model {
 
-template <class Value>
-class ValueCommand : public QUndoCommand {
+template <class Value> class ValueCommand : public QUndoCommand {
 public:
     void redo() override { apply(after_); }
     void undo() override { apply(before_); }
     const QStringList& problems() const { return problems_; }
 
 protected:
-    ValueCommand(Document& document, const QString& text) : QUndoCommand(text), document_(document) {}
+    ValueCommand(Document& document, const QString& text)
+        : QUndoCommand(text), document_(document) {}
     /// Call at the end of the subclass constructor.
-    void init(const Value& before, const Value& after, QStringList problems)
-    {
+    void init(const Value& before, const Value& after, QStringList problems) {
         before_ = before;
         after_ = after;
         problems_ = std::move(problems);
-        if (!problems_.isEmpty()) setObsolete(true);
+        if (!problems_.isEmpty())
+            setObsolete(true);
     }
-    void refuse(const QString& problem)
-    {
+    void refuse(const QString& problem) {
         problems_ << problem;
         setObsolete(true);
     }
