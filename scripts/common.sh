@@ -7,7 +7,7 @@ BUILD_DIR="${BUILD_DIR:-$ROOT/build}"
 
 # Every Debian 12 package the build, the editor and the test suite need.
 PACKAGES=(
-  cmake ninja-build g++ pkg-config ccache git
+  cmake ninja-build g++ pkg-config ccache git clang-format
   qt6-base-dev libqt6opengl6-dev qt6-svg-dev qt6-charts-dev
   libvtk9-dev libeigen3-dev libbullet-dev libhidapi-dev libsuitesparse-dev
   libassimp-dev assimp-utils
@@ -35,6 +35,25 @@ ensure_packages() {
   fi
   $SUDO apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+}
+
+# The C++ sources the formatting rules (.clang-format) apply to.
+source_files() {
+  find "$ROOT"/sweep "$ROOT"/model "$ROOT"/physics "$ROOT"/input "$ROOT"/interchange "$ROOT"/views \
+       "$ROOT"/app "$ROOT"/tests \( -name '*.cpp' -o -name '*.h' \) -print0
+}
+
+# check_format: fails (with the files named) when a source file is not as clang-format would write
+# it; ./scripts/format rewrites them.
+check_format() {
+  local bad
+  bad=$(source_files | xargs -0 clang-format --dry-run --Werror 2>&1 | grep -oE '^[^:]+\.(cpp|h)' | sort -u || true)
+  if [ -n "$bad" ]; then
+    echo "error: these files are not formatted (run ./scripts/format):" >&2
+    echo "$bad" | sed "s|^$ROOT/|  |" >&2
+    return 1
+  fi
+  echo "==> formatting: every source file is as .clang-format says"
 }
 
 configure_and_build() {

@@ -10,3 +10,4 @@ stringsculpt_add_test(tst_input_spacemouse input SOURCES tst_spacemouse.cpp LIBS
 stringsculpt_add_test(tst_input_loopback input TIMEOUT 120
   SOURCES tst_loopback.cpp ${PROJECT_SOURCE_DIR}/app/cli/InputCli.cpp LIBS input)
 target_include_directories(tst_input_loopback PRIVATE ${PROJECT_SOURCE_DIR}/app/cli)
+add_dependencies(tst_input_loopback stringsculpt-cli) # realBinaries runs it

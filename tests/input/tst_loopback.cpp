@@ -1,7 +1,8 @@
 // tst_loopback: real UDP on 127.0.0.1 (ephemeral ports). The in-process simulator (the code behind
 // natnet-sim) -> NatNetClient -> NatNetCursorSource -> CursorHub -> a subscriber that must see the
 // scripted circle, for NatNet 2.9, 3.1 and 4.1; hostile datagrams on the wire; the natnet-sim and
-// natnet-listen CLI functions; the real stringsculpt-cli binaries when STRINGSCULPT_BIN_DIR has them.
+// natnet-listen CLI functions; the real stringsculpt-cli binaries when STRINGSCULPT_BIN_DIR has
+// them.
 #include "InputCli.h"
 
 #include <input/CursorHub.h>
@@ -24,8 +25,7 @@ using namespace input;
 namespace {
 
 /// A currently free UDP port on loopback (bound, read, released).
-quint16 freeUdpPort()
-{
+quint16 freeUdpPort() {
     QUdpSocket probe;
     probe.bind(QHostAddress::LocalHost, 0);
     const quint16 port = probe.localPort();
@@ -43,15 +43,13 @@ struct Received {
 class TestLoopback : public QObject {
     Q_OBJECT
 private slots:
-    void simulatorToCursorHub_data()
-    {
+    void simulatorToCursorHub_data() {
         QTest::addColumn<QString>("version");
         QTest::newRow("2.9") << "2.9";
         QTest::newRow("3.1") << "3.1";
         QTest::newRow("4.1") << "4.1";
     }
-    void simulatorToCursorHub()
-    {
+    void simulatorToCursorHub() {
         QFETCH(QString, version);
         NatNetSimulator sim;
         NatNetSimulator::Options options;
@@ -84,9 +82,11 @@ private slots:
         QCOMPARE(optitrack->client().version(), options.version);
         QCOMPARE(optitrack->client().rigidBodyName(1), QStringLiteral("right hand"));
         QCOMPARE(sim.clientCount(), 1);
-        // Scene: a 200 mm circle around (0, 0, 1200), Z up (tracking: 0.2 m around (0, 1.2, 0), Y up).
+        // Scene: a 200 mm circle around (0, 0, 1200), Z up (tracking: 0.2 m around (0, 1.2, 0), Y
+        // up).
         for (const Eigen::Vector3d& p : got.positions) {
-            QVERIFY2(std::abs(std::hypot(p.x(), p.y()) - 200.0) < 0.01, qPrintable(QString::number(std::hypot(p.x(), p.y()))));
+            QVERIFY2(std::abs(std::hypot(p.x(), p.y()) - 200.0) < 0.01,
+                     qPrintable(QString::number(std::hypot(p.x(), p.y()))));
             QVERIFY(std::abs(p.z() - 1200.0) < 0.01);
         }
         // It moves along the circle, one way, at about 90 deg/s.
@@ -100,7 +100,8 @@ private slots:
         QVERIFY2(travelled > 0.05, qPrintable(QString::number(travelled)));
         QCOMPARE(optitrack->client().packetsDropped(), quint64(0));
 
-        // Hostile datagrams on the real socket: counted and dropped, the cursor stays on the circle.
+        // Hostile datagrams on the real socket: counted and dropped, the cursor stays on the
+        // circle.
         const quint64 before = optitrack->client().packetsDropped();
         QByteArray huge = natnet::encodeFrame(options.script.frameAt(0.0, 1), options.version);
         std::memset(huge.data() + 8, 0xff, 8); // counts -> -1
@@ -110,14 +111,14 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT(optitrack->client().packetsDropped() >= before + 3, 5000);
         const size_t n = got.positions.size();
         QTRY_VERIFY_WITH_TIMEOUT(got.positions.size() > n + 5, 5000);
-        QVERIFY(std::abs(std::hypot(got.positions.back().x(), got.positions.back().y()) - 200.0) < 0.01);
+        QVERIFY(std::abs(std::hypot(got.positions.back().x(), got.positions.back().y()) - 200.0) <
+                0.01);
 
         optitrack->client().stop();
         QTRY_COMPARE_WITH_TIMEOUT(sim.clientCount(), 0, 2000); // DISCONNECT forgets the client
     }
 
-    void silentServerMeansNotConnected()
-    {
+    void silentServerMeansNotConnected() {
         QUdpSocket silent; // bound, never answers
         QVERIFY(silent.bind(QHostAddress::LocalHost, 0));
         NatNetClient client;
@@ -132,8 +133,7 @@ private slots:
         QCOMPARE(client.state(), NatNetClient::State::Idle);
     }
 
-    void listenCommand()
-    {
+    void listenCommand() {
         NatNetSimulator sim;
         NatNetSimulator::Options options;
         options.commandPort = 0;
@@ -142,8 +142,10 @@ private slots:
         QVERIFY(sim.start(options));
         QString outText, errText;
         QTextStream out(&outText), err(&errText);
-        const int rc = runNatnetListenCommand({"--server", "127.0.0.1", "--port", QString::number(sim.commandPort()),
-                                               "--frames", "20", "--timeout", "10", "--json"}, out, err);
+        const int rc = runNatnetListenCommand({"--server", "127.0.0.1", "--port",
+                                               QString::number(sim.commandPort()), "--frames", "20",
+                                               "--timeout", "10", "--json"},
+                                              out, err);
         QVERIFY2(rc == 0, qPrintable(errText));
         const QJsonObject o = QJsonDocument::fromJson(outText.trimmed().toUtf8()).object();
         QVERIFY2(o.value("frames").toInt() >= 20, qPrintable(outText));
@@ -156,22 +158,30 @@ private slots:
 
         // Plain text output.
         outText.clear();
-        QCOMPARE(runNatnetListenCommand({"--server", "127.0.0.1", "--port", QString::number(sim.commandPort()),
-                                         "--frames", "3"}, out, err), 0);
+        QCOMPARE(runNatnetListenCommand({"--server", "127.0.0.1", "--port",
+                                         QString::number(sim.commandPort()), "--frames", "3"},
+                                        out, err),
+                 0);
         QVERIFY(outText.contains("NatNet 3.1"));
         QVERIFY(outText.contains("'right hand'"));
     }
 
-    void listenCommandFailures()
-    {
+    void listenCommandFailures() {
         QString outText, errText;
         QTextStream out(&outText), err(&errText);
         QUdpSocket silent;
         QVERIFY(silent.bind(QHostAddress::LocalHost, 0));
-        QCOMPARE(runNatnetListenCommand({"--server", "127.0.0.1", "--port", QString::number(silent.localPort()),
-                                         "--timeout", "0.5", "--json"}, out, err), 1);
+        QCOMPARE(runNatnetListenCommand({"--server", "127.0.0.1", "--port",
+                                         QString::number(silent.localPort()), "--timeout", "0.5",
+                                         "--json"},
+                                        out, err),
+                 1);
         QVERIFY(errText.contains("no NatNet server answered"));
-        QCOMPARE(QJsonDocument::fromJson(outText.trimmed().toUtf8()).object().value("connected").toBool(true), false);
+        QCOMPARE(QJsonDocument::fromJson(outText.trimmed().toUtf8())
+                     .object()
+                     .value("connected")
+                     .toBool(true),
+                 false);
         QCOMPARE(runNatnetListenCommand({}, out, err), 2);
         QCOMPARE(runNatnetListenCommand({"--server", "not-an-ip"}, out, err), 2);
         QCOMPARE(runNatnetListenCommand({"--server", "127.0.0.1", "--frames", "-3"}, out, err), 2);
@@ -179,8 +189,7 @@ private slots:
         QCOMPARE(runNatnetListenCommand({"--server", "127.0.0.1", "--port"}, out, err), 2);
     }
 
-    void simCommand()
-    {
+    void simCommand() {
         QTemporaryDir dir;
         QFile script(dir.filePath("script.json"));
         QVERIFY(script.open(QIODevice::WriteOnly));
@@ -204,8 +213,9 @@ private slots:
             QVERIFY(client.start(o));
             outText.clear();
             errText.clear();
-            rc = runNatnetSimCommand({"--port", QString::number(port), "--rate", "100", "--version", "2.9",
-                                      "--script", script.fileName(), "--duration", "1.5"}, out, err);
+            rc = runNatnetSimCommand({"--port", QString::number(port), "--rate", "100", "--version",
+                                      "2.9", "--script", script.fileName(), "--duration", "1.5"},
+                                     out, err);
         }
         QVERIFY2(rc == 0, qPrintable(errText));
         QVERIFY(outText.contains(QStringLiteral("listening on 127.0.0.1:%1").arg(port)));
@@ -223,42 +233,47 @@ private slots:
         QCOMPARE(runNatnetSimCommand({"extra"}, out, err), 2);
         QUdpSocket taken;
         QVERIFY(taken.bind(QHostAddress::LocalHost, 0));
-        QCOMPARE(runNatnetSimCommand({"--port", QString::number(taken.localPort()), "--duration", "0.1"}, out, err), 1);
+        QCOMPARE(runNatnetSimCommand(
+                     {"--port", QString::number(taken.localPort()), "--duration", "0.1"}, out, err),
+                 1);
     }
 
-    void scriptValidation()
-    {
+    void scriptValidation() {
         QString error;
         QVERIFY(!NatNetSimScript::fromJson("[]", &error));
         QVERIFY(!NatNetSimScript::fromJson(R"({"rigidBodies": []})", &error));
-        QVERIFY(!NatNetSimScript::fromJson(R"({"rigidBodies": [{"circle": {"periodS": 0}}]})", &error));
-        QVERIFY(!NatNetSimScript::fromJson(R"({"rigidBodies": [{"keyframes": [{"t": 0}]}]})", &error));
+        QVERIFY(
+            !NatNetSimScript::fromJson(R"({"rigidBodies": [{"circle": {"periodS": 0}}]})", &error));
+        QVERIFY(
+            !NatNetSimScript::fromJson(R"({"rigidBodies": [{"keyframes": [{"t": 0}]}]})", &error));
         const auto ok = NatNetSimScript::fromJson(R"({"rigidBodies": [{"id": 3, "name": "r",
-            "circle": {"center": [1, 2, 3], "radius": 0.5, "periodS": 2, "plane": "xy"}}]})", &error);
+            "circle": {"center": [1, 2, 3], "radius": 0.5, "periodS": 2, "plane": "xy"}}]})",
+                                                  &error);
         QVERIFY2(ok, qPrintable(error));
         const natnet::RigidBody quarter = ok->rigidBodies[0].poseAt(0.5);
         QVERIFY((quarter.position - Eigen::Vector3f(1, 2.5f, 3)).norm() < 1e-5f);
     }
 
-    void realBinaries()
-    {
+    void realBinaries() {
         const QString bin = qEnvironmentVariable("STRINGSCULPT_BIN_DIR") + "/stringsculpt-cli";
-        if (!QFile::exists(bin))
-            QSKIP("stringsculpt-cli not built in STRINGSCULPT_BIN_DIR");
+        // ctest builds stringsculpt-cli first (add_dependencies): a missing one is a failure.
+        QVERIFY2(QFile::exists(bin), qPrintable(bin + " is not built"));
         QProcess help;
         help.start(bin, {"--help"});
         QVERIFY(help.waitForFinished(10000));
-        if (!help.readAllStandardOutput().contains("natnet-sim"))
-            QSKIP("stringsculpt-cli has no natnet-sim yet (the lead wires it)");
+        QVERIFY2(help.readAllStandardOutput().contains("natnet-sim"),
+                 "stringsculpt-cli --help lists no natnet-sim");
         const quint16 port = freeUdpPort();
         QProcess sim;
-        sim.start(bin, {"natnet-sim", "--port", QString::number(port), "--rate", "100", "--duration", "8"});
+        sim.start(bin, {"natnet-sim", "--port", QString::number(port), "--rate", "100",
+                        "--duration", "8"});
         QVERIFY(sim.waitForStarted(5000));
         QByteArray simOut;
-        QTRY_VERIFY_WITH_TIMEOUT((simOut += sim.readAllStandardOutput()).contains("listening"), 5000);
+        QTRY_VERIFY_WITH_TIMEOUT((simOut += sim.readAllStandardOutput()).contains("listening"),
+                                 5000);
         QProcess listen;
-        listen.start(bin, {"natnet-listen", "--server", "127.0.0.1", "--port", QString::number(port), "--frames", "10",
-                           "--timeout", "5", "--json"});
+        listen.start(bin, {"natnet-listen", "--server", "127.0.0.1", "--port",
+                           QString::number(port), "--frames", "10", "--timeout", "5", "--json"});
         QVERIFY(listen.waitForFinished(10000));
         const QByteArray text = listen.readAllStandardOutput();
         QCOMPARE(listen.exitCode(), 0);

@@ -11,7 +11,7 @@ target_link_libraries(make_examples PRIVATE model physics) # physics: the tenseg
 stringsculpt_warnings(make_examples)
 stringsculpt_sanitizer_runtime(make_examples)
 stringsculpt_add_test(tst_model_examples model SOURCES tst_examples.cpp LIBS model)
-# The CLI's info/validate functions are compiled into the test from app/cli (the lead's CLI links them too).
+# The CLI's info/validate functions are compiled into the test from app/cli (stringsculpt-cli links them too).
 stringsculpt_add_test(tst_model_cli model SOURCES tst_cli.cpp ${PROJECT_SOURCE_DIR}/app/cli/ModelCli.cpp ${PROJECT_SOURCE_DIR}/app/cli/CliArguments.cpp LIBS model)
 target_include_directories(tst_model_cli PRIVATE ${PROJECT_SOURCE_DIR}/app/cli)
 stringsculpt_add_test(tst_model_hook_kind model SOURCES tst_hook_kind.cpp TestDocuments.h LIBS model)
