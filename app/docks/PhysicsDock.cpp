@@ -164,6 +164,8 @@ PhysicsDock::PhysicsDock(EditorSession& session, views::ViewLayout& layout, QWid
 
     auto* histogramChart = new QChart;
     histogramChart->setTitle(tr("Strings by tension / breaking load"));
+    histogramChart->setToolTip(
+        tr("How many strings carry each tenth of their breaking load; 9 is 90 % or more"));
     histogramChart->legend()->hide();
     histogramChart->setMargins(QMargins(2, 2, 2, 2));
     histogram_ = new QBarSet(tr("strings"));
@@ -176,7 +178,7 @@ PhysicsDock::PhysicsDock(EditorSession& session, views::ViewLayout& layout, QWid
     for (int i = 0; i < kHistogramBins; ++i)
         categories->append(QString::number(i)); // one character each: they fit a narrow panel
     categories->setLabelsFont(small);
-    categories->setTitleText(tr("tenths of the breaking load (9: 90 % or more)"));
+    categories->setTitleText(tr("tenths of the breaking load"));
     categories->setTitleFont(small);
     histogramY_ = new QValueAxis(histogramChart);
     histogramY_->setLabelsFont(small);

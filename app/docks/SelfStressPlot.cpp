@@ -66,7 +66,7 @@ SelfStressPlot::SelfStressPlot(model::Document& document, const views::Selection
     grid->addWidget(note_, 2, 0, 1, 2);
 
     chart_ = new QChart;
-    chart_->setTitle(tr("How near a self-stress: σmin / σmax"));
+    chart_->setTitle(tr("How near a self-stress"));
     chart_->legend()->hide();
     series_ = new QLineSeries(chart_);
     tolerance_ = new QLineSeries(chart_);
