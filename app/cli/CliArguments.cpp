@@ -1,6 +1,8 @@
 // One FILE plus flags and valued options (see CliArguments.h).
 #include "CliArguments.h"
 
+#include <model/Document.h>
+
 namespace app::cli {
 
 bool parseFileArguments(const QStringList& args, const QStringList& flags,
@@ -25,6 +27,15 @@ bool parseFileArguments(const QStringList& args, const QStringList& flags,
         }
     }
     return parsed->file.isEmpty() ? refuse() : true;
+}
+
+bool loadOrReport(model::Document& document, const QString& file, QTextStream& err) {
+    QString error;
+    if (document.load(file, &error))
+        return true;
+    err << file << ": " << error.split('\n').value(0, QStringLiteral("cannot load")) << "\n";
+    err.flush();
+    return false;
 }
 
 } // namespace app::cli

@@ -7,6 +7,10 @@
 #include <QStringList>
 #include <QTextStream>
 
+namespace model {
+class Document;
+}
+
 namespace app::cli {
 
 struct FileArguments {
@@ -21,5 +25,9 @@ struct FileArguments {
 bool parseFileArguments(const QStringList& args, const QStringList& flags,
                         const QStringList& valued, const QString& usage, FileArguments* parsed,
                         QTextStream& err);
+
+/// Loads `file` into `document`; on failure prints "FILE: <first problem>" to err and returns false
+/// (the caller exits with 2, bad input). The one way the subcommands report an unreadable file.
+bool loadOrReport(model::Document& document, const QString& file, QTextStream& err);
 
 } // namespace app::cli

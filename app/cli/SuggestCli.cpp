@@ -69,17 +69,14 @@ int runSuggestCommand(const QStringList& args, QTextStream& out, QTextStream& er
         }
     }
     model::Document document;
-    QString error;
-    if (!document.load(a.file, &error)) {
-        err << a.file << ": " << error.split('\n').value(0, QStringLiteral("cannot load")) << "\n";
-        err.flush();
+    if (!app::cli::loadOrReport(document, a.file, err))
         return kExitUsage;
-    }
 
     const physics::SuggestHooksResult r = physics::suggestHooks(document, options);
     const QString outPath = a.values.value("--out");
     bool written = false;
     if (r.ok) {
+        QString error;
         if (!model::SculptFile::writeFile(outPath, r.data, &error)) {
             err << outPath << ": cannot write: " << error << "\n";
             err.flush();

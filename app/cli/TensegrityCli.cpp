@@ -92,12 +92,8 @@ int runFormFindCommand(const QStringList& args, QTextStream& out, QTextStream& e
         return kExitUsage;
     }
     model::Document document;
-    QString error;
-    if (!document.load(a.file, &error)) {
-        err << a.file << ": " << error.split('\n').value(0, QStringLiteral("cannot load")) << "\n";
-        err.flush();
+    if (!app::cli::loadOrReport(document, a.file, err))
         return kExitUsage;
-    }
     const physics::DocumentFormFind form = physics::findForm(document);
     if (a.flags.contains("--json"))
         out << QJsonDocument(toJson(form)).toJson(QJsonDocument::Compact) << "\n";

@@ -11,6 +11,8 @@
 #include <QRandomGenerator>
 #include <QtTest>
 
+#include "PrismTwist.h"
+
 #include <cmath>
 #include <numbers>
 
@@ -35,26 +37,8 @@ std::unique_ptr<model::Document> documentOf(const PrismResult& prism) {
     return d;
 }
 
-/// The twist of a prism document: the mean angle, about the axis through the centres of the bottom
-/// and top node polygons, from each strut's bottom hole to its top hole.
 double twistOf(const model::Document& d) {
-    std::vector<Eigen::Vector3d> bottom, top;
-    for (const model::Sector& s : d.sectors())
-        (s.name == QLatin1String("Top end") ? top : bottom).push_back(d.anchorPoints(s.id).front());
-    Eigen::Vector3d cb = Eigen::Vector3d::Zero(), ct = Eigen::Vector3d::Zero();
-    for (size_t i = 0; i < bottom.size(); ++i) {
-        cb += bottom[i] / bottom.size();
-        ct += top[i] / top.size();
-    }
-    const Eigen::Vector3d axis = (ct - cb).normalized();
-    double sum = 0.0;
-    for (size_t i = 0; i < bottom.size(); ++i) {
-        Eigen::Vector3d b = bottom[i] - cb, t = top[i] - ct;
-        b -= axis * axis.dot(b);
-        t -= axis * axis.dot(t);
-        sum += std::atan2(axis.dot(b.cross(t)), b.dot(t));
-    }
-    return sum / bottom.size() / kDeg;
+    return testsupport::prismTwistDeg(d);
 }
 
 StaticAnalysis staticsOf(const model::Document& d) {
