@@ -1,19 +1,34 @@
-# app: the application library (main window, actions, command line) and two thin executables.
+# app: the application library (main window, actions) and two thin executables.
 # Tests link the library, so they exercise the real code.
+# The command line lives in its own libraries (app/cli/CMakeLists.txt): stringsculpt_cli (headless:
+# no Widgets, no VTK) and stringsculpt_cli_views (render, buildsheet; the build sheet writer and the
+# mesh import the editor's dialogs share).
+add_subdirectory(cli)
 add_library(stringsculpt_app STATIC
   include/app/MainWindow.h
   include/app/EditorSession.h
   src/EditorSession.cpp
+  src/DeviceServices.h
+  src/DeviceServices.cpp
+  src/Edits.h
+  src/Edits.cpp
+  src/StartPanel.h
+  src/StartPanel.cpp
+  actions/FileActions.h
+  actions/FileActions.cpp
+  actions/EditActions.h
+  actions/EditActions.cpp
+  actions/ViewActions.h
+  actions/ViewActions.cpp
+  actions/HelpActions.h
+  actions/HelpActions.cpp
+  docks/WheelGuard.h
+  docks/WheelGuard.cpp
   include/app/GuiMain.h
-  include/app/CliMain.h
   include/app/Version.h
   src/MainWindow.cpp
   src/DocumentFiles.h
   src/DocumentFiles.cpp
-  src/BuildSheetWriter.h
-  src/BuildSheetWriter.cpp
-  src/DrillingTemplate.h
-  src/DrillingTemplate.cpp
   src/BuildSheetDialog.h
   src/BuildSheetDialog.cpp
   src/PreferencesDialog.h
@@ -21,14 +36,8 @@ add_library(stringsculpt_app STATIC
   src/Docks.h
   src/Docks.cpp
   src/ExportImageDialog.h
-  src/MeshImport.h
-  src/MeshImport.cpp
   src/ImportMeshDialog.h
   src/ImportMeshDialog.cpp
-  cli/ImportCli.h
-  cli/CliArguments.h
-  cli/CliArguments.cpp
-  cli/ImportCli.cpp
   src/ExportImageDialog.cpp
   docks/OutlinerDock.h
   docks/OutlinerDock.cpp
@@ -64,23 +73,6 @@ add_library(stringsculpt_app STATIC
   tools/CursorToolDriver.h
   tools/CursorToolDriver.cpp
   src/GuiMain.cpp
-  cli/CliMain.cpp
-  cli/RenderCommand.h
-  cli/RenderCommand.cpp
-  cli/ModelCli.h
-  cli/ModelCli.cpp
-  cli/CheckCli.h
-  cli/CheckCli.cpp
-  cli/SuggestCli.h
-  cli/SuggestCli.cpp
-  cli/TensegrityCli.h
-  cli/TensegrityCli.cpp
-  cli/BuildSheetCli.h
-  cli/BuildSheetCli.cpp
-  cli/InputCli.h
-  cli/InputCli.cpp
-  cli/InterchangeCli.h
-  cli/InterchangeCli.cpp
   src/ExportDialog.h
   src/TensegrityDialog.h
   src/TensegrityDialog.cpp
@@ -91,9 +83,10 @@ add_library(stringsculpt_app STATIC
   src/ExportDialog.cpp
   ${PROJECT_SOURCE_DIR}/resources/resources.qrc
 )
-target_include_directories(stringsculpt_app PUBLIC include PRIVATE cli src actions .)
+target_include_directories(stringsculpt_app PUBLIC include PRIVATE src actions .)
 target_compile_definitions(stringsculpt_app PUBLIC STRINGSCULPT_VERSION="${PROJECT_VERSION}")
-target_link_libraries(stringsculpt_app PUBLIC views physics input interchange Qt6::Widgets Qt6::Charts)
+target_link_libraries(stringsculpt_app PUBLIC stringsculpt_cli_views views physics input interchange
+  Qt6::Widgets Qt6::Charts)
 stringsculpt_warnings(stringsculpt_app)
 
 add_executable(stringsculpt main.cpp)
@@ -102,6 +95,7 @@ stringsculpt_warnings(stringsculpt)
 stringsculpt_sanitizer_runtime(stringsculpt)
 
 add_executable(stringsculpt-cli cli_main.cpp)
-target_link_libraries(stringsculpt-cli PRIVATE stringsculpt_app)
+target_include_directories(stringsculpt-cli PRIVATE include) # app/CliMain.h
+target_link_libraries(stringsculpt-cli PRIVATE stringsculpt_cli_views)
 stringsculpt_warnings(stringsculpt-cli)
 stringsculpt_sanitizer_runtime(stringsculpt-cli)

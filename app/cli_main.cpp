@@ -1,4 +1,5 @@
-// stringsculpt-cli, the headless tool. All of it lives in the app library; see app/cli/CliMain.cpp.
+// stringsculpt-cli, the headless tool. Its commands live in the CLI libraries (app/cli/); see
+// app/cli/CliMain.cpp.
 #include "app/CliMain.h"
 
 int main(int argc, char** argv) {

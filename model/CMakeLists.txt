@@ -13,6 +13,8 @@ add_library(model STATIC
   include/model/BuildSheet.h
   include/model/UndoMacro.h
   include/model/commands/ValueCommand.h
+  include/model/Gesture.h
+  include/model/Euler.h
   include/model/commands/HoopCommands.h
   include/model/commands/ImportMeshPartCommand.h
   include/model/commands/RemoveHoopCommand.h

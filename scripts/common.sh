@@ -10,7 +10,7 @@ PACKAGES=(
   cmake ninja-build g++ pkg-config ccache git clang-format
   qt6-base-dev libqt6opengl6-dev qt6-svg-dev qt6-charts-dev
   libvtk9-dev libeigen3-dev libbullet-dev libhidapi-dev libsuitesparse-dev
-  libassimp-dev assimp-utils
+  libassimp-dev assimp-utils libspnav-dev python3
   xvfb xauth libgl1-mesa-dri fonts-dejavu-core fontconfig
 )
 

@@ -15,6 +15,15 @@ add_library(views STATIC
   src/SceneDecorations.h
   src/SceneDecorations.cpp
   src/DocumentScene.cpp
+  src/Representation.h
+  src/Representation.cpp
+  src/HoopRepresentation.cpp
+  src/StringingRepresentation.cpp
+  src/ShadowRepresentation.cpp
+  src/SectorRepresentation.cpp
+  src/HookRepresentation.cpp
+  src/GizmoRepresentation.cpp
+  src/SelectionRepresentation.cpp
   src/HoopMeshCache.cpp
   src/Selection.cpp
   src/SceneView.cpp

@@ -11,77 +11,67 @@
 
 namespace app::cli {
 
-int runBuildSheetCommand(const QStringList& args, QTextStream& out, QTextStream& err) {
-    auto usage = [&err](const QString& message) {
-        err << "stringsculpt-cli buildsheet: " << message << "\n";
-        return 2;
+const CommandSpec& BuildSheetCommand::spec() const {
+    static const CommandSpec spec{
+        .name = "buildsheet",
+        .summary = "the build sheet for fabrication: holes, cut lengths, threading order (CSV), "
+                   "1:1 drilling templates (SVG, PDF), summary.pdf",
+        .positional = {.name = "FILE", .help = "the .sculpt file"},
+        .options =
+            {
+                {.names = {"out"},
+                 .valueName = "DIR",
+                 .help = "the folder to write (created if missing)",
+                 .required = true},
+                {.names = {"knot-allowance"},
+                 .valueName = "MM",
+                 .help = "added to every cut length for the knots, 0..10000"},
+                {.names = {"with-physics"},
+                 .help = "stretch-correct the cut lengths by the strings' static tensions"},
+                {.names = {"no-views"}, .help = "summary.pdf without the rendered views"},
+            },
+        .details = {"See docs/BUILD_SHEETS.md. The summary's views need an X display; without one "
+                    "the rest is",
+                    "written and a warning printed."},
+        .exitStatus = "0 written, 1 the work failed, 2 bad input or usage (also an --out that "
+                      "cannot be written)",
+        .needsGuiApplication = true,
     };
-    QString file;
-    QString folder;
+    return spec;
+}
+
+ExitCode BuildSheetCommand::run(const Invocation& in) const {
+    const QString& file = in.positional();
+    const QString folder = in.value("out");
     BuildSheetWriteOptions options;
-    for (int i = 0; i < args.size(); ++i) {
-        const QString& arg = args[i];
-        if (arg == QLatin1String("--out")) {
-            if (i + 1 >= args.size())
-                return usage(QStringLiteral("--out needs a folder"));
-            folder = args[++i];
-        } else if (arg == QLatin1String("--knot-allowance")) {
-            if (i + 1 >= args.size())
-                return usage(QStringLiteral("--knot-allowance needs a length in mm"));
-            bool ok = false;
-            const double v = args[++i].toDouble(&ok);
-            if (!ok || !std::isfinite(v) || v < 0.0 || v > 10000.0)
-                return usage(
-                    QStringLiteral("--knot-allowance '%1' is not a length in mm (0..10000)")
-                        .arg(args[i]));
-            options.knotAllowanceMm = v;
-        } else if (arg == QLatin1String("--with-physics")) {
-            options.withPhysics = true;
-        } else if (arg == QLatin1String("--no-views")) {
-            options.renderViews = false;
-        } else if (arg.startsWith(QLatin1String("--"))) {
-            return usage(QStringLiteral("unknown option '%1'").arg(arg));
-        } else if (file.isEmpty()) {
-            file = arg;
-        } else {
-            return usage(QStringLiteral("only one FILE at a time"));
-        }
+    options.withPhysics = in.isSet("with-physics");
+    options.renderViews = !in.isSet("no-views");
+    if (in.isSet("knot-allowance")) {
+        bool ok = false;
+        const QString text = in.value("knot-allowance");
+        const double v = text.toDouble(&ok);
+        if (!ok || !std::isfinite(v) || v < 0.0 || v > 10000.0)
+            return in.fail(
+                ExitCode::Usage,
+                QStringLiteral("--knot-allowance '%1' is not a length in mm (0..10000)").arg(text));
+        options.knotAllowanceMm = v;
     }
-    if (file.isEmpty())
-        return usage(
-            QStringLiteral("a FILE is required: buildsheet FILE --out DIR [--knot-allowance MM] "
-                           "[--with-physics] [--no-views]"));
-    if (folder.isEmpty())
-        return usage(QStringLiteral("--out DIR is required"));
-    const QFileInfo info(file);
-    if (!info.exists())
-        return usage(QStringLiteral("cannot open '%1': no such file").arg(file));
-    if (!info.isReadable() || info.isDir())
-        return usage(QStringLiteral("cannot open '%1': not a readable file").arg(file));
     model::Document document;
-    QString problems;
-    if (!document.load(file, &problems)) {
-        const QStringList lines = problems.split(QLatin1Char('\n'), Qt::SkipEmptyParts);
-        return usage(QStringLiteral("cannot open '%1': %2%3")
-                         .arg(file, lines.value(0),
-                              lines.size() > 1
-                                  ? QStringLiteral(" (and %1 more; see stringsculpt-cli validate)")
-                                        .arg(lines.size() - 1)
-                                  : QString()));
-    }
+    if (!loadOrReport(document, file, in.err()))
+        return ExitCode::BadInput;
+    const QFileInfo info(file);
     options.sourceName = info.fileName();
     BuildSheetWriteResult result;
-    if (!writeBuildSheet(document, folder, options, &result)) {
-        err << "stringsculpt-cli buildsheet: " << result.error << "\n";
-        return result.inputError ? 2 : 1;
-    }
+    if (!writeBuildSheet(document, folder, options, &result))
+        return in.fail(result.inputError ? ExitCode::BadInput : ExitCode::Failed, result.error);
     for (const QString& w : result.warnings)
-        err << "stringsculpt-cli buildsheet: warning: " << w << "\n";
-    out << "wrote " << result.files.size() << " files to " << folder << " ("
-        << result.sheet.hoops.size() << " hoops, " << result.holes << " holes, " << result.strings
-        << " strings, knot allowance " << QString::number(result.sheet.knotAllowanceMm, 'f', 1)
-        << " mm" << (result.sheet.withTensions ? ", stretch-corrected" : "") << ")\n";
-    return 0;
+        in.warn(w);
+    in.out() << "wrote " << result.files.size() << " files to " << folder << " ("
+             << result.sheet.hoops.size() << " hoops, " << result.holes << " holes, "
+             << result.strings << " strings, knot allowance "
+             << QString::number(result.sheet.knotAllowanceMm, 'f', 1) << " mm"
+             << (result.sheet.withTensions ? ", stretch-corrected" : "") << ")\n";
+    return ExitCode::Ok;
 }
 
 } // namespace app::cli

@@ -1,4 +1,4 @@
-// CheckCli: argument handling and output of `stringsculpt-cli check` (see CheckCli.h).
+// CheckCli: the table, the work and the output of `stringsculpt-cli check` (see CheckCli.h).
 #include "CheckCli.h"
 
 #include <model/Document.h>
@@ -14,12 +14,9 @@
 #include <cmath>
 #include <numbers>
 
-namespace {
+namespace app::cli {
 
-constexpr int kExitStable = 0;
-constexpr int kExitUnstable = 1;
-constexpr int kExitError = 2;
-constexpr const char* kUsage = "stringsculpt-cli check FILE [--json] [--simulate SECONDS]";
+namespace {
 
 QString num(double v, int decimals = 2) {
     return QString::number(v, 'f', decimals);
@@ -386,51 +383,49 @@ void writeText(const physics::DocumentVerdict& v, const physics::Diagnosis& d, b
 
 } // namespace
 
-int runCheckCommand(const QStringList& args, QTextStream& out, QTextStream& err) {
-    QString file;
-    bool json = false;
+const CommandSpec& CheckCommand::spec() const {
+    static const CommandSpec spec{
+        .name = "check",
+        .summary = "does it hang? exit 0 stable, 1 unstable",
+        .positional = {.name = "FILE", .help = "the .sculpt file"},
+        .options =
+            {
+                {.names = {"json"},
+                 .help = "one JSON object (figures, problems, parts_by_distance) instead of text"},
+                {.names = {"simulate"},
+                 .valueName = "SECONDS",
+                 .help = "also settle a Bullet simulation for up to SECONDS, in (0, 3600]; both "
+                         "must pass"},
+            },
+        .details =
+            {"The first line is \"STABLE: <headline>\" or \"UNSTABLE: <headline>\", then the three "
+             "most",
+             "important problems with their cause and suggested fix, the parts by how far each is "
+             "from",
+             "holding, and the figures. An empty scene prints \"Nothing to check: the scene is "
+             "empty\"."},
+        .exitStatus = "0 stable (or an empty scene), 1 unstable, 2 bad input or usage",
+    };
+    return spec;
+}
+
+ExitCode CheckCommand::run(const Invocation& in) const {
+    QTextStream& out = in.out();
+    const QString& file = in.positional();
+    const bool json = in.isSet("json");
+    const bool simulate = in.isSet("simulate");
     double simulateSeconds = 0.0;
-    bool simulate = false;
-    for (int i = 0; i < args.size(); ++i) {
-        const QString& arg = args[i];
-        if (arg == "--json") {
-            json = true;
-        } else if (arg == "--simulate") {
-            bool ok = false;
-            simulateSeconds = i + 1 < args.size() ? args[i + 1].toDouble(&ok) : 0.0;
-            if (!ok || !(simulateSeconds > 0.0) || simulateSeconds > 3600.0) {
-                err << "check: --simulate needs a number of seconds in (0, 3600]\n";
-                err.flush();
-                return kExitError;
-            }
-            simulate = true;
-            ++i;
-        } else if (arg.startsWith("--") || !file.isEmpty()) {
-            err << "usage: " << kUsage << "\n";
-            err.flush();
-            return kExitError;
-        } else {
-            file = arg;
-        }
-    }
-    if (file.isEmpty()) {
-        err << "usage: " << kUsage << "\n";
-        err.flush();
-        return kExitError;
+    if (simulate) {
+        bool ok = false;
+        simulateSeconds = in.value("simulate").toDouble(&ok);
+        if (!ok || !(simulateSeconds > 0.0) || simulateSeconds > 3600.0)
+            return in.fail(ExitCode::Usage,
+                           QStringLiteral("--simulate needs a number of seconds in (0, 3600]"));
     }
 
     model::Document document;
-    QString error;
-    if (!document.load(file, &error)) {
-        const QStringList problems = error.split('\n', Qt::SkipEmptyParts);
-        err << file << ": "
-            << (problems.isEmpty() ? QStringLiteral("cannot load") : problems.first());
-        if (problems.size() > 1)
-            err << " (and " << problems.size() - 1 << " more problems)";
-        err << "\n";
-        err.flush();
-        return kExitError;
-    }
+    if (!loadOrReport(document, file, in.err()))
+        return ExitCode::BadInput;
 
     physics::AdapterMap map;
     const physics::Scene scene = physics::sceneFromDocument(document, {}, &map);
@@ -449,8 +444,7 @@ int runCheckCommand(const QStringList& args, QTextStream& out, QTextStream& err)
         } else {
             out << "Nothing to check: the scene is empty\n";
         }
-        out.flush();
-        return kExitStable;
+        return ExitCode::Ok;
     }
 
     physics::DocumentVerdict verdict;
@@ -467,10 +461,10 @@ int runCheckCommand(const QStringList& args, QTextStream& out, QTextStream& err)
     if (!verdict.valid) {
         QStringList problems = verdict.reasons;
         problems.removeAll(QStringLiteral("invalid scene"));
-        err << file << ": cannot analyse: "
-            << (problems.isEmpty() ? QStringLiteral("invalid scene") : problems.join("; ")) << "\n";
-        err.flush();
-        return kExitError;
+        in.err() << file << ": cannot analyse: "
+                 << (problems.isEmpty() ? QStringLiteral("invalid scene") : problems.join("; "))
+                 << "\n";
+        return ExitCode::BadInput;
     }
 
     const physics::Diagnosis diagnosis = physics::diagnose(document, map, scene, verdict);
@@ -484,6 +478,11 @@ int runCheckCommand(const QStringList& args, QTextStream& out, QTextStream& err)
     } else {
         writeText(verdict, diagnosis, simulate, out);
     }
-    out.flush();
-    return verdict.stable ? kExitStable : kExitUnstable;
+    return verdict.stable ? ExitCode::Ok : ExitCode::Unstable;
+}
+
+} // namespace app::cli
+
+int runCheckCommand(const QStringList& args, QTextStream& out, QTextStream& err) {
+    return app::cli::runCommand(app::cli::CheckCommand(), args, out, err);
 }

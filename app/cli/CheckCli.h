@@ -10,7 +10,17 @@
 // physics/DocumentPhysics.h.
 #pragma once
 
-#include <QStringList>
-#include <QTextStream>
+#include "Command.h"
 
+namespace app::cli {
+
+class CheckCommand final : public Command {
+public:
+    const CommandSpec& spec() const override;
+    ExitCode run(const Invocation& in) const override;
+};
+
+} // namespace app::cli
+
+/// The command run as the dispatcher runs it (parse, --help, run); the physics tests call this.
 int runCheckCommand(const QStringList& args, QTextStream& out, QTextStream& err);

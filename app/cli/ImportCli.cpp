@@ -11,114 +11,118 @@
 
 namespace app::cli {
 
-int runImportCommand(const QStringList& args, QTextStream& out, QTextStream& err) {
-    auto usage = [&err](const QString& message) {
-        err << "stringsculpt-cli import: " << message << "\n";
-        return 2;
+const CommandSpec& ImportCommand::spec() const {
+    static const CommandSpec spec{
+        .name = "import",
+        .summary = "a closed mesh file as a rigid part of a sculpture (mass from its volume)",
+        .positional = {.name = "MESH", .help = "the mesh file (obj, stl, ply, glb, 3ds, x3d…)"},
+        .options =
+            {
+                {.names = {"out"},
+                 .valueName = "FILE.sculpt",
+                 .help = "the sculpture to write",
+                 .required = true},
+                {.names = {"into"},
+                 .valueName = "FILE.sculpt",
+                 .help = "add the part to this sculpture (default: a new one)"},
+                {.names = {"units"},
+                 .valueName = "mm|cm|m|in",
+                 .help = "the mesh file's length unit; default mm"},
+                {.names = {"scale"},
+                 .valueName = "S",
+                 .help = "millimetres per file unit, above 0 (instead of --units)"},
+                {.names = {"name"}, .valueName = "N", .help = "the part's name"},
+                {.names = {"colour", "color"}, .valueName = "#RRGGBB", .help = "the part's colour"},
+                {.names = {"density"},
+                 .valueName = "G/CM3",
+                 .help = "material density above 0, at most 100"},
+                {.names = {"at"}, .valueName = "X,Y,Z", .help = "where its centre goes, in mm"},
+                {.names = {"keep-position"},
+                 .help = "keep the file's coordinates (do not centre the part)"},
+            },
+        .exitStatus = "0 written, 1 the save failed, 2 bad input or usage",
+    };
+    return spec;
+}
+
+ExitCode ImportCommand::run(const Invocation& in) const {
+    auto positiveNumber = [&in](const char* name, double high, double* target) {
+        bool ok = false;
+        const double v = in.value(name).toDouble(&ok);
+        if (!ok || !std::isfinite(v) || v <= 0.0 || v > high)
+            return false;
+        *target = v;
+        return true;
     };
     MeshImportRequest request;
-    QString into;
-    QString output;
-    for (int i = 0; i < args.size(); ++i) {
-        const QString& arg = args[i];
-        QString value;
-        auto take = [&](const char*) {
-            if (i + 1 >= args.size())
-                return false;
-            value = args[++i];
-            return true;
-        };
-        auto number = [&](double* target, double low, double high) {
-            bool ok = false;
-            const double v = value.toDouble(&ok);
-            if (!ok || !std::isfinite(v) || v <= low || v > high)
-                return false;
-            *target = v;
-            return true;
-        };
-        if (arg == QLatin1String("--out")) {
-            if (!take("file"))
-                return usage(QStringLiteral("--out needs a .sculpt path"));
-            output = value;
-        } else if (arg == QLatin1String("--into")) {
-            if (!take("file"))
-                return usage(QStringLiteral("--into needs the .sculpt file to add the part to"));
-            into = value;
-        } else if (arg == QLatin1String("--units")) {
-            if (!take("unit"))
-                return usage(QStringLiteral("--units takes mm, cm, m or in"));
-            const auto unit = interchange::lengthUnitFromName(value);
-            if (!unit)
-                return usage(QStringLiteral("--units takes mm, cm, m or in, not '%1'").arg(value));
-            request.read.units = *unit;
-            request.part.sourceUnits = value;
-        } else if (arg == QLatin1String("--scale")) {
-            if (!take("factor") || !number(&request.read.scale, 0.0, 1e6))
-                return usage(
-                    QStringLiteral("--scale needs a positive factor (millimetres per file unit)"));
-        } else if (arg == QLatin1String("--name")) {
-            if (!take("name") || value.trimmed().isEmpty())
-                return usage(QStringLiteral("--name needs a name"));
-            request.part.name = value.trimmed();
-        } else if (arg == QLatin1String("--colour") || arg == QLatin1String("--color")) {
-            if (!take("colour") || !QColor::isValidColorName(value))
-                return usage(QStringLiteral("%1 needs a colour such as #8a9bb0").arg(arg));
-            request.part.colour = QColor::fromString(value);
-        } else if (arg == QLatin1String("--density")) {
-            if (!take("density") || !number(&request.part.densityGPerCm3, 0.0, 100.0))
-                return usage(QStringLiteral("--density needs g/cm³ above 0 and at most 100"));
-        } else if (arg == QLatin1String("--at")) {
-            if (!take("point"))
-                return usage(QStringLiteral("--at needs X,Y,Z in mm"));
-            const QStringList parts = value.split(QLatin1Char(','));
-            model::Vec3 p;
-            bool ok = parts.size() == 3;
-            for (int k = 0; ok && k < 3; ++k) {
-                p[k] = parts[k].trimmed().toDouble(&ok);
-                ok = ok && std::isfinite(p[k]) && std::abs(p[k]) < 1e7;
-            }
-            if (!ok)
-                return usage(QStringLiteral("--at needs X,Y,Z in mm, e.g. 0,0,500"));
-            request.part.position = p;
-        } else if (arg == QLatin1String("--keep-position")) {
-            request.part.centre = false;
-        } else if (arg.startsWith(QLatin1String("--"))) {
-            return usage(QStringLiteral("unknown option '%1'").arg(arg));
-        } else if (request.path.isEmpty()) {
-            request.path = arg;
-        } else {
-            return usage(QStringLiteral("only one mesh file can be imported at a time"));
-        }
+    request.path = in.positional();
+    const QString into = in.value("into");
+    const QString output = in.value("out");
+    if (in.isSet("units")) {
+        const QString value = in.value("units");
+        const auto unit = interchange::lengthUnitFromName(value);
+        if (!unit)
+            return in.fail(ExitCode::Usage,
+                           QStringLiteral("--units takes mm, cm, m or in, not '%1'").arg(value));
+        request.read.units = *unit;
+        request.part.sourceUnits = value;
     }
-    if (request.path.isEmpty())
-        return usage(QStringLiteral("give the mesh file to import"));
-    if (output.isEmpty())
-        return usage(QStringLiteral("--out FILE.sculpt is required"));
+    if (in.isSet("scale") && !positiveNumber("scale", 1e6, &request.read.scale))
+        return in.fail(
+            ExitCode::Usage,
+            QStringLiteral("--scale needs a positive factor (millimetres per file unit)"));
+    if (in.isSet("name")) {
+        if (in.value("name").trimmed().isEmpty())
+            return in.fail(ExitCode::Usage, QStringLiteral("--name needs a name"));
+        request.part.name = in.value("name").trimmed();
+    }
+    if (in.isSet("colour")) {
+        if (!QColor::isValidColorName(in.value("colour")))
+            return in.fail(ExitCode::Usage,
+                           QStringLiteral("--colour needs a colour such as #8a9bb0, not '%1'")
+                               .arg(in.value("colour")));
+        request.part.colour = QColor::fromString(in.value("colour"));
+    }
+    if (in.isSet("density") && !positiveNumber("density", 100.0, &request.part.densityGPerCm3))
+        return in.fail(ExitCode::Usage,
+                       QStringLiteral("--density needs g/cm³ above 0 and at most 100"));
+    if (in.isSet("at")) {
+        const QStringList parts = in.value("at").split(QLatin1Char(','));
+        model::Vec3 p;
+        bool ok = parts.size() == 3;
+        for (int k = 0; ok && k < 3; ++k) {
+            p[k] = parts[k].trimmed().toDouble(&ok);
+            ok = ok && std::isfinite(p[k]) && std::abs(p[k]) < 1e7;
+        }
+        if (!ok)
+            return in.fail(ExitCode::Usage, QStringLiteral("--at needs X,Y,Z in mm, e.g. 0,0,500"));
+        request.part.position = p;
+    }
+    if (in.isSet("keep-position"))
+        request.part.centre = false;
     if (!output.endsWith(QLatin1String(".sculpt"), Qt::CaseInsensitive))
-        return usage(QStringLiteral("--out '%1' must end in .sculpt").arg(output));
+        return in.fail(ExitCode::Usage,
+                       QStringLiteral("--out '%1' must end in .sculpt").arg(output));
 
     model::Document document;
     QString error;
-    if (!into.isEmpty() && !document.load(into, &error))
-        return usage(QStringLiteral("cannot open '%1': %2")
-                         .arg(into, error.section(QLatin1Char('\n'), 0, 0)));
+    if (!into.isEmpty() && !loadOrReport(document, into, in.err()))
+        return ExitCode::BadInput;
     MeshImportOutcome outcome;
     if (!importMeshPart(document, request, &outcome, &error))
-        return usage(error);
-    if (!document.save(output, &error)) {
-        err << "stringsculpt-cli import: cannot save '" << output
-            << "': " << error.section(QLatin1Char('\n'), 0, 0) << "\n";
-        return 1;
-    }
+        return in.fail(ExitCode::BadInput, error);
+    if (!document.save(output, &error))
+        return in.fail(ExitCode::Failed, QStringLiteral("cannot save '%1': %2")
+                                             .arg(output, error.section(QLatin1Char('\n'), 0, 0)));
     for (const QString& warning : outcome.warnings)
-        err << "stringsculpt-cli import: warning: " << warning << "\n";
+        in.warn(warning);
     const model::Hoop* hoop = document.hoop(outcome.hoop);
-    out << "imported " << QFileInfo(request.path).fileName() << " as '"
-        << (hoop ? hoop->name : QString()) << "': " << outcome.triangles << " triangles, "
-        << QString::number(outcome.volumeMm3 / 1000.0, 'f', 2) << " cm³, "
-        << QString::number(outcome.massG, 'f', 1) << " g; wrote " << output << " ("
-        << document.hoops().size() << " parts)\n";
-    return 0;
+    in.out() << "imported " << QFileInfo(request.path).fileName() << " as '"
+             << (hoop ? hoop->name : QString()) << "': " << outcome.triangles << " triangles, "
+             << QString::number(outcome.volumeMm3 / 1000.0, 'f', 2) << " cm³, "
+             << QString::number(outcome.massG, 'f', 1) << " g; wrote " << output << " ("
+             << document.hoops().size() << " parts)\n";
+    return ExitCode::Ok;
 }
 
 } // namespace app::cli

@@ -1,4 +1,4 @@
-// InputCli: argument parsing and output of natnet-sim / natnet-listen (see InputCli.h).
+// InputCli: the option tables and the work of natnet-sim / natnet-listen (see InputCli.h).
 #include "InputCli.h"
 
 #include <input/NatNetClient.h>
@@ -17,6 +17,8 @@
 #include <cmath>
 #include <csignal>
 
+namespace app::cli {
+
 namespace {
 
 std::atomic<int> g_stopSignal{0};
@@ -25,97 +27,127 @@ extern "C" void onStopSignal(int sig) {
     g_stopSignal.store(sig);
 }
 
-/// Parses `--name value` pairs and bare flags; returns false with a message on bad usage.
-struct Args {
-    QMap<QString, QString> values;
-    QStringList flags;
-    bool parse(const QStringList& args, const QStringList& valued, const QStringList& bare,
-               QString& error) {
-        for (int i = 0; i < args.size(); ++i) {
-            const QString& a = args[i];
-            if (bare.contains(a)) {
-                flags.append(a);
-            } else if (valued.contains(a)) {
-                if (i + 1 >= args.size()) {
-                    error = QStringLiteral("%1 needs a value").arg(a);
-                    return false;
-                }
-                values.insert(a, args[++i]);
-            } else {
-                error = QStringLiteral("unknown argument '%1'").arg(a);
-                return false;
-            }
-        }
-        return true;
-    }
-    bool number(const QString& name, double lo, double hi, double& out, QString& error) const {
-        if (!values.contains(name))
-            return true;
-        bool ok = false;
-        const double v = values.value(name).toDouble(&ok);
-        if (!ok || !std::isfinite(v) || v < lo || v > hi) {
-            error = QStringLiteral("%1 must be a number in [%2, %3]").arg(name).arg(lo).arg(hi);
-            return false;
-        }
-        out = v;
-        return true;
-    }
-};
-
-int usage(QTextStream& err, const QString& command, const QString& why, const char* synopsis) {
-    err << command << ": " << why << "\nusage: stringsculpt-cli " << synopsis << "\n";
-    err.flush();
-    return 2;
-}
-
-const char* kSimSynopsis =
-    "natnet-sim [--port P] [--rate HZ] [--version X.Y] [--script FILE] [--duration S]";
-const char* kListenSynopsis =
-    "natnet-listen --server ADDR [--port P] [--frames N] [--timeout S] [--json]";
-
 QJsonArray array(const Eigen::Vector3f& v) {
     return QJsonArray{double(v.x()), double(v.y()), double(v.z())};
 }
 
+/// "GROUP" or "GROUP:PORT" (an IPv4 multicast address, port 1..65535; `port` keeps its default
+/// when none is given). False with `why` otherwise.
+bool parseGroup(const QString& text, QHostAddress* group, quint16* port, QString* why) {
+    const qsizetype colon = text.indexOf(QLatin1Char(':'));
+    const QHostAddress address(colon < 0 ? text : text.left(colon));
+    if (address.protocol() != QAbstractSocket::IPv4Protocol || !address.isMulticast()) {
+        *why = QStringLiteral("--group needs an IPv4 multicast group (224.0.0.0 to "
+                              "239.255.255.255), optionally :PORT, not '%1'")
+                   .arg(text);
+        return false;
+    }
+    if (colon >= 0) {
+        bool ok = false;
+        const uint p = text.mid(colon + 1).toUInt(&ok);
+        if (!ok || p < 1 || p > 65535) {
+            *why = QStringLiteral("--group: the port must be 1..65535, not '%1'")
+                       .arg(text.mid(colon + 1));
+            return false;
+        }
+        *port = quint16(p);
+    }
+    *group = address;
+    return true;
+}
+
+QString versionRange() {
+    return QStringLiteral("2.0 to %1").arg(input::natnet::Version::newestKnown().toString());
+}
+
 } // namespace
 
-int runNatnetSimCommand(const QStringList& rawArgs, QTextStream& out, QTextStream& err) {
-    const QString cmd = QStringLiteral("natnet-sim");
-    Args args;
-    QString error;
-    if (!args.parse(rawArgs, {"--port", "--rate", "--version", "--script", "--duration"}, {},
-                    error))
-        return usage(err, cmd, error, kSimSynopsis);
-    double port = 1510, rate = 120, duration = 60;
-    if (!args.number("--port", 0, 65534, port, error) ||
-        !args.number("--rate", 1, 10000, rate, error) ||
-        !args.number("--duration", 0, 86400, duration, error) || std::floor(port) != port)
-        return usage(err, cmd,
-                     error.isEmpty() ? QStringLiteral("--port must be an integer") : error,
-                     kSimSynopsis);
+const CommandSpec& NatnetSimCommand::spec() const {
+    static const CommandSpec spec{
+        .name = "natnet-sim",
+        .summary =
+            "an OptiTrack NatNet server on loopback (127.0.0.1) sending scripted rigid bodies",
+        .options =
+            {
+                {.names = {"port"},
+                 .valueName = "P",
+                 .help = "command port 0..65534 (0: any free one; data on P + 1); default 1510"},
+                {.names = {"rate"},
+                 .valueName = "HZ",
+                 .help = "frames per second 1..10000; "
+                         "default 120"},
+                {.names = {"version"},
+                 .valueName = "X.Y",
+                 .help = "the newest NatNet version to stream, 2.0 to 4.2 (a client asking for an "
+                         "older one in CONNECT gets that); default 4.1"},
+                {.names = {"multicast"},
+                 .help = "stream frames to a multicast group as Motive does by default (default "
+                         "group 239.255.42.99:1511), not to each client"},
+                {.names = {"group"},
+                 .valueName = "GROUP[:PORT]",
+                 .help = "the multicast group and data port to stream to (implies --multicast)"},
+                {.names = {"script"},
+                 .valueName = "FILE",
+                 .help = "JSON script of the rigid bodies (keyframes, circles; docs/INPUT.md)"},
+                {.names = {"duration"},
+                 .valueName = "S",
+                 .help = "seconds to run 0..86400 (SIGINT/SIGTERM stop it sooner); default 60"},
+            },
+        .details =
+            {"Prints \"listening on 127.0.0.1:P\", a line per client that connects and, when "
+             "it stops,",
+             "the frames sent. Multicast frames go out on the loopback interface (with "
+             "IP_MULTICAST_LOOP),",
+             "so listeners on this machine receive them."},
+        .exitStatus = "0 ran and stopped, 1 cannot bind the ports, 2 bad input or usage",
+    };
+    return spec;
+}
+
+ExitCode NatnetSimCommand::run(const Invocation& in) const {
+    QTextStream& out = in.out();
+    double rate = 120, duration = 60;
+    int port = 1510;
+    if (!in.integer(QStringLiteral("port"), 0, 65534, &port) ||
+        !in.number(QStringLiteral("rate"), 1, 10000, &rate) ||
+        !in.number(QStringLiteral("duration"), 0, 86400, &duration))
+        return ExitCode::Usage;
     input::NatNetSimulator::Options options;
     options.commandPort = quint16(port);
     options.rateHz = rate;
-    if (args.values.contains("--version")) {
-        options.version = input::natnet::Version::fromString(args.values.value("--version"));
+    if (in.isSet(QStringLiteral("version"))) {
+        options.version = input::natnet::Version::fromString(in.value(QStringLiteral("version")));
         if (!options.version.supported())
-            return usage(err, cmd, QStringLiteral("--version must be 2.x, 3.x or 4.x"),
-                         kSimSynopsis);
+            return in.fail(
+                ExitCode::Usage,
+                QStringLiteral("--version must be %1: %2")
+                    .arg(versionRange(), input::natnet::unsupportedVersionText(options.version)));
     }
-    if (args.values.contains("--script")) {
-        const auto script = input::NatNetSimScript::load(args.values.value("--script"), &error);
+    options.multicast = in.isSet(QStringLiteral("multicast")) || in.isSet(QStringLiteral("group"));
+    if (in.isSet(QStringLiteral("group"))) {
+        QString why;
+        if (!parseGroup(in.value(QStringLiteral("group")), &options.multicastGroup,
+                        &options.multicastPort, &why))
+            return in.fail(ExitCode::Usage, why);
+    }
+    QString error;
+    if (in.isSet(QStringLiteral("script"))) {
+        const auto script =
+            input::NatNetSimScript::load(in.value(QStringLiteral("script")), &error);
         if (!script)
-            return usage(err, cmd, error, kSimSynopsis);
+            return in.fail(ExitCode::BadInput, error);
         options.script = *script;
     }
 
     input::NatNetSimulator sim;
-    if (!sim.start(options, &error)) {
-        err << cmd << ": " << error << "\n";
-        return 1;
-    }
+    if (!sim.start(options, &error))
+        return in.fail(ExitCode::Failed, error);
     out << "natnet-sim: listening on 127.0.0.1:" << sim.commandPort() << " (data port "
-        << sim.dataPort() << "), NatNet " << options.version.toString() << ", " << rate << " Hz, "
+        << sim.dataPort() << "), ";
+    if (options.multicast)
+        out << "multicast to " << options.multicastGroup.toString() << ":" << options.multicastPort
+            << ", ";
+    out << "NatNet " << options.version.toString() << ", " << rate << " Hz, "
         << options.script.rigidBodies.size() << " rigid bodies, " << duration << " s\n";
     out.flush();
 
@@ -142,37 +174,97 @@ int runNatnetSimCommand(const QStringList& rawArgs, QTextStream& out, QTextStrea
         << " s, frames_sent=" << sim.framesSent() << " clients=" << sim.clientCount() << "\n";
     out.flush();
     sim.stop();
-    return 0;
+    return ExitCode::Ok;
 }
 
-int runNatnetListenCommand(const QStringList& rawArgs, QTextStream& out, QTextStream& err) {
-    const QString cmd = QStringLiteral("natnet-listen");
-    Args args;
-    QString error;
-    if (!args.parse(rawArgs, {"--server", "--port", "--frames", "--timeout"}, {"--json"}, error))
-        return usage(err, cmd, error, kListenSynopsis);
-    if (!args.values.contains("--server"))
-        return usage(err, cmd, QStringLiteral("--server ADDR is required"), kListenSynopsis);
-    const QHostAddress server(args.values.value("--server") == QLatin1String("localhost")
-                                  ? QStringLiteral("127.0.0.1")
-                                  : args.values.value("--server"));
+const CommandSpec& NatnetListenCommand::spec() const {
+    static const CommandSpec spec{
+        .name = "natnet-listen",
+        .summary = "a diagnostic NatNet client: connects, prints the rigid bodies of N frames",
+        .options =
+            {
+                {.names = {"server"},
+                 .valueName = "ADDR",
+                 .help = "the server's IP address (or localhost)",
+                 .required = true},
+                {.names = {"port"},
+                 .valueName = "P",
+                 .help = "the server's command port 1..65535; default 1510"},
+                {.names = {"frames"},
+                 .valueName = "N",
+                 .help = "frames to receive 0..10000000 (0: stop once connected); default 10"},
+                {.names = {"timeout"},
+                 .valueName = "S",
+                 .help = "seconds to wait for them 0.1..3600; default 5"},
+                {.names = {"mode"},
+                 .valueName = "auto|multicast|unicast",
+                 .help = "how frames arrive: as the server says (joins the multicast group it "
+                         "announces), from the multicast group, or unicast only; default auto"},
+                {.names = {"interface"},
+                 .valueName = "ADDR",
+                 .help = "the local IPv4 address of the interface to join the group on (default: "
+                         "loopback for a loopback server, else as routed)"},
+                {.names = {"group"},
+                 .valueName = "GROUP[:PORT]",
+                 .help = "the group for servers that announce none (NatNet < 3.0) in multicast "
+                         "mode; default 239.255.42.99:1511"},
+                {.names = {"json"},
+                 .help = "one JSON summary (per rigid body: frames, last pose, tracking) instead "
+                         "of a line per body and frame"},
+            },
+        .details = {"Several listeners can run on one machine: the multicast data socket shares "
+                    "its port."},
+        .exitStatus = "0 received N frames, 1 no server answered or too few frames, 2 bad input "
+                      "or usage",
+    };
+    return spec;
+}
+
+ExitCode NatnetListenCommand::run(const Invocation& in) const {
+    QTextStream& out = in.out();
+    const QString given = in.value(QStringLiteral("server"));
+    const QHostAddress server(given == QLatin1String("localhost") ? QStringLiteral("127.0.0.1")
+                                                                  : given);
     if (server.isNull())
-        return usage(err, cmd, QStringLiteral("--server must be an IP address"), kListenSynopsis);
-    double port = 1510, frames = 10, timeout = 5;
-    if (!args.number("--port", 1, 65535, port, error) ||
-        !args.number("--frames", 0, 1e7, frames, error) ||
-        !args.number("--timeout", 0.1, 3600, timeout, error))
-        return usage(err, cmd, error, kListenSynopsis);
-    const bool json = args.flags.contains("--json");
+        return in.fail(ExitCode::Usage,
+                       QStringLiteral("--server must be an IP address, not '%1'").arg(given));
+    int port = 1510, frames = 10;
+    double timeout = 5;
+    if (!in.integer(QStringLiteral("port"), 1, 65535, &port) ||
+        !in.integer(QStringLiteral("frames"), 0, 10000000, &frames) ||
+        !in.number(QStringLiteral("timeout"), 0.1, 3600, &timeout))
+        return ExitCode::Usage;
+    const bool json = in.isSet(QStringLiteral("json"));
 
     input::NatNetClient client;
     input::NatNetClient::Options options;
     options.server = server;
     options.commandPort = quint16(port);
-    if (!client.start(options)) {
-        err << cmd << ": " << client.errorString() << "\n";
-        return 1;
+    if (in.isSet(QStringLiteral("mode"))) {
+        const auto mode =
+            input::NatNetClient::streamModeFromString(in.value(QStringLiteral("mode")));
+        if (!mode)
+            return in.fail(ExitCode::Usage,
+                           QStringLiteral("--mode must be auto, multicast or unicast, not '%1'")
+                               .arg(in.value(QStringLiteral("mode"))));
+        options.mode = *mode;
     }
+    if (in.isSet(QStringLiteral("interface"))) {
+        const QHostAddress local(in.value(QStringLiteral("interface")));
+        if (local.protocol() != QAbstractSocket::IPv4Protocol)
+            return in.fail(ExitCode::Usage,
+                           QStringLiteral("--interface must be a local IPv4 address, not '%1'")
+                               .arg(in.value(QStringLiteral("interface"))));
+        options.interfaceAddress = local;
+    }
+    if (in.isSet(QStringLiteral("group"))) {
+        QString why;
+        if (!parseGroup(in.value(QStringLiteral("group")), &options.multicastGroup,
+                        &options.multicastDataPort, &why))
+            return in.fail(ExitCode::Usage, why);
+    }
+    if (!client.start(options))
+        return in.fail(ExitCode::Failed, client.errorString());
     struct Seen {
         Eigen::Vector3f position = Eigen::Vector3f::Zero();
         Eigen::Quaternionf orientation = Eigen::Quaternionf::Identity();
@@ -185,10 +277,14 @@ int runNatnetListenCommand(const QStringList& rawArgs, QTextStream& out, QTextSt
     const quint64 wanted = quint64(frames);
     QObject::connect(&client, &input::NatNetClient::connected, &loop,
                      [&](const input::natnet::ServerDescription& s) {
-                         if (!json)
+                         if (!json) {
                              out << "server: " << s.appName << ", NatNet "
-                                 << s.natnetVersion.toString() << ", data port " << s.dataPort
-                                 << "\n";
+                                 << s.natnetVersion.toString() << ", data port " << s.dataPort;
+                             if (client.isReceivingMulticast())
+                                 out << ", multicast " << client.multicastGroup().toString() << ":"
+                                     << client.multicastPort();
+                             out << "\n";
+                         }
                          if (wanted == 0)
                              loop.quit();
                      });
@@ -213,6 +309,11 @@ int runNatnetListenCommand(const QStringList& rawArgs, QTextStream& out, QTextSt
 
     const bool connected = client.state() == input::NatNetClient::State::Connected;
     const bool enough = connected && client.framesDecoded() >= wanted;
+    const QString multicastText = client.isReceivingMulticast()
+                                      ? QStringLiteral("%1:%2")
+                                            .arg(client.multicastGroup().toString())
+                                            .arg(client.multicastPort())
+                                      : QString();
     if (json) {
         QJsonArray bodies;
         for (auto it = seen.cbegin(); it != seen.cend(); ++it) {
@@ -233,6 +334,10 @@ int runNatnetListenCommand(const QStringList& rawArgs, QTextStream& out, QTextSt
             {"dropped", double(client.packetsDropped())},
             {"last_drop_reason",
              QString::fromLatin1(input::natnet::toString(client.lastDropReason()))},
+            {"rigid_bodies_dropped", double(client.rigidBodiesDropped())},
+            {"mode", input::NatNetClient::toString(options.mode)},
+            {"multicast", multicastText},
+            {"error", client.errorString()},
             {"rigid_bodies", bodies}};
         out << QJsonDocument(summary).toJson(QJsonDocument::Compact) << "\n";
     } else {
@@ -241,15 +346,37 @@ int runNatnetListenCommand(const QStringList& rawArgs, QTextStream& out, QTextSt
     }
     out.flush();
     client.stop();
-    if (!connected) {
-        err << cmd << ": no NatNet server answered at " << server.toString() << ":" << quint16(port)
-            << "\n";
-        return 1;
-    }
-    if (!enough) {
-        err << cmd << ": only " << client.framesDecoded() << " of " << wanted << " frames within "
-            << timeout << " s\n";
-        return 1;
-    }
-    return 0;
+    if (!connected && client.versionRefused())
+        return in.fail(ExitCode::Failed, QStringLiteral("the server at %1:%2 answered: %3")
+                                             .arg(server.toString())
+                                             .arg(port)
+                                             .arg(client.errorString()));
+    if (!connected)
+        return in.fail(
+            ExitCode::Failed,
+            QStringLiteral("no NatNet server answered at %1:%2").arg(server.toString()).arg(port));
+    if (!enough)
+        return in.fail(ExitCode::Failed,
+                       QStringLiteral("only %1 of %2 frames within %3 s%4")
+                           .arg(client.framesDecoded())
+                           .arg(wanted)
+                           .arg(timeout)
+                           .arg(client.errorString().isEmpty()
+                                    ? QStringLiteral(" (mode %1%2)")
+                                          .arg(input::NatNetClient::toString(options.mode),
+                                               multicastText.isEmpty()
+                                                   ? QString()
+                                                   : QStringLiteral(", group ") + multicastText)
+                                    : QStringLiteral(" (") + client.errorString() + ")"));
+    return ExitCode::Ok;
+}
+
+} // namespace app::cli
+
+int runNatnetSimCommand(const QStringList& args, QTextStream& out, QTextStream& err) {
+    return app::cli::runCommand(app::cli::NatnetSimCommand(), args, out, err);
+}
+
+int runNatnetListenCommand(const QStringList& args, QTextStream& out, QTextStream& err) {
+    return app::cli::runCommand(app::cli::NatnetListenCommand(), args, out, err);
 }

@@ -1,7 +1,6 @@
-// InterchangeCli: argument handling and output of `export` and `meshinfo` (see InterchangeCli.h).
+// InterchangeCli: the tables, the work and the output of `export` and `meshinfo` (see
+// InterchangeCli.h).
 #include "InterchangeCli.h"
-
-#include "CliArguments.h"
 
 #include <interchange/Export.h>
 #include <interchange/MeshReader.h>
@@ -10,104 +9,111 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
-namespace {
+namespace app::cli {
 
-constexpr int kExitFailed = 1;
-constexpr int kExitInvalid = 2;
+const CommandSpec& ExportCommand::spec() const {
+    static const CommandSpec spec{
+        .name = "export",
+        .summary = "mesh file of the sculpture (millimetres, glb in metres)",
+        .positional = {.name = "FILE", .help = "the .sculpt file"},
+        .options =
+            {
+                {.names = {"out"},
+                 .valueName = "PATH",
+                 .help = "the mesh file to write",
+                 .required = true},
+                {.names = {"format"},
+                 .valueName = interchange::formatNameList().replace(QLatin1String(", "), "|"),
+                 .help = "file format; default: from --out's extension"},
+                {.names = {"strings"},
+                 .valueName = "tubes|lines|none",
+                 .help = "strings as thin tubes (default), lines or left out"},
+                {.names = {"scale"},
+                 .valueName = "S",
+                 .help = "file units per millimetre (default 1, glb 0.001)"},
+            },
+        .details = {"Each hoop is a mesh in its colour (docs/INTERCHANGE.md)."},
+        .exitStatus = "0 written, 1 writing failed, 2 bad input or usage",
+    };
+    return spec;
+}
 
-const char* kExportUsage = "stringsculpt-cli export FILE --out PATH [--format "
-                           "obj|stl|ply|ply-ascii|glb|3ds|x3d] [--strings tubes|lines|none] "
-                           "[--scale S]";
-const char* kMeshInfoUsage = "stringsculpt-cli meshinfo FILE [--units mm|cm|m|in]";
-
-} // namespace
-
-int runExportCommand(const QStringList& args, QTextStream& out, QTextStream& err) {
-    app::cli::FileArguments parsed;
-    if (!app::cli::parseFileArguments(args, {}, {"--out", "--format", "--strings", "--scale"},
-                                      kExportUsage, &parsed, err))
-        return kExitInvalid;
-    const QString& file = parsed.file;
-    const QMap<QString, QString>& values = parsed.values;
-    if (!values.contains("--out")) {
-        err << "usage: " << kExportUsage << "\n";
-        return kExitInvalid;
-    }
-    const QString outPath = values.value("--out");
+ExitCode ExportCommand::run(const Invocation& in) const {
+    const QString& file = in.positional();
+    const QString outPath = in.value("out");
     interchange::ExportOptions options;
-    if (values.contains("--format")) {
-        options.format = interchange::formatFromName(values.value("--format"));
-        if (!options.format) {
-            err << "stringsculpt-cli export: unknown format '" << values.value("--format")
-                << "' (one of " << interchange::formatNameList() << ")\n";
-            return kExitInvalid;
-        }
+    if (in.isSet("format")) {
+        options.format = interchange::formatFromName(in.value("format"));
+        if (!options.format)
+            return in.fail(ExitCode::Usage,
+                           QStringLiteral("unknown format '%1' (one of %2)")
+                               .arg(in.value("format"), interchange::formatNameList()));
     }
-    if (values.contains("--strings")) {
-        const QString s = values.value("--strings").toLower();
+    if (in.isSet("strings")) {
+        const QString s = in.value("strings").toLower();
         if (s == "tubes")
             options.strings = interchange::StringsAs::Tubes;
         else if (s == "lines")
             options.strings = interchange::StringsAs::Lines;
         else if (s == "none")
             options.strings = interchange::StringsAs::None;
-        else {
-            err << "stringsculpt-cli export: --strings takes tubes, lines or none, not '"
-                << values.value("--strings") << "'\n";
-            return kExitInvalid;
-        }
+        else
+            return in.fail(ExitCode::Usage,
+                           QStringLiteral("--strings takes tubes, lines or none, not '%1'")
+                               .arg(in.value("strings")));
     }
-    if (values.contains("--scale")) {
+    if (in.isSet("scale")) {
         bool ok = false;
-        options.scale = values.value("--scale").toDouble(&ok);
-        if (!ok || !std::isfinite(options.scale) || options.scale <= 0.0) {
-            err << "stringsculpt-cli export: --scale takes a positive number, not '"
-                << values.value("--scale") << "'\n";
-            return kExitInvalid;
-        }
+        options.scale = in.value("scale").toDouble(&ok);
+        if (!ok || !std::isfinite(options.scale) || options.scale <= 0.0)
+            return in.fail(
+                ExitCode::Usage,
+                QStringLiteral("--scale takes a positive number, not '%1'").arg(in.value("scale")));
     }
     QString error;
-    if (!interchange::resolveExport(options, outPath, &error)) {
-        err << "stringsculpt-cli export: " << error << "\n";
-        return kExitInvalid;
-    }
+    if (!interchange::resolveExport(options, outPath, &error))
+        return in.fail(ExitCode::Usage, error);
     model::Document document;
-    if (!document.load(file, &error)) {
-        err << file << ": " << error.section('\n', 0, 0) << "\n";
-        return kExitInvalid;
-    }
-    if (!interchange::exportDocument(document, options, outPath, &error)) {
-        err << "stringsculpt-cli export: " << error << "\n";
-        return kExitFailed;
-    }
-    out << "wrote " << outPath << "\n";
-    out.flush();
-    return 0;
+    if (!loadOrReport(document, file, in.err()))
+        return ExitCode::BadInput;
+    if (!interchange::exportDocument(document, options, outPath, &error))
+        return in.fail(ExitCode::Failed, error);
+    in.out() << "wrote " << outPath << "\n";
+    return ExitCode::Ok;
 }
 
-int runMeshInfoCommand(const QStringList& args, QTextStream& out, QTextStream& err) {
-    app::cli::FileArguments parsed;
-    if (!app::cli::parseFileArguments(args, {}, {"--units"}, kMeshInfoUsage, &parsed, err))
-        return kExitInvalid;
-    const QString& file = parsed.file;
-    const QMap<QString, QString>& values = parsed.values;
+const CommandSpec& MeshInfoCommand::spec() const {
+    static const CommandSpec spec{
+        .name = "meshinfo",
+        .summary = "triangles, closed yes/no, bounds, volume of a mesh file",
+        .positional = {.name = "FILE", .help = "the mesh file (obj, stl, ply, glb, 3ds, x3d…)"},
+        .options = {{.names = {"units"},
+                     .valueName = "mm|cm|m|in",
+                     .help = "the file's length unit; default mm"}},
+        .exitStatus = "0 done (an open mesh is reported, not refused), 2 unreadable or bad usage",
+    };
+    return spec;
+}
+
+ExitCode MeshInfoCommand::run(const Invocation& in) const {
+    QTextStream& out = in.out();
+    const QString& file = in.positional();
     interchange::ReadMeshOptions options;
     options.allowOpen = true; // report, do not refuse
-    if (values.contains("--units")) {
-        const auto unit = interchange::lengthUnitFromName(values.value("--units"));
-        if (!unit) {
-            err << "stringsculpt-cli meshinfo: --units takes mm, cm, m or in, not '"
-                << values.value("--units") << "'\n";
-            return kExitInvalid;
-        }
+    if (in.isSet("units")) {
+        const auto unit = interchange::lengthUnitFromName(in.value("units"));
+        if (!unit)
+            return in.fail(
+                ExitCode::Usage,
+                QStringLiteral("--units takes mm, cm, m or in, not '%1'").arg(in.value("units")));
         options.units = *unit;
     }
     QString error;
     const std::optional<interchange::MeshReadResult> result =
         interchange::readMesh(file, options, &error);
     if (!result) {
-        err << error << "\n";
-        return kExitInvalid;
+        in.err() << error << "\n";
+        return ExitCode::BadInput;
     }
     Eigen::AlignedBox3d box;
     const sweep::TriangleMesh& mesh = result->mesh;
@@ -140,6 +146,15 @@ int runMeshInfoCommand(const QStringList& args, QTextStream& out, QTextStream& e
         out << "volume (mm^3): n/a (not a closed, oriented mesh)\n";
     for (const QString& warning : result->warnings)
         out << "warning: " << warning << "\n";
-    out.flush();
-    return 0;
+    return ExitCode::Ok;
+}
+
+} // namespace app::cli
+
+int runExportCommand(const QStringList& args, QTextStream& out, QTextStream& err) {
+    return app::cli::runCommand(app::cli::ExportCommand(), args, out, err);
+}
+
+int runMeshInfoCommand(const QStringList& args, QTextStream& out, QTextStream& err) {
+    return app::cli::runCommand(app::cli::MeshInfoCommand(), args, out, err);
 }

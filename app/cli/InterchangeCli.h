@@ -6,8 +6,24 @@
 //       -> triangles, closed yes/no, bounds and volume of a mesh file; exit 0, or 2 when unreadable
 #pragma once
 
-#include <QStringList>
-#include <QTextStream>
+#include "Command.h"
 
+namespace app::cli {
+
+class ExportCommand final : public Command {
+public:
+    const CommandSpec& spec() const override;
+    ExitCode run(const Invocation& in) const override;
+};
+
+class MeshInfoCommand final : public Command {
+public:
+    const CommandSpec& spec() const override;
+    ExitCode run(const Invocation& in) const override;
+};
+
+} // namespace app::cli
+
+/// The commands run as the dispatcher runs them (parse, --help, run).
 int runExportCommand(const QStringList& args, QTextStream& out, QTextStream& err);
 int runMeshInfoCommand(const QStringList& args, QTextStream& out, QTextStream& err);

@@ -4,7 +4,6 @@
 #include "model/Document.h"
 #include "views/OffscreenRenderer.h"
 
-#include <QFileInfo>
 #include <QRegularExpression>
 
 #include <algorithm>
@@ -12,19 +11,56 @@
 
 namespace app::cli {
 
-int runRenderCommand(const QStringList& args, QTextStream& out, QTextStream& err) {
-    QString file;
-    QString output;
+const CommandSpec& RenderCommand::spec() const {
+    static const QString maxSide = QString::number(views::kMaxOffscreenSide);
+    static const CommandSpec spec{
+        .name = "render",
+        .summary = "images up to " + maxSide + " px a side (8K UHD: --width 7680 --height 4320)",
+        .positional = {.name = "FILE",
+                       .help = "the .sculpt file; without it the empty scene",
+                       .required = false},
+        .options =
+            {
+                {.names = {"out"},
+                 .valueName = "PNG",
+                 .help = "the image to write (turntable: PNG_0000.png …)",
+                 .required = true},
+                {.names = {"size"},
+                 .valueName = "WxH",
+                 .help = "pixels, 16.." + maxSide + " a side; default 1280x800"},
+                {.names = {"width"},
+                 .valueName = "W",
+                 .help = "pixels; alone, the height keeps --size's aspect"},
+                {.names = {"height"},
+                 .valueName = "H",
+                 .help = "pixels; alone, the width keeps --size's aspect"},
+                {.names = {"view"},
+                 .valueName = "iso|front|top|side",
+                 .help = "camera; default iso"},
+                {.names = {"transparent"}, .help = "background at alpha 0"},
+                {.names = {"no-grid"}, .help = "no ground grid and axes"},
+                {.names = {"turntable"},
+                 .valueName = "N",
+                 .help = "N images (1..3600), the camera turning 360/N degrees each about the "
+                         "vertical axis"},
+            },
+        .details = {"Rendering needs an X display (run under xvfb-run on a headless machine)."},
+        .exitStatus = "0 written, 1 rendering failed, 2 bad input or usage (also an unwritable "
+                      "--out)",
+    };
+    return spec;
+}
+
+ExitCode RenderCommand::run(const Invocation& in) const {
+    const QString& file = in.positional();
+    const QString output = in.value("out");
     QSize size(1280, 800);
     views::CameraPreset view = views::CameraPreset::Iso;
-    auto usage = [&err](const QString& message) {
-        err << "stringsculpt-cli render: " << message << "\n";
-        return 2;
-    };
+    auto usage = [&in](const QString& message) { return in.fail(ExitCode::Usage, message); };
     int width = 0; // from --width / --height, overriding --size's sides
     int height = 0;
-    bool transparent = false;
-    bool grid = true;
+    const bool transparent = in.isSet("transparent");
+    const bool grid = !in.isSet("no-grid");
     int turntable = 0;
     auto parseInt = [](const QString& text, int low, int high, int* target) {
         bool ok = false;
@@ -35,61 +71,36 @@ int runRenderCommand(const QStringList& args, QTextStream& out, QTextStream& err
         return true;
     };
     const int maxSide = views::kMaxOffscreenSide;
-    for (int i = 0; i < args.size(); ++i) {
-        const QString& arg = args[i];
-        auto value = [&](QString* target) {
-            if (i + 1 >= args.size())
-                return false;
-            *target = args[++i];
-            return true;
-        };
-        QString text;
-        if (arg == QLatin1String("--out")) {
-            if (!value(&output))
-                return usage(QStringLiteral("--out needs a PNG path"));
-        } else if (arg == QLatin1String("--size")) {
-            if (!value(&text))
-                return usage(QStringLiteral("--size needs WIDTHxHEIGHT, e.g. 1280x800"));
-            static const QRegularExpression pattern(QStringLiteral("^(\\d{1,5})x(\\d{1,5})$"));
-            const auto match = pattern.match(text);
-            if (!match.hasMatch())
-                return usage(
-                    QStringLiteral("--size '%1' is not WIDTHxHEIGHT, e.g. 1280x800").arg(text));
-            size = QSize(match.captured(1).toInt(), match.captured(2).toInt());
-            if (size.width() < 16 || size.height() < 16 || size.width() > maxSide ||
-                size.height() > maxSide)
-                return usage(QStringLiteral("--size %1 is out of range (16..%2 per side)")
-                                 .arg(text)
-                                 .arg(maxSide));
-        } else if (arg == QLatin1String("--width") || arg == QLatin1String("--height")) {
-            int* target = arg == QLatin1String("--width") ? &width : &height;
-            if (!value(&text) || !parseInt(text, 16, maxSide, target))
-                return usage(
-                    QStringLiteral("%1 needs a number of pixels from 16 to %2 (8K is 7680x4320)")
-                        .arg(arg)
-                        .arg(maxSide));
-        } else if (arg == QLatin1String("--transparent")) {
-            transparent = true;
-        } else if (arg == QLatin1String("--no-grid")) {
-            grid = false;
-        } else if (arg == QLatin1String("--turntable")) {
-            if (!value(&text) || !parseInt(text, 1, 3600, &turntable))
-                return usage(QStringLiteral("--turntable needs a number of images from 1 to 3600"));
-        } else if (arg == QLatin1String("--view")) {
-            if (!value(&text))
-                return usage(QStringLiteral("--view needs iso, front, top or side"));
-            const auto preset = views::cameraPresetFromName(text);
-            if (!preset)
-                return usage(
-                    QStringLiteral("unknown view '%1' (use iso, front, top or side)").arg(text));
-            view = *preset;
-        } else if (arg.startsWith(QLatin1String("--"))) {
-            return usage(QStringLiteral("unknown option '%1'").arg(arg));
-        } else if (file.isEmpty()) {
-            file = arg;
-        } else {
-            return usage(QStringLiteral("only one FILE can be rendered at a time"));
-        }
+    if (in.isSet("size")) {
+        const QString text = in.value("size");
+        static const QRegularExpression pattern(QStringLiteral("^(\\d{1,5})x(\\d{1,5})$"));
+        const auto match = pattern.match(text);
+        if (!match.hasMatch())
+            return usage(
+                QStringLiteral("--size '%1' is not WIDTHxHEIGHT, e.g. 1280x800").arg(text));
+        size = QSize(match.captured(1).toInt(), match.captured(2).toInt());
+        if (size.width() < 16 || size.height() < 16 || size.width() > maxSide ||
+            size.height() > maxSide)
+            return usage(QStringLiteral("--size %1 is out of range (16..%2 per side)")
+                             .arg(text)
+                             .arg(maxSide));
+    }
+    for (const char* name : {"width", "height"}) {
+        int* target = qstrcmp(name, "width") == 0 ? &width : &height;
+        if (in.isSet(name) && !parseInt(in.value(name), 16, maxSide, target))
+            return usage(QStringLiteral("--%1 needs a number of pixels from 16 to %2 (8K is "
+                                        "7680x4320)")
+                             .arg(QLatin1String(name))
+                             .arg(maxSide));
+    }
+    if (in.isSet("turntable") && !parseInt(in.value("turntable"), 1, 3600, &turntable))
+        return usage(QStringLiteral("--turntable needs a number of images from 1 to 3600"));
+    if (in.isSet("view")) {
+        const auto preset = views::cameraPresetFromName(in.value("view"));
+        if (!preset)
+            return usage(QStringLiteral("unknown view '%1' (use iso, front, top or side)")
+                             .arg(in.value("view")));
+        view = *preset;
     }
     // One side given: the other follows --size's aspect ratio (1280x800 unless given).
     if (width > 0 && height == 0)
@@ -100,29 +111,11 @@ int runRenderCommand(const QStringList& args, QTextStream& out, QTextStream& err
                            maxSide);
     if (width > 0)
         size = QSize(width, height);
-    if (output.isEmpty())
-        return usage(QStringLiteral("--out PNG is required"));
     if (!output.endsWith(QLatin1String(".png"), Qt::CaseInsensitive))
         return usage(QStringLiteral("--out '%1' must end in .png").arg(output));
     model::Document document;
-    if (!file.isEmpty()) {
-        const QFileInfo info(file);
-        if (!info.exists())
-            return usage(QStringLiteral("cannot open '%1': no such file").arg(file));
-        if (!info.isReadable() || info.isDir())
-            return usage(QStringLiteral("cannot open '%1': not a readable file").arg(file));
-        QString problems;
-        if (!document.load(file, &problems)) {
-            const QStringList lines = problems.split(QLatin1Char('\n'), Qt::SkipEmptyParts);
-            return usage(
-                QStringLiteral("cannot open '%1': %2%3")
-                    .arg(file, lines.value(0),
-                         lines.size() > 1
-                             ? QStringLiteral(" (and %1 more; see stringsculpt-cli validate)")
-                                   .arg(lines.size() - 1)
-                             : QString()));
-        }
-    }
+    if (!file.isEmpty() && !loadOrReport(document, file, in.err()))
+        return ExitCode::BadInput;
 
     views::OffscreenRenderRequest request;
     request.outputPng = output;
@@ -133,10 +126,11 @@ int runRenderCommand(const QStringList& args, QTextStream& out, QTextStream& err
     request.turntableFrames = turntable;
     request.document = file.isEmpty() ? nullptr : &document;
     QString error;
-    if (!views::renderToPng(request, &error)) {
-        err << "stringsculpt-cli render: " << error << "\n";
-        return error.startsWith(QLatin1String("cannot write")) ? 2 : 1;
-    }
+    if (!views::renderToPng(request, &error))
+        return in.fail(error.startsWith(QLatin1String("cannot write")) ? ExitCode::BadInput
+                                                                       : ExitCode::Failed,
+                       error);
+    QTextStream& out = in.out();
     if (turntable > 0)
         out << "wrote " << turntable << " images "
             << views::turntableFrameName(output, 0, turntable) << " .. "
@@ -146,7 +140,7 @@ int runRenderCommand(const QStringList& args, QTextStream& out, QTextStream& err
     else
         out << "wrote " << output << " (" << size.width() << "x" << size.height() << ", "
             << views::cameraPresetName(view) << (transparent ? ", transparent" : "") << ")\n";
-    return 0;
+    return ExitCode::Ok;
 }
 
 } // namespace app::cli

@@ -1,11 +1,17 @@
-// `stringsculpt-cli render [FILE] --out PNG [--size WxH] [--view iso|front|top|side]`.
+// RenderCommand: `stringsculpt-cli render [FILE] --out PNG …`, offscreen images of a sculpture (or
+// of the empty scene) through views::renderToPng. Needs VTK and an X display: it lives in the CLI's
+// views library (stringsculpt_cli_views), not the headless one. Options: the table in
+// RenderCommand.cpp, or `stringsculpt-cli help render`.
 #pragma once
 
-#include <QStringList>
-#include <QTextStream>
+#include "Command.h"
 
 namespace app::cli {
 
-int runRenderCommand(const QStringList& args, QTextStream& out, QTextStream& err);
+class RenderCommand final : public Command {
+public:
+    const CommandSpec& spec() const override;
+    ExitCode run(const Invocation& in) const override;
+};
 
 } // namespace app::cli

@@ -1,7 +1,5 @@
-// SuggestCli: argument handling and output of `stringsculpt-cli suggest` (see SuggestCli.h).
+// SuggestCli: the table, the work and the output of `stringsculpt-cli suggest` (see SuggestCli.h).
 #include "SuggestCli.h"
-
-#include "CliArguments.h"
 
 #include <model/Document.h>
 #include <model/SculptFile.h>
@@ -12,13 +10,9 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 
-namespace {
+namespace app::cli {
 
-constexpr int kExitOk = 0;
-constexpr int kExitFailed = 1;
-constexpr int kExitUsage = 2;
-constexpr const char* kUsage =
-    "stringsculpt-cli suggest FILE --out FIXED.sculpt [--json] [--max-new-hooks K]";
+namespace {
 
 QJsonArray vec(const Eigen::Vector3d& v) {
     return QJsonArray{v.x(), v.y(), v.z()};
@@ -48,46 +42,60 @@ QString kindName(physics::HookChange::Kind k) {
 
 } // namespace
 
-int runSuggestCommand(const QStringList& args, QTextStream& out, QTextStream& err) {
-    app::cli::FileArguments a;
-    if (!app::cli::parseFileArguments(args, {"--json"}, {"--out", "--max-new-hooks"}, kUsage, &a,
-                                      err))
-        return kExitUsage;
-    if (!a.values.contains("--out")) {
-        err << "usage: " << kUsage << "\n";
-        err.flush();
-        return kExitUsage;
-    }
+const CommandSpec& SuggestCommand::spec() const {
+    static const CommandSpec spec{
+        .name = "suggest",
+        .summary = "\"make it hang\": changes only hooks (moves, re-ties, up to K new) so that it "
+                   "hangs as drawn and is stable",
+        .positional = {.name = "FILE", .help = "the .sculpt file"},
+        .options =
+            {
+                {.names = {"out"},
+                 .valueName = "FIXED.sculpt",
+                 .help = "where to write the fixed design (also when it already held)",
+                 .required = true},
+                {.names = {"json"}, .help = "one JSON object instead of text"},
+                {.names = {"max-new-hooks"},
+                 .valueName = "K",
+                 .help = "add at most K new hooks, 0..100; default 3"},
+            },
+        .details = {"Parts and strings are never changed. When hooks cannot do it, the cause and "
+                    "the change",
+                    "that would are printed and nothing is written."},
+        .exitStatus = "0 written, 1 hooks cannot do it, 2 bad input or usage",
+    };
+    return spec;
+}
+
+ExitCode SuggestCommand::run(const Invocation& in) const {
+    QTextStream& out = in.out();
     physics::SuggestHooksOptions options;
-    if (a.values.contains("--max-new-hooks")) {
+    if (in.isSet("max-new-hooks")) {
         bool ok = false;
-        options.maxNewHooks = a.values.value("--max-new-hooks").toInt(&ok);
-        if (!ok || options.maxNewHooks < 0 || options.maxNewHooks > 100) {
-            err << "suggest: --max-new-hooks needs a whole number from 0 to 100\n";
-            err.flush();
-            return kExitUsage;
-        }
+        options.maxNewHooks = in.value("max-new-hooks").toInt(&ok);
+        if (!ok || options.maxNewHooks < 0 || options.maxNewHooks > 100)
+            return in.fail(ExitCode::Usage,
+                           QStringLiteral("--max-new-hooks needs a whole number from 0 to 100"));
     }
+    const QString& file = in.positional();
     model::Document document;
-    if (!app::cli::loadOrReport(document, a.file, err))
-        return kExitUsage;
+    if (!loadOrReport(document, file, in.err()))
+        return ExitCode::BadInput;
 
     const physics::SuggestHooksResult r = physics::suggestHooks(document, options);
-    const QString outPath = a.values.value("--out");
+    const QString outPath = in.value("out");
     bool written = false;
     if (r.ok) {
         QString error;
-        if (!model::SculptFile::writeFile(outPath, r.data, &error)) {
-            err << outPath << ": cannot write: " << error << "\n";
-            err.flush();
-            return kExitFailed;
-        }
+        if (!model::SculptFile::writeFile(outPath, r.data, &error))
+            return in.fail(ExitCode::Failed,
+                           QStringLiteral("cannot write '%1': %2").arg(outPath, error));
         written = true;
     }
 
-    if (a.flags.contains("--json")) {
+    if (in.isSet("json")) {
         QJsonObject o;
-        o["file"] = QFileInfo(a.file).fileName();
+        o["file"] = QFileInfo(file).fileName();
         o["out"] = outPath;
         o["ok"] = r.ok;
         o["changed"] = r.changed;
@@ -130,6 +138,11 @@ int runSuggestCommand(const QStringList& args, QTextStream& out, QTextStream& er
             out << "What would: " << r.suggestion << "\n";
         out << "Nothing was changed; " << outPath << " was not written.\n";
     }
-    out.flush();
-    return r.ok ? kExitOk : kExitFailed;
+    return r.ok ? ExitCode::Ok : ExitCode::Failed;
+}
+
+} // namespace app::cli
+
+int runSuggestCommand(const QStringList& args, QTextStream& out, QTextStream& err) {
+    return app::cli::runCommand(app::cli::SuggestCommand(), args, out, err);
 }

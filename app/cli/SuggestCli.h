@@ -7,7 +7,17 @@
 // printed and nothing is written; 2: usage, or a missing or invalid file (one line on stderr).
 #pragma once
 
-#include <QStringList>
-#include <QTextStream>
+#include "Command.h"
 
+namespace app::cli {
+
+class SuggestCommand final : public Command {
+public:
+    const CommandSpec& spec() const override;
+    ExitCode run(const Invocation& in) const override;
+};
+
+} // namespace app::cli
+
+/// The command run as the dispatcher runs it (parse, --help, run); the physics tests call this.
 int runSuggestCommand(const QStringList& args, QTextStream& out, QTextStream& err);

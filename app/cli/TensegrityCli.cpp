@@ -1,8 +1,6 @@
 // TensegrityCli: `formfind` and `tensegrity` (see TensegrityCli.h).
 #include "TensegrityCli.h"
 
-#include "CliArguments.h"
-
 #include <model/Document.h>
 #include <model/SculptFile.h>
 #include <physics/FormFinding.h>
@@ -13,17 +11,11 @@
 #include <QJsonObject>
 
 #include <cmath>
+#include <type_traits>
+
+namespace app::cli {
 
 namespace {
-
-constexpr int kExitOk = 0;
-constexpr int kExitFailed = 1;
-constexpr int kExitUsage = 2;
-constexpr const char* kFormFindUsage = "stringsculpt-cli formfind FILE --out OUT.sculpt [--json]";
-constexpr const char* kTensegrityUsage =
-    "stringsculpt-cli tensegrity --struts N [--radius MM] [--height MM] [--strut-diameter MM] "
-    "[--pretension N] "
-    "[--standing|--hanging] [--twist DEG] [--no-form-find] --out FILE";
 
 QJsonObject toJson(const physics::DocumentFormFind& f) {
     QJsonObject o;
@@ -70,105 +62,130 @@ void writeText(const physics::DocumentFormFind& f, QTextStream& out) {
             << QString::number(h.lengthMm, 'f', 2) << " mm\n";
 }
 
-bool save(const model::DocumentData& data, const QString& path, QTextStream& err) {
+ExitCode save(const model::DocumentData& data, const QString& path, const Invocation& in) {
     QString error;
-    if (!model::SculptFile::writeFile(path, data, &error)) {
-        err << path << ": cannot write: " << error << "\n";
-        err.flush();
-        return false;
-    }
-    return true;
+    if (!model::SculptFile::writeFile(path, data, &error))
+        return in.fail(ExitCode::Failed, QStringLiteral("cannot write '%1': %2").arg(path, error));
+    return ExitCode::Ok;
 }
 
 } // namespace
 
-int runFormFindCommand(const QStringList& args, QTextStream& out, QTextStream& err) {
-    app::cli::FileArguments a;
-    if (!app::cli::parseFileArguments(args, {"--json"}, {"--out"}, kFormFindUsage, &a, err))
-        return kExitUsage;
-    if (!a.values.contains("--out")) {
-        err << "usage: " << kFormFindUsage << "\n";
-        err.flush();
-        return kExitUsage;
-    }
+const CommandSpec& FormFindCommand::spec() const {
+    static const CommandSpec spec{
+        .name = "formfind",
+        .summary = "moves the parts to the nearest pose where the strings' prestress balances with "
+                   "every string taut",
+        .positional = {.name = "FILE", .help = "the .sculpt file"},
+        .options =
+            {
+                {.names = {"out"},
+                 .valueName = "OUT.sculpt",
+                 .help = "where to write the form found",
+                 .required = true},
+                {.names = {"json"}, .help = "one JSON object instead of text"},
+            },
+        .details = {"Prints how far each part moved and turned and the strings' tensions "
+                    "(physics/FormFinding.h)."},
+        .exitStatus = "0 found and written, 1 no such form nearby (nothing written), 2 bad input "
+                      "or usage",
+    };
+    return spec;
+}
+
+ExitCode FormFindCommand::run(const Invocation& in) const {
     model::Document document;
-    if (!app::cli::loadOrReport(document, a.file, err))
-        return kExitUsage;
+    if (!loadOrReport(document, in.positional(), in.err()))
+        return ExitCode::BadInput;
     const physics::DocumentFormFind form = physics::findForm(document);
-    if (a.flags.contains("--json"))
-        out << QJsonDocument(toJson(form)).toJson(QJsonDocument::Compact) << "\n";
+    if (in.isSet("json"))
+        in.out() << QJsonDocument(toJson(form)).toJson(QJsonDocument::Compact) << "\n";
     else
-        writeText(form, out);
-    out.flush();
+        writeText(form, in.out());
+    in.out().flush();
     if (!form.ok)
-        return kExitFailed;
+        return ExitCode::Failed;
     physics::applyForm(document, form);
-    return save(document.data(), a.values.value("--out"), err) ? kExitOk : kExitFailed;
+    return save(document.data(), in.value("out"), in);
+}
+
+const CommandSpec& TensegrityCommand::spec() const {
+    static const CommandSpec spec{
+        .name = "tensegrity",
+        .summary = "a self-stressed Kenner/Snelson tensegrity prism (3-12 struts)",
+        .options =
+            {
+                {.names = {"struts"}, .valueName = "N", .help = "struts, 3..12; default 3"},
+                {.names = {"radius"},
+                 .valueName = "MM",
+                 .help = "radius of the node circles; default 150"},
+                {.names = {"height"},
+                 .valueName = "MM",
+                 .help = "height between them before form-finding; default 260"},
+                {.names = {"strut-diameter"}, .valueName = "MM", .help = "default 12"},
+                {.names = {"pretension"},
+                 .valueName = "N",
+                 .help = "prestress scale (geometric mean of the string tensions); default 10"},
+                {.names = {"standing"},
+                 .help = "stands on the ground (the default)",
+                 .group = "support"},
+                {.names = {"hanging"},
+                 .help = "hangs from hooks above the top nodes",
+                 .group = "support"},
+                {.names = {"twist"},
+                 .valueName = "DEG",
+                 .help = "twist of the top polygon before form-finding; default 90 + 180/N"},
+                {.names = {"no-form-find"},
+                 .help = "leave it at --twist, off its form (for teaching)"},
+                {.names = {"out"},
+                 .valueName = "FILE",
+                 .help = "the .sculpt file to write",
+                 .required = true},
+            },
+        .exitStatus = "0 written, 1 it cannot be made or written, 2 bad input or usage",
+    };
+    return spec;
+}
+
+ExitCode TensegrityCommand::run(const Invocation& in) const {
+    physics::PrismOptions o;
+    o.formFind = !in.isSet("no-form-find");
+    o.standing = !in.isSet("hanging");
+    const auto number = [&in](const char* name, auto* target) {
+        if (!in.isSet(name))
+            return true;
+        bool ok = false;
+        const QString text = in.value(name);
+        if constexpr (std::is_same_v<std::remove_pointer_t<decltype(target)>, int>)
+            *target = text.toInt(&ok);
+        else
+            *target = text.toDouble(&ok);
+        if (!ok)
+            in.fail(ExitCode::Usage,
+                    QStringLiteral("--%1 needs a number, not \"%2\"").arg(name, text));
+        return ok;
+    };
+    if (!number("struts", &o.struts) || !number("radius", &o.radiusMm) ||
+        !number("height", &o.heightMm) || !number("strut-diameter", &o.strutDiameterMm) ||
+        !number("pretension", &o.pretensionN) || !number("twist", &o.twistDeg))
+        return ExitCode::Usage;
+    const QString problem = physics::checkPrismOptions(o);
+    if (!problem.isEmpty())
+        return in.fail(ExitCode::Usage, problem);
+    const physics::PrismResult prism = physics::makeTensegrityPrism(o);
+    in.out() << prism.message << "\n";
+    in.out().flush();
+    if (!prism.ok)
+        return ExitCode::Failed;
+    return save(prism.data, in.value("out"), in);
+}
+
+} // namespace app::cli
+
+int runFormFindCommand(const QStringList& args, QTextStream& out, QTextStream& err) {
+    return app::cli::runCommand(app::cli::FormFindCommand(), args, out, err);
 }
 
 int runTensegrityCommand(const QStringList& args, QTextStream& out, QTextStream& err) {
-    // No FILE argument (parseFileArguments wants one): the options are read here.
-    physics::PrismOptions o;
-    QString outPath;
-    bool standingGiven = false, hangingGiven = false;
-    auto usage = [&]() {
-        err << "usage: " << kTensegrityUsage << "\n";
-        err.flush();
-        return kExitUsage;
-    };
-    for (int i = 0; i < args.size(); ++i) {
-        const QString& arg = args[i];
-        if (arg == "--standing") {
-            standingGiven = true;
-            continue;
-        }
-        if (arg == "--hanging") {
-            hangingGiven = true;
-            continue;
-        }
-        if (arg == "--no-form-find") {
-            o.formFind = false;
-            continue;
-        }
-        if (i + 1 >= args.size())
-            return usage();
-        const QString value = args[++i];
-        bool ok = true;
-        if (arg == "--out")
-            outPath = value;
-        else if (arg == "--struts")
-            o.struts = value.toInt(&ok);
-        else if (arg == "--radius")
-            o.radiusMm = value.toDouble(&ok);
-        else if (arg == "--height")
-            o.heightMm = value.toDouble(&ok);
-        else if (arg == "--strut-diameter")
-            o.strutDiameterMm = value.toDouble(&ok);
-        else if (arg == "--pretension")
-            o.pretensionN = value.toDouble(&ok);
-        else if (arg == "--twist")
-            o.twistDeg = value.toDouble(&ok);
-        else
-            return usage();
-        if (!ok) {
-            err << "tensegrity: " << arg << " needs a number, not \"" << value << "\"\n";
-            err.flush();
-            return kExitUsage;
-        }
-    }
-    if (outPath.isEmpty() || (standingGiven && hangingGiven))
-        return usage();
-    o.standing = !hangingGiven;
-    const QString problem = physics::checkPrismOptions(o);
-    if (!problem.isEmpty()) {
-        err << "tensegrity: " << problem << "\n";
-        err.flush();
-        return kExitUsage;
-    }
-    const physics::PrismResult prism = physics::makeTensegrityPrism(o);
-    out << prism.message << "\n";
-    out.flush();
-    if (!prism.ok)
-        return kExitFailed;
-    return save(prism.data, outPath, err) ? kExitOk : kExitFailed;
+    return app::cli::runCommand(app::cli::TensegrityCommand(), args, out, err);
 }

@@ -1,6 +1,8 @@
 // The devices panel (see DevicesDock.h).
 #include "DevicesDock.h"
 
+#include "DeviceServices.h"
+
 #include "input/CursorHub.h"
 #include "input/CursorRecording.h"
 #include "input/HidTransport.h"
@@ -34,8 +36,8 @@
 
 namespace app {
 
-DevicesDock::DevicesDock(input::CursorHub& hub, QWidget* parent)
-    : QDockWidget(tr("Devices"), parent), hub_(hub) {
+DevicesDock::DevicesDock(DeviceServices& devices, QWidget* parent)
+    : QDockWidget(tr("Devices"), parent), devices_(devices), hub_(devices.cursors()) {
     setObjectName(QStringLiteral("DevicesDock"));
     auto* page = new QWidget(this);
     auto* column = new QVBoxLayout(page);
@@ -49,23 +51,23 @@ DevicesDock::DevicesDock(input::CursorHub& hub, QWidget* parent)
     port_->setRange(1, 65535);
     port_->setValue(1510);
     port_->setToolTip(tr("Motive's command port (1510 unless changed)"));
+    mode_ = new QComboBox(optitrack);
+    mode_->setObjectName(QStringLiteral("NatNetMode"));
+    mode_->addItem(tr("Auto (as the server says)"), QStringLiteral("auto"));
+    mode_->addItem(tr("Multicast"), QStringLiteral("multicast"));
+    mode_->addItem(tr("Unicast"), QStringLiteral("unicast"));
+    mode_->setToolTip(tr("How frames arrive: Motive streams multicast (239.255.42.99, port 1511) "
+                         "by default; Auto joins whatever the server announces"));
     connect_ = new QPushButton(tr("Connect"), optitrack);
     natnetStatus_ = new QLabel(tr("not connected"), optitrack);
     natnetStatus_->setWordWrap(true);
     form->addRow(tr("Server:"), server_);
     form->addRow(tr("Command port:"), port_);
+    form->addRow(tr("Stream:"), mode_);
     form->addRow(connect_);
     form->addRow(natnetStatus_);
     column->addWidget(optitrack);
-    connect(connect_, &QPushButton::clicked, this, [this] {
-        if (natnet_) {
-            disconnectNatNet();
-            return;
-        }
-        QString error;
-        if (!connectNatNet(server_->text(), quint16(port_->value()), &error))
-            QMessageBox::warning(this, tr("OptiTrack"), error);
-    });
+    connect(connect_, &QPushButton::clicked, this, &DevicesDock::toggleNatNet);
 
     auto* wii = new QGroupBox(tr("WiiMote"), page);
     auto* wiiColumn = new QVBoxLayout(wii);
@@ -91,34 +93,21 @@ DevicesDock::DevicesDock(input::CursorHub& hub, QWidget* parent)
     mapping->addRow(tr("Draw with:"), drawButton_);
     mapping->addRow(tr("Grasp with:"), graspButton_);
     wiiColumn->addLayout(mapping);
-    QSettings stored;
-    setButtons(
-        stored.value(QStringLiteral("input/drawButton"), quint32(input::wiimote::A)).toUInt(),
-        stored.value(QStringLiteral("input/graspButton"), quint32(input::wiimote::B)).toUInt());
+    showButtons();
     for (QComboBox* box : {drawButton_, graspButton_}) {
         connect(box, &QComboBox::activated, this, [this] {
-            QSettings().setValue(QStringLiteral("input/drawButton"), drawButton());
-            QSettings().setValue(QStringLiteral("input/graspButton"), graspButton());
-            emit buttonMappingChanged(drawButton(), graspButton());
+            devices_.setButtons(drawButton_->currentData().toUInt(),
+                                graspButton_->currentData().toUInt());
         });
     }
+    connect(&devices_, &DeviceServices::buttonMappingChanged, this, &DevicesDock::showButtons);
     column->addWidget(wii);
     connect(find, &QPushButton::clicked, this, &DevicesDock::findWiiMotes);
 
-    auto* spaceMouse = new QPushButton(tr("Find 3D Mouse"), page);
-    spaceMouse->setToolTip(tr("A 3Dconnexion SpaceMouse as a 6-DOF cursor (\"spacemouse\")"));
-    column->addWidget(spaceMouse);
-    connect(spaceMouse, &QPushButton::clicked, this, [this, spaceMouse] {
-        auto* device = new input::SpaceMouseDevice(input::makeHidapiTransport());
-        if (!device->connectFirst()) {
-            delete device;
-            spaceMouse->setText(tr("Find 3D Mouse (none found)"));
-            return;
-        }
-        hub_.addSource(device);
-        spaceMouse->setText(tr("3D mouse connected"));
-        spaceMouse->setEnabled(false);
-    });
+    spaceMouse_ = new QPushButton(tr("Find 3D Mouse"), page);
+    spaceMouse_->setToolTip(tr("A 3Dconnexion SpaceMouse as a 6-DOF cursor (\"spacemouse\")"));
+    column->addWidget(spaceMouse_);
+    connect(spaceMouse_, &QPushButton::clicked, this, &DevicesDock::findSpaceMouse);
 
     cursors_ = new QTableWidget(0, 5, page);
     cursors_->setObjectName(QStringLiteral("CursorTable"));
@@ -139,17 +128,7 @@ DevicesDock::DevicesDock(input::CursorHub& hub, QWidget* parent)
     buttons->addWidget(record_);
     column->addLayout(buttons);
     connect(calibrate, &QPushButton::clicked, this, &DevicesDock::calibrate);
-    connect(record_, &QPushButton::clicked, this, [this] {
-        if (recorder_ && recorder_->isRecording()) {
-            stopRecording();
-            return;
-        }
-        const QString path = QFileDialog::getSaveFileName(
-            this, tr("Record Input"), QString(), tr("Cursor recordings (*.cursors.jsonl)"));
-        QString error;
-        if (!path.isEmpty() && !startRecording(path, &error))
-            QMessageBox::warning(this, tr("Record Input"), error);
-    });
+    connect(record_, &QPushButton::clicked, this, &DevicesDock::toggleRecording);
     // In a scroll area: a short window keeps its size and the panel scrolls.
     auto* scroll = new QScrollArea(this);
     scroll->setWidgetResizable(true);
@@ -157,16 +136,7 @@ DevicesDock::DevicesDock(input::CursorHub& hub, QWidget* parent)
     scroll->setWidget(page);
     setWidget(scroll);
 
-    // Saved calibrations (per cursor) come back.
-    QSettings settings;
-    const QJsonObject saved =
-        QJsonDocument::fromJson(settings.value(QStringLiteral("input/calibrations")).toByteArray())
-            .object();
-    for (auto it = saved.begin(); it != saved.end(); ++it) {
-        input::CursorCalibration calibration;
-        if (calibration.fromJson(it.value().toObject()))
-            hub_.setCalibration(it.key(), calibration);
-    }
+    connect(&devices_, &DeviceServices::devicesChanged, this, &DevicesDock::refresh);
 
     refresh_ = new QTimer(this);
     refresh_->setInterval(250);
@@ -176,127 +146,48 @@ DevicesDock::DevicesDock(input::CursorHub& hub, QWidget* parent)
 
 DevicesDock::~DevicesDock() = default;
 
-quint32 DevicesDock::drawButton() const {
-    return drawButton_->currentData().toUInt();
-}
-quint32 DevicesDock::graspButton() const {
-    return graspButton_->currentData().toUInt();
-}
-
-void DevicesDock::setButtons(quint32 draw, quint32 grasp) {
-    const int d = drawButton_->findData(draw);
-    const int g = graspButton_->findData(grasp);
+void DevicesDock::showButtons() {
+    const int d = drawButton_->findData(devices_.drawButton());
+    const int g = graspButton_->findData(devices_.graspButton());
     drawButton_->setCurrentIndex(d >= 0 ? d : 0);
     graspButton_->setCurrentIndex(g >= 0 ? g : 1);
-    emit buttonMappingChanged(drawButton(), graspButton());
 }
 
-bool DevicesDock::connectNatNet(const QString& address, quint16 port, QString* error) {
-    QHostAddress host;
-    if (!host.setAddress(address)) {
-        *error = tr("'%1' is not an IP address (e.g. 127.0.0.1 or 192.168.1.20)").arg(address);
-        return false;
+void DevicesDock::toggleNatNet() {
+    if (devices_.natNet()) {
+        devices_.disconnectNatNet();
+        return;
     }
-    disconnectNatNet();
-    natnetSource_ = new input::NatNetCursorSource;
-    natnetSource_->mapRigidBodyId(1, QStringLiteral("right hand"));
-    natnetSource_->mapRigidBodyId(2, QStringLiteral("left hand"));
-    hub_.addSource(natnetSource_);
-    natnet_ = &natnetSource_->client();
-    input::NatNetClient::Options options;
-    options.server = host;
-    options.commandPort = port;
-    if (!natnet_->start(options)) {
-        *error =
-            tr("cannot connect to %1:%2: %3").arg(address).arg(port).arg(natnet_->errorString());
-        disconnectNatNet();
-        return false;
-    }
-    connect_->setText(tr("Disconnect"));
-    refresh();
-    return true;
-}
-
-void DevicesDock::disconnectNatNet() {
-    if (natnetSource_) {
-        natnet_->stop(); // the source marks its cursors invalid: strokes in progress end cleanly
-        hub_.removeSource(natnetSource_);
-        natnetSource_ = nullptr;
-        natnet_ = nullptr;
-    }
-    connect_->setText(tr("Connect"));
-    natnetStatus_->setText(tr("not connected"));
-}
-
-bool DevicesDock::replay(const QString& path, double speed, QString* error) {
-    auto* source = new input::ReplayCursorSource;
-    if (!source->load(path, error)) {
-        delete source;
-        return false;
-    }
-    hub_.addSource(source);
-    connect(source, &input::ReplayCursorSource::finished, this,
-            [this, source] { hub_.removeSource(source); });
-    source->start(speed);
-    return true;
-}
-
-bool DevicesDock::startRecording(const QString& path, QString* error) {
-    if (!recorder_)
-        recorder_ = new input::CursorRecorder(&hub_, this);
-    if (!recorder_->start(path, error))
-        return false;
-    record_->setText(tr("Stop Recording"));
-    return true;
-}
-
-void DevicesDock::stopRecording() {
-    if (recorder_)
-        recorder_->stop();
-    record_->setText(tr("Record…"));
-}
-
-void DevicesDock::rumble(const QString& cursorName) {
-    for (input::WiiMoteDevice* device : wiimotes_)
-        if (device->cursorName() == cursorName)
-            device->rumble(150);
+    QString error;
+    if (!devices_.connectNatNet(server_->text(), quint16(port_->value()), &error,
+                                mode_->currentData().toString()))
+        QMessageBox::warning(this, tr("OptiTrack"), error);
 }
 
 void DevicesDock::findWiiMotes() {
-    const QStringList hands = {QStringLiteral("right hand"), QStringLiteral("left hand")};
-    int found = 0;
-    for (const QString& hand : hands) {
-        bool taken = false;
-        for (input::WiiMoteDevice* d : wiimotes_)
-            taken = taken || d->cursorName() == hand;
-        if (taken)
-            continue;
-        if (!addWiiMote(input::makeHidapiTransport(), hand))
-            break;
-        ++found;
-    }
-    if (wiimotes_.isEmpty())
+    devices_.findWiiMotes();
+    if (devices_.wiiMotes().isEmpty())
         wiimoteStatus_->setText(tr("No WiiMote found. Pair it over Bluetooth (press 1+2) and make "
                                    "/dev/hidraw* readable (see docs/INPUT.md for the udev rule)."));
     refresh();
 }
 
-input::WiiMoteDevice* DevicesDock::addWiiMote(std::unique_ptr<input::HidTransport> transport,
-                                              const QString& hand) {
-    auto* device = new input::WiiMoteDevice(std::move(transport), hand);
-    if (!device->connectFirst()) {
-        delete device;
-        return nullptr;
-    }
-    device->setLeds(hand == QStringLiteral("right hand") ? 0x10
-                                                         : 0x20); // LED 1: right hand, LED 2: left
-    device->setHotPlug(true);
-    hub_.addSource(device);
-    wiimotes_.append(device);
-    connect(device, &input::WiiMoteDevice::disconnected, this, &DevicesDock::refresh);
-    connect(device, &input::WiiMoteDevice::connected, this, &DevicesDock::refresh);
+void DevicesDock::findSpaceMouse() {
+    if (!devices_.findSpaceMouse())
+        spaceMouse_->setText(tr("Find 3D Mouse (none found)"));
     refresh();
-    return device;
+}
+
+void DevicesDock::toggleRecording() {
+    if (devices_.isRecording()) {
+        devices_.stopRecording();
+        return;
+    }
+    const QString path = QFileDialog::getSaveFileName(this, tr("Record Input"), QString(),
+                                                      tr("Cursor recordings (*.cursors.jsonl)"));
+    QString error;
+    if (!path.isEmpty() && !devices_.startRecording(path, &error))
+        QMessageBox::warning(this, tr("Record Input"), error);
 }
 
 void DevicesDock::calibrate() {
@@ -334,47 +225,20 @@ void DevicesDock::calibrate() {
     c.origin = Eigen::Vector3d(origin[0]->value(), origin[1]->value(), origin[2]->value());
     c.scale = scale->value();
     hub_.setCalibration(cursor, c);
-    QSettings settings;
-    QJsonObject saved =
-        QJsonDocument::fromJson(settings.value(QStringLiteral("input/calibrations")).toByteArray())
-            .object();
-    saved.insert(cursor, c.toJson());
-    settings.setValue(QStringLiteral("input/calibrations"),
-                      QJsonDocument(saved).toJson(QJsonDocument::Compact));
-}
-
-QString DevicesDock::natNetStatusText() const {
-    if (!natnet_)
-        return tr("not connected");
-    using State = input::NatNetClient::State;
-    const qint64 silentMs = natnet_->msSinceLastFrame();
-    QString state;
-    if (natnet_->state() == State::Connected && !natnet_->isStale())
-        state = tr("connected · NatNet %1 · %2 Hz")
-                    .arg(natnet_->server().natnetVersion.toString())
-                    .arg(natnet_->frameRateHz(), 0, 'f', 0);
-    else if (natnet_->state() == State::Connected || natnet_->framesDecoded() > 0)
-        // The server stopped sending frames (or went away): say so, and for how long.
-        state = tr("no data for %1 s%2")
-                    .arg(double(silentMs) / 1000.0, 0, 'f', 1)
-                    .arg(natnet_->state() == State::Connected ? QString() : tr(" · reconnecting…"));
-    else
-        state = tr("connecting…");
-    QString text = tr("%1 · %2 frames · %3 dropped")
-                       .arg(state)
-                       .arg(natnet_->framesDecoded())
-                       .arg(natnet_->packetsDropped());
-    if (natnet_->packetsDropped() > 0)
-        text += tr(" (last: %1)")
-                    .arg(QString::fromLatin1(input::natnet::toString(natnet_->lastDropReason())));
-    return text;
+    devices_.saveCalibration(cursor);
 }
 
 void DevicesDock::refresh() {
-    natnetStatus_->setText(natNetStatusText());
-    if (!wiimotes_.isEmpty()) {
+    natnetStatus_->setText(devices_.natNetStatusText());
+    connect_->setText(devices_.natNet() ? tr("Disconnect") : tr("Connect"));
+    record_->setText(devices_.isRecording() ? tr("Stop Recording") : tr("Record…"));
+    if (devices_.spaceMouseConnected()) {
+        spaceMouse_->setText(tr("3D mouse connected"));
+        spaceMouse_->setEnabled(false);
+    }
+    if (!devices_.wiiMotes().isEmpty()) {
         QStringList lines;
-        for (input::WiiMoteDevice* d : wiimotes_)
+        for (input::WiiMoteDevice* d : devices_.wiiMotes())
             lines << (d->state() == input::WiiMoteDevice::State::Connected
                           ? tr("%1: battery %2 %").arg(d->cursorName()).arg(d->batteryLevel())
                           : tr("%1: disconnected (waiting for it to come back)")

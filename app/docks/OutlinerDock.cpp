@@ -57,7 +57,9 @@ OutlinerDock::OutlinerDock(model::Document& document, views::SelectionModel& sel
     tree_->setModel(model_);
     tree_->header()->hide();
     tree_->setSelectionMode(QAbstractItemView::ExtendedSelection);
-    tree_->setEditTriggers(QAbstractItemView::EditKeyPressed | QAbstractItemView::SelectedClicked);
+    // F2 or a double-click renames; a click on a selected row only selects (Delete then deletes
+    // the object, not the text of its name).
+    tree_->setEditTriggers(QAbstractItemView::EditKeyPressed | QAbstractItemView::DoubleClicked);
     tree_->setContextMenuPolicy(Qt::CustomContextMenu);
     tree_->expandAll();
     setWidget(tree_);

@@ -1,6 +1,8 @@
 // The pattern editor (see PatternEditorDock.h).
 #include "PatternEditorDock.h"
 
+#include "Edits.h"
+
 #include "model/Document.h"
 #include "model/Patterns.h"
 #include "model/commands/StringingCommands.h"
@@ -83,11 +85,7 @@ PatternEditorDock::PatternEditorDock(model::Document& document, views::Selection
     connect(pattern_, &QComboBox::activated, this, [this](int index) {
         if (!current_)
             return;
-        model::PatternSpec spec;
-        spec.name = pattern_->itemData(index).toString();
-        if (spec.name != document_.stringing(current_)->pattern.name)
-            document_.undoStack().push(
-                new model::SetStringingPatternCommand(document_, current_, spec));
+        edits::setPattern(document_, current_, pattern_->itemData(index).toString());
     });
     layout->addWidget(pattern_);
     parameters_ = new QWidget(page);
@@ -169,13 +167,7 @@ void PatternEditorDock::refresh() {
             box->setKeyboardTracking(false);
             const QString key = parameter.key;
             connect(box, &QSpinBox::valueChanged, this, [this, key](int value) {
-                const model::Stringing* s = document_.stringing(current_);
-                if (!s)
-                    return;
-                model::PatternSpec spec = s->pattern;
-                spec.parameters[key] = value;
-                document_.undoStack().push(
-                    new model::SetStringingPatternCommand(document_, current_, spec));
+                edits::setPatternParameter(document_, current_, key, value);
             });
             parameterForm_->addRow(parameter.label + QLatin1Char(':'), box);
         }

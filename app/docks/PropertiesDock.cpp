@@ -1,7 +1,10 @@
 // The properties panel (see PropertiesDock.h).
 #include "PropertiesDock.h"
 
+#include "Edits.h"
+#include "WheelGuard.h"
 #include "model/Document.h"
+#include "model/Euler.h"
 #include "model/Patterns.h"
 #include "model/commands/HookCommands.h"
 #include "model/commands/HoopCommands.h"
@@ -19,6 +22,9 @@
 #include <QScrollArea>
 #include <QSignalBlocker>
 #include <QSpinBox>
+#include <QToolButton>
+#include <QUndoCommand>
+#include <QVBoxLayout>
 
 #include <cmath>
 
@@ -32,19 +38,6 @@ void setButtonColour(QPushButton* button, const QColor& colour) {
                               .arg(colour.name(), colour.lightness() > 128
                                                       ? QStringLiteral("black")
                                                       : QStringLiteral("white")));
-}
-
-Eigen::Vector3d eulerDegrees(const Eigen::Quaterniond& q) {
-    // Rotation about x, then y, then z (fixed axes): R = Rz * Ry * Rx.
-    const Eigen::Vector3d zyx = q.normalized().toRotationMatrix().eulerAngles(2, 1, 0);
-    return Eigen::Vector3d(zyx[2], zyx[1], zyx[0]) * 180.0 / M_PI;
-}
-
-Eigen::Quaterniond fromEulerDegrees(const Eigen::Vector3d& deg) {
-    const Eigen::Vector3d r = deg * M_PI / 180.0;
-    return Eigen::Quaterniond(Eigen::AngleAxisd(r.z(), Eigen::Vector3d::UnitZ()) *
-                              Eigen::AngleAxisd(r.y(), Eigen::Vector3d::UnitY()) *
-                              Eigen::AngleAxisd(r.x(), Eigen::Vector3d::UnitX()));
 }
 
 const std::pair<sweep::CurveSpec::Kind, const char*> kCurveKinds[] = {
@@ -69,6 +62,16 @@ const std::pair<sweep::ProfileSpec::Kind, const char*> kProfileKinds[] = {
     {sweep::ProfileSpec::Kind::Polyline, "Polyline"},
 };
 
+/// The hoop with that id as the fields read it (an empty hoop once it is gone: the selection
+/// prunes itself and the panel rebuilds).
+auto hoopGetter(const model::Document& document, model::HoopId id) {
+    return [&document, id]() -> const model::Hoop& {
+        static const model::Hoop none;
+        const model::Hoop* h = document.hoop(id);
+        return h ? *h : none;
+    };
+}
+
 } // namespace
 
 PropertiesDock::PropertiesDock(model::Document& document, views::SelectionModel& selection,
@@ -78,6 +81,7 @@ PropertiesDock::PropertiesDock(model::Document& document, views::SelectionModel&
     auto* scroll = new QScrollArea(this);
     scroll->setWidgetResizable(true);
     setWidget(scroll);
+    WheelGuard::install(scroll);
     connect(&selection_, &views::SelectionModel::changed, this, &PropertiesDock::rebuild);
     using model::Document;
     for (auto signal : {&Document::hoopPoseChanged, &Document::hoopGeometryChanged,
@@ -121,9 +125,15 @@ QDoubleSpinBox* PropertiesDock::number(const QString& label, double min, double 
     box->setKeyboardTracking(false);
     box->setAccelerated(true);
     box->setToolTip(tip);
-    connect(box, &QDoubleSpinBox::valueChanged, this, [get, set](double value) {
-        if (std::abs(value - get()) > 1e-12)
-            set(value);
+    connect(box, &QDoubleSpinBox::valueChanged, this, [this, box, label, get, set](double value) {
+        if (std::abs(value - get()) <= 1e-12)
+            return;
+        // History names the edit: "Set X of 'Ring 2' to −20.0 mm".
+        QString shown = box->textFromValue(value) + box->suffix();
+        shown.replace(QLatin1Char('-'), QChar(0x2212));
+        editText_ = tr("Set %1 of %2 to %3").arg(label, shownName(), shown.trimmed());
+        set(value);
+        editText_.clear();
     });
     addRow(label, box, [box, get] {
         if (box->hasFocus())
@@ -138,8 +148,14 @@ void PropertiesDock::rebuild() {
     refreshers_.clear();
     fields_.clear();
     page_ = new QWidget;
-    form_ = new QFormLayout(page_);
+    column_ = new QVBoxLayout(page_);
+    column_->setContentsMargins(4, 4, 4, 4);
+    column_->setSpacing(2);
+    auto* head = new QWidget(page_);
+    form_ = new QFormLayout(head);
+    form_->setContentsMargins(0, 0, 0, 0);
     form_->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+    column_->addWidget(head);
     const QList<views::SelectionItem>& items = selection_.items();
     shown_.reset();
     if (!items.isEmpty())
@@ -165,7 +181,70 @@ void PropertiesDock::rebuild() {
     if (items.size() > 1)
         form_->addRow(
             new QLabel(tr("<i>%1 objects selected; showing the first.</i>").arg(items.size())));
+    column_->addStretch(1);
     static_cast<QScrollArea*>(widget())->setWidget(page_);
+}
+
+void PropertiesDock::push(QUndoCommand* command) {
+    if (!editText_.isEmpty())
+        command->setText(editText_);
+    document_.undoStack().push(command);
+}
+
+QString PropertiesDock::shownName() const {
+    if (!shown_)
+        return tr("the scene");
+    QString name;
+    switch (shown_->kind) {
+    case views::SelectionItem::Kind::Hoop:
+        if (const model::Hoop* h = document_.hoop(model::HoopId(shown_->id)))
+            name = h->name;
+        break;
+    case views::SelectionItem::Kind::Sector:
+        if (const model::Sector* s = document_.sector(model::SectorId(shown_->id)))
+            name = s->name;
+        break;
+    case views::SelectionItem::Kind::Stringing:
+        if (const model::Stringing* s = document_.stringing(model::StringingId(shown_->id)))
+            name = s->name;
+        break;
+    case views::SelectionItem::Kind::Hook:
+        if (const model::Hook* h = document_.hook(model::HookId(shown_->id)))
+            name = h->name;
+        break;
+    }
+    return name.isEmpty() ? tr("the selection") : QStringLiteral("'%1'").arg(name);
+}
+
+void PropertiesDock::beginSection(const QString& title) {
+    auto* header = new QToolButton(page_);
+    header->setObjectName(QStringLiteral("Section ") + title);
+    header->setText(title);
+    header->setCheckable(true);
+    header->setChecked(!collapsed_.contains(title));
+    header->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+    header->setArrowType(header->isChecked() ? Qt::DownArrow : Qt::RightArrow);
+    header->setAutoRaise(true);
+    header->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
+    QFont bold = header->font();
+    bold.setBold(true);
+    header->setFont(bold);
+    header->setToolTip(tr("Show or hide these fields"));
+    auto* body = new QWidget(page_);
+    body->setVisible(header->isChecked());
+    form_ = new QFormLayout(body);
+    form_->setContentsMargins(12, 0, 0, 4);
+    form_->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+    connect(header, &QToolButton::toggled, this, [this, header, body, title](bool open) {
+        header->setArrowType(open ? Qt::DownArrow : Qt::RightArrow);
+        body->setVisible(open);
+        if (open)
+            collapsed_.remove(title);
+        else
+            collapsed_.insert(title);
+    });
+    column_->addWidget(header);
+    column_->addWidget(body);
 }
 
 void PropertiesDock::refresh() {
@@ -183,14 +262,14 @@ void PropertiesDock::buildScene() {
         [this, scene](double v) {
             model::Scene s = scene();
             s.groundHeightMm = v;
-            document_.undoStack().push(new model::EditSceneCommand(document_, s));
+            push(new model::EditSceneCommand(document_, s));
         });
     number(
         tr("Gravity"), 0, 100000, 1, tr(" mm/s²"), [scene] { return -scene().gravityMmPerS2.z(); },
         [this, scene](double v) {
             model::Scene s = scene();
             s.gravityMmPerS2 = Eigen::Vector3d(0, 0, -v);
-            document_.undoStack().push(new model::EditSceneCommand(document_, s));
+            push(new model::EditSceneCommand(document_, s));
         },
         tr("Downwards (−Z); 9810 mm/s² on Earth"));
     number(
@@ -199,7 +278,7 @@ void PropertiesDock::buildScene() {
         [this, scene](double v) {
             model::Scene s = scene();
             s.fabricationToleranceMm = v;
-            document_.undoStack().push(new model::EditSceneCommand(document_, s));
+            push(new model::EditSceneCommand(document_, s));
         },
         tr("How far a hole may end up from where it is drawn: a self-stress (tensegrity) is "
            "counted "
@@ -209,23 +288,36 @@ void PropertiesDock::buildScene() {
         [this, scene](double v) {
             model::Scene s = scene();
             s.groundFriction = v;
-            document_.undoStack().push(new model::EditSceneCommand(document_, s));
+            push(new model::EditSceneCommand(document_, s));
         },
         tr("Coulomb friction coefficient between parts standing on the ground and the ground"));
 }
 
 void PropertiesDock::buildHoop(model::HoopId id) {
-    auto hoop = [this, id]() -> const model::Hoop& {
-        static const model::Hoop none;
-        const model::Hoop* h = document_.hoop(id);
-        return h ? *h : none;
-    };
-    shownHoopIsMesh_ = hoop().shape.isMesh();
+    // The fields in a few sections, each one step: who it is, where it is, what shape it has.
+    shownHoopIsMesh_ = hoopGetter(document_, id)().shape.isMesh();
+    buildHoopIdentity(id);
+    beginSection(tr("Pose"));
+    buildHoopPose(id);
+    if (shownHoopIsMesh_) {
+        // An imported mesh part: no curve, profile or sweep fields; what the mesh is instead.
+        beginSection(tr("Mesh part"));
+        buildMeshPart(id);
+        return;
+    }
+    beginSection(tr("Shape"));
+    buildHoopShape(id);
+    beginSection(tr("Profile and material"));
+    buildHoopProfile(id);
+}
+
+void PropertiesDock::buildHoopIdentity(model::HoopId id) {
+    const auto hoop = hoopGetter(document_, id);
     form_->addRow(new QLabel(shownHoopIsMesh_ ? tr("<b>Mesh part</b>") : tr("<b>Hoop</b>")));
     auto* name = new QLineEdit(page_);
     connect(name, &QLineEdit::editingFinished, this, [this, id, name, hoop] {
         if (name->text() != hoop().name)
-            document_.undoStack().push(new model::RenameCommand(document_, id, name->text()));
+            push(new model::RenameCommand(document_, id, name->text()));
     });
     addRow(tr("Name"), name, [name, hoop] {
         if (!name->hasFocus())
@@ -235,10 +327,13 @@ void PropertiesDock::buildHoop(model::HoopId id) {
     connect(colour, &QPushButton::clicked, this, [this, id, hoop] {
         const QColor c = QColorDialog::getColor(hoop().colour, this, tr("Hoop Colour"));
         if (c.isValid())
-            document_.undoStack().push(new model::RecolourHoopCommand(document_, id, c));
+            push(new model::RecolourHoopCommand(document_, id, c));
     });
     addRow(tr("Colour"), colour, [colour, hoop] { setButtonColour(colour, hoop().colour); });
+}
 
+void PropertiesDock::buildHoopPose(model::HoopId id) {
+    const auto hoop = hoopGetter(document_, id);
     const char* axes[] = {"X", "Y", "Z"};
     for (int axis = 0; axis < 3; ++axis) {
         number(
@@ -247,53 +342,54 @@ void PropertiesDock::buildHoop(model::HoopId id) {
             [this, id, hoop, axis](double v) {
                 model::Pose pose = hoop().pose;
                 pose.position[axis] = v;
-                document_.undoStack().push(new model::MoveHoopCommand(document_, id, pose));
+                push(new model::MoveHoopCommand(document_, id, pose, 0));
             });
     }
     for (int axis = 0; axis < 3; ++axis) {
         number(
             tr("Rotation %1").arg(QLatin1String(axes[axis])), -360, 360, 2, tr(" °"),
-            [hoop, axis] { return eulerDegrees(hoop().pose.rotation)[axis]; },
+            [hoop, axis] { return model::eulerDegrees(hoop().pose.rotation)[axis]; },
             [this, id, hoop, axis](double v) {
-                Eigen::Vector3d e = eulerDegrees(hoop().pose.rotation);
+                Eigen::Vector3d e = model::eulerDegrees(hoop().pose.rotation);
                 e[axis] = v;
                 model::Pose pose = hoop().pose;
-                pose.rotation = fromEulerDegrees(e);
-                document_.undoStack().push(new model::MoveHoopCommand(document_, id, pose));
+                pose.rotation = model::fromEulerDegrees(e);
+                push(new model::MoveHoopCommand(document_, id, pose, 0));
             },
             tr("Fixed-axis angles: about X, then Y, then Z"));
     }
-    if (hoop().shape.isMesh()) {
-        // An imported mesh part: no curve, profile or sweep fields; what the mesh is instead.
-        number(
-            tr("Density"), 0.01, 30, 3, tr(" g/cm³"), [hoop] { return hoop().densityGPerCm3; },
-            [this, id](double v) {
-                document_.undoStack().push(new model::EditHoopMaterialCommand(document_, id, v));
-            },
-            tr("Wood ≈ 0.6, acrylic 1.2, aluminium 2.7, steel 7.85"));
-        auto* meshInfo = new QLabel(page_);
-        meshInfo->setTextInteractionFlags(Qt::TextSelectableByMouse);
-        meshInfo->setWordWrap(true);
-        addRow(tr("Mesh part"), meshInfo, [this, id, meshInfo, hoop] {
-            const model::Hoop& h = hoop();
-            const sweep::HoopSolid& solid = document_.solid(id);
-            const sweep::MassProperties mass = solid.massProperties(h.densityGPerCm3 / 1000.0);
-            QString text = tr("%1 triangles · %2 vertices\nvolume %3 cm³ · mass %4 g")
-                               .arg(solid.mesh().triangleCount())
-                               .arg(solid.mesh().vertexCount())
-                               .arg(mass.volume / 1000.0, 0, 'f', 2)
-                               .arg(mass.mass, 0, 'f', 1);
-            if (!h.shape.meshSource.isEmpty())
-                text += tr("\nfrom %1 (%2)").arg(h.shape.meshSource, h.shape.meshUnits);
-            text += tr("\nimported mesh parts carry no holes");
-            const QString error = document_.solidError(id);
-            if (!error.isEmpty())
-                text += QStringLiteral("\n⚠ ") + error;
-            meshInfo->setText(text);
-        });
-        return;
-    }
+}
 
+void PropertiesDock::buildMeshPart(model::HoopId id) {
+    const auto hoop = hoopGetter(document_, id);
+    number(
+        tr("Density"), 0.01, 30, 3, tr(" g/cm³"), [hoop] { return hoop().densityGPerCm3; },
+        [this, id](double v) { push(new model::EditHoopMaterialCommand(document_, id, v)); },
+        tr("Wood ≈ 0.6, acrylic 1.2, aluminium 2.7, steel 7.85"));
+    auto* meshInfo = new QLabel(page_);
+    meshInfo->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    meshInfo->setWordWrap(true);
+    addRow(tr("Mesh part"), meshInfo, [this, id, meshInfo, hoop] {
+        const model::Hoop& h = hoop();
+        const sweep::HoopSolid& solid = document_.solid(id);
+        const sweep::MassProperties mass = solid.massProperties(h.densityGPerCm3 / 1000.0);
+        QString text = tr("%1 triangles · %2 vertices\nvolume %3 cm³ · mass %4 g")
+                           .arg(solid.mesh().triangleCount())
+                           .arg(solid.mesh().vertexCount())
+                           .arg(mass.volume / 1000.0, 0, 'f', 2)
+                           .arg(mass.mass, 0, 'f', 1);
+        if (!h.shape.meshSource.isEmpty())
+            text += tr("\nfrom %1 (%2)").arg(h.shape.meshSource, h.shape.meshUnits);
+        text += tr("\nimported mesh parts carry no holes");
+        const QString error = document_.solidError(id);
+        if (!error.isEmpty())
+            text += QStringLiteral("\n⚠ ") + error;
+        meshInfo->setText(text);
+    });
+}
+
+void PropertiesDock::buildHoopShape(model::HoopId id) {
+    const auto hoop = hoopGetter(document_, id);
     auto* shapeKind = new QComboBox(page_);
     for (const auto& [kind, text] : kCurveKinds)
         shapeKind->addItem(tr(text), int(kind));
@@ -315,7 +411,7 @@ void PropertiesDock::buildHoop(model::HoopId id) {
                 shape.curve.points.push_back(line[i]);
         }
         shape.curve.kind = kind;
-        document_.undoStack().push(new model::EditHoopShapeCommand(document_, id, shape));
+        push(new model::EditHoopShapeCommand(document_, id, shape));
     });
     addRow(tr("Shape"), shapeKind, [shapeKind, hoop] {
         const QSignalBlocker block(shapeKind);
@@ -328,7 +424,7 @@ void PropertiesDock::buildHoop(model::HoopId id) {
             [this, id, hoop, member](double v) {
                 model::HoopShape shape = hoop().shape;
                 shape.curve.*member = v;
-                document_.undoStack().push(new model::EditHoopShapeCommand(document_, id, shape));
+                push(new model::EditHoopShapeCommand(document_, id, shape));
             });
     };
     shapeNumber(tr("Width"), 1, 100000, &sweep::CurveSpec::width, tr(" mm"));
@@ -343,13 +439,16 @@ void PropertiesDock::buildHoop(model::HoopId id) {
             return;
         model::HoopShape shape = hoop().shape;
         shape.curve.sides = v;
-        document_.undoStack().push(new model::EditHoopShapeCommand(document_, id, shape));
+        push(new model::EditHoopShapeCommand(document_, id, shape));
     });
     addRow(tr("Sides"), sides, [sides, hoop] {
         const QSignalBlocker block(sides);
         sides->setValue(hoop().shape.curve.sides);
     });
+}
 
+void PropertiesDock::buildHoopProfile(model::HoopId id) {
+    const auto hoop = hoopGetter(document_, id);
     auto* profileKind = new QComboBox(page_);
     for (const auto& [kind, text] : kProfileKinds)
         profileKind->addItem(tr(text), int(kind));
@@ -360,7 +459,7 @@ void PropertiesDock::buildHoop(model::HoopId id) {
             profile.points = {{-0.5 * profile.width, -0.5 * profile.height},
                               {0.5 * profile.width, -0.5 * profile.height},
                               {0.0, 0.5 * profile.height}};
-        document_.undoStack().push(new model::EditHoopProfileCommand(document_, id, profile));
+        push(new model::EditHoopProfileCommand(document_, id, profile));
     });
     addRow(tr("Profile"), profileKind, [profileKind, hoop] {
         const QSignalBlocker block(profileKind);
@@ -375,8 +474,7 @@ void PropertiesDock::buildHoop(model::HoopId id) {
             [this, id, hoop, member](double v) {
                 sweep::ProfileSpec profile = hoop().shape.profile;
                 profile.*member = v;
-                document_.undoStack().push(
-                    new model::EditHoopProfileCommand(document_, id, profile));
+                push(new model::EditHoopProfileCommand(document_, id, profile));
             });
     };
     profileNumber(tr("Profile width"), 0.1, 1000, &sweep::ProfileSpec::width, tr(" mm"), 2);
@@ -388,9 +486,7 @@ void PropertiesDock::buildHoop(model::HoopId id) {
     profileNumber(tr("Scale at end"), 0.05, 20, &sweep::ProfileSpec::scaleEnd, tr(" ×"), 2);
     number(
         tr("Density"), 0.01, 30, 3, tr(" g/cm³"), [hoop] { return hoop().densityGPerCm3; },
-        [this, id](double v) {
-            document_.undoStack().push(new model::EditHoopMaterialCommand(document_, id, v));
-        },
+        [this, id](double v) { push(new model::EditHoopMaterialCommand(document_, id, v)); },
         tr("Wood ≈ 0.6, acrylic 1.2, aluminium 2.7, steel 7.85"));
 
     auto* info = new QLabel(page_);
@@ -413,14 +509,14 @@ void PropertiesDock::buildSector(model::SectorId id) {
         const model::Sector* s = document_.sector(id);
         return s ? *s : none;
     };
-    auto push = [this](const model::Sector& s) {
-        document_.undoStack().push(new model::EditSectorCommand(document_, s));
+    auto pushSector = [this](const model::Sector& s) {
+        push(new model::EditSectorCommand(document_, s));
     };
     form_->addRow(new QLabel(tr("<b>Sector</b>")));
     auto* name = new QLineEdit(page_);
     connect(name, &QLineEdit::editingFinished, this, [this, id, name, sector] {
         if (name->text() != sector().name)
-            document_.undoStack().push(new model::RenameCommand(document_, id, name->text()));
+            push(new model::RenameCommand(document_, id, name->text()));
     });
     addRow(tr("Name"), name, [name, sector] {
         if (!name->hasFocus())
@@ -428,50 +524,45 @@ void PropertiesDock::buildSector(model::SectorId id) {
     });
     number(
         tr("Start"), 0, 100, 2, tr(" %"), [sector] { return 100.0 * sector().start; },
-        [sector, push](double v) {
+        [sector, pushSector](double v) {
             model::Sector s = sector();
             s.start = v / 100.0;
-            push(s);
+            pushSector(s);
         },
         tr("Where the holes begin, as a share of the hoop's length from its seam"));
     number(
         tr("End"), 0, 100, 2, tr(" %"), [sector] { return 100.0 * sector().end; },
-        [sector, push](double v) {
+        [sector, pushSector](double v) {
             model::Sector s = sector();
             s.end = v / 100.0;
-            push(s);
+            pushSector(s);
         },
         tr("Where the holes end; less than the start wraps past the seam; equal = whole loop"));
     auto* holes = new QSpinBox(page_);
     holes->setRange(1, 10000);
     holes->setKeyboardTracking(false);
-    connect(holes, &QSpinBox::valueChanged, this, [sector, push](int v) {
-        if (v == sector().anchorCount)
-            return;
-        model::Sector s = sector();
-        s.anchorCount = v;
-        push(s);
-    });
+    connect(holes, &QSpinBox::valueChanged, this,
+            [this, id](int v) { edits::setSectorHoles(document_, id, v); });
     addRow(tr("Holes"), holes, [holes, sector] {
         const QSignalBlocker block(holes);
         holes->setValue(sector().anchorCount);
     });
     number(
         tr("Side"), -360, 360, 1, tr(" °"), [sector] { return sector().sideDeg; },
-        [sector, push](double v) {
+        [sector, pushSector](double v) {
             model::Sector s = sector();
             s.sideDeg = v;
-            push(s);
+            pushSector(s);
         },
         tr("Angle around the profile where the holes are drilled"));
     auto* direction = new QComboBox(page_);
     direction->addItem(tr("Forward"), int(model::SectorDirection::Forward));
     direction->addItem(tr("Reverse"), int(model::SectorDirection::Reverse));
-    connect(direction, &QComboBox::activated, this, [sector, push, direction](int index) {
+    connect(direction, &QComboBox::activated, this, [sector, pushSector, direction](int index) {
         model::Sector s = sector();
         s.direction = model::SectorDirection(direction->itemData(index).toInt());
         if (s.direction != sector().direction)
-            push(s);
+            pushSector(s);
     });
     addRow(tr("Direction"), direction, [direction, sector] {
         const QSignalBlocker block(direction);
@@ -489,7 +580,7 @@ void PropertiesDock::buildStringing(model::StringingId id) {
     auto* name = new QLineEdit(page_);
     connect(name, &QLineEdit::editingFinished, this, [this, id, name, stringing] {
         if (name->text() != stringing().name)
-            document_.undoStack().push(new model::RenameCommand(document_, id, name->text()));
+            push(new model::RenameCommand(document_, id, name->text()));
     });
     addRow(tr("Name"), name, [name, stringing] {
         if (!name->hasFocus())
@@ -498,15 +589,14 @@ void PropertiesDock::buildStringing(model::StringingId id) {
     auto* colour = new QPushButton(page_);
     connect(colour, &QPushButton::clicked, this, [this, id, stringing] {
         const QColor c = QColorDialog::getColor(stringing().colour, this, tr("String Colour"));
-        if (c.isValid())
-            document_.undoStack().push(new model::RecolourStringingCommand(document_, id, c));
+        edits::recolourStringing(document_, id, c);
     });
     addRow(tr("Colour"), colour,
            [colour, stringing] { setButtonColour(colour, stringing().colour); });
     auto material = [this, id, stringing](auto edit) {
         model::StringMaterial m = stringing().material;
         edit(m);
-        document_.undoStack().push(new model::EditStringMaterialCommand(document_, id, m));
+        push(new model::EditStringMaterialCommand(document_, id, m));
     };
     number(
         tr("Diameter"), 0.01, 50, 2, tr(" mm"),
@@ -555,7 +645,7 @@ void PropertiesDock::buildHook(model::HookId id) {
             [this, hook, axis](double v) {
                 model::Hook h = hook();
                 h.position[axis] = v;
-                document_.undoStack().push(new model::EditHookCommand(document_, h));
+                push(new model::EditHookCommand(document_, h));
             });
     }
     auto* kind = new QComboBox(page_);
@@ -567,7 +657,7 @@ void PropertiesDock::buildHook(model::HookId id) {
         model::Hook h = hook();
         h.kind = model::HookKind(kind->itemData(index).toInt());
         if (h.kind != hook().kind)
-            document_.undoStack().push(new model::EditHookCommand(document_, h));
+            push(new model::EditHookCommand(document_, h));
     });
     addRow(tr("Kind"), kind, [kind, hook] {
         const QSignalBlocker block(kind);
@@ -578,14 +668,14 @@ void PropertiesDock::buildHook(model::HookId id) {
         [this, hook](double v) {
             model::Hook h = hook();
             h.lengthMm = v;
-            document_.undoStack().push(new model::EditHookCommand(document_, h));
+            push(new model::EditHookCommand(document_, h));
         });
     number(
         tr("Pretension"), 0, 1e6, 2, tr(" N"), [hook] { return hook().pretensionN; },
         [this, hook](double v) {
             model::Hook h = hook();
             h.pretensionN = v;
-            document_.undoStack().push(new model::EditHookCommand(document_, h));
+            push(new model::EditHookCommand(document_, h));
         },
         tr("Rope hooks: tension the hook string carries at the design (prestress)"));
 }

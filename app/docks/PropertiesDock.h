@@ -7,10 +7,14 @@
 #include "views/Selection.h"
 
 #include <QDockWidget>
+#include <QMap>
+#include <QSet>
 #include <functional>
 #include <vector>
 
 class QFormLayout;
+class QUndoCommand;
+class QVBoxLayout;
 class QDoubleSpinBox;
 class QWidget;
 
@@ -42,11 +46,25 @@ private:
                            const QString& suffix, std::function<double()> get,
                            std::function<void(double)> set, const QString& tip = QString());
     void addRow(const QString& label, QWidget* field, std::function<void()> refresher);
+    /// Starts a collapsible group of fields ("Pose", "Shape", …); later rows go into it.
+    void beginSection(const QString& title);
+    /// Pushes an edit, named after the field being edited when there is one.
+    void push(QUndoCommand* command);
+    /// "'Ring 2'", "the scene": what the panel shows, for History's text.
+    QString shownName() const;
+    void buildHoopIdentity(model::HoopId id);
+    void buildHoopPose(model::HoopId id);
+    void buildMeshPart(model::HoopId id);
+    void buildHoopShape(model::HoopId id);
+    void buildHoopProfile(model::HoopId id);
 
     model::Document& document_;
     views::SelectionModel& selection_;
     QWidget* page_ = nullptr;
+    QVBoxLayout* column_ = nullptr;
     QFormLayout* form_ = nullptr;
+    QString editText_;        ///< History's text for the field edit in progress
+    QSet<QString> collapsed_; ///< sections the user closed (kept while the editor runs)
     std::optional<views::SelectionItem> shown_;
     bool shownHoopIsMesh_ = false; // the form was built for a mesh part (other fields)
     std::vector<std::function<void()>> refreshers_;

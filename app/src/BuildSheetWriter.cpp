@@ -32,15 +32,6 @@ QString num(double v, int decimals = 3) {
     return QString::number(v, 'f', decimals);
 }
 
-QString csvField(const QString& s) {
-    if (!s.contains(QLatin1Char(',')) && !s.contains(QLatin1Char('"')) &&
-        !s.contains(QLatin1Char('\n')) && !s.contains(QLatin1Char('\r')))
-        return s;
-    QString q = s;
-    q.replace(QLatin1String("\""), QLatin1String("\"\""));
-    return QLatin1Char('"') + q + QLatin1Char('"');
-}
-
 /// A CSV file written atomically, one row per call.
 class Csv {
 public:
@@ -49,7 +40,7 @@ public:
     void row(const QStringList& fields) {
         QStringList quoted;
         for (const QString& f : fields)
-            quoted << csvField(f);
+            quoted << csvCell(f);
         file_.write((quoted.join(QLatin1Char(',')) + QLatin1Char('\n')).toUtf8());
     }
     bool commit() { return file_.commit(); }
@@ -255,7 +246,349 @@ bool writeSummary(const SummaryInput& in, const QString& path, QString* error) {
     return true;
 }
 
+// --- The steps of writeBuildSheet ----------------------------------------------------------------
+
+bool failWith(BuildSheetWriteResult& r, const QString& message, bool inputError = false) {
+    r.error = message;
+    r.inputError = inputError;
+    return false;
+}
+
+/// The progress callback's steps: report() before each, skip() for one left out.
+struct Steps {
+    const BuildSheetProgress& progress;
+    int total = 0;
+    int step = 0;
+    void report(const QString& what) {
+        if (progress)
+            progress(step, total, what);
+        ++step;
+    }
+    void skip() { ++step; }
+    void finish() {
+        if (progress)
+            progress(total, total, QStringLiteral("done"));
+    }
+};
+
+bool checkOptions(const BuildSheetWriteOptions& options, BuildSheetWriteResult& r) {
+    if (!std::isfinite(options.knotAllowanceMm) || options.knotAllowanceMm < 0.0)
+        return failWith(r, QStringLiteral("the knot allowance must be a length >= 0 mm"), true);
+    return true;
+}
+
+/// Creates the folder when missing and proves that it can be written into.
+bool prepareFolder(const QString& folder, BuildSheetWriteResult& r) {
+    const QFileInfo info(folder);
+    if (info.exists() && !info.isDir())
+        return failWith(
+            r, QStringLiteral("cannot write into '%1': it is a file, not a folder").arg(folder),
+            true);
+    if (!QDir().mkpath(folder))
+        return failWith(r, QStringLiteral("cannot create the folder '%1'").arg(folder), true);
+    QFile probe(QDir(folder).filePath(QStringLiteral(".stringsculpt-write-test")));
+    if (!probe.open(QIODevice::WriteOnly))
+        return failWith(
+            r, QStringLiteral("cannot write into '%1': %2").arg(folder, probe.errorString()), true);
+    probe.close();
+    probe.remove();
+    return true;
+}
+
+/// The tensions from the static analysis (when asked for) and the build sheet itself, into r.sheet;
+/// *physicsLine says on the summary what the stretch correction came from.
+bool computeSheet(const model::Document& document, const BuildSheetWriteOptions& options,
+                  Steps& steps, BuildSheetWriteResult& r, QString* physicsLine) {
+    model::BuildSheetOptions sheetOptions;
+    sheetOptions.knotAllowanceMm = options.knotAllowanceMm;
+    *physicsLine =
+        QStringLiteral("Stretch correction: none (no tensions); cut = design length + 2 knots.");
+    if (options.withPhysics) {
+        steps.report(QStringLiteral("static analysis"));
+        const physics::DocumentVerdict verdict = physics::analyseDocument(document);
+        if (!verdict.valid)
+            return failWith(
+                r, QStringLiteral("physics: %1")
+                       .arg(verdict.reasons.value(0, QStringLiteral("the analysis failed"))));
+        for (const physics::StringingReport& s : verdict.stringings)
+            sheetOptions.tensionsN.insert(s.id, s.tensionsN);
+        for (const physics::HookReport& h : verdict.hooks)
+            sheetOptions.hookTensionsN.insert(h.id, h.tensionN);
+        *physicsLine = QStringLiteral("Stretch correction: static tensions (%1, peak %2 N), cut = "
+                                      "L/(1 + T/EA) + 2 knots.")
+                           .arg(verdict.stable ? QStringLiteral("stable")
+                                               : QStringLiteral("not stable as drawn"),
+                                num(verdict.peakTensionN, 2));
+        if (!verdict.stable)
+            r.warnings
+                << QStringLiteral(
+                       "physics: the sculpture is not stable as drawn (%1); tensions are the best "
+                       "static estimate")
+                       .arg(verdict.reasons.value(0));
+    } else {
+        steps.skip();
+    }
+    steps.report(QStringLiteral("build sheet"));
+    r.sheet = model::makeBuildSheet(document, sheetOptions);
+    for (const model::Hoop& h : document.hoops())
+        if (!document.solidError(h.id).isEmpty())
+            r.warnings << QStringLiteral("hoop '%1' cannot be swept (%2): its holes and template "
+                                         "come from a stand-in")
+                              .arg(h.name,
+                                   document.solidError(h.id).section(QLatin1Char('\n'), 0, 0));
+    r.holes = r.sheet.holeCount();
+    r.strings = r.sheet.stringCount();
+    return true;
+}
+
+// The rows of each CSV file (docs/BUILD_SHEETS.md names every column).
+
+void hoopsRows(Csv& csv, const model::BuildSheet& sheet) {
+    csv.row({"hoop_id", "hoop", "closed", "centreline_length_mm", "sectors", "holes", "datum_x_mm",
+             "datum_y_mm", "datum_z_mm", "template_svg", "template_pdf", "template_pages",
+             "template_width_mm"});
+    for (const model::BuildSheetHoop& h : sheet.hoops) {
+        if (h.meshPart) { // no centreline to unroll, no holes to drill
+            csv.row({QString::number(h.id.value), h.name, QStringLiteral("mesh part"), num(0.0),
+                     QStringLiteral("0"), QStringLiteral("0"), QString(), QString(), QString(),
+                     QString(), QString(), QStringLiteral("0"), num(0.0)});
+            continue;
+        }
+        const QString base = QStringLiteral("template-") + templateBaseName(sheet, h.id);
+        const double width = h.lengthMm + 2 * kTemplateMarginMm;
+        csv.row({QString::number(h.id.value), h.name, h.closed ? "yes" : "no", num(h.lengthMm),
+                 QString::number(h.sectors.size()), QString::number(h.holes.size()),
+                 num(h.datumWorld.x()), num(h.datumWorld.y()), num(h.datumWorld.z()), base + ".svg",
+                 base + ".pdf", QString::number(templatePageCount(width)), num(width)});
+    }
+}
+
+void holesRows(Csv& csv, const model::BuildSheet& sheet) {
+    csv.row({"hoop_id", "hoop", "sector_id", "sector", "index", "arc_length_mm", "arc_fraction",
+             "side_deg", "world_x_mm", "world_y_mm", "world_z_mm", "local_x_mm", "local_y_mm",
+             "local_z_mm"});
+    for (const model::BuildSheetHoop& h : sheet.hoops)
+        for (const model::BuildSheetHole& hole : h.holes) {
+            const auto names = namesOf(sheet, {hole.sector, hole.index});
+            csv.row({QString::number(h.id.value), h.name, QString::number(hole.sector.value),
+                     names.sector, QString::number(hole.index), num(hole.arcLengthMm),
+                     num(h.lengthMm > 0 ? hole.arcLengthMm / h.lengthMm : 0.0, 6),
+                     num(hole.sideDeg, 2), num(hole.world.x()), num(hole.world.y()),
+                     num(hole.world.z()), num(hole.local.x()), num(hole.local.y()),
+                     num(hole.local.z())});
+        }
+}
+
+void stringsRows(Csv& csv, const model::BuildSheet& sheet) {
+    csv.row({"stringing_id", "stringing", "colour", "pattern", "string", "a_hoop", "a_sector",
+             "a_index", "b_hoop", "b_sector", "b_index", "design_length_mm", "tension_n", "ea_n",
+             "unstretched_length_mm", "knot_allowance_mm", "cut_length_mm"});
+    for (const model::BuildSheetStringing& st : sheet.stringings)
+        for (const model::BuildSheetString& s : st.strings) {
+            const auto a = namesOf(sheet, s.a);
+            const auto b = namesOf(sheet, s.b);
+            csv.row({QString::number(st.id.value), st.name, colourName(st.colour), st.pattern,
+                     QString::number(s.index), a.hoop, a.sector, QString::number(s.a.index), b.hoop,
+                     b.sector, QString::number(s.b.index), num(s.designLengthMm),
+                     s.hasTension ? num(s.tensionN, 4) : "", num(st.material.stiffnessEaN, 1),
+                     num(s.unstretchedLengthMm), num(2 * sheet.knotAllowanceMm, 1),
+                     num(s.cutLengthMm)});
+        }
+}
+
+/// One row per string passed, one per run along a hoop between paths.
+void threadingRows(Csv& csv, const model::BuildSheet& sheet) {
+    csv.row({"stringing_id", "stringing", "colour", "thread", "step", "path", "kind", "string",
+             "from_hoop", "from_sector", "from_index", "to_hoop", "to_sector", "to_index",
+             "length_mm", "thread_length_mm"});
+    auto hole = [&](const model::HoleRef& ref) {
+        const auto n = namesOf(sheet, ref);
+        return QStringList{n.hoop, n.sector, QString::number(ref.index)};
+    };
+    for (const model::BuildSheetStringing& st : sheet.stringings) {
+        const model::StringingThreading& th = st.threading;
+        for (int t = 0; t < int(th.threads.size()); ++t) {
+            const model::Thread& thread = th.threads[t];
+            int stepNo = 1;
+            for (int k = 0; k < int(thread.paths.size()); ++k) {
+                const model::ThreadPath& path = th.paths[thread.paths[k]];
+                const QStringList lead{QString::number(st.id.value), st.name, colourName(st.colour),
+                                       QString::number(t + 1)};
+                if (k > 0) {
+                    const model::HoleRef from = th.paths[thread.paths[k - 1]].steps.back().exit;
+                    const model::HoleRef to = path.steps.front().enter;
+                    csv.row(lead +
+                            QStringList{QString::number(stepNo++),
+                                        QString::number(thread.paths[k] + 1), "run", ""} +
+                            hole(from) + hole(to) +
+                            QStringList{num(thread.runsMm[k - 1]), num(thread.lengthMm)});
+                }
+                for (const model::ThreadStep& s : path.steps)
+                    csv.row(lead +
+                            QStringList{QString::number(stepNo++),
+                                        QString::number(thread.paths[k] + 1), "string",
+                                        QString::number(s.string)} +
+                            hole(s.enter) + hole(s.exit) +
+                            QStringList{num(st.strings[s.string].unstretchedLengthMm),
+                                        num(thread.lengthMm)});
+            }
+        }
+    }
+}
+
+void hooksRows(Csv& csv, const model::BuildSheet& sheet) {
+    csv.row({"hook_id", "hook", "kind", "hoop", "hook_x_mm", "hook_y_mm", "hook_z_mm",
+             "attach_x_mm", "attach_y_mm", "attach_z_mm", "attach_local_x_mm", "attach_local_y_mm",
+             "attach_local_z_mm", "length_mm", "design_distance_mm", "tension_n", "cut_length_mm"});
+    for (const model::BuildSheetHookString& h : sheet.hooks)
+        csv.row({QString::number(h.id.value), h.name, kindName(h.kind), hoopNameOf(sheet, h.hoop),
+                 num(h.hookWorld.x()), num(h.hookWorld.y()), num(h.hookWorld.z()),
+                 num(h.attachmentWorld.x()), num(h.attachmentWorld.y()), num(h.attachmentWorld.z()),
+                 num(h.attachmentLocal.x()), num(h.attachmentLocal.y()), num(h.attachmentLocal.z()),
+                 num(h.documentLengthMm), num(h.designDistanceMm),
+                 h.hasTension ? num(h.tensionN, 4) : "",
+                 h.kind == model::HookKind::Rope ? num(h.cutLengthMm) : ""});
+}
+
+/// One row per string colour, and one for the rope hook strings when there are any.
+void totalsRows(Csv& csv, const model::BuildSheet& sheet) {
+    csv.row({"colour", "stringings", "strings", "design_length_m", "cut_length_m", "paths",
+             "threads", "run_length_m", "threaded_length_m"});
+    for (const model::ColourTotal& t : sheet.totals)
+        csv.row({colourName(t.colour), QString::number(t.stringings), QString::number(t.strings),
+                 num(t.designLengthMm / 1000.0, 4), num(t.cutLengthMm / 1000.0, 4),
+                 QString::number(t.paths), QString::number(t.threads),
+                 num(t.runLengthMm / 1000.0, 4), num(t.threadedLengthMm / 1000.0, 4)});
+    int ropes = 0;
+    double design = 0.0, cut = 0.0;
+    for (const model::BuildSheetHookString& h : sheet.hooks)
+        if (h.kind == model::HookKind::Rope) {
+            ++ropes;
+            design += h.documentLengthMm;
+            cut += h.cutLengthMm;
+        }
+    if (ropes > 0)
+        csv.row({"hooks", "0", QString::number(ropes), num(design / 1000.0, 4),
+                 num(cut / 1000.0, 4), QString::number(ropes), QString::number(ropes), num(0.0, 4),
+                 num(cut / 1000.0, 4)});
+}
+
+struct CsvTable {
+    const char* name;
+    void (*rows)(Csv&, const model::BuildSheet&);
+};
+
+/// The CSV files in the order they are written.
+const std::vector<CsvTable>& csvTables() {
+    static const std::vector<CsvTable> tables = {
+        {"hoops.csv", hoopsRows},         {"holes.csv", holesRows}, {"strings.csv", stringsRows},
+        {"threading.csv", threadingRows}, {"hooks.csv", hooksRows}, {"totals.csv", totalsRows}};
+    return tables;
+}
+
+bool writeCsvTable(const CsvTable& table, const QDir& dir, Steps& steps, BuildSheetWriteResult& r) {
+    const QString name = QString::fromLatin1(table.name);
+    steps.report(name);
+    Csv csv(dir.filePath(name));
+    if (!csv.open())
+        return failWith(
+            r, QStringLiteral("cannot write '%1': %2").arg(dir.filePath(name), csv.errorString()));
+    table.rows(csv, r.sheet);
+    if (!csv.commit())
+        return failWith(
+            r, QStringLiteral("cannot write '%1': %2").arg(dir.filePath(name), csv.errorString()));
+    r.files << dir.filePath(name);
+    return true;
+}
+
+/// The drilling templates, SVG and PDF, of every swept hoop.
+bool writeTemplates(const QDir& dir, Steps& steps, BuildSheetWriteResult& r) {
+    for (const model::BuildSheetHoop& h : r.sheet.hoops) {
+        if (h.meshPart)
+            continue;
+        const QString base = QStringLiteral("template-") + templateBaseName(r.sheet, h.id);
+        steps.report(base);
+        const TemplateLayout layout = layoutTemplate(h);
+        QString error;
+        if (!writeTemplateSvg(layout, dir.filePath(base + ".svg"), &error))
+            return failWith(r, error);
+        r.files << dir.filePath(base + ".svg");
+        if (!writeTemplatePdf(layout, dir.filePath(base + ".pdf"), &error))
+            return failWith(r, error);
+        r.files << dir.filePath(base + ".pdf");
+    }
+    return true;
+}
+
+/// The three views of the summary rendered into `tmp` (each may fail alone: then the page says
+/// so, and a warning).
+void renderViews(const model::Document& document, const QTemporaryDir& tmp, Steps& steps,
+                 SummaryInput& summary, BuildSheetWriteResult& r) {
+    const views::CameraPreset presets[] = {views::CameraPreset::Iso, views::CameraPreset::Front,
+                                           views::CameraPreset::Top};
+    const QSize sizes[] = {QSize(1600, 840), QSize(900, 620), QSize(900, 620)};
+    for (int i = 0; i < 3; ++i) {
+        steps.report(QStringLiteral("view %1").arg(views::cameraPresetName(presets[i])));
+        views::OffscreenRenderRequest request;
+        request.outputPng = tmp.filePath(QStringLiteral("view-%1.png").arg(i));
+        request.size = sizes[i];
+        request.view = presets[i];
+        request.document = &document;
+        QString error;
+        if (!views::renderToPng(request, &error)) {
+            summary.images.clear();
+            summary.renderProblem = error;
+            break;
+        }
+        summary.images << request.outputPng;
+    }
+    if (!summary.renderProblem.isEmpty())
+        r.warnings << QStringLiteral("summary.pdf without views: %1").arg(summary.renderProblem);
+}
+
+/// summary.pdf: the views first, then the page.
+bool writeSummaryFile(const model::Document& document, const BuildSheetWriteOptions& options,
+                      const QString& physicsLine, const QDir& dir, Steps& steps,
+                      BuildSheetWriteResult& r) {
+    SummaryInput summary;
+    summary.sheet = &r.sheet;
+    summary.source = options.sourceName.isEmpty() ? QStringLiteral("untitled") : options.sourceName;
+    summary.physicsLine = physicsLine;
+    QTemporaryDir tmp;
+    if (!options.renderViews)
+        summary.renderProblem = QStringLiteral("left out (--no-views)");
+    else if (!tmp.isValid())
+        summary.renderProblem = QStringLiteral("no temporary folder");
+    else
+        renderViews(document, tmp, steps, summary, r);
+    steps.report(QStringLiteral("summary.pdf"));
+    const QString path = dir.filePath(QStringLiteral("summary.pdf"));
+    summary.files = r.files;
+    summary.files << path;
+    QString error;
+    if (!writeSummary(summary, path, &error))
+        return failWith(r, error);
+    r.files << path;
+    return true;
+}
+
 } // namespace
+
+QString csvCell(const QString& text) {
+    // A number as written by QString::number or typed by hand: optional sign, digits, an optional
+    // fraction and exponent. Anything else is text.
+    static const QRegularExpression plainNumber(QRegularExpression::anchoredPattern(
+        QStringLiteral("[+-]?([0-9]+\\.?[0-9]*|\\.[0-9]+)([eE][+-]?[0-9]+)?")));
+    const bool formulaLike = !text.isEmpty() && QStringLiteral("=+-@\t\r").contains(text.front()) &&
+                             !plainNumber.match(text).hasMatch();
+    const QString cell = formulaLike ? QLatin1Char('\'') + text : text;
+    if (!formulaLike && !cell.contains(QLatin1Char(',')) && !cell.contains(QLatin1Char('"')) &&
+        !cell.contains(QLatin1Char('\n')) && !cell.contains(QLatin1Char('\r')))
+        return cell;
+    QString q = cell;
+    q.replace(QLatin1String("\""), QLatin1String("\"\""));
+    return QLatin1Char('"') + q + QLatin1Char('"');
+}
 
 QString templateBaseName(const model::BuildSheet& sheet, model::HoopId hoop) {
     auto reduce = [](const model::BuildSheetHoop& h) {
@@ -283,326 +616,21 @@ bool writeBuildSheet(const model::Document& document, const QString& folder,
     BuildSheetWriteResult local;
     BuildSheetWriteResult& r = result ? *result : local;
     r = BuildSheetWriteResult{};
-    auto fail = [&r](const QString& message, bool input = false) {
-        r.error = message;
-        r.inputError = input;
+    if (!checkOptions(options, r) || !prepareFolder(folder, r))
         return false;
-    };
-    if (!std::isfinite(options.knotAllowanceMm) || options.knotAllowanceMm < 0.0)
-        return fail(QStringLiteral("the knot allowance must be a length >= 0 mm"), true);
-
-    const QFileInfo info(folder);
-    if (info.exists() && !info.isDir())
-        return fail(
-            QStringLiteral("cannot write into '%1': it is a file, not a folder").arg(folder), true);
-    if (!QDir().mkpath(folder))
-        return fail(QStringLiteral("cannot create the folder '%1'").arg(folder), true);
     const QDir dir(folder);
-    {
-        QFile probe(dir.filePath(QStringLiteral(".stringsculpt-write-test")));
-        if (!probe.open(QIODevice::WriteOnly))
-            return fail(
-                QStringLiteral("cannot write into '%1': %2").arg(folder, probe.errorString()),
-                true);
-        probe.close();
-        probe.remove();
-    }
-
-    const int totalSteps = 9 + int(document.hoops().size()) + (options.renderViews ? 3 : 0);
-    int step = 0;
-    auto report = [&](const QString& what) {
-        if (progress)
-            progress(step, totalSteps, what);
-        ++step;
-    };
-
-    // Tensions from the static analysis, when asked for.
-    model::BuildSheetOptions sheetOptions;
-    sheetOptions.knotAllowanceMm = options.knotAllowanceMm;
-    QString physicsLine =
-        QStringLiteral("Stretch correction: none (no tensions); cut = design length + 2 knots.");
-    if (options.withPhysics) {
-        report(QStringLiteral("static analysis"));
-        const physics::DocumentVerdict verdict = physics::analyseDocument(document);
-        if (!verdict.valid)
-            return fail(QStringLiteral("physics: %1")
-                            .arg(verdict.reasons.value(0, QStringLiteral("the analysis failed"))));
-        for (const physics::StringingReport& s : verdict.stringings)
-            sheetOptions.tensionsN.insert(s.id, s.tensionsN);
-        for (const physics::HookReport& h : verdict.hooks)
-            sheetOptions.hookTensionsN.insert(h.id, h.tensionN);
-        physicsLine = QStringLiteral("Stretch correction: static tensions (%1, peak %2 N), cut = "
-                                     "L/(1 + T/EA) + 2 knots.")
-                          .arg(verdict.stable ? QStringLiteral("stable")
-                                              : QStringLiteral("not stable as drawn"),
-                               num(verdict.peakTensionN, 2));
-        if (!verdict.stable)
-            r.warnings
-                << QStringLiteral(
-                       "physics: the sculpture is not stable as drawn (%1); tensions are the best "
-                       "static estimate")
-                       .arg(verdict.reasons.value(0));
-    } else {
-        ++step;
-    }
-    report(QStringLiteral("build sheet"));
-    r.sheet = model::makeBuildSheet(document, sheetOptions);
-    const model::BuildSheet& sheet = r.sheet;
-    for (const model::Hoop& h : document.hoops())
-        if (!document.solidError(h.id).isEmpty())
-            r.warnings << QStringLiteral("hoop '%1' cannot be swept (%2): its holes and template "
-                                         "come from a stand-in")
-                              .arg(h.name,
-                                   document.solidError(h.id).section(QLatin1Char('\n'), 0, 0));
-    r.holes = sheet.holeCount();
-    r.strings = sheet.stringCount();
-
-    auto openCsv = [&](Csv& csv, const QString& name) {
-        if (!csv.open())
-            return fail(
-                QStringLiteral("cannot write '%1': %2").arg(dir.filePath(name), csv.errorString()));
-        return true;
-    };
-    auto commitCsv = [&](Csv& csv, const QString& name) {
-        if (!csv.commit())
-            return fail(
-                QStringLiteral("cannot write '%1': %2").arg(dir.filePath(name), csv.errorString()));
-        r.files << dir.filePath(name);
-        return true;
-    };
-
-    // hoops.csv
-    report(QStringLiteral("hoops.csv"));
-    {
-        Csv csv(dir.filePath(QStringLiteral("hoops.csv")));
-        if (!openCsv(csv, QStringLiteral("hoops.csv")))
+    Steps steps{progress, 9 + int(document.hoops().size()) + (options.renderViews ? 3 : 0)};
+    QString physicsLine;
+    if (!computeSheet(document, options, steps, r, &physicsLine))
+        return false;
+    for (const CsvTable& table : csvTables())
+        if (!writeCsvTable(table, dir, steps, r))
             return false;
-        csv.row({"hoop_id", "hoop", "closed", "centreline_length_mm", "sectors", "holes",
-                 "datum_x_mm", "datum_y_mm", "datum_z_mm", "template_svg", "template_pdf",
-                 "template_pages", "template_width_mm"});
-        for (const model::BuildSheetHoop& h : sheet.hoops) {
-            if (h.meshPart) { // no centreline to unroll, no holes to drill
-                csv.row({QString::number(h.id.value), h.name, QStringLiteral("mesh part"), num(0.0),
-                         QStringLiteral("0"), QStringLiteral("0"), QString(), QString(), QString(),
-                         QString(), QString(), QStringLiteral("0"), num(0.0)});
-                continue;
-            }
-            const QString base = QStringLiteral("template-") + templateBaseName(sheet, h.id);
-            const double width = h.lengthMm + 2 * kTemplateMarginMm;
-            csv.row({QString::number(h.id.value), h.name, h.closed ? "yes" : "no", num(h.lengthMm),
-                     QString::number(h.sectors.size()), QString::number(h.holes.size()),
-                     num(h.datumWorld.x()), num(h.datumWorld.y()), num(h.datumWorld.z()),
-                     base + ".svg", base + ".pdf", QString::number(templatePageCount(width)),
-                     num(width)});
-        }
-        if (!commitCsv(csv, QStringLiteral("hoops.csv")))
-            return false;
-    }
-
-    // holes.csv
-    report(QStringLiteral("holes.csv"));
-    {
-        Csv csv(dir.filePath(QStringLiteral("holes.csv")));
-        if (!openCsv(csv, QStringLiteral("holes.csv")))
-            return false;
-        csv.row({"hoop_id", "hoop", "sector_id", "sector", "index", "arc_length_mm", "arc_fraction",
-                 "side_deg", "world_x_mm", "world_y_mm", "world_z_mm", "local_x_mm", "local_y_mm",
-                 "local_z_mm"});
-        for (const model::BuildSheetHoop& h : sheet.hoops)
-            for (const model::BuildSheetHole& hole : h.holes) {
-                const auto names = namesOf(sheet, {hole.sector, hole.index});
-                csv.row({QString::number(h.id.value), h.name, QString::number(hole.sector.value),
-                         names.sector, QString::number(hole.index), num(hole.arcLengthMm),
-                         num(h.lengthMm > 0 ? hole.arcLengthMm / h.lengthMm : 0.0, 6),
-                         num(hole.sideDeg, 2), num(hole.world.x()), num(hole.world.y()),
-                         num(hole.world.z()), num(hole.local.x()), num(hole.local.y()),
-                         num(hole.local.z())});
-            }
-        if (!commitCsv(csv, QStringLiteral("holes.csv")))
-            return false;
-    }
-
-    // strings.csv
-    report(QStringLiteral("strings.csv"));
-    {
-        Csv csv(dir.filePath(QStringLiteral("strings.csv")));
-        if (!openCsv(csv, QStringLiteral("strings.csv")))
-            return false;
-        csv.row({"stringing_id", "stringing", "colour", "pattern", "string", "a_hoop", "a_sector",
-                 "a_index", "b_hoop", "b_sector", "b_index", "design_length_mm", "tension_n",
-                 "ea_n", "unstretched_length_mm", "knot_allowance_mm", "cut_length_mm"});
-        for (const model::BuildSheetStringing& st : sheet.stringings)
-            for (const model::BuildSheetString& s : st.strings) {
-                const auto a = namesOf(sheet, s.a);
-                const auto b = namesOf(sheet, s.b);
-                csv.row({QString::number(st.id.value), st.name, colourName(st.colour), st.pattern,
-                         QString::number(s.index), a.hoop, a.sector, QString::number(s.a.index),
-                         b.hoop, b.sector, QString::number(s.b.index), num(s.designLengthMm),
-                         s.hasTension ? num(s.tensionN, 4) : "", num(st.material.stiffnessEaN, 1),
-                         num(s.unstretchedLengthMm), num(2 * sheet.knotAllowanceMm, 1),
-                         num(s.cutLengthMm)});
-            }
-        if (!commitCsv(csv, QStringLiteral("strings.csv")))
-            return false;
-    }
-
-    // threading.csv: one row per string passed, one per run along a hoop between trails.
-    report(QStringLiteral("threading.csv"));
-    {
-        Csv csv(dir.filePath(QStringLiteral("threading.csv")));
-        if (!openCsv(csv, QStringLiteral("threading.csv")))
-            return false;
-        csv.row({"stringing_id", "stringing", "colour", "thread", "step", "path", "kind", "string",
-                 "from_hoop", "from_sector", "from_index", "to_hoop", "to_sector", "to_index",
-                 "length_mm", "thread_length_mm"});
-        for (const model::BuildSheetStringing& st : sheet.stringings) {
-            const model::StringingThreading& th = st.threading;
-            for (int t = 0; t < int(th.threads.size()); ++t) {
-                const model::Thread& thread = th.threads[t];
-                int stepNo = 1;
-                auto hole = [&](const model::HoleRef& ref) {
-                    const auto n = namesOf(sheet, ref);
-                    return QStringList{n.hoop, n.sector, QString::number(ref.index)};
-                };
-                for (int k = 0; k < int(thread.paths.size()); ++k) {
-                    const model::ThreadPath& path = th.paths[thread.paths[k]];
-                    if (k > 0) {
-                        const model::HoleRef from = th.paths[thread.paths[k - 1]].steps.back().exit;
-                        const model::HoleRef to = path.steps.front().enter;
-                        csv.row(QStringList{QString::number(st.id.value), st.name,
-                                            colourName(st.colour), QString::number(t + 1),
-                                            QString::number(stepNo++),
-                                            QString::number(thread.paths[k] + 1), "run", ""} +
-                                hole(from) + hole(to) +
-                                QStringList{num(thread.runsMm[k - 1]), num(thread.lengthMm)});
-                    }
-                    for (const model::ThreadStep& s : path.steps)
-                        csv.row(QStringList{QString::number(st.id.value), st.name,
-                                            colourName(st.colour), QString::number(t + 1),
-                                            QString::number(stepNo++),
-                                            QString::number(thread.paths[k] + 1), "string",
-                                            QString::number(s.string)} +
-                                hole(s.enter) + hole(s.exit) +
-                                QStringList{num(st.strings[s.string].unstretchedLengthMm),
-                                            num(thread.lengthMm)});
-                }
-            }
-        }
-        if (!commitCsv(csv, QStringLiteral("threading.csv")))
-            return false;
-    }
-
-    // hooks.csv
-    report(QStringLiteral("hooks.csv"));
-    {
-        Csv csv(dir.filePath(QStringLiteral("hooks.csv")));
-        if (!openCsv(csv, QStringLiteral("hooks.csv")))
-            return false;
-        csv.row({"hook_id", "hook", "kind", "hoop", "hook_x_mm", "hook_y_mm", "hook_z_mm",
-                 "attach_x_mm", "attach_y_mm", "attach_z_mm", "attach_local_x_mm",
-                 "attach_local_y_mm", "attach_local_z_mm", "length_mm", "design_distance_mm",
-                 "tension_n", "cut_length_mm"});
-        for (const model::BuildSheetHookString& h : sheet.hooks)
-            csv.row({QString::number(h.id.value), h.name, kindName(h.kind),
-                     hoopNameOf(sheet, h.hoop), num(h.hookWorld.x()), num(h.hookWorld.y()),
-                     num(h.hookWorld.z()), num(h.attachmentWorld.x()), num(h.attachmentWorld.y()),
-                     num(h.attachmentWorld.z()), num(h.attachmentLocal.x()),
-                     num(h.attachmentLocal.y()), num(h.attachmentLocal.z()),
-                     num(h.documentLengthMm), num(h.designDistanceMm),
-                     h.hasTension ? num(h.tensionN, 4) : "",
-                     h.kind == model::HookKind::Rope ? num(h.cutLengthMm) : ""});
-        if (!commitCsv(csv, QStringLiteral("hooks.csv")))
-            return false;
-    }
-
-    // totals.csv
-    report(QStringLiteral("totals.csv"));
-    {
-        Csv csv(dir.filePath(QStringLiteral("totals.csv")));
-        if (!openCsv(csv, QStringLiteral("totals.csv")))
-            return false;
-        csv.row({"colour", "stringings", "strings", "design_length_m", "cut_length_m", "paths",
-                 "threads", "run_length_m", "threaded_length_m"});
-        for (const model::ColourTotal& t : sheet.totals)
-            csv.row({colourName(t.colour), QString::number(t.stringings),
-                     QString::number(t.strings), num(t.designLengthMm / 1000.0, 4),
-                     num(t.cutLengthMm / 1000.0, 4), QString::number(t.paths),
-                     QString::number(t.threads), num(t.runLengthMm / 1000.0, 4),
-                     num(t.threadedLengthMm / 1000.0, 4)});
-        int ropes = 0;
-        double design = 0.0, cut = 0.0;
-        for (const model::BuildSheetHookString& h : sheet.hooks)
-            if (h.kind == model::HookKind::Rope) {
-                ++ropes;
-                design += h.documentLengthMm;
-                cut += h.cutLengthMm;
-            }
-        if (ropes > 0)
-            csv.row({"hooks", "0", QString::number(ropes), num(design / 1000.0, 4),
-                     num(cut / 1000.0, 4), QString::number(ropes), QString::number(ropes),
-                     num(0.0, 4), num(cut / 1000.0, 4)});
-        if (!commitCsv(csv, QStringLiteral("totals.csv")))
-            return false;
-    }
-
-    // Drilling templates.
-    for (const model::BuildSheetHoop& h : sheet.hoops) {
-        if (h.meshPart)
-            continue;
-        const QString base = QStringLiteral("template-") + templateBaseName(sheet, h.id);
-        report(base);
-        const TemplateLayout layout = layoutTemplate(h);
-        QString error;
-        if (!writeTemplateSvg(layout, dir.filePath(base + ".svg"), &error))
-            return fail(error);
-        r.files << dir.filePath(base + ".svg");
-        if (!writeTemplatePdf(layout, dir.filePath(base + ".pdf"), &error))
-            return fail(error);
-        r.files << dir.filePath(base + ".pdf");
-    }
-
-    // The summary: views first (each may fail alone: then the page says so).
-    SummaryInput summary;
-    summary.sheet = &sheet;
-    summary.source = options.sourceName.isEmpty() ? QStringLiteral("untitled") : options.sourceName;
-    summary.physicsLine = physicsLine;
-    QTemporaryDir tmp;
-    if (!options.renderViews) {
-        summary.renderProblem = QStringLiteral("left out (--no-views)");
-    } else if (!tmp.isValid()) {
-        summary.renderProblem = QStringLiteral("no temporary folder");
-    } else {
-        const views::CameraPreset presets[] = {views::CameraPreset::Iso, views::CameraPreset::Front,
-                                               views::CameraPreset::Top};
-        const QSize sizes[] = {QSize(1600, 840), QSize(900, 620), QSize(900, 620)};
-        for (int i = 0; i < 3; ++i) {
-            report(QStringLiteral("view %1").arg(views::cameraPresetName(presets[i])));
-            views::OffscreenRenderRequest request;
-            request.outputPng = tmp.filePath(QStringLiteral("view-%1.png").arg(i));
-            request.size = sizes[i];
-            request.view = presets[i];
-            request.document = &document;
-            QString error;
-            if (!views::renderToPng(request, &error)) {
-                summary.images.clear();
-                summary.renderProblem = error;
-                break;
-            }
-            summary.images << request.outputPng;
-        }
-        if (!summary.renderProblem.isEmpty())
-            r.warnings
-                << QStringLiteral("summary.pdf without views: %1").arg(summary.renderProblem);
-    }
-    report(QStringLiteral("summary.pdf"));
-    summary.files = r.files;
-    summary.files << dir.filePath(QStringLiteral("summary.pdf"));
-    QString error;
-    if (!writeSummary(summary, dir.filePath(QStringLiteral("summary.pdf")), &error))
-        return fail(error);
-    r.files << dir.filePath(QStringLiteral("summary.pdf"));
-    if (progress)
-        progress(totalSteps, totalSteps, QStringLiteral("done"));
+    if (!writeTemplates(dir, steps, r))
+        return false;
+    if (!writeSummaryFile(document, options, physicsLine, dir, steps, r))
+        return false;
+    steps.finish();
     return true;
 }
 

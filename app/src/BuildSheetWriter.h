@@ -43,6 +43,13 @@ bool writeBuildSheet(const model::Document& document, const QString& folder,
                      const BuildSheetWriteOptions& options, BuildSheetWriteResult* result,
                      const BuildSheetProgress& progress = {});
 
+/// One CSV cell as every CSV file of the program is written (RFC 4180: a cell holding a comma, a
+/// quote or a line break is quoted, quotes doubled). A text cell a spreadsheet would take for a
+/// formula — one that begins with `=`, `+`, `-`, `@`, a tab or a carriage return — gets a leading
+/// single quote and is quoted (OWASP's rule against CSV injection), so that it shows as text.
+/// A plain number (`-12.5`, `+3`, `1e-3`) is left as it is: it stays a number.
+QString csvCell(const QString& text);
+
 /// The file-name part for a hoop's template: its name reduced to [A-Za-z0-9_-], "hoop-<id>" when
 /// that leaves nothing; "-<id>" appended when two hoops would share it.
 QString templateBaseName(const model::BuildSheet& sheet, model::HoopId hoop);

@@ -1,6 +1,7 @@
 // The dock panels of the main window (see Docks.h).
 #include "Docks.h"
 
+#include "DeviceServices.h"
 #include "app/EditorSession.h"
 #include "app/MainWindow.h"
 #include "docks/DevicesDock.h"
@@ -9,6 +10,7 @@
 #include "docks/PhysicsDock.h"
 #include "docks/PropertiesDock.h"
 #include "docks/ShapeLibraryDock.h"
+#include "docks/WheelGuard.h"
 #include "model/Document.h"
 
 #include <QDockWidget>
@@ -17,8 +19,7 @@
 
 namespace app {
 
-Docks::Docks(MainWindow& window, EditorSession& session, views::ViewLayout& layout,
-             input::CursorHub& cursors) {
+Docks::Docks(MainWindow& window, EditorSession& session, views::ViewLayout& layout) {
     model::Document& document = session.document();
     views::SelectionModel& selection = session.selection();
     outliner_ = new OutlinerDock(document, selection, layout, &window);
@@ -28,12 +29,15 @@ Docks::Docks(MainWindow& window, EditorSession& session, views::ViewLayout& layo
     patterns_ = new PatternEditorDock(document, selection, &window);
     shapes_ = new ShapeLibraryDock(document, selection, &window);
     physics_ = new PhysicsDock(session, layout, &window);
-    devices_ = new DevicesDock(cursors, &window);
+    devices_ = new DevicesDock(session.devices(), &window);
     history_ = new QDockWidget(QObject::tr("History"), &window);
     history_->setObjectName(QStringLiteral("HistoryDock"));
     auto* undoView = new QUndoView(&document.undoStack(), history_);
     undoView->setEmptyLabel(QObject::tr("<opened document>"));
     history_->setWidget(undoView);
+    for (QDockWidget* dock :
+         std::initializer_list<QDockWidget*>{patterns_, shapes_, physics_, devices_})
+        WheelGuard::install(dock);
 }
 
 void Docks::addTo(QMainWindow* window, QMenu* viewMenu) {
@@ -50,6 +54,8 @@ void Docks::addTo(QMainWindow* window, QMenu* viewMenu) {
     window->tabifyDockWidget(patterns_, physics_);
     physics_->raise(); // the verdict is what a newcomer wants to see first
     window->resizeDocks({outliner_, properties_}, {230, 290}, Qt::Horizontal);
+    // Properties gets most of the right column: a hoop's pose and profile fit without scrolling.
+    window->resizeDocks({properties_, patterns_}, {520, 200}, Qt::Vertical);
     QMenu* panels = viewMenu->addMenu(QObject::tr("P&anels"));
     for (QDockWidget* dock : std::initializer_list<QDockWidget*>{
              outliner_, properties_, patterns_, physics_, history_, shapes_, devices_})

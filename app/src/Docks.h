@@ -1,6 +1,7 @@
-// Docks: creates the editor's dock panels — Outliner, Properties, Pattern editor, Physics, History,
-// Shape library and Devices — and adds them to the main window with toggle actions in the View
-// menu.
+// Docks: creates the editor's seven dock panels — Outliner, Properties, Pattern editor, Physics,
+// History, Shape library and Devices — each a view of the editor session, and adds them to the main
+// window with toggle actions in the View menu. The fields of every panel take the mouse wheel only
+// when focused (WheelGuard).
 #pragma once
 
 #include <QList>
@@ -9,9 +10,6 @@ class QDockWidget;
 class QMainWindow;
 class QMenu;
 
-namespace input {
-class CursorHub;
-}
 namespace model {
 class Document;
 }
@@ -33,8 +31,7 @@ class ShapeLibraryDock;
 
 class Docks {
 public:
-    Docks(MainWindow& window, EditorSession& session, views::ViewLayout& layout,
-          input::CursorHub& cursors);
+    Docks(MainWindow& window, EditorSession& session, views::ViewLayout& layout);
     void addTo(QMainWindow* window, QMenu* viewMenu);
 
     OutlinerDock* outliner() const { return outliner_; }

@@ -11,6 +11,7 @@
 #include <QFileInfo>
 #include <QMenu>
 #include <QMessageBox>
+#include <QSaveFile>
 #include <QSettings>
 #include <QStandardPaths>
 #include <QStyle>
@@ -57,7 +58,8 @@ DocumentFiles::DocumentFiles(model::Document& document, QWidget* dialogParent, Q
     connect(saveAction_, &QAction::triggered, this, &DocumentFiles::save);
 
     saveAsAction_ = new QAction(tr("Save &As…"), this);
-    saveAsAction_->setShortcut(QKeySequence::SaveAs);
+    // Ctrl+Shift+S on every platform (QKeySequence::SaveAs is empty on some desktops).
+    saveAsAction_->setShortcuts({QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S)});
     saveAsAction_->setStatusTip(tr("Save the sculpture under a new name"));
     connect(saveAsAction_, &QAction::triggered, this, &DocumentFiles::saveAs);
 
@@ -113,16 +115,20 @@ bool DocumentFiles::autosaveNow(QString* error) {
             *error = tr("cannot create %1").arg(QFileInfo(path).absolutePath());
         return false;
     }
+    // Beside it: which file the changes belong to, for the restore. Written first, and atomically,
+    // so that a recovery file is never without its origin, even when the editor is killed
+    // between the two (tst_stress_crash_consistency).
+    QSaveFile origin(path + QStringLiteral(".origin"));
+    if (origin.open(QIODevice::WriteOnly)) {
+        origin.write(path_.toUtf8());
+        origin.commit();
+    }
     QString problem;
     if (!model::SculptFile::writeFile(path, document_.data(), &problem)) {
         if (error)
             *error = problem;
         return false;
     }
-    // Beside it: which file the changes belong to, for the restore.
-    QFile origin(path + QStringLiteral(".origin"));
-    if (origin.open(QIODevice::WriteOnly | QIODevice::Truncate))
-        origin.write(path_.toUtf8());
     return true;
 }
 
@@ -199,7 +205,38 @@ QStringList DocumentFiles::recentFiles() const {
     return QSettings().value(kRecentKey).toStringList();
 }
 
-bool DocumentFiles::open(const QString& path, QString* error) {
+QString DocumentFiles::lastFolder() const {
+    const QString folder = QSettings().value(QStringLiteral("files/lastFolder")).toString();
+    return !folder.isEmpty() && QFileInfo(folder).isDir() ? folder : QDir::homePath();
+}
+
+void DocumentFiles::rememberFolder(const QString& path) {
+    const QFileInfo info(path);
+    QSettings().setValue(QStringLiteral("files/lastFolder"),
+                         info.isDir() ? info.absoluteFilePath() : info.absolutePath());
+}
+
+QString DocumentFiles::suggestedPath(const QString& suffix, const QString& untitled) const {
+    if (path_.isEmpty())
+        return QDir(lastFolder()).filePath(untitled + suffix);
+    const QFileInfo info(path_);
+    return info.dir().filePath(info.completeBaseName() + suffix);
+}
+
+bool DocumentFiles::openOrShow(const QString& path) {
+    QString error;
+    QString details;
+    if (open(path, &error, &details))
+        return true;
+    QMessageBox box(QMessageBox::Warning, tr("Open Sculpture"), error, QMessageBox::Ok,
+                    dialogParent_);
+    if (!details.isEmpty())
+        box.setDetailedText(details);
+    box.exec();
+    return false;
+}
+
+bool DocumentFiles::open(const QString& path, QString* error, QString* details) {
     const QFileInfo info(path);
     if (!info.exists()) {
         *error = tr("cannot open '%1': no such file").arg(path);
@@ -212,9 +249,14 @@ bool DocumentFiles::open(const QString& path, QString* error) {
     }
     QString problems;
     if (!document_.load(path, &problems)) {
-        *error = tr("cannot open '%1': %2").arg(path, oneLine(problems));
+        // A person wants to know what is wrong in one sentence; the parser's list is the details
+        // (the CLI prints the list itself).
+        *error = tr("“%1” is not a StringSculpt sculpture, or it is damaged.").arg(info.fileName());
+        if (details)
+            *details = problems;
         return false;
     }
+    rememberFolder(info.absoluteFilePath());
     setCurrentPath(info.absoluteFilePath());
     addRecent(info.absoluteFilePath());
     emit opened();
@@ -246,6 +288,7 @@ bool DocumentFiles::saveTo(const QString& path, QString* error) {
     }
     setCurrentPath(QFileInfo(path).absoluteFilePath());
     addRecent(QFileInfo(path).absoluteFilePath());
+    rememberFolder(path);
     return true;
 }
 
@@ -280,14 +323,11 @@ bool DocumentFiles::newFromData(const model::DocumentData& data) {
 void DocumentFiles::openWithDialog() {
     if (!maybeSave())
         return;
-    const QString start = path_.isEmpty() ? QDir::homePath() : QFileInfo(path_).absolutePath();
-    const QString path = QFileDialog::getOpenFileName(dialogParent_, tr("Open Sculpture"), start,
-                                                      tr("Sculptures (*.sculpt);;All files (*)"));
-    if (path.isEmpty())
-        return;
-    QString error;
-    if (!open(path, &error))
-        QMessageBox::warning(dialogParent_, tr("Open Sculpture"), error);
+    const QString path =
+        QFileDialog::getOpenFileName(dialogParent_, tr("Open Sculpture"), lastFolder(),
+                                     tr("Sculptures (*.sculpt);;All files (*)"));
+    if (!path.isEmpty())
+        openOrShow(path);
 }
 
 bool DocumentFiles::save() {
@@ -304,7 +344,7 @@ bool DocumentFiles::save() {
 
 bool DocumentFiles::saveAs() {
     const QString start =
-        path_.isEmpty() ? QDir::home().filePath(QStringLiteral("untitled.sculpt")) : path_;
+        path_.isEmpty() ? QDir(lastFolder()).filePath(QStringLiteral("untitled.sculpt")) : path_;
     QString path = QFileDialog::getSaveFileName(dialogParent_, tr("Save Sculpture As"), start,
                                                 tr("Sculptures (*.sculpt)"));
     if (path.isEmpty())
@@ -339,11 +379,8 @@ void DocumentFiles::rebuildRecentMenu() {
             QStringLiteral("&%1 %2").arg(i + 1).arg(QFileInfo(path).fileName()));
         action->setStatusTip(path);
         connect(action, &QAction::triggered, this, [this, path] {
-            if (!maybeSave())
-                return;
-            QString error;
-            if (!open(path, &error))
-                QMessageBox::warning(dialogParent_, tr("Open Sculpture"), error);
+            if (maybeSave())
+                openOrShow(path);
         });
     }
     if (files.isEmpty()) {

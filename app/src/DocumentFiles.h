@@ -31,8 +31,12 @@ public:
     QAction* saveAsAction() const { return saveAsAction_; }
     QMenu* recentMenu() const { return recentMenu_; }
 
-    /// Loads `path`; on failure the document is unchanged and *error says why in one line.
-    bool open(const QString& path, QString* error);
+    /// Loads `path`; on failure the document is unchanged and *error says why in one sentence
+    /// ("x.sculpt is not a StringSculpt sculpture, or it is damaged."); *details, when given, gets
+    /// the precise problems, one per line (the Details of the message box).
+    bool open(const QString& path, QString* error, QString* details = nullptr);
+    /// Opens `path`, or shows why it cannot (one sentence, the problems behind Details).
+    bool openOrShow(const QString& path);
     /// Saves to `path` (and makes it current); false with a one-line reason on failure.
     bool saveTo(const QString& path, QString* error);
     /// Asks what to do with unsaved changes; true when it is fine to go on (saved or discarded).
@@ -42,6 +46,16 @@ public:
     bool newFromData(const model::DocumentData& data);
 
     QString currentPath() const { return path_; }
+    /// The folder the file dialogs start in: the last one a file was opened from or saved to
+    /// (remembered between sessions), else the home folder.
+    QString lastFolder() const;
+    /// Remembers the folder of `path` as the last one used (import and export dialogs call it).
+    void rememberFolder(const QString& path);
+    /// Where an export of this document goes by default: beside it, named after it, with
+    /// `suffix` (".obj", ".png", "-buildsheet"); for an untitled one `untitled` + suffix in the
+    /// last folder.
+    QString suggestedPath(const QString& suffix,
+                          const QString& untitled = QStringLiteral("sculpture")) const;
 
     // --- Autosave and recovery -------------------------------------------------------------------
     /// Seconds of unsaved changes before the document is written to a recovery file (0: off).

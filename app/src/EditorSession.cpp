@@ -1,16 +1,24 @@
 // EditorSession: see app/EditorSession.h.
 #include "app/EditorSession.h"
 
+#include "DeviceServices.h"
+#include "DocumentFiles.h"
 #include "model/Document.h"
+#include "tools/CursorToolDriver.h"
+#include "tools/PaintTool.h"
+#include "tools/ToolManager.h"
 #include "views/Selection.h"
 
 #include <QTimer>
+#include <QWidget>
 
 namespace app {
 
-EditorSession::EditorSession(QObject* parent) : QObject(parent) {
+EditorSession::EditorSession(QWidget* window) : QObject(window) {
     document_ = new model::Document(this);
     selection_ = new views::SelectionModel(this);
+    files_ = new DocumentFiles(*document_, window, this);
+    devices_ = new DeviceServices(this);
     // Objects that disappear (undo, eraser, load) leave the selection.
     using model::Document;
     for (auto signal : {&Document::hoopRemoved})
@@ -59,6 +67,23 @@ EditorSession::EditorSession(QObject* parent) : QObject(parent) {
 }
 
 EditorSession::~EditorSession() = default;
+
+void EditorSession::attachViews(views::ViewLayout& layout,
+                                std::function<void(const QString&)> showMessage) {
+    if (tools_)
+        return;
+    tools_ = new ToolManager(ToolContext{*document_, *selection_, layout, std::move(showMessage),
+                                         devices_->mouseCursor()},
+                             this);
+    tools_->attach();
+    cursorTools_ = new CursorToolDriver(devices_->cursors(), *document_, *selection_, layout,
+                                        *tools_->find<PaintTool>(), this);
+    // Grasping with a WiiMote rumbles it; the button mapping follows the Devices panel.
+    connect(cursorTools_, &CursorToolDriver::graspStarted, devices_, &DeviceServices::rumble);
+    connect(devices_, &DeviceServices::buttonMappingChanged, cursorTools_,
+            &CursorToolDriver::setButtons);
+    cursorTools_->setButtons(devices_->drawButton(), devices_->graspButton());
+}
 
 void EditorSession::setLiveCheck(bool on) {
     live_ = on;

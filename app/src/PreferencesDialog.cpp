@@ -3,6 +3,10 @@
 
 #include "DocumentFiles.h"
 
+#include "views/ViewLayout.h"
+#include "views/ViewportWidget.h"
+
+#include <QComboBox>
 #include <QDialogButtonBox>
 #include <QFormLayout>
 #include <QLabel>
@@ -11,8 +15,9 @@
 
 namespace app {
 
-PreferencesDialog::PreferencesDialog(DocumentFiles& files, QWidget* parent)
-    : QDialog(parent), files_(files) {
+PreferencesDialog::PreferencesDialog(DocumentFiles& files, views::ViewLayout* layout,
+                                     QWidget* parent)
+    : QDialog(parent), files_(files), layout_(layout) {
     setObjectName(QStringLiteral("PreferencesDialog"));
     setWindowTitle(tr("Preferences"));
     auto* form = new QFormLayout(this);
@@ -31,6 +36,16 @@ PreferencesDialog::PreferencesDialog(DocumentFiles& files, QWidget* parent)
         new QLabel(tr("0 = off. The recovery file is removed after every clean save."), this);
     note->setWordWrap(true);
     form->addRow(note);
+    orbit_ = new QComboBox(this);
+    orbit_->setObjectName(QStringLiteral("OrbitStyle"));
+    orbit_->addItem(tr("Turntable (Z stays up)"), QStringLiteral("turntable"));
+    orbit_->addItem(tr("Trackball (free, can roll)"), QStringLiteral("trackball"));
+    orbit_->setCurrentIndex(
+        QSettings().value(QLatin1String(orbitKey)).toString() == QLatin1String("trackball") ? 1
+                                                                                            : 0);
+    orbit_->setToolTip(tr("How a drag turns the perspective views: as a turntable about the "
+                          "vertical, like Blender and Rhino, or as a free trackball"));
+    form->addRow(tr("Orbit:"), orbit_);
     auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
     form->addRow(buttons);
     connect(buttons, &QDialogButtonBox::accepted, this, [this] {
@@ -41,8 +56,18 @@ PreferencesDialog::PreferencesDialog(DocumentFiles& files, QWidget* parent)
 }
 
 void PreferencesDialog::apply() {
-    QSettings().setValue(QLatin1String(autosaveKey), autosave_->value());
+    QSettings settings;
+    settings.setValue(QLatin1String(autosaveKey), autosave_->value());
     files_.setAutosaveInterval(autosave_->value());
+    settings.setValue(QLatin1String(orbitKey), orbit_->currentData());
+    if (layout_)
+        applySavedOrbitStyle(*layout_);
+}
+
+void PreferencesDialog::applySavedOrbitStyle(views::ViewLayout& layout) {
+    const bool trackball =
+        QSettings().value(QLatin1String(orbitKey)).toString() == QLatin1String("trackball");
+    layout.setOrbitStyle(trackball ? views::OrbitStyle::Trackball : views::OrbitStyle::Turntable);
 }
 
 } // namespace app

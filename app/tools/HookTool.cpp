@@ -35,7 +35,7 @@ bool HookTool::mousePress(views::SceneView* view, QMouseEvent* event) {
                           ? Eigen::Vector3d(hook->position - p)
                           : Eigen::Vector3d::Zero();
         ctx_.selection.select(pick.item);
-        live_.finish();
+        gesture_ = model::newGesture();
         view->beginInteraction();
         return true;
     }
@@ -86,13 +86,10 @@ bool HookTool::mouseMove(views::SceneView* view, QMouseEvent* event) {
     const Eigen::Vector3d position = p + grabOffset_;
     // The string keeps the hoop where it is: its length follows the fixed point.
     const double length = (position - ctx_.document.hookAttachmentPoint(dragged_)).norm();
-    const model::HookId id = dragged_;
-    live_.push([this, id, position, length]() -> QUndoCommand* {
-        model::Hook moved = *ctx_.document.hook(id);
-        moved.position = position;
-        moved.lengthMm = length;
-        return new model::EditHookCommand(ctx_.document, moved);
-    });
+    model::Hook moved = *hook;
+    moved.position = position;
+    moved.lengthMm = length;
+    ctx_.document.undoStack().push(new model::EditHookCommand(ctx_.document, moved, gesture_));
     ctx_.showMessage(tr("Hook string %1 mm").arg(length, 0, 'f', 1));
     return true;
 }
@@ -102,7 +99,7 @@ bool HookTool::mouseRelease(views::SceneView* view, QMouseEvent* event) {
         return false;
     dragged_ = model::HookId();
     view->endInteraction();
-    live_.finish();
+    gesture_ = 0;
     return true;
 }
 

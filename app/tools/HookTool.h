@@ -39,7 +39,7 @@ private:
     model::HookId dragged_;
     Eigen::Vector3d grabOffset_ = Eigen::Vector3d::Zero();
     double newHookLength_ = 150.0; // mm
-    LiveEdit live_{ctx_.document};
+    quint64 gesture_ = 0;          ///< the drag in progress (its edits merge into one undo step)
 };
 
 } // namespace app

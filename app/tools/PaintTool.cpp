@@ -6,10 +6,13 @@
 #include "model/commands/HoopCommands.h"
 #include "views/SceneView.h"
 #include "views/Selection.h"
+#include "views/ViewLayout.h"
 
 #include <QInputDialog>
 #include <QMenu>
 #include <QMouseEvent>
+
+#include <cmath>
 
 namespace app {
 
@@ -32,6 +35,28 @@ bool PaintTool::planePoint(views::SceneView* view, const QPoint& pos,
     }
     return view->pointOnPlane(pos, Eigen::Vector3d(0, 0, ground + workingHeight_),
                               Eigen::Vector3d::UnitZ(), world);
+}
+
+void PaintTool::showPlane() {
+    if (active_)
+        ctx_.layout.showWorkingPlane(ctx_.document.scene().groundHeightMm + workingHeight_);
+}
+
+void PaintTool::activate() {
+    active_ = true;
+    showPlane();
+}
+
+void PaintTool::deactivate() {
+    active_ = false;
+    ctx_.layout.hideWorkingPlane();
+}
+
+void PaintTool::setWorkingHeight(double mm) {
+    if (!std::isfinite(mm))
+        return;
+    workingHeight_ = mm;
+    showPlane();
 }
 
 void PaintTool::beginStroke() {
@@ -196,7 +221,7 @@ bool PaintTool::fillContextMenu(views::SceneView* view, const QPoint&, QMenu* me
                                                          tr("Height above the ground (mm):"),
                                                          workingHeight_, -10000.0, 10000.0, 0, &ok);
                 if (ok)
-                    workingHeight_ = h;
+                    setWorkingHeight(h);
             });
     return true;
 }

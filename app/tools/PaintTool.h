@@ -1,8 +1,9 @@
 // Paint: draws a freehand hoop. With the mouse the stroke lies on a working plane (the view plane
 // through the sculpture's centre in the orthographic views, a horizontal plane at the working
-// height in the perspective view); the stroke becomes a smoothed curve swept with the current
-// profile, closed when it ends near its start. The mouse moves the "mouse" 3D cursor on that
-// plane and holds its button; the CursorToolDriver draws the stroke, as for tracked hands.
+// height in the perspective view, drawn while the tool is active); the stroke becomes a smoothed
+// curve swept with the current profile, closed when it ends near its start. The mouse moves the
+// "mouse" 3D cursor on that plane and holds its button; the CursorToolDriver draws the stroke, as
+// for tracked hands.
 #pragma once
 
 #include "Tool.h"
@@ -28,7 +29,8 @@ public:
     void setClosing(Closing closing) { closing_ = closing; }
     void setProfileDiameter(double mm) { profileDiameter_ = mm; }
     double profileDiameter() const { return profileDiameter_; }
-    void setWorkingHeight(double mm) { workingHeight_ = mm; }
+    /// Height (mm above the ground) of the working plane, which the views draw while active.
+    void setWorkingHeight(double mm);
     double workingHeight() const { return workingHeight_; }
 
     /// The device-independent stroke path (mouse here, tracked hands later).
@@ -38,6 +40,8 @@ public:
     bool finishStroke();
     const std::vector<Eigen::Vector3d>& stroke() const { return stroke_; }
 
+    void activate() override;
+    void deactivate() override;
     bool mousePress(views::SceneView* view, QMouseEvent* event) override;
     bool mouseMove(views::SceneView* view, QMouseEvent* event) override;
     bool mouseRelease(views::SceneView* view, QMouseEvent* event) override;
@@ -46,7 +50,10 @@ public:
 private:
     bool planePoint(views::SceneView* view, const QPoint& pos, Eigen::Vector3d* world) const;
 
+    void showPlane();
+
     std::vector<Eigen::Vector3d> stroke_;
+    bool active_ = false;
     views::SceneView* strokeView_ = nullptr;
     Closing closing_ = Closing::Auto;
     double profileDiameter_ = 6.0; // mm

@@ -85,7 +85,7 @@ bool SelectorTool::startEndDrag(views::SceneView* view, const QPoint& pos) {
         draggedSector_ = id;
         // hole 0 is at `start` unless the sector runs in reverse.
         draggingStart_ = (dFirst <= dLast) != reversed;
-        live_.finish();
+        gesture_ = model::newGesture();
         return true;
     }
     return false;
@@ -129,13 +129,10 @@ bool SelectorTool::mouseMove(views::SceneView* view, QMouseEvent* event) {
         const double other = draggingStart_ ? sector->end : sector->start;
         if (std::abs(f - other) < 1e-3)
             return true; // would become the whole loop; keep the last good state
-        const model::SectorId id = draggedSector_;
-        const bool start = draggingStart_;
-        live_.push([this, id, start, f]() -> QUndoCommand* {
-            model::Sector edited = *ctx_.document.sector(id);
-            (start ? edited.start : edited.end) = f;
-            return new model::EditSectorCommand(ctx_.document, edited);
-        });
+        model::Sector edited = *sector;
+        (draggingStart_ ? edited.start : edited.end) = f;
+        ctx_.document.undoStack().push(
+            new model::EditSectorCommand(ctx_.document, edited, gesture_));
         return true;
     }
     }
@@ -230,7 +227,7 @@ bool SelectorTool::mouseRelease(views::SceneView* view, QMouseEvent* event) {
         finishNewSector(view);
         return true;
     case Mode::DragSectorEnd:
-        live_.finish();
+        gesture_ = 0;
         return true;
     }
     return false;

@@ -50,7 +50,7 @@ private:
     model::SectorId draggedSector_;
     bool draggingStart_ = false;
     int newSectorHoles_ = 24;
-    LiveEdit live_{ctx_.document};
+    quint64 gesture_ = 0; ///< the drag in progress (its edits merge into one undo step)
 };
 
 } // namespace app

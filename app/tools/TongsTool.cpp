@@ -9,14 +9,68 @@
 #include "model/commands/HoopCommands.h"
 #include "views/SceneView.h"
 #include "views/Selection.h"
+#include "views/ViewLayout.h"
 
 #include <QKeyEvent>
 #include <QMenu>
 #include <QMouseEvent>
 
 #include <cmath>
+#include <numbers>
 
 namespace app {
+
+namespace {
+// Farther than this (mm) from the grabbed point, a ray nearly parallel to the plane is ignored.
+constexpr double kMaxStepMm = 1e5;
+} // namespace
+
+double TongsTool::planeHeight() const {
+    if (const model::Hoop* hoop = ctx_.document.hoop(ctx_.selection.currentHoop()))
+        return hoop->pose.position.z();
+    const Eigen::AlignedBox3d box = ctx_.document.bounds();
+    if (!box.isEmpty())
+        return box.center().z();
+    return ctx_.document.scene().groundHeightMm + 300.0;
+}
+
+void TongsTool::activate() {
+    ctx_.layout.showWorkingPlane(planeHeight());
+}
+
+void TongsTool::deactivate() {
+    ctx_.layout.hideWorkingPlane();
+}
+
+bool TongsTool::movePerspective(views::SceneView* view, const QPoint& from, const QPoint& to,
+                                bool height, Eigen::Vector3d* point) const {
+    Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
+    if (height) {
+        // The vertical plane through the point that faces the camera.
+        normal = view->viewDirection();
+        normal.z() = 0.0;
+        if (normal.norm() < 1e-6)
+            return false; // looking straight down: no height to read off the screen
+        normal.normalize();
+    }
+    Eigen::Vector3d a, b;
+    if (!view->pointOnPlane(from, dragPoint_, normal, &a) ||
+        !view->pointOnPlane(to, dragPoint_, normal, &b))
+        return false;
+    // A plane seen from nearly edge-on can be met behind the camera: no move then.
+    const Eigen::Vector3d eye = view->cameraState().position;
+    if ((a - eye).dot(view->viewDirection()) <= 0.0 || (b - eye).dot(view->viewDirection()) <= 0.0)
+        return false;
+    Eigen::Vector3d delta = b - a;
+    if (height)
+        delta.head<2>().setZero();
+    else
+        delta.z() = 0.0;
+    if (!delta.allFinite() || delta.norm() > kMaxStepMm)
+        return false;
+    *point = dragPoint_ + delta;
+    return true;
+}
 
 bool TongsTool::mousePress(views::SceneView* view, QMouseEvent* event) {
     if (event->button() != Qt::LeftButton)
@@ -41,7 +95,11 @@ bool TongsTool::mousePress(views::SceneView* view, QMouseEvent* event) {
     hoop_ = model::HoopId(pick.item.id);
     startPose_ = ctx_.document.hoop(hoop_)->pose;
     grabPoint_ = pick.world;
+    dragPoint_ = grabPoint_;
+    lastPos_ = pos;
+    heightDrag_ = event->modifiers() & Qt::AltModifier;
     ctx_.selection.select(views::SelectionItem::hoop(hoop_));
+    ctx_.layout.showWorkingPlane(grabPoint_.z());
     mode_ = (event->modifiers() & Qt::ShiftModifier) ? Mode::RotateHoop : Mode::MoveHoop;
     view->beginInteraction();
     if (mode_ == Mode::MoveHoop && ctx_.mouseCursor) {
@@ -60,8 +118,20 @@ bool TongsTool::mouseMove(views::SceneView* view, QMouseEvent* event) {
         return false;
     case Mode::MoveHoop: {
         Eigen::Vector3d p;
-        if (!view->pointOnPlane(pos, grabPoint_, view->viewDirection(), &p))
-            return true;
+        if (view->parallelProjection()) {
+            // Orthographic: in the view plane (the Front and Side views change the height).
+            if (!view->pointOnPlane(pos, grabPoint_, view->viewDirection(), &p))
+                return true;
+        } else {
+            // Perspective: within the working plane; Alt changes the height instead.
+            const bool height = heightDrag_ || (event->modifiers() & Qt::AltModifier);
+            if (!movePerspective(view, lastPos_, pos, height, &p))
+                return true;
+        }
+        lastPos_ = pos;
+        if (std::abs(p.z() - dragPoint_.z()) > 1e-9)
+            ctx_.layout.showWorkingPlane(p.z());
+        dragPoint_ = p;
         if (ctx_.mouseCursor) {
             ctx_.mouseCursor->setPose(p);
             ctx_.showMessage(tr("Moved %1 mm").arg((p - grabPoint_).norm(), 0, 'f', 1));
@@ -85,7 +155,7 @@ bool TongsTool::mouseMove(views::SceneView* view, QMouseEvent* event) {
         pose.rotation = Eigen::Quaterniond(turn) * startPose_.rotation;
         ctx_.document.undoStack().push(
             new model::MoveHoopCommand(ctx_.document, hoop_, pose, dragId_));
-        ctx_.showMessage(tr("Rotated %1°").arg(angle * 180.0 / M_PI, 0, 'f', 1));
+        ctx_.showMessage(tr("Rotated %1°").arg(angle * 180.0 / std::numbers::pi, 0, 'f', 1));
         return true;
     }
     case Mode::MoveSculpture: {
@@ -109,6 +179,7 @@ bool TongsTool::mouseRelease(views::SceneView* view, QMouseEvent* event) {
     if (mode_ == Mode::MoveHoop && ctx_.mouseCursor)
         ctx_.mouseCursor->release(input::buttons::Secondary);
     mode_ = Mode::Idle;
+    ctx_.layout.showWorkingPlane(planeHeight());
     view->endInteraction();
     return true;
 }

@@ -1,6 +1,8 @@
 // Shared tool helpers (see ToolSupport.h).
 #include "ToolSupport.h"
 
+#include "Edits.h"
+
 #include "model/Document.h"
 #include "model/Patterns.h"
 #include "model/commands/SectorCommands.h"
@@ -12,25 +14,7 @@
 #include <QInputDialog>
 #include <QMenu>
 
-#include <atomic>
-
 namespace app {
-
-void LiveEdit::push(const std::function<QUndoCommand*()>& make) {
-    QUndoStack& stack = document_.undoStack();
-    // Undo this gesture's previous step only if it is the one on top of the stack (a refused,
-    // obsolete command is deleted by push and never lands).
-    if (last_ && stack.index() > 0 && stack.command(stack.index() - 1) == last_)
-        stack.undo();
-    const int before = stack.index();
-    stack.push(make());
-    last_ = stack.index() > before ? stack.command(stack.index() - 1) : nullptr;
-}
-
-quint64 nextDragId() {
-    static std::atomic<quint64> counter{1};
-    return counter++;
-}
 
 void addStringingMenu(QMenu* menu, model::Document& document, model::StringingId id,
                       QWidget* dialogParent) {
@@ -49,11 +33,8 @@ void addStringingMenu(QMenu* menu, model::Document& document, model::StringingId
         action->setCheckable(true);
         action->setChecked(stringing->pattern.name == name);
         group->addAction(action);
-        QObject::connect(action, &QAction::triggered, dialogParent, [&document, id, name] {
-            model::PatternSpec spec;
-            spec.name = name;
-            document.undoStack().push(new model::SetStringingPatternCommand(document, id, spec));
-        });
+        QObject::connect(action, &QAction::triggered, dialogParent,
+                         [&document, id, name] { edits::setPattern(document, id, name); });
     }
     if (const model::PatternDefinition* def = registry.find(stringing->pattern.name)) {
         for (const model::PatternParameter& parameter : def->parameters) {
@@ -69,12 +50,8 @@ void addStringingMenu(QMenu* menu, model::Document& document, model::StringingId
                                  const int value = QInputDialog::getInt(
                                      dialogParent, parameter.label, parameter.label, current,
                                      parameter.minimum, parameter.maximum, 1, &ok);
-                                 if (!ok)
-                                     return;
-                                 model::PatternSpec spec = s->pattern;
-                                 spec.parameters[parameter.key] = value;
-                                 document.undoStack().push(
-                                     new model::SetStringingPatternCommand(document, id, spec));
+                                 if (ok)
+                                     edits::setPatternParameter(document, id, parameter.key, value);
                              });
         }
     }
@@ -85,9 +62,7 @@ void addStringingMenu(QMenu* menu, model::Document& document, model::StringingId
                              return;
                          const QColor colour = QColorDialog::getColor(s->colour, dialogParent,
                                                                       QObject::tr("String Colour"));
-                         if (colour.isValid())
-                             document.undoStack().push(
-                                 new model::RecolourStringingCommand(document, id, colour));
+                         edits::recolourStringing(document, id, colour);
                      });
     sub->addSeparator();
     QObject::connect(sub->addAction(QObject::tr("Remove Stringing")), &QAction::triggered,
@@ -110,23 +85,11 @@ void addSectorMenu(QMenu* menu, model::Document& document, views::SelectionModel
                          const int n = QInputDialog::getInt(dialogParent, QObject::tr("Holes"),
                                                             QObject::tr("Number of anchor holes:"),
                                                             s->anchorCount, 1, 10000, 1, &ok);
-                         if (!ok)
-                             return;
-                         model::Sector edited = *s;
-                         edited.anchorCount = n;
-                         document.undoStack().push(new model::EditSectorCommand(document, edited));
+                         if (ok)
+                             edits::setSectorHoles(document, id, n);
                      });
     QObject::connect(menu->addAction(QObject::tr("Reverse Hole Order")), &QAction::triggered,
-                     dialogParent, [&document, id] {
-                         const model::Sector* s = document.sector(id);
-                         if (!s)
-                             return;
-                         model::Sector edited = *s;
-                         edited.direction = s->direction == model::SectorDirection::Forward
-                                                ? model::SectorDirection::Reverse
-                                                : model::SectorDirection::Forward;
-                         document.undoStack().push(new model::EditSectorCommand(document, edited));
-                     });
+                     dialogParent, [&document, id] { edits::reverseSector(document, id); });
     // Connect to the other selected sector.
     for (const views::SelectionItem& item : selection.items()) {
         if (item.kind != views::SelectionItem::Kind::Sector || item.id == id.value)

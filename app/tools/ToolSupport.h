@@ -1,7 +1,8 @@
-// Small helpers shared by the tools: click-versus-drag detection, live drags that replace their
-// own last command (so one gesture is one undo step), and stringing context menus.
+// Small helpers shared by the tools: click-versus-drag detection, gesture ids (the commands of one
+// drag merge into one undo step: model/Gesture.h) and stringing context menus.
 #pragma once
 
+#include "model/Gesture.h"
 #include "model/Ids.h"
 
 #include <QPoint>
@@ -29,23 +30,10 @@ inline bool isDrag(const QPoint& from, const QPoint& to) {
     return (to - from).manhattanLength() > kDragThresholdPx;
 }
 
-/// For edits that have no merging command: each step of the drag undoes the previous step's
-/// command and pushes a new one, so the gesture leaves exactly one command on the stack. The
-/// command is made by `make` after that undo, so it captures the state from before the gesture.
-class LiveEdit {
-public:
-    explicit LiveEdit(model::Document& document) : document_(document) {}
-    void push(const std::function<QUndoCommand*()>& make);
-    void finish() { last_ = nullptr; }
-    bool active() const { return last_ != nullptr; }
-
-private:
-    model::Document& document_;
-    const QUndoCommand* last_ = nullptr; // the command this gesture pushed last, if it landed
-};
-
 /// A fresh id for each drag gesture, so that merging commands keep gestures apart.
-quint64 nextDragId();
+inline quint64 nextDragId() {
+    return model::newGesture();
+}
 
 /// Adds the stringing entries (pattern, parameters, colour, holes, delete) for a stringing to a
 /// menu. `dialogParent` parents the dialogs the entries open.

@@ -12,49 +12,49 @@ namespace input::detail {
 
 class ByteReader {
 public:
-    explicit ByteReader(QByteArrayView bytes) : m_p(bytes.data()), m_left(bytes.size()) {}
+    explicit ByteReader(QByteArrayView bytes) : p_(bytes.data()), left_(bytes.size()) {}
 
     template <typename T> bool read(T& out) {
         static_assert(std::is_trivially_copyable_v<T>);
-        if (m_left < qsizetype(sizeof(T)))
+        if (left_ < qsizetype(sizeof(T)))
             return false;
-        std::memcpy(&out, m_p, sizeof(T)); // the wire is little-endian, so is every supported host
-        m_p += sizeof(T);
-        m_left -= sizeof(T);
+        std::memcpy(&out, p_, sizeof(T)); // the wire is little-endian, so is every supported host
+        p_ += sizeof(T);
+        left_ -= sizeof(T);
         return true;
     }
     bool skip(qsizetype n) {
-        if (n < 0 || n > m_left)
+        if (n < 0 || n > left_)
             return false;
-        m_p += n;
-        m_left -= n;
+        p_ += n;
+        left_ -= n;
         return true;
     }
     /// NUL-terminated string of at most `maxLen` bytes (terminator included).
     bool cstring(QString& out, qsizetype maxLen = 256) {
-        const qsizetype limit = std::min(maxLen, m_left);
-        const void* nul = std::memchr(m_p, 0, size_t(limit));
+        const qsizetype limit = std::min(maxLen, left_);
+        const void* nul = std::memchr(p_, 0, size_t(limit));
         if (!nul)
             return false;
-        const qsizetype n = static_cast<const char*>(nul) - m_p;
-        out = QString::fromUtf8(m_p, n);
-        m_p += n + 1;
-        m_left -= n + 1;
+        const qsizetype n = static_cast<const char*>(nul) - p_;
+        out = QString::fromUtf8(p_, n);
+        p_ += n + 1;
+        left_ -= n + 1;
         return true;
     }
-    qsizetype remaining() const { return m_left; }
-    const char* data() const { return m_p; }
+    qsizetype remaining() const { return left_; }
+    const char* data() const { return p_; }
 
 private:
-    const char* m_p;
-    qsizetype m_left;
+    const char* p_;
+    qsizetype left_;
 };
 
 class ByteWriter {
 public:
     template <typename T> void write(T v) {
         static_assert(std::is_trivially_copyable_v<T>);
-        m_bytes.append(reinterpret_cast<const char*>(&v), sizeof(T));
+        bytes_.append(reinterpret_cast<const char*>(&v), sizeof(T));
     }
     /// NUL-terminated UTF-8, cut (at a character boundary) to the `maxLen` bytes, terminator
     /// included, that ByteReader::cstring accepts: a long name must not make the packet unreadable.
@@ -69,23 +69,23 @@ public:
                 --n;
             utf8.truncate(n);
         }
-        m_bytes.append(utf8);
-        m_bytes.append('\0');
+        bytes_.append(utf8);
+        bytes_.append('\0');
     }
-    qsizetype size() const { return m_bytes.size(); }
+    qsizetype size() const { return bytes_.size(); }
     /// Writes a placeholder i32 and returns its offset, for a byte count filled in by patch().
     qsizetype placeholder() {
         write<qint32>(0);
-        return m_bytes.size() - 4;
+        return bytes_.size() - 4;
     }
     void patchByteCount(qsizetype at) {
-        const qint32 n = qint32(m_bytes.size() - at - 4);
-        std::memcpy(m_bytes.data() + at, &n, 4);
+        const qint32 n = qint32(bytes_.size() - at - 4);
+        std::memcpy(bytes_.data() + at, &n, 4);
     }
-    QByteArray& bytes() { return m_bytes; }
+    QByteArray& bytes() { return bytes_; }
 
 private:
-    QByteArray m_bytes;
+    QByteArray bytes_;
 };
 
 } // namespace input::detail

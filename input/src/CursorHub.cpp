@@ -23,7 +23,7 @@ CursorHub::CursorHub(QObject* parent) : QObject(parent) {
 
 CursorHub::~CursorHub() {
     // Delete the sources while the hub's members are alive (their last signals must not reach it).
-    const QList<CursorSource*> sources = m_sources;
+    const QList<CursorSource*> sources = sources_;
     for (CursorSource* s : sources) {
         disconnect(s, nullptr, this, nullptr);
         delete s;
@@ -35,21 +35,21 @@ qint64 CursorHub::nowUs() {
 }
 
 void CursorHub::addSource(CursorSource* source) {
-    if (!source || m_sources.contains(source))
+    if (!source || sources_.contains(source))
         return;
     source->setParent(this);
-    m_sources.append(source);
+    sources_.append(source);
     connect(source, &CursorSource::cursorChanged, this,
             [this, source](const CursorState& s) { submit(s, source->space()); });
     connect(source, &QObject::destroyed, this, [this, source] {
-        m_sources.removeAll(source);
+        sources_.removeAll(source);
         emit sourcesChanged();
     });
     emit sourcesChanged();
 }
 
 void CursorHub::removeSource(CursorSource* source) {
-    if (!m_sources.removeAll(source))
+    if (!sources_.removeAll(source))
         return;
     disconnect(source, nullptr, this, nullptr);
     source->deleteLater();
@@ -57,41 +57,41 @@ void CursorHub::removeSource(CursorSource* source) {
 }
 
 void CursorHub::setCalibration(const QString& cursorName, const CursorCalibration& calibration) {
-    m_calibrations.insert(cursorName, calibration);
+    calibrations_.insert(cursorName, calibration);
 }
 
 CursorCalibration CursorHub::calibration(const QString& cursorName) const {
-    return m_calibrations.value(cursorName);
+    return calibrations_.value(cursorName);
 }
 
 void CursorHub::mapButton(const QString& cursorName, quint32 buttonMask, const QString& action) {
-    m_mappings.append({cursorName, buttonMask, action});
+    mappings_.append({cursorName, buttonMask, action});
 }
 
 void CursorHub::clearButtonMap() {
-    m_mappings.clear();
+    mappings_.clear();
 }
 
 QStringList CursorHub::heldActions(const QString& cursorName) const {
-    return m_entries.value(cursorName).held;
+    return entries_.value(cursorName).held;
 }
 
 QStringList CursorHub::cursorNames() const {
-    QStringList names = m_entries.keys();
+    QStringList names = entries_.keys();
     names.sort();
     return names;
 }
 
 std::optional<CursorState> CursorHub::state(const QString& cursorName) const {
-    const auto it = m_entries.constFind(cursorName);
-    if (it == m_entries.constEnd())
+    const auto it = entries_.constFind(cursorName);
+    if (it == entries_.constEnd())
         return std::nullopt;
     return it->state;
 }
 
 double CursorHub::updateRateHz(const QString& cursorName) const {
-    const auto it = m_entries.constFind(cursorName);
-    if (it == m_entries.constEnd())
+    const auto it = entries_.constFind(cursorName);
+    if (it == entries_.constEnd())
         return 0.0;
     const qint64 cutoff = nowUs() - 1'000'000;
     int n = 0;
@@ -101,12 +101,12 @@ double CursorHub::updateRateHz(const QString& cursorName) const {
 }
 
 quint64 CursorHub::updateCount(const QString& cursorName) const {
-    return m_entries.value(cursorName).count;
+    return entries_.value(cursorName).count;
 }
 
 QStringList CursorHub::actionsFor(const QString& cursor, quint32 buttons) const {
     QStringList actions;
-    for (const Mapping& m : m_mappings)
+    for (const Mapping& m : mappings_)
         if ((m.cursor == cursor || m.cursor == QLatin1String("*")) && (buttons & m.mask) &&
             !actions.contains(m.action))
             actions.append(m.action);
@@ -116,13 +116,13 @@ QStringList CursorHub::actionsFor(const QString& cursor, quint32 buttons) const 
 void CursorHub::submit(const CursorState& update, CursorSource::Space space) {
     if (update.name.isEmpty())
         return;
-    Entry& e = m_entries[update.name];
+    Entry& e = entries_[update.name];
     e.state.name = update.name;
     if (update.fields & CursorState::Pose) {
         CursorState pose = update;
         if (space == CursorSource::Space::Tracking) {
-            const auto cal = m_calibrations.constFind(update.name);
-            if (cal != m_calibrations.constEnd())
+            const auto cal = calibrations_.constFind(update.name);
+            if (cal != calibrations_.constEnd())
                 cal->apply(pose);
         }
         const bool finite = pose.position.allFinite() && pose.orientation.coeffs().allFinite();

@@ -58,7 +58,7 @@ std::optional<RecordedUpdate> decodeRecordedUpdate(const QByteArray& line) {
     return u;
 }
 
-CursorRecorder::CursorRecorder(CursorHub* hub, QObject* parent) : QObject(parent), m_hub(hub) {
+CursorRecorder::CursorRecorder(CursorHub* hub, QObject* parent) : QObject(parent), hub_(hub) {
     connect(hub, &CursorHub::cursorUpdated, this, &CursorRecorder::record);
 }
 
@@ -68,42 +68,42 @@ CursorRecorder::~CursorRecorder() {
 
 bool CursorRecorder::start(const QString& path, QString* error) {
     stop();
-    m_file.setFileName(path);
-    if (!m_file.open(QIODevice::WriteOnly | QIODevice::Truncate)) {
+    file_.setFileName(path);
+    if (!file_.open(QIODevice::WriteOnly | QIODevice::Truncate)) {
         if (error)
-            *error = m_file.errorString();
+            *error = file_.errorString();
         return false;
     }
     const QJsonObject header{
         {QStringLiteral("format"), kFormat},
         {QStringLiteral("version"), 1},
         {QStringLiteral("startedUtc"), QDateTime::currentDateTimeUtc().toString(Qt::ISODate)}};
-    m_file.write(QJsonDocument(header).toJson(QJsonDocument::Compact) + '\n');
-    m_count = 0;
-    m_clock.start();
+    file_.write(QJsonDocument(header).toJson(QJsonDocument::Compact) + '\n');
+    count_ = 0;
+    clock_.start();
     return true;
 }
 
 void CursorRecorder::stop() {
-    if (m_file.isOpen())
-        m_file.close();
+    if (file_.isOpen())
+        file_.close();
 }
 
 void CursorRecorder::record(const QString& cursorName) {
-    if (!m_file.isOpen())
+    if (!file_.isOpen())
         return;
-    const std::optional<CursorState> s = m_hub->state(cursorName);
+    const std::optional<CursorState> s = hub_->state(cursorName);
     if (!s)
         return;
-    m_file.write(encodeRecordedUpdate({m_clock.nsecsElapsed() / 1000, *s}) + '\n');
-    if (++m_count % 256 == 0)
-        m_file.flush();
+    file_.write(encodeRecordedUpdate({clock_.nsecsElapsed() / 1000, *s}) + '\n');
+    if (++count_ % 256 == 0)
+        file_.flush();
 }
 
 ReplayCursorSource::ReplayCursorSource(QObject* parent) : CursorSource(parent) {
-    m_timer.setTimerType(Qt::PreciseTimer);
-    m_timer.setSingleShot(true);
-    connect(&m_timer, &QTimer::timeout, this, &ReplayCursorSource::emitDue);
+    timer_.setTimerType(Qt::PreciseTimer);
+    timer_.setSingleShot(true);
+    connect(&timer_, &QTimer::timeout, this, &ReplayCursorSource::emitDue);
 }
 
 bool ReplayCursorSource::load(const QString& path, QString* error) {
@@ -120,7 +120,7 @@ bool ReplayCursorSource::load(const QString& path, QString* error) {
         return false;
     }
     std::vector<RecordedUpdate> updates;
-    m_skipped = 0;
+    skipped_ = 0;
     while (!file.atEnd() && updates.size() < kMaxUpdates) {
         const QByteArray line = file.readLine(kMaxLineBytes).trimmed();
         if (line.isEmpty())
@@ -128,7 +128,7 @@ bool ReplayCursorSource::load(const QString& path, QString* error) {
         if (auto u = decodeRecordedUpdate(line))
             updates.push_back(std::move(*u));
         else
-            ++m_skipped;
+            ++skipped_;
     }
     setUpdates(std::move(updates));
     return true;
@@ -136,48 +136,48 @@ bool ReplayCursorSource::load(const QString& path, QString* error) {
 
 void ReplayCursorSource::setUpdates(std::vector<RecordedUpdate> updates) {
     stop();
-    m_updates = std::move(updates);
+    updates_ = std::move(updates);
     std::stable_sort(
-        m_updates.begin(), m_updates.end(),
+        updates_.begin(), updates_.end(),
         [](const RecordedUpdate& a, const RecordedUpdate& b) { return a.offsetUs < b.offsetUs; });
-    m_next = 0;
+    next_ = 0;
 }
 
 void ReplayCursorSource::start(double speed) {
-    m_speed = speed;
-    m_next = 0;
-    m_clock.start();
-    m_timer.start(0);
+    speed_ = speed;
+    next_ = 0;
+    clock_.start();
+    timer_.start(0);
 }
 
 void ReplayCursorSource::stop() {
-    m_timer.stop();
+    timer_.stop();
 }
 
 void ReplayCursorSource::emitDue() {
-    const bool fast = !(m_speed > 0.0);
-    const double nowUs = double(m_clock.nsecsElapsed()) / 1000.0 * (fast ? 0.0 : m_speed);
-    const qint64 base = m_updates.empty() ? 0 : m_updates.front().offsetUs;
-    for (int burst = 0; m_next < m_updates.size() && burst < 1000; ++burst) {
-        const RecordedUpdate& u = m_updates[m_next];
+    const bool fast = !(speed_ > 0.0);
+    const double nowUs = double(clock_.nsecsElapsed()) / 1000.0 * (fast ? 0.0 : speed_);
+    const qint64 base = updates_.empty() ? 0 : updates_.front().offsetUs;
+    for (int burst = 0; next_ < updates_.size() && burst < 1000; ++burst) {
+        const RecordedUpdate& u = updates_[next_];
         if (!fast && double(u.offsetUs - base) > nowUs)
             break;
         CursorState s = u.state;
         s.timestampUs = CursorHub::nowUs();
-        ++m_next;
+        ++next_;
         emit cursorChanged(s);
     }
-    if (m_next >= m_updates.size()) {
+    if (next_ >= updates_.size()) {
         emit finished();
         return;
     }
     int waitMs = 0;
     if (!fast) {
-        const double dueUs = double(m_updates[m_next].offsetUs - base) / m_speed;
-        const double elapsedUs = double(m_clock.nsecsElapsed()) / 1000.0;
+        const double dueUs = double(updates_[next_].offsetUs - base) / speed_;
+        const double elapsedUs = double(clock_.nsecsElapsed()) / 1000.0;
         waitMs = int(std::clamp((dueUs - elapsedUs) / 1000.0, 0.0, 1000.0));
     }
-    m_timer.start(waitMs);
+    timer_.start(waitMs);
 }
 
 } // namespace input

@@ -9,31 +9,31 @@ namespace input {
 CursorSource::~CursorSource() = default;
 
 ManualCursorSource::ManualCursorSource(QString cursorName, QObject* parent) : CursorSource(parent) {
-    m_state.name = std::move(cursorName);
-    m_state.valid = true;
+    state_.name = std::move(cursorName);
+    state_.valid = true;
 }
 
 void ManualCursorSource::setPose(const Eigen::Vector3d& sceneMm,
                                  const Eigen::Quaterniond& orientation) {
-    m_state.position = sceneMm;
-    m_state.orientation = orientation.normalized();
+    state_.position = sceneMm;
+    state_.orientation = orientation.normalized();
     publish();
 }
 
 void ManualCursorSource::setButtons(quint32 buttons) {
-    m_state.buttons = buttons;
+    state_.buttons = buttons;
     publish();
 }
 
 void ManualCursorSource::setValid(bool valid) {
-    m_state.valid = valid;
+    state_.valid = valid;
     publish();
 }
 
 void ManualCursorSource::publish() {
-    m_state.timestampUs = CursorHub::nowUs();
-    m_state.fields = m_fields;
-    emit cursorChanged(m_state);
+    state_.timestampUs = CursorHub::nowUs();
+    state_.fields = fields_;
+    emit cursorChanged(state_);
 }
 
 } // namespace input

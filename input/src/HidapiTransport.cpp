@@ -44,9 +44,9 @@ public:
 
     bool open(const QString& path) override {
         close();
-        m_device = hid_open_path(path.toLocal8Bit().constData());
-        if (!m_device) {
-            m_error =
+        device_ = hid_open_path(path.toLocal8Bit().constData());
+        if (!device_) {
+            error_ =
                 QStringLiteral("cannot open %1 (permissions? see docs/INPUT.md for the udev rule)")
                     .arg(path);
             return false;
@@ -55,42 +55,41 @@ public:
     }
 
     void close() override {
-        if (m_device)
-            hid_close(m_device);
-        m_device = nullptr;
+        if (device_)
+            hid_close(device_);
+        device_ = nullptr;
     }
 
-    bool isOpen() const override { return m_device != nullptr; }
+    bool isOpen() const override { return device_ != nullptr; }
 
     int write(const QByteArray& report) override {
-        if (!m_device)
+        if (!device_)
             return -1;
-        const int n =
-            hid_write(m_device, reinterpret_cast<const unsigned char*>(report.constData()),
-                      size_t(report.size()));
+        const int n = hid_write(device_, reinterpret_cast<const unsigned char*>(report.constData()),
+                                size_t(report.size()));
         if (n < 0)
-            m_error = fromWide(hid_error(m_device));
+            error_ = fromWide(hid_error(device_));
         return n;
     }
 
     int read(QByteArray& report, int timeoutMs) override {
-        if (!m_device)
+        if (!device_)
             return -1;
         unsigned char buffer[64];
-        const int n = hid_read_timeout(m_device, buffer, sizeof buffer, timeoutMs);
+        const int n = hid_read_timeout(device_, buffer, sizeof buffer, timeoutMs);
         if (n < 0) {
-            m_error = fromWide(hid_error(m_device));
+            error_ = fromWide(hid_error(device_));
             return -1;
         }
         report = QByteArray(reinterpret_cast<const char*>(buffer), n);
         return n;
     }
 
-    QString lastError() const override { return m_error; }
+    QString lastError() const override { return error_; }
 
 private:
-    hid_device* m_device = nullptr;
-    QString m_error;
+    hid_device* device_ = nullptr;
+    QString error_;
 };
 
 } // namespace

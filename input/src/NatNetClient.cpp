@@ -4,6 +4,7 @@
 #include <QDateTime>
 #include <QElapsedTimer>
 #include <QNetworkDatagram>
+#include <QNetworkInterface>
 #include <QUdpSocket>
 
 namespace input {
@@ -11,6 +12,15 @@ namespace input {
 using namespace natnet;
 
 namespace {
+/// The interface that has `address` among its IPv4 addresses (invalid when none has).
+QNetworkInterface interfaceWithAddress(const QHostAddress& address) {
+    for (const QNetworkInterface& iface : QNetworkInterface::allInterfaces())
+        for (const QNetworkAddressEntry& entry : iface.addressEntries())
+            if (entry.ip().isEqual(address, QHostAddress::TolerantConversion))
+                return iface;
+    return {};
+}
+
 qint64 nowMs() {
     static const QElapsedTimer timer = [] {
         QElapsedTimer t;
@@ -24,139 +34,235 @@ constexpr int kMaxDatagramsPerRead = 512; // bounded work per readyRead
 
 NatNetClient::NatNetClient(QObject* parent) : QObject(parent) {
     qRegisterMetaType<input::natnet::Frame>();
-    m_tick.setInterval(100);
-    connect(&m_tick, &QTimer::timeout, this, &NatNetClient::onTick);
-    m_buffer.resize(70000);
+    tick_.setInterval(100);
+    connect(&tick_, &QTimer::timeout, this, &NatNetClient::onTick);
+    buffer_.resize(70000);
 }
 
 NatNetClient::~NatNetClient() {
     stop();
 }
 
+QString NatNetClient::toString(StreamMode mode) {
+    switch (mode) {
+    case StreamMode::Auto:
+        return QStringLiteral("auto");
+    case StreamMode::Multicast:
+        return QStringLiteral("multicast");
+    case StreamMode::Unicast:
+        return QStringLiteral("unicast");
+    }
+    return {};
+}
+
+std::optional<NatNetClient::StreamMode> NatNetClient::streamModeFromString(const QString& text) {
+    for (StreamMode m : {StreamMode::Auto, StreamMode::Multicast, StreamMode::Unicast})
+        if (text.compare(toString(m), Qt::CaseInsensitive) == 0)
+            return m;
+    return std::nullopt;
+}
+
+void NatNetClient::leaveMulticast() {
+    const bool had = multicast_ != nullptr;
+    delete multicast_; // closing the socket leaves the group
+    multicast_ = nullptr;
+    joinedGroup_.clear();
+    joinedPort_ = 0;
+    if (had)
+        emit multicastChanged({}, 0);
+}
+
+void NatNetClient::updateMulticast() {
+    // Which group the frames come from, by the mode and what the server announced.
+    QHostAddress group;
+    quint16 port = 0;
+    const quint8* a = server_.multicastAddress;
+    const bool announced = server_.natnetVersion.atLeast(3, 0) && (a[0] | a[1] | a[2] | a[3]) != 0;
+    const QHostAddress announcedGroup(quint32(a[0]) << 24 | quint32(a[1]) << 16 |
+                                      quint32(a[2]) << 8 | quint32(a[3]));
+    const quint16 announcedPort = server_.dataPort != 0 ? server_.dataPort : kDefaultDataPort;
+    switch (options_.mode) {
+    case StreamMode::Auto:
+        if (announced && server_.isMulticast) {
+            group = announcedGroup;
+            port = announcedPort;
+        }
+        break;
+    case StreamMode::Multicast:
+        group = announced ? announcedGroup : options_.multicastGroup;
+        port = announced ? announcedPort : options_.multicastDataPort;
+        break;
+    case StreamMode::Unicast:
+        break;
+    }
+    if (!group.isNull() && !group.isMulticast()) {
+        error_ = QStringLiteral("multicast: the server announced %1, not a multicast group")
+                     .arg(group.toString());
+        group.clear();
+    }
+    if (group.isNull()) {
+        leaveMulticast();
+        return;
+    }
+    if (multicast_ && joinedGroup_ == group && joinedPort_ == port)
+        return; // already there
+    leaveMulticast();
+
+    QHostAddress local = options_.interfaceAddress;
+    if (local.isNull() && options_.server.isLoopback())
+        local = QHostAddress(QHostAddress::LocalHost);
+    QNetworkInterface iface;
+    if (!local.isNull()) {
+        iface = interfaceWithAddress(local);
+        if (!iface.isValid()) {
+            error_ = QStringLiteral("multicast: no local interface has the address %1")
+                         .arg(local.toString());
+            return;
+        }
+    }
+    multicast_ = new QUdpSocket(this);
+    // Bound to the group itself (Linux): only that group's datagrams arrive, not unicast traffic to
+    // the same port; shared, so that several listeners on one machine each get every frame.
+#ifdef Q_OS_LINUX
+    const QHostAddress bindAddress = group;
+#else
+    const QHostAddress bindAddress(QHostAddress::AnyIPv4);
+#endif
+    const bool joined = multicast_->bind(bindAddress, port,
+                                         QUdpSocket::ShareAddress | QUdpSocket::ReuseAddressHint) &&
+                        (iface.isValid() ? multicast_->joinMulticastGroup(group, iface)
+                                         : multicast_->joinMulticastGroup(group));
+    if (!joined) {
+        error_ = QStringLiteral("multicast: cannot join %1:%2%3: %4")
+                     .arg(group.toString())
+                     .arg(port)
+                     .arg(local.isNull() ? QString() : QStringLiteral(" on ") + local.toString())
+                     .arg(multicast_->errorString()); // unicast goes on
+        delete multicast_;
+        multicast_ = nullptr;
+        return;
+    }
+    multicast_->setReadBufferSize(1 << 20); // bursts of large frames
+    joinedGroup_ = group;
+    joinedPort_ = port;
+    connect(multicast_, &QUdpSocket::readyRead, this, [this] { readSocket(multicast_); });
+    emit multicastChanged(group, port);
+}
+
 quint16 NatNetClient::localPort() const {
-    return m_socket ? m_socket->localPort() : 0;
+    return socket_ ? socket_->localPort() : 0;
 }
 
 bool NatNetClient::start(const Options& options) {
     stop();
-    m_options = options;
-    m_server = {};
-    m_models = {};
-    m_rigidBodyNames.clear();
-    m_frame.clear();
-    m_framesDecoded = m_packetsDropped = 0;
-    m_lastDropReason = DecodeError::None;
-    m_lastFrameMs = m_rateWindowStartMs = nowMs();
-    m_rateWindowFrames = 0;
-    m_frameRateHz = 0.0;
-    m_stale = false;
-    m_socket = new QUdpSocket(this);
-    const QHostAddress local = options.server.isLoopback() ? QHostAddress(QHostAddress::LocalHost)
-                                                           : QHostAddress(QHostAddress::AnyIPv4);
-    if (!m_socket->bind(local, 0)) {
-        m_error = m_socket->errorString();
-        delete m_socket;
-        m_socket = nullptr;
+    options_ = options;
+    server_ = {};
+    models_ = {};
+    rigidBodyNames_.clear();
+    frame_.clear();
+    framesDecoded_ = packetsDropped_ = rigidBodiesDropped_ = 0;
+    versionRefused_ = false;
+    error_.clear();
+    lastDropReason_ = DecodeError::None;
+    lastFrameMs_ = rateWindowStartMs_ = nowMs();
+    rateWindowFrames_ = 0;
+    frameRateHz_ = 0.0;
+    stale_ = false;
+    socket_ = new QUdpSocket(this);
+    const QHostAddress local = !options.interfaceAddress.isNull() ? options.interfaceAddress
+                               : options.server.isLoopback() ? QHostAddress(QHostAddress::LocalHost)
+                                                             : QHostAddress(QHostAddress::AnyIPv4);
+    if (!socket_->bind(local, 0)) {
+        error_ = socket_->errorString();
+        delete socket_;
+        socket_ = nullptr;
         return false;
     }
-    connect(m_socket, &QUdpSocket::readyRead, this, [this] { readSocket(m_socket); });
-    if (options.joinMulticast) {
-        m_multicast = new QUdpSocket(this);
-        if (!m_multicast->bind(QHostAddress(QHostAddress::AnyIPv4), options.multicastDataPort,
-                               QUdpSocket::ShareAddress | QUdpSocket::ReuseAddressHint) ||
-            !m_multicast->joinMulticastGroup(options.multicastGroup)) {
-            m_error = QStringLiteral("multicast: ") + m_multicast->errorString(); // unicast goes on
-            delete m_multicast;
-            m_multicast = nullptr;
-        } else {
-            connect(m_multicast, &QUdpSocket::readyRead, this, [this] { readSocket(m_multicast); });
-        }
-    }
+    connect(socket_, &QUdpSocket::readyRead, this, [this] { readSocket(socket_); });
     setState(State::Connecting);
     sendConnect();
-    m_tick.start();
+    tick_.start();
     return true;
 }
 
 void NatNetClient::stop() {
-    m_tick.stop();
-    if (m_socket && m_state == State::Connected)
+    tick_.stop();
+    if (socket_ && state_ == State::Connected)
         sendCommand(Disconnect);
-    delete m_socket;
-    m_socket = nullptr;
-    delete m_multicast;
-    m_multicast = nullptr;
-    m_frameRateHz = 0.0;
+    delete socket_;
+    socket_ = nullptr;
+    leaveMulticast();
+    frameRateHz_ = 0.0;
     setStale(false);
-    if (m_state != State::Idle)
+    if (state_ != State::Idle)
         setState(State::Idle);
 }
 
 qint64 NatNetClient::msSinceLastFrame() const {
-    return m_state == State::Idle ? -1 : nowMs() - m_lastFrameMs;
+    return state_ == State::Idle ? -1 : nowMs() - lastFrameMs_;
 }
 
 void NatNetClient::updateRate(qint64 now) {
-    const qint64 window = now - m_rateWindowStartMs;
+    const qint64 window = now - rateWindowStartMs_;
     if (window >= 1000) {
-        m_frameRateHz = double(m_rateWindowFrames) * 1000.0 / double(window);
-        m_rateWindowFrames = 0;
-        m_rateWindowStartMs = now;
+        frameRateHz_ = double(rateWindowFrames_) * 1000.0 / double(window);
+        rateWindowFrames_ = 0;
+        rateWindowStartMs_ = now;
     }
 }
 
 void NatNetClient::setStale(bool stale) {
-    if (stale == m_stale)
+    if (stale == stale_)
         return;
-    m_stale = stale;
+    stale_ = stale;
     emit staleChanged(stale);
 }
 
 void NatNetClient::setState(State s) {
-    if (s == m_state)
+    if (s == state_)
         return;
-    m_state = s;
+    state_ = s;
     emit stateChanged(s);
 }
 
 void NatNetClient::sendCommand(quint16 messageId, QByteArrayView payload) {
-    if (m_socket)
-        m_socket->writeDatagram(encodePacket(messageId, payload), m_options.server,
-                                m_options.commandPort);
+    if (socket_)
+        socket_->writeDatagram(encodePacket(messageId, payload), options_.server,
+                               options_.commandPort);
 }
 
 void NatNetClient::sendConnect() {
-    m_lastConnectMs = nowMs();
-    if (m_socket)
-        m_socket->writeDatagram(encodeConnect(m_options.requestedVersion), m_options.server,
-                                m_options.commandPort);
+    lastConnectMs_ = nowMs();
+    if (socket_)
+        socket_->writeDatagram(encodeConnect(options_.requestedVersion), options_.server,
+                               options_.commandPort);
 }
 
 void NatNetClient::onTick() {
     // Datagrams waiting in the socket are not silence: a busy event loop (a long repaint) may run
     // this tick before readyRead; read them first so that neither the stale check nor the silence
     // timeout fires on a stream that is still flowing.
-    if (m_socket && m_socket->hasPendingDatagrams())
-        readSocket(m_socket);
-    if (m_multicast && m_multicast->hasPendingDatagrams())
-        readSocket(m_multicast);
+    if (socket_ && socket_->hasPendingDatagrams())
+        readSocket(socket_);
+    if (multicast_ && multicast_->hasPendingDatagrams())
+        readSocket(multicast_);
     const qint64 now = nowMs();
     updateRate(now);
-    setStale(m_state == State::Connected && now - m_lastFrameMs > m_options.staleFrameMs);
-    if (m_state == State::Connecting) {
-        if (now - m_lastConnectMs >= m_options.connectRetryMs)
+    setStale(state_ == State::Connected && now - lastFrameMs_ > options_.staleFrameMs);
+    if (state_ == State::Connecting) {
+        if (now - lastConnectMs_ >= options_.connectRetryMs)
             sendConnect();
         return;
     }
-    if (m_state != State::Connected)
+    if (state_ != State::Connected)
         return;
-    if (now - m_lastPacketMs > m_options.silenceTimeoutMs) {
+    if (now - lastPacketMs_ > options_.silenceTimeoutMs) {
         setState(State::Connecting);
         sendConnect();
         return;
     }
-    if (now - m_lastKeepAliveMs >= m_options.keepAliveMs) {
-        m_lastKeepAliveMs = now;
+    if (now - lastKeepAliveMs_ >= options_.keepAliveMs) {
+        lastKeepAliveMs_ = now;
         sendCommand(KeepAlive);
     }
 }
@@ -164,22 +270,22 @@ void NatNetClient::onTick() {
 void NatNetClient::readSocket(QUdpSocket* socket) {
     for (int i = 0; i < kMaxDatagramsPerRead && socket->hasPendingDatagrams(); ++i) {
         QHostAddress sender;
-        const qint64 n = socket->readDatagram(m_buffer.data(), m_buffer.size(), &sender);
+        const qint64 n = socket->readDatagram(buffer_.data(), buffer_.size(), &sender);
         if (n < 0)
             break;
         // Unicast replies and frames come from the server's host (command or data port).
-        if (socket == m_socket &&
-            !sender.isEqual(m_options.server, QHostAddress::TolerantConversion)) {
+        if (socket == socket_ &&
+            !sender.isEqual(options_.server, QHostAddress::TolerantConversion)) {
             drop(DecodeError::WrongMessage);
             continue;
         }
-        processDatagram(QByteArrayView(m_buffer.constData(), n));
+        processDatagram(QByteArrayView(buffer_.constData(), n));
     }
 }
 
 void NatNetClient::drop(DecodeError reason) {
-    ++m_packetsDropped;
-    m_lastDropReason = reason;
+    ++packetsDropped_;
+    lastDropReason_ = reason;
     emit packetDropped(reason);
 }
 
@@ -194,53 +300,63 @@ void NatNetClient::processDatagram(QByteArrayView datagram) {
     switch (packet->messageId) {
     case ServerInfo: {
         const auto info = decodeServerInfo(packet->payload, &error);
-        if (!info)
+        if (!info) {
+            if (error == DecodeError::UnsupportedVersion) {
+                if (const auto v = serverInfoVersion(packet->payload)) {
+                    versionRefused_ = true;
+                    error_ = unsupportedVersionText(*v);
+                }
+            }
             return drop(error);
-        const bool first = m_state != State::Connected;
-        m_lastPacketMs = now;
-        m_server = *info;
+        }
+        const bool first = state_ != State::Connected;
+        lastPacketMs_ = now;
+        server_ = *info;
+        versionRefused_ = false;
         setState(State::Connected);
-        m_lastKeepAliveMs = m_lastPacketMs;
-        if (first && m_options.requestModelDefinitions)
+        updateMulticast();
+        lastKeepAliveMs_ = lastPacketMs_;
+        if (first && options_.requestModelDefinitions)
             sendCommand(RequestModelDef);
-        emit connected(m_server);
+        emit connected(server_);
         break;
     }
     case ModelDef: {
-        if (m_state != State::Connected)
+        if (state_ != State::Connected)
             return drop(DecodeError::WrongMessage);
-        const auto defs = decodeModelDef(packet->payload, m_server.natnetVersion, &error);
+        const auto defs = decodeModelDef(packet->payload, server_.natnetVersion, &error);
         if (!defs)
             return drop(error);
-        m_lastPacketMs = now;
-        m_models = *defs;
-        m_rigidBodyNames.clear();
-        for (const RigidBodyDescription& d : m_models.rigidBodies)
-            m_rigidBodyNames.insert(d.id, d.name);
-        emit modelsReceived(m_models);
+        lastPacketMs_ = now;
+        models_ = *defs;
+        rigidBodyNames_.clear();
+        for (const RigidBodyDescription& d : models_.rigidBodies)
+            rigidBodyNames_.insert(d.id, d.name);
+        emit modelsReceived(models_);
         break;
     }
     case FrameOfData: {
-        if (m_state != State::Connected) // the version is unknown before SERVERINFO
+        if (state_ != State::Connected) // the version is unknown before SERVERINFO
             return drop(DecodeError::UnsupportedVersion);
-        error = decodeFrameInto(packet->payload, m_server.natnetVersion, m_frame);
+        error = decodeFrameInto(packet->payload, server_.natnetVersion, frame_);
         if (error != DecodeError::None)
             return drop(error);
-        ++m_framesDecoded;
-        ++m_rateWindowFrames;
-        m_lastPacketMs = m_lastFrameMs = now;
+        ++framesDecoded_;
+        rigidBodiesDropped_ += quint64(frame_.rigidBodiesDropped);
+        ++rateWindowFrames_;
+        lastPacketMs_ = lastFrameMs_ = now;
         updateRate(now);
         setStale(false);
-        if ((m_frame.params & 0x02) && m_options.requestModelDefinitions)
+        if ((frame_.params & 0x02) && options_.requestModelDefinitions)
             sendCommand(RequestModelDef); // models changed
-        emit frameReceived(m_frame);
+        emit frameReceived(frame_);
         break;
     }
     case Response:
     case MessageString:
     case KeepAlive:
     case UnrecognizedRequest:
-        m_lastPacketMs = now; // replies and echoes: nothing to do
+        lastPacketMs_ = now; // replies and echoes: nothing to do
         break;
     default:
         return drop(DecodeError::WrongMessage); // no server sends these to a client

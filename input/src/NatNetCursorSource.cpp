@@ -6,51 +6,51 @@
 
 namespace input {
 
-NatNetCursorSource::NatNetCursorSource(QObject* parent) : CursorSource(parent), m_client(this) {
-    connect(&m_client, &NatNetClient::frameReceived, this, &NatNetCursorSource::onFrame);
-    connect(&m_client, &NatNetClient::stateChanged, this, [this](NatNetClient::State s) {
+NatNetCursorSource::NatNetCursorSource(QObject* parent) : CursorSource(parent), client_(this) {
+    connect(&client_, &NatNetClient::frameReceived, this, &NatNetCursorSource::onFrame);
+    connect(&client_, &NatNetClient::stateChanged, this, [this](NatNetClient::State s) {
         if (s != NatNetClient::State::Connected)
             invalidateAll();
         emit statusChanged(
             s == NatNetClient::State::Connected
-                ? QStringLiteral("connected, NatNet %1").arg(m_client.version().toString())
+                ? QStringLiteral("connected, NatNet %1").arg(client_.version().toString())
             : s == NatNetClient::State::Connecting ? QStringLiteral("connecting")
                                                    : QStringLiteral("stopped"));
     });
     // Frames stopped while the server is still there: the hands are lost now, not in 3 s.
-    connect(&m_client, &NatNetClient::staleChanged, this, [this](bool stale) {
+    connect(&client_, &NatNetClient::staleChanged, this, [this](bool stale) {
         if (stale)
             invalidateAll();
         emit statusChanged(
             stale ? QStringLiteral("no data")
-                  : QStringLiteral("connected, NatNet %1").arg(m_client.version().toString()));
+                  : QStringLiteral("connected, NatNet %1").arg(client_.version().toString()));
     });
 }
 
 NatNetCursorSource::~NatNetCursorSource() {
-    m_client.disconnect(this); // the client's last signals must not reach half-destroyed members
-    m_client.stop();
+    client_.disconnect(this); // the client's last signals must not reach half-destroyed members
+    client_.stop();
 }
 
 void NatNetCursorSource::mapRigidBodyId(qint32 id, const QString& cursorName) {
-    m_byId.insert(id, cursorName);
+    byId_.insert(id, cursorName);
 }
 
 void NatNetCursorSource::mapRigidBodyName(const QString& rigidBodyName, const QString& cursorName) {
-    m_byName.insert(rigidBodyName, cursorName);
+    byName_.insert(rigidBodyName, cursorName);
 }
 
 void NatNetCursorSource::mapMarkerTriangle(qint32 a, qint32 b, qint32 c,
                                            const QString& cursorName) {
-    m_triangles.append({{a, b, c}, cursorName});
+    triangles_.append({{a, b, c}, cursorName});
 }
 
 QString NatNetCursorSource::cursorFor(qint32 id) const {
-    const auto it = m_byId.constFind(id);
-    if (it != m_byId.constEnd())
+    const auto it = byId_.constFind(id);
+    if (it != byId_.constEnd())
         return *it;
-    const QString name = m_client.rigidBodyName(id);
-    return name.isEmpty() ? QString() : m_byName.value(name);
+    const QString name = client_.rigidBodyName(id);
+    return name.isEmpty() ? QString() : byName_.value(name);
 }
 
 void NatNetCursorSource::onFrame(const natnet::Frame& frame) {
@@ -69,12 +69,12 @@ void NatNetCursorSource::onFrame(const natnet::Frame& frame) {
         s.timestampUs = now;
         s.fields = CursorState::Pose;
         if (s.valid)
-            m_live.insert(cursor);
+            live_.insert(cursor);
         else
-            m_live.remove(cursor);
+            live_.remove(cursor);
         emit cursorChanged(s);
     }
-    for (const Triangle& t : std::as_const(m_triangles)) {
+    for (const Triangle& t : std::as_const(triangles_)) {
         if (seen.contains(t.cursor))
             continue;
         Eigen::Vector3d p[3];
@@ -90,7 +90,7 @@ void NatNetCursorSource::onFrame(const natnet::Frame& frame) {
         if (!pose)
             continue; // reported lost below when it was live
         seen.insert(t.cursor);
-        m_live.insert(t.cursor);
+        live_.insert(t.cursor);
         CursorState s;
         s.name = t.cursor;
         s.position = pose->position;
@@ -100,9 +100,9 @@ void NatNetCursorSource::onFrame(const natnet::Frame& frame) {
         s.fields = CursorState::Pose;
         emit cursorChanged(s);
     }
-    const QSet<QString> lost = m_live - seen;
+    const QSet<QString> lost = live_ - seen;
     for (const QString& cursor : lost) {
-        m_live.remove(cursor);
+        live_.remove(cursor);
         CursorState s;
         s.name = cursor;
         s.valid = false;

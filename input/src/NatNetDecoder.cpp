@@ -39,6 +39,14 @@ const char* toString(DecodeError e) {
     return "unknown";
 }
 
+QString unsupportedVersionText(Version v) {
+    if (!v.atLeast(2, 0))
+        return QStringLiteral("NatNet %1 is not supported: the oldest layout known is 2.0")
+            .arg(v.toString());
+    return QStringLiteral("NatNet %1 is not supported: the newest layout known is %2")
+        .arg(v.toString(), Version::newestKnown().toString());
+}
+
 Version Version::fromString(const QString& text) {
     const QStringList parts = text.split(QLatin1Char('.'));
     Version v;
@@ -68,6 +76,7 @@ void Frame::clear() {
     midExposureTimestamp = dataReceivedTimestamp = transmitTimestamp = 0;
     precisionTimestampSecs = precisionTimestampFraction = 0;
     params = 0;
+    rigidBodiesDropped = 0;
 }
 
 namespace {
@@ -121,7 +130,11 @@ qsizetype rigidBodyMinBytes(Version v) {
     return 32 + (v.atLeast(3, 0) ? 0 : 4) + (v.atLeast(2, 0) ? 4 : 0) + (v.atLeast(2, 6) ? 2 : 0);
 }
 
-DecodeError rigidBody(ByteReader& r, Version v, RigidBody& rb) {
+/// One rigid body. `keep` is false for a tracked body whose orientation is a zero quaternion (what
+/// pre-2.6 servers, which have no tracking flag, send for a lost body): the caller leaves it out
+/// and keeps the rest of the frame.
+DecodeError rigidBody(ByteReader& r, Version v, RigidBody& rb, bool& keep) {
+    keep = true;
     NN_TRY(get(r, rb.id));
     NN_TRY(point(r, rb.position));
     float q[4]; // qx, qy, qz, qw
@@ -146,22 +159,39 @@ DecodeError rigidBody(ByteReader& r, Version v, RigidBody& rb) {
         return DecodeError::NonFinite;
     const float norm = quat.norm();
     if (norm < 0.5f || norm > 1.5f) {
-        if (rb.trackingValid)
-            return DecodeError::AbsurdValue;
+        if (rb.trackingValid && norm > 1.5f)
+            return DecodeError::AbsurdValue;             // hostile: no tracker sends that
         rb.orientation = Eigen::Quaternionf::Identity(); // untracked bodies may carry zeros
+        keep = !rb.trackingValid; // a "tracked" zero quaternion: leave this body out
+    } else if (std::abs(norm - 1.0f) <= 1e-5f) {
+        rb.orientation = quat; // unit to float precision: exactly as sent
     } else {
         rb.orientation = quat.normalized();
     }
     return DecodeError::None;
 }
 
-DecodeError rigidBodyList(ByteReader& r, Version v, std::vector<RigidBody>& out) {
+/// `n` rigid bodies into `out` (resized; bodies left out by rigidBody() are counted in `dropped`).
+DecodeError rigidBodies(ByteReader& r, Version v, qint32 n, std::vector<RigidBody>& out,
+                        int& dropped) {
+    out.resize(size_t(n));
+    size_t kept = 0;
+    for (qint32 i = 0; i < n; ++i) {
+        bool keep = true;
+        NN_TRY(rigidBody(r, v, out[kept], keep));
+        if (keep)
+            ++kept;
+        else
+            ++dropped;
+    }
+    out.resize(kept);
+    return DecodeError::None;
+}
+
+DecodeError rigidBodyList(ByteReader& r, Version v, std::vector<RigidBody>& out, int& dropped) {
     qint32 n = 0;
     NN_TRY(count(r, n, rigidBodyMinBytes(v)));
-    out.resize(size_t(n));
-    for (RigidBody& rb : out)
-        NN_TRY(rigidBody(r, v, rb));
-    return DecodeError::None;
+    return rigidBodies(r, v, n, out, dropped);
 }
 
 /// Force plates and devices share a shape: i32 id; i32 nChannels; per channel i32 n; n x f32.
@@ -213,9 +243,7 @@ DecodeError frameBody(ByteReader& r, Version v, Frame& f) {
         qint32 nBodies = 0;
         NN_TRY(count(r, nBodies, rigidBodyMinBytes(v)));
         NN_TRY(byteCount(r, v));
-        f.rigidBodies.resize(size_t(nBodies));
-        for (RigidBody& rb : f.rigidBodies)
-            NN_TRY(rigidBody(r, v, rb));
+        NN_TRY(rigidBodies(r, v, nBodies, f.rigidBodies, f.rigidBodiesDropped));
     }
 
     if (v.atLeast(2, 1)) {
@@ -224,7 +252,7 @@ DecodeError frameBody(ByteReader& r, Version v, Frame& f) {
         f.skeletons.resize(size_t(n));
         for (Skeleton& s : f.skeletons) {
             NN_TRY(get(r, s.id));
-            NN_TRY(rigidBodyList(r, v, s.rigidBodies));
+            NN_TRY(rigidBodyList(r, v, s.rigidBodies, f.rigidBodiesDropped));
         }
     }
 
@@ -355,6 +383,23 @@ std::optional<ServerDescription> decodeServerInfo(QByteArrayView payload, Decode
     return info;
 }
 
+std::optional<Version> serverInfoVersion(QByteArrayView payload) {
+    if (payload.size() < 256 + 8)
+        return std::nullopt;
+    const auto* b = reinterpret_cast<const quint8*>(payload.data()) + 260;
+    return Version{b[0], b[1], b[2], b[3]};
+}
+
+std::optional<Version> decodeConnectVersion(QByteArrayView payload) {
+    if (payload.size() < 269)
+        return std::nullopt;
+    const auto* b = reinterpret_cast<const quint8*>(payload.data()) + 265;
+    const Version v{b[0], b[1], b[2], b[3]};
+    if (v == Version{})
+        return std::nullopt;
+    return v;
+}
+
 namespace {
 
 DecodeError rigidBodyDescription(ByteReader& r, Version v, RigidBodyDescription& d) {
@@ -363,6 +408,19 @@ DecodeError rigidBodyDescription(ByteReader& r, Version v, RigidBodyDescription&
     NN_TRY(get(r, d.id));
     NN_TRY(get(r, d.parentId));
     NN_TRY(point(r, d.offset));
+    if (v.atLeast(4, 2)) { // qx, qy, qz, qw after the offset
+        float q[4];
+        NN_TRY(get(r, q));
+        const Eigen::Quaternionf quat(q[3], q[0], q[1], q[2]);
+        if (!quat.coeffs().allFinite())
+            return DecodeError::NonFinite;
+        const float norm = quat.norm();
+        if (norm > 1.5f)
+            return DecodeError::AbsurdValue;
+        d.rotation = norm < 0.5f                      ? Eigen::Quaternionf::Identity()
+                     : std::abs(norm - 1.0f) <= 1e-5f ? quat
+                                                      : quat.normalized();
+    }
     if (v.atLeast(3, 0)) {
         qint32 n = 0;
         NN_TRY(count(r, n, 16));

@@ -1,6 +1,7 @@
 // NatNetEncoder: writes NatNet packets in the layouts the decoder reads (SERVERINFO, CONNECT,
-// MODELDEF, FRAMEOFDATA for 2.x/3.x/4.x, with 4.1's byte counts). Used by the simulator, the
-// client's handshake and test fixtures (decoder tests also have independent byte-by-byte ones).
+// MODELDEF, FRAMEOFDATA for 2.x/3.x/4.x, with 4.1's byte counts and 4.2's description rotation).
+// Used by the simulator, the client's handshake and test fixtures (decoder tests also have
+// independent byte-by-byte ones).
 #include "input/NatNetCodec.h"
 
 #include "ByteIo.h"
@@ -166,6 +167,12 @@ QByteArray encodeModelDef(const ModelDefinitions& defs, Version v) {
         w.write<qint32>(d.id);
         w.write<qint32>(d.parentId);
         point(w, d.offset);
+        if (v.atLeast(4, 2)) {
+            w.write(d.rotation.x());
+            w.write(d.rotation.y());
+            w.write(d.rotation.z());
+            w.write(d.rotation.w());
+        }
         if (v.atLeast(3, 0))
             w.write<qint32>(0); // no marker positions / labels (/ names from 4.0)
         if (counted)

@@ -3,7 +3,9 @@
 
 #include "input/NatNetCodec.h"
 
+#include <QNetworkInterface>
 #include <QUdpSocket>
+#include <QVariant>
 
 #include <cmath>
 
@@ -12,8 +14,8 @@ namespace input {
 using namespace natnet;
 
 NatNetSimulator::NatNetSimulator(QObject* parent) : QObject(parent) {
-    m_streamTimer.setTimerType(Qt::PreciseTimer);
-    connect(&m_streamTimer, &QTimer::timeout, this, [this] {
+    streamTimer_.setTimerType(Qt::PreciseTimer);
+    connect(&streamTimer_, &QTimer::timeout, this, [this] {
         forgetSilentClients();
         sendFrameNow();
     });
@@ -32,141 +34,199 @@ bool NatNetSimulator::start(const Options& options, QString* error) {
         return false;
     };
     if (!options.version.supported())
-        return failed(QStringLiteral("unsupported NatNet version %1 (2.x, 3.x or 4.x)")
-                          .arg(options.version.toString()));
+        return failed(unsupportedVersionText(options.version));
+    if (options.multicast && !options.multicastGroup.isMulticast())
+        return failed(QStringLiteral("%1 is not an IPv4 multicast group (224.0.0.0/4)")
+                          .arg(options.multicastGroup.toString()));
+    if (options.multicast && options.multicastPort == 0)
+        return failed(QStringLiteral("the multicast port must not be 0"));
     if (!(options.rateHz >= 0.0) || options.rateHz > 10000.0)
         return failed(QStringLiteral("rate must be between 0 and 10000 Hz"));
-    m_options = options;
-    m_command = new QUdpSocket(this);
-    m_data = new QUdpSocket(this);
+    options_ = options;
+    command_ = new QUdpSocket(this);
+    data_ = new QUdpSocket(this);
     const QHostAddress loopback(QHostAddress::LocalHost); // never anything but loopback
-    if (!m_command->bind(loopback, options.commandPort))
+    if (!command_->bind(loopback, options.commandPort))
         return failed(QStringLiteral("cannot bind 127.0.0.1:%1: %2")
                           .arg(options.commandPort)
-                          .arg(m_command->errorString()));
+                          .arg(command_->errorString()));
     const quint16 dataPort = options.commandPort == 0 ? 0 : quint16(options.commandPort + 1);
-    if (!m_data->bind(loopback, dataPort))
+    if (!data_->bind(loopback, dataPort))
         return failed(QStringLiteral("cannot bind data port 127.0.0.1:%1: %2")
                           .arg(dataPort)
-                          .arg(m_data->errorString()));
-    connect(m_command, &QUdpSocket::readyRead, this, &NatNetSimulator::readCommands);
-    m_clock.start();
-    m_frameNumber = 0;
-    m_framesSent = 0;
+                          .arg(data_->errorString()));
+    if (options.multicast) {
+        // Out of the loopback interface, looped back to the listeners on this machine.
+        data_->setSocketOption(QAbstractSocket::MulticastLoopbackOption, QVariant(1));
+        data_->setSocketOption(QAbstractSocket::MulticastTtlOption, QVariant(1));
+        for (const QNetworkInterface& iface : QNetworkInterface::allInterfaces())
+            if (iface.flags().testFlag(QNetworkInterface::IsLoopBack))
+                for (const QNetworkAddressEntry& e : iface.addressEntries())
+                    if (e.ip() == loopback)
+                        data_->setMulticastInterface(iface);
+    }
+    connect(command_, &QUdpSocket::readyRead, this, &NatNetSimulator::readCommands);
+    streamVersion_ = options.version;
+    clock_.start();
+    frameNumber_ = 0;
+    framesSent_ = 0;
     if (options.rateHz > 0.0) {
-        m_streamTimer.setInterval(std::max(1, int(std::lround(1000.0 / options.rateHz))));
-        m_streamTimer.start();
+        streamTimer_.setInterval(std::max(1, int(std::lround(1000.0 / options.rateHz))));
+        streamTimer_.start();
     }
     return true;
 }
 
 void NatNetSimulator::stop() {
-    m_streamTimer.stop();
-    delete m_command;
-    m_command = nullptr;
-    delete m_data;
-    m_data = nullptr;
-    m_clients.clear();
+    streamTimer_.stop();
+    delete command_;
+    command_ = nullptr;
+    delete data_;
+    data_ = nullptr;
+    clients_.clear();
 }
 
 quint16 NatNetSimulator::commandPort() const {
-    return m_command ? m_command->localPort() : 0;
+    return command_ ? command_->localPort() : 0;
 }
 
 quint16 NatNetSimulator::dataPort() const {
-    return m_data ? m_data->localPort() : 0;
+    return data_ ? data_->localPort() : 0;
 }
 
 double NatNetSimulator::elapsedSeconds() const {
-    return m_clock.isValid() ? double(m_clock.nsecsElapsed()) * 1e-9 : 0.0;
+    return clock_.isValid() ? double(clock_.nsecsElapsed()) * 1e-9 : 0.0;
 }
 
 void NatNetSimulator::readCommands() {
     QByteArray buffer(2048, Qt::Uninitialized);
-    for (int i = 0; i < 256 && m_command && m_command->hasPendingDatagrams(); ++i) {
+    for (int i = 0; i < 256 && command_ && command_->hasPendingDatagrams(); ++i) {
         QHostAddress sender;
         quint16 port = 0;
-        const qint64 n = m_command->readDatagram(buffer.data(), buffer.size(), &sender, &port);
+        const qint64 n = command_->readDatagram(buffer.data(), buffer.size(), &sender, &port);
         if (n < 0 || !sender.isLoopback())
             continue;
         const auto packet = splitPacket(QByteArrayView(buffer.constData(), n));
         if (!packet)
             continue;
-        const qint64 now = m_clock.elapsed();
-        auto client = std::find_if(m_clients.begin(), m_clients.end(), [&](const Client& c) {
+        const qint64 now = clock_.elapsed();
+        auto client = std::find_if(clients_.begin(), clients_.end(), [&](const Client& c) {
             return c.port == port && c.address.isEqual(sender, QHostAddress::TolerantConversion);
         });
         switch (packet->messageId) {
         case Connect: {
-            if (client == m_clients.end()) {
-                if (m_clients.size() >= m_options.maxClients)
+            const Version version = versionFor(packet->payload);
+            if (client == clients_.end()) {
+                if (clients_.size() >= options_.maxClients)
                     break;
-                m_clients.append({sender, port, now});
+                clients_.append({sender, port, now, version});
+                client = clients_.end() - 1;
                 emit clientConnected(sender, port);
             } else {
                 client->lastSeenMs = now;
+                client->version = version;
             }
+            streamVersion_ = version; // the multicast stream follows the latest request
             ServerDescription info;
             info.appName = QStringLiteral("StringSculpt natnet-sim");
             info.appVersion[0] = 3;
-            info.natnetVersion = m_options.version;
+            info.natnetVersion = version;
             info.highResClockFrequency = 1'000'000'000ull;
-            info.dataPort = m_data->localPort();
-            info.isMulticast = false;
-            m_command->writeDatagram(encodeServerInfo(info), sender, port);
+            info.isMulticast = options_.multicast;
+            if (options_.multicast) {
+                info.dataPort = options_.multicastPort;
+                const quint32 g = options_.multicastGroup.toIPv4Address();
+                for (int k = 0; k < 4; ++k)
+                    info.multicastAddress[k] = quint8(g >> (24 - 8 * k));
+            } else {
+                info.dataPort = data_->localPort();
+            }
+            command_->writeDatagram(encodeServerInfo(info), sender, port);
             break;
         }
         case RequestModelDef:
-            if (client != m_clients.end()) {
+            if (client != clients_.end()) {
                 client->lastSeenMs = now;
-                m_command->writeDatagram(
-                    encodeModelDef(m_options.script.modelDefinitions(), m_options.version), sender,
+                command_->writeDatagram(
+                    encodeModelDef(options_.script.modelDefinitions(), client->version), sender,
                     port);
             }
             break;
         case KeepAlive:
-            if (client != m_clients.end())
+            if (client != clients_.end())
                 client->lastSeenMs = now;
             break;
         case Disconnect:
-            if (client != m_clients.end())
-                m_clients.erase(client);
+            if (client != clients_.end())
+                clients_.erase(client);
             break;
         case RequestFrameOfData:
-            if (client != m_clients.end()) {
-                const Frame f = m_options.script.frameAt(elapsedSeconds(), m_frameNumber);
-                m_data->writeDatagram(encodeFrame(f, m_options.version), sender, port);
+            if (client != clients_.end()) {
+                const Frame f = options_.script.frameAt(elapsedSeconds(), frameNumber_);
+                data_->writeDatagram(encodeFrame(f, client->version), sender, port);
             }
             break;
         default:
-            m_command->writeDatagram(encodePacket(UnrecognizedRequest, {}), sender, port);
+            command_->writeDatagram(encodePacket(UnrecognizedRequest, {}), sender, port);
             break;
         }
     }
 }
 
 void NatNetSimulator::forgetSilentClients() {
-    const qint64 now = m_clock.elapsed();
-    m_clients.removeIf(
-        [&](const Client& c) { return now - c.lastSeenMs > m_options.clientTimeoutMs; });
+    const qint64 now = clock_.elapsed();
+    clients_.removeIf(
+        [&](const Client& c) { return now - c.lastSeenMs > options_.clientTimeoutMs; });
+}
+
+Version NatNetSimulator::versionFor(QByteArrayView connectPayload) const {
+    const std::optional<Version> requested = decodeConnectVersion(connectPayload);
+    if (!options_.honourRequestedVersion || !requested || !requested->supported())
+        return options_.version;
+    const Version& max = options_.version;
+    const bool newer = requested->major > max.major ||
+                       (requested->major == max.major && requested->minor > max.minor);
+    return newer ? options_.version : Version{requested->major, requested->minor, 0, 0};
+}
+
+std::optional<Version> NatNetSimulator::clientVersion(const QHostAddress& address,
+                                                      quint16 port) const {
+    for (const Client& c : clients_)
+        if (c.port == port && c.address.isEqual(address, QHostAddress::TolerantConversion))
+            return c.version;
+    return std::nullopt;
 }
 
 void NatNetSimulator::sendFrameNow() {
-    if (!m_data || m_clients.isEmpty())
+    if (!data_ || (clients_.isEmpty() && !options_.multicast))
         return;
-    Frame f = m_options.script.frameAt(elapsedSeconds(), ++m_frameNumber);
-    f.timecode = quint32(m_frameNumber);
-    const QByteArray datagram = encodeFrame(f, m_options.version);
-    for (const Client& c : std::as_const(m_clients))
-        m_data->writeDatagram(datagram, c.address, c.port);
-    ++m_framesSent;
+    Frame f = options_.script.frameAt(elapsedSeconds(), ++frameNumber_);
+    f.timecode = quint32(frameNumber_);
+    if (options_.multicast) {
+        data_->writeDatagram(encodeFrame(f, streamVersion_), options_.multicastGroup,
+                             options_.multicastPort);
+    } else {
+        // One encoding per version in use (clients usually share one).
+        std::vector<std::pair<Version, QByteArray>> encoded;
+        for (const Client& c : std::as_const(clients_)) {
+            auto it = std::find_if(encoded.begin(), encoded.end(),
+                                   [&](const auto& e) { return e.first == c.version; });
+            if (it == encoded.end())
+                it = encoded.insert(encoded.end(), {c.version, encodeFrame(f, c.version)});
+            data_->writeDatagram(it->second, c.address, c.port);
+        }
+    }
+    ++framesSent_;
 }
 
 void NatNetSimulator::sendRawToClients(const QByteArray& datagram) {
-    if (!m_data)
+    if (!data_)
         return;
-    for (const Client& c : std::as_const(m_clients))
-        m_data->writeDatagram(datagram, c.address, c.port);
+    if (options_.multicast)
+        data_->writeDatagram(datagram, options_.multicastGroup, options_.multicastPort);
+    else
+        for (const Client& c : std::as_const(clients_))
+            data_->writeDatagram(datagram, c.address, c.port);
 }
 
 } // namespace input

@@ -16,18 +16,18 @@ QList<HidDeviceInfo> ScriptedHidTransport::enumerate(quint16 vendorId, quint16 p
 
 bool ScriptedHidTransport::open(const QString& path) {
     if (failOpen) {
-        m_error = QStringLiteral("open failed (scripted)");
+        error_ = QStringLiteral("open failed (scripted)");
         return false;
     }
-    m_open = true;
-    m_unplugged = false;
+    open_ = true;
+    unplugged_ = false;
     openedPath = path;
     return true;
 }
 
 int ScriptedHidTransport::write(const QByteArray& report) {
-    if (!m_open || m_unplugged) {
-        m_error = QStringLiteral("device not open");
+    if (!open_ || unplugged_) {
+        error_ = QStringLiteral("device not open");
         return -1;
     }
     outputReports.append(report);
@@ -35,8 +35,8 @@ int ScriptedHidTransport::write(const QByteArray& report) {
 }
 
 int ScriptedHidTransport::read(QByteArray& report, int) {
-    if (!m_open || m_unplugged) {
-        m_error = QStringLiteral("device disconnected");
+    if (!open_ || unplugged_) {
+        error_ = QStringLiteral("device disconnected");
         return -1;
     }
     if (inputReports.empty()) {
@@ -52,8 +52,8 @@ int ScriptedHidTransport::read(QByteArray& report, int) {
 }
 
 void ScriptedHidTransport::unplug() {
-    m_unplugged = true;
-    m_error = QStringLiteral("device disconnected");
+    unplugged_ = true;
+    error_ = QStringLiteral("device disconnected");
     devices.clear();
 }
 

@@ -33,58 +33,123 @@ bool SpaceMouseDevice::isSpaceMouse(quint16 vendorId, quint16 productId) {
 
 SpaceMouseDevice::SpaceMouseDevice(std::unique_ptr<HidTransport> transport, QString cursorName,
                                    QObject* parent)
-    : CursorSource(parent), m_transport(std::move(transport)), m_cursorName(std::move(cursorName)) {
-    m_pollTimer.setInterval(10);
-    connect(&m_pollTimer, &QTimer::timeout, this, &SpaceMouseDevice::poll);
+    : CursorSource(parent), transport_(std::move(transport)), spacenav_(makeSpacenavdConnection()),
+      cursorName_(std::move(cursorName)) {
+    pollTimer_.setInterval(10);
+    connect(&pollTimer_, &QTimer::timeout, this, &SpaceMouseDevice::poll);
+}
+
+void SpaceMouseDevice::setSpaceNavConnection(std::unique_ptr<SpaceNavConnection> connection) {
+    if (backend_ == Backend::Spacenavd)
+        disconnectDevice();
+    spacenav_ = std::move(connection);
+}
+
+QString SpaceMouseDevice::toString(Backend backend) {
+    switch (backend) {
+    case Backend::None:
+        return QStringLiteral("none");
+    case Backend::Spacenavd:
+        return QStringLiteral("spacenavd");
+    case Backend::Hidraw:
+        return QStringLiteral("hidraw");
+    }
+    return {};
+}
+
+void SpaceMouseDevice::startPolling(const QString& status) {
+    translation_.setZero();
+    rotation_.setZero();
+    buttons_ = 0;
+    sinceLastPoll_.start();
+    pollTimer_.start();
+    emit statusChanged(status);
+    publish(true);
+}
+
+bool SpaceMouseDevice::connectAuto() {
+    if (connectSpacenavd())
+        return true;
+    const QString why = spacenav_ ? spacenav_->lastError() : QStringLiteral("no spacenavd");
+    if (connectFirst())
+        return true;
+    emit statusChanged(QStringLiteral("no SpaceMouse: %1, and none on hidraw").arg(why));
+    return false;
+}
+
+bool SpaceMouseDevice::connectSpacenavd() {
+    disconnectDevice();
+    if (!spacenav_ || !spacenav_->open())
+        return false;
+    backend_ = Backend::Spacenavd;
+    startPolling(QStringLiteral("connected (spacenavd)"));
+    return true;
 }
 
 bool SpaceMouseDevice::connectTo(const QString& path) {
     disconnectDevice();
-    if (!m_transport->open(path)) {
-        emit statusChanged(m_transport->lastError());
+    if (!transport_->open(path)) {
+        emit statusChanged(transport_->lastError());
         return false;
     }
-    m_connected = true;
-    m_translation.setZero();
-    m_rotation.setZero();
-    m_buttons = 0;
-    m_sinceLastPoll.start();
-    m_pollTimer.start();
-    emit statusChanged(QStringLiteral("connected (%1)").arg(path));
-    publish(true);
+    backend_ = Backend::Hidraw;
+    startPolling(QStringLiteral("connected (%1)").arg(path));
     return true;
 }
 
 bool SpaceMouseDevice::connectFirst() {
     for (const Model& m : knownModels())
-        for (const HidDeviceInfo& d : m_transport->enumerate(m.vendorId, m.productId))
+        for (const HidDeviceInfo& d : transport_->enumerate(m.vendorId, m.productId))
             if (connectTo(d.path))
                 return true;
     return false;
 }
 
 void SpaceMouseDevice::disconnectDevice() {
-    if (!m_connected)
+    if (backend_ == Backend::None)
         return;
-    m_connected = false;
-    m_pollTimer.stop();
-    m_transport->close();
-    m_translation.setZero();
-    m_rotation.setZero();
-    m_buttons = 0;
+    if (backend_ == Backend::Spacenavd)
+        spacenav_->close();
+    else
+        transport_->close();
+    backend_ = Backend::None;
+    pollTimer_.stop();
+    translation_.setZero();
+    rotation_.setZero();
+    buttons_ = 0;
     publish(false);
     emit statusChanged(QStringLiteral("disconnected"));
 }
 
+void SpaceMouseDevice::handleSpaceNavEvent(const SpaceNavEvent& e) {
+    if (e.type == SpaceNavEvent::Type::Motion) {
+        translation_ = SpaceNavEvent::toScene(e.translation);
+        rotation_ = SpaceNavEvent::toScene(e.rotation);
+        for (Eigen::Vector3d* v : {&translation_, &rotation_})
+            for (int i = 0; i < 3; ++i)
+                if (std::abs((*v)[i]) <= deadzone_)
+                    (*v)[i] = 0.0;
+        return;
+    }
+    if (e.button < 0 || e.button > 31)
+        return; // beyond the 32-bit mask
+    const quint32 bit = 1u << e.button;
+    const quint32 b = e.pressed ? (buttons_ | bit) : (buttons_ & ~bit);
+    if (b != buttons_) {
+        buttons_ = b;
+        publish(isConnected());
+    }
+}
+
 void SpaceMouseDevice::setSensitivity(double mmPerSecondPerCount, double radiansPerSecondPerCount) {
-    m_mmPerCount = mmPerSecondPerCount;
-    m_radPerCount = radiansPerSecondPerCount;
+    mmPerCount_ = mmPerSecondPerCount;
+    radPerCount_ = radiansPerSecondPerCount;
 }
 
 void SpaceMouseDevice::setPose(const Eigen::Vector3d& sceneMm,
                                const Eigen::Quaterniond& orientation) {
-    m_position = sceneMm;
-    m_orientation = orientation.normalized();
+    position_ = sceneMm;
+    orientation_ = orientation.normalized();
 }
 
 Eigen::Vector3d SpaceMouseDevice::toScene(const QByteArray& r, int offset) const {
@@ -92,7 +157,7 @@ Eigen::Vector3d SpaceMouseDevice::toScene(const QByteArray& r, int offset) const
     std::memcpy(v, r.constData() + offset, sizeof v);
     Eigen::Vector3d counts(v[0], -double(v[1]), -double(v[2]));
     for (int i = 0; i < 3; ++i)
-        if (std::abs(counts[i]) <= m_deadzone)
+        if (std::abs(counts[i]) <= deadzone_)
             counts[i] = 0.0;
     return counts;
 }
@@ -104,23 +169,23 @@ bool SpaceMouseDevice::handleReport(const QByteArray& r) {
     case 1:
         if (r.size() < 7)
             return false;
-        m_translation = toScene(r, 1);
+        translation_ = toScene(r, 1);
         if (r.size() >= 13)
-            m_rotation = toScene(r, 7); // newer models send all six axes in report 1
+            rotation_ = toScene(r, 7); // newer models send all six axes in report 1
         return true;
     case 2:
         if (r.size() < 7)
             return false;
-        m_rotation = toScene(r, 1);
+        rotation_ = toScene(r, 1);
         return true;
     case 3: {
         quint32 b = 0;
         for (int i = 1; i < std::min<qsizetype>(r.size(), 5); ++i)
             b |= quint32(quint8(r[i])) << (8 * (i - 1));
-        const bool changed = b != m_buttons;
-        m_buttons = b;
+        const bool changed = b != buttons_;
+        buttons_ = b;
         if (changed)
-            publish(m_connected);
+            publish(isConnected());
         return true;
     }
     default:
@@ -131,41 +196,55 @@ bool SpaceMouseDevice::handleReport(const QByteArray& r) {
 void SpaceMouseDevice::integrate(double dt) {
     dt = std::clamp(dt, 0.0, 0.1);
     if (dt > 0.0) {
-        m_position += m_mmPerCount * dt * m_translation;
-        const Eigen::Vector3d w = m_radPerCount * m_rotation;
+        position_ += mmPerCount_ * dt * translation_;
+        const Eigen::Vector3d w = radPerCount_ * rotation_;
         const double angle = w.norm() * dt;
         if (angle > 0.0)
-            m_orientation =
-                (Eigen::Quaterniond(Eigen::AngleAxisd(angle, w.normalized())) * m_orientation)
+            orientation_ =
+                (Eigen::Quaterniond(Eigen::AngleAxisd(angle, w.normalized())) * orientation_)
                     .normalized();
     }
-    publish(m_connected);
+    publish(isConnected());
 }
 
 void SpaceMouseDevice::poll() {
-    QByteArray report;
-    for (int i = 0; i < 64 && m_connected; ++i) {
-        const int n = m_transport->read(report, 0);
-        if (n < 0) {
-            disconnectDevice();
-            return;
+    if (backend_ == Backend::Spacenavd) {
+        SpaceNavEvent event;
+        for (int i = 0; i < 256 && backend_ == Backend::Spacenavd; ++i) {
+            const int n = spacenav_->poll(event);
+            if (n < 0) {
+                disconnectDevice();
+                return;
+            }
+            if (n == 0)
+                break;
+            handleSpaceNavEvent(event);
         }
-        if (n == 0)
-            break;
-        handleReport(report);
+    } else {
+        QByteArray report;
+        for (int i = 0; i < 64 && backend_ == Backend::Hidraw; ++i) {
+            const int n = transport_->read(report, 0);
+            if (n < 0) {
+                disconnectDevice();
+                return;
+            }
+            if (n == 0)
+                break;
+            handleReport(report);
+        }
     }
-    const double dt = m_sinceLastPoll.isValid() ? m_sinceLastPoll.nsecsElapsed() * 1e-9 : 0.0;
-    m_sinceLastPoll.restart();
-    if (m_connected && (!m_translation.isZero() || !m_rotation.isZero()))
+    const double dt = sinceLastPoll_.isValid() ? sinceLastPoll_.nsecsElapsed() * 1e-9 : 0.0;
+    sinceLastPoll_.restart();
+    if (isConnected() && (!translation_.isZero() || !rotation_.isZero()))
         integrate(dt);
 }
 
 void SpaceMouseDevice::publish(bool valid) {
     CursorState s;
-    s.name = m_cursorName;
-    s.position = m_position;
-    s.orientation = m_orientation;
-    s.buttons = m_buttons;
+    s.name = cursorName_;
+    s.position = position_;
+    s.orientation = orientation_;
+    s.buttons = buttons_;
     s.valid = valid;
     s.timestampUs = CursorHub::nowUs();
     s.fields = CursorState::All;

@@ -14,52 +14,52 @@ constexpr quint32 kCalibrationAddress = 0x0016;
 
 WiiMoteDevice::WiiMoteDevice(std::unique_ptr<HidTransport> transport, QString cursorName,
                              QObject* parent)
-    : CursorSource(parent), m_transport(std::move(transport)), m_cursorName(std::move(cursorName)),
-      m_leds(m_cursorName.contains(QLatin1String("left"), Qt::CaseInsensitive) ? Led1 : Led2) {
-    connect(&m_pollTimer, &QTimer::timeout, this, &WiiMoteDevice::poll);
-    connect(&m_hotPlugTimer, &QTimer::timeout, this, [this] {
-        if (m_state == State::Disconnected)
+    : CursorSource(parent), transport_(std::move(transport)), cursorName_(std::move(cursorName)),
+      leds_(cursorName_.contains(QLatin1String("left"), Qt::CaseInsensitive) ? Led1 : Led2) {
+    connect(&pollTimer_, &QTimer::timeout, this, &WiiMoteDevice::poll);
+    connect(&hotPlugTimer_, &QTimer::timeout, this, [this] {
+        if (state_ == State::Disconnected)
             connectFirst();
     });
-    m_rumbleTimer.setSingleShot(true);
-    connect(&m_rumbleTimer, &QTimer::timeout, this, [this] {
-        m_rumbling = false;
+    rumbleTimer_.setSingleShot(true);
+    connect(&rumbleTimer_, &QTimer::timeout, this, [this] {
+        rumbling_ = false;
         write(rumbleReport(false));
     });
-    m_pollTimer.setInterval(5);
+    pollTimer_.setInterval(5);
 }
 
 WiiMoteDevice::~WiiMoteDevice() {
-    if (m_transport)
-        m_transport->close();
+    if (transport_)
+        transport_->close();
 }
 
 void WiiMoteDevice::setLeds(quint8 ledMask) {
-    m_leds = ledMask;
-    if (m_state == State::Connected)
-        write(ledsReport(m_leds, m_rumbling));
+    leds_ = ledMask;
+    if (state_ == State::Connected)
+        write(ledsReport(leds_, rumbling_));
 }
 
 void WiiMoteDevice::write(const QByteArray& report) {
-    if (m_state == State::Connected && m_transport->write(report) < 0)
+    if (state_ == State::Connected && transport_->write(report) < 0)
         lost();
 }
 
 bool WiiMoteDevice::connectTo(const QString& path) {
-    if (m_state == State::Connected)
+    if (state_ == State::Connected)
         disconnectDevice();
-    if (!m_transport->open(path)) {
-        emit statusChanged(m_transport->lastError());
+    if (!transport_->open(path)) {
+        emit statusChanged(transport_->lastError());
         return false;
     }
-    m_state = State::Connected;
-    m_calibrated = false;
-    m_buttons = 0;
+    state_ = State::Connected;
+    calibrated_ = false;
+    buttons_ = 0;
     setup();
-    if (m_state != State::Connected)
+    if (state_ != State::Connected)
         return false;
-    if (m_pollTimer.interval() > 0)
-        m_pollTimer.start();
+    if (pollTimer_.interval() > 0)
+        pollTimer_.start();
     emit statusChanged(QStringLiteral("connected (%1)").arg(path));
     emit connected();
     publishButtons(true);
@@ -68,7 +68,7 @@ bool WiiMoteDevice::connectTo(const QString& path) {
 
 bool WiiMoteDevice::connectFirst() {
     for (quint16 product : kProductIds) {
-        const QList<HidDeviceInfo> found = m_transport->enumerate(kVendorId, product);
+        const QList<HidDeviceInfo> found = transport_->enumerate(kVendorId, product);
         for (const HidDeviceInfo& d : found)
             if (connectTo(d.path))
                 return true;
@@ -77,11 +77,11 @@ bool WiiMoteDevice::connectFirst() {
 }
 
 void WiiMoteDevice::disconnectDevice() {
-    if (m_state != State::Connected)
+    if (state_ != State::Connected)
         return;
-    m_rumbleTimer.stop();
-    if (m_rumbling) {
-        m_rumbling = false;
+    rumbleTimer_.stop();
+    if (rumbling_) {
+        rumbling_ = false;
         write(rumbleReport(false));
     }
     lost();
@@ -89,42 +89,42 @@ void WiiMoteDevice::disconnectDevice() {
 
 void WiiMoteDevice::setHotPlug(bool enabled, int intervalMs) {
     if (enabled)
-        m_hotPlugTimer.start(std::max(100, intervalMs));
+        hotPlugTimer_.start(std::max(100, intervalMs));
     else
-        m_hotPlugTimer.stop();
+        hotPlugTimer_.stop();
 }
 
 void WiiMoteDevice::setPollInterval(int ms) {
-    m_pollTimer.setInterval(std::max(0, ms));
+    pollTimer_.setInterval(std::max(0, ms));
     if (ms <= 0)
-        m_pollTimer.stop();
-    else if (m_state == State::Connected)
-        m_pollTimer.start();
+        pollTimer_.stop();
+    else if (state_ == State::Connected)
+        pollTimer_.start();
 }
 
 void WiiMoteDevice::setup() {
-    write(ledsReport(m_leds, m_rumbling));
-    write(reportingModeReport(kModeButtonsAccel, true, m_rumbling));
-    write(readMemoryReport(0x00, kCalibrationAddress, 8, m_rumbling));
+    write(ledsReport(leds_, rumbling_));
+    write(reportingModeReport(kModeButtonsAccel, true, rumbling_));
+    write(readMemoryReport(0x00, kCalibrationAddress, 8, rumbling_));
 }
 
 void WiiMoteDevice::rumble(int milliseconds) {
-    if (m_state != State::Connected || milliseconds <= 0)
+    if (state_ != State::Connected || milliseconds <= 0)
         return;
-    m_rumbling = true;
+    rumbling_ = true;
     write(rumbleReport(true));
-    m_rumbleTimer.start(std::min(milliseconds, 5000));
+    rumbleTimer_.start(std::min(milliseconds, 5000));
 }
 
 void WiiMoteDevice::lost() {
-    if (m_state == State::Disconnected)
+    if (state_ == State::Disconnected)
         return;
-    m_state = State::Disconnected;
-    m_pollTimer.stop();
-    m_rumbleTimer.stop();
-    m_rumbling = false;
-    m_transport->close();
-    m_buttons = 0;
+    state_ = State::Disconnected;
+    pollTimer_.stop();
+    rumbleTimer_.stop();
+    rumbling_ = false;
+    transport_->close();
+    buttons_ = 0;
     emit buttonsChanged(0);
     publishButtons(false); // tools see the buttons released and the cursor invalid
     emit statusChanged(QStringLiteral("disconnected"));
@@ -133,8 +133,8 @@ void WiiMoteDevice::lost() {
 
 void WiiMoteDevice::publishButtons(bool valid) {
     CursorState s;
-    s.name = m_cursorName;
-    s.buttons = m_buttons;
+    s.name = cursorName_;
+    s.buttons = buttons_;
     s.valid = valid;
     s.timestampUs = CursorHub::nowUs();
     s.fields = CursorState::Buttons;
@@ -143,8 +143,8 @@ void WiiMoteDevice::publishButtons(bool valid) {
 
 void WiiMoteDevice::poll() {
     QByteArray report;
-    for (int i = 0; i < 64 && m_state == State::Connected; ++i) {
-        const int n = m_transport->read(report, 0);
+    for (int i = 0; i < 64 && state_ == State::Connected; ++i) {
+        const int n = transport_->read(report, 0);
         if (n < 0) {
             lost();
             return;
@@ -156,30 +156,30 @@ void WiiMoteDevice::poll() {
 }
 
 void WiiMoteDevice::handleReport(const QByteArray& report) {
-    if (report.isEmpty() || m_state != State::Connected)
+    if (report.isEmpty() || state_ != State::Connected)
         return;
     const quint8 id = quint8(report[0]);
     if (id == 0x20) {
         if (const auto st = wiimote::status(report))
-            m_battery = st->battery;
+            battery_ = st->battery;
         // An unrequested status report resets the reporting mode: set it again.
-        write(reportingModeReport(kModeButtonsAccel, true, m_rumbling));
+        write(reportingModeReport(kModeButtonsAccel, true, rumbling_));
     } else if (id == 0x21) {
         const auto reply = memoryReply(report);
         if (reply && reply->error == 0 && reply->address == kCalibrationAddress) {
             if (const auto cal = AccelCalibration::fromEeprom(reply->data)) {
-                m_calibration = *cal;
-                m_calibrated = true;
+                calibration_ = *cal;
+                calibrated_ = true;
             }
         }
     }
     if (const auto raw = rawAcceleration(report)) {
-        m_accelG = m_calibration.toG(*raw);
-        emit accelerationChanged(m_accelG);
+        accelG_ = calibration_.toG(*raw);
+        emit accelerationChanged(accelG_);
     }
-    if (const auto b = wiimote::buttons(report); b && *b != m_buttons) {
-        m_buttons = *b;
-        emit buttonsChanged(m_buttons);
+    if (const auto b = wiimote::buttons(report); b && *b != buttons_) {
+        buttons_ = *b;
+        emit buttonsChanged(buttons_);
         publishButtons(true);
     }
 }

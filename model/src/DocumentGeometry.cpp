@@ -6,6 +6,7 @@
 #include "model/Document.h"
 
 #include <cmath>
+#include <numbers>
 
 namespace model {
 
@@ -80,7 +81,7 @@ const std::vector<Vec3>& Document::localAnchorPoints(SectorId id) const {
         if (span <= 0.0)
             span += 1.0; // wraps past the seam; start == end is the whole loop
         const int n = noHoles ? 0 : std::max(0, s->anchorCount);
-        const double side = s->sideDeg * M_PI / 180.0;
+        const double side = s->sideDeg * std::numbers::pi / 180.0;
         entry.local.resize(n);
         for (int i = 0; i < n; ++i) {
             const int cell = s->direction == SectorDirection::Forward ? i : n - 1 - i;

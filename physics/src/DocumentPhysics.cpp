@@ -58,18 +58,25 @@ Eigen::Isometry3d currentHoopTransform(const Eigen::Isometry3d& designTransformM
     return deltaToMillimetres(deltaMetres) * designTransformMm;
 }
 
-Scene sceneFromDocument(const model::Document& document, const AdapterOptions& options,
-                        AdapterMap* mapOut) {
-    AdapterMap map;
-    Scene scene;
-    scene.gravity = document.scene().gravityMmPerS2 * kMetresPerMm;
-    scene.groundFriction = document.scene().groundFriction;
-    scene.fabricationTolerance = document.scene().fabricationToleranceMm * kMetresPerMm;
+namespace {
 
+/// sceneFromDocument step by step: the scene and the map as they are built up.
+struct SceneAssembly {
+    const model::Document& document;
+    const AdapterOptions& options;
+    Scene scene;
+    AdapterMap map;
     std::unordered_map<quint64, int> bodyOfHoop;
     double lowest = std::numeric_limits<double>::infinity(); // along "up", over all capsules
-    const Eigen::Vector3d up = upDirection(scene);
-    for (const model::Hoop& hoop : document.hoops()) {
+
+    SceneAssembly(const model::Document& d, const AdapterOptions& o) : document(d), options(o) {
+        scene.gravity = document.scene().gravityMmPerS2 * kMetresPerMm;
+        scene.groundFriction = document.scene().groundFriction;
+        scene.fabricationTolerance = document.scene().fabricationToleranceMm * kMetresPerMm;
+    }
+
+    /// One rigid body per hoop: mass, centre of mass and inertia in SI, world frame.
+    void addHoop(const model::Hoop& hoop) {
         const sweep::HoopSolid& solid = document.solid(hoop.id);
         if (!document.solidError(hoop.id).isEmpty())
             map.warnings
@@ -86,37 +93,45 @@ Scene sceneFromDocument(const model::Document& document, const AdapterOptions& o
         body.com = (t * mp.centerOfMass) * kMetresPerMm;
         body.inertiaWorld = r * mp.inertia * r.transpose() * kKgM2PerGMm2;
         body.inertiaWorld = 0.5 * (body.inertiaWorld + body.inertiaWorld.transpose());
-        if (options.collisions) {
-            double achieved = 0.0;
-            const std::vector<sweep::Capsule> cover =
-                solid.collisionApproximation(options.collisionDeviationMm, &achieved);
-            if (solid.isMesh() && achieved > options.collisionDeviationMm)
-                map.warnings
-                    << QStringLiteral(
-                           "%1: a mesh part of %2 triangles; its collision shape (%3 spheres and "
-                           "capsules, the most allowed) deviates up to %4 mm, more than the %5 mm "
-                           "asked")
-                           .arg(fallbackName(hoop.name, "hoop", hoop.id.value))
-                           .arg(solid.mesh().triangleCount())
-                           .arg(cover.size())
-                           .arg(fmt(achieved), fmt(options.collisionDeviationMm));
-            for (const sweep::Capsule& c : cover) {
-                Capsule capsule;
-                capsule.a = (t * c.a) * kMetresPerMm;
-                capsule.b = (t * c.b) * kMetresPerMm;
-                capsule.radius = c.radius * kMetresPerMm;
-                lowest = std::min({lowest, up.dot(capsule.a) - capsule.radius,
-                                   up.dot(capsule.b) - capsule.radius});
-                body.collision.push_back(capsule);
-            }
-        }
+        if (options.collisions)
+            addCollisionShape(body, hoop, solid, t);
         bodyOfHoop[hoop.id.value] = static_cast<int>(scene.bodies.size());
         scene.bodies.push_back(std::move(body));
         map.bodies.push_back(hoop.id);
         map.designTransforms.push_back(t);
     }
 
-    if (options.ground) {
+    /// The hoop's spheres and capsules (sweep's collision approximation) in world metres; keeps
+    /// track of the lowest point for the ground check.
+    void addCollisionShape(Body& body, const model::Hoop& hoop, const sweep::HoopSolid& solid,
+                           const Eigen::Isometry3d& t) {
+        const Eigen::Vector3d up = upDirection(scene);
+        double achieved = 0.0;
+        const std::vector<sweep::Capsule> cover =
+            solid.collisionApproximation(options.collisionDeviationMm, &achieved);
+        if (solid.isMesh() && achieved > options.collisionDeviationMm)
+            map.warnings << QStringLiteral(
+                                "%1: a mesh part of %2 triangles; its collision shape (%3 spheres "
+                                "and capsules, the most allowed) deviates up to %4 mm, more than "
+                                "the %5 mm asked")
+                                .arg(fallbackName(hoop.name, "hoop", hoop.id.value))
+                                .arg(solid.mesh().triangleCount())
+                                .arg(cover.size())
+                                .arg(fmt(achieved), fmt(options.collisionDeviationMm));
+        for (const sweep::Capsule& c : cover) {
+            Capsule capsule;
+            capsule.a = (t * c.a) * kMetresPerMm;
+            capsule.b = (t * c.b) * kMetresPerMm;
+            capsule.radius = c.radius * kMetresPerMm;
+            lowest = std::min(
+                {lowest, up.dot(capsule.a) - capsule.radius, up.dot(capsule.b) - capsule.radius});
+            body.collision.push_back(capsule);
+        }
+    }
+
+    void placeGround() {
+        if (!options.ground)
+            return;
         const double ground = document.scene().groundHeightMm * kMetresPerMm;
         // Touching the ground (within the static analysis' contact distance, 0.1 mm) is standing
         // on it; reaching further below is a design that passes through the floor.
@@ -130,28 +145,30 @@ Scene sceneFromDocument(const model::Document& document, const AdapterOptions& o
         }
     }
 
-    auto bodyFor = [&](model::SectorId sectorId) -> int {
+    /// The body of the hoop carrying a sector; -2 when the sector or its hoop is missing.
+    int bodyFor(model::SectorId sectorId) const {
         const model::Sector* sector = document.sector(sectorId);
         if (!sector)
             return -2;
         const auto it = bodyOfHoop.find(sector->hoop.value);
         return it == bodyOfHoop.end() ? -2 : it->second;
-    };
+    }
 
-    for (const model::Stringing& stringing : document.stringings()) {
+    /// One cable per string of non-zero length, cut short by the stringing's pretension.
+    void addStringing(const model::Stringing& stringing) {
         const int a = bodyFor(stringing.from);
         const int b = bodyFor(stringing.to);
         const QString name = fallbackName(stringing.name, "stringing", stringing.id.value);
         if (a < 0 || b < 0) {
             map.warnings << QStringLiteral("%1: a sector or hoop is missing, left out").arg(name);
-            continue;
+            return;
         }
         if (a == b) {
             map.warnings
                 << QStringLiteral(
                        "%1: both ends on the same hoop, left out (it cannot hold anything)")
                        .arg(name);
-            continue;
+            return;
         }
         const std::vector<model::StringSegment>& strings = document.strings(stringing.id);
         int zeroLength = 0;
@@ -186,47 +203,56 @@ Scene sceneFromDocument(const model::Document& document, const AdapterOptions& o
                 << QStringLiteral("%1: %2 zero-length strings left out").arg(name).arg(zeroLength);
     }
 
-    for (const model::Hook& hook : document.hooks()) {
+    void addHook(const model::Hook& hook) {
         const QString name = fallbackName(hook.name, "hook", hook.id.value);
         const auto it = bodyOfHoop.find(hook.hoop.value);
         if (it == bodyOfHoop.end()) {
             map.warnings << QStringLiteral("%1: its hoop is missing, left out").arg(name);
-            continue;
+            return;
         }
         const Eigen::Vector3d attachment = document.hookAttachmentPoint(hook.id) * kMetresPerMm;
-        if (hook.kind == model::HookKind::Pin) {
-            // A pin holds the point in every direction: three opposed pairs of short, very stiff
-            // tension-only cables along the axes. Whichever way the point is pushed, one cable of a
-            // pair stretches; together they act as a stiff bilateral support (static and Bullet).
-            for (int axis = 0; axis < 3; ++axis) {
-                for (double side : {-1.0, 1.0}) {
-                    Cable cable;
-                    cable.name = (name + QStringLiteral(" (pin)")).toStdString();
-                    cable.bodyA = it->second;
-                    cable.anchorA = attachment;
-                    cable.bodyB = kWorld;
-                    cable.anchorB = attachment + side * kPinArmMetres * Eigen::Vector3d::Unit(axis);
-                    cable.restLength = kPinArmMetres;
-                    cable.EA = options.pinStiffnessEaN;
-                    cable.breakingLoad = options.pinBreakingLoadN;
-                    cable.dampingRatio = options.dampingRatio;
-                    scene.cables.push_back(std::move(cable));
-                    map.cables.push_back(
-                        {CableSource::Kind::Hook, model::StringingId(), -1, hook.id});
-                }
+        if (hook.kind == model::HookKind::Pin)
+            addPin(hook, name, it->second, attachment);
+        else
+            addRope(hook, name, it->second, attachment);
+    }
+
+    /// A pin holds the point in every direction: three opposed pairs of short, very stiff
+    /// tension-only cables along the axes. Whichever way the point is pushed, one cable of a pair
+    /// stretches; together they act as a stiff bilateral support (static and Bullet).
+    void addPin(const model::Hook& hook, const QString& name, int body,
+                const Eigen::Vector3d& attachment) {
+        for (int axis = 0; axis < 3; ++axis) {
+            for (double side : {-1.0, 1.0}) {
+                Cable cable;
+                cable.name = (name + QStringLiteral(" (pin)")).toStdString();
+                cable.bodyA = body;
+                cable.anchorA = attachment;
+                cable.bodyB = kWorld;
+                cable.anchorB = attachment + side * kPinArmMetres * Eigen::Vector3d::Unit(axis);
+                cable.restLength = kPinArmMetres;
+                cable.EA = options.pinStiffnessEaN;
+                cable.breakingLoad = options.pinBreakingLoadN;
+                cable.dampingRatio = options.dampingRatio;
+                scene.cables.push_back(std::move(cable));
+                map.cables.push_back({CableSource::Kind::Hook, model::StringingId(), -1, hook.id});
             }
-            continue;
         }
+    }
+
+    /// A rope: one cable from the hoop's point to the fixed hook point.
+    void addRope(const model::Hook& hook, const QString& name, int body,
+                 const Eigen::Vector3d& attachment) {
         const Eigen::Vector3d point = hook.position * kMetresPerMm;
         if ((attachment - point).norm() < 1e-6) {
             map.warnings << QStringLiteral(
                                 "%1: tied at the hook point itself (zero length), left out")
                                 .arg(name);
-            continue;
+            return;
         }
         Cable cable;
         cable.name = name.toStdString();
-        cable.bodyA = it->second;
+        cable.bodyA = body;
         cable.anchorA = attachment;
         cable.bodyB = kWorld;
         cable.anchorB = point;
@@ -245,10 +271,23 @@ Scene sceneFromDocument(const model::Document& document, const AdapterOptions& o
         scene.cables.push_back(std::move(cable));
         map.cables.push_back({CableSource::Kind::Hook, model::StringingId(), -1, hook.id});
     }
+};
 
+} // namespace
+
+Scene sceneFromDocument(const model::Document& document, const AdapterOptions& options,
+                        AdapterMap* mapOut) {
+    SceneAssembly assembly(document, options);
+    for (const model::Hoop& hoop : document.hoops())
+        assembly.addHoop(hoop);
+    assembly.placeGround();
+    for (const model::Stringing& stringing : document.stringings())
+        assembly.addStringing(stringing);
+    for (const model::Hook& hook : document.hooks())
+        assembly.addHook(hook);
     if (mapOut)
-        *mapOut = std::move(map);
-    return scene;
+        *mapOut = std::move(assembly.map);
+    return std::move(assembly.scene);
 }
 
 // --- Names --------------------------------------------------------------------------------------

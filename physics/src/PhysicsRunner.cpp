@@ -115,254 +115,325 @@ struct PhysicsRunner::SimControl {
     SimulationRunOptions options;
 
     void loop(PhysicsRunner* runner);
+    class Run;
 };
 
-void PhysicsRunner::SimControl::loop(PhysicsRunner* runner) {
-    const quint64 runId = run;
-    auto post = [runner](auto fn) {
-        QMetaObject::invokeMethod(runner, std::move(fn), Qt::QueuedConnection);
-    };
-    auto postState = [&](SimulationState s) {
-        post([runner, runId, s] {
+/// One run of the simulation worker: the simulation, the settle check (as Simulation::settle does
+/// it, in 10 ms chunks of simulated time) and what is posted back to the runner.
+class PhysicsRunner::SimControl::Run {
+public:
+    Run(SimControl& control, PhysicsRunner* runner)
+        : c_(control), runner_(runner), runId_(control.run),
+          statics_(analyse(control.scene, control.options.verdict.statics)),
+          sim_(control.scene, control.options.verdict.simulation), reach_(bodyReach(control.scene)),
+          settle_(control.options.verdict.settle) {}
+
+    void execute() {
+        if (!sim_.isValid()) {
+            reportInvalidScene();
+            return;
+        }
+        postFrame(false);
+        lastEmit_ = Clock::now();
+        for (;;) {
+            bool single = false;
+            const Wake wake = waitForWork(single);
+            if (wake == Wake::Cancel)
+                break;
+            if (wake == Wake::Reset) {
+                restart();
+                continue;
+            }
+            if (sim_.diverged()) { // nothing more to step until reset
+                if (!finished_)
+                    finish(false, false, "simulation diverged");
+                continue;
+            }
+            const auto frameStart = Clock::now();
+            const FrameEnd end = stepFrame(frameStart);
+            if (end == FrameEnd::Cancelled)
+                break;
+            if (end == FrameEnd::Judged)
+                continue;
+            wallUsed_ += secondsSince(frameStart);
+            deliverFrame(single);
+            if (c_.options.realTime && !single)
+                waitForFrameTime(frameStart);
+        }
+    }
+
+private:
+    static constexpr double kChunkSeconds = 0.01; // settle checks every 10 ms of simulated time
+
+    enum class Wake { Cancel, Reset, Work };
+    enum class FrameEnd { Stepped, Judged, Cancelled };
+
+    template <class Fn> void post(Fn fn) {
+        QMetaObject::invokeMethod(runner_, std::move(fn), Qt::QueuedConnection);
+    }
+
+    void postState(SimulationState s) {
+        post([runner = runner_, runId = runId_, s] {
             if (runner->simRun_ == runId)
                 runner->setSimState(s);
         });
-    };
+    }
 
-    const StaticAnalysis statics = analyse(scene, options.verdict.statics);
-    Simulation sim(scene, options.verdict.simulation);
-    const std::vector<double> reach = bodyReach(scene);
-    const SettleOptions& settle = options.verdict.settle;
+    /// Largest rim speed of any body (linear + angular × reach).
+    double maxSpeed() const {
+        double maxSpeed = 0.0;
+        for (int i = 0; i < sim_.bodyCount(); ++i)
+            maxSpeed = std::max(maxSpeed,
+                                sim_.linearVelocity(i).norm() + sim_.angularVelocity(i).norm() *
+                                                                    reach_[static_cast<size_t>(i)]);
+        return maxSpeed;
+    }
 
-    auto makeFrame = [&](bool diverged) {
+    SimulationFrame makeFrame(bool diverged) const {
         SimulationFrame f;
-        f.run = runId;
-        f.time = sim.time();
-        f.map = map;
-        f.hoops = map->bodies;
-        f.kineticEnergy = sim.kineticEnergy();
+        f.run = runId_;
+        f.time = sim_.time();
+        f.map = c_.map;
+        f.hoops = c_.map->bodies;
+        f.kineticEnergy = sim_.kineticEnergy();
         f.diverged = diverged;
-        const int nb = sim.bodyCount();
+        const int nb = sim_.bodyCount();
         for (int i = 0; i < nb; ++i) {
-            const Eigen::Isometry3d delta = sim.pose(i);
+            const Eigen::Isometry3d delta = sim_.pose(i);
             f.deltas.push_back(deltaToMillimetres(delta));
             f.hoopPoses.push_back(
-                currentHoopTransform(map->designTransforms[static_cast<size_t>(i)], delta));
-            const double speed = sim.linearVelocity(i).norm() +
-                                 sim.angularVelocity(i).norm() * reach[static_cast<size_t>(i)];
+                currentHoopTransform(c_.map->designTransforms[static_cast<size_t>(i)], delta));
+            const double speed = sim_.linearVelocity(i).norm() +
+                                 sim_.angularVelocity(i).norm() * reach_[static_cast<size_t>(i)];
             f.maxSpeed = std::max(
                 f.maxSpeed, std::isfinite(speed) ? speed : std::numeric_limits<double>::infinity());
         }
-        for (int j = 0; j < sim.cableCount(); ++j)
-            f.tensions.push_back(sim.tension(j));
-        for (const Contact& c : sim.contacts()) {
+        for (int j = 0; j < sim_.cableCount(); ++j)
+            f.tensions.push_back(sim_.tension(j));
+        for (const Contact& contact : sim_.contacts()) {
             ContactReport r;
-            if (c.bodyA >= 0)
-                r.a = map->bodies[static_cast<size_t>(c.bodyA)];
-            if (c.bodyB >= 0)
-                r.b = map->bodies[static_cast<size_t>(c.bodyB)];
-            r.aName = names.hoopName(r.a);
-            r.bName = c.bodyB == kWorld ? QStringLiteral("ground") : names.hoopName(r.b);
+            if (contact.bodyA >= 0)
+                r.a = c_.map->bodies[static_cast<size_t>(contact.bodyA)];
+            if (contact.bodyB >= 0)
+                r.b = c_.map->bodies[static_cast<size_t>(contact.bodyB)];
+            r.aName = c_.names.hoopName(r.a);
+            r.bName = contact.bodyB == kWorld ? QStringLiteral("ground") : c_.names.hoopName(r.b);
             f.contacts.push_back(r);
         }
         return f;
-    };
-    auto postFrame = [&](bool diverged) {
-        post([runner, f = makeFrame(diverged)] {
+    }
+
+    void postFrame(bool diverged) {
+        post([runner = runner_, f = makeFrame(diverged)] {
             if (runner->simRun_ == f.run)
                 emit runner->simulationFrame(f);
         });
-    };
+    }
 
-    if (!sim.isValid()) {
-        Verdict v;
-        v.statics = statics;
-        v.reasons.push_back("invalid scene");
-        SimulationResult r;
-        r.run = runId;
-        r.map = map;
-        r.verdict = reportVerdict(names, *map, scene, v);
-        r.verdict.valid = false;
-        r.verdict.stable = false;
-        for (const std::string& e : sim.errors())
-            r.verdict.reasons << QString::fromStdString(e);
-        post([runner, r] {
+    void postFinished(const SimulationResult& r) {
+        post([runner = runner_, r] {
             if (runner->simRun_ != r.run)
                 return;
             runner->setSimState(SimulationState::Finished);
             emit runner->simulationFinished(r);
         });
-        exited = true;
-        return;
     }
 
-    postFrame(false);
-    const double chunk =
-        0.01; // settle checks every 10 ms of simulated time, like Simulation::settle
-    double holdStart = -1.0;
-    bool finished = false;
-    double wallUsed = 0.0; // wall time spent stepping since the design / the last reset
-    Clock::time_point lastEmit = Clock::now();
+    /// The scene cannot be simulated: a finished run whose verdict says why.
+    void reportInvalidScene() {
+        Verdict v;
+        v.statics = statics_;
+        v.reasons.push_back("invalid scene");
+        SimulationResult r;
+        r.run = runId_;
+        r.map = c_.map;
+        r.verdict = reportVerdict(c_.names, *c_.map, c_.scene, v);
+        r.verdict.valid = false;
+        r.verdict.stable = false;
+        for (const std::string& e : sim_.errors())
+            r.verdict.reasons << QString::fromStdString(e);
+        postFinished(r);
+    }
 
-    auto finish = [&](bool settled, bool budgetExceeded, const std::string& reason) {
+    /// The verdict: judged from the settle figures, posted with the last frame. The simulation
+    /// animates on afterwards, judged no more.
+    void finish(bool settled, bool budgetExceeded, const std::string& reason) {
         SettleResult sr;
         sr.settled = settled;
-        sr.diverged = sim.diverged();
+        sr.diverged = sim_.diverged();
         sr.budgetExceeded = budgetExceeded;
-        sr.reason = sim.diverged() ? sim.divergenceReason() : reason;
-        sr.timeToSettle = settled ? std::max(0.0, holdStart) : sim.time();
-        sr.simulatedSeconds = sim.time();
-        sr.wallSeconds = wallUsed;
-        for (int i = 0; i < sim.bodyCount(); ++i) {
-            sr.maxDisplacement = std::max(sr.maxDisplacement, sim.displacement(i).norm());
-            sr.maxRotation = std::max(sr.maxRotation, sim.rotationAngle(i));
-            sr.maxSpeed = std::max(sr.maxSpeed, sim.linearVelocity(i).norm() +
-                                                    sim.angularVelocity(i).norm() *
-                                                        reach[static_cast<size_t>(i)]);
+        sr.reason = sim_.diverged() ? sim_.divergenceReason() : reason;
+        sr.timeToSettle = settled ? std::max(0.0, holdStart_) : sim_.time();
+        sr.simulatedSeconds = sim_.time();
+        sr.wallSeconds = wallUsed_;
+        for (int i = 0; i < sim_.bodyCount(); ++i) {
+            sr.maxDisplacement = std::max(sr.maxDisplacement, sim_.displacement(i).norm());
+            sr.maxRotation = std::max(sr.maxRotation, sim_.rotationAngle(i));
+            sr.maxSpeed = std::max(sr.maxSpeed, sim_.linearVelocity(i).norm() +
+                                                    sim_.angularVelocity(i).norm() *
+                                                        reach_[static_cast<size_t>(i)]);
         }
         if (!std::isfinite(sr.maxDisplacement))
             sr.maxDisplacement = std::numeric_limits<double>::infinity();
-        sr.kineticEnergy = sim.kineticEnergy();
-        const Verdict verdict = judge(scene, statics, sim, sr, options.verdict);
+        sr.kineticEnergy = sim_.kineticEnergy();
+        const Verdict verdict = judge(c_.scene, statics_, sim_, sr, c_.options.verdict);
         SimulationResult r;
-        r.run = runId;
-        r.map = map;
-        r.verdict = reportVerdict(names, *map, scene, verdict);
-        postFrame(sim.diverged());
-        post([runner, r] {
-            if (runner->simRun_ != r.run)
-                return;
-            runner->setSimState(SimulationState::Finished);
-            emit runner->simulationFinished(r);
+        r.run = runId_;
+        r.map = c_.map;
+        r.verdict = reportVerdict(c_.names, *c_.map, c_.scene, verdict);
+        postFrame(sim_.diverged());
+        postFinished(r);
+        finished_ = true;
+    }
+
+    /// Waits until there is something to do: a cancel, a reset, a single step or running on.
+    /// When paused with a stepped state not yet shown, shows it first.
+    Wake waitForWork(bool& single) {
+        std::unique_lock lock(c_.mutex);
+        if (unsent_ && c_.paused && !c_.cancelRequested) { // show where it stopped
+            lock.unlock();
+            postFrame(false);
+            lastEmit_ = Clock::now();
+            unsent_ = false;
+            lock.lock();
+        }
+        c_.wake.wait(lock, [&] {
+            return c_.cancelRequested || c_.resetRequested || c_.stepRequests > 0 ||
+                   (!c_.paused && !finished_);
         });
-        finished = true;
-    };
-
-    bool unsent = false; // the state after the last frame stepped has not been posted
-    for (;;) {
-        bool single = false;
-        {
-            std::unique_lock lock(mutex);
-            if (unsent && paused && !cancelRequested) { // show where it stopped
-                lock.unlock();
-                postFrame(false);
-                lastEmit = Clock::now();
-                unsent = false;
-                lock.lock();
-            }
-            wake.wait(lock, [&] {
-                return cancelRequested || resetRequested || stepRequests > 0 ||
-                       (!paused && !finished);
-            });
-            if (cancelRequested)
-                break;
-            if (resetRequested) {
-                resetRequested = false;
-                stepRequests = 0;
-                paused = true;
-                lock.unlock();
-                sim.reset();
-                holdStart = -1.0;
-                finished = false;
-                wallUsed = 0.0;
-                postFrame(false);
-                postState(SimulationState::Paused);
-                continue;
-            }
-            if (stepRequests > 0) {
-                --stepRequests;
-                single = true;
-            }
+        if (c_.cancelRequested)
+            return Wake::Cancel;
+        if (c_.resetRequested) {
+            c_.resetRequested = false;
+            c_.stepRequests = 0;
+            c_.paused = true;
+            return Wake::Reset;
         }
-        if (sim.diverged()) { // nothing more to step until reset
-            if (!finished)
-                finish(false, false, "simulation diverged");
-            continue;
+        if (c_.stepRequests > 0) {
+            --c_.stepRequests;
+            single = true;
         }
+        return Wake::Work;
+    }
 
-        // One frame of simulated time (whole substeps), in 10 ms chunks with a settle check after
-        // each.
-        const auto frameStart = Clock::now();
-        const double h = sim.substepSeconds();
+    /// Back to the design, paused, judged afresh.
+    void restart() {
+        sim_.reset();
+        holdStart_ = -1.0;
+        finished_ = false;
+        wallUsed_ = 0.0;
+        postFrame(false);
+        postState(SimulationState::Paused);
+    }
+
+    /// One frame of simulated time (whole substeps) in 10 ms chunks, the settle check after each
+    /// until the verdict is in; within the frame's wall-clock budget.
+    FrameEnd stepFrame(Clock::time_point frameStart) {
+        const SimulationRunOptions& options = c_.options;
+        const double h = sim_.substepSeconds();
         const long long frameSteps = std::max(1LL, std::llround(options.frameSeconds / h));
-        const long long chunkSteps = std::max(1LL, std::llround(chunk / h));
+        const long long chunkSteps = std::max(1LL, std::llround(kChunkSeconds / h));
         long long done = 0;
-        bool stop = false;
-        while (done < frameSteps && !cancelRequested) {
+        bool judged = false;
+        while (done < frameSteps && !c_.cancelRequested) {
             const double remainingBudget = options.wallBudgetPerFrame - secondsSince(frameStart);
             if (options.wallBudgetPerFrame > 0.0 && remainingBudget <= 0.0)
                 break; // frame over budget
-            const long long before = sim.substeps();
+            const long long before = sim_.substeps();
             const StepStatus st =
-                sim.step(static_cast<double>(std::min(chunkSteps, frameSteps - done)) * h,
-                         options.wallBudgetPerFrame > 0.0 ? remainingBudget : 0.0);
-            done += std::max(1LL, sim.substeps() - before);
+                sim_.step(static_cast<double>(std::min(chunkSteps, frameSteps - done)) * h,
+                          options.wallBudgetPerFrame > 0.0 ? remainingBudget : 0.0);
+            done += std::max(1LL, sim_.substeps() - before);
             if (st == StepStatus::Diverged || st == StepStatus::Invalid) {
-                wallUsed += secondsSince(frameStart);
+                wallUsed_ += secondsSince(frameStart);
                 finish(false, false, "simulation diverged");
-                stop = true;
+                judged = true;
                 break;
             }
-            if (finished)
+            if (finished_)
                 continue; // after the verdict: animate on, judge no more
-            double maxSpeed = 0.0;
-            for (int i = 0; i < sim.bodyCount(); ++i)
-                maxSpeed = std::max(maxSpeed, sim.linearVelocity(i).norm() +
-                                                  sim.angularVelocity(i).norm() *
-                                                      reach[static_cast<size_t>(i)]);
-            if (maxSpeed < settle.speedTolerance) {
-                if (holdStart < 0.0)
-                    holdStart = sim.time();
-                if (sim.time() - holdStart >= settle.holdSeconds - 1e-9) {
-                    wallUsed += secondsSince(frameStart);
-                    finish(true, false, {});
-                    stop = true;
-                    break;
-                }
-            } else {
-                holdStart = -1.0;
-            }
-            if (sim.time() >= settle.maxSeconds - 1e-9) {
-                wallUsed += secondsSince(frameStart);
-                finish(false, false,
-                       "still moving after " + QString::number(settle.maxSeconds).toStdString() +
-                           " s");
-                stop = true;
-                break;
-            }
-            if (settle.wallClockBudget > 0.0 &&
-                wallUsed + secondsSince(frameStart) >= settle.wallClockBudget) {
-                wallUsed += secondsSince(frameStart);
-                finish(false, true,
-                       "wall-clock budget of " +
-                           QString::number(settle.wallClockBudget).toStdString() + " s spent");
-                stop = true;
+            if (settleCheck(frameStart)) {
+                judged = true;
                 break;
             }
         }
-        if (cancelRequested)
-            break;
-        if (stop)
-            continue;
-        wallUsed += secondsSince(frameStart);
+        if (c_.cancelRequested)
+            return FrameEnd::Cancelled;
+        return judged ? FrameEnd::Judged : FrameEnd::Stepped;
+    }
 
-        const double minInterval = options.maxFrameRate > 0.0 ? 1.0 / options.maxFrameRate : 0.0;
-        if (single || secondsSince(lastEmit) >= minInterval) {
-            postFrame(false);
-            lastEmit = Clock::now();
-            unsent = false;
+    /// After a chunk: settled (held still long enough), out of simulated time or out of wall-clock
+    /// budget give the verdict (true).
+    bool settleCheck(Clock::time_point frameStart) {
+        if (maxSpeed() < settle_.speedTolerance) {
+            if (holdStart_ < 0.0)
+                holdStart_ = sim_.time();
+            if (sim_.time() - holdStart_ >= settle_.holdSeconds - 1e-9) {
+                wallUsed_ += secondsSince(frameStart);
+                finish(true, false, {});
+                return true;
+            }
         } else {
-            unsent = true;
+            holdStart_ = -1.0;
         }
-        if (options.realTime && !single) {
-            const auto due = frameStart + std::chrono::duration_cast<Clock::duration>(
-                                              std::chrono::duration<double>(options.frameSeconds));
-            std::unique_lock lock(mutex);
-            wake.wait_until(lock, due, [&] {
-                return cancelRequested || resetRequested || stepRequests > 0 || paused;
-            });
+        if (sim_.time() >= settle_.maxSeconds - 1e-9) {
+            wallUsed_ += secondsSince(frameStart);
+            finish(false, false,
+                   "still moving after " + QString::number(settle_.maxSeconds).toStdString() +
+                       " s");
+            return true;
+        }
+        if (settle_.wallClockBudget > 0.0 &&
+            wallUsed_ + secondsSince(frameStart) >= settle_.wallClockBudget) {
+            wallUsed_ += secondsSince(frameStart);
+            finish(false, true,
+                   "wall-clock budget of " +
+                       QString::number(settle_.wallClockBudget).toStdString() + " s spent");
+            return true;
+        }
+        return false;
+    }
+
+    /// Posts the frame now (a single step always), or leaves it for later when frames come faster
+    /// than maxFrameRate.
+    void deliverFrame(bool single) {
+        const double minInterval =
+            c_.options.maxFrameRate > 0.0 ? 1.0 / c_.options.maxFrameRate : 0.0;
+        if (single || secondsSince(lastEmit_) >= minInterval) {
+            postFrame(false);
+            lastEmit_ = Clock::now();
+            unsent_ = false;
+        } else {
+            unsent_ = true;
         }
     }
+
+    /// Real time: sleeps out the rest of the frame (woken early by a request).
+    void waitForFrameTime(Clock::time_point frameStart) {
+        const auto due = frameStart + std::chrono::duration_cast<Clock::duration>(
+                                          std::chrono::duration<double>(c_.options.frameSeconds));
+        std::unique_lock lock(c_.mutex);
+        c_.wake.wait_until(lock, due, [&] {
+            return c_.cancelRequested || c_.resetRequested || c_.stepRequests > 0 || c_.paused;
+        });
+    }
+
+    SimControl& c_;
+    PhysicsRunner* runner_;
+    const quint64 runId_;
+    const StaticAnalysis statics_;
+    Simulation sim_;
+    const std::vector<double> reach_;
+    const SettleOptions& settle_;
+    double holdStart_ = -1.0;
+    bool finished_ = false;
+    double wallUsed_ = 0.0; // wall time spent stepping since the design / the last reset
+    Clock::time_point lastEmit_;
+    bool unsent_ = false; // the state after the last frame stepped has not been posted
+};
+
+void PhysicsRunner::SimControl::loop(PhysicsRunner* runner) {
+    Run(*this, runner).execute();
     exited = true;
 }
 

@@ -219,7 +219,7 @@ PrismResult makeTensegrityPrism(const PrismOptions& o) {
         // distance).
         Eigen::Isometry3d lift = Eigen::Isometry3d::Identity();
         lift.translation() = Vec3(0, 0, d.scene().groundHeightMm + 0.01 - lowestPoint(d));
-        d.undoStack().push(new model::TransformSculptureCommand(d, lift));
+        d.undoStack().push(new model::TransformSculptureCommand(d, lift, 0));
     } else {
         for (int i = 0; i < n; ++i) {
             model::Hook h;

@@ -225,6 +225,397 @@ void distanceTransform1d(const float* f, int n, float* d, std::vector<int>& v,
     }
 }
 
+// --- The cover: a voxel grid, its shell and inside, the distance field, a greedy set cover -------
+
+/// The voxel grid of one cover attempt: cell (x, y, z) has its centre at
+/// origin + g (x + 1/2, y + 1/2, z + 1/2). A cell's key packs (z, y, x) in 21 bits each, so that
+/// sorted keys run row by row along x.
+struct CoverGrid {
+    Vec3 origin;
+    double g = 0.0;
+    Eigen::Vector3i dims;
+    std::size_t nx = 0, ny = 0, nz = 0;
+
+    std::size_t cellCount() const { return nx * ny * nz; }
+    std::size_t index(std::size_t x, std::size_t y, std::size_t z) const {
+        return (z * ny + y) * nx + x;
+    }
+    Vec3 centre(std::size_t x, std::size_t y, std::size_t z) const {
+        return Vec3(origin + g * Vec3(double(x) + 0.5, double(y) + 0.5, double(z) + 0.5));
+    }
+    static constexpr std::uint64_t kMask = (1u << 21) - 1;
+    static std::uint64_t key(std::size_t x, std::size_t y, std::size_t z) {
+        return std::uint64_t(z) << 42 | std::uint64_t(y) << 21 | x;
+    }
+    Vec3 keyCentre(std::uint64_t key) const {
+        return centre(std::size_t(key & kMask), std::size_t((key >> 21) & kMask),
+                      std::size_t(key >> 42));
+    }
+};
+
+/// The box grown by 2 cells on every side; false when it would have more than 8M cells.
+bool makeGrid(const Eigen::AlignedBox3d& box, double g, CoverGrid& grid) {
+    grid.g = g;
+    grid.origin = box.min() - Vec3::Constant(2.0 * g);
+    grid.dims = ((box.sizes() + Vec3::Constant(4.0 * g)) / g).array().ceil().cast<int>().max(1);
+    grid.nx = std::size_t(grid.dims.x());
+    grid.ny = std::size_t(grid.dims.y());
+    grid.nz = std::size_t(grid.dims.z());
+    return double(grid.nx) * double(grid.ny) * double(grid.nz) <= 8.0e6;
+}
+
+/// Triangle t's corners.
+struct Corners {
+    Vec3 a, b, c;
+};
+Corners cornersOf(const TriangleMesh& m, std::size_t t) {
+    return {vertexAt(m, m.indices[3 * t]), vertexAt(m, m.indices[3 * t + 1]),
+            vertexAt(m, m.indices[3 * t + 2])};
+}
+
+/// The shell: cells whose centre lies within shellRadius of a triangle, and the (shell cell key,
+/// triangle within reach) pairs. False when the pairs would take more than ~200 MB.
+bool markShell(const TriangleMesh& m, const CoverGrid& grid, double shellRadius,
+               std::vector<std::uint8_t>& shell,
+               std::vector<std::pair<std::uint64_t, std::uint32_t>>& near) {
+    const double g = grid.g;
+    shell.assign(grid.cellCount(), 0);
+    for (std::size_t t = 0; t < m.triangleCount(); ++t) {
+        const auto [a, b, c] = cornersOf(m, t);
+        const Vec3 lo = a.cwiseMin(b).cwiseMin(c) - Vec3::Constant(shellRadius);
+        const Vec3 hi = a.cwiseMax(b).cwiseMax(c) + Vec3::Constant(shellRadius);
+        std::size_t i0[3], i1[3];
+        for (int k = 0; k < 3; ++k) {
+            i0[k] = std::size_t(std::max(0.0, std::ceil((lo[k] - grid.origin[k]) / g - 0.5)));
+            i1[k] = std::size_t(
+                std::max(0.0, std::min(double(grid.dims[k] - 1),
+                                       std::floor((hi[k] - grid.origin[k]) / g - 0.5))));
+        }
+        Vec3 n = (b - a).cross(c - a);
+        const double nn = n.norm();
+        if (nn > 0.0)
+            n /= nn;
+        for (std::size_t z = i0[2]; z <= i1[2]; ++z)
+            for (std::size_t y = i0[1]; y <= i1[1]; ++y)
+                for (std::size_t x = i0[0]; x <= i1[0]; ++x) {
+                    const Vec3 p = grid.centre(x, y, z);
+                    if (nn > 0.0 && std::abs(n.dot(p - a)) > shellRadius)
+                        continue;
+                    if ((closestOnTriangle(p, a, b, c) - p).squaredNorm() >
+                        shellRadius * shellRadius)
+                        continue;
+                    shell[grid.index(x, y, z)] = 1;
+                    near.emplace_back(CoverGrid::key(x, y, z), std::uint32_t(t));
+                    if (near.size() > 12'000'000)
+                        return false; // ~200 MB: coarser, then
+                }
+    }
+    return true;
+}
+
+/// Inside cells: parity of crossings of a ray along x through each row of centres (slightly off
+/// the centres, so that it misses edges and vertices).
+std::vector<std::uint8_t> markInside(const TriangleMesh& m, const CoverGrid& grid) {
+    const double g = grid.g;
+    const Vec3& origin = grid.origin;
+    const std::size_t nx = grid.nx, ny = grid.ny, nz = grid.nz;
+    std::vector<std::uint8_t> inside(grid.cellCount(), 0);
+    std::vector<std::pair<std::size_t, float>> crossings; // (row, x)
+    const double dy = 1.234567e-4 * g, dz = 2.345678e-4 * g;
+    for (std::size_t t = 0; t < m.triangleCount(); ++t) {
+        const auto [a, b, c] = cornersOf(m, t);
+        const Vec3 v[3] = {a, b, c};
+        const double ylo = std::min({v[0].y(), v[1].y(), v[2].y()}),
+                     yhi = std::max({v[0].y(), v[1].y(), v[2].y()});
+        const double zlo = std::min({v[0].z(), v[1].z(), v[2].z()}),
+                     zhi = std::max({v[0].z(), v[1].z(), v[2].z()});
+        const auto j0 = std::size_t(std::max(0.0, std::ceil((ylo - dy - origin.y()) / g - 0.5)));
+        const auto j1 = std::size_t(
+            std::max(0.0, std::min(double(ny - 1), std::floor((yhi - dy - origin.y()) / g - 0.5))));
+        const auto k0 = std::size_t(std::max(0.0, std::ceil((zlo - dz - origin.z()) / g - 0.5)));
+        const auto k1 = std::size_t(
+            std::max(0.0, std::min(double(nz - 1), std::floor((zhi - dz - origin.z()) / g - 0.5))));
+        const Vec3 normal = (v[1] - v[0]).cross(v[2] - v[0]);
+        if (std::abs(normal.x()) < 1e-300)
+            continue; // parallel to the ray
+        for (std::size_t k = k0; k <= k1; ++k)
+            for (std::size_t j = j0; j <= j1; ++j) {
+                const double py = origin.y() + g * (double(j) + 0.5) + dy,
+                             pz = origin.z() + g * (double(k) + 0.5) + dz;
+                // Point in the triangle's yz projection (edge functions of one sign).
+                double e[3];
+                for (int q = 0; q < 3; ++q) {
+                    const Vec3& p0 = v[q];
+                    const Vec3& p1 = v[(q + 1) % 3];
+                    e[q] = (p1.y() - p0.y()) * (pz - p0.z()) - (p1.z() - p0.z()) * (py - p0.y());
+                }
+                if (!((e[0] > 0 && e[1] > 0 && e[2] > 0) || (e[0] < 0 && e[1] < 0 && e[2] < 0)))
+                    continue;
+                const double x =
+                    v[0].x() -
+                    (normal.y() * (py - v[0].y()) + normal.z() * (pz - v[0].z())) / normal.x();
+                crossings.emplace_back(k * ny + j, float(x));
+            }
+    }
+    std::sort(crossings.begin(), crossings.end());
+    for (std::size_t i = 0; i + 1 < crossings.size();) {
+        const std::size_t row = crossings[i].first;
+        std::size_t j = i;
+        while (j < crossings.size() && crossings[j].first == row)
+            ++j;
+        for (std::size_t q = i; q + 1 < j; q += 2) {
+            const double xin = crossings[q].second, xout = crossings[q + 1].second;
+            const auto c0 = std::size_t(std::max(0.0, std::ceil((xin - origin.x()) / g - 0.5)));
+            const double last = std::floor((xout - origin.x()) / g - 0.5);
+            for (std::size_t x = c0; double(x) <= last && x < nx; ++x)
+                inside[row * nx + x] = 1;
+        }
+        i = j;
+    }
+    return inside;
+}
+
+/// Squared distance (in cells) from each cell centre to the nearest shell centre: the exact
+/// Euclidean distance transform, one 1D pass along each axis.
+std::vector<float> distanceToShell(const CoverGrid& grid, const std::vector<std::uint8_t>& shell) {
+    const std::size_t nx = grid.nx, ny = grid.ny, nz = grid.nz;
+    std::vector<float> edt(grid.cellCount());
+    for (std::size_t i = 0; i < edt.size(); ++i)
+        edt[i] = shell[i] ? 0.0f : 1e20f;
+    std::vector<float> f, d;
+    std::vector<int> v;
+    std::vector<float> zz;
+    auto pass = [&](std::size_t n, std::size_t stride, std::size_t count, auto startOf) {
+        f.resize(n);
+        d.resize(n);
+        for (std::size_t line = 0; line < count; ++line) {
+            const std::size_t s0 = startOf(line);
+            for (std::size_t q = 0; q < n; ++q)
+                f[q] = edt[s0 + q * stride];
+            distanceTransform1d(f.data(), int(n), d.data(), v, zz);
+            for (std::size_t q = 0; q < n; ++q)
+                edt[s0 + q * stride] = d[q];
+        }
+    };
+    pass(nx, 1, ny * nz, [&](std::size_t line) { return line * nx; });
+    pass(ny, nx, nx * nz, [&](std::size_t line) { return (line / nx) * nx * ny + line % nx; });
+    pass(nz, nx * ny, nx * ny, [&](std::size_t line) { return line; });
+    return edt;
+}
+
+/// What the cover must cover: one element per shell cell, standing for the surface point nearest
+/// its centre (within shellRadius of it); every surface point is within 2 shellRadius of its
+/// cell's element. Keys sorted by (z, y, x), so a row's x range is one binary search.
+struct Elements {
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> near; ///< sorted (key, triangle) pairs
+    std::vector<std::uint64_t> keys;
+    std::vector<std::size_t> nearStart; ///< element e's triangles: near[nearStart[e] .. [e + 1])
+    std::vector<Vec3> points;           ///< the surface point of each element
+
+    std::size_t size() const { return keys.size(); }
+};
+
+Elements makeElements(const TriangleMesh& m, const CoverGrid& grid,
+                      std::vector<std::pair<std::uint64_t, std::uint32_t>> near) {
+    Elements el;
+    el.near = std::move(near);
+    std::sort(el.near.begin(), el.near.end());
+    for (std::size_t i = 0; i < el.near.size(); ++i)
+        if (i == 0 || el.near[i].first != el.near[i - 1].first) {
+            el.keys.push_back(el.near[i].first);
+            el.nearStart.push_back(i);
+        }
+    el.nearStart.push_back(el.near.size());
+    el.points.resize(el.keys.size());
+    for (std::size_t e = 0; e < el.keys.size(); ++e) {
+        const Vec3 c = grid.keyCentre(el.keys[e]);
+        double best2 = std::numeric_limits<double>::infinity();
+        for (std::size_t q = el.nearStart[e]; q < el.nearStart[e + 1]; ++q) {
+            const auto [a, b, cc] = cornersOf(m, el.near[q].second);
+            const Vec3 p = closestOnTriangle(c, a, b, cc);
+            if ((p - c).squaredNorm() < best2) {
+                best2 = (p - c).squaredNorm();
+                el.points[e] = p;
+            }
+        }
+    }
+    return el;
+}
+
+/// Finds the elements near a cell, within a work budget (rows searched): a grid this fine for
+/// this solid would take too long, and the caller then tries a coarser one.
+class ShellSearch {
+public:
+    ShellSearch(const CoverGrid& grid, const Elements& elements, double shellRadius)
+        : grid_(grid), elements_(elements), shellRadius_(shellRadius) {}
+
+    bool overBudget() const { return rows_ > kRowBudget; }
+
+    /// Calls f(element index) for the shell cells whose centres (or, with surfacePoints, whose
+    /// elements' surface points) lie within `radius` of cell (cx, cy, cz)'s centre.
+    template <class F>
+    void forEachNear(std::size_t cx, std::size_t cy, std::size_t cz, double radius,
+                     bool surfacePoints, F&& f) {
+        if (overBudget())
+            return;
+        const double g = grid_.g;
+        const std::vector<std::uint64_t>& keys = elements_.keys;
+        const Vec3 p = grid_.centre(cx, cy, cz);
+        const double cellRadius = surfacePoints ? radius + shellRadius_ : radius;
+        const auto reach = std::int64_t(std::ceil(cellRadius / g));
+        for (std::int64_t dz = -reach; dz <= reach; ++dz)
+            for (std::int64_t dy = -reach; dy <= reach; ++dy) {
+                const std::int64_t zz = std::int64_t(cz) + dz, yy = std::int64_t(cy) + dy;
+                if (zz < 0 || yy < 0 || zz >= std::int64_t(grid_.nz) ||
+                    yy >= std::int64_t(grid_.ny))
+                    continue;
+                if (g * g * double(dz * dz + dy * dy) > cellRadius * cellRadius)
+                    continue;
+                ++rows_;
+                const std::uint64_t rowKey = std::uint64_t(zz) << 42 | std::uint64_t(yy) << 21;
+                const std::int64_t x0 = std::max<std::int64_t>(0, std::int64_t(cx) - reach),
+                                   x1 = std::int64_t(cx) + reach;
+                auto it = std::lower_bound(keys.begin(), keys.end(), rowKey | std::uint64_t(x0));
+                for (; it != keys.end() && *it <= (rowKey | std::uint64_t(x1)); ++it) {
+                    const std::size_t e = std::size_t(it - keys.begin());
+                    const Vec3& q = surfacePoints ? elements_.points[e] : grid_.keyCentre(*it);
+                    if ((q - p).squaredNorm() <= radius * radius)
+                        f(e);
+                }
+            }
+    }
+
+private:
+    static constexpr std::size_t kRowBudget = 30'000'000;
+    const CoverGrid& grid_;
+    const Elements& elements_;
+    double shellRadius_;
+    std::size_t rows_ = 0;
+};
+
+/// A sphere the cover may use: centred at an inside cell, radius (distance to the surface) + delta.
+struct Candidate {
+    std::size_t x, y, z;
+    double radius;
+};
+
+/// The candidates: inside cells on a ridge of the distance (no axis neighbour farther from the
+/// shell), each with its exact distance to the surface.
+std::vector<Candidate> ridgeCandidates(const TriangleMesh& m, const CoverGrid& grid,
+                                       const std::vector<std::uint8_t>& inside,
+                                       const std::vector<float>& edt, const Elements& elements,
+                                       ShellSearch& search, double delta, double shellRadius) {
+    const std::size_t nx = grid.nx, ny = grid.ny, nz = grid.nz;
+    std::vector<Candidate> candidates;
+    for (std::size_t z = 1; z + 1 < nz; ++z)
+        for (std::size_t y = 1; y + 1 < ny; ++y)
+            for (std::size_t x = 1; x + 1 < nx; ++x) {
+                const std::size_t i = grid.index(x, y, z);
+                if (!inside[i])
+                    continue;
+                const float e = edt[i];
+                if (e < edt[i - 1] || e < edt[i + 1] || e < edt[i - nx] || e < edt[i + nx] ||
+                    e < edt[i - nx * ny] || e < edt[i + nx * ny])
+                    continue;
+                // Exact distance to the surface: the nearest surface point lies in a shell cell
+                // within (distance to the nearest shell centre) + 2 shellRadius.
+                const Vec3 p = grid.centre(x, y, z);
+                double best2 = std::numeric_limits<double>::infinity();
+                search.forEachNear(
+                    x, y, z, grid.g * std::sqrt(double(e)) + 2.0 * shellRadius + 1e-9 * grid.g,
+                    false, [&](std::size_t el) {
+                        for (std::size_t q = elements.nearStart[el]; q < elements.nearStart[el + 1];
+                             ++q) {
+                            const auto [a, b, c] = cornersOf(m, elements.near[q].second);
+                            best2 =
+                                std::min(best2, (closestOnTriangle(p, a, b, c) - p).squaredNorm());
+                        }
+                    });
+                if (!std::isfinite(best2))
+                    continue;
+                candidates.push_back({x, y, z, std::sqrt(best2) + delta});
+            }
+    return candidates;
+}
+
+/// The cover as it is chosen: the spheres so far and which elements they cover.
+struct CoverState {
+    std::vector<std::uint8_t> covered;
+    std::size_t uncovered = 0;
+};
+
+/// Lazy greedy set cover: the candidate covering the most uncovered elements next, until all are
+/// covered or no candidate covers any more. False when the row budget runs out or more than
+/// maxPrimitives spheres would be needed (then coveredShare is the share covered).
+bool greedyCover(const CoverGrid& grid, const std::vector<Candidate>& candidates,
+                 const Elements& elements, ShellSearch& search, std::size_t maxPrimitives,
+                 CoverState& state, std::vector<Capsule>& out, double& coveredShare) {
+    auto visit = [&](const Candidate& c, bool mark) {
+        std::size_t gain = 0;
+        search.forEachNear(c.x, c.y, c.z, c.radius, true, [&](std::size_t e) {
+            if (state.covered[e])
+                return;
+            ++gain;
+            if (mark)
+                state.covered[e] = 1;
+        });
+        return gain;
+    };
+    std::vector<std::pair<std::size_t, std::size_t>> heap; // (gain bound, candidate)
+    heap.reserve(candidates.size());
+    for (std::size_t i = 0; i < candidates.size(); ++i)
+        heap.emplace_back(visit(candidates[i], false), i);
+    std::make_heap(heap.begin(), heap.end());
+    if (search.overBudget())
+        return false;
+    while (state.uncovered > 0 && !heap.empty()) {
+        std::pop_heap(heap.begin(), heap.end());
+        const std::size_t i = heap.back().second;
+        heap.pop_back();
+        const std::size_t gain = visit(candidates[i], false);
+        if (search.overBudget())
+            return false;
+        if (gain == 0)
+            continue;
+        if (!heap.empty() && gain < heap.front().first) { // lazy greedy: not the best any more
+            heap.emplace_back(gain, i);
+            std::push_heap(heap.begin(), heap.end());
+            continue;
+        }
+        if (out.size() == maxPrimitives) {
+            coveredShare = 1.0 - double(state.uncovered) / double(elements.size());
+            return false;
+        }
+        visit(candidates[i], true);
+        state.uncovered -= gain;
+        const Vec3 p = grid.centre(candidates[i].x, candidates[i].y, candidates[i].z);
+        out.push_back({p, p, candidates[i].radius});
+    }
+    return true;
+}
+
+/// What no interior sphere reached (features thinner than a voxel): a sphere of radius delta on
+/// the surface point itself, which covers its neighbours within delta too. False when more than
+/// maxPrimitives spheres would be needed.
+bool coverLeftovers(const Elements& elements, double delta, std::size_t maxPrimitives,
+                    CoverState& state, std::vector<Capsule>& out) {
+    const std::vector<std::uint64_t>& keys = elements.keys;
+    for (std::size_t e = 0; e < keys.size() && state.uncovered > 0; ++e) {
+        if (state.covered[e])
+            continue;
+        if (out.size() == maxPrimitives)
+            return false;
+        const Vec3 p = elements.points[e];
+        out.push_back({p, p, delta});
+        for (std::size_t f = e; f < keys.size() && (keys[f] >> 42) <= (keys[e] >> 42) + 2; ++f)
+            if (!state.covered[f] && (elements.points[f] - p).squaredNorm() <= delta * delta) {
+                state.covered[f] = 1;
+                --state.uncovered;
+            }
+    }
+    return true;
+}
+
 /// The cover for allowed deviation delta and voxel size g (2 * 0.866 g <= delta). Spheres centred
 /// at voxel centres inside the solid (ray parity), of radius (exact distance to the surface) +
 /// delta, so every point of them is within delta of the solid; chosen greedily (lazy greedy set
@@ -238,307 +629,26 @@ bool coverAt(const TriangleMesh& m, const Eigen::AlignedBox3d& box, double delta
     out.clear();
     coveredShare = 0.0;
     const double shellRadius = 0.5 * std::sqrt(3.0) * g;
-    const Vec3 origin = box.min() - Vec3::Constant(2.0 * g);
-    const Eigen::Vector3i dims =
-        ((box.sizes() + Vec3::Constant(4.0 * g)) / g).array().ceil().cast<int>().max(1);
-    const std::size_t nx = std::size_t(dims.x()), ny = std::size_t(dims.y()),
-                      nz = std::size_t(dims.z());
-    if (double(nx) * double(ny) * double(nz) > 8.0e6)
+    CoverGrid grid;
+    if (!makeGrid(box, g, grid))
         return false;
-    const std::size_t cellCount = nx * ny * nz;
-    auto index = [&](std::size_t x, std::size_t y, std::size_t z) { return (z * ny + y) * nx + x; };
-    auto centre = [&](std::size_t x, std::size_t y, std::size_t z) {
-        return Vec3(origin + g * Vec3(double(x) + 0.5, double(y) + 0.5, double(z) + 0.5));
-    };
-
-    // Shell cells: centre within shellRadius of a triangle.
-    std::vector<std::uint8_t> shell(cellCount, 0);
-    std::vector<std::pair<std::uint64_t, std::uint32_t>>
-        near; // (shell cell key, triangle within reach)
-    for (std::size_t t = 0; t < m.triangleCount(); ++t) {
-        const Vec3 a = vertexAt(m, m.indices[3 * t]), b = vertexAt(m, m.indices[3 * t + 1]),
-                   c = vertexAt(m, m.indices[3 * t + 2]);
-        const Vec3 lo = a.cwiseMin(b).cwiseMin(c) - Vec3::Constant(shellRadius);
-        const Vec3 hi = a.cwiseMax(b).cwiseMax(c) + Vec3::Constant(shellRadius);
-        std::size_t i0[3], i1[3];
-        for (int k = 0; k < 3; ++k) {
-            i0[k] = std::size_t(std::max(0.0, std::ceil((lo[k] - origin[k]) / g - 0.5)));
-            i1[k] = std::size_t(std::max(
-                0.0, std::min(double(dims[k] - 1), std::floor((hi[k] - origin[k]) / g - 0.5))));
-        }
-        Vec3 n = (b - a).cross(c - a);
-        const double nn = n.norm();
-        if (nn > 0.0)
-            n /= nn;
-        for (std::size_t z = i0[2]; z <= i1[2]; ++z)
-            for (std::size_t y = i0[1]; y <= i1[1]; ++y)
-                for (std::size_t x = i0[0]; x <= i1[0]; ++x) {
-                    const Vec3 p = centre(x, y, z);
-                    if (nn > 0.0 && std::abs(n.dot(p - a)) > shellRadius)
-                        continue;
-                    if ((closestOnTriangle(p, a, b, c) - p).squaredNorm() >
-                        shellRadius * shellRadius)
-                        continue;
-                    shell[index(x, y, z)] = 1;
-                    near.emplace_back(std::uint64_t(z) << 42 | std::uint64_t(y) << 21 | x,
-                                      std::uint32_t(t));
-                    if (near.size() > 12'000'000)
-                        return false; // ~200 MB: coarser, then
-                }
-    }
-
-    // Inside cells: parity of crossings of a ray along x through each row of centres (slightly
-    // off the centres, so that it misses edges and vertices).
-    std::vector<std::uint8_t> inside(cellCount, 0);
-    {
-        std::vector<std::pair<std::size_t, float>> crossings; // (row, x)
-        const double dy = 1.234567e-4 * g, dz = 2.345678e-4 * g;
-        for (std::size_t t = 0; t < m.triangleCount(); ++t) {
-            const Vec3 v[3] = {vertexAt(m, m.indices[3 * t]), vertexAt(m, m.indices[3 * t + 1]),
-                               vertexAt(m, m.indices[3 * t + 2])};
-            const double ylo = std::min({v[0].y(), v[1].y(), v[2].y()}),
-                         yhi = std::max({v[0].y(), v[1].y(), v[2].y()});
-            const double zlo = std::min({v[0].z(), v[1].z(), v[2].z()}),
-                         zhi = std::max({v[0].z(), v[1].z(), v[2].z()});
-            const auto j0 =
-                std::size_t(std::max(0.0, std::ceil((ylo - dy - origin.y()) / g - 0.5)));
-            const auto j1 = std::size_t(std::max(
-                0.0, std::min(double(ny - 1), std::floor((yhi - dy - origin.y()) / g - 0.5))));
-            const auto k0 =
-                std::size_t(std::max(0.0, std::ceil((zlo - dz - origin.z()) / g - 0.5)));
-            const auto k1 = std::size_t(std::max(
-                0.0, std::min(double(nz - 1), std::floor((zhi - dz - origin.z()) / g - 0.5))));
-            const Vec3 normal = (v[1] - v[0]).cross(v[2] - v[0]);
-            if (std::abs(normal.x()) < 1e-300)
-                continue; // parallel to the ray
-            for (std::size_t k = k0; k <= k1; ++k)
-                for (std::size_t j = j0; j <= j1; ++j) {
-                    const double py = origin.y() + g * (double(j) + 0.5) + dy,
-                                 pz = origin.z() + g * (double(k) + 0.5) + dz;
-                    // Point in the triangle's yz projection (edge functions of one sign).
-                    double e[3];
-                    for (int q = 0; q < 3; ++q) {
-                        const Vec3& p0 = v[q];
-                        const Vec3& p1 = v[(q + 1) % 3];
-                        e[q] =
-                            (p1.y() - p0.y()) * (pz - p0.z()) - (p1.z() - p0.z()) * (py - p0.y());
-                    }
-                    if (!((e[0] > 0 && e[1] > 0 && e[2] > 0) || (e[0] < 0 && e[1] < 0 && e[2] < 0)))
-                        continue;
-                    const double x =
-                        v[0].x() -
-                        (normal.y() * (py - v[0].y()) + normal.z() * (pz - v[0].z())) / normal.x();
-                    crossings.emplace_back(k * ny + j, float(x));
-                }
-        }
-        std::sort(crossings.begin(), crossings.end());
-        for (std::size_t i = 0; i + 1 < crossings.size();) {
-            const std::size_t row = crossings[i].first;
-            std::size_t j = i;
-            while (j < crossings.size() && crossings[j].first == row)
-                ++j;
-            for (std::size_t q = i; q + 1 < j; q += 2) {
-                const double xin = crossings[q].second, xout = crossings[q + 1].second;
-                const auto c0 = std::size_t(std::max(0.0, std::ceil((xin - origin.x()) / g - 0.5)));
-                const double last = std::floor((xout - origin.x()) / g - 0.5);
-                for (std::size_t x = c0; double(x) <= last && x < nx; ++x)
-                    inside[row * nx + x] = 1;
-            }
-            i = j;
-        }
-    }
-
-    // Distance (in cells) from each cell centre to the nearest shell centre: exact EDT.
-    std::vector<float> edt(cellCount);
-    for (std::size_t i = 0; i < cellCount; ++i)
-        edt[i] = shell[i] ? 0.0f : 1e20f;
-    {
-        std::vector<float> f, d;
-        std::vector<int> v;
-        std::vector<float> zz;
-        auto pass = [&](std::size_t n, std::size_t stride, std::size_t count, auto startOf) {
-            f.resize(n);
-            d.resize(n);
-            for (std::size_t line = 0; line < count; ++line) {
-                const std::size_t s0 = startOf(line);
-                for (std::size_t q = 0; q < n; ++q)
-                    f[q] = edt[s0 + q * stride];
-                distanceTransform1d(f.data(), int(n), d.data(), v, zz);
-                for (std::size_t q = 0; q < n; ++q)
-                    edt[s0 + q * stride] = d[q];
-            }
-        };
-        pass(nx, 1, ny * nz, [&](std::size_t line) { return line * nx; });
-        pass(ny, nx, nx * nz, [&](std::size_t line) { return (line / nx) * nx * ny + line % nx; });
-        pass(nz, nx * ny, nx * ny, [&](std::size_t line) { return line; });
-    }
-
-    // Elements: shell centres, sorted by (z, y, x) so a row's x range is one binary search.
-    std::sort(near.begin(), near.end());
-    std::vector<std::uint64_t> elements;
-    std::vector<std::size_t>
-        nearStart; // element e's triangles: near[nearStart[e] .. nearStart[e + 1])
-    for (std::size_t i = 0; i < near.size(); ++i)
-        if (i == 0 || near[i].first != near[i - 1].first) {
-            elements.push_back(near[i].first);
-            nearStart.push_back(i);
-        }
-    nearStart.push_back(near.size());
-    constexpr std::uint64_t kMask = (1u << 21) - 1;
-    auto keyCentre = [&](std::uint64_t key) {
-        return centre(std::size_t(key & kMask), std::size_t((key >> 21) & kMask),
-                      std::size_t(key >> 42));
-    };
-    // Each element stands for the surface point nearest its shell cell's centre (within
-    // shellRadius of it); every surface point is within 2 shellRadius of its cell's element.
-    std::vector<Vec3> elementPoint(elements.size());
-    for (std::size_t e = 0; e < elements.size(); ++e) {
-        const Vec3 c = keyCentre(elements[e]);
-        double best2 = std::numeric_limits<double>::infinity();
-        for (std::size_t q = nearStart[e]; q < nearStart[e + 1]; ++q) {
-            const std::size_t t = near[q].second;
-            const Vec3 p = closestOnTriangle(c, vertexAt(m, m.indices[3 * t]),
-                                             vertexAt(m, m.indices[3 * t + 1]),
-                                             vertexAt(m, m.indices[3 * t + 2]));
-            if ((p - c).squaredNorm() < best2) {
-                best2 = (p - c).squaredNorm();
-                elementPoint[e] = p;
-            }
-        }
-    }
-    // Calls f(element index) for the shell cells whose centres (or, with surfacePoints, whose
-    // elements' surface points) lie within `radius` of cell (x, y, z)'s centre.
-    // Work budget (rows searched): a grid this fine for this solid would take too long; the
-    // caller then tries a coarser one.
-    constexpr std::size_t kRowBudget = 30'000'000;
-    std::size_t rows = 0;
-    auto forShellNear = [&](std::size_t cx, std::size_t cy, std::size_t cz, double radius,
-                            bool surfacePoints, auto&& f) {
-        if (rows > kRowBudget)
-            return;
-        const Vec3 p = centre(cx, cy, cz);
-        const double cellRadius = surfacePoints ? radius + shellRadius : radius;
-        const auto reach = std::int64_t(std::ceil(cellRadius / g));
-        for (std::int64_t dz = -reach; dz <= reach; ++dz)
-            for (std::int64_t dy = -reach; dy <= reach; ++dy) {
-                const std::int64_t zz = std::int64_t(cz) + dz, yy = std::int64_t(cy) + dy;
-                if (zz < 0 || yy < 0 || zz >= std::int64_t(nz) || yy >= std::int64_t(ny))
-                    continue;
-                if (g * g * double(dz * dz + dy * dy) > cellRadius * cellRadius)
-                    continue;
-                ++rows;
-                const std::uint64_t rowKey = std::uint64_t(zz) << 42 | std::uint64_t(yy) << 21;
-                const std::int64_t x0 = std::max<std::int64_t>(0, std::int64_t(cx) - reach),
-                                   x1 = std::int64_t(cx) + reach;
-                auto it =
-                    std::lower_bound(elements.begin(), elements.end(), rowKey | std::uint64_t(x0));
-                for (; it != elements.end() && *it <= (rowKey | std::uint64_t(x1)); ++it) {
-                    const std::size_t e = std::size_t(it - elements.begin());
-                    const Vec3& q = surfacePoints ? elementPoint[e] : keyCentre(*it);
-                    if ((q - p).squaredNorm() <= radius * radius)
-                        f(e);
-                }
-            }
-    };
-    std::vector<std::uint8_t> covered(elements.size(), 0);
-    std::size_t uncovered = elements.size();
-
-    // Candidates: inside cells on a ridge of the distance (no axis neighbour farther from the
-    // shell).
-    struct Candidate {
-        std::size_t x, y, z;
-        double radius;
-    };
-    std::vector<Candidate> candidates;
-    for (std::size_t z = 1; z + 1 < nz; ++z)
-        for (std::size_t y = 1; y + 1 < ny; ++y)
-            for (std::size_t x = 1; x + 1 < nx; ++x) {
-                const std::size_t i = index(x, y, z);
-                if (!inside[i])
-                    continue;
-                const float e = edt[i];
-                if (e < edt[i - 1] || e < edt[i + 1] || e < edt[i - nx] || e < edt[i + nx] ||
-                    e < edt[i - nx * ny] || e < edt[i + nx * ny])
-                    continue;
-                // Exact distance to the surface: the nearest surface point lies in a shell cell
-                // within (distance to the nearest shell centre) + 2 shellRadius.
-                const Vec3 p = centre(x, y, z);
-                double best2 = std::numeric_limits<double>::infinity();
-                forShellNear(x, y, z, g * std::sqrt(double(e)) + 2.0 * shellRadius + 1e-9 * g,
-                             false, [&](std::size_t el) {
-                                 for (std::size_t q = nearStart[el]; q < nearStart[el + 1]; ++q) {
-                                     const std::size_t t = near[q].second;
-                                     const Vec3 a = vertexAt(m, m.indices[3 * t]),
-                                                b = vertexAt(m, m.indices[3 * t + 1]),
-                                                c = vertexAt(m, m.indices[3 * t + 2]);
-                                     best2 = std::min(
-                                         best2, (closestOnTriangle(p, a, b, c) - p).squaredNorm());
-                                 }
-                             });
-                if (!std::isfinite(best2))
-                    continue;
-                candidates.push_back({x, y, z, std::sqrt(best2) + delta});
-            }
-    if (rows > kRowBudget)
+    std::vector<std::uint8_t> shell;
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> near;
+    if (!markShell(m, grid, shellRadius, shell, near))
         return false;
-    auto visit = [&](const Candidate& c, bool mark) {
-        std::size_t gain = 0;
-        forShellNear(c.x, c.y, c.z, c.radius, true, [&](std::size_t e) {
-            if (covered[e])
-                return;
-            ++gain;
-            if (mark)
-                covered[e] = 1;
-        });
-        return gain;
-    };
-    std::vector<std::pair<std::size_t, std::size_t>> heap; // (gain bound, candidate)
-    heap.reserve(candidates.size());
-    for (std::size_t i = 0; i < candidates.size(); ++i)
-        heap.emplace_back(visit(candidates[i], false), i);
-    std::make_heap(heap.begin(), heap.end());
-    if (rows > kRowBudget)
+    const std::vector<std::uint8_t> inside = markInside(m, grid);
+    const std::vector<float> edt = distanceToShell(grid, shell);
+    const Elements elements = makeElements(m, grid, std::move(near));
+
+    ShellSearch search(grid, elements, shellRadius);
+    const std::vector<Candidate> candidates =
+        ridgeCandidates(m, grid, inside, edt, elements, search, delta, shellRadius);
+    if (search.overBudget())
         return false;
-    while (uncovered > 0 && !heap.empty()) {
-        std::pop_heap(heap.begin(), heap.end());
-        const std::size_t i = heap.back().second;
-        heap.pop_back();
-        const std::size_t gain = visit(candidates[i], false);
-        if (rows > kRowBudget)
-            return false;
-        if (gain == 0)
-            continue;
-        if (!heap.empty() && gain < heap.front().first) { // lazy greedy: not the best any more
-            heap.emplace_back(gain, i);
-            std::push_heap(heap.begin(), heap.end());
-            continue;
-        }
-        if (out.size() == maxPrimitives) {
-            coveredShare = 1.0 - double(uncovered) / double(elements.size());
-            return false;
-        }
-        visit(candidates[i], true);
-        uncovered -= gain;
-        const Vec3 p = centre(candidates[i].x, candidates[i].y, candidates[i].z);
-        out.push_back({p, p, candidates[i].radius});
-    }
-    // What no interior sphere reached (features thinner than a voxel): a sphere of radius delta
-    // on the surface point itself, which covers its neighbours within delta too.
-    for (std::size_t e = 0; e < elements.size() && uncovered > 0; ++e) {
-        if (covered[e])
-            continue;
-        if (out.size() == maxPrimitives)
-            return false;
-        const Vec3 p = elementPoint[e];
-        out.push_back({p, p, delta});
-        for (std::size_t f = e;
-             f < elements.size() && (elements[f] >> 42) <= (elements[e] >> 42) + 2; ++f)
-            if (!covered[f] && (elementPoint[f] - p).squaredNorm() <= delta * delta) {
-                covered[f] = 1;
-                --uncovered;
-            }
-    }
-    return true;
+    CoverState state{std::vector<std::uint8_t>(elements.size(), 0), elements.size()};
+    if (!greedyCover(grid, candidates, elements, search, maxPrimitives, state, out, coveredShare))
+        return false;
+    return coverLeftovers(elements, delta, maxPrimitives, state, out);
 }
 
 } // namespace

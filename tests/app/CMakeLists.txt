@@ -1,5 +1,8 @@
 stringsculpt_add_test(tst_app_cli app SOURCES tst_cli.cpp LIBS Qt6::Gui)
 add_dependencies(tst_app_cli stringsculpt-cli)
+# The generated help against the option tables, the README's synopsis and the one error wording.
+stringsculpt_add_test(tst_app_cli_help app SOURCES tst_cli_help.cpp LIBS stringsculpt_cli_views)
+add_dependencies(tst_app_cli_help stringsculpt-cli)
 stringsculpt_add_test(tst_app_mainwindow app SOURCES tst_mainwindow.cpp LIBS stringsculpt_app)
 add_dependencies(tst_app_mainwindow stringsculpt)
 stringsculpt_add_test(tst_app_tools "app;gui" SOURCES tst_tools.cpp LIBS stringsculpt_app)
@@ -30,3 +33,9 @@ stringsculpt_add_test(tst_app_tensegrity_gui "app;gui" SOURCES tst_tensegrity_gu
 target_include_directories(tst_app_tensegrity_gui PRIVATE ${PROJECT_SOURCE_DIR}/app)
 stringsculpt_add_test(tst_app_verdict_panel "app;gui" SOURCES tst_verdict_panel.cpp LIBS stringsculpt_app)
 target_include_directories(tst_app_verdict_panel PRIVATE ${PROJECT_SOURCE_DIR}/app)
+stringsculpt_add_test(tst_app_rotation_gizmo "app;gui" SOURCES tst_rotation_gizmo.cpp LIBS stringsculpt_app)
+target_include_directories(tst_app_rotation_gizmo PRIVATE ${PROJECT_SOURCE_DIR}/app)
+stringsculpt_add_test(tst_app_working_plane "app;gui" SOURCES tst_working_plane.cpp LIBS stringsculpt_app)
+target_include_directories(tst_app_working_plane PRIVATE ${PROJECT_SOURCE_DIR}/app)
+stringsculpt_add_test(tst_app_editor_ux "app;gui" SOURCES tst_editor_ux.cpp LIBS stringsculpt_app)
+target_include_directories(tst_app_editor_ux PRIVATE ${PROJECT_SOURCE_DIR}/app)

@@ -306,7 +306,11 @@ void TestBuildSheetCli::badInput() {
     QCOMPARE(r.exitCode, exitCode);
     QVERIFY2(isOneLine(r.err), qPrintable(r.err));
     QVERIFY2(r.err.contains(message), qPrintable(r.err));
-    QVERIFY(r.err.startsWith("stringsculpt-cli buildsheet: "));
+    // One of the CLI's three wordings: bad usage, a file that cannot be loaded, the rest.
+    QVERIFY2(r.err.startsWith("usage: stringsculpt-cli buildsheet FILE --out DIR") ||
+                 r.err.startsWith(args.value(1) + ": cannot open: ") ||
+                 r.err.startsWith("stringsculpt-cli buildsheet: "),
+             qPrintable(r.err));
     QVERIFY(!QFileInfo::exists(tmp_.filePath("bad-out/holes.csv")));
 }
 

@@ -3,6 +3,7 @@
 // from another thread (the event loop stays responsive, the panel shows the rate), garbage UDP
 // datagrams on the client's port (counted as dropped and shown), and a WiiMote unplugged in the
 // middle of a stroke (the stroke ends cleanly, the panel says it is gone).
+#include "app/EditorSession.h"
 #include "app/MainWindow.h"
 #include "docks/DevicesDock.h"
 #include "input/CursorHub.h"
@@ -14,11 +15,13 @@
 #include "input/WiiMoteDevice.h"
 #include "input/WiiMoteProtocol.h"
 #include "model/Document.h"
+#include "src/DeviceServices.h"
 #include "src/Docks.h"
 #include "tools/CursorToolDriver.h"
 #include "views/SurfaceFormat.h"
 
 #include <QApplication>
+#include <QComboBox>
 #include <QElapsedTimer>
 #include <QLabel>
 #include <QRandomGenerator>
@@ -145,7 +148,7 @@ private slots:
         QVERIFY(QTest::qWaitForWindowExposed(window_));
     }
     void cleanup() {
-        window_->docks().devices()->disconnectNatNet();
+        window_->session().devices().disconnectNatNet();
         window_->document().undoStack().setClean();
         delete window_;
         window_ = nullptr;
@@ -155,6 +158,48 @@ private slots:
     void natnetFloodKeepsTheEditorResponsive();
     void garbageDatagramsAreCountedAsDropped();
     void wiimoteUnpluggedMidStrokeEndsIt();
+
+    void devicesPanelReceivesMotiveStyleMulticast() {
+        // A server that streams multicast, as Motive does by default: the panel's Auto mode joins
+        // the group SERVERINFO announces, the hand cursor moves, and the status says multicast.
+        input::NatNetSimulator sim;
+        input::NatNetSimulator::Options options;
+        options.commandPort = 0;
+        options.rateHz = 200;
+        options.multicast = true;
+        options.multicastGroup = QHostAddress((239u << 24) | (255u << 16) |
+                                              QRandomGenerator::global()->bounded(1u, 0xfffeu));
+        options.multicastPort = quint16(QRandomGenerator::global()->bounded(20000u, 60000u));
+        QString error;
+        QVERIFY2(sim.start(options, &error), qPrintable(error));
+        app::DevicesDock* dock = window_->docks().devices();
+        auto* mode = dock->findChild<QComboBox*>(QStringLiteral("NatNetMode"));
+        QVERIFY(mode);
+        QCOMPARE(mode->currentData().toString(), QStringLiteral("auto"));
+        QVERIFY2(window_->session().devices().connectNatNet(QStringLiteral("127.0.0.1"),
+                                                            sim.commandPort(), &error,
+                                                            mode->currentData().toString()),
+                 qPrintable(error));
+        input::NatNetClient* client = window_->session().devices().natNet();
+        QTRY_VERIFY_WITH_TIMEOUT(client->isReceivingMulticast() && client->framesDecoded() > 10,
+                                 5000);
+        QCOMPARE(client->multicastGroup(), options.multicastGroup);
+        dock->refresh();
+        QVERIFY2(dock->natNetStatusLabel()->text().contains(QStringLiteral("multicast")),
+                 qPrintable(dock->natNetStatusLabel()->text()));
+        // Unicast mode refuses to join: against this server no frame arrives.
+        window_->session().devices().disconnectNatNet();
+        QVERIFY(window_->session().devices().connectNatNet(
+            QStringLiteral("127.0.0.1"), sim.commandPort(), &error, QStringLiteral("unicast")));
+        client = window_->session().devices().natNet();
+        QTest::qWait(500);
+        QVERIFY(!client->isReceivingMulticast());
+        QCOMPARE(client->framesDecoded(), quint64(0));
+        // A mode that is not one is refused with a reason.
+        QVERIFY(!window_->session().devices().connectNatNet(
+            QStringLiteral("127.0.0.1"), sim.commandPort(), &error, QStringLiteral("broadcast")));
+        QVERIFY(error.contains(QStringLiteral("auto, multicast or unicast")));
+    }
 
 private:
     /// A handshake-only simulator (no streaming timer) and the dock connected to it.
@@ -175,14 +220,14 @@ bool TestDeviceFaults::connectToSilentServer(input::NatNetSimulator& sim) {
         return false;
     }
     window_->cursors().setCalibration(kHand, input::CursorCalibration::optiTrackYUpMetres());
-    if (!window_->docks().devices()->connectNatNet(QStringLiteral("127.0.0.1"), sim.commandPort(),
-                                                   &error)) {
+    if (!window_->session().devices().connectNatNet(QStringLiteral("127.0.0.1"), sim.commandPort(),
+                                                    &error)) {
         qWarning("connect: %s", qPrintable(error));
         return false;
     }
     return QTest::qWaitFor(
         [&] {
-            return window_->docks().devices()->natNet()->state() ==
+            return window_->session().devices().natNet()->state() ==
                    input::NatNetClient::State::Connected;
         },
         5000);
@@ -192,7 +237,7 @@ void TestDeviceFaults::natnetStreamStoppingShowsNoDataAndEndsTheStroke() {
     input::NatNetSimulator sim;
     QVERIFY(connectToSilentServer(sim));
     app::DevicesDock* dock = window_->docks().devices();
-    input::NatNetClient* client = dock->natNet();
+    input::NatNetClient* client = window_->session().devices().natNet();
     UdpSender sender;
     QVERIFY(sender.ok());
     sender.stream(client->localPort(), client->version(), 120);
@@ -236,7 +281,7 @@ void TestDeviceFaults::natnetFloodKeepsTheEditorResponsive() {
     input::NatNetSimulator sim;
     QVERIFY(connectToSilentServer(sim));
     app::DevicesDock* dock = window_->docks().devices();
-    input::NatNetClient* client = dock->natNet();
+    input::NatNetClient* client = window_->session().devices().natNet();
     UdpSender sender;
     QVERIFY(sender.ok());
     // First the usual 120 Hz, for the baseline of this machine at this moment.
@@ -290,7 +335,7 @@ void TestDeviceFaults::garbageDatagramsAreCountedAsDropped() {
     input::NatNetSimulator sim;
     QVERIFY(connectToSilentServer(sim));
     app::DevicesDock* dock = window_->docks().devices();
-    input::NatNetClient* client = dock->natNet();
+    input::NatNetClient* client = window_->session().devices().natNet();
     UdpSender sender;
     QVERIFY(sender.ok());
     const quint64 droppedBefore = client->packetsDropped();
@@ -338,7 +383,8 @@ void TestDeviceFaults::wiimoteUnpluggedMidStrokeEndsIt() {
     hid->devices.append({QStringLiteral("/dev/hidraw-test0"), 0x057e, 0x0306,
                          QStringLiteral("Nintendo RVL-CNT-01"), QString()});
     app::DevicesDock* dock = window_->docks().devices();
-    input::WiiMoteDevice* wiimote = dock->addWiiMote(std::move(transport), kHand);
+    input::WiiMoteDevice* wiimote =
+        window_->session().devices().addWiiMote(std::move(transport), kHand);
     QVERIFY(wiimote);
     wiimote->setHotPlug(false);
     QVERIFY(dock->wiiMoteStatusLabel()->text().contains(QStringLiteral("battery")));

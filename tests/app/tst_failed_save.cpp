@@ -2,6 +2,7 @@
 // document modified: the folder vanished, the disk is full (a 64 KiB tmpfs) and the file system is
 // read-only (a tmpfs remounted read-only). The tests run as root, so permissions (chmod) would not
 // make a save fail; mounting needs root too, and those cases are skipped, saying so, without it.
+#include "Builders.h"
 #include "app/MainWindow.h"
 #include "model/Document.h"
 #include "model/SculptFile.h"
@@ -19,25 +20,6 @@
 #include <QtTest>
 
 namespace {
-
-void addRing(model::Document& d, double x, int points = 0) {
-    model::Hoop hoop;
-    if (points > 0) { // a freehand stroke: many points make a big file
-        hoop.shape.curve.kind = sweep::CurveSpec::Kind::Freehand;
-        hoop.shape.curve.closed = true;
-        for (int i = 0; i < points; ++i) {
-            const double t = 2 * M_PI * i / points;
-            hoop.shape.curve.points.push_back(Eigen::Vector3d(
-                100 * std::cos(t) + 0.123456789 * i, 100 * std::sin(t), 0.000987654321 * i));
-        }
-        hoop.fromFreehand = true;
-    } else {
-        hoop.shape.curve.kind = sweep::CurveSpec::Kind::Circle;
-        hoop.shape.curve.width = hoop.shape.curve.height = 200;
-    }
-    hoop.pose.position = Eigen::Vector3d(x, 0, 300);
-    d.undoStack().push(new model::AddHoopCommand(d, hoop));
-}
 
 QByteArray contents(const QString& path) {
     QFile f(path);
@@ -99,11 +81,11 @@ private slots:
         const QString folder = dir_.filePath(QStringLiteral("project"));
         QVERIFY(QDir().mkpath(folder));
         const QString path = folder + QStringLiteral("/work.sculpt");
-        addRing(d, 0);
+        testbuild::addRing(d, 200, {0, 0, 300});
         QString error;
         QVERIFY2(window.files().saveTo(path, &error), qPrintable(error));
         QVERIFY(d.undoStack().isClean());
-        addRing(d, 400);
+        testbuild::addRing(d, 200, {400, 0, 300});
         QVERIFY(QDir(folder).removeRecursively()); // another program, a USB stick pulled out
         QVERIFY(!window.files().saveTo(path, &error));
         QVERIFY2(error.startsWith(QStringLiteral("cannot save '%1': ").arg(path)),
@@ -131,19 +113,19 @@ private slots:
         app::MainWindow window;
         model::Document& d = window.document();
         const QString path = mountPoint + QStringLiteral("/work.sculpt");
-        addRing(d, 0);
+        testbuild::addRing(d, 200, {0, 0, 300});
         QString error;
         QVERIFY2(window.files().saveTo(path, &error), qPrintable(error));
         const QByteArray before = contents(path);
         QVERIFY(!before.isEmpty());
-        addRing(d, 400);
+        testbuild::addRing(d, 200, {400, 0, 300});
         QVERIFY2(window.files().saveTo(path, &error),
                  qPrintable(error)); // a .bak of the first version too
         const QByteArray second = contents(path);
         QCOMPARE(contents(path + QStringLiteral(".bak")), before);
         // Now far more than 64 KiB.
         for (int i = 0; i < 8; ++i)
-            addRing(d, 800 + 400 * i, 400);
+            testbuild::addHoop(d, testbuild::freehandLoop(400, {800.0 + 400 * i, 0, 300}));
         QVERIFY(model::SculptFile::write(d.data()).size() > 100 * 1024);
         QVERIFY(!window.files().saveTo(path, &error));
         QVERIFY2(error.startsWith(QStringLiteral("cannot save '%1': ").arg(path)),
@@ -174,14 +156,14 @@ private slots:
         app::MainWindow window;
         model::Document& d = window.document();
         const QString path = mountPoint + QStringLiteral("/work.sculpt");
-        addRing(d, 0);
+        testbuild::addRing(d, 200, {0, 0, 300});
         QString error;
         QVERIFY2(window.files().saveTo(path, &error), qPrintable(error));
         const QByteArray before = contents(path);
         QString why;
         if (!disk.remountReadOnly(&why))
             QSKIP(qPrintable(QStringLiteral("cannot remount the tmpfs read-only: %1").arg(why)));
-        addRing(d, 400);
+        testbuild::addRing(d, 200, {400, 0, 300});
         QVERIFY(!window.files().saveTo(path, &error));
         QVERIFY2(error.startsWith(QStringLiteral("cannot save '%1': ").arg(path)),
                  qPrintable(error));

@@ -1,6 +1,7 @@
 // Nothing lost: unsaved changes go to a recovery file, a clean save removes it, the previous
 // version of a saved file is kept as a backup, and a recovery file left by a crashed session is
 // restored as unsaved changes to the file it came from.
+#include "Builders.h"
 #include "app/MainWindow.h"
 #include "model/Document.h"
 #include "model/SculptFile.h"
@@ -20,16 +21,6 @@
 #include <QUndoStack>
 #include <QtTest>
 
-namespace {
-void addRing(model::Document& d, double x) {
-    model::Hoop hoop;
-    hoop.shape.curve.kind = sweep::CurveSpec::Kind::Circle;
-    hoop.shape.curve.width = hoop.shape.curve.height = 200;
-    hoop.pose.position = Eigen::Vector3d(x, 0, 300);
-    d.undoStack().push(new model::AddHoopCommand(d, hoop));
-}
-} // namespace
-
 class TestRecovery : public QObject {
     Q_OBJECT
 private slots:
@@ -42,7 +33,7 @@ private slots:
         app::MainWindow window;
         model::Document& d = window.document();
         app::DocumentFiles& files = window.files();
-        addRing(d, 0);
+        testbuild::addRing(d, 200, {0, 0, 300});
         QString error;
         QVERIFY2(files.autosaveNow(&error), qPrintable(error));
         const QString recovery = files.recoveryFile();
@@ -59,7 +50,7 @@ private slots:
             f.open(QIODevice::ReadOnly);
             return f.readAll();
         }();
-        addRing(d, 400);
+        testbuild::addRing(d, 200, {400, 0, 300});
         QVERIFY(files.saveTo(path, &error));
         QFile backup(path + QStringLiteral(".bak"));
         QVERIFY(backup.open(QIODevice::ReadOnly));
@@ -74,8 +65,8 @@ private slots:
         QVERIFY(QDir().mkpath(folder));
         const QString left = folder + QStringLiteral("/session-999999999.sculpt");
         model::Document crashed;
-        addRing(crashed, 0);
-        addRing(crashed, 300);
+        testbuild::addRing(crashed, 200, {0, 0, 300});
+        testbuild::addRing(crashed, 200, {300, 0, 300});
         QVERIFY(crashed.save(left));
         QFile origin(left + QStringLiteral(".origin"));
         QVERIFY(origin.open(QIODevice::WriteOnly));
@@ -108,7 +99,7 @@ private slots:
         app::DocumentFiles& files = window.files();
         QCOMPARE(files.autosaveInterval(), 60); // the default
         QVERIFY(window.preferencesAction());
-        addRing(window.document(), 0);
+        testbuild::addRing(window.document(), 200, {0, 0, 300});
         QVERIFY(files.autosavePending());
         QVERIFY(files.autosaveRemainingMs() > 2000);
         QVERIFY(!QFileInfo::exists(files.recoveryFile()));
@@ -138,19 +129,19 @@ private slots:
         files.discardRecovery();
 
         // 0 = off: nothing pending, and later changes are not autosaved.
-        app::PreferencesDialog dialog(files, &window);
+        app::PreferencesDialog dialog(files, &window.viewLayout(), &window);
         QCOMPARE(dialog.autosaveSeconds()->value(), 1);
         dialog.autosaveSeconds()->setValue(0);
         QCOMPARE(dialog.autosaveSeconds()->text(), QStringLiteral("off"));
         dialog.apply();
         QCOMPARE(QSettings().value(QLatin1String(app::PreferencesDialog::autosaveKey)).toInt(), 0);
         QVERIFY(!files.autosavePending());
-        addRing(window.document(), 400);
+        testbuild::addRing(window.document(), 200, {400, 0, 300});
         QVERIFY(!files.autosavePending());
         QTest::qWait(1300);
         QVERIFY(!QFileInfo::exists(files.recoveryFile()));
         // Cancel changes nothing.
-        app::PreferencesDialog cancelled(files, &window);
+        app::PreferencesDialog cancelled(files, &window.viewLayout(), &window);
         cancelled.autosaveSeconds()->setValue(30);
         cancelled.reject();
         QCOMPARE(files.autosaveInterval(), 0);

@@ -106,12 +106,13 @@ private slots:
         QVERIFY(r.err.contains("needs a number"));
         r = clitest::runCli({"tensegrity", "--struts", "3"});
         QCOMPARE(r.exitCode, 2);
-        QVERIFY(r.err.startsWith("usage:"));
+        QVERIFY(r.err.startsWith("usage: stringsculpt-cli tensegrity "));
+        QVERIFY2(r.err.contains("(--out FILE is required)"), qPrintable(r.err));
         r = clitest::runCli({"tensegrity", "--standing", "--hanging", "--out", path("x.sculpt")});
         QCOMPARE(r.exitCode, 2);
         r = clitest::runCli({"formfind", path("missing.sculpt"), "--out", path("y.sculpt")});
         QCOMPARE(r.exitCode, 2);
-        QVERIFY(r.err.contains("missing.sculpt"));
+        QCOMPARE(r.err, path("missing.sculpt") + ": cannot open: no such file\n");
         r = clitest::runCli({"formfind", path("missing.sculpt")});
         QCOMPARE(r.exitCode, 2);
         QVERIFY(r.err.startsWith("usage:"));
@@ -122,7 +123,8 @@ private slots:
         const clitest::Result r = clitest::runCli({"--help"});
         QCOMPARE(r.exitCode, 0);
         QVERIFY(r.out.contains("formfind FILE --out OUT.sculpt [--json]"));
-        QVERIFY(r.out.contains("tensegrity --struts N"));
+        QVERIFY(r.out.contains("tensegrity [--struts N]")); // 3 unless given
+        QVERIFY(r.out.contains("[--standing | --hanging]"));
     }
 };
 

@@ -1,6 +1,7 @@
 // The six tools driven with synthesised mouse and key events on a real editor window: each
 // changes the document as intended and undo restores it. Also: the selection is shared by the
 // viewports, the docks follow it, and the four-view layout matches a committed reference image.
+#include "app/EditorSession.h"
 #include "app/MainWindow.h"
 #include "docks/DevicesDock.h"
 #include "docks/OutlinerDock.h"
@@ -19,6 +20,7 @@
 #include "model/commands/ImportMeshPartCommand.h"
 #include "model/commands/SectorCommands.h"
 #include "model/commands/StringingCommands.h"
+#include "src/DeviceServices.h"
 #include "src/Docks.h"
 #include "tools/CursorToolDriver.h"
 #include "tools/PaintTool.h"
@@ -611,7 +613,7 @@ void TestTools::trackedCursorPaintsAndGrasps() {
     QVERIFY((d.hoop(hoop.id)->pose.position - hoop.pose.position).norm() < 1e-6);
 
     // The button mapping is configurable in the Devices panel: draw with "1" instead of A.
-    window_->docks().devices()->setButtons(input::wiimote::One, input::wiimote::B);
+    window_->session().devices().setButtons(input::wiimote::One, input::wiimote::B);
     hand->press(input::wiimote::A);
     QVERIFY(!window_->cursorTools().isDrawing(QStringLiteral("right hand")));
     hand->release(input::wiimote::A);
@@ -620,7 +622,7 @@ void TestTools::trackedCursorPaintsAndGrasps() {
     hand->setValid(false);
     hand->release(input::wiimote::One);
     hand->setValid(true);
-    window_->docks().devices()->setButtons(input::wiimote::A, input::wiimote::B);
+    window_->session().devices().setButtons(input::wiimote::A, input::wiimote::B);
 
     // A device lost mid-stroke ends the stroke cleanly.
     hand->press(input::wiimote::A);
@@ -649,8 +651,8 @@ void TestTools::natnetStreamPaintsHoopAlongScriptedPath() {
     input::CursorHub& hub = window_->cursors();
     hub.setCalibration(QStringLiteral("right hand"),
                        input::CursorCalibration::optiTrackYUpMetres());
-    QVERIFY2(window_->docks().devices()->connectNatNet(QStringLiteral("127.0.0.1"),
-                                                       sim.commandPort(), &error),
+    QVERIFY2(window_->session().devices().connectNatNet(QStringLiteral("127.0.0.1"),
+                                                        sim.commandPort(), &error),
              qPrintable(error));
     QTRY_VERIFY_WITH_TIMEOUT(hub.state(QStringLiteral("right hand")) &&
                                  hub.state(QStringLiteral("right hand"))->valid,
@@ -710,13 +712,13 @@ void TestTools::natnetStreamPaintsHoopAlongScriptedPath() {
                                 .arg(p.z())
                                 .arg(tolerance)));
     }
-    window_->docks().devices()->disconnectNatNet();
+    window_->session().devices().disconnectNatNet();
 }
 
 void TestTools::recordedSessionReplaysIntoTheEditor() {
     QTemporaryDir dir;
     const QString path = dir.filePath(QStringLiteral("session.cursors.jsonl"));
-    app::DevicesDock* devices = window_->docks().devices();
+    app::DeviceServices* devices = &window_->session().devices();
     QString error;
     QVERIFY2(devices->startRecording(path, &error), qPrintable(error));
     auto* hand = new input::ManualCursorSource(QStringLiteral("left hand"));

@@ -1,6 +1,7 @@
 # bench_input: NatNet frames of 10 rigid bodies decoded per second (target >= 1,000,000; anchor:
-# memcpy of the same bytes) and datagram -> cursor update latency over real loopback UDP
-# (target <= 1,000 us). ctest runs only the --smoke variant (label bench).
+# memcpy of the same bytes), datagram -> cursor update latency over real loopback UDP, unicast and
+# to a multicast group (target <= 1,000 us), and a head pose -> both eyes' off-axis frusta
+# (head_to_frustum_us). ctest runs only the --smoke variant (label bench).
 add_executable(bench_input ${CMAKE_CURRENT_LIST_DIR}/bench_input.cpp)
 target_link_libraries(bench_input PRIVATE input)
 stringsculpt_warnings(bench_input)

@@ -8,8 +8,14 @@
 //     main thread, seeing the cursor update (target <= 1,000), with p99/max. This includes the
 //     receiver's wake-up. cursor_latency_same_thread_us: the same path when the datagram is
 //     written from the receiving thread just before it enters its event loop (no wake-up).
+//   multicast_cursor_latency_us: the same cross-thread path when the datagram goes to a multicast
+//     group on the loopback interface (as Motive streams by default) and the client receives it
+//     on the group it joined from SERVERINFO (auto mode), with p99;
+//   head_to_frustum_us: one tracked head pose -> both eyes' off-axis projection and view matrices
+//     (HeadTracking.h, Kooima), CPU time per call.
 // --smoke: a short run with the same keys.
 #include <input/CursorHub.h>
+#include <input/HeadTracking.h>
 #include <input/NatNetCursorSource.h>
 #include <input/NatNetSimulator.h>
 
@@ -57,6 +63,67 @@ void clobber(void* p) {
     asm volatile("" : : "g"(p) : "memory");
 }
 
+/// Median, p99 and max of the time from a plain POSIX sender thread writing `packet` to `to`
+/// (every 2 ms; multicast: out of the loopback interface, looped back) to the hub's subscriber
+/// seeing the cursor update, the receiver idle in its event loop. Sorted samples in `latencies`.
+void crossThreadLatency(CursorHub& hub, const QByteArray& packet, sockaddr_in to, bool multicast,
+                        int samples, std::vector<double>& latencies) {
+    latencies.clear();
+    latencies.reserve(size_t(samples));
+    std::atomic<qint64> sentNs{0};
+    std::atomic<bool> stopSender{false};
+    QEventLoop loop;
+    const auto connection =
+        QObject::connect(&hub, &CursorHub::cursorUpdated, &loop, [&](const QString&) {
+            const qint64 sent = sentNs.load();
+            const qint64 now = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                   std::chrono::steady_clock::now().time_since_epoch())
+                                   .count();
+            if (sent > 0)
+                latencies.push_back(double(now - sent) / 1000.0);
+            if (int(latencies.size()) >= samples)
+                loop.quit();
+        });
+    std::thread sender([&] {
+        const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
+        if (multicast) {
+            in_addr loopback{};
+            loopback.s_addr = htonl(INADDR_LOOPBACK);
+            const unsigned char on = 1;
+            ::setsockopt(fd, IPPROTO_IP, IP_MULTICAST_IF, &loopback, sizeof loopback);
+            ::setsockopt(fd, IPPROTO_IP, IP_MULTICAST_LOOP, &on, sizeof on);
+        }
+        for (int i = 0; i < samples * 3 && !stopSender.load(); ++i) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(2));
+            sentNs.store(std::chrono::duration_cast<std::chrono::nanoseconds>(
+                             std::chrono::steady_clock::now().time_since_epoch())
+                             .count());
+            ::sendto(fd, packet.constData(), size_t(packet.size()), 0,
+                     reinterpret_cast<sockaddr*>(&to), sizeof to);
+        }
+        ::close(fd);
+    });
+    QTimer::singleShot(samples * 20 + 5000, &loop, &QEventLoop::quit); // bounded
+    loop.exec();
+    stopSender.store(true);
+    sender.join();
+    QObject::disconnect(connection);
+    std::sort(latencies.begin(), latencies.end());
+}
+
+double percentile(const std::vector<double>& sorted, double p) {
+    return sorted.empty() ? -1.0 : sorted[size_t(p * double(sorted.size() - 1))];
+}
+
+bool waitConnected(NatNetClient& client) {
+    QEventLoop wait;
+    QObject::connect(&client, &NatNetClient::connected, &wait, &QEventLoop::quit);
+    QTimer::singleShot(5000, &wait, &QEventLoop::quit);
+    if (client.state() != NatNetClient::State::Connected)
+        wait.exec();
+    return client.state() == NatNetClient::State::Connected;
+}
+
 double decodeRate(const QByteArray& packet, natnet::Version v, long iterations, long& checksum) {
     const auto split = natnet::splitPacket(packet);
     natnet::Frame frame;
@@ -97,6 +164,25 @@ int main(int argc, char** argv) {
     const double memcpyBytesPerS =
         double(copies) * double(sink.size()) / std::max(cpuSeconds() - m0, 1e-9);
 
+    // Head-tracked viewing: a head moving in front of a 52 x 32 cm screen, both eyes per call.
+    headtracking::PhysicalScreen screen;
+    screen.lowerLeft = Eigen::Vector3d(-0.26, 0.9, -0.4);
+    screen.lowerRight = Eigen::Vector3d(0.26, 0.9, -0.4);
+    screen.upperLeft = Eigen::Vector3d(-0.26, 1.22, -0.4);
+    const long headIterations = smoke ? 20'000 : 2'000'000;
+    double headSum = 0.0;
+    const double h0 = cpuSeconds();
+    for (long i = 0; i < headIterations; ++i) {
+        Eigen::Isometry3d head = Eigen::Isometry3d::Identity();
+        head.translate(Eigen::Vector3d(0.001 * double(i % 100), 1.1, 0.3));
+        head.rotate(Eigen::AngleAxisd(0.0001 * double(i % 1000), Eigen::Vector3d::UnitY()));
+        const auto eyes = headtracking::stereoView(screen, head, 0.064, 0.01, 10.0);
+        if (eyes)
+            headSum += eyes->left.projection(0, 2) + eyes->right.view(0, 3);
+        clobber(&headSum);
+    }
+    const double headUs = (cpuSeconds() - h0) * 1e6 / double(headIterations);
+
     long checksum = 0;
     const double rate31 = decodeRate(packet31, {3, 1, 0, 0}, iterations, checksum);
     const double rate41 = decodeRate(packet41, {4, 1, 0, 0}, iterations, checksum);
@@ -117,13 +203,7 @@ int main(int argc, char** argv) {
     NatNetClient::Options clientOptions;
     clientOptions.commandPort = sim.commandPort();
     optitrack->client().start(clientOptions);
-    {
-        QEventLoop wait;
-        QObject::connect(&optitrack->client(), &NatNetClient::connected, &wait, &QEventLoop::quit);
-        QTimer::singleShot(5000, &wait, &QEventLoop::quit);
-        wait.exec();
-    }
-    if (optitrack->client().state() != NatNetClient::State::Connected) {
+    if (!waitConnected(optitrack->client())) {
         std::fprintf(stderr, "bench_input: client did not connect\n");
         return 1;
     }
@@ -156,46 +236,46 @@ int main(int argc, char** argv) {
     const double sameThreadMedian = latencies.empty() ? -1.0 : latencies[latencies.size() / 2];
 
     // Cross-thread: a plain POSIX sender thread, the receiver idle in its event loop.
-    latencies.clear();
-    std::atomic<qint64> sentNs{0};
-    std::atomic<bool> stopSender{false};
     QObject::disconnect(&hub, &CursorHub::cursorUpdated, &loop, nullptr);
-    QEventLoop crossLoop;
-    QObject::connect(&hub, &CursorHub::cursorUpdated, &crossLoop, [&](const QString&) {
-        const qint64 sent = sentNs.load();
-        const qint64 now = std::chrono::duration_cast<std::chrono::nanoseconds>(
-                               std::chrono::steady_clock::now().time_since_epoch())
-                               .count();
-        if (sent > 0)
-            latencies.push_back(double(now - sent) / 1000.0);
-        if (int(latencies.size()) >= latencySamples)
-            crossLoop.quit();
-    });
-    const quint16 clientPort = optitrack->client().localPort();
-    std::thread sender([&] {
-        const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
-        sockaddr_in to{};
-        to.sin_family = AF_INET;
-        to.sin_port = htons(clientPort);
-        to.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-        for (int i = 0; i < latencySamples * 3 && !stopSender.load(); ++i) {
-            std::this_thread::sleep_for(std::chrono::milliseconds(2));
-            sentNs.store(std::chrono::duration_cast<std::chrono::nanoseconds>(
-                             std::chrono::steady_clock::now().time_since_epoch())
-                             .count());
-            ::sendto(fd, packet41.constData(), size_t(packet41.size()), 0,
-                     reinterpret_cast<sockaddr*>(&to), sizeof to);
+    sockaddr_in to{};
+    to.sin_family = AF_INET;
+    to.sin_port = htons(optitrack->client().localPort());
+    to.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    crossThreadLatency(hub, packet41, to, false, latencySamples, latencies);
+    const std::vector<double> unicast = latencies;
+
+    // Multicast: a simulator announcing a group, the client joining it (auto mode).
+    NatNetSimulator multicastSim;
+    NatNetSimulator::Options mcOptions = simOptions;
+    mcOptions.multicast = true;
+    mcOptions.multicastGroup =
+        QHostAddress(QStringLiteral("239.255.42.%1").arg(200 + getpid() % 50));
+    mcOptions.multicastPort = quint16(20000 + getpid() % 20000);
+    std::vector<double> multicast;
+    bool multicastOk = multicastSim.start(mcOptions);
+    if (multicastOk) {
+        auto* mcSource = new NatNetCursorSource;
+        mcSource->mapRigidBodyId(1, QStringLiteral("multicast hand"));
+        hub.addSource(mcSource);
+        NatNetClient::Options mc;
+        mc.commandPort = multicastSim.commandPort();
+        mc.mode = NatNetClient::StreamMode::Auto;
+        mcSource->client().start(mc);
+        multicastOk =
+            waitConnected(mcSource->client()) && mcSource->client().isReceivingMulticast();
+        optitrack->client().stop(); // only the multicast client updates cursors now
+        if (multicastOk) {
+            sockaddr_in group{};
+            group.sin_family = AF_INET;
+            group.sin_port = htons(mcOptions.multicastPort);
+            group.sin_addr.s_addr = htonl(mcOptions.multicastGroup.toIPv4Address());
+            crossThreadLatency(hub, packet41, group, true, latencySamples, multicast);
         }
-        ::close(fd);
-    });
-    QTimer::singleShot(latencySamples * 20 + 5000, &crossLoop, &QEventLoop::quit); // bounded
-    crossLoop.exec();
-    stopSender.store(true);
-    sender.join();
-    std::sort(latencies.begin(), latencies.end());
-    auto pct = [&](double p) {
-        return latencies.empty() ? -1.0 : latencies[size_t(p * double(latencies.size() - 1))];
-    };
+    }
+    if (!multicastOk)
+        std::fprintf(stderr, "bench_input: multicast client did not join the group\n");
+    latencies = unicast;
+    auto pct = [&](double p) { return percentile(latencies, p); };
 
     std::printf("frame_bytes=%lld\nrigid_bodies_per_frame=10\nlabeled_markers_per_frame=10\n",
                 (long long)packet41.size());
@@ -208,7 +288,14 @@ int main(int argc, char** argv) {
     std::printf("cursor_latency_samples=%zu\n", latencies.size());
     std::printf("cursor_latency_p99_us=%.1f\ncursor_latency_max_us=%.1f\n", pct(0.99),
                 latencies.empty() ? -1.0 : latencies.back());
+    std::printf("multicast_cursor_latency_samples=%zu\n", multicast.size());
+    std::printf("multicast_cursor_latency_p99_us=%.1f\n", percentile(multicast, 0.99));
+    std::printf("multicast_cursor_latency_us=%.1f\n", percentile(multicast, 0.5));
+    std::printf("head_to_frustum_checksum=%.3f\nhead_to_frustum_us=%.3f\n", headSum, headUs);
     std::printf("natnet_decode_frames_per_s=%.0f\n", rate41);
     std::printf("cursor_latency_us=%.1f\n", pct(0.5));
-    return lost > latencySamples / 10 || int(latencies.size()) < latencySamples / 2 ? 1 : 0;
+    return lost > latencySamples / 10 || int(latencies.size()) < latencySamples / 2 ||
+                   int(multicast.size()) < latencySamples / 2
+               ? 1
+               : 0;
 }

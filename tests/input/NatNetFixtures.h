@@ -1,6 +1,6 @@
-// NatNetFixtures: FRAMEOFDATA payloads for NatNet 2.9, 3.1 and 4.1 written byte by byte from the
-// protocol layout (docs/INPUT.md), independent of input's encoder, plus the offsets of fields
-// that the hostile-packet tests overwrite.
+// NatNetFixtures: FRAMEOFDATA payloads for NatNet 2.5, 2.9, 3.1 and 4.1 and a 4.2 MODELDEF written
+// byte by byte from the protocol layout (docs/INPUT.md), independent of input's encoder, plus the
+// offsets of fields that the hostile-packet tests overwrite.
 #pragma once
 
 #include <QByteArray>
@@ -126,6 +126,70 @@ inline Fixture frame41() {
     w.u32(5).u32(6).f64(10.0).u64(1).u64(2).u64(3).u32(1700000000).u32(123).i16(2).i32(0);
     f.payload = w.b;
     return f;
+}
+
+/// NatNet 2.5 (no tracking flag before 2.6): three rigid bodies, the second with a zero quaternion
+/// (what such servers send for a lost body), one of them also in a skeleton whose second body has
+/// a zero quaternion; f32 timestamp (< 2.7), latency.
+inline Fixture frame25ZeroQuaternion() {
+    Bytes w;
+    Fixture f;
+    w.i32(3);
+    w.i32(0); // marker sets
+    w.i32(0); // other markers
+    f.rigidBodyCountAt = w.size();
+    w.i32(3);
+    f.firstBodyXAt = w.size() + 4;
+    f.firstBodyQxAt = w.size() + 16;
+    // id, x y z, qx qy qz qw, nMarkers (< 3.0), mean error (>= 2.0)
+    w.i32(1).f32(0.1f).f32(1.0f).f32(0.2f).f32(0).f32(0).f32(0).f32(1).i32(0).f32(0.001f);
+    w.i32(2).f32(0.5f).f32(1.1f).f32(0.3f).f32(0).f32(0).f32(0).f32(0).i32(0).f32(0.0f);
+    w.i32(3).f32(-0.4f).f32(0.9f).f32(0.1f).f32(0.5f).f32(0.5f).f32(0.5f).f32(0.5f).i32(0).f32(
+        0.002f);
+    w.i32(1).i32(8).i32(2); // one skeleton (>= 2.1), id 8, two bodies
+    w.i32(81).f32(0).f32(1).f32(0).f32(0).f32(0).f32(0).f32(1).i32(0).f32(0);
+    w.i32(82).f32(0).f32(1).f32(0).f32(0).f32(0).f32(0).f32(0).i32(0).f32(0);
+    w.i32(0);                                // labelled markers (>= 2.3, no params before 2.6)
+    w.f32(0.003f);                           // latency (< 3.0)
+    w.u32(9).u32(0).f32(2.5f).i16(0).i32(0); // timecode, sub, f32 timestamp, params, end
+    f.payload = w.b;
+    return f;
+}
+
+/// NatNet 4.2 MODELDEF payload: a marker set, then two rigid-body descriptions whose rotation
+/// (qx, qy, qz, qw after the position offset) is not the identity, the first with two markers
+/// (positions, active labels, names), each dataset with 4.1's byte count.
+struct ModelDefFixture {
+    QByteArray payload;
+    float rotation0[4] = {0.5f, -0.5f, 0.5f, 0.5f}; ///< qx, qy, qz, qw of the first body
+    float rotation1[4] = {0.0f, 0.6f, 0.0f, 0.8f};  ///< of the second
+    float offset0[3] = {0.01f, -0.02f, 0.03f};
+};
+inline ModelDefFixture modelDef42() {
+    ModelDefFixture m;
+    Bytes w;
+    w.i32(3);
+    auto dataset = [&w](qint32 type, const Bytes& body) {
+        w.i32(type).i32(qint32(body.size()));
+        w.b.append(body.b);
+    };
+    dataset(0, Bytes().str("wand").i32(2).str("w1").str("w2"));
+    Bytes rb1;
+    rb1.str("right hand").i32(1).i32(-1);
+    rb1.f32(m.offset0[0]).f32(m.offset0[1]).f32(m.offset0[2]);
+    rb1.f32(m.rotation0[0]).f32(m.rotation0[1]).f32(m.rotation0[2]).f32(m.rotation0[3]);
+    rb1.i32(2);
+    rb1.f32(0.01f).f32(0).f32(0).f32(0).f32(0.01f).f32(0); // marker offsets
+    rb1.i32(11).i32(12);                                   // active labels
+    rb1.str("m1").str("m2");                               // marker names (>= 4.0)
+    dataset(1, rb1);
+    Bytes rb2;
+    rb2.str("left hand").i32(2).i32(-1).f32(0).f32(0).f32(0);
+    rb2.f32(m.rotation1[0]).f32(m.rotation1[1]).f32(m.rotation1[2]).f32(m.rotation1[3]);
+    rb2.i32(0);
+    dataset(1, rb2);
+    m.payload = w.b;
+    return m;
 }
 
 } // namespace fixtures

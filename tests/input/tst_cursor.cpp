@@ -12,6 +12,8 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <numbers>
+
 using namespace input;
 
 namespace {
@@ -81,7 +83,7 @@ private slots:
         // Tip offset 0.1 m along the body's x, body turned 90 deg about tracking Y.
         c.tipOffset = Eigen::Vector3d(0.1, 0, 0);
         CursorState s = pose("right hand", Eigen::Vector3d(1.0, 0.0, 0.0));
-        s.orientation = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY());
+        s.orientation = Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitY());
         c.apply(s);
         // body x -> tracking -z -> scene +y
         QVERIFY2(s.position.isApprox(Eigen::Vector3d(0, 100, 0), 1e-9),

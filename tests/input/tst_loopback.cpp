@@ -1,11 +1,12 @@
 // tst_loopback: real UDP on 127.0.0.1 (ephemeral ports). The in-process simulator (the code behind
 // natnet-sim) -> NatNetClient -> NatNetCursorSource -> CursorHub -> a subscriber that must see the
-// scripted circle, for NatNet 2.9, 3.1 and 4.1; hostile datagrams on the wire; the natnet-sim and
-// natnet-listen CLI functions; the real stringsculpt-cli binaries when STRINGSCULPT_BIN_DIR has
-// them.
+// scripted circle, for NatNet 2.9, 3.1, 4.1 and 4.2, unicast and multicast (auto mode); hostile
+// datagrams on the wire; the natnet-sim and natnet-listen CLI functions; the real stringsculpt-cli
+// binaries when STRINGSCULPT_BIN_DIR has them. (The stream modes: tst_multicast.)
 #include "InputCli.h"
 
 #include <input/CursorHub.h>
+#include <input/NatNetClient.h>
 #include <input/NatNetCursorSource.h>
 #include <input/NatNetSimulator.h>
 
@@ -18,7 +19,10 @@
 #include <QUdpSocket>
 #include <QtTest>
 
+#include <QRandomGenerator>
+
 #include <cmath>
+#include <numbers>
 
 using namespace input;
 
@@ -33,6 +37,27 @@ quint16 freeUdpPort() {
     return port;
 }
 
+/// A multicast group of the administratively scoped range nobody else on this machine uses.
+QHostAddress testGroup() {
+    const quint32 r = QRandomGenerator::global()->bounded(1u, 0xfffeu);
+    return QHostAddress((239u << 24) | (255u << 16) | r);
+}
+
+/// A simulator on ephemeral ports streaming `version` at 200 Hz, unicast or to `group`:`port`.
+NatNetSimulator::Options simOptions(natnet::Version version, const QHostAddress& group = {},
+                                    quint16 port = 0) {
+    NatNetSimulator::Options o;
+    o.commandPort = 0;
+    o.rateHz = 200;
+    o.version = version;
+    o.multicast = !group.isNull();
+    if (o.multicast) {
+        o.multicastGroup = group;
+        o.multicastPort = port;
+    }
+    return o;
+}
+
 struct Received {
     std::vector<Eigen::Vector3d> positions;
     std::vector<double> angles;
@@ -45,17 +70,21 @@ class TestLoopback : public QObject {
 private slots:
     void simulatorToCursorHub_data() {
         QTest::addColumn<QString>("version");
-        QTest::newRow("2.9") << "2.9";
-        QTest::newRow("3.1") << "3.1";
-        QTest::newRow("4.1") << "4.1";
+        QTest::addColumn<bool>("multicast");
+        for (const char* v : {"2.9", "3.1", "4.1", "4.2"}) {
+            QTest::newRow(v) << QString::fromLatin1(v) << false;
+            if (QByteArray(v) >= "3.0") // older servers announce no group: see preThreeMulticast
+                QTest::newRow(QByteArray(v).append(" multicast").constData())
+                    << QString::fromLatin1(v) << true;
+        }
     }
     void simulatorToCursorHub() {
         QFETCH(QString, version);
+        QFETCH(bool, multicast);
         NatNetSimulator sim;
-        NatNetSimulator::Options options;
-        options.commandPort = 0; // ephemeral
-        options.rateHz = 200;
-        options.version = natnet::Version::fromString(version);
+        NatNetSimulator::Options options =
+            simOptions(natnet::Version::fromString(version),
+                       multicast ? testGroup() : QHostAddress(), freeUdpPort());
         QString error;
         QVERIFY2(sim.start(options, &error), qPrintable(error));
         QVERIFY(sim.commandPort() != 0 && sim.dataPort() != 0);
@@ -80,6 +109,11 @@ private slots:
         });
         QTRY_VERIFY_WITH_TIMEOUT(got.positions.size() >= 40, 10000);
         QCOMPARE(optitrack->client().version(), options.version);
+        QCOMPARE(optitrack->client().isReceivingMulticast(), multicast); // auto: as announced
+        if (multicast) {
+            QCOMPARE(optitrack->client().multicastGroup(), options.multicastGroup);
+            QCOMPARE(optitrack->client().multicastPort(), options.multicastPort);
+        }
         QCOMPARE(optitrack->client().rigidBodyName(1), QStringLiteral("right hand"));
         QCOMPARE(sim.clientCount(), 1);
         // Scene: a 200 mm circle around (0, 0, 1200), Z up (tracking: 0.2 m around (0, 1.2, 0), Y
@@ -93,7 +127,7 @@ private slots:
         double travelled = 0.0;
         for (size_t i = 1; i < got.angles.size(); ++i) {
             double d = got.angles[i] - got.angles[i - 1];
-            d = std::remainder(d, 2 * M_PI);
+            d = std::remainder(d, 2 * std::numbers::pi);
             QVERIFY(d >= -1e-6);
             travelled += d;
         }
@@ -236,6 +270,83 @@ private slots:
         QCOMPARE(runNatnetSimCommand(
                      {"--port", QString::number(taken.localPort()), "--duration", "0.1"}, out, err),
                  1);
+    }
+
+    // natnet-sim --group streams like Motive; natnet-listen --mode/--group/--interface.
+    void multicastCommands() {
+        const QHostAddress group = testGroup();
+        const quint16 mport = freeUdpPort();
+        const QString groupText = QStringLiteral("%1:%2").arg(group.toString()).arg(mport);
+        {
+            NatNetSimulator sim;
+            QVERIFY(sim.start(simOptions({4, 2, 0, 0}, group, mport)));
+            QString outText, errText;
+            QTextStream out(&outText), err(&errText);
+            QCOMPARE(runNatnetListenCommand({"--server", "127.0.0.1", "--port",
+                                             QString::number(sim.commandPort()), "--frames", "10",
+                                             "--json", "--interface", "127.0.0.1"},
+                                            out, err),
+                     0);
+            QJsonObject o = QJsonDocument::fromJson(outText.trimmed().toUtf8()).object();
+            QCOMPARE(o.value("mode").toString(), QStringLiteral("auto"));
+            QCOMPARE(o.value("multicast").toString(), groupText);
+            QCOMPARE(o.value("natnet_version").toString(), QStringLiteral("4.2"));
+            QCOMPARE(o.value("dropped").toInt(), 0);
+            QCOMPARE(o.value("rigid_bodies").toArray().at(0).toObject().value("name").toString(),
+                     QStringLiteral("right hand")); // the 4.2 MODELDEF, rotation and all
+            // --mode unicast: connected, no frames: exit 1, says which mode.
+            outText.clear();
+            errText.clear();
+            QCOMPARE(runNatnetListenCommand({"--server", "127.0.0.1", "--port",
+                                             QString::number(sim.commandPort()), "--frames", "3",
+                                             "--timeout", "0.5", "--mode", "unicast"},
+                                            out, err),
+                     1);
+            QVERIFY2(errText.contains("only 0 of 3 frames") && errText.contains("mode unicast"),
+                     qPrintable(errText));
+        }
+        // natnet-sim --group: a client in auto mode joins what it announces.
+        quint16 port = 0;
+        NatNetClient client;
+        QString outText, errText;
+        QTextStream out(&outText), err(&errText);
+        int rc = 1;
+        for (int attempt = 0; attempt < 3 && rc == 1; ++attempt) {
+            port = freeUdpPort();
+            NatNetClient::Options o;
+            o.commandPort = port;
+            o.connectRetryMs = 100;
+            QVERIFY(client.start(o));
+            outText.clear();
+            errText.clear();
+            rc = runNatnetSimCommand({"--port", QString::number(port), "--rate", "100", "--group",
+                                      groupText, "--version", "4.2", "--duration", "1.5"},
+                                     out, err);
+        }
+        QVERIFY2(rc == 0, qPrintable(errText));
+        QVERIFY2(outText.contains("multicast to " + groupText), qPrintable(outText));
+        QVERIFY2(client.framesDecoded() >= 20, qPrintable(outText));
+        QVERIFY(client.isReceivingMulticast());
+        QCOMPARE(client.multicastGroup(), group);
+        QCOMPARE(client.version(), (natnet::Version{4, 2, 0, 0}));
+        QCOMPARE(client.packetsDropped(), quint64(0));
+
+        // Bad input: usage errors, nothing started.
+        for (const QStringList& bad :
+             {QStringList{"--mode", "broadcast"}, QStringList{"--group", "10.0.0.1"},
+              QStringList{"--group", "239.1.1.1:0"}, QStringList{"--group", "239.1.1.1:x"},
+              QStringList{"--interface", "eth0"}}) {
+            errText.clear();
+            QCOMPARE(runNatnetListenCommand(QStringList{"--server", "127.0.0.1"} + bad, out, err),
+                     2);
+            QVERIFY2(errText.contains(bad.first()), qPrintable(errText));
+        }
+        errText.clear();
+        QCOMPARE(runNatnetSimCommand({"--group", "1.2.3.4:5"}, out, err), 2);
+        QVERIFY2(errText.contains("multicast group"), qPrintable(errText));
+        errText.clear();
+        QCOMPARE(runNatnetSimCommand({"--version", "4.3"}, out, err), 2);
+        QVERIFY2(errText.contains("newest layout known is 4.2"), qPrintable(errText));
     }
 
     void scriptValidation() {

@@ -1,12 +1,15 @@
-// tst_natnet_decoder: the NatNet decoder against byte-by-byte fixtures for 2.9, 3.1 and 4.1;
-// truncated packets at every length, garbage, huge and negative counts, NaN/inf/absurd poses
-// (all rejected with a reason, never a crash); SERVERINFO/MODELDEF; encoder round trips.
+// tst_natnet_decoder: the NatNet decoder against byte-by-byte fixtures for 2.5, 2.9, 3.1, 4.1 and a
+// 4.2 MODELDEF; truncated packets at every length, garbage, huge and negative counts,
+// NaN/inf/absurd poses (all rejected with a reason, never a crash), a zero quaternion that drops
+// only its body; versions newer than the newest known refused; SERVERINFO/MODELDEF/CONNECT;
+// encoder round trips.
 #include "NatNetFixtures.h"
 
 #include <input/NatNetClient.h>
 #include <input/NatNetCodec.h>
 
 #include <QRandomGenerator>
+#include <QSignalSpy>
 #include <QtTest>
 
 #include <cmath>
@@ -15,7 +18,8 @@
 using namespace input::natnet;
 
 namespace {
-constexpr Version v29{2, 9, 0, 0}, v31{3, 1, 0, 0}, v41{4, 1, 0, 0};
+constexpr Version v25{2, 5, 0, 0}, v29{2, 9, 0, 0}, v31{3, 1, 0, 0}, v40{4, 0, 0, 0},
+    v41{4, 1, 0, 0}, v42{4, 2, 0, 0}, v43{4, 3, 0, 0};
 
 QByteArray withI32(QByteArray b, qsizetype at, qint32 v) {
     std::memcpy(b.data() + at, &v, 4);
@@ -164,6 +168,204 @@ private slots:
         QCOMPARE(e, DecodeError::UnsupportedVersion);
         QVERIFY(!decodeFrame(fixtures::frame31().payload, Version{9, 0, 0, 0}, &e));
         QCOMPARE(e, DecodeError::UnsupportedVersion);
+        // Versions beyond the newest layout known: refused, not misread as 4.2 (4.1, 4.0).
+        QCOMPARE(Version::newestKnown(), v42);
+        QVERIFY(v42.supported() && (Version{4, 2, 1, 0}).supported() && v40.supported());
+        QVERIFY(!v43.supported() && !(Version{5, 0, 0, 0}).supported());
+        QVERIFY(!(Version{1, 9, 0, 0}).supported());
+        QVERIFY(!decodeFrame(fixtures::frame41().payload, v43, &e));
+        QCOMPARE(e, DecodeError::UnsupportedVersion);
+        QVERIFY(!decodeModelDef(fixtures::modelDef42().payload, v43, &e));
+        QCOMPARE(e, DecodeError::UnsupportedVersion);
+        QCOMPARE(unsupportedVersionText(v43),
+                 QStringLiteral("NatNet 4.3 is not supported: the newest layout known is 4.2"));
+        QVERIFY(unsupportedVersionText(Version{1, 5, 0, 0}).contains("2.0"));
+
+        // A SERVERINFO announcing 4.3: the client stays unconnected and says why.
+        ServerDescription info;
+        info.natnetVersion = v43;
+        const QByteArray packet = encodeServerInfo(info);
+        QVERIFY(!decodeServerInfo(splitPacket(packet)->payload, &e));
+        QCOMPARE(e, DecodeError::UnsupportedVersion);
+        QCOMPARE(serverInfoVersion(splitPacket(packet)->payload), std::optional<Version>(v43));
+        QCOMPARE(serverInfoVersion(QByteArray(100, '\0')), std::nullopt);
+        input::NatNetClient client;
+        client.processDatagram(packet);
+        QCOMPARE(client.state(), input::NatNetClient::State::Idle);
+        QVERIFY(client.versionRefused());
+        QVERIFY2(client.errorString().contains("newest layout known is 4.2"),
+                 qPrintable(client.errorString()));
+        info.natnetVersion = v42; // the same server, asked for 4.2, is fine
+        client.processDatagram(encodeServerInfo(info));
+        QCOMPARE(client.state(), input::NatNetClient::State::Connected);
+        QVERIFY(!client.versionRefused());
+        QCOMPARE(client.version(), v42);
+    }
+
+    void modelDef42ReadsTheRotation() {
+        const fixtures::ModelDefFixture fx = fixtures::modelDef42();
+        DecodeError e{};
+        const auto defs = decodeModelDef(fx.payload, v42, &e);
+        QVERIFY2(defs, toString(e));
+        QCOMPARE(defs->markerSetNames, std::vector<QString>{QStringLiteral("wand")});
+        QCOMPARE(defs->rigidBodies.size(), size_t(2));
+        const RigidBodyDescription& a = defs->rigidBodies[0];
+        QCOMPARE(a.name, QStringLiteral("right hand"));
+        QCOMPARE(a.id, 1);
+        QCOMPARE(a.parentId, -1);
+        QCOMPARE(a.offset, Eigen::Vector3f(fx.offset0[0], fx.offset0[1], fx.offset0[2]));
+        // Exactly as sent (x, y, z, w on the wire).
+        QCOMPARE(a.rotation.x(), fx.rotation0[0]);
+        QCOMPARE(a.rotation.y(), fx.rotation0[1]);
+        QCOMPARE(a.rotation.z(), fx.rotation0[2]);
+        QCOMPARE(a.rotation.w(), fx.rotation0[3]);
+        const RigidBodyDescription& b = defs->rigidBodies[1];
+        QCOMPARE(b.name, QStringLiteral("left hand"));
+        QCOMPARE(b.id, 2);
+        QCOMPARE(b.rotation.y(), fx.rotation1[1]);
+        QCOMPARE(b.rotation.w(), fx.rotation1[3]);
+
+        // The bug this fixes: read with the 4.1 layout, qx (0.5f = 0x3f000000) is taken for the
+        // marker count and the whole MODELDEF is lost.
+        QVERIFY(!decodeModelDef(fx.payload, v41, &e));
+        // Cut anywhere: rejected or partial, never a crash.
+        for (qsizetype n = 0; n < fx.payload.size(); ++n)
+            decodeModelDef(QByteArray(fx.payload.constData(), n), v42);
+        // A NaN rotation is refused.
+        QByteArray bad = fx.payload;
+        const qsizetype at = bad.indexOf("right hand") + 11 + 4 + 4 + 12;
+        QVERIFY(decodeModelDef(withF32(bad, at, 0.5f), v42)); // the offset is right
+        QVERIFY(
+            !decodeModelDef(withF32(bad, at, std::numeric_limits<float>::quiet_NaN()), v42, &e));
+        QCOMPARE(e, DecodeError::NonFinite);
+
+        // Encoder round trip: the rotation is written from 4.2 on only.
+        ModelDefinitions m;
+        RigidBodyDescription d;
+        d.name = QStringLiteral("wand");
+        d.id = 5;
+        d.offset = Eigen::Vector3f(0.1f, 0.2f, 0.3f);
+        d.rotation = Eigen::Quaternionf(0.5f, 0.5f, -0.5f, 0.5f);
+        m.rigidBodies.push_back(d);
+        for (Version v : {v29, v31, v40, v41, v42}) {
+            const QByteArray encoded = encodeModelDef(m, v);
+            const auto back = decodeModelDef(splitPacket(encoded)->payload, v, &e);
+            QVERIFY2(back, qPrintable(v.toString() + ": " + toString(e)));
+            QCOMPARE(back->rigidBodies.at(0).name, QStringLiteral("wand"));
+            QCOMPARE(back->rigidBodies.at(0).offset, d.offset);
+            QCOMPARE(back->rigidBodies.at(0).rotation.coeffs(),
+                     v.atLeast(4, 2) ? d.rotation.coeffs()
+                                     : Eigen::Quaternionf::Identity().coeffs());
+        }
+        QCOMPARE(encodeModelDef(m, v42).size(), encodeModelDef(m, v41).size() + 16);
+    }
+
+    void zeroQuaternionDropsOnlyThatBody() {
+        // Before 2.6 there is no tracking flag: a lost body comes as a zero quaternion. The frame
+        // and its other bodies are kept; the body is left out and counted.
+        const fixtures::Fixture fx = fixtures::frame25ZeroQuaternion();
+        DecodeError e{};
+        const auto f = decodeFrame(fx.payload, v25, &e);
+        QVERIFY2(f, toString(e));
+        QCOMPARE(f->frameNumber, 3);
+        QCOMPARE(f->rigidBodies.size(), size_t(2));
+        QCOMPARE(f->rigidBodies[0].id, 1);
+        QCOMPARE(f->rigidBodies[1].id, 3);
+        QCOMPARE(f->rigidBodies[1].position.x(), -0.4f);
+        QCOMPARE(f->rigidBodies[1].orientation.coeffs(), Eigen::Vector4f(0.5f, 0.5f, 0.5f, 0.5f));
+        QCOMPARE(f->skeletons.size(), size_t(1));
+        QCOMPARE(f->skeletons[0].rigidBodies.size(), size_t(1));
+        QCOMPARE(f->skeletons[0].rigidBodies[0].id, 81);
+        QCOMPARE(f->rigidBodiesDropped, 2);
+        QCOMPARE(f->latency, 0.003f);
+        QCOMPARE(f->timestamp, 2.5);
+        // Into a reused frame: the count starts again.
+        Frame reused = *f;
+        QCOMPARE(decodeFrameInto(fixtures::frame31().payload, v31, reused), DecodeError::None);
+        QCOMPARE(reused.rigidBodiesDropped, 0);
+        // Truncated anywhere: still rejected.
+        for (qsizetype n = 0; n < fx.payload.size(); ++n)
+            QVERIFY(!decodeFrame(QByteArray(fx.payload.constData(), n), v25));
+        // Still hostile: a quaternion far beyond unit length rejects the frame.
+        QVERIFY(!decodeFrame(withF32(fx.payload, fx.firstBodyQxAt, 40.0f), v25, &e));
+        QCOMPARE(e, DecodeError::AbsurdValue);
+        // All zero: a frame with no bodies, all counted.
+        QByteArray allZero = withF32(fx.payload, fx.firstBodyQxAt + 12, 0.0f);
+        allZero = withF32(allZero, fx.firstBodyQxAt + 2 * 40 + 12, 0.0f);
+        for (int k = 0; k < 4; ++k)
+            allZero = withF32(allZero, fx.firstBodyQxAt + 2 * 40 + 4 * k, 0.0f);
+        const auto none = decodeFrame(allZero, v25);
+        QVERIFY(none);
+        QVERIFY(none->rigidBodies.empty());
+        QCOMPARE(none->rigidBodiesDropped, 4);
+
+        // From 2.6 an untracked body with zeros is kept (flagged); a "tracked" zero is dropped.
+        Frame g;
+        RigidBody tracked, untracked, zero;
+        tracked.id = 1;
+        untracked.id = 2;
+        untracked.trackingValid = false;
+        untracked.orientation.coeffs().setZero();
+        zero.id = 3;
+        zero.orientation.coeffs().setZero();
+        g.rigidBodies = {tracked, untracked, zero};
+        for (Version v : {Version{2, 0, 0, 0}, v25, v29, v31, v41, v42}) {
+            const auto back = decodeFrame(splitPacket(encodeFrame(g, v))->payload, v, &e);
+            QVERIFY2(back, qPrintable(v.toString() + ": " + toString(e)));
+            const bool flag = v.atLeast(2, 6);
+            QCOMPARE(back->rigidBodies.size(), size_t(flag ? 2 : 1));
+            QCOMPARE(back->rigidBodiesDropped, flag ? 1 : 2);
+            QCOMPARE(back->rigidBodies[0].id, 1);
+            if (flag) {
+                QCOMPARE(back->rigidBodies[1].id, 2);
+                QVERIFY(!back->rigidBodies[1].trackingValid);
+                QCOMPARE(back->rigidBodies[1].orientation.coeffs(),
+                         Eigen::Quaternionf::Identity().coeffs());
+            }
+        }
+
+        // The client counts what was dropped and delivers the rest.
+        input::NatNetClient client;
+        ServerDescription info;
+        info.natnetVersion = v25;
+        client.processDatagram(encodeServerInfo(info));
+        QSignalSpy frames(&client, &input::NatNetClient::frameReceived);
+        client.processDatagram(encodePacket(FrameOfData, fx.payload));
+        client.processDatagram(encodePacket(FrameOfData, fx.payload));
+        QCOMPARE(frames.count(), 2);
+        QCOMPARE(client.packetsDropped(), quint64(0));
+        QCOMPARE(client.rigidBodiesDropped(), quint64(4));
+        QCOMPARE(client.lastFrame().rigidBodies.size(), size_t(2));
+    }
+
+    void unitQuaternionsArriveExactly() {
+        // Unit to float precision: passed on bit for bit (interop tests compare exactly); others
+        // are normalised.
+        Frame f;
+        RigidBody rb;
+        rb.id = 4;
+        rb.orientation = Eigen::Quaternionf(0.8f, 0.0f, 0.6f, 0.0f); // |q| = 1 +- 1 ulp
+        f.rigidBodies.push_back(rb);
+        rb.id = 5;
+        rb.orientation = Eigen::Quaternionf(1.2f, 0.0f, 0.0f, 0.0f); // 1.2: normalised
+        f.rigidBodies.push_back(rb);
+        for (Version v : {v29, v31, v41, v42}) {
+            const auto back = decodeFrame(splitPacket(encodeFrame(f, v))->payload, v);
+            QVERIFY(back);
+            QCOMPARE(back->rigidBodies[0].orientation.coeffs(),
+                     f.rigidBodies[0].orientation.coeffs());
+            QCOMPARE(back->rigidBodies[1].orientation.coeffs(),
+                     Eigen::Quaternionf::Identity().coeffs());
+        }
+    }
+
+    void connectVersionRequest() {
+        QCOMPARE(decodeConnectVersion(splitPacket(encodeConnect(v42))->payload),
+                 std::optional<Version>(v42));
+        QCOMPARE(decodeConnectVersion(splitPacket(encodeConnect(v31))->payload),
+                 std::optional<Version>(v31));
+        QCOMPARE(decodeConnectVersion(QByteArray("Ping\0", 5)), std::nullopt); // older SDKs
+        QCOMPARE(decodeConnectVersion(QByteArray(270, '\0')), std::nullopt);
     }
 
     void garbageNeverCrashes() {
@@ -177,8 +379,7 @@ private slots:
                 for (int k = 0; k + 4 <= junk.size(); k += 4)
                     if (rng.bounded(2))
                         junk[k + 1] = junk[k + 2] = junk[k + 3] = 0;
-            for (Version v :
-                 {v29, v31, v41, Version{2, 0, 0, 0}, Version{2, 6, 0, 0}, Version{4, 0, 0, 0}}) {
+            for (Version v : {v29, v31, v41, v42, Version{2, 0, 0, 0}, Version{2, 6, 0, 0}, v40}) {
                 if (const auto f = decodeFrame(junk, v)) {
                     ++accepted;
                     for (const RigidBody& rb : f->rigidBodies) {
@@ -403,9 +604,8 @@ private slots:
         }
         f.labeledMarkers.push_back({5, Eigen::Vector3f(1, 2, 3), 0.01f, 0, 0.001f});
         f.timestamp = 12.5;
-        for (Version v :
-             {Version{2, 0, 0, 0}, Version{2, 5, 0, 0}, Version{2, 6, 0, 0}, v29,
-              Version{2, 11, 0, 0}, Version{3, 0, 0, 0}, v31, Version{4, 0, 0, 0}, v41}) {
+        for (Version v : {Version{2, 0, 0, 0}, Version{2, 5, 0, 0}, Version{2, 6, 0, 0}, v29,
+                          Version{2, 11, 0, 0}, Version{3, 0, 0, 0}, v31, v40, v41, v42}) {
             const QByteArray encoded = encodeFrame(f, v);
             const auto p = splitPacket(encoded);
             QVERIFY(p && p->messageId == FrameOfData);

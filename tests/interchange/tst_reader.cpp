@@ -2,6 +2,7 @@
 // 1 %), open and badly oriented meshes, unit scales, and hostile files (truncated, NaN, missing
 // MTL, a binary STL claiming 2^27 triangles, empty, not a mesh, random bytes) — a clear one-line
 // error and no crash.
+#include "Builders.h"
 #include "InterchangeTestSupport.h"
 
 #include <interchange/Export.h>
@@ -15,6 +16,7 @@
 #include <QtTest>
 
 #include <cmath>
+#include <numbers>
 
 using namespace testsupport;
 
@@ -23,16 +25,13 @@ namespace {
 /// One torus (200 mm circle swept with a 20 mm round profile), moved off the origin.
 model::HoopId addTorus(model::DocumentData& data,
                        const model::Vec3& position = model::Vec3(30, -20, 150)) {
-    model::Hoop hoop;
+    model::Hoop hoop = testbuild::circle(200.0, position);
     hoop.id = model::HoopId(data.nextId++);
     hoop.name = QStringLiteral("Torus");
-    hoop.shape.curve.kind = sweep::CurveSpec::Kind::Circle;
-    hoop.shape.curve.width = 200.0;
     hoop.shape.profile.kind = sweep::ProfileSpec::Kind::Circle;
     hoop.shape.profile.width = 20.0;
     hoop.shape.profile.segments = 16;
     hoop.shape.sweep.chordTolerance = 0.5;
-    hoop.pose.position = position;
     hoop.pose.rotation =
         Eigen::Quaterniond(Eigen::AngleAxisd(0.4, model::Vec3(1, 0.5, 0).normalized()));
     hoop.colour = QColor(200, 40, 30);
@@ -96,7 +95,8 @@ void TestReader::initTestCase() {
     const model::HoopId id = addTorus(data);
     torus_.reset(data);
     torusVolume_ = torus_.solid(id).massProperties(1.0).volume;
-    const double exact = M_PI * 10.0 * 10.0 * 2.0 * M_PI * 100.0; // pi r^2 * 2 pi R
+    const double exact =
+        std::numbers::pi * 10.0 * 10.0 * 2.0 * std::numbers::pi * 100.0; // pi r^2 * 2 pi R
     QVERIFY2(std::abs(torusVolume_ - exact) < 0.01 * exact,
              qPrintable(QString::number(torusVolume_)));
 }

@@ -8,12 +8,13 @@ stringsculpt_add_test(tst_model_commands model SOURCES tst_commands.cpp TestDocu
 stringsculpt_add_test(tst_model_document model SOURCES tst_document.cpp TestDocuments.h LIBS model)
 add_executable(make_examples make_examples.cpp)
 target_link_libraries(make_examples PRIVATE model physics) # physics: the tensegrity template
+target_include_directories(make_examples PRIVATE ${PROJECT_SOURCE_DIR}/tests/support) # Builders.h
 stringsculpt_warnings(make_examples)
 stringsculpt_sanitizer_runtime(make_examples)
 stringsculpt_add_test(tst_model_examples model SOURCES tst_examples.cpp LIBS model)
-# The CLI's info/validate functions are compiled into the test from app/cli (stringsculpt-cli links them too).
-stringsculpt_add_test(tst_model_cli model SOURCES tst_cli.cpp ${PROJECT_SOURCE_DIR}/app/cli/ModelCli.cpp ${PROJECT_SOURCE_DIR}/app/cli/CliArguments.cpp LIBS model)
-target_include_directories(tst_model_cli PRIVATE ${PROJECT_SOURCE_DIR}/app/cli)
+# The CLI's info/validate commands come from the headless CLI library (app/cli).
+stringsculpt_add_test(tst_model_cli model SOURCES tst_cli.cpp LIBS model stringsculpt_cli)
 stringsculpt_add_test(tst_model_hook_kind model SOURCES tst_hook_kind.cpp TestDocuments.h LIBS model)
 stringsculpt_add_test(tst_model_buildsheet model SOURCES tst_buildsheet.cpp TestDocuments.h LIBS model)
 stringsculpt_add_test(tst_model_mesh_part model SOURCES tst_mesh_part.cpp TestDocuments.h LIBS model)
+stringsculpt_add_test(tst_model_gestures model SOURCES tst_gestures.cpp LIBS model)

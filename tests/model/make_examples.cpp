@@ -3,6 +3,8 @@
 // hyperboloid, gabo_s, reversible_pair, freehand, the tensegrity prisms (tensegrity_demo standing,
 // tensegrity_prism4, tensegrity_hanging), large, unstable_twisting_tower and mesh_part.
 // Usage: make_examples SOURCE_DIR   (writes SOURCE_DIR/resources/examples/*.sculpt)
+#include "Builders.h"
+
 #include <model/Document.h>
 #include <model/commands/HookCommands.h>
 #include <model/commands/HoopCommands.h>
@@ -16,42 +18,19 @@
 #include <QDir>
 #include <QTextStream>
 #include <cmath>
+#include <numbers>
 
 using namespace model;
 
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
+using testbuild::addHoop;
+using testbuild::at;
+using testbuild::kDeg;
+using testbuild::pushValid;
+using testbuild::ring;
 
-template <class Command, class... Args> Command* push(Document& d, Args&&... args) {
-    auto* command = new Command(d, std::forward<Args>(args)...);
-    if (!command->problems().isEmpty())
-        qFatal("%s", qPrintable(command->problems().join('\n')));
-    d.undoStack().push(command);
-    return command;
-}
-
-HoopId addRing(Document& d, const QString& name, double diameter, double profileMm,
-               const Pose& pose, const QColor& colour, double density = 2.7) {
-    Hoop h;
-    h.name = name;
-    h.shape.curve.kind = sweep::CurveSpec::Kind::Circle;
-    h.shape.curve.width = h.shape.curve.height = diameter;
-    h.shape.profile.width = h.shape.profile.height = profileMm;
-    h.shape.profile.segments = 16;
-    h.shape.sweep.chordTolerance = 0.2;
-    h.pose = pose;
-    h.colour = colour;
-    h.densityGPerCm3 = density;
-    return push<AddHoopCommand>(d, h)->hoopId();
-}
-
-Pose at(const Vec3& position, const Eigen::Quaterniond& rotation = Eigen::Quaterniond::Identity()) {
-    Pose p;
-    p.position = position;
-    p.rotation = rotation;
-    return p;
-}
+constexpr double kAluminium = 2.7; // g/cm³: every example hoop is an aluminium ring
 
 /// The side angle (degrees, multiple of 15) whose surface normal at the seam points most along
 /// `worldDirection` — e.g. holes on the underside of a ring.
@@ -69,28 +48,19 @@ double sideFacing(const Document& d, HoopId hoop, const Vec3& worldDirection) {
     return best;
 }
 
+/// A sector whose holes face `sideDeg` (profile angle).
 SectorId addSector(Document& d, HoopId hoop, int holes, double sideDeg, double start = 0.0,
                    double end = 0.0, const QString& name = {}) {
-    Sector s;
-    s.name = name;
-    s.hoop = hoop;
-    s.anchorCount = holes;
-    s.sideDeg = sideDeg;
-    s.start = start;
-    s.end = end;
-    return push<AddSectorCommand>(d, s)->sectorId();
+    return testbuild::addSector(d, testbuild::sector(hoop, holes, start, end, name, sideDeg));
 }
 
+/// A stringing of the examples' thread (0.6 mm, EA 1500 N, breaking at 120 N) in `colour`.
 StringingId string(Document& d, SectorId from, SectorId to, const PatternSpec& pattern,
                    const QColor& colour, const QString& name = {}, double diameterMm = 0.6) {
-    Stringing s;
-    s.name = name;
-    s.from = from;
-    s.to = to;
-    s.pattern = pattern;
+    Stringing s = testbuild::stringing(from, to, pattern, name);
     s.colour = colour;
     s.material = {diameterMm, 1500.0, 120.0};
-    return push<AddStringingCommand>(d, s)->stringingId();
+    return testbuild::addStringing(d, s);
 }
 
 /// To 0.001 mm: keeps the files readable.
@@ -110,13 +80,15 @@ void hang(Document& d, HoopId hoop, std::initializer_list<double> at, double len
         h.localPoint = rounded(solid.frameAt(t * solid.length()).origin);
         h.position = rounded(d.hoopTransform(hoop) * h.localPoint + Vec3(0, 0, lengthMm));
         h.lengthMm = lengthMm;
-        push<AddHookCommand>(d, h);
+        pushValid<AddHookCommand>(d, h);
     }
 }
 
 void hyperboloid(Document& d) {
-    const HoopId top = addRing(d, "Top ring", 400, 8, at({0, 0, 700}), QColor("#b5893c"));
-    const HoopId bottom = addRing(d, "Bottom ring", 400, 8, at({0, 0, 300}), QColor("#b5893c"));
+    const HoopId top =
+        addHoop(d, ring("Top ring", 400, 8, at({0, 0, 700}), QColor("#b5893c"), kAluminium));
+    const HoopId bottom =
+        addHoop(d, ring("Bottom ring", 400, 8, at({0, 0, 300}), QColor("#b5893c"), kAluminium));
     const SectorId upper =
         addSector(d, top, 48, sideFacing(d, top, -Vec3::UnitZ()), 0, 0, "Underside");
     const SectorId lower =
@@ -130,10 +102,10 @@ void hyperboloid(Document& d) {
 void gaboS(Document& d) {
     // Two upright rings facing each other; their halves strung top-to-bottom / bottom-to-top.
     const Eigen::Quaterniond upright(Eigen::AngleAxisd(90 * kDeg, Vec3::UnitX()));
-    const HoopId left =
-        addRing(d, "Left ring", 360, 6, at({0, -120, 400}, upright), QColor("#2e4057"));
-    const HoopId right =
-        addRing(d, "Right ring", 360, 6, at({0, 120, 400}, upright), QColor("#2e4057"));
+    const HoopId left = addHoop(
+        d, ring("Left ring", 360, 6, at({0, -120, 400}, upright), QColor("#2e4057"), kAluminium));
+    const HoopId right = addHoop(
+        d, ring("Right ring", 360, 6, at({0, 120, 400}, upright), QColor("#2e4057"), kAluminium));
     const SectorId a =
         addSector(d, left, 30, sideFacing(d, left, Vec3::UnitY()), 0.0, 0.5, "Upper half");
     const SectorId b =
@@ -149,8 +121,10 @@ void gaboS(Document& d) {
 }
 
 void reversiblePair(Document& d) {
-    const HoopId top = addRing(d, "Upper ring", 300, 6, at({0, 0, 650}), QColor("#5c6b73"));
-    const HoopId bottom = addRing(d, "Lower ring", 450, 8, at({0, 0, 250}), QColor("#5c6b73"));
+    const HoopId top =
+        addHoop(d, ring("Upper ring", 300, 6, at({0, 0, 650}), QColor("#5c6b73"), kAluminium));
+    const HoopId bottom =
+        addHoop(d, ring("Lower ring", 450, 8, at({0, 0, 250}), QColor("#5c6b73"), kAluminium));
     const double down = sideFacing(d, top, -Vec3::UnitZ()),
                  up = sideFacing(d, bottom, Vec3::UnitZ());
     const SectorId a1 = addSector(d, top, 36, down - 30, 0, 0, "Inner holes");
@@ -170,7 +144,7 @@ void freehand(Document& d) {
     h.shape.curve.closed = true;
     h.shape.curve.smoothingIterations = 3;
     for (int i = 0; i < 40; ++i) { // a wobbly hand-drawn bean, rounded to 0.1 mm like a stroke
-        const double t = i * 2 * M_PI / 40;
+        const double t = i * 2 * std::numbers::pi / 40;
         const double r = 180 + 40 * std::sin(2 * t) + 12 * std::sin(5 * t + 1);
         h.shape.curve.points.push_back({std::round(r * std::cos(t) * 10) / 10,
                                         std::round(r * 0.8 * std::sin(t) * 10) / 10,
@@ -181,12 +155,13 @@ void freehand(Document& d) {
     h.pose = at({0, 0, 650});
     h.colour = QColor("#6a994e");
     h.densityGPerCm3 = 0.7; // a wooden rod
-    const HoopId loop = push<AddHoopCommand>(d, h)->hoopId();
-    const HoopId ring = addRing(d, "Base ring", 260, 6, at({0, 0, 250}), QColor("#386641"));
+    const HoopId loop = pushValid<AddHoopCommand>(d, h)->hoopId();
+    const HoopId base =
+        addHoop(d, ring("Base ring", 260, 6, at({0, 0, 250}), QColor("#386641"), kAluminium));
     const SectorId a =
         addSector(d, loop, 40, sideFacing(d, loop, -Vec3::UnitZ()), 0, 0, "Stroke holes");
     const SectorId b =
-        addSector(d, ring, 40, sideFacing(d, ring, Vec3::UnitZ()), 0, 0, "Ring holes");
+        addSector(d, base, 40, sideFacing(d, base, Vec3::UnitZ()), 0, 0, "Ring holes");
     string(d, a, b, {"self_reversible", {{"k", 5}}}, QColor("#f2e8cf"), "Lattice");
     // Three hooks around the loop: two would leave its uneven bean shape tipping (1.7 % residual).
     hang(d, loop, {0.0, 1.0 / 3.0, 2.0 / 3.0}, 300);
@@ -222,8 +197,8 @@ void tower(Document& d, int holes, double spinDeg, PatternSpec (*pattern)(int), 
         const double diameter = std::round(350 + 150 * std::sin(i * 0.25));
         const QColor colour = QColor::fromHsv((i * 7) % 360, 120, 200);
         const Eigen::Quaterniond spin(Eigen::AngleAxisd(i * spinDeg * kDeg, Vec3::UnitZ()));
-        ids.push_back(addRing(d, QStringLiteral("Ring %1").arg(i + 1), diameter, 4 + (i % 5),
-                              at({0, 0, 2100.0 - 40 * i}, spin), colour));
+        ids.push_back(addHoop(d, ring(QStringLiteral("Ring %1").arg(i + 1), diameter, 4 + (i % 5),
+                                      at({0, 0, 2100.0 - 40 * i}, spin), colour, kAluminium)));
     }
     const double down = sideFacing(d, ids[0], -Vec3::UnitZ()),
                  up = sideFacing(d, ids[0], Vec3::UnitZ());
@@ -284,17 +259,17 @@ void meshPart(Document& d) {
     part.colour = QColor("#5b6770");
     part.densityGPerCm3 = 2.7;
     part.position = Vec3(450, 0, 300);
-    const HoopId weight = push<ImportMeshPartCommand>(d, mesh, part)->hoopId();
+    const HoopId weight = pushValid<ImportMeshPartCommand>(d, mesh, part)->hoopId();
     Pose upright = d.hoop(weight)->pose;
     upright.rotation = Eigen::Quaterniond(Eigen::AngleAxisd(90 * kDeg, Vec3::UnitX()));
-    push<MoveHoopCommand>(d, weight, upright);
+    pushValid<MoveHoopCommand>(d, weight, upright, 0);
     Hook h;
     h.name = QStringLiteral("Weight hook");
     h.hoop = weight;
     h.localPoint = Vec3(0, 52, 0); // the top of the ring once upright
     h.position = rounded(d.hoopTransform(weight) * h.localPoint + Vec3(0, 0, 200));
     h.lengthMm = 200;
-    push<AddHookCommand>(d, h);
+    pushValid<AddHookCommand>(d, h);
 }
 
 } // namespace

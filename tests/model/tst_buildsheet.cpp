@@ -8,6 +8,7 @@
 #include <QtTest>
 
 #include <cmath>
+#include <numbers>
 #include <set>
 
 using namespace model;
@@ -101,7 +102,7 @@ class TestBuildSheet : public QObject {
 private slots:
     void holesMatchSectors() {
         Document doc;
-        testdocs::buildSample(doc);
+        testbuild::stackedRings(doc);
         const BuildSheet sheet = makeBuildSheet(doc);
         int expected = 0;
         for (const Sector& s : doc.sectors())
@@ -119,9 +120,10 @@ private slots:
                 QVERIFY((hole.local - local[hole.index]).norm() < 1e-12);
                 QCOMPARE(hole.sideDeg, doc.sector(hole.sector)->sideDeg);
                 // The arc length names the hole: the solid at (s, side) is the hole.
-                const Vec3 p = doc.solid(h.id)
-                                   .evaluate(hole.arcLengthMm, hole.sideDeg * M_PI / 180.0)
-                                   .position;
+                const Vec3 p =
+                    doc.solid(h.id)
+                        .evaluate(hole.arcLengthMm, hole.sideDeg * std::numbers::pi / 180.0)
+                        .position;
                 QVERIFY2((p - hole.local).norm() < 1e-6,
                          qPrintable(QString::number((p - hole.local).norm())));
             }
@@ -131,7 +133,7 @@ private slots:
     void reverseAndWrappingSectors() {
         Document doc;
         const HoopId a =
-            testdocs::push<AddHoopCommand>(doc, testdocs::circleHoop(300, {0, 0, 0}))->hoopId();
+            testbuild::push<AddHoopCommand>(doc, testbuild::smallRing(300, {0, 0, 0}))->hoopId();
         Sector s;
         s.hoop = a;
         s.anchorCount = 10;
@@ -139,7 +141,7 @@ private slots:
         s.end = 0.3; // wraps past the datum
         s.direction = SectorDirection::Reverse;
         s.sideDeg = 45.0;
-        testdocs::push<AddSectorCommand>(doc, s);
+        testbuild::push<AddSectorCommand>(doc, s);
         const BuildSheet sheet = makeBuildSheet(doc);
         QCOMPARE(sheet.holeCount(), 10);
         const BuildSheetHoop& h = sheet.hoops.front();
@@ -149,14 +151,14 @@ private slots:
         QVERIFY(std::abs(h.holes.front().arcLengthMm - 0.275 * h.lengthMm) < 1e-9);
         QVERIFY(std::abs(h.holes.back().arcLengthMm - 0.825 * h.lengthMm) < 1e-9);
         for (const BuildSheetHole& hole : h.holes) {
-            const Vec3 p = doc.solid(a).evaluate(hole.arcLengthMm, M_PI / 4).position;
+            const Vec3 p = doc.solid(a).evaluate(hole.arcLengthMm, std::numbers::pi / 4).position;
             QVERIFY((p - hole.local).norm() < 1e-6);
         }
     }
 
     void designLengthIsHoleDistance() {
         Document doc;
-        testdocs::buildSample(doc);
+        testbuild::stackedRings(doc);
         const BuildSheet sheet = makeBuildSheet(doc);
         QCOMPARE(sheet.stringCount(), doc.stringCount());
         for (const BuildSheetStringing& st : sheet.stringings) {
@@ -183,7 +185,7 @@ private slots:
         QCOMPARE(unstretchedLength(1000.0, std::nan(""), 2000.0), 1000.0);
 
         Document doc;
-        const testdocs::Sample sample = testdocs::buildSample(doc);
+        const testbuild::Sample sample = testbuild::stackedRings(doc);
         BuildSheetOptions options;
         options.knotAllowanceMm = 25.0;
         const StringingId id = sample.stringings[0];
@@ -216,7 +218,7 @@ private slots:
 
     void hookStrings() {
         Document doc;
-        const testdocs::Sample sample = testdocs::buildSample(doc);
+        const testbuild::Sample sample = testbuild::stackedRings(doc);
         const BuildSheet sheet = makeBuildSheet(doc);
         QCOMPARE(sheet.hooks.size(), sample.hooks.size());
         for (const BuildSheetHookString& h : sheet.hooks) {
@@ -230,7 +232,7 @@ private slots:
 
     void pretensionShortensTheCut() {
         Document doc;
-        const testdocs::Sample sample = testdocs::buildSample(doc);
+        const testbuild::Sample sample = testbuild::stackedRings(doc);
         Stringing st = *doc.stringing(sample.stringings[0]);
         st.material.pretensionN = 20.0; // EA 2000 N: 1 % stretch
         doc.undoStack().push(new EditStringMaterialCommand(doc, st.id, st.material));
@@ -294,12 +296,12 @@ private slots:
         QFETCH(int, toCount);
         Document doc;
         const HoopId a =
-            testdocs::push<AddHoopCommand>(doc, testdocs::circleHoop(300, {0, 0, 500}))->hoopId();
+            testbuild::push<AddHoopCommand>(doc, testbuild::smallRing(300, {0, 0, 500}))->hoopId();
         const HoopId b =
-            testdocs::push<AddHoopCommand>(doc, testdocs::circleHoop(200, {0, 0, 200}))->hoopId();
-        const SectorId sa = testdocs::addSector(doc, a, fromCount);
-        const SectorId sb = testdocs::addSector(doc, b, toCount, 0.1, 0.6);
-        testdocs::addStringing(doc, sa, sb, pattern);
+            testbuild::push<AddHoopCommand>(doc, testbuild::smallRing(200, {0, 0, 200}))->hoopId();
+        const SectorId sa = testbuild::addSector(doc, a, fromCount);
+        const SectorId sb = testbuild::addSector(doc, b, toCount, 0.1, 0.6);
+        testbuild::addStringing(doc, sa, sb, pattern);
         const BuildSheet sheet = makeBuildSheet(doc);
         QCOMPARE(sheet.stringings.size(), size_t(1));
         QVERIFY(!sheet.stringings[0].strings.empty());
@@ -311,11 +313,11 @@ private slots:
     void zigzagIsOneTrail() {
         Document doc;
         const HoopId a =
-            testdocs::push<AddHoopCommand>(doc, testdocs::circleHoop(300, {0, 0, 500}))->hoopId();
+            testbuild::push<AddHoopCommand>(doc, testbuild::smallRing(300, {0, 0, 500}))->hoopId();
         const HoopId b =
-            testdocs::push<AddHoopCommand>(doc, testdocs::circleHoop(300, {0, 0, 200}))->hoopId();
-        testdocs::addStringing(doc, testdocs::addSector(doc, a, 10),
-                               testdocs::addSector(doc, b, 10), "zigzag");
+            testbuild::push<AddHoopCommand>(doc, testbuild::smallRing(300, {0, 0, 200}))->hoopId();
+        testbuild::addStringing(doc, testbuild::addSector(doc, a, 10),
+                                testbuild::addSector(doc, b, 10), "zigzag");
         const BuildSheet sheet = makeBuildSheet(doc);
         QCOMPARE(sheet.stringings[0].threading.paths.size(), size_t(1));
         QCOMPARE(sheet.stringings[0].threading.paths[0].steps.size(), size_t(19));
@@ -323,11 +325,13 @@ private slots:
         // basic: N separate strings -> N trails, joined by N-1 runs of one hole spacing each.
         Document basic;
         const HoopId c =
-            testdocs::push<AddHoopCommand>(basic, testdocs::circleHoop(300, {0, 0, 500}))->hoopId();
+            testbuild::push<AddHoopCommand>(basic, testbuild::smallRing(300, {0, 0, 500}))
+                ->hoopId();
         const HoopId d =
-            testdocs::push<AddHoopCommand>(basic, testdocs::circleHoop(300, {0, 0, 200}))->hoopId();
-        testdocs::addStringing(basic, testdocs::addSector(basic, c, 10),
-                               testdocs::addSector(basic, d, 10), "basic");
+            testbuild::push<AddHoopCommand>(basic, testbuild::smallRing(300, {0, 0, 200}))
+                ->hoopId();
+        testbuild::addStringing(basic, testbuild::addSector(basic, c, 10),
+                                testbuild::addSector(basic, d, 10), "basic");
         const BuildSheet b2 = makeBuildSheet(basic);
         const StringingThreading& th = b2.stringings[0].threading;
         QCOMPARE(th.paths.size(), size_t(10));
@@ -347,7 +351,7 @@ private slots:
         for (const QString& file : files) {
             Document doc;
             if (file.isEmpty())
-                testdocs::buildSample(doc);
+                testbuild::stackedRings(doc);
             else
                 QVERIFY2(doc.load(file), qPrintable(file));
             const BuildSheet sheet = makeBuildSheet(doc);
@@ -361,16 +365,16 @@ private slots:
 
     void totalsAddUp() {
         Document doc;
-        const testdocs::Sample sample = testdocs::buildSample(doc);
+        const testbuild::Sample sample = testbuild::stackedRings(doc);
         // Give the second stringing the first one's colour, and add a third in another colour.
         Stringing second = *doc.stringing(sample.stringings[1]);
         second.colour = doc.stringing(sample.stringings[0])->colour;
-        testdocs::push<EditStringingCommand>(doc, second);
+        testbuild::push<EditStringingCommand>(doc, second);
         Stringing third;
         third.from = sample.sectors[0];
         third.to = sample.sectors[3];
         third.colour = QColor("#ff8800");
-        testdocs::push<AddStringingCommand>(doc, third);
+        testbuild::push<AddStringingCommand>(doc, third);
         const BuildSheet sheet = makeBuildSheet(doc);
         QCOMPARE(sheet.totals.size(), size_t(2));
         int strings = 0;

@@ -57,7 +57,7 @@ private slots:
 
         QTemporaryDir dir;
         model::Document d;
-        testdocs::buildSample(d);
+        testbuild::stackedRings(d);
         QByteArray json = testdocs::withValue(testdocs::bytes(d), "sectors[0].anchors", -1);
         json = testdocs::withValue(json, "hooks[0].hoop", 999);
         QFile bad(dir.filePath("bad.sculpt"));

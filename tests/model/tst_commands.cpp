@@ -14,14 +14,14 @@
 #include <QTest>
 
 using namespace model;
+using testbuild::push;
 using testdocs::bytes;
-using testdocs::push;
 
 class TestCommands : public QObject {
     Q_OBJECT
 private:
     Document d;
-    testdocs::Sample s;
+    testbuild::Sample s;
 
     /// Pushes the command and checks: it changed the document, undo restores it, redo redoes it.
     void checkDoUndoRedo(QUndoCommand* command) {
@@ -44,22 +44,22 @@ private:
 private slots:
     void init() {
         d.reset({});
-        s = testdocs::buildSample(d);
+        s = testbuild::stackedRings(d);
     }
 
-    void addHoop() { checkDoUndoRedo(new AddHoopCommand(d, testdocs::circleHoop(150, {1, 2, 3}))); }
+    void addHoop() { checkDoUndoRedo(new AddHoopCommand(d, testbuild::smallRing(150, {1, 2, 3}))); }
     void removeHoop() { checkDoUndoRedo(new RemoveHoopCommand(d, s.hoops[1])); }
     void moveHoop() {
         Pose pose;
         pose.position = {10, 20, 30};
         pose.rotation = Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Vec3::UnitZ()));
-        checkDoUndoRedo(new MoveHoopCommand(d, s.hoops[2], pose));
+        checkDoUndoRedo(new MoveHoopCommand(d, s.hoops[2], pose, 0));
     }
     void transformSculpture() {
         Eigen::Isometry3d delta = Eigen::Isometry3d::Identity();
         delta.rotate(Eigen::AngleAxisd(0.5, Vec3::UnitZ()));
         delta.pretranslate(Vec3(5, 0, 0));
-        checkDoUndoRedo(new TransformSculptureCommand(d, delta));
+        checkDoUndoRedo(new TransformSculptureCommand(d, delta, 0));
         QCOMPARE(d.hook(s.hooks[0])->position.x(), 5 + std::cos(0.5) * -150.0);
     }
     void editHoopShape() {
@@ -179,9 +179,9 @@ private slots:
         {
             UndoMacro macro(d.undoStack(), "Add ring with holes");
             const HoopId hoop =
-                push<AddHoopCommand>(d, testdocs::circleHoop(120, {0, 0, 0}))->hoopId();
-            const SectorId sector = testdocs::addSector(d, hoop, 6);
-            testdocs::addStringing(d, s.sectors[0], sector);
+                push<AddHoopCommand>(d, testbuild::smallRing(120, {0, 0, 0}))->hoopId();
+            const SectorId sector = testbuild::addSector(d, hoop, 6);
+            testbuild::addStringing(d, s.sectors[0], sector);
         }
         QCOMPARE(d.undoStack().count(), count + 1);
         const QByteArray after = bytes(d);
@@ -203,7 +203,7 @@ private slots:
         sector = *d.sector(s.sectors[0]);
         sector.anchorCount = -4;
         d.undoStack().push(new EditSectorCommand(d, sector));
-        d.undoStack().push(new MoveHoopCommand(d, HoopId(424242), {}));
+        d.undoStack().push(new MoveHoopCommand(d, HoopId(424242), {}, 0));
         d.undoStack().push(new RemoveHoopCommand(d, HoopId(424242)));
         d.undoStack().push(new EditHoopMaterialCommand(d, s.hoops[0], -1));
         d.undoStack().push(new SetStringingPatternCommand(d, s.stringings[0], {"nope", {}}));
@@ -218,7 +218,7 @@ private slots:
         // Sample: A (s0), B (s1, s2), C (s3); stringings s0-s1 and s2-s3.
         const QByteArray before = bytes(d);
         const StringingId inner =
-            testdocs::addStringing(d, s.sectors[1], s.sectors[2]); // both on B
+            testbuild::addStringing(d, s.sectors[1], s.sectors[2]); // both on B
         auto* remove = new RemoveHoopCommand(d, s.hoops[1]);
         d.undoStack().push(remove);
         // s0 lost s1: the next remaining hoop after B is C, its first sector s3 -> s0-s3.
@@ -269,7 +269,7 @@ private slots:
             QUndoCommand* command = nullptr;
             if (kind == 0 || !haveHoops) {
                 command =
-                    new AddHoopCommand(d, testdocs::circleHoop(100 + random.bounded(400),
+                    new AddHoopCommand(d, testbuild::smallRing(100 + random.bounded(400),
                                                                {random.bounded(500.0), 0, 300}));
             } else if (kind == 1 && d.hoops().size() > 2) {
                 command = new RemoveHoopCommand(d, pick(d.hoops()));

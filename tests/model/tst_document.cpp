@@ -11,8 +11,10 @@
 #include <QSignalSpy>
 #include <QTest>
 
+#include <numbers>
+
 using namespace model;
-using testdocs::push;
+using testbuild::push;
 
 namespace {
 template <class Id> QList<quint64> idsIn(const QSignalSpy& spy) {
@@ -28,7 +30,7 @@ class TestDocument : public QObject {
 private slots:
     void anchorsLieOnTheHoop() {
         Document d;
-        const auto s = testdocs::buildSample(d);
+        const auto s = testbuild::stackedRings(d);
         const std::vector<Vec3>& holes = d.anchorPoints(s.sectors[0]); // A: 300 mm at z = 600
         QCOMPARE(holes.size(), size_t(12));
         for (const Vec3& p : holes) {
@@ -39,8 +41,8 @@ private slots:
         // Hole i is in the middle of cell i: 15 degrees, then every 30 degrees.
         const Vec3 a = d.localAnchorPoints(s.sectors[0])[0],
                    b = d.localAnchorPoints(s.sectors[0])[1];
-        QVERIFY(std::abs(std::atan2(a.y(), a.x()) - M_PI / 12) < 1e-3);
-        QVERIFY(std::abs(std::atan2(b.y(), b.x()) - 3 * M_PI / 12) < 1e-3);
+        QVERIFY(std::abs(std::atan2(a.y(), a.x()) - std::numbers::pi / 12) < 1e-3);
+        QVERIFY(std::abs(std::atan2(b.y(), b.x()) - 3 * std::numbers::pi / 12) < 1e-3);
         // Reverse direction numbers from the other end.
         Sector reversed = *d.sector(s.sectors[0]);
         reversed.direction = SectorDirection::Reverse;
@@ -52,7 +54,7 @@ private slots:
 
     void stringsJoinTheRightHoles() {
         Document d;
-        const auto s = testdocs::buildSample(d);
+        const auto s = testbuild::stackedRings(d);
         const std::vector<StringSegment>& strings = d.strings(s.stringings[0]); // shifted k = 3
         QCOMPARE(strings.size(), size_t(12));
         for (const StringSegment& string : strings) {
@@ -68,18 +70,18 @@ private slots:
 
     void movingAHoopDoesNotSweepItAgain() {
         Document d;
-        const auto s = testdocs::buildSample(d);
+        const auto s = testbuild::stackedRings(d);
         d.updateDerived();
         const quint64 builds = d.solidBuildCount();
         QCOMPARE(builds, quint64(3));
         const Vec3 before = d.strings(s.stringings[0])[0].b;
         Pose pose = d.hoop(s.hoops[1])->pose;
         pose.position.z() += 50;
-        push<MoveHoopCommand>(d, s.hoops[1], pose);
+        push<MoveHoopCommand>(d, s.hoops[1], pose, 0);
         d.updateDerived();
         QCOMPARE(d.solidBuildCount(), builds);
         QVERIFY((d.strings(s.stringings[0])[0].b - before - Vec3(0, 0, 50)).norm() < 1e-9);
-        push<TransformSculptureCommand>(d, Eigen::Isometry3d(Eigen::Translation3d(1, 2, 3)));
+        push<TransformSculptureCommand>(d, Eigen::Isometry3d(Eigen::Translation3d(1, 2, 3)), 0);
         push<RecolourHoopCommand>(d, s.hoops[1], QColor("#000000"));
         d.updateDerived();
         QCOMPARE(d.solidBuildCount(), builds);
@@ -95,7 +97,7 @@ private slots:
 
     void unsweepableShapeReportsAnError() {
         Document d;
-        Hoop hoop = testdocs::circleHoop(100, {0, 0, 0});
+        Hoop hoop = testbuild::smallRing(100, {0, 0, 0});
         hoop.shape.curve.kind = sweep::CurveSpec::Kind::Polyline;
         hoop.shape.curve.points = {{0, 0, 0}, {0, 0, 0}};
         const HoopId id = push<AddHoopCommand>(d, hoop)->hoopId();
@@ -106,7 +108,7 @@ private slots:
 
     void signalsNameTheIds() {
         Document d;
-        const auto s = testdocs::buildSample(d);
+        const auto s = testbuild::stackedRings(d);
         QSignalSpy pose(&d, &Document::hoopPoseChanged),
             geometry(&d, &Document::hoopGeometryChanged),
             appearance(&d, &Document::hoopAppearanceChanged),
@@ -119,7 +121,7 @@ private slots:
             reset(&d, &Document::documentReset), sectorAdded(&d, &Document::sectorAdded),
             stringingAdded(&d, &Document::stringingAdded), hookAdded(&d, &Document::hookAdded);
 
-        push<MoveHoopCommand>(d, s.hoops[1], Pose{});
+        push<MoveHoopCommand>(d, s.hoops[1], Pose{}, 0);
         QCOMPARE(idsIn<HoopId>(pose), QList<quint64>{s.hoops[1].value});
         QCOMPARE(idsIn<SectorId>(sector), (QList<quint64>{s.sectors[1].value, s.sectors[2].value}));
         QCOMPARE(idsIn<StringingId>(stringing),
@@ -129,7 +131,7 @@ private slots:
         sector.clear();
         stringing.clear();
 
-        push<MoveHoopCommand>(d, s.hoops[0], Pose{});
+        push<MoveHoopCommand>(d, s.hoops[0], Pose{}, 0);
         QCOMPARE(idsIn<HookId>(hook), (QList<quint64>{s.hooks[0].value, s.hooks[1].value}));
         hook.clear();
         sector.clear();
@@ -149,9 +151,9 @@ private slots:
         push<EditSceneCommand>(d, Scene{Vec3(0, 0, -1), 5});
         QCOMPARE(scene.count(), 1);
 
-        const SectorId added = testdocs::addSector(d, s.hoops[2], 4);
+        const SectorId added = testbuild::addSector(d, s.hoops[2], 4);
         QCOMPARE(idsIn<SectorId>(sectorAdded), QList<quint64>{added.value});
-        const StringingId strung = testdocs::addStringing(d, added, s.sectors[0]);
+        const StringingId strung = testbuild::addStringing(d, added, s.sectors[0]);
         QCOMPARE(idsIn<StringingId>(stringingAdded), QList<quint64>{strung.value});
         Hook h;
         h.hoop = s.hoops[2];
@@ -171,7 +173,7 @@ private slots:
 
     void boundsCoverHoopsStringsAndHooks() {
         Document d;
-        testdocs::buildSample(d);
+        testbuild::stackedRings(d);
         const Eigen::AlignedBox3d box = d.bounds();
         QVERIFY(!box.isEmpty());
         QVERIFY(std::abs(box.max().z() - 900.0) < 1e-9); // the hooks
@@ -185,7 +187,7 @@ private slots:
         DocumentItemModel model(&d);
         QAbstractItemModelTester tester(&model,
                                         QAbstractItemModelTester::FailureReportingMode::QtTest);
-        const auto s = testdocs::buildSample(d);
+        const auto s = testbuild::stackedRings(d);
         QCOMPARE(model.rowCount(), 3);
         const QModelIndex hoops = model.index(DocumentItemModel::HoopsGroup, 0);
         QCOMPARE(model.rowCount(hoops), 3);

@@ -9,6 +9,8 @@
 #include <QFile>
 #include <QTest>
 
+#include <numbers>
+
 using namespace model;
 
 class TestExamples : public QObject {
@@ -50,7 +52,8 @@ private slots:
         QVERIFY(d.stringCount() > 0);
         for (const Hoop& h : d.hoops()) {
             QVERIFY2(d.solidError(h.id).isEmpty(), qPrintable(h.name + ": " + d.solidError(h.id)));
-            const double size = std::max(d.solid(h.id).length() / M_PI, h.shape.curve.width);
+            const double size =
+                std::max(d.solid(h.id).length() / std::numbers::pi, h.shape.curve.width);
             QVERIFY2(size >= 100 && size <= 700, qPrintable(h.name));
             QVERIFY(h.shape.profile.width >= 4 && h.shape.profile.width <= 12);
         }

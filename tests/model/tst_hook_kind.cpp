@@ -9,7 +9,7 @@ class TestHookKind : public QObject {
 private slots:
     void pinRoundTripsAndRopeIsTheDefault() {
         model::Document d;
-        const testdocs::Sample sample = testdocs::buildSample(d);
+        const testbuild::Sample sample = testbuild::stackedRings(d);
         model::Hook hook = *d.hook(sample.hooks.front());
         QCOMPARE(hook.kind, model::HookKind::Rope);
         const QByteArray ropes = testdocs::bytes(d);
@@ -28,7 +28,7 @@ private slots:
 
     void unknownKindIsAnError() {
         model::Document d;
-        testdocs::buildSample(d);
+        testbuild::stackedRings(d);
         QByteArray bytes = testdocs::bytes(d);
         bytes.replace("\"length_mm\":", "\"kind\": \"nail\", \"length_mm\":");
         const auto read = model::SculptFile::read(bytes);

@@ -51,7 +51,7 @@ HoopId importBox(Document& d, const Vec3& at = Vec3(0, 0, 500)) {
     options.sourceUnits = "m";
     options.position = at;
     auto* command =
-        testdocs::push<ImportMeshPartCommand>(d, boxMesh(40, 30, 20, Vec3(1000, 0, 0)), options);
+        testbuild::push<ImportMeshPartCommand>(d, boxMesh(40, 30, 20, Vec3(1000, 0, 0)), options);
     return command->hoopId();
 }
 
@@ -93,14 +93,14 @@ private slots:
         MeshPartOptions asIs;
         asIs.centre = false;
         const HoopId raw =
-            testdocs::push<ImportMeshPartCommand>(d, boxMesh(10, 10, 10, Vec3(5, 5, 5)), asIs)
+            testbuild::push<ImportMeshPartCommand>(d, boxMesh(10, 10, 10, Vec3(5, 5, 5)), asIs)
                 ->hoopId();
         QCOMPARE(d.hoop(raw)->pose.position, Vec3::Zero());
         QVERIFY((d.solid(raw).massProperties(1.0).centerOfMass - Vec3(10, 10, 10)).norm() < 1e-9);
         // Centred with no position: stays where it was in the world.
         MeshPartOptions inPlace;
         const HoopId placed =
-            testdocs::push<ImportMeshPartCommand>(d, boxMesh(10, 10, 10, Vec3(5, 5, 5)), inPlace)
+            testbuild::push<ImportMeshPartCommand>(d, boxMesh(10, 10, 10, Vec3(5, 5, 5)), inPlace)
                 ->hoopId();
         QVERIFY((d.hoop(placed)->pose.position - Vec3(10, 10, 10)).norm() < 1e-6);
         QCOMPARE(d.hoop(placed)->name, QString("Mesh part"));
@@ -108,7 +108,7 @@ private slots:
 
     void badMeshIsRefusedAndDocumentUntouched() {
         Document d;
-        testdocs::buildSample(d);
+        testbuild::stackedRings(d);
         const QByteArray before = testdocs::bytes(d);
         const int steps = d.undoStack().count();
         sweep::TriangleMesh open = boxMesh(10, 10, 10);
@@ -126,25 +126,25 @@ private slots:
 
     void behavesLikeAHoop() {
         Document d;
-        const auto sample = testdocs::buildSample(d);
+        const auto sample = testbuild::stackedRings(d);
         const QByteArray start = testdocs::bytes(d);
         const HoopId id = importBox(d);
         Pose pose;
         pose.position = Vec3(100, 0, 300);
         pose.rotation = Eigen::Quaterniond(Eigen::AngleAxisd(0.5, Vec3::UnitZ()));
-        testdocs::push<MoveHoopCommand>(d, id, pose);
+        testbuild::push<MoveHoopCommand>(d, id, pose, 0);
         QCOMPARE(d.hoop(id)->pose, pose);
-        testdocs::push<RecolourHoopCommand>(d, id, QColor("#ff00ff"));
+        testbuild::push<RecolourHoopCommand>(d, id, QColor("#ff00ff"));
         QCOMPARE(d.hoop(id)->colour, QColor("#ff00ff"));
         Hook hook;
         hook.hoop = id;
         hook.position = Vec3(100, 0, 600);
         hook.localPoint = Vec3(0, 0, 10);
         hook.lengthMm = 290;
-        const HookId hookId = testdocs::push<AddHookCommand>(d, hook)->hookId();
+        const HookId hookId = testbuild::push<AddHookCommand>(d, hook)->hookId();
         QVERIFY((d.hookAttachmentPoint(hookId) - Vec3(100, 0, 310)).norm() < 1e-9);
         const QByteArray hung = testdocs::bytes(d);
-        testdocs::push<RemoveHoopCommand>(d, id);
+        testbuild::push<RemoveHoopCommand>(d, id);
         QVERIFY(!d.hoop(id) && !d.hook(hookId));
         d.undoStack().undo();
         QCOMPARE(testdocs::bytes(d), hung);
@@ -156,7 +156,7 @@ private slots:
 
     void holesAreRefused() {
         Document d;
-        const auto sample = testdocs::buildSample(d);
+        const auto sample = testbuild::stackedRings(d);
         const HoopId id = importBox(d);
         const QByteArray before = testdocs::bytes(d);
         Sector sector;
@@ -187,8 +187,8 @@ private slots:
         QVERIFY(d.localAnchorPoints(SectorId(999999)).empty());
         // A hoop without sectors may become a mesh part, and back (undo).
         const HoopId plain =
-            testdocs::push<AddHoopCommand>(d, testdocs::circleHoop(100, {0, 0, 0}))->hoopId();
-        testdocs::push<EditHoopShapeCommand>(d, plain, meshShape);
+            testbuild::push<AddHoopCommand>(d, testbuild::smallRing(100, {0, 0, 0}))->hoopId();
+        testbuild::push<EditHoopShapeCommand>(d, plain, meshShape);
         QVERIFY(d.solid(plain).isMesh());
         d.undoStack().undo();
         QVERIFY(!d.solid(plain).isMesh());
@@ -196,7 +196,7 @@ private slots:
 
     void fileRoundTripIsBitExact() {
         Document d;
-        testdocs::buildSample(d);
+        testbuild::stackedRings(d);
         QCOMPARE(QJsonDocument::fromJson(testdocs::bytes(d)).object()["version"].toInt(), 1);
         // Awkward floats: thirds, a tiny value, negative zero.
         sweep::TriangleMesh m = boxMesh(1.0 / 3.0, 1e-3, 7.1, Vec3(-0.1, 1e-30, 12345.678));
@@ -204,7 +204,7 @@ private slots:
         MeshPartOptions options;
         options.centre = false;
         options.source = QString::fromUtf8("Teil \xc3\xa9.obj");
-        const HoopId id = testdocs::push<ImportMeshPartCommand>(d, m, options)->hoopId();
+        const HoopId id = testbuild::push<ImportMeshPartCommand>(d, m, options)->hoopId();
         const QByteArray first = testdocs::bytes(d);
         const QJsonObject root = QJsonDocument::fromJson(first).object();
         QCOMPARE(root["version"].toInt(), 2);
@@ -287,7 +287,7 @@ private slots:
         Document good;
         MeshPartOptions options;
         options.centre = false;
-        testdocs::push<ImportMeshPartCommand>(good, boxMesh(10, 10, 10), options);
+        testbuild::push<ImportMeshPartCommand>(good, boxMesh(10, 10, 10), options);
         const QByteArray valid = testdocs::bytes(good);
         QVERIFY(SculptFile::read(valid).ok);
         const QByteArray bad = testdocs::withValue(valid, "hoops[0]." + field, value);
@@ -299,7 +299,7 @@ private slots:
 
         // Loading it leaves an open document untouched.
         Document d;
-        testdocs::buildSample(d);
+        testbuild::stackedRings(d);
         const QByteArray before = testdocs::bytes(d);
         QTemporaryDir dir;
         QFile file(dir.filePath("bad.sculpt"));
@@ -318,7 +318,7 @@ private slots:
         Document good;
         MeshPartOptions options;
         options.centre = false;
-        testdocs::push<ImportMeshPartCommand>(good, boxMesh(10, 20, 30, Vec3(1, 2, 3)), options);
+        testbuild::push<ImportMeshPartCommand>(good, boxMesh(10, 20, 30, Vec3(1, 2, 3)), options);
         const QJsonObject block = QJsonDocument::fromJson(testdocs::bytes(good))
                                       .object()["hoops"]
                                       .toArray()[0]
@@ -349,7 +349,7 @@ private slots:
     void sectorOnAMeshPartInAFileIsRefused() {
         Document d;
         MeshPartOptions options;
-        testdocs::push<ImportMeshPartCommand>(d, boxMesh(10, 10, 10), options);
+        testbuild::push<ImportMeshPartCommand>(d, boxMesh(10, 10, 10), options);
         QByteArray json = testdocs::bytes(d);
         QJsonObject root = QJsonDocument::fromJson(json).object();
         root["sectors"] = QJsonArray{
@@ -363,7 +363,7 @@ private slots:
 
     void newerVersionIsRefused() {
         Document d;
-        testdocs::push<ImportMeshPartCommand>(d, boxMesh(10, 10, 10), MeshPartOptions{});
+        testbuild::push<ImportMeshPartCommand>(d, boxMesh(10, 10, 10), MeshPartOptions{});
         const SculptFile::ReadResult result =
             SculptFile::read(testdocs::withValue(testdocs::bytes(d), "version", 4));
         QVERIFY(!result.ok);

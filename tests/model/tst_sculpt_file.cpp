@@ -17,7 +17,7 @@ class TestSculptFile : public QObject {
 private:
     QByteArray sampleJson() {
         Document d;
-        testdocs::buildSample(d);
+        testbuild::stackedRings(d);
         return testdocs::bytes(d);
     }
     QString firstError(const QByteArray& json) {
@@ -36,7 +36,7 @@ private slots:
 
     void prestressFieldsAreVersionThreeOnlyWhenUsed() {
         Document d;
-        const auto sample = testdocs::buildSample(d);
+        const auto sample = testbuild::stackedRings(d);
         QCOMPARE(SculptFile::requiredVersion(d.data()), 1);
         QVERIFY(!sampleJson().contains("pretension_n"));
         QVERIFY(!sampleJson().contains("fabrication_tolerance_mm"));
@@ -77,9 +77,9 @@ private slots:
 
     void saveLoadSaveIsByteIdentical() {
         Document d;
-        const auto sample = testdocs::buildSample(d);
+        const auto sample = testbuild::stackedRings(d);
         // Awkward values: non-terminating binary fractions, tiny numbers, a rotated pose, points.
-        Hoop freehand = testdocs::circleHoop(1.0 / 3.0 * 600, {0.1, 0.2, 1e-7});
+        Hoop freehand = testbuild::smallRing(1.0 / 3.0 * 600, {0.1, 0.2, 1e-7});
         freehand.shape.curve.kind = sweep::CurveSpec::Kind::Freehand;
         freehand.fromFreehand = true;
         freehand.name = QString::fromUtf8("Strich \xc3\xa9\xe2\x9c\x93");
@@ -91,7 +91,7 @@ private slots:
         freehand.shape.curve.closed = false;
         freehand.pose.rotation =
             Eigen::Quaterniond(Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()));
-        testdocs::push<AddHoopCommand>(d, freehand);
+        testbuild::push<AddHoopCommand>(d, freehand);
         const QByteArray first = testdocs::bytes(d);
         const SculptFile::ReadResult read = SculptFile::read(first);
         QVERIFY2(read.ok, qPrintable(read.errors.join('\n')));
@@ -103,7 +103,7 @@ private slots:
         QTemporaryDir dir;
         const QString path = dir.filePath("a.sculpt");
         Document d;
-        testdocs::buildSample(d);
+        testbuild::stackedRings(d);
         QVERIFY(!d.undoStack().isClean());
         QString error;
         QVERIFY2(d.save(path, &error), qPrintable(error));
@@ -122,7 +122,7 @@ private slots:
         QVERIFY(!d.load("/nonexistent/x.sculpt", nullptr));
         d.reset(SculptFile::read(sampleJson()).data);
         const HoopId added =
-            testdocs::push<AddHoopCommand>(d, testdocs::circleHoop(100, {0, 0, 0}))->hoopId();
+            testbuild::push<AddHoopCommand>(d, testbuild::smallRing(100, {0, 0, 0}))->hoopId();
         for (const Sector& s : d.sectors())
             QVERIFY(s.id.value != added.value);
         for (const Hook& h : d.hooks())
@@ -264,7 +264,7 @@ private slots:
         file.close();
 
         Document d;
-        testdocs::buildSample(d);
+        testbuild::stackedRings(d);
         const QByteArray before = testdocs::bytes(d);
         const int undoCount = d.undoStack().count();
         QSignalSpy reset(&d, &Document::documentReset);

@@ -8,19 +8,11 @@ stringsculpt_add_test(tst_physics_document physics SOURCES tst_document_physics.
 stringsculpt_add_test(tst_physics_runner physics SOURCES tst_runner.cpp LIBS physics)
 stringsculpt_add_test(tst_physics_examples physics SOURCES tst_physics_examples.cpp LIBS physics)
 stringsculpt_add_test(tst_physics_check_cli physics
-  SOURCES tst_check_cli.cpp ${PROJECT_SOURCE_DIR}/app/cli/CheckCli.cpp LIBS physics)
-if(TARGET tst_physics_check_cli)
-  target_include_directories(tst_physics_check_cli PRIVATE ${PROJECT_SOURCE_DIR}/app/cli)
-endif()
+  SOURCES tst_check_cli.cpp LIBS physics stringsculpt_cli)
 stringsculpt_add_test(tst_physics_pin_hooks physics SOURCES tst_pin_hooks.cpp LIBS physics)
 stringsculpt_add_test(tst_physics_mesh_parts physics SOURCES tst_mesh_parts.cpp LIBS physics)
 stringsculpt_add_test(tst_physics_tensegrity physics SOURCES tst_tensegrity.cpp LIBS physics)
 # The diagnosis (causes, suggestions) and "make it hang" (SuggestHooks), with the check and suggest
-# commands compiled in.
+# commands from the headless CLI library.
 stringsculpt_add_test(tst_physics_diagnosis physics
-  SOURCES tst_diagnosis.cpp ${PROJECT_SOURCE_DIR}/app/cli/CheckCli.cpp ${PROJECT_SOURCE_DIR}/app/cli/SuggestCli.cpp
-          ${PROJECT_SOURCE_DIR}/app/cli/CliArguments.cpp
-  LIBS physics)
-if(TARGET tst_physics_diagnosis)
-  target_include_directories(tst_physics_diagnosis PRIVATE ${PROJECT_SOURCE_DIR}/app/cli)
-endif()
+  SOURCES tst_diagnosis.cpp LIBS physics stringsculpt_cli)

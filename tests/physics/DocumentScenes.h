@@ -3,6 +3,8 @@
 // the physics example files of resources/examples/ (cannot_hang_as_drawn, stable_hanging_pair).
 #pragma once
 
+#include "Builders.h"
+
 #include <model/Document.h>
 #include <model/SculptFile.h>
 
@@ -12,65 +14,13 @@
 namespace docscenes {
 
 using model::Vec3;
-constexpr double kDeg = std::numbers::pi / 180.0;
+using testbuild::kDeg;
 
-inline model::Hoop ring(quint64 id, const QString& name, double diameter, double profile,
-                        const Vec3& position,
-                        const Eigen::Quaterniond& rotation = Eigen::Quaterniond::Identity(),
-                        double density = 1.2) {
-    model::Hoop h;
-    h.id = model::HoopId(id);
-    h.name = name;
-    h.shape.curve.kind = sweep::CurveSpec::Kind::Circle;
-    h.shape.curve.width = h.shape.curve.height = diameter;
-    h.shape.profile.width = h.shape.profile.height = profile;
-    h.shape.profile.segments = 16;
-    h.shape.sweep.chordTolerance = 0.2;
-    h.pose.position = position;
-    h.pose.rotation = rotation;
-    h.densityGPerCm3 = density;
-    return h;
-}
-
-inline model::Hook hook(quint64 id, const QString& name, model::HoopId hoop, const Vec3& position,
-                        const Vec3& local, double length) {
-    model::Hook k;
-    k.id = model::HookId(id);
-    k.name = name;
-    k.hoop = hoop;
-    k.position = position;
-    k.localPoint = local;
-    k.lengthMm = length;
-    return k;
-}
-
-inline model::Sector sector(quint64 id, const QString& name, model::HoopId hoop, int anchors,
-                            double start = 0.0, double end = 0.0,
-                            model::SectorDirection direction = model::SectorDirection::Forward) {
-    model::Sector s;
-    s.id = model::SectorId(id);
-    s.name = name;
-    s.hoop = hoop;
-    s.anchorCount = anchors;
-    s.start = start;
-    s.end = end;
-    s.direction = direction;
-    return s;
-}
-
-inline model::Stringing stringing(quint64 id, const QString& name, model::SectorId from,
-                                  model::SectorId to, const QString& pattern = "basic",
-                                  QMap<QString, int> parameters = {}, double ea = 2000.0,
-                                  double breaking = 100.0) {
-    model::Stringing s;
-    s.id = model::StringingId(id);
-    s.name = name;
-    s.from = from;
-    s.to = to;
-    s.pattern = {pattern, parameters};
-    s.material = {0.5, ea, breaking};
-    return s;
-}
+// The parts, with ids by hand: the shared test builders (tests/support/Builders.h).
+using testbuild::data::hook;
+using testbuild::data::ring;
+using testbuild::data::sector;
+using testbuild::data::stringing;
 
 /// An upright ring (diameter 200, tube 6 mm, 1.2 g/cm³, centre (0,0,500), in the xz plane) whose
 /// top point (local (0,100,0) = world (0,0,600)) hangs from one vertical hook of 300 mm.

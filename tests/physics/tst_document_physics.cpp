@@ -217,9 +217,10 @@ private slots:
 
     void stringsThatCannotBeModelledAreLeftOut() {
         model::DocumentData d = docscenes::twoRings(12);
-        d.sectors.push_back(docscenes::sector(9, "Other half", model::HoopId(1), 6, 0.0, 0.5));
+        d.sectors.push_back(
+            testbuild::data::sector(9, "Other half", model::HoopId(1), 6, 0.0, 0.5));
         d.stringings.push_back(
-            docscenes::stringing(10, "Internal", model::SectorId(3), model::SectorId(9)));
+            testbuild::data::stringing(10, "Internal", model::SectorId(3), model::SectorId(9)));
         d.nextId = 11;
         model::Document doc;
         doc.reset(d);

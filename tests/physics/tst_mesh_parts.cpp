@@ -78,7 +78,7 @@ private slots:
         block.pose.position = model::Vec3(0, 0, 500);
         data.hoops.push_back(block);
         data.hooks.push_back(
-            docscenes::hook(2, "Hook", model::HoopId(1), {0, 0, 820}, {0, 0, 20}, 300));
+            testbuild::data::hook(2, "Hook", model::HoopId(1), {0, 0, 820}, {0, 0, 20}, 300));
         data.nextId = 3;
         model::Document doc;
         doc.reset(data);

@@ -1,5 +1,6 @@
 // Pin hooks hold a point in every direction; rope hooks only pull. A hoop whose only support is a
 // hook below it falls on a rope and stands on a pin, carrying its weight m·g into the pin.
+#include "Builders.h"
 #include "physics/DocumentPhysics.h"
 
 #include <model/commands/HookCommands.h>
@@ -16,26 +17,14 @@ struct Setup {
 };
 
 void build(Setup& s, model::HookKind kind) {
-    model::Hoop hoop;
+    model::Hoop hoop = testbuild::circle(300, {0, 0, 500});
     hoop.name = QStringLiteral("Ring");
-    hoop.shape.curve.kind = sweep::CurveSpec::Kind::Circle;
-    hoop.shape.curve.width = hoop.shape.curve.height = 300;
     hoop.shape.profile.width = hoop.shape.profile.height = 8;
-    hoop.pose.position = Eigen::Vector3d(0, 0, 500);
-    auto* add = new model::AddHoopCommand(s.document, hoop);
-    s.hoop = add->hoopId();
-    s.document.undoStack().push(add);
+    s.hoop = testbuild::addHoop(s.document, hoop);
     // The centre of mass of a ring is its centre: support the ring there, from below.
-    model::Hook hook;
-    hook.name = QStringLiteral("Post");
-    hook.hoop = s.hoop;
-    hook.localPoint = Eigen::Vector3d::Zero();
-    hook.position = Eigen::Vector3d(0, 0, 300); // below the ring
-    hook.lengthMm = 200;
-    hook.kind = kind;
-    auto* addHook = new model::AddHookCommand(s.document, hook);
-    s.hook = addHook->hookId();
-    s.document.undoStack().push(addHook);
+    s.hook = testbuild::addHook(s.document,
+                                testbuild::hook(s.hoop, {0, 0, 300}, model::Vec3::Zero(), 200,
+                                                QStringLiteral("Post"), kind)); // below the ring
 }
 
 } // namespace

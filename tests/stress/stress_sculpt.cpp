@@ -10,6 +10,7 @@
 // vertical strings (pattern "basic"), the strings spread evenly so that the total is exactly M.
 // --one-piece joins the towers' bottom rings by 4 strings each, so that the physics sees one group
 // of bodies instead of independent ones.
+#include "Builders.h"
 #include "interchange/Export.h"
 #include "model/Document.h"
 #include "model/SculptFile.h"
@@ -29,6 +30,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 
 namespace {
 
@@ -55,49 +57,34 @@ model::DocumentData makeSculpture(int hoops, int strings, bool onePiece) {
         const double x = 600.0 * (t % grid), y = 600.0 * (t / grid);
         model::HoopId above;
         for (int i = 0; i < kRingsPerTower; ++i) {
-            model::Hoop h;
+            model::Hoop h = testbuild::circle(400, model::Vec3(x, y, 1500.0 - 80.0 * i));
             h.id = model::HoopId(next++);
             h.name = QStringLiteral("Tower %1 ring %2").arg(t + 1).arg(i + 1);
-            h.shape.curve.kind = sweep::CurveSpec::Kind::Circle;
-            h.shape.curve.width = h.shape.curve.height = 400;
             h.shape.profile.width = h.shape.profile.height = 5;
             h.shape.profile.segments = 8;
-            h.pose.position = model::Vec3(x, y, 1500.0 - 80.0 * i);
             h.colour = QColor::fromHsv((t * 37 + i * 11) % 360, 120, 200);
             h.densityGPerCm3 = 1.2;
             data.hoops.push_back(h);
             if (i == 0) {
                 for (int k = 0; k < 3; ++k) {
-                    const double a = 2.0 * M_PI * k / 3.0;
-                    model::Hook hook;
-                    hook.id = model::HookId(next++);
-                    hook.hoop = h.id;
-                    hook.localPoint = model::Vec3(200.0 * std::cos(a), 200.0 * std::sin(a), 0);
-                    hook.position = h.pose.position + hook.localPoint + model::Vec3(0, 0, 300);
-                    hook.lengthMm = 300;
-                    data.hooks.push_back(hook);
+                    const double a = 2.0 * std::numbers::pi * k / 3.0;
+                    const model::Vec3 local(200.0 * std::cos(a), 200.0 * std::sin(a), 0);
+                    data.hooks.push_back(testbuild::data::hook(
+                        next++, {}, h.id, h.pose.position + local + model::Vec3(0, 0, 300), local,
+                        300));
                 }
             } else {
                 // Spread `strings` over the links: the first (strings % links) get one more.
                 const int link = t * (kRingsPerTower - 1) + (i - 1);
                 const int holes = strings / links + (link < strings % links ? 1 : 0);
-                model::Sector lower, upper;
-                lower.id = model::SectorId(next++);
-                lower.hoop = above;
-                lower.anchorCount = holes;
+                model::Sector lower = testbuild::data::sector(next++, {}, above, holes, 0.0, 1.0);
                 lower.sideDeg = 180; // under the ring above
-                upper.id = model::SectorId(next++);
-                upper.hoop = h.id;
-                upper.anchorCount = holes;
-                upper.sideDeg = 0;
+                const model::Sector upper =
+                    testbuild::data::sector(next++, {}, h.id, holes, 0.0, 1.0);
                 data.sectors.push_back(lower);
                 data.sectors.push_back(upper);
-                model::Stringing s;
-                s.id = model::StringingId(next++);
-                s.from = lower.id;
-                s.to = upper.id;
-                s.pattern.name = QStringLiteral("basic");
-                data.stringings.push_back(s);
+                data.stringings.push_back(
+                    testbuild::data::stringing(next++, {}, lower.id, upper.id, "basic"));
             }
             above = h.id;
         }
@@ -107,20 +94,13 @@ model::DocumentData makeSculpture(int hoops, int strings, bool onePiece) {
         // Join each tower's bottom ring to the next tower's by 4 strings: one piece for the physics
         // (one group of 6·hoops unknowns instead of many small ones).
         for (int t = 0; t + 1 < towers; ++t) {
-            model::Sector a, b;
-            a.id = model::SectorId(next++);
-            a.hoop = ring[size_t(t)];
-            a.anchorCount = 4;
-            b.id = model::SectorId(next++);
-            b.hoop = ring[size_t(t + 1)];
-            b.anchorCount = 4;
+            const model::Sector a =
+                testbuild::data::sector(next++, {}, ring[size_t(t)], 4, 0.0, 1.0);
+            const model::Sector b =
+                testbuild::data::sector(next++, {}, ring[size_t(t + 1)], 4, 0.0, 1.0);
             data.sectors.push_back(a);
             data.sectors.push_back(b);
-            model::Stringing s;
-            s.id = model::StringingId(next++);
-            s.from = a.id;
-            s.to = b.id;
-            data.stringings.push_back(s);
+            data.stringings.push_back(testbuild::data::stringing(next++, {}, a.id, b.id));
         }
     }
     data.nextId = next;
@@ -226,7 +206,7 @@ int main(int argc, char** argv) {
         model::Pose pose = moved.pose;
         pose.position += model::Vec3(25, -10, 5);
         clock.start();
-        document.undoStack().push(new model::MoveHoopCommand(document, moved.id, pose));
+        document.undoStack().push(new model::MoveHoopCommand(document, moved.id, pose, 0));
         print("move_seconds", clock.nsecsElapsed() / 1e9);
         if (document.hoop(moved.id)->pose.position != pose.position)
             steps.fail("move", "the hoop did not move");

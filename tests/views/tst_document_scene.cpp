@@ -94,7 +94,7 @@ void TestDocumentScene::movingAHoopRebuildsOnlyWhatChanged() {
 
     model::Pose pose = d.hoop(a)->pose;
     pose.position.x() += 40;
-    d.undoStack().push(new model::MoveHoopCommand(d, a, pose));
+    d.undoStack().push(new model::MoveHoopCommand(d, a, pose, 0));
     QCOMPARE(scene.hoopMeshBuilds(), quint64(3));   // moved, not re-swept
     QCOMPARE(scene.stringingBuilds(), strings + 1); // only a-b's strings moved
 

@@ -198,7 +198,7 @@ private slots:
         const QImage withPart = view.grabFramebuffer();
         model::Pose away;
         away.position = Eigen::Vector3d(5000, 5000, 100);
-        d.undoStack().push(new model::MoveHoopCommand(d, id, away));
+        d.undoStack().push(new model::MoveHoopCommand(d, id, away, 0));
         QCOMPARE(d.hoop(id)->pose.position, away.position);
         const QImage without = view.grabFramebuffer();
         // Ground points under the part's near half: darker with the part above them than without.

@@ -3,6 +3,9 @@
 
 #include "views/DocumentScene.h"
 
+#include "model/Document.h"
+#include "views/Selection.h"
+
 #include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
@@ -18,6 +21,9 @@
 #include <QMouseEvent>
 #include <QTimer>
 
+#include <algorithm>
+#include <cmath>
+
 namespace views {
 
 struct SceneView::Overlay {
@@ -25,12 +31,19 @@ struct SceneView::Overlay {
     vtkNew<vtkActor> actor;
     vtkNew<vtkPolyData> cursors;
     vtkNew<vtkActor> cursorActor;
+    vtkNew<vtkPolyData> plane;
+    vtkNew<vtkActor> planeActor;
 };
+
+namespace {
+/// The working plane is not drawn when the view direction is within this cosine of horizontal.
+constexpr double kPlaneEdgeOnCosine = 0.17;
+} // namespace
 
 SceneView::SceneView(const model::Document& document, SelectionModel* selection,
                      const QString& title, CameraPreset preset, bool orthographic, QWidget* parent,
                      HoopMeshCache* meshes)
-    : ViewportWidget(parent), title_(title) {
+    : ViewportWidget(parent), document_(document), selection_(selection), title_(title) {
     setObjectName(title + QStringLiteral("View"));
     scene_ = new DocumentScene(document, renderer(), this, meshes);
     scene_->setSelection(selection);
@@ -71,6 +84,25 @@ SceneView::SceneView(const model::Document& document, SelectionModel* selection,
     overlay_->cursorActor->GetProperty()->LightingOff();
     overlay_->cursorActor->PickableOff();
     renderer()->AddActor(overlay_->cursorActor);
+    vtkNew<vtkPolyDataMapper> planeMapper;
+    planeMapper->SetInputData(overlay_->plane);
+    overlay_->planeActor->SetMapper(planeMapper);
+    overlay_->planeActor->GetProperty()->SetColor(0.2, 0.5, 0.85);
+    overlay_->planeActor->GetProperty()->SetLineWidth(1.0f);
+    overlay_->planeActor->GetProperty()->LightingOff();
+    overlay_->planeActor->PickableOff();
+    overlay_->planeActor->SetVisibility(false);
+    renderer()->AddActor(overlay_->planeActor);
+
+    // Orbit about the selection, else about the point under the cursor (else the focal point).
+    setOrbitPivotProvider([this](const QPoint& pos) -> std::optional<Eigen::Vector3d> {
+        if (std::optional<Eigen::Vector3d> centre = selectionCentre())
+            return centre;
+        const PickResult hit = pickAt(pos);
+        if (hit.hit)
+            return hit.world;
+        return std::nullopt;
+    });
 
     restTimer_ = new QTimer(this);
     restTimer_->setSingleShot(true);
@@ -86,6 +118,110 @@ PickResult SceneView::pickAt(const QPoint& widgetPos) const {
     const double x = widgetPos.x() * dpr;
     const double y = (height() - 1 - widgetPos.y()) * dpr;
     return scene_->pick(renderer(), x, y);
+}
+
+PickResult SceneView::pickGizmoAt(const QPoint& widgetPos, double tolerancePx) const {
+    const qreal dpr = devicePixelRatio();
+    const double x = widgetPos.x() * dpr;
+    const double y = (height() - 1 - widgetPos.y()) * dpr;
+    return scene_->pickGizmo(renderer(), x, y, tolerancePx * dpr);
+}
+
+std::optional<Eigen::Vector3d> SceneView::selectionCentre() const {
+    if (!selection_ || selection_->isEmpty())
+        return std::nullopt;
+    Eigen::AlignedBox3d box;
+    for (const SelectionItem& item : selection_->items()) {
+        switch (item.kind) {
+        case SelectionItem::Kind::Hoop: {
+            const model::HoopId id(item.id);
+            if (!document_.hoop(id))
+                break;
+            const sweep::TriangleMesh& mesh = document_.solid(id).mesh();
+            Eigen::AlignedBox3d local;
+            for (size_t i = 0; i + 2 < mesh.positions.size(); i += 3)
+                local.extend(Eigen::Vector3d(mesh.positions[i], mesh.positions[i + 1],
+                                             mesh.positions[i + 2]));
+            if (local.isEmpty())
+                break;
+            const Eigen::Isometry3d pose = document_.hoopTransform(id);
+            for (int c = 0; c < 8; ++c)
+                box.extend(pose * local.corner(Eigen::AlignedBox3d::CornerType(c)));
+            break;
+        }
+        case SelectionItem::Kind::Sector:
+            if (document_.sector(model::SectorId(item.id)))
+                for (const model::Vec3& p : document_.anchorPoints(model::SectorId(item.id)))
+                    box.extend(p);
+            break;
+        case SelectionItem::Kind::Stringing:
+            if (document_.stringing(model::StringingId(item.id)))
+                for (const model::StringSegment& s :
+                     document_.strings(model::StringingId(item.id))) {
+                    box.extend(s.a);
+                    box.extend(s.b);
+                }
+            break;
+        case SelectionItem::Kind::Hook:
+            if (const model::Hook* hook = document_.hook(model::HookId(item.id)))
+                box.extend(hook->position);
+            break;
+        }
+    }
+    if (box.isEmpty())
+        return std::nullopt;
+    return box.center();
+}
+
+void SceneView::showWorkingPlane(double heightMm) {
+    if (!std::isfinite(heightMm))
+        return;
+    workingPlane_ = heightMm;
+    rebuildWorkingPlane();
+}
+
+void SceneView::hideWorkingPlane() {
+    workingPlane_.reset();
+    overlay_->planeActor->SetVisibility(false);
+    update();
+}
+
+bool SceneView::workingPlaneDrawn() const {
+    return workingPlane_ && std::abs(viewDirection().z()) >= kPlaneEdgeOnCosine;
+}
+
+void SceneView::rebuildWorkingPlane() {
+    // A square around the sculpture (at least 600 mm across), gridded every tenth of its side.
+    const Eigen::AlignedBox3d box = document_.bounds();
+    Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+    double half = 300.0;
+    if (!box.isEmpty()) {
+        centre = box.center().head<2>();
+        half = std::max(half, 0.75 * (box.max() - box.min()).head<2>().maxCoeff());
+    }
+    half = 50.0 * std::ceil(half / 50.0);
+    planeHalfSize_ = half;
+    const double z = *workingPlane_;
+    vtkNew<vtkPoints> points;
+    vtkNew<vtkCellArray> lines;
+    constexpr int n = 10;
+    for (int i = 0; i <= n; ++i) {
+        const double t = -half + 2.0 * half * i / n;
+        const vtkIdType a = points->InsertNextPoint(centre.x() + t, centre.y() - half, z);
+        const vtkIdType b = points->InsertNextPoint(centre.x() + t, centre.y() + half, z);
+        const vtkIdType c = points->InsertNextPoint(centre.x() - half, centre.y() + t, z);
+        const vtkIdType d = points->InsertNextPoint(centre.x() + half, centre.y() + t, z);
+        lines->InsertNextCell({a, b});
+        lines->InsertNextCell({c, d});
+    }
+    overlay_->plane->SetPoints(points);
+    overlay_->plane->SetLines(lines);
+    overlay_->plane->Modified();
+    update();
+}
+
+void SceneView::prepareFrame() {
+    overlay_->planeActor->SetVisibility(workingPlaneDrawn());
 }
 
 bool SceneView::pointOnPlane(const QPoint& widgetPos, const Eigen::Vector3d& origin,

@@ -6,7 +6,11 @@
 #include "views/SceneView.h"
 
 #include <QEvent>
+
+#include <vtkRenderer.h>
+
 #include <QGridLayout>
+#include <algorithm>
 
 namespace views {
 
@@ -132,6 +136,65 @@ void ViewLayout::setHoopVisible(model::HoopId hoop, bool visible) {
         hidden_.insert(hoop.value);
     for (SceneView* view : views_)
         view->scene().setHoopVisible(hoop, visible);
+}
+
+bool ViewLayout::frameIfSmall(const Eigen::AlignedBox3d& box, double fraction) {
+    if (box.isEmpty() || !active_ || !box.min().allFinite() || !box.max().allFinite())
+        return false;
+    // In normalised view coordinates (-1..1 across the view), so that a view whose window has not
+    // been sized yet measures the same as one on screen.
+    vtkRenderer* renderer = active_->renderer();
+    Eigen::AlignedBox2d screen;
+    for (int c = 0; c < 8; ++c) {
+        const Eigen::Vector3d p = box.corner(Eigen::AlignedBox3d::CornerType(c));
+        renderer->SetWorldPoint(p.x(), p.y(), p.z(), 1.0);
+        renderer->WorldToView();
+        double view[3];
+        renderer->GetViewPoint(view);
+        screen.extend(Eigen::Vector2d(view[0], view[1]));
+    }
+    const Eigen::Vector2d extent = 0.5 * screen.sizes(); // fractions of the view's width, height
+    if (!extent.allFinite() || extent.x() >= fraction || extent.y() >= fraction)
+        return false;
+    const double bounds[6] = {box.min().x(), box.max().x(), box.min().y(),
+                              box.max().y(), box.min().z(), box.max().z()};
+    active_->zoomToBounds(bounds);
+    return true;
+}
+
+std::vector<CameraState> ViewLayout::cameraStates() const {
+    std::vector<CameraState> states;
+    for (SceneView* view : views_)
+        states.push_back(view->cameraState());
+    return states;
+}
+
+void ViewLayout::setCameraStates(const std::vector<CameraState>& states) {
+    if (states.size() != size_t(views_.size()))
+        return;
+    for (int i = 0; i < views_.size(); ++i)
+        views_[i]->setCameraState(states[size_t(i)]);
+}
+
+void ViewLayout::setOrbitStyle(OrbitStyle style) {
+    orbitStyle_ = style;
+    for (SceneView* view : views_)
+        view->setOrbitStyle(style);
+}
+
+void ViewLayout::showWorkingPlane(double heightMm) {
+    for (SceneView* view : views_)
+        view->showWorkingPlane(heightMm);
+}
+
+void ViewLayout::hideWorkingPlane() {
+    for (SceneView* view : views_)
+        view->hideWorkingPlane();
+}
+
+void ViewLayout::setGizmoHover(model::HoopId hoop, int axis) {
+    for (SceneView* view : views_)
+        view->scene().setGizmoHover(hoop, axis);
 }
 
 bool ViewLayout::isHoopVisible(model::HoopId hoop) const {

@@ -5,6 +5,9 @@
 #include "views/ViewportWidget.h"
 
 #include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <optional>
 
 #include "SceneDecorations.h"
 
@@ -14,10 +17,14 @@
 #include <vtkGenericRenderWindowInteractor.h>
 #include <vtkInteractorStyleTrackballCamera.h>
 #include <vtkNew.h>
+#include <vtkObjectFactory.h>
 #include <vtkOpenGLFramebufferObject.h>
 #include <vtkOpenGLState.h>
+#include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
+
+#include <Eigen/Geometry>
 
 #include <QMouseEvent>
 #include <QOpenGLContext>
@@ -27,11 +34,90 @@
 
 namespace views {
 
+namespace {
+
+Eigen::Vector3d toEigen(const double v[3]) {
+    return Eigen::Vector3d(v[0], v[1], v[2]);
+}
+
+/// VTK's trackball camera, with the turntable orbit for perspective views and a pivot.
+class OrbitInteractorStyle : public vtkInteractorStyleTrackballCamera {
+public:
+    static OrbitInteractorStyle* New();
+    vtkTypeMacro(OrbitInteractorStyle, vtkInteractorStyleTrackballCamera);
+
+    OrbitStyle orbitStyle = OrbitStyle::Turntable;
+    std::optional<Eigen::Vector3d> pivot; // for the current drag; nullopt: the focal point
+    /// Clamp of the turntable's tilt: the view direction stays this many degrees off the pole.
+    static constexpr double kPoleMarginDeg = 2.0;
+
+    void Rotate() override {
+        if (!CurrentRenderer)
+            return;
+        vtkRenderWindowInteractor* rwi = Interactor;
+        const int dx = rwi->GetEventPosition()[0] - rwi->GetLastEventPosition()[0];
+        const int dy = rwi->GetEventPosition()[1] - rwi->GetLastEventPosition()[1];
+        const int* size = CurrentRenderer->GetRenderWindow()->GetSize();
+        // The same speeds as VTK's trackball: degrees per pixel.
+        const double azimuthDeg = dx * (-20.0 / std::max(1, size[0])) * MotionFactor;
+        double elevationDeg = dy * (-20.0 / std::max(1, size[1])) * MotionFactor;
+        vtkCamera* camera = CurrentRenderer->GetActiveCamera();
+        const Eigen::Vector3d position = toEigen(camera->GetPosition());
+        const Eigen::Vector3d focal = toEigen(camera->GetFocalPoint());
+        const Eigen::Vector3d up = toEigen(camera->GetViewUp()).normalized();
+        const Eigen::Vector3d forward = (focal - position).normalized();
+        const Eigen::Vector3d centre = pivot.value_or(focal);
+        const double deg = std::numbers::pi / 180.0;
+        const bool turntable =
+            orbitStyle == OrbitStyle::Turntable && !camera->GetParallelProjection();
+        Eigen::Matrix3d rotation;
+        if (turntable) {
+            const Eigen::Vector3d z = Eigen::Vector3d::UnitZ();
+            // Tilt: the camera's elevation above the horizon stays within the poles' margins.
+            const double elevation = std::asin(std::clamp(-forward.z(), -1.0, 1.0)) / deg;
+            const double limit = 90.0 - kPoleMarginDeg;
+            elevationDeg = std::clamp(elevation + elevationDeg, -limit, limit) -
+                           std::clamp(elevation, -limit, limit);
+            const Eigen::Matrix3d yaw = Eigen::AngleAxisd(azimuthDeg * deg, z).toRotationMatrix();
+            Eigen::Vector3d axis = (-(yaw * forward)).cross(z);
+            if (axis.norm() < 1e-9) // looking straight down or up: the camera's own right axis
+                axis = (-(yaw * forward)).cross(yaw * up);
+            rotation = Eigen::AngleAxisd(elevationDeg * deg, axis.normalized()) * yaw;
+        } else {
+            const Eigen::Matrix3d yaw = Eigen::AngleAxisd(azimuthDeg * deg, up).toRotationMatrix();
+            const Eigen::Vector3d axis = (-forward).cross(up).normalized();
+            rotation = Eigen::AngleAxisd(elevationDeg * deg, yaw * axis) * yaw;
+        }
+        const Eigen::Vector3d newPosition = centre + rotation * (position - centre);
+        const Eigen::Vector3d newFocal = centre + rotation * (focal - centre);
+        camera->SetPosition(newPosition.data());
+        camera->SetFocalPoint(newFocal.data());
+        const Eigen::Vector3d newForward = (newFocal - newPosition).normalized();
+        // Turntable: no roll, world Z stays vertical on screen. Trackball: the up turns along.
+        const Eigen::Vector3d newUp =
+            turntable && newForward.cross(Eigen::Vector3d::UnitZ()).norm() > 1e-6
+                ? Eigen::Vector3d::UnitZ()
+                : Eigen::Vector3d(rotation * up);
+        camera->SetViewUp(newUp.data());
+        camera->OrthogonalizeViewUp();
+        if (AutoAdjustCameraClippingRange)
+            CurrentRenderer->ResetCameraClippingRange();
+        if (rwi->GetLightFollowCamera())
+            CurrentRenderer->UpdateLightsGeometryToFollowCamera();
+        rwi->Render();
+    }
+};
+vtkStandardNewMacro(OrbitInteractorStyle);
+
+} // namespace
+
 struct ViewportWidget::Private {
     vtkNew<vtkGenericOpenGLRenderWindow> renderWindow;
     vtkNew<vtkRenderer> renderer;
     vtkNew<vtkGenericRenderWindowInteractor> interactor;
-    vtkNew<vtkInteractorStyleTrackballCamera> style;
+    vtkNew<OrbitInteractorStyle> style;
+    PivotProvider pivotProvider;
+    std::optional<Eigen::Vector3d> lastPivot;
     vtkNew<vtkCallbackCommand> makeCurrentCallback;
     vtkNew<vtkCallbackCommand> isCurrentCallback;
     vtkNew<vtkCallbackCommand> renderRequestCallback;
@@ -161,6 +247,28 @@ CameraState ViewportWidget::cameraState() const {
     return detail::cameraState(d_->renderer);
 }
 
+void ViewportWidget::setCameraState(const CameraState& state) {
+    detail::applyCameraState(d_->renderer, state);
+    d_->renderer->ResetCameraClippingRange();
+    update();
+}
+
+void ViewportWidget::setOrbitStyle(OrbitStyle style) {
+    d_->style->orbitStyle = style;
+}
+
+OrbitStyle ViewportWidget::orbitStyle() const {
+    return d_->style->orbitStyle;
+}
+
+void ViewportWidget::setOrbitPivotProvider(PivotProvider provider) {
+    d_->pivotProvider = std::move(provider);
+}
+
+std::optional<Eigen::Vector3d> ViewportWidget::orbitPivot() const {
+    return d_->lastPivot;
+}
+
 void ViewportWidget::orbit(double degrees) {
     vtkCamera* camera = d_->renderer->GetActiveCamera();
     camera->Azimuth(degrees);
@@ -250,6 +358,7 @@ void ViewportWidget::paintGL() {
     state->ResetFramebufferBindings();
     state->Push();
     state->vtkglDepthFunc(GL_LEQUAL);
+    prepareFrame();
     d_->renderer->ResetCameraClippingRange();
     rw->Render();
     state->Pop();
@@ -315,6 +424,21 @@ void ViewportWidget::mousePressEvent(QMouseEvent* event) {
     auto events = buttonEvents(event->button());
     if (!events || !d_->initialized)
         return QOpenGLWidget::mousePressEvent(event);
+    if (event->button() == Qt::LeftButton) {
+        // The pivot of this drag: asked for once, at the press, and remembered for the view.
+        std::optional<Eigen::Vector3d> pivot;
+        if (d_->pivotProvider)
+            pivot = d_->pivotProvider(event->position().toPoint());
+        if (!pivot) {
+            double focal[3];
+            d_->renderer->GetActiveCamera()->GetFocalPoint(focal);
+            d_->style->pivot.reset();
+            d_->lastPivot = toEigen(focal);
+        } else {
+            d_->style->pivot = pivot;
+            d_->lastPivot = pivot;
+        }
+    }
     setEventInformation(d_->interactor, event->position(), event->modifiers(), devicePixelRatio(),
                         event->type() == QEvent::MouseButtonDblClick ? 1 : 0);
     d_->interactor->InvokeEvent(events->press, nullptr);

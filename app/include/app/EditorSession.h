@@ -1,9 +1,9 @@
 // EditorSession: one editing session — the document, the selection and the services that work on
-// them: the physics (the live static check after every edit, the simulation) and, from it, the
-// current verdict and its diagnosis. The main window, the panels and the actions observe the
-// session; none of them owns a service (the role ParaView's pqApplicationCore plays). First step
-// of the app-layer redesign: the physics moved here from the Physics panel; the tools, devices and
-// file state still live in the main window (docs/ARCHITECTURE.md, "The editor session").
+// them: the file state (current path, recent files, autosave), the physics (the live static check
+// after every edit, the simulation, the current verdict and its diagnosis), the tracked input
+// (cursor hub, devices, recorder) and, once the window has views, the tools and the cursor-driven
+// tools. The main window, the panels and the actions observe the session and call it; none of them
+// owns a service (the role ParaView's pqApplicationCore plays; docs/ARCHITECTURE.md).
 #pragma once
 
 #include "physics/Diagnosis.h"
@@ -11,28 +11,46 @@
 
 #include <QObject>
 
+#include <functional>
 #include <memory>
 
 class QTimer;
+class QWidget;
 
 namespace model {
 class Document;
 }
 namespace views {
 class SelectionModel;
-}
+class ViewLayout;
+} // namespace views
 
 namespace app {
+
+class CursorToolDriver;
+class DeviceServices;
+class DocumentFiles;
+class ToolManager;
 
 class EditorSession : public QObject {
     Q_OBJECT
 public:
-    explicit EditorSession(QObject* parent = nullptr);
+    /// `window` parents the dialogs the file state asks (unsaved changes, recovery); the session
+    /// is its child.
+    explicit EditorSession(QWidget* window);
     ~EditorSession() override;
 
     model::Document& document() const { return *document_; }
     views::SelectionModel& selection() const { return *selection_; }
     physics::PhysicsRunner& physics() { return runner_; }
+    DocumentFiles& files() const { return *files_; }
+    DeviceServices& devices() const { return *devices_; }
+
+    /// The tools work in the views: made once the window has them. `showMessage` is the status
+    /// bar.
+    void attachViews(views::ViewLayout& layout, std::function<void(const QString&)> showMessage);
+    ToolManager& tools() const { return *tools_; }
+    CursorToolDriver& cursorTools() const { return *cursorTools_; }
 
     // --- The live check -----------------------------------------------------------------------
     /// Re-run the static analysis in the background after every edit (debounced, 150 ms).
@@ -64,6 +82,10 @@ private:
 
     model::Document* document_;
     views::SelectionModel* selection_;
+    DocumentFiles* files_;
+    DeviceServices* devices_;
+    ToolManager* tools_ = nullptr;
+    CursorToolDriver* cursorTools_ = nullptr;
     physics::PhysicsRunner runner_;
     QTimer* debounce_;
     bool live_ = true;

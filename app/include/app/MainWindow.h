@@ -1,15 +1,15 @@
-// MainWindow: the editor's frame — four viewports in the centre, menus, tool bars, the six tools,
-// dock panels and the status bar. It wires the document, the views and the tools together and
-// contains no editing logic of its own.
+// MainWindow: the editor's frame — four viewports in the centre, the menus and tool bars built from
+// the action families (app/actions/), the dock panels and the status bar. The session
+// (EditorSession) owns the document and every service; the window contains no editing logic.
 #pragma once
+
+#include "model/Ids.h"
 
 #include <QMainWindow>
 
 class QAction;
-class QActionGroup;
 class QLabel;
 class QMenu;
-class QTimer;
 class QUndoStack;
 
 namespace input {
@@ -29,9 +29,14 @@ namespace app {
 
 class CursorToolDriver;
 class DocumentFiles;
+class EditActions;
 class EditorSession;
+class FileActions;
+class HelpActions;
 class PhysicsActions;
+class StartPanel;
 class TemplateActions;
+class ViewActions;
 class Docks;
 class ToolManager;
 
@@ -41,11 +46,9 @@ public:
     explicit MainWindow(QWidget* parent = nullptr);
     ~MainWindow() override;
 
-    /// Opens a sculpture file; returns false and sets *error (one line) when it cannot.
+    /// Opens a sculpture file; returns false and sets *error (one sentence) when it cannot.
     bool openFile(const QString& path, QString* error);
-
-    /// Asks the unit and options for a mesh file and imports it as a mesh part (File → Import Mesh…
-    /// after the file dialog).
+    /// Asks the unit and options for a mesh file and imports it as a mesh part.
     void importMeshFile(const QString& path);
 
     /// The active viewport (the last one clicked).
@@ -53,16 +56,21 @@ public:
     views::ViewLayout& viewLayout() const { return *layout_; }
     QUndoStack* undoStack() const;
     EditorSession& session() const { return *session_; }
-    model::Document& document() const { return *document_; }
-    views::SelectionModel& selection() const { return *selection_; }
-    ToolManager& tools() const { return *tools_; }
-    DocumentFiles& files() const { return *files_; }
+    model::Document& document() const;
+    views::SelectionModel& selection() const;
+    ToolManager& tools() const;
+    DocumentFiles& files() const;
+    input::CursorHub& cursors() const;
+    CursorToolDriver& cursorTools() const;
+    FileActions& fileActions() const { return *fileActions_; }
+    EditActions& editActions() const { return *editActions_; }
+    ViewActions& viewActions() const { return *viewActions_; }
+    HelpActions& helpActions() const { return *helpActions_; }
     PhysicsActions& physicsActions() const { return *physicsActions_; }
     TemplateActions& templateActions() const { return *templateActions_; }
     Docks& docks() const { return *docks_; }
-    input::CursorHub& cursors() const { return *cursors_; }
-    CursorToolDriver& cursorTools() const { return *cursorTools_; }
-    QAction* preferencesAction() const { return preferencesAction_; }
+    StartPanel& startPanel() const { return *startPanel_; }
+    QAction* preferencesAction() const;
 
     /// Restores window geometry and dock layout saved by a previous session.
     void restoreWindowState();
@@ -80,48 +88,26 @@ protected:
     void dropEvent(QDropEvent* event) override;
 
 private:
-    void createActions();
     void createMenus();
-    void createToolBar();
+    void createToolBars();
     void createStatusBar();
+    void frameNewPart(model::HoopId hoop);
     void saveWindowState();
-    void showAbout();
-    void showShortcuts();
     void updateTitle();
-    void replayInput();
-    void exportImage();
 
     EditorSession* session_ = nullptr;
-    model::Document* document_ = nullptr;
-    views::SelectionModel* selection_ = nullptr;
     views::ViewLayout* layout_ = nullptr;
-    DocumentFiles* files_ = nullptr;
+    FileActions* fileActions_ = nullptr;
+    EditActions* editActions_ = nullptr;
+    ViewActions* viewActions_ = nullptr;
+    HelpActions* helpActions_ = nullptr;
     PhysicsActions* physicsActions_ = nullptr;
     TemplateActions* templateActions_ = nullptr;
-    ToolManager* tools_ = nullptr;
     Docks* docks_ = nullptr;
-    input::CursorHub* cursors_ = nullptr;
-    CursorToolDriver* cursorTools_ = nullptr;
+    StartPanel* startPanel_ = nullptr;
     QLabel* statusView_ = nullptr;
     QLabel* statusCounts_ = nullptr;
     QMenu* viewMenu_ = nullptr;
-    QTimer* turntable_ = nullptr;
-    QByteArray presentationState_;
-
-    QAction* quitAction_ = nullptr;
-    QAction* undoAction_ = nullptr;
-    QAction* redoAction_ = nullptr;
-    QAction* deleteAction_ = nullptr;
-    QAction* preferencesAction_ = nullptr;
-    QAction* zoomFitAction_ = nullptr;
-    QAction* singleViewAction_ = nullptr;
-    QAction* perspectiveAction_ = nullptr;
-    QAction* antiAliasAction_ = nullptr;
-    QAction* shadowsAction_ = nullptr;
-    QAction* tubesAction_ = nullptr;
-    QAction* presentationAction_ = nullptr;
-    QActionGroup* stereoGroup_ = nullptr;
-    QList<QAction*> presetActions_;
 };
 
 } // namespace app

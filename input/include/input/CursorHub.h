@@ -32,7 +32,7 @@ public:
     void addSource(CursorSource* source);
     /// Stops listening and deletes the source (later, via deleteLater).
     void removeSource(CursorSource* source);
-    QList<CursorSource*> sources() const { return m_sources; }
+    QList<CursorSource*> sources() const { return sources_; }
 
     void setCalibration(const QString& cursorName, const CursorCalibration& calibration);
     CursorCalibration calibration(const QString& cursorName) const;
@@ -75,10 +75,10 @@ private:
     };
     QStringList actionsFor(const QString& cursor, quint32 buttons) const;
 
-    QList<CursorSource*> m_sources;
-    QHash<QString, CursorCalibration> m_calibrations;
-    QList<Mapping> m_mappings;
-    QHash<QString, Entry> m_entries;
+    QList<CursorSource*> sources_;
+    QHash<QString, CursorCalibration> calibrations_;
+    QList<Mapping> mappings_;
+    QHash<QString, Entry> entries_;
 };
 
 } // namespace input

@@ -35,16 +35,16 @@ public:
 
     bool start(const QString& path, QString* error = nullptr);
     void stop();
-    bool isRecording() const { return m_file.isOpen(); }
-    quint64 recordedCount() const { return m_count; }
+    bool isRecording() const { return file_.isOpen(); }
+    quint64 recordedCount() const { return count_; }
 
 private:
     void record(const QString& cursorName);
 
-    CursorHub* m_hub;
-    QFile m_file;
-    QElapsedTimer m_clock;
-    quint64 m_count = 0;
+    CursorHub* hub_;
+    QFile file_;
+    QElapsedTimer clock_;
+    quint64 count_ = 0;
 };
 
 class ReplayCursorSource : public CursorSource {
@@ -58,14 +58,14 @@ public:
     /// Reads a recording; bad lines are skipped and counted (skippedLines()).
     bool load(const QString& path, QString* error = nullptr);
     void setUpdates(std::vector<RecordedUpdate> updates);
-    const std::vector<RecordedUpdate>& updates() const { return m_updates; }
-    int skippedLines() const { return m_skipped; }
+    const std::vector<RecordedUpdate>& updates() const { return updates_; }
+    int skippedLines() const { return skipped_; }
 
     /// speed 1 = recorded pace, 2 = twice as fast; <= 0 = as fast as the event loop allows.
     void start(double speed = 1.0);
     void stop();
-    bool isPlaying() const { return m_timer.isActive(); }
-    size_t position() const { return m_next; }
+    bool isPlaying() const { return timer_.isActive(); }
+    size_t position() const { return next_; }
 
 signals:
     void finished();
@@ -73,12 +73,12 @@ signals:
 private:
     void emitDue();
 
-    std::vector<RecordedUpdate> m_updates;
-    int m_skipped = 0;
-    size_t m_next = 0;
-    double m_speed = 1.0;
-    QTimer m_timer;
-    QElapsedTimer m_clock;
+    std::vector<RecordedUpdate> updates_;
+    int skipped_ = 0;
+    size_t next_ = 0;
+    double speed_ = 1.0;
+    QTimer timer_;
+    QElapsedTimer clock_;
 };
 
 } // namespace input

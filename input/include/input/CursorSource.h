@@ -35,22 +35,22 @@ public:
 
     QString sourceName() const override { return QStringLiteral("manual"); }
     Space space() const override { return Space::Scene; }
-    QString cursorName() const { return m_state.name; }
-    const CursorState& state() const { return m_state; }
+    QString cursorName() const { return state_.name; }
+    const CursorState& state() const { return state_; }
 
     void setPose(const Eigen::Vector3d& sceneMm,
                  const Eigen::Quaterniond& orientation = Eigen::Quaterniond::Identity());
     void setButtons(quint32 buttons);
-    void press(quint32 button) { setButtons(m_state.buttons | button); }
-    void release(quint32 button) { setButtons(m_state.buttons & ~button); }
+    void press(quint32 button) { setButtons(state_.buttons | button); }
+    void release(quint32 button) { setButtons(state_.buttons & ~button); }
     void setValid(bool valid);
     /// Which fields updates carry (default All; Pose to stand in for a tracker in tests).
-    void setFields(quint8 fields) { m_fields = fields; }
+    void setFields(quint8 fields) { fields_ = fields; }
 
 private:
     void publish();
-    CursorState m_state;
-    quint8 m_fields = CursorState::All;
+    CursorState state_;
+    quint8 fields_ = CursorState::All;
 };
 
 } // namespace input

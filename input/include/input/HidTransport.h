@@ -49,11 +49,11 @@ public:
 
     QList<HidDeviceInfo> enumerate(quint16 vendorId, quint16 productId) override;
     bool open(const QString& path) override;
-    void close() override { m_open = false; }
-    bool isOpen() const override { return m_open; }
+    void close() override { open_ = false; }
+    bool isOpen() const override { return open_; }
     int write(const QByteArray& report) override;
     int read(QByteArray& report, int timeoutMs) override;
-    QString lastError() const override { return m_error; }
+    QString lastError() const override { return error_; }
 
     void queue(const QByteArray& report) { inputReports.push_back(report); }
     /// Unplug now: read/write fail and the device disappears from enumerate().
@@ -61,9 +61,9 @@ public:
     QString openedPath;
 
 private:
-    bool m_open = false;
-    bool m_unplugged = false;
-    QString m_error;
+    bool open_ = false;
+    bool unplugged_ = false;
+    QString error_;
 };
 
 } // namespace input

@@ -5,8 +5,8 @@
 // Version gates (see docs/INPUT.md): rigid-body markers < 3.0 (ids/sizes >= 2.0), mean error
 // >= 2.0, params >= 2.6, skeletons >= 2.1, labelled markers >= 2.3 (params >= 2.6, residual
 // >= 3.0), force plates >= 2.9, devices >= 2.11, latency < 3.0, f64 timestamp >= 2.7, exposure
-// timestamps
-// >= 3.0, assets and per-section byte counts >= 4.1, precision timestamp >= 4.1.
+// timestamps >= 3.0, assets and per-section byte counts >= 4.1, precision timestamp >= 4.1,
+// rigid-body description rotation >= 4.2. Versions newer than Version::newestKnown() are refused.
 #pragma once
 
 #include "input/NatNetTypes.h"
@@ -32,6 +32,9 @@ enum class DecodeError {
 };
 const char* toString(DecodeError error);
 
+/// "NatNet 4.3 is not supported: the newest layout known is 4.2" (or "... older than 2.0").
+QString unsupportedVersionText(Version version);
+
 struct Packet {
     quint16 messageId = 0;
     QByteArrayView payload;
@@ -49,6 +52,12 @@ DecodeError decodeFrameInto(QByteArrayView payload, Version version, Frame& fram
 
 std::optional<ServerDescription> decodeServerInfo(QByteArrayView payload,
                                                   DecodeError* error = nullptr);
+/// The NatNet version a SERVERINFO payload announces, supported or not (nullopt when too short):
+/// lets the client say which version it refused.
+std::optional<Version> serverInfoVersion(QByteArrayView payload);
+/// The version a CONNECT payload requests (SDK 4.x: bytes 265..268); nullopt for older clients,
+/// which send just "Ping" (or zeros there).
+std::optional<Version> decodeConnectVersion(QByteArrayView payload);
 /// Rigid-body and marker-set names; unknown dataset types end parsing before 4.1 (their length is
 /// unknown) and are skipped by their byte count from 4.1.
 std::optional<ModelDefinitions> decodeModelDef(QByteArrayView payload, Version version,

@@ -20,7 +20,7 @@ public:
     ~NatNetCursorSource() override;
 
     QString sourceName() const override { return QStringLiteral("OptiTrack"); }
-    NatNetClient& client() { return m_client; }
+    NatNetClient& client() { return client_; }
 
     void mapRigidBodyId(qint32 id, const QString& cursorName);
     void mapRigidBodyName(const QString& rigidBodyName, const QString& cursorName);
@@ -35,15 +35,15 @@ private:
     void onFrame(const natnet::Frame& frame);
     void invalidateAll();
 
-    NatNetClient m_client;
-    QHash<qint32, QString> m_byId;
-    QHash<QString, QString> m_byName;
+    NatNetClient client_;
+    QHash<qint32, QString> byId_;
+    QHash<QString, QString> byName_;
     struct Triangle {
         qint32 ids[3];
         QString cursor;
     };
-    QList<Triangle> m_triangles;
-    QSet<QString> m_live; ///< cursors currently reported valid
+    QList<Triangle> triangles_;
+    QSet<QString> live_; ///< cursors currently reported valid
 };
 
 } // namespace input

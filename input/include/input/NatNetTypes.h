@@ -37,7 +37,15 @@ struct Version {
     constexpr bool atLeast(int ma, int mi) const {
         return major > ma || (major == ma && minor >= mi);
     }
-    constexpr bool supported() const { return major >= 2 && major <= 4; }
+    /// The newest protocol whose layout the decoder knows (4.2: rigid-body descriptions carry a
+    /// rotation). Anything newer is refused rather than misread.
+    static constexpr Version newestKnown() { return Version{4, 2, 0, 0}; }
+    /// 2.0 up to newestKnown() (its build and revision numbers do not change the layout).
+    constexpr bool supported() const { return atLeast(2, 0) && !newerThanKnown(); }
+    constexpr bool newerThanKnown() const {
+        constexpr Version n = newestKnown();
+        return major > n.major || (major == n.major && minor > n.minor);
+    }
     QString toString() const { return QStringLiteral("%1.%2").arg(major).arg(minor); }
     /// "3.1" or "4.1.0.0"; returns an unsupported (0.0) version on bad text.
     static Version fromString(const QString& text);
@@ -93,6 +101,10 @@ struct Frame {
     quint64 midExposureTimestamp = 0, dataReceivedTimestamp = 0, transmitTimestamp = 0; ///< >= 3.0
     quint32 precisionTimestampSecs = 0, precisionTimestampFraction = 0;                 ///< >= 4.1
     qint16 params = 0; ///< 0x01 recording, 0x02 models changed
+    /// Tracked bodies left out of rigidBodies (and skeletons) because their orientation was a zero
+    /// quaternion (pre-2.6 servers have no tracking flag and send zeros for a lost body): the
+    /// other bodies of the frame are kept.
+    int rigidBodiesDropped = 0;
 
     void clear(); ///< empties the lists but keeps their capacity (for decodeFrameInto)
 };
@@ -102,6 +114,8 @@ struct RigidBodyDescription {
     qint32 id = 0;
     qint32 parentId = -1;
     Eigen::Vector3f offset = Eigen::Vector3f::Zero();
+    /// Rotation offset, on the wire from NatNet 4.2 on (identity before).
+    Eigen::Quaternionf rotation = Eigen::Quaternionf::Identity();
 };
 
 struct ModelDefinitions {

@@ -30,13 +30,13 @@ public:
     ~WiiMoteDevice() override;
 
     QString sourceName() const override { return QStringLiteral("WiiMote"); }
-    QString cursorName() const { return m_cursorName; }
-    State state() const { return m_state; }
-    HidTransport& transport() { return *m_transport; }
+    QString cursorName() const { return cursorName_; }
+    State state() const { return state_; }
+    HidTransport& transport() { return *transport_; }
 
     /// LEDs showing which hand; default Led1 for a name containing "left", Led2 otherwise.
     void setLeds(quint8 ledMask);
-    quint8 leds() const { return m_leds; }
+    quint8 leds() const { return leds_; }
 
     bool connectTo(const QString& path);
     bool connectFirst(); ///< enumerates both product ids
@@ -46,13 +46,13 @@ public:
     void setPollInterval(int ms);
 
     void rumble(int milliseconds);
-    bool isRumbling() const { return m_rumbling; }
+    bool isRumbling() const { return rumbling_; }
 
-    quint32 buttons() const { return m_buttons; }
-    Eigen::Vector3d acceleration() const { return m_accelG; } ///< in g
-    const wiimote::AccelCalibration& calibration() const { return m_calibration; }
-    bool hasCalibration() const { return m_calibrated; }
-    int batteryLevel() const { return m_battery; }
+    quint32 buttons() const { return buttons_; }
+    Eigen::Vector3d acceleration() const { return accelG_; } ///< in g
+    const wiimote::AccelCalibration& calibration() const { return calibration_; }
+    bool hasCalibration() const { return calibrated_; }
+    int batteryLevel() const { return battery_; }
 
     /// Reads and handles pending input reports (at most 64).
     void poll();
@@ -71,17 +71,17 @@ private:
     void lost();
     void publishButtons(bool valid);
 
-    std::unique_ptr<HidTransport> m_transport;
-    QString m_cursorName;
-    State m_state = State::Disconnected;
-    quint8 m_leds;
-    bool m_rumbling = false;
-    QTimer m_pollTimer, m_hotPlugTimer, m_rumbleTimer;
-    quint32 m_buttons = 0;
-    Eigen::Vector3d m_accelG = Eigen::Vector3d::Zero();
-    wiimote::AccelCalibration m_calibration;
-    bool m_calibrated = false;
-    int m_battery = 0;
+    std::unique_ptr<HidTransport> transport_;
+    QString cursorName_;
+    State state_ = State::Disconnected;
+    quint8 leds_;
+    bool rumbling_ = false;
+    QTimer pollTimer_, hotPlugTimer_, rumbleTimer_;
+    quint32 buttons_ = 0;
+    Eigen::Vector3d accelG_ = Eigen::Vector3d::Zero();
+    wiimote::AccelCalibration calibration_;
+    bool calibrated_ = false;
+    int battery_ = 0;
 };
 
 } // namespace input

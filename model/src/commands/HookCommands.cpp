@@ -26,8 +26,9 @@ void AddHookCommand::undo() {
     document_.eraseHook(hook_.id);
 }
 
-EditHookCommand::EditHookCommand(Document& document, const Hook& hook)
+EditHookCommand::EditHookCommand(Document& document, const Hook& hook, quint64 gesture)
     : ValueCommand(document, QObject::tr("Edit hook")) {
+    joinGesture(gesture, hook.id.value);
     const Hook* current = document.hook(hook.id);
     if (!current) {
         refuse(QStringLiteral("no hook with id %1").arg(hook.id.value));

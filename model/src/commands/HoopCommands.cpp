@@ -3,7 +3,14 @@
 
 #include "model/Validation.h"
 
+#include <atomic>
+
 namespace model {
+
+quint64 newGesture() {
+    static std::atomic<quint64> counter{1};
+    return counter++;
+}
 
 namespace {
 QString missingHoop(HoopId id) {
@@ -30,23 +37,25 @@ void AddHoopCommand::undo() {
 }
 
 MoveHoopCommand::MoveHoopCommand(Document& document, HoopId hoop, const Pose& newPose,
-                                 quint64 dragId)
-    : ValueCommand(document, QObject::tr("Move hoop")), hoop_(hoop), dragId_(dragId) {
+                                 quint64 gesture)
+    : ValueCommand(document, QObject::tr("Move hoop")), hoop_(hoop) {
     const Hoop* h = document.hoop(hoop);
     if (!h) {
         refuse(missingHoop(hoop));
         return;
     }
+    const bool turned = !h->pose.rotation.isApprox(newPose.rotation, 1e-12);
+    const QString name = h->name.isEmpty() ? QObject::tr("hoop") : h->name;
+    setText(turned ? QObject::tr("Rotate '%1'").arg(name) : QObject::tr("Move '%1'").arg(name));
+    joinGesture(gesture, hoop.value);
     QStringList problems;
     checkPose(newPose, "hoop", problems); // the shape was checked when it entered the document
     init(h->pose, newPose, problems);
 }
 
 bool MoveHoopCommand::mergeWith(const QUndoCommand* other) {
-    const auto* move = static_cast<const MoveHoopCommand*>(other);
-    if (move->hoop_ != hoop_ || move->dragId_ != dragId_)
+    if (!ValueCommand::mergeWith(other))
         return false;
-    after_ = move->after_;
     if (after_ == before_)
         setObsolete(true); // dragged back to where it started: no undo step
     return true;

@@ -27,8 +27,9 @@ void AddSectorCommand::undo() {
     document_.eraseSector(sector_.id);
 }
 
-EditSectorCommand::EditSectorCommand(Document& document, const Sector& sector)
+EditSectorCommand::EditSectorCommand(Document& document, const Sector& sector, quint64 gesture)
     : ValueCommand(document, QObject::tr("Edit sector")) {
+    joinGesture(gesture, sector.id.value);
     const Sector* current = document.sector(sector.id);
     if (!current) {
         refuse(QStringLiteral("no sector with id %1").arg(sector.id.value));

@@ -2,6 +2,9 @@
 // lines coloured per stringing, sector holes, hooks with their strings, and the sculpture's shadow
 // on the ground. It observes the document's change signals and rebuilds only what changed: a moved
 // hoop only gets a new transform, its strings new end points; a reshaped hoop a new mesh.
+// The drawing itself is done by one private representation per kind (views/src/Representation.h:
+// hoops, strings, shadows, holes, hooks, rotation rings, selection outline); this class only hands
+// them the document's signals, the view settings and the picks.
 #pragma once
 
 #include "model/Ids.h"
@@ -72,6 +75,22 @@ public:
     bool rotationGizmosVisible() const;
     /// Radius (mm) of a hoop's rotation rings.
     double gizmoRadius(model::HoopId hoop) const;
+    /// Highlights one ring (wider, lighter) before the user drags it; an invalid hoop or an axis
+    /// outside 0..2 highlights none.
+    void setGizmoHover(model::HoopId hoop, int axis);
+    model::HoopId gizmoHoverHoop() const;
+    int gizmoHoverAxis() const; // -1: none
+    /// The rotation ring nearest to display point (x, y) of `renderer`, in screen space: the
+    /// distance in pixels to each ring's projected polyline, without the rings' back parts, and
+    /// a ring seen nearly edge-on only when no other ring is that near. No hit beyond
+    /// `tolerancePx` or while the rings are hidden. pick() uses it first while they are shown.
+    PickResult pickGizmo(vtkRenderer* renderer, double x, double y, double tolerancePx) const;
+
+    /// Selected hoops keep their colour and get an outline: an unlit band in outlineColour()
+    /// edged in outlineEdgeColour() around their silhouette.
+    bool isOutlined(model::HoopId hoop) const;
+    static QColor outlineColour();
+    static QColor outlineEdgeColour();
 
     /// What is under display point (x, y) (VTK display coordinates: pixels, origin bottom-left)
     /// in `renderer`, which must be one this scene was added to.

@@ -6,6 +6,7 @@
 #include "views/PickResult.h"
 #include "views/ViewportWidget.h"
 
+#include <optional>
 #include <vector>
 
 class QTimer;
@@ -31,8 +32,26 @@ public:
 
     QString title() const { return title_; }
     DocumentScene& scene() const { return *scene_; }
-    /// What is under a widget position (logical pixels, origin top-left).
+    /// What is under a widget position (logical pixels, origin top-left). While the rotation
+    /// rings are shown, the nearest ring within a few pixels comes first (DocumentScene::pick).
     PickResult pickAt(const QPoint& widgetPos) const;
+    /// The rotation ring nearest to a widget position within `tolerancePx` logical pixels, picked
+    /// in screen space (DocumentScene::pickGizmo); no hit while the rings are hidden.
+    PickResult pickGizmoAt(const QPoint& widgetPos, double tolerancePx = 8.0) const;
+    /// The centre of what is selected (world mm), nullopt when nothing is. A drag that orbits
+    /// turns about it; without a selection about the point under the cursor at the press.
+    std::optional<Eigen::Vector3d> selectionCentre() const;
+
+    /// The working plane of the Paint and Tongs tools: a gridded square around the sculpture at
+    /// height `heightMm` (world z), drawn unless the view sees it edge-on.
+    void showWorkingPlane(double heightMm);
+    void hideWorkingPlane();
+    bool workingPlaneShown() const { return workingPlane_.has_value(); }
+    double workingPlaneHeight() const { return workingPlane_.value_or(0.0); }
+    /// Shown and not edge-on in this view's camera (what the last frame drew).
+    bool workingPlaneDrawn() const;
+    /// Half the side (mm) and centre of the working plane's square.
+    double workingPlaneHalfSize() const { return planeHalfSize_; }
     /// The world point under a widget position on the plane through `origin` with `normal`.
     bool pointOnPlane(const QPoint& widgetPos, const Eigen::Vector3d& origin,
                       const Eigen::Vector3d& normal, Eigen::Vector3d* world) const;
@@ -64,11 +83,18 @@ signals:
     void interactingChanged(bool interacting);
 
 protected:
+    void prepareFrame() override;
     void mousePressEvent(QMouseEvent* event) override;
     void mouseReleaseEvent(QMouseEvent* event) override;
     void wheelEvent(QWheelEvent* event) override;
 
 private:
+    void rebuildWorkingPlane();
+
+    const model::Document& document_;
+    SelectionModel* selection_ = nullptr;
+    std::optional<double> workingPlane_;
+    double planeHalfSize_ = 0.0;
     QString title_;
     DocumentScene* scene_ = nullptr;
     QTimer* restTimer_ = nullptr;

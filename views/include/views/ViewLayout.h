@@ -5,6 +5,7 @@
 
 #include "model/Ids.h"
 #include "views/CameraPreset.h"
+#include "views/ViewportWidget.h"
 
 #include <Eigen/Geometry>
 #include <QSet>
@@ -55,6 +56,24 @@ public:
     void clearStringTensions();
     void setPoseOverrides(const std::vector<std::pair<model::HoopId, Eigen::Isometry3d>>& deltas);
 
+    /// Frames `box` (world mm) in the active view when its projected size there is smaller than
+    /// `fraction` of the view (width and height both); returns whether it framed. E.g. after
+    /// selecting a part in the outliner that is a speck in the view.
+    bool frameIfSmall(const Eigen::AlignedBox3d& box, double fraction = 0.1);
+    /// The four views' cameras (in views() order), e.g. saved on entering presentation mode and
+    /// given back to setCameraStates() on leaving it; a list of another length is ignored.
+    std::vector<CameraState> cameraStates() const;
+    void setCameraStates(const std::vector<CameraState>& states);
+    /// Turntable (default) or trackball orbit in every perspective view (see OrbitStyle).
+    void setOrbitStyle(OrbitStyle style);
+    OrbitStyle orbitStyle() const { return orbitStyle_; }
+    /// The Paint and Tongs tools' working plane at height `heightMm`, in every view that does
+    /// not see it edge-on (SceneView::showWorkingPlane).
+    void showWorkingPlane(double heightMm);
+    void hideWorkingPlane();
+    /// Highlights one rotation ring in every view (DocumentScene::setGizmoHover).
+    void setGizmoHover(model::HoopId hoop, int axis);
+
     /// Hides or shows a hoop (with its holes) in every view; not saved, not undone.
     void setHoopVisible(model::HoopId hoop, bool visible);
     bool isHoopVisible(model::HoopId hoop) const;
@@ -75,6 +94,7 @@ private:
     QSet<quint64> hidden_;
     QGridLayout* grid_ = nullptr;
     HoopMeshCache* meshes_ = nullptr;
+    OrbitStyle orbitStyle_ = OrbitStyle::Turntable;
 };
 
 } // namespace views

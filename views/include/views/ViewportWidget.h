@@ -5,9 +5,11 @@
 
 #include "views/CameraPreset.h"
 
+#include <Eigen/Core>
 #include <QOpenGLWidget>
 #include <functional>
 #include <memory>
+#include <optional>
 
 class vtkRenderer;
 class vtkGenericOpenGLRenderWindow;
@@ -16,6 +18,12 @@ namespace views {
 
 /// Stereo viewing for projection walls and 3D displays, as the original virtual environment had.
 enum class StereoMode { Off, Anaglyph, SideBySide, QuadBuffer };
+
+/// How a left-button drag orbits a perspective view. Turntable (the default): a sideways drag
+/// turns about the world Z axis, a vertical drag tilts about the camera's right axis, world Z
+/// stays vertical on screen and the view never flips over the pole. Trackball: VTK's free
+/// rotation (it rolls). Orthographic views always orbit as a trackball.
+enum class OrbitStyle { Turntable, Trackball };
 
 class ViewportWidget : public QOpenGLWidget {
     Q_OBJECT
@@ -49,8 +57,22 @@ public:
     /// The current camera (to export this view at another resolution).
     CameraState cameraState() const;
 
+    /// Sets the camera (position, focal point, up, projection), e.g. to restore one saved with
+    /// cameraState() when leaving presentation mode.
+    void setCameraState(const CameraState& state);
+
     /// Turns the camera about the scene's vertical axis (degrees), e.g. for a turntable.
     void orbit(double degrees);
+
+    void setOrbitStyle(OrbitStyle style);
+    OrbitStyle orbitStyle() const;
+    /// Where a drag pressed at a widget position (logical pixels) orbits about; nullopt: the
+    /// camera's focal point. SceneView sets one (the selection's centre, or the point under the
+    /// cursor).
+    using PivotProvider = std::function<std::optional<Eigen::Vector3d>(const QPoint& widgetPos)>;
+    void setOrbitPivotProvider(PivotProvider provider);
+    /// The pivot of the last orbit drag in this view (world mm); nullopt before the first.
+    std::optional<Eigen::Vector3d> orbitPivot() const;
 
     /// Returns false with a reason when the display cannot show the mode (quad-buffer stereo needs
     /// a stereo-capable OpenGL visual).
@@ -68,6 +90,8 @@ signals:
     void frameRendered();
 
 protected:
+    /// Called in paintGL before VTK renders (e.g. to show what depends on the camera).
+    virtual void prepareFrame() {}
     void initializeGL() override;
     void paintGL() override;
     void resizeGL(int w, int h) override;

@@ -23,9 +23,11 @@ private:
 /// Replaces every field of the hook with id hook.id (position, hoop, local point, length).
 class EditHookCommand : public ValueCommand<Hook> {
 public:
-    EditHookCommand(Document& document, const Hook& hook);
+    /// `gesture`: the drag this edit belongs to (its steps merge), 0 for an edit of its own.
+    EditHookCommand(Document& document, const Hook& hook, quint64 gesture = 0);
 
 private:
+    int mergeKind() const override { return EditHookMergeId; }
     void apply(const Hook& hook) override { document_.replaceHook(hook); }
 };
 

@@ -8,9 +8,6 @@
 
 namespace model {
 
-/// QUndoCommand::id() values of the commands that merge.
-enum CommandMergeId { MoveHoopMergeId = 0x5301, TransformSculptureMergeId = 0x5302 };
-
 class AddHoopCommand : public QUndoCommand {
 public:
     /// hoop.id is ignored: the command gives the hoop a new id (hoopId()), the same on every redo.
@@ -26,27 +23,27 @@ private:
     QStringList problems_;
 };
 
-/// Sets a hoop's pose. Consecutive moves of the same hoop with the same dragId merge into one
-/// undo step; give each drag gesture its own dragId (e.g. a counter) to keep gestures apart.
+/// Sets a hoop's pose. `gesture` is required: the moves of one drag (newGesture() at its start)
+/// merge into one undo step; 0 makes the move an undo step of its own (a field edit). The text
+/// says what happened ("Move 'Ring 2'", "Rotate 'Ring 2'"); callers may say more with setText().
 class MoveHoopCommand : public ValueCommand<Pose> {
 public:
-    MoveHoopCommand(Document& document, HoopId hoop, const Pose& newPose, quint64 dragId = 0);
-    int id() const override { return MoveHoopMergeId; }
+    MoveHoopCommand(Document& document, HoopId hoop, const Pose& newPose, quint64 gesture);
     bool mergeWith(const QUndoCommand* other) override;
 
 private:
+    int mergeKind() const override { return MoveHoopMergeId; }
     void apply(const Pose& pose) override { document_.setHoopPose(hoop_, pose); }
     HoopId hoop_;
-    quint64 dragId_;
 };
 
 /// Moves every hoop and hook by `delta` (world), e.g. to place or rotate the whole sculpture.
-/// Consecutive transforms with the same dragId merge into one undo step.
+/// Consecutive transforms with the same gesture id (model::newGesture()) merge into one undo step;
+/// 0: a step of its own.
 class TransformSculptureCommand : public QUndoCommand {
 public:
-    TransformSculptureCommand(Document& document, const Eigen::Isometry3d& delta,
-                              quint64 dragId = 0);
-    int id() const override { return TransformSculptureMergeId; }
+    TransformSculptureCommand(Document& document, const Eigen::Isometry3d& delta, quint64 gesture);
+    int id() const override { return dragId_ ? int(TransformSculptureMergeId) : -1; }
     bool mergeWith(const QUndoCommand* other) override;
     void redo() override;
     void undo() override;

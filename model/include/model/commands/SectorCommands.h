@@ -25,9 +25,11 @@ private:
 /// even its hoop).
 class EditSectorCommand : public ValueCommand<Sector> {
 public:
-    EditSectorCommand(Document& document, const Sector& sector);
+    /// `gesture`: the drag this edit belongs to (its steps merge), 0 for an edit of its own.
+    EditSectorCommand(Document& document, const Sector& sector, quint64 gesture = 0);
 
 private:
+    int mergeKind() const override { return EditSectorMergeId; }
     void apply(const Sector& sector) override { document_.replaceSector(sector); }
 };
 

@@ -1,0 +1,340 @@
+// Private to views/: the parts a DocumentScene is made of (as FreeCAD's view providers). Each
+// Representation draws one kind of thing — hoops, strings, sector holes, hooks, shadows, the
+// Rotation tool's rings, the selection outline — and updates its own VTK actors when the
+// DocumentScene hands it a document change. They share one SceneContext: the document, the
+// renderers, the selection, the hidden hoops, the simulated poses and the level of detail.
+#pragma once
+
+#include "model/Ids.h"
+#include "model/Types.h"
+#include "views/PickResult.h"
+
+#include <Eigen/Geometry>
+#include <QColor>
+#include <QPointer>
+#include <QSet>
+
+#include <vtkSmartPointer.h>
+#include <vtkType.h>
+
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+class vtkActor;
+class vtkMatrix4x4;
+class vtkPolyData;
+class vtkProp;
+class vtkProperty;
+class vtkRenderer;
+class vtkTubeFilter;
+
+namespace model {
+class Document;
+}
+
+namespace views {
+class HoopMeshCache;
+class SelectionModel;
+} // namespace views
+
+namespace views::detail {
+
+/// The colour of selected strings, holes and hooks, and of the band of the hoops' outline.
+inline const QColor kHighlight(255, 170, 0);
+constexpr double kShadowLift = 0.3; // mm above the ground, against z-fighting with the grid
+
+using Segments = std::vector<std::pair<model::Vec3, model::Vec3>>;
+
+void setMatrix(vtkMatrix4x4* target, const Eigen::Matrix4d& m);
+/// Straight-down projection onto the ground plane: a cheap shadow that shows where the ground is.
+Eigen::Matrix4d groundProjection(double groundZ);
+void setColour(vtkProperty* property, const QColor& colour);
+vtkSmartPointer<vtkActor> makeActor(vtkPolyData* data);
+/// Opaque, in a grey a little darker than the ground: translucent actors would switch VTK to
+/// order-independent translucency, several extra full-window passes per frame.
+vtkSmartPointer<vtkActor> makeShadowActor(vtkPolyData* data, double darkness);
+/// Replaces `target`'s points and lines by the segments (in place: mappers keep their input).
+void fillLines(vtkPolyData* target, const Segments& segments);
+
+/// What every representation of one DocumentScene shares.
+struct SceneContext {
+    explicit SceneContext(const model::Document& doc) : document(doc) {}
+
+    const model::Document& document;
+    HoopMeshCache* meshes = nullptr;
+    std::vector<vtkRenderer*> renderers;
+    QPointer<const SelectionModel> selection;
+    QSet<quint64> hiddenHoops;
+    // Simulated motion shown without touching the document: design -> current, world mm.
+    std::unordered_map<model::HoopId, Eigen::Isometry3d> deltas;
+    bool shadows = true;
+    bool interactive = false; // coarse meshes and plain lines while the user drags or orbits
+
+    Eigen::Isometry3d delta(model::HoopId id) const;
+    /// The hoop's local -> world matrix as shown (pose override included).
+    Eigen::Matrix4d hoopMatrix(model::HoopId id) const;
+    model::HoopId hoopOfSector(model::SectorId id) const;
+    double groundZ() const;
+    bool selected(const SelectionItem& item) const;
+    bool hoopHidden(model::HoopId id) const { return hiddenHoops.contains(id.value); }
+    void addProp(vtkProp* prop) const;
+    void removeProp(vtkProp* prop) const;
+};
+
+enum class HoopChange { Added, Geometry, Pose, Appearance, Removed };
+
+/// One kind of thing drawn for the document. DocumentScene calls these in a fixed order (hoops,
+/// strings, shadows, holes, hooks, rings, selection), so a later one may read an earlier one.
+class Representation {
+public:
+    explicit Representation(SceneContext& context) : ctx_(context) {}
+    virtual ~Representation() = default;
+    Representation(const Representation&) = delete;
+    Representation& operator=(const Representation&) = delete;
+
+    /// Every prop this representation has in its renderers now.
+    virtual std::vector<vtkProp*> props() const = 0;
+    /// A renderer was added to the scene: show the props there too.
+    virtual void attach(vtkRenderer* renderer);
+    /// Everything may have changed (a new document, the scene's settings): rebuild.
+    virtual void documentChanged() = 0;
+    virtual void hoopChanged(model::HoopId, HoopChange) {}
+    virtual void sectorChanged(model::SectorId) {}
+    virtual void stringingChanged(model::StringingId) {}
+    virtual void hookChanged(model::HookId) {}
+    virtual void selectionChanged() {}
+    /// SceneContext::deltas changed.
+    virtual void posesChanged() {}
+    /// SceneContext::hiddenHoops changed for this hoop.
+    virtual void hoopVisibilityChanged(model::HoopId) {}
+    /// SceneContext::interactive or SceneContext::shadows changed.
+    virtual void setLevelOfDetail(bool /*interactive*/) {}
+    /// When `prop` (found by the scene's picker, `cell` its cell) is one of this
+    /// representation's, fills `result` and returns true.
+    virtual bool pick(vtkProp* /*prop*/, vtkIdType /*cell*/, PickResult& /*result*/) const {
+        return false;
+    }
+
+protected:
+    SceneContext& ctx_;
+};
+
+/// Hoops as shaded swept solids: the full mesh at rest, the coarse one while interacting.
+class HoopRepresentation : public Representation {
+public:
+    using Representation::Representation;
+    ~HoopRepresentation() override;
+    std::vector<vtkProp*> props() const override;
+    void documentChanged() override;
+    void hoopChanged(model::HoopId id, HoopChange change) override;
+    void posesChanged() override;
+    void hoopVisibilityChanged(model::HoopId id) override;
+    void setLevelOfDetail(bool interactive) override;
+    bool pick(vtkProp* prop, vtkIdType cell, PickResult& result) const override;
+
+    /// Picking works on the full meshes: shows them (not the coarse ones) until called with false.
+    void forceFullDetail(bool full);
+    quint64 meshBuilds() const { return meshBuilds_; }
+
+private:
+    struct Actors {
+        vtkSmartPointer<vtkActor> solid;
+        vtkSmartPointer<vtkActor> solidLod;
+    };
+    void build(model::HoopId id);
+    void remove(model::HoopId id);
+    void updateTransform(model::HoopId id, Actors& actors);
+    void updateAppearance(model::HoopId id, Actors& actors);
+    void applyDetail(model::HoopId id, Actors& actors);
+
+    std::unordered_map<model::HoopId, Actors> hoops_;
+    bool forceFull_ = false;
+    quint64 meshBuilds_ = 0;
+};
+
+/// Strings as lines coloured per stringing (or by tension), and as tubes at rest when enabled.
+class StringingRepresentation : public Representation {
+public:
+    using Representation::Representation;
+    ~StringingRepresentation() override;
+    std::vector<vtkProp*> props() const override;
+    void documentChanged() override;
+    void stringingChanged(model::StringingId id) override;
+    void selectionChanged() override;
+    void posesChanged() override;
+    bool pick(vtkProp* prop, vtkIdType cell, PickResult& result) const override;
+
+    void setTubes(bool tubes);
+    bool tubes() const { return tubes_; }
+    void setTensions(model::StringingId id, const std::vector<double>& tensionsN);
+    void clearTensions();
+    /// The strings' lines (world mm), shared with their shadows; nullptr when not shown.
+    vtkPolyData* lines(model::StringingId id) const;
+    quint64 builds() const { return builds_; }
+
+private:
+    struct Actors {
+        vtkSmartPointer<vtkPolyData> lines;
+        vtkSmartPointer<vtkActor> actor;
+        vtkSmartPointer<vtkActor> tubes;
+        vtkSmartPointer<vtkTubeFilter> tubeFilter;
+    };
+    void update(model::StringingId id);
+    void remove(model::StringingId id);
+    void updateAppearance(model::StringingId id, Actors& actors);
+    void updateTubes(model::StringingId id, Actors& actors);
+    void applyTensions(model::StringingId id, Actors& actors);
+
+    std::unordered_map<model::StringingId, Actors> stringings_;
+    std::unordered_map<model::StringingId, std::vector<double>> tensions_;
+    bool tubes_ = false;
+    quint64 builds_ = 0;
+};
+
+/// The sculpture's shadow straight down on the ground: hoops (coarse while interacting) and
+/// strings (only at rest: as many lines again).
+class ShadowRepresentation : public Representation {
+public:
+    ShadowRepresentation(SceneContext& context, const StringingRepresentation& strings)
+        : Representation(context), strings_(strings) {}
+    ~ShadowRepresentation() override;
+    std::vector<vtkProp*> props() const override;
+    void documentChanged() override;
+    void hoopChanged(model::HoopId id, HoopChange change) override;
+    void stringingChanged(model::StringingId id) override;
+    void posesChanged() override;
+    void hoopVisibilityChanged(model::HoopId id) override;
+    void setLevelOfDetail(bool interactive) override;
+
+private:
+    struct HoopShadow {
+        vtkSmartPointer<vtkActor> full;
+        vtkSmartPointer<vtkActor> coarse;
+    };
+    void buildHoop(model::HoopId id);
+    void removeHoop(model::HoopId id);
+    void updateTransform(model::HoopId id, HoopShadow& shadow);
+    void applyDetail(model::HoopId id, HoopShadow& shadow);
+
+    const StringingRepresentation& strings_;
+    std::unordered_map<model::HoopId, HoopShadow> hoops_;
+    std::unordered_map<model::StringingId, vtkSmartPointer<vtkActor>> stringings_;
+};
+
+/// Sector holes as points.
+class SectorRepresentation : public Representation {
+public:
+    using Representation::Representation;
+    ~SectorRepresentation() override;
+    std::vector<vtkProp*> props() const override;
+    void documentChanged() override;
+    void sectorChanged(model::SectorId id) override;
+    void selectionChanged() override;
+    void posesChanged() override;
+    void hoopVisibilityChanged(model::HoopId id) override;
+    bool pick(vtkProp* prop, vtkIdType cell, PickResult& result) const override;
+
+private:
+    struct Actors {
+        vtkSmartPointer<vtkPolyData> points;
+        vtkSmartPointer<vtkActor> actor;
+    };
+    void update(model::SectorId id);
+    void remove(model::SectorId id);
+    void updateAppearance(model::SectorId id, Actors& actors);
+    std::unordered_map<model::SectorId, Actors> sectors_;
+};
+
+/// Hooks: a rope's string to its fixed point with a cross there; a pin's larger cross.
+class HookRepresentation : public Representation {
+public:
+    using Representation::Representation;
+    ~HookRepresentation() override;
+    std::vector<vtkProp*> props() const override;
+    void documentChanged() override;
+    void hoopChanged(model::HoopId id, HoopChange change) override;
+    void hookChanged(model::HookId id) override;
+    void selectionChanged() override;
+    void posesChanged() override;
+    bool pick(vtkProp* prop, vtkIdType cell, PickResult& result) const override;
+
+private:
+    struct Actors {
+        vtkSmartPointer<vtkPolyData> lines;
+        vtkSmartPointer<vtkActor> actor;
+    };
+    void update(model::HookId id);
+    void remove(model::HookId id);
+    void updateAppearance(model::HookId id, Actors& actors);
+    std::unordered_map<model::HookId, Actors> hooks_;
+};
+
+/// The Rotation tool's rings: three per hoop, around its local x, y and z axes, picked in screen
+/// space (the nearest visible ring to the cursor), the one under the cursor highlighted.
+class GizmoRepresentation : public Representation {
+public:
+    using Representation::Representation;
+    ~GizmoRepresentation() override;
+    std::vector<vtkProp*> props() const override;
+    void documentChanged() override;
+    void hoopChanged(model::HoopId id, HoopChange change) override;
+    void posesChanged() override;
+    void hoopVisibilityChanged(model::HoopId id) override;
+
+    void setVisible(bool visible);
+    bool visible() const { return visible_; }
+    double radius(model::HoopId id);
+    void setHover(model::HoopId id, int axis);
+    model::HoopId hoverHoop() const { return hoverHoop_; }
+    int hoverAxis() const { return hoverAxis_; }
+    /// The ring nearest to display point (x, y) of `renderer` within `tolerancePx` pixels.
+    PickResult pickScreen(vtkRenderer* renderer, double x, double y, double tolerancePx);
+
+private:
+    struct Rings {
+        vtkSmartPointer<vtkActor> rings[3];
+        double radius = 50.0;
+    };
+    Rings& ensure(model::HoopId id);
+    void remove(model::HoopId id);
+    void updateTransform(model::HoopId id, Rings& rings);
+    void updateAppearance(model::HoopId id, Rings& rings);
+
+    std::unordered_map<model::HoopId, Rings> hoops_;
+    bool visible_ = false;
+    model::HoopId hoverHoop_;
+    int hoverAxis_ = -1;
+};
+
+/// The outline of selected hoops: two shells around the solid, offset along its normals and seen
+/// from inside (front faces culled), so they show only as a rim around the silhouette — an
+/// orange band edged in near-black, unlit. Lighting cannot make a hoop's own colour look like
+/// that, whatever the colour.
+class SelectionRepresentation : public Representation {
+public:
+    using Representation::Representation;
+    ~SelectionRepresentation() override;
+    std::vector<vtkProp*> props() const override;
+    void documentChanged() override;
+    void hoopChanged(model::HoopId id, HoopChange change) override;
+    void selectionChanged() override;
+    void posesChanged() override;
+    void hoopVisibilityChanged(model::HoopId id) override;
+    void setLevelOfDetail(bool interactive) override;
+
+    static QColor edgeColour() { return QColor(20, 16, 40); }
+    bool outlined(model::HoopId id) const { return hoops_.count(id) != 0; }
+
+private:
+    struct Outline {
+        vtkSmartPointer<vtkActor> band, edge, bandLod, edgeLod;
+    };
+    void build(model::HoopId id);
+    void remove(model::HoopId id);
+    void updateTransform(model::HoopId id, Outline& outline);
+    void applyDetail(model::HoopId id, Outline& outline);
+    std::unordered_map<model::HoopId, Outline> hoops_;
+};
+
+} // namespace views::detail
