@@ -13,6 +13,7 @@
 #include <QMouseEvent>
 
 #include <cmath>
+#include <numbers>
 
 namespace app {
 
@@ -171,7 +172,7 @@ void SelectorTool::finishNewSector(views::SceneView* view) {
     sector.start = start;
     sector.end = end;
     sector.anchorCount = newSectorHoles_;
-    sector.sideDeg = sideRad_ * 180.0 / M_PI;
+    sector.sideDeg = sideRad_ * 180.0 / std::numbers::pi;
     sector.name = tr("Sector %1").arg(ctx_.document.sectors().size() + 1);
 
     // A sector made while another hoop's sector is selected is strung to it at once.

@@ -39,6 +39,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <numbers>
 #include <thread>
 
 using namespace std::chrono_literals;
@@ -392,7 +393,7 @@ void TestDeviceFaults::wiimoteUnpluggedMidStrokeEndsIt() {
     hid->queue(QByteArray::fromHex("300008"));
     QTRY_VERIFY_WITH_TIMEOUT(window_->cursorTools().isDrawing(kHand), 2000);
     for (int i = 1; i <= 30; ++i) {
-        const double t = 2 * M_PI * i / 40.0;
+        const double t = 2 * std::numbers::pi * i / 40.0;
         pose->setPose({150 * std::cos(t), 150 * std::sin(t), 400});
     }
     // The WiiMote goes (battery out, out of Bluetooth range): the next read fails.

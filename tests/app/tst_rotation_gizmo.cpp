@@ -2,6 +2,7 @@
 // is highlighted before the press (in the Front view the top of the green ring is the green ring,
 // not the red one seen edge-on there), a drag turns the hoop about that axis with a history text
 // naming hoop, angle and axis, and the exact-angles dialog edits the absolute orientation.
+#include "Builders.h"
 #include "app/MainWindow.h"
 #include "model/Document.h"
 #include "model/commands/HoopCommands.h"
@@ -29,16 +30,10 @@ namespace {
 
 model::HoopId addRing(model::Document& d, const QString& name, double diameter,
                       const Eigen::Vector3d& position) {
-    model::Hoop hoop;
+    model::Hoop hoop = testbuild::circle(diameter, position);
     hoop.name = name;
-    hoop.shape.curve.kind = sweep::CurveSpec::Kind::Circle;
-    hoop.shape.curve.width = hoop.shape.curve.height = diameter;
     hoop.shape.profile.width = hoop.shape.profile.height = 12.0;
-    hoop.pose.position = position;
-    auto* add = new model::AddHoopCommand(d, hoop);
-    const model::HoopId id = add->hoopId();
-    d.undoStack().push(add);
-    return id;
+    return testbuild::addHoop(d, hoop);
 }
 
 constexpr double kDeg = std::numbers::pi / 180.0;

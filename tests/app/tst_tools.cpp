@@ -1,6 +1,7 @@
 // The six tools driven with synthesised mouse and key events on a real editor window: each
 // changes the document as intended and undo restores it. Also: the selection is shared by the
 // viewports, the docks follow it, and the four-view layout matches a committed reference image.
+#include "Builders.h"
 #include "app/EditorSession.h"
 #include "app/MainWindow.h"
 #include "docks/DevicesDock.h"
@@ -47,6 +48,7 @@
 #include <QtTest>
 
 #include <cmath>
+#include <numbers>
 
 namespace {
 
@@ -66,10 +68,7 @@ model::Hoop ring(double diameter, const Eigen::Vector3d& position) {
 }
 
 model::HoopId addRing(model::Document& d, double diameter, const Eigen::Vector3d& position) {
-    auto* add = new model::AddHoopCommand(d, ring(diameter, position));
-    const model::HoopId id = add->hoopId();
-    d.undoStack().push(add);
-    return id;
+    return testbuild::addHoop(d, ring(diameter, position));
 }
 
 // A point on the centreline of a hoop at a fraction of its length, in world coordinates.
@@ -324,7 +323,7 @@ void TestTools::paintDrawsClosedFreehandHoop() {
     const QPoint centre(top->width() / 2, top->height() / 2);
     QList<QPoint> path;
     for (int i = 0; i <= 40; ++i) {
-        const double t = 2 * M_PI * i / 40.0 * 0.97;
+        const double t = 2 * std::numbers::pi * i / 40.0 * 0.97;
         path << centre + QPoint(int(120 * std::cos(t)), int(90 * std::sin(t)));
     }
     drag(top, path);
@@ -393,13 +392,13 @@ void TestTools::rotationRingDragTurnsHoopWithSnap() {
     QList<QPoint> path;
     for (int i = 0; i <= 10; ++i) {
         // From 20° (away from where the x and y rings cross the z ring) to 65°.
-        const double t = (20.0 + 45.0 * i / 10.0) * M_PI / 180.0;
+        const double t = (20.0 + 45.0 * i / 10.0) * std::numbers::pi / 180.0;
         path << screen(top, c + Eigen::Vector3d(r * std::cos(t), r * std::sin(t), 0));
     }
     drag(top, path);
     const Eigen::Quaterniond q = d.hoop(hoop)->pose.rotation.normalized();
     const Eigen::AngleAxisd aa(q);
-    const double degrees = aa.angle() * 180.0 / M_PI;
+    const double degrees = aa.angle() * 180.0 / std::numbers::pi;
     QVERIFY2(std::abs(degrees - 45.0) < 5.1, qPrintable(QString::number(degrees)));
     QVERIFY(std::abs(std::abs(aa.axis().z()) - 1.0) < 1e-6);
     QVERIFY(std::abs(std::remainder(degrees, 5.0)) < 1e-6); // snapped to 5°
@@ -586,7 +585,7 @@ void TestTools::trackedCursorPaintsAndGrasps() {
     hand->press(input::wiimote::A);
     QVERIFY(window_->cursorTools().isDrawing(QStringLiteral("right hand")));
     for (int i = 1; i <= 60; ++i) {
-        const double t = 2 * M_PI * i / 60.0 * 0.98;
+        const double t = 2 * std::numbers::pi * i / 60.0 * 0.98;
         hand->setPose(centre +
                       Eigen::Vector3d(150 * std::cos(t), 150 * std::sin(t), 5 * std::sin(3 * t)));
     }
@@ -668,14 +667,14 @@ void TestTools::natnetStreamPaintsHoopAlongScriptedPath() {
                              hub.state(QStringLiteral("right hand"))->position.x());
     QElapsedTimer clock;
     clock.start();
-    while (turned < 2 * M_PI * 1.02 && clock.elapsed() < 16000) {
+    while (turned < 2 * std::numbers::pi * 1.02 && clock.elapsed() < 16000) {
         QTest::qWait(5);
         const Eigen::Vector3d p = hub.state(QStringLiteral("right hand"))->position;
         const double angle = std::atan2(p.y(), p.x());
-        turned += std::abs(std::remainder(angle - last, 2 * M_PI));
+        turned += std::abs(std::remainder(angle - last, 2 * std::numbers::pi));
         last = angle;
     }
-    QVERIFY(turned >= 2 * M_PI);
+    QVERIFY(turned >= 2 * std::numbers::pi);
     wiimote->release(input::wiimote::A);
     model::Document& d = window_->document();
     QCOMPARE(int(d.hoops().size()), 1);
@@ -698,9 +697,10 @@ void TestTools::natnetStreamPaintsHoopAlongScriptedPath() {
         const Eigen::Vector3d b = pose * stroke[(i + 1) % stroke.size()];
         widestGap = std::max(
             widestGap, std::abs(std::remainder(std::atan2(b.y(), b.x()) - std::atan2(a.y(), a.x()),
-                                               2 * M_PI)));
+                                               2 * std::numbers::pi)));
     }
-    QVERIFY2(widestGap < M_PI / 2, qPrintable(QStringLiteral("widest gap %1 rad").arg(widestGap)));
+    QVERIFY2(widestGap < std::numbers::pi / 2,
+             qPrintable(QStringLiteral("widest gap %1 rad").arg(widestGap)));
     const double tolerance = 20.0 + 200.0 * (1.0 - std::cos(widestGap / 2));
     for (const Eigen::Vector3d& local : d.solid(hoop.id).centreline()) {
         const Eigen::Vector3d p = pose * local;
@@ -727,7 +727,7 @@ void TestTools::recordedSessionReplaysIntoTheEditor() {
     hand->setValid(true);
     hand->press(input::wiimote::A);
     for (int i = 1; i <= 40; ++i) {
-        const double t = 2 * M_PI * i / 40.0 * 0.97;
+        const double t = 2 * std::numbers::pi * i / 40.0 * 0.97;
         hand->setPose(Eigen::Vector3d(120 * std::cos(t) - 120, 120 * std::sin(t), 500));
     }
     hand->release(input::wiimote::A);

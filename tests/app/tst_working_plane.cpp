@@ -2,6 +2,7 @@
 // active (at the Paint tool's working height, at the grabbed hoop's height for Tongs), in the views
 // that do not see it edge-on; a Tongs drag in the Perspective view keeps the hoop in that plane,
 // an Alt+drag changes only its height.
+#include "Builders.h"
 #include "app/MainWindow.h"
 #include "model/Document.h"
 #include "model/commands/HoopCommands.h"
@@ -20,16 +21,10 @@
 namespace {
 
 model::HoopId addRing(model::Document& d, double diameter, const Eigen::Vector3d& position) {
-    model::Hoop hoop;
+    model::Hoop hoop = testbuild::circle(diameter, position);
     hoop.name = QStringLiteral("Ring");
-    hoop.shape.curve.kind = sweep::CurveSpec::Kind::Circle;
-    hoop.shape.curve.width = hoop.shape.curve.height = diameter;
     hoop.shape.profile.width = hoop.shape.profile.height = 12.0;
-    hoop.pose.position = position;
-    auto* add = new model::AddHoopCommand(d, hoop);
-    const model::HoopId id = add->hoopId();
-    d.undoStack().push(add);
-    return id;
+    return testbuild::addHoop(d, hoop);
 }
 
 } // namespace

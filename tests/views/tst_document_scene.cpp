@@ -1,6 +1,7 @@
 // The VTK picture of a document: incremental updates (moving a hoop rebuilds no mesh and only the
 // strings that touch it), picking with surface coordinates, the coarse meshes while interacting,
 // and stereo modes.
+#include "Builders.h"
 #include "model/Document.h"
 #include "model/commands/HoopCommands.h"
 #include "model/commands/SectorCommands.h"
@@ -15,29 +16,16 @@
 #include <QApplication>
 #include <QOpenGLContext>
 #include <QtTest>
+#include <numbers>
 
 namespace {
 
 model::HoopId addRing(model::Document& d, double diameter, const Eigen::Vector3d& position) {
-    model::Hoop hoop;
-    hoop.shape.curve.kind = sweep::CurveSpec::Kind::Circle;
-    hoop.shape.curve.width = hoop.shape.curve.height = diameter;
-    hoop.shape.profile.width = hoop.shape.profile.height = 10.0;
-    hoop.pose.position = position;
-    auto* add = new model::AddHoopCommand(d, hoop);
-    const model::HoopId id = add->hoopId();
-    d.undoStack().push(add);
-    return id;
+    return testbuild::addRing(d, diameter, position, 10.0);
 }
 
 model::SectorId addSector(model::Document& d, model::HoopId hoop, int holes) {
-    model::Sector sector;
-    sector.hoop = hoop;
-    sector.anchorCount = holes;
-    auto* add = new model::AddSectorCommand(d, sector);
-    const model::SectorId id = add->sectorId();
-    d.undoStack().push(add);
-    return id;
+    return testbuild::addSector(d, hoop, holes);
 }
 
 model::StringingId string(model::Document& d, model::SectorId a, model::SectorId b) {
@@ -155,7 +143,7 @@ void TestDocumentScene::interactiveDetailIsCoarserAndStillPicks() {
     const QImage moving = view.grabFramebuffer();
     QVERIFY(rest != moving); // another mesh is drawn
     const Eigen::Vector3d onTop =
-        d.hoopTransform(hoop) * d.solid(hoop).evaluate(0.0, M_PI / 2).position;
+        d.hoopTransform(hoop) * d.solid(hoop).evaluate(0.0, std::numbers::pi / 2).position;
     const views::PickResult hit = view.pickAt(view.project(onTop).toPoint());
     QVERIFY(hit.hit);
     QCOMPARE(hit.item, views::SelectionItem::hoop(hoop));

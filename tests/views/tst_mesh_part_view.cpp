@@ -19,6 +19,7 @@
 #include <vtkPolyData.h>
 
 #include <cmath>
+#include <numbers>
 
 namespace {
 
@@ -66,7 +67,7 @@ sweep::TriangleMesh torusMesh(int n, int m, double R, double r) {
     sweep::TriangleMesh t;
     for (int i = 0; i < n; ++i)
         for (int j = 0; j < m; ++j) {
-            const double u = 2 * M_PI * i / n, v = 2 * M_PI * j / m;
+            const double u = 2 * std::numbers::pi * i / n, v = 2 * std::numbers::pi * j / m;
             t.positions.push_back(float((R + r * std::cos(v)) * std::cos(u)));
             t.positions.push_back(float((R + r * std::cos(v)) * std::sin(u)));
             t.positions.push_back(float(r * std::sin(v)));

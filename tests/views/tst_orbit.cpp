@@ -1,6 +1,7 @@
 // Orbiting a perspective SceneView with synthesised mouse drags: turntable by default (world Z
 // stays vertical on screen, no roll, never over the pole), trackball as an option (it rolls), and
 // the pivot: the selection's centre, else the point under the cursor, else the focal point.
+#include "Builders.h"
 #include "model/Document.h"
 #include "model/commands/HoopCommands.h"
 #include "views/SceneView.h"
@@ -16,15 +17,7 @@
 namespace {
 
 model::HoopId addRing(model::Document& d, double diameter, const Eigen::Vector3d& position) {
-    model::Hoop hoop;
-    hoop.shape.curve.kind = sweep::CurveSpec::Kind::Circle;
-    hoop.shape.curve.width = hoop.shape.curve.height = diameter;
-    hoop.shape.profile.width = hoop.shape.profile.height = 12.0;
-    hoop.pose.position = position;
-    auto* add = new model::AddHoopCommand(d, hoop);
-    const model::HoopId id = add->hoopId();
-    d.undoStack().push(add);
-    return id;
+    return testbuild::addRing(d, diameter, position, 12.0);
 }
 
 void drag(QWidget* widget, QPoint from, QPoint delta, int steps = 10) {

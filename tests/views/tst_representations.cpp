@@ -1,6 +1,7 @@
 // What the scene's representations draw and pick beyond the document itself: the selection
 // outline (a colour pair no lit hoop shows), the rotation rings picked in screen space, the tools'
 // working plane, and the layout's "frame if small" and camera states.
+#include "Builders.h"
 #include "model/Document.h"
 #include "model/commands/HoopCommands.h"
 #include "views/DocumentScene.h"
@@ -18,16 +19,10 @@ namespace {
 
 model::HoopId addRing(model::Document& d, double diameter, const Eigen::Vector3d& position,
                       const QColor& colour) {
-    model::Hoop hoop;
-    hoop.shape.curve.kind = sweep::CurveSpec::Kind::Circle;
-    hoop.shape.curve.width = hoop.shape.curve.height = diameter;
+    model::Hoop hoop = testbuild::circle(diameter, position);
     hoop.shape.profile.width = hoop.shape.profile.height = 12.0;
-    hoop.pose.position = position;
     hoop.colour = colour;
-    auto* add = new model::AddHoopCommand(d, hoop);
-    const model::HoopId id = add->hoopId();
-    d.undoStack().push(add);
-    return id;
+    return testbuild::addHoop(d, hoop);
 }
 
 int countNear(const QImage& image, const QRect& region, const QColor& colour, int tolerance) {

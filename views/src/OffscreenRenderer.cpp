@@ -24,6 +24,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <numbers>
 
 namespace views {
 
@@ -71,7 +72,8 @@ public:
         if (haveBounds_)
             pivot = Eigen::Vector3d((bounds_[0] + bounds_[1]) / 2, (bounds_[2] + bounds_[3]) / 2,
                                     pivot.z());
-        const Eigen::AngleAxisd rotation(degrees * M_PI / 180.0, Eigen::Vector3d::UnitZ());
+        const Eigen::AngleAxisd rotation(degrees * std::numbers::pi / 180.0,
+                                         Eigen::Vector3d::UnitZ());
         state.position = pivot + rotation * (state.position - pivot);
         state.focalPoint = pivot + rotation * (state.focalPoint - pivot);
         state.viewUp = rotation * state.viewUp;
