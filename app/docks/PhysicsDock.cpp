@@ -31,24 +31,47 @@
 namespace app {
 
 namespace {
-constexpr int kHistogramBins =
-    10; // utilisation t / breaking load in tenths; the last bin is >= 0.9
+constexpr int kHistogramBins = 10; // utilisation t / breaking load in tenths; the last: >= 0.9
+
+/// Text that wraps at the panel's width instead of widening the page: the label may shrink.
+QLabel* wrapping(QLabel* label) {
+    label->setWordWrap(true);
+    label->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+    label->setMinimumWidth(1);
+    return label;
 }
+} // namespace
 
 PhysicsDock::PhysicsDock(EditorSession& session, views::ViewLayout& layout, QWidget* parent)
     : QDockWidget(tr("Physics"), parent), session_(session), document_(session.document()),
       layout_(layout) {
+    // The panel top to bottom: the verdict and its problems, the parts table, the details, the
+    // options and simulation controls, the charts; then what it observes and what its buttons do.
     setObjectName(QStringLiteral("PhysicsDock"));
     auto* page = new QWidget(this);
     auto* column = new QVBoxLayout(page);
-    // Text wraps at the panel's width instead of widening the page: labels may shrink.
-    auto wrapping = [](QLabel* label) {
-        label->setWordWrap(true);
-        label->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
-        label->setMinimumWidth(1);
-        return label;
-    };
+    buildVerdict(page, column);
+    buildPartsTable(page, column);
+    buildDetails(page, column);
+    buildControls(page, column);
+    column->addWidget(buildCharts(page), 1);
+    // In a scroll area that scrolls only up and down: a short window keeps the panel usable, and
+    // nothing hides behind a horizontal scroll bar.
+    scroll_ = new QScrollArea(this);
+    scroll_->setWidgetResizable(true);
+    scroll_->setFrameShape(QFrame::NoFrame);
+    scroll_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    scroll_->setWidget(page);
+    setWidget(scroll_);
 
+    followSession();
+    wireControls();
+    updateButtons();
+    if (session_.hasVerdict())
+        showVerdict();
+}
+
+void PhysicsDock::buildVerdict(QWidget* page, QVBoxLayout* column) {
     verdictLabel_ = wrapping(new QLabel(tr("Checking…"), page));
     verdictLabel_->setObjectName(QStringLiteral("PhysicsVerdict"));
     QFont big = verdictLabel_->font();
@@ -61,7 +84,9 @@ PhysicsDock::PhysicsDock(EditorSession& session, views::ViewLayout& layout, QWid
     problems_->setTextFormat(Qt::RichText);
     problems_->setTextInteractionFlags(Qt::TextSelectableByMouse);
     column->addWidget(problems_);
+}
 
+void PhysicsDock::buildPartsTable(QWidget* page, QVBoxLayout* column) {
     parts_ = new QTreeWidget(page);
     parts_->setObjectName(QStringLiteral("PhysicsHoops"));
     parts_->setHeaderLabels(
@@ -82,7 +107,9 @@ PhysicsDock::PhysicsDock(EditorSession& session, views::ViewLayout& layout, QWid
         partActivated(item->data(0, Qt::UserRole).toULongLong());
     });
     column->addWidget(parts_);
+}
 
+void PhysicsDock::buildDetails(QWidget* page, QVBoxLayout* column) {
     detailsButton_ = new QToolButton(page);
     detailsButton_->setObjectName(QStringLiteral("PhysicsDetailsButton"));
     detailsButton_->setText(tr("Details"));
@@ -101,7 +128,9 @@ PhysicsDock::PhysicsDock(EditorSession& session, views::ViewLayout& layout, QWid
         figures_->setVisible(on);
         detailsButton_->setArrowType(on ? Qt::DownArrow : Qt::RightArrow);
     });
+}
 
+void PhysicsDock::buildControls(QWidget* page, QVBoxLayout* column) {
     auto* options = new QVBoxLayout;
     live_ = new QCheckBox(tr("Check while editing"), page);
     live_->setChecked(session_.liveCheck());
@@ -133,7 +162,9 @@ PhysicsDock::PhysicsDock(EditorSession& session, views::ViewLayout& layout, QWid
     column->addLayout(controls);
     simTime_ = wrapping(new QLabel(page));
     column->addWidget(simTime_);
+}
 
+QWidget* PhysicsDock::buildCharts(QWidget* page) {
     auto* splitter = new QSplitter(Qt::Vertical, page);
     // Charts in a narrow panel: small label fonts and few ticks keep the axis labels whole.
     QFont small = font();
@@ -194,16 +225,10 @@ PhysicsDock::PhysicsDock(EditorSession& session, views::ViewLayout& layout, QWid
     // The plots take the panel's width, whatever it is (they would otherwise widen the page).
     splitter->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Expanding);
     splitter->setMinimumWidth(120);
-    column->addWidget(splitter, 1);
-    // In a scroll area that scrolls only up and down: a short window keeps the panel usable, and
-    // nothing hides behind a horizontal scroll bar.
-    scroll_ = new QScrollArea(this);
-    scroll_->setWidgetResizable(true);
-    scroll_->setFrameShape(QFrame::NoFrame);
-    scroll_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-    scroll_->setWidget(page);
-    setWidget(scroll_);
+    return splitter;
+}
 
+void PhysicsDock::followSession() {
     connect(&session_, &EditorSession::verdictChanged, this, &PhysicsDock::showVerdict);
     connect(&session_, &EditorSession::simulationStarted, this, [this] {
         energy_->clear();
@@ -236,7 +261,9 @@ PhysicsDock::PhysicsDock(EditorSession& session, views::ViewLayout& layout, QWid
             &PhysicsDock::updateButtons);
     connect(&runner, &physics::PhysicsRunner::simulationCancelled, this,
             [this] { stopAnimation(); });
+}
 
+void PhysicsDock::wireControls() {
     connect(live_, &QCheckBox::toggled, this, [this](bool on) { session_.setLiveCheck(on); });
     connect(colourByTension_, &QCheckBox::toggled, this, [this](bool on) {
         if (!on)
@@ -258,9 +285,6 @@ PhysicsDock::PhysicsDock(EditorSession& session, views::ViewLayout& layout, QWid
         energy_->clear();
     });
     connect(cancel_, &QPushButton::clicked, this, [this] { session_.physics().cancel(); });
-    updateButtons();
-    if (session_.hasVerdict())
-        showVerdict();
 }
 
 PhysicsDock::~PhysicsDock() = default;

@@ -13,6 +13,7 @@
 
 class QCheckBox;
 class QLabel;
+class QVBoxLayout;
 class QPushButton;
 class QScrollArea;
 class QToolButton;
@@ -63,6 +64,13 @@ public:
     void startSimulation();
 
 private:
+    void buildVerdict(QWidget* page, QVBoxLayout* column);
+    void buildPartsTable(QWidget* page, QVBoxLayout* column);
+    void buildDetails(QWidget* page, QVBoxLayout* column);
+    void buildControls(QWidget* page, QVBoxLayout* column);
+    QWidget* buildCharts(QWidget* page);
+    void followSession();
+    void wireControls();
     void showVerdict();
     void showParts();
     void showFrame(const physics::SimulationFrame& frame);
