@@ -9,9 +9,17 @@
 #include "views/Selection.h"
 
 #include <Eigen/Core>
+#include <QAbstractSlider>
+#include <QAbstractSpinBox>
 #include <QAction>
+#include <QApplication>
+#include <QComboBox>
 #include <QIcon>
+#include <QKeyEvent>
+#include <QLineEdit>
 #include <QMenu>
+#include <QPlainTextEdit>
+#include <QTextEdit>
 #include <QUndoStack>
 #include <QWidget>
 
@@ -77,6 +85,7 @@ EditActions::EditActions(EditorSession& session, views::ViewLayout& layout, QWid
     };
     connect(&session_.selection(), &views::SelectionModel::changed, this, followSelection);
     window_->addActions(nudges_);
+    qApp->installEventFilter(this);
 
     preferences_ = new QAction(tr("&Preferences…"), this);
     preferences_->setObjectName(QStringLiteral("PreferencesAction"));
@@ -100,6 +109,26 @@ void EditActions::fillMenu(QMenu* menu) const {
         nudge->addAction(nudges_[i]); // 10 mm; Shift and Ctrl change the step (window shortcuts)
     menu->addSeparator();
     menu->addAction(preferences_);
+}
+
+bool EditActions::eventFilter(QObject* watched, QEvent* event) {
+    if (event->type() != QEvent::ShortcutOverride)
+        return false;
+    const int key = static_cast<QKeyEvent*>(event)->key();
+    if (key != Qt::Key_Left && key != Qt::Key_Right && key != Qt::Key_Up && key != Qt::Key_Down &&
+        key != Qt::Key_PageUp && key != Qt::Key_PageDown)
+        return false;
+    for (QObject* o = watched; o; o = o->parent()) {
+        if (qobject_cast<QAbstractSpinBox*>(o) || qobject_cast<QLineEdit*>(o) ||
+            qobject_cast<QComboBox*>(o) || qobject_cast<QAbstractSlider*>(o) ||
+            qobject_cast<QTextEdit*>(o) || qobject_cast<QPlainTextEdit*>(o)) {
+            event->accept(); // the key goes to the field, not to a nudge
+            return false;
+        }
+        if (o->isWidgetType() && static_cast<QWidget*>(o)->isWindow())
+            break;
+    }
+    return false;
 }
 
 void EditActions::deleteSelection() {

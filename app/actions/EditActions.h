@@ -36,6 +36,11 @@ public:
     /// Deletes what is selected, in one undo step.
     void deleteSelection();
 
+protected:
+    /// Fields keep their own arrow keys: a focused spin box, line edit, combo box or slider takes
+    /// Up/Down/Left/Right/Page Up/Page Down, the nudges do not.
+    bool eventFilter(QObject* watched, QEvent* event) override;
+
 private:
     EditorSession& session_;
     views::ViewLayout& layout_;

@@ -104,6 +104,10 @@ private slots:
                           Qt::NoModifier, Qt::NoScrollPhase, false);
         QApplication::sendEvent(x, &wheel);
         QCOMPARE(d.hoop(hoop)->pose.position.x(), -16.0);
+        // A focused field keeps its arrow keys: Up steps the value, it does not nudge the hoop.
+        QTest::keyClick(x, Qt::Key_Up);
+        QCOMPARE(d.hoop(hoop)->pose.position.x(), -15.0);
+        QCOMPARE(d.hoop(hoop)->pose.position.y(), 0.0);
     }
 
     void eachFieldEditIsOneNamedUndoStep() {
