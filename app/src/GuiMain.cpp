@@ -95,12 +95,16 @@ int runGui(int argc, char** argv) {
 
     if (!files.isEmpty()) {
         QString error;
-        if (!window.openFile(files.front(), &error)) {
-            printError(error);
+        QString details;
+        if (!window.files().open(files.front(), &error, &details)) {
+            printError(details.isEmpty() ? error : error + QLatin1Char('\n') + details);
             if (screenshotMode)
                 return 2;
-            QTimer::singleShot(0, &window, [&window, error] {
-                QMessageBox::warning(&window, QStringLiteral("Open Sculpture"), error);
+            QTimer::singleShot(0, &window, [&window, error, details] {
+                QMessageBox box(QMessageBox::Warning, QStringLiteral("Open Sculpture"), error,
+                                QMessageBox::Ok, &window);
+                box.setDetailedText(details);
+                box.exec();
             });
         }
     }
