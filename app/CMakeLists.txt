@@ -10,6 +10,8 @@ add_library(stringsculpt_app STATIC
   src/EditorSession.cpp
   src/DeviceServices.h
   src/DeviceServices.cpp
+  src/HeadTrackedView.h
+  src/HeadTrackedView.cpp
   src/Edits.h
   src/Edits.cpp
   src/StartPanel.h

@@ -14,6 +14,11 @@ function(stringsculpt_add_test name label)
   if(STRINGSCULPT_SANITIZE) # ASan+UBSan binaries run several times slower
     math(EXPR T_TIMEOUT "${T_TIMEOUT} * 4")
   endif()
+  # Tests that open a main window (label gui) share one X display and fight over the active
+  # window and the keyboard focus: they never run at the same time (other tests run beside them).
+  if("gui" IN_LIST label)
+    set_tests_properties(${name} PROPERTIES RESOURCE_LOCK x_display_focus)
+  endif()
   set_tests_properties(${name} PROPERTIES LABELS "${label}" TIMEOUT ${T_TIMEOUT}
     ENVIRONMENT "QT_QPA_PLATFORM=xcb;STRINGSCULPT_SOURCE_DIR=${PROJECT_SOURCE_DIR};STRINGSCULPT_BIN_DIR=${CMAKE_BINARY_DIR}/bin")
 endfunction()

@@ -27,7 +27,10 @@ const CommandSpec& ImportCommand::spec() const {
                  .help = "add the part to this sculpture (default: a new one)"},
                 {.names = {"units"},
                  .valueName = "mm|cm|m|in",
-                 .help = "the mesh file's length unit; default mm"},
+                 .help = "the mesh file's length unit; default mm, glb/gltf/x3d m"},
+                {.names = {"up"},
+                 .valueName = "y|z",
+                 .help = "the mesh file's up axis; default y for obj, glb, x3d, z for stl, ply"},
                 {.names = {"scale"},
                  .valueName = "S",
                  .help = "millimetres per file unit, above 0 (instead of --units)"},
@@ -66,6 +69,12 @@ ExitCode ImportCommand::run(const Invocation& in) const {
                            QStringLiteral("--units takes mm, cm, m or in, not '%1'").arg(value));
         request.read.units = *unit;
         request.part.sourceUnits = value;
+    }
+    if (in.isSet("up")) {
+        request.read.up = interchange::upAxisFromName(in.value("up"));
+        if (!request.read.up)
+            return in.fail(ExitCode::Usage,
+                           QStringLiteral("--up takes y or z, not '%1'").arg(in.value("up")));
     }
     if (in.isSet("scale") && !positiveNumber("scale", 1e6, &request.read.scale))
         return in.fail(

@@ -14,7 +14,7 @@ namespace app::cli {
 const CommandSpec& ExportCommand::spec() const {
     static const CommandSpec spec{
         .name = "export",
-        .summary = "mesh file of the sculpture (millimetres, glb in metres)",
+        .summary = "mesh file of the sculpture (millimetres; glb and x3d in metres)",
         .positional = {.name = "FILE", .help = "the .sculpt file"},
         .options =
             {
@@ -30,7 +30,11 @@ const CommandSpec& ExportCommand::spec() const {
                  .help = "strings as thin tubes (default), lines or left out"},
                 {.names = {"scale"},
                  .valueName = "S",
-                 .help = "file units per millimetre (default 1, glb 0.001)"},
+                 .help = "file units per millimetre (default 1, glb and x3d 0.001: metres)"},
+                {.names = {"up"},
+                 .valueName = "y|z",
+                 .help = "the file's up axis, OBJ/STL/PLY only (default: obj y, stl and ply z; "
+                         "glb and x3d are y-up)"},
             },
         .details = {"Each hoop is a mesh in its colour (docs/INTERCHANGE.md)."},
         .exitStatus = "0 written, 1 writing failed, 2 bad input or usage",
@@ -70,6 +74,12 @@ ExitCode ExportCommand::run(const Invocation& in) const {
                 ExitCode::Usage,
                 QStringLiteral("--scale takes a positive number, not '%1'").arg(in.value("scale")));
     }
+    if (in.isSet("up")) {
+        options.up = interchange::upAxisFromName(in.value("up"));
+        if (!options.up)
+            return in.fail(ExitCode::Usage,
+                           QStringLiteral("--up takes y or z, not '%1'").arg(in.value("up")));
+    }
     QString error;
     if (!interchange::resolveExport(options, outPath, &error))
         return in.fail(ExitCode::Usage, error);
@@ -89,7 +99,10 @@ const CommandSpec& MeshInfoCommand::spec() const {
         .positional = {.name = "FILE", .help = "the mesh file (obj, stl, ply, glb, 3ds, x3d…)"},
         .options = {{.names = {"units"},
                      .valueName = "mm|cm|m|in",
-                     .help = "the file's length unit; default mm"}},
+                     .help = "the file's length unit; default mm, glb/gltf/x3d m"},
+                    {.names = {"up"},
+                     .valueName = "y|z",
+                     .help = "the file's up axis; default y for obj, glb, x3d, z for stl, ply"}},
         .exitStatus = "0 done (an open mesh is reported, not refused), 2 unreadable or bad usage",
     };
     return spec;
@@ -107,6 +120,12 @@ ExitCode MeshInfoCommand::run(const Invocation& in) const {
                 ExitCode::Usage,
                 QStringLiteral("--units takes mm, cm, m or in, not '%1'").arg(in.value("units")));
         options.units = *unit;
+    }
+    if (in.isSet("up")) {
+        options.up = interchange::upAxisFromName(in.value("up"));
+        if (!options.up)
+            return in.fail(ExitCode::Usage,
+                           QStringLiteral("--up takes y or z, not '%1'").arg(in.value("up")));
     }
     QString error;
     const std::optional<interchange::MeshReadResult> result =

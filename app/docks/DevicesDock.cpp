@@ -2,6 +2,7 @@
 #include "DevicesDock.h"
 
 #include "DeviceServices.h"
+#include "HeadTrackedView.h"
 
 #include "input/CursorHub.h"
 #include "input/CursorRecording.h"
@@ -109,6 +110,8 @@ DevicesDock::DevicesDock(DeviceServices& devices, QWidget* parent)
     column->addWidget(spaceMouse_);
     connect(spaceMouse_, &QPushButton::clicked, this, &DevicesDock::findSpaceMouse);
 
+    column->addWidget(makeHeadTrackingGroup(page));
+
     cursors_ = new QTableWidget(0, 5, page);
     cursors_->setObjectName(QStringLiteral("CursorTable"));
     cursors_->setHorizontalHeaderLabels(
@@ -145,6 +148,148 @@ DevicesDock::DevicesDock(DeviceServices& devices, QWidget* parent)
 }
 
 DevicesDock::~DevicesDock() = default;
+
+QGroupBox* DevicesDock::makeHeadTrackingGroup(QWidget* page) {
+    HeadTrackedView& head = devices_.headTracking();
+    auto* group = new QGroupBox(tr("Head tracking"), page);
+    group->setObjectName(QStringLiteral("HeadTrackingGroup"));
+    group->setToolTip(tr("A tracked head drives the active view as a window onto the room: the "
+                         "sculpture stays put behind the screen as you move (fish-tank VR)"));
+    auto* form = new QFormLayout(group);
+    headCursor_ = new QComboBox(group);
+    headCursor_->setObjectName(QStringLiteral("HeadCursor"));
+    headCursor_->setToolTip(tr("The cursor (a tracked rigid body) that is the viewer's head"));
+    form->addRow(tr("Head:"), headCursor_);
+    const QString cornerNames[3] = {tr("Lower left:"), tr("Lower right:"), tr("Upper left:")};
+    for (int c = 0; c < 3; ++c) {
+        auto* row = new QHBoxLayout;
+        for (int i = 0; i < 3; ++i) {
+            auto* box = new QDoubleSpinBox(group);
+            box->setRange(-1e6, 1e6);
+            box->setDecimals(1);
+            box->setSuffix(tr(" mm"));
+            box->setKeyboardTracking(false);
+            box->setToolTip(tr("The screen's corner, %1 (scene mm)").arg(QChar('x' + i)));
+            corners_[c][i] = box;
+            row->addWidget(box);
+            connect(box, &QDoubleSpinBox::editingFinished, this, &DevicesDock::applyScreenFields);
+        }
+        form->addRow(cornerNames[c], row);
+    }
+    auto* capture = new QHBoxLayout;
+    captureWhich_ = new QComboBox(group);
+    for (const QString& name : cornerNames)
+        captureWhich_->addItem(QString(name).remove(QLatin1Char(':')));
+    auto* captureButton = new QPushButton(tr("Capture Corner"), group);
+    captureButton->setToolTip(tr("Sets the chosen corner to where the tracked pointer (\"right "
+                                 "hand\") is now: hold its tip on the screen's corner"));
+    capture->addWidget(captureWhich_);
+    capture->addWidget(captureButton);
+    form->addRow(capture);
+    connect(captureButton, &QPushButton::clicked, this, &DevicesDock::captureCorner);
+    eyeDistance_ = new QDoubleSpinBox(group);
+    eyeDistance_->setRange(0, 200);
+    eyeDistance_->setDecimals(1);
+    eyeDistance_->setSuffix(tr(" mm"));
+    eyeDistance_->setKeyboardTracking(false);
+    eyeDistance_->setToolTip(tr("Between the pupils; each eye gets its own frustum in stereo"));
+    form->addRow(tr("Eye distance:"), eyeDistance_);
+    headOn_ = new QCheckBox(tr("Head-tracked view"), group);
+    headOn_->setObjectName(QStringLiteral("HeadTrackingOn"));
+    form->addRow(headOn_);
+    headStatus_ = new QLabel(group);
+    headStatus_->setWordWrap(true);
+    form->addRow(headStatus_);
+
+    connect(headCursor_, &QComboBox::activated, this, [this] {
+        devices_.headTracking().setHeadCursor(headCursor_->currentData().toString());
+    });
+    connect(eyeDistance_, &QDoubleSpinBox::valueChanged, this,
+            [this](double mm) { devices_.headTracking().setEyeDistance(mm); });
+    connect(headOn_, &QCheckBox::toggled, this, [this](bool on) {
+        QString error;
+        if (!devices_.headTracking().setEnabled(on, &error)) {
+            const QSignalBlocker block(headOn_);
+            headOn_->setChecked(false);
+            headError_ = error;
+            headStatus_->setText(error);
+        }
+    });
+    connect(&head, &HeadTrackedView::changed, this, [this] {
+        headError_.clear();
+        showHeadTracking();
+    });
+    showHeadTracking();
+    return group;
+}
+
+void DevicesDock::showHeadTracking() {
+    const HeadTrackedView& head = devices_.headTracking();
+    {
+        QStringList names = hub_.cursorNames();
+        if (!head.headCursor().isEmpty() && !names.contains(head.headCursor()))
+            names.append(head.headCursor());
+        if (!names.contains(QStringLiteral("head")))
+            names.append(QStringLiteral("head"));
+        QStringList shown;
+        for (int i = 1; i < headCursor_->count(); ++i)
+            shown << headCursor_->itemData(i).toString();
+        const QSignalBlocker block(headCursor_);
+        if (shown != names || headCursor_->count() == 0) {
+            headCursor_->clear();
+            headCursor_->addItem(tr("(none)"), QString());
+            for (const QString& name : names)
+                headCursor_->addItem(name, name);
+        }
+        const int index = headCursor_->findData(head.headCursor());
+        headCursor_->setCurrentIndex(index >= 0 ? index : 0);
+    }
+    const Eigen::Vector3d* points[3] = {&head.screen().lowerLeft, &head.screen().lowerRight,
+                                        &head.screen().upperLeft};
+    for (int c = 0; c < 3; ++c)
+        for (int i = 0; i < 3; ++i) {
+            if (corners_[c][i]->hasFocus())
+                continue; // being typed in
+            const QSignalBlocker block(corners_[c][i]);
+            corners_[c][i]->setValue((*points[c])[i]);
+        }
+    {
+        const QSignalBlocker block(eyeDistance_);
+        eyeDistance_->setValue(head.eyeDistance());
+    }
+    {
+        const QSignalBlocker block(headOn_);
+        headOn_->setChecked(head.isEnabled());
+    }
+    headStatus_->setText(headError_.isEmpty() ? head.statusText() : headError_);
+}
+
+void DevicesDock::applyScreenFields() {
+    input::headtracking::PhysicalScreen screen;
+    Eigen::Vector3d* points[3] = {&screen.lowerLeft, &screen.lowerRight, &screen.upperLeft};
+    for (int c = 0; c < 3; ++c)
+        for (int i = 0; i < 3; ++i)
+            (*points[c])[i] = corners_[c][i]->value();
+    const input::headtracking::PhysicalScreen& now = devices_.headTracking().screen();
+    if (screen.lowerLeft == now.lowerLeft && screen.lowerRight == now.lowerRight &&
+        screen.upperLeft == now.upperLeft)
+        return;
+    QString error;
+    if (!devices_.headTracking().setScreen(screen, &error)) {
+        headError_ = error;
+        headStatus_->setText(error);
+    } // the fields keep what was typed; the screen is unchanged
+}
+
+void DevicesDock::captureCorner() {
+    QString error;
+    const auto corner = HeadTrackedView::Corner(captureWhich_->currentIndex());
+    if (!devices_.headTracking().captureCorner(corner, QStringLiteral("right hand"), &error))
+        headError_ = error;
+    else if (!devices_.headTracking().screen().isValid())
+        headError_ = tr("Corner captured; the three do not make a rectangle yet.");
+    showHeadTracking();
+}
 
 void DevicesDock::showButtons() {
     const int d = drawButton_->findData(devices_.drawButton());
@@ -245,6 +390,7 @@ void DevicesDock::refresh() {
                                 .arg(d->cursorName()));
         wiimoteStatus_->setText(lines.join(QLatin1Char('\n')));
     }
+    showHeadTracking();
     const QStringList names = hub_.cursorNames();
     cursors_->setRowCount(int(names.size()));
     for (int row = 0; row < names.size(); ++row) {

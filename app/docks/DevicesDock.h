@@ -1,15 +1,19 @@
 // DevicesDock: the tracked input devices — OptiTrack over NatNet (server, connect, version,
 // frames, dropped packets), WiiMotes (find, state, battery), the live values of every 3D cursor
 // with its update rate, the calibration from tracking space to the scene, and recording and
-// replaying the cursor stream (for tests and classroom demonstrations). A view of the session's
-// DeviceServices: the panel owns no device, it shows their state and calls the services.
+// replaying the cursor stream (for tests and classroom demonstrations), and head-tracked viewing
+// (the head's cursor, the physical screen's corners, the eye distance, on/off). A view of the
+// session's DeviceServices: the panel owns no device, it shows their state and calls the services.
 #pragma once
 
 #include <QDockWidget>
 
 #include <memory>
 
+class QCheckBox;
 class QComboBox;
+class QDoubleSpinBox;
+class QGroupBox;
 class QLabel;
 class QLineEdit;
 class QPushButton;
@@ -35,6 +39,8 @@ public:
     void refresh();
     QLabel* natNetStatusLabel() const { return natnetStatus_; }
     QLabel* wiiMoteStatusLabel() const { return wiimoteStatus_; }
+    QCheckBox* headTrackingToggle() const { return headOn_; }
+    QLabel* headTrackingStatusLabel() const { return headStatus_; }
 
 private:
     void toggleNatNet();
@@ -43,6 +49,10 @@ private:
     void toggleRecording();
     void calibrate();
     void showButtons();
+    QGroupBox* makeHeadTrackingGroup(QWidget* page);
+    void showHeadTracking();
+    void applyScreenFields();
+    void captureCorner();
 
     DeviceServices& devices_;
     input::CursorHub& hub_;
@@ -57,6 +67,13 @@ private:
     QComboBox* drawButton_;
     QComboBox* graspButton_;
     QTableWidget* cursors_;
+    QComboBox* headCursor_;
+    QDoubleSpinBox* corners_[3][3]; ///< lower left, lower right, upper left × x, y, z (mm)
+    QComboBox* captureWhich_;
+    QDoubleSpinBox* eyeDistance_;
+    QCheckBox* headOn_;
+    QLabel* headStatus_;
+    QString headError_; ///< the last refusal, shown until head tracking changes
     QTimer* refresh_;
 };
 

@@ -1,6 +1,8 @@
 // The session's tracked input (see DeviceServices.h).
 #include "DeviceServices.h"
 
+#include "HeadTrackedView.h"
+
 #include "input/CursorCalibration.h"
 #include "input/CursorHub.h"
 #include "input/CursorRecording.h"
@@ -33,6 +35,7 @@ DeviceServices::DeviceServices(QObject* parent) : QObject(parent) {
     draw_ = stored.value(QStringLiteral("input/drawButton"), quint32(input::wiimote::A)).toUInt();
     grasp_ = stored.value(QStringLiteral("input/graspButton"), quint32(input::wiimote::B)).toUInt();
     restoreCalibrations();
+    headTracking_ = new HeadTrackedView(*hub_, this);
 }
 
 DeviceServices::~DeviceServices() = default;
@@ -85,6 +88,9 @@ bool DeviceServices::connectNatNet(const QString& address, quint16 port, QString
     natnetSource_ = new input::NatNetCursorSource;
     natnetSource_->mapRigidBodyId(1, kRightHand);
     natnetSource_->mapRigidBodyId(2, kLeftHand);
+    // The viewer's head for head-tracked viewing: body 3, or a body Motive calls "head".
+    natnetSource_->mapRigidBodyId(3, QStringLiteral("head"));
+    natnetSource_->mapRigidBodyName(QStringLiteral("head"), QStringLiteral("head"));
     hub_->addSource(natnetSource_);
     natnet_ = &natnetSource_->client();
     input::NatNetClient::Options options;

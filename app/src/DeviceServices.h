@@ -1,6 +1,7 @@
 // DeviceServices: the tracked input of one editing session — the 3D cursor hub (with the "mouse"
 // cursor the tools feed), OptiTrack over NatNet, WiiMotes, a 3D mouse, recording and replaying the
-// cursor stream, the saved calibrations and which device buttons draw and grasp. Owned by the
+// cursor stream, the saved calibrations, which device buttons draw and grasp, and head-tracked
+// viewing (HeadTrackedView). Owned by the
 // EditorSession; the Devices panel and the device actions only observe and call it.
 #pragma once
 
@@ -21,6 +22,8 @@ class WiiMoteDevice;
 } // namespace input
 
 namespace app {
+
+class HeadTrackedView;
 
 class DeviceServices : public QObject {
     Q_OBJECT
@@ -74,6 +77,10 @@ public:
     /// Sets and saves the calibration of one cursor (tracking space → scene).
     void saveCalibration(const QString& cursor);
 
+    // --- Head-tracked viewing ------------------------------------------------------------------
+    /// A tracked head drives the active view as an off-axis frustum (HeadTrackedView.h).
+    HeadTrackedView& headTracking() const { return *headTracking_; }
+
 signals:
     void buttonMappingChanged(quint32 drawMask, quint32 graspMask);
     /// A device connected, disconnected, started or stopped recording.
@@ -87,6 +94,7 @@ private:
     input::NatNetClient* natnet_ = nullptr;
     input::NatNetCursorSource* natnetSource_ = nullptr;
     input::CursorRecorder* recorder_ = nullptr;
+    HeadTrackedView* headTracking_ = nullptr;
     QList<input::WiiMoteDevice*> wiimotes_;
     bool spaceMouse_ = false;
     quint32 draw_ = 0;

@@ -3,6 +3,7 @@
 
 #include "DeviceServices.h"
 #include "DocumentFiles.h"
+#include "HeadTrackedView.h"
 #include "model/Document.h"
 #include "tools/CursorToolDriver.h"
 #include "tools/PaintTool.h"
@@ -83,6 +84,7 @@ void EditorSession::attachViews(views::ViewLayout& layout,
     connect(devices_, &DeviceServices::buttonMappingChanged, cursorTools_,
             &CursorToolDriver::setButtons);
     cursorTools_->setButtons(devices_->drawButton(), devices_->graspButton());
+    devices_->headTracking().setViewLayout(&layout); // the head drives the active view
 }
 
 void EditorSession::setLiveCheck(bool on) {

@@ -55,6 +55,15 @@ ExportDialog::ExportDialog(QWidget* parent, const QString& suggestedPath) : QDia
     scale_->setToolTip(tr("File units per millimetre: 1 writes millimetres, 0.001 metres"));
     form->addRow(tr("Scale (file units per mm):"), scale_);
 
+    up_ = new QComboBox(this);
+    up_->setObjectName(QStringLiteral("ExportUp"));
+    up_->addItem(tr("Y up (Blender and most 3D tools)"), static_cast<int>(interchange::UpAxis::Y));
+    up_->addItem(tr("Z up (3D printing, CAD, StringSculpt)"),
+                 static_cast<int>(interchange::UpAxis::Z));
+    up_->setToolTip(tr("OBJ, STL and PLY carry no up axis: pick the one the reading program "
+                       "expects (glTF and X3D are always y-up)"));
+    form->addRow(tr("Up axis:"), up_);
+
     auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
     buttons->button(QDialogButtonBox::Ok)->setText(tr("Export"));
     connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
@@ -76,6 +85,8 @@ interchange::ExportOptions ExportDialog::options() const {
     options.format = static_cast<interchange::ExportFormat>(format_->currentData().toInt());
     options.strings = static_cast<interchange::StringsAs>(strings_->currentData().toInt());
     options.scale = scale_->value();
+    if (interchange::formatInfo(*options.format).upChoosable)
+        options.up = static_cast<interchange::UpAxis>(up_->currentData().toInt());
     return options;
 }
 
@@ -97,10 +108,19 @@ void ExportDialog::setStrings(interchange::StringsAs strings) {
         strings_->setCurrentIndex(index);
 }
 
+void ExportDialog::setUp(interchange::UpAxis up) {
+    const int index = up_->findData(static_cast<int>(up));
+    if (index >= 0)
+        up_->setCurrentIndex(index);
+}
+
 void ExportDialog::formatChanged() {
     const auto format = static_cast<interchange::ExportFormat>(format_->currentData().toInt());
     const interchange::ExportFormatInfo& info = interchange::formatInfo(format);
     scale_->setValue(info.defaultScale);
+    // The up axis: the format's default, to be changed only where the format has no fixed one.
+    setUp(info.yUp ? interchange::UpAxis::Y : interchange::UpAxis::Z);
+    up_->setEnabled(info.upChoosable);
     // Lines only where the format holds them.
     if (auto* model = qobject_cast<QStandardItemModel*>(strings_->model())) {
         const int lines = strings_->findData(static_cast<int>(interchange::StringsAs::Lines));

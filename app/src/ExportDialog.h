@@ -1,6 +1,7 @@
 // ExportDialog: File -> Export…: the output file, its format, how strings are written (tubes,
-// lines, none) and the scale; on accept it exports through interchange::exportDocument. The
-// document is only read; errors go to a message box.
+// lines, none), the scale and, for OBJ, STL and PLY, the up axis (defaulting to the format's); on
+// accept it exports through interchange::exportDocument. The document is only read; errors go to
+// a message box.
 #pragma once
 
 #include <interchange/Export.h>
@@ -28,6 +29,8 @@ public:
     void setPath(const QString& path);
     void setFormat(interchange::ExportFormat format);
     void setStrings(interchange::StringsAs strings);
+    /// Ignored by formats whose up axis is fixed (the box is disabled for them).
+    void setUp(interchange::UpAxis up);
 
     /// Exports with the dialog's settings; false with a one-line *error.
     bool exportDocument(const model::Document& document, QString* error) const;
@@ -44,6 +47,7 @@ private:
     QComboBox* format_ = nullptr;
     QComboBox* strings_ = nullptr;
     QDoubleSpinBox* scale_ = nullptr;
+    QComboBox* up_ = nullptr;
 };
 
 } // namespace app

@@ -29,12 +29,21 @@ ImportMeshDialog::ImportMeshDialog(model::Document& document, const QString& pat
     units_->addItem(tr("centimetres (cm)"), QStringLiteral("cm"));
     units_->addItem(tr("metres (m)"), QStringLiteral("m"));
     units_->addItem(tr("inches (in)"), QStringLiteral("in"));
-    units_->setToolTip(
-        tr("The unit the file's coordinates are in (mesh files do not say; glTF is metres)"));
+    units_->setToolTip(tr("The unit the file's coordinates are in (most mesh files do not say; "
+                          "glTF and X3D are metres)"));
     const QString suffix = QFileInfo(path).suffix().toLower();
-    if (suffix == QLatin1String("glb") || suffix == QLatin1String("gltf"))
+    if (interchange::defaultUnitFor(suffix) == interchange::LengthUnit::Metre)
         units_->setCurrentIndex(2);
     form->addRow(tr("File &units:"), units_);
+    up_ = new QComboBox(this);
+    up_->setObjectName(QStringLiteral("MeshUp"));
+    up_->addItem(tr("Y up (OBJ from Blender and most 3D tools, glTF, X3D)"),
+                 static_cast<int>(interchange::UpAxis::Y));
+    up_->addItem(tr("Z up (STL, PLY, CAD, StringSculpt)"),
+                 static_cast<int>(interchange::UpAxis::Z));
+    up_->setToolTip(tr("Which axis is up in the file; a y-up file is turned z-up"));
+    up_->setCurrentIndex(interchange::defaultUpFor(suffix) == interchange::UpAxis::Y ? 0 : 1);
+    form->addRow(tr("File's &up axis:"), up_);
     size_ = new QLabel(this);
     size_->setObjectName(QStringLiteral("MeshSize"));
     form->addRow(tr("Size:"), size_);
@@ -58,10 +67,17 @@ ImportMeshDialog::ImportMeshDialog(model::Document& document, const QString& pat
     connect(buttons, &QDialogButtonBox::accepted, this, &ImportMeshDialog::accept);
     connect(buttons, &QDialogButtonBox::rejected, this, &ImportMeshDialog::reject);
     connect(units_, &QComboBox::currentIndexChanged, this, &ImportMeshDialog::updateSize);
+    connect(up_, &QComboBox::currentIndexChanged, this, &ImportMeshDialog::readPreview);
+    readPreview();
+}
 
+void ImportMeshDialog::readPreview() {
     interchange::ReadMeshOptions options;
     options.allowOpen = true; // the preview describes; the import refuses
-    preview_ = interchange::readMesh(path, options, &previewError_);
+    options.units = interchange::LengthUnit::Millimetre; // scaled to the chosen unit later
+    options.up = request().read.up;
+    previewError_.clear();
+    preview_ = interchange::readMesh(path_, options, &previewError_);
     updateSize();
 }
 
@@ -71,6 +87,7 @@ MeshImportRequest ImportMeshDialog::request() const {
     const QString unit = units_->currentData().toString();
     r.read.units =
         interchange::lengthUnitFromName(unit).value_or(interchange::LengthUnit::Millimetre);
+    r.read.up = static_cast<interchange::UpAxis>(up_->currentData().toInt());
     r.part.sourceUnits = unit;
     r.part.name = name_->text().trimmed();
     r.part.densityGPerCm3 = density_->value();
@@ -87,7 +104,8 @@ void ImportMeshDialog::updateSize() {
         size_->setText(tr("cannot read: %1").arg(previewError_));
         return;
     }
-    const double mm = interchange::millimetresPer(request().read.units);
+    const double mm = interchange::millimetresPer(
+        request().read.units.value_or(interchange::LengthUnit::Millimetre));
     Eigen::AlignedBox3d box;
     const auto& p = preview_->mesh.positions;
     for (std::size_t i = 0; i + 2 < p.size(); i += 3)
@@ -102,6 +120,10 @@ void ImportMeshDialog::updateSize() {
     if (!preview_->closed)
         text += tr(" — not closed (%1 open edges): it cannot be imported as a solid")
                     .arg(preview_->topology.openEdges);
+    const double across = extent.maxCoeff();
+    if (across < 1.0 || across > 100'000.0)
+        text += across < 1.0 ? tr(" — smaller than 1 mm: is the unit right?")
+                             : tr(" — larger than 100 m: is the unit right?");
     size_->setText(text);
 }
 
@@ -111,7 +133,8 @@ void ImportMeshDialog::accept() {
     bool imported = false;
     if (preview_) { // read once: the preview, in mm, scaled to the chosen unit
         interchange::MeshReadResult read = *preview_;
-        interchange::scaleMeshRead(read, interchange::millimetresPer(r.read.units));
+        interchange::scaleMeshRead(read, interchange::millimetresPer(r.read.units.value_or(
+                                             interchange::LengthUnit::Millimetre)));
         imported = importMeshPart(document_, std::move(read), r, &outcome_, &error);
     } else {
         imported = importMeshPart(document_, r, &outcome_, &error); // reports why it cannot be read

@@ -1,4 +1,5 @@
-// ImportMeshDialog: File → Import Mesh… — asks the file's unit (or a scale), the part's name,
+// ImportMeshDialog: File → Import Mesh… — asks the file's unit (or a scale) and up axis (both
+// defaulting to the format's: docs/INTERCHANGE.md), the part's name,
 // density and whether to centre it, shows the resulting size in mm, then imports it as a mesh part
 // in one undo step. A file that cannot be read or is not closed is reported; nothing changes.
 #pragma once
@@ -30,6 +31,7 @@ public:
     const MeshImportOutcome& outcome() const { return outcome_; }
 
     QComboBox* unitBox() const { return units_; }
+    QComboBox* upBox() const { return up_; }
     QDoubleSpinBox* densityBox() const { return density_; }
     QLineEdit* nameEdit() const { return name_; }
 
@@ -37,6 +39,7 @@ public:
 
 private:
     void updateSize();
+    void readPreview(); // again when the up axis changes (a turn, not a scale)
 
     model::Document& document_;
     QString path_;
@@ -44,6 +47,7 @@ private:
         preview_; // read in mm once: the size label and the import
     QString previewError_;
     QComboBox* units_ = nullptr;
+    QComboBox* up_ = nullptr;
     QDoubleSpinBox* density_ = nullptr;
     QLineEdit* name_ = nullptr;
     QCheckBox* centre_ = nullptr;

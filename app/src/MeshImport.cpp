@@ -36,6 +36,22 @@ bool importMeshPart(model::Document& document, interchange::MeshReadResult read,
         part.name = QFileInfo(request.path).completeBaseName();
     if (part.source.isEmpty())
         part.source = fileName;
+    if (!request.read.units && request.read.scale <= 0.0) {
+        // Read in the format's own unit (glTF and X3D: metres): record that one.
+        switch (interchange::defaultUnitFor(QFileInfo(request.path).suffix())) {
+        case interchange::LengthUnit::Metre:
+            part.sourceUnits = QStringLiteral("m");
+            break;
+        case interchange::LengthUnit::Centimetre:
+            part.sourceUnits = QStringLiteral("cm");
+            break;
+        case interchange::LengthUnit::Inch:
+            part.sourceUnits = QStringLiteral("in");
+            break;
+        case interchange::LengthUnit::Millimetre:
+            break;
+        }
+    }
     const std::size_t triangles = read.triangleCount;
     const double volume = read.volumeMm3;
     const QStringList warnings = read.warnings;

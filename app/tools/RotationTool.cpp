@@ -4,6 +4,7 @@
 #include "ToolSupport.h"
 
 #include "model/Document.h"
+#include "model/Euler.h"
 #include "model/commands/HoopCommands.h"
 #include "views/DocumentScene.h"
 #include "views/SceneView.h"
@@ -39,26 +40,11 @@ void RotationTool::deactivate() {
 }
 
 Eigen::Vector3d RotationTool::eulerDegrees(const Eigen::Quaterniond& rotation) {
-    const Eigen::Matrix3d r = rotation.normalized().toRotationMatrix();
-    const double y = std::asin(std::clamp(-r(2, 0), -1.0, 1.0));
-    double x = 0.0;
-    double z = 0.0;
-    if (std::abs(r(2, 0)) < 1.0 - 1e-12) {
-        x = std::atan2(r(2, 1), r(2, 2));
-        z = std::atan2(r(1, 0), r(0, 0));
-    } else { // gimbal lock: y = ±90°, only x - z (or x + z) is defined; put it all in z
-        z = std::atan2(-r(0, 1), r(1, 1));
-    }
-    constexpr double toDeg = 180.0 / std::numbers::pi;
-    return Eigen::Vector3d(x, y, z) * toDeg;
+    return model::eulerDegrees(rotation); // one definition with the Properties fields
 }
 
 Eigen::Quaterniond RotationTool::fromEulerDegrees(const Eigen::Vector3d& degrees) {
-    constexpr double toRad = std::numbers::pi / 180.0;
-    return (Eigen::AngleAxisd(degrees.z() * toRad, Eigen::Vector3d::UnitZ()) *
-            Eigen::AngleAxisd(degrees.y() * toRad, Eigen::Vector3d::UnitY()) *
-            Eigen::AngleAxisd(degrees.x() * toRad, Eigen::Vector3d::UnitX()))
-        .normalized();
+    return model::fromEulerDegrees(degrees);
 }
 
 QString RotationTool::rotationText(const QString& hoopName, double degrees, int axis) {

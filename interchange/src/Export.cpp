@@ -7,10 +7,16 @@
 #include <assimp/scene.h>
 
 #include <QDir>
+#include <QFile>
 #include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QSet>
 #include <QTemporaryDir>
 
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -140,7 +146,7 @@ aiMaterial* toAiMaterial(const QString& name, const QColor& colour) {
     material->AddProperty(&ambient, 1, AI_MATKEY_COLOR_AMBIENT);
     const aiColor4D base(colour.redF(), colour.greenF(), colour.blueF(), 1.0f);
     material->AddProperty(&base, 1, AI_MATKEY_BASE_COLOR);
-    const float opacity = 1.0f;
+    const float opacity = static_cast<float>(colour.alphaF()); // MTL d, X3D transparency
     material->AddProperty(&opacity, 1, AI_MATKEY_OPACITY);
     return material;
 }
@@ -183,7 +189,185 @@ QString oneLine(QString text) {
     return text.simplified();
 }
 
+struct FixFailure {
+    QString message;
+};
+
+QByteArray readAll(const QString& path) {
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly))
+        throw FixFailure{QStringLiteral("cannot read back '%1': %2")
+                             .arg(QFileInfo(path).fileName(), file.errorString())};
+    return file.readAll();
+}
+
+void writeAll(const QString& path, const QByteArray& bytes) {
+    QFile file(path);
+    if (!file.open(QIODevice::WriteOnly | QIODevice::Truncate) || file.write(bytes) != bytes.size())
+        throw FixFailure{QStringLiteral("cannot write '%1': %2")
+                             .arg(QFileInfo(path).fileName(), file.errorString())};
+}
+
+/// Every key of every "extensions" object anywhere in the JSON: the extensions the file uses.
+void collectExtensions(const QJsonValue& value, QSet<QString>& used) {
+    if (value.isArray()) {
+        for (const QJsonValue& item : value.toArray())
+            collectExtensions(item, used);
+    } else if (value.isObject()) {
+        const QJsonObject object = value.toObject();
+        for (auto it = object.begin(); it != object.end(); ++it) {
+            if (it.key() == QLatin1String("extensions") && it.value().isObject())
+                for (const QString& name : it.value().toObject().keys())
+                    used.insert(name);
+            collectExtensions(it.value(), used);
+        }
+    }
+}
+
+std::uint32_t readU32(const QByteArray& bytes, qsizetype at) {
+    std::uint32_t v = 0;
+    std::memcpy(&v, bytes.constData() + at, 4); // glb is little-endian, as are our targets
+    return v;
+}
+
+void appendU32(QByteArray& bytes, std::uint32_t v) {
+    bytes.append(reinterpret_cast<const char*>(&v), 4);
+}
+
+/// glb: baseColorFactor in linear light with the colour's alpha (BLEND where below 1), and only
+/// the extensions that something in the file uses in extensionsUsed / extensionsRequired (Assimp
+/// 5.2 names KHR_materials_volume and FB_ngon_encoding in every file).
+void fixGlb(const QString& path, const std::vector<ExportPart>& parts) {
+    const QByteArray bytes = readAll(path);
+    constexpr std::uint32_t kJson = 0x4E4F534A;
+    if (bytes.size() < 20 || !bytes.startsWith("glTF") || readU32(bytes, 4) != 2 ||
+        readU32(bytes, 16) != kJson)
+        throw FixFailure{QStringLiteral("the glTF exporter wrote no glb 2.0 file")};
+    const std::uint32_t jsonLength = readU32(bytes, 12);
+    if (20ull + jsonLength > static_cast<std::uint64_t>(bytes.size()))
+        throw FixFailure{QStringLiteral("the glTF exporter wrote a truncated glb file")};
+    QJsonParseError parseError;
+    QJsonDocument json = QJsonDocument::fromJson(bytes.mid(20, jsonLength), &parseError);
+    if (!json.isObject())
+        throw FixFailure{
+            QStringLiteral("the glTF exporter wrote bad JSON: %1").arg(parseError.errorString())};
+    QJsonObject root = json.object();
+
+    QJsonArray materials = root.value(QLatin1String("materials")).toArray();
+    for (qsizetype i = 0; i < materials.size(); ++i) {
+        QJsonObject material = materials[i].toObject();
+        const QString name = material.value(QLatin1String("name")).toString();
+        for (const ExportPart& part : parts) {
+            if (name != part.name + QStringLiteral("_material"))
+                continue;
+            QJsonObject pbr = material.value(QLatin1String("pbrMetallicRoughness")).toObject();
+            const double alpha = part.colour.alphaF();
+            pbr[QLatin1String("baseColorFactor")] =
+                QJsonArray{srgbToLinear(part.colour.redF()), srgbToLinear(part.colour.greenF()),
+                           srgbToLinear(part.colour.blueF()), alpha};
+            material[QLatin1String("pbrMetallicRoughness")] = pbr;
+            if (alpha < 1.0)
+                material[QLatin1String("alphaMode")] = QStringLiteral("BLEND");
+            else
+                material.remove(QLatin1String("alphaMode"));
+            break;
+        }
+        materials[i] = material;
+    }
+    if (!materials.isEmpty())
+        root[QLatin1String("materials")] = materials;
+
+    QSet<QString> used;
+    collectExtensions(root, used);
+    for (const char* key : {"extensionsUsed", "extensionsRequired"}) {
+        const QLatin1String k(key);
+        if (!root.contains(k))
+            continue;
+        QJsonArray kept;
+        for (const QJsonValue& name : root.value(k).toArray())
+            if (used.contains(name.toString()))
+                kept.append(name);
+        if (kept.isEmpty())
+            root.remove(k);
+        else
+            root[k] = kept;
+    }
+
+    QByteArray chunk = QJsonDocument(root).toJson(QJsonDocument::Compact);
+    while (chunk.size() % 4 != 0)
+        chunk.append(' '); // the JSON chunk is padded with spaces (glTF 2.0, 4.4.3.1)
+    const QByteArray rest = bytes.mid(20 + jsonLength);
+    QByteArray out;
+    out.append("glTF", 4);
+    appendU32(out, 2);
+    appendU32(out, static_cast<std::uint32_t>(12 + 8 + chunk.size() + rest.size()));
+    appendU32(out, static_cast<std::uint32_t>(chunk.size()));
+    appendU32(out, kJson);
+    out.append(chunk);
+    out.append(rest);
+    writeAll(path, out);
+}
+
+/// OBJ: an `o` line before each part's `g` group, so that Blender and other tools that make one
+/// object per `o` (and merge all groups into one object) keep the parts apart.
+void fixObj(const QString& path) {
+    const QByteArray bytes = readAll(path);
+    QByteArray out;
+    out.reserve(bytes.size() + 4096);
+    qsizetype at = 0;
+    while (at < bytes.size()) {
+        qsizetype end = bytes.indexOf('\n', at);
+        end = end < 0 ? bytes.size() : end + 1;
+        const QByteArray line = bytes.mid(at, end - at);
+        if (line.startsWith("g "))
+            out.append("o ").append(line.mid(2).trimmed()).append('\n');
+        out.append(line);
+        at = end;
+    }
+    writeAll(path, out);
+}
+
+/// X3D: no empty <ImageTexture/> (readers warn about it on every shape); lengths in X3D are metres,
+/// so a file written at another scale says so with a UNIT statement (X3D 3.3).
+void fixX3d(const QString& path, double scale) {
+    const QByteArray bytes = readAll(path);
+    QByteArray out;
+    out.reserve(bytes.size());
+    qsizetype at = 0;
+    bool unitWritten = std::abs(scale - 0.001) < 1e-12;
+    while (at < bytes.size()) {
+        qsizetype end = bytes.indexOf('\n', at);
+        end = end < 0 ? bytes.size() : end + 1;
+        const QByteArray line = bytes.mid(at, end - at);
+        at = end;
+        if (line.trimmed() == "<ImageTexture/>")
+            continue;
+        out.append(line);
+        if (!unitWritten && line.trimmed() == "<head>") {
+            const QString name = std::abs(scale - 1.0) < 1e-12   ? QStringLiteral("millimetre")
+                                 : std::abs(scale - 0.1) < 1e-12 ? QStringLiteral("centimetre")
+                                                                 : QStringLiteral("file unit");
+            out.append(QStringLiteral("\t<unit category='length' name='%1' "
+                                      "conversionFactor='%2'/>\n")
+                           .arg(name)
+                           .arg(0.001 / scale, 0, 'g', 12)
+                           .toUtf8());
+            unitWritten = true;
+        }
+    }
+    writeAll(path, out);
+}
+
 } // namespace
+
+double srgbToLinear(double c) {
+    return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+}
+
+bool exportsYUp(ExportFormat format, const ExportOptions& options) {
+    const ExportFormatInfo& info = formatInfo(format);
+    return info.upChoosable && options.up ? *options.up == UpAxis::Y : info.yUp;
+}
 
 std::optional<ExportFormat> resolveExport(const ExportOptions& options, const QString& path,
                                           QString* error) {
@@ -205,6 +389,11 @@ std::optional<ExportFormat> resolveExport(const ExportOptions& options, const QS
     if (!std::isfinite(options.scale) || options.scale < 0.0 ||
         (options.scale > 0.0 && options.scale < 1e-9) || options.scale > 1e9)
         return fail(QStringLiteral("scale must be a positive number, not %1").arg(options.scale));
+    if (options.up && !info.upChoosable && (*options.up == UpAxis::Y) != info.yUp)
+        return fail(QStringLiteral("%1 files are %2-up by their spec: the up axis can be chosen "
+                                   "for OBJ, STL and PLY only")
+                        .arg(QString::fromLatin1(info.name).toUpper(),
+                             info.yUp ? QStringLiteral("y") : QStringLiteral("z")));
     if (options.tubes.sides < 3 || options.tubes.sides > 64)
         return fail(QStringLiteral("tubes need 3 to 64 sides, not %1").arg(options.tubes.sides));
     if (!(options.tubes.hookStringDiameterMm > 0.0) ||
@@ -238,8 +427,8 @@ bool exportDocument(const model::Document& document, const ExportOptions& option
         partOptions.strings = options.strings;
         partOptions.tubes = options.tubes;
         partOptions.scale = options.scale > 0.0 ? options.scale : info.defaultScale;
-        if (info.yUp) {
-            // z-up (ours) -> y-up (glTF): x stays, y' = z, z' = -y.
+        if (exportsYUp(*format, options)) {
+            // z-up (ours) -> y-up: x stays, y' = z, z' = -y.
             partOptions.axes << 1, 0, 0, 0, 0, 1, 0, -1, 0;
         }
         std::vector<ExportPart> parts;
@@ -270,6 +459,16 @@ bool exportDocument(const model::Document& document, const ExportOptions& option
         }
         if (!QFileInfo::exists(stagedPath))
             return fail(QStringLiteral("cannot export '%1': the exporter wrote no file").arg(path));
+        try {
+            if (*format == ExportFormat::Glb)
+                fixGlb(stagedPath, parts);
+            else if (*format == ExportFormat::Obj)
+                fixObj(stagedPath);
+            else if (*format == ExportFormat::X3d)
+                fixX3d(stagedPath, partOptions.scale);
+        } catch (const FixFailure& failure) {
+            return fail(QStringLiteral("cannot export '%1': %2").arg(path, failure.message));
+        }
         // The main file last: once it has its name, its side files are in place.
         QStringList files = QDir(staging.path()).entryList(QDir::Files | QDir::Hidden);
         files.removeAll(target.fileName());

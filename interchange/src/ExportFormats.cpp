@@ -7,16 +7,18 @@ namespace interchange {
 
 const std::vector<ExportFormatInfo>& exportFormats() {
     static const std::vector<ExportFormatInfo> table = {
-        {ExportFormat::Obj, "obj", "obj", "Wavefront OBJ + MTL", true, true, 1.0, false},
-        {ExportFormat::Stl, "stl", "stl", "STL (binary)", false, false, 1.0, false},
+        {ExportFormat::Obj, "obj", "obj", "Wavefront OBJ + MTL", true, true, 1.0, true, true},
+        {ExportFormat::Stl, "stl", "stl", "STL (binary)", false, false, 1.0, false, true},
         // Assimp 5.2's binary PLY writer declares uchar colours but writes floats: binary PLY goes
         // without colours, the ASCII variant keeps them as vertex colours.
-        {ExportFormat::Ply, "ply", "ply", "PLY (binary, no colours)", false, false, 1.0, false},
+        {ExportFormat::Ply, "ply", "ply", "PLY (binary, no colours)", false, false, 1.0, false,
+         true},
         {ExportFormat::PlyAscii, "ply-ascii", "ply", "PLY (ASCII, vertex colours)", false, true,
-         1.0, false},
-        {ExportFormat::Glb, "glb", "glb", "glTF 2.0 binary (metres)", true, true, 0.001, true},
-        {ExportFormat::ThreeDs, "3ds", "3ds", "3D Studio", false, true, 1.0, false},
-        {ExportFormat::X3d, "x3d", "x3d", "X3D (VRML successor, y-up)", false, true, 1.0, true},
+         1.0, false, true},
+        {ExportFormat::Glb, "glb", "glb", "glTF 2.0 binary (metres, y-up)", true, true, 0.001, true,
+         false},
+        {ExportFormat::ThreeDs, "3ds", "3ds", "3D Studio", false, true, 1.0, false, false},
+        {ExportFormat::X3d, "x3d", "x3d", "X3D (metres, y-up)", false, true, 0.001, true, false},
     };
     return table;
 }
@@ -26,6 +28,15 @@ const ExportFormatInfo& formatInfo(ExportFormat format) {
         if (info.format == format)
             return info;
     return exportFormats().front();
+}
+
+std::optional<UpAxis> upAxisFromName(const QString& name) {
+    const QString n = name.trimmed().toLower();
+    if (n == QLatin1String("y"))
+        return UpAxis::Y;
+    if (n == QLatin1String("z"))
+        return UpAxis::Z;
+    return std::nullopt;
 }
 
 std::optional<ExportFormat> formatFromName(const QString& name) {

@@ -17,6 +17,7 @@
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
+#include <QRegularExpression>
 
 #include <Eigen/Geometry>
 #include <cmath>
@@ -284,6 +285,37 @@ QString importerName(const Assimp::Importer& importer, const QString& extension)
     return desc && desc->mName ? QString::fromLatin1(desc->mName) : extension.toUpper();
 }
 
+/// An X3D file's length UNIT statement (X3D 3.3: `<unit category='length' conversionFactor='F'
+/// .../>` in its head, F metres per file unit) as millimetres per file unit; 0 when it has none.
+double x3dUnitMillimetres(const QByteArray& head) {
+    static const QRegularExpression unit(QStringLiteral("<unit\\s[^>]*>"),
+                                         QRegularExpression::CaseInsensitiveOption);
+    static const QRegularExpression category(QStringLiteral("category\\s*=\\s*['\"]length['\"]"));
+    static const QRegularExpression factor(
+        QStringLiteral("conversionFactor\\s*=\\s*['\"]([^'\"]*)['\"]"));
+    const qsizetype end = head.indexOf("</head>");
+    const QString text = QString::fromUtf8(end < 0 ? head : head.left(end));
+    for (auto it = unit.globalMatch(text); it.hasNext();) {
+        const QString statement = it.next().captured(0);
+        if (!category.match(statement).hasMatch())
+            continue;
+        bool ok = false;
+        const double metres = factor.match(statement).captured(1).toDouble(&ok);
+        if (ok && std::isfinite(metres) && metres > 0.0 && metres < 1e9)
+            return metres * 1000.0;
+    }
+    return 0.0;
+}
+
+/// The options with the X3D file's own UNIT applied, when the caller gave no unit or scale.
+ReadMeshOptions withFileUnit(const ReadMeshOptions& options, const QString& extension,
+                             const QByteArray& head) {
+    ReadMeshOptions o = options;
+    if (!o.units && o.scale <= 0.0 && extension == QLatin1String("x3d"))
+        o.scale = x3dUnitMillimetres(head);
+    return o;
+}
+
 /// Everything after Assimp has a scene: limits, merge, scale, topology.
 MeshReadResult finish(const aiScene& scene, const ReadMeshOptions& options,
                       const QString& extension) {
@@ -304,14 +336,13 @@ MeshReadResult finish(const aiScene& scene, const ReadMeshOptions& options,
         }
     }
 
-    double scale = options.scale > 0.0 ? options.scale : millimetresPer(options.units);
+    double scale = options.scale > 0.0
+                       ? options.scale
+                       : millimetresPer(options.units.value_or(defaultUnitFor(extension)));
     if (!std::isfinite(scale) || scale <= 0.0)
         throw ReadFailure{QStringLiteral("scale must be a positive number")};
     Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();
-    static const QStringList yUpFormats = {"glb",  "gltf", "x3d", "x3db",
-                                           "x3dv", "3ds",  "dae", "zae"};
-    const bool yUp = options.yUpToZUp && yUpFormats.contains(extension);
-    if (yUp)
+    if (options.up.value_or(defaultUpFor(extension)) == UpAxis::Y)
         axes << 1, 0, 0, 0, 0, -1, 0, 1, 0; // y-up -> z-up: (x, y, z) -> (x, -z, y)
 
     // Walk the node tree (iteratively, depth-limited), instancing each mesh with its world
@@ -407,6 +438,9 @@ MeshReadResult finish(const aiScene& scene, const ReadMeshOptions& options,
                    "position into %2, without the file's normals")
                    .arg(sweep::kMaxMeshVertices)
                    .arg(join.after);
+
+    if (const QString size = sizeWarning(out); !size.isEmpty())
+        result.warnings << size;
 
     result.topology = checkTopology(out, options.weldTolerance);
     result.closed = result.topology.closed();
@@ -535,9 +569,40 @@ QString solidProblem(const MeshReadResult& result) {
 void scaleMeshRead(MeshReadResult& result, double factor) {
     if (!std::isfinite(factor) || factor <= 0.0 || factor == 1.0)
         return;
+    if (const QString before = sizeWarning(result.mesh); !before.isEmpty())
+        result.warnings.removeAll(before);
     for (float& p : result.mesh.positions)
         p = static_cast<float>(p * factor);
     result.volumeMm3 *= factor * factor * factor;
+    if (const QString after = sizeWarning(result.mesh); !after.isEmpty())
+        result.warnings << after;
+}
+
+QString sizeWarning(const sweep::TriangleMesh& mesh) {
+    if (mesh.vertexCount() == 0)
+        return {};
+    Eigen::AlignedBox3d box;
+    for (std::size_t v = 0; v < mesh.vertexCount(); ++v)
+        box.extend(Eigen::Vector3d(mesh.positions[3 * v], mesh.positions[3 * v + 1],
+                                   mesh.positions[3 * v + 2]));
+    const double across = box.sizes().maxCoeff();
+    if (across >= 1.0 && across <= 100'000.0)
+        return {};
+    return QStringLiteral("the part is %1 mm across, %2: is the file's unit right? (give it with "
+                          "--units mm|cm|m|in)")
+        .arg(QString::number(across, 'g', 4), across < 1.0 ? QStringLiteral("smaller than 1 mm")
+                                                           : QStringLiteral("larger than 100 m"));
+}
+
+LengthUnit defaultUnitFor(const QString& extension) {
+    static const QStringList metres = {"glb", "gltf", "x3d", "x3db", "x3dv"};
+    return metres.contains(extension.toLower()) ? LengthUnit::Metre : LengthUnit::Millimetre;
+}
+
+UpAxis defaultUpFor(const QString& extension) {
+    static const QStringList yUp = {"obj",  "glb", "gltf", "x3d", "x3db",
+                                    "x3dv", "3ds", "dae",  "zae"};
+    return yUp.contains(extension.toLower()) ? UpAxis::Y : UpAxis::Z;
 }
 
 double millimetresPer(LengthUnit unit) {
@@ -574,7 +639,12 @@ std::optional<MeshReadResult> readMeshFromMemory(const char* data, std::size_t s
         const QByteArray hintBytes = hint.toLatin1();
         const aiScene& scene = postProcess(
             importer, importer.ReadFileFromMemory(data, size, kReadFlags, hintBytes.constData()));
-        MeshReadResult result = finish(scene, options, hint);
+        MeshReadResult result = finish(
+            scene,
+            withFileUnit(options, hint,
+                         QByteArray::fromRawData(
+                             data, static_cast<qsizetype>(std::min<std::size_t>(size, 65536)))),
+            hint);
         result.format = importerName(importer, hint);
         result.source = QStringLiteral("memory");
         return result;
@@ -626,7 +696,7 @@ std::optional<MeshReadResult> readMesh(const QString& path, const ReadMeshOption
         const aiScene& scene = postProcess(
             importer, importer.ReadFile(QFile::encodeName(info.absoluteFilePath()).toStdString(),
                                         kReadFlags));
-        MeshReadResult result = finish(scene, options, extension);
+        MeshReadResult result = finish(scene, withFileUnit(options, extension, head), extension);
         result.format = importerName(importer, extension);
         result.source = path;
         if (extension == QLatin1String("obj"))

@@ -1,6 +1,6 @@
-// File -> Export…: the dialog's format, strings and scale choices, the export it runs, and the main
-// window's action end to end (a written file; a failure shown in a message box, the document and
-// its undo stack untouched).
+// File -> Export…: the dialog's format, strings, scale and up-axis choices, the export it runs, and
+// the main window's action end to end (a written file; a failure shown in a message box, the
+// document and its undo stack untouched).
 #include "app/MainWindow.h"
 #include "src/ExportDialog.h"
 #include "views/SurfaceFormat.h"
@@ -62,6 +62,7 @@ private slots:
     void initTestCase();
     void formatDrivesExtensionScaleAndLines();
     void exportsWithTheChosenOptions();
+    void upAxisFollowsTheFormat();
     void mainWindowExportsThroughTheFileMenu();
     void mainWindowShowsFailureAndKeepsTheDocument();
 
@@ -105,6 +106,31 @@ void TestExportDialog::exportsWithTheChosenOptions() {
     dialog.setPath(tmp_.filePath(QStringLiteral("missing/dialog.ply")));
     QVERIFY(!dialog.exportDocument(document, &error));
     QVERIFY(error.contains(QStringLiteral("does not exist")));
+}
+
+void TestExportDialog::upAxisFollowsTheFormat() {
+    // Issue #18: OBJ y-up by default (Blender), STL and PLY z-up, glTF and X3D fixed y-up.
+    app::ExportDialog dialog(nullptr, tmp_.filePath(QStringLiteral("up.obj")));
+    auto* up = dialog.findChild<QComboBox*>(QStringLiteral("ExportUp"));
+    QVERIFY(up);
+    QVERIFY(up->isEnabled());
+    QCOMPARE(dialog.options().up, std::optional(interchange::UpAxis::Y));
+    dialog.setUp(interchange::UpAxis::Z);
+    QCOMPARE(dialog.options().up, std::optional(interchange::UpAxis::Z));
+    dialog.setFormat(interchange::ExportFormat::Stl);
+    QVERIFY(up->isEnabled());
+    QCOMPARE(dialog.options().up, std::optional(interchange::UpAxis::Z));
+    dialog.setFormat(interchange::ExportFormat::PlyAscii);
+    dialog.setUp(interchange::UpAxis::Y);
+    QCOMPARE(dialog.options().up, std::optional(interchange::UpAxis::Y));
+    dialog.setFormat(interchange::ExportFormat::Glb);
+    QVERIFY(!up->isEnabled());
+    QVERIFY(!dialog.options().up); // the format's own (y-up by spec)
+    dialog.setFormat(interchange::ExportFormat::X3d);
+    QVERIFY(!up->isEnabled());
+    QCOMPARE(dialog.options().scale, 0.001); // X3D is in metres
+    dialog.setFormat(interchange::ExportFormat::Obj);
+    QCOMPARE(dialog.options().up, std::optional(interchange::UpAxis::Y));
 }
 
 void TestExportDialog::mainWindowExportsThroughTheFileMenu() {

@@ -161,6 +161,13 @@ private slots:
         auto* units = dialog->findChild<QComboBox*>(QStringLiteral("MeshUnits"));
         auto* size = dialog->findChild<QLabel*>(QStringLiteral("MeshSize"));
         QVERIFY(units && size);
+        // OBJ is y-up by default (Blender): the file's 3 (y) is our height, its 2 (z) our depth.
+        QVERIFY2(size->text().startsWith(QStringLiteral("4.0 × 2.0 × 3.0 mm")),
+                 qPrintable(size->text()));
+        auto* up = dialog->findChild<QComboBox*>(QStringLiteral("MeshUp"));
+        QVERIFY(up);
+        QVERIFY(up->itemText(1).startsWith(QStringLiteral("Z up")));
+        up->setCurrentIndex(1);
         QVERIFY2(size->text().startsWith(QStringLiteral("4.0 × 3.0 × 2.0 mm")),
                  qPrintable(size->text()));
         units->setCurrentIndex(units->findData(QStringLiteral("cm")));

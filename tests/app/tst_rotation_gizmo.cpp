@@ -23,6 +23,8 @@
 #include <QUndoStack>
 #include <QtTest>
 
+#include <functional>
+
 #include <cmath>
 #include <numbers>
 
@@ -81,7 +83,9 @@ views::SceneView* TestRotationGizmo::frontView() {
     views::SceneView* front = layout.views()[2];
     layout.setActiveView(front);
     layout.setSingleView(true);
-    QApplication::processEvents();
+    // The single view takes the whole layout (under load the resize can come a while later).
+    (void)QTest::qWaitFor([&] { return front->width() >= layout.width() - 16; }, 3000);
+    QTest::qWait(50);
     front->setCameraPreset(views::CameraPreset::Front);
     (void)front->grabFramebuffer();
     return front;
@@ -160,10 +164,14 @@ void TestRotationGizmo::exactAnglesDialogEditsTheAbsoluteOrientation() {
     double shown[3] = {0, 0, 0};
     QString suffix;
     bool found = false;
-    QTimer::singleShot(0, this, [&] {
+    // Fill the dialog once it is up (retrying: under load the first timer can come before it).
+    std::function<void()> fill;
+    fill = [&] {
         auto* dialog = qobject_cast<QDialog*>(QApplication::activeModalWidget());
-        if (!dialog || dialog->objectName() != QStringLiteral("ExactAnglesDialog"))
+        if (!dialog || dialog->objectName() != QStringLiteral("ExactAnglesDialog")) {
+            QTimer::singleShot(20, this, fill);
             return;
+        }
         found = true;
         const char* names[3] = {"AngleX", "AngleY", "AngleZ"};
         for (int i = 0; i < 3; ++i) {
@@ -175,7 +183,8 @@ void TestRotationGizmo::exactAnglesDialogEditsTheAbsoluteOrientation() {
         }
         dialog->findChild<QDoubleSpinBox*>(QStringLiteral("AngleZ"))->setValue(-45.0);
         dialog->accept();
-    });
+    };
+    QTimer::singleShot(0, this, fill);
     const int steps = d.undoStack().count();
     tool->editOrientation(window_, hoop);
     QVERIFY(found);

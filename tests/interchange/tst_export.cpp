@@ -1,7 +1,10 @@
 // interchange::exportDocument, each format read back by VTK (or, for X3D, which VTK cannot read,
 // by QXmlStreamReader) — never by Assimp, which wrote it: vertex, triangle and line counts against
 // the document's own meshes and strings, colours in the MTL / PLY / 3DS / X3D, glTF in metres and
-// y-up, clear errors for bad options and paths, and the document untouched.
+// y-up, clear errors for bad options and paths, and the document untouched. Issue #18: glb colours
+// linear (with alpha), only used glTF extensions named, the glb container valid; OBJ y-up by
+// default with one `o` per part, `up` for OBJ/STL/PLY; X3D in metres, no empty ImageTexture.
+#include "Builders.h"
 #include "InterchangeTestSupport.h"
 
 #include <interchange/Export.h>
@@ -27,10 +30,16 @@
 #include <vtkSmartPointer.h>
 
 #include <QDir>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QRegularExpression>
+#include <QSet>
 #include <QTemporaryDir>
 #include <QXmlStreamReader>
 #include <QtTest>
+
+#include <cstring>
 
 using namespace testsupport;
 
@@ -221,6 +230,74 @@ bool sameColour(const QColor& a, const QColor& b, int tolerance = 2) {
            std::abs(a.blue() - b.blue()) <= tolerance;
 }
 
+std::uint32_t u32(const QByteArray& bytes, qsizetype at) {
+    std::uint32_t v = 0;
+    std::memcpy(&v, bytes.constData() + at, 4);
+    return v;
+}
+
+/// A glb's JSON chunk, after checking the container rules of glTF 2.0 §4.4 (magic, version,
+/// total length, 4-byte aligned JSON chunk first, then an aligned BIN chunk inside the file);
+/// *problem says what is wrong, and the object is empty.
+QJsonObject glbJson(const QByteArray& bytes, QString* problem) {
+    auto bad = [&](const QString& what) {
+        *problem = what;
+        return QJsonObject();
+    };
+    if (bytes.size() < 28 || !bytes.startsWith("glTF"))
+        return bad(QStringLiteral("no glTF magic"));
+    if (u32(bytes, 4) != 2)
+        return bad(QStringLiteral("version %1, not 2").arg(u32(bytes, 4)));
+    if (u32(bytes, 8) != static_cast<std::uint32_t>(bytes.size()))
+        return bad(
+            QStringLiteral("header length %1, file %2").arg(u32(bytes, 8)).arg(bytes.size()));
+    const std::uint32_t jsonLength = u32(bytes, 12);
+    if (u32(bytes, 16) != 0x4E4F534A || jsonLength % 4 != 0 || 20 + jsonLength > bytes.size())
+        return bad(QStringLiteral("bad JSON chunk"));
+    const qsizetype bin = 20 + jsonLength;
+    if (bin + 8 > bytes.size() || u32(bytes, bin + 4) != 0x004E4942 || u32(bytes, bin) % 4 != 0 ||
+        bin + 8 + qsizetype(u32(bytes, bin)) > bytes.size())
+        return bad(QStringLiteral("bad BIN chunk"));
+    QJsonParseError error;
+    const QJsonDocument json = QJsonDocument::fromJson(bytes.mid(20, jsonLength), &error);
+    if (!json.isObject())
+        return bad(error.errorString());
+    problem->clear();
+    return json.object();
+}
+
+void collectExtensionNames(const QJsonValue& value, QSet<QString>& used) {
+    if (value.isArray()) {
+        for (const QJsonValue& item : value.toArray())
+            collectExtensionNames(item, used);
+    } else if (value.isObject()) {
+        const QJsonObject o = value.toObject();
+        for (auto it = o.begin(); it != o.end(); ++it) {
+            if (it.key() == QLatin1String("extensions"))
+                for (const QString& name : it.value().toObject().keys())
+                    used.insert(name);
+            collectExtensionNames(it.value(), used);
+        }
+    }
+}
+
+/// The box of all `v x y z` records of an OBJ file's text.
+Eigen::AlignedBox3d objVertexBounds(const QByteArray& text) {
+    Eigen::AlignedBox3d box;
+    for (const QByteArray& line : text.split('\n')) {
+        if (!line.startsWith("v "))
+            continue;
+        const QList<QByteArray> f = line.simplified().split(' ');
+        if (f.size() >= 4)
+            box.extend(Eigen::Vector3d(f[1].toDouble(), f[2].toDouble(), f[3].toDouble()));
+    }
+    return box;
+}
+
+bool near(const Eigen::AlignedBox3d& a, const Eigen::AlignedBox3d& b, double tolerance) {
+    return (a.min() - b.min()).norm() < tolerance && (a.max() - b.max()).norm() < tolerance;
+}
+
 } // namespace
 
 class TestExport : public QObject {
@@ -235,9 +312,15 @@ private slots:
     void glbIsInMetresAndYUp();
     void scaleOption();
     void large3dsIsSplit();
+    void large3dsIsSplitAtTriangles();
     void formatFromExtensionAndErrors();
     void overwritesAtomicallyAndLeavesNoTemporaries();
     void documentIsUntouched();
+    void glbColoursAreLinearWithAlpha();
+    void glbNamesOnlyUsedExtensions();
+    void objHasOneObjectPerPart();
+    void upAxisOption();
+    void x3dIsInMetresWithoutEmptyTextures();
 
 private:
     QString example(const QString& name) const {
@@ -471,6 +554,39 @@ void TestExport::large3dsIsSplit() {
     QCOMPARE(c.polys, triangles + (strings + ropes) * qint64(interchange::tubeTriangleCount(6)));
 }
 
+void TestExport::large3dsIsSplitAtTriangles() {
+    // 3DS counts faces with 16 bits too: a part with fewer than 65,536 vertices but more
+    // triangles is split as well (issue #18: docs/INTERCHANGE.md said vertices only).
+    model::Document doc;
+    std::size_t vertices = 0, triangles = 0;
+    for (const double tolerance : {0.004, 0.002, 0.001, 0.0005, 0.00025}) {
+        model::DocumentData data;
+        model::Hoop hoop = testbuild::circle(200.0, model::Vec3(0, 0, 100));
+        hoop.id = model::HoopId(data.nextId++);
+        hoop.shape.profile.kind = sweep::ProfileSpec::Kind::Circle;
+        hoop.shape.profile.width = 10.0;
+        hoop.shape.profile.segments = 64;
+        hoop.shape.sweep.chordTolerance = tolerance;
+        data.hoops.push_back(hoop);
+        doc.reset(data);
+        const sweep::TriangleMesh& mesh = doc.solid(hoop.id).mesh();
+        vertices = mesh.vertexCount();
+        triangles = mesh.triangleCount();
+        if (triangles > 65535)
+            break;
+    }
+    QVERIFY2(vertices <= 65535 && triangles > 65535,
+             qPrintable(QStringLiteral("%1 vertices, %2 triangles").arg(vertices).arg(triangles)));
+    const QString path = tmp_.filePath(QStringLiteral("many_triangles.3ds"));
+    interchange::ExportOptions options;
+    options.strings = interchange::StringsAs::None;
+    QString error;
+    QVERIFY2(interchange::exportDocument(doc, options, path, &error), qPrintable(error));
+    const Counts c = read3ds(path);
+    QCOMPARE(c.polys, qint64(triangles));
+    QVERIFY2(c.colours.size() >= 2, qPrintable(QString::number(c.colours.size()))); // meshes
+}
+
 void TestExport::formatFromExtensionAndErrors() {
     QCOMPARE(interchange::formatFromPath(QStringLiteral("/a/b.OBJ")),
              std::optional(interchange::ExportFormat::Obj));
@@ -552,6 +668,252 @@ void TestExport::documentIsUntouched() {
     QCOMPARE(doc.undoStack().count(), 0);
     QVERIFY(doc.save(after, &error));
     QCOMPARE(readFile(after), readFile(before));
+}
+
+void TestExport::glbColoursAreLinearWithAlpha() {
+    // Issue #18: glTF's baseColorFactor is linear; #b5893c is 0.4621, 0.2502, 0.0452 there.
+    QVERIFY(std::abs(interchange::srgbToLinear(0xb5 / 255.0) - 0.4621) < 1e-4);
+    QVERIFY(std::abs(interchange::srgbToLinear(0x89 / 255.0) - 0.2502) < 1e-4);
+    QVERIFY(std::abs(interchange::srgbToLinear(0x3c / 255.0) - 0.0452) < 1e-4);
+    QCOMPARE(interchange::srgbToLinear(0.0), 0.0);
+    QVERIFY(std::abs(interchange::srgbToLinear(1.0) - 1.0) < 1e-12);
+
+    model::Document doc;
+    QString error;
+    QVERIFY2(doc.load(example(QStringLiteral("hyperboloid.sculpt")), &error), qPrintable(error));
+    const model::Hoop first = doc.hoops().front();
+    doc.setHoopAppearance(first.id, first.name, QColor(0xb5, 0x89, 0x3c, 128)); // translucent
+    const QString path = tmp_.filePath(QStringLiteral("linear.glb"));
+    QVERIFY2(interchange::exportDocument(doc, {}, path, &error), qPrintable(error));
+    QString problem;
+    const QJsonObject root = glbJson(readFile(path), &problem);
+    QVERIFY2(problem.isEmpty(), qPrintable(problem));
+    const QJsonArray materials = root.value(QLatin1String("materials")).toArray();
+    QVERIFY(materials.size() >= qsizetype(doc.hoops().size() + doc.stringings().size()));
+    int checked = 0;
+    auto check = [&](const QString& prefix, const QColor& colour) {
+        for (const QJsonValue& m : materials) {
+            const QJsonObject material = m.toObject();
+            if (!material.value(QLatin1String("name")).toString().startsWith(prefix))
+                continue;
+            const QJsonArray f = material.value(QLatin1String("pbrMetallicRoughness"))
+                                     .toObject()
+                                     .value(QLatin1String("baseColorFactor"))
+                                     .toArray();
+            QCOMPARE(f.size(), 4);
+            const double expected[4] = {interchange::srgbToLinear(colour.redF()),
+                                        interchange::srgbToLinear(colour.greenF()),
+                                        interchange::srgbToLinear(colour.blueF()), colour.alphaF()};
+            for (int k = 0; k < 4; ++k)
+                QVERIFY2(std::abs(f[k].toDouble() - expected[k]) < 1e-4,
+                         qPrintable(
+                             QStringLiteral("%1[%2] %3").arg(prefix).arg(k).arg(f[k].toDouble())));
+            // Translucent colours blend; opaque ones are OPAQUE (the default).
+            QCOMPARE(material.value(QLatin1String("alphaMode")).toString(QStringLiteral("OPAQUE")),
+                     colour.alphaF() < 1.0 ? QStringLiteral("BLEND") : QStringLiteral("OPAQUE"));
+            ++checked;
+            return;
+        }
+        QFAIL(qPrintable(QStringLiteral("no material for ") + prefix));
+    };
+    for (const model::Hoop& hoop : doc.hoops())
+        check(QStringLiteral("hoop_%1_").arg(hoop.id.value), hoop.colour);
+    for (const model::Stringing& s : doc.stringings())
+        check(QStringLiteral("stringing_%1").arg(s.id.value), s.colour);
+    QCOMPARE(checked, int(doc.hoops().size() + doc.stringings().size()));
+    QVERIFY(doc.hoops().front().colour.alphaF() < 0.6);
+    // What the issue saw: not the sRGB value as is.
+    const QJsonArray f = materials[0]
+                             .toObject()
+                             .value(QLatin1String("pbrMetallicRoughness"))
+                             .toObject()
+                             .value(QLatin1String("baseColorFactor"))
+                             .toArray();
+    QVERIFY(std::abs(f[0].toDouble() - 0.7098) > 0.1);
+    // OBJ keeps the alpha too, as the MTL's dissolve (`d`) of that part's material.
+    const QString obj = tmp_.filePath(QStringLiteral("alpha.obj"));
+    QVERIFY2(interchange::exportDocument(doc, {}, obj, &error), qPrintable(error));
+    const QList<QByteArray> mtl = readFile(tmp_.filePath(QStringLiteral("alpha.mtl"))).split('\n');
+    QStringList dissolve;
+    QString current;
+    for (const QByteArray& raw : mtl) {
+        const QList<QByteArray> f = raw.simplified().split(' ');
+        if (f.size() >= 2 && f[0] == "newmtl")
+            current = QString::fromUtf8(f[1]);
+        if (f.size() >= 2 && f[0] == "d")
+            dissolve << current + QLatin1Char('=') + QString::number(f[1].toDouble(), 'f', 2);
+    }
+    const QString prefix = QStringLiteral("hoop_%1_").arg(first.id.value);
+    QVERIFY2(std::any_of(dissolve.begin(), dissolve.end(),
+                         [&](const QString& d) {
+                             return d.startsWith(prefix) && d.endsWith(QStringLiteral("=0.50"));
+                         }),
+             qPrintable(dissolve.join(' ')));
+    QVERIFY2(dissolve.contains(QStringLiteral("hook_strings_material=1.00")),
+             qPrintable(dissolve.join(' ')));
+    // VTK still reads the rewritten file.
+    QCOMPARE(readGlb(path).polys,
+             hoopTriangles_ + (strings_ + ropes_) * qint64(interchange::tubeTriangleCount(6)));
+}
+
+void TestExport::glbNamesOnlyUsedExtensions() {
+    // glTF 2.0 §3.12: extensionsUsed lists what the file uses; a validator reports the rest
+    // (Assimp 5.2 named KHR_materials_volume and FB_ngon_encoding in every file).
+    for (const interchange::StringsAs strings :
+         {interchange::StringsAs::Tubes, interchange::StringsAs::Lines}) {
+        interchange::ExportOptions options;
+        options.strings = strings;
+        const QString path = tmp_.filePath(QStringLiteral("extensions.glb"));
+        QString error;
+        QVERIFY2(interchange::exportDocument(doc_, options, path, &error), qPrintable(error));
+        QString problem;
+        const QJsonObject root = glbJson(readFile(path), &problem);
+        QVERIFY2(problem.isEmpty(), qPrintable(problem));
+        QCOMPARE(root.value(QLatin1String("asset")).toObject().value("version").toString(),
+                 QStringLiteral("2.0"));
+        QSet<QString> used;
+        collectExtensionNames(root, used);
+        QStringList declared;
+        for (const QJsonValue& name : root.value(QLatin1String("extensionsUsed")).toArray())
+            declared << name.toString();
+        for (const QString& name : declared)
+            QVERIFY2(used.contains(name), qPrintable(name + QStringLiteral(" declared, unused")));
+        for (const QString& name : used)
+            QVERIFY2(declared.contains(name),
+                     qPrintable(name + QStringLiteral(" used, undeclared")));
+        for (const QJsonValue& name : root.value(QLatin1String("extensionsRequired")).toArray())
+            QVERIFY(declared.contains(name.toString()));
+        QVERIFY(!declared.contains(QStringLiteral("KHR_materials_volume")));
+        QVERIFY(!declared.contains(QStringLiteral("FB_ngon_encoding")));
+        // Every accessor's bufferView and every bufferView's buffer exist (validator basics).
+        const QJsonArray views = root.value(QLatin1String("bufferViews")).toArray();
+        const QJsonArray buffers = root.value(QLatin1String("buffers")).toArray();
+        QCOMPARE(buffers.size(), 1);
+        for (const QJsonValue& a : root.value(QLatin1String("accessors")).toArray())
+            QVERIFY(a.toObject().value(QLatin1String("bufferView")).toInt(-1) < views.size());
+        for (const QJsonValue& v : views)
+            QVERIFY(v.toObject().value(QLatin1String("buffer")).toInt(-1) == 0);
+    }
+}
+
+void TestExport::objHasOneObjectPerPart() {
+    // Issue #18: `g` groups alone make Blender merge the sculpture into one object: each part is
+    // an `o` object (with its group and its own material).
+    const QString path = tmp_.filePath(QStringLiteral("objects.obj"));
+    QString error;
+    QVERIFY2(interchange::exportDocument(doc_, {}, path, &error), qPrintable(error));
+    const QList<QByteArray> lines = readFile(path).split('\n');
+    QStringList objects;
+    QStringList materials;
+    for (qsizetype i = 0; i < lines.size(); ++i) {
+        if (!lines[i].startsWith("o "))
+            continue;
+        const QString name = QString::fromUtf8(lines[i].mid(2).trimmed());
+        objects << name;
+        QVERIFY(i + 2 < lines.size());
+        QCOMPARE(QString::fromUtf8(lines[i + 1].trimmed()), QStringLiteral("g ") + name);
+        QVERIFY2(lines[i + 2].startsWith("usemtl "), lines[i + 2].constData());
+        materials << QString::fromUtf8(lines[i + 2].mid(7).trimmed());
+    }
+    const qsizetype parts = qsizetype(doc_.hoops().size() + doc_.stringings().size()) + 1; // ropes
+    QCOMPARE(objects.size(), parts);
+    QCOMPARE(QSet<QString>(objects.begin(), objects.end()).size(), parts);
+    QCOMPARE(QSet<QString>(materials.begin(), materials.end()).size(), parts);
+    for (const model::Hoop& hoop : doc_.hoops())
+        QVERIFY(std::any_of(objects.begin(), objects.end(), [&](const QString& o) {
+            return o.startsWith(QStringLiteral("hoop_%1").arg(hoop.id.value));
+        }));
+    QVERIFY(objects.contains(QStringLiteral("hook_strings")));
+    // VTK reads it with every triangle.
+    QCOMPARE(readSimple<vtkOBJReader>(path).polys,
+             hoopTriangles_ + (strings_ + ropes_) * qint64(interchange::tubeTriangleCount(6)));
+}
+
+void TestExport::upAxisOption() {
+    const Eigen::AlignedBox3d world = hoopBounds(doc_);
+    // The turned box differs from the world box (else the test could not tell the axes apart).
+    QVERIFY(!near(inFile(world, true), world, 1.0));
+    interchange::ExportOptions options;
+    options.strings = interchange::StringsAs::None;
+    QString error;
+    // OBJ: y-up by default (Blender), z-up on request.
+    const QString obj = tmp_.filePath(QStringLiteral("up.obj"));
+    QVERIFY2(interchange::exportDocument(doc_, options, obj, &error), qPrintable(error));
+    QVERIFY(interchange::exportsYUp(interchange::ExportFormat::Obj, options));
+    QVERIFY2(near(objVertexBounds(readFile(obj)), inFile(world, true), 0.01),
+             qPrintable(QString::number(objVertexBounds(readFile(obj)).max().y())));
+    options.up = interchange::UpAxis::Z;
+    QVERIFY2(interchange::exportDocument(doc_, options, obj, &error), qPrintable(error));
+    QVERIFY(near(objVertexBounds(readFile(obj)), world, 0.01));
+    // STL and PLY: z-up by default, y-up on request.
+    options.up.reset();
+    const QString stl = tmp_.filePath(QStringLiteral("up.stl"));
+    QVERIFY2(interchange::exportDocument(doc_, options, stl, &error), qPrintable(error));
+    QVERIFY(near(readStl(stl).bounds, world, 0.01));
+    options.up = interchange::UpAxis::Y;
+    QVERIFY2(interchange::exportDocument(doc_, options, stl, &error), qPrintable(error));
+    QVERIFY(near(readStl(stl).bounds, inFile(world, true), 0.01));
+    const QString ply = tmp_.filePath(QStringLiteral("up.ply"));
+    QVERIFY2(interchange::exportDocument(doc_, options, ply, &error), qPrintable(error));
+    QVERIFY(near(readPly(ply).bounds, inFile(world, true), 0.01));
+    // glTF and X3D are y-up by spec, 3DS z-up: the other axis is refused with a clear message.
+    for (const char* ext : {"glb", "x3d", "3ds"}) {
+        const QString path = tmp_.filePath(QStringLiteral("refused_up.") + QLatin1String(ext));
+        const bool threeDs = QLatin1String(ext) == QLatin1String("3ds");
+        options.up = threeDs ? interchange::UpAxis::Y : interchange::UpAxis::Z;
+        QVERIFY(!interchange::exportDocument(doc_, options, path, &error));
+        QVERIFY2(error.contains(QStringLiteral("OBJ, STL and PLY only")), qPrintable(error));
+        QVERIFY(isOneLine(error));
+        QVERIFY(!QFileInfo::exists(path));
+    }
+    options.up = interchange::UpAxis::Y;
+    QVERIFY2(
+        interchange::exportDocument(doc_, options, tmp_.filePath(QStringLiteral("y.glb")), &error),
+        qPrintable(error));
+    QCOMPARE(interchange::upAxisFromName(QStringLiteral("Y")),
+             std::optional(interchange::UpAxis::Y));
+    QCOMPARE(interchange::upAxisFromName(QStringLiteral("z")),
+             std::optional(interchange::UpAxis::Z));
+    QVERIFY(!interchange::upAxisFromName(QStringLiteral("x")));
+}
+
+void TestExport::x3dIsInMetresWithoutEmptyTextures() {
+    // X3D lengths are metres (X3D 19775-1, 4.3.6): written in metres by default; at another scale
+    // a UNIT statement says what the file unit is. No <ImageTexture/> without a url.
+    interchange::ExportOptions options;
+    options.strings = interchange::StringsAs::None;
+    const QString path = tmp_.filePath(QStringLiteral("metres.x3d"));
+    QString error;
+    QVERIFY2(interchange::exportDocument(doc_, options, path, &error), qPrintable(error));
+    const QByteArray text = readFile(path);
+    QVERIFY(!text.contains("ImageTexture"));
+    QVERIFY(!text.contains("<unit"));
+    const Counts c = readX3d(path);
+    QCOMPARE(c.polys, hoopTriangles_);
+    QVERIFY2(near(c.bounds, inFile(hoopBounds(doc_), true, 0.001), 0.0005),
+             qPrintable(QString::number(c.bounds.max().x())));
+    options.scale = 1.0; // millimetres: said in the head
+    QVERIFY2(interchange::exportDocument(doc_, options, path, &error), qPrintable(error));
+    QXmlStreamReader xml(readFile(path));
+    bool inHead = false;
+    bool unit = false;
+    while (!xml.atEnd()) {
+        const auto token = xml.readNext();
+        if (token == QXmlStreamReader::StartElement && xml.name() == QLatin1String("head"))
+            inHead = true;
+        if (token == QXmlStreamReader::EndElement && xml.name() == QLatin1String("head"))
+            inHead = false;
+        if (token == QXmlStreamReader::StartElement && xml.name() == QLatin1String("unit")) {
+            QVERIFY(inHead);
+            QCOMPARE(xml.attributes().value(QLatin1String("category")).toString(),
+                     QStringLiteral("length"));
+            QCOMPARE(xml.attributes().value(QLatin1String("conversionFactor")).toDouble(), 0.001);
+            unit = true;
+        }
+    }
+    QVERIFY2(!xml.hasError(), qPrintable(xml.errorString()));
+    QVERIFY(unit);
+    QVERIFY(near(readX3d(path).bounds, inFile(hoopBounds(doc_), true, 1.0), 0.5));
 }
 
 QTEST_GUILESS_MAIN(TestExport)

@@ -43,6 +43,8 @@ private slots:
     void exportUnwritableIsFailure();
     void meshinfoOfExportedStl();
     void meshinfoUnitsAndErrors();
+    void importGlbIsMetresAndSizeIsWarned();
+    void upOptionInHelpAndFiles();
 
 private:
     QTemporaryDir tmp_;
@@ -111,6 +113,11 @@ void TestInterchangeCli::exportErrors_data() {
                                  << "tubes, lines or none";
     QTest::newRow("bad scale") << QStringList{"export", sculpt, "--out", out, "--scale", "-2"}
                                << "positive number";
+    QTest::newRow("bad up") << QStringList{"export", sculpt, "--out", out, "--up", "x"}
+                            << "--up takes y or z, not 'x'";
+    QTest::newRow("up z in glb") << QStringList{"export", sculpt, "--out", tmp_.filePath("e.glb"),
+                                                "--up",   "z"}
+                                 << "OBJ, STL and PLY only";
     QTest::newRow("missing file") << QStringList{"export", tmp_.filePath("absent.sculpt"), "--out",
                                                  out}
                                   << "absent.sculpt";
@@ -187,6 +194,90 @@ void TestInterchangeCli::meshinfoUnitsAndErrors() {
     r = runCli({QStringLiteral("meshinfo")});
     QCOMPARE(r.exitCode, 2);
     QVERIFY(r.err.contains(QStringLiteral("usage")));
+}
+
+void TestInterchangeCli::importGlbIsMetresAndSizeIsWarned() {
+    // Issue #18: `import b.glb --out r.sculpt` made the part 1000x too small, exit 0, no word.
+    const QString sculpt = example(QStringLiteral("hyperboloid.sculpt"));
+    const QString glb = tmp_.filePath(QStringLiteral("b.glb"));
+    const QString stl = tmp_.filePath(QStringLiteral("b.stl"));
+    for (const QString& out : {glb, stl}) {
+        const Result r = runCli({QStringLiteral("export"), sculpt, QStringLiteral("--out"), out,
+                                 QStringLiteral("--strings"), QStringLiteral("none")});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+    }
+    const Result fromStl = runCli({QStringLiteral("meshinfo"), stl});
+    const Result fromGlb = runCli({QStringLiteral("meshinfo"), glb});
+    QCOMPARE(fromGlb.exitCode, 0);
+    const double volume = field(fromStl.out, QStringLiteral("volume (mm^3)")).toDouble();
+    QVERIFY(volume > 1000.0);
+    QVERIFY2(std::abs(field(fromGlb.out, QStringLiteral("volume (mm^3)")).toDouble() / volume -
+                      1.0) < 0.01,
+             qPrintable(fromGlb.out));
+    // The same bounds in mm (glb: y-up and metres in the file, z-up and mm here).
+    QCOMPARE(field(fromGlb.out, QStringLiteral("bounds max (mm)")).split(' ').size(), 3);
+    for (int k = 0; k < 3; ++k)
+        QVERIFY2(
+            std::abs(
+                field(fromGlb.out, QStringLiteral("bounds max (mm)")).split(' ')[k].toDouble() -
+                field(fromStl.out, QStringLiteral("bounds max (mm)")).split(' ')[k].toDouble()) <
+                0.5,
+            qPrintable(fromGlb.out));
+
+    const QString result = tmp_.filePath(QStringLiteral("r.sculpt"));
+    Result r = runCli({QStringLiteral("import"), glb, QStringLiteral("--out"), result});
+    QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+    QVERIFY2(!r.err.contains(QStringLiteral("--units")), qPrintable(r.err));
+    const QRegularExpression cm3(QStringLiteral("([0-9.]+) cm³"));
+    const auto m = cm3.match(r.out);
+    QVERIFY2(m.hasMatch(), qPrintable(r.out));
+    QVERIFY2(std::abs(m.captured(1).toDouble() * 1000.0 / volume - 1.0) < 0.01, qPrintable(r.out));
+    // Told millimetres: imported (the user said so), with a warning that names --units.
+    r = runCli({QStringLiteral("import"), glb, QStringLiteral("--units"), QStringLiteral("mm"),
+                QStringLiteral("--out"), result});
+    QCOMPARE(r.exitCode, 0);
+    QVERIFY2(r.err.contains(QStringLiteral("--units")) &&
+                 r.err.contains(QStringLiteral("smaller than 1 mm")),
+             qPrintable(r.err));
+    r = runCli({QStringLiteral("meshinfo"), glb, QStringLiteral("--units"), QStringLiteral("mm")});
+    QCOMPARE(r.exitCode, 0);
+    QVERIFY2(r.out.contains(QStringLiteral("--units")), qPrintable(r.out));
+}
+
+void TestInterchangeCli::upOptionInHelpAndFiles() {
+    for (const char* command : {"export", "import", "meshinfo"}) {
+        const Result help = runCli({QLatin1String(command), QStringLiteral("--help")});
+        QCOMPARE(help.exitCode, 0);
+        QVERIFY2(help.out.contains(QStringLiteral("--up y|z")), qPrintable(help.out));
+    }
+    const Result help = runCli({QStringLiteral("export"), QStringLiteral("--help")});
+    QVERIFY2(help.out.simplified().contains(QStringLiteral("obj y")) &&
+                 help.out.simplified().contains(QStringLiteral("stl and ply z")),
+             qPrintable(help.out));
+    // A z-up OBJ read as z-up, a default (y-up) OBJ read as y-up: the same bounds.
+    const QString sculpt = example(QStringLiteral("hyperboloid.sculpt"));
+    const QString y = tmp_.filePath(QStringLiteral("y.obj"));
+    const QString z = tmp_.filePath(QStringLiteral("z.obj"));
+    Result r = runCli({QStringLiteral("export"), sculpt, QStringLiteral("--out"), y});
+    QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+    r = runCli({QStringLiteral("export"), sculpt, QStringLiteral("--out"), z,
+                QStringLiteral("--up"), QStringLiteral("z")});
+    QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+    QVERIFY(readFile(y) != readFile(z));
+    const Result ry = runCli({QStringLiteral("meshinfo"), y});
+    const Result rz =
+        runCli({QStringLiteral("meshinfo"), z, QStringLiteral("--up"), QStringLiteral("z")});
+    const Result wrong = runCli({QStringLiteral("meshinfo"), z});
+    QCOMPARE(ry.exitCode, 0);
+    QCOMPARE(rz.exitCode, 0);
+    QCOMPARE(field(ry.out, QStringLiteral("bounds max (mm)")),
+             field(rz.out, QStringLiteral("bounds max (mm)")));
+    QVERIFY(field(wrong.out, QStringLiteral("bounds max (mm)")) !=
+            field(rz.out, QStringLiteral("bounds max (mm)")));
+    r = runCli({QStringLiteral("import"), z, QStringLiteral("--up"), QStringLiteral("w"),
+                QStringLiteral("--out"), tmp_.filePath(QStringLiteral("w.sculpt"))});
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY(r.err.contains(QStringLiteral("--up takes y or z")));
 }
 
 QTEST_GUILESS_MAIN(TestInterchangeCli)

@@ -44,6 +44,53 @@ const char* kTetraVertices = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n";
 const char* kTetraFaces[4] = {"f 1 3 2\n", "f 1 2 4\n", "f 1 4 3\n", "f 2 3 4\n"};
 const char* kTetraFacesReversed[4] = {"f 1 2 3\n", "f 1 4 2\n", "f 1 3 4\n", "f 2 4 3\n"};
 
+/// A closed box a x b x c (mm) from the origin as an OBJ (outward quads) or an ASCII PLY.
+QByteArray boxFile(double a, double b, double c, bool ply = false) {
+    const double v[8][3] = {{0, 0, 0}, {a, 0, 0}, {a, b, 0}, {0, b, 0},
+                            {0, 0, c}, {a, 0, c}, {a, b, c}, {0, b, c}};
+    const int f[6][4] = {{1, 4, 3, 2}, {5, 6, 7, 8}, {1, 2, 6, 5},
+                         {3, 4, 8, 7}, {1, 5, 8, 4}, {2, 3, 7, 6}};
+    QByteArray out;
+    if (ply)
+        out = "ply\nformat ascii 1.0\nelement vertex 8\nproperty float x\nproperty float y\n"
+              "property float z\nelement face 6\nproperty list uchar int vertex_indices\n"
+              "end_header\n";
+    for (const auto& p : v)
+        out += QStringLiteral("%1%2 %3 %4\n")
+                   .arg(ply ? "" : "v ")
+                   .arg(p[0], 0, 'g', 10)
+                   .arg(p[1], 0, 'g', 10)
+                   .arg(p[2], 0, 'g', 10)
+                   .toLatin1();
+    for (const auto& q : f)
+        out += ply ? QStringLiteral("4 %1 %2 %3 %4\n")
+                         .arg(q[0] - 1)
+                         .arg(q[1] - 1)
+                         .arg(q[2] - 1)
+                         .arg(q[3] - 1)
+                         .toLatin1()
+                   : QStringLiteral("f %1 %2 %3 %4\n")
+                         .arg(q[0])
+                         .arg(q[1])
+                         .arg(q[2])
+                         .arg(q[3])
+                         .toLatin1();
+    return out;
+}
+
+Eigen::AlignedBox3d boundsOf(const sweep::TriangleMesh& mesh) {
+    Eigen::AlignedBox3d box;
+    for (std::size_t v = 0; v < mesh.vertexCount(); ++v)
+        box.extend(Eigen::Vector3d(mesh.positions[3 * v], mesh.positions[3 * v + 1],
+                                   mesh.positions[3 * v + 2]));
+    return box;
+}
+
+bool hasUnitsWarning(const QStringList& warnings) {
+    return std::any_of(warnings.begin(), warnings.end(),
+                       [](const QString& w) { return w.contains(QStringLiteral("--units")); });
+}
+
 QByteArray tetra(int faces = 4, bool reversed = false, int flipOne = -1) {
     QByteArray obj = kTetraVertices;
     for (int f = 0; f < faces; ++f)
@@ -82,6 +129,9 @@ private slots:
     void limits();
     void randomBytesNeverCrash();
     void fuzzSeedsReadOrFailWithAReason();
+    void formatDefaultUnits();
+    void upAxis();
+    void sizeWarnsAndNamesUnits();
 
 private:
     QTemporaryDir tmp_;
@@ -112,12 +162,11 @@ void TestReader::roundTripTorus_data() {
                          << "mm";
     QTest::newRow("ply-ascii") << "ply-ascii"
                                << "mm";
-    QTest::newRow("glb (metres)") << "glb"
-                                  << "m";
+    // glTF and X3D are metres by spec: read so without being told (issue #18).
+    QTest::newRow("glb (metres by default)") << "glb" << QString();
     QTest::newRow("3ds") << "3ds"
                          << "mm";
-    QTest::newRow("x3d") << "x3d"
-                         << "mm";
+    QTest::newRow("x3d (metres by default)") << "x3d" << QString();
 }
 
 void TestReader::roundTripTorus() {
@@ -135,9 +184,11 @@ void TestReader::roundTripTorus() {
     QVERIFY2(interchange::exportDocument(torus_, options, path, &error), qPrintable(error));
 
     interchange::ReadMeshOptions read;
-    read.units = *interchange::lengthUnitFromName(units);
+    if (!units.isEmpty())
+        read.units = *interchange::lengthUnitFromName(units);
     const auto result = interchange::readMesh(path, read, &error);
     QVERIFY2(result, qPrintable(error));
+    QVERIFY2(result->warnings.isEmpty(), qPrintable(result->warnings.join(QLatin1Char(';'))));
     QVERIFY(result->closed);
     QVERIFY(result->consistentlyOriented);
     QVERIFY(!result->flipped);
@@ -613,6 +664,142 @@ void TestReader::fuzzSeedsReadOrFailWithAReason() {
     }
     // The cube seeds in formats that hold everything in one file read as closed solids.
     QVERIFY2(closed >= 8, qPrintable(QString::number(closed)));
+}
+
+void TestReader::formatDefaultUnits() {
+    // Issue #18: a glb imported without --units came in 1000x too small, silently.
+    QCOMPARE(interchange::defaultUnitFor(QStringLiteral("glb")), interchange::LengthUnit::Metre);
+    QCOMPARE(interchange::defaultUnitFor(QStringLiteral("GLTF")), interchange::LengthUnit::Metre);
+    QCOMPARE(interchange::defaultUnitFor(QStringLiteral("x3d")), interchange::LengthUnit::Metre);
+    QCOMPARE(interchange::defaultUnitFor(QStringLiteral("obj")),
+             interchange::LengthUnit::Millimetre);
+    QCOMPARE(interchange::defaultUnitFor(QStringLiteral("stl")),
+             interchange::LengthUnit::Millimetre);
+    const QString path = tmp_.filePath(QStringLiteral("defaults.glb"));
+    interchange::ExportOptions exportOptions;
+    exportOptions.strings = interchange::StringsAs::None;
+    QString error;
+    QVERIFY2(interchange::exportDocument(torus_, exportOptions, path, &error), qPrintable(error));
+    const auto metres = interchange::readMesh(path, {}, &error);
+    QVERIFY2(metres, qPrintable(error));
+    QVERIFY(std::abs(metres->volumeMm3 - torusVolume_) < 0.01 * torusVolume_);
+    QVERIFY(!hasUnitsWarning(metres->warnings));
+    // Told millimetres, it is 0.2 mm across: said so, naming --units.
+    interchange::ReadMeshOptions mm;
+    mm.units = interchange::LengthUnit::Millimetre;
+    const auto tiny = interchange::readMesh(path, mm, &error);
+    QVERIFY2(tiny, qPrintable(error));
+    QVERIFY(std::abs(tiny->volumeMm3 - torusVolume_ * 1e-9) < 0.01 * torusVolume_ * 1e-9);
+    QVERIFY2(hasUnitsWarning(tiny->warnings), qPrintable(tiny->warnings.join(';')));
+    // The same from memory, the extension as the hint.
+    const QByteArray bytes = readFile(path);
+    const auto fromMemory =
+        interchange::readMeshFromMemory(bytes.constData(), bytes.size(), "glb", {}, &error);
+    QVERIFY2(fromMemory, qPrintable(error));
+    QVERIFY(std::abs(fromMemory->volumeMm3 - torusVolume_) < 0.01 * torusVolume_);
+    // An X3D written in millimetres says so with a UNIT statement, and is read so.
+    const QString x3d = tmp_.filePath(QStringLiteral("defaults_mm.x3d"));
+    exportOptions.scale = 1.0;
+    QVERIFY2(interchange::exportDocument(torus_, exportOptions, x3d, &error), qPrintable(error));
+    const auto x3dMm = interchange::readMesh(x3d, {}, &error);
+    QVERIFY2(x3dMm, qPrintable(error));
+    QVERIFY2(std::abs(x3dMm->volumeMm3 - torusVolume_) < 0.01 * torusVolume_,
+             qPrintable(QString::number(x3dMm->volumeMm3)));
+    QVERIFY(!hasUnitsWarning(x3dMm->warnings));
+    const QByteArray x3dBytes = readFile(x3d);
+    const auto x3dFromMemory =
+        interchange::readMeshFromMemory(x3dBytes.constData(), x3dBytes.size(), "x3d", {}, &error);
+    QVERIFY2(x3dFromMemory, qPrintable(error));
+    QVERIFY(std::abs(x3dFromMemory->volumeMm3 - torusVolume_) < 0.01 * torusVolume_);
+    // The caller's unit wins over the file's.
+    interchange::ReadMeshOptions inMetres;
+    inMetres.units = interchange::LengthUnit::Metre;
+    const auto told = interchange::readMesh(x3d, inMetres, &error);
+    QVERIFY2(told, qPrintable(error));
+    QVERIFY(std::abs(told->volumeMm3 - torusVolume_ * 1e9) < 0.01 * torusVolume_ * 1e9);
+    QVERIFY(hasUnitsWarning(told->warnings));
+}
+
+void TestReader::upAxis() {
+    // Issue #18: OBJ from Blender is y-up, STL and PLY z-up; --up says otherwise.
+    QCOMPARE(interchange::defaultUpFor(QStringLiteral("obj")), interchange::UpAxis::Y);
+    QCOMPARE(interchange::defaultUpFor(QStringLiteral("glb")), interchange::UpAxis::Y);
+    QCOMPARE(interchange::defaultUpFor(QStringLiteral("stl")), interchange::UpAxis::Z);
+    QCOMPARE(interchange::defaultUpFor(QStringLiteral("ply")), interchange::UpAxis::Z);
+    const QString obj = tmp_.filePath(QStringLiteral("box.obj"));
+    const QString ply = tmp_.filePath(QStringLiteral("box.ply"));
+    QVERIFY(writeFile(obj, boxFile(10, 20, 30)));
+    QVERIFY(writeFile(ply, boxFile(10, 20, 30, true)));
+    QString error;
+    interchange::ReadMeshOptions options;
+    // y-up (x, y, z) -> z-up (x, -z, y): 10 x 30 x 20, y from -30 to 0.
+    auto r = interchange::readMesh(obj, options, &error);
+    QVERIFY2(r, qPrintable(error));
+    Eigen::AlignedBox3d box = boundsOf(r->mesh);
+    QVERIFY2(
+        (box.min() - Eigen::Vector3d(0, -30, 0)).norm() < 1e-4 &&
+            (box.max() - Eigen::Vector3d(10, 0, 20)).norm() < 1e-4,
+        qPrintable(
+            QStringLiteral("%1 %2 %3").arg(box.max().x()).arg(box.max().y()).arg(box.max().z())));
+    QVERIFY(r->closed && r->consistentlyOriented && !r->flipped);
+    QVERIFY(std::abs(r->volumeMm3 - 6000.0) < 1e-3);
+    options.up = interchange::UpAxis::Z;
+    r = interchange::readMesh(obj, options, &error);
+    QVERIFY2(r, qPrintable(error));
+    box = boundsOf(r->mesh);
+    QVERIFY((box.min() - Eigen::Vector3d(0, 0, 0)).norm() < 1e-4 &&
+            (box.max() - Eigen::Vector3d(10, 20, 30)).norm() < 1e-4);
+    // PLY: as it is by default, turned when told it is y-up.
+    options.up.reset();
+    r = interchange::readMesh(ply, options, &error);
+    QVERIFY2(r, qPrintable(error));
+    box = boundsOf(r->mesh);
+    QVERIFY((box.max() - Eigen::Vector3d(10, 20, 30)).norm() < 1e-4);
+    QVERIFY(r->closed && !r->flipped);
+    options.up = interchange::UpAxis::Y;
+    r = interchange::readMesh(ply, options, &error);
+    QVERIFY2(r, qPrintable(error));
+    box = boundsOf(r->mesh);
+    QVERIFY((box.max() - Eigen::Vector3d(10, 0, 20)).norm() < 1e-4);
+    QVERIFY(std::abs(r->volumeMm3 - 6000.0) < 1e-3);
+    // Export OBJ (y-up) and read it back (y-up): the torus is where it was.
+    const QString torusObj = tmp_.filePath(QStringLiteral("torus_up.obj"));
+    interchange::ExportOptions exportOptions;
+    exportOptions.strings = interchange::StringsAs::None;
+    QVERIFY2(interchange::exportDocument(torus_, exportOptions, torusObj, &error),
+             qPrintable(error));
+    r = interchange::readMesh(torusObj, {}, &error);
+    QVERIFY2(r, qPrintable(error));
+    QVERIFY((boundsOf(r->mesh).center() - torus_.bounds().center()).norm() < 1.0);
+}
+
+void TestReader::sizeWarnsAndNamesUnits() {
+    QVERIFY(interchange::sizeWarning(sweep::TriangleMesh()).isEmpty());
+    const QString small = tmp_.filePath(QStringLiteral("small.obj"));
+    const QString large = tmp_.filePath(QStringLiteral("large.obj"));
+    const QString fine = tmp_.filePath(QStringLiteral("fine.obj"));
+    QVERIFY(writeFile(small, boxFile(0.5, 0.2, 0.3)));
+    QVERIFY(writeFile(large, boxFile(150000, 2000, 3000)));
+    QVERIFY(writeFile(fine, boxFile(50, 20, 30)));
+    QString error;
+    const auto s = interchange::readMesh(small, {}, &error);
+    QVERIFY2(s, qPrintable(error));
+    QVERIFY2(hasUnitsWarning(s->warnings), qPrintable(s->warnings.join(';')));
+    QVERIFY(s->warnings.join(';').contains(QStringLiteral("smaller than 1 mm")));
+    const auto l = interchange::readMesh(large, {}, &error);
+    QVERIFY2(l, qPrintable(error));
+    QVERIFY(hasUnitsWarning(l->warnings));
+    QVERIFY(l->warnings.join(';').contains(QStringLiteral("larger than 100 m")));
+    const auto f = interchange::readMesh(fine, {}, &error);
+    QVERIFY2(f, qPrintable(error));
+    QVERIFY(f->warnings.isEmpty());
+    // The import dialog's preview, read in mm and scaled to metres: the warning follows.
+    interchange::MeshReadResult preview = *s;
+    interchange::scaleMeshRead(preview, 1000.0);
+    QVERIFY2(!hasUnitsWarning(preview.warnings), qPrintable(preview.warnings.join(';')));
+    interchange::scaleMeshRead(preview, 1e6);
+    QVERIFY(hasUnitsWarning(preview.warnings));
+    QCOMPARE(preview.warnings.size(), 1);
 }
 
 QTEST_GUILESS_MAIN(TestReader)

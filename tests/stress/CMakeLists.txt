@@ -28,3 +28,15 @@ stringsculpt_add_test(tst_stress_crash_consistency stress SOURCES tst_crash_cons
   CrashSaverNames.h LIBS stringsculpt_app model TIMEOUT 1200)
 target_include_directories(tst_stress_crash_consistency PRIVATE ${PROJECT_SOURCE_DIR}/app)
 add_dependencies(tst_stress_crash_consistency crash_saver)
+
+# Soak (docs/RELIABILITY.md): random editing, undo/redo, checks and simulations on a real window in
+# rounds that start from the same document; memory, descriptors and threads must not grow after the
+# warm-up. Built with the suite, run by ./scripts/soak MINUTES — not registered with ctest yet:
+# resident memory after a round still drifts up by 10-25 % over 15 rounds (to be found; see
+# docs/RELIABILITY.md), and a default-suite test that fails would only hide everything else.
+add_executable(tst_stress_soak tst_soak.cpp)
+target_link_libraries(tst_stress_soak PRIVATE Qt6::Test stringsculpt_app model)
+target_include_directories(tst_stress_soak PRIVATE ${PROJECT_SOURCE_DIR}/app
+  ${PROJECT_SOURCE_DIR}/tests/support)
+stringsculpt_warnings(tst_stress_soak)
+stringsculpt_sanitizer_runtime(tst_stress_soak)

@@ -16,6 +16,7 @@
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkGenericRenderWindowInteractor.h>
 #include <vtkInteractorStyleTrackballCamera.h>
+#include <vtkMatrix4x4.h>
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
 #include <vtkOpenGLFramebufferObject.h>
@@ -126,6 +127,20 @@ struct ViewportWidget::Private {
     FitBoundsProvider fitBounds;
     bool initialized = false;
     quint64 frames = 0;
+
+    // Head-tracked viewing (setHeadTrackedFrustum): applied before every pass the renderer draws.
+    struct Frustum {
+        Eigen::Matrix4d view = Eigen::Matrix4d::Identity();
+        Eigen::Matrix4d projection = Eigen::Matrix4d::Identity();
+        double focalDistance = 1.0;
+    };
+    std::optional<Frustum> head;
+    std::optional<std::pair<Frustum, Frustum>> eyes; ///< left, right
+    std::optional<CameraState> beforeHead;           ///< the camera to go back to
+    vtkNew<vtkCallbackCommand> headCallback;
+    std::pair<Eigen::Matrix4d, Eigen::Matrix4d> renderedEyes[2] = {
+        {Eigen::Matrix4d::Identity(), Eigen::Matrix4d::Identity()},
+        {Eigen::Matrix4d::Identity(), Eigen::Matrix4d::Identity()}};
 };
 
 namespace {
@@ -141,6 +156,43 @@ void isCurrent(vtkObject*, unsigned long, void* clientData, void* callData) {
     auto* widget = static_cast<ViewportWidget*>(clientData);
     auto* result = static_cast<bool*>(callData);
     *result = widget->context() && QOpenGLContext::currentContext() == widget->context();
+}
+
+Eigen::Matrix4d toEigen(vtkMatrix4x4* m) {
+    Eigen::Matrix4d out;
+    for (int r = 0; r < 4; ++r)
+        for (int c = 0; c < 4; ++c)
+            out(r, c) = m->GetElement(r, c);
+    return out;
+}
+
+// Sets the camera to render with `view` and `projection`: its position, focal point and view-up
+// from the view matrix (VTK builds its own, orthonormal, view matrix from them), and an explicit
+// projection that makes up the difference, so that projection · view is the requested one.
+void applyFrustum(vtkCamera* camera, const Eigen::Matrix4d& view, const Eigen::Matrix4d& projection,
+                  double focalDistance) {
+    const Eigen::Matrix3d rotation = view.topLeftCorner<3, 3>();
+    const Eigen::Vector3d eye = -rotation.inverse() * view.topRightCorner<3, 1>();
+    const Eigen::Vector3d back = rotation.row(2).transpose().normalized();
+    const Eigen::Vector3d up = rotation.row(1).transpose().normalized();
+    const Eigen::Vector3d focal = eye - back * focalDistance;
+    camera->SetPosition(eye.data());
+    camera->SetFocalPoint(focal.data());
+    camera->SetViewUp(up.data());
+    const Eigen::Matrix4d vtkView = toEigen(camera->GetViewTransformMatrix());
+    const Eigen::Matrix4d explicitProjection = projection * view * vtkView.inverse();
+    vtkNew<vtkMatrix4x4> matrix;
+    for (int r = 0; r < 4; ++r)
+        for (int c = 0; c < 4; ++c)
+            matrix->SetElement(r, c, explicitProjection(r, c));
+    camera->SetExplicitProjectionTransformMatrix(matrix);
+    camera->UseExplicitProjectionTransformMatrixOn();
+    // The clipping range the projection implies (VTK's pickers and depth read-back use it).
+    const double a = projection(2, 2), b = projection(2, 3);
+    const double nearPlane = b / (a - 1.0), farPlane = b / (a + 1.0);
+    if (std::isfinite(nearPlane) && std::isfinite(farPlane) && nearPlane > 0 &&
+        farPlane > nearPlane)
+        camera->SetClippingRange(nearPlane, farPlane);
 }
 
 // The interactor's Render() is disabled: it only asks Qt to repaint, and paintGL renders.
@@ -171,6 +223,23 @@ ViewportWidget::ViewportWidget(QWidget* parent) : QOpenGLWidget(parent), d_(new 
     d_->renderRequestCallback->SetCallback(&views::requestRender);
     d_->renderRequestCallback->SetClientData(this);
     d_->interactor->AddObserver(vtkCommand::RenderEvent, d_->renderRequestCallback);
+    // Before each pass of the renderer (both eyes in stereo): the head-tracked frustum of that eye.
+    d_->headCallback->SetCallback([](vtkObject*, unsigned long, void* clientData, void*) {
+        auto* d = static_cast<Private*>(clientData);
+        if (!d->head)
+            return;
+        vtkCamera* camera = d->renderer->GetActiveCamera();
+        const bool stereo = d->renderWindow->GetStereoRender() && d->eyes;
+        const bool left = camera->GetLeftEye() != 0;
+        const auto& frustum = !stereo ? *d->head : (left ? d->eyes->first : d->eyes->second);
+        applyFrustum(camera, frustum.view, frustum.projection, frustum.focalDistance);
+        if (stereo)
+            d->renderedEyes[left ? 0 : 1] = {toEigen(camera->GetModelViewTransformMatrix()),
+                                             toEigen(camera->GetProjectionTransformMatrix(
+                                                 d->renderer->GetTiledAspectRatio(), -1, 1))};
+    });
+    d_->headCallback->SetClientData(d_.get());
+    d_->renderer->AddObserver(vtkCommand::StartEvent, d_->headCallback);
 
     detail::addSceneDecorations(d_->renderer);
     detail::applyCameraPreset(d_->renderer, d_->preset);
@@ -186,6 +255,7 @@ ViewportWidget::~ViewportWidget() {
     d_->renderWindow->RemoveObserver(d_->makeCurrentCallback);
     d_->renderWindow->RemoveObserver(d_->isCurrentCallback);
     d_->interactor->RemoveObserver(d_->renderRequestCallback);
+    d_->renderer->RemoveObserver(d_->headCallback);
 }
 
 vtkRenderer* ViewportWidget::renderer() const {
@@ -313,6 +383,61 @@ StereoMode ViewportWidget::stereoMode() const {
     return d_->stereo;
 }
 
+void ViewportWidget::setHeadTrackedFrustum(const Eigen::Matrix4d& view,
+                                           const Eigen::Matrix4d& projection,
+                                           double focalDistance) {
+    if (!view.allFinite() || !projection.allFinite() ||
+        std::abs(view.topLeftCorner<3, 3>().determinant()) < 1e-12)
+        return; // nothing sensible to show: keep the last frustum
+    if (!d_->head)
+        d_->beforeHead = cameraState();
+    d_->head = Private::Frustum{view, projection, focalDistance > 0 ? focalDistance : 1.0};
+    applyFrustum(d_->renderer->GetActiveCamera(), view, projection, d_->head->focalDistance);
+    update();
+}
+
+void ViewportWidget::setHeadTrackedEyes(const Eigen::Matrix4d& leftView,
+                                        const Eigen::Matrix4d& leftProjection,
+                                        const Eigen::Matrix4d& rightView,
+                                        const Eigen::Matrix4d& rightProjection) {
+    const double focal = d_->head ? d_->head->focalDistance : 1.0;
+    d_->eyes = std::make_pair(Private::Frustum{leftView, leftProjection, focal},
+                              Private::Frustum{rightView, rightProjection, focal});
+    update();
+}
+
+void ViewportWidget::clearHeadTrackedFrustum() {
+    if (!d_->head)
+        return;
+    d_->head.reset();
+    d_->eyes.reset();
+    vtkCamera* camera = d_->renderer->GetActiveCamera();
+    camera->UseExplicitProjectionTransformMatrixOff();
+    if (d_->beforeHead)
+        detail::applyCameraState(d_->renderer, *d_->beforeHead);
+    d_->beforeHead.reset();
+    d_->renderer->ResetCameraClippingRange();
+    update();
+}
+
+bool ViewportWidget::headTracked() const {
+    return d_->head.has_value();
+}
+
+Eigen::Matrix4d ViewportWidget::viewMatrix() const {
+    return toEigen(d_->renderer->GetActiveCamera()->GetModelViewTransformMatrix());
+}
+
+Eigen::Matrix4d ViewportWidget::projectionMatrix() const {
+    return toEigen(d_->renderer->GetActiveCamera()->GetProjectionTransformMatrix(
+        d_->renderer->GetTiledAspectRatio(), -1, 1));
+}
+
+std::pair<Eigen::Matrix4d, Eigen::Matrix4d>
+ViewportWidget::renderedEyeMatrices(bool leftEye) const {
+    return d_->renderedEyes[leftEye ? 0 : 1];
+}
+
 void ViewportWidget::renderNow() {
     if (!d_->initialized || !context())
         return;
@@ -422,7 +547,7 @@ void setEventInformation(vtkRenderWindowInteractor* interactor, const QPointF& p
 
 void ViewportWidget::mousePressEvent(QMouseEvent* event) {
     auto events = buttonEvents(event->button());
-    if (!events || !d_->initialized)
+    if (!events || !d_->initialized || d_->head)
         return QOpenGLWidget::mousePressEvent(event);
     if (event->button() == Qt::LeftButton) {
         // The pivot of this drag: asked for once, at the press, and remembered for the view.
@@ -447,7 +572,7 @@ void ViewportWidget::mousePressEvent(QMouseEvent* event) {
 
 void ViewportWidget::mouseReleaseEvent(QMouseEvent* event) {
     auto events = buttonEvents(event->button());
-    if (!events || !d_->initialized)
+    if (!events || !d_->initialized || d_->head)
         return QOpenGLWidget::mouseReleaseEvent(event);
     setEventInformation(d_->interactor, event->position(), event->modifiers(), devicePixelRatio());
     d_->interactor->InvokeEvent(events->release, nullptr);
@@ -463,7 +588,7 @@ void ViewportWidget::mouseMoveEvent(QMouseEvent* event) {
 }
 
 void ViewportWidget::wheelEvent(QWheelEvent* event) {
-    if (!d_->initialized)
+    if (!d_->initialized || d_->head)
         return;
     setEventInformation(d_->interactor, event->position(), event->modifiers(), devicePixelRatio());
     const int delta = event->angleDelta().y();

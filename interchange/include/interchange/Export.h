@@ -1,9 +1,10 @@
-// Export: writes the whole document to a mesh file through Assimp — OBJ (+MTL), binary STL, binary
-// PLY (vertex colours), glTF 2.0 binary (.glb, metres, y-up), 3DS, X3D. Each hoop is one mesh and
-// node with its own material colour and its pose applied (world coordinates); strings are tubes,
-// lines or left out. The file is written beside the target in a temporary folder and renamed into
-// place, so a failed export never leaves half a file (and never touches the document).
-// See docs/INTERCHANGE.md.
+// Export: writes the whole document to a mesh file through Assimp — OBJ (+MTL, y-up by default,
+// one `o` object per part), binary STL, binary PLY (vertex colours), glTF 2.0 binary (.glb,
+// metres, y-up, linear colours), 3DS, X3D (metres, y-up). Each hoop is one mesh and node with its
+// own material colour and its pose applied (world coordinates); strings are tubes, lines or left
+// out. What Assimp writes is then put right where the specs ask (see fixUpExport in Export.cpp).
+// The file is written beside the target in a temporary folder and renamed into place, so a failed
+// export never leaves half a file (and never touches the document). See docs/INTERCHANGE.md.
 #pragma once
 
 #include "interchange/ExportFormats.h"
@@ -20,12 +21,16 @@ struct ExportOptions {
     std::optional<ExportFormat> format; // empty: from the file extension
     StringsAs strings = StringsAs::Tubes;
     TubeStyle tubes;
-    double scale = 0.0; // mm -> file units; 0: the format's default (1, glTF 0.001 = metres)
+    double scale = 0.0; // mm -> file units; 0: the format's default (1, glTF and X3D 0.001 = m)
+    /// The file's up axis; empty: the format's (OBJ y, STL and PLY z). Only OBJ, STL and PLY may
+    /// choose (ExportFormatInfo::upChoosable); glTF and X3D are y-up by spec, 3DS z-up.
+    std::optional<UpAxis> up;
 };
 
 /// Resolves the format (option or extension) and checks the options against it: unknown
 /// extension, strings as lines in a format without lines, a non-positive or non-finite scale, too
-/// few tube sides. Returns nullopt with a one-line *error. Nothing is written.
+/// few tube sides, an up axis for a format whose axis is fixed. Returns nullopt with a one-line
+/// *error. Nothing is written.
 std::optional<ExportFormat> resolveExport(const ExportOptions& options, const QString& path,
                                           QString* error);
 
@@ -33,5 +38,12 @@ std::optional<ExportFormat> resolveExport(const ExportOptions& options, const QS
 /// export, Assimp's message, folder not writable...). The document is only read.
 bool exportDocument(const model::Document& document, const ExportOptions& options,
                     const QString& path, QString* error);
+
+/// Whether a file of this format, written with these options, is y-up.
+bool exportsYUp(ExportFormat format, const ExportOptions& options);
+
+/// glTF's baseColorFactor is linear: an sRGB channel (0..1, as QColor gives it) to linear light
+/// (IEC 61966-2-1): #b5893c -> 0.4621, 0.2502, 0.0452.
+double srgbToLinear(double channel);
 
 } // namespace interchange

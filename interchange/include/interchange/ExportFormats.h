@@ -12,6 +12,12 @@ namespace interchange {
 
 enum class ExportFormat { Obj, Stl, Ply, PlyAscii, Glb, ThreeDs, X3d };
 
+/// Which axis is up in a mesh file. StringSculpt is z-up; Blender and most DCC tools read and
+/// write OBJ y-up, STL and PLY (3D printing, scanning) are z-up; glTF and X3D are y-up by spec.
+enum class UpAxis { Y, Z };
+/// "y", "z" (either case) -> the axis; nullopt otherwise.
+std::optional<UpAxis> upAxisFromName(const QString& name);
+
 struct ExportFormatInfo {
     ExportFormat format;
     const char* name;      // what --format takes: "obj", "stl", ...
@@ -19,8 +25,9 @@ struct ExportFormatInfo {
     const char* title;     // for file dialogs: "Wavefront OBJ + MTL"
     bool holdsLines;       // can store line primitives (StringsAs::Lines)
     bool holdsColours;     // keeps hoop and string colours
-    double defaultScale;   // mm -> file units: 1 (mm) except glTF, 0.001 (metres)
-    bool yUp;              // the format's convention is +Y up (glTF, X3D): z-up is turned to y-up
+    double defaultScale;   // mm -> file units: 1 (mm) except glTF and X3D, 0.001 (metres)
+    bool yUp;              // written +Y up by default (OBJ, glTF, X3D): z-up is turned to y-up
+    bool upChoosable;      // ExportOptions::up may change it (OBJ, STL, PLY); else fixed by spec
 };
 
 const std::vector<ExportFormatInfo>& exportFormats();

@@ -5,6 +5,7 @@
 // core, also the entry point for fuzzing (it never touches the file system).
 #pragma once
 
+#include "interchange/ExportFormats.h"
 #include "interchange/MeshCheck.h"
 
 #include <sweep/HoopSolid.h>
@@ -21,14 +22,20 @@ enum class LengthUnit { Millimetre, Centimetre, Metre, Inch };
 /// "mm", "cm", "m", "in" (also "inch") -> unit; nullopt otherwise.
 std::optional<LengthUnit> lengthUnitFromName(const QString& name);
 double millimetresPer(LengthUnit unit);
+/// The unit a file of this extension ("glb", "x3d", "obj"...) is in when nobody says: metres for
+/// glTF and X3D (their specs), millimetres for the rest (which carry no unit).
+LengthUnit defaultUnitFor(const QString& extension);
+/// The up axis a file of this extension has when nobody says: y for OBJ (Blender and most DCC
+/// tools), glTF and X3D (their specs), 3DS and COLLADA (Assimp hands them over y-up); z for STL,
+/// PLY, OFF (3D printing and scanning, like StringSculpt).
+UpAxis defaultUpFor(const QString& extension);
 
 struct ReadMeshOptions {
-    LengthUnit units = LengthUnit::Millimetre; // the file's unit
-    double scale = 0.0;                        // explicit file-unit -> mm factor; 0: from `units`
-    bool allowOpen = false; // accept meshes that are not closed (reported in the result)
-    /// glTF and X3D are y-up by convention, and Assimp hands 3DS and COLLADA over turned y-up:
-    /// turn those to z-up (ours). Other formats (OBJ, STL, PLY...) are taken as they are.
-    bool yUpToZUp = true;
+    std::optional<LengthUnit> units; // the file's unit; empty: defaultUnitFor(the extension)
+    double scale = 0.0;              // explicit file-unit -> mm factor; 0: from `units`
+    bool allowOpen = false;          // accept meshes that are not closed (reported in the result)
+    /// The file's up axis; empty: defaultUpFor(the extension). A y-up file is turned z-up (ours).
+    std::optional<UpAxis> up;
     double weldTolerance = 0.0; // mm for the closedness check; 0: 1e-6 of the bounds diagonal
     /// false: only OBJ, STL, PLY, OFF, 3DS, glTF/GLB, COLLADA and X3D are read (the rest of
     /// Assimp's importers are disabled for untrusted files); true: whatever Assimp reads.
@@ -48,8 +55,12 @@ struct MeshReadResult {
     bool consistentlyOriented = false;
     bool flipped = false;   // closed but inside out: triangles were reversed
     double volumeMm3 = 0.0; // of the closed mesh (0 when open)
-    QStringList warnings;   // e.g. "material library 'a.mtl' not found"
+    QStringList warnings;   // e.g. "material library 'a.mtl' not found", sizeWarning()
 };
+
+/// Non-empty when the mesh, in mm, is smaller than 1 mm or larger than 100 m across (its largest
+/// extent): most likely read in the wrong unit. The message names --units.
+QString sizeWarning(const sweep::TriangleMesh& mesh);
 
 /// Reads the file at path. nullopt with a one-line *error when it cannot.
 std::optional<MeshReadResult> readMesh(const QString& path, const ReadMeshOptions& options,
@@ -61,7 +72,8 @@ QString solidProblem(const MeshReadResult& result);
 
 /// Scales a result in place by `factor` (a result read in mm into another unit's mm, as a preview
 /// read once and then imported in the unit the user picked): positions and volume. Topology,
-/// closedness and orientation do not change with scale. Ignores a factor that is not positive.
+/// closedness and orientation do not change with scale; the size warning is redone. Ignores a
+/// factor that is not positive.
 void scaleMeshRead(MeshReadResult& result, double factor);
 
 /// The same from memory: formatHint is the file extension ("obj", "stl", "glb"...), may be null or

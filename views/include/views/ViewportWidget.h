@@ -10,6 +10,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <utility>
 
 class vtkRenderer;
 class vtkGenericOpenGLRenderWindow;
@@ -78,6 +79,31 @@ public:
     /// a stereo-capable OpenGL visual).
     bool setStereoMode(StereoMode mode, QString* problem = nullptr);
     StereoMode stereoMode() const;
+
+    /// Head-tracked (fish-tank VR) viewing: the camera renders with this view matrix (world mm →
+    /// eye space, right-handed, looking down -z) and projection (eye → clip, OpenGL conventions,
+    /// e.g. input::headtracking::offAxisView's) instead of its own, re-applied at every frame,
+    /// until clearHeadTrackedFrustum(). The camera's position, focal point (`focalDistance` mm
+    /// ahead) and view-up follow the view matrix, so picking, lights and project() agree. Mouse
+    /// orbit and zoom are off meanwhile (the head moves the camera).
+    void setHeadTrackedFrustum(const Eigen::Matrix4d& view, const Eigen::Matrix4d& projection,
+                               double focalDistance = 1.0);
+    /// Per-eye matrices for the stereo modes: VTK's left and right passes take these (its own eye
+    /// shear is off with an explicit projection); without them, or with stereo off, both passes
+    /// use setHeadTrackedFrustum's. Side-by-side squeezes each eye's full frustum into half the
+    /// width (as side-by-side 3D displays expect).
+    void setHeadTrackedEyes(const Eigen::Matrix4d& leftView, const Eigen::Matrix4d& leftProjection,
+                            const Eigen::Matrix4d& rightView,
+                            const Eigen::Matrix4d& rightProjection);
+    /// Back to the normal camera, as it was before head tracking began.
+    void clearHeadTrackedFrustum();
+    bool headTracked() const;
+    /// The camera's matrices as VTK renders with them: world → eye (its model-view matrix) and
+    /// eye → clip at this viewport's aspect. Their product is the head-tracked frustum's exactly.
+    Eigen::Matrix4d viewMatrix() const;
+    Eigen::Matrix4d projectionMatrix() const;
+    /// What the last rendered stereo pass of an eye used (view, projection); identity before one.
+    std::pair<Eigen::Matrix4d, Eigen::Matrix4d> renderedEyeMatrices(bool leftEye) const;
 
     /// Renders one frame now, synchronously, and waits until GL has finished it (benchmarks,
     /// tests); the widget shows it at its next repaint.
