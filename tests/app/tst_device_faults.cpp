@@ -3,6 +3,7 @@
 // from another thread (the event loop stays responsive, the panel shows the rate), garbage UDP
 // datagrams on the client's port (counted as dropped and shown), and a WiiMote unplugged in the
 // middle of a stroke (the stroke ends cleanly, the panel says it is gone).
+#include "NatNetTestSetup.h"
 #include "app/EditorSession.h"
 #include "app/MainWindow.h"
 #include "docks/DevicesDock.h"
@@ -164,13 +165,8 @@ private slots:
         // A server that streams multicast, as Motive does by default: the panel's Auto mode joins
         // the group SERVERINFO announces, the hand cursor moves, and the status says multicast.
         input::NatNetSimulator sim;
-        input::NatNetSimulator::Options options;
-        options.commandPort = 0;
-        options.rateHz = 200;
-        options.multicast = true;
-        options.multicastGroup = QHostAddress((239u << 24) | (255u << 16) |
-                                              QRandomGenerator::global()->bounded(1u, 0xfffeu));
-        options.multicastPort = quint16(QRandomGenerator::global()->bounded(20000u, 60000u));
+        const input::NatNetSimulator::Options options = natnettest::simOptions(
+            input::natnet::Version{4, 1, 0, 0}, natnettest::testGroup(), natnettest::freeUdpPort());
         QString error;
         QVERIFY2(sim.start(options, &error), qPrintable(error));
         app::DevicesDock* dock = window_->docks().devices();

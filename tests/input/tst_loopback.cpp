@@ -4,6 +4,7 @@
 // datagrams on the wire; the natnet-sim and natnet-listen CLI functions; the real stringsculpt-cli
 // binaries when STRINGSCULPT_BIN_DIR has them. (The stream modes: tst_multicast.)
 #include "InputCli.h"
+#include "NatNetTestSetup.h"
 
 #include <input/CursorHub.h>
 #include <input/NatNetClient.h>
@@ -28,35 +29,9 @@ using namespace input;
 
 namespace {
 
-/// A currently free UDP port on loopback (bound, read, released).
-quint16 freeUdpPort() {
-    QUdpSocket probe;
-    probe.bind(QHostAddress::LocalHost, 0);
-    const quint16 port = probe.localPort();
-    probe.close();
-    return port;
-}
-
-/// A multicast group of the administratively scoped range nobody else on this machine uses.
-QHostAddress testGroup() {
-    const quint32 r = QRandomGenerator::global()->bounded(1u, 0xfffeu);
-    return QHostAddress((239u << 24) | (255u << 16) | r);
-}
-
-/// A simulator on ephemeral ports streaming `version` at 200 Hz, unicast or to `group`:`port`.
-NatNetSimulator::Options simOptions(natnet::Version version, const QHostAddress& group = {},
-                                    quint16 port = 0) {
-    NatNetSimulator::Options o;
-    o.commandPort = 0;
-    o.rateHz = 200;
-    o.version = version;
-    o.multicast = !group.isNull();
-    if (o.multicast) {
-        o.multicastGroup = group;
-        o.multicastPort = port;
-    }
-    return o;
-}
+using natnettest::freeUdpPort;
+using natnettest::simOptions;
+using natnettest::testGroup;
 
 struct Received {
     std::vector<Eigen::Vector3d> positions;

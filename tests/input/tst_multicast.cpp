@@ -3,6 +3,7 @@
 // Multicast receive them, Unicast does not; two listeners on one machine share the group's port;
 // unicast servers reach every mode; pre-3.0 servers announce no group; joining on a named
 // interface; the simulator streams the version a client asks for in CONNECT, as Motive does.
+#include "NatNetTestSetup.h"
 #include <input/NatNetClient.h>
 #include <input/NatNetCodec.h>
 #include <input/NatNetSimulator.h>
@@ -16,35 +17,9 @@ using StreamMode = NatNetClient::StreamMode;
 
 namespace {
 
-/// A currently free UDP port on loopback (bound, read, released).
-quint16 freeUdpPort() {
-    QUdpSocket probe;
-    probe.bind(QHostAddress::LocalHost, 0);
-    const quint16 port = probe.localPort();
-    probe.close();
-    return port;
-}
-
-/// A multicast group of the administratively scoped range nobody else on this machine uses.
-QHostAddress testGroup() {
-    const quint32 r = QRandomGenerator::global()->bounded(1u, 0xfffeu);
-    return QHostAddress((239u << 24) | (255u << 16) | r);
-}
-
-/// A simulator on ephemeral ports streaming `version` at 200 Hz, unicast or to `group`:`port`.
-NatNetSimulator::Options simOptions(natnet::Version version, const QHostAddress& group = {},
-                                    quint16 port = 0) {
-    NatNetSimulator::Options o;
-    o.commandPort = 0;
-    o.rateHz = 200;
-    o.version = version;
-    o.multicast = !group.isNull();
-    if (o.multicast) {
-        o.multicastGroup = group;
-        o.multicastPort = port;
-    }
-    return o;
-}
+using natnettest::freeUdpPort;
+using natnettest::simOptions;
+using natnettest::testGroup;
 
 NatNetClient::Options clientOptions(const NatNetSimulator& sim, StreamMode mode) {
     NatNetClient::Options o;
