@@ -5,6 +5,8 @@ add_library(model STATIC
   include/model/Ids.h
   include/model/Types.h
   include/model/Patterns.h
+  include/model/PatternFormula.h
+  include/model/PatternLibrary.h
   include/model/Document.h
   include/model/DocumentItemModel.h
   include/model/Validation.h
@@ -27,6 +29,10 @@ add_library(model STATIC
   src/SculptFileNames.h
   src/Types.cpp
   src/Patterns.cpp
+  src/PatternFormula.cpp
+  src/PatternLibrary.cpp
+  src/PatternJson.h
+  src/PatternJson.cpp
   src/Document.cpp
   src/DocumentGeometry.cpp
   src/DocumentItemModel.cpp

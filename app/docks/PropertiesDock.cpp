@@ -22,7 +22,9 @@
 #include <QScrollArea>
 #include <QSignalBlocker>
 #include <QSpinBox>
+#include <QTimer>
 #include <QToolButton>
+#include <QToolTip>
 #include <QUndoCommand>
 #include <QVBoxLayout>
 
@@ -541,8 +543,16 @@ void PropertiesDock::buildSector(model::SectorId id) {
     auto* holes = new QSpinBox(page_);
     holes->setRange(1, 10000);
     holes->setKeyboardTracking(false);
-    connect(holes, &QSpinBox::valueChanged, this,
-            [this, id](int v) { edits::setSectorHoles(document_, id, v); });
+    connect(holes, &QSpinBox::valueChanged, this, [this, id, holes](int v) {
+        QString problem;
+        if (edits::setSectorHoles(document_, id, v, &problem) || problem.isEmpty())
+            return;
+        // Refused (a formula would point past the holes): say why, at the field, and show
+        // the document's count again.
+        QToolTip::showText(holes->mapToGlobal(QPoint(0, holes->height())),
+                           tr("Not changed: %1").arg(problem), holes);
+        QTimer::singleShot(0, this, [this] { refresh(); });
+    });
     addRow(tr("Holes"), holes, [holes, sector] {
         const QSignalBlocker block(holes);
         holes->setValue(sector().anchorCount);

@@ -16,11 +16,28 @@ namespace app::edits {
 
 bool setPattern(model::Document& document, model::StringingId id, const QString& name) {
     const model::Stringing* stringing = document.stringing(id);
-    if (!stringing || stringing->pattern.name == name)
+    if (!stringing ||
+        (stringing->pattern.kind == model::PatternKind::BuiltIn && stringing->pattern.name == name))
         return false;
     model::PatternSpec spec;
     spec.name = name;
     document.undoStack().push(new model::SetStringingPatternCommand(document, id, spec));
+    return true;
+}
+
+bool setPatternSpec(model::Document& document, model::StringingId id,
+                    const model::PatternSpec& spec, const QString& text, QString* problem) {
+    const model::Stringing* stringing = document.stringing(id);
+    if (!stringing || stringing->pattern == spec)
+        return false;
+    auto* command = new model::SetStringingPatternCommand(document, id, spec, text);
+    if (!command->problems().isEmpty()) {
+        if (problem)
+            *problem = command->problems().join(QLatin1Char('\n'));
+        delete command;
+        return false;
+    }
+    document.undoStack().push(command);
     return true;
 }
 
@@ -43,13 +60,20 @@ bool recolourStringing(model::Document& document, model::StringingId id, const Q
     return true;
 }
 
-bool setSectorHoles(model::Document& document, model::SectorId id, int holes) {
+bool setSectorHoles(model::Document& document, model::SectorId id, int holes, QString* problem) {
     const model::Sector* sector = document.sector(id);
     if (!sector || sector->anchorCount == holes)
         return false;
     model::Sector edited = *sector;
     edited.anchorCount = holes;
-    document.undoStack().push(new model::EditSectorCommand(document, edited));
+    auto* command = new model::EditSectorCommand(document, edited);
+    if (!command->problems().isEmpty()) {
+        if (problem)
+            *problem = command->problems().join(QLatin1Char('\n'));
+        delete command;
+        return false;
+    }
+    document.undoStack().push(command);
     return true;
 }
 

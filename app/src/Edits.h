@@ -14,7 +14,8 @@
 
 namespace model {
 class Document;
-}
+struct PatternSpec;
+} // namespace model
 namespace views {
 struct SelectionItem;
 }
@@ -23,13 +24,21 @@ namespace app::edits {
 
 /// Sets a stringing's pattern by its registry name, with the pattern's default parameters.
 bool setPattern(model::Document& document, model::StringingId stringing, const QString& name);
+/// Sets a stringing's whole pattern — built-in, formula or drawn — as one undo step named `text`
+/// (empty: "Set stringing pattern"). False when nothing would change; false with *problem when
+/// the pattern is refused (e.g. a formula that fails for these sectors).
+bool setPatternSpec(model::Document& document, model::StringingId stringing,
+                    const model::PatternSpec& spec, const QString& text = {},
+                    QString* problem = nullptr);
 /// Sets one parameter of a stringing's pattern (e.g. "offset").
 bool setPatternParameter(model::Document& document, model::StringingId stringing,
                          const QString& key, int value);
 bool recolourStringing(model::Document& document, model::StringingId stringing,
                        const QColor& colour);
-/// The number of anchor holes of a sector.
-bool setSectorHoles(model::Document& document, model::SectorId sector, int holes);
+/// The number of anchor holes of a sector. False with *problem when it is refused (e.g. a
+/// stringing's formula would point past the new holes).
+bool setSectorHoles(model::Document& document, model::SectorId sector, int holes,
+                    QString* problem = nullptr);
 /// Reverses the order of a sector's holes.
 bool reverseSector(model::Document& document, model::SectorId sector);
 /// Deletes the items (hooks and stringings first, then sectors, then hoops, so nothing is removed

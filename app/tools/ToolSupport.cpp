@@ -13,6 +13,7 @@
 #include <QColorDialog>
 #include <QInputDialog>
 #include <QMenu>
+#include <QMessageBox>
 
 namespace app {
 
@@ -85,8 +86,12 @@ void addSectorMenu(QMenu* menu, model::Document& document, views::SelectionModel
                          const int n = QInputDialog::getInt(dialogParent, QObject::tr("Holes"),
                                                             QObject::tr("Number of anchor holes:"),
                                                             s->anchorCount, 1, 10000, 1, &ok);
-                         if (ok)
-                             edits::setSectorHoles(document, id, n);
+                         QString problem;
+                         if (ok && !edits::setSectorHoles(document, id, n, &problem) &&
+                             !problem.isEmpty())
+                             QMessageBox::information(
+                                 dialogParent, QObject::tr("Holes"),
+                                 QObject::tr("The holes were not changed: %1").arg(problem));
                      });
     QObject::connect(menu->addAction(QObject::tr("Reverse Hole Order")), &QAction::triggered,
                      dialogParent, [&document, id] { edits::reverseSector(document, id); });

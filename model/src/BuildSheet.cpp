@@ -2,6 +2,8 @@
 // BuildSheet.h and docs/BUILD_SHEETS.md).
 #include "model/BuildSheet.h"
 
+#include "model/Patterns.h"
+
 #include "model/Document.h"
 
 #include <algorithm>
@@ -372,7 +374,7 @@ BuildSheet makeBuildSheet(const Document& document, const BuildSheetOptions& opt
         st.colour = s.colour;
         st.from = s.from;
         st.to = s.to;
-        st.pattern = s.pattern.name;
+        st.pattern = patternLabel(s.pattern); // "shifted", "formula: …", "drawn: …"
         st.material = s.material;
         const std::vector<StringSegment>& segments = document.strings(s.id);
         const auto tensions = options.tensionsN.value(s.id);

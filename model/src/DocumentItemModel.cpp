@@ -4,6 +4,8 @@
 // begin/end calls; names and colours are read from the document by id.
 #include "model/DocumentItemModel.h"
 
+#include "model/Patterns.h"
+
 #include <algorithm>
 
 namespace model {
@@ -295,7 +297,8 @@ QVariant DocumentItemModel::data(const QModelIndex& index, int role) const {
         if (const Stringing* s = document_->stringing(StringingId(value)))
             return role == Qt::DecorationRole
                        ? QVariant(s->colour)
-                       : named(s->name, tr("%1 stringing %2").arg(s->pattern.name).arg(value));
+                       : named(s->name,
+                               tr("%1 stringing %2").arg(patternLabel(s->pattern)).arg(value));
         break;
     case Kind::Hook:
         if (const Hook* h = document_->hook(HookId(value)))

@@ -3,6 +3,7 @@
 // fields), then model::checkDocument (ranges, duplicate and dangling ids). Any problem makes the
 // read fail with the full list of "json.path: problem" lines.
 #include "JsonObjectReader.h"
+#include "PatternJson.h"
 #include "SculptFileNames.h"
 #include "model/Patterns.h"
 #include "model/SculptFile.h"
@@ -246,14 +247,12 @@ Stringing readStringing(JsonErrors& errors, const QJsonValue& value, const QStri
     {
         JsonObjectReader p(errors, o.value("pattern", true), o.pathOf("pattern"));
         s.pattern.name = p.string("name", s.pattern.name, true);
-        s.pattern.parameters.clear();
-        if (const QJsonValue parameters = p.value("parameters", false); !parameters.isUndefined()) {
-            JsonObjectReader q(errors, parameters, p.pathOf("parameters"));
-            const QJsonObject object = parameters.toObject();
-            for (auto it = object.begin(); it != object.end(); ++it)
-                s.pattern.parameters.insert(it.key(), q.integer(it.key(), 0, true));
-        }
-        if (PatternRegistry::instance().find(s.pattern.name))
+        // "parameters", and "formula" or "pairs" (version 4) for a pattern of the artist's own.
+        readPatternRule(errors, p, s.pattern);
+        // A built-in's missing parameters take their defaults (and are written out); a
+        // formula's stay as written, so its file reads and writes back byte for byte.
+        if (s.pattern.kind == PatternKind::BuiltIn &&
+            PatternRegistry::instance().find(s.pattern.name))
             s.pattern = PatternRegistry::instance().withDefaults(s.pattern);
     }
     if (const QJsonValue material = o.value("material", false); !material.isUndefined()) {

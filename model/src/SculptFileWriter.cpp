@@ -1,6 +1,7 @@
 // SculptFileWriter: DocumentData -> `.sculpt` JSON. Every field is always written (no defaults left
 // out), QJsonObject sorts keys and Qt writes doubles in their shortest round-trip form, so the
 // bytes depend only on the data: save -> load -> save is byte-identical. writeFile uses QSaveFile.
+#include "PatternJson.h"
 #include "SculptFileNames.h"
 #include "model/SculptFile.h"
 
@@ -130,21 +131,16 @@ QJsonObject sectorJson(const Sector& s) {
 }
 
 QJsonObject stringingJson(const Stringing& s) {
-    QJsonObject parameters;
-    for (auto it = s.pattern.parameters.begin(); it != s.pattern.parameters.end(); ++it)
-        parameters.insert(it.key(), it.value());
+    QJsonObject pattern{{"name", s.pattern.name}};
+    writePatternRule(s.pattern, pattern); // parameters; formula or pairs (version 4)
     QJsonObject material{{"diameter_mm", s.material.diameterMm},
                          {"stiffness_ea_n", s.material.stiffnessEaN},
                          {"breaking_load_n", s.material.breakingLoadN}};
     if (s.material.pretensionN != 0.0)
         material.insert("pretension_n", s.material.pretensionN); // version 3
     return QJsonObject{
-        {"id", double(s.id.value)},
-        {"name", s.name},
-        {"from", double(s.from.value)},
-        {"to", double(s.to.value)},
-        {"pattern", QJsonObject{{"name", s.pattern.name}, {"parameters", parameters}}},
-        {"colour", s.colour.name(QColor::HexRgb)},
+        {"id", double(s.id.value)}, {"name", s.name},     {"from", double(s.from.value)},
+        {"to", double(s.to.value)}, {"pattern", pattern}, {"colour", s.colour.name(QColor::HexRgb)},
         {"material", material},
     };
 }
@@ -172,6 +168,9 @@ template <class T, class F> QJsonArray arrayOf(const std::vector<T>& items, F to
 } // namespace
 
 int SculptFile::requiredVersion(const DocumentData& data) {
+    if (std::any_of(data.stringings.begin(), data.stringings.end(),
+                    [](const Stringing& s) { return s.pattern.kind != PatternKind::BuiltIn; }))
+        return 4; // a formula or drawn pattern
     const bool prestress =
         std::any_of(data.stringings.begin(), data.stringings.end(),
                     [](const Stringing& s) { return s.material.pretensionN != 0.0; }) ||

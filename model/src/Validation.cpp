@@ -6,6 +6,7 @@
 
 #include <sweep/MeshSolid.h>
 
+#include <QHash>
 #include <QSet>
 #include <cmath>
 
@@ -150,7 +151,11 @@ void checkStringing(const Stringing& stringing, const QString& path, QStringList
         problems << path + ".to: must differ from \"from\"";
     const QString patternProblem = PatternRegistry::instance().check(stringing.pattern);
     if (!patternProblem.isEmpty())
-        problems << path + ".pattern: " + patternProblem;
+        problems << path +
+                        (stringing.pattern.kind == PatternKind::Formula ? ".pattern.formula: "
+                         : stringing.pattern.kind == PatternKind::Drawn ? ".pattern.pairs: "
+                                                                        : ".pattern: ") +
+                        patternProblem;
     if (!stringing.colour.isValid())
         problems << path + ".colour: not a colour";
     checkRange(stringing.material.diameterMm, 0.0, 100.0, true, path + ".material.diameter_mm",
@@ -184,6 +189,7 @@ void checkScene(const Scene& scene, const QString& path, QStringList& problems) 
 QStringList checkDocument(const DocumentData& data) {
     QStringList problems;
     QSet<quint64> ids, hoopIds, sectorIds, meshHoopIds;
+    QHash<quint64, int> holes; // sector id -> anchor count
     auto claim = [&](quint64 id, const QString& path) {
         if (id == 0)
             problems << path + ".id: must be a positive integer";
@@ -205,6 +211,7 @@ QStringList checkDocument(const DocumentData& data) {
         const Sector& s = data.sectors[i];
         claim(s.id.value, path);
         sectorIds.insert(s.id.value);
+        holes.insert(s.id.value, s.anchorCount);
         if (!hoopIds.contains(s.hoop.value))
             problems << QStringLiteral("%1.hoop: no hoop with id %2").arg(path).arg(s.hoop.value);
         else if (meshHoopIds.contains(s.hoop.value))
@@ -219,7 +226,23 @@ QStringList checkDocument(const DocumentData& data) {
             problems << QStringLiteral("%1.from: no sector with id %2").arg(path).arg(s.from.value);
         if (!sectorIds.contains(s.to.value))
             problems << QStringLiteral("%1.to: no sector with id %2").arg(path).arg(s.to.value);
+        const int problemsBefore = int(problems.size());
         checkStringing(s, path, problems);
+        // A formula must work for the sectors it strings (its syntax and parameters are checked
+        // above). Drawn pairs beyond the hole counts are kept and skipped (not a problem).
+        if (s.pattern.kind == PatternKind::Formula && problems.size() == problemsBefore &&
+            holes.contains(s.from.value) && holes.contains(s.to.value)) {
+            const int n = holes.value(s.from.value), m = holes.value(s.to.value);
+            if (n >= 1 && m >= 1) {
+                const PatternEvaluation evaluation = evaluatePattern(s.pattern, n, m);
+                if (evaluation.error.isError())
+                    problems << QStringLiteral("%1.pattern.formula: for %2 and %3 holes: %4")
+                                    .arg(path)
+                                    .arg(n)
+                                    .arg(m)
+                                    .arg(evaluation.error.toString());
+            }
+        }
     }
     for (size_t i = 0; i < data.hooks.size(); ++i) {
         const QString path = QStringLiteral("hooks[%1]").arg(i);

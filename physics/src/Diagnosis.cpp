@@ -7,6 +7,8 @@
 #include "StaticKernels.h"
 #include "physics/Nnls.h"
 
+#include <model/Patterns.h>
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -147,6 +149,8 @@ bool isRing(const model::Document& document, model::HoopId id) {
 }
 
 QString patternText(const model::PatternSpec& p) {
+    if (p.kind != model::PatternKind::BuiltIn)
+        return model::patternLabel(p); // "formula: …", "drawn: …, 12 pairs"
     return p.parameters.contains(QStringLiteral("k"))
                ? QStringLiteral("%1 %2").arg(p.name).arg(p.parameters.value("k"))
                : p.name;
@@ -156,12 +160,13 @@ QString patternText(const model::PatternSpec& p) {
 QString crossingFor(const model::Stringing& s) {
     const QString name = s.name.isEmpty() ? QStringLiteral("stringing %1").arg(s.id.value) : s.name;
     const int k = s.pattern.parameters.value(QStringLiteral("k"), 0);
-    if (s.pattern.name == QLatin1String("shifted"))
+    const bool builtIn = s.pattern.kind == model::PatternKind::BuiltIn;
+    if (builtIn && s.pattern.name == QLatin1String("shifted"))
         return QStringLiteral("%1: shifted %2 → self_reversible %2 (or add a shifted_mirror %2 "
                               "stringing beside it)")
             .arg(name)
             .arg(k);
-    if (s.pattern.name == QLatin1String("shifted_mirror"))
+    if (builtIn && s.pattern.name == QLatin1String("shifted_mirror"))
         return QStringLiteral("%1: shifted_mirror %2 → self_reversible %2 (or add a shifted %2 "
                               "stringing beside it)")
             .arg(name)

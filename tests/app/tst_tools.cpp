@@ -6,6 +6,7 @@
 #include "app/MainWindow.h"
 #include "docks/DevicesDock.h"
 #include "docks/OutlinerDock.h"
+#include "docks/PatternDiagram.h"
 #include "docks/PatternEditorDock.h"
 #include "docks/PropertiesDock.h"
 #include "docks/ShapeLibraryDock.h"
@@ -490,15 +491,14 @@ void TestTools::docksFollowSelectionAndEditThroughCommands() {
         {views::SelectionItem::sector(id1), views::SelectionItem::sector(id2)});
     app::PatternEditorDock* patterns = window_->docks().patternEditor();
     QVERIFY(!patterns->stringing());
-    const QList<QPushButton*> buttons = patterns->findChildren<QPushButton*>();
-    QCOMPARE(buttons.size(), 1);
-    QVERIFY(buttons.front()->isEnabled());
-    buttons.front()->click();
+    QPushButton* join = patterns->connectButton();
+    QVERIFY(join->isEnabled());
+    join->click();
     QCOMPARE(int(d.stringings().size()), 1);
     QCOMPARE(patterns->stringing(), d.stringings().front().id);
     QCOMPARE(patterns->diagram()->pairCount(), 8);
     QComboBox* box = patterns->patternBox();
-    const int shifted = box->findData(QStringLiteral("shifted"));
+    const int shifted = box->findData(QStringLiteral("builtin:shifted"));
     QVERIFY(shifted >= 0);
     box->setCurrentIndex(shifted);
     emit box->activated(shifted);

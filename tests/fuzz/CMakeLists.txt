@@ -18,6 +18,9 @@ stringsculpt_add_fuzzer(fuzz_wiimote SOURCES fuzz_wiimote.cpp LIBS input)
 # The mesh importer (interchange, Assimp): the first byte of an input picks the format hint.
 stringsculpt_add_fuzzer(fuzz_mesh SOURCES fuzz_mesh.cpp LIBS interchange)
 
+# Issue #21: the pattern formula language (parse + evaluate); bytes 0-1 are the hole counts.
+stringsculpt_add_fuzzer(fuzz_pattern_formula SOURCES fuzz_pattern_formula.cpp LIBS model)
+
 # The list scripts/fuzz runs.
 get_property(fuzzers GLOBAL PROPERTY STRINGSCULPT_FUZZERS)
 list(JOIN fuzzers "\n" fuzzer_lines)

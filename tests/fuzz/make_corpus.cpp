@@ -1,8 +1,10 @@
 // make_corpus: writes the seed corpora committed under tests/fuzz/corpus/ (run once by hand when a
 // format changes: build-fuzz/bin/make_corpus tests/fuzz/corpus resources/examples). Samples are
 // small and real: NatNet packets from the simulator's encoder for every version fuzz_natnet knows,
-// WiiMote reports as tests/input/tst_wiimote.cpp sends them, and the examples compacted.
+// WiiMote reports as tests/input/tst_wiimote.cpp sends them, the examples compacted, and pattern
+// formulas (the built-ins written as formulas, and a few more).
 #include "input/NatNetCodec.h"
+#include "model/Patterns.h"
 #include "model/SculptFile.h"
 
 #include <QDir>
@@ -128,5 +130,29 @@ int main(int argc, char** argv) {
     }
     model::DocumentData empty;
     ok &= put(root + "/fuzz_sculpt_file", "empty.sculpt", model::SculptFile::write(empty));
+
+    // Pattern formulas: two count bytes (n - 1, m - 1), then the text: every built-in written as
+    // a formula, and a few of the language's other forms.
+    const QByteArray counts = bytes({11, 7});
+    for (const QString& name : model::PatternRegistry::instance().names())
+        ok &= put(root + "/fuzz_pattern_formula", "builtin_" + name,
+                  counts + model::builtInFormula(name).toUtf8());
+    const std::pair<const char*, const char*> formulas[] = {
+        {"affine", "j = (3*i + 5) mod m"},
+        {"floor", "j = floor(i * m / n)"},
+        {"one_line_parameter", "j = (i + k) mod n, k in [0, n)"},
+        {"everything", "# all of it
+proportional
+k = 2 in [1, N)
+j = if i < N / 2 then "
+                       "max(0, i - k) else min(N - 1, abs(i - gcd(k, N)))
+"
+                       "(i, ceil(i / 2)) if not (i == 0 or i mod 3 != 1) and i >= 1; j = 0"},
+        {"error_index", "j = i + 1"},
+        {"error_syntax", "(i + 1, (i + k) mod N"},
+    };
+    for (const auto& [name, text] : formulas)
+        ok &= put(root + "/fuzz_pattern_formula", QString::fromLatin1(name),
+                  counts + QByteArray(text));
     return ok ? 0 : 1;
 }

@@ -18,3 +18,6 @@ stringsculpt_add_test(tst_model_hook_kind model SOURCES tst_hook_kind.cpp TestDo
 stringsculpt_add_test(tst_model_buildsheet model SOURCES tst_buildsheet.cpp TestDocuments.h LIBS model)
 stringsculpt_add_test(tst_model_mesh_part model SOURCES tst_mesh_part.cpp TestDocuments.h LIBS model)
 stringsculpt_add_test(tst_model_gestures model SOURCES tst_gestures.cpp LIBS model)
+# Issue #21, patterns an artist designs: the formula language, drawn pairs, both in the .sculpt
+# file, and the pattern library.
+stringsculpt_add_test(tst_model_pattern_formula model SOURCES tst_pattern_formula.cpp TestDocuments.h LIBS model)

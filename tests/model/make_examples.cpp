@@ -227,7 +227,7 @@ void large(Document& d) {
     tower(
         d, 52, 0.0,
         [](int i) {
-            return PatternSpec{"self_reversible", {{"k", 1 + i % 3}}};
+            return PatternSpec{"self_reversible", {{"k", 1 + i % 3}}, PatternKind::BuiltIn, {}, {}};
         },
         6);
 }
@@ -235,7 +235,9 @@ void large(Document& d) {
 /// The example of the twist cause (large.sculpt until issue 14): every pair strung `shifted` the
 /// same way (103 strings a pair, 5,047 in all), so the tower untwists and cannot hang as drawn.
 void unstableTwistingTower(Document& d) {
-    tower(d, 103, 7.2, [](int i) { return PatternSpec{"shifted", {{"k", 3 + i % 4}}}; });
+    tower(d, 103, 7.2, [](int i) {
+        return PatternSpec{"shifted", {{"k", 3 + i % 4}}, PatternKind::BuiltIn, {}, {}};
+    });
 }
 
 /// The hyperboloid beside an imported mesh part: a ring weight (Ø 80 mm, Ø 24 mm section, the

@@ -101,7 +101,7 @@ private slots:
         Stringing stringing;
         stringing.from = s.sectors[0];
         stringing.to = s.sectors[3];
-        stringing.pattern = {"h", {}};
+        stringing.pattern.name = "h";
         checkDoUndoRedo(new AddStringingCommand(d, stringing));
     }
     void removeStringing() { checkDoUndoRedo(new RemoveStringingCommand(d, s.stringings[0])); }
@@ -111,7 +111,8 @@ private slots:
         checkDoUndoRedo(new EditStringingCommand(d, stringing));
     }
     void setStringingPattern() {
-        checkDoUndoRedo(new SetStringingPatternCommand(d, s.stringings[0], {"step", {{"s", 5}}}));
+        checkDoUndoRedo(new SetStringingPatternCommand(
+            d, s.stringings[0], PatternSpec{"step", {{"s", 5}}, PatternKind::BuiltIn, {}, {}}));
         QCOMPARE(d.stringing(s.stringings[0])->pattern.parameters.value("s"), 5);
     }
     void recolourStringing() {
@@ -206,7 +207,8 @@ private slots:
         d.undoStack().push(new MoveHoopCommand(d, HoopId(424242), {}, 0));
         d.undoStack().push(new RemoveHoopCommand(d, HoopId(424242)));
         d.undoStack().push(new EditHoopMaterialCommand(d, s.hoops[0], -1));
-        d.undoStack().push(new SetStringingPatternCommand(d, s.stringings[0], {"nope", {}}));
+        d.undoStack().push(new SetStringingPatternCommand(
+            d, s.stringings[0], PatternSpec{"nope", {}, PatternKind::BuiltIn, {}, {}}));
         Stringing loop = *d.stringing(s.stringings[0]);
         loop.to = loop.from;
         d.undoStack().push(new EditStringingCommand(d, loop));

@@ -146,7 +146,8 @@ private slots:
         push<EditHoopMaterialCommand>(d, s.hoops[2], 7.8);
         QCOMPARE(idsIn<HoopId>(material), QList<quint64>{s.hoops[2].value});
         stringing.clear();
-        push<SetStringingPatternCommand>(d, s.stringings[1], PatternSpec{"basic", {}});
+        push<SetStringingPatternCommand>(d, s.stringings[1],
+                                         PatternSpec{"basic", {}, PatternKind::BuiltIn, {}, {}});
         QCOMPARE(idsIn<StringingId>(stringing), QList<quint64>{s.stringings[1].value});
         push<EditSceneCommand>(d, Scene{Vec3(0, 0, -1), 5});
         QCOMPARE(scene.count(), 1);

@@ -364,10 +364,11 @@ private slots:
     void newerVersionIsRefused() {
         Document d;
         testbuild::push<ImportMeshPartCommand>(d, boxMesh(10, 10, 10), MeshPartOptions{});
-        const SculptFile::ReadResult result =
-            SculptFile::read(testdocs::withValue(testdocs::bytes(d), "version", 4));
+        const SculptFile::ReadResult result = SculptFile::read(
+            testdocs::withValue(testdocs::bytes(d), "version", SculptFile::formatVersion + 1));
         QVERIFY(!result.ok);
-        QVERIFY(result.errors[0].contains("reads format version 3 and older"));
+        QVERIFY(result.errors[0].contains(
+            QStringLiteral("reads format version %1 and older").arg(SculptFile::formatVersion)));
     }
 };
 

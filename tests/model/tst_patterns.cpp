@@ -11,9 +11,16 @@ using namespace model;
 namespace {
 using Pairs = std::vector<std::pair<int, int>>;
 
+PatternSpec builtIn(const QString& name, QMap<QString, int> parameters = {}) {
+    PatternSpec spec;
+    spec.name = name;
+    spec.parameters = std::move(parameters);
+    return spec;
+}
+
 Pairs pairsOf(const QString& name, int n, int m, QMap<QString, int> parameters = {}) {
     Pairs out;
-    for (const AnchorPair& p : anchorPairs(PatternSpec{name, parameters}, n, m))
+    for (const AnchorPair& p : anchorPairs(builtIn(name, parameters), n, m))
         out.emplace_back(p.from, p.to);
     return out;
 }
@@ -117,11 +124,11 @@ private slots:
         for (const char* name : {"basic", "shifted", "reversed", "shifted_mirror",
                                  "self_reversible", "step", "zigzag", "s", "h"})
             QVERIFY2(registry.find(name), name);
-        QVERIFY(registry.check({"shifted", {{"k", 2}}}).isEmpty());
-        QVERIFY(registry.check({"bogus", {}}).contains("unknown pattern"));
-        QVERIFY(registry.check({"shifted", {{"x", 2}}}).contains("no parameter"));
-        QVERIFY(registry.check({"step", {{"s", -1}}}).contains("must be in"));
-        QCOMPARE(registry.withDefaults({"step", {}}).parameters.value("s"), 2);
+        QVERIFY(registry.check(builtIn("shifted", {{"k", 2}})).isEmpty());
+        QVERIFY(registry.check(builtIn("bogus")).contains("unknown pattern"));
+        QVERIFY(registry.check(builtIn("shifted", {{"x", 2}})).contains("no parameter"));
+        QVERIFY(registry.check(builtIn("step", {{"s", -1}})).contains("must be in"));
+        QCOMPARE(registry.withDefaults(builtIn("step")).parameters.value("s"), 2);
     }
     void registryIsOpen() {
         PatternDefinition every;

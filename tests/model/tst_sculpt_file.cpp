@@ -146,8 +146,10 @@ private slots:
             << withValue(ok, "format", "svg") << "format: expected \"stringsculpt\"";
         QTest::newRow("missing version") << withoutField(ok, "version") << "version: missing";
         QTest::newRow("newer version")
-            << withValue(ok, "version", 4)
-            << "version: this file is format version 4, written by a newer StringSculpt";
+            << withValue(ok, "version", SculptFile::formatVersion + 1)
+            << QStringLiteral("version: this file is format version %1, written by a newer "
+                              "StringSculpt")
+                   .arg(SculptFile::formatVersion + 1);
         QTest::newRow("wrong type") << withValue(ok, "hoops[2].profile.width", "wide")
                                     << "hoops[2].profile.width: expected a number, got a string";
         QTest::newRow("NaN as string") << withValue(ok, "sectors[1].start", "NaN")

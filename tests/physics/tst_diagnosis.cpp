@@ -92,7 +92,8 @@ model::DocumentData ringOnOneRimHook() {
 /// The two rings of twoRings() strung `shifted 3`: every string leans the same way.
 model::DocumentData twistingPair() {
     model::DocumentData d = twoRings(12);
-    d.stringings[0].pattern = {"shifted", {{"k", 3}}};
+    d.stringings[0].pattern.name = "shifted";
+    d.stringings[0].pattern.parameters = {{"k", 3}};
     return d;
 }
 
@@ -195,7 +196,8 @@ private slots:
         QVERIFY(std::abs(physics::stringingLean(r.map, r.scene, model::StringingId(5))) > 0.99);
         // Both rulings at once cancel: no twist, it hangs.
         model::DocumentData crossed = twistingPair();
-        crossed.stringings[0].pattern = {"self_reversible", {{"k", 3}}};
+        crossed.stringings[0].pattern.name = "self_reversible";
+        crossed.stringings[0].pattern.parameters = {{"k", 3}};
         const auto c = documentOf(crossed);
         const Diagnosed rc = diagnoseStatic(*c);
         QVERIFY2(rc.diagnosis.stable, qPrintable(describe(rc.diagnosis)));

@@ -186,7 +186,9 @@ inline model::StringingId addStringing(model::Document& d, const model::Stringin
 inline model::StringingId addStringing(model::Document& d, model::SectorId from, model::SectorId to,
                                        const QString& pattern = "basic",
                                        QMap<QString, int> parameters = {}) {
-    return addStringing(d, stringing(from, to, {pattern, parameters}));
+    return addStringing(
+        d, stringing(from, to,
+                     model::PatternSpec{pattern, parameters, model::PatternKind::BuiltIn, {}, {}}));
 }
 
 inline model::HookId addHook(model::Document& d, const model::Hook& hook) {
@@ -267,7 +269,9 @@ inline model::Stringing stringing(quint64 id, const QString& name, model::Sector
                                   model::SectorId to, const QString& pattern = "basic",
                                   QMap<QString, int> parameters = {}, double ea = 2000.0,
                                   double breaking = 100.0) {
-    model::Stringing s = testbuild::stringing(from, to, {pattern, parameters}, name);
+    model::Stringing s = testbuild::stringing(
+        from, to, model::PatternSpec{pattern, parameters, model::PatternKind::BuiltIn, {}, {}},
+        name);
     s.id = model::StringingId(id);
     s.material = {0.5, ea, breaking};
     return s;

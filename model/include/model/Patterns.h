@@ -5,6 +5,7 @@
 // scaled down with floor((2a + 1) * n / (2N))). The registry is open: register more at start-up.
 #pragma once
 
+#include "model/PatternFormula.h"
 #include "model/Types.h"
 
 #include <QList>
@@ -14,13 +15,6 @@
 #include <vector>
 
 namespace model {
-
-/// One string: hole `from` of the first sector joined to hole `to` of the second.
-struct AnchorPair {
-    int from = 0;
-    int to = 0;
-    friend bool operator==(const AnchorPair&, const AnchorPair&) = default;
-};
 
 struct PatternParameter {
     QString key;   // as saved in the file, e.g. "k"
@@ -50,10 +44,14 @@ public:
     const PatternDefinition* find(const QString& name) const;
     QStringList names() const; // in registration order
 
-    /// Checks a spec: known name, known parameter keys, values in range. Returns "" when fine,
-    /// else a message naming the problem (without a JSON path).
+    /// Checks a spec: BuiltIn: known name, known parameter keys, values in range. Formula: the
+    /// formula parses, every parameter is declared by it and in its range where the range does
+    /// not depend on the hole counts. Drawn: at most kMaxStringsPerStringing pairs, no negative
+    /// hole. Returns "" when fine, else a message naming the problem (without a JSON path).
     QString check(const PatternSpec& spec) const;
-    /// The spec with every missing parameter set to its default (spec must name a known pattern).
+    /// The spec with every missing parameter set to its default (BuiltIn: spec must name a known
+    /// pattern; Formula: the defaults the formula declares, those that depend on the hole counts
+    /// left out; Drawn: unchanged).
     PatternSpec withDefaults(const PatternSpec& spec) const;
 
 private:
@@ -62,7 +60,33 @@ private:
 };
 
 /// The hole pairs of `spec` for sectors of fromCount and toCount holes, in string order, without
-/// duplicates. Empty when the spec is invalid or a count is < 1.
+/// duplicates. BuiltIn: the registry's rule (proportional mapping for unequal counts). Formula:
+/// the formula evaluated (PatternFormula.h; parsed once per text, cached). Drawn: the pairs in
+/// order, those outside the current hole counts skipped (kept in the spec), duplicates removed.
+/// Empty when the spec is invalid, the formula fails for these counts or a count is < 1.
 std::vector<AnchorPair> anchorPairs(const PatternSpec& spec, int fromCount, int toCount);
+
+/// anchorPairs with the reason when there are none: `error` says what is wrong (with the
+/// formula's position for a formula; position -1 otherwise). skippedPairs: drawn pairs outside
+/// the hole counts, not used.
+struct PatternEvaluation {
+    std::vector<AnchorPair> pairs;
+    FormulaError error;
+    int skippedPairs = 0;
+};
+PatternEvaluation evaluatePattern(const PatternSpec& spec, int fromCount, int toCount);
+
+/// The formula text (docs/PATTERNS.md, "Formula patterns") that gives exactly the pairs of the
+/// built-in pattern `builtInName` for every hole count and parameter value; "" for a name that is
+/// not one of the built-ins.
+QString builtInFormula(const QString& builtInName);
+
+/// The proportional mapping of docs/PATTERNS.md ("Unequal counts"): hole `index` of a rule run on
+/// `count` holes lands in hole floor((2 index + 1) holes / (2 count)) of a sector of `holes`.
+int proportionalIndex(int index, int holes, int count);
+
+/// A short label for lists and sheets: "shifted" (built-in), "formula: spiral",
+/// "drawn: lacing, 12 pairs".
+QString patternLabel(const PatternSpec& spec);
 
 } // namespace model

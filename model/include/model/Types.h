@@ -75,10 +75,27 @@ struct Sector {
     SectorDirection direction = SectorDirection::Forward; // Reverse numbers holes from end to start
 };
 
-/// A pattern by registry name with its integer parameters (see Patterns.h, docs/PATTERNS.md).
+/// One string: hole `from` of the first sector joined to hole `to` of the second.
+struct AnchorPair {
+    int from = 0;
+    int to = 0;
+    friend bool operator==(const AnchorPair&, const AnchorPair&) = default;
+};
+
+/// What a PatternSpec holds: a built-in rule of the PatternRegistry, a formula written by the
+/// artist (PatternFormula.h), or pairs drawn by hand.
+enum class PatternKind { BuiltIn, Formula, Drawn };
+
+/// A stringing's pattern (see Patterns.h, docs/PATTERNS.md). BuiltIn: `name` is the registry
+/// key. Formula and Drawn: `name` is the pattern's own name (its pattern-library name, or
+/// "custom") and the rule is `formula` or `pairs`. `parameters` are the integer parameters of
+/// a built-in or formula pattern.
 struct PatternSpec {
     QString name = QStringLiteral("basic");
     QMap<QString, int> parameters;
+    PatternKind kind = PatternKind::BuiltIn;
+    QString formula{};               // kind == Formula: the formula text
+    std::vector<AnchorPair> pairs{}; // kind == Drawn: the pairs in string order
     friend bool operator==(const PatternSpec&, const PatternSpec&) = default;
 };
 

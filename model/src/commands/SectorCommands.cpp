@@ -1,6 +1,7 @@
 // SectorCommands: see model/commands/SectorCommands.h.
 #include "model/commands/SectorCommands.h"
 
+#include "model/Patterns.h"
 #include "model/Validation.h"
 
 namespace model {
@@ -41,6 +42,30 @@ EditSectorCommand::EditSectorCommand(Document& document, const Sector& sector, q
     else if (document.hoop(sector.hoop)->shape.isMesh())
         problems << "sector.hoop: " + meshPartHasNoHolesMessage();
     checkSector(sector, "sector", problems);
+    // New hole counts must suit the formulas of the stringings on this sector (else the file
+    // would not load again).
+    if (problems.isEmpty() && sector.anchorCount != current->anchorCount) {
+        for (StringingId id : document.stringingsOf(sector.id)) {
+            const Stringing* s = document.stringing(id);
+            if (!s || s->pattern.kind != PatternKind::Formula)
+                continue;
+            const Sector* other = document.sector(s->from == sector.id ? s->to : s->from);
+            const int n = s->from == sector.id ? sector.anchorCount
+                          : other              ? other->anchorCount
+                                               : 0;
+            const int m = s->to == sector.id ? sector.anchorCount : other ? other->anchorCount : 0;
+            const PatternEvaluation e = evaluatePattern(s->pattern, n, m);
+            if (e.error.isError())
+                problems << QStringLiteral("sector.anchors: the formula of %1 fails for %2 and %3 "
+                                           "holes: %4")
+                                .arg(s->name.isEmpty()
+                                         ? QStringLiteral("stringing %1").arg(id.value)
+                                         : "'" + s->name + "'")
+                                .arg(n)
+                                .arg(m)
+                                .arg(e.error.toString());
+        }
+    }
     init(*current, sector, problems);
 }
 

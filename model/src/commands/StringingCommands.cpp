@@ -1,6 +1,7 @@
 // StringingCommands: see model/commands/StringingCommands.h.
 #include "model/commands/StringingCommands.h"
 
+#include "model/Patterns.h"
 #include "model/Validation.h"
 
 namespace model {
@@ -13,13 +14,32 @@ QStringList problemsOf(const Document& document, const Stringing& s) {
     if (!document.sector(s.to))
         problems << QStringLiteral("stringing.to: no sector with id %1").arg(s.to.value);
     checkStringing(s, "stringing", problems);
+    // A formula must work for these sectors (else the file would not load again).
+    const Sector* from = document.sector(s.from);
+    const Sector* to = document.sector(s.to);
+    if (problems.isEmpty() && from && to && s.pattern.kind == PatternKind::Formula) {
+        const PatternEvaluation e = evaluatePattern(s.pattern, from->anchorCount, to->anchorCount);
+        if (e.error.isError())
+            problems << QStringLiteral("stringing.pattern.formula: for %1 and %2 holes: %3")
+                            .arg(from->anchorCount)
+                            .arg(to->anchorCount)
+                            .arg(e.error.toString());
+    }
     return problems;
 }
 
 PatternSpec completed(const PatternSpec& pattern) {
-    return PatternRegistry::instance().find(pattern.name)
-               ? PatternRegistry::instance().withDefaults(pattern)
-               : pattern;
+    switch (pattern.kind) {
+    case PatternKind::BuiltIn:
+        return PatternRegistry::instance().find(pattern.name)
+                   ? PatternRegistry::instance().withDefaults(pattern)
+                   : pattern;
+    case PatternKind::Formula:
+        return PatternRegistry::instance().withDefaults(pattern);
+    case PatternKind::Drawn:
+        break;
+    }
+    return pattern;
 }
 
 } // namespace
@@ -85,8 +105,10 @@ void EditStringingCommand::prepare(StringingId id, const std::function<void(Stri
 }
 
 SetStringingPatternCommand::SetStringingPatternCommand(Document& document, StringingId stringing,
-                                                       const PatternSpec& pattern)
-    : EditStringingCommand(document, stringing, QObject::tr("Set stringing pattern")) {
+                                                       const PatternSpec& pattern,
+                                                       const QString& text)
+    : EditStringingCommand(document, stringing,
+                           text.isEmpty() ? QObject::tr("Set stringing pattern") : text) {
     prepare(stringing, [&](Stringing& s) { s.pattern = pattern; });
 }
 

@@ -52,8 +52,9 @@ protected:
 /// Sets the pattern and its parameters (missing parameters take their defaults).
 class SetStringingPatternCommand : public EditStringingCommand {
 public:
+    /// `text` names the undo step; empty: "Set stringing pattern".
     SetStringingPatternCommand(Document& document, StringingId stringing,
-                               const PatternSpec& pattern);
+                               const PatternSpec& pattern, const QString& text = {});
 };
 
 class RecolourStringingCommand : public EditStringingCommand {
