@@ -15,7 +15,7 @@ const CommandSpec& BuildSheetCommand::spec() const {
     static const CommandSpec spec{
         .name = "buildsheet",
         .summary = "the build sheet for fabrication: holes, cut lengths, threading order (CSV), "
-                   "1:1 drilling templates (SVG, PDF), summary.pdf",
+                   "1:1 drilling templates (SVG, PDF, DXF), summary.pdf",
         .positional = {.name = "FILE", .help = "the .sculpt file"},
         .options =
             {
@@ -29,6 +29,13 @@ const CommandSpec& BuildSheetCommand::spec() const {
                 {.names = {"with-physics"},
                  .help = "stretch-correct the cut lengths by the strings' static tensions"},
                 {.names = {"no-views"}, .help = "summary.pdf without the rendered views"},
+                {.names = {"dxf"},
+                 .help = "also each drilling template as DXF (AutoCAD 2000, mm; layers OUTLINE, "
+                         "HOLES, CENTRELINE, MARKINGS, LABELS) for laser cutters and CNC"},
+                {.names = {"hole-diameter"},
+                 .valueName = "MM",
+                 .help = "drill every hole this size, 0.1..100 (default: per sector, the thickest "
+                         "string through it + 0.5 mm)"},
             },
         .details = {"See docs/BUILD_SHEETS.md. The summary's views need an X display; without one "
                     "the rest is",
@@ -55,6 +62,17 @@ ExitCode BuildSheetCommand::run(const Invocation& in) const {
                 ExitCode::Usage,
                 QStringLiteral("--knot-allowance '%1' is not a length in mm (0..10000)").arg(text));
         options.knotAllowanceMm = v;
+    }
+    options.dxf = in.isSet("dxf");
+    if (in.isSet("hole-diameter")) {
+        bool ok = false;
+        const QString text = in.value("hole-diameter");
+        const double v = text.toDouble(&ok);
+        if (!ok || !std::isfinite(v) || v < 0.1 || v > 100.0)
+            return in.fail(ExitCode::Usage,
+                           QStringLiteral("--hole-diameter '%1' is not a diameter in mm (0.1..100)")
+                               .arg(text));
+        options.holeDiameterMm = v;
     }
     model::Document document;
     if (!loadOrReport(document, file, in.err()))

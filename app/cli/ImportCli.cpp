@@ -15,7 +15,8 @@ const CommandSpec& ImportCommand::spec() const {
     static const CommandSpec spec{
         .name = "import",
         .summary = "a closed mesh file as a rigid part of a sculpture (mass from its volume)",
-        .positional = {.name = "MESH", .help = "the mesh file (obj, stl, ply, glb, 3ds, x3d…)"},
+        .positional = {.name = "MESH",
+                       .help = "the mesh file (obj, stl, ply, glb, 3ds, x3d…; step, iges)"},
         .options =
             {
                 {.names = {"out"},
@@ -27,13 +28,19 @@ const CommandSpec& ImportCommand::spec() const {
                  .help = "add the part to this sculpture (default: a new one)"},
                 {.names = {"units"},
                  .valueName = "mm|cm|m|in",
-                 .help = "the mesh file's length unit; default mm, glb/gltf/x3d m"},
+                 .help = "the mesh file's length unit; default mm, glb/gltf/x3d m (step and iges "
+                         "carry theirs)"},
                 {.names = {"up"},
                  .valueName = "y|z",
-                 .help = "the mesh file's up axis; default y for obj, glb, x3d, z for stl, ply"},
+                 .help = "the mesh file's up axis; default y for obj, glb, x3d, z for stl, ply, "
+                         "step, iges"},
                 {.names = {"scale"},
                  .valueName = "S",
                  .help = "millimetres per file unit, above 0 (instead of --units)"},
+                {.names = {"chord"},
+                 .valueName = "MM",
+                 .help = "step/iges: largest distance of the triangles from the exact surfaces, "
+                         "0.001..10 (default 0.02 % of the part's size, at most 0.2)"},
                 {.names = {"name"}, .valueName = "N", .help = "the part's name"},
                 {.names = {"colour", "color"}, .valueName = "#RRGGBB", .help = "the part's colour"},
                 {.names = {"density"},
@@ -80,6 +87,11 @@ ExitCode ImportCommand::run(const Invocation& in) const {
         return in.fail(
             ExitCode::Usage,
             QStringLiteral("--scale needs a positive factor (millimetres per file unit)"));
+    if (in.isSet("chord") && !positiveNumber("chord", 10.0, &request.read.chordToleranceMm))
+        return in.fail(ExitCode::Usage,
+                       QStringLiteral("--chord needs a tolerance in mm above 0, at most 10"));
+    if (in.isSet("chord") && request.read.chordToleranceMm < 0.001)
+        return in.fail(ExitCode::Usage, QStringLiteral("--chord needs at least 0.001 mm"));
     if (in.isSet("name")) {
         if (in.value("name").trimmed().isEmpty())
             return in.fail(ExitCode::Usage, QStringLiteral("--name needs a name"));

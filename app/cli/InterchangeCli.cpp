@@ -14,7 +14,7 @@ namespace app::cli {
 const CommandSpec& ExportCommand::spec() const {
     static const CommandSpec spec{
         .name = "export",
-        .summary = "mesh file of the sculpture (millimetres; glb and x3d in metres)",
+        .summary = "mesh or STEP file of the sculpture (millimetres; glb and x3d in metres)",
         .positional = {.name = "FILE", .help = "the .sculpt file"},
         .options =
             {
@@ -27,7 +27,8 @@ const CommandSpec& ExportCommand::spec() const {
                  .help = "file format; default: from --out's extension"},
                 {.names = {"strings"},
                  .valueName = "tubes|lines|none",
-                 .help = "strings as thin tubes (default), lines or left out"},
+                 .help = "strings as thin tubes (default; step: lines, as wires), lines or left "
+                         "out"},
                 {.names = {"scale"},
                  .valueName = "S",
                  .help = "file units per millimetre (default 1, glb and x3d 0.001: metres)"},
@@ -35,8 +36,15 @@ const CommandSpec& ExportCommand::spec() const {
                  .valueName = "y|z",
                  .help = "the file's up axis, OBJ/STL/PLY only (default: obj y, stl and ply z; "
                          "glb and x3d are y-up)"},
+                {.names = {"holes"},
+                 .help = "step only: drill every anchor hole through the hoop's solid"},
+                {.names = {"hole-diameter"},
+                 .valueName = "MM",
+                 .help = "step --holes: drill this size, 0.1..100 (default: per sector, the "
+                         "thickest string through it + 0.5 mm)"},
             },
-        .details = {"Each hoop is a mesh in its colour (docs/INTERCHANGE.md)."},
+        .details = {"Each hoop is a mesh in its colour; in step an exact solid in mm with its name "
+                    "and colour (docs/INTERCHANGE.md)."},
         .exitStatus = "0 written, 1 writing failed, 2 bad input or usage",
     };
     return spec;
@@ -53,6 +61,11 @@ ExitCode ExportCommand::run(const Invocation& in) const {
                            QStringLiteral("unknown format '%1' (one of %2)")
                                .arg(in.value("format"), interchange::formatNameList()));
     }
+    const bool step = options.format
+                          ? *options.format == interchange::ExportFormat::Step
+                          : interchange::formatFromPath(outPath) == interchange::ExportFormat::Step;
+    if (step)
+        options.strings = interchange::StringsAs::Lines; // wires, what CAD takes
     if (in.isSet("strings")) {
         const QString s = in.value("strings").toLower();
         if (s == "tubes")
@@ -79,6 +92,19 @@ ExitCode ExportCommand::run(const Invocation& in) const {
         if (!options.up)
             return in.fail(ExitCode::Usage,
                            QStringLiteral("--up takes y or z, not '%1'").arg(in.value("up")));
+    }
+    options.holes = in.isSet("holes");
+    if (in.isSet("hole-diameter")) {
+        bool ok = false;
+        const QString text = in.value("hole-diameter");
+        const double v = text.toDouble(&ok);
+        if (!ok || !std::isfinite(v) || v < 0.1 || v > 100.0)
+            return in.fail(ExitCode::Usage,
+                           QStringLiteral("--hole-diameter '%1' is not a diameter in mm (0.1..100)")
+                               .arg(text));
+        if (!options.holes)
+            return in.fail(ExitCode::Usage, QStringLiteral("--hole-diameter needs --holes"));
+        options.holeDiameterMm = v;
     }
     QString error;
     if (!interchange::resolveExport(options, outPath, &error))

@@ -58,6 +58,19 @@ BuildSheetDialog::BuildSheetDialog(const model::Document& document, const QStrin
         new QCheckBox(tr("Shorten strings for their stretch under the static tensions"), this);
     physics_->setObjectName(QStringLiteral("WithPhysics"));
     physics_->setToolTip(tr("cut = L / (1 + T / EA) + 2 × allowance, T from the static analysis"));
+    dxf_ = new QCheckBox(tr("DXF drilling templates (for laser cutters and CNC)"), this);
+    dxf_->setObjectName(QStringLiteral("DxfTemplates"));
+    dxf_->setToolTip(tr("Also write each template as template-<hoop>.dxf: 1:1 in mm, layers "
+                        "OUTLINE, HOLES, CENTRELINE, MARKINGS and LABELS"));
+    holeDiameter_ = new QDoubleSpinBox(this);
+    holeDiameter_->setObjectName(QStringLiteral("HoleDiameter"));
+    holeDiameter_->setRange(0.0, 100.0);
+    holeDiameter_->setDecimals(2);
+    holeDiameter_->setSingleStep(0.5);
+    holeDiameter_->setSuffix(tr(" mm"));
+    holeDiameter_->setSpecialValueText(tr("per sector (thickest string + 0.5 mm)"));
+    holeDiameter_->setValue(0.0);
+    holeDiameter_->setToolTip(tr("The drill diameter the templates draw every hole with"));
     open_ = new QCheckBox(tr("Open the folder when done"), this);
     open_->setChecked(true);
 
@@ -65,6 +78,8 @@ BuildSheetDialog::BuildSheetDialog(const model::Document& document, const QStrin
     form->addRow(tr("Folder:"), folderRow);
     form->addRow(tr("Knot allowance per end:"), allowance_);
     form->addRow(QString(), physics_);
+    form->addRow(tr("Hole diameter:"), holeDiameter_);
+    form->addRow(QString(), dxf_);
     form->addRow(QString(), open_);
     auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
     buttons->button(QDialogButtonBox::Ok)->setText(tr("Write"));
@@ -84,6 +99,12 @@ double BuildSheetDialog::knotAllowanceMm() const {
 bool BuildSheetDialog::withPhysics() const {
     return physics_->isChecked();
 }
+bool BuildSheetDialog::dxfTemplates() const {
+    return dxf_->isChecked();
+}
+double BuildSheetDialog::holeDiameterMm() const {
+    return holeDiameter_->value();
+}
 bool BuildSheetDialog::openWhenDone() const {
     return open_->isChecked();
 }
@@ -92,6 +113,8 @@ bool BuildSheetDialog::writeNow(QString* error) {
     BuildSheetWriteOptions options;
     options.knotAllowanceMm = knotAllowanceMm();
     options.withPhysics = withPhysics();
+    options.dxf = dxfTemplates();
+    options.holeDiameterMm = holeDiameterMm();
     options.sourceName =
         documentPath_.isEmpty() ? tr("untitled") : QFileInfo(documentPath_).fileName();
     QProgressDialog progress(tr("Writing the build sheet…"), QString(), 0, 1, this);

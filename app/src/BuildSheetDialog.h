@@ -1,5 +1,6 @@
 // BuildSheetDialog: File → Build Sheet… — asks for the output folder and the options (knot
-// allowance, stretch correction from the static analysis), writes the build sheet with a progress
+// allowance, stretch correction from the static analysis, DXF drilling templates and the drill
+// diameter), writes the build sheet with a progress
 // dialog (BuildSheetWriter) and opens the folder when done.
 #pragma once
 
@@ -25,6 +26,9 @@ public:
     QString folder() const;
     double knotAllowanceMm() const;
     bool withPhysics() const;
+    bool dxfTemplates() const;
+    /// 0: per sector (the thickest string through it + 0.5 mm), else every hole this size.
+    double holeDiameterMm() const;
     bool openWhenDone() const;
 
     /// Writes the build sheet with the dialog's settings (progress shown); false with a message box
@@ -40,6 +44,8 @@ private:
     QLineEdit* folder_ = nullptr;
     QDoubleSpinBox* allowance_ = nullptr;
     QCheckBox* physics_ = nullptr;
+    QCheckBox* dxf_ = nullptr;
+    QDoubleSpinBox* holeDiameter_ = nullptr;
     QCheckBox* open_ = nullptr;
 };
 

@@ -2,7 +2,9 @@
 #include "BuildSheetWriter.h"
 
 #include "DrillingTemplate.h"
+#include "DxfTemplate.h"
 
+#include <interchange/Export.h>
 #include <model/Document.h>
 #include <physics/DocumentPhysics.h>
 #include <views/OffscreenRenderer.h>
@@ -274,6 +276,9 @@ struct Steps {
 bool checkOptions(const BuildSheetWriteOptions& options, BuildSheetWriteResult& r) {
     if (!std::isfinite(options.knotAllowanceMm) || options.knotAllowanceMm < 0.0)
         return failWith(r, QStringLiteral("the knot allowance must be a length >= 0 mm"), true);
+    if (!std::isfinite(options.holeDiameterMm) || options.holeDiameterMm < 0.0 ||
+        options.holeDiameterMm > 100.0)
+        return failWith(r, QStringLiteral("the hole diameter must be a length of 0..100 mm"), true);
     return true;
 }
 
@@ -338,20 +343,31 @@ bool computeSheet(const model::Document& document, const BuildSheetWriteOptions&
                                    document.solidError(h.id).section(QLatin1Char('\n'), 0, 0));
     r.holes = r.sheet.holeCount();
     r.strings = r.sheet.stringCount();
+    for (const model::BuildSheetHoop& h : r.sheet.hoops)
+        for (const model::BuildSheetSector& s : h.sectors)
+            r.holeDiametersMm.insert(s.id, options.holeDiameterMm > 0.0
+                                               ? options.holeDiameterMm
+                                               : interchange::sectorHoleDiameterMm(document, s.id));
     return true;
 }
 
 // The rows of each CSV file (docs/BUILD_SHEETS.md names every column).
 
-void hoopsRows(Csv& csv, const model::BuildSheet& sheet) {
+struct TableInput {
+    const BuildSheetWriteOptions& options;
+    const BuildSheetWriteResult& r;
+};
+
+void hoopsRows(Csv& csv, const TableInput& in) {
+    const model::BuildSheet& sheet = in.r.sheet;
     csv.row({"hoop_id", "hoop", "closed", "centreline_length_mm", "sectors", "holes", "datum_x_mm",
              "datum_y_mm", "datum_z_mm", "template_svg", "template_pdf", "template_pages",
-             "template_width_mm"});
+             "template_width_mm", "template_dxf"});
     for (const model::BuildSheetHoop& h : sheet.hoops) {
         if (h.meshPart) { // no centreline to unroll, no holes to drill
             csv.row({QString::number(h.id.value), h.name, QStringLiteral("mesh part"), num(0.0),
                      QStringLiteral("0"), QStringLiteral("0"), QString(), QString(), QString(),
-                     QString(), QString(), QStringLiteral("0"), num(0.0)});
+                     QString(), QString(), QStringLiteral("0"), num(0.0), QString()});
             continue;
         }
         const QString base = QStringLiteral("template-") + templateBaseName(sheet, h.id);
@@ -359,27 +375,31 @@ void hoopsRows(Csv& csv, const model::BuildSheet& sheet) {
         csv.row({QString::number(h.id.value), h.name, h.closed ? "yes" : "no", num(h.lengthMm),
                  QString::number(h.sectors.size()), QString::number(h.holes.size()),
                  num(h.datumWorld.x()), num(h.datumWorld.y()), num(h.datumWorld.z()), base + ".svg",
-                 base + ".pdf", QString::number(templatePageCount(width)), num(width)});
+                 base + ".pdf", QString::number(templatePageCount(width)), num(width),
+                 in.options.dxf ? base + ".dxf" : QString()});
     }
 }
 
-void holesRows(Csv& csv, const model::BuildSheet& sheet) {
+void holesRows(Csv& csv, const TableInput& in) {
+    const model::BuildSheet& sheet = in.r.sheet;
     csv.row({"hoop_id", "hoop", "sector_id", "sector", "index", "arc_length_mm", "arc_fraction",
              "side_deg", "world_x_mm", "world_y_mm", "world_z_mm", "local_x_mm", "local_y_mm",
-             "local_z_mm"});
+             "local_z_mm", "hole_diameter_mm"});
     for (const model::BuildSheetHoop& h : sheet.hoops)
         for (const model::BuildSheetHole& hole : h.holes) {
             const auto names = namesOf(sheet, {hole.sector, hole.index});
-            csv.row({QString::number(h.id.value), h.name, QString::number(hole.sector.value),
-                     names.sector, QString::number(hole.index), num(hole.arcLengthMm),
-                     num(h.lengthMm > 0 ? hole.arcLengthMm / h.lengthMm : 0.0, 6),
-                     num(hole.sideDeg, 2), num(hole.world.x()), num(hole.world.y()),
-                     num(hole.world.z()), num(hole.local.x()), num(hole.local.y()),
-                     num(hole.local.z())});
+            csv.row(
+                {QString::number(h.id.value), h.name, QString::number(hole.sector.value),
+                 names.sector, QString::number(hole.index), num(hole.arcLengthMm),
+                 num(h.lengthMm > 0 ? hole.arcLengthMm / h.lengthMm : 0.0, 6), num(hole.sideDeg, 2),
+                 num(hole.world.x()), num(hole.world.y()), num(hole.world.z()), num(hole.local.x()),
+                 num(hole.local.y()), num(hole.local.z()),
+                 num(in.r.holeDiametersMm.value(hole.sector, kDefaultTemplateHoleDiameterMm), 2)});
         }
 }
 
-void stringsRows(Csv& csv, const model::BuildSheet& sheet) {
+void stringsRows(Csv& csv, const TableInput& in) {
+    const model::BuildSheet& sheet = in.r.sheet;
     csv.row({"stringing_id", "stringing", "colour", "pattern", "string", "a_hoop", "a_sector",
              "a_index", "b_hoop", "b_sector", "b_index", "design_length_mm", "tension_n", "ea_n",
              "unstretched_length_mm", "knot_allowance_mm", "cut_length_mm"});
@@ -397,7 +417,8 @@ void stringsRows(Csv& csv, const model::BuildSheet& sheet) {
 }
 
 /// One row per string passed, one per run along a hoop between paths.
-void threadingRows(Csv& csv, const model::BuildSheet& sheet) {
+void threadingRows(Csv& csv, const TableInput& in) {
+    const model::BuildSheet& sheet = in.r.sheet;
     csv.row({"stringing_id", "stringing", "colour", "thread", "step", "path", "kind", "string",
              "from_hoop", "from_sector", "from_index", "to_hoop", "to_sector", "to_index",
              "length_mm", "thread_length_mm"});
@@ -436,7 +457,8 @@ void threadingRows(Csv& csv, const model::BuildSheet& sheet) {
     }
 }
 
-void hooksRows(Csv& csv, const model::BuildSheet& sheet) {
+void hooksRows(Csv& csv, const TableInput& in) {
+    const model::BuildSheet& sheet = in.r.sheet;
     csv.row({"hook_id", "hook", "kind", "hoop", "hook_x_mm", "hook_y_mm", "hook_z_mm",
              "attach_x_mm", "attach_y_mm", "attach_z_mm", "attach_local_x_mm", "attach_local_y_mm",
              "attach_local_z_mm", "length_mm", "design_distance_mm", "tension_n", "cut_length_mm"});
@@ -451,7 +473,8 @@ void hooksRows(Csv& csv, const model::BuildSheet& sheet) {
 }
 
 /// One row per string colour, and one for the rope hook strings when there are any.
-void totalsRows(Csv& csv, const model::BuildSheet& sheet) {
+void totalsRows(Csv& csv, const TableInput& in) {
+    const model::BuildSheet& sheet = in.r.sheet;
     csv.row({"colour", "stringings", "strings", "design_length_m", "cut_length_m", "paths",
              "threads", "run_length_m", "threaded_length_m"});
     for (const model::ColourTotal& t : sheet.totals)
@@ -475,7 +498,7 @@ void totalsRows(Csv& csv, const model::BuildSheet& sheet) {
 
 struct CsvTable {
     const char* name;
-    void (*rows)(Csv&, const model::BuildSheet&);
+    void (*rows)(Csv&, const TableInput&);
 };
 
 /// The CSV files in the order they are written.
@@ -486,14 +509,15 @@ const std::vector<CsvTable>& csvTables() {
     return tables;
 }
 
-bool writeCsvTable(const CsvTable& table, const QDir& dir, Steps& steps, BuildSheetWriteResult& r) {
+bool writeCsvTable(const CsvTable& table, const QDir& dir, Steps& steps,
+                   const BuildSheetWriteOptions& options, BuildSheetWriteResult& r) {
     const QString name = QString::fromLatin1(table.name);
     steps.report(name);
     Csv csv(dir.filePath(name));
     if (!csv.open())
         return failWith(
             r, QStringLiteral("cannot write '%1': %2").arg(dir.filePath(name), csv.errorString()));
-    table.rows(csv, r.sheet);
+    table.rows(csv, TableInput{options, r});
     if (!csv.commit())
         return failWith(
             r, QStringLiteral("cannot write '%1': %2").arg(dir.filePath(name), csv.errorString()));
@@ -501,14 +525,15 @@ bool writeCsvTable(const CsvTable& table, const QDir& dir, Steps& steps, BuildSh
     return true;
 }
 
-/// The drilling templates, SVG and PDF, of every swept hoop.
-bool writeTemplates(const QDir& dir, Steps& steps, BuildSheetWriteResult& r) {
+/// The drilling templates, SVG and PDF (and DXF when asked for), of every swept hoop.
+bool writeTemplates(const QDir& dir, Steps& steps, const BuildSheetWriteOptions& options,
+                    BuildSheetWriteResult& r) {
     for (const model::BuildSheetHoop& h : r.sheet.hoops) {
         if (h.meshPart)
             continue;
         const QString base = QStringLiteral("template-") + templateBaseName(r.sheet, h.id);
         steps.report(base);
-        const TemplateLayout layout = layoutTemplate(h);
+        const TemplateLayout layout = layoutTemplate(h, r.holeDiametersMm);
         QString error;
         if (!writeTemplateSvg(layout, dir.filePath(base + ".svg"), &error))
             return failWith(r, error);
@@ -516,6 +541,11 @@ bool writeTemplates(const QDir& dir, Steps& steps, BuildSheetWriteResult& r) {
         if (!writeTemplatePdf(layout, dir.filePath(base + ".pdf"), &error))
             return failWith(r, error);
         r.files << dir.filePath(base + ".pdf");
+        if (options.dxf) {
+            if (!writeTemplateDxf(layout, dir.filePath(base + ".dxf"), &error))
+                return failWith(r, error);
+            r.files << dir.filePath(base + ".dxf");
+        }
     }
     return true;
 }
@@ -624,9 +654,9 @@ bool writeBuildSheet(const model::Document& document, const QString& folder,
     if (!computeSheet(document, options, steps, r, &physicsLine))
         return false;
     for (const CsvTable& table : csvTables())
-        if (!writeCsvTable(table, dir, steps, r))
+        if (!writeCsvTable(table, dir, steps, options, r))
             return false;
-    if (!writeTemplates(dir, steps, r))
+    if (!writeTemplates(dir, steps, options, r))
         return false;
     if (!writeSummaryFile(document, options, physicsLine, dir, steps, r))
         return false;

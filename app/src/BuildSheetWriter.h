@@ -1,13 +1,14 @@
 // BuildSheetWriter: writes a document's build sheet (model/BuildSheet.h) into a folder — hoops.csv,
 // holes.csv, strings.csv, threading.csv, hooks.csv, totals.csv, template-<hoop>.svg/.pdf per hoop
-// and summary.pdf (views rendered offscreen, counts, thread per colour). Used by
-// `stringsculpt-cli buildsheet` and File → Build Sheet…. Needs a QGuiApplication (fonts for the
-// PDFs); the views need an X display and are left out of the summary with a warning when rendering
-// fails. See docs/BUILD_SHEETS.md for every file and column.
+// (and template-<hoop>.dxf with `dxf`) and summary.pdf (views rendered offscreen, counts, thread
+// per colour). Used by `stringsculpt-cli buildsheet` and File → Build Sheet…. Needs a
+// QGuiApplication (fonts for the PDFs); the views need an X display and are left out of the summary
+// with a warning when rendering fails. See docs/BUILD_SHEETS.md for every file and column.
 #pragma once
 
 #include <model/BuildSheet.h>
 
+#include <QHash>
 #include <QString>
 #include <QStringList>
 #include <functional>
@@ -23,6 +24,10 @@ struct BuildSheetWriteOptions {
     bool withPhysics = false; ///< tensions from physics::analyseDocument for the stretch correction
     bool renderViews = true;  ///< summary.pdf with rendered views (needs an X display)
     QString sourceName;       ///< shown on the summary (e.g. the file name)
+    bool dxf = false;         ///< also each template as DXF (template-<hoop>.dxf, DxfTemplate.h)
+    /// The drill diameter of every hole (mm, > 0); 0: per sector, as the STEP export drills them
+    /// (interchange::sectorHoleDiameterMm: the thickest string through it + 0.5 mm clearance).
+    double holeDiameterMm = 0.0;
 };
 
 struct BuildSheetWriteResult {
@@ -33,6 +38,7 @@ struct BuildSheetWriteResult {
     int holes = 0;
     int strings = 0;
     model::BuildSheet sheet;
+    QHash<model::SectorId, double> holeDiametersMm; ///< per sector of the sheet
 };
 
 /// Called before each step: (step, total steps, what is being written).

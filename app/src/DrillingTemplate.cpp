@@ -55,7 +55,8 @@ int templatePageCount(double widthMm) {
     return 1 + int(std::ceil((widthMm - tileWidthMm()) / tileStepMm() - 1e-9));
 }
 
-TemplateLayout layoutTemplate(const model::BuildSheetHoop& hoop) {
+TemplateLayout layoutTemplate(const model::BuildSheetHoop& hoop,
+                              const QHash<model::SectorId, double>& holeDiametersMm) {
     TemplateLayout t;
     const double L = hoop.lengthMm;
     const double x0 = kTemplateMarginMm;
@@ -82,11 +83,11 @@ TemplateLayout layoutTemplate(const model::BuildSheetHoop& hoop) {
     for (int i = 1; i < lanes; ++i)
         t.lines.push_back({QPointF(x0, laneTop + i * laneH), QPointF(x0 + L, laneTop + i * laneH),
                            0.15, kGrey, false});
-    t.lines.push_back(
+    t.centreLines.push_back(
         {QPointF(x0, laneTop - 1.0), QPointF(x0, rulerTop + 6.0), 0.6, kDatum, false});
     t.texts.push_back(
         {QPointF(x0, laneTop - 1.2), 2.4, QStringLiteral("DATUM  s = 0"), 0, kDatum, true});
-    t.lines.push_back(
+    t.centreLines.push_back(
         {QPointF(x0 + L, laneTop - 1.0), QPointF(x0 + L, rulerTop + 6.0), 0.6, kDatum, false});
     t.texts.push_back({QPointF(x0 + L, laneTop - 1.2), 2.4,
                        hoop.closed ? QStringLiteral("s = %1 mm (= datum, closed hoop)").arg(mm(L))
@@ -96,6 +97,7 @@ TemplateLayout layoutTemplate(const model::BuildSheetHoop& hoop) {
     for (int i = 0; i < int(hoop.sectors.size()); ++i) {
         const model::BuildSheetSector& sector = hoop.sectors[i];
         const double y0 = laneTop + i * laneH;
+        const double diameter = holeDiametersMm.value(sector.id, kDefaultTemplateHoleDiameterMm);
         auto band = [&](double a, double b) {
             t.rects.push_back({QRectF(x0 + a, y0 + 1.0, std::max(0.0, b - a), laneH - 2.0),
                                kSectorFill, kSectorStroke, 0.2});
@@ -113,10 +115,10 @@ TemplateLayout layoutTemplate(const model::BuildSheetHoop& hoop) {
         const double shownEnd = sector.endMm > L ? sector.endMm - L : sector.endMm;
         t.texts.push_back(
             {QPointF(x0 + sector.startMm + 1.0, y0 + 3.6), 2.0,
-             QStringLiteral("%1 · side %2° · %3 holes%4 · %5 → %6 mm")
+             QStringLiteral("%1 · side %2° · %3 holes ⌀%7 mm%4 · %5 → %6 mm")
                  .arg(sector.name, mm(sector.sideDeg), QString::number(sector.holeCount),
                       sector.reverse ? QStringLiteral(" (numbered backwards)") : QString(),
-                      mm(sector.startMm), mm(shownEnd)),
+                      mm(sector.startMm), mm(shownEnd), mm(diameter, 2)),
              -1, kSectorStroke, false});
 
         std::vector<const model::BuildSheetHole*> holes;
@@ -131,13 +133,19 @@ TemplateLayout layoutTemplate(const model::BuildSheetHoop& hoop) {
         const double yc = y0 + laneH * 0.62;
         for (size_t k = 0; k < holes.size(); ++k) {
             const double x = x0 + holes[k]->arcLengthMm;
-            t.circles.push_back({QPointF(x, yc), 1.0, 0.15, Qt::black});
-            t.lines.push_back({QPointF(x - 2.2, yc), QPointF(x + 2.2, yc), 0.12, Qt::black, false});
-            t.lines.push_back(
-                {QPointF(x, yc - 2.2), QPointF(x, y0 + laneH - 1.0), 0.12, Qt::black, false});
+            const double r = 0.5 * diameter;
+            const double arm = std::max(2.2, r + 1.2); // the cross-hair reaches past the circle
+            t.circles.push_back({QPointF(x, yc), r, 0.15, Qt::black});
+            t.centreLines.push_back(
+                {QPointF(x - arm, yc), QPointF(x + arm, yc), 0.12, Qt::black, false});
+            t.centreLines.push_back(
+                {QPointF(x, yc - arm), QPointF(x, yc + arm), 0.12, Qt::black, false});
+            if (yc + arm < y0 + laneH - 1.0) // the lead down to the lane's edge
+                t.lines.push_back(
+                    {QPointF(x, yc + arm), QPointF(x, y0 + laneH - 1.0), 0.12, Qt::black, false});
             if (k % every == 0 || k + 1 == holes.size())
-                t.texts.push_back({QPointF(x, yc - 2.6), 1.7, QString::number(holes[k]->index), 0,
-                                   Qt::black, false});
+                t.texts.push_back({QPointF(x, yc - arm - 0.4), 1.7,
+                                   QString::number(holes[k]->index), 0, Qt::black, false});
         }
     }
 
@@ -175,6 +183,16 @@ void scaleBar(const TemplateLayout& t, double x, double y, std::vector<TemplateL
              .arg(int(len)),
          -1, Qt::black, false});
 }
+
+} // namespace
+
+TemplateLayout onePieceLayout(const TemplateLayout& layout) {
+    TemplateLayout t = layout;
+    scaleBar(t, kTemplateMarginMm, t.scaleBarY, &t.lines, &t.texts);
+    return t;
+}
+
+namespace {
 
 QString xml(const QString& s) {
     return s.toHtmlEscaped();
@@ -215,9 +233,11 @@ void paintTemplatePage(QPainter& p, double px, const TemplateLayout& t, int k, i
                           P(r.rect.right() + dx, r.rect.bottom() + top)));
     }
     p.setBrush(Qt::NoBrush);
-    for (const auto& l : t.lines)
-        if (std::max(l.a.x(), l.b.x()) + dx >= 0 && std::min(l.a.x(), l.b.x()) + dx <= kPageWidthMm)
-            drawLine(l, dx, top);
+    for (const auto* list : {&t.lines, &t.centreLines})
+        for (const auto& l : *list)
+            if (std::max(l.a.x(), l.b.x()) + dx >= 0 &&
+                std::min(l.a.x(), l.b.x()) + dx <= kPageWidthMm)
+                drawLine(l, dx, top);
     for (const auto& c : t.circles) {
         if (c.centre.x() + dx < 0 || c.centre.x() + dx > kPageWidthMm)
             continue;
@@ -269,7 +289,8 @@ void paintTemplatePage(QPainter& p, double px, const TemplateLayout& t, int k, i
 
 } // namespace
 
-bool writeTemplateSvg(const TemplateLayout& t, const QString& path, QString* error) {
+bool writeTemplateSvg(const TemplateLayout& layout, const QString& path, QString* error) {
+    const TemplateLayout t = onePieceLayout(layout);
     QSaveFile file(path);
     if (!file.open(QIODevice::WriteOnly | QIODevice::Text)) {
         if (error)
@@ -295,8 +316,8 @@ bool writeTemplateSvg(const TemplateLayout& t, const QString& path, QString* err
           << (r.stroke.isValid() ? r.stroke.name() : "none") << "\" stroke-width=\"" << n(r.widthMm)
           << "\"/>\n";
     std::vector<TemplateLayout::Line> lines = t.lines;
-    std::vector<TemplateLayout::Text> texts = t.texts;
-    scaleBar(t, kTemplateMarginMm, t.scaleBarY, &lines, &texts);
+    lines.insert(lines.end(), t.centreLines.begin(), t.centreLines.end());
+    const std::vector<TemplateLayout::Text>& texts = t.texts;
     for (const auto& l : lines)
         s << "<line x1=\"" << n(l.a.x()) << "\" y1=\"" << n(l.a.y()) << "\" x2=\"" << n(l.b.x())
           << "\" y2=\"" << n(l.b.y()) << "\" stroke=\"" << l.colour.name() << "\" stroke-width=\""

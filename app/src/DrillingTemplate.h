@@ -3,12 +3,14 @@
 // its holes at their arc lengths (numbered), a millimetre ruler and a 100 mm scale bar. The layout
 // is computed once in millimetres (a small display list) and written as an SVG (one piece, width =
 // centreline length + 2 x kTemplateMarginMm, in mm) or as a PDF tiled over A4 landscape pages with
-// overlap marks and page numbers. See docs/BUILD_SHEETS.md.
+// overlap marks and page numbers, or as a DXF drawing for laser cutters and CNC (DxfTemplate.h).
+// Each hole is drawn as a circle of its drill diameter. See docs/BUILD_SHEETS.md.
 #pragma once
 
 #include <model/BuildSheet.h>
 
 #include <QColor>
+#include <QHash>
 #include <QPointF>
 #include <QRectF>
 #include <QString>
@@ -25,6 +27,8 @@ inline constexpr double kPageMarginMm = 10.0;
 inline constexpr double kTileOverlapMm = 10.0;
 /// Space at the top of each PDF page for its header line (mm).
 inline constexpr double kPageHeaderMm = 12.0;
+/// The hole circle of a sector that has no drill diameter given (mm).
+inline constexpr double kDefaultTemplateHoleDiameterMm = 2.0;
 
 struct TemplateLayout {
     struct Line {
@@ -62,12 +66,20 @@ struct TemplateLayout {
     std::vector<std::pair<double, QString>> laneLabels;
     std::vector<Rect> rects;
     std::vector<Line> lines;
-    std::vector<Circle> circles;
+    /// Centre marks: each hole's cross-hair, the datum and end lines (DXF layer CENTRELINE).
+    std::vector<Line> centreLines;
+    std::vector<Circle> circles; ///< one per hole, radius = drill diameter / 2, hole order
     std::vector<Text> texts;
 };
 
 /// The layout of one hoop's template (strip coordinates: mm, x right from the left edge, y down).
-TemplateLayout layoutTemplate(const model::BuildSheetHoop& hoop);
+/// holeDiametersMm: the drill diameter per sector (kDefaultTemplateHoleDiameterMm where missing).
+TemplateLayout layoutTemplate(const model::BuildSheetHoop& hoop,
+                              const QHash<model::SectorId, double>& holeDiametersMm = {});
+
+/// The layout as one drawing (SVG, DXF): its 100 mm scale bar added under the strip at the datum
+/// (the PDF draws one on every page instead).
+TemplateLayout onePieceLayout(const TemplateLayout& layout);
 
 /// Number of A4 landscape pages the PDF tiles a template of this width over.
 int templatePageCount(double widthMm);

@@ -3,18 +3,26 @@
 
 #include <model/Document.h>
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDialogButtonBox>
 #include <QDir>
 #include <QDoubleSpinBox>
+#include <QEventLoop>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QLineEdit>
 #include <QMessageBox>
+#include <QProgressDialog>
 #include <QPushButton>
 #include <QStandardItemModel>
+#include <QThread>
+#include <QTimer>
+
+#include <atomic>
+#include <memory>
 
 namespace app {
 
@@ -64,6 +72,22 @@ ExportDialog::ExportDialog(QWidget* parent, const QString& suggestedPath) : QDia
                        "expects (glTF and X3D are always y-up)"));
     form->addRow(tr("Up axis:"), up_);
 
+    holes_ = new QCheckBox(tr("Drill the anchor holes (STEP)"), this);
+    holes_->setObjectName(QStringLiteral("ExportHoles"));
+    holes_->setToolTip(tr("Cut every anchor hole through the hoop's solid along the profile "
+                          "normal, for a CAM program to drill or mill"));
+    form->addRow(tr("Holes:"), holes_);
+    holeDiameter_ = new QDoubleSpinBox(this);
+    holeDiameter_->setObjectName(QStringLiteral("ExportHoleDiameter"));
+    holeDiameter_->setRange(0.0, 100.0);
+    holeDiameter_->setDecimals(2);
+    holeDiameter_->setSingleStep(0.5);
+    holeDiameter_->setSuffix(tr(" mm"));
+    holeDiameter_->setSpecialValueText(tr("per sector (thickest string + 0.5 mm)"));
+    holeDiameter_->setValue(0.0);
+    form->addRow(tr("Hole diameter:"), holeDiameter_);
+    connect(holes_, &QCheckBox::toggled, holeDiameter_, &QWidget::setEnabled);
+
     auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
     buttons->button(QDialogButtonBox::Ok)->setText(tr("Export"));
     connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
@@ -87,6 +111,10 @@ interchange::ExportOptions ExportDialog::options() const {
     options.scale = scale_->value();
     if (interchange::formatInfo(*options.format).upChoosable)
         options.up = static_cast<interchange::UpAxis>(up_->currentData().toInt());
+    if (*options.format == interchange::ExportFormat::Step && holes_->isChecked()) {
+        options.holes = true;
+        options.holeDiameterMm = holeDiameter_->value();
+    }
     return options;
 }
 
@@ -114,10 +142,20 @@ void ExportDialog::setUp(interchange::UpAxis up) {
         up_->setCurrentIndex(index);
 }
 
+void ExportDialog::setHoles(bool holes) {
+    holes_->setChecked(holes);
+}
+
 void ExportDialog::formatChanged() {
     const auto format = static_cast<interchange::ExportFormat>(format_->currentData().toInt());
     const interchange::ExportFormatInfo& info = interchange::formatInfo(format);
+    const bool step = format == interchange::ExportFormat::Step;
     scale_->setValue(info.defaultScale);
+    scale_->setEnabled(!step); // STEP says its unit (mm)
+    holes_->setEnabled(step);
+    holeDiameter_->setEnabled(step && holes_->isChecked());
+    if (step) // CAD takes strings as wires
+        setStrings(interchange::StringsAs::Lines);
     // The up axis: the format's default, to be changed only where the format has no fixed one.
     setUp(info.yUp ? interchange::UpAxis::Y : interchange::UpAxis::Z);
     up_->setEnabled(info.upChoosable);
@@ -174,11 +212,65 @@ bool ExportDialog::run(QWidget* parent, const model::Document& document,
     ExportDialog dialog(parent, suggestedPath);
     while (dialog.exec() == QDialog::Accepted) {
         QString error;
-        if (dialog.exportDocument(document, &error))
+        QWidget* owner = dialog.parentWidget() ? dialog.parentWidget() : &dialog;
+        if (exportWithProgress(owner, document, dialog.options(), dialog.path(), &error))
             return true;
+        if (error == QLatin1String("cancelled"))
+            continue; // back to the settings, nothing written
         QMessageBox::warning(&dialog, tr("Export Mesh"), tr("Export failed: %1").arg(error));
     }
     return false;
+}
+
+bool ExportDialog::exportWithProgress(QWidget* parent, const model::Document& document,
+                                      interchange::ExportOptions options, const QString& path,
+                                      QString* error) {
+    struct Shared {
+        model::DocumentData data;
+        std::atomic<double> fraction{0.0};
+        std::atomic<bool> cancel{false};
+        bool ok = false;
+        QString error;
+    };
+    auto shared = std::make_shared<Shared>();
+    shared->data = document.data();
+    options.progress = [shared](double fraction) {
+        shared->fraction = fraction;
+        return !shared->cancel.load();
+    };
+    QProgressDialog progress(tr("Exporting %1…").arg(QFileInfo(path).fileName()), tr("Cancel"), 0,
+                             1000, parent);
+    progress.setObjectName(QStringLiteral("ExportProgress"));
+    progress.setWindowTitle(tr("Export"));
+    progress.setWindowModality(Qt::ApplicationModal);
+    progress.setMinimumDuration(400);
+    progress.setAutoClose(false);
+    progress.setAutoReset(false);
+    progress.setValue(0);
+    QObject::connect(&progress, &QProgressDialog::canceled, [&progress, shared] {
+        shared->cancel = true;
+        progress.setLabelText(tr("Cancelling…"));
+    });
+    std::unique_ptr<QThread> worker(QThread::create([shared, options, path] {
+        model::Document copy; // this thread's own: its solids are swept here
+        copy.reset(shared->data);
+        shared->ok = interchange::exportDocument(copy, options, path, &shared->error);
+    }));
+    QEventLoop loop;
+    QObject::connect(worker.get(), &QThread::finished, &loop, &QEventLoop::quit);
+    QTimer tick;
+    tick.setInterval(50);
+    QObject::connect(&tick, &QTimer::timeout, [&progress, shared] {
+        if (!shared->cancel)
+            progress.setValue(int(1000.0 * std::clamp(shared->fraction.load(), 0.0, 1.0)));
+    });
+    worker->start();
+    tick.start();
+    loop.exec(); // finished is queued to this thread: a quick export still ends the loop
+    worker->wait();
+    if (!shared->ok && error)
+        *error = shared->error;
+    return shared->ok;
 }
 
 } // namespace app

@@ -34,7 +34,26 @@ ImportMeshDialog::ImportMeshDialog(model::Document& document, const QString& pat
     const QString suffix = QFileInfo(path).suffix().toLower();
     if (interchange::defaultUnitFor(suffix) == interchange::LengthUnit::Metre)
         units_->setCurrentIndex(2);
+    cad_ = interchange::isCadFormat(suffix);
+    if (cad_) { // STEP and IGES say their unit: read in mm, whatever the file uses
+        units_->setCurrentIndex(0);
+        units_->setEnabled(false);
+        units_->setToolTip(tr("STEP and IGES files carry their unit: the part comes in at its "
+                              "true size"));
+    }
     form->addRow(tr("File &units:"), units_);
+    if (cad_) {
+        chord_ = new QDoubleSpinBox(this);
+        chord_->setObjectName(QStringLiteral("MeshChord"));
+        chord_->setRange(0.0, 10.0);
+        chord_->setDecimals(3);
+        chord_->setSingleStep(0.01);
+        chord_->setSuffix(tr(" mm"));
+        chord_->setSpecialValueText(tr("automatic (0.02 % of the size)"));
+        chord_->setValue(0.0);
+        chord_->setToolTip(tr("How far the triangles may be from the exact CAD surfaces"));
+        form->addRow(tr("&Chord tolerance:"), chord_);
+    }
     up_ = new QComboBox(this);
     up_->setObjectName(QStringLiteral("MeshUp"));
     up_->addItem(tr("Y up (OBJ from Blender and most 3D tools, glTF, X3D)"),
@@ -68,14 +87,18 @@ ImportMeshDialog::ImportMeshDialog(model::Document& document, const QString& pat
     connect(buttons, &QDialogButtonBox::rejected, this, &ImportMeshDialog::reject);
     connect(units_, &QComboBox::currentIndexChanged, this, &ImportMeshDialog::updateSize);
     connect(up_, &QComboBox::currentIndexChanged, this, &ImportMeshDialog::readPreview);
+    if (chord_)
+        connect(chord_, &QDoubleSpinBox::editingFinished, this, &ImportMeshDialog::readPreview);
     readPreview();
 }
 
 void ImportMeshDialog::readPreview() {
     interchange::ReadMeshOptions options;
     options.allowOpen = true; // the preview describes; the import refuses
-    options.units = interchange::LengthUnit::Millimetre; // scaled to the chosen unit later
+    if (!cad_)
+        options.units = interchange::LengthUnit::Millimetre; // scaled to the chosen unit later
     options.up = request().read.up;
+    options.chordToleranceMm = request().read.chordToleranceMm;
     previewError_.clear();
     preview_ = interchange::readMesh(path_, options, &previewError_);
     updateSize();
@@ -85,8 +108,11 @@ MeshImportRequest ImportMeshDialog::request() const {
     MeshImportRequest r;
     r.path = path_;
     const QString unit = units_->currentData().toString();
-    r.read.units =
-        interchange::lengthUnitFromName(unit).value_or(interchange::LengthUnit::Millimetre);
+    if (!cad_)
+        r.read.units =
+            interchange::lengthUnitFromName(unit).value_or(interchange::LengthUnit::Millimetre);
+    if (chord_)
+        r.read.chordToleranceMm = chord_->value();
     r.read.up = static_cast<interchange::UpAxis>(up_->currentData().toInt());
     r.part.sourceUnits = unit;
     r.part.name = name_->text().trimmed();

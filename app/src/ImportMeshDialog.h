@@ -2,6 +2,7 @@
 // defaulting to the format's: docs/INTERCHANGE.md), the part's name,
 // density and whether to centre it, shows the resulting size in mm, then imports it as a mesh part
 // in one undo step. A file that cannot be read or is not closed is reported; nothing changes.
+// STEP and IGES carry their unit (the unit box is disabled) and ask a chord tolerance instead.
 #pragma once
 
 #include "MeshImport.h"
@@ -33,13 +34,14 @@ public:
     QComboBox* unitBox() const { return units_; }
     QComboBox* upBox() const { return up_; }
     QDoubleSpinBox* densityBox() const { return density_; }
+    QDoubleSpinBox* chordBox() const { return chord_; } ///< null unless STEP/IGES
     QLineEdit* nameEdit() const { return name_; }
 
     void accept() override;
 
 private:
     void updateSize();
-    void readPreview(); // again when the up axis changes (a turn, not a scale)
+    void readPreview(); // again when the up axis changes (a turn, not a scale) or the chord
 
     model::Document& document_;
     QString path_;
@@ -48,6 +50,8 @@ private:
     QString previewError_;
     QComboBox* units_ = nullptr;
     QComboBox* up_ = nullptr;
+    QDoubleSpinBox* chord_ = nullptr; // STEP/IGES: the tessellation's chord tolerance
+    bool cad_ = false;                // STEP/IGES: the file carries its unit
     QDoubleSpinBox* density_ = nullptr;
     QLineEdit* name_ = nullptr;
     QCheckBox* centre_ = nullptr;

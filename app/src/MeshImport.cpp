@@ -76,7 +76,8 @@ bool importMeshPart(model::Document& document, interchange::MeshReadResult read,
 
 QString meshFileFilter() {
     return QObject::tr(
-        "Mesh files (*.obj *.stl *.ply *.off *.3ds *.gltf *.glb *.dae *.x3d);;All files (*)");
+        "Mesh files (*.obj *.stl *.ply *.off *.3ds *.gltf *.glb *.dae *.x3d *.step *.stp *.iges "
+        "*.igs);;CAD files, tessellated (*.step *.stp *.iges *.igs);;All files (*)");
 }
 
 } // namespace app

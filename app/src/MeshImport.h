@@ -1,7 +1,7 @@
-// MeshImport: a mesh file (OBJ, 3DS, STL, PLY, glTF, COLLADA, X3D) into the document as a rigid
-// mesh part — interchange::readMesh converts it to mm and checks it is a closed solid, then one
-// model::ImportMeshPartCommand adds it (one undo step). Used by File → Import Mesh… and by
-// `stringsculpt-cli import`.
+// MeshImport: a mesh file (OBJ, 3DS, STL, PLY, glTF, COLLADA, X3D; STEP and IGES tessellated
+// through OpenCASCADE) into the document as a rigid mesh part — interchange::readMesh converts it
+// to mm and checks it is a closed solid, then one model::ImportMeshPartCommand adds it (one undo
+// step). Used by File → Import Mesh… and by `stringsculpt-cli import`.
 #pragma once
 
 #include "interchange/MeshReader.h"

@@ -2,6 +2,9 @@
 // temporary folder beside the target, then renamed into place (see Export.h).
 #include "interchange/Export.h"
 
+#include "StepWriter.h"
+#include "ThreeMfWriter.h"
+
 #include <assimp/Exporter.hpp>
 #include <assimp/material.h>
 #include <assimp/scene.h>
@@ -42,6 +45,10 @@ const char* assimpFormatId(ExportFormat format) {
         return "3ds";
     case ExportFormat::X3d:
         return "x3d";
+    case ExportFormat::Step: // written by StepWriter, not Assimp
+        break;
+    case ExportFormat::ThreeMf: // written by ThreeMfWriter (lib3mf), not Assimp
+        break;
     }
     return "obj";
 }
@@ -394,6 +401,15 @@ std::optional<ExportFormat> resolveExport(const ExportOptions& options, const QS
                                    "for OBJ, STL and PLY only")
                         .arg(QString::fromLatin1(info.name).toUpper(),
                              info.yUp ? QStringLiteral("y") : QStringLiteral("z")));
+    if (options.holes && *format != ExportFormat::Step)
+        return fail(QStringLiteral("holes can be drilled in STEP files only"));
+    if (*format == ExportFormat::Step && options.scale > 0.0 &&
+        std::abs(options.scale - 1.0) > 1e-12)
+        return fail(QStringLiteral("STEP files are in millimetres (the file says so): no --scale"));
+    if (!std::isfinite(options.holeDiameterMm) || options.holeDiameterMm < 0.0 ||
+        options.holeDiameterMm > 1000.0)
+        return fail(QStringLiteral("hole diameter must be a positive number of mm, not %1")
+                        .arg(options.holeDiameterMm));
     if (options.tubes.sides < 3 || options.tubes.sides > 64)
         return fail(QStringLiteral("tubes need 3 to 64 sides, not %1").arg(options.tubes.sides));
     if (!(options.tubes.hookStringDiameterMm > 0.0) ||
@@ -413,6 +429,10 @@ bool exportDocument(const model::Document& document, const ExportOptions& option
     if (!format)
         return false;
     const ExportFormatInfo& info = formatInfo(*format);
+    if (*format == ExportFormat::Step)
+        return writeStep(document, options, path, error);
+    if (*format == ExportFormat::ThreeMf)
+        return writeThreeMf(document, options, path, error);
 
     const QFileInfo target(path);
     const QDir folder = target.absoluteDir();
@@ -449,6 +469,8 @@ bool exportDocument(const model::Document& document, const ExportOptions& option
             return fail(QStringLiteral("cannot write to folder '%1': %2")
                             .arg(folder.path(), staging.errorString()));
         const QString stagedPath = staging.filePath(target.fileName());
+        if (options.progress && !options.progress(0.0))
+            return fail(QStringLiteral("cancelled"));
         Assimp::Exporter exporter;
         const aiReturn result = exporter.Export(scene.get(), assimpFormatId(*format),
                                                 QFile::encodeName(stagedPath).toStdString());
@@ -457,6 +479,8 @@ bool exportDocument(const model::Document& document, const ExportOptions& option
             return fail(QStringLiteral("cannot export '%1': %2")
                             .arg(path, why.isEmpty() ? QStringLiteral("Assimp failed") : why));
         }
+        if (options.progress && !options.progress(1.0))
+            return fail(QStringLiteral("cancelled")); // the staging folder goes with its file
         if (!QFileInfo::exists(stagedPath))
             return fail(QStringLiteral("cannot export '%1': the exporter wrote no file").arg(path));
         try {

@@ -19,6 +19,13 @@ const std::vector<ExportFormatInfo>& exportFormats() {
          false},
         {ExportFormat::ThreeDs, "3ds", "3ds", "3D Studio", false, true, 1.0, false, false},
         {ExportFormat::X3d, "x3d", "x3d", "X3D (metres, y-up)", false, true, 0.001, true, false},
+        // STEP: exact solids in mm (OpenCASCADE, StepWriter.cpp); "lines" are wires, z-up like CAD.
+        {ExportFormat::Step, "step", "step", "STEP AP214 (exact solids, mm)", true, true, 1.0,
+         false, false},
+        // 3MF: one coloured mesh object per hoop for 3D printing (lib3mf, ThreeMfWriter.cpp); mm,
+        // z-up by the spec; no lines.
+        {ExportFormat::ThreeMf, "3mf", "3mf", "3MF (3D printing, mm)", false, true, 1.0, false,
+         false},
     };
     return table;
 }
@@ -43,6 +50,8 @@ std::optional<ExportFormat> formatFromName(const QString& name) {
     const QString n = name.trimmed().toLower();
     if (n == QLatin1String("gltf") || n == QLatin1String("gltf2"))
         return ExportFormat::Glb;
+    if (n == QLatin1String("stp"))
+        return ExportFormat::Step;
     for (const ExportFormatInfo& info : exportFormats())
         if (n == QLatin1String(info.name))
             return info.format;
@@ -51,6 +60,8 @@ std::optional<ExportFormat> formatFromName(const QString& name) {
 
 std::optional<ExportFormat> formatFromPath(const QString& path) {
     const QString suffix = QFileInfo(path).suffix().toLower();
+    if (suffix == QLatin1String("stp"))
+        return ExportFormat::Step;
     for (const ExportFormatInfo& info : exportFormats())
         if (suffix == QLatin1String(info.extension))
             return info.format;

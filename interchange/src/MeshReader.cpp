@@ -1,6 +1,9 @@
 // MeshReader: Assimp import with limits, node transforms applied by hand, unit scale, normals
-// where missing, and the closedness check (see MeshReader.h).
+// where missing, and the closedness check (see MeshReader.h); STEP and IGES through OpenCASCADE
+// (StepReader.cpp), then the same checks.
 #include "interchange/MeshReader.h"
+
+#include "StepReader.h"
 
 #include <sweep/MeshSolid.h>
 
@@ -317,6 +320,8 @@ ReadMeshOptions withFileUnit(const ReadMeshOptions& options, const QString& exte
 }
 
 /// Everything after Assimp has a scene: limits, merge, scale, topology.
+void finishMesh(MeshReadResult& result, const ReadMeshOptions& options);
+
 MeshReadResult finish(const aiScene& scene, const ReadMeshOptions& options,
                       const QString& extension) {
     MeshReadResult result;
@@ -425,6 +430,14 @@ MeshReadResult finish(const aiScene& scene, const ReadMeshOptions& options,
             if (const aiNode* child = item.node->mChildren[c])
                 stack.push_back({child, item.transform * child->mTransformation, item.depth + 1});
     }
+    finishMesh(result, options);
+    return result;
+}
+
+/// The checks every mesh gets once its triangles are in mm and z-up: vertices joined, the size
+/// warning, topology, closedness (refused unless allowOpen), orientation and volume.
+void finishMesh(MeshReadResult& result, const ReadMeshOptions& options) {
+    sweep::TriangleMesh& out = result.mesh;
     result.triangleCount = out.triangleCount();
     if (result.triangleCount == 0)
         throw ReadFailure{QStringLiteral("file holds no triangles")};
@@ -463,6 +476,40 @@ MeshReadResult finish(const aiScene& scene, const ReadMeshOptions& options,
         }
         result.volumeMm3 = volume;
     }
+}
+
+/// STEP and IGES: OpenCASCADE reads the file in its own unit into mm and tessellates it; then the
+/// up axis (default z, as CAD) and the same checks as every mesh.
+MeshReadResult readCad(const QString& path, const QString& extension,
+                       const ReadMeshOptions& options) {
+    QString error;
+    std::optional<detail::CadMesh> cad = detail::readCadFile(
+        path, extension, options.chordToleranceMm, options.maxTriangles, &error);
+    if (!cad)
+        throw ReadFailure{error};
+    MeshReadResult result;
+    result.mesh = std::move(cad->mesh);
+    result.sourceMeshCount = std::max<std::size_t>(1, cad->solids);
+    result.format = cad->format;
+    result.warnings = cad->warnings;
+    if (options.units || options.scale > 0.0)
+        result.warnings << QStringLiteral(
+                               "%1 files carry their unit: read in millimetres, the unit "
+                               "given was ignored")
+                               .arg(extension.toUpper());
+    for (float x : result.mesh.positions)
+        if (!std::isfinite(x))
+            throw ReadFailure{QStringLiteral("a vertex is not a finite number")};
+    if (options.up.value_or(defaultUpFor(extension)) == UpAxis::Y) {
+        sweep::TriangleMesh& m = result.mesh;
+        for (std::vector<float>* v : {&m.positions, &m.normals})
+            for (std::size_t i = 0; i + 2 < v->size(); i += 3) {
+                const float y = (*v)[i + 1], z = (*v)[i + 2];
+                (*v)[i + 1] = -z; // y-up -> z-up: (x, y, z) -> (x, -z, y)
+                (*v)[i + 2] = y;
+            }
+    }
+    finishMesh(result, options);
     return result;
 }
 
@@ -594,6 +641,10 @@ QString sizeWarning(const sweep::TriangleMesh& mesh) {
                                                            : QStringLiteral("larger than 100 m"));
 }
 
+bool isCadFormat(const QString& extension) {
+    return detail::isCadExtension(extension.toLower());
+}
+
 LengthUnit defaultUnitFor(const QString& extension) {
     static const QStringList metres = {"glb", "gltf", "x3d", "x3db", "x3dv"};
     return metres.contains(extension.toLower()) ? LengthUnit::Metre : LengthUnit::Millimetre;
@@ -626,6 +677,9 @@ std::optional<MeshReadResult> readMeshFromMemory(const char* data, std::size_t s
     try {
         if (!data || size == 0)
             throw ReadFailure{QStringLiteral("file is empty")};
+        if (detail::isCadExtension(hint))
+            throw ReadFailure{QStringLiteral("STEP and IGES files are read from a file, not from "
+                                             "memory")};
         if (size > options.maxFileBytes)
             throw ReadFailure{QStringLiteral("file is %1, over the %2 limit")
                                   .arg(megabytes(size), megabytes(options.maxFileBytes))};
@@ -682,6 +736,11 @@ std::optional<MeshReadResult> readMesh(const QString& path, const ReadMeshOption
                         .arg(megabytes(size), megabytes(options.maxFileBytes)));
     const QString extension = info.suffix().toLower();
     try {
+        if (detail::isCadExtension(extension)) {
+            MeshReadResult result = readCad(info.absoluteFilePath(), extension, options);
+            result.source = path;
+            return result;
+        }
         QFile file(path);
         if (!file.open(QIODevice::ReadOnly))
             return fail(file.errorString());

@@ -1,7 +1,12 @@
 // stringsculpt-cli buildsheet as a user runs it: every file written for every example, CSV rows
 // matching the document, the SVG template's width in true mm, the PDF tiles' page size in points,
 // the knot allowance and the stretch correction in strings.csv, and bad input (one-line errors).
+// Issue #18: `--dxf` drilling templates read back with dxflib's reader (layers, units, one circle
+// of the drill diameter per hole, the outline of the template's size), `--hole-diameter`.
 #include <model/Document.h>
+
+#include <dl_creationadapter.h>
+#include <dl_dxf.h>
 
 #include <QDir>
 #include <QFile>
@@ -12,6 +17,7 @@
 
 #include "CliProcess.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace {
@@ -77,6 +83,72 @@ int expectedPages(double widthMm) {
     return widthMm <= 277.0 ? 1 : 1 + int(std::ceil((widthMm - 277.0) / 267.0 - 1e-9));
 }
 
+/// What dxflib's reader finds in a template DXF.
+struct DxfContents : DL_CreationAdapter {
+    struct Circle {
+        double x, y, r;
+    };
+    struct Polyline {
+        QString layer;
+        bool closed = false;
+        std::vector<QPointF> points;
+    };
+    QStringList layers;
+    int insUnits = -1;
+    std::vector<Circle> holes;        // CIRCLEs on HOLES
+    int circlesElsewhere = 0;         // CIRCLEs on any other layer
+    std::vector<Polyline> polylines;  // every (LW)POLYLINE
+    QMap<QString, int> linesPerLayer; // LINEs
+    QMap<QString, QStringList> texts; // TEXTs per layer
+    QString layer() { return QString::fromStdString(getAttributes().getLayer()); }
+
+    void addLayer(const DL_LayerData& d) override { layers << QString::fromStdString(d.name); }
+    void setVariableInt(const std::string& key, int value, int) override {
+        if (key == "$INSUNITS")
+            insUnits = value;
+    }
+    void addCircle(const DL_CircleData& d) override {
+        if (layer() == QLatin1String("HOLES"))
+            holes.push_back({d.cx, d.cy, d.radius});
+        else
+            ++circlesElsewhere;
+    }
+    void addPolyline(const DL_PolylineData& d) override {
+        polylines.push_back({layer(), (d.flags & 1) != 0, {}});
+    }
+    void addVertex(const DL_VertexData& d) override {
+        if (!polylines.empty())
+            polylines.back().points.emplace_back(d.x, d.y);
+    }
+    void addLine(const DL_LineData&) override { ++linesPerLayer[layer()]; }
+    void addText(const DL_TextData& d) override {
+        texts[layer()] << QString::fromStdString(d.text);
+    }
+};
+
+bool readDxf(const QString& path, DxfContents* contents) {
+    DL_Dxf dxf;
+    return dxf.in(QFile::encodeName(path).toStdString(), contents);
+}
+
+double perimeter(const std::vector<QPointF>& points, bool closed) {
+    double length = 0.0;
+    for (std::size_t i = 0; i + 1 < points.size() + (closed ? 1 : 0); ++i) {
+        const QPointF d = points[(i + 1) % points.size()] - points[i];
+        length += std::hypot(d.x(), d.y());
+    }
+    return length;
+}
+
+/// (x, radius) of each hole, in µm, sorted: what the template must show for it.
+std::vector<std::pair<long, long>> holeMarks(const std::vector<std::pair<double, double>>& xr) {
+    std::vector<std::pair<long, long>> marks;
+    for (const auto& [x, r] : xr)
+        marks.emplace_back(std::lround(x * 1000.0), std::lround(r * 1000.0));
+    std::sort(marks.begin(), marks.end());
+    return marks;
+}
+
 } // namespace
 
 class TestBuildSheetCli : public QObject {
@@ -86,6 +158,9 @@ private slots:
     void writesEverythingForEveryExample();
     void summaryHasViewsUnderX();
     void knotAllowanceAndPhysics();
+    void dxfTemplates_data();
+    void dxfTemplates();
+    void holeDiameterOption();
     void badInput_data();
     void badInput();
 
@@ -262,6 +337,178 @@ void TestBuildSheetCli::knotAllowanceAndPhysics() {
     QVERIFY(tensioned > 0);
 }
 
+void TestBuildSheetCli::dxfTemplates_data() {
+    QTest::addColumn<QString>("file");
+    for (const char* f : {"hyperboloid.sculpt", "gabo_s.sculpt", "freehand.sculpt",
+                          "mesh_part.sculpt", "tensegrity_prism4.sculpt"})
+        QTest::newRow(f) << examplesDir() + "/" + f;
+}
+
+void TestBuildSheetCli::dxfTemplates() {
+    QFETCH(QString, file);
+    const QString out = tmp_.filePath("dxf-" + QFileInfo(file).completeBaseName());
+    const Result r = runCli({"buildsheet", file, "--out", out, "--no-views", "--dxf"});
+    QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+    model::Document doc;
+    QVERIFY(doc.load(file));
+
+    const auto hoops = readCsv(QDir(out).filePath("hoops.csv"));
+    const auto holes = readCsv(QDir(out).filePath("holes.csv"));
+    const int dxfCol = column(hoops, "template_dxf"), svgCol = column(hoops, "template_svg"),
+              idCol = column(hoops, "hoop_id"), lenCol = column(hoops, "centreline_length_mm");
+    const int holeHoop = column(holes, "hoop_id"), arc = column(holes, "arc_length_mm"),
+              diameter = column(holes, "hole_diameter_mm"), sectorCol = column(holes, "sector_id");
+    QVERIFY(dxfCol >= 0 && svgCol >= 0 && holeHoop >= 0 && arc >= 0 && diameter >= 0);
+    int templates = 0;
+    for (int i = 1; i < hoops.size(); ++i) {
+        const model::HoopId id(hoops[i][idCol].toULongLong());
+        if (doc.hoop(id)->shape.isMesh()) { // no template, so no DXF either
+            QVERIFY(hoops[i][dxfCol].isEmpty());
+            continue;
+        }
+        ++templates;
+        QCOMPARE(hoops[i][dxfCol], QFileInfo(hoops[i][svgCol]).completeBaseName() + ".dxf");
+        DxfContents dxf;
+        QVERIFY2(readDxf(QDir(out).filePath(hoops[i][dxfCol]), &dxf), qPrintable(hoops[i][dxfCol]));
+
+        // True millimetres, the layers a laser cutter's software sorts by.
+        QCOMPARE(dxf.insUnits, 4);
+        for (const char* layer : {"OUTLINE", "HOLES", "CENTRELINE", "MARKINGS", "LABELS"})
+            QVERIFY2(dxf.layers.contains(layer), layer);
+
+        // The outline: one closed rectangle of the template's size, the SVG's width and height.
+        QFile svg(QDir(out).filePath(hoops[i][svgCol]));
+        QVERIFY(svg.open(QIODevice::ReadOnly));
+        const auto m = QRegularExpression(R"re(width="([0-9.]+)mm" height="([0-9.]+)mm")re")
+                           .match(QString::fromUtf8(svg.read(2000)));
+        QVERIFY(m.hasMatch());
+        const double width = m.captured(1).toDouble(), height = m.captured(2).toDouble();
+        QVERIFY(std::abs(width - (hoops[i][lenCol].toDouble() + 30.0)) < 2e-3);
+        std::vector<const DxfContents::Polyline*> outline;
+        for (const auto& p : dxf.polylines)
+            if (p.layer == "OUTLINE")
+                outline.push_back(&p);
+        QCOMPARE(int(outline.size()), 1);
+        QVERIFY(outline[0]->closed);
+        QCOMPARE(int(outline[0]->points.size()), 4);
+        QVERIFY2(std::abs(perimeter(outline[0]->points, true) - 2 * (width + height)) < 2e-3,
+                 qPrintable(QString("%1 vs %2")
+                                .arg(perimeter(outline[0]->points, true))
+                                .arg(2 * (width + height))));
+        QRectF box;
+        for (const QPointF& p : outline[0]->points)
+            box = box.united(QRectF(p, QSizeF(1e-9, 1e-9)));
+        QVERIFY(std::abs(box.left()) < 1e-6 && std::abs(box.top()) < 1e-6);
+        QVERIFY(std::abs(box.right() - width) < 2e-3 && std::abs(box.bottom() - height) < 2e-3);
+
+        // One circle per hole of this hoop, at its arc length from the datum (15 mm from the
+        // left edge), radius = its drill diameter / 2 (holes.csv), inside the outline.
+        std::vector<std::pair<double, double>> expected, found;
+        int sectorHoles = 0;
+        for (model::SectorId s : doc.sectorsOf(id))
+            sectorHoles += int(doc.localAnchorPoints(s).size());
+        for (int k = 1; k < holes.size(); ++k)
+            if (holes[k][holeHoop] == hoops[i][idCol])
+                expected.emplace_back(15.0 + holes[k][arc].toDouble(),
+                                      0.5 * holes[k][diameter].toDouble());
+        QCOMPARE(int(expected.size()), sectorHoles);
+        QCOMPARE(int(dxf.holes.size()), sectorHoles);
+        QCOMPARE(dxf.circlesElsewhere, 0);
+        for (const auto& c : dxf.holes) {
+            found.emplace_back(c.x, c.r);
+            QVERIFY(c.x > 0 && c.x < width && c.y > 0 && c.y < height);
+        }
+        // holes.csv rounds to 1 µm (arc length) and 10 µm (diameter): compare at that.
+        auto a = holeMarks(expected), b = holeMarks(found);
+        for (std::size_t k = 0; k < a.size(); ++k) {
+            QVERIFY2(std::abs(a[k].first - b[k].first) <= 2 &&
+                         std::abs(a[k].second - b[k].second) <= 6,
+                     qPrintable(QString("hole %1: %2/%3 vs %4/%5")
+                                    .arg(k)
+                                    .arg(a[k].first)
+                                    .arg(a[k].second)
+                                    .arg(b[k].first)
+                                    .arg(b[k].second)));
+        }
+        // The default drill: the thickest string through the sector + 0.5 mm, 1 mm unused.
+        for (int k = 1; k < holes.size(); ++k) {
+            if (holes[k][holeHoop] != hoops[i][idCol])
+                continue;
+            const model::SectorId sid(holes[k][sectorCol].toULongLong());
+            double thickest = 0.0;
+            for (const model::Stringing& st : doc.stringings())
+                if (st.from == sid || st.to == sid)
+                    thickest = std::max(thickest, st.material.diameterMm);
+            QCOMPARE(holes[k][diameter],
+                     QString::number(thickest > 0 ? thickest + 0.5 : 1.0, 'f', 2));
+        }
+        // Centre marks: a cross-hair (2 lines) per hole plus the datum and end lines.
+        QCOMPARE(dxf.linesPerLayer.value("CENTRELINE"), 2 * sectorHoles + 2);
+        QVERIFY(dxf.linesPerLayer.value("MARKINGS") > 10); // ruler, scale bar
+        const QString labels = dxf.texts.value("LABELS").join('\n');
+        QVERIFY(labels.contains("DATUM"));
+        QVERIFY(labels.contains("Drilling template: "));
+        QVERIFY(labels.contains("100 mm scale bar") || labels.contains(" mm scale bar"));
+        QVERIFY(dxf.texts.size() == 1); // every text on LABELS
+        // ASCII only: the degree and diameter signs as AutoCAD's %%d and %%c, the rest \U+XXXX.
+        if (!doc.sectorsOf(id).empty())
+            QVERIFY(labels.contains("%%d") && labels.contains(" holes %%c"));
+        QVERIFY(labels.contains("\\U+2014")); // the title's dash
+        QFile raw(QDir(out).filePath(hoops[i][dxfCol]));
+        QVERIFY(raw.open(QIODevice::ReadOnly));
+        const QByteArray bytes = raw.readAll();
+        QVERIFY(std::all_of(bytes.begin(), bytes.end(),
+                            [](char c) { return static_cast<unsigned char>(c) < 0x80; }));
+    }
+    QCOMPARE(int(QDir(out).entryList({"*.dxf"}, QDir::Files).size()), templates);
+    QVERIFY(QDir(out).entryList({".template-*"}, QDir::Files | QDir::Hidden).isEmpty());
+}
+
+void TestBuildSheetCli::holeDiameterOption() {
+    const QString file = examplesDir() + "/hyperboloid.sculpt";
+    const QString out = tmp_.filePath("hole-diameter");
+    Result r =
+        runCli({"buildsheet", file, "--out", out, "--no-views", "--dxf", "--hole-diameter", "3.5"});
+    QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+    const auto holes = readCsv(QDir(out).filePath("holes.csv"));
+    const int diameter = column(holes, "hole_diameter_mm");
+    QVERIFY(holes.size() > 10 && diameter >= 0);
+    for (int k = 1; k < holes.size(); ++k)
+        QCOMPARE(holes[k][diameter], QString("3.50"));
+    const QStringList dxfs = QDir(out).entryList({"*.dxf"}, QDir::Files);
+    QVERIFY(!dxfs.isEmpty());
+    int circles = 0;
+    for (const QString& name : dxfs) {
+        DxfContents dxf;
+        QVERIFY(readDxf(QDir(out).filePath(name), &dxf));
+        for (const auto& c : dxf.holes)
+            QVERIFY(std::abs(c.r - 1.75) < 1e-9);
+        circles += int(dxf.holes.size());
+    }
+    QCOMPARE(circles, holes.size() - 1);
+    // The SVG draws the same circles.
+    const QStringList svgs = QDir(out).entryList({"*.svg"}, QDir::Files);
+    QFile svg(QDir(out).filePath(svgs.value(0)));
+    QVERIFY(svg.open(QIODevice::ReadOnly));
+    const QString text = QString::fromUtf8(svg.readAll());
+    int svgCircles = 0;
+    for (const auto& c :
+         QRegularExpression(R"re(<circle [^>]* r="([0-9.]+)")re").globalMatch(text)) {
+        QCOMPARE(c.captured(1), QString("1.750"));
+        ++svgCircles;
+    }
+    QVERIFY(svgCircles > 0);
+
+    // Without --dxf no DXF is written and hoops.csv says so.
+    const QString plain = tmp_.filePath("no-dxf");
+    r = runCli({"buildsheet", file, "--out", plain, "--no-views"});
+    QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+    QVERIFY(QDir(plain).entryList({"*.dxf"}, QDir::Files).isEmpty());
+    const auto hoops = readCsv(QDir(plain).filePath("hoops.csv"));
+    for (int i = 1; i < hoops.size(); ++i)
+        QVERIFY(hoops[i][column(hoops, "template_dxf")].isEmpty());
+}
+
 void TestBuildSheetCli::badInput_data() {
     QTest::addColumn<QStringList>("args");
     QTest::addColumn<int>("exitCode");
@@ -294,6 +541,12 @@ void TestBuildSheetCli::badInput_data() {
     QTest::newRow("allowance text")
         << QStringList{"buildsheet", good, "--out", out, "--knot-allowance", "lots"} << 2
         << "--knot-allowance";
+    QTest::newRow("hole diameter zero")
+        << QStringList{"buildsheet", good, "--out", out, "--hole-diameter", "0"} << 2
+        << "--hole-diameter";
+    QTest::newRow("hole diameter text")
+        << QStringList{"buildsheet", good, "--out", out, "--dxf", "--hole-diameter", "wide"} << 2
+        << "--hole-diameter";
     QTest::newRow("unknown option")
         << QStringList{"buildsheet", good, "--out", out, "--frobnicate"} << 2 << "unknown option";
 }

@@ -1,6 +1,7 @@
 // File → Build Sheet…: the main window's action opens the dialog, whose defaults (folder next to
 // the file, 30 mm knot allowance) and writeNow() write the whole build sheet (views included under
-// X).
+// X); its "DXF drilling templates" checkbox and hole diameter (issue #18), the DXF read back with
+// dxflib.
 #include "Builders.h"
 #include "app/MainWindow.h"
 #include "model/Document.h"
@@ -22,7 +23,23 @@
 #include <QTimer>
 #include <QtTest>
 
+#include <dl_creationadapter.h>
+#include <dl_dxf.h>
+
 namespace {
+
+/// The circles (layer, radius) and the $INSUNITS of a DXF, as dxflib's reader sees them.
+struct DxfCircles : DL_CreationAdapter {
+    QList<QPair<QString, double>> circles;
+    int insUnits = -1;
+    void addCircle(const DL_CircleData& d) override {
+        circles.append({QString::fromStdString(getAttributes().getLayer()), d.radius});
+    }
+    void setVariableInt(const std::string& key, int value, int) override {
+        if (key == "$INSUNITS")
+            insUnits = value;
+    }
+};
 
 /// Reads a CSV file back the way a spreadsheet does (RFC 4180: quoted cells, doubled quotes,
 /// line breaks inside quotes): one list of cells per row.
@@ -133,6 +150,60 @@ private slots:
         folder->setText(plain.fileName() + QStringLiteral("/sub"));
         QVERIFY(!dialog.writeNow(&error));
         QVERIFY(error.contains(QStringLiteral("cannot create")));
+    }
+
+    void dxfTemplatesCheckbox() {
+        const QString file =
+            qEnvironmentVariable("STRINGSCULPT_SOURCE_DIR") + "/resources/examples/gabo_s.sculpt";
+        model::Document doc;
+        QVERIFY(doc.load(file));
+        app::BuildSheetDialog dialog(doc, file);
+        auto* folder = dialog.findChild<QLineEdit*>(QStringLiteral("BuildSheetFolder"));
+        auto* dxf = dialog.findChild<QCheckBox*>(QStringLiteral("DxfTemplates"));
+        auto* diameter = dialog.findChild<QDoubleSpinBox*>(QStringLiteral("HoleDiameter"));
+        QVERIFY(folder && dxf && diameter);
+        QVERIFY(dxf->text().contains(QStringLiteral("DXF drilling templates")));
+        // Off by default, holes sized per sector.
+        QVERIFY(!dxf->isChecked());
+        QVERIFY(!dialog.dxfTemplates());
+        QCOMPARE(dialog.holeDiameterMm(), 0.0);
+        QVERIFY(diameter->text().contains(QStringLiteral("per sector")));
+        const QDir plain(dir_.filePath(QStringLiteral("no-dxf")));
+        folder->setText(plain.path());
+        QString error;
+        QVERIFY2(dialog.writeNow(&error), qPrintable(error));
+        QVERIFY(plain.entryList({QStringLiteral("*.dxf")}, QDir::Files).isEmpty());
+
+        // Ticked, 2.5 mm holes: one DXF per template, every hole a 1.25 mm circle on HOLES.
+        dxf->setChecked(true);
+        diameter->setValue(2.5);
+        const QDir out(dir_.filePath(QStringLiteral("dxf")));
+        folder->setText(out.path());
+        QVERIFY2(dialog.writeNow(&error), qPrintable(error));
+        const QStringList svgs = out.entryList({QStringLiteral("template-*.svg")}, QDir::Files);
+        QVERIFY(!svgs.isEmpty());
+        QCOMPARE(out.entryList({QStringLiteral("*.dxf")}, QDir::Files).size(), svgs.size());
+        int circles = 0;
+        for (const QString& svg : svgs) {
+            DxfCircles read;
+            DL_Dxf reader;
+            const QString path = out.filePath(QFileInfo(svg).completeBaseName() + ".dxf");
+            QVERIFY2(reader.in(QFile::encodeName(path).toStdString(), &read), qPrintable(path));
+            QCOMPARE(read.insUnits, 4);
+            for (const auto& [layer, radius] : read.circles) {
+                QCOMPARE(layer, QStringLiteral("HOLES"));
+                QCOMPARE(radius, 1.25);
+            }
+            circles += int(read.circles.size());
+        }
+        int holes = 0;
+        for (const model::Sector& s : doc.sectors())
+            holes += s.anchorCount;
+        QCOMPARE(circles, holes);
+        const QList<QStringList> rows = readCsv(out.filePath(QStringLiteral("holes.csv")));
+        QCOMPARE(rows.size() - 1, holes);
+        for (int i = 1; i < rows.size(); ++i)
+            QCOMPARE(cellOf(rows, i, QStringLiteral("hole_diameter_mm")), QStringLiteral("2.50"));
     }
 
     // Issue #20: a name a spreadsheet would run as a formula is written as text; numbers stay

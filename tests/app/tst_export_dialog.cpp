@@ -1,6 +1,7 @@
 // File -> Export…: the dialog's format, strings, scale and up-axis choices, the export it runs, and
 // the main window's action end to end (a written file; a failure shown in a message box, the
-// document and its undo stack untouched).
+// document and its undo stack untouched). Issue #18: every format of exportFormats() is offered,
+// STEP with its holes option (only there), the export on a worker behind a progress dialog.
 #include "app/MainWindow.h"
 #include "src/ExportDialog.h"
 #include "views/SurfaceFormat.h"
@@ -9,6 +10,7 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDialogButtonBox>
 #include <QDoubleSpinBox>
@@ -63,6 +65,8 @@ private slots:
     void formatDrivesExtensionScaleAndLines();
     void exportsWithTheChosenOptions();
     void upAxisFollowsTheFormat();
+    void offersEveryFormatAndStepHoles();
+    void exportsStepWithProgress();
     void mainWindowExportsThroughTheFileMenu();
     void mainWindowShowsFailureAndKeepsTheDocument();
 
@@ -131,6 +135,65 @@ void TestExportDialog::upAxisFollowsTheFormat() {
     QCOMPARE(dialog.options().scale, 0.001); // X3D is in metres
     dialog.setFormat(interchange::ExportFormat::Obj);
     QCOMPARE(dialog.options().up, std::optional(interchange::UpAxis::Y));
+}
+
+void TestExportDialog::offersEveryFormatAndStepHoles() {
+    app::ExportDialog dialog(nullptr, tmp_.filePath(QStringLiteral("cad.obj")));
+    auto* format = dialog.findChild<QComboBox*>(QStringLiteral("ExportFormat"));
+    QVERIFY(format);
+    QCOMPARE(format->count(), int(interchange::exportFormats().size()));
+    for (const interchange::ExportFormatInfo& info : interchange::exportFormats())
+        QVERIFY2(format->findData(static_cast<int>(info.format)) >= 0, info.name);
+    const int step = format->findData(static_cast<int>(interchange::ExportFormat::Step));
+    QVERIFY(format->itemText(step).contains(QStringLiteral("STEP")));
+
+    auto* holes = dialog.findChild<QCheckBox*>(QStringLiteral("ExportHoles"));
+    auto* diameter = dialog.findChild<QDoubleSpinBox*>(QStringLiteral("ExportHoleDiameter"));
+    auto* scale = dialog.findChild<QDoubleSpinBox*>(QStringLiteral("ExportScale"));
+    auto* up = dialog.findChild<QComboBox*>(QStringLiteral("ExportUp"));
+    QVERIFY(holes && diameter && scale && up);
+    QVERIFY(!holes->isEnabled()); // OBJ: no holes
+    dialog.setFormat(interchange::ExportFormat::Step);
+    QVERIFY(dialog.path().endsWith(QStringLiteral("cad.step")));
+    QVERIFY(holes->isEnabled());
+    QVERIFY(!diameter->isEnabled());
+    QVERIFY(!scale->isEnabled()); // mm, said in the file
+    QVERIFY(!up->isEnabled());    // z-up like CAD
+    QVERIFY(linesEnabled(dialog));
+    QCOMPARE(dialog.options().strings, interchange::StringsAs::Lines); // wires by default
+    QVERIFY(!dialog.options().holes);
+    holes->setChecked(true);
+    QVERIFY(diameter->isEnabled());
+    diameter->setValue(2.5);
+    QVERIFY(dialog.options().holes);
+    QCOMPARE(dialog.options().holeDiameterMm, 2.5);
+    QCOMPARE(dialog.options().scale, 1.0);
+    // Back to a mesh format: no holes asked for.
+    dialog.setFormat(interchange::ExportFormat::Stl);
+    QVERIFY(!holes->isEnabled());
+    QVERIFY(!dialog.options().holes);
+    QVERIFY(scale->isEnabled());
+}
+
+void TestExportDialog::exportsStepWithProgress() {
+    model::Document document;
+    QString error;
+    QVERIFY2(document.load(example(QStringLiteral("hyperboloid.sculpt")), &error),
+             qPrintable(error));
+    interchange::ExportOptions options;
+    options.strings = interchange::StringsAs::Lines;
+    options.holes = true;
+    const QString out = tmp_.filePath(QStringLiteral("progress.step"));
+    QVERIFY2(app::ExportDialog::exportWithProgress(nullptr, document, options, out, &error),
+             qPrintable(error));
+    QFile file(out);
+    QVERIFY(file.open(QIODevice::ReadOnly));
+    QVERIFY(file.readAll().startsWith("ISO-10303-21;"));
+    // A bad path fails with the export's sentence; the worker never touches the document.
+    QVERIFY(!app::ExportDialog::exportWithProgress(
+        nullptr, document, options, tmp_.filePath(QStringLiteral("no/such/x.step")), &error));
+    QVERIFY(error.contains(QStringLiteral("does not exist")));
+    QVERIFY(document.undoStack().isClean());
 }
 
 void TestExportDialog::mainWindowExportsThroughTheFileMenu() {

@@ -74,6 +74,8 @@ void TestInterchangeCli::exportEachFormat_data() {
                                 << "s.3ds";
     QTest::newRow("x3d") << "cannot_hang_as_drawn.sculpt" << QStringList{"--strings", "tubes"}
                          << "c.x3d";
+    QTest::newRow("step holes") << "gabo_s.sculpt" << QStringList{"--holes"} << "g.step";
+    QTest::newRow("stp --format") << "freehand.sculpt" << QStringList{"--format", "stp"} << "f.cad";
 }
 
 void TestInterchangeCli::exportEachFormat() {
@@ -90,6 +92,8 @@ void TestInterchangeCli::exportEachFormat() {
         QVERIFY(QFileInfo::exists(out.chopped(4) + QStringLiteral(".mtl")));
     if (extra.contains(QStringLiteral("lines")))
         QVERIFY(readFile(out).contains("\nl "));
+    if (file.endsWith(QLatin1String(".step")) || file.endsWith(QLatin1String(".cad")))
+        QVERIFY(readFile(out).startsWith("ISO-10303-21;"));
 }
 
 void TestInterchangeCli::exportErrors_data() {
@@ -118,6 +122,18 @@ void TestInterchangeCli::exportErrors_data() {
     QTest::newRow("up z in glb") << QStringList{"export", sculpt, "--out", tmp_.filePath("e.glb"),
                                                 "--up",   "z"}
                                  << "OBJ, STL and PLY only";
+    QTest::newRow("holes in obj") << QStringList{"export", sculpt, "--out", out, "--holes"}
+                                  << "STEP files only";
+    QTest::newRow("hole diameter without holes")
+        << QStringList{"export", sculpt, "--out", tmp_.filePath("e.step"), "--hole-diameter", "2"}
+        << "--hole-diameter needs --holes";
+    QTest::newRow("bad hole diameter")
+        << QStringList{"export",          sculpt, "--out", tmp_.filePath("e.step"), "--holes",
+                       "--hole-diameter", "0"}
+        << "0.1..100";
+    QTest::newRow("step scaled") << QStringList{"export",  sculpt, "--out", tmp_.filePath("e.step"),
+                                                "--scale", "0.001"}
+                                 << "millimetres";
     QTest::newRow("missing file") << QStringList{"export", tmp_.filePath("absent.sculpt"), "--out",
                                                  out}
                                   << "absent.sculpt";

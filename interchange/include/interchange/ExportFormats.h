@@ -10,7 +10,7 @@
 
 namespace interchange {
 
-enum class ExportFormat { Obj, Stl, Ply, PlyAscii, Glb, ThreeDs, X3d };
+enum class ExportFormat { Obj, Stl, Ply, PlyAscii, Glb, ThreeDs, X3d, Step, ThreeMf };
 
 /// Which axis is up in a mesh file. StringSculpt is z-up; Blender and most DCC tools read and
 /// write OBJ y-up, STL and PLY (3D printing, scanning) are z-up; glTF and X3D are y-up by spec.
@@ -32,9 +32,9 @@ struct ExportFormatInfo {
 
 const std::vector<ExportFormatInfo>& exportFormats();
 const ExportFormatInfo& formatInfo(ExportFormat format);
-/// "obj", "STL", "glb" (also "gltf") ... -> the format; nullopt when unknown.
+/// "obj", "STL", "glb" (also "gltf"), "step" (also "stp") ... -> the format; nullopt when unknown.
 std::optional<ExportFormat> formatFromName(const QString& name);
-/// From the path's suffix (case-insensitive); nullopt when unknown.
+/// From the path's suffix (case-insensitive; .stp is STEP too); nullopt when unknown.
 std::optional<ExportFormat> formatFromPath(const QString& path);
 /// "obj, stl, ply, ply-ascii, glb, 3ds, x3d"
 QString formatNameList();

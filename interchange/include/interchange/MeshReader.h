@@ -1,5 +1,6 @@
 // MeshReader: reads a mesh file (OBJ, 3DS, STL, PLY, OFF, glTF/GLB, COLLADA, X3D; on request
-// whatever else Assimp reads) into one merged sweep::TriangleMesh in millimetres, with the
+// whatever else Assimp reads; STEP and IGES through OpenCASCADE, tessellated to a chord
+// tolerance) into one merged sweep::TriangleMesh in millimetres, with the
 // closedness check a solid needs. Input is distrusted: size and triangle limits, non-finite
 // vertices, malformed files all give a one-line error and no result. readMeshFromMemory() is the
 // core, also the entry point for fuzzing (it never touches the file system).
@@ -25,9 +26,13 @@ double millimetresPer(LengthUnit unit);
 /// The unit a file of this extension ("glb", "x3d", "obj"...) is in when nobody says: metres for
 /// glTF and X3D (their specs), millimetres for the rest (which carry no unit).
 LengthUnit defaultUnitFor(const QString& extension);
+/// STEP and IGES ("step", "stp", "iges", "igs", either case): CAD files read through OpenCASCADE,
+/// which carry their own unit (ReadMeshOptions::units and scale do not apply) and are tessellated
+/// to ReadMeshOptions::chordToleranceMm.
+bool isCadFormat(const QString& extension);
 /// The up axis a file of this extension has when nobody says: y for OBJ (Blender and most DCC
 /// tools), glTF and X3D (their specs), 3DS and COLLADA (Assimp hands them over y-up); z for STL,
-/// PLY, OFF (3D printing and scanning, like StringSculpt).
+/// PLY, OFF (3D printing and scanning, like StringSculpt), STEP and IGES (CAD).
 UpAxis defaultUpFor(const QString& extension);
 
 struct ReadMeshOptions {
@@ -37,6 +42,10 @@ struct ReadMeshOptions {
     /// The file's up axis; empty: defaultUpFor(the extension). A y-up file is turned z-up (ours).
     std::optional<UpAxis> up;
     double weldTolerance = 0.0; // mm for the closedness check; 0: 1e-6 of the bounds diagonal
+    /// STEP/IGES (which carry their own unit: `units` and `scale` do not apply): the largest
+    /// distance (mm) of the triangles from the exact surfaces; 0: 0.02 % of the shape's
+    /// bounding-box diagonal, within 0.001..0.2 mm.
+    double chordToleranceMm = 0.0;
     /// false: only OBJ, STL, PLY, OFF, 3DS, glTF/GLB, COLLADA and X3D are read (the rest of
     /// Assimp's importers are disabled for untrusted files); true: whatever Assimp reads.
     bool anyFormat = false;
@@ -77,7 +86,8 @@ QString solidProblem(const MeshReadResult& result);
 void scaleMeshRead(MeshReadResult& result, double factor);
 
 /// The same from memory: formatHint is the file extension ("obj", "stl", "glb"...), may be null or
-/// empty to let the enabled importers guess from the content. Safe for any bytes (the fuzz entry
+/// empty to let the enabled importers guess from the content; STEP and IGES are refused (they are
+/// read from files only). Safe for any bytes (the fuzz entry
 /// point): it never opens a file, so an OBJ's MTL or a glTF's external buffer are missing.
 std::optional<MeshReadResult> readMeshFromMemory(const char* data, std::size_t size,
                                                  const char* formatHint,
