@@ -16,6 +16,10 @@ add_library(stringsculpt_app STATIC
   src/Edits.cpp
   src/StartPanel.h
   src/StartPanel.cpp
+  src/ClassroomMode.h
+  src/ClassroomMode.cpp
+  src/ReplayBar.h
+  src/ReplayBar.cpp
   actions/FileActions.h
   actions/FileActions.cpp
   actions/EditActions.h
@@ -45,6 +49,8 @@ add_library(stringsculpt_app STATIC
   docks/OutlinerDock.cpp
   docks/PropertiesDock.h
   docks/PropertiesDock.cpp
+  docks/PatternDiagram.h
+  docks/PatternDiagram.cpp
   docks/PatternEditorDock.h
   docks/PatternEditorDock.cpp
   docks/DevicesDock.h

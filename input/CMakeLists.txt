@@ -22,12 +22,14 @@ add_library(input STATIC
   include/input/SpaceMouse.h
   include/input/SpaceNav.h
   include/input/HeadTracking.h
+  include/input/Gestures.h
   src/ByteIo.h
   src/CursorCalibration.cpp
   src/CursorSource.cpp
   src/CursorHub.cpp
   src/CursorRecording.cpp
   src/MarkerPose.cpp
+  src/Gestures.cpp
   src/NatNetDecoder.cpp
   src/NatNetEncoder.cpp
   src/NatNetClient.cpp

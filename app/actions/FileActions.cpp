@@ -171,9 +171,9 @@ bool FileActions::replayFile(const QString& path) {
         return false;
     }
     session_.files().rememberFolder(path);
-    emit message(tr("Replaying %1 — Paint draws with the primary button, Tongs grasps with the "
-                    "secondary")
-                     .arg(path));
+    emit message(tr("Replaying %1 with cursors of its own (\"replay: …\"); the status bar shows "
+                    "its progress, Pause and Stop")
+                     .arg(QFileInfo(path).fileName()));
     return true;
 }
 

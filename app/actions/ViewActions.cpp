@@ -6,17 +6,12 @@
 
 #include <QAction>
 #include <QActionGroup>
-#include <QDockWidget>
 #include <QIcon>
 #include <QMainWindow>
 #include <QMenu>
-#include <QMenuBar>
 #include <QMessageBox>
 #include <QSettings>
 #include <QSignalBlocker>
-#include <QStatusBar>
-#include <QTimer>
-#include <QToolBar>
 
 namespace app {
 
@@ -99,16 +94,13 @@ ViewActions::ViewActions(views::ViewLayout& layout, QMainWindow& window, QObject
     tubes_->setStatusTip(tr("Draw strings as tubes of their diameter when the view is still"));
     connect(tubes_, &QAction::toggled, &layout_, &views::ViewLayout::setTubesAtRest);
 
-    presentation_ = new QAction(tr("&Presentation Mode"), this);
+    presentation_ = new QAction(tr("&Classroom Mode"), this);
     presentation_->setObjectName(QStringLiteral("PresentationAction"));
     presentation_->setCheckable(true);
     presentation_->setShortcut(QKeySequence(Qt::Key_F11));
     presentation_->setStatusTip(
-        tr("Full screen, one large view, slow turntable (F11; Esc leaves)"));
-    connect(presentation_, &QAction::toggled, this, &ViewActions::setPresentationMode);
-    turntable_ = new QTimer(this);
-    turntable_->setInterval(40);
-    connect(turntable_, &QTimer::timeout, this, [this] { layout_.activeView()->orbit(0.4); });
+        tr("Full screen, one large view on a turntable, a caption with the file and the verdict, "
+           "Space simulates (F11 or Esc leaves)"));
 
     stereo_ = new QActionGroup(this);
     const std::pair<views::StereoMode, QString> stereo[] = {
@@ -131,6 +123,10 @@ ViewActions::ViewActions(views::ViewLayout& layout, QMainWindow& window, QObject
         QSettings().remove(QStringLiteral("window"));
         window_.resize(1280, 800);
     });
+
+    // The view keys are the window's too: they work while the menus are hidden (classroom mode).
+    window_.addActions(presets_);
+    window_.addActions({zoomFit_, singleView_, perspective_, presentation_});
 }
 
 void ViewActions::fillMenu(QMenu* menu) const {
@@ -174,38 +170,7 @@ bool ViewActions::presentationMode() const {
 }
 
 void ViewActions::setPresentationMode(bool on) {
-    {
-        const QSignalBlocker block(presentation_);
-        presentation_->setChecked(on);
-    }
-    views::SceneView* main = layout_.views().front();
-    if (on) {
-        presentationState_ = window_.saveState();
-        presentationCamera_ = main->cameraState();
-        presentationSingleView_ = singleView_->isChecked();
-        for (QDockWidget* dock : window_.findChildren<QDockWidget*>())
-            dock->hide();
-        for (QToolBar* bar : window_.findChildren<QToolBar*>())
-            bar->hide();
-        window_.menuBar()->hide();
-        window_.statusBar()->hide();
-        layout_.setActiveView(main);
-        singleView_->setChecked(true);
-        layout_.setLargeLabels(true);
-        window_.showFullScreen();
-        turntable_->start();
-    } else {
-        turntable_->stop();
-        layout_.setLargeLabels(false);
-        window_.showNormal();
-        window_.menuBar()->show();
-        window_.statusBar()->show();
-        singleView_->setChecked(presentationSingleView_);
-        window_.restoreState(presentationState_);
-        for (QToolBar* bar : window_.findChildren<QToolBar*>())
-            bar->show();
-        main->setCameraState(presentationCamera_); // the turntable leaves no trace
-    }
+    presentation_->setChecked(on);
 }
 
 } // namespace app

@@ -1,12 +1,12 @@
 // ViewActions: the View menu — camera presets (0 1 3 7), Zoom to Fit (F), Single View, the
 // projection (5), shadows, tubes, anti-aliasing, stereo (the ticked mode is always the one the view
-// shows: a refused mode leaves the previous one ticked) and presentation mode (F11: full screen,
-// one large view, slow turntable; leaving it gives back the window and the camera it found).
+// shows: a refused mode leaves the previous one ticked) and the Classroom Mode toggle (F11; the
+// mode itself is app/src/ClassroomMode). The view keys are the window's too, so they work with
+// the menus hidden (classroom mode).
 #pragma once
 
 #include "views/CameraPreset.h"
 
-#include <QByteArray>
 #include <QList>
 #include <QObject>
 
@@ -14,7 +14,6 @@ class QAction;
 class QActionGroup;
 class QMainWindow;
 class QMenu;
-class QTimer;
 
 namespace views {
 class SceneView;
@@ -34,11 +33,13 @@ public:
     QAction* perspectiveAction() const { return perspective_; }
     QAction* antiAliasAction() const { return antiAlias_; }
     QAction* presentationAction() const { return presentation_; }
+    QAction* tubesAction() const { return tubes_; }
     QActionGroup* stereoGroup() const { return stereo_; }
     QAction* resetLayoutAction() const { return resetLayout_; }
     /// Adds the view actions to the View menu (the panels' toggles come after them).
     void fillMenu(QMenu* menu) const;
 
+    /// Ticks (or unticks) Classroom Mode: ClassroomMode follows the action.
     void setPresentationMode(bool on);
     bool presentationMode() const;
     /// Ticks the stereo mode the active view shows.
@@ -62,10 +63,6 @@ private:
     QAction* presentation_;
     QAction* resetLayout_;
     QActionGroup* stereo_;
-    QTimer* turntable_;
-    QByteArray presentationState_;
-    views::CameraState presentationCamera_;
-    bool presentationSingleView_ = false;
 };
 
 } // namespace app

@@ -26,6 +26,8 @@ add_library(stringsculpt_cli STATIC
   ../src/MeshImport.cpp
   InputCli.h
   InputCli.cpp
+  PatternCli.h
+  PatternCli.cpp
 )
 target_include_directories(stringsculpt_cli PUBLIC . PRIVATE ../include ../src)
 target_compile_definitions(stringsculpt_cli PRIVATE STRINGSCULPT_VERSION="${PROJECT_VERSION}")
@@ -48,6 +50,16 @@ add_library(stringsculpt_cli_views STATIC
 target_include_directories(stringsculpt_cli_views PUBLIC . PRIVATE ../include ../src)
 target_link_libraries(stringsculpt_cli_views PUBLIC stringsculpt_cli views physics)
 stringsculpt_warnings(stringsculpt_cli_views)
+# DXF drilling templates (issue #18, app/src/DxfTemplate.cpp) through dxflib (Debian
+# libdxflib-dev), PRIVATE: its types stay in DxfTemplate.cpp. GLOBAL, for the tests that read the
+# DXF back with dxflib's reader.
+find_path(DXFLIB_INCLUDE_DIR dl_dxf.h PATH_SUFFIXES dxflib REQUIRED)
+find_library(DXFLIB_LIBRARY NAMES dxflib REQUIRED)
+add_library(stringsculpt_dxflib INTERFACE IMPORTED GLOBAL)
+target_include_directories(stringsculpt_dxflib SYSTEM INTERFACE ${DXFLIB_INCLUDE_DIR})
+target_link_libraries(stringsculpt_dxflib INTERFACE ${DXFLIB_LIBRARY})
+target_sources(stringsculpt_cli_views PRIVATE ../src/DxfTemplate.h ../src/DxfTemplate.cpp)
+target_link_libraries(stringsculpt_cli_views PRIVATE stringsculpt_dxflib)
 
 # The headless library's whole link closure, walked here at configure time: a dependency that
 # brings Qt Widgets, Qt Charts or VTK fails the configure step with the path that brings it.

@@ -10,6 +10,7 @@
 #include "InputCli.h"
 #include "InterchangeCli.h"
 #include "ModelCli.h"
+#include "PatternCli.h"
 #include "RenderCommand.h"
 #include "SuggestCli.h"
 #include "TensegrityCli.h"
@@ -26,6 +27,7 @@ const std::vector<const Command*>& allCommands() {
     static const SuggestCommand suggest;
     static const FormFindCommand formfind;
     static const TensegrityCommand tensegrity;
+    static const PatternCommand pattern;
     static const BuildSheetCommand buildsheet;
     static const ExportCommand exportCommand;
     static const ImportCommand import;
@@ -33,8 +35,8 @@ const std::vector<const Command*>& allCommands() {
     static const NatnetSimCommand natnetSim;
     static const NatnetListenCommand natnetListen;
     static const std::vector<const Command*> table = {
-        &render,     &info,          &validate, &check,    &suggest,   &formfind,     &tensegrity,
-        &buildsheet, &exportCommand, &import,   &meshinfo, &natnetSim, &natnetListen,
+        &render,  &info,       &validate,      &check,  &suggest,  &formfind,  &tensegrity,
+        &pattern, &buildsheet, &exportCommand, &import, &meshinfo, &natnetSim, &natnetListen,
     };
     return table;
 }

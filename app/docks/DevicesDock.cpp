@@ -13,6 +13,7 @@
 #include "input/WiiMoteDevice.h"
 #include "input/WiiMoteProtocol.h"
 
+#include <QAbstractItemView>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDialog>
@@ -24,6 +25,7 @@
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QJsonDocument>
+#include <QKeySequenceEdit>
 #include <QLabel>
 #include <QLineEdit>
 #include <QMessageBox>
@@ -67,8 +69,40 @@ DevicesDock::DevicesDock(DeviceServices& devices, QWidget* parent)
     form->addRow(tr("Stream:"), mode_);
     form->addRow(connect_);
     form->addRow(natnetStatus_);
+    // Every body the server streams, and which one each cursor follows (by Motive's name,
+    // falling back to the id; remembered per server).
+    bodies_ = new QTableWidget(0, 6, optitrack);
+    bodies_->setObjectName(QStringLiteral("RigidBodyTable"));
+    bodies_->setHorizontalHeaderLabels(
+        {tr("Name"), tr("Id"), tr("Tracked"), tr("Error (mm)"), tr("Rate (Hz)"), tr("Cursor")});
+    bodies_->verticalHeader()->hide();
+    bodies_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Stretch);
+    bodies_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    bodies_->setMinimumHeight(90);
+    bodies_->setToolTip(tr("The rigid bodies the server streams (Motive's names and ids)"));
+    form->addRow(bodies_);
+    for (const QString& cursor : DeviceServices::trackedCursors()) {
+        auto* chooser = new QComboBox(optitrack);
+        chooser->setObjectName(QStringLiteral("BodyFor ") + cursor);
+        chooser->setToolTip(tr("The rigid body that drives the “%1” cursor").arg(cursor));
+        chooser->setProperty("trackedCursor", cursor);
+        form->addRow(tr("%1:").arg(cursor), chooser);
+        bodyChoosers_.append(chooser);
+        connect(chooser, &QComboBox::activated, this, [this, chooser] {
+            const QStringList ref = chooser->currentData().toStringList();
+            if (ref.size() == 2)
+                devices_.assignBody(chooser->property("trackedCursor").toString(),
+                                    {ref[0], ref[1].toInt()});
+            showBodies();
+        });
+    }
+    bodyProblems_ = new QLabel(optitrack);
+    bodyProblems_->setObjectName(QStringLiteral("BodyProblems"));
+    bodyProblems_->setWordWrap(true);
+    form->addRow(bodyProblems_);
     column->addWidget(optitrack);
     connect(connect_, &QPushButton::clicked, this, &DevicesDock::toggleNatNet);
+    connect(&devices_, &DeviceServices::bodiesChanged, this, &DevicesDock::showBodies);
 
     auto* wii = new QGroupBox(tr("WiiMote"), page);
     auto* wiiColumn = new QVBoxLayout(wii);
@@ -104,6 +138,8 @@ DevicesDock::DevicesDock(DeviceServices& devices, QWidget* parent)
     connect(&devices_, &DeviceServices::buttonMappingChanged, this, &DevicesDock::showButtons);
     column->addWidget(wii);
     connect(find, &QPushButton::clicked, this, &DevicesDock::findWiiMotes);
+    column->addWidget(makeTriggerGroup(page));
+    column->addWidget(makeCalibrationGroup(page));
 
     spaceMouse_ = new QPushButton(tr("Find 3D Mouse"), page);
     spaceMouse_->setToolTip(tr("A 3Dconnexion SpaceMouse as a 6-DOF cursor (\"spacemouse\")"));
@@ -122,15 +158,11 @@ DevicesDock::DevicesDock(DeviceServices& devices, QWidget* parent)
     column->addWidget(cursors_, 1);
 
     auto* buttons = new QHBoxLayout;
-    auto* calibrate = new QPushButton(tr("Calibrate…"), page);
-    calibrate->setToolTip(tr("Map tracking space (Motive: metres, Y up) to the scene (mm, Z up)"));
     record_ = new QPushButton(tr("Record…"), page);
     record_->setToolTip(
         tr("Record every cursor update to a file (File → Replay Input plays it back)"));
-    buttons->addWidget(calibrate);
     buttons->addWidget(record_);
     column->addLayout(buttons);
-    connect(calibrate, &QPushButton::clicked, this, &DevicesDock::calibrate);
     connect(record_, &QPushButton::clicked, this, &DevicesDock::toggleRecording);
     // In a scroll area: a short window keeps its size and the panel scrolls.
     auto* scroll = new QScrollArea(this);
@@ -148,6 +180,276 @@ DevicesDock::DevicesDock(DeviceServices& devices, QWidget* parent)
 }
 
 DevicesDock::~DevicesDock() = default;
+
+QComboBox* DevicesDock::bodyChooser(const QString& cursor) const {
+    for (QComboBox* chooser : bodyChoosers_)
+        if (chooser->property("trackedCursor").toString() == cursor)
+            return chooser;
+    return nullptr;
+}
+
+QGroupBox* DevicesDock::makeTriggerGroup(QWidget* page) {
+    auto* group = new QGroupBox(tr("Strokes and grasps"), page);
+    group->setObjectName(QStringLiteral("TriggerGroup"));
+    group->setToolTip(tr("What starts and ends a stroke (Paint) or a grasp (Tongs) of a tracked "
+                         "hand besides the WiiMote's buttons"));
+    auto* form = new QFormLayout(group);
+    triggerCursor_ = new QComboBox(group);
+    triggerCursor_->setObjectName(QStringLiteral("TriggerCursor"));
+    for (const QString& cursor : DeviceServices::trackedCursors())
+        triggerCursor_->addItem(cursor, cursor);
+    form->addRow(tr("Hand:"), triggerCursor_);
+    triggerKey_ = new QKeySequenceEdit(group);
+    triggerKey_->setObjectName(QStringLiteral("TriggerKey"));
+    triggerKey_->setToolTip(tr("Hold this key (a USB foot switch sends a key) to draw or grasp; "
+                               "click and press the key to change it"));
+    form->addRow(tr("Hold key:"), triggerKey_);
+    strokeToggle_ = new QPushButton(tr("Stroke on/off"), group);
+    strokeToggle_->setObjectName(QStringLiteral("StrokeToggle"));
+    strokeToggle_->setCheckable(true);
+    strokeToggle_->setToolTip(tr("On: the hand draws (Paint) or holds (Tongs) until turned off"));
+    form->addRow(strokeToggle_);
+    auto* dwellRow = new QHBoxLayout;
+    dwellOn_ = new QCheckBox(tr("Dwell"), group);
+    dwellOn_->setObjectName(QStringLiteral("DwellOn"));
+    dwellOn_->setToolTip(tr("Holding the hand still starts a stroke; holding still again ends it"));
+    dwellRadius_ = new QDoubleSpinBox(group);
+    dwellRadius_->setRange(1, 200);
+    dwellRadius_->setDecimals(0);
+    dwellRadius_->setSuffix(tr(" mm"));
+    dwellRadius_->setToolTip(tr("Still means within this radius"));
+    dwellTime_ = new QDoubleSpinBox(group);
+    dwellTime_->setRange(0.2, 10);
+    dwellTime_->setDecimals(1);
+    dwellTime_->setSingleStep(0.1);
+    dwellTime_->setSuffix(tr(" s"));
+    dwellTime_->setToolTip(tr("… for this long"));
+    dwellRow->addWidget(dwellOn_);
+    dwellRow->addWidget(dwellRadius_);
+    dwellRow->addWidget(dwellTime_);
+    form->addRow(dwellRow);
+    auto* pinchRow = new QHBoxLayout;
+    pinchOn_ = new QCheckBox(tr("Pinch with"), group);
+    pinchOn_->setObjectName(QStringLiteral("PinchOn"));
+    pinchOn_->setToolTip(tr("Bringing two tracked bodies together holds the stroke or grasp"));
+    pinchWith_ = new QComboBox(group);
+    for (const QString& cursor : DeviceServices::trackedCursors())
+        pinchWith_->addItem(cursor, cursor);
+    pinchDistance_ = new QDoubleSpinBox(group);
+    pinchDistance_->setRange(5, 500);
+    pinchDistance_->setDecimals(0);
+    pinchDistance_->setSuffix(tr(" mm"));
+    pinchDistance_->setToolTip(tr("Closer than this is pressed"));
+    pinchRow->addWidget(pinchOn_);
+    pinchRow->addWidget(pinchWith_);
+    pinchRow->addWidget(pinchDistance_);
+    form->addRow(pinchRow);
+    triggerStatus_ = new QLabel(group);
+    triggerStatus_->setWordWrap(true);
+    form->addRow(triggerStatus_);
+
+    connect(triggerCursor_, &QComboBox::activated, this,
+            [this] { devices_.setTriggerCursor(triggerCursor_->currentData().toString()); });
+    connect(triggerKey_, &QKeySequenceEdit::editingFinished, this, [this] {
+        const QKeySequence keys = triggerKey_->keySequence();
+        if (!keys.isEmpty())
+            devices_.setTriggerKey(keys[0].key());
+        showTriggers();
+    });
+    connect(strokeToggle_, &QPushButton::clicked, this, [this](bool on) {
+        devices_.setStrokeToggle(on);
+        showTriggers();
+    });
+    for (QCheckBox* box : {dwellOn_, pinchOn_})
+        connect(box, &QCheckBox::clicked, this, &DevicesDock::applyGestures);
+    for (QDoubleSpinBox* box : {dwellRadius_, dwellTime_, pinchDistance_}) {
+        box->setKeyboardTracking(false);
+        connect(box, &QDoubleSpinBox::valueChanged, this, &DevicesDock::applyGestures);
+    }
+    connect(pinchWith_, &QComboBox::activated, this, &DevicesDock::applyGestures);
+    connect(&devices_, &DeviceServices::triggersChanged, this, &DevicesDock::showTriggers);
+    showTriggers();
+    return group;
+}
+
+void DevicesDock::applyGestures() {
+    DeviceServices::GestureSettings g = devices_.gestures();
+    g.dwell = dwellOn_->isChecked();
+    g.dwellSettings.radiusMm = dwellRadius_->value();
+    g.dwellSettings.holdS = dwellTime_->value();
+    g.pinch = pinchOn_->isChecked();
+    g.pinchWith = pinchWith_->currentData().toString();
+    g.pinchSettings.pressMm = pinchDistance_->value();
+    g.pinchSettings.releaseMm = pinchDistance_->value() * 1.5;
+    QString error;
+    if (!devices_.setGestures(g, &error))
+        triggerStatus_->setText(error);
+}
+
+void DevicesDock::showTriggers() {
+    {
+        const QSignalBlocker block(triggerCursor_);
+        const int i = triggerCursor_->findData(devices_.triggerCursor());
+        if (i < 0)
+            triggerCursor_->addItem(devices_.triggerCursor(), devices_.triggerCursor());
+        triggerCursor_->setCurrentIndex(triggerCursor_->findData(devices_.triggerCursor()));
+    }
+    if (!triggerKey_->hasFocus()) {
+        const QSignalBlocker block(triggerKey_);
+        triggerKey_->setKeySequence(QKeySequence(devices_.triggerKey()));
+    }
+    {
+        const QSignalBlocker block(strokeToggle_);
+        strokeToggle_->setChecked(devices_.strokeToggle());
+    }
+    const DeviceServices::GestureSettings& g = devices_.gestures();
+    for (auto [box, value] : {std::pair{dwellRadius_, g.dwellSettings.radiusMm},
+                              std::pair{dwellTime_, g.dwellSettings.holdS},
+                              std::pair{pinchDistance_, g.pinchSettings.pressMm}}) {
+        if (box->hasFocus())
+            continue;
+        const QSignalBlocker block(box);
+        box->setValue(value);
+    }
+    {
+        const QSignalBlocker a(dwellOn_), b(pinchOn_), c(pinchWith_);
+        dwellOn_->setChecked(g.dwell);
+        pinchOn_->setChecked(g.pinch);
+        const int i = pinchWith_->findData(g.pinchWith);
+        pinchWith_->setCurrentIndex(i >= 0 ? i : 1);
+    }
+    QString status = tr("Hold %1, or a WiiMote button, to draw (Paint) or grasp (Tongs).")
+                         .arg(QKeySequence(devices_.triggerKey()).toString());
+    const double still = devices_.dwellStillSeconds();
+    if (g.dwell && still > 0.2)
+        status += tr(" Still for %1 s of %2 s.").arg(still, 0, 'f', 1).arg(g.dwellSettings.holdS);
+    triggerStatus_->setText(status);
+}
+
+QGroupBox* DevicesDock::makeCalibrationGroup(QWidget* page) {
+    auto* group = new QGroupBox(tr("Calibration"), page);
+    group->setObjectName(QStringLiteral("CalibrationGroup"));
+    group->setToolTip(tr("Map tracking space (Motive: metres, Y up) to the scene (mm, Z up)"));
+    auto* form = new QFormLayout(group);
+    calibrationCursor_ = new QComboBox(group);
+    calibrationCursor_->setObjectName(QStringLiteral("CalibrationCursor"));
+    for (const QString& cursor : DeviceServices::trackedCursors())
+        calibrationCursor_->addItem(cursor, cursor);
+    form->addRow(tr("Cursor:"), calibrationCursor_);
+    auto* origin = new QPushButton(tr("Set Origin Here"), group);
+    origin->setObjectName(QStringLiteral("SetOriginHere"));
+    origin->setToolTip(tr("The cursor's tip, where it is now, becomes the scene's origin"));
+    form->addRow(origin);
+    auto* three = new QHBoxLayout;
+    const QString names[3] = {tr("Origin"), tr("+X"), tr("+Y")};
+    for (int k = 0; k < 3; ++k) {
+        auto* capture = new QPushButton(names[k], group);
+        capture->setObjectName(QStringLiteral("CaptureAlignment%1").arg(k));
+        capture->setToolTip(tr("Three-point alignment: hold the tip at the scene's origin, then "
+                               "on its +x axis, then anywhere on the +y side, and press each"));
+        three->addWidget(capture);
+        connect(capture, &QPushButton::clicked, this, [this, k] {
+            QString error;
+            const QString cursor = calibrationCursor();
+            if (!devices_.captureAlignmentPoint(cursor, k, &error))
+                calibrationStatus_->setText(error);
+            else if (devices_.alignmentPointsCaptured(cursor) == std::array<bool, 3>{})
+                calibrationStatus_->setText(tr("“%1” aligned with the three points.").arg(cursor));
+            else
+                calibrationStatus_->setText(tr("Point captured."));
+        });
+    }
+    form->addRow(tr("Align:"), three);
+    auto* calibrate = new QPushButton(tr("Calibrate…"), group);
+    calibrate->setToolTip(tr("Type the origin, scale and axes"));
+    form->addRow(calibrate);
+    calibrationStatus_ = new QLabel(group);
+    calibrationStatus_->setWordWrap(true);
+    form->addRow(calibrationStatus_);
+    connect(calibrate, &QPushButton::clicked, this, &DevicesDock::calibrate);
+    connect(origin, &QPushButton::clicked, this, [this] {
+        QString error;
+        const QString cursor = calibrationCursor();
+        calibrationStatus_->setText(devices_.setOriginHere(cursor, &error)
+                                        ? tr("The origin is where “%1” is now.").arg(cursor)
+                                        : error);
+    });
+    return group;
+}
+
+QString DevicesDock::calibrationCursor() const {
+    return calibrationCursor_->currentData().toString();
+}
+
+void DevicesDock::showBodies() {
+    const QList<input::NatNetCursorSource::BodyInfo> bodies = devices_.natNetBodies();
+    bodies_->setRowCount(int(bodies.size()));
+    for (int row = 0; row < bodies.size(); ++row) {
+        const auto& b = bodies[row];
+        const QStringList values = {b.name.isEmpty() ? tr("(unnamed)") : b.name,
+                                    QString::number(b.id),
+                                    !b.inStream ? tr("not streamed")
+                                    : b.tracked ? tr("yes")
+                                                : tr("no"),
+                                    QString::number(double(b.meanError) * 1000.0, 'f', 2),
+                                    QString::number(b.rateHz, 'f', 0),
+                                    b.cursor};
+        for (int col = 0; col < values.size(); ++col) {
+            QTableWidgetItem* item = bodies_->item(row, col);
+            if (!item) {
+                item = new QTableWidgetItem;
+                bodies_->setItem(row, col, item);
+            }
+            item->setText(values[col]);
+        }
+    }
+    QStringList problems;
+    for (QComboBox* chooser : std::as_const(bodyChoosers_)) {
+        const QString cursor = chooser->property("trackedCursor").toString();
+        const input::NatNetCursorSource::BodyRef ref = devices_.assignedBody(cursor);
+        // Items: none, every body by name (else id), and the assignment when it is not streamed.
+        // The one shown is the body the assignment resolves to: its name, else its id.
+        QList<QPair<QString, QStringList>> items{{tr("(none)"), {QString(), QStringLiteral("-1")}}};
+        int resolved = -1;
+        for (int i = 0; i < bodies.size(); ++i)
+            if (!ref.name.isEmpty() && bodies[i].name == ref.name)
+                resolved = i;
+        for (int i = 0; i < bodies.size() && resolved < 0; ++i)
+            if (bodies[i].id == ref.id)
+                resolved = i;
+        for (const auto& b : bodies)
+            items.append(
+                {b.name.isEmpty() ? tr("body %1").arg(b.id) : tr("%1 (%2)").arg(b.name).arg(b.id),
+                 {b.name, QString::number(b.id)}});
+        int index = ref.isNull() ? 0 : resolved + 1;
+        if (!ref.isNull() && resolved < 0) {
+            items.append(
+                {(!ref.name.isEmpty() ? tr("'%1'").arg(ref.name) : tr("body %1").arg(ref.id)) +
+                     tr(" (not in the stream)"),
+                 {ref.name, QString::number(ref.id)}});
+            index = int(items.size()) - 1;
+        }
+        QStringList shown, wanted;
+        for (int i = 0; i < chooser->count(); ++i)
+            shown << chooser->itemText(i);
+        for (const auto& item : items)
+            wanted << item.first;
+        if (!chooser->view()->isVisible()) {
+            const QSignalBlocker block(chooser);
+            if (shown != wanted) {
+                chooser->clear();
+                for (const auto& item : items)
+                    chooser->addItem(item.first, item.second);
+            }
+            chooser->setCurrentIndex(index);
+        }
+        const QString problem = devices_.cursorProblem(cursor);
+        if (!problem.isEmpty() && !ref.isNull())
+            problems << problem;
+    }
+    bodyProblems_->setText(problems.join(QLatin1Char('\n')));
+    bodyProblems_->setVisible(!problems.isEmpty());
+}
 
 QGroupBox* DevicesDock::makeHeadTrackingGroup(QWidget* page) {
     HeadTrackedView& head = devices_.headTracking();
@@ -336,8 +638,7 @@ void DevicesDock::toggleRecording() {
 }
 
 void DevicesDock::calibrate() {
-    const QStringList names = hub_.cursorNames();
-    const QString cursor = names.isEmpty() ? QStringLiteral("right hand") : names.front();
+    const QString cursor = calibrationCursor();
     input::CursorCalibration c = hub_.calibration(cursor);
     QDialog dialog(this);
     dialog.setWindowTitle(tr("Calibrate “%1”").arg(cursor));
@@ -391,6 +692,8 @@ void DevicesDock::refresh() {
         wiimoteStatus_->setText(lines.join(QLatin1Char('\n')));
     }
     showHeadTracking();
+    showBodies();
+    showTriggers();
     const QStringList names = hub_.cursorNames();
     cursors_->setRowCount(int(names.size()));
     for (int row = 0; row < names.size(); ++row) {

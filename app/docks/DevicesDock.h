@@ -12,6 +12,7 @@
 
 class QCheckBox;
 class QComboBox;
+class QKeySequenceEdit;
 class QDoubleSpinBox;
 class QGroupBox;
 class QLabel;
@@ -41,6 +42,13 @@ public:
     QLabel* wiiMoteStatusLabel() const { return wiimoteStatus_; }
     QCheckBox* headTrackingToggle() const { return headOn_; }
     QLabel* headTrackingStatusLabel() const { return headStatus_; }
+    /// Every streamed rigid body: name, id, tracked, mean marker error (mm), rate (Hz), cursor.
+    QTableWidget* bodyTable() const { return bodies_; }
+    /// The drop-down assigning a body to a tracked cursor ("right hand", "left hand", "head").
+    QComboBox* bodyChooser(const QString& cursor) const;
+    /// Why an assigned cursor gets no pose ("right hand: body 'Hand_R' not in the stream").
+    QLabel* bodyProblemLabel() const { return bodyProblems_; }
+    QLabel* calibrationStatusLabel() const { return calibrationStatus_; }
 
 private:
     void toggleNatNet();
@@ -50,6 +58,12 @@ private:
     void calibrate();
     void showButtons();
     QGroupBox* makeHeadTrackingGroup(QWidget* page);
+    QGroupBox* makeTriggerGroup(QWidget* page);
+    QGroupBox* makeCalibrationGroup(QWidget* page);
+    void showBodies();
+    void showTriggers();
+    void applyGestures();
+    QString calibrationCursor() const;
     void showHeadTracking();
     void applyScreenFields();
     void captureCorner();
@@ -67,6 +81,21 @@ private:
     QComboBox* drawButton_;
     QComboBox* graspButton_;
     QTableWidget* cursors_;
+    QTableWidget* bodies_;
+    QList<QComboBox*> bodyChoosers_; ///< one per DeviceServices::trackedCursors()
+    QLabel* bodyProblems_;
+    QComboBox* triggerCursor_;
+    QKeySequenceEdit* triggerKey_;
+    QPushButton* strokeToggle_;
+    QCheckBox* dwellOn_;
+    QDoubleSpinBox* dwellRadius_;
+    QDoubleSpinBox* dwellTime_;
+    QCheckBox* pinchOn_;
+    QComboBox* pinchWith_;
+    QDoubleSpinBox* pinchDistance_;
+    QLabel* triggerStatus_;
+    QComboBox* calibrationCursor_;
+    QLabel* calibrationStatus_;
     QComboBox* headCursor_;
     QDoubleSpinBox* corners_[3][3]; ///< lower left, lower right, upper left × x, y, z (mm)
     QComboBox* captureWhich_;

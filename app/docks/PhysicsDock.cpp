@@ -45,15 +45,19 @@ QLabel* wrapping(QLabel* label) {
 PhysicsDock::PhysicsDock(EditorSession& session, views::ViewLayout& layout, QWidget* parent)
     : QDockWidget(tr("Physics"), parent), session_(session), document_(session.document()),
       layout_(layout) {
-    // The panel top to bottom: the verdict and its problems, the parts table, the details, the
-    // options and simulation controls, the charts; then what it observes and what its buttons do.
+    // The panel top to bottom: the verdict, the simulation controls, the problems, the parts table,
+    // the details, the options, the charts; then what it observes and what its buttons do.
     setObjectName(QStringLiteral("PhysicsDock"));
+    // The headline and Simulate come first: on a 1024×768 screen both are visible without
+    // scrolling.
     auto* page = new QWidget(this);
     auto* column = new QVBoxLayout(page);
     buildVerdict(page, column);
+    buildControls(page, column);
+    column->addWidget(problems_);
     buildPartsTable(page, column);
     buildDetails(page, column);
-    buildControls(page, column);
+    buildOptions(page, column);
     column->addWidget(buildCharts(page), 1);
     // In a scroll area that scrolls only up and down: a short window keeps the panel usable, and
     // nothing hides behind a horizontal scroll bar.
@@ -83,7 +87,6 @@ void PhysicsDock::buildVerdict(QWidget* page, QVBoxLayout* column) {
     problems_->setObjectName(QStringLiteral("PhysicsProblems"));
     problems_->setTextFormat(Qt::RichText);
     problems_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    column->addWidget(problems_);
 }
 
 void PhysicsDock::buildPartsTable(QWidget* page, QVBoxLayout* column) {
@@ -130,7 +133,7 @@ void PhysicsDock::buildDetails(QWidget* page, QVBoxLayout* column) {
     });
 }
 
-void PhysicsDock::buildControls(QWidget* page, QVBoxLayout* column) {
+void PhysicsDock::buildOptions(QWidget* page, QVBoxLayout* column) {
     auto* options = new QVBoxLayout;
     live_ = new QCheckBox(tr("Check while editing"), page);
     live_->setChecked(session_.liveCheck());
@@ -143,15 +146,22 @@ void PhysicsDock::buildControls(QWidget* page, QVBoxLayout* column) {
     options->addWidget(live_);
     options->addWidget(colourByTension_);
     column->addLayout(options);
+}
 
+void PhysicsDock::buildControls(QWidget* page, QVBoxLayout* column) {
     auto* controls = new QGridLayout;
     simulate_ = new QPushButton(tr("Simulate"), page);
+    simulate_->setObjectName(QStringLiteral("PhysicsSimulate"));
     simulate_->setToolTip(tr("Hang the sculpture in a Bullet simulation and watch it settle"));
     pause_ = new QPushButton(tr("Pause"), page);
+    pause_->setObjectName(QStringLiteral("PhysicsPause"));
     step_ = new QPushButton(tr("Step"), page);
+    step_->setObjectName(QStringLiteral("PhysicsStep"));
     reset_ = new QPushButton(tr("Reset"), page);
+    reset_->setObjectName(QStringLiteral("PhysicsReset"));
     reset_->setToolTip(tr("Back to the designed pose"));
     cancel_ = new QPushButton(tr("Stop"), page);
+    cancel_->setObjectName(QStringLiteral("PhysicsStop"));
     int slot = 0;
     for (QPushButton* b : {simulate_, pause_, step_, reset_, cancel_}) {
         b->setMinimumWidth(40);
@@ -161,6 +171,7 @@ void PhysicsDock::buildControls(QWidget* page, QVBoxLayout* column) {
     }
     column->addLayout(controls);
     simTime_ = wrapping(new QLabel(page));
+    simTime_->setObjectName(QStringLiteral("PhysicsSimTime"));
     column->addWidget(simTime_);
 }
 
@@ -248,12 +259,19 @@ void PhysicsDock::followSession() {
                 !hoop->name.isEmpty())
                 parts_->topLevelItem(i)->setText(0, hoop->name);
     });
-    connect(&document_, &model::Document::documentReset, this, [this] {
+    // Another document (open, revert, new): nothing of the previous one's verdict stays.
+    connect(&session_, &EditorSession::verdictCleared, this, [this] {
         stopAnimation();
         parts_->clear();
         verdictLabel_->setText(tr("Checking…"));
         verdictLabel_->setStyleSheet(QString());
         problems_->clear();
+        problems_->hide();
+        figures_->clear();
+        energy_->clear();
+        updateHistogram(physics::DocumentVerdict());
+        layout_.clearStringTensions();
+        updateButtons();
     });
     physics::PhysicsRunner& runner = session_.physics();
     connect(&runner, &physics::PhysicsRunner::simulationFrame, this, &PhysicsDock::showFrame);
@@ -341,6 +359,9 @@ QString PhysicsDock::problemsText() const {
 }
 QString PhysicsDock::detailsText() const {
     return figures_->text();
+}
+QString PhysicsDock::simulationTimeText() const {
+    return simTime_->text();
 }
 int PhysicsDock::energySamples() const {
     return energy_->count();

@@ -1,10 +1,12 @@
 // PhysicsDock: does it hold? It observes the editor session's physics (the live static check after
 // every edit, the simulation) and shows the verdict as a designer can act on it: a one-line
-// headline, the three most important problems each with its cause and a suggested fix, a table of
-// the parts sorted by how far each is from holding (click a row: the part is selected and framed),
-// and the full figures behind a Details button. Below: the simulation controls (start / pause /
-// step / reset / stop, the views animate it), kinetic energy over time, a tension histogram and the
-// teaching view of how near the design is to a self-stress (SelfStressPlot). Owns no service.
+// headline, right under it the simulation controls (start / pause / step / reset / stop, the views
+// animate it; on a 1024×768 screen headline and Simulate show without scrolling), the three most
+// important problems each with its cause and a suggested fix, a table of the parts sorted by how
+// far each is from holding (click a row: the part is selected and framed), and the full figures
+// behind a Details button. Below: the options, kinetic energy over time, a tension histogram and
+// the teaching view of how near the design is to a self-stress (SelfStressPlot). A verdict is shown
+// only for the open document (EditorSession::verdictCleared). Owns no service.
 #pragma once
 
 #include "physics/PhysicsRunner.h"
@@ -55,6 +57,10 @@ public:
     QString problemsText() const;
     /// The full figures and reasons (what Details shows).
     QString detailsText() const;
+    /// The simulation's time line ("t = 1.23 s · …"; empty when none runs).
+    QString simulationTimeText() const;
+    QPushButton* simulateButton() const { return simulate_; }
+    QLabel* verdictLabel() const { return verdictLabel_; }
     int energySamples() const;
     QTreeWidget* partsTable() const { return parts_; }
     QScrollArea* scrollArea() const { return scroll_; }
@@ -68,6 +74,7 @@ private:
     void buildPartsTable(QWidget* page, QVBoxLayout* column);
     void buildDetails(QWidget* page, QVBoxLayout* column);
     void buildControls(QWidget* page, QVBoxLayout* column);
+    void buildOptions(QWidget* page, QVBoxLayout* column);
     QWidget* buildCharts(QWidget* page);
     void followSession();
     void wireControls();

@@ -47,17 +47,19 @@ EditorSession::EditorSession(QWidget* window) : QObject(window) {
     for (auto signal : {&Document::hookAdded, &Document::hookRemoved, &Document::hookChanged})
         connect(document_, signal, this, &EditorSession::documentEdited);
     connect(document_, &Document::sceneChanged, this, &EditorSession::documentEdited);
-    connect(document_, &Document::documentReset, this, [this] {
-        if (runner_.simulationState() != physics::PhysicsRunner::SimulationState::Idle)
-            runner_.cancel();
-        documentEdited();
-    });
+    // Open, revert, new: the verdict belongs to the document that was there; it goes, and so
+    // does a running simulation; the new document is checked at once.
+    connect(document_, &Document::documentReset, this, &EditorSession::documentReplaced);
 
     connect(&runner_, &physics::PhysicsRunner::staticAnalysisReady, this,
             [this](const physics::StaticResult& result) {
-                // While a simulation runs its verdict is the one to show.
-                if (runner_.simulationState() == physics::PhysicsRunner::SimulationState::Idle &&
-                    result.generation == runner_.staticGeneration())
+                // While a simulation runs its verdict is the one to show; once it has finished, a
+                // check of a later revision (an edit since) replaces it.
+                using State = physics::PhysicsRunner::SimulationState;
+                const State state = runner_.simulationState();
+                const bool show = state == State::Idle || (state == State::Finished &&
+                                                           requestedRevision_ > simulatedRevision_);
+                if (show && result.generation == runner_.staticGeneration())
                     deliver(result.verdict, result.map, requestedRevision_);
             });
     connect(&runner_, &physics::PhysicsRunner::simulationFinished, this,
@@ -99,6 +101,23 @@ void EditorSession::documentEdited() {
         debounce_->start();
 }
 
+void EditorSession::documentReplaced() {
+    if (runner_.simulationState() != physics::PhysicsRunner::SimulationState::Idle)
+        runner_.cancel();
+    ++revision_;
+    replacedAt_ = revision_;
+    hasVerdict_ = false;
+    verdict_ = physics::DocumentVerdict();
+    diagnosis_ = physics::Diagnosis();
+    verdictRevision_ = 0;
+    emit verdictCleared();
+    checkNow(); // supersedes a request for the previous document
+}
+
+bool EditorSession::simulationActive() const {
+    return runner_.simulationState() != physics::PhysicsRunner::SimulationState::Idle;
+}
+
 void EditorSession::checkNow() {
     debounce_->stop();
     requestedRevision_ = revision_;
@@ -116,6 +135,8 @@ void EditorSession::startSimulation() {
 void EditorSession::deliver(const physics::DocumentVerdict& verdict,
                             const std::shared_ptr<const physics::AdapterMap>& map,
                             quint64 revision) {
+    if (revision < replacedAt_)
+        return; // computed for the document that was there before this one
     verdict_ = verdict;
     hasVerdict_ = true;
     verdictRevision_ = revision;

@@ -3,6 +3,7 @@
 // lives in those objects.
 #include "app/MainWindow.h"
 
+#include "ClassroomMode.h"
 #include "DeviceServices.h"
 #include "Docks.h"
 #include "DocumentFiles.h"
@@ -11,6 +12,7 @@
 #include "HelpActions.h"
 #include "PhysicsActions.h"
 #include "PreferencesDialog.h"
+#include "ReplayBar.h"
 #include "StartPanel.h"
 #include "TemplateActions.h"
 #include "ViewActions.h"
@@ -27,9 +29,11 @@
 #include <QCloseEvent>
 #include <QDragEnterEvent>
 #include <QDropEvent>
+#include <QGuiApplication>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMimeData>
+#include <QScreen>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTimer>
@@ -78,6 +82,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     docks_ = new Docks(*this, *session_, *layout_);
     docks_->addTo(this, viewMenu_);
     startPanel_ = new StartPanel(*session_, *templateActions_, layout_);
+    classroom_ = new ClassroomMode(*session_, *layout_, *this, *viewActions_, this);
+    addAction(physicsActions_->simulateAction()); // Ctrl+R also with the menus hidden
 
     DocumentFiles& files = session_->files();
     connect(&files, &DocumentFiles::currentPathChanged, this, &MainWindow::updateTitle);
@@ -92,7 +98,26 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     // A part placed or painted where it would be a speck in the view gets framed.
     connect(&document, &model::Document::hoopAdded, this, &MainWindow::frameNewPart);
     updateTitle();
-    resize(1280, 800);
+    fitToScreen();
+}
+
+void MainWindow::fitToScreen() {
+    const QSize preferred(1280, 800);
+    const QScreen* shown = screen() ? screen() : QGuiApplication::primaryScreen();
+    if (!shown) {
+        resize(preferred);
+        return;
+    }
+    // On a small screen (a 1024×768 projector) the window takes the available area, maximised:
+    // the panels, the status bar and the title bar's buttons stay on the screen.
+    const QRect available = shown->availableGeometry();
+    if (available.width() >= preferred.width() + 40 &&
+        available.height() >= preferred.height() + 60) {
+        resize(preferred);
+        return;
+    }
+    setGeometry(available); // without a window manager, maximised means nothing
+    setWindowState(windowState() | Qt::WindowMaximized);
 }
 
 MainWindow::~MainWindow() {
@@ -135,7 +160,7 @@ void MainWindow::deleteSelection() {
     editActions_->deleteSelection();
 }
 void MainWindow::setPresentationMode(bool on) {
-    viewActions_->setPresentationMode(on);
+    classroom_->setActive(on);
 }
 bool MainWindow::openFile(const QString& path, QString* error) {
     return session_->files().open(path, error);
@@ -237,6 +262,9 @@ void MainWindow::createToolBars() {
 void MainWindow::createStatusBar() {
     statusView_ = new QLabel(tr("Active: %1").arg(viewport()->title()), this);
     statusCounts_ = new QLabel(this);
+    // Recording and replaying the cursor stream: shown only while they run.
+    statusBar()->addPermanentWidget(new RecordingIndicator(session_->devices(), this));
+    statusBar()->addPermanentWidget(new ReplayBar(session_->devices(), this));
     statusBar()->addPermanentWidget(statusCounts_);
     statusBar()->addPermanentWidget(new QLabel(tr("Units: mm"), this));
     statusBar()->addPermanentWidget(statusView_);
@@ -248,8 +276,9 @@ void MainWindow::createStatusBar() {
 }
 
 void MainWindow::keyPressEvent(QKeyEvent* event) {
-    if (event->key() == Qt::Key_Escape && viewActions_->presentationMode()) {
-        viewActions_->setPresentationMode(false);
+    // Esc leaves classroom mode also when its shortcut cannot fire (the window is not active).
+    if (event->key() == Qt::Key_Escape && classroom_->isActive()) {
+        classroom_->setActive(false);
         return;
     }
     QMainWindow::keyPressEvent(event);
@@ -289,8 +318,8 @@ void MainWindow::closeEvent(QCloseEvent* event) {
         event->ignore();
         return;
     }
-    if (viewActions_->presentationMode())
-        viewActions_->setPresentationMode(false);
+    if (classroom_->isActive())
+        classroom_->setActive(false);
     saveWindowState();
     event->accept();
 }

@@ -2,6 +2,8 @@
 #include "CursorToolDriver.h"
 
 #include "PaintTool.h"
+#include "TongsTool.h"
+#include "ToolManager.h"
 #include "ToolSupport.h"
 
 #include "input/CursorHub.h"
@@ -17,6 +19,7 @@ namespace app {
 namespace {
 const QString kDraw = QStringLiteral("draw");
 const QString kGrasp = QStringLiteral("grasp");
+const QString kTrigger = QStringLiteral("trigger");
 
 Eigen::Isometry3d poseOf(const input::CursorState& state) {
     Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
@@ -81,7 +84,28 @@ model::HoopId CursorToolDriver::nearestHoop(const Eigen::Vector3d& point, double
     return best;
 }
 
+QString CursorToolDriver::triggerAction() const {
+    const auto* tools = qobject_cast<const ToolManager*>(paint_.parent());
+    return tools && qobject_cast<const TongsTool*>(tools->activeTool()) ? kGrasp : kDraw;
+}
+
+QColor CursorToolDriver::cursorColour(const QString& cursor) {
+    if (cursor.contains(QLatin1String("right")))
+        return QColor(235, 120, 30);
+    if (cursor.contains(QLatin1String("left")))
+        return QColor(40, 170, 80);
+    if (cursor == QLatin1String("head"))
+        return QColor(150, 80, 200);
+    return QColor(25, 170, 220);
+}
+
 void CursorToolDriver::onPressed(const QString& cursor, const QString& action) {
+    if (action == kTrigger) {
+        const QString what = triggerAction();
+        triggered_.insert(cursor, what);
+        onPressed(cursor, what);
+        return;
+    }
     const auto state = hub_.state(cursor);
     if (!state || !state->valid)
         return;
@@ -96,16 +120,25 @@ void CursorToolDriver::onPressed(const QString& cursor, const QString& action) {
         const model::HoopId hoop = nearestHoop(state->position, &distance);
         if (!hoop || distance > reachMm_)
             return;
-        grasps_.insert(cursor,
-                       Grasp{hoop, document_.hoop(hoop)->pose, poseOf(*state), nextDragId()});
+        grasps_.insert(cursor, Grasp{hoop, document_.hoop(hoop)->pose, poseOf(*state), nextDragId(),
+                                     std::nullopt});
         selection_.select(views::SelectionItem::hoop(hoop));
         for (views::SceneView* view : layout_.views())
             view->beginInteraction();
         emit graspStarted(cursor, hoop);
     }
+    refreshOverlays(); // the marker's label says what the hand does
 }
 
 void CursorToolDriver::onReleased(const QString& cursor, const QString& action) {
+    if (action == kTrigger) {
+        const QString what = triggered_.take(cursor);
+        if (!what.isEmpty() && !hub_.heldActions(cursor).contains(what))
+            onReleased(cursor, what); // unless a button still holds it
+        return;
+    }
+    if (action == kGrasp && grasps_.contains(cursor))
+        applyGraspMoves(); // the last pose the hand reached
     if (action == kDraw && drawing_.remove(cursor)) {
         for (views::SceneView* view : layout_.views()) {
             view->setOverlayPolyline({});
@@ -117,6 +150,7 @@ void CursorToolDriver::onReleased(const QString& cursor, const QString& action) 
         for (views::SceneView* view : layout_.views())
             view->endInteraction();
     }
+    refreshOverlays();
 }
 
 void CursorToolDriver::onUpdated(const QString& cursor) {
@@ -126,14 +160,22 @@ void CursorToolDriver::onUpdated(const QString& cursor) {
     if (drawing_.contains(cursor) && state->valid)
         paint_.addStrokePoint(state->position);
     auto grasp = grasps_.find(cursor);
-    if (grasp != grasps_.end() && state->valid && document_.hoop(grasp->hoop)) {
+    if (grasp != grasps_.end() && state->valid)
+        grasp->pendingCursor = poseOf(*state); // moved once per frame (applyOverlays)
+    refreshOverlays();
+}
+
+void CursorToolDriver::applyGraspMoves() {
+    for (auto grasp = grasps_.begin(); grasp != grasps_.end(); ++grasp) {
+        if (!grasp->pendingCursor || !document_.hoop(grasp->hoop))
+            continue;
         // The hoop keeps its offset from the hand: new = hand_now * hand_start^-1 * hoop_start.
-        const Eigen::Isometry3d motion = poseOf(*state) * grasp->cursorStart.inverse();
+        const Eigen::Isometry3d motion = *grasp->pendingCursor * grasp->cursorStart.inverse();
+        grasp->pendingCursor.reset();
         const model::Pose pose = model::Pose::fromIsometry(motion * grasp->hoopStart.isometry());
         document_.undoStack().push(
             new model::MoveHoopCommand(document_, grasp->hoop, pose, grasp->dragId));
     }
-    refreshOverlays();
 }
 
 void CursorToolDriver::refreshOverlays() {
@@ -148,22 +190,43 @@ void CursorToolDriver::refreshOverlays() {
 }
 
 void CursorToolDriver::applyOverlays() {
+    // All views in one pass: each pass is one composed window frame, whatever changed in it.
     overlayPending_ = false;
+    ++overlayUpdates_;
+    applyGraspMoves();
     if (!drawing_.isEmpty())
         for (views::SceneView* view : layout_.views())
             view->setOverlayPolyline(paint_.stroke());
     showCursors();
+    // While a hand draws or grasps, every display frame; while cursors only move, every other.
+    overlayTimer_.setInterval(drawing_.isEmpty() && grasps_.isEmpty() ? kCursorIntervalMs
+                                                                      : kOverlayIntervalMs);
 }
 
 void CursorToolDriver::showCursors() {
-    std::vector<Eigen::Vector3d> points;
+    std::vector<views::SceneView::CursorMarker> markers;
     for (const QString& name : hub_.cursorNames()) {
         const auto state = hub_.state(name);
-        if (state && state->valid && name != QLatin1String("mouse"))
-            points.push_back(state->position);
+        if (!state || !state->valid || name == QLatin1String("mouse"))
+            continue;
+        QString label = name;
+        if (drawing_.contains(name))
+            label += tr(" · drawing");
+        else if (grasps_.contains(name))
+            label += tr(" · grasping");
+        markers.push_back({state->position, label, cursorColour(name)});
     }
+    // A resting hand (jitter under 0.5 mm) does not redraw the views.
+    bool same = markers.size() == shownMarkers_.size();
+    for (size_t i = 0; same && i < markers.size(); ++i)
+        same = markers[i].label == shownMarkers_[i].label &&
+               (markers[i].point - shownMarkers_[i].point).norm() < kMarkerStillMm;
+    if (same && layout_.views().size() == markersShownIn_)
+        return;
+    shownMarkers_ = markers;
+    markersShownIn_ = layout_.views().size();
     for (views::SceneView* view : layout_.views())
-        view->setCursorMarkers(points);
+        view->setCursorMarkers(markers);
 }
 
 } // namespace app

@@ -4,6 +4,7 @@
 
 #include <QJsonArray>
 
+#include <algorithm>
 #include <cmath>
 
 namespace input {
@@ -43,6 +44,47 @@ CursorCalibration CursorCalibration::optiTrackYUpMetres() {
 
 Eigen::Vector3d CursorCalibration::applyToPoint(const Eigen::Vector3d& trackingPoint) const {
     return scale * (axes * (trackingPoint - origin));
+}
+
+Eigen::Vector3d CursorCalibration::toTracking(const Eigen::Vector3d& sceneMm) const {
+    return axes.transpose() * (sceneMm / scale) + origin;
+}
+
+CursorCalibration CursorCalibration::withOrigin(const Eigen::Vector3d& trackingPoint) const {
+    CursorCalibration c = *this;
+    if (trackingPoint.allFinite())
+        c.origin = trackingPoint;
+    return c;
+}
+
+std::optional<CursorCalibration> CursorCalibration::fromThreePoints(const Eigen::Vector3d& origin,
+                                                                    const Eigen::Vector3d& onX,
+                                                                    const Eigen::Vector3d& onY,
+                                                                    const CursorCalibration& base,
+                                                                    QString* error) {
+    auto refuse = [&](const QString& why) -> std::optional<CursorCalibration> {
+        if (error)
+            *error = why;
+        return std::nullopt;
+    };
+    if (!origin.allFinite() || !onX.allFinite() || !onY.allFinite())
+        return refuse(QStringLiteral("a point is not finite"));
+    const Eigen::Vector3d ax = onX - origin, ay = onY - origin;
+    const double shorter = std::min(ax.norm(), ay.norm());
+    if (shorter <= 1e-9 * std::max(1.0, origin.norm()))
+        return refuse(QStringLiteral("two of the points coincide"));
+    const Eigen::Vector3d x = ax.normalized();
+    const Eigen::Vector3d zRaw = x.cross(ay);
+    if (zRaw.norm() < 0.01 * shorter)
+        return refuse(QStringLiteral("the three points lie on one line"));
+    const Eigen::Vector3d z = zRaw.normalized();
+    const Eigen::Vector3d y = z.cross(x);
+    CursorCalibration c = base;
+    c.origin = origin;
+    c.axes.row(0) = x.transpose();
+    c.axes.row(1) = y.transpose();
+    c.axes.row(2) = z.transpose();
+    return c;
 }
 
 void CursorCalibration::apply(CursorState& state) const {

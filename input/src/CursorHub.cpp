@@ -39,10 +39,14 @@ void CursorHub::addSource(CursorSource* source) {
         return;
     source->setParent(this);
     sources_.append(source);
-    connect(source, &CursorSource::cursorChanged, this,
-            [this, source](const CursorState& s) { submit(s, source->space()); });
+    connect(source, &CursorSource::cursorChanged, this, [this, source](const CursorState& s) {
+        if (!s.name.isEmpty())
+            fed_[source][s.name] |= s.fields;
+        submit(s, source->space());
+    });
     connect(source, &QObject::destroyed, this, [this, source] {
         sources_.removeAll(source);
+        forgetSource(source);
         emit sourcesChanged();
     });
     emit sourcesChanged();
@@ -53,7 +57,32 @@ void CursorHub::removeSource(CursorSource* source) {
         return;
     disconnect(source, nullptr, this, nullptr);
     source->deleteLater();
+    forgetSource(source);
     emit sourcesChanged();
+}
+
+void CursorHub::forgetSource(CursorSource* source) {
+    const QHash<QString, quint8> fed = fed_.take(source);
+    for (auto it = fed.begin(); it != fed.end(); ++it) {
+        // Only what no other source still feeds.
+        quint8 others = 0;
+        for (auto s = fed_.cbegin(); s != fed_.cend(); ++s)
+            others |= s->value(it.key(), 0);
+        CursorState gone;
+        gone.name = it.key();
+        gone.timestampUs = nowUs();
+        if ((it.value() & CursorState::Pose) && !(others & CursorState::Pose)) {
+            gone.fields = CursorState::Pose; // untracked, the last pose kept
+            gone.valid = false;
+            submit(gone, CursorSource::Space::Scene);
+        }
+        if ((it.value() & CursorState::Buttons) && !(others & CursorState::Buttons)) {
+            gone.fields = CursorState::Buttons; // released, not "disconnected"
+            gone.valid = true;
+            gone.buttons = 0;
+            submit(gone, CursorSource::Space::Scene);
+        }
+    }
 }
 
 void CursorHub::setCalibration(const QString& cursorName, const CursorCalibration& calibration) {
@@ -62,6 +91,70 @@ void CursorHub::setCalibration(const QString& cursorName, const CursorCalibratio
 
 CursorCalibration CursorHub::calibration(const QString& cursorName) const {
     return calibrations_.value(cursorName);
+}
+
+bool CursorHub::hasCalibration(const QString& cursorName) const {
+    return calibrations_.contains(cursorName);
+}
+
+void CursorHub::setActionHeld(const QString& cursorName, const QString& action,
+                              const QString& holder, bool held) {
+    if (cursorName.isEmpty() || action.isEmpty())
+        return;
+    auto it = entries_.find(cursorName);
+    if (it == entries_.end()) {
+        if (!held)
+            return;
+        it = entries_.insert(cursorName, Entry{});
+        it->state.name = cursorName;
+        it->state.valid = false; // nothing known yet: the hold waits for the cursor
+    }
+    const QString key = action + QLatin1Char('\n') + holder;
+    if (held && it->state.valid)
+        it->holds.insert(key);
+    else if (!held)
+        it->holds.remove(key);
+    else
+        return; // an untracked cursor cannot start a gesture
+    updateHeld(cursorName);
+}
+
+bool CursorHub::isActionHeldBy(const QString& cursorName, const QString& action,
+                               const QString& holder) const {
+    const auto it = entries_.constFind(cursorName);
+    return it != entries_.constEnd() && it->holds.contains(action + QLatin1Char('\n') + holder);
+}
+
+QStringList CursorHub::computeHeld(const QString& name, Entry& e) const {
+    if (!e.state.valid)
+        e.holds.clear(); // lost tracking ends every gesture; holders must press again
+    QStringList nowHeld = e.state.valid ? actionsFor(name, e.state.buttons) : QStringList{};
+    for (const QString& key : std::as_const(e.holds)) {
+        const QString action = key.section(QLatin1Char('\n'), 0, 0);
+        if (!nowHeld.contains(action))
+            nowHeld.append(action);
+    }
+    return nowHeld;
+}
+
+void CursorHub::emitEdges(const QString& name, const QStringList& before,
+                          const QStringList& nowHeld) {
+    for (const QString& a : before)
+        if (!nowHeld.contains(a))
+            emit actionReleased(name, a);
+    for (const QString& a : nowHeld)
+        if (!before.contains(a))
+            emit actionPressed(name, a);
+}
+
+void CursorHub::updateHeld(const QString& name) {
+    const auto it = entries_.find(name);
+    if (it == entries_.end())
+        return;
+    const QStringList nowHeld = computeHeld(name, *it);
+    const QStringList before = it->held;
+    it->held = nowHeld;
+    emitEdges(name, before, nowHeld);
 }
 
 void CursorHub::mapButton(const QString& cursorName, quint32 buttonMask, const QString& action) {
@@ -148,18 +241,12 @@ void CursorHub::submit(const CursorState& update, CursorSource::Space space) {
         e.recentUs.pop_front();
 
     // Button edges -> actions. An invalid cursor holds nothing, so a lost device ends gestures.
-    const QStringList nowHeld =
-        e.state.valid ? actionsFor(update.name, e.state.buttons) : QStringList{};
+    const QStringList nowHeld = computeHeld(update.name, e);
     const QStringList before = e.held;
     e.held = nowHeld;
     const QString name = update.name; // `e` may move if a slot adds cursors
     emit cursorUpdated(name);
-    for (const QString& a : before)
-        if (!nowHeld.contains(a))
-            emit actionReleased(name, a);
-    for (const QString& a : nowHeld)
-        if (!before.contains(a))
-            emit actionPressed(name, a);
+    emitEdges(name, before, nowHeld);
 }
 
 } // namespace input

@@ -146,17 +146,40 @@ void ReplayCursorSource::setUpdates(std::vector<RecordedUpdate> updates) {
 void ReplayCursorSource::start(double speed) {
     speed_ = speed;
     next_ = 0;
+    playedBeforeUs_ = 0;
+    paused_ = false;
     clock_.start();
     timer_.start(0);
 }
 
 void ReplayCursorSource::stop() {
     timer_.stop();
+    paused_ = false;
+}
+
+void ReplayCursorSource::pause() {
+    if (paused_ || !timer_.isActive())
+        return;
+    playedBeforeUs_ = qint64(playedUs());
+    paused_ = true;
+    timer_.stop();
+}
+
+void ReplayCursorSource::resume() {
+    if (!paused_)
+        return;
+    paused_ = false;
+    clock_.start();
+    timer_.start(0);
+}
+
+double ReplayCursorSource::playedUs() const {
+    return double(playedBeforeUs_) + (paused_ ? 0.0 : double(clock_.nsecsElapsed()) / 1000.0);
 }
 
 void ReplayCursorSource::emitDue() {
     const bool fast = !(speed_ > 0.0);
-    const double nowUs = double(clock_.nsecsElapsed()) / 1000.0 * (fast ? 0.0 : speed_);
+    const double nowUs = playedUs() * (fast ? 0.0 : speed_);
     const qint64 base = updates_.empty() ? 0 : updates_.front().offsetUs;
     for (int burst = 0; next_ < updates_.size() && burst < 1000; ++burst) {
         const RecordedUpdate& u = updates_[next_];
@@ -174,7 +197,7 @@ void ReplayCursorSource::emitDue() {
     int waitMs = 0;
     if (!fast) {
         const double dueUs = double(updates_[next_].offsetUs - base) / speed_;
-        const double elapsedUs = double(clock_.nsecsElapsed()) / 1000.0;
+        const double elapsedUs = playedUs();
         waitMs = int(std::clamp((dueUs - elapsedUs) / 1000.0, 0.0, 1000.0));
     }
     timer_.start(waitMs);

@@ -70,6 +70,7 @@ void Frame::clear() {
     rigidBodies.clear();
     skeletons.clear();
     labeledMarkers.clear();
+    devices.clear();
     latency = 0.0f;
     timecode = timecodeSub = 0;
     timestamp = 0.0;
@@ -213,6 +214,31 @@ DecodeError skipAnalogSection(ByteReader& r, Version v) {
     return DecodeError::None;
 }
 
+/// The devices section, with the first sample of each channel kept (see AnalogDevice).
+DecodeError deviceSection(ByteReader& r, Version v, std::vector<AnalogDevice>& out) {
+    qint32 n = 0;
+    NN_TRY(count(r, n, 8));
+    NN_TRY(byteCount(r, v));
+    out.resize(size_t(n));
+    for (AnalogDevice& d : out) {
+        qint32 channels = 0;
+        NN_TRY(get(r, d.id));
+        NN_TRY(count(r, channels, 4));
+        d.channels.assign(size_t(channels), 0.0f);
+        for (qint32 c = 0; c < channels; ++c) {
+            qint32 frames = 0;
+            NN_TRY(count(r, frames, 4));
+            for (qint32 k = 0; k < frames; ++k) {
+                float value = 0.0f;
+                NN_TRY(get(r, value));
+                if (k == 0 && std::isfinite(value))
+                    d.channels[size_t(c)] = value;
+            }
+        }
+    }
+    return DecodeError::None;
+}
+
 DecodeError frameBody(ByteReader& r, Version v, Frame& f) {
     if (!v.supported())
         return DecodeError::UnsupportedVersion;
@@ -287,7 +313,7 @@ DecodeError frameBody(ByteReader& r, Version v, Frame& f) {
     if (v.atLeast(2, 9))
         NN_TRY(skipAnalogSection(r, v)); // force plates
     if (v.atLeast(2, 11))
-        NN_TRY(skipAnalogSection(r, v)); // devices
+        NN_TRY(deviceSection(r, v, f.devices));
 
     if (!v.atLeast(3, 0))
         NN_TRY(get(r, f.latency));

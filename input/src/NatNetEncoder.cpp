@@ -132,7 +132,16 @@ QByteArray encodeFrame(const Frame& f, Version v) {
     if (v.atLeast(2, 9))
         section(w, v, 0, [] {}); // force plates
     if (v.atLeast(2, 11))
-        section(w, v, 0, [] {}); // devices
+        section(w, v, qint32(f.devices.size()), [&] {
+            for (const AnalogDevice& d : f.devices) {
+                w.write<qint32>(d.id);
+                w.write<qint32>(qint32(d.channels.size()));
+                for (float value : d.channels) {
+                    w.write<qint32>(1); // one sample per channel
+                    w.write(value);
+                }
+            }
+        });
     if (!v.atLeast(3, 0))
         w.write(f.latency);
     w.write(f.timecode);

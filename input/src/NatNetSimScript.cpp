@@ -1,6 +1,8 @@
 // NatNetSimScript: scripted rigid-body motion for the NatNet simulator, and its JSON form.
 #include "input/NatNetSimScript.h"
 
+#include "input/WiiMoteProtocol.h"
+
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -155,7 +157,77 @@ std::optional<NatNetSimScript> NatNetSimScript::fromJson(const QByteArray& json,
         }
         script.rigidBodies.push_back(b);
     }
+    const QJsonValue eventsValue = doc.object().value(QStringLiteral("events"));
+    if (!eventsValue.isUndefined() && !eventsValue.isArray())
+        return fail<NatNetSimScript>(error, QStringLiteral("\"events\" must be an array"));
+    const QJsonArray events = eventsValue.toArray();
+    if (events.size() > 100000)
+        return fail<NatNetSimScript>(error, QStringLiteral("at most 100000 events"));
+    for (const QJsonValue& value : events) {
+        const QJsonObject o = value.toObject();
+        SimButtonEvent e;
+        const QJsonValue t = o.value(QStringLiteral("t"));
+        if (!t.isDouble() || !std::isfinite(t.toDouble()) || t.toDouble() < 0.0)
+            return fail<NatNetSimScript>(error,
+                                         QStringLiteral("event needs a time \"t\" >= 0 (s)"));
+        e.t = t.toDouble();
+        const QJsonValue body = o.value(QStringLiteral("body"));
+        const SimRigidBody* found = nullptr;
+        for (const SimRigidBody& b : script.rigidBodies)
+            if ((body.isDouble() && b.id == body.toInt()) ||
+                (body.isString() && b.name == body.toString()))
+                found = &b;
+        if (!found)
+            return fail<NatNetSimScript>(
+                error,
+                QStringLiteral("event at %1 s: \"body\" is not a body of the script").arg(e.t));
+        e.bodyId = found->id;
+        const QString button = o.value(QStringLiteral("button")).toString();
+        e.mask = buttonBit(button);
+        if (!e.mask)
+            return fail<NatNetSimScript>(
+                error, QStringLiteral("event at %1 s: unknown button '%2' (A, B, trigger, One, "
+                                      "Two, Plus, Minus, Home, Up, Down, Left, Right or 0..15)")
+                           .arg(e.t)
+                           .arg(button));
+        const QString state = o.value(QStringLiteral("state")).toString();
+        if (state != QLatin1String("down") && state != QLatin1String("up"))
+            return fail<NatNetSimScript>(
+                error,
+                QStringLiteral("event at %1 s: \"state\" must be \"down\" or \"up\"").arg(e.t));
+        e.down = state == QLatin1String("down");
+        script.events.push_back(e);
+    }
+    std::stable_sort(script.events.begin(), script.events.end(),
+                     [](const SimButtonEvent& a, const SimButtonEvent& b) { return a.t < b.t; });
     return script;
+}
+
+quint32 NatNetSimScript::buttonBit(const QString& name) {
+    static const std::pair<const char*, quint32> names[] = {
+        {"a", wiimote::A},       {"b", wiimote::B},        {"trigger", wiimote::B},
+        {"one", wiimote::One},   {"1", wiimote::One},      {"two", wiimote::Two},
+        {"2", wiimote::Two},     {"plus", wiimote::Plus},  {"minus", wiimote::Minus},
+        {"home", wiimote::Home}, {"up", wiimote::Up},      {"down", wiimote::Down},
+        {"left", wiimote::Left}, {"right", wiimote::Right}};
+    const QString key = name.trimmed().toLower();
+    for (const auto& [text, bit] : names)
+        if (key == QLatin1String(text))
+            return bit;
+    bool ok = false;
+    const int bit = key.toInt(&ok);
+    return ok && bit >= 0 && bit < 16 ? (1u << bit) : 0u;
+}
+
+quint32 NatNetSimScript::buttonsAt(qint32 bodyId, double t) const {
+    quint32 held = 0;
+    for (const SimButtonEvent& e : events) {
+        if (e.t > t)
+            break;
+        if (e.bodyId == bodyId)
+            held = e.down ? (held | e.mask) : (held & ~e.mask);
+    }
+    return held;
 }
 
 std::optional<NatNetSimScript> NatNetSimScript::load(const QString& path, QString* error) {
@@ -173,6 +245,20 @@ natnet::Frame NatNetSimScript::frameAt(double t, qint32 frameNumber) const {
     f.rigidBodies.reserve(rigidBodies.size());
     for (const SimRigidBody& b : rigidBodies)
         f.rigidBodies.push_back(b.poseAt(t));
+    if (!events.empty()) {
+        for (const SimRigidBody& b : rigidBodies) {
+            if (std::none_of(events.begin(), events.end(),
+                             [&](const SimButtonEvent& e) { return e.bodyId == b.id; }))
+                continue;
+            natnet::AnalogDevice d;
+            d.id = b.id;
+            const quint32 held = buttonsAt(b.id, t);
+            d.channels.resize(16);
+            for (int bit = 0; bit < 16; ++bit)
+                d.channels[size_t(bit)] = (held >> bit) & 1u ? 1.0f : 0.0f;
+            f.devices.push_back(std::move(d));
+        }
+    }
     return f;
 }
 

@@ -128,7 +128,7 @@ void NatNetSimulator::readCommands() {
             }
             streamVersion_ = version; // the multicast stream follows the latest request
             ServerDescription info;
-            info.appName = QStringLiteral("StringSculpt natnet-sim");
+            info.appName = options_.appName;
             info.appVersion[0] = 3;
             info.natnetVersion = version;
             info.highResClockFrequency = 1'000'000'000ull;

@@ -41,3 +41,24 @@ stringsculpt_add_test(tst_app_editor_ux "app;gui" SOURCES tst_editor_ux.cpp LIBS
 target_include_directories(tst_app_editor_ux PRIVATE ${PROJECT_SOURCE_DIR}/app)
 stringsculpt_add_test(tst_app_head_tracking "app;gui" SOURCES tst_head_tracking.cpp LIBS stringsculpt_app)
 target_include_directories(tst_app_head_tracking PRIVATE ${PROJECT_SOURCE_DIR}/app)
+# Patterns an artist makes (#21): drawing, formulas and the library in the Pattern panel.
+stringsculpt_add_test(tst_app_pattern_panel "app;gui" SOURCES tst_pattern_panel.cpp LIBS stringsculpt_app)
+target_include_directories(tst_app_pattern_panel PRIVATE ${PROJECT_SOURCE_DIR}/app)
+# H4 (#23, the teacher's part): the verdict of the open document, classroom mode, recording and
+# replay; and the window on a 1024×768 screen (the test starts itself again under its own
+# xvfb-run of that size, also when ctest runs under another xvfb-run).
+stringsculpt_add_test(tst_app_classroom "app;gui" SOURCES tst_classroom.cpp LIBS stringsculpt_app)
+target_include_directories(tst_app_classroom PRIVATE ${PROJECT_SOURCE_DIR}/app)
+stringsculpt_add_test(tst_app_small_screen "app;gui" SOURCES tst_small_screen.cpp LIBS stringsculpt_app)
+target_include_directories(tst_app_small_screen PRIVATE ${PROJECT_SOURCE_DIR}/app)
+# DXF drilling templates (issue #18, H3): buildsheet --dxf and the dialog's checkbox, each DXF read
+# back with dxflib's reader.
+target_link_libraries(tst_app_buildsheet_cli PRIVATE stringsculpt_dxflib)
+target_link_libraries(tst_app_buildsheet_dialog PRIVATE stringsculpt_dxflib)
+# Issue 23, the tracked hand (H5): strokes from a key, the toggle, a dwell, a pinch and a
+# scripted NatNet button; bodies assigned by Motive name; calibration for Motive; markers.
+stringsculpt_add_test(tst_app_tracked_hand "app;gui" TIMEOUT 120 SOURCES tst_tracked_hand.cpp LIBS stringsculpt_app)
+target_include_directories(tst_app_tracked_hand PRIVATE ${PROJECT_SOURCE_DIR}/app)
+# Issue #21: stringsculpt-cli pattern (formula, pairs, built-in, library; --list; errors).
+stringsculpt_add_test(tst_app_pattern_cli app SOURCES tst_pattern_cli.cpp LIBS model)
+add_dependencies(tst_app_pattern_cli stringsculpt-cli)

@@ -13,15 +13,34 @@
 //     on the group it joined from SERVERINFO (auto mode), with p99;
 //   head_to_frustum_us: one tracked head pose -> both eyes' off-axis projection and view matrices
 //     (HeadTracking.h, Kooima), CPU time per call.
+//   streaming_cpu_share (headline, last): a hand streamed at 240 Hz over loopback NatNet into a
+//     real editor window (four views, the hand's labelled marker) for a few seconds: the process's
+//     CPU time (all threads, getrusage) over the wall time (target < 0.25), with renders_per_s
+//     (frames the views drew per second, all views) and idle_window_cpu_share, the same window
+//     for the same time with nothing streaming (the anchor); single_view_streaming_cpu_share: the
+//     active view alone; diagnostic_hidden_window_*: the stream with the window hidden (nothing
+//     drawn: the cost of decoding and the cursor pipeline). Needs X (xvfb-run).
 // --smoke: a short run with the same keys.
 #include <input/CursorHub.h>
 #include <input/HeadTracking.h>
 #include <input/NatNetCursorSource.h>
 #include <input/NatNetSimulator.h>
 
-#include <QCoreApplication>
+#include "app/EditorSession.h"
+#include "app/MainWindow.h"
+#include "src/DeviceServices.h"
+#include "tools/CursorToolDriver.h"
+#include "views/SceneView.h"
+#include "views/SurfaceFormat.h"
+#include "views/ViewLayout.h"
+
+#include <QApplication>
+#include <QElapsedTimer>
 #include <QEventLoop>
+#include <QThread>
 #include <QTimer>
+
+#include <sys/resource.h>
 
 #include <arpa/inet.h>
 #include <netinet/in.h>
@@ -34,6 +53,7 @@
 #include <cstdio>
 #include <cstring>
 #include <ctime>
+#include <future>
 #include <thread>
 #include <vector>
 
@@ -57,6 +77,45 @@ natnet::Frame tenBodies() {
 
 double cpuSeconds() {
     return double(std::clock()) / CLOCKS_PER_SEC;
+}
+
+/// CPU seconds of the whole process (every thread: Mesa's render threads too).
+double processCpuSeconds() {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+           1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+quint64 framesDrawn(app::MainWindow& window) {
+    quint64 n = 0;
+    for (views::SceneView* view : window.viewLayout().views())
+        n += view->frameCount();
+    return n;
+}
+
+struct Share {
+    double cpuShare = 0.0, rendersPerS = 0.0, updatesPerS = 0.0, overlaysPerS = 0.0;
+};
+
+/// Runs the event loop for `seconds` and measures the process's CPU share and the renders.
+Share measure(app::MainWindow& window, input::CursorHub& hub, double seconds) {
+    const quint64 frames0 = framesDrawn(window);
+    const quint64 overlays0 = window.cursorTools().overlayUpdates();
+    const quint64 updates0 = hub.updateCount(QStringLiteral("right hand"));
+    const double cpu0 = processCpuSeconds();
+    QElapsedTimer wall;
+    wall.start();
+    QEventLoop loop;
+    QTimer::singleShot(int(seconds * 1000), &loop, &QEventLoop::quit);
+    loop.exec();
+    const double elapsed = double(wall.nsecsElapsed()) * 1e-9;
+    Share s;
+    s.cpuShare = (processCpuSeconds() - cpu0) / elapsed;
+    s.rendersPerS = double(framesDrawn(window) - frames0) / elapsed;
+    s.updatesPerS = double(hub.updateCount(QStringLiteral("right hand")) - updates0) / elapsed;
+    s.overlaysPerS = double(window.cursorTools().overlayUpdates() - overlays0) / elapsed;
+    return s;
 }
 
 void clobber(void* p) {
@@ -145,7 +204,9 @@ double decodeRate(const QByteArray& packet, natnet::Version v, long iterations, 
 
 int main(int argc, char** argv) {
     const bool smoke = argc > 1 && std::strcmp(argv[1], "--smoke") == 0;
-    QCoreApplication app(argc, argv);
+    views::installDefaultSurfaceFormat();
+    QApplication app(argc, argv);
+    QCoreApplication::setOrganizationName(QStringLiteral("StringSculptBench"));
     const long iterations = smoke ? 20'000 : 1'000'000;
     const int latencySamples = smoke ? 50 : 2000;
 
@@ -294,6 +355,82 @@ int main(int argc, char** argv) {
     std::printf("head_to_frustum_checksum=%.3f\nhead_to_frustum_us=%.3f\n", headSum, headUs);
     std::printf("natnet_decode_frames_per_s=%.0f\n", rate41);
     std::printf("cursor_latency_us=%.1f\n", pct(0.5));
+
+    // Streaming into a real window: a hand at 240 Hz over loopback NatNet, the views drawing its
+    // marker. The views must render once per display frame, not once per datagram.
+    Share idle, streaming, single, hidden;
+    double streamedHz = 0.0;
+    {
+        app::MainWindow window;
+        window.resize(1280, 800);
+        window.show();
+        QEventLoop settle;
+        QTimer::singleShot(500, &settle, &QEventLoop::quit);
+        settle.exec();
+        input::CursorHub& windowHub = window.session().devices().cursors();
+        const double seconds = smoke ? 1.0 : 5.0;
+        idle = measure(window, windowHub, seconds);
+        // The server runs on a thread of its own (Motive is another machine): the GUI thread's
+        // renders must not slow the stream down.
+        std::promise<quint16> portPromise;
+        std::future<quint16> portFuture = portPromise.get_future();
+        std::atomic<quint64> simFrames{0};
+        std::atomic<double> simSeconds{0.0};
+        QThread* simThread = QThread::create([&] {
+            NatNetSimulator handSim;
+            NatNetSimulator::Options handOptions;
+            handOptions.commandPort = 0;
+            handOptions.rateHz = 240;
+            portPromise.set_value(handSim.start(handOptions) ? handSim.commandPort() : 0);
+            QEventLoop loop;
+            loop.exec(); // until QThread::quit
+            simFrames = handSim.framesSent();
+            simSeconds = handSim.elapsedSeconds();
+        });
+        simThread->start();
+        const quint16 simPort = portFuture.get();
+        QString error = QStringLiteral("cannot start the simulator");
+        if (simPort == 0 || !window.session().devices().connectNatNet(QStringLiteral("127.0.0.1"),
+                                                                      simPort, &error)) {
+            std::fprintf(stderr, "bench_input: streaming: %s\n", qPrintable(error));
+            return 1;
+        }
+        windowHub.setCalibration(QStringLiteral("right hand"),
+                                 CursorCalibration::optiTrackYUpMetres());
+        QEventLoop connecting;
+        QTimer::singleShot(500, &connecting, &QEventLoop::quit);
+        connecting.exec();
+        streaming = measure(window, windowHub, seconds);
+        window.viewLayout().setSingleView(true); // the active view alone (Ctrl+Space)
+        single = measure(window, windowHub, seconds);
+        window.viewLayout().setSingleView(false);
+        window.hide(); // diagnostic: the same stream with nothing to draw
+        hidden = measure(window, windowHub, seconds);
+        window.session().devices().disconnectNatNet();
+        simThread->quit();
+        simThread->wait();
+        delete simThread;
+        streamedHz = double(simFrames) / std::max(1e-9, double(simSeconds));
+    }
+    std::printf("idle_window_cpu_share=%.3f\nidle_window_renders_per_s=%.1f\n", idle.cpuShare,
+                idle.rendersPerS);
+    std::printf("streamed_frames_per_s=%.1f\nstreaming_cursor_updates_per_s=%.1f\n", streamedHz,
+                streaming.updatesPerS);
+    std::printf("single_view_streaming_cpu_share=%.3f\nsingle_view_renders_per_s=%.1f\n",
+                single.cpuShare, single.rendersPerS);
+    std::printf("diagnostic_hidden_window_streaming_cpu_share=%.3f\n", hidden.cpuShare);
+    std::printf("diagnostic_hidden_window_renders_per_s=%.1f\n", hidden.rendersPerS);
+    std::printf("overlay_updates_per_s=%.1f\n", streaming.overlaysPerS);
+    std::printf("cpu_ms_per_render=%.2f\n",
+                streaming.rendersPerS > 0 ? 1000.0 * streaming.cpuShare / streaming.rendersPerS
+                                          : 0.0);
+    std::printf("renders_per_s=%.1f\n", streaming.rendersPerS);
+    std::printf("streaming_cpu_share=%.3f\n", streaming.cpuShare);
+    if (streaming.updatesPerS < 20) { // a starved machine still streams; none is a failure
+        std::fprintf(stderr, "bench_input: the hand did not stream (%.0f updates/s)\n",
+                     streaming.updatesPerS);
+        return 1;
+    }
     return lost > latencySamples / 10 || int(latencies.size()) < latencySamples / 2 ||
                    int(multicast.size()) < latencySamples / 2
                ? 1

@@ -27,3 +27,6 @@ else()
   add_test(NAME tst_input_python_interop COMMAND ${CMAKE_COMMAND} -E false)
 endif()
 set_tests_properties(tst_input_python_interop PROPERTIES LABELS input TIMEOUT 180)
+# Issue 23 (tracked hand, H5): dwell and pinch gestures, held actions, three-point calibration,
+# scripted buttons as NatNet devices, bodies assigned by Motive name over loopback.
+stringsculpt_add_test(tst_input_gestures input TIMEOUT 60 SOURCES tst_gestures.cpp LIBS input)

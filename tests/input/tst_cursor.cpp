@@ -147,6 +147,32 @@ private slots:
         QCOMPARE(hub.sources().size(), 1);
     }
 
+    void removedSourceLeavesItsCursorsUntracked() {
+        CursorHub hub;
+        auto* tracker = new TrackingSource;
+        auto* buttonsSource = new TrackingSource;
+        hub.addSource(tracker);
+        hub.addSource(buttonsSource);
+        hub.mapButton("right hand", 0x0800, "draw");
+        QSignalSpy released(&hub, &CursorHub::actionReleased);
+        tracker->send(pose("right hand", Eigen::Vector3d(0.0, 1.0, 0.0)));
+        tracker->send(pose("left hand", Eigen::Vector3d(0.5, 1.0, 0.0)));
+        buttonsSource->send(buttonsOf("right hand", 0x0800));
+        QCOMPARE(hub.heldActions("right hand"), QStringList{"draw"});
+        // The button device goes: the right hand lets go but stays tracked by the other.
+        hub.removeSource(buttonsSource);
+        QCOMPARE(released.count(), 1);
+        QVERIFY(hub.state("right hand")->valid);
+        QCOMPARE(hub.state("right hand")->buttons, 0u);
+        // The tracker goes: both hands untracked, their last poses kept.
+        const Eigen::Vector3d last = hub.state("left hand")->position;
+        hub.removeSource(tracker);
+        QVERIFY(!hub.state("right hand")->valid);
+        QVERIFY(!hub.state("left hand")->valid);
+        QCOMPARE(hub.state("left hand")->position, last);
+        QVERIFY(hub.sources().isEmpty());
+    }
+
     void nonFinitePoseIsNotAWildCursor() {
         CursorHub hub;
         auto* tracker = new TrackingSource;

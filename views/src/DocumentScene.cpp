@@ -208,6 +208,16 @@ void DocumentScene::setStringTubes(bool tubes) {
     emit changed();
 }
 
+void DocumentScene::setStringLineWidth(float pixels) {
+    d_->context.stringLineWidth = std::max(1.0f, pixels);
+    d_->stringings.selectionChanged(); // every stringing's appearance again
+    emit changed();
+}
+
+float DocumentScene::stringLineWidth() const {
+    return d_->context.stringLineWidth;
+}
+
 bool DocumentScene::stringTubes() const {
     return d_->stringings.tubes();
 }

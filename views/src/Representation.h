@@ -69,7 +69,8 @@ struct SceneContext {
     // Simulated motion shown without touching the document: design -> current, world mm.
     std::unordered_map<model::HoopId, Eigen::Isometry3d> deltas;
     bool shadows = true;
-    bool interactive = false; // coarse meshes and plain lines while the user drags or orbits
+    bool interactive = false;     // coarse meshes and plain lines while the user drags or orbits
+    float stringLineWidth = 1.0f; // px, the least width a string is drawn with (classroom: wider)
 
     Eigen::Isometry3d delta(model::HoopId id) const;
     /// The hoop's local -> world matrix as shown (pose override included).

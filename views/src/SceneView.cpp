@@ -7,22 +7,27 @@
 #include "views/Selection.h"
 
 #include <vtkActor.h>
+#include <vtkBillboardTextActor3D.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkNew.h>
+#include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
+#include <vtkSmartPointer.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
+#include <vtkUnsignedCharArray.h>
 
 #include <QMouseEvent>
 #include <QTimer>
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace views {
 
@@ -31,6 +36,11 @@ struct SceneView::Overlay {
     vtkNew<vtkActor> actor;
     vtkNew<vtkPolyData> cursors;
     vtkNew<vtkActor> cursorActor;
+    vtkNew<vtkPolyData> dropLines; ///< cursor -> ground
+    vtkNew<vtkActor> dropActor;
+    vtkNew<vtkPolyData> shadows; ///< a disc on the ground under each cursor
+    vtkNew<vtkActor> shadowActor;
+    std::vector<vtkSmartPointer<vtkBillboardTextActor3D>> labels;
     vtkNew<vtkPolyData> plane;
     vtkNew<vtkActor> planeActor;
 };
@@ -79,11 +89,26 @@ SceneView::SceneView(const model::Document& document, SelectionModel* selection,
     cursorMapper->SetInputData(overlay_->cursors);
     overlay_->cursorActor->SetMapper(cursorMapper);
     overlay_->cursorActor->GetProperty()->SetColor(0.1, 0.75, 0.9);
-    overlay_->cursorActor->GetProperty()->SetPointSize(12.0f);
+    overlay_->cursorActor->GetProperty()->SetPointSize(14.0f);
     overlay_->cursorActor->GetProperty()->SetRenderPointsAsSpheres(true);
     overlay_->cursorActor->GetProperty()->LightingOff();
     overlay_->cursorActor->PickableOff();
     renderer()->AddActor(overlay_->cursorActor);
+    vtkNew<vtkPolyDataMapper> dropMapper;
+    dropMapper->SetInputData(overlay_->dropLines);
+    overlay_->dropActor->SetMapper(dropMapper);
+    overlay_->dropActor->GetProperty()->SetLineWidth(1.5f);
+    overlay_->dropActor->GetProperty()->LightingOff();
+    overlay_->dropActor->PickableOff();
+    renderer()->AddActor(overlay_->dropActor);
+    vtkNew<vtkPolyDataMapper> shadowMapper;
+    shadowMapper->SetInputData(overlay_->shadows);
+    shadowMapper->ScalarVisibilityOff();
+    overlay_->shadowActor->SetMapper(shadowMapper);
+    overlay_->shadowActor->GetProperty()->SetColor(0.18, 0.19, 0.22);
+    overlay_->shadowActor->GetProperty()->LightingOff();
+    overlay_->shadowActor->PickableOff();
+    renderer()->AddActor(overlay_->shadowActor);
     vtkNew<vtkPolyDataMapper> planeMapper;
     planeMapper->SetInputData(overlay_->plane);
     overlay_->planeActor->SetMapper(planeMapper);
@@ -269,16 +294,88 @@ QPointF SceneView::project(const Eigen::Vector3d& world) const {
 }
 
 void SceneView::setCursorMarkers(const std::vector<Eigen::Vector3d>& points) {
+    std::vector<CursorMarker> markers;
+    markers.reserve(points.size());
+    for (const Eigen::Vector3d& p : points)
+        markers.push_back({p, QString(), QColor(25, 190, 230)});
+    setCursorMarkers(markers);
+}
+
+void SceneView::setCursorMarkers(const std::vector<CursorMarker>& markers) {
+    constexpr int kShadowSides = 20;
+    constexpr double kShadowRadiusMm = 12.0;
+    const double ground = document_.scene().groundHeightMm;
+    const double shadowZ = ground + 0.5; // just above the ground grid
     vtkNew<vtkPoints> pts;
     vtkNew<vtkCellArray> verts;
-    for (const Eigen::Vector3d& p : points) {
+    vtkNew<vtkUnsignedCharArray> colours;
+    colours->SetNumberOfComponents(3);
+    vtkNew<vtkPoints> dropPts;
+    vtkNew<vtkCellArray> dropCells;
+    vtkNew<vtkUnsignedCharArray> dropColours;
+    dropColours->SetNumberOfComponents(3);
+    vtkNew<vtkPoints> shadowPts;
+    vtkNew<vtkCellArray> shadowCells;
+    QStringList labels;
+    size_t shown = 0;
+    for (const CursorMarker& m : markers) {
+        if (!m.point.allFinite())
+            continue;
+        const Eigen::Vector3d& p = m.point;
+        const unsigned char rgb[3] = {static_cast<unsigned char>(m.colour.red()),
+                                      static_cast<unsigned char>(m.colour.green()),
+                                      static_cast<unsigned char>(m.colour.blue())};
         const vtkIdType id = pts->InsertNextPoint(p.x(), p.y(), p.z());
         verts->InsertNextCell(1, &id);
+        colours->InsertNextTypedTuple(rgb);
+        const vtkIdType top = dropPts->InsertNextPoint(p.x(), p.y(), p.z());
+        const vtkIdType bottom = dropPts->InsertNextPoint(p.x(), p.y(), shadowZ);
+        const vtkIdType line[2] = {top, bottom};
+        dropCells->InsertNextCell(2, line);
+        dropColours->InsertNextTypedTuple(rgb);
+        dropColours->InsertNextTypedTuple(rgb);
+        vtkIdType disc[kShadowSides];
+        for (int k = 0; k < kShadowSides; ++k) {
+            const double a = 2.0 * std::numbers::pi * k / kShadowSides;
+            disc[k] = shadowPts->InsertNextPoint(p.x() + kShadowRadiusMm * std::cos(a),
+                                                 p.y() + kShadowRadiusMm * std::sin(a), shadowZ);
+        }
+        shadowCells->InsertNextCell(kShadowSides, disc);
+        if (overlay_->labels.size() <= shown) {
+            vtkNew<vtkBillboardTextActor3D> text;
+            text->GetTextProperty()->SetFontSize(14);
+            text->GetTextProperty()->BoldOn();
+            text->GetTextProperty()->SetJustificationToLeft();
+            text->SetDisplayOffset(10, 8);
+            text->PickableOff();
+            renderer()->AddActor(text);
+            overlay_->labels.emplace_back(text);
+        }
+        vtkBillboardTextActor3D* text = overlay_->labels[shown];
+        text->SetInput(m.label.toUtf8().constData());
+        text->SetPosition(p.x(), p.y(), p.z());
+        text->GetTextProperty()->SetColor(m.colour.redF() * 0.6, m.colour.greenF() * 0.6,
+                                          m.colour.blueF() * 0.6);
+        text->SetVisibility(!m.label.isEmpty());
+        labels << m.label;
+        ++shown;
     }
+    for (size_t k = shown; k < overlay_->labels.size(); ++k)
+        overlay_->labels[k]->SetVisibility(false);
     overlay_->cursors->SetPoints(pts);
     overlay_->cursors->SetVerts(verts);
+    overlay_->cursors->GetPointData()->SetScalars(colours);
     overlay_->cursors->Modified();
-    cursorMarkers_ = int(points.size());
+    overlay_->dropLines->SetPoints(dropPts);
+    overlay_->dropLines->SetLines(dropCells);
+    overlay_->dropLines->GetPointData()->SetScalars(dropColours);
+    overlay_->dropLines->Modified();
+    overlay_->shadows->SetPoints(shadowPts);
+    overlay_->shadows->SetPolys(shadowCells);
+    overlay_->shadows->Modified();
+    cursorMarkers_ = int(shown);
+    cursorLabels_ = labels;
+    cursorGroundZ_ = ground;
     update();
 }
 

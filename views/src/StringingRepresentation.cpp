@@ -138,7 +138,8 @@ void StringingRepresentation::updateAppearance(model::StringingId id, Actors& ac
     const bool isSelected = ctx_.selected(SelectionItem::stringing(id));
     const QColor colour = isSelected ? kHighlight : stringing->colour;
     setColour(actors.actor->GetProperty(), colour);
-    actors.actor->GetProperty()->SetLineWidth(isSelected ? 3.0f : 1.0f);
+    actors.actor->GetProperty()->SetLineWidth(
+        std::max(ctx_.stringLineWidth, isSelected ? 3.0f : 1.0f));
     if (actors.tubes)
         setColour(actors.tubes->GetProperty(), colour);
 }

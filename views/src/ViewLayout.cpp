@@ -129,6 +129,11 @@ void ViewLayout::setLargeLabels(bool large) {
         view->setLabelSize(large ? 40 : 15);
 }
 
+void ViewLayout::setThickStrings(bool thick) {
+    for (SceneView* view : views_)
+        view->scene().setStringLineWidth(thick ? kThickStringPixels : 1.0f);
+}
+
 void ViewLayout::setHoopVisible(model::HoopId hoop, bool visible) {
     if (visible)
         hidden_.remove(hoop.value);

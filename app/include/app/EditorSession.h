@@ -68,15 +68,26 @@ public:
     bool verdictSimulated() const { return verdict_.simulated; }
     /// The verdict describes the document as it is now (no edit since its request).
     bool verdictCurrent() const { return hasVerdict_ && verdictRevision_ == revision_; }
+    /// The document's revision: counts its edits, and every open, revert or new file. A result
+    /// is shown only for the document it was computed for: one requested before the document was
+    /// replaced (open, revert, new) is dropped, and the verdict is cleared at the replacement.
+    quint64 revision() const { return revision_; }
+    /// The revision the verdict was computed for (0 before the first).
+    quint64 verdictRevision() const { return verdictRevision_; }
+    /// Whether a simulation runs (or is paused, or finished and still shown) for this document.
+    bool simulationActive() const;
 
 signals:
     /// A new verdict (after an edit, a check, or a simulation) with its diagnosis.
     void verdictChanged();
     /// The simulation started (the views animate its frames; the verdict comes at the end).
     void simulationStarted();
+    /// The document was replaced (open, revert, new): the verdict is gone until the new check.
+    void verdictCleared();
 
 private:
     void documentEdited();
+    void documentReplaced();
     void deliver(const physics::DocumentVerdict& verdict,
                  const std::shared_ptr<const physics::AdapterMap>& map, quint64 revision);
 
@@ -89,7 +100,8 @@ private:
     physics::PhysicsRunner runner_;
     QTimer* debounce_;
     bool live_ = true;
-    quint64 revision_ = 0;          ///< counts edits of the document
+    quint64 revision_ = 0;          ///< counts edits of the document (and replacements)
+    quint64 replacedAt_ = 0;        ///< the revision the current document was loaded at
     quint64 requestedRevision_ = 0; ///< the revision the latest static request describes
     quint64 simulatedRevision_ = 0;
     quint64 verdictRevision_ = 0;

@@ -27,6 +27,7 @@ class ViewLayout;
 
 namespace app {
 
+class ClassroomMode;
 class CursorToolDriver;
 class DocumentFiles;
 class EditActions;
@@ -70,13 +71,18 @@ public:
     TemplateActions& templateActions() const { return *templateActions_; }
     Docks& docks() const { return *docks_; }
     StartPanel& startPanel() const { return *startPanel_; }
+    ClassroomMode& classroom() const { return *classroom_; }
     QAction* preferencesAction() const;
 
     /// Restores window geometry and dock layout saved by a previous session.
     void restoreWindowState();
     /// Deletes what is selected, in one undo step.
     void deleteSelection();
+    /// Classroom mode (F11): see app/src/ClassroomMode.h.
     void setPresentationMode(bool on);
+    /// The size the window opens at: 1280×800, or the screen's available area (maximised) when
+    /// the screen is smaller.
+    void fitToScreen();
 
 public slots:
     void showStatusMessage(const QString& message);
@@ -105,6 +111,7 @@ private:
     TemplateActions* templateActions_ = nullptr;
     Docks* docks_ = nullptr;
     StartPanel* startPanel_ = nullptr;
+    ClassroomMode* classroom_ = nullptr;
     QLabel* statusView_ = nullptr;
     QLabel* statusCounts_ = nullptr;
     QMenu* viewMenu_ = nullptr;

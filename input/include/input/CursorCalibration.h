@@ -12,6 +12,8 @@
 #include <QJsonObject>
 #include <QString>
 
+#include <optional>
+
 namespace input {
 
 struct CursorCalibration {
@@ -26,6 +28,23 @@ struct CursorCalibration {
 
     void apply(CursorState& state) const; ///< in place; only the pose fields
     Eigen::Vector3d applyToPoint(const Eigen::Vector3d& trackingPoint) const;
+    /// The inverse of applyToPoint: the tracking-space point that lands on `sceneMm`.
+    Eigen::Vector3d toTracking(const Eigen::Vector3d& sceneMm) const;
+
+    /// "Set origin here": the same scale, axes and tip, with the scene origin moved to the
+    /// tracking point `trackingPoint` (a tip position, e.g. toTracking of the cursor's position).
+    CursorCalibration withOrigin(const Eigen::Vector3d& trackingPoint) const;
+    /// Three-point alignment: tip positions in tracking space at the scene origin, somewhere on
+    /// the scene's +x axis and somewhere on the +y side of the x axis in the z = 0 plane. Axes:
+    /// x along origin→onX, z = x × (origin→onY) normalised, y = z × x; the origin is `origin`;
+    /// the scale and the tip offset are kept from `base` (Motive: 1000 mm per metre). Nothing
+    /// when points coincide, are collinear (less than 1 % of the shorter arm off the line) or
+    /// not finite; `error` says why.
+    static std::optional<CursorCalibration> fromThreePoints(const Eigen::Vector3d& origin,
+                                                            const Eigen::Vector3d& onX,
+                                                            const Eigen::Vector3d& onY,
+                                                            const CursorCalibration& base,
+                                                            QString* error = nullptr);
 
     QJsonObject toJson() const;
     /// Returns false (and leaves *this unchanged) when fields are missing, not finite, the scale is

@@ -64,6 +64,10 @@ public:
     /// speed 1 = recorded pace, 2 = twice as fast; <= 0 = as fast as the event loop allows.
     void start(double speed = 1.0);
     void stop();
+    /// Holds the replay where it is; resume() goes on at the recorded pace from there.
+    void pause();
+    void resume();
+    bool isPaused() const { return paused_; }
     bool isPlaying() const { return timer_.isActive(); }
     size_t position() const { return next_; }
 
@@ -79,6 +83,9 @@ private:
     double speed_ = 1.0;
     QTimer timer_;
     QElapsedTimer clock_;
+    qint64 playedBeforeUs_ = 0; ///< wall µs played before the last pause
+    bool paused_ = false;
+    double playedUs() const;
 };
 
 } // namespace input

@@ -6,13 +6,21 @@
 //     {"id": 1, "name": "right hand",
 //      "circle": {"center": [0, 1.2, 0], "radius": 0.2, "periodS": 4, "plane": "xz"}},
 //     {"id": 2, "name": "left hand", "loop": true,
-//      "keyframes": [{"t": 0, "position": [x, y, z], "orientation": [w, x, y, z]}, ...]}]}
+//      "keyframes": [{"t": 0, "position": [x, y, z], "orientation": [w, x, y, z]}, ...]}],
+//    "events": [{"t": 1.0, "body": 1, "button": "A", "state": "down"},
+//               {"t": 3.5, "body": "right hand", "button": "trigger", "state": "up"}]}
+// Events press and release a body's buttons at a time (seconds since streaming began): `body`
+// is an id or a name of the script, `button` a WiiMote button name (A, B, One, Two, Plus,
+// Minus, Home, Up, Down, Left, Right; "trigger" is B) or a bit number 0..15, `state` "down" or
+// "up". A body with events streams its buttons as the NatNet device with the body's id, one
+// channel per button bit (1 = pressed), so clients see them in the frame's devices section.
 #pragma once
 
 #include "input/NatNetTypes.h"
 
 #include <QByteArray>
 #include <QString>
+#include <QStringList>
 
 #include <optional>
 #include <vector>
@@ -40,8 +48,21 @@ struct SimRigidBody {
     natnet::RigidBody poseAt(double t) const;
 };
 
+struct SimButtonEvent {
+    double t = 0.0;
+    qint32 bodyId = 1;
+    quint32 mask = 0; ///< one button bit
+    bool down = true;
+};
+
 struct NatNetSimScript {
     std::vector<SimRigidBody> rigidBodies;
+    std::vector<SimButtonEvent> events; ///< sorted by t
+
+    /// Bit of a button name ("A", "trigger", "7"); 0 when unknown.
+    static quint32 buttonBit(const QString& name);
+    /// The buttons of a body held at time t (events up to and including t).
+    quint32 buttonsAt(qint32 bodyId, double t) const;
 
     /// "right hand" (id 1) on a 0.2 m circle around (0, 1.2, 0) in the xz plane, 4 s a turn.
     static NatNetSimScript defaultCircle();

@@ -40,6 +40,8 @@ public:
         quint16 multicastPort = natnet::kDefaultDataPort;
         NatNetSimScript script = NatNetSimScript::defaultCircle();
         int clientTimeoutMs = 10000;
+        /// SERVERINFO's application name ("Motive" makes the editor assume Motive's units).
+        QString appName = QStringLiteral("StringSculpt natnet-sim");
         int maxClients = 16;
     };
 

@@ -88,6 +88,14 @@ struct Skeleton {
     std::vector<RigidBody> rigidBodies;
 };
 
+/// A peripheral device of the frame (NatNet >= 2.11: NI-DAQ analog channels, a foot switch on
+/// one of them; natnet-sim streams a scripted body's buttons as the device with the body's id,
+/// one channel per button bit, 1 = pressed). The first sample of each channel is kept.
+struct AnalogDevice {
+    qint32 id = 0;
+    std::vector<float> channels; ///< non-finite samples are read as 0
+};
+
 struct Frame {
     qint32 frameNumber = 0;
     std::vector<MarkerSet> markerSets;
@@ -95,7 +103,8 @@ struct Frame {
     std::vector<RigidBody> rigidBodies;
     std::vector<Skeleton> skeletons;
     std::vector<LabeledMarker> labeledMarkers;
-    float latency = 0.0f; ///< < 3.0
+    std::vector<AnalogDevice> devices; ///< >= 2.11
+    float latency = 0.0f;              ///< < 3.0
     quint32 timecode = 0, timecodeSub = 0;
     double timestamp = 0.0;
     quint64 midExposureTimestamp = 0, dataReceivedTimestamp = 0, transmitTimestamp = 0; ///< >= 3.0

@@ -49,6 +49,9 @@ public:
     /// Strings as plain lines (fast, while the user drags) or as tubes of the string diameter.
     void setStringTubes(bool tubes);
     bool stringTubes() const;
+    /// The least width (px) strings are drawn with, tubes or not (1; wider for a classroom).
+    void setStringLineWidth(float pixels);
+    float stringLineWidth() const;
 
     /// While the user drags or orbits, hoops are drawn from a coarse mesh (software GL spends
     /// most of a frame on the many small triangles of thin tubes); at rest, at full detail.

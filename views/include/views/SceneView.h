@@ -6,6 +6,9 @@
 #include "views/PickResult.h"
 #include "views/ViewportWidget.h"
 
+#include <QColor>
+#include <QStringList>
+
 #include <optional>
 #include <vector>
 
@@ -60,9 +63,22 @@ public:
     /// Widget position (logical pixels) of a world point.
     QPointF project(const Eigen::Vector3d& world) const;
 
-    /// 3D cursors (tracked hands, a 3D mouse) shown as small spheres at these world points.
+    /// A 3D cursor as the views draw it: a ball at `point` (world mm) labelled `label`, with a
+    /// drop line straight down to the ground and a round shadow on the ground beneath it.
+    struct CursorMarker {
+        Eigen::Vector3d point = Eigen::Vector3d::Zero();
+        QString label;
+        QColor colour = QColor(25, 190, 230);
+    };
+    /// 3D cursors (tracked hands, a 3D mouse); non-finite points are left out.
+    void setCursorMarkers(const std::vector<CursorMarker>& markers);
+    /// Unlabelled markers in the default colour at these world points.
     void setCursorMarkers(const std::vector<Eigen::Vector3d>& points);
     int cursorMarkerCount() const { return cursorMarkers_; }
+    /// What the markers show now (for tests): labels in order, the ground height their drop
+    /// lines and shadows reach.
+    QStringList cursorMarkerLabels() const { return cursorLabels_; }
+    double cursorMarkerGroundZ() const { return cursorGroundZ_; }
 
     /// A temporary polyline drawn over the scene (e.g. the Paint tool's stroke); empty clears it.
     void setOverlayPolyline(const std::vector<Eigen::Vector3d>& points);
@@ -104,6 +120,8 @@ private:
     bool tubesAtRest_ = true;
     bool interacting_ = false;
     int cursorMarkers_ = 0;
+    QStringList cursorLabels_;
+    double cursorGroundZ_ = 0.0;
 };
 
 } // namespace views

@@ -51,6 +51,9 @@ public:
     void setTubesAtRest(bool enabled);
     /// Large view titles for presentations in class.
     void setLargeLabels(bool large);
+    /// Strings at least kThickStringPixels wide in every view (classroom mode), or 1 px.
+    void setThickStrings(bool thick);
+    static constexpr float kThickStringPixels = 4.0f;
     /// Physics results shown in every view (see DocumentScene).
     void setStringTensions(model::StringingId stringing, const std::vector<double>& tensionsN);
     void clearStringTensions();
