@@ -13,6 +13,8 @@ add_library(interchange STATIC
   src/ExportFormats.cpp
   src/ExportMeshes.cpp
   src/Export.cpp
+  src/ExportTarget.h
+  src/ExportTarget.cpp
   src/MeshCheck.cpp
   src/MeshReader.cpp
 )

@@ -14,6 +14,23 @@
 
 namespace app::edits {
 
+namespace {
+
+/// Pushes a validated command (one undo step); a refused one is dropped, its reasons in *problem.
+template <class Command>
+bool pushChecked(model::Document& document, Command* command, QString* problem) {
+    if (!command->problems().isEmpty()) {
+        if (problem)
+            *problem = command->problems().join(QLatin1Char('\n'));
+        delete command;
+        return false;
+    }
+    document.undoStack().push(command);
+    return true;
+}
+
+} // namespace
+
 bool setPattern(model::Document& document, model::StringingId id, const QString& name) {
     const model::Stringing* stringing = document.stringing(id);
     if (!stringing ||
@@ -30,15 +47,8 @@ bool setPatternSpec(model::Document& document, model::StringingId id,
     const model::Stringing* stringing = document.stringing(id);
     if (!stringing || stringing->pattern == spec)
         return false;
-    auto* command = new model::SetStringingPatternCommand(document, id, spec, text);
-    if (!command->problems().isEmpty()) {
-        if (problem)
-            *problem = command->problems().join(QLatin1Char('\n'));
-        delete command;
-        return false;
-    }
-    document.undoStack().push(command);
-    return true;
+    return pushChecked(document, new model::SetStringingPatternCommand(document, id, spec, text),
+                       problem);
 }
 
 bool setPatternParameter(model::Document& document, model::StringingId id, const QString& key,
@@ -66,15 +76,7 @@ bool setSectorHoles(model::Document& document, model::SectorId id, int holes, QS
         return false;
     model::Sector edited = *sector;
     edited.anchorCount = holes;
-    auto* command = new model::EditSectorCommand(document, edited);
-    if (!command->problems().isEmpty()) {
-        if (problem)
-            *problem = command->problems().join(QLatin1Char('\n'));
-        delete command;
-        return false;
-    }
-    document.undoStack().push(command);
-    return true;
+    return pushChecked(document, new model::EditSectorCommand(document, edited), problem);
 }
 
 bool reverseSector(model::Document& document, model::SectorId id) {

@@ -2,6 +2,8 @@
 // temporary folder beside the target, then renamed into place (see Export.h).
 #include "interchange/Export.h"
 
+#include "ExportTarget.h"
+
 #include "StepWriter.h"
 #include "ThreeMfWriter.h"
 
@@ -436,11 +438,8 @@ bool exportDocument(const model::Document& document, const ExportOptions& option
 
     const QFileInfo target(path);
     const QDir folder = target.absoluteDir();
-    if (!folder.exists())
-        return fail(QStringLiteral("cannot write '%1': folder '%2' does not exist")
-                        .arg(path, folder.path()));
-    if (target.exists() && target.isDir())
-        return fail(QStringLiteral("cannot write '%1': it is a folder").arg(path));
+    if (const QString problem = detail::targetProblem(path); !problem.isEmpty())
+        return fail(problem);
 
     try {
         PartOptions partOptions;
@@ -497,15 +496,11 @@ bool exportDocument(const model::Document& document, const ExportOptions& option
         QStringList files = QDir(staging.path()).entryList(QDir::Files | QDir::Hidden);
         files.removeAll(target.fileName());
         files.append(target.fileName());
-        for (const QString& name : files) {
-            std::error_code ec;
-            std::filesystem::rename(QFile::encodeName(staging.filePath(name)).toStdString(),
-                                    QFile::encodeName(folder.filePath(name)).toStdString(), ec);
-            if (ec)
-                return fail(
-                    QStringLiteral("cannot write '%1': %2")
-                        .arg(folder.filePath(name), QString::fromLocal8Bit(ec.message().c_str())));
-        }
+        for (const QString& name : files)
+            if (const QString problem =
+                    detail::moveIntoPlace(staging.filePath(name), folder.filePath(name));
+                !problem.isEmpty())
+                return fail(problem);
     } catch (const std::exception& e) {
         return fail(
             QStringLiteral("cannot export '%1': %2").arg(path, QString::fromLocal8Bit(e.what())));

@@ -3,6 +3,7 @@
 // (its headers compile slowly). See StepWriter.h.
 #include "StepWriter.h"
 
+#include "ExportTarget.h"
 #include "StepReader.h"
 
 #include <sweep/Profiles.h>
@@ -428,11 +429,8 @@ bool writeStep(const model::Document& document, const ExportOptions& options, co
     };
     const QFileInfo target(path);
     const QDir folder = target.absoluteDir();
-    if (!folder.exists())
-        return fail(QStringLiteral("cannot write '%1': folder '%2' does not exist")
-                        .arg(path, folder.path()));
-    if (target.exists() && target.isDir())
-        return fail(QStringLiteral("cannot write '%1': it is a folder").arg(path));
+    if (const QString problem = detail::targetProblem(path); !problem.isEmpty())
+        return fail(problem);
     const std::vector<model::Hoop>& hoops = document.hoops();
     const bool anyStrings = options.strings != StringsAs::None &&
                             (document.stringCount() > 0 || !document.hooks().empty());
@@ -510,12 +508,9 @@ bool writeStep(const model::Document& document, const ExportOptions& options, co
                             .arg(path));
         if (!report(total))
             return fail(QStringLiteral("cancelled")); // the staging folder goes with its file
-        std::error_code ec;
-        std::filesystem::rename(QFile::encodeName(staged).toStdString(),
-                                QFile::encodeName(target.absoluteFilePath()).toStdString(), ec);
-        if (ec)
-            return fail(QStringLiteral("cannot write '%1': %2")
-                            .arg(path, QString::fromLocal8Bit(ec.message().c_str())));
+        if (const QString problem = detail::moveIntoPlace(staged, target.absoluteFilePath());
+            !problem.isEmpty())
+            return fail(problem);
     } catch (const StepFailure& failure) {
         return fail(QStringLiteral("cannot export '%1': %2").arg(path, failure.message));
     } catch (const Standard_Failure& failure) {

@@ -3,6 +3,8 @@
 // into place (see ThreeMfWriter.h).
 #include "ThreeMfWriter.h"
 
+#include "ExportTarget.h"
+
 #include <Model/COM/NMR_DLLInterfaces.h>
 
 #include <QDir>
@@ -165,11 +167,8 @@ bool writeThreeMf(const model::Document& document, const ExportOptions& options,
         return fail(QStringLiteral("3MF files cannot hold lines: export strings as tubes or none"));
     const QFileInfo target(path);
     const QDir folder = target.absoluteDir();
-    if (!folder.exists())
-        return fail(QStringLiteral("cannot write '%1': folder '%2' does not exist")
-                        .arg(path, folder.path()));
-    if (target.exists() && target.isDir())
-        return fail(QStringLiteral("cannot write '%1': it is a folder").arg(path));
+    if (const QString problem = detail::targetProblem(path); !problem.isEmpty())
+        return fail(problem);
     auto cancelled = [&](double fraction) {
         return options.progress && !options.progress(fraction);
     };
@@ -265,12 +264,9 @@ bool writeThreeMf(const model::Document& document, const ExportOptions& options,
             return fail(QStringLiteral("cannot export '%1': lib3mf wrote no file").arg(path));
         if (cancelled(1.0))
             return fail(QStringLiteral("cancelled"));
-        std::error_code ec;
-        std::filesystem::rename(QFile::encodeName(stagedPath).toStdString(),
-                                QFile::encodeName(target.absoluteFilePath()).toStdString(), ec);
-        if (ec)
-            return fail(QStringLiteral("cannot write '%1': %2")
-                            .arg(path, QString::fromLocal8Bit(ec.message().c_str())));
+        if (const QString problem = detail::moveIntoPlace(stagedPath, target.absoluteFilePath());
+            !problem.isEmpty())
+            return fail(problem);
     } catch (const Failure& failure) {
         return fail(QStringLiteral("cannot export '%1': %2").arg(path, failure.message));
     } catch (const std::exception& e) {
