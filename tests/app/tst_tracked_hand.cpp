@@ -5,6 +5,7 @@
 // in the Devices panel and drive the two hands once assigned by name; an absent body says so;
 // a Motive server gets metres and Y-up; "set origin here" and the three-point alignment; the
 // cursors are drawn as labelled markers with drop lines; overlays are coalesced per frame.
+#include "Builders.h"
 #include "NatNetTestSetup.h"
 #include "app/EditorSession.h"
 #include "app/MainWindow.h"
@@ -65,6 +66,7 @@ private slots:
     void devicesPanelListsBodiesAndAssignsThemByName();
     void calibrationForMotive();
     void markersAreLabelledAndCoalesced();
+    void markerIsPaintedOverTheViewWithoutRendering();
 
 private:
     app::DeviceServices& devices() const { return window_->session().devices(); }
@@ -410,6 +412,44 @@ void TestTrackedHand::markersAreLabelledAndCoalesced() {
     QVERIFY2(rebuilt >= 1 && rebuilt <= 10, qPrintable(QString::number(rebuilt)));
     QTest::keyRelease(window_, Qt::Key_F9);
     QCOMPARE(int(window_->document().hoops().size()), 1);
+}
+
+void TestTrackedHand::markerIsPaintedOverTheViewWithoutRendering() {
+    // The cursor is painted over the rendered view (a transparent overlay), so a moving hand
+    // repaints that overlay and never renders the scene again (issue #23, item 8).
+    views::SceneView* view = window_->viewport();
+    // A part in the scene, so the start panel of the empty scene is not over the views.
+    testbuild::addRing(window_->document(), 200, {-400, 0, 0});
+    window_->viewLayout().setSingleView(true);
+    QTest::qWait(600); // the layout change and the rest-quality render are done
+    QTRY_COMPARE(view->cursorMarkerCount(), 1);
+    const quint64 frames = view->frameCount();
+    const Eigen::Vector3d point(-400, 0, 50); // above the ring, which the view framed
+    hand_->setPose(point);
+    QTest::qWait(120);
+    QCOMPARE(view->frameCount(), frames);
+    QVERIFY(view->rect().contains(view->project(point).toPoint()));
+    const QPoint at = view->mapTo(window_, view->project(point).toPoint());
+    const QPoint away = at + QPoint(60, 60);
+    const QImage shown = window_->grab().toImage();
+    // Untracked: the marker goes, the scene behind it is what was there.
+    const quint64 grabbed = view->frameCount(); // grabbing a view may render it
+    hand_->setValid(false);
+    QTRY_COMPARE(view->cursorMarkerCount(), 0);
+    QTest::qWait(60);
+    QCOMPARE(view->frameCount(), grabbed); // hiding the marker did not render the scene
+    const QImage gone = window_->grab().toImage();
+    const qreal dpr = shown.devicePixelRatio();
+    auto pixel = [dpr](const QImage& image, const QPoint& p) {
+        return image.pixelColor((QPointF(p) * dpr).toPoint());
+    };
+    const QColor a = pixel(shown, at), b = pixel(gone, at);
+    const int difference = std::abs(a.red() - b.red()) + std::abs(a.green() - b.green()) +
+                           std::abs(a.blue() - b.blue());
+    QVERIFY2(difference > 60,
+             qPrintable(QStringLiteral("marker %1, scene %2").arg(a.name(), b.name())));
+    QCOMPARE(pixel(shown, away), pixel(gone, away));
+    window_->viewLayout().setSingleView(false);
 }
 
 int main(int argc, char** argv) {

@@ -421,6 +421,9 @@ int main(int argc, char** argv) {
     std::printf("diagnostic_hidden_window_streaming_cpu_share=%.3f\n", hidden.cpuShare);
     std::printf("diagnostic_hidden_window_renders_per_s=%.1f\n", hidden.rendersPerS);
     std::printf("overlay_updates_per_s=%.1f\n", streaming.overlaysPerS);
+    std::printf("cpu_ms_per_cursor_frame=%.2f\n",
+                streaming.overlaysPerS > 0 ? 1000.0 * streaming.cpuShare / streaming.overlaysPerS
+                                           : 0.0);
     std::printf("cpu_ms_per_render=%.2f\n",
                 streaming.rendersPerS > 0 ? 1000.0 * streaming.cpuShare / streaming.rendersPerS
                                           : 0.0);

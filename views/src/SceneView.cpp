@@ -7,7 +7,6 @@
 #include "views/Selection.h"
 
 #include <vtkActor.h>
-#include <vtkBillboardTextActor3D.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkNew.h>
@@ -23,10 +22,14 @@
 #include <vtkUnsignedCharArray.h>
 
 #include <QMouseEvent>
+#include <QPainter>
+#include <QPainterPath>
+#include <QResizeEvent>
 #include <QTimer>
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <numbers>
 
 namespace views {
@@ -34,13 +37,6 @@ namespace views {
 struct SceneView::Overlay {
     vtkNew<vtkPolyData> polyline;
     vtkNew<vtkActor> actor;
-    vtkNew<vtkPolyData> cursors;
-    vtkNew<vtkActor> cursorActor;
-    vtkNew<vtkPolyData> dropLines; ///< cursor -> ground
-    vtkNew<vtkActor> dropActor;
-    vtkNew<vtkPolyData> shadows; ///< a disc on the ground under each cursor
-    vtkNew<vtkActor> shadowActor;
-    std::vector<vtkSmartPointer<vtkBillboardTextActor3D>> labels;
     vtkNew<vtkPolyData> plane;
     vtkNew<vtkActor> planeActor;
 };
@@ -48,6 +44,29 @@ struct SceneView::Overlay {
 namespace {
 /// The working plane is not drawn when the view direction is within this cosine of horizontal.
 constexpr double kPlaneEdgeOnCosine = 0.17;
+
+/// A transparent widget over the view, in which the 3D cursors are painted with the view's
+/// projection. Mouse events go through to the view.
+class CursorOverlay : public QWidget {
+public:
+    CursorOverlay(QWidget* view, std::function<void(QPainter&)> paint)
+        : QWidget(view), paint_(std::move(paint)) {
+        setAttribute(Qt::WA_TransparentForMouseEvents);
+        setAttribute(Qt::WA_NoSystemBackground);
+        setFocusPolicy(Qt::NoFocus);
+        setObjectName(QStringLiteral("CursorOverlay"));
+    }
+
+protected:
+    void paintEvent(QPaintEvent*) override {
+        QPainter painter(this);
+        painter.setRenderHint(QPainter::Antialiasing);
+        paint_(painter);
+    }
+
+private:
+    std::function<void(QPainter&)> paint_;
+};
 } // namespace
 
 SceneView::SceneView(const model::Document& document, SelectionModel* selection,
@@ -85,30 +104,11 @@ SceneView::SceneView(const model::Document& document, SelectionModel* selection,
     overlay_->actor->PickableOff();
     overlay_->actor->SetVisibility(false);
     renderer()->AddActor(overlay_->actor);
-    vtkNew<vtkPolyDataMapper> cursorMapper;
-    cursorMapper->SetInputData(overlay_->cursors);
-    overlay_->cursorActor->SetMapper(cursorMapper);
-    overlay_->cursorActor->GetProperty()->SetColor(0.1, 0.75, 0.9);
-    overlay_->cursorActor->GetProperty()->SetPointSize(14.0f);
-    overlay_->cursorActor->GetProperty()->SetRenderPointsAsSpheres(true);
-    overlay_->cursorActor->GetProperty()->LightingOff();
-    overlay_->cursorActor->PickableOff();
-    renderer()->AddActor(overlay_->cursorActor);
-    vtkNew<vtkPolyDataMapper> dropMapper;
-    dropMapper->SetInputData(overlay_->dropLines);
-    overlay_->dropActor->SetMapper(dropMapper);
-    overlay_->dropActor->GetProperty()->SetLineWidth(1.5f);
-    overlay_->dropActor->GetProperty()->LightingOff();
-    overlay_->dropActor->PickableOff();
-    renderer()->AddActor(overlay_->dropActor);
-    vtkNew<vtkPolyDataMapper> shadowMapper;
-    shadowMapper->SetInputData(overlay_->shadows);
-    shadowMapper->ScalarVisibilityOff();
-    overlay_->shadowActor->SetMapper(shadowMapper);
-    overlay_->shadowActor->GetProperty()->SetColor(0.18, 0.19, 0.22);
-    overlay_->shadowActor->GetProperty()->LightingOff();
-    overlay_->shadowActor->PickableOff();
-    renderer()->AddActor(overlay_->shadowActor);
+    // 3D cursors are painted over the rendered view (CursorOverlay): a moving hand repaints a
+    // transparent widget, it never re-renders the scene.
+    cursorOverlay_ = new CursorOverlay(this, [this](QPainter& p) { paintCursorMarkers(p); });
+    cursorOverlay_->setGeometry(rect());
+    cursorOverlay_->show();
     vtkNew<vtkPolyDataMapper> planeMapper;
     planeMapper->SetInputData(overlay_->plane);
     overlay_->planeActor->SetMapper(planeMapper);
@@ -247,6 +247,79 @@ void SceneView::rebuildWorkingPlane() {
 
 void SceneView::prepareFrame() {
     overlay_->planeActor->SetVisibility(workingPlaneDrawn());
+    // The markers follow the camera: repaint them when it changed since they were painted.
+    const vtkMTimeType cameraTime = renderer()->GetActiveCamera()->GetMTime();
+    if (!markers_.empty() && cameraTime != cursorCameraTime_)
+        cursorOverlay_->update();
+}
+
+void SceneView::resizeEvent(QResizeEvent* event) {
+    ViewportWidget::resizeEvent(event);
+    cursorOverlay_->setGeometry(rect());
+}
+
+bool SceneView::projectVisible(const Eigen::Vector3d& world, QPointF* widget) const {
+    vtkRenderer* r = renderer();
+    r->SetWorldPoint(world.x(), world.y(), world.z(), 1.0);
+    r->WorldToDisplay();
+    double display[3];
+    r->GetDisplayPoint(display);
+    if (!std::isfinite(display[0]) || !std::isfinite(display[1]) || display[2] < 0.0 ||
+        display[2] > 1.0)
+        return false; // behind the camera or beyond its clipping range
+    const qreal dpr = devicePixelRatio();
+    *widget = QPointF(display[0] / dpr, height() - 1 - display[1] / dpr);
+    return true;
+}
+
+void SceneView::paintCursorMarkers(QPainter& painter) {
+    cursorCameraTime_ = renderer()->GetActiveCamera()->GetMTime();
+    constexpr int kShadowSides = 20;
+    constexpr double kShadowRadiusMm = 12.0;
+    constexpr double kBallRadiusPx = 7.0;
+    const double shadowZ = cursorGroundZ_ + 0.5; // just above the ground grid
+    QFont font = painter.font();
+    font.setPixelSize(14);
+    font.setBold(true);
+    painter.setFont(font);
+    for (const CursorMarker& m : markers_) {
+        QPointF at, foot;
+        if (!projectVisible(m.point, &at))
+            continue;
+        const Eigen::Vector3d ground(m.point.x(), m.point.y(), shadowZ);
+        const bool footShown = projectVisible(ground, &foot);
+        if (footShown) {
+            // The shadow: the ground disc under the cursor, as the camera sees it.
+            QPolygonF disc;
+            for (int k = 0; k < kShadowSides; ++k) {
+                const double a = 2.0 * std::numbers::pi * k / kShadowSides;
+                QPointF q;
+                if (projectVisible(ground + kShadowRadiusMm *
+                                                Eigen::Vector3d(std::cos(a), std::sin(a), 0.0),
+                                   &q))
+                    disc << q;
+            }
+            painter.setPen(Qt::NoPen);
+            painter.setBrush(QColor(46, 48, 56, 120));
+            painter.drawPolygon(disc);
+            painter.setPen(QPen(m.colour, 1.5));
+            painter.drawLine(at, foot);
+        }
+        painter.setPen(QPen(m.colour.darker(170), 1.5));
+        painter.setBrush(m.colour);
+        painter.drawEllipse(at, kBallRadiusPx, kBallRadiusPx);
+        if (m.label.isEmpty())
+            continue;
+        const QPointF text = at + QPointF(kBallRadiusPx + 4.0, -kBallRadiusPx - 2.0);
+        QPainterPath path;
+        path.addText(text, font, m.label);
+        painter.setPen(QPen(QColor(255, 255, 255, 200), 3.0)); // a halo for any background
+        painter.setBrush(Qt::NoBrush);
+        painter.drawPath(path);
+        painter.setPen(Qt::NoPen);
+        painter.setBrush(m.colour.darker(165));
+        painter.drawPath(path);
+    }
 }
 
 bool SceneView::pointOnPlane(const QPoint& widgetPos, const Eigen::Vector3d& origin,
@@ -302,81 +375,18 @@ void SceneView::setCursorMarkers(const std::vector<Eigen::Vector3d>& points) {
 }
 
 void SceneView::setCursorMarkers(const std::vector<CursorMarker>& markers) {
-    constexpr int kShadowSides = 20;
-    constexpr double kShadowRadiusMm = 12.0;
-    const double ground = document_.scene().groundHeightMm;
-    const double shadowZ = ground + 0.5; // just above the ground grid
-    vtkNew<vtkPoints> pts;
-    vtkNew<vtkCellArray> verts;
-    vtkNew<vtkUnsignedCharArray> colours;
-    colours->SetNumberOfComponents(3);
-    vtkNew<vtkPoints> dropPts;
-    vtkNew<vtkCellArray> dropCells;
-    vtkNew<vtkUnsignedCharArray> dropColours;
-    dropColours->SetNumberOfComponents(3);
-    vtkNew<vtkPoints> shadowPts;
-    vtkNew<vtkCellArray> shadowCells;
+    markers_.clear();
     QStringList labels;
-    size_t shown = 0;
     for (const CursorMarker& m : markers) {
         if (!m.point.allFinite())
             continue;
-        const Eigen::Vector3d& p = m.point;
-        const unsigned char rgb[3] = {static_cast<unsigned char>(m.colour.red()),
-                                      static_cast<unsigned char>(m.colour.green()),
-                                      static_cast<unsigned char>(m.colour.blue())};
-        const vtkIdType id = pts->InsertNextPoint(p.x(), p.y(), p.z());
-        verts->InsertNextCell(1, &id);
-        colours->InsertNextTypedTuple(rgb);
-        const vtkIdType top = dropPts->InsertNextPoint(p.x(), p.y(), p.z());
-        const vtkIdType bottom = dropPts->InsertNextPoint(p.x(), p.y(), shadowZ);
-        const vtkIdType line[2] = {top, bottom};
-        dropCells->InsertNextCell(2, line);
-        dropColours->InsertNextTypedTuple(rgb);
-        dropColours->InsertNextTypedTuple(rgb);
-        vtkIdType disc[kShadowSides];
-        for (int k = 0; k < kShadowSides; ++k) {
-            const double a = 2.0 * std::numbers::pi * k / kShadowSides;
-            disc[k] = shadowPts->InsertNextPoint(p.x() + kShadowRadiusMm * std::cos(a),
-                                                 p.y() + kShadowRadiusMm * std::sin(a), shadowZ);
-        }
-        shadowCells->InsertNextCell(kShadowSides, disc);
-        if (overlay_->labels.size() <= shown) {
-            vtkNew<vtkBillboardTextActor3D> text;
-            text->GetTextProperty()->SetFontSize(14);
-            text->GetTextProperty()->BoldOn();
-            text->GetTextProperty()->SetJustificationToLeft();
-            text->SetDisplayOffset(10, 8);
-            text->PickableOff();
-            renderer()->AddActor(text);
-            overlay_->labels.emplace_back(text);
-        }
-        vtkBillboardTextActor3D* text = overlay_->labels[shown];
-        text->SetInput(m.label.toUtf8().constData());
-        text->SetPosition(p.x(), p.y(), p.z());
-        text->GetTextProperty()->SetColor(m.colour.redF() * 0.6, m.colour.greenF() * 0.6,
-                                          m.colour.blueF() * 0.6);
-        text->SetVisibility(!m.label.isEmpty());
+        markers_.push_back(m);
         labels << m.label;
-        ++shown;
     }
-    for (size_t k = shown; k < overlay_->labels.size(); ++k)
-        overlay_->labels[k]->SetVisibility(false);
-    overlay_->cursors->SetPoints(pts);
-    overlay_->cursors->SetVerts(verts);
-    overlay_->cursors->GetPointData()->SetScalars(colours);
-    overlay_->cursors->Modified();
-    overlay_->dropLines->SetPoints(dropPts);
-    overlay_->dropLines->SetLines(dropCells);
-    overlay_->dropLines->GetPointData()->SetScalars(dropColours);
-    overlay_->dropLines->Modified();
-    overlay_->shadows->SetPoints(shadowPts);
-    overlay_->shadows->SetPolys(shadowCells);
-    overlay_->shadows->Modified();
-    cursorMarkers_ = int(shown);
+    cursorMarkers_ = int(markers_.size());
     cursorLabels_ = labels;
-    cursorGroundZ_ = ground;
-    update();
+    cursorGroundZ_ = document_.scene().groundHeightMm;
+    cursorOverlay_->update(); // a repaint of the overlay only: the scene is not rendered again
 }
 
 void SceneView::setOverlayPolyline(const std::vector<Eigen::Vector3d>& points) {

@@ -12,6 +12,8 @@
 #include <optional>
 #include <vector>
 
+class QPainter;
+class QResizeEvent;
 class QTimer;
 class vtkTextActor;
 
@@ -100,12 +102,17 @@ signals:
 
 protected:
     void prepareFrame() override;
+    void resizeEvent(QResizeEvent* event) override;
     void mousePressEvent(QMouseEvent* event) override;
     void mouseReleaseEvent(QMouseEvent* event) override;
     void wheelEvent(QWheelEvent* event) override;
 
 private:
     void rebuildWorkingPlane();
+    /// The cursors over the rendered view: shadow, drop line, ball and label.
+    void paintCursorMarkers(QPainter& painter);
+    /// Widget position of a world point; false when it is behind the camera or clipped.
+    bool projectVisible(const Eigen::Vector3d& world, QPointF* widget) const;
 
     const model::Document& document_;
     SelectionModel* selection_ = nullptr;
@@ -119,6 +126,9 @@ private:
     std::unique_ptr<Overlay> overlay_;
     bool tubesAtRest_ = true;
     bool interacting_ = false;
+    std::vector<CursorMarker> markers_;
+    QWidget* cursorOverlay_ = nullptr;
+    unsigned long cursorCameraTime_ = 0; ///< camera MTime when the markers were painted
     int cursorMarkers_ = 0;
     QStringList cursorLabels_;
     double cursorGroundZ_ = 0.0;
