@@ -12,7 +12,7 @@ PACKAGES=(
   libvtk9-dev libeigen3-dev libbullet-dev libhidapi-dev libsuitesparse-dev
   libassimp-dev assimp-utils libspnav-dev python3
   libocct-data-exchange-dev libocct-modeling-algorithms-dev libocct-foundation-dev
-  libocct-modeling-data-dev libocct-ocaf-dev lib3mf-dev libdxflib-dev libtinygltf-dev
+  libocct-modeling-data-dev libocct-ocaf-dev lib3mf-dev libdxflib-dev
   xvfb xauth libgl1-mesa-dri fonts-dejavu-core fontconfig
 )
 
