@@ -53,27 +53,13 @@ ExitCode BuildSheetCommand::run(const Invocation& in) const {
     BuildSheetWriteOptions options;
     options.withPhysics = in.isSet("with-physics");
     options.renderViews = !in.isSet("no-views");
-    if (in.isSet("knot-allowance")) {
-        bool ok = false;
-        const QString text = in.value("knot-allowance");
-        const double v = text.toDouble(&ok);
-        if (!ok || !std::isfinite(v) || v < 0.0 || v > 10000.0)
-            return in.fail(
-                ExitCode::Usage,
-                QStringLiteral("--knot-allowance '%1' is not a length in mm (0..10000)").arg(text));
-        options.knotAllowanceMm = v;
-    }
+    if (!in.quantity(QStringLiteral("knot-allowance"), 0.0, 10000.0,
+                     QStringLiteral("a length in mm"), &options.knotAllowanceMm))
+        return ExitCode::Usage;
     options.dxf = in.isSet("dxf");
-    if (in.isSet("hole-diameter")) {
-        bool ok = false;
-        const QString text = in.value("hole-diameter");
-        const double v = text.toDouble(&ok);
-        if (!ok || !std::isfinite(v) || v < 0.1 || v > 100.0)
-            return in.fail(ExitCode::Usage,
-                           QStringLiteral("--hole-diameter '%1' is not a diameter in mm (0.1..100)")
-                               .arg(text));
-        options.holeDiameterMm = v;
-    }
+    if (!in.quantity(QStringLiteral("hole-diameter"), 0.1, 100.0,
+                     QStringLiteral("a diameter in mm"), &options.holeDiameterMm))
+        return ExitCode::Usage;
     model::Document document;
     if (!loadOrReport(document, file, in.err()))
         return ExitCode::BadInput;

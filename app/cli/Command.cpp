@@ -283,6 +283,23 @@ bool Invocation::number(const QString& name, double low, double high, double* ta
     return false;
 }
 
+bool Invocation::quantity(const QString& name, double low, double high, const QString& what,
+                          double* target) const {
+    if (!isSet(name))
+        return true;
+    bool ok = false;
+    const double v = value(name).toDouble(&ok);
+    if (ok && std::isfinite(v) && v >= low && v <= high) {
+        *target = v;
+        return true;
+    }
+    fail(ExitCode::Usage, QStringLiteral("--%1 '%2' is not %3 (%4..%5)")
+                              .arg(name, value(name), what)
+                              .arg(low)
+                              .arg(high));
+    return false;
+}
+
 bool Invocation::integer(const QString& name, int low, int high, int* target) const {
     if (!isSet(name))
         return true;

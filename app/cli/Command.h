@@ -115,6 +115,10 @@ public:
     /// *target); otherwise false, and "stringsculpt-cli NAME: --OPTION needs …" has been reported.
     bool number(const QString& name, double low, double high, double* target) const;
     bool integer(const QString& name, int low, int high, int* target) const;
+    /// As number(), worded for a physical quantity: "--OPTION 'TEXT' is not WHAT (LOW..HIGH)",
+    /// e.g. what = "a length in mm".
+    bool quantity(const QString& name, double low, double high, const QString& what,
+                  double* target) const;
 
 private:
     bool declared(const QString& name) const;

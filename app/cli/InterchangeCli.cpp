@@ -94,18 +94,11 @@ ExitCode ExportCommand::run(const Invocation& in) const {
                            QStringLiteral("--up takes y or z, not '%1'").arg(in.value("up")));
     }
     options.holes = in.isSet("holes");
-    if (in.isSet("hole-diameter")) {
-        bool ok = false;
-        const QString text = in.value("hole-diameter");
-        const double v = text.toDouble(&ok);
-        if (!ok || !std::isfinite(v) || v < 0.1 || v > 100.0)
-            return in.fail(ExitCode::Usage,
-                           QStringLiteral("--hole-diameter '%1' is not a diameter in mm (0.1..100)")
-                               .arg(text));
-        if (!options.holes)
-            return in.fail(ExitCode::Usage, QStringLiteral("--hole-diameter needs --holes"));
-        options.holeDiameterMm = v;
-    }
+    if (!in.quantity(QStringLiteral("hole-diameter"), 0.1, 100.0,
+                     QStringLiteral("a diameter in mm"), &options.holeDiameterMm))
+        return ExitCode::Usage;
+    if (in.isSet("hole-diameter") && !options.holes)
+        return in.fail(ExitCode::Usage, QStringLiteral("--hole-diameter needs --holes"));
     QString error;
     if (!interchange::resolveExport(options, outPath, &error))
         return in.fail(ExitCode::Usage, error);

@@ -1,6 +1,8 @@
 // tst_cursor: CursorHub (merging pose and buttons by name, calibration, button -> action mapping,
 // invalidation releasing actions, rates), CursorCalibration JSON round trip and application,
 // the three-marker pose, and record -> replay giving back the same stream.
+#include "CursorFixtures.h"
+
 #include <input/CursorHub.h>
 #include <input/CursorRecording.h>
 #include <input/MarkerPose.h>
@@ -24,22 +26,8 @@ public:
     void send(const CursorState& s) { emit cursorChanged(s); }
 };
 
-CursorState pose(const QString& name, Eigen::Vector3d p, bool valid = true) {
-    CursorState s;
-    s.name = name;
-    s.position = p;
-    s.valid = valid;
-    s.fields = CursorState::Pose;
-    return s;
-}
-CursorState buttonsOf(const QString& name, quint32 b, bool valid = true) {
-    CursorState s;
-    s.name = name;
-    s.buttons = b;
-    s.valid = valid;
-    s.fields = CursorState::Buttons;
-    return s;
-}
+using cursortest::buttonsOf;
+using cursortest::pose;
 } // namespace
 
 class TestCursor : public QObject {

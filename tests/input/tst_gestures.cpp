@@ -3,6 +3,7 @@
 // actions (a key, a toggle, a gesture holding "trigger"), the three-point calibration and "set
 // origin here", the simulator's scripted button events through the NatNet devices section, and
 // bodies 7 and 8 assigned by Motive name driving two cursors over loopback NatNet.
+#include "CursorFixtures.h"
 #include "NatNetTestSetup.h"
 
 #include <input/CursorCalibration.h>
@@ -25,14 +26,6 @@ using namespace input;
 namespace {
 constexpr qint64 kMs = 1000; // µs
 
-CursorState poseOf(const QString& name, const Eigen::Vector3d& p, bool valid = true) {
-    CursorState s;
-    s.name = name;
-    s.position = p;
-    s.valid = valid;
-    s.fields = CursorState::Pose;
-    return s;
-}
 } // namespace
 
 class TestGestures : public QObject {
@@ -114,7 +107,7 @@ private slots:
         // Nothing known about the cursor yet: a key cannot start a gesture.
         hub.setActionHeld("right hand", "trigger", "key", true);
         QCOMPARE(pressed.count(), 0);
-        hub.submit(poseOf("right hand", {0, 0, 1000}), CursorSource::Space::Scene);
+        hub.submit(cursortest::pose("right hand", {0, 0, 1000}), CursorSource::Space::Scene);
         hub.setActionHeld("right hand", "trigger", "key", true);
         QCOMPARE(pressed.count(), 1);
         QCOMPARE(pressed[0][1].toString(), QStringLiteral("trigger"));
@@ -128,11 +121,11 @@ private slots:
         QCOMPARE(released.count(), 1);
         // Held across pose updates; lost tracking releases it and drops the hold.
         hub.setActionHeld("right hand", "trigger", "dwell", true);
-        hub.submit(poseOf("right hand", {5, 0, 1000}), CursorSource::Space::Scene);
+        hub.submit(cursortest::pose("right hand", {5, 0, 1000}), CursorSource::Space::Scene);
         QCOMPARE(pressed.count(), 2);
-        hub.submit(poseOf("right hand", {5, 0, 1000}, false), CursorSource::Space::Scene);
+        hub.submit(cursortest::pose("right hand", {5, 0, 1000}, false), CursorSource::Space::Scene);
         QCOMPARE(released.count(), 2);
-        hub.submit(poseOf("right hand", {5, 0, 1000}), CursorSource::Space::Scene);
+        hub.submit(cursortest::pose("right hand", {5, 0, 1000}), CursorSource::Space::Scene);
         QCOMPARE(pressed.count(), 2); // not pressed again by itself
         QVERIFY(!hub.isActionHeldBy("right hand", "trigger", "dwell"));
     }
@@ -166,7 +159,7 @@ private slots:
         }
         // A body whose frame is the tracking frame turned like the scene frame is identity in
         // the scene; its tip (0.1 m along its -z) lands 100 mm below the body.
-        CursorState state = poseOf("right hand", o);
+        CursorState state = cursortest::pose("right hand", o);
         Eigen::Matrix3d frame;
         frame.col(0) = ex;
         frame.col(1) = ey;

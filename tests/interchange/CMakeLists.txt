@@ -15,3 +15,4 @@ add_dependencies(tst_interchange_threemf stringsculpt-cli)
 stringsculpt_add_test(tst_interchange_step interchange SOURCES tst_step.cpp
   LIBS interchange stringsculpt_occt)
 add_dependencies(tst_interchange_step stringsculpt-cli)
+target_include_directories(tst_interchange_step PRIVATE ${PROJECT_SOURCE_DIR}/tests/sweep)

@@ -8,6 +8,7 @@
 #include "Builders.h"
 #include "CliProcess.h"
 #include "InterchangeTestSupport.h"
+#include "SweepTestUtil.h" // pointTriangleDistance, shared with the sweep tests
 
 #include <interchange/Export.h>
 #include <interchange/MeshReader.h>
@@ -102,33 +103,6 @@ int count(const TopoDS_Shape& shape, TopAbs_ShapeEnum kind, TopAbs_ShapeEnum avo
 
 double hoopVolume(const model::Document& d, model::HoopId id) {
     return d.solid(id).massProperties(1.0).volume;
-}
-
-/// Point-to-triangle distance (Ericson, Real-Time Collision Detection 5.1.5).
-double distanceToTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
-    const Vec3 ab = b - a, ac = c - a, ap = p - a;
-    const double d1 = ab.dot(ap), d2 = ac.dot(ap);
-    if (d1 <= 0 && d2 <= 0)
-        return (p - a).norm();
-    const Vec3 bp = p - b;
-    const double d3 = ab.dot(bp), d4 = ac.dot(bp);
-    if (d3 >= 0 && d4 <= d3)
-        return (p - b).norm();
-    const double vc = d1 * d4 - d3 * d2;
-    if (vc <= 0 && d1 >= 0 && d3 <= 0)
-        return (p - (a + d1 / (d1 - d3) * ab)).norm();
-    const Vec3 cp = p - c;
-    const double d5 = ab.dot(cp), d6 = ac.dot(cp);
-    if (d6 >= 0 && d5 <= d6)
-        return (p - c).norm();
-    const double vb = d5 * d2 - d1 * d6;
-    if (vb <= 0 && d2 >= 0 && d6 <= 0)
-        return (p - (a + d2 / (d2 - d6) * ac)).norm();
-    const double va = d3 * d6 - d5 * d4;
-    if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
-        return (p - (b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b))).norm();
-    const double denom = 1.0 / (va + vb + vc);
-    return (p - (a + ab * (vb * denom) + ac * (vc * denom))).norm();
 }
 
 /// A helix of `turns` turns, radius 60 mm, pitch 40 mm, as an open Catmull-Rom hoop with a round
@@ -414,7 +388,7 @@ void TestStep::helixAgreesWithObj() {
         double best = std::numeric_limits<double>::infinity();
         for (const Tri& t : tris)
             if ((q - t.centre).norm() - t.radius < best)
-                best = std::min(best, distanceToTriangle(q, t.a, t.b, t.c));
+                best = std::min(best, sweeptest::pointTriangleDistance(q, t.a, t.b, t.c));
         return best;
     };
 
