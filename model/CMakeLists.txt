@@ -17,6 +17,7 @@ add_library(model STATIC
   include/model/commands/ValueCommand.h
   include/model/Gesture.h
   include/model/Euler.h
+  include/model/Finishes.h
   include/model/commands/HoopCommands.h
   include/model/commands/ImportMeshPartCommand.h
   include/model/commands/RemoveHoopCommand.h
@@ -24,6 +25,7 @@ add_library(model STATIC
   include/model/commands/StringingCommands.h
   include/model/commands/HookCommands.h
   include/model/commands/SceneCommands.h
+  include/model/commands/FinishCommands.h
   src/DerivedCache.h
   src/JsonObjectReader.h
   src/SculptFileNames.h
@@ -42,12 +44,14 @@ add_library(model STATIC
   src/SculptFileWriter.cpp
   src/SculptSummary.cpp
   src/BuildSheet.cpp
+  src/Finishes.cpp
   src/commands/HoopCommands.cpp
   src/commands/ImportMeshPartCommand.cpp
   src/commands/RemoveHoopCommand.cpp
   src/commands/SectorCommands.cpp
   src/commands/StringingCommands.cpp
   src/commands/HookCommands.cpp
+  src/commands/FinishCommands.cpp
 )
 target_include_directories(model PUBLIC include PRIVATE src)
 target_link_libraries(model PUBLIC sweep Qt6::Core Qt6::Gui)

@@ -5,7 +5,9 @@
 #include "WheelGuard.h"
 #include "model/Document.h"
 #include "model/Euler.h"
+#include "model/Finishes.h"
 #include "model/Patterns.h"
+#include "model/commands/FinishCommands.h"
 #include "model/commands/HookCommands.h"
 #include "model/commands/HoopCommands.h"
 #include "model/commands/SceneCommands.h"
@@ -18,7 +20,9 @@
 #include <QFormLayout>
 #include <QLabel>
 #include <QLineEdit>
+#include <QPainter>
 #include <QPushButton>
+#include <QRadialGradient>
 #include <QScrollArea>
 #include <QSignalBlocker>
 #include <QSpinBox>
@@ -63,6 +67,44 @@ const std::pair<sweep::ProfileSpec::Kind, const char*> kProfileKinds[] = {
     {sweep::ProfileSpec::Kind::Triangle, "Triangle"},
     {sweep::ProfileSpec::Kind::Polyline, "Polyline"},
 };
+
+/// A round swatch of a finish on an object of colour `own` (nullptr: the plain colour): a small
+/// lit ball — metals dark at the rim with a sharp highlight, matte finishes evenly lit, acrylic
+/// see-through on a checker.
+QIcon finishSwatch(const model::Finish* finish, const QColor& own) {
+    constexpr int side = 18;
+    QPixmap pixmap(side, side);
+    pixmap.fill(Qt::transparent);
+    QPainter painter(&pixmap);
+    painter.setRenderHint(QPainter::Antialiasing);
+    const QRectF ball(1.5, 1.5, side - 3, side - 3);
+    const QColor base = finish ? finish->colourFor(own) : own;
+    if (finish && finish->opacity < 1.0) { // a checker behind see-through finishes
+        painter.setPen(Qt::NoPen);
+        for (int y = 0; y < side; y += 6)
+            for (int x = 0; x < side; x += 6)
+                painter.fillRect(x, y, 6, 6, ((x + y) / 6) % 2 ? QColor(90, 90, 90) : Qt::white);
+    }
+    QRadialGradient light(ball.center() - QPointF(3, 3), side * 0.7);
+    const double gloss = finish ? 1.0 - finish->roughness : 0.3;
+    const double metal = finish ? finish->metallic : 0.0;
+    QColor highlight = base.lighter(int(100 + 80 * gloss));
+    if (finish && gloss > 0.5)
+        highlight = metal > 0.5 ? base.lighter(190) : QColor(Qt::white);
+    QColor rim = base.darker(int(120 + 130 * metal));
+    const double alpha = finish ? finish->opacity : 1.0;
+    for (QColor* c : {&highlight, &rim})
+        c->setAlphaF(float(alpha));
+    QColor middle = base;
+    middle.setAlphaF(float(alpha));
+    light.setColorAt(0.0, highlight);
+    light.setColorAt(0.15 + 0.35 * (1.0 - gloss), middle);
+    light.setColorAt(1.0, rim);
+    painter.setPen(QPen(QColor(0, 0, 0, 90), 0.8));
+    painter.setBrush(light);
+    painter.drawEllipse(ball);
+    return QIcon(pixmap);
+}
 
 /// The hoop with that id as the fields read it (an empty hoop once it is gone: the selection
 /// prunes itself and the panel rebuilds).
@@ -332,6 +374,53 @@ void PropertiesDock::buildHoopIdentity(model::HoopId id) {
             push(new model::RecolourHoopCommand(document_, id, c));
     });
     addRow(tr("Colour"), colour, [colour, hoop] { setButtonColour(colour, hoop().colour); });
+    finishCombo(
+        model::FinishTarget::Hoop, [hoop] { return hoop().finish; },
+        [hoop] { return hoop().colour; },
+        [this, id](const QString& finish) {
+            return new model::SetHoopFinishCommand(document_, id, finish);
+        });
+}
+
+QComboBox* PropertiesDock::finishCombo(model::FinishTarget target, std::function<QString()> finish,
+                                       std::function<QColor()> colour,
+                                       std::function<QUndoCommand*(const QString&)> command) {
+    auto* combo = new QComboBox(page_);
+    combo->setObjectName(QStringLiteral("FinishCombo"));
+    combo->addItem(tr("Plain colour"), QString());
+    combo->setItemData(0, tr("The colour above, shaded as in editing"), Qt::ToolTipRole);
+    for (const model::Finish& f : model::finishes()) {
+        if (!f.suits(target))
+            continue;
+        combo->addItem(f.displayName, f.id);
+        combo->setItemData(combo->count() - 1, f.description, Qt::ToolTipRole);
+    }
+    combo->setToolTip(target == model::FinishTarget::Hoop
+                          ? tr("The material the hoop is rendered with (physically based "
+                               "shading lit by a studio); tinted finishes use the colour above")
+                          : tr("The material the strings are rendered with (physically based "
+                               "shading lit by a studio); threads use the colour above"));
+    connect(combo, &QComboBox::activated, this, [this, combo, finish, command](int index) {
+        const QString id = combo->itemData(index).toString();
+        if (id == finish())
+            return;
+        editText_ = tr("Set %1 of %2 to %3").arg(tr("Finish"), shownName(), combo->itemText(index));
+        push(command(id));
+        editText_.clear();
+    });
+    addRow(tr("Finish"), combo, [combo, finish, colour] {
+        const QSignalBlocker block(combo);
+        for (int i = 0; i < combo->count(); ++i)
+            combo->setItemIcon(
+                i, finishSwatch(model::findFinish(combo->itemData(i).toString()), colour()));
+        int index = combo->findData(finish());
+        if (index < 0) { // a finish this kind of object does not offer (set elsewhere)
+            combo->addItem(finish(), finish());
+            index = combo->count() - 1;
+        }
+        combo->setCurrentIndex(index);
+    });
+    return combo;
 }
 
 void PropertiesDock::buildHoopPose(model::HoopId id) {
@@ -603,6 +692,12 @@ void PropertiesDock::buildStringing(model::StringingId id) {
     });
     addRow(tr("Colour"), colour,
            [colour, stringing] { setButtonColour(colour, stringing().colour); });
+    finishCombo(
+        model::FinishTarget::Stringing, [stringing] { return stringing().finish; },
+        [stringing] { return stringing().colour; },
+        [this, id](const QString& finish) {
+            return new model::SetStringingFinishCommand(document_, id, finish);
+        });
     auto material = [this, id, stringing](auto edit) {
         model::StringMaterial m = stringing().material;
         edit(m);

@@ -1,7 +1,8 @@
-// PropertiesDock: the fields of the selected object — hoop (name, colour, position, rotation,
-// shape and profile parameters, density), sector, stringing (pattern, colour, string material) or
-// hook — or the scene settings when nothing is selected. Numbers carry their units; every edit is
-// one undoable command; the fields follow the document when it changes (undo, drags).
+// PropertiesDock: the fields of the selected object — hoop (name, colour, finish, position,
+// rotation, shape and profile parameters, density), sector, stringing (pattern, colour, finish,
+// string material) or hook — or the scene settings when nothing is selected. Numbers carry their
+// units; every edit is one undoable command; the fields follow the document when it changes (undo,
+// drags).
 #pragma once
 
 #include "views/Selection.h"
@@ -12,6 +13,8 @@
 #include <functional>
 #include <vector>
 
+class QColor;
+class QComboBox;
 class QFormLayout;
 class QUndoCommand;
 class QVBoxLayout;
@@ -20,7 +23,8 @@ class QWidget;
 
 namespace model {
 class Document;
-}
+enum class FinishTarget;
+} // namespace model
 
 namespace app {
 
@@ -46,6 +50,12 @@ private:
                            const QString& suffix, std::function<double()> get,
                            std::function<void(double)> set, const QString& tip = QString());
     void addRow(const QString& label, QWidget* field, std::function<void()> refresher);
+    /// The "Finish" row: the plain colour and the finishes that suit `target`, each with a
+    /// swatch; choosing one pushes command(id) (one undo step, "Set Finish of 'Ring 2' to
+    /// Brass").
+    QComboBox* finishCombo(model::FinishTarget target, std::function<QString()> finish,
+                           std::function<QColor()> colour,
+                           std::function<QUndoCommand*(const QString&)> command);
     /// Starts a collapsible group of fields ("Pose", "Shape", …); later rows go into it.
     void beginSection(const QString& title);
     /// Pushes an edit, named after the field being edited when there is one.

@@ -225,6 +225,14 @@ void Document::setHoopAppearance(HoopId id, const QString& name, const QColor& c
     emit hoopAppearanceChanged(id);
 }
 
+void Document::setHoopFinish(HoopId id, const QString& finish) {
+    const int i = indexOf(id);
+    if (i < 0)
+        return;
+    data_.hoops[i].finish = finish;
+    emit hoopAppearanceChanged(id);
+}
+
 void Document::setHoopDensity(HoopId id, double densityGPerCm3) {
     const int i = indexOf(id);
     if (i < 0)

@@ -5,6 +5,7 @@
 #include "JsonObjectReader.h"
 #include "PatternJson.h"
 #include "SculptFileNames.h"
+#include "model/Finishes.h"
 #include "model/Patterns.h"
 #include "model/SculptFile.h"
 #include "model/Validation.h"
@@ -177,6 +178,27 @@ std::shared_ptr<const sweep::TriangleMesh> readMesh(JsonErrors& errors, const QJ
     return mesh;
 }
 
+/// The optional "finish" of a hoop or stringing (version 5): an id of the finish library that
+/// suits the object; anything else is an error at its JSON path.
+QString readFinish(JsonErrors& errors, JsonObjectReader& o, FinishTarget target) {
+    const QJsonValue v = o.value("finish", false);
+    if (v.isUndefined())
+        return {};
+    if (!v.isString() || v.toString().isEmpty()) {
+        errors.add(o.pathOf("finish"),
+                   QStringLiteral("expected a finish id (%1), got %2")
+                       .arg(finishIds(target).join(", "),
+                            v.isString() ? QStringLiteral("\"\"") : jsonTypeName(v)));
+        return {};
+    }
+    const QString problem = finishProblem(v.toString(), target);
+    if (!problem.isEmpty()) {
+        errors.add(o.pathOf("finish"), problem);
+        return {};
+    }
+    return v.toString();
+}
+
 Hoop readHoop(JsonErrors& errors, const QJsonValue& value, const QString& path) {
     Hoop h;
     JsonObjectReader o(errors, value, path);
@@ -187,6 +209,7 @@ Hoop readHoop(JsonErrors& errors, const QJsonValue& value, const QString& path) 
     h.fromFreehand = o.boolean("freehand", false);
     h.colour = o.colour("colour", h.colour);
     h.densityGPerCm3 = o.number("density_g_cm3", h.densityGPerCm3);
+    h.finish = readFinish(errors, o, FinishTarget::Hoop); // version 5
     if (const QJsonValue pose = o.value("pose", false); !pose.isUndefined()) {
         JsonObjectReader p(errors, pose, o.pathOf("pose"));
         h.pose.position = p.vec3("position", Vec3::Zero());
@@ -244,6 +267,7 @@ Stringing readStringing(JsonErrors& errors, const QJsonValue& value, const QStri
     s.from = SectorId(o.id("from"));
     s.to = SectorId(o.id("to"));
     s.colour = o.colour("colour", s.colour);
+    s.finish = readFinish(errors, o, FinishTarget::Stringing); // version 5
     {
         JsonObjectReader p(errors, o.value("pattern", true), o.pathOf("pattern"));
         s.pattern.name = p.string("name", s.pattern.name, true);

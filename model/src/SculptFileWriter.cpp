@@ -74,11 +74,40 @@ template <class T> QString base64Of(const std::vector<T>& values) {
     return QString::fromLatin1(bytes.toBase64());
 }
 
+/// Adds "finish" (version 5) when the object has one: a file without finishes keeps its bytes.
+QJsonObject withFinish(const QString& finish, QJsonObject object) {
+    if (!finish.isEmpty())
+        object.insert("finish", finish);
+    return object;
+}
+
 QJsonObject hoopJson(const Hoop& h) {
     const auto& q = h.pose.rotation;
     if (h.shape.mesh) {
         const sweep::TriangleMesh& m = *h.shape.mesh;
-        return QJsonObject{
+        return withFinish(h.finish,
+                          QJsonObject{
+                              {"id", double(h.id.value)},
+                              {"name", h.name},
+                              {"freehand", h.fromFreehand},
+                              {"colour", h.colour.name(QColor::HexRgb)},
+                              {"density_g_cm3", h.densityGPerCm3},
+                              {"pose", QJsonObject{{"position", vec3(h.pose.position)},
+                                                   {"rotation", QJsonObject{{"w", q.w()},
+                                                                            {"x", q.x()},
+                                                                            {"y", q.y()},
+                                                                            {"z", q.z()}}}}},
+                              {"mesh", QJsonObject{{"source", h.shape.meshSource},
+                                                   {"source_units", h.shape.meshUnits},
+                                                   {"vertex_count", double(m.vertexCount())},
+                                                   {"triangle_count", double(m.triangleCount())},
+                                                   {"positions", base64Of(m.positions)},
+                                                   {"indices", base64Of(m.indices)}}},
+                          });
+    }
+    return withFinish(
+        h.finish,
+        QJsonObject{
             {"id", double(h.id.value)},
             {"name", h.name},
             {"freehand", h.fromFreehand},
@@ -88,33 +117,15 @@ QJsonObject hoopJson(const Hoop& h) {
              QJsonObject{{"position", vec3(h.pose.position)},
                          {"rotation",
                           QJsonObject{{"w", q.w()}, {"x", q.x()}, {"y", q.y()}, {"z", q.z()}}}}},
-            {"mesh", QJsonObject{{"source", h.shape.meshSource},
-                                 {"source_units", h.shape.meshUnits},
-                                 {"vertex_count", double(m.vertexCount())},
-                                 {"triangle_count", double(m.triangleCount())},
-                                 {"positions", base64Of(m.positions)},
-                                 {"indices", base64Of(m.indices)}}},
-        };
-    }
-    return QJsonObject{
-        {"id", double(h.id.value)},
-        {"name", h.name},
-        {"freehand", h.fromFreehand},
-        {"colour", h.colour.name(QColor::HexRgb)},
-        {"density_g_cm3", h.densityGPerCm3},
-        {"pose",
-         QJsonObject{
-             {"position", vec3(h.pose.position)},
-             {"rotation", QJsonObject{{"w", q.w()}, {"x", q.x()}, {"y", q.y()}, {"z", q.z()}}}}},
-        {"curve", curveJson(h.shape.curve)},
-        {"profile", profileJson(h.shape.profile)},
-        {"sweep",
-         QJsonObject{{"chord_tolerance", h.shape.sweep.chordTolerance},
-                     {"min_samples", h.shape.sweep.minSamples},
-                     {"max_samples", h.shape.sweep.maxSamples},
-                     {"caps", file_names::nameOf(file_names::capStyles, h.shape.sweep.caps)},
-                     {"up", vec3(h.shape.sweep.up)}}},
-    };
+            {"curve", curveJson(h.shape.curve)},
+            {"profile", profileJson(h.shape.profile)},
+            {"sweep",
+             QJsonObject{{"chord_tolerance", h.shape.sweep.chordTolerance},
+                         {"min_samples", h.shape.sweep.minSamples},
+                         {"max_samples", h.shape.sweep.maxSamples},
+                         {"caps", file_names::nameOf(file_names::capStyles, h.shape.sweep.caps)},
+                         {"up", vec3(h.shape.sweep.up)}}},
+        });
 }
 
 QJsonObject sectorJson(const Sector& s) {
@@ -138,11 +149,15 @@ QJsonObject stringingJson(const Stringing& s) {
                          {"breaking_load_n", s.material.breakingLoadN}};
     if (s.material.pretensionN != 0.0)
         material.insert("pretension_n", s.material.pretensionN); // version 3
-    return QJsonObject{
-        {"id", double(s.id.value)}, {"name", s.name},     {"from", double(s.from.value)},
-        {"to", double(s.to.value)}, {"pattern", pattern}, {"colour", s.colour.name(QColor::HexRgb)},
-        {"material", material},
-    };
+    return withFinish(s.finish, QJsonObject{
+                                    {"id", double(s.id.value)},
+                                    {"name", s.name},
+                                    {"from", double(s.from.value)},
+                                    {"to", double(s.to.value)},
+                                    {"pattern", pattern},
+                                    {"colour", s.colour.name(QColor::HexRgb)},
+                                    {"material", material},
+                                });
 }
 
 QJsonObject hookJson(const Hook& h) {
@@ -168,6 +183,11 @@ template <class T, class F> QJsonArray arrayOf(const std::vector<T>& items, F to
 } // namespace
 
 int SculptFile::requiredVersion(const DocumentData& data) {
+    if (std::any_of(data.hoops.begin(), data.hoops.end(),
+                    [](const Hoop& h) { return !h.finish.isEmpty(); }) ||
+        std::any_of(data.stringings.begin(), data.stringings.end(),
+                    [](const Stringing& s) { return !s.finish.isEmpty(); }))
+        return 5; // a hoop or stringing with a finish (model/Finishes.h)
     if (std::any_of(data.stringings.begin(), data.stringings.end(),
                     [](const Stringing& s) { return s.pattern.kind != PatternKind::BuiltIn; }))
         return 4; // a formula or drawn pattern

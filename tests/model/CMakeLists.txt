@@ -21,3 +21,5 @@ stringsculpt_add_test(tst_model_gestures model SOURCES tst_gestures.cpp LIBS mod
 # Issue #21, patterns an artist designs: the formula language, drawn pairs, both in the .sculpt
 # file, and the pattern library.
 stringsculpt_add_test(tst_model_pattern_formula model SOURCES tst_pattern_formula.cpp TestDocuments.h LIBS model)
+# Issue #22, materials (V1): the finish library, "finish" in the .sculpt file, the finish commands.
+stringsculpt_add_test(tst_model_finishes model SOURCES tst_finishes.cpp TestDocuments.h LIBS model)

@@ -1,4 +1,6 @@
-// Hoops as shaded solids with a coarse level of detail (see Representation.h).
+// Hoops as shaded solids with a coarse level of detail (see Representation.h); a hoop with a
+// finish is drawn with VTK's PBR under the finish lighting (Finish.h).
+#include "Finish.h"
 #include "Representation.h"
 
 #include "model/Document.h"
@@ -25,6 +27,11 @@ std::vector<vtkProp*> HoopRepresentation::props() const {
     return out;
 }
 
+void HoopRepresentation::attach(vtkRenderer* renderer) {
+    Representation::attach(renderer);
+    setFinishLighting(renderer, documentUsesFinishes(ctx_));
+}
+
 void HoopRepresentation::documentChanged() {
     for (auto& [id, actors] : hoops_) {
         ctx_.removeProp(actors.solid);
@@ -33,6 +40,11 @@ void HoopRepresentation::documentChanged() {
     hoops_.clear();
     for (const model::Hoop& hoop : ctx_.document.hoops())
         build(hoop.id);
+    updateFinishLighting(ctx_);
+}
+
+void HoopRepresentation::stringingChanged(model::StringingId) {
+    updateFinishLighting(ctx_);
 }
 
 void HoopRepresentation::hoopChanged(model::HoopId id, HoopChange change) {
@@ -40,19 +52,24 @@ void HoopRepresentation::hoopChanged(model::HoopId id, HoopChange change) {
     case HoopChange::Added:
     case HoopChange::Geometry:
         build(id);
+        if (change == HoopChange::Added)
+            updateFinishLighting(ctx_);
         break;
     case HoopChange::Removed:
         remove(id);
+        updateFinishLighting(ctx_);
         break;
     case HoopChange::Pose:
     case HoopChange::Appearance: {
         auto it = hoops_.find(id);
         if (it == hoops_.end())
             return;
-        if (change == HoopChange::Pose)
+        if (change == HoopChange::Pose) {
             updateTransform(id, it->second);
-        else
+        } else {
             updateAppearance(id, it->second);
+            updateFinishLighting(ctx_); // the finish may have come or gone
+        }
         break;
     }
     }
@@ -126,7 +143,7 @@ void HoopRepresentation::updateAppearance(model::HoopId id, Actors& actors) {
         return;
     // The hoop keeps its own colour when selected: SelectionRepresentation outlines it.
     for (vtkActor* actor : {actors.solid.Get(), actors.solidLod.Get()}) {
-        setColour(actor->GetProperty(), hoop->colour);
+        applyAppearance(actor->GetProperty(), hoop->finish, hoop->colour);
         actor->GetProperty()->SetAmbient(0.1);
     }
 }

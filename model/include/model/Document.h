@@ -102,6 +102,7 @@ public:
     void setHoopShape(HoopId id, const HoopShape& shape, bool fromFreehand);
     void setHoopAppearance(HoopId id, const QString& name, const QColor& colour);
     void setHoopDensity(HoopId id, double densityGPerCm3);
+    void setHoopFinish(HoopId id, const QString& finish); // emits hoopAppearanceChanged
     void insertSector(int index, const Sector& sector);
     void eraseSector(SectorId id); // its stringings must be gone already
     void replaceSector(const Sector& sector);
@@ -118,7 +119,7 @@ signals:
     void hoopRemoved(model::HoopId id);
     void hoopGeometryChanged(model::HoopId id);   // curve, profile or sweep options: new solid
     void hoopPoseChanged(model::HoopId id);       // moved: the solid is the same
-    void hoopAppearanceChanged(model::HoopId id); // name or colour
+    void hoopAppearanceChanged(model::HoopId id); // name, colour or finish
     void hoopMaterialChanged(model::HoopId id);   // density
     void sectorAdded(model::SectorId id);
     void sectorRemoved(model::SectorId id);

@@ -1,6 +1,6 @@
 // SculptFile: reading and writing `.sculpt` files (JSON, "format": "stringsculpt", "version": 1, 2
 // when the file holds an imported mesh part, 3 when it uses prestress, 4 when a pattern is a
-// formula or drawn; docs/FILE_FORMAT.md
+// formula or drawn, 5 when a hoop or stringing has a finish; docs/FILE_FORMAT.md
 // describes every field). Writing is deterministic — sorted keys, shortest round-trip numbers — so
 // save -> load -> save is byte-identical, and saving to disk is atomic (QSaveFile). Reading
 // validates everything and reports each problem with its JSON path; it builds a fresh DocumentData,
@@ -17,12 +17,13 @@ namespace model {
 
 class SculptFile {
 public:
-    /// The newest version written and read: 4 (a stringing's pattern.formula or pattern.pairs:
-    /// formula and drawn patterns). 3: prestress (material.pretension_n, hook pretension_n,
+    /// The newest version written and read: 5 (a hoop's or stringing's "finish", the rendered
+    /// material of model/Finishes.h). 4: a stringing's pattern.formula or pattern.pairs
+    /// (formula and drawn patterns). 3: prestress (material.pretension_n, hook pretension_n,
     /// scene fabrication_tolerance_mm and ground_friction). 2: mesh parts. A file is written with
     /// the lowest version that holds what it uses (requiredVersion), so older files stay
     /// byte-identical.
-    static constexpr int formatVersion = 4;
+    static constexpr int formatVersion = 5;
     static int requiredVersion(const DocumentData& data);
     static constexpr const char* formatName = "stringsculpt";
 

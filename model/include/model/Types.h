@@ -57,6 +57,9 @@ struct Hoop {
     QColor colour = QColor(0xc0, 0x8a, 0x4b);
     double densityGPerCm3 = 1.2; // hoop material; sweep wants g/mm^3 (divide by 1000)
     bool fromFreehand = false;   // drawn as a freehand stroke (curve kind is then Freehand)
+    /// How the hoop looks when rendered: a finish id of the library in model/Finishes.h ("brass",
+    /// "steel", ...); empty = the plain colour above.
+    QString finish;
 };
 
 enum class SectorDirection { Forward, Reverse };
@@ -119,6 +122,9 @@ struct Stringing {
     PatternSpec pattern;
     QColor colour = QColor(0xf0, 0xf0, 0xf0);
     StringMaterial material;
+    /// How the strings look when rendered: a finish id of model/Finishes.h ("nylon", "cotton",
+    /// ...); empty = the plain colour above.
+    QString finish;
 };
 
 /// A fixed point in the world holding a hoop by a string tied to a point given in hoop coordinates.
