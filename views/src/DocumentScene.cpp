@@ -42,6 +42,8 @@ struct DocumentScene::Private {
     template <typename F> void each(F&& f) {
         for (detail::Representation* r : all)
             f(*r);
+        // Props added meanwhile go before the strings: their coverage blends over them.
+        stringings.keepLast();
     }
     void rebuildAll() {
         each([](detail::Representation& r) { r.documentChanged(); });
@@ -210,7 +212,7 @@ void DocumentScene::setStringTubes(bool tubes) {
 
 void DocumentScene::setStringLineWidth(float pixels) {
     d_->context.stringLineWidth = std::max(1.0f, pixels);
-    d_->stringings.selectionChanged(); // every stringing's appearance again
+    d_->stringings.widthChanged(); // every string's least width again
     emit changed();
 }
 

@@ -121,14 +121,19 @@ protected:
     SceneContext& ctx_;
 };
 
-/// Hoops as shaded swept solids: the full mesh at rest, the coarse one while interacting.
+/// Hoops as shaded swept solids: the full mesh at rest, the coarse one while interacting; a hoop
+/// with a finish in VTK's PBR (Finish.h).
 class HoopRepresentation : public Representation {
 public:
     using Representation::Representation;
     ~HoopRepresentation() override;
     std::vector<vtkProp*> props() const override;
+    /// Also switches the renderer's finish lighting (Finish.h) as the document needs it.
+    void attach(vtkRenderer* renderer) override;
     void documentChanged() override;
     void hoopChanged(model::HoopId id, HoopChange change) override;
+    /// A stringing's finish may need the finish lighting (Finish.h): switched here.
+    void stringingChanged(model::StringingId id) override;
     void posesChanged() override;
     void hoopVisibilityChanged(model::HoopId id) override;
     void setLevelOfDetail(bool interactive) override;
@@ -154,43 +159,66 @@ private:
     quint64 meshBuilds_ = 0;
 };
 
-/// Strings as lines coloured per stringing (or by tension), and as tubes at rest when enabled.
+/// Strings: every string of the scene in one poly-data (two points and one line cell each, in
+/// document order of the stringings), drawn by one actor with StringLineMapper — at their true
+/// diameter, shaded as cylinders, or as anti-aliased lines whose alpha is the pixel's coverage
+/// when thinner than a pixel — with per-point colours: the stringing's colour (or its finish's),
+/// the highlight when selected, or tension colours. A change of a stringing rewrites its range in
+/// place (a new layout only when the number of strings changes); the camera never rebuilds it.
 class StringingRepresentation : public Representation {
 public:
-    using Representation::Representation;
+    explicit StringingRepresentation(SceneContext& context);
     ~StringingRepresentation() override;
     std::vector<vtkProp*> props() const override;
+    void attach(vtkRenderer* renderer) override;
     void documentChanged() override;
     void stringingChanged(model::StringingId id) override;
     void selectionChanged() override;
     void posesChanged() override;
     bool pick(vtkProp* prop, vtkIdType cell, PickResult& result) const override;
 
+    /// Tubes: strings at their true diameter (the default at rest); without: hairlines of one
+    /// pixel. Either way the same geometry, so switching costs nothing.
     void setTubes(bool tubes);
     bool tubes() const { return tubes_; }
     void setTensions(model::StringingId id, const std::vector<double>& tensionsN);
     void clearTensions();
-    /// The strings' lines (world mm), shared with their shadows; nullptr when not shown.
+    /// Re-reads SceneContext::stringLineWidth (the least width).
+    void widthChanged();
+    /// The strings' actor is drawn after every other prop of its renderers: its coverage
+    /// blends over what is behind it (see StringLineMapper.h). Cheap when it already is.
+    void keepLast();
+    /// One stringing's lines (world mm), shared with their shadows; nullptr when not shown.
     vtkPolyData* lines(model::StringingId id) const;
+    /// Every string of the scene: two points per string (point scalars: colours; point array
+    /// StringLineMapper::widthArrayName(): radius mm and least half width px).
+    vtkPolyData* allStrings() const;
+    /// The range of `id`'s strings in allStrings() as (first cell, count); (-1, 0) when none.
+    std::pair<vtkIdType, vtkIdType> range(model::StringingId id) const;
     quint64 builds() const { return builds_; }
+    /// How often the merged poly-data was laid out anew (strings added or removed).
+    quint64 layouts() const { return layouts_; }
 
 private:
-    struct Actors {
-        vtkSmartPointer<vtkPolyData> lines;
-        vtkSmartPointer<vtkActor> actor;
-        vtkSmartPointer<vtkActor> tubes;
-        vtkSmartPointer<vtkTubeFilter> tubeFilter;
+    struct Entry {
+        vtkSmartPointer<vtkPolyData> lines; // this stringing's, for its shadow
+        vtkIdType first = 0;                // its first cell in all_
+        vtkIdType count = 0;
     };
     void update(model::StringingId id);
-    void remove(model::StringingId id);
-    void updateAppearance(model::StringingId id, Actors& actors);
-    void updateTubes(model::StringingId id, Actors& actors);
-    void applyTensions(model::StringingId id, Actors& actors);
+    void layout();
+    void writeGeometry(const Entry& entry);
+    void writeAppearance(model::StringingId id, const Entry& entry);
+    void markModified();
 
-    std::unordered_map<model::StringingId, Actors> stringings_;
+    std::unordered_map<model::StringingId, Entry> stringings_;
+    std::vector<model::StringingId> order_; // the stringings in all_, in order of `first`
     std::unordered_map<model::StringingId, std::vector<double>> tensions_;
+    vtkSmartPointer<vtkPolyData> all_;
+    vtkSmartPointer<vtkActor> actor_;
     bool tubes_ = false;
     quint64 builds_ = 0;
+    quint64 layouts_ = 0;
 };
 
 /// The sculpture's shadow straight down on the ground: hoops (coarse while interacting) and
