@@ -17,8 +17,12 @@ add_library(views STATIC
   src/DocumentScene.cpp
   src/Representation.h
   src/Representation.cpp
+  src/Finish.h
+  src/Finish.cpp
   src/HoopRepresentation.cpp
   src/StringingRepresentation.cpp
+  src/StringLineMapper.h
+  src/StringLineMapper.cpp
   src/ShadowRepresentation.cpp
   src/SectorRepresentation.cpp
   src/HookRepresentation.cpp
@@ -30,6 +34,9 @@ add_library(views STATIC
   src/ViewLayout.cpp
   src/ViewportWidget.cpp
   src/OffscreenRenderer.cpp
+  include/views/RenderQuality.h
+  src/RenderPipeline.h
+  src/RenderQuality.cpp
   src/SurfaceFormat.cpp
 )
 target_include_directories(views PUBLIC include PRIVATE src)

@@ -60,6 +60,12 @@ target_include_directories(stringsculpt_dxflib SYSTEM INTERFACE ${DXFLIB_INCLUDE
 target_link_libraries(stringsculpt_dxflib INTERFACE ${DXFLIB_LIBRARY})
 target_sources(stringsculpt_cli_views PRIVATE ../src/DxfTemplate.h ../src/DxfTemplate.cpp)
 target_link_libraries(stringsculpt_cli_views PRIVATE stringsculpt_dxflib)
+# Turntable videos (issue #22, app/src/VideoWriter.cpp) through FFmpeg's libraries (Debian
+# libavcodec-dev, libavformat-dev, libswscale-dev, libavutil-dev), PRIVATE: no FFmpeg header leaves
+# VideoWriter.cpp. GLOBAL, for the tests that read the video back with libavformat.
+pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET GLOBAL libavcodec libavformat libswscale libavutil)
+target_sources(stringsculpt_cli_views PRIVATE ../src/VideoWriter.h ../src/VideoWriter.cpp)
+target_link_libraries(stringsculpt_cli_views PRIVATE PkgConfig::FFMPEG)
 
 # The headless library's whole link closure, walked here at configure time: a dependency that
 # brings Qt Widgets, Qt Charts or VTK fails the configure step with the path that brings it.

@@ -1,8 +1,12 @@
 // Offscreen rendering from the command line (see RenderCommand.h).
 #include "RenderCommand.h"
 
+#include "VideoWriter.h"
 #include "model/Document.h"
 #include "views/OffscreenRenderer.h"
+#include "views/RenderQuality.h"
+
+#include <QFile>
 
 #include <QRegularExpression>
 
@@ -43,8 +47,18 @@ const CommandSpec& RenderCommand::spec() const {
                  .valueName = "N",
                  .help = "N images (1..3600), the camera turning 360/N degrees each about the "
                          "vertical axis"},
+                {.names = {"quality"},
+                 .valueName = "draft|edit|presentation",
+                 .help = "draft: no anti-aliasing; edit (default): supersampled; presentation: "
+                         "also a lit floor, cast shadows and ambient occlusion"},
+                {.names = {"video"},
+                 .valueName = "OUT.mp4",
+                 .help = "with --turntable: the images also as a video, 25 frames a second "
+                         "(H.264, or MPEG-4 where FFmpeg lacks it; .mp4, .mkv, .mov, .avi)"},
             },
-        .details = {"Rendering needs an X display (run under xvfb-run on a headless machine)."},
+        .details = {"Rendering needs an X display (run under xvfb-run on a headless machine).",
+                    "Presentation images average 9 sub-pixel samples per pixel, edit images 4 "
+                    "(4 and 1 above 7 million pixels, 1 with FXAA above 16 million)."},
         .exitStatus = "0 written, 1 rendering failed, 2 bad input or usage (also an unwritable "
                       "--out)",
     };
@@ -95,6 +109,19 @@ ExitCode RenderCommand::run(const Invocation& in) const {
     }
     if (in.isSet("turntable") && !parseInt(in.value("turntable"), 1, 3600, &turntable))
         return usage(QStringLiteral("--turntable needs a number of images from 1 to 3600"));
+    views::RenderQuality quality = views::RenderQuality::Edit;
+    if (in.isSet("quality")) {
+        const auto named = views::renderQualityFromName(in.value("quality"));
+        if (!named)
+            return usage(QStringLiteral("unknown quality '%1' (use draft, edit or presentation)")
+                             .arg(in.value("quality")));
+        quality = *named;
+    }
+    const QString video = in.isSet("video") ? in.value("video") : QString();
+    if (in.isSet("video") && turntable == 0)
+        return usage(QStringLiteral("--video needs --turntable N (the images of the video)"));
+    if (in.isSet("video") && video.isEmpty())
+        return usage(QStringLiteral("--video needs a file name, e.g. turn.mp4"));
     if (in.isSet("view")) {
         const auto preset = views::cameraPresetFromName(in.value("view"));
         if (!preset)
@@ -124,9 +151,30 @@ ExitCode RenderCommand::run(const Invocation& in) const {
     request.transparentBackground = transparent;
     request.gridAndAxes = grid;
     request.turntableFrames = turntable;
+    request.quality = quality;
     request.document = file.isEmpty() ? nullptr : &document;
     QString error;
-    if (!views::renderToPng(request, &error))
+    // The video is opened before any rendering, so a bad path fails fast (exit 2).
+    app::VideoWriter writer;
+    if (!video.isEmpty() && !writer.open(video, size, 25, &error))
+        return in.fail(ExitCode::BadInput, error);
+    views::RenderedFrameSink sink;
+    if (writer.isOpen())
+        sink = [&writer](int, const QImage& image, QString* why) {
+            return writer.addFrame(image, why);
+        };
+    const bool rendered = views::renderToPng(request, &error, {}, sink);
+    const QString codec = writer.codecName();
+    if (writer.isOpen()) {
+        QString videoError;
+        const bool finished = writer.finish(&videoError);
+        if (!rendered || !finished) {
+            QFile::remove(video); // no half a video
+            if (rendered)
+                error = videoError;
+        }
+    }
+    if (!rendered || !error.isEmpty())
         return in.fail(error.startsWith(QLatin1String("cannot write")) ? ExitCode::BadInput
                                                                        : ExitCode::Failed,
                        error);
@@ -136,10 +184,16 @@ ExitCode RenderCommand::run(const Invocation& in) const {
             << views::turntableFrameName(output, 0, turntable) << " .. "
             << views::turntableFrameName(output, turntable - 1, turntable) << " (" << size.width()
             << "x" << size.height() << ", " << views::cameraPresetName(view) << ", turning "
-            << QString::number(360.0 / turntable, 'g', 4) << " degrees each)\n";
+            << QString::number(360.0 / turntable, 'g', 4) << " degrees each, "
+            << views::renderQualityName(quality) << ")\n";
     else
         out << "wrote " << output << " (" << size.width() << "x" << size.height() << ", "
-            << views::cameraPresetName(view) << (transparent ? ", transparent" : "") << ")\n";
+            << views::cameraPresetName(view) << (transparent ? ", transparent" : "") << ", "
+            << views::renderQualityName(quality) << ")\n";
+    if (writer.framesWritten() > 0)
+        out << "wrote " << video << " (" << writer.framesWritten() << " frames, "
+            << writer.frameSize().width() << "x" << writer.frameSize().height() << ", 25 fps, "
+            << codec << ")\n";
     return ExitCode::Ok;
 }
 

@@ -108,8 +108,14 @@ ClassroomMode::ClassroomMode(EditorSession& session, views::ViewLayout& layout, 
     keys_ = captionLabel(frame, "ClassroomKeys", 14, false, QStringLiteral("#d8d8d8"));
     keys_->setText(tr("Space: simulate / pause · Home: reset · 0 1 3 7: views · F: fit · "
                       "drag: look around · F11 or Esc: leave"));
-    for (QLabel* label : {fileName_, verdict_, simulation_, keys_})
+    qualityLabel_ = captionLabel(frame, "ClassroomQuality", 14, false, QStringLiteral("#ffd27f"));
+    qualityLabel_->hide();
+    for (QLabel* label : {fileName_, verdict_, simulation_, keys_, qualityLabel_})
         column->addWidget(label);
+    // Presentation quality while the frames keep up; looked at twice a second.
+    qualityCheck_ = new QTimer(this);
+    qualityCheck_->setInterval(500);
+    connect(qualityCheck_, &QTimer::timeout, this, &ClassroomMode::checkFrameRate);
     caption_ = frame;
     caption_->hide();
     layout_.installEventFilter(this); // keeps the caption placed when the view resizes
@@ -174,6 +180,9 @@ void ClassroomMode::enter() {
     saved_.activeView = layout_.activeView();
     saved_.singleView = views_.singleViewAction()->isChecked();
     saved_.orbitStyle = int(layout_.orbitStyle());
+    saved_.qualities.clear();
+    for (views::SceneView* view : layout_.views())
+        saved_.qualities.push_back(view->renderQuality());
     active_ = true;
 
     for (QDockWidget* dock : window_.findChildren<QDockWidget*>())
@@ -189,6 +198,11 @@ void ClassroomMode::enter() {
     layout_.setOrbitStyle(views::OrbitStyle::Turntable); // a drag cannot roll or tilt the axis
     layout_.setTubesAtRest(true);
     layout_.setThickStrings(true);
+    quality_ = views::RenderQuality::Presentation;
+    main->setRenderQuality(quality_);
+    framesAtEntry_ = main->frameCount();
+    qualityLabel_->hide();
+    qualityCheck_->start();
     // A drag in the view orbits the camera (never a tool's edit) and pauses the turntable.
     for (views::SceneView* view : layout_.views()) {
         view->installEventFilter(this);
@@ -211,7 +225,12 @@ void ClassroomMode::leave() {
     active_ = false;
     turntable_->stop();
     resume_->stop();
+    qualityCheck_->stop();
     caption_->hide();
+    qualityLabel_->hide();
+    const auto all = layout_.views();
+    for (qsizetype i = 0; i < all.size() && i < qsizetype(saved_.qualities.size()); ++i)
+        all[i]->setRenderQuality(saved_.qualities[size_t(i)]);
     for (views::SceneView* view : layout_.views()) {
         view->removeEventFilter(this);
         disconnect(view, &views::SceneView::interactingChanged, this, &ClassroomMode::dragging);
@@ -303,6 +322,29 @@ bool ClassroomMode::eventFilter(QObject* watched, QEvent* event) {
     }
 }
 
+void ClassroomMode::checkFrameRate() {
+    views::SceneView* main = layout_.views().front();
+    if (!active_ || quality_ != views::RenderQuality::Presentation ||
+        main->frameCount() < framesAtEntry_ + 5)
+        return; // too few frames yet to judge
+    const double ms = main->recentFrameMs();
+    if (ms <= frameBudgetMs_)
+        return;
+    quality_ = views::RenderQuality::Edit;
+    main->setRenderQuality(quality_);
+    const double fps = ms > 0.0 ? 1000.0 / ms : 0.0;
+    qualityLabel_->setText(tr("Edit quality: this computer draws the presentation quality at "
+                              "%1 frames a second (it needs %2)")
+                               .arg(fps, 0, 'f', fps < 10 ? 1 : 0)
+                               .arg(kPresentationFps, 0, 'f', 0));
+    qualityLabel_->show();
+    placeCaption();
+}
+
+QString ClassroomMode::qualityNotice() const {
+    return qualityLabel_->isVisibleTo(caption_) ? qualityLabel_->text() : QString();
+}
+
 void ClassroomMode::placeCaption() {
     const int margin = 16;
     const int width = std::max(100, layout_.width() - 2 * margin);
@@ -364,8 +406,10 @@ void ClassroomMode::showSimulation() {
 }
 
 QString ClassroomMode::captionText() const {
-    return QStringList{fileName_->text(), verdict_->text(), simulation_->text(), keys_->text()}
-        .join(QLatin1Char('\n'));
+    QStringList lines{fileName_->text(), verdict_->text(), simulation_->text(), keys_->text()};
+    if (!qualityNotice().isEmpty())
+        lines << qualityNotice();
+    return lines.join(QLatin1Char('\n'));
 }
 
 } // namespace app

@@ -5,12 +5,16 @@
 // simulation, Home resets it, 0 1 3 7 and F are the view keys). A drag orbits the camera (never a
 // tool's edit) and pauses the turntable; a second after the release the turntable resumes from
 // the azimuth the drag left, with its elevation kept, upright again (the view's up is world Z).
+// The view renders at presentation quality (views/RenderQuality.h: shadows cast on a lit floor,
+// ambient occlusion) while the machine keeps at least 20 frames a second; when its frames take
+// longer it drops to edit quality for the rest of the session and the caption says so.
 // Leaving gives back exactly what it found: the window's geometry and state (normal, maximised or
-// full screen), the panels and tool bars, every view's camera, single view, the active view, the
-// orbit style and the string drawing.
+// full screen), the panels and tool bars, every view's camera and render quality, single view,
+// the active view, the orbit style and the string drawing.
 #pragma once
 
 #include "views/CameraPreset.h"
+#include "views/RenderQuality.h"
 
 #include <QByteArray>
 #include <QObject>
@@ -57,6 +61,16 @@ public:
     bool turntableTurning() const;
     /// Degrees per turntable step (every 40 ms).
     static constexpr double kTurnDegrees = 0.4;
+    /// Presentation quality needs this many frames a second; below, the view drops to edit.
+    static constexpr double kPresentationFps = 20.0;
+    /// The quality the main view renders with in the mode (presentation, or edit after a drop).
+    views::RenderQuality quality() const { return quality_; }
+    /// What the caption says about the quality: empty while presentation holds, else why the
+    /// view draws at edit quality.
+    QString qualityNotice() const;
+    /// The longest frame (ms) presentation quality may take; 1000 / kPresentationFps unless
+    /// set (tests).
+    void setFrameBudgetMs(double ms) { frameBudgetMs_ = ms; }
 
 signals:
     void activeChanged(bool on);
@@ -75,6 +89,7 @@ private:
         views::SceneView* activeView = nullptr;
         bool singleView = false;
         int orbitStyle = 0;
+        std::vector<views::RenderQuality> qualities;
     };
     void enter();
     void leave();
@@ -85,6 +100,7 @@ private:
     void showVerdict();
     void showSimulation();
     void placeCaption();
+    void checkFrameRate();
 
     EditorSession& session_;
     views::ViewLayout& layout_;
@@ -104,6 +120,11 @@ private:
     QLabel* verdict_;
     QLabel* simulation_;
     QLabel* keys_;
+    QLabel* qualityLabel_;
+    QTimer* qualityCheck_;
+    views::RenderQuality quality_ = views::RenderQuality::Presentation;
+    double frameBudgetMs_ = 1000.0 / kPresentationFps;
+    quint64 framesAtEntry_ = 0;
     double simulatedSeconds_ = -1.0; ///< the last frame's time; < 0 before one
 };
 

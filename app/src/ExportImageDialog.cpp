@@ -29,6 +29,7 @@ bool exportViewImage(const model::Document& document, const views::CameraState& 
     request.camera = camera;
     request.transparentBackground = settings.transparentBackground;
     request.gridAndAxes = settings.gridAndAxes;
+    request.quality = settings.quality;
     request.document = &document;
     return views::renderToPng(request, error);
 }
@@ -79,6 +80,16 @@ ExportImageDialog::ExportImageDialog(QSize viewSize, const QString& suggestedPat
     grid_ = new QCheckBox(tr("&Ground grid and axes"), this);
     grid_->setChecked(true);
     form->addRow(QString(), grid_);
+    quality_ = new QComboBox(this);
+    quality_->setObjectName(QStringLiteral("ImageQuality"));
+    quality_->addItem(tr("Draft — fastest, no anti-aliasing"), int(views::RenderQuality::Draft));
+    quality_->addItem(tr("Edit — as the views, supersampled"), int(views::RenderQuality::Edit));
+    quality_->addItem(tr("Presentation — shadows, ambient occlusion, supersampled"),
+                      int(views::RenderQuality::Presentation));
+    quality_->setCurrentIndex(2);
+    quality_->setToolTip(tr("Presentation adds a lit floor with the shadows the sculpture casts "
+                            "and ambient occlusion; it takes a few times longer"));
+    form->addRow(tr("&Quality:"), quality_);
 
     auto* pathRow = new QHBoxLayout;
     path_ = new QLineEdit(suggestedPath, this);
@@ -114,6 +125,7 @@ ExportImageSettings ExportImageDialog::settings() const {
     s.size = QSize(width_->value(), height_->value());
     s.transparentBackground = transparent_->isChecked();
     s.gridAndAxes = grid_->isChecked();
+    s.quality = views::RenderQuality(quality_->currentData().toInt());
     return s;
 }
 

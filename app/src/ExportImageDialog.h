@@ -1,8 +1,11 @@
 // ExportImageDialog: File → Export Image… — the active view, with its camera, rendered offscreen at
-// any resolution up to 8192 px a side, optionally with a transparent background.
+// any resolution up to 8192 px a side, at draft, edit or presentation quality (presentation by
+// default: supersampled, shadows cast on a lit floor, ambient occlusion; views/RenderQuality.h),
+// optionally with a transparent background.
 #pragma once
 
 #include "views/CameraPreset.h"
+#include "views/RenderQuality.h"
 
 #include <QDialog>
 #include <QSize>
@@ -24,6 +27,7 @@ struct ExportImageSettings {
     QSize size{1920, 1080};
     bool transparentBackground = false;
     bool gridAndAxes = true;
+    views::RenderQuality quality = views::RenderQuality::Presentation;
 };
 
 /// Renders the document as seen by `camera` into settings.path (PNG). One-line reason on failure.
@@ -44,6 +48,7 @@ public:
     QCheckBox* keepProportionsBox() const { return keep_; }
     QCheckBox* transparentBox() const { return transparent_; }
     QCheckBox* gridBox() const { return grid_; }
+    QComboBox* qualityBox() const { return quality_; }
     QLineEdit* pathEdit() const { return path_; }
 
     void accept() override;
@@ -62,6 +67,7 @@ private:
     QComboBox* presets_ = nullptr;
     QCheckBox* transparent_ = nullptr;
     QCheckBox* grid_ = nullptr;
+    QComboBox* quality_ = nullptr;
     QLineEdit* path_ = nullptr;
     bool updating_ = false;
 };

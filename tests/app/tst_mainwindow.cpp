@@ -8,6 +8,7 @@
 #include <QAction>
 #include <QApplication>
 #include <QCheckBox>
+#include <QComboBox>
 #include <QDialog>
 #include <QDialogButtonBox>
 #include <QLineEdit>
@@ -149,6 +150,7 @@ void TestMainWindow::exportImageRendersTheActiveViewAtAnyResolution() {
     views::SceneView* top = window.viewLayout().views().at(1);
     window.viewLayout().setActiveView(top);
     QCOMPARE(window.viewport(), top);
+    top->setRenderQuality(views::RenderQuality::Draft); // exact pixels on both sides (#22)
     top->renderNow();
     const QImage shown = top->grabFramebuffer();
     const int undoCount = window.undoStack()->count();
@@ -172,6 +174,9 @@ void TestMainWindow::exportImageRendersTheActiveViewAtAnyResolution() {
     QTemporaryDir dir;
     const QString png = dir.filePath(QStringLiteral("top.png"));
     path->setText(png);
+    auto* quality = dialog->findChild<QComboBox*>(QStringLiteral("ImageQuality"));
+    QVERIFY(quality);
+    quality->setCurrentIndex(0); // draft, as the view now draws
     dialog->findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok)->click();
     QTRY_VERIFY_WITH_TIMEOUT(QFile::exists(png), 20000);
     const QImage exported(png);

@@ -72,6 +72,7 @@ void TestRepresentations::selectedHoopIsOutlinedInAColourNoHoopShows() {
     const model::HoopId b = addRing(d, 300, {200, 0, 300}, views::DocumentScene::outlineColour());
     views::SelectionModel selection;
     views::SceneView view(d, &selection, QStringLiteral("Top"), views::CameraPreset::Top, true);
+    view.setRenderQuality(views::RenderQuality::Draft); // exact colours: no FXAA over the edges
     view.setTubesAtRest(false);
     view.resize(600, 400);
     view.show();

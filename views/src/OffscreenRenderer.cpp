@@ -1,6 +1,7 @@
 // Offscreen rendering through VTK's X render window (see OffscreenRenderer.h).
 #include "views/OffscreenRenderer.h"
 
+#include "RenderPipeline.h"
 #include "SceneDecorations.h"
 #include "model/Document.h"
 #include "views/DocumentScene.h"
@@ -14,7 +15,6 @@
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkUnsignedCharArray.h>
-#include <vtkWindowToImageFilter.h>
 
 #include <QFileInfo>
 #include <QSaveFile>
@@ -25,6 +25,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <numbers>
+#include <vector>
 
 namespace views {
 
@@ -61,6 +62,16 @@ public:
         else
             detail::applyCameraPreset(renderer_, request.view, haveBounds_ ? bounds_ : nullptr);
         start_ = detail::cameraState(renderer_);
+        samples_ = offscreenSamplesPerPixel(request.quality, request.size);
+        detail::PipelineOptions options;
+        options.groundZ = ground;
+        options.haveBounds = haveBounds_;
+        if (haveBounds_)
+            std::copy(bounds_, bounds_ + 6, options.bounds);
+        options.fxaa = samples_ == 1; // supersampled images need no FXAA
+        options.occlusionSamples = 32;
+        options.floor = !request.transparentBackground;
+        pipeline_.setQuality(request.quality, options);
     }
     ~OffscreenScene() { window_->Finalize(); }
 
@@ -81,40 +92,58 @@ public:
     }
 
     QImage grab(QString* error) {
-        window_->Render();
-        vtkNew<vtkWindowToImageFilter> grabber;
-        grabber->SetInput(window_);
-        if (request_.transparentBackground)
-            grabber->SetInputBufferTypeToRGBA();
-        else
-            grabber->SetInputBufferTypeToRGB();
-        grabber->ReadFrontBufferOff();
-        grabber->Update();
-        vtkImageData* image = grabber->GetOutput();
-        int dims[3];
-        image->GetDimensions(dims);
-        auto* pixels = vtkUnsignedCharArray::SafeDownCast(image->GetPointData()->GetScalars());
+        const int w = request_.size.width(), h = request_.size.height();
         const int channels = request_.transparentBackground ? 4 : 3;
-        if (!pixels || dims[0] != request_.size.width() || dims[1] != request_.size.height() ||
-            pixels->GetNumberOfComponents() != channels) {
-            fail(error,
-                 QStringLiteral("rendering failed: the render window returned no %1x%2 image "
-                                "(the OpenGL driver may not support that size)")
-                     .arg(request_.size.width())
-                     .arg(request_.size.height()));
-            return {};
-        }
-        QImage result(dims[0], dims[1],
-                      channels == 4 ? QImage::Format_RGBA8888 : QImage::Format_RGB888);
+        const size_t count = size_t(w) * size_t(h) * size_t(channels);
+        vtkNew<vtkUnsignedCharArray> pixels;
+        const int side = int(std::lround(std::sqrt(double(samples_))));
+        std::vector<quint32> sum;
+        vtkCamera* camera = renderer_->GetActiveCamera();
+        for (int sy = 0; sy < side; ++sy)
+            for (int sx = 0; sx < side; ++sx) {
+                if (side > 1) // shift the image by a fraction of a pixel (viewport units: 2/size)
+                    camera->SetWindowCenter(2.0 * ((sx + 0.5) / side - 0.5) / w,
+                                            2.0 * ((sy + 0.5) / side - 0.5) / h);
+                window_->Render();
+                if (channels == 4)
+                    window_->GetRGBACharPixelData(0, 0, w - 1, h - 1, 0, pixels, 0);
+                else
+                    window_->GetPixelData(0, 0, w - 1, h - 1, 0, pixels, 0);
+                if (size_t(pixels->GetNumberOfValues()) != count) {
+                    camera->SetWindowCenter(0.0, 0.0);
+                    fail(error,
+                         QStringLiteral("rendering failed: the render window returned no %1x%2 "
+                                        "image (the OpenGL driver may not support that size)")
+                             .arg(w)
+                             .arg(h));
+                    return {};
+                }
+                if (side == 1)
+                    break;
+                if (sum.empty())
+                    sum.assign(count, 0);
+                const unsigned char* p = pixels->GetPointer(0);
+                for (size_t i = 0; i < count; ++i)
+                    sum[i] += p[i];
+            }
+        camera->SetWindowCenter(0.0, 0.0);
+        QImage result(w, h, channels == 4 ? QImage::Format_RGBA8888 : QImage::Format_RGB888);
         if (result.isNull()) {
-            fail(error,
-                 QStringLiteral("not enough memory for a %1x%2 image").arg(dims[0]).arg(dims[1]));
+            fail(error, QStringLiteral("not enough memory for a %1x%2 image").arg(w).arg(h));
             return {};
         }
-        const qsizetype rowBytes = qsizetype(dims[0]) * channels;
-        for (int y = 0; y < dims[1]; ++y) // VTK's rows run bottom-up
-            std::memcpy(result.scanLine(dims[1] - 1 - y), pixels->GetPointer(y * rowBytes),
-                        rowBytes);
+        const qsizetype rowBytes = qsizetype(w) * channels;
+        const quint32 n = quint32(side * side);
+        for (int y = 0; y < h; ++y) { // VTK's rows run bottom-up
+            uchar* row = result.scanLine(h - 1 - y);
+            if (sum.empty()) {
+                std::memcpy(row, pixels->GetPointer(y * rowBytes), size_t(rowBytes));
+                continue;
+            }
+            const quint32* from = sum.data() + size_t(y) * size_t(rowBytes);
+            for (qsizetype i = 0; i < rowBytes; ++i)
+                row[i] = uchar((from[i] + n / 2) / n);
+        }
         return result;
     }
 
@@ -122,6 +151,8 @@ private:
     const OffscreenRenderRequest& request_;
     vtkNew<vtkRenderWindow> window_;
     vtkNew<vtkRenderer> renderer_;
+    detail::RenderPipeline pipeline_{renderer_};
+    int samples_ = 1;
     std::unique_ptr<DocumentScene> scene_;
     double bounds_[6] = {};
     bool haveBounds_ = false;
@@ -175,6 +206,15 @@ QString turntableFrameName(const QString& outputPng, int index, int count) {
     return QStringLiteral("%1_%2.png").arg(base).arg(index, digits, 10, QLatin1Char('0'));
 }
 
+int offscreenSamplesPerPixel(RenderQuality quality, QSize size) {
+    constexpr double kSampleBudget = 64.0e6;
+    const double pixels = std::max(1.0, double(size.width()) * double(size.height()));
+    int side = int(std::lround(std::sqrt(double(exportSamplesPerPixel(quality)))));
+    while (side > 1 && side * side * pixels > kSampleBudget)
+        --side;
+    return std::max(1, side * side);
+}
+
 QImage renderToImage(const OffscreenRenderRequest& request, QString* error) {
     if (!checkRequest(request, error))
         return {};
@@ -183,7 +223,7 @@ QImage renderToImage(const OffscreenRenderRequest& request, QString* error) {
 }
 
 bool renderToPng(const OffscreenRenderRequest& request, QString* error,
-                 const RenderProgress& progress) {
+                 const RenderProgress& progress, const RenderedFrameSink& sink) {
     if (!checkRequest(request, error))
         return false;
     const int frames = std::max(1, request.turntableFrames);
@@ -207,6 +247,8 @@ bool renderToPng(const OffscreenRenderRequest& request, QString* error,
         if (image.isNull())
             return false;
         if (!writePng(image, nameOf(i), error))
+            return false;
+        if (sink && !sink(i, image, error))
             return false;
         if (progress && !progress(i + 1, frames))
             return fail(error,

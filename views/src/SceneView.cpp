@@ -3,6 +3,7 @@
 
 #include "views/DocumentScene.h"
 
+#include "RenderPipeline.h"
 #include "model/Document.h"
 #include "views/Selection.h"
 
@@ -134,9 +135,60 @@ SceneView::SceneView(const model::Document& document, SelectionModel* selection,
     restTimer_->setInterval(400);
     connect(restTimer_, &QTimer::timeout, this, [this] { setInteracting(false); });
     scene_->setStringTubes(tubesAtRest_);
+
+    pipeline_ = std::make_unique<detail::RenderPipeline>(renderer());
+    connect(scene_, &DocumentScene::changed, this, [this] { pipelineDirty_ = true; });
+    connect(this, &ViewportWidget::frameRendered, this, [this] {
+        if (!frameTimer_.isValid())
+            return;
+        lastFrameMs_ = frameTimer_.nsecsElapsed() / 1e6;
+        constexpr size_t kRecent = 9;
+        if (recentFrames_.size() < kRecent)
+            recentFrames_.push_back(lastFrameMs_);
+        else
+            recentFrames_[recentNext_] = lastFrameMs_;
+        recentNext_ = (recentNext_ + 1) % kRecent;
+    });
+    // STRINGSCULPT_RENDER_QUALITY=draft|edit|presentation: every view's quality from the start
+    // (e.g. the README screenshot at presentation quality, docs/RENDERING.md).
+    if (const auto named =
+            renderQualityFromName(qEnvironmentVariable("STRINGSCULPT_RENDER_QUALITY")))
+        quality_ = *named;
+    applyRenderQuality();
 }
 
 SceneView::~SceneView() = default;
+
+void SceneView::setRenderQuality(RenderQuality quality) {
+    if (quality == quality_)
+        return;
+    quality_ = quality;
+    recentFrames_.clear();
+    recentNext_ = 0;
+    applyRenderQuality();
+    update();
+}
+
+void SceneView::applyRenderQuality() {
+    detail::PipelineOptions options;
+    options.groundZ = document_.scene().groundHeightMm;
+    options.haveBounds = scene_->bounds(options.bounds);
+    if (!options.haveBounds) {
+        const double g = options.groundZ;
+        const double fallback[6] = {-300, 300, -300, 300, g, g + 400};
+        std::copy(fallback, fallback + 6, options.bounds);
+    }
+    pipeline_->setQuality(quality_, options);
+    pipelineDirty_ = false;
+}
+
+double SceneView::recentFrameMs() const {
+    if (recentFrames_.empty())
+        return 0.0;
+    std::vector<double> sorted = recentFrames_;
+    std::sort(sorted.begin(), sorted.end());
+    return sorted[sorted.size() / 2];
+}
 
 PickResult SceneView::pickAt(const QPoint& widgetPos) const {
     const qreal dpr = devicePixelRatio();
@@ -246,6 +298,9 @@ void SceneView::rebuildWorkingPlane() {
 }
 
 void SceneView::prepareFrame() {
+    frameTimer_.start();
+    if (pipelineDirty_ && quality_ == RenderQuality::Presentation && !interacting_)
+        applyRenderQuality(); // the floor and the key light follow the sculpture
     overlay_->planeActor->SetVisibility(workingPlaneDrawn());
     // The markers follow the camera: repaint them when it changed since they were painted.
     const vtkMTimeType cameraTime = renderer()->GetActiveCamera()->GetMTime();
@@ -415,8 +470,9 @@ void SceneView::setLabelSize(int points) {
 void SceneView::setInteracting(bool interacting) {
     if (interacting)
         restTimer_->stop();
-    scene_->setStringTubes(!interacting && tubesAtRest_);
+    scene_->setStringTubes(tubesAtRest_); // the same strings while interacting: as cheap
     scene_->setInteractive(interacting);
+    pipeline_->setInteracting(interacting);
     if (interacting_ != interacting) {
         interacting_ = interacting;
         emit interactingChanged(interacting);
@@ -429,7 +485,7 @@ void SceneView::endInteraction() {
 
 void SceneView::setTubesAtRest(bool enabled) {
     tubesAtRest_ = enabled;
-    scene_->setStringTubes(enabled && !interacting_);
+    scene_->setStringTubes(enabled);
 }
 
 void SceneView::mousePressEvent(QMouseEvent* event) {

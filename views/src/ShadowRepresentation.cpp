@@ -1,5 +1,8 @@
-// The sculpture's shadow on the ground (see Representation.h).
+// The sculpture's quick projected shadow on the ground (see Representation.h): drafts and edits;
+// presentation quality skips these actors and casts shadow-mapped ones (RenderPipeline.h).
 #include "Representation.h"
+
+#include "RenderPipeline.h"
 
 #include "model/Document.h"
 #include "views/HoopMeshCache.h"
@@ -68,6 +71,7 @@ void ShadowRepresentation::stringingChanged(model::StringingId id) {
     if (it != stringings_.end())
         return; // the lines are updated in place
     vtkSmartPointer<vtkActor> shadow = makeShadowActor(lines, 0.2);
+    markProjectedShadow(shadow); // presentation quality casts real shadows instead
     vtkNew<vtkMatrix4x4> matrix;
     setMatrix(matrix, groundProjection(ctx_.groundZ()));
     shadow->SetUserMatrix(matrix);
@@ -102,6 +106,8 @@ void ShadowRepresentation::buildHoop(model::HoopId id) {
     HoopShadow shadow;
     shadow.full = makeShadowActor(ctx_.meshes->fullMesh(id), 0.35);
     shadow.coarse = makeShadowActor(ctx_.meshes->coarseMesh(id), 0.35);
+    markProjectedShadow(shadow.full);
+    markProjectedShadow(shadow.coarse);
     updateTransform(id, shadow);
     ctx_.addProp(shadow.full);
     ctx_.addProp(shadow.coarse);

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "views/CameraPreset.h"
+#include "views/RenderQuality.h"
 
 #include <QImage>
 #include <QSize>
@@ -31,6 +32,10 @@ struct OffscreenRenderRequest {
     bool transparentBackground = false; // PNG alpha 0 where nothing is drawn
     bool gridAndAxes = true;            // the ground grid and the world axes
     int multiSamples = 0;
+    /// Draft as the views drew before; edit and presentation are supersampled (jittered sub-pixel
+    /// samples averaged, exportSamplesPerPixel, fewer for very large images), presentation with a
+    /// lit floor, shadow-mapped shadows and ambient occlusion (views/RenderQuality.h).
+    RenderQuality quality = RenderQuality::Draft;
     /// > 0: renderToPng writes this many images, the camera turning 360°/N each about the
     /// vertical axis through the sculpture's centre, named by turntableFrameName().
     int turntableFrames = 0;
@@ -44,9 +49,18 @@ QString turntableFrameName(const QString& outputPng, int index, int count);
 /// "cancelled" and leaves the images already written).
 using RenderProgress = std::function<bool(int done, int total)>;
 
+/// Called with each image after it is written (e.g. to encode a video of the turntable); return
+/// false with a reason to stop (renderToPng then fails with it).
+using RenderedFrameSink = std::function<bool(int index, const QImage& image, QString* error)>;
+
 /// Renders and writes the PNG (or the turntable's PNGs). Returns false with a one-line reason.
 bool renderToPng(const OffscreenRenderRequest& request, QString* error,
-                 const RenderProgress& progress = {});
+                 const RenderProgress& progress = {}, const RenderedFrameSink& sink = {});
+
+/// The sub-pixel samples renderToPng averages per pixel for this quality and size: the quality's
+/// (exportSamplesPerPixel) while the samples of the whole image stay under about 64 million, a
+/// square number, at least 1.
+int offscreenSamplesPerPixel(RenderQuality quality, QSize size);
 
 /// Renders one image (turntableFrames is ignored). Returns a null image with a one-line reason.
 QImage renderToImage(const OffscreenRenderRequest& request, QString* error);

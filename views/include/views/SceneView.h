@@ -4,11 +4,14 @@
 #pragma once
 
 #include "views/PickResult.h"
+#include "views/RenderQuality.h"
 #include "views/ViewportWidget.h"
 
 #include <QColor>
+#include <QElapsedTimer>
 #include <QStringList>
 
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -25,6 +28,9 @@ namespace views {
 
 class DocumentScene;
 class HoopMeshCache;
+namespace detail {
+class RenderPipeline;
+}
 class SelectionModel;
 
 class SceneView : public ViewportWidget {
@@ -96,6 +102,15 @@ public:
     /// Font size of the view's title (larger in presentation mode).
     void setLabelSize(int points);
 
+    /// How the view renders (views/RenderQuality.h); edit (FXAA) unless set. Presentation draws a
+    /// lit floor with shadow-mapped shadows and ambient occlusion instead of the projected shadow.
+    void setRenderQuality(RenderQuality quality);
+    RenderQuality renderQuality() const { return quality_; }
+    /// Milliseconds the last frame took to render (0 before the first), and the median of the
+    /// last few (what classroom mode compares with its frame budget).
+    double lastFrameMs() const { return lastFrameMs_; }
+    double recentFrameMs() const;
+
 signals:
     /// Interaction started or ended in this view (the layout makes all views follow).
     void interactingChanged(bool interacting);
@@ -109,6 +124,7 @@ protected:
 
 private:
     void rebuildWorkingPlane();
+    void applyRenderQuality();
     /// The cursors over the rendered view: shadow, drop line, ball and label.
     void paintCursorMarkers(QPainter& painter);
     /// Widget position of a world point; false when it is behind the camera or clipped.
@@ -132,6 +148,13 @@ private:
     int cursorMarkers_ = 0;
     QStringList cursorLabels_;
     double cursorGroundZ_ = 0.0;
+    RenderQuality quality_ = RenderQuality::Edit;
+    std::unique_ptr<detail::RenderPipeline> pipeline_;
+    bool pipelineDirty_ = true; ///< the document changed: re-place the floor and the key light
+    QElapsedTimer frameTimer_;
+    double lastFrameMs_ = 0.0;
+    std::vector<double> recentFrames_; ///< the last few frame times, ms (a ring)
+    size_t recentNext_ = 0;
 };
 
 } // namespace views
