@@ -139,36 +139,49 @@ int CableSolver::solve(std::vector<SolverBody>& bodies, std::vector<SolverCable>
         Mv.segment<3>(o + 3) = b.inertiaWorld * b.angularVelocity;
     }
 
+    // H and the right-hand side of the taut set: assembled once, then changed only by the cables
+    // whose state flips between solves (usually a handful of thousands).
+    auto addCable = [&](size_t j, double sign) {
+        const SolverCable& c = cables[j];
+        const Row& row = rows_[j];
+        const Vector6d uA = sign * row.weight * row.jA;
+        addLowerOuter(blocks_[static_cast<size_t>(row.blockAA)], uA, row.jA);
+        rhs_.segment<6>(6 * c.bodyA) -= sign * row.bias * row.jA;
+        if (c.bodyB >= 0) {
+            const Vector6d uB = sign * row.weight * row.jB;
+            addLowerOuter(blocks_[static_cast<size_t>(row.blockBB)], uB, row.jB);
+            if (row.bIsLower)
+                addOuter(blocks_[static_cast<size_t>(row.blockAB)], uB, row.jA);
+            else
+                addOuter(blocks_[static_cast<size_t>(row.blockAB)], uA, row.jB);
+            rhs_.segment<6>(6 * c.bodyB) -= sign * row.bias * row.jB;
+        }
+    };
+    for (Matrix6d& blk : blocks_)
+        blk.setZero();
+    for (size_t i = 0; i < bodies.size(); ++i) {
+        Matrix6d& blk =
+            blocks_[static_cast<size_t>(blockIndex(static_cast<int>(i), static_cast<int>(i)))];
+        blk.topLeftCorner<3, 3>() = bodies[i].mass * Eigen::Matrix3d::Identity();
+        blk.bottomRightCorner<3, 3>() = bodies[i].inertiaWorld;
+    }
+    rhs_ = Mv;
+    assembled_.assign(cables.size(), 0);
+    for (size_t j = 0; j < cables.size(); ++j)
+        if (cables[j].taut) {
+            addCable(j, 1.0);
+            assembled_[j] = 1;
+        }
+
     int solves = 0;
     constexpr int kMaxSolves = 6;
     for (; solves < kMaxSolves;) {
-        for (Matrix6d& blk : blocks_)
-            blk.setZero();
-        for (size_t i = 0; i < bodies.size(); ++i) {
-            Matrix6d& blk =
-                blocks_[static_cast<size_t>(blockIndex(static_cast<int>(i), static_cast<int>(i)))];
-            blk.topLeftCorner<3, 3>() = bodies[i].mass * Eigen::Matrix3d::Identity();
-            blk.bottomRightCorner<3, 3>() = bodies[i].inertiaWorld;
-        }
-        Eigen::VectorXd rhs = Mv;
-        for (size_t j = 0; j < cables.size(); ++j) {
-            const SolverCable& c = cables[j];
-            if (!c.taut)
-                continue;
-            const Row& row = rows_[j];
-            const Vector6d uA = row.weight * row.jA;
-            addLowerOuter(blocks_[static_cast<size_t>(row.blockAA)], uA, row.jA);
-            rhs.segment<6>(6 * c.bodyA) -= row.bias * row.jA;
-            if (c.bodyB >= 0) {
-                const Vector6d uB = row.weight * row.jB;
-                addLowerOuter(blocks_[static_cast<size_t>(row.blockBB)], uB, row.jB);
-                if (row.bIsLower)
-                    addOuter(blocks_[static_cast<size_t>(row.blockAB)], uB, row.jA);
-                else
-                    addOuter(blocks_[static_cast<size_t>(row.blockAB)], uA, row.jB);
-                rhs.segment<6>(6 * c.bodyB) -= row.bias * row.jB;
+        for (size_t j = 0; j < cables.size(); ++j)
+            if ((cables[j].taut ? 1 : 0) != assembled_[j]) {
+                addCable(j, cables[j].taut ? 1.0 : -1.0);
+                assembled_[j] = cables[j].taut ? 1 : 0;
             }
-        }
+        const Eigen::VectorXd& rhs = rhs_;
         double* values = H_.valuePtr();
         for (size_t k = 0; k < blocks_.size(); ++k)
             for (int r = 0; r < 6; ++r)

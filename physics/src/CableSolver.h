@@ -72,6 +72,8 @@ private:
     Eigen::SparseMatrix<double> H_;
     Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower> llt_;
     bool analysed_ = false;
+    Eigen::VectorXd rhs_;         // M v* − Σ h k C Jᵀ over the assembled cables
+    std::vector<char> assembled_; // per cable: its terms are in blocks_ and rhs_
 };
 
 } // namespace physics::detail

@@ -61,21 +61,34 @@ Eigen::SparseMatrix<double> equilibriumMatrix(const Scene& scene, const PoseStat
     Eigen::SparseMatrix<double> A(rows, cols);
     if (rows == 0 || cols == 0)
         return A;
-    A.reserve(Eigen::VectorXi::Constant(cols, 12));
+    // Written straight into the compressed columns: 6 rows per body, the lower body first, so
+    // every column is sorted.
+    size_t nnz = 0;
+    for (const Cable& c : scene.cables)
+        nnz += c.bodyB == kWorld ? 6 : 12;
+    A.resizeNonZeros(static_cast<Eigen::Index>(nnz));
+    int* outer = A.outerIndexPtr();
+    int* inner = A.innerIndexPtr();
+    double* values = A.valuePtr();
+    int at = 0;
     for (int j = 0; j < cols; ++j) {
         const Cable& c = scene.cables[static_cast<size_t>(j)];
         const CableState& s = cs[static_cast<size_t>(j)];
+        outer[j] = at;
         auto put = [&](int body, const Eigen::Vector3d& p, double sign) {
             if (body == kWorld)
                 return;
             const Eigen::Vector3d f = sign * s.n;
             const Eigen::Vector3d tq = (p - pose.com[static_cast<size_t>(body)]).cross(f) / Lc;
             for (int k = 0; k < 3; ++k) {
-                A.insert(6 * body + k, j) = f[k];
-                A.insert(6 * body + 3 + k, j) = tq[k];
+                inner[at] = 6 * body + k;
+                values[at++] = f[k];
+            }
+            for (int k = 0; k < 3; ++k) {
+                inner[at] = 6 * body + 3 + k;
+                values[at++] = tq[k];
             }
         };
-        // Inserting in increasing row order keeps the column sorted.
         if (c.bodyB != kWorld && c.bodyB < c.bodyA) {
             put(c.bodyB, s.pB, -1.0);
             put(c.bodyA, s.pA, +1.0);
@@ -84,7 +97,7 @@ Eigen::SparseMatrix<double> equilibriumMatrix(const Scene& scene, const PoseStat
             put(c.bodyB, s.pB, -1.0);
         }
     }
-    A.makeCompressed();
+    outer[cols] = at;
     return A;
 }
 

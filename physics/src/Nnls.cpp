@@ -5,13 +5,18 @@
 // decreases strictly and the method terminates. When a block entry makes no progress the next
 // iteration falls back to the classic single entry. The passive-set subproblem is solved
 // through the normal equations A_Pᵀ A_P z = A_Pᵀ b with a Cholesky factor that is updated, not
-// recomputed, as columns enter and leave.
+// recomputed, as columns enter and leave: DenseCholesky (row-major p × p, O(p²) per change) or
+// SparseCholesky (CHOLMOD's simplicial LDLᵀ with cholmod_rowadd / cholmod_rowdel). The outer
+// method is one template over the factor, so both take the same steps.
 #include "physics/Nnls.h"
 
 #include <Eigen/Cholesky>
 
+#include <cholmod.h>
+
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <vector>
 
 namespace physics {
@@ -21,10 +26,13 @@ namespace {
 // Cholesky factor L·Lᵀ = A_Pᵀ A_P of the passive columns, updated column by column: adding a
 // column is one forward substitution (O(p²)), removing one is a sweep of Givens rotations
 // (O(p²)), so no subproblem is ever factorised from scratch.
-class PassiveCholesky {
+class DenseCholesky {
 public:
-    PassiveCholesky(const Eigen::SparseMatrix<double>& A, const Eigen::VectorXd& Atb)
+    DenseCholesky(const Eigen::SparseMatrix<double>& A, const Eigen::SparseMatrix<double>& /*At*/,
+                  const Eigen::VectorXd& Atb)
         : A_(A), Atb_(Atb), work_(Eigen::VectorXd::Zero(A.rows())) {}
+
+    bool failed() const { return false; }
 
     const std::vector<int>& columns() const { return cols_; }
 
@@ -135,13 +143,286 @@ private:
     std::vector<char> rotUsed_;
 };
 
-} // namespace
+// The same factor held sparse: CHOLMOD's simplicial LDLᵀ of the n × n matrix that is A_Pᵀ A_P on
+// the passive columns and the identity elsewhere, in a fixed fill-reducing order of the columns
+// (grouped by the earlier of their bodies in an AMD order of the body graph, blocks of 6 rows).
+// A column enters with cholmod_rowadd and leaves with cholmod_rowdel; both change only the columns
+// of L on the elimination-tree path from the column's position, so their cost is that of the
+// entries that change, not O(p²). The dependency test of DenseCholesky (the new column's Schur
+// complement d² ≤ 1e-12 ‖a_j‖²) reads here as det ratio: d² = Π D_new / D_old over that path.
+class SparseCholesky {
+public:
+    SparseCholesky(const Eigen::SparseMatrix<double>& A, const Eigen::SparseMatrix<double>& At,
+                   const Eigen::VectorXd& Atb)
+        : A_(A), At_(At), Atb_(Atb), work_(Eigen::VectorXd::Zero(A.rows())) {
+        const int n = static_cast<int>(A.cols());
+        cholmod_start(&c_);
+        c_.print = 0;
+        c_.error_handler = nullptr;
+        started_ = true;
+        order();
+        L_ = cholmod_allocate_factor(static_cast<size_t>(n), &c_);
+        if (!L_ || !cholmod_change_factor(CHOLMOD_REAL, false, false, false, false, L_, &c_) ||
+            L_->is_ll || L_->is_super) {
+            failed_ = true;
+            return;
+        }
+        d_.assign(static_cast<size_t>(n), 1.0);
+        passive_.assign(static_cast<size_t>(n), 0);
+        stamp_.assign(static_cast<size_t>(n), 0);
+        B_ = cholmod_zeros(static_cast<size_t>(n), 1, CHOLMOD_REAL, &c_);
+        failed_ = failed_ || !B_;
+    }
+    ~SparseCholesky() {
+        if (R_)
+            cholmod_free_sparse(&R_, &c_);
+        if (B_)
+            cholmod_free_dense(&B_, &c_);
+        if (L_)
+            cholmod_free_factor(&L_, &c_);
+        if (started_)
+            cholmod_finish(&c_);
+    }
+    SparseCholesky(const SparseCholesky&) = delete;
+    SparseCholesky& operator=(const SparseCholesky&) = delete;
 
-NnlsResult solveNnls(const Eigen::SparseMatrix<double>& A, const Eigen::VectorXd& b,
-                     const NnlsOptions& options) {
+    /// CHOLMOD failed (out of memory, a factor that lost definiteness): the run must be redone
+    /// with the dense factor.
+    bool failed() const { return failed_; }
+    const std::vector<int>& columns() const { return cols_; }
+
+    bool add(int j) {
+        if (failed_)
+            return false;
+        const int k = pos_[static_cast<size_t>(j)];
+        // Column k of the Gram matrix: a_iᵀ a_j for every passive i sharing a row with a_j.
+        double ajaj = 0.0;
+        for (Eigen::SparseMatrix<double>::InnerIterator it(A_, j); it; ++it) {
+            work_[it.row()] = it.value();
+            ajaj += it.value() * it.value();
+        }
+        ++stampId_;
+        entries_.clear();
+        entries_.emplace_back(k, ajaj);
+        for (Eigen::SparseMatrix<double>::InnerIterator it(A_, j); it; ++it)
+            for (Eigen::SparseMatrix<double>::InnerIterator e(At_, it.row()); e; ++e) {
+                const auto i = static_cast<size_t>(e.row());
+                if (!passive_[i] || stamp_[i] == stampId_)
+                    continue;
+                stamp_[i] = stampId_;
+                double dot = 0.0;
+                for (Eigen::SparseMatrix<double>::InnerIterator a(A_, static_cast<int>(i)); a; ++a)
+                    dot += work_[a.row()] * a.value();
+                if (dot != 0.0)
+                    entries_.emplace_back(pos_[i], dot);
+            }
+        for (Eigen::SparseMatrix<double>::InnerIterator it(A_, j); it; ++it)
+            work_[it.row()] = 0.0;
+        std::sort(entries_.begin(), entries_.end());
+        if (!R_ || R_->nzmax < entries_.size()) {
+            if (R_)
+                cholmod_free_sparse(&R_, &c_);
+            R_ = cholmod_allocate_sparse(static_cast<size_t>(A_.cols()), 1,
+                                         std::max<size_t>(64, 2 * entries_.size()), true, true, 0,
+                                         CHOLMOD_REAL, &c_);
+            if (!R_) {
+                failed_ = true;
+                return false;
+            }
+        }
+        int* Rp = static_cast<int*>(R_->p);
+        int* Ri = static_cast<int*>(R_->i);
+        double* Rx = static_cast<double*>(R_->x);
+        Rp[0] = 0;
+        Rp[1] = static_cast<int>(entries_.size());
+        for (size_t e = 0; e < entries_.size(); ++e) {
+            Ri[e] = entries_[e].first;
+            Rx[e] = entries_[e].second;
+        }
+        if (!cholmod_rowadd(static_cast<size_t>(k), R_, L_, &c_) || c_.status < CHOLMOD_OK) {
+            failed_ = true;
+            return false;
+        }
+        // d² = det(new) / det(old) = Π over the changed pivots (the path from k) of D_new / D_old.
+        path(k);
+        double logRatio = 0.0;
+        bool positive = true;
+        const double* Lx = static_cast<const double*>(L_->x);
+        const int* Lp = static_cast<const int*>(L_->p);
+        for (int q : path_) {
+            const double dNew = Lx[Lp[q]];
+            if (!(dNew > 0.0))
+                positive = false;
+            else
+                logRatio += std::log(dNew) - std::log(d_[static_cast<size_t>(q)]);
+            d_[static_cast<size_t>(q)] = dNew;
+        }
+        if (!positive || !(logRatio > std::log(1e-12 * ajaj))) {
+            // Dependent on the passive columns: take it out again.
+            remove(k);
+            return false;
+        }
+        passive_[static_cast<size_t>(j)] = 1;
+        cols_.push_back(j);
+        return true;
+    }
+
+    void removeAt(int q) {
+        const int j = cols_[static_cast<size_t>(q)];
+        cols_.erase(cols_.begin() + q);
+        passive_[static_cast<size_t>(j)] = 0;
+        if (!failed_)
+            remove(pos_[static_cast<size_t>(j)]);
+    }
+
+    Eigen::VectorXd solve() {
+        Eigen::VectorXd z = Eigen::VectorXd::Zero(A_.cols());
+        if (failed_ || cols_.empty())
+            return z;
+        double* b = static_cast<double*>(B_->x);
+        for (int j : cols_)
+            b[pos_[static_cast<size_t>(j)]] = Atb_[j];
+        cholmod_dense* X = cholmod_solve(CHOLMOD_A, L_, B_, &c_);
+        for (int j : cols_)
+            b[pos_[static_cast<size_t>(j)]] = 0.0;
+        if (!X) {
+            failed_ = true;
+            return z;
+        }
+        const double* x = static_cast<const double*>(X->x);
+        for (int j : cols_)
+            z[j] = x[pos_[static_cast<size_t>(j)]];
+        cholmod_free_dense(&X, &c_);
+        if (!z.allFinite())
+            failed_ = true;
+        return z;
+    }
+
+private:
+    // Positions of the columns in the factor: bodies (row blocks of 6) in an AMD order of the body
+    // graph (two bodies joined when a column touches both), each column with the earlier of its
+    // bodies — the columns of one body then come together, as its elimination would have them.
+    void order() {
+        const int n = static_cast<int>(A_.cols());
+        const int bodies = static_cast<int>((A_.rows() + 5) / 6);
+        std::vector<int> first(static_cast<size_t>(n), -1), second(static_cast<size_t>(n), -1);
+        std::vector<std::vector<int>> above(static_cast<size_t>(bodies)); // upper pattern
+        for (int j = 0; j < n; ++j) {
+            for (Eigen::SparseMatrix<double>::InnerIterator it(A_, j); it; ++it) {
+                const int b = static_cast<int>(it.row() / 6);
+                if (first[static_cast<size_t>(j)] < 0)
+                    first[static_cast<size_t>(j)] = b;
+                else if (b != first[static_cast<size_t>(j)])
+                    second[static_cast<size_t>(j)] = b;
+            }
+            const int u = first[static_cast<size_t>(j)], v = second[static_cast<size_t>(j)];
+            if (u >= 0 && v >= 0)
+                above[static_cast<size_t>(std::max(u, v))].push_back(std::min(u, v));
+        }
+        std::vector<int> rank(static_cast<size_t>(bodies));
+        std::iota(rank.begin(), rank.end(), 0);
+        size_t nnz = 0;
+        for (int v = 0; v < bodies; ++v) {
+            auto& list = above[static_cast<size_t>(v)];
+            list.push_back(v);
+            std::sort(list.begin(), list.end());
+            list.erase(std::unique(list.begin(), list.end()), list.end());
+            nnz += list.size();
+        }
+        if (bodies > 1) {
+            cholmod_sparse* G =
+                cholmod_allocate_sparse(static_cast<size_t>(bodies), static_cast<size_t>(bodies),
+                                        nnz, true, true, 1, CHOLMOD_PATTERN, &c_);
+            std::vector<int> perm(static_cast<size_t>(bodies));
+            if (G) {
+                int* Gp = static_cast<int*>(G->p);
+                int* Gi = static_cast<int*>(G->i);
+                int at = 0;
+                for (int v = 0; v < bodies; ++v) {
+                    Gp[v] = at;
+                    for (int u : above[static_cast<size_t>(v)])
+                        Gi[at++] = u;
+                }
+                Gp[bodies] = at;
+                if (cholmod_amd(G, nullptr, 0, perm.data(), &c_))
+                    for (int r = 0; r < bodies; ++r)
+                        rank[static_cast<size_t>(perm[static_cast<size_t>(r)])] = r;
+                cholmod_free_sparse(&G, &c_);
+            }
+        }
+        auto key = [&](int j) {
+            const int u = first[static_cast<size_t>(j)], v = second[static_cast<size_t>(j)];
+            if (u < 0)
+                return -1;
+            const int ru = rank[static_cast<size_t>(u)];
+            return v < 0 ? ru : std::min(ru, rank[static_cast<size_t>(v)]);
+        };
+        std::vector<int> byPosition(static_cast<size_t>(n));
+        std::iota(byPosition.begin(), byPosition.end(), 0);
+        std::stable_sort(byPosition.begin(), byPosition.end(),
+                         [&](int a, int b) { return key(a) < key(b); });
+        pos_.assign(static_cast<size_t>(n), 0);
+        for (int k = 0; k < n; ++k)
+            pos_[static_cast<size_t>(byPosition[static_cast<size_t>(k)])] = k;
+    }
+
+    // The elimination-tree path of L from position k to its root (the parent of a column is its
+    // smallest row index below the diagonal), into path_.
+    void path(int k) {
+        path_.clear();
+        const int* Lp = static_cast<const int*>(L_->p);
+        const int* Li = static_cast<const int*>(L_->i);
+        const int* Lnz = static_cast<const int*>(L_->nz);
+        for (int q = k; q >= 0;) {
+            path_.push_back(q);
+            int parent = -1;
+            for (int e = Lp[q] + 1; e < Lp[q] + Lnz[q]; ++e)
+                if (parent < 0 || Li[e] < parent)
+                    parent = Li[e];
+            q = parent;
+        }
+    }
+
+    // Position k back to the identity; the pivots on its path are read back into d_.
+    void remove(int k) {
+        path(k);
+        if (!cholmod_rowdel(static_cast<size_t>(k), nullptr, L_, &c_) || c_.status < CHOLMOD_OK) {
+            failed_ = true;
+            return;
+        }
+        const double* Lx = static_cast<const double*>(L_->x);
+        const int* Lp = static_cast<const int*>(L_->p);
+        for (int q : path_)
+            d_[static_cast<size_t>(q)] = Lx[Lp[q]];
+    }
+
+    const Eigen::SparseMatrix<double>& A_;
+    const Eigen::SparseMatrix<double>& At_;
+    const Eigen::VectorXd& Atb_;
+    Eigen::VectorXd work_;
+    cholmod_common c_{};
+    bool started_ = false;
+    bool failed_ = false;
+    cholmod_factor* L_ = nullptr;
+    cholmod_sparse* R_ = nullptr;
+    cholmod_dense* B_ = nullptr;
+    std::vector<int> pos_;        // column → position in the factor
+    std::vector<double> d_;       // D of the factor, by position (1 where not passive)
+    std::vector<char> passive_;   // by column
+    std::vector<unsigned> stamp_; // by column: seen while forming a Gram column
+    unsigned stampId_ = 0;
+    std::vector<std::pair<int, double>> entries_;
+    std::vector<int> path_;
+    std::vector<int> cols_; // the passive columns, in the order they entered (as DenseCholesky)
+};
+
+// The Lawson–Hanson iteration over either factor. False when the factor failed (the sparse one
+// only): the caller then solves again with the dense one.
+template <class Factor>
+bool lawsonHanson(const Eigen::SparseMatrix<double>& A, const Eigen::VectorXd& b,
+                  const NnlsOptions& options, NnlsResult& result) {
     const int n = static_cast<int>(A.cols());
     constexpr int kBlockRows = 6;
-    NnlsResult result;
     result.x = Eigen::VectorXd::Zero(n);
     const Eigen::SparseMatrix<double> At = A.transpose();
     const double bNorm = b.norm();
@@ -150,7 +431,7 @@ NnlsResult solveNnls(const Eigen::SparseMatrix<double>& A, const Eigen::VectorXd
     result.residualNorm = bNorm;
     if (n == 0 || bNorm == 0.0 || gScale == 0.0) {
         result.converged = true;
-        return result;
+        return true;
     }
     const double tolResidual = options.relativeTolerance * bNorm;
     const double tolGradient = options.relativeTolerance * gScale;
@@ -160,7 +441,7 @@ NnlsResult solveNnls(const Eigen::SparseMatrix<double>& A, const Eigen::VectorXd
 
     Eigen::VectorXd& x = result.x;
     std::vector<char> isPassive(static_cast<size_t>(n), 0), blocked(static_cast<size_t>(n), 0);
-    PassiveCholesky chol(A, Atb);
+    Factor chol(A, At, Atb);
     Eigen::VectorXd r = b;
     bool singleEntry = false;
     std::vector<int> order(static_cast<size_t>(n));
@@ -183,7 +464,14 @@ NnlsResult solveNnls(const Eigen::SparseMatrix<double>& A, const Eigen::VectorXd
             result.converged = true;
             break;
         }
-        std::sort(order.begin(), order.end(), [&](int a, int c) { return g[a] > g[c]; });
+        // Best first; gradients equal to 1e-9 of the largest count as equal and go by column
+        // index. A symmetric design has many exact ties, and which of them enters first must not
+        // depend on the rounding of one factor or the other.
+        const double quantum = 1e-9 * gScale;
+        std::sort(order.begin(), order.end(), [&](int a, int c) {
+            const double qa = std::floor(g[a] / quantum), qc = std::floor(g[c] / quantum);
+            return qa != qc ? qa > qc : a < c;
+        });
         std::vector<int> entering;
         std::fill(blockTaken.begin(), blockTaken.end(), 0);
         for (int j : order) {
@@ -259,9 +547,31 @@ NnlsResult solveNnls(const Eigen::SparseMatrix<double>& A, const Eigen::VectorXd
         } else {
             singleEntry = true;
         }
+        if (chol.failed())
+            return false;
         r = b - A * x;
     }
+    if (chol.failed())
+        return false;
     result.residualNorm = (b - A * x).norm();
+    return true;
+}
+
+} // namespace
+
+NnlsResult solveNnls(const Eigen::SparseMatrix<double>& A, const Eigen::VectorXd& b,
+                     const NnlsOptions& options) {
+    using F = NnlsOptions::Factor;
+    const bool sparse = options.factor == F::Sparse ||
+                        (options.factor == F::Automatic && A.rows() >= options.sparseFromRows);
+    NnlsResult result;
+    if (sparse) {
+        result.sparseFactor = true;
+        if (lawsonHanson<SparseCholesky>(A, b, options, result))
+            return result;
+        result = NnlsResult{}; // CHOLMOD failed: the dense factor always works
+    }
+    lawsonHanson<DenseCholesky>(A, b, options, result);
     return result;
 }
 

@@ -76,9 +76,11 @@ struct Simulation::Impl {
     std::string divergenceReason;
     std::set<std::pair<int, int>> touchedEver;
     std::vector<Contact> overlapsAtDesign;
+    std::vector<char> groundSkipped; // per body: its ground pair is off this substep (far above)
 
     void build();
     void teardown();
+    void updateGroundPairs();
     bool substep();
     std::vector<Contact> currentContacts() const;
     void findDesignOverlaps();
@@ -223,7 +225,33 @@ void Simulation::Impl::build() {
         s.length = designLength(c);
     }
     cableSolver.initialise(static_cast<int>(nb), cables);
+    groundSkipped.assign(nb, 0);
     findDesignOverlaps();
+}
+
+// A body whose lowest possible point (COM height minus its reach) stays far above the ground over
+// the coming substep cannot touch it: its pair with the ground is switched off for that substep.
+// The ground is an infinite plane, so Bullet would otherwise test every capsule of every hanging
+// hoop against it on every substep (a third of a substep's time on large.sculpt). Bullet keeps
+// contact points only within its contact-breaking threshold (millimetres for a hoop), far inside
+// kGroundSkipGap, so the contacts and the motion are exactly those without the shortcut.
+void Simulation::Impl::updateGroundPairs() {
+    if (!ground)
+        return;
+    constexpr double kGroundSkipGap = 0.05; // m
+    const Eigen::Vector3d up = upDirection(scene);
+    for (size_t i = 0; i < bodies.size(); ++i) {
+        btRigidBody& rb = *bodies[i];
+        const double speed = double(rb.getLinearVelocity().length()) +
+                             double(rb.getAngularVelocity().length()) * bodySize[i];
+        const double gap =
+            up.dot(toEigen(rb.getWorldTransform().getOrigin())) - bodySize[i] - scene.groundHeight;
+        const char skip = gap > kGroundSkipGap + 2.0 * speed * h ? 1 : 0;
+        if (skip != groundSkipped[i]) {
+            rb.setIgnoreCollisionCheck(ground.get(), skip != 0); // one side is enough
+            groundSkipped[i] = skip;
+        }
+    }
 }
 
 void Simulation::Impl::findDesignOverlaps() {
@@ -295,6 +323,7 @@ bool Simulation::Impl::substep() {
         bodies[i]->setLinearVelocity(toBt(linearFactor * solverBodies[i].linearVelocity - gh));
         bodies[i]->setAngularVelocity(toBt(angularFactor * solverBodies[i].angularVelocity));
     }
+    updateGroundPairs();
     world->stepSimulation(btScalar(h), 0, btScalar(h));
     time += h;
     ++substeps;

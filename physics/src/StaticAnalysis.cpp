@@ -231,9 +231,14 @@ StaticAnalysis analyseConnected(const Scene& scene, const StaticOptions& options
     // The scene with the ground's supports appended after the cables (cables keep their indices):
     // used for everything that carries load; the rank and self-stress count are of the cables
     // alone.
-    Scene full = scene;
+    // (Without supports the scene itself: no copy of its cables, and one equilibrium matrix.)
     const std::vector<Cable> supports = detail::groundSupports(scene, options);
-    full.cables.insert(full.cables.end(), supports.begin(), supports.end());
+    Scene withSupports;
+    if (!supports.empty()) {
+        withSupports = scene;
+        withSupports.cables.insert(withSupports.cables.end(), supports.begin(), supports.end());
+    }
+    const Scene& full = supports.empty() ? scene : withSupports;
     const int ns = static_cast<int>(supports.size());
     for (const Cable& c : supports) {
         auto& points = out.bodies[static_cast<size_t>(c.bodyA)].groundPoints;
@@ -258,6 +263,7 @@ StaticAnalysis analyseConnected(const Scene& scene, const StaticOptions& options
     const Eigen::VectorXd w = detail::gravityWrench(scene);
     NnlsOptions nnlsOptions;
     nnlsOptions.relativeTolerance = std::min(1e-10, 1e-3 * options.residualTolerance);
+    nnlsOptions.factor = options.nnlsFactor;
     const NnlsResult nnls = solveNnls(Afull, -w, nnlsOptions);
     out.nnlsIterations = nnls.iterations;
     out.nnlsConverged = nnls.converged;
@@ -308,7 +314,10 @@ StaticAnalysis analyseConnected(const Scene& scene, const StaticOptions& options
     groundReactions([&](int j) { return nnls.x[j]; });
 
     // 2. Self-stress states and mechanisms, of the cables (strings and hooks) alone.
-    const Eigen::SparseMatrix<double> A = detail::equilibriumMatrix(scene, design, Lc);
+    const Eigen::SparseMatrix<double> Acables = supports.empty()
+                                                    ? Eigen::SparseMatrix<double>()
+                                                    : detail::equilibriumMatrix(scene, design, Lc);
+    const Eigen::SparseMatrix<double>& A = supports.empty() ? Afull : Acables;
     out.rankToleranceUsed =
         scene.fabricationTolerance > 0.0 ? scene.fabricationTolerance / Lc : options.rankTolerance;
     const detail::RankInfo rank = detail::equilibriumRank(A, out.rankToleranceUsed, options);

@@ -16,3 +16,6 @@ stringsculpt_add_test(tst_physics_tensegrity physics SOURCES tst_tensegrity.cpp 
 # commands from the headless CLI library.
 stringsculpt_add_test(tst_physics_diagnosis physics
   SOURCES tst_diagnosis.cpp LIBS physics stringsculpt_cli)
+# Part P (issue #19, physics speed): tst_physics_static checks the rank methods' narrowed matrix
+# against the whole SVD through the static kernels (physics/src/StaticKernels.h).
+target_include_directories(tst_physics_static PRIVATE ${PROJECT_SOURCE_DIR}/physics/src)

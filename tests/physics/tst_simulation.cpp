@@ -2,6 +2,7 @@
 // invariants: settled pose and tensions equal the elastic equilibrium, independence of the
 // substep rate, no energy growth with the stiffest cable, divergence reported (not NaN),
 // contacts, budget and reset.
+#include "physics/DocumentPhysics.h"
 #include "physics/Simulation.h"
 #include "physics/StaticAnalysis.h"
 
@@ -214,6 +215,36 @@ private slots:
         QCOMPARE(contacts[0].bodyA, 0);
         QCOMPARE(contacts[0].bodyB, kWorld);
         QVERIFY(std::abs(sim.comPosition(0).z() - 0.003) < 1e-3);
+    }
+    void ringDroppedFromHighLandsOnTheGround() {
+        // Far above the ground its pair with the ground is switched off (Simulation.cpp,
+        // updateGroundPairs) and must come back on in time: the ring lands and rests on it.
+        Scene s;
+        s.bodies.push_back(
+            makeRing("ring", 0.05, {0, 0, 0.6}, Eigen::Vector3d::UnitZ(), 0.1, 0.003));
+        s.hasGround = true;
+        Simulation sim(s, quickSettling());
+        QCOMPARE(sim.step(0.2), StepStatus::Ok);
+        QVERIFY(sim.contacts().empty()); // still falling: 0.2 m down after 0.2 s
+        QCOMPARE(sim.step(2.0), StepStatus::Ok);
+        const auto contacts = sim.contacts();
+        QCOMPARE(contacts.size(), size_t(1));
+        QCOMPARE(contacts[0].bodyB, kWorld);
+        QVERIFY2(std::abs(sim.comPosition(0).z() - 0.003) < 1e-3,
+                 qPrintable(QString::number(sim.comPosition(0).z())));
+    }
+    // The large example (50 rings, 5,096 strings, 6 hooks) settles where the statics says it
+    // hangs: every ring within 1 mm, every taut string within 2 % of its elastic tension.
+    void largeExampleAgreesWithStatics() {
+        model::Document d;
+        QString error;
+        QVERIFY2(d.load(qEnvironmentVariable("STRINGSCULPT_SOURCE_DIR", ".") +
+                            "/resources/examples/large.sculpt",
+                        &error),
+                 qPrintable(error));
+        const Scene scene = sceneFromDocument(d);
+        QVERIFY(scene.cables.size() > 5000);
+        compareWithStatics(scene);
     }
     void hoopContactIsReportedAndDesignOverlapIgnored() {
         // Two rings hang side by side 2 mm apart; the first is pushed into the second.

@@ -1,6 +1,8 @@
 // tst_static.cpp — the static analysis against cases with known answers: one hook, the symmetric
 // V, a necessarily slack cable, unsupported bodies, the tensegrity prism's self-stress, elastic
 // sag and stability.
+#include "StaticKernels.h"
+#include "physics/DocumentPhysics.h"
 #include "physics/SceneBuilders.h"
 #include "physics/StaticAnalysis.h"
 
@@ -316,6 +318,37 @@ private slots:
         s.cables[0].bodyB = 7;
         const StaticAnalysis a = analyse(s);
         QCOMPARE(a.errors.size(), size_t(2));
+    }
+    // The rank methods factorise A·Q, A narrowed group by group by an orthogonal Q (Rank.cpp,
+    // compressColumns: 100 strings between two hoops become 12 columns). The singular values are
+    // A's own: the same rank, σ_max and smallest singular value as the SVD of the whole A.
+    void narrowedMatrixKeepsTheSingularValues() {
+        std::vector<Scene> scenes{makeHoopStack(5, 120, 300.0), makeHoopStack(30, 900),
+                                  ringOnHooks(3)};
+        model::Document large;
+        QString error;
+        QVERIFY2(large.load(qEnvironmentVariable("STRINGSCULPT_SOURCE_DIR", ".") +
+                                "/resources/examples/large.sculpt",
+                            &error),
+                 qPrintable(error));
+        scenes.push_back(sceneFromDocument(large));
+        for (const Scene& scene : scenes) {
+            const double Lc = characteristicLength(scene);
+            const auto A = detail::equilibriumMatrix(scene, detail::PoseState::design(scene), Lc);
+            StaticOptions dense;
+            dense.rankMethod = StaticOptions::RankMethod::Dense;
+            for (double tol : {1e-6, 1e-3}) {
+                const detail::RankInfo full = detail::rankBySvd(A, tol);
+                const detail::RankInfo narrowed = detail::equilibriumRank(A, tol, dense);
+                QCOMPARE(narrowed.rank, full.rank);
+                QVERIFY(std::abs(narrowed.largest - full.largest) <= 1e-10 * full.largest);
+                QVERIFY2(std::abs(narrowed.smallestRelative - full.smallestRelative) <=
+                             1e-9 + 1e-6 * full.smallestRelative,
+                         qPrintable(QString("%1 vs %2")
+                                        .arg(narrowed.smallestRelative)
+                                        .arg(full.smallestRelative)));
+            }
+        }
     }
 };
 

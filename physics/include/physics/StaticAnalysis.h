@@ -9,6 +9,7 @@
 //  4. stability of that loaded state from the tangent stiffness (elastic + geometric + load terms).
 #pragma once
 
+#include "physics/Nnls.h"
 #include "physics/Scene.h"
 
 #include <string>
@@ -46,6 +47,9 @@ struct StaticOptions {
     int prestressCheckLimit = 2000;
     /// Relative eigenvalue tolerance that separates zero modes from positive/negative stiffness.
     double stiffnessTolerance = 1e-9;
+    /// The NNLS's passive-set factor (physics/Nnls.h): Automatic is sparse (CHOLMOD) for groups of
+    /// at least 100 bodies, dense below.
+    NnlsOptions::Factor nnlsFactor = NnlsOptions::Factor::Automatic;
     bool solveElastic = true;
     int maxElasticIterations = 60;
     /// The elastic solve has converged when every body's unbalanced force ≤ tol · max(total weight,
