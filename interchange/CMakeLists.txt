@@ -1,7 +1,7 @@
-# interchange: mesh files in and out — export of a whole document (OBJ/MTL, STL, PLY, glTF 2 binary,
-# 3DS, X3D through Assimp; STEP through OpenCASCADE; 3MF through lib3mf) and the mesh reader with its
-# closedness check (Assimp; STEP/IGES through OpenCASCADE). Depends on model publicly, on the rest
-# privately: their types never appear in include/interchange/.
+# interchange: mesh files in and out — export of a whole document (OBJ/MTL, STL, PLY, 3DS, X3D
+# through Assimp; glTF 2 binary through tinygltf; STEP through OpenCASCADE; 3MF through lib3mf) and
+# the mesh reader with its closedness check (Assimp; STEP/IGES through OpenCASCADE). Depends on
+# model publicly, on the rest privately: their types never appear in include/interchange/.
 find_package(assimp 5.2 REQUIRED)
 
 add_library(interchange STATIC
@@ -51,3 +51,11 @@ target_include_directories(stringsculpt_lib3mf SYSTEM INTERFACE ${LIB3MF_INCLUDE
 target_link_libraries(stringsculpt_lib3mf INTERFACE ${LIB3MF_LIBRARY})
 target_sources(interchange PRIVATE src/ThreeMfWriter.h src/ThreeMfWriter.cpp)
 target_link_libraries(interchange PRIVATE stringsculpt_lib3mf)
+
+# glb export (issue #19, GlbWriter.cpp) through tinygltf 2.7 (Debian libtinygltf-dev, a shared
+# library), PRIVATE: its types never leave GlbWriter.cpp. GLOBAL so that the interchange tests can
+# read the files back with it.
+find_package(TinyGLTF REQUIRED CONFIG)
+set_target_properties(TinyGLTF::TinyGLTF PROPERTIES IMPORTED_GLOBAL TRUE)
+target_sources(interchange PRIVATE src/GlbWriter.h src/GlbWriter.cpp)
+target_link_libraries(interchange PRIVATE TinyGLTF::TinyGLTF)

@@ -13,7 +13,22 @@
 #include <QTimer>
 #include <QWidget>
 
+#include <algorithm>
+#include <ctime>
+
 namespace app {
+
+namespace {
+
+/// CPU time of the calling thread (ms): what a handler costs the UI thread, whatever else the
+/// machine runs meanwhile (the worker, other processes).
+double threadCpuMs() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return double(t.tv_sec) * 1e3 + double(t.tv_nsec) / 1e6;
+}
+
+} // namespace
 
 EditorSession::EditorSession(QWidget* window) : QObject(window) {
     document_ = new model::Document(this);
@@ -52,16 +67,7 @@ EditorSession::EditorSession(QWidget* window) : QObject(window) {
     connect(document_, &Document::documentReset, this, &EditorSession::documentReplaced);
 
     connect(&runner_, &physics::PhysicsRunner::staticAnalysisReady, this,
-            [this](const physics::StaticResult& result) {
-                // While a simulation runs its verdict is the one to show; once it has finished, a
-                // check of a later revision (an edit since) replaces it.
-                using State = physics::PhysicsRunner::SimulationState;
-                const State state = runner_.simulationState();
-                const bool show = state == State::Idle || (state == State::Finished &&
-                                                           requestedRevision_ > simulatedRevision_);
-                if (show && result.generation == runner_.staticGeneration())
-                    deliver(result.verdict, result.map, requestedRevision_);
-            });
+            &EditorSession::staticResultReady);
     connect(&runner_, &physics::PhysicsRunner::simulationFinished, this,
             [this](const physics::SimulationResult& result) {
                 deliver(result.verdict, result.map, simulatedRevision_);
@@ -95,10 +101,18 @@ void EditorSession::setLiveCheck(bool on) {
         debounce_->start();
 }
 
+void EditorSession::countHandler(double cpuMs) {
+    stats_.handlerMs += cpuMs;
+    stats_.maxHandlerMs = std::max(stats_.maxHandlerMs, cpuMs);
+}
+
 void EditorSession::documentEdited() {
+    const double t0 = threadCpuMs();
     ++revision_;
+    ++stats_.edits;
     if (live_)
-        debounce_->start();
+        debounce_->start(); // (re)started: the check waits until the edits settle
+    countHandler(threadCpuMs() - t0);
 }
 
 void EditorSession::documentReplaced() {
@@ -119,9 +133,36 @@ bool EditorSession::simulationActive() const {
 }
 
 void EditorSession::checkNow() {
+    const double t0 = threadCpuMs();
     debounce_->stop();
     requestedRevision_ = revision_;
-    runner_.requestStaticAnalysis(*document_);
+    runner_.requestStaticAnalysis(*document_); // copies the data; the rest is the worker's
+    ++stats_.requests;
+    countHandler(threadCpuMs() - t0);
+}
+
+void EditorSession::staticResultReady(const physics::StaticResult& result) {
+    const double t0 = threadCpuMs();
+    double observers = 0.0;
+    // While a simulation runs its verdict is the one to show; once it has finished, a check of a
+    // later revision (an edit since) replaces it.
+    using State = physics::PhysicsRunner::SimulationState;
+    const State state = runner_.simulationState();
+    const bool show = state == State::Idle ||
+                      (state == State::Finished && requestedRevision_ > simulatedRevision_);
+    if (show && result.generation == runner_.staticGeneration()) {
+        if (live_ && requestedRevision_ != revision_) {
+            // Stale: the document was edited after the request, and the live check queues a new
+            // one once the edits settle. Showing this one would only cost the UI thread (panels,
+            // tension colours) in the middle of a drag.
+            ++stats_.droppedStale;
+        } else {
+            observers = deliver(result.verdict, result.map, requestedRevision_,
+                                result.diagnosed ? &result.diagnosis : nullptr);
+            ++stats_.delivered;
+        }
+    }
+    countHandler(threadCpuMs() - t0 - observers);
 }
 
 void EditorSession::startSimulation() {
@@ -132,22 +173,30 @@ void EditorSession::startSimulation() {
     emit simulationStarted();
 }
 
-void EditorSession::deliver(const physics::DocumentVerdict& verdict,
-                            const std::shared_ptr<const physics::AdapterMap>& map,
-                            quint64 revision) {
+double EditorSession::deliver(const physics::DocumentVerdict& verdict,
+                              const std::shared_ptr<const physics::AdapterMap>& map,
+                              quint64 revision, const physics::Diagnosis* diagnosis) {
     if (revision < replacedAt_)
-        return; // computed for the document that was there before this one
+        return 0.0; // computed for the document that was there before this one
     verdict_ = verdict;
     hasVerdict_ = true;
     verdictRevision_ = revision;
-    // The diagnosis reads the document (surface points for hook suggestions): only for a verdict of
-    // the document as it is; an older one keeps the figures and waits for the next check.
-    if (revision == revision_ && map) {
+    if (diagnosis) {
+        diagnosis_ = *diagnosis; // made on the worker, from the document the verdict describes
+    } else if (revision == revision_ && map) {
+        // The diagnosis reads the document (surface points for hook suggestions): only for a
+        // verdict of the document as it is; an older one keeps the figures and waits for the next
+        // check.
         physics::AdapterOptions adapter;
         const physics::Scene scene = physics::sceneFromDocument(*document_, adapter);
         diagnosis_ = physics::diagnose(*document_, *map, scene, verdict_);
     }
+    const double t0 = threadCpuMs();
     emit verdictChanged();
+    const double observers = threadCpuMs() - t0;
+    stats_.observersMs += observers;
+    stats_.maxObserversMs = std::max(stats_.maxObserversMs, observers);
+    return observers;
 }
 
 } // namespace app

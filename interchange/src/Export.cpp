@@ -1,9 +1,11 @@
-// Export: the document's parts (ExportMeshes.h) as an aiScene, written by Assimp's exporter into a
-// temporary folder beside the target, then renamed into place (see Export.h).
+// Export: the document's parts (ExportMeshes.h) as an aiScene, written by Assimp's exporter (glb by
+// GlbWriter.cpp through tinygltf) into a temporary folder beside the target, then renamed into
+// place (see Export.h).
 #include "interchange/Export.h"
 
 #include "ExportTarget.h"
 
+#include "GlbWriter.h"
 #include "StepWriter.h"
 #include "ThreeMfWriter.h"
 
@@ -14,14 +16,9 @@
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
-#include <QJsonArray>
-#include <QJsonDocument>
-#include <QJsonObject>
-#include <QSet>
 #include <QTemporaryDir>
 
 #include <cmath>
-#include <cstring>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -41,8 +38,8 @@ const char* assimpFormatId(ExportFormat format) {
         return "plyb";
     case ExportFormat::PlyAscii:
         return "ply";
-    case ExportFormat::Glb:
-        return "glb2";
+    case ExportFormat::Glb: // written by GlbWriter (tinygltf), not Assimp
+        break;
     case ExportFormat::ThreeDs:
         return "3ds";
     case ExportFormat::X3d:
@@ -217,106 +214,6 @@ void writeAll(const QString& path, const QByteArray& bytes) {
                              .arg(QFileInfo(path).fileName(), file.errorString())};
 }
 
-/// Every key of every "extensions" object anywhere in the JSON: the extensions the file uses.
-void collectExtensions(const QJsonValue& value, QSet<QString>& used) {
-    if (value.isArray()) {
-        for (const QJsonValue& item : value.toArray())
-            collectExtensions(item, used);
-    } else if (value.isObject()) {
-        const QJsonObject object = value.toObject();
-        for (auto it = object.begin(); it != object.end(); ++it) {
-            if (it.key() == QLatin1String("extensions") && it.value().isObject())
-                for (const QString& name : it.value().toObject().keys())
-                    used.insert(name);
-            collectExtensions(it.value(), used);
-        }
-    }
-}
-
-std::uint32_t readU32(const QByteArray& bytes, qsizetype at) {
-    std::uint32_t v = 0;
-    std::memcpy(&v, bytes.constData() + at, 4); // glb is little-endian, as are our targets
-    return v;
-}
-
-void appendU32(QByteArray& bytes, std::uint32_t v) {
-    bytes.append(reinterpret_cast<const char*>(&v), 4);
-}
-
-/// glb: baseColorFactor in linear light with the colour's alpha (BLEND where below 1), and only
-/// the extensions that something in the file uses in extensionsUsed / extensionsRequired (Assimp
-/// 5.2 names KHR_materials_volume and FB_ngon_encoding in every file).
-void fixGlb(const QString& path, const std::vector<ExportPart>& parts) {
-    const QByteArray bytes = readAll(path);
-    constexpr std::uint32_t kJson = 0x4E4F534A;
-    if (bytes.size() < 20 || !bytes.startsWith("glTF") || readU32(bytes, 4) != 2 ||
-        readU32(bytes, 16) != kJson)
-        throw FixFailure{QStringLiteral("the glTF exporter wrote no glb 2.0 file")};
-    const std::uint32_t jsonLength = readU32(bytes, 12);
-    if (20ull + jsonLength > static_cast<std::uint64_t>(bytes.size()))
-        throw FixFailure{QStringLiteral("the glTF exporter wrote a truncated glb file")};
-    QJsonParseError parseError;
-    QJsonDocument json = QJsonDocument::fromJson(bytes.mid(20, jsonLength), &parseError);
-    if (!json.isObject())
-        throw FixFailure{
-            QStringLiteral("the glTF exporter wrote bad JSON: %1").arg(parseError.errorString())};
-    QJsonObject root = json.object();
-
-    QJsonArray materials = root.value(QLatin1String("materials")).toArray();
-    for (qsizetype i = 0; i < materials.size(); ++i) {
-        QJsonObject material = materials[i].toObject();
-        const QString name = material.value(QLatin1String("name")).toString();
-        for (const ExportPart& part : parts) {
-            if (name != part.name + QStringLiteral("_material"))
-                continue;
-            QJsonObject pbr = material.value(QLatin1String("pbrMetallicRoughness")).toObject();
-            const double alpha = part.colour.alphaF();
-            pbr[QLatin1String("baseColorFactor")] =
-                QJsonArray{srgbToLinear(part.colour.redF()), srgbToLinear(part.colour.greenF()),
-                           srgbToLinear(part.colour.blueF()), alpha};
-            material[QLatin1String("pbrMetallicRoughness")] = pbr;
-            if (alpha < 1.0)
-                material[QLatin1String("alphaMode")] = QStringLiteral("BLEND");
-            else
-                material.remove(QLatin1String("alphaMode"));
-            break;
-        }
-        materials[i] = material;
-    }
-    if (!materials.isEmpty())
-        root[QLatin1String("materials")] = materials;
-
-    QSet<QString> used;
-    collectExtensions(root, used);
-    for (const char* key : {"extensionsUsed", "extensionsRequired"}) {
-        const QLatin1String k(key);
-        if (!root.contains(k))
-            continue;
-        QJsonArray kept;
-        for (const QJsonValue& name : root.value(k).toArray())
-            if (used.contains(name.toString()))
-                kept.append(name);
-        if (kept.isEmpty())
-            root.remove(k);
-        else
-            root[k] = kept;
-    }
-
-    QByteArray chunk = QJsonDocument(root).toJson(QJsonDocument::Compact);
-    while (chunk.size() % 4 != 0)
-        chunk.append(' '); // the JSON chunk is padded with spaces (glTF 2.0, 4.4.3.1)
-    const QByteArray rest = bytes.mid(20 + jsonLength);
-    QByteArray out;
-    out.append("glTF", 4);
-    appendU32(out, 2);
-    appendU32(out, static_cast<std::uint32_t>(12 + 8 + chunk.size() + rest.size()));
-    appendU32(out, static_cast<std::uint32_t>(chunk.size()));
-    appendU32(out, kJson);
-    out.append(chunk);
-    out.append(rest);
-    writeAll(path, out);
-}
-
 /// OBJ: an `o` line before each part's `g` group, so that Blender and other tools that make one
 /// object per `o` (and merge all groups into one object) keep the parts apart.
 void fixObj(const QString& path) {
@@ -459,8 +356,6 @@ bool exportDocument(const model::Document& document, const ExportOptions& option
                             .arg(options.strings == StringsAs::None
                                      ? QString()
                                      : QStringLiteral(", strings or hooks")));
-        const std::unique_ptr<aiScene> scene = buildScene(parts, *format == ExportFormat::PlyAscii);
-
         // Export into a fresh folder beside the target, so that side files (OBJ's MTL) get their
         // final names and nothing half-written ever has the target's name; then rename into place.
         QTemporaryDir staging(folder.filePath(QStringLiteral(".stringsculpt-export-XXXXXX")));
@@ -470,22 +365,29 @@ bool exportDocument(const model::Document& document, const ExportOptions& option
         const QString stagedPath = staging.filePath(target.fileName());
         if (options.progress && !options.progress(0.0))
             return fail(QStringLiteral("cancelled"));
-        Assimp::Exporter exporter;
-        const aiReturn result = exporter.Export(scene.get(), assimpFormatId(*format),
-                                                QFile::encodeName(stagedPath).toStdString());
-        if (result != aiReturn_SUCCESS) {
-            const QString why = QString::fromUtf8(exporter.GetErrorString());
-            return fail(QStringLiteral("cannot export '%1': %2")
-                            .arg(path, why.isEmpty() ? QStringLiteral("Assimp failed") : why));
+        if (*format == ExportFormat::Glb) {
+            // One buffer through tinygltf: Assimp 5.2's glTF writer copies the whole buffer per
+            // mesh (quadratic in the file's size; docs/INTERCHANGE.md).
+            if (const QString problem = detail::writeGlb(parts, stagedPath); !problem.isEmpty())
+                return fail(problem);
+        } else {
+            const std::unique_ptr<aiScene> scene =
+                buildScene(parts, *format == ExportFormat::PlyAscii);
+            Assimp::Exporter exporter;
+            const aiReturn result = exporter.Export(scene.get(), assimpFormatId(*format),
+                                                    QFile::encodeName(stagedPath).toStdString());
+            if (result != aiReturn_SUCCESS) {
+                const QString why = QString::fromUtf8(exporter.GetErrorString());
+                return fail(QStringLiteral("cannot export '%1': %2")
+                                .arg(path, why.isEmpty() ? QStringLiteral("Assimp failed") : why));
+            }
         }
         if (options.progress && !options.progress(1.0))
             return fail(QStringLiteral("cancelled")); // the staging folder goes with its file
         if (!QFileInfo::exists(stagedPath))
             return fail(QStringLiteral("cannot export '%1': the exporter wrote no file").arg(path));
         try {
-            if (*format == ExportFormat::Glb)
-                fixGlb(stagedPath, parts);
-            else if (*format == ExportFormat::Obj)
+            if (*format == ExportFormat::Obj)
                 fixObj(stagedPath);
             else if (*format == ExportFormat::X3d)
                 fixX3d(stagedPath, partOptions.scale);

@@ -26,6 +26,7 @@
 #include <cmath>
 #include <cstring>
 #include <map>
+#include <memory>
 #include <set>
 #include <string>
 #include <vector>
@@ -553,6 +554,27 @@ void configure(Assimp::Importer& importer, const ReadMeshOptions& options) {
     importer.SetPropertyBool(AI_CONFIG_IMPORT_NO_SKELETON_MESHES, true);
 }
 
+/// The importer readMeshFromMemory uses: one per thread and format set (options.anyFormat), made
+/// and configured once — Assimp's constructor builds every importer and post-processing step it
+/// has, which cost more than reading a small file (the fuzz target, previews). Reads from memory
+/// never open a file (NoFiles), so nothing of one read reaches the next but the configuration.
+Assimp::Importer& memoryImporter(const ReadMeshOptions& options) {
+    thread_local std::unique_ptr<Assimp::Importer> importers[2];
+    std::unique_ptr<Assimp::Importer>& importer = importers[options.anyFormat ? 1 : 0];
+    if (!importer) {
+        importer = std::make_unique<Assimp::Importer>();
+        importer->SetIOHandler(new NoFiles); // the importer owns it
+        configure(*importer, options);
+    }
+    return *importer;
+}
+
+/// Frees the reused importer's scene when a read ends (returned, failed or thrown).
+struct SceneFreer {
+    Assimp::Importer& importer;
+    ~SceneFreer() { importer.FreeScene(); }
+};
+
 void checkFormat(const QString& extension, const ReadMeshOptions& options) {
     if (options.anyFormat || extension.isEmpty())
         return; // no extension: the kept importers sniff the content
@@ -687,9 +709,8 @@ std::optional<MeshReadResult> readMeshFromMemory(const char* data, std::size_t s
             checkBinaryStl(data, size, size);
         checkDeclaredCounts(data, size, size, options);
         checkFormat(hint, options);
-        Assimp::Importer importer;
-        importer.SetIOHandler(new NoFiles); // the importer owns it
-        configure(importer, options);
+        Assimp::Importer& importer = memoryImporter(options);
+        const SceneFreer freeScene{importer}; // the importer is reused: drop its scene after
         const QByteArray hintBytes = hint.toLatin1();
         const aiScene& scene = postProcess(
             importer, importer.ReadFileFromMemory(data, size, kReadFlags, hintBytes.constData()));

@@ -49,11 +49,14 @@ std::vector<double> bodyReach(const Scene& scene) {
 
 // --- Static worker ------------------------------------------------------------------------------
 
+/// One static request: the document's data as it was at the request (copied on the caller's
+/// thread; Qt's strings and maps are shared, not copied), and the options then in force. The
+/// worker rebuilds a private Document from it, so that nothing on the worker reads the caller's
+/// document while the caller edits it.
 struct PhysicsRunner::StaticJob {
     quint64 generation = 0;
-    Scene scene;
-    std::shared_ptr<const AdapterMap> map;
-    DocumentNames names;
+    model::DocumentData data;
+    AdapterOptions adapterOptions;
     StaticOptions options;
     StaticVerdictOptions verdictOptions;
 };
@@ -64,7 +67,14 @@ struct PhysicsRunner::StaticWorker {
     std::optional<StaticJob> pending;
     bool running = false;
     bool quit = false;
+    std::atomic<int> skipped{0}; ///< superseded while their scene was built: never analysed
     std::thread thread;
+
+    /// A newer request is waiting: the one in hand is stale.
+    bool superseded() {
+        std::lock_guard lock(mutex);
+        return quit || pending.has_value();
+    }
 
     void loop(PhysicsRunner* runner) {
         for (;;) {
@@ -78,14 +88,35 @@ struct PhysicsRunner::StaticWorker {
                 pending.reset();
                 running = true;
             }
+            // The document of the request, private to this thread: its solids are swept and its
+            // strings derived here, not on the caller's thread.
             const auto t0 = Clock::now();
-            const StaticAnalysis analysis = analyse(job.scene, job.options);
+            model::Document document;
+            document.reset(std::move(job.data));
+            auto map = std::make_shared<AdapterMap>();
+            const Scene scene = sceneFromDocument(document, job.adapterOptions, map.get());
+            const DocumentNames names = DocumentNames::of(document);
+            const double sceneMs = secondsSince(t0) * 1000.0;
+            if (superseded()) {
+                ++skipped; // the newer request runs next
+                std::lock_guard lock(mutex);
+                running = false;
+                continue;
+            }
+            const auto t1 = Clock::now();
+            const StaticAnalysis analysis = analyse(scene, job.options);
             StaticResult result;
             result.generation = job.generation;
-            result.verdict =
-                reportStatic(job.names, *job.map, job.scene, analysis, job.verdictOptions);
-            result.map = job.map;
-            result.milliseconds = secondsSince(t0) * 1000.0;
+            result.verdict = reportStatic(names, *map, scene, analysis, job.verdictOptions);
+            result.milliseconds = secondsSince(t1) * 1000.0;
+            result.sceneMilliseconds = sceneMs;
+            // The diagnosis reads the document (surface points for hook suggestions): this one,
+            // which is the document the verdict describes.
+            const auto t2 = Clock::now();
+            result.diagnosis = diagnose(document, *map, scene, result.verdict);
+            result.diagnosed = true;
+            result.diagnosisMilliseconds = secondsSince(t2) * 1000.0;
+            result.map = std::move(map);
             {
                 std::lock_guard lock(mutex);
                 running = false;
@@ -464,10 +495,8 @@ PhysicsRunner::~PhysicsRunner() {
 quint64 PhysicsRunner::requestStaticAnalysis(const model::Document& document) {
     StaticJob job;
     job.generation = ++staticGeneration_;
-    auto map = std::make_shared<AdapterMap>();
-    job.scene = sceneFromDocument(document, adapterOptions_, map.get());
-    job.map = std::move(map);
-    job.names = DocumentNames::of(document);
+    job.data = document.data(); // the only work on this thread: a copy of the plain data
+    job.adapterOptions = adapterOptions_;
     job.options = staticOptions_;
     job.verdictOptions = staticVerdictOptions_;
     if (!staticWorker_) {
@@ -482,6 +511,10 @@ quint64 PhysicsRunner::requestStaticAnalysis(const model::Document& document) {
     }
     staticWorker_->wake.notify_one();
     return staticGeneration_;
+}
+
+int PhysicsRunner::droppedStaticResults() const {
+    return droppedStatic_ + (staticWorker_ ? staticWorker_->skipped.load() : 0);
 }
 
 bool PhysicsRunner::staticBusy() const {

@@ -16,3 +16,8 @@ stringsculpt_add_test(tst_interchange_step interchange SOURCES tst_step.cpp
   LIBS interchange stringsculpt_occt)
 add_dependencies(tst_interchange_step stringsculpt-cli)
 target_include_directories(tst_interchange_step PRIVATE ${PROJECT_SOURCE_DIR}/tests/sweep)
+# glb through tinygltf (issue #19, part X): the export read back with Assimp's importer and with
+# tinygltf's loader (both linked privately here; TinyGLTF::TinyGLTF is GLOBAL, see interchange/).
+find_package(assimp 5.2 REQUIRED)
+stringsculpt_add_test(tst_interchange_glb interchange SOURCES tst_glb.cpp
+  LIBS interchange assimp::assimp TinyGLTF::TinyGLTF)

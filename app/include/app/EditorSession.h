@@ -53,11 +53,30 @@ public:
     CursorToolDriver& cursorTools() const { return *cursorTools_; }
 
     // --- The live check -----------------------------------------------------------------------
-    /// Re-run the static analysis in the background after every edit (debounced, 150 ms).
+    /// Re-run the static analysis in the background after every edit, once the edits settle
+    /// (debounced: 150 ms without an edit, so a drag leads to one check). The UI thread only
+    /// copies the document's data (PhysicsRunner); the scene, the analysis and the diagnosis are
+    /// made on the worker. With the live check on, a result of a revision older than the
+    /// document's (an edit came after its request: a newer check follows) is dropped, never
+    /// shown; with it off, such a result is shown, marked not current (verdictCurrent()).
     void setLiveCheck(bool on);
     bool liveCheck() const { return live_; }
     /// Queues a check now (also when the live check is off).
     void checkNow();
+    /// What the live check cost the UI thread: its handlers (an edit's bookkeeping, a request, a
+    /// result's delivery), timed in this thread's CPU time, and what happened to the results.
+    struct LiveCheckStats {
+        int edits = 0;             ///< document edits seen
+        int requests = 0;          ///< static checks queued
+        int delivered = 0;         ///< static verdicts shown
+        int droppedStale = 0;      ///< static results dropped: an edit came after their request
+        double handlerMs = 0.0;    ///< total CPU ms in the handlers (observers not included)
+        double maxHandlerMs = 0.0; ///< the longest single handler
+        double observersMs = 0.0;  ///< total CPU ms the verdictChanged observers took (panels)
+        double maxObserversMs = 0.0;
+    };
+    const LiveCheckStats& liveCheckStats() const { return stats_; }
+    void resetLiveCheckStats() { stats_ = {}; }
     /// Starts the simulation of the document (20 s at most); the verdict follows when it settles.
     void startSimulation();
 
@@ -88,8 +107,13 @@ signals:
 private:
     void documentEdited();
     void documentReplaced();
-    void deliver(const physics::DocumentVerdict& verdict,
-                 const std::shared_ptr<const physics::AdapterMap>& map, quint64 revision);
+    void staticResultReady(const physics::StaticResult& result);
+    /// `diagnosis`: made with the verdict (static results); null: made here if it is current.
+    /// Returns the CPU ms the verdictChanged observers took.
+    double deliver(const physics::DocumentVerdict& verdict,
+                   const std::shared_ptr<const physics::AdapterMap>& map, quint64 revision,
+                   const physics::Diagnosis* diagnosis = nullptr);
+    void countHandler(double cpuMs);
 
     model::Document* document_;
     views::SelectionModel* selection_;
@@ -108,6 +132,7 @@ private:
     bool hasVerdict_ = false;
     physics::DocumentVerdict verdict_;
     physics::Diagnosis diagnosis_;
+    LiveCheckStats stats_;
 };
 
 } // namespace app

@@ -1,13 +1,13 @@
 // Export: writes the whole document to a mesh file through Assimp — OBJ (+MTL, y-up by default,
-// one `o` object per part), binary STL, binary PLY (vertex colours), glTF 2.0 binary (.glb,
-// metres, y-up, linear colours), 3DS, X3D (metres, y-up), and STEP AP214 through OpenCASCADE (each
-// hoop an exact solid in mm, optional drilled holes, strings as wires; StepWriter.cpp), and 3MF
-// through lib3mf (one closed, coloured mesh object per hoop, mm; ThreeMfWriter.cpp). Each hoop
-// is one mesh and node with its own material colour and its pose applied (world coordinates);
-// strings are tubes, lines or left out. What Assimp writes is then put right where the specs ask
-// (see fixUpExport in Export.cpp). The file is written beside the target in a temporary folder and
-// renamed into place, so a failed export never leaves half a file (and never touches the document).
-// See docs/INTERCHANGE.md.
+// one `o` object per part), binary STL, binary PLY (vertex colours), 3DS, X3D (metres, y-up) —,
+// glTF 2.0 binary (.glb, metres, y-up, linear colours, one buffer) through tinygltf
+// (GlbWriter.cpp), STEP AP214 through OpenCASCADE (each hoop an exact solid in mm, optional
+// drilled holes, strings as wires; StepWriter.cpp), and 3MF through lib3mf (one closed, coloured
+// mesh object per hoop, mm; ThreeMfWriter.cpp). Each hoop is one mesh and node with its own
+// material colour and its pose applied (world coordinates); strings are tubes, lines or left out.
+// What Assimp writes is then put right where the specs ask (fixObj, fixX3d in Export.cpp). The
+// file is written beside the target in a temporary folder and renamed into place, so a failed
+// export never leaves half a file (and never touches the document). See docs/INTERCHANGE.md.
 #pragma once
 
 #include "interchange/ExportFormats.h"
@@ -35,8 +35,8 @@ struct ExportOptions {
     /// STEP holes: the drill diameter (mm); 0: per sector, sectorHoleDiameterMm().
     double holeDiameterMm = 0.0;
     /// Called with the fraction done (0..1) as the export goes (per hoop for STEP and 3MF, before
-    /// and after the write for the Assimp formats); returning false cancels: exportDocument then
-    /// returns false with the error "cancelled" and leaves no file. May be empty.
+    /// and after the write for the Assimp formats and glb); returning false cancels: exportDocument
+    /// then returns false with the error "cancelled" and leaves no file. May be empty.
     std::function<bool(double fraction)> progress;
 };
 

@@ -1,15 +1,19 @@
 // physics/PhysicsRunner.h — runs the physics of a document off the GUI thread:
-//  * the static analysis after each edit (requestStaticAnalysis): the Scene is built on the
-//    caller's thread (cheap), analyse() runs on a worker; requests coalesce (while one runs only
-//    the latest waiting one runs next) and results of superseded requests are dropped, so
+//  * the static analysis after each edit (requestStaticAnalysis): the caller's thread only copies
+//    the document's plain data (model::DocumentData); a worker rebuilds the document from it
+//    (sweeps, strings), builds the Scene, runs analyse() and the diagnosis. Requests coalesce
+//    (while one runs only the latest waiting one runs next), a request superseded while its
+//    scene was being built is not analysed, and results of superseded requests are dropped, so
 //    staticAnalysisReady always describes the latest request;
 //  * the simulation (startSimulation) on its own worker thread, controlled by pause / resume /
 //    step / reset / cancel; frames come at most maxFrameRate times a second, the verdict once the
 //    hoops have settled (or the time or wall-clock budget ran out, or it diverged).
-// Every signal is emitted on the thread the runner lives in (the GUI thread); no call blocks it
-// for longer than it takes to build the Scene. Uses std::thread (no QtConcurrent).
+// Every signal is emitted on the thread the runner lives in (the GUI thread); a static request
+// blocks it for the copy of the DocumentData (well under a millisecond for large.sculpt), a
+// simulation start for the building of its Scene. Uses std::thread (no QtConcurrent).
 #pragma once
 
+#include "physics/Diagnosis.h"
 #include "physics/DocumentPhysics.h"
 #include "physics/Simulation.h"
 #include "physics/Verdict.h"
@@ -30,6 +34,12 @@ struct StaticResult {
     DocumentVerdict verdict;               ///< static verdict, hoop sag, per-string tensions…
     std::shared_ptr<const AdapterMap> map; ///< physics indices ↔ document ids
     double milliseconds = 0.0;             ///< wall time of analyse() on the worker
+    double sceneMilliseconds = 0.0; ///< wall time of the document and Scene build on the worker
+    /// The verdict's diagnosis (physics/Diagnosis.h), made on the worker from the document as it
+    /// was at the request.
+    Diagnosis diagnosis;
+    bool diagnosed = false;
+    double diagnosisMilliseconds = 0.0;
 };
 
 /// One animation frame of the simulation.
@@ -80,11 +90,12 @@ public:
         staticVerdictOptions_ = options;
     }
 
-    /// Builds the scene now and queues its analysis; returns the request's generation.
+    /// Copies the document's data now and queues its analysis; returns the request's generation.
     quint64 requestStaticAnalysis(const model::Document& document);
     quint64 staticGeneration() const { return staticGeneration_; } ///< the latest request
-    bool staticBusy() const;                                    ///< a request is queued or running
-    int droppedStaticResults() const { return droppedStatic_; } ///< superseded, not emitted
+    bool staticBusy() const; ///< a request is queued or running
+    /// Requests superseded before they were analysed or emitted.
+    int droppedStaticResults() const;
 
     /// Starts (or restarts) the simulation of the document; returns the run's number.
     quint64 startSimulation(const model::Document& document,
