@@ -18,8 +18,11 @@ endif()
 
 option(STRINGSCULPT_WERROR "Treat warnings in project code as errors" ON)
 option(STRINGSCULPT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-# libFuzzer targets (tests/fuzz, see docs/RELIABILITY.md): clang only; builds sweep, model and input
-# with -fsanitize=fuzzer-no-link,address,undefined and nothing above them. scripts/fuzz uses it.
+# ThreadSanitizer (scripts/test --tsan, build-tsan): the suites that run threads, and the canary.
+option(STRINGSCULPT_TSAN "Build with ThreadSanitizer" OFF)
+# libFuzzer targets (tests/fuzz, see docs/RELIABILITY.md): clang only; builds sweep, model, input,
+# interchange, physics and the headless CLI library with -fsanitize=fuzzer-no-link,address,undefined
+# and nothing that needs VTK. scripts/fuzz uses it.
 option(STRINGSCULPT_FUZZ "Build only the libFuzzer targets in tests/fuzz (clang)" OFF)
 
 find_program(CCACHE_PROGRAM ccache)
@@ -34,6 +37,14 @@ if(STRINGSCULPT_SANITIZE)
   # A no-op dlclose for every executable of this build, so LeakSanitizer sees unloaded plugins'
   # memory as what it is (tests/sanitizers/keep_loaded.cpp says why).
   add_library(stringsculpt_keep_loaded OBJECT tests/sanitizers/keep_loaded.cpp)
+endif()
+
+if(STRINGSCULPT_TSAN)
+  if(STRINGSCULPT_SANITIZE)
+    message(FATAL_ERROR "STRINGSCULPT_TSAN and STRINGSCULPT_SANITIZE exclude each other (two build dirs)")
+  endif()
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 
 # stringsculpt_sanitizer_runtime(TARGET): every executable calls it; a no-op outside the sanitizer build.
@@ -66,9 +77,7 @@ find_package(VTK REQUIRED COMPONENTS
   IOGeometry IOPLY IOImport) # the last three: tests/interchange reads exported files back with VTK
 endif()
 find_package(PkgConfig REQUIRED)
-if(NOT STRINGSCULPT_FUZZ)
-  pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
-endif()
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet) # physics (the fuzz build's fuzz_cli too)
 pkg_check_modules(HIDAPI REQUIRED IMPORTED_TARGET hidapi-hidraw)
 
 # Warnings for project code only (VTK and Qt headers are system headers).
@@ -90,6 +99,9 @@ if(STRINGSCULPT_FUZZ)
   add_subdirectory(model)
   add_subdirectory(interchange)
   add_subdirectory(input)
+  add_subdirectory(physics)
+  # fuzz_cli: only the headless CLI library is built (stringsculpt_cli_views needs views/VTK).
+  add_subdirectory(app/cli EXCLUDE_FROM_ALL)
   add_subdirectory(tests/fuzz)
   return()
 endif()

@@ -10,9 +10,9 @@ PACKAGES=(
   cmake ninja-build g++ pkg-config ccache git clang-format
   qt6-base-dev libqt6opengl6-dev qt6-svg-dev qt6-charts-dev
   libvtk9-dev libeigen3-dev libbullet-dev libhidapi-dev libsuitesparse-dev
-  libassimp-dev assimp-utils libspnav-dev python3
+  libassimp-dev assimp-utils libspnav-dev python3 libavcodec-dev libavformat-dev libswscale-dev libavutil-dev
   libocct-data-exchange-dev libocct-modeling-algorithms-dev libocct-foundation-dev
-  libocct-modeling-data-dev libocct-ocaf-dev lib3mf-dev libdxflib-dev
+  libocct-modeling-data-dev libocct-ocaf-dev lib3mf-dev libdxflib-dev libtinygltf-dev
   xvfb xauth libgl1-mesa-dri fonts-dejavu-core fontconfig
 )
 

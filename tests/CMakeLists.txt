@@ -11,7 +11,7 @@ function(stringsculpt_add_test name label)
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 300)
   endif()
-  if(STRINGSCULPT_SANITIZE) # ASan+UBSan binaries run several times slower
+  if(STRINGSCULPT_SANITIZE OR STRINGSCULPT_TSAN) # sanitized binaries run several times slower
     math(EXPR T_TIMEOUT "${T_TIMEOUT} * 4")
   endif()
   # Tests that open a main window (label gui) share one X display and fight over the active
@@ -26,6 +26,6 @@ endfunction()
 foreach(dir sweep model interchange physics input views app bench stress)
   add_subdirectory(${dir})
 endforeach()
-if(STRINGSCULPT_SANITIZE)
+if(STRINGSCULPT_SANITIZE OR STRINGSCULPT_TSAN)
   add_subdirectory(sanitizers) # the canaries: faults the sanitizer run must catch
 endif()

@@ -62,3 +62,17 @@ target_include_directories(tst_app_tracked_hand PRIVATE ${PROJECT_SOURCE_DIR}/ap
 # Issue #21: stringsculpt-cli pattern (formula, pairs, built-in, library; --list; errors).
 stringsculpt_add_test(tst_app_pattern_cli app SOURCES tst_pattern_cli.cpp LIBS model)
 add_dependencies(tst_app_pattern_cli stringsculpt-cli)
+# Check while editing (issue #19, part X): a drag on large.sculpt with the live check on — the
+# event-loop gaps, the UI thread's time in the live-check handlers (<= 5 ms), stale results dropped.
+stringsculpt_add_test(tst_app_live_check "app;gui" TIMEOUT 300 SOURCES tst_live_check.cpp LIBS stringsculpt_app)
+target_include_directories(tst_app_live_check PRIVATE ${PROJECT_SOURCE_DIR}/app)
+set_tests_properties(tst_app_live_check PROPERTIES RUN_SERIAL TRUE) # timing: event-loop gaps
+# Issue #22, materials (V1): the Properties panel's Finish field (no main window: label app).
+stringsculpt_add_test(tst_app_finish_panel app SOURCES tst_finish_panel.cpp LIBS stringsculpt_app)
+target_include_directories(tst_app_finish_panel PRIVATE ${PROJECT_SOURCE_DIR}/app)
+# Issue #22, render quality (V2): render --quality, --turntable N --video (read back with
+# libavformat).
+stringsculpt_add_test(tst_app_render_cli app SOURCES tst_render_cli.cpp LIBS Qt6::Gui PkgConfig::FFMPEG)
+add_dependencies(tst_app_render_cli stringsculpt-cli)
+stringsculpt_add_test(tst_app_render_quality_gui "app;gui" SOURCES tst_render_quality_gui.cpp LIBS stringsculpt_app)
+target_include_directories(tst_app_render_quality_gui PRIVATE ${PROJECT_SOURCE_DIR}/app)

@@ -21,6 +21,11 @@ stringsculpt_add_fuzzer(fuzz_mesh SOURCES fuzz_mesh.cpp LIBS interchange)
 # Issue #21: the pattern formula language (parse + evaluate); bytes 0-1 are the hole counts.
 stringsculpt_add_fuzzer(fuzz_pattern_formula SOURCES fuzz_pattern_formula.cpp LIBS model)
 
+# Issue #20 (Reliability II): the command-line parser of every headless subcommand (app/cli), run
+# in a scratch folder; and the STEP/IGES reader (OpenCASCADE) through interchange::readMesh.
+stringsculpt_add_fuzzer(fuzz_cli SOURCES fuzz_cli.cpp LIBS stringsculpt_cli)
+stringsculpt_add_fuzzer(fuzz_step SOURCES fuzz_step.cpp LIBS interchange)
+
 # The list scripts/fuzz runs.
 get_property(fuzzers GLOBAL PROPERTY STRINGSCULPT_FUZZERS)
 list(JOIN fuzzers "\n" fuzzer_lines)

@@ -2,7 +2,8 @@
 // commits one fault in project code, inside a Qt GUI application (so the xcb platform plugin and
 // the no-op dlclose of keep_loaded.cpp are in play), and ctest passes only if the sanitizer reports
 // it: a suppression or option that swallowed project faults would turn these tests red.
-//   sanitizer_canary leak|heap-overflow|signed-overflow       commits the fault
+//   sanitizer_canary leak|heap-overflow|signed-overflow|data-race   commits the fault (data-race:
+//       two threads write one int unlocked, for the ThreadSanitizer build of scripts/test --tsan)
 //   sanitizer_canary --expect MODE REPORT   runs the mode as a child process (the sanitizer aborts
 //       it, which ctest would count as a crash) and exits 0 only if the child did not end cleanly
 //       and its output holds REPORT
@@ -14,6 +15,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <thread>
 
 namespace {
 
@@ -37,6 +39,22 @@ namespace {
 
 [[gnu::noipa]] int addOne(int x) {
     return x + 1;
+}
+
+// ThreadSanitizer's canary (scripts/test --tsan): two threads add to one plain int, no lock.
+int sharedCounter = 0;
+
+[[gnu::noipa]] void addToTheCounter() {
+    for (int i = 0; i < 1000; ++i)
+        sharedCounter = sharedCounter + 1;
+}
+
+[[gnu::noipa]] int raceOnACounter() {
+    std::thread a(addToTheCounter);
+    std::thread b(addToTheCounter);
+    a.join();
+    b.join();
+    return sharedCounter;
 }
 
 } // namespace
@@ -74,8 +92,11 @@ int main(int argc, char** argv) {
         } else if (std::strcmp(mode, "signed-overflow") == 0) {
             volatile int largest = INT_MAX;
             result = addOne(largest);
+        } else if (std::strcmp(mode, "data-race") == 0) {
+            result = raceOnACounter();
         } else {
-            std::fprintf(stderr, "usage: sanitizer_canary leak|heap-overflow|signed-overflow\n");
+            std::fprintf(stderr,
+                         "usage: sanitizer_canary leak|heap-overflow|signed-overflow|data-race\n");
             return 2;
         }
     }

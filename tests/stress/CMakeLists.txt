@@ -29,14 +29,15 @@ stringsculpt_add_test(tst_stress_crash_consistency stress SOURCES tst_crash_cons
 target_include_directories(tst_stress_crash_consistency PRIVATE ${PROJECT_SOURCE_DIR}/app)
 add_dependencies(tst_stress_crash_consistency crash_saver)
 
-# Soak (docs/RELIABILITY.md): random editing, undo/redo, checks and simulations on a real window in
-# rounds that start from the same document; memory, descriptors and threads must not grow after the
-# warm-up. Built with the suite, run by ./scripts/soak MINUTES — not registered with ctest yet:
-# resident memory after a round still drifts up by 10-25 % over 15 rounds (to be found; see
-# docs/RELIABILITY.md), and a default-suite test that fails would only hide everything else.
-add_executable(tst_stress_soak tst_soak.cpp)
-target_link_libraries(tst_stress_soak PRIVATE Qt6::Test stringsculpt_app model)
-target_include_directories(tst_stress_soak PRIVATE ${PROJECT_SOURCE_DIR}/app
-  ${PROJECT_SOURCE_DIR}/tests/support)
-stringsculpt_warnings(tst_stress_soak)
-stringsculpt_sanitizer_runtime(tst_stress_soak)
+# Soak (docs/RELIABILITY.md, issue #20): random editing, undo/redo, checks and simulations on a real
+# window, in rounds that replay the same steps from the same document; after the warm-up, resident
+# memory may grow by at most 5 % and descriptors and threads must come back. 2 minutes in the
+# default suite (label gui: it opens a MainWindow and takes the X display lock); ./scripts/soak
+# MINUTES runs it longer. Sanitized builds check descriptors and threads only (ASan's quarantine
+# and ThreadSanitizer's shadow memory grow by design).
+stringsculpt_add_test(tst_stress_soak "stress;gui" SOURCES tst_soak.cpp LIBS stringsculpt_app model
+  TIMEOUT 600)
+target_include_directories(tst_stress_soak PRIVATE ${PROJECT_SOURCE_DIR}/app)
+if(STRINGSCULPT_SANITIZE OR STRINGSCULPT_TSAN)
+  target_compile_definitions(tst_stress_soak PRIVATE STRINGSCULPT_SANITIZED_BUILD=1)
+endif()

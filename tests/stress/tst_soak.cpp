@@ -1,11 +1,12 @@
 // Soak (issue #20): a real editor window edited at random for a while — hoops added, moved,
-// recoloured and deleted, undo and redo, static checks and short simulations — in rounds of 8 s
-// that each start from the same document (as File → Open of it would). Measured after a round,
-// with the same document in the editor, the process must not grow: after the warm-up rounds,
-// resident memory grows by at most 5 % (plus 4 MB for allocator noise), and the open file
-// descriptors and threads come back to what they were. ./scripts/soak MINUTES runs it
-// (STRINGSCULPT_SOAK_SECONDS, default 120 s); the figures are printed as key=value lines
-// (docs/RELIABILITY.md).
+// recoloured and deleted, undo and redo, static checks and short simulations — in rounds of 40
+// steps (STRINGSCULPT_SOAK_STEPS) that each start from the same document and replay the same
+// random steps. Measured after a round, with the same document in the editor, the process must
+// not grow: after the warm-up rounds, resident memory grows by at most 5 % (plus 4 MB for allocator
+// noise), and the open file descriptors and threads come back to what they were. The default
+// suite runs it for 2 minutes; ./scripts/soak MINUTES runs it longer (STRINGSCULPT_SOAK_SECONDS;
+// STRINGSCULPT_SOAK_SEED repeats a run, STRINGSCULPT_SOAK_KINDS limits the kinds of step); the
+// figures are printed as key=value lines (docs/RELIABILITY.md).
 #include "Builders.h"
 #include "app/EditorSession.h"
 #include "app/MainWindow.h"
@@ -25,6 +26,7 @@
 #include <QUndoStack>
 #include <QtTest>
 
+#include <algorithm>
 #include <malloc.h>
 #include <unistd.h>
 
@@ -57,9 +59,14 @@ private slots:
                                 ? qEnvironmentVariableIntValue("STRINGSCULPT_SOAK_SECONDS")
                                 : 120;
         const quint32 seed = qEnvironmentVariableIsSet("STRINGSCULPT_SOAK_SEED")
-                                 ? quint32(qEnvironmentVariableIntValue("STRINGSCULPT_SOAK_SEED"))
+                                 ? qEnvironmentVariable("STRINGSCULPT_SOAK_SEED").toUInt()
                                  : QRandomGenerator::global()->generate();
         qInfo("soak_seed=%u", seed);
+        // Every round replays the same steps (the generator restarts from the seed): the GL
+        // driver's caches (llvmpipe compiles a shader variant for each new combination of state
+        // it meets, and keeps it) fill in the warm-up, so what grows afterwards is memory the
+        // same work keeps taking again — a leak — not a cache meeting new states
+        // (docs/RELIABILITY.md, "Soak").
         QRandomGenerator random(seed);
         app::MainWindow window;
         window.resize(1280, 800);
@@ -80,8 +87,18 @@ private slots:
                 return {};
             return d.hoops()[random.bounded(int(d.hoops().size()))].id;
         };
+        // STRINGSCULPT_SOAK_KINDS (digits 0-9, default all) limits the steps to some kinds, to
+        // find which kind of work a growth comes with; the random sequence stays the same.
+        const QString kinds = qEnvironmentVariableIsSet("STRINGSCULPT_SOAK_KINDS")
+                                  ? qEnvironmentVariable("STRINGSCULPT_SOAK_KINDS")
+                                  : QStringLiteral("0123456789");
         auto step = [&] {
-            switch (random.bounded(10)) {
+            const int kind = random.bounded(10);
+            if (!kinds.contains(QChar(u'0' + kind))) {
+                QTest::qWait(5);
+                return;
+            }
+            switch (kind) {
             case 0:
                 if (d.hoops().size() < 40)
                     testbuild::addRing(d, 80 + random.bounded(300.0),
@@ -163,7 +180,9 @@ private slots:
         QElapsedTimer clock;
         clock.start();
         const qint64 total = qint64(seconds) * 1000;
-        const qint64 roundMs = 8000;
+        const int stepsPerRound = qEnvironmentVariableIntValue("STRINGSCULPT_SOAK_STEPS") > 0
+                                      ? qEnvironmentVariableIntValue("STRINGSCULPT_SOAK_STEPS")
+                                      : 40;
         const int warmUpRounds = 4;
         double baseMb = 0;
         int baseFds = 0;
@@ -172,9 +191,8 @@ private slots:
         double peakMb = 0;
         int round = 0;
         while (clock.elapsed() < total || round <= warmUpRounds) {
-            QElapsedTimer roundClock;
-            roundClock.start();
-            while (roundClock.elapsed() < roundMs) {
+            random.seed(seed);
+            for (int i = 0; i < stepsPerRound; ++i) {
                 step();
                 ++steps;
                 if (steps % 50 == 0)
@@ -182,7 +200,8 @@ private slots:
             }
             endRound();
             ++round;
-            qInfo("soak_round_%d_rss_mb=%.1f", round, residentMb());
+            qInfo("soak_round_%d_rss_mb=%.1f fds=%d threads=%d", round, residentMb(),
+                  entries("/proc/self/fd"), entries("/proc/self/task"));
             if (round == warmUpRounds) {
                 baseMb = residentMb();
                 baseFds = entries("/proc/self/fd");
@@ -202,9 +221,11 @@ private slots:
         qInfo("soak_rss_growth_percent=%.2f", 100.0 * (endMb - baseMb) / baseMb);
         qInfo("soak_rss_mb=%.1f->%.1f", baseMb, endMb);
         QVERIFY(steps > 100);
+#ifndef STRINGSCULPT_SANITIZED_BUILD // ASan's quarantine and TSan's shadow memory grow by design
         QVERIFY2(
             endMb <= baseMb * 1.05 + 4.0,
             qPrintable(QStringLiteral("resident memory %1 MB -> %2 MB").arg(baseMb).arg(endMb)));
+#endif
         QVERIFY2(endFds <= baseFds + 2,
                  qPrintable(QStringLiteral("file descriptors %1 -> %2").arg(baseFds).arg(endFds)));
         QVERIFY2(endThreads <= baseThreads + 2,
@@ -217,6 +238,20 @@ private:
 };
 
 int main(int argc, char** argv) {
+    // Mesa's llvmpipe (the software GL of the headless machines) rasterizes on worker threads and
+    // keeps the per-frame memory of its in-flight scenes for each context; how much it keeps grows
+    // with how far those threads fall behind, i.e. with the machine's load — 10-50 MB over two
+    // minutes on the shared build machine, allocated inside VTK's draw calls (heaptrack,
+    // docs/RELIABILITY.md "Soak"). Rasterizing on the calling thread measures the program, not
+    // the load. (No effect on a hardware driver; set LP_NUM_THREADS to override.)
+    if (!qEnvironmentVariableIsSet("LP_NUM_THREADS"))
+        qputenv("LP_NUM_THREADS", "0");
+    // Qt Test's watchdog ends a test function after 5 minutes; a soak runs for as long as asked.
+    if (!qEnvironmentVariableIsSet("QTEST_FUNCTION_TIMEOUT")) {
+        const qint64 seconds =
+            std::max(120, qEnvironmentVariableIntValue("STRINGSCULPT_SOAK_SECONDS"));
+        qputenv("QTEST_FUNCTION_TIMEOUT", QByteArray::number((seconds + 900) * 1000));
+    }
     views::installDefaultSurfaceFormat();
     QApplication app(argc, argv);
     TestSoak test;
