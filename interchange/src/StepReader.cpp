@@ -1,4 +1,11 @@
 // StepReader: STEP/IGES through OpenCASCADE, tessellated into triangles (see StepReader.h).
+//
+// OpenCASCADE dereferences null handles on some malformed files (fuzz_step found two:
+// tests/fuzz/findings/fuzz_step). While a file is read, OCCT's own signal handlers are installed
+// (OSD::SetSignal) and OCC_CATCH_SIGNALS turns such a fault into a Standard_Failure, so a broken
+// file is an error message, not a crash of the editor; the previous handlers come back after.
+// OCC_CONVERT_SIGNALS must be defined before Standard_ErrorHandler.hxx for that macro to act.
+#define OCC_CONVERT_SIGNALS
 #include "StepReader.h"
 
 #include <sweep/MeshSolid.h>
@@ -14,8 +21,10 @@
 #include <Message.hxx>
 #include <Message_Messenger.hxx>
 #include <Message_PrinterOStream.hxx>
+#include <OSD.hxx>
 #include <Poly_Triangulation.hxx>
 #include <STEPControl_Reader.hxx>
+#include <Standard_ErrorHandler.hxx>
 #include <Standard_Failure.hxx>
 #include <TopExp_Explorer.hxx>
 #include <TopLoc_Location.hxx>
@@ -27,7 +36,9 @@
 #include <QFile>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <csignal>
 #include <memory>
 #include <mutex>
 
@@ -39,6 +50,36 @@ void quietOpenCascade() {
         Message::DefaultMessenger()->RemovePrinters(STANDARD_TYPE(Message_PrinterOStream));
     });
 }
+
+namespace {
+
+/// OCCT's signal handlers for the life of the guard (one read at a time), the earlier ones
+/// (Qt's, a sanitizer's, libFuzzer's) restored afterwards.
+class OcctSignalGuard {
+public:
+    OcctSignalGuard() : lock_(mutex()) {
+        for (size_t i = 0; i < kSignals.size(); ++i)
+            sigaction(kSignals[i], nullptr, &saved_[i]);
+        OSD::SetSignal(OSD_SignalMode_Set, Standard_False);
+    }
+    ~OcctSignalGuard() {
+        for (size_t i = 0; i < kSignals.size(); ++i)
+            sigaction(kSignals[i], &saved_[i], nullptr);
+    }
+    OcctSignalGuard(const OcctSignalGuard&) = delete;
+    OcctSignalGuard& operator=(const OcctSignalGuard&) = delete;
+
+private:
+    static std::mutex& mutex() {
+        static std::mutex m;
+        return m;
+    }
+    static constexpr std::array<int, 4> kSignals = {SIGSEGV, SIGBUS, SIGFPE, SIGILL};
+    std::lock_guard<std::mutex> lock_;
+    std::array<struct sigaction, 4> saved_{};
+};
+
+} // namespace
 
 bool isCadExtension(const QString& extension) {
     return extension == QLatin1String("step") || extension == QLatin1String("stp") ||
@@ -58,7 +99,9 @@ std::optional<CadMesh> readCadFile(const QString& path, const QString& extension
     CadMesh result;
     result.format =
         iges ? QStringLiteral("IGES (OpenCASCADE)") : QStringLiteral("STEP (OpenCASCADE)");
+    OcctSignalGuard signalGuard;
     try {
+        OCC_CATCH_SIGNALS
         std::unique_ptr<XSControl_Reader> reader;
         if (iges)
             reader = std::make_unique<IGESControl_Reader>();

@@ -139,6 +139,7 @@ private slots:
     void helixAgreesWithObj();
     void importStepAndIges();
     void badCadFilesRefused();
+    void fuzzFindingsRefusedWithoutACrash();
     void progressAndCancel();
     void optionsChecked();
     void cliExportStep();
@@ -513,6 +514,49 @@ void TestStep::badCadFilesRefused() {
     QVERIFY(!interchange::readMeshFromMemory(bytes.constData(), std::size_t(bytes.size()), "step",
                                              {}, &error));
     QVERIFY(error.contains(QLatin1String("from a file")));
+}
+
+// The two files fuzz_step found that made OpenCASCADE dereference a null handle (a crash of the
+// editor until the reader turned the fault into an error): refused with a sentence, and the
+// reader still works afterwards.
+void TestStep::fuzzFindingsRefusedWithoutACrash() {
+    const QString findings = qEnvironmentVariable("STRINGSCULPT_SOURCE_DIR") +
+                             QStringLiteral("/tests/fuzz/findings/fuzz_step/");
+    QTemporaryDir dir;
+    const struct {
+        const char* seed;
+        const char* extension;
+    } cases[] = {{"finding_step_null_direction.seed", "step"},
+                 {"finding_iges_null_face.seed", "iges"}};
+    for (const auto& c : cases) {
+        const QByteArray seed = readFile(findings + QLatin1String(c.seed));
+        QVERIFY2(seed.size() > 1, c.seed);
+        // The fuzz input's first byte picks the extension; the rest is the file.
+        const QString path = dir.filePath(QStringLiteral("finding.") + QLatin1String(c.extension));
+        QVERIFY(writeFile(path, seed.mid(1)));
+        for (const bool allowOpen : {false, true}) {
+            interchange::ReadMeshOptions options;
+            options.allowOpen = allowOpen;
+            options.maxTriangles = 20'000;
+            options.chordToleranceMm = 0.2;
+            QString error;
+            const auto mesh = interchange::readMesh(path, options, &error);
+            if (!mesh) {
+                QVERIFY2(!error.isEmpty(), c.seed);
+                QVERIFY2(isOneLine(error), qPrintable(error));
+            }
+        }
+    }
+    // A good file still reads after the faults.
+    QTemporaryDir good;
+    const QString box = good.filePath(QStringLiteral("box.step"));
+    {
+        STEPControl_Writer writer;
+        writer.Transfer(BRepPrimAPI_MakeBox(10, 10, 10).Shape(), STEPControl_AsIs);
+        QCOMPARE(int(writer.Write(QFile::encodeName(box).constData())), int(IFSelect_RetDone));
+    }
+    QString error;
+    QVERIFY2(interchange::readMesh(box, {}, &error), qPrintable(error));
 }
 
 void TestStep::progressAndCancel() {
