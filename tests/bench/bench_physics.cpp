@@ -22,6 +22,7 @@
 // are printed alongside (*_wall).
 #include "Builders.h"
 #include "StaticKernels.h"
+#include "StressSculpture.h"
 #include "physics/DocumentPhysics.h"
 #include "physics/FormFinding.h"
 #include "physics/Nnls.h"
@@ -45,64 +46,6 @@ namespace {
 
 double cpuMsSince(std::clock_t c0) {
     return 1e3 * double(std::clock() - c0) / CLOCKS_PER_SEC;
-}
-
-// The stress sculpture of tests/stress/stress_sculpt.cpp with --one-piece: towers of 10 rings
-// (400 mm, 5 mm profile) on a 600 mm grid, each top ring on three hooks, each ring below hung from
-// the one above by vertical strings ("basic"), `strings` spread over the links, and the towers'
-// bottom rings joined in a row by 4 strings each.
-model::DocumentData stressOnePiece(int hoops, int strings) {
-    constexpr int kRingsPerTower = 10;
-    model::DocumentData data;
-    quint64 next = 1;
-    const int towers = std::max(1, hoops / kRingsPerTower);
-    const int grid = int(std::ceil(std::sqrt(double(towers))));
-    const int links = towers * (kRingsPerTower - 1);
-    std::vector<model::HoopId> bottom;
-    for (int t = 0; t < towers; ++t) {
-        const double x = 600.0 * (t % grid), y = 600.0 * (t / grid);
-        model::HoopId above;
-        for (int i = 0; i < kRingsPerTower; ++i) {
-            model::Hoop h = testbuild::circle(400, model::Vec3(x, y, 1500.0 - 80.0 * i));
-            h.id = model::HoopId(next++);
-            h.shape.profile.width = h.shape.profile.height = 5;
-            h.shape.profile.segments = 8;
-            h.densityGPerCm3 = 1.2;
-            data.hoops.push_back(h);
-            if (i == 0) {
-                for (int k = 0; k < 3; ++k) {
-                    const double a = 2.0 * std::numbers::pi * k / 3.0;
-                    const model::Vec3 local(200.0 * std::cos(a), 200.0 * std::sin(a), 0);
-                    data.hooks.push_back(testbuild::data::hook(
-                        next++, {}, h.id, h.pose.position + local + model::Vec3(0, 0, 300), local,
-                        300));
-                }
-            } else {
-                const int link = t * (kRingsPerTower - 1) + (i - 1);
-                const int holes = strings / links + (link < strings % links ? 1 : 0);
-                model::Sector lower = testbuild::data::sector(next++, {}, above, holes, 0.0, 1.0);
-                lower.sideDeg = 180;
-                const model::Sector upper =
-                    testbuild::data::sector(next++, {}, h.id, holes, 0.0, 1.0);
-                data.sectors.push_back(lower);
-                data.sectors.push_back(upper);
-                data.stringings.push_back(
-                    testbuild::data::stringing(next++, {}, lower.id, upper.id, "basic"));
-            }
-            above = h.id;
-        }
-        bottom.push_back(above);
-    }
-    for (int t = 0; t + 1 < towers; ++t) {
-        const model::Sector a = testbuild::data::sector(next++, {}, bottom[size_t(t)], 4, 0.0, 1.0);
-        const model::Sector b =
-            testbuild::data::sector(next++, {}, bottom[size_t(t + 1)], 4, 0.0, 1.0);
-        data.sectors.push_back(a);
-        data.sectors.push_back(b);
-        data.stringings.push_back(testbuild::data::stringing(next++, {}, a.id, b.id));
-    }
-    data.nextId = next;
-    return data;
 }
 
 // The NNLS of a scene's design equilibrium, as analyse() poses it (without ground supports).
@@ -216,7 +159,7 @@ int main(int argc, char** argv) {
     if (want("stress")) {
         const int hoops = smoke ? 40 : 1000, strings = smoke ? 4000 : 100000;
         model::Document d;
-        d.reset(stressOnePiece(hoops, strings));
+        d.reset(testbuild::stressSculpture(hoops, strings, true));
         const physics::Scene scene = physics::sceneFromDocument(d);
         std::clock_t c0 = std::clock();
         const physics::StaticAnalysis a = physics::analyse(scene);
