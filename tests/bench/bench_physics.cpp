@@ -44,6 +44,23 @@
 
 namespace {
 
+/// One simulation step of `seconds`, timed: its status, CPU and wall seconds, and the largest
+/// displacement of a body afterwards (m).
+struct TimedStep {
+    physics::StepStatus status;
+    double cpu = 0.0, wall = 0.0, maxDisplacement = 0.0;
+};
+TimedStep timedStep(physics::Simulation& sim, double seconds) {
+    const auto start = std::chrono::steady_clock::now();
+    const std::clock_t c0 = std::clock();
+    TimedStep t{sim.step(seconds)};
+    t.cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
+    t.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    for (int i = 0; i < sim.bodyCount(); ++i)
+        t.maxDisplacement = std::max(t.maxDisplacement, sim.displacement(i).norm());
+    return t;
+}
+
 double cpuMsSince(std::clock_t c0) {
     return 1e3 * double(std::clock() - c0) / CLOCKS_PER_SEC;
 }
@@ -272,15 +289,7 @@ int main(int argc, char** argv) {
 
         const double seconds = smoke ? 0.05 : 2.0;
         physics::Simulation sim(large);
-        const auto start = std::chrono::steady_clock::now();
-        const std::clock_t c0 = std::clock();
-        const physics::StepStatus status = sim.step(seconds);
-        const double cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
-        const double wall =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        double maxDisp = 0.0;
-        for (int i = 0; i < sim.bodyCount(); ++i)
-            maxDisp = std::max(maxDisp, sim.displacement(i).norm());
+        const auto [status, cpu, wall, maxDisp] = timedStep(sim, seconds);
         std::printf("large_sim_ok=%d\nlarge_simulated_s=%.3f\nlarge_sim_cpu_s=%.3f\n"
                     "large_step_us=%.1f\nlarge_sim_max_displacement_mm=%.3f\n",
                     status == physics::StepStatus::Ok ? 1 : 0, sim.time(), cpu,
@@ -296,15 +305,7 @@ int main(int argc, char** argv) {
         physics::SimulationOptions options;
         options.substepHz = 1000.0;
         physics::Simulation sim(scene, options);
-        const auto start = std::chrono::steady_clock::now();
-        const std::clock_t c0 = std::clock();
-        const physics::StepStatus status = sim.step(simSeconds);
-        const double cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
-        const double wall =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        double maxDisp = 0.0;
-        for (int i = 0; i < sim.bodyCount(); ++i)
-            maxDisp = std::max(maxDisp, sim.displacement(i).norm());
+        const auto [status, cpu, wall, maxDisp] = timedStep(sim, simSeconds);
         std::printf("bodies=%zu\ncables=%zu\nsubstep_hz=%.0f\n", scene.bodies.size(),
                     scene.cables.size(), options.substepHz);
         std::printf("simulated_s=%.3f\nwall_s=%.3f\ncpu_s=%.3f\nstep_us=%.1f\n", sim.time(), wall,

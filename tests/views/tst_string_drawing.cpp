@@ -105,6 +105,18 @@ Ink measure(const QImage& image, const QPointF& at, int rows, int halfWindow = 4
 
 } // namespace
 
+/// The parallel front view of a scene at kWidth×kHeight without shadows, shown.
+struct FrontView {
+    views::SelectionModel selection;
+    views::SceneView view;
+    explicit FrontView(TwoStrings& scene)
+        : view(scene.d, &selection, QStringLiteral("Front"), views::CameraPreset::Front, true) {
+        view.scene().setShadowsVisible(false);
+        view.resize(kWidth, kHeight);
+        view.show();
+    }
+};
+
 class TestStringDrawing : public QObject {
     Q_OBJECT
 private slots:
@@ -115,12 +127,8 @@ private slots:
 
 void TestStringDrawing::trueDiameterWhenWiderThanAPixel() {
     TwoStrings scene;
-    views::SelectionModel selection;
-    views::SceneView view(scene.d, &selection, QStringLiteral("Front"), views::CameraPreset::Front,
-                          true);
-    view.scene().setShadowsVisible(false);
-    view.resize(kWidth, kHeight);
-    view.show();
+    FrontView front(scene);
+    views::SceneView& view = front.view;
     QVERIFY(QTest::qWaitForWindowExposed(&view));
     constexpr double pxPerMm = 5.0;
     frame(view, scene, pxPerMm);
@@ -160,12 +168,8 @@ void TestStringDrawing::trueDiameterWhenWiderThanAPixel() {
 
 void TestStringDrawing::coverageWhenThinnerThanAPixel() {
     TwoStrings scene;
-    views::SelectionModel selection;
-    views::SceneView view(scene.d, &selection, QStringLiteral("Front"), views::CameraPreset::Front,
-                          true);
-    view.scene().setShadowsVisible(false);
-    view.resize(kWidth, kHeight);
-    view.show();
+    FrontView front(scene);
+    views::SceneView& view = front.view;
     QVERIFY(QTest::qWaitForWindowExposed(&view));
     frame(view, scene, 0.25); // 1 mm: a quarter of a pixel
     const QImage image = view.grabFramebuffer();
@@ -193,12 +197,9 @@ void TestStringDrawing::coverageWhenThinnerThanAPixel() {
 
 void TestStringDrawing::tensionsSelectionAndPickingOnTheMergedStrings() {
     TwoStrings scene;
-    views::SelectionModel selection;
-    views::SceneView view(scene.d, &selection, QStringLiteral("Front"), views::CameraPreset::Front,
-                          true);
-    view.scene().setShadowsVisible(false);
-    view.resize(kWidth, kHeight);
-    view.show();
+    FrontView front(scene);
+    views::SelectionModel& selection = front.selection;
+    views::SceneView& view = front.view;
     QVERIFY(QTest::qWaitForWindowExposed(&view));
     frame(view, scene, 5.0);
     const QPoint thinAt = view.project(scene.middle(scene.thin)).toPoint();
