@@ -17,6 +17,8 @@ add_library(interchange STATIC
   src/ExportTarget.cpp
   src/MeshCheck.cpp
   src/MeshReader.cpp
+  src/ObjReader.h
+  src/ObjReader.cpp
 )
 target_include_directories(interchange PUBLIC include PRIVATE src)
 target_link_libraries(interchange PUBLIC model PRIVATE assimp::assimp)

@@ -3,6 +3,7 @@
 // (StepReader.cpp), then the same checks.
 #include "interchange/MeshReader.h"
 
+#include "ObjReader.h"
 #include "StepReader.h"
 
 #include <sweep/MeshSolid.h>
@@ -323,6 +324,67 @@ ReadMeshOptions withFileUnit(const ReadMeshOptions& options, const QString& exte
 /// Everything after Assimp has a scene: limits, merge, scale, topology.
 void finishMesh(MeshReadResult& result, const ReadMeshOptions& options);
 
+/// File unit -> mm (options.scale, else the unit given or the extension's default) and the turn
+/// of a y-up file to z-up. Throws ReadFailure for a scale that is not positive.
+struct Placement {
+    double scale;
+    Eigen::Matrix3d axes;
+};
+Placement placementFor(const ReadMeshOptions& options, const QString& extension) {
+    const double scale = options.scale > 0.0
+                             ? options.scale
+                             : millimetresPer(options.units.value_or(defaultUnitFor(extension)));
+    if (!std::isfinite(scale) || scale <= 0.0)
+        throw ReadFailure{QStringLiteral("scale must be a positive number")};
+    Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();
+    if (options.up.value_or(defaultUpFor(extension)) == UpAxis::Y)
+        axes << 1, 0, 0, 0, 0, -1, 0, 1, 0; // y-up -> z-up: (x, y, z) -> (x, -z, y)
+    return {scale, axes};
+}
+
+/// An OBJ through the project's reader (ObjReader.h): its corners placed in mm and z-up, a
+/// corner without a normal given its triangle's, then the checks every mesh gets.
+MeshReadResult readObj(const char* data, std::size_t size, const ReadMeshOptions& options) {
+    QString error;
+    std::optional<detail::ObjCorners> corners =
+        detail::parseObj(data, size, options.maxTriangles, &error);
+    if (!corners)
+        throw ReadFailure{error};
+    const auto [scale, axes] = placementFor(options, QStringLiteral("obj"));
+    MeshReadResult result;
+    result.format = QStringLiteral("Wavefront OBJ");
+    result.sourceMeshCount = corners->groups;
+    sweep::TriangleMesh& out = result.mesh;
+    const std::size_t count = corners->positions.size() / 3;
+    out.positions.resize(3 * count);
+    out.normals.resize(3 * count);
+    out.uv = std::move(corners->uv);
+    out.indices.resize(count);
+    for (std::size_t t = 0; t + 2 < count; t += 3) {
+        Eigen::Vector3d p[3];
+        for (int k = 0; k < 3; ++k) {
+            const float* q = &corners->positions[3 * (t + k)];
+            p[k] = axes * (scale * Eigen::Vector3d(q[0], q[1], q[2]));
+            if (!p[k].allFinite())
+                throw ReadFailure{QStringLiteral("a vertex is not finite after the scale")};
+        }
+        Eigen::Vector3d face = (p[1] - p[0]).cross(p[2] - p[0]);
+        face = face.norm() > 0.0 ? face.normalized() : Eigen::Vector3d::UnitZ();
+        for (int k = 0; k < 3; ++k) {
+            const float* given = &corners->normals[3 * (t + k)];
+            Eigen::Vector3d n = axes * Eigen::Vector3d(given[0], given[1], given[2]);
+            n = (n.allFinite() && n.norm() > 0.0) ? n.normalized() : face;
+            for (int c = 0; c < 3; ++c) {
+                out.positions[3 * (t + k) + c] = static_cast<float>(p[k][c]);
+                out.normals[3 * (t + k) + c] = static_cast<float>(n[c]);
+            }
+            out.indices[t + k] = static_cast<std::uint32_t>(t + k);
+        }
+    }
+    finishMesh(result, options);
+    return result;
+}
+
 MeshReadResult finish(const aiScene& scene, const ReadMeshOptions& options,
                       const QString& extension) {
     MeshReadResult result;
@@ -342,14 +404,7 @@ MeshReadResult finish(const aiScene& scene, const ReadMeshOptions& options,
         }
     }
 
-    double scale = options.scale > 0.0
-                       ? options.scale
-                       : millimetresPer(options.units.value_or(defaultUnitFor(extension)));
-    if (!std::isfinite(scale) || scale <= 0.0)
-        throw ReadFailure{QStringLiteral("scale must be a positive number")};
-    Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();
-    if (options.up.value_or(defaultUpFor(extension)) == UpAxis::Y)
-        axes << 1, 0, 0, 0, 0, -1, 0, 1, 0; // y-up -> z-up: (x, y, z) -> (x, -z, y)
+    const auto [scale, axes] = placementFor(options, extension);
 
     // Walk the node tree (iteratively, depth-limited), instancing each mesh with its world
     // transform.
@@ -532,21 +587,23 @@ public:
 };
 
 void configure(Assimp::Importer& importer, const ReadMeshOptions& options) {
-    if (!options.anyFormat) {
-        // Unregistered importers are not deleted by the Importer: delete them here.
-        for (std::size_t i = importer.GetImporterCount(); i-- > 0;) {
-            Assimp::BaseImporter* loader = importer.GetImporter(i);
-            const aiImporterDesc* desc = importer.GetImporterInfo(i);
-            bool keep = false;
-            if (desc && desc->mFileExtensions) {
-                const QList<QByteArray> exts = QByteArray(desc->mFileExtensions).split(' ');
-                for (const QByteArray& ext : exts)
-                    if (readableExtensions().count(ext.trimmed().toLower().toStdString()))
-                        keep = true;
+    // Unregistered importers are not deleted by the Importer: delete them here. Assimp's OBJ
+    // importer goes in every case: OBJ is read by ObjReader.h (which says why).
+    for (std::size_t i = importer.GetImporterCount(); i-- > 0;) {
+        Assimp::BaseImporter* loader = importer.GetImporter(i);
+        const aiImporterDesc* desc = importer.GetImporterInfo(i);
+        bool keep = options.anyFormat;
+        bool obj = false;
+        if (desc && desc->mFileExtensions) {
+            const QList<QByteArray> exts = QByteArray(desc->mFileExtensions).split(' ');
+            for (const QByteArray& ext : exts) {
+                const std::string name = ext.trimmed().toLower().toStdString();
+                keep = keep || readableExtensions().count(name) > 0;
+                obj = obj || name == "obj";
             }
-            if (!keep && loader && importer.UnregisterLoader(loader) == aiReturn_SUCCESS)
-                delete loader;
         }
+        if ((!keep || obj) && loader && importer.UnregisterLoader(loader) == aiReturn_SUCCESS)
+            delete loader;
     }
     // Points and lines are not surfaces: SortByPType drops them.
     importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
@@ -709,6 +766,11 @@ std::optional<MeshReadResult> readMeshFromMemory(const char* data, std::size_t s
             checkBinaryStl(data, size, size);
         checkDeclaredCounts(data, size, size, options);
         checkFormat(hint, options);
+        if (hint == QLatin1String("obj") || (hint.isEmpty() && detail::looksLikeObj(data, size))) {
+            MeshReadResult result = readObj(data, size, options);
+            result.source = QStringLiteral("memory");
+            return result;
+        }
         Assimp::Importer& importer = memoryImporter(options);
         const SceneFreer freeScene{importer}; // the importer is reused: drop its scene after
         const QByteArray hintBytes = hint.toLatin1();
@@ -770,6 +832,18 @@ std::optional<MeshReadResult> readMesh(const QString& path, const ReadMeshOption
             checkBinaryStl(head.constData(), static_cast<std::size_t>(head.size()), size);
         checkDeclaredCounts(head.constData(), static_cast<std::size_t>(head.size()), size, options);
         checkFormat(extension, options);
+        if (extension == QLatin1String("obj") ||
+            (extension.isEmpty() &&
+             detail::looksLikeObj(head.constData(), static_cast<std::size_t>(head.size())))) {
+            const QByteArray bytes = head + file.readAll();
+            if (file.error() != QFileDevice::NoError)
+                return fail(file.errorString());
+            MeshReadResult result =
+                readObj(bytes.constData(), static_cast<std::size_t>(bytes.size()), options);
+            result.source = path;
+            result.warnings << missingMaterialLibraries(path);
+            return result;
+        }
         file.close();
         Assimp::Importer importer;
         configure(importer, options);
@@ -779,8 +853,6 @@ std::optional<MeshReadResult> readMesh(const QString& path, const ReadMeshOption
         MeshReadResult result = finish(scene, withFileUnit(options, extension, head), extension);
         result.format = importerName(importer, extension);
         result.source = path;
-        if (extension == QLatin1String("obj"))
-            result.warnings << missingMaterialLibraries(path);
         return result;
     } catch (const ReadFailure& failure) {
         return fail(failure.message);

@@ -5,7 +5,9 @@
 // (OSD::SetSignal) and OCC_CATCH_SIGNALS turns such a fault into a Standard_Failure, so a broken
 // file is an error message, not a crash of the editor; the previous handlers come back after.
 // OCC_CONVERT_SIGNALS must be defined before Standard_ErrorHandler.hxx for that macro to act.
+#ifndef OCC_CONVERT_SIGNALS // some builds pass it on the command line
 #define OCC_CONVERT_SIGNALS
+#endif
 #include "StepReader.h"
 
 #include <sweep/MeshSolid.h>

@@ -21,7 +21,11 @@ constexpr std::size_t kHintCount = sizeof(kHints) / sizeof(kHints[0]);
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     if (size == 0)
         return 0;
-    const char* hint = kHints[data[0] % kHintCount];
+    // STRINGSCULPT_FUZZ_MESH_HINT=ply (say) fuzzes one format alone: with Assimp uninstrumented, a
+    // heap overflow inside it shows only later, when ASan recycles the block, so the format that
+    // wrote it is found this way.
+    static const char* const only = std::getenv("STRINGSCULPT_FUZZ_MESH_HINT");
+    const char* hint = only ? only : kHints[data[0] % kHintCount];
     interchange::ReadMeshOptions options;
     options.allowOpen =
         (data[0] / kHintCount) % 2 == 1; // reach the topology report with open meshes too

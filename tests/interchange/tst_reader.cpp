@@ -120,6 +120,9 @@ private slots:
     void nonFiniteVertices_data();
     void nonFiniteVertices();
     void objWithMissingMtlLoadsWithWarning();
+    void objStatementsAndConcavePolygons();
+    void objErrorsNameTheLine_data();
+    void objErrorsNameTheLine();
     void stlClaimingHugeTriangleCount();
     void headersClaimingHugeCounts_data();
     void headersClaimingHugeCounts();
@@ -478,6 +481,101 @@ void TestReader::objWithMissingMtlLoadsWithWarning() {
     QVERIFY2(
         r->warnings.join(' ').contains(QStringLiteral("material library 'nowhere.mtl' not found")),
         qPrintable(r->warnings.join(' ')));
+}
+
+void TestReader::objStatementsAndConcavePolygons() {
+    // The L-shaped hexagon (area 3) written from its reflex side, so a fan from the first corner
+    // would fold a triangle over: ear clipping keeps every triangle facing +z inside the L. The
+    // corners use all four forms, negative indices, a forward reference (vertex 6 is defined after
+    // the face), a continued line and comments; points and lines are skipped.
+    const QByteArray obj = "# an L\n"
+                           "o L\n"
+                           "v 2 1 0\nv 1 1 0 # reflex\nv 1 2 0\nv 0 2 0\nv 0 0 0\n"
+                           "vt 0.5 0.5\nvn 0 0 1\n"
+                           "f 1/1/1 2//1 3/1 -2 \\\n"
+                           "  -1 6\n"
+                           "v +2 0 0 1.0 # w is ignored\n"
+                           "p 1\nl 1 2\nf 1 2\n"
+                           "usemtl nothing\ns off\n";
+    interchange::ReadMeshOptions options;
+    options.allowOpen = true;
+    options.up = interchange::UpAxis::Z;
+    QString error;
+    const auto r = interchange::readMeshFromMemory(obj.constData(), std::size_t(obj.size()), "obj",
+                                                   options, &error);
+    QVERIFY2(r, qPrintable(error));
+    QCOMPARE(r->triangleCount, std::size_t(4));
+    QCOMPARE(r->sourceMeshCount, std::size_t(1));
+    QCOMPARE(r->format, QStringLiteral("Wavefront OBJ"));
+    double area = 0.0;
+    const sweep::TriangleMesh& m = r->mesh;
+    for (std::size_t t = 0; t < m.triangleCount(); ++t) {
+        Eigen::Vector3d p[3];
+        for (int k = 0; k < 3; ++k) {
+            const std::uint32_t i = m.indices[3 * t + k];
+            p[k] =
+                Eigen::Vector3d(m.positions[3 * i], m.positions[3 * i + 1], m.positions[3 * i + 2]);
+        }
+        const double z = (p[1] - p[0]).cross(p[2] - p[0]).z();
+        QVERIFY2(z > 0.0, qPrintable(QStringLiteral("triangle %1 faces down").arg(t)));
+        area += 0.5 * z;
+        const Eigen::Vector3d centre = (p[0] + p[1] + p[2]) / 3.0;
+        QVERIFY2(!(centre.x() > 1.0 && centre.y() > 1.0),
+                 qPrintable(QStringLiteral("triangle %1 lies outside the L").arg(t)));
+    }
+    QVERIFY(std::abs(area - 3.0) < 1e-9);
+    for (std::size_t v = 0; v < m.vertexCount();
+         ++v) // vn 1 for three corners, the face's for the rest
+        QVERIFY(std::abs(m.normals[3 * v + 2] - 1.0f) < 1e-6f);
+
+    // Without an extension the content says OBJ; the same triangles.
+    const QString path = tmp_.filePath(QStringLiteral("l_shape"));
+    QVERIFY(writeFile(path, obj));
+    const auto sniffed = interchange::readMesh(path, options, &error);
+    QVERIFY2(sniffed && sniffed->triangleCount == 4, qPrintable(error));
+    QVERIFY(interchange::readMeshFromMemory(obj.constData(), std::size_t(obj.size()), "", options,
+                                            &error));
+}
+
+void TestReader::objErrorsNameTheLine_data() {
+    QTest::addColumn<QByteArray>("obj");
+    QTest::addColumn<QString>("message");
+    const QByteArray v = kTetraVertices;
+    QTest::newRow("index out of range")
+        << QByteArray(v + "f 1 2 9\n") << QString("line 5: face names vertex 9, the file has 4");
+    QTest::newRow("index zero") << QByteArray(v + "f 0 1 2\n")
+                                << QString("line 5: vertex index 0 (OBJ counts from 1)");
+    QTest::newRow("negative before the first")
+        << QByteArray(v + "f -1 -2 -5\n") << QString("line 5: vertex index -5 reaches back");
+    QTest::newRow("not a number") << QByteArray("v 1 2 x\n")
+                                  << QString("line 1: 'x' is not a number");
+    QTest::newRow("too few coordinates")
+        << QByteArray("v 0 0 0\nv 1 2\n")
+        << QString("line 2: a vertex (v) needs 3 numbers, the line has 2");
+    QTest::newRow("texture coordinate missing")
+        << QByteArray(v + "vt 0 0\nf 1/1 2/2 3/1\n")
+        << QString("line 6: face names texture coordinate 2, the file has 1");
+    QTest::newRow("normal missing") << QByteArray(v + "f 1//1 2//1 3//1\n")
+                                    << QString("line 5: face names normal 1, the file has 0");
+    QTest::newRow("corner with four parts")
+        << QByteArray(v + "f 1/1/1/1 2 3\n")
+        << QString("line 5: face corner '1/1/1/1' has more than three parts");
+    QTest::newRow("no faces") << v << QString("file holds no triangles");
+}
+
+void TestReader::objErrorsNameTheLine() {
+    QFETCH(QByteArray, obj);
+    QFETCH(QString, message);
+    QString error;
+    QVERIFY(!interchange::readMeshFromMemory(obj.constData(), std::size_t(obj.size()), "obj", {},
+                                             &error));
+    QVERIFY2(error.contains(message), qPrintable(error));
+    QVERIFY(isOneLine(error));
+    const QString path = tmp_.filePath(QStringLiteral("broken.obj"));
+    QVERIFY(writeFile(path, obj));
+    QVERIFY(!interchange::readMesh(path, {}, &error));
+    QCOMPARE(error.left(path.size() + 2), path + QStringLiteral(": "));
+    QVERIFY2(error.contains(message), qPrintable(error));
 }
 
 void TestReader::stlClaimingHugeTriangleCount() {
