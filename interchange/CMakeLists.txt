@@ -17,6 +17,8 @@ add_library(interchange STATIC
   src/ExportTarget.cpp
   src/MeshCheck.cpp
   src/MeshReader.cpp
+  src/IsolatedRead.h
+  src/IsolatedRead.cpp
   src/ObjReader.h
   src/ObjReader.cpp
 )

@@ -3,6 +3,7 @@
 // (StepReader.cpp), then the same checks.
 #include "interchange/MeshReader.h"
 
+#include "IsolatedRead.h"
 #include "ObjReader.h"
 #include "StepReader.h"
 
@@ -818,6 +819,13 @@ std::optional<MeshReadResult> readMesh(const QString& path, const ReadMeshOption
         return fail(QStringLiteral("file is %1, over the %2 limit")
                         .arg(megabytes(size), megabytes(options.maxFileBytes)));
     const QString extension = info.suffix().toLower();
+    if (options.isolate && extension != QLatin1String("obj")) {
+        ReadMeshOptions inChild = options;
+        inChild.isolate = false;
+        return detail::readInChildProcess(
+            [&](QString* childError) { return readMesh(path, inChild, childError); }, path,
+            options.timeLimitSeconds, error);
+    }
     try {
         if (detail::isCadExtension(extension)) {
             MeshReadResult result = readCad(info.absoluteFilePath(), extension, options);

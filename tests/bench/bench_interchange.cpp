@@ -7,13 +7,17 @@
 //   obj_tubes_ms          OBJ + MTL with the strings as tubes, one run (text: the slow one);
 //   anchor_write_ms       writing as many bytes as the glb file has with one fwrite (the floor:
 //                         the disk and the page cache), best of 3;
-//   *_mb                  the files' sizes; *_cpu_ms the process CPU time of the best run.
+//   *_mb                  the files' sizes; *_cpu_ms the process CPU time of the best run;
+//   read_hoops_stl_ms, read_hoops_stl_isolated_ms   reading hoops.stl back in this process and
+//                         in a child process (ReadMeshOptions::isolate, the default), best of 3;
+//                         read_isolation_overhead_ms the difference.
 // Headline, last: glb_vs_stl = glb_ms / stl_ms (same geometry, same run; target <= 2).
 //   bench_interchange [FILE] [--hoops N] [--strings M] [--smoke] [--only glb|stl|obj]
 // FILE: benchmark that sculpture instead of generating one. --smoke: 20 hoops, 400 strings, one
 // run each (ctest). --only: that format's tube export alone, once (for a profiler: perf record).
 // Needs stress_sculpt beside it (build/bin) unless FILE is given.
 #include <interchange/Export.h>
+#include <interchange/MeshReader.h>
 #include <model/Document.h>
 
 #include <QCoreApplication>
@@ -179,6 +183,25 @@ int main(int argc, char** argv) {
     print("anchor_write_ms", anchor);
     print("glb_vs_anchor_write", glb.wallMs / anchor);
     print("obj_tubes_ms", obj.wallMs);
+    double readHere = 1e300, readChild = 1e300;
+    for (int run = 0; run < runs; ++run)
+        for (const bool isolate : {false, true}) {
+            interchange::ReadMeshOptions read;
+            read.isolate = isolate;
+            read.allowOpen = true;
+            QString error;
+            QElapsedTimer timer;
+            timer.start();
+            if (!interchange::readMesh(out + "hoops.stl", read, &error)) {
+                std::fprintf(stderr, "bench_interchange: %s\n", qPrintable(error));
+                return 1;
+            }
+            double& best = isolate ? readChild : readHere;
+            best = std::min(best, double(timer.nsecsElapsed()) / 1e6);
+        }
+    print("read_hoops_stl_ms", readHere);
+    print("read_hoops_stl_isolated_ms", readChild);
+    print("read_isolation_overhead_ms", readChild - readHere);
     print("glb_ms", glb.wallMs);
     print("stl_ms", stl.wallMs);
     print("glb_vs_stl", glb.wallMs / stl.wallMs);

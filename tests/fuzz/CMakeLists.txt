@@ -17,6 +17,8 @@ stringsculpt_add_fuzzer(fuzz_wiimote SOURCES fuzz_wiimote.cpp LIBS input)
 
 # The mesh importer (interchange, Assimp): the first byte of an input picks the format hint.
 stringsculpt_add_fuzzer(fuzz_mesh SOURCES fuzz_mesh.cpp LIBS interchange)
+# Issue #20: the project's own OBJ parser (interchange/src/ObjReader.cpp); byte 0 bit 0: open allowed.
+stringsculpt_add_fuzzer(fuzz_obj SOURCES fuzz_obj.cpp LIBS interchange)
 
 # Issue #21: the pattern formula language (parse + evaluate); bytes 0-1 are the hole counts.
 stringsculpt_add_fuzzer(fuzz_pattern_formula SOURCES fuzz_pattern_formula.cpp LIBS model)

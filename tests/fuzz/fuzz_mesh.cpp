@@ -1,21 +1,16 @@
 // fuzz_mesh: interchange::readMeshFromMemory (the mesh importer behind `import`, `meshinfo` and
-// File → Import Mesh…) on arbitrary bytes. The first byte picks the format hint, the rest is the
-// file. Beyond "no crash, no UB, no leak": a failure always says why, and a mesh that reads is
-// within the limits, finite, and its indices are in range.
-#include "interchange/MeshReader.h"
+// File → Import Mesh…) on arbitrary bytes, in this process. The first byte picks the format hint,
+// the rest is the file. Most formats are Assimp's: its crashes and hangs are what the program's
+// child-process reader (ReadMeshOptions::isolate) contains; they are kept in
+// tests/fuzz/findings/fuzz_mesh and tested there (docs/RELIABILITY.md). OBJ, the project's own
+// parser, has its own target (fuzz_obj). Checks: MeshChecks.h.
+#include "MeshChecks.h"
 
-#include <cmath>
-#include <cstdio>
 #include <cstdlib>
 
 namespace {
 const char* const kHints[] = {"obj", "stl", "ply", "off", "3ds", "glb", "gltf", "dae", "x3d", ""};
 constexpr std::size_t kHintCount = sizeof(kHints) / sizeof(kHints[0]);
-
-[[noreturn]] void fail(const char* what) {
-    std::fprintf(stderr, "fuzz_mesh: %s\n", what);
-    std::abort();
-}
 } // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
@@ -34,24 +29,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     QString error;
     const auto result = interchange::readMeshFromMemory(reinterpret_cast<const char*>(data + 1),
                                                         size - 1, hint, options, &error);
-    if (!result) {
-        if (error.isEmpty())
-            fail("a mesh that does not read must say why");
-        return 0;
-    }
-    const sweep::TriangleMesh& mesh = result->mesh;
-    if (mesh.positions.size() % 3 != 0 || mesh.indices.size() % 3 != 0)
-        fail("array sizes are not whole vertices and triangles");
-    if (mesh.triangleCount() > options.maxTriangles ||
-        result->triangleCount != mesh.triangleCount())
-        fail("triangle count over the limit or misreported");
-    for (float v : mesh.positions)
-        if (!std::isfinite(v))
-            fail("a non-finite vertex was accepted");
-    for (std::uint32_t i : mesh.indices)
-        if (i >= mesh.vertexCount())
-            fail("an index out of range was accepted");
-    if (!options.allowOpen && !result->closed)
-        fail("an open mesh was accepted without allowOpen");
+    fuzz::checkMeshRead("fuzz_mesh", result, error, options);
     return 0;
 }

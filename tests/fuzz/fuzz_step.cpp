@@ -3,23 +3,16 @@
 // files only, so each input is written to one scratch file whose extension byte 0 picks (step,
 // stp, iges, igs; even values step, odd iges for the seeds' sake) and read with the public
 // interchange::readMesh, as the editor reads it. A small triangle limit and a coarse tolerance keep
-// each input fast. Beyond "no crash, no UB, no leak": a failure says why, and a mesh that reads is
-// within the limit, finite, and its indices are in range.
-#include "interchange/MeshReader.h"
+// each input fast; read in this process (not isolated). Checks: MeshChecks.h.
+#include "MeshChecks.h"
 
 #include <QFile>
 #include <QTemporaryDir>
 
-#include <cmath>
-#include <cstdint>
-#include <cstdio>
-#include <cstdlib>
-
 namespace {
 
 [[noreturn]] void fail(const char* what) {
-    std::fprintf(stderr, "fuzz_step: %s\n", what);
-    std::abort();
+    fuzz::fail("fuzz_step", what);
 }
 
 QTemporaryDir* scratch = nullptr;
@@ -48,25 +41,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     options.maxTriangles = 20'000;
     options.maxFileBytes = 1 << 20;
     options.chordToleranceMm = 0.2;
+    options.isolate = false; // in this process: a child's coverage would not reach libFuzzer
     QString error;
     const auto result = interchange::readMesh(path, options, &error);
-    if (!result) {
-        if (error.isEmpty())
-            fail("a file that does not read must say why");
-        return 0;
-    }
-    const sweep::TriangleMesh& mesh = result->mesh;
-    if (mesh.positions.size() % 3 != 0 || mesh.indices.size() % 3 != 0)
-        fail("array sizes are not whole vertices and triangles");
-    if (mesh.triangleCount() > options.maxTriangles)
-        fail("triangle count over the limit");
-    for (float v : mesh.positions)
-        if (!std::isfinite(v))
-            fail("a non-finite vertex was accepted");
-    for (std::uint32_t i : mesh.indices)
-        if (i >= mesh.vertexCount())
-            fail("an index out of range was accepted");
-    if (!options.allowOpen && !result->closed)
-        fail("an open mesh was accepted without allowOpen");
+    fuzz::checkMeshRead("fuzz_step", result, error, options);
     return 0;
 }

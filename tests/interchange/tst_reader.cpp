@@ -132,6 +132,10 @@ private slots:
     void limits();
     void randomBytesNeverCrash();
     void fuzzSeedsReadOrFailWithAReason();
+    void isolatedReadEqualsInProcess();
+    void faultingReaderIsContained_data();
+    void faultingReaderIsContained();
+    void importerFindingsAreContained();
     void formatDefaultUnits();
     void upAxis();
     void sizeWarnsAndNamesUnits();
@@ -762,6 +766,148 @@ void TestReader::fuzzSeedsReadOrFailWithAReason() {
     }
     // The cube seeds in formats that hold everything in one file read as closed solids.
     QVERIFY2(closed >= 8, qPrintable(QString::number(closed)));
+}
+
+namespace {
+/// A fuzz_mesh seed or finding (first byte: the hint index of fuzz_mesh.cpp) as a file named with
+/// its format's extension; empty path when the file cannot be written.
+QString writeFuzzInput(const QString& folder, const QString& source, const QString& name) {
+    const char* const hints[] = {"obj", "stl",  "ply", "off", "3ds",
+                                 "glb", "gltf", "dae", "x3d", ""};
+    QFile in(source);
+    if (!in.open(QIODevice::ReadOnly))
+        return {};
+    const QByteArray bytes = in.readAll();
+    if (bytes.isEmpty())
+        return {};
+    const QString extension = QString::fromLatin1(hints[static_cast<unsigned char>(bytes[0]) % 10]);
+    const QString path = folder + QLatin1Char('/') + name +
+                         (extension.isEmpty() ? QString() : QLatin1Char('.') + extension);
+    QFile out(path);
+    if (!out.open(QIODevice::WriteOnly) || out.write(bytes.mid(1)) != bytes.size() - 1)
+        return {};
+    return path;
+}
+
+QString sourceDir() {
+    return qEnvironmentVariable("STRINGSCULPT_SOURCE_DIR");
+}
+} // namespace
+
+void TestReader::isolatedReadEqualsInProcess() {
+    // The same file read in a child process (the default) and in this one: the same result.
+    for (const char* seed : {"cube_stl.seed", "cube_ply.seed", "cube_glb.seed", "cube_off.seed"}) {
+        const QString path =
+            writeFuzzInput(tmp_.path(), sourceDir() + "/tests/fuzz/corpus/fuzz_mesh/" + seed,
+                           QStringLiteral("isolated"));
+        QVERIFY2(!path.isEmpty(), seed);
+        interchange::ReadMeshOptions options;
+        QVERIFY(options.isolate); // the default
+        QString error;
+        const auto child = interchange::readMesh(path, options, &error);
+        QVERIFY2(child, qPrintable(error));
+        options.isolate = false;
+        const auto here = interchange::readMesh(path, options, &error);
+        QVERIFY2(here, qPrintable(error));
+        QCOMPARE(child->mesh.positions, here->mesh.positions);
+        QCOMPARE(child->mesh.normals, here->mesh.normals);
+        QCOMPARE(child->mesh.uv, here->mesh.uv);
+        QCOMPARE(child->mesh.indices, here->mesh.indices);
+        QCOMPARE(child->triangleCount, here->triangleCount);
+        QCOMPARE(child->sourceMeshCount, here->sourceMeshCount);
+        QCOMPARE(child->format, here->format);
+        QCOMPARE(child->source, path);
+        QCOMPARE(child->topology.edgeCount, here->topology.edgeCount);
+        QCOMPARE(child->topology.weldedVertexCount, here->topology.weldedVertexCount);
+        QCOMPARE(child->closed, here->closed);
+        QVERIFY(child->closed);
+        QCOMPARE(child->consistentlyOriented, here->consistentlyOriented);
+        QCOMPARE(child->flipped, here->flipped);
+        QCOMPARE(child->volumeMm3, here->volumeMm3);
+        QCOMPARE(child->warnings, here->warnings);
+        // And the child's own refusal comes back as it is.
+        options = {};
+        options.maxTriangles = 2;
+        QVERIFY(!interchange::readMesh(path, options, &error));
+        QString hereError;
+        options.isolate = false;
+        QVERIFY(!interchange::readMesh(path, options, &hereError));
+        QVERIFY2(error.startsWith(path + QStringLiteral(": ")), qPrintable(error));
+        QCOMPARE(error, hereError);
+    }
+}
+
+void TestReader::faultingReaderIsContained_data() {
+    QTest::addColumn<QByteArray>("fault");
+    QTest::addColumn<QString>("message");
+    QTest::newRow("crash") << QByteArray("crash")
+                           << QString("the importer crashed on this file (SIGSEGV");
+    QTest::newRow("abort") << QByteArray("abort")
+                           << QString("the importer crashed on this file (SIGABRT");
+    QTest::newRow("hang") << QByteArray("hang") << QString("reading took longer than 1 s");
+    QTest::newRow("silent") << QByteArray("silent")
+                            << QString("the importer stopped without a result (exit code 3)");
+}
+
+void TestReader::faultingReaderIsContained() {
+    // The reader process faults (STRINGSCULPT_TEST_READER_FAULT): this process goes on with an
+    // error that says what happened, and the next read works.
+    QFETCH(QByteArray, fault);
+    QFETCH(QString, message);
+    const QString path =
+        writeFuzzInput(tmp_.path(), sourceDir() + "/tests/fuzz/corpus/fuzz_mesh/cube_stl.seed",
+                       QStringLiteral("faulting"));
+    QVERIFY(!path.isEmpty());
+    interchange::ReadMeshOptions options;
+    options.timeLimitSeconds = 1.0;
+    QString error;
+    QElapsedTimer clock;
+    clock.start();
+    qputenv("STRINGSCULPT_TEST_READER_FAULT", fault);
+    const auto faulted = interchange::readMesh(path, options, &error);
+    // OBJ is read by the project's own parser, in this process: no child to fault.
+    const QString obj = tmp_.filePath(QStringLiteral("in_process.obj"));
+    QVERIFY(writeFile(obj, tetra()));
+    QString objError;
+    const auto objRead = interchange::readMesh(obj, options, &objError);
+    qunsetenv("STRINGSCULPT_TEST_READER_FAULT");
+    QVERIFY(!faulted);
+    QVERIFY2(error.startsWith(path + QStringLiteral(": ")) && error.contains(message),
+             qPrintable(error));
+    QVERIFY(isOneLine(error));
+    QVERIFY(clock.elapsed() < 10'000);
+    QVERIFY2(objRead, qPrintable(objError));
+    QVERIFY2(interchange::readMesh(path, options, &error), qPrintable(error));
+}
+
+void TestReader::importerFindingsAreContained() {
+    // Inputs on which Assimp 5.2 crashes or runs for minutes (fuzz_mesh findings, kept in
+    // tests/fuzz/findings/fuzz_mesh): read from a file they give an error, this process lives on.
+    const QDir dir(sourceDir() + QStringLiteral("/tests/fuzz/findings/fuzz_mesh"));
+    const QStringList findings = dir.entryList(QDir::Files);
+    QVERIFY2(findings.contains(QStringLiteral("x3d_double_free.bin")), qPrintable(dir.path()));
+    QVERIFY(findings.contains(QStringLiteral("dae_slow.bin")));
+    for (const QString& name : findings) {
+        const QString path =
+            writeFuzzInput(tmp_.path(), dir.filePath(name), QFileInfo(name).completeBaseName());
+        QVERIFY2(!path.isEmpty(), qPrintable(name));
+        interchange::ReadMeshOptions options;
+        options.allowOpen = true;
+        options.timeLimitSeconds = 3.0;
+        QString error;
+        QElapsedTimer clock;
+        clock.start();
+        const auto result = interchange::readMesh(path, options, &error);
+        QVERIFY2(!result, qPrintable(name));
+        QVERIFY2(isOneLine(error) && error.startsWith(path), qPrintable(error));
+        QVERIFY2(clock.elapsed() < 15'000, qPrintable(name));
+        if (name == QLatin1String("x3d_double_free.bin"))
+            QVERIFY2(error.contains(QStringLiteral("crashed")) ||
+                         error.contains(QStringLiteral("stopped without a result")),
+                     qPrintable(error));
+        if (name == QLatin1String("dae_slow.bin"))
+            QVERIFY2(error.contains(QStringLiteral("longer than 3 s")), qPrintable(error));
+    }
 }
 
 void TestReader::formatDefaultUnits() {

@@ -1,0 +1,24 @@
+// IsolatedRead: a mesh read in a forked child process (ReadMeshOptions::isolate). The child runs
+// the read, writes the result (or its error) to a pipe and ends with _exit; the parent waits with
+// a time limit. A crash, an abort or a hang of a third-party importer on a malformed file thus
+// becomes an error message, and nothing of the reading process is touched.
+//
+// For tests, STRINGSCULPT_TEST_READER_FAULT=crash|abort|hang|silent makes the child fault in that
+// way before reading (nothing else reads it).
+#pragma once
+
+#include "interchange/MeshReader.h"
+
+#include <functional>
+
+namespace interchange::detail {
+
+using MeshReadFunction = std::function<std::optional<MeshReadResult>(QString* error)>;
+
+/// Runs `read` in a child process; its result, or nullopt with *error: the child's own error, or
+/// what became of the child ("crashed (SIGSEGV)", "stopped after N s"). `what` names the file in
+/// those messages ("path").
+std::optional<MeshReadResult> readInChildProcess(const MeshReadFunction& read, const QString& what,
+                                                 double timeLimitSeconds, QString* error);
+
+} // namespace interchange::detail
