@@ -231,6 +231,10 @@ bool ExportDialog::exportWithProgress(QWidget* parent, const model::Document& do
         std::atomic<bool> cancel{false};
         bool ok = false;
         QString error;
+        // Stored (release) by the worker after ok and error, loaded (acquire) before they are
+        // read: the hand-over in plain C++, which ThreadSanitizer sees (QThread::wait's is inside
+        // the uninstrumented Qt).
+        std::atomic<bool> done{false};
     };
     auto shared = std::make_shared<Shared>();
     shared->data = document.data();
@@ -255,6 +259,7 @@ bool ExportDialog::exportWithProgress(QWidget* parent, const model::Document& do
         model::Document copy; // this thread's own: its solids are swept here
         copy.reset(shared->data);
         shared->ok = interchange::exportDocument(copy, options, path, &shared->error);
+        shared->done.store(true, std::memory_order_release);
     }));
     QEventLoop loop;
     QObject::connect(worker.get(), &QThread::finished, &loop, &QEventLoop::quit);
@@ -268,6 +273,8 @@ bool ExportDialog::exportWithProgress(QWidget* parent, const model::Document& do
     tick.start();
     loop.exec(); // finished is queued to this thread: a quick export still ends the loop
     worker->wait();
+    if (!shared->done.load(std::memory_order_acquire))
+        return false; // cannot happen: wait() returns after the worker's end
     if (!shared->ok && error)
         *error = shared->error;
     return shared->ok;

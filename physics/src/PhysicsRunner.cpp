@@ -121,9 +121,8 @@ struct PhysicsRunner::StaticWorker {
                 std::lock_guard lock(mutex);
                 running = false;
             }
-            QMetaObject::invokeMethod(
-                runner, [runner, result = std::move(result)] { runner->deliverStatic(result); },
-                Qt::QueuedConnection);
+            runner->postToThisThread(
+                [runner, result = std::move(result)] { runner->deliverStatic(result); });
         }
     }
 };
@@ -199,9 +198,7 @@ private:
     enum class Wake { Cancel, Reset, Work };
     enum class FrameEnd { Stepped, Judged, Cancelled };
 
-    template <class Fn> void post(Fn fn) {
-        QMetaObject::invokeMethod(runner_, std::move(fn), Qt::QueuedConnection);
-    }
+    template <class Fn> void post(Fn fn) { runner_->postToThisThread(std::move(fn)); }
 
     void postState(SimulationState s) {
         post([runner = runner_, runId = runId_, s] {
@@ -522,6 +519,27 @@ bool PhysicsRunner::staticBusy() const {
         return false;
     std::lock_guard lock(staticWorker_->mutex);
     return staticWorker_->running || staticWorker_->pending.has_value();
+}
+
+void PhysicsRunner::postToThisThread(std::function<void()> fn) {
+    bool first = false;
+    {
+        std::lock_guard lock(mailboxMutex_);
+        first = mailbox_.empty();
+        mailbox_.push_back(std::move(fn));
+    }
+    if (first) // one queued call drains everything posted until it runs
+        QMetaObject::invokeMethod(this, "drainMailbox", Qt::QueuedConnection);
+}
+
+void PhysicsRunner::drainMailbox() {
+    std::vector<std::function<void()>> work;
+    {
+        std::lock_guard lock(mailboxMutex_);
+        work.swap(mailbox_);
+    }
+    for (std::function<void()>& fn : work)
+        fn();
 }
 
 void PhysicsRunner::deliverStatic(const StaticResult& result) {

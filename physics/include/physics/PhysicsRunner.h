@@ -21,7 +21,9 @@
 #include <QMetaType>
 #include <QObject>
 
+#include <functional>
 #include <memory>
+#include <mutex>
 #include <thread>
 #include <utility>
 #include <vector>
@@ -120,6 +122,13 @@ private:
     struct StaticWorker;
     struct SimControl;
 
+    /// What a worker hands to this object's (the UI) thread: queued under mailboxMutex_ and run
+    /// there by drainMailbox(), which a string-named queued call starts. The hand-over is a
+    /// std::mutex that ThreadSanitizer sees, not the event queue inside the uninstrumented Qt
+    /// (a lambda posted with QMetaObject::invokeMethod carries its captures through that queue).
+    void postToThisThread(std::function<void()> fn);
+    Q_INVOKABLE void drainMailbox();
+
     void deliverStatic(const StaticResult& result);
     void setSimState(SimulationState state);
     void stopSimulationThread(bool join);
@@ -138,6 +147,9 @@ private:
     std::thread simThread_;
     /// Cancelled runs, joined once they have exited (they stop within one frame's budget).
     std::vector<std::pair<std::shared_ptr<SimControl>, std::thread>> retired_;
+
+    std::mutex mailboxMutex_;
+    std::vector<std::function<void()>> mailbox_;
 };
 
 } // namespace physics
