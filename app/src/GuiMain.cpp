@@ -89,6 +89,14 @@ int runGui(int argc, char** argv) {
         return 2;
     }
 
+    if (const QString problem = views::openGLProblem(); !problem.isEmpty()) {
+        printError(problem);
+        if (!screenshotMode)
+            QMessageBox::critical(nullptr, QStringLiteral("StringSculpt"),
+                                  QStringLiteral("StringSculpt cannot start: %1.").arg(problem));
+        return 1;
+    }
+
     MainWindow window;
     if (!screenshotMode)
         window.restoreWindowState();

@@ -11,6 +11,7 @@
 #include <QComboBox>
 #include <QDialog>
 #include <QDialogButtonBox>
+#include <QFileInfo>
 #include <QLineEdit>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -37,6 +38,7 @@ private slots:
     void screenshotWritesTheWholeWindow();
     void exportImageRendersTheActiveViewAtAnyResolution();
     void screenshotRefusesBadArguments();
+    void withoutOpenGLSaysSoInsteadOfCrashing();
 
 private:
     QTemporaryDir settingsDir_;
@@ -282,6 +284,26 @@ void TestMainWindow::screenshotRefusesBadArguments() {
     QVERIFY(process.waitForFinished(60000));
     QCOMPARE(process.exitCode(), 2);
     QVERIFY(process.readAllStandardError().contains("no such file"));
+}
+
+void TestMainWindow::withoutOpenGLSaysSoInsteadOfCrashing() {
+    // Qt's offscreen platform has no OpenGL here ("QOpenGLWidget is not supported on this
+    // platform"); the editor crashed (SIGSEGV in Qt's backing-store flush) before it checked.
+    QTemporaryDir dir;
+    QProcess process;
+    QProcessEnvironment environment = QProcessEnvironment::systemEnvironment();
+    environment.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
+    process.setProcessEnvironment(environment);
+    process.start(qEnvironmentVariable("STRINGSCULPT_BIN_DIR") + QStringLiteral("/stringsculpt"),
+                  {QStringLiteral("--screenshot"), dir.filePath(QStringLiteral("shot.png"))});
+    QVERIFY(process.waitForFinished(60000));
+    const QByteArray error = process.readAllStandardError();
+    QCOMPARE(process.exitStatus(), QProcess::NormalExit);
+    QCOMPARE(process.exitCode(), 1);
+    QVERIFY2(error.contains("no OpenGL (Qt platform 'offscreen')") &&
+                 error.contains("the 3D views need OpenGL 3.2"),
+             error.constData());
+    QVERIFY(!QFileInfo::exists(dir.filePath(QStringLiteral("shot.png"))));
 }
 
 int main(int argc, char** argv) {

@@ -1,7 +1,13 @@
 // Default OpenGL surface format for VTK inside Qt (see SurfaceFormat.h).
 #include "views/SurfaceFormat.h"
 
+#include <QGuiApplication>
+#include <QOffscreenSurface>
+#include <QOpenGLContext>
+#include <QStringList>
 #include <QSurfaceFormat>
+
+#include <utility>
 
 namespace views {
 
@@ -19,6 +25,44 @@ void installDefaultSurfaceFormat() {
     format.setSamples(0);
     format.setSwapBehavior(QSurfaceFormat::DoubleBuffer);
     QSurfaceFormat::setDefaultFormat(format);
+}
+
+QString openGLProblem() {
+    const QString platform = QGuiApplication::platformName();
+    // Qt platforms that draw windows into memory without OpenGL composition: a QOpenGLWidget
+    // there is "not supported" and Qt 6.4 crashes composing its window, even where an offscreen
+    // GL context can be made (the offscreen platform on an X display). Qt says which platforms
+    // support it only through private API (QPlatformIntegration::RasterGLSurface).
+    static const QStringList withoutGLWidgets = {
+        QStringLiteral("offscreen"), QStringLiteral("minimal"), QStringLiteral("minimalegl"),
+        QStringLiteral("vnc"), QStringLiteral("linuxfb")};
+    if (withoutGLWidgets.contains(platform))
+        return QStringLiteral("this display gives no OpenGL (Qt platform '%1'): the 3D views need "
+                              "OpenGL 3.2 in a window. Run on a desktop (X11 or Wayland) with "
+                              "OpenGL drivers (Mesa's llvmpipe will do)")
+            .arg(platform);
+    QOpenGLContext context;
+    context.setFormat(QSurfaceFormat::defaultFormat());
+    if (!context.create())
+        return QStringLiteral("this display gives no OpenGL (Qt platform '%1'): the 3D views need "
+                              "OpenGL 3.2. Run on a desktop with OpenGL drivers (Mesa's llvmpipe "
+                              "will do), or over X with GLX")
+            .arg(platform);
+    QOffscreenSurface surface;
+    surface.setFormat(context.format());
+    surface.create();
+    if (!surface.isValid() || !context.makeCurrent(&surface))
+        return QStringLiteral("an OpenGL context was made but cannot be used on this display (Qt "
+                              "platform '%1'): the 3D views need OpenGL 3.2")
+            .arg(platform);
+    const QSurfaceFormat got = context.format();
+    context.doneCurrent();
+    if (std::pair(got.majorVersion(), got.minorVersion()) < std::pair(3, 2))
+        return QStringLiteral("this display gives OpenGL %1.%2; the 3D views need 3.2 or newer "
+                              "(update the graphics driver, or use Mesa's llvmpipe)")
+            .arg(got.majorVersion())
+            .arg(got.minorVersion());
+    return {};
 }
 
 } // namespace views
