@@ -5,18 +5,48 @@
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QCoreApplication>
 #include <QDialogButtonBox>
 #include <QDoubleSpinBox>
+#include <QElapsedTimer>
 #include <QFileInfo>
 #include <QFormLayout>
 #include <QLabel>
 #include <QLineEdit>
 #include <QMessageBox>
+#include <QProgressDialog>
 #include <QPushButton>
 
 #include <Eigen/Geometry>
 
+#include <memory>
+
 namespace app {
+
+std::optional<interchange::MeshReadResult>
+readMeshShowingProgress(QWidget* parent, const QString& path, interchange::ReadMeshOptions options,
+                        QString* error) {
+    QElapsedTimer clock;
+    clock.start();
+    std::unique_ptr<QProgressDialog> progress;
+    options.keepReading = [&] {
+        if (!progress && clock.elapsed() >= 400) {
+            progress = std::make_unique<QProgressDialog>(
+                QObject::tr("Reading %1…").arg(QFileInfo(path).fileName()), QObject::tr("Cancel"),
+                0, 0, parent);
+            progress->setObjectName(QStringLiteral("MeshReadProgress"));
+            progress->setWindowTitle(QObject::tr("Import Mesh"));
+            progress->setWindowModality(Qt::ApplicationModal);
+            progress->setMinimumDuration(0);
+            progress->show();
+        }
+        if (!progress)
+            return true;
+        QCoreApplication::processEvents(QEventLoop::AllEvents, 50);
+        return !progress->wasCanceled();
+    };
+    return interchange::readMesh(path, options, error);
+}
 
 ImportMeshDialog::ImportMeshDialog(model::Document& document, const QString& path, QWidget* parent)
     : QDialog(parent), document_(document), path_(path) {
@@ -100,7 +130,8 @@ void ImportMeshDialog::readPreview() {
     options.up = request().read.up;
     options.chordToleranceMm = request().read.chordToleranceMm;
     previewError_.clear();
-    preview_ = interchange::readMesh(path_, options, &previewError_);
+    preview_ = readMeshShowingProgress(parentWidget() ? parentWidget() : this, path_, options,
+                                       &previewError_);
     updateSize();
 }
 

@@ -21,6 +21,14 @@ class Document;
 
 namespace app {
 
+/// interchange::readMesh with a progress dialog over `parent` once the read has taken 0.4 s
+/// ("Reading NAME…", a busy bar, Cancel; object name "MeshReadProgress"): the window stays alive
+/// while the reader's child process works, and Cancel stops it ("reading was cancelled"). OBJ is
+/// read in this process and fast: no dialog.
+std::optional<interchange::MeshReadResult>
+readMeshShowingProgress(QWidget* parent, const QString& path, interchange::ReadMeshOptions options,
+                        QString* error);
+
 class ImportMeshDialog : public QDialog {
     Q_OBJECT
 public:

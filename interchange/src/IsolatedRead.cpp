@@ -189,7 +189,9 @@ QString signalName(int sig) {
 } // namespace
 
 std::optional<MeshReadResult> readInChildProcess(const MeshReadFunction& read, const QString& what,
-                                                 double timeLimitSeconds, QString* error) {
+                                                 double timeLimitSeconds,
+                                                 const std::function<bool()>& keepGoing,
+                                                 QString* error) {
     auto fail = [&](const QString& message) -> std::optional<MeshReadResult> {
         if (error)
             *error = QStringLiteral("%1: %2").arg(what, message);
@@ -229,6 +231,7 @@ std::optional<MeshReadResult> readInChildProcess(const MeshReadFunction& read, c
     clock.start();
     const qint64 limitMs = static_cast<qint64>(timeLimitSeconds * 1000.0);
     bool timedOut = false;
+    bool cancelled = false;
     char buffer[256];
     for (;;) {
         const qint64 left = limitMs - clock.elapsed();
@@ -236,8 +239,12 @@ std::optional<MeshReadResult> readInChildProcess(const MeshReadFunction& read, c
             timedOut = true;
             break;
         }
+        if (keepGoing && !keepGoing()) {
+            cancelled = true;
+            break;
+        }
         pollfd p{fds[0], POLLIN, 0};
-        const int ready = ::poll(&p, 1, static_cast<int>(std::min<qint64>(left, 1000)));
+        const int ready = ::poll(&p, 1, static_cast<int>(std::min<qint64>(left, 100)));
         if (ready < 0 && errno == EINTR)
             continue;
         if (ready < 0)
@@ -251,13 +258,15 @@ std::optional<MeshReadResult> readInChildProcess(const MeshReadFunction& read, c
             break; // the child has ended (it writes nothing here)
     }
     ::close(fds[0]);
-    if (timedOut)
+    if (timedOut || cancelled)
         ::kill(child, SIGKILL);
     int status = 0;
     while (::waitpid(child, &status, 0) < 0 && errno == EINTR) {
     }
-    if (timedOut || WIFSIGNALED(status))
+    if (timedOut || cancelled || WIFSIGNALED(status))
         ::close(resultFd);
+    if (cancelled)
+        return fail(QStringLiteral("reading was cancelled"));
     if (timedOut)
         return fail(QStringLiteral("reading took longer than %1 s and was stopped (a malformed "
                                    "file can make the importer run without end)")

@@ -18,7 +18,11 @@ using MeshReadFunction = std::function<std::optional<MeshReadResult>(QString* er
 /// Runs `read` in a child process; its result, or nullopt with *error: the child's own error, or
 /// what became of the child ("crashed (SIGSEGV)", "stopped after N s"). `what` names the file in
 /// those messages ("path").
+/// keepGoing (may be empty) is asked about ten times a second; false stops the child and gives
+/// "reading was cancelled".
 std::optional<MeshReadResult> readInChildProcess(const MeshReadFunction& read, const QString& what,
-                                                 double timeLimitSeconds, QString* error);
+                                                 double timeLimitSeconds,
+                                                 const std::function<bool()>& keepGoing,
+                                                 QString* error);
 
 } // namespace interchange::detail

@@ -822,9 +822,10 @@ std::optional<MeshReadResult> readMesh(const QString& path, const ReadMeshOption
     if (options.isolate && extension != QLatin1String("obj")) {
         ReadMeshOptions inChild = options;
         inChild.isolate = false;
+        inChild.keepReading = nullptr; // the parent's callback: not in the child
         return detail::readInChildProcess(
             [&](QString* childError) { return readMesh(path, inChild, childError); }, path,
-            options.timeLimitSeconds, error);
+            options.timeLimitSeconds, options.keepReading, error);
     }
     try {
         if (detail::isCadExtension(extension)) {

@@ -11,9 +11,11 @@
 #include <QDialog>
 #include <QDialogButtonBox>
 #include <QDoubleSpinBox>
+#include <QElapsedTimer>
 #include <QFile>
 #include <QLabel>
 #include <QMessageBox>
+#include <QProgressDialog>
 #include <QPushButton>
 #include <QSettings>
 #include <QTemporaryDir>
@@ -141,6 +143,64 @@ private slots:
         QVERIFY2(r.err.contains(message), qPrintable(r.err));
         QCOMPARE(r.err.trimmed().count(QLatin1Char('\n')), 0);
         QVERIFY(!QFile::exists(dir_.filePath(QStringLiteral("x.sculpt"))));
+    }
+
+    void slowReadShowsProgressAndCancels() {
+        // A reader that never ends (its child process made to hang): after 0.4 s a progress
+        // dialog is up, Cancel stops the child, and the import dialog says why it has no mesh.
+        app::MainWindow window;
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        const QString stl = dir_.filePath(QStringLiteral("tetra.stl"));
+        {
+            QFile f(stl);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write("solid t\n"
+                    "facet normal 0 0 -1\nouter loop\nvertex 0 0 0\nvertex 0 1 0\nvertex 1 0 0\n"
+                    "endloop\nendfacet\n"
+                    "facet normal 0 -1 0\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 0 1\n"
+                    "endloop\nendfacet\n"
+                    "facet normal -1 0 0\nouter loop\nvertex 0 0 0\nvertex 0 0 1\nvertex 0 1 0\n"
+                    "endloop\nendfacet\n"
+                    "facet normal 1 1 1\nouter loop\nvertex 1 0 0\nvertex 0 1 0\nvertex 0 0 1\n"
+                    "endloop\nendfacet\nendsolid t\n");
+        }
+        bool sawProgress = false;
+        QTimer watcher;
+        watcher.setInterval(50);
+        connect(&watcher, &QTimer::timeout, &window, [&] {
+            auto* progress = window.findChild<QProgressDialog*>(QStringLiteral("MeshReadProgress"));
+            if (progress && progress->isVisible() && !progress->wasCanceled()) {
+                sawProgress = progress->labelText().contains(QStringLiteral("tetra.stl"));
+                progress->cancel();
+            }
+        });
+        watcher.start();
+        qputenv("STRINGSCULPT_TEST_READER_FAULT", "hang");
+        QElapsedTimer clock;
+        clock.start();
+        window.importMeshFile(stl); // reads the preview before it returns
+        qunsetenv("STRINGSCULPT_TEST_READER_FAULT");
+        watcher.stop();
+        QVERIFY(sawProgress);
+        QVERIFY2(clock.elapsed() < 20'000, qPrintable(QString::number(clock.elapsed())));
+        auto* dialog = window.findChild<QDialog*>(QStringLiteral("ImportMeshDialog"));
+        QVERIFY(dialog);
+        QTRY_VERIFY(dialog->isVisible());
+        const QString size = dialog->findChild<QLabel*>(QStringLiteral("MeshSize"))->text();
+        QVERIFY2(size.contains(QStringLiteral("reading was cancelled")), qPrintable(size));
+        dialog->reject();
+        // The same file without the fault reads at once, with no progress dialog left over.
+        QTRY_VERIFY(!window.findChild<QDialog*>(QStringLiteral("ImportMeshDialog")));
+        window.importMeshFile(stl);
+        dialog = window.findChild<QDialog*>(QStringLiteral("ImportMeshDialog"));
+        QTRY_VERIFY(dialog && dialog->isVisible());
+        QVERIFY2(dialog->findChild<QLabel*>(QStringLiteral("MeshSize"))
+                     ->text()
+                     .startsWith(QStringLiteral("1.0 × 1.0 × 1.0 mm")),
+                 qPrintable(dialog->findChild<QLabel*>(QStringLiteral("MeshSize"))->text()));
+        QVERIFY(!window.findChild<QProgressDialog*>(QStringLiteral("MeshReadProgress")));
+        dialog->reject();
     }
 
     void editorImportsAskingTheUnitAndUndoes() {

@@ -141,12 +141,8 @@ int main(int argc, char** argv) {
         {"affine", "j = (3*i + 5) mod m"},
         {"floor", "j = floor(i * m / n)"},
         {"one_line_parameter", "j = (i + k) mod n, k in [0, n)"},
-        {"everything", "# all of it
-proportional
-k = 2 in [1, N)
-j = if i < N / 2 then "
-                       "max(0, i - k) else min(N - 1, abs(i - gcd(k, N)))
-"
+        {"everything", "# all of it\nproportional\nk = 2 in [1, N)\nj = if i < N / 2 then "
+                       "max(0, i - k) else min(N - 1, abs(i - gcd(k, N)))\n"
                        "(i, ceil(i / 2)) if not (i == 0 or i mod 3 != 1) and i >= 1; j = 0"},
         {"error_index", "j = i + 1"},
         {"error_syntax", "(i + 1, (i + k) mod N"},

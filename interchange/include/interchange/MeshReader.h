@@ -15,6 +15,7 @@
 #include <QStringList>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <optional>
 
 namespace interchange {
@@ -58,6 +59,10 @@ struct ReadMeshOptions {
     bool isolate = true;
     /// readMesh with isolate: the child is stopped after this many seconds (an error says so).
     double timeLimitSeconds = 120.0;
+    /// readMesh with isolate: asked about ten times a second while the child reads (on the calling
+    /// thread: a GUI keeps its progress dialog alive here); false stops the read, with the error
+    /// "reading was cancelled". Empty: read to the end.
+    std::function<bool()> keepReading;
 };
 
 struct MeshReadResult {
