@@ -29,16 +29,19 @@ constexpr quint32 kVersion = 1;
 template <typename T> void writeArray(QDataStream& out, const std::vector<T>& values) {
     out << quint64(values.size());
     out.writeRawData(reinterpret_cast<const char*>(values.data()),
-                     static_cast<int>(values.size() * sizeof(T)));
+                     static_cast<qint64>(values.size() * sizeof(T)));
 }
 
+/// A count that the rest of the bytes cannot hold (a child whose memory an importer garbled
+/// before it wrote) is refused before anything is allocated for it.
 template <typename T> bool readArray(QDataStream& in, std::vector<T>& values) {
     quint64 count = 0;
     in >> count;
-    if (in.status() != QDataStream::Ok || count > (1ull << 32))
+    if (in.status() != QDataStream::Ok || !in.device() ||
+        count > static_cast<quint64>(in.device()->bytesAvailable()) / sizeof(T))
         return false;
     values.resize(static_cast<std::size_t>(count));
-    const auto bytes = static_cast<int>(count * sizeof(T));
+    const auto bytes = static_cast<qint64>(count * sizeof(T));
     return in.readRawData(reinterpret_cast<char*>(values.data()), bytes) == bytes;
 }
 
@@ -232,6 +235,7 @@ std::optional<MeshReadResult> readInChildProcess(const MeshReadFunction& read, c
     const qint64 limitMs = static_cast<qint64>(timeLimitSeconds * 1000.0);
     bool timedOut = false;
     bool cancelled = false;
+    bool ended = false; // the pipe's end: the child has exited
     char buffer[256];
     for (;;) {
         const qint64 left = limitMs - clock.elapsed();
@@ -254,11 +258,13 @@ std::optional<MeshReadResult> readInChildProcess(const MeshReadFunction& read, c
         const ssize_t n = ::read(fds[0], buffer, sizeof buffer);
         if (n < 0 && errno == EINTR)
             continue;
-        if (n <= 0)
-            break; // the child has ended (it writes nothing here)
+        if (n <= 0) {
+            ended = n == 0; // the child has ended (it writes nothing here)
+            break;
+        }
     }
     ::close(fds[0]);
-    if (timedOut || cancelled)
+    if (!ended) // timed out, cancelled, or the pipe failed: never wait on a child that may hang
         ::kill(child, SIGKILL);
     int status = 0;
     while (::waitpid(child, &status, 0) < 0 && errno == EINTR) {
