@@ -13,6 +13,28 @@ namespace app::cli {
 
 namespace {
 
+/// The control characters of a message that quotes the command line (a newline, a tab, a NUL in
+/// an argument) shown as escapes, so that the message stays one line (a fuzz_cli finding: an
+/// argument with a newline broke "unexpected argument '…'" in two).
+QString printable(const QString& text) {
+    QString out;
+    out.reserve(text.size());
+    for (const QChar c : text) {
+        const char16_t u = c.unicode();
+        if (u == u'\n')
+            out += QStringLiteral("\\n");
+        else if (u == u'\r')
+            out += QStringLiteral("\\r");
+        else if (u == u'\t')
+            out += QStringLiteral("\\t");
+        else if (u < 0x20 || u == 0x7f || (u >= 0x80 && u < 0xa0) || u == 0x2028 || u == 0x2029)
+            out += QStringLiteral("\\u%1").arg(unsigned(u), 4, 16, QLatin1Char('0'));
+        else
+            out += c;
+    }
+    return out;
+}
+
 QString dashed(const QString& name) {
     return (name.size() == 1 ? QStringLiteral("-") : QStringLiteral("--")) + name;
 }
@@ -155,7 +177,7 @@ QString helpText(const CommandSpec& spec) {
 bool parseArguments(const CommandSpec& spec, const QStringList& args, ParsedArguments* parsed,
                     QString* why) {
     auto refuse = [why](const QString& text) {
-        *why = text;
+        *why = printable(text);
         return false;
     };
     QCommandLineParser parser;
@@ -256,13 +278,13 @@ ExitCode Invocation::usageError(const QString& why) const {
 }
 
 ExitCode Invocation::fail(ExitCode code, const QString& message) const {
-    err_ << "stringsculpt-cli " << spec_.name << ": " << message << "\n";
+    err_ << "stringsculpt-cli " << spec_.name << ": " << printable(message) << "\n";
     err_.flush();
     return code;
 }
 
 void Invocation::warn(const QString& message) const {
-    err_ << "stringsculpt-cli " << spec_.name << ": warning: " << message << "\n";
+    err_ << "stringsculpt-cli " << spec_.name << ": warning: " << printable(message) << "\n";
     err_.flush();
 }
 
@@ -347,7 +369,7 @@ bool readableOrReport(const QString& file, QTextStream& err) {
         why = QStringLiteral("not a readable file");
     if (why.isEmpty())
         return true;
-    err << file << ": cannot open: " << why << "\n";
+    err << printable(file) << ": cannot open: " << printable(why) << "\n";
     err.flush();
     return false;
 }
@@ -362,7 +384,7 @@ bool loadOrReport(model::Document& document, const QString& file, QTextStream& e
     QString first = problems.value(0, QStringLiteral("not a sculpture file"));
     if (first.startsWith(QLatin1String("cannot open: ")))
         first = first.mid(13);
-    err << file << ": cannot open: " << first;
+    err << printable(file) << ": cannot open: " << printable(first);
     if (problems.size() > 1)
         err << " (and " << problems.size() - 1 << " more problems; see stringsculpt-cli validate)";
     err << "\n";

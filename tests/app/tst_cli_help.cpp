@@ -209,6 +209,17 @@ void TestCliHelp::usageErrorsAreOneWay() {
     QCOMPARE(r.exitCode, 2);
     QVERIFY2(r.err.contains("cannot be given together"), qPrintable(r.err));
     QVERIFY(!QFile::exists(tmp_.filePath("t.sculpt")));
+    // An argument with control characters is quoted with escapes: the reason stays one line (a
+    // fuzz_cli finding: "unexpected argument 'pt<newline>-json'" came out as two lines).
+    r = runCli({"info", "a.sculpt", "pt\n\t-json"});
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(r.err.trimmed().count('\n') == 0, qPrintable(r.err));
+    QVERIFY2(r.err.contains("unexpected argument 'pt\\n\\t-json' (one FILE at a time)"),
+             qPrintable(r.err));
+    r = runCli({"check", "a\nb.sculpt"});
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(r.err.trimmed().count('\n') == 0 && r.err.startsWith("a\\nb.sculpt: cannot open"),
+             qPrintable(r.err));
 }
 
 void TestCliHelp::unloadableFilesAreReportedOneWay() {
