@@ -127,6 +127,35 @@ void checkBinaryStl(const char* data, std::size_t size, std::uint64_t fileSize) 
         throw ReadFailure{QStringLiteral("binary STL holds no triangles")};
 }
 
+/// A binary glTF (starts with "glTF") whose header or chunks declare more bytes than the file has:
+/// Assimp 5.2 allocates what the JSON chunk declares before it reads it (fuzz_mesh: a 198-byte
+/// glb declaring a 2.6 GB JSON chunk ran the reader out of memory). Chunks are checked as far as
+/// `size` (the head of the file) reaches.
+void checkGlbChunks(const char* data, std::size_t size, std::uint64_t fileSize) {
+    if (size < 12 || std::memcmp(data, "glTF", 4) != 0)
+        return;
+    std::uint32_t length = 0;
+    std::memcpy(&length, data + 8, 4);
+    if (length > fileSize)
+        throw ReadFailure{QStringLiteral("glb header declares %1 bytes, the file has %2")
+                              .arg(length)
+                              .arg(fileSize)};
+    std::uint64_t offset = 12;
+    const std::uint64_t declared = std::min<std::uint64_t>(size, length);
+    for (int chunk = 1; offset + 8 <= declared; ++chunk) {
+        std::uint32_t chunkLength = 0;
+        std::memcpy(&chunkLength, data + offset, 4);
+        const std::uint64_t end = offset + 8 + std::uint64_t(chunkLength);
+        if (end > fileSize)
+            throw ReadFailure{
+                QStringLiteral("glb chunk %1 declares %2 bytes, more than the file's %3 bytes hold")
+                    .arg(chunk)
+                    .arg(chunkLength)
+                    .arg(fileSize)};
+        offset = end + (4 - end % 4) % 4; // chunks start on 4-byte boundaries
+    }
+}
+
 /// Numbers after a keyword on header lines, bounded: the file is distrusted.
 std::uint64_t parseCount(const QByteArray& token, bool* ok) {
     if (token.isEmpty() || token.size() > 19) {
@@ -765,6 +794,7 @@ std::optional<MeshReadResult> readMeshFromMemory(const char* data, std::size_t s
                                   .arg(megabytes(size), megabytes(options.maxFileBytes))};
         if (hint == QLatin1String("stl"))
             checkBinaryStl(data, size, size);
+        checkGlbChunks(data, size, size);
         checkDeclaredCounts(data, size, size, options);
         checkFormat(hint, options);
         if (hint == QLatin1String("obj") || (hint.isEmpty() && detail::looksLikeObj(data, size))) {
@@ -839,6 +869,7 @@ std::optional<MeshReadResult> readMesh(const QString& path, const ReadMeshOption
         const QByteArray head = file.read(65536);
         if (extension == QLatin1String("stl"))
             checkBinaryStl(head.constData(), static_cast<std::size_t>(head.size()), size);
+        checkGlbChunks(head.constData(), static_cast<std::size_t>(head.size()), size);
         checkDeclaredCounts(head.constData(), static_cast<std::size_t>(head.size()), size, options);
         checkFormat(extension, options);
         if (extension == QLatin1String("obj") ||

@@ -907,6 +907,21 @@ void TestReader::importerFindingsAreContained() {
                      qPrintable(error));
         if (name == QLatin1String("dae_slow.bin"))
             QVERIFY2(error.contains(QStringLiteral("longer than 3 s")), qPrintable(error));
+        if (name.startsWith(QLatin1String("glb_huge_chunk"))) {
+            // Refused before Assimp sees it, in this process too (no child needed).
+            QVERIFY2(error.contains(QStringLiteral("glb chunk 1 declares")) ||
+                         error.contains(QStringLiteral("glb header declares")),
+                     qPrintable(error));
+            QFile in(dir.filePath(name));
+            QVERIFY(in.open(QIODevice::ReadOnly));
+            const QByteArray bytes = in.readAll();
+            QString here;
+            QVERIFY(!interchange::readMeshFromMemory(
+                bytes.constData() + 1, std::size_t(bytes.size() - 1), "glb", {}, &here));
+            QVERIFY2(here.contains(QStringLiteral("declares")) &&
+                         here.contains(QStringLiteral("bytes")),
+                     qPrintable(here));
+        }
     }
 }
 
