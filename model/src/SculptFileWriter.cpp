@@ -83,49 +83,36 @@ QJsonObject withFinish(const QString& finish, QJsonObject object) {
 
 QJsonObject hoopJson(const Hoop& h) {
     const auto& q = h.pose.rotation;
-    if (h.shape.mesh) {
+    QJsonObject o{
+        {"id", double(h.id.value)},
+        {"name", h.name},
+        {"freehand", h.fromFreehand},
+        {"colour", h.colour.name(QColor::HexRgb)},
+        {"density_g_cm3", h.densityGPerCm3},
+        {"pose",
+         QJsonObject{
+             {"position", vec3(h.pose.position)},
+             {"rotation", QJsonObject{{"w", q.w()}, {"x", q.x()}, {"y", q.y()}, {"z", q.z()}}}}},
+    };
+    if (h.shape.mesh) { // a mesh part: its triangles instead of curve, profile and sweep
         const sweep::TriangleMesh& m = *h.shape.mesh;
-        return withFinish(h.finish,
-                          QJsonObject{
-                              {"id", double(h.id.value)},
-                              {"name", h.name},
-                              {"freehand", h.fromFreehand},
-                              {"colour", h.colour.name(QColor::HexRgb)},
-                              {"density_g_cm3", h.densityGPerCm3},
-                              {"pose", QJsonObject{{"position", vec3(h.pose.position)},
-                                                   {"rotation", QJsonObject{{"w", q.w()},
-                                                                            {"x", q.x()},
-                                                                            {"y", q.y()},
-                                                                            {"z", q.z()}}}}},
-                              {"mesh", QJsonObject{{"source", h.shape.meshSource},
-                                                   {"source_units", h.shape.meshUnits},
-                                                   {"vertex_count", double(m.vertexCount())},
-                                                   {"triangle_count", double(m.triangleCount())},
-                                                   {"positions", base64Of(m.positions)},
-                                                   {"indices", base64Of(m.indices)}}},
-                          });
+        o.insert("mesh", QJsonObject{{"source", h.shape.meshSource},
+                                     {"source_units", h.shape.meshUnits},
+                                     {"vertex_count", double(m.vertexCount())},
+                                     {"triangle_count", double(m.triangleCount())},
+                                     {"positions", base64Of(m.positions)},
+                                     {"indices", base64Of(m.indices)}});
+    } else {
+        o.insert("curve", curveJson(h.shape.curve));
+        o.insert("profile", profileJson(h.shape.profile));
+        o.insert("sweep", QJsonObject{{"chord_tolerance", h.shape.sweep.chordTolerance},
+                                      {"min_samples", h.shape.sweep.minSamples},
+                                      {"max_samples", h.shape.sweep.maxSamples},
+                                      {"caps", file_names::nameOf(file_names::capStyles,
+                                                                  h.shape.sweep.caps)},
+                                      {"up", vec3(h.shape.sweep.up)}});
     }
-    return withFinish(
-        h.finish,
-        QJsonObject{
-            {"id", double(h.id.value)},
-            {"name", h.name},
-            {"freehand", h.fromFreehand},
-            {"colour", h.colour.name(QColor::HexRgb)},
-            {"density_g_cm3", h.densityGPerCm3},
-            {"pose",
-             QJsonObject{{"position", vec3(h.pose.position)},
-                         {"rotation",
-                          QJsonObject{{"w", q.w()}, {"x", q.x()}, {"y", q.y()}, {"z", q.z()}}}}},
-            {"curve", curveJson(h.shape.curve)},
-            {"profile", profileJson(h.shape.profile)},
-            {"sweep",
-             QJsonObject{{"chord_tolerance", h.shape.sweep.chordTolerance},
-                         {"min_samples", h.shape.sweep.minSamples},
-                         {"max_samples", h.shape.sweep.maxSamples},
-                         {"caps", file_names::nameOf(file_names::capStyles, h.shape.sweep.caps)},
-                         {"up", vec3(h.shape.sweep.up)}}},
-        });
+    return withFinish(h.finish, std::move(o));
 }
 
 QJsonObject sectorJson(const Sector& s) {
