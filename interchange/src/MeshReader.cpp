@@ -671,14 +671,13 @@ void checkFormat(const QString& extension, const ReadMeshOptions& options) {
                               .arg(extension)};
 }
 
-QStringList missingMaterialLibraries(const QString& path) {
+/// The OBJ's `mtllib` files that are not beside it; `bytes` is the file (already read).
+QStringList missingMaterialLibraries(const QString& path, const QByteArray& bytes) {
     QStringList warnings;
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly))
-        return warnings;
     const QDir folder = QFileInfo(path).absoluteDir();
     // mtllib lines sit near the top of an OBJ; look at the first 4 MB only.
-    const QByteArray head = file.read(4 * 1024 * 1024);
+    const QByteArray head = QByteArray::fromRawData(
+        bytes.constData(), std::min<qsizetype>(bytes.size(), 4 * 1024 * 1024));
     for (const QByteArray& raw : head.split('\n')) {
         const QByteArray line = raw.trimmed();
         if (!line.startsWith("mtllib"))
@@ -881,7 +880,7 @@ std::optional<MeshReadResult> readMesh(const QString& path, const ReadMeshOption
             MeshReadResult result =
                 readObj(bytes.constData(), static_cast<std::size_t>(bytes.size()), options);
             result.source = path;
-            result.warnings << missingMaterialLibraries(path);
+            result.warnings << missingMaterialLibraries(path, bytes);
             return result;
         }
         file.close();
