@@ -102,21 +102,25 @@ std::optional<CadMesh> readCadFile(const QString& path, const QString& extension
     result.format =
         iges ? QStringLiteral("IGES (OpenCASCADE)") : QStringLiteral("STEP (OpenCASCADE)");
     OcctSignalGuard signalGuard;
+    // A signal inside OCCT (a segfault on a malformed file) returns to OCC_CATCH_SIGNALS by
+    // longjmp and is thrown from there, which skips the destructors of everything constructed
+    // after it: what owns memory of ours lives outside (fuzz_step found the file name leaking).
+    const QByteArray name = QFile::encodeName(path);
+    std::unique_ptr<XSControl_Reader> reader;
+    TopoDS_Shape shape;
     try {
         OCC_CATCH_SIGNALS
-        std::unique_ptr<XSControl_Reader> reader;
         if (iges)
             reader = std::make_unique<IGESControl_Reader>();
         else
             reader = std::make_unique<STEPControl_Reader>();
         // Shapes come out in this unit, whatever the file's own (STEP and IGES both carry one).
         Interface_Static::SetCVal("xstep.cascade.unit", "MM");
-        const QByteArray name = QFile::encodeName(path);
         if (reader->ReadFile(name.constData()) != IFSelect_RetDone)
             return fail(QStringLiteral("not a readable %1 file")
                             .arg(iges ? QStringLiteral("IGES") : QStringLiteral("STEP")));
         reader->TransferRoots();
-        TopoDS_Shape shape = reader->OneShape();
+        shape = reader->OneShape();
         if (shape.IsNull())
             return fail(QStringLiteral("the file holds no shape"));
         for (TopExp_Explorer ex(shape, TopAbs_SOLID); ex.More(); ex.Next())

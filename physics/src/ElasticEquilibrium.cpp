@@ -63,8 +63,9 @@ ElasticSolution solveElastic(const Scene& scene, double Lc, const StaticOptions&
     const double maxStepTranslation = 0.1 * Lc;
     const double maxStepRotation = 0.25;
 
+    std::vector<char> active;
     for (int it = 0; it <= options.maxElasticIterations; ++it) {
-        sol.cables = evaluateCables(scene, sol.pose);
+        evaluateCables(scene, sol.pose, sol.cables);
         const Eigen::VectorXd R = unbalance(scene, sol.pose, sol.cables, Lc);
         sol.residualForce = largestBodyImbalance(R);
         sol.iterations = it;
@@ -75,7 +76,7 @@ ElasticSolution solveElastic(const Scene& scene, double Lc, const StaticOptions&
         if (it == options.maxElasticIterations)
             break;
         // Taut set: cables stretched (or exactly at rest length, as at the design pose).
-        std::vector<char> active(sol.cables.size());
+        active.resize(sol.cables.size());
         for (size_t j = 0; j < sol.cables.size(); ++j)
             active[j] = sol.cables[j].stretch >= -1e-12 * restLength(scene.cables[j]);
         Eigen::SparseMatrix<double> K = tangentStiffness(scene, sol.cables, active, sol.pose, Lc);
@@ -111,7 +112,7 @@ ElasticSolution solveElastic(const Scene& scene, double Lc, const StaticOptions&
     // Re-orthonormalise the rotations (accumulated products drift slightly).
     for (Eigen::Matrix3d& Rm : sol.pose.rotation)
         Rm = Eigen::Quaterniond(Rm).normalized().toRotationMatrix();
-    sol.cables = evaluateCables(scene, sol.pose);
+    evaluateCables(scene, sol.pose, sol.cables);
     return sol;
 }
 

@@ -36,7 +36,13 @@ Eigen::Vector3d PoseState::point(const Scene& scene, int body,
 }
 
 std::vector<CableState> evaluateCables(const Scene& scene, const PoseState& pose) {
-    std::vector<CableState> out(scene.cables.size());
+    std::vector<CableState> out;
+    evaluateCables(scene, pose, out);
+    return out;
+}
+
+void evaluateCables(const Scene& scene, const PoseState& pose, std::vector<CableState>& out) {
+    out.resize(scene.cables.size());
     for (size_t j = 0; j < scene.cables.size(); ++j) {
         const Cable& c = scene.cables[j];
         CableState& s = out[j];
@@ -50,14 +56,12 @@ std::vector<CableState> evaluateCables(const Scene& scene, const PoseState& pose
         s.stiffness = c.EA / L0;
         s.tension = s.stretch > 0.0 ? s.stiffness * s.stretch : 0.0;
     }
-    return out;
 }
 
 Eigen::SparseMatrix<double> equilibriumMatrix(const Scene& scene, const PoseState& pose,
                                               double Lc) {
     const int rows = 6 * static_cast<int>(scene.bodies.size());
     const int cols = static_cast<int>(scene.cables.size());
-    const std::vector<CableState> cs = evaluateCables(scene, pose);
     Eigen::SparseMatrix<double> A(rows, cols);
     if (rows == 0 || cols == 0)
         return A;
@@ -73,12 +77,18 @@ Eigen::SparseMatrix<double> equilibriumMatrix(const Scene& scene, const PoseStat
     int at = 0;
     for (int j = 0; j < cols; ++j) {
         const Cable& c = scene.cables[static_cast<size_t>(j)];
-        const CableState& s = cs[static_cast<size_t>(j)];
+        // The cable's direction as evaluateCables computes it (no state vector kept).
+        const Eigen::Vector3d pA = pose.point(scene, c.bodyA, c.anchorA);
+        const Eigen::Vector3d pB = pose.point(scene, c.bodyB, c.anchorB);
+        const Eigen::Vector3d d = pB - pA;
+        const double length = d.norm();
+        const Eigen::Vector3d n =
+            length > 0.0 ? Eigen::Vector3d(d / length) : Eigen::Vector3d::UnitZ();
         outer[j] = at;
         auto put = [&](int body, const Eigen::Vector3d& p, double sign) {
             if (body == kWorld)
                 return;
-            const Eigen::Vector3d f = sign * s.n;
+            const Eigen::Vector3d f = sign * n;
             const Eigen::Vector3d tq = (p - pose.com[static_cast<size_t>(body)]).cross(f) / Lc;
             for (int k = 0; k < 3; ++k) {
                 inner[at] = 6 * body + k;
@@ -90,11 +100,11 @@ Eigen::SparseMatrix<double> equilibriumMatrix(const Scene& scene, const PoseStat
             }
         };
         if (c.bodyB != kWorld && c.bodyB < c.bodyA) {
-            put(c.bodyB, s.pB, -1.0);
-            put(c.bodyA, s.pA, +1.0);
+            put(c.bodyB, pB, -1.0);
+            put(c.bodyA, pA, +1.0);
         } else {
-            put(c.bodyA, s.pA, +1.0);
-            put(c.bodyB, s.pB, -1.0);
+            put(c.bodyA, pA, +1.0);
+            put(c.bodyB, pB, -1.0);
         }
     }
     outer[cols] = at;
@@ -169,7 +179,6 @@ Eigen::SparseMatrix<double> tangentStiffness(const Scene& scene,
                                              const std::vector<char>& active, const PoseState& pose,
                                              double Lc) {
     using Matrix6d = Eigen::Matrix<double, 6, 6>;
-    using Matrix36 = Eigen::Matrix<double, 3, 6>;
     const int nb = static_cast<int>(scene.bodies.size());
     std::unordered_map<long long, size_t> index;
     std::vector<Matrix6d> blocks;
@@ -187,6 +196,8 @@ Eigen::SparseMatrix<double> tangentStiffness(const Scene& scene,
         block(i, i);
 
     const double invLc = 1.0 / Lc;
+    int lastA = -2, lastB = -2;
+    size_t lastAB = 0, lastBA = 0;
     for (size_t j = 0; j < cables.size(); ++j) {
         if (!active[j])
             continue;
@@ -195,33 +206,56 @@ Eigen::SparseMatrix<double> tangentStiffness(const Scene& scene,
         const Eigen::Matrix3d nn = s.n * s.n.transpose();
         const Eigen::Matrix3d Kc = s.stiffness * nn + (s.tension / std::max(s.length, 1e-12)) *
                                                           (Eigen::Matrix3d::Identity() - nn);
-        // Scaled anchor Jacobians: δp = δx − [r]× δθ = δx − [r/Lc]× (Lc δθ).
-        auto jacobian = [&](int body, const Eigen::Vector3d& p) {
-            Matrix36 J;
-            J.leftCols<3>().setIdentity();
-            J.rightCols<3>() = -skew((p - pose.com[static_cast<size_t>(body)]) * invLc);
-            return J;
-        };
-        const bool hasA = true, hasB = c.bodyB != kWorld;
-        Matrix36 JA = jacobian(c.bodyA, s.pA), JB;
-        if (hasB)
-            JB = jacobian(c.bodyB, s.pB);
-        if (hasA) {
-            Matrix6d& kaa = block(c.bodyA, c.bodyA);
-            kaa += JA.transpose() * Kc * JA;
+        // Scaled anchor Jacobians J = [I | −S], S = [r/Lc]×: δp = δx − [r]× δθ = δx − S (Lc δθ).
+        // With Sᵀ = −S and Kc symmetric, Jᵢᵀ Kc Jⱼ = [[Kc, −Kc Sⱼ], [Sᵢ Kc, −Sᵢ Kc Sⱼ]] and
+        // Sᵢ Kc = −(Kc Sᵢ)ᵀ: the blocks come from M = Kc S per end (27 products each) and one
+        // S M each, not from 6 × 3 × 6 products.
+        const bool hasB = c.bodyB != kWorld;
+        const Eigen::Vector3d rA = s.pA - pose.com[static_cast<size_t>(c.bodyA)];
+        const Eigen::Matrix3d SA = skew(rA * invLc);
+        const Eigen::Matrix3d MA = Kc * SA;
+        // The off-diagonal blocks of this cable's pair of bodies: looked up once for a run of
+        // cables between the same two bodies (a stringing's cables come together). The
+        // diagonal block of body i is blocks[i].
+        if (hasB && (c.bodyA != lastA || c.bodyB != lastB)) {
+            lastA = c.bodyA;
+            lastB = c.bodyB;
+            block(c.bodyA, c.bodyB);
+            block(c.bodyB, c.bodyA);
+            lastAB = index.at(static_cast<long long>(c.bodyA) * nb + c.bodyB);
+            lastBA = index.at(static_cast<long long>(c.bodyB) * nb + c.bodyA);
+        }
+        const double loadScale = invLc * invLc;
+        {
+            Matrix6d& kaa = blocks[static_cast<size_t>(c.bodyA)];
             const Eigen::Vector3d f = s.tension * s.n;
-            const Eigen::Vector3d r = s.pA - pose.com[static_cast<size_t>(c.bodyA)];
-            kaa.bottomRightCorner<3, 3>() -= skew(f) * skew(r) * (invLc * invLc);
+            kaa.topLeftCorner<3, 3>() += Kc;
+            kaa.topRightCorner<3, 3>() -= MA;
+            kaa.bottomLeftCorner<3, 3>() -= MA.transpose();
+            kaa.bottomRightCorner<3, 3>() -= SA * MA + skew(f) * skew(rA) * loadScale;
         }
         if (hasB) {
-            Matrix6d& kbb = block(c.bodyB, c.bodyB);
-            kbb += JB.transpose() * Kc * JB;
+            const Eigen::Vector3d rB = s.pB - pose.com[static_cast<size_t>(c.bodyB)];
+            const Eigen::Matrix3d SB = skew(rB * invLc);
+            const Eigen::Matrix3d MB = Kc * SB;
+            Matrix6d& kbb = blocks[static_cast<size_t>(c.bodyB)];
             const Eigen::Vector3d f = -s.tension * s.n;
-            const Eigen::Vector3d r = s.pB - pose.com[static_cast<size_t>(c.bodyB)];
-            kbb.bottomRightCorner<3, 3>() -= skew(f) * skew(r) * (invLc * invLc);
-            const Matrix6d kab = -(JA.transpose() * Kc * JB);
-            block(c.bodyA, c.bodyB) += kab;
-            block(c.bodyB, c.bodyA) += kab.transpose();
+            kbb.topLeftCorner<3, 3>() += Kc;
+            kbb.topRightCorner<3, 3>() -= MB;
+            kbb.bottomLeftCorner<3, 3>() -= MB.transpose();
+            kbb.bottomRightCorner<3, 3>() -= SB * MB + skew(f) * skew(rB) * loadScale;
+            // k_ab = −J_Aᵀ Kc J_B = [[−Kc, M_B], [M_Aᵀ, S_A M_B]]; k_ba = k_abᵀ.
+            const Eigen::Matrix3d SAMB = SA * MB;
+            Matrix6d& kab = blocks[lastAB];
+            kab.topLeftCorner<3, 3>() -= Kc;
+            kab.topRightCorner<3, 3>() += MB;
+            kab.bottomLeftCorner<3, 3>() += MA.transpose();
+            kab.bottomRightCorner<3, 3>() += SAMB;
+            Matrix6d& kba = blocks[lastBA];
+            kba.topLeftCorner<3, 3>() -= Kc;
+            kba.topRightCorner<3, 3>() += MA;
+            kba.bottomLeftCorner<3, 3>() += MB.transpose();
+            kba.bottomRightCorner<3, 3>() += SAMB.transpose();
         }
     }
     std::vector<Eigen::Triplet<double>> triplets;

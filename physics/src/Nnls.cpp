@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numeric>
 #include <vector>
 
@@ -23,13 +24,20 @@ namespace physics {
 
 namespace {
 
+// aᵀv for column j of A (in A's order of entries, as Aᵀ·v computes it).
+double columnDot(const Eigen::SparseMatrix<double>& A, int j, const Eigen::VectorXd& v) {
+    double dot = 0.0;
+    for (Eigen::SparseMatrix<double>::InnerIterator it(A, j); it; ++it)
+        dot += it.value() * v[it.row()];
+    return dot;
+}
+
 // Cholesky factor L·Lᵀ = A_Pᵀ A_P of the passive columns, updated column by column: adding a
 // column is one forward substitution (O(p²)), removing one is a sweep of Givens rotations
 // (O(p²)), so no subproblem is ever factorised from scratch.
 class DenseCholesky {
 public:
-    DenseCholesky(const Eigen::SparseMatrix<double>& A, const Eigen::SparseMatrix<double>& /*At*/,
-                  const Eigen::VectorXd& Atb)
+    DenseCholesky(const Eigen::SparseMatrix<double>& A, const Eigen::VectorXd& Atb)
         : A_(A), Atb_(Atb), work_(Eigen::VectorXd::Zero(A.rows())) {}
 
     bool failed() const { return false; }
@@ -106,8 +114,11 @@ public:
         cols_.erase(cols_.begin() + q);
     }
 
-    /// z over the whole column range (zero outside the passive set): argmin ‖A_P z − b‖.
-    Eigen::VectorXd solve() const {
+    /// z over the whole column range (zero outside the passive set): argmin ‖A_P z − b‖. z is
+    /// the caller's buffer of A.cols() entries, zero but where the previous solve wrote.
+    void solve(Eigen::VectorXd& z) {
+        for (int j : written_)
+            z[j] = 0.0;
         const int p = static_cast<int>(cols_.size());
         Eigen::VectorXd y(p);
         for (int k = 0; k < p; ++k)
@@ -116,10 +127,9 @@ public:
             L_.topLeftCorner(p, p).triangularView<Eigen::Lower>().solveInPlace(y);
             L_.topLeftCorner(p, p).triangularView<Eigen::Lower>().transpose().solveInPlace(y);
         }
-        Eigen::VectorXd z = Eigen::VectorXd::Zero(A_.cols());
         for (int k = 0; k < p; ++k)
             z[cols_[static_cast<size_t>(k)]] = y[k];
-        return z;
+        written_ = cols_;
     }
 
 private:
@@ -141,6 +151,7 @@ private:
     std::vector<int> cols_;
     std::vector<double> rotC_, rotS_; // removeAt's rotations, kept to reuse their memory
     std::vector<char> rotUsed_;
+    std::vector<int> written_; // the entries of z the last solve() set
 };
 
 // The same factor held sparse: CHOLMOD's simplicial LDLᵀ of the n × n matrix that is A_Pᵀ A_P on
@@ -152,9 +163,8 @@ private:
 // complement d² ≤ 1e-12 ‖a_j‖²) reads here as det ratio: d² = Π D_new / D_old over that path.
 class SparseCholesky {
 public:
-    SparseCholesky(const Eigen::SparseMatrix<double>& A, const Eigen::SparseMatrix<double>& At,
-                   const Eigen::VectorXd& Atb)
-        : A_(A), At_(At), Atb_(Atb), work_(Eigen::VectorXd::Zero(A.rows())) {
+    SparseCholesky(const Eigen::SparseMatrix<double>& A, const Eigen::VectorXd& Atb)
+        : A_(A), Atb_(Atb), work_(Eigen::VectorXd::Zero(A.rows())) {
         const int n = static_cast<int>(A.cols());
         cholmod_start(&c_);
         c_.print = 0;
@@ -174,6 +184,12 @@ public:
         failed_ = failed_ || !B_;
     }
     ~SparseCholesky() {
+        if (X_)
+            cholmod_free_dense(&X_, &c_);
+        if (Y_)
+            cholmod_free_dense(&Y_, &c_);
+        if (E_)
+            cholmod_free_dense(&E_, &c_);
         if (R_)
             cholmod_free_sparse(&R_, &c_);
         if (B_)
@@ -204,9 +220,15 @@ public:
         ++stampId_;
         entries_.clear();
         entries_.emplace_back(k, ajaj);
-        for (Eigen::SparseMatrix<double>::InnerIterator it(A_, j); it; ++it)
-            for (Eigen::SparseMatrix<double>::InnerIterator e(At_, it.row()); e; ++e) {
-                const auto i = static_cast<size_t>(e.row());
+        // The columns sharing a row with a_j are among those sharing a body (a block of 6 rows)
+        // with it; one that shares the body but no row has a dot of exactly 0 and is skipped.
+        for (const int block :
+             {firstBlock_[static_cast<size_t>(j)], secondBlock_[static_cast<size_t>(j)]}) {
+            if (block < 0)
+                continue;
+            for (int e = blockStart_[static_cast<size_t>(block)];
+                 e < blockStart_[static_cast<size_t>(block) + 1]; ++e) {
+                const auto i = static_cast<size_t>(blockColumns_[static_cast<size_t>(e)]);
                 if (!passive_[i] || stamp_[i] == stampId_)
                     continue;
                 stamp_[i] = stampId_;
@@ -216,6 +238,7 @@ public:
                 if (dot != 0.0)
                     entries_.emplace_back(pos_[i], dot);
             }
+        }
         for (Eigen::SparseMatrix<double>::InnerIterator it(A_, j); it; ++it)
             work_[it.row()] = 0.0;
         std::sort(entries_.begin(), entries_.end());
@@ -275,27 +298,31 @@ public:
             remove(pos_[static_cast<size_t>(j)]);
     }
 
-    Eigen::VectorXd solve() {
-        Eigen::VectorXd z = Eigen::VectorXd::Zero(A_.cols());
+    /// As DenseCholesky::solve. CHOLMOD's solution and workspaces are kept between calls.
+    void solve(Eigen::VectorXd& z) {
+        for (int j : written_)
+            z[j] = 0.0;
+        written_.clear();
         if (failed_ || cols_.empty())
-            return z;
+            return;
         double* b = static_cast<double*>(B_->x);
         for (int j : cols_)
             b[pos_[static_cast<size_t>(j)]] = Atb_[j];
-        cholmod_dense* X = cholmod_solve(CHOLMOD_A, L_, B_, &c_);
+        const bool solved = cholmod_solve2(CHOLMOD_A, L_, B_, nullptr, &X_, nullptr, &Y_, &E_, &c_);
         for (int j : cols_)
             b[pos_[static_cast<size_t>(j)]] = 0.0;
-        if (!X) {
+        if (!solved || !X_) {
             failed_ = true;
-            return z;
+            return;
         }
-        const double* x = static_cast<const double*>(X->x);
-        for (int j : cols_)
-            z[j] = x[pos_[static_cast<size_t>(j)]];
-        cholmod_free_dense(&X, &c_);
-        if (!z.allFinite())
-            failed_ = true;
-        return z;
+        const double* x = static_cast<const double*>(X_->x);
+        for (int j : cols_) {
+            const double v = x[pos_[static_cast<size_t>(j)]];
+            if (!std::isfinite(v))
+                failed_ = true;
+            z[j] = v;
+        }
+        written_ = cols_;
     }
 
 private:
@@ -357,13 +384,35 @@ private:
             const int ru = rank[static_cast<size_t>(u)];
             return v < 0 ? ru : std::min(ru, rank[static_cast<size_t>(v)]);
         };
-        std::vector<int> byPosition(static_cast<size_t>(n));
-        std::iota(byPosition.begin(), byPosition.end(), 0);
-        std::stable_sort(byPosition.begin(), byPosition.end(),
-                         [&](int a, int b) { return key(a) < key(b); });
+        // Positions by key, columns of one key in index order (a counting sort: keys are −1 and
+        // the body ranks).
+        std::vector<int> start(static_cast<size_t>(bodies) + 2, 0);
+        for (int j = 0; j < n; ++j)
+            ++start[static_cast<size_t>(key(j) + 2)];
+        for (size_t k = 1; k < start.size(); ++k)
+            start[k] += start[k - 1];
         pos_.assign(static_cast<size_t>(n), 0);
-        for (int k = 0; k < n; ++k)
-            pos_[static_cast<size_t>(byPosition[static_cast<size_t>(k)])] = k;
+        for (int j = 0; j < n; ++j)
+            pos_[static_cast<size_t>(j)] = start[static_cast<size_t>(key(j) + 1)]++;
+
+        // Each body's columns (a column with the one or two bodies it touches), for add().
+        firstBlock_ = std::move(first);
+        secondBlock_ = std::move(second);
+        blockStart_.assign(static_cast<size_t>(bodies) + 1, 0);
+        for (int j = 0; j < n; ++j)
+            for (const int block :
+                 {firstBlock_[static_cast<size_t>(j)], secondBlock_[static_cast<size_t>(j)]})
+                if (block >= 0)
+                    ++blockStart_[static_cast<size_t>(block) + 1];
+        for (size_t k = 1; k < blockStart_.size(); ++k)
+            blockStart_[k] += blockStart_[k - 1];
+        blockColumns_.resize(static_cast<size_t>(blockStart_.back()));
+        std::vector<int> fill(blockStart_.begin(), blockStart_.end() - 1);
+        for (int j = 0; j < n; ++j)
+            for (const int block :
+                 {firstBlock_[static_cast<size_t>(j)], secondBlock_[static_cast<size_t>(j)]})
+                if (block >= 0)
+                    blockColumns_[static_cast<size_t>(fill[static_cast<size_t>(block)]++)] = j;
     }
 
     // The elimination-tree path of L from position k to its root (the parent of a column is its
@@ -397,7 +446,6 @@ private:
     }
 
     const Eigen::SparseMatrix<double>& A_;
-    const Eigen::SparseMatrix<double>& At_;
     const Eigen::VectorXd& Atb_;
     Eigen::VectorXd work_;
     cholmod_common c_{};
@@ -406,7 +454,13 @@ private:
     cholmod_factor* L_ = nullptr;
     cholmod_sparse* R_ = nullptr;
     cholmod_dense* B_ = nullptr;
-    std::vector<int> pos_;        // column → position in the factor
+    cholmod_dense* X_ = nullptr; // solve()'s solution and workspaces, reused
+    cholmod_dense* Y_ = nullptr;
+    cholmod_dense* E_ = nullptr;
+    std::vector<int> firstBlock_, secondBlock_;  // by column: the bodies it touches (or −1)
+    std::vector<int> blockStart_, blockColumns_; // by body: the columns touching it
+    std::vector<int> written_;                   // the entries of z the last solve() set
+    std::vector<int> pos_;                       // column → position in the factor
     std::vector<double> d_;       // D of the factor, by position (1 where not passive)
     std::vector<char> passive_;   // by column
     std::vector<unsigned> stamp_; // by column: seen while forming a Gram column
@@ -416,17 +470,78 @@ private:
     std::vector<int> cols_; // the passive columns, in the order they entered (as DenseCholesky)
 };
 
+// Orders candidates best first: larger key, then smaller column. Keys (⌊g/quantum⌋ ≥ 0) and
+// columns are packed into one 64-bit word and radix-sorted, 11 bits a pass, when they fit; else
+// std::sort. Either way the order is the same.
+struct Candidate {
+    double key; // ⌊g_j / quantum⌋: larger first
+    int column;
+};
+
+void sortCandidates(std::vector<Candidate>& candidates, int columns,
+                    std::vector<std::uint64_t>& packed, std::vector<std::uint64_t>& spare) {
+    const auto better = [](const Candidate& a, const Candidate& c) {
+        return a.key != c.key ? a.key > c.key : a.column < c.column;
+    };
+    if (candidates.size() < 256) {
+        std::sort(candidates.begin(), candidates.end(), better);
+        return;
+    }
+    int columnBits = 1;
+    while ((std::uint64_t(1) << columnBits) < static_cast<std::uint64_t>(columns))
+        ++columnBits;
+    double top = 0.0;
+    for (const Candidate& c : candidates)
+        top = std::max(top, c.key);
+    if (!(top < std::ldexp(1.0, 63 - columnBits))) {
+        std::sort(candidates.begin(), candidates.end(), better);
+        return;
+    }
+    const auto topKey = static_cast<std::uint64_t>(top);
+    packed.resize(candidates.size());
+    spare.resize(candidates.size());
+    for (size_t k = 0; k < candidates.size(); ++k)
+        packed[k] = ((topKey - static_cast<std::uint64_t>(candidates[k].key)) << columnBits) |
+                    static_cast<std::uint64_t>(candidates[k].column);
+    int bits = columnBits;
+    while (bits < 64 && (topKey >> (bits - columnBits)) != 0)
+        ++bits;
+    constexpr int kDigitBits = 11;
+    constexpr size_t kBuckets = size_t(1) << kDigitBits;
+    std::vector<size_t> count(kBuckets);
+    for (int shift = 0; shift < bits; shift += kDigitBits) {
+        std::fill(count.begin(), count.end(), 0);
+        for (const std::uint64_t v : packed)
+            ++count[(v >> shift) & (kBuckets - 1)];
+        size_t at = 0;
+        for (size_t& c : count) {
+            const size_t here = c;
+            c = at;
+            at += here;
+        }
+        for (const std::uint64_t v : packed)
+            spare[count[(v >> shift) & (kBuckets - 1)]++] = v;
+        packed.swap(spare);
+    }
+    const std::uint64_t columnMask = (std::uint64_t(1) << columnBits) - 1;
+    for (size_t k = 0; k < candidates.size(); ++k)
+        candidates[k] = {static_cast<double>(topKey - (packed[k] >> columnBits)),
+                         static_cast<int>(packed[k] & columnMask)};
+}
+
 // The Lawson–Hanson iteration over either factor. False when the factor failed (the sparse one
-// only): the caller then solves again with the dense one.
+// only): the caller then solves again with the dense one. Every n-long vector is allocated once;
+// the residual and the passive-set updates touch only the passive columns.
 template <class Factor>
 bool lawsonHanson(const Eigen::SparseMatrix<double>& A, const Eigen::VectorXd& b,
                   const NnlsOptions& options, NnlsResult& result) {
     const int n = static_cast<int>(A.cols());
     constexpr int kBlockRows = 6;
     result.x = Eigen::VectorXd::Zero(n);
-    const Eigen::SparseMatrix<double> At = A.transpose();
     const double bNorm = b.norm();
-    const Eigen::VectorXd Atb = At * b;
+    Eigen::VectorXd Atb(n);
+    for (int j = 0; j < n; ++j)
+        Atb[j] = columnDot(A, j, b);
     const double gScale = n > 0 ? Atb.cwiseAbs().maxCoeff() : 0.0;
     result.residualNorm = bNorm;
     if (n == 0 || bNorm == 0.0 || gScale == 0.0) {
@@ -441,10 +556,16 @@ bool lawsonHanson(const Eigen::SparseMatrix<double>& A, const Eigen::VectorXd& b
 
     Eigen::VectorXd& x = result.x;
     std::vector<char> isPassive(static_cast<size_t>(n), 0), blocked(static_cast<size_t>(n), 0);
-    Factor chol(A, At, Atb);
+    Factor chol(A, Atb);
     Eigen::VectorXd r = b;
+    Eigen::VectorXd Ax(A.rows());
+    Eigen::VectorXd z = Eigen::VectorXd::Zero(n);
+    std::vector<double> before; // x on the passive set before an iteration's changes
+    std::vector<int> beforeColumns;
     bool singleEntry = false;
-    std::vector<int> order(static_cast<size_t>(n));
+    std::vector<Candidate> candidates;
+    std::vector<std::uint64_t> packed, spare;
+    std::vector<int> entering, added;
     std::vector<char> blockTaken(static_cast<size_t>(blocks));
 
     for (int it = 0; it < maxIterations; ++it) {
@@ -453,30 +574,31 @@ bool lawsonHanson(const Eigen::SparseMatrix<double>& A, const Eigen::VectorXd& b
             result.converged = true;
             break;
         }
-        const Eigen::VectorXd g = At * r; // −∇(½‖Ax − b‖²)
-        // Candidates: non-passive, not blocked, positive gradient, best first.
-        order.clear();
-        for (int j = 0; j < n; ++j)
-            if (!isPassive[static_cast<size_t>(j)] && !blocked[static_cast<size_t>(j)] &&
-                g[j] > tolGradient)
-                order.push_back(j);
-        if (order.empty()) {
+        // Candidates: non-passive, not blocked, positive gradient g = Aᵀr = −∇(½‖Ax − b‖²),
+        // best first. Gradients equal to 1e-9 of the largest count as equal and go by column
+        // index: a symmetric design has many exact ties, and which of them enters first must not
+        // depend on the rounding of one factor or the other.
+        const double quantum = 1e-9 * gScale;
+        candidates.clear();
+        for (int j = 0; j < n; ++j) {
+            if (isPassive[static_cast<size_t>(j)] || blocked[static_cast<size_t>(j)])
+                continue;
+            const double g = columnDot(A, j, r);
+            if (g > tolGradient)
+                candidates.push_back({std::floor(g / quantum), j});
+        }
+        if (candidates.empty()) {
             result.converged = true;
             break;
         }
-        // Best first; gradients equal to 1e-9 of the largest count as equal and go by column
-        // index. A symmetric design has many exact ties, and which of them enters first must not
-        // depend on the rounding of one factor or the other.
-        const double quantum = 1e-9 * gScale;
-        std::sort(order.begin(), order.end(), [&](int a, int c) {
-            const double qa = std::floor(g[a] / quantum), qc = std::floor(g[c] / quantum);
-            return qa != qc ? qa > qc : a < c;
-        });
-        std::vector<int> entering;
+        sortCandidates(candidates, n, packed, spare);
+        const int wanted = singleEntry ? 1 : maxEntering;
+        entering.clear();
         std::fill(blockTaken.begin(), blockTaken.end(), 0);
-        for (int j : order) {
-            if (static_cast<int>(entering.size()) >= (singleEntry ? 1 : maxEntering))
+        for (const Candidate& c : candidates) {
+            if (static_cast<int>(entering.size()) >= wanted)
                 break;
+            const int j = c.column;
             bool free = true;
             for (Eigen::SparseMatrix<double>::InnerIterator e(A, j); e; ++e)
                 if (blockTaken[static_cast<size_t>(e.row() / kBlockRows)])
@@ -487,7 +609,7 @@ bool lawsonHanson(const Eigen::SparseMatrix<double>& A, const Eigen::VectorXd& b
                 blockTaken[static_cast<size_t>(e.row() / kBlockRows)] = 1;
             entering.push_back(j);
         }
-        std::vector<int> added;
+        added.clear();
         for (int j : entering) {
             if (chol.add(j)) {
                 isPassive[static_cast<size_t>(j)] = 1;
@@ -496,13 +618,19 @@ bool lawsonHanson(const Eigen::SparseMatrix<double>& A, const Eigen::VectorXd& b
                 blocked[static_cast<size_t>(j)] = 1; // dependent on the passive columns
             }
         }
-        const Eigen::VectorXd xBefore = x;
+        // x is zero outside the passive set; what it was there, to see whether anything moved.
+        beforeColumns = chol.columns();
+        std::sort(beforeColumns.begin(), beforeColumns.end());
+        before.resize(beforeColumns.size());
+        for (size_t k = 0; k < beforeColumns.size(); ++k)
+            before[k] = x[beforeColumns[k]];
 
         for (int inner = 0; inner <= n && !chol.columns().empty(); ++inner) {
             const std::vector<int>& passive = chol.columns();
-            const Eigen::VectorXd z = chol.solve();
+            chol.solve(z);
             if (std::all_of(passive.begin(), passive.end(), [&](int j) { return z[j] > 0.0; })) {
-                x = z;
+                for (int j : passive)
+                    x[j] = z[j];
                 break;
             }
             // Move from x towards z until the first passive variable reaches zero; it leaves,
@@ -517,9 +645,12 @@ bool lawsonHanson(const Eigen::SparseMatrix<double>& A, const Eigen::VectorXd& b
                         limiting = j;
                     }
                 }
-            for (int j : passive)
+            double largest = 0.0;
+            for (int j : passive) {
                 x[j] += alpha * (z[j] - x[j]);
-            const double eps = 1e-14 * std::max(1.0, x.cwiseAbs().maxCoeff());
+                largest = std::max(largest, std::abs(x[j]));
+            }
+            const double eps = 1e-14 * std::max(1.0, largest);
             for (int q = static_cast<int>(passive.size()) - 1; q >= 0; --q) {
                 const int j = passive[static_cast<size_t>(q)];
                 if (j == limiting || (x[j] <= eps && z[j] <= 0.0)) {
@@ -529,15 +660,22 @@ bool lawsonHanson(const Eigen::SparseMatrix<double>& A, const Eigen::VectorXd& b
                 }
             }
         }
-        x = x.cwiseMax(0.0);
         for (int q = static_cast<int>(chol.columns().size()) - 1; q >= 0; --q) {
             const int j = chol.columns()[static_cast<size_t>(q)];
             if (x[j] <= 0.0) { // entered but never moved: leave the passive set again
+                x[j] = 0.0;
                 isPassive[static_cast<size_t>(j)] = 0;
                 chol.removeAt(q);
             }
         }
-        const bool progress = x != xBefore;
+        // Progress: x changed somewhere — on the passive set of before or of now (x is zero
+        // outside both).
+        bool progress = false;
+        for (size_t k = 0; k < beforeColumns.size() && !progress; ++k)
+            progress = x[beforeColumns[k]] != before[k];
+        for (int j : chol.columns())
+            if (!progress && !std::binary_search(beforeColumns.begin(), beforeColumns.end(), j))
+                progress = x[j] != 0.0;
         if (progress) {
             std::fill(blocked.begin(), blocked.end(), 0);
             singleEntry = false;
@@ -549,7 +687,13 @@ bool lawsonHanson(const Eigen::SparseMatrix<double>& A, const Eigen::VectorXd& b
         }
         if (chol.failed())
             return false;
-        r = b - A * x;
+        // r = b − A·x over the columns where x is not zero, in column order, as A·x sums.
+        Ax.setZero();
+        for (int j = 0; j < n; ++j)
+            if (x[j] != 0.0)
+                for (Eigen::SparseMatrix<double>::InnerIterator e(A, j); e; ++e)
+                    Ax[e.row()] += x[j] * e.value();
+        r = b - Ax;
     }
     if (chol.failed())
         return false;

@@ -64,44 +64,51 @@ std::vector<std::string> validate(const Scene& scene) {
         fail("fabrication tolerance must be >= 0");
     for (int i = 0; i < n; ++i) {
         const Body& b = scene.bodies[static_cast<size_t>(i)];
-        std::ostringstream who;
-        who << "body " << i << (b.name.empty() ? "" : " (" + b.name + ")");
+        // The name is put together only for a message: most scenes have none to give.
+        const auto who = [&] {
+            std::ostringstream text;
+            text << "body " << i << (b.name.empty() ? "" : " (" + b.name + ")");
+            return text;
+        };
         if (!(b.mass > 0.0) || !std::isfinite(b.mass))
-            fail(who.str() + ": mass must be positive");
+            fail(who().str() + ": mass must be positive");
         if (!finite(b.com))
-            fail(who.str() + ": centre of mass is not finite");
+            fail(who().str() + ": centre of mass is not finite");
         if (!b.inertiaWorld.allFinite()) {
-            fail(who.str() + ": inertia is not finite");
+            fail(who().str() + ": inertia is not finite");
         } else {
             const Eigen::Matrix3d sym = 0.5 * (b.inertiaWorld + b.inertiaWorld.transpose());
             Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(sym, Eigen::EigenvaluesOnly);
             if (!(es.eigenvalues().minCoeff() > 0.0))
-                fail(who.str() + ": inertia must be positive definite");
+                fail(who().str() + ": inertia must be positive definite");
         }
         for (const Capsule& c : b.collision)
             if (!finite(c.a) || !finite(c.b) || !(c.radius > 0.0))
-                fail(who.str() + ": a collision capsule is not finite or has no radius");
+                fail(who().str() + ": a collision capsule is not finite or has no radius");
     }
     for (size_t i = 0; i < scene.cables.size(); ++i) {
         const Cable& c = scene.cables[i];
-        std::ostringstream who;
-        who << "cable " << i << (c.name.empty() ? "" : " (" + c.name + ")");
+        const auto who = [&] {
+            std::ostringstream text;
+            text << "cable " << i << (c.name.empty() ? "" : " (" + c.name + ")");
+            return text;
+        };
         if (c.bodyA < 0 || c.bodyA >= n)
-            fail(who.str() + ": bodyA out of range");
+            fail(who().str() + ": bodyA out of range");
         if (c.bodyB < kWorld || c.bodyB >= n)
-            fail(who.str() + ": bodyB out of range");
+            fail(who().str() + ": bodyB out of range");
         if (c.bodyA == c.bodyB)
-            fail(who.str() + ": both ends on the same body");
+            fail(who().str() + ": both ends on the same body");
         if (!finite(c.anchorA) || !finite(c.anchorB))
-            fail(who.str() + ": anchor is not finite");
+            fail(who().str() + ": anchor is not finite");
         else if (designLength(c) < 1e-9)
-            fail(who.str() + ": zero length");
+            fail(who().str() + ": zero length");
         if (!(c.EA > 0.0) || !std::isfinite(c.EA))
-            fail(who.str() + ": EA must be positive");
+            fail(who().str() + ": EA must be positive");
         if (!std::isfinite(c.restLength))
-            fail(who.str() + ": rest length is not finite");
+            fail(who().str() + ": rest length is not finite");
         if (!(c.dampingRatio >= 0.0))
-            fail(who.str() + ": damping ratio must be ≥ 0");
+            fail(who().str() + ": damping ratio must be ≥ 0");
     }
     return errors;
 }

@@ -336,15 +336,14 @@ StaticAnalysis analyseConnected(const Scene& scene, const StaticOptions& options
     const bool everythingHeld =
         g == 0.0 || std::all_of(connected.begin(), connected.end(), [](char c) { return c != 0; });
     detail::PoseState finalPose = design;
-    std::vector<detail::CableState> finalCables = detail::evaluateCables(full, design);
+    std::vector<detail::CableState> finalCables; // of the elastic pose, or of the design
     if (options.solveElastic && everythingHeld) {
-        const detail::ElasticSolution sol = detail::solveElastic(full, Lc, options);
+        detail::ElasticSolution sol = detail::solveElastic(full, Lc, options);
         out.elastic.solved = true;
         out.elastic.converged = sol.converged;
         out.elastic.iterations = sol.iterations;
         out.elastic.residualForce = sol.residualForce;
         finalPose = sol.pose;
-        finalCables = sol.cables;
         for (int i = 0; i < nb; ++i) {
             auto& b = out.bodies[static_cast<size_t>(i)];
             const Eigen::Matrix3d& Rm = sol.pose.rotation[static_cast<size_t>(i)];
@@ -365,6 +364,12 @@ StaticAnalysis analyseConnected(const Scene& scene, const StaticOptions& options
                 ++out.elastic.slackCables;
         }
         groundReactions([&](int j) { return sol.cables[static_cast<size_t>(j)].tension; });
+        finalCables = std::move(sol.cables);
+    } else {
+        // Without the elastic solve: the design's geometry with the NNLS tensions.
+        detail::evaluateCables(full, design, finalCables);
+        for (size_t j = 0; j < finalCables.size(); ++j)
+            finalCables[j].tension = nnls.x[static_cast<Eigen::Index>(j)];
     }
 
     // 4. Stability of that state: tangent stiffness of the taut cables and ground supports.
@@ -373,12 +378,8 @@ StaticAnalysis analyseConnected(const Scene& scene, const StaticOptions& options
         for (size_t j = 0; j < finalCables.size(); ++j)
             active[j] = out.elastic.solved ? finalCables[j].tension > 0.0
                                            : nnls.x[static_cast<Eigen::Index>(j)] > tensionFloor;
-        std::vector<detail::CableState> withTension = finalCables;
-        if (!out.elastic.solved)
-            for (size_t j = 0; j < withTension.size(); ++j)
-                withTension[j].tension = nnls.x[static_cast<Eigen::Index>(j)];
         const Eigen::SparseMatrix<double> K =
-            detail::tangentStiffness(full, withTension, active, finalPose, Lc);
+            detail::tangentStiffness(full, finalCables, active, finalPose, Lc);
         out.stability = detail::stiffnessInertia(K, options.stiffnessTolerance);
     }
 

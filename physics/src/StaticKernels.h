@@ -41,6 +41,8 @@ struct CableState {
     double tension = 0.0;   ///< ≥ 0
 };
 std::vector<CableState> evaluateCables(const Scene& scene, const PoseState& pose);
+/// The same into `out` (resized; its memory reused when it already has the size).
+void evaluateCables(const Scene& scene, const PoseState& pose, std::vector<CableState>& out);
 
 /// Equilibrium matrix A (6·bodies × cables) at a pose: column j holds the wrench a unit tension
 /// in cable j exerts on its bodies (force rows, then torque rows about the COM divided by Lc).

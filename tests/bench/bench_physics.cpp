@@ -8,8 +8,10 @@
 //   they agree (same slack set, tensions within 1e-7 of the largest);
 //   stress_one_piece_*: analyse() of the 1,000-hoop / 100,000-string stress sculpture joined into
 //   one piece (tests/stress/stress_sculpt.cpp --one-piece), target ≤ 1/10 of the 2.4 s before the
-//   sparse factor; stress_one_piece_dense_static_ms: the same with the dense factor (full run
-//   only); formfind_*: form-finding of a 12-strut prism started 10° off its twist
+//   sparse factor; stress_one_piece_page_faults: the minor page faults of that (first) run and
+//   stress_one_piece_static_repeat_ms the same analysis repeated in the process (its memory
+//   mostly mapped then); stress_one_piece_dense_static_ms: the same with the dense factor (full
+//   run only); formfind_*: form-finding of a 12-strut prism started 10° off its twist
 //   (formfind_prism12_ms); large_*: resources/examples/large.sculpt (50 hoops, 5,096 strings): the
 //   static analysis against one sparse Cholesky factorisation of its tangent stiffness in the same
 //   run (large_static_vs_cholesky, target ≤ 2), and its Bullet simulation from the design at 1 kHz,
@@ -42,6 +44,8 @@
 #include <numbers>
 #include <vector>
 
+#include <sys/resource.h>
+
 namespace {
 
 /// One simulation step of `seconds`, timed: its status, CPU and wall seconds, and the largest
@@ -59,6 +63,13 @@ TimedStep timedStep(physics::Simulation& sim, double seconds) {
     for (int i = 0; i < sim.bodyCount(); ++i)
         t.maxDisplacement = std::max(t.maxDisplacement, sim.displacement(i).norm());
     return t;
+}
+
+// Minor page faults of this process so far (first touches of fresh memory).
+long minorPageFaults() {
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return usage.ru_minflt;
 }
 
 double cpuMsSince(std::clock_t c0) {
@@ -178,14 +189,23 @@ int main(int argc, char** argv) {
         model::Document d;
         d.reset(testbuild::stressSculpture(hoops, strings, true));
         const physics::Scene scene = physics::sceneFromDocument(d);
+        const long faults0 = minorPageFaults();
         std::clock_t c0 = std::clock();
         const physics::StaticAnalysis a = physics::analyse(scene);
         const double ms = cpuMsSince(c0);
+        const long faults = minorPageFaults() - faults0;
+        // The same analysis again: its memory is then mostly mapped already, so the difference
+        // is the first touch of fresh pages (each a page fault, ≈ 10 µs on this VM).
+        c0 = std::clock();
+        (void)physics::analyse(scene);
+        const double repeatMs = cpuMsSince(c0);
         std::printf("stress_one_piece_bodies=%zu\nstress_one_piece_cables=%zu\n",
                     scene.bodies.size(), scene.cables.size());
         std::printf("stress_one_piece_can_hang=%d\nstress_one_piece_stable=%d\n",
                     a.canHangAsDesigned ? 1 : 0, a.stability.stable ? 1 : 0);
         std::printf("stress_one_piece_nnls_iterations=%d\n", a.nnlsIterations);
+        std::printf("stress_one_piece_page_faults=%ld\nstress_one_piece_static_repeat_ms=%.1f\n",
+                    faults, repeatMs);
         std::printf("stress_one_piece_static_wall_ms=%.1f\nstress_one_piece_static_ms=%.1f\n",
                     a.solveMilliseconds, ms);
         if (!smoke && !only) {

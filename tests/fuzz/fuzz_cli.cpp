@@ -1,16 +1,24 @@
-// fuzz_cli: the command-line parser of every stringsculpt-cli subcommand of the headless CLI
-// library (app/cli, stringsculpt_cli: info, validate, check, suggest, formfind, tensegrity,
-// pattern, export, import, meshinfo, natnet-sim, natnet-listen; render and buildsheet need VTK and
-// are not in the fuzz build). Byte 0 picks the command, the rest is its arguments, split at NUL
-// bytes. Each command line is parsed against the command's option table (parseArguments, what
-// the dispatcher does) and then run through runCommand — the command's own checks of its values —
-// in an empty scratch folder that is the working directory: an argument with a '/' is refused
-// before anything runs, so every file a command reads is missing and every file it writes (a
-// tensegrity --out, a pattern --save-as) lands in the scratch folder, which is emptied after each
-// input. natnet-sim and natnet-listen (they open sockets and run for seconds) are parsed only, and
-// their values read through Invocation as their run() reads them.
+// fuzz_cli and fuzz_cli_run: the command-line parser of every stringsculpt-cli subcommand of the
+// headless CLI library (app/cli, stringsculpt_cli: info, validate, check, suggest, formfind,
+// tensegrity, pattern, export, import, meshinfo, natnet-sim, natnet-listen; render and buildsheet
+// need VTK and are not in the fuzz build). Byte 0 picks the command, the rest is its arguments,
+// split at NUL bytes; both targets share the seed corpus tests/fuzz/corpus/fuzz_cli.
+//
+// fuzz_cli (this file as it is, in scripts/fuzz's list): each command line is parsed against the
+// command's option table (parseArguments, what the dispatcher does) and every value is read through
+// Invocation as the commands' run() read them — text, number, integer, length with its unit.
+//
+// fuzz_cli_run (this file with STRINGSCULPT_FUZZ_CLI_RUN; `TARGETS=fuzz_cli_run scripts/fuzz`):
+// the same, then the command is run through runCommand — its own checks of its values, and the
+// work they allow (a form-finding, a tensegrity solve, an export) — in an empty scratch folder that
+// is the working directory: an argument with a '/' is refused before anything runs, so every file a
+// command reads is missing and every file it writes (a tensegrity --out, a pattern --save-as) lands
+// in the scratch folder, which is emptied after each input. It runs at a few hundred inputs a
+// second (the solvers' time, not the parser's), so it is kept out of the 10^6-execution list.
+// natnet-sim and natnet-listen (they open sockets and run for seconds) are parsed only in both.
+//
 // Beyond "no crash, no UB, no leak": a refused command line has a one-line reason and is refused
-// again the same way; the exit status is 0, 1 or 2, and 2 comes with a message on stderr.
+// again the same way; a run's exit status is 0, 1 or 2, and 2 comes with a message on stderr.
 #include "CheckCli.h"
 #include "Command.h"
 #include "ImportCli.h"
@@ -62,6 +70,7 @@ struct Commands {
 Commands* commands = nullptr;
 QTemporaryDir* scratch = nullptr;
 
+#ifdef STRINGSCULPT_FUZZ_CLI_RUN
 void emptyScratch() {
     QDir dir(scratch->path());
     for (const QFileInfo& entry :
@@ -72,6 +81,7 @@ void emptyScratch() {
             QFile::remove(entry.filePath());
     }
 }
+#endif
 
 /// Reads every option as the commands' run() do: as text, as a number, as an integer, as a length.
 void readValues(const CommandSpec& spec, const ParsedArguments& parsed) {
@@ -156,6 +166,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         if (!parsed.help)
             readValues(spec, parsed);
     }
+#ifndef STRINGSCULPT_FUZZ_CLI_RUN
+    (void)run;
+    return 0;
+#else
     if (!run)
         return 0;
 
@@ -174,4 +188,5 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         fail("a command line the parser refused ran");
     emptyScratch();
     return 0;
+#endif
 }

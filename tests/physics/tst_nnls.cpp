@@ -206,6 +206,38 @@ private slots:
             QVERIFY(a.slackCablesInDesign > 0); // a real active set, not all taut
         }
     }
+    // Which column enters first: the largest gradient, and among gradients equal to 1e-9 of the
+    // largest the smallest column index. 600 candidates, so the candidates are put in order by
+    // the packed radix sort, not std::sort (which takes fewer than 256).
+    void bestCandidateEntersFirstAndTiesGoByIndex() {
+        using F = physics::NnlsOptions::Factor;
+        const int n = 600;
+        Eigen::VectorXd v(6);
+        v << 1.0, -2.0, 0.5, 0.25, 3.0, -1.0;
+        // Distinct scales (a permutation of 1 + k/600): the best column is the one with k = 599.
+        Eigen::MatrixXd distinct(6, n), tied(6, n);
+        int best = -1;
+        for (int j = 0; j < n; ++j) {
+            const int k = (j * 37) % n;
+            distinct.col(j) = (1.0 + k / double(n)) * v;
+            if (k == n - 1)
+                best = j;
+            // Equal gradients: the smallest index wins (a reversed radix pass would pick 599).
+            tied.col(j) = v;
+        }
+        for (const F f : {F::Dense, F::Sparse}) {
+            const auto r = solveNnls(sparse(distinct), v, withFactor(f));
+            QVERIFY(r.converged);
+            QCOMPARE(int((r.x.array() != 0.0).count()), 1);
+            QVERIFY2(r.x[best] > 0.0, qPrintable(QString::number(best)));
+            QVERIFY(std::abs(r.x[best] - 1.0 / (1.0 + (n - 1) / double(n))) < 1e-12);
+
+            const auto t = solveNnls(sparse(tied), v, withFactor(f));
+            QVERIFY(t.converged);
+            QCOMPARE(int((t.x.array() != 0.0).count()), 1);
+            QVERIFY(t.x[0] > 0.0);
+        }
+    }
     void zeroRightHandSideGivesZero() {
         Eigen::MatrixXd A = Eigen::MatrixXd::Random(4, 6);
         const auto r = solveNnls(sparse(A), Eigen::VectorXd::Zero(4));
