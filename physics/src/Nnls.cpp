@@ -169,6 +169,11 @@ public:
         cholmod_start(&c_);
         c_.print = 0;
         c_.error_handler = nullptr;
+        // No spare room per column up front (CHOLMOD's default is 5 entries a column): most of
+        // the n columns stay the identity for the whole run, and the room for 100,000 of them was
+        // 7 MB of fresh memory. A column that grows is moved to the end and given room then
+        // (grow1, grow2 of the new size); the whole grows by grow0 (1.2) when the end is reached.
+        c_.grow2 = 1;
         started_ = true;
         order();
         L_ = cholmod_allocate_factor(static_cast<size_t>(n), &c_);
