@@ -21,6 +21,8 @@ add_library(interchange STATIC
   src/IsolatedRead.cpp
   src/ObjReader.h
   src/ObjReader.cpp
+  src/PlyReader.h
+  src/PlyReader.cpp
 )
 target_include_directories(interchange PUBLIC include PRIVATE src)
 target_link_libraries(interchange PUBLIC model PRIVATE assimp::assimp)

@@ -5,6 +5,7 @@
 
 #include "IsolatedRead.h"
 #include "ObjReader.h"
+#include "PlyReader.h"
 #include "StepReader.h"
 
 #include <sweep/MeshSolid.h>
@@ -372,17 +373,17 @@ Placement placementFor(const ReadMeshOptions& options, const QString& extension)
     return {scale, axes};
 }
 
-/// An OBJ through the project's reader (ObjReader.h): its corners placed in mm and z-up, a
-/// corner without a normal given its triangle's, then the checks every mesh gets.
-MeshReadResult readObj(const char* data, std::size_t size, const ReadMeshOptions& options) {
-    QString error;
-    std::optional<detail::ObjCorners> corners =
-        detail::parseObj(data, size, options.maxTriangles, &error);
+/// An OBJ or a PLY through the project's readers (ObjReader.h, PlyReader.h): its corners placed
+/// in mm and z-up, a corner without a normal given its triangle's, then the checks every mesh
+/// gets.
+MeshReadResult readCorners(std::optional<detail::ObjCorners> corners, const QString& error,
+                           const QString& format, const QString& extension,
+                           const ReadMeshOptions& options) {
     if (!corners)
         throw ReadFailure{error};
-    const auto [scale, axes] = placementFor(options, QStringLiteral("obj"));
+    const auto [scale, axes] = placementFor(options, extension);
     MeshReadResult result;
-    result.format = QStringLiteral("Wavefront OBJ");
+    result.format = format;
     result.sourceMeshCount = corners->groups;
     sweep::TriangleMesh& out = result.mesh;
     const std::size_t count = corners->positions.size() / 3;
@@ -413,6 +414,35 @@ MeshReadResult readObj(const char* data, std::size_t size, const ReadMeshOptions
     }
     finishMesh(result, options);
     return result;
+}
+
+MeshReadResult readObj(const char* data, std::size_t size, const ReadMeshOptions& options) {
+    QString error;
+    auto corners = detail::parseObj(data, size, options.maxTriangles, &error);
+    return readCorners(std::move(corners), error, QStringLiteral("Wavefront OBJ"),
+                       QStringLiteral("obj"), options);
+}
+
+MeshReadResult readPly(const char* data, std::size_t size, const ReadMeshOptions& options) {
+    QString error;
+    auto corners = detail::parsePly(data, size, options.maxTriangles, &error);
+    return readCorners(std::move(corners), error, QStringLiteral("Stanford PLY"),
+                       QStringLiteral("ply"), options);
+}
+
+/// The formats the project reads itself (in this process: no child needed), by extension or
+/// hint, or sniffed when there is neither.
+enum class OwnReader { None, Obj, Ply };
+OwnReader ownReaderFor(const QString& extension, const char* head, std::size_t size) {
+    if (extension == QLatin1String("obj"))
+        return OwnReader::Obj;
+    if (extension == QLatin1String("ply"))
+        return OwnReader::Ply;
+    if (extension.isEmpty() && detail::looksLikePly(head, size))
+        return OwnReader::Ply;
+    if (extension.isEmpty() && detail::looksLikeObj(head, size))
+        return OwnReader::Obj;
+    return OwnReader::None;
 }
 
 MeshReadResult finish(const aiScene& scene, const ReadMeshOptions& options,
@@ -617,8 +647,9 @@ public:
 };
 
 void configure(Assimp::Importer& importer, const ReadMeshOptions& options) {
-    // Unregistered importers are not deleted by the Importer: delete them here. Assimp's OBJ
-    // importer goes in every case: OBJ is read by ObjReader.h (which says why).
+    // Unregistered importers are not deleted by the Importer: delete them here. Assimp's OBJ and
+    // PLY importers go in every case: OBJ and PLY are read by ObjReader.h and PlyReader.h (which
+    // say why).
     for (std::size_t i = importer.GetImporterCount(); i-- > 0;) {
         Assimp::BaseImporter* loader = importer.GetImporter(i);
         const aiImporterDesc* desc = importer.GetImporterInfo(i);
@@ -629,7 +660,7 @@ void configure(Assimp::Importer& importer, const ReadMeshOptions& options) {
             for (const QByteArray& ext : exts) {
                 const std::string name = ext.trimmed().toLower().toStdString();
                 keep = keep || readableExtensions().count(name) > 0;
-                obj = obj || name == "obj";
+                obj = obj || name == "obj" || name == "ply";
             }
         }
         if ((!keep || obj) && loader && importer.UnregisterLoader(loader) == aiReturn_SUCCESS)
@@ -796,8 +827,9 @@ std::optional<MeshReadResult> readMeshFromMemory(const char* data, std::size_t s
         checkGlbChunks(data, size, size);
         checkDeclaredCounts(data, size, size, options);
         checkFormat(hint, options);
-        if (hint == QLatin1String("obj") || (hint.isEmpty() && detail::looksLikeObj(data, size))) {
-            MeshReadResult result = readObj(data, size, options);
+        if (const OwnReader own = ownReaderFor(hint, data, size); own != OwnReader::None) {
+            MeshReadResult result =
+                own == OwnReader::Obj ? readObj(data, size, options) : readPly(data, size, options);
             result.source = QStringLiteral("memory");
             return result;
         }
@@ -848,7 +880,8 @@ std::optional<MeshReadResult> readMesh(const QString& path, const ReadMeshOption
         return fail(QStringLiteral("file is %1, over the %2 limit")
                         .arg(megabytes(size), megabytes(options.maxFileBytes)));
     const QString extension = info.suffix().toLower();
-    if (options.isolate && extension != QLatin1String("obj")) {
+    // OBJ and PLY are read by the project's own parsers, in this process; the rest in a child.
+    if (options.isolate && extension != QLatin1String("obj") && extension != QLatin1String("ply")) {
         ReadMeshOptions inChild = options;
         inChild.isolate = false;
         inChild.keepReading = nullptr; // the parent's callback: not in the child
@@ -871,16 +904,18 @@ std::optional<MeshReadResult> readMesh(const QString& path, const ReadMeshOption
         checkGlbChunks(head.constData(), static_cast<std::size_t>(head.size()), size);
         checkDeclaredCounts(head.constData(), static_cast<std::size_t>(head.size()), size, options);
         checkFormat(extension, options);
-        if (extension == QLatin1String("obj") ||
-            (extension.isEmpty() &&
-             detail::looksLikeObj(head.constData(), static_cast<std::size_t>(head.size())))) {
+        if (const OwnReader own =
+                ownReaderFor(extension, head.constData(), static_cast<std::size_t>(head.size()));
+            own != OwnReader::None) {
             const QByteArray bytes = head + file.readAll();
             if (file.error() != QFileDevice::NoError)
                 return fail(file.errorString());
-            MeshReadResult result =
-                readObj(bytes.constData(), static_cast<std::size_t>(bytes.size()), options);
+            const auto n = static_cast<std::size_t>(bytes.size());
+            MeshReadResult result = own == OwnReader::Obj ? readObj(bytes.constData(), n, options)
+                                                          : readPly(bytes.constData(), n, options);
             result.source = path;
-            result.warnings << missingMaterialLibraries(path, bytes);
+            if (own == OwnReader::Obj)
+                result.warnings << missingMaterialLibraries(path, bytes);
             return result;
         }
         file.close();

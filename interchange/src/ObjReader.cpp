@@ -147,11 +147,10 @@ Corner parseCorner(std::string_view token, std::size_t vertices, std::size_t uvs
     return corner;
 }
 
-/// Ear clipping in the polygon's plane (Newell normal), keeping the polygon's winding; appends
-/// triangles as corner positions within the polygon. Falls back to a fan where no ear is found
-/// (a degenerate or self-intersecting polygon).
-void triangulate(const std::vector<Eigen::Vector3d>& points,
-                 std::vector<std::uint32_t>& triangles) {
+} // namespace
+
+void triangulatePolygon(const std::vector<Eigen::Vector3d>& points,
+                        std::vector<std::uint32_t>& triangles) {
     const std::size_t n = points.size();
     auto fan = [&](const std::vector<std::uint32_t>& ring) {
         for (std::size_t k = 1; k + 1 < ring.size(); ++k)
@@ -209,8 +208,6 @@ void triangulate(const std::vector<Eigen::Vector3d>& points,
     }
     triangles.insert(triangles.end(), {ring[0], ring[1], ring[2]});
 }
-
-} // namespace
 
 std::optional<ObjCorners> parseObj(const char* data, std::size_t size, std::uint64_t maxTriangles,
                                    QString* error) {
@@ -324,7 +321,7 @@ std::optional<ObjCorners> parseObj(const char* data, std::size_t size, std::uint
                 points.emplace_back(p[0], p[1], p[2]);
             }
             order.clear();
-            triangulate(points, order);
+            triangulatePolygon(points, order);
             for (std::uint32_t k : order) {
                 const Corner& c = corners[polygon.firstCorner + k];
                 const float* p = &positions[3 * std::size_t(c.v)];

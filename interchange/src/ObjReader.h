@@ -8,6 +8,8 @@
 // failure is one line naming the line of the file.
 #pragma once
 
+#include <Eigen/Core>
+
 #include <QString>
 
 #include <cstddef>
@@ -31,6 +33,13 @@ struct ObjCorners {
 /// a readable OBJ or would give more than maxTriangles triangles.
 std::optional<ObjCorners> parseObj(const char* data, std::size_t size, std::uint64_t maxTriangles,
                                    QString* error);
+
+/// Ear clipping in the polygon's plane (Newell normal), keeping the polygon's winding; appends
+/// triangles as corner positions within the polygon. Falls back to a fan where no ear is found
+/// (a degenerate or self-intersecting polygon) and for more than 64 corners. Shared by the OBJ
+/// and PLY readers.
+void triangulatePolygon(const std::vector<Eigen::Vector3d>& points,
+                        std::vector<std::uint32_t>& triangles);
 
 /// True when the first lines look like an OBJ (a `v `, `vn `, `vt `, `f `, `o `, `g `, `mtllib` or
 /// `usemtl` statement at the start of a line within the first 1 KB): content sniffing for a file

@@ -23,6 +23,8 @@ stringsculpt_add_fuzzer(fuzz_wiimote SOURCES fuzz_wiimote.cpp LIBS input)
 stringsculpt_add_fuzzer(fuzz_mesh SOURCES fuzz_mesh.cpp LIBS interchange)
 # Issue #20: the project's own OBJ parser (interchange/src/ObjReader.cpp); byte 0 bit 0: open allowed.
 stringsculpt_add_fuzzer(fuzz_obj SOURCES fuzz_obj.cpp LIBS interchange)
+# Issue #20: the project's own PLY parser (interchange/src/PlyReader.cpp), in place of Assimp's.
+stringsculpt_add_fuzzer(fuzz_ply SOURCES fuzz_ply.cpp LIBS interchange)
 
 # Issue #21: the pattern formula language (parse + evaluate); bytes 0-1 are the hole counts.
 stringsculpt_add_fuzzer(fuzz_pattern_formula SOURCES fuzz_pattern_formula.cpp LIBS model)

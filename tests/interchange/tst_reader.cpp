@@ -15,6 +15,9 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <algorithm>
+#include <cstring>
+
 #include <cmath>
 #include <numbers>
 
@@ -78,6 +81,62 @@ QByteArray boxFile(double a, double b, double c, bool ply = false) {
     return out;
 }
 
+/// The box of boxFile as a PLY in the given format ("ascii", "binary_little_endian",
+/// "binary_big_endian"), with what real files carry beside the geometry: comments, a colour per
+/// vertex, double coordinates, an element the reader does not use (edges) between the vertices
+/// and the faces, and one face split into two triangles.
+QByteArray boxPly(const QByteArray& format) {
+    const double v[8][3] = {{0, 0, 0},  {10, 0, 0},  {10, 20, 0},  {0, 20, 0},
+                            {0, 0, 30}, {10, 0, 30}, {10, 20, 30}, {0, 20, 30}};
+    const std::vector<std::vector<int>> faces = {
+        {0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {2, 3, 7, 6}, {0, 4, 7}, {0, 7, 3}, {1, 2, 6, 5}};
+    QByteArray out = "ply\nformat " + format +
+                     " 1.0\ncomment made by hand\nelement vertex 8\nproperty double x\n"
+                     "property double y\nproperty double z\nproperty uchar red\n"
+                     "element edge 2\nproperty int vertex1\nproperty int vertex2\n"
+                     "element face 7\nproperty list uchar int vertex_indices\nend_header\n";
+    const bool ascii = format == "ascii";
+    const bool big = format == "binary_big_endian";
+    auto put = [&](const auto value) {
+        char bytes[sizeof(value)];
+        std::memcpy(bytes, &value, sizeof(value));
+        if (big)
+            std::reverse(bytes, bytes + sizeof(value));
+        out.append(bytes, sizeof(value));
+    };
+    for (const auto& p : v) {
+        if (ascii) {
+            out += QStringLiteral("%1 %2 %3 200\n").arg(p[0]).arg(p[1]).arg(p[2]).toLatin1();
+        } else {
+            put(p[0]);
+            put(p[1]);
+            put(p[2]);
+            put(std::uint8_t(200));
+        }
+    }
+    for (int e = 0; e < 2; ++e) {
+        if (ascii)
+            out += QStringLiteral("%1 %2\n").arg(e).arg(e + 1).toLatin1();
+        else {
+            put(std::int32_t(e));
+            put(std::int32_t(e + 1));
+        }
+    }
+    for (const auto& f : faces) {
+        if (ascii) {
+            out += QByteArray::number(qsizetype(f.size()));
+            for (int i : f)
+                out += ' ' + QByteArray::number(i);
+            out += '\n';
+        } else {
+            put(std::uint8_t(f.size()));
+            for (int i : f)
+                put(std::int32_t(i));
+        }
+    }
+    return out;
+}
+
 Eigen::AlignedBox3d boundsOf(const sweep::TriangleMesh& mesh) {
     Eigen::AlignedBox3d box;
     for (std::size_t v = 0; v < mesh.vertexCount(); ++v)
@@ -123,6 +182,9 @@ private slots:
     void objStatementsAndConcavePolygons();
     void objErrorsNameTheLine_data();
     void objErrorsNameTheLine();
+    void plyEncodingsReadTheSame();
+    void plyErrorsNameTheLineOrRecord_data();
+    void plyErrorsNameTheLineOrRecord();
     void stlClaimingHugeTriangleCount();
     void headersClaimingHugeCounts_data();
     void headersClaimingHugeCounts();
@@ -580,6 +642,103 @@ void TestReader::objErrorsNameTheLine() {
     QVERIFY(!interchange::readMesh(path, {}, &error));
     QCOMPARE(error.left(path.size() + 2), path + QStringLiteral(": "));
     QVERIFY2(error.contains(message), qPrintable(error));
+}
+
+void TestReader::plyEncodingsReadTheSame() {
+    // The project's PLY reader (interchange/src/PlyReader.cpp): ASCII and both binary byte
+    // orders give the same closed box; read in this process, from memory and from a file.
+    std::optional<interchange::MeshReadResult> first;
+    for (const QByteArray format : {"ascii", "binary_little_endian", "binary_big_endian"}) {
+        const QByteArray bytes = boxPly(format);
+        QString error;
+        const auto memory = interchange::readMeshFromMemory(
+            bytes.constData(), std::size_t(bytes.size()), "ply", {}, &error);
+        QVERIFY2(memory, qPrintable(format + ": " + error));
+        QCOMPARE(memory->format, QStringLiteral("Stanford PLY"));
+        QCOMPARE(memory->triangleCount, std::size_t(12));
+        QVERIFY2(memory->closed, qPrintable(format));
+        const auto sniffed = interchange::readMeshFromMemory(
+            bytes.constData(), std::size_t(bytes.size()), nullptr, {}, &error);
+        QVERIFY2(sniffed && sniffed->format == memory->format, qPrintable(error));
+        const QString path = tmp_.filePath(QStringLiteral("box_%1.ply").arg(QString(format)));
+        QVERIFY(writeFile(path, bytes));
+        interchange::ReadMeshOptions isolated; // the default: PLY stays in this process anyway
+        const auto file = interchange::readMesh(path, isolated, &error);
+        QVERIFY2(file, qPrintable(error));
+        QCOMPARE(file->mesh.positions, memory->mesh.positions);
+        if (!first) {
+            first = memory;
+            // 10 x 20 x 30 mm: every corner where the box has one.
+            const auto& q = memory->mesh.positions;
+            float lo[3] = {1e9f, 1e9f, 1e9f}, hi[3] = {-1e9f, -1e9f, -1e9f};
+            for (std::size_t i = 0; i < q.size(); ++i) {
+                lo[i % 3] = std::min(lo[i % 3], q[i]);
+                hi[i % 3] = std::max(hi[i % 3], q[i]);
+            }
+            QCOMPARE(hi[0] - lo[0], 10.0f);
+            QCOMPARE(hi[1] - lo[1], 20.0f);
+            QCOMPARE(hi[2] - lo[2], 30.0f);
+        } else {
+            QCOMPARE(memory->mesh.positions, first->mesh.positions);
+            QCOMPARE(memory->mesh.indices, first->mesh.indices);
+        }
+    }
+}
+
+void TestReader::plyErrorsNameTheLineOrRecord_data() {
+    QTest::addColumn<QByteArray>("ply");
+    QTest::addColumn<QString>("message");
+    const QByteArray ascii = boxPly("ascii");
+    QByteArray badToken = ascii;
+    badToken.replace("10 20 30 200", "10 2x0 30 200");
+    QTest::newRow("ascii, not a number")
+        << badToken << QString("line 21: vertex 7's y is '2x0', not a number");
+    QByteArray outOfRange = ascii;
+    outOfRange.replace("3 0 4 7", "3 0 4 9");
+    QTest::newRow("ascii, index out of range")
+        << outOfRange << QString("line 29: face 5 names vertex 9, the file has 8");
+    QTest::newRow("ascii, ends early")
+        << ascii.left(ascii.size() - 10)
+        << QString("line 30: the file ends before face 7's vertex_indices");
+    const QByteArray binary = boxPly("binary_little_endian");
+    QTest::newRow("binary, ends early")
+        << binary.left(binary.size() - 3)
+        << QString("face 7: the file ends before face 7's vertex_indices");
+    QTest::newRow("no magic") << QByteArray("Ply\nformat ascii 1.0\nend_header\n")
+                              << QString("does not start with 'ply'");
+    QTest::newRow("unknown format")
+        << QByteArray("ply\nformat utf8 1.0\nend_header\n") << QString("unknown PLY format 'utf8'");
+    QTest::newRow("property before element")
+        << QByteArray("ply\nformat ascii 1.0\nproperty float x\nend_header\n")
+        << QString("line 3: a property before any element line");
+    QTest::newRow("vertex without z")
+        << QByteArray("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty "
+                      "float y\nend_header\n0 0\n")
+        << QString("line 3: the vertex element has no x, y and z");
+    QTest::newRow("point cloud")
+        << QByteArray("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty "
+                      "float y\nproperty float z\nend_header\n0 0 0\n")
+        << QString("no faces");
+    QTest::newRow("list count beyond the file")
+        << QByteArray("ply\nformat binary_little_endian 1.0\nelement vertex 0\nproperty float x\n"
+                      "property float y\nproperty float z\nelement face 1\nproperty list int int "
+                      "vertex_indices\nend_header\n\xff\xff\xff\x7f")
+        << QString(
+               "face 1: face 1's vertex_indices has 2147483647 items, more than the file holds");
+    QTest::newRow("records beyond the file")
+        << QByteArray("ply\nformat ascii 1.0\nelement vertex 4000000000\nproperty float x\n"
+                      "property float y\nproperty float z\nend_header\n0 0 0\n")
+        << QString("over the limit");
+}
+
+void TestReader::plyErrorsNameTheLineOrRecord() {
+    QFETCH(QByteArray, ply);
+    QFETCH(QString, message);
+    QString error;
+    QVERIFY(!interchange::readMeshFromMemory(ply.constData(), std::size_t(ply.size()), "ply", {},
+                                             &error));
+    QVERIFY2(error.contains(message), qPrintable(error));
+    QVERIFY(isOneLine(error));
 }
 
 void TestReader::stlClaimingHugeTriangleCount() {

@@ -52,10 +52,10 @@ struct ReadMeshOptions {
     bool anyFormat = false;
     std::uint64_t maxFileBytes = 512ull * 1024 * 1024;
     std::uint64_t maxTriangles = 20'000'000;
-    /// readMesh: read every format but OBJ (the project's own reader) in a child process, so that a
-    /// malformed file that crashes or hangs a third-party importer (Assimp, OpenCASCADE: fuzz_mesh
-    /// and fuzz_step found double frees, heap overflows and inputs that never end) gives an error
-    /// and leaves the program and its document as they were. false: in this process.
+    /// readMesh: read every format but OBJ and PLY (the project's own readers) in a child process,
+    /// so that a malformed file that crashes or hangs a third-party importer (Assimp, OpenCASCADE:
+    /// fuzz_mesh and fuzz_step found double frees, heap overflows and inputs that never end) gives
+    /// an error and leaves the program and its document as they were. false: in this process.
     bool isolate = true;
     /// readMesh with isolate: the child is stopped after this many seconds (an error says so).
     double timeLimitSeconds = 120.0;
