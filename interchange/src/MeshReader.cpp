@@ -423,11 +423,45 @@ MeshReadResult readObj(const char* data, std::size_t size, const ReadMeshOptions
                        QStringLiteral("obj"), options);
 }
 
+/// A PLY through the project's reader (PlyReader.h), indexed as the file shares its vertices:
+/// placed in mm and z-up, normals the file's (turned with the axes) or computed from the faces,
+/// then the checks every mesh gets.
 MeshReadResult readPly(const char* data, std::size_t size, const ReadMeshOptions& options) {
     QString error;
-    auto corners = detail::parsePly(data, size, options.maxTriangles, &error);
-    return readCorners(std::move(corners), error, QStringLiteral("Stanford PLY"),
-                       QStringLiteral("ply"), options);
+    std::optional<detail::PlyMesh> ply = detail::parsePly(data, size, options.maxTriangles, &error);
+    if (!ply)
+        throw ReadFailure{error};
+    const auto [scale, axes] = placementFor(options, QStringLiteral("ply"));
+    MeshReadResult result;
+    result.format = QStringLiteral("Stanford PLY");
+    result.sourceMeshCount = 1;
+    sweep::TriangleMesh& out = result.mesh;
+    const std::size_t count = ply->positions.size() / 3;
+    out.positions.resize(3 * count);
+    for (std::size_t v = 0; v < count; ++v) {
+        const float* q = &ply->positions[3 * v];
+        const Eigen::Vector3d p = axes * (scale * Eigen::Vector3d(q[0], q[1], q[2]));
+        if (!p.allFinite())
+            throw ReadFailure{QStringLiteral("a vertex is not finite after the scale")};
+        for (int c = 0; c < 3; ++c)
+            out.positions[3 * v + std::size_t(c)] = static_cast<float>(p[c]);
+    }
+    out.indices = std::move(ply->indices);
+    out.uv = ply->uv.empty() ? std::vector<float>(2 * count, 0.0f) : std::move(ply->uv);
+    if (ply->normals.empty()) {
+        out.normals = sweep::vertexNormals(out);
+    } else {
+        out.normals.resize(3 * count);
+        for (std::size_t v = 0; v < count; ++v) {
+            const float* g = &ply->normals[3 * v];
+            Eigen::Vector3d n = axes * Eigen::Vector3d(g[0], g[1], g[2]);
+            n = (n.allFinite() && n.norm() > 0.0) ? n.normalized() : Eigen::Vector3d::UnitZ();
+            for (int c = 0; c < 3; ++c)
+                out.normals[3 * v + std::size_t(c)] = static_cast<float>(n[c]);
+        }
+    }
+    finishMesh(result, options);
+    return result;
 }
 
 /// The formats the project reads itself (in this process: no child needed), by extension or

@@ -152,6 +152,10 @@ Corner parseCorner(std::string_view token, std::size_t vertices, std::size_t uvs
 void triangulatePolygon(const std::vector<Eigen::Vector3d>& points,
                         std::vector<std::uint32_t>& triangles) {
     const std::size_t n = points.size();
+    if (n == 3) { // a triangle as it is (most faces): no ring to allocate
+        triangles.insert(triangles.end(), {0u, 1u, 2u});
+        return;
+    }
     auto fan = [&](const std::vector<std::uint32_t>& ring) {
         for (std::size_t k = 1; k + 1 < ring.size(); ++k)
             triangles.insert(triangles.end(), {ring[0], ring[k], ring[k + 1]});

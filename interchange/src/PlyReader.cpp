@@ -246,8 +246,8 @@ bool looksLikePly(const char* data, std::size_t size) {
     return size >= 4 && std::memcmp(data, "ply", 3) == 0 && (data[3] == '\n' || data[3] == '\r');
 }
 
-std::optional<ObjCorners> parsePly(const char* data, std::size_t size, std::uint64_t maxTriangles,
-                                   QString* error) {
+std::optional<PlyMesh> parsePly(const char* data, std::size_t size, std::uint64_t maxTriangles,
+                                QString* error) {
     try {
         if (!looksLikePly(data, size))
             throw Failure{lineAt(1), QStringLiteral("the file does not start with 'ply'")};
@@ -484,11 +484,8 @@ std::optional<ObjCorners> parsePly(const char* data, std::size_t size, std::uint
             throw Failure{lineAt(1), QStringLiteral("the file has no faces (a point cloud is not "
                                                     "a surface)")};
 
-        ObjCorners out;
-        out.groups = 1;
-        out.positions.reserve(9 * triangles);
-        out.normals.reserve(9 * triangles);
-        out.uv.reserve(6 * triangles);
+        PlyMesh out;
+        out.indices.reserve(3 * triangles);
         std::vector<Eigen::Vector3d> points;
         std::vector<std::uint32_t> order;
         for (const Polygon& polygon : polygons) {
@@ -496,31 +493,29 @@ std::optional<ObjCorners> parsePly(const char* data, std::size_t size, std::uint
                 ++out.skippedPrimitives;
                 continue;
             }
+            // (Only now: a face of no corners may lie past the last index, or there may be none.)
+            const std::uint32_t* corners = indices.data() + polygon.firstCorner;
+            if (polygon.corners == 3) {
+                out.indices.insert(out.indices.end(), corners, corners + 3);
+                continue;
+            }
             points.clear();
             for (std::uint32_t k = 0; k < polygon.corners; ++k) {
-                const float* p = &positions[3 * std::size_t(indices[polygon.firstCorner + k])];
+                const float* p = &positions[3 * std::size_t(corners[k])];
                 points.emplace_back(p[0], p[1], p[2]);
             }
             order.clear();
             triangulatePolygon(points, order);
-            for (std::uint32_t k : order) {
-                const std::size_t vertex = indices[polygon.firstCorner + k];
-                const float* p = &positions[3 * vertex];
-                out.positions.insert(out.positions.end(), {p[0], p[1], p[2]});
-                if (haveNormals)
-                    out.normals.insert(
-                        out.normals.end(),
-                        {normals[3 * vertex], normals[3 * vertex + 1], normals[3 * vertex + 2]});
-                else
-                    out.normals.insert(out.normals.end(), {0.0f, 0.0f, 0.0f});
-                if (haveUv)
-                    out.uv.insert(out.uv.end(), {uvs[2 * vertex], uvs[2 * vertex + 1]});
-                else
-                    out.uv.insert(out.uv.end(), {0.0f, 0.0f});
-            }
+            for (std::uint32_t k : order)
+                out.indices.push_back(corners[k]);
         }
-        if (out.positions.empty())
+        if (out.indices.empty())
             throw Failure{lineAt(1), QStringLiteral("no face of the file has three corners")};
+        out.positions = std::move(positions);
+        if (haveNormals)
+            out.normals = std::move(normals);
+        if (haveUv)
+            out.uv = std::move(uvs);
         return out;
     } catch (const Failure& failure) {
         if (error)

@@ -16,14 +16,24 @@
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <vector>
 
 namespace interchange::detail {
 
-/// Parses a PLY file's bytes into one entry per corner of the triangulated faces (as parseObj:
-/// the file's unit and axes, normals (0, 0, 0) where the file has none). nullopt with a one-line
-/// *error when they are not a readable PLY or would give more than maxTriangles triangles.
-std::optional<ObjCorners> parsePly(const char* data, std::size_t size, std::uint64_t maxTriangles,
-                                   QString* error);
+/// A PLY's vertices and triangulated faces as the file shares them (indexed), in the file's unit
+/// and axes.
+struct PlyMesh {
+    std::vector<float> positions;       // 3 per vertex
+    std::vector<float> normals;         // 3 per vertex, or empty when the file has none
+    std::vector<float> uv;              // 2 per vertex, or empty when the file has none
+    std::vector<std::uint32_t> indices; // 3 per triangle, in the file's winding
+    std::size_t skippedPrimitives = 0;  // faces of fewer than three corners
+};
+
+/// Parses a PLY file's bytes. nullopt with a one-line *error when they are not a readable PLY or
+/// would give more than maxTriangles triangles.
+std::optional<PlyMesh> parsePly(const char* data, std::size_t size, std::uint64_t maxTriangles,
+                                QString* error);
 
 /// True when the bytes start with the PLY magic: "ply" and a line end.
 bool looksLikePly(const char* data, std::size_t size);

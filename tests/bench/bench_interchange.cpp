@@ -10,7 +10,9 @@
 //   *_mb                  the files' sizes; *_cpu_ms the process CPU time of the best run;
 //   read_hoops_stl_ms, read_hoops_stl_isolated_ms   reading hoops.stl back in this process and
 //                         in a child process (ReadMeshOptions::isolate, the default), best of 3;
-//                         read_isolation_overhead_ms the difference.
+//                         read_isolation_overhead_ms the difference; read_hoops_ply_ms the same
+//                         hoops as an indexed binary PLY read by the project's PLY parser (in
+//                         this process), read_ply_vs_stl its time over read_hoops_stl_ms.
 // Headline, last: glb_vs_stl = glb_ms / stl_ms (same geometry, same run; target <= 2).
 //   bench_interchange [FILE] [--hoops N] [--strings M] [--smoke] [--only glb|stl|obj]
 // FILE: benchmark that sculpture instead of generating one. --smoke: 20 hoops, 400 strings, one
@@ -28,6 +30,7 @@
 #include <QTemporaryDir>
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <ctime>
 #include <vector>
@@ -87,6 +90,31 @@ double timeWrite(const QString& path, qint64 bytes, int runs) {
     }
     QFile::remove(path);
     return best;
+}
+
+/// An indexed binary little-endian PLY of `mesh` (float x, y, z; uchar-int faces).
+bool writeBinaryPly(const QString& path, const sweep::TriangleMesh& mesh) {
+    QFile file(path);
+    if (!file.open(QIODevice::WriteOnly | QIODevice::Truncate))
+        return false;
+    const std::size_t vertices = mesh.positions.size() / 3, faces = mesh.indices.size() / 3;
+    QByteArray bytes = QStringLiteral("ply\nformat binary_little_endian 1.0\nelement vertex %1\n"
+                                      "property float x\nproperty float y\nproperty float z\n"
+                                      "element face %2\nproperty list uchar int vertex_indices\n"
+                                      "end_header\n")
+                           .arg(vertices)
+                           .arg(faces)
+                           .toLatin1();
+    bytes.append(reinterpret_cast<const char*>(mesh.positions.data()),
+                 qsizetype(mesh.positions.size() * sizeof(float)));
+    for (std::size_t f = 0; f < faces; ++f) {
+        bytes.append(char(3));
+        for (int k = 0; k < 3; ++k) {
+            const auto index = static_cast<std::int32_t>(mesh.indices[3 * f + std::size_t(k)]);
+            bytes.append(reinterpret_cast<const char*>(&index), 4);
+        }
+    }
+    return file.write(bytes) == bytes.size();
 }
 
 } // namespace
@@ -202,6 +230,34 @@ int main(int argc, char** argv) {
     print("read_hoops_stl_ms", readHere);
     print("read_hoops_stl_isolated_ms", readChild);
     print("read_isolation_overhead_ms", readChild - readHere);
+    // The same hoops as a binary PLY (indexed: what scanners and MeshLab write), read by the
+    // project's own PLY parser (in this process, as the editor reads PLY).
+    {
+        interchange::ReadMeshOptions read;
+        read.isolate = false;
+        read.allowOpen = true;
+        QString error;
+        const auto hoops = interchange::readMesh(out + "hoops.stl", read, &error);
+        if (!hoops || !writeBinaryPly(out + "hoops.ply", hoops->mesh)) {
+            std::fprintf(stderr, "bench_interchange: cannot write hoops.ply %s\n",
+                         qPrintable(error));
+            return 1;
+        }
+        double readPly = 1e300;
+        for (int run = 0; run < runs; ++run) {
+            QElapsedTimer timer;
+            timer.start();
+            const auto back = interchange::readMesh(out + "hoops.ply", read, &error);
+            if (!back || back->triangleCount != hoops->triangleCount) {
+                std::fprintf(stderr, "bench_interchange: %s\n", qPrintable(error));
+                return 1;
+            }
+            readPly = std::min(readPly, double(timer.nsecsElapsed()) / 1e6);
+        }
+        print("ply_hoops_mb", double(QFileInfo(out + "hoops.ply").size()) / 1e6);
+        print("read_hoops_ply_ms", readPly);
+        print("read_ply_vs_stl", readPly / readHere);
+    }
     print("glb_ms", glb.wallMs);
     print("stl_ms", stl.wallMs);
     print("glb_vs_stl", glb.wallMs / stl.wallMs);

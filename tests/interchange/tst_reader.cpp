@@ -725,6 +725,12 @@ void TestReader::plyErrorsNameTheLineOrRecord_data() {
                       "vertex_indices\nend_header\n\xff\xff\xff\x7f")
         << QString(
                "face 1: face 1's vertex_indices has 2147483647 items, more than the file holds");
+    // fuzz_ply's finding of 18 Dec (undefined behaviour under UBSan: faces of no corners and no
+    // indices at all): refused in one line.
+    QTest::newRow("faces of no corners")
+        << QByteArray("ply\nformat ascii 1.0\nelement face 4\nproperty list uchar int "
+                      "vertex_index\nend_header\n0 0 0\n0 1 0\n")
+        << QString("no face of the file has three corners");
     QTest::newRow("records beyond the file")
         << QByteArray("ply\nformat ascii 1.0\nelement vertex 4000000000\nproperty float x\n"
                       "property float y\nproperty float z\nend_header\n0 0 0\n")
