@@ -51,15 +51,6 @@ std::string_view nextToken(std::string_view& rest) {
     return token;
 }
 
-QString quoted(std::string_view token) {
-    constexpr std::size_t kShown = 24;
-    QString text =
-        QString::fromUtf8(token.data(), static_cast<qsizetype>(std::min(token.size(), kShown)));
-    if (token.size() > kShown)
-        text += QStringLiteral("…");
-    return QStringLiteral("'%1'").arg(text);
-}
-
 /// A coordinate: a finite number that fits a float (what the mesh stores).
 float parseCoordinate(std::string_view token, std::size_t line) {
     std::string_view digits = token;
@@ -69,13 +60,13 @@ float parseCoordinate(std::string_view token, std::size_t line) {
     const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
     if (ec == std::errc::result_out_of_range)
         throw Failure{line, QStringLiteral("coordinate %1 is not a finite number (out of range)")
-                                .arg(quoted(token))};
+                                .arg(quotedToken(token))};
     if (ec != std::errc() || end != digits.data() + digits.size())
-        throw Failure{line, QStringLiteral("%1 is not a number").arg(quoted(token))};
+        throw Failure{line, QStringLiteral("%1 is not a number").arg(quotedToken(token))};
     const auto single = static_cast<float>(value);
     if (!std::isfinite(value) || !std::isfinite(single))
-        throw Failure{line,
-                      QStringLiteral("coordinate %1 is not a finite number").arg(quoted(token))};
+        throw Failure{
+            line, QStringLiteral("coordinate %1 is not a finite number").arg(quotedToken(token))};
     return single;
 }
 
@@ -105,7 +96,7 @@ std::uint32_t parseIndex(std::string_view token, std::size_t defined, std::size_
     const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
     if (ec != std::errc() || end != token.data() + token.size())
         throw Failure{line, QStringLiteral("%1 index %2 is not a whole number")
-                                .arg(QLatin1String(what), quoted(token))};
+                                .arg(QLatin1String(what), quotedToken(token))};
     if (value == 0)
         throw Failure{line,
                       QStringLiteral("%1 index 0 (OBJ counts from 1)").arg(QLatin1String(what))};
@@ -140,7 +131,7 @@ Corner parseCorner(std::string_view token, std::size_t vertices, std::size_t uvs
         if (normal.find('/') != std::string_view::npos)
             throw Failure{
                 line,
-                QStringLiteral("face corner %1 has more than three parts").arg(quoted(token))};
+                QStringLiteral("face corner %1 has more than three parts").arg(quotedToken(token))};
         if (!normal.empty())
             corner.vn = parseIndex(normal, normals, line, "normal");
     }
@@ -148,6 +139,15 @@ Corner parseCorner(std::string_view token, std::size_t vertices, std::size_t uvs
 }
 
 } // namespace
+
+QString quotedToken(std::string_view token) {
+    constexpr std::size_t kShown = 24;
+    QString text =
+        QString::fromUtf8(token.data(), static_cast<qsizetype>(std::min(token.size(), kShown)));
+    if (token.size() > kShown)
+        text += QStringLiteral("…");
+    return QStringLiteral("'%1'").arg(text);
+}
 
 void triangulatePolygon(const std::vector<Eigen::Vector3d>& points,
                         std::vector<std::uint32_t>& triangles) {

@@ -15,6 +15,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <string_view>
 #include <vector>
 
 namespace interchange::detail {
@@ -33,6 +34,9 @@ struct ObjCorners {
 /// a readable OBJ or would give more than maxTriangles triangles.
 std::optional<ObjCorners> parseObj(const char* data, std::size_t size, std::uint64_t maxTriangles,
                                    QString* error);
+
+/// A token of a file for a message: in quotes, cut after 24 characters.
+QString quotedToken(std::string_view token);
 
 /// Ear clipping in the polygon's plane (Newell normal), keeping the polygon's winding; appends
 /// triangles as corner positions within the polygon. Falls back to a fan where no ear is found

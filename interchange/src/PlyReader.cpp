@@ -85,15 +85,6 @@ struct Element {
 
 enum class Format { Ascii, LittleEndian, BigEndian };
 
-QString quoted(std::string_view token) {
-    constexpr std::size_t kShown = 24;
-    QString text =
-        QString::fromUtf8(token.data(), static_cast<qsizetype>(std::min(token.size(), kShown)));
-    if (token.size() > kShown)
-        text += QStringLiteral("…");
-    return QStringLiteral("'%1'").arg(text);
-}
-
 QString lineAt(std::size_t line) {
     return QStringLiteral("line %1").arg(line);
 }
@@ -283,7 +274,7 @@ std::optional<PlyMesh> parsePly(const char* data, std::size_t size, std::uint64_
                     format = Format::BigEndian;
                 else
                     throw Failure{lineAt(line),
-                                  QStringLiteral("unknown PLY format %1").arg(quoted(f[1]))};
+                                  QStringLiteral("unknown PLY format %1").arg(quotedToken(f[1]))};
             } else if (f[0] == "element") {
                 std::uint64_t count = 0;
                 if (f.size() != 3 ||
@@ -320,7 +311,7 @@ std::optional<PlyMesh> parsePly(const char* data, std::size_t size, std::uint64_
                 elements.back().properties.push_back(std::move(p));
             } else {
                 throw Failure{lineAt(line),
-                              QStringLiteral("%1 is not a PLY header line").arg(quoted(f[0]))};
+                              QStringLiteral("%1 is not a PLY header line").arg(quotedToken(f[0]))};
             }
         }
         if (!ended)
@@ -449,7 +440,7 @@ std::optional<PlyMesh> parsePly(const char* data, std::size_t size, std::uint64_
                                       bad.kind == ValueError::End
                                           ? QStringLiteral("the file ends before %1").arg(what)
                                           : QStringLiteral("%1 is %2, not %3")
-                                                .arg(what, quoted(bad.token),
+                                                .arg(what, quotedToken(bad.token),
                                                      bad.kind == ValueError::NotInteger
                                                          ? QStringLiteral("an integer")
                                                          : QStringLiteral("a number"))};

@@ -41,4 +41,19 @@ inline void checkMeshRead(const char* target,
         fail(target, "an open mesh was accepted without allowOpen");
 }
 
+/// The project's own readers' targets (fuzz_obj, fuzz_ply): byte 0 bit 0 allows open meshes, the
+/// rest is the file, read from memory with `hint` as File → Import Mesh… reads one, then checked.
+inline void readOwnFormat(const char* target, const char* hint, const uint8_t* data, size_t size) {
+    if (size == 0)
+        return;
+    interchange::ReadMeshOptions options;
+    options.allowOpen = (data[0] & 1) != 0;
+    options.maxFileBytes = 1 << 20;
+    options.maxTriangles = 200'000;
+    QString error;
+    const auto result = interchange::readMeshFromMemory(reinterpret_cast<const char*>(data + 1),
+                                                        size - 1, hint, options, &error);
+    checkMeshRead(target, result, error, options);
+}
+
 } // namespace fuzz

@@ -7,15 +7,6 @@
 #include "MeshChecks.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-    if (size == 0)
-        return 0;
-    interchange::ReadMeshOptions options;
-    options.allowOpen = (data[0] & 1) != 0;
-    options.maxFileBytes = 1 << 20;
-    options.maxTriangles = 200'000;
-    QString error;
-    const auto result = interchange::readMeshFromMemory(reinterpret_cast<const char*>(data + 1),
-                                                        size - 1, "ply", options, &error);
-    fuzz::checkMeshRead("fuzz_ply", result, error, options);
+    fuzz::readOwnFormat("fuzz_ply", "ply", data, size);
     return 0;
 }
