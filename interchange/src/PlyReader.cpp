@@ -459,8 +459,9 @@ std::optional<PlyMesh> parsePly(const char* data, std::size_t size, std::uint64_
                                           QStringLiteral("a coordinate is not a finite number")};
                         return single;
                     };
-                    auto value = [&](int k) {
-                        return static_cast<float>(values[static_cast<std::size_t>(k)]);
+                    auto value = [&](int k) { // a normal's or texture coordinate's: 0 if not finite
+                        const auto single = static_cast<float>(values[static_cast<std::size_t>(k)]);
+                        return std::isfinite(single) ? single : 0.0f;
                     };
                     positions.insert(positions.end(),
                                      {coordinate(x), coordinate(y), coordinate(z)});

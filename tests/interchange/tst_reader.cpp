@@ -183,6 +183,7 @@ private slots:
     void objErrorsNameTheLine_data();
     void objErrorsNameTheLine();
     void plyEncodingsReadTheSame();
+    void plyNonFiniteAttributesAreDropped();
     void plyErrorsNameTheLineOrRecord_data();
     void plyErrorsNameTheLineOrRecord();
     void stlClaimingHugeTriangleCount();
@@ -683,6 +684,28 @@ void TestReader::plyEncodingsReadTheSame() {
             QCOMPARE(memory->mesh.indices, first->mesh.indices);
         }
     }
+}
+
+void TestReader::plyNonFiniteAttributesAreDropped() {
+    // A normal or texture coordinate that is not a finite number (as `nan`, `inf` in ASCII) is
+    // not a reason to refuse the file, and must not reach the mesh: such normals are recomputed,
+    // such coordinates read as 0.
+    const QByteArray ply = "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\n"
+                           "property float y\nproperty float z\nproperty float nx\nproperty "
+                           "float ny\nproperty float nz\nproperty float s\nproperty float t\n"
+                           "element face 4\nproperty list uchar int vertex_indices\nend_header\n"
+                           "0 0 0 nan 0 1 inf 0\n1 0 0 0 0 1 1 0\n0 1 0 0 0 1 0 1\n"
+                           "0 0 1 0 0 1 -inf nan\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
+    QString error;
+    const auto r = interchange::readMeshFromMemory(ply.constData(), std::size_t(ply.size()), "ply",
+                                                   {}, &error);
+    QVERIFY2(r, qPrintable(error));
+    QCOMPARE(r->triangleCount, std::size_t(4));
+    QVERIFY(r->closed);
+    for (const float n : r->mesh.normals)
+        QVERIFY(std::isfinite(n));
+    for (const float t : r->mesh.uv)
+        QVERIFY(std::isfinite(t));
 }
 
 void TestReader::plyErrorsNameTheLineOrRecord_data() {
