@@ -465,16 +465,23 @@ MeshReadResult readPly(const char* data, std::size_t size, const ReadMeshOptions
 }
 
 /// The formats the project reads itself (in this process: no child needed), by extension or
-/// hint, or sniffed when there is neither.
+/// hint.
 enum class OwnReader { None, Obj, Ply };
-OwnReader ownReaderFor(const QString& extension, const char* head, std::size_t size) {
+OwnReader ownReaderNamed(const QString& extension) {
     if (extension == QLatin1String("obj"))
         return OwnReader::Obj;
     if (extension == QLatin1String("ply"))
         return OwnReader::Ply;
-    if (extension.isEmpty() && detail::looksLikePly(head, size))
+    return OwnReader::None;
+}
+
+/// The same, or sniffed from the first bytes when there is neither extension nor hint.
+OwnReader ownReaderFor(const QString& extension, const char* head, std::size_t size) {
+    if (!extension.isEmpty())
+        return ownReaderNamed(extension);
+    if (detail::looksLikePly(head, size))
         return OwnReader::Ply;
-    if (extension.isEmpty() && detail::looksLikeObj(head, size))
+    if (detail::looksLikeObj(head, size))
         return OwnReader::Obj;
     return OwnReader::None;
 }
@@ -688,16 +695,17 @@ void configure(Assimp::Importer& importer, const ReadMeshOptions& options) {
         Assimp::BaseImporter* loader = importer.GetImporter(i);
         const aiImporterDesc* desc = importer.GetImporterInfo(i);
         bool keep = options.anyFormat;
-        bool obj = false;
+        bool ownFormat = false; // read by the project's own parser
         if (desc && desc->mFileExtensions) {
             const QList<QByteArray> exts = QByteArray(desc->mFileExtensions).split(' ');
             for (const QByteArray& ext : exts) {
                 const std::string name = ext.trimmed().toLower().toStdString();
                 keep = keep || readableExtensions().count(name) > 0;
-                obj = obj || name == "obj" || name == "ply";
+                ownFormat =
+                    ownFormat || ownReaderNamed(QString::fromStdString(name)) != OwnReader::None;
             }
         }
-        if ((!keep || obj) && loader && importer.UnregisterLoader(loader) == aiReturn_SUCCESS)
+        if ((!keep || ownFormat) && loader && importer.UnregisterLoader(loader) == aiReturn_SUCCESS)
             delete loader;
     }
     // Points and lines are not surfaces: SortByPType drops them.
@@ -915,7 +923,7 @@ std::optional<MeshReadResult> readMesh(const QString& path, const ReadMeshOption
                         .arg(megabytes(size), megabytes(options.maxFileBytes)));
     const QString extension = info.suffix().toLower();
     // OBJ and PLY are read by the project's own parsers, in this process; the rest in a child.
-    if (options.isolate && extension != QLatin1String("obj") && extension != QLatin1String("ply")) {
+    if (options.isolate && ownReaderNamed(extension) == OwnReader::None) {
         ReadMeshOptions inChild = options;
         inChild.isolate = false;
         inChild.keepReading = nullptr; // the parent's callback: not in the child

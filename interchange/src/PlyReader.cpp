@@ -109,6 +109,13 @@ std::vector<std::string_view> tokens(std::string_view line) {
     return out;
 }
 
+/// A value of type T from its bytes (in this machine's byte order).
+template <class T> double load(const unsigned char* bytes) {
+    T value;
+    std::memcpy(&value, bytes, sizeof(T));
+    return static_cast<double>(value);
+}
+
 /// Reads the data's values one at a time, as the format says; `where` names the record for
 /// messages (the ASCII reader adds its line).
 class ValueReader {
@@ -177,43 +184,22 @@ private:
         if (swap)
             std::reverse(bytes, bytes + n);
         switch (type) {
-        case Type::Int8: {
-            std::int8_t v;
-            std::memcpy(&v, bytes, 1);
-            return v;
-        }
+        case Type::Int8:
+            return load<std::int8_t>(bytes);
         case Type::UInt8:
-            return bytes[0];
-        case Type::Int16: {
-            std::int16_t v;
-            std::memcpy(&v, bytes, 2);
-            return v;
-        }
-        case Type::UInt16: {
-            std::uint16_t v;
-            std::memcpy(&v, bytes, 2);
-            return v;
-        }
-        case Type::Int32: {
-            std::int32_t v;
-            std::memcpy(&v, bytes, 4);
-            return v;
-        }
-        case Type::UInt32: {
-            std::uint32_t v;
-            std::memcpy(&v, bytes, 4);
-            return v;
-        }
-        case Type::Float32: {
-            float v;
-            std::memcpy(&v, bytes, 4);
-            return v;
-        }
-        case Type::Float64: {
-            double v;
-            std::memcpy(&v, bytes, 8);
-            return v;
-        }
+            return load<std::uint8_t>(bytes);
+        case Type::Int16:
+            return load<std::int16_t>(bytes);
+        case Type::UInt16:
+            return load<std::uint16_t>(bytes);
+        case Type::Int32:
+            return load<std::int32_t>(bytes);
+        case Type::UInt32:
+            return load<std::uint32_t>(bytes);
+        case Type::Float32:
+            return load<float>(bytes);
+        case Type::Float64:
+            return load<double>(bytes);
         }
         return 0.0;
     }

@@ -183,17 +183,18 @@ Eigen::SparseMatrix<double> tangentStiffness(const Scene& scene,
     std::unordered_map<long long, size_t> index;
     std::vector<Matrix6d> blocks;
     std::vector<std::pair<int, int>> where;
-    auto block = [&](int i, int j) -> Matrix6d& {
+    // The position of block (i, j) in `blocks`, made (zero) when new.
+    auto blockIndex = [&](int i, int j) -> size_t {
         const long long key = static_cast<long long>(i) * nb + j;
         auto [it, inserted] = index.try_emplace(key, blocks.size());
         if (inserted) {
             blocks.push_back(Matrix6d::Zero());
             where.emplace_back(i, j);
         }
-        return blocks[it->second];
+        return it->second;
     };
     for (int i = 0; i < nb; ++i)
-        block(i, i);
+        blockIndex(i, i);
 
     const double invLc = 1.0 / Lc;
     int lastA = -2, lastB = -2;
@@ -220,10 +221,8 @@ Eigen::SparseMatrix<double> tangentStiffness(const Scene& scene,
         if (hasB && (c.bodyA != lastA || c.bodyB != lastB)) {
             lastA = c.bodyA;
             lastB = c.bodyB;
-            block(c.bodyA, c.bodyB);
-            block(c.bodyB, c.bodyA);
-            lastAB = index.at(static_cast<long long>(c.bodyA) * nb + c.bodyB);
-            lastBA = index.at(static_cast<long long>(c.bodyB) * nb + c.bodyA);
+            lastAB = blockIndex(c.bodyA, c.bodyB);
+            lastBA = blockIndex(c.bodyB, c.bodyA);
         }
         const double loadScale = invLc * invLc;
         {
