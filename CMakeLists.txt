@@ -66,7 +66,7 @@ if(STRINGSCULPT_FUZZ)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Network Charts Test)
+find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets OpenGL Network Charts Test)
 if(NOT STRINGSCULPT_FUZZ)
 find_package(MPI COMPONENTS C)
 find_package(VTK REQUIRED COMPONENTS

@@ -1,5 +1,5 @@
-# views: VTK rendering of the sculpture in Qt 6 widgets (own QOpenGLWidget adapter, since Debian's
-# VTK Qt module is built for Qt 5) and offscreen rendering for the command line.
+# views: VTK rendering of the sculpture in Qt 6 widgets (own adapter: VTK renders offscreen and the
+# widget shows the frame, since Debian's VTK Qt module is built for Qt 5) and offscreen rendering for the command line.
 # VTK types stay inside this folder: public headers only forward-declare them.
 add_library(views STATIC
   include/views/CameraPreset.h
@@ -42,7 +42,7 @@ add_library(views STATIC
 target_include_directories(views PUBLIC include PRIVATE src)
 # views uses only the model: no view code includes physics/ or input/ (the app wires them).
 target_link_libraries(views
-  PUBLIC model Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets
+  PUBLIC model Qt6::Widgets Qt6::OpenGL
   PRIVATE ${VTK_LIBRARIES})
 stringsculpt_warnings(views)
 vtk_module_autoinit(TARGETS views MODULES ${VTK_LIBRARIES})

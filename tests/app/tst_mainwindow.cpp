@@ -287,8 +287,8 @@ void TestMainWindow::screenshotRefusesBadArguments() {
 }
 
 void TestMainWindow::withoutOpenGLSaysSoInsteadOfCrashing() {
-    // Qt's offscreen platform has no OpenGL here ("QOpenGLWidget is not supported on this
-    // platform"); the editor crashed (SIGSEGV in Qt's backing-store flush) before it checked.
+    // Qt's offscreen platform gives widgets no OpenGL here; when the views were QOpenGLWidgets the
+    // editor crashed there (SIGSEGV in Qt's backing-store flush) before it checked.
     QTemporaryDir dir;
     QProcess process;
     QProcessEnvironment environment = QProcessEnvironment::systemEnvironment();

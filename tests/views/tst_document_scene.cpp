@@ -48,7 +48,73 @@ private slots:
     void interactiveDetailIsCoarserAndStillPicks();
     void stereoModes();
     void fourViewsShareTheirHoopMeshes();
+    void aMovingCursorRepaintsItsRectanglesOnly();
 };
+
+namespace {
+/// Remembers the regions of the paint events a widget receives.
+class PaintSpy : public QObject {
+public:
+    explicit PaintSpy(QWidget* watched) { watched->installEventFilter(this); }
+    int paints = 0;
+    QRegion region;
+
+protected:
+    bool eventFilter(QObject*, QEvent* event) override {
+        if (event->type() == QEvent::Paint) {
+            ++paints;
+            region |= static_cast<QPaintEvent*>(event)->region();
+        }
+        return false;
+    }
+};
+
+int colourDistance(QRgb a, QColor b) {
+    return std::max({std::abs(qRed(a) - b.red()), std::abs(qGreen(a) - b.green()),
+                     std::abs(qBlue(a) - b.blue())});
+}
+} // namespace
+
+void TestDocumentScene::aMovingCursorRepaintsItsRectanglesOnly() {
+    // A tracked hand moves its marker at display rate: the scene is not rendered again, and only
+    // where the marker was and is now is repainted (a window flush of a few rectangles).
+    model::Document d;
+    addRing(d, 300, {0, 0, 300});
+    views::SelectionModel selection;
+    views::SceneView view(d, &selection, QStringLiteral("Front"), views::CameraPreset::Front, true);
+    view.resize(480, 360);
+    view.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&view));
+    const QColor colour(25, 190, 230);
+    const Eigen::Vector3d first(-250, 0, 450), second(250, 0, 450);
+    view.setCursorMarkers({views::SceneView::CursorMarker{first, QString(), colour}});
+    (void)view.grabFramebuffer();
+    QTest::qWait(100);
+    QWidget* overlay = view.findChild<QWidget*>(QStringLiteral("CursorOverlay"));
+    QVERIFY(overlay);
+    PaintSpy viewPaints(&view), overlayPaints(overlay);
+    const quint64 frames = view.frameCount();
+
+    view.setCursorMarkers({views::SceneView::CursorMarker{second, QString(), colour}});
+    QTRY_VERIFY(overlayPaints.paints > 0);
+    QTest::qWait(50);
+    QCOMPARE(view.frameCount(), frames); // no render
+    const QPoint was = view.project(first).toPoint(), now = view.project(second).toPoint();
+    QVERIFY(overlayPaints.region.contains(was));
+    QVERIFY(overlayPaints.region.contains(now));
+    // The ball, its drop line and shadow: a small part of the view, not all of it.
+    qint64 area = 0;
+    for (const QRect& r : overlayPaints.region)
+        area += qint64(r.width()) * r.height();
+    QVERIFY2(area < qint64(view.width()) * view.height() / 5, qPrintable(QString::number(area)));
+    QVERIFY(viewPaints.region.boundingRect().width() < view.width());
+    // What the window shows: the marker at its new place, the scene where it was.
+    const QImage shown = view.grab().toImage();
+    const qreal dpr = shown.devicePixelRatio();
+    QVERIFY2(colourDistance(shown.pixel((QPointF(now) * dpr).toPoint()), colour) < 40,
+             qPrintable(QString::number(shown.pixel((QPointF(now) * dpr).toPoint()), 16)));
+    QVERIFY(colourDistance(shown.pixel((QPointF(was) * dpr).toPoint()), colour) > 60);
+}
 
 void TestDocumentScene::fourViewsShareTheirHoopMeshes() {
     model::Document d;
@@ -167,10 +233,10 @@ void TestDocumentScene::stereoModes() {
     QVERIFY(view.setStereoMode(views::StereoMode::SideBySide));
     QVERIFY(view.grabFramebuffer() != mono);
     QString problem;
-    if (!view.context()->format().stereo()) {
-        QVERIFY(!view.setStereoMode(views::StereoMode::QuadBuffer, &problem));
-        QVERIFY(problem.contains(QStringLiteral("stereo")));
-    }
+    // Refused with a reason (the views render offscreen); the mode in force stays.
+    QVERIFY(!view.setStereoMode(views::StereoMode::QuadBuffer, &problem));
+    QVERIFY(problem.contains(QStringLiteral("stereo")));
+    QCOMPARE(view.stereoMode(), views::StereoMode::SideBySide);
     QVERIFY(view.setStereoMode(views::StereoMode::Off));
     QCOMPARE(view.stereoMode(), views::StereoMode::Off);
 }

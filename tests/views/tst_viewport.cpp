@@ -47,6 +47,7 @@ private slots:
     void rendersKnownSceneIntoWidget();
     void cameraPresetsLookAlongTheirAxes();
     void mouseDragOrbitsTheCamera();
+    void repaintShowsTheLastFrameWithoutRendering();
 };
 
 void TestViewport::rendersKnownSceneIntoWidget() {
@@ -139,6 +140,63 @@ void TestViewport::mouseDragOrbitsTheCamera() {
     QVERIFY2(moved > 1.0, "dragging did not orbit the camera");
     // The interaction asked Qt for repaints, and they happened.
     QTRY_VERIFY(widget.frameCount() > framesBeforeDrag);
+}
+
+namespace {
+/// Counts the paint events a widget receives and remembers their regions.
+class PaintSpy : public QObject {
+public:
+    explicit PaintSpy(QWidget* watched) { watched->installEventFilter(this); }
+    int paints = 0;
+    QRegion region;
+
+protected:
+    bool eventFilter(QObject*, QEvent* event) override {
+        if (event->type() == QEvent::Paint) {
+            ++paints;
+            region |= static_cast<QPaintEvent*>(event)->region();
+        }
+        return false;
+    }
+};
+} // namespace
+
+void TestViewport::repaintShowsTheLastFrameWithoutRendering() {
+    ViewportWidget widget;
+    widget.resize(320, 240);
+    widget.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&widget));
+    widget.setCameraPreset(views::CameraPreset::Front);
+    widget.renderer()->AddActor(redSphere(0, 0, 250, 120));
+    widget.requestRender();
+    QTRY_VERIFY(widget.frameCount() > 0);
+    QTest::qWait(50);
+    const quint64 frames = widget.frameCount();
+    PaintSpy spy(&widget);
+
+    // A repaint that is not a new frame (an expose, a widget over the view) renders nothing.
+    widget.update(QRect(10, 10, 40, 30));
+    QTRY_VERIFY(spy.paints > 0);
+    QCOMPARE(widget.frameCount(), frames);
+    QCOMPARE(spy.region.boundingRect(), QRect(10, 10, 40, 30));
+    // What the widget paints is VTK's frame, pixel for pixel.
+    const QImage frame = widget.grabFramebuffer();
+    const QImage shown = widget.grab().toImage().convertToFormat(QImage::Format_RGB32);
+    QCOMPARE(shown.size(), frame.size());
+    int differing = 0;
+    for (int y = 0; y < frame.height(); y += 3)
+        for (int x = 0; x < frame.width(); x += 3)
+            if (channelDistance(shown.pixel(x, y), frame.pixel(x, y)) > 2)
+                ++differing;
+    QCOMPARE(differing, 0);
+
+    // Requests in one event-loop turn are one frame.
+    const quint64 grabbed = widget.frameCount();
+    for (int i = 0; i < 5; ++i)
+        widget.requestRender();
+    QTRY_VERIFY(widget.frameCount() > grabbed);
+    QTest::qWait(50);
+    QCOMPARE(widget.frameCount(), grabbed + 1);
 }
 
 int main(int argc, char** argv) {

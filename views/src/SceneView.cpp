@@ -25,6 +25,7 @@
 #include <QMouseEvent>
 #include <QPainter>
 #include <QPainterPath>
+#include <QPicture>
 #include <QResizeEvent>
 #include <QTimer>
 
@@ -77,7 +78,7 @@ SceneView::SceneView(const model::Document& document, SelectionModel* selection,
     setObjectName(title + QStringLiteral("View"));
     scene_ = new DocumentScene(document, renderer(), this, meshes);
     scene_->setSelection(selection);
-    connect(scene_, &DocumentScene::changed, this, qOverload<>(&QWidget::update));
+    connect(scene_, &DocumentScene::changed, this, &ViewportWidget::requestRender);
     setFitBoundsProvider([scene = scene_](double bounds[6]) { return scene->bounds(bounds); });
 
     vtkNew<vtkTextActor> label;
@@ -107,7 +108,10 @@ SceneView::SceneView(const model::Document& document, SelectionModel* selection,
     renderer()->AddActor(overlay_->actor);
     // 3D cursors are painted over the rendered view (CursorOverlay): a moving hand repaints a
     // transparent widget, it never re-renders the scene.
-    cursorOverlay_ = new CursorOverlay(this, [this](QPainter& p) { paintCursorMarkers(p); });
+    cursorOverlay_ = new CursorOverlay(this, [this](QPainter& p) {
+        if (cursorPicture_)
+            p.drawPicture(0, 0, *cursorPicture_);
+    });
     cursorOverlay_->setGeometry(rect());
     cursorOverlay_->show();
     vtkNew<vtkPolyDataMapper> planeMapper;
@@ -166,7 +170,7 @@ void SceneView::setRenderQuality(RenderQuality quality) {
     recentFrames_.clear();
     recentNext_ = 0;
     applyRenderQuality();
-    update();
+    requestRender();
 }
 
 void SceneView::applyRenderQuality() {
@@ -260,7 +264,7 @@ void SceneView::showWorkingPlane(double heightMm) {
 void SceneView::hideWorkingPlane() {
     workingPlane_.reset();
     overlay_->planeActor->SetVisibility(false);
-    update();
+    requestRender();
 }
 
 bool SceneView::workingPlaneDrawn() const {
@@ -294,7 +298,7 @@ void SceneView::rebuildWorkingPlane() {
     overlay_->plane->SetPoints(points);
     overlay_->plane->SetLines(lines);
     overlay_->plane->Modified();
-    update();
+    requestRender();
 }
 
 void SceneView::prepareFrame() {
@@ -305,12 +309,32 @@ void SceneView::prepareFrame() {
     // The markers follow the camera: repaint them when it changed since they were painted.
     const vtkMTimeType cameraTime = renderer()->GetActiveCamera()->GetMTime();
     if (!markers_.empty() && cameraTime != cursorCameraTime_)
-        cursorOverlay_->update();
+        refreshCursorMarkers();
+}
+
+void SceneView::refreshCursorMarkers() {
+    auto picture = std::make_unique<QPicture>();
+    QRect bounds;
+    if (!markers_.empty()) {
+        QPainter painter(picture.get());
+        painter.setRenderHint(QPainter::Antialiasing);
+        paintCursorMarkers(painter);
+        painter.end();
+        // Antialiased edges and the labels' 3 px halo reach past the recorded shapes.
+        if (!picture->boundingRect().isEmpty())
+            bounds = picture->boundingRect().adjusted(-4, -4, 4, 4) & rect();
+    }
+    const QRegion damaged = QRegion(cursorBounds_) | QRegion(bounds);
+    cursorPicture_ = std::move(picture);
+    cursorBounds_ = bounds;
+    if (!damaged.isEmpty())
+        cursorOverlay_->update(damaged);
 }
 
 void SceneView::resizeEvent(QResizeEvent* event) {
     ViewportWidget::resizeEvent(event);
     cursorOverlay_->setGeometry(rect());
+    cursorCameraTime_ = 0; // the markers are recorded again at the next frame
 }
 
 bool SceneView::projectVisible(const Eigen::Vector3d& world, QPointF* widget) const {
@@ -441,7 +465,8 @@ void SceneView::setCursorMarkers(const std::vector<CursorMarker>& markers) {
     cursorMarkers_ = int(markers_.size());
     cursorLabels_ = labels;
     cursorGroundZ_ = document_.scene().groundHeightMm;
-    cursorOverlay_->update(); // a repaint of the overlay only: the scene is not rendered again
+    // A repaint of where the markers were and are only: the scene is not rendered again.
+    refreshCursorMarkers();
 }
 
 void SceneView::setOverlayPolyline(const std::vector<Eigen::Vector3d>& points) {
@@ -458,13 +483,13 @@ void SceneView::setOverlayPolyline(const std::vector<Eigen::Vector3d>& points) {
     overlay_->polyline->SetLines(lines);
     overlay_->polyline->Modified();
     overlay_->actor->SetVisibility(points.size() >= 2);
-    update();
+    requestRender();
 }
 
 void SceneView::setLabelSize(int points) {
     label_->GetTextProperty()->SetFontSize(points);
     label_->SetPosition(0.012, points > 20 ? 0.9 : 0.95);
-    update();
+    requestRender();
 }
 
 void SceneView::setInteracting(bool interacting) {

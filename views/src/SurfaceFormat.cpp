@@ -29,10 +29,11 @@ void installDefaultSurfaceFormat() {
 
 QString openGLProblem() {
     const QString platform = QGuiApplication::platformName();
-    // Qt platforms that draw windows into memory without OpenGL composition: a QOpenGLWidget
-    // there is "not supported" and Qt 6.4 crashes composing its window, even where an offscreen
-    // GL context can be made (the offscreen platform on an X display). Qt says which platforms
-    // support it only through private API (QPlatformIntegration::RasterGLSurface).
+    // Qt platforms that draw windows into memory and give widgets no OpenGL of their own. Until
+    // 18 Dec 2026 the views were QOpenGLWidgets, which Qt 6.4 crashed composing there; they now
+    // render offscreen, but these platforms are still refused: whether they give a usable GL
+    // context depends on how Qt was built, and Qt says so only through private API
+    // (QPlatformIntegration::OpenGL).
     static const QStringList withoutGLWidgets = {
         QStringLiteral("offscreen"), QStringLiteral("minimal"), QStringLiteral("minimalegl"),
         QStringLiteral("vnc"), QStringLiteral("linuxfb")};

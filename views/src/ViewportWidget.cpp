@@ -1,7 +1,8 @@
-// The Qt 6 <-> VTK adapter (see ViewportWidget.h). The pitfalls it avoids are recorded in
-// docs/ARCHITECTURE.md: VTK renders into its own framebuffer inside paintGL, the context is made
-// current through QOpenGLContext (not QOpenGLWidget::makeCurrent, which rebinds Qt's FBO behind
-// VTK's cached state), and the result is blitted into Qt's FBO with alpha forced to 1.
+// The Qt 6 <-> VTK adapter (see ViewportWidget.h). Why it is built this way is recorded in
+// docs/ARCHITECTURE.md: VTK renders into its own framebuffer in the view's own offscreen OpenGL
+// context (made current through QOpenGLContext on VTK's request), alpha is forced to 1, and the
+// frame is read back into a QImage that paintEvent copies. A window without QOpenGLWidgets is
+// flushed by damaged rectangles, not composed as a whole by OpenGL at every repaint.
 #include "views/ViewportWidget.h"
 
 #include <algorithm>
@@ -28,9 +29,12 @@
 #include <Eigen/Geometry>
 
 #include <QMouseEvent>
+#include <QOffscreenSurface>
 #include <QOpenGLContext>
 #include <QOpenGLExtraFunctions>
 #include <QOpenGLFunctions>
+#include <QPaintEvent>
+#include <QPainter>
 #include <QWheelEvent>
 
 namespace views {
@@ -125,8 +129,21 @@ struct ViewportWidget::Private {
     CameraPreset preset = CameraPreset::Iso;
     StereoMode stereo = StereoMode::Off;
     FitBoundsProvider fitBounds;
+    // The view's own OpenGL context (sharing with the application's, as every view's does) on an
+    // offscreen surface: VTK renders into its own framebuffer object there.
+    std::unique_ptr<QOpenGLContext> context;
+    std::unique_ptr<QOffscreenSurface> surface;
     bool initialized = false;
+    bool contextFailed = false;
+    QString problem;   ///< why no context could be made or used
+    QImage frame;      ///< the last rendered frame, device pixels
+    bool stale = true; ///< what VTK draws changed since `frame` was rendered
     quint64 frames = 0;
+
+    bool makeCurrent() {
+        return context && (QOpenGLContext::currentContext() == context.get() ||
+                           context->makeCurrent(surface.get()));
+    }
 
     // Head-tracked viewing (setHeadTrackedFrustum): applied before every pass the renderer draws.
     struct Frustum {
@@ -144,19 +161,6 @@ struct ViewportWidget::Private {
 };
 
 namespace {
-
-void makeCurrent(vtkObject*, unsigned long, void* clientData, void*) {
-    auto* widget = static_cast<ViewportWidget*>(clientData);
-    QOpenGLContext* context = widget->context();
-    if (context && QOpenGLContext::currentContext() != context)
-        context->makeCurrent(context->surface());
-}
-
-void isCurrent(vtkObject*, unsigned long, void* clientData, void* callData) {
-    auto* widget = static_cast<ViewportWidget*>(clientData);
-    auto* result = static_cast<bool*>(callData);
-    *result = widget->context() && QOpenGLContext::currentContext() == widget->context();
-}
 
 Eigen::Matrix4d toEigen(vtkMatrix4x4* m) {
     Eigen::Matrix4d out;
@@ -195,14 +199,17 @@ void applyFrustum(vtkCamera* camera, const Eigen::Matrix4d& view, const Eigen::M
         camera->SetClippingRange(nearPlane, farPlane);
 }
 
-// The interactor's Render() is disabled: it only asks Qt to repaint, and paintGL renders.
+// The interactor's Render() is disabled: it only marks the frame stale, and paintEvent renders.
 void requestRender(vtkObject*, unsigned long, void* clientData, void*) {
-    static_cast<ViewportWidget*>(clientData)->update();
+    static_cast<ViewportWidget*>(clientData)->requestRender();
 }
 
 } // namespace
 
-ViewportWidget::ViewportWidget(QWidget* parent) : QOpenGLWidget(parent), d_(new Private) {
+ViewportWidget::ViewportWidget(QWidget* parent) : QWidget(parent), d_(new Private) {
+    // paintEvent covers every pixel with the frame: Qt need not clear what is beneath.
+    setAttribute(Qt::WA_OpaquePaintEvent);
+    setAttribute(Qt::WA_NoSystemBackground);
     setFocusPolicy(Qt::StrongFocus);
     setMouseTracking(true);
     setMinimumSize(160, 120);
@@ -214,11 +221,19 @@ ViewportWidget::ViewportWidget(QWidget* parent) : QOpenGLWidget(parent), d_(new 
     d_->interactor->SetInteractorStyle(d_->style);
     d_->interactor->EnableRenderOff();
 
-    d_->makeCurrentCallback->SetCallback(&views::makeCurrent);
-    d_->makeCurrentCallback->SetClientData(this);
+    // VTK asks for its context through these: the view's own context on its offscreen surface.
+    d_->makeCurrentCallback->SetCallback([](vtkObject*, unsigned long, void* clientData, void*) {
+        static_cast<Private*>(clientData)->makeCurrent();
+    });
+    d_->makeCurrentCallback->SetClientData(d_.get());
     d_->renderWindow->AddObserver(vtkCommand::WindowMakeCurrentEvent, d_->makeCurrentCallback);
-    d_->isCurrentCallback->SetCallback(&views::isCurrent);
-    d_->isCurrentCallback->SetClientData(this);
+    d_->isCurrentCallback->SetCallback(
+        [](vtkObject*, unsigned long, void* clientData, void* callData) {
+            auto* d = static_cast<Private*>(clientData);
+            *static_cast<bool*>(callData) =
+                d->context && QOpenGLContext::currentContext() == d->context.get();
+        });
+    d_->isCurrentCallback->SetClientData(d_.get());
     d_->renderWindow->AddObserver(vtkCommand::WindowIsCurrentEvent, d_->isCurrentCallback);
     d_->renderRequestCallback->SetCallback(&views::requestRender);
     d_->renderRequestCallback->SetClientData(this);
@@ -247,10 +262,9 @@ ViewportWidget::ViewportWidget(QWidget* parent) : QOpenGLWidget(parent), d_(new 
 
 ViewportWidget::~ViewportWidget() {
     // Release VTK's GL resources while the context still exists.
-    if (d_->initialized && context()) {
-        QOpenGLWidget::makeCurrent();
+    if (d_->initialized && d_->makeCurrent()) {
         d_->renderWindow->Finalize();
-        doneCurrent();
+        d_->context->doneCurrent();
     }
     d_->renderWindow->RemoveObserver(d_->makeCurrentCallback);
     d_->renderWindow->RemoveObserver(d_->isCurrentCallback);
@@ -274,7 +288,7 @@ void ViewportWidget::setCameraPreset(CameraPreset preset) {
     double bounds[6];
     const bool haveBounds = d_->fitBounds && d_->fitBounds(bounds);
     detail::applyCameraPreset(d_->renderer, preset, haveBounds ? bounds : nullptr);
-    update();
+    requestRender();
 }
 
 CameraPreset ViewportWidget::cameraPreset() const {
@@ -285,14 +299,14 @@ void ViewportWidget::zoomToFit() {
     double bounds[6];
     const bool haveBounds = d_->fitBounds && d_->fitBounds(bounds);
     detail::fitCamera(d_->renderer, haveBounds ? bounds : nullptr);
-    update();
+    requestRender();
 }
 
 void ViewportWidget::zoomToBounds(const double bounds[6]) {
     double copy[6];
     std::copy(bounds, bounds + 6, copy);
     detail::fitCamera(d_->renderer, copy);
-    update();
+    requestRender();
 }
 
 void ViewportWidget::setParallelProjection(bool parallel) {
@@ -306,7 +320,7 @@ bool ViewportWidget::parallelProjection() const {
 
 void ViewportWidget::setMultiSamples(int samples) {
     d_->renderWindow->SetMultiSamples(samples);
-    update();
+    requestRender();
 }
 
 int ViewportWidget::multiSamples() const {
@@ -320,7 +334,7 @@ CameraState ViewportWidget::cameraState() const {
 void ViewportWidget::setCameraState(const CameraState& state) {
     detail::applyCameraState(d_->renderer, state);
     d_->renderer->ResetCameraClippingRange();
-    update();
+    requestRender();
 }
 
 void ViewportWidget::setOrbitStyle(OrbitStyle style) {
@@ -344,7 +358,7 @@ void ViewportWidget::orbit(double degrees) {
     camera->Azimuth(degrees);
     camera->OrthogonalizeViewUp();
     d_->renderer->ResetCameraClippingRange();
-    update();
+    requestRender();
 }
 
 bool ViewportWidget::setStereoMode(StereoMode mode, QString* problem) {
@@ -363,19 +377,16 @@ bool ViewportWidget::setStereoMode(StereoMode mode, QString* problem) {
         rw->StereoRenderOn();
         break;
     case StereoMode::QuadBuffer:
-        if (!context() || !context()->format().stereo()) {
-            if (problem)
-                *problem = tr("Quad-buffer stereo needs a display and graphics driver with a "
-                              "stereo OpenGL visual (shutter glasses or a 3D projector); this "
-                              "display has none. Anaglyph and side-by-side work everywhere.");
-            return false;
-        }
-        rw->SetStereoTypeToCrystalEyes();
-        rw->StereoRenderOn();
-        break;
+        // The views render offscreen and are shown as images (so that a window repaint copies
+        // pixels instead of composing every view with OpenGL): no stereo visual is behind them.
+        if (problem)
+            *problem = tr("Quad-buffer stereo needs a full-screen window on a stereo OpenGL "
+                          "visual (shutter glasses or a 3D projector), which the editor's views "
+                          "do not use. Anaglyph and side-by-side work everywhere.");
+        return false;
     }
     d_->stereo = mode;
-    update();
+    requestRender();
     return true;
 }
 
@@ -393,7 +404,7 @@ void ViewportWidget::setHeadTrackedFrustum(const Eigen::Matrix4d& view,
         d_->beforeHead = cameraState();
     d_->head = Private::Frustum{view, projection, focalDistance > 0 ? focalDistance : 1.0};
     applyFrustum(d_->renderer->GetActiveCamera(), view, projection, d_->head->focalDistance);
-    update();
+    requestRender();
 }
 
 void ViewportWidget::setHeadTrackedEyes(const Eigen::Matrix4d& leftView,
@@ -403,7 +414,7 @@ void ViewportWidget::setHeadTrackedEyes(const Eigen::Matrix4d& leftView,
     const double focal = d_->head ? d_->head->focalDistance : 1.0;
     d_->eyes = std::make_pair(Private::Frustum{leftView, leftProjection, focal},
                               Private::Frustum{rightView, rightProjection, focal});
-    update();
+    requestRender();
 }
 
 void ViewportWidget::clearHeadTrackedFrustum() {
@@ -417,7 +428,7 @@ void ViewportWidget::clearHeadTrackedFrustum() {
         detail::applyCameraState(d_->renderer, *d_->beforeHead);
     d_->beforeHead.reset();
     d_->renderer->ResetCameraClippingRange();
-    update();
+    requestRender();
 }
 
 bool ViewportWidget::headTracked() const {
@@ -438,21 +449,51 @@ ViewportWidget::renderedEyeMatrices(bool leftEye) const {
     return d_->renderedEyes[leftEye ? 0 : 1];
 }
 
-void ViewportWidget::renderNow() {
-    if (!d_->initialized || !context())
-        return;
-    QOpenGLWidget::makeCurrent();
-    paintGL();
-    context()->functions()->glFinish();
-    doneCurrent();
+void ViewportWidget::requestRender() {
+    d_->stale = true;
     update();
+}
+
+void ViewportWidget::renderNow() {
+    renderFrame();
+    update();
+}
+
+QImage ViewportWidget::grabFramebuffer() {
+    renderFrame();
+    return d_->frame;
+}
+
+QString ViewportWidget::renderProblem() const {
+    return d_->problem;
 }
 
 quint64 ViewportWidget::frameCount() const {
     return d_->frames;
 }
 
-void ViewportWidget::initializeGL() {
+bool ViewportWidget::ensureContext() {
+    if (d_->initialized)
+        return true;
+    if (d_->contextFailed)
+        return false;
+    auto context = std::make_unique<QOpenGLContext>();
+    context->setFormat(QSurfaceFormat::defaultFormat());
+    context->setShareContext(QOpenGLContext::globalShareContext());
+    auto surface = std::make_unique<QOffscreenSurface>(screen());
+    if (context->create()) {
+        surface->setFormat(context->format());
+        surface->create();
+    }
+    if (!context->isValid() || !surface->isValid() || !context->makeCurrent(surface.get())) {
+        d_->contextFailed = true;
+        d_->problem = tr("This view cannot draw: no OpenGL 3.2 context could be made or used on "
+                         "this display. Run on a desktop (X11 or Wayland) with OpenGL drivers "
+                         "(Mesa's llvmpipe will do).");
+        return false;
+    }
+    d_->context = std::move(context);
+    d_->surface = std::move(surface);
     vtkGenericOpenGLRenderWindow* rw = d_->renderWindow;
     rw->SetOwnContext(false);
     rw->SetFrameBlitModeToNoBlit();
@@ -461,23 +502,38 @@ void ViewportWidget::initializeGL() {
     rw->SetIsCurrent(true);
     rw->OpenGLInitContext();
     const qreal dpr = devicePixelRatio();
-    rw->SetSize(static_cast<int>(width() * dpr), static_cast<int>(height() * dpr));
+    rw->SetSize(std::max(1, int(width() * dpr)), std::max(1, int(height() * dpr)));
     d_->interactor->SetSize(rw->GetSize());
     d_->interactor->Initialize();
     d_->initialized = true;
+    return true;
 }
 
-void ViewportWidget::resizeGL(int w, int h) {
+void ViewportWidget::resizeEvent(QResizeEvent* event) {
+    QWidget::resizeEvent(event);
+    d_->stale = true;
+    if (!d_->initialized)
+        return;
     const qreal dpr = devicePixelRatio();
-    const int pw = static_cast<int>(w * dpr);
-    const int ph = static_cast<int>(h * dpr);
+    const int pw = std::max(1, int(width() * dpr));
+    const int ph = std::max(1, int(height() * dpr));
     d_->renderWindow->SetSize(pw, ph);
     d_->interactor->SetSize(pw, ph);
     d_->renderer->ResetCameraClippingRange();
 }
 
-void ViewportWidget::paintGL() {
+void ViewportWidget::renderFrame() {
+    if (!ensureContext() || !d_->makeCurrent())
+        return;
     vtkGenericOpenGLRenderWindow* rw = d_->renderWindow;
+    // The size follows the widget's device pixels (a move to a screen of another scale, too).
+    const qreal dpr = devicePixelRatio();
+    const int pw = std::max(1, int(width() * dpr));
+    const int ph = std::max(1, int(height() * dpr));
+    if (rw->GetSize()[0] != pw || rw->GetSize()[1] != ph) {
+        rw->SetSize(pw, ph);
+        d_->interactor->SetSize(pw, ph);
+    }
     vtkOpenGLState* state = rw->GetState();
     state->Reset();
     state->ResetFramebufferBindings();
@@ -488,29 +544,54 @@ void ViewportWidget::paintGL() {
     rw->Render();
     state->Pop();
 
-    // Blit VTK's frame into Qt's framebuffer, then force alpha to 1 (VTK leaves 0, and a grabbed
-    // premultiplied image would be black).
-    QOpenGLExtraFunctions* f = context()->extraFunctions();
+    // Read VTK's frame back with alpha forced to 1 (VTK leaves 0): BGRA bytes are QImage's RGB32
+    // on a little-endian machine, which the raster backing store copies without conversion.
+    QOpenGLExtraFunctions* f = d_->context->extraFunctions();
     const int* size = rw->GetSize();
-    f->glBindFramebuffer(GL_DRAW_FRAMEBUFFER, defaultFramebufferObject());
-    const GLenum drawBuffer = GL_COLOR_ATTACHMENT0;
-    f->glDrawBuffers(1, &drawBuffer);
     vtkOpenGLFramebufferObject* source = rw->GetDisplayFramebuffer();
     if (!source || source->GetFBOIndex() == 0)
         source = rw->GetRenderFramebuffer();
-    f->glBindFramebuffer(GL_READ_FRAMEBUFFER, source->GetFBOIndex());
-    f->glReadBuffer(GL_COLOR_ATTACHMENT0);
+    f->glBindFramebuffer(GL_FRAMEBUFFER, source->GetFBOIndex());
     f->glDisable(GL_SCISSOR_TEST);
-    f->glBlitFramebuffer(0, 0, size[0], size[1], 0, 0, size[0], size[1], GL_COLOR_BUFFER_BIT,
-                         GL_NEAREST);
-    f->glBindFramebuffer(GL_FRAMEBUFFER, defaultFramebufferObject());
     f->glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE);
     f->glClearColor(0.f, 0.f, 0.f, 1.f);
     f->glClear(GL_COLOR_BUFFER_BIT);
     f->glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    f->glReadBuffer(GL_COLOR_ATTACHMENT0);
+    if (d_->frame.width() != size[0] || d_->frame.height() != size[1] || !d_->frame.isDetached())
+        d_->frame = QImage(size[0], size[1], QImage::Format_RGB32);
+    f->glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    f->glPixelStorei(GL_PACK_ROW_LENGTH, 0);
+    f->glReadPixels(0, 0, size[0], size[1], GL_BGRA, GL_UNSIGNED_BYTE, d_->frame.bits());
+    f->glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    d_->frame.mirror(false, true); // GL's rows run bottom-up
+    d_->frame.setDevicePixelRatio(dpr);
     // Qt's and VTK's views of the GL state differ now; VTK re-reads it at the next Reset().
+    d_->stale = false;
     ++d_->frames;
     emit frameRendered();
+}
+
+void ViewportWidget::paintEvent(QPaintEvent* event) {
+    if (d_->stale || d_->frame.isNull() ||
+        d_->frame.size() != (QSizeF(size()) * devicePixelRatio()).toSize())
+        renderFrame();
+    QPainter painter(this);
+    if (d_->frame.isNull()) {
+        painter.fillRect(rect(), QColor(60, 60, 66));
+        painter.setPen(Qt::white);
+        painter.drawText(rect().adjusted(12, 12, -12, -12), Qt::AlignCenter | Qt::TextWordWrap,
+                         d_->problem.isEmpty() ? tr("No OpenGL: this view cannot draw.")
+                                               : d_->problem);
+        return;
+    }
+    // Only the damaged rectangles are copied (a moving cursor marker repaints a few of them).
+    painter.setCompositionMode(QPainter::CompositionMode_Source);
+    for (const QRect& r : event->region()) {
+        const qreal dpr = d_->frame.devicePixelRatio();
+        const QRectF source(r.x() * dpr, r.y() * dpr, r.width() * dpr, r.height() * dpr);
+        painter.drawImage(QRectF(r), d_->frame, source);
+    }
 }
 
 namespace {
@@ -548,7 +629,7 @@ void setEventInformation(vtkRenderWindowInteractor* interactor, const QPointF& p
 void ViewportWidget::mousePressEvent(QMouseEvent* event) {
     auto events = buttonEvents(event->button());
     if (!events || !d_->initialized || d_->head)
-        return QOpenGLWidget::mousePressEvent(event);
+        return QWidget::mousePressEvent(event);
     if (event->button() == Qt::LeftButton) {
         // The pivot of this drag: asked for once, at the press, and remembered for the view.
         std::optional<Eigen::Vector3d> pivot;
@@ -573,7 +654,7 @@ void ViewportWidget::mousePressEvent(QMouseEvent* event) {
 void ViewportWidget::mouseReleaseEvent(QMouseEvent* event) {
     auto events = buttonEvents(event->button());
     if (!events || !d_->initialized || d_->head)
-        return QOpenGLWidget::mouseReleaseEvent(event);
+        return QWidget::mouseReleaseEvent(event);
     setEventInformation(d_->interactor, event->position(), event->modifiers(), devicePixelRatio());
     d_->interactor->InvokeEvent(events->release, nullptr);
     event->accept();
@@ -602,13 +683,13 @@ void ViewportWidget::wheelEvent(QWheelEvent* event) {
 void ViewportWidget::enterEvent(QEnterEvent* event) {
     if (d_->initialized)
         d_->interactor->InvokeEvent(vtkCommand::EnterEvent, nullptr);
-    QOpenGLWidget::enterEvent(event);
+    QWidget::enterEvent(event);
 }
 
 void ViewportWidget::leaveEvent(QEvent* event) {
     if (d_->initialized)
         d_->interactor->InvokeEvent(vtkCommand::LeaveEvent, nullptr);
-    QOpenGLWidget::leaveEvent(event);
+    QWidget::leaveEvent(event);
 }
 
 } // namespace views

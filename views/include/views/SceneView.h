@@ -16,6 +16,7 @@
 #include <vector>
 
 class QPainter;
+class QPicture;
 class QResizeEvent;
 class QTimer;
 class vtkTextActor;
@@ -127,6 +128,8 @@ private:
     void applyRenderQuality();
     /// The cursors over the rendered view: shadow, drop line, ball and label.
     void paintCursorMarkers(QPainter& painter);
+    /// Records the markers again and repaints the rectangles they left and now cover.
+    void refreshCursorMarkers();
     /// Widget position of a world point; false when it is behind the camera or clipped.
     bool projectVisible(const Eigen::Vector3d& world, QPointF* widget) const;
 
@@ -144,6 +147,10 @@ private:
     bool interacting_ = false;
     std::vector<CursorMarker> markers_;
     QWidget* cursorOverlay_ = nullptr;
+    /// The markers as last drawn (recorded once per change, replayed by every overlay repaint)
+    /// and the rectangle they cover: a move repaints the old and the new rectangle only.
+    std::unique_ptr<QPicture> cursorPicture_;
+    QRect cursorBounds_;
     unsigned long cursorCameraTime_ = 0; ///< camera MTime when the markers were painted
     int cursorMarkers_ = 0;
     QStringList cursorLabels_;

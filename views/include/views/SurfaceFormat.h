@@ -11,8 +11,7 @@ void installDefaultSurfaceFormat();
 
 /// Empty when this display gives an OpenGL 3.2 context of the default format (made and made
 /// current once on an offscreen surface); otherwise what is missing, in words for the person at
-/// the screen. Without it the views cannot draw, and Qt 6.4 crashes composing a window that holds
-/// a QOpenGLWidget on a platform without OpenGL (its `offscreen` platform, an X server without
+/// the screen. Without it the views cannot draw (Qt's `offscreen` platform, an X server without
 /// GLX): the editor checks first and says so instead. Needs the QGuiApplication.
 QString openGLProblem();
 

@@ -1,12 +1,16 @@
-// ViewportWidget: a Qt 6 QOpenGLWidget that hosts a VTK render window (Debian's VTK Qt widget is
-// Qt 5 only, so this is the project's own adapter). It renders in paintGL, forwards mouse and
-// wheel input to VTK's trackball camera interaction, and offers the standard camera presets.
+// ViewportWidget: a Qt 6 widget that hosts a VTK render window (Debian's VTK Qt widget is Qt 5
+// only, so this is the project's own adapter). VTK renders into its own framebuffer in an offscreen
+// OpenGL context when the frame is stale; the widget paints the frame it read back as an image, so
+// a repaint that is not a new frame (a moving 3D cursor over it, an expose) costs a copy of the
+// damaged pixels only. It forwards mouse and wheel input to VTK's camera interaction and offers the
+// standard camera presets.
 #pragma once
 
 #include "views/CameraPreset.h"
 
 #include <Eigen/Core>
-#include <QOpenGLWidget>
+#include <QImage>
+#include <QWidget>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -26,7 +30,7 @@ enum class StereoMode { Off, Anaglyph, SideBySide, QuadBuffer };
 /// rotation (it rolls). Orthographic views always orbit as a trackball.
 enum class OrbitStyle { Turntable, Trackball };
 
-class ViewportWidget : public QOpenGLWidget {
+class ViewportWidget : public QWidget {
     Q_OBJECT
 public:
     explicit ViewportWidget(QWidget* parent = nullptr);
@@ -105,9 +109,21 @@ public:
     /// What the last rendered stereo pass of an eye used (view, projection); identity before one.
     std::pair<Eigen::Matrix4d, Eigen::Matrix4d> renderedEyeMatrices(bool leftEye) const;
 
-    /// Renders one frame now, synchronously, and waits until GL has finished it (benchmarks,
-    /// tests); the widget shows it at its next repaint.
+    /// Marks the frame stale and schedules a repaint, which renders it. Every change to what VTK
+    /// draws (camera, actors, quality) ends with this; a plain QWidget::update() repaints the last
+    /// frame without rendering.
+    void requestRender();
+
+    /// Renders one frame now, synchronously, and reads it back (benchmarks, tests); the widget
+    /// shows it at its next repaint.
     void renderNow();
+
+    /// Renders a frame now and returns it (device pixels, the widget's device pixel ratio set);
+    /// a null image when OpenGL is unavailable (renderProblem() says why).
+    QImage grabFramebuffer();
+
+    /// Why this view cannot render (no OpenGL context could be made or used); empty when it can.
+    QString renderProblem() const;
 
     /// Number of frames rendered so far (for tests and benchmarks).
     quint64 frameCount() const;
@@ -118,9 +134,8 @@ signals:
 protected:
     /// Called in paintGL before VTK renders (e.g. to show what depends on the camera).
     virtual void prepareFrame() {}
-    void initializeGL() override;
-    void paintGL() override;
-    void resizeGL(int w, int h) override;
+    void paintEvent(QPaintEvent* event) override;
+    void resizeEvent(QResizeEvent* event) override;
     void mousePressEvent(QMouseEvent* event) override;
     void mouseReleaseEvent(QMouseEvent* event) override;
     void mouseMoveEvent(QMouseEvent* event) override;
@@ -129,6 +144,9 @@ protected:
     void leaveEvent(QEvent* event) override;
 
 private:
+    bool ensureContext();
+    void renderFrame();
+
     struct Private;
     std::unique_ptr<Private> d_;
 };
