@@ -35,6 +35,7 @@
 #include <QMimeData>
 #include <QScreen>
 #include <QSettings>
+#include <QSignalBlocker>
 #include <QStatusBar>
 #include <QTimer>
 #include <QToolBar>
@@ -233,6 +234,23 @@ void MainWindow::createMenus() {
     tools->setObjectName(QStringLiteral("ToolsMenu"));
     for (QAction* action : session_->tools().actions())
         tools->addAction(action);
+    tools->addSeparator();
+    // The tracked hand's stroke (Paint) or grasp (Tongs) held on until pressed again: the Devices
+    // panel's "Stroke on/off" button, from the keyboard.
+    auto* strokeToggle = new QAction(tr("Hand &Stroke On/Off"), this);
+    strokeToggle->setObjectName(QStringLiteral("StrokeToggleAction"));
+    strokeToggle->setCheckable(true);
+    strokeToggle->setShortcut(QKeySequence(Qt::Key_F8));
+    strokeToggle->setToolTip(
+        tr("The tracked hand draws (Paint) or holds (Tongs) until this is "
+           "turned off (F8); holding the trigger key does the same while held"));
+    DeviceServices& devices = session_->devices();
+    connect(strokeToggle, &QAction::toggled, &devices, &DeviceServices::setStrokeToggle);
+    connect(&devices, &DeviceServices::triggersChanged, strokeToggle, [strokeToggle, &devices] {
+        const QSignalBlocker block(strokeToggle);
+        strokeToggle->setChecked(devices.strokeToggle());
+    });
+    tools->addAction(strokeToggle);
 }
 
 void MainWindow::createToolBars() {

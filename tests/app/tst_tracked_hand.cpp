@@ -27,6 +27,7 @@
 #include "views/SurfaceFormat.h"
 #include "views/ViewLayout.h"
 
+#include <QAction>
 #include <QApplication>
 #include <QComboBox>
 #include <QLabel>
@@ -171,6 +172,20 @@ void TestTrackedHand::toggleStartsAndEndsAStroke() {
     QVERIFY(!devices().strokeToggle());
     QVERIFY(!window_->cursorTools().isDrawing(kRight));
     verifyHoopOnCircle();
+    // F8 (Tools → Hand Stroke On/Off) is the same toggle from the keyboard; panel and menu agree.
+    auto* action = window_->findChild<QAction*>(QStringLiteral("StrokeToggleAction"));
+    QVERIFY(action);
+    QCOMPARE(action->shortcut(), QKeySequence(Qt::Key_F8));
+    window_->activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(window_)); // the shortcut needs it
+    QTest::keyClick(window_, Qt::Key_F8);
+    QVERIFY(devices().strokeToggle());
+    QVERIFY(window_->cursorTools().isDrawing(kRight));
+    QVERIFY(action->isChecked());
+    QVERIFY(toggle->isChecked());
+    toggle->click();
+    QVERIFY(!action->isChecked());
+    QVERIFY(!window_->cursorTools().isDrawing(kRight));
 }
 
 void TestTrackedHand::keyGraspsWithTongs() {
