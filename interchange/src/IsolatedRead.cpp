@@ -6,12 +6,14 @@
 #include <QElapsedTimer>
 #include <QIODevice>
 
+#include <algorithm>
 #include <cerrno>
 #include <csignal>
 #include <cstdlib>
 #include <cstring>
 #include <fcntl.h>
 #include <malloc.h>
+#include <new>
 #include <poll.h>
 #include <sys/mman.h>
 #include <sys/resource.h>
@@ -126,16 +128,48 @@ bool writeAll(int fd, const char* data, std::size_t size) {
     return true;
 }
 
-/// In the child: fault as asked (tests), read, write the result into the memory file, end without
-/// running anything of the parent's (no atexit handlers, no static destructors, no leak check).
-/// Its end closes the pipe, which tells the parent.
-[[noreturn]] void runChild(int resultFd, const MeshReadFunction& read) {
+/// The private writable memory this process has mapped (VmData, bytes); 0 when unknown. Under a
+/// sanitizer that is terabytes of reserved shadow, hence a budget on top of it, not a total.
+std::uint64_t mappedDataBytes() {
+    const int fd = ::open("/proc/self/status", O_RDONLY | O_CLOEXEC);
+    if (fd < 0)
+        return 0;
+    char text[4096];
+    const ssize_t n = ::read(fd, text, sizeof text - 1);
+    ::close(fd);
+    if (n <= 0)
+        return 0;
+    text[n] = '\0';
+    const char* line = std::strstr(text, "VmData:");
+    return line ? std::strtoull(line + 7, nullptr, 10) * 1024ull : 0;
+}
+
+QString gibibytes(std::uint64_t bytes) {
+    return QStringLiteral("%1 GB").arg(double(bytes) / double(1ull << 30), 0, 'f', 1);
+}
+
+/// In the child: limit its memory, fault as asked (tests), read, write the result into the memory
+/// file, end without running anything of the parent's (no atexit handlers, no static destructors,
+/// no leak check). Its end closes the pipe, which tells the parent.
+[[noreturn]] void runChild(int resultFd, const MeshReadFunction& read, const QString& what,
+                           std::uint64_t budget) {
     // Default dispositions: a fault ends the child at once (not Qt Test's or a sanitizer's handler
     // in the copy of the parent), and no core file is left for every malformed file.
     for (int sig : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT, SIGPIPE})
         std::signal(sig, SIG_DFL);
     const rlimit noCore{0, 0};
     ::setrlimit(RLIMIT_CORE, &noCore);
+    // Should the machine run out of memory anyway, the kernel's OOM killer takes this child first,
+    // never the editor that holds the user's work.
+    if (const int oom = ::open("/proc/self/oom_score_adj", O_WRONLY | O_CLOEXEC); oom >= 0) {
+        (void)!::write(oom, "1000", 4);
+        ::close(oom);
+    }
+    if (budget > 0) {
+        const std::uint64_t limit = mappedDataBytes() + budget;
+        const rlimit data{limit, limit};
+        ::setrlimit(RLIMIT_DATA, &data);
+    }
     if (std::getenv("STRINGSCULPT_READER_STDERR") == nullptr) { // importers' chatter goes nowhere
         const int devNull = ::open("/dev/null", O_WRONLY);
         if (devNull >= 0) {
@@ -154,6 +188,22 @@ bool writeAll(int fd, const char* data, std::size_t size) {
                 ::pause();
         if (std::strcmp(fault, "silent") == 0)
             ::_exit(3);
+        if (std::strcmp(fault, "oom") == 0) { // an importer that allocates without end
+            try {
+                for (;;) {
+                    constexpr std::size_t kBlock = 64u << 20;
+                    if (::mmap(nullptr, kBlock, PROT_READ | PROT_WRITE,
+                               MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0) == MAP_FAILED)
+                        throw std::bad_alloc();
+                }
+            } catch (const std::bad_alloc&) {
+                const QByteArray bytes = encode(
+                    std::nullopt, QStringLiteral("%1: the importer ran out of memory: it needed "
+                                                 "more than the reader's %2 for this file")
+                                      .arg(what, gibibytes(budget)));
+                ::_exit(writeAll(resultFd, bytes.constData(), std::size_t(bytes.size())) ? 0 : 4);
+            }
+        }
     }
     // Large blocks from fresh pages: the heap the child shares with the parent costs a copied
     // page at every first write (copy-on-write); fresh ones only a zeroed page. Measured on a
@@ -164,8 +214,15 @@ bool writeAll(int fd, const char* data, std::size_t size) {
         QString error;
         const std::optional<MeshReadResult> result = read(&error);
         bytes = encode(result, error);
+    } catch (const std::bad_alloc&) {
+        bytes = encode(std::nullopt,
+                       QStringLiteral("%1: the importer ran out of memory: it needed more than "
+                                      "the reader's %2 for this file (a malformed file can make "
+                                      "an importer allocate without end)")
+                           .arg(what, gibibytes(budget)));
     } catch (...) {
-        bytes = encode(std::nullopt, QStringLiteral("the reader failed with an exception"));
+        bytes = encode(std::nullopt,
+                       QStringLiteral("%1: the reader failed with an exception").arg(what));
     }
     ::_exit(writeAll(resultFd, bytes.constData(), static_cast<std::size_t>(bytes.size())) ? 0 : 4);
 }
@@ -191,10 +248,19 @@ QString signalName(int sig) {
 
 } // namespace
 
+std::uint64_t defaultReaderMemoryBudget(std::uint64_t fileBytes) {
+    const std::uint64_t wanted = std::max<std::uint64_t>(2ull << 30, 24 * fileBytes);
+    const long pages = ::sysconf(_SC_PHYS_PAGES), pageSize = ::sysconf(_SC_PAGESIZE);
+    if (pages <= 0 || pageSize <= 0)
+        return wanted;
+    const std::uint64_t physical = std::uint64_t(pages) * std::uint64_t(pageSize);
+    return std::min(wanted, physical / 4 * 3);
+}
+
 std::optional<MeshReadResult> readInChildProcess(const MeshReadFunction& read, const QString& what,
                                                  double timeLimitSeconds,
                                                  const std::function<bool()>& keepGoing,
-                                                 QString* error) {
+                                                 QString* error, std::uint64_t memoryBudgetBytes) {
     auto fail = [&](const QString& message) -> std::optional<MeshReadResult> {
         if (error)
             *error = QStringLiteral("%1: %2").arg(what, message);
@@ -226,7 +292,8 @@ std::optional<MeshReadResult> readInChildProcess(const MeshReadFunction& read, c
     }
     if (child == 0) {
         ::close(fds[0]);
-        runChild(resultFd, read); // fds[1] stays open until the child's end
+        runChild(resultFd, read, what,
+                 memoryBudgetBytes); // fds[1] stays open until the child's end
     }
     ::close(fds[1]);
 

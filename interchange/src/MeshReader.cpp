@@ -81,20 +81,38 @@ void checkFaces(const aiScene& scene) {
 }
 
 // Checks the faces, then triangulates and sorts by primitive type. Throws ReadFailure.
+/// Assimp's error of a failed read or post-processing as ours. Assimp catches an exception of its
+/// importer and keeps only its what(): an allocation that failed reads "std::bad_alloc".
+[[noreturn]] void throwImporterError(const Assimp::Importer& importer) {
+    const QString message = QString::fromUtf8(importer.GetErrorString()).simplified();
+    if (message == QLatin1String("std::bad_alloc"))
+        throw std::bad_alloc();
+    throw ReadFailure{QStringLiteral("cannot read mesh: %1").arg(message)};
+}
+
 const aiScene& postProcess(Assimp::Importer& importer, const aiScene* scene) {
     if (!scene)
-        throw ReadFailure{QStringLiteral("cannot read mesh: %1")
-                              .arg(QString::fromUtf8(importer.GetErrorString()).simplified())};
+        throwImporterError(importer);
     checkFaces(*scene);
     const aiScene* processed = importer.ApplyPostProcessing(kPostFlags);
     if (!processed)
-        throw ReadFailure{QStringLiteral("cannot read mesh: %1")
-                              .arg(QString::fromUtf8(importer.GetErrorString()).simplified())};
+        throwImporterError(importer);
     return *processed;
 }
 
 QString megabytes(std::uint64_t bytes) {
     return QString::number(bytes / (1024.0 * 1024.0), 'f', 1) + " MB";
+}
+
+/// The message of a read that ran out of memory (in a reader process: beyond its limit).
+QString outOfMemory(const ReadMeshOptions& options) {
+    if (options.memoryLimitBytes == 0)
+        return QStringLiteral("ran out of memory reading the mesh (a malformed file can make an "
+                              "importer allocate without end)");
+    return QStringLiteral("the importer ran out of memory: it needed more than the reader's %1 GB "
+                          "for this file (a malformed file can make an importer allocate without "
+                          "end)")
+        .arg(double(options.memoryLimitBytes) / double(1ull << 30), 0, 'f', 1);
 }
 
 QString oneLine(QString text) {
@@ -894,7 +912,7 @@ std::optional<MeshReadResult> readMeshFromMemory(const char* data, std::size_t s
             *error = failure.message;
     } catch (const std::bad_alloc&) {
         if (error)
-            *error = QStringLiteral("out of memory reading the mesh");
+            *error = outOfMemory(options);
     } catch (const std::exception& e) {
         if (error)
             *error = QStringLiteral("cannot read mesh: %1")
@@ -927,9 +945,12 @@ std::optional<MeshReadResult> readMesh(const QString& path, const ReadMeshOption
         ReadMeshOptions inChild = options;
         inChild.isolate = false;
         inChild.keepReading = nullptr; // the parent's callback: not in the child
+        inChild.memoryLimitBytes = options.memoryLimitBytes > 0
+                                       ? options.memoryLimitBytes
+                                       : detail::defaultReaderMemoryBudget(size);
         return detail::readInChildProcess(
             [&](QString* childError) { return readMesh(path, inChild, childError); }, path,
-            options.timeLimitSeconds, options.keepReading, error);
+            options.timeLimitSeconds, options.keepReading, error, inChild.memoryLimitBytes);
     }
     try {
         if (detail::isCadExtension(extension)) {
@@ -973,7 +994,7 @@ std::optional<MeshReadResult> readMesh(const QString& path, const ReadMeshOption
     } catch (const ReadFailure& failure) {
         return fail(failure.message);
     } catch (const std::bad_alloc&) {
-        return fail(QStringLiteral("out of memory reading the mesh"));
+        return fail(outOfMemory(options));
     } catch (const std::exception& e) {
         return fail(
             QStringLiteral("cannot read mesh: %1").arg(oneLine(QString::fromLocal8Bit(e.what()))));

@@ -199,6 +199,7 @@ private slots:
     void faultingReaderIsContained_data();
     void faultingReaderIsContained();
     void importerFindingsAreContained();
+    void childMemoryLimitIsTheOption();
     void formatDefaultUnits();
     void upAxis();
     void sizeWarnsAndNamesUnits();
@@ -1035,6 +1036,12 @@ void TestReader::faultingReaderIsContained_data() {
     QTest::newRow("hang") << QByteArray("hang") << QString("reading took longer than 1 s");
     QTest::newRow("silent") << QByteArray("silent")
                             << QString("the importer stopped without a result (exit code 3)");
+    // An importer that allocates without end meets the child's memory limit (RLIMIT_DATA: the
+    // default budget, 2 GB for a small file where the machine has 2.7 GB or more), fails at once
+    // and says so.
+    QTest::newRow("oom") << QByteArray("oom")
+                         << QString("the importer ran out of memory: it needed more than the "
+                                    "reader's ");
 }
 
 void TestReader::faultingReaderIsContained() {
@@ -1068,6 +1075,41 @@ void TestReader::faultingReaderIsContained() {
     QVERIFY2(interchange::readMesh(path, options, &error), qPrintable(error));
 }
 
+void TestReader::childMemoryLimitIsTheOption() {
+    const QString path =
+        writeFuzzInput(tmp_.path(), sourceDir() + "/tests/fuzz/corpus/fuzz_mesh/cube_stl.seed",
+                       QStringLiteral("budget"));
+    QVERIFY(!path.isEmpty());
+    interchange::ReadMeshOptions options;
+    options.memoryLimitBytes = 512ull << 20;
+    QString error;
+    qputenv("STRINGSCULPT_TEST_READER_FAULT", "oom");
+    QElapsedTimer clock;
+    clock.start();
+    const auto faulted = interchange::readMesh(path, options, &error);
+    qunsetenv("STRINGSCULPT_TEST_READER_FAULT");
+    QVERIFY(!faulted);
+    QVERIFY2(error.contains(QStringLiteral("ran out of memory: it needed more than the reader's "
+                                           "0.5 GB for this file")),
+             qPrintable(error));
+    QVERIFY(clock.elapsed() < 10'000);
+    // Within the limit a read works as before.
+    QVERIFY2(interchange::readMesh(path, options, &error), qPrintable(error));
+    // fuzz_mesh's 3.7 KB COLLADA file makes Assimp allocate until the machine has no memory left
+    // (106 s and an OOM kill before the limit): now it meets the limit within seconds.
+    const QString dae =
+        writeFuzzInput(tmp_.path(), sourceDir() + "/tests/fuzz/findings/fuzz_mesh/dae_slow.bin",
+                       QStringLiteral("dae_budget"));
+    QVERIFY(!dae.isEmpty());
+    options.timeLimitSeconds = 60.0;
+    clock.restart();
+    QVERIFY(!interchange::readMesh(dae, options, &error));
+    QVERIFY2(error.startsWith(dae + QStringLiteral(": the importer ran out of memory: it needed "
+                                                   "more than the reader's 0.5 GB")),
+             qPrintable(error));
+    QVERIFY2(clock.elapsed() < 30'000, qPrintable(QString::number(clock.elapsed())));
+}
+
 void TestReader::importerFindingsAreContained() {
     // Inputs on which Assimp 5.2 crashes or runs for minutes (fuzz_mesh findings, kept in
     // tests/fuzz/findings/fuzz_mesh): read from a file they give an error, this process lives on.
@@ -1093,8 +1135,10 @@ void TestReader::importerFindingsAreContained() {
             QVERIFY2(error.contains(QStringLiteral("crashed")) ||
                          error.contains(QStringLiteral("stopped without a result")),
                      qPrintable(error));
-        if (name == QLatin1String("dae_slow.bin"))
-            QVERIFY2(error.contains(QStringLiteral("longer than 3 s")), qPrintable(error));
+        if (name == QLatin1String("dae_slow.bin")) // it allocates as it goes: which comes first
+            QVERIFY2(error.contains(QStringLiteral("longer than 3 s")) ||
+                         error.contains(QStringLiteral("ran out of memory: it needed more")),
+                     qPrintable(error));
         if (name.startsWith(QLatin1String("glb_huge_chunk"))) {
             // Refused before Assimp sees it, in this process too (no child needed).
             QVERIFY2(error.contains(QStringLiteral("glb chunk 1 declares")) ||

@@ -59,6 +59,12 @@ struct ReadMeshOptions {
     bool isolate = true;
     /// readMesh with isolate: the child is stopped after this many seconds (an error says so).
     double timeLimitSeconds = 120.0;
+    /// readMesh with isolate: the memory the child may take beyond what it starts with (bytes;
+    /// 0: 24 times the file's size, at least 2 GiB, at most three quarters of the machine's
+    /// memory). An importer that allocates without end on a malformed file then fails at once
+    /// with "ran out of memory", instead of swapping the machine or waking the kernel's OOM
+    /// killer (which the child also volunteers for first: it, not the editor, is killed).
+    std::uint64_t memoryLimitBytes = 0;
     /// readMesh with isolate: asked about ten times a second while the child reads (on the calling
     /// thread: a GUI keeps its progress dialog alive here); false stops the read, with the error
     /// "reading was cancelled". Empty: read to the end.
