@@ -23,9 +23,18 @@ add_library(interchange STATIC
   src/ObjReader.cpp
   src/PlyReader.h
   src/PlyReader.cpp
+  src/GltfReader.h
+  src/GltfReader.cpp
 )
 target_include_directories(interchange PUBLIC include PRIVATE src)
-target_link_libraries(interchange PUBLIC model PRIVATE assimp::assimp)
+# tinygltf BEFORE Assimp, on purpose: Assimp links libdraco, which carries its own, different
+# build of tinygltf with the same (weak, interposable) symbols. Whichever library comes first in
+# a program's NEEDED list wins them, and libtinygltf's own code bound to Draco's copies freed what
+# it had not allocated (glTF reads aborted: "free(): invalid pointer"). tst_interchange_reader's
+# glTF tests fail if the order is turned round.
+find_package(TinyGLTF REQUIRED CONFIG)
+set_target_properties(TinyGLTF::TinyGLTF PROPERTIES IMPORTED_GLOBAL TRUE)
+target_link_libraries(interchange PUBLIC model PRIVATE TinyGLTF::TinyGLTF assimp::assimp)
 stringsculpt_warnings(interchange)
 
 # STEP export and STEP/IGES import (issue #18, StepWriter.cpp, StepReader.cpp) through OpenCASCADE
@@ -58,10 +67,8 @@ target_link_libraries(stringsculpt_lib3mf INTERFACE ${LIB3MF_LIBRARY})
 target_sources(interchange PRIVATE src/ThreeMfWriter.h src/ThreeMfWriter.cpp)
 target_link_libraries(interchange PRIVATE stringsculpt_lib3mf)
 
-# glb export (issue #19, GlbWriter.cpp) through tinygltf 2.7 (Debian libtinygltf-dev, a shared
-# library), PRIVATE: its types never leave GlbWriter.cpp. GLOBAL so that the interchange tests can
+# glb export (issue #19, GlbWriter.cpp) and glTF import (issue #20, GltfReader.cpp: Assimp's glTF
+# importer crashed under fuzz_mesh) through tinygltf 2.7 (Debian libtinygltf-dev, a shared
+# library), PRIVATE: its types never leave those two files. GLOBAL so that the interchange tests can
 # read the files back with it.
-find_package(TinyGLTF REQUIRED CONFIG)
-set_target_properties(TinyGLTF::TinyGLTF PROPERTIES IMPORTED_GLOBAL TRUE)
 target_sources(interchange PRIVATE src/GlbWriter.h src/GlbWriter.cpp)
-target_link_libraries(interchange PRIVATE TinyGLTF::TinyGLTF)

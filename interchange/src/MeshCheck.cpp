@@ -145,8 +145,9 @@ std::vector<std::uint32_t> weldVertices(const sweep::TriangleMesh& mesh, double 
         const Eigen::Vector3d p = at(v);
         const Eigen::Vector3d scaled = p / tolerance;
         // Coordinates far beyond int range cannot be gridded; treat them as unique (callers
-        // reject non-finite input before).
-        const bool griddable = scaled.cwiseAbs().maxCoeff() < 1e9;
+        // reject non-finite input before, but a zero tolerance — every vertex on one point —
+        // makes 0/0; fuzz_gltf found it).
+        const bool griddable = scaled.allFinite() && scaled.cwiseAbs().maxCoeff() < 1e9;
         Eigen::Vector3i cell = Eigen::Vector3i::Zero();
         if (griddable)
             cell = Eigen::Vector3i(static_cast<int>(std::floor(scaled.x())),

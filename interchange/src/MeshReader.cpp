@@ -3,6 +3,7 @@
 // (StepReader.cpp), then the same checks.
 #include "interchange/MeshReader.h"
 
+#include "GltfReader.h"
 #include "IsolatedRead.h"
 #include "ObjReader.h"
 #include "PlyReader.h"
@@ -28,6 +29,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <map>
 #include <memory>
 #include <set>
@@ -391,6 +393,18 @@ Placement placementFor(const ReadMeshOptions& options, const QString& extension)
     return {scale, axes};
 }
 
+/// A vertex of the file (its unit and axes) placed in mm and z-up; throws where it is not finite or
+/// would not fit the mesh's floats (a glTF in metres near the float limit, times 1000: fuzz_gltf).
+Eigen::Vector3d placed(const float* q, double scale, const Eigen::Matrix3d& axes) {
+    const Eigen::Vector3d p = axes * (scale * Eigen::Vector3d(q[0], q[1], q[2]));
+    if (!p.allFinite())
+        throw ReadFailure{QStringLiteral("a vertex is not finite after the scale")};
+    if (p.cwiseAbs().maxCoeff() > double(std::numeric_limits<float>::max()))
+        throw ReadFailure{QStringLiteral("a vertex is beyond the range of the mesh's numbers "
+                                         "after the scale (over 3.4e38 mm)")};
+    return p;
+}
+
 /// An OBJ or a PLY through the project's readers (ObjReader.h, PlyReader.h): its corners placed
 /// in mm and z-up, a corner without a normal given its triangle's, then the checks every mesh
 /// gets.
@@ -412,10 +426,7 @@ MeshReadResult readCorners(std::optional<detail::ObjCorners> corners, const QStr
     for (std::size_t t = 0; t + 2 < count; t += 3) {
         Eigen::Vector3d p[3];
         for (int k = 0; k < 3; ++k) {
-            const float* q = &corners->positions[3 * (t + k)];
-            p[k] = axes * (scale * Eigen::Vector3d(q[0], q[1], q[2]));
-            if (!p[k].allFinite())
-                throw ReadFailure{QStringLiteral("a vertex is not finite after the scale")};
+            p[k] = placed(&corners->positions[3 * (t + k)], scale, axes);
         }
         Eigen::Vector3d face = (p[1] - p[0]).cross(p[2] - p[0]);
         face = face.norm() > 0.0 ? face.normalized() : Eigen::Vector3d::UnitZ();
@@ -457,10 +468,7 @@ MeshReadResult readPly(const char* data, std::size_t size, const ReadMeshOptions
     const std::size_t count = ply->positions.size() / 3;
     out.positions.resize(3 * count);
     for (std::size_t v = 0; v < count; ++v) {
-        const float* q = &ply->positions[3 * v];
-        const Eigen::Vector3d p = axes * (scale * Eigen::Vector3d(q[0], q[1], q[2]));
-        if (!p.allFinite())
-            throw ReadFailure{QStringLiteral("a vertex is not finite after the scale")};
+        const Eigen::Vector3d p = placed(&ply->positions[3 * v], scale, axes);
         for (int c = 0; c < 3; ++c)
             out.positions[3 * v + std::size_t(c)] = static_cast<float>(p[c]);
     }
@@ -482,15 +490,76 @@ MeshReadResult readPly(const char* data, std::size_t size, const ReadMeshOptions
     return result;
 }
 
+/// A glTF 2.0 through the project's reader (GltfReader.h, over tinygltf): placed in mm and z-up
+/// (metres and y-up by the spec, unless told otherwise), normals the file's (turned with the axes)
+/// or computed from the faces, then the checks every mesh gets. `folder`: where a .gltf's external
+/// buffers are (empty: from memory, none).
+MeshReadResult readGltf(const char* data, std::size_t size, const QString& folder,
+                        const ReadMeshOptions& options) {
+    QString error;
+    std::optional<detail::GltfMesh> gltf =
+        detail::parseGltf(data, size, folder, options.maxTriangles, options.maxFileBytes, &error);
+    if (!gltf)
+        throw ReadFailure{error};
+    const bool binary = detail::looksLikeGlb(data, size);
+    const auto [scale, axes] =
+        placementFor(options, binary ? QStringLiteral("glb") : QStringLiteral("gltf"));
+    MeshReadResult result;
+    result.format = binary ? QStringLiteral("glTF 2.0 binary") : QStringLiteral("glTF 2.0");
+    result.sourceMeshCount = gltf->meshes;
+    result.warnings << gltf->warnings;
+    sweep::TriangleMesh& out = result.mesh;
+    const std::size_t count = gltf->positions.size() / 3;
+    out.positions.resize(3 * count);
+    for (std::size_t v = 0; v < count; ++v) {
+        const Eigen::Vector3d p = placed(&gltf->positions[3 * v], scale, axes);
+        for (int c = 0; c < 3; ++c)
+            out.positions[3 * v + std::size_t(c)] = static_cast<float>(p[c]);
+    }
+    out.indices = std::move(gltf->indices);
+    out.uv = gltf->uv.empty() ? std::vector<float>(2 * count, 0.0f) : std::move(gltf->uv);
+    const std::vector<float> computed = sweep::vertexNormals(out);
+    out.normals = computed;
+    if (!gltf->normals.empty()) {
+        for (std::size_t v = 0; v < count; ++v) {
+            const float* g = &gltf->normals[3 * v];
+            const Eigen::Vector3d n = axes * Eigen::Vector3d(g[0], g[1], g[2]);
+            if (n.norm() > 0.0) // the file's; a primitive without normals keeps the computed
+                for (int c = 0; c < 3; ++c)
+                    out.normals[3 * v + std::size_t(c)] = static_cast<float>(n.normalized()[c]);
+        }
+    }
+    finishMesh(result, options);
+    return result;
+}
+
 /// The formats the project reads itself (in this process: no child needed), by extension or
 /// hint.
-enum class OwnReader { None, Obj, Ply };
+enum class OwnReader { None, Obj, Ply, Gltf };
 OwnReader ownReaderNamed(const QString& extension) {
     if (extension == QLatin1String("obj"))
         return OwnReader::Obj;
     if (extension == QLatin1String("ply"))
         return OwnReader::Ply;
+    if (extension == QLatin1String("glb") || extension == QLatin1String("gltf"))
+        return OwnReader::Gltf;
     return OwnReader::None;
+}
+
+/// A read by one of the project's own readers.
+MeshReadResult readOwn(OwnReader own, const char* data, std::size_t size, const QString& folder,
+                       const ReadMeshOptions& options) {
+    switch (own) {
+    case OwnReader::Obj:
+        return readObj(data, size, options);
+    case OwnReader::Ply:
+        return readPly(data, size, options);
+    case OwnReader::Gltf:
+        return readGltf(data, size, folder, options);
+    case OwnReader::None:
+        break;
+    }
+    throw ReadFailure{QStringLiteral("no reader for this format")};
 }
 
 /// The same, or sniffed from the first bytes when there is neither extension nor hint.
@@ -499,6 +568,8 @@ OwnReader ownReaderFor(const QString& extension, const char* head, std::size_t s
         return ownReaderNamed(extension);
     if (detail::looksLikePly(head, size))
         return OwnReader::Ply;
+    if (detail::looksLikeGlb(head, size))
+        return OwnReader::Gltf;
     if (detail::looksLikeObj(head, size))
         return OwnReader::Obj;
     return OwnReader::None;
@@ -706,9 +777,9 @@ public:
 };
 
 void configure(Assimp::Importer& importer, const ReadMeshOptions& options) {
-    // Unregistered importers are not deleted by the Importer: delete them here. Assimp's OBJ and
-    // PLY importers go in every case: OBJ and PLY are read by ObjReader.h and PlyReader.h (which
-    // say why).
+    // Unregistered importers are not deleted by the Importer: delete them here. Assimp's OBJ, PLY
+    // and glTF importers go in every case: those formats are read by ObjReader.h, PlyReader.h and
+    // GltfReader.h (which say why).
     for (std::size_t i = importer.GetImporterCount(); i-- > 0;) {
         Assimp::BaseImporter* loader = importer.GetImporter(i);
         const aiImporterDesc* desc = importer.GetImporterInfo(i);
@@ -888,8 +959,7 @@ std::optional<MeshReadResult> readMeshFromMemory(const char* data, std::size_t s
         checkDeclaredCounts(data, size, size, options);
         checkFormat(hint, options);
         if (const OwnReader own = ownReaderFor(hint, data, size); own != OwnReader::None) {
-            MeshReadResult result =
-                own == OwnReader::Obj ? readObj(data, size, options) : readPly(data, size, options);
+            MeshReadResult result = readOwn(own, data, size, QString(), options);
             result.source = QStringLiteral("memory");
             return result;
         }
@@ -940,7 +1010,8 @@ std::optional<MeshReadResult> readMesh(const QString& path, const ReadMeshOption
         return fail(QStringLiteral("file is %1, over the %2 limit")
                         .arg(megabytes(size), megabytes(options.maxFileBytes)));
     const QString extension = info.suffix().toLower();
-    // OBJ and PLY are read by the project's own parsers, in this process; the rest in a child.
+    // OBJ, PLY and glTF are read by the project's own parsers, in this process; the rest in a
+    // child.
     if (options.isolate && ownReaderNamed(extension) == OwnReader::None) {
         ReadMeshOptions inChild = options;
         inChild.isolate = false;
@@ -974,8 +1045,8 @@ std::optional<MeshReadResult> readMesh(const QString& path, const ReadMeshOption
             if (file.error() != QFileDevice::NoError)
                 return fail(file.errorString());
             const auto n = static_cast<std::size_t>(bytes.size());
-            MeshReadResult result = own == OwnReader::Obj ? readObj(bytes.constData(), n, options)
-                                                          : readPly(bytes.constData(), n, options);
+            MeshReadResult result =
+                readOwn(own, bytes.constData(), n, info.absolutePath(), options);
             result.source = path;
             if (own == OwnReader::Obj)
                 result.warnings << missingMaterialLibraries(path, bytes);

@@ -11,6 +11,9 @@
 #include <model/Document.h>
 #include <sweep/MassProperties.h>
 
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QRandomGenerator>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -200,6 +203,10 @@ private slots:
     void faultingReaderIsContained();
     void importerFindingsAreContained();
     void childMemoryLimitIsTheOption();
+    void gltfNodesStripsAndFans();
+    void gltfErrorsSayWhat_data();
+    void gltfSeedsReadOrFailWithAReason();
+    void gltfErrorsSayWhat();
     void formatDefaultUnits();
     void upAxis();
     void sizeWarnsAndNamesUnits();
@@ -1108,6 +1115,233 @@ void TestReader::childMemoryLimitIsTheOption() {
                                                    "more than the reader's 0.5 GB")),
              qPrintable(error));
     QVERIFY2(clock.elapsed() < 30'000, qPrintable(QString::number(clock.elapsed())));
+}
+
+namespace {
+/// A fuzz_gltf seed (byte 0: open allowed) without its first byte.
+QByteArray gltfSeed(const QString& name) {
+    QFile f(qEnvironmentVariable("STRINGSCULPT_SOURCE_DIR") +
+            QStringLiteral("/tests/fuzz/corpus/fuzz_gltf/") + name);
+    if (!f.open(QIODevice::ReadOnly))
+        return {};
+    return f.readAll().mid(1);
+}
+
+double signedVolume(const sweep::TriangleMesh& m) {
+    double v = 0.0;
+    for (std::size_t t = 0; t + 2 < m.indices.size(); t += 3) {
+        auto p = [&](std::size_t k) {
+            const std::size_t i = 3 * std::size_t(m.indices[t + k]);
+            return Eigen::Vector3d(m.positions[i], m.positions[i + 1], m.positions[i + 2]);
+        };
+        v += p(0).dot(p(1).cross(p(2))) / 6.0;
+    }
+    return v;
+}
+
+std::optional<interchange::MeshReadResult> readGltfBytes(const QByteArray& bytes, QString* error,
+                                                         bool allowOpen = false) {
+    interchange::ReadMeshOptions options;
+    options.allowOpen = allowOpen;
+    return interchange::readMeshFromMemory(bytes.constData(), std::size_t(bytes.size()), "gltf",
+                                           options, error);
+}
+} // namespace
+
+void TestReader::gltfNodesStripsAndFans() {
+    // glTF is read by the project's reader over tinygltf, in this process (not Assimp's).
+    QString error;
+    const auto cube = readGltfBytes(gltfSeed(QStringLiteral("cube_json.seed")), &error);
+    QVERIFY2(cube, qPrintable(error));
+    QCOMPARE(cube->format, QStringLiteral("glTF 2.0"));
+    QCOMPARE(cube->triangleCount, std::size_t(12));
+    QVERIFY(cube->closed);
+    QVERIFY(std::abs(signedVolume(cube->mesh) - 1e9) < 1e3); // a 1 m cube, in mm
+    const auto glb = readGltfBytes(gltfSeed(QStringLiteral("cube_glb.seed")), &error);
+    QVERIFY2(glb, qPrintable(error));
+    QCOMPARE(glb->format, QStringLiteral("glTF 2.0 binary"));
+    QVERIFY(glb->closed);
+
+    // Node transforms: translate (2, 0, 0) · scale (-1, 1, 1) above a child turned a quarter about
+    // the file's z axis; the mirror turns the winding back, so the cube keeps its outward faces.
+    const auto mirrored =
+        readGltfBytes(gltfSeed(QStringLiteral("cube_mirrored_nodes.seed")), &error);
+    QVERIFY2(mirrored, qPrintable(error));
+    QVERIFY(mirrored->closed);
+    QVERIFY2(signedVolume(mirrored->mesh) > 0.99e9,
+             qPrintable(QString::number(signedVolume(mirrored->mesh))));
+    float minX = 1e30f, maxX = -1e30f;
+    for (std::size_t i = 0; i < mirrored->mesh.positions.size(); i += 3) {
+        minX = std::min(minX, mirrored->mesh.positions[i]);
+        maxX = std::max(maxX, mirrored->mesh.positions[i]);
+    }
+    QVERIFY2(std::abs(minX - 2000.f) < 0.01f && std::abs(maxX - 3000.f) < 0.01f,
+             qPrintable(QStringLiteral("%1 %2").arg(minX).arg(maxX)));
+
+    // A strip of five corners is three triangles, a fan of four is two.
+    const auto strip = readGltfBytes(gltfSeed(QStringLiteral("strip.seed")), &error, true);
+    QVERIFY2(strip, qPrintable(error));
+    QCOMPARE(strip->triangleCount, std::size_t(3));
+    const auto fan = readGltfBytes(gltfSeed(QStringLiteral("fan.seed")), &error, true);
+    QVERIFY2(fan, qPrintable(error));
+    QCOMPARE(fan->triangleCount, std::size_t(2));
+    // Every strip triangle faces the same way (+z in the file, -y after the turn to z-up), also
+    // under a mirroring node (an open surface keeps its side only if the winding is turned back).
+    QJsonObject doc = QJsonDocument::fromJson(gltfSeed(QStringLiteral("strip.seed"))).object();
+    doc[QLatin1String("nodes")] =
+        QJsonArray{QJsonObject{{"mesh", 0}, {"scale", QJsonArray{-1, 1, 1}}}};
+    const auto mirroredStrip =
+        readGltfBytes(QJsonDocument(doc).toJson(QJsonDocument::Compact), &error, true);
+    QVERIFY2(mirroredStrip, qPrintable(error));
+    for (const auto* read : {&*strip, &*mirroredStrip}) {
+        const sweep::TriangleMesh& m = read->mesh;
+        for (std::size_t t = 0; t < m.indices.size(); t += 3) {
+            auto p = [&](std::size_t k) {
+                const std::size_t i = 3 * std::size_t(m.indices[t + k]);
+                return Eigen::Vector3d(m.positions[i], m.positions[i + 1], m.positions[i + 2]);
+            };
+            QVERIFY((p(1) - p(0)).cross(p(2) - p(0)).y() < 0.0);
+        }
+    }
+}
+
+void TestReader::gltfErrorsSayWhat_data() {
+    QTest::addColumn<QString>("change");
+    QTest::addColumn<QString>("message");
+    QTest::newRow("accessor past its view")
+        << "count"
+        << "accessor 0's 9 elements need 108 bytes, buffer view 0 has 96";
+    QTest::newRow("view past its buffer")
+        << "viewLength"
+        << "buffer view 1 reaches byte 4096 of buffer 0, which has 240";
+    QTest::newRow("missing buffer view") << "viewIndex"
+                                         << "accessor 0 names buffer view 7, the file has 2";
+    QTest::newRow("index out of range") << "index"
+                                        << "mesh 0 primitive 0 corner 1 names vertex 8, it has 8";
+    QTest::newRow("cycle") << "cycle"
+                           << "node 0 is its own ancestor";
+    QTest::newRow("draco") << "draco"
+                           << "compressed (KHR_draco_mesh_compression)";
+    QTest::newRow("version 1") << "version"
+                               << "the file is glTF 1.0; glTF 2.0 is read";
+    QTest::newRow("external buffer")
+        << "external"
+        << "the glTF's buffer 'cube.bin' is an external file, which is not read from memory";
+    QTest::newRow("not JSON") << "garbage"
+                              << "not a readable glTF:";
+    QTest::newRow("no triangles") << "lines"
+                                  << "the file's scene holds no triangles";
+    QTest::newRow("sparse") << "sparse"
+                            << "accessor 0 is sparse";
+    QTest::newRow("quantized") << "quantized"
+                               << "POSITION is not three floats";
+}
+
+void TestReader::gltfErrorsSayWhat() {
+    QFETCH(QString, change);
+    QFETCH(QString, message);
+    QByteArray bytes = gltfSeed(QStringLiteral("cube_json.seed"));
+    QJsonObject doc = QJsonDocument::fromJson(bytes).object();
+    QVERIFY(!doc.isEmpty());
+    auto edit = [&](const char* array, int index, const char* key, const QJsonValue& value) {
+        QJsonArray items = doc[QLatin1String(array)].toArray();
+        QJsonObject item = items[index].toObject();
+        item[QLatin1String(key)] = value;
+        items[index] = item;
+        doc[QLatin1String(array)] = items;
+    };
+    if (change == QLatin1String("count"))
+        edit("accessors", 0, "count", 9);
+    else if (change == QLatin1String("viewLength"))
+        edit("bufferViews", 1, "byteLength", 4000);
+    else if (change == QLatin1String("viewIndex"))
+        edit("accessors", 0, "bufferView", 7);
+    else if (change == QLatin1String("cycle"))
+        doc[QLatin1String("nodes")] =
+            QJsonArray{QJsonObject{{"mesh", 0}, {"children", QJsonArray{0}}}};
+    else if (change == QLatin1String("draco"))
+        doc[QLatin1String("extensionsRequired")] = QJsonArray{"KHR_draco_mesh_compression"};
+    else if (change == QLatin1String("version"))
+        doc[QLatin1String("asset")] = QJsonObject{{"version", "1.0"}};
+    else if (change == QLatin1String("external"))
+        edit("buffers", 0, "uri", "cube.bin");
+    else if (change == QLatin1String("sparse"))
+        edit("accessors", 0, "sparse",
+             QJsonObject{{"count", 1},
+                         {"indices", QJsonObject{{"bufferView", 1}, {"componentType", 5125}}},
+                         {"values", QJsonObject{{"bufferView", 0}}}});
+    else if (change == QLatin1String("quantized"))
+        edit("accessors", 0, "componentType", 5123);
+    else if (change == QLatin1String("lines")) {
+        QJsonArray meshes = doc[QLatin1String("meshes")].toArray();
+        QJsonObject mesh = meshes[0].toObject();
+        QJsonArray primitives = mesh[QLatin1String("primitives")].toArray();
+        QJsonObject primitive = primitives[0].toObject();
+        primitive[QLatin1String("mode")] = 1;
+        primitives[0] = primitive;
+        mesh[QLatin1String("primitives")] = primitives;
+        meshes[0] = mesh;
+        doc[QLatin1String("meshes")] = meshes;
+    }
+    bytes = QJsonDocument(doc).toJson(QJsonDocument::Compact);
+    if (change == QLatin1String("index")) // the second corner of the first triangle: vertex 8
+        bytes = gltfSeed(QStringLiteral("cube_json.seed"));
+    if (change == QLatin1String("garbage"))
+        bytes = "{\"asset\": {\"version\": \"2.0\"}, \"meshes\": [ {";
+    if (change == QLatin1String("index")) {
+        // Rewrite index 1 (the first triangle's second corner) in the base64 buffer to 8.
+        QJsonObject d = QJsonDocument::fromJson(bytes).object();
+        QJsonArray buffers = d[QLatin1String("buffers")].toArray();
+        QJsonObject buffer = buffers[0].toObject();
+        const QString uri = buffer[QLatin1String("uri")].toString();
+        const int comma = uri.indexOf(QLatin1Char(','));
+        QByteArray bin = QByteArray::fromBase64(uri.mid(comma + 1).toLatin1());
+        const quint32 eight = 8;
+        std::memcpy(bin.data() + 96 + 4, &eight, 4); // after the 8 positions (96 bytes)
+        buffer[QLatin1String("uri")] = uri.left(comma + 1) + QString::fromLatin1(bin.toBase64());
+        buffers[0] = buffer;
+        d[QLatin1String("buffers")] = buffers;
+        bytes = QJsonDocument(d).toJson(QJsonDocument::Compact);
+    }
+    QString error;
+    QVERIFY(!readGltfBytes(bytes, &error, true));
+    QVERIFY2(error.contains(message), qPrintable(error));
+    QVERIFY(isOneLine(error));
+}
+
+void TestReader::gltfSeedsReadOrFailWithAReason() {
+    // Every seed of fuzz_gltf, its findings and Assimp's glb crashes among them (byte 0 bit 0:
+    // open allowed, as in fuzz_gltf.cpp), in this process: each reads whole and in range, or fails
+    // with a one-line reason.
+    const QDir dir(qEnvironmentVariable("STRINGSCULPT_SOURCE_DIR") +
+                   QStringLiteral("/tests/fuzz/corpus/fuzz_gltf"));
+    const QStringList seeds = dir.entryList(QDir::Files);
+    QVERIFY2(seeds.contains(QStringLiteral("finding_weld_zero_tolerance.seed")) &&
+                 seeds.contains(QStringLiteral("finding_vertex_beyond_float.seed")) &&
+                 seeds.contains(QStringLiteral("assimp_glb_crash-4ebd.seed")),
+             qPrintable(dir.path()));
+    int read = 0;
+    for (const QString& name : seeds) {
+        QFile f(dir.filePath(name));
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QByteArray bytes = f.readAll();
+        interchange::ReadMeshOptions options;
+        options.allowOpen = (bytes[0] & 1) != 0;
+        QString error;
+        const auto result = interchange::readMeshFromMemory(
+            bytes.constData() + 1, std::size_t(bytes.size() - 1), "glb", options, &error);
+        if (!result) {
+            QVERIFY2(!error.isEmpty() && isOneLine(error), qPrintable(name));
+            QVERIFY2(!name.startsWith(QLatin1String("cube")), qPrintable(name + ": " + error));
+            continue;
+        }
+        ++read;
+        for (float v : result->mesh.positions)
+            QVERIFY2(std::isfinite(v), qPrintable(name));
+        for (std::uint32_t i : result->mesh.indices)
+            QVERIFY2(i < result->mesh.vertexCount(), qPrintable(name));
+    }
+    QVERIFY2(read >= 5, qPrintable(QString::number(read))); // the closed cubes
 }
 
 void TestReader::importerFindingsAreContained() {

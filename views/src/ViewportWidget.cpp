@@ -117,6 +117,11 @@ vtkStandardNewMacro(OrbitInteractorStyle);
 } // namespace
 
 struct ViewportWidget::Private {
+    // The view's own OpenGL context (sharing with the application's, as every view's does) on an
+    // offscreen surface: VTK renders into its own framebuffer object there. Declared first, so
+    // that it outlives the VTK objects below (their destructors may still reach for it).
+    std::unique_ptr<QOpenGLContext> context;
+    std::unique_ptr<QOffscreenSurface> surface;
     vtkNew<vtkGenericOpenGLRenderWindow> renderWindow;
     vtkNew<vtkRenderer> renderer;
     vtkNew<vtkGenericRenderWindowInteractor> interactor;
@@ -129,10 +134,6 @@ struct ViewportWidget::Private {
     CameraPreset preset = CameraPreset::Iso;
     StereoMode stereo = StereoMode::Off;
     FitBoundsProvider fitBounds;
-    // The view's own OpenGL context (sharing with the application's, as every view's does) on an
-    // offscreen surface: VTK renders into its own framebuffer object there.
-    std::unique_ptr<QOpenGLContext> context;
-    std::unique_ptr<QOffscreenSurface> surface;
     bool initialized = false;
     bool contextFailed = false;
     QString problem;   ///< why no context could be made or used
