@@ -78,6 +78,17 @@ void TestRotationGizmo::cleanup() {
     window_ = nullptr;
 }
 
+namespace {
+/// A move of the mouse without a button, delivered now. QTest::mouseMove without a button only
+/// moves the X pointer (QCursor::setPos) and relies on the X server's motion event, which under
+/// load can come after the test's next line, or not at all before it.
+void hoverTo(QWidget* widget, const QPoint& pos) {
+    QMouseEvent move(QEvent::MouseMove, QPointF(pos), QPointF(widget->mapToGlobal(pos)),
+                     Qt::NoButton, Qt::NoButton, Qt::NoModifier);
+    QApplication::sendEvent(widget, &move);
+}
+} // namespace
+
 views::SceneView* TestRotationGizmo::frontView() {
     views::ViewLayout& layout = window_->viewLayout();
     views::SceneView* front = layout.views()[2];
@@ -116,19 +127,19 @@ void TestRotationGizmo::hoverInFrontViewPicksTheGreenRingAndADragTurnsAboutIt() 
             .toPoint();
     };
     // Hover over the top of the rings: the red ring (edge-on, a vertical line) ends there too.
-    QTest::mouseMove(front, ringPoint(90.0) + QPoint(2, 1));
+    hoverTo(front, ringPoint(90.0) + QPoint(2, 1));
     QCOMPARE(scene.gizmoHoverHoop(), hoop);
     QCOMPARE(scene.gizmoHoverAxis(), 1);
     // Every view highlights the same ring.
     for (views::SceneView* view : window_->viewLayout().views())
         QCOMPARE(view->scene().gizmoHoverAxis(), 1);
     // Away from the rings: no highlight.
-    QTest::mouseMove(front, front->project(c + Eigen::Vector3d(0.6 * r, 0, 0.3 * r)).toPoint());
+    hoverTo(front, front->project(c + Eigen::Vector3d(0.6 * r, 0, 0.3 * r)).toPoint());
     QCOMPARE(scene.gizmoHoverAxis(), -1);
 
     // Drag the green ring from its top 40° clockwise on screen: +40° about local y.
     const int steps = d.undoStack().count();
-    QTest::mouseMove(front, ringPoint(90.0));
+    hoverTo(front, ringPoint(90.0));
     QCOMPARE(scene.gizmoHoverAxis(), 1);
     QTest::mousePress(front, Qt::LeftButton, Qt::NoModifier, ringPoint(90.0));
     for (int i = 1; i <= 8; ++i)

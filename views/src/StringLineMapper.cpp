@@ -171,7 +171,10 @@ void StringLineMapper::SetMapperShaderParameters(vtkOpenGLHelper& cellBO, vtkRen
     program->SetUniform2f("stringViewport", viewport);
     // The projection's y scale: a length r at clip depth w spans r·P11/w of the half height
     // (perspective and parallel alike; explicit, head-tracked projections too).
-    vtkMatrix4x4* projection = ren->GetActiveCamera()->GetProjectionTransformMatrix(ren);
+    // The (aspect, near, far) overload: the camera keeps that matrix. The (renderer) one returns a
+    // new matrix for the caller to delete, which leaked two a frame here (LeakSanitizer).
+    vtkMatrix4x4* projection =
+        ren->GetActiveCamera()->GetProjectionTransformMatrix(ren->GetTiledAspectRatio(), -1.0, 1.0);
     program->SetUniformf("stringProjScale", float(projection->GetElement(1, 1)));
     program->SetUniformi("stringHardEdges", hardStringEdges(ren) ? 1 : 0);
 }

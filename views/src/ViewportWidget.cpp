@@ -502,25 +502,27 @@ bool ViewportWidget::ensureContext() {
     rw->SetMapped(true);
     rw->SetIsCurrent(true);
     rw->OpenGLInitContext();
-    const qreal dpr = devicePixelRatio();
-    rw->SetSize(std::max(1, int(width() * dpr)), std::max(1, int(height() * dpr)));
+    const QSize pixels = devicePixels();
+    rw->SetSize(pixels.width(), pixels.height());
     d_->interactor->SetSize(rw->GetSize());
     d_->interactor->Initialize();
     d_->initialized = true;
     return true;
 }
 
+QSize ViewportWidget::devicePixels() const {
+    // One rounding everywhere (render window, read-back, the paint's staleness test): with a
+    // fractional scale two roundings would differ by a pixel and every repaint would render.
+    const qreal dpr = devicePixelRatio();
+    return QSize(std::max(1, int(width() * dpr)), std::max(1, int(height() * dpr)));
+}
+
 void ViewportWidget::resizeEvent(QResizeEvent* event) {
     QWidget::resizeEvent(event);
+    // The render window takes the new size at the next frame (renderFrame), as with
+    // QOpenGLWidget's resizeGL: until then projecting and picking agree with the frame on screen
+    // and with what was drawn for it (a gizmo sized in pixels, say).
     d_->stale = true;
-    if (!d_->initialized)
-        return;
-    const qreal dpr = devicePixelRatio();
-    const int pw = std::max(1, int(width() * dpr));
-    const int ph = std::max(1, int(height() * dpr));
-    d_->renderWindow->SetSize(pw, ph);
-    d_->interactor->SetSize(pw, ph);
-    d_->renderer->ResetCameraClippingRange();
 }
 
 void ViewportWidget::renderFrame() {
@@ -529,8 +531,8 @@ void ViewportWidget::renderFrame() {
     vtkGenericOpenGLRenderWindow* rw = d_->renderWindow;
     // The size follows the widget's device pixels (a move to a screen of another scale, too).
     const qreal dpr = devicePixelRatio();
-    const int pw = std::max(1, int(width() * dpr));
-    const int ph = std::max(1, int(height() * dpr));
+    const QSize pixels = devicePixels();
+    const int pw = pixels.width(), ph = pixels.height();
     if (rw->GetSize()[0] != pw || rw->GetSize()[1] != ph) {
         rw->SetSize(pw, ph);
         d_->interactor->SetSize(pw, ph);
@@ -574,8 +576,7 @@ void ViewportWidget::renderFrame() {
 }
 
 void ViewportWidget::paintEvent(QPaintEvent* event) {
-    if (d_->stale || d_->frame.isNull() ||
-        d_->frame.size() != (QSizeF(size()) * devicePixelRatio()).toSize())
+    if (d_->stale || d_->frame.isNull() || d_->frame.size() != devicePixels())
         renderFrame();
     QPainter painter(this);
     if (d_->frame.isNull()) {

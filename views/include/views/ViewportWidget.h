@@ -146,6 +146,8 @@ protected:
 private:
     bool ensureContext();
     void renderFrame();
+    /// The widget's size in device pixels, as the frame is rendered.
+    QSize devicePixels() const;
 
     struct Private;
     std::unique_ptr<Private> d_;
