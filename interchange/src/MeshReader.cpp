@@ -452,9 +452,37 @@ MeshReadResult readObj(const char* data, std::size_t size, const ReadMeshOptions
                        QStringLiteral("obj"), options);
 }
 
+/// An indexed mesh of one of the project's readers (PLY, glTF) placed in mm and z-up into `out`:
+/// positions checked by `placed`, the indices and texture coordinates taken over (0, 0 where the
+/// file has none), normals the file's turned with the axes where it gives one (not zero, finite),
+/// else computed from the faces around the vertex.
+void placeIndexed(sweep::TriangleMesh& out, const std::vector<float>& positions,
+                  const std::vector<float>& normals, std::vector<float>& uv,
+                  std::vector<std::uint32_t>& indices, double scale, const Eigen::Matrix3d& axes) {
+    const std::size_t count = positions.size() / 3;
+    out.positions.resize(3 * count);
+    for (std::size_t v = 0; v < count; ++v) {
+        const Eigen::Vector3d p = placed(&positions[3 * v], scale, axes);
+        for (int c = 0; c < 3; ++c)
+            out.positions[3 * v + std::size_t(c)] = static_cast<float>(p[c]);
+    }
+    out.indices = std::move(indices);
+    out.uv = uv.empty() ? std::vector<float>(2 * count, 0.0f) : std::move(uv);
+    out.normals = sweep::vertexNormals(out);
+    if (normals.size() != 3 * count)
+        return;
+    for (std::size_t v = 0; v < count; ++v) {
+        const float* g = &normals[3 * v];
+        const Eigen::Vector3d n = axes * Eigen::Vector3d(g[0], g[1], g[2]);
+        if (n.allFinite() && n.norm() > 0.0)
+            for (int c = 0; c < 3; ++c)
+                out.normals[3 * v + std::size_t(c)] = static_cast<float>(n.normalized()[c]);
+    }
+}
+
 /// A PLY through the project's reader (PlyReader.h), indexed as the file shares its vertices:
-/// placed in mm and z-up, normals the file's (turned with the axes) or computed from the faces,
-/// then the checks every mesh gets.
+/// placed in mm and z-up, normals the file's (turned with the axes) or computed from the faces
+/// (placeIndexed), then the checks every mesh gets.
 MeshReadResult readPly(const char* data, std::size_t size, const ReadMeshOptions& options) {
     QString error;
     std::optional<detail::PlyMesh> ply = detail::parsePly(data, size, options.maxTriangles, &error);
@@ -464,28 +492,7 @@ MeshReadResult readPly(const char* data, std::size_t size, const ReadMeshOptions
     MeshReadResult result;
     result.format = QStringLiteral("Stanford PLY");
     result.sourceMeshCount = 1;
-    sweep::TriangleMesh& out = result.mesh;
-    const std::size_t count = ply->positions.size() / 3;
-    out.positions.resize(3 * count);
-    for (std::size_t v = 0; v < count; ++v) {
-        const Eigen::Vector3d p = placed(&ply->positions[3 * v], scale, axes);
-        for (int c = 0; c < 3; ++c)
-            out.positions[3 * v + std::size_t(c)] = static_cast<float>(p[c]);
-    }
-    out.indices = std::move(ply->indices);
-    out.uv = ply->uv.empty() ? std::vector<float>(2 * count, 0.0f) : std::move(ply->uv);
-    if (ply->normals.empty()) {
-        out.normals = sweep::vertexNormals(out);
-    } else {
-        out.normals.resize(3 * count);
-        for (std::size_t v = 0; v < count; ++v) {
-            const float* g = &ply->normals[3 * v];
-            Eigen::Vector3d n = axes * Eigen::Vector3d(g[0], g[1], g[2]);
-            n = (n.allFinite() && n.norm() > 0.0) ? n.normalized() : Eigen::Vector3d::UnitZ();
-            for (int c = 0; c < 3; ++c)
-                out.normals[3 * v + std::size_t(c)] = static_cast<float>(n[c]);
-        }
-    }
+    placeIndexed(result.mesh, ply->positions, ply->normals, ply->uv, ply->indices, scale, axes);
     finishMesh(result, options);
     return result;
 }
@@ -508,27 +515,7 @@ MeshReadResult readGltf(const char* data, std::size_t size, const QString& folde
     result.format = binary ? QStringLiteral("glTF 2.0 binary") : QStringLiteral("glTF 2.0");
     result.sourceMeshCount = gltf->meshes;
     result.warnings << gltf->warnings;
-    sweep::TriangleMesh& out = result.mesh;
-    const std::size_t count = gltf->positions.size() / 3;
-    out.positions.resize(3 * count);
-    for (std::size_t v = 0; v < count; ++v) {
-        const Eigen::Vector3d p = placed(&gltf->positions[3 * v], scale, axes);
-        for (int c = 0; c < 3; ++c)
-            out.positions[3 * v + std::size_t(c)] = static_cast<float>(p[c]);
-    }
-    out.indices = std::move(gltf->indices);
-    out.uv = gltf->uv.empty() ? std::vector<float>(2 * count, 0.0f) : std::move(gltf->uv);
-    const std::vector<float> computed = sweep::vertexNormals(out);
-    out.normals = computed;
-    if (!gltf->normals.empty()) {
-        for (std::size_t v = 0; v < count; ++v) {
-            const float* g = &gltf->normals[3 * v];
-            const Eigen::Vector3d n = axes * Eigen::Vector3d(g[0], g[1], g[2]);
-            if (n.norm() > 0.0) // the file's; a primitive without normals keeps the computed
-                for (int c = 0; c < 3; ++c)
-                    out.normals[3 * v + std::size_t(c)] = static_cast<float>(n.normalized()[c]);
-        }
-    }
+    placeIndexed(result.mesh, gltf->positions, gltf->normals, gltf->uv, gltf->indices, scale, axes);
     finishMesh(result, options);
     return result;
 }

@@ -2,6 +2,7 @@
 // strings that touch it), picking with surface coordinates, the coarse meshes while interacting,
 // and stereo modes.
 #include "Builders.h"
+#include "PaintSpy.h"
 #include "model/Document.h"
 #include "model/commands/HoopCommands.h"
 #include "model/commands/SectorCommands.h"
@@ -52,22 +53,7 @@ private slots:
 };
 
 namespace {
-/// Remembers the regions of the paint events a widget receives.
-class PaintSpy : public QObject {
-public:
-    explicit PaintSpy(QWidget* watched) { watched->installEventFilter(this); }
-    int paints = 0;
-    QRegion region;
-
-protected:
-    bool eventFilter(QObject*, QEvent* event) override {
-        if (event->type() == QEvent::Paint) {
-            ++paints;
-            region |= static_cast<QPaintEvent*>(event)->region();
-        }
-        return false;
-    }
-};
+using testbuild::PaintSpy;
 
 int colourDistance(QRgb a, QColor b) {
     return std::max({std::abs(qRed(a) - b.red()), std::abs(qGreen(a) - b.green()),

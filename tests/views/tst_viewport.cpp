@@ -1,5 +1,6 @@
 // The Qt 6 <-> VTK adapter renders into the widget: a known object appears where it should and the
 // rest of the image is the unchanged background; camera presets and interaction work.
+#include "PaintSpy.h"
 #include "views/SurfaceFormat.h"
 #include "views/ViewportWidget.h"
 
@@ -142,24 +143,7 @@ void TestViewport::mouseDragOrbitsTheCamera() {
     QTRY_VERIFY(widget.frameCount() > framesBeforeDrag);
 }
 
-namespace {
-/// Counts the paint events a widget receives and remembers their regions.
-class PaintSpy : public QObject {
-public:
-    explicit PaintSpy(QWidget* watched) { watched->installEventFilter(this); }
-    int paints = 0;
-    QRegion region;
-
-protected:
-    bool eventFilter(QObject*, QEvent* event) override {
-        if (event->type() == QEvent::Paint) {
-            ++paints;
-            region |= static_cast<QPaintEvent*>(event)->region();
-        }
-        return false;
-    }
-};
-} // namespace
+using testbuild::PaintSpy;
 
 void TestViewport::repaintShowsTheLastFrameWithoutRendering() {
     ViewportWidget widget;
