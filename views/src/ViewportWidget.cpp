@@ -465,10 +465,6 @@ QImage ViewportWidget::grabFramebuffer() {
     return d_->frame;
 }
 
-QString ViewportWidget::renderProblem() const {
-    return d_->problem;
-}
-
 quint64 ViewportWidget::frameCount() const {
     return d_->frames;
 }

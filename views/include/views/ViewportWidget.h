@@ -119,11 +119,8 @@ public:
     void renderNow();
 
     /// Renders a frame now and returns it (device pixels, the widget's device pixel ratio set);
-    /// a null image when OpenGL is unavailable (renderProblem() says why).
+    /// a null image when OpenGL is unavailable (the view then paints why).
     QImage grabFramebuffer();
-
-    /// Why this view cannot render (no OpenGL context could be made or used); empty when it can.
-    QString renderProblem() const;
 
     /// Number of frames rendered so far (for tests and benchmarks).
     quint64 frameCount() const;
