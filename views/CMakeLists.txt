@@ -33,6 +33,7 @@ add_library(views STATIC
   src/SceneView.cpp
   src/ViewLayout.cpp
   src/ViewportWidget.cpp
+  src/ViewRenderer.cpp
   src/OffscreenRenderer.cpp
   include/views/RenderQuality.h
   src/RenderPipeline.h

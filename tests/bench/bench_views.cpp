@@ -261,21 +261,6 @@ Figures measureView(model::Document& document, const QStringList& args, int fram
             if (vtkAxesActor::SafeDownCast(prop) || vtkActor2D::SafeDownCast(prop))
                 prop->SetVisibility(false);
     }
-    // Diagnostics: --hide=CLASS hides the actors whose mapper is a CLASS (e.g. StringLineMapper),
-    // --hide=lwW those with line width W.
-    for (const QString& arg : args)
-        if (arg.startsWith(QLatin1String("--hide="))) {
-            const QByteArray name = arg.mid(7).toLatin1();
-            vtkPropCollection* props = view.renderer()->GetViewProps();
-            props->InitTraversal();
-            while (vtkProp* prop = props->GetNextProp())
-                if (auto* actor = vtkActor::SafeDownCast(prop))
-                    if (actor->GetMapper() &&
-                        (name == actor->GetMapper()->GetClassName() ||
-                         (name.startsWith("lw") &&
-                          actor->GetProperty()->GetLineWidth() == name.mid(2).toFloat())))
-                        actor->SetVisibility(false);
-        }
     view.resize(1280, 800);
     view.show();
     for (int i = 0; i < 100 && view.frameCount() == 0; ++i)
@@ -290,6 +275,22 @@ Figures measureView(model::Document& document, const QStringList& args, int fram
     // Orbiting and dragging draw as the editor does meanwhile: coarse hoops.
     view.beginInteraction();
     frameMs(view); // warm-up: uploads the coarse geometry
+    // Diagnostics: --hide=CLASS hides the actors whose mapper is a CLASS (e.g. StringLineMapper),
+    // --hide=lwW those with line width W (after the switch to coarse hoops, which sets their
+    // visibility).
+    for (const QString& arg : args)
+        if (arg.startsWith(QLatin1String("--hide="))) {
+            const QByteArray name = arg.mid(7).toLatin1();
+            vtkPropCollection* props = view.renderer()->GetViewProps();
+            props->InitTraversal();
+            while (vtkProp* prop = props->GetNextProp())
+                if (auto* actor = vtkActor::SafeDownCast(prop))
+                    if (actor->GetMapper() &&
+                        (name == actor->GetMapper()->GetClassName() ||
+                         (name.startsWith("lw") &&
+                          actor->GetProperty()->GetLineWidth() == name.mid(2).toFloat())))
+                        actor->SetVisibility(false);
+        }
 
     std::vector<double> orbit;
     const double cpu0 = cpuSeconds();

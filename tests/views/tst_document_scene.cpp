@@ -50,6 +50,7 @@ private slots:
     void stereoModes();
     void fourViewsShareTheirHoopMeshes();
     void aMovingCursorRepaintsItsRectanglesOnly();
+    void mergedHolesAndShadowsFollowTheirHoop();
 };
 
 namespace {
@@ -100,6 +101,89 @@ void TestDocumentScene::aMovingCursorRepaintsItsRectanglesOnly() {
     QVERIFY2(colourDistance(shown.pixel((QPointF(now) * dpr).toPoint()), colour) < 40,
              qPrintable(QString::number(shown.pixel((QPointF(now) * dpr).toPoint()), 16)));
     QVERIFY(colourDistance(shown.pixel((QPointF(was) * dpr).toPoint()), colour) > 60);
+}
+
+namespace {
+// The share of pixels within `radius` of `at` that are within `tolerance` of `colour`.
+double shareNear(const QImage& image, QPointF at, int radius, QColor colour, int tolerance) {
+    int near = 0, all = 0;
+    for (int dy = -radius; dy <= radius; ++dy)
+        for (int dx = -radius; dx <= radius; ++dx) {
+            const QPoint p = at.toPoint() + QPoint(dx, dy);
+            if (!image.rect().contains(p))
+                continue;
+            ++all;
+            near += colourDistance(image.pixel(p), colour) <= tolerance ? 1 : 0;
+        }
+    return all ? double(near) / all : 0.0;
+}
+} // namespace
+
+// The holes of every sector are one poly-data (and the selected ones another), the hoops'
+// shadows one per level of detail: they still draw where their hoop is, follow it when it moves
+// (rewritten in place, not laid out again), and go when it is hidden.
+void TestDocumentScene::mergedHolesAndShadowsFollowTheirHoop() {
+    model::Document d;
+    const model::HoopId ring = addRing(d, 300, {0, 0, 300});
+    const model::HoopId other = addRing(d, 300, {0, 500, 300});
+    const model::SectorId sector = addSector(d, ring, 8);
+    addSector(d, other, 8);
+    views::SelectionModel selection;
+    views::SceneView view(d, &selection, QStringLiteral("Perspective"), views::CameraPreset::Iso,
+                          true);
+    view.resize(500, 500);
+    view.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&view));
+    view.zoomToFit();
+    views::DocumentScene& scene = view.scene();
+    const QColor shadow(175, 177, 182); // makeShadowActor(0.35): 0.86 - 0.175, +0.01, +0.03
+    const double groundZ = d.scene().groundHeightMm;
+    auto shadowAt = [&](const QImage& image, double x, double y) {
+        return shareNear(image, view.project(Eigen::Vector3d(x, y, groundZ)), 1, shadow, 10);
+    };
+    QImage frame = view.grabFramebuffer();
+    QVERIFY2(shadowAt(frame, 0, -150) > 0.5, "the ring's shadow is drawn under it");
+    QVERIFY(shadowAt(frame, 400, -150) < 0.2);
+    const quint64 shadowLayouts = scene.hoopShadowLayouts();
+    const quint64 holeLayouts = scene.holeLayouts();
+
+    // Moved: its shadow follows, rewritten in place.
+    model::Pose pose = d.hoop(ring)->pose;
+    pose.position.x() += 400;
+    d.undoStack().push(new model::MoveHoopCommand(d, ring, pose, 0));
+    view.zoomToFit(); // both hoops in the frame again
+    frame = view.grabFramebuffer();
+    QVERIFY2(shadowAt(frame, 400, -150) > 0.5, "the shadow moved with its hoop");
+    QVERIFY(shadowAt(frame, 0, -150) < 0.2);
+    QVERIFY2(shadowAt(frame, 0, 350) > 0.5, "the other hoop's shadow stays");
+    QCOMPARE(scene.hoopShadowLayouts(), shadowLayouts);
+    QCOMPARE(scene.holeLayouts(), holeLayouts);
+    // Interacting: the coarse shadows, in the same place.
+    view.beginInteraction();
+    frame = view.grabFramebuffer();
+    QVERIFY(shadowAt(frame, 400, -150) > 0.5);
+    QVERIFY(shadowAt(frame, 0, 350) > 0.5);
+    view.setInteracting(false);
+
+    // The holes: dark points on the hoop, highlighted when their sector is selected.
+    const model::Vec3 hole = d.anchorPoints(sector).front();
+    const QColor holeColour(82, 69, 56);
+    frame = view.grabFramebuffer();
+    QVERIFY2(shareNear(frame, view.project(hole), 1, holeColour, 30) > 0.0, "a hole is drawn");
+    QCOMPARE(shareNear(frame, view.project(hole), 2, views::DocumentScene::outlineColour(), 40),
+             0.0);
+    selection.select(views::SelectionItem::sector(sector));
+    frame = view.grabFramebuffer();
+    QVERIFY2(shareNear(frame, view.project(hole), 2, QColor(255, 170, 0), 40) > 0.2,
+             "a selected sector's holes are highlighted");
+
+    // Hidden: the hoop's shadow and holes go; the other's stay.
+    selection.clear();
+    scene.setHoopVisible(ring, false);
+    frame = view.grabFramebuffer();
+    QVERIFY(shadowAt(frame, 400, -150) < 0.2);
+    QVERIFY(shadowAt(frame, 0, 350) > 0.5);
+    QCOMPARE(shareNear(frame, view.project(hole), 1, holeColour, 30), 0.0);
 }
 
 void TestDocumentScene::fourViewsShareTheirHoopMeshes() {

@@ -140,6 +140,7 @@ private slots:
     void solidEdgesHaveCoverageAtPresentationOnly();
     void shadowMapDarkensTheFloorUnderTheLight();
     void viewSwitchesQualities();
+    void editQualityDropsFxaaWhileMovingAndGetsItBack();
 };
 
 void TestRenderQuality::names() {
@@ -287,6 +288,38 @@ void TestRenderQuality::viewSwitchesQualities() {
         QVERIFY2(colours.size() > 20, qPrintable(views::renderQualityName(q)));
     }
     QVERIFY(view.recentFrameMs() > 0.0);
+}
+
+// Edit quality: FXAA at rest, none while the camera moves (the view frees VTK's idle FXAA filter,
+// which slowed every later frame on llvmpipe), and the same picture as before at rest again.
+void TestRenderQuality::editQualityDropsFxaaWhileMovingAndGetsItBack() {
+    model::Document d;
+    strungRings(d);
+    views::SelectionModel selection;
+    views::SceneView view(d, &selection, QStringLiteral("Perspective"), views::CameraPreset::Iso,
+                          false);
+    view.setRenderQuality(views::RenderQuality::Edit);
+    view.resize(320, 240);
+    view.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&view));
+    const QImage rest = view.grabFramebuffer();
+    for (int round = 0; round < 2; ++round) {
+        view.beginInteraction();
+        const QImage moving = view.grabFramebuffer();
+        QVERIFY(!moving.isNull());
+        QVERIFY(moving != rest); // coarse hoops, no FXAA
+        view.setInteracting(false);
+        const QImage again = view.grabFramebuffer();
+        QCOMPARE(again.size(), rest.size());
+        int differing = 0;
+        for (int y = 0; y < rest.height(); ++y)
+            for (int x = 0; x < rest.width(); ++x)
+                differing += rest.pixel(x, y) != again.pixel(x, y) ? 1 : 0;
+        QVERIFY2(
+            differing == 0,
+            qPrintable(
+                QStringLiteral("round %1: %2 pixels differ at rest").arg(round).arg(differing)));
+    }
 }
 
 int main(int argc, char** argv) {

@@ -304,6 +304,12 @@ PickResult DocumentScene::pick(vtkRenderer* renderer, double x, double y) const 
 quint64 DocumentScene::hoopMeshBuilds() const {
     return d_->hoops.meshBuilds();
 }
+quint64 DocumentScene::holeLayouts() const {
+    return d_->sectors.layouts();
+}
+quint64 DocumentScene::hoopShadowLayouts() const {
+    return d_->shadows.layouts();
+}
 quint64 DocumentScene::stringingBuilds() const {
     return d_->stringings.builds();
 }

@@ -222,11 +222,13 @@ private:
 };
 
 /// The sculpture's shadow straight down on the ground: hoops (coarse while interacting) and
-/// strings (only at rest: as many lines again).
+/// strings (only at rest: as many lines again). The hoops' shadows are merged, as the strings
+/// are: every shown hoop's full mesh projected onto the ground in one poly-data, the coarse ones
+/// in another, one actor each (on llvmpipe each draw costs about 30 microseconds; large.sculpt
+/// has 50 hoops). A moved hoop rewrites its points in place; anything else lays them out again.
 class ShadowRepresentation : public Representation {
 public:
-    ShadowRepresentation(SceneContext& context, const StringingRepresentation& strings)
-        : Representation(context), strings_(strings) {}
+    ShadowRepresentation(SceneContext& context, const StringingRepresentation& strings);
     ~ShadowRepresentation() override;
     std::vector<vtkProp*> props() const override;
     void documentChanged() override;
@@ -235,26 +237,41 @@ public:
     void posesChanged() override;
     void hoopVisibilityChanged(model::HoopId id) override;
     void setLevelOfDetail(bool interactive) override;
+    /// How often the hoops' shadows were laid out anew (tests: a moved hoop rewrites in place).
+    quint64 layouts() const { return layouts_; }
+    /// The merged hoop shadows: full detail (0) or coarse (1).
+    vtkPolyData* hoopShadows(int coarse) const;
 
 private:
-    struct HoopShadow {
-        vtkSmartPointer<vtkActor> full;
-        vtkSmartPointer<vtkActor> coarse;
+    struct Merged {
+        vtkSmartPointer<vtkPolyData> data;
+        vtkSmartPointer<vtkActor> actor;
     };
-    void buildHoop(model::HoopId id);
-    void removeHoop(model::HoopId id);
-    void updateTransform(model::HoopId id, HoopShadow& shadow);
-    void applyDetail(model::HoopId id, HoopShadow& shadow);
+    struct Range {
+        vtkIdType first[2] = {0, 0}; // first point in hoops_[k]
+        vtkIdType count[2] = {0, 0};
+    };
+    void layoutHoops();
+    /// Writes `id`'s projected points into its range; false when the mesh no longer fits it.
+    bool writeHoop(model::HoopId id, const Range& range);
+    void applyDetail();
 
     const StringingRepresentation& strings_;
-    std::unordered_map<model::HoopId, HoopShadow> hoops_;
+    Merged hoops_[2];
+    std::unordered_map<model::HoopId, Range> ranges_;
     std::unordered_map<model::StringingId, vtkSmartPointer<vtkActor>> stringings_;
+    quint64 layouts_ = 0;
 };
 
-/// Sector holes as points.
+/// Sector holes as points, all of the scene's in two poly-datas (one actor each): the holes of
+/// unselected sectors, and the larger highlighted ones of selected sectors. One line cell from a
+/// hole to itself per hole, drawn as points; a picked cell is found in the sectors' ranges. A
+/// sector's change rewrites its range in place while its number of holes stays; anything else
+/// lays the two poly-datas out again (a few microseconds per hole). One actor instead of one per
+/// sector: on llvmpipe each draw costs about 30 microseconds, and large.sculpt has 98 sectors.
 class SectorRepresentation : public Representation {
 public:
-    using Representation::Representation;
+    explicit SectorRepresentation(SceneContext& context);
     ~SectorRepresentation() override;
     std::vector<vtkProp*> props() const override;
     void documentChanged() override;
@@ -263,16 +280,25 @@ public:
     void posesChanged() override;
     void hoopVisibilityChanged(model::HoopId id) override;
     bool pick(vtkProp* prop, vtkIdType cell, PickResult& result) const override;
+    /// How often the holes were laid out anew (tests: a moved hoop rewrites in place).
+    quint64 layouts() const { return layouts_; }
 
 private:
-    struct Actors {
+    struct Range {
+        int group = 0; // 0: unselected, 1: selected
+        vtkIdType first = 0;
+        vtkIdType count = 0;
+    };
+    struct Group {
         vtkSmartPointer<vtkPolyData> points;
         vtkSmartPointer<vtkActor> actor;
+        std::vector<model::SectorId> sectorOfCell;
     };
-    void update(model::SectorId id);
-    void remove(model::SectorId id);
-    void updateAppearance(model::SectorId id, Actors& actors);
-    std::unordered_map<model::SectorId, Actors> sectors_;
+    void layout();
+    Segments holesOf(const model::Sector& sector) const;
+    Group groups_[2];
+    std::unordered_map<model::SectorId, Range> ranges_;
+    quint64 layouts_ = 0;
 };
 
 /// Hooks: a rope's string to its fixed point with a cross there; a pin's larger cross.

@@ -1,101 +1,121 @@
-// Sector holes as points (see Representation.h).
+// Sector holes as points, merged into two poly-datas (see Representation.h).
 #include "Representation.h"
 
 #include "model/Document.h"
 
 #include <vtkActor.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkProperty.h>
 
 namespace views::detail {
 
+SectorRepresentation::SectorRepresentation(SceneContext& context) : Representation(context) {
+    for (int g = 0; g < 2; ++g) {
+        Group& group = groups_[g];
+        group.points = vtkSmartPointer<vtkPolyData>::New();
+        group.actor = makeActor(group.points);
+        vtkProperty* p = group.actor->GetProperty();
+        p->LightingOff();
+        p->SetRepresentationToPoints();
+        p->RenderPointsAsSpheresOff();
+        p->SetPointSize(g == 1 ? 6.0f : 2.0f);
+        if (g == 1)
+            setColour(p, kHighlight);
+        else
+            p->SetColor(0.32, 0.27, 0.22);
+        group.actor->SetVisibility(false);
+    }
+}
+
 SectorRepresentation::~SectorRepresentation() = default;
 
 std::vector<vtkProp*> SectorRepresentation::props() const {
-    std::vector<vtkProp*> out;
-    for (const auto& [id, actors] : sectors_)
-        out.push_back(actors.actor);
-    return out;
+    return {groups_[0].actor, groups_[1].actor};
 }
 
 void SectorRepresentation::documentChanged() {
     for (vtkProp* prop : props())
-        ctx_.removeProp(prop);
-    sectors_.clear();
-    for (const model::Sector& sector : ctx_.document.sectors())
-        update(sector.id);
+        ctx_.addProp(prop); // once: a renderer holds a prop at most once
+    layout();
 }
 
 void SectorRepresentation::sectorChanged(model::SectorId id) {
-    update(id);
+    const model::Sector* sector = ctx_.document.sector(id);
+    auto it = ranges_.find(id);
+    const bool shown = sector && !ctx_.hoopHidden(sector->hoop);
+    if (!shown && it == ranges_.end())
+        return; // neither drawn before nor now
+    if (!shown || it == ranges_.end())
+        return layout(); // removed, hidden or new
+    const Segments holes = holesOf(*sector);
+    const Range& range = it->second;
+    const int group = ctx_.selected(SelectionItem::sector(id)) ? 1 : 0;
+    if (vtkIdType(holes.size()) != range.count || group != range.group)
+        return layout();
+    // The same number of holes in the same group: rewrite them in place.
+    vtkPoints* points = groups_[group].points->GetPoints();
+    for (vtkIdType i = 0; i < range.count; ++i) {
+        const model::Vec3& p = holes[size_t(i)].first;
+        points->SetPoint(2 * (range.first + i), p.x(), p.y(), p.z());
+        points->SetPoint(2 * (range.first + i) + 1, p.x(), p.y(), p.z());
+    }
+    points->Modified();
+    groups_[group].points->Modified();
 }
 
 void SectorRepresentation::selectionChanged() {
-    for (auto& [id, actors] : sectors_)
-        updateAppearance(id, actors);
+    layout();
 }
 
 void SectorRepresentation::posesChanged() {
-    for (const model::Sector& sector : ctx_.document.sectors())
-        update(sector.id);
+    layout();
 }
 
-void SectorRepresentation::hoopVisibilityChanged(model::HoopId id) {
-    for (model::SectorId sector : ctx_.document.sectorsOf(id))
-        update(sector);
+void SectorRepresentation::hoopVisibilityChanged(model::HoopId) {
+    layout();
 }
 
-bool SectorRepresentation::pick(vtkProp* prop, vtkIdType, PickResult& result) const {
-    for (const auto& [id, actors] : sectors_) {
-        if (actors.actor == prop) {
-            result.hit = true;
-            result.item = SelectionItem::sector(id);
-            return true;
-        }
+bool SectorRepresentation::pick(vtkProp* prop, vtkIdType cell, PickResult& result) const {
+    for (const Group& group : groups_) {
+        if (group.actor != prop)
+            continue;
+        if (cell < 0 || cell >= vtkIdType(group.sectorOfCell.size()))
+            return false;
+        result.hit = true;
+        result.item = SelectionItem::sector(group.sectorOfCell[size_t(cell)]);
+        return true;
     }
     return false;
 }
 
-void SectorRepresentation::update(model::SectorId id) {
-    const model::Sector* sector = ctx_.document.sector(id);
-    if (!sector)
-        return remove(id);
-    auto it = sectors_.find(id);
-    if (it == sectors_.end()) {
-        Actors actors;
-        actors.points = vtkSmartPointer<vtkPolyData>::New();
-        actors.actor = makeActor(actors.points);
-        actors.actor->GetProperty()->LightingOff();
-        actors.actor->GetProperty()->SetRepresentationToPoints();
-        actors.actor->GetProperty()->RenderPointsAsSpheresOff();
-        ctx_.addProp(actors.actor);
-        it = sectors_.emplace(id, actors).first;
-    }
+Segments SectorRepresentation::holesOf(const model::Sector& sector) const {
     Segments holes;
-    const Eigen::Isometry3d d = ctx_.delta(sector->hoop);
-    for (const model::Vec3& p : ctx_.document.anchorPoints(id))
+    const Eigen::Isometry3d d = ctx_.delta(sector.hoop);
+    for (const model::Vec3& p : ctx_.document.anchorPoints(sector.id))
         holes.emplace_back(d * p, d * p);
-    fillLines(it->second.points, holes);
-    updateAppearance(id, it->second);
-    it->second.actor->SetVisibility(!ctx_.hoopHidden(sector->hoop));
+    return holes;
 }
 
-void SectorRepresentation::remove(model::SectorId id) {
-    auto it = sectors_.find(id);
-    if (it == sectors_.end())
-        return;
-    ctx_.removeProp(it->second.actor);
-    sectors_.erase(it);
-}
-
-void SectorRepresentation::updateAppearance(model::SectorId id, Actors& actors) {
-    const bool isSelected = ctx_.selected(SelectionItem::sector(id));
-    vtkProperty* p = actors.actor->GetProperty();
-    p->SetPointSize(isSelected ? 6.0f : 2.0f);
-    if (isSelected)
-        setColour(p, kHighlight);
-    else
-        p->SetColor(0.32, 0.27, 0.22);
+void SectorRepresentation::layout() {
+    ++layouts_;
+    ranges_.clear();
+    Segments holes[2];
+    for (Group& group : groups_)
+        group.sectorOfCell.clear();
+    for (const model::Sector& sector : ctx_.document.sectors()) {
+        if (ctx_.hoopHidden(sector.hoop))
+            continue;
+        const int g = ctx_.selected(SelectionItem::sector(sector.id)) ? 1 : 0;
+        const Segments own = holesOf(sector);
+        ranges_[sector.id] = Range{g, vtkIdType(holes[g].size()), vtkIdType(own.size())};
+        holes[g].insert(holes[g].end(), own.begin(), own.end());
+        groups_[g].sectorOfCell.insert(groups_[g].sectorOfCell.end(), own.size(), sector.id);
+    }
+    for (int g = 0; g < 2; ++g) {
+        fillLines(groups_[g].points, holes[g]);
+        groups_[g].actor->SetVisibility(!holes[g].empty());
+    }
 }
 
 } // namespace views::detail

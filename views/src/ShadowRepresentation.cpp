@@ -8,32 +8,46 @@
 #include "views/HoopMeshCache.h"
 
 #include <vtkActor.h>
+#include <vtkCellArray.h>
+#include <vtkIdTypeArray.h>
 #include <vtkMatrix4x4.h>
 #include <vtkNew.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
 
 namespace views::detail {
 
+ShadowRepresentation::ShadowRepresentation(SceneContext& context,
+                                           const StringingRepresentation& strings)
+    : Representation(context), strings_(strings) {
+    for (Merged& merged : hoops_) {
+        merged.data = vtkSmartPointer<vtkPolyData>::New();
+        merged.actor = makeShadowActor(merged.data, 0.35);
+        markProjectedShadow(merged.actor);
+        merged.actor->SetVisibility(false);
+    }
+}
+
 ShadowRepresentation::~ShadowRepresentation() = default;
 
+vtkPolyData* ShadowRepresentation::hoopShadows(int coarse) const {
+    return hoops_[coarse != 0 ? 1 : 0].data;
+}
+
 std::vector<vtkProp*> ShadowRepresentation::props() const {
-    std::vector<vtkProp*> out;
-    for (const auto& [id, shadow] : hoops_) {
-        out.push_back(shadow.full);
-        out.push_back(shadow.coarse);
-    }
+    std::vector<vtkProp*> out{hoops_[0].actor, hoops_[1].actor};
     for (const auto& [id, actor] : stringings_)
         out.push_back(actor);
     return out;
 }
 
 void ShadowRepresentation::documentChanged() {
-    for (vtkProp* prop : props())
-        ctx_.removeProp(prop);
-    hoops_.clear();
+    for (const auto& [id, actor] : stringings_)
+        ctx_.removeProp(actor);
     stringings_.clear();
-    for (const model::Hoop& hoop : ctx_.document.hoops())
-        buildHoop(hoop.id);
+    for (const Merged& merged : hoops_)
+        ctx_.addProp(merged.actor); // once: a renderer holds a prop at most once
+    layoutHoops();
     for (const model::Stringing& stringing : ctx_.document.stringings())
         stringingChanged(stringing.id);
 }
@@ -42,15 +56,13 @@ void ShadowRepresentation::hoopChanged(model::HoopId id, HoopChange change) {
     switch (change) {
     case HoopChange::Added:
     case HoopChange::Geometry:
-        buildHoop(id);
-        break;
     case HoopChange::Removed:
-        removeHoop(id);
+        layoutHoops();
         break;
     case HoopChange::Pose: {
-        auto it = hoops_.find(id);
-        if (it != hoops_.end())
-            updateTransform(id, it->second);
+        auto it = ranges_.find(id);
+        if (it != ranges_.end() && !writeHoop(id, it->second))
+            layoutHoops();
         break;
     }
     case HoopChange::Appearance:
@@ -82,59 +94,97 @@ void ShadowRepresentation::stringingChanged(model::StringingId id) {
 }
 
 void ShadowRepresentation::posesChanged() {
-    for (auto& [id, shadow] : hoops_)
-        updateTransform(id, shadow);
+    for (const auto& [id, range] : ranges_)
+        if (!writeHoop(id, range))
+            return layoutHoops();
 }
 
-void ShadowRepresentation::hoopVisibilityChanged(model::HoopId id) {
-    auto it = hoops_.find(id);
-    if (it != hoops_.end())
-        applyDetail(id, it->second);
+void ShadowRepresentation::hoopVisibilityChanged(model::HoopId) {
+    layoutHoops();
 }
 
 void ShadowRepresentation::setLevelOfDetail(bool interactive) {
-    for (auto& [id, shadow] : hoops_)
-        applyDetail(id, shadow);
+    applyDetail();
     for (auto& [id, actor] : stringings_)
         actor->SetVisibility(ctx_.shadows && !interactive);
 }
 
-void ShadowRepresentation::buildHoop(model::HoopId id) {
-    removeHoop(id);
-    if (!ctx_.document.hoop(id))
-        return;
-    HoopShadow shadow;
-    shadow.full = makeShadowActor(ctx_.meshes->fullMesh(id), 0.35);
-    shadow.coarse = makeShadowActor(ctx_.meshes->coarseMesh(id), 0.35);
-    markProjectedShadow(shadow.full);
-    markProjectedShadow(shadow.coarse);
-    updateTransform(id, shadow);
-    ctx_.addProp(shadow.full);
-    ctx_.addProp(shadow.coarse);
-    applyDetail(id, shadow);
-    hoops_[id] = shadow;
+void ShadowRepresentation::applyDetail() {
+    for (int k = 0; k < 2; ++k) {
+        const bool coarse = k == 1;
+        hoops_[k].actor->SetVisibility(ctx_.shadows && coarse == ctx_.interactive &&
+                                       hoops_[k].data->GetNumberOfPoints() > 0);
+    }
 }
 
-void ShadowRepresentation::removeHoop(model::HoopId id) {
-    auto it = hoops_.find(id);
-    if (it == hoops_.end())
-        return;
-    ctx_.removeProp(it->second.full);
-    ctx_.removeProp(it->second.coarse);
-    hoops_.erase(it);
+void ShadowRepresentation::layoutHoops() {
+    ++layouts_;
+    ranges_.clear();
+    vtkNew<vtkIdTypeArray> offsets[2], connectivity[2];
+    vtkIdType total[2] = {0, 0};
+    for (int k = 0; k < 2; ++k)
+        offsets[k]->InsertNextValue(0);
+    for (const model::Hoop& hoop : ctx_.document.hoops()) {
+        if (ctx_.hoopHidden(hoop.id))
+            continue;
+        Range range;
+        for (int k = 0; k < 2; ++k) {
+            vtkPolyData* mesh =
+                k == 0 ? ctx_.meshes->fullMesh(hoop.id) : ctx_.meshes->coarseMesh(hoop.id);
+            range.first[k] = total[k];
+            range.count[k] = mesh ? mesh->GetNumberOfPoints() : 0;
+            total[k] += range.count[k];
+            if (range.count[k] == 0)
+                continue;
+            vtkCellArray* polys = mesh->GetPolys();
+            vtkIdType n = 0;
+            const vtkIdType* ids = nullptr;
+            for (polys->InitTraversal(); polys->GetNextCell(n, ids);) {
+                for (vtkIdType i = 0; i < n; ++i)
+                    connectivity[k]->InsertNextValue(range.first[k] + ids[i]);
+                offsets[k]->InsertNextValue(connectivity[k]->GetNumberOfTuples());
+            }
+        }
+        ranges_[hoop.id] = range;
+    }
+    for (int k = 0; k < 2; ++k) {
+        // Sized once: growing a VTK array by SetNumberOfPoints does not keep its values.
+        vtkNew<vtkPoints> points;
+        points->SetDataTypeToFloat();
+        points->SetNumberOfPoints(total[k]);
+        vtkNew<vtkCellArray> polys;
+        polys->SetData(offsets[k], connectivity[k]);
+        hoops_[k].data->SetPoints(points);
+        hoops_[k].data->SetPolys(polys);
+    }
+    for (const auto& [id, range] : ranges_)
+        writeHoop(id, range);
+    for (const Merged& merged : hoops_)
+        merged.data->Modified();
+    applyDetail();
 }
 
-void ShadowRepresentation::updateTransform(model::HoopId id, HoopShadow& shadow) {
-    vtkNew<vtkMatrix4x4> matrix;
-    setMatrix(matrix, groundProjection(ctx_.groundZ()) * ctx_.hoopMatrix(id));
-    shadow.full->SetUserMatrix(matrix);
-    shadow.coarse->SetUserMatrix(matrix);
-}
-
-void ShadowRepresentation::applyDetail(model::HoopId id, HoopShadow& shadow) {
-    const bool show = !ctx_.hoopHidden(id) && ctx_.shadows;
-    shadow.full->SetVisibility(show && !ctx_.interactive);
-    shadow.coarse->SetVisibility(show && ctx_.interactive);
+bool ShadowRepresentation::writeHoop(model::HoopId id, const Range& range) {
+    const Eigen::Matrix4d m = groundProjection(ctx_.groundZ()) * ctx_.hoopMatrix(id);
+    for (int k = 0; k < 2; ++k) {
+        vtkPolyData* mesh = k == 0 ? ctx_.meshes->fullMesh(id) : ctx_.meshes->coarseMesh(id);
+        const vtkIdType count = mesh ? mesh->GetNumberOfPoints() : 0;
+        if (count != range.count[k])
+            return false;
+        if (count == 0)
+            continue;
+        vtkPoints* target = hoops_[k].data->GetPoints();
+        vtkPoints* source = mesh->GetPoints();
+        for (vtkIdType i = 0; i < count; ++i) {
+            double p[3];
+            source->GetPoint(i, p);
+            const Eigen::Vector4d q = m * Eigen::Vector4d(p[0], p[1], p[2], 1.0);
+            target->SetPoint(range.first[k] + i, q.x(), q.y(), q.z());
+        }
+        target->Modified();
+        hoops_[k].data->Modified();
+    }
+    return true;
 }
 
 } // namespace views::detail

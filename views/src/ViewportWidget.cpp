@@ -11,6 +11,7 @@
 #include <optional>
 
 #include "SceneDecorations.h"
+#include "ViewRenderer.h"
 
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
@@ -123,7 +124,7 @@ struct ViewportWidget::Private {
     std::unique_ptr<QOpenGLContext> context;
     std::unique_ptr<QOffscreenSurface> surface;
     vtkNew<vtkGenericOpenGLRenderWindow> renderWindow;
-    vtkNew<vtkRenderer> renderer;
+    vtkNew<detail::ViewRenderer> renderer; // VTK's, freeing an idle FXAA filter
     vtkNew<vtkGenericRenderWindowInteractor> interactor;
     vtkNew<OrbitInteractorStyle> style;
     PivotProvider pivotProvider;

@@ -102,6 +102,10 @@ public:
     /// Counters for tests and benchmarks: how often hoop meshes / string sets were rebuilt.
     quint64 hoopMeshBuilds() const;
     quint64 stringingBuilds() const;
+    /// How often the merged sector holes / hoop shadows were laid out anew (a moved hoop
+    /// rewrites its points in place instead).
+    quint64 holeLayouts() const;
+    quint64 hoopShadowLayouts() const;
 
 signals:
     /// Something visible changed; the owner re-renders.
