@@ -51,6 +51,7 @@ private slots:
     void fourViewsShareTheirHoopMeshes();
     void aMovingCursorRepaintsItsRectanglesOnly();
     void mergedHolesAndShadowsFollowTheirHoop();
+    void coarseHoopsAreMergedWhileInteracting();
 };
 
 namespace {
@@ -184,6 +185,63 @@ void TestDocumentScene::mergedHolesAndShadowsFollowTheirHoop() {
     QVERIFY(shadowAt(frame, 400, -150) < 0.2);
     QVERIFY(shadowAt(frame, 0, 350) > 0.5);
     QCOMPARE(shareNear(frame, view.project(hole), 1, holeColour, 30), 0.0);
+}
+
+// While the user drags or orbits, the plain hoops' coarse meshes are one merged poly-data: each
+// hoop still in its colour and place, following a move or a new colour in place.
+void TestDocumentScene::coarseHoopsAreMergedWhileInteracting() {
+    model::Document d;
+    const model::HoopId ring = addRing(d, 300, {0, 0, 300});
+    const model::HoopId other = addRing(d, 300, {0, 500, 300});
+    views::SelectionModel selection;
+    views::SceneView view(d, &selection, QStringLiteral("Perspective"), views::CameraPreset::Iso,
+                          true);
+    view.resize(500, 500);
+    view.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&view));
+    views::DocumentScene& scene = view.scene();
+    // The nearest point of a ring's rim (towards the camera's side, -y), on its surface.
+    auto rim = [&](model::HoopId id) -> Eigen::Vector3d {
+        return d.hoop(id)->pose.position + Eigen::Vector3d(0, -150, 5);
+    };
+    auto colourAt = [&](const QImage& image, const Eigen::Vector3d& p, QColor c) {
+        return shareNear(image, view.project(p), 2, c, 70);
+    };
+    const QColor plain = d.hoop(ring)->colour;
+    view.beginInteraction();
+    view.zoomToFit();
+    QImage frame = view.grabFramebuffer();
+    QVERIFY2(colourAt(frame, rim(ring), plain) > 0.1, "the ring is drawn while interacting");
+    QVERIFY(colourAt(frame, rim(other), plain) > 0.1);
+    const quint64 layouts = scene.coarseHoopLayouts();
+    QVERIFY(layouts > 0);
+
+    // Moved while interacting: drawn at its new place, the merged mesh rewritten in place.
+    const Eigen::Vector3d before = rim(ring);
+    model::Pose pose = d.hoop(ring)->pose;
+    pose.position.x() += 400;
+    d.undoStack().push(new model::MoveHoopCommand(d, ring, pose, 0));
+    view.zoomToFit();
+    frame = view.grabFramebuffer();
+    QVERIFY2(colourAt(frame, rim(ring), plain) > 0.1, "the ring moved");
+    QCOMPARE(colourAt(frame, before, plain), 0.0);
+    QCOMPARE(scene.coarseHoopLayouts(), layouts);
+
+    // Recoloured: the new colour, in place too.
+    const QColor blue(40, 70, 220);
+    d.undoStack().push(new model::RecolourHoopCommand(d, other, blue));
+    frame = view.grabFramebuffer();
+    QVERIFY2(colourAt(frame, rim(other), blue) > 0.1, "the other ring is blue");
+    QCOMPARE(colourAt(frame, rim(other), plain), 0.0);
+    QVERIFY(colourAt(frame, rim(ring), plain) > 0.1);
+    QCOMPARE(scene.coarseHoopLayouts(), layouts);
+
+    // A new hoop is laid out with the others.
+    const model::HoopId third = addRing(d, 300, {-400, 0, 300});
+    view.zoomToFit();
+    frame = view.grabFramebuffer();
+    QVERIFY(colourAt(frame, rim(third), plain) > 0.1);
+    QCOMPARE(scene.coarseHoopLayouts(), layouts + 1);
 }
 
 void TestDocumentScene::fourViewsShareTheirHoopMeshes() {

@@ -310,6 +310,9 @@ quint64 DocumentScene::holeLayouts() const {
 quint64 DocumentScene::hoopShadowLayouts() const {
     return d_->shadows.layouts();
 }
+quint64 DocumentScene::coarseHoopLayouts() const {
+    return d_->hoops.coarseLayouts();
+}
 quint64 DocumentScene::stringingBuilds() const {
     return d_->stringings.builds();
 }

@@ -7,19 +7,48 @@
 #include "views/HoopMeshCache.h"
 
 #include <vtkActor.h>
+#include <vtkCellArray.h>
+#include <vtkFloatArray.h>
+#include <vtkIdTypeArray.h>
+#include <vtkMapper.h>
 #include <vtkMatrix4x4.h>
 #include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkProperty.h>
+#include <vtkUnsignedCharArray.h>
 
 #include <limits>
 
 namespace views::detail {
 
+namespace {
+// The lighting of a plain hoop (build, updateAppearance), for its actors and the merged one.
+void plainHoopLighting(vtkProperty* p) {
+    p->SetSpecular(0.3);
+    p->SetSpecularPower(30);
+    p->SetAmbient(0.1);
+}
+} // namespace
+
+HoopRepresentation::HoopRepresentation(SceneContext& context) : Representation(context) {
+    merged_ = vtkSmartPointer<vtkPolyData>::New();
+    mergedActor_ = makeActor(merged_);
+    mergedActor_->GetMapper()->SetColorModeToDirectScalars();
+    mergedActor_->GetMapper()->ScalarVisibilityOn();
+    vtkProperty* p = mergedActor_->GetProperty();
+    p->SetInterpolationToGouraud();
+    plainHoopLighting(p);
+    p->SetSpecularColor(0.9, 0.9, 0.9);
+    mergedActor_->PickableOff(); // picking uses the full meshes (forceFullDetail)
+    mergedActor_->SetVisibility(false);
+}
+
 HoopRepresentation::~HoopRepresentation() = default;
 
 std::vector<vtkProp*> HoopRepresentation::props() const {
-    std::vector<vtkProp*> out;
+    std::vector<vtkProp*> out{mergedActor_};
     for (const auto& [id, actors] : hoops_) {
         out.push_back(actors.solid);
         out.push_back(actors.solidLod);
@@ -38,8 +67,11 @@ void HoopRepresentation::documentChanged() {
         ctx_.removeProp(actors.solidLod);
     }
     hoops_.clear();
+    ctx_.addProp(mergedActor_); // once: a renderer holds a prop at most once
+    mergedStale_ = true;
     for (const model::Hoop& hoop : ctx_.document.hoops())
         build(hoop.id);
+    applyMergedDetail();
     updateFinishLighting(ctx_);
 }
 
@@ -51,11 +83,13 @@ void HoopRepresentation::hoopChanged(model::HoopId id, HoopChange change) {
     switch (change) {
     case HoopChange::Added:
     case HoopChange::Geometry:
+        mergedStale_ = true;
         build(id);
         if (change == HoopChange::Added)
             updateFinishLighting(ctx_);
         break;
     case HoopChange::Removed:
+        mergedStale_ = true;
         remove(id);
         updateFinishLighting(ctx_);
         break;
@@ -64,31 +98,47 @@ void HoopRepresentation::hoopChanged(model::HoopId id, HoopChange change) {
         auto it = hoops_.find(id);
         if (it == hoops_.end())
             return;
+        auto range = mergedRanges_.find(id);
         if (change == HoopChange::Pose) {
             updateTransform(id, it->second);
+            if (range != mergedRanges_.end() && !writeMergedPoints(id, range->second))
+                mergedStale_ = true;
         } else {
             updateAppearance(id, it->second);
             updateFinishLighting(ctx_); // the finish may have come or gone
+            if ((range != mergedRanges_.end()) != merges(id))
+                mergedStale_ = true; // a finish came or went: in or out of the merged mesh
+            else if (range != mergedRanges_.end())
+                writeMergedColours(id, range->second);
+            applyDetail(id, it->second);
         }
         break;
     }
     }
+    applyMergedDetail();
 }
 
 void HoopRepresentation::posesChanged() {
     for (auto& [id, actors] : hoops_)
         updateTransform(id, actors);
+    for (const auto& [id, range] : mergedRanges_)
+        if (!writeMergedPoints(id, range))
+            mergedStale_ = true;
+    applyMergedDetail();
 }
 
 void HoopRepresentation::hoopVisibilityChanged(model::HoopId id) {
+    mergedStale_ = true;
     auto it = hoops_.find(id);
     if (it != hoops_.end())
         applyDetail(id, it->second);
+    applyMergedDetail();
 }
 
 void HoopRepresentation::setLevelOfDetail(bool) {
     for (auto& [id, actors] : hoops_)
         applyDetail(id, actors);
+    applyMergedDetail();
 }
 
 void HoopRepresentation::forceFullDetail(bool full) {
@@ -106,8 +156,7 @@ void HoopRepresentation::build(model::HoopId id) {
     Actors actors;
     ++meshBuilds_;
     actors.solid = makeActor(ctx_.meshes->fullMesh(id));
-    actors.solid->GetProperty()->SetSpecular(0.3);
-    actors.solid->GetProperty()->SetSpecularPower(30);
+    plainHoopLighting(actors.solid->GetProperty());
     // A coarse version shown while the user drags or orbits: software GL spends most of a frame
     // on the many small triangles of thin tubes.
     actors.solidLod = makeActor(ctx_.meshes->coarseMesh(id));
@@ -152,7 +201,123 @@ void HoopRepresentation::applyDetail(model::HoopId id, Actors& actors) {
     const bool hidden = ctx_.hoopHidden(id);
     const bool coarse = ctx_.interactive && !forceFull_;
     actors.solid->SetVisibility(!hidden && !coarse);
-    actors.solidLod->SetVisibility(!hidden && coarse);
+    // A plain hoop's coarse mesh is drawn by the merged actor.
+    actors.solidLod->SetVisibility(!hidden && coarse && !merges(id));
+}
+
+bool HoopRepresentation::merges(model::HoopId id) const {
+    const model::Hoop* hoop = ctx_.document.hoop(id);
+    return hoop && !ctx_.hoopHidden(id) && !model::findFinish(hoop->finish);
+}
+
+vtkPolyData* HoopRepresentation::mergedCoarse() {
+    if (mergedStale_)
+        layoutMerged();
+    return merged_;
+}
+
+void HoopRepresentation::applyMergedDetail() {
+    const bool coarse = ctx_.interactive && !forceFull_;
+    if (coarse && mergedStale_)
+        layoutMerged();
+    mergedActor_->SetVisibility(coarse && merged_->GetNumberOfPoints() > 0);
+}
+
+void HoopRepresentation::layoutMerged() {
+    ++coarseLayouts_;
+    mergedStale_ = false;
+    mergedRanges_.clear();
+    vtkNew<vtkIdTypeArray> offsets, connectivity;
+    offsets->InsertNextValue(0);
+    vtkIdType total = 0;
+    bool normals = true;
+    for (const model::Hoop& hoop : ctx_.document.hoops()) {
+        if (!merges(hoop.id))
+            continue;
+        vtkPolyData* mesh = ctx_.meshes->coarseMesh(hoop.id);
+        if (!mesh || mesh->GetNumberOfPoints() == 0)
+            continue;
+        const Range range{total, mesh->GetNumberOfPoints()};
+        total += range.count;
+        normals = normals && mesh->GetPointData()->GetNormals();
+        vtkCellArray* polys = mesh->GetPolys();
+        vtkIdType n = 0;
+        const vtkIdType* ids = nullptr;
+        for (polys->InitTraversal(); polys->GetNextCell(n, ids);) {
+            for (vtkIdType i = 0; i < n; ++i)
+                connectivity->InsertNextValue(range.first + ids[i]);
+            offsets->InsertNextValue(connectivity->GetNumberOfTuples());
+        }
+        mergedRanges_[hoop.id] = range;
+    }
+    // Every array sized once: growing a VTK array by SetNumberOfTuples does not keep its values.
+    vtkNew<vtkPoints> points;
+    points->SetDataTypeToFloat();
+    points->SetNumberOfPoints(total);
+    vtkNew<vtkUnsignedCharArray> colours;
+    colours->SetNumberOfComponents(3);
+    colours->SetNumberOfTuples(total);
+    vtkNew<vtkCellArray> polys;
+    polys->SetData(offsets, connectivity);
+    merged_->Initialize();
+    merged_->SetPoints(points);
+    merged_->SetPolys(polys);
+    merged_->GetPointData()->SetScalars(colours);
+    if (normals && total > 0) {
+        vtkNew<vtkFloatArray> n;
+        n->SetName("Normals");
+        n->SetNumberOfComponents(3);
+        n->SetNumberOfTuples(total);
+        merged_->GetPointData()->SetNormals(n);
+    }
+    for (const auto& [id, range] : mergedRanges_) {
+        writeMergedPoints(id, range);
+        writeMergedColours(id, range);
+    }
+    merged_->Modified();
+}
+
+bool HoopRepresentation::writeMergedPoints(model::HoopId id, const Range& range) {
+    vtkPolyData* mesh = ctx_.meshes->coarseMesh(id);
+    if (!mesh || mesh->GetNumberOfPoints() != range.count)
+        return false;
+    const Eigen::Matrix4d m = ctx_.hoopMatrix(id);
+    const Eigen::Matrix3d rotation = m.topLeftCorner<3, 3>();
+    vtkPoints* target = merged_->GetPoints();
+    vtkPoints* source = mesh->GetPoints();
+    vtkDataArray* targetNormals = merged_->GetPointData()->GetNormals();
+    vtkDataArray* sourceNormals = mesh->GetPointData()->GetNormals();
+    for (vtkIdType i = 0; i < range.count; ++i) {
+        double p[3];
+        source->GetPoint(i, p);
+        const Eigen::Vector4d q = m * Eigen::Vector4d(p[0], p[1], p[2], 1.0);
+        target->SetPoint(range.first + i, q.x(), q.y(), q.z());
+        if (targetNormals && sourceNormals) {
+            sourceNormals->GetTuple(i, p);
+            const Eigen::Vector3d n = rotation * Eigen::Vector3d(p[0], p[1], p[2]);
+            targetNormals->SetTuple3(range.first + i, n.x(), n.y(), n.z());
+        }
+    }
+    target->Modified();
+    if (targetNormals)
+        targetNormals->Modified();
+    merged_->Modified();
+    return true;
+}
+
+void HoopRepresentation::writeMergedColours(model::HoopId id, const Range& range) {
+    const model::Hoop* hoop = ctx_.document.hoop(id);
+    auto* colours = vtkUnsignedCharArray::SafeDownCast(merged_->GetPointData()->GetScalars());
+    if (!hoop || !colours)
+        return;
+    const QColor c = hoop->colour;
+    for (vtkIdType i = 0; i < range.count; ++i) {
+        colours->SetTypedComponent(range.first + i, 0, static_cast<unsigned char>(c.red()));
+        colours->SetTypedComponent(range.first + i, 1, static_cast<unsigned char>(c.green()));
+        colours->SetTypedComponent(range.first + i, 2, static_cast<unsigned char>(c.blue()));
+    }
+    colours->Modified();
+    merged_->Modified();
 }
 
 bool HoopRepresentation::pick(vtkProp* prop, vtkIdType cell, PickResult& result) const {

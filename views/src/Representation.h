@@ -122,10 +122,14 @@ protected:
 };
 
 /// Hoops as shaded swept solids: the full mesh at rest, the coarse one while interacting; a hoop
-/// with a finish in VTK's PBR (Finish.h).
+/// with a finish in VTK's PBR (Finish.h). While interacting, the coarse meshes of the plain hoops
+/// (no finish) are drawn merged, as the strings are: one poly-data in world coordinates with
+/// per-point colours, one actor (on llvmpipe each draw costs about 30 microseconds; the stress
+/// sculpture has 1,000 hoops). A moved hoop rewrites its points and normals in place, a recoloured
+/// one its colours; anything else lays the merged mesh out again, at the next interaction.
 class HoopRepresentation : public Representation {
 public:
-    using Representation::Representation;
+    explicit HoopRepresentation(SceneContext& context);
     ~HoopRepresentation() override;
     std::vector<vtkProp*> props() const override;
     /// Also switches the renderer's finish lighting (Finish.h) as the document needs it.
@@ -142,21 +146,40 @@ public:
     /// Picking works on the full meshes: shows them (not the coarse ones) until called with false.
     void forceFullDetail(bool full);
     quint64 meshBuilds() const { return meshBuilds_; }
+    /// How often the merged coarse hoops were laid out anew (tests).
+    quint64 coarseLayouts() const { return coarseLayouts_; }
+    /// The merged coarse hoops (world mm, point colours), laid out when needed.
+    vtkPolyData* mergedCoarse();
 
 private:
     struct Actors {
         vtkSmartPointer<vtkActor> solid;
         vtkSmartPointer<vtkActor> solidLod;
     };
+    struct Range {
+        vtkIdType first = 0; // first point in merged_
+        vtkIdType count = 0;
+    };
     void build(model::HoopId id);
     void remove(model::HoopId id);
     void updateTransform(model::HoopId id, Actors& actors);
     void updateAppearance(model::HoopId id, Actors& actors);
     void applyDetail(model::HoopId id, Actors& actors);
+    /// Whether `id` is drawn in the merged coarse mesh (shown, no finish).
+    bool merges(model::HoopId id) const;
+    void layoutMerged();
+    bool writeMergedPoints(model::HoopId id, const Range& range);
+    void writeMergedColours(model::HoopId id, const Range& range);
+    void applyMergedDetail();
 
     std::unordered_map<model::HoopId, Actors> hoops_;
+    vtkSmartPointer<vtkPolyData> merged_;
+    vtkSmartPointer<vtkActor> mergedActor_;
+    std::unordered_map<model::HoopId, Range> mergedRanges_;
+    bool mergedStale_ = true; // lay out before the merged mesh is next shown
     bool forceFull_ = false;
     quint64 meshBuilds_ = 0;
+    quint64 coarseLayouts_ = 0;
 };
 
 /// Strings: every string of the scene in one poly-data (two points and one line cell each, in

@@ -106,6 +106,8 @@ public:
     /// rewrites its points in place instead).
     quint64 holeLayouts() const;
     quint64 hoopShadowLayouts() const;
+    /// How often the plain hoops' merged coarse mesh (drawn while interacting) was laid out anew.
+    quint64 coarseHoopLayouts() const;
 
 signals:
     /// Something visible changed; the owner re-renders.
