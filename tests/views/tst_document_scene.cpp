@@ -185,6 +185,20 @@ void TestDocumentScene::mergedHolesAndShadowsFollowTheirHoop() {
     QVERIFY(shadowAt(frame, 400, -150) < 0.2);
     QVERIFY(shadowAt(frame, 0, 350) > 0.5);
     QCOMPARE(shareNear(frame, view.project(hole), 1, holeColour, 30), 0.0);
+
+    // Many changes before a frame: one layout each, at that frame (not one per change: a
+    // thousand hoops added one by one would otherwise lay out a thousand times).
+    scene.setHoopVisible(ring, true);
+    (void)view.grabFramebuffer();
+    const quint64 shadowsBefore = scene.hoopShadowLayouts(), holesBefore = scene.holeLayouts();
+    for (int i = 0; i < 5; ++i)
+        addSector(d, addRing(d, 100, {-300.0, 150.0 * i, 200}), 6);
+    QCOMPARE(scene.hoopShadowLayouts(), shadowsBefore);
+    QCOMPARE(scene.holeLayouts(), holesBefore);
+    frame = view.grabFramebuffer();
+    QCOMPARE(scene.hoopShadowLayouts(), shadowsBefore + 1);
+    QCOMPARE(scene.holeLayouts(), holesBefore + 1);
+    QVERIFY(shadowAt(frame, 400, -150) > 0.5);
 }
 
 // While the user drags or orbits, the plain hoops' coarse meshes are one merged poly-data: each

@@ -274,7 +274,13 @@ PickResult DocumentScene::pickGizmo(vtkRenderer* renderer, double x, double y,
     return d_->gizmos.pickScreen(renderer, x, y, tolerancePx);
 }
 
+void DocumentScene::prepareFrame() const {
+    for (detail::Representation* r : d_->all)
+        r->prepare();
+}
+
 PickResult DocumentScene::pick(vtkRenderer* renderer, double x, double y) const {
+    prepareFrame(); // what is picked is what the next frame shows
     if (d_->gizmos.visible()) {
         PickResult ring = d_->gizmos.pickScreen(renderer, x, y, kGizmoTolerancePx);
         if (ring.hit)

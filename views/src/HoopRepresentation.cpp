@@ -141,6 +141,12 @@ void HoopRepresentation::setLevelOfDetail(bool) {
     applyMergedDetail();
 }
 
+void HoopRepresentation::prepare() {
+    if (ctx_.interactive && !forceFull_ && mergedStale_)
+        layoutMerged();
+    applyMergedDetail();
+}
+
 void HoopRepresentation::forceFullDetail(bool full) {
     if (forceFull_ == full)
         return;
@@ -218,9 +224,8 @@ vtkPolyData* HoopRepresentation::mergedCoarse() {
 
 void HoopRepresentation::applyMergedDetail() {
     const bool coarse = ctx_.interactive && !forceFull_;
-    if (coarse && mergedStale_)
-        layoutMerged();
-    mergedActor_->SetVisibility(coarse && merged_->GetNumberOfPoints() > 0);
+    // A stale merged mesh is laid out by prepare(), before it is drawn.
+    mergedActor_->SetVisibility(coarse && (mergedStale_ || merged_->GetNumberOfPoints() > 0));
 }
 
 void HoopRepresentation::layoutMerged() {

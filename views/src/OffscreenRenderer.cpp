@@ -55,6 +55,7 @@ public:
         }
         if (request.document) {
             scene_ = std::make_unique<DocumentScene>(*request.document, renderer_);
+            scene_->prepareFrame();
             haveBounds_ = scene_->bounds(bounds_);
         }
         if (request.camera)
@@ -99,6 +100,8 @@ public:
         const int side = int(std::lround(std::sqrt(double(samples_))));
         std::vector<quint32> sum;
         vtkCamera* camera = renderer_->GetActiveCamera();
+        if (scene_)
+            scene_->prepareFrame();
         for (int sy = 0; sy < side; ++sy)
             for (int sx = 0; sx < side; ++sx) {
                 if (side > 1) // shift the image by a fraction of a pixel (viewport units: 2/size)

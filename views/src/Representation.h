@@ -111,6 +111,9 @@ public:
     virtual void hoopVisibilityChanged(model::HoopId) {}
     /// SceneContext::interactive or SceneContext::shadows changed.
     virtual void setLevelOfDetail(bool /*interactive*/) {}
+    /// Before a frame is drawn or a pick made: work put off until then (a merged poly-data laid
+    /// out once after many changes, not once per change).
+    virtual void prepare() {}
     /// When `prop` (found by the scene's picker, `cell` its cell) is one of this
     /// representation's, fills `result` and returns true.
     virtual bool pick(vtkProp* /*prop*/, vtkIdType /*cell*/, PickResult& /*result*/) const {
@@ -126,7 +129,7 @@ protected:
 /// (no finish) are drawn merged, as the strings are: one poly-data in world coordinates with
 /// per-point colours, one actor (on llvmpipe each draw costs about 30 microseconds; the stress
 /// sculpture has 1,000 hoops). A moved hoop rewrites its points and normals in place, a recoloured
-/// one its colours; anything else lays the merged mesh out again, at the next interaction.
+/// one its colours; anything else lays the merged mesh out again, before it is next drawn.
 class HoopRepresentation : public Representation {
 public:
     explicit HoopRepresentation(SceneContext& context);
@@ -141,6 +144,7 @@ public:
     void posesChanged() override;
     void hoopVisibilityChanged(model::HoopId id) override;
     void setLevelOfDetail(bool interactive) override;
+    void prepare() override;
     bool pick(vtkProp* prop, vtkIdType cell, PickResult& result) const override;
 
     /// Picking works on the full meshes: shows them (not the coarse ones) until called with false.
@@ -260,6 +264,7 @@ public:
     void posesChanged() override;
     void hoopVisibilityChanged(model::HoopId id) override;
     void setLevelOfDetail(bool interactive) override;
+    void prepare() override;
     /// How often the hoops' shadows were laid out anew (tests: a moved hoop rewrites in place).
     quint64 layouts() const { return layouts_; }
     /// The merged hoop shadows: full detail (0) or coarse (1).
@@ -283,6 +288,7 @@ private:
     Merged hoops_[2];
     std::unordered_map<model::HoopId, Range> ranges_;
     std::unordered_map<model::StringingId, vtkSmartPointer<vtkActor>> stringings_;
+    bool stale_ = true; // lay the hoops' shadows out at the next prepare()
     quint64 layouts_ = 0;
 };
 
@@ -303,6 +309,7 @@ public:
     void posesChanged() override;
     void hoopVisibilityChanged(model::HoopId id) override;
     bool pick(vtkProp* prop, vtkIdType cell, PickResult& result) const override;
+    void prepare() override;
     /// How often the holes were laid out anew (tests: a moved hoop rewrites in place).
     quint64 layouts() const { return layouts_; }
 
@@ -321,6 +328,7 @@ private:
     Segments holesOf(const model::Sector& sector) const;
     Group groups_[2];
     std::unordered_map<model::SectorId, Range> ranges_;
+    bool stale_ = true; // lay the holes out at the next prepare()
     quint64 layouts_ = 0;
 };
 

@@ -303,6 +303,7 @@ void SceneView::rebuildWorkingPlane() {
 
 void SceneView::prepareFrame() {
     frameTimer_.start();
+    scene_->prepareFrame(); // before the clipping range is reset to the props' bounds
     if (pipelineDirty_ && quality_ == RenderQuality::Presentation && !interacting_)
         applyRenderQuality(); // the floor and the key light follow the sculpture
     overlay_->planeActor->SetVisibility(workingPlaneDrawn());

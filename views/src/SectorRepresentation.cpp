@@ -37,22 +37,28 @@ std::vector<vtkProp*> SectorRepresentation::props() const {
 void SectorRepresentation::documentChanged() {
     for (vtkProp* prop : props())
         ctx_.addProp(prop); // once: a renderer holds a prop at most once
-    layout();
+    stale_ = true;
 }
 
 void SectorRepresentation::sectorChanged(model::SectorId id) {
+    if (stale_)
+        return; // the next layout reads it
     const model::Sector* sector = ctx_.document.sector(id);
     auto it = ranges_.find(id);
     const bool shown = sector && !ctx_.hoopHidden(sector->hoop);
     if (!shown && it == ranges_.end())
         return; // neither drawn before nor now
-    if (!shown || it == ranges_.end())
-        return layout(); // removed, hidden or new
+    if (!shown || it == ranges_.end()) {
+        stale_ = true; // removed, hidden or new
+        return;
+    }
     const Segments holes = holesOf(*sector);
     const Range& range = it->second;
     const int group = ctx_.selected(SelectionItem::sector(id)) ? 1 : 0;
-    if (vtkIdType(holes.size()) != range.count || group != range.group)
-        return layout();
+    if (vtkIdType(holes.size()) != range.count || group != range.group) {
+        stale_ = true;
+        return;
+    }
     // The same number of holes in the same group: rewrite them in place.
     vtkPoints* points = groups_[group].points->GetPoints();
     for (vtkIdType i = 0; i < range.count; ++i) {
@@ -65,15 +71,20 @@ void SectorRepresentation::sectorChanged(model::SectorId id) {
 }
 
 void SectorRepresentation::selectionChanged() {
-    layout();
+    stale_ = true;
 }
 
 void SectorRepresentation::posesChanged() {
-    layout();
+    stale_ = true;
 }
 
 void SectorRepresentation::hoopVisibilityChanged(model::HoopId) {
-    layout();
+    stale_ = true;
+}
+
+void SectorRepresentation::prepare() {
+    if (stale_)
+        layout();
 }
 
 bool SectorRepresentation::pick(vtkProp* prop, vtkIdType cell, PickResult& result) const {
@@ -99,6 +110,7 @@ Segments SectorRepresentation::holesOf(const model::Sector& sector) const {
 
 void SectorRepresentation::layout() {
     ++layouts_;
+    stale_ = false;
     ranges_.clear();
     Segments holes[2];
     for (Group& group : groups_)

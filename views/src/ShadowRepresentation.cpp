@@ -47,7 +47,7 @@ void ShadowRepresentation::documentChanged() {
     stringings_.clear();
     for (const Merged& merged : hoops_)
         ctx_.addProp(merged.actor); // once: a renderer holds a prop at most once
-    layoutHoops();
+    stale_ = true;
     for (const model::Stringing& stringing : ctx_.document.stringings())
         stringingChanged(stringing.id);
 }
@@ -57,12 +57,12 @@ void ShadowRepresentation::hoopChanged(model::HoopId id, HoopChange change) {
     case HoopChange::Added:
     case HoopChange::Geometry:
     case HoopChange::Removed:
-        layoutHoops();
+        stale_ = true;
         break;
     case HoopChange::Pose: {
         auto it = ranges_.find(id);
-        if (it != ranges_.end() && !writeHoop(id, it->second))
-            layoutHoops();
+        if (!stale_ && it != ranges_.end() && !writeHoop(id, it->second))
+            stale_ = true;
         break;
     }
     case HoopChange::Appearance:
@@ -94,13 +94,22 @@ void ShadowRepresentation::stringingChanged(model::StringingId id) {
 }
 
 void ShadowRepresentation::posesChanged() {
+    if (stale_)
+        return; // the next layout writes the poses
     for (const auto& [id, range] : ranges_)
-        if (!writeHoop(id, range))
-            return layoutHoops();
+        if (!writeHoop(id, range)) {
+            stale_ = true;
+            return;
+        }
 }
 
 void ShadowRepresentation::hoopVisibilityChanged(model::HoopId) {
-    layoutHoops();
+    stale_ = true;
+}
+
+void ShadowRepresentation::prepare() {
+    if (stale_)
+        layoutHoops();
 }
 
 void ShadowRepresentation::setLevelOfDetail(bool interactive) {
@@ -119,6 +128,7 @@ void ShadowRepresentation::applyDetail() {
 
 void ShadowRepresentation::layoutHoops() {
     ++layouts_;
+    stale_ = false;
     ranges_.clear();
     vtkNew<vtkIdTypeArray> offsets[2], connectivity[2];
     vtkIdType total[2] = {0, 0};

@@ -98,6 +98,9 @@ public:
     /// What is under display point (x, y) (VTK display coordinates: pixels, origin bottom-left)
     /// in `renderer`, which must be one this scene was added to.
     PickResult pick(vtkRenderer* renderer, double x, double y) const;
+    /// Before a frame: lays out what many changes left to do once (the merged holes, shadows and
+    /// coarse hoops). SceneView calls it for its frames; pick() calls it itself.
+    void prepareFrame() const;
 
     /// Counters for tests and benchmarks: how often hoop meshes / string sets were rebuilt.
     quint64 hoopMeshBuilds() const;
