@@ -17,6 +17,7 @@
 #include <QApplication>
 #include <QOpenGLContext>
 #include <QtTest>
+#include <memory>
 #include <numbers>
 
 namespace {
@@ -118,6 +119,16 @@ double shareNear(const QImage& image, QPointF at, int radius, QColor colour, int
         }
     return all ? double(near) / all : 0.0;
 }
+
+// A 500 x 500 perspective view of `d` from the iso corner, shown.
+std::unique_ptr<views::SceneView> shownIsoView(model::Document& d,
+                                               views::SelectionModel& selection) {
+    auto view = std::make_unique<views::SceneView>(d, &selection, QStringLiteral("Perspective"),
+                                                   views::CameraPreset::Iso, true);
+    view->resize(500, 500);
+    view->show();
+    return view;
+}
 } // namespace
 
 // The holes of every sector are one poly-data (and the selected ones another), the hoops'
@@ -130,10 +141,8 @@ void TestDocumentScene::mergedHolesAndShadowsFollowTheirHoop() {
     const model::SectorId sector = addSector(d, ring, 8);
     addSector(d, other, 8);
     views::SelectionModel selection;
-    views::SceneView view(d, &selection, QStringLiteral("Perspective"), views::CameraPreset::Iso,
-                          true);
-    view.resize(500, 500);
-    view.show();
+    const std::unique_ptr<views::SceneView> shown = shownIsoView(d, selection);
+    views::SceneView& view = *shown;
     QVERIFY(QTest::qWaitForWindowExposed(&view));
     view.zoomToFit();
     views::DocumentScene& scene = view.scene();
@@ -208,10 +217,8 @@ void TestDocumentScene::coarseHoopsAreMergedWhileInteracting() {
     const model::HoopId ring = addRing(d, 300, {0, 0, 300});
     const model::HoopId other = addRing(d, 300, {0, 500, 300});
     views::SelectionModel selection;
-    views::SceneView view(d, &selection, QStringLiteral("Perspective"), views::CameraPreset::Iso,
-                          true);
-    view.resize(500, 500);
-    view.show();
+    const std::unique_ptr<views::SceneView> shown = shownIsoView(d, selection);
+    views::SceneView& view = *shown;
     QVERIFY(QTest::qWaitForWindowExposed(&view));
     views::DocumentScene& scene = view.scene();
     // The nearest point of a ring's rim (towards the camera's side, -y), on its surface.

@@ -245,14 +245,7 @@ void HoopRepresentation::layoutMerged() {
         const Range range{total, mesh->GetNumberOfPoints()};
         total += range.count;
         normals = normals && mesh->GetPointData()->GetNormals();
-        vtkCellArray* polys = mesh->GetPolys();
-        vtkIdType n = 0;
-        const vtkIdType* ids = nullptr;
-        for (polys->InitTraversal(); polys->GetNextCell(n, ids);) {
-            for (vtkIdType i = 0; i < n; ++i)
-                connectivity->InsertNextValue(range.first + ids[i]);
-            offsets->InsertNextValue(connectivity->GetNumberOfTuples());
-        }
+        appendPolys(mesh->GetPolys(), range.first, offsets, connectivity);
         mergedRanges_[hoop.id] = range;
     }
     // Every array sized once: growing a VTK array by SetNumberOfTuples does not keep its values.
@@ -288,24 +281,18 @@ bool HoopRepresentation::writeMergedPoints(model::HoopId id, const Range& range)
         return false;
     const Eigen::Matrix4d m = ctx_.hoopMatrix(id);
     const Eigen::Matrix3d rotation = m.topLeftCorner<3, 3>();
-    vtkPoints* target = merged_->GetPoints();
-    vtkPoints* source = mesh->GetPoints();
+    writeTransformedPoints(mesh->GetPoints(), m, merged_->GetPoints(), range.first);
     vtkDataArray* targetNormals = merged_->GetPointData()->GetNormals();
     vtkDataArray* sourceNormals = mesh->GetPointData()->GetNormals();
-    for (vtkIdType i = 0; i < range.count; ++i) {
-        double p[3];
-        source->GetPoint(i, p);
-        const Eigen::Vector4d q = m * Eigen::Vector4d(p[0], p[1], p[2], 1.0);
-        target->SetPoint(range.first + i, q.x(), q.y(), q.z());
-        if (targetNormals && sourceNormals) {
-            sourceNormals->GetTuple(i, p);
-            const Eigen::Vector3d n = rotation * Eigen::Vector3d(p[0], p[1], p[2]);
-            targetNormals->SetTuple3(range.first + i, n.x(), n.y(), n.z());
+    if (targetNormals && sourceNormals) {
+        for (vtkIdType i = 0; i < range.count; ++i) {
+            double n[3];
+            sourceNormals->GetTuple(i, n);
+            const Eigen::Vector3d r = rotation * Eigen::Vector3d(n[0], n[1], n[2]);
+            targetNormals->SetTuple3(range.first + i, r.x(), r.y(), r.z());
         }
-    }
-    target->Modified();
-    if (targetNormals)
         targetNormals->Modified();
+    }
     merged_->Modified();
     return true;
 }

@@ -78,6 +78,28 @@ void fillLines(vtkPolyData* target, const Segments& segments) {
     target->Modified();
 }
 
+void appendPolys(vtkCellArray* polys, vtkIdType firstPoint, vtkIdTypeArray* offsets,
+                 vtkIdTypeArray* connectivity) {
+    vtkIdType n = 0;
+    const vtkIdType* ids = nullptr;
+    for (polys->InitTraversal(); polys->GetNextCell(n, ids);) {
+        for (vtkIdType i = 0; i < n; ++i)
+            connectivity->InsertNextValue(firstPoint + ids[i]);
+        offsets->InsertNextValue(connectivity->GetNumberOfTuples());
+    }
+}
+
+void writeTransformedPoints(vtkPoints* source, const Eigen::Matrix4d& m, vtkPoints* target,
+                            vtkIdType first) {
+    for (vtkIdType i = 0; i < source->GetNumberOfPoints(); ++i) {
+        double p[3];
+        source->GetPoint(i, p);
+        const Eigen::Vector4d q = m * Eigen::Vector4d(p[0], p[1], p[2], 1.0);
+        target->SetPoint(first + i, q.x(), q.y(), q.z());
+    }
+    target->Modified();
+}
+
 Eigen::Isometry3d SceneContext::delta(model::HoopId id) const {
     auto it = deltas.find(id);
     return it == deltas.end() ? Eigen::Isometry3d::Identity() : it->second;

@@ -22,7 +22,10 @@
 #include <vector>
 
 class vtkActor;
+class vtkCellArray;
+class vtkIdTypeArray;
 class vtkMatrix4x4;
+class vtkPoints;
 class vtkPolyData;
 class vtkProp;
 class vtkProperty;
@@ -56,6 +59,13 @@ vtkSmartPointer<vtkActor> makeActor(vtkPolyData* data);
 vtkSmartPointer<vtkActor> makeShadowActor(vtkPolyData* data, double darkness);
 /// Replaces `target`'s points and lines by the segments (in place: mappers keep their input).
 void fillLines(vtkPolyData* target, const Segments& segments);
+/// Appends the cells of `polys` to a cell array's (offsets, connectivity), each point id moved by
+/// `firstPoint` (a mesh merged into a larger poly-data).
+void appendPolys(vtkCellArray* polys, vtkIdType firstPoint, vtkIdTypeArray* offsets,
+                 vtkIdTypeArray* connectivity);
+/// Writes `source`'s points transformed by `m` into `target` from `first` on.
+void writeTransformedPoints(vtkPoints* source, const Eigen::Matrix4d& m, vtkPoints* target,
+                            vtkIdType first);
 
 /// What every representation of one DocumentScene shares.
 struct SceneContext {

@@ -146,14 +146,7 @@ void ShadowRepresentation::layoutHoops() {
             total[k] += range.count[k];
             if (range.count[k] == 0)
                 continue;
-            vtkCellArray* polys = mesh->GetPolys();
-            vtkIdType n = 0;
-            const vtkIdType* ids = nullptr;
-            for (polys->InitTraversal(); polys->GetNextCell(n, ids);) {
-                for (vtkIdType i = 0; i < n; ++i)
-                    connectivity[k]->InsertNextValue(range.first[k] + ids[i]);
-                offsets[k]->InsertNextValue(connectivity[k]->GetNumberOfTuples());
-            }
+            appendPolys(mesh->GetPolys(), range.first[k], offsets[k], connectivity[k]);
         }
         ranges_[hoop.id] = range;
     }
@@ -183,15 +176,7 @@ bool ShadowRepresentation::writeHoop(model::HoopId id, const Range& range) {
             return false;
         if (count == 0)
             continue;
-        vtkPoints* target = hoops_[k].data->GetPoints();
-        vtkPoints* source = mesh->GetPoints();
-        for (vtkIdType i = 0; i < count; ++i) {
-            double p[3];
-            source->GetPoint(i, p);
-            const Eigen::Vector4d q = m * Eigen::Vector4d(p[0], p[1], p[2], 1.0);
-            target->SetPoint(range.first[k] + i, q.x(), q.y(), q.z());
-        }
-        target->Modified();
+        writeTransformedPoints(mesh->GetPoints(), m, hoops_[k].data->GetPoints(), range.first[k]);
         hoops_[k].data->Modified();
     }
     return true;
