@@ -23,6 +23,7 @@ add_library(interchange STATIC
   src/ObjReader.cpp
   src/PlyReader.h
   src/PlyReader.cpp
+  src/StlReader.cpp
   src/GltfReader.h
   src/GltfReader.cpp
 )

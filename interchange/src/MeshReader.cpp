@@ -8,6 +8,7 @@
 #include "ObjReader.h"
 #include "PlyReader.h"
 #include "StepReader.h"
+#include "StlReader.h"
 
 #include <sweep/MeshSolid.h>
 
@@ -452,6 +453,13 @@ MeshReadResult readObj(const char* data, std::size_t size, const ReadMeshOptions
                        QStringLiteral("obj"), options);
 }
 
+MeshReadResult readStl(const char* data, std::size_t size, const ReadMeshOptions& options) {
+    QString error;
+    auto corners = detail::parseStl(data, size, options.maxTriangles, &error);
+    return readCorners(std::move(corners), error, QStringLiteral("STL"), QStringLiteral("stl"),
+                       options);
+}
+
 /// An indexed mesh of one of the project's readers (PLY, glTF) placed in mm and z-up into `out`:
 /// positions checked by `placed`, the indices and texture coordinates taken over (0, 0 where the
 /// file has none), normals the file's turned with the axes where it gives one (not zero, finite),
@@ -522,10 +530,12 @@ MeshReadResult readGltf(const char* data, std::size_t size, const QString& folde
 
 /// The formats the project reads itself (in this process: no child needed), by extension or
 /// hint.
-enum class OwnReader { None, Obj, Ply, Gltf };
+enum class OwnReader { None, Obj, Ply, Gltf, Stl };
 OwnReader ownReaderNamed(const QString& extension) {
     if (extension == QLatin1String("obj"))
         return OwnReader::Obj;
+    if (extension == QLatin1String("stl"))
+        return OwnReader::Stl;
     if (extension == QLatin1String("ply"))
         return OwnReader::Ply;
     if (extension == QLatin1String("glb") || extension == QLatin1String("gltf"))
@@ -543,6 +553,8 @@ MeshReadResult readOwn(OwnReader own, const char* data, std::size_t size, const 
         return readPly(data, size, options);
     case OwnReader::Gltf:
         return readGltf(data, size, folder, options);
+    case OwnReader::Stl:
+        return readStl(data, size, options);
     case OwnReader::None:
         break;
     }
@@ -557,6 +569,8 @@ OwnReader ownReaderFor(const QString& extension, const char* head, std::size_t s
         return OwnReader::Ply;
     if (detail::looksLikeGlb(head, size))
         return OwnReader::Gltf;
+    if (detail::looksLikeBinaryStl(head, size))
+        return OwnReader::Stl;
     if (detail::looksLikeObj(head, size))
         return OwnReader::Obj;
     return OwnReader::None;
@@ -764,9 +778,9 @@ public:
 };
 
 void configure(Assimp::Importer& importer, const ReadMeshOptions& options) {
-    // Unregistered importers are not deleted by the Importer: delete them here. Assimp's OBJ, PLY
-    // and glTF importers go in every case: those formats are read by ObjReader.h, PlyReader.h and
-    // GltfReader.h (which say why).
+    // Unregistered importers are not deleted by the Importer: delete them here. Assimp's OBJ, PLY,
+    // glTF and STL importers go in every case: those formats are read by ObjReader.h,
+    // PlyReader.h, GltfReader.h and StlReader.h (which say why).
     for (std::size_t i = importer.GetImporterCount(); i-- > 0;) {
         Assimp::BaseImporter* loader = importer.GetImporter(i);
         const aiImporterDesc* desc = importer.GetImporterInfo(i);

@@ -151,19 +151,14 @@ private slots:
         app::MainWindow window;
         window.show();
         QVERIFY(QTest::qWaitForWindowExposed(&window));
-        const QString stl = dir_.filePath(QStringLiteral("tetra.stl"));
+        // OFF: read by Assimp in the reader's child process (STL, OBJ, PLY and glTF are read by
+        // the project's own readers, in this one, with no child to hang).
+        const QString mesh = dir_.filePath(QStringLiteral("tetra.off"));
         {
-            QFile f(stl);
+            QFile f(mesh);
             QVERIFY(f.open(QIODevice::WriteOnly));
-            f.write("solid t\n"
-                    "facet normal 0 0 -1\nouter loop\nvertex 0 0 0\nvertex 0 1 0\nvertex 1 0 0\n"
-                    "endloop\nendfacet\n"
-                    "facet normal 0 -1 0\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 0 1\n"
-                    "endloop\nendfacet\n"
-                    "facet normal -1 0 0\nouter loop\nvertex 0 0 0\nvertex 0 0 1\nvertex 0 1 0\n"
-                    "endloop\nendfacet\n"
-                    "facet normal 1 1 1\nouter loop\nvertex 1 0 0\nvertex 0 1 0\nvertex 0 0 1\n"
-                    "endloop\nendfacet\nendsolid t\n");
+            f.write("OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n"
+                    "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n");
         }
         bool sawProgress = false;
         QTimer watcher;
@@ -171,7 +166,7 @@ private slots:
         connect(&watcher, &QTimer::timeout, &window, [&] {
             auto* progress = window.findChild<QProgressDialog*>(QStringLiteral("MeshReadProgress"));
             if (progress && progress->isVisible() && !progress->wasCanceled()) {
-                sawProgress = progress->labelText().contains(QStringLiteral("tetra.stl"));
+                sawProgress = progress->labelText().contains(QStringLiteral("tetra.off"));
                 progress->cancel();
             }
         });
@@ -179,7 +174,7 @@ private slots:
         qputenv("STRINGSCULPT_TEST_READER_FAULT", "hang");
         QElapsedTimer clock;
         clock.start();
-        window.importMeshFile(stl); // reads the preview before it returns
+        window.importMeshFile(mesh); // reads the preview before it returns
         qunsetenv("STRINGSCULPT_TEST_READER_FAULT");
         watcher.stop();
         QVERIFY(sawProgress);
@@ -192,7 +187,7 @@ private slots:
         dialog->reject();
         // The same file without the fault reads at once, with no progress dialog left over.
         QTRY_VERIFY(!window.findChild<QDialog*>(QStringLiteral("ImportMeshDialog")));
-        window.importMeshFile(stl);
+        window.importMeshFile(mesh);
         dialog = window.findChild<QDialog*>(QStringLiteral("ImportMeshDialog"));
         QTRY_VERIFY(dialog && dialog->isVisible());
         QVERIFY2(dialog->findChild<QLabel*>(QStringLiteral("MeshSize"))

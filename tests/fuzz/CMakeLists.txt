@@ -25,6 +25,8 @@ stringsculpt_add_fuzzer(fuzz_mesh SOURCES fuzz_mesh.cpp LIBS interchange)
 stringsculpt_add_fuzzer(fuzz_obj SOURCES fuzz_obj.cpp LIBS interchange)
 # Issue #20: the project's own PLY parser (interchange/src/PlyReader.cpp), in place of Assimp's.
 stringsculpt_add_fuzzer(fuzz_ply SOURCES fuzz_ply.cpp LIBS interchange)
+# Issue #20: the project's own STL parser (interchange/src/StlReader.cpp), in place of Assimp's.
+stringsculpt_add_fuzzer(fuzz_stl SOURCES fuzz_stl.cpp LIBS interchange)
 # Issue #20: the glTF reader (interchange/src/GltfReader.cpp over tinygltf), in place of Assimp's.
 stringsculpt_add_fuzzer(fuzz_gltf SOURCES fuzz_gltf.cpp LIBS interchange)
 

@@ -190,6 +190,9 @@ private slots:
     void plyErrorsNameTheLineOrRecord_data();
     void plyErrorsNameTheLineOrRecord();
     void stlClaimingHugeTriangleCount();
+    void stlEncodingsReadTheSame();
+    void stlErrorsNameTheLineOrSize_data();
+    void stlErrorsNameTheLineOrSize();
     void headersClaimingHugeCounts_data();
     void headersClaimingHugeCounts();
     void onlyKnownFormatsUnlessAsked();
@@ -794,6 +797,120 @@ void TestReader::stlClaimingHugeTriangleCount() {
     QVERIFY2(error.contains(QStringLiteral("claims")), qPrintable(error));
 }
 
+namespace {
+// A closed tetrahedron as STL facets: (normal, three corners) each, outward winding.
+struct StlFacet {
+    float n[3];
+    float v[3][3];
+};
+std::vector<StlFacet> tetraFacets() {
+    const float a[3] = {0, 0, 0}, b[3] = {10, 0, 0}, c[3] = {0, 10, 0}, d[3] = {0, 0, 10};
+    const float* faces[4][3] = {{a, c, b}, {a, b, d}, {a, d, c}, {b, c, d}};
+    std::vector<StlFacet> out;
+    for (const auto& f : faces) {
+        StlFacet facet{{0, 0, 0}, {}};
+        for (int k = 0; k < 3; ++k)
+            std::copy(f[k], f[k] + 3, facet.v[k]);
+        out.push_back(facet);
+    }
+    return out;
+}
+QByteArray binaryStl(const std::vector<StlFacet>& facets, const QByteArray& header) {
+    QByteArray out = header.leftJustified(80, ' ', true);
+    const quint32 count = quint32(facets.size());
+    out.append(reinterpret_cast<const char*>(&count), 4);
+    for (const StlFacet& f : facets) {
+        out.append(reinterpret_cast<const char*>(f.n), 12);
+        out.append(reinterpret_cast<const char*>(f.v), 36);
+        out.append(2, '\0');
+    }
+    return out;
+}
+QByteArray asciiStl(const std::vector<StlFacet>& facets) {
+    QByteArray out = "solid tetra\n";
+    for (const StlFacet& f : facets) {
+        out += "  facet normal 0 0 0\n    outer loop\n";
+        for (const auto& v : f.v)
+            out += QByteArray("      vertex ") + QByteArray::number(v[0]) + ' ' +
+                   QByteArray::number(v[1]) + ' ' + QByteArray::number(v[2]) + '\n';
+        out += "    endloop\n  endfacet\n";
+    }
+    return out + "endsolid tetra\n";
+}
+} // namespace
+
+// STL is read by the project's own parser (StlReader.h), in this process: ASCII, binary, and a
+// binary one whose header begins with "solid" (as many exporters write it) read the same.
+void TestReader::stlEncodingsReadTheSame() {
+    const std::vector<StlFacet> facets = tetraFacets();
+    const QByteArray forms[] = {asciiStl(facets), binaryStl(facets, "binary tetra"),
+                                binaryStl(facets, "solid tetra, but binary")};
+    std::optional<interchange::MeshReadResult> first;
+    for (const QByteArray& bytes : forms) {
+        QString error;
+        const auto read = interchange::readMeshFromMemory(
+            bytes.constData(), std::size_t(bytes.size()), "stl", {}, &error);
+        QVERIFY2(read, qPrintable(error));
+        QCOMPARE(read->format, QStringLiteral("STL"));
+        QCOMPARE(read->mesh.triangleCount(), std::size_t(4));
+        QVERIFY(read->closed);
+        QVERIFY(std::abs(read->volumeMm3 - 1000.0 / 6.0) < 1e-3);
+        if (!first)
+            first = read;
+        else
+            QCOMPARE(read->mesh.positions, first->mesh.positions);
+    }
+    // A file on disk reads in this process: the reader's child is never asked (its fault switch
+    // would make it fail).
+    const QString path = tmp_.filePath(QStringLiteral("tetra.stl"));
+    QVERIFY(writeFile(path, forms[1]));
+    qputenv("STRINGSCULPT_TEST_READER_FAULT", "crash");
+    QString error;
+    const auto read = interchange::readMesh(path, {}, &error);
+    qunsetenv("STRINGSCULPT_TEST_READER_FAULT");
+    QVERIFY2(read, qPrintable(error));
+    QCOMPARE(read->mesh.triangleCount(), std::size_t(4));
+    // A zero normal in the file gets the facet's own, outward.
+    const Eigen::Vector3f n(read->mesh.normals[0], read->mesh.normals[1], read->mesh.normals[2]);
+    QVERIFY(std::abs(n.norm() - 1.0f) < 1e-4f);
+}
+
+void TestReader::stlErrorsNameTheLineOrSize_data() {
+    QTest::addColumn<QByteArray>("stl");
+    QTest::addColumn<QString>("message");
+    const QByteArray head = "solid x\nfacet normal 0 0 1\nouter loop\n";
+    QTest::newRow("short vertex") << head + "vertex 1 2\n"
+                                  << "line 4: expected \"vertex\"";
+    QTest::newRow("word for number") << head + "vertex 1 two 3\n"
+                                     << "line 4: expected";
+    QTest::newRow("unknown statement") << QByteArray("solid x\nfacett normal 0 0 1\n")
+                                       << "line 2: 'facett' is not an STL statement";
+    QTest::newRow("vertex outside loop")
+        << QByteArray("solid x\nvertex 0 0 0\n") << "line 2: \"vertex\" outside";
+    QTest::newRow("ends in facet") << head + "vertex 0 0 0\n"
+                                   << "ends inside a facet";
+    QTest::newRow("no facets") << QByteArray("solid x\nendsolid x\n") << "holds no facets";
+    QTest::newRow("nested solid") << QByteArray("solid x\nsolid y\n") << "line 2: \"solid\"";
+    QTest::newRow("overflowing vertex")
+        << head + "vertex 1e39 0 0\nvertex 0 1 0\nvertex 0 0 1\nendloop\nendfacet\nendsolid\n"
+        << "not finite";
+    QTest::newRow("binary cut short")
+        << binaryStl(tetraFacets(), "cut").left(84 + 50 * 3 + 10)
+        << "claims 4 triangles (0.0 MB) but the file has only 244 bytes";
+    QTest::newRow("binary empty") << binaryStl({}, "empty") << "holds no triangles";
+    QTest::newRow("too short") << QByteArray("stl?") << "shorter than a binary STL's 84-byte";
+}
+
+void TestReader::stlErrorsNameTheLineOrSize() {
+    QFETCH(QByteArray, stl);
+    QFETCH(QString, message);
+    QString error;
+    QVERIFY(!interchange::readMeshFromMemory(stl.constData(), std::size_t(stl.size()), "stl", {},
+                                             &error));
+    QVERIFY2(error.contains(message), qPrintable(error));
+    QVERIFY(isOneLine(error));
+}
+
 void TestReader::headersClaimingHugeCounts_data() {
     // Tiny files whose headers declare a billion vertices: Assimp would reserve gigabytes for them.
     QTest::addColumn<QByteArray>("bytes");
@@ -992,7 +1109,7 @@ QString sourceDir() {
 
 void TestReader::isolatedReadEqualsInProcess() {
     // The same file read in a child process (the default) and in this one: the same result.
-    for (const char* seed : {"cube_stl.seed", "cube_ply.seed", "cube_glb.seed", "cube_off.seed"}) {
+    for (const char* seed : {"cube_3ds.seed", "cube_dae.seed", "cube_x3d.seed", "cube_off.seed"}) {
         const QString path =
             writeFuzzInput(tmp_.path(), sourceDir() + "/tests/fuzz/corpus/fuzz_mesh/" + seed,
                            QStringLiteral("isolated"));
@@ -1057,7 +1174,7 @@ void TestReader::faultingReaderIsContained() {
     QFETCH(QByteArray, fault);
     QFETCH(QString, message);
     const QString path =
-        writeFuzzInput(tmp_.path(), sourceDir() + "/tests/fuzz/corpus/fuzz_mesh/cube_stl.seed",
+        writeFuzzInput(tmp_.path(), sourceDir() + "/tests/fuzz/corpus/fuzz_mesh/cube_off.seed",
                        QStringLiteral("faulting"));
     QVERIFY(!path.isEmpty());
     interchange::ReadMeshOptions options;
@@ -1067,7 +1184,8 @@ void TestReader::faultingReaderIsContained() {
     clock.start();
     qputenv("STRINGSCULPT_TEST_READER_FAULT", fault);
     const auto faulted = interchange::readMesh(path, options, &error);
-    // OBJ is read by the project's own parser, in this process: no child to fault.
+    // OBJ is read by the project's own parser, in this process: no child to fault. (OFF is read
+    // by Assimp, in the child.)
     const QString obj = tmp_.filePath(QStringLiteral("in_process.obj"));
     QVERIFY(writeFile(obj, tetra()));
     QString objError;
@@ -1084,7 +1202,7 @@ void TestReader::faultingReaderIsContained() {
 
 void TestReader::childMemoryLimitIsTheOption() {
     const QString path =
-        writeFuzzInput(tmp_.path(), sourceDir() + "/tests/fuzz/corpus/fuzz_mesh/cube_stl.seed",
+        writeFuzzInput(tmp_.path(), sourceDir() + "/tests/fuzz/corpus/fuzz_mesh/cube_off.seed",
                        QStringLiteral("budget"));
     QVERIFY(!path.isEmpty());
     interchange::ReadMeshOptions options;
