@@ -11,6 +11,8 @@
 // (or below it) only; from memory, none.
 #pragma once
 
+#include "ObjReader.h"
+
 #include <QString>
 #include <QStringList>
 
@@ -22,14 +24,11 @@
 namespace interchange::detail {
 
 /// The triangles of a glTF's default scene, in the file's unit (metres by the spec) and axes
-/// (y-up), transforms applied: shared vertices per primitive, as the file has them.
-struct GltfMesh {
-    std::vector<float> positions; // 3 per vertex
-    std::vector<float> normals;   // 3 per vertex, or empty when no primitive has normals
-    std::vector<float> uv;        // 2 per vertex, or empty when no primitive has TEXCOORD_0
-    std::vector<std::uint32_t> indices;
-    std::size_t meshes = 0;            // glTF meshes (instances) that gave triangles
-    std::size_t skippedPrimitives = 0; // points and lines
+/// (y-up), transforms applied: shared vertices per primitive, as the file has them. normals and uv
+/// are empty when no primitive has them (NORMAL, TEXCOORD_0); skippedPrimitives counts points and
+/// lines.
+struct GltfMesh : IndexedMesh {
+    std::size_t meshes = 0; // glTF meshes (instances) that gave triangles
     QStringList warnings;
 };
 

@@ -464,9 +464,10 @@ MeshReadResult readStl(const char* data, std::size_t size, const ReadMeshOptions
 /// positions checked by `placed`, the indices and texture coordinates taken over (0, 0 where the
 /// file has none), normals the file's turned with the axes where it gives one (not zero, finite),
 /// else computed from the faces around the vertex.
-void placeIndexed(sweep::TriangleMesh& out, const std::vector<float>& positions,
-                  const std::vector<float>& normals, std::vector<float>& uv,
-                  std::vector<std::uint32_t>& indices, double scale, const Eigen::Matrix3d& axes) {
+void placeIndexed(sweep::TriangleMesh& out, detail::IndexedMesh& in, double scale,
+                  const Eigen::Matrix3d& axes) {
+    const std::vector<float>& positions = in.positions;
+    const std::vector<float>& normals = in.normals;
     const std::size_t count = positions.size() / 3;
     out.positions.resize(3 * count);
     for (std::size_t v = 0; v < count; ++v) {
@@ -474,8 +475,8 @@ void placeIndexed(sweep::TriangleMesh& out, const std::vector<float>& positions,
         for (int c = 0; c < 3; ++c)
             out.positions[3 * v + std::size_t(c)] = static_cast<float>(p[c]);
     }
-    out.indices = std::move(indices);
-    out.uv = uv.empty() ? std::vector<float>(2 * count, 0.0f) : std::move(uv);
+    out.indices = std::move(in.indices);
+    out.uv = in.uv.empty() ? std::vector<float>(2 * count, 0.0f) : std::move(in.uv);
     out.normals = sweep::vertexNormals(out);
     if (normals.size() != 3 * count)
         return;
@@ -500,7 +501,7 @@ MeshReadResult readPly(const char* data, std::size_t size, const ReadMeshOptions
     MeshReadResult result;
     result.format = QStringLiteral("Stanford PLY");
     result.sourceMeshCount = 1;
-    placeIndexed(result.mesh, ply->positions, ply->normals, ply->uv, ply->indices, scale, axes);
+    placeIndexed(result.mesh, *ply, scale, axes);
     finishMesh(result, options);
     return result;
 }
@@ -523,7 +524,7 @@ MeshReadResult readGltf(const char* data, std::size_t size, const QString& folde
     result.format = binary ? QStringLiteral("glTF 2.0 binary") : QStringLiteral("glTF 2.0");
     result.sourceMeshCount = gltf->meshes;
     result.warnings << gltf->warnings;
-    placeIndexed(result.mesh, gltf->positions, gltf->normals, gltf->uv, gltf->indices, scale, axes);
+    placeIndexed(result.mesh, *gltf, scale, axes);
     finishMesh(result, options);
     return result;
 }

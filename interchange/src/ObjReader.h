@@ -30,6 +30,16 @@ struct ObjCorners {
     std::size_t skippedPrimitives = 0; // points and lines (not surfaces)
 };
 
+/// A mesh as its file shares the vertices (indexed), in the file's unit and axes: what the PLY and
+/// glTF readers hand over (MeshReader.cpp's placeIndexed places it in mm, z-up).
+struct IndexedMesh {
+    std::vector<float> positions;       // 3 per vertex
+    std::vector<float> normals;         // 3 per vertex, or empty when the file has none
+    std::vector<float> uv;              // 2 per vertex, or empty when the file has none
+    std::vector<std::uint32_t> indices; // 3 per triangle, in the file's winding
+    std::size_t skippedPrimitives = 0;  // faces, points or lines that are not triangles
+};
+
 /// Parses an OBJ file's bytes. nullopt with a one-line *error ("line 12: ...") when they are not
 /// a readable OBJ or would give more than maxTriangles triangles.
 std::optional<ObjCorners> parseObj(const char* data, std::size_t size, std::uint64_t maxTriangles,

@@ -21,14 +21,8 @@
 namespace interchange::detail {
 
 /// A PLY's vertices and triangulated faces as the file shares them (indexed), in the file's unit
-/// and axes.
-struct PlyMesh {
-    std::vector<float> positions;       // 3 per vertex
-    std::vector<float> normals;         // 3 per vertex, or empty when the file has none
-    std::vector<float> uv;              // 2 per vertex, or empty when the file has none
-    std::vector<std::uint32_t> indices; // 3 per triangle, in the file's winding
-    std::size_t skippedPrimitives = 0;  // faces of fewer than three corners
-};
+/// and axes; skippedPrimitives counts faces of fewer than three corners.
+using PlyMesh = IndexedMesh;
 
 /// Parses a PLY file's bytes. nullopt with a one-line *error when they are not a readable PLY or
 /// would give more than maxTriangles triangles.
