@@ -1,7 +1,9 @@
 # interchange: mesh files in and out — export of a whole document (OBJ/MTL, STL, PLY, 3DS, X3D
 # through Assimp; glTF 2 binary through tinygltf; STEP through OpenCASCADE; 3MF through lib3mf) and
-# the mesh reader with its closedness check (Assimp; STEP/IGES through OpenCASCADE). Depends on
-# model publicly, on the rest privately: their types never appear in include/interchange/.
+# the mesh reader with its closedness check (the project's own parsers for OBJ, STL, PLY, OFF, 3DS,
+# glTF over tinygltf, COLLADA and X3D; STEP/IGES through OpenCASCADE; Assimp only when asked for
+# the formats off the list). Depends on model publicly, on the rest privately: their types never
+# appear in include/interchange/.
 find_package(assimp 5.2 REQUIRED)
 
 add_library(interchange STATIC
@@ -23,7 +25,16 @@ add_library(interchange STATIC
   src/ObjReader.cpp
   src/PlyReader.h
   src/PlyReader.cpp
+  src/StlReader.h
   src/StlReader.cpp
+  src/OffReader.h
+  src/OffReader.cpp
+  src/ThreeDsReader.h
+  src/ThreeDsReader.cpp
+  src/ColladaReader.h
+  src/ColladaReader.cpp
+  src/X3dReader.h
+  src/X3dReader.cpp
   src/GltfReader.h
   src/GltfReader.cpp
 )

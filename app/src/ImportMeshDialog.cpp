@@ -19,9 +19,16 @@
 
 #include <Eigen/Geometry>
 
+#include <cmath>
 #include <memory>
 
 namespace app {
+
+namespace {
+/// The unit box's entry for "the file's own unit statement" and the up box's for its up axis.
+constexpr const char* kAsFile = "file";
+constexpr int kUpAsFile = -1;
+} // namespace
 
 std::optional<interchange::MeshReadResult>
 readMeshShowingProgress(QWidget* parent, const QString& path, interchange::ReadMeshOptions options,
@@ -64,6 +71,13 @@ ImportMeshDialog::ImportMeshDialog(model::Document& document, const QString& pat
     const QString suffix = QFileInfo(path).suffix().toLower();
     if (interchange::defaultUnitFor(suffix) == interchange::LengthUnit::Metre)
         units_->setCurrentIndex(2);
+    if (interchange::formatMayStateUnit(suffix)) { // COLLADA, X3D: the file's own unit first
+        units_->insertItem(0, tr("as the file says (metres when it does not)"),
+                           QString::fromLatin1(kAsFile));
+        units_->setCurrentIndex(0);
+        units_->setToolTip(tr("The unit the file's coordinates are in: COLLADA and X3D files may "
+                              "say it themselves (SketchUp writes inches, for one)"));
+    }
     cad_ = interchange::isCadFormat(suffix);
     if (cad_) { // STEP and IGES say their unit: read in mm, whatever the file uses
         units_->setCurrentIndex(0);
@@ -92,6 +106,10 @@ ImportMeshDialog::ImportMeshDialog(model::Document& document, const QString& pat
                  static_cast<int>(interchange::UpAxis::Z));
     up_->setToolTip(tr("Which axis is up in the file; a y-up file is turned z-up"));
     up_->setCurrentIndex(interchange::defaultUpFor(suffix) == interchange::UpAxis::Y ? 0 : 1);
+    if (interchange::formatMayStateUpAxis(suffix)) { // COLLADA: its <up_axis>
+        up_->insertItem(0, tr("as the file says (Y up when it does not)"), kUpAsFile);
+        up_->setCurrentIndex(0);
+    }
     form->addRow(tr("File's &up axis:"), up_);
     size_ = new QLabel(this);
     size_->setObjectName(QStringLiteral("MeshSize"));
@@ -115,7 +133,13 @@ ImportMeshDialog::ImportMeshDialog(model::Document& document, const QString& pat
     form->addRow(buttons);
     connect(buttons, &QDialogButtonBox::accepted, this, &ImportMeshDialog::accept);
     connect(buttons, &QDialogButtonBox::rejected, this, &ImportMeshDialog::reject);
-    connect(units_, &QComboBox::currentIndexChanged, this, &ImportMeshDialog::updateSize);
+    connect(units_, &QComboBox::currentIndexChanged, this, [this] {
+        // The file's own unit is applied by the read; the others scale the preview read in mm.
+        if (unitFromFile() != previewInFileUnit_)
+            readPreview();
+        else
+            updateSize();
+    });
     connect(up_, &QComboBox::currentIndexChanged, this, &ImportMeshDialog::readPreview);
     if (chord_)
         connect(chord_, &QDoubleSpinBox::editingFinished, this, &ImportMeshDialog::readPreview);
@@ -125,7 +149,8 @@ ImportMeshDialog::ImportMeshDialog(model::Document& document, const QString& pat
 void ImportMeshDialog::readPreview() {
     interchange::ReadMeshOptions options;
     options.allowOpen = true; // the preview describes; the import refuses
-    if (!cad_)
+    previewInFileUnit_ = unitFromFile();
+    if (!cad_ && !previewInFileUnit_)
         options.units = interchange::LengthUnit::Millimetre; // scaled to the chosen unit later
     options.up = request().read.up;
     options.chordToleranceMm = request().read.chordToleranceMm;
@@ -139,13 +164,15 @@ MeshImportRequest ImportMeshDialog::request() const {
     MeshImportRequest r;
     r.path = path_;
     const QString unit = units_->currentData().toString();
-    if (!cad_)
+    if (!cad_ && !unitFromFile())
         r.read.units =
             interchange::lengthUnitFromName(unit).value_or(interchange::LengthUnit::Millimetre);
     if (chord_)
         r.read.chordToleranceMm = chord_->value();
-    r.read.up = static_cast<interchange::UpAxis>(up_->currentData().toInt());
-    r.part.sourceUnits = unit;
+    if (up_->currentData().toInt() != kUpAsFile)
+        r.read.up = static_cast<interchange::UpAxis>(up_->currentData().toInt());
+    if (!unitFromFile())
+        r.part.sourceUnits = unit; // else the import records the unit the file stated
     r.part.name = name_->text().trimmed();
     r.part.densityGPerCm3 = density_->value();
     r.part.centre = centre_->isChecked();
@@ -161,8 +188,7 @@ void ImportMeshDialog::updateSize() {
         size_->setText(tr("cannot read: %1").arg(previewError_));
         return;
     }
-    const double mm = interchange::millimetresPer(
-        request().read.units.value_or(interchange::LengthUnit::Millimetre));
+    const double mm = previewScale();
     Eigen::AlignedBox3d box;
     const auto& p = preview_->mesh.positions;
     for (std::size_t i = 0; i + 2 < p.size(); i += 3)
@@ -184,14 +210,24 @@ void ImportMeshDialog::updateSize() {
     size_->setText(text);
 }
 
+bool ImportMeshDialog::unitFromFile() const {
+    return units_->currentData().toString() == QLatin1String(kAsFile);
+}
+
+double ImportMeshDialog::previewScale() const {
+    if (previewInFileUnit_)
+        return 1.0; // read in the file's own unit: already in mm
+    return interchange::millimetresPer(
+        request().read.units.value_or(interchange::LengthUnit::Millimetre));
+}
+
 void ImportMeshDialog::accept() {
     QString error;
     const MeshImportRequest r = request();
     bool imported = false;
     if (preview_) { // read once: the preview, in mm, scaled to the chosen unit
         interchange::MeshReadResult read = *preview_;
-        interchange::scaleMeshRead(read, interchange::millimetresPer(r.read.units.value_or(
-                                             interchange::LengthUnit::Millimetre)));
+        interchange::scaleMeshRead(read, previewScale());
         imported = importMeshPart(document_, std::move(read), r, &outcome_, &error);
     } else {
         imported = importMeshPart(document_, r, &outcome_, &error); // reports why it cannot be read

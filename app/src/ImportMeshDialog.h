@@ -1,5 +1,6 @@
 // ImportMeshDialog: File → Import Mesh… — asks the file's unit (or a scale) and up axis (both
-// defaulting to the format's: docs/INTERCHANGE.md), the part's name,
+// defaulting to the format's: docs/INTERCHANGE.md; for COLLADA and X3D "as the file says" first,
+// their own unit and up-axis statements), the part's name,
 // density and whether to centre it, shows the resulting size in mm, then imports it as a mesh part
 // in one undo step. A file that cannot be read or is not closed is reported; nothing changes.
 // STEP and IGES carry their unit (the unit box is disabled) and ask a chord tolerance instead.
@@ -49,13 +50,16 @@ public:
 
 private:
     void updateSize();
-    void readPreview(); // again when the up axis changes (a turn, not a scale) or the chord
+    void readPreview();        // again when the up axis changes (a turn, not a scale) or the chord
+    bool unitFromFile() const; // the unit box says "as the file says" (COLLADA, X3D)
+    double previewScale() const; // the factor from the preview's mm to the import's
 
     model::Document& document_;
     QString path_;
     std::optional<interchange::MeshReadResult>
         preview_; // read in mm once: the size label and the import
     QString previewError_;
+    bool previewInFileUnit_ = false; // the preview was read in the file's own unit, not in mm
     QComboBox* units_ = nullptr;
     QComboBox* up_ = nullptr;
     QDoubleSpinBox* chord_ = nullptr; // STEP/IGES: the tessellation's chord tolerance

@@ -4,7 +4,9 @@
 #include "model/Document.h"
 
 #include <QFileInfo>
+
 #include <QObject>
+#include <cmath>
 
 namespace app {
 
@@ -36,7 +38,16 @@ bool importMeshPart(model::Document& document, interchange::MeshReadResult read,
         part.name = QFileInfo(request.path).completeBaseName();
     if (part.source.isEmpty())
         part.source = fileName;
-    if (!request.read.units && request.read.scale <= 0.0) {
+    if (!request.read.units && request.read.scale <= 0.0 && read.fileUnitMillimetres > 0.0) {
+        // Read in the unit the file states (COLLADA, X3D): record that one, by name where it is
+        // one of ours.
+        part.sourceUnits = QStringLiteral("%1 mm").arg(read.fileUnitMillimetres, 0, 'g', 6);
+        for (const char* name : {"mm", "cm", "m", "in"})
+            if (std::abs(interchange::millimetresPer(
+                             *interchange::lengthUnitFromName(QLatin1String(name))) -
+                         read.fileUnitMillimetres) < 1e-9 * read.fileUnitMillimetres)
+                part.sourceUnits = QLatin1String(name);
+    } else if (!request.read.units && request.read.scale <= 0.0) {
         // Read in the format's own unit (glTF and X3D: metres): record that one.
         switch (interchange::defaultUnitFor(QFileInfo(request.path).suffix())) {
         case interchange::LengthUnit::Metre:

@@ -22,6 +22,15 @@ namespace interchange::detail {
 
 namespace {
 
+/// Room for `more` elements at the end, growing geometrically: a reserve of exactly the size
+/// needed for every primitive instance would copy the whole output each time, which a scene of
+/// many small instances (a node tree of 20,000 references to one triangle) turns quadratic.
+template <typename T> void reserveGrowing(std::vector<T>& v, std::size_t more) {
+    const std::size_t needed = v.size() + more;
+    if (needed > v.capacity())
+        v.reserve(std::max(needed, 2 * v.capacity()));
+}
+
 struct Failure {
     QString message;
 };
@@ -407,7 +416,7 @@ private:
         Eigen::Matrix3d normalMatrix = linear.inverse().transpose();
         if (!normalMatrix.allFinite())
             normalMatrix = Eigen::Matrix3d::Identity(); // a degenerate transform: its area is 0
-        out_.positions.reserve(out_.positions.size() + 3 * positions.count);
+        reserveGrowing(out_.positions, 3 * positions.count);
         for (std::size_t v = 0; v < positions.count; ++v) {
             const Eigen::Vector3d local(component(positions, v, 0), component(positions, v, 1),
                                         component(positions, v, 2));
@@ -454,7 +463,7 @@ private:
                 std::swap(b, c);
             out_.indices.insert(out_.indices.end(), {a, b, c});
         };
-        out_.indices.reserve(out_.indices.size() + 3 * triangles);
+        reserveGrowing(out_.indices, 3 * triangles);
         if (mode == TINYGLTF_MODE_TRIANGLES) {
             for (std::size_t k = 0; k + 2 < corners; k += 3)
                 triangle(corner(k), corner(k + 1), corner(k + 2));

@@ -1,14 +1,20 @@
-// MeshReader: Assimp import with limits, node transforms applied by hand, unit scale, normals
-// where missing, and the closedness check (see MeshReader.h); STEP and IGES through OpenCASCADE
-// (StepReader.cpp), then the same checks.
+// MeshReader: the project's own parsers for the mesh formats it reads (OBJ, STL, PLY, OFF, 3DS,
+// glTF, COLLADA, X3D: ObjReader.h … X3dReader.h), unit scale, up axis, normals where missing and
+// the closedness check (see MeshReader.h); STEP and IGES through OpenCASCADE (StepReader.cpp);
+// Assimp only for the formats off the list when ReadMeshOptions::anyFormat asks; then the same
+// checks.
 #include "interchange/MeshReader.h"
 
+#include "ColladaReader.h"
 #include "GltfReader.h"
 #include "IsolatedRead.h"
 #include "ObjReader.h"
+#include "OffReader.h"
 #include "PlyReader.h"
 #include "StepReader.h"
 #include "StlReader.h"
+#include "ThreeDsReader.h"
+#include "X3dReader.h"
 
 #include <sweep/MeshSolid.h>
 
@@ -25,7 +31,6 @@
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
-#include <QRegularExpression>
 
 #include <Eigen/Geometry>
 #include <cmath>
@@ -187,9 +192,10 @@ std::uint64_t parseCount(const QByteArray& token, bool* ok) {
     return token.toULongLong(ok);
 }
 
-/// PLY and OFF declare their vertex and face counts up front, and Assimp reserves memory for them
-/// before reading any: a 200-byte file claiming a billion vertices costs gigabytes. Check each
-/// count against the least bytes it needs and against the limits first.
+/// PLY declares its vertex and face counts up front, and Assimp reserved memory for them before
+/// reading any: a 200-byte file claiming a billion vertices cost gigabytes. Each count is checked
+/// against the least bytes it needs and against the limits first. (OFF's counts are checked by
+/// its own parser, OffReader.cpp.)
 void checkDeclaredCounts(const char* data, std::size_t size, std::uint64_t fileSize,
                          const ReadMeshOptions& options) {
     const QByteArray head =
@@ -279,38 +285,6 @@ void checkDeclaredCounts(const char* data, std::size_t size, std::uint64_t fileS
                                              "than the file holds (%2 bytes)")
                                   .arg(needed)
                                   .arg(fileSize)};
-    } else if (head.startsWith("OFF") || head.startsWith("COFF") || head.startsWith("NOFF") ||
-               head.startsWith("CNOFF")) {
-        // OFF: keyword line, then "vertices faces edges" (comments start with #).
-        QList<QByteArray> numbers;
-        const QList<QByteArray> lines = head.split('\n');
-        for (int i = 0; i < lines.size() && numbers.size() < 2; ++i) {
-            QByteArray line = lines[i].simplified();
-            if (i == 0)
-                line = line.mid(line.indexOf("OFF") + 3).trimmed();
-            if (line.isEmpty() || line.startsWith('#'))
-                continue;
-            for (const QByteArray& token : line.split(' '))
-                if (numbers.size() < 2)
-                    numbers << token;
-        }
-        if (numbers.size() == 2) {
-            bool okV = false, okF = false;
-            const std::uint64_t vertices = parseCount(numbers[0], &okV);
-            const std::uint64_t faces = parseCount(numbers[1], &okF);
-            if (!okV || !okF)
-                throw ReadFailure{QStringLiteral("OFF header has bad vertex or face counts")};
-            if (vertices > maxVertices)
-                throw tooMany("OFF", "vertices", vertices);
-            if (faces > options.maxTriangles)
-                throw tooMany("OFF", "faces", faces);
-            if (vertices * 6 + faces * 8 > fileSize) // "0 0 0\n" and "3 0 0 0\n" at the least
-                throw ReadFailure{QStringLiteral("OFF header declares %1 vertices and %2 faces, "
-                                                 "more than the file's %3 bytes hold")
-                                      .arg(vertices)
-                                      .arg(faces)
-                                      .arg(fileSize)};
-        }
     }
 }
 
@@ -340,37 +314,6 @@ QString importerName(const Assimp::Importer& importer, const QString& extension)
         return extension.toUpper();
     const aiImporterDesc* desc = importer.GetImporterInfo(index);
     return desc && desc->mName ? QString::fromLatin1(desc->mName) : extension.toUpper();
-}
-
-/// An X3D file's length UNIT statement (X3D 3.3: `<unit category='length' conversionFactor='F'
-/// .../>` in its head, F metres per file unit) as millimetres per file unit; 0 when it has none.
-double x3dUnitMillimetres(const QByteArray& head) {
-    static const QRegularExpression unit(QStringLiteral("<unit\\s[^>]*>"),
-                                         QRegularExpression::CaseInsensitiveOption);
-    static const QRegularExpression category(QStringLiteral("category\\s*=\\s*['\"]length['\"]"));
-    static const QRegularExpression factor(
-        QStringLiteral("conversionFactor\\s*=\\s*['\"]([^'\"]*)['\"]"));
-    const qsizetype end = head.indexOf("</head>");
-    const QString text = QString::fromUtf8(end < 0 ? head : head.left(end));
-    for (auto it = unit.globalMatch(text); it.hasNext();) {
-        const QString statement = it.next().captured(0);
-        if (!category.match(statement).hasMatch())
-            continue;
-        bool ok = false;
-        const double metres = factor.match(statement).captured(1).toDouble(&ok);
-        if (ok && std::isfinite(metres) && metres > 0.0 && metres < 1e9)
-            return metres * 1000.0;
-    }
-    return 0.0;
-}
-
-/// The options with the X3D file's own UNIT applied, when the caller gave no unit or scale.
-ReadMeshOptions withFileUnit(const ReadMeshOptions& options, const QString& extension,
-                             const QByteArray& head) {
-    ReadMeshOptions o = options;
-    if (!o.units && o.scale <= 0.0 && extension == QLatin1String("x3d"))
-        o.scale = x3dUnitMillimetres(head);
-    return o;
 }
 
 /// Everything after Assimp has a scene: limits, merge, scale, topology.
@@ -529,9 +472,98 @@ MeshReadResult readGltf(const char* data, std::size_t size, const QString& folde
     return result;
 }
 
+/// An OFF through the project's reader (OffReader.h): placed in mm and z-up, normals the file's
+/// where its header says N, else computed from the faces; then the checks every mesh gets.
+MeshReadResult readOff(const char* data, std::size_t size, const ReadMeshOptions& options) {
+    QString error;
+    std::optional<detail::IndexedMesh> off =
+        detail::parseOff(data, size, options.maxTriangles, &error);
+    if (!off)
+        throw ReadFailure{error};
+    const auto [scale, axes] = placementFor(options, QStringLiteral("off"));
+    MeshReadResult result;
+    result.format = QStringLiteral("Object File Format (OFF)");
+    result.sourceMeshCount = 1;
+    placeIndexed(result.mesh, *off, scale, axes);
+    finishMesh(result, options);
+    return result;
+}
+
+/// A 3DS through the project's reader (ThreeDsReader.h): z-up as 3D Studio writes it, in mm
+/// unless told otherwise; normals computed from the faces.
+MeshReadResult read3ds(const char* data, std::size_t size, const ReadMeshOptions& options) {
+    QString error;
+    std::optional<detail::ThreeDsMesh> mesh =
+        detail::parse3ds(data, size, options.maxTriangles, &error);
+    if (!mesh)
+        throw ReadFailure{error};
+    const auto [scale, axes] = placementFor(options, QStringLiteral("3ds"));
+    MeshReadResult result;
+    result.format = QStringLiteral("3D Studio (3DS)");
+    result.sourceMeshCount = mesh->objects;
+    placeIndexed(result.mesh, *mesh, scale, axes);
+    finishMesh(result, options);
+    return result;
+}
+
+/// The options with a file's own unit (mm per file unit) applied, when the caller gave no unit
+/// and no scale.
+ReadMeshOptions withFileUnit(const ReadMeshOptions& options, double millimetresPerUnit) {
+    ReadMeshOptions o = options;
+    if (!o.units && o.scale <= 0.0 && millimetresPerUnit > 0.0)
+        o.scale = millimetresPerUnit;
+    return o;
+}
+
+/// A COLLADA file through the project's reader (ColladaReader.h): its own unit (<unit meter>,
+/// metres when it has none) and up axis (<up_axis>) unless told otherwise; normals the file's
+/// where it gives one per vertex, else computed from the faces.
+MeshReadResult readCollada(const char* data, std::size_t size, const ReadMeshOptions& options) {
+    QString error;
+    std::optional<detail::ColladaMesh> dae =
+        detail::parseCollada(data, size, options.maxTriangles, &error);
+    if (!dae)
+        throw ReadFailure{error};
+    const ReadMeshOptions o = withFileUnit(options, 1000.0 * dae->metresPerUnit);
+    auto [scale, axes] = placementFor(o, QStringLiteral("dae"));
+    if (!options.up) { // the file's own axis: Z_UP as it is, Y_UP turned, X_UP turned
+        if (dae->upAxis == 'Z')
+            axes.setIdentity();
+        else if (dae->upAxis == 'X') // right -y, up +x, in +z -> (x, y, z) -> (-y, -z, x)
+            axes << 0, -1, 0, 0, 0, -1, 1, 0, 0;
+    }
+    MeshReadResult result;
+    result.format = QStringLiteral("COLLADA");
+    result.fileUnitMillimetres = o.scale != options.scale ? o.scale : 0.0;
+    result.sourceMeshCount = dae->meshes;
+    result.warnings << dae->warnings;
+    placeIndexed(result.mesh, *dae, scale, axes);
+    finishMesh(result, options);
+    return result;
+}
+
+/// An X3D through the project's reader (X3dReader.h): metres and y-up by the spec, or the unit
+/// its head states, unless told otherwise.
+MeshReadResult readX3d(const char* data, std::size_t size, const ReadMeshOptions& options) {
+    QString error;
+    std::optional<detail::X3dMesh> x3d = detail::parseX3d(data, size, options.maxTriangles, &error);
+    if (!x3d)
+        throw ReadFailure{error};
+    const ReadMeshOptions o = withFileUnit(options, 1000.0 * x3d->metresPerUnit);
+    const auto [scale, axes] = placementFor(o, QStringLiteral("x3d"));
+    MeshReadResult result;
+    result.format = QStringLiteral("X3D");
+    result.fileUnitMillimetres = o.scale != options.scale ? o.scale : 0.0;
+    result.sourceMeshCount = x3d->shapes;
+    result.warnings << x3d->warnings;
+    placeIndexed(result.mesh, *x3d, scale, axes);
+    finishMesh(result, options);
+    return result;
+}
+
 /// The formats the project reads itself (in this process: no child needed), by extension or
-/// hint.
-enum class OwnReader { None, Obj, Ply, Gltf, Stl };
+/// hint: every format read unless ReadMeshOptions::anyFormat.
+enum class OwnReader { None, Obj, Ply, Gltf, Stl, Off, ThreeDs, Collada, X3d };
 OwnReader ownReaderNamed(const QString& extension) {
     if (extension == QLatin1String("obj"))
         return OwnReader::Obj;
@@ -541,6 +573,14 @@ OwnReader ownReaderNamed(const QString& extension) {
         return OwnReader::Ply;
     if (extension == QLatin1String("glb") || extension == QLatin1String("gltf"))
         return OwnReader::Gltf;
+    if (extension == QLatin1String("off"))
+        return OwnReader::Off;
+    if (extension == QLatin1String("3ds"))
+        return OwnReader::ThreeDs;
+    if (extension == QLatin1String("dae"))
+        return OwnReader::Collada;
+    if (extension == QLatin1String("x3d"))
+        return OwnReader::X3d;
     return OwnReader::None;
 }
 
@@ -556,6 +596,14 @@ MeshReadResult readOwn(OwnReader own, const char* data, std::size_t size, const 
         return readGltf(data, size, folder, options);
     case OwnReader::Stl:
         return readStl(data, size, options);
+    case OwnReader::Off:
+        return readOff(data, size, options);
+    case OwnReader::ThreeDs:
+        return read3ds(data, size, options);
+    case OwnReader::Collada:
+        return readCollada(data, size, options);
+    case OwnReader::X3d:
+        return readX3d(data, size, options);
     case OwnReader::None:
         break;
     }
@@ -574,6 +622,14 @@ OwnReader ownReaderFor(const QString& extension, const char* head, std::size_t s
         return OwnReader::Stl;
     if (detail::looksLikeObj(head, size))
         return OwnReader::Obj;
+    if (detail::looksLikeOff(head, size))
+        return OwnReader::Off;
+    if (detail::looksLike3ds(head, size))
+        return OwnReader::ThreeDs;
+    if (detail::looksLikeCollada(head, size))
+        return OwnReader::Collada;
+    if (detail::looksLikeX3d(head, size))
+        return OwnReader::X3d;
     return OwnReader::None;
 }
 
@@ -765,7 +821,7 @@ MeshReadResult readCad(const QString& path, const QString& extension,
 /// Assimp's ~50 importers (game and legacy formats) stay out of reach of untrusted files.
 const std::set<std::string>& readableExtensions() {
     static const std::set<std::string> extensions = {"obj",  "stl", "ply", "off", "3ds",
-                                                     "gltf", "glb", "dae", "x3d", "x3db"};
+                                                     "gltf", "glb", "dae", "x3d"};
     return extensions;
 }
 
@@ -833,6 +889,23 @@ void checkFormat(const QString& extension, const ReadMeshOptions& options) {
         throw ReadFailure{QStringLiteral("'.%1' is not a mesh format read here (obj, stl, ply, "
                                          "off, 3ds, gltf, glb, dae, x3d)")
                               .arg(extension)};
+}
+
+/// Past the project's own readers, only ReadMeshOptions::anyFormat goes on to Assimp: content that
+/// none of them recognises (a file without an extension) is refused here.
+void checkAssimpAllowed(const ReadMeshOptions& options) {
+    if (!options.anyFormat)
+        throw ReadFailure{QStringLiteral("the content is none of the mesh formats read here (obj, "
+                                         "stl, ply, off, 3ds, gltf, glb, dae, x3d): give the file "
+                                         "the extension of its format")};
+}
+
+/// Whether a file is read in a child process when ReadMeshOptions::isolate asks: STEP and IGES
+/// (OpenCASCADE, which crashes on some malformed files) and Assimp's formats off the list. The
+/// project's own parsers read in this process.
+bool readsInChild(const QString& extension, const ReadMeshOptions& options) {
+    return detail::isCadExtension(extension) ||
+           (options.anyFormat && ownReaderNamed(extension) == OwnReader::None);
 }
 
 /// The OBJ's `mtllib` files that are not beside it; `bytes` is the file (already read).
@@ -918,13 +991,23 @@ bool isCadFormat(const QString& extension) {
 }
 
 LengthUnit defaultUnitFor(const QString& extension) {
-    static const QStringList metres = {"glb", "gltf", "x3d", "x3db", "x3dv"};
+    // COLLADA says its own unit (<unit meter>, metres when it does not): read so unless told.
+    static const QStringList metres = {"glb", "gltf", "x3d", "x3db", "x3dv", "dae"};
     return metres.contains(extension.toLower()) ? LengthUnit::Metre : LengthUnit::Millimetre;
 }
 
+bool formatMayStateUnit(const QString& extension) {
+    const QString e = extension.toLower();
+    return e == QLatin1String("dae") || e == QLatin1String("x3d");
+}
+
+bool formatMayStateUpAxis(const QString& extension) {
+    return extension.toLower() == QLatin1String("dae");
+}
+
 UpAxis defaultUpFor(const QString& extension) {
-    static const QStringList yUp = {"obj",  "glb", "gltf", "x3d", "x3db",
-                                    "x3dv", "3ds", "dae",  "zae"};
+    // COLLADA says its own axis (<up_axis>, Y_UP when it does not): read so unless told otherwise.
+    static const QStringList yUp = {"obj", "glb", "gltf", "x3d", "x3db", "x3dv", "dae", "zae"};
     return yUp.contains(extension.toLower()) ? UpAxis::Y : UpAxis::Z;
 }
 
@@ -965,17 +1048,13 @@ std::optional<MeshReadResult> readMeshFromMemory(const char* data, std::size_t s
             result.source = QStringLiteral("memory");
             return result;
         }
+        checkAssimpAllowed(options);
         Assimp::Importer& importer = memoryImporter(options);
         const SceneFreer freeScene{importer}; // the importer is reused: drop its scene after
         const QByteArray hintBytes = hint.toLatin1();
         const aiScene& scene = postProcess(
             importer, importer.ReadFileFromMemory(data, size, kReadFlags, hintBytes.constData()));
-        MeshReadResult result = finish(
-            scene,
-            withFileUnit(options, hint,
-                         QByteArray::fromRawData(
-                             data, static_cast<qsizetype>(std::min<std::size_t>(size, 65536)))),
-            hint);
+        MeshReadResult result = finish(scene, options, hint);
         result.format = importerName(importer, hint);
         result.source = QStringLiteral("memory");
         return result;
@@ -1012,9 +1091,10 @@ std::optional<MeshReadResult> readMesh(const QString& path, const ReadMeshOption
         return fail(QStringLiteral("file is %1, over the %2 limit")
                         .arg(megabytes(size), megabytes(options.maxFileBytes)));
     const QString extension = info.suffix().toLower();
-    // OBJ, PLY and glTF are read by the project's own parsers, in this process; the rest in a
-    // child.
-    if (options.isolate && ownReaderNamed(extension) == OwnReader::None) {
+    // Every mesh format of the list is read by the project's own parsers, in this process; STEP
+    // and IGES (OpenCASCADE), files without an extension and, when asked, Assimp's other formats
+    // in a child.
+    if (options.isolate && readsInChild(extension, options)) {
         ReadMeshOptions inChild = options;
         inChild.isolate = false;
         inChild.keepReading = nullptr; // the parent's callback: not in the child
@@ -1055,12 +1135,13 @@ std::optional<MeshReadResult> readMesh(const QString& path, const ReadMeshOption
             return result;
         }
         file.close();
+        checkAssimpAllowed(options);
         Assimp::Importer importer;
         configure(importer, options);
         const aiScene& scene = postProcess(
             importer, importer.ReadFile(QFile::encodeName(info.absoluteFilePath()).toStdString(),
                                         kReadFlags));
-        MeshReadResult result = finish(scene, withFileUnit(options, extension, head), extension);
+        MeshReadResult result = finish(scene, options, extension);
         result.format = importerName(importer, extension);
         result.source = path;
         return result;

@@ -43,6 +43,35 @@ QByteArray boxObj(bool open = false) {
     return obj;
 }
 
+// The same box as COLLADA in inches, z-up, as SketchUp writes its files.
+QByteArray boxDaeInInches() {
+    QByteArray points;
+    for (int i = 0; i < 8; ++i)
+        points += QByteArray::number(1 + ((i & 1) ? 4 : 0)) + " " +
+                  QByteArray::number(1 + ((i & 2) ? 3 : 0)) + " " +
+                  QByteArray::number(1 + ((i & 4) ? 2 : 0)) + " ";
+    return "<?xml version=\"1.0\" encoding=\"utf-8\"?>\n"
+           "<COLLADA xmlns=\"http://www.collada.org/2005/11/COLLADASchema\" version=\"1.4.1\">\n"
+           "<asset><unit meter=\"0.0254\" name=\"inch\"/><up_axis>Z_UP</up_axis></asset>\n"
+           "<library_geometries><geometry id=\"box\"><mesh>\n"
+           "<source id=\"box-pos\"><float_array id=\"box-pos-array\" count=\"24\">" +
+           points +
+           "</float_array>\n"
+           "<technique_common><accessor source=\"#box-pos-array\" count=\"8\" stride=\"3\">"
+           "<param name=\"X\" type=\"float\"/><param name=\"Y\" type=\"float\"/>"
+           "<param name=\"Z\" type=\"float\"/></accessor></technique_common></source>\n"
+           "<vertices id=\"box-vtx\"><input semantic=\"POSITION\" "
+           "source=\"#box-pos\"/></vertices>\n"
+           "<polylist count=\"6\"><input semantic=\"VERTEX\" source=\"#box-vtx\" offset=\"0\"/>"
+           "<vcount>4 4 4 4 4 4</vcount>"
+           "<p>0 2 3 1 4 5 7 6 0 1 5 4 2 6 7 3 0 4 6 2 1 3 7 5</p></polylist>\n"
+           "</mesh></geometry></library_geometries>\n"
+           "<library_visual_scenes><visual_scene id=\"scene\"><node id=\"n\">"
+           "<instance_geometry url=\"#box\"/></node></visual_scene></library_visual_scenes>\n"
+           "<scene><instance_visual_scene url=\"#scene\"/></scene>\n"
+           "</COLLADA>\n";
+}
+
 bool writeFile(const QString& path, const QByteArray& bytes) {
     QFile f(path);
     return f.open(QIODevice::WriteOnly) && f.write(bytes) == bytes.size();
@@ -151,14 +180,17 @@ private slots:
         app::MainWindow window;
         window.show();
         QVERIFY(QTest::qWaitForWindowExposed(&window));
-        // OFF: read by Assimp in the reader's child process (STL, OBJ, PLY and glTF are read by
-        // the project's own readers, in this one, with no child to hang).
-        const QString mesh = dir_.filePath(QStringLiteral("tetra.off"));
+        // STEP: read by OpenCASCADE in the reader's child process (every mesh format is read by
+        // the project's own parsers, in this process, with no child to hang). The fuzz seed's
+        // first byte picks the fuzzer's extension; the rest is a 10 x 20 x 30 mm box.
+        const QString mesh = dir_.filePath(QStringLiteral("box.step"));
         {
+            QFile seed(qEnvironmentVariable("STRINGSCULPT_SOURCE_DIR") +
+                       QStringLiteral("/tests/fuzz/corpus/fuzz_step/box_step.seed"));
+            QVERIFY(seed.open(QIODevice::ReadOnly));
             QFile f(mesh);
             QVERIFY(f.open(QIODevice::WriteOnly));
-            f.write("OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n"
-                    "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n");
+            f.write(seed.readAll().mid(1));
         }
         bool sawProgress = false;
         QTimer watcher;
@@ -166,7 +198,7 @@ private slots:
         connect(&watcher, &QTimer::timeout, &window, [&] {
             auto* progress = window.findChild<QProgressDialog*>(QStringLiteral("MeshReadProgress"));
             if (progress && progress->isVisible() && !progress->wasCanceled()) {
-                sawProgress = progress->labelText().contains(QStringLiteral("tetra.off"));
+                sawProgress = progress->labelText().contains(QStringLiteral("box.step"));
                 progress->cancel();
             }
         });
@@ -192,7 +224,7 @@ private slots:
         QTRY_VERIFY(dialog && dialog->isVisible());
         QVERIFY2(dialog->findChild<QLabel*>(QStringLiteral("MeshSize"))
                      ->text()
-                     .startsWith(QStringLiteral("1.0 × 1.0 × 1.0 mm")),
+                     .startsWith(QStringLiteral("10.0 × 20.0 × 30.0 mm")),
                  qPrintable(dialog->findChild<QLabel*>(QStringLiteral("MeshSize"))->text()));
         QVERIFY(!window.findChild<QProgressDialog*>(QStringLiteral("MeshReadProgress")));
         dialog->reject();
@@ -266,6 +298,47 @@ private slots:
         QCOMPARE(window.undoStack()->count(), steps);
         QCOMPARE(int(d.hoops().size()), hoops + 1);
         dialog->reject();
+    }
+
+    void colladaDialogTakesTheFilesUnitAndAxis() {
+        // A COLLADA file states its unit and up axis: the dialog offers "as the file says" first
+        // for both, and the size follows the choice (the file's inches and z-up; mm; y-up).
+        const QString path = dir_.filePath(QStringLiteral("sketchup.dae"));
+        QVERIFY(writeFile(path, boxDaeInInches()));
+        app::MainWindow window;
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        model::Document& d = window.document();
+        const int hoops = int(d.hoops().size());
+        window.importMeshFile(path);
+        auto* dialog = window.findChild<QDialog*>(QStringLiteral("ImportMeshDialog"));
+        QTRY_VERIFY(dialog && dialog->isVisible());
+        auto* units = dialog->findChild<QComboBox*>(QStringLiteral("MeshUnits"));
+        auto* up = dialog->findChild<QComboBox*>(QStringLiteral("MeshUp"));
+        auto* size = dialog->findChild<QLabel*>(QStringLiteral("MeshSize"));
+        QVERIFY(units && up && size);
+        QVERIFY(units->currentText().startsWith(QStringLiteral("as the file says")));
+        QVERIFY(up->currentText().startsWith(QStringLiteral("as the file says")));
+        QVERIFY2(size->text().startsWith(QStringLiteral("101.6 × 76.2 × 50.8 mm")),
+                 qPrintable(size->text()));
+        units->setCurrentIndex(units->findData(QStringLiteral("mm")));
+        QVERIFY2(size->text().startsWith(QStringLiteral("4.0 × 3.0 × 2.0 mm")),
+                 qPrintable(size->text()));
+        units->setCurrentIndex(0);
+        QVERIFY2(size->text().startsWith(QStringLiteral("101.6 × 76.2 × 50.8 mm")),
+                 qPrintable(size->text()));
+        up->setCurrentIndex(up->findText(QStringLiteral("Y up"), Qt::MatchStartsWith));
+        QVERIFY2(size->text().startsWith(QStringLiteral("101.6 × 50.8 × 76.2 mm")),
+                 qPrintable(size->text()));
+        up->setCurrentIndex(0);
+        dialog->findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok)->click();
+        QTRY_COMPARE(int(d.hoops().size()), hoops + 1);
+        const model::Hoop& part = d.hoops().back();
+        QCOMPARE(part.shape.meshUnits, QStringLiteral("in"));
+        const double volume = d.solid(part.id).massProperties(part.densityGPerCm3 / 1000.0).volume;
+        const double expected = 24.0 * 25.4 * 25.4 * 25.4;
+        QVERIFY2(std::abs(volume - expected) < 1e-4 * expected,
+                 qPrintable(QString::number(volume)));
     }
 
     void editorImportReadsTheFileOnce() {

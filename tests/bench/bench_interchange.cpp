@@ -8,11 +8,12 @@
 //   anchor_write_ms       writing as many bytes as the glb file has with one fwrite (the floor:
 //                         the disk and the page cache), best of 3;
 //   *_mb                  the files' sizes; *_cpu_ms the process CPU time of the best run;
-//   read_hoops_stl_ms, read_hoops_stl_isolated_ms   reading hoops.stl back in this process and
-//                         in a child process (ReadMeshOptions::isolate, the default), best of 3;
-//                         read_isolation_overhead_ms the difference; read_hoops_ply_ms the same
-//                         hoops as an indexed binary PLY read by the project's PLY parser (in
-//                         this process), read_ply_vs_stl its time over read_hoops_stl_ms.
+//   read_hoops_stl_ms     reading hoops.stl back (the project's STL parser, in this process, as
+//                         the editor reads every mesh format since 18 Dec 2026: the keys
+//                         read_hoops_stl_isolated_ms and read_isolation_overhead_ms, a read in
+//                         a child process, are gone with Assimp's STL importer), best of 3;
+//                         read_hoops_ply_ms the same hoops as an indexed binary PLY read by the
+//                         project's PLY parser, read_ply_vs_stl its time over read_hoops_stl_ms.
 // Headline, last: glb_vs_stl = glb_ms / stl_ms (same geometry, same run; target <= 2).
 //   bench_interchange [FILE] [--hoops N] [--strings M] [--smoke] [--only glb|stl|obj]
 // FILE: benchmark that sculpture instead of generating one. --smoke: 20 hoops, 400 strings, one
@@ -211,25 +212,20 @@ int main(int argc, char** argv) {
     print("anchor_write_ms", anchor);
     print("glb_vs_anchor_write", glb.wallMs / anchor);
     print("obj_tubes_ms", obj.wallMs);
-    double readHere = 1e300, readChild = 1e300;
-    for (int run = 0; run < runs; ++run)
-        for (const bool isolate : {false, true}) {
-            interchange::ReadMeshOptions read;
-            read.isolate = isolate;
-            read.allowOpen = true;
-            QString error;
-            QElapsedTimer timer;
-            timer.start();
-            if (!interchange::readMesh(out + "hoops.stl", read, &error)) {
-                std::fprintf(stderr, "bench_interchange: %s\n", qPrintable(error));
-                return 1;
-            }
-            double& best = isolate ? readChild : readHere;
-            best = std::min(best, double(timer.nsecsElapsed()) / 1e6);
+    double readHere = 1e300;
+    for (int run = 0; run < runs; ++run) {
+        interchange::ReadMeshOptions read;
+        read.allowOpen = true;
+        QString error;
+        QElapsedTimer timer;
+        timer.start();
+        if (!interchange::readMesh(out + "hoops.stl", read, &error)) {
+            std::fprintf(stderr, "bench_interchange: %s\n", qPrintable(error));
+            return 1;
         }
+        readHere = std::min(readHere, double(timer.nsecsElapsed()) / 1e6);
+    }
     print("read_hoops_stl_ms", readHere);
-    print("read_hoops_stl_isolated_ms", readChild);
-    print("read_isolation_overhead_ms", readChild - readHere);
     // The same hoops as a binary PLY (indexed: what scanners and MeshLab write), read by the
     // project's own PLY parser (in this process, as the editor reads PLY).
     {

@@ -1,9 +1,10 @@
 // fuzz_mesh: interchange::readMeshFromMemory (the mesh importer behind `import`, `meshinfo` and
 // File → Import Mesh…) on arbitrary bytes, in this process. The first byte picks the format hint,
-// the rest is the file. Most formats are Assimp's: its crashes and hangs are what the program's
-// child-process reader (ReadMeshOptions::isolate) contains; they are kept in
-// tests/fuzz/findings/fuzz_mesh and tested there (docs/RELIABILITY.md). OBJ, the project's own
-// parser, has its own target (fuzz_obj). Checks: MeshChecks.h.
+// the rest is the file. Every format of the list is read by the project's own parsers (OBJ, STL,
+// PLY, OFF, 3DS, glTF, COLLADA, X3D; since 18 Dec 2026 none by Assimp, whose crashes and hangs are
+// kept in tests/fuzz/findings/fuzz_mesh and tested there), so a finding here is the project's own
+// bug. An empty hint sniffs the content. OBJ, PLY, STL and glTF also have targets of their own
+// (fuzz_obj, fuzz_ply, fuzz_stl, fuzz_gltf). Checks: MeshChecks.h.
 #include "MeshChecks.h"
 
 #include <cstdlib>
@@ -16,9 +17,7 @@ constexpr std::size_t kHintCount = sizeof(kHints) / sizeof(kHints[0]);
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     if (size == 0)
         return 0;
-    // STRINGSCULPT_FUZZ_MESH_HINT=ply (say) fuzzes one format alone: with Assimp uninstrumented, a
-    // heap overflow inside it shows only later, when ASan recycles the block, so the format that
-    // wrote it is found this way.
+    // STRINGSCULPT_FUZZ_MESH_HINT=dae (say) fuzzes one format alone.
     static const char* const only = std::getenv("STRINGSCULPT_FUZZ_MESH_HINT");
     const char* hint = only ? only : kHints[data[0] % kHintCount];
     interchange::ReadMeshOptions options;

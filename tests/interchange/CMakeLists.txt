@@ -3,6 +3,12 @@
 stringsculpt_add_test(tst_interchange_export interchange SOURCES tst_export.cpp
   LIBS interchange VTK::IOGeometry VTK::IOPLY VTK::IOImport VTK::RenderingOpenGL2 VTK::CommonDataModel)
 stringsculpt_add_test(tst_interchange_reader interchange SOURCES tst_reader.cpp LIBS interchange)
+# The project's own COLLADA and X3D readers (issue #20: in place of Assimp's importers).
+stringsculpt_add_test(tst_interchange_collada interchange SOURCES tst_collada.cpp LIBS interchange)
+stringsculpt_add_test(tst_interchange_x3d interchange SOURCES tst_x3d.cpp LIBS interchange)
+foreach(t tst_interchange_collada tst_interchange_x3d) # they test the parsers too (src/*Reader.h)
+  target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR}/interchange/src)
+endforeach()
 stringsculpt_add_test(tst_interchange_cli interchange SOURCES tst_interchange_cli.cpp LIBS Qt6::Core)
 add_dependencies(tst_interchange_cli stringsculpt-cli)
 vtk_module_autoinit(TARGETS tst_interchange_export MODULES VTK::RenderingOpenGL2 VTK::IOGeometry VTK::IOPLY VTK::IOImport)

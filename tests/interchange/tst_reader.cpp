@@ -20,6 +20,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <functional>
 
 #include <cmath>
 #include <numbers>
@@ -193,6 +194,13 @@ private slots:
     void stlEncodingsReadTheSame();
     void stlErrorsNameTheLineOrSize_data();
     void stlErrorsNameTheLineOrSize();
+    void offVariantsRead_data();
+    void offVariantsRead();
+    void offErrorsNameTheLine_data();
+    void offErrorsNameTheLine();
+    void threeDsObjectsAndTexture();
+    void threeDsErrorsNameTheChunk_data();
+    void threeDsErrorsNameTheChunk();
     void headersClaimingHugeCounts_data();
     void headersClaimingHugeCounts();
     void onlyKnownFormatsUnlessAsked();
@@ -911,6 +919,235 @@ void TestReader::stlErrorsNameTheLineOrSize() {
     QVERIFY(isOneLine(error));
 }
 
+// OFF is read by the project's own parser (OffReader.h), in this process. A unit cube of six
+// quads (outward) in each of the header's variants reads as the same closed solid.
+namespace {
+const char* const kCubeCorners[8] = {"0 0 0", "1 0 0", "1 1 0", "0 1 0",
+                                     "0 0 1", "1 0 1", "1 1 1", "0 1 1"};
+const char* const kCubeQuads = "4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 1 2 6 5\n4 2 3 7 6\n4 3 0 4 7\n";
+
+/// The cube as OFF, each vertex line `corner` + `extra(corner index)`.
+QByteArray offCube(const QByteArray& header, const std::function<QByteArray(int)>& extra,
+                   bool countsOnHeaderLine = false) {
+    QByteArray out = header;
+    out += countsOnHeaderLine ? " 8 6 12\n" : "\n# a comment line\n\n8 6 12 # counts\n";
+    for (int v = 0; v < 8; ++v)
+        out += QByteArray(kCubeCorners[v]) + extra(v) + '\n';
+    return out + kCubeQuads;
+}
+} // namespace
+
+void TestReader::offVariantsRead_data() {
+    QTest::addColumn<QByteArray>("off");
+    QTest::addColumn<bool>("normals"); // the file's normals, pointing out of the cube
+    QTest::addColumn<bool>("texture");
+    auto none = [](int) { return QByteArray(); };
+    auto outward = [](int v) {
+        const QByteArray c = kCubeCorners[v];
+        QByteArray n;
+        for (int i = 0; i < 3; ++i)
+            n += c[2 * i] == '1' ? " 0.577" : " -0.577";
+        return n;
+    };
+    QTest::newRow("OFF") << offCube("OFF", none) << false << false;
+    QTest::newRow("counts on the header line") << offCube("OFF", none, true) << false << false;
+    QTest::newRow("no header") << offCube("", none).mid(1) << false << false;
+    QTest::newRow("COFF (colours of 3 and 4)")
+        << offCube("COFF", [](int v) { return v % 2 ? QByteArray(" 1 0 0") : " 0 1 0 1"; }) << false
+        << false;
+    QTest::newRow("NOFF") << offCube("NOFF", outward) << true << false;
+    QTest::newRow("STCNOFF") << offCube("STCNOFF", [&](int v) {
+        return outward(v) + " 0.5 0.5 0.5 0.25 0.75";
+    }) << true << true;
+    QTest::newRow("4OFF (w = 2)")
+        << QByteArray("4OFF\n8 6 0\n0 0 0 2\n2 0 0 2\n2 2 0 2\n0 2 0 2\n0 0 2 2\n2 0 2 2\n"
+                      "2 2 2 2\n0 2 2 2\n") +
+               kCubeQuads
+        << false << false;
+    QTest::newRow("nOFF 3") << "nOFF 3\n" + offCube("", none).mid(1) << false << false;
+}
+
+void TestReader::offVariantsRead() {
+    QFETCH(QByteArray, off);
+    QFETCH(bool, normals);
+    QFETCH(bool, texture);
+    QString error;
+    const auto read = interchange::readMeshFromMemory(off.constData(), std::size_t(off.size()),
+                                                      "off", {}, &error);
+    QVERIFY2(read, qPrintable(error));
+    QCOMPARE(read->format, QStringLiteral("Object File Format (OFF)"));
+    QCOMPARE(read->mesh.vertexCount(), std::size_t(8)); // shared, as the file has them
+    QCOMPARE(read->mesh.triangleCount(), std::size_t(12));
+    QVERIFY(read->closed && read->consistentlyOriented && !read->flipped);
+    QVERIFY2(std::abs(read->volumeMm3 - 1.0) < 1e-5, qPrintable(QString::number(read->volumeMm3)));
+    // The corner (1, 1, 1): its normal the file's (normalised) or the faces' average, outward.
+    for (std::size_t v = 0; v < 8; ++v) {
+        const float* p = &read->mesh.positions[3 * v];
+        if (p[0] != 1.0f || p[1] != 1.0f || p[2] != 1.0f)
+            continue;
+        const float* n = &read->mesh.normals[3 * v];
+        QVERIFY(n[0] > 0.2f && n[1] > 0.2f && n[2] > 0.2f);
+        if (texture) {
+            QCOMPARE(read->mesh.uv[2 * v], 0.25f);
+            QCOMPARE(read->mesh.uv[2 * v + 1], 0.75f);
+        }
+    }
+    Q_UNUSED(normals);
+    // Without its extension the content is recognised by the header keyword.
+    if (off.startsWith("OFF") || off.startsWith("NOFF")) {
+        const auto sniffed = interchange::readMeshFromMemory(
+            off.constData(), std::size_t(off.size()), "", {}, &error);
+        QVERIFY2(sniffed && sniffed->triangleCount == 12, qPrintable(error));
+    }
+}
+
+void TestReader::offErrorsNameTheLine_data() {
+    QTest::addColumn<QByteArray>("off");
+    QTest::addColumn<QString>("message");
+    QTest::newRow("index out of range") << QByteArray("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n")
+                                        << "line 6: face 1: corner 3 is '7', not a vertex of the 3";
+    QTest::newRow("word for a number") << QByteArray("OFF\n3 1 0\n0 0 0\n1 x 0\n0 1 0\n3 0 1 2\n")
+                                       << "line 4: 'x' in vertex 2 is not a number";
+    QTest::newRow("short vertex") << QByteArray("OFF\n3 1 0\n0 0 0\n1 0\n0 1 0\n3 0 1 2\n")
+                                  << "line 4: vertex 2 has 2 numbers";
+    QTest::newRow("normals missing") << QByteArray("NOFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n")
+                                     << "line 3: vertex 1 has 3 numbers; this OFF's vertices "
+                                        "need at least 6";
+    QTest::newRow("face lists too few") << QByteArray("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n4 0 1 2\n")
+                                        << "line 6: face 1 names 4 corners but lists 3";
+    QTest::newRow("ends in the vertices")
+        << QByteArray("OFF\n3 1 0\n0 0 0\n1 0 0\n# a comment that pads the file out\n")
+        << "the file ends after 2 of its 3 vertices";
+    QTest::newRow("ends in the faces") << QByteArray("OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n")
+                                       << "the file ends after 1 of its 2 faces";
+    QTest::newRow("not a count") << QByteArray("OFF\n3 one 0\n") << "line 2: 'one' is not a count";
+    QTest::newRow("fractional count")
+        << QByteArray("OFF\n2.5 1 0\n") << "line 2: the vertex count 2.5 is not a whole number";
+    QTest::newRow("more than the file holds")
+        << QByteArray("OFF\n100 1 0\n0 0 0\n")
+        << "line 2: the file declares 100 vertices and 1 faces, more than the file's 18 bytes";
+    QTest::newRow("not OFF") << QByteArray("hello world\n")
+                             << "line 1: 'hello' is neither an OFF header nor a count";
+    QTest::newRow("binary") << QByteArray("OFF BINARY\n") << "binary OFF is not read here";
+    QTest::newRow("nOFF 4") << QByteArray("nOFF\n4\n1 0 0\n")
+                            << "only three-dimensional nOFF is read";
+    QTest::newRow("w = 0") << QByteArray("4OFF\n3 1 0\n0 0 0 0\n1 0 0 1\n0 1 0 1\n3 0 1 2\n")
+                           << "line 3: vertex 1 has the homogeneous coordinate 0";
+    QTest::newRow("only lines") << QByteArray("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n2 0 1\n")
+                                << "no triangles: the OFF holds 3 vertices and 1 faces";
+    QTest::newRow("only comments") << QByteArray("# nothing\n\n") << "nothing but comments";
+    QTest::newRow("overflowing vertex")
+        << QByteArray("OFF\n3 1 0\n1e39 0 0\n1 0 0\n0 1 0\n3 0 1 2\n") << "not finite";
+}
+
+void TestReader::offErrorsNameTheLine() {
+    QFETCH(QByteArray, off);
+    QFETCH(QString, message);
+    QString error;
+    QVERIFY(!interchange::readMeshFromMemory(off.constData(), std::size_t(off.size()), "off", {},
+                                             &error));
+    QVERIFY2(error.contains(message), qPrintable(error));
+    QVERIFY(isOneLine(error));
+}
+
+// 3DS is read by the project's own parser (ThreeDsReader.h), in this process, z-up as 3D Studio
+// writes it.
+namespace {
+QByteArray chunk(quint16 id, const QByteArray& body) {
+    QByteArray out;
+    const quint32 length = quint32(body.size() + 6);
+    out.append(reinterpret_cast<const char*>(&id), 2);
+    out.append(reinterpret_cast<const char*>(&length), 4);
+    return out + body;
+}
+template <typename T> QByteArray bytesOf(std::initializer_list<T> values) {
+    QByteArray out;
+    for (const T& v : values)
+        out.append(reinterpret_cast<const char*>(&v), sizeof(T));
+    return out;
+}
+/// A tetrahedron (outward faces) shifted by `dx` as a 3DS trimesh, with texture coordinates when
+/// asked; `firstCorner` is the first face's first vertex (0; another to break it), `vertexCount`
+/// the count the vertex list announces (4).
+QByteArray tetraMesh(float dx, bool texture, quint16 firstCorner = 0, quint16 vertexCount = 4) {
+    QByteArray vertices = bytesOf<quint16>({vertexCount}) +
+                          bytesOf<float>({dx, 0, 0, dx + 10, 0, 0, dx, 10, 0, dx, 0, 10});
+    QByteArray faces =
+        bytesOf<quint16>({4, firstCorner, 2, 1, 0, 0, 1, 3, 0, 0, 3, 2, 0, 1, 2, 3, 0});
+    faces += chunk(0x4150, bytesOf<quint32>({1, 1, 1, 1})); // smoothing groups: skipped
+    QByteArray mesh = chunk(0x4110, vertices) + chunk(0x4120, faces);
+    if (texture)
+        mesh +=
+            chunk(0x4140, bytesOf<quint16>({4}) + bytesOf<float>({0, 0, 1, 0, 0, 1, 0.5f, 0.5f}));
+    mesh += chunk(0x4160, QByteArray(48, '\0')); // the local matrix: not applied
+    return chunk(0x4100, mesh);
+}
+QByteArray threeDs(const QByteArray& objects) {
+    return chunk(0x4D4D, chunk(0x0002, bytesOf<quint32>({3})) +
+                             chunk(0x3D3D, chunk(0x3D3E, bytesOf<quint32>({3})) +
+                                               chunk(0xAFFF, QByteArray(20, 'm')) + objects));
+}
+} // namespace
+
+void TestReader::threeDsObjectsAndTexture() {
+    const QByteArray file =
+        threeDs(chunk(0x4000, QByteArray("left\0", 5) + tetraMesh(0, true)) +
+                chunk(0x4000, QByteArray("light\0", 6) + chunk(0x4600, QByteArray(12, '\0'))) +
+                chunk(0x4000, QByteArray("right\0", 6) + tetraMesh(20, false)));
+    QString error;
+    const auto read = interchange::readMeshFromMemory(file.constData(), std::size_t(file.size()),
+                                                      "3ds", {}, &error);
+    QVERIFY2(read, qPrintable(error));
+    QCOMPARE(read->format, QStringLiteral("3D Studio (3DS)"));
+    QCOMPARE(read->sourceMeshCount, std::size_t(2)); // the light gives no mesh
+    QCOMPARE(read->mesh.vertexCount(), std::size_t(8));
+    QCOMPARE(read->mesh.triangleCount(), std::size_t(8));
+    QVERIFY(read->consistentlyOriented && !read->flipped);
+    QVERIFY(std::abs(read->volumeMm3 - 2 * 1000.0 / 6.0) < 1e-3);
+    // z-up as written: the apex (0, 0, 10) stays up; the second mesh keeps its place.
+    QCOMPARE(read->mesh.positions[3 * 3 + 2], 10.0f);
+    QCOMPARE(read->mesh.positions[3 * 4 + 0], 20.0f);
+    // The first mesh's texture coordinates, (0, 0) for the second's.
+    QCOMPARE(read->mesh.uv[2 * 3], 0.5f);
+    QCOMPARE(read->mesh.uv[2 * 7 + 1], 0.0f);
+    // Without an extension the main chunk is recognised.
+    const auto sniffed =
+        interchange::readMeshFromMemory(file.constData(), std::size_t(file.size()), "", {}, &error);
+    QVERIFY2(sniffed && sniffed->triangleCount == 8, qPrintable(error));
+}
+
+void TestReader::threeDsErrorsNameTheChunk_data() {
+    QTest::addColumn<QByteArray>("file");
+    QTest::addColumn<QString>("message");
+    const QByteArray good = threeDs(chunk(0x4000, QByteArray("t\0", 2) + tetraMesh(0, false)));
+    QTest::newRow("not 3DS") << QByteArray("MZ\x90\0\3\0\0\0", 8)
+                             << "does not begin with a 3DS main chunk";
+    QTest::newRow("cut short") << good.left(good.size() - 7)
+                               << "at byte 0: chunk 0x4d4d says it is";
+    QTest::newRow("index out of range")
+        << threeDs(chunk(0x4000, QByteArray("t\0", 2) + tetraMesh(0, false, 9)))
+        << "face 1 of object 1 names vertex 9, but the mesh has 4";
+    QTest::newRow("count past the chunk")
+        << threeDs(chunk(0x4000, QByteArray("t\0", 2) + tetraMesh(0, false, 0, 100)))
+        << "chunk 0x4110 announces 100 entries";
+    QTest::newRow("no mesh") << threeDs(chunk(0x4000, QByteArray("cam\0", 4)))
+                             << "no triangles: the 3DS holds 1 named objects";
+    QTest::newRow("name without end")
+        << threeDs(chunk(0x4000, QByteArray(80, 'n'))) << "the object's name is not a string";
+    QByteArray tinyChild = threeDs(chunk(0x4000, QByteArray("t\0", 2) + QByteArray(3, '\0')));
+    QTest::newRow("chunk header cut") << tinyChild << "fewer than a chunk header's 6";
+}
+
+void TestReader::threeDsErrorsNameTheChunk() {
+    QFETCH(QByteArray, file);
+    QFETCH(QString, message);
+    QString error;
+    QVERIFY(!interchange::readMeshFromMemory(file.constData(), std::size_t(file.size()), "3ds", {},
+                                             &error));
+    QVERIFY2(error.contains(message), qPrintable(error));
+    QVERIFY(isOneLine(error));
+}
+
 void TestReader::headersClaimingHugeCounts_data() {
     // Tiny files whose headers declare a billion vertices: Assimp would reserve gigabytes for them.
     QTest::addColumn<QByteArray>("bytes");
@@ -1102,17 +1339,37 @@ QString writeFuzzInput(const QString& folder, const QString& source, const QStri
     return path;
 }
 
+/// A fuzz_step seed (first byte: the extension index of fuzz_step.cpp) as a file named with its
+/// extension; empty path when the file cannot be written.
+QString writeStepFuzzInput(const QString& folder, const QString& source, const QString& name) {
+    const char* const extensions[] = {"step", "iges", "stp", "igs"};
+    QFile in(source);
+    if (!in.open(QIODevice::ReadOnly))
+        return {};
+    const QByteArray bytes = in.readAll();
+    if (bytes.isEmpty())
+        return {};
+    const QString path = folder + QLatin1Char('/') + name + QLatin1Char('.') +
+                         QLatin1String(extensions[static_cast<unsigned char>(bytes[0]) % 4]);
+    QFile out(path);
+    if (!out.open(QIODevice::WriteOnly) || out.write(bytes.mid(1)) != bytes.size() - 1)
+        return {};
+    return path;
+}
+
 QString sourceDir() {
     return qEnvironmentVariable("STRINGSCULPT_SOURCE_DIR");
 }
 } // namespace
 
 void TestReader::isolatedReadEqualsInProcess() {
-    // The same file read in a child process (the default) and in this one: the same result.
-    for (const char* seed : {"cube_3ds.seed", "cube_dae.seed", "cube_x3d.seed", "cube_off.seed"}) {
+    // The same file read in a child process (the default for STEP and IGES, read by
+    // OpenCASCADE) and in this one: the same result. (Every mesh format is read by the project's
+    // own parsers, in this process.)
+    for (const char* seed : {"box_step.seed", "cylinder_iges.seed"}) {
         const QString path =
-            writeFuzzInput(tmp_.path(), sourceDir() + "/tests/fuzz/corpus/fuzz_mesh/" + seed,
-                           QStringLiteral("isolated"));
+            writeStepFuzzInput(tmp_.path(), sourceDir() + "/tests/fuzz/corpus/fuzz_step/" + seed,
+                               QStringLiteral("isolated"));
         QVERIFY2(!path.isEmpty(), seed);
         interchange::ReadMeshOptions options;
         QVERIFY(options.isolate); // the default
@@ -1174,8 +1431,8 @@ void TestReader::faultingReaderIsContained() {
     QFETCH(QByteArray, fault);
     QFETCH(QString, message);
     const QString path =
-        writeFuzzInput(tmp_.path(), sourceDir() + "/tests/fuzz/corpus/fuzz_mesh/cube_off.seed",
-                       QStringLiteral("faulting"));
+        writeStepFuzzInput(tmp_.path(), sourceDir() + "/tests/fuzz/corpus/fuzz_step/box_step.seed",
+                           QStringLiteral("faulting"));
     QVERIFY(!path.isEmpty());
     interchange::ReadMeshOptions options;
     options.timeLimitSeconds = 1.0;
@@ -1184,8 +1441,8 @@ void TestReader::faultingReaderIsContained() {
     clock.start();
     qputenv("STRINGSCULPT_TEST_READER_FAULT", fault);
     const auto faulted = interchange::readMesh(path, options, &error);
-    // OBJ is read by the project's own parser, in this process: no child to fault. (OFF is read
-    // by Assimp, in the child.)
+    // OBJ is read by the project's own parser, in this process: no child to fault. (STEP is read
+    // by OpenCASCADE, in the child.)
     const QString obj = tmp_.filePath(QStringLiteral("in_process.obj"));
     QVERIFY(writeFile(obj, tetra()));
     QString objError;
@@ -1202,8 +1459,8 @@ void TestReader::faultingReaderIsContained() {
 
 void TestReader::childMemoryLimitIsTheOption() {
     const QString path =
-        writeFuzzInput(tmp_.path(), sourceDir() + "/tests/fuzz/corpus/fuzz_mesh/cube_off.seed",
-                       QStringLiteral("budget"));
+        writeStepFuzzInput(tmp_.path(), sourceDir() + "/tests/fuzz/corpus/fuzz_step/box_step.seed",
+                           QStringLiteral("budget"));
     QVERIFY(!path.isEmpty());
     interchange::ReadMeshOptions options;
     options.memoryLimitBytes = 512ull << 20;
@@ -1220,19 +1477,19 @@ void TestReader::childMemoryLimitIsTheOption() {
     QVERIFY(clock.elapsed() < 10'000);
     // Within the limit a read works as before.
     QVERIFY2(interchange::readMesh(path, options, &error), qPrintable(error));
-    // fuzz_mesh's 3.7 KB COLLADA file makes Assimp allocate until the machine has no memory left
-    // (106 s and an OOM kill before the limit): now it meets the limit within seconds.
+    // fuzz_mesh's 3.7 KB COLLADA file made Assimp allocate until the machine had no memory left
+    // (106 s and an OOM kill before the limit). The project's own COLLADA reader reads it in this
+    // process, at once: a mesh or a one-line reason.
     const QString dae =
         writeFuzzInput(tmp_.path(), sourceDir() + "/tests/fuzz/findings/fuzz_mesh/dae_slow.bin",
                        QStringLiteral("dae_budget"));
     QVERIFY(!dae.isEmpty());
-    options.timeLimitSeconds = 60.0;
     clock.restart();
-    QVERIFY(!interchange::readMesh(dae, options, &error));
-    QVERIFY2(error.startsWith(dae + QStringLiteral(": the importer ran out of memory: it needed "
-                                                   "more than the reader's 0.5 GB")),
+    error.clear();
+    const auto daeRead = interchange::readMesh(dae, options, &error);
+    QVERIFY2(daeRead || (error.startsWith(dae + QStringLiteral(": ")) && isOneLine(error)),
              qPrintable(error));
-    QVERIFY2(clock.elapsed() < 30'000, qPrintable(QString::number(clock.elapsed())));
+    QVERIFY2(clock.elapsed() < 2'000, qPrintable(QString::number(clock.elapsed())));
 }
 
 namespace {
@@ -1321,6 +1578,23 @@ void TestReader::gltfNodesStripsAndFans() {
             QVERIFY((p(1) - p(0)).cross(p(2) - p(0)).y() < 0.0);
         }
     }
+    // A scene of 30,000 instances of the strip (one node each, 90,000 triangles): read in linear
+    // time. An exact-size reserve per instance made it quadratic (the X3D reader's review).
+    QJsonArray nodes, roots;
+    for (int n = 0; n < 30'000; ++n) {
+        nodes.append(QJsonObject{{"mesh", 0}, {"translation", QJsonArray{n, 0, 0}}});
+        roots.append(n);
+    }
+    doc[QLatin1String("nodes")] = nodes;
+    doc[QLatin1String("scenes")] = QJsonArray{QJsonObject{{"nodes", roots}}};
+    doc[QLatin1String("scene")] = 0;
+    QElapsedTimer clock;
+    clock.start();
+    const auto many =
+        readGltfBytes(QJsonDocument(doc).toJson(QJsonDocument::Compact), &error, true);
+    QVERIFY2(many, qPrintable(error));
+    QCOMPARE(many->triangleCount, std::size_t(90'000));
+    QVERIFY2(clock.elapsed() < 5'000, qPrintable(QString::number(clock.elapsed())));
 }
 
 void TestReader::gltfErrorsSayWhat_data() {
@@ -1463,8 +1737,9 @@ void TestReader::gltfSeedsReadOrFailWithAReason() {
 }
 
 void TestReader::importerFindingsAreContained() {
-    // Inputs on which Assimp 5.2 crashes or runs for minutes (fuzz_mesh findings, kept in
-    // tests/fuzz/findings/fuzz_mesh): read from a file they give an error, this process lives on.
+    // Inputs on which Assimp 5.2 crashed or ran for minutes (fuzz_mesh findings, kept in
+    // tests/fuzz/findings/fuzz_mesh). Every one of their formats is read by the project's own
+    // parsers now, in this process: each gives a mesh or a one-line reason, at once.
     const QDir dir(sourceDir() + QStringLiteral("/tests/fuzz/findings/fuzz_mesh"));
     const QStringList findings = dir.entryList(QDir::Files);
     QVERIFY2(findings.contains(QStringLiteral("x3d_double_free.bin")), qPrintable(dir.path()));
@@ -1475,22 +1750,15 @@ void TestReader::importerFindingsAreContained() {
         QVERIFY2(!path.isEmpty(), qPrintable(name));
         interchange::ReadMeshOptions options;
         options.allowOpen = true;
-        options.timeLimitSeconds = 3.0;
         QString error;
         QElapsedTimer clock;
         clock.start();
         const auto result = interchange::readMesh(path, options, &error);
-        QVERIFY2(!result, qPrintable(name));
-        QVERIFY2(isOneLine(error) && error.startsWith(path), qPrintable(error));
-        QVERIFY2(clock.elapsed() < 15'000, qPrintable(name));
-        if (name == QLatin1String("x3d_double_free.bin"))
-            QVERIFY2(error.contains(QStringLiteral("crashed")) ||
-                         error.contains(QStringLiteral("stopped without a result")),
-                     qPrintable(error));
-        if (name == QLatin1String("dae_slow.bin")) // it allocates as it goes: which comes first
-            QVERIFY2(error.contains(QStringLiteral("longer than 3 s")) ||
-                         error.contains(QStringLiteral("ran out of memory: it needed more")),
-                     qPrintable(error));
+        QVERIFY2(result || (isOneLine(error) && error.startsWith(path)), qPrintable(error));
+        QVERIFY2(clock.elapsed() < 2'000, qPrintable(name));
+        QVERIFY2(!error.contains(QStringLiteral("crashed")) &&
+                     !error.contains(QStringLiteral("stopped without a result")),
+                 qPrintable(error));
         if (name.startsWith(QLatin1String("glb_huge_chunk"))) {
             // Refused before Assimp sees it, in this process too (no child needed).
             QVERIFY2(error.contains(QStringLiteral("glb chunk 1 declares")) ||

@@ -25,16 +25,25 @@ enum class LengthUnit { Millimetre, Centimetre, Metre, Inch };
 std::optional<LengthUnit> lengthUnitFromName(const QString& name);
 double millimetresPer(LengthUnit unit);
 /// The unit a file of this extension ("glb", "x3d", "obj"...) is in when nobody says: metres for
-/// glTF and X3D (their specs), millimetres for the rest (which carry no unit).
+/// glTF, X3D and COLLADA (their specs; X3D and COLLADA files may state another, which the read
+/// applies), millimetres for the rest (which carry no unit).
 LengthUnit defaultUnitFor(const QString& extension);
 /// STEP and IGES ("step", "stp", "iges", "igs", either case): CAD files read through OpenCASCADE,
 /// which carry their own unit (ReadMeshOptions::units and scale do not apply) and are tessellated
 /// to ReadMeshOptions::chordToleranceMm.
 bool isCadFormat(const QString& extension);
 /// The up axis a file of this extension has when nobody says: y for OBJ (Blender and most DCC
-/// tools), glTF and X3D (their specs), 3DS and COLLADA (Assimp hands them over y-up); z for STL,
-/// PLY, OFF (3D printing and scanning, like StringSculpt), STEP and IGES (CAD).
+/// tools), glTF and X3D (their specs) and COLLADA (its default, when the file has no <up_axis>);
+/// z for STL, PLY, OFF (3D printing and scanning, like StringSculpt), 3DS (3D Studio), STEP and
+/// IGES (CAD).
 UpAxis defaultUpFor(const QString& extension);
+/// COLLADA ("dae") and X3D ("x3d"): files that may state their own length unit (<unit meter>,
+/// <unit category='length'>), which the read applies when ReadMeshOptions::units and scale are not
+/// given (see MeshReadResult::fileUnitMillimetres).
+bool formatMayStateUnit(const QString& extension);
+/// COLLADA ("dae"): files that state their up axis (<up_axis>), which the read applies when
+/// ReadMeshOptions::up is not given.
+bool formatMayStateUpAxis(const QString& extension);
 
 struct ReadMeshOptions {
     std::optional<LengthUnit> units; // the file's unit; empty: defaultUnitFor(the extension)
@@ -52,10 +61,11 @@ struct ReadMeshOptions {
     bool anyFormat = false;
     std::uint64_t maxFileBytes = 512ull * 1024 * 1024;
     std::uint64_t maxTriangles = 20'000'000;
-    /// readMesh: read every format but OBJ and PLY (the project's own readers) in a child process,
-    /// so that a malformed file that crashes or hangs a third-party importer (Assimp, OpenCASCADE:
-    /// fuzz_mesh and fuzz_step found double frees, heap overflows and inputs that never end) gives
-    /// an error and leaves the program and its document as they were. false: in this process.
+    /// readMesh: read STEP and IGES (OpenCASCADE) and, with anyFormat, Assimp's formats in a child
+    /// process, so that a malformed file that crashes or hangs a third-party reader (fuzz_step and
+    /// fuzz_mesh found segfaults, double frees, heap overflows and inputs that never end) gives an
+    /// error and leaves the program and its document as they were. The formats of the list are
+    /// read by the project's own parsers, in this process, either way. false: all in this process.
     bool isolate = true;
     /// readMesh with isolate: the child is stopped after this many seconds (an error says so).
     double timeLimitSeconds = 120.0;
@@ -75,7 +85,7 @@ struct MeshReadResult {
     sweep::TriangleMesh mesh; // all triangles of all meshes, node transforms applied, mm
     std::size_t triangleCount = 0;
     std::size_t sourceMeshCount = 0; // meshes in the file that held triangles
-    QString format; // Assimp's importer name ("Wavefront Object Importer"), or the hint
+    QString format; // the format read ("Wavefront OBJ", "COLLADA"; Assimp's importer's name)
     QString source; // the path, or "memory"
     MeshTopology topology;
     bool closed = false;
@@ -83,6 +93,9 @@ struct MeshReadResult {
     bool flipped = false;   // closed but inside out: triangles were reversed
     double volumeMm3 = 0.0; // of the closed mesh (0 when open)
     QStringList warnings;   // e.g. "material library 'a.mtl' not found", sizeWarning()
+    /// The mm per file unit taken from the file's own unit statement (COLLADA, X3D) when the read
+    /// was given no unit and no scale; 0 when none was applied.
+    double fileUnitMillimetres = 0.0;
 };
 
 /// Non-empty when the mesh, in mm, is smaller than 1 mm or larger than 100 m across (its largest
@@ -104,7 +117,7 @@ QString solidProblem(const MeshReadResult& result);
 void scaleMeshRead(MeshReadResult& result, double factor);
 
 /// The same from memory: formatHint is the file extension ("obj", "stl", "glb"...), may be null or
-/// empty to let the enabled importers guess from the content; STEP and IGES are refused (they are
+/// empty to recognise the format from the content; STEP and IGES are refused (they are
 /// read from files only). Safe for any bytes (the fuzz entry
 /// point): it never opens a file, so an OBJ's MTL or a glTF's external buffer are missing.
 std::optional<MeshReadResult> readMeshFromMemory(const char* data, std::size_t size,
