@@ -432,78 +432,71 @@ void placeIndexed(sweep::TriangleMesh& out, detail::IndexedMesh& in, double scal
     }
 }
 
-/// A PLY through the project's reader (PlyReader.h), indexed as the file shares its vertices:
-/// placed in mm and z-up, normals the file's (turned with the axes) or computed from the faces
-/// (placeIndexed), then the checks every mesh gets.
-MeshReadResult readPly(const char* data, std::size_t size, const ReadMeshOptions& options) {
-    QString error;
-    std::optional<detail::PlyMesh> ply = detail::parsePly(data, size, options.maxTriangles, &error);
-    if (!ply)
+/// What one of the project's indexed readers parsed (nullopt: *error says why), or throws its
+/// error.
+template <typename Mesh> Mesh parsedOrThrow(std::optional<Mesh> mesh, const QString& error) {
+    if (!mesh)
         throw ReadFailure{error};
-    const auto [scale, axes] = placementFor(options, QStringLiteral("ply"));
+    return std::move(*mesh);
+}
+
+/// An indexed mesh of one of the project's readers (PLY, OFF, 3DS, glTF, COLLADA, X3D) as a
+/// result: placed in mm and z-up (placeIndexed: normals the file's, turned with the axes, or
+/// computed from the faces), then the checks every mesh gets.
+MeshReadResult indexedResult(detail::IndexedMesh& mesh, const QString& format,
+                             std::size_t sourceMeshes, const QStringList& warnings,
+                             const Placement& placement, const ReadMeshOptions& options) {
     MeshReadResult result;
-    result.format = QStringLiteral("Stanford PLY");
-    result.sourceMeshCount = 1;
-    placeIndexed(result.mesh, *ply, scale, axes);
+    result.format = format;
+    result.sourceMeshCount = sourceMeshes;
+    result.warnings << warnings;
+    placeIndexed(result.mesh, mesh, placement.scale, placement.axes);
     finishMesh(result, options);
     return result;
 }
 
-/// A glTF 2.0 through the project's reader (GltfReader.h, over tinygltf): placed in mm and z-up
-/// (metres and y-up by the spec, unless told otherwise), normals the file's (turned with the axes)
-/// or computed from the faces, then the checks every mesh gets. `folder`: where a .gltf's external
-/// buffers are (empty: from memory, none).
+/// A PLY through the project's reader (PlyReader.h), indexed as the file shares its vertices.
+MeshReadResult readPly(const char* data, std::size_t size, const ReadMeshOptions& options) {
+    QString error;
+    detail::PlyMesh ply =
+        parsedOrThrow(detail::parsePly(data, size, options.maxTriangles, &error), error);
+    return indexedResult(ply, QStringLiteral("Stanford PLY"), 1, {},
+                         placementFor(options, QStringLiteral("ply")), options);
+}
+
+/// A glTF 2.0 through the project's reader (GltfReader.h, over tinygltf): metres and y-up by the
+/// spec, unless told otherwise. `folder`: where a .gltf's external buffers are (empty: from
+/// memory, none).
 MeshReadResult readGltf(const char* data, std::size_t size, const QString& folder,
                         const ReadMeshOptions& options) {
     QString error;
-    std::optional<detail::GltfMesh> gltf =
-        detail::parseGltf(data, size, folder, options.maxTriangles, options.maxFileBytes, &error);
-    if (!gltf)
-        throw ReadFailure{error};
+    detail::GltfMesh gltf = parsedOrThrow(
+        detail::parseGltf(data, size, folder, options.maxTriangles, options.maxFileBytes, &error),
+        error);
     const bool binary = detail::looksLikeGlb(data, size);
-    const auto [scale, axes] =
-        placementFor(options, binary ? QStringLiteral("glb") : QStringLiteral("gltf"));
-    MeshReadResult result;
-    result.format = binary ? QStringLiteral("glTF 2.0 binary") : QStringLiteral("glTF 2.0");
-    result.sourceMeshCount = gltf->meshes;
-    result.warnings << gltf->warnings;
-    placeIndexed(result.mesh, *gltf, scale, axes);
-    finishMesh(result, options);
-    return result;
+    return indexedResult(
+        gltf, binary ? QStringLiteral("glTF 2.0 binary") : QStringLiteral("glTF 2.0"), gltf.meshes,
+        gltf.warnings,
+        placementFor(options, binary ? QStringLiteral("glb") : QStringLiteral("gltf")), options);
 }
 
-/// An OFF through the project's reader (OffReader.h): placed in mm and z-up, normals the file's
-/// where its header says N, else computed from the faces; then the checks every mesh gets.
+/// An OFF through the project's reader (OffReader.h): mm and z-up unless told otherwise.
 MeshReadResult readOff(const char* data, std::size_t size, const ReadMeshOptions& options) {
     QString error;
-    std::optional<detail::IndexedMesh> off =
-        detail::parseOff(data, size, options.maxTriangles, &error);
-    if (!off)
-        throw ReadFailure{error};
-    const auto [scale, axes] = placementFor(options, QStringLiteral("off"));
-    MeshReadResult result;
-    result.format = QStringLiteral("Object File Format (OFF)");
-    result.sourceMeshCount = 1;
-    placeIndexed(result.mesh, *off, scale, axes);
-    finishMesh(result, options);
-    return result;
+    detail::IndexedMesh off =
+        parsedOrThrow(detail::parseOff(data, size, options.maxTriangles, &error), error);
+    return indexedResult(off, QStringLiteral("Object File Format (OFF)"), 1, {},
+                         placementFor(options, QStringLiteral("off")), options);
 }
 
 /// A 3DS through the project's reader (ThreeDsReader.h): z-up as 3D Studio writes it, in mm
-/// unless told otherwise; normals computed from the faces.
+/// unless told otherwise.
 MeshReadResult read3ds(const char* data, std::size_t size, const ReadMeshOptions& options) {
     QString error;
-    std::optional<detail::ThreeDsMesh> mesh =
-        detail::parse3ds(data, size, options.maxTriangles, &error);
-    if (!mesh)
-        throw ReadFailure{error};
-    const auto [scale, axes] = placementFor(options, QStringLiteral("3ds"));
-    MeshReadResult result;
-    result.format = QStringLiteral("3D Studio (3DS)");
-    result.sourceMeshCount = mesh->objects;
-    placeIndexed(result.mesh, *mesh, scale, axes);
-    finishMesh(result, options);
-    return result;
+    detail::ThreeDsMesh mesh =
+        parsedOrThrow(detail::parse3ds(data, size, options.maxTriangles, &error), error);
+    return indexedResult(mesh, QStringLiteral("3D Studio (3DS)"), mesh.objects, {},
+                         placementFor(options, QStringLiteral("3ds")), options);
 }
 
 /// The options with a file's own unit (mm per file unit) applied, when the caller gave no unit
@@ -516,29 +509,22 @@ ReadMeshOptions withFileUnit(const ReadMeshOptions& options, double millimetresP
 }
 
 /// A COLLADA file through the project's reader (ColladaReader.h): its own unit (<unit meter>,
-/// metres when it has none) and up axis (<up_axis>) unless told otherwise; normals the file's
-/// where it gives one per vertex, else computed from the faces.
+/// metres when it has none) and up axis (<up_axis>) unless told otherwise.
 MeshReadResult readCollada(const char* data, std::size_t size, const ReadMeshOptions& options) {
     QString error;
-    std::optional<detail::ColladaMesh> dae =
-        detail::parseCollada(data, size, options.maxTriangles, &error);
-    if (!dae)
-        throw ReadFailure{error};
-    const ReadMeshOptions o = withFileUnit(options, 1000.0 * dae->metresPerUnit);
-    auto [scale, axes] = placementFor(o, QStringLiteral("dae"));
+    detail::ColladaMesh dae =
+        parsedOrThrow(detail::parseCollada(data, size, options.maxTriangles, &error), error);
+    const ReadMeshOptions o = withFileUnit(options, 1000.0 * dae.metresPerUnit);
+    Placement placement = placementFor(o, QStringLiteral("dae"));
     if (!options.up) { // the file's own axis: Z_UP as it is, Y_UP turned, X_UP turned
-        if (dae->upAxis == 'Z')
-            axes.setIdentity();
-        else if (dae->upAxis == 'X') // right -y, up +x, in +z -> (x, y, z) -> (-y, -z, x)
-            axes << 0, -1, 0, 0, 0, -1, 1, 0, 0;
+        if (dae.upAxis == 'Z')
+            placement.axes.setIdentity();
+        else if (dae.upAxis == 'X') // right -y, up +x, in +z -> (x, y, z) -> (-y, -z, x)
+            placement.axes << 0, -1, 0, 0, 0, -1, 1, 0, 0;
     }
-    MeshReadResult result;
-    result.format = QStringLiteral("COLLADA");
+    MeshReadResult result =
+        indexedResult(dae, QStringLiteral("COLLADA"), dae.meshes, dae.warnings, placement, options);
     result.fileUnitMillimetres = o.scale != options.scale ? o.scale : 0.0;
-    result.sourceMeshCount = dae->meshes;
-    result.warnings << dae->warnings;
-    placeIndexed(result.mesh, *dae, scale, axes);
-    finishMesh(result, options);
     return result;
 }
 
@@ -546,18 +532,12 @@ MeshReadResult readCollada(const char* data, std::size_t size, const ReadMeshOpt
 /// its head states, unless told otherwise.
 MeshReadResult readX3d(const char* data, std::size_t size, const ReadMeshOptions& options) {
     QString error;
-    std::optional<detail::X3dMesh> x3d = detail::parseX3d(data, size, options.maxTriangles, &error);
-    if (!x3d)
-        throw ReadFailure{error};
-    const ReadMeshOptions o = withFileUnit(options, 1000.0 * x3d->metresPerUnit);
-    const auto [scale, axes] = placementFor(o, QStringLiteral("x3d"));
-    MeshReadResult result;
-    result.format = QStringLiteral("X3D");
+    detail::X3dMesh x3d =
+        parsedOrThrow(detail::parseX3d(data, size, options.maxTriangles, &error), error);
+    const ReadMeshOptions o = withFileUnit(options, 1000.0 * x3d.metresPerUnit);
+    MeshReadResult result = indexedResult(x3d, QStringLiteral("X3D"), x3d.shapes, x3d.warnings,
+                                          placementFor(o, QStringLiteral("x3d")), options);
     result.fileUnitMillimetres = o.scale != options.scale ? o.scale : 0.0;
-    result.sourceMeshCount = x3d->shapes;
-    result.warnings << x3d->warnings;
-    placeIndexed(result.mesh, *x3d, scale, axes);
-    finishMesh(result, options);
     return result;
 }
 

@@ -823,6 +823,17 @@ std::vector<StlFacet> tetraFacets() {
     }
     return out;
 }
+
+/// The bytes, read from memory with the format hint, are refused with a one-line message that
+/// contains `message`.
+void verifyRefusedFromMemory(const QByteArray& bytes, const char* hint, const QString& message) {
+    QString error;
+    QVERIFY(!interchange::readMeshFromMemory(bytes.constData(), std::size_t(bytes.size()), hint, {},
+                                             &error));
+    QVERIFY2(error.contains(message), qPrintable(error));
+    QVERIFY(isOneLine(error));
+}
+
 QByteArray binaryStl(const std::vector<StlFacet>& facets, const QByteArray& header) {
     QByteArray out = header.leftJustified(80, ' ', true);
     const quint32 count = quint32(facets.size());
@@ -912,11 +923,7 @@ void TestReader::stlErrorsNameTheLineOrSize_data() {
 void TestReader::stlErrorsNameTheLineOrSize() {
     QFETCH(QByteArray, stl);
     QFETCH(QString, message);
-    QString error;
-    QVERIFY(!interchange::readMeshFromMemory(stl.constData(), std::size_t(stl.size()), "stl", {},
-                                             &error));
-    QVERIFY2(error.contains(message), qPrintable(error));
-    QVERIFY(isOneLine(error));
+    verifyRefusedFromMemory(stl, "stl", message);
 }
 
 // OFF is read by the project's own parser (OffReader.h), in this process. A unit cube of six
@@ -1043,11 +1050,7 @@ void TestReader::offErrorsNameTheLine_data() {
 void TestReader::offErrorsNameTheLine() {
     QFETCH(QByteArray, off);
     QFETCH(QString, message);
-    QString error;
-    QVERIFY(!interchange::readMeshFromMemory(off.constData(), std::size_t(off.size()), "off", {},
-                                             &error));
-    QVERIFY2(error.contains(message), qPrintable(error));
-    QVERIFY(isOneLine(error));
+    verifyRefusedFromMemory(off, "off", message);
 }
 
 // 3DS is read by the project's own parser (ThreeDsReader.h), in this process, z-up as 3D Studio
@@ -1141,11 +1144,7 @@ void TestReader::threeDsErrorsNameTheChunk_data() {
 void TestReader::threeDsErrorsNameTheChunk() {
     QFETCH(QByteArray, file);
     QFETCH(QString, message);
-    QString error;
-    QVERIFY(!interchange::readMeshFromMemory(file.constData(), std::size_t(file.size()), "3ds", {},
-                                             &error));
-    QVERIFY2(error.contains(message), qPrintable(error));
-    QVERIFY(isOneLine(error));
+    verifyRefusedFromMemory(file, "3ds", message);
 }
 
 void TestReader::headersClaimingHugeCounts_data() {
