@@ -24,8 +24,9 @@ namespace app {
 
 /// interchange::readMesh with a progress dialog over `parent` once the read has taken 0.4 s
 /// ("Reading NAME…", a busy bar, Cancel; object name "MeshReadProgress"): the window stays alive
-/// while the reader's child process works, and Cancel stops it ("reading was cancelled"). OBJ is
-/// read in this process and fast: no dialog.
+/// while the reader's child process works, and Cancel stops it ("reading was cancelled"). The mesh
+/// formats are read by the project's own parsers in this process (no child, no dialog); STEP and
+/// IGES in the child.
 std::optional<interchange::MeshReadResult>
 readMeshShowingProgress(QWidget* parent, const QString& path, interchange::ReadMeshOptions options,
                         QString* error);
