@@ -16,11 +16,16 @@
 #include <QMessageBox>
 #include <QProgressDialog>
 #include <QPushButton>
+#include <QTimer>
 
 #include <Eigen/Geometry>
 
+#include <atomic>
 #include <cmath>
 #include <memory>
+#include <mutex>
+#include <thread>
+#include <vector>
 
 namespace app {
 
@@ -30,13 +35,64 @@ constexpr const char* kAsFile = "file";
 constexpr int kUpAsFile = -1;
 } // namespace
 
+namespace {
+/// A read whose progress dialog was cancelled while the project's own parser was still at work:
+/// its thread runs to the end beside the editor (the result is dropped), and is joined when the
+/// application ends, so that no read outlives the objects it uses.
+std::mutex abandonedMutex;
+std::vector<std::thread> abandonedReads;
+
+void joinAbandonedReads() {
+    std::vector<std::thread> reads;
+    {
+        const std::lock_guard<std::mutex> lock(abandonedMutex);
+        reads.swap(abandonedReads);
+    }
+    for (std::thread& t : reads)
+        t.join();
+}
+
+void abandon(std::thread reader) {
+    const std::lock_guard<std::mutex> lock(abandonedMutex);
+    if (abandonedReads.empty())
+        qAddPostRoutine(joinAbandonedReads);
+    abandonedReads.push_back(std::move(reader));
+}
+} // namespace
+
 std::optional<interchange::MeshReadResult>
 readMeshShowingProgress(QWidget* parent, const QString& path, interchange::ReadMeshOptions options,
                         QString* error) {
+    // The read runs on a thread of its own; this one waits for it without taking the user's input
+    // for 0.4 s, then shows the progress dialog and keeps the window alive. Cancel returns at once:
+    // a read in the child process (STEP, IGES) is stopped, one by the project's own parsers runs to
+    // its end on its thread and is dropped.
+    struct Shared {
+        std::atomic<bool> cancelled{false};
+        std::atomic<bool> done{false};
+        std::optional<interchange::MeshReadResult> result; // written before `done`
+        QString error;
+    };
+    auto shared = std::make_shared<Shared>();
+    options.keepReading = [shared] { return !shared->cancelled.load(); };
+    QCoreApplication* app = QCoreApplication::instance();
+    std::thread reader([shared, path, options, app] {
+        QString readError;
+        std::optional<interchange::MeshReadResult> read =
+            interchange::readMesh(path, options, &readError);
+        shared->result = std::move(read);
+        shared->error = readError;
+        shared->done.store(true, std::memory_order_release);
+        if (app && !shared->cancelled.load()) // wake the waiting loop at once (none when cancelled)
+            QMetaObject::invokeMethod(
+                app, [] {}, Qt::QueuedConnection);
+    });
     QElapsedTimer clock;
     clock.start();
+    QTimer tick; // wakes the loop to show the dialog in time
+    tick.start(20);
     std::unique_ptr<QProgressDialog> progress;
-    options.keepReading = [&] {
+    while (!shared->done.load(std::memory_order_acquire)) {
         if (!progress && clock.elapsed() >= 400) {
             progress = std::make_unique<QProgressDialog>(
                 QObject::tr("Reading %1…").arg(QFileInfo(path).fileName()), QObject::tr("Cancel"),
@@ -47,12 +103,21 @@ readMeshShowingProgress(QWidget* parent, const QString& path, interchange::ReadM
             progress->setMinimumDuration(0);
             progress->show();
         }
-        if (!progress)
-            return true;
-        QCoreApplication::processEvents(QEventLoop::AllEvents, 50);
-        return !progress->wasCanceled();
-    };
-    return interchange::readMesh(path, options, error);
+        if (progress && progress->wasCanceled()) {
+            shared->cancelled.store(true);
+            abandon(std::move(reader));
+            if (error)
+                *error = QStringLiteral("%1: reading was cancelled").arg(path);
+            return std::nullopt;
+        }
+        QCoreApplication::processEvents(
+            (progress ? QEventLoop::AllEvents : QEventLoop::ExcludeUserInputEvents) |
+            QEventLoop::WaitForMoreEvents);
+    }
+    reader.join();
+    if (error)
+        *error = shared->error;
+    return std::move(shared->result);
 }
 
 ImportMeshDialog::ImportMeshDialog(model::Document& document, const QString& path, QWidget* parent)

@@ -22,11 +22,11 @@ class Document;
 
 namespace app {
 
-/// interchange::readMesh with a progress dialog over `parent` once the read has taken 0.4 s
-/// ("Reading NAME…", a busy bar, Cancel; object name "MeshReadProgress"): the window stays alive
-/// while the reader's child process works, and Cancel stops it ("reading was cancelled"). The mesh
-/// formats are read by the project's own parsers in this process (no child, no dialog); STEP and
-/// IGES in the child.
+/// interchange::readMesh on a thread of its own, with a progress dialog over `parent` once the
+/// read has taken 0.4 s ("Reading NAME…", a busy bar, Cancel; object name "MeshReadProgress"): the
+/// window stays alive however long the read takes, and Cancel returns at once ("reading was
+/// cancelled"; a read in the child process, STEP or IGES, is stopped; one by the project's own
+/// parsers finishes on its thread and is dropped).
 std::optional<interchange::MeshReadResult>
 readMeshShowingProgress(QWidget* parent, const QString& path, interchange::ReadMeshOptions options,
                         QString* error);

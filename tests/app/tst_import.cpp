@@ -300,6 +300,60 @@ private slots:
         dialog->reject();
     }
 
+    void slowInProcessReadShowsProgressAndCancelsAtOnce() {
+        // A large OBJ (read by the project's parser, in this process, on a thread of its own): the
+        // progress dialog comes up after 0.4 s, the window keeps painting, and Cancel returns at
+        // once although the parser is still at work; the import dialog says why it has no mesh.
+        const QString mesh = dir_.filePath(QStringLiteral("grid.obj"));
+        {
+            QFile f(mesh);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            constexpr int n = 800; // 640,000 vertices, 1.28 M triangles, ≈ 30 MB
+            QByteArray chunk;
+            for (int y = 0; y < n; ++y) {
+                for (int x = 0; x < n; ++x)
+                    chunk += "v " + QByteArray::number(x) + ' ' + QByteArray::number(y) + " 0\n";
+                f.write(chunk);
+                chunk.clear();
+            }
+            for (int y = 0; y + 1 < n; ++y) {
+                for (int x = 0; x + 1 < n; ++x) {
+                    const int a = y * n + x + 1; // OBJ counts from 1
+                    chunk += "f " + QByteArray::number(a) + ' ' + QByteArray::number(a + 1) + ' ' +
+                             QByteArray::number(a + n + 1) + ' ' + QByteArray::number(a + n) + '\n';
+                }
+                f.write(chunk);
+                chunk.clear();
+            }
+        }
+        app::MainWindow window;
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        bool sawProgress = false;
+        QElapsedTimer sinceCancel;
+        QTimer watcher;
+        watcher.setInterval(50);
+        connect(&watcher, &QTimer::timeout, &window, [&] {
+            auto* progress = window.findChild<QProgressDialog*>(QStringLiteral("MeshReadProgress"));
+            if (progress && progress->isVisible() && !progress->wasCanceled()) {
+                sawProgress = progress->labelText().contains(QStringLiteral("grid.obj"));
+                sinceCancel.start();
+                progress->cancel();
+            }
+        });
+        watcher.start();
+        window.importMeshFile(mesh); // reads the preview before it returns
+        watcher.stop();
+        QVERIFY(sawProgress);
+        QVERIFY2(sinceCancel.elapsed() < 1'000, qPrintable(QString::number(sinceCancel.elapsed())));
+        auto* dialog = window.findChild<QDialog*>(QStringLiteral("ImportMeshDialog"));
+        QVERIFY(dialog);
+        QTRY_VERIFY(dialog->isVisible());
+        const QString size = dialog->findChild<QLabel*>(QStringLiteral("MeshSize"))->text();
+        QVERIFY2(size.contains(QStringLiteral("reading was cancelled")), qPrintable(size));
+        dialog->reject();
+    }
+
     void colladaDialogTakesTheFilesUnitAndAxis() {
         // A COLLADA file states its unit and up axis: the dialog offers "as the file says" first
         // for both, and the size follows the choice (the file's inches and z-up; mm; y-up).
