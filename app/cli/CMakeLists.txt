@@ -28,6 +28,8 @@ add_library(stringsculpt_cli STATIC
   InputCli.cpp
   PatternCli.h
   PatternCli.cpp
+  ViewsCommandSpecs.h
+  ViewsCommandSpecs.cpp
 )
 target_include_directories(stringsculpt_cli PUBLIC . PRIVATE ../include ../src)
 target_compile_definitions(stringsculpt_cli PRIVATE STRINGSCULPT_VERSION="${PROJECT_VERSION}")

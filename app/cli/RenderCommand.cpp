@@ -1,6 +1,8 @@
 // Offscreen rendering from the command line (see RenderCommand.h).
 #include "RenderCommand.h"
 
+#include "ViewsCommandSpecs.h"
+
 #include "VideoWriter.h"
 #include "model/Document.h"
 #include "views/OffscreenRenderer.h"
@@ -15,54 +17,11 @@
 
 namespace app::cli {
 
+static_assert(kRenderMaxSide == views::kMaxOffscreenSide,
+              "render's option table names the offscreen renderer's largest side");
+
 const CommandSpec& RenderCommand::spec() const {
-    static const QString maxSide = QString::number(views::kMaxOffscreenSide);
-    static const CommandSpec spec{
-        .name = "render",
-        .summary = "images up to " + maxSide + " px a side (8K UHD: --width 7680 --height 4320)",
-        .positional = {.name = "FILE",
-                       .help = "the .sculpt file; without it the empty scene",
-                       .required = false},
-        .options =
-            {
-                {.names = {"out"},
-                 .valueName = "PNG",
-                 .help = "the image to write (turntable: PNG_0000.png …)",
-                 .required = true},
-                {.names = {"size"},
-                 .valueName = "WxH",
-                 .help = "pixels, 16.." + maxSide + " a side; default 1280x800"},
-                {.names = {"width"},
-                 .valueName = "W",
-                 .help = "pixels; alone, the height keeps --size's aspect"},
-                {.names = {"height"},
-                 .valueName = "H",
-                 .help = "pixels; alone, the width keeps --size's aspect"},
-                {.names = {"view"},
-                 .valueName = "iso|front|top|side",
-                 .help = "camera; default iso"},
-                {.names = {"transparent"}, .help = "background at alpha 0"},
-                {.names = {"no-grid"}, .help = "no ground grid and axes"},
-                {.names = {"turntable"},
-                 .valueName = "N",
-                 .help = "N images (1..3600), the camera turning 360/N degrees each about the "
-                         "vertical axis"},
-                {.names = {"quality"},
-                 .valueName = "draft|edit|presentation",
-                 .help = "draft: no anti-aliasing; edit (default): supersampled; presentation: "
-                         "also a lit floor, cast shadows and ambient occlusion"},
-                {.names = {"video"},
-                 .valueName = "OUT.mp4",
-                 .help = "with --turntable: the images also as a video, 25 frames a second "
-                         "(H.264, or MPEG-4 where FFmpeg lacks it; .mp4, .mkv, .mov, .avi)"},
-            },
-        .details = {"Rendering needs an X display (run under xvfb-run on a headless machine).",
-                    "Presentation images average 9 sub-pixel samples per pixel, edit images 4 "
-                    "(4 and 1 above 7 million pixels, 1 with FXAA above 16 million)."},
-        .exitStatus = "0 written, 1 rendering failed, 2 bad input or usage (also an unwritable "
-                      "--out)",
-    };
-    return spec;
+    return renderCommandSpec();
 }
 
 ExitCode RenderCommand::run(const Invocation& in) const {

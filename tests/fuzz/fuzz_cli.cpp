@@ -1,8 +1,8 @@
 // fuzz_cli and fuzz_cli_run: the command-line parser of every stringsculpt-cli subcommand of the
-// headless CLI library (app/cli, stringsculpt_cli: info, validate, check, suggest, formfind,
-// tensegrity, pattern, export, import, meshinfo, natnet-sim, natnet-listen; render and buildsheet
-// need VTK and are not in the fuzz build). Byte 0 picks the command, the rest is its arguments,
-// split at NUL bytes; both targets share the seed corpus tests/fuzz/corpus/fuzz_cli.
+// CLI (app/cli: info, validate, check, suggest, formfind, tensegrity, pattern, export, import,
+// meshinfo, natnet-sim, natnet-listen, and the option tables of render and buildsheet, which need
+// VTK to run and are parsed only: ViewsCommandSpecs.h). Byte 0 picks the command, the rest is its
+// arguments, split at NUL bytes; both targets share the seed corpus tests/fuzz/corpus/fuzz_cli.
 //
 // fuzz_cli (this file as it is, in scripts/fuzz's list): each command line is parsed against the
 // command's option table (parseArguments, what the dispatcher does) and every value is read through
@@ -15,7 +15,8 @@
 // command reads is missing and every file it writes (a tensegrity --out, a pattern --save-as) lands
 // in the scratch folder, which is emptied after each input. It runs at a few hundred inputs a
 // second (the solvers' time, not the parser's), so it is kept out of the 10^6-execution list.
-// natnet-sim and natnet-listen (they open sockets and run for seconds) are parsed only in both.
+// natnet-sim and natnet-listen (they open sockets and run for seconds), render and buildsheet
+// (VTK) are parsed only in both.
 //
 // Beyond "no crash, no UB, no leak": a refused command line has a one-line reason and is refused
 // again the same way; a run's exit status is 0, 1 or 2, and 2 comes with a message on stderr.
@@ -28,6 +29,7 @@
 #include "PatternCli.h"
 #include "SuggestCli.h"
 #include "TensegrityCli.h"
+#include "ViewsCommandSpecs.h"
 
 #include <QCoreApplication>
 #include <QDir>
@@ -64,7 +66,8 @@ struct Commands {
     std::vector<const Command*> runnable{&info,     &validate,   &check,   &suggest,
                                          &formfind, &tensegrity, &pattern, &exportCommand,
                                          &import,   &meshinfo};
-    std::vector<const Command*> parseOnly{&natnetSim, &natnetListen};
+    std::vector<const CommandSpec*> parseOnly{&natnetSim.spec(), &natnetListen.spec(),
+                                              &renderCommandSpec(), &buildSheetCommandSpec()};
 };
 
 Commands* commands = nullptr;
@@ -128,8 +131,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const std::size_t total = commands->runnable.size() + commands->parseOnly.size();
     const std::size_t pick = data[0] % total;
     const bool run = pick < commands->runnable.size();
-    const Command& command =
-        run ? *commands->runnable[pick] : *commands->parseOnly[pick - commands->runnable.size()];
+    const CommandSpec& spec = run ? commands->runnable[pick]->spec()
+                                  : *commands->parseOnly[pick - commands->runnable.size()];
     QStringList args;
     if (size > 1)
         for (const QByteArray& part :
@@ -139,7 +142,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         if (arg.contains(QLatin1Char('/')) || arg.contains(QLatin1Char('\\')))
             return 0; // every path stays inside the scratch folder
 
-    const CommandSpec& spec = command.spec();
     ParsedArguments parsed;
     QString why;
     const bool ok = parseArguments(spec, args, &parsed, &why);
@@ -177,7 +179,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     QString errText;
     QTextStream out(&outText);
     QTextStream err(&errText);
-    const int code = runCommand(command, args, out, err);
+    const int code = runCommand(*commands->runnable[pick], args, out, err);
     out.flush();
     err.flush();
     if (code < 0 || code > 2)
