@@ -13,6 +13,7 @@
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QFileInfo>
 #include <QLabel>
 #include <QMessageBox>
 #include <QProgressDialog>
@@ -75,6 +76,38 @@ QByteArray boxDaeInInches() {
 bool writeFile(const QString& path, const QByteArray& bytes) {
     QFile f(path);
     return f.open(QIODevice::WriteOnly) && f.write(bytes) == bytes.size();
+}
+
+/// Imports `mesh` into the window (the dialog reads its preview before importMeshFile returns),
+/// cancelling the read's progress dialog as soon as it shows. True when it showed, naming the
+/// file; *sinceCancel (if given) is started at the cancel.
+bool importCancellingTheProgress(app::MainWindow& window, const QString& mesh,
+                                 QElapsedTimer* sinceCancel = nullptr) {
+    bool sawProgress = false;
+    QTimer watcher;
+    watcher.setInterval(50);
+    QObject::connect(&watcher, &QTimer::timeout, &window, [&] {
+        auto* progress = window.findChild<QProgressDialog*>(QStringLiteral("MeshReadProgress"));
+        if (progress && progress->isVisible() && !progress->wasCanceled()) {
+            sawProgress = progress->labelText().contains(QFileInfo(mesh).fileName());
+            if (sinceCancel)
+                sinceCancel->start();
+            progress->cancel();
+        }
+    });
+    watcher.start();
+    window.importMeshFile(mesh);
+    return sawProgress;
+}
+
+/// The import dialog is up and says that the read was cancelled; it is closed after.
+void verifyDialogSaysCancelled(app::MainWindow& window) {
+    auto* dialog = window.findChild<QDialog*>(QStringLiteral("ImportMeshDialog"));
+    QVERIFY(dialog);
+    QTRY_VERIFY(dialog->isVisible());
+    const QString size = dialog->findChild<QLabel*>(QStringLiteral("MeshSize"))->text();
+    QVERIFY2(size.contains(QStringLiteral("reading was cancelled")), qPrintable(size));
+    dialog->reject();
 }
 
 using clitest::Result;
@@ -192,35 +225,20 @@ private slots:
             QVERIFY(f.open(QIODevice::WriteOnly));
             f.write(seed.readAll().mid(1));
         }
-        bool sawProgress = false;
-        QTimer watcher;
-        watcher.setInterval(50);
-        connect(&watcher, &QTimer::timeout, &window, [&] {
-            auto* progress = window.findChild<QProgressDialog*>(QStringLiteral("MeshReadProgress"));
-            if (progress && progress->isVisible() && !progress->wasCanceled()) {
-                sawProgress = progress->labelText().contains(QStringLiteral("box.step"));
-                progress->cancel();
-            }
-        });
-        watcher.start();
         qputenv("STRINGSCULPT_TEST_READER_FAULT", "hang");
         QElapsedTimer clock;
         clock.start();
-        window.importMeshFile(mesh); // reads the preview before it returns
+        const bool sawProgress = importCancellingTheProgress(window, mesh);
         qunsetenv("STRINGSCULPT_TEST_READER_FAULT");
-        watcher.stop();
         QVERIFY(sawProgress);
         QVERIFY2(clock.elapsed() < 20'000, qPrintable(QString::number(clock.elapsed())));
-        auto* dialog = window.findChild<QDialog*>(QStringLiteral("ImportMeshDialog"));
-        QVERIFY(dialog);
-        QTRY_VERIFY(dialog->isVisible());
-        const QString size = dialog->findChild<QLabel*>(QStringLiteral("MeshSize"))->text();
-        QVERIFY2(size.contains(QStringLiteral("reading was cancelled")), qPrintable(size));
-        dialog->reject();
+        verifyDialogSaysCancelled(window);
+        if (QTest::currentTestFailed())
+            return;
         // The same file without the fault reads at once, with no progress dialog left over.
         QTRY_VERIFY(!window.findChild<QDialog*>(QStringLiteral("ImportMeshDialog")));
         window.importMeshFile(mesh);
-        dialog = window.findChild<QDialog*>(QStringLiteral("ImportMeshDialog"));
+        auto* dialog = window.findChild<QDialog*>(QStringLiteral("ImportMeshDialog"));
         QTRY_VERIFY(dialog && dialog->isVisible());
         QVERIFY2(dialog->findChild<QLabel*>(QStringLiteral("MeshSize"))
                      ->text()
@@ -329,29 +347,10 @@ private slots:
         app::MainWindow window;
         window.show();
         QVERIFY(QTest::qWaitForWindowExposed(&window));
-        bool sawProgress = false;
         QElapsedTimer sinceCancel;
-        QTimer watcher;
-        watcher.setInterval(50);
-        connect(&watcher, &QTimer::timeout, &window, [&] {
-            auto* progress = window.findChild<QProgressDialog*>(QStringLiteral("MeshReadProgress"));
-            if (progress && progress->isVisible() && !progress->wasCanceled()) {
-                sawProgress = progress->labelText().contains(QStringLiteral("grid.obj"));
-                sinceCancel.start();
-                progress->cancel();
-            }
-        });
-        watcher.start();
-        window.importMeshFile(mesh); // reads the preview before it returns
-        watcher.stop();
-        QVERIFY(sawProgress);
+        QVERIFY(importCancellingTheProgress(window, mesh, &sinceCancel));
         QVERIFY2(sinceCancel.elapsed() < 1'000, qPrintable(QString::number(sinceCancel.elapsed())));
-        auto* dialog = window.findChild<QDialog*>(QStringLiteral("ImportMeshDialog"));
-        QVERIFY(dialog);
-        QTRY_VERIFY(dialog->isVisible());
-        const QString size = dialog->findChild<QLabel*>(QStringLiteral("MeshSize"))->text();
-        QVERIFY2(size.contains(QStringLiteral("reading was cancelled")), qPrintable(size));
-        dialog->reject();
+        verifyDialogSaysCancelled(window);
     }
 
     void colladaDialogTakesTheFilesUnitAndAxis() {
