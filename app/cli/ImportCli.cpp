@@ -28,12 +28,12 @@ const CommandSpec& ImportCommand::spec() const {
                  .help = "add the part to this sculpture (default: a new one)"},
                 {.names = {"units"},
                  .valueName = "mm|cm|m|in",
-                 .help = "the mesh file's length unit; default mm, glb/gltf/x3d m (step and iges "
-                         "carry theirs)"},
+                 .help = "the mesh file's length unit; default mm, glb/gltf m, dae and x3d the "
+                         "unit they state (else m); step and iges carry theirs"},
                 {.names = {"up"},
                  .valueName = "y|z",
                  .help = "the mesh file's up axis; default y for obj, glb, x3d, z for stl, ply, "
-                         "step, iges"},
+                         "off, 3ds, step, iges, and a dae file's own <up_axis>"},
                 {.names = {"scale"},
                  .valueName = "S",
                  .help = "millimetres per file unit, above 0 (instead of --units)"},

@@ -118,10 +118,13 @@ const CommandSpec& MeshInfoCommand::spec() const {
         .positional = {.name = "FILE", .help = "the mesh file (obj, stl, ply, glb, 3ds, x3d…)"},
         .options = {{.names = {"units"},
                      .valueName = "mm|cm|m|in",
-                     .help = "the file's length unit; default mm, glb/gltf/x3d m"},
+                     .help = "the file's length unit; default mm, glb/gltf m, dae and x3d the unit "
+                             "they state (else m)"},
                     {.names = {"up"},
                      .valueName = "y|z",
-                     .help = "the file's up axis; default y for obj, glb, x3d, z for stl, ply"}},
+                     .help =
+                         "the file's up axis; default y for obj, glb, x3d, z for stl, ply, off, "
+                         "3ds, and a dae file's own <up_axis>"}},
         .exitStatus = "0 done (an open mesh is reported, not refused), 2 unreadable or bad usage",
     };
     return spec;
