@@ -465,6 +465,15 @@ private:
         }
     }
 
+    /// Calls read() at each child element named `name` (a <library_*>'s entries); the other
+    /// children are skipped.
+    template <class F> void forEachChildNamed(QStringView name, F&& read) {
+        forEachChild([&](QStringView child) {
+            if (child == name)
+                read();
+        });
+    }
+
     /// The text of the element whose start was just read (child elements skipped) and the line it
     /// begins on.
     struct Text {
@@ -657,25 +666,13 @@ private:
             if (name == u"asset")
                 readAsset();
             else if (name == u"library_geometries")
-                forEachChild([&](QStringView child) {
-                    if (child == u"geometry")
-                        readGeometry();
-                });
+                forEachChildNamed(u"geometry", [&] { readGeometry(); });
             else if (name == u"library_visual_scenes")
-                forEachChild([&](QStringView child) {
-                    if (child == u"visual_scene")
-                        readVisualScene();
-                });
+                forEachChildNamed(u"visual_scene", [&] { readVisualScene(); });
             else if (name == u"library_nodes")
-                forEachChild([&](QStringView child) {
-                    if (child == u"node")
-                        readNode();
-                });
+                forEachChildNamed(u"node", [&] { readNode(); });
             else if (name == u"library_controllers")
-                forEachChild([&](QStringView child) {
-                    if (child == u"controller")
-                        readController();
-                });
+                forEachChildNamed(u"controller", [&] { readController(); });
             else if (name == u"scene")
                 forEachChild([&](QStringView child) {
                     if (child == u"instance_visual_scene" && sceneUrl_.isEmpty()) {

@@ -4,6 +4,7 @@
 // error and no crash.
 #include "Builders.h"
 #include "InterchangeTestSupport.h"
+#include "TorusFixture.h"
 
 #include <interchange/Export.h>
 #include <interchange/MeshCheck.h>
@@ -28,23 +29,6 @@
 using namespace testsupport;
 
 namespace {
-
-/// One torus (200 mm circle swept with a 20 mm round profile), moved off the origin.
-model::HoopId addTorus(model::DocumentData& data,
-                       const model::Vec3& position = model::Vec3(30, -20, 150)) {
-    model::Hoop hoop = testbuild::circle(200.0, position);
-    hoop.id = model::HoopId(data.nextId++);
-    hoop.name = QStringLiteral("Torus");
-    hoop.shape.profile.kind = sweep::ProfileSpec::Kind::Circle;
-    hoop.shape.profile.width = 20.0;
-    hoop.shape.profile.segments = 16;
-    hoop.shape.sweep.chordTolerance = 0.5;
-    hoop.pose.rotation =
-        Eigen::Quaterniond(Eigen::AngleAxisd(0.4, model::Vec3(1, 0.5, 0).normalized()));
-    hoop.colour = QColor(200, 40, 30);
-    data.hoops.push_back(hoop);
-    return hoop.id;
-}
 
 // A unit tetrahedron (counter-clockwise seen from outside), faces as OBJ lines.
 const char* kTetraVertices = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n";

@@ -4,6 +4,7 @@
 // line and the offending token of each malformed input.
 #include "Builders.h"
 #include "InterchangeTestSupport.h"
+#include "TorusFixture.h"
 #include "X3dReader.h"
 
 #include <interchange/Export.h>
@@ -103,20 +104,6 @@ QByteArray seed(const QString& name, QString* where = nullptr) {
     if (where)
         *where = dir + name;
     return testsupport::readFile(dir + name);
-}
-
-model::HoopId addTorus(model::DocumentData& data) {
-    model::Hoop hoop = testbuild::circle(200.0, model::Vec3(30, -20, 150));
-    hoop.id = model::HoopId(data.nextId++);
-    hoop.name = QStringLiteral("Torus");
-    hoop.shape.profile.kind = sweep::ProfileSpec::Kind::Circle;
-    hoop.shape.profile.width = 20.0;
-    hoop.shape.profile.segments = 16;
-    hoop.shape.sweep.chordTolerance = 0.5;
-    hoop.pose.rotation =
-        Eigen::Quaterniond(Eigen::AngleAxisd(0.4, model::Vec3(1, 0.5, 0).normalized()));
-    data.hoops.push_back(hoop);
-    return hoop.id;
 }
 
 /// True when the public API reads X3D through this reader already (MeshReader.cpp's side).
@@ -646,7 +633,7 @@ void TestX3d::skippedNodesAreCounted() {
 
 void TestX3d::projectExportOfATorus() {
     model::DocumentData data;
-    const model::HoopId id = addTorus(data);
+    const model::HoopId id = testsupport::addTorus(data);
     model::Document torus;
     torus.reset(data);
     const double volumeMm3 = torus.solid(id).massProperties(1.0).volume;
